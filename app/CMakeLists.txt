@@ -1,0 +1,32 @@
+# The shell (a static library shared by the executable and the GUI tests), the tfdesigner
+# executable and the tfdesigner-cli command-line tool.
+qt_add_library(tfdesigner_shell STATIC
+  AboutPluginsDialog.cpp AboutPluginsDialog.h
+  JobProgressWidget.cpp JobProgressWidget.h
+  MainWindow.cpp MainWindow.h
+  PreferencesDialog.cpp PreferencesDialog.h
+  Translations.cpp Translations.h
+  VolumeView.cpp VolumeView.h)
+target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Target-based resources: Qt links them as objects, so a static library's resources are not lost.
+qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.vert ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
+        ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)
+target_link_libraries(tfdesigner_shell PUBLIC tfcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
+
+qt_add_executable(tfdesigner main.cpp)
+target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)
+
+file(GLOB TFD_TRANSLATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/tfd/*.h)
+# Translations: lupdate scans the shell's and the core's sources (target update_translations);
+# the build compiles the .ts files to .qm and embeds them under :/i18n.
+qt_add_translations(tfdesigner_shell
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/tfdesigner_pt_BR.ts
+  SOURCES ${TFD_TRANSLATED_SOURCES}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core/include
+  LUPDATE_OPTIONS -no-obsolete -locations none)
+
+add_subdirectory(cli)
+
+install(TARGETS tfdesigner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -1,0 +1,350 @@
+#include "MainWindow.h"
+
+#include "AboutPluginsDialog.h"
+#include "tfd/HostContext.h"
+#include "JobProgressWidget.h"
+#include "PreferencesDialog.h"
+#include "VolumeView.h"
+
+#include "tfd/Session.h"
+#include "tfd/Version.h"
+#include "tfd/VolumeIO.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImageWriter>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoView>
+
+namespace tfd::app {
+
+namespace {
+constexpr int kMaxRecentFiles = 10;
+const QString kRecentKey = QStringLiteral("files/recent");
+}  // namespace
+
+MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainWindow(parent) {
+    setObjectName(QStringLiteral("MainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/tfdesigner/icons/tfdesigner.svg")));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+
+    m_view = new VolumeView(&m_doc, this);
+    setCentralWidget(m_view);
+    m_context = std::make_unique<HostContext>(
+        m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
+        [this](const QString& message, int timeout) { statusBar()->showMessage(message, timeout); });
+
+    m_volumeLabel = new QLabel(this);
+    statusBar()->addPermanentWidget(m_volumeLabel);
+    statusBar()->addPermanentWidget(new JobProgressWidget(&m_jobs, this));
+    connect(m_view, &VolumeView::glReady, this, [this](bool ok, const QString& description) {
+        if (!ok) showError(tr("3D view"), description);
+        else statusBar()->showMessage(tr("Rendering with %1").arg(description), 5000);
+    });
+    connect(&m_doc, &Document::volumeChanged, this, &MainWindow::updateTitle);
+    connect(m_doc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+
+    createActions();
+    if (!pluginPaths.isEmpty()) m_plugins.setSearchPaths(pluginPaths);
+    m_plugins.loadAll(*m_context);
+    for (const PluginSpec* failed : m_plugins.failed())
+        qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
+    createPluginDocks();
+    if (!m_plugins.failed().empty())
+        statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr,
+                                    int(m_plugins.failed().size())), 8000);
+
+    QSettings settings;
+    resize(1280, 800);
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    m_jobs.cancelAll();
+    m_jobs.waitForDone();
+    // Panels belong to plugins' code: remove them before the plugins shut down.
+    for (QDockWidget* dock : std::as_const(m_pluginDocks)) delete dock;
+    m_pluginDocks.clear();
+    m_plugins.shutdownAll();
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open Volume..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Volume"), {}, VolumeIO::nameFilters().join(";;"));
+        if (!path.isEmpty()) openSource(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &Sample Volume"), this, [this] { openSource(VolumeIO::sampleSource()); });
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    rebuildRecentMenu();
+    file->addSeparator();
+    QAction* openSessionAction = file->addAction(tr("Open Sess&ion..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Session"), {}, tr("TF Designer sessions (*.tfds)"));
+        if (!path.isEmpty()) openSession(path);
+    });
+    openSessionAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    QAction* save = file->addAction(tr("Save Session &As..."), this, [this] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Save Session"), m_sessionPath, tr("TF Designer sessions (*.tfds)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".tfds");
+        saveSession(path);
+    });
+    save->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("&Export Image..."), this, &MainWindow::exportImage)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_doc.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    QAction* redo = m_doc.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("&Preferences..."), this, &MainWindow::showPreferences)->setShortcut(QKeySequence::Preferences);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] { m_doc.setCamera(Camera{}); })->setShortcut(QKeySequence(Qt::Key_Home));
+    QAction* shading = m_viewMenu->addAction(tr("&Shading"));
+    shading->setCheckable(true);
+    shading->setChecked(m_view->shading());
+    connect(shading, &QAction::toggled, m_view, &VolumeView::setShading);
+    QAction* clip = m_viewMenu->addAction(tr("&Clipping Plane"));
+    clip->setCheckable(true);
+    clip->setToolTip(tr("Ctrl+drag in the view sweeps the plane"));
+    connect(clip, &QAction::triggered, this, [this](bool on) {
+        ClippingPlane c = m_doc.viewState().clip;
+        c.enabled = on;
+        m_doc.editClippingPlane(c, on ? tr("Enable clipping plane") : tr("Disable clipping plane"));
+    });
+    connect(&m_doc, &Document::viewStateChanged, clip, [this, clip] { clip->setChecked(m_doc.viewState().clip.enabled); });
+    m_viewMenu->addSeparator();
+    auto* undoDock = new QDockWidget(tr("Undo History"), this);
+    undoDock->setObjectName(QStringLiteral("dock_undo_history"));
+    undoDock->setWidget(new QUndoView(m_doc.undoStack(), undoDock));
+    addDockWidget(Qt::RightDockWidgetArea, undoDock);
+    undoDock->hide();
+    m_viewMenu->addAction(undoDock->toggleViewAction());
+
+    QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
+    plugins->addAction(tr("&About Plugins..."), this, &MainWindow::showAboutPlugins);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About TF Designer"), this, &MainWindow::showAbout);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::createPluginDocks() {
+    m_viewMenu->addSeparator();
+    for (const PluginSpec* spec : m_plugins.initialized()) {
+        QWidget* panel = nullptr;
+        try {
+            panel = spec->instance->createPanel(this);
+        } catch (const std::exception& e) {
+            qWarning("Plugin %s failed to create its panel: %s", qPrintable(spec->id), e.what());
+        }
+        if (!panel) continue;
+        auto* dock = new QDockWidget(spec->instance->panelTitle(), this);
+        dock->setObjectName(QStringLiteral("dock_") + spec->id);
+        dock->setWidget(panel);
+        addDockWidget(spec->category == QLatin1String("history") ? Qt::RightDockWidgetArea : Qt::BottomDockWidgetArea, dock);
+        m_viewMenu->addAction(dock->toggleViewAction());
+        m_pluginDocks.append(dock);
+    }
+}
+
+void MainWindow::openSource(const QString& source) {
+    if (m_loadJob) m_jobs.cancel(m_loadJob);
+    statusBar()->showMessage(tr("Opening %1...").arg(source));
+    auto error = std::make_shared<QString>();
+    m_loadJob = m_jobs.run<std::shared_ptr<Volume>>(
+        tr("Opening %1").arg(QFileInfo(source).fileName().isEmpty() ? source : QFileInfo(source).fileName()),
+        [source, error](JobControl& control) { return VolumeIO::open(source, control, error.get()); },
+        [this, source, error](const JobOutcome& outcome, std::optional<std::shared_ptr<Volume>>& volume) {
+            m_loadJob = 0;
+            if (outcome.status == JobOutcome::Status::Cancelled) {
+                statusBar()->showMessage(tr("Opening %1 was cancelled.").arg(source), 5000);
+                m_pendingSession.clear();
+                return;
+            }
+            const QString why = outcome.status == JobOutcome::Status::Failed ? outcome.error : *error;
+            if (!volume || !*volume) {
+                m_pendingSession.clear();
+                showError(tr("Open Volume"), why);
+                emit openFailed(why);
+                return;
+            }
+            m_doc.setVolume(*volume, source);
+            if (!VolumeIO::isSample(source)) addRecentFile(source);
+            const auto& d = (*volume)->dimensions();
+            m_volumeLabel->setText(tr("%1 x %2 x %3 %4").arg(d[0]).arg(d[1]).arg(d[2]).arg(scalarTypeName((*volume)->primary().type())));
+            statusBar()->showMessage(tr("Opened %1").arg(source), 5000);
+            if (!m_pendingSession.isEmpty()) {
+                const QString session = std::exchange(m_pendingSession, QString());
+                QString why2;
+                auto contents = Session::load(session, &why2);
+                if (!contents || !Session::apply(std::move(*contents), m_doc, &why2)) showError(tr("Open Session"), why2);
+                else m_sessionPath = session;
+            }
+            emit volumeOpened(source);
+        });
+}
+
+bool MainWindow::saveSession(const QString& path) {
+    QString error;
+    if (!Session::save(m_doc, path, &error)) {
+        showError(tr("Save Session"), error);
+        return false;
+    }
+    m_sessionPath = path;
+    m_doc.undoStack()->setClean();
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Session saved to %1").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::openSession(const QString& path) {
+    QString error;
+    auto contents = Session::load(path, &error);
+    if (!contents) {
+        showError(tr("Open Session"), error);
+        return;
+    }
+    if (contents->volumeSource.isEmpty()) {
+        showError(tr("Open Session"), tr("%1: the session names no volume.").arg(path));
+        return;
+    }
+    m_pendingSession = path;
+    openSource(contents->volumeSource);
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value(kRecentKey).toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > kMaxRecentFiles) recent.removeLast();
+    settings.setValue(kRecentKey, recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value(kRecentKey).toStringList();
+    for (const QString& path : recent) {
+        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (path.endsWith(QLatin1String(".tfds"))) openSession(path);
+            else openSource(path);
+        })->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::updateTitle() {
+    const QString source = m_doc.volumeSource();
+    const QString name = source.isEmpty() ? tr("No volume")
+                         : VolumeIO::isSample(source) ? tr("Sample phantom")
+                                                      : QFileInfo(source).fileName();
+    setWindowTitle(tr("%1%2 - TF Designer").arg(name, m_doc.undoStack()->isClean() ? QString() : QStringLiteral(" *")));
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+    statusBar()->showMessage(text, 10000);
+    // Not modal: an error must never block the event loop (or a test driving the window).
+    auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+void MainWindow::exportImage() {
+    bool ok = false;
+    const QStringList sizes{QStringLiteral("1920x1080"), QStringLiteral("3840x2160"), QStringLiteral("1024x1024"),
+                            QStringLiteral("%1x%2").arg(m_view->width()).arg(m_view->height())};
+    const QString choice = QInputDialog::getItem(this, tr("Export Image"), tr("Size (width x height):"), sizes, 0, true, &ok);
+    if (!ok) return;
+    const QStringList wh = choice.split(QLatin1Char('x'));
+    const int w = wh.value(0).trimmed().toInt(), h = wh.value(1).trimmed().toInt();
+    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+        showError(tr("Export Image"), tr("\"%1\" is not a size from 1x1 to 16384x16384.").arg(choice));
+        return;
+    }
+    QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QStringLiteral("tfdesigner.png"), tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    const QImage image = m_view->renderImage(QSize(w, h));
+    QImageWriter writer(path, "png");
+    if (!writer.write(image)) showError(tr("Export Image"), tr("%1: %2").arg(path, writer.errorString()));
+    else statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(w).arg(h), 5000);
+}
+
+void MainWindow::showAboutPlugins() {
+    AboutPluginsDialog dialog(m_plugins, this);
+    dialog.exec();
+}
+
+void MainWindow::showPreferences() {
+    PreferencesDialog dialog(this);
+    dialog.exec();
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(this, tr("About TF Designer"),
+                       tr("<h3>TF Designer %1</h3><p>Design transfer functions for direct volume rendering: "
+                          "a gallery generated by boundary emphasis and evolved by picking parents, a manual editor, "
+                          "a history tree, and self-organizing maps for multi-attribute data.</p>"
+                          "<p>Renderer: %2</p>").arg(QStringLiteral(TFD_VERSION_STRING), m_view->glDescription()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!m_doc.undoStack()->isClean() && !qEnvironmentVariableIsSet("TFD_NO_CLOSE_PROMPT")) {
+        const auto answer = QMessageBox::question(this, tr("Unsaved Changes"),
+                                                  tr("The transfer function has changed since the session was last saved. Save the session first?"),
+                                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+        if (answer == QMessageBox::Cancel) return event->ignore();
+        if (answer == QMessageBox::Save) {
+            QString path = m_sessionPath.isEmpty()
+                               ? QFileDialog::getSaveFileName(this, tr("Save Session"), {}, tr("TF Designer sessions (*.tfds)"))
+                               : m_sessionPath;
+            if (path.isEmpty() || !saveSession(path)) return event->ignore();
+        }
+    }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+    const QString path = urls.first().toLocalFile();
+    if (path.endsWith(QLatin1String(".tfds"))) openSession(path);
+    else openSource(path);
+    event->acceptProposedAction();
+}
+
+}  // namespace tfd::app

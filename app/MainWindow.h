@@ -1,0 +1,78 @@
+#pragma once
+// The shell's main window: the 3D view in the centre, one dock per plugin panel, the menus,
+// the status bar with background-job progress, recent files, drag and drop, window state.
+
+#include "tfd/Document.h"
+#include "tfd/JobRunner.h"
+#include "tfd/PluginManager.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QDockWidget;
+class QLabel;
+class QMenu;
+
+namespace tfd {
+class HostContext;
+}
+
+namespace tfd::app {
+
+class VolumeView;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    // pluginPaths: where to look for plugins (empty: PluginManager::defaultSearchPaths()).
+    explicit MainWindow(const QStringList& pluginPaths = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Document& document() { return m_doc; }
+    JobRunner& jobs() { return m_jobs; }
+    const PluginManager& plugins() const { return m_plugins; }
+    VolumeView* view() const { return m_view; }
+    QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
+
+    // Opens a volume source (file, folder, or "sample:") in the background.
+    void openSource(const QString& source);
+    bool saveSession(const QString& path);
+    void openSession(const QString& path);
+
+signals:
+    void volumeOpened(const QString& source);
+    void openFailed(const QString& message);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void createActions();
+    void createPluginDocks();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void updateTitle();
+    void showError(const QString& title, const QString& text);
+    void exportImage();
+    void showAboutPlugins();
+    void showPreferences();
+    void showAbout();
+
+    Document m_doc;
+    JobRunner m_jobs;
+    PluginManager m_plugins;
+    std::unique_ptr<HostContext> m_context;
+    VolumeView* m_view = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QLabel* m_volumeLabel = nullptr;
+    QList<QDockWidget*> m_pluginDocks;
+    QString m_sessionPath;
+    QString m_pendingSession;  // a session waiting for its volume to load
+    int m_loadJob = 0;
+};
+
+}  // namespace tfd::app

@@ -1,0 +1,243 @@
+#include "VolumeView.h"
+
+#include "tfd/Commands.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd::app {
+
+VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(parent), m_doc(document) {
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+    setToolTip(tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
+                  "Ctrl+left drag: sweep the clipping plane"));
+    connect(m_doc, &Document::volumeChanged, this, [this] { m_volumeDirty = true; m_tfDirty = true; update(); });
+    connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
+}
+
+VolumeView::~VolumeView() {
+    if (m_glOk) {
+        makeCurrent();
+        releaseTextures();
+        m_program.reset();
+        m_vao.reset();
+        doneCurrent();
+    }
+}
+
+void VolumeView::setStepVoxels(float step) {
+    m_stepVoxels = std::clamp(step, 0.05f, 8.f);
+    update();
+}
+
+void VolumeView::setShading(bool on) {
+    m_shading = on;
+    update();
+}
+
+void VolumeView::initializeGL() {
+    m_glOk = initializeOpenGLFunctions();
+    if (m_glOk) {
+        m_program = std::make_unique<QOpenGLShaderProgram>();
+        m_glOk = m_program->addShaderFromSourceFile(QOpenGLShader::Vertex, QStringLiteral(":/tfdesigner/shaders/raycast.vert")) &&
+                 m_program->addShaderFromSourceFile(QOpenGLShader::Fragment, QStringLiteral(":/tfdesigner/shaders/raycast.frag")) &&
+                 m_program->link();
+        if (!m_glOk) qWarning("Ray-casting shader failed: %s", qPrintable(m_program->log()));
+        m_vao = std::make_unique<QOpenGLVertexArrayObject>();
+        m_vao->create();
+    }
+    m_glDescription = m_glOk ? QStringLiteral("%1 (%2)").arg(reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
+                                                              reinterpret_cast<const char*>(glGetString(GL_VERSION)))
+                             : tr("OpenGL 3.3 is not available; the view cannot draw");
+    emit glReady(m_glOk, m_glDescription);
+}
+
+void VolumeView::releaseTextures() {
+    if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
+    if (m_tfTex) glDeleteTextures(1, &m_tfTex);
+    m_volumeTex = m_tfTex = 0;
+}
+
+void VolumeView::uploadVolume() {
+    m_volumeDirty = false;
+    if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
+    m_volumeTex = 0;
+    const auto& volume = m_doc->volume();
+    if (!volume || volume->fieldCount() == 0) return;
+    const auto& dims = volume->dimensions();
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+    if (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize) {
+        qWarning("Volume %dx%dx%d exceeds GL_MAX_3D_TEXTURE_SIZE %d", dims[0], dims[1], dims[2], maxSize);
+        return;
+    }
+    glGenTextures(1, &m_volumeTex);
+    glBindTexture(GL_TEXTURE_3D, m_volumeTex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16, dims[0], dims[1], dims[2], 0, GL_RED, GL_UNSIGNED_SHORT,
+                 volume->primary().normalised16().data());
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+}
+
+void VolumeView::uploadTransferFunction() {
+    m_tfDirty = false;
+    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    if (!tf) return;
+    const auto& table = tf->table();
+    if (!m_tfTex) glGenTextures(1, &m_tfTex);
+    glBindTexture(GL_TEXTURE_2D, m_tfTex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(table.size()), 1, 0, GL_RGBA, GL_FLOAT, table.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void VolumeView::drawVolume(QSize pixels, bool interactive) {
+    const QColor bg(24, 26, 32);
+    glViewport(0, 0, pixels.width(), pixels.height());
+    glClearColor(float(bg.redF()), float(bg.greenF()), float(bg.blueF()), 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!m_glOk) return;
+    if (m_volumeDirty) uploadVolume();
+    if (m_tfDirty) uploadTransferFunction();
+    const auto& volume = m_doc->volume();
+    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    if (!volume || !m_volumeTex || !tf || !m_tfTex) return;
+
+    const VolumeFrame frame(*volume);
+    const ViewState& view = m_doc->viewState();
+    const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
+    const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, aspect) * view.camera.viewMatrix(frame.radius)).inverted();
+    const ValueRange dataRange = volume->primary().range();
+    const int n = tf->tableSize();
+    // Fewer samples while the user drags keeps the view interactive on software GL.
+    const float step = interactive ? std::max(m_stepVoxels * 3.f, 1.5f) : m_stepVoxels;
+    const auto& s = volume->spacing();
+
+    m_program->bind();
+    m_program->setUniformValue("invViewProj", inv);
+    m_program->setUniformValue("halfExtent", frame.halfExtent);
+    m_program->setUniformValue("spacing", QVector3D(float(s[0]), float(s[1]), float(s[2])));
+    m_program->setUniformValue("tableScale", float(dataRange.span() / tf->range().span() * n));
+    m_program->setUniformValue("tableOffset", float((dataRange.min - tf->range().min) / tf->range().span() * n) - 0.5f);
+    m_program->setUniformValue("tableSize", float(n));
+    m_program->setUniformValue("stepMm", step * frame.minSpacing);
+    m_program->setUniformValue("alphaExponent", step);
+    m_program->setUniformValue("background", QVector3D(float(bg.redF()), float(bg.greenF()), float(bg.blueF())));
+    m_program->setUniformValue("clipEnabled", view.clip.enabled);
+    m_program->setUniformValue("clipNormal", view.clip.normal);
+    m_program->setUniformValue("clipOffset", view.clip.offset);
+    m_program->setUniformValue("shading", m_shading);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, m_volumeTex);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, m_tfTex);
+    m_program->setUniformValue("volumeTex", 0);
+    m_program->setUniformValue("tfTex", 1);
+    m_vao->bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    m_vao->release();
+    m_program->release();
+}
+
+void VolumeView::paintGL() {
+    QElapsedTimer timer;
+    timer.start();
+    drawVolume(size() * devicePixelRatioF(), m_drag != Drag::None);
+    if (m_glOk) glFinish();
+    m_lastFrameMs = double(timer.nsecsElapsed()) / 1e6;
+    emit frameRendered(m_lastFrameMs);
+}
+
+QImage VolumeView::renderImage(QSize size) {
+    size = size.boundedTo(QSize(16384, 16384)).expandedTo(QSize(1, 1));
+    if (m_glOk && context()) {
+        makeCurrent();
+        QOpenGLFramebufferObject fbo(size);
+        if (fbo.isValid() && fbo.bind()) {
+            drawVolume(size, false);
+            QImage image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
+            fbo.release();
+            doneCurrent();
+            return image;
+        }
+        doneCurrent();
+    }
+    const auto& volume = m_doc->volume();
+    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    if (!volume || !tf) return {};
+    RenderOptions options;
+    options.size = size;
+    options.stepVoxels = m_stepVoxels;
+    options.shading = m_shading;
+    return renderVolume(*volume, *tf, m_doc->viewState(), options);
+}
+
+void VolumeView::mousePressEvent(QMouseEvent* event) {
+    m_lastPos = event->position().toPoint();
+    const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
+    if (event->button() == Qt::LeftButton) m_drag = ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
+    else if (event->button() == Qt::MiddleButton) m_drag = Drag::Pan;
+    else if (event->button() == Qt::RightButton) m_drag = Drag::Zoom;
+    if (m_drag == Drag::Sweep && !m_doc->viewState().clip.enabled) {
+        ClippingPlane clip = m_doc->viewState().clip;
+        clip.enabled = true;
+        m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
+    }
+}
+
+void VolumeView::mouseMoveEvent(QMouseEvent* event) {
+    const QPoint pos = event->position().toPoint();
+    const QPoint d = pos - m_lastPos;
+    m_lastPos = pos;
+    Camera cam = m_doc->viewState().camera;
+    switch (m_drag) {
+    case Drag::None: return;
+    case Drag::Rotate:
+        cam.azimuth = std::fmod(cam.azimuth - 0.5f * float(d.x()), 360.f);
+        cam.elevation = std::clamp(cam.elevation + 0.5f * float(d.y()), -89.f, 89.f);
+        break;
+    case Drag::Pan:
+        cam.pan += QVector2D(float(d.x()), float(-d.y())) * (2.f / float(std::max(1, height())) / cam.zoom);
+        break;
+    case Drag::Zoom:
+        cam.zoom = std::clamp(cam.zoom * std::exp(-0.01f * float(d.y())), 0.1f, 20.f);
+        break;
+    case Drag::Sweep: {
+        ClippingPlane clip = m_doc->viewState().clip;
+        const auto& volume = m_doc->volume();
+        const float radius = volume ? VolumeFrame(*volume).radius : 1.f;
+        clip.offset = std::clamp(clip.offset - float(d.y()) * radius / float(std::max(1, height())) * 2.f, -radius, radius);
+        m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
+        return;
+    }
+    }
+    m_doc->setCamera(cam);
+}
+
+void VolumeView::mouseReleaseEvent(QMouseEvent*) {
+    if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
+    m_drag = Drag::None;
+    update();  // the full-quality frame
+}
+
+void VolumeView::wheelEvent(QWheelEvent* event) {
+    Camera cam = m_doc->viewState().camera;
+    cam.zoom = std::clamp(cam.zoom * std::pow(1.0015f, float(event->angleDelta().y())), 0.1f, 20.f);
+    m_doc->setCamera(cam);
+}
+
+}  // namespace tfd::app

@@ -1,0 +1,72 @@
+#pragma once
+// The central 3D view: a QOpenGLWidget that ray casts the document's volume with its TF. It reads
+// the document (volume, TF, view state) and writes only the camera (navigation) and the clipping
+// plane (through undoable commands).
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/Document.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLWidget>
+
+#include <memory>
+
+class QOpenGLShaderProgram;
+class QOpenGLVertexArrayObject;
+
+namespace tfd::app {
+
+class VolumeView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+    Q_OBJECT
+public:
+    explicit VolumeView(Document* document, QWidget* parent = nullptr);
+    ~VolumeView() override;
+
+    // Renders the current view offscreen at any size (export, snapshots). Falls back to the CPU
+    // renderer when no GL context could be made.
+    QImage renderImage(QSize size);
+    bool hasGL() const { return m_glOk; }
+    QString glDescription() const { return m_glDescription; }
+    float stepVoxels() const { return m_stepVoxels; }
+    void setStepVoxels(float step);
+    bool shading() const { return m_shading; }
+    void setShading(bool on);
+    // Milliseconds the last frame took on the GPU side (finish included), for the status bar.
+    double lastFrameMs() const { return m_lastFrameMs; }
+
+signals:
+    void glReady(bool ok, const QString& description);
+    void frameRendered(double ms);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    void drawVolume(QSize pixels, bool interactive);
+    void uploadVolume();
+    void uploadTransferFunction();
+    void releaseTextures();
+
+    Document* m_doc;
+    std::unique_ptr<QOpenGLShaderProgram> m_program;
+    std::unique_ptr<QOpenGLVertexArrayObject> m_vao;
+    GLuint m_volumeTex = 0, m_tfTex = 0;
+    bool m_volumeDirty = true, m_tfDirty = true;
+    bool m_glOk = false;
+    QString m_glDescription;
+    float m_stepVoxels = 0.5f;
+    bool m_shading = true;
+    double m_lastFrameMs = 0.0;
+
+    enum class Drag { None, Rotate, Pan, Zoom, Sweep };
+    Drag m_drag = Drag::None;
+    QPoint m_lastPos;
+};
+
+}  // namespace tfd::app

@@ -1,0 +1,3 @@
+add_executable(tfdesigner-cli main.cpp)
+target_link_libraries(tfdesigner-cli PRIVATE tfcore tfd_warnings)
+install(TARGETS tfdesigner-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

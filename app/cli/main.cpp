@@ -1,0 +1,135 @@
+// tfdesigner-cli: TF Designer without a display. Commands:
+//   info [PATH] [--json]     dimensions, type, spacing, origin, direction and value range
+//   plugins [--json]         the plugins the application would load, and why any failed
+// No PATH means the built-in sample.
+
+#include "tfd/Document.h"
+#include "tfd/HostContext.h"
+#include "tfd/JobRunner.h"
+#include "tfd/PluginManager.h"
+#include "tfd/Version.h"
+#include "tfd/VolumeIO.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace {
+
+QTextStream& out() {
+    static QTextStream s(stdout);
+    return s;
+}
+QTextStream& err() {
+    static QTextStream s(stderr);
+    return s;
+}
+QString tr(const char* s) { return QCoreApplication::translate("tfdesigner-cli", s); }
+
+QJsonArray array3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+int commandInfo(const QStringList& args, bool json) {
+    const QString source = args.value(1, tfd::VolumeIO::sampleSource());
+    tfd::NullJobControl control;
+    QString error;
+    auto volume = tfd::VolumeIO::open(source, control, &error);
+    if (!volume) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    const auto& d = volume->dimensions();
+    const auto& field = volume->primary();
+    const auto range = field.range();
+    QJsonArray direction;
+    for (double v : volume->direction()) direction.append(v);
+    if (json) {
+        QJsonArray fields;
+        for (int i = 0; i < volume->fieldCount(); ++i) {
+            const auto& f = volume->field(i);
+            fields.append(QJsonObject{{"name", f.name()}, {"type", tfd::scalarTypeName(f.type())},
+                                      {"range", QJsonArray{f.range().min, f.range().max}}});
+        }
+        const QJsonObject series{{"index", 0}, {"description", volume->description}, {"modality", volume->modality},
+                                 {"files", 1}, {"dimensions", QJsonArray{d[0], d[1], d[2]}},
+                                 {"spacing", array3(volume->spacing())}, {"origin", array3(volume->origin())},
+                                 {"direction", direction}, {"type", tfd::scalarTypeName(field.type())},
+                                 {"range", QJsonArray{range.min, range.max}}, {"fields", fields}, {"warnings", QJsonArray{}}};
+        out() << QJsonDocument(QJsonObject{{"series", QJsonArray{series}}, {"skipped", QJsonArray{}}}).toJson(QJsonDocument::Indented);
+        return 0;
+    }
+    const auto& s = volume->spacing();
+    const auto& o = volume->origin();
+    out() << tr("Source:      %1").arg(source) << '\n'
+          << tr("Description: %1").arg(volume->description) << '\n'
+          << tr("Modality:    %1").arg(volume->modality) << '\n'
+          << tr("Dimensions:  %1 x %2 x %3 (%4 voxels)").arg(d[0]).arg(d[1]).arg(d[2]).arg(volume->voxelCount()) << '\n'
+          << tr("Type:        %1").arg(tfd::scalarTypeName(field.type())) << '\n'
+          << tr("Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2]) << '\n'
+          << tr("Origin:      %1, %2, %3").arg(o[0]).arg(o[1]).arg(o[2]) << '\n'
+          << tr("Value range: %1 .. %2").arg(range.min).arg(range.max) << '\n'
+          << tr("Fields:      %1").arg(volume->fieldCount()) << Qt::endl;
+    return 0;
+}
+
+int commandPlugins(bool json) {
+    tfd::Document document;
+    tfd::JobRunner jobs;
+    tfd::HostContext context(document, jobs);
+    tfd::PluginManager manager;
+    manager.loadAll(context);
+    if (json) {
+        QJsonArray list;
+        for (const auto& spec : manager.plugins()) {
+            const bool ok = spec.state == tfd::PluginSpec::State::Initialized;
+            list.append(QJsonObject{{"file", spec.file}, {"id", spec.id}, {"name", spec.name}, {"version", spec.version},
+                                    {"category", spec.category}, {"loaded", ok}, {"error", spec.error}});
+        }
+        out() << QJsonDocument(QJsonObject{{"searchPaths", QJsonArray::fromStringList(manager.searchPaths())}, {"plugins", list}})
+                     .toJson(QJsonDocument::Indented);
+    } else {
+        out() << tr("Searched: %1").arg(manager.searchPaths().join(QStringLiteral(", "))) << '\n';
+        for (const auto& spec : manager.plugins()) {
+            if (spec.state == tfd::PluginSpec::State::Initialized)
+                out() << tr("loaded  %1 %2 (%3)  %4").arg(spec.id, spec.version, spec.category, spec.file) << '\n';
+            else
+                out() << tr("FAILED  %1: %2").arg(spec.file, spec.error) << '\n';
+        }
+        out().flush();
+    }
+    manager.shutdownAll();
+    return manager.failed().empty() ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("TFDesigner"));
+    QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-cli"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(TFD_VERSION_STRING));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(tr("TF Designer on the command line.\n\n"
+                                        "Commands:\n"
+                                        "  info [PATH]   describe a volume (the built-in sample without PATH)\n"
+                                        "  plugins       list the plugins found and why any failed to load"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("command"), tr("info | plugins"));
+    QCommandLineOption json(QStringLiteral("json"), tr("Print JSON instead of text."));
+    parser.addOption(json);
+    parser.process(app);
+
+    const QStringList args = parser.positionalArguments();
+    const QString command = args.value(0);
+    if (command == QLatin1String("info")) return commandInfo(args, parser.isSet(json));
+    if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
+    err() << (command.isEmpty() ? tr("No command given.") : tr("Unknown command \"%1\".").arg(command)) << '\n'
+          << parser.helpText();
+    return 2;
+}

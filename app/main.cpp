@@ -1,0 +1,61 @@
+// tfdesigner: the desktop application. With no argument it opens the built-in sample phantom;
+// otherwise the volume or session named on the command line.
+
+#include "MainWindow.h"
+#include "Translations.h"
+
+#include "tfd/Version.h"
+#include "tfd/VolumeIO.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+int main(int argc, char** argv) {
+    // The ray caster needs OpenGL 3.3 core; set it before any context exists.
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(0);
+    QSurfaceFormat::setDefaultFormat(format);
+
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("TFDesigner"));
+    QApplication::setApplicationName(QStringLiteral("tfdesigner"));
+    QApplication::setApplicationDisplayName(QStringLiteral("TF Designer"));
+    QApplication::setApplicationVersion(QStringLiteral(TFD_VERSION_STRING));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/tfdesigner/icons/tfdesigner.svg")));
+    tfd::app::Translations::install(app);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate("main", "Design transfer functions for direct volume rendering."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("path"),
+                                 QApplication::translate("main", "Volume, folder or session (.tfds) to open; the sample when omitted."));
+    QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                  QApplication::translate("main", "Save a picture of the window to <file> once the volume is shown, then quit."),
+                                  QStringLiteral("file"));
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    tfd::app::MainWindow window;
+    window.show();
+    const QString path = parser.positionalArguments().value(0);
+    if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
+    else window.openSource(path.isEmpty() ? tfd::VolumeIO::sampleSource() : path);
+
+    if (parser.isSet(screenshot)) {
+        const QString file = parser.value(screenshot);
+        auto grab = [&window, file](int code) {
+            QTimer::singleShot(1500, &window, [&window, file, code] {
+                const bool ok = window.grab().save(file);
+                QApplication::exit(ok ? code : 1);
+            });
+        };
+        QObject::connect(&window, &tfd::app::MainWindow::volumeOpened, &window, [grab] { grab(0); });
+        QObject::connect(&window, &tfd::app::MainWindow::openFailed, &window, [grab] { grab(2); });
+    }
+    return app.exec();
+}

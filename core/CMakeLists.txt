@@ -1,0 +1,74 @@
+# libtfcore: the plugin SDK. Plain C++ with QtCore/QtGui (QUndoStack lives in QtGui in Qt 6); no GL.
+include(GenerateExportHeader)
+
+file(RELATIVE_PATH TFD_BIN_TO_PLUGIN_DIR "/${CMAKE_INSTALL_BINDIR}" "/${TFD_PLUGIN_INSTALL_DIR}")
+configure_file(include/tfd/Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/Version.h" @ONLY)
+
+set(TFCORE_PUBLIC_HEADERS
+  include/tfd/Commands.h
+  include/tfd/CpuRenderer.h
+  include/tfd/Document.h
+  include/tfd/HistoryTree.h
+  include/tfd/HostContext.h
+  include/tfd/JobRunner.h
+  include/tfd/PluginInterface.h
+  include/tfd/PluginManager.h
+  include/tfd/SamplePhantom.h
+  include/tfd/Session.h
+  include/tfd/VolumeIO.h
+  include/tfd/SDK.h
+  include/tfd/TransferFunction.h
+  include/tfd/TransferFunction1D.h
+  include/tfd/ViewState.h
+  include/tfd/Volume.h)
+
+add_library(tfcore SHARED
+  ${TFCORE_PUBLIC_HEADERS}
+  src/Commands.cpp
+  src/CpuRenderer.cpp
+  src/Document.cpp
+  src/HistoryTree.cpp
+  src/HostContext.cpp
+  src/JobRunner.cpp
+  src/PluginManager.cpp
+  src/SamplePhantom.cpp
+  src/Session.cpp
+  src/VolumeIO.cpp
+  src/TransferFunction.cpp
+  src/ViewState.cpp
+  src/Volume.cpp)
+add_library(TFDesigner::core ALIAS tfcore)
+
+generate_export_header(tfcore EXPORT_FILE_NAME "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/tfcore_export.h")
+target_include_directories(tfcore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner>")
+target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE tfd_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(tfcore PRIVATE Threads::Threads)
+set_target_properties(tfcore PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME core OUTPUT_NAME tfcore)
+
+install(TARGETS tfcore EXPORT TFDesignerTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner)
+install(FILES ${TFCORE_PUBLIC_HEADERS}
+  "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/tfcore_export.h"
+  "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/Version.h"
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner/tfd COMPONENT dev)
+
+# The CMake package: find_package(TFDesigner) gives TFDesigner::core and tfd_add_plugin().
+include(CMakePackageConfigHelpers)
+set(TFD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/TFDesigner")
+install(EXPORT TFDesignerTargets NAMESPACE TFDesigner:: DESTINATION ${TFD_CMAKE_DIR} COMPONENT dev)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/TFDesignerConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfig.cmake" INSTALL_DESTINATION ${TFD_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfigVersion.cmake"
+  "${PROJECT_SOURCE_DIR}/cmake/TFDesignerPlugin.cmake"
+  DESTINATION ${TFD_CMAKE_DIR} COMPONENT dev)

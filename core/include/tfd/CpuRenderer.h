@@ -1,0 +1,36 @@
+#pragma once
+// The CPU reference renderer: front-to-back ray casting of the volume-rendering integral with
+// post-classified 1D TF lookups and opacity corrected for the sample distance. Multi-threaded,
+// no GL: it is the oracle for the GL renderers' tests, the thumbnail renderer when no GL context
+// exists, and the CLI's renderer.
+
+#include "tfd/JobRunner.h"
+#include "tfd/TransferFunction1D.h"
+#include "tfd/ViewState.h"
+#include "tfd/Volume.h"
+
+#include <QColor>
+#include <QImage>
+
+namespace tfd {
+
+struct RenderOptions {
+    QSize size{256, 256};
+    float stepVoxels = 0.5f;  // sample distance, in units of the smallest voxel spacing
+    bool shading = false;     // Phong with gradient normals, light at the eye
+    QColor background{24, 26, 32};
+    int threads = 0;          // 0: all cores
+};
+
+// The geometry every renderer shares: the volume box centred on the origin, in millimetres.
+struct TFCORE_EXPORT VolumeFrame {
+    explicit VolumeFrame(const Volume& volume);
+    QVector3D halfExtent;
+    float radius;        // of the bounding sphere
+    float minSpacing;
+};
+
+TFCORE_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
+                                  const RenderOptions& options, const JobControl* control = nullptr);
+
+}  // namespace tfd

@@ -1,0 +1,90 @@
+#pragma once
+// The document: the volume, the active TF, the undo stack, the history tree and the view state.
+// Every change of the TF, the clipping plane or the history tree goes through a command on the
+// undo stack (Commands.h); the document's own mutators take a CommandKey that only commands can
+// make, so nothing can change the document behind the undo stack's back. Camera navigation is the
+// one exception: orbiting a view is not an edit. No GL here.
+
+#include "tfd/HistoryTree.h"
+#include "tfd/TransferFunction.h"
+#include "tfd/ViewState.h"
+#include "tfd/Volume.h"
+
+#include <QObject>
+#include <QUndoStack>
+
+#include <memory>
+
+namespace tfd {
+
+class TransferFunction1D;
+
+// How an edit relates to its neighbours on the undo stack: a drag pushes Dragging edits while the
+// mouse moves and a Finished edit on release; they merge into one command.
+enum class EditPhase { Single, Dragging, Finished };
+
+class CommandKey {
+    CommandKey() = default;
+    friend class SetTransferFunctionCommand;
+    friend class SetClippingPlaneCommand;
+    friend class AddHistoryNodeCommand;
+    friend class DeleteHistoryBranchCommand;
+    friend class SetCurrentHistoryNodeCommand;
+};
+
+class TFCORE_EXPORT Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    // Opening a volume starts over: a default TF for its primary field, an empty undo stack and
+    // history tree, the default view.
+    void setVolume(std::shared_ptr<const Volume> volume, const QString& source);
+    const std::shared_ptr<const Volume>& volume() const { return m_volume; }
+    const QString& volumeSource() const { return m_source; }
+
+    const TransferFunction& transferFunction() const { return *m_tf; }
+    std::shared_ptr<const TransferFunction> transferFunctionShared() const { return m_tf; }
+    // The active TF when it is 1D, otherwise nullptr.
+    const TransferFunction1D* transferFunction1D() const;
+
+    QUndoStack* undoStack() { return &m_undo; }
+    HistoryTree* history() { return &m_history; }
+    const HistoryTree* history() const { return &m_history; }
+    const ViewState& viewState() const { return m_view; }
+
+    // Undoable edits (each pushes a command).
+    void editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text,
+                              EditPhase phase = EditPhase::Single);
+    void editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase = EditPhase::Single);
+    // Saves the active TF with a snapshot as a child of the current node; returns the node id.
+    int saveToHistory(const QImage& snapshot, const QString& label = {});
+    void restoreHistoryNode(int id);
+    void deleteHistoryBranch(int id);
+
+    // Navigation, not undoable.
+    void setCamera(const Camera& camera);
+
+    // Replaces the whole state (a session being opened): clears the undo stack.
+    void restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view);
+
+    // For commands only.
+    void applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf);
+    void applyClippingPlane(CommandKey, const ClippingPlane& clip);
+
+signals:
+    void volumeChanged();
+    void transferFunctionChanged();
+    void viewStateChanged();
+
+private:
+    std::shared_ptr<const Volume> m_volume;
+    QString m_source;
+    std::shared_ptr<const TransferFunction> m_tf;
+    QUndoStack m_undo;
+    HistoryTree m_history;
+    ViewState m_view;
+};
+
+}  // namespace tfd

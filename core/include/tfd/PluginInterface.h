@@ -1,0 +1,70 @@
+#pragma once
+// The plugin contract of TF Designer. A plugin is a Qt plugin whose root object implements
+// TFDesignerPlugin and whose metadata JSON (read before the library is loaded) holds
+//   { "id", "name", "version", "compatVersion", "description", "category" }.
+// Plugins see only this SDK: the context hands them the document, the undo stack, a background
+// job runner and renderer services; they never reach into the shell.
+
+#include "tfd/tfcore_export.h"
+
+#include <QImage>
+#include <QSize>
+#include <QString>
+#include <QtPlugin>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QUndoStack;
+class QWidget;
+
+namespace tfd {
+
+class Document;
+class JobRunner;
+class TransferFunction;
+
+// Rendering that plugins may ask of the application's renderer.
+class TFCORE_EXPORT RenderServices {
+public:
+    virtual ~RenderServices();
+    // Renders the document's volume once per TF, at `size`, without touching the main view, and
+    // calls `done` on the GUI thread with one image per TF, in order. Returns a request id.
+    virtual int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+                                 std::function<void(std::vector<QImage>)> done) = 0;
+    // A picture of the main view as it is now (for history snapshots).
+    virtual QImage snapshot(QSize size) = 0;
+};
+
+class TFCORE_EXPORT PluginContext {
+public:
+    virtual ~PluginContext();
+    virtual Document& document() = 0;
+    virtual QUndoStack& undoStack() = 0;
+    virtual JobRunner& jobs() = 0;
+    virtual RenderServices& renderer() = 0;
+    virtual void showStatusMessage(const QString& message, int timeoutMs = 4000) = 0;
+};
+
+class TFCORE_EXPORT TFDesignerPlugin {
+public:
+    virtual ~TFDesignerPlugin();
+    // Called once after loading. Throw std::exception to refuse: the plugin manager reports the
+    // message and the shell goes on without the plugin.
+    virtual void initialize(PluginContext& context) = 0;
+    // The plugin's panel, shown in a dock of its own; nullptr for none. Called after initialize.
+    virtual QWidget* createPanel(QWidget* parent) = 0;
+    // Title of the panel's dock (translated).
+    virtual QString panelTitle() const = 0;
+    virtual void shutdown() {}
+};
+
+// The SDK version plugins are built against; its major.minor is part of the interface id.
+inline constexpr int kPluginApiMajor = 1;
+inline constexpr int kPluginApiMinor = 0;
+
+}  // namespace tfd
+
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/1.0"
+Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

@@ -1,0 +1,40 @@
+#pragma once
+// The session file: a versioned JSON document holding the volume's source, the active TF, the
+// history tree with its snapshots, the view state and the states plugins choose to save.
+// Format (version 1):
+//   { "format": "tfdesigner-session", "version": 1, "volume": { "source": "...",
+//     "dimensions": [x, y, z], "type": "int16" }, "transferFunction": {...}, "view": {...},
+//     "history": {...}, "plugins": { "<plugin id>": {...} } }
+// Writes go through QSaveFile: an interrupted save leaves the previous file intact.
+
+#include "tfd/Document.h"
+
+#include <QJsonObject>
+
+#include <optional>
+
+namespace tfd {
+
+struct TFCORE_EXPORT Session {
+    static constexpr int kFormatVersion = 1;
+    static inline const char* kFormatName = "tfdesigner-session";
+
+    struct Contents {
+        QString volumeSource;
+        std::unique_ptr<TransferFunction> tf;
+        ViewState view;
+        QJsonObject history;
+        QJsonObject plugins;
+    };
+
+    static QJsonObject toJson(const Document& document, const QJsonObject& pluginStates = {});
+    static bool save(const Document& document, const QString& path, QString* error, const QJsonObject& pluginStates = {});
+    // Parses and checks everything before anything is applied; nullopt with *error naming the file
+    // and the problem (not a session, newer version, broken TF or history).
+    static std::optional<Contents> load(const QString& path, QString* error);
+    static std::optional<Contents> fromJson(const QJsonObject& json, QString* error);
+    // Puts loaded contents into a document whose volume is already open.
+    static bool apply(Contents contents, Document& document, QString* error);
+};
+
+}  // namespace tfd

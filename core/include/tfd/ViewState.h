@@ -1,0 +1,55 @@
+#pragma once
+// View state shared by every renderer (GL and the CPU reference): the camera around the volume
+// and the clipping plane. Geometry is in the volume's physical frame, centred on the volume.
+
+#include "tfd/tfcore_export.h"
+
+#include <QJsonObject>
+#include <QMatrix4x4>
+#include <QVector3D>
+
+#include <array>
+
+namespace tfd {
+
+struct TFCORE_EXPORT Camera {
+    float azimuth = 30.f;     // degrees around the volume's vertical axis
+    float elevation = 20.f;   // degrees above the horizontal plane
+    float zoom = 1.f;         // > 1 moves closer
+    QVector2D pan{0.f, 0.f};  // in units of the bounding-sphere radius
+    bool perspective = true;
+    float fieldOfView = 30.f;  // vertical, degrees
+
+    // The volume's bounding sphere (radius `radius`, centred at the origin) just fits the view at
+    // zoom 1, whatever the angles.
+    QMatrix4x4 viewMatrix(float radius) const;
+    QMatrix4x4 projectionMatrix(float radius, float aspect) const;
+    QVector3D eyePosition(float radius) const;
+
+    QJsonObject toJson() const;
+    static Camera fromJson(const QJsonObject& json);
+    bool operator==(const Camera&) const = default;
+};
+
+struct TFCORE_EXPORT ClippingPlane {
+    bool enabled = false;
+    QVector3D normal{0.f, 0.f, 1.f};  // unit; voxels on the positive side are removed
+    float offset = 0.f;               // signed distance of the plane from the volume centre, mm
+
+    bool removes(const QVector3D& pointFromCentre) const {
+        return enabled && QVector3D::dotProduct(pointFromCentre, normal) > offset;
+    }
+    QJsonObject toJson() const;
+    static ClippingPlane fromJson(const QJsonObject& json);
+    bool operator==(const ClippingPlane&) const = default;
+};
+
+struct TFCORE_EXPORT ViewState {
+    Camera camera;
+    ClippingPlane clip;
+    QJsonObject toJson() const;
+    static ViewState fromJson(const QJsonObject& json);
+    bool operator==(const ViewState&) const = default;
+};
+
+}  // namespace tfd

@@ -1,0 +1,159 @@
+#include "tfd/CpuRenderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace tfd {
+
+VolumeFrame::VolumeFrame(const Volume& volume) {
+    const auto e = volume.extent();
+    halfExtent = QVector3D(float(e[0]), float(e[1]), float(e[2])) * 0.5f;
+    radius = halfExtent.length();
+    const auto& s = volume.spacing();
+    minSpacing = float(std::min({s[0], s[1], s[2]}));
+}
+
+namespace {
+
+struct Sampler {
+    const std::uint16_t* data;
+    int nx, ny, nz;
+    QVector3D halfExtent, spacing;
+
+    // Trilinear sample of the normalised field at a point of the centred physical frame, in [0, 1].
+    float sample(const QVector3D& p) const {
+        const float fx = std::clamp((p.x() + halfExtent.x()) / spacing.x() - 0.5f, 0.f, float(nx - 1));
+        const float fy = std::clamp((p.y() + halfExtent.y()) / spacing.y() - 0.5f, 0.f, float(ny - 1));
+        const float fz = std::clamp((p.z() + halfExtent.z()) / spacing.z() - 0.5f, 0.f, float(nz - 1));
+        const int x0 = std::min(int(fx), nx - 2 < 0 ? 0 : nx - 2), y0 = std::min(int(fy), ny - 2 < 0 ? 0 : ny - 2),
+                  z0 = std::min(int(fz), nz - 2 < 0 ? 0 : nz - 2);
+        const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1), z1 = std::min(z0 + 1, nz - 1);
+        const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
+        auto at = [&](int x, int y, int z) {
+            return float(data[std::size_t(x) + std::size_t(nx) * (std::size_t(y) + std::size_t(ny) * std::size_t(z))]);
+        };
+        const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
+        const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
+        const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
+        const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
+        const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+        return (c0 + (c1 - c0) * tz) * (1.f / 65535.f);
+    }
+
+    QVector3D gradient(const QVector3D& p) const {
+        const float hx = spacing.x(), hy = spacing.y(), hz = spacing.z();
+        return QVector3D((sample(p + QVector3D(hx, 0, 0)) - sample(p - QVector3D(hx, 0, 0))) / (2 * hx),
+                         (sample(p + QVector3D(0, hy, 0)) - sample(p - QVector3D(0, hy, 0))) / (2 * hy),
+                         (sample(p + QVector3D(0, 0, hz)) - sample(p - QVector3D(0, 0, hz))) / (2 * hz));
+    }
+};
+
+// Slab test of a ray against the box [-h, h]; returns false when it misses.
+bool intersectBox(const QVector3D& o, const QVector3D& d, const QVector3D& h, float& t0, float& t1) {
+    t0 = 0.f;
+    t1 = std::numeric_limits<float>::max();
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-12f) {
+            if (o[i] < -h[i] || o[i] > h[i]) return false;
+            continue;
+        }
+        float a = (-h[i] - o[i]) / d[i], b = (h[i] - o[i]) / d[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    return t0 < t1;
+}
+
+}  // namespace
+
+QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
+                    const RenderOptions& options, const JobControl* control) {
+    const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
+    QImage image(w, h, QImage::Format_RGB32);
+    const ScalarField& field = volume.primary();
+    const std::vector<std::uint16_t>& norm = field.normalised16();
+    const ValueRange dataRange = field.range();
+    const VolumeFrame frame(volume);
+    const auto& s = volume.spacing();
+    const auto& dims = volume.dimensions();
+    const Sampler sampler{norm.data(), dims[0], dims[1], dims[2], frame.halfExtent,
+                          QVector3D(float(s[0]), float(s[1]), float(s[2]))};
+
+    const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
+    const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();
+
+    // The TF table, and the map from a normalised sample to a table coordinate.
+    const std::vector<Rgba>& table = tf.table();
+    const int n = int(table.size());
+    const float tableScale = float(dataRange.span() / tf.range().span() * n);
+    const float tableOffset = float((dataRange.min - tf.range().min) / tf.range().span() * n) - 0.5f;
+    const float step = options.stepVoxels * frame.minSpacing;
+    const float alphaExponent = options.stepVoxels;  // opacity is defined per voxel-length of ray
+    const QColor bg = options.background;
+    const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
+    const ClippingPlane& clip = view.clip;
+
+    std::atomic<int> nextRow{0};
+    auto worker = [&] {
+        for (int y; (y = nextRow.fetch_add(1)) < h;) {
+            if (control && control->isCancelled()) return;
+            auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+            for (int x = 0; x < w; ++x) {
+                const float ndcX = (2.f * (float(x) + 0.5f) / float(w)) - 1.f;
+                const float ndcY = 1.f - (2.f * (float(y) + 0.5f) / float(h));
+                const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f));
+                const QVector3D pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
+                const QVector3D dir = (pFar - pNear).normalized();
+                float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
+                float t0, t1;
+                if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+                    for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
+                        const QVector3D p = pNear + dir * t;
+                        if (clip.removes(p)) continue;
+                        const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+                        const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+                        const float f = tc - float(i0);
+                        const Rgba& c0 = table[std::size_t(i0)];
+                        const Rgba& c1 = table[std::size_t(i1)];
+                        const float alpha0 = c0.a + (c1.a - c0.a) * f;
+                        if (alpha0 <= 0.f) continue;
+                        const float alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
+                        float cr = c0.r + (c1.r - c0.r) * f, cg = c0.g + (c1.g - c0.g) * f, cb = c0.b + (c1.b - c0.b) * f;
+                        if (options.shading) {
+                            QVector3D nrm = sampler.gradient(p);
+                            const float len = nrm.length();
+                            if (len > 1e-6f) {
+                                nrm /= len;
+                                const float diffuse = std::abs(QVector3D::dotProduct(nrm, -dir));
+                                const float specular = std::pow(diffuse, 32.f);
+                                const float lit = 0.25f + 0.75f * diffuse;
+                                cr = cr * lit + 0.3f * specular;
+                                cg = cg * lit + 0.3f * specular;
+                                cb = cb * lit + 0.3f * specular;
+                            }
+                        }
+                        const float weight = (1.f - a) * alpha;
+                        r += weight * cr;
+                        g += weight * cg;
+                        b += weight * cb;
+                        a += weight;
+                    }
+                }
+                auto to8 = [](float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
+                line[x] = qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
+            }
+        }
+    };
+    const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& th : pool) th.join();
+    return image;
+}
+
+}  // namespace tfd

@@ -1,0 +1,81 @@
+#include "tfd/Document.h"
+#include "tfd/Commands.h"
+#include "tfd/TransferFunction1D.h"
+
+namespace tfd {
+
+Document::Document(QObject* parent) : QObject(parent), m_tf(std::make_shared<TransferFunction1D>()) {}
+Document::~Document() = default;
+
+void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& source) {
+    m_volume = std::move(volume);
+    m_source = source;
+    m_undo.clear();
+    m_history.clear();
+    m_view = ViewState{};
+    if (m_volume && m_volume->fieldCount() > 0)
+        m_tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->primary(), m_volume->modality));
+    else
+        m_tf = std::make_shared<TransferFunction1D>();
+    emit volumeChanged();
+    emit transferFunctionChanged();
+    emit viewStateChanged();
+}
+
+const TransferFunction1D* Document::transferFunction1D() const {
+    return dynamic_cast<const TransferFunction1D*>(m_tf.get());
+}
+
+void Document::editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text, EditPhase phase) {
+    if (!tf) return;
+    m_undo.push(new SetTransferFunctionCommand(this, m_tf, std::shared_ptr<const TransferFunction>(std::move(tf)), text, phase));
+}
+
+void Document::editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase) {
+    m_undo.push(new SetClippingPlaneCommand(this, m_view.clip, clip, text, phase));
+}
+
+int Document::saveToHistory(const QImage& snapshot, const QString& label) {
+    auto* cmd = new AddHistoryNodeCommand(this, m_history.currentId(), m_tf, snapshot, label);
+    m_undo.push(cmd);
+    return cmd->nodeId();
+}
+
+void Document::restoreHistoryNode(int id) {
+    const HistoryNode* node = m_history.node(id);
+    if (!node || !node->tf) return;
+    UndoMacroGuard guard(&m_undo, tr("Restore saved transfer function"));
+    m_undo.push(new SetTransferFunctionCommand(this, m_tf, node->tf, tr("Restore saved transfer function"), EditPhase::Single));
+    m_undo.push(new SetCurrentHistoryNodeCommand(this, id));
+}
+
+void Document::deleteHistoryBranch(int id) {
+    if (!m_history.node(id)) return;
+    m_undo.push(new DeleteHistoryBranchCommand(this, id));
+}
+
+void Document::setCamera(const Camera& camera) {
+    if (camera == m_view.camera) return;
+    m_view.camera = camera;
+    emit viewStateChanged();
+}
+
+void Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view) {
+    m_undo.clear();
+    if (tf) m_tf = std::shared_ptr<const TransferFunction>(std::move(tf));
+    m_view = view;
+    emit transferFunctionChanged();
+    emit viewStateChanged();
+}
+
+void Document::applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf) {
+    m_tf = std::move(tf);
+    emit transferFunctionChanged();
+}
+
+void Document::applyClippingPlane(CommandKey, const ClippingPlane& clip) {
+    m_view.clip = clip;
+    emit viewStateChanged();
+}
+
+}  // namespace tfd

@@ -1,0 +1,62 @@
+#include "tfd/HostContext.h"
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/Document.h"
+#include "tfd/JobRunner.h"
+
+#include <QCoreApplication>
+#include <QDebug>
+
+namespace tfd {
+
+HostContext::HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot, StatusFn status)
+    : m_doc(document), m_jobs(jobs), m_snapshot(std::move(snapshot)), m_status(std::move(status)) {}
+
+QUndoStack& HostContext::undoStack() { return *m_doc.undoStack(); }
+
+void HostContext::showStatusMessage(const QString& message, int timeoutMs) {
+    if (m_status) m_status(message, timeoutMs);
+    else qInfo().noquote() << message;
+}
+
+int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+                                  std::function<void(std::vector<QImage>)> done) {
+    auto volume = m_doc.volume();
+    const ViewState view = m_doc.viewState();
+    auto images = std::make_shared<std::vector<QImage>>();
+    const int count = int(tfs.size());
+    return m_jobs.submit(
+        QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count),
+        [volume, view, tfs = std::move(tfs), size, images](JobControl& control) {
+            RenderOptions options;
+            options.size = size;
+            options.stepVoxels = 1.0f;
+            for (std::size_t i = 0; i < tfs.size(); ++i) {
+                control.throwIfCancelled();
+                const auto* tf1d = dynamic_cast<const TransferFunction1D*>(tfs[i].get());
+                if (volume && tf1d) {
+                    images->push_back(renderVolume(*volume, *tf1d, view, options, &control));
+                } else {
+                    // A TF kind this renderer cannot draw: a neutral tile keeps the batch aligned.
+                    QImage blank(size, QImage::Format_RGB32);
+                    blank.fill(QColor(70, 40, 40));
+                    images->push_back(blank);
+                }
+                control.setProgress(double(i + 1) / double(tfs.size()));
+            }
+        },
+        [images, done = std::move(done)](const JobOutcome& outcome) {
+            if (outcome.status == JobOutcome::Status::Finished && done) done(std::move(*images));
+        });
+}
+
+QImage HostContext::snapshot(QSize size) {
+    if (m_snapshot) return m_snapshot(size);
+    const auto* tf = m_doc.transferFunction1D();
+    if (!m_doc.volume() || !tf) return {};
+    RenderOptions options;
+    options.size = size;
+    return renderVolume(*m_doc.volume(), *tf, m_doc.viewState(), options);
+}
+
+}  // namespace tfd

@@ -1,0 +1,186 @@
+#include "tfd/Volume.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tfd {
+
+std::size_t scalarSize(ScalarType type) {
+    switch (type) {
+    case ScalarType::UInt8:
+    case ScalarType::Int8: return 1;
+    case ScalarType::UInt16:
+    case ScalarType::Int16: return 2;
+    case ScalarType::UInt32:
+    case ScalarType::Int32:
+    case ScalarType::Float32: return 4;
+    }
+    return 1;
+}
+
+QString scalarTypeName(ScalarType type) {
+    switch (type) {
+    case ScalarType::UInt8: return QStringLiteral("uint8");
+    case ScalarType::Int8: return QStringLiteral("int8");
+    case ScalarType::UInt16: return QStringLiteral("uint16");
+    case ScalarType::Int16: return QStringLiteral("int16");
+    case ScalarType::UInt32: return QStringLiteral("uint32");
+    case ScalarType::Int32: return QStringLiteral("int32");
+    case ScalarType::Float32: return QStringLiteral("float32");
+    }
+    return {};
+}
+
+std::optional<ScalarType> scalarTypeFromName(const QString& name) {
+    for (ScalarType t : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16,
+                         ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32}) {
+        if (scalarTypeName(t) == name.toLower()) return t;
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+template <class T, class F>
+void forEachValue(const ScalarField& f, F&& fn) {
+    const T* p = f.as<T>();
+    const std::size_t n = f.voxelCount();
+    for (std::size_t i = 0; i < n; ++i) fn(i, static_cast<double>(p[i]));
+}
+
+// Calls fn(index, value) for every voxel with the field's concrete type resolved once.
+template <class F>
+void dispatch(const ScalarField& f, F&& fn) {
+    switch (f.type()) {
+    case ScalarType::UInt8: forEachValue<std::uint8_t>(f, fn); break;
+    case ScalarType::Int8: forEachValue<std::int8_t>(f, fn); break;
+    case ScalarType::UInt16: forEachValue<std::uint16_t>(f, fn); break;
+    case ScalarType::Int16: forEachValue<std::int16_t>(f, fn); break;
+    case ScalarType::UInt32: forEachValue<std::uint32_t>(f, fn); break;
+    case ScalarType::Int32: forEachValue<std::int32_t>(f, fn); break;
+    case ScalarType::Float32: forEachValue<float>(f, fn); break;
+    }
+}
+
+}  // namespace
+
+ScalarField::ScalarField(QString name, ScalarType type, std::size_t voxelCount)
+    : m_name(std::move(name)), m_type(type), m_voxelCount(voxelCount), m_bytes(voxelCount * scalarSize(type)) {}
+
+double ScalarField::value(std::size_t i) const {
+    switch (m_type) {
+    case ScalarType::UInt8: return as<std::uint8_t>()[i];
+    case ScalarType::Int8: return as<std::int8_t>()[i];
+    case ScalarType::UInt16: return as<std::uint16_t>()[i];
+    case ScalarType::Int16: return as<std::int16_t>()[i];
+    case ScalarType::UInt32: return as<std::uint32_t>()[i];
+    case ScalarType::Int32: return as<std::int32_t>()[i];
+    case ScalarType::Float32: return double(as<float>()[i]);
+    }
+    return 0.0;
+}
+
+void ScalarField::invalidateStatistics() {
+    std::lock_guard lock(m_cacheMutex);
+    m_statsValid = false;
+    m_normalised.clear();
+    m_normalised.shrink_to_fit();
+}
+
+void ScalarField::computeStatistics() const {
+    // Caller holds m_cacheMutex.
+    if (m_statsValid) return;
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -lo;
+    bool nonFinite = false;
+    dispatch(*this, [&](std::size_t, double v) {
+        if (!std::isfinite(v)) { nonFinite = true; return; }
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    });
+    m_range = lo <= hi ? ValueRange{lo, hi} : ValueRange{0.0, 0.0};
+    m_nonFinite = nonFinite;
+    m_statsValid = true;
+}
+
+ValueRange ScalarField::range() const {
+    std::lock_guard lock(m_cacheMutex);
+    computeStatistics();
+    return m_range;
+}
+
+bool ScalarField::hasNonFiniteValues() const {
+    std::lock_guard lock(m_cacheMutex);
+    computeStatistics();
+    return m_nonFinite;
+}
+
+std::vector<std::uint64_t> ScalarField::histogram(int bins, ValueRange over) const {
+    std::vector<std::uint64_t> counts(std::size_t(std::max(bins, 1)), 0);
+    const double span = over.span();
+    if (!(span > 0.0)) {
+        dispatch(*this, [&](std::size_t, double v) { if (v == over.min) ++counts[0]; });
+        return counts;
+    }
+    const double scale = double(counts.size()) / span;
+    const auto last = counts.size() - 1;
+    dispatch(*this, [&](std::size_t, double v) {
+        if (!(v >= over.min && v <= over.max)) return;  // also rejects NaN
+        const auto b = std::min(std::size_t((v - over.min) * scale), last);
+        ++counts[b];
+    });
+    return counts;
+}
+
+const std::vector<std::uint16_t>& ScalarField::normalised16() const {
+    std::lock_guard lock(m_cacheMutex);
+    computeStatistics();
+    if (m_normalised.size() == m_voxelCount) return m_normalised;
+    m_normalised.resize(m_voxelCount);
+    const double span = m_range.span();
+    const double scale = span > 0.0 ? 65535.0 / span : 0.0;
+    const double lo = m_range.min;
+    std::uint16_t* out = m_normalised.data();
+    dispatch(*this, [&](std::size_t i, double v) {
+        out[i] = std::isfinite(v) ? static_cast<std::uint16_t>(std::lround(std::clamp((v - lo) * scale, 0.0, 65535.0))) : 0;
+    });
+    return m_normalised;
+}
+
+std::size_t Volume::checkedVoxelCount(const Dimensions& dims) {
+    std::uint64_t n = 1;
+    for (int d : dims) {
+        if (d <= 0)
+            throw VolumeError(QCoreApplication::translate("tfd::Volume", "Invalid volume dimensions %1 x %2 x %3: every dimension must be positive.")
+                                  .arg(dims[0]).arg(dims[1]).arg(dims[2]).toStdString());
+        n *= std::uint64_t(d);
+        if (n > kMaxVoxelCount)
+            throw VolumeError(QCoreApplication::translate("tfd::Volume", "Volume dimensions %1 x %2 x %3 exceed the supported maximum of %4 voxels.")
+                                  .arg(dims[0]).arg(dims[1]).arg(dims[2]).arg(kMaxVoxelCount).toStdString());
+    }
+    return std::size_t(n);
+}
+
+Volume::Volume(Dimensions dims) : m_dims(dims), m_voxelCount(checkedVoxelCount(dims)) {}
+
+void Volume::setSpacing(const Vector3& spacing) {
+    for (double s : spacing)
+        if (!(s > 0.0) || !std::isfinite(s))
+            throw VolumeError(QCoreApplication::translate("tfd::Volume", "Invalid voxel spacing %1 x %2 x %3: spacing must be positive and finite.")
+                                  .arg(spacing[0]).arg(spacing[1]).arg(spacing[2]).toStdString());
+    m_spacing = spacing;
+}
+
+Volume::Vector3 Volume::extent() const {
+    return {m_dims[0] * m_spacing[0], m_dims[1] * m_spacing[1], m_dims[2] * m_spacing[2]};
+}
+
+ScalarField& Volume::addField(const QString& name, ScalarType type) {
+    m_fields.push_back(std::make_unique<ScalarField>(name, type, m_voxelCount));
+    return *m_fields.back();
+}
+
+}  // namespace tfd

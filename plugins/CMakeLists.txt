@@ -1,0 +1,2 @@
+add_subdirectory(manual)
+add_subdirectory(history)
