@@ -18,8 +18,9 @@ qt_add_executable(tfdesigner main.cpp)
 target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)
 
 file(GLOB TFD_TRANSLATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
-     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/tfd/*.h)
-# Translations: lupdate scans the shell's and the core's sources (target update_translations);
+     ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/tfd/*.h
+     ${PROJECT_SOURCE_DIR}/plugins/*/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/*.h)
+# Translations: lupdate scans the shell, core and bundled plugin sources (target update_translations);
 # the build compiles the .ts files to .qm and embeds them under :/i18n.
 qt_add_translations(tfdesigner_shell
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/tfdesigner_pt_BR.ts

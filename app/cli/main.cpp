@@ -29,7 +29,8 @@ QTextStream& err() {
     static QTextStream s(stderr);
     return s;
 }
-QString tr(const char* s) { return QCoreApplication::translate("tfdesigner-cli", s); }
+// Output is English on purpose: scripts parse it, and it must not change with the locale.
+QString text(const char* s) { return QString::fromUtf8(s); }
 
 QJsonArray array3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
@@ -64,15 +65,15 @@ int commandInfo(const QStringList& args, bool json) {
     }
     const auto& s = volume->spacing();
     const auto& o = volume->origin();
-    out() << tr("Source:      %1").arg(source) << '\n'
-          << tr("Description: %1").arg(volume->description) << '\n'
-          << tr("Modality:    %1").arg(volume->modality) << '\n'
-          << tr("Dimensions:  %1 x %2 x %3 (%4 voxels)").arg(d[0]).arg(d[1]).arg(d[2]).arg(volume->voxelCount()) << '\n'
-          << tr("Type:        %1").arg(tfd::scalarTypeName(field.type())) << '\n'
-          << tr("Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2]) << '\n'
-          << tr("Origin:      %1, %2, %3").arg(o[0]).arg(o[1]).arg(o[2]) << '\n'
-          << tr("Value range: %1 .. %2").arg(range.min).arg(range.max) << '\n'
-          << tr("Fields:      %1").arg(volume->fieldCount()) << Qt::endl;
+    out() << text("Source:      %1").arg(source) << '\n'
+          << text("Description: %1").arg(volume->description) << '\n'
+          << text("Modality:    %1").arg(volume->modality) << '\n'
+          << text("Dimensions:  %1 x %2 x %3 (%4 voxels)").arg(d[0]).arg(d[1]).arg(d[2]).arg(volume->voxelCount()) << '\n'
+          << text("Type:        %1").arg(tfd::scalarTypeName(field.type())) << '\n'
+          << text("Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2]) << '\n'
+          << text("Origin:      %1, %2, %3").arg(o[0]).arg(o[1]).arg(o[2]) << '\n'
+          << text("Value range: %1 .. %2").arg(range.min).arg(range.max) << '\n'
+          << text("Fields:      %1").arg(volume->fieldCount()) << Qt::endl;
     return 0;
 }
 
@@ -92,12 +93,12 @@ int commandPlugins(bool json) {
         out() << QJsonDocument(QJsonObject{{"searchPaths", QJsonArray::fromStringList(manager.searchPaths())}, {"plugins", list}})
                      .toJson(QJsonDocument::Indented);
     } else {
-        out() << tr("Searched: %1").arg(manager.searchPaths().join(QStringLiteral(", "))) << '\n';
+        out() << text("Searched: %1").arg(manager.searchPaths().join(QStringLiteral(", "))) << '\n';
         for (const auto& spec : manager.plugins()) {
             if (spec.state == tfd::PluginSpec::State::Initialized)
-                out() << tr("loaded  %1 %2 (%3)  %4").arg(spec.id, spec.version, spec.category, spec.file) << '\n';
+                out() << text("loaded  %1 %2 (%3)  %4").arg(spec.id, spec.version, spec.category, spec.file) << '\n';
             else
-                out() << tr("FAILED  %1: %2").arg(spec.file, spec.error) << '\n';
+                out() << text("FAILED  %1: %2").arg(spec.file, spec.error) << '\n';
         }
         out().flush();
     }
@@ -114,14 +115,14 @@ int main(int argc, char** argv) {
     QCoreApplication::setApplicationVersion(QStringLiteral(TFD_VERSION_STRING));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(tr("TF Designer on the command line.\n\n"
+    parser.setApplicationDescription(text("TF Designer on the command line.\n\n"
                                         "Commands:\n"
                                         "  info [PATH]   describe a volume (the built-in sample without PATH)\n"
                                         "  plugins       list the plugins found and why any failed to load"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("command"), tr("info | plugins"));
-    QCommandLineOption json(QStringLiteral("json"), tr("Print JSON instead of text."));
+    parser.addPositionalArgument(QStringLiteral("command"), text("info | plugins"));
+    QCommandLineOption json(QStringLiteral("json"), text("Print JSON instead of text."));
     parser.addOption(json);
     parser.process(app);
 
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
     const QString command = args.value(0);
     if (command == QLatin1String("info")) return commandInfo(args, parser.isSet(json));
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
-    err() << (command.isEmpty() ? tr("No command given.") : tr("Unknown command \"%1\".").arg(command)) << '\n'
+    err() << (command.isEmpty() ? text("No command given.") : text("Unknown command \"%1\".").arg(command)) << '\n'
           << parser.helpText();
     return 2;
 }

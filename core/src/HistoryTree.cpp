@@ -130,7 +130,6 @@ QJsonObject HistoryTree::toJson() const {
 }
 
 bool HistoryTree::fromJson(const QJsonObject& json, QString* error) {
-    auto tr = [](const char* s) { return QCoreApplication::translate("tfd::HistoryTree", s); };
     struct Parsed { int id, parent; std::shared_ptr<const TransferFunction> tf; QImage snapshot; QString label; QDateTime created; };
     std::vector<Parsed> parsed;
     std::unordered_map<int, bool> seen;

@@ -8,10 +8,6 @@
 
 namespace tfd {
 
-namespace {
-QString tr(const char* s) { return QCoreApplication::translate("tfd::Session", s); }
-}  // namespace
-
 QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates) {
     QJsonObject volume{{"source", doc.volumeSource()}};
     if (const auto& v = doc.volume()) {

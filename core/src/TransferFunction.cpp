@@ -28,8 +28,6 @@ Registry& registry() {
     return r;
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::TransferFunction", text); }
-
 float clamp01(double v) { return std::isfinite(v) ? float(std::clamp(v, 0.0, 1.0)) : 0.f; }
 
 Rgba clamped(const Rgba& c) { return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)}; }

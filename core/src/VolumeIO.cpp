@@ -7,7 +7,6 @@
 namespace tfd {
 
 namespace {
-QString tr(const char* s) { return QCoreApplication::translate("tfd::VolumeIO", s); }
 const QString kSamplePrefix = QStringLiteral("sample:");
 }  // namespace
 

@@ -9,6 +9,7 @@
 
 #include "tfd/Document.h"
 
+#include <QCoreApplication>
 #include <QJsonObject>
 
 #include <optional>
@@ -16,6 +17,9 @@
 namespace tfd {
 
 struct TFCORE_EXPORT Session {
+    Q_DECLARE_TR_FUNCTIONS(tfd::Session)
+
+public:
     static constexpr int kFormatVersion = 1;
     static inline const char* kFormatName = "tfdesigner-session";
 

@@ -5,6 +5,7 @@
 
 #include "tfd/tfcore_export.h"
 
+#include <QCoreApplication>
 #include <QJsonObject>
 #include <QString>
 
@@ -14,6 +15,8 @@
 namespace tfd {
 
 class TFCORE_EXPORT TransferFunction {
+    Q_DECLARE_TR_FUNCTIONS(tfd::TransferFunction)
+
 public:
     virtual ~TransferFunction();
 

@@ -24,6 +24,8 @@ struct ControlPoint {
 };
 
 class TFCORE_EXPORT TransferFunction1D final : public TransferFunction {
+    Q_DECLARE_TR_FUNCTIONS(tfd::TransferFunction1D)
+
 public:
     static constexpr int kDefaultTableSize = 256;
     static constexpr int kMinTableSize = 2;

@@ -5,6 +5,7 @@
 #include "tfd/JobRunner.h"
 #include "tfd/Volume.h"
 
+#include <QCoreApplication>
 #include <QStringList>
 
 #include <memory>
@@ -12,6 +13,9 @@
 namespace tfd {
 
 struct TFCORE_EXPORT VolumeIO {
+    Q_DECLARE_TR_FUNCTIONS(tfd::VolumeIO)
+
+public:
     static QString sampleSource(int size = 0);  // "sample:" or "sample:N"
     static bool isSample(const QString& source);
     // Returns nullptr and sets *error to a message that names the file and the problem.

@@ -1,0 +1,105 @@
+// The CPU reference renderer against closed-form answers: a transparent TF shows the
+// background, a constant TF over a slab gives 1 - (1 - a)^L, the clipping plane removes what it
+// should, and the camera frames the volume.
+#include "tfd/CpuRenderer.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace tfd;
+
+namespace {
+
+std::shared_ptr<Volume> constantVolume(int n, std::uint8_t value) {
+    auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+    auto& f = v->addField(QStringLiteral("c"), ScalarType::UInt8);
+    std::fill_n(f.as<std::uint8_t>(), v->voxelCount(), value);
+    f.as<std::uint8_t>()[0] = 0;  // a non-empty range
+    return v;
+}
+
+TransferFunction1D constantTf(float alpha, Rgba colour = {1, 1, 1, 0}) {
+    TransferFunction1D tf({0, 255}, 256);
+    colour.a = alpha;
+    tf.setPoints({{0.0, colour}, {255.0, colour}});
+    return tf;
+}
+
+ViewState frontOrtho() {
+    ViewState view;
+    view.camera.azimuth = 0;
+    view.camera.elevation = 0;
+    view.camera.perspective = false;
+    return view;
+}
+
+}  // namespace
+
+class TestCpuRenderer : public QObject {
+    Q_OBJECT
+private slots:
+    void transparentTfShowsBackground() {
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {32, 32};
+        const QImage img = renderVolume(*v, constantTf(0.f), frontOrtho(), o);
+        QCOMPARE(img.pixelColor(16, 16), o.background);
+    }
+
+    void constantSlabFollowsBeerLambert() {
+        // A cube of side 16 voxels viewed straight on: the ray crosses 16 voxel lengths.
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {33, 33};
+        o.background = Qt::black;
+        o.stepVoxels = 0.25f;
+        const float a = 0.1f;
+        const QImage img = renderVolume(*v, constantTf(a), frontOrtho(), o);
+        const double expected = 1.0 - std::pow(1.0 - a, 16.0);
+        QVERIFY2(std::abs(img.pixelColor(16, 16).redF() - expected) < 2.5 / 255.0,
+                 qPrintable(QStringLiteral("got %1, expected %2").arg(img.pixelColor(16, 16).redF()).arg(expected)));
+    }
+
+    void clippingRemovesTheRemovedSide() {
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {32, 32};
+        ViewState view = frontOrtho();
+        view.clip.enabled = true;
+        view.clip.normal = QVector3D(0, -1, 0);  // everything facing the camera (anterior, -y) ...
+        view.clip.offset = -100.f;                // ... is beyond the plane: all removed
+        const QImage img = renderVolume(*v, constantTf(1.f), view, o);
+        QCOMPARE(img.pixelColor(16, 16), o.background);
+        view.clip.offset = 0.f;                   // half removed: the back half still renders
+        const QImage half = renderVolume(*v, constantTf(1.f, {1, 0, 0, 0}), view, o);
+        QCOMPARE(half.pixelColor(16, 16).red(), 255);
+    }
+
+    void cameraFramesTheVolume() {
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {64, 64};
+        o.background = Qt::black;
+        ViewState view = frontOrtho();
+        const QImage img = renderVolume(*v, constantTf(1.f), view, o);
+        // The bounding sphere fits the view, so the cube's face is inside and corners are empty.
+        QCOMPARE(img.pixelColor(32, 32), QColor(Qt::white));
+        QCOMPARE(img.pixelColor(1, 1), QColor(Qt::black));
+    }
+
+    void cancelStopsRendering() {
+        struct Cancelled : JobControl {
+            void setProgress(double) override {}
+            bool isCancelled() const override { return true; }
+        } cancelled;
+        auto v = constantVolume(8, 100);
+        RenderOptions o;
+        o.size = {16, 16};
+        const QImage img = renderVolume(*v, constantTf(1.f), frontOrtho(), o, &cancelled);
+        QCOMPARE(img.size(), QSize(16, 16));  // returns at once, never crashes
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCpuRenderer)
+#include "test_cpurenderer.moc"

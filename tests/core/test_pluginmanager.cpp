@@ -1,0 +1,117 @@
+// The plugin manager against real libraries: a good plugin loads; a wrong interface id, an old
+// interface version, a library that is not a plugin, a non-library file, bad metadata, a missing
+// symbol, an exception in initialize() and a duplicate id are each reported with the file and the
+// reason, and loading goes on.
+#include "tfd/Document.h"
+#include "tfd/HostContext.h"
+#include "tfd/JobRunner.h"
+#include "tfd/PluginManager.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace tfd;
+
+namespace {
+
+const PluginSpec* byFile(const PluginManager& m, const QString& fileStem) {
+    for (const auto& s : m.plugins())
+        if (QFileInfo(s.file).fileName() == QStringLiteral("lib%1.so").arg(fileStem)) return &s;
+    return nullptr;
+}
+
+}  // namespace
+
+class TestPluginManager : public QObject {
+    Q_OBJECT
+    Document m_doc;
+    JobRunner m_jobs;
+    HostContext m_context{m_doc, m_jobs};
+    QTemporaryDir m_extra;
+
+private slots:
+    void initTestCase() {
+        QVERIFY(QDir(QStringLiteral(TFD_TEST_PLUGIN_DIR)).exists());
+        // A file that merely has a library's name, and a copy of the good plugin under another name.
+        QFile junk(m_extra.filePath(QStringLiteral("libjunk.so")));
+        QVERIFY(junk.open(QIODevice::WriteOnly));
+        junk.write("this is not an ELF file\n");
+        junk.close();
+        QVERIFY(QFile::copy(QStringLiteral(TFD_TEST_PLUGIN_DIR "/libtfd_test_good.so"), m_extra.filePath(QStringLiteral("libzz_copy_of_good.so"))));
+    }
+
+    void reportsEveryFailureAndLoadsTheGoodOne() {
+        PluginManager manager;
+        manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR), m_extra.path()});
+        QSignalSpy failures(&manager, &PluginManager::pluginFailed);
+        manager.loadAll(m_context);
+
+        const PluginSpec* good = byFile(manager, QStringLiteral("tfd_test_good"));
+        QVERIFY(good);
+        QCOMPARE(good->state, PluginSpec::State::Initialized);
+        QCOMPARE(good->id, QStringLiteral("org.tfdesigner.test.good"));
+        QCOMPARE(good->name, QStringLiteral("Good Test Plugin"));
+        QCOMPARE(good->version, QStringLiteral("1.2.0"));
+        QCOMPARE(good->compatVersion, QStringLiteral("1.0.0"));
+        QCOMPARE(good->category, QStringLiteral("test"));
+        QVERIFY(good->instance);
+        QCOMPARE(good->instance->panelTitle(), QStringLiteral("Test Plugin"));
+
+        auto expectFailure = [&](const QString& stem, const QString& reasonPart) {
+            const PluginSpec* s = byFile(manager, stem);
+            QVERIFY2(s, qPrintable(stem));
+            QCOMPARE(s->state, PluginSpec::State::Failed);
+            QVERIFY2(s->error.contains(reasonPart, Qt::CaseInsensitive), qPrintable(stem + QStringLiteral(": ") + s->error));
+            QVERIFY(!s->instance);
+        };
+        expectFailure(QStringLiteral("tfd_test_wrongiid"), QStringLiteral("wrong interface id \"org.example.ImageFilter/2.0\""));
+        expectFailure(QStringLiteral("tfd_test_oldapi"), QStringLiteral("interface version 0.9"));
+        expectFailure(QStringLiteral("tfd_test_notaplugin"), QStringLiteral("not a Qt plugin"));
+        expectFailure(QStringLiteral("junk"), QStringLiteral("not a Qt plugin"));
+        expectFailure(QStringLiteral("tfd_test_badmeta"), QStringLiteral("\"version\""));
+        expectFailure(QStringLiteral("tfd_test_missingsymbol"), QStringLiteral("tfd_test_symbol_that_no_library_defines"));
+        expectFailure(QStringLiteral("tfd_test_throwing"), QStringLiteral("preset database is missing"));
+        expectFailure(QStringLiteral("zz_copy_of_good"), QStringLiteral("duplicate plugin id \"org.tfdesigner.test.good\""));
+
+        QCOMPARE(manager.initialized().size(), std::size_t(1));
+        QCOMPARE(manager.failed().size(), std::size_t(8));
+        QCOMPARE(failures.count(), 8);
+        for (const auto& args : failures) QVERIFY(!args.at(0).toString().isEmpty() && !args.at(1).toString().isEmpty());
+    }
+
+    void metadataIsCheckedBeforeLoading() {
+        PluginSpec spec;
+        QVERIFY(PluginManager::checkMetaData({}, spec).contains(QStringLiteral("not a Qt plugin")));
+        QJsonObject md{{"IID", TFDesignerPlugin_iid},
+                       {"MetaData", QJsonObject{{"id", "Bad Id!"}, {"name", "x"}, {"version", "1.0"}, {"compatVersion", "1.0"}}}};
+        QVERIFY(PluginManager::checkMetaData(md, spec).contains(QStringLiteral("\"id\"")));
+        md["MetaData"] = QJsonObject{{"id", "ok"}, {"name", "x"}, {"version", "1.0"}, {"compatVersion", "2.0"}};
+        QVERIFY(PluginManager::checkMetaData(md, spec).contains(QStringLiteral("compatVersion")));
+        md["MetaData"] = QJsonObject{{"id", "ok"}, {"name", "x"}, {"version", "1.0.3"}, {"compatVersion", "1.0"}};
+        QCOMPARE(PluginManager::checkMetaData(md, spec), QString());
+    }
+
+    void searchPathsFollowTheEnvironment() {
+        qputenv("TFDESIGNER_PLUGIN_PATH", "/opt/a:/opt/b");
+        const QStringList paths = PluginManager::defaultSearchPaths();
+        qunsetenv("TFDESIGNER_PLUGIN_PATH");
+        QVERIFY(paths.contains(QStringLiteral("/opt/a")));
+        QVERIFY(paths.contains(QStringLiteral("/opt/b")));
+        // The bundled folder is first and sits where the build tree mirrors the install tree.
+        QCOMPARE(QDir(paths.first()).canonicalPath(), QDir(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR)).canonicalPath());
+    }
+
+    void shutdownIsSafeTwice() {
+        PluginManager manager;
+        manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR)});
+        manager.loadAll(m_context);
+        manager.shutdownAll();
+        manager.shutdownAll();
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPluginManager)
+#include "test_pluginmanager.moc"

@@ -1,0 +1,166 @@
+// The shell as a user meets it, under Xvfb: the window opens on the sample, every bundled plugin
+// has its dock, a TF edit made with the mouse on the manual editor undoes and redoes through the
+// Edit menu's actions, the history panel saves a node, broken plugins do not stop the shell, and a
+// screenshot of the window is written to the test output.
+#include "MainWindow.h"
+#include "VolumeView.h"
+
+#include "tfd/TransferFunction1D.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTest>
+
+using namespace tfd;
+using tfd::app::MainWindow;
+
+namespace {
+
+QStringList bundledPluginFiles() {
+    return QDir(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR)).entryList({QStringLiteral("*.so")}, QDir::Files);
+}
+
+QAction* actionNamed(QWidget& w, const QString& name) {
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->objectName() == name) return a;
+    return nullptr;
+}
+
+bool waitForVolume(MainWindow& w) {
+    QSignalSpy opened(&w, &MainWindow::volumeOpened);
+    w.openSource(QStringLiteral("sample:96"));
+    return opened.wait(30000);
+}
+
+}  // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        QVERIFY2(!bundledPluginFiles().isEmpty(), "the bundled plugins were not built");
+    }
+
+    void opensOnTheSampleWithEveryBundledDock() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        QVERIFY(w.document().volume());
+        QCOMPARE(w.document().volume()->dimensions()[0], 96);
+        QVERIFY(w.windowTitle().contains(QStringLiteral("TF Designer")));
+
+        // One plugin per bundled library, each with its dock, and none failed.
+        QCOMPARE(int(w.plugins().failed().size()), 0);
+        QCOMPARE(int(w.plugins().initialized().size()), bundledPluginFiles().size());
+        for (const PluginSpec* spec : w.plugins().initialized()) {
+            auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_") + spec->id);
+            QVERIFY2(dock, qPrintable(spec->id));
+            QVERIFY(dock->isVisible());
+        }
+        QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual")));
+        QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.history")));
+    }
+
+    void mouseEditOnTheTfPlotUndoesAndRedoes() {
+        MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        auto* plot = w.findChild<QWidget*>(QStringLiteral("transferFunctionPlot"));
+        QVERIFY(plot);
+        QVERIFY(plot->isVisible());
+        const auto before = w.document().transferFunction().clone();
+        const int pointsBefore = int(w.document().transferFunction1D()->points().size());
+
+        // Click on an empty spot high in the plot, drag it, release: one new point, one step.
+        const QPoint start(plot->width() / 5, plot->height() / 4);
+        QTest::mousePress(plot, Qt::LeftButton, {}, start);
+        for (int i = 1; i <= 10; ++i) QTest::mouseMove(plot, start + QPoint(3 * i, 2 * i));
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, start + QPoint(30, 20));
+        QCOMPARE(int(w.document().transferFunction1D()->points().size()), pointsBefore + 1);
+        QCOMPARE(w.document().undoStack()->count(), 1);
+        QVERIFY(w.windowTitle().contains(QLatin1Char('*')));
+        const auto after = w.document().transferFunction().clone();
+
+        QAction* undo = actionNamed(w, QStringLiteral("actionUndo"));
+        QAction* redo = actionNamed(w, QStringLiteral("actionRedo"));
+        QVERIFY(undo && redo);
+        QCOMPARE(undo->shortcut(), QKeySequence(QKeySequence::Undo));
+        undo->trigger();
+        QVERIFY(w.document().transferFunction().equals(*before));
+        redo->trigger();
+        QVERIFY(w.document().transferFunction().equals(*after));
+        // The keyboard shortcut reaches the same action.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(w.document().transferFunction().equals(*before));
+    }
+
+    void historyPanelSavesAndRestores() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        auto* save = w.findChild<QPushButton*>(QStringLiteral("saveToHistoryButton"));
+        QVERIFY(save);
+        QTest::mouseClick(save, Qt::LeftButton);
+        QCOMPARE(w.document().history()->size(), 1);
+        const int first = w.document().history()->currentId();
+        QVERIFY(!w.document().history()->node(first)->snapshot.isNull());
+        auto edited = std::make_unique<TransferFunction1D>(*w.document().transferFunction1D());
+        edited->addPoint({0.0, {0, 1, 0, 1}});
+        w.document().editTransferFunction(std::move(edited), QStringLiteral("edit"));
+        QTest::mouseClick(save, Qt::LeftButton);
+        QCOMPARE(w.document().history()->size(), 2);
+        QCOMPARE(w.document().history()->node(w.document().history()->currentId())->parent, first);
+        w.document().restoreHistoryNode(first);
+        QVERIFY(w.document().transferFunction().equals(*w.document().history()->node(first)->tf));
+    }
+
+    void brokenPluginsDoNotStopTheShell() {
+        MainWindow w({QStringLiteral(TFD_BUNDLED_PLUGIN_DIR), QStringLiteral(TFD_TEST_PLUGIN_DIR)});
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        QVERIFY(w.plugins().failed().size() >= 5);
+        for (const PluginSpec* f : w.plugins().failed()) QVERIFY(!f->error.isEmpty() && !f->file.isEmpty());
+        QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.test.good")));
+        QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual")));
+    }
+
+    void screenshotOfTheWindow() {
+        MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        QVERIFY2(w.view()->hasGL(), qPrintable(w.view()->glDescription()));
+        QTest::qWait(500);
+        const QImage shot = w.grab().toImage();
+        const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/main-window.png");
+        QVERIFY(shot.save(path));
+        qInfo("screenshot: %s", qPrintable(path));
+        // The 3D view drew the volume: its centre is not the plain background.
+        const QImage view = w.view()->grabFramebuffer();
+        QVERIFY(view.pixelColor(view.width() / 2, view.height() / 2) != QColor(24, 26, 32));
+        // Offscreen export at a size other than the window's.
+        const QImage exported = w.view()->renderImage(QSize(640, 360));
+        QCOMPARE(exported.size(), QSize(640, 360));
+        QVERIFY(exported.pixelColor(320, 180) != QColor(24, 26, 32));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_mainwindow.moc"

@@ -1,0 +1,10 @@
+#include "../TestPluginBase.h"
+
+// Its metadata has no "version".
+class BadMetaPlugin : public TestPluginBase {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID TFDesignerPlugin_iid FILE "plugin.json")
+    Q_INTERFACES(tfd::TFDesignerPlugin)
+};
+
+#include "Plugin.moc"
