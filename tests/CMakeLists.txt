@@ -32,3 +32,9 @@ add_subdirectory(core)
 if(TFD_BUILD_APP)
   add_subdirectory(gui)
 endif()
+
+if(TFD_BUILD_APP)
+  add_test(NAME test_package COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(test_package PROPERTIES LABELS package TIMEOUT 600 RUN_SERIAL ON
+                       ENVIRONMENT "${TFD_TEST_ENVIRONMENT};TFD_NO_CLOSE_PROMPT=1")
+endif()
