@@ -7,6 +7,7 @@
 #include "VolumeView.h"
 
 #include "tfd/Session.h"
+#include "tfd/TfFormats.h"
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
 
@@ -15,6 +16,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImageWriter>
@@ -66,6 +68,13 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
         statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr,
                                     int(m_plugins.failed().size())), 8000);
 
+    // Autosave: a few seconds after a change, and at most once a minute, to the recovery file.
+    m_autosave = new QTimer(this);
+    m_autosave->setSingleShot(true);
+    connect(m_autosave, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    connect(m_doc.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::scheduleAutosave);
+    connect(m_doc.history(), &HistoryTree::changed, this, &MainWindow::scheduleAutosave);
+
     QSettings settings;
     resize(1280, 800);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -74,6 +83,8 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
 }
 
 MainWindow::~MainWindow() {
+    // A normal end leaves no recovery file behind; only a crash does.
+    QFile::remove(Session::recoveryPath());
     m_jobs.cancelAll();
     m_jobs.waitForDone();
     // Panels belong to plugins' code: remove them before the plugins shut down.
@@ -105,6 +116,15 @@ void MainWindow::createActions() {
         saveSession(path);
     });
     save->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("&Import Transfer Function..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Transfer Function"), {}, TfFormats::nameFilters().join(";;"));
+        if (!path.isEmpty()) importTransferFunction(path);
+    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    file->addAction(tr("E&xport Transfer Function..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export Transfer Function"), QStringLiteral("transfer-function.json"),
+                                                          TfFormats::nameFilters().join(";;"));
+        if (!path.isEmpty()) exportTransferFunction(path);
+    });
     file->addAction(tr("&Export Image..."), this, &MainWindow::exportImage)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -198,20 +218,120 @@ void MainWindow::openSource(const QString& source) {
             const auto& d = (*volume)->dimensions();
             m_volumeLabel->setText(tr("%1 x %2 x %3 %4").arg(d[0]).arg(d[1]).arg(d[2]).arg(scalarTypeName((*volume)->primary().type())));
             statusBar()->showMessage(tr("Opened %1").arg(source), 5000);
-            if (!m_pendingSession.isEmpty()) {
-                const QString session = std::exchange(m_pendingSession, QString());
-                QString why2;
-                auto contents = Session::load(session, &why2);
-                if (!contents || !Session::apply(std::move(*contents), m_doc, &why2)) showError(tr("Open Session"), why2);
-                else m_sessionPath = session;
-            }
+            if (!m_pendingSession.isEmpty()) applySession(std::exchange(m_pendingSession, QString()));
             emit volumeOpened(source);
         });
 }
 
+QJsonObject MainWindow::pluginStates() const {
+    QJsonObject states;
+    for (const PluginSpec* spec : m_plugins.initialized()) {
+        const QJsonObject state = spec->instance->saveState();
+        if (!state.isEmpty()) states.insert(spec->id, state);
+    }
+    return states;
+}
+
+void MainWindow::applySession(const QString& path) {
+    QString why;
+    auto contents = Session::load(path, &why);
+    if (!contents) return showError(tr("Open Session"), why);
+    const QString expected = contents->volumeChecksum, actual = m_doc.volumeChecksum();
+    if (!expected.isEmpty() && expected != actual) {
+        const auto answer = QMessageBox::question(
+            this, tr("Open Session"),
+            tr("%1 is not the volume this session was made with (its checksum differs). Apply the session's transfer functions to it anyway?")
+                .arg(m_doc.volumeSource()),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) return;
+    }
+    const QJsonObject plugins = contents->plugins;
+    if (!Session::apply(std::move(*contents), m_doc, &why)) return showError(tr("Open Session"), why);
+    for (const PluginSpec* spec : m_plugins.initialized())
+        if (plugins.contains(spec->id)) spec->instance->restoreState(plugins.value(spec->id).toObject());
+    if (path.endsWith(QLatin1String(".recovered"))) {
+        // Recovered work is unsaved work: no session path, and closing will ask.
+        QFile::remove(path);
+        statusBar()->showMessage(tr("Recovered the autosaved work."), 8000);
+        return;
+    }
+    m_sessionPath = path;
+    m_doc.undoStack()->setClean();
+    statusBar()->showMessage(tr("Session %1 opened").arg(path), 5000);
+}
+
+bool MainWindow::importTransferFunction(const QString& path) {
+    QString error;
+    std::optional<ValueRange> range;
+    if (m_doc.volume()) range = m_doc.volume()->primary().range();
+    auto tf = TfFormats::read(path, range, &error);
+    if (!tf) {
+        showError(tr("Import Transfer Function"), error);
+        return false;
+    }
+    m_doc.editTransferFunction(std::move(tf), tr("Import %1").arg(QFileInfo(path).fileName()));
+    statusBar()->showMessage(tr("Imported %1").arg(path), 5000);
+    return true;
+}
+
+bool MainWindow::exportTransferFunction(const QString& path) {
+    QString error;
+    const TransferFunction1D* tf = m_doc.transferFunction1D();
+    if (!tf) {
+        showError(tr("Export Transfer Function"), tr("Only one-dimensional transfer functions can be exported to other tools."));
+        return false;
+    }
+    if (!TfFormats::write(*tf, path, &error)) {
+        showError(tr("Export Transfer Function"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+    return true;
+}
+
+void MainWindow::scheduleAutosave() {
+    if (m_autosave->isActive() || !m_doc.volume()) return;
+    constexpr qint64 kMinInterval = 60'000, kDelay = 3'000;
+    const qint64 since = m_sinceAutosave.isValid() ? m_sinceAutosave.elapsed() : kMinInterval;
+    m_autosave->start(int(std::max(kDelay, kMinInterval - since)));
+}
+
+bool MainWindow::autosaveNow() {
+    QString error;
+    m_sinceAutosave.start();
+    if (!Session::save(m_doc, Session::recoveryPath(), &error, pluginStates())) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::offerRecovery() {
+    const QStringList files = Session::orphanedRecoveryFiles();
+    if (files.isEmpty()) return false;
+    const QString newest = files.first();
+    const QString policy = qEnvironmentVariable("TFD_RECOVERY");
+    bool accept = policy == QLatin1String("accept");
+    if (policy.isEmpty()) {
+        accept = QMessageBox::question(this, tr("Recover Work"),
+                                       tr("TF Designer did not close normally. Recover the work autosaved at %1?")
+                                           .arg(QFileInfo(newest).lastModified().toString(Qt::TextDate)),
+                                       QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    }
+    // Keep the file being recovered until it is open; discard the older ones either way.
+    for (const QString& f : files)
+        if (f != newest || !accept) QFile::remove(f);
+    if (!accept) return false;
+    const QString kept = Session::recoveryPath() + QStringLiteral(".recovered");
+    QFile::remove(kept);
+    QFile::rename(newest, kept);
+    openSession(kept);
+    return true;
+}
+
 bool MainWindow::saveSession(const QString& path) {
     QString error;
-    if (!Session::save(m_doc, path, &error)) {
+    if (!Session::save(m_doc, path, &error, pluginStates())) {
         showError(tr("Save Session"), error);
         return false;
     }
@@ -229,12 +349,20 @@ void MainWindow::openSession(const QString& path) {
         showError(tr("Open Session"), error);
         return;
     }
-    if (contents->volumeSource.isEmpty()) {
+    QString source = contents->volumeSource;
+    if (source.isEmpty()) {
         showError(tr("Open Session"), tr("%1: the session names no volume.").arg(path));
         return;
     }
+    if (!VolumeIO::isSample(source) && !QFileInfo::exists(source)) {
+        // The volume has moved: ask where it is now (the checksum is verified once it is open).
+        source = QFileDialog::getOpenFileName(this, tr("Where is %1 now?").arg(QFileInfo(source).fileName()),
+                                              QFileInfo(path).absolutePath(), VolumeIO::nameFilters().join(";;"));
+        if (source.isEmpty()) return;
+    }
     m_pendingSession = path;
-    openSource(contents->volumeSource);
+    if (source == m_doc.volumeSource() && m_doc.volume()) applySession(std::exchange(m_pendingSession, QString()));
+    else openSource(source);
 }
 
 void MainWindow::addRecentFile(const QString& path) {

@@ -6,7 +6,10 @@
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
 
+#include <QElapsedTimer>
+#include <QJsonObject>
 #include <QMainWindow>
+#include <QTimer>
 
 #include <memory>
 
@@ -39,6 +42,13 @@ public:
     void openSource(const QString& source);
     bool saveSession(const QString& path);
     void openSession(const QString& path);
+    bool importTransferFunction(const QString& path);
+    bool exportTransferFunction(const QString& path);
+    // Writes the recovery file now (autosave does this on its own after changes).
+    bool autosaveNow();
+    // Offers the recovery files crashed sessions left behind; returns whether one was opened.
+    // TFD_RECOVERY=accept|discard answers without asking (tests, scripts).
+    bool offerRecovery();
 
 signals:
     void volumeOpened(const QString& source);
@@ -60,6 +70,9 @@ private:
     void showAboutPlugins();
     void showPreferences();
     void showAbout();
+    void scheduleAutosave();
+    QJsonObject pluginStates() const;
+    void applySession(const QString& path);
 
     Document m_doc;
     JobRunner m_jobs;
@@ -73,6 +86,8 @@ private:
     QString m_sessionPath;
     QString m_pendingSession;  // a session waiting for its volume to load
     int m_loadJob = 0;
+    QTimer* m_autosave = nullptr;
+    QElapsedTimer m_sinceAutosave;
 };
 
 }  // namespace tfd::app

@@ -1,6 +1,7 @@
 #include "VolumeView.h"
 
 #include "tfd/Commands.h"
+#include "tfd/Probe.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QMouseEvent>
@@ -187,7 +188,7 @@ QImage VolumeView::renderImage(QSize size) {
 }
 
 void VolumeView::mousePressEvent(QMouseEvent* event) {
-    m_lastPos = event->position().toPoint();
+    m_lastPos = m_pressPos = event->position().toPoint();
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
     if (event->button() == Qt::LeftButton) m_drag = ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
     else if (event->button() == Qt::MiddleButton) m_drag = Drag::Pan;
@@ -205,7 +206,11 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     m_lastPos = pos;
     Camera cam = m_doc->viewState().camera;
     switch (m_drag) {
-    case Drag::None: return;
+    case Drag::None:
+        // Hovering the clipping plane probes the voxel under the pointer.
+        if (const auto& volume = m_doc->volume())
+            m_doc->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
+        return;
     case Drag::Rotate:
         cam.azimuth = std::fmod(cam.azimuth - 0.5f * float(d.x()), 360.f);
         cam.elevation = std::clamp(cam.elevation + 0.5f * float(d.y()), -89.f, 89.f);
@@ -228,11 +233,18 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     m_doc->setCamera(cam);
 }
 
-void VolumeView::mouseReleaseEvent(QMouseEvent*) {
+void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
+    // A click (no drag) on the clipping plane asks the editors to act on the probed value.
+    const bool click = (event->position().toPoint() - m_pressPos).manhattanLength() < 4;
+    if (m_drag == Drag::Rotate && click && m_doc->volume()) {
+        if (auto probe = probeClippingPlane(*m_doc->volume(), m_doc->viewState(), event->position(), size())) m_doc->clickProbe(*probe);
+    }
     if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
     m_drag = Drag::None;
     update();  // the full-quality frame
 }
+
+void VolumeView::leaveEvent(QEvent*) { m_doc->setProbe(std::nullopt); }
 
 void VolumeView::wheelEvent(QWheelEvent* event) {
     Camera cam = m_doc->viewState().camera;

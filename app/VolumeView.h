@@ -46,6 +46,7 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
     void drawVolume(QSize pixels, bool interactive);
@@ -67,6 +68,7 @@ private:
     enum class Drag { None, Rotate, Pan, Zoom, Sweep };
     Drag m_drag = Drag::None;
     QPoint m_lastPos;
+    QPoint m_pressPos;
 };
 
 }  // namespace tfd::app

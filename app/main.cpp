@@ -43,8 +43,10 @@ int main(int argc, char** argv) {
     tfd::app::MainWindow window;
     window.show();
     const QString path = parser.positionalArguments().value(0);
-    if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
-    else window.openSource(path.isEmpty() ? tfd::VolumeIO::sampleSource() : path);
+    if (!window.offerRecovery()) {
+        if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
+        else window.openSource(path.isEmpty() ? tfd::VolumeIO::sampleSource() : path);
+    }
 
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);

@@ -8,15 +8,20 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/Commands.h
   include/tfd/CpuRenderer.h
   include/tfd/Document.h
+  include/tfd/HistoryLayout.h
   include/tfd/HistoryTree.h
   include/tfd/HostContext.h
   include/tfd/JobRunner.h
   include/tfd/PluginInterface.h
   include/tfd/PluginManager.h
+  include/tfd/Presets.h
+  include/tfd/Probe.h
   include/tfd/SamplePhantom.h
   include/tfd/Session.h
   include/tfd/VolumeIO.h
   include/tfd/SDK.h
+  include/tfd/TfEdits.h
+  include/tfd/TfFormats.h
   include/tfd/TransferFunction.h
   include/tfd/TransferFunction1D.h
   include/tfd/ViewState.h
@@ -27,13 +32,18 @@ add_library(tfcore SHARED
   src/Commands.cpp
   src/CpuRenderer.cpp
   src/Document.cpp
+  src/HistoryLayout.cpp
   src/HistoryTree.cpp
   src/HostContext.cpp
   src/JobRunner.cpp
   src/PluginManager.cpp
+  src/Presets.cpp
+  src/Probe.cpp
   src/SamplePhantom.cpp
   src/Session.cpp
   src/VolumeIO.cpp
+  src/TfEdits.cpp
+  src/TfFormats.cpp
   src/TransferFunction.cpp
   src/ViewState.cpp
   src/Volume.cpp)

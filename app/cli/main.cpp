@@ -1,12 +1,16 @@
 // tfdesigner-cli: TF Designer without a display. Commands:
 //   info [PATH] [--json]     dimensions, type, spacing, origin, direction and value range
 //   plugins [--json]         the plugins the application would load, and why any failed
+//   tf convert IN OUT [--range MIN MAX] [--format NAME]
+//                            converts a TF between TF Designer, ParaView, Slicer, ImageVis3D and
+//                            Voreen formats (chosen by extension, or --format for OUT)
 // No PATH means the built-in sample.
 
 #include "tfd/Document.h"
 #include "tfd/HostContext.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
+#include "tfd/TfFormats.h"
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
 
@@ -15,6 +19,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTextStream>
 
 #include <cstdio>
@@ -106,6 +111,45 @@ int commandPlugins(bool json) {
     return manager.failed().empty() ? 0 : 3;
 }
 
+int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format) {
+    if (args.size() != 4 || args[1] != QLatin1String("convert")) {
+        err() << text("usage: tfdesigner-cli tf convert IN OUT [--range MIN MAX] [--format NAME]") << Qt::endl;
+        return 2;
+    }
+    std::optional<tfd::ValueRange> r;
+    if (!range.isEmpty()) {
+        bool ok1 = false, ok2 = false;
+        const QStringList mm = range.join(QLatin1Char(' ')).split(QRegularExpression(QStringLiteral("[ ,]+")), Qt::SkipEmptyParts);
+        const double lo = mm.value(0).toDouble(&ok1), hi = mm.value(1).toDouble(&ok2);
+        if (!ok1 || !ok2 || !(hi > lo)) {
+            err() << text("--range needs two numbers MIN MAX with MIN < MAX.") << Qt::endl;
+            return 2;
+        }
+        r = tfd::ValueRange{lo, hi};
+    }
+    std::optional<tfd::TfFormats::Format> outFormat;
+    if (!format.isEmpty()) {
+        outFormat = tfd::TfFormats::formatByName(format);
+        if (!outFormat) {
+            err() << text("Unknown --format \"%1\" (native, paraview, slicer-vp, slicer-json, imagevis3d, voreen).").arg(format) << Qt::endl;
+            return 2;
+        }
+    }
+    QString error;
+    auto tf = tfd::TfFormats::read(args[2], r, &error);
+    if (!tf) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    if (!tfd::TfFormats::write(*tf, args[3], &error, outFormat)) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    out() << text("%1 -> %2: %3 points over [%4, %5]").arg(args[2], args[3]).arg(tf->points().size()).arg(tf->range().min).arg(tf->range().max)
+          << Qt::endl;
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,18 +162,33 @@ int main(int argc, char** argv) {
     parser.setApplicationDescription(text("TF Designer on the command line.\n\n"
                                         "Commands:\n"
                                         "  info [PATH]   describe a volume (the built-in sample without PATH)\n"
-                                        "  plugins       list the plugins found and why any failed to load"));
+                                        "  plugins       list the plugins found and why any failed to load\n"
+                                        "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
+                                        "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
+                                        "                .vp.json, ImageVis3D .1dt and Voreen .tfi"));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("command"), text("info | plugins"));
+    parser.addPositionalArgument(QStringLiteral("command"), text("info | plugins | tf convert"));
     QCommandLineOption json(QStringLiteral("json"), text("Print JSON instead of text."));
     parser.addOption(json);
+    QCommandLineOption range(QStringLiteral("range"), text("Data range MIN MAX for formats without data units (tf convert)."),
+                             QStringLiteral("min max"));
+    parser.addOption(range);
+    QCommandLineOption format(QStringLiteral("format"), text("Output format for tf convert."), QStringLiteral("name"));
+    parser.addOption(format);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
     const QString command = args.value(0);
     if (command == QLatin1String("info")) return commandInfo(args, parser.isSet(json));
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
+    if (command == QLatin1String("tf")) {
+        // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.
+        QStringList rest = args;
+        QStringList rangeValues = parser.values(range);
+        if (!rangeValues.isEmpty() && rest.size() == 5) rangeValues << rest.takeLast();
+        return commandTfConvert(rest, rangeValues, parser.value(format));
+    }
     err() << (command.isEmpty() ? text("No command given.") : text("Unknown command \"%1\".").arg(command)) << '\n'
           << parser.helpText();
     return 2;

@@ -2,6 +2,8 @@
 #include "tfd/Commands.h"
 #include "tfd/TransferFunction1D.h"
 
+#include <QCryptographicHash>
+
 namespace tfd {
 
 Document::Document(QObject* parent) : QObject(parent), m_tf(std::make_shared<TransferFunction1D>()) {}
@@ -13,6 +15,8 @@ void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& so
     m_undo.clear();
     m_history.clear();
     m_view = ViewState{};
+    m_probe.reset();
+    m_checksum.clear();
     if (m_volume && m_volume->fieldCount() > 0)
         m_tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->primary(), m_volume->modality));
     else
@@ -58,6 +62,30 @@ void Document::setCamera(const Camera& camera) {
     if (camera == m_view.camera) return;
     m_view.camera = camera;
     emit viewStateChanged();
+}
+
+void Document::setProbe(std::optional<ProbeSample> probe) {
+    const bool same = probe.has_value() == m_probe.has_value() &&
+                      (!probe || (probe->voxel == m_probe->voxel && probe->value == m_probe->value));
+    if (same) return;
+    m_probe = probe;
+    emit probeChanged();
+}
+
+void Document::clickProbe(const ProbeSample& sample) { emit probeClicked(sample); }
+
+QString Document::volumeChecksum() const {
+    if (!m_checksum.isEmpty() || !m_volume) return m_checksum;
+    QCryptographicHash hash(QCryptographicHash::Sha1);
+    const auto& d = m_volume->dimensions();
+    hash.addData(QByteArray::number(d[0]) + 'x' + QByteArray::number(d[1]) + 'x' + QByteArray::number(d[2]));
+    for (int i = 0; i < m_volume->fieldCount(); ++i) {
+        const ScalarField& f = m_volume->field(i);
+        hash.addData(scalarTypeName(f.type()).toLatin1());
+        hash.addData(QByteArrayView(static_cast<const char*>(f.data()), qsizetype(f.byteSize())));
+    }
+    m_checksum = QStringLiteral("sha1:") + QString::fromLatin1(hash.result().toHex());
+    return m_checksum;
 }
 
 void Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view) {

@@ -1,7 +1,11 @@
 #include "tfd/Session.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QStandardPaths>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -14,6 +18,7 @@ QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates
         const auto& d = v->dimensions();
         volume.insert("dimensions", QJsonArray{d[0], d[1], d[2]});
         if (v->fieldCount() > 0) volume.insert("type", scalarTypeName(v->primary().type()));
+        volume.insert("checksum", doc.volumeChecksum());
     }
     return {{"format", kFormatName}, {"version", kFormatVersion}, {"volume", volume},
             {"transferFunction", doc.transferFunction().toJson()}, {"view", doc.viewState().toJson()},
@@ -65,6 +70,7 @@ std::optional<Session::Contents> Session::fromJson(const QJsonObject& json, QStr
                         .arg(version).arg(kFormatVersion));
     Contents c;
     c.volumeSource = json.value("volume").toObject().value("source").toString();
+    c.volumeChecksum = json.value("volume").toObject().value("checksum").toString();
     QString why;
     c.tf = TransferFunction::fromJson(json.value("transferFunction").toObject(), &why);
     if (!c.tf) return fail(tr("its transfer function is broken: %1").arg(why));
@@ -75,6 +81,27 @@ std::optional<Session::Contents> Session::fromJson(const QJsonObject& json, QStr
     if (!probe.fromJson(c.history, &why)) return fail(tr("its history tree is broken: %1").arg(why));
     c.plugins = json.value("plugins").toObject();
     return c;
+}
+
+QString Session::recoveryPath() {
+    QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+    QDir().mkpath(dir);
+    return dir + QStringLiteral("/recovery-%1.tfds").arg(QCoreApplication::applicationPid());
+}
+
+QStringList Session::orphanedRecoveryFiles() {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+    QStringList out;
+    static const QRegularExpression re(QStringLiteral("^recovery-(\\d+)\\.tfds$"));
+    for (const QFileInfo& f : QDir(dir).entryInfoList({QStringLiteral("recovery-*.tfds")}, QDir::Files, QDir::Time)) {
+        const auto m = re.match(f.fileName());
+        if (!m.hasMatch()) continue;
+        const qint64 pid = m.captured(1).toLongLong();
+        // Linux: a live process has /proc/<pid>. Ours is never orphaned.
+        if (pid == QCoreApplication::applicationPid() || QFileInfo::exists(QStringLiteral("/proc/%1").arg(pid))) continue;
+        out << f.absoluteFilePath();
+    }
+    return out;
 }
 
 bool Session::apply(Contents contents, Document& document, QString* error) {

@@ -1,5 +1,6 @@
 #include "tfd/TransferFunction.h"
 #include "tfd/TransferFunction1D.h"
+#include "tfd/Presets.h"
 
 #include <QCoreApplication>
 #include <QHash>
@@ -75,29 +76,7 @@ TransferFunction1D::TransferFunction1D(ValueRange range, int tableSize)
 }
 
 TransferFunction1D TransferFunction1D::defaultFor(const ScalarField& field, const QString& modality, int tableSize) {
-    ValueRange r = field.range();
-    TransferFunction1D tf(r, tableSize);
-    if (modality == QLatin1String("CT") && r.min < -500.0 && r.max > 200.0) {
-        // Hounsfield units: air and fat clear, soft tissue a faint veil, contrast-filled vessels
-        // red, bone ivory and opaque, so the first view shows what is inside.
-        tf.setPoints({{-1000.0, {0.f, 0.f, 0.f, 0.f}},
-                      {-150.0, {0.55f, 0.35f, 0.25f, 0.f}},
-                      {20.0, {0.8f, 0.45f, 0.35f, 0.004f}},
-                      {120.0, {0.8f, 0.45f, 0.35f, 0.004f}},
-                      {220.0, {0.85f, 0.1f, 0.08f, 0.35f}},
-                      {380.0, {0.85f, 0.2f, 0.1f, 0.35f}},
-                      {550.0, {0.95f, 0.9f, 0.8f, 0.8f}},
-                      {std::max(r.max, 600.0), {1.f, 1.f, 0.95f, 0.9f}}});
-        return tf;
-    }
-    const double lo = r.min, span = tf.range().span();
-    tf.setPoints({
-        {lo, {0.f, 0.f, 0.f, 0.f}},
-        {lo + 0.25 * span, {0.55f, 0.35f, 0.25f, 0.f}},
-        {lo + 0.55 * span, {0.85f, 0.65f, 0.5f, 0.05f}},
-        {lo + span, {1.f, 1.f, 1.f, 0.8f}},
-    });
-    return tf;
+    return TfPreset::defaultFor(field, modality).apply(field, tableSize);
 }
 
 std::unique_ptr<TransferFunction> TransferFunction1D::clone() const {

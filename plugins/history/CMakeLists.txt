@@ -1,3 +1,3 @@
 tfd_add_plugin(tfd_history
   METADATA history.json
-  SOURCES HistoryPlugin.cpp HistoryPlugin.h HistoryTreeView.cpp HistoryTreeView.h TreeLayout.cpp TreeLayout.h)
+  SOURCES HistoryPlugin.cpp HistoryPlugin.h HistoryTreeView.cpp HistoryTreeView.h)

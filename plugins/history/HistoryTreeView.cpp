@@ -1,5 +1,5 @@
 #include "HistoryTreeView.h"
-#include "TreeLayout.h"
+#include "tfd/HistoryLayout.h"
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
@@ -38,7 +38,7 @@ void HistoryTreeView::rebuild() {
     s->clear();
     m_centres.clear();
     const HistoryTree& tree = *m_doc->history();
-    const auto layout = layoutTree(tree);
+    const auto layout = layoutHistoryTree(tree);
     for (const auto& [id, cell] : layout)
         m_centres[id] = QPointF(cell.x() * (kThumbW + kGapX) + kThumbW / 2, cell.y() * (kThumbH + kGapY) + kThumbH / 2);
     const QPen edgePen(QColor(150, 150, 160), 1.5);

@@ -1,14 +1,21 @@
 #pragma once
-// The 1D TF plot: x is the data value in the volume's units, y the opacity. The data histogram
-// (log scale) is drawn behind, the area under the opacity curve is painted with the TF's own
-// colours, and the control points can be added, dragged, recoloured and removed. Every change is
-// one undoable command; a drag is one command.
+// The 1D TF plot: x is the data value in the volume's units (HU for CT), y the opacity. The data
+// histogram (log scale by default) is drawn behind; the area under the opacity curve is painted
+// with the TF's own colours. Two modes:
+//   Points: click adds a point, drag moves it, right-click removes it.
+//   Draw:   left-drag draws the opacity curve through the dragged positions (thesis 4.3.5).
+// In both, right-drag on empty plot selects an interval of influence (painted, scaled by keys);
+// the wheel zooms about the cursor (the value under it stays put); middle or Alt+left drag pans.
+// The probed voxel's value (the renderer's clipping plane) is marked with a white square.
+// Every change is one undoable command; a drag is one command.
 
 #include "tfd/Document.h"
+#include "tfd/TfEdits.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 namespace tfd::plugins {
@@ -16,19 +23,45 @@ namespace tfd::plugins {
 class TransferFunctionPlot : public QWidget {
     Q_OBJECT
 public:
+    enum class Mode { Points, Draw };
+    struct Interval {
+        double lo, hi;
+    };
+
     explicit TransferFunctionPlot(Document* document, QWidget* parent = nullptr);
+
+    Mode mode() const { return m_mode; }
+    void setMode(Mode mode);
+    bool logHistogram() const { return m_logHistogram; }
+    void setLogHistogram(bool on);
+
+    // The visible value window.
+    ValueRange viewRange() const { return m_view; }
+    void setViewRange(ValueRange range);
+    void fitToData();    // the values that hold 99.8 % of the voxels
+    void fitToWindow();  // the TF's whole range
+
+    std::optional<Interval> interval() const { return m_interval; }
+    void setInterval(std::optional<Interval> interval);
+    void paintInterval(const QColor& colour);
+    void scaleInterval(float factor);
+    // Inserts a shape over the interval (or over the middle third of the view without one).
+    void insertShape(edits::Shape shape, float peak);
+
+    int selectedPoint() const { return m_selected; }
+    void editSelectedPoint(double value, float opacity, const QColor& colour);
 
     // Geometry, public for tests that drive the widget with real mouse events.
     QRectF plotRect() const;
     QPointF toScreen(double value, double opacity) const;
     double valueAt(double x) const;
     double opacityAt(double y) const;
-    int selectedPoint() const { return m_selected; }
 
-    QSize sizeHint() const override { return {520, 220}; }
+    QSize sizeHint() const override { return {560, 230}; }
 
 signals:
     void hoverChanged(const QString& text);
+    void selectionChanged();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -36,19 +69,31 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void leaveEvent(QEvent* event) override;
 
 private:
+    enum class Drag { None, Point, Draw, Interval, Pan };
     const TransferFunction1D* tf() const { return m_doc->transferFunction1D(); }
     int pointNear(const QPointF& pos) const;
+    bool pointsVisible() const;
     void recomputeHistogram();
-    void commitPoint(int index, ControlPoint point, EditPhase phase, const QString& text);
+    void resetView();
+    void select(int index);
+    void commit(TransferFunction1D edited, const QString& text, EditPhase phase = EditPhase::Single);
 
     Document* m_doc;
-    std::vector<double> m_logHistogram;  // normalised to [0, 1]
+    Mode m_mode = Mode::Points;
+    bool m_logHistogram = true;
+    ValueRange m_view{0.0, 1.0};
+    std::vector<std::uint64_t> m_counts;  // histogram over m_histogramRange
+    ValueRange m_histogramRange;
+    std::optional<Interval> m_interval;
     int m_selected = -1;
-    bool m_dragging = false;
+    Drag m_drag = Drag::None;
+    QPointF m_dragLast;
+    double m_intervalAnchor = 0.0;
 };
 
 }  // namespace tfd::plugins

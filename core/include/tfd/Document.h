@@ -14,10 +14,18 @@
 #include <QUndoStack>
 
 #include <memory>
+#include <optional>
 
 namespace tfd {
 
 class TransferFunction1D;
+
+// A voxel under the user's pointer (on the clipping plane or a slice): the renderer reports it, the
+// editors mark its value.
+struct ProbeSample {
+    QVector3D voxel;  // grid coordinates
+    double value = 0.0;
+};
 
 // How an edit relates to its neighbours on the undo stack: a drag pushes Dragging edits while the
 // mouse moves and a Finished edit on release; they merge into one command.
@@ -66,6 +74,15 @@ public:
     // Navigation, not undoable.
     void setCamera(const Camera& camera);
 
+    // The dual-domain probe: transient, not undoable. clickProbe() asks the editors to act on the
+    // probed value (the manual editor raises its opacity, as one undoable edit).
+    void setProbe(std::optional<ProbeSample> probe);
+    const std::optional<ProbeSample>& probe() const { return m_probe; }
+    void clickProbe(const ProbeSample& sample);
+
+    // "sha1:<hex>" of the volume's dimensions, types and voxels; computed once per volume.
+    QString volumeChecksum() const;
+
     // Replaces the whole state (a session being opened): clears the undo stack.
     void restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view);
 
@@ -77,6 +94,8 @@ signals:
     void volumeChanged();
     void transferFunctionChanged();
     void viewStateChanged();
+    void probeChanged();
+    void probeClicked(const tfd::ProbeSample& sample);
 
 private:
     std::shared_ptr<const Volume> m_volume;
@@ -85,6 +104,8 @@ private:
     QUndoStack m_undo;
     HistoryTree m_history;
     ViewState m_view;
+    std::optional<ProbeSample> m_probe;
+    mutable QString m_checksum;
 };
 
 }  // namespace tfd

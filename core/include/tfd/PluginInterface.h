@@ -8,6 +8,7 @@
 #include "tfd/tfcore_export.h"
 
 #include <QImage>
+#include <QJsonObject>
 #include <QSize>
 #include <QString>
 #include <QtPlugin>
@@ -58,6 +59,10 @@ public:
     // Title of the panel's dock (translated).
     virtual QString panelTitle() const = 0;
     virtual void shutdown() {}
+    // What the plugin wants kept in a session (designer settings, seeds, maps); handed back by
+    // restoreState() when the session is opened. Empty by default.
+    virtual QJsonObject saveState() const { return {}; }
+    virtual void restoreState(const QJsonObject& state) { Q_UNUSED(state); }
 };
 
 // The SDK version plugins are built against; its major.minor is part of the interface id.

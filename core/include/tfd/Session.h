@@ -3,7 +3,7 @@
 // history tree with its snapshots, the view state and the states plugins choose to save.
 // Format (version 1):
 //   { "format": "tfdesigner-session", "version": 1, "volume": { "source": "...",
-//     "dimensions": [x, y, z], "type": "int16" }, "transferFunction": {...}, "view": {...},
+//     "dimensions": [x, y, z], "type": "int16", "checksum": "sha1:..." }, "transferFunction": {...}, "view": {...},
 //     "history": {...}, "plugins": { "<plugin id>": {...} } }
 // Writes go through QSaveFile: an interrupted save leaves the previous file intact.
 
@@ -25,6 +25,7 @@ public:
 
     struct Contents {
         QString volumeSource;
+        QString volumeChecksum;  // empty in files that have none
         std::unique_ptr<TransferFunction> tf;
         ViewState view;
         QJsonObject history;
@@ -37,6 +38,11 @@ public:
     // and the problem (not a session, newer version, broken TF or history).
     static std::optional<Contents> load(const QString& path, QString* error);
     static std::optional<Contents> fromJson(const QJsonObject& json, QString* error);
+    // Where autosave writes this process's recovery file, and the recovery files that crashed
+    // processes left behind (their process is gone).
+    static QString recoveryPath();
+    static QStringList orphanedRecoveryFiles();
+
     // Puts loaded contents into a document whose volume is already open.
     static bool apply(Contents contents, Document& document, QString* error);
 };

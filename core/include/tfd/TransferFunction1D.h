@@ -34,9 +34,8 @@ public:
 
     explicit TransferFunction1D(ValueRange range = {0.0, 1.0}, int tableSize = kDefaultTableSize);
 
-    // A sensible first TF for a field: for CT in Hounsfield units, clear air and fat, faint soft
-    // tissue, red contrast and opaque bone; otherwise a ramp over the range, transparent below
-    // the lowest quarter, so the first rendering shows the data's upper structures.
+    // The first TF for a field: the modality's default preset (Presets.h): for CT in Hounsfield
+    // units clear air and fat, faint soft tissue, red contrast and opaque bone; otherwise a ramp.
     static TransferFunction1D defaultFor(const ScalarField& field, const QString& modality = {},
                                          int tableSize = kDefaultTableSize);
 

@@ -9,9 +9,9 @@
 
 #include <map>
 
-namespace tfd::plugins {
+namespace tfd {
 
 // Node id -> (column, row) in layout units.
-std::map<int, QPointF> layoutTree(const HistoryTree& tree);
+TFCORE_EXPORT std::map<int, QPointF> layoutHistoryTree(const HistoryTree& tree);
 
-}  // namespace tfd::plugins
+}  // namespace tfd

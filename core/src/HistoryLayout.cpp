@@ -1,10 +1,10 @@
-#include "TreeLayout.h"
+#include "tfd/HistoryLayout.h"
 
 #include <functional>
 
-namespace tfd::plugins {
+namespace tfd {
 
-std::map<int, QPointF> layoutTree(const HistoryTree& tree) {
+std::map<int, QPointF> layoutHistoryTree(const HistoryTree& tree) {
     std::map<int, QPointF> pos;
     double nextColumn = 0.0;
     std::function<double(int, int)> place = [&](int id, int depth) {
@@ -26,4 +26,4 @@ std::map<int, QPointF> layoutTree(const HistoryTree& tree) {
     return pos;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd

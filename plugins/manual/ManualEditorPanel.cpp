@@ -1,0 +1,208 @@
+#include "ManualEditorPanel.h"
+
+#include "tfd/Presets.h"
+#include "tfd/PluginInterface.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QPointer>
+#include <QPushButton>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace tfd::plugins {
+
+ManualEditorPanel::ManualEditorPanel(Document* document, PluginContext* context, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_context(context), m_plot(new TransferFunctionPlot(document, this)),
+      m_presets(new QComboBox(this)), m_value(new QDoubleSpinBox(this)), m_opacity(new QDoubleSpinBox(this)),
+      m_colour(new QToolButton(this)), m_scale(new QDoubleSpinBox(this)), m_hover(new QLabel(this)) {
+    setObjectName(QStringLiteral("manualEditorPanel"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+
+    // Tools.
+    auto* tools = new QHBoxLayout;
+    auto* points = new QToolButton(this);
+    points->setText(tr("Points"));
+    points->setObjectName(QStringLiteral("pointsModeButton"));
+    points->setToolTip(tr("Add, move and remove control points"));
+    auto* draw = new QToolButton(this);
+    draw->setText(tr("Draw"));
+    draw->setObjectName(QStringLiteral("drawModeButton"));
+    draw->setToolTip(tr("Draw the opacity curve with the mouse"));
+    for (QToolButton* b : {points, draw}) b->setCheckable(true);
+    points->setChecked(true);
+    auto* modes = new QButtonGroup(this);
+    modes->addButton(points);
+    modes->addButton(draw);
+    connect(points, &QToolButton::toggled, this, [this](bool on) { if (on) m_plot->setMode(TransferFunctionPlot::Mode::Points); });
+    connect(draw, &QToolButton::toggled, this, [this](bool on) { if (on) m_plot->setMode(TransferFunctionPlot::Mode::Draw); });
+
+    auto* log = new QCheckBox(tr("Log histogram"), this);
+    log->setChecked(true);
+    connect(log, &QCheckBox::toggled, m_plot, &TransferFunctionPlot::setLogHistogram);
+    auto* fitData = new QToolButton(this);
+    fitData->setText(tr("Fit data"));
+    fitData->setToolTip(tr("Zoom to the values that hold 99.8% of the voxels"));
+    connect(fitData, &QToolButton::clicked, m_plot, &TransferFunctionPlot::fitToData);
+    auto* fitWindow = new QToolButton(this);
+    fitWindow->setText(tr("Fit window"));
+    fitWindow->setToolTip(tr("Show the transfer function's whole range"));
+    connect(fitWindow, &QToolButton::clicked, m_plot, &TransferFunctionPlot::fitToWindow);
+
+    auto* shapes = new QToolButton(this);
+    shapes->setText(tr("Shape"));
+    shapes->setToolTip(tr("Insert a shape over the selected interval (or the middle of the view)"));
+    shapes->setPopupMode(QToolButton::InstantPopup);
+    auto* shapeMenu = new QMenu(shapes);
+    const std::pair<QString, edits::Shape> shapeList[] = {{tr("Triangle"), edits::Shape::Triangle},
+                                                           {tr("Trapezoid"), edits::Shape::Trapezoid},
+                                                           {tr("Ramp"), edits::Shape::Ramp},
+                                                           {tr("Gaussian"), edits::Shape::Gaussian}};
+    for (const auto& [label, shape] : shapeList)
+        shapeMenu->addAction(label, this, [this, s = shape] { m_plot->insertShape(s, 0.6f); });
+    shapes->setMenu(shapeMenu);
+
+    auto* paint = new QToolButton(this);
+    paint->setText(tr("Paint..."));
+    paint->setToolTip(tr("Paint the selected interval with a colour (full at its centre, fading to its ends)"));
+    connect(paint, &QToolButton::clicked, this, [this] {
+        const QColor c = QColorDialog::getColor(Qt::red, this, tr("Interval Colour"));
+        m_plot->paintInterval(c);
+    });
+    m_scale->setRange(0.05, 20.0);
+    m_scale->setSingleStep(0.05);
+    m_scale->setValue(1.25);
+    m_scale->setPrefix(QStringLiteral("x"));
+    m_scale->setToolTip(tr("Factor for the interval's opacities (Up/Down keys in the plot scale by 1.1)"));
+    auto* scale = new QToolButton(this);
+    scale->setText(tr("Scale"));
+    connect(scale, &QToolButton::clicked, this, [this] { m_plot->scaleInterval(float(m_scale->value())); });
+    for (QWidget* w : {static_cast<QWidget*>(paint), static_cast<QWidget*>(scale), static_cast<QWidget*>(m_scale)}) w->setEnabled(false);
+    connect(m_plot, &TransferFunctionPlot::selectionChanged, this, [this, paint, scale] {
+        const bool has = m_plot->interval().has_value();
+        paint->setEnabled(has);
+        scale->setEnabled(has);
+        m_scale->setEnabled(has);
+    });
+
+    m_presets->setObjectName(QStringLiteral("presetCombo"));
+    m_presets->setIconSize(QSize(48, 36));
+    m_presets->setToolTip(tr("Apply a preset transfer function"));
+    connect(m_presets, &QComboBox::activated, this, [this](int index) {
+        const QString id = m_presets->itemData(index).toString();
+        if (!id.isEmpty()) applyPreset(id);
+        m_presets->setCurrentIndex(0);
+    });
+
+    tools->addWidget(points);
+    tools->addWidget(draw);
+    tools->addSpacing(8);
+    tools->addWidget(log);
+    tools->addWidget(fitData);
+    tools->addWidget(fitWindow);
+    tools->addSpacing(8);
+    tools->addWidget(shapes);
+    tools->addWidget(paint);
+    tools->addWidget(m_scale);
+    tools->addWidget(scale);
+    tools->addStretch();
+    tools->addWidget(m_presets);
+    layout->addLayout(tools);
+    layout->addWidget(m_plot, 1);
+
+    // Status and numeric entry of the selected point.
+    auto* row = new QHBoxLayout;
+    m_hover->setObjectName(QStringLiteral("hoverLabel"));
+    m_hover->setMinimumWidth(300);
+    connect(m_plot, &TransferFunctionPlot::hoverChanged, m_hover, &QLabel::setText);
+    row->addWidget(m_hover, 1);
+    m_value->setObjectName(QStringLiteral("pointValue"));
+    m_value->setDecimals(2);
+    m_value->setRange(-1e9, 1e9);
+    m_opacity->setObjectName(QStringLiteral("pointOpacity"));
+    m_opacity->setDecimals(3);
+    m_opacity->setRange(0.0, 1.0);
+    m_opacity->setSingleStep(0.01);
+    m_colour->setObjectName(QStringLiteral("pointColour"));
+    m_colour->setToolTip(tr("Colour of the selected point"));
+    row->addWidget(new QLabel(tr("Value"), this));
+    row->addWidget(m_value);
+    row->addWidget(new QLabel(tr("Opacity"), this));
+    row->addWidget(m_opacity);
+    row->addWidget(m_colour);
+    connect(m_value, &QDoubleSpinBox::editingFinished, this, &ManualEditorPanel::commitPointEditor);
+    connect(m_opacity, &QDoubleSpinBox::editingFinished, this, &ManualEditorPanel::commitPointEditor);
+    connect(m_colour, &QToolButton::clicked, this, [this] {
+        const QColor c = QColorDialog::getColor(m_pointColour, this, tr("Control Point Colour"));
+        if (!c.isValid()) return;
+        m_pointColour = c;
+        commitPointEditor();
+    });
+    layout->addLayout(row);
+
+    connect(m_plot, &TransferFunctionPlot::selectionChanged, this, &ManualEditorPanel::refreshPointEditor);
+    connect(m_doc, &Document::volumeChanged, this, &ManualEditorPanel::refreshPresets);
+    refreshPointEditor();
+    refreshPresets();
+}
+
+void ManualEditorPanel::applyPreset(const QString& id) {
+    const TfPreset* preset = TfPreset::byId(id);
+    if (!preset || !m_doc->volume()) return;
+    m_doc->editTransferFunction(std::make_unique<TransferFunction1D>(preset->apply(m_doc->volume()->primary())),
+                                tr("Apply preset \"%1\"").arg(preset->name));
+}
+
+void ManualEditorPanel::refreshPresets() {
+    m_presets->clear();
+    m_presets->addItem(tr("Presets..."), QString());
+    const auto& volume = m_doc->volume();
+    std::vector<std::shared_ptr<const TransferFunction>> previews;
+    for (const TfPreset& p : TfPreset::all()) {
+        // CT presets only mean something for data in Hounsfield units.
+        if (p.units == TfPreset::Units::Hounsfield && (!volume || volume->modality != QLatin1String("CT"))) continue;
+        m_presets->addItem(p.name, p.id);
+        if (volume) previews.push_back(std::make_shared<TransferFunction1D>(p.apply(volume->primary())));
+    }
+    if (!m_context || previews.empty()) return;
+    // Previews render in the background and arrive when they are ready.
+    m_context->renderer().renderThumbnails(previews, QSize(96, 72), [combo = QPointer<QComboBox>(m_presets)](std::vector<QImage> images) {
+        if (!combo) return;
+        for (int i = 0; i < int(images.size()) && i + 1 < combo->count(); ++i) combo->setItemIcon(i + 1, QIcon(QPixmap::fromImage(images[std::size_t(i)])));
+    });
+}
+
+void ManualEditorPanel::refreshPointEditor() {
+    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    const int sel = m_plot->selectedPoint();
+    const bool has = tf && sel >= 0 && sel < int(tf->points().size());
+    for (QWidget* w : {static_cast<QWidget*>(m_value), static_cast<QWidget*>(m_opacity), static_cast<QWidget*>(m_colour)}) w->setEnabled(has);
+    if (!has) return;
+    const ControlPoint& p = tf->points()[std::size_t(sel)];
+    m_updating = true;
+    m_value->setRange(tf->range().min, tf->range().max);
+    m_value->setValue(p.value);
+    m_opacity->setValue(double(p.colour.a));
+    m_pointColour = QColor::fromRgbF(p.colour.r, p.colour.g, p.colour.b);
+    QPixmap swatch(16, 16);
+    swatch.fill(m_pointColour);
+    m_colour->setIcon(QIcon(swatch));
+    m_updating = false;
+}
+
+void ManualEditorPanel::commitPointEditor() {
+    if (m_updating) return;
+    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    const int sel = m_plot->selectedPoint();
+    if (!tf || sel < 0 || sel >= int(tf->points().size())) return;
+    m_plot->editSelectedPoint(m_value->value(), float(m_opacity->value()), m_pointColour);
+}
+
+}  // namespace tfd::plugins

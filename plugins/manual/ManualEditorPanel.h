@@ -1,0 +1,48 @@
+#pragma once
+// The manual editor's panel: the TF plot with its tools (mode, histogram scale, fit, shapes,
+// interval paint and scale, presets with previews) and numeric entry of the selected point.
+
+#include "TransferFunctionPlot.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QToolButton;
+
+namespace tfd {
+class PluginContext;
+}
+
+namespace tfd::plugins {
+
+class ManualEditorPanel : public QWidget {
+    Q_OBJECT
+public:
+    // `context` may be null (tests): presets then have no preview images.
+    ManualEditorPanel(Document* document, PluginContext* context, QWidget* parent = nullptr);
+    TransferFunctionPlot* plot() const { return m_plot; }
+    void applyPreset(const QString& id);
+
+private:
+    void refreshPointEditor();
+    void refreshPresets();
+    void commitPointEditor();
+
+    Document* m_doc;
+    PluginContext* m_context;
+    TransferFunctionPlot* m_plot;
+    QComboBox* m_presets;
+    QDoubleSpinBox* m_value;
+    QDoubleSpinBox* m_opacity;
+    QToolButton* m_colour;
+    QColor m_pointColour;
+    QDoubleSpinBox* m_scale;
+    QLabel* m_hover;
+    bool m_updating = false;
+};
+
+}  // namespace tfd::plugins

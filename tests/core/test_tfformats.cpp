@@ -1,0 +1,155 @@
+// TF interchange: known files in each format read to the expected points, and every format's
+// export read back gives the same table within the format's precision.
+#include "tfd/TfFormats.h"
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace tfd;
+using F = TfFormats::Format;
+
+namespace {
+
+TransferFunction1D sampleTf() {
+    TransferFunction1D tf({-1024.0, 3071.0}, 256);
+    tf.setPoints({{-1024, {0, 0, 0, 0}}, {-300, {0.8f, 0.5f, 0.3f, 0.0f}}, {40, {0.9f, 0.2f, 0.2f, 0.15f}},
+                  {400, {1.0f, 0.9f, 0.8f, 0.7f}}, {3071, {1, 1, 1, 0.9f}}});
+    return tf;
+}
+
+float maxTableError(const TransferFunction1D& a, const TransferFunction1D& b) {
+    float e = 0.f;
+    for (int i = 0; i < a.tableSize(); ++i) {
+        const Rgba x = a.evaluate(a.binCentre(i)), y = b.evaluate(a.binCentre(i));
+        e = std::max({e, std::abs(x.r - y.r), std::abs(x.g - y.g), std::abs(x.b - y.b), std::abs(x.a - y.a)});
+    }
+    return e;
+}
+
+}  // namespace
+
+class TestTfFormats : public QObject {
+    Q_OBJECT
+private slots:
+    void formatsByName() {
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("a/b.VP.json")), std::optional<F>(F::SlicerJson));
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.vp")), std::optional<F>(F::SlicerVp));
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.1dt")), std::optional<F>(F::ImageVis3D));
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.tfi")), std::optional<F>(F::Voreen));
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.pv.json")), std::optional<F>(F::ParaView));
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.json")), std::optional<F>(F::Native));
+        QVERIFY(!TfFormats::formatForPath(QStringLiteral("x.png")));
+        QCOMPARE(TfFormats::formatByName(QStringLiteral("voreen")), std::optional<F>(F::Voreen));
+    }
+
+    void roundTripsEveryFormat_data() {
+        QTest::addColumn<int>("format");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("native") << int(F::Native) << 0.0;
+        QTest::newRow("paraview") << int(F::ParaView) << 1e-6;
+        QTest::newRow("slicer-vp") << int(F::SlicerVp) << 1e-6;
+        QTest::newRow("slicer-json") << int(F::SlicerJson) << 1e-6;
+        QTest::newRow("imagevis3d") << int(F::ImageVis3D) << 0.02;  // resampled at 256 entries
+        QTest::newRow("voreen") << int(F::Voreen) << 0.5 / 255.0 + 1e-6;  // 8-bit colours
+    }
+    void roundTripsEveryFormat() {
+        QFETCH(int, format);
+        QFETCH(double, tolerance);
+        const TransferFunction1D tf = sampleTf();
+        QString error;
+        const QByteArray bytes = TfFormats::serialise(tf, F(format));
+        auto back = TfFormats::parse(bytes, F(format), tf.range(), &error);
+        QVERIFY2(back, qPrintable(error));
+        QCOMPARE(back->range(), tf.range());
+        QVERIFY2(maxTableError(tf, *back) <= float(tolerance), qPrintable(QString::number(maxTableError(tf, *back))));
+        if (F(format) == F::Native) QVERIFY(back->equals(tf));
+    }
+
+    void readsSlicerVpAsDocumented() {
+        // The CT example from Slicer's documentation of the .vp format.
+        const QByteArray vp =
+            "1\n1\n0.9\n0.1\n0.2\n10\n"
+            "14 -3024 0 -86.9767 0 45.3791 0.169643 139.919 0.589286 347.907 0.607143 1224.16 0.607143 3071 0.616071\n"
+            "4 0 1 255 1\n"
+            "28 -3024 0 0 0 -86.9767 0 0.25098 1 45.3791 1 0 0 139.919 1 0.894893 0.894893 347.907 1 1 0.25098 1224.16 1 1 1 3071 0.827451 0.658824 1\n";
+        QString error;
+        auto tf = TfFormats::parse(vp, F::SlicerVp, std::nullopt, &error);
+        QVERIFY2(tf, qPrintable(error));
+        QCOMPARE(tf->range(), (ValueRange{-3024, 3071}));
+        QCOMPARE(int(tf->points().size()), 7);
+        const Rgba c = tf->evaluate(139.919);
+        QVERIFY(std::abs(c.a - 0.589286f) < 1e-6f);
+        QVERIFY(std::abs(c.g - 0.894893f) < 1e-6f);
+        QVERIFY(std::abs(tf->evaluate(-86.9767).b - 1.f) < 1e-6f);
+        // Truncated and lying files are refused with the reason.
+        QVERIFY(!TfFormats::parse(vp.left(40), F::SlicerVp, std::nullopt, &error));
+        QVERIFY(error.contains(QStringLiteral("9 lines")));
+        QByteArray lying = vp;
+        lying.replace("14 -3024", "16 -3024");
+        QVERIFY(!TfFormats::parse(lying, F::SlicerVp, std::nullopt, &error));
+        QVERIFY(error.contains(QStringLiteral("line 7")));
+    }
+
+    void readsParaViewColourMaps() {
+        const QByteArray pv = R"([{"ColorSpace": "RGB", "Name": "test", "RGBPoints": [0, 0, 0, 1, 100, 1, 0, 0],
+                                   "Points": [0, 0, 0.5, 0, 50, 1, 0.5, 0, 100, 0.5, 0.5, 0]}])";
+        QString error;
+        auto tf = TfFormats::parse(pv, F::Native, std::nullopt, &error);  // ".json": content decides
+        QVERIFY2(tf, qPrintable(error));
+        QCOMPARE(int(tf->points().size()), 3);
+        const Rgba mid = tf->evaluate(50);
+        QVERIFY(std::abs(mid.r - 0.5f) < 1e-6f && std::abs(mid.b - 0.5f) < 1e-6f && std::abs(mid.a - 1.f) < 1e-6f);
+        QVERIFY(!TfFormats::parse(R"([{"RGBPoints": [0, 1, 2]}])", F::ParaView, std::nullopt, &error));
+        QVERIFY(error.contains(QStringLiteral("RGBPoints")));
+    }
+
+    void readsImageVis3DOverTheGivenRange() {
+        QString error;
+        auto tf = TfFormats::parse("3\n0 0 0 0\n1 0 0 0.5\n1 1 1 1\n", F::ImageVis3D, ValueRange{-100, 100}, &error);
+        QVERIFY2(tf, qPrintable(error));
+        QCOMPARE(tf->range(), (ValueRange{-100, 100}));
+        QCOMPARE(tf->evaluate(0).a, 0.5f);
+        QCOMPARE(tf->evaluate(100).g, 1.f);
+        QVERIFY(!TfFormats::parse("5\n0 0 0 0\n", F::ImageVis3D, std::nullopt, &error));
+        QVERIFY(error.contains(QStringLiteral("5 entries")));
+        QVERIFY(!TfFormats::parse("99999999\n", F::ImageVis3D, std::nullopt, &error));
+    }
+
+    void readsVoreenKeysAndSplits() {
+        const QByteArray tfi = R"(<?xml version="1.0" encoding="UTF-8"?>
+<VoreenData version="1"><TransFuncIntensity type="TransFuncIntensity"><Keys>
+  <key type="TransFuncMappingKey"><intensity value="0"/><split value="false"/><colorL r="0" g="0" b="0" a="0"/></key>
+  <key type="TransFuncMappingKey"><intensity value="0.5"/><split value="true"/><colorL r="255" g="0" b="0" a="51"/><colorR r="0" g="0" b="255" a="255"/></key>
+  <key type="TransFuncMappingKey"><intensity value="1"/><split value="false"/><colorL r="255" g="255" b="255" a="255"/></key>
+</Keys><lower value="0"/><upper value="1"/><domain x="0" y="1"/></TransFuncIntensity></VoreenData>)";
+        QString error;
+        auto tf = TfFormats::parse(tfi, F::Voreen, ValueRange{0, 1000}, &error);
+        QVERIFY2(tf, qPrintable(error));
+        QCOMPARE(int(tf->points().size()), 4);  // the split key is two points
+        QVERIFY(std::abs(tf->evaluate(499.9).r - 1.f) < 0.01f);
+        QVERIFY(std::abs(tf->evaluate(500.1).b - 1.f) < 0.01f);
+        QVERIFY(std::abs(tf->evaluate(250).a - 0.1f) < 1e-3f);
+        QVERIFY(!TfFormats::parse("<VoreenData><Keys><key>", F::Voreen, std::nullopt, &error));
+    }
+
+    void filesRoundTripThroughDisk() {
+        QTemporaryDir dir;
+        const TransferFunction1D tf = sampleTf();
+        for (const char* name : {"t.json", "t.pv.json", "t.vp", "t.vp.json", "t.1dt", "t.tfi"}) {
+            const QString path = dir.filePath(QString::fromLatin1(name));
+            QString error;
+            QVERIFY2(TfFormats::write(tf, path, &error), qPrintable(error));
+            auto back = TfFormats::read(path, tf.range(), &error);
+            QVERIFY2(back, qPrintable(name + QStringLiteral(": ") + error));
+            QVERIFY(maxTableError(tf, *back) < 0.02f);
+        }
+        QString error;
+        QVERIFY(!TfFormats::read(dir.filePath(QStringLiteral("x.png")), std::nullopt, &error));
+        QVERIFY(error.contains(QStringLiteral("unknown transfer function format")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTfFormats)
+#include "test_tfformats.moc"
