@@ -18,6 +18,7 @@ namespace tfd::app {
 VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(parent), m_doc(document) {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true);  // hovering the clipping plane probes voxels
     setToolTip(tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
                   "Ctrl+left drag: sweep the clipping plane"));
     connect(m_doc, &Document::volumeChanged, this, [this] { m_volumeDirty = true; m_tfDirty = true; update(); });

@@ -226,8 +226,10 @@ std::unique_ptr<TransferFunction1D> parseImageVis3D(const QByteArray& data, std:
 }
 
 QByteArray writeImageVis3D(const TransferFunction1D& tf) {
-    // Sampled at n points spanning the range end to end (the layout parseImageVis3D reads).
-    const int n = tf.tableSize();
+    // Sampled at n points spanning the range end to end (the layout parseImageVis3D reads). ImageVis3D
+    // keeps one entry per data value (4096 for 12-bit CT): use one per unit of the range, up to 4096,
+    // so integer-valued points land on entries exactly.
+    const int n = int(std::clamp(std::lround(tf.range().span()) + 1, long(tf.tableSize()), 4096L));
     QString out = QString::number(n) + QLatin1Char('\n');
     for (int i = 0; i < n; ++i) {
         const Rgba c = tf.evaluate(tf.range().min + tf.range().span() * i / (n - 1));

@@ -10,7 +10,8 @@
 //                                                       specular, power, counted opacity,
 //                                                       gradient opacity and colour lines
 //   slicer-json .vp.json                                Slicer's volume-property schema 1.0.0
-//   imagevis3d  .1dt                                    count, then "r g b a" lines over the range
+//   imagevis3d  .1dt                                    count, then "r g b a" lines spanning the range
+//                                                       (written with one entry per unit, up to 4096)
 //   voreen      .tfi                                    XML keys, intensities in [0, 1] of the domain
 //
 // Formats that separate colour and opacity curves (ParaView, Slicer, Voreen) are merged into our

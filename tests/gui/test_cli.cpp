@@ -1,0 +1,89 @@
+// tfdesigner-cli as scripts use it: info (text and JSON), plugins, tf convert, and clear errors.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+struct Run {
+    int code;
+    QByteArray out, err;
+};
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(TFD_CLI), args);
+    p.waitForFinished(60000);
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+private slots:
+    void infoDescribesTheSample() {
+        const Run text = cli({QStringLiteral("info")});
+        QCOMPARE(text.code, 0);
+        QVERIFY(text.out.contains("160 x 160 x 160"));
+        QVERIFY(text.out.contains("int16"));
+        const Run json = cli({QStringLiteral("info"), QStringLiteral("sample:40"), QStringLiteral("--json")});
+        QCOMPARE(json.code, 0);
+        const QJsonObject series = QJsonDocument::fromJson(json.out).object().value("series").toArray().first().toObject();
+        QCOMPARE(series.value("dimensions").toArray(), (QJsonArray{40, 40, 40}));
+        QCOMPARE(series.value("type").toString(), QStringLiteral("int16"));
+        QCOMPARE(series.value("direction").toArray().size(), 9);
+        QVERIFY(series.value("range").toArray()[0].toDouble() < -900);
+    }
+
+    void errorsNameTheProblem() {
+        const Run missing = cli({QStringLiteral("info"), QStringLiteral("/no/such/scan.nrrd")});
+        QCOMPARE(missing.code, 1);
+        QVERIFY(missing.err.contains("/no/such/scan.nrrd"));
+        const Run unknown = cli({QStringLiteral("frobnicate")});
+        QCOMPARE(unknown.code, 2);
+        QVERIFY(unknown.err.contains("frobnicate"));
+        const Run version = cli({QStringLiteral("--version")});
+        QCOMPARE(version.code, 0);
+        QVERIFY(version.out.contains("0."));
+    }
+
+    void tfConvertBetweenFormats() {
+        const QString vp = m_dir.filePath(QStringLiteral("ct.vp"));
+        QFile f(vp);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("1\n1\n0.9\n0.1\n0.2\n10\n6 -1000 0 300 0.5 3000 1\n4 0 1 255 1\n12 -1000 0 0 0 300 1 0 0 3000 1 1 1\n");
+        f.close();
+        const QString tfi = m_dir.filePath(QStringLiteral("ct.tfi"));
+        const QString dt = m_dir.filePath(QStringLiteral("ct.1dt"));
+        QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, tfi}).code, 0);
+        const Run second = cli({QStringLiteral("tf"), QStringLiteral("convert"), tfi, dt, QStringLiteral("--range"), QStringLiteral("-1000"),
+                                QStringLiteral("3000")});
+        QCOMPARE(second.code, 0);
+        QVERIFY(second.out.contains("[-1000, 3000]"));
+        QFile d(dt);
+        QVERIFY(d.open(QIODevice::ReadOnly));
+        QCOMPARE(d.readLine().trimmed(), QByteArray("4001"));  // one entry per HU
+        const QString pv = m_dir.filePath(QStringLiteral("out.json"));
+        QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, pv, QStringLiteral("--format"), QStringLiteral("paraview")}).code, 0);
+        QVERIFY(QJsonDocument::fromJson([&] { QFile p(pv); p.open(QIODevice::ReadOnly); return p.readAll(); }()).isArray());
+        const Run bad = cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("x.png"))});
+        QCOMPARE(bad.code, 1);
+        QVERIFY(bad.err.contains("unknown transfer function format"));
+        QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp}).code, 2);
+    }
+
+    void pluginsListsTheBundledOnes() {
+        const Run run = cli({QStringLiteral("plugins"), QStringLiteral("--json")});
+        QCOMPARE(run.code, 0);
+        QStringList ids;
+        for (const auto& p : QJsonDocument::fromJson(run.out).object().value("plugins").toArray())
+            if (p.toObject().value("loaded").toBool()) ids << p.toObject().value("id").toString();
+        QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.manual")));
+        QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.history")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,154 @@
+// Sessions, autosave, recovery, TF import/export and the dual-domain probe through the real main
+// window and its GL view.
+#include "MainWindow.h"
+#include "VolumeView.h"
+
+#include "tfd/Session.h"
+#include "tfd/TfFormats.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QDir>
+#include <QFile>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace tfd;
+using tfd::app::MainWindow;
+
+namespace {
+bool openSample(MainWindow& w) {
+    QSignalSpy opened(&w, &MainWindow::volumeOpened);
+    w.openSource(QStringLiteral("sample:64"));
+    return opened.wait(30000);
+}
+std::unique_ptr<TransferFunction1D> edited(const Document& doc, double value) {
+    auto tf = std::make_unique<TransferFunction1D>(*doc.transferFunction1D());
+    tf->addPoint({value, {0.1f, 0.9f, 0.2f, 0.7f}});
+    return tf;
+}
+}  // namespace
+
+class TestSessionsWindow : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+private slots:
+    void initTestCase() {
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-test-window"));
+    }
+
+    void sessionRoundTripThroughTheWindow() {
+        const QString path = m_dir.filePath(QStringLiteral("work.tfds"));
+        std::unique_ptr<TransferFunction> savedTf;
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(openSample(w));
+            w.document().editTransferFunction(edited(w.document(), 100.0), QStringLiteral("edit"));
+            w.document().saveToHistory(w.view()->renderImage(QSize(64, 48)), QStringLiteral("first"));
+            w.document().editTransferFunction(edited(w.document(), 300.0), QStringLiteral("edit 2"));
+            w.document().saveToHistory(w.view()->renderImage(QSize(64, 48)), QStringLiteral("second"));
+            QVERIFY(!w.document().undoStack()->isClean());
+            QVERIFY(w.saveSession(path));
+            QVERIFY(w.document().undoStack()->isClean());
+            savedTf = w.document().transferFunction().clone();
+        }
+        MainWindow w;
+        w.show();
+        QSignalSpy opened(&w, &MainWindow::volumeOpened);
+        w.openSession(path);
+        QVERIFY(opened.wait(30000));
+        QVERIFY(w.document().transferFunction().equals(*savedTf));
+        QCOMPARE(w.document().history()->size(), 2);
+        QCOMPARE(w.document().history()->node(w.document().history()->currentId())->label, QStringLiteral("second"));
+        QVERIFY(!w.document().history()->node(w.document().history()->currentId())->snapshot.isNull());
+        QVERIFY(w.document().undoStack()->isClean());
+    }
+
+    void importAndExportTransferFunctions() {
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        w.document().editTransferFunction(edited(w.document(), 200.0), QStringLiteral("edit"));
+        const auto original = w.document().transferFunction().clone();
+        for (const char* name : {"x.json", "x.pv.json", "x.vp", "x.vp.json", "x.tfi", "x.1dt"}) {
+            const QString path = m_dir.filePath(QString::fromLatin1(name));
+            QVERIFY(w.exportTransferFunction(path));
+            w.document().undoStack()->setIndex(1);
+            QVERIFY(w.importTransferFunction(path));
+            const auto* back = w.document().transferFunction1D();
+            const auto* want = static_cast<const TransferFunction1D*>(original.get());
+            for (double v : {-900.0, -100.0, 150.0, 200.0, 600.0})
+                QVERIFY2(std::abs(back->evaluate(v).a - want->evaluate(v).a) < 0.02f, name);
+        }
+        QSignalSpy failed(&w, &MainWindow::openFailed);
+        QVERIFY(!w.importTransferFunction(m_dir.filePath(QStringLiteral("missing.vp"))));
+    }
+
+    void autosaveAndRecoveryAfterACrash() {
+        const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+        QDir().mkpath(dir);
+        for (const QString& f : QDir(dir).entryList({QStringLiteral("recovery-*")})) QFile::remove(dir + QLatin1Char('/') + f);
+        std::unique_ptr<TransferFunction> lost;
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(openSample(w));
+            w.document().editTransferFunction(edited(w.document(), 50.0), QStringLiteral("unsaved work"));
+            lost = w.document().transferFunction().clone();
+            QVERIFY(w.autosaveNow());
+            QVERIFY(QFile::exists(Session::recoveryPath()));
+            // Simulate the crash: the recovery file stays behind under a process that is gone.
+            QVERIFY(QFile::copy(Session::recoveryPath(), dir + QStringLiteral("/recovery-4194304.tfds")));
+        }
+        QVERIFY(!QFile::exists(Session::recoveryPath()));  // a normal close removes its own file
+        qputenv("TFD_RECOVERY", "accept");
+        MainWindow w;
+        w.show();
+        QSignalSpy opened(&w, &MainWindow::volumeOpened);
+        QVERIFY(w.offerRecovery());
+        QVERIFY(opened.wait(30000));
+        qunsetenv("TFD_RECOVERY");
+        QTRY_VERIFY(w.document().transferFunction().equals(*lost));
+        QVERIFY(Session::orphanedRecoveryFiles().isEmpty());
+        QVERIFY(!w.offerRecovery());
+    }
+
+    void probeOnTheClippingPlaneRaisesOpacity() {
+        MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openSample(w));
+        ClippingPlane clip;
+        clip.enabled = true;
+        clip.normal = QVector3D(0, -1, 0);
+        w.document().editClippingPlane(clip, QStringLiteral("clip"));
+        Camera front;
+        front.azimuth = 0;
+        front.elevation = 0;
+        w.document().setCamera(front);
+        tfd::app::VolumeView* view = w.view();
+        const QPoint centre(view->width() / 2, view->height() / 2);
+        QTest::mouseMove(view, centre);
+        QTRY_VERIFY(w.document().probe().has_value());
+        const double value = w.document().probe()->value;
+        QVERIFY(std::abs(value - 40.0) < 30.0);  // soft tissue at the centre of the phantom
+        const float before = w.document().transferFunction1D()->evaluate(value).a;
+        const int steps = w.document().undoStack()->count();
+        QTest::mouseClick(view, Qt::LeftButton, {}, centre);
+        QCOMPARE(w.document().undoStack()->count(), steps + 1);
+        const auto* tf = w.document().transferFunction1D();
+        QVERIFY(tf->table()[std::size_t(tf->binOf(value))].a > before + 0.1f);
+    }
+};
+
+QTEST_MAIN(TestSessionsWindow)
+#include "test_sessions_window.moc"
