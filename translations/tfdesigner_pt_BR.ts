@@ -56,7 +56,10 @@
     <name>tfd::HostContext</name>
     <message numerus="yes">
         <source>Rendering %n thumbnail(s)</source>
-        <translation><numerusform>Renderizando %n miniatura</numerusform><numerusform>Renderizando %n miniaturas</numerusform></translation>
+        <translation>
+            <numerusform>Renderizando %n miniatura</numerusform>
+            <numerusform>Renderizando %n miniaturas</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -162,6 +165,156 @@
     <message>
         <source>its history tree is broken: %1</source>
         <translation>sua árvore de histórico está corrompida: %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::TfFormats</name>
+    <message>
+        <source>ParaView colour map: "RGBPoints" must hold x, r, g, b groups.</source>
+        <translation>Mapa de cores do ParaView: "RGBPoints" deve conter grupos x, r, g, b.</translation>
+    </message>
+    <message>
+        <source>ParaView colour map: "Points" must hold x, alpha, midpoint, sharpness groups.</source>
+        <translation>Mapa de cores do ParaView: "Points" deve conter grupos x, alfa, ponto médio, nitidez.</translation>
+    </message>
+    <message>
+        <source>Slicer volume property: %1</source>
+        <translation>Propriedade de volume do Slicer: %1</translation>
+    </message>
+    <message>
+        <source>expected 9 lines, found %1.</source>
+        <translation>esperadas 9 linhas, encontradas %1.</translation>
+    </message>
+    <message>
+        <source>line 7 (scalar opacity) must be a count and value, opacity pairs.</source>
+        <translation>a linha 7 (opacidade escalar) deve ter uma contagem e pares valor, opacidade.</translation>
+    </message>
+    <message>
+        <source>line 8 (gradient opacity) must be a count and pairs.</source>
+        <translation>a linha 8 (opacidade do gradiente) deve ter uma contagem e pares.</translation>
+    </message>
+    <message>
+        <source>line 9 (colour) must be a count and value, r, g, b groups.</source>
+        <translation>a linha 9 (cor) deve ter uma contagem e grupos valor, r, g, b.</translation>
+    </message>
+    <message>
+        <source>Slicer volume property JSON: no scalarOpacity or rgbTransferFunction points.</source>
+        <translation>JSON de propriedade de volume do Slicer: sem pontos scalarOpacity ou rgbTransferFunction.</translation>
+    </message>
+    <message>
+        <source>ImageVis3D 1D TF: %1</source>
+        <translation>FT 1D do ImageVis3D: %1</translation>
+    </message>
+    <message>
+        <source>the first number must be the entry count, from 2 to %1.</source>
+        <translation>o primeiro número deve ser a quantidade de entradas, de 2 a %1.</translation>
+    </message>
+    <message>
+        <source>the file ends before its %1 entries.</source>
+        <translation>o arquivo termina antes de suas %1 entradas.</translation>
+    </message>
+    <message>
+        <source>Voreen TF: %1 (line %2).</source>
+        <translation>FT do Voreen: %1 (linha %2).</translation>
+    </message>
+    <message>
+        <source>Voreen TF: no keys.</source>
+        <translation>FT do Voreen: nenhuma chave.</translation>
+    </message>
+    <message>
+        <source>All transfer functions (*.json *.vp *.1dt *.tfi)</source>
+        <translation>Todas as funções de transferência (*.json *.vp *.1dt *.tfi)</translation>
+    </message>
+    <message>
+        <source>TF Designer (*.json)</source>
+        <translation>TF Designer (*.json)</translation>
+    </message>
+    <message>
+        <source>ParaView colour map (*.pv.json *.json)</source>
+        <translation>Mapa de cores do ParaView (*.pv.json *.json)</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property (*.vp *.vp.json)</source>
+        <translation>Propriedade de volume do 3D Slicer (*.vp *.vp.json)</translation>
+    </message>
+    <message>
+        <source>ImageVis3D (*.1dt)</source>
+        <translation>ImageVis3D (*.1dt)</translation>
+    </message>
+    <message>
+        <source>Voreen (*.tfi)</source>
+        <translation>Voreen (*.tfi)</translation>
+    </message>
+    <message>
+        <source>not valid JSON (%1 at byte %2).</source>
+        <translation>JSON inválido (%1 no byte %2).</translation>
+    </message>
+    <message>
+        <source>%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt or .tfi).</source>
+        <translation>%1: formato de função de transferência desconhecido (use .json, .vp, .vp.json, .1dt ou .tfi).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened (%2).</source>
+        <translation>%1: não pode ser aberto (%2).</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes is too large for a transfer function.</source>
+        <translation>%1: %2 bytes é grande demais para uma função de transferência.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt or .tfi).</source>
+        <translation>%1: formato de função de transferência desconhecido (use .json, .pv.json, .vp, .vp.json, .1dt ou .tfi).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2).</source>
+        <translation>%1: não pode ser gravado (%2).</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::TfPreset</name>
+    <message>
+        <source>CT: overview (tissue veil, vessels, bone)</source>
+        <translation>TC: visão geral (véu de tecido, vasos, osso)</translation>
+    </message>
+    <message>
+        <source>CT: bone</source>
+        <translation>TC: osso</translation>
+    </message>
+    <message>
+        <source>CT: soft tissue</source>
+        <translation>TC: tecido mole</translation>
+    </message>
+    <message>
+        <source>CT: skin</source>
+        <translation>TC: pele</translation>
+    </message>
+    <message>
+        <source>CT: lung</source>
+        <translation>TC: pulmão</translation>
+    </message>
+    <message>
+        <source>CT: angiography (contrast vessels)</source>
+        <translation>TC: angiografia (vasos contrastados)</translation>
+    </message>
+    <message>
+        <source>MR: default ramp</source>
+        <translation>RM: rampa padrão</translation>
+    </message>
+    <message>
+        <source>MR: bright structures</source>
+        <translation>RM: estruturas brilhantes</translation>
+    </message>
+    <message>
+        <source>MR: angiography (bright vessels)</source>
+        <translation>RM: angiografia (vasos brilhantes)</translation>
+    </message>
+    <message>
+        <source>Any: ramp over the range</source>
+        <translation>Qualquer: rampa sobre o intervalo</translation>
     </message>
 </context>
 <context>
@@ -303,7 +456,10 @@
     </message>
     <message numerus="yes">
         <source>%1 (+%n more)</source>
-        <translation><numerusform>%1 (+%n outro)</numerusform><numerusform>%1 (+%n outros)</numerusform></translation>
+        <translation>
+            <numerusform>%1 (+%n outro)</numerusform>
+            <numerusform>%1 (+%n outros)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -318,7 +474,10 @@
     </message>
     <message numerus="yes">
         <source>%n plugin(s) could not be loaded: see Plugins &gt; About Plugins.</source>
-        <translation><numerusform>%n plugin não pôde ser carregado: veja Plugins &gt; Sobre os plugins.</numerusform><numerusform>%n plugins não puderam ser carregados: veja Plugins &gt; Sobre os plugins.</numerusform></translation>
+        <translation>
+            <numerusform>%n plugin não pôde ser carregado: veja Plugins &gt; Sobre os plugins.</numerusform>
+            <numerusform>%n plugins não puderam ser carregados: veja Plugins &gt; Sobre os plugins.</numerusform>
+        </translation>
     </message>
     <message>
         <source>&amp;File</source>
@@ -516,6 +675,66 @@
         <source>The transfer function has changed since the session was last saved. Save the session first?</source>
         <translation>A função de transferência mudou desde que a sessão foi salva. Salvar a sessão primeiro?</translation>
     </message>
+    <message>
+        <source>&amp;Import Transfer Function...</source>
+        <translation>&amp;Importar função de transferência...</translation>
+    </message>
+    <message>
+        <source>Import Transfer Function</source>
+        <translation>Importar função de transferência</translation>
+    </message>
+    <message>
+        <source>E&amp;xport Transfer Function...</source>
+        <translation>E&amp;xportar função de transferência...</translation>
+    </message>
+    <message>
+        <source>Export Transfer Function</source>
+        <translation>Exportar função de transferência</translation>
+    </message>
+    <message>
+        <source>%1 is not the volume this session was made with (its checksum differs). Apply the session's transfer functions to it anyway?</source>
+        <translation>%1 não é o volume com que esta sessão foi feita (a soma de verificação difere). Aplicar as funções de transferência da sessão mesmo assim?</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved work.</source>
+        <translation>O trabalho salvo automaticamente foi recuperado.</translation>
+    </message>
+    <message>
+        <source>Session %1 opened</source>
+        <translation>Sessão %1 aberta</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>Importar %1</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>Importado: %1</translation>
+    </message>
+    <message>
+        <source>Only one-dimensional transfer functions can be exported to other tools.</source>
+        <translation>Somente funções de transferência unidimensionais podem ser exportadas para outras ferramentas.</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportado: %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Falha no salvamento automático: %1</translation>
+    </message>
+    <message>
+        <source>Recover Work</source>
+        <translation>Recuperar trabalho</translation>
+    </message>
+    <message>
+        <source>TF Designer did not close normally. Recover the work autosaved at %1?</source>
+        <translation>O TF Designer não foi fechado normalmente. Recuperar o trabalho salvo automaticamente em %1?</translation>
+    </message>
+    <message>
+        <source>Where is %1 now?</source>
+        <translation>Onde está %1 agora?</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>
@@ -598,19 +817,118 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
+    <name>tfd::plugins::ManualEditorPanel</name>
+    <message>
+        <source>Points</source>
+        <translation>Pontos</translation>
+    </message>
+    <message>
+        <source>Add, move and remove control points</source>
+        <translation>Adicionar, mover e remover pontos de controle</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>Desenhar</translation>
+    </message>
+    <message>
+        <source>Draw the opacity curve with the mouse</source>
+        <translation>Desenhar a curva de opacidade com o mouse</translation>
+    </message>
+    <message>
+        <source>Log histogram</source>
+        <translation>Histograma log</translation>
+    </message>
+    <message>
+        <source>Fit data</source>
+        <translation>Ajustar aos dados</translation>
+    </message>
+    <message>
+        <source>Zoom to the values that hold 99.8% of the voxels</source>
+        <translation>Ampliar para os valores que contêm 99,8% dos voxels</translation>
+    </message>
+    <message>
+        <source>Fit window</source>
+        <translation>Ajustar à janela</translation>
+    </message>
+    <message>
+        <source>Show the transfer function's whole range</source>
+        <translation>Mostrar todo o intervalo da função de transferência</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>Forma</translation>
+    </message>
+    <message>
+        <source>Insert a shape over the selected interval (or the middle of the view)</source>
+        <translation>Inserir uma forma sobre o intervalo selecionado (ou o meio da vista)</translation>
+    </message>
+    <message>
+        <source>Triangle</source>
+        <translation>Triângulo</translation>
+    </message>
+    <message>
+        <source>Trapezoid</source>
+        <translation>Trapézio</translation>
+    </message>
+    <message>
+        <source>Ramp</source>
+        <translation>Rampa</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>Gaussiana</translation>
+    </message>
+    <message>
+        <source>Paint...</source>
+        <translation>Pintar...</translation>
+    </message>
+    <message>
+        <source>Paint the selected interval with a colour (full at its centre, fading to its ends)</source>
+        <translation>Pintar o intervalo selecionado com uma cor (plena no centro, esmaecendo nas pontas)</translation>
+    </message>
+    <message>
+        <source>Interval Colour</source>
+        <translation>Cor do intervalo</translation>
+    </message>
+    <message>
+        <source>Factor for the interval's opacities (Up/Down keys in the plot scale by 1.1)</source>
+        <translation>Fator para as opacidades do intervalo (as setas para cima/baixo no gráfico escalam por 1,1)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escalar</translation>
+    </message>
+    <message>
+        <source>Apply a preset transfer function</source>
+        <translation>Aplicar uma função de transferência predefinida</translation>
+    </message>
+    <message>
+        <source>Colour of the selected point</source>
+        <translation>Cor do ponto selecionado</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacidade</translation>
+    </message>
+    <message>
+        <source>Control Point Colour</source>
+        <translation>Cor do ponto de controle</translation>
+    </message>
+    <message>
+        <source>Apply preset "%1"</source>
+        <translation>Aplicar predefinição "%1"</translation>
+    </message>
+    <message>
+        <source>Presets...</source>
+        <translation>Predefinições...</translation>
+    </message>
+</context>
+<context>
     <name>tfd::plugins::ManualEditorPlugin</name>
-    <message>
-        <source>Reset</source>
-        <translation>Redefinir</translation>
-    </message>
-    <message>
-        <source>Replace the transfer function by the default ramp for this volume</source>
-        <translation>Substitui a função de transferência pela rampa padrão deste volume</translation>
-    </message>
-    <message>
-        <source>Reset transfer function</source>
-        <translation>Redefinir função de transferência</translation>
-    </message>
     <message>
         <source>Transfer Function</source>
         <translation>Função de transferência</translation>
@@ -618,10 +936,6 @@ Clique para restaurar</translation>
 </context>
 <context>
     <name>tfd::plugins::TransferFunctionPlot</name>
-    <message>
-        <source>Click to add a point, drag to move it, double-click to choose its colour, right-click or Delete to remove it</source>
-        <translation>Clique para adicionar um ponto, arraste para movê-lo, clique duplo para escolher sua cor, botão direito ou Delete para removê-lo</translation>
-    </message>
     <message>
         <source>The active transfer function is not one-dimensional.</source>
         <translation>A função de transferência ativa não é unidimensional.</translation>
@@ -639,10 +953,6 @@ Clique para restaurar</translation>
         <translation> HU</translation>
     </message>
     <message>
-        <source>value %1%2, opacity %3</source>
-        <translation>valor %1%2, opacidade %3</translation>
-    </message>
-    <message>
         <source>Move control point</source>
         <translation>Mover ponto de controle</translation>
     </message>
@@ -651,8 +961,50 @@ Clique para restaurar</translation>
         <translation>Cor do ponto de controle</translation>
     </message>
     <message>
-        <source>Change control point colour</source>
-        <translation>Mudar cor do ponto de controle</translation>
+        <source>Points mode: click adds a point, drag moves it, double-click picks its colour, right-click removes it.
+Draw mode: drag to draw the opacity.
+Right-drag: select an interval (Up/Down scale its opacity).
+Wheel: zoom · Middle or Alt+drag: pan</source>
+        <translation>Modo pontos: clique adiciona um ponto, arrastar o move, clique duplo escolhe sua cor, botão direito o remove.
+Modo desenho: arraste para desenhar a opacidade.
+Arrastar com o botão direito: seleciona um intervalo (setas para cima/baixo escalam sua opacidade).
+Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
+    </message>
+    <message>
+        <source>Raise opacity at probed value</source>
+        <translation>Aumentar a opacidade no valor sondado</translation>
+    </message>
+    <message>
+        <source>Paint interval</source>
+        <translation>Pintar intervalo</translation>
+    </message>
+    <message>
+        <source>Scale interval opacity</source>
+        <translation>Escalar a opacidade do intervalo</translation>
+    </message>
+    <message>
+        <source>Insert shape</source>
+        <translation>Inserir forma</translation>
+    </message>
+    <message>
+        <source>Edit control point</source>
+        <translation>Editar ponto de controle</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>Desenhar</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Pontos</translation>
+    </message>
+    <message>
+        <source>Draw opacity</source>
+        <translation>Desenhar opacidade</translation>
+    </message>
+    <message>
+        <source>value %1%2, opacity %3 (TF %4)</source>
+        <translation>valor %1%2, opacidade %3 (FT %4)</translation>
     </message>
 </context>
 </TS>
