@@ -24,6 +24,8 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     connect(m_doc, &Document::volumeChanged, this, [this] { m_volumeDirty = true; m_tfDirty = true; update(); });
     connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
+    // The full-quality frame once an editor's drag ends.
+    connect(m_doc, &Document::interactionChanged, this, qOverload<>(&VolumeView::update));
 }
 
 VolumeView::~VolumeView() {
@@ -158,19 +160,19 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
 void VolumeView::paintGL() {
     QElapsedTimer timer;
     timer.start();
-    drawVolume(size() * devicePixelRatioF(), m_drag != Drag::None);
+    drawVolume(size() * devicePixelRatioF(), m_drag != Drag::None || m_doc->isInteracting());
     if (m_glOk) glFinish();
     m_lastFrameMs = double(timer.nsecsElapsed()) / 1e6;
     emit frameRendered(m_lastFrameMs);
 }
 
-QImage VolumeView::renderImage(QSize size) {
+QImage VolumeView::renderImage(QSize size, bool interactive) {
     size = size.boundedTo(QSize(16384, 16384)).expandedTo(QSize(1, 1));
     if (m_glOk && context()) {
         makeCurrent();
         QOpenGLFramebufferObject fbo(size);
         if (fbo.isValid() && fbo.bind()) {
-            drawVolume(size, false);
+            drawVolume(size, interactive);
             QImage image = fbo.toImage().convertToFormat(QImage::Format_RGB32);
             fbo.release();
             doneCurrent();

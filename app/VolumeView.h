@@ -25,7 +25,7 @@ public:
 
     // Renders the current view offscreen at any size (export, snapshots). Falls back to the CPU
     // renderer when no GL context could be made.
-    QImage renderImage(QSize size);
+    QImage renderImage(QSize size, bool interactive = false);
     bool hasGL() const { return m_glOk; }
     QString glDescription() const { return m_glDescription; }
     float stepVoxels() const { return m_stepVoxels; }

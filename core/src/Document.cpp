@@ -32,6 +32,11 @@ const TransferFunction1D* Document::transferFunction1D() const {
 
 void Document::editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text, EditPhase phase) {
     if (!tf) return;
+    const bool interacting = phase == EditPhase::Dragging;
+    if (interacting != m_interacting) {
+        m_interacting = interacting;
+        emit interactionChanged(interacting);
+    }
     m_undo.push(new SetTransferFunctionCommand(this, m_tf, std::shared_ptr<const TransferFunction>(std::move(tf)), text, phase));
 }
 

@@ -147,7 +147,21 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(waitForVolume(w));
         QVERIFY2(w.view()->hasGL(), qPrintable(w.view()->glDescription()));
-        QTest::qWait(500);
+        // A scene worth a picture: a few saved TFs in the history tree and the clipping plane on.
+        auto* save = w.findChild<QPushButton*>(QStringLiteral("saveToHistoryButton"));
+        QTest::mouseClick(save, Qt::LeftButton);
+        auto bone = std::make_unique<TransferFunction1D>(*w.document().transferFunction1D());
+        bone->addPoint({150.0, {0.2f, 0.4f, 1.0f, 0.5f}});
+        w.document().editTransferFunction(std::move(bone), QStringLiteral("edit"));
+        QTest::mouseClick(save, Qt::LeftButton);
+        w.document().restoreHistoryNode(w.document().history()->roots().front());
+        QTest::mouseClick(save, Qt::LeftButton);
+        ClippingPlane clip;
+        clip.enabled = true;
+        clip.normal = QVector3D(0, -1, 0);
+        clip.offset = 10.f;
+        w.document().editClippingPlane(clip, QStringLiteral("clip"));
+        QTest::qWait(800);
         const QImage shot = w.grab().toImage();
         const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/main-window.png");
         QVERIFY(shot.save(path));

@@ -71,6 +71,10 @@ public:
     void restoreHistoryNode(int id);
     void deleteHistoryBranch(int id);
 
+    // True while an editor drags (between its first Dragging edit and the Finished one):
+    // renderers draw their fast previews meanwhile.
+    bool isInteracting() const { return m_interacting; }
+
     // Navigation, not undoable.
     void setCamera(const Camera& camera);
 
@@ -95,6 +99,7 @@ signals:
     void transferFunctionChanged();
     void viewStateChanged();
     void probeChanged();
+    void interactionChanged(bool interacting);
     void probeClicked(const tfd::ProbeSample& sample);
 
 private:
@@ -105,6 +110,7 @@ private:
     HistoryTree m_history;
     ViewState m_view;
     std::optional<ProbeSample> m_probe;
+    bool m_interacting = false;
     mutable QString m_checksum;
 };
 

@@ -1,0 +1,3 @@
+# Benchmarks: run with ./scripts/bench (figures go to docs/BENCHMARKS.md; never asserted in tests).
+add_executable(tfd_bench_edit bench_edit.cpp)
+target_link_libraries(tfd_bench_edit PRIVATE tfdesigner_shell tfd_warnings)
