@@ -5,9 +5,11 @@ file(RELATIVE_PATH TFD_BIN_TO_PLUGIN_DIR "/${CMAKE_INSTALL_BINDIR}" "/${TFD_PLUG
 configure_file(include/tfd/Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/Version.h" @ONLY)
 
 set(TFCORE_PUBLIC_HEADERS
+  include/tfd/BoundaryEmphasis.h
   include/tfd/Commands.h
   include/tfd/CpuRenderer.h
   include/tfd/Document.h
+  include/tfd/Genetic.h
   include/tfd/HistoryLayout.h
   include/tfd/HistoryTree.h
   include/tfd/HostContext.h
@@ -29,6 +31,8 @@ set(TFCORE_PUBLIC_HEADERS
 
 add_library(tfcore SHARED
   ${TFCORE_PUBLIC_HEADERS}
+  src/BoundaryEmphasis.cpp
+  src/Genetic.cpp
   src/Commands.cpp
   src/CpuRenderer.cpp
   src/Document.cpp

@@ -240,6 +240,17 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
         p.setBrush(Qt::white);
         p.drawRect(QRectF(c.x() - 4, c.y() - 4, 8, 8));
     }
+    // The value under the cursor, in a small box beside it (thesis 4.3.5).
+    if (m_hover && r.contains(*m_hover)) {
+        const QString text = QString::number(valueAt(m_hover->x()), 'f', 1);
+        const QRectF box = QFontMetricsF(font()).boundingRect(text).adjusted(-4, -2, 4, 2);
+        QRectF placed = box.translated(*m_hover + QPointF(12, -10) - box.topLeft());
+        if (placed.right() > r.right()) placed.moveRight(m_hover->x() - 12);
+        p.setPen(QColor(20, 20, 24));
+        p.setBrush(QColor(250, 240, 190));
+        p.drawRoundedRect(placed, 3, 3);
+        p.drawText(placed, Qt::AlignCenter, text);
+    }
     p.restore();
     p.setPen(QColor(150, 150, 160));
     p.setBrush(Qt::NoBrush);
@@ -317,6 +328,8 @@ void TransferFunctionPlot::mouseMoveEvent(QMouseEvent* event) {
     const QPointF pos = event->position();
     const double value = valueAt(pos.x()), opacity = opacityAt(pos.y());
     const QString unit = m_doc->volume() && m_doc->volume()->modality == QLatin1String("CT") ? tr(" HU") : QString();
+    m_hover = pos;
+    update();
     emit hoverChanged(tr("value %1%2, opacity %3 (TF %4)")
                           .arg(value, 0, 'f', 1)
                           .arg(unit)
@@ -403,6 +416,10 @@ void TransferFunctionPlot::keyPressEvent(QKeyEvent* event) {
     QWidget::keyPressEvent(event);
 }
 
-void TransferFunctionPlot::leaveEvent(QEvent*) { emit hoverChanged(QString()); }
+void TransferFunctionPlot::leaveEvent(QEvent*) {
+    m_hover.reset();
+    update();
+    emit hoverChanged(QString());
+}
 
 }  // namespace tfd::plugins

@@ -94,6 +94,7 @@ private:
     Drag m_drag = Drag::None;
     QPointF m_dragLast;
     double m_intervalAnchor = 0.0;
+    std::optional<QPointF> m_hover;  // where the value box is drawn
 };
 
 }  // namespace tfd::plugins

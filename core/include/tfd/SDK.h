@@ -1,6 +1,8 @@
 #pragma once
 // Everything a TF Designer plugin needs, in one include.
+#include "tfd/BoundaryEmphasis.h"
 #include "tfd/Commands.h"
+#include "tfd/Genetic.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/HistoryLayout.h"
