@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <thread>
 
@@ -223,6 +224,37 @@ void BoundaryAnalysis::selectBoundaries(const BoundaryParameters& params) {
             boundaryBins.push_back(int(i));
         }
     }
+}
+
+std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::cached(const std::shared_ptr<const Volume>& volume, ValueRange range,
+                                                                 const BoundaryParameters& params, const JobControl* control) {
+    struct Entry {
+        std::weak_ptr<const Volume> volume;
+        ValueRange range;
+        double kernel;
+        int v, g, h;
+        std::shared_ptr<BoundaryAnalysis> analysis;
+    };
+    static std::mutex mutex;
+    static std::vector<Entry> entries;
+    {
+        std::lock_guard lock(mutex);
+        std::erase_if(entries, [](const Entry& e) { return e.volume.expired(); });
+        for (const Entry& e : entries) {
+            if (e.volume.lock() == volume && e.range == range && e.kernel == params.kernelScale && e.v == params.valueBins &&
+                e.g == params.gradientBins && e.h == params.secondBins) {
+                // Thresholds are cheap: apply this request's on a copy.
+                auto copy = std::make_shared<BoundaryAnalysis>(*e.analysis);
+                copy->selectBoundaries(params);
+                return copy;
+            }
+        }
+    }
+    auto analysis = std::make_shared<BoundaryAnalysis>(compute(*volume, range, params, control));
+    std::lock_guard lock(mutex);
+    entries.push_back({volume, range, params.kernelScale, params.valueBins, params.gradientBins, params.secondBins, analysis});
+    if (entries.size() > 4) entries.erase(entries.begin());
+    return analysis;
 }
 
 TransferFunction1D generateBoundaryTf(const BoundaryAnalysis& a, const TfGenerationParameters& params, std::mt19937_64& rng) {

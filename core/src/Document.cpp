@@ -50,6 +50,13 @@ int Document::saveToHistory(const QImage& snapshot, const QString& label) {
     return cmd->nodeId();
 }
 
+int Document::saveToHistory(std::shared_ptr<const TransferFunction> tf, const QImage& snapshot, const QString& label) {
+    if (!tf) return -1;
+    auto* cmd = new AddHistoryNodeCommand(this, m_history.currentId(), std::move(tf), snapshot, label);
+    m_undo.push(cmd);
+    return cmd->nodeId();
+}
+
 void Document::restoreHistoryNode(int id) {
     const HistoryNode* node = m_history.node(id);
     if (!node || !node->tf) return;

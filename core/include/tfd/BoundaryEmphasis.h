@@ -15,6 +15,7 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct TFCORE_EXPORT BoundaryAnalysis {
                                     const JobControl* control = nullptr);
     // Recomputes p(v) and the boundary values for new thresholds (cheap).
     void selectBoundaries(const BoundaryParameters& params);
+
+    // compute(), remembered for the last few (volume, range, filter) requests: the boundary and
+    // gallery designers share one analysis per volume. Thread-safe.
+    static std::shared_ptr<const BoundaryAnalysis> cached(const std::shared_ptr<const Volume>& volume, ValueRange range,
+                                                          const BoundaryParameters& params, const JobControl* control = nullptr);
 };
 
 // Per-voxel derivatives, exposed for tests and benchmarks.

@@ -68,6 +68,8 @@ public:
     void editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase = EditPhase::Single);
     // Saves the active TF with a snapshot as a child of the current node; returns the node id.
     int saveToHistory(const QImage& snapshot, const QString& label = {});
+    // Saves a given TF (a gallery pick, say) rather than the active one.
+    int saveToHistory(std::shared_ptr<const TransferFunction> tf, const QImage& snapshot, const QString& label);
     void restoreHistoryNode(int id);
     void deleteHistoryBranch(int id);
 

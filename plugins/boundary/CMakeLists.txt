@@ -1,0 +1,3 @@
+tfd_add_plugin(tfd_boundary
+  METADATA boundary.json
+  SOURCES BoundaryPlugin.cpp BoundaryPlugin.h BoundaryPanel.cpp BoundaryPanel.h)
