@@ -1,11 +1,16 @@
 // tfdesigner-cli: TF Designer without a display. Commands:
 //   info [PATH] [--json]     dimensions, type, spacing, origin, direction and value range
 //   plugins [--json]         the plugins the application would load, and why any failed
+//   boundary [PATH] [--json] sigma, boundary values and p(v) (Kindlmann-Durkin boundary emphasis)
+//   gallery [PATH] [--seed S] [--count N] -o sheet.png
+//                            the level-1 gallery rendered by the CPU renderer as one contact sheet
 //   tf convert IN OUT [--range MIN MAX] [--format NAME]
 //                            converts a TF between TF Designer, ParaView, Slicer, ImageVis3D and
 //                            Voreen formats (chosen by extension, or --format for OUT)
 // No PATH means the built-in sample.
 
+#include "tfd/BoundaryEmphasis.h"
+#include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/HostContext.h"
 #include "tfd/JobRunner.h"
@@ -20,7 +25,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
+#include <QPainter>
 #include <QTextStream>
+
+#include <cmath>
+#include <random>
 
 #include <cstdio>
 
@@ -111,6 +120,77 @@ int commandPlugins(bool json) {
     return manager.failed().empty() ? 0 : 3;
 }
 
+std::shared_ptr<tfd::Volume> openOrFail(const QString& source) {
+    tfd::NullJobControl control;
+    QString error;
+    auto volume = tfd::VolumeIO::open(source, control, &error);
+    if (!volume) err() << error << Qt::endl;
+    return volume;
+}
+
+int commandBoundary(const QStringList& args, bool json) {
+    auto volume = openOrFail(args.value(1, tfd::VolumeIO::sampleSource()));
+    if (!volume) return 1;
+    const auto tf = tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality);
+    const auto a = tfd::BoundaryAnalysis::compute(*volume, tf.range());
+    auto arr = [](const std::vector<double>& v) {
+        QJsonArray out;
+        for (double x : v) out.append(std::isfinite(x) ? QJsonValue(x) : QJsonValue());
+        return out;
+    };
+    if (json) {
+        out() << QJsonDocument(QJsonObject{{"sigma", a.sigma}, {"values", arr(a.binCentres)}, {"g", arr(a.g)}, {"h", arr(a.h)},
+                                           {"p", arr(a.p)}, {"boundary_values", arr(a.boundaryValues)}})
+                     .toJson(QJsonDocument::Compact)
+              << Qt::endl;
+        return 0;
+    }
+    out() << text("sigma: %1 voxels (measured with the filters: %2)").arg(a.sigma).arg(a.sigmaMeasured) << '\n'
+          << text("g max: %1, h range: [%2, %3]").arg(a.gMax).arg(a.hMin).arg(a.hMax) << '\n'
+          << text("boundary values:");
+    for (double v : a.boundaryValues) out() << ' ' << v;
+    out() << '\n' << text("value\tcount\tg\th\tp") << '\n';
+    for (std::size_t i = 0; i < a.binCentres.size(); ++i)
+        out() << a.binCentres[i] << '\t' << a.counts[i] << '\t' << a.g[i] << '\t' << a.h[i] << '\t'
+              << (std::isfinite(a.p[i]) ? QString::number(a.p[i]) : QStringLiteral("-")) << '\n';
+    out().flush();
+    return 0;
+}
+
+int commandGallery(const QStringList& args, quint64 seed, int count, const QString& output) {
+    if (output.isEmpty()) {
+        err() << text("gallery needs -o sheet.png") << Qt::endl;
+        return 2;
+    }
+    auto volume = openOrFail(args.value(1, tfd::VolumeIO::sampleSource()));
+    if (!volume) return 1;
+    const auto base = tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality);
+    const auto a = tfd::BoundaryAnalysis::compute(*volume, base.range());
+    std::mt19937_64 rng(seed);
+    const int columns = std::max(1, int(std::ceil(std::sqrt(double(count))))), rows = (count + columns - 1) / columns;
+    constexpr int kTile = 128, kGap = 4;
+    QImage sheet(columns * (kTile + kGap) + kGap, rows * (kTile + kGap) + kGap, QImage::Format_RGB32);
+    sheet.fill(QColor(12, 12, 14));
+    QPainter painter(&sheet);
+    tfd::RenderOptions options;
+    options.size = QSize(kTile, kTile);
+    options.stepVoxels = 1.0f;
+    for (int i = 0; i < count; ++i) {
+        const auto tf = tfd::generateBoundaryTf(a, {}, rng);
+        painter.drawImage(kGap + (i % columns) * (kTile + kGap), kGap + (i / columns) * (kTile + kGap),
+                          tfd::renderVolume(*volume, tf, tfd::ViewState{}, options));
+    }
+    painter.end();
+    if (!sheet.save(output)) {
+        err() << text("%1: cannot be written.").arg(output) << Qt::endl;
+        return 1;
+    }
+    out() << text("%1: %2 thumbnails, seed %3, sigma %4, %5 boundary values")
+                 .arg(output).arg(count).arg(seed).arg(a.sigma).arg(a.boundaryValues.size())
+          << Qt::endl;
+    return 0;
+}
+
 int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format) {
     if (args.size() != 4 || args[1] != QLatin1String("convert")) {
         err() << text("usage: tfdesigner-cli tf convert IN OUT [--range MIN MAX] [--format NAME]") << Qt::endl;
@@ -163,6 +243,9 @@ int main(int argc, char** argv) {
                                         "Commands:\n"
                                         "  info [PATH]   describe a volume (the built-in sample without PATH)\n"
                                         "  plugins       list the plugins found and why any failed to load\n"
+                                        "  boundary [PATH] [--json]   sigma, boundary values and p(v)\n"
+                                        "  gallery [PATH] [--seed S] [--count N] -o sheet.png\n"
+                                        "                the boundary-emphasis gallery as a contact sheet\n"
                                         "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
                                         "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
                                         "                .vp.json, ImageVis3D .1dt and Voreen .tfi"));
@@ -176,12 +259,28 @@ int main(int argc, char** argv) {
     parser.addOption(range);
     QCommandLineOption format(QStringLiteral("format"), text("Output format for tf convert."), QStringLiteral("name"));
     parser.addOption(format);
+    QCommandLineOption seed(QStringLiteral("seed"), text("Random seed (gallery)."), QStringLiteral("S"), QStringLiteral("2007"));
+    parser.addOption(seed);
+    QCommandLineOption count(QStringLiteral("count"), text("Number of thumbnails (gallery)."), QStringLiteral("N"), QStringLiteral("36"));
+    parser.addOption(count);
+    QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("Output file."), QStringLiteral("file"));
+    parser.addOption(output);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
     const QString command = args.value(0);
     if (command == QLatin1String("info")) return commandInfo(args, parser.isSet(json));
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
+    if (command == QLatin1String("boundary")) return commandBoundary(args, parser.isSet(json));
+    if (command == QLatin1String("gallery")) {
+        bool ok = false;
+        const int n = parser.value(count).toInt(&ok);
+        if (!ok || n < 1 || n > 400) {
+            err() << text("--count must be a whole number from 1 to 400.") << Qt::endl;
+            return 2;
+        }
+        return commandGallery(args, parser.value(seed).toULongLong(), n, parser.value(output));
+    }
     if (command == QLatin1String("tf")) {
         // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.
         QStringList rest = args;

@@ -35,31 +35,98 @@ std::vector<float> gaussianKernel(double sigma) {
     return k;
 }
 
-// Separable convolution along one axis with clamped edges, in place through a line buffer.
-void convolveAxis(std::vector<float>& data, const Volume::Dimensions& d, int axis, const std::vector<float>& k, int threads) {
-    if (k.size() == 1) return;
+// Calls fn(typed pointer) with the field's data at its real type, resolved once.
+template <class F>
+void withTypedData(const ScalarField& f, F&& fn) {
+    switch (f.type()) {
+    case ScalarType::UInt8: fn(f.as<std::uint8_t>()); break;
+    case ScalarType::Int8: fn(f.as<std::int8_t>()); break;
+    case ScalarType::UInt16: fn(f.as<std::uint16_t>()); break;
+    case ScalarType::Int16: fn(f.as<std::int16_t>()); break;
+    case ScalarType::UInt32: fn(f.as<std::uint32_t>()); break;
+    case ScalarType::Int32: fn(f.as<std::int32_t>()); break;
+    case ScalarType::Float32: fn(f.as<float>()); break;
+    }
+}
+
+// The primary field as float, smoothed by a separable Gaussian with clamped edges. Each pass
+// works on whole x-rows (the y and z passes add shifted rows), so memory is read in order and the
+// inner loops vectorise.
+std::vector<float> smoothedField(const Volume& volume, double sigma, int threads) {
+    const auto& d = volume.dimensions();
+    const std::size_t nx = std::size_t(d[0]), nxy = nx * std::size_t(d[1]), n = volume.voxelCount();
+    std::vector<float> a(n);
+    withTypedData(volume.primary(), [&](const auto* src) {
+        parallelFor(d[2], threads, [&](int z0, int z1) {
+            for (std::size_t i = std::size_t(z0) * nxy; i < std::size_t(z1) * nxy; ++i) {
+                const float v = float(src[i]);
+                a[i] = std::isfinite(v) ? v : 0.f;
+            }
+        });
+    });
+    const auto k = gaussianKernel(sigma);
+    if (k.size() == 1) return a;
     const int r = int(k.size() / 2);
-    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? std::size_t(d[0]) : std::size_t(d[0]) * std::size_t(d[1]);
-    const int len = d[axis];
-    const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
-    const int outer = d[a1] * d[a2];
-    parallelFor(outer, threads, [&](int begin, int end) {
-        std::vector<float> line(std::size_t(len) + 2 * std::size_t(r));
-        for (int o = begin; o < end; ++o) {
-            const int i1 = o % d[a1], i2 = o / d[a1];
-            std::size_t base = 0;
-            auto coord = [&](int axisIndex, int v) { return std::size_t(v) * (axisIndex == 0 ? 1 : axisIndex == 1 ? std::size_t(d[0]) : std::size_t(d[0]) * d[1]); };
-            base = coord(a1, i1) + coord(a2, i2);
-            for (int i = -r; i < len + r; ++i) line[std::size_t(i + r)] = data[base + std::size_t(std::clamp(i, 0, len - 1)) * stride];
-            for (int i = 0; i < len; ++i) {
-                float s = 0.f;
-                const float* src = &line[std::size_t(i)];
-                for (std::size_t j = 0; j < k.size(); ++j) s += k[j] * src[j];
-                data[base + std::size_t(i) * stride] = s;
+    std::vector<float> b(n);
+    // x: along each row, through a padded copy of the row.
+    parallelFor(d[1] * d[2], threads, [&](int r0, int r1) {
+        std::vector<float> line(nx + 2 * std::size_t(r));
+        for (int row = r0; row < r1; ++row) {
+            const float* in = &a[std::size_t(row) * nx];
+            float* out = &b[std::size_t(row) * nx];
+            for (int i = -r; i < int(nx) + r; ++i) line[std::size_t(i + r)] = in[std::clamp(i, 0, int(nx) - 1)];
+            for (std::size_t i = 0; i < nx; ++i) {
+                float acc = 0.f;
+                for (std::size_t j = 0; j < k.size(); ++j) acc += k[j] * line[i + j];
+                out[i] = acc;
             }
         }
     });
+    // y, then z: each output row is a weighted sum of whole input rows.
+    auto rowsPass = [&](const std::vector<float>& in, std::vector<float>& out, int axis) {
+        const int len = d[axis];
+        parallelFor(axis == 1 ? d[2] : d[1], threads, [&](int o0, int o1) {
+            for (int o = o0; o < o1; ++o)
+                for (int i = 0; i < len; ++i) {
+                    const std::size_t dst = axis == 1 ? std::size_t(o) * nxy + std::size_t(i) * nx : std::size_t(i) * nxy + std::size_t(o) * nx;
+                    float* out_row = &out[dst];
+                    std::fill(out_row, out_row + nx, 0.f);
+                    for (int j = -r; j <= r; ++j) {
+                        const int src = std::clamp(i + j, 0, len - 1);
+                        const std::size_t from = axis == 1 ? std::size_t(o) * nxy + std::size_t(src) * nx : std::size_t(src) * nxy + std::size_t(o) * nx;
+                        const float* in_row = &in[from];
+                        const float w = k[std::size_t(j + r)];
+                        for (std::size_t x = 0; x < nx; ++x) out_row[x] += w * in_row[x];
+                    }
+                }
+        });
+    };
+    rowsPass(b, a, 1);
+    rowsPass(a, b, 2);
+    return b;
 }
+
+// g and h at one voxel from the smoothed field, by central differences (one-sided at faces).
+struct Stencil {
+    const float* f;
+    int nx, ny, nz;
+    std::size_t sy, sz;
+    void at(int x, int y, int z, float& g, float& h) const {
+        const std::size_t i = std::size_t(x) + sy * std::size_t(y) + sz * std::size_t(z);
+        const std::size_t dxm = x > 0 ? 1 : 0, dxp = x + 1 < nx ? 1 : 0;
+        const std::size_t dym = y > 0 ? sy : 0, dyp = y + 1 < ny ? sy : 0;
+        const std::size_t dzm = z > 0 ? sz : 0, dzp = z + 1 < nz ? sz : 0;
+        const float c = f[i];
+        const float gx = 0.5f * (f[i + dxp] - f[i - dxm]), gy = 0.5f * (f[i + dyp] - f[i - dym]), gz = 0.5f * (f[i + dzp] - f[i - dzm]);
+        const float fxx = f[i + dxp] - 2 * c + f[i - dxm], fyy = f[i + dyp] - 2 * c + f[i - dym], fzz = f[i + dzp] - 2 * c + f[i - dzm];
+        const float fxy = 0.25f * (f[i + dxp + dyp] - f[i + dxp - dym] - f[i - dxm + dyp] + f[i - dxm - dym]);
+        const float fxz = 0.25f * (f[i + dxp + dzp] - f[i + dxp - dzm] - f[i - dxm + dzp] + f[i - dxm - dzm]);
+        const float fyz = 0.25f * (f[i + dyp + dzp] - f[i + dyp - dzm] - f[i - dym + dzp] + f[i - dym - dzm]);
+        const float g2 = gx * gx + gy * gy + gz * gz;
+        g = std::sqrt(g2);
+        h = g2 > 1e-12f ? (gx * gx * fxx + gy * gy * fyy + gz * gz * fzz + 2 * (gx * gy * fxy + gx * gz * fxz + gy * gz * fyz)) / g2 : 0.f;
+    }
+};
 
 }  // namespace
 
@@ -67,49 +134,21 @@ VoxelDerivatives VoxelDerivatives::compute(const Volume& volume, double kernelSc
     threads = threadCount(threads);
     const auto& d = volume.dimensions();
     const std::size_t n = volume.voxelCount();
-    const ScalarField& field = volume.primary();
     VoxelDerivatives out;
     out.value.resize(n);
-    {
-        std::vector<float>& v = out.value;
-        parallelFor(int(d[2]), threads, [&](int z0, int z1) {
-            const std::size_t begin = std::size_t(z0) * d[0] * d[1], end = std::size_t(z1) * d[0] * d[1];
-            for (std::size_t i = begin; i < end; ++i) {
-                const double x = field.value(i);
-                v[i] = std::isfinite(x) ? float(x) : 0.f;
-            }
-        });
-    }
-    std::vector<float> smooth = out.value;
-    const auto k = gaussianKernel(kernelScale);
-    for (int axis = 0; axis < 3; ++axis) convolveAxis(smooth, d, axis, k, threads);
+    withTypedData(volume.primary(), [&](const auto* src) {
+        for (std::size_t i = 0; i < n; ++i) out.value[i] = std::isfinite(float(src[i])) ? float(src[i]) : 0.f;
+    });
+    const std::vector<float> smooth = smoothedField(volume, kernelScale, threads);
     out.g.resize(n);
     out.h.resize(n);
-    const std::size_t sx = 1, sy = std::size_t(d[0]), sz = std::size_t(d[0]) * d[1];
-    const auto& spacing = volume.spacing();
-    (void)spacing;  // derivatives are per voxel: sigma and p(v) are reported in voxels
+    const Stencil st{smooth.data(), d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * d[1]};
     parallelFor(d[2], threads, [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z)
             for (int y = 0; y < d[1]; ++y)
                 for (int x = 0; x < d[0]; ++x) {
                     const std::size_t i = volume.index(x, y, z);
-                    // Clamped neighbours: one-sided at the faces.
-                    const std::size_t xm = x > 0 ? i - sx : i, xp = x + 1 < d[0] ? i + sx : i;
-                    const std::size_t ym = y > 0 ? i - sy : i, yp = y + 1 < d[1] ? i + sy : i;
-                    const std::size_t zm = z > 0 ? i - sz : i, zp = z + 1 < d[2] ? i + sz : i;
-                    const float* f = smooth.data();
-                    const float c = f[i];
-                    const float gx = 0.5f * (f[xp] - f[xm]), gy = 0.5f * (f[yp] - f[ym]), gz = 0.5f * (f[zp] - f[zm]);
-                    const float fxx = f[xp] - 2 * c + f[xm], fyy = f[yp] - 2 * c + f[ym], fzz = f[zp] - 2 * c + f[zm];
-                    const std::size_t dxm = x > 0 ? sx : 0, dxp = x + 1 < d[0] ? sx : 0;
-                    const std::size_t dym = y > 0 ? sy : 0, dyp = y + 1 < d[1] ? sy : 0;
-                    const std::size_t dzm = z > 0 ? sz : 0, dzp = z + 1 < d[2] ? sz : 0;
-                    const float fxy = 0.25f * (f[i + dxp + dyp] - f[i + dxp - dym] - f[i - dxm + dyp] + f[i - dxm - dym]);
-                    const float fxz = 0.25f * (f[i + dxp + dzp] - f[i + dxp - dzm] - f[i - dxm + dzp] + f[i - dxm - dzm]);
-                    const float fyz = 0.25f * (f[i + dyp + dzp] - f[i + dyp - dzm] - f[i - dym + dzp] + f[i - dym - dzm]);
-                    const float g2 = gx * gx + gy * gy + gz * gz;
-                    out.g[i] = std::sqrt(g2);
-                    out.h[i] = g2 > 1e-12f ? (gx * gx * fxx + gy * gy * fyy + gz * gz * fzz + 2 * (gx * gy * fxy + gx * gz * fxz + gy * gz * fyz)) / g2 : 0.f;
+                    st.at(x, y, z, out.g[i], out.h[i]);
                 }
     });
     return out;
@@ -120,43 +159,61 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
     BoundaryAnalysis a;
     a.range = range;
     const int nv = std::max(2, params.valueBins), ng = std::max(2, params.gradientBins), nh = std::max(2, params.secondBins);
-    const VoxelDerivatives d = VoxelDerivatives::compute(volume, params.kernelScale);
-    if (control) control->throwIfCancelled();
-    const std::size_t n = d.value.size();
-    // Bin limits for g and h: robust maxima (the 99.9th percentile by sampling) keep a few
-    // outliers from squeezing the histogram.
-    auto robustMax = [&](const std::vector<float>& x, bool absolute) {
-        std::vector<float> sample;
-        const std::size_t step = std::max<std::size_t>(1, n / 200000);
-        for (std::size_t i = 0; i < n; i += step) sample.push_back(absolute ? std::abs(x[i]) : x[i]);
-        const std::size_t k = std::min(sample.size() - 1, std::size_t(double(sample.size()) * 0.999));
-        std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(k), sample.end());
-        return std::max(1e-6f, sample[k]);
-    };
-    const float gLim = robustMax(d.g, false), hLim = robustMax(d.h, true);
-    const double vScale = nv / range.span();
-    // The histogram volume over (v, g, h), accumulated per thread and reduced.
     const int threads = threadCount(0);
-    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
-    parallelFor(threads, threads, [&](int t0, int t1) {
-        for (int t = t0; t < t1; ++t) {
-            auto& hist = partial[std::size_t(t)];
-            hist.assign(std::size_t(nv) * ng * nh, 0);
-            const std::size_t begin = n * std::size_t(t) / threads, end = n * std::size_t(t + 1) / threads;
-            for (std::size_t i = begin; i < end; ++i) {
-                const double v = d.value[i];
-                if (!(v >= range.min && v <= range.max)) continue;
-                const int bv = std::min(nv - 1, int((v - range.min) * vScale));
-                const int bg = std::min(ng - 1, int(d.g[i] / gLim * float(ng)));
-                const int bh = std::clamp(int((d.h[i] / hLim * 0.5f + 0.5f) * float(nh)), 0, nh - 1);
-                ++hist[(std::size_t(bv) * ng + std::size_t(bg)) * nh + std::size_t(bh)];
-            }
+    const auto& d = volume.dimensions();
+    const std::vector<float> smooth = smoothedField(volume, params.kernelScale, threads);
+    if (control) control->throwIfCancelled();
+    const Stencil st{smooth.data(), d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * d[1]};
+    // Bin limits for g and h: robust maxima (the 99.9th percentile of a sample of voxels) keep a
+    // few outliers from squeezing the histogram.
+    std::vector<float> gs, hs;
+    {
+        const std::size_t n = volume.voxelCount(), step = std::max<std::size_t>(1, n / 200000) | 1;
+        for (std::size_t i = 0; i < n; i += step) {
+            const int x = int(i % std::size_t(d[0])), y = int((i / std::size_t(d[0])) % std::size_t(d[1])), z = int(i / (std::size_t(d[0]) * d[1]));
+            float g, h;
+            st.at(x, y, z, g, h);
+            gs.push_back(g);
+            hs.push_back(std::abs(h));
         }
+    }
+    auto percentile = [](std::vector<float>& v) {
+        const std::size_t k = std::min(v.size() - 1, std::size_t(double(v.size()) * 0.999));
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        return std::max(1e-6f, v[k]);
+    };
+    const float gLim = percentile(gs), hLim = percentile(hs);
+    const double vScale = nv / range.span();
+    // The histogram volume over (v, g, h), per thread, filled in the same pass as the derivatives.
+    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
+    withTypedData(volume.primary(), [&](const auto* src) {
+        parallelFor(threads, threads, [&](int t0, int t1) {
+            for (int t = t0; t < t1; ++t) {
+                auto& hist = partial[std::size_t(t)];
+                hist.assign(std::size_t(nv) * ng * nh, 0);
+                const int zBegin = d[2] * t / threads, zEnd = d[2] * (t + 1) / threads;
+                const float gScale = float(ng) / gLim, hScale = 0.5f / hLim;
+                for (int z = zBegin; z < zEnd; ++z) {
+                    if (control && control->isCancelled()) return;
+                    for (int y = 0; y < d[1]; ++y)
+                        for (int x = 0; x < d[0]; ++x) {
+                            const double v = double(src[volume.index(x, y, z)]);
+                            if (!(v >= range.min && v <= range.max)) continue;
+                            float g, h;
+                            st.at(x, y, z, g, h);
+                            const int bv = std::min(nv - 1, int((v - range.min) * vScale));
+                            const int bg = std::min(ng - 1, int(g * gScale));
+                            const int bh = std::clamp(int((h * hScale + 0.5f) * float(nh)), 0, nh - 1);
+                            ++hist[(std::size_t(bv) * ng + std::size_t(bg)) * nh + std::size_t(bh)];
+                        }
+                }
+            }
+        });
     });
+    if (control) control->throwIfCancelled();
     std::vector<std::uint32_t> hist = std::move(partial[0]);
     for (int t = 1; t < threads; ++t)
         for (std::size_t i = 0; i < hist.size(); ++i) hist[i] += partial[std::size_t(t)][i];
-    if (control) control->throwIfCancelled();
     // Per value: mean g and h (bin centres weighted by counts), and the v-g histogram.
     a.binCentres.resize(std::size_t(nv));
     a.g.assign(std::size_t(nv), 0.0);

@@ -1,4 +1,5 @@
 // tfdesigner-cli as scripts use it: info (text and JSON), plugins, tf convert, and clear errors.
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -72,6 +73,34 @@ private slots:
         QCOMPARE(bad.code, 1);
         QVERIFY(bad.err.contains("unknown transfer function format"));
         QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp}).code, 2);
+    }
+
+    void boundaryPrintsTheAnalysisAsJson() {
+        const Run run = cli({QStringLiteral("boundary"), QStringLiteral("sample:48"), QStringLiteral("--json")});
+        QCOMPARE(run.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(run.out).object();
+        QVERIFY(o.value("sigma").toDouble() > 0.0);
+        const int n = int(o.value("values").toArray().size());
+        QVERIFY(n > 10);
+        for (const char* key : {"g", "h", "p"}) QCOMPARE(int(o.value(key).toArray().size()), n);  // aligned by bin
+        QVERIFY(!o.value("boundary_values").toArray().isEmpty());
+        const double lo = o.value("values").toArray().first().toDouble(), hi = o.value("values").toArray().last().toDouble();
+        for (const auto& v : o.value("boundary_values").toArray()) QVERIFY(v.toDouble() >= lo && v.toDouble() <= hi);
+    }
+
+    void galleryWritesAContactSheet() {
+        const QString sheet = m_dir.filePath(QStringLiteral("sheet.png"));
+        const Run run = cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"),
+                             QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), sheet});
+        QCOMPARE(run.code, 0);
+        const QImage image(sheet);
+        QCOMPARE(image.size(), QSize(3 * 132 + 4, 3 * 132 + 4));
+        // The same seed gives the same sheet.
+        const QString again = m_dir.filePath(QStringLiteral("again.png"));
+        QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--count"),
+                      QStringLiteral("9"), QStringLiteral("-o"), again}).code, 0);
+        QCOMPARE(QImage(again), image);
+        QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40")}).code, 2);  // no -o
     }
 
     void pluginsListsTheBundledOnes() {
