@@ -186,7 +186,15 @@ void MainWindow::createPluginDocks() {
         auto* dock = new QDockWidget(spec->instance->panelTitle(), this);
         dock->setObjectName(QStringLiteral("dock_") + spec->id);
         dock->setWidget(panel);
-        addDockWidget(spec->category == QLatin1String("history") ? Qt::RightDockWidgetArea : Qt::BottomDockWidgetArea, dock);
+        const Qt::DockWidgetArea area = spec->dockArea == QLatin1String("left")    ? Qt::LeftDockWidgetArea
+                                        : spec->dockArea == QLatin1String("right") ? Qt::RightDockWidgetArea
+                                                                                   : Qt::BottomDockWidgetArea;
+        // Panels sharing an area are tabbed: each keeps a useful size.
+        QDockWidget* sibling = nullptr;
+        for (QDockWidget* other : std::as_const(m_pluginDocks))
+            if (dockWidgetArea(other) == area) sibling = other;
+        addDockWidget(area, dock);
+        if (sibling) tabifyDockWidget(sibling, dock);
         m_viewMenu->addAction(dock->toggleViewAction());
         m_pluginDocks.append(dock);
     }

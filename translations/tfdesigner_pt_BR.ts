@@ -771,6 +771,201 @@
     </message>
 </context>
 <context>
+    <name>tfd::plugins::BoundaryPanel</name>
+    <message>
+        <source>Generate TF</source>
+        <translation>Gerar FT</translation>
+    </message>
+    <message>
+        <source> vx</source>
+        <translation> vx</translation>
+    </message>
+    <message>
+        <source> % of g max</source>
+        <translation> % do g máx</translation>
+    </message>
+    <message>
+        <source> sigma</source>
+        <translation> sigma</translation>
+    </message>
+    <message>
+        <source> % of range</source>
+        <translation> % do intervalo</translation>
+    </message>
+    <message>
+        <source>Derivative scale</source>
+        <translation>Escala das derivadas</translation>
+    </message>
+    <message>
+        <source>Gradient threshold</source>
+        <translation>Limiar do gradiente</translation>
+    </message>
+    <message>
+        <source>|p(v)| below</source>
+        <translation>|p(v)| abaixo de</translation>
+    </message>
+    <message>
+        <source>Opacity from</source>
+        <translation>Opacidade de</translation>
+    </message>
+    <message>
+        <source>Opacity to</source>
+        <translation>Opacidade até</translation>
+    </message>
+    <message>
+        <source>Triangle width</source>
+        <translation>Largura do triângulo</translation>
+    </message>
+    <message>
+        <source>Control points up to</source>
+        <translation>Pontos de controle até</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semente</translation>
+    </message>
+    <message>
+        <source>Analyse</source>
+        <translation>Analisar</translation>
+    </message>
+    <message>
+        <source>Computing derivatives and the histogram volume...</source>
+        <translation>Calculando derivadas e o volume de histograma...</translation>
+    </message>
+    <message>
+        <source>Boundary analysis</source>
+        <translation>Análise de fronteiras</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>sigma %1 voxels, %n boundary value(s).</source>
+        <translation><numerusform>sigma %1 voxels, %n valor de fronteira.</numerusform><numerusform>sigma %1 voxels, %n valores de fronteira.</numerusform></translation>
+    </message>
+    <message>
+        <source>Generate TF from boundaries</source>
+        <translation>Gerar FT a partir das fronteiras</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::BoundaryPlots</name>
+    <message>
+        <source>Analyse the volume to see its boundaries.</source>
+        <translation>Analise o volume para ver suas fronteiras.</translation>
+    </message>
+    <message>
+        <source>v-g histogram, g(v)</source>
+        <translation>histograma v-g, g(v)</translation>
+    </message>
+    <message>
+        <source>p(v) (voxels), boundary values in red; sigma = %1</source>
+        <translation>p(v) (voxels), valores de fronteira em vermelho; sigma = %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::BoundaryPlugin</name>
+    <message>
+        <source>Boundary Emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::GalleryPanel</name>
+    <message>
+        <source>Evolve</source>
+        <translation>Evoluir</translation>
+    </message>
+    <message>
+        <source>Boundary Emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+    <message>
+        <source>Save Picks to History</source>
+        <translation>Salvar escolhidas no histórico</translation>
+    </message>
+    <message>
+        <source>Generate the gallery from the data's boundaries (Kindlmann-Durkin)</source>
+        <translation>Gerar a galeria a partir das fronteiras dos dados (Kindlmann-Durkin)</translation>
+    </message>
+    <message>
+        <source>Keep the selected thumbnails as parents and fill the gallery with their children</source>
+        <translation>Manter as miniaturas selecionadas como pais e preencher a galeria com seus filhos</translation>
+    </message>
+    <message>
+        <source>Add the selected thumbnails' TFs to the history tree</source>
+        <translation>Adicionar as FTs das miniaturas selecionadas à árvore de histórico</translation>
+    </message>
+    <message>
+        <source>seed </source>
+        <translation>semente </translation>
+    </message>
+    <message>
+        <source>The random generator's seed: the same seed, data and picks give the same gallery</source>
+        <translation>A semente do gerador aleatório: a mesma semente, dados e escolhas dão a mesma galeria</translation>
+    </message>
+    <message>
+        <source>size </source>
+        <translation>tamanho </translation>
+    </message>
+    <message>
+        <source>Back to Gallery</source>
+        <translation>Voltar à galeria</translation>
+    </message>
+    <message>
+        <source>Press "Boundary Emphasis" to fill the gallery.</source>
+        <translation>Pressione "Ênfase de fronteiras" para preencher a galeria.</translation>
+    </message>
+    <message>
+        <source>Analysing boundaries...</source>
+        <translation>Analisando fronteiras...</translation>
+    </message>
+    <message>
+        <source>Boundary emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n boundary value(s) found; sigma %1 voxels. Pick parents and press Evolve.</source>
+        <translation><numerusform>%n valor de fronteira encontrado; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform><numerusform>%n valores de fronteira encontrados; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform></translation>
+    </message>
+    <message numerus="yes">
+        <source>Evolved from %n parent(s).</source>
+        <translation><numerusform>Evoluída a partir de %n pai.</numerusform><numerusform>Evoluída a partir de %n pais.</numerusform></translation>
+    </message>
+    <message>
+        <source>Open gallery TF %1</source>
+        <translation>Abrir FT %1 da galeria</translation>
+    </message>
+    <message>
+        <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor; the other gallery TFs are not affected.</source>
+        <translation>Nível 2: a FT %1 da galeria está na vista principal. Refine-a com o editor manual; as outras FTs da galeria não são afetadas.</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1 (refined)</source>
+        <translation>FT %1 da galeria (refinada)</translation>
+    </message>
+    <message>
+        <source>Save gallery picks to history</source>
+        <translation>Salvar escolhidas da galeria no histórico</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1</source>
+        <translation>FT %1 da galeria</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::GeneticPlugin</name>
+    <message>
+        <source>Gallery</source>
+        <translation>Galeria</translation>
+    </message>
+</context>
+<context>
     <name>tfd::plugins::HistoryPlugin</name>
     <message>
         <source>Save Current TF</source>
@@ -932,6 +1127,13 @@ Clique para restaurar</translation>
     <message>
         <source>Transfer Function</source>
         <translation>Função de transferência</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::ThumbnailGrid</name>
+    <message>
+        <source>rendering...</source>
+        <translation>renderizando...</translation>
     </message>
 </context>
 <context>

@@ -67,6 +67,7 @@ QString PluginManager::checkMetaData(const QJsonObject& qt, PluginSpec& spec) {
     spec.compatVersion = md.value(QStringLiteral("compatVersion")).toString();
     spec.description = md.value(QStringLiteral("description")).toString();
     spec.category = md.value(QStringLiteral("category")).toString();
+    spec.dockArea = md.value(QStringLiteral("dockArea")).toString();
     static const QRegularExpression idRe(QStringLiteral("^[a-z0-9][a-z0-9._-]*$"));
     if (!idRe.match(spec.id).hasMatch()) return tr("metadata has a missing or malformed \"id\" (\"%1\")").arg(spec.id);
     if (spec.name.isEmpty()) return tr("metadata has no \"name\"");

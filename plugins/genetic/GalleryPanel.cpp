@@ -11,6 +11,7 @@
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QStackedWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -86,8 +87,9 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
         m_stack->setCurrentIndex(0);
         ++m_generation;
         m_grid->setCount(0, 1);
-        m_status->setText(tr("Press \"Boundary Emphasis\" to fill the gallery."));
         refreshButtons();
+        // Level 1 starts filled, as in the source system: generate once the volume is in.
+        QTimer::singleShot(0, this, &GalleryPanel::generate);
     });
     m_status->setText(tr("Press \"Boundary Emphasis\" to fill the gallery."));
     refreshButtons();

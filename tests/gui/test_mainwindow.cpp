@@ -65,7 +65,7 @@ private slots:
         for (const PluginSpec* spec : w.plugins().initialized()) {
             auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_") + spec->id);
             QVERIFY2(dock, qPrintable(spec->id));
-            QVERIFY(dock->isVisible());
+            QVERIFY(dock->toggleViewAction()->isChecked());  // shown (tabbed docks share a place)
         }
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual")));
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.history")));
@@ -77,8 +77,10 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(waitForVolume(w));
+        w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual"))->raise();
         auto* plot = w.findChild<QWidget*>(QStringLiteral("transferFunctionPlot"));
         QVERIFY(plot);
+        QTRY_VERIFY(plot->isVisible());
         QVERIFY(plot->isVisible());
         const auto before = w.document().transferFunction().clone();
         const int pointsBefore = int(w.document().transferFunction1D()->points().size());
@@ -161,6 +163,11 @@ private slots:
         clip.normal = QVector3D(0, -1, 0);
         clip.offset = 10.f;
         w.document().editClippingPlane(clip, QStringLiteral("clip"));
+        // The gallery fills itself from the data when a volume opens.
+        QObject* gallery = w.findChild<QObject*>(QStringLiteral("galleryPanel"));
+        QVERIFY(gallery);
+        QSignalSpy galleryReady(gallery, SIGNAL(thumbnailsReady()));
+        galleryReady.wait(30000);
         QTest::qWait(800);
         const QImage shot = w.grab().toImage();
         const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/main-window.png");

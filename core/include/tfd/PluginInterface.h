@@ -1,7 +1,8 @@
 #pragma once
 // The plugin contract of TF Designer. A plugin is a Qt plugin whose root object implements
 // TFDesignerPlugin and whose metadata JSON (read before the library is loaded) holds
-//   { "id", "name", "version", "compatVersion", "description", "category" }.
+//   { "id", "name", "version", "compatVersion", "description", "category" }
+// and optionally "dockArea" ("left", "right" or "bottom") for where its panel docks first.
 // Plugins see only this SDK: the context hands them the document, the undo stack, a background
 // job runner and renderer services; they never reach into the shell.
 

@@ -20,6 +20,7 @@ struct TFCORE_EXPORT PluginSpec {
     enum class State { Found, Loaded, Initialized, Failed };
     QString file;
     QString id, name, version, compatVersion, description, category;
+    QString dockArea;  // optional metadata: "left", "right" or "bottom" (the default)
     State state = State::Found;
     QString error;                         // why it failed, for the user
     TFDesignerPlugin* instance = nullptr;  // owned by its loader
