@@ -89,6 +89,27 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
     // The TF table, and the map from a normalised sample to a table coordinate.
     const std::vector<Rgba>& table = tf.table();
     const int n = int(table.size());
+    // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
+    // integrals of tau and tau * colour over the table (trapezoids between entries).
+    std::vector<float> cumTau, cumR, cumG, cumB;
+    if (options.preIntegrated) {
+        cumTau.assign(std::size_t(n), 0.f);
+        cumR = cumG = cumB = cumTau;
+        auto tau = [&](int i) { return -std::log(1.f - std::min(table[std::size_t(i)].a, 0.9999f)); };
+        for (int i = 1; i < n; ++i) {
+            const float t0 = tau(i - 1), t1 = tau(i);
+            const Rgba &c0 = table[std::size_t(i - 1)], &c1 = table[std::size_t(i)];
+            cumTau[std::size_t(i)] = cumTau[std::size_t(i - 1)] + 0.5f * (t0 + t1);
+            cumR[std::size_t(i)] = cumR[std::size_t(i - 1)] + 0.5f * (t0 * c0.r + t1 * c1.r);
+            cumG[std::size_t(i)] = cumG[std::size_t(i - 1)] + 0.5f * (t0 * c0.g + t1 * c1.g);
+            cumB[std::size_t(i)] = cumB[std::size_t(i - 1)] + 0.5f * (t0 * c0.b + t1 * c1.b);
+        }
+    }
+    auto cumAt = [&](const std::vector<float>& c, float u) {
+        const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
+        const int i1 = std::min(i0 + 1, n - 1);
+        return c[std::size_t(i0)] + (c[std::size_t(i1)] - c[std::size_t(i0)]) * (u - float(i0));
+    };
     const float tableScale = float(dataRange.span() / tf.range().span() * n);
     const float tableOffset = float((dataRange.min - tf.range().min) / tf.range().span() * n) - 0.5f;
     const float step = options.stepVoxels * frame.minSpacing;
@@ -111,18 +132,39 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
                 float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
                 float t0, t1;
                 if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+                    float previous = -1.f;  // table coordinate at the slab's front (pre-integration)
                     for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
                         const QVector3D p = pNear + dir * t;
-                        if (clip.removes(p)) continue;
+                        if (clip.removes(p)) {
+                            previous = -1.f;
+                            continue;
+                        }
                         const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
-                        const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
-                        const float f = tc - float(i0);
-                        const Rgba& c0 = table[std::size_t(i0)];
-                        const Rgba& c1 = table[std::size_t(i1)];
-                        const float alpha0 = c0.a + (c1.a - c0.a) * f;
-                        if (alpha0 <= 0.f) continue;
-                        const float alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
-                        float cr = c0.r + (c1.r - c0.r) * f, cg = c0.g + (c1.g - c0.g) * f, cb = c0.b + (c1.b - c0.b) * f;
+                        float alpha, cr, cg, cb;
+                        if (options.preIntegrated && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
+                            // The slab from the previous sample to this one: mean extinction and
+                            // extinction-weighted colour between the two table coordinates.
+                            const float du = tc - previous;
+                            const float meanTau = (cumAt(cumTau, tc) - cumAt(cumTau, previous)) / du;
+                            previous = tc;
+                            if (meanTau <= 0.f) continue;
+                            alpha = 1.f - std::exp(-meanTau * alphaExponent);
+                            cr = (cumAt(cumR, tc) - cumAt(cumR, tc - du)) / du / meanTau;
+                            cg = (cumAt(cumG, tc) - cumAt(cumG, tc - du)) / du / meanTau;
+                            cb = (cumAt(cumB, tc) - cumAt(cumB, tc - du)) / du / meanTau;
+                        } else {
+                            previous = tc;
+                            const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+                            const float f = tc - float(i0);
+                            const Rgba& c0 = table[std::size_t(i0)];
+                            const Rgba& c1 = table[std::size_t(i1)];
+                            const float alpha0 = c0.a + (c1.a - c0.a) * f;
+                            if (alpha0 <= 0.f) continue;
+                            alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
+                            cr = c0.r + (c1.r - c0.r) * f;
+                            cg = c0.g + (c1.g - c0.g) * f;
+                            cb = c0.b + (c1.b - c0.b) * f;
+                        }
                         if (options.shading) {
                             QVector3D nrm = sampler.gradient(p);
                             const float len = nrm.length();

@@ -31,6 +31,7 @@ int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunc
             RenderOptions options;
             options.size = size;
             options.stepVoxels = 1.0f;
+            options.preIntegrated = true;  // many TFs at once, with thin features: the gallery's case
             for (std::size_t i = 0; i < tfs.size(); ++i) {
                 control.throwIfCancelled();
                 const auto* tf1d = dynamic_cast<const TransferFunction1D*>(tfs[i].get());

@@ -88,6 +88,38 @@ private slots:
         QCOMPARE(img.pixelColor(1, 1), QColor(Qt::black));
     }
 
+    void preIntegrationCatchesThinFeaturesBetweenSamples() {
+        // Values rise along the viewing direction (the volume's y axis), through a TF spike.
+        const int n = 64;
+        auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+        auto& f = v->addField(QStringLiteral("ramp"), ScalarType::UInt8);
+        for (int z = 0; z < n; ++z)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) f.as<std::uint8_t>()[v->index(x, y, z)] = std::uint8_t(std::lround(y * 255.0 / (n - 1)));
+        f.invalidateStatistics();
+        TransferFunction1D tf({0, 255}, 256);
+        tf.setPoints({{0, {1, 1, 1, 0}}, {126, {1, 1, 1, 0}}, {128, {1, 1, 1, 0.6f}}, {130, {1, 1, 1, 0}}, {255, {1, 1, 1, 0}}});
+        RenderOptions o;
+        o.size = {9, 9};
+        o.background = Qt::black;
+        auto centre = [&](float step, bool pre) {
+            o.stepVoxels = step;
+            o.preIntegrated = pre;
+            ViewState view = frontOrtho();
+            view.camera.zoom = 4.f;
+            view.camera.pan = QVector2D(0.f, 0.f);
+            return renderVolume(*v, tf, view, o).pixelColor(4, 4).redF();
+        };
+        const double reference = centre(0.05f, false);
+        QVERIFY(reference > 0.2);
+        const double post = centre(5.0f, false), pre = centre(5.0f, true);
+        // At 5 voxels a step, post-classification samples past the spike; pre-integration does not.
+        QVERIFY2(std::abs(pre - reference) < std::abs(post - reference),
+                 qPrintable(QStringLiteral("reference %1, pre-integrated %2, post-classified %3").arg(reference).arg(pre).arg(post)));
+        QVERIFY(std::abs(pre - reference) < 0.1);
+        qInfo("reference %.3f, pre-integrated %.3f, post-classified %.3f", reference, pre, post);
+    }
+
     void cancelStopsRendering() {
         struct Cancelled : JobControl {
             void setProgress(double) override {}

@@ -20,6 +20,10 @@ struct RenderOptions {
     bool shading = false;     // Phong with gradient normals, light at the eye
     QColor background{24, 26, 32};
     int threads = 0;          // 0: all cores
+    // Simplified pre-integration (Engel et al. 2001, no attenuation inside a slab): each step
+    // integrates the TF between the values at its two ends, so thin TF features are not missed
+    // between samples. The thesis uses it for the gallery, where many TFs change at once.
+    bool preIntegrated = false;
 };
 
 // The geometry every renderer shares: the volume box centred on the origin, in millimetres.
