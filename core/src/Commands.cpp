@@ -8,7 +8,7 @@ SetTransferFunctionCommand::SetTransferFunctionCommand(Document* doc, std::share
                                                        std::shared_ptr<const TransferFunction> after, const QString& text,
                                                        EditPhase phase, QUndoCommand* parent)
     : QUndoCommand(text, parent), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)),
-      m_open(phase == EditPhase::Dragging) {}
+      m_open(phase == EditPhase::Dragging), m_fromDrag(phase != EditPhase::Single) {}
 
 void SetTransferFunctionCommand::redo() {
     m_doc->applyTransferFunction({}, m_after);
@@ -21,7 +21,7 @@ void SetTransferFunctionCommand::undo() { m_doc->applyTransferFunction({}, m_bef
 bool SetTransferFunctionCommand::mergeWith(const QUndoCommand* other) {
     if (!m_open || other->id() != id()) return false;
     const auto* o = static_cast<const SetTransferFunctionCommand*>(other);
-    if (o->m_doc != m_doc) return false;
+    if (o->m_doc != m_doc || !o->m_fromDrag) return false;
     m_after = o->m_after;
     m_open = o->m_open;
     if (!m_open && m_before->equals(*m_after)) setObsolete(true);
@@ -30,7 +30,8 @@ bool SetTransferFunctionCommand::mergeWith(const QUndoCommand* other) {
 
 SetClippingPlaneCommand::SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after,
                                                  const QString& text, EditPhase phase, QUndoCommand* parent)
-    : QUndoCommand(text, parent), m_doc(doc), m_before(before), m_after(after), m_open(phase == EditPhase::Dragging) {}
+    : QUndoCommand(text, parent), m_doc(doc), m_before(before), m_after(after), m_open(phase == EditPhase::Dragging),
+      m_fromDrag(phase != EditPhase::Single) {}
 
 void SetClippingPlaneCommand::redo() {
     m_doc->applyClippingPlane({}, m_after);
@@ -42,7 +43,7 @@ void SetClippingPlaneCommand::undo() { m_doc->applyClippingPlane({}, m_before); 
 bool SetClippingPlaneCommand::mergeWith(const QUndoCommand* other) {
     if (!m_open || other->id() != id()) return false;
     const auto* o = static_cast<const SetClippingPlaneCommand*>(other);
-    if (o->m_doc != m_doc) return false;
+    if (o->m_doc != m_doc || !o->m_fromDrag) return false;
     m_after = o->m_after;
     m_open = o->m_open;
     if (!m_open && m_before == m_after) setObsolete(true);

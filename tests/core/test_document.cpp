@@ -102,10 +102,21 @@ private slots:
         doc.editTransferFunction(withPoint(doc, 5.0, 0.1f), QStringLiteral("Drag 2"), EditPhase::Dragging);
         doc.editTransferFunction(withPoint(doc, 6.0, 0.1f), QStringLiteral("Drag 2"), EditPhase::Finished);
         QCOMPARE(doc.undoStack()->count(), 2);
+        // A single edit arriving mid-drag (a probe click, say) is a step of its own; the drag goes on.
+        doc.editTransferFunction(withPoint(doc, 9.0, 0.1f), QStringLiteral("Drag 3"), EditPhase::Dragging);
+        doc.editTransferFunction(withPoint(doc, 9.5, 0.1f), QStringLiteral("Click"));
+        doc.editTransferFunction(withPoint(doc, 9.7, 0.1f), QStringLiteral("Drag 3"), EditPhase::Dragging);
+        QCOMPARE(doc.undoStack()->count(), 5);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Click"));  // the click kept its own step
+        doc.undoStack()->redo();
+        doc.editTransferFunction(withPoint(doc, 9.8, 0.1f), QStringLiteral("Drag 3"), EditPhase::Dragging);
+        doc.editTransferFunction(withPoint(doc, 9.9, 0.1f), QStringLiteral("Drag 3"), EditPhase::Finished);
+        QCOMPARE(doc.undoStack()->count(), 5);  // Finished merges into the drag's latest step
         // Single edits never merge.
         doc.editTransferFunction(withPoint(doc, 7.0, 0.1f), QStringLiteral("One"));
         doc.editTransferFunction(withPoint(doc, 8.0, 0.1f), QStringLiteral("Two"));
-        QCOMPARE(doc.undoStack()->count(), 4);
+        QCOMPARE(doc.undoStack()->count(), 7);
     }
 
     void editThatChangesNothingLeavesNoStep() {

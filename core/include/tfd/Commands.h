@@ -23,7 +23,8 @@ public:
 private:
     Document* m_doc;
     std::shared_ptr<const TransferFunction> m_before, m_after;
-    bool m_open;  // a drag still in progress: later drag edits merge into this command
+    bool m_open;      // a drag still in progress: later drag edits merge into this command
+    bool m_fromDrag;  // made by a drag (Dragging or Finished); only those merge
 };
 
 class TFCORE_EXPORT SetClippingPlaneCommand : public QUndoCommand {
@@ -39,6 +40,7 @@ private:
     Document* m_doc;
     ClippingPlane m_before, m_after;
     bool m_open;
+    bool m_fromDrag;
 };
 
 class TFCORE_EXPORT AddHistoryNodeCommand : public QUndoCommand {
