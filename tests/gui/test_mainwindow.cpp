@@ -173,6 +173,16 @@ private slots:
         const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/main-window.png");
         QVERIFY(shot.save(path));
         qInfo("screenshot: %s", qPrintable(path));
+        // The boundary-emphasis panel with its pictures.
+        w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.boundary"))->raise();
+        QObject* boundary = w.findChild<QObject*>(QStringLiteral("boundaryPanel"));
+        QVERIFY(boundary);
+        QSignalSpy analysed(boundary, SIGNAL(analysed()));
+        QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("analyseButton")), Qt::LeftButton);
+        QVERIFY(analysed.wait(30000));
+        QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("generateButton")), Qt::LeftButton);
+        QTest::qWait(800);
+        QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/boundary-panel.png")));
         // The 3D view drew the volume: its centre is not the plain background.
         const QImage view = w.view()->grabFramebuffer();
         QVERIFY(view.pixelColor(view.width() / 2, view.height() / 2) != QColor(24, 26, 32));
