@@ -148,6 +148,11 @@ void MainWindow::createActions() {
     shading->setCheckable(true);
     shading->setChecked(m_view->shading());
     connect(shading, &QAction::toggled, m_view, &VolumeView::setShading);
+    QAction* preIntegration = m_viewMenu->addAction(tr("&Pre-integration"));
+    preIntegration->setCheckable(true);
+    preIntegration->setChecked(m_view->preIntegration());
+    preIntegration->setToolTip(tr("Integrate the TF between samples: thin TF features show without rings"));
+    connect(preIntegration, &QAction::toggled, m_view, &VolumeView::setPreIntegration);
     QAction* clip = m_viewMenu->addAction(tr("&Clipping Plane"));
     clip->setCheckable(true);
     clip->setToolTip(tr("Ctrl+drag in the view sweeps the plane"));

@@ -48,6 +48,11 @@ void VolumeView::setShading(bool on) {
     update();
 }
 
+void VolumeView::setPreIntegration(bool on) {
+    m_preIntegration = on;
+    update();
+}
+
 void VolumeView::initializeGL() {
     m_glOk = initializeOpenGLFunctions();
     if (m_glOk) {
@@ -68,7 +73,8 @@ void VolumeView::initializeGL() {
 void VolumeView::releaseTextures() {
     if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
     if (m_tfTex) glDeleteTextures(1, &m_tfTex);
-    m_volumeTex = m_tfTex = 0;
+    if (m_cumTex) glDeleteTextures(1, &m_cumTex);
+    m_volumeTex = m_tfTex = m_cumTex = 0;
 }
 
 void VolumeView::uploadVolume() {
@@ -100,13 +106,17 @@ void VolumeView::uploadTransferFunction() {
     const TransferFunction1D* tf = m_doc->transferFunction1D();
     if (!tf) return;
     const auto& table = tf->table();
-    if (!m_tfTex) glGenTextures(1, &m_tfTex);
-    glBindTexture(GL_TEXTURE_2D, m_tfTex);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(table.size()), 1, 0, GL_RGBA, GL_FLOAT, table.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    // The table and its integrals for pre-integration (RGBA32F: the integrals exceed 1).
+    const std::vector<Rgba> cum = preIntegrationTable(table);
+    for (auto [texture, entries] : {std::pair{&m_tfTex, &table}, std::pair{&m_cumTex, &cum}}) {
+        if (!*texture) glGenTextures(1, texture);
+        glBindTexture(GL_TEXTURE_2D, *texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(entries->size()), 1, 0, GL_RGBA, GL_FLOAT, entries->data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
 }
 
 void VolumeView::drawVolume(QSize pixels, bool interactive) {
@@ -145,12 +155,17 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     m_program->setUniformValue("clipNormal", view.clip.normal);
     m_program->setUniformValue("clipOffset", view.clip.offset);
     m_program->setUniformValue("shading", m_shading);
+    m_program->setUniformValue("preIntegrated", m_preIntegration);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, m_volumeTex);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, m_tfTex);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, m_cumTex);
+    glActiveTexture(GL_TEXTURE0);
     m_program->setUniformValue("volumeTex", 0);
     m_program->setUniformValue("tfTex", 1);
+    m_program->setUniformValue("cumTex", 2);
     m_vao->bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
     m_vao->release();
@@ -187,6 +202,7 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     options.size = size;
     options.stepVoxels = m_stepVoxels;
     options.shading = m_shading;
+    options.preIntegrated = m_preIntegration;
     return renderVolume(*volume, *tf, m_doc->viewState(), options);
 }
 

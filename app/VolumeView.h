@@ -32,6 +32,8 @@ public:
     void setStepVoxels(float step);
     bool shading() const { return m_shading; }
     void setShading(bool on);
+    bool preIntegration() const { return m_preIntegration; }
+    void setPreIntegration(bool on);
     // Milliseconds the last frame took on the GPU side (finish included), for the status bar.
     double lastFrameMs() const { return m_lastFrameMs; }
 
@@ -57,12 +59,13 @@ private:
     Document* m_doc;
     std::unique_ptr<QOpenGLShaderProgram> m_program;
     std::unique_ptr<QOpenGLVertexArrayObject> m_vao;
-    GLuint m_volumeTex = 0, m_tfTex = 0;
+    GLuint m_volumeTex = 0, m_tfTex = 0, m_cumTex = 0;
     bool m_volumeDirty = true, m_tfDirty = true;
     bool m_glOk = false;
     QString m_glDescription;
     float m_stepVoxels = 0.5f;
     bool m_shading = true;
+    bool m_preIntegration = true;
     double m_lastFrameMs = 0.0;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep };

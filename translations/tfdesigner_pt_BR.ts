@@ -735,6 +735,14 @@
         <source>Where is %1 now?</source>
         <translation>Onde está %1 agora?</translation>
     </message>
+    <message>
+        <source>&amp;Pre-integration</source>
+        <translation>&amp;Pré-integração</translation>
+    </message>
+    <message>
+        <source>Integrate the TF between samples: thin TF features show without rings</source>
+        <translation>Integrar a FT entre amostras: detalhes finos da FT aparecem sem anéis</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>
@@ -842,7 +850,10 @@
     </message>
     <message numerus="yes">
         <source>sigma %1 voxels, %n boundary value(s).</source>
-        <translation><numerusform>sigma %1 voxels, %n valor de fronteira.</numerusform><numerusform>sigma %1 voxels, %n valores de fronteira.</numerusform></translation>
+        <translation>
+            <numerusform>sigma %1 voxels, %n valor de fronteira.</numerusform>
+            <numerusform>sigma %1 voxels, %n valores de fronteira.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Generate TF from boundaries</source>
@@ -931,11 +942,17 @@
     </message>
     <message numerus="yes">
         <source>%n boundary value(s) found; sigma %1 voxels. Pick parents and press Evolve.</source>
-        <translation><numerusform>%n valor de fronteira encontrado; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform><numerusform>%n valores de fronteira encontrados; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform></translation>
+        <translation>
+            <numerusform>%n valor de fronteira encontrado; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform>
+            <numerusform>%n valores de fronteira encontrados; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Evolved from %n parent(s).</source>
-        <translation><numerusform>Evoluída a partir de %n pai.</numerusform><numerusform>Evoluída a partir de %n pais.</numerusform></translation>
+        <translation>
+            <numerusform>Evoluída a partir de %n pai.</numerusform>
+            <numerusform>Evoluída a partir de %n pais.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Open gallery TF %1</source>

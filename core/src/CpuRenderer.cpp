@@ -70,6 +70,18 @@ bool intersectBox(const QVector3D& o, const QVector3D& d, const QVector3D& h, fl
 
 }  // namespace
 
+std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
+    std::vector<Rgba> cum(table.size());
+    auto tau = [&](std::size_t i) { return -std::log(1.f - std::min(table[i].a, 0.9999f)); };
+    for (std::size_t i = 1; i < table.size(); ++i) {
+        const float t0 = tau(i - 1), t1 = tau(i);
+        const Rgba &c0 = table[i - 1], &c1 = table[i];
+        cum[i] = {cum[i - 1].r + 0.5f * (t0 * c0.r + t1 * c1.r), cum[i - 1].g + 0.5f * (t0 * c0.g + t1 * c1.g),
+                  cum[i - 1].b + 0.5f * (t0 * c0.b + t1 * c1.b), cum[i - 1].a + 0.5f * (t0 + t1)};
+    }
+    return cum;
+}
+
 QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
                     const RenderOptions& options, const JobControl* control) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
@@ -91,24 +103,13 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
     const int n = int(table.size());
     // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
     // integrals of tau and tau * colour over the table (trapezoids between entries).
-    std::vector<float> cumTau, cumR, cumG, cumB;
-    if (options.preIntegrated) {
-        cumTau.assign(std::size_t(n), 0.f);
-        cumR = cumG = cumB = cumTau;
-        auto tau = [&](int i) { return -std::log(1.f - std::min(table[std::size_t(i)].a, 0.9999f)); };
-        for (int i = 1; i < n; ++i) {
-            const float t0 = tau(i - 1), t1 = tau(i);
-            const Rgba &c0 = table[std::size_t(i - 1)], &c1 = table[std::size_t(i)];
-            cumTau[std::size_t(i)] = cumTau[std::size_t(i - 1)] + 0.5f * (t0 + t1);
-            cumR[std::size_t(i)] = cumR[std::size_t(i - 1)] + 0.5f * (t0 * c0.r + t1 * c1.r);
-            cumG[std::size_t(i)] = cumG[std::size_t(i - 1)] + 0.5f * (t0 * c0.g + t1 * c1.g);
-            cumB[std::size_t(i)] = cumB[std::size_t(i - 1)] + 0.5f * (t0 * c0.b + t1 * c1.b);
-        }
-    }
-    auto cumAt = [&](const std::vector<float>& c, float u) {
+    const std::vector<Rgba> cum = options.preIntegrated ? preIntegrationTable(table) : std::vector<Rgba>();
+    auto cumAt = [&](float u) {
         const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
         const int i1 = std::min(i0 + 1, n - 1);
-        return c[std::size_t(i0)] + (c[std::size_t(i1)] - c[std::size_t(i0)]) * (u - float(i0));
+        const float f = u - float(i0);
+        const Rgba &a0 = cum[std::size_t(i0)], &a1 = cum[std::size_t(i1)];
+        return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
     };
     const float tableScale = float(dataRange.span() / tf.range().span() * n);
     const float tableOffset = float((dataRange.min - tf.range().min) / tf.range().span() * n) - 0.5f;
@@ -145,13 +146,14 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
                             // The slab from the previous sample to this one: mean extinction and
                             // extinction-weighted colour between the two table coordinates.
                             const float du = tc - previous;
-                            const float meanTau = (cumAt(cumTau, tc) - cumAt(cumTau, previous)) / du;
+                            const Rgba back = cumAt(tc), front = cumAt(previous);
                             previous = tc;
+                            const float meanTau = (back.a - front.a) / du;
                             if (meanTau <= 0.f) continue;
                             alpha = 1.f - std::exp(-meanTau * alphaExponent);
-                            cr = (cumAt(cumR, tc) - cumAt(cumR, tc - du)) / du / meanTau;
-                            cg = (cumAt(cumG, tc) - cumAt(cumG, tc - du)) / du / meanTau;
-                            cb = (cumAt(cumB, tc) - cumAt(cumB, tc - du)) / du / meanTau;
+                            cr = (back.r - front.r) / du / meanTau;
+                            cg = (back.g - front.g) / du / meanTau;
+                            cb = (back.b - front.b) / du / meanTau;
                         } else {
                             previous = tc;
                             const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);

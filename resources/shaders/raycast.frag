@@ -20,6 +20,10 @@ uniform bool clipEnabled;
 uniform vec3 clipNormal;
 uniform float clipOffset;
 uniform bool shading;
+uniform bool preIntegrated;
+uniform sampler2D cumTex;      // N x 1: running integrals of tau*r, tau*g, tau*b, tau (pre-integration)
+
+vec4 cumAt(float u) { return texture(cumTex, vec2((u + 0.5) / tableSize, 0.5)); }
 
 float sampleAt(vec3 p) { return texture(volumeTex, (p + halfExtent) / (2.0 * halfExtent)).r; }
 
@@ -35,14 +39,31 @@ void main() {
     float t0 = max(max(tmin.x, tmin.y), max(tmin.z, 0.0));
     float t1 = min(min(tmax.x, tmax.y), tmax.z);
     vec4 acc = vec4(0.0);
+    float previous = -1.0;  // table coordinate at the slab's front
     for (float t = t0 + 0.5 * stepMm; t < t1 && acc.a < 0.995; t += stepMm) {
         vec3 p = pNear + dir * t;
-        if (clipEnabled && dot(p, clipNormal) > clipOffset) continue;
+        if (clipEnabled && dot(p, clipNormal) > clipOffset) {
+            previous = -1.0;
+            continue;
+        }
         float u = clamp(sampleAt(p) * tableScale + tableOffset, 0.0, tableSize - 1.0);
-        vec4 c = texture(tfTex, vec2((u + 0.5) / tableSize, 0.5));
-        if (c.a <= 0.0) continue;
-        float alpha = 1.0 - pow(1.0 - min(c.a, 0.9999), alphaExponent);
-        vec3 rgb = c.rgb;
+        float alpha;
+        vec3 rgb;
+        if (preIntegrated && previous >= 0.0 && abs(u - previous) > 1e-3) {
+            // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
+            // extinction-weighted colour between the slab's two values, from the integral table.
+            vec4 d = (cumAt(u) - cumAt(previous)) / (u - previous);
+            previous = u;
+            if (d.a <= 0.0) continue;
+            alpha = 1.0 - exp(-d.a * alphaExponent);
+            rgb = d.rgb / d.a;
+        } else {
+            previous = u;
+            vec4 c = texture(tfTex, vec2((u + 0.5) / tableSize, 0.5));
+            if (c.a <= 0.0) continue;
+            alpha = 1.0 - pow(1.0 - min(c.a, 0.9999), alphaExponent);
+            rgb = c.rgb;
+        }
         if (shading) {
             vec3 g = vec3(sampleAt(p + vec3(spacing.x, 0, 0)) - sampleAt(p - vec3(spacing.x, 0, 0)),
                           sampleAt(p + vec3(0, spacing.y, 0)) - sampleAt(p - vec3(0, spacing.y, 0)),

@@ -3,6 +3,8 @@
 #include "MainWindow.h"
 #include "VolumeView.h"
 
+#include "tfd/BoundaryEmphasis.h"
+#include "tfd/CpuRenderer.h"
 #include "tfd/Session.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
@@ -14,6 +16,8 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 using namespace tfd;
 using tfd::app::MainWindow;
@@ -119,6 +123,52 @@ private slots:
         QTRY_VERIFY(w.document().transferFunction().equals(*lost));
         QVERIFY(Session::orphanedRecoveryFiles().isEmpty());
         QVERIFY(!w.offerRecovery());
+    }
+
+    void glAgreesWithTheCpuReference() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openSample(w));
+        tfd::app::VolumeView* view = w.view();
+        QVERIFY(view->hasGL());
+        view->setShading(false);
+        // A TF with thin features, from boundary emphasis: where pre-integration matters.
+        std::mt19937_64 rng(11);
+        const auto analysis = BoundaryAnalysis::compute(*w.document().volume(), w.document().transferFunction1D()->range());
+        TfGenerationParameters gen;
+        gen.minPoints = 3;
+        w.document().editTransferFunction(std::make_unique<TransferFunction1D>(generateBoundaryTf(analysis, gen, rng)), QStringLiteral("thin"));
+        Camera close;
+        close.zoom = 2.2f;
+        w.document().setCamera(close);
+        for (bool pre : {false, true}) {
+            view->setPreIntegration(pre);
+            const QImage gl = view->renderImage(QSize(160, 120));
+            RenderOptions o;
+            o.size = QSize(160, 120);
+            o.stepVoxels = view->stepVoxels();
+            o.preIntegrated = pre;
+            const QImage cpu = renderVolume(*w.document().volume(), *w.document().transferFunction1D(), w.document().viewState(), o);
+            double se = 0.0;
+            int differing = 0, lit = 0;
+            for (int y = 0; y < gl.height(); ++y)
+                for (int x = 0; x < gl.width(); ++x) {
+                    differing += gl.pixel(x, y) != cpu.pixel(x, y);
+                    lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
+                }
+            qInfo("%d of %d pixels differ, %d show the volume", differing, gl.width() * gl.height(), lit);
+            QVERIFY(lit > gl.width() * gl.height() / 4);  // the picture shows something
+            for (int y = 0; y < gl.height(); ++y)
+                for (int x = 0; x < gl.width(); ++x) {
+                    const QColor a = gl.pixelColor(x, y), b = cpu.pixelColor(x, y);
+                    se += std::pow(a.red() - b.red(), 2) + std::pow(a.green() - b.green(), 2) + std::pow(a.blue() - b.blue(), 2);
+                }
+            const double mse = se / (3.0 * gl.width() * gl.height());
+            const double psnr = mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+            qInfo("GL vs CPU, pre-integration %s: PSNR %.1f dB", pre ? "on" : "off", psnr);
+            QVERIFY2(psnr >= 30.0, qPrintable(QString::number(psnr)));
+        }
     }
 
     void probeOnTheClippingPlaneRaisesOpacity() {

@@ -34,6 +34,11 @@ struct TFCORE_EXPORT VolumeFrame {
     float minSpacing;
 };
 
+// The running integrals of extinction tau = -ln(1 - alpha) and of tau * colour over a TF table
+// (trapezoids between entries): what simplified pre-integration looks up, on the CPU and in GL.
+// Entry i holds {int r, int g, int b, int tau} from entry 0 to entry i.
+TFCORE_EXPORT std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table);
+
 TFCORE_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
                                   const RenderOptions& options, const JobControl* control = nullptr);
 
