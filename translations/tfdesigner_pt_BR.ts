@@ -974,6 +974,10 @@
         <source>Gallery TF %1</source>
         <translation>FT %1 da galeria</translation>
     </message>
+    <message>
+        <source>Thumbnails in the gallery, from the next Boundary Emphasis or Evolve on</source>
+        <translation>Miniaturas na galeria, a partir da próxima ênfase de fronteiras ou evolução</translation>
+    </message>
 </context>
 <context>
     <name>tfd::plugins::GeneticPlugin</name>

@@ -47,6 +47,7 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     m_count->setRange(4, 100);
     m_count->setValue(kDefaultCount);
     m_count->setPrefix(tr("size "));
+    m_count->setToolTip(tr("Thumbnails in the gallery, from the next Boundary Emphasis or Evolve on"));
     tools->addWidget(m_boundary);
     tools->addWidget(m_evolve);
     tools->addWidget(m_save);
@@ -77,7 +78,6 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     connect(m_save, &QPushButton::clicked, this, &GalleryPanel::savePicksToHistory);
     connect(m_grid, &ThumbnailGrid::selectionChanged, this, &GalleryPanel::refreshButtons);
     connect(m_grid, &ThumbnailGrid::activated, this, &GalleryPanel::openTile);
-    connect(m_count, &QSpinBox::valueChanged, this, [this](int) { m_grid->setCount(0, 1); });
     connect(&m_doc, &Document::volumeChanged, this, [this] {
         // A new volume: the old gallery no longer means anything.
         m_analysis.reset();
