@@ -5,6 +5,7 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <QMouseEvent>
+#include <QPainter>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
@@ -21,7 +22,14 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     setMouseTracking(true);  // hovering the clipping plane probes voxels
     setToolTip(tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
                   "Ctrl+left drag: sweep the clipping plane"));
-    connect(m_doc, &Document::volumeChanged, this, [this] { m_volumeDirty = true; m_tfDirty = true; update(); });
+    connect(m_doc, &Document::volumeChanged, this, [this] {
+        m_volumeDirty = true;
+        m_tfDirty = true;
+        m_slice.reset();
+        placeInset();
+        update();
+    });
+    connect(m_doc, &Document::viewStateChanged, this, &VolumeView::placeInset);
     connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
@@ -206,6 +214,83 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     return renderVolume(*volume, *tf, m_doc->viewState(), options);
 }
 
+// The clipping plane's slice as a grey-level inset at the view's top right, with the probed voxel
+// marked (thesis 4.3.5). A child widget, so it composes over the GL content everywhere (screen,
+// grabs) and takes its own mouse events: hovering probes, clicking raises the opacity.
+class SliceInset : public QWidget {
+public:
+    SliceInset(VolumeView* view, Document* doc) : QWidget(view), m_view(view), m_doc(doc) {
+        setObjectName(QStringLiteral("clippingPlaneInset"));
+        setMouseTracking(true);
+        setCursor(Qt::CrossCursor);
+        setToolTip(VolumeView::tr("The clipping plane's slice: hover to probe a voxel, click to raise its opacity"));
+        connect(m_doc, &Document::probeChanged, this, qOverload<>(&QWidget::update));
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        const PlaneSlice* slice = m_view->inset();
+        if (!slice) return;
+        QPainter p(this);
+        const QRect r(0, 0, width(), width());
+        p.drawImage(r, slice->image);
+        p.setPen(QColor(200, 200, 210));
+        p.drawRect(r.adjusted(0, 0, -1, -1));
+        if (const auto& probe = m_doc->probe()) {
+            const QPointF at = slice->pixelOf(*m_doc->volume(), probe->voxel);
+            const QPointF c(at.x() * r.width() / slice->image.width(), at.y() * r.height() / slice->image.height());
+            p.setPen(QPen(QColor(80, 160, 255), 2));
+            p.drawRect(QRectF(c.x() - 4, c.y() - 4, 8, 8));
+            p.fillRect(QRect(0, r.bottom() + 1, width(), height() - r.height()), QColor(0, 0, 0, 140));
+            p.setPen(Qt::white);
+            p.drawText(QRect(0, r.bottom() + 1, width() - 4, height() - r.height()), Qt::AlignRight | Qt::AlignVCenter,
+                       VolumeView::tr("value %1").arg(probe->value));
+        }
+    }
+    void mouseMoveEvent(QMouseEvent* event) override {
+        const PlaneSlice* slice = m_view->inset();
+        if (!slice || !m_doc->volume() || event->position().y() >= width()) return;
+        m_doc->setProbe(slice->probe(*m_doc->volume(), event->position() * double(slice->image.width()) / width()));
+    }
+    void mouseReleaseEvent(QMouseEvent* event) override {
+        if (event->button() == Qt::LeftButton && m_doc->probe()) m_doc->clickProbe(*m_doc->probe());
+    }
+    void leaveEvent(QEvent*) override { m_doc->setProbe(std::nullopt); }
+
+private:
+    VolumeView* m_view;
+    Document* m_doc;
+};
+
+void VolumeView::placeInset() {
+    if (!m_insetWidget) m_insetWidget = new SliceInset(this, m_doc);
+    const QRect r = insetRect();
+    m_insetWidget->setGeometry(r.x(), r.y(), r.width(), r.height() + 18);
+    m_insetWidget->setVisible(m_doc->volume() && m_doc->viewState().clip.enabled);
+    m_insetWidget->update();
+}
+
+void VolumeView::resizeEvent(QResizeEvent* event) {
+    QOpenGLWidget::resizeEvent(event);
+    placeInset();
+}
+
+QRect VolumeView::insetRect() const {
+    const int side = std::clamp(std::min(width(), height()) / 4, 96, 240);
+    return QRect(width() - side - 8, 8, side, side);
+}
+
+const PlaneSlice* VolumeView::inset() {
+    const auto& volume = m_doc->volume();
+    const ClippingPlane& clip = m_doc->viewState().clip;
+    if (!volume || !clip.enabled) return nullptr;
+    if (!m_slice || !(clip == m_sliceClip)) {
+        m_slice = PlaneSlice::compute(*volume, clip, 192);
+        m_sliceClip = clip;
+    }
+    return &*m_slice;
+}
+
 void VolumeView::mousePressEvent(QMouseEvent* event) {
     m_lastPos = m_pressPos = event->position().toPoint();
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
@@ -226,9 +311,10 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     Camera cam = m_doc->viewState().camera;
     switch (m_drag) {
     case Drag::None:
-        // Hovering the clipping plane probes the voxel under the pointer.
-        if (const auto& volume = m_doc->volume())
+        // Hovering the clipping plane, or its slice in the inset, probes the voxel under the pointer.
+        if (const auto& volume = m_doc->volume()) {
             m_doc->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
+        }
         return;
     case Drag::Rotate:
         cam.azimuth = std::fmod(cam.azimuth - 0.5f * float(d.x()), 360.f);

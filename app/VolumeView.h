@@ -5,6 +5,7 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
+#include "tfd/Probe.h"
 
 #include <QElapsedTimer>
 #include <QOpenGLFunctions_3_3_Core>
@@ -49,9 +50,14 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void leaveEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void drawVolume(QSize pixels, bool interactive);
+    friend class SliceInset;
+    QRect insetRect() const;
+    const PlaneSlice* inset();  // the clipping plane's slice, recomputed when the plane changes
+    void placeInset();
     void uploadVolume();
     void uploadTransferFunction();
     void releaseTextures();
@@ -72,6 +78,9 @@ private:
     Drag m_drag = Drag::None;
     QPoint m_lastPos;
     QPoint m_pressPos;
+    std::optional<PlaneSlice> m_slice;
+    ClippingPlane m_sliceClip;
+    QWidget* m_insetWidget = nullptr;
 };
 
 }  // namespace tfd::app

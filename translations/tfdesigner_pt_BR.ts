@@ -777,6 +777,14 @@
         <source>Sweep clipping plane</source>
         <translation>Deslocar plano de corte</translation>
     </message>
+    <message>
+        <source>The clipping plane's slice: hover to probe a voxel, click to raise its opacity</source>
+        <translation>A fatia do plano de corte: passe o mouse para sondar um voxel, clique para aumentar sua opacidade</translation>
+    </message>
+    <message>
+        <source>value %1</source>
+        <translation>valor %1</translation>
+    </message>
 </context>
 <context>
     <name>tfd::plugins::BoundaryPanel</name>

@@ -158,6 +158,19 @@ private slots:
         QVERIFY(std::abs(centre->value - SamplePhantom::kSoftTissue) < 20);  // the centre is soft tissue
         // Far outside the box: nothing.
         QVERIFY(!probeClippingPlane(*v, view, QPointF(1, 1), QSize(100, 100)));
+
+        // The plane's slice as an image: its centre is the voxel at the plane's centre, grey
+        // levels follow the data range, and pixels and voxels map both ways.
+        const PlaneSlice slice = PlaneSlice::compute(*v, view.clip, 128);
+        QCOMPARE(slice.image.size(), QSize(128, 128));
+        const auto mid = slice.probe(*v, QPointF(64, 64));
+        QVERIFY(mid);
+        QCOMPARE(int(mid->voxel.y()), 32);
+        const ValueRange r = v->primary().range();
+        QVERIFY(std::abs(qGray(slice.image.pixel(64, 64)) - (mid->value - r.min) / r.span() * 255.0) <= 1.5);
+        QVERIFY((slice.pixelOf(*v, mid->voxel) - QPointF(64, 64)).manhattanLength() < 3.0);
+        QCOMPARE(slice.image.pixel(0, 0), qRgb(0, 0, 0));  // the corner of the square lies outside the volume
+        QVERIFY(!slice.probe(*v, QPointF(0.5, 0.5)));
     }
 };
 

@@ -197,6 +197,30 @@ private slots:
         QCOMPARE(w.document().undoStack()->count(), steps + 1);
         const auto* tf = w.document().transferFunction1D();
         QVERIFY(tf->table()[std::size_t(tf->binOf(value))].a > before + 0.1f);
+
+        // The plane's slice is drawn as an inset at the top right: hovering it probes too, and a
+        // click there raises the opacity as well.
+        auto* insetWidget = view->findChild<QWidget*>(QStringLiteral("clippingPlaneInset"));
+        QVERIFY(insetWidget && insetWidget->isVisible());
+        const QPoint inset(insetWidget->width() / 2, insetWidget->width() / 2);
+        w.document().setProbe(std::nullopt);
+        QTest::mouseMove(insetWidget, inset);
+        QTRY_VERIFY(w.document().probe().has_value());
+        QVERIFY(std::abs(w.document().probe()->voxel.y() - 32.f) < 1.5f);  // the plane y = 0 of the 64^3 sample
+        const int before2 = w.document().undoStack()->count();
+        QTest::mouseClick(insetWidget, Qt::LeftButton, {}, inset);
+        QCOMPARE(w.document().undoStack()->count(), before2 + 1);
+        QCOMPARE(w.document().viewState().camera, front);  // clicking the inset does not move the camera
+        // The inset is drawn: grey levels of the slice where it sits, the background elsewhere.
+        const QImage shown = view->grab().toImage();
+        shown.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/clipping-inset.png"));
+        const QColor insetCentre = shown.pixelColor(insetWidget->geometry().topLeft() + inset);
+        QVERIFY2(insetCentre.red() == insetCentre.green() && insetCentre.red() > 40,
+                 qPrintable(insetCentre.name()));
+        ClippingPlane off = w.document().viewState().clip;
+        off.enabled = false;
+        w.document().editClippingPlane(off, QStringLiteral("off"));
+        QVERIFY(!insetWidget->isVisible());  // no plane, no inset
     }
 };
 
