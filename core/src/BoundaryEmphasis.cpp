@@ -244,9 +244,7 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
             a.h[std::size_t(bv)] = sh / double(c);
         }
     }
-    const double kernel = params.kernelScale;
     a.selectBoundaries(params);
-    (void)kernel;
     return a;
 }
 
