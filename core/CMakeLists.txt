@@ -43,6 +43,8 @@ add_library(tfcore SHARED
   src/PluginManager.cpp
   src/Presets.cpp
   src/Probe.cpp
+  src/ResearchFormats.cpp
+  src/ResearchFormats.h
   src/SamplePhantom.cpp
   src/Session.cpp
   src/VolumeIO.cpp
@@ -60,7 +62,8 @@ target_include_directories(tfcore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner>")
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE tfd_warnings)
 find_package(Threads REQUIRED)
-target_link_libraries(tfcore PRIVATE Threads::Threads)
+find_package(ZLIB REQUIRED)
+target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB)
 set_target_properties(tfcore PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

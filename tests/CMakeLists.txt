@@ -1,6 +1,7 @@
 # QtTest suites, run by ctest. Core suites (model, algorithms, plugin manager) also build under the
 # asan preset; GUI suites need the shell and run under Xvfb (scripts/test wraps ctest in xvfb-run).
 
+find_package(ZLIB REQUIRED)
 set(TFD_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
 set(TFD_TEST_PLUGIN_DIR "${CMAKE_BINARY_DIR}/tests/testplugins")
 file(MAKE_DIRECTORY "${TFD_TEST_OUTPUT_DIR}")

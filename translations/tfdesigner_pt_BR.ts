@@ -381,10 +381,6 @@
         <translation>%1: o arquivo não pode ser lido (permissão negada).</translation>
     </message>
     <message>
-        <source>%1: no reader for this kind of file is available in this build.</source>
-        <translation>%1: nenhum leitor para este tipo de arquivo está disponível nesta versão.</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -395,6 +391,22 @@
     <message>
         <source>All files (*)</source>
         <translation>Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>%1: no reader for this kind of file is available in this build (NRRD and MetaImage are).</source>
+        <translation>%1: nenhum leitor para este tipo de arquivo está disponível nesta versão (NRRD e MetaImage estão).</translation>
+    </message>
+    <message>
+        <source>Volumes (*.nrrd *.nhdr *.mha *.mhd)</source>
+        <translation>Volumes (*.nrrd *.nhdr *.mha *.mhd)</translation>
+    </message>
+    <message>
+        <source>NRRD (*.nrrd *.nhdr)</source>
+        <translation>NRRD (*.nrrd *.nhdr)</translation>
+    </message>
+    <message>
+        <source>MetaImage (*.mha *.mhd)</source>
+        <translation>MetaImage (*.mha *.mhd)</translation>
     </message>
 </context>
 <context>
@@ -784,6 +796,97 @@
     <message>
         <source>value %1</source>
         <translation>valor %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::io</name>
+    <message>
+        <source>%1: truncated: the header promises %2 bytes of voxels, the file holds %3.</source>
+        <translation>%1: truncado: o cabeçalho promete %2 bytes de voxels, o arquivo contém %3.</translation>
+    </message>
+    <message>
+        <source>%1: read error (%2).</source>
+        <translation>%1: erro de leitura (%2).</translation>
+    </message>
+    <message>
+        <source>%1: cannot start decompression.</source>
+        <translation>%1: não foi possível iniciar a descompressão.</translation>
+    </message>
+    <message>
+        <source>%1: the compressed data is corrupt (%2).</source>
+        <translation>%1: os dados comprimidos estão corrompidos (%2).</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the compressed data holds %2 of the %3 bytes the header promises.</source>
+        <translation>%1: truncado: os dados comprimidos contêm %2 dos %3 bytes que o cabeçalho promete.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened (%2).</source>
+        <translation>%1: não pode ser aberto (%2).</translation>
+    </message>
+    <message>
+        <source>%1: not a NRRD file (it does not start with "NRRD000").</source>
+        <translation>%1: não é um arquivo NRRD (não começa com "NRRD000").</translation>
+    </message>
+    <message>
+        <source>%1: the NRRD header never ends (no blank line before the data).</source>
+        <translation>%1: o cabeçalho NRRD não termina (não há linha em branco antes dos dados).</translation>
+    </message>
+    <message>
+        <source>%1: NRRD type "%2" is not supported (8, 16 or 32-bit integers, or float).</source>
+        <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, ou float).</translation>
+    </message>
+    <message>
+        <source>%1: a %2-dimensional NRRD; only 3D volumes can be opened.</source>
+        <translation>%1: um NRRD de %2 dimensões; somente volumes 3D podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: NRRD "sizes" must be three positive whole numbers ("%2").</source>
+        <translation>%1: "sizes" do NRRD deve ter três números inteiros positivos ("%2").</translation>
+    </message>
+    <message>
+        <source>%1: NRRD encoding "%2" is not supported (raw or gzip).</source>
+        <translation>%1: a codificação NRRD "%2" não é suportada (raw ou gzip).</translation>
+    </message>
+    <message>
+        <source>%1: NRRD data split over several files is not supported.</source>
+        <translation>%1: dados NRRD divididos em vários arquivos não são suportados.</translation>
+    </message>
+    <message>
+        <source>%1: its data file %2 cannot be opened (%3).</source>
+        <translation>%1: seu arquivo de dados %2 não pode ser aberto (%3).</translation>
+    </message>
+    <message>
+        <source>%1: not enough memory to hold the volume.</source>
+        <translation>%1: memória insuficiente para o volume.</translation>
+    </message>
+    <message>
+        <source>%1: not a MetaImage header (no ElementDataFile line).</source>
+        <translation>%1: não é um cabeçalho MetaImage (sem linha ElementDataFile).</translation>
+    </message>
+    <message>
+        <source>%1: a %2-dimensional MetaImage; only 3D volumes can be opened.</source>
+        <translation>%1: um MetaImage de %2 dimensões; somente volumes 3D podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: MetaImage element type "%2" is not supported.</source>
+        <translation>%1: o tipo de elemento MetaImage "%2" não é suportado.</translation>
+    </message>
+    <message>
+        <source>%1: MetaImage with %2 channels; only scalar volumes can be opened.</source>
+        <translation>%1: MetaImage com %2 canais; somente volumes escalares podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: MetaImage DimSize must be three positive whole numbers ("%2").</source>
+        <translation>%1: DimSize do MetaImage deve ter três números inteiros positivos ("%2").</translation>
+    </message>
+    <message>
+        <source>%1: MetaImage data split over several files is not supported.</source>
+        <translation>%1: dados MetaImage divididos em vários arquivos não são suportados.</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,8 @@
 #include "tfd/VolumeIO.h"
 #include "tfd/SamplePhantom.h"
 
+#include "ResearchFormats.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 
@@ -34,7 +36,10 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         const QFileInfo info(source);
         if (!info.exists()) return fail(tr("%1: no such file or folder.").arg(source));
         if (!info.isReadable()) return fail(tr("%1: the file cannot be read (permission denied).").arg(source));
-        return fail(tr("%1: no reader for this kind of file is available in this build.").arg(source));
+        const QString suffix = info.suffix().toLower();
+        if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error);
+        if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error);
+        return fail(tr("%1: no reader for this kind of file is available in this build (NRRD and MetaImage are).").arg(source));
     } catch (const VolumeError& e) {
         return fail(tr("%1: %2").arg(source, QString::fromUtf8(e.what())));
     } catch (const std::bad_alloc&) {
@@ -42,6 +47,8 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
     }
 }
 
-QStringList VolumeIO::nameFilters() { return {tr("All files (*)")}; }
+QStringList VolumeIO::nameFilters() {
+    return {tr("Volumes (*.nrrd *.nhdr *.mha *.mhd)"), tr("NRRD (*.nrrd *.nhdr)"), tr("MetaImage (*.mha *.mhd)"), tr("All files (*)")};
+}
 
 }  // namespace tfd

@@ -1,0 +1,278 @@
+#include "ResearchFormats.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace tfd::io {
+
+namespace {
+
+// Context "tfd::io": what lupdate assigns to tr() calls in this namespace.
+QString tr(const char* s) { return QCoreApplication::translate("tfd::io", s); }
+
+struct Failure {
+    QString message;
+};
+
+[[noreturn]] void fail(const QString& message) { throw Failure{message}; }
+
+void swapBytes(void* data, std::size_t count, std::size_t size) {
+    auto* p = static_cast<unsigned char*>(data);
+    for (std::size_t i = 0; i < count; ++i, p += size) std::reverse(p, p + size);
+}
+
+// Reads `bytes` of voxel data from `file` at its current position, raw or zlib/gzip compressed.
+void readPayload(QFile& file, void* out, std::size_t bytes, bool compressed, JobControl& control, const QString& path) {
+    if (!compressed) {
+        const qint64 remaining = file.size() - file.pos();
+        if (remaining < qint64(bytes))
+            fail(tr("%1: truncated: the header promises %2 bytes of voxels, the file holds %3.").arg(path).arg(bytes).arg(remaining));
+        std::size_t done = 0;
+        while (done < bytes) {
+            control.throwIfCancelled();
+            const qint64 chunk = qint64(std::min<std::size_t>(bytes - done, std::size_t(64) << 20));
+            if (file.read(static_cast<char*>(out) + done, chunk) != chunk) fail(tr("%1: read error (%2).").arg(path, file.errorString()));
+            done += std::size_t(chunk);
+            control.setProgress(double(done) / double(bytes));
+        }
+        return;
+    }
+    z_stream z{};
+    if (inflateInit2(&z, 15 + 32) != Z_OK) fail(tr("%1: cannot start decompression.").arg(path));  // zlib or gzip
+    std::vector<char> in(std::size_t(1) << 20);
+    z.next_out = static_cast<Bytef*>(out);
+    std::size_t produced = 0;
+    int status = Z_OK;
+    while (status != Z_STREAM_END && produced < bytes) {
+        control.throwIfCancelled();
+        if (z.avail_in == 0) {
+            const qint64 n = file.read(in.data(), qint64(in.size()));
+            if (n <= 0) break;
+            z.next_in = reinterpret_cast<Bytef*>(in.data());
+            z.avail_in = uInt(n);
+        }
+        const std::size_t room = std::min<std::size_t>(bytes - produced, std::size_t(1) << 30);
+        z.avail_out = uInt(room);
+        status = inflate(&z, Z_NO_FLUSH);
+        produced = std::size_t(z.next_out - static_cast<Bytef*>(out));
+        if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) {
+            inflateEnd(&z);
+            fail(tr("%1: the compressed data is corrupt (%2).").arg(path, QString::fromLatin1(z.msg ? z.msg : "zlib error")));
+        }
+        control.setProgress(double(produced) / double(bytes));
+    }
+    inflateEnd(&z);
+    if (produced < bytes) fail(tr("%1: truncated: the compressed data holds %2 of the %3 bytes the header promises.").arg(path).arg(produced).arg(bytes));
+}
+
+std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType type, const QString& path) {
+    try {
+        Volume::checkedVoxelCount(dims);  // before any allocation: headers lie
+    } catch (const VolumeError& e) {
+        fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+    }
+    auto v = std::make_shared<Volume>(dims);
+    v->addField(QFileInfo(path).completeBaseName(), type);
+    return v;
+}
+
+std::vector<double> numbers(const QString& text) {
+    std::vector<double> out;
+    static const QRegularExpression sep(QStringLiteral("[\\s,()]+"));
+    for (const QString& t : text.split(sep, Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const double v = t.toDouble(&ok);
+        out.push_back(ok ? v : std::nan(""));
+    }
+    return out;
+}
+
+void setGeometry(Volume& v, const std::vector<double>& spacing, const std::vector<double>& origin, const std::vector<double>& direction,
+                 const QString& path) {
+    if (spacing.size() == 3) {
+        try {
+            v.setSpacing({spacing[0], spacing[1], spacing[2]});
+        } catch (const VolumeError& e) {
+            fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+        }
+    }
+    if (origin.size() == 3) v.setOrigin({origin[0], origin[1], origin[2]});
+    if (direction.size() == 9) {
+        Volume::Matrix3 m{};
+        // Column i of the matrix is the direction of grid axis i.
+        for (int axis = 0; axis < 3; ++axis)
+            for (int row = 0; row < 3; ++row) m[std::size_t(row * 3 + axis)] = direction[std::size_t(axis * 3 + row)];
+        v.setDirection(m);
+    }
+}
+
+std::optional<ScalarType> nrrdType(QString t) {
+    t = t.simplified().toLower();
+    static const std::map<QString, ScalarType> types = {
+        {"uchar", ScalarType::UInt8}, {"unsigned char", ScalarType::UInt8}, {"uint8", ScalarType::UInt8}, {"uint8_t", ScalarType::UInt8},
+        {"signed char", ScalarType::Int8}, {"int8", ScalarType::Int8}, {"int8_t", ScalarType::Int8},
+        {"short", ScalarType::Int16}, {"short int", ScalarType::Int16}, {"signed short", ScalarType::Int16},
+        {"signed short int", ScalarType::Int16}, {"int16", ScalarType::Int16}, {"int16_t", ScalarType::Int16},
+        {"ushort", ScalarType::UInt16}, {"unsigned short", ScalarType::UInt16}, {"unsigned short int", ScalarType::UInt16},
+        {"uint16", ScalarType::UInt16}, {"uint16_t", ScalarType::UInt16},
+        {"int", ScalarType::Int32}, {"signed int", ScalarType::Int32}, {"int32", ScalarType::Int32}, {"int32_t", ScalarType::Int32},
+        {"uint", ScalarType::UInt32}, {"unsigned int", ScalarType::UInt32}, {"uint32", ScalarType::UInt32}, {"uint32_t", ScalarType::UInt32},
+        {"float", ScalarType::Float32}};
+    auto it = types.find(t);
+    if (it == types.end()) return std::nullopt;
+    return it->second;
+}
+
+}  // namespace
+
+std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error) {
+    try {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
+        const QByteArray magic = file.readLine(64).trimmed();
+        if (!magic.startsWith("NRRD000")) fail(tr("%1: not a NRRD file (it does not start with \"NRRD000\").").arg(path));
+        std::map<QString, QString> fields;
+        for (int lines = 0;; ++lines) {
+            if (lines > 10000 || file.atEnd()) fail(tr("%1: the NRRD header never ends (no blank line before the data).").arg(path));
+            const QByteArray raw = file.readLine(1 << 16);
+            const QString line = QString::fromUtf8(raw).trimmed();
+            if (line.isEmpty()) break;
+            if (line.startsWith(QLatin1Char('#'))) continue;
+            const qsizetype colon = line.indexOf(QStringLiteral(":"));
+            if (colon <= 0) continue;
+            QString value = line.mid(colon + 1);
+            if (value.startsWith(QLatin1Char('='))) continue;  // key:=value pairs carry no geometry
+            fields[line.left(colon).trimmed().toLower()] = value.trimmed();
+        }
+        const auto type = nrrdType(fields["type"]);
+        if (!type) fail(tr("%1: NRRD type \"%2\" is not supported (8, 16 or 32-bit integers, or float).").arg(path, fields["type"]));
+        if (fields["dimension"].toInt() != 3)
+            fail(tr("%1: a %2-dimensional NRRD; only 3D volumes can be opened.").arg(path, fields["dimension"]));
+        const auto sizes = numbers(fields["sizes"]);
+        if (sizes.size() != 3 || std::any_of(sizes.begin(), sizes.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
+            fail(tr("%1: NRRD \"sizes\" must be three positive whole numbers (\"%2\").").arg(path, fields["sizes"]));
+        const QString encoding = fields["encoding"].toLower();
+        const bool gzip = encoding == QLatin1String("gzip") || encoding == QLatin1String("gz");
+        if (!gzip && encoding != QLatin1String("raw"))
+            fail(tr("%1: NRRD encoding \"%2\" is not supported (raw or gzip).").arg(path, fields["encoding"]));
+        auto volume = makeVolume({int(sizes[0]), int(sizes[1]), int(sizes[2])}, *type, path);
+        // Geometry: space directions hold spacing and direction together; LPS is the default frame.
+        std::vector<double> spacing = numbers(fields["spacings"]), origin = numbers(fields["space origin"]), direction;
+        const auto dirs = numbers(fields["space directions"]);
+        if (dirs.size() == 9) {
+            spacing.clear();
+            for (int a = 0; a < 3; ++a) {
+                const double nx = dirs[std::size_t(3 * a)], ny = dirs[std::size_t(3 * a + 1)], nz = dirs[std::size_t(3 * a + 2)];
+                const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+                spacing.push_back(len);
+                for (double c : {nx, ny, nz}) direction.push_back(len > 0 ? c / len : 0.0);
+            }
+        }
+        const QString space = fields["space"].toLower();
+        if (space.startsWith(QLatin1String("right-anterior")) || space == QLatin1String("ras")) {
+            // RAS to LPS: negate x and y of every direction and of the origin.
+            for (std::size_t i = 0; i < direction.size(); ++i)
+                if (i % 3 != 2) direction[i] = -direction[i];
+            if (origin.size() == 3) origin[0] = -origin[0], origin[1] = -origin[1];
+        }
+        setGeometry(*volume, spacing, origin, direction, path);
+        // Detached data ("data file"), relative to the header's folder.
+        QFile detached;
+        QFile* data = &file;
+        QString dataPath = path;
+        if (const QString name = fields.count("data file") ? fields["data file"] : fields["datafile"]; !name.isEmpty()) {
+            if (name.contains(QLatin1Char('%')) || name.startsWith(QLatin1String("LIST")))
+                fail(tr("%1: NRRD data split over several files is not supported.").arg(path));
+            dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
+            detached.setFileName(dataPath);
+            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
+            data = &detached;
+        }
+        const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
+        ScalarField& f = volume->field(0);
+        if (skip == -1 && !gzip) data->seek(data->size() - qint64(f.byteSize()));
+        else if (skip > 0) data->seek(data->pos() + skip);
+        readPayload(*data, f.data(), f.byteSize(), gzip, control, dataPath);
+        if (fields["endian"].toLower() == QLatin1String("big") && scalarSize(*type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(*type));
+        f.invalidateStatistics();
+        volume->description = QFileInfo(path).fileName();
+        return volume;
+    } catch (const Failure& f) {
+        if (error) *error = f.message;
+    } catch (const std::bad_alloc&) {
+        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
+    }
+    return nullptr;
+}
+
+std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error) {
+    try {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
+        std::map<QString, QString> fields;
+        for (int lines = 0;; ++lines) {
+            if (lines > 1000 || file.atEnd()) fail(tr("%1: not a MetaImage header (no ElementDataFile line).").arg(path));
+            const QString line = QString::fromUtf8(file.readLine(1 << 16)).trimmed();
+            const qsizetype eq = line.indexOf(QLatin1Char('='));
+            if (eq <= 0) continue;
+            const QString key = line.left(eq).trimmed().toLower();
+            fields[key] = line.mid(eq + 1).trimmed();
+            if (key == QLatin1String("elementdatafile")) break;
+        }
+        if (fields["ndims"].toInt() != 3) fail(tr("%1: a %2-dimensional MetaImage; only 3D volumes can be opened.").arg(path, fields["ndims"]));
+        static const std::map<QString, ScalarType> types = {{"MET_UCHAR", ScalarType::UInt8},   {"MET_CHAR", ScalarType::Int8},
+                                                            {"MET_USHORT", ScalarType::UInt16}, {"MET_SHORT", ScalarType::Int16},
+                                                            {"MET_UINT", ScalarType::UInt32},   {"MET_INT", ScalarType::Int32},
+                                                            {"MET_FLOAT", ScalarType::Float32}};
+        const auto t = types.find(fields["elementtype"].toUpper());
+        if (t == types.end()) fail(tr("%1: MetaImage element type \"%2\" is not supported.").arg(path, fields["elementtype"]));
+        if (fields.count("elementnumberofchannels") && fields["elementnumberofchannels"].toInt() != 1)
+            fail(tr("%1: MetaImage with %2 channels; only scalar volumes can be opened.").arg(path, fields["elementnumberofchannels"]));
+        const auto dims = numbers(fields["dimsize"]);
+        if (dims.size() != 3 || std::any_of(dims.begin(), dims.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
+            fail(tr("%1: MetaImage DimSize must be three positive whole numbers (\"%2\").").arg(path, fields["dimsize"]));
+        auto volume = makeVolume({int(dims[0]), int(dims[1]), int(dims[2])}, t->second, path);
+        std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
+        std::vector<double> origin = numbers(fields.count("offset") ? fields["offset"] : fields.count("origin") ? fields["origin"] : fields["position"]);
+        std::vector<double> direction = numbers(fields.count("transformmatrix") ? fields["transformmatrix"] : fields.count("orientation") ? fields["orientation"] : fields["rotation"]);
+        setGeometry(*volume, spacing, origin, direction, path);
+        const bool compressed = fields["compresseddata"].toLower() == QLatin1String("true");
+        const bool msb = fields["binarydatabyteordermsb"].toLower() == QLatin1String("true") || fields["elementbyteordermsb"].toLower() == QLatin1String("true");
+        QFile detached;
+        QFile* data = &file;
+        QString dataPath = path;
+        const QString name = fields["elementdatafile"];
+        if (name.compare(QLatin1String("LOCAL"), Qt::CaseInsensitive) != 0) {
+            if (name.contains(QLatin1Char('%')) || name.startsWith(QLatin1String("LIST"), Qt::CaseInsensitive))
+                fail(tr("%1: MetaImage data split over several files is not supported.").arg(path));
+            dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
+            detached.setFileName(dataPath);
+            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
+            data = &detached;
+        }
+        ScalarField& f = volume->field(0);
+        readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
+        if (msb && scalarSize(t->second) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(t->second));
+        f.invalidateStatistics();
+        volume->description = QFileInfo(path).fileName();
+        volume->modality = fields.count("modality") && fields["modality"].contains(QLatin1String("CT")) ? QStringLiteral("CT") : QString();
+        return volume;
+    } catch (const Failure& f) {
+        if (error) *error = f.message;
+    } catch (const std::bad_alloc&) {
+        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
+    }
+    return nullptr;
+}
+
+}  // namespace tfd::io
