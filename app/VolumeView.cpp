@@ -6,6 +6,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QSurfaceFormat>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
@@ -34,6 +35,14 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
     connect(m_doc, &Document::interactionChanged, this, qOverload<>(&VolumeView::update));
+}
+
+void VolumeView::requestSurfaceFormat() {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(0);
+    QSurfaceFormat::setDefaultFormat(format);
 }
 
 VolumeView::~VolumeView() {
@@ -181,12 +190,7 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
 }
 
 void VolumeView::paintGL() {
-    QElapsedTimer timer;
-    timer.start();
     drawVolume(size() * devicePixelRatioF(), m_drag != Drag::None || m_doc->isInteracting());
-    if (m_glOk) glFinish();
-    m_lastFrameMs = double(timer.nsecsElapsed()) / 1e6;
-    emit frameRendered(m_lastFrameMs);
 }
 
 QImage VolumeView::renderImage(QSize size, bool interactive) {

@@ -7,7 +7,6 @@
 #include "tfd/Document.h"
 #include "tfd/Probe.h"
 
-#include <QElapsedTimer>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
 
@@ -24,6 +23,9 @@ public:
     explicit VolumeView(Document* document, QWidget* parent = nullptr);
     ~VolumeView() override;
 
+    // The ray caster needs OpenGL 3.3 core: call before the QApplication makes any context.
+    static void requestSurfaceFormat();
+
     // Renders the current view offscreen at any size (export, snapshots). Falls back to the CPU
     // renderer when no GL context could be made.
     QImage renderImage(QSize size, bool interactive = false);
@@ -35,12 +37,9 @@ public:
     void setShading(bool on);
     bool preIntegration() const { return m_preIntegration; }
     void setPreIntegration(bool on);
-    // Milliseconds the last frame took on the GPU side (finish included), for the status bar.
-    double lastFrameMs() const { return m_lastFrameMs; }
 
 signals:
     void glReady(bool ok, const QString& description);
-    void frameRendered(double ms);
 
 protected:
     void initializeGL() override;
@@ -72,7 +71,6 @@ private:
     float m_stepVoxels = 0.5f;
     bool m_shading = true;
     bool m_preIntegration = true;
-    double m_lastFrameMs = 0.0;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep };
     Drag m_drag = Drag::None;

@@ -2,6 +2,7 @@
 // otherwise the volume or session named on the command line.
 
 #include "MainWindow.h"
+#include "VolumeView.h"
 #include "Translations.h"
 
 #include "tfd/Version.h"
@@ -9,16 +10,10 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 int main(int argc, char** argv) {
-    // The ray caster needs OpenGL 3.3 core; set it before any context exists.
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(0);
-    QSurfaceFormat::setDefaultFormat(format);
+    tfd::app::VolumeView::requestSurfaceFormat();
 
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("TFDesigner"));

@@ -12,7 +12,6 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QRandomGenerator>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 
 #include <algorithm>
@@ -29,10 +28,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    app::VolumeView::requestSurfaceFormat();
     QApplication app(argc, argv);
     const int events = argc > 1 ? std::max(10, atoi(argv[1])) : 300;
 

@@ -40,6 +40,7 @@ add_library(tfcore SHARED
   src/HistoryTree.cpp
   src/HostContext.cpp
   src/JobRunner.cpp
+  src/Parallel.h
   src/PluginManager.cpp
   src/Presets.cpp
   src/Probe.cpp

@@ -1,29 +1,21 @@
 #include "tfd/BoundaryEmphasis.h"
 
+#include "Parallel.h"
+
 #include <QColor>
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <numeric>
-#include <thread>
 
 namespace tfd {
 
 namespace {
 
-int threadCount(int requested) {
-    return requested > 0 ? requested : int(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
-}
+using detail::parallelFor;
+using detail::threadCount;
 
-template <class F>
-void parallelFor(int n, int threads, F&& fn) {
-    threads = std::min(threads, std::max(1, n));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back([&, t] { fn(n * t / threads, n * (t + 1) / threads); });
-    fn(0, n / threads);
-    for (auto& th : pool) th.join();
-}
 
 std::vector<float> gaussianKernel(double sigma) {
     if (sigma <= 0.0) return {1.f};
@@ -35,20 +27,6 @@ std::vector<float> gaussianKernel(double sigma) {
     return k;
 }
 
-// Calls fn(typed pointer) with the field's data at its real type, resolved once.
-template <class F>
-void withTypedData(const ScalarField& f, F&& fn) {
-    switch (f.type()) {
-    case ScalarType::UInt8: fn(f.as<std::uint8_t>()); break;
-    case ScalarType::Int8: fn(f.as<std::int8_t>()); break;
-    case ScalarType::UInt16: fn(f.as<std::uint16_t>()); break;
-    case ScalarType::Int16: fn(f.as<std::int16_t>()); break;
-    case ScalarType::UInt32: fn(f.as<std::uint32_t>()); break;
-    case ScalarType::Int32: fn(f.as<std::int32_t>()); break;
-    case ScalarType::Float32: fn(f.as<float>()); break;
-    }
-}
-
 // The primary field as float, smoothed by a separable Gaussian with clamped edges. Each pass
 // works on whole x-rows (the y and z passes add shifted rows), so memory is read in order and the
 // inner loops vectorise.
@@ -56,7 +34,7 @@ std::vector<float> smoothedField(const Volume& volume, double sigma, int threads
     const auto& d = volume.dimensions();
     const std::size_t nx = std::size_t(d[0]), nxy = nx * std::size_t(d[1]), n = volume.voxelCount();
     std::vector<float> a(n);
-    withTypedData(volume.primary(), [&](const auto* src) {
+    visitTyped(volume.primary(), [&](const auto* src) {
         parallelFor(d[2], threads, [&](int z0, int z1) {
             for (std::size_t i = std::size_t(z0) * nxy; i < std::size_t(z1) * nxy; ++i) {
                 const float v = float(src[i]);
@@ -130,30 +108,6 @@ struct Stencil {
 
 }  // namespace
 
-VoxelDerivatives VoxelDerivatives::compute(const Volume& volume, double kernelScale, int threads) {
-    threads = threadCount(threads);
-    const auto& d = volume.dimensions();
-    const std::size_t n = volume.voxelCount();
-    VoxelDerivatives out;
-    out.value.resize(n);
-    withTypedData(volume.primary(), [&](const auto* src) {
-        for (std::size_t i = 0; i < n; ++i) out.value[i] = std::isfinite(float(src[i])) ? float(src[i]) : 0.f;
-    });
-    const std::vector<float> smooth = smoothedField(volume, kernelScale, threads);
-    out.g.resize(n);
-    out.h.resize(n);
-    const Stencil st{smooth.data(), d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * d[1]};
-    parallelFor(d[2], threads, [&](int z0, int z1) {
-        for (int z = z0; z < z1; ++z)
-            for (int y = 0; y < d[1]; ++y)
-                for (int x = 0; x < d[0]; ++x) {
-                    const std::size_t i = volume.index(x, y, z);
-                    st.at(x, y, z, out.g[i], out.h[i]);
-                }
-    });
-    return out;
-}
-
 BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange range, const BoundaryParameters& params,
                                            const JobControl* control) {
     BoundaryAnalysis a;
@@ -186,7 +140,7 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
     const double vScale = nv / range.span();
     // The histogram volume over (v, g, h), per thread, filled in the same pass as the derivatives.
     std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
-    withTypedData(volume.primary(), [&](const auto* src) {
+    visitTyped(volume.primary(), [&](const auto* src) {
         parallelFor(threads, threads, [&](int t0, int t1) {
             for (int t = t0; t < t1; ++t) {
                 auto& hist = partial[std::size_t(t)];

@@ -1,9 +1,10 @@
 #include "tfd/SamplePhantom.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 #include <vector>
 
 namespace tfd {
@@ -69,7 +70,7 @@ std::shared_ptr<Volume> SamplePhantom::create(int size) {
     ScalarField& field = volume->addField(QStringLiteral("density"), ScalarType::Int16);
     std::int16_t* out = field.as<std::int16_t>();
     const double sigma = kBlurVoxels * 2.0 / size;
-    auto work = [&](int z0, int z1) {
+    detail::parallelFor(size, detail::threadCount(), [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z)
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
@@ -78,11 +79,7 @@ std::shared_ptr<Volume> SamplePhantom::create(int size) {
                     const double v = phantom({n(x), n(y), n(z)}, sigma) + 4.0 * noise(std::uint32_t(idx));
                     out[idx] = static_cast<std::int16_t>(std::lround(std::clamp(v, -1024.0, 3071.0)));
                 }
-    };
-    const int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 16u));
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work, size * t / threads, size * (t + 1) / threads);
-    for (auto& th : pool) th.join();
+    });
     field.invalidateStatistics();
     return volume;
 }

@@ -44,25 +44,13 @@ std::optional<ScalarType> scalarTypeFromName(const QString& name) {
 
 namespace {
 
-template <class T, class F>
-void forEachValue(const ScalarField& f, F&& fn) {
-    const T* p = f.as<T>();
-    const std::size_t n = f.voxelCount();
-    for (std::size_t i = 0; i < n; ++i) fn(i, static_cast<double>(p[i]));
-}
-
-// Calls fn(index, value) for every voxel with the field's concrete type resolved once.
+// Calls fn(index, value) for every voxel, the field's concrete type resolved once.
 template <class F>
 void dispatch(const ScalarField& f, F&& fn) {
-    switch (f.type()) {
-    case ScalarType::UInt8: forEachValue<std::uint8_t>(f, fn); break;
-    case ScalarType::Int8: forEachValue<std::int8_t>(f, fn); break;
-    case ScalarType::UInt16: forEachValue<std::uint16_t>(f, fn); break;
-    case ScalarType::Int16: forEachValue<std::int16_t>(f, fn); break;
-    case ScalarType::UInt32: forEachValue<std::uint32_t>(f, fn); break;
-    case ScalarType::Int32: forEachValue<std::int32_t>(f, fn); break;
-    case ScalarType::Float32: forEachValue<float>(f, fn); break;
-    }
+    visitTyped(f, [&](const auto* p) {
+        const std::size_t n = f.voxelCount();
+        for (std::size_t i = 0; i < n; ++i) fn(i, static_cast<double>(p[i]));
+    });
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // screenshot of the window is written to the test output.
 #include "MainWindow.h"
 #include "VolumeView.h"
+#include "WindowTestSupport.h"
 
 #include "tfd/TransferFunction1D.h"
 
@@ -13,7 +14,6 @@
 #include <QDockWidget>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
 #include <QTest>
 
 using namespace tfd;
@@ -31,11 +31,7 @@ QAction* actionNamed(QWidget& w, const QString& name) {
     return nullptr;
 }
 
-bool waitForVolume(MainWindow& w) {
-    QSignalSpy opened(&w, &MainWindow::volumeOpened);
-    w.openSource(QStringLiteral("sample:96"));
-    return opened.wait(30000);
-}
+bool waitForVolume(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:96")); }
 
 }  // namespace
 
@@ -43,10 +39,7 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
+        tfd::app::VolumeView::requestSurfaceFormat();
         QVERIFY2(!bundledPluginFiles().isEmpty(), "the bundled plugins were not built");
     }
 

@@ -2,6 +2,7 @@
 // window and its GL view.
 #include "MainWindow.h"
 #include "VolumeView.h"
+#include "WindowTestSupport.h"
 
 #include "tfd/BoundaryEmphasis.h"
 #include "tfd/CpuRenderer.h"
@@ -13,7 +14,6 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -23,11 +23,7 @@ using namespace tfd;
 using tfd::app::MainWindow;
 
 namespace {
-bool openSample(MainWindow& w) {
-    QSignalSpy opened(&w, &MainWindow::volumeOpened);
-    w.openSource(QStringLiteral("sample:64"));
-    return opened.wait(30000);
-}
+bool openSample(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:64")); }
 std::unique_ptr<TransferFunction1D> edited(const Document& doc, double value) {
     auto tf = std::make_unique<TransferFunction1D>(*doc.transferFunction1D());
     tf->addPoint({value, {0.1f, 0.9f, 0.2f, 0.7f}});
@@ -41,10 +37,7 @@ class TestSessionsWindow : public QObject {
 
 private slots:
     void initTestCase() {
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
+        tfd::app::VolumeView::requestSurfaceFormat();
         QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-test-window"));
     }
 

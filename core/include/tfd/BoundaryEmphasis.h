@@ -58,12 +58,6 @@ struct TFCORE_EXPORT BoundaryAnalysis {
                                                           const BoundaryParameters& params, const JobControl* control = nullptr);
 };
 
-// Per-voxel derivatives, exposed for tests and benchmarks.
-struct TFCORE_EXPORT VoxelDerivatives {
-    std::vector<float> value, g, h;
-    static VoxelDerivatives compute(const Volume& volume, double kernelScale, int threads = 0);
-};
-
 struct TfGenerationParameters {
     int minPoints = 1, maxPoints = 4;      // control points per TF
     float minOpacity = 0.2f, maxOpacity = 0.9f;

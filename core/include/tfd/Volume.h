@@ -82,6 +82,21 @@ private:
     mutable std::vector<std::uint16_t> m_normalised;
 };
 
+// Calls fn(const T* data) with the field's voxels at their real type, resolved once: the way to
+// write a fast loop over any field.
+template <class F>
+void visitTyped(const ScalarField& field, F&& fn) {
+    switch (field.type()) {
+    case ScalarType::UInt8: fn(field.as<std::uint8_t>()); break;
+    case ScalarType::Int8: fn(field.as<std::int8_t>()); break;
+    case ScalarType::UInt16: fn(field.as<std::uint16_t>()); break;
+    case ScalarType::Int16: fn(field.as<std::int16_t>()); break;
+    case ScalarType::UInt32: fn(field.as<std::uint32_t>()); break;
+    case ScalarType::Int32: fn(field.as<std::int32_t>()); break;
+    case ScalarType::Float32: fn(field.as<float>()); break;
+    }
+}
+
 class TFCORE_EXPORT Volume {
 public:
     using Dimensions = std::array<int, 3>;
