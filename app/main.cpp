@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
     tfd::app::MainWindow window;
     window.show();
     const QString path = parser.positionalArguments().value(0);
-    if (!window.offerRecovery()) {
+    // A scripted run (--screenshot) never stops at a question: recovery waits for the next
+    // interactive start, and its file is left as it is.
+    if (parser.isSet(screenshot) || !window.offerRecovery()) {
         if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
         else window.openSource(path.isEmpty() ? tfd::VolumeIO::sampleSource() : path);
     }
