@@ -14,11 +14,15 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HistoryTree.h
   include/tfd/HostContext.h
   include/tfd/JobRunner.h
+  include/tfd/MapTransferFunction.h
   include/tfd/PluginInterface.h
   include/tfd/PluginManager.h
   include/tfd/Presets.h
   include/tfd/Probe.h
   include/tfd/SamplePhantom.h
+  include/tfd/SomMap.h
+  include/tfd/SomReduction.h
+  include/tfd/SomSignatures.h
   include/tfd/Session.h
   include/tfd/VolumeIO.h
   include/tfd/SDK.h
@@ -40,6 +44,7 @@ add_library(tfcore SHARED
   src/HistoryTree.cpp
   src/HostContext.cpp
   src/JobRunner.cpp
+  src/MapTransferFunction.cpp
   src/Parallel.h
   src/PluginManager.cpp
   src/Presets.cpp
@@ -47,6 +52,9 @@ add_library(tfcore SHARED
   src/ResearchFormats.cpp
   src/ResearchFormats.h
   src/SamplePhantom.cpp
+  src/SomMap.cpp
+  src/SomReduction.cpp
+  src/SomSignatures.cpp
   src/Session.cpp
   src/VolumeIO.cpp
   src/TfEdits.cpp
@@ -64,7 +72,8 @@ target_include_directories(tfcore PUBLIC
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE tfd_warnings)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB Eigen3::Eigen)
 set_target_properties(tfcore PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

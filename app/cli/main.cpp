@@ -7,6 +7,11 @@
 //   tf convert IN OUT [--range MIN MAX] [--format NAME]
 //                            converts a TF between TF Designer, ParaView, Slicer, ImageVis3D and
 //                            Voreen formats (chosen by extension, or --format for OUT)
+//   som train VOLUME [--attributes A,B,..] [--weights W,..] [--map grid:WxH|sphere:F]
+//             [--steps1 N] [--steps2 N] [--seed S] [--background T] -o map.json
+//                            trains a self-organizing map on the voxel signatures (QE/TE, times)
+//   som reduce VOLUME map.json -o coords.nrrd
+//                            map coordinates of every voxel through the map's RBF interpolant
 // No PATH means the built-in sample.
 
 #include "tfd/BoundaryEmphasis.h"
@@ -15,11 +20,14 @@
 #include "tfd/HostContext.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
+#include "tfd/SomReduction.h"
 #include "tfd/TfFormats.h"
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
 
 #include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFile>
 #include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -230,6 +238,161 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
     return 0;
 }
 
+struct SomOptions {
+    QString attributes, weights, map, steps1, steps2, background, output;
+    std::uint64_t seed = 1;
+};
+
+std::shared_ptr<tfd::Volume> openVolume(const QString& source) {
+    tfd::NullJobControl control;
+    QString error;
+    auto volume = tfd::VolumeIO::open(source, control, &error);
+    if (!volume) err() << error << Qt::endl;
+    return volume;
+}
+
+int commandSomTrain(const QStringList& args, const SomOptions& o) {
+    if (args.size() < 3 || o.output.isEmpty()) {
+        err() << text("Usage: som train VOLUME [--attributes scalar,gradient,d2] [--weights 1,1,0.7] [--map grid:32x32|sphere:10] "
+                      "[--steps1 N] [--steps2 N] [--seed S] [--background T] -o map.json")
+              << Qt::endl;
+        return 2;
+    }
+    tfd::SomModel model;
+    if (!o.attributes.isEmpty()) {
+        model.signature.attributes.clear();
+        for (const QString& name : o.attributes.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            const auto spec = tfd::parseSomAttribute(name);
+            if (!spec) {
+                err() << text("Unknown attribute \"%1\" (scalar, gradient, d2, mean, stddev, skew, x, y, z, field:K).").arg(name) << Qt::endl;
+                return 2;
+            }
+            model.signature.attributes.push_back(*spec);
+        }
+    }
+    if (!o.weights.isEmpty()) {
+        const QStringList w = o.weights.split(QLatin1Char(','), Qt::SkipEmptyParts);
+        if (w.size() != qsizetype(model.signature.attributes.size())) {
+            err() << text("--weights gives %1 weights for %2 attributes.").arg(w.size()).arg(model.signature.attributes.size()) << Qt::endl;
+            return 2;
+        }
+        for (qsizetype i = 0; i < w.size(); ++i) {
+            bool ok = false;
+            const double v = w[i].toDouble(&ok);
+            if (!ok || !(v >= 0.0) || !std::isfinite(v)) {
+                err() << text("Weight \"%1\" is not a non-negative number.").arg(w[i]) << Qt::endl;
+                return 2;
+            }
+            model.signature.attributes[std::size_t(i)].weight = v;
+        }
+    }
+    if (!o.background.isEmpty()) {
+        bool ok = false;
+        model.signature.backgroundThreshold = o.background.toDouble(&ok);
+        model.signature.removeBackground = true;
+        if (!ok || model.signature.backgroundThreshold < 0 || model.signature.backgroundThreshold > 1) {
+            err() << text("--background must be a threshold from 0 to 1 (normalised value).") << Qt::endl;
+            return 2;
+        }
+    }
+    const auto topology = tfd::SomTopology::parse(o.map.isEmpty() ? QStringLiteral("grid:32x32") : o.map);
+    if (!topology) {
+        err() << text("--map must be grid:WxH (2 to 64 per side) or sphere:F (1 to 40 subdivisions), not \"%1\".").arg(o.map) << Qt::endl;
+        return 2;
+    }
+    tfd::SomTrainingParameters params = tfd::SomTrainingParameters::defaultsFor(*topology);
+    params.seed = o.seed;
+    for (auto [text_, target] : {std::pair{o.steps1, &params.steps1}, std::pair{o.steps2, &params.steps2}}) {
+        if (text_.isEmpty()) continue;
+        bool ok = false;
+        const long long v = text_.toLongLong(&ok);
+        if (!ok || v < 0 || v > 1'000'000'000LL) {
+            err() << text("Step counts must be whole numbers from 0 to 1e9, not \"%1\".").arg(text_) << Qt::endl;
+            return 2;
+        }
+        *target = v;
+    }
+    auto volume = openVolume(args[2]);
+    if (!volume) return 1;
+    try {
+        QElapsedTimer timer;
+        timer.start();
+        const tfd::Signatures sig = tfd::Signatures::compute(*volume, model.signature);
+        const double sigSeconds = double(timer.elapsed()) / 1000.0;
+        model.ranges = sig.ranges();
+        const std::vector<float> cases = sig.sampleCases(1'000'000, params.seed);
+        const std::size_t caseCount = cases.size() / std::size_t(sig.dimension());
+        model.map = std::make_shared<tfd::SomMap>(topology, sig.weights(), params.seed);
+        model.report = model.map->train(cases.data(), caseCount, params);
+        out() << text("signatures: %1 voxels, %2 attributes, %3 background, %4 s")
+                     .arg(sig.voxelCount()).arg(sig.dimension()).arg(sig.backgroundCount()).arg(sigSeconds, 0, 'f', 3)
+              << Qt::endl;
+        out() << text("map: %1 (%2 cells), %3 training cases").arg(topology->text()).arg(topology->cellCount()).arg(caseCount) << Qt::endl;
+        out() << text("stage 1: %1 steps, %2 s, QE %3, TE %4")
+                     .arg(params.steps1).arg(model.report.seconds1, 0, 'f', 3)
+                     .arg(model.report.afterStage1.quantizationError, 0, 'f', 5).arg(model.report.afterStage1.topographicError, 0, 'f', 4)
+              << Qt::endl;
+        out() << text("stage 2: %1 steps, %2 s, QE %3, TE %4")
+                     .arg(params.steps2).arg(model.report.seconds2, 0, 'f', 3)
+                     .arg(model.report.afterStage2.quantizationError, 0, 'f', 5).arg(model.report.afterStage2.topographicError, 0, 'f', 4)
+              << Qt::endl;
+    } catch (const std::exception& e) {
+        err() << QString::fromStdString(e.what()) << Qt::endl;
+        return 1;
+    }
+    QFile f(o.output);
+    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(model.toJson()).toJson(QJsonDocument::Compact)) < 0) {
+        err() << text("Cannot write %1: %2").arg(o.output, f.errorString()) << Qt::endl;
+        return 1;
+    }
+    out() << text("wrote %1").arg(o.output) << Qt::endl;
+    return 0;
+}
+
+int commandSomReduce(const QStringList& args, const SomOptions& o) {
+    if (args.size() < 4 || o.output.isEmpty()) {
+        err() << text("Usage: som reduce VOLUME map.json -o coords.nrrd") << Qt::endl;
+        return 2;
+    }
+    QFile f(args[3]);
+    if (!f.open(QIODevice::ReadOnly)) {
+        err() << text("Cannot read %1: %2").arg(args[3], f.errorString()) << Qt::endl;
+        return 1;
+    }
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parseError);
+    QString error;
+    auto model = doc.isObject() ? tfd::SomModel::fromJson(doc.object(), &error) : std::nullopt;
+    if (!model) {
+        err() << text("%1: %2").arg(args[3], doc.isObject() ? error : parseError.errorString()) << Qt::endl;
+        return 1;
+    }
+    auto volume = openVolume(args[2]);
+    if (!volume) return 1;
+    try {
+        QElapsedTimer timer;
+        timer.start();
+        const tfd::Signatures sig = tfd::Signatures::compute(*volume, model->signature, model->ranges);
+        const double sigSeconds = double(timer.restart()) / 1000.0;
+        const tfd::RbfMap rbf(*model->map);
+        const double fitSeconds = double(timer.restart()) / 1000.0;
+        auto coords = rbf.reduce(sig, model->id(QString()));
+        const double reduceSeconds = double(timer.restart()) / 1000.0;
+        if (!tfd::writeMapCoordinatesNrrd(*coords, *volume, o.output, &error)) {
+            err() << error << Qt::endl;
+            return 1;
+        }
+        out() << text("signatures %1 s; RBF fit %2 s (%3 centres, shape %4, LOO error %5); reduction %6 s; wrote %7")
+                     .arg(sigSeconds, 0, 'f', 3).arg(fitSeconds, 0, 'f', 3).arg(rbf.centreCount()).arg(rbf.shape(), 0, 'g', 4)
+                     .arg(rbf.leaveOneOutError(), 0, 'g', 3).arg(reduceSeconds, 0, 'f', 3).arg(o.output)
+              << Qt::endl;
+    } catch (const std::exception& e) {
+        err() << QString::fromStdString(e.what()) << Qt::endl;
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -248,7 +411,12 @@ int main(int argc, char** argv) {
                                         "                the boundary-emphasis gallery as a contact sheet\n"
                                         "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
                                         "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
-                                        "                .vp.json, ImageVis3D .1dt and Voreen .tfi"));
+                                        "                .vp.json, ImageVis3D .1dt and Voreen .tfi\n"
+                                        "  som train VOLUME [--attributes scalar,gradient,d2] [--weights 1,1,0.7]\n"
+                                        "            [--map grid:32x32|sphere:10] [--steps1 N --steps2 N --seed S] -o map.json\n"
+                                        "                train a self-organizing map on voxel signatures\n"
+                                        "  som reduce VOLUME map.json -o coords.nrrd\n"
+                                        "                map coordinates of every voxel (3 x uint16 NRRD)"));
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("command"), text("info | plugins | tf convert"));
@@ -265,6 +433,14 @@ int main(int argc, char** argv) {
     parser.addOption(count);
     QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("Output file."), QStringLiteral("file"));
     parser.addOption(output);
+    QCommandLineOption attributes(QStringLiteral("attributes"), text("Signature attributes (som train)."), QStringLiteral("list"));
+    QCommandLineOption weights(QStringLiteral("weights"), text("Attribute weights (som train)."), QStringLiteral("list"));
+    QCommandLineOption mapOption(QStringLiteral("map"), text("grid:WxH or sphere:F (som train)."), QStringLiteral("map"));
+    QCommandLineOption steps1(QStringLiteral("steps1"), text("Stage-1 steps (som train)."), QStringLiteral("N"));
+    QCommandLineOption steps2(QStringLiteral("steps2"), text("Stage-2 steps (som train)."), QStringLiteral("N"));
+    QCommandLineOption background(QStringLiteral("background"), text("Remove background below this normalised value (som train)."),
+                                  QStringLiteral("T"));
+    for (const auto* o : {&attributes, &weights, &mapOption, &steps1, &steps2, &background}) parser.addOption(*o);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
@@ -280,6 +456,15 @@ int main(int argc, char** argv) {
             return 2;
         }
         return commandGallery(args, parser.value(seed).toULongLong(), n, parser.value(output));
+    }
+    if (command == QLatin1String("som")) {
+        SomOptions o{parser.value(attributes), parser.value(weights), parser.value(mapOption), parser.value(steps1),
+                     parser.value(steps2),     parser.value(background), parser.value(output), 1};
+        o.seed = parser.isSet(seed) ? parser.value(seed).toULongLong() : 1;
+        if (args.value(1) == QLatin1String("train")) return commandSomTrain(args, o);
+        if (args.value(1) == QLatin1String("reduce")) return commandSomReduce(args, o);
+        err() << text("som needs train or reduce.") << Qt::endl;
+        return 2;
     }
     if (command == QLatin1String("tf")) {
         // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.

@@ -1,4 +1,5 @@
 #include "tfd/CpuRenderer.h"
+#include "tfd/SomReduction.h"
 
 #include <algorithm>
 #include <atomic>
@@ -82,39 +83,20 @@ std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
     return cum;
 }
 
-QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
-                    const RenderOptions& options, const JobControl* control) {
+namespace {
+
+// Casts one ray per pixel through the box and composites front to back what `classify` gives:
+// classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
+// step) and colour. `reset` is true at the first sample after a gap (clipping).
+template <class Classify>
+QImage castRays(const Volume& volume, const Sampler& sampler, const ViewState& view, const RenderOptions& options,
+                const JobControl* control, Classify&& classify) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
-    const ScalarField& field = volume.primary();
-    const std::vector<std::uint16_t>& norm = field.normalised16();
-    const ValueRange dataRange = field.range();
     const VolumeFrame frame(volume);
-    const auto& s = volume.spacing();
-    const auto& dims = volume.dimensions();
-    const Sampler sampler{norm.data(), dims[0], dims[1], dims[2], frame.halfExtent,
-                          QVector3D(float(s[0]), float(s[1]), float(s[2]))};
-
     const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
     const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();
-
-    // The TF table, and the map from a normalised sample to a table coordinate.
-    const std::vector<Rgba>& table = tf.table();
-    const int n = int(table.size());
-    // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
-    // integrals of tau and tau * colour over the table (trapezoids between entries).
-    const std::vector<Rgba> cum = options.preIntegrated ? preIntegrationTable(table) : std::vector<Rgba>();
-    auto cumAt = [&](float u) {
-        const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
-        const int i1 = std::min(i0 + 1, n - 1);
-        const float f = u - float(i0);
-        const Rgba &a0 = cum[std::size_t(i0)], &a1 = cum[std::size_t(i1)];
-        return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
-    };
-    const float tableScale = float(dataRange.span() / tf.range().span() * n);
-    const float tableOffset = float((dataRange.min - tf.range().min) / tf.range().span() * n) - 0.5f;
     const float step = options.stepVoxels * frame.minSpacing;
-    const float alphaExponent = options.stepVoxels;  // opacity is defined per voxel-length of ray
     const QColor bg = options.background;
     const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
     const ClippingPlane& clip = view.clip;
@@ -133,40 +115,17 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
                 float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
                 float t0, t1;
                 if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
-                    float previous = -1.f;  // table coordinate at the slab's front (pre-integration)
+                    bool reset = true;
                     for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
                         const QVector3D p = pNear + dir * t;
                         if (clip.removes(p)) {
-                            previous = -1.f;
+                            reset = true;
                             continue;
                         }
-                        const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
                         float alpha, cr, cg, cb;
-                        if (options.preIntegrated && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
-                            // The slab from the previous sample to this one: mean extinction and
-                            // extinction-weighted colour between the two table coordinates.
-                            const float du = tc - previous;
-                            const Rgba back = cumAt(tc), front = cumAt(previous);
-                            previous = tc;
-                            const float meanTau = (back.a - front.a) / du;
-                            if (meanTau <= 0.f) continue;
-                            alpha = 1.f - std::exp(-meanTau * alphaExponent);
-                            cr = (back.r - front.r) / du / meanTau;
-                            cg = (back.g - front.g) / du / meanTau;
-                            cb = (back.b - front.b) / du / meanTau;
-                        } else {
-                            previous = tc;
-                            const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
-                            const float f = tc - float(i0);
-                            const Rgba& c0 = table[std::size_t(i0)];
-                            const Rgba& c1 = table[std::size_t(i1)];
-                            const float alpha0 = c0.a + (c1.a - c0.a) * f;
-                            if (alpha0 <= 0.f) continue;
-                            alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
-                            cr = c0.r + (c1.r - c0.r) * f;
-                            cg = c0.g + (c1.g - c0.g) * f;
-                            cb = c0.b + (c1.b - c0.b) * f;
-                        }
+                        const bool contributes = classify(p, reset, alpha, cr, cg, cb);
+                        reset = false;
+                        if (!contributes) continue;
                         if (options.shading) {
                             QVector3D nrm = sampler.gradient(p);
                             const float len = nrm.length();
@@ -197,6 +156,140 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& th : pool) th.join();
+    return image;
+}
+
+Sampler primarySampler(const Volume& volume) {
+    const VolumeFrame frame(volume);
+    const auto& s = volume.spacing();
+    const auto& dims = volume.dimensions();
+    return Sampler{volume.primary().normalised16().data(), dims[0], dims[1], dims[2], frame.halfExtent,
+                   QVector3D(float(s[0]), float(s[1]), float(s[2]))};
+}
+
+float smoothStep(float e0, float e1, float x) {
+    const float t = std::clamp((x - e0) / (e1 - e0), 0.f, 1.f);
+    return t * t * (3.f - 2.f * t);
+}
+
+}  // namespace
+
+QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
+                    const RenderOptions& options, const JobControl* control) {
+    const Sampler sampler = primarySampler(volume);
+    const ValueRange dataRange = volume.primary().range();
+    // The TF table, and the map from a normalised sample to a table coordinate.
+    const std::vector<Rgba>& table = tf.table();
+    const int n = int(table.size());
+    // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
+    // integrals of tau and tau * colour over the table (trapezoids between entries).
+    const std::vector<Rgba> cum = options.preIntegrated ? preIntegrationTable(table) : std::vector<Rgba>();
+    auto cumAt = [&](float u) {
+        const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
+        const int i1 = std::min(i0 + 1, n - 1);
+        const float f = u - float(i0);
+        const Rgba &a0 = cum[std::size_t(i0)], &a1 = cum[std::size_t(i1)];
+        return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
+    };
+    const float tableScale = float(dataRange.span() / tf.range().span() * n);
+    const float tableOffset = float((dataRange.min - tf.range().min) / tf.range().span() * n) - 0.5f;
+    const float alphaExponent = options.stepVoxels;  // opacity is defined per voxel-length of ray
+    // The table coordinate at the ray's previous sample; each thread casts one ray at a time and
+    // every ray starts with reset.
+    thread_local float previous = -1.f;
+    return castRays(volume, sampler, view, options, control,
+                    [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
+                        if (reset) previous = -1.f;
+                        const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+                        if (options.preIntegrated && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
+                            // The slab from the previous sample to this one: mean extinction and
+                            // extinction-weighted colour between the two table coordinates.
+                            const float du = tc - previous;
+                            const Rgba back = cumAt(tc), front = cumAt(previous);
+                            previous = tc;
+                            const float meanTau = (back.a - front.a) / du;
+                            if (meanTau <= 0.f) return false;
+                            alpha = 1.f - std::exp(-meanTau * alphaExponent);
+                            cr = (back.r - front.r) / du / meanTau;
+                            cg = (back.g - front.g) / du / meanTau;
+                            cb = (back.b - front.b) / du / meanTau;
+                            return true;
+                        }
+                        previous = tc;
+                        const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+                        const float f = tc - float(i0);
+                        const Rgba& c0 = table[std::size_t(i0)];
+                        const Rgba& c1 = table[std::size_t(i1)];
+                        const float alpha0 = c0.a + (c1.a - c0.a) * f;
+                        if (alpha0 <= 0.f) return false;
+                        alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
+                        cr = c0.r + (c1.r - c0.r) * f;
+                        cg = c0.g + (c1.g - c0.g) * f;
+                        cb = c0.b + (c1.b - c0.b) * f;
+                        return true;
+                    });
+}
+
+QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const MapCoordinates& coords, const ViewState& view,
+                    const RenderOptions& options, const JobControl* control) {
+    const Sampler sampler = primarySampler(volume);
+    const VolumeFrame frame(volume);
+    const auto& s = volume.spacing();
+    const auto& dims = volume.dimensions();
+    const bool sphere = tf.mapKind() == SomTopology::Kind::Sphere;
+    const float alphaExponent = options.stepVoxels;
+    return castRays(volume, sampler, view, options, control,
+                    [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+                        // Trilinear map coordinates, as GL samples the RGB16 texture.
+                        const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(dims[0] - 1));
+                        const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(dims[1] - 1));
+                        const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(dims[2] - 1));
+                        const int x0 = std::min(int(fx), std::max(0, dims[0] - 2)), y0 = std::min(int(fy), std::max(0, dims[1] - 2)),
+                                  z0 = std::min(int(fz), std::max(0, dims[2] - 2));
+                        const int x1 = std::min(x0 + 1, dims[0] - 1), y1 = std::min(y0 + 1, dims[1] - 1), z1 = std::min(z0 + 1, dims[2] - 1);
+                        const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
+                        float c[3];
+                        for (int ch = 0; ch < 3; ++ch) {
+                            auto at = [&](int x, int y, int z) { return float(coords.data()[volume.index(x, y, z) * 3 + std::size_t(ch)]); };
+                            const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
+                            const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
+                            const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
+                            const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
+                            const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+                            c[ch] = (c0 + (c1 - c0) * tz) * (1.f / 65535.f);
+                        }
+                        Rgba rgba;
+                        float fade;
+                        if (sphere) {
+                            const QVector3D v(2.f * c[0] - 1.f, 2.f * c[1] - 1.f, 2.f * c[2] - 1.f);
+                            fade = smoothStep(0.25f, 0.75f, v.length());
+                            if (fade <= 0.f) return false;
+                            rgba = tf.lookup(v);
+                        } else {
+                            fade = smoothStep(0.25f, 0.75f, c[2]);
+                            if (fade <= 0.f) return false;
+                            rgba = tf.lookup(QVector3D(c[0], c[1], 0.f));
+                        }
+                        const float a0 = rgba.a * fade;
+                        if (a0 <= 0.f) return false;
+                        alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
+                        cr = rgba.r;
+                        cg = rgba.g;
+                        cb = rgba.b;
+                        return true;
+                    });
+}
+
+QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,
+                    const JobControl* control) {
+    if (const auto* tf1 = dynamic_cast<const TransferFunction1D*>(&tf)) return renderVolume(volume, *tf1, view, options, control);
+    if (const auto* map = dynamic_cast<const MapTransferFunction*>(&tf)) {
+        const auto coords = MapCoordinates::find(map->coordinatesId());
+        if (coords && coords->dimensions() == volume.dimensions()) return renderVolume(volume, *map, *coords, view, options, control);
+    }
+    // A kind this renderer cannot classify (or a map without its coordinates): the empty box.
+    QImage image(options.size.expandedTo(QSize(1, 1)), QImage::Format_RGB32);
+    image.fill(options.background);
     return image;
 }
 

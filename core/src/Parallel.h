@@ -6,6 +6,14 @@
 #include <thread>
 #include <vector>
 
+// Hot kernels are compiled for AVX2 as well as the baseline and chosen at load time, so packages
+// stay portable and machines that have wide vectors use them.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define TFD_WIDE __attribute__((target_clones("avx2", "default")))
+#else
+#define TFD_WIDE
+#endif
+
 namespace tfd::detail {
 
 inline int threadCount(int requested = 0) {

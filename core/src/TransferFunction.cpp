@@ -1,5 +1,6 @@
 #include "tfd/TransferFunction.h"
 #include "tfd/TransferFunction1D.h"
+#include "tfd/MapTransferFunction.h"
 #include "tfd/Presets.h"
 
 #include <QCoreApplication>
@@ -20,6 +21,10 @@ struct Registry {
     Registry() {
         factories.insert(TransferFunction1D::kindName(), [](const QJsonObject& json, QString* error) {
             return std::unique_ptr<TransferFunction>(TransferFunction1D::fromJson1D(json, error));
+        });
+        // The map kind is part of the SDK too, so the CLI and sessions read it without the plugin.
+        factories.insert(MapTransferFunction::kindName(), [](const QJsonObject& json, QString* error) {
+            return std::unique_ptr<TransferFunction>(MapTransferFunction::fromJsonMap(json, error));
         });
     }
 };

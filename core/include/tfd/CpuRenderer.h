@@ -5,6 +5,7 @@
 // exists, and the CLI's renderer.
 
 #include "tfd/JobRunner.h"
+#include "tfd/MapTransferFunction.h"
 #include "tfd/TransferFunction1D.h"
 #include "tfd/ViewState.h"
 #include "tfd/Volume.h"
@@ -13,6 +14,8 @@
 #include <QImage>
 
 namespace tfd {
+
+class MapCoordinates;
 
 struct RenderOptions {
     QSize size{256, 256};
@@ -40,6 +43,14 @@ struct TFCORE_EXPORT VolumeFrame {
 TFCORE_EXPORT std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table);
 
 TFCORE_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
+                                  const RenderOptions& options, const JobControl* control = nullptr);
+// A map TF, classified through the voxels' map coordinates (post-classification: pre-integration
+// does not apply to map space). Background fades by a smooth step of the flag or vector norm.
+TFCORE_EXPORT QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const MapCoordinates& coordinates,
+                                  const ViewState& view, const RenderOptions& options, const JobControl* control = nullptr);
+// Any TF kind this renderer knows (1D, or a map whose coordinates are published); other kinds
+// give the empty box.
+TFCORE_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view,
                                   const RenderOptions& options, const JobControl* control = nullptr);
 
 }  // namespace tfd

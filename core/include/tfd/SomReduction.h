@@ -1,0 +1,120 @@
+#pragma once
+// Dimensional reduction (thesis, section 5.3): multiquadric radial basis functions
+// phi(r) = sqrt(r^2 + c^2), centred on the trained cells' weight vectors (r the same weighted
+// distance the map trains with), interpolate the cells' map coordinates for any signature, so
+// voxels land on a continuous map rather than on cells. The system is solved in double with
+// Eigen's LU; the shape c is chosen among multiples of the centres' mean nearest-neighbour
+// distance by Rippa's leave-one-out error. For conditioning, cells whose weights coincide are
+// merged into one centre, and where the system is still near-singular (reciprocal condition
+// below 1e-12) the smallest sufficient ridge is added to its diagonal.
+//
+// Reducing a whole volume: the RBF is evaluated once per distinct signature (signatures are 16-bit
+// per attribute, so real volumes repeat them many times), in double, on all cores; the result
+// equals a direct double evaluation up to the 16-bit output encoding. A coarser quantisation
+// (quantBits < 16) evaluates value and Jacobian at bin centres and corrects each voxel to first
+// order: much faster, but only as exact as the interpolant is smooth over a bin (maps trained on
+// large homogeneous regions fold steeply, so it is not the default).
+
+#include "tfd/SomMap.h"
+#include "tfd/SomSignatures.h"
+
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace tfd {
+
+// The map coordinates of every voxel, three 16-bit channels per voxel:
+//   grid:   x, y in [0, 1] and a foreground flag (1 = voxel on the map, 0 = background);
+//   sphere: x, y, z in [-1, 1] (a unit vector); background voxels are the zero vector.
+// The renderers fade background by a smooth step of the flag (grid) or of the vector's norm.
+class TFCORE_EXPORT MapCoordinates {
+public:
+    MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id);
+
+    SomTopology::Kind kind() const { return m_kind; }
+    const Volume::Dimensions& dimensions() const { return m_dims; }
+    std::size_t voxelCount() const { return m_data.size() / 3; }
+    const QString& id() const { return m_id; }
+    std::uint16_t* data() { return m_data.data(); }
+    const std::uint16_t* data() const { return m_data.data(); }
+    // Decoded channel c (0..2) of a voxel: grid [0, 1]; sphere [-1, 1].
+    float channel(std::size_t voxel, int c) const;
+    void set(std::size_t voxel, float c0, float c1, float c2);
+    bool isBackground(std::size_t voxel) const;
+
+    // The coordinates the renderers can find by id (a map TF stores the id, not the volume).
+    // Keeps the last few alive.
+    static void publish(std::shared_ptr<const MapCoordinates> coordinates);
+    static std::shared_ptr<const MapCoordinates> find(const QString& id);
+
+private:
+    SomTopology::Kind m_kind;
+    Volume::Dimensions m_dims;
+    QString m_id;
+    std::vector<std::uint16_t> m_data;
+};
+
+class TFCORE_EXPORT RbfMap {
+public:
+    // Fits the interpolant on the map's cells. shape > 0 forces c; otherwise leave-one-out picks it.
+    explicit RbfMap(const SomMap& map, double shape = 0.0);
+
+    double shape() const { return m_shape; }
+    double leaveOneOutError() const { return m_looError; }
+    double reciprocalCondition() const { return m_rcond; }
+    int outputs() const { return m_outputs; }
+    int dimension() const { return m_n; }
+    int centreCount() const { return m_k; }
+    // Cells merged into another because their weights coincided (closer than a quarter of the
+    // median distance between neighbouring cells).
+    int mergedCells() const { return m_merged; }
+    // The ridge added to the diagonal for conditioning (0: exact interpolation).
+    double ridge() const { return m_ridge; }
+
+    // Direct evaluation in double (the reference): `out` gets outputs() values (grid x, y; sphere
+    // x, y, z before normalisation).
+    void evaluate(const double* signature, double* out) const;
+    // Float evaluation of value and Jacobian (outputs() x dimension(), row-major).
+    void evaluateFloat(const float* signature, float* out, float* jacobian) const;
+
+    // Map coordinates for every voxel of `signatures` (background voxels get background codes).
+    std::shared_ptr<MapCoordinates> reduce(const Signatures& signatures, const QString& id,
+                                           const JobControl* control = nullptr, int quantBits = 16) const;
+
+private:
+    SomTopology::Kind m_kind;
+    int m_n = 0, m_k = 0, m_outputs = 0, m_merged = 0;
+    double m_shape = 0.0, m_looError = 0.0, m_rcond = 0.0, m_ridge = 0.0;
+    std::vector<double> m_centres;    // k x n, case-major
+    std::vector<double> m_lambda;     // k x outputs
+    std::vector<double> m_attrWeights;
+    std::vector<float> m_centresF;    // n x k, attribute-major (vectorised evaluation)
+    std::vector<float> m_lambdaF;     // outputs x k
+    std::vector<float> m_attrWeightsF;
+    std::vector<double> m_centresT;   // n x k, attribute-major, double
+    std::vector<double> m_lambdaT;    // outputs x k, double
+};
+
+// A trained map with what reducing a volume needs: the signature's attributes, weights and
+// normalisation ranges. What the CLI's "som train" writes, "som reduce" reads and the designer
+// keeps in sessions (so reopening does not retrain).
+struct TFCORE_EXPORT SomModel {
+    SignatureParameters signature;
+    std::vector<ValueRange> ranges;
+    std::shared_ptr<SomMap> map;
+    SomTrainingReport report;
+
+    QJsonObject toJson() const;
+    static std::optional<SomModel> fromJson(const QJsonObject& json, QString* error);
+    // "som:<sha1>" of the map's weights and the signature: names the coordinates it produces.
+    QString id(const QString& volumeChecksum) const;
+};
+
+// Writes the coordinates as a NRRD (3 x uint16 per voxel, raw, little-endian) with the volume's
+// geometry, readable by teem, 3D Slicer and ITK. Returns false and sets *error on failure.
+TFCORE_EXPORT bool writeMapCoordinatesNrrd(const MapCoordinates& coordinates, const Volume& geometry, const QString& path,
+                                           QString* error);
+
+}  // namespace tfd
