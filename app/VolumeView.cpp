@@ -32,6 +32,7 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     });
     connect(m_doc, &Document::viewStateChanged, this, &VolumeView::placeInset);
     connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_doc, &Document::previewChanged, this, [this] { m_tfDirty = true; update(); });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
     connect(m_doc, &Document::interactionChanged, this, qOverload<>(&VolumeView::update));
@@ -91,7 +92,10 @@ void VolumeView::releaseTextures() {
     if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
     if (m_tfTex) glDeleteTextures(1, &m_tfTex);
     if (m_cumTex) glDeleteTextures(1, &m_cumTex);
-    m_volumeTex = m_tfTex = m_cumTex = 0;
+    for (GLuint* t : {&m_coordTex, &m_mapTex, &m_mapCube})
+        if (*t) glDeleteTextures(1, t);
+    m_volumeTex = m_tfTex = m_cumTex = m_coordTex = m_mapTex = m_mapCube = 0;
+    m_coordId.clear();
 }
 
 void VolumeView::uploadVolume() {
@@ -118,9 +122,53 @@ void VolumeView::uploadVolume() {
         glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
 }
 
+void VolumeView::uploadMapTransferFunction(const MapTransferFunction& tf) {
+    const auto coords = MapCoordinates::find(tf.coordinatesId());
+    const auto& volume = m_doc->volume();
+    m_classification = 0;
+    if (!coords || !volume || coords->dimensions() != volume->dimensions()) return;
+    if (m_coordId != coords->id() || !m_coordTex) {
+        if (!m_coordTex) glGenTextures(1, &m_coordTex);
+        glBindTexture(GL_TEXTURE_3D, m_coordTex);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+        const auto& d = coords->dimensions();
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16, d[0], d[1], d[2], 0, GL_RGB, GL_UNSIGNED_SHORT, coords->data());
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+        m_coordId = coords->id();
+    }
+    const int r = tf.resolution();
+    if (tf.mapKind() == SomTopology::Kind::Grid) {
+        if (!m_mapTex) glGenTextures(1, &m_mapTex);
+        glBindTexture(GL_TEXTURE_2D, m_mapTex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT, tf.texels().data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_classification = 1;
+    } else {
+        if (!m_mapCube) glGenTextures(1, &m_mapCube);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
+        for (int face = 0; face < 6; ++face)
+            glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT,
+                         tf.texels().data() + std::size_t(face) * std::size_t(r) * std::size_t(r));
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+        m_classification = 2;
+    }
+}
+
 void VolumeView::uploadTransferFunction() {
     m_tfDirty = false;
-    const TransferFunction1D* tf = m_doc->transferFunction1D();
+    if (const auto* map = dynamic_cast<const MapTransferFunction*>(&m_doc->displayedTransferFunction())) {
+        uploadMapTransferFunction(*map);
+        return;
+    }
+    m_classification = 0;
+    const auto* tf = dynamic_cast<const TransferFunction1D*>(&m_doc->displayedTransferFunction());
     if (!tf) return;
     const auto& table = tf->table();
     // The table and its integrals for pre-integration (RGBA32F: the integrals exceed 1).
@@ -145,15 +193,17 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     if (m_volumeDirty) uploadVolume();
     if (m_tfDirty) uploadTransferFunction();
     const auto& volume = m_doc->volume();
-    const TransferFunction1D* tf = m_doc->transferFunction1D();
-    if (!volume || !m_volumeTex || !tf || !m_tfTex) return;
+    const auto* tf = dynamic_cast<const TransferFunction1D*>(&m_doc->displayedTransferFunction());
+    const bool map = m_classification != 0;
+    if (!volume || !m_volumeTex || (!map && (!tf || !m_tfTex))) return;
 
     const VolumeFrame frame(*volume);
     const ViewState& view = m_doc->viewState();
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, aspect) * view.camera.viewMatrix(frame.radius)).inverted();
     const ValueRange dataRange = volume->primary().range();
-    const int n = tf->tableSize();
+    const int n = tf ? tf->tableSize() : 2;
+    const ValueRange tfRange = tf ? tf->range() : dataRange;
     // Fewer samples while the user drags keeps the view interactive on software GL.
     const float step = interactive ? std::max(m_stepVoxels * 3.f, 1.5f) : m_stepVoxels;
     const auto& s = volume->spacing();
@@ -162,8 +212,8 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     m_program->setUniformValue("invViewProj", inv);
     m_program->setUniformValue("halfExtent", frame.halfExtent);
     m_program->setUniformValue("spacing", QVector3D(float(s[0]), float(s[1]), float(s[2])));
-    m_program->setUniformValue("tableScale", float(dataRange.span() / tf->range().span() * n));
-    m_program->setUniformValue("tableOffset", float((dataRange.min - tf->range().min) / tf->range().span() * n) - 0.5f);
+    m_program->setUniformValue("tableScale", float(dataRange.span() / tfRange.span() * n));
+    m_program->setUniformValue("tableOffset", float((dataRange.min - tfRange.min) / tfRange.span() * n) - 0.5f);
     m_program->setUniformValue("tableSize", float(n));
     m_program->setUniformValue("stepMm", step * frame.minSpacing);
     m_program->setUniformValue("alphaExponent", step);
@@ -173,13 +223,23 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     m_program->setUniformValue("clipOffset", view.clip.offset);
     m_program->setUniformValue("shading", m_shading);
     m_program->setUniformValue("preIntegrated", m_preIntegration);
+    m_program->setUniformValue("classification", m_classification);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, m_volumeTex);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, m_tfTex);
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, m_cumTex);
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_3D, m_coordTex);
+    glActiveTexture(GL_TEXTURE4);
+    glBindTexture(GL_TEXTURE_2D, m_mapTex);
+    glActiveTexture(GL_TEXTURE5);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
     glActiveTexture(GL_TEXTURE0);
+    m_program->setUniformValue("coordTex", 3);
+    m_program->setUniformValue("mapTex", 4);
+    m_program->setUniformValue("mapCube", 5);
     m_program->setUniformValue("volumeTex", 0);
     m_program->setUniformValue("tfTex", 1);
     m_program->setUniformValue("cumTex", 2);
@@ -208,14 +268,13 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
         doneCurrent();
     }
     const auto& volume = m_doc->volume();
-    const TransferFunction1D* tf = m_doc->transferFunction1D();
-    if (!volume || !tf) return {};
+    if (!volume) return {};
     RenderOptions options;
     options.size = size;
     options.stepVoxels = m_stepVoxels;
     options.shading = m_shading;
     options.preIntegrated = m_preIntegration;
-    return renderVolume(*volume, *tf, m_doc->viewState(), options);
+    return renderVolume(*volume, m_doc->displayedTransferFunction(), m_doc->viewState(), options);
 }
 
 // The clipping plane's slice as a grey-level inset at the view's top right, with the probed voxel

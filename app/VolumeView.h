@@ -5,6 +5,8 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
+#include "tfd/MapTransferFunction.h"
+#include "tfd/SomReduction.h"
 #include "tfd/Probe.h"
 
 #include <QOpenGLFunctions_3_3_Core>
@@ -59,12 +61,16 @@ private:
     void placeInset();
     void uploadVolume();
     void uploadTransferFunction();
+    void uploadMapTransferFunction(const MapTransferFunction& tf);
     void releaseTextures();
 
     Document* m_doc;
     std::unique_ptr<QOpenGLShaderProgram> m_program;
     std::unique_ptr<QOpenGLVertexArrayObject> m_vao;
     GLuint m_volumeTex = 0, m_tfTex = 0, m_cumTex = 0;
+    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0;
+    QString m_coordId;           // the map coordinates in m_coordTex
+    int m_classification = 0;    // what the last TF upload set up (shader's classification)
     bool m_volumeDirty = true, m_tfDirty = true;
     bool m_glOk = false;
     QString m_glDescription;

@@ -16,6 +16,7 @@ void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& so
     m_history.clear();
     m_view = ViewState{};
     m_probe.reset();
+    m_preview.reset();
     m_checksum.clear();
     if (m_volume && m_volume->fieldCount() > 0)
         m_tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->primary(), m_volume->modality));
@@ -74,6 +75,12 @@ void Document::setCamera(const Camera& camera) {
     if (camera == m_view.camera) return;
     m_view.camera = camera;
     emit viewStateChanged();
+}
+
+void Document::setPreviewTransferFunction(std::shared_ptr<const TransferFunction> tf) {
+    if (!tf && !m_preview) return;
+    m_preview = std::move(tf);
+    emit previewChanged();
 }
 
 void Document::setProbe(std::optional<ProbeSample> probe) {

@@ -34,11 +34,11 @@ int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunc
             options.preIntegrated = true;  // many TFs at once, with thin features: the gallery's case
             for (std::size_t i = 0; i < tfs.size(); ++i) {
                 control.throwIfCancelled();
-                const auto* tf1d = dynamic_cast<const TransferFunction1D*>(tfs[i].get());
-                if (volume && tf1d) {
-                    images->push_back(renderVolume(*volume, *tf1d, view, options, &control));
+                if (volume && tfs[i]) {
+                    // Any kind the CPU renderer knows (1D, maps); others give the empty box.
+                    images->push_back(renderVolume(*volume, *tfs[i], view, options, &control));
                 } else {
-                    // A TF kind this renderer cannot draw: a neutral tile keeps the batch aligned.
+                    // No volume or no TF: a neutral tile keeps the batch aligned.
                     QImage blank(size, QImage::Format_RGB32);
                     blank.fill(QColor(70, 40, 40));
                     images->push_back(blank);
@@ -53,11 +53,10 @@ int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunc
 
 QImage HostContext::snapshot(QSize size) {
     if (m_snapshot) return m_snapshot(size);
-    const auto* tf = m_doc.transferFunction1D();
-    if (!m_doc.volume() || !tf) return {};
+    if (!m_doc.volume()) return {};
     RenderOptions options;
     options.size = size;
-    return renderVolume(*m_doc.volume(), *tf, m_doc.viewState(), options);
+    return renderVolume(*m_doc.volume(), m_doc.transferFunction(), m_doc.viewState(), options);
 }
 
 }  // namespace tfd

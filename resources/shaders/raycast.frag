@@ -22,6 +22,11 @@ uniform float clipOffset;
 uniform bool shading;
 uniform bool preIntegrated;
 uniform sampler2D cumTex;      // N x 1: running integrals of tau*r, tau*g, tau*b, tau (pre-integration)
+// Map TFs (the SOM designer): per-voxel map coordinates, the TF over the map.
+uniform int classification;    // 0: 1D table; 1: grid map (2D texture); 2: spherical map (cube map)
+uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z + 1) / 2
+uniform sampler2D mapTex;
+uniform samplerCube mapCube;
 
 vec4 cumAt(float u) { return texture(cumTex, vec2((u + 0.5) / tableSize, 0.5)); }
 
@@ -46,9 +51,28 @@ void main() {
             previous = -1.0;
             continue;
         }
-        float u = clamp(sampleAt(p) * tableScale + tableOffset, 0.0, tableSize - 1.0);
         float alpha;
         vec3 rgb;
+        if (classification != 0) {
+            // Map TF: look the TF up at the voxel's map coordinates; background fades by a smooth
+            // step of the flag (grid) or of the coordinate vector's norm (sphere).
+            vec3 mc = texture(coordTex, (p + halfExtent) / (2.0 * halfExtent)).rgb;
+            vec4 c;
+            float fade;
+            if (classification == 1) {
+                fade = smoothstep(0.25, 0.75, mc.b);
+                c = texture(mapTex, mc.rg);
+            } else {
+                vec3 v = mc * 2.0 - 1.0;
+                fade = smoothstep(0.25, 0.75, length(v));
+                c = texture(mapCube, v);
+            }
+            float a0 = c.a * fade;
+            if (a0 <= 0.0) continue;
+            alpha = 1.0 - pow(1.0 - min(a0, 0.9999), alphaExponent);
+            rgb = c.rgb;
+        } else {
+        float u = clamp(sampleAt(p) * tableScale + tableOffset, 0.0, tableSize - 1.0);
         if (preIntegrated && previous >= 0.0 && abs(u - previous) > 1e-3) {
             // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
             // extinction-weighted colour between the slab's two values, from the integral table.
@@ -63,6 +87,7 @@ void main() {
             if (c.a <= 0.0) continue;
             alpha = 1.0 - pow(1.0 - min(c.a, 0.9999), alphaExponent);
             rgb = c.rgb;
+        }
         }
         if (shading) {
             vec3 g = vec3(sampleAt(p + vec3(spacing.x, 0, 0)) - sampleAt(p - vec3(spacing.x, 0, 0)),

@@ -15,3 +15,4 @@ target_compile_definitions(test_session PRIVATE TFD_SESSION_WRITER="$<TARGET_FIL
 add_dependencies(test_session tfd_session_writer)
 tfd_add_test(test_boundary SOURCES test_boundary.cpp LABELS core)
 tfd_add_test(test_readers SOURCES test_readers.cpp LIBRARIES ZLIB::ZLIB LABELS core)
+tfd_add_test(test_som SOURCES test_som.cpp LABELS core)

@@ -77,6 +77,13 @@ public:
     // renderers draw their fast previews meanwhile.
     bool isInteracting() const { return m_interacting; }
 
+    // A designer's live preview (the SOM designer's Gaussian under the mouse): transient, not
+    // undoable; renderers show it instead of the TF while it is set. nullptr ends the preview.
+    void setPreviewTransferFunction(std::shared_ptr<const TransferFunction> tf);
+    const std::shared_ptr<const TransferFunction>& previewTransferFunction() const { return m_preview; }
+    // What renderers draw: the preview when there is one, otherwise the TF.
+    const TransferFunction& displayedTransferFunction() const { return m_preview ? *m_preview : *m_tf; }
+
     // Navigation, not undoable.
     void setCamera(const Camera& camera);
 
@@ -101,6 +108,7 @@ signals:
     void transferFunctionChanged();
     void viewStateChanged();
     void probeChanged();
+    void previewChanged();
     void interactionChanged(bool interacting);
     void probeClicked(const tfd::ProbeSample& sample);
 
@@ -112,6 +120,7 @@ private:
     HistoryTree m_history;
     ViewState m_view;
     std::optional<ProbeSample> m_probe;
+    std::shared_ptr<const TransferFunction> m_preview;
     bool m_interacting = false;
     mutable QString m_checksum;
 };
