@@ -140,6 +140,8 @@ void SomPanel::buildUi() {
     form->addRow(tr("Seed"), m_seed);
     auto* bgRow = new QHBoxLayout;
     m_background = new QCheckBox(tr("Remove background below"), settings);
+    // On by default: scans are surrounded by air, which would otherwise own much of the map.
+    m_background->setChecked(true);
     m_background->setToolTip(tr("Region growing from the volume's outer faces through voxels under the threshold; "
                                 "those voxels are not trained on and stay transparent"));
     m_backgroundThreshold = new QDoubleSpinBox(settings);

@@ -112,6 +112,70 @@ private slots:
         QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.manual")));
         QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.history")));
     }
+
+    void somTrainThenReduce() {
+        const QString map = m_dir.filePath(QStringLiteral("map.json"));
+        const Run train = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:32"), QStringLiteral("--attributes"),
+                               QStringLiteral("scalar,gradient,d2"), QStringLiteral("--weights"), QStringLiteral("1,1,0.7"),
+                               QStringLiteral("--map"), QStringLiteral("grid:8x8"), QStringLiteral("--steps1"), QStringLiteral("20000"),
+                               QStringLiteral("--steps2"), QStringLiteral("10000"), QStringLiteral("--seed"), QStringLiteral("4"),
+                               QStringLiteral("-o"), map});
+        QVERIFY2(train.code == 0, train.err.constData());
+        QVERIFY(train.out.contains("stage 1: 20000 steps"));
+        QVERIFY(train.out.contains("QE"));
+        QVERIFY(train.out.contains("TE"));
+        QFile f(map);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject model = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(model.value("format").toString(), QStringLiteral("tfdesigner-som"));
+        QCOMPARE(model.value("map").toObject().value("topology").toString(), QStringLiteral("grid:8x8"));
+        QCOMPARE(model.value("map").toObject().value("weights").toArray().size(), 8 * 8 * 3);
+
+        const QString coords = m_dir.filePath(QStringLiteral("coords.nrrd"));
+        const Run reduce = cli({QStringLiteral("som"), QStringLiteral("reduce"), QStringLiteral("sample:32"), map, QStringLiteral("-o"), coords});
+        QVERIFY2(reduce.code == 0, reduce.err.constData());
+        QFile c(coords);
+        QVERIFY(c.open(QIODevice::ReadOnly));
+        const QByteArray all = c.readAll();
+        const qsizetype headerEnd = all.indexOf("\n\n") + 2;
+        const QByteArray header = all.left(headerEnd);
+        QVERIFY(header.startsWith("NRRD0005"));
+        QVERIFY(header.contains("sizes: 3 32 32 32"));
+        QVERIFY(header.contains("type: uint16"));
+        QCOMPARE(all.size() - headerEnd, qsizetype(32 * 32 * 32 * 3 * 2));
+
+        // The sphere trains too.
+        const Run sphere = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:24"), QStringLiteral("--map"),
+                                QStringLiteral("sphere:3"), QStringLiteral("--steps1"), QStringLiteral("5000"), QStringLiteral("--steps2"),
+                                QStringLiteral("5000"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("sphere.json"))});
+        QVERIFY2(sphere.code == 0, sphere.err.constData());
+        QVERIFY(sphere.out.contains("92 cells"));
+    }
+
+    void somRefusesBadArguments() {
+        const QString out = m_dir.filePath(QStringLiteral("x.json"));
+        const Run topology = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:16"), QStringLiteral("--map"),
+                                  QStringLiteral("torus:3"), QStringLiteral("-o"), out});
+        QCOMPARE(topology.code, 2);
+        QVERIFY(topology.err.contains("torus:3"));
+        const Run attribute = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:16"), QStringLiteral("--attributes"),
+                                   QStringLiteral("scalar,velocity"), QStringLiteral("-o"), out});
+        QCOMPARE(attribute.code, 2);
+        QVERIFY(attribute.err.contains("velocity"));
+        const Run weights = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:16"), QStringLiteral("--weights"),
+                                 QStringLiteral("1,2"), QStringLiteral("-o"), out});
+        QCOMPARE(weights.code, 2);
+        QVERIFY(weights.err.contains("2 weights for 3 attributes"));
+        const QString notAMap = m_dir.filePath(QStringLiteral("not-a-map.json"));
+        QFile f(notAMap);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"kind\": \"tf1d\"}");
+        f.close();
+        const Run reduce = cli({QStringLiteral("som"), QStringLiteral("reduce"), QStringLiteral("sample:16"), notAMap, QStringLiteral("-o"),
+                                m_dir.filePath(QStringLiteral("c.nrrd"))});
+        QCOMPARE(reduce.code, 1);
+        QVERIFY(reduce.err.contains("not-a-map.json"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

@@ -14,6 +14,8 @@
 #include <QDockWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QComboBox>
+#include <QSpinBox>
 #include <QTest>
 
 using namespace tfd;
@@ -183,6 +185,49 @@ private slots:
         const QImage exported = w.view()->renderImage(QSize(640, 360));
         QCOMPARE(exported.size(), QSize(640, 360));
         QVERIFY(exported.pixelColor(320, 180) != QColor(24, 26, 32));
+    }
+
+    void somDesignerFromTheWindow() {
+        // The map designer as a user reaches it: its dock, Train, a Gaussian placed and committed
+        // on the map, the 3D view showing the map TF.
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(tfd::test::openAndWait(w, QStringLiteral("sample:80")));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.som"));
+        QVERIFY(dock);
+        dock->raise();
+        w.findChild<QSpinBox*>(QStringLiteral("somMapSize"))->setValue(24);
+        w.findChild<QSpinBox*>(QStringLiteral("somSteps1"))->setValue(400000);
+        w.findChild<QSpinBox*>(QStringLiteral("somSteps2"))->setValue(200000);
+        QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("somTrainButton")), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(w.document().transferFunction().kind() == QStringLiteral("som-map"), 120000);
+        QWidget* map = w.findChild<QWidget*>(QStringLiteral("somMapView"));
+        QVERIFY(map);
+        const int undo = w.document().undoStack()->count();
+        // Three Gaussians, each centred by clicking a voxel of a structure (the probe moves the
+        // circle to that voxel's map position), narrowed, coloured by the signature (the automatic
+        // colour TFs).
+        w.findChild<QComboBox*>(QStringLiteral("somColourSource"))->setCurrentIndex(2);
+        for (const QVector3D voxel : {QVector3D(40, 58, 40), QVector3D(46, 29, 40), QVector3D(52, 44, 24)}) {
+            w.document().clickProbe(ProbeSample{voxel, 0.0});
+            map->setFocus();
+            for (int i = 0; i < 4; ++i) {
+                QTest::keyClick(map, Qt::Key_Up);
+                QTest::keyClick(map, Qt::Key_Minus);
+            }
+            QTest::keyClick(map, Qt::Key_Space);
+        }
+        QCOMPARE(w.document().undoStack()->count(), undo + 3);
+        w.findChild<QComboBox*>(QStringLiteral("somLayer"))->setCurrentIndex(1);
+        QTest::qWait(500);
+        const QImage shot = w.grab().toImage();
+        QVERIFY(shot.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/som-designer.png")));
+        // Undo in the shell takes the Gaussian back.
+        w.document().undoStack()->undo();
+        QCOMPARE(w.document().undoStack()->count(), undo + 3);
+        QCOMPARE(w.document().undoStack()->index(), undo + 2);
     }
 };
 

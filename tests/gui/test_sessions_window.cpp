@@ -7,6 +7,7 @@
 #include "tfd/BoundaryEmphasis.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Session.h"
+#include "tfd/SomReduction.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -24,6 +25,17 @@ using tfd::app::MainWindow;
 
 namespace {
 bool openSample(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:64")); }
+
+double psnr(const QImage& a, const QImage& b) {
+    double se = 0.0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            se += std::pow(p.red() - q.red(), 2) + std::pow(p.green() - q.green(), 2) + std::pow(p.blue() - q.blue(), 2);
+        }
+    const double mse = se / (3.0 * a.width() * a.height());
+    return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+}
 std::unique_ptr<TransferFunction1D> edited(const Document& doc, double value) {
     auto tf = std::make_unique<TransferFunction1D>(*doc.transferFunction1D());
     tf->addPoint({value, {0.1f, 0.9f, 0.2f, 0.7f}});
@@ -143,7 +155,6 @@ private slots:
             o.stepVoxels = view->stepVoxels();
             o.preIntegrated = pre;
             const QImage cpu = renderVolume(*w.document().volume(), *w.document().transferFunction1D(), w.document().viewState(), o);
-            double se = 0.0;
             int differing = 0, lit = 0;
             for (int y = 0; y < gl.height(); ++y)
                 for (int x = 0; x < gl.width(); ++x) {
@@ -152,15 +163,57 @@ private slots:
                 }
             qInfo("%d of %d pixels differ, %d show the volume", differing, gl.width() * gl.height(), lit);
             QVERIFY(lit > gl.width() * gl.height() / 4);  // the picture shows something
+            const double db = psnr(gl, cpu);
+            qInfo("GL vs CPU, pre-integration %s: PSNR %.1f dB", pre ? "on" : "off", db);
+            QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+        }
+    }
+
+    void mapTfGlAgreesWithTheCpuReference() {
+        // The SOM designer's TFs, grid (2D texture) and sphere (cube map), through the GL ray
+        // caster and the CPU reference on the same coordinates.
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openSample(w));
+        tfd::app::VolumeView* view = w.view();
+        QVERIFY(view->hasGL());
+        view->setShading(false);
+        const Volume& volume = *w.document().volume();
+        const Signatures sig = Signatures::compute(volume, SignatureParameters{});
+        const auto cases = sig.sampleCases(50000, 1);
+        for (const QString& topology : {QStringLiteral("grid:12x12"), QStringLiteral("sphere:4")}) {
+            auto topo = SomTopology::parse(topology);
+            SomMap map(topo, sig.weights(), 2);
+            SomTrainingParameters p;
+            p.steps1 = 60000;
+            p.steps2 = 20000;
+            map.train(cases.data(), cases.size() / 3, p);
+            std::shared_ptr<const MapCoordinates> coords = RbfMap(map).reduce(sig, QStringLiteral("gl-test-") + topology);
+            MapCoordinates::publish(coords);
+            MapTransferFunction tf(topo->kind(), coords->id());
+            // Two Gaussians where voxels are: at the map positions of two voxels of the phantom.
+            for (const auto& [voxel, colour] : {std::pair{volume.index(32, 32, 32), QColor(240, 200, 150)},
+                                                std::pair{volume.index(32, 12, 32), QColor(90, 160, 255)}}) {
+                QVector3D centre(coords->channel(voxel, 0), coords->channel(voxel, 1),
+                                 topo->kind() == SomTopology::Kind::Grid ? 0.f : coords->channel(voxel, 2));
+                tf = tf.withGaussian({centre, topo->kind() == SomTopology::Kind::Grid ? 0.12f : 0.5f, 0.6f},
+                                     {MapColourSource::Constant, colour, {0, 1, 2}}, &map);
+            }
+            w.document().editTransferFunction(std::make_unique<MapTransferFunction>(tf), QStringLiteral("map"));
+            const QImage gl = view->renderImage(QSize(160, 120));
+            RenderOptions o;
+            o.size = QSize(160, 120);
+            o.stepVoxels = view->stepVoxels();
+            const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o);
+            int lit = 0;
             for (int y = 0; y < gl.height(); ++y)
-                for (int x = 0; x < gl.width(); ++x) {
-                    const QColor a = gl.pixelColor(x, y), b = cpu.pixelColor(x, y);
-                    se += std::pow(a.red() - b.red(), 2) + std::pow(a.green() - b.green(), 2) + std::pow(a.blue() - b.blue(), 2);
-                }
-            const double mse = se / (3.0 * gl.width() * gl.height());
-            const double psnr = mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
-            qInfo("GL vs CPU, pre-integration %s: PSNR %.1f dB", pre ? "on" : "off", psnr);
-            QVERIFY2(psnr >= 30.0, qPrintable(QString::number(psnr)));
+                for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
+            QVERIFY(lit > gl.width() * gl.height() / 20);
+            const double db = psnr(gl, cpu);
+            qInfo("map TF (%s), GL vs CPU: PSNR %.1f dB, %d pixels show the volume", qPrintable(topology), db, lit);
+            gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/map-tf-gl-%1.png").arg(topo->kind() == SomTopology::Kind::Grid ? "grid" : "sphere"));
+            QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
         }
     }
 
