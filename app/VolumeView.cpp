@@ -33,6 +33,10 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     connect(m_doc, &Document::viewStateChanged, this, &VolumeView::placeInset);
     connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
     connect(m_doc, &Document::previewChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_doc, &Document::sliceColouringChanged, this, [this] {
+        m_slice.reset();
+        if (m_insetWidget) m_insetWidget->update();
+    });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
     connect(m_doc, &Document::interactionChanged, this, qOverload<>(&VolumeView::update));
@@ -350,6 +354,24 @@ const PlaneSlice* VolumeView::inset() {
     if (!m_slice || !(clip == m_sliceClip)) {
         m_slice = PlaneSlice::compute(*volume, clip, 192);
         m_sliceClip = clip;
+        // A designer's colouring of the slice (the SOM designer's map coordinates), over the grey.
+        if (const auto& colouring = m_doc->sliceColouring()) {
+            const float op = m_doc->sliceColouringOpacity();
+            QImage& img = m_slice->image;
+            img = img.convertToFormat(QImage::Format_RGB32);
+            for (int y = 0; y < img.height(); ++y) {
+                auto* line = reinterpret_cast<QRgb*>(img.scanLine(y));
+                for (int x = 0; x < img.width(); ++x) {
+                    const auto voxel = m_slice->probe(*volume, QPointF(x + 0.5, y + 0.5));
+                    if (!voxel) continue;
+                    const auto c = colouring(voxel->voxel);
+                    if (!c) continue;
+                    const QRgb g = line[x];
+                    auto mix = [op](int a, int b) { return int(std::lround(float(a) * (1.f - op) + float(b) * op)); };
+                    line[x] = qRgb(mix(qRed(g), c->red()), mix(qGreen(g), c->green()), mix(qBlue(g), c->blue()));
+                }
+            }
+        }
     }
     return &*m_slice;
 }

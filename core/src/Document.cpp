@@ -1,4 +1,6 @@
 #include "tfd/Document.h"
+
+#include <algorithm>
 #include "tfd/Commands.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -81,6 +83,12 @@ void Document::setPreviewTransferFunction(std::shared_ptr<const TransferFunction
     if (!tf && !m_preview) return;
     m_preview = std::move(tf);
     emit previewChanged();
+}
+
+void Document::setSliceColouring(SliceColouring colouring, float opacity) {
+    m_sliceColouring = std::move(colouring);
+    m_sliceColouringOpacity = std::clamp(opacity, 0.f, 1.f);
+    emit sliceColouringChanged();
 }
 
 void Document::setProbe(std::optional<ProbeSample> probe) {

@@ -72,6 +72,7 @@ SomPanel::SomPanel(PluginContext& context, QWidget* parent) : QWidget(parent), m
         m_model = {};
         m_coords.reset();
         m_mapView->setMap(nullptr, {}, 0);
+        m_context.document().setSliceColouring(nullptr);
         m_status->setText(tr("Not trained."));
         fillAttributes();
     });
@@ -211,6 +212,22 @@ void SomPanel::buildUi() {
     colourRow->addWidget(m_colourSource, 1);
     colourRow->addWidget(m_colourButton);
     dl->addLayout(colourRow);
+    auto* sliceRow = new QHBoxLayout;
+    m_sliceColour = new QCheckBox(tr("Colour the clipping plane by map position"), design);
+    m_sliceColour->setObjectName(QStringLiteral("somSliceColour"));
+    m_sliceColour->setChecked(true);
+    m_sliceColour->setToolTip(tr("The clipping plane's slice shows each voxel's map coordinates as colour; "
+                                 "hover it to see the voxel on the map, click it to move the Gaussian there"));
+    m_sliceOpacity = new QDoubleSpinBox(design);
+    m_sliceOpacity->setRange(0.0, 1.0);
+    m_sliceOpacity->setSingleStep(0.1);
+    m_sliceOpacity->setValue(0.6);
+    m_sliceOpacity->setToolTip(tr("Opacity of the map colours over the slice's grey levels"));
+    connect(m_sliceColour, &QCheckBox::toggled, this, &SomPanel::applySliceColouring);
+    connect(m_sliceOpacity, &QDoubleSpinBox::valueChanged, this, &SomPanel::applySliceColouring);
+    sliceRow->addWidget(m_sliceColour, 1);
+    sliceRow->addWidget(m_sliceOpacity);
+    dl->addLayout(sliceRow);
     auto* buttons = new QHBoxLayout;
     m_commitButton = new QPushButton(tr("Commit Gaussian (Space)"), design);
     m_commitButton->setObjectName(QStringLiteral("somCommitButton"));
@@ -362,6 +379,7 @@ void SomPanel::adopt(Result result, bool startTf) {
     m_mapView->setMap(m_model.map, std::move(result.histogram),
                       kind == SomTopology::Kind::Grid ? MapTransferFunction::kDefaultGridResolution : MapTransferFunction::kDefaultSphereResolution);
     refreshElementChoices();
+    applySliceColouring();
     const auto& rep = m_model.report;
     m_status->setText(tr("%1: QE %2 after stage 1, %3 after stage 2; TE %4, %5; %6 s + %7 s.")
                           .arg(m_model.map->topology().text())
@@ -376,6 +394,29 @@ void SomPanel::adopt(Result result, bool startTf) {
     // The 3D view and the map show the (possibly restored) TF with the new coordinates.
     m_mapView->setTransferFunction(currentMapTf());
     m_context.document().setPreviewTransferFunction(nullptr);
+}
+
+void SomPanel::applySliceColouring() {
+    Document& doc = m_context.document();
+    if (!m_coords || !m_sliceColour->isChecked()) {
+        doc.setSliceColouring(nullptr);
+        return;
+    }
+    std::weak_ptr<const MapCoordinates> weak = m_coords;
+    const auto dims = m_coords->dimensions();
+    doc.setSliceColouring(
+        [weak, dims](const QVector3D& voxel) -> std::optional<QColor> {
+            const auto coords = weak.lock();
+            if (!coords) return std::nullopt;
+            const int x = std::clamp(int(std::lround(voxel.x())), 0, dims[0] - 1), y = std::clamp(int(std::lround(voxel.y())), 0, dims[1] - 1),
+                      z = std::clamp(int(std::lround(voxel.z())), 0, dims[2] - 1);
+            const std::size_t i = std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z));
+            if (coords->isBackground(i)) return std::nullopt;
+            const QVector3D p(coords->channel(i, 0), coords->channel(i, 1), coords->kind() == SomTopology::Kind::Grid ? 0.f : coords->channel(i, 2));
+            const Rgba c = MapTransferFunction::sourceColour({MapColourSource::MapCoordinates, {}, {0, 1, 2}}, coords->kind(), p, nullptr);
+            return QColor::fromRgbF(c.r, c.g, c.b);
+        },
+        float(m_sliceOpacity->value()));
 }
 
 void SomPanel::refreshElementChoices() {

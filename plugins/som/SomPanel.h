@@ -65,6 +65,7 @@ private:
     void onProbeClicked(const ProbeSample& sample);
     std::optional<QVector3D> mapPositionOfVoxel(const QVector3D& voxel) const;
     void refreshElementChoices();
+    void applySliceColouring();
 
     PluginContext& m_context;
     SomModel m_model;
@@ -87,6 +88,8 @@ private:
     QComboBox* m_colourSource = nullptr;
     QToolButton* m_colourButton = nullptr;
     QColor m_colour{230, 200, 160};
+    QCheckBox* m_sliceColour = nullptr;
+    QDoubleSpinBox* m_sliceOpacity = nullptr;
     QPushButton* m_commitButton = nullptr;
     QPushButton* m_clearButton = nullptr;
     MapView* m_mapView = nullptr;

@@ -220,14 +220,32 @@ private slots:
             QTest::keyClick(map, Qt::Key_Space);
         }
         QCOMPARE(w.document().undoStack()->count(), undo + 3);
+        // Undo in the shell takes the last Gaussian back; redo restores it.
+        const auto withAll = w.document().transferFunction().clone();
+        w.document().undoStack()->undo();
+        QVERIFY(!w.document().transferFunction().equals(*withAll));
+        w.document().undoStack()->redo();
+        QVERIFY(w.document().transferFunction().equals(*withAll));
         w.findChild<QComboBox*>(QStringLiteral("somLayer"))->setCurrentIndex(1);
+        // The clipping plane's slice is coloured by map position (the spatial domain).
+        ClippingPlane clip;
+        clip.enabled = true;
+        clip.normal = QVector3D(0, 0, -1);
+        clip.offset = 0.f;
+        w.document().editClippingPlane(clip, QStringLiteral("clip"));
         QTest::qWait(500);
+        QWidget* inset = w.findChild<QWidget*>(QStringLiteral("clippingPlaneInset"));
+        QVERIFY(inset && inset->isVisible());
+        const QImage slice = inset->grab().toImage();
+        int coloured = 0;
+        for (int y = 0; y < slice.height(); ++y)
+            for (int x = 0; x < slice.width(); ++x) {
+                const QColor c = slice.pixelColor(x, y);
+                coloured += std::abs(c.red() - c.green()) > 20 || std::abs(c.green() - c.blue()) > 20;
+            }
+        QVERIFY2(coloured > slice.width() * slice.height() / 10, qPrintable(QString::number(coloured)));
         const QImage shot = w.grab().toImage();
         QVERIFY(shot.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/som-designer.png")));
-        // Undo in the shell takes the Gaussian back.
-        w.document().undoStack()->undo();
-        QCOMPARE(w.document().undoStack()->count(), undo + 3);
-        QCOMPARE(w.document().undoStack()->index(), undo + 2);
     }
 };
 

@@ -11,7 +11,10 @@
 #include "tfd/Volume.h"
 
 #include <QObject>
+#include <QColor>
 #include <QUndoStack>
+
+#include <functional>
 
 #include <memory>
 #include <optional>
@@ -84,6 +87,14 @@ public:
     // What renderers draw: the preview when there is one, otherwise the TF.
     const TransferFunction& displayedTransferFunction() const { return m_preview ? *m_preview : *m_tf; }
 
+    // How the clipping plane's slice is coloured (the renderer's inset is grey otherwise): a designer
+    // returns a colour for a voxel (grid coordinates) or nothing to keep the grey, blended over the
+    // grey level by `opacity`. The SOM designer colours by map coordinates. Transient.
+    using SliceColouring = std::function<std::optional<QColor>(const QVector3D& voxel)>;
+    void setSliceColouring(SliceColouring colouring, float opacity = 0.6f);
+    const SliceColouring& sliceColouring() const { return m_sliceColouring; }
+    float sliceColouringOpacity() const { return m_sliceColouringOpacity; }
+
     // Navigation, not undoable.
     void setCamera(const Camera& camera);
 
@@ -109,6 +120,7 @@ signals:
     void viewStateChanged();
     void probeChanged();
     void previewChanged();
+    void sliceColouringChanged();
     void interactionChanged(bool interacting);
     void probeClicked(const tfd::ProbeSample& sample);
 
@@ -121,6 +133,8 @@ private:
     ViewState m_view;
     std::optional<ProbeSample> m_probe;
     std::shared_ptr<const TransferFunction> m_preview;
+    SliceColouring m_sliceColouring;
+    float m_sliceColouringOpacity = 0.6f;
     bool m_interacting = false;
     mutable QString m_checksum;
 };
