@@ -158,10 +158,11 @@ int main(int argc, char** argv) {
     auto coords = rbf.reduce(sig, QStringLiteral("bench"));
     std::printf("reduction, Engine-sized 256x256x128 (5.3 M voxels): %.3f s, max deviation from double %.2e\n", seconds(t),
                 reductionError(rbf, sig, *coords, 200000));
-    for (int bits : {8, 10, 12}) {
+    {
         t.restart();
-        auto c2 = rbf.reduce(sig, QStringLiteral("bench-q"), nullptr, bits);
-        std::printf("  with %d bits per attribute: %.3f s, max deviation %.2e\n", bits, seconds(t), reductionError(rbf, sig, *c2, 200000));
+        auto c12 = rbf.reduce(sig, QStringLiteral("bench-q"), nullptr, 12);
+        std::printf("  first-order variant at 12 bits per attribute: %.3f s, max deviation %.2e\n", seconds(t),
+                    reductionError(rbf, sig, *c12, 200000));
     }
     std::printf("  output: 3 x 16 bits per voxel = %.1f MB beyond the source\n", double(coords->voxelCount()) * 6.0 / 1e6);
 

@@ -6,11 +6,13 @@
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <cmath>
 #include <deque>
@@ -23,13 +25,13 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("tfd::som", text); }
 
-// Value and Jacobian of the multiquadric interpolant at x, in T (float for interactive lookups,
-// double for whole-volume reduction, where a map with large opposing weights would lose digits).
+// Value and Jacobian of the multiquadric interpolant at x, in T.
 template <class T>
-void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2, const T* x, T* value,
-                T* jacobian, bool withJacobian = true) {
-    for (int m = 0; m < outputs; ++m) value[m] = 0;
-    for (int i = 0; i < outputs * n; ++i) jacobian[i] = 0;
+inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2, const T* x, T* valueOut,
+                T* jacobianOut, bool withJacobian = true) {
+    // Sums over blocks of 64 centres in T (vectorised), across blocks in double: a float kernel
+    // then loses no more than one block's rounding, whatever the number of centres.
+    double value[3] = {0, 0, 0}, jacobian[3 * 8] = {};
     constexpr int B = 64;
     T phi[B], inv[B], diff[8][B];
     for (int j0 = 0; j0 < k; j0 += B) {
@@ -51,25 +53,64 @@ void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, 
             const T* lm = lambda + std::size_t(m) * std::size_t(k) + std::size_t(j0);
             T v = 0;
             for (int j = 0; j < len; ++j) v += lm[j] * phi[j];
-            value[m] += v;
+            value[m] += double(v);
             for (int a = 0; a < n && withJacobian; ++a) {
                 const T* da = diff[a];
                 T g = 0;
                 for (int j = 0; j < len; ++j) g += lm[j] * da[j] * inv[j];
+                jacobian[m * n + a] += double(g * attrWeights[a]);
+            }
+        }
+    }
+    for (int m = 0; m < outputs; ++m) valueOut[m] = T(value[m]);
+    if (withJacobian)
+        for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
+}
+
+TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2,
+                        const float* x, float* value, float* jacobian, bool withJacobian) {
+    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
+}
+
+
+// The value alone, for whole-volume reduction, in double: the weights of a map folded over large
+// homogeneous regions are large and cancel, so float sums (or float square roots under double
+// sums) lose every digit there. Vectorised four lanes wide with AVX2.
+TFD_WIDE void rbfValueDouble(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs,
+                             double c2, const double* x, float* valueOut, float* jacobianOut) {
+    constexpr int B = 64;
+    double phi[B], diff[8][B];
+    double value[3] = {0, 0, 0}, jacobian[3 * 8] = {};
+    for (int j0 = 0; j0 < k; j0 += B) {
+        const int len = std::min(B, k - j0);
+        for (int j = 0; j < len; ++j) phi[j] = c2;
+        for (int a = 0; a < n; ++a) {
+            const double* ca = centres + std::size_t(a) * std::size_t(k) + std::size_t(j0);
+            const double xa = x[a], wa = attrWeights[a];
+            double* da = diff[std::min(a, 7)];
+            for (int j = 0; j < len; ++j) {
+                const double d = xa - ca[j];
+                da[j] = d;
+                phi[j] += wa * d * d;
+            }
+        }
+        for (int j = 0; j < len; ++j) phi[j] = std::sqrt(phi[j]);
+        for (int m = 0; m < outputs; ++m) {
+            const double* lm = lambda + std::size_t(m) * std::size_t(k) + std::size_t(j0);
+            double v = 0.0;
+            for (int j = 0; j < len; ++j) v += lm[j] * phi[j];
+            value[m] += v;
+            // d phi / d x_a = w_a (x_a - c_a) / phi
+            for (int a = 0; a < n && jacobianOut && a < 8; ++a) {
+                double g = 0.0;
+                for (int j = 0; j < len; ++j) g += lm[j] * diff[a][j] / phi[j];
                 jacobian[m * n + a] += g * attrWeights[a];
             }
         }
     }
-}
-
-TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2,
-                        const float* x, float* value, float* jacobian) {
-    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian);
-}
-
-TFD_WIDE void rbfKernel(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs, double c2,
-                        const double* x, double* value, double* jacobian, bool withJacobian) {
-    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
+    for (int m = 0; m < outputs; ++m) valueOut[m] = float(value[m]);
+    if (jacobianOut)
+        for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = float(jacobian[i]);
 }
 
 struct Registry {
@@ -126,6 +167,10 @@ std::shared_ptr<const MapCoordinates> MapCoordinates::find(const QString& id) {
 }
 
 // ---------------------------------------------------------------------------------------------
+
+// Below this reciprocal condition the system is numerically singular in double; a ridge keeps
+// the interpolant well-posed.
+constexpr double kMinRcond = 1e-12;
 
 RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) {
     const SomTopology& topo = map.topology();
@@ -208,7 +253,7 @@ RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) 
         // Still too ill-conditioned (centres crowded along a line or a plane): a small ridge turns
         // interpolation into the nearest well-posed smoothing, raised until the system is sound.
         double ridge = 0.0;
-        for (int attempt = 0; rcond < 1e-12 && attempt < 8; ++attempt) {
+        for (int attempt = 0; rcond < kMinRcond && attempt < 12; ++attempt) {
             ridge = ridge == 0.0 ? 1e-10 * a.cwiseAbs().maxCoeff() : ridge * 10.0;
             a.diagonal().array() += ridge - (attempt == 0 ? 0.0 : ridge / 10.0);
             lu.compute(a);
@@ -241,20 +286,19 @@ RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) 
     for (int c = 0; c < k; ++c)
         for (int a = 0; a < m_n; ++a)
             m_centresF[std::size_t(a) * std::size_t(k) + std::size_t(c)] = float(m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)]);
+    m_centresD.resize(m_centres.size());
+    for (int c = 0; c < k; ++c)
+        for (int a = 0; a < m_n; ++a)
+            m_centresD[std::size_t(a) * std::size_t(k) + std::size_t(c)] = m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)];
+    m_lambdaD.resize(m_lambda.size());
+    for (int c = 0; c < k; ++c)
+        for (int m = 0; m < m_outputs; ++m)
+            m_lambdaD[std::size_t(m) * std::size_t(k) + std::size_t(c)] = m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)];
     m_lambdaF.resize(m_lambda.size());
     for (int c = 0; c < k; ++c)
         for (int m = 0; m < m_outputs; ++m)
             m_lambdaF[std::size_t(m) * std::size_t(k) + std::size_t(c)] = float(m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)]);
     for (double aw : m_attrWeights) m_attrWeightsF.push_back(float(aw));
-    m_centresT.resize(m_centresF.size());
-    for (std::size_t i = 0; i < m_centresF.size(); ++i) m_centresT[i] = 0.0;
-    for (int c = 0; c < k; ++c)
-        for (int a = 0; a < m_n; ++a)
-            m_centresT[std::size_t(a) * std::size_t(k) + std::size_t(c)] = m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)];
-    m_lambdaT.resize(m_lambda.size());
-    for (int c = 0; c < k; ++c)
-        for (int m = 0; m < m_outputs; ++m)
-            m_lambdaT[std::size_t(m) * std::size_t(k) + std::size_t(c)] = m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)];
 }
 
 void RbfMap::evaluate(const double* x, double* out) const {
@@ -283,100 +327,142 @@ void RbfMap::evaluateFloat(const float* x, float* out, float* jacobian) const {
         if (jacobian) std::fill(jacobian, jacobian + m_outputs * m_n, 0.f);
         return;
     }
-    rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, m_n, m_outputs, float(m_shape * m_shape), x, out, j);
+    rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, m_n, m_outputs, float(m_shape * m_shape), x, out, j, true);
 }
+
+namespace {
+
+// Distinct keys and a compact id for each: open addressing with linear probing, grown at half load.
+// (std::unordered_map allocates per node, which costs more than the RBF for millions of voxels.)
+class KeyIndex {
+public:
+    KeyIndex() { rehash(std::size_t(1) << 16); }
+    std::uint32_t idOf(std::uint64_t key) {
+        std::size_t slot = hash(key) & m_mask;
+        while (m_ids[slot] != kEmpty) {
+            if (m_keys[slot] == key) return m_ids[slot];
+            slot = (slot + 1) & m_mask;
+        }
+        const auto id = std::uint32_t(m_order.size());
+        m_keys[slot] = key;
+        m_ids[slot] = id;
+        m_order.push_back(key);
+        if (m_order.size() * 2 > m_keys.size()) rehash(m_keys.size() * 2);
+        return id;
+    }
+    const std::vector<std::uint64_t>& keys() const { return m_order; }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;
+    static std::size_t hash(std::uint64_t x) {
+        x ^= x >> 33;
+        x *= 0xff51afd7ed558ccdULL;
+        x ^= x >> 33;
+        return std::size_t(x);
+    }
+    void rehash(std::size_t capacity) {
+        m_keys.assign(capacity, 0);
+        m_ids.assign(capacity, kEmpty);
+        m_mask = capacity - 1;
+        for (std::uint32_t id = 0; id < m_order.size(); ++id) {
+            std::size_t slot = hash(m_order[id]) & m_mask;
+            while (m_ids[slot] != kEmpty) slot = (slot + 1) & m_mask;
+            m_keys[slot] = m_order[id];
+            m_ids[slot] = id;
+        }
+    }
+    std::vector<std::uint64_t> m_keys;
+    std::vector<std::uint32_t> m_ids;
+    std::vector<std::uint64_t> m_order;
+    std::size_t m_mask = 0;
+};
+
+}  // namespace
 
 std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QString& id, const JobControl* control,
                                                int quantBits) const {
     if (sig.dimension() != m_n)
         throw std::runtime_error(tr("The signatures have %1 attributes but the map was trained on %2.")
                                      .arg(sig.dimension()).arg(m_n).toStdString());
+    if (m_n > 32) throw std::runtime_error(tr("Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
     auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id);
     const std::size_t voxels = sig.voxelCount();
     const int n = m_n;
-    const int q = quantBits > 0 ? std::clamp(quantBits, 2, 16) : 16;
+    // Keys must fit 64 bits: wide signatures are quantised (and then corrected to first order).
+    const int q = std::min(std::clamp(quantBits, 2, 16), 64 / n);
+    const bool exact = q == 16;
     const int shift = 16 - q;
-    const int bits = q * n;
     auto* progress = const_cast<JobControl*>(control);
     auto keyOf = [&](const std::uint16_t* s) {
         std::uint64_t key = 0;
         for (int a = 0; a < n; ++a) key = (key << q) | std::uint64_t(s[a] >> shift);
         return key;
     };
-    // 1. The distinct quantised signatures of the foreground (dense table when it fits in 2^24).
-    std::vector<std::uint64_t> uniqueKeys;
-    std::vector<std::int32_t> dense;
-    if (bits <= 24) {
-        dense.assign(std::size_t(1) << bits, -1);
-        for (std::size_t i = 0; i < voxels; ++i)
-            if (!sig.isBackground(i)) dense[keyOf(sig.voxel(i))] = 0;
-        for (std::size_t kk = 0; kk < dense.size(); ++kk)
-            if (dense[kk] == 0) {
-                dense[kk] = std::int32_t(uniqueKeys.size());
-                uniqueKeys.push_back(kk);
-            }
-    } else if (bits <= 64) {
-        for (std::size_t i = 0; i < voxels; ++i)
-            if (!sig.isBackground(i)) uniqueKeys.push_back(keyOf(sig.voxel(i)));
-        std::sort(uniqueKeys.begin(), uniqueKeys.end());
-        uniqueKeys.erase(std::unique(uniqueKeys.begin(), uniqueKeys.end()), uniqueKeys.end());
-    } else {
-        throw std::runtime_error(tr("Signatures of %1 attributes are too wide to reduce.").arg(n).toStdString());
+    // 1. The distinct (quantised) signatures of the foreground, and each voxel's.
+    constexpr std::uint32_t kBackground = 0xffffffffu;
+    std::vector<std::uint32_t> voxelIds(voxels, kBackground);
+    KeyIndex index;
+    for (std::size_t i = 0; i < voxels; ++i) {
+        if (sig.isBackground(i)) continue;
+        voxelIds[i] = index.idOf(keyOf(sig.voxel(i)));
+        if (control && (i & 0xfffff) == 0) control->throwIfCancelled();
     }
-    if (control) control->throwIfCancelled();
-    if (progress) progress->setProgress(0.1);
+    const std::vector<std::uint64_t>& uniqueKeys = index.keys();
+    if (progress) progress->setProgress(0.2);
 
-    // 2. Value and Jacobian at every distinct bin centre.
+    // 2. The RBF at every distinct signature (exact) or bin centre (value and Jacobian).
     const int outs = m_outputs;
-    const std::size_t per = std::size_t(outs) * std::size_t(1 + n);
-    std::vector<double> table(uniqueKeys.size() * per);
+    const std::size_t per = exact ? std::size_t(outs) : std::size_t(outs) * std::size_t(1 + n);
+    std::vector<float> table(uniqueKeys.size() * per);
     const float binScale = float(1 << shift) / 65535.f;
-    const double binScaleD = double(1 << shift) / 65535.0;
     const int uniqueCount = int(uniqueKeys.size());
     detail::parallelFor(uniqueCount, detail::threadCount(), [&](int begin, int end) {
-        double x[64];
+        float x[32];
+        double xd[32], outD[3];
         for (int u = begin; u < end; ++u) {
             if (control && (u & 1023) == 0 && control->isCancelled()) return;
             std::uint64_t key = uniqueKeys[std::size_t(u)];
+            const std::uint64_t mask = (std::uint64_t(1) << q) - 1;
             for (int a = n - 1; a >= 0; --a) {
-                x[a] = q == 16 ? double(key & 0xffffu) / 65535.0 : (double(key & ((1u << q) - 1)) + 0.5) * binScaleD;
+                x[a] = exact ? float(double(key & mask) / 65535.0) : (float(key & mask) + 0.5f) * binScale;
                 key >>= q;
             }
-            double* entry = table.data() + std::size_t(u) * per;
-            if (n <= 8) rbfKernel(m_centresT.data(), m_lambdaT.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, x, entry, entry + outs, q < 16);
-            else {
-                evaluate(x, entry);
-                std::fill(entry + outs, entry + per, 0.0);
+            float* entry = table.data() + std::size_t(u) * per;
+            if (n <= 8) {
+                for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
+                rbfValueDouble(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
+                               exact ? nullptr : entry + outs);
+            } else {
+                for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
+                evaluate(xd, outD);
+                for (int m = 0; m < outs; ++m) entry[m] = float(outD[m]);
+                std::fill(entry + outs, entry + per, 0.f);
             }
         }
     });
     if (control) control->throwIfCancelled();
-    if (progress) progress->setProgress(0.6);
+    if (progress) progress->setProgress(0.8);
 
-    // 3. Every voxel: bin value plus the Jacobian times its offset from the bin centre.
+    // 3. Every voxel: its signature's value, or the bin's value plus Jacobian x offset.
     const bool sphere = m_kind == SomTopology::Kind::Sphere;
     const int zCount = sig.dimensions()[2];
     const std::size_t slice = voxels / std::size_t(std::max(1, zCount));
     detail::parallelFor(zCount, detail::threadCount(), [&](int z0, int z1) {
         for (std::size_t i = std::size_t(z0) * slice; i < std::size_t(z1) * slice; ++i) {
-            if (sig.isBackground(i)) {
+            if (voxelIds[i] == kBackground) {
                 coords->set(i, 0.f, 0.f, 0.f);
                 continue;
             }
-            const std::uint16_t* s = sig.voxel(i);
-            const std::uint64_t key = keyOf(s);
-            const std::size_t u = dense.empty()
-                                      ? std::size_t(std::lower_bound(uniqueKeys.begin(), uniqueKeys.end(), key) - uniqueKeys.begin())
-                                      : std::size_t(dense[key]);
-            const double* entry = table.data() + u * per;
+            const float* entry = table.data() + std::size_t(voxelIds[i]) * per;
             float v[3] = {0.f, 0.f, 0.f};
-            for (int m = 0; m < outs; ++m) {
-                double val = entry[m];
-                for (int a = 0; a < n && q < 16; ++a) {
-                    const float centre = (float(s[a] >> shift) + 0.5f) * binScale;
-                    val += entry[outs + m * n + a] * double(float(s[a]) * (1.f / 65535.f) - centre);
-                }
-                v[m] = float(val);
+            for (int m = 0; m < outs; ++m) v[m] = entry[m];
+            if (!exact) {
+                const std::uint16_t* s = sig.voxel(i);
+                for (int m = 0; m < outs; ++m)
+                    for (int a = 0; a < n; ++a) {
+                        const float centre = (float(s[a] >> shift) + 0.5f) * binScale;
+                        v[m] += entry[outs + m * n + a] * (float(s[a]) * (1.f / 65535.f) - centre);
+                    }
             }
             if (sphere) {
                 const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -488,3 +574,5 @@ bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, co
 }
 
 }  // namespace tfd
+
+

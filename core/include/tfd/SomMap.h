@@ -14,8 +14,9 @@
 //   stage 1: sigma shrinks exponentially from max(W, H) / 6 (grid; sphere: subdivisions / 2) to 0.5;
 //   stage 2: sigma shrinks exponentially from 1.5 to 0.5;
 //   both: eta(t) = eta0 * 0.02^(t / T), a slow exponential cooling so the map settles;
-//   nf is cut at 3 sigma (where the Gaussian is 1.1 %), which bounds the work per step; on the grid
-//   the cut is a square of side 2 * 3 sigma + 1 (the Gaussian is separable, so rows vectorise).
+//   nf is cut at 2.5 sigma (where the Gaussian is 4.4 %), which bounds the work per step; on the
+//   grid the cut is a square of side 2 * 2.5 sigma + 1 (the Gaussian is separable, so rows
+//   vectorise). Cutting at 3 sigma costs 40 % more time for no better QE on our benchmarks.
 
 #include "tfd/JobRunner.h"
 
@@ -75,7 +76,7 @@ struct SomTrainingParameters {
     double sigma1End = 0.5;
     double sigma2Start = 1.5, sigma2End = 0.5;
     double etaCooling = 0.02;      // eta ends at eta0 * etaCooling
-    double cutoffSigmas = 3.0;
+    double cutoffSigmas = 2.5;
     std::uint64_t seed = 1;
     TFCORE_EXPORT static SomTrainingParameters defaultsFor(const SomTopology& topology);
 };

@@ -9,8 +9,9 @@
 // below 1e-12) the smallest sufficient ridge is added to its diagonal.
 //
 // Reducing a whole volume: the RBF is evaluated once per distinct signature (signatures are 16-bit
-// per attribute, so real volumes repeat them many times), in double, on all cores; the result
-// equals a direct double evaluation up to the 16-bit output encoding. A coarser quantisation
+// per attribute, so real volumes repeat them many times), in double (maps folded over large
+// homogeneous regions have large, cancelling weights), vectorised, on all cores; the result equals
+// a direct double evaluation up to the 16-bit output encoding. A coarser quantisation
 // (quantBits < 16) evaluates value and Jacobian at bin centres and corrects each voxel to first
 // order: much faster, but only as exact as the interpolant is smooth over a bin (maps trained on
 // large homogeneous regions fold steeply, so it is not the default).
@@ -92,9 +93,9 @@ private:
     std::vector<double> m_attrWeights;
     std::vector<float> m_centresF;    // n x k, attribute-major (vectorised evaluation)
     std::vector<float> m_lambdaF;     // outputs x k
+    std::vector<double> m_lambdaD;    // outputs x k, double
+    std::vector<double> m_centresD;   // n x k, attribute-major, double
     std::vector<float> m_attrWeightsF;
-    std::vector<double> m_centresT;   // n x k, attribute-major, double
-    std::vector<double> m_lambdaT;    // outputs x k, double
 };
 
 // A trained map with what reducing a volume needs: the signature's attributes, weights and
