@@ -65,8 +65,11 @@ add_library(tfcore SHARED
 add_library(TFDesigner::core ALIAS tfcore)
 # The SOM's training and RBF loops (and Eigen's LU) are optimised even in Debug builds: at -O0 a
 # test-sized fit takes seconds instead of milliseconds. Sanitizer builds keep their own flags.
+# -fno-math-errno lets square roots vectorise (nothing here reads errno).
+set(tfd_som_sources src/SomMap.cpp src/SomReduction.cpp src/SomSignatures.cpp src/CpuRenderer.cpp)
+set_property(SOURCE ${tfd_som_sources} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  set_source_files_properties(src/SomMap.cpp src/SomReduction.cpp src/SomSignatures.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+  set_property(SOURCE ${tfd_som_sources} APPEND PROPERTY COMPILE_OPTIONS -O2)
 endif()
 
 generate_export_header(tfcore EXPORT_FILE_NAME "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/tfcore_export.h")
