@@ -70,6 +70,21 @@
     </message>
 </context>
 <context>
+    <name>tfd::MapTransferFunction</name>
+    <message>
+        <source>A map TF's "map" must be grid or sphere, not "%1".</source>
+        <translation>O "map" de uma FT de mapa deve ser grid ou sphere, não "%1".</translation>
+    </message>
+    <message>
+        <source>A map TF's resolution %1 is outside 8 to 512.</source>
+        <translation>A resolução %1 de uma FT de mapa está fora de 8 a 512.</translation>
+    </message>
+    <message>
+        <source>A map TF holds %1 bytes of texels where %2 are needed.</source>
+        <translation>Uma FT de mapa contém %1 bytes de texels onde são necessários %2.</translation>
+    </message>
+</context>
+<context>
     <name>tfd::PluginManager</name>
     <message>
         <source>not a Qt plugin (no plugin metadata found)</source>
@@ -1262,6 +1277,275 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
+    <name>tfd::plugins::MapView</name>
+    <message>
+        <source>Move the circle over the map; wheel or +/- changes its width, Up/Down its opacity, Space commits it. Right-drag turns a spherical map.</source>
+        <translation>Mova o círculo sobre o mapa; a roda ou +/- mudam sua largura, Cima/Baixo sua opacidade, Espaço o confirma. Arrastar com o botão direito gira um mapa esférico.</translation>
+    </message>
+    <message>
+        <source>Train a map to lay the voxels' signatures out here.</source>
+        <translation>Treine um mapa para dispor aqui as assinaturas dos voxels.</translation>
+    </message>
+    <message>
+        <source>sigma %1  k %2</source>
+        <translation>sigma %1  k %2</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::SomPanel</name>
+    <message>
+        <source>Scalar value</source>
+        <translation>Valor escalar</translation>
+    </message>
+    <message>
+        <source>Gradient magnitude</source>
+        <translation>Magnitude do gradiente</translation>
+    </message>
+    <message>
+        <source>Second derivative</source>
+        <translation>Segunda derivada</translation>
+    </message>
+    <message>
+        <source>Local mean</source>
+        <translation>Média local</translation>
+    </message>
+    <message>
+        <source>Local standard deviation</source>
+        <translation>Desvio padrão local</translation>
+    </message>
+    <message>
+        <source>Local third moment (cube root)</source>
+        <translation>Terceiro momento local (raiz cúbica)</translation>
+    </message>
+    <message>
+        <source>Position x</source>
+        <translation>Posição x</translation>
+    </message>
+    <message>
+        <source>Position y</source>
+        <translation>Posição y</translation>
+    </message>
+    <message>
+        <source>Position z</source>
+        <translation>Posição z</translation>
+    </message>
+    <message>
+        <source>Field %1: %2</source>
+        <translation>Campo %1: %2</translation>
+    </message>
+    <message>
+        <source>Not trained.</source>
+        <translation>Não treinado.</translation>
+    </message>
+    <message>
+        <source>Map and training</source>
+        <translation>Mapa e treinamento</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Grade</translation>
+    </message>
+    <message>
+        <source>Sphere</source>
+        <translation>Esfera</translation>
+    </message>
+    <message>
+        <source>Grid: cells per side. Sphere: subdivisions per icosahedron edge (10 f^2 + 2 nodes).</source>
+        <translation>Grade: células por lado. Esfera: subdivisões por aresta do icosaedro (10 f^2 + 2 nós).</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>Mapa</translation>
+    </message>
+    <message>
+        <source>Attribute</source>
+        <translation>Atributo</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Peso</translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation>Assinatura</translation>
+    </message>
+    <message>
+        <source>Half-width of the neighbourhood of the local statistics, in voxels</source>
+        <translation>Meia largura da vizinhança das estatísticas locais, em voxels</translation>
+    </message>
+    <message>
+        <source>Neighbourhood radius</source>
+        <translation>Raio da vizinhança</translation>
+    </message>
+    <message>
+        <source>Stage 1 steps</source>
+        <translation>Passos da etapa 1</translation>
+    </message>
+    <message>
+        <source>Stage 2 steps</source>
+        <translation>Passos da etapa 2</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semente</translation>
+    </message>
+    <message>
+        <source>Remove background below</source>
+        <translation>Remover fundo abaixo de</translation>
+    </message>
+    <message>
+        <source>Region growing from the volume's outer faces through voxels under the threshold; those voxels are not trained on and stay transparent</source>
+        <translation>Crescimento de região a partir das faces externas do volume pelos voxels abaixo do limiar; esses voxels não entram no treinamento e ficam transparentes</translation>
+    </message>
+    <message>
+        <source>Train Map</source>
+        <translation>Treinar Mapa</translation>
+    </message>
+    <message>
+        <source>Design on the map</source>
+        <translation>Projetar no mapa</translation>
+    </message>
+    <message>
+        <source>Signature as RGB</source>
+        <translation>Assinatura como RGB</translation>
+    </message>
+    <message>
+        <source>Transfer function</source>
+        <translation>Função de transferência</translation>
+    </message>
+    <message>
+        <source>Voxel histogram</source>
+        <translation>Histograma de voxels</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Mostrar</translation>
+    </message>
+    <message>
+        <source>The signature element shown (and used as colour) in the %1 channel</source>
+        <translation>O elemento da assinatura mostrado (e usado como cor) no canal %1</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>vermelho</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>Constant colour</source>
+        <translation>Cor constante</translation>
+    </message>
+    <message>
+        <source>Map coordinates as RGB</source>
+        <translation>Coordenadas do mapa como RGB</translation>
+    </message>
+    <message>
+        <source>Signature elements as RGB</source>
+        <translation>Elementos da assinatura como RGB</translation>
+    </message>
+    <message>
+        <source>The constant colour</source>
+        <translation>A cor constante</translation>
+    </message>
+    <message>
+        <source>Gaussian Colour</source>
+        <translation>Cor da Gaussiana</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Cor</translation>
+    </message>
+    <message>
+        <source>Colour the clipping plane by map position</source>
+        <translation>Colorir o plano de corte pela posição no mapa</translation>
+    </message>
+    <message>
+        <source>The clipping plane's slice shows each voxel's map coordinates as colour; hover it to see the voxel on the map, click it to move the Gaussian there</source>
+        <translation>A fatia do plano de corte mostra as coordenadas de mapa de cada voxel como cor; passe o mouse para ver o voxel no mapa, clique para mover a Gaussiana até lá</translation>
+    </message>
+    <message>
+        <source>Opacity of the map colours over the slice's grey levels</source>
+        <translation>Opacidade das cores do mapa sobre os tons de cinza da fatia</translation>
+    </message>
+    <message>
+        <source>Commit Gaussian (Space)</source>
+        <translation>Confirmar Gaussiana (Espaço)</translation>
+    </message>
+    <message>
+        <source>Clear Map TF</source>
+        <translation>Limpar FT do Mapa</translation>
+    </message>
+    <message>
+        <source>Clear map TF</source>
+        <translation>Limpar FT do mapa</translation>
+    </message>
+    <message>
+        <source>Choose at least one attribute.</source>
+        <translation>Escolha pelo menos um atributo.</translation>
+    </message>
+    <message>
+        <source>Training %1 (%2 cells)...</source>
+        <translation>Treinando %1 (%2 células)...</translation>
+    </message>
+    <message>
+        <source>Training the map</source>
+        <translation>Treinando o mapa</translation>
+    </message>
+    <message>
+        <source>Training cancelled.</source>
+        <translation>Treinamento cancelado.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>O treinamento falhou: %1</translation>
+    </message>
+    <message>
+        <source>%1: QE %2 after stage 1, %3 after stage 2; TE %4, %5; %6 s + %7 s.</source>
+        <translation>%1: EQ %2 após a etapa 1, %3 após a etapa 2; ET %4, %5; %6 s + %7 s.</translation>
+    </message>
+    <message>
+        <source>Start a map TF</source>
+        <translation>Iniciar uma FT de mapa</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nenhum</translation>
+    </message>
+    <message>
+        <source>Add Gaussian on the map (k %1, sigma %2)</source>
+        <translation>Adicionar Gaussiana no mapa (k %1, sigma %2)</translation>
+    </message>
+    <message>
+        <source>The session's map could not be read: %1</source>
+        <translation>O mapa da sessão não pôde ser lido: %1</translation>
+    </message>
+    <message>
+        <source>Restoring the session's map (no retraining)...</source>
+        <translation>Restaurando o mapa da sessão (sem retreinar)...</translation>
+    </message>
+    <message>
+        <source>Restoring the map</source>
+        <translation>Restaurando o mapa</translation>
+    </message>
+    <message>
+        <source>Restoring the map failed: %1</source>
+        <translation>A restauração do mapa falhou: %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::SomPlugin</name>
+    <message>
+        <source>SOM Map</source>
+        <translation>Mapa SOM</translation>
+    </message>
+</context>
+<context>
     <name>tfd::plugins::ThumbnailGrid</name>
     <message>
         <source>rendering...</source>
@@ -1339,6 +1623,69 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>value %1%2, opacity %3 (TF %4)</source>
         <translation>valor %1%2, opacidade %3 (FT %4)</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::som</name>
+    <message>
+        <source>A map needs 1 to 64 attributes, not %1.</source>
+        <translation>Um mapa precisa de 1 a 64 atributos, não %1.</translation>
+    </message>
+    <message>
+        <source>There are no training cases (is everything background?).</source>
+        <translation>Não há casos de treinamento (tudo é fundo?).</translation>
+    </message>
+    <message>
+        <source>The map's topology "%1" is not grid:WxH or sphere:F.</source>
+        <translation>A topologia do mapa "%1" não é grid:LxA nem sphere:F.</translation>
+    </message>
+    <message>
+        <source>The map holds %1 weights for %2 cells of dimension %3.</source>
+        <translation>O mapa contém %1 pesos para %2 células de dimensão %3.</translation>
+    </message>
+    <message>
+        <source>The map's weight %1 of cell %2 is not a number.</source>
+        <translation>O peso %1 da célula %2 do mapa não é um número.</translation>
+    </message>
+    <message>
+        <source>The signatures have %1 attributes but the map was trained on %2.</source>
+        <translation>As assinaturas têm %1 atributos, mas o mapa foi treinado com %2.</translation>
+    </message>
+    <message>
+        <source>Signatures of %1 attributes are too wide to reduce.</source>
+        <translation>Assinaturas de %1 atributos são largas demais para reduzir.</translation>
+    </message>
+    <message>
+        <source>This is not a TF Designer map (no "format": "tfdesigner-som").</source>
+        <translation>Isto não é um mapa do TF Designer (sem "format": "tfdesigner-som").</translation>
+    </message>
+    <message>
+        <source>The map has %1 normalisation ranges for %2 attributes.</source>
+        <translation>O mapa tem %1 intervalos de normalização para %2 atributos.</translation>
+    </message>
+    <message>
+        <source>The map's cells have %1 weights for %2 attributes.</source>
+        <translation>As células do mapa têm %1 pesos para %2 atributos.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Não foi possível gravar %1: %2</translation>
+    </message>
+    <message>
+        <source>The volume has no field %1 (it has %2).</source>
+        <translation>O volume não tem o campo %1 (ele tem %2).</translation>
+    </message>
+    <message>
+        <source>Unknown signature attribute "%1".</source>
+        <translation>Atributo de assinatura desconhecido "%1".</translation>
+    </message>
+    <message>
+        <source>The signature has no attributes.</source>
+        <translation>A assinatura não tem atributos.</translation>
+    </message>
+    <message>
+        <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
+        <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
     </message>
 </context>
 </TS>

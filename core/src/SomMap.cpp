@@ -22,8 +22,6 @@ namespace tfd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::som", text); }
-
 // GCC/Clang vector extensions: eight lanes whatever the target (two SSE halves on the baseline,
 // one AVX register with AVX2), so the search vectorises without relying on the auto-vectoriser.
 using Float8 = float __attribute__((vector_size(32)));
@@ -211,7 +209,7 @@ SomTrainingParameters SomTrainingParameters::defaultsFor(const SomTopology& topo
 SomMap::SomMap(std::shared_ptr<const SomTopology> topology, std::vector<float> attributeWeights, std::uint64_t seed)
     : m_topology(std::move(topology)), m_n(int(attributeWeights.size())), m_cells(m_topology->cellCount()),
       m_attrWeights(std::move(attributeWeights)) {
-    if (m_n < 1 || m_n > 64) throw std::invalid_argument(tr("A map needs 1 to 64 attributes, not %1.").arg(m_n).toStdString());
+    if (m_n < 1 || m_n > 64) throw std::invalid_argument(QCoreApplication::translate("tfd::som", "A map needs 1 to 64 attributes, not %1.").arg(m_n).toStdString());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<float> unit(0.f, 1.f);
     m_w.resize(std::size_t(m_n) * std::size_t(m_cells));
@@ -335,7 +333,7 @@ SomQuality SomMap::quality(const float* cases, std::size_t caseCount, std::size_
 
 void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, const SomTrainingParameters& p,
                         JobControl* control, double progressFrom, double progressTo, std::vector<double>* qeCurve) {
-    if (caseCount == 0) throw std::runtime_error(tr("There are no training cases (is everything background?).").toStdString());
+    if (caseCount == 0) throw std::runtime_error(QCoreApplication::translate("tfd::som", "There are no training cases (is everything background?).").toStdString());
     const long long steps = stage == 1 ? p.steps1 : p.steps2;
     if (steps <= 0) return;
     const SomTopology& topo = *m_topology;
@@ -440,12 +438,12 @@ std::optional<SomMap> SomMap::fromJson(const QJsonObject& json, QString* error) 
         return std::nullopt;
     };
     auto topo = SomTopology::parse(json.value("topology").toString());
-    if (!topo) return fail(tr("The map's topology \"%1\" is not grid:WxH or sphere:F.").arg(json.value("topology").toString()));
+    if (!topo) return fail(QCoreApplication::translate("tfd::som", "The map's topology \"%1\" is not grid:WxH or sphere:F.").arg(json.value("topology").toString()));
     const int n = json.value("dimension").toInt();
     const QJsonArray aw = json.value("attributeWeights").toArray();
     const QJsonArray w = json.value("weights").toArray();
     if (n < 1 || n > 64 || aw.size() != n || w.size() != qsizetype(n) * topo->cellCount())
-        return fail(tr("The map holds %1 weights for %2 cells of dimension %3.").arg(w.size()).arg(topo->cellCount()).arg(n));
+        return fail(QCoreApplication::translate("tfd::som", "The map holds %1 weights for %2 cells of dimension %3.").arg(w.size()).arg(topo->cellCount()).arg(n));
     std::vector<float> attr;
     for (const auto& v : aw) attr.push_back(float(v.toDouble()));
     SomMap map(topo, attr, 0);
@@ -453,7 +451,7 @@ std::optional<SomMap> SomMap::fromJson(const QJsonObject& json, QString* error) 
     for (int c = 0; c < topo->cellCount(); ++c) {
         for (int a = 0; a < n; ++a) {
             const double v = w[qsizetype(c) * n + a].toDouble(std::nan(""));
-            if (!std::isfinite(v)) return fail(tr("The map's weight %1 of cell %2 is not a number.").arg(a).arg(c));
+            if (!std::isfinite(v)) return fail(QCoreApplication::translate("tfd::som", "The map's weight %1 of cell %2 is not a number.").arg(a).arg(c));
             cell[std::size_t(a)] = float(v);
         }
         map.setCellWeights(c, cell.data());

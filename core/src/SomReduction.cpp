@@ -23,8 +23,6 @@ namespace tfd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::som", text); }
-
 // Value and Jacobian of the multiquadric interpolant at x, in T.
 template <class T>
 inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2, const T* x, T* valueOut,
@@ -382,9 +380,9 @@ private:
 std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QString& id, const JobControl* control,
                                                int quantBits) const {
     if (sig.dimension() != m_n)
-        throw std::runtime_error(tr("The signatures have %1 attributes but the map was trained on %2.")
+        throw std::runtime_error(QCoreApplication::translate("tfd::som", "The signatures have %1 attributes but the map was trained on %2.")
                                      .arg(sig.dimension()).arg(m_n).toStdString());
-    if (m_n > 32) throw std::runtime_error(tr("Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
+    if (m_n > 32) throw std::runtime_error(QCoreApplication::translate("tfd::som", "Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
     auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id);
     const std::size_t voxels = sig.voxelCount();
     const int n = m_n;
@@ -501,7 +499,7 @@ QJsonObject SomModel::toJson() const {
 
 std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* error) {
     if (json.value("format").toString() != QLatin1String("tfdesigner-som")) {
-        if (error) *error = tr("This is not a TF Designer map (no \"format\": \"tfdesigner-som\").");
+        if (error) *error = QCoreApplication::translate("tfd::som", "This is not a TF Designer map (no \"format\": \"tfdesigner-som\").");
         return std::nullopt;
     }
     SomModel m;
@@ -513,13 +511,13 @@ std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* err
         m.ranges.push_back({a.at(0).toDouble(), a.at(1).toDouble()});
     }
     if (m.ranges.size() != m.signature.attributes.size()) {
-        if (error) *error = tr("The map has %1 normalisation ranges for %2 attributes.").arg(m.ranges.size()).arg(m.signature.attributes.size());
+        if (error) *error = QCoreApplication::translate("tfd::som", "The map has %1 normalisation ranges for %2 attributes.").arg(m.ranges.size()).arg(m.signature.attributes.size());
         return std::nullopt;
     }
     auto map = SomMap::fromJson(json.value("map").toObject(), error);
     if (!map) return std::nullopt;
     if (map->dimension() != int(m.signature.attributes.size())) {
-        if (error) *error = tr("The map's cells have %1 weights for %2 attributes.").arg(map->dimension()).arg(m.signature.attributes.size());
+        if (error) *error = QCoreApplication::translate("tfd::som", "The map's cells have %1 weights for %2 attributes.").arg(map->dimension()).arg(m.signature.attributes.size());
         return std::nullopt;
     }
     m.map = std::make_shared<SomMap>(std::move(*map));
@@ -543,7 +541,7 @@ QString SomModel::id(const QString& volumeChecksum) const {
 bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, const QString& path, QString* error) {
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly)) {
-        if (error) *error = tr("Cannot write %1: %2").arg(path, f.errorString());
+        if (error) *error = QCoreApplication::translate("tfd::som", "Cannot write %1: %2").arg(path, f.errorString());
         return false;
     }
     const auto& d = c.dimensions();
@@ -567,7 +565,7 @@ bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, co
     static_assert(Q_BYTE_ORDER == Q_LITTLE_ENDIAN, "the raw writer assumes a little-endian host");
     const qint64 bytes = qint64(c.voxelCount() * 3 * sizeof(std::uint16_t));
     if (f.write(reinterpret_cast<const char*>(c.data()), bytes) != bytes) {
-        if (error) *error = tr("Cannot write %1: %2").arg(path, f.errorString());
+        if (error) *error = QCoreApplication::translate("tfd::som", "Cannot write %1: %2").arg(path, f.errorString());
         return false;
     }
     return true;

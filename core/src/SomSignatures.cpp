@@ -23,8 +23,6 @@ constexpr AttributeNames kNames[] = {
     {SomAttribute::PositionX, "x"},         {SomAttribute::PositionY, "y"},          {SomAttribute::PositionZ, "z"},
 };
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::som", text); }
-
 // The primary field as floats in [0, 1].
 std::vector<float> normalisedPrimary(const Volume& volume) {
     const auto& n16 = volume.primary().normalised16();
@@ -144,7 +142,7 @@ std::vector<float> positions(const Volume& volume, int axis) {
 
 std::vector<float> fieldValues(const Volume& volume, int field) {
     if (field < 0 || field >= volume.fieldCount())
-        throw VolumeError(tr("The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
+        throw VolumeError(QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
     std::vector<float> out(volume.voxelCount());
     visitTyped(volume.field(field), [&](const auto* p) {
         for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(p[i]);
@@ -215,7 +213,7 @@ std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObje
     for (const auto& v : json.value("attributes").toArray()) {
         const auto spec = parseSomAttribute(v.toObject().value("name").toString());
         if (!spec) {
-            if (error) *error = tr("Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
+            if (error) *error = QCoreApplication::translate("tfd::som", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
             return std::nullopt;
         }
         SomAttributeSpec s = *spec;
@@ -223,7 +221,7 @@ std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObje
         p.attributes.push_back(s);
     }
     if (p.attributes.empty()) {
-        if (error) *error = tr("The signature has no attributes.");
+        if (error) *error = QCoreApplication::translate("tfd::som", "The signature has no attributes.");
         return std::nullopt;
     }
     p.neighbourhoodRadius = std::clamp(json.value("neighbourhoodRadius").toInt(1), 1, 8);
@@ -273,9 +271,9 @@ std::vector<std::uint8_t> growBackground(const Volume& volume, double threshold)
 
 Signatures Signatures::compute(const Volume& volume, const SignatureParameters& params, const std::vector<ValueRange>& ranges,
                                const JobControl* control) {
-    if (params.attributes.empty()) throw VolumeError(tr("The signature has no attributes.").toStdString());
+    if (params.attributes.empty()) throw VolumeError(QCoreApplication::translate("tfd::som", "The signature has no attributes.").toStdString());
     if (!ranges.empty() && ranges.size() != params.attributes.size())
-        throw VolumeError(tr("The saved map has %1 normalisation ranges for %2 attributes.")
+        throw VolumeError(QCoreApplication::translate("tfd::som", "The saved map has %1 normalisation ranges for %2 attributes.")
                               .arg(ranges.size()).arg(params.attributes.size()).toStdString());
     Signatures s;
     s.m_n = int(params.attributes.size());
