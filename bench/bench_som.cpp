@@ -156,13 +156,14 @@ int main(int argc, char** argv) {
                 rbf.centreCount(), seconds(t), rbf.shape(), rbf.leaveOneOutError(), rbf.reciprocalCondition(), rbf.ridge());
     t.restart();
     auto coords = rbf.reduce(sig, QStringLiteral("bench"));
-    std::printf("reduction, Engine-sized 256x256x128 (5.3 M voxels): %.3f s, max deviation from double %.2e\n", seconds(t),
+    const double engineSeconds = seconds(t);
+    std::printf("reduction, Engine-sized 256x256x128 (5.3 M voxels): %.3f s, max deviation from double %.2e\n", engineSeconds,
                 reductionError(rbf, sig, *coords, 200000));
-    {
+    for (int bits : {8, 10, 12}) {
         t.restart();
-        auto c12 = rbf.reduce(sig, QStringLiteral("bench-q"), nullptr, 12);
-        std::printf("  first-order variant at 12 bits per attribute: %.3f s, max deviation %.2e\n", seconds(t),
-                    reductionError(rbf, sig, *c12, 200000));
+        auto cq = rbf.reduce(sig, QStringLiteral("bench-q"), nullptr, bits);
+        const double s = seconds(t);
+        std::printf("  first-order variant at %d bits per attribute: %.3f s, max deviation %.2e\n", bits, s, reductionError(rbf, sig, *cq, 200000));
     }
     std::printf("  output: 3 x 16 bits per voxel = %.1f MB beyond the source\n", double(coords->voxelCount()) * 6.0 / 1e6);
 
@@ -179,8 +180,9 @@ int main(int argc, char** argv) {
         const RbfMap carpRbf(carpMap);
         t.restart();
         auto carpCoords = carpRbf.reduce(sigCarp, QStringLiteral("bench-carp"));
-        std::printf("reduction, Carp-sized 256x256x512 (32.8 M voxels): %.3f s, max deviation from double %.2e\n", seconds(t),
-                    reductionError(carpRbf, sigCarp, *carpCoords, 200000));
+        const double carpSeconds = seconds(t);
+        std::printf("reduction, Carp-sized 256x256x512 (32.8 M voxels), %d centres: %.3f s, max deviation from double %.2e\n",
+                    carpRbf.centreCount(), carpSeconds, reductionError(carpRbf, sigCarp, *carpCoords, 200000));
     }
     std::printf("thesis (Athlon 64 3700+): 3 M steps 57 s (grid), sphere 151 s; reduction Engine 140 s, Carp 845 s\n");
     return 0;

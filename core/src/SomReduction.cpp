@@ -12,6 +12,7 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cstdio>
 #include <cmath>
@@ -124,8 +125,12 @@ Registry& registry() {
 
 // ---------------------------------------------------------------------------------------------
 
-MapCoordinates::MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id)
-    : m_kind(kind), m_dims(dims), m_id(std::move(id)), m_data(Volume::checkedVoxelCount(dims) * 3, 0) {}
+MapCoordinates::MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id, bool uninitialised)
+    : m_kind(kind), m_dims(dims), m_id(std::move(id)), m_voxels(Volume::checkedVoxelCount(dims)),
+      m_data(uninitialised ? std::make_unique_for_overwrite<std::uint16_t[]>(m_voxels * 3) : std::make_unique<std::uint16_t[]>(m_voxels * 3)) {
+    // Background: grid flag 0; sphere the zero vector (32768 encodes 0 in [-1, 1]).
+    if (!uninitialised && kind == SomTopology::Kind::Sphere) std::fill(m_data.get(), m_data.get() + m_voxels * 3, std::uint16_t(32768));
+}
 
 float MapCoordinates::channel(std::size_t voxel, int c) const {
     const float u = float(m_data[voxel * 3 + std::size_t(c)]) * (1.f / 65535.f);
@@ -169,6 +174,8 @@ std::shared_ptr<const MapCoordinates> MapCoordinates::find(const QString& id) {
 // Below this reciprocal condition the system is numerically singular in double; a ridge keeps
 // the interpolant well-posed.
 constexpr double kMinRcond = 1e-12;
+// From here on the weights are small enough for float evaluation to stay within 1e-4 (measured).
+constexpr double kWellConditioned = 1e-7;
 
 RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) {
     const SomTopology& topo = map.topology();
@@ -194,50 +201,69 @@ RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) 
             nearest[std::size_t(b)] = std::min(nearest[std::size_t(b)], d2);
         }
     std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2), nearest.end());
-    const double mergeTolerance2 = std::max(1e-16, 0.0625 * nearest[nearest.size() / 2]);
-    std::vector<std::vector<double>> targets;
-    std::vector<int> members;
+    const double medianNearest2 = std::max(1e-16, nearest[nearest.size() / 2]);
     auto dist2 = [&](const double* a, const double* b) {
         double s2 = 0.0;
         for (int i = 0; i < m_n; ++i) s2 += m_attrWeights[std::size_t(i)] * (a[i] - b[i]) * (a[i] - b[i]);
         return s2;
     };
-    for (int c = 0; c < topo.cellCount(); ++c) {
-        for (int i = 0; i < m_n; ++i) w[std::size_t(i)] = all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)];
-        int found = -1;
-        for (int kept = 0; kept < int(members.size()) && found < 0; ++kept)
-            if (dist2(w.data(), m_centres.data() + std::size_t(kept) * std::size_t(m_n)) < mergeTolerance2) found = kept;
-        const QVector3D& p = topo.position(c);
-        if (found < 0) {
-            m_centres.insert(m_centres.end(), w.begin(), w.end());
-            targets.push_back({double(p.x()), double(p.y()), double(p.z())});
-            members.push_back(1);
-        } else {
-            auto& t = targets[std::size_t(found)];
-            const double m = members[std::size_t(found)]++;
-            for (int o = 0; o < 3; ++o) t[std::size_t(o)] = (t[std::size_t(o)] * m + double(p[o])) / (m + 1.0);
-        }
-    }
-    m_k = int(members.size());
-    m_merged = topo.cellCount() - m_k;
-
-    const int k = m_k;
-    Eigen::MatrixXd r2(k, k);
-    for (int i = 0; i < k; ++i)
-        for (int j = i; j < k; ++j)
-            r2(i, j) = r2(j, i) = dist2(m_centres.data() + std::size_t(i) * std::size_t(m_n), m_centres.data() + std::size_t(j) * std::size_t(m_n));
-    Eigen::MatrixXd y(k, m_outputs);
-    for (int c = 0; c < k; ++c)
-        for (int m = 0; m < m_outputs; ++m) y(c, m) = targets[std::size_t(c)][std::size_t(m)];
-    // The centres' typical spacing: mean distance to the nearest other centre.
+    std::vector<std::vector<double>> targets;
+    Eigen::MatrixXd r2, y;
     double h = 0.0;
-    for (int i = 0; i < k; ++i) {
-        double best = std::numeric_limits<double>::max();
-        for (int j = 0; j < k; ++j)
-            if (j != i) best = std::min(best, r2(i, j));
-        h += std::sqrt(best);
+    // Merges cells closer than sqrt(factor) times the median neighbour distance and sets up the
+    // system: squared distances, targets and the centres' typical spacing h.
+    auto build = [&](double factor) {
+        m_centres.clear();
+        targets.clear();
+        std::vector<int> members;
+        for (int c = 0; c < topo.cellCount(); ++c) {
+            for (int i = 0; i < m_n; ++i) w[std::size_t(i)] = all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)];
+            int found = -1;
+            for (int kept = 0; kept < int(members.size()) && found < 0; ++kept)
+                if (dist2(w.data(), m_centres.data() + std::size_t(kept) * std::size_t(m_n)) < factor * medianNearest2) found = kept;
+            const QVector3D& p = topo.position(c);
+            if (found < 0) {
+                m_centres.insert(m_centres.end(), w.begin(), w.end());
+                targets.push_back({double(p.x()), double(p.y()), double(p.z())});
+                members.push_back(1);
+            } else {
+                auto& t = targets[std::size_t(found)];
+                const double m = members[std::size_t(found)]++;
+                for (int o = 0; o < 3; ++o) t[std::size_t(o)] = (t[std::size_t(o)] * m + double(p[o])) / (m + 1.0);
+            }
+        }
+        m_k = int(members.size());
+        m_merged = topo.cellCount() - m_k;
+        r2.resize(m_k, m_k);
+        for (int i = 0; i < m_k; ++i)
+            for (int j = i; j < m_k; ++j)
+                r2(i, j) = r2(j, i) = dist2(m_centres.data() + std::size_t(i) * std::size_t(m_n), m_centres.data() + std::size_t(j) * std::size_t(m_n));
+        y.resize(m_k, m_outputs);
+        for (int c = 0; c < m_k; ++c)
+            for (int m = 0; m < m_outputs; ++m) y(c, m) = targets[std::size_t(c)][std::size_t(m)];
+        h = 0.0;
+        for (int i = 0; i < m_k; ++i) {
+            double best = std::numeric_limits<double>::max();
+            for (int j = 0; j < m_k; ++j)
+                if (j != i) best = std::min(best, r2(i, j));
+            h += std::sqrt(best);
+        }
+        h = std::max(h / std::max(1, m_k), 1e-6);
+    };
+    // Cells that converged onto (nearly) the same signature, as large homogeneous regions make
+    // them, fold the map so steeply that the system is near-singular. Start by merging cells
+    // closer than a quarter of the median neighbour distance; while the system at c = h is still
+    // worse conditioned than kWellConditioned, merge at twice the distance (at most 4 times the
+    // median). Well-spread maps merge nothing.
+    double factor = 0.0625;
+    build(factor);
+    while (factor < 16.0) {
+        Eigen::PartialPivLU<Eigen::MatrixXd> probe((r2.array() + h * h).sqrt().matrix());
+        if (probe.rcond() >= kWellConditioned) break;
+        factor *= 4.0;
+        build(factor);
     }
-    h = std::max(h / k, 1e-6);
+    const int k = m_k;
 
     std::vector<double> candidates;
     if (shape > 0.0) candidates = {shape};
@@ -257,7 +283,6 @@ RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) 
             lu.compute(a);
             rcond = lu.rcond();
         }
-        // Too ill-conditioned to trust the weights to double precision: skip (unless forced).
         const Eigen::MatrixXd lambda = lu.solve(y);
         double err = 0.0;
         if (candidates.size() > 1) {
@@ -267,7 +292,10 @@ RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) 
             err = std::sqrt(err / k);
         }
         if (!std::isfinite(err)) continue;
-        if (err < bestError || bestLambda.size() == 0) {
+        // Prefer shapes whose system is well conditioned (float evaluation is exact enough).
+        const bool better = bestLambda.size() == 0 || (rcond >= kWellConditioned && m_rcond < kWellConditioned) ||
+                            ((rcond >= kWellConditioned) == (m_rcond >= kWellConditioned) && err < bestError);
+        if (better) {
             bestError = err;
             bestLambda = lambda;
             m_shape = c;
@@ -383,7 +411,7 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
         throw std::runtime_error(QCoreApplication::translate("tfd::som", "The signatures have %1 attributes but the map was trained on %2.")
                                      .arg(sig.dimension()).arg(m_n).toStdString());
     if (m_n > 32) throw std::runtime_error(QCoreApplication::translate("tfd::som", "Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
-    auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id);
+    auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id, true);
     const std::size_t voxels = sig.voxelCount();
     const int n = m_n;
     // Keys must fit 64 bits: wide signatures are quantised (and then corrected to first order).
@@ -396,16 +424,62 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
         for (int a = 0; a < n; ++a) key = (key << q) | std::uint64_t(s[a] >> shift);
         return key;
     };
-    // 1. The distinct (quantised) signatures of the foreground, and each voxel's.
+    // 1. The distinct (quantised) signatures of the foreground, and each voxel's. The keys are
+    // split between the threads by one bit of their hash, each thread indexing its half; a
+    // voxel's id is kept in the output's first two channels until step 3 overwrites them (no
+    // second voxel-sized buffer: page faults cost more than the hashing on virtual machines).
     constexpr std::uint32_t kBackground = 0xffffffffu;
-    std::vector<std::uint32_t> voxelIds(voxels, kBackground);
-    KeyIndex index;
-    for (std::size_t i = 0; i < voxels; ++i) {
-        if (sig.isBackground(i)) continue;
-        voxelIds[i] = index.idOf(keyOf(sig.voxel(i)));
-        if (control && (i & 0xfffff) == 0) control->throwIfCancelled();
+    std::uint16_t* out = coords->data();
+    auto storeId = [out](std::size_t i, std::uint32_t v) {
+        out[i * 3] = std::uint16_t(v & 0xffffu);
+        out[i * 3 + 1] = std::uint16_t(v >> 16);
+    };
+    auto loadId = [out](std::size_t i) { return std::uint32_t(out[i * 3]) | (std::uint32_t(out[i * 3 + 1]) << 16); };
+    const int shards = std::clamp(detail::threadCount(), 1, 8);
+    std::vector<KeyIndex> indices(static_cast<std::size_t>(shards));
+    auto shardOf = [shards](std::uint64_t key) { return int(((key * 0x9e3779b97f4a7c15ULL) >> 61) % std::uint64_t(shards)); };
+    std::atomic<bool> cancelled{false};
+    detail::parallelFor(shards, shards, [&](int s0, int s1) {
+        for (int shard = s0; shard < s1; ++shard) {
+            // Neighbouring voxels often share a signature (homogeneous regions): remember the last.
+            std::uint64_t lastKey = ~std::uint64_t(0);
+            std::uint32_t lastId = 0;
+            for (std::size_t i = 0; i < voxels; ++i) {
+                if ((i & 0xfffff) == 0 && control && control->isCancelled()) {
+                    cancelled = true;
+                    return;
+                }
+                if (sig.isBackground(i)) {
+                    if (shard == 0) storeId(i, kBackground);
+                    continue;
+                }
+                const std::uint64_t key = keyOf(sig.voxel(i));
+                if (key == lastKey) {
+                    storeId(i, lastId);
+                    continue;
+                }
+                if (shardOf(key) != shard) continue;
+                lastKey = key;
+                lastId = indices[std::size_t(shard)].idOf(key) * std::uint32_t(shards) + std::uint32_t(shard);
+                storeId(i, lastId);
+            }
+        }
+    });
+    if (cancelled) throw JobCancelled{};
+    // Ids interleave the shards (id * shards + shard): the table below is laid out the same way.
+    std::size_t uniqueTotal = 0, largest = 0;
+    for (const auto& ix : indices) {
+        uniqueTotal += ix.keys().size();
+        largest = std::max(largest, ix.keys().size());
     }
-    const std::vector<std::uint64_t>& uniqueKeys = index.keys();
+    std::vector<std::uint64_t> uniqueKeys(largest * std::size_t(shards), 0);
+    std::vector<std::uint8_t> used(uniqueKeys.size(), 0);
+    for (int shard = 0; shard < shards; ++shard)
+        for (std::size_t u = 0; u < indices[std::size_t(shard)].keys().size(); ++u) {
+            uniqueKeys[u * std::size_t(shards) + std::size_t(shard)] = indices[std::size_t(shard)].keys()[u];
+            used[u * std::size_t(shards) + std::size_t(shard)] = 1;
+        }
+    (void)uniqueTotal;
     if (progress) progress->setProgress(0.2);
 
     // 2. The RBF at every distinct signature (exact) or bin centre (value and Jacobian).
@@ -419,6 +493,7 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
         double xd[32], outD[3];
         for (int u = begin; u < end; ++u) {
             if (control && (u & 1023) == 0 && control->isCancelled()) return;
+            if (!used[std::size_t(u)]) continue;
             std::uint64_t key = uniqueKeys[std::size_t(u)];
             const std::uint64_t mask = (std::uint64_t(1) << q) - 1;
             for (int a = n - 1; a >= 0; --a) {
@@ -426,7 +501,10 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
                 key >>= q;
             }
             float* entry = table.data() + std::size_t(u) * per;
-            if (n <= 8) {
+            if (n <= 8 && m_rcond >= kWellConditioned) {
+                rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, n, outs, float(m_shape * m_shape), x, entry,
+                          entry + outs, !exact);
+            } else if (n <= 8) {
                 for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
                 rbfValueDouble(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
                                exact ? nullptr : entry + outs);
@@ -447,11 +525,12 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
     const std::size_t slice = voxels / std::size_t(std::max(1, zCount));
     detail::parallelFor(zCount, detail::threadCount(), [&](int z0, int z1) {
         for (std::size_t i = std::size_t(z0) * slice; i < std::size_t(z1) * slice; ++i) {
-            if (voxelIds[i] == kBackground) {
+            const std::uint32_t vid = loadId(i);
+            if (vid == kBackground) {
                 coords->set(i, 0.f, 0.f, 0.f);
                 continue;
             }
-            const float* entry = table.data() + std::size_t(voxelIds[i]) * per;
+            const float* entry = table.data() + std::size_t(vid) * per;
             float v[3] = {0.f, 0.f, 0.f};
             for (int m = 0; m < outs; ++m) v[m] = entry[m];
             if (!exact) {

@@ -4,14 +4,17 @@
 // distance the map trains with), interpolate the cells' map coordinates for any signature, so
 // voxels land on a continuous map rather than on cells. The system is solved in double with
 // Eigen's LU; the shape c is chosen among multiples of the centres' mean nearest-neighbour
-// distance by Rippa's leave-one-out error. For conditioning, cells whose weights coincide are
-// merged into one centre, and where the system is still near-singular (reciprocal condition
-// below 1e-12) the smallest sufficient ridge is added to its diagonal.
+// distance by Rippa's leave-one-out error, preferring well-conditioned shapes. For conditioning,
+// cells whose weights (nearly) coincide are merged into one centre at the mean of their map
+// positions: first those closer than a quarter of the median neighbour distance, then, while the
+// system's reciprocal condition stays below 1e-7, at twice that distance (at most 4 times the
+// median); where it is still numerically singular (below 1e-12) the smallest sufficient ridge is
+// added to its diagonal. Well-spread maps merge nothing and interpolate exactly.
 //
 // Reducing a whole volume: the RBF is evaluated once per distinct signature (signatures are 16-bit
-// per attribute, so real volumes repeat them many times), in double (maps folded over large
-// homogeneous regions have large, cancelling weights), vectorised, on all cores; the result equals
-// a direct double evaluation up to the 16-bit output encoding. A coarser quantisation
+// per attribute, so real volumes repeat them many times), vectorised, on all cores: in float with
+// sums across blocks in double when the system is well conditioned (within 1e-4 of direct double
+// evaluation, measured), in double otherwise (the weights are then large and cancel). A coarser quantisation
 // (quantBits < 16) evaluates value and Jacobian at bin centres and corrects each voxel to first
 // order: much faster, but only as exact as the interpolant is smooth over a bin (maps trained on
 // large homogeneous regions fold steeply, so it is not the default).
@@ -32,14 +35,16 @@ namespace tfd {
 // The renderers fade background by a smooth step of the flag (grid) or of the vector's norm.
 class TFCORE_EXPORT MapCoordinates {
 public:
-    MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id);
+    // All voxels background. `uninitialised` skips the zero fill, for producers that write every
+    // voxel (the reduction): zeroing tens of megabytes costs more than filling them.
+    MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id, bool uninitialised = false);
 
     SomTopology::Kind kind() const { return m_kind; }
     const Volume::Dimensions& dimensions() const { return m_dims; }
-    std::size_t voxelCount() const { return m_data.size() / 3; }
+    std::size_t voxelCount() const { return m_voxels; }
     const QString& id() const { return m_id; }
-    std::uint16_t* data() { return m_data.data(); }
-    const std::uint16_t* data() const { return m_data.data(); }
+    std::uint16_t* data() { return m_data.get(); }
+    const std::uint16_t* data() const { return m_data.get(); }
     // Decoded channel c (0..2) of a voxel: grid [0, 1]; sphere [-1, 1].
     float channel(std::size_t voxel, int c) const;
     void set(std::size_t voxel, float c0, float c1, float c2);
@@ -54,7 +59,8 @@ private:
     SomTopology::Kind m_kind;
     Volume::Dimensions m_dims;
     QString m_id;
-    std::vector<std::uint16_t> m_data;
+    std::size_t m_voxels;
+    std::unique_ptr<std::uint16_t[]> m_data;
 };
 
 class TFCORE_EXPORT RbfMap {
@@ -68,8 +74,7 @@ public:
     int outputs() const { return m_outputs; }
     int dimension() const { return m_n; }
     int centreCount() const { return m_k; }
-    // Cells merged into another because their weights coincided (closer than a quarter of the
-    // median distance between neighbouring cells).
+    // Cells merged into another because their weights (nearly) coincided.
     int mergedCells() const { return m_merged; }
     // The ridge added to the diagonal for conditioning (0: exact interpolation).
     double ridge() const { return m_ridge; }
