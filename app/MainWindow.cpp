@@ -153,6 +153,13 @@ void MainWindow::createActions() {
     preIntegration->setChecked(m_view->preIntegration());
     preIntegration->setToolTip(tr("Integrate the TF between samples: thin TF features show without rings"));
     connect(preIntegration, &QAction::toggled, m_view, &VolumeView::setPreIntegration);
+    QAction* mapHighQuality = m_viewMenu->addAction(tr("High-Quality &Map TFs"));
+    mapHighQuality->setObjectName(QStringLiteral("mapHighQualityAction"));
+    mapHighQuality->setCheckable(true);
+    mapHighQuality->setChecked(m_view->mapHighQuality());
+    mapHighQuality->setToolTip(tr("SOM map TFs: evaluate the TF at every voxel and shade with the opacity gradient "
+                                  "(slower to update; the live preview keeps the fast path)"));
+    connect(mapHighQuality, &QAction::toggled, m_view, &VolumeView::setMapHighQuality);
     QAction* clip = m_viewMenu->addAction(tr("&Clipping Plane"));
     clip->setCheckable(true);
     clip->setToolTip(tr("Ctrl+drag in the view sweeps the plane"));

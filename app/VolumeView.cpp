@@ -39,7 +39,10 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
-    connect(m_doc, &Document::interactionChanged, this, qOverload<>(&VolumeView::update));
+    connect(m_doc, &Document::interactionChanged, this, [this] {
+        if (m_mapHighQuality) m_tfDirty = true;  // the drag used the fast path; classify again
+        update();
+    });
 }
 
 void VolumeView::requestSurfaceFormat() {
@@ -75,6 +78,12 @@ void VolumeView::setPreIntegration(bool on) {
     update();
 }
 
+void VolumeView::setMapHighQuality(bool on) {
+    m_mapHighQuality = on;
+    m_tfDirty = true;
+    update();
+}
+
 void VolumeView::initializeGL() {
     m_glOk = initializeOpenGLFunctions();
     if (m_glOk) {
@@ -96,9 +105,9 @@ void VolumeView::releaseTextures() {
     if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
     if (m_tfTex) glDeleteTextures(1, &m_tfTex);
     if (m_cumTex) glDeleteTextures(1, &m_cumTex);
-    for (GLuint* t : {&m_coordTex, &m_mapTex, &m_mapCube})
+    for (GLuint* t : {&m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex})
         if (*t) glDeleteTextures(1, t);
-    m_volumeTex = m_tfTex = m_cumTex = m_coordTex = m_mapTex = m_mapCube = 0;
+    m_volumeTex = m_tfTex = m_cumTex = m_coordTex = m_mapTex = m_mapCube = m_rgbaTex = 0;
     m_coordId.clear();
 }
 
@@ -141,6 +150,19 @@ void VolumeView::uploadMapTransferFunction(const MapTransferFunction& tf) {
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
         m_coordId = coords->id();
+    }
+    if (m_mapHighQuality && !m_doc->previewTransferFunction() && !m_doc->isInteracting()) {
+        const auto rgba = classifyMapVolume(tf, *coords);
+        if (!m_rgbaTex) glGenTextures(1, &m_rgbaTex);
+        glBindTexture(GL_TEXTURE_3D, m_rgbaTex);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        const auto& d = coords->dimensions();
+        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, d[0], d[1], d[2], 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+        m_classification = 3;
+        return;
     }
     const int r = tf.resolution();
     if (tf.mapKind() == SomTopology::Kind::Grid) {
@@ -240,7 +262,10 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     glBindTexture(GL_TEXTURE_2D, m_mapTex);
     glActiveTexture(GL_TEXTURE5);
     glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
+    glActiveTexture(GL_TEXTURE6);
+    glBindTexture(GL_TEXTURE_3D, m_rgbaTex);
     glActiveTexture(GL_TEXTURE0);
+    m_program->setUniformValue("rgbaTex", 6);
     m_program->setUniformValue("coordTex", 3);
     m_program->setUniformValue("mapTex", 4);
     m_program->setUniformValue("mapCube", 5);
@@ -278,6 +303,7 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     options.stepVoxels = m_stepVoxels;
     options.shading = m_shading;
     options.preIntegrated = m_preIntegration;
+    options.mapPreClassified = m_mapHighQuality && !m_doc->previewTransferFunction();
     return renderVolume(*volume, m_doc->displayedTransferFunction(), m_doc->viewState(), options);
 }
 

@@ -39,6 +39,10 @@ public:
     void setShading(bool on);
     bool preIntegration() const { return m_preIntegration; }
     void setPreIntegration(bool on);
+    // Map TFs: classify every voxel into an RGBA volume (shaded by its opacity gradient) instead of
+    // looking the TF up per sample; while the user drags or previews, the lookup path is used.
+    bool mapHighQuality() const { return m_mapHighQuality; }
+    void setMapHighQuality(bool on);
 
 signals:
     void glReady(bool ok, const QString& description);
@@ -68,7 +72,7 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> m_program;
     std::unique_ptr<QOpenGLVertexArrayObject> m_vao;
     GLuint m_volumeTex = 0, m_tfTex = 0, m_cumTex = 0;
-    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0;
+    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0;
     QString m_coordId;           // the map coordinates in m_coordTex
     int m_classification = 0;    // what the last TF upload set up (shader's classification)
     bool m_volumeDirty = true, m_tfDirty = true;
@@ -77,6 +81,7 @@ private:
     float m_stepVoxels = 0.5f;
     bool m_shading = true;
     bool m_preIntegration = true;
+    bool m_mapHighQuality = false;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep };
     Drag m_drag = Drag::None;

@@ -770,6 +770,14 @@
         <source>Integrate the TF between samples: thin TF features show without rings</source>
         <translation>Integrar a FT entre amostras: detalhes finos da FT aparecem sem anéis</translation>
     </message>
+    <message>
+        <source>High-Quality &amp;Map TFs</source>
+        <translation>&amp;FTs de Mapa em Alta Qualidade</translation>
+    </message>
+    <message>
+        <source>SOM map TFs: evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
+        <translation>FTs de mapa SOM: avaliar a FT em cada voxel e sombrear com o gradiente da opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>

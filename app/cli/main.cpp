@@ -238,6 +238,24 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
     return 0;
 }
 
+// Progress of long CLI work on stderr, a line per tenth (stdout stays for results). Ctrl+C stops
+// the process, which is all the cancelling a command line needs.
+class StderrProgress final : public tfd::JobControl {
+public:
+    explicit StderrProgress(QString what) : m_what(std::move(what)) {}
+    void setProgress(double f) override {
+        const int tenth = int(f * 10.0);
+        if (tenth <= m_last) return;
+        m_last = tenth;
+        err() << m_what << ' ' << tenth * 10 << '%' << Qt::endl;
+    }
+    bool isCancelled() const override { return false; }
+
+private:
+    QString m_what;
+    int m_last = -1;
+};
+
 struct SomOptions {
     QString attributes, weights, map, steps1, steps2, background, output;
     std::uint64_t seed = 1;
@@ -317,13 +335,15 @@ int commandSomTrain(const QStringList& args, const SomOptions& o) {
     try {
         QElapsedTimer timer;
         timer.start();
-        const tfd::Signatures sig = tfd::Signatures::compute(*volume, model.signature);
+        StderrProgress sigProgress(text("signatures"));
+        const tfd::Signatures sig = tfd::Signatures::compute(*volume, model.signature, {}, &sigProgress);
         const double sigSeconds = double(timer.elapsed()) / 1000.0;
         model.ranges = sig.ranges();
         const std::vector<float> cases = sig.sampleCases(1'000'000, params.seed);
         const std::size_t caseCount = cases.size() / std::size_t(sig.dimension());
         model.map = std::make_shared<tfd::SomMap>(topology, sig.weights(), params.seed);
-        model.report = model.map->train(cases.data(), caseCount, params);
+        StderrProgress trainProgress(text("training"));
+        model.report = model.map->train(cases.data(), caseCount, params, &trainProgress);
         out() << text("signatures: %1 voxels, %2 attributes, %3 background, %4 s")
                      .arg(sig.voxelCount()).arg(sig.dimension()).arg(sig.backgroundCount()).arg(sigSeconds, 0, 'f', 3)
               << Qt::endl;
@@ -376,7 +396,8 @@ int commandSomReduce(const QStringList& args, const SomOptions& o) {
         const double sigSeconds = double(timer.restart()) / 1000.0;
         const tfd::RbfMap rbf(*model->map);
         const double fitSeconds = double(timer.restart()) / 1000.0;
-        auto coords = rbf.reduce(sig, model->id(QString()));
+        StderrProgress reduceProgress(text("reduction"));
+        auto coords = rbf.reduce(sig, model->id(QString()), &reduceProgress);
         const double reduceSeconds = double(timer.restart()) / 1000.0;
         if (!tfd::writeMapCoordinatesNrrd(*coords, *volume, o.output, &error)) {
             err() << error << Qt::endl;

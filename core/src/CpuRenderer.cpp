@@ -88,9 +88,9 @@ namespace {
 // Casts one ray per pixel through the box and composites front to back what `classify` gives:
 // classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
 // step) and colour. `reset` is true at the first sample after a gap (clipping).
-template <class Classify>
-QImage castRays(const Volume& volume, const Sampler& sampler, const ViewState& view, const RenderOptions& options,
-                const JobControl* control, Classify&& classify) {
+template <class Classify, class Normal>
+QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                Classify&& classify, Normal&& gradientAt) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
     const VolumeFrame frame(volume);
@@ -127,7 +127,7 @@ QImage castRays(const Volume& volume, const Sampler& sampler, const ViewState& v
                         reset = false;
                         if (!contributes) continue;
                         if (options.shading) {
-                            QVector3D nrm = sampler.gradient(p);
+                            QVector3D nrm = gradientAt(p);
                             const float len = nrm.length();
                             if (len > 1e-6f) {
                                 nrm /= len;
@@ -197,7 +197,7 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
     // The table coordinate at the ray's previous sample; each thread casts one ray at a time and
     // every ray starts with reset.
     thread_local float previous = -1.f;
-    return castRays(volume, sampler, view, options, control,
+    return castRays(volume, view, options, control,
                     [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
                         if (reset) previous = -1.f;
                         const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
@@ -227,7 +227,8 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
                         cg = c0.g + (c1.g - c0.g) * f;
                         cb = c0.b + (c1.b - c0.b) * f;
                         return true;
-                    });
+                    },
+                    [&](const QVector3D& p) { return sampler.gradient(p); });
 }
 
 QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const MapCoordinates& coords, const ViewState& view,
@@ -238,7 +239,45 @@ QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const M
     const auto& dims = volume.dimensions();
     const bool sphere = tf.mapKind() == SomTopology::Kind::Sphere;
     const float alphaExponent = options.stepVoxels;
-    return castRays(volume, sampler, view, options, control,
+    if (options.mapPreClassified) {
+        // The RGBA volume, sampled trilinearly (as GL samples an RGBA8 3D texture); normals from
+        // the negated opacity gradient.
+        const auto rgba = classifyMapVolume(tf, coords);
+        auto channelAt = [&](const QVector3D& p, int ch) {
+            const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(dims[0] - 1));
+            const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(dims[1] - 1));
+            const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(dims[2] - 1));
+            const int x0 = std::min(int(fx), std::max(0, dims[0] - 2)), y0 = std::min(int(fy), std::max(0, dims[1] - 2)),
+                      z0 = std::min(int(fz), std::max(0, dims[2] - 2));
+            const int x1 = std::min(x0 + 1, dims[0] - 1), y1 = std::min(y0 + 1, dims[1] - 1), z1 = std::min(z0 + 1, dims[2] - 1);
+            const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
+            auto at = [&](int x, int y, int z) { return float(rgba[volume.index(x, y, z)][std::size_t(ch)]); };
+            const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
+            const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
+            const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
+            const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
+            const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+            return (c0 + (c1 - c0) * tz) * (1.f / 255.f);
+        };
+        const QVector3D sp{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])};
+        return castRays(
+            volume, view, options, control,
+            [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+                const float a0 = channelAt(p, 3);
+                if (a0 <= 0.f) return false;
+                alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
+                cr = channelAt(p, 0);
+                cg = channelAt(p, 1);
+                cb = channelAt(p, 2);
+                return true;
+            },
+            [&](const QVector3D& p) {
+                return -QVector3D((channelAt(p + QVector3D(sp.x(), 0, 0), 3) - channelAt(p - QVector3D(sp.x(), 0, 0), 3)) / (2 * sp.x()),
+                                  (channelAt(p + QVector3D(0, sp.y(), 0), 3) - channelAt(p - QVector3D(0, sp.y(), 0), 3)) / (2 * sp.y()),
+                                  (channelAt(p + QVector3D(0, 0, sp.z()), 3) - channelAt(p - QVector3D(0, 0, sp.z()), 3)) / (2 * sp.z()));
+            });
+    }
+    return castRays(volume, view, options, control,
                     [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
                         // Trilinear map coordinates, as GL samples the RGB16 texture.
                         const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(dims[0] - 1));
@@ -277,7 +316,8 @@ QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const M
                         cg = rgba.g;
                         cb = rgba.b;
                         return true;
-                    });
+                    },
+                    [&](const QVector3D& p) { return sampler.gradient(p); });
 }
 
 QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,

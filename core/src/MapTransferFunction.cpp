@@ -1,9 +1,13 @@
 #include "tfd/MapTransferFunction.h"
+#include "tfd/SomReduction.h"
+
+#include "Parallel.h"
 
 #include <QByteArray>
 #include <QJsonObject>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace tfd {
@@ -177,6 +181,33 @@ MapTransferFunction MapTransferFunction::withGaussian(const MapGaussian& g, cons
         c.a = a;
         out.m_texels[std::size_t(i)] = compose(m_texels[std::size_t(i)], c);
     }
+    return out;
+}
+
+std::vector<std::array<std::uint8_t, 4>> classifyMapVolume(const MapTransferFunction& tf, const MapCoordinates& c) {
+    std::vector<std::array<std::uint8_t, 4>> out(c.voxelCount());
+    const bool sphere = tf.mapKind() == SomTopology::Kind::Sphere;
+    auto smooth = [](float x) {
+        const float t = std::clamp((x - 0.25f) / 0.5f, 0.f, 1.f);
+        return t * t * (3.f - 2.f * t);
+    };
+    auto to8 = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
+    const int n = int(std::min<std::size_t>(c.voxelCount(), std::size_t(std::numeric_limits<int>::max())));
+    detail::parallelFor(n, detail::threadCount(), [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) {
+            const std::size_t v = std::size_t(i);
+            QVector3D p(c.channel(v, 0), c.channel(v, 1), c.channel(v, 2));
+            float fade;
+            if (sphere) {
+                fade = smooth(p.length());
+            } else {
+                fade = smooth(p.z());
+                p.setZ(0.f);
+            }
+            const Rgba rgba = fade > 0.f ? tf.lookup(p) : Rgba{};
+            out[v] = {to8(rgba.r), to8(rgba.g), to8(rgba.b), to8(rgba.a * fade)};
+        }
+    });
     return out;
 }
 

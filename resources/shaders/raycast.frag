@@ -23,10 +23,14 @@ uniform bool shading;
 uniform bool preIntegrated;
 uniform sampler2D cumTex;      // N x 1: running integrals of tau*r, tau*g, tau*b, tau (pre-integration)
 // Map TFs (the SOM designer): per-voxel map coordinates, the TF over the map.
-uniform int classification;    // 0: 1D table; 1: grid map (2D texture); 2: spherical map (cube map)
+uniform int classification;    // 0: 1D table; 1: grid map (2D texture); 2: spherical map (cube map);
+                               // 3: pre-classified RGBA volume (the map's high-quality option)
 uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z + 1) / 2
 uniform sampler2D mapTex;
 uniform samplerCube mapCube;
+uniform sampler3D rgbaTex;     // classification 3: the TF evaluated per voxel
+
+vec4 rgbaAt(vec3 p) { return texture(rgbaTex, (p + halfExtent) / (2.0 * halfExtent)); }
 
 vec4 cumAt(float u) { return texture(cumTex, vec2((u + 0.5) / tableSize, 0.5)); }
 
@@ -53,7 +57,12 @@ void main() {
         }
         float alpha;
         vec3 rgb;
-        if (classification != 0) {
+        if (classification == 3) {
+            vec4 c = rgbaAt(p);
+            if (c.a <= 0.0) continue;
+            alpha = 1.0 - pow(1.0 - min(c.a, 0.9999), alphaExponent);
+            rgb = c.rgb;
+        } else if (classification != 0) {
             // Map TF: look the TF up at the voxel's map coordinates; background fades by a smooth
             // step of the flag (grid) or of the coordinate vector's norm (sphere).
             vec3 mc = texture(coordTex, (p + halfExtent) / (2.0 * halfExtent)).rgb;
@@ -90,9 +99,13 @@ void main() {
         }
         }
         if (shading) {
-            vec3 g = vec3(sampleAt(p + vec3(spacing.x, 0, 0)) - sampleAt(p - vec3(spacing.x, 0, 0)),
-                          sampleAt(p + vec3(0, spacing.y, 0)) - sampleAt(p - vec3(0, spacing.y, 0)),
-                          sampleAt(p + vec3(0, 0, spacing.z)) - sampleAt(p - vec3(0, 0, spacing.z))) / (2.0 * spacing);
+            vec3 g = classification == 3
+                ? -vec3(rgbaAt(p + vec3(spacing.x, 0, 0)).a - rgbaAt(p - vec3(spacing.x, 0, 0)).a,
+                        rgbaAt(p + vec3(0, spacing.y, 0)).a - rgbaAt(p - vec3(0, spacing.y, 0)).a,
+                        rgbaAt(p + vec3(0, 0, spacing.z)).a - rgbaAt(p - vec3(0, 0, spacing.z)).a) / (2.0 * spacing)
+                : vec3(sampleAt(p + vec3(spacing.x, 0, 0)) - sampleAt(p - vec3(spacing.x, 0, 0)),
+                       sampleAt(p + vec3(0, spacing.y, 0)) - sampleAt(p - vec3(0, spacing.y, 0)),
+                       sampleAt(p + vec3(0, 0, spacing.z)) - sampleAt(p - vec3(0, 0, spacing.z))) / (2.0 * spacing);
             float len = length(g);
             if (len > 1e-6) {
                 float diffuse = abs(dot(g / len, -dir));

@@ -201,19 +201,30 @@ private slots:
                                      {MapColourSource::Constant, colour, {0, 1, 2}}, &map);
             }
             w.document().editTransferFunction(std::make_unique<MapTransferFunction>(tf), QStringLiteral("map"));
-            const QImage gl = view->renderImage(QSize(160, 120));
-            RenderOptions o;
-            o.size = QSize(160, 120);
-            o.stepVoxels = view->stepVoxels();
-            const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o);
-            int lit = 0;
-            for (int y = 0; y < gl.height(); ++y)
-                for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
-            QVERIFY(lit > gl.width() * gl.height() / 20);
-            const double db = psnr(gl, cpu);
-            qInfo("map TF (%s), GL vs CPU: PSNR %.1f dB, %d pixels show the volume", qPrintable(topology), db, lit);
-            gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/map-tf-gl-%1.png").arg(topo->kind() == SomTopology::Kind::Grid ? "grid" : "sphere"));
-            QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+            // The lookup path, then the high-quality one (RGBA volume, opacity-gradient shading).
+            for (bool hq : {false, true}) {
+                view->setMapHighQuality(hq);
+                view->setShading(hq);
+                const QImage gl = view->renderImage(QSize(160, 120));
+                RenderOptions o;
+                o.size = QSize(160, 120);
+                o.stepVoxels = view->stepVoxels();
+                o.shading = hq;
+                o.mapPreClassified = hq;
+                const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o);
+                int lit = 0;
+                for (int y = 0; y < gl.height(); ++y)
+                    for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
+                QVERIFY(lit > gl.width() * gl.height() / 20);
+                const double db = psnr(gl, cpu);
+                qInfo("map TF (%s%s), GL vs CPU: PSNR %.1f dB, %d pixels show the volume", qPrintable(topology),
+                      hq ? ", high quality, shaded" : "", db, lit);
+                gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/map-tf-gl-%1%2.png")
+                            .arg(topo->kind() == SomTopology::Kind::Grid ? "grid" : "sphere", hq ? "-hq" : ""));
+                QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+            }
+            view->setMapHighQuality(false);
+            view->setShading(false);
         }
     }
 

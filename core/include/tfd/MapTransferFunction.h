@@ -17,6 +17,7 @@
 #include <QVector3D>
 
 #include <array>
+#include <cstdint>
 
 namespace tfd {
 
@@ -82,6 +83,13 @@ private:
     QString m_coordinatesId;
     std::vector<Rgba> m_texels;
 };
+
+class MapCoordinates;
+
+// The high-quality path (thesis 5.5): the TF evaluated at every voxel's map coordinates into an
+// RGBA volume (8 bits per channel, opacity already faded for background), which the renderers
+// then sample and shade with the negated gradient of its opacity. All cores.
+TFCORE_EXPORT std::vector<std::array<std::uint8_t, 4>> classifyMapVolume(const MapTransferFunction& tf, const MapCoordinates& coordinates);
 
 // The weight vector of a map interpolated at a map position: bilinear between grid cells; on the
 // sphere, inverse-distance weighting of the three nearest nodes.
