@@ -167,6 +167,39 @@ Sampler primarySampler(const Volume& volume) {
                    QVector3D(float(s[0]), float(s[1]), float(s[2]))};
 }
 
+// The eight voxels around a point of the centred physical frame and their weights: the trilinear
+// interpolation GL applies to a 3D texture, for any per-voxel quantity.
+struct TrilinearCell {
+    std::size_t corner[8];  // x fastest: (0,0,0), (1,0,0), (0,1,0), (1,1,0), then z + 1
+    float tx, ty, tz;
+    TrilinearCell(const Volume& volume, const VolumeFrame& frame, const QVector3D& p) {
+        const auto& s = volume.spacing();
+        const auto& d = volume.dimensions();
+        const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(d[0] - 1));
+        const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(d[1] - 1));
+        const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(d[2] - 1));
+        const int x0 = std::min(int(fx), std::max(0, d[0] - 2)), y0 = std::min(int(fy), std::max(0, d[1] - 2)),
+                  z0 = std::min(int(fz), std::max(0, d[2] - 2));
+        const int x1 = std::min(x0 + 1, d[0] - 1), y1 = std::min(y0 + 1, d[1] - 1), z1 = std::min(z0 + 1, d[2] - 1);
+        tx = fx - float(x0);
+        ty = fy - float(y0);
+        tz = fz - float(z0);
+        int k = 0;
+        for (int z : {z0, z1})
+            for (int y : {y0, y1})
+                for (int x : {x0, x1}) corner[k++] = volume.index(x, y, z);
+    }
+    template <class F>
+    float mix(F value) const {
+        const float c00 = value(corner[0]) + (value(corner[1]) - value(corner[0])) * tx;
+        const float c10 = value(corner[2]) + (value(corner[3]) - value(corner[2])) * tx;
+        const float c01 = value(corner[4]) + (value(corner[5]) - value(corner[4])) * tx;
+        const float c11 = value(corner[6]) + (value(corner[7]) - value(corner[6])) * tx;
+        const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+        return c0 + (c1 - c0) * tz;
+    }
+};
+
 float smoothStep(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.f, 1.f);
     return t * t * (3.f - 2.f * t);
@@ -236,7 +269,6 @@ QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const M
     const Sampler sampler = primarySampler(volume);
     const VolumeFrame frame(volume);
     const auto& s = volume.spacing();
-    const auto& dims = volume.dimensions();
     const bool sphere = tf.mapKind() == SomTopology::Kind::Sphere;
     const float alphaExponent = options.stepVoxels;
     if (options.mapPreClassified) {
@@ -244,20 +276,7 @@ QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const M
         // the negated opacity gradient.
         const auto rgba = classifyMapVolume(tf, coords);
         auto channelAt = [&](const QVector3D& p, int ch) {
-            const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(dims[0] - 1));
-            const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(dims[1] - 1));
-            const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(dims[2] - 1));
-            const int x0 = std::min(int(fx), std::max(0, dims[0] - 2)), y0 = std::min(int(fy), std::max(0, dims[1] - 2)),
-                      z0 = std::min(int(fz), std::max(0, dims[2] - 2));
-            const int x1 = std::min(x0 + 1, dims[0] - 1), y1 = std::min(y0 + 1, dims[1] - 1), z1 = std::min(z0 + 1, dims[2] - 1);
-            const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
-            auto at = [&](int x, int y, int z) { return float(rgba[volume.index(x, y, z)][std::size_t(ch)]); };
-            const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
-            const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
-            const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
-            const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
-            const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
-            return (c0 + (c1 - c0) * tz) * (1.f / 255.f);
+            return TrilinearCell(volume, frame, p).mix([&](std::size_t i) { return float(rgba[i][std::size_t(ch)]); }) * (1.f / 255.f);
         };
         const QVector3D sp{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])};
         return castRays(
@@ -280,23 +299,10 @@ QImage renderVolume(const Volume& volume, const MapTransferFunction& tf, const M
     return castRays(volume, view, options, control,
                     [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
                         // Trilinear map coordinates, as GL samples the RGB16 texture.
-                        const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(dims[0] - 1));
-                        const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(dims[1] - 1));
-                        const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(dims[2] - 1));
-                        const int x0 = std::min(int(fx), std::max(0, dims[0] - 2)), y0 = std::min(int(fy), std::max(0, dims[1] - 2)),
-                                  z0 = std::min(int(fz), std::max(0, dims[2] - 2));
-                        const int x1 = std::min(x0 + 1, dims[0] - 1), y1 = std::min(y0 + 1, dims[1] - 1), z1 = std::min(z0 + 1, dims[2] - 1);
-                        const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
+                        const TrilinearCell cell(volume, frame, p);
                         float c[3];
-                        for (int ch = 0; ch < 3; ++ch) {
-                            auto at = [&](int x, int y, int z) { return float(coords.data()[volume.index(x, y, z) * 3 + std::size_t(ch)]); };
-                            const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
-                            const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
-                            const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
-                            const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
-                            const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
-                            c[ch] = (c0 + (c1 - c0) * tz) * (1.f / 65535.f);
-                        }
+                        for (int ch = 0; ch < 3; ++ch)
+                            c[ch] = cell.mix([&](std::size_t i) { return float(coords.data()[i * 3 + std::size_t(ch)]); }) * (1.f / 65535.f);
                         Rgba rgba;
                         float fade;
                         if (sphere) {
