@@ -26,6 +26,15 @@ using tfd::app::MainWindow;
 namespace {
 bool openSample(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:64")); }
 
+// The window on the sample with a GL view and shading off: where GL and CPU images are compared.
+bool showSampleUnshaded(MainWindow& w, tfd::app::VolumeView*& view) {
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w) || !openSample(w)) return false;
+    view = w.view();
+    view->setShading(false);
+    return view->hasGL();
+}
+
 double psnr(const QImage& a, const QImage& b) {
     double se = 0.0;
     for (int y = 0; y < a.height(); ++y)
@@ -132,12 +141,8 @@ private slots:
 
     void glAgreesWithTheCpuReference() {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
-        tfd::app::VolumeView* view = w.view();
-        QVERIFY(view->hasGL());
-        view->setShading(false);
+        tfd::app::VolumeView* view = nullptr;
+        QVERIFY(showSampleUnshaded(w, view));
         // A TF with thin features, from boundary emphasis: where pre-integration matters.
         std::mt19937_64 rng(11);
         const auto analysis = BoundaryAnalysis::compute(*w.document().volume(), w.document().transferFunction1D()->range());
@@ -173,12 +178,8 @@ private slots:
         // The SOM designer's TFs, grid (2D texture) and sphere (cube map), through the GL ray
         // caster and the CPU reference on the same coordinates.
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
-        tfd::app::VolumeView* view = w.view();
-        QVERIFY(view->hasGL());
-        view->setShading(false);
+        tfd::app::VolumeView* view = nullptr;
+        QVERIFY(showSampleUnshaded(w, view));
         const Volume& volume = *w.document().volume();
         const Signatures sig = Signatures::compute(volume, SignatureParameters{});
         const auto cases = sig.sampleCases(50000, 1);
