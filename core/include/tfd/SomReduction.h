@@ -14,10 +14,11 @@
 // Reducing a whole volume: the RBF is evaluated once per distinct signature (signatures are 16-bit
 // per attribute, so real volumes repeat them many times), vectorised, on all cores: in float with
 // sums across blocks in double when the system is well conditioned (within 1e-4 of direct double
-// evaluation, measured), in double otherwise (the weights are then large and cancel). A coarser quantisation
-// (quantBits < 16) evaluates value and Jacobian at bin centres and corrects each voxel to first
-// order: much faster, but only as exact as the interpolant is smooth over a bin (maps trained on
-// large homogeneous regions fold steeply, so it is not the default).
+// evaluation, measured), in double otherwise (the weights are then large and cancel). A coarser
+// quantisation (quantBits < 16; forced for signatures too wide for 64-bit keys) evaluates value
+// and Jacobian at bin centres and corrects each voxel to first order: fewer evaluations, but only
+// as exact as the interpolant is smooth over a bin, and not faster where finding the distinct
+// signatures dominates (docs/BENCHMARKS.md), so it is not the default.
 
 #include "tfd/SomMap.h"
 #include "tfd/SomSignatures.h"
