@@ -59,7 +59,7 @@ void cubeMapAddress(const QVector3D& d, int& face, float& s, float& t) {
 
 MapTransferFunction::MapTransferFunction(SomTopology::Kind kind, QString coordinatesId, int resolution)
     : m_kind(kind),
-      m_res(std::clamp(resolution > 0 ? resolution : (kind == SomTopology::Kind::Grid ? kDefaultGridResolution : kDefaultSphereResolution), 8, 512)),
+      m_res(std::clamp(resolution > 0 ? resolution : defaultResolution(kind), 8, 512)),
       m_coordinatesId(std::move(coordinatesId)),
       m_texels(std::size_t(m_res) * std::size_t(m_res) * (kind == SomTopology::Kind::Grid ? 1u : 6u)) {}
 

@@ -29,7 +29,7 @@ using Int8 = int __attribute__((vector_size(32)));
 
 // The best-matching unit by the expanded distance norm_j - 2 sum_a w_a x_a W_aj (the case's own
 // norm is the same for every cell): coeff[a] = -2 w_a x_a.
-TFD_WIDE int argminExpanded(const float* norm, const float* w, int cells, int n, const float* coeff, float*) {
+TFD_WIDE int argminExpanded(const float* norm, const float* w, int cells, int n, const float* coeff) {
     Float8 best;
     Int8 bestIndex = {0, 0, 0, 0, 0, 0, 0, 0};
     Int8 index = {0, 1, 2, 3, 4, 5, 6, 7};
@@ -280,10 +280,9 @@ void SomMap::setCellWeights(int cell, const float* values) {
 }
 
 int SomMap::bestMatch(const float* x, float* distanceSquared) const {
-    std::vector<float> acc(static_cast<std::size_t>(m_cells));
-    float coeff[64];
+    float coeff[64] = {};  // the constructor caps attributes at 64
     for (int a = 0; a < m_n && a < 64; ++a) coeff[a] = -2.f * m_attrWeights[std::size_t(a)] * x[a];
-    const int best = argminExpanded(m_norm.data(), m_w.data(), m_cells, std::min(m_n, 64), coeff, acc.data());
+    const int best = argminExpanded(m_norm.data(), m_w.data(), m_cells, std::min(m_n, 64), coeff);
     if (distanceSquared) {
         float d = 0.f;
         for (int a = 0; a < m_n; ++a) {
@@ -345,7 +344,6 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
     std::mt19937_64 rng(p.seed * 2654435761u + std::uint64_t(stage));
     const int maxTd2 = topo.maxDistanceSquared();
     std::vector<float> lut(std::size_t(maxTd2) + 1);
-    std::vector<float> acc(static_cast<std::size_t>(m_cells));
     std::vector<float> coeff(static_cast<std::size_t>(m_n));
     const std::size_t n = std::size_t(m_n);
     int cutoff2 = 0;
@@ -360,10 +358,14 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
             const double f = double(t) / double(steps);
             const double sigma = s0 * std::pow(s1 / s0, f);
             eta = float(eta0 * std::pow(p.etaCooling, f));
-            cutoff2 = std::min(maxTd2, int(std::floor(p.cutoffSigmas * p.cutoffSigmas * sigma * sigma)));
-            for (int d2 = 0; d2 <= cutoff2; ++d2) lut[std::size_t(d2)] = float(std::exp(-double(d2) / (2.0 * sigma * sigma)));
-            radius = std::min(maxSide - 1, int(std::floor(p.cutoffSigmas * sigma)));
-            for (int d = 0; d <= radius; ++d) gaussian1d[std::size_t(d)] = float(std::exp(-double(d * d) / (2.0 * sigma * sigma)));
+            // The grid's separable kernel per axis, or the sphere's kernel per squared edge count.
+            if (topo.kind() == SomTopology::Kind::Grid) {
+                radius = std::min(maxSide - 1, int(std::floor(p.cutoffSigmas * sigma)));
+                for (int d = 0; d <= radius; ++d) gaussian1d[std::size_t(d)] = float(std::exp(-double(d * d) / (2.0 * sigma * sigma)));
+            } else {
+                cutoff2 = std::min(maxTd2, int(std::floor(p.cutoffSigmas * p.cutoffSigmas * sigma * sigma)));
+                for (int d2 = 0; d2 <= cutoff2; ++d2) lut[std::size_t(d2)] = float(std::exp(-double(d2) / (2.0 * sigma * sigma)));
+            }
             if (control && t % (kBlock * 16) == 0) {
                 control->throwIfCancelled();
                 control->setProgress(progressFrom + (progressTo - progressFrom) * f);
@@ -373,7 +375,7 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
         const std::size_t pick = std::size_t(double(rng() >> 11) * 0x1.0p-53 * double(caseCount));
         const float* x = cases + std::min(pick, caseCount - 1) * n;
         for (std::size_t a = 0; a < n; ++a) coeff[a] = -2.f * m_attrWeights[a] * x[a];
-        const int bmu = argminExpanded(m_norm.data(), m_w.data(), m_cells, m_n, coeff.data(), acc.data());
+        const int bmu = argminExpanded(m_norm.data(), m_w.data(), m_cells, m_n, coeff.data());
         float rate = eta;
         if (stage == 2) {
             float d2 = 0.f;

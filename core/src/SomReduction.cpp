@@ -72,41 +72,13 @@ TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* 
 }
 
 
-// The value alone, for whole-volume reduction, in double: the weights of a map folded over large
-// homogeneous regions are large and cancel, so float sums (or float square roots under double
-// sums) lose every digit there. Vectorised four lanes wide with AVX2.
-TFD_WIDE void rbfValueDouble(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs,
-                             double c2, const double* x, float* valueOut, float* jacobianOut) {
-    constexpr int B = 64;
-    double phi[B], diff[8][B];
-    double value[3] = {0, 0, 0}, jacobian[3 * 8] = {};
-    for (int j0 = 0; j0 < k; j0 += B) {
-        const int len = std::min(B, k - j0);
-        for (int j = 0; j < len; ++j) phi[j] = c2;
-        for (int a = 0; a < n; ++a) {
-            const double* ca = centres + std::size_t(a) * std::size_t(k) + std::size_t(j0);
-            const double xa = x[a], wa = attrWeights[a];
-            double* da = diff[std::min(a, 7)];
-            for (int j = 0; j < len; ++j) {
-                const double d = xa - ca[j];
-                da[j] = d;
-                phi[j] += wa * d * d;
-            }
-        }
-        for (int j = 0; j < len; ++j) phi[j] = std::sqrt(phi[j]);
-        for (int m = 0; m < outputs; ++m) {
-            const double* lm = lambda + std::size_t(m) * std::size_t(k) + std::size_t(j0);
-            double v = 0.0;
-            for (int j = 0; j < len; ++j) v += lm[j] * phi[j];
-            value[m] += v;
-            // d phi / d x_a = w_a (x_a - c_a) / phi
-            for (int a = 0; a < n && jacobianOut && a < 8; ++a) {
-                double g = 0.0;
-                for (int j = 0; j < len; ++j) g += lm[j] * diff[a][j] / phi[j];
-                jacobian[m * n + a] += g * attrWeights[a];
-            }
-        }
-    }
+// Whole-volume reduction in double: the weights of a map folded over large homogeneous regions
+// are large and cancel, so float evaluation there loses every digit. Vectorised four lanes wide
+// with AVX2; the table it fills is float.
+TFD_WIDE void rbfKernel(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs, double c2,
+                        const double* x, float* valueOut, float* jacobianOut) {
+    double value[3], jacobian[3 * 8];
+    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, jacobianOut != nullptr);
     for (int m = 0; m < outputs; ++m) valueOut[m] = float(value[m]);
     if (jacobianOut)
         for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = float(jacobian[i]);
@@ -467,11 +439,8 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
     });
     if (cancelled) throw JobCancelled{};
     // Ids interleave the shards (id * shards + shard): the table below is laid out the same way.
-    std::size_t uniqueTotal = 0, largest = 0;
-    for (const auto& ix : indices) {
-        uniqueTotal += ix.keys().size();
-        largest = std::max(largest, ix.keys().size());
-    }
+    std::size_t largest = 0;
+    for (const auto& ix : indices) largest = std::max(largest, ix.keys().size());
     std::vector<std::uint64_t> uniqueKeys(largest * std::size_t(shards), 0);
     std::vector<std::uint8_t> used(uniqueKeys.size(), 0);
     for (int shard = 0; shard < shards; ++shard)
@@ -479,7 +448,6 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
             uniqueKeys[u * std::size_t(shards) + std::size_t(shard)] = indices[std::size_t(shard)].keys()[u];
             used[u * std::size_t(shards) + std::size_t(shard)] = 1;
         }
-    (void)uniqueTotal;
     if (progress) progress->setProgress(0.2);
 
     // 2. The RBF at every distinct signature (exact) or bin centre (value and Jacobian).
@@ -506,7 +474,7 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
                           entry + outs, !exact);
             } else if (n <= 8) {
                 for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
-                rbfValueDouble(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
+                rbfKernel(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
                                exact ? nullptr : entry + outs);
             } else {
                 for (int a = 0; a < n; ++a) xd[a] = double(x[a]);

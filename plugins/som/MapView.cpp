@@ -100,7 +100,6 @@ QImage MapView::renderLayer(int size) const {
     std::uint32_t maxCount = 1;
     for (auto c : m_histogram) maxCount = std::max(maxCount, c);
     const double logMax = std::log1p(double(maxCount));
-    MapTransferFunction binner(m_map->topology().kind(), QString(), std::max(8, m_histogramRes));
     for (int y = 0; y < size; ++y) {
         auto* line = reinterpret_cast<QRgb*>(img.scanLine(y));
         for (int x = 0; x < size; ++x) {
@@ -131,7 +130,7 @@ QImage MapView::renderLayer(int size) const {
                 if (m_histogram.empty()) break;
                 // The histogram's bins are laid out as a map TF's texels: find this pixel's bin.
                 int bin;
-                const int res = binner.resolution();
+                const int res = std::max(1, m_histogramRes);
                 if (!isSphere()) {
                     bin = std::clamp(int(p->y() * float(res)), 0, res - 1) * res + std::clamp(int(p->x() * float(res)), 0, res - 1);
                 } else {
@@ -140,6 +139,7 @@ QImage MapView::renderLayer(int size) const {
                     cubeMapAddress(*p, face, s, t);
                     bin = face * res * res + std::clamp(int(t * float(res)), 0, res - 1) * res + std::clamp(int(s * float(res)), 0, res - 1);
                 }
+                if (std::size_t(bin) >= m_histogram.size()) break;
                 const float v = float(std::log1p(double(m_histogram[std::size_t(bin)])) / logMax);
                 cr = std::min(1.f, 3 * v);
                 cg = std::clamp(3 * v - 1, 0.f, 1.f);

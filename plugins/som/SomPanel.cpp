@@ -353,8 +353,7 @@ int SomPanel::train() {
             control.setProgress(0.9);
             SubProgress reduceProgress(control, 0.9, 1.0);
             r.coords = rbf.reduce(signatures, r.model.id(checksum), &reduceProgress);
-            r.histogram = histogramOf(*r.coords, topology->kind() == SomTopology::Kind::Grid ? MapTransferFunction::kDefaultGridResolution
-                                                                                                : MapTransferFunction::kDefaultSphereResolution);
+            r.histogram = histogramOf(*r.coords, MapTransferFunction::defaultResolution(topology->kind()));
             return r;
         },
         [this](const JobOutcome& outcome, std::optional<Result>& result) {
@@ -377,7 +376,7 @@ void SomPanel::adopt(Result result, bool startTf) {
     MapCoordinates::publish(m_coords);
     const auto kind = m_model.map->topology().kind();
     m_mapView->setMap(m_model.map, std::move(result.histogram),
-                      kind == SomTopology::Kind::Grid ? MapTransferFunction::kDefaultGridResolution : MapTransferFunction::kDefaultSphereResolution);
+                      MapTransferFunction::defaultResolution(kind));
     refreshElementChoices();
     applySliceColouring();
     const auto& rep = m_model.report;
@@ -544,8 +543,7 @@ void SomPanel::restoreState(const QJsonObject& state) {
             const RbfMap rbf(*model.map);
             SubProgress reduceProgress(control, 0.5, 1.0);
             r.coords = rbf.reduce(signatures, model.id(checksum), &reduceProgress);
-            r.histogram = histogramOf(*r.coords, model.map->topology().kind() == SomTopology::Kind::Grid ? MapTransferFunction::kDefaultGridResolution
-                                                                                                       : MapTransferFunction::kDefaultSphereResolution);
+            r.histogram = histogramOf(*r.coords, MapTransferFunction::defaultResolution(model.map->topology().kind()));
             return r;
         },
         [this, gaussian, colouringJson, layer](const JobOutcome& outcome, std::optional<Result>& result) {

@@ -43,6 +43,10 @@ public:
     static constexpr int kDefaultGridResolution = 128;
     static constexpr int kDefaultSphereResolution = 64;
 
+    static int defaultResolution(SomTopology::Kind kind) {
+        return kind == SomTopology::Kind::Grid ? kDefaultGridResolution : kDefaultSphereResolution;
+    }
+
     // A fully transparent TF.
     MapTransferFunction(SomTopology::Kind kind, QString coordinatesId, int resolution = 0);
 
