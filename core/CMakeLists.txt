@@ -8,6 +8,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/BoundaryEmphasis.h
   include/tfd/Commands.h
   include/tfd/CpuRenderer.h
+  include/tfd/DicomImport.h
   include/tfd/Document.h
   include/tfd/Genetic.h
   include/tfd/HistoryLayout.h
@@ -39,12 +40,19 @@ add_library(tfcore SHARED
   src/Genetic.cpp
   src/Commands.cpp
   src/CpuRenderer.cpp
+  src/DicomHeader.cpp
+  src/DicomHeader.h
+  src/DicomLoad.cpp
+  src/DicomScan.cpp
   src/Document.cpp
   src/HistoryLayout.cpp
   src/HistoryTree.cpp
   src/HostContext.cpp
   src/JobRunner.cpp
   src/MapTransferFunction.cpp
+  src/MemoryCheck.cpp
+  src/MemoryCheck.h
+  src/NiftiIO.cpp
   src/Parallel.h
   src/PluginManager.cpp
   src/Presets.cpp
@@ -61,6 +69,7 @@ add_library(tfcore SHARED
   src/TfFormats.cpp
   src/TransferFunction.cpp
   src/ViewState.cpp
+  src/VolumeWriters.cpp
   src/Volume.cpp)
 add_library(TFDesigner::core ALIAS tfcore)
 # The SOM's training and RBF loops (and Eigen's LU) are optimised even in Debug builds: at -O0 a
@@ -81,7 +90,16 @@ target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE tfd_warnings)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB Eigen3::Eigen)
+# DICOM: DCMTK's parser, its image stage (BitsStored, sign, colour models) and its JPEG, JPEG-LS
+# and RLE decoders. NIfTI: Debian's nifti2 library (reads NIfTI-1 and -2, gzip through znzlib).
+find_package(DCMTK REQUIRED CONFIG)
+find_library(TFD_NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(TFD_ZNZ_LIBRARY znz REQUIRED)
+find_path(TFD_NIFTI_INCLUDE nifti/nifti2_io.h REQUIRED)
+target_include_directories(tfcore SYSTEM PRIVATE ${TFD_NIFTI_INCLUDE} ${TFD_NIFTI_INCLUDE}/nifti)
+target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB Eigen3::Eigen
+  DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd DCMTK::oflog
+  ${TFD_NIFTI2_LIBRARY} ${TFD_ZNZ_LIBRARY})
 set_target_properties(tfcore PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

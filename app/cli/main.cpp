@@ -1,5 +1,9 @@
 // tfdesigner-cli: TF Designer without a display. Commands:
-//   info [PATH] [--json]     dimensions, type, spacing, origin, direction and value range
+//   info [PATH...] [--series N] [--raw SPEC] [--json]
+//                            every DICOM series (and skipped file) of a folder, DICOMDIR or file, or
+//                            one volume: dimensions, type, spacing, origin, direction, value range
+//   convert PATH [--series N] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
+//                            writes one volume with its full geometry
 //   plugins [--json]         the plugins the application would load, and why any failed
 //   boundary [PATH] [--json] sigma, boundary values and p(v) (Kindlmann-Durkin boundary emphasis)
 //   gallery [PATH] [--seed S] [--count N] -o sheet.png
@@ -24,6 +28,8 @@
 #include "tfd/TfFormats.h"
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
+
+#include "ImportCommands.h"
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -54,50 +60,6 @@ QTextStream& err() {
 // Output is English on purpose: scripts parse it, and it must not change with the locale.
 QString text(const char* s) { return QString::fromUtf8(s); }
 
-QJsonArray array3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-int commandInfo(const QStringList& args, bool json) {
-    const QString source = args.value(1, tfd::VolumeIO::sampleSource());
-    tfd::NullJobControl control;
-    QString error;
-    auto volume = tfd::VolumeIO::open(source, control, &error);
-    if (!volume) {
-        err() << error << Qt::endl;
-        return 1;
-    }
-    const auto& d = volume->dimensions();
-    const auto& field = volume->primary();
-    const auto range = field.range();
-    QJsonArray direction;
-    for (double v : volume->direction()) direction.append(v);
-    if (json) {
-        QJsonArray fields;
-        for (int i = 0; i < volume->fieldCount(); ++i) {
-            const auto& f = volume->field(i);
-            fields.append(QJsonObject{{"name", f.name()}, {"type", tfd::scalarTypeName(f.type())},
-                                      {"range", QJsonArray{f.range().min, f.range().max}}});
-        }
-        const QJsonObject series{{"index", 0}, {"description", volume->description}, {"modality", volume->modality},
-                                 {"files", 1}, {"dimensions", QJsonArray{d[0], d[1], d[2]}},
-                                 {"spacing", array3(volume->spacing())}, {"origin", array3(volume->origin())},
-                                 {"direction", direction}, {"type", tfd::scalarTypeName(field.type())},
-                                 {"range", QJsonArray{range.min, range.max}}, {"fields", fields}, {"warnings", QJsonArray{}}};
-        out() << QJsonDocument(QJsonObject{{"series", QJsonArray{series}}, {"skipped", QJsonArray{}}}).toJson(QJsonDocument::Indented);
-        return 0;
-    }
-    const auto& s = volume->spacing();
-    const auto& o = volume->origin();
-    out() << text("Source:      %1").arg(source) << '\n'
-          << text("Description: %1").arg(volume->description) << '\n'
-          << text("Modality:    %1").arg(volume->modality) << '\n'
-          << text("Dimensions:  %1 x %2 x %3 (%4 voxels)").arg(d[0]).arg(d[1]).arg(d[2]).arg(volume->voxelCount()) << '\n'
-          << text("Type:        %1").arg(tfd::scalarTypeName(field.type())) << '\n'
-          << text("Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2]) << '\n'
-          << text("Origin:      %1, %2, %3").arg(o[0]).arg(o[1]).arg(o[2]) << '\n'
-          << text("Value range: %1 .. %2").arg(range.min).arg(range.max) << '\n'
-          << text("Fields:      %1").arg(volume->fieldCount()) << Qt::endl;
-    return 0;
-}
 
 int commandPlugins(bool json) {
     tfd::Document document;
@@ -425,7 +387,11 @@ int main(int argc, char** argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription(text("TF Designer on the command line.\n\n"
                                         "Commands:\n"
-                                        "  info [PATH]   describe a volume (the built-in sample without PATH)\n"
+                                        "  info [PATH...] [--series N] [--raw SPEC] [--json]\n"
+                                        "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
+                                        "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
+                                        "  convert PATH [--series N] [--raw SPEC] -o OUT\n"
+                                        "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry\n"
                                         "  plugins       list the plugins found and why any failed to load\n"
                                         "  boundary [PATH] [--json]   sigma, boundary values and p(v)\n"
                                         "  gallery [PATH] [--seed S] [--count N] -o sheet.png\n"
@@ -462,11 +428,18 @@ int main(int argc, char** argv) {
     QCommandLineOption background(QStringLiteral("background"), text("Remove background below this normalised value (som train)."),
                                   QStringLiteral("T"));
     for (const auto* o : {&attributes, &weights, &mapOption, &steps1, &steps2, &background}) parser.addOption(*o);
+    QCommandLineOption seriesOption(QStringLiteral("series"), text("DICOM series index, as info lists them (info, convert)."), QStringLiteral("N"));
+    QCommandLineOption rawOption(QStringLiteral("raw"), text("Read PATH as raw voxels: WxHxD:TYPE[:little|big[:HEADERBYTES[:SXxSYxSZ]]]."),
+                                 QStringLiteral("spec"));
+    parser.addOption(seriesOption);
+    parser.addOption(rawOption);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
     const QString command = args.value(0);
-    if (command == QLatin1String("info")) return commandInfo(args, parser.isSet(json));
+    if (command == QLatin1String("info")) return cli::commandInfo(args.mid(1), parser.value(seriesOption), parser.value(rawOption), parser.isSet(json));
+    if (command == QLatin1String("convert"))
+        return cli::commandConvert(args.mid(1), parser.value(seriesOption), parser.value(rawOption), parser.value(output));
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
     if (command == QLatin1String("boundary")) return commandBoundary(args, parser.isSet(json));
     if (command == QLatin1String("gallery")) {

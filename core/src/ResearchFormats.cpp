@@ -1,4 +1,5 @@
 #include "ResearchFormats.h"
+#include "MemoryCheck.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -86,6 +87,28 @@ std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType ty
     return v;
 }
 
+// Before any allocation: the data file must be able to hold what the header claims (compressed
+// data cannot inflate more than about 1032:1), and the volume must fit in memory.
+void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed, qint64 offset) {
+    std::uint64_t voxels = 0;
+    try {
+        voxels = Volume::checkedVoxelCount(dims);
+    } catch (const VolumeError& e) {
+        fail(tr("%1: %2").arg(dataPath, QString::fromUtf8(e.what())));
+    }
+    const std::uint64_t bytes = voxels * scalarSize(type) * std::uint64_t(fieldCount);
+    const std::uint64_t available = std::uint64_t(std::max<qint64>(data.size() - std::max<qint64>(offset, 0), 0));
+    if (!compressed && bytes > available)
+        fail(tr("%1: truncated: the header promises %2 bytes of voxels, the file holds %3.").arg(dataPath).arg(bytes).arg(available));
+    if (compressed && bytes > available * 1032u + 1024u)
+        fail(tr("%1: the header promises %2 bytes of voxels, more than %3 compressed bytes can hold.").arg(dataPath).arg(bytes).arg(available));
+    try {
+        checkMemory(std::size_t(bytes) * (fieldCount > 1 ? 2 : 1), dataPath);
+    } catch (const MemoryError& e) {
+        fail(e.message);
+    }
+}
+
 std::vector<double> numbers(const QString& text) {
     std::vector<double> out;
     static const QRegularExpression sep(QStringLiteral("[\\s,()]+"));
@@ -156,19 +179,39 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         const auto type = nrrdType(fields["type"]);
         if (!type) fail(tr("%1: NRRD type \"%2\" is not supported (8, 16 or 32-bit integers, or float).").arg(path, fields["type"]));
-        if (fields["dimension"].toInt() != 3)
-            fail(tr("%1: a %2-dimensional NRRD; only 3D volumes can be opened.").arg(path, fields["dimension"]));
+        const int dimension = fields["dimension"].toInt();
+        if (dimension != 3 && dimension != 4)
+            fail(tr("%1: a %2-dimensional NRRD; 3D volumes (or 4D, the last axis as fields) can be opened.").arg(path, fields["dimension"]));
         const auto sizes = numbers(fields["sizes"]);
-        if (sizes.size() != 3 || std::any_of(sizes.begin(), sizes.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
-            fail(tr("%1: NRRD \"sizes\" must be three positive whole numbers (\"%2\").").arg(path, fields["sizes"]));
+        if (int(sizes.size()) != dimension || std::any_of(sizes.begin(), sizes.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
+            fail(tr("%1: NRRD \"sizes\" must be %2 positive whole numbers (\"%3\").").arg(path).arg(dimension).arg(fields["sizes"]));
+        const int fieldCount = dimension == 4 ? int(sizes[3]) : 1;
+        if (fieldCount > 64) fail(tr("%1: a 4D NRRD with %2 entries on its last axis; at most 64 fields can be opened.").arg(path).arg(fieldCount));
         const QString encoding = fields["encoding"].toLower();
         const bool gzip = encoding == QLatin1String("gzip") || encoding == QLatin1String("gz");
         if (!gzip && encoding != QLatin1String("raw"))
             fail(tr("%1: NRRD encoding \"%2\" is not supported (raw or gzip).").arg(path, fields["encoding"]));
-        auto volume = makeVolume({int(sizes[0]), int(sizes[1]), int(sizes[2])}, *type, path);
+        // Detached data ("data file"), relative to the header's folder.
+        QFile detached;
+        QFile* data = &file;
+        QString dataPath = path;
+        if (const QString name = fields.count("data file") ? fields["data file"] : fields["datafile"]; !name.isEmpty()) {
+            if (name.contains(QLatin1Char('%')) || name.startsWith(QLatin1String("LIST")))
+                fail(tr("%1: NRRD data split over several files is not supported.").arg(path));
+            dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
+            detached.setFileName(dataPath);
+            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
+            data = &detached;
+        }
+        const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
+        const Volume::Dimensions nrrdDims{int(sizes[0]), int(sizes[1]), int(sizes[2])};
+        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount, gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0));
+        auto volume = makeVolume(nrrdDims, *type, path);
         // Geometry: space directions hold spacing and direction together; LPS is the default frame.
         std::vector<double> spacing = numbers(fields["spacings"]), origin = numbers(fields["space origin"]), direction;
-        const auto dirs = numbers(fields["space directions"]);
+        auto dirs = numbers(fields["space directions"]);
+        if (dimension == 4 && dirs.size() == 12 && std::isnan(dirs[9])) dirs.resize(9);  // "none" for the field axis
+        if (dimension == 4 && spacing.size() == 4) spacing.resize(3);
         if (dirs.size() == 9) {
             spacing.clear();
             for (int a = 0; a < 3; ++a) {
@@ -186,25 +229,21 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
             if (origin.size() == 3) origin[0] = -origin[0], origin[1] = -origin[1];
         }
         setGeometry(*volume, spacing, origin, direction, path);
-        // Detached data ("data file"), relative to the header's folder.
-        QFile detached;
-        QFile* data = &file;
-        QString dataPath = path;
-        if (const QString name = fields.count("data file") ? fields["data file"] : fields["datafile"]; !name.isEmpty()) {
-            if (name.contains(QLatin1Char('%')) || name.startsWith(QLatin1String("LIST")))
-                fail(tr("%1: NRRD data split over several files is not supported.").arg(path));
-            dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
-            detached.setFileName(dataPath);
-            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
-            data = &detached;
-        }
-        const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
-        ScalarField& f = volume->field(0);
-        if (skip == -1 && !gzip) data->seek(data->size() - qint64(f.byteSize()));
+        for (int i = 1; i < fieldCount; ++i) volume->addField(QStringLiteral("%1[%2]").arg(volume->field(0).name()).arg(i), *type);
+        const std::size_t fieldBytes = volume->field(0).byteSize();
+        // One read for all fields: they are contiguous in the file, as in a 4D NRRD's last axis.
+        std::vector<char> all;
+        if (fieldCount > 1) all.resize(fieldBytes * std::size_t(fieldCount));
+        void* target = fieldCount > 1 ? static_cast<void*>(all.data()) : volume->field(0).data();
+        if (skip == -1 && !gzip) data->seek(data->size() - qint64(fieldBytes * std::size_t(fieldCount)));
         else if (skip > 0) data->seek(data->pos() + skip);
-        readPayload(*data, f.data(), f.byteSize(), gzip, control, dataPath);
-        if (fields["endian"].toLower() == QLatin1String("big") && scalarSize(*type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(*type));
-        f.invalidateStatistics();
+        readPayload(*data, target, fieldBytes * std::size_t(fieldCount), gzip, control, dataPath);
+        for (int i = 0; i < fieldCount; ++i) {
+            ScalarField& f = volume->field(i);
+            if (fieldCount > 1) std::memcpy(f.data(), all.data() + std::size_t(i) * fieldBytes, fieldBytes);
+            if (fields["endian"].toLower() == QLatin1String("big") && scalarSize(*type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(*type));
+            f.invalidateStatistics();
+        }
         volume->description = QFileInfo(path).fileName();
         return volume;
     } catch (const Failure& f) {
@@ -241,11 +280,6 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
         const auto dims = numbers(fields["dimsize"]);
         if (dims.size() != 3 || std::any_of(dims.begin(), dims.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
             fail(tr("%1: MetaImage DimSize must be three positive whole numbers (\"%2\").").arg(path, fields["dimsize"]));
-        auto volume = makeVolume({int(dims[0]), int(dims[1]), int(dims[2])}, t->second, path);
-        std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
-        std::vector<double> origin = numbers(fields.count("offset") ? fields["offset"] : fields.count("origin") ? fields["origin"] : fields["position"]);
-        std::vector<double> direction = numbers(fields.count("transformmatrix") ? fields["transformmatrix"] : fields.count("orientation") ? fields["orientation"] : fields["rotation"]);
-        setGeometry(*volume, spacing, origin, direction, path);
         const bool compressed = fields["compresseddata"].toLower() == QLatin1String("true");
         const bool msb = fields["binarydatabyteordermsb"].toLower() == QLatin1String("true") || fields["elementbyteordermsb"].toLower() == QLatin1String("true");
         QFile detached;
@@ -260,12 +294,60 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
             if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
             data = &detached;
         }
+        const Volume::Dimensions mhaDims{int(dims[0]), int(dims[1]), int(dims[2])};
+        checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0);
+        auto volume = makeVolume(mhaDims, t->second, path);
+        std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
+        std::vector<double> origin = numbers(fields.count("offset") ? fields["offset"] : fields.count("origin") ? fields["origin"] : fields["position"]);
+        std::vector<double> direction = numbers(fields.count("transformmatrix") ? fields["transformmatrix"] : fields.count("orientation") ? fields["orientation"] : fields["rotation"]);
+        setGeometry(*volume, spacing, origin, direction, path);
         ScalarField& f = volume->field(0);
         readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
         if (msb && scalarSize(t->second) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(t->second));
         f.invalidateStatistics();
         volume->description = QFileInfo(path).fileName();
         volume->modality = fields.count("modality") && fields["modality"].contains(QLatin1String("CT")) ? QStringLiteral("CT") : QString();
+        return volume;
+    } catch (const Failure& f) {
+        if (error) *error = f.message;
+    } catch (const std::bad_alloc&) {
+        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
+    }
+    return nullptr;
+}
+
+std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error) {
+    try {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
+        const bool gz = path.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive);
+        if (gz && p.headerBytes != 0) fail(tr("%1: a header inside gzip data is not supported; give a header size of 0.").arg(path));
+        if (p.headerBytes < -1) fail(tr("%1: the header size must be 0 or more bytes (or -1: the voxels end the file).").arg(path));
+        std::uint64_t voxels = 0;
+        try {
+            voxels = Volume::checkedVoxelCount(p.dimensions);
+        } catch (const VolumeError& e) {
+            fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+        }
+        const std::uint64_t bytes = voxels * scalarSize(p.type);
+        const qint64 offset = p.headerBytes == -1 && !gz ? file.size() - qint64(bytes) : std::max<qint64>(p.headerBytes, 0);
+        if (offset < 0 || (!gz && std::uint64_t(file.size() - offset) < bytes))
+            fail(tr("%1: the file holds %2 bytes, but %3 x %4 x %5 voxels of %6 after a %7-byte header need %8.")
+                     .arg(path).arg(file.size()).arg(p.dimensions[0]).arg(p.dimensions[1]).arg(p.dimensions[2])
+                     .arg(scalarTypeName(p.type)).arg(std::max<qint64>(offset, 0)).arg(std::max<qint64>(offset, 0) + qint64(bytes)));
+        checkClaim(file, path, p.dimensions, p.type, 1, gz, offset);
+        auto volume = makeVolume(p.dimensions, p.type, path);
+        try {
+            volume->setSpacing(p.spacing);
+        } catch (const VolumeError& e) {
+            fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+        }
+        if (!gz) file.seek(offset);
+        ScalarField& f = volume->field(0);
+        readPayload(file, f.data(), f.byteSize(), gz, control, path);
+        if (p.bigEndian && scalarSize(p.type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(p.type));
+        f.invalidateStatistics();
+        volume->description = QFileInfo(path).fileName();
         return volume;
     } catch (const Failure& f) {
         if (error) *error = f.message;

@@ -171,4 +171,29 @@ ScalarField& Volume::addField(const QString& name, ScalarType type) {
     return *m_fields.back();
 }
 
+void ScalarField::reinterpret(ScalarType type) {
+    if (scalarSize(type) != scalarSize(m_type))
+        throw VolumeError(QCoreApplication::translate("tfd::Volume", "%1 cannot be read as %2: the sizes differ.")
+                              .arg(scalarTypeName(m_type), scalarTypeName(type))
+                              .toStdString());
+    m_type = type;
+    invalidateStatistics();
+}
+
+ScalarField& Volume::adoptField(std::unique_ptr<ScalarField> field) {
+    if (!field || field->voxelCount() != m_voxelCount)
+        throw VolumeError(QCoreApplication::translate("tfd::Volume", "A field of %1 voxels does not fit a grid of %2.")
+                              .arg(field ? field->voxelCount() : 0)
+                              .arg(m_voxelCount)
+                              .toStdString());
+    m_fields.push_back(std::move(field));
+    return *m_fields.back();
+}
+
+std::unique_ptr<ScalarField> Volume::takeField(int i) {
+    auto field = std::move(m_fields.at(std::size_t(i)));
+    m_fields.erase(m_fields.begin() + i);
+    return field;
+}
+
 }  // namespace tfd

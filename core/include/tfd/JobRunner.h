@@ -36,6 +36,18 @@ public:
     bool isCancelled() const override { return false; }
 };
 
+// Reports a part of a job: progress in [0, 1] here is [from, to] of the parent's.
+class TFCORE_EXPORT ScaledJobControl final : public JobControl {
+public:
+    ScaledJobControl(JobControl& parent, double from, double to) : m_parent(parent), m_from(from), m_to(to) {}
+    void setProgress(double fraction) override { m_parent.setProgress(m_from + (m_to - m_from) * fraction); }
+    bool isCancelled() const override { return m_parent.isCancelled(); }
+
+private:
+    JobControl& m_parent;
+    double m_from, m_to;
+};
+
 struct JobOutcome {
     enum class Status { Finished, Cancelled, Failed };
     Status status = Status::Finished;

@@ -5,6 +5,7 @@
 #include "tfd/tfcore_export.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <array>
 #include <cstddef>
@@ -50,6 +51,10 @@ public:
     const void* data() const { return m_bytes.data(); }
     template <class T> T* as() { invalidateStatistics(); return reinterpret_cast<T*>(m_bytes.data()); }
     template <class T> const T* as() const { return reinterpret_cast<const T*>(m_bytes.data()); }
+
+    // Changes how the bytes are read, for in-place conversions between types of one size (a
+    // reader rescaling uint16 storage into int16 values); throws VolumeError for another size.
+    void reinterpret(ScalarType type);
 
     double value(std::size_t index) const;
 
@@ -129,6 +134,10 @@ public:
 
     // Adds a field allocated on this grid and returns it for filling.
     ScalarField& addField(const QString& name, ScalarType type);
+    // Moves a field between volumes on the same grid (multi-file volumes); adoptField throws
+    // VolumeError for a field of another voxel count.
+    ScalarField& adoptField(std::unique_ptr<ScalarField> field);
+    std::unique_ptr<ScalarField> takeField(int i);
     int fieldCount() const { return int(m_fields.size()); }
     const ScalarField& field(int i) const { return *m_fields.at(std::size_t(i)); }
     ScalarField& field(int i) { return *m_fields.at(std::size_t(i)); }
@@ -137,6 +146,18 @@ public:
     // Free-text facts for the user (source, modality, description).
     QString description;
     QString modality;
+
+    // Display facts the data carries (DICOM): window presets, MONOCHROME1 (low values are white:
+    // grey-level views invert, the data stays as stored), and what the reader had to do or could
+    // not do (resampling, left-out images), for the user to read.
+    struct DisplayWindow {
+        double centre = 0.0;
+        double width = 1.0;
+        QString name;
+    };
+    std::vector<DisplayWindow> windows;
+    bool invertedDisplay = false;
+    QStringList warnings;
 
 private:
     Dimensions m_dims;

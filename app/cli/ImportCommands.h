@@ -1,0 +1,15 @@
+#pragma once
+// The CLI's import commands: info (every series and skipped file of a path) and convert.
+
+#include <QString>
+#include <QStringList>
+
+namespace cli {
+
+// The VolumeIO source for PATHs and the --series / --raw options; empty with *error on a bad option.
+QString sourceFrom(const QStringList& paths, const QString& series, const QString& raw, QString* error);
+
+int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json);
+int commandConvert(const QStringList& paths, const QString& series, const QString& raw, const QString& output);
+
+}  // namespace cli
