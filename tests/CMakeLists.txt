@@ -28,6 +28,7 @@ function(tfd_add_test name)
                        LABELS "${arg_LABELS}" TIMEOUT 300)
 endfunction()
 
+add_subdirectory(data)
 add_subdirectory(plugins)
 add_subdirectory(core)
 if(TFD_BUILD_APP)

@@ -130,8 +130,8 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
     // Values over 4 KiB stay on disk until loading: the scan of a 1000-file CT reads headers only.
     const OFCondition status = file.loadFile(OFFilename(QFile::encodeName(path).constData()), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect);
     if (status.bad()) {
-        *reason = status == EC_StreamNotifyClient || status == EC_ItemEnd
-                      ? tr("truncated: the file ends inside a data element (%1).").arg(QString::fromLatin1(status.text()))
+        *reason = status == EC_StreamNotifyClient || status == EC_ItemEnd || status == EC_InvalidStream || status == EC_SequEnd
+                      ? tr("truncated or corrupt: the file ends inside a data element (%1).").arg(QString::fromLatin1(status.text()))
                       : tr("not readable as DICOM (%1).").arg(QString::fromLatin1(status.text()));
         return std::nullopt;
     }

@@ -48,6 +48,7 @@ void Importer::registerDecoders() {
     std::call_once(once, [] {
         // Our messages name the file and the problem; DCMTK's own log would only repeat them.
         OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
+        OFLog::getLogger("dcmtk").setLogLevel(OFLogger::FATAL_LOG_LEVEL);
         // Explicit-VR files re-encoded from implicit ones carry some elements as UN (e.g. an RT
         // dose's DoseGridScaling); read them with their dictionary VR, as other toolkits do.
         dcmEnableUnknownVRConversion.set(OFTrue);
