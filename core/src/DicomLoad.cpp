@@ -311,6 +311,19 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
     try {
         // Resampled series hold their input slices as well as the output: count both.
         const std::size_t inputBytes = s.resampleEvenly ? std::size_t(s.format.rows) * std::size_t(s.format.columns) * s.slices.size() * sizeof(float) : 0;
+        // Headers lie: the files must be able to hold the pixels they claim before anything is
+        // allocated (compressed data cannot inflate more than about 1032:1).
+        {
+            std::uint64_t onDisk = 0;
+            for (const QString& f : s.files()) onDisk += std::uint64_t(std::max<qint64>(QFileInfo(f).size(), 0));
+            const std::uint64_t claimed = std::uint64_t(s.format.rows) * std::uint64_t(s.format.columns) * std::uint64_t(s.format.samplesPerPixel) *
+                                          std::uint64_t(s.format.bitsAllocated) / 8u * std::uint64_t(s.slices.size());
+            const bool packed = s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2") && s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2.1") &&
+                                s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2.2");
+            if (claimed > (packed ? onDisk * 1032u + 4096u : onDisk + 4096u) && !(s.format.photometric == QLatin1String("YBR_FULL_422") && claimed <= onDisk * 3 / 2 + 4096u))
+                return fail(tr("%1, %2: the headers claim %3 bytes of pixels, more than its %4 files hold (%5 bytes): truncated or lying headers.")
+                                .arg(firstFile, seriesLabel(s)).arg(claimed).arg(s.fileCount()).arg(onDisk));
+        }
         io::checkMemory(s.byteSize() + inputBytes, tr("%1, %2").arg(firstFile, seriesLabel(s)));
         Volume::checkedVoxelCount(s.dimensions);
         auto volume = std::make_shared<Volume>(s.dimensions);

@@ -256,6 +256,12 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
         if (uneven) {
             const double length = s.slices.back().offset - s.slices.front().offset;
             const int count = std::max(2, int(std::lround(length / median)) + 1);
+            // Interpolating more slices than there are is inventing data: refuse, and say why.
+            if (count > 2 * n + 2) {
+                s.refusal = tr("its %1 slices are too sparse for an even grid (%2); resampling would invent %3 of %4 slices.")
+                                .arg(n).arg(gaps.isEmpty() ? tr("uneven spacing") : gaps.join(QStringLiteral("; "))).arg(count - n).arg(count);
+                s.warnings << s.refusal;
+            }
             zSpacing = length / double(count - 1);
             s.resampleEvenly = true;
             s.warnings << (gaps.isEmpty() ? tr("uneven slice spacing (median %1 mm)").arg(median, 0, 'f', 3)

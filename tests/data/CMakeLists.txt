@@ -6,3 +6,14 @@ target_link_libraries(tfd_synthetic_dicom PUBLIC Qt6::Core PRIVATE DCMTK::dcmdat
 # `tfd_make_dicom OUT` writes every case; `tfd_make_dicom --ct COLS ROWS SLICES OUT` a benchmark CT.
 add_executable(tfd_make_dicom make_dicom.cpp)
 target_link_libraries(tfd_make_dicom PRIVATE tfd_synthetic_dicom)
+
+if(TFD_BUILD_APP)
+  # Python with pydicom, numpy, nibabel from Debian (/usr/bin/python3, not a pyenv shim).
+  add_test(NAME test_dicom_vs_pydicom COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/pydicom_reference.py" "$<TARGET_FILE:tfdesigner-cli>")
+  add_test(NAME test_dicom_vs_dcm2niix COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/compare_dcm2niix.py"
+           "$<TARGET_FILE:tfdesigner-cli>" "$<TARGET_FILE:tfd_make_dicom>" "${CMAKE_BINARY_DIR}/test-output/dcm2niix")
+  add_test(NAME test_formats_interop COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/interop.py" "$<TARGET_FILE:tfdesigner-cli>"
+           "${CMAKE_BINARY_DIR}/test-output/interop")
+  set_tests_properties(test_dicom_vs_pydicom test_dicom_vs_dcm2niix test_formats_interop PROPERTIES LABELS data TIMEOUT 600
+                       ENVIRONMENT "${TFD_TEST_ENVIRONMENT}")
+endif()

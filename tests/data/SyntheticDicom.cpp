@@ -12,6 +12,7 @@
 #include <dcmtk/dcmjpeg/djrplol.h>
 #include <dcmtk/dcmjpls/djencode.h>
 #include <dcmtk/dcmjpls/djrparam.h>
+#include <dcmtk/oflog/oflog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -53,6 +54,7 @@ QString numbers(std::initializer_list<double> values) {
 void registerEncoders() {
     static std::once_flag once;
     std::call_once(once, [] {
+        OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
         DJEncoderRegistration::registerCodecs();
         DJLSEncoderRegistration::registerCodecs();
         DcmRLEEncoderRegistration::registerCodecs();
