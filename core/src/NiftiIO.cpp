@@ -12,6 +12,7 @@
 
 #include <nifti/nifti2_io.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -69,7 +70,8 @@ void copyScaled(const T* in, ScalarField& out, double slope, double intercept) {
         Out* o = out.as<Out>();
         for (std::size_t i = 0; i < n; ++i) {
             const double v = double(in[i]) * slope + intercept;
-            if constexpr (std::numeric_limits<Out>::is_integer) o[i] = Out(std::round(v));
+            if constexpr (std::numeric_limits<Out>::is_integer)  // saturating: the type was chosen to fit
+                o[i] = Out(std::clamp(std::round(v), double(std::numeric_limits<Out>::lowest()), double(std::numeric_limits<Out>::max())));
             else o[i] = Out(v);
         }
     });
@@ -127,7 +129,20 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
         const bool integral = slope == std::round(slope) && intercept == std::round(intercept);
         ScalarType outType = *type;
         if (scaled && !integral) outType = ScalarType::Float32;
-        if (scaled && integral && outType != ScalarType::Float32) outType = ScalarType::Int32;
+        if (scaled && integral && outType != ScalarType::Float32) {
+            // Integer scaling stays integer when every stored value maps into int32.
+            double lo = 0, hi = 0;
+            switch (*type) {
+            case ScalarType::UInt8: lo = 0, hi = 255; break;
+            case ScalarType::Int8: lo = -128, hi = 127; break;
+            case ScalarType::UInt16: lo = 0, hi = 65535; break;
+            case ScalarType::Int16: lo = -32768, hi = 32767; break;
+            case ScalarType::UInt32: lo = 0, hi = 4294967295.0; break;
+            default: lo = -2147483648.0, hi = 2147483647.0; break;
+            }
+            const double a = lo * slope + intercept, b = hi * slope + intercept;
+            outType = std::min(a, b) >= -2147483648.0 && std::max(a, b) <= 2147483647.0 ? ScalarType::Int32 : ScalarType::Float32;
+        }
         const std::size_t perVolume = Volume::checkedVoxelCount(dims);
         const QString base = QFileInfo(path).completeBaseName().remove(QLatin1String(".nii"));
         for (int64_t t = 0; t < volumes; ++t) {

@@ -72,7 +72,8 @@ QString RawParameters::toSource(const QString& path) const {
 
 std::optional<RawParameters> RawParameters::fromSource(const QString& source, QString* path) {
     if (!source.startsWith(kRawPrefix)) return std::nullopt;
-    static const QRegularExpression form(QStringLiteral("^raw:(\\d+)x(\\d+)x(\\d+):(\\w+):(big|little):(-?\\d+):([0-9.eE+-]+)x([0-9.eE+-]+)x([0-9.eE+-]+):(.+)$"));
+    static const QRegularExpression form(QStringLiteral("^raw:(\\d+)x(\\d+)x(\\d+):(\\w+):(big|little):(-?\\d+):([0-9.eE+-]+)x([0-9.eE+-]+)x([0-9.eE+-]+):(.+)\\z"),
+                                           QRegularExpression::DotMatchesEverythingOption);
     const auto m = form.match(source);
     if (!m.hasMatch()) return std::nullopt;
     RawParameters p;

@@ -1,0 +1,15 @@
+# libFuzzer targets (clang; the `fuzz` preset builds libtfcore with ASan + UBSan and coverage).
+# scripts/fuzz makes a seed corpus and runs each target for a bounded time.
+foreach(format nrrd mha nifti dicom)
+  set(suffix_nrrd ".nrrd")
+  set(suffix_mha ".mha")
+  set(suffix_nifti ".nii")
+  set(suffix_dicom ".dcm")
+  add_executable(fuzz_${format} fuzz_volume.cpp)
+  target_compile_definitions(fuzz_${format} PRIVATE TFD_FUZZ_SUFFIX="${suffix_${format}}")
+  target_link_libraries(fuzz_${format} PRIVATE tfcore)
+  target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
+endforeach()
+add_executable(fuzz_rawname fuzz_rawname.cpp)
+target_link_libraries(fuzz_rawname PRIVATE tfcore)
+target_link_options(fuzz_rawname PRIVATE -fsanitize=fuzzer)
