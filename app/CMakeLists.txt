@@ -2,9 +2,11 @@
 # executable and the tfdesigner-cli command-line tool.
 qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
+  DicomBrowserDialog.cpp DicomBrowserDialog.h
   JobProgressWidget.cpp JobProgressWidget.h
   MainWindow.cpp MainWindow.h
   PreferencesDialog.cpp PreferencesDialog.h
+  RawImportDialog.cpp RawImportDialog.h
   Translations.cpp Translations.h
   VolumeView.cpp VolumeView.h)
 target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,6 @@
 #include "MainWindow.h"
+#include "DicomBrowserDialog.h"
+#include "RawImportDialog.h"
 
 #include "AboutPluginsDialog.h"
 #include "tfd/HostContext.h"
@@ -96,10 +98,16 @@ MainWindow::~MainWindow() {
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open Volume..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Volume"), {}, VolumeIO::nameFilters().join(";;"));
-        if (!path.isEmpty()) openSource(path);
+        // Several files at once become one multi-field volume (the fields of a simulation).
+        const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open Volume (several files: one multi-field volume)"), {},
+                                                                VolumeIO::nameFilters().join(";;"));
+        if (!paths.isEmpty()) openPaths(paths);
     });
     open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &DICOM Folder..."), this, [this] {
+        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder (a PACS export, CD or USB)"));
+        if (!folder.isEmpty()) openPaths({folder});
+    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
     file->addAction(tr("Open &Sample Volume"), this, [this] { openSource(VolumeIO::sampleSource()); });
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
@@ -233,13 +241,108 @@ void MainWindow::openSource(const QString& source) {
                 emit openFailed(why);
                 return;
             }
-            m_doc.setVolume(*volume, source);
-            if (!VolumeIO::isSample(source)) addRecentFile(source);
-            const auto& d = (*volume)->dimensions();
-            m_volumeLabel->setText(tr("%1 x %2 x %3 %4").arg(d[0]).arg(d[1]).arg(d[2]).arg(scalarTypeName((*volume)->primary().type())));
-            statusBar()->showMessage(tr("Opened %1").arg(source), 5000);
-            if (!m_pendingSession.isEmpty()) applySession(std::exchange(m_pendingSession, QString()));
-            emit volumeOpened(source);
+            finishOpening(source, *volume);
+        });
+}
+
+void MainWindow::finishOpening(const QString& source, const std::shared_ptr<Volume>& volume) {
+    m_doc.setVolume(volume, source);
+    if (!VolumeIO::isSample(source)) addRecentFile(source);
+    const auto& d = volume->dimensions();
+    m_volumeLabel->setText(tr("%1 x %2 x %3 %4").arg(d[0]).arg(d[1]).arg(d[2]).arg(scalarTypeName(volume->primary().type())));
+    statusBar()->showMessage(tr("Opened %1").arg(source), 5000);
+    if (!volume->warnings.isEmpty()) showImportWarnings(source, *volume);
+    if (!m_pendingSession.isEmpty()) applySession(std::exchange(m_pendingSession, QString()));
+    emit volumeOpened(source);
+}
+
+void MainWindow::showImportWarnings(const QString& source, const Volume& volume) {
+    // Not modal: the volume is open and usable; the notice says what was done to it.
+    auto* box = new QMessageBox(QMessageBox::Information, tr("Opened with Notes"),
+                                tr("%1 was opened; please note:").arg(QFileInfo(VolumeIO::pathOf(source)).fileName()), QMessageBox::Close, this);
+    box->setObjectName(QStringLiteral("importWarnings"));
+    box->setInformativeText(QStringLiteral("\u2022 ") + volume.warnings.join(QStringLiteral("\n\u2022 ")));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+}
+
+void MainWindow::openPaths(const QStringList& paths) {
+    if (paths.isEmpty()) return;
+    if (paths.size() > 1) return openSource(VolumeIO::fieldsSource(paths));
+    const QString& path = paths.front();
+    const QFileInfo info(path);
+    if (info.suffix().compare(QLatin1String("tfds"), Qt::CaseInsensitive) == 0) return openSession(path);
+    const QString lower = info.fileName().toLower();
+    const bool researchFormat = lower.endsWith(QLatin1String(".nrrd")) || lower.endsWith(QLatin1String(".nhdr")) || lower.endsWith(QLatin1String(".mha")) ||
+                                lower.endsWith(QLatin1String(".mhd")) || lower.endsWith(QLatin1String(".nii")) || lower.endsWith(QLatin1String(".nii.gz")) ||
+                                lower.endsWith(QLatin1String(".hdr"));
+    if (!researchFormat && dicom::Importer::canOpen(path)) return scanDicom(path);
+    if (!researchFormat && info.isFile()) {
+        bool complete = false;
+        RawParameters::guessFromName(path, info.size(), &complete);
+        const QString suffix = info.suffix().toLower();
+        const bool rawSuffix = suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol");
+        if (!complete && (rawSuffix || !suffix.isEmpty())) {
+            RawImportDialog dialog(path, this);
+            if (dialog.exec() == QDialog::Accepted) openSource(dialog.source());
+            return;
+        }
+    }
+    openSource(path);
+}
+
+void MainWindow::scanDicom(const QString& path) {
+    if (m_scanJob) m_jobs.cancel(m_scanJob);
+    statusBar()->showMessage(tr("Looking for DICOM series in %1...").arg(path));
+    m_scanJob = m_jobs.run<std::shared_ptr<const dicom::ScanResult>>(
+        tr("Scanning %1").arg(QFileInfo(path).fileName()),
+        [path](JobControl& control) { return std::make_shared<const dicom::ScanResult>(dicom::Importer::scan(path, control)); },
+        [this, path](const JobOutcome& outcome, std::optional<std::shared_ptr<const dicom::ScanResult>>& scan) {
+            m_scanJob = 0;
+            if (outcome.status == JobOutcome::Status::Cancelled) return statusBar()->showMessage(tr("Scanning %1 was cancelled.").arg(path), 5000);
+            if (outcome.status == JobOutcome::Status::Failed || !scan || !*scan) return showError(tr("Open DICOM"), outcome.error);
+            const auto& result = **scan;
+            int openable = 0, only = -1;
+            for (int i = 0; i < int(result.series.size()); ++i)
+                if (result.series[std::size_t(i)].refusal.isEmpty()) ++openable, only = i;
+            emit dicomScanned(path, int(result.series.size()));
+            if (openable == 1 && result.series.size() == 1) return openScannedSeries(path, *scan, only);
+            if (result.series.empty()) {
+                QStringList reasons;
+                for (const auto& s : result.skipped) {
+                    if (reasons.size() == 5) break;
+                    reasons << QStringLiteral("%1: %2").arg(QFileInfo(s.file).fileName(), s.reason);
+                }
+                return showError(tr("Open DICOM"), tr("%1 holds no DICOM series that can be opened (%2 files skipped).\n%3")
+                                                       .arg(path).arg(result.skipped.size()).arg(reasons.join(QLatin1Char('\n'))));
+            }
+            DicomBrowserDialog browser(path, result, this);
+            if (browser.exec() == QDialog::Accepted && browser.selectedIndex() >= 0) openScannedSeries(path, *scan, browser.selectedIndex());
+        });
+}
+
+void MainWindow::openScannedSeries(const QString& path, std::shared_ptr<const dicom::ScanResult> scan, int index) {
+    if (m_loadJob) m_jobs.cancel(m_loadJob);
+    const QString source = VolumeIO::dicomSeriesSource(path, index);
+    const dicom::Series& series = scan->series[std::size_t(index)];
+    const QString label = series.seriesDescription.isEmpty() ? tr("series %1").arg(series.seriesNumber) : series.seriesDescription;
+    statusBar()->showMessage(tr("Opening %1...").arg(label));
+    auto error = std::make_shared<QString>();
+    // The scan is kept: loading does not read the headers again.
+    m_loadJob = m_jobs.run<std::shared_ptr<Volume>>(
+        tr("Opening %1").arg(label), [scan, index, error](JobControl& control) { return dicom::Importer::load(scan->series[std::size_t(index)], control, error.get()); },
+        [this, source, error, scan](const JobOutcome& outcome, std::optional<std::shared_ptr<Volume>>& volume) {
+            m_loadJob = 0;
+            if (outcome.status == JobOutcome::Status::Cancelled) return statusBar()->showMessage(tr("Opening was cancelled."), 5000);
+            if (!volume || !*volume) {
+                const QString why = outcome.status == JobOutcome::Status::Failed ? outcome.error : *error;
+                showError(tr("Open DICOM"), why);
+                emit openFailed(why);
+                return;
+            }
+            if (!scan->skipped.empty()) (*volume)->warnings << tr("%n file(s) in the folder were skipped (File > Open DICOM Folder lists them).", nullptr, int(scan->skipped.size()));
+            finishOpening(source, *volume);
         });
 }
 
@@ -374,9 +477,9 @@ void MainWindow::openSession(const QString& path) {
         showError(tr("Open Session"), tr("%1: the session names no volume.").arg(path));
         return;
     }
-    if (!VolumeIO::isSample(source) && !QFileInfo::exists(source)) {
+    if (!VolumeIO::isSample(source) && !QFileInfo::exists(VolumeIO::pathOf(source))) {
         // The volume has moved: ask where it is now (the checksum is verified once it is open).
-        source = QFileDialog::getOpenFileName(this, tr("Where is %1 now?").arg(QFileInfo(source).fileName()),
+        source = QFileDialog::getOpenFileName(this, tr("Where is %1 now?").arg(QFileInfo(VolumeIO::pathOf(source)).fileName()),
                                               QFileInfo(path).absolutePath(), VolumeIO::nameFilters().join(";;"));
         if (source.isEmpty()) return;
     }
@@ -402,8 +505,8 @@ void MainWindow::rebuildRecentMenu() {
     for (const QString& path : recent) {
         m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
             if (path.endsWith(QLatin1String(".tfds"))) openSession(path);
-            else openSource(path);
-        })->setToolTip(path);
+            else openSource(path);  // recent entries are sources: a DICOM series, raw parameters included
+        })->setToolTip(VolumeIO::pathOf(path).isEmpty() ? path : VolumeIO::pathOf(path));
     }
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
@@ -487,11 +590,11 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
-    const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.isEmpty() || !urls.first().isLocalFile()) return;
-    const QString path = urls.first().toLocalFile();
-    if (path.endsWith(QLatin1String(".tfds"))) openSession(path);
-    else openSource(path);
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) paths << url.toLocalFile();
+    if (paths.isEmpty()) return;
+    openPaths(paths);
     event->acceptProposedAction();
 }
 

@@ -2,6 +2,7 @@
 // The shell's main window: the 3D view in the centre, one dock per plugin panel, the menus,
 // the status bar with background-job progress, recent files, drag and drop, window state.
 
+#include "tfd/DicomImport.h"
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
@@ -40,6 +41,11 @@ public:
 
     // Opens a volume source (file, folder, or "sample:") in the background.
     void openSource(const QString& source);
+    // What the user picked or dropped: a session, a DICOM folder / DICOMDIR / file (scanned in
+    // the background, the browser shown when it holds several series), a raw file (the raw
+    // dialog when its name does not say enough), several files (one multi-field volume), or any
+    // other volume file.
+    void openPaths(const QStringList& paths);
     bool saveSession(const QString& path);
     void openSession(const QString& path);
     bool importTransferFunction(const QString& path);
@@ -52,6 +58,8 @@ public:
 
 signals:
     void volumeOpened(const QString& source);
+    // A DICOM scan finished; the browser comes next when it found several series.
+    void dicomScanned(const QString& path, int seriesCount);
     void openFailed(const QString& message);
 
 protected:
@@ -73,6 +81,10 @@ private:
     void scheduleAutosave();
     QJsonObject pluginStates() const;
     void applySession(const QString& path);
+    void scanDicom(const QString& path);
+    void openScannedSeries(const QString& path, std::shared_ptr<const dicom::ScanResult> scan, int index);
+    void finishOpening(const QString& source, const std::shared_ptr<Volume>& volume);
+    void showImportWarnings(const QString& source, const Volume& volume);
 
     Document m_doc;
     JobRunner m_jobs;
@@ -86,6 +98,7 @@ private:
     QString m_sessionPath;
     QString m_pendingSession;  // a session waiting for its volume to load
     int m_loadJob = 0;
+    int m_scanJob = 0;
     QTimer* m_autosave = nullptr;
     QElapsedTimer m_sinceAutosave;
 };

@@ -27,8 +27,8 @@ int main(int argc, char** argv) {
     parser.setApplicationDescription(QApplication::translate("main", "Design transfer functions for direct volume rendering."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("path"),
-                                 QApplication::translate("main", "Volume, folder or session (.tfds) to open; the sample when omitted."));
+    parser.addPositionalArgument(QStringLiteral("paths"),
+                                 QApplication::translate("main", "Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted."));
     QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                   QApplication::translate("main", "Save a picture of the window to <file> once the volume is shown, then quit."),
                                   QStringLiteral("file"));
@@ -37,12 +37,16 @@ int main(int argc, char** argv) {
 
     tfd::app::MainWindow window;
     window.show();
-    const QString path = parser.positionalArguments().value(0);
+    const QStringList paths = parser.positionalArguments();
+    const QString path = paths.value(0);
     // A scripted run (--screenshot) never stops at a question: recovery waits for the next
-    // interactive start, and its file is left as it is.
+    // interactive start, and its file is left as it is; a DICOM folder opens its largest series
+    // instead of showing the browser.
     if (parser.isSet(screenshot) || !window.offerRecovery()) {
-        if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
-        else window.openSource(path.isEmpty() ? tfd::VolumeIO::sampleSource() : path);
+        if (paths.isEmpty()) window.openSource(tfd::VolumeIO::sampleSource());
+        else if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
+        else if (parser.isSet(screenshot)) window.openSource(paths.size() > 1 ? tfd::VolumeIO::fieldsSource(paths) : path);
+        else window.openPaths(paths);
     }
 
     if (parser.isSet(screenshot)) {

@@ -13,3 +13,5 @@ target_compile_definitions(test_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cl
 add_dependencies(test_cli tfdesigner-cli tfd_manual tfd_history)
 tfd_add_test(test_gallery SOURCES test_gallery.cpp LIBRARIES tfd_genetic_widgets Qt6::Widgets LABELS gui ENVIRONMENT ${gui_env})
 tfd_add_test(test_som_panel SOURCES test_som_panel.cpp LIBRARIES tfd_som_widgets Qt6::Widgets LABELS gui ENVIRONMENT ${gui_env})
+tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesigner_shell tfd_synthetic_dicom LABELS gui data ENVIRONMENT ${gui_env})
+add_dependencies(test_import_window tfd_manual tfd_history)
