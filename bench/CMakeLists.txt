@@ -6,3 +6,5 @@ target_include_directories(tfd_bench_boundary PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(tfd_bench_boundary PRIVATE tfd_genetic_widgets tfcore Qt6::Widgets tfd_warnings)
 add_executable(tfd_bench_som bench_som.cpp)
 target_link_libraries(tfd_bench_som PRIVATE tfcore tfd_warnings)
+add_executable(tfd_bench_import bench_import.cpp)
+target_link_libraries(tfd_bench_import PRIVATE tfcore tfd_synthetic_dicom tfd_warnings)

@@ -7,12 +7,12 @@
         <translation>Projete funções de transferência para visualização volumétrica direta.</translation>
     </message>
     <message>
-        <source>Volume, folder or session (.tfds) to open; the sample when omitted.</source>
-        <translation>Volume, pasta ou sessão (.tfds) a abrir; a amostra quando omitido.</translation>
-    </message>
-    <message>
         <source>Save a picture of the window to &lt;file&gt; once the volume is shown, then quit.</source>
         <translation>Salva uma imagem da janela em &lt;file&gt; quando o volume for exibido e encerra.</translation>
+    </message>
+    <message>
+        <source>Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted.</source>
+        <translation>Volume, pasta DICOM ou sessão (.tfds) a abrir (vários volumes: um volume de vários campos); a amostra quando omitido.</translation>
     </message>
 </context>
 <context>
@@ -380,6 +380,14 @@
         <source>Invalid voxel spacing %1 x %2 x %3: spacing must be positive and finite.</source>
         <translation>Espaçamento de voxel inválido %1 x %2 x %3: o espaçamento deve ser positivo e finito.</translation>
     </message>
+    <message>
+        <source>%1 cannot be read as %2: the sizes differ.</source>
+        <translation>%1 não pode ser lido como %2: os tamanhos diferem.</translation>
+    </message>
+    <message>
+        <source>A field of %1 voxels does not fit a grid of %2.</source>
+        <translation>Um campo de %1 voxels não cabe numa grade de %2.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::VolumeIO</name>
@@ -408,20 +416,100 @@
         <translation>Todos os arquivos (*)</translation>
     </message>
     <message>
-        <source>%1: no reader for this kind of file is available in this build (NRRD and MetaImage are).</source>
-        <translation>%1: nenhum leitor para este tipo de arquivo está disponível nesta versão (NRRD e MetaImage estão).</translation>
-    </message>
-    <message>
-        <source>Volumes (*.nrrd *.nhdr *.mha *.mhd)</source>
-        <translation>Volumes (*.nrrd *.nhdr *.mha *.mhd)</translation>
-    </message>
-    <message>
         <source>NRRD (*.nrrd *.nhdr)</source>
         <translation>NRRD (*.nrrd *.nhdr)</translation>
     </message>
     <message>
         <source>MetaImage (*.mha *.mhd)</source>
         <translation>MetaImage (*.mha *.mhd)</translation>
+    </message>
+    <message>
+        <source>No files given for a multi-field volume.</source>
+        <translation>Nenhum arquivo dado para um volume de vários campos.</translation>
+    </message>
+    <message>
+        <source>%1 fields</source>
+        <translation>%1 campos</translation>
+    </message>
+    <message>
+        <source>%1 is %2 voxels, but %3 is %4: the fields of one volume must share a grid.</source>
+        <translation>%1 tem %2 voxels, mas %3 tem %4: os campos de um volume devem compartilhar a grade.</translation>
+    </message>
+    <message>
+        <source>%1 has another voxel spacing than %2; the first file's geometry is used.</source>
+        <translation>%1 tem outro espaçamento de voxel que %2; usa-se a geometria do primeiro arquivo.</translation>
+    </message>
+    <message>
+        <source>%1: not a DICOM series source (dicom-series:N:PATH).</source>
+        <translation>%1: não é uma fonte de série DICOM (dicom-series:N:CAMINHO).</translation>
+    </message>
+    <message>
+        <source>%1: there is no series %2 (the scan found %3).</source>
+        <translation>%1: não há série %2 (a varredura encontrou %3).</translation>
+    </message>
+    <message>
+        <source>%1: the file is empty (0 bytes).</source>
+        <translation>%1: o arquivo está vazio (0 bytes).</translation>
+    </message>
+    <message>
+        <source>series %1: %2</source>
+        <translation>série %1: %2</translation>
+    </message>
+    <message>
+        <source>%1: no files in it.</source>
+        <translation>%1: não contém arquivos.</translation>
+    </message>
+    <message>
+        <source>%1: no DICOM series that can be opened (%2 files skipped). %3</source>
+        <translation>%1: nenhuma série DICOM que possa ser aberta (%2 arquivos ignorados). %3</translation>
+    </message>
+    <message>
+        <source>%1 series found; opened series %2 (the largest). Choose another in the DICOM browser or with --series.</source>
+        <translation>%1 séries encontradas; aberta a série %2 (a maior). Escolha outra no navegador DICOM ou com --series.</translation>
+    </message>
+    <message>
+        <source>%1 files skipped (see tfdesigner-cli info).</source>
+        <translation>%1 arquivos ignorados (veja tfdesigner-cli info).</translation>
+    </message>
+    <message>
+        <source>%1: a raw file whose name does not give its dimensions and type (e.g. name_256x256x128_uint8.raw); open it with the raw dialog or give --raw WxHxD:TYPE.</source>
+        <translation>%1: um arquivo bruto cujo nome não informa dimensões e tipo (p.ex. nome_256x256x128_uint8.raw); abra-o pelo diálogo de dados brutos ou dê --raw LxAxP:TIPO.</translation>
+    </message>
+    <message>
+        <source>%1: not a volume this program reads (NRRD, MetaImage, NIfTI, DICOM or raw).</source>
+        <translation>%1: não é um volume que este programa lê (NRRD, MetaImage, NIfTI, DICOM ou bruto).</translation>
+    </message>
+    <message>
+        <source>%1: choose .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz.</source>
+        <translation>%1: escolha .nrrd, .nhdr, .mha, .mhd, .nii ou .nii.gz.</translation>
+    </message>
+    <message>
+        <source>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)</source>
+        <translation>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)</translation>
+    </message>
+    <message>
+        <source>DICOM (*.dcm *.ima DICOMDIR *)</source>
+        <translation>DICOM (*.dcm *.ima DICOMDIR *)</translation>
+    </message>
+    <message>
+        <source>NIfTI (*.nii *.nii.gz *.hdr)</source>
+        <translation>NIfTI (*.nii *.nii.gz *.hdr)</translation>
+    </message>
+    <message>
+        <source>Raw (*.raw *.img *.dat *.vol)</source>
+        <translation>Dados brutos (*.raw *.img *.dat *.vol)</translation>
+    </message>
+    <message>
+        <source>NRRD (*.nrrd)</source>
+        <translation>NRRD (*.nrrd)</translation>
+    </message>
+    <message>
+        <source>NIfTI (*.nii.gz *.nii)</source>
+        <translation>NIfTI (*.nii.gz *.nii)</translation>
+    </message>
+    <message>
+        <source>MetaImage (*.mha)</source>
+        <translation>MetaImage (*.mha)</translation>
     </message>
 </context>
 <context>
@@ -469,6 +557,65 @@
     <message>
         <source>No plugins were found.</source>
         <translation>Nenhum plugin foi encontrado.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::DicomBrowserDialog</name>
+    <message>
+        <source>DICOM Series in %1</source>
+        <translation>Séries DICOM em %1</translation>
+    </message>
+    <message>
+        <source>Patient / study / series</source>
+        <translation>Paciente / estudo / série</translation>
+    </message>
+    <message>
+        <source>Modality</source>
+        <translation>Modalidade</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <source>Images</source>
+        <translation>Imagens</translation>
+    </message>
+    <message>
+        <source>Dimensions</source>
+        <translation>Dimensões</translation>
+    </message>
+    <message>
+        <source>Spacing (mm)</source>
+        <translation>Espaçamento (mm)</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Avisos</translation>
+    </message>
+    <message>
+        <source>(no name)</source>
+        <translation>(sem nome)</translation>
+    </message>
+    <message>
+        <source>(study)</source>
+        <translation>(estudo)</translation>
+    </message>
+    <message>
+        <source>(no description)</source>
+        <translation>(sem descrição)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) skipped</source>
+        <translation><numerusform>%n arquivo ignorado</numerusform><numerusform>%n arquivos ignorados</numerusform></translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Arquivo</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Motivo</translation>
     </message>
 </context>
 <context>
@@ -778,6 +925,60 @@
         <source>SOM map TFs: evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
         <translation>FTs de mapa SOM: avaliar a FT em cada voxel e sombrear com o gradiente da opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
     </message>
+    <message>
+        <source>Open Volume (several files: one multi-field volume)</source>
+        <translation>Abrir volume (vários arquivos: um volume de vários campos)</translation>
+    </message>
+    <message>
+        <source>Open &amp;DICOM Folder...</source>
+        <translation>Abrir pasta &amp;DICOM...</translation>
+    </message>
+    <message>
+        <source>Open DICOM Folder (a PACS export, CD or USB)</source>
+        <translation>Abrir pasta DICOM (exportação de PACS, CD ou USB)</translation>
+    </message>
+    <message>
+        <source>Opened with Notes</source>
+        <translation>Aberto com observações</translation>
+    </message>
+    <message>
+        <source>%1 was opened; please note:</source>
+        <translation>%1 foi aberto; observe:</translation>
+    </message>
+    <message>
+        <source>Looking for DICOM series in %1...</source>
+        <translation>Procurando séries DICOM em %1...</translation>
+    </message>
+    <message>
+        <source>Scanning %1</source>
+        <translation>Varrendo %1</translation>
+    </message>
+    <message>
+        <source>Scanning %1 was cancelled.</source>
+        <translation>A varredura de %1 foi cancelada.</translation>
+    </message>
+    <message>
+        <source>Open DICOM</source>
+        <translation>Abrir DICOM</translation>
+    </message>
+    <message>
+        <source>%1 holds no DICOM series that can be opened (%2 files skipped).
+%3</source>
+        <translation>%1 não contém série DICOM que possa ser aberta (%2 arquivos ignorados).
+%3</translation>
+    </message>
+    <message>
+        <source>series %1</source>
+        <translation>série %1</translation>
+    </message>
+    <message>
+        <source>Opening was cancelled.</source>
+        <translation>A abertura foi cancelada.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) in the folder were skipped (File &gt; Open DICOM Folder lists them).</source>
+        <translation><numerusform>%n arquivo da pasta foi ignorado (Arquivo &gt; Abrir pasta DICOM o lista).</numerusform><numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform></translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>
@@ -796,6 +997,61 @@
     <message>
         <source>A new language takes effect the next time TF Designer starts.</source>
         <translation>Um novo idioma entra em vigor na próxima vez que o TF Designer for iniciado.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::RawImportDialog</name>
+    <message>
+        <source>Open Raw Volume: %1</source>
+        <translation>Abrir volume bruto: %1</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 bytes and no header describing them.</source>
+        <translation>%1 contém %2 bytes e nenhum cabeçalho que os descreva.</translation>
+    </message>
+    <message>
+        <source>Dimensions (x, y, z):</source>
+        <translation>Dimensões (x, y, z):</translation>
+    </message>
+    <message>
+        <source>Voxel type:</source>
+        <translation>Tipo de voxel:</translation>
+    </message>
+    <message>
+        <source>Little endian (PC)</source>
+        <translation>Little endian (PC)</translation>
+    </message>
+    <message>
+        <source>Big endian</source>
+        <translation>Big endian</translation>
+    </message>
+    <message>
+        <source>Byte order:</source>
+        <translation>Ordem dos bytes:</translation>
+    </message>
+    <message>
+        <source>The voxels end the file (skip whatever comes first)</source>
+        <translation>Os voxels terminam o arquivo (pular o que vier antes)</translation>
+    </message>
+    <message>
+        <source>Header bytes:</source>
+        <translation>Bytes de cabeçalho:</translation>
+    </message>
+    <message>
+        <source>Spacing (x, y, z):</source>
+        <translation>Espaçamento (x, y, z):</translation>
+    </message>
+    <message>
+        <source>The file holds exactly these %1 bytes.</source>
+        <translation>O arquivo contém exatamente estes %1 bytes.</translation>
+    </message>
+    <message>
+        <source>These voxels take %1 of the file's %2 bytes; the rest is left unread.</source>
+        <translation>Estes voxels ocupam %1 dos %2 bytes do arquivo; o resto não é lido.</translation>
+    </message>
+    <message>
+        <source>These voxels need %1 bytes, but the file holds only %2.</source>
+        <translation>Estes voxels precisam de %1 bytes, mas o arquivo contém só %2.</translation>
     </message>
 </context>
 <context>
@@ -819,6 +1075,286 @@
     <message>
         <source>value %1</source>
         <translation>valor %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::dicom</name>
+    <message>
+        <source>series %1</source>
+        <translation>série %1</translation>
+    </message>
+    <message>
+        <source>its images have another orientation (%1)</source>
+        <translation>suas imagens têm outra orientação (%1)</translation>
+    </message>
+    <message>
+        <source>its images have another size (%1 instead of %2)</source>
+        <translation>suas imagens têm outro tamanho (%1 em vez de %2)</translation>
+    </message>
+    <message>
+        <source>echo number %1</source>
+        <translation>número de eco %1</translation>
+    </message>
+    <message>
+        <source>image type %1</source>
+        <translation>tipo de imagem %1</translation>
+    </message>
+    <message>
+        <source>another pixel format (%1)</source>
+        <translation>outro formato de pixel (%1)</translation>
+    </message>
+    <message>
+        <source>temporal position</source>
+        <translation>posição temporal</translation>
+    </message>
+    <message>
+        <source>trigger time</source>
+        <translation>tempo de disparo</translation>
+    </message>
+    <message>
+        <source>acquisition number</source>
+        <translation>número de aquisição</translation>
+    </message>
+    <message>
+        <source>no pixel spacing in the header: 1 mm assumed.</source>
+        <translation>sem espaçamento de pixel no cabeçalho: assumido 1 mm.</translation>
+    </message>
+    <message>
+        <source>%1 mm between slices %2 and %3 (about %4 missing)</source>
+        <translation>%1 mm entre as fatias %2 e %3 (cerca de %4 faltando)</translation>
+    </message>
+    <message>
+        <source>its %1 slices are too sparse for an even grid (%2); resampling would invent %3 of %4 slices.</source>
+        <translation>suas %1 fatias são esparsas demais para uma grade regular (%2); reamostrar inventaria %3 de %4 fatias.</translation>
+    </message>
+    <message>
+        <source>uneven spacing</source>
+        <translation>espaçamento irregular</translation>
+    </message>
+    <message>
+        <source>uneven slice spacing (median %1 mm)</source>
+        <translation>espaçamento irregular entre fatias (mediana %1 mm)</translation>
+    </message>
+    <message>
+        <source>missing slices: %1</source>
+        <translation>fatias faltando: %1</translation>
+    </message>
+    <message>
+        <source>resampled to an even grid of %1 slices %2 mm apart (linear interpolation along the normal).</source>
+        <translation>reamostrado numa grade regular de %1 fatias a %2 mm (interpolação linear ao longo da normal).</translation>
+    </message>
+    <message>
+        <source>gantry tilt of %1 degrees (the header says %2)</source>
+        <translation>inclinação do gantry de %1 graus (o cabeçalho diz %2)</translation>
+    </message>
+    <message>
+        <source>gantry tilt of %1 degrees found in the slice positions</source>
+        <translation>inclinação do gantry de %1 graus encontrada nas posições das fatias</translation>
+    </message>
+    <message>
+        <source>resampled to an orthogonal grid (each slice shifted in its plane).</source>
+        <translation>reamostrado numa grade ortogonal (cada fatia deslocada em seu plano).</translation>
+    </message>
+    <message>
+        <source>MONOCHROME1: low values are white; shown inverted, data kept as stored.</source>
+        <translation>MONOCHROME1: valores baixos são brancos; exibido invertido, dados mantidos como armazenados.</translation>
+    </message>
+    <message>
+        <source>colour (%1): opened as luminance with red, green and blue fields.</source>
+        <translation>cor (%1): aberto como luminância com campos vermelho, verde e azul.</translation>
+    </message>
+    <message>
+        <source>no slice positions: stacked by instance number and frame.</source>
+        <translation>sem posições de fatia: empilhado por número de instância e quadro.</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 images share a position with another, and no time, trigger or acquisition attribute tells them apart.</source>
+        <translation>%1 de suas %2 imagens compartilham a posição com outra, e nenhum atributo de tempo, disparo ou aquisição as distingue.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::dicom::Importer</name>
+    <message>
+        <source>%1, %2: cannot be opened: %3</source>
+        <translation>%1, %2: não pode ser aberto: %3</translation>
+    </message>
+    <message>
+        <source>%1 has no images.</source>
+        <translation>%1 não tem imagens.</translation>
+    </message>
+    <message>
+        <source>%1, %2: the headers claim %3 bytes of pixels, more than its %4 files hold (%5 bytes): truncated or lying headers.</source>
+        <translation>%1, %2: os cabeçalhos declaram %3 bytes de pixels, mais do que seus %4 arquivos contêm (%5 bytes): cabeçalhos truncados ou falsos.</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>luminance</source>
+        <translation>luminância</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>vermelho</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>verde</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>azul</translation>
+    </message>
+    <message>
+        <source>intensity</source>
+        <translation>intensidade</translation>
+    </message>
+    <message>
+        <source>Series %1</source>
+        <translation>Série %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1, %2: not enough memory to hold the volume.</source>
+        <translation>%1, %2: memória insuficiente para o volume.</translation>
+    </message>
+    <message>
+        <source>no such file or folder.</source>
+        <translation>arquivo ou pasta inexistente.</translation>
+    </message>
+    <message>
+        <source>%1: %2 Scanned the folder instead.</source>
+        <translation>%1: %2 A pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists no images; scanned the folder instead.</source>
+        <translation>%1 não lista imagens; a pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists %2 files, %3 of them missing; scanned the folder instead.</source>
+        <translation>%1 lista %2 arquivos, %3 deles ausentes; a pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists %2 images.</source>
+        <translation>%1 lista %2 imagens.</translation>
+    </message>
+    <message>
+        <source>empty file (0 bytes).</source>
+        <translation>arquivo vazio (0 bytes).</translation>
+    </message>
+    <message>
+        <source>not a DICOM file.</source>
+        <translation>não é um arquivo DICOM.</translation>
+    </message>
+    <message>
+        <source>localizer image (%1) of series %2, left out.</source>
+        <translation>imagem localizadora (%1) da série %2, deixada de fora.</translation>
+    </message>
+    <message>
+        <source>multi-frame file %1</source>
+        <translation>arquivo multiquadro %1</translation>
+    </message>
+    <message>
+        <source>image with another orientation than the rest of series %1 (a localizer?), left out.</source>
+        <translation>imagem com orientação diferente do resto da série %1 (localizadora?), deixada de fora.</translation>
+    </message>
+    <message>
+        <source>split from series %1: %2.</source>
+        <translation>separada da série %1: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::dicom::SliceDecoder</name>
+    <message>
+        <source>%1: the pixels cannot be decoded (%2).</source>
+        <translation>%1: os pixels não podem ser decodificados (%2).</translation>
+    </message>
+    <message>
+        <source>%1: the image is %2 x %3, not the %4 x %5 of its series.</source>
+        <translation>%1: a imagem tem %2 x %3, não os %4 x %5 de sua série.</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has fewer pixels than its header states (truncated?).</source>
+        <translation>%1: o quadro %2 tem menos pixels do que o cabeçalho declara (truncado?).</translation>
+    </message>
+    <message>
+        <source>%1: the colour pixels cannot be decoded (%2).</source>
+        <translation>%1: os pixels coloridos não podem ser decodificados (%2).</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 does not hold the %3 x %4 pixels of its series (truncated?).</source>
+        <translation>%1: o quadro %2 não contém os %3 x %4 pixels de sua série (truncado?).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2).</source>
+        <translation>%1: não pode ser lido (%2).</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the pixel data holds fewer bytes than the image needs (%2 expected).</source>
+        <translation>%1: truncado: os dados de pixel têm menos bytes do que a imagem precisa (%2 esperados).</translation>
+    </message>
+    <message>
+        <source>%1: truncated or unreadable pixel data (%2).</source>
+        <translation>%1: dados de pixel truncados ou ilegíveis (%2).</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::dicom::internal</name>
+    <message>
+        <source>Window %1</source>
+        <translation>Janela %1</translation>
+    </message>
+    <message>
+        <source>truncated or corrupt: the file ends inside a data element (%1).</source>
+        <translation>truncado ou corrompido: o arquivo termina dentro de um elemento de dados (%1).</translation>
+    </message>
+    <message>
+        <source>not readable as DICOM (%1).</source>
+        <translation>ilegível como DICOM (%1).</translation>
+    </message>
+    <message>
+        <source>no image in it (no pixel data).</source>
+        <translation>não contém imagem (sem dados de pixel).</translation>
+    </message>
+    <message>
+        <source>no image in it (a %1 object without pixel data).</source>
+        <translation>não contém imagem (um objeto %1 sem dados de pixel).</translation>
+    </message>
+    <message>
+        <source>float pixel data (parametric maps) is not supported.</source>
+        <translation>dados de pixel em ponto flutuante (mapas paramétricos) não são suportados.</translation>
+    </message>
+    <message>
+        <source>compressed as %1 (%2), which this build's DCMTK cannot decode%3.</source>
+        <translation>comprimido como %1 (%2), que o DCMTK desta compilação não decodifica%3.</translation>
+    </message>
+    <message>
+        <source> (Debian's DCMTK has no JPEG 2000 decoder)</source>
+        <translation> (o DCMTK do Debian não tem decodificador JPEG 2000)</translation>
+    </message>
+    <message>
+        <source>the image has no size (Rows %1, Columns %2).</source>
+        <translation>a imagem não tem tamanho (Linhas %1, Colunas %2).</translation>
+    </message>
+    <message>
+        <source>the header is inconsistent (Rows %1, Columns %2, Bits Allocated %3, Bits Stored %4).</source>
+        <translation>o cabeçalho é inconsistente (Linhas %1, Colunas %2, Bits alocados %3, Bits armazenados %4).</translation>
+    </message>
+    <message>
+        <source>%1 samples per pixel is not supported (1 or 3).</source>
+        <translation>%1 amostras por pixel não é suportado (1 ou 3).</translation>
+    </message>
+    <message>
+        <source>the DICOMDIR cannot be read (%1).</source>
+        <translation>o DICOMDIR não pode ser lido (%1).</translation>
+    </message>
+    <message>
+        <source>the DICOMDIR has no directory records.</source>
+        <translation>o DICOMDIR não tem registros de diretório.</translation>
     </message>
 </context>
 <context>
@@ -864,14 +1400,6 @@
         <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, ou float).</translation>
     </message>
     <message>
-        <source>%1: a %2-dimensional NRRD; only 3D volumes can be opened.</source>
-        <translation>%1: um NRRD de %2 dimensões; somente volumes 3D podem ser abertos.</translation>
-    </message>
-    <message>
-        <source>%1: NRRD "sizes" must be three positive whole numbers ("%2").</source>
-        <translation>%1: "sizes" do NRRD deve ter três números inteiros positivos ("%2").</translation>
-    </message>
-    <message>
         <source>%1: NRRD encoding "%2" is not supported (raw or gzip).</source>
         <translation>%1: a codificação NRRD "%2" não é suportada (raw ou gzip).</translation>
     </message>
@@ -910,6 +1438,102 @@
     <message>
         <source>%1: MetaImage data split over several files is not supported.</source>
         <translation>%1: dados MetaImage divididos em vários arquivos não são suportados.</translation>
+    </message>
+    <message>
+        <source>%1: the volume needs %2 MB, but only %3 MB of memory are free.</source>
+        <translation>%1: o volume precisa de %2 MB, mas só %3 MB de memória estão livres.</translation>
+    </message>
+    <message>
+        <source>%1: not a readable NIfTI file (the header is missing, truncated or inconsistent).</source>
+        <translation>%1: não é um arquivo NIfTI legível (cabeçalho ausente, truncado ou inconsistente).</translation>
+    </message>
+    <message>
+        <source>%1: NIfTI data type %2 (%3) is not supported (8, 16 or 32-bit integers, float or double).</source>
+        <translation>%1: o tipo de dado NIfTI %2 (%3) não é suportado (inteiros de 8, 16 ou 32 bits, float ou double).</translation>
+    </message>
+    <message>
+        <source>%1: a %2-dimensional NIfTI image; 3D volumes (or 4D as fields) can be opened.</source>
+        <translation>%1: uma imagem NIfTI de %2 dimensões; podem ser abertos volumes 3D (ou 4D como campos).</translation>
+    </message>
+    <message>
+        <source>%1: NIfTI dimension %2 has %3 entries; only 3D and 4D images can be opened.</source>
+        <translation>%1: a dimensão NIfTI %2 tem %3 entradas; só imagens 3D e 4D podem ser abertas.</translation>
+    </message>
+    <message>
+        <source>%1: a 4D NIfTI with %2 volumes; at most 64 can be opened as fields.</source>
+        <translation>%1: um NIfTI 4D com %2 volumes; no máximo 64 podem ser abertos como campos.</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the header promises %2 bytes of voxels after offset %3, the file holds %4 bytes.</source>
+        <translation>%1: truncado: o cabeçalho promete %2 bytes de voxels após o deslocamento %3, o arquivo contém %4 bytes.</translation>
+    </message>
+    <message>
+        <source>%1: the header promises %2 bytes of voxels, more than its %3 compressed bytes can hold.</source>
+        <translation>%1: o cabeçalho promete %2 bytes de voxels, mais do que seus %3 bytes comprimidos podem conter.</translation>
+    </message>
+    <message>
+        <source>%1: the voxel data cannot be read (truncated or corrupt).</source>
+        <translation>%1: os dados de voxel não podem ser lidos (truncados ou corrompidos).</translation>
+    </message>
+    <message>
+        <source>double-precision data narrowed to float.</source>
+        <translation>dados de precisão dupla reduzidos a float.</translation>
+    </message>
+    <message>
+        <source>%1: NIfTI needs one data type for all fields; %2 is %3, %4 is %5.</source>
+        <translation>%1: NIfTI precisa de um só tipo de dado para todos os campos; %2 é %3, %4 é %5.</translation>
+    </message>
+    <message>
+        <source>%1: cannot make a NIfTI header.</source>
+        <translation>%1: não foi possível criar um cabeçalho NIfTI.</translation>
+    </message>
+    <message>
+        <source>%1: not a NIfTI file name (.nii or .nii.gz).</source>
+        <translation>%1: não é um nome de arquivo NIfTI (.nii ou .nii.gz).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written.</source>
+        <translation>%1: não pode ser gravado.</translation>
+    </message>
+    <message>
+        <source>%1: the header promises %2 bytes of voxels, more than %3 compressed bytes can hold.</source>
+        <translation>%1: o cabeçalho promete %2 bytes de voxels, mais do que %3 bytes comprimidos podem conter.</translation>
+    </message>
+    <message>
+        <source>%1: a %2-dimensional NRRD; 3D volumes (or 4D, the last axis as fields) can be opened.</source>
+        <translation>%1: um NRRD de %2 dimensões; podem ser abertos volumes 3D (ou 4D, o último eixo como campos).</translation>
+    </message>
+    <message>
+        <source>%1: NRRD "sizes" must be %2 positive whole numbers ("%3").</source>
+        <translation>%1: "sizes" do NRRD deve ter %2 números inteiros positivos ("%3").</translation>
+    </message>
+    <message>
+        <source>%1: a 4D NRRD with %2 entries on its last axis; at most 64 fields can be opened.</source>
+        <translation>%1: um NRRD 4D com %2 entradas no último eixo; no máximo 64 campos podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: a header inside gzip data is not supported; give a header size of 0.</source>
+        <translation>%1: um cabeçalho dentro de dados gzip não é suportado; dê tamanho de cabeçalho 0.</translation>
+    </message>
+    <message>
+        <source>%1: the header size must be 0 or more bytes (or -1: the voxels end the file).</source>
+        <translation>%1: o tamanho do cabeçalho deve ser 0 ou mais bytes (ou -1: os voxels terminam o arquivo).</translation>
+    </message>
+    <message>
+        <source>%1: the file holds %2 bytes, but %3 x %4 x %5 voxels of %6 after a %7-byte header need %8.</source>
+        <translation>%1: o arquivo contém %2 bytes, mas %3 x %4 x %5 voxels de %6 após um cabeçalho de %7 bytes precisam de %8.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2).</source>
+        <translation>%1: não pode ser gravado (%2).</translation>
+    </message>
+    <message>
+        <source>%1: the fields have different data types; write them one by one.</source>
+        <translation>%1: os campos têm tipos de dados diferentes; grave-os um a um.</translation>
+    </message>
+    <message>
+        <source>%1: MetaImage holds one field here; write a .nrrd or .nii.gz for all %2 fields.</source>
+        <translation>%1: MetaImage guarda um só campo aqui; grave um .nrrd ou .nii.gz para todos os %2 campos.</translation>
     </message>
 </context>
 <context>
