@@ -37,7 +37,8 @@ PlaneSlice PlaneSlice::compute(const Volume& volume, const ClippingPlane& clip, 
         auto* line = reinterpret_cast<QRgb*>(s.image.scanLine(j));
         for (int i = 0; i < size; ++i) {
             const auto sample = s.probe(volume, QPointF(i + 0.5, j + 0.5));
-            const int grey = sample && r.span() > 0 ? int(std::clamp((sample->value - r.min) / r.span(), 0.0, 1.0) * 255.0) : 0;
+            int grey = sample && r.span() > 0 ? int(std::clamp((sample->value - r.min) / r.span(), 0.0, 1.0) * 255.0) : 0;
+            if (volume.invertedDisplay) grey = 255 - grey;  // MONOCHROME1: low values are shown white
             line[i] = sample ? qRgb(grey, grey, grey) : qRgb(0, 0, 0);
         }
     }

@@ -165,6 +165,26 @@ private slots:
         }
     }
 
+    void phasesAtTheSamePositionsAreSplit() {
+        const ScanResult scan = scanCase(QStringLiteral("two_phases"));
+        QCOMPARE(int(scan.series.size()), 2);
+        for (const Series& s : scan.series) {
+            QCOMPARE(s.dimensions, (Volume::Dimensions{32, 24, 10}));
+            QVERIFY(s.refusal.isEmpty());
+            QVERIFY2(s.splitReason.contains(QStringLiteral("trigger time")), qPrintable(s.splitReason));
+        }
+    }
+
+    void duplicatePositionsWithoutATellAreRefused() {
+        const ScanResult scan = scanCase(QStringLiteral("duplicates"));
+        QCOMPARE(int(scan.series.size()), 1);
+        QVERIFY2(scan.series[0].refusal.contains(QStringLiteral("share a position")), qPrintable(scan.series[0].refusal));
+        NullJobControl control;
+        QString error;
+        QVERIFY(!Importer::load(scan.series[0], control, &error));
+        QVERIFY2(error.contains(QStringLiteral("cannot be opened")) && error.contains(QStringLiteral("share a position")), qPrintable(error));
+    }
+
     void fractionalRescaleGivesFloat() {
         auto v = loadOnly(QStringLiteral("fractional"));
         QVERIFY(v);

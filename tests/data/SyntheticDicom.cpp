@@ -40,6 +40,7 @@ struct SliceSpec {
     QString photometric = QStringLiteral("MONOCHROME2");
     QString imageType = QStringLiteral("ORIGINAL\\PRIMARY\\AXIAL");
     double gantryTilt = 0.0;
+    double triggerTime = -1.0;  // written when >= 0
     E_TransferSyntax xfer = EXS_LittleEndianExplicit;
     bool noMeta = false;
     std::vector<Uint16> pixels;
@@ -128,6 +129,7 @@ bool writeSlice(const QString& path, const SliceSpec& s, QString* error) {
     put(ds, DCM_PixelSpacing, numbers({s.rowSpacing, s.columnSpacing}));
     put(ds, DCM_SliceThickness, QString::number(s.thickness));
     if (s.gantryTilt != 0.0) put(ds, DCM_GantryDetectorTilt, QString::number(s.gantryTilt));
+    if (s.triggerTime >= 0.0) put(ds, DCM_TriggerTime, QString::number(s.triggerTime));
     put(ds, DCM_RescaleSlope, QString::number(s.slope, 'g', 10));
     put(ds, DCM_RescaleIntercept, QString::number(s.intercept, 'g', 10));
     return save(file, path, s, error);
@@ -167,6 +169,7 @@ struct SeriesOptions {
     bool noMeta = false;
     int skipSlice = -1;
     double tiltDegrees = 0.0;
+    double triggerTime = -1.0;
     QString studyUid, seriesUid;
     int seriesNumber = 1;
     QString description = QStringLiteral("Synthetic CT");
@@ -200,6 +203,7 @@ bool writeSeries(const SeriesOptions& o, QString* error) {
         s.photometric = o.photometric;
         s.xfer = o.xfer, s.noMeta = o.noMeta;
         s.gantryTilt = o.tiltDegrees;
+        s.triggerTime = o.triggerTime;
         s.pixels = slicePixels(o.g, o.reverse ? o.g.slices - 1 - z : z, o.isSigned, o.garbage);
         const QString name = QStringLiteral("%1%2.dcm").arg(o.prefix).arg(i * 37 % 1000 + 1000);
         if (!writeSlice(QDir(o.folder).filePath(name), s, error)) return false;
@@ -279,6 +283,8 @@ QList<Case> cases() {
         {QStringLiteral("rle"), QStringLiteral("RLE lossless"), axial},
         {QStringLiteral("deflate"), QStringLiteral("deflated explicit little endian"), axial},
         {QStringLiteral("oblique"), QStringLiteral("an oblique orientation"), oblique},
+        {QStringLiteral("two_phases"), QStringLiteral("two cardiac phases at the same positions, told apart by TriggerTime"), axial, 1.0, -1024.0, 2},
+        {QStringLiteral("duplicates"), QStringLiteral("every position twice, nothing to tell the copies apart"), axial},
         {QStringLiteral("enhanced"), QStringLiteral("enhanced multi-frame CT, frames out of order, per-frame rescale"), axial},
     };
     return list;
@@ -314,6 +320,17 @@ QStringList writeAll(const QString& folder, QString* error) {
             second.prefix = QStringLiteral("B");
             second.seriesNumber = 2;
             second.description = QStringLiteral("Second series");
+            ok = ok && writeSeries(second, error);
+        } else if (c.name == QLatin1String("two_phases") || c.name == QLatin1String("duplicates")) {
+            o.studyUid = newUid();
+            o.seriesUid = newUid();
+            o.g.slices = 10;
+            const bool phases = c.name == QLatin1String("two_phases");
+            o.triggerTime = phases ? 0.0 : -1.0;
+            ok = writeSeries(o, error);
+            SeriesOptions second = o;
+            second.prefix = QStringLiteral("B");
+            second.triggerTime = phases ? 400.0 : -1.0;
             ok = ok && writeSeries(second, error);
         } else if (c.name == QLatin1String("localizer")) {
             ok = writeSeries(o, error);

@@ -65,12 +65,13 @@ def acceptable(case, diff, a, b):
     return False
 
 
-def compare(ours_path, theirs_path, tolerance, case=""):
+def compare(ours_path, theirs_path, tolerance, case="", volume=0):
     ours, theirs = nib.load(ours_path), nib.load(theirs_path)
     a = ours.get_fdata(dtype=np.float64)
     b = theirs.get_fdata(dtype=np.float64)
     a = a.reshape(a.shape[:3])
-    b = b.reshape(b.shape[:3])
+    # dcm2niix writes phases at the same positions as one 4D file; we open each as a series.
+    b = b[..., volume] if b.ndim == 4 and b.shape[3] > 1 else b.reshape(b.shape[:3])
     m, off, worst = index_map(ours.affine, theirs.affine, a.shape, b.shape)
     if m is None:
         return False, "the grids do not map voxel to voxel (residual %.2g)" % worst
@@ -110,6 +111,9 @@ def main():
         run(["dcm2niix", "-z", "n", "-f", "%s_%j", "-o", theirs_dir, folder])
         info = json.loads(run([cli, "info", folder, "--json"]).stdout or "{}")
         for s in info.get("series", []):
+            if s.get("range") is None:  # refused, with the reason in its warnings
+                print("%-16s series %d: refused here: %s" % (case, s["index"], s["warnings"][-1]))
+                continue
             ours_path = os.path.join(work, "ours_%s_%d.nii" % (case, s["index"]))
             c = run([cli, "convert", folder, "--series", str(s["index"]), "-o", ours_path])
             if c.returncode:
@@ -128,7 +132,8 @@ def main():
             if case in RESAMPLED:
                 print("%-16s series %d: not compared: %s" % (case, s["index"], RESAMPLED[case]))
                 continue
-            ok, why = compare(ours_path, candidates[0], 0.0, case)
+            phase = s["index"] if len(info["series"]) > 1 and all(x["seriesNumber"] == s["seriesNumber"] for x in info["series"]) else 0
+            ok, why = compare(ours_path, candidates[0], 0.0, case, phase)
             compared += 1
             print("%-16s series %d: %s" % (case, s["index"], why))
             if not ok:
