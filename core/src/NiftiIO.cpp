@@ -252,7 +252,8 @@ bool writeNifti(const Volume& volume, const QString& path, QString* error) {
     QFile::remove(path);
     nifti_image_write(nim.get());  // reports nothing: the file's presence tells
     nim->data = nullptr;           // ours, not the library's to free
-    if (QFileInfo(path).size() <= 352) {
+    const qint64 written = QFileInfo(path).size();
+    if (written <= 0 || (!path.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive) && written < 352 + qint64(data.size()))) {
         if (error) *error = tr("%1: cannot be written.").arg(path);
         return false;
     }

@@ -177,8 +177,11 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
             if (value.startsWith(QLatin1Char('='))) continue;  // key:=value pairs carry no geometry
             fields[line.left(colon).trimmed().toLower()] = value.trimmed();
         }
-        const auto type = nrrdType(fields["type"]);
-        if (!type) fail(tr("%1: NRRD type \"%2\" is not supported (8, 16 or 32-bit integers, or float).").arg(path, fields["type"]));
+        // double is read and narrowed to float (renderers and TFs work in float; the user is told).
+        const QString typeName = fields["type"].simplified().toLower();
+        const bool isDouble = typeName == QLatin1String("double");
+        const auto type = isDouble ? std::optional<ScalarType>(ScalarType::Float32) : nrrdType(fields["type"]);
+        if (!type) fail(tr("%1: NRRD type \"%2\" is not supported (8, 16 or 32-bit integers, float or double).").arg(path, fields["type"]));
         const int dimension = fields["dimension"].toInt();
         if (dimension != 3 && dimension != 4)
             fail(tr("%1: a %2-dimensional NRRD; 3D volumes (or 4D, the last axis as fields) can be opened.").arg(path, fields["dimension"]));
@@ -205,7 +208,7 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
         const Volume::Dimensions nrrdDims{int(sizes[0]), int(sizes[1]), int(sizes[2])};
-        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount, gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0));
+        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1), gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0));
         auto volume = makeVolume(nrrdDims, *type, path);
         // Geometry: space directions hold spacing and direction together; LPS is the default frame.
         std::vector<double> spacing = numbers(fields["spacings"]), origin = numbers(fields["space origin"]), direction;
@@ -230,20 +233,36 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         setGeometry(*volume, spacing, origin, direction, path);
         for (int i = 1; i < fieldCount; ++i) volume->addField(QStringLiteral("%1[%2]").arg(volume->field(0).name()).arg(i), *type);
-        const std::size_t fieldBytes = volume->field(0).byteSize();
+        const std::size_t valueSize = isDouble ? sizeof(double) : scalarSize(*type);
+        const std::size_t fieldBytes = volume->field(0).voxelCount() * valueSize;
         // One read for all fields: they are contiguous in the file, as in a 4D NRRD's last axis.
         std::vector<char> all;
-        if (fieldCount > 1) all.resize(fieldBytes * std::size_t(fieldCount));
-        void* target = fieldCount > 1 ? static_cast<void*>(all.data()) : volume->field(0).data();
+        const bool staged = fieldCount > 1 || isDouble;
+        if (staged) all.resize(fieldBytes * std::size_t(fieldCount));
+        void* target = staged ? static_cast<void*>(all.data()) : volume->field(0).data();
         if (skip == -1 && !gzip) data->seek(data->size() - qint64(fieldBytes * std::size_t(fieldCount)));
         else if (skip > 0) data->seek(data->pos() + skip);
         readPayload(*data, target, fieldBytes * std::size_t(fieldCount), gzip, control, dataPath);
+        const bool big = fields["endian"].toLower() == QLatin1String("big");
+        if (staged && big && valueSize > 1) swapBytes(all.data(), all.size() / valueSize, valueSize);
         for (int i = 0; i < fieldCount; ++i) {
             ScalarField& f = volume->field(i);
-            if (fieldCount > 1) std::memcpy(f.data(), all.data() + std::size_t(i) * fieldBytes, fieldBytes);
-            if (fields["endian"].toLower() == QLatin1String("big") && scalarSize(*type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(*type));
+            const char* from = all.data() + std::size_t(i) * fieldBytes;
+            if (isDouble) {
+                float* to = f.as<float>();
+                for (std::size_t v = 0; v < f.voxelCount(); ++v) {
+                    double d;
+                    std::memcpy(&d, from + v * sizeof(double), sizeof(double));
+                    to[v] = float(d);
+                }
+            } else if (staged) {
+                std::memcpy(f.data(), from, fieldBytes);
+            } else if (big && valueSize > 1) {
+                swapBytes(f.data(), f.voxelCount(), valueSize);
+            }
             f.invalidateStatistics();
         }
+        if (isDouble) volume->warnings << tr("double-precision data narrowed to float.");
         volume->description = QFileInfo(path).fileName();
         return volume;
     } catch (const Failure& f) {

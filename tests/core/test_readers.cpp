@@ -10,6 +10,7 @@
 
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
 
 using namespace tfd;
@@ -117,11 +118,106 @@ private slots:
         QVERIFY(error.contains(QStringLiteral("gz.nrrd")));
         QVERIFY(!open(write(QStringLiteral("2d.nrrd"), QByteArray(header).replace("dimension: 3", "dimension: 2")), &error));
         QVERIFY(error.contains(QStringLiteral("2-dimensional")));
-        QVERIFY(!open(write(QStringLiteral("dbl.nrrd"), QByteArray(header).replace("short", "double")), &error));
-        QVERIFY(error.contains(QStringLiteral("double")));
+        QVERIFY(!open(write(QStringLiteral("i64.nrrd"), QByteArray(header).replace("short", "int64")), &error));
+        QVERIFY2(error.contains(QStringLiteral("int64")) && error.contains(QStringLiteral("not supported")), qPrintable(error));
         QVERIFY(!open(write(QStringLiteral("fake.nrrd"), "hello"), &error));
         QVERIFY(error.contains(QStringLiteral("not a NRRD")));
         QVERIFY(!open(write(QStringLiteral("empty.nrrd"), ""), &error));
+    }
+
+    void nrrdDoubleIsNarrowedToFloat() {
+        std::vector<double> values(24);
+        for (std::size_t i = 0; i < values.size(); ++i) values[i] = double(i) * 0.37 - 3.0;
+        auto v = open(write(QStringLiteral("dbl.nrrd"), QByteArray("NRRD0004\ntype: double\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n\n") +
+                                                           bytes(values.data(), values.size() * sizeof(double))));
+        QVERIFY(v);
+        QCOMPARE(v->primary().type(), ScalarType::Float32);
+        QCOMPARE(v->primary().value(23), double(float(23 * 0.37 - 3.0)));
+        QVERIFY(v->warnings.join(' ').contains(QStringLiteral("narrowed")));
+    }
+
+    void niftiWrittenAndReadBackWithGeometry() {
+        auto v = std::make_shared<Volume>(Volume::Dimensions{4, 3, 2});
+        std::memcpy(v->addField(QStringLiteral("t1"), ScalarType::Int16).data(), m_values.data(), m_values.size() * 2);
+        v->setSpacing({0.5, 0.75, 2.0});
+        v->setOrigin({10.0, -20.0, 30.0});
+        const double c = std::cos(0.3), s = std::sin(0.3);
+        v->setDirection({c, -s, 0, s, c, 0, 0, 0, 1});
+        for (const char* name : {"round.nii", "round.nii.gz", "round.nrrd", "round.nhdr", "round.mha", "round.mhd"}) {
+            QString error;
+            const QString path = m_dir.filePath(QString::fromLatin1(name));
+            QVERIFY2(VolumeIO::write(*v, path, &error), qPrintable(error));
+            auto back = open(path, &error);
+            QVERIFY2(back, qPrintable(error));
+            checkValues(*back);
+            for (int i = 0; i < 3; ++i) {
+                QVERIFY(std::abs(back->spacing()[std::size_t(i)] - v->spacing()[std::size_t(i)]) < 1e-5);
+                QVERIFY(std::abs(back->origin()[std::size_t(i)] - v->origin()[std::size_t(i)]) < 1e-4);
+            }
+            for (int i = 0; i < 9; ++i) QVERIFY2(std::abs(back->direction()[std::size_t(i)] - v->direction()[std::size_t(i)]) < 1e-5, name);
+        }
+    }
+
+    void niftiLyingAndTruncatedHeadersAreRefused() {
+        QString error;
+        auto v = std::make_shared<Volume>(Volume::Dimensions{4, 3, 2});
+        std::memcpy(v->addField(QStringLiteral("t1"), ScalarType::Int16).data(), m_values.data(), m_values.size() * 2);
+        const QString good = m_dir.filePath(QStringLiteral("good.nii"));
+        QVERIFY(VolumeIO::write(*v, good, &error));
+        QFile f(good);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytesOnDisk = f.readAll();
+        // Cut the voxels short.
+        QVERIFY(!open(write(QStringLiteral("cut.nii"), bytesOnDisk.left(bytesOnDisk.size() - 10)), &error));
+        QVERIFY2(error.contains(QStringLiteral("cut.nii")) && error.contains(QStringLiteral("truncated")), qPrintable(error));
+        // Claim 30000 x 30000 x 2 voxels (dim[1], dim[2] at byte 42, 44) in a 400-byte file.
+        QByteArray lying = bytesOnDisk;
+        const std::int16_t big = 30000;
+        std::memcpy(lying.data() + 42, &big, 2);
+        std::memcpy(lying.data() + 44, &big, 2);
+        QVERIFY(!open(write(QStringLiteral("lying.nii"), lying), &error));
+        QVERIFY2(error.contains(QStringLiteral("lying.nii")) && error.contains(QStringLiteral("truncated")), qPrintable(error));
+        QVERIFY(!open(write(QStringLiteral("junk.nii"), "not a nifti header at all"), &error));
+        QVERIFY2(error.contains(QStringLiteral("junk.nii")), qPrintable(error));
+    }
+
+    void rawFilesByNameAndByParameters() {
+        const QByteArray data = bytes(m_values.data(), m_values.size() * 2);
+        auto v = open(write(QStringLiteral("ramp_4x3x2_int16.raw"), data));
+        QVERIFY(v);
+        checkValues(*v);
+        // Big endian with a header, described in full.
+        RawParameters p;
+        p.dimensions = {4, 3, 2};
+        p.type = ScalarType::Int16;
+        p.bigEndian = true;
+        p.headerBytes = 16;
+        p.spacing = {1, 1, 2.5};
+        const QString path = write(QStringLiteral("scan.bin"), QByteArray(16, 'h') + swapped16(data));
+        v = open(p.toSource(path));
+        QVERIFY(v);
+        checkValues(*v);
+        QCOMPARE(v->spacing()[2], 2.5);
+        // The name parser.
+        bool complete = false;
+        auto g = RawParameters::guessFromName(QStringLiteral("/x/head-512x512x300-int16-be-0.5x0.5x1mm.raw"), 0, &complete);
+        QVERIFY(complete);
+        QCOMPARE(g.dimensions, (Volume::Dimensions{512, 512, 300}));
+        QCOMPARE(g.type, ScalarType::Int16);
+        QVERIFY(g.bigEndian);
+        QCOMPARE(g.spacing, (Volume::Vector3{0.5, 0.5, 1.0}));
+        g = RawParameters::guessFromName(QStringLiteral("engine_256x256x128.raw"), 256 * 256 * 128, &complete);
+        QVERIFY(complete);
+        QCOMPARE(g.type, ScalarType::UInt8);  // one byte per voxel: the size tells
+        RawParameters::guessFromName(QStringLiteral("engine_256x256x128.raw"), 256 * 256 * 128 * 2, &complete);
+        QVERIFY(!complete);  // two bytes per voxel: signed or not is the user's call
+        // Too short for what the parameters say: refused with the numbers.
+        QString error;
+        p.dimensions = {40, 30, 20};
+        QVERIFY(!open(p.toSource(path), &error));
+        QVERIFY2(error.contains(QStringLiteral("scan.bin")) && error.contains(QStringLiteral("48016")), qPrintable(error));
+        QVERIFY(!open(write(QStringLiteral("mystery.raw"), data), &error));
+        QVERIFY2(error.contains(QStringLiteral("raw dialog")), qPrintable(error));
     }
 
     void metaImageLocalDetachedAndCompressed() {
