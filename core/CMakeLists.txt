@@ -57,6 +57,7 @@ add_library(tfcore SHARED
   src/PluginManager.cpp
   src/Presets.cpp
   src/Probe.cpp
+  src/ReaderSupport.h
   src/ResearchFormats.cpp
   src/ResearchFormats.h
   src/SamplePhantom.cpp

@@ -2,6 +2,7 @@
 // writing one volume to NRRD, MetaImage or NIfTI with its full geometry.
 
 #include "ImportCommands.h"
+#include "CliOutput.h"
 
 #include "tfd/DicomImport.h"
 #include "tfd/VolumeIO.h"
@@ -18,15 +19,6 @@ namespace cli {
 
 namespace {
 
-QTextStream& out() {
-    static QTextStream s(stdout);
-    return s;
-}
-QTextStream& err() {
-    static QTextStream s(stderr);
-    return s;
-}
-QString text(const char* s) { return QString::fromUtf8(s); }
 
 QJsonArray array3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 QJsonArray array9(const std::array<double, 9>& a) {

@@ -29,6 +29,7 @@
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
 
+#include "CliOutput.h"
 #include "ImportCommands.h"
 
 #include <QCommandLineParser>
@@ -49,16 +50,9 @@
 
 namespace {
 
-QTextStream& out() {
-    static QTextStream s(stdout);
-    return s;
-}
-QTextStream& err() {
-    static QTextStream s(stderr);
-    return s;
-}
-// Output is English on purpose: scripts parse it, and it must not change with the locale.
-QString text(const char* s) { return QString::fromUtf8(s); }
+using cli::err;
+using cli::out;
+using cli::text;
 
 
 int commandPlugins(bool json) {

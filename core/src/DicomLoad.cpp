@@ -60,17 +60,12 @@ public:
 
     // Decodes slice `index` into `out` (rescaled), with colour as four planes (luminance, R, G, B).
     void decode(const Slice& slice, std::vector<SliceValues>& out) {
-        if (slice.file != m_path) open(slice.file);
         const PixelFormat& f = m_series.format;
         const std::size_t count = std::size_t(f.rows) * std::size_t(f.columns);
-        DicomImage image(m_file.get(), m_file->getDataset()->getOriginalXfer(), m_flags, static_cast<unsigned long>(slice.frame), 1);
-        if (image.getStatus() != EIS_Normal)
-            throw LoadFailure{tr("%1: the pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image.getStatus())))};
-        if (int(image.getWidth()) != f.columns || int(image.getHeight()) != f.rows)
-            throw LoadFailure{tr("%1: the image is %2 x %3, not the %4 x %5 of its series.").arg(slice.file).arg(image.getWidth()).arg(image.getHeight()).arg(f.columns).arg(f.rows)};
+        const auto decoded = decodeFrame(slice);
+        DicomImage& image = *decoded;
         if (f.samplesPerPixel == 1) {
-            const DiPixel* inter = image.getInterData();
-            if (!inter || inter->getCount() < count) throw LoadFailure{tr("%1: frame %2 has fewer pixels than its header states (truncated?).").arg(slice.file).arg(slice.frame + 1)};
+            const DiPixel* inter = monochromePixels(image, slice);
             out.resize(1);
             out[0].resize(count);
             const void* data = inter->getData();
@@ -103,15 +98,10 @@ public:
     // Copies the stored values of a monochrome slice, unrescaled, into `out` (of `type`, which
     // holds every stored value), and returns their minimum and maximum.
     std::pair<double, double> decodeStored(const Slice& slice, void* out, ScalarType type) {
-        if (slice.file != m_path) open(slice.file);
         const PixelFormat& f = m_series.format;
         const std::size_t count = std::size_t(f.rows) * std::size_t(f.columns);
-        DicomImage image(m_file.get(), m_file->getDataset()->getOriginalXfer(), m_flags, static_cast<unsigned long>(slice.frame), 1);
-        if (image.getStatus() != EIS_Normal)
-            throw LoadFailure{tr("%1: the pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image.getStatus())))};
-        const DiPixel* inter = image.getInterData();
-        if (!inter || inter->getCount() < count || int(image.getWidth()) != f.columns || int(image.getHeight()) != f.rows)
-            throw LoadFailure{tr("%1: frame %2 does not hold the %3 x %4 pixels of its series (truncated?).").arg(slice.file).arg(slice.frame + 1).arg(f.columns).arg(f.rows)};
+        const auto decoded = decodeFrame(slice);
+        const DiPixel* inter = monochromePixels(*decoded, slice);
         std::pair<double, double> range{0.0, 0.0};
         auto copy = [&](const auto* in) {
             visitTypedMutable(type, out, [&](auto* o) {
@@ -139,6 +129,25 @@ public:
     }
 
 private:
+    // One frame through DCMTK's image stage, checked against the series' size.
+    std::unique_ptr<DicomImage> decodeFrame(const Slice& slice) {
+        if (slice.file != m_path) open(slice.file);
+        const PixelFormat& f = m_series.format;
+        auto image = std::make_unique<DicomImage>(m_file.get(), m_file->getDataset()->getOriginalXfer(), m_flags, static_cast<unsigned long>(slice.frame), 1);
+        if (image->getStatus() != EIS_Normal)
+            throw LoadFailure{tr("%1: the pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image->getStatus())))};
+        if (int(image->getWidth()) != f.columns || int(image->getHeight()) != f.rows)
+            throw LoadFailure{tr("%1: the image is %2 x %3, not the %4 x %5 of its series.").arg(slice.file).arg(image->getWidth()).arg(image->getHeight()).arg(f.columns).arg(f.rows)};
+        return image;
+    }
+
+    const DiPixel* monochromePixels(const DicomImage& image, const Slice& slice) const {
+        const DiPixel* inter = image.getInterData();
+        if (!inter || inter->getCount() < std::size_t(m_series.format.rows) * std::size_t(m_series.format.columns))
+            throw LoadFailure{tr("%1: frame %2 has fewer pixels than its header states (truncated?).").arg(slice.file).arg(slice.frame + 1)};
+        return inter;
+    }
+
     void open(const QString& path) {
         m_file = std::make_unique<DcmFileFormat>();
         m_path = path;

@@ -4,6 +4,7 @@
 // bytes can inflate to) before the library allocates anything.
 
 #include "ResearchFormats.h"
+#include "ReaderSupport.h"
 #include "MemoryCheck.h"
 
 #include <QCoreApplication>
@@ -21,14 +22,6 @@
 namespace tfd::io {
 
 namespace {
-
-QString tr(const char* s) { return QCoreApplication::translate("tfd::io", s); }
-
-struct Failure {
-    QString message;
-};
-
-[[noreturn]] void fail(const QString& message) { throw Failure{message}; }
 
 struct NiftiDeleter {
     void operator()(nifti_image* nim) const { nifti_image_free(nim); }

@@ -1,4 +1,5 @@
 #include "ResearchFormats.h"
+#include "ReaderSupport.h"
 #include "MemoryCheck.h"
 
 #include <QCoreApplication>
@@ -17,15 +18,6 @@
 namespace tfd::io {
 
 namespace {
-
-// Context "tfd::io": what lupdate assigns to tr() calls in this namespace.
-QString tr(const char* s) { return QCoreApplication::translate("tfd::io", s); }
-
-struct Failure {
-    QString message;
-};
-
-[[noreturn]] void fail(const QString& message) { throw Failure{message}; }
 
 void swapBytes(void* data, std::size_t count, std::size_t size) {
     auto* p = static_cast<unsigned char*>(data);
