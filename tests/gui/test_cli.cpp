@@ -7,6 +7,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "../data/SyntheticDicom.h"
+
 namespace {
 struct Run {
     int code;
@@ -36,6 +38,43 @@ private slots:
         QCOMPARE(series.value("type").toString(), QStringLiteral("int16"));
         QCOMPARE(series.value("direction").toArray().size(), 9);
         QVERIFY(series.value("range").toArray()[0].toDouble() < -900);
+    }
+
+    void infoAndConvertOnADicomFolder() {
+        QString error;
+        QVERIFY2(!synthetic::writeAll(m_dir.filePath(QStringLiteral("dicom")), &error).isEmpty(), qPrintable(error));
+        const QString twoSeries = m_dir.filePath(QStringLiteral("dicom/two_series"));
+        const Run info = cli({QStringLiteral("info"), twoSeries, QStringLiteral("--json")});
+        QCOMPARE(info.code, 0);
+        const QJsonObject doc = QJsonDocument::fromJson(info.out).object();
+        const QJsonArray series = doc.value("series").toArray();
+        QCOMPARE(series.size(), 2);
+        QCOMPARE(series[1].toObject().value("index").toInt(), 1);
+        QCOMPARE(series[1].toObject().value("files").toInt(), 8);
+        QCOMPARE(series[1].toObject().value("dimensions").toArray(), (QJsonArray{20, 20, 8}));
+        QCOMPARE(series[0].toObject().value("modality").toString(), QStringLiteral("CT"));
+        QCOMPARE(series[0].toObject().value("range").toArray().size(), 2);
+        QCOMPARE(doc.value("skipped").toArray().size(), 0);
+        // Skipped files: one entry each, with the file and the reason.
+        const Run shuffled = cli({QStringLiteral("info"), m_dir.filePath(QStringLiteral("dicom/shuffled")), QStringLiteral("--json")});
+        const QJsonArray skipped = QJsonDocument::fromJson(shuffled.out).object().value("skipped").toArray();
+        QCOMPARE(skipped.size(), 2);
+        QVERIFY(skipped[0].toObject().value("file").toString().endsWith(QStringLiteral("EMPTY")));
+        QVERIFY(skipped[0].toObject().value("reason").toString().contains(QStringLiteral("empty")));
+        // convert --series writes that series, with its geometry, for other tools.
+        const QString out = m_dir.filePath(QStringLiteral("second.nii.gz"));
+        const Run convert = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("1"), QStringLiteral("-o"), out});
+        QCOMPARE(convert.code, 0);
+        const Run back = cli({QStringLiteral("info"), out, QStringLiteral("--json")});
+        const QJsonObject written = QJsonDocument::fromJson(back.out).object().value("series").toArray().first().toObject();
+        QCOMPARE(written.value("dimensions").toArray(), (QJsonArray{20, 20, 8}));
+        QCOMPARE(written.value("origin").toArray(), series[1].toObject().value("origin").toArray());
+        const Run bad = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("7"), QStringLiteral("-o"), out});
+        QCOMPARE(bad.code, 1);
+        QVERIFY2(bad.err.contains("no series 7"), bad.err.constData());
+        const Run raw = cli({QStringLiteral("info"), out, QStringLiteral("--raw"), QStringLiteral("bad")});
+        QCOMPARE(raw.code, 2);
+        QVERIFY(raw.err.contains("--raw"));
     }
 
     void errorsNameTheProblem() {
