@@ -63,6 +63,17 @@ const std::vector<TfPreset>& TfPreset::all() {
     return presets;
 }
 
+TfPreset TfPreset::fromWindow(const Volume::DisplayWindow& window, int index, bool inverted) {
+    const double lo = window.centre - window.width / 2.0, hi = window.centre + window.width / 2.0;
+    const float from = inverted ? 1.f : 0.f, to = inverted ? 0.f : 1.f;
+    // Absolute data units, like the HU presets: the window means the same values on any data.
+    return {QStringLiteral("window:%1").arg(index),
+            tr("Data window: %1 (centre %2, width %3)").arg(window.name).arg(window.centre).arg(window.width),
+            QString(),
+            Units::Hounsfield,
+            {pt(lo, from, from, from, 0.f), pt(hi, to, to, to, 0.6f)}};
+}
+
 const TfPreset* TfPreset::byId(const QString& id) {
     for (const auto& p : all())
         if (p.id == id) return &p;

@@ -1,5 +1,7 @@
 #include "ManualEditorPanel.h"
 
+#include <optional>
+
 #include "tfd/Presets.h"
 #include "tfd/PluginInterface.h"
 
@@ -154,8 +156,16 @@ ManualEditorPanel::ManualEditorPanel(Document* document, PluginContext* context,
 }
 
 void ManualEditorPanel::applyPreset(const QString& id) {
-    const TfPreset* preset = TfPreset::byId(id);
-    if (!preset || !m_doc->volume()) return;
+    const auto& volume = m_doc->volume();
+    if (!volume) return;
+    std::optional<TfPreset> window;
+    if (id.startsWith(QLatin1String("window:"))) {
+        const int index = id.mid(7).toInt();
+        if (index >= 0 && index < int(volume->windows.size()))
+            window = TfPreset::fromWindow(volume->windows[std::size_t(index)], index, volume->invertedDisplay);
+    }
+    const TfPreset* preset = window ? &*window : TfPreset::byId(id);
+    if (!preset) return;
     m_doc->editTransferFunction(std::make_unique<TransferFunction1D>(preset->apply(m_doc->volume()->primary())),
                                 tr("Apply preset \"%1\"").arg(preset->name));
 }
@@ -171,6 +181,13 @@ void ManualEditorPanel::refreshPresets() {
         m_presets->addItem(p.name, p.id);
         if (volume) previews.push_back(std::make_shared<TransferFunction1D>(p.apply(volume->primary())));
     }
+    // The windows the data itself carries (DICOM presets), after the built-in ones.
+    if (volume)
+        for (int i = 0; i < int(volume->windows.size()); ++i) {
+            const TfPreset p = TfPreset::fromWindow(volume->windows[std::size_t(i)], i, volume->invertedDisplay);
+            m_presets->addItem(p.name, p.id);
+            previews.push_back(std::make_shared<TransferFunction1D>(p.apply(volume->primary())));
+        }
     if (!m_context || previews.empty()) return;
     // Previews render in the background and arrive when they are ready.
     m_context->renderer().renderThumbnails(previews, QSize(96, 72), [combo = QPointer<QComboBox>(m_presets)](std::vector<QImage> images) {

@@ -9,6 +9,7 @@
 #include "tfd/VolumeIO.h"
 
 #include <QDoubleSpinBox>
+#include <QComboBox>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -231,6 +232,24 @@ private slots:
         QVERIFY(tf().evaluate(SamplePhantom::kSpine).a > 0.6f);
         m_doc->undoStack()->undo();
         QCOMPARE(tf().tableSize(), 1024);
+    }
+
+    void dataWindowsArePresets() {
+        // A DICOM volume's window presets appear in the combo and apply in the data's units.
+        auto withWindows = SamplePhantom::create(32);
+        withWindows->windows = {{40.0, 400.0, QStringLiteral("SOFT TISSUE")}, {300.0, 1500.0, QStringLiteral("BONE")}};
+        m_doc->setVolume(withWindows, VolumeIO::sampleSource(32));
+        auto* combo = m_panel->findChild<QComboBox*>(QStringLiteral("presetCombo"));
+        const int index = combo->findData(QStringLiteral("window:0"));
+        QVERIFY(index > 0);
+        QVERIFY(combo->itemText(index).contains(QStringLiteral("SOFT TISSUE")));
+        QVERIFY(combo->findData(QStringLiteral("window:1")) > index);
+        const int steps = m_doc->undoStack()->count();
+        emit combo->activated(index);
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+        QCOMPARE(tf().evaluate(-160.0).a, 0.f);
+        QVERIFY(std::abs(tf().evaluate(240.0).a - 0.6f) < 0.01f);
+        QVERIFY(tf().evaluate(240.0).r > 0.95f);  // white at the top of the window
     }
 };
 

@@ -4,6 +4,7 @@
 // range. The default for a modality is applied when a volume is opened.
 
 #include "tfd/TransferFunction1D.h"
+#include "tfd/Volume.h"
 
 #include <QCoreApplication>
 
@@ -26,6 +27,10 @@ public:
     TransferFunction1D apply(const ScalarField& field, int tableSize = TransferFunction1D::kDefaultTableSize) const;
 
     static const std::vector<TfPreset>& all();
+    // A window the data carries (DICOM WindowCenter/Width) as a preset, id "window:<index>": grey
+    // from black to white and opacity from 0 to 0.6 across the window, in the data's own units
+    // (white to black for MONOCHROME1 data, as its viewers show it).
+    static TfPreset fromWindow(const Volume::DisplayWindow& window, int index, bool inverted);
     static const TfPreset* byId(const QString& id);
     // The preset applied by default for a modality ("CT" data must look like HU).
     static const TfPreset& defaultFor(const ScalarField& field, const QString& modality);
