@@ -91,7 +91,7 @@ target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE tfd_warnings)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# DICOM: DCMTK's parser, its image stage (BitsStored, sign, colour models) and its JPEG, JPEG-LS
+# DICOM: DCMTK's parser, its functional-group reader (dcmfg), its image stage (BitsStored, sign, colour models) and its JPEG, JPEG-LS
 # and RLE decoders. NIfTI: Debian's nifti2 library (reads NIfTI-1 and -2, gzip through znzlib).
 find_package(DCMTK REQUIRED CONFIG)
 find_library(TFD_NIFTI2_LIBRARY nifti2 REQUIRED)
@@ -99,7 +99,7 @@ find_library(TFD_ZNZ_LIBRARY znz REQUIRED)
 find_path(TFD_NIFTI_INCLUDE nifti/nifti2_io.h REQUIRED)
 target_include_directories(tfcore SYSTEM PRIVATE ${TFD_NIFTI_INCLUDE} ${TFD_NIFTI_INCLUDE}/nifti)
 target_link_libraries(tfcore PRIVATE Threads::Threads ZLIB::ZLIB Eigen3::Eigen
-  DCMTK::dcmdata DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd DCMTK::oflog
+  DCMTK::dcmdata DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd DCMTK::oflog
   ${TFD_NIFTI2_LIBRARY} ${TFD_ZNZ_LIBRARY})
 set_target_properties(tfcore PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -13,6 +13,11 @@
 #include <dcmtk/dcmdata/dcitem.h>
 #include <dcmtk/dcmdata/dcsequen.h>
 #include <dcmtk/dcmdata/dcxfer.h>
+#include <dcmtk/dcmfg/fginterface.h>
+#include <dcmtk/dcmfg/fgpixeltransform.h>
+#include <dcmtk/dcmfg/fgpixmsr.h>
+#include <dcmtk/dcmfg/fgplanor.h>
+#include <dcmtk/dcmfg/fgplanpo.h>
 
 #include <cmath>
 
@@ -57,55 +62,40 @@ std::optional<std::array<double, N>> doublesOf(DcmItem& item, const DcmTagKey& t
     return out;
 }
 
-// The first item of sequence `seq` in `item`, or nullptr.
-DcmItem* firstItem(DcmItem& item, const DcmTagKey& seq) {
-    DcmItem* out = nullptr;
-    if (item.findAndGetSequenceItem(seq, out, 0).good()) return out;
-    return nullptr;
+std::optional<double> parsed(const OFString& text) {
+    bool ok = false;
+    const double v = QString::fromLatin1(text.c_str()).trimmed().toDouble(&ok);
+    return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
 }
 
-// Geometry of one functional-group item (shared or per frame): plane position, orientation,
-// pixel measures and pixel value transformation, each a sequence of one item.
-void readFunctionalGroup(DcmItem& group, FrameGeometry& g) {
-    if (DcmItem* pos = firstItem(group, DCM_PlanePositionSequence))
-        if (auto p = doublesOf<3>(*pos, DCM_ImagePositionPatient)) g.position = Volume::Vector3{(*p)[0], (*p)[1], (*p)[2]};
-    if (DcmItem* ori = firstItem(group, DCM_PlaneOrientationSequence))
-        if (auto o = doublesOf<6>(*ori, DCM_ImageOrientationPatient)) g.orientation = *o;
-    if (DcmItem* px = firstItem(group, DCM_PixelMeasuresSequence))
-        if (auto s = doublesOf<2>(*px, DCM_PixelSpacing)) g.pixelSpacing = *s;
-    if (DcmItem* tf = firstItem(group, DCM_PixelValueTransformationSequence)) {
-        g.slope = doubleOf(*tf, DCM_RescaleSlope);
-        g.intercept = doubleOf(*tf, DCM_RescaleIntercept);
-    }
-}
-
-template <class T>
-void inherit(std::optional<T>& perFrame, const std::optional<T>& shared) {
-    if (!perFrame) perFrame = shared;
-}
-
-// Enhanced multi-frame objects keep geometry in functional groups; the per-frame group wins over
-// the shared one. (DCMTK's dcmfg reads these too, but builds every group of every frame; reading
-// the four sequences we need directly keeps a 1000-frame header scan in milliseconds.)
+// Enhanced multi-frame objects keep geometry and rescale in functional groups; DCMTK's dcmfg
+// reads them, the per-frame group winning over the shared one.
 void readFunctionalGroups(DcmItem& dataset, FileHeader& h) {
-    FrameGeometry shared;
-    if (DcmItem* s = firstItem(dataset, DCM_SharedFunctionalGroupsSequence)) readFunctionalGroup(*s, shared);
-    DcmSequenceOfItems* perFrame = nullptr;
-    const bool hasPerFrame = dataset.findAndGetSequence(DCM_PerFrameFunctionalGroupsSequence, perFrame).good() && perFrame;
-    if (!hasPerFrame && !firstItem(dataset, DCM_SharedFunctionalGroupsSequence)) return;
+    if (!dataset.tagExists(DCM_SharedFunctionalGroupsSequence) && !dataset.tagExists(DCM_PerFrameFunctionalGroupsSequence)) return;
+    FGInterface groups;
+    if (groups.read(dataset).bad()) return;  // no usable groups: the frames stack without positions
     h.enhanced = true;
-    h.frameGeometry.assign(std::size_t(std::max(h.frames, 1)), shared);
-    if (hasPerFrame) {
-        const unsigned long count = std::min<unsigned long>(perFrame->card(), h.frameGeometry.size());
-        for (unsigned long i = 0; i < count; ++i) {
-            FrameGeometry g;
-            if (DcmItem* item = perFrame->getItem(i)) readFunctionalGroup(*item, g);
-            inherit(g.position, shared.position);
-            inherit(g.orientation, shared.orientation);
-            inherit(g.pixelSpacing, shared.pixelSpacing);
-            inherit(g.slope, shared.slope);
-            inherit(g.intercept, shared.intercept);
-            h.frameGeometry[i] = g;
+    h.frameGeometry.assign(std::size_t(std::max(h.frames, 1)), FrameGeometry{});
+    for (std::size_t f = 0; f < h.frameGeometry.size(); ++f) {
+        FrameGeometry& g = h.frameGeometry[f];
+        const auto frame = Uint32(f);
+        if (auto* pos = dynamic_cast<FGPlanePosPatient*>(groups.get(frame, DcmFGTypes::EFG_PLANEPOSPATIENT))) {
+            Float64 x = 0, y = 0, z = 0;
+            if (pos->getImagePositionPatient(x, y, z).good()) g.position = Volume::Vector3{x, y, z};
+        }
+        if (auto* ori = dynamic_cast<FGPlaneOrientationPatient*>(groups.get(frame, DcmFGTypes::EFG_PLANEORIENTPATIENT))) {
+            Float64 rx = 0, ry = 0, rz = 0, cx = 0, cy = 0, cz = 0;
+            if (ori->getImageOrientationPatient(rx, ry, rz, cx, cy, cz).good()) g.orientation = Orientation{rx, ry, rz, cx, cy, cz};
+        }
+        if (auto* px = dynamic_cast<FGPixelMeasures*>(groups.get(frame, DcmFGTypes::EFG_PIXELMEASURES))) {
+            Float64 row = 0, column = 0;
+            if (px->getPixelSpacing(row, 0).good() && px->getPixelSpacing(column, 1).good() && row > 0 && column > 0)
+                g.pixelSpacing = std::array<double, 2>{row, column};
+        }
+        if (auto* tf = dynamic_cast<FGPixelValueTransformation*>(groups.get(frame, DcmFGTypes::EFG_PIXELVALUETRANSMETA))) {
+            OFString slope, intercept;
+            if (tf->getRescaleSlope(slope).good()) g.slope = parsed(slope);
+            if (tf->getRescaleIntercept(intercept).good()) g.intercept = parsed(intercept);
         }
     }
 }
