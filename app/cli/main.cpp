@@ -4,6 +4,9 @@
 //                            one volume: dimensions, type, spacing, origin, direction, value range
 //   convert PATH [--series N] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
 //                            writes one volume with its full geometry
+//   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
+//          [--shading] [--no-preintegration]
+//                            one image through the CPU reference renderer (no display needed)
 //   plugins [--json]         the plugins the application would load, and why any failed
 //   boundary [PATH] [--json] sigma, boundary values and p(v) (Kindlmann-Durkin boundary emphasis)
 //   gallery [PATH] [--seed S] [--count N] -o sheet.png
@@ -31,6 +34,7 @@
 
 #include "CliOutput.h"
 #include "ImportCommands.h"
+#include "RenderCommand.h"
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -386,6 +390,9 @@ int main(int argc, char** argv) {
                                         "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
                                         "  convert PATH [--series N] [--raw SPEC] -o OUT\n"
                                         "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry\n"
+                                        "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
+                                        "         [--step S] [--shading] [--no-preintegration]\n"
+                                        "                one image through the CPU reference renderer\n"
                                         "  plugins       list the plugins found and why any failed to load\n"
                                         "  boundary [PATH] [--json]   sigma, boundary values and p(v)\n"
                                         "  gallery [PATH] [--seed S] [--count N] -o sheet.png\n"
@@ -427,11 +434,42 @@ int main(int argc, char** argv) {
                                  QStringLiteral("spec"));
     parser.addOption(seriesOption);
     parser.addOption(rawOption);
+    QCommandLineOption tfOption(QStringLiteral("tf"), text("Transfer function file, any format tf convert reads (render)."), QStringLiteral("file"));
+    QCommandLineOption sizeOption(QStringLiteral("size"), text("Image size WxH (render)."), QStringLiteral("WxH"), QStringLiteral("512x512"));
+    QCommandLineOption azimuthOption(QStringLiteral("azimuth"), text("Camera azimuth in degrees (render)."), QStringLiteral("A"), QStringLiteral("30"));
+    QCommandLineOption elevationOption(QStringLiteral("elevation"), text("Camera elevation in degrees (render)."), QStringLiteral("E"), QStringLiteral("20"));
+    QCommandLineOption stepOption(QStringLiteral("step"), text("Sample distance in voxels (render)."), QStringLiteral("S"), QStringLiteral("0.5"));
+    QCommandLineOption shadingOption(QStringLiteral("shading"), text("Phong shading with gradient normals (render)."));
+    QCommandLineOption noPreintegration(QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render)."));
+    for (const auto* o : {&tfOption, &sizeOption, &azimuthOption, &elevationOption, &stepOption, &shadingOption, &noPreintegration}) parser.addOption(*o);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
     const QString command = args.value(0);
     if (command == QLatin1String("info")) return cli::commandInfo(args.mid(1), parser.value(seriesOption), parser.value(rawOption), parser.isSet(json));
+    if (command == QLatin1String("render")) {
+        cli::RenderArguments r;
+        QString error;
+        r.source = cli::sourceFrom(args.mid(1), parser.value(seriesOption), parser.value(rawOption), &error);
+        if (r.source.isEmpty()) {
+            err() << error << Qt::endl;
+            return 2;
+        }
+        r.tfPath = parser.value(tfOption);
+        r.output = parser.value(output);
+        r.size = parser.value(sizeOption);
+        bool okA = false, okE = false, okS = false;
+        r.azimuth = parser.value(azimuthOption).toDouble(&okA);
+        r.elevation = parser.value(elevationOption).toDouble(&okE);
+        r.step = parser.value(stepOption).toDouble(&okS);
+        if (!okA || !okE || !okS) {
+            err() << text("--azimuth, --elevation and --step take numbers.") << Qt::endl;
+            return 2;
+        }
+        r.shading = parser.isSet(shadingOption);
+        r.preIntegrated = !parser.isSet(noPreintegration);
+        return cli::commandRender(r);
+    }
     if (command == QLatin1String("convert"))
         return cli::commandConvert(args.mid(1), parser.value(seriesOption), parser.value(rawOption), parser.value(output));
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));

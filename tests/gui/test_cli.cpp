@@ -77,6 +77,19 @@ private slots:
         QVERIFY(raw.err.contains("--raw"));
     }
 
+    void renderWritesAnImageWithoutADisplay() {
+        const QString png = m_dir.filePath(QStringLiteral("render.png"));
+        const Run r = cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), png, QStringLiteral("--size"),
+                           QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("75"), QStringLiteral("--shading")});
+        QCOMPARE(r.code, 0);
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(160, 120));
+        QVERIFY(image.pixelColor(80, 60) != image.pixelColor(2, 2));  // the volume shows over the background
+        const Run bad = cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("big")});
+        QCOMPARE(bad.code, 2);
+        QVERIFY(bad.err.contains("--size"));
+    }
+
     void errorsNameTheProblem() {
         const Run missing = cli({QStringLiteral("info"), QStringLiteral("/no/such/scan.nrrd")});
         QCOMPARE(missing.code, 1);

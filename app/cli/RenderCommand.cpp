@@ -1,0 +1,67 @@
+#include "RenderCommand.h"
+#include "CliOutput.h"
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/TfFormats.h"
+#include "tfd/TransferFunction1D.h"
+#include "tfd/VolumeIO.h"
+
+#include <QElapsedTimer>
+#include <QRegularExpression>
+
+namespace cli {
+
+int commandRender(const RenderArguments& a) {
+    if (a.output.isEmpty()) {
+        err() << text("render needs -o image.png") << Qt::endl;
+        return 2;
+    }
+    static const QRegularExpression sizeForm(QStringLiteral("^(\\d+)x(\\d+)$"));
+    const auto size = sizeForm.match(a.size);
+    if (!size.hasMatch() || size.captured(1).toInt() < 1 || size.captured(2).toInt() < 1 || size.captured(1).toInt() > 16384 ||
+        size.captured(2).toInt() > 16384) {
+        err() << text("--size must be WxH, each from 1 to 16384 (e.g. 3840x2160).") << Qt::endl;
+        return 2;
+    }
+    if (!(a.step > 0.01 && a.step <= 16.0)) {
+        err() << text("--step must be a sample distance in voxels from 0.01 to 16.") << Qt::endl;
+        return 2;
+    }
+    tfd::NullJobControl control;
+    QString error;
+    auto volume = tfd::VolumeIO::open(a.source, control, &error);
+    if (!volume) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    std::unique_ptr<tfd::TransferFunction1D> tf;
+    if (a.tfPath.isEmpty()) {
+        tf = std::make_unique<tfd::TransferFunction1D>(tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality));
+    } else {
+        tf = tfd::TfFormats::read(a.tfPath, volume->primary().range(), &error);
+        if (!tf) {
+            err() << error << Qt::endl;
+            return 1;
+        }
+    }
+    tfd::ViewState view;
+    view.camera.azimuth = float(a.azimuth);
+    view.camera.elevation = float(a.elevation);
+    tfd::RenderOptions options;
+    options.size = QSize(size.captured(1).toInt(), size.captured(2).toInt());
+    options.stepVoxels = float(a.step);
+    options.shading = a.shading;
+    options.preIntegrated = a.preIntegrated;
+    QElapsedTimer timer;
+    timer.start();
+    const QImage image = tfd::renderVolume(*volume, *tf, view, options);
+    const double ms = double(timer.nsecsElapsed()) * 1e-6;
+    if (!image.save(a.output)) {
+        err() << text("%1: cannot be written.").arg(a.output) << Qt::endl;
+        return 1;
+    }
+    out() << text("%1: %2 x %3, CPU reference renderer, %4 ms").arg(a.output).arg(image.width()).arg(image.height()).arg(ms, 0, 'f', 0) << Qt::endl;
+    return 0;
+}
+
+}  // namespace cli

@@ -1,0 +1,20 @@
+#pragma once
+// tfdesigner-cli render: one image of a volume with a TF through the CPU reference renderer
+// (no GL context needed), with the camera, size, step and shading given.
+
+#include <QString>
+
+namespace cli {
+
+struct RenderArguments {
+    QString source;       // a VolumeIO source
+    QString tfPath;       // any format TfFormats reads; empty: the modality's default
+    QString output;       // .png
+    QString size = QStringLiteral("512x512");
+    double azimuth = 30.0, elevation = 20.0, step = 0.5;
+    bool shading = false, preIntegrated = true;
+};
+
+int commandRender(const RenderArguments& args);
+
+}  // namespace cli
