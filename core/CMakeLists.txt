@@ -18,6 +18,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/MapTransferFunction.h
   include/tfd/PluginInterface.h
   include/tfd/PluginManager.h
+  include/tfd/PreIntegration.h
   include/tfd/Presets.h
   include/tfd/Probe.h
   include/tfd/SamplePhantom.h
@@ -55,6 +56,7 @@ add_library(tfcore SHARED
   src/NiftiIO.cpp
   src/Parallel.h
   src/PluginManager.cpp
+  src/PreIntegration.cpp
   src/Presets.cpp
   src/Probe.cpp
   src/ReaderSupport.h
@@ -76,7 +78,7 @@ add_library(TFDesigner::core ALIAS tfcore)
 # The SOM's training and RBF loops (and Eigen's LU) are optimised even in Debug builds: at -O0 a
 # test-sized fit takes seconds instead of milliseconds. Sanitizer builds keep their own flags.
 # -fno-math-errno lets square roots vectorise (nothing here reads errno).
-set(tfd_som_sources src/SomMap.cpp src/SomReduction.cpp src/SomSignatures.cpp src/CpuRenderer.cpp)
+set(tfd_som_sources src/SomMap.cpp src/SomReduction.cpp src/SomSignatures.cpp src/CpuRenderer.cpp src/PreIntegration.cpp)
 set_property(SOURCE ${tfd_som_sources} APPEND PROPERTY COMPILE_OPTIONS -fno-math-errno)
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_property(SOURCE ${tfd_som_sources} APPEND PROPERTY COMPILE_OPTIONS -O2)

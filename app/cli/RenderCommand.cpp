@@ -51,7 +51,8 @@ int commandRender(const RenderArguments& a) {
     options.size = QSize(size.captured(1).toInt(), size.captured(2).toInt());
     options.stepVoxels = float(a.step);
     options.shading = a.shading;
-    options.preIntegrated = a.preIntegrated;
+    options.preIntegrated = a.preIntegrated || a.fullPreIntegration;
+    options.fullPreIntegration = a.fullPreIntegration;
     QElapsedTimer timer;
     timer.start();
     const QImage image = tfd::renderVolume(*volume, *tf, view, options);

@@ -12,7 +12,7 @@ struct RenderArguments {
     QString output;       // .png
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
-    bool shading = false, preIntegrated = true;
+    bool shading = false, preIntegrated = true, fullPreIntegration = false;
 };
 
 int commandRender(const RenderArguments& args);

@@ -5,7 +5,7 @@
 //   convert PATH [--series N] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
 //                            writes one volume with its full geometry
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
-//          [--shading] [--no-preintegration]
+//          [--shading] [--no-preintegration | --full-preintegration]
 //                            one image through the CPU reference renderer (no display needed)
 //   plugins [--json]         the plugins the application would load, and why any failed
 //   boundary [PATH] [--json] sigma, boundary values and p(v) (Kindlmann-Durkin boundary emphasis)
@@ -391,7 +391,7 @@ int main(int argc, char** argv) {
                                         "  convert PATH [--series N] [--raw SPEC] -o OUT\n"
                                         "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry\n"
                                         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
-                                        "         [--step S] [--shading] [--no-preintegration]\n"
+                                        "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
                                         "                one image through the CPU reference renderer\n"
                                         "  plugins       list the plugins found and why any failed to load\n"
                                         "  boundary [PATH] [--json]   sigma, boundary values and p(v)\n"
@@ -441,7 +441,10 @@ int main(int argc, char** argv) {
     QCommandLineOption stepOption(QStringLiteral("step"), text("Sample distance in voxels (render)."), QStringLiteral("S"), QStringLiteral("0.5"));
     QCommandLineOption shadingOption(QStringLiteral("shading"), text("Phong shading with gradient normals (render)."));
     QCommandLineOption noPreintegration(QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render)."));
-    for (const auto* o : {&tfOption, &sizeOption, &azimuthOption, &elevationOption, &stepOption, &shadingOption, &noPreintegration}) parser.addOption(*o);
+    QCommandLineOption fullPreintegration(QStringLiteral("full-preintegration"),
+                                          text("Full pre-integration, self-attenuation inside each slab (render)."));
+    for (const auto* o : {&tfOption, &sizeOption, &azimuthOption, &elevationOption, &stepOption, &shadingOption, &noPreintegration, &fullPreintegration})
+        parser.addOption(*o);
     parser.process(app);
 
     const QStringList args = parser.positionalArguments();
@@ -468,6 +471,7 @@ int main(int argc, char** argv) {
         }
         r.shading = parser.isSet(shadingOption);
         r.preIntegrated = !parser.isSet(noPreintegration);
+        r.fullPreIntegration = parser.isSet(fullPreintegration);
         return cli::commandRender(r);
     }
     if (command == QLatin1String("convert"))

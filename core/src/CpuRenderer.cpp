@@ -1,4 +1,5 @@
 #include "tfd/CpuRenderer.h"
+#include "tfd/PreIntegration.h"
 #include "tfd/SomReduction.h"
 
 #include <algorithm>
@@ -216,7 +217,9 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
     const int n = int(table.size());
     // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
     // integrals of tau and tau * colour over the table (trapezoids between entries).
-    const std::vector<Rgba> cum = options.preIntegrated ? preIntegrationTable(table) : std::vector<Rgba>();
+    const std::vector<Rgba> cum = options.preIntegrated && !options.fullPreIntegration ? preIntegrationTable(table) : std::vector<Rgba>();
+    const FullPreIntegrationTable full =
+        options.preIntegrated && options.fullPreIntegration ? FullPreIntegrationTable::build(table, options.stepVoxels) : FullPreIntegrationTable{};
     auto cumAt = [&](float u) {
         const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
         const int i1 = std::min(i0 + 1, n - 1);
@@ -234,7 +237,18 @@ QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const Vi
                     [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
                         if (reset) previous = -1.f;
                         const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
-                        if (options.preIntegrated && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
+                        if (full.size() > 0 && previous >= 0.f) {
+                            // The slab from the previous sample to this one, attenuation inside it included.
+                            const Rgba slab = full.lookup(previous, tc);
+                            previous = tc;
+                            if (slab.a <= 0.f) return false;
+                            alpha = slab.a;
+                            cr = slab.r / slab.a;
+                            cg = slab.g / slab.a;
+                            cb = slab.b / slab.a;
+                            return true;
+                        }
+                        if (options.preIntegrated && !options.fullPreIntegration && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
                             // The slab from the previous sample to this one: mean extinction and
                             // extinction-weighted colour between the two table coordinates.
                             const float du = tc - previous;

@@ -27,6 +27,9 @@ struct RenderOptions {
     // integrates the TF between the values at its two ends, so thin TF features are not missed
     // between samples. The thesis uses it for the gallery, where many TFs change at once.
     bool preIntegrated = false;
+    // With preIntegrated: full pre-integration (self-attenuation inside each slab, the
+    // FullPreIntegrationTable) instead of the simplified tables.
+    bool fullPreIntegration = false;
     // Map TFs only: classify every voxel into an RGBA volume first and shade with the negated
     // gradient of its opacity (the thesis's high-quality option) instead of looking the TF up at
     // interpolated map coordinates.
