@@ -97,8 +97,14 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
     bool haveDims = false, haveType = false;
     // The dimensions are the first whole-number triple not followed by "mm" (that is a spacing).
     if (const auto m = dims.match(name); m.hasMatch()) {
-        for (int i = 0; i < 3; ++i) p.dimensions[std::size_t(i)] = m.captured(1 + i).toInt();
+        // Up to 10^6 per axis (more is not a volume's size; toInt() would also overflow).
         haveDims = true;
+        for (int i = 0; i < 3; ++i) {
+            const int v = m.captured(1 + i).size() <= 7 ? m.captured(1 + i).toInt() : 0;
+            p.dimensions[std::size_t(i)] = v;
+            haveDims = haveDims && v >= 1 && v <= 1000000;
+        }
+        if (!haveDims) p.dimensions = {0, 0, 0};
     }
     if (const auto s = spacing.match(name); s.hasMatch())
         for (int i = 0; i < 3; ++i) p.spacing[std::size_t(i)] = std::max(1e-6, s.captured(1 + i).toDouble());
@@ -115,6 +121,7 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
         if (auto found = types.find(t); found != types.end() && !haveType) p.type = found->second, haveType = true;
         if (t == QLatin1String("be") || t == QLatin1String("big") || t == QLatin1String("msb")) p.bigEndian = true;
     }
+    // At most 10^18 voxels here, so the product fits (the reader limits real volumes further).
     const qint64 voxels = haveDims ? qint64(p.dimensions[0]) * p.dimensions[1] * p.dimensions[2] : 0;
     if (haveDims && !haveType && fileSize > 0 && voxels > 0 && fileSize % voxels == 0) {
         const qint64 perVoxel = fileSize / voxels;
@@ -124,9 +131,9 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
     }
     bool sizeMatches = true;
     if (haveDims && haveType && fileSize > 0) {
-        const qint64 bytes = voxels * qint64(scalarSize(p.type));
-        sizeMatches = fileSize >= bytes;
-        if (fileSize > bytes) p.headerBytes = -1;  // a header before the voxels: skip from the end
+        const double bytes = double(voxels) * double(scalarSize(p.type));
+        sizeMatches = double(fileSize) >= bytes;
+        if (double(fileSize) > bytes) p.headerBytes = -1;  // a header before the voxels: skip from the end
     }
     if (complete) *complete = haveDims && haveType && sizeMatches && voxels > 0;
     return p;
