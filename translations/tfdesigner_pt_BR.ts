@@ -331,6 +331,10 @@
         <source>Any: ramp over the range</source>
         <translation>Qualquer: rampa sobre o intervalo</translation>
     </message>
+    <message>
+        <source>Data window: %1 (centre %2, width %3)</source>
+        <translation>Janela dos dados: %1 (centro %2, largura %3)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::TransferFunction</name>
@@ -607,7 +611,10 @@
     </message>
     <message numerus="yes">
         <source>%n file(s) skipped</source>
-        <translation><numerusform>%n arquivo ignorado</numerusform><numerusform>%n arquivos ignorados</numerusform></translation>
+        <translation>
+            <numerusform>%n arquivo ignorado</numerusform>
+            <numerusform>%n arquivos ignorados</numerusform>
+        </translation>
     </message>
     <message>
         <source>File</source>
@@ -977,7 +984,10 @@
     </message>
     <message numerus="yes">
         <source>%n file(s) in the folder were skipped (File &gt; Open DICOM Folder lists them).</source>
-        <translation><numerusform>%n arquivo da pasta foi ignorado (Arquivo &gt; Abrir pasta DICOM o lista).</numerusform><numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform></translation>
+        <translation>
+            <numerusform>%n arquivo da pasta foi ignorado (Arquivo &gt; Abrir pasta DICOM o lista).</numerusform>
+            <numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1286,10 +1296,6 @@
         <translation>%1: os pixels coloridos não podem ser decodificados (%2).</translation>
     </message>
     <message>
-        <source>%1: frame %2 does not hold the %3 x %4 pixels of its series (truncated?).</source>
-        <translation>%1: o quadro %2 não contém os %3 x %4 pixels de sua série (truncado?).</translation>
-    </message>
-    <message>
         <source>%1: cannot be read (%2).</source>
         <translation>%1: não pode ser lido (%2).</translation>
     </message>
@@ -1394,10 +1400,6 @@
     <message>
         <source>%1: the NRRD header never ends (no blank line before the data).</source>
         <translation>%1: o cabeçalho NRRD não termina (não há linha em branco antes dos dados).</translation>
-    </message>
-    <message>
-        <source>%1: NRRD type "%2" is not supported (8, 16 or 32-bit integers, or float).</source>
-        <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, ou float).</translation>
     </message>
     <message>
         <source>%1: NRRD encoding "%2" is not supported (raw or gzip).</source>
@@ -1534,6 +1536,10 @@
     <message>
         <source>%1: MetaImage holds one field here; write a .nrrd or .nii.gz for all %2 fields.</source>
         <translation>%1: MetaImage guarda um só campo aqui; grave um .nrrd ou .nii.gz para todos os %2 campos.</translation>
+    </message>
+    <message>
+        <source>%1: NRRD type "%2" is not supported (8, 16 or 32-bit integers, float or double).</source>
+        <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, float ou double).</translation>
     </message>
 </context>
 <context>
