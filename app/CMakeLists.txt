@@ -5,6 +5,7 @@ qt_add_library(tfdesigner_shell STATIC
   DicomBrowserDialog.cpp DicomBrowserDialog.h
   JobProgressWidget.cpp JobProgressWidget.h
   MainWindow.cpp MainWindow.h
+  MprPanel.cpp MprPanel.h
   PreferencesDialog.cpp PreferencesDialog.h
   RawImportDialog.cpp RawImportDialog.h
   Translations.cpp Translations.h

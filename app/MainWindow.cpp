@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 #include "DicomBrowserDialog.h"
+#include "MprPanel.h"
 #include "RawImportDialog.h"
 
 #include "AboutPluginsDialog.h"
@@ -66,6 +67,7 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     for (const PluginSpec* failed : m_plugins.failed())
         qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
     createPluginDocks();
+    createSliceDock();
     if (!m_plugins.failed().empty())
         statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr,
                                     int(m_plugins.failed().size())), 8000);
@@ -220,6 +222,22 @@ void MainWindow::createPluginDocks() {
     }
 }
 
+void MainWindow::createSliceDock() {
+    m_sliceDock = new QDockWidget(tr("Slices (MPR)"), this);
+    m_sliceDock->setObjectName(QStringLiteral("dock_mpr"));
+    m_mpr = new MprPanel(&m_doc, m_sliceDock);
+    m_sliceDock->setWidget(m_mpr);
+    QDockWidget* sibling = nullptr;
+    for (QDockWidget* other : std::as_const(m_pluginDocks))
+        if (dockWidgetArea(other) == Qt::LeftDockWidgetArea && !sibling) sibling = other;
+    addDockWidget(Qt::LeftDockWidgetArea, m_sliceDock);
+    if (sibling) {
+        tabifyDockWidget(sibling, m_sliceDock);
+        sibling->raise();  // the gallery stays in front; DICOM volumes bring the slices forward
+    }
+    m_viewMenu->addAction(m_sliceDock->toggleViewAction());
+}
+
 void MainWindow::openSource(const QString& source) {
     if (m_loadJob) m_jobs.cancel(m_loadJob);
     statusBar()->showMessage(tr("Opening %1...").arg(source));
@@ -252,6 +270,11 @@ void MainWindow::finishOpening(const QString& source, const std::shared_ptr<Volu
     m_volumeLabel->setText(tr("%1 x %2 x %3 %4").arg(d[0]).arg(d[1]).arg(d[2]).arg(scalarTypeName(volume->primary().type())));
     statusBar()->showMessage(tr("Opened %1").arg(source), 5000);
     if (!volume->warnings.isEmpty()) showImportWarnings(source, *volume);
+    // Clinical data (DICOM, with its window presets): the slice views are what its users read first.
+    if (source.startsWith(QLatin1String("dicom-series:")) || !volume->windows.empty()) {
+        m_sliceDock->show();
+        m_sliceDock->raise();
+    }
     if (!m_pendingSession.isEmpty()) applySession(std::exchange(m_pendingSession, QString()));
     emit volumeOpened(source);
 }

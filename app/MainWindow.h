@@ -24,6 +24,7 @@ class HostContext;
 
 namespace tfd::app {
 
+class MprPanel;
 class VolumeView;
 
 class MainWindow : public QMainWindow {
@@ -37,6 +38,7 @@ public:
     JobRunner& jobs() { return m_jobs; }
     const PluginManager& plugins() const { return m_plugins; }
     VolumeView* view() const { return m_view; }
+    MprPanel* slices() const { return m_mpr; }
     QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
 
     // Opens a volume source (file, folder, or "sample:") in the background.
@@ -70,6 +72,7 @@ protected:
 private:
     void createActions();
     void createPluginDocks();
+    void createSliceDock();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void updateTitle();
@@ -91,6 +94,8 @@ private:
     PluginManager m_plugins;
     std::unique_ptr<HostContext> m_context;
     VolumeView* m_view = nullptr;
+    MprPanel* m_mpr = nullptr;
+    QDockWidget* m_sliceDock = nullptr;
     QMenu* m_viewMenu = nullptr;
     QMenu* m_recentMenu = nullptr;
     QLabel* m_volumeLabel = nullptr;

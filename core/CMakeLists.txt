@@ -16,6 +16,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HostContext.h
   include/tfd/JobRunner.h
   include/tfd/MapTransferFunction.h
+  include/tfd/Mpr.h
   include/tfd/PluginInterface.h
   include/tfd/PluginManager.h
   include/tfd/PreIntegration.h
@@ -53,6 +54,7 @@ add_library(tfcore SHARED
   src/MapTransferFunction.cpp
   src/MemoryCheck.cpp
   src/MemoryCheck.h
+  src/Mpr.cpp
   src/NiftiIO.cpp
   src/Parallel.h
   src/PluginManager.cpp

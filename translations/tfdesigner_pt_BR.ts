@@ -85,6 +85,21 @@
     </message>
 </context>
 <context>
+    <name>tfd::Mpr</name>
+    <message>
+        <source>Axial</source>
+        <translation>Axial</translation>
+    </message>
+    <message>
+        <source>Coronal</source>
+        <translation>Coronal</translation>
+    </message>
+    <message>
+        <source>Sagittal</source>
+        <translation>Sagital</translation>
+    </message>
+</context>
+<context>
     <name>tfd::PluginManager</name>
     <message>
         <source>not a Qt plugin (no plugin metadata found)</source>
@@ -989,6 +1004,35 @@
             <numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Slices (MPR)</source>
+        <translation>Fatias (MPR)</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::MprPanel</name>
+    <message>
+        <source>Window / level: right-drag in a view, or</source>
+        <translation>Janela / nível: arraste com o botão direito numa vista, ou</translation>
+    </message>
+    <message>
+        <source>Click: move the crosshair. Wheel: next slice.
+Double-click: clipping plane here.</source>
+        <translation>Clique: move a mira. Roda: próxima fatia.
+Clique duplo: plano de corte aqui.</translation>
+    </message>
+    <message>
+        <source>%1 (C %2, W %3)</source>
+        <translation>%1 (C %2, L %3)</translation>
+    </message>
+    <message>
+        <source>Full range</source>
+        <translation>Faixa completa</translation>
+    </message>
+    <message>
+        <source>Centre %1, width %2</source>
+        <translation>Centro %1, largura %2</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>
@@ -1062,6 +1106,17 @@
     <message>
         <source>These voxels need %1 bytes, but the file holds only %2.</source>
         <translation>Estes voxels precisam de %1 bytes, mas o arquivo contém só %2.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::SliceView</name>
+    <message>
+        <source>%1  %2 / %3</source>
+        <translation>%1  %2 / %3</translation>
+    </message>
+    <message>
+        <source>Clip at the %1 slice</source>
+        <translation>Cortar na fatia %1</translation>
     </message>
 </context>
 <context>

@@ -18,3 +18,4 @@ tfd_add_test(test_readers SOURCES test_readers.cpp LIBRARIES ZLIB::ZLIB LABELS c
 tfd_add_test(test_som SOURCES test_som.cpp LABELS core)
 tfd_add_test(test_dicom SOURCES test_dicom.cpp LIBRARIES tfd_synthetic_dicom LABELS core data)
 tfd_add_test(test_preintegration SOURCES test_preintegration.cpp LABELS core)
+tfd_add_test(test_mpr SOURCES test_mpr.cpp LABELS core)

@@ -1,0 +1,227 @@
+#include "MprPanel.h"
+
+#include "tfd/CpuRenderer.h"  // VolumeFrame
+
+#include <QComboBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace tfd::app {
+
+namespace {
+constexpr Mpr::Plane kPlanes[3] = {Mpr::Plane::Axial, Mpr::Plane::Coronal, Mpr::Plane::Sagittal};
+const QColor kPlaneColours[3] = {QColor(80, 160, 255), QColor(90, 220, 120), QColor(255, 150, 60)};
+
+int planeIndex(Mpr::Plane p) { return p == Mpr::Plane::Axial ? 0 : p == Mpr::Plane::Coronal ? 1 : 2; }
+}  // namespace
+
+MprPanel::MprPanel(Document* document, QWidget* parent) : QWidget(parent), m_doc(document) {
+    setObjectName(QStringLiteral("mprPanel"));
+    auto* grid = new QGridLayout(this);
+    grid->setContentsMargins(2, 2, 2, 2);
+    grid->setSpacing(2);
+    for (int i = 0; i < 3; ++i) {
+        m_views[i] = new SliceView(document, this, kPlanes[i], this);
+        grid->addWidget(m_views[i], i / 2, i % 2);
+    }
+    auto* controls = new QWidget(this);
+    auto* column = new QVBoxLayout(controls);
+    m_presets = new QComboBox(controls);
+    m_presets->setObjectName(QStringLiteral("mprWindowPresets"));
+    m_label = new QLabel(controls);
+    m_label->setObjectName(QStringLiteral("mprWindowLabel"));
+    m_label->setWordWrap(true);
+    column->addWidget(new QLabel(tr("Window / level: right-drag in a view, or"), controls));
+    column->addWidget(m_presets);
+    column->addWidget(m_label);
+    column->addWidget(new QLabel(tr("Click: move the crosshair. Wheel: next slice.\nDouble-click: clipping plane here."), controls));
+    column->addStretch();
+    grid->addWidget(controls, 1, 1);
+    for (int i = 0; i < 2; ++i) grid->setRowStretch(i, 1), grid->setColumnStretch(i, 1);
+    controls->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
+    connect(m_presets, &QComboBox::activated, this, [this](int index) {
+        const auto& volume = m_doc->volume();
+        if (!volume) return;
+        if (index < int(volume->windows.size())) setWindow(volume->windows[std::size_t(index)].centre, volume->windows[std::size_t(index)].width);
+        else {  // the full range
+            const ValueRange r = volume->primary().range();
+            setWindow((r.min + r.max) / 2.0 + 0.5, std::max(1.0, r.span() + 1.0));
+        }
+    });
+    connect(m_doc, &Document::volumeChanged, this, &MprPanel::volumeChanged);
+    volumeChanged();
+}
+
+SliceView* MprPanel::view(Mpr::Plane plane) const { return m_views[planeIndex(plane)]; }
+
+void MprPanel::setCursor(const Mpr::Voxel& voxel) {
+    const auto& volume = m_doc->volume();
+    if (!volume) return;
+    Mpr::Voxel v = voxel;
+    for (int a = 0; a < 3; ++a) v[std::size_t(a)] = std::clamp(v[std::size_t(a)], 0, volume->dimensions()[std::size_t(a)] - 1);
+    if (v == m_cursor) return;
+    m_cursor = v;
+    emit cursorChanged();
+}
+
+void MprPanel::setWindow(double centre, double width) {
+    m_centre = centre;
+    m_width = std::max(1.0, width);
+    updateLabel();
+    emit windowChanged();
+}
+
+void MprPanel::volumeChanged() {
+    const auto& volume = m_doc->volume();
+    m_presets->clear();
+    if (!volume) return;
+    const auto& d = volume->dimensions();
+    m_cursor = {d[0] / 2, d[1] / 2, d[2] / 2};
+    for (const auto& w : volume->windows) m_presets->addItem(tr("%1 (C %2, W %3)").arg(w.name).arg(w.centre).arg(w.width));
+    m_presets->addItem(tr("Full range"));
+    const auto [c, w] = Mpr::defaultWindow(*volume);
+    setWindow(c, w);
+    emit cursorChanged();
+}
+
+void MprPanel::updateLabel() { m_label->setText(tr("Centre %1, width %2").arg(m_centre, 0, 'g', 5).arg(m_width, 0, 'g', 5)); }
+
+SliceView::SliceView(Document* document, MprPanel* panel, Mpr::Plane plane, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_panel(panel), m_plane(plane) {
+    setObjectName(QStringLiteral("mpr") + Mpr::name(plane));
+    setMinimumSize(120, 120);
+    setMouseTracking(true);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    connect(panel, &MprPanel::cursorChanged, this, &SliceView::refresh);
+    connect(panel, &MprPanel::windowChanged, this, &SliceView::refresh);
+}
+
+int SliceView::slice() const {
+    const auto& volume = m_doc->volume();
+    return volume ? Mpr::sliceOf(*volume, m_plane, m_panel->cursor()) : 0;
+}
+
+void SliceView::refresh() {
+    const auto& volume = m_doc->volume();
+    m_image = volume ? Mpr::render(*volume, m_plane, slice(), m_panel->windowCentre(), m_panel->windowWidth()) : QImage();
+    update();
+}
+
+QRectF SliceView::imageRect() const {
+    const auto& volume = m_doc->volume();
+    if (!volume || m_image.isNull()) return {};
+    // Physical proportions: a pixel is pixelAspect() as wide as it is tall.
+    const double w = m_image.width() * Mpr::pixelAspect(*volume, m_plane), h = m_image.height();
+    const double scale = std::min(width() / w, (height() - 16) / h);
+    const QSizeF size(w * scale, h * scale);
+    return QRectF(QPointF((width() - size.width()) / 2.0, 16 + (height() - 16 - size.height()) / 2.0), size);
+}
+
+QPointF SliceView::widgetPointOf(QPoint pixel) const {
+    const QRectF r = imageRect();
+    return {r.left() + (pixel.x() + 0.5) * r.width() / m_image.width(), r.top() + (pixel.y() + 0.5) * r.height() / m_image.height()};
+}
+
+QPoint SliceView::pixelAt(QPointF p) const {
+    const QRectF r = imageRect();
+    if (r.isEmpty()) return {};
+    return {int(std::floor((p.x() - r.left()) / r.width() * m_image.width())), int(std::floor((p.y() - r.top()) / r.height() * m_image.height()))};
+}
+
+void SliceView::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(10, 10, 12));
+    const QColor colour = kPlaneColours[planeIndex(m_plane)];
+    const auto& volume = m_doc->volume();
+    painter.setPen(colour);
+    painter.drawText(QRect(4, 0, width() - 8, 16), Qt::AlignLeft | Qt::AlignVCenter,
+                     volume ? tr("%1  %2 / %3").arg(Mpr::name(m_plane)).arg(slice() + 1).arg(Mpr::sliceCount(*volume, m_plane)) : Mpr::name(m_plane));
+    if (m_image.isNull()) return;
+    const QRectF r = imageRect();
+    painter.drawImage(r, m_image);
+    // The crosshair: the other two planes through the cursor, in their colours.
+    const QPointF c = widgetPointOf(Mpr::pixelOf(*volume, m_plane, m_panel->cursor()));
+    for (Mpr::Plane other : kPlanes) {
+        if (other == m_plane) continue;
+        painter.setPen(QPen(kPlaneColours[planeIndex(other)], 1));
+        const Mpr::Mapping mine = Mpr::mapping(*volume, m_plane), theirs = Mpr::mapping(*volume, other);
+        if (theirs.sliceAxis == mine.xAxis) painter.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()));
+        else painter.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
+    }
+    // Orientation letters (radiological convention).
+    painter.setPen(QColor(200, 200, 200));
+    const QString left = m_plane == Mpr::Plane::Sagittal ? QStringLiteral("A") : QStringLiteral("R");
+    const QString top = m_plane == Mpr::Plane::Axial ? QStringLiteral("A") : QStringLiteral("S");
+    painter.drawText(QRectF(r.left() + 2, r.center().y() - 8, 16, 16), Qt::AlignCenter, left);
+    painter.drawText(QRectF(r.center().x() - 8, r.top() + 2, 16, 16), Qt::AlignCenter, top);
+}
+
+void SliceView::probeAt(QPointF at) {
+    const auto& volume = m_doc->volume();
+    if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_doc->setProbe(std::nullopt);
+    const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(at));
+    m_doc->setProbe(ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
+}
+
+void SliceView::mousePressEvent(QMouseEvent* event) {
+    const auto& volume = m_doc->volume();
+    if (!volume) return;
+    m_dragStart = event->position().toPoint();
+    m_dragCentre = m_panel->windowCentre();
+    m_dragWidth = m_panel->windowWidth();
+    if (event->button() == Qt::LeftButton && imageRect().contains(event->position()))
+        m_panel->setCursor(Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(event->position())));
+}
+
+void SliceView::mouseMoveEvent(QMouseEvent* event) {
+    const auto& volume = m_doc->volume();
+    if (!volume) return;
+    if (event->buttons() & Qt::RightButton) {
+        // Window/level as on a PACS workstation: right-left changes the width, up-down the centre,
+        // in steps that scale with the data's range.
+        const double unit = std::max(1.0, volume->primary().range().span()) / 500.0;
+        const QPoint d = event->position().toPoint() - m_dragStart;
+        m_panel->setWindow(m_dragCentre - d.y() * unit, std::max(1.0, m_dragWidth + d.x() * unit));
+        return;
+    }
+    if ((event->buttons() & Qt::LeftButton) && imageRect().contains(event->position()))
+        m_panel->setCursor(Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(event->position())));
+    probeAt(event->position());
+}
+
+void SliceView::mouseDoubleClickEvent(QMouseEvent* event) {
+    const auto& volume = m_doc->volume();
+    if (!volume || event->button() != Qt::LeftButton) return;
+    // The clipping plane through this slice (voxel centres), removing what lies beyond it.
+    const Mpr::Mapping m = Mpr::mapping(*volume, m_plane);
+    const VolumeFrame frame(*volume);
+    const int a = m.sliceAxis;
+    const double s = volume->spacing()[std::size_t(a)];
+    const float half = a == 0 ? frame.halfExtent.x() : a == 1 ? frame.halfExtent.y() : frame.halfExtent.z();
+    ClippingPlane clip;
+    clip.enabled = true;
+    clip.normal = QVector3D(a == 0, a == 1, a == 2);
+    clip.offset = float((slice() + 0.5) * s) - half;
+    m_doc->editClippingPlane(clip, tr("Clip at the %1 slice").arg(Mpr::name(m_plane).toLower()));
+}
+
+void SliceView::wheelEvent(QWheelEvent* event) {
+    const auto& volume = m_doc->volume();
+    if (!volume) return;
+    const int steps = event->angleDelta().y() / 120;
+    if (steps == 0) return;
+    Mpr::Voxel v = m_panel->cursor();
+    v[std::size_t(Mpr::mapping(*volume, m_plane).sliceAxis)] += steps;
+    m_panel->setCursor(v);
+    event->accept();
+}
+
+void SliceView::leaveEvent(QEvent*) { m_doc->setProbe(std::nullopt); }
+
+}  // namespace tfd::app

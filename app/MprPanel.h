@@ -1,0 +1,81 @@
+#pragma once
+// The slice views hospital users expect beside the 3D view: axial, coronal and sagittal (MPR),
+// one window/level for all three (right-drag, or the data's DICOM presets), the wheel steps
+// through slices, a click moves the crosshair that links the three views, hovering probes the
+// voxel for the TF editors (as the clipping plane does), and a double-click puts the clipping
+// plane on that slice.
+
+#include "tfd/Document.h"
+#include "tfd/Mpr.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+
+namespace tfd::app {
+
+class SliceView;
+
+class MprPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit MprPanel(Document* document, QWidget* parent = nullptr);
+
+    const Mpr::Voxel& cursor() const { return m_cursor; }
+    void setCursor(const Mpr::Voxel& voxel);
+    double windowCentre() const { return m_centre; }
+    double windowWidth() const { return m_width; }
+    void setWindow(double centre, double width);
+    SliceView* view(Mpr::Plane plane) const;
+
+signals:
+    void cursorChanged();
+    void windowChanged();
+
+private:
+    void volumeChanged();
+    void updateLabel();
+
+    Document* m_doc;
+    Mpr::Voxel m_cursor{0, 0, 0};
+    double m_centre = 0.5, m_width = 1.0;
+    SliceView* m_views[3] = {};
+    QComboBox* m_presets = nullptr;
+    QLabel* m_label = nullptr;
+};
+
+// One plane: the slice at the cursor, scaled to the widget with the voxels' true proportions.
+class SliceView : public QWidget {
+    Q_OBJECT
+public:
+    SliceView(Document* document, MprPanel* panel, Mpr::Plane plane, QWidget* parent = nullptr);
+    Mpr::Plane plane() const { return m_plane; }
+    int slice() const;
+    // Where image pixel (voxel column, row) lands in the widget, and back.
+    QRectF imageRect() const;
+    QPointF widgetPointOf(QPoint pixel) const;
+    QPoint pixelAt(QPointF widgetPoint) const;
+    const QImage& image() const { return m_image; }
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void leaveEvent(QEvent*) override;
+
+private:
+    void refresh();
+    void probeAt(QPointF at);
+
+    Document* m_doc;
+    MprPanel* m_panel;
+    Mpr::Plane m_plane;
+    QImage m_image;
+    QPoint m_dragStart;
+    double m_dragCentre = 0, m_dragWidth = 1;
+};
+
+}  // namespace tfd::app

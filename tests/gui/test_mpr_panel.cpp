@@ -1,0 +1,102 @@
+// The MPR panel driven with the mouse: the wheel steps slices, a click in one view moves the
+// crosshair and the other views' slices, right-drag changes window/level, the DICOM presets
+// apply, hovering probes the voxel for the TF editors and a double-click puts the clipping plane
+// on the slice (one undo step). A screenshot goes to the test output.
+#include "MprPanel.h"
+
+#include "tfd/SamplePhantom.h"
+#include "tfd/VolumeIO.h"
+
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace tfd;
+using tfd::app::MprPanel;
+using tfd::app::SliceView;
+
+class TestMprPanel : public QObject {
+    Q_OBJECT
+    std::unique_ptr<Document> m_doc;
+    std::unique_ptr<MprPanel> m_panel;
+
+private slots:
+    void init() {
+        m_doc = std::make_unique<Document>();
+        auto volume = SamplePhantom::create(40);
+        volume->windows = {{40, 400, QStringLiteral("SOFT TISSUE")}, {400, 1800, QStringLiteral("BONE")}};
+        m_doc->setVolume(volume, VolumeIO::sampleSource(40));
+        m_panel = std::make_unique<MprPanel>(m_doc.get());
+        m_panel->resize(700, 700);
+        m_panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_panel.get()));
+    }
+    void cleanup() {
+        m_panel.reset();
+        m_doc.reset();
+    }
+
+    void wheelStepsThroughSlices() {
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        QCOMPARE(axial->slice(), 20);
+        QWheelEvent wheel(QPointF(axial->rect().center()), axial->mapToGlobal(QPointF(axial->rect().center())), QPoint(), QPoint(0, 240),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(axial, &wheel);
+        QCOMPARE(axial->slice(), 22);
+        QCOMPARE(m_panel->cursor()[2], 22);
+    }
+
+    void clickMovesTheCrosshairInTheOtherViews() {
+        SliceView* coronal = m_panel->view(Mpr::Plane::Coronal);
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        SliceView* sagittal = m_panel->view(Mpr::Plane::Sagittal);
+        // Coronal pixel (x 10, y 30): grid x 10, z = 39 - 30 = 9.
+        QTest::mouseClick(coronal, Qt::LeftButton, Qt::NoModifier, coronal->widgetPointOf(QPoint(10, 30)).toPoint());
+        QCOMPARE(m_panel->cursor()[0], 10);
+        QCOMPARE(m_panel->cursor()[2], 9);
+        QCOMPARE(axial->slice(), 9);
+        QCOMPARE(sagittal->slice(), 10);
+        m_panel->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/mpr-panel.png"));
+    }
+
+    void rightDragChangesWindowAndPresetsApply() {
+        const QComboBox* presets = m_panel->findChild<QComboBox*>(QStringLiteral("mprWindowPresets"));
+        QCOMPARE(presets->count(), 3);  // two from the data, then the full range
+        QCOMPARE(m_panel->windowCentre(), 40.0);
+        QCOMPARE(m_panel->windowWidth(), 400.0);
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        const QPoint start = axial->rect().center();
+        QTest::mousePress(axial, Qt::RightButton, Qt::NoModifier, start);
+        QMouseEvent move(QEvent::MouseMove, QPointF(start + QPoint(50, -20)), axial->mapToGlobal(QPointF(start + QPoint(50, -20))), Qt::NoButton,
+                         Qt::RightButton, Qt::NoModifier);
+        QApplication::sendEvent(axial, &move);
+        QTest::mouseRelease(axial, Qt::RightButton, Qt::NoModifier, start + QPoint(50, -20));
+        QVERIFY(m_panel->windowWidth() > 400.0);   // right: wider
+        QVERIFY(m_panel->windowCentre() > 40.0);   // up: brighter structures centred
+        emit const_cast<QComboBox*>(presets)->activated(1);
+        QCOMPARE(m_panel->windowCentre(), 400.0);
+        QCOMPARE(m_panel->windowWidth(), 1800.0);
+    }
+
+    void hoverProbesAndDoubleClickClips() {
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        const QPointF at = axial->widgetPointOf(QPoint(12, 15));
+        QTest::mouseMove(axial, at.toPoint());
+        QTRY_VERIFY(m_doc->probe().has_value());
+        QCOMPARE(m_doc->probe()->voxel, QVector3D(12, 15, 20));
+        const auto& volume = *m_doc->volume();
+        QCOMPARE(m_doc->probe()->value, volume.primary().value(volume.index(12, 15, 20)));
+        const int steps = m_doc->undoStack()->count();
+        QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+        QCOMPARE(m_doc->undoStack()->count(), steps + 1);
+        const ClippingPlane& clip = m_doc->viewState().clip;
+        QVERIFY(clip.enabled);
+        QCOMPARE(clip.normal, QVector3D(0, 0, 1));
+        // Through the centres of slice 20 of 40 (spacing 1): 20.5 - 20 = 0.5 mm from the centre.
+        QVERIFY(std::abs(clip.offset - 0.5f * float(volume.spacing()[2])) < 1e-4f);
+    }
+};
+
+QTEST_MAIN(TestMprPanel)
+#include "test_mpr_panel.moc"
