@@ -10,6 +10,7 @@
 #include <QFileInfo>
 
 #include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcobject.h>
 #include <dcmtk/dcmdata/dcvr.h>
 #include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
@@ -52,6 +53,10 @@ void Importer::registerDecoders() {
         // Explicit-VR files re-encoded from implicit ones carry some elements as UN (e.g. an RT
         // dose's DoseGridScaling); read them with their dictionary VR, as other toolkits do.
         dcmEnableUnknownVRConversion.set(OFTrue);
+        // Exports whose meta header names another transfer syntax than the dataset uses (explicit
+        // said, implicit written): let DCMTK look at the dataset itself, as pydicom does.
+        dcmAutoDetectDatasetXfer.set(OFTrue);
+        dcmAcceptUnexpectedImplicitEncoding.set(OFTrue);
         DJDecoderRegistration::registerCodecs();
         DJLSDecoderRegistration::registerCodecs();
         DcmRLEDecoderRegistration::registerCodecs();
