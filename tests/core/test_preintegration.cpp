@@ -6,7 +6,6 @@
 #include "tfd/SamplePhantom.h"
 
 #include <QColor>
-#include <QElapsedTimer>
 #include <QImage>
 #include <QTest>
 
@@ -162,15 +161,6 @@ private slots:
         QVERIFY(eSimplified < ePost);
         QVERIFY(eFull < ePost);
         QVERIFY(eFull <= eSimplified * 1.05);  // self-attenuation inside the slab is the better model
-    }
-
-    void buildTime() {
-        // Reported, never asserted (shared machines): the target is 3 ms for 256 entries.
-        const auto tf = sharpTf(256);
-        QElapsedTimer t;
-        t.start();
-        for (int i = 0; i < 5; ++i) FullPreIntegrationTable::build(tf, 0.5f);
-        qInfo("full pre-integration table, 256 entries: %.2f ms", double(t.nsecsElapsed()) * 1e-6 / 5);
     }
 };
 
