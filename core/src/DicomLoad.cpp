@@ -12,6 +12,9 @@
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcpixel.h>
+#include <dcmtk/dcmdata/dcpixseq.h>
+#include <dcmtk/dcmdata/dcpxitem.h>
 #include <dcmtk/dcmimage/diregist.h>  // colour support for DicomImage
 #include <dcmtk/dcmimgle/dcmimage.h>
 
@@ -174,9 +177,40 @@ private:
                     for (unsigned long i = 0; i + 1 < pixels->getLength() / 2; i += 2) std::swap(words[i], words[i + 1]);
             }
         }
+        if (m_file->getDataset()->getOriginalXfer() == EXS_RLELossless) checkRleFragments(path);
         m_flags = CIF_IgnoreModalityTransformation;
         // Compressed frames are decoded one at a time; uncompressed pixels are already in memory.
         if (DcmXfer(m_file->getDataset()->getOriginalXfer()).isEncapsulated()) m_flags |= CIF_UsePartialAccessToPixelData;
+    }
+
+    // DCMTK's RLE decoder trusts each fragment's segment table (found by fuzzing: offsets past the
+    // fragment crash it), so the table is checked first: PS3.5 Annex G, a 64-byte header with the
+    // segment count (one per byte of each sample) and increasing offsets inside the fragment.
+    void checkRleFragments(const QString& path) {
+        DcmElement* element = nullptr;
+        if (m_file->getDataset()->findAndGetElement(DCM_PixelData, element).bad() || !element) return;
+        auto* pixels = dynamic_cast<DcmPixelData*>(element);
+        DcmPixelSequence* sequence = nullptr;
+        if (!pixels || pixels->getEncapsulatedRepresentation(EXS_RLELossless, nullptr, sequence).bad() || !sequence) return;
+        const PixelFormat& f = m_series.format;
+        const Uint32 segments = Uint32(f.samplesPerPixel * ((f.bitsAllocated + 7) / 8));
+        auto corrupt = [&](const QString& why) { return LoadFailure{tr("%1: corrupt RLE data (%2).").arg(path, why)}; };
+        for (unsigned long i = 1; i < sequence->card(); ++i) {
+            DcmPixelItem* item = nullptr;
+            Uint8* data = nullptr;
+            if (sequence->getItem(item, i).bad() || !item || item->getUint8Array(data).bad() || !data) throw corrupt(tr("fragment %1 unreadable").arg(i));
+            const Uint32 length = item->getLength();
+            if (length < 64) throw corrupt(tr("fragment %1 is shorter than its header").arg(i));
+            auto word = [&](int k) { return Uint32(data[4 * k]) | Uint32(data[4 * k + 1]) << 8 | Uint32(data[4 * k + 2]) << 16 | Uint32(data[4 * k + 3]) << 24; };
+            const Uint32 count = word(0);
+            if (count != segments) throw corrupt(tr("fragment %1 has %2 segments, the image needs %3").arg(i).arg(count).arg(segments));
+            Uint32 previous = 63;
+            for (Uint32 k = 1; k <= count; ++k) {
+                const Uint32 offset = word(int(k));
+                if (offset <= previous || offset >= length) throw corrupt(tr("fragment %1: segment %2 starts outside it").arg(i).arg(k));
+                previous = offset;
+            }
+        }
     }
 
     const Series& m_series;

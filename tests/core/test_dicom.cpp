@@ -270,6 +270,20 @@ private slots:
         QVERIFY(images >= 30);
     }
 
+    void inputsFuzzingFoundAreRefusedByName() {
+        // Each file under tests/data/fuzz-regressions once crashed a reader (here DCMTK's RLE
+        // decoder, on segment offsets past the fragment); now each is refused with a message.
+        const QDir dir(QStringLiteral(TFD_SOURCE_DIR "/tests/data/fuzz-regressions"));
+        const QStringList files = dir.entryList(QDir::Files);
+        QVERIFY(!files.isEmpty());
+        for (const QString& name : files) {
+            NullJobControl control;
+            QString error;
+            QVERIFY2(!VolumeIO::open(dir.filePath(name), control, &error), qPrintable(name));
+            QVERIFY2(error.contains(name), qPrintable(error));
+        }
+    }
+
     void nonDicomAndTruncatedFilesNamed() {
         QTemporaryDir dir;
         QFile text(dir.filePath(QStringLiteral("notes.dcm")));
