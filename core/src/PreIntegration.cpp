@@ -24,9 +24,10 @@ struct Entry {
 // The segment of length `l` over which the scalar goes linearly from entry a to entry b (adjacent).
 // The extinction is linear in between, so the midpoint of each piece integrates it exactly; the
 // emission is taken at the piece's midpoint, with enough pieces that each is optically thin.
+int pieceCount(const Entry& a, const Entry& b, double l) { return std::clamp(int(std::ceil(l * std::max(a.tau, b.tau) * 6.0)), 1, 64); }
+
 Segment elementary(const Entry& a, const Entry& b, double l) {
-    const double thickness = l * std::max(a.tau, b.tau);
-    const int pieces = std::clamp(int(std::ceil(thickness * 6.0)), 1, 64);
+    const int pieces = pieceCount(a, b, l);
     const double h = l / pieces;
     Segment out;
     // Per piece, the emission integral of tau * colour (both linear) is exact: the midpoint
@@ -110,9 +111,12 @@ FullPreIntegrationTable FullPreIntegrationTable::build(const std::vector<Rgba>& 
     for (int k = 1; k < n; ++k) {
         const double l = d / k;
         for (int m = 0; m + 1 < n; ++m) {
-            up[std::size_t(m)] = elementary(e[std::size_t(m)], e[std::size_t(m + 1)], l);
-            // Descending rays, in the order they are met: from entry n-1-m down to n-2-m.
-            down[std::size_t(m)] = elementary(e[std::size_t(n - 1 - m)], e[std::size_t(n - 2 - m)], l);
+            const Entry &lower = e[std::size_t(m)], &upper = e[std::size_t(m + 1)];
+            up[std::size_t(m)] = elementary(lower, upper, l);
+            // Descending rays meet the intervals from the top (down[q] runs from entry n-1-q to
+            // n-2-q). An interval thin enough for one piece is the same segment both ways (the
+            // midpoint and the covariance term do not depend on the direction): no second exp.
+            down[std::size_t(n - 2 - m)] = pieceCount(lower, upper, l) == 1 ? up[std::size_t(m)] : elementary(upper, lower, l);
         }
         slidingWindows(up, k, windows);
         for (int q = 0; q + k < n; ++q) out.m_entries[std::size_t(q) * std::size_t(n) + std::size_t(q + k)] = toRgba(windows[std::size_t(q)]);
