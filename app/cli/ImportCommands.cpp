@@ -28,22 +28,6 @@ QJsonArray array9(const std::array<double, 9>& a) {
 }
 QJsonValue finiteOrNull(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
 
-// Progress on stderr for the slow steps (a 1000-file CT), one line per tenth.
-class StderrProgress final : public tfd::JobControl {
-public:
-    explicit StderrProgress(QString what) : m_what(std::move(what)) {}
-    void setProgress(double f) override {
-        const int tenth = int(f * 10.0);
-        if (tenth <= m_last) return;
-        m_last = tenth;
-        err() << text("%1: %2%").arg(m_what).arg(tenth * 10) << Qt::endl;
-    }
-    bool isCancelled() const override { return false; }
-
-private:
-    QString m_what;
-    int m_last = 0;
-};
 
 struct VolumeFacts {
     QJsonObject json;

@@ -55,6 +55,7 @@
 namespace {
 
 using cli::err;
+using cli::StderrProgress;
 using cli::out;
 using cli::text;
 
@@ -198,23 +199,6 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
     return 0;
 }
 
-// Progress of long CLI work on stderr, a line per tenth (stdout stays for results). Ctrl+C stops
-// the process, which is all the cancelling a command line needs.
-class StderrProgress final : public tfd::JobControl {
-public:
-    explicit StderrProgress(QString what) : m_what(std::move(what)) {}
-    void setProgress(double f) override {
-        const int tenth = int(f * 10.0);
-        if (tenth <= m_last) return;
-        m_last = tenth;
-        err() << m_what << ' ' << tenth * 10 << '%' << Qt::endl;
-    }
-    bool isCancelled() const override { return false; }
-
-private:
-    QString m_what;
-    int m_last = -1;
-};
 
 struct SomOptions {
     QString attributes, weights, map, steps1, steps2, background, output;
