@@ -33,9 +33,8 @@ int Series::fileCount() const { return int(files().size()); }
 
 QStringList Series::files() const {
     QStringList out;
-    for (const Slice& s : slices)
-        if (out.isEmpty() || out.back() != s.file) out << s.file;
-    out.removeDuplicates();
+    for (const Slice& s : slices) out << s.file;
+    out.removeDuplicates();  // the frames of one multi-frame file share it
     return out;
 }
 

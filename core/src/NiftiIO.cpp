@@ -73,7 +73,7 @@ void copyScaled(const T* in, ScalarField& out, double slope, double intercept) {
 }  // namespace
 
 std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QString* error) {
-    try {
+    return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         nifti_set_debug_level(0);
         const QByteArray name = QFile::encodeName(path);
         NiftiPtr header(nifti_image_read(name.constData(), 0));
@@ -181,14 +181,7 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
         if (h.datatype == DT_FLOAT64) volume->warnings << tr("double-precision data narrowed to float.");
         control.setProgress(1.0);
         return volume;
-    } catch (const Failure& f) {
-        if (error) *error = f.message;
-    } catch (const MemoryError& e) {
-        if (error) *error = e.message;
-    } catch (const std::bad_alloc&) {
-        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
-    }
-    return nullptr;
+    });
 }
 
 bool writeNifti(const Volume& volume, const QString& path, QString* error) {

@@ -151,7 +151,7 @@ std::optional<ScalarType> nrrdType(QString t) {
 }  // namespace
 
 std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error) {
-    try {
+    return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
         const QByteArray magic = file.readLine(64).trimmed();
@@ -257,16 +257,11 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         if (isDouble) volume->warnings << tr("double-precision data narrowed to float.");
         volume->description = QFileInfo(path).fileName();
         return volume;
-    } catch (const Failure& f) {
-        if (error) *error = f.message;
-    } catch (const std::bad_alloc&) {
-        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
-    }
-    return nullptr;
+    });
 }
 
 std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error) {
-    try {
+    return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
         std::map<QString, QString> fields;
@@ -319,16 +314,11 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
         volume->description = QFileInfo(path).fileName();
         volume->modality = fields.count("modality") && fields["modality"].contains(QLatin1String("CT")) ? QStringLiteral("CT") : QString();
         return volume;
-    } catch (const Failure& f) {
-        if (error) *error = f.message;
-    } catch (const std::bad_alloc&) {
-        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
-    }
-    return nullptr;
+    });
 }
 
 std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error) {
-    try {
+    return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
         const bool gz = path.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive);
@@ -360,12 +350,7 @@ std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, Job
         f.invalidateStatistics();
         volume->description = QFileInfo(path).fileName();
         return volume;
-    } catch (const Failure& f) {
-        if (error) *error = f.message;
-    } catch (const std::bad_alloc&) {
-        if (error) *error = tr("%1: not enough memory to hold the volume.").arg(path);
-    }
-    return nullptr;
+    });
 }
 
 }  // namespace tfd::io

@@ -11,6 +11,8 @@
 
 #include <zlib.h>
 
+#include <memory>
+
 namespace tfd::io {
 
 namespace {
@@ -111,6 +113,31 @@ bool sameTypes(const Volume& v, const QString& path, QString* error) {
     return true;
 }
 
+
+// Writes `header` to `path` and the voxels after it, or into `dataName` beside it when that is
+// given (a detached header: .nhdr, .mhd). Each file is committed whole or not at all.
+bool writeFiles(const QString& path, const QByteArray& header, const QString& dataName, const Volume& volume, int fields, Packing packing,
+                QString* error) {
+    QSaveFile headerFile(path);
+    if (!openForWriting(headerFile, path, error)) return false;
+    headerFile.write(header);
+    QSaveFile* voxelFile = &headerFile;
+    QString voxelPath = path;
+    std::unique_ptr<QSaveFile> dataFile;
+    if (!dataName.isEmpty()) {
+        voxelPath = QFileInfo(path).dir().filePath(dataName);
+        dataFile = std::make_unique<QSaveFile>(voxelPath);
+        if (!openForWriting(*dataFile, voxelPath, error)) return false;
+        voxelFile = dataFile.get();
+    }
+    if (!writeVoxels(*voxelFile, volume, fields, packing)) {
+        if (error) *error = tr("%1: cannot be written (%2).").arg(voxelPath, voxelFile->errorString());
+        return false;
+    }
+    if (dataFile && !finish(*dataFile, voxelPath, error)) return false;
+    return finish(headerFile, path, error);
+}
+
 }  // namespace
 
 bool writeNrrd(const Volume& volume, const QString& path, QString* error) {
@@ -139,22 +166,7 @@ bool writeNrrd(const Volume& volume, const QString& path, QString* error) {
     const QString dataName = QFileInfo(path).completeBaseName() + QStringLiteral(".raw.gz");
     if (detached) h += "data file: " + QFile::encodeName(dataName) + "\n";
     h += "\n";
-    QSaveFile header(path);
-    if (!openForWriting(header, path, error)) return false;
-    header.write(h);
-    if (detached) {
-        const QString dataPath = QFileInfo(path).dir().filePath(dataName);
-        QSaveFile data(dataPath);
-        if (!openForWriting(data, dataPath, error)) return false;
-        if (!writeVoxels(data, volume, fields, Packing::Gzip) || !finish(data, dataPath, error)) {
-            if (error && error->isEmpty()) *error = tr("%1: cannot be written.").arg(dataPath);
-            return false;
-        }
-    } else if (!writeVoxels(header, volume, fields, Packing::Gzip)) {
-        if (error) *error = tr("%1: cannot be written (%2).").arg(path, header.errorString());
-        return false;
-    }
-    return finish(header, path, error);
+    return writeFiles(path, h, detached ? dataName : QString(), volume, fields, Packing::Gzip, error);
 }
 
 bool writeMetaImage(const Volume& volume, const QString& path, QString* error) {
@@ -180,19 +192,8 @@ bool writeMetaImage(const Volume& volume, const QString& path, QString* error) {
     h += QByteArray("ElementType = ") + metaTypeName(volume.primary().type()) + "\n";
     const QString dataName = QFileInfo(path).completeBaseName() + QStringLiteral(".raw");
     h += "ElementDataFile = " + (detached ? QFile::encodeName(dataName) : QByteArray("LOCAL")) + "\n";
-    QSaveFile header(path);
-    if (!openForWriting(header, path, error)) return false;
-    header.write(h);
-    if (detached) {
-        const QString dataPath = QFileInfo(path).dir().filePath(dataName);
-        QSaveFile data(dataPath);
-        if (!openForWriting(data, dataPath, error)) return false;
-        if (!writeVoxels(data, volume, 1, Packing::Raw) || !finish(data, dataPath, error)) return false;
-    } else if (!writeVoxels(header, volume, 1, Packing::Zlib)) {
-        if (error) *error = tr("%1: cannot be written (%2).").arg(path, header.errorString());
-        return false;
-    }
-    return finish(header, path, error);
+    // MetaIO's CompressedData is zlib inside the header file; the detached .raw stays raw.
+    return writeFiles(path, h, detached ? dataName : QString(), volume, 1, detached ? Packing::Raw : Packing::Zlib, error);
 }
 
 }  // namespace tfd::io
