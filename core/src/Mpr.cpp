@@ -93,14 +93,21 @@ QPoint Mpr::pixelOf(const Volume& volume, Plane plane, const Voxel& voxel) {
 int Mpr::sliceOf(const Volume& volume, Plane plane, const Voxel& voxel) { return voxel[std::size_t(mapping(volume, plane).sliceAxis)]; }
 
 QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, double width) {
-    const QSize size = imageSize(volume, plane);
-    QImage image(size, QImage::Format_Grayscale8);
+    // The mapping once per image, then a stride walk: this runs on every crosshair move.
+    const Mapping m = mapping(volume, plane);
+    const auto& d = volume.dimensions();
+    const int nx = d[std::size_t(m.xAxis)], ny = d[std::size_t(m.yAxis)];
+    const std::array<std::ptrdiff_t, 3> stride{1, d[0], std::ptrdiff_t(d[0]) * d[1]};
+    const std::ptrdiff_t sx = m.flipX ? -stride[std::size_t(m.xAxis)] : stride[std::size_t(m.xAxis)];
+    const std::ptrdiff_t sy = m.flipY ? -stride[std::size_t(m.yAxis)] : stride[std::size_t(m.yAxis)];
+    const Voxel corner = voxelAt(volume, plane, slice, {0, 0});
+    const std::ptrdiff_t start = std::ptrdiff_t(volume.index(corner[0], corner[1], corner[2]));
+    QImage image(nx, ny, QImage::Format_Grayscale8);
     const ScalarField& field = volume.primary();
-    for (int y = 0; y < size.height(); ++y) {
+    for (int y = 0; y < ny; ++y) {
         uchar* line = image.scanLine(y);
-        for (int x = 0; x < size.width(); ++x) {
-            const Voxel v = voxelAt(volume, plane, slice, {x, y});
-            const int g = grey(field.value(volume.index(v[0], v[1], v[2])), centre, width);
+        for (int x = 0; x < nx; ++x) {
+            const int g = grey(field.value(std::size_t(start + y * sy + x * sx)), centre, width);
             line[x] = uchar(volume.invertedDisplay ? 255 - g : g);
         }
     }
