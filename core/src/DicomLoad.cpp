@@ -353,9 +353,9 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
     if (s.slices.empty()) return fail(tr("%1 has no images.").arg(seriesLabel(s)));
     try {
         // Resampled series hold their input slices as well as the output: count both.
-        const std::size_t planes = s.format.samplesPerPixel == 3 ? 4 : 1;  // colour: luminance, red, green, blue
+        const std::size_t planeCount = s.format.samplesPerPixel == 3 ? 4 : 1;  // colour: luminance, red, green, blue
         const std::size_t inputBytes =
-            s.resampleEvenly ? std::size_t(s.format.rows) * std::size_t(s.format.columns) * s.slices.size() * sizeof(float) * planes : 0;
+            s.resampleEvenly ? std::size_t(s.format.rows) * std::size_t(s.format.columns) * s.slices.size() * sizeof(float) * planeCount : 0;
         // Headers lie: the files must be able to hold the pixels they claim before anything is
         // allocated (compressed data cannot inflate more than about 1032:1).
         {
