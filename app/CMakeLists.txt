@@ -1,5 +1,16 @@
 # The shell (a static library shared by the executable and the GUI tests), the tfdesigner
 # executable and the tfdesigner-cli command-line tool.
+# The GL volume renderer: shared by the shell (the 3D view, export, GL thumbnails) and the CLI's
+# bench-render.
+qt_add_library(tfd_glrender STATIC render/GlVolumeRenderer.cpp render/GlVolumeRenderer.h
+  render/OffscreenRenderer.cpp render/OffscreenRenderer.h)
+target_include_directories(tfd_glrender PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+qt_add_resources(tfd_glrender tfd_shaders PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.vert ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
+        ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.vert ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.frag
+        ${PROJECT_SOURCE_DIR}/resources/shaders/volume_common.glsl)
+target_link_libraries(tfd_glrender PUBLIC tfcore Qt6::Gui Qt6::OpenGL PRIVATE tfd_warnings)
+
 qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
   DicomBrowserDialog.cpp DicomBrowserDialog.h
@@ -13,14 +24,14 @@ qt_add_library(tfdesigner_shell STATIC
 target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
-  FILES ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.vert ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
-        ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)
-target_link_libraries(tfdesigner_shell PUBLIC tfcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
+  FILES ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)
+target_link_libraries(tfdesigner_shell PUBLIC tfd_glrender tfcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
 
 qt_add_executable(tfdesigner main.cpp)
 target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)
 
 file(GLOB TFD_TRANSLATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
      ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/tfd/*.h
      ${PROJECT_SOURCE_DIR}/plugins/*/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/*.h)
 # Translations: lupdate scans the shell, core and bundled plugin sources (target update_translations);

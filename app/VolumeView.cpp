@@ -4,12 +4,13 @@
 #include "tfd/Probe.h"
 #include "tfd/TransferFunction1D.h"
 
+#include <QLabel>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QOpenGLFramebufferObject>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -43,6 +44,18 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
         if (m_mapHighQuality) m_tfDirty = true;  // the drag used the fast path; classify again
         update();
     });
+    m_pauseTimer.setSingleShot(true);
+    m_pauseTimer.setInterval(250);
+    connect(&m_pauseTimer, &QTimer::timeout, this, [this] {
+        m_paused = true;
+        update();
+    });
+    auto* notice = new QLabel(this);
+    notice->setObjectName(QStringLiteral("downsampleNotice"));
+    notice->setWordWrap(true);
+    notice->setStyleSheet(QStringLiteral("QLabel { background: rgba(120, 80, 0, 200); color: white; padding: 4px; }"));
+    notice->hide();
+    m_noticeLabel = notice;
 }
 
 void VolumeView::requestSurfaceFormat() {
@@ -56,26 +69,36 @@ void VolumeView::requestSurfaceFormat() {
 VolumeView::~VolumeView() {
     if (m_glOk) {
         makeCurrent();
-        releaseTextures();
-        m_program.reset();
-        m_vao.reset();
+        m_renderer.release();
         doneCurrent();
     }
 }
 
-void VolumeView::setStepVoxels(float step) {
-    m_stepVoxels = std::clamp(step, 0.05f, 8.f);
+void VolumeView::setSettings(const gl::RenderSettings& settings) {
+    gl::RenderSettings s = settings;
+    s.stepVoxels = std::clamp(s.stepVoxels, 0.05f, 8.f);
+    if (s == m_settings) return;
+    m_settings = s;
+    emit settingsChanged();
     update();
+}
+
+void VolumeView::setStepVoxels(float step) {
+    gl::RenderSettings s = m_settings;
+    s.stepVoxels = step;
+    setSettings(s);
 }
 
 void VolumeView::setShading(bool on) {
-    m_shading = on;
-    update();
+    gl::RenderSettings s = m_settings;
+    s.shading = on;
+    setSettings(s);
 }
 
 void VolumeView::setPreIntegration(bool on) {
-    m_preIntegration = on;
-    update();
+    gl::RenderSettings s = m_settings;
+    s.preIntegration = on ? gl::PreIntegrationMode::Full : gl::PreIntegrationMode::Post;
+    setSettings(s);
 }
 
 void VolumeView::setMapHighQuality(bool on) {
@@ -84,203 +107,55 @@ void VolumeView::setMapHighQuality(bool on) {
     update();
 }
 
+gl::RenderSettings VolumeView::frameSettings(bool interactive) const {
+    gl::RenderSettings s = m_settings;
+    // A third of the samples (or slices) while the user drags keeps software GL interactive.
+    if (interactive) s.stepVoxels = std::max(s.stepVoxels * 3.f, 1.5f);
+    return s;
+}
+
+bool VolumeView::interactiveNow() const { return (m_drag != Drag::None && !m_paused) || m_doc->isInteracting(); }
+
 void VolumeView::initializeGL() {
-    m_glOk = initializeOpenGLFunctions();
-    if (m_glOk) {
-        m_program = std::make_unique<QOpenGLShaderProgram>();
-        m_glOk = m_program->addShaderFromSourceFile(QOpenGLShader::Vertex, QStringLiteral(":/tfdesigner/shaders/raycast.vert")) &&
-                 m_program->addShaderFromSourceFile(QOpenGLShader::Fragment, QStringLiteral(":/tfdesigner/shaders/raycast.frag")) &&
-                 m_program->link();
-        if (!m_glOk) qWarning("Ray-casting shader failed: %s", qPrintable(m_program->log()));
-        m_vao = std::make_unique<QOpenGLVertexArrayObject>();
-        m_vao->create();
-    }
-    m_glDescription = m_glOk ? QStringLiteral("%1 (%2)").arg(reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
-                                                              reinterpret_cast<const char*>(glGetString(GL_VERSION)))
+    QString error;
+    m_glOk = m_renderer.initialize(&error);
+    if (!m_glOk) qWarning("Volume renderer unavailable: %s", qPrintable(error));
+    m_glDescription = m_glOk ? QStringLiteral("%1 (%2)").arg(reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER)),
+                                                              reinterpret_cast<const char*>(context()->functions()->glGetString(GL_VERSION)))
                              : tr("OpenGL 3.3 is not available; the view cannot draw");
     emit glReady(m_glOk, m_glDescription);
 }
 
-void VolumeView::releaseTextures() {
-    if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
-    if (m_tfTex) glDeleteTextures(1, &m_tfTex);
-    if (m_cumTex) glDeleteTextures(1, &m_cumTex);
-    for (GLuint* t : {&m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex})
-        if (*t) glDeleteTextures(1, t);
-    m_volumeTex = m_tfTex = m_cumTex = m_coordTex = m_mapTex = m_mapCube = m_rgbaTex = 0;
-    m_coordId.clear();
-}
-
-void VolumeView::uploadVolume() {
-    m_volumeDirty = false;
-    if (m_volumeTex) glDeleteTextures(1, &m_volumeTex);
-    m_volumeTex = 0;
-    const auto& volume = m_doc->volume();
-    if (!volume || volume->fieldCount() == 0) return;
-    const auto& dims = volume->dimensions();
-    GLint maxSize = 0;
-    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-    if (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize) {
-        qWarning("Volume %dx%dx%d exceeds GL_MAX_3D_TEXTURE_SIZE %d", dims[0], dims[1], dims[2], maxSize);
-        return;
-    }
-    glGenTextures(1, &m_volumeTex);
-    glBindTexture(GL_TEXTURE_3D, m_volumeTex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-    glTexImage3D(GL_TEXTURE_3D, 0, GL_R16, dims[0], dims[1], dims[2], 0, GL_RED, GL_UNSIGNED_SHORT,
-                 volume->primary().normalised16().data());
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-}
-
-void VolumeView::uploadMapTransferFunction(const MapTransferFunction& tf) {
-    const auto coords = MapCoordinates::find(tf.coordinatesId());
-    const auto& volume = m_doc->volume();
-    m_classification = 0;
-    if (!coords || !volume || coords->dimensions() != volume->dimensions()) return;
-    if (m_coordId != coords->id() || !m_coordTex) {
-        if (!m_coordTex) glGenTextures(1, &m_coordTex);
-        glBindTexture(GL_TEXTURE_3D, m_coordTex);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-        const auto& d = coords->dimensions();
-        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGB16, d[0], d[1], d[2], 0, GL_RGB, GL_UNSIGNED_SHORT, coords->data());
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-        m_coordId = coords->id();
-    }
-    if (m_mapHighQuality && !m_doc->previewTransferFunction() && !m_doc->isInteracting()) {
-        const auto rgba = classifyMapVolume(tf, *coords);
-        if (!m_rgbaTex) glGenTextures(1, &m_rgbaTex);
-        glBindTexture(GL_TEXTURE_3D, m_rgbaTex);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        const auto& d = coords->dimensions();
-        glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, d[0], d[1], d[2], 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
-        m_classification = 3;
-        return;
-    }
-    const int r = tf.resolution();
-    if (tf.mapKind() == SomTopology::Kind::Grid) {
-        if (!m_mapTex) glGenTextures(1, &m_mapTex);
-        glBindTexture(GL_TEXTURE_2D, m_mapTex);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT, tf.texels().data());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        m_classification = 1;
-    } else {
-        if (!m_mapCube) glGenTextures(1, &m_mapCube);
-        glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
-        for (int face = 0; face < 6; ++face)
-            glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT,
-                         tf.texels().data() + std::size_t(face) * std::size_t(r) * std::size_t(r));
-        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
-        m_classification = 2;
-    }
-}
-
-void VolumeView::uploadTransferFunction() {
-    m_tfDirty = false;
-    if (const auto* map = dynamic_cast<const MapTransferFunction*>(&m_doc->displayedTransferFunction())) {
-        uploadMapTransferFunction(*map);
-        return;
-    }
-    m_classification = 0;
-    const auto* tf = dynamic_cast<const TransferFunction1D*>(&m_doc->displayedTransferFunction());
-    if (!tf) return;
-    const auto& table = tf->table();
-    // The table and its integrals for pre-integration (RGBA32F: the integrals exceed 1).
-    const std::vector<Rgba> cum = preIntegrationTable(table);
-    for (auto [texture, entries] : {std::pair{&m_tfTex, &table}, std::pair{&m_cumTex, &cum}}) {
-        if (!*texture) glGenTextures(1, texture);
-        glBindTexture(GL_TEXTURE_2D, *texture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(entries->size()), 1, 0, GL_RGBA, GL_FLOAT, entries->data());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    }
-}
-
 void VolumeView::drawVolume(QSize pixels, bool interactive) {
-    const QColor bg(24, 26, 32);
-    glViewport(0, 0, pixels.width(), pixels.height());
-    glClearColor(float(bg.redF()), float(bg.greenF()), float(bg.blueF()), 1.f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    if (!m_glOk) return;
-    if (m_volumeDirty) uploadVolume();
-    if (m_tfDirty) uploadTransferFunction();
-    const auto& volume = m_doc->volume();
-    const auto* tf = dynamic_cast<const TransferFunction1D*>(&m_doc->displayedTransferFunction());
-    const bool map = m_classification != 0;
-    if (!volume || !m_volumeTex || (!map && (!tf || !m_tfTex))) return;
-
-    const VolumeFrame frame(*volume);
-    const ViewState& view = m_doc->viewState();
-    const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
-    const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, aspect) * view.camera.viewMatrix(frame.radius)).inverted();
-    const ValueRange dataRange = volume->primary().range();
-    const int n = tf ? tf->tableSize() : 2;
-    const ValueRange tfRange = tf ? tf->range() : dataRange;
-    // Fewer samples while the user drags keeps the view interactive on software GL.
-    const float step = interactive ? std::max(m_stepVoxels * 3.f, 1.5f) : m_stepVoxels;
-    const auto& s = volume->spacing();
-
-    m_program->bind();
-    m_program->setUniformValue("invViewProj", inv);
-    m_program->setUniformValue("halfExtent", frame.halfExtent);
-    m_program->setUniformValue("spacing", QVector3D(float(s[0]), float(s[1]), float(s[2])));
-    m_program->setUniformValue("tableScale", float(dataRange.span() / tfRange.span() * n));
-    m_program->setUniformValue("tableOffset", float((dataRange.min - tfRange.min) / tfRange.span() * n) - 0.5f);
-    m_program->setUniformValue("tableSize", float(n));
-    m_program->setUniformValue("stepMm", step * frame.minSpacing);
-    m_program->setUniformValue("alphaExponent", step);
-    m_program->setUniformValue("background", QVector3D(float(bg.redF()), float(bg.greenF()), float(bg.blueF())));
-    m_program->setUniformValue("clipEnabled", view.clip.enabled);
-    m_program->setUniformValue("clipNormal", view.clip.normal);
-    m_program->setUniformValue("clipOffset", view.clip.offset);
-    m_program->setUniformValue("shading", m_shading);
-    m_program->setUniformValue("preIntegrated", m_preIntegration);
-    m_program->setUniformValue("classification", m_classification);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, m_volumeTex);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, m_tfTex);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, m_cumTex);
-    glActiveTexture(GL_TEXTURE3);
-    glBindTexture(GL_TEXTURE_3D, m_coordTex);
-    glActiveTexture(GL_TEXTURE4);
-    glBindTexture(GL_TEXTURE_2D, m_mapTex);
-    glActiveTexture(GL_TEXTURE5);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
-    glActiveTexture(GL_TEXTURE6);
-    glBindTexture(GL_TEXTURE_3D, m_rgbaTex);
-    glActiveTexture(GL_TEXTURE0);
-    m_program->setUniformValue("rgbaTex", 6);
-    m_program->setUniformValue("coordTex", 3);
-    m_program->setUniformValue("mapTex", 4);
-    m_program->setUniformValue("mapCube", 5);
-    m_program->setUniformValue("volumeTex", 0);
-    m_program->setUniformValue("tfTex", 1);
-    m_program->setUniformValue("cumTex", 2);
-    m_vao->bind();
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    m_vao->release();
-    m_program->release();
+    if (!m_glOk) {
+        auto* f = context()->functions();
+        f->glClearColor(0.1f, 0.1f, 0.12f, 1.f);
+        f->glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    if (m_volumeDirty) {
+        m_volumeDirty = false;
+        const QString before = m_renderer.notice();
+        if (const auto& volume = m_doc->volume()) m_renderer.uploadVolume(*volume);
+        else m_renderer.clearVolume();
+        if (m_renderer.notice() != before) {
+            if (m_noticeLabel) {
+                static_cast<QLabel*>(m_noticeLabel)->setText(m_renderer.notice());
+                m_noticeLabel->setVisible(!m_renderer.notice().isEmpty());
+            }
+            QMetaObject::invokeMethod(this, [this] { emit noticeChanged(m_renderer.notice()); }, Qt::QueuedConnection);
+        }
+        m_tfDirty = true;
+    }
+    if (m_tfDirty) {
+        m_tfDirty = false;
+        m_renderer.uploadTransferFunction(m_doc->displayedTransferFunction(),
+                                          m_mapHighQuality && !m_doc->previewTransferFunction() && !m_doc->isInteracting());
+    }
+    m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
 }
 
-void VolumeView::paintGL() {
-    drawVolume(size() * devicePixelRatioF(), m_drag != Drag::None || m_doc->isInteracting());
-}
+void VolumeView::paintGL() { drawVolume(size() * devicePixelRatioF(), interactiveNow()); }
 
 QImage VolumeView::renderImage(QSize size, bool interactive) {
     size = size.boundedTo(QSize(16384, 16384)).expandedTo(QSize(1, 1));
@@ -298,11 +173,15 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     }
     const auto& volume = m_doc->volume();
     if (!volume) return {};
+    const gl::RenderSettings s = frameSettings(interactive);
     RenderOptions options;
     options.size = size;
-    options.stepVoxels = m_stepVoxels;
-    options.shading = m_shading;
-    options.preIntegrated = m_preIntegration;
+    options.stepVoxels = s.stepVoxels;
+    options.shading = s.shading;
+    options.lighting = s.lighting;
+    options.preIntegrated = s.preIntegration != gl::PreIntegrationMode::Post;
+    options.fullPreIntegration = s.preIntegration == gl::PreIntegrationMode::Full;
+    options.background = s.background;
     options.mapPreClassified = m_mapHighQuality && !m_doc->previewTransferFunction();
     return renderVolume(*volume, m_doc->displayedTransferFunction(), m_doc->viewState(), options);
 }
@@ -366,6 +245,7 @@ void VolumeView::placeInset() {
 void VolumeView::resizeEvent(QResizeEvent* event) {
     QOpenGLWidget::resizeEvent(event);
     placeInset();
+    m_noticeLabel->setGeometry(8, height() - 52, std::max(100, width() - 16), 44);
 }
 
 QRect VolumeView::insetRect() const {
@@ -419,6 +299,10 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     const QPoint pos = event->position().toPoint();
     const QPoint d = pos - m_lastPos;
     m_lastPos = pos;
+    if (m_drag != Drag::None) {
+        m_paused = false;
+        m_pauseTimer.start();
+    }
     Camera cam = m_doc->viewState().camera;
     switch (m_drag) {
     case Drag::None:
@@ -457,6 +341,8 @@ void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
     }
     if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
     m_drag = Drag::None;
+    m_pauseTimer.stop();
+    m_paused = false;
     update();  // the full-quality frame
 }
 

@@ -8,18 +8,16 @@
 #include "tfd/MapTransferFunction.h"
 #include "tfd/SomReduction.h"
 #include "tfd/Probe.h"
+#include "render/GlVolumeRenderer.h"
 
-#include <QOpenGLFunctions_3_3_Core>
 #include <QOpenGLWidget>
+#include <QTimer>
 
 #include <memory>
 
-class QOpenGLShaderProgram;
-class QOpenGLVertexArrayObject;
-
 namespace tfd::app {
 
-class VolumeView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+class VolumeView : public QOpenGLWidget {
     Q_OBJECT
 public:
     explicit VolumeView(Document* document, QWidget* parent = nullptr);
@@ -33,12 +31,22 @@ public:
     QImage renderImage(QSize size, bool interactive = false);
     bool hasGL() const { return m_glOk; }
     QString glDescription() const { return m_glDescription; }
-    float stepVoxels() const { return m_stepVoxels; }
+    // Back-end, sample distance, pre-integration, shading and lighting of the main view.
+    const gl::RenderSettings& settings() const { return m_settings; }
+    void setSettings(const gl::RenderSettings& settings);
+    float stepVoxels() const { return m_settings.stepVoxels; }
     void setStepVoxels(float step);
-    bool shading() const { return m_shading; }
+    bool shading() const { return m_settings.shading; }
     void setShading(bool on);
-    bool preIntegration() const { return m_preIntegration; }
-    void setPreIntegration(bool on);
+    bool preIntegration() const { return m_settings.preIntegration != gl::PreIntegrationMode::Post; }
+    void setPreIntegration(bool on);  // on: full pre-integration; off: post-classification
+    // Shown over the view and in the status bar: the volume had to be downsampled for the GPU.
+    QString notice() const { return m_renderer.notice(); }
+    // Slices drawn in the last frame by the slicer back-end (0 for the ray caster).
+    int lastSliceCount() const { return m_lastSlices; }
+    // The settings of a frame: `interactive` (the user drags and has not paused) takes about a
+    // third of the samples or slices.
+    gl::RenderSettings frameSettings(bool interactive) const;
     // Map TFs: classify every voxel into an RGBA volume (shaded by its opacity gradient) instead of
     // looking the TF up per sample; while the user drags or previews, the lookup path is used.
     bool mapHighQuality() const { return m_mapHighQuality; }
@@ -46,6 +54,8 @@ public:
 
 signals:
     void glReady(bool ok, const QString& description);
+    void noticeChanged(const QString& notice);
+    void settingsChanged();
 
 protected:
     void initializeGL() override;
@@ -63,25 +73,20 @@ private:
     QRect insetRect() const;
     const PlaneSlice* inset();  // the clipping plane's slice, recomputed when the plane changes
     void placeInset();
-    void uploadVolume();
-    void uploadTransferFunction();
-    void uploadMapTransferFunction(const MapTransferFunction& tf);
-    void releaseTextures();
+    bool interactiveNow() const;
 
     Document* m_doc;
-    std::unique_ptr<QOpenGLShaderProgram> m_program;
-    std::unique_ptr<QOpenGLVertexArrayObject> m_vao;
-    GLuint m_volumeTex = 0, m_tfTex = 0, m_cumTex = 0;
-    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0;
-    QString m_coordId;           // the map coordinates in m_coordTex
-    int m_classification = 0;    // what the last TF upload set up (shader's classification)
+    gl::GlVolumeRenderer m_renderer;
+    gl::RenderSettings m_settings;
     bool m_volumeDirty = true, m_tfDirty = true;
     bool m_glOk = false;
     QString m_glDescription;
-    float m_stepVoxels = 0.5f;
-    bool m_shading = true;
-    bool m_preIntegration = true;
     bool m_mapHighQuality = false;
+    int m_lastSlices = 0;
+    // While a drag pauses, the full-quality frame is drawn (and the drag goes on reduced).
+    QTimer m_pauseTimer;
+    bool m_paused = false;
+    QWidget* m_noticeLabel = nullptr;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep };
     Drag m_drag = Drag::None;

@@ -22,6 +22,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/PreIntegration.h
   include/tfd/Presets.h
   include/tfd/Probe.h
+  include/tfd/RenderSupport.h
   include/tfd/SamplePhantom.h
   include/tfd/SomMap.h
   include/tfd/SomReduction.h
@@ -61,6 +62,7 @@ add_library(tfcore SHARED
   src/PreIntegration.cpp
   src/Presets.cpp
   src/Probe.cpp
+  src/RenderSupport.cpp
   src/ReaderSupport.h
   src/ResearchFormats.cpp
   src/ResearchFormats.h

@@ -53,6 +53,22 @@ struct Sampler {
     }
 };
 
+// Blinn-Phong with a two-sided normal, as the shaders do (volume_common.glsl: shade).
+void shade(const Lighting& l, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) {
+    const float len = n.length();
+    if (len <= 1e-6f) return;
+    n /= len;
+    if (QVector3D::dotProduct(n, toEye) < 0.f) n = -n;
+    const QVector3D toLight = l.headlight ? toEye : l.direction;
+    const float diffuse = std::max(QVector3D::dotProduct(n, toLight), 0.f);
+    const QVector3D half = (toLight + toEye).normalized();
+    const float specular = l.specular * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), l.shininess);
+    const float lit = l.ambient + l.diffuse * diffuse;
+    r = r * lit + specular;
+    g = g * lit + specular;
+    b = b * lit + specular;
+}
+
 // Slab test of a ray against the box [-h, h]; returns false when it misses.
 bool intersectBox(const QVector3D& o, const QVector3D& d, const QVector3D& h, float& t0, float& t1) {
     t0 = 0.f;
@@ -101,6 +117,8 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
     const QColor bg = options.background;
     const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
     const ClippingPlane& clip = view.clip;
+    Lighting lighting = options.lighting;
+    lighting.direction = lighting.direction.normalized();
 
     std::atomic<int> nextRow{0};
     auto worker = [&] {
@@ -127,19 +145,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                         const bool contributes = classify(p, reset, alpha, cr, cg, cb);
                         reset = false;
                         if (!contributes) continue;
-                        if (options.shading) {
-                            QVector3D nrm = gradientAt(p);
-                            const float len = nrm.length();
-                            if (len > 1e-6f) {
-                                nrm /= len;
-                                const float diffuse = std::abs(QVector3D::dotProduct(nrm, -dir));
-                                const float specular = std::pow(diffuse, 32.f);
-                                const float lit = 0.25f + 0.75f * diffuse;
-                                cr = cr * lit + 0.3f * specular;
-                                cg = cg * lit + 0.3f * specular;
-                                cb = cb * lit + 0.3f * specular;
-                            }
-                        }
+                        if (options.shading) shade(lighting, gradientAt(p), -dir, cr, cg, cb);
                         const float weight = (1.f - a) * alpha;
                         r += weight * cr;
                         g += weight * cg;

@@ -16,3 +16,4 @@ tfd_add_test(test_som_panel SOURCES test_som_panel.cpp LIBRARIES tfd_som_widgets
 tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesigner_shell tfd_synthetic_dicom LABELS gui data ENVIRONMENT ${gui_env})
 add_dependencies(test_import_window tfd_manual tfd_history)
 tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
+tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data ENVIRONMENT ${gui_env})

@@ -2,6 +2,7 @@
 // window and its GL view.
 #include "MainWindow.h"
 #include "VolumeView.h"
+#include "ImageCompare.h"
 #include "WindowTestSupport.h"
 
 #include "tfd/BoundaryEmphasis.h"
@@ -35,16 +36,7 @@ bool showSampleUnshaded(MainWindow& w, tfd::app::VolumeView*& view) {
     return view->hasGL();
 }
 
-double psnr(const QImage& a, const QImage& b) {
-    double se = 0.0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-            se += std::pow(p.red() - q.red(), 2) + std::pow(p.green() - q.green(), 2) + std::pow(p.blue() - q.blue(), 2);
-        }
-    const double mse = se / (3.0 * a.width() * a.height());
-    return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
-}
+using tfd::test::psnr;
 std::unique_ptr<TransferFunction1D> edited(const Document& doc, double value) {
     auto tf = std::make_unique<TransferFunction1D>(*doc.transferFunction1D());
     tf->addPoint({value, {0.1f, 0.9f, 0.2f, 0.7f}});
@@ -159,6 +151,7 @@ private slots:
             o.size = QSize(160, 120);
             o.stepVoxels = view->stepVoxels();
             o.preIntegrated = pre;
+            o.fullPreIntegration = pre;  // the view's pre-integration is the full one
             const QImage cpu = renderVolume(*w.document().volume(), *w.document().transferFunction1D(), w.document().viewState(), o);
             int differing = 0, lit = 0;
             for (int y = 0; y < gl.height(); ++y)

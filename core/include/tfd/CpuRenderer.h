@@ -6,6 +6,7 @@
 
 #include "tfd/JobRunner.h"
 #include "tfd/MapTransferFunction.h"
+#include "tfd/RenderSupport.h"
 #include "tfd/TransferFunction1D.h"
 #include "tfd/ViewState.h"
 #include "tfd/Volume.h"
@@ -20,7 +21,8 @@ class MapCoordinates;
 struct RenderOptions {
     QSize size{256, 256};
     float stepVoxels = 0.5f;  // sample distance, in units of the smallest voxel spacing
-    bool shading = false;     // Phong with gradient normals, light at the eye
+    bool shading = false;     // Blinn-Phong with gradient normals
+    Lighting lighting;        // its coefficients and light
     QColor background{24, 26, 32};
     int threads = 0;          // 0: all cores
     // Simplified pre-integration (Engel et al. 2001, no attenuation inside a slab): each step

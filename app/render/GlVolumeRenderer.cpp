@@ -1,0 +1,406 @@
+#include "GlVolumeRenderer.h"
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/MapTransferFunction.h"
+#include "tfd/SomReduction.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QFile>
+#include <QOpenGLShaderProgram>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace tfd::gl {
+
+QString backendName(Backend backend) { return backend == Backend::Slicer ? QStringLiteral("slicer") : QStringLiteral("raycast"); }
+
+std::optional<Backend> backendFromName(const QString& name) {
+    if (name == QLatin1String("raycast")) return Backend::RayCast;
+    if (name == QLatin1String("slicer")) return Backend::Slicer;
+    return std::nullopt;
+}
+
+namespace {
+
+QByteArray shaderSource(const QString& name) {
+    QFile file(QStringLiteral(":/tfdesigner/shaders/") + name);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+// A fragment shader: the version line, the shared classification and shading, then its own body.
+QByteArray fragmentSource(const QString& name) {
+    return QByteArrayLiteral("#version 330 core\n") + shaderSource(QStringLiteral("volume_common.glsl")) + shaderSource(name);
+}
+
+}  // namespace
+
+GlVolumeRenderer::GlVolumeRenderer() = default;
+GlVolumeRenderer::~GlVolumeRenderer() = default;
+
+bool GlVolumeRenderer::initialize(QString* error) {
+    if (m_ready) return true;
+    if (!initializeOpenGLFunctions()) {
+        if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
+        return false;
+    }
+    m_rayProgram = std::make_unique<QOpenGLShaderProgram>();
+    m_sliceProgram = std::make_unique<QOpenGLShaderProgram>();
+    const bool ok = m_rayProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QStringLiteral("raycast.vert"))) &&
+                    m_rayProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(QStringLiteral("raycast.frag"))) &&
+                    m_rayProgram->link() &&
+                    m_sliceProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QStringLiteral("slicer.vert"))) &&
+                    m_sliceProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(QStringLiteral("slicer.frag"))) &&
+                    m_sliceProgram->link();
+    if (!ok) {
+        if (error) *error = m_rayProgram->log() + m_sliceProgram->log();
+        m_rayProgram.reset();
+        m_sliceProgram.reset();
+        return false;
+    }
+    glGenVertexArrays(1, &m_emptyVao);
+    glGenVertexArrays(1, &m_sliceVao);
+    glGenBuffers(1, &m_sliceVbo);
+    glBindVertexArray(m_sliceVao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_sliceVbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glBindVertexArray(0);
+    maxTextureSize();  // reads the limit (and its test override) now
+    m_ready = true;
+    return true;
+}
+
+void GlVolumeRenderer::release() {
+    if (!m_ready) return;
+    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex}) {
+        if (*t) glDeleteTextures(1, t);
+        *t = 0;
+    }
+    if (m_accumFbo) glDeleteFramebuffers(1, &m_accumFbo);
+    if (m_accumTex) glDeleteTextures(1, &m_accumTex);
+    m_accumFbo = m_accumTex = 0;
+    m_accumSize = QSize();
+    glDeleteVertexArrays(1, &m_emptyVao);
+    glDeleteVertexArrays(1, &m_sliceVao);
+    glDeleteBuffers(1, &m_sliceVbo);
+    m_rayProgram.reset();
+    m_sliceProgram.reset();
+    m_ready = false;
+    m_hasVolume = false;
+    m_classification = -1;
+    m_coordId.clear();
+}
+
+int GlVolumeRenderer::maxTextureSize() {
+    if (!m_maxTextureSize) {
+        glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &m_maxTextureSize);
+        bool ok = false;
+        const int forced = qEnvironmentVariableIntValue("TFD_GL_MAX_TEXTURE_SIZE", &ok);
+        if (ok && forced >= 2) m_maxTextureSize = std::min(m_maxTextureSize, forced);
+    }
+    return m_maxTextureSize;
+}
+
+GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type,
+                                   const void* data, GLint filter) {
+    if (!name) glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_3D, name);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), dims[0], dims[1], dims[2], 0, format, type, data);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, filter);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    return name;
+}
+
+void GlVolumeRenderer::clearVolume() {
+    m_hasVolume = false;
+    m_blocks.reset();
+    m_notice.clear();
+}
+
+void GlVolumeRenderer::uploadVolume(const Volume& volume) {
+    clearVolume();
+    if (!m_ready || volume.fieldCount() == 0) return;
+    // Keep a quarter of the side's cube as the voxel budget: 16-bit textures of 2048^3 would not
+    // fit any GPU this runs on.
+    const int side = maxTextureSize();
+    const std::uint64_t budget = std::min<std::uint64_t>(std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side),
+                                                         std::uint64_t(1) << 30);
+    const TextureVolume texture = TextureVolume::make(volume, side, budget);
+    m_notice = texture.notice;
+    texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
+    const auto& b = m_blocks->blocks();
+    m_volumeDims = texture.dims;
+    m_textureSpacing = texture.spacing;
+    const VolumeFrame frame(volume);
+    m_halfExtent = frame.halfExtent;
+    m_minSpacing = frame.minSpacing;
+    m_radius = frame.radius;
+    m_dataRange = volume.primary().range();
+    std::vector<std::uint8_t> none(m_blocks->blockCount(), 255);
+    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
+    m_hasVolume = true;
+    m_occupancyDirty = true;
+}
+
+void GlVolumeRenderer::uploadTransferFunction(const TransferFunction& tf, bool mapPreClassified) {
+    m_classification = -1;
+    if (!m_ready) return;
+    if (const auto* map = dynamic_cast<const MapTransferFunction*>(&tf)) {
+        const auto coords = MapCoordinates::find(map->coordinatesId());
+        if (!coords || !m_hasVolume || coords->dimensions() != m_volumeDims) return;
+        const auto& d = coords->dimensions();
+        if (m_coordId != coords->id() || !m_coordTex) {
+            texture3D(m_coordTex, GL_RGB16, d, GL_RGB, GL_UNSIGNED_SHORT, coords->data(), GL_LINEAR);
+            m_coordId = coords->id();
+        }
+        if (mapPreClassified) {
+            const auto rgba = classifyMapVolume(*map, *coords);
+            texture3D(m_rgbaTex, GL_RGBA8, d, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data(), GL_LINEAR);
+            m_classification = 3;
+            return;
+        }
+        const int r = map->resolution();
+        if (map->mapKind() == SomTopology::Kind::Grid) {
+            if (!m_mapTex) glGenTextures(1, &m_mapTex);
+            glBindTexture(GL_TEXTURE_2D, m_mapTex);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT, map->texels().data());
+            for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
+            for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+            m_classification = 1;
+        } else {
+            if (!m_mapCube) glGenTextures(1, &m_mapCube);
+            glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
+            for (int face = 0; face < 6; ++face)
+                glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT,
+                             map->texels().data() + std::size_t(face) * std::size_t(r) * std::size_t(r));
+            for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_LINEAR);
+            for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_CLAMP_TO_EDGE);
+            m_classification = 2;
+        }
+        return;
+    }
+    const auto* tf1 = dynamic_cast<const TransferFunction1D*>(&tf);
+    if (!tf1) return;
+    m_table = tf1->table();
+    m_mapping = TableMapping::of(*tf1, m_dataRange);
+    // The table and its integrals for simplified pre-integration (RGBA32F: the integrals exceed 1).
+    const std::vector<Rgba> cum = preIntegrationTable(m_table);
+    for (auto [name, entries] : {std::pair<GLuint*, const std::vector<Rgba>*>{&m_tfTex, &m_table}, std::pair<GLuint*, const std::vector<Rgba>*>{&m_cumTex, &cum}}) {
+        if (!*name) glGenTextures(1, name);
+        glBindTexture(GL_TEXTURE_2D, *name);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(entries->size()), 1, 0, GL_RGBA, GL_FLOAT, entries->data());
+        for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
+        for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+    }
+    m_classification = 0;
+    m_occupancyDirty = true;
+    m_fullDirty = true;
+}
+
+bool GlVolumeRenderer::canDraw() const { return m_ready && m_hasVolume && m_classification >= 0; }
+
+void GlVolumeRenderer::ensureFullTable(float lengthVoxels) {
+    if (!m_fullDirty && m_fullTex && std::abs(m_fullLength - lengthVoxels) < 1e-6f) return;
+    // Rebuilt on every TF change and sample distance: O(n^2), about 2 ms for 256 entries.
+    const FullPreIntegrationTable full = FullPreIntegrationTable::build(m_table, lengthVoxels);
+    if (!m_fullTex) glGenTextures(1, &m_fullTex);
+    glBindTexture(GL_TEXTURE_2D, m_fullTex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, full.size(), full.size(), 0, GL_RGBA, GL_FLOAT, full.entries().data());
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+    m_fullLength = lengthVoxels;
+    m_fullDirty = false;
+}
+
+void GlVolumeRenderer::updateOccupancy() {
+    if (!m_occupancyDirty || !m_blocks || m_classification != 0) return;
+    const auto occupied = m_blocks->occupancy(m_table, m_mapping.scale, m_mapping.offset);
+    const auto& b = m_blocks->blocks();
+    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, occupied.data(), GL_NEAREST);
+    m_occupancyDirty = false;
+}
+
+void GlVolumeRenderer::bindTextures() {
+    const std::array<std::pair<GLenum, GLuint>, 9> units{{{GL_TEXTURE_3D, m_volumeTex},
+                                                           {GL_TEXTURE_2D, m_tfTex},
+                                                           {GL_TEXTURE_2D, m_cumTex},
+                                                           {GL_TEXTURE_3D, m_coordTex},
+                                                           {GL_TEXTURE_2D, m_mapTex},
+                                                           {GL_TEXTURE_CUBE_MAP, m_mapCube},
+                                                           {GL_TEXTURE_3D, m_rgbaTex},
+                                                           {GL_TEXTURE_2D, m_fullTex},
+                                                           {GL_TEXTURE_3D, m_occupancyTex}}};
+    for (std::size_t i = 0; i < units.size(); ++i) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + i));
+        glBindTexture(units[i].first, units[i].second);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& s, float stepVoxels) {
+    program.setUniformValue("halfExtent", m_halfExtent);
+    program.setUniformValue("spacing", m_textureSpacing);
+    program.setUniformValue("tableScale", m_mapping.scale);
+    program.setUniformValue("tableOffset", m_mapping.offset);
+    program.setUniformValue("tableSize", float(std::max<std::size_t>(m_table.size(), 1)));
+    program.setUniformValue("background", QVector3D(float(s.background.redF()), float(s.background.greenF()), float(s.background.blueF())));
+    program.setUniformValue("shading", s.shading);
+    program.setUniformValue("ambient", s.lighting.ambient);
+    program.setUniformValue("diffuseK", s.lighting.diffuse);
+    program.setUniformValue("specularK", s.lighting.specular);
+    program.setUniformValue("shininess", s.lighting.shininess);
+    program.setUniformValue("headlight", s.lighting.headlight);
+    program.setUniformValue("lightDir", s.lighting.direction.normalized());
+    const bool full = s.preIntegration == PreIntegrationMode::Full && m_classification == 0;
+    if (full) ensureFullTable(stepVoxels);
+    program.setUniformValue("preIntegration", int(s.preIntegration));
+    program.setUniformValue("classification", m_classification);
+    const char* samplers[] = {"volumeTex", "tfTex", "cumTex", "coordTex", "mapTex", "mapCube", "rgbaTex", "fullTex", "occupancyTex"};
+    for (int i = 0; i < 9; ++i) program.setUniformValue(samplers[i], i);
+    bindTextures();
+}
+
+int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSettings& s) {
+    glViewport(0, 0, pixels.width(), pixels.height());
+    glClearColor(float(s.background.redF()), float(s.background.greenF()), float(s.background.blueF()), 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!canDraw()) return 0;
+    const float step = std::clamp(s.stepVoxels, 0.05f, 16.f);
+    if (s.backend == Backend::Slicer) return drawSlices(pixels, view, s, step);
+    drawRays(pixels, view, s, step);
+    return 0;
+}
+
+void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
+    const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
+    const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
+    QOpenGLShaderProgram& program = *m_rayProgram;
+    const bool skipping = s.emptySpaceSkipping && m_classification == 0 && m_blocks;
+    if (skipping) updateOccupancy();  // before binding: uploads use the active texture unit
+    program.bind();
+    setCommonUniforms(program, s, step);
+    program.setUniformValue("invViewProj", inv);
+    program.setUniformValue("stepMm", step * m_minSpacing);
+    program.setUniformValue("alphaExponent", step);
+    program.setUniformValue("clipEnabled", view.clip.enabled);
+    program.setUniformValue("clipNormal", view.clip.normal);
+    program.setUniformValue("clipOffset", view.clip.offset);
+    program.setUniformValue("skipping", skipping);
+    program.setUniformValue("jitter", s.jitter);
+    if (m_blocks) {
+        const auto& b = m_blocks->blocks();
+        program.setUniformValue("blockCount", QVector3D(float(b[0]), float(b[1]), float(b[2])));
+        program.setUniformValue("blockSize", float(m_blocks->blockSize()));
+    }
+    glBindVertexArray(m_emptyVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    program.release();
+}
+
+int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
+    const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
+    const QMatrix4x4 viewM = view.camera.viewMatrix(m_radius);
+    const QMatrix4x4 viewProj = view.camera.projectionMatrix(m_radius, aspect) * viewM;
+    const QMatrix4x4 inv = viewM.inverted();
+    // The camera in the volume's frame: the panning moves the image, not the eye, in the view
+    // matrix, so take the view axis through the eye's position and direction.
+    const QVector3D eye = inv.map(QVector3D(0, 0, 0));
+    const QVector3D forward = inv.mapVector(QVector3D(0, 0, -1)).normalized();
+    const bool perspective = view.camera.perspective;
+    const float sliceMm = step * m_minSpacing;
+
+    // Proxy polygons: each slice plane (perpendicular to the view axis) cut with the box's edges,
+    // the intersection points sorted around their centroid, triangulated as a fan. Back to front.
+    const QVector3D h = m_halfExtent;
+    std::array<QVector3D, 8> corners;
+    for (int i = 0; i < 8; ++i) corners[std::size_t(i)] = QVector3D(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+    static constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    std::array<float, 8> depth;
+    float dmin = 1e30f, dmax = -1e30f;
+    for (std::size_t i = 0; i < 8; ++i) {
+        depth[i] = QVector3D::dotProduct(corners[i] - eye, forward);
+        dmin = std::min(dmin, depth[i]);
+        dmax = std::max(dmax, depth[i]);
+    }
+    dmin = std::max(dmin, 0.f);
+    const int count = std::clamp(int(std::ceil((dmax - dmin) / sliceMm)), 1, 20000);
+    QVector3D u = QVector3D::crossProduct(forward, std::abs(forward.x()) < 0.9f ? QVector3D(1, 0, 0) : QVector3D(0, 1, 0)).normalized();
+    QVector3D v = QVector3D::crossProduct(forward, u);
+    std::vector<float> vertices;
+    vertices.reserve(std::size_t(count) * 12 * 3);
+    for (int j = count - 1; j >= 0; --j) {
+        const float d = dmin + (float(j) + 0.5f) * sliceMm;
+        std::array<QVector3D, 6> points;
+        int n = 0;
+        for (const auto& e : edges) {
+            const float da = depth[std::size_t(e[0])] - d, db = depth[std::size_t(e[1])] - d;
+            if ((da < 0.f) == (db < 0.f) || n == 6) continue;
+            const float t = da / (da - db);
+            points[std::size_t(n++)] = corners[std::size_t(e[0])] + (corners[std::size_t(e[1])] - corners[std::size_t(e[0])]) * t;
+        }
+        if (n < 3) continue;
+        QVector3D centre;
+        for (int i = 0; i < n; ++i) centre += points[std::size_t(i)];
+        centre /= float(n);
+        std::array<float, 6> angle;
+        for (int i = 0; i < n; ++i) {
+            const QVector3D r = points[std::size_t(i)] - centre;
+            angle[std::size_t(i)] = std::atan2(QVector3D::dotProduct(r, v), QVector3D::dotProduct(r, u));
+        }
+        std::array<int, 6> order{0, 1, 2, 3, 4, 5};
+        std::sort(order.begin(), order.begin() + n, [&](int a, int b) { return angle[std::size_t(a)] < angle[std::size_t(b)]; });
+        for (int i = 1; i + 1 < n; ++i)
+            for (int k : {order[0], order[std::size_t(i)], order[std::size_t(i) + 1]}) {
+                const QVector3D& q = points[std::size_t(k)];
+                vertices.insert(vertices.end(), {q.x(), q.y(), q.z()});
+            }
+    }
+    QOpenGLShaderProgram& program = *m_sliceProgram;
+    program.bind();
+    setCommonUniforms(program, s, step);
+    program.setUniformValue("viewProj", viewProj);
+    program.setUniformValue("eye", eye);
+    program.setUniformValue("forward", forward);
+    program.setUniformValue("perspective", perspective);
+    program.setUniformValue("sliceMm", sliceMm);
+    program.setUniformValue("sliceVoxels", step);
+    program.setUniformValue("clipEnabled", view.clip.enabled);
+    program.setUniformValue("clipNormal", view.clip.normal);
+    program.setUniformValue("clipOffset", view.clip.offset);
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (m_accumSize != pixels) {
+        if (!m_accumFbo) glGenFramebuffers(1, &m_accumFbo);
+        if (!m_accumTex) glGenTextures(1, &m_accumTex);
+        glBindTexture(GL_TEXTURE_2D, m_accumTex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, pixels.width(), pixels.height(), 0, GL_RGBA, GL_FLOAT, nullptr);
+        for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_accumTex, 0);
+        m_accumSize = pixels;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
+    glClear(GL_COLOR_BUFFER_BIT);  // the background, as draw() cleared the target
+    glBindVertexArray(m_sliceVao);
+    glBindBuffer(GL_ARRAY_BUFFER, m_sliceVbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // back to front: C = C_s (premultiplied) + (1 - a_s) C_d
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 3));
+    glDisable(GL_BLEND);
+    glBindVertexArray(0);
+    program.release();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_accumFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    glBlitFramebuffer(0, 0, pixels.width(), pixels.height(), 0, 0, pixels.width(), pixels.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    return count;
+}
+
+}  // namespace tfd::gl

@@ -1,0 +1,111 @@
+#pragma once
+// The GL volume renderer behind the 3D view, the image export, the GL thumbnail service and
+// `tfdesigner-cli bench-render`: two back-ends (single-pass ray casting, and the source system's
+// view-aligned slicer) over the same textures, shared classification (post-classification,
+// simplified or full pre-integration, map TFs) and Blinn-Phong shading. It draws into whatever
+// framebuffer is bound in the current context; the model (core) never sees GL.
+
+#include "tfd/PreIntegration.h"
+#include "tfd/RenderSupport.h"
+#include "tfd/TransferFunction.h"
+#include "tfd/ViewState.h"
+#include "tfd/Volume.h"
+
+#include <QColor>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QSize>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+class QOpenGLShaderProgram;
+
+namespace tfd::gl {
+
+enum class Backend { RayCast, Slicer };
+QString backendName(Backend backend);  // "raycast", "slicer"
+std::optional<Backend> backendFromName(const QString& name);
+
+enum class PreIntegrationMode { Post = 0, Simplified = 1, Full = 2 };
+
+struct RenderSettings {
+    Backend backend = Backend::RayCast;
+    float stepVoxels = 0.5f;  // sample (or slice) distance in units of the smallest voxel spacing
+    PreIntegrationMode preIntegration = PreIntegrationMode::Full;
+    bool shading = true;
+    Lighting lighting;
+    bool emptySpaceSkipping = true;  // ray caster only
+    bool jitter = false;             // ray caster only: a random start per pixel, hiding rings
+    QColor background{24, 26, 32};
+    bool operator==(const RenderSettings&) const = default;
+};
+
+class GlVolumeRenderer : protected QOpenGLFunctions_3_3_Core {
+public:
+    GlVolumeRenderer();
+    ~GlVolumeRenderer();  // call release() first, with the context current
+    GlVolumeRenderer(const GlVolumeRenderer&) = delete;
+    GlVolumeRenderer& operator=(const GlVolumeRenderer&) = delete;
+
+    // In the current context (OpenGL 3.3 core); false with `error` set when the shaders fail.
+    bool initialize(QString* error = nullptr);
+    bool isInitialized() const { return m_ready; }
+    void release();
+
+    // The largest 3D texture side and voxel count the GPU takes (TFD_GL_MAX_TEXTURE_SIZE lowers
+    // the side, for tests of the downsample path).
+    int maxTextureSize();
+
+    // Uploads in the current context. The volume's primary field; the notice says when it had to
+    // be downsampled. `mapPreClassified`: map TFs are classified per voxel into an RGBA volume.
+    void uploadVolume(const Volume& volume);
+    void clearVolume();
+    void uploadTransferFunction(const TransferFunction& tf, bool mapPreClassified);
+    const QString& notice() const { return m_notice; }
+    bool canDraw() const;
+
+    // Draws into the bound framebuffer (viewport `pixels`). Returns the slices drawn (slicer) or
+    // 0 (ray caster).
+    int draw(QSize pixels, const ViewState& view, const RenderSettings& settings);
+
+private:
+    void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings, float stepVoxels);
+    void bindTextures();
+    void ensureFullTable(float lengthVoxels);
+    void updateOccupancy();
+    int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
+    void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
+    GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data,
+                     GLint filter);
+
+    bool m_ready = false;
+    std::unique_ptr<QOpenGLShaderProgram> m_rayProgram, m_sliceProgram;
+    GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;
+    // The slicer composites hundreds of faint slices: in 8 bits most would round to nothing, so it
+    // accumulates in a half-float target and blits the result into the caller's framebuffer.
+    GLuint m_accumFbo = 0, m_accumTex = 0;
+    QSize m_accumSize;
+    GLuint m_volumeTex = 0, m_occupancyTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0;
+    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0;
+    int m_maxTextureSize = 0;
+
+    // The volume as uploaded.
+    bool m_hasVolume = false;
+    Volume::Dimensions m_volumeDims{0, 0, 0};
+    QVector3D m_halfExtent, m_textureSpacing;
+    float m_minSpacing = 1.f, m_radius = 1.f;
+    ValueRange m_dataRange;
+    std::optional<BlockRanges> m_blocks;
+    QString m_notice;
+
+    // The TF as uploaded.
+    int m_classification = -1;  // -1: nothing drawable
+    std::vector<Rgba> m_table;
+    TableMapping m_mapping;
+    bool m_occupancyDirty = true, m_fullDirty = true;
+    float m_fullLength = -1.f;
+    QString m_coordId;
+};
+
+}  // namespace tfd::gl

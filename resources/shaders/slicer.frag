@@ -1,0 +1,31 @@
+// The slicer back-end (the source system's): view-aligned slices composited back to front with
+// C = a C_s + (1 - a) C_d (blending ONE, ONE_MINUS_SRC_ALPHA on premultiplied colour). Each
+// fragment is the slab from its slice to the next one away from the eye, classified by its front
+// and back values, so the pre-integration tables apply as in the ray caster.
+in vec3 volumePos;
+out vec4 fragColor;
+
+uniform vec3 eye;            // volume frame; for orthographic views, far along -forward
+uniform vec3 forward;        // unit view axis, volume frame
+uniform bool perspective;
+uniform float sliceMm;       // distance between slices along the view axis
+uniform float sliceVoxels;   // the same, in voxel lengths
+
+void main() {
+    vec3 p = volumePos;
+    vec3 dir = perspective ? normalize(p - eye) : forward;
+    // The slab along the ray between this slice and the next: longer off the view axis.
+    float stretch = 1.0 / max(dot(dir, forward), 0.2);
+    vec3 back = p + dir * sliceMm * stretch;
+    // As the ray caster: no sample beyond the box, none in the clipped part; after a clipped gap
+    // the segment has no front.
+    if (any(greaterThan(abs(back), halfExtent)) || clipped(back)) discard;
+    float u = classification == 0 ? tableCoord(p) : 0.0;
+    float ub = classification == 0 ? tableCoord(back) : 0.0;
+    // The front value is this slice's; the segment is classified at its back end, as the ray
+    // caster classifies the segment ending at each sample.
+    vec4 c = classifySegment(back, ub, clipped(p) ? -1.0 : u, sliceVoxels * stretch);
+    c = shade(c, back, -dir);
+    if (c.a <= 0.0) discard;
+    fragColor = c;
+}

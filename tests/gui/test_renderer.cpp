@@ -1,0 +1,278 @@
+// The GL back-ends (ray caster and slicer) under Xvfb with Mesa llvmpipe, against the CPU
+// reference renderer: same volume, TF, camera and settings. On the built-in sample and a real MRI
+// (mricron's ch2 template). Also: empty-space skipping changes nothing, pre-integration beats
+// post-classification at few slices (as numbers), clipping removes what it should, and volumes
+// over the GPU limits are downsampled with a notice.
+
+#include "ImageCompare.h"
+#include "render/OffscreenRenderer.h"
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/TransferFunction1D.h"
+#include "tfd/VolumeIO.h"
+
+#include <QFile>
+#include <QGuiApplication>
+#include <QTest>
+
+#include <random>
+
+using namespace tfd;
+using tfd::gl::Backend;
+using tfd::gl::PreIntegrationMode;
+using tfd::test::psnr;
+using tfd::test::rmsDifference;
+
+namespace {
+
+const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
+
+std::shared_ptr<Volume> load(const QString& source) {
+    NullJobControl control;
+    QString error;
+    auto volume = VolumeIO::open(source, control, &error);
+    if (!volume) qWarning("%s: %s", qPrintable(source), qPrintable(error));
+    return std::shared_ptr<Volume>(std::move(volume));
+}
+
+RenderOptions cpuOptions(const gl::RenderSettings& s, QSize size) {
+    RenderOptions o;
+    o.size = size;
+    o.stepVoxels = s.stepVoxels;
+    o.shading = s.shading;
+    o.lighting = s.lighting;
+    o.preIntegrated = s.preIntegration != PreIntegrationMode::Post;
+    o.fullPreIntegration = s.preIntegration == PreIntegrationMode::Full;
+    o.background = s.background;
+    return o;
+}
+
+// Narrow opacity spikes: a TF whose features fall between samples at large steps.
+TransferFunction1D spikyTf(const ValueRange& range) {
+    TransferFunction1D tf(range);
+    std::vector<ControlPoint> points;
+    const double w = range.span() / 256.0;
+    for (int i = 1; i <= 6; ++i) {
+        const double v = range.min + range.span() * (0.25 + 0.1 * i);
+        const Rgba c{0.3f + 0.1f * float(i), 0.9f - 0.1f * float(i), 0.5f, 0.9f};
+        points.push_back({v - w, {c.r, c.g, c.b, 0.f}});
+        points.push_back({v, c});
+        points.push_back({v + w, {c.r, c.g, c.b, 0.f}});
+    }
+    tf.setPoints(points);
+    return tf;
+}
+
+}  // namespace
+
+class TestRenderer : public QObject {
+    Q_OBJECT
+    gl::OffscreenRenderer m_gl;
+    std::shared_ptr<Volume> m_sample, m_ch2;
+
+    QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
+        if (!m_gl.begin(size)) return {};
+        m_gl.renderer().uploadVolume(volume);
+        m_gl.renderer().uploadTransferFunction(tf, false);
+        m_gl.renderer().draw(size, view, s);
+        QImage image = m_gl.image();
+        m_gl.end();
+        return image;
+    }
+
+private slots:
+    void initTestCase() {
+        QString error;
+        QVERIFY2(m_gl.initialize(&error), qPrintable(error));
+        qInfo("GL: %s", qPrintable(m_gl.description()));
+        m_sample = load(VolumeIO::sampleSource());
+        QVERIFY(m_sample);
+        if (QFile::exists(QLatin1String(kCh2))) m_ch2 = load(QLatin1String(kCh2));
+    }
+
+    void backendsAgreeWithTheCpuReference_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<int>("backend");
+        QTest::addColumn<int>("mode");
+        QTest::addColumn<int>("shading");  // 0 off, 1 headlight, 2 fixed light
+        for (const char* volume : {"sample", "ch2"})
+            for (Backend backend : {Backend::RayCast, Backend::Slicer})
+                for (PreIntegrationMode mode : {PreIntegrationMode::Post, PreIntegrationMode::Simplified, PreIntegrationMode::Full})
+                    for (int shading : {0, 1, 2}) {
+                        if (mode != PreIntegrationMode::Full && shading == 2) continue;
+                        const QString name = QStringLiteral("%1 %2 %3 %4")
+                                                 .arg(QLatin1String(volume), gl::backendName(backend))
+                                                 .arg(int(mode))
+                                                 .arg(shading == 0 ? "unshaded" : shading == 1 ? "headlight" : "fixed light");
+                        QTest::newRow(qPrintable(name)) << QString::fromLatin1(volume) << int(backend) << int(mode) << shading;
+                    }
+    }
+
+    void backendsAgreeWithTheCpuReference() {
+        QFETCH(QString, volume);
+        QFETCH(int, backend);
+        QFETCH(int, mode);
+        QFETCH(int, shading);
+        const auto& v = volume == QLatin1String("sample") ? m_sample : m_ch2;
+        if (!v) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(v->primary(), v->modality);
+        ViewState view;
+        view.camera.zoom = 1.6f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.preIntegration = PreIntegrationMode(mode);
+        s.shading = shading > 0;
+        s.lighting.headlight = shading != 2;
+        const QSize size(200, 160);
+        const QImage gl = renderGl(*v, tf, view, s, size);
+        const QImage cpu = renderVolume(*v, tf, view, cpuOptions(s, size));
+        QCOMPARE(gl.size(), cpu.size());
+        const double db = psnr(gl, cpu);
+        QVERIFY(tfd::test::pixelsShowingVolume(gl) > size.width() * size.height() / 8);
+        qInfo("PSNR %.1f dB", db);
+        if (QTest::currentDataTag() == QByteArray("ch2 slicer 2 headlight") || QTest::currentDataTag() == QByteArray("sample raycast 2 headlight")) {
+            gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-%1-%2-gl.png").arg(volume, gl::backendName(Backend(backend))));
+            cpu.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-%1-cpu.png").arg(volume));
+        }
+        QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+    }
+
+    void emptySpaceSkippingChangesNothing() {
+        // Blocks the TF leaves transparent are crossed in one step, on the same sample lattice.
+        for (const auto& v : {m_sample, m_ch2}) {
+            if (!v) continue;
+            const TransferFunction1D tf = TransferFunction1D::defaultFor(v->primary(), v->modality);
+            gl::RenderSettings s;
+            s.emptySpaceSkipping = false;
+            const QImage plain = renderGl(*v, tf, ViewState{}, s, QSize(160, 160));
+            s.emptySpaceSkipping = true;
+            const QImage skipping = renderGl(*v, tf, ViewState{}, s, QSize(160, 160));
+            qInfo("skipping on vs off: PSNR %.1f dB", psnr(plain, skipping));
+            QVERIFY(psnr(plain, skipping) >= 50.0);
+        }
+    }
+
+    void jitterTradesRingsForNoise() {
+        // A jittered start stays close to the reference (unbiased), and differs from the unjittered
+        // image (it is applied).
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
+        gl::RenderSettings s;
+        const QImage plain = renderGl(*m_sample, tf, ViewState{}, s, QSize(160, 160));
+        s.jitter = true;
+        const QImage jittered = renderGl(*m_sample, tf, ViewState{}, s, QSize(160, 160));
+        qInfo("jitter vs none: PSNR %.1f dB", psnr(plain, jittered));
+        QVERIFY(psnr(plain, jittered) < 99.0);
+        QVERIFY(psnr(plain, jittered) >= 30.0);
+    }
+
+    void preIntegrationBeatsPostClassificationAtFewSlices() {
+        // A high-frequency TF at 4-voxel steps against a 0.25-voxel reference: pre-integrated
+        // slabs catch the spikes the post-classified samples step over. Both back-ends.
+        const TransferFunction1D tf = spikyTf(m_sample->primary().range());
+        ViewState view;
+        view.camera.zoom = 1.6f;
+        const QSize size(160, 160);
+        gl::RenderSettings ref;
+        ref.shading = false;
+        ref.stepVoxels = 0.25f;
+        ref.preIntegration = PreIntegrationMode::Full;
+        const QImage reference = renderGl(*m_sample, tf, view, ref, size);
+        reference.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-spiky-reference.png"));
+        for (Backend backend : {Backend::RayCast, Backend::Slicer}) {
+            double error[3];
+            for (PreIntegrationMode mode : {PreIntegrationMode::Post, PreIntegrationMode::Simplified, PreIntegrationMode::Full}) {
+                gl::RenderSettings s = ref;
+                s.backend = backend;
+                s.stepVoxels = 4.f;
+                s.preIntegration = mode;
+                const QImage image = renderGl(*m_sample, tf, view, s, size);
+                error[int(mode)] = rmsDifference(image, reference);
+                image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-spiky-%1-%2.png").arg(gl::backendName(backend)).arg(int(mode)));
+            }
+            qInfo("%s at 4-voxel steps, RMS vs reference: post %.1f, simplified %.1f, full %.1f", qPrintable(gl::backendName(backend)),
+                  error[0], error[1], error[2]);
+            QVERIFY(error[2] < 0.6 * error[0]);
+            QVERIFY(error[1] < 0.6 * error[0]);
+        }
+    }
+
+    void clippedVoxelsContributeNothing() {
+        // Scrambling every voxel on the removed side changes nothing in the image.
+        auto scrambled = std::make_shared<Volume>(m_sample->dimensions());
+        scrambled->setSpacing(m_sample->spacing());
+        auto& field = scrambled->addField(QStringLiteral("hu"), m_sample->primary().type());
+        std::memcpy(field.data(), m_sample->primary().data(), m_sample->primary().byteSize());
+        ClippingPlane clip;
+        clip.enabled = true;
+        clip.normal = QVector3D(1, 0, 0);
+        clip.offset = 0.f;
+        const VolumeFrame frame(*m_sample);
+        const auto& d = m_sample->dimensions();
+        const auto& sp = m_sample->spacing();
+        std::mt19937 rng(3);
+        const double lo = m_sample->primary().range().min, hi = m_sample->primary().range().max;
+        std::uniform_real_distribution<double> value(lo, hi);
+        auto* data = field.as<std::int16_t>();
+        QCOMPARE(field.type(), ScalarType::Int16);
+        for (int z = 0; z < d[2]; ++z)
+            for (int y = 0; y < d[1]; ++y)
+                for (int x = 0; x < d[0]; ++x) {
+                    // Two voxels clear of the plane: trilinear samples near it read both sides.
+                    const float px = float((x + 0.5) * sp[0]) - frame.halfExtent.x();
+                    if (px > 2.f * float(sp[0])) data[scrambled->index(x, y, z)] = std::int16_t(value(rng));
+                }
+        // Keep the range (the TF maps over it): the corners carry the original extremes.
+        data[0] = std::int16_t(lo);
+        data[1] = std::int16_t(hi);
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
+        ViewState view;
+        view.clip = clip;
+        for (Backend backend : {Backend::RayCast, Backend::Slicer}) {
+            gl::RenderSettings s;
+            s.backend = backend;
+            s.shading = false;
+            const QImage original = renderGl(*m_sample, tf, view, s, QSize(160, 160));
+            const QImage changed = renderGl(*scrambled, tf, view, s, QSize(160, 160));
+            qInfo("%s: clipped original vs scrambled removed side: PSNR %.1f dB", qPrintable(gl::backendName(backend)), psnr(original, changed));
+            QVERIFY(psnr(original, changed) >= 40.0);
+            view.clip.enabled = false;
+            const QImage unclipped = renderGl(*scrambled, tf, view, s, QSize(160, 160));
+            view.clip.enabled = true;
+            QVERIFY(psnr(unclipped, changed) < 30.0);  // without the plane the scrambled half shows
+        }
+    }
+
+    void volumesOverTheGpuLimitsAreDownsampledWithANotice() {
+        qputenv("TFD_GL_MAX_TEXTURE_SIZE", "32");
+        gl::OffscreenRenderer small;
+        QVERIFY(small.initialize());
+        qunsetenv("TFD_GL_MAX_TEXTURE_SIZE");
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
+        QVERIFY(small.begin(QSize(160, 160)));
+        small.renderer().uploadVolume(*m_sample);
+        small.renderer().uploadTransferFunction(tf, false);
+        const QString notice = small.renderer().notice();
+        small.renderer().draw(QSize(160, 160), ViewState{}, gl::RenderSettings{});
+        const QImage image = small.image();
+        small.end();
+        qInfo("%s", qPrintable(notice));
+        QVERIFY(notice.contains(QLatin1String("downsampled to 32 x 32 x 32")));
+        // Still the same picture, at half the resolution.
+        const QImage cpu = renderVolume(*m_sample, tf, ViewState{}, cpuOptions(gl::RenderSettings{}, QSize(160, 160)));
+        qInfo("downsampled GL vs full CPU: PSNR %.1f dB", psnr(image, cpu));
+        QVERIFY(psnr(image, cpu) >= 20.0);
+        // A volume within the limits has no notice.
+        QVERIFY(m_gl.begin(QSize(16, 16)));
+        m_gl.renderer().uploadVolume(*m_sample);
+        QVERIFY(m_gl.renderer().notice().isEmpty());
+        m_gl.end();
+    }
+};
+
+int main(int argc, char** argv) {
+    QGuiApplication app(argc, argv);
+    TestRenderer test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_renderer.moc"
