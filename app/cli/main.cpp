@@ -7,6 +7,9 @@
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
 //          [--shading] [--no-preintegration | --full-preintegration]
 //                            one image through the CPU reference renderer (no display needed)
+//   bench-render [--volume PATH] [--tf TF] [--size N] [--step S] [--shading] [--backend raycast|slicer]
+//                [--frames N] [--azimuth A] [--preintegration post|simplified|full] [--interactive]
+//                            median ms/frame of a GL back-end on a turning camera (needs a display)
 //   plugins [--json]         the plugins the application would load, and why any failed
 //   boundary [PATH] [--json] sigma, boundary values and p(v) (Kindlmann-Durkin boundary emphasis)
 //   gallery [PATH] [--seed S] [--count N] -o sheet.png
@@ -34,12 +37,14 @@
 
 #include "CliOutput.h"
 #include "ImportCommands.h"
+#include "BenchRenderCommand.h"
 #include "RenderCommand.h"
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -361,6 +366,13 @@ int commandSomReduce(const QStringList& args, const SomOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // bench-render needs a GL context, hence a GUI application; everything else runs headless.
+    if (argc > 1 && qstrcmp(argv[1], "bench-render") == 0) {
+        QGuiApplication app(argc, argv);
+        QStringList arguments = app.arguments();
+        arguments.removeAt(1);
+        return cli::commandBenchRender(arguments);
+    }
     QCoreApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("TFDesigner"));
     QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-cli"));

@@ -29,14 +29,42 @@ QByteArray shaderSource(const QString& name) {
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
 }
 
-// A fragment shader: the version line, the shared classification and shading, then its own body.
-QByteArray fragmentSource(const QString& name) {
-    return QByteArrayLiteral("#version 330 core\n") + shaderSource(QStringLiteral("volume_common.glsl")) + shaderSource(name);
+// A fragment shader: the version line, the variant's defines, the shared classification and
+// shading, then its own body.
+QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
+    return QByteArrayLiteral("#version 330 core\n") + defines + shaderSource(QStringLiteral("volume_common.glsl")) + shaderSource(name);
 }
 
 }  // namespace
 
 GlVolumeRenderer::GlVolumeRenderer() = default;
+
+QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals) {
+    const int classification = std::max(m_classification, 0);
+    if (classification != 0) preIntegration = 0, skipping = false;
+    const bool slicer = backend == Backend::Slicer;
+    if (slicer) skipping = false;
+    normals = normals && shading && classification != 3;
+    const int key = (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    auto& entry = m_programs[key];
+    if (entry) return entry.get();
+    const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) +
+                               "\n#define PREINTEGRATION " + QByteArray::number(preIntegration) + "\n#define SHADING " +
+                               QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " + QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
+                               "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n";
+    auto p = std::make_unique<QOpenGLShaderProgram>();
+    const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
+    const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
+    if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(vertex)) ||
+        !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(fragment, defines)) || !p->link()) {
+        m_shaderError = fragment + QStringLiteral(": ") + p->log();
+        qWarning("%s", qPrintable(m_shaderError));
+        m_programs.erase(key);
+        return nullptr;
+    }
+    entry = std::move(p);
+    return entry.get();
+}
 GlVolumeRenderer::~GlVolumeRenderer() = default;
 
 bool GlVolumeRenderer::initialize(QString* error) {
@@ -45,18 +73,10 @@ bool GlVolumeRenderer::initialize(QString* error) {
         if (error) *error = QStringLiteral("OpenGL 3.3 core functions are not available");
         return false;
     }
-    m_rayProgram = std::make_unique<QOpenGLShaderProgram>();
-    m_sliceProgram = std::make_unique<QOpenGLShaderProgram>();
-    const bool ok = m_rayProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QStringLiteral("raycast.vert"))) &&
-                    m_rayProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(QStringLiteral("raycast.frag"))) &&
-                    m_rayProgram->link() &&
-                    m_sliceProgram->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(QStringLiteral("slicer.vert"))) &&
-                    m_sliceProgram->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(QStringLiteral("slicer.frag"))) &&
-                    m_sliceProgram->link();
-    if (!ok) {
-        if (error) *error = m_rayProgram->log() + m_sliceProgram->log();
-        m_rayProgram.reset();
-        m_sliceProgram.reset();
+    // The default variants of both back-ends, so a broken driver shows at once.
+    if (!program(Backend::RayCast, 2, true, true, true) || !program(Backend::Slicer, 2, true, false, true)) {
+        if (error) *error = m_shaderError;
+        m_programs.clear();
         return false;
     }
     glGenVertexArrays(1, &m_emptyVao);
@@ -74,7 +94,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
 
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
-    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex}) {
+    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
+                      &m_rgbaTex, &m_normalTex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -85,8 +106,7 @@ void GlVolumeRenderer::release() {
     glDeleteVertexArrays(1, &m_emptyVao);
     glDeleteVertexArrays(1, &m_sliceVao);
     glDeleteBuffers(1, &m_sliceVbo);
-    m_rayProgram.reset();
-    m_sliceProgram.reset();
+    m_programs.clear();
     m_ready = false;
     m_hasVolume = false;
     m_classification = -1;
@@ -117,6 +137,9 @@ GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::
 
 void GlVolumeRenderer::clearVolume() {
     m_hasVolume = false;
+    m_normalsReady = false;
+    m_textureData.clear();
+    m_textureData.shrink_to_fit();
     m_blocks.reset();
     m_notice.clear();
 }
@@ -133,6 +156,9 @@ void GlVolumeRenderer::uploadVolume(const Volume& volume) {
     m_notice = texture.notice;
     texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
     m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
+    // Precomputed normals take 4 bytes a voxel on the GPU: up to 2^27 voxels (512 MiB); larger
+    // volumes shade with central differences on the fly.
+    if (texture.data.size() <= (std::size_t(1) << 27)) m_textureData = texture.data;
     const auto& b = m_blocks->blocks();
     m_volumeDims = texture.dims;
     m_textureSpacing = texture.spacing;
@@ -200,6 +226,7 @@ void GlVolumeRenderer::uploadTransferFunction(const TransferFunction& tf, bool m
     m_classification = 0;
     m_occupancyDirty = true;
     m_fullDirty = true;
+    m_correctedLength = -1.f;
 }
 
 bool GlVolumeRenderer::canDraw() const { return m_ready && m_hasVolume && m_classification >= 0; }
@@ -217,6 +244,31 @@ void GlVolumeRenderer::ensureFullTable(float lengthVoxels) {
     m_fullDirty = false;
 }
 
+void GlVolumeRenderer::ensureCorrectedTable(float lengthVoxels) {
+    if (m_correctedTex && std::abs(m_correctedLength - lengthVoxels) < 1e-6f) return;
+    // The ray caster's post-classified lookups: the opacity corrected for the sample distance
+    // once per table entry instead of a pow() per sample.
+    std::vector<Rgba> corrected = m_table;
+    for (auto& c : corrected) c.a = c.a > 0.f ? 1.f - std::pow(1.f - std::min(c.a, 0.9999f), lengthVoxels) : 0.f;
+    if (!m_correctedTex) glGenTextures(1, &m_correctedTex);
+    glBindTexture(GL_TEXTURE_2D, m_correctedTex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(corrected.size()), 1, 0, GL_RGBA, GL_FLOAT, corrected.data());
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+    m_correctedLength = lengthVoxels;
+}
+
+bool GlVolumeRenderer::ensureNormals() {
+    if (m_normalsReady) return true;
+    if (m_textureData.empty()) return false;
+    const auto normals = gradientNormals(m_textureData.data(), m_volumeDims, m_textureSpacing);
+    texture3D(m_normalTex, GL_RGBA8, m_volumeDims, GL_RGBA, GL_UNSIGNED_BYTE, normals.data(), GL_LINEAR);
+    m_textureData.clear();
+    m_textureData.shrink_to_fit();
+    m_normalsReady = true;
+    return true;
+}
+
 void GlVolumeRenderer::updateOccupancy() {
     if (!m_occupancyDirty || !m_blocks || m_classification != 0) return;
     const auto occupied = m_blocks->occupancy(m_table, m_mapping.scale, m_mapping.offset);
@@ -225,16 +277,17 @@ void GlVolumeRenderer::updateOccupancy() {
     m_occupancyDirty = false;
 }
 
-void GlVolumeRenderer::bindTextures() {
-    const std::array<std::pair<GLenum, GLuint>, 9> units{{{GL_TEXTURE_3D, m_volumeTex},
-                                                           {GL_TEXTURE_2D, m_tfTex},
+void GlVolumeRenderer::bindTextures(GLuint table) {
+    const std::array<std::pair<GLenum, GLuint>, 10> units{{{GL_TEXTURE_3D, m_volumeTex},
+                                                           {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
                                                            {GL_TEXTURE_2D, m_mapTex},
                                                            {GL_TEXTURE_CUBE_MAP, m_mapCube},
                                                            {GL_TEXTURE_3D, m_rgbaTex},
                                                            {GL_TEXTURE_2D, m_fullTex},
-                                                           {GL_TEXTURE_3D, m_occupancyTex}}};
+                                                           {GL_TEXTURE_3D, m_occupancyTex},
+                                                           {GL_TEXTURE_3D, m_normalTex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -242,27 +295,23 @@ void GlVolumeRenderer::bindTextures() {
     glActiveTexture(GL_TEXTURE0);
 }
 
-void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& s, float stepVoxels) {
+void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& s) {
     program.setUniformValue("halfExtent", m_halfExtent);
     program.setUniformValue("spacing", m_textureSpacing);
+    program.setUniformValue("texelStep", QVector3D(m_textureSpacing.x() / (2.f * m_halfExtent.x()), m_textureSpacing.y() / (2.f * m_halfExtent.y()),
+                                                   m_textureSpacing.z() / (2.f * m_halfExtent.z())));
     program.setUniformValue("tableScale", m_mapping.scale);
     program.setUniformValue("tableOffset", m_mapping.offset);
     program.setUniformValue("tableSize", float(std::max<std::size_t>(m_table.size(), 1)));
     program.setUniformValue("background", QVector3D(float(s.background.redF()), float(s.background.greenF()), float(s.background.blueF())));
-    program.setUniformValue("shading", s.shading);
     program.setUniformValue("ambient", s.lighting.ambient);
     program.setUniformValue("diffuseK", s.lighting.diffuse);
     program.setUniformValue("specularK", s.lighting.specular);
     program.setUniformValue("shininess", s.lighting.shininess);
     program.setUniformValue("headlight", s.lighting.headlight);
     program.setUniformValue("lightDir", s.lighting.direction.normalized());
-    const bool full = s.preIntegration == PreIntegrationMode::Full && m_classification == 0;
-    if (full) ensureFullTable(stepVoxels);
-    program.setUniformValue("preIntegration", int(s.preIntegration));
-    program.setUniformValue("classification", m_classification);
-    const char* samplers[] = {"volumeTex", "tfTex", "cumTex", "coordTex", "mapTex", "mapCube", "rgbaTex", "fullTex", "occupancyTex"};
-    for (int i = 0; i < 9; ++i) program.setUniformValue(samplers[i], i);
-    bindTextures();
+    const char* samplers[] = {"volumeTex", "tfTex", "cumTex", "coordTex", "mapTex", "mapCube", "rgbaTex", "fullTex", "occupancyTex", "normalTex"};
+    for (int i = 0; i < 10; ++i) program.setUniformValue(samplers[i], i);
 }
 
 int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSettings& s) {
@@ -279,18 +328,26 @@ int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSett
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
-    QOpenGLShaderProgram& program = *m_rayProgram;
     const bool skipping = s.emptySpaceSkipping && m_classification == 0 && m_blocks;
-    if (skipping) updateOccupancy();  // before binding: uploads use the active texture unit
+    const int pre = m_classification == 0 ? int(s.preIntegration) : 0;
+    // Uploads first: they use the active texture unit, which binding then sets per unit.
+    if (skipping) updateOccupancy();
+    if (pre == 2) ensureFullTable(step);
+    if (m_classification == 0) ensureCorrectedTable(step);
+    const bool normals = s.shading && m_classification != 3 && ensureNormals();
+    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, s.shading, skipping, normals);
+    if (!variant) return;
+    QOpenGLShaderProgram& program = *variant;
     program.bind();
-    setCommonUniforms(program, s, step);
+    setCommonUniforms(program, s);
+    bindTextures(m_classification == 0 ? m_correctedTex : m_tfTex);
+    program.setUniformValue("dims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);
     program.setUniformValue("clipEnabled", view.clip.enabled);
     program.setUniformValue("clipNormal", view.clip.normal);
     program.setUniformValue("clipOffset", view.clip.offset);
-    program.setUniformValue("skipping", skipping);
     program.setUniformValue("jitter", s.jitter);
     if (m_blocks) {
         const auto& b = m_blocks->blocks();
@@ -361,9 +418,15 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
                 vertices.insert(vertices.end(), {q.x(), q.y(), q.z()});
             }
     }
-    QOpenGLShaderProgram& program = *m_sliceProgram;
+    const int pre = m_classification == 0 ? int(s.preIntegration) : 0;
+    if (pre == 2) ensureFullTable(step);
+    const bool normals = s.shading && m_classification != 3 && ensureNormals();
+    QOpenGLShaderProgram* variant = program(Backend::Slicer, pre, s.shading, false, normals);
+    if (!variant) return 0;
+    QOpenGLShaderProgram& program = *variant;
     program.bind();
-    setCommonUniforms(program, s, step);
+    setCommonUniforms(program, s);
+    bindTextures(m_tfTex);
     program.setUniformValue("viewProj", viewProj);
     program.setUniformValue("eye", eye);
     program.setUniformValue("forward", forward);

@@ -16,6 +16,7 @@
 #include <QSize>
 #include <QString>
 
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -70,9 +71,11 @@ public:
     int draw(QSize pixels, const ViewState& view, const RenderSettings& settings);
 
 private:
-    void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings, float stepVoxels);
-    void bindTextures();
+    void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings);
+    void bindTextures(GLuint table);
     void ensureFullTable(float lengthVoxels);
+    void ensureCorrectedTable(float lengthVoxels);
+    bool ensureNormals();
     void updateOccupancy();
     int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
     void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
@@ -80,14 +83,20 @@ private:
                      GLint filter);
 
     bool m_ready = false;
-    std::unique_ptr<QOpenGLShaderProgram> m_rayProgram, m_sliceProgram;
+    // Shader variants by back-end, classification, pre-integration, shading and skipping,
+    // compiled on first use (see volume_common.glsl).
+    QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals);
+    std::map<int, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
+    QString m_shaderError;
     GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;
     // The slicer composites hundreds of faint slices: in 8 bits most would round to nothing, so it
     // accumulates in a half-float target and blits the result into the caller's framebuffer.
     GLuint m_accumFbo = 0, m_accumTex = 0;
     QSize m_accumSize;
-    GLuint m_volumeTex = 0, m_occupancyTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0;
-    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0;
+    GLuint m_volumeTex = 0, m_occupancyTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
+    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0;
+    std::vector<std::uint16_t> m_textureData;  // kept for the normals, computed on the first shaded frame
+    bool m_normalsReady = false;
     int m_maxTextureSize = 0;
 
     // The volume as uploaded.
@@ -104,7 +113,7 @@ private:
     std::vector<Rgba> m_table;
     TableMapping m_mapping;
     bool m_occupancyDirty = true, m_fullDirty = true;
-    float m_fullLength = -1.f;
+    float m_fullLength = -1.f, m_correctedLength = -1.f;
     QString m_coordId;
 };
 

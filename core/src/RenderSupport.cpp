@@ -141,6 +141,35 @@ std::vector<std::uint8_t> BlockRanges::occupancy(const std::vector<Rgba>& table,
     return occupied;
 }
 
+std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
+    const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
+    detail::parallelFor(dims[2], detail::threadCount(), [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims[1]; ++y)
+                for (int x = 0; x < dims[0]; ++x) {
+                    const std::size_t i = std::size_t(x) * sx + std::size_t(y) * sy + std::size_t(z) * sz;
+                    auto diff = [&](int c, int n, std::size_t stride, float h) {
+                        const std::size_t lo = c > 0 ? i - stride : i, hi = c < n - 1 ? i + stride : i;
+                        const int span = (c > 0 ? 1 : 0) + (c < n - 1 ? 1 : 0);
+                        return span ? (float(data[hi]) - float(data[lo])) / (float(span) * h) : 0.f;
+                    };
+                    const QVector3D g(diff(x, dims[0], sx, spacing.x()), diff(y, dims[1], sy, spacing.y()), diff(z, dims[2], sz, spacing.z()));
+                    const float len = g.length();
+                    std::uint8_t* o = &out[i * 4];
+                    if (len <= 0.f) {
+                        o[0] = o[1] = o[2] = 128;
+                        o[3] = 0;
+                        continue;
+                    }
+                    for (int c = 0; c < 3; ++c)
+                        o[c] = static_cast<std::uint8_t>(std::lround(std::clamp(g[c] / len * 127.5f + 127.5f, 0.f, 255.f)));
+                    o[3] = 255;
+                }
+    });
+    return out;
+}
+
 TableMapping TableMapping::of(const TransferFunction1D& tf, const ValueRange& dataRange) {
     const int n = tf.tableSize();
     const double span = tf.range().span() > 0.0 ? tf.range().span() : 1.0;

@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QBuffer>
 #include <QFileInfo>
 #include <QSaveFile>
 
@@ -192,8 +193,24 @@ bool writeMetaImage(const Volume& volume, const QString& path, QString* error) {
     h += QByteArray("ElementType = ") + metaTypeName(volume.primary().type()) + "\n";
     const QString dataName = QFileInfo(path).completeBaseName() + QStringLiteral(".raw");
     h += "ElementDataFile = " + (detached ? QFile::encodeName(dataName) : QByteArray("LOCAL")) + "\n";
-    // MetaIO's CompressedData is zlib inside the header file; the detached .raw stays raw.
-    return writeFiles(path, h, detached ? dataName : QString(), volume, 1, detached ? Packing::Raw : Packing::Zlib, error);
+    if (detached) return writeFiles(path, h, dataName, volume, 1, Packing::Raw, error);
+    // MetaIO's CompressedData is zlib inside the header file, and its readers (ITK, VTK) need the
+    // compressed size in the header: compress first, then write both.
+    QBuffer packed;
+    packed.open(QIODevice::WriteOnly);
+    if (!writeVoxels(packed, volume, 1, Packing::Zlib)) {
+        if (error) *error = tr("%1: the voxels cannot be compressed.").arg(path);
+        return false;
+    }
+    h.replace("ElementDataFile = LOCAL\n", "CompressedDataSize = " + QByteArray::number(packed.size()) + "\nElementDataFile = LOCAL\n");
+    QSaveFile file(path);
+    if (!openForWriting(file, path, error)) return false;
+    file.write(h);
+    if (file.write(packed.data()) != packed.size()) {
+        if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
+        return false;
+    }
+    return finish(file, path, error);
 }
 
 }  // namespace tfd::io

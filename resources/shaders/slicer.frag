@@ -10,6 +10,11 @@ uniform vec3 forward;        // unit view axis, volume frame
 uniform bool perspective;
 uniform float sliceMm;       // distance between slices along the view axis
 uniform float sliceVoxels;   // the same, in voxel lengths
+uniform bool clipEnabled;
+uniform vec3 clipNormal;
+uniform float clipOffset;
+
+bool clipped(vec3 p) { return clipEnabled && dot(p, clipNormal) > clipOffset; }
 
 void main() {
     vec3 p = volumePos;
@@ -20,12 +25,18 @@ void main() {
     // As the ray caster: no sample beyond the box, none in the clipped part; after a clipped gap
     // the segment has no front.
     if (any(greaterThan(abs(back), halfExtent)) || clipped(back)) discard;
-    float u = classification == 0 ? tableCoord(p) : 0.0;
-    float ub = classification == 0 ? tableCoord(back) : 0.0;
-    // The front value is this slice's; the segment is classified at its back end, as the ray
-    // caster classifies the segment ending at each sample.
-    vec4 c = classifySegment(back, ub, clipped(p) ? -1.0 : u, sliceVoxels * stretch);
-    c = shade(c, back, -dir);
+    vec3 toTex = 1.0 / (2.0 * halfExtent);
+    vec3 tcBack = (back + halfExtent) * toTex;
+#if CLASSIFICATION == 0
+    float u = tableCoordAt((p + halfExtent) * toTex);
+    float ub = tableCoordAt(tcBack);
+#else
+    float u = 0.0, ub = 0.0;
+#endif
+    vec4 c = classifySegment(tcBack, ub, clipped(p) ? -1.0 : u, sliceVoxels * stretch);
+#if SHADING
+    if (c.a > 0.0) c = shade(c, tcBack, -dir);
+#endif
     if (c.a <= 0.0) discard;
     fragColor = c;
 }

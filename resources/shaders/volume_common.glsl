@@ -1,106 +1,114 @@
-// Shared by both GL back-ends (the ray caster and the slicer), prepended to each fragment shader:
-// the classification of a ray segment by the TF (post-classified, simplified or full
-// pre-integration, or a map TF) and Blinn-Phong shading. The same maths as the CPU reference
-// renderer (core/src/CpuRenderer.cpp), which the tests hold these shaders to.
+// Shared by both GL back-ends (the ray caster and the slicer), prepended to each fragment shader
+// after the variant's defines: CLASSIFICATION (0: 1D table; 1: grid map; 2: spherical map;
+// 3: pre-classified RGBA volume), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
+// SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
+// Each variant is compiled on first use, so the loops carry no branches on settings. The maths
+// is the CPU reference renderer's (core/src/CpuRenderer.cpp), which the tests hold these to.
+// Positions are texture coordinates tc in [0, 1]^3 over the volume box.
 
 uniform vec3 halfExtent;
 uniform vec3 spacing;          // of the texture's voxels, mm
+uniform vec3 texelStep;        // one voxel along each axis, in texture coordinates
 uniform sampler3D volumeTex;   // normalised to [0, 1] over the data range
 uniform sampler2D tfTex;       // N x 1 RGBA lookup table
 uniform float tableScale;      // normalised sample -> table coordinate
 uniform float tableOffset;
 uniform float tableSize;
 uniform vec3 background;
-uniform bool clipEnabled;
-uniform vec3 clipNormal;
-uniform float clipOffset;
-uniform bool shading;
 uniform float ambient;
 uniform float diffuseK;
 uniform float specularK;
 uniform float shininess;
 uniform bool headlight;
 uniform vec3 lightDir;         // towards the light, volume frame, unit (when not a headlight)
-uniform int preIntegration;    // 0: post-classification; 1: simplified; 2: full (fullTex)
 uniform sampler2D cumTex;      // N x 1: running integrals of tau*r, tau*g, tau*b, tau (simplified)
 uniform sampler2D fullTex;     // N x N: premultiplied slab colour and opacity, row = front entry
-// Map TFs (the SOM designer): per-voxel map coordinates, the TF over the map.
-uniform int classification;    // 0: 1D table; 1: grid map (2D texture); 2: spherical map (cube map);
-                               // 3: pre-classified RGBA volume (the map's high-quality option)
 uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z + 1) / 2
 uniform sampler2D mapTex;
 uniform samplerCube mapCube;
-uniform sampler3D rgbaTex;     // classification 3: the TF evaluated per voxel
+uniform sampler3D rgbaTex;     // CLASSIFICATION 3: the TF evaluated per voxel
 
-vec3 texCoord(vec3 p) { return (p + halfExtent) / (2.0 * halfExtent); }
-vec4 rgbaAt(vec3 p) { return texture(rgbaTex, texCoord(p)); }
-vec4 cumAt(float u) { return texture(cumTex, vec2((u + 0.5) / tableSize, 0.5)); }
-float sampleAt(vec3 p) { return texture(volumeTex, texCoord(p)).r; }
-float tableCoord(vec3 p) { return clamp(sampleAt(p) * tableScale + tableOffset, 0.0, tableSize - 1.0); }
-bool clipped(vec3 p) { return clipEnabled && dot(p, clipNormal) > clipOffset; }
+float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, 0.0, tableSize - 1.0); }
+vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2((u + 0.5) / tableSize, 0.5), 0.0); }
 
-// The segment ending at p, `lengthVoxels` long, whose front had table coordinate `front` (< 0:
-// none, e.g. after a clipped gap). Returns premultiplied colour and opacity.
-vec4 classifySegment(vec3 p, float u, float front, float lengthVoxels) {
-    if (classification == 3) {
-        vec4 c = rgbaAt(p);
-        if (c.a <= 0.0) return vec4(0.0);
-        float a = 1.0 - pow(1.0 - min(c.a, 0.9999), lengthVoxels);
-        return vec4(c.rgb * a, a);
-    }
-    if (classification != 0) {
-        // Map TF: the TF at the voxel's map coordinates; background fades by a smooth step of the
-        // flag (grid) or of the coordinate vector's norm (sphere).
-        vec3 mc = texture(coordTex, texCoord(p)).rgb;
-        vec4 c;
-        float fade;
-        if (classification == 1) {
-            fade = smoothstep(0.25, 0.75, mc.b);
-            c = texture(mapTex, mc.rg);
-        } else {
-            vec3 v = mc * 2.0 - 1.0;
-            fade = smoothstep(0.25, 0.75, length(v));
-            c = texture(mapCube, v);
-        }
-        float a0 = c.a * fade;
-        if (a0 <= 0.0) return vec4(0.0);
-        float a = 1.0 - pow(1.0 - min(a0, 0.9999), lengthVoxels);
-        return vec4(c.rgb * a, a);
-    }
-    if (preIntegration == 2 && front >= 0.0) {
-        // Full pre-integration: the slab with the attenuation inside it, from the 2D table.
-        return texture(fullTex, vec2((u + 0.5) / tableSize, (front + 0.5) / tableSize));
-    }
-    if (preIntegration == 1 && front >= 0.0 && abs(u - front) > 1e-3) {
-        // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
-        // extinction-weighted colour between the slab's two values, from the integral table.
-        vec4 d = (cumAt(u) - cumAt(front)) / (u - front);
+vec4 correctedOpacity(vec3 rgb, float a0, float lengthVoxels) {
+    float a = 1.0 - pow(1.0 - min(a0, 0.9999), lengthVoxels);
+    return vec4(rgb * a, a);
+}
+
+// The segment ending at tc, `lengthVoxels` long, whose front had table coordinate `front` (< 0:
+// none, e.g. after a clipped gap) and whose back has `u`. Returns premultiplied colour and opacity.
+vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
+#if CLASSIFICATION == 3
+    vec4 c = textureLod(rgbaTex, tc, 0.0);
+    return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+#elif CLASSIFICATION != 0
+    // Map TF: the TF at the voxel's map coordinates; background fades by a smooth step of the
+    // flag (grid) or of the coordinate vector's norm (sphere).
+    vec3 mc = textureLod(coordTex, tc, 0.0).rgb;
+#if CLASSIFICATION == 1
+    float fade = smoothstep(0.25, 0.75, mc.b);
+    vec4 c = textureLod(mapTex, mc.rg, 0.0);
+#else
+    vec3 v = mc * 2.0 - 1.0;
+    float fade = smoothstep(0.25, 0.75, length(v));
+    vec4 c = textureLod(mapCube, v, 0.0);
+#endif
+    float a0 = c.a * fade;
+    return a0 <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, a0, lengthVoxels);
+#else
+#if PREINTEGRATION == 2
+    // Full pre-integration: the slab with the attenuation inside it, from the 2D table.
+    if (front >= 0.0) return textureLod(fullTex, vec2((u + 0.5) / tableSize, (front + 0.5) / tableSize), 0.0);
+#elif PREINTEGRATION == 1
+    // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
+    // extinction-weighted colour between the slab's two values, from the integral table.
+    if (front >= 0.0 && abs(u - front) > 1e-3) {
+        vec4 d = (tableAt(cumTex, u) - tableAt(cumTex, front)) / (u - front);
         if (d.a <= 0.0) return vec4(0.0);
         float a = 1.0 - exp(-d.a * lengthVoxels);
         return vec4(d.rgb / d.a * a, a);
     }
-    vec4 c = texture(tfTex, vec2((u + 0.5) / tableSize, 0.5));
-    if (c.a <= 0.0) return vec4(0.0);
-    float a = 1.0 - pow(1.0 - min(c.a, 0.9999), lengthVoxels);
-    return vec4(c.rgb * a, a);
+#endif
+    vec4 c = tableAt(tfTex, u);
+#if CORRECTED_TABLE
+    return vec4(c.rgb * c.a, c.a);
+#else
+    return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+#endif
+#endif
 }
 
-vec3 gradientAt(vec3 p) {
-    if (classification == 3)
-        return -vec3(rgbaAt(p + vec3(spacing.x, 0, 0)).a - rgbaAt(p - vec3(spacing.x, 0, 0)).a,
-                     rgbaAt(p + vec3(0, spacing.y, 0)).a - rgbaAt(p - vec3(0, spacing.y, 0)).a,
-                     rgbaAt(p + vec3(0, 0, spacing.z)).a - rgbaAt(p - vec3(0, 0, spacing.z)).a) / (2.0 * spacing);
-    return vec3(sampleAt(p + vec3(spacing.x, 0, 0)) - sampleAt(p - vec3(spacing.x, 0, 0)),
-                sampleAt(p + vec3(0, spacing.y, 0)) - sampleAt(p - vec3(0, spacing.y, 0)),
-                sampleAt(p + vec3(0, 0, spacing.z)) - sampleAt(p - vec3(0, 0, spacing.z))) / (2.0 * spacing);
+#if SHADING
+#if GRADIENT_TEXTURE
+uniform sampler3D normalTex;   // precomputed unit gradients, rgb = n * 0.5 + 0.5
+
+vec3 gradientAt(vec3 tc) { return textureLod(normalTex, tc, 0.0).rgb * 2.0 - 1.0; }
+#else
+float fieldAt(vec3 tc) {
+#if CLASSIFICATION == 3
+    return -textureLod(rgbaTex, tc, 0.0).a;  // normals from the negated opacity gradient
+#else
+    return textureLod(volumeTex, tc, 0.0).r;
+#endif
 }
+
+vec3 gradientAt(vec3 tc) {
+    return vec3(fieldAt(tc + vec3(texelStep.x, 0, 0)) - fieldAt(tc - vec3(texelStep.x, 0, 0)),
+                fieldAt(tc + vec3(0, texelStep.y, 0)) - fieldAt(tc - vec3(0, texelStep.y, 0)),
+                fieldAt(tc + vec3(0, 0, texelStep.z)) - fieldAt(tc - vec3(0, 0, texelStep.z))) / (2.0 * spacing);
+}
+#endif
 
 // Blinn-Phong with a two-sided normal on premultiplied colour (opacity unchanged).
-vec4 shade(vec4 c, vec3 p, vec3 toEye) {
-    if (!shading || c.a <= 0.0) return c;
-    vec3 g = gradientAt(p);
+vec4 shade(vec4 c, vec3 tc, vec3 toEye) {
+    vec3 g = gradientAt(tc);
     float len = length(g);
+#if GRADIENT_TEXTURE
+    if (len <= 1e-3) return c;
+#else
     if (len <= 1e-6) return c;
+#endif
     vec3 n = g / len;
     if (dot(n, toEye) < 0.0) n = -n;
     vec3 toLight = headlight ? toEye : lightDir;
@@ -108,3 +116,4 @@ vec4 shade(vec4 c, vec3 p, vec3 toEye) {
     float specular = specularK * pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess);
     return vec4(c.rgb * (ambient + diffuseK * diffuse) + specular * c.a, c.a);
 }
+#endif

@@ -72,6 +72,11 @@ private:
     std::vector<std::uint16_t> m_min, m_max;
 };
 
+// Unit gradient directions of a 16-bit volume by central differences (one-sided at the faces),
+// per millimetre of `spacing`, encoded as RGBA8: rgb = n * 0.5 + 0.5, a = 255 where the gradient
+// is not zero. The GL shading's precomputed normals: one texture fetch instead of six.
+TFCORE_EXPORT std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing);
+
 // The table mapping both renderers use: normalised sample (0..1) -> coordinate in a table of
 // `tf.tableSize()` entries over the TF's range (entry centres at integers).
 struct TFCORE_EXPORT TableMapping {
