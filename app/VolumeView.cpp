@@ -109,8 +109,12 @@ void VolumeView::setMapHighQuality(bool on) {
 
 gl::RenderSettings VolumeView::frameSettings(bool interactive) const {
     gl::RenderSettings s = m_settings;
-    // A third of the samples (or slices) while the user drags keeps software GL interactive.
-    if (interactive) s.stepVoxels = std::max(s.stepVoxels * 3.f, 1.5f);
+    // A quarter of the samples (or slices; pre-integration keeps thin features) at 0.4 of the resolution while the user drags keeps
+    // software GL interactive; the full frame follows when the drag pauses or ends.
+    if (interactive) {
+        s.stepVoxels = std::max(s.stepVoxels * 4.f, 2.f);
+        s.resolutionScale = 0.4f;
+    }
     return s;
 }
 

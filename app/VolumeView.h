@@ -45,7 +45,7 @@ public:
     // Slices drawn in the last frame by the slicer back-end (0 for the ray caster).
     int lastSliceCount() const { return m_lastSlices; }
     // The settings of a frame: `interactive` (the user drags and has not paused) takes about a
-    // third of the samples or slices.
+    // quarter of the samples or slices at 0.4 of the resolution.
     gl::RenderSettings frameSettings(bool interactive) const;
     // Map TFs: classify every voxel into an RGBA volume (shaded by its opacity gradient) instead of
     // looking the TF up per sample; while the user drags or previews, the lookup path is used.

@@ -45,7 +45,7 @@ int commandBenchRender(const QStringList& arguments) {
     const QCommandLineOption preOption(QStringLiteral("preintegration"), text("post, simplified or full."), QStringLiteral("MODE"),
                                        QStringLiteral("full"));
     const QCommandLineOption interactiveOption(QStringLiteral("interactive"),
-                                               text("The reduced settings the view uses while the user rotates (a third of the samples)."));
+                                               text("The reduced settings the view uses while the user rotates (a quarter of the samples, 0.4 of the resolution)."));
     const QCommandLineOption noSkipOption(QStringLiteral("no-skipping"), text("Ray caster without empty-space skipping."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
@@ -119,7 +119,10 @@ int commandBenchRender(const QStringList& arguments) {
                               : mode == QLatin1String("simplified") ? tfd::gl::PreIntegrationMode::Simplified
                                                                     : tfd::gl::PreIntegrationMode::Full;
     settings.emptySpaceSkipping = !parser.isSet(noSkipOption);
-    if (parser.isSet(interactiveOption)) settings.stepVoxels = std::max(settings.stepVoxels * 3.f, 1.5f);  // as VolumeView
+    if (parser.isSet(interactiveOption)) {  // as VolumeView::frameSettings
+        settings.stepVoxels = std::max(settings.stepVoxels * 4.f, 2.f);
+        settings.resolutionScale = 0.4f;
+    }
 
     tfd::ViewState view;
     view.camera.elevation = 0.f;

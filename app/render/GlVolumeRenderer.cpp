@@ -320,9 +320,46 @@ int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSett
     glClear(GL_COLOR_BUFFER_BIT);
     if (!canDraw()) return 0;
     const float step = std::clamp(s.stepVoxels, 0.05f, 16.f);
-    if (s.backend == Backend::Slicer) return drawSlices(pixels, view, s, step);
-    drawRays(pixels, view, s, step);
-    return 0;
+    const float scale = std::clamp(s.resolutionScale, 0.1f, 1.f);
+    const QSize scaled = scale < 1.f ? QSize(std::max(1, int(std::lround(float(pixels.width()) * scale))),
+                                             std::max(1, int(std::lround(float(pixels.height()) * scale))))
+                                     : pixels;
+    // The slicer always draws into the scratch target (8 bits would lose its faint slices); the
+    // ray caster only when drawing at a reduced resolution.
+    const bool scratch = s.backend == Backend::Slicer || scaled != pixels;
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    if (scratch) {
+        bindScratch(scaled);
+        glViewport(0, 0, scaled.width(), scaled.height());
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    int slices = 0;
+    if (s.backend == Backend::Slicer) slices = drawSlices(scaled, view, s, step);
+    else drawRays(scaled, view, s, step);
+    if (scratch) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, m_accumFbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+        glBlitFramebuffer(0, 0, scaled.width(), scaled.height(), 0, 0, pixels.width(), pixels.height(), GL_COLOR_BUFFER_BIT,
+                          scaled == pixels ? GL_NEAREST : GL_LINEAR);
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+        glViewport(0, 0, pixels.width(), pixels.height());
+    }
+    return slices;
+}
+
+void GlVolumeRenderer::bindScratch(QSize pixels) {
+    if (m_accumSize != pixels) {
+        if (!m_accumFbo) glGenFramebuffers(1, &m_accumFbo);
+        if (!m_accumTex) glGenTextures(1, &m_accumTex);
+        glBindTexture(GL_TEXTURE_2D, m_accumTex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, pixels.width(), pixels.height(), 0, GL_RGBA, GL_FLOAT, nullptr);
+        for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_accumTex, 0);
+        m_accumSize = pixels;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
 }
 
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
@@ -436,20 +473,6 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     program.setUniformValue("clipEnabled", view.clip.enabled);
     program.setUniformValue("clipNormal", view.clip.normal);
     program.setUniformValue("clipOffset", view.clip.offset);
-    GLint target = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    if (m_accumSize != pixels) {
-        if (!m_accumFbo) glGenFramebuffers(1, &m_accumFbo);
-        if (!m_accumTex) glGenTextures(1, &m_accumTex);
-        glBindTexture(GL_TEXTURE_2D, m_accumTex);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, pixels.width(), pixels.height(), 0, GL_RGBA, GL_FLOAT, nullptr);
-        for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
-        glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_accumTex, 0);
-        m_accumSize = pixels;
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
-    glClear(GL_COLOR_BUFFER_BIT);  // the background, as draw() cleared the target
     glBindVertexArray(m_sliceVao);
     glBindBuffer(GL_ARRAY_BUFFER, m_sliceVbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
@@ -459,10 +482,6 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     glDisable(GL_BLEND);
     glBindVertexArray(0);
     program.release();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_accumFbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
-    glBlitFramebuffer(0, 0, pixels.width(), pixels.height(), 0, 0, pixels.width(), pixels.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
     return count;
 }
 

@@ -38,6 +38,7 @@ struct RenderSettings {
     Lighting lighting;
     bool emptySpaceSkipping = true;  // ray caster only
     bool jitter = false;             // ray caster only: a random start per pixel, hiding rings
+    float resolutionScale = 1.f;     // < 1: drawn at that fraction of the size and scaled up (interaction)
     QColor background{24, 26, 32};
     bool operator==(const RenderSettings&) const = default;
 };
@@ -77,6 +78,8 @@ private:
     void ensureCorrectedTable(float lengthVoxels);
     bool ensureNormals();
     void updateOccupancy();
+    // The half-float scratch target (created or resized to `pixels`), bound for drawing.
+    void bindScratch(QSize pixels);
     int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
     void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
     GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data,
