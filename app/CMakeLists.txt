@@ -18,6 +18,7 @@ qt_add_library(tfdesigner_shell STATIC
   MainWindow.cpp MainWindow.h
   MprPanel.cpp MprPanel.h
   PreferencesDialog.cpp PreferencesDialog.h
+  RenderSettingsPanel.cpp RenderSettingsPanel.h
   RawImportDialog.cpp RawImportDialog.h
   Translations.cpp Translations.h
   VolumeView.cpp VolumeView.h)

@@ -1,9 +1,11 @@
 #include "MainWindow.h"
 #include "DicomBrowserDialog.h"
 #include "MprPanel.h"
+#include "RenderSettingsPanel.h"
 #include "RawImportDialog.h"
 
 #include "AboutPluginsDialog.h"
+#include "tfd/CpuRenderer.h"
 #include "tfd/HostContext.h"
 #include "JobProgressWidget.h"
 #include "PreferencesDialog.h"
@@ -50,6 +52,7 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     m_context = std::make_unique<HostContext>(
         m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
         [this](const QString& message, int timeout) { statusBar()->showMessage(message, timeout); });
+    m_context->setThumbnailRenderer([this](const auto& tfs, QSize size) { return renderThumbnailsGl(tfs, size); });
 
     m_volumeLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_volumeLabel);
@@ -68,6 +71,7 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
         qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
     createPluginDocks();
     createSliceDock();
+    createRenderDock();
     if (!m_plugins.failed().empty())
         statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr,
                                     int(m_plugins.failed().size())), 8000);
@@ -163,6 +167,10 @@ void MainWindow::createActions() {
     preIntegration->setChecked(m_view->preIntegration());
     preIntegration->setToolTip(tr("Integrate the TF between samples: thin TF features show without rings"));
     connect(preIntegration, &QAction::toggled, m_view, &VolumeView::setPreIntegration);
+    connect(m_view, &VolumeView::settingsChanged, this, [this, shading, preIntegration] {
+        shading->setChecked(m_view->shading());
+        preIntegration->setChecked(m_view->preIntegration());
+    });
     QAction* mapHighQuality = m_viewMenu->addAction(tr("High-Quality &Map TFs"));
     mapHighQuality->setObjectName(QStringLiteral("mapHighQualityAction"));
     mapHighQuality->setCheckable(true);
@@ -220,6 +228,94 @@ void MainWindow::createPluginDocks() {
         m_viewMenu->addAction(dock->toggleViewAction());
         m_pluginDocks.append(dock);
     }
+}
+
+PluginContext& MainWindow::pluginContext() { return *m_context; }
+
+std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, QSize size) {
+    const auto& volume = m_doc.volume();
+    if (!volume || m_thumbnailGlFailed) return {};
+    if (!m_thumbnailGl) {
+        m_thumbnailGl = std::make_unique<gl::OffscreenRenderer>();
+        QString error;
+        if (!m_thumbnailGl->initialize(&error)) {
+            qWarning("GL thumbnails unavailable (%s); the CPU renderer draws them", qPrintable(error));
+            m_thumbnailGl.reset();
+            m_thumbnailGlFailed = true;
+            return {};
+        }
+    }
+    if (!m_thumbnailGl->begin(size)) return {};
+    gl::GlVolumeRenderer& r = m_thumbnailGl->renderer();
+    if (m_thumbnailVolume.lock() != volume || !r.canDraw()) {
+        r.uploadVolume(*volume);
+        m_thumbnailVolume = volume;
+    }
+    // The gallery's settings: simplified pre-integration (one table per TF, built in
+    // microseconds), one-voxel steps, shaded as the main view is.
+    gl::RenderSettings s = m_view->settings();
+    s.backend = gl::Backend::RayCast;
+    s.preIntegration = gl::PreIntegrationMode::Simplified;
+    s.stepVoxels = 1.f;
+    s.resolutionScale = 1.f;
+    std::vector<QImage> images;
+    for (const auto& tf : tfs) {
+        if (!tf) {
+            images.emplace_back();
+            continue;
+        }
+        r.uploadTransferFunction(*tf, false);
+        r.draw(size, m_doc.viewState(), s);
+        images.push_back(m_thumbnailGl->image());
+    }
+    m_thumbnailGl->end();
+    return images;
+}
+
+void MainWindow::createRenderDock() {
+    m_renderDock = new QDockWidget(tr("Rendering"), this);
+    m_renderDock->setObjectName(QStringLiteral("dock_rendering"));
+    m_renderDock->setWidget(new RenderSettingsPanel(m_view, &m_doc, m_renderDock));
+    addDockWidget(Qt::RightDockWidgetArea, m_renderDock);
+    // A tab beside the right-hand designers, so the 3D view keeps its width.
+    for (QDockWidget* other : std::as_const(m_pluginDocks))
+        if (dockWidgetArea(other) == Qt::RightDockWidgetArea) {
+            tabifyDockWidget(other, m_renderDock);
+            other->raise();
+            break;
+        }
+    m_viewMenu->addAction(m_renderDock->toggleViewAction());
+    QMenu* views = m_viewMenu->addMenu(tr("Standard &Views"));
+    const std::pair<StandardView, QString> named[] = {{StandardView::Anterior, tr("&Anterior")}, {StandardView::Posterior, tr("&Posterior")},
+                                                      {StandardView::Left, tr("&Left")},         {StandardView::Right, tr("&Right")},
+                                                      {StandardView::Superior, tr("&Superior")}, {StandardView::Inferior, tr("&Inferior")}};
+    int key = 1;
+    for (const auto& [view, name] : named) {
+        QAction* action = views->addAction(name, this, [this, v = view] {
+            if (!m_doc.volume()) return;
+            Camera c = m_doc.viewState().camera;
+            c.setStandardView(v, m_doc.volume()->direction());
+            c.pan = QVector2D(0, 0);
+            m_doc.setCamera(c);
+        });
+        action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_0 + key++)));
+    }
+    QAction* perspective = m_viewMenu->addAction(tr("P&erspective Projection"));
+    perspective->setObjectName(QStringLiteral("perspectiveAction"));
+    perspective->setCheckable(true);
+    perspective->setChecked(m_doc.viewState().camera.perspective);
+    connect(perspective, &QAction::toggled, this, [this](bool on) {
+        Camera c = m_doc.viewState().camera;
+        if (c.perspective == on) return;
+        c.perspective = on;
+        m_doc.setCamera(c);
+    });
+    connect(&m_doc, &Document::viewStateChanged, perspective, [this, perspective] {
+        perspective->setChecked(m_doc.viewState().camera.perspective);
+    });
+    connect(m_view, &VolumeView::noticeChanged, this, [this](const QString& notice) {
+        if (!notice.isEmpty()) statusBar()->showMessage(notice, 15000);
+    });
 }
 
 void MainWindow::createSliceDock() {

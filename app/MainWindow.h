@@ -1,4 +1,5 @@
 #pragma once
+
 // The shell's main window: the 3D view in the centre, one dock per plugin panel, the menus,
 // the status bar with background-job progress, recent files, drag and drop, window state.
 
@@ -6,9 +7,11 @@
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
+#include "render/OffscreenRenderer.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>
+
 #include <QMainWindow>
 #include <QTimer>
 
@@ -38,6 +41,7 @@ public:
     JobRunner& jobs() { return m_jobs; }
     const PluginManager& plugins() const { return m_plugins; }
     VolumeView* view() const { return m_view; }
+    PluginContext& pluginContext();  // what the plugins see (tests drive the services through it)
     MprPanel* slices() const { return m_mpr; }
     QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
 
@@ -73,6 +77,7 @@ private:
     void createActions();
     void createPluginDocks();
     void createSliceDock();
+    void createRenderDock();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();
     void updateTitle();
@@ -93,8 +98,14 @@ private:
     JobRunner m_jobs;
     PluginManager m_plugins;
     std::unique_ptr<HostContext> m_context;
+    // The thumbnail service's GL renderer: its own context, so the main view is never disturbed.
+    std::unique_ptr<gl::OffscreenRenderer> m_thumbnailGl;
+    std::weak_ptr<const Volume> m_thumbnailVolume;
+    bool m_thumbnailGlFailed = false;
+    std::vector<QImage> renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, QSize size);
     VolumeView* m_view = nullptr;
     MprPanel* m_mpr = nullptr;
+    QDockWidget* m_renderDock = nullptr;
     QDockWidget* m_sliceDock = nullptr;
     QMenu* m_viewMenu = nullptr;
     QMenu* m_recentMenu = nullptr;

@@ -315,10 +315,14 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
             m_doc->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
         }
         return;
-    case Drag::Rotate:
-        cam.azimuth = std::fmod(cam.azimuth - 0.5f * float(d.x()), 360.f);
-        cam.elevation = std::clamp(cam.elevation + 0.5f * float(d.y()), -89.f, 89.f);
+    case Drag::Rotate: {
+        // Trackball: the drag turns the volume about the view axis perpendicular to it, half a
+        // degree a pixel, whatever the current orientation.
+        const float length = std::hypot(float(d.x()), float(d.y()));
+        if (length <= 0.f) return;
+        cam.rotateInView(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
         break;
+    }
     case Drag::Pan:
         cam.pan += QVector2D(float(d.x()), float(-d.y())) * (2.f / float(std::max(1, height())) / cam.zoom);
         break;

@@ -15,20 +15,80 @@ QVector3D Camera::eyePosition(float radius) const {
     return QVector3D(distance * std::cos(e) * std::sin(a), distance * std::sin(e), distance * std::cos(e) * std::cos(a));
 }
 
+namespace {
+
+// Volume frame (x right, y posterior, z superior) to the view's world frame (y up).
+QMatrix4x4 volumeToWorld() {
+    return QMatrix4x4(1, 0, 0, 0,
+                      0, 0, 1, 0,
+                      0, -1, 0, 0,
+                      0, 0, 0, 1);
+}
+
+QMatrix4x4 angleRotation(const Camera& c) {
+    QMatrix4x4 r;
+    r.rotate(c.roll, 0.f, 0.f, 1.f);
+    r.rotate(c.elevation, 1.f, 0.f, 0.f);
+    r.rotate(-c.azimuth, 0.f, 1.f, 0.f);
+    return r;
+}
+
+// The angles of a rotation m = Rz(roll) * Rx(elevation) * Ry(-azimuth).
+void setAngles(Camera& c, const QMatrix4x4& m) {
+    const float se = std::clamp(m(2, 1), -1.f, 1.f);
+    c.elevation = std::clamp(qRadiansToDegrees(std::asin(se)), -90.f, 90.f);
+    if (std::abs(se) > 0.99999f) {
+        // Looking straight along the vertical axis: azimuth and roll turn about the same axis;
+        // put the whole turn into the azimuth.
+        c.roll = 0.f;
+        c.azimuth = -qRadiansToDegrees(std::atan2(m(0, 2), m(0, 0)));
+    } else {
+        c.azimuth = -qRadiansToDegrees(std::atan2(-m(2, 0), m(2, 2)));
+        c.roll = qRadiansToDegrees(std::atan2(-m(0, 1), m(1, 1)));
+    }
+}
+
+}  // namespace
+
+QMatrix4x4 Camera::rotationMatrix() const { return angleRotation(*this) * volumeToWorld(); }
+
 QMatrix4x4 Camera::viewMatrix(float radius) const {
+    // The eye at eyePosition() looking at the centre, rolled: translate(-distance) * R.
     QMatrix4x4 view;
-    const QVector3D eye = eyePosition(radius);
-    QVector3D up(0.f, 1.f, 0.f);
-    if (std::abs(std::cos(qDegreesToRadians(elevation))) < 1e-4f) up = QVector3D(0.f, 0.f, -1.f);
-    view.lookAt(eye, QVector3D(0.f, 0.f, 0.f), up);
-    QMatrix4x4 panning;
-    panning.translate(pan.x() * radius, pan.y() * radius, 0.f);
-    // Volume frame (x right, y posterior, z superior) to view frame (y up).
-    QMatrix4x4 volumeToWorld(1, 0, 0, 0,
-                             0, 0, 1, 0,
-                             0, -1, 0, 0,
-                             0, 0, 0, 1);
-    return panning * view * volumeToWorld;
+    view.translate(pan.x() * radius, pan.y() * radius, -eyePosition(radius).length());
+    return view * rotationMatrix();
+}
+
+void Camera::rotateInView(const QQuaternion& rotation) {
+    QMatrix4x4 q;
+    q.rotate(rotation);
+    setAngles(*this, q * angleRotation(*this));
+}
+
+void Camera::setStandardView(StandardView view, const std::array<double, 9>& d) {
+    // Patient directions (LPS) as seen from the eye: where the eye sits, and which way is up.
+    QVector3D eye, up(0, 0, 1);
+    switch (view) {
+    case StandardView::Anterior: eye = {0, -1, 0}; break;
+    case StandardView::Posterior: eye = {0, 1, 0}; break;
+    case StandardView::Left: eye = {1, 0, 0}; break;
+    case StandardView::Right: eye = {-1, 0, 0}; break;
+    case StandardView::Superior: eye = {0, 0, 1}, up = {0, -1, 0}; break;  // anterior at the top
+    case StandardView::Inferior: eye = {0, 0, -1}, up = {0, -1, 0}; break;
+    }
+    // Into the grid's frame: v_grid = D^T v_lps (D's columns are the grid axes in LPS).
+    auto toGrid = [&](const QVector3D& v) {
+        return QVector3D(float(d[0] * v.x() + d[3] * v.y() + d[6] * v.z()), float(d[1] * v.x() + d[4] * v.y() + d[7] * v.z()),
+                         float(d[2] * v.x() + d[5] * v.y() + d[8] * v.z()));
+    };
+    QVector3D e = toGrid(eye).normalized();
+    QVector3D u = toGrid(up);
+    u = (u - QVector3D::dotProduct(u, e) * e).normalized();  // Gram-Schmidt: sheared grids stay usable
+    if (u.lengthSquared() < 0.5f) return;
+    const QVector3D x = QVector3D::crossProduct(u, e);
+    // W maps the grid frame to the view frame (rows x, u, e); R = W * volumeToWorld^-1.
+    const QMatrix4x4 w(x.x(), x.y(), x.z(), 0, u.x(), u.y(), u.z(), 0, e.x(), e.y(), e.z(), 0, 0, 0, 0, 1);
+    setAngles(*this, w * volumeToWorld().inverted());
 }
 
 QMatrix4x4 Camera::projectionMatrix(float radius, float aspect) const {
@@ -46,14 +106,15 @@ QMatrix4x4 Camera::projectionMatrix(float radius, float aspect) const {
 }
 
 QJsonObject Camera::toJson() const {
-    return {{"azimuth", azimuth}, {"elevation", elevation}, {"zoom", zoom},
+    return {{"azimuth", azimuth}, {"elevation", elevation}, {"roll", roll}, {"zoom", zoom},
             {"pan", QJsonArray{pan.x(), pan.y()}}, {"perspective", perspective}, {"fieldOfView", fieldOfView}};
 }
 
 Camera Camera::fromJson(const QJsonObject& j) {
     Camera c;
     c.azimuth = float(j.value("azimuth").toDouble(c.azimuth));
-    c.elevation = float(j.value("elevation").toDouble(c.elevation));
+    c.elevation = std::clamp(float(j.value("elevation").toDouble(c.elevation)), -90.f, 90.f);
+    c.roll = float(j.value("roll").toDouble(0.0));
     c.zoom = std::clamp(float(j.value("zoom").toDouble(c.zoom)), 0.05f, 50.f);
     const QJsonArray p = j.value("pan").toArray();
     if (p.size() == 2) c.pan = QVector2D(float(p[0].toDouble()), float(p[1].toDouble()));

@@ -17,3 +17,5 @@ tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesig
 add_dependencies(test_import_window tfd_manual tfd_history)
 tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
 tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data ENVIRONMENT ${gui_env})
+tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
+add_dependencies(test_render_panel tfd_manual tfd_history)

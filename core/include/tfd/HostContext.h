@@ -1,8 +1,9 @@
 #pragma once
 // The PluginContext a host (the shell, the CLI, tests) hands to plugins: the document, its undo
-// stack, the job runner and the renderer services. Thumbnails are rendered by the CPU reference
-// renderer on the job runner, so they never disturb the main view and work without GL; the host
-// supplies how to take a snapshot of its main view and how to show a status message.
+// stack, the job runner and the renderer services. Thumbnails are rendered by the host's GL
+// thumbnail renderer when it supplies one (its own offscreen context, so the main view is not
+// disturbed), otherwise by the CPU reference renderer on the job runner; the host also supplies
+// how to take a snapshot of its main view and how to show a status message.
 
 #include "tfd/PluginInterface.h"
 
@@ -17,6 +18,9 @@ class TFCORE_EXPORT HostContext final : public PluginContext, public RenderServi
 public:
     using SnapshotFn = std::function<QImage(QSize)>;
     using StatusFn = std::function<void(const QString&, int)>;
+    // Renders one image per TF of the document's volume at `size` (GUI thread), or returns an
+    // empty vector when it cannot (no GL): the CPU renderer then takes over.
+    using ThumbnailFn = std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&, QSize)>;
     // Without a snapshot function, snapshots come from the CPU renderer.
     HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot = {}, StatusFn status = {});
 
@@ -29,12 +33,14 @@ public:
     int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
                          std::function<void(std::vector<QImage>)> done) override;
     QImage snapshot(QSize size) override;
+    void setThumbnailRenderer(ThumbnailFn renderer) { m_thumbnailRenderer = std::move(renderer); }
 
 private:
     Document& m_doc;
     JobRunner& m_jobs;
     SnapshotFn m_snapshot;
     StatusFn m_status;
+    ThumbnailFn m_thumbnailRenderer;
 };
 
 }  // namespace tfd

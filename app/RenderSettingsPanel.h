@@ -1,0 +1,39 @@
+#pragma once
+// The "Rendering" dock: the 3D view's back-end, sample distance, pre-integration, shading and
+// lighting, and the camera's projection and standard views. It edits VolumeView's settings and the
+// document's camera; it keeps no state of its own.
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace tfd {
+class Document;
+}
+
+namespace tfd::app {
+
+class VolumeView;
+
+class RenderSettingsPanel : public QWidget {
+    Q_OBJECT
+public:
+    RenderSettingsPanel(VolumeView* view, Document* document, QWidget* parent = nullptr);
+
+private:
+    void showSettings();  // from the view into the controls
+    void applySettings(); // from the controls into the view
+
+    VolumeView* m_view;
+    Document* m_doc;
+    bool m_updating = false;
+    QComboBox *m_backend, *m_preIntegration, *m_light;
+    QDoubleSpinBox *m_step, *m_ambient, *m_diffuse, *m_specular, *m_shininess;
+    QCheckBox *m_shading, *m_skipping, *m_jitter, *m_perspective;
+    QLabel* m_samples;
+};
+
+}  // namespace tfd::app
