@@ -157,7 +157,11 @@ void MainWindow::createActions() {
     edit->addAction(tr("&Preferences..."), this, &MainWindow::showPreferences)->setShortcut(QKeySequence::Preferences);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] { m_doc.setCamera(Camera{}); })->setShortcut(QKeySequence(Qt::Key_Home));
+    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] {
+        Camera c = m_doc.volume() ? Camera::home(m_doc.volume()->direction()) : Camera{};
+        c.perspective = m_doc.viewState().camera.perspective;
+        m_doc.setCamera(c);
+    })->setShortcut(QKeySequence(Qt::Key_Home));
     QAction* shading = m_viewMenu->addAction(tr("&Shading"));
     shading->setCheckable(true);
     shading->setChecked(m_view->shading());

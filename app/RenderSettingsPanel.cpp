@@ -122,7 +122,7 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     auto* reset = new QPushButton(tr("Reset"), camera);
     reset->setObjectName(QStringLiteral("resetCamera"));
     connect(reset, &QPushButton::clicked, this, [this] {
-        Camera c;
+        Camera c = m_doc->volume() ? Camera::home(m_doc->volume()->direction()) : Camera{};
         c.perspective = m_doc->viewState().camera.perspective;
         m_doc->setCamera(c);
     });

@@ -198,6 +198,13 @@
     </message>
 </context>
 <context>
+    <name>tfd::TextureVolume</name>
+    <message>
+        <source>The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. Measurements and the CPU renderer use the full data.</source>
+        <translation>O volume (%1 x %2 x %3) excede os limites da GPU; ele é exibido reduzido para %4 x %5 x %6. As medições e o renderizador de CPU usam os dados completos.</translation>
+    </message>
+</context>
+<context>
     <name>tfd::TfFormats</name>
     <message>
         <source>ParaView colour map: "RGBPoints" must hold x, r, g, b groups.</source>
@@ -1008,6 +1015,42 @@
         <source>Slices (MPR)</source>
         <translation>Fatias (MPR)</translation>
     </message>
+    <message>
+        <source>Rendering</source>
+        <translation>Renderização</translation>
+    </message>
+    <message>
+        <source>Standard &amp;Views</source>
+        <translation>&amp;Vistas padrão</translation>
+    </message>
+    <message>
+        <source>&amp;Anterior</source>
+        <translation>&amp;Anterior</translation>
+    </message>
+    <message>
+        <source>&amp;Posterior</source>
+        <translation>&amp;Posterior</translation>
+    </message>
+    <message>
+        <source>&amp;Left</source>
+        <translation>&amp;Esquerda</translation>
+    </message>
+    <message>
+        <source>&amp;Right</source>
+        <translation>&amp;Direita</translation>
+    </message>
+    <message>
+        <source>&amp;Superior</source>
+        <translation>&amp;Superior</translation>
+    </message>
+    <message>
+        <source>&amp;Inferior</source>
+        <translation>&amp;Inferior</translation>
+    </message>
+    <message>
+        <source>P&amp;erspective Projection</source>
+        <translation>Projeção em p&amp;erspectiva</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MprPanel</name>
@@ -1106,6 +1149,157 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>These voxels need %1 bytes, but the file holds only %2.</source>
         <translation>Estes voxels precisam de %1 bytes, mas o arquivo contém só %2.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::RenderSettingsPanel</name>
+    <message>
+        <source>Rendering</source>
+        <translation>Renderização</translation>
+    </message>
+    <message>
+        <source>Ray casting (faster)</source>
+        <translation>Lançamento de raios (mais rápido)</translation>
+    </message>
+    <message>
+        <source>View-aligned slices</source>
+        <translation>Fatias alinhadas à vista</translation>
+    </message>
+    <message>
+        <source>Ray casting stops at opaque material and skips empty blocks; the slicer is the source system's 3D-texture method</source>
+        <translation>O lançamento de raios para em material opaco e salta blocos vazios; as fatias são o método de textura 3D do sistema original</translation>
+    </message>
+    <message>
+        <source>Back-end:</source>
+        <translation>Método:</translation>
+    </message>
+    <message>
+        <source> voxel</source>
+        <translation> voxel</translation>
+    </message>
+    <message>
+        <source>Distance between samples (or slices); while you rotate, the view takes four times this</source>
+        <translation>Distância entre amostras (ou fatias); enquanto você gira, a vista usa quatro vezes esta</translation>
+    </message>
+    <message>
+        <source>Sample distance:</source>
+        <translation>Distância entre amostras:</translation>
+    </message>
+    <message>
+        <source>Full pre-integration</source>
+        <translation>Pré-integração completa</translation>
+    </message>
+    <message>
+        <source>Simplified pre-integration</source>
+        <translation>Pré-integração simplificada</translation>
+    </message>
+    <message>
+        <source>Post-classification</source>
+        <translation>Pós-classificação</translation>
+    </message>
+    <message>
+        <source>Pre-integration integrates the TF between samples, so thin features show at few samples; full pre-integration also attenuates inside each slab</source>
+        <translation>A pré-integração integra a FT entre amostras, de modo que detalhes finos aparecem com poucas amostras; a completa também atenua dentro de cada segmento</translation>
+    </message>
+    <message>
+        <source>Classification:</source>
+        <translation>Classificação:</translation>
+    </message>
+    <message>
+        <source>Skip empty space</source>
+        <translation>Saltar espaço vazio</translation>
+    </message>
+    <message>
+        <source>Jitter ray starts</source>
+        <translation>Perturbar o início dos raios</translation>
+    </message>
+    <message>
+        <source>Turns wood-grain rings at large sample distances into fine noise</source>
+        <translation>Transforma os anéis de grandes distâncias entre amostras em ruído fino</translation>
+    </message>
+    <message>
+        <source>Shading</source>
+        <translation>Sombreamento</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong shading</source>
+        <translation>Sombreamento de Blinn-Phong</translation>
+    </message>
+    <message>
+        <source>At the viewer</source>
+        <translation>No observador</translation>
+    </message>
+    <message>
+        <source>Fixed above left (turns with the volume)</source>
+        <translation>Fixa acima à esquerda (gira com o volume)</translation>
+    </message>
+    <message>
+        <source>Light:</source>
+        <translation>Luz:</translation>
+    </message>
+    <message>
+        <source>Ambient:</source>
+        <translation>Ambiente:</translation>
+    </message>
+    <message>
+        <source>Diffuse:</source>
+        <translation>Difusa:</translation>
+    </message>
+    <message>
+        <source>Specular:</source>
+        <translation>Especular:</translation>
+    </message>
+    <message>
+        <source>Shininess:</source>
+        <translation>Brilho:</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Câmera</translation>
+    </message>
+    <message>
+        <source>Perspective projection</source>
+        <translation>Projeção em perspectiva</translation>
+    </message>
+    <message>
+        <source>Anterior</source>
+        <translation>Anterior</translation>
+    </message>
+    <message>
+        <source>Posterior</source>
+        <translation>Posterior</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>Superior</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Inferior</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <source>Look at the patient from the %1 side (patient LPS where the volume knows it)</source>
+        <translation>Olhar o paciente pelo lado: %1 (LPS do paciente quando o volume o informa)</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Redefinir</translation>
+    </message>
+    <message>
+        <source>up to %1 slices</source>
+        <translation>até %1 fatias</translation>
+    </message>
+    <message>
+        <source>up to %1 samples a ray</source>
+        <translation>até %1 amostras por raio</translation>
     </message>
 </context>
 <context>
@@ -1362,6 +1556,26 @@ Clique duplo: plano de corte aqui.</translation>
         <source>%1: truncated or unreadable pixel data (%2).</source>
         <translation>%1: dados de pixel truncados ou ilegíveis (%2).</translation>
     </message>
+    <message>
+        <source>%1: corrupt RLE data (%2).</source>
+        <translation>%1: dados RLE corrompidos (%2).</translation>
+    </message>
+    <message>
+        <source>fragment %1 unreadable</source>
+        <translation>fragmento %1 ilegível</translation>
+    </message>
+    <message>
+        <source>fragment %1 is shorter than its header</source>
+        <translation>fragmento %1 é menor que seu cabeçalho</translation>
+    </message>
+    <message>
+        <source>fragment %1 has %2 segments, the image needs %3</source>
+        <translation>fragmento %1 tem %2 segmentos, a imagem precisa de %3</translation>
+    </message>
+    <message>
+        <source>fragment %1: segment %2 starts outside it</source>
+        <translation>fragmento %1: o segmento %2 começa fora dele</translation>
+    </message>
 </context>
 <context>
     <name>tfd::dicom::internal</name>
@@ -1467,10 +1681,6 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>%1: its data file %2 cannot be opened (%3).</source>
         <translation>%1: seu arquivo de dados %2 não pode ser aberto (%3).</translation>
-    </message>
-    <message>
-        <source>%1: not enough memory to hold the volume.</source>
-        <translation>%1: memória insuficiente para o volume.</translation>
     </message>
     <message>
         <source>%1: not a MetaImage header (no ElementDataFile line).</source>
@@ -1595,6 +1805,10 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>%1: NRRD type "%2" is not supported (8, 16 or 32-bit integers, float or double).</source>
         <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, float ou double).</translation>
+    </message>
+    <message>
+        <source>%1: the voxels cannot be compressed.</source>
+        <translation>%1: os voxels não podem ser comprimidos.</translation>
     </message>
 </context>
 <context>

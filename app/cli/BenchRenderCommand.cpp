@@ -3,6 +3,7 @@
 
 #include "render/OffscreenRenderer.h"
 
+#include "tfd/CpuRenderer.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/TfFormats.h"
 #include "tfd/VolumeIO.h"
@@ -163,6 +164,37 @@ int commandBenchRender(const QStringList& arguments) {
         editTimes.push_back(double(timer.nsecsElapsed()) * 1e-6);
     }
     gl.end();
+    // The thumbnail service's work: 36 TFs (shifted copies) at 128 x 128, simplified
+    // pre-integration, one-voxel steps, each read back; and the CPU reference doing the same.
+    std::vector<tfd::TransferFunction1D> gallery;
+    for (int i = 0; i < 36; ++i) {
+        auto shifted = *tf;
+        auto points = shifted.points();
+        for (auto& p : points) p.value += (i - 18) * volume->primary().range().span() / 200.0;
+        shifted.setPoints(points);
+        gallery.push_back(shifted);
+    }
+    tfd::gl::RenderSettings thumb = settings;
+    thumb.preIntegration = tfd::gl::PreIntegrationMode::Simplified;
+    thumb.stepVoxels = 1.f;
+    thumb.resolutionScale = 1.f;
+    timer.restart();
+    gl.begin(QSize(128, 128));
+    for (const auto& t : gallery) {
+        gl.renderer().uploadTransferFunction(t, false);
+        gl.renderer().draw(QSize(128, 128), view, thumb);
+        (void)gl.image();
+    }
+    gl.end();
+    const double thumbnailsMs = double(timer.nsecsElapsed()) * 1e-6;
+    timer.restart();
+    tfd::RenderOptions cpuThumb;
+    cpuThumb.size = QSize(128, 128);
+    cpuThumb.stepVoxels = 1.f;
+    cpuThumb.preIntegrated = true;
+    cpuThumb.shading = settings.shading;
+    for (const auto& t : gallery) (void)tfd::renderVolume(*volume, t, view, cpuThumb);
+    const double thumbnailsCpuMs = double(timer.nsecsElapsed()) * 1e-6;
     std::vector<double> tableTimes;
     for (int i = 0; i < 20; ++i) {
         timer.restart();
@@ -185,6 +217,8 @@ int commandBenchRender(const QStringList& arguments) {
                                            {"uploadMs", uploadMs},
                                            {"editToFrameMs", median(editTimes)},
                                            {"fullTableMs", median(tableTimes)},
+                                           {"thumbnails36Ms", thumbnailsMs},
+                                           {"thumbnails36CpuMs", thumbnailsCpuMs},
                                            {"downsampleNotice", gl.renderer().notice()},
                                            {"litPixels", [&] {
                                                 int lit = 0;
@@ -210,6 +244,8 @@ int commandBenchRender(const QStringList& arguments) {
                      .arg(median(tableTimes), 0, 'f', 2)
                      .arg(uploadMs, 0, 'f', 0)
                      .arg(gl.description())
+              << Qt::endl;
+        out() << text("36 thumbnails at 128 x 128: GL %1 ms, CPU reference %2 ms").arg(thumbnailsMs, 0, 'f', 0).arg(thumbnailsCpuMs, 0, 'f', 0)
               << Qt::endl;
         if (!gl.renderer().notice().isEmpty()) out() << gl.renderer().notice() << Qt::endl;
     }

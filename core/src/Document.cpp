@@ -17,6 +17,7 @@ void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& so
     m_undo.clear();
     m_history.clear();
     m_view = ViewState{};
+    if (m_volume) m_view.camera = Camera::home(m_volume->direction());
     m_probe.reset();
     m_preview.reset();
     m_checksum.clear();

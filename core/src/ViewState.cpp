@@ -105,6 +105,18 @@ QMatrix4x4 Camera::projectionMatrix(float radius, float aspect) const {
     return proj;
 }
 
+Camera Camera::home(const std::array<double, 9>& direction) {
+    static constexpr std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    Camera c;
+    if (direction == identity) return c;
+    // Camera{} is the anterior view of an LPS grid turned by its angles; turn the anterior view of
+    // this grid the same way, in the view frame.
+    const QMatrix4x4 turn = angleRotation(c);
+    c.setStandardView(StandardView::Anterior, direction);
+    setAngles(c, turn * angleRotation(c));
+    return c;
+}
+
 QJsonObject Camera::toJson() const {
     return {{"azimuth", azimuth}, {"elevation", elevation}, {"roll", roll}, {"zoom", zoom},
             {"pan", QJsonArray{pan.x(), pan.y()}}, {"perspective", perspective}, {"fieldOfView", fieldOfView}};

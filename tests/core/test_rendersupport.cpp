@@ -198,6 +198,22 @@ private slots:
         QVERIFY(fuzzyEqual(top.rotationMatrix(), um * before, 2e-3f));
     }
 
+    void homeCameraStandsThePatientUp() {
+        QCOMPARE(Camera::home({1, 0, 0, 0, 1, 0, 0, 0, 1}), Camera{});
+        // A sagittal grid: superior still points up the screen, the front half faces the viewer,
+        // and the turn is the default camera's (the same angles between the views).
+        const std::array<double, 9> sagittal{0, 0, 1, -1, 0, 0, 0, -1, 0};
+        const Camera c = Camera::home(sagittal);
+        auto grid = [&](QVector3D lps) {
+            return QVector3D(float(sagittal[0] * lps.x() + sagittal[3] * lps.y() + sagittal[6] * lps.z()),
+                             float(sagittal[1] * lps.x() + sagittal[4] * lps.y() + sagittal[7] * lps.z()),
+                             float(sagittal[2] * lps.x() + sagittal[5] * lps.y() + sagittal[8] * lps.z()));
+        };
+        const Camera lps;
+        for (const QVector3D& axis : {QVector3D(1, 0, 0), QVector3D(0, 1, 0), QVector3D(0, 0, 1)})
+            QVERIFY((rotate(c, grid(axis)) - rotate(lps, axis)).length() < 1e-4f);
+    }
+
     void standardViewsLookFromThePatientSide() {
         const std::array<double, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
         // Grid axes as a sagittal acquisition lays them: i = -P (anterior), j = -S, k = L.

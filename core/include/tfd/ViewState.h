@@ -40,6 +40,10 @@ struct TFCORE_EXPORT Camera {
     // Sets the angles to look at the volume from `view`; `direction` is Volume::direction()
     // (row-major, column i = grid axis i in LPS). Zoom, pan and projection stay.
     void setStandardView(StandardView view, const std::array<double, 9>& direction);
+    // The camera a volume opens with (and Home returns to): the default oblique view from the
+    // patient's front, left and above, superior up, for any direction matrix. For a grid already in
+    // LPS this is Camera{}.
+    static Camera home(const std::array<double, 9>& direction);
 
     QJsonObject toJson() const;
     static Camera fromJson(const QJsonObject& json);
