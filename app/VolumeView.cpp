@@ -23,7 +23,7 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // hovering the clipping plane probes voxels
     setToolTip(tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
-                  "Ctrl+left drag: sweep the clipping plane"));
+                  "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it"));
     connect(m_doc, &Document::volumeChanged, this, [this] {
         m_volumeDirty = true;
         m_tfDirty = true;
@@ -289,10 +289,10 @@ const PlaneSlice* VolumeView::inset() {
 void VolumeView::mousePressEvent(QMouseEvent* event) {
     m_lastPos = m_pressPos = event->position().toPoint();
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
-    if (event->button() == Qt::LeftButton) m_drag = ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
+    if (event->button() == Qt::LeftButton) m_drag = ctrl && shift ? Drag::TurnPlane : ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
     else if (event->button() == Qt::MiddleButton) m_drag = Drag::Pan;
     else if (event->button() == Qt::RightButton) m_drag = Drag::Zoom;
-    if (m_drag == Drag::Sweep && !m_doc->viewState().clip.enabled) {
+    if ((m_drag == Drag::Sweep || m_drag == Drag::TurnPlane) && !m_doc->viewState().clip.enabled) {
         ClippingPlane clip = m_doc->viewState().clip;
         clip.enabled = true;
         m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
@@ -329,6 +329,19 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     case Drag::Zoom:
         cam.zoom = std::clamp(cam.zoom * std::exp(-0.01f * float(d.y())), 0.1f, 20.f);
         break;
+    case Drag::TurnPlane: {
+        // The plane's normal turns like the trackball turns the volume: about the view axis
+        // perpendicular to the drag, half a degree a pixel; the plane keeps its offset.
+        const float length = std::hypot(float(d.x()), float(d.y()));
+        if (length <= 0.f) return;
+        ClippingPlane clip = m_doc->viewState().clip;
+        const QMatrix4x4 toView = cam.rotationMatrix();
+        QMatrix4x4 turn;
+        turn.rotate(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
+        clip.normal = (toView.inverted() * turn * toView).mapVector(clip.normal).normalized();
+        m_doc->editClippingPlane(clip, tr("Turn clipping plane"), EditPhase::Dragging);
+        return;
+    }
     case Drag::Sweep: {
         ClippingPlane clip = m_doc->viewState().clip;
         const auto& volume = m_doc->volume();
@@ -348,6 +361,7 @@ void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
         if (auto probe = probeClippingPlane(*m_doc->volume(), m_doc->viewState(), event->position(), size())) m_doc->clickProbe(*probe);
     }
     if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
+    if (m_drag == Drag::TurnPlane) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Turn clipping plane"), EditPhase::Finished);
     m_drag = Drag::None;
     m_pauseTimer.stop();
     m_paused = false;

@@ -88,7 +88,7 @@ private:
     bool m_paused = false;
     QWidget* m_noticeLabel = nullptr;
 
-    enum class Drag { None, Rotate, Pan, Zoom, Sweep };
+    enum class Drag { None, Rotate, Pan, Zoom, Sweep, TurnPlane };
     Drag m_drag = Drag::None;
     QPoint m_lastPos;
     QPoint m_pressPos;

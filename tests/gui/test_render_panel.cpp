@@ -9,10 +9,13 @@
 #include "WindowTestSupport.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/Document.h"
 #include "tfd/PluginInterface.h"
 #include "tfd/TransferFunction1D.h"
 
+#include <QApplication>
 #include <QCheckBox>
+#include <QMouseEvent>
 #include <QElapsedTimer>
 #include <QComboBox>
 #include <QDockWidget>
@@ -53,6 +56,45 @@ private slots:
         view->setFocus();
         QTest::keyClick(view, Qt::Key_Home);
         QCOMPARE(w.document().viewState().camera, Camera{});
+    }
+
+    void ctrlShiftDragTurnsTheClippingPlane() {
+        MainWindow w;
+        w.resize(1100, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openSample(w));
+        auto* view = w.view();
+        // From the front, the view's x axis is the volume's x (left): a vertical drag turns the
+        // normal (z) about it by the drag's angle.
+        Camera front;
+        front.setStandardView(StandardView::Anterior, w.document().volume()->direction());
+        w.document().setCamera(front);
+        const QPoint c = view->rect().center();
+        const auto mods = Qt::ControlModifier | Qt::ShiftModifier;
+        QTest::mousePress(view, Qt::LeftButton, mods, c);
+        for (int i = 1; i <= 12; ++i) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(0, 5 * i)), view->mapToGlobal(QPointF(c + QPoint(0, 5 * i))),
+                             Qt::NoButton, Qt::LeftButton, mods);
+            QApplication::sendEvent(view, &move);
+        }
+        QTest::mouseRelease(view, Qt::LeftButton, mods, c + QPoint(0, 60));
+        const ClippingPlane clip = w.document().viewState().clip;
+        QVERIFY(clip.enabled);
+        // 60 pixels: 30 degrees.
+        const float turned = qRadiansToDegrees(std::acos(std::clamp(QVector3D::dotProduct(clip.normal, ClippingPlane{}.normal), -1.f, 1.f)));
+        qInfo("normal turned by %.1f degrees", turned);
+        QVERIFY(std::abs(turned - 30.f) < 1.f);
+        QVERIFY(std::abs(clip.normal.length() - 1.f) < 1e-4f);
+        QVERIFY(std::abs(clip.normal.x()) < 1e-4f);
+        // One undo step for the whole drag (the plane was switched on by it, in the same step or
+        // the one before).
+        w.document().undoStack()->undo();
+        QVERIFY(!(w.document().viewState().clip.normal == clip.normal));
+        // A large export through the offscreen framebuffer.
+        const QImage big = view->renderImage(QSize(3840, 2160));
+        QCOMPARE(big.size(), QSize(3840, 2160));
+        QVERIFY(tfd::test::pixelsShowingVolume(big.scaled(384, 216)) > 2000);
     }
 
     void dockControlsReachTheRenderer() {
