@@ -300,9 +300,12 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("spacing", m_textureSpacing);
     program.setUniformValue("texelStep", QVector3D(m_textureSpacing.x() / (2.f * m_halfExtent.x()), m_textureSpacing.y() / (2.f * m_halfExtent.y()),
                                                    m_textureSpacing.z() / (2.f * m_halfExtent.z())));
-    program.setUniformValue("tableScale", m_mapping.scale);
-    program.setUniformValue("tableOffset", m_mapping.offset);
-    program.setUniformValue("tableSize", float(std::max<std::size_t>(m_table.size(), 1)));
+    // Table coordinates in texture units: entry i's centre at (i + 0.5) / n.
+    const float n = float(std::max<std::size_t>(m_table.size(), 1));
+    program.setUniformValue("tableScale", m_mapping.scale / n);
+    program.setUniformValue("tableOffset", (m_mapping.offset + 0.5f) / n);
+    program.setUniformValue("tableSize", n);
+    program.setUniformValue("halfTexel", 0.5f / n);
     program.setUniformValue("background", QVector3D(float(s.background.redF()), float(s.background.greenF()), float(s.background.blueF())));
     program.setUniformValue("ambient", s.lighting.ambient);
     program.setUniformValue("diffuseK", s.lighting.diffuse);
@@ -390,6 +393,9 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
         const auto& b = m_blocks->blocks();
         program.setUniformValue("blockCount", QVector3D(float(b[0]), float(b[1]), float(b[2])));
         program.setUniformValue("blockSize", float(m_blocks->blockSize()));
+        const float bs = float(m_blocks->blockSize());
+        program.setUniformValue("blockScale", QVector3D(float(m_volumeDims[0]) / bs, float(m_volumeDims[1]) / bs, float(m_volumeDims[2]) / bs));
+        program.setUniformValue("blockBias", 0.5f / bs);
     }
     glBindVertexArray(m_emptyVao);
     glDrawArrays(GL_TRIANGLES, 0, 3);

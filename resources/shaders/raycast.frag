@@ -16,6 +16,8 @@ uniform sampler3D occupancyTex;  // one texel per block: 1 where the TF has opac
 uniform vec3 blockCount;
 uniform float blockSize;         // voxels
 uniform vec3 dims;               // the texture's voxels
+uniform vec3 blockScale;         // dims / blockSize: texture coordinates -> block coordinates
+uniform float blockBias;         // 0.5 / blockSize: voxel centres sit half a voxel in
 uniform bool jitter;
 
 #if SKIPPING
@@ -63,7 +65,7 @@ void main() {
     for (float k = kBegin; k < kEnd; k += 1.0) {
         vec3 tc = tcBase + k * tcStep;
 #if SKIPPING
-        vec3 block = min(floor(max(tc * dims - 0.5, 0.0) / blockSize), blockCount - 1.0);
+        vec3 block = min(floor(max(tc * blockScale - blockBias, 0.0)), blockCount - 1.0);
         if (texelFetch(occupancyTex, ivec3(block), 0).r < 0.5) {
             // Jump to the last lattice sample inside this transparent block: it contributes
             // nothing, but is the front of the next slab.

@@ -11,9 +11,10 @@ uniform vec3 spacing;          // of the texture's voxels, mm
 uniform vec3 texelStep;        // one voxel along each axis, in texture coordinates
 uniform sampler3D volumeTex;   // normalised to [0, 1] over the data range
 uniform sampler2D tfTex;       // N x 1 RGBA lookup table
-uniform float tableScale;      // normalised sample -> table coordinate
-uniform float tableOffset;
+uniform float tableScale;      // normalised sample -> table coordinate, in texture units
+uniform float tableOffset;     // (entry centres at (i + 0.5) / tableSize, so lookups need no division)
 uniform float tableSize;
+uniform float halfTexel;       // 0.5 / tableSize: the clamp to the first and last entries' centres
 uniform vec3 background;
 uniform float ambient;
 uniform float diffuseK;
@@ -28,8 +29,8 @@ uniform sampler2D mapTex;
 uniform samplerCube mapCube;
 uniform sampler3D rgbaTex;     // CLASSIFICATION 3: the TF evaluated per voxel
 
-float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, 0.0, tableSize - 1.0); }
-vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2((u + 0.5) / tableSize, 0.5), 0.0); }
+float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
+vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
 
 vec4 correctedOpacity(vec3 rgb, float a0, float lengthVoxels) {
     float a = 1.0 - pow(1.0 - min(a0, 0.9999), lengthVoxels);
@@ -37,7 +38,7 @@ vec4 correctedOpacity(vec3 rgb, float a0, float lengthVoxels) {
 }
 
 // The segment ending at tc, `lengthVoxels` long, whose front had table coordinate `front` (< 0:
-// none, e.g. after a clipped gap) and whose back has `u`. Returns premultiplied colour and opacity.
+// none, e.g. after a clipped gap) and whose back has `u` (both in texture units). Returns premultiplied colour and opacity.
 vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #if CLASSIFICATION == 3
     vec4 c = textureLod(rgbaTex, tc, 0.0);
@@ -59,12 +60,12 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #else
 #if PREINTEGRATION == 2
     // Full pre-integration: the slab with the attenuation inside it, from the 2D table.
-    if (front >= 0.0) return textureLod(fullTex, vec2((u + 0.5) / tableSize, (front + 0.5) / tableSize), 0.0);
+    if (front >= 0.0) return textureLod(fullTex, vec2(u, front), 0.0);
 #elif PREINTEGRATION == 1
     // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
     // extinction-weighted colour between the slab's two values, from the integral table.
-    if (front >= 0.0 && abs(u - front) > 1e-3) {
-        vec4 d = (tableAt(cumTex, u) - tableAt(cumTex, front)) / (u - front);
+    if (front >= 0.0 && abs(u - front) * tableSize > 1e-3) {
+        vec4 d = (tableAt(cumTex, u) - tableAt(cumTex, front)) / ((u - front) * tableSize);
         if (d.a <= 0.0) return vec4(0.0);
         float a = 1.0 - exp(-d.a * lengthVoxels);
         return vec4(d.rgb / d.a * a, a);
