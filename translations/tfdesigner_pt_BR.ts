@@ -1316,10 +1316,6 @@ Clique duplo: plano de corte aqui.</translation>
 <context>
     <name>tfd::app::VolumeView</name>
     <message>
-        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane</source>
-        <translation>Arrastar com o botão esquerdo: girar · Botão do meio ou Shift+esquerdo: deslocar · Botão direito ou roda: zoom · Ctrl+esquerdo: deslocar o plano de corte</translation>
-    </message>
-    <message>
         <source>OpenGL 3.3 is not available; the view cannot draw</source>
         <translation>OpenGL 3.3 não está disponível; a vista não pode desenhar</translation>
     </message>
@@ -1334,6 +1330,14 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>value %1</source>
         <translation>valor %1</translation>
+    </message>
+    <message>
+        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it</source>
+        <translation>Arrastar com o botão esquerdo: girar · Botão do meio ou Shift+esquerdo: deslocar · Botão direito ou roda: zoom · Ctrl+esquerdo: mover o plano de corte · Ctrl+Shift+esquerdo: girá-lo</translation>
+    </message>
+    <message>
+        <source>Turn clipping plane</source>
+        <translation>Girar plano de corte</translation>
     </message>
 </context>
 <context>
