@@ -29,6 +29,13 @@ using tfd::app::MainWindow;
 
 namespace {
 bool openSample(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:64")); }
+
+// The window at a size where the docks leave the 3D view room, shown, on the sample.
+bool showSample(MainWindow& w, QSize size = QSize(1100, 800)) {
+    w.resize(size);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w) && openSample(w);
+}
 }  // namespace
 
 class TestRenderPanel : public QObject {
@@ -36,10 +43,7 @@ class TestRenderPanel : public QObject {
 private slots:
     void trackballTurnsTheCamera() {
         MainWindow w;
-        w.resize(1100, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
+        QVERIFY(showSample(w, QSize(1100, 800)));
         auto* view = w.view();
         const Camera before = w.document().viewState().camera;
         const QPoint c = view->rect().center();
@@ -60,10 +64,7 @@ private slots:
 
     void ctrlShiftDragTurnsTheClippingPlane() {
         MainWindow w;
-        w.resize(1100, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
+        QVERIFY(showSample(w, QSize(1100, 800)));
         auto* view = w.view();
         // From the front, the view's x axis is the volume's x (left): a vertical drag turns the
         // normal (z) about it by the drag's angle.
@@ -99,10 +100,7 @@ private slots:
 
     void dockControlsReachTheRenderer() {
         MainWindow w;
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
+        QVERIFY(showSample(w, QSize(1200, 800)));
         auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
         QVERIFY(dock);
         dock->show();
@@ -146,10 +144,7 @@ private slots:
 
     void thumbnailServiceDrawsDistinctImagesAndLeavesTheViewAlone() {
         MainWindow w;
-        w.resize(1100, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
+        QVERIFY(showSample(w, QSize(1100, 800)));
         auto* view = w.view();
         const QImage before = view->renderImage(QSize(160, 120));
         const auto& volume = *w.document().volume();
@@ -186,9 +181,7 @@ private slots:
 
     void standardViewButtonsLookFromThePatientSide() {
         MainWindow w;
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(openSample(w));
+        QVERIFY(showSample(w));
         auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
         dock->show();
         dock->raise();
