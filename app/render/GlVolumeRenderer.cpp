@@ -147,8 +147,8 @@ void GlVolumeRenderer::clearVolume() {
 void GlVolumeRenderer::uploadVolume(const Volume& volume) {
     clearVolume();
     if (!m_ready || volume.fieldCount() == 0) return;
-    // Keep a quarter of the side's cube as the voxel budget: 16-bit textures of 2048^3 would not
-    // fit any GPU this runs on.
+    // The voxel budget: the side's cube, but at most 2^30 voxels (2 GiB at 16 bits); a 2048^3
+    // texture, which drivers may advertise, would not fit the GPUs this runs on.
     const int side = maxTextureSize();
     const std::uint64_t budget = std::min<std::uint64_t>(std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side),
                                                          std::uint64_t(1) << 30);

@@ -69,7 +69,7 @@ TextureVolume TextureVolume::make(const Volume& volume, int maxDimension, std::u
         return t;
     }
     t.data.resize(std::size_t(t.dims[0]) * std::size_t(t.dims[1]) * std::size_t(t.dims[2]));
-    const auto [fx, fy, fz] = t.factor;
+    const int fx = t.factor[0], fy = t.factor[1], fz = t.factor[2];  // not a structured binding: clang 14 cannot capture those
     detail::parallelFor(t.dims[2], detail::threadCount(), [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z)
             for (int y = 0; y < t.dims[1]; ++y)
