@@ -157,11 +157,8 @@ void MainWindow::createActions() {
     edit->addAction(tr("&Preferences..."), this, &MainWindow::showPreferences)->setShortcut(QKeySequence::Preferences);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] {
-        Camera c = m_doc.volume() ? Camera::home(m_doc.volume()->direction()) : Camera{};
-        c.perspective = m_doc.viewState().camera.perspective;
-        m_doc.setCamera(c);
-    })->setShortcut(QKeySequence(Qt::Key_Home));
+    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] { RenderSettingsPanel::resetCamera(m_doc); })
+        ->setShortcut(QKeySequence(Qt::Key_Home));
     QAction* shading = m_viewMenu->addAction(tr("&Shading"));
     shading->setCheckable(true);
     shading->setChecked(m_view->shading());
@@ -295,13 +292,7 @@ void MainWindow::createRenderDock() {
                                                       {StandardView::Superior, tr("&Superior")}, {StandardView::Inferior, tr("&Inferior")}};
     int key = 1;
     for (const auto& [view, name] : named) {
-        QAction* action = views->addAction(name, this, [this, v = view] {
-            if (!m_doc.volume()) return;
-            Camera c = m_doc.viewState().camera;
-            c.setStandardView(v, m_doc.volume()->direction());
-            c.pan = QVector2D(0, 0);
-            m_doc.setCamera(c);
-        });
+        QAction* action = views->addAction(name, this, [this, v = view] { RenderSettingsPanel::lookFrom(m_doc, v); });
         action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_0 + key++)));
     }
     QAction* perspective = m_viewMenu->addAction(tr("P&erspective Projection"));

@@ -109,23 +109,13 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
         auto* button = new QPushButton(name, camera);
         button->setObjectName(QStringLiteral("view%1").arg(int(standard)));
         button->setToolTip(tr("Look at the patient from the %1 side (patient LPS where the volume knows it)").arg(name.toLower()));
-        connect(button, &QPushButton::clicked, this, [this, v = standard] {
-            if (!m_doc->volume()) return;
-            Camera c = m_doc->viewState().camera;
-            c.setStandardView(v, m_doc->volume()->direction());
-            c.pan = QVector2D(0, 0);
-            m_doc->setCamera(c);
-        });
+        connect(button, &QPushButton::clicked, this, [this, v = standard] { lookFrom(*m_doc, v); });
         grid->addWidget(button, 1 + i / 3, i % 3);
         ++i;
     }
     auto* reset = new QPushButton(tr("Reset"), camera);
     reset->setObjectName(QStringLiteral("resetCamera"));
-    connect(reset, &QPushButton::clicked, this, [this] {
-        Camera c = m_doc->volume() ? Camera::home(m_doc->volume()->direction()) : Camera{};
-        c.perspective = m_doc->viewState().camera.perspective;
-        m_doc->setCamera(c);
-    });
+    connect(reset, &QPushButton::clicked, this, [this] { resetCamera(*m_doc); });
     grid->addWidget(reset, 3, 0, 1, 3);
     layout->addWidget(camera);
     layout->addStretch(1);
@@ -145,6 +135,20 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     connect(m_doc, &Document::viewStateChanged, this, &RenderSettingsPanel::showSettings);
     connect(m_doc, &Document::volumeChanged, this, &RenderSettingsPanel::showSettings);
     showSettings();
+}
+
+void RenderSettingsPanel::lookFrom(Document& document, StandardView view) {
+    if (!document.volume()) return;
+    Camera c = document.viewState().camera;
+    c.setStandardView(view, document.volume()->direction());
+    c.pan = QVector2D(0, 0);
+    document.setCamera(c);
+}
+
+void RenderSettingsPanel::resetCamera(Document& document) {
+    Camera c = document.volume() ? Camera::home(document.volume()->direction()) : Camera{};
+    c.perspective = document.viewState().camera.perspective;
+    document.setCamera(c);
 }
 
 void RenderSettingsPanel::showSettings() {

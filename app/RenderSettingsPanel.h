@@ -3,6 +3,8 @@
 // lighting, and the camera's projection and standard views. It edits VolumeView's settings and the
 // document's camera; it keeps no state of its own.
 
+#include "tfd/ViewState.h"
+
 #include <QWidget>
 
 class QCheckBox;
@@ -22,6 +24,11 @@ class RenderSettingsPanel : public QWidget {
     Q_OBJECT
 public:
     RenderSettingsPanel(VolumeView* view, Document* document, QWidget* parent = nullptr);
+
+    // What the dock's camera buttons and the View menu do: look from a patient side (pan reset),
+    // or go back to the volume's home camera; both keep the projection and zoom as they are.
+    static void lookFrom(Document& document, StandardView view);
+    static void resetCamera(Document& document);
 
 private:
     void showSettings();  // from the view into the controls

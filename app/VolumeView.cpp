@@ -177,15 +177,7 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     }
     const auto& volume = m_doc->volume();
     if (!volume) return {};
-    const gl::RenderSettings s = frameSettings(interactive);
-    RenderOptions options;
-    options.size = size;
-    options.stepVoxels = s.stepVoxels;
-    options.shading = s.shading;
-    options.lighting = s.lighting;
-    options.preIntegrated = s.preIntegration != gl::PreIntegrationMode::Post;
-    options.fullPreIntegration = s.preIntegration == gl::PreIntegrationMode::Full;
-    options.background = s.background;
+    RenderOptions options = gl::referenceOptions(frameSettings(interactive), size);
     options.mapPreClassified = m_mapHighQuality && !m_doc->previewTransferFunction();
     return renderVolume(*volume, m_doc->displayedTransferFunction(), m_doc->viewState(), options);
 }

@@ -22,6 +22,18 @@ std::optional<Backend> backendFromName(const QString& name) {
     return std::nullopt;
 }
 
+RenderOptions referenceOptions(const RenderSettings& s, QSize size) {
+    RenderOptions o;
+    o.size = size;
+    o.stepVoxels = s.stepVoxels;
+    o.shading = s.shading;
+    o.lighting = s.lighting;
+    o.preIntegrated = s.preIntegration != PreIntegrationMode::Post;
+    o.fullPreIntegration = s.preIntegration == PreIntegrationMode::Full;
+    o.background = s.background;
+    return o;
+}
+
 namespace {
 
 QByteArray shaderSource(const QString& name) {

@@ -5,6 +5,7 @@
 // simplified or full pre-integration, map TFs) and Blinn-Phong shading. It draws into whatever
 // framebuffer is bound in the current context; the model (core) never sees GL.
 
+#include "tfd/CpuRenderer.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/RenderSupport.h"
 #include "tfd/TransferFunction.h"
@@ -42,6 +43,10 @@ struct RenderSettings {
     QColor background{24, 26, 32};
     bool operator==(const RenderSettings&) const = default;
 };
+
+// The CPU reference renderer's options for the same picture: the fallback without GL and the
+// tests' oracle.
+RenderOptions referenceOptions(const RenderSettings& settings, QSize size);
 
 class GlVolumeRenderer : protected QOpenGLFunctions_3_3_Core {
 public:

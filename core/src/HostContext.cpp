@@ -21,30 +21,28 @@ void HostContext::showStatusMessage(const QString& message, int timeoutMs) {
 
 int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
                                   std::function<void(std::vector<QImage>)> done) {
+    if (!m_thumbnailRenderer || !m_doc.volume()) return renderOnCpu(std::move(tfs), size, std::move(done));
+    const auto volume = m_doc.volume();
+    const int count = int(tfs.size());
+    // GL: drawn when the (empty) job finishes, on the GUI thread where the context lives, so the
+    // request keeps its id, its place in the job list and its cancellation.
+    return m_jobs.submit(
+        QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count), [](JobControl&) {},
+        [this, volume, tfs = std::move(tfs), size, done = std::move(done)](const JobOutcome& outcome) mutable {
+            if (outcome.status != JobOutcome::Status::Finished || !done) return;
+            std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, size) : std::vector<QImage>();
+            // No GL after all, or the volume changed meanwhile: the CPU renderer, in the background.
+            if (drawn.size() != tfs.size()) renderOnCpu(std::move(tfs), size, std::move(done));
+            else done(std::move(drawn));
+        });
+}
+
+int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+                             std::function<void(std::vector<QImage>)> done) {
     auto volume = m_doc.volume();
     const ViewState view = m_doc.viewState();
     auto images = std::make_shared<std::vector<QImage>>();
     const int count = int(tfs.size());
-    if (m_thumbnailRenderer && volume) {
-        // GL: drawn when the (empty) job finishes, on the GUI thread where the context lives, so the
-        // request keeps its id, its place in the job list and its cancellation.
-        return m_jobs.submit(
-            QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count), [](JobControl&) {},
-            [this, volume, view, tfs = std::move(tfs), size, done = std::move(done)](const JobOutcome& outcome) mutable {
-                if (outcome.status != JobOutcome::Status::Finished || !done) return;
-                std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, size) : std::vector<QImage>();
-                if (drawn.size() != tfs.size()) {
-                    // No GL after all (or the volume changed meanwhile): the CPU reference.
-                    drawn.clear();
-                    RenderOptions options;
-                    options.size = size;
-                    options.stepVoxels = 1.0f;
-                    options.preIntegrated = true;
-                    for (const auto& tf : tfs) drawn.push_back(tf ? renderVolume(*volume, *tf, view, options) : QImage());
-                }
-                done(std::move(drawn));
-            });
-    }
     return m_jobs.submit(
         QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count),
         [volume, view, tfs = std::move(tfs), size, images](JobControl& control) {

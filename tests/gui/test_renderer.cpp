@@ -35,18 +35,6 @@ std::shared_ptr<Volume> load(const QString& source) {
     return std::shared_ptr<Volume>(std::move(volume));
 }
 
-RenderOptions cpuOptions(const gl::RenderSettings& s, QSize size) {
-    RenderOptions o;
-    o.size = size;
-    o.stepVoxels = s.stepVoxels;
-    o.shading = s.shading;
-    o.lighting = s.lighting;
-    o.preIntegrated = s.preIntegration != PreIntegrationMode::Post;
-    o.fullPreIntegration = s.preIntegration == PreIntegrationMode::Full;
-    o.background = s.background;
-    return o;
-}
-
 // Narrow opacity spikes: a TF whose features fall between samples at large steps.
 TransferFunction1D spikyTf(const ValueRange& range) {
     TransferFunction1D tf(range);
@@ -125,7 +113,7 @@ private slots:
         s.lighting.headlight = shading != 2;
         const QSize size(200, 160);
         const QImage gl = renderGl(*v, tf, view, s, size);
-        const QImage cpu = renderVolume(*v, tf, view, cpuOptions(s, size));
+        const QImage cpu = renderVolume(*v, tf, view, gl::referenceOptions(s, size));
         QCOMPARE(gl.size(), cpu.size());
         const double db = psnr(gl, cpu);
         QVERIFY(tfd::test::pixelsShowingVolume(gl) > size.width() * size.height() / 8);
@@ -258,7 +246,7 @@ private slots:
         qInfo("%s", qPrintable(notice));
         QVERIFY(notice.contains(QLatin1String("downsampled to 32 x 32 x 32")));
         // Still the same picture, at half the resolution.
-        const QImage cpu = renderVolume(*m_sample, tf, ViewState{}, cpuOptions(gl::RenderSettings{}, QSize(160, 160)));
+        const QImage cpu = renderVolume(*m_sample, tf, ViewState{}, gl::referenceOptions(gl::RenderSettings{}, QSize(160, 160)));
         qInfo("downsampled GL vs full CPU: PSNR %.1f dB", psnr(image, cpu));
         QVERIFY(psnr(image, cpu) >= 20.0);
         // A volume within the limits has no notice.

@@ -36,6 +36,9 @@ public:
     void setThumbnailRenderer(ThumbnailFn renderer) { m_thumbnailRenderer = std::move(renderer); }
 
 private:
+    // The CPU reference renderer on the job runner: the service without GL, and its fallback.
+    int renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size, std::function<void(std::vector<QImage>)> done);
+
     Document& m_doc;
     JobRunner& m_jobs;
     SnapshotFn m_snapshot;
