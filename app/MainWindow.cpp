@@ -52,7 +52,8 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     m_context = std::make_unique<HostContext>(
         m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
         [this](const QString& message, int timeout) { statusBar()->showMessage(message, timeout); });
-    m_context->setThumbnailRenderer([this](const auto& tfs, QSize size) { return renderThumbnailsGl(tfs, size); });
+    m_context->setThumbnailRenderer(
+        [this](const auto& tfs, const ViewState& view, const ThumbnailOptions& options) { return renderThumbnailsGl(tfs, view, options); });
 
     m_volumeLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_volumeLabel);
@@ -233,7 +234,8 @@ void MainWindow::createPluginDocks() {
 
 PluginContext& MainWindow::pluginContext() { return *m_context; }
 
-std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, QSize size) {
+std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, const ViewState& view,
+                                                   const ThumbnailOptions& options) {
     const auto& volume = m_doc.volume();
     if (!volume || m_thumbnailGlFailed) return {};
     if (!m_thumbnailGl) {
@@ -246,18 +248,21 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
             return {};
         }
     }
+    const QSize size = options.size;
     if (!m_thumbnailGl->begin(size)) return {};
     gl::GlVolumeRenderer& r = m_thumbnailGl->renderer();
     if (m_thumbnailVolume.lock() != volume || !r.canDraw()) {
         r.uploadVolume(*volume);
         m_thumbnailVolume = volume;
     }
-    // The gallery's settings: simplified pre-integration (one table per TF, built in
-    // microseconds), one-voxel steps, shaded as the main view is.
+    // The thumbnails' settings, as the CPU reference draws them (thumbnailOptions): simplified
+    // pre-integration (one table per TF, built in microseconds), shaded, half a pixel's footprint
+    // per step; the main view's lighting.
     gl::RenderSettings s = m_view->settings();
     s.backend = gl::Backend::RayCast;
     s.preIntegration = gl::PreIntegrationMode::Simplified;
-    s.stepVoxels = 1.f;
+    s.stepVoxels = thumbnailStep(*volume, size);
+    s.shading = options.shading;
     s.resolutionScale = 1.f;
     std::vector<QImage> images;
     for (const auto& tf : tfs) {
@@ -266,7 +271,7 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
             continue;
         }
         r.uploadTransferFunction(*tf, false);
-        r.draw(size, m_doc.viewState(), s);
+        r.draw(size, view, s);
         images.push_back(m_thumbnailGl->image());
     }
     m_thumbnailGl->end();

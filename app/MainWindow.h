@@ -102,7 +102,8 @@ private:
     std::unique_ptr<gl::OffscreenRenderer> m_thumbnailGl;
     std::weak_ptr<const Volume> m_thumbnailVolume;
     bool m_thumbnailGlFailed = false;
-    std::vector<QImage> renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, QSize size);
+    std::vector<QImage> renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, const ViewState& view,
+                                           const ThumbnailOptions& options);
     VolumeView* m_view = nullptr;
     MprPanel* m_mpr = nullptr;
     QDockWidget* m_renderDock = nullptr;

@@ -11,6 +11,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/DicomImport.h
   include/tfd/Document.h
   include/tfd/Genetic.h
+  include/tfd/GalleryDesign.h
   include/tfd/HistoryLayout.h
   include/tfd/HistoryTree.h
   include/tfd/HostContext.h
@@ -40,6 +41,8 @@ set(TFCORE_PUBLIC_HEADERS
 add_library(tfcore SHARED
   ${TFCORE_PUBLIC_HEADERS}
   src/BoundaryEmphasis.cpp
+  src/BoundaryTfs.cpp
+  src/GalleryDesign.cpp
   src/Genetic.cpp
   src/Commands.cpp
   src/CpuRenderer.cpp

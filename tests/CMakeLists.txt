@@ -2,6 +2,15 @@
 # asan preset; GUI suites need the shell and run under Xvfb (scripts/test wraps ctest in xvfb-run).
 
 find_package(ZLIB REQUIRED)
+# Real scans the project shares beside its clone (../shared/data): a Philips head CT, DICOM
+# validation sets. Tests that need them skip with a message when they are absent.
+if(NOT DEFINED TFD_SHARED_DATA)
+  set(TFD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+  if(NOT EXISTS "${TFD_SHARED_DATA}" AND EXISTS "/work/shared/data")
+    set(TFD_SHARED_DATA "/work/shared/data")
+  endif()
+endif()
+get_filename_component(TFD_SHARED_DATA "${TFD_SHARED_DATA}" ABSOLUTE)
 set(TFD_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
 set(TFD_TEST_PLUGIN_DIR "${CMAKE_BINARY_DIR}/tests/testplugins")
 file(MAKE_DIRECTORY "${TFD_TEST_OUTPUT_DIR}")

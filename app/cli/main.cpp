@@ -27,6 +27,7 @@
 #include "tfd/BoundaryEmphasis.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
+#include "tfd/GalleryDesign.h"
 #include "tfd/HostContext.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
@@ -53,6 +54,7 @@
 #include <QTextStream>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <cstdio>
@@ -113,17 +115,36 @@ int commandBoundary(const QStringList& args, bool json) {
         return out;
     };
     if (json) {
-        out() << QJsonDocument(QJsonObject{{"sigma", a.sigma}, {"values", arr(a.binCentres)}, {"g", arr(a.g)}, {"h", arr(a.h)},
-                                           {"p", arr(a.p)}, {"boundary_values", arr(a.boundaryValues)}})
+        QJsonArray boundaries, materials;
+        for (const auto& b : a.boundaries)
+            boundaries.append(QJsonObject{{"centre", b.centre}, {"lower", b.lower}, {"upper", b.upper}, {"width", b.width()},
+                                          {"strength", b.strength}, {"below", b.below}, {"above", b.above},
+                                          {"voxels", double(b.voxels)}});
+        for (const auto& m : a.materials)
+            materials.append(QJsonObject{{"value", m.value}, {"prominence", m.prominence}, {"fraction", m.fraction}, {"spread", m.spread},
+                                         {"implicit", m.implicit}, {"minor", m.minor}});
+        out() << QJsonDocument(QJsonObject{{"sigma", a.sigma}, {"sigma_mm", a.sigmaMm()}, {"sigma_measured", a.sigmaMeasured},
+                                           {"voxel_size_mm", a.voxelSize}, {"kernel", a.kernel}, {"values", arr(a.binCentres)},
+                                           {"g", arr(a.g)}, {"h", arr(a.h)}, {"p", arr(a.p)},
+                                           {"boundary_values", arr(a.boundaryValues)}, {"boundaries", boundaries},
+                                           {"materials", materials}})
                      .toJson(QJsonDocument::Compact)
               << Qt::endl;
         return 0;
     }
-    out() << text("sigma: %1 voxels (measured with the filters: %2)").arg(a.sigma).arg(a.sigmaMeasured) << '\n'
+    out() << text("sigma: %1 voxels, %2 mm (measured with the filters: %3 voxels; voxel %4 mm)")
+                 .arg(a.sigma).arg(a.sigmaMm()).arg(a.sigmaMeasured).arg(a.voxelSize)
+          << '\n'
           << text("g max: %1, h range: [%2, %3]").arg(a.gMax).arg(a.hMin).arg(a.hMax) << '\n'
-          << text("boundary values:");
-    for (double v : a.boundaryValues) out() << ' ' << v;
-    out() << '\n' << text("value\tcount\tg\th\tp") << '\n';
+          << text("materials:");
+    for (const auto& m : a.materials) out() << ' ' << m.value << (m.implicit ? "*" : m.minor ? "'" : "");
+    out() << '\n' << text("%1 boundaries (centre [interval] strength, materials below/above):").arg(a.boundaries.size()) << '\n';
+    for (const auto& b : a.boundaries)
+        out() << text("  %1 [%2, %3] g %4, %5 / %6")
+                     .arg(b.centre, 0, 'f', 1).arg(b.lower, 0, 'f', 1).arg(b.upper, 0, 'f', 1).arg(b.strength, 0, 'f', 2)
+                     .arg(b.below).arg(b.above)
+              << '\n';
+    out() << text("value\tcount\tg\th\tp") << '\n';
     for (std::size_t i = 0; i < a.binCentres.size(); ++i)
         out() << a.binCentres[i] << '\t' << a.counts[i] << '\t' << a.g[i] << '\t' << a.h[i] << '\t'
               << (std::isfinite(a.p[i]) ? QString::number(a.p[i]) : QStringLiteral("-")) << '\n';
@@ -131,8 +152,20 @@ int commandBoundary(const QStringList& args, bool json) {
     return 0;
 }
 
-int commandGallery(const QStringList& args, quint64 seed, int count, const QString& output) {
-    if (output.isEmpty()) {
+struct GalleryArguments {
+    quint64 seed = 2007;
+    int count = 36;
+    int tileSize = 128;
+    QString palette = QStringLiteral("random");
+    std::optional<tfd::Camera> camera;
+    QString output;
+    bool json = false;
+};
+
+// The level-1 gallery as a contact sheet, drawn by the CPU reference renderer with the thumbnail
+// settings the app uses (shaded, pre-integrated): coverage of the boundaries, grouped by look.
+int commandGallery(const QStringList& args, const GalleryArguments& g) {
+    if (g.output.isEmpty()) {
         err() << text("gallery needs -o sheet.png") << Qt::endl;
         return 2;
     }
@@ -140,27 +173,72 @@ int commandGallery(const QStringList& args, quint64 seed, int count, const QStri
     if (!volume) return 1;
     const auto base = tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality);
     const auto a = tfd::BoundaryAnalysis::compute(*volume, base.range());
-    std::mt19937_64 rng(seed);
-    const int columns = std::max(1, int(std::ceil(std::sqrt(double(count))))), rows = (count + columns - 1) / columns;
-    constexpr int kTile = 128, kGap = 4;
-    QImage sheet(columns * (kTile + kGap) + kGap, rows * (kTile + kGap) + kGap, QImage::Format_RGB32);
+    std::mt19937_64 rng(g.seed);
+    tfd::TfGenerationParameters gen;
+    gen.colours = g.palette == QLatin1String("tissue") ? tfd::BoundaryColours::Tissue : tfd::BoundaryColours::Random;
+    gen.modality = volume->modality;
+    gen.tableSize = base.tableSize();
+    tfd::ViewState view;
+    view.camera = g.camera.value_or(tfd::Camera::home(volume->direction()));
+    const QColor background = tfd::RenderOptions{}.background;
+    auto render = [&](const std::vector<tfd::TransferFunction1D>& tfs, QSize size) {
+        std::vector<QImage> images;
+        const tfd::RenderOptions options = tfd::thumbnailOptions(*volume, size);
+        for (const auto& tf : tfs) images.push_back(tfd::renderVolume(*volume, tf, view, options));
+        return images;
+    };
+    QElapsedTimer timer;
+    timer.start();
+    tfd::gallery::SelectionRules rules;
+    rules.count = g.count;
+    const auto gallery = tfd::gallery::buildGallery(
+        tfd::gallery::GalleryAssembly::fresh(std::make_shared<tfd::BoundaryAnalysis>(a), gen, rules, rng, background.rgb()),
+        QSize(g.tileSize, g.tileSize), render);
+    const qint64 ms = timer.elapsed();
+    const int tiles = int(gallery.thumbnails().size());
+    const int columns = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, tiles)))))), rows = (tiles + columns - 1) / columns;
+    constexpr int kGap = 4, kCaption = 14;
+    const int tile = g.tileSize;
+    QImage sheet(columns * (tile + kGap) + kGap, std::max(1, rows) * (tile + kGap + kCaption) + kGap, QImage::Format_RGB32);
     sheet.fill(QColor(12, 12, 14));
     QPainter painter(&sheet);
-    tfd::RenderOptions options;
-    options.size = QSize(kTile, kTile);
-    options.stepVoxels = 1.0f;
-    for (int i = 0; i < count; ++i) {
-        const auto tf = tfd::generateBoundaryTf(a, {}, rng);
-        painter.drawImage(kGap + (i % columns) * (kTile + kGap), kGap + (i / columns) * (kTile + kGap),
-                          tfd::renderVolume(*volume, tf, tfd::ViewState{}, options));
+    QFont font = painter.font();
+    font.setPixelSize(10);
+    painter.setFont(font);
+    QJsonArray tileList;
+    std::vector<tfd::gallery::LookSignature> looks;
+    for (int i = 0; i < tiles; ++i) {
+        const auto& t = gallery.tiles()[std::size_t(i)];
+        const auto& design = gallery.design(i);
+        const int x = kGap + (i % columns) * (tile + kGap), y = kGap + (i / columns) * (tile + kGap + kCaption);
+        painter.drawImage(x, y, gallery.thumbnails()[std::size_t(i)]);
+        QString caption = design.label();
+        if (t.members.size() > 1) caption += text("  x%1").arg(t.members.size());
+        painter.setPen(QColor(200, 200, 210));
+        painter.drawText(QRect(x, y + tile, tile, kCaption), Qt::AlignCenter, caption);
+        looks.push_back(tfd::gallery::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background.rgb()));
+        QJsonArray bs, mats;
+        for (const auto& e : design.emphasis) (e.kind == tfd::Emphasis::Kind::Boundary ? bs : mats).append(e.index);
+        tileList.append(QJsonObject{{"boundaries", bs}, {"materials", mats}, {"count", int(t.members.size())}, {"visible", looks.back().visibleFraction},
+                                    {"speckle", looks.back().speckleFraction}});
     }
     painter.end();
-    if (!sheet.save(output)) {
-        err() << text("%1: cannot be written.").arg(output) << Qt::endl;
+    if (!sheet.save(g.output)) {
+        err() << text("%1: cannot be written.").arg(g.output) << Qt::endl;
         return 1;
     }
-    out() << text("%1: %2 thumbnails, seed %3, sigma %4, %5 boundary values")
-                 .arg(output).arg(count).arg(seed).arg(a.sigma).arg(a.boundaryValues.size())
+    const int distinct = tfd::gallery::distinctLooks(looks);
+    if (g.json) {
+        out() << QJsonDocument(QJsonObject{{"sheet", g.output}, {"seed", double(g.seed)}, {"tiles", tileList},
+                                           {"candidates", int(gallery.candidates().size())}, {"distinct_looks", distinct},
+                                           {"boundaries", int(a.boundaries.size())}, {"sigma", a.sigma}, {"milliseconds", double(ms)}})
+                     .toJson(QJsonDocument::Compact)
+              << Qt::endl;
+        return 0;
+    }
+    out() << text("%1: %2 tiles (%3 distinct looks) from %4 candidates over %5 boundaries, seed %6, sigma %7 voxels, %8 ms")
+                 .arg(g.output).arg(tiles).arg(distinct).arg(gallery.candidates().size()).arg(a.boundaries.size()).arg(g.seed)
+                 .arg(a.sigma, 0, 'f', 2).arg(ms)
           << Qt::endl;
     return 0;
 }
@@ -373,7 +451,13 @@ int main(int argc, char** argv) {
         arguments.removeAt(1);
         return cli::commandBenchRender(arguments);
     }
-    QCoreApplication app(argc, argv);
+    // The gallery's contact sheet has captions: fonts need a GUI application, which the offscreen
+    // platform gives without a display.
+    const bool captions = argc > 1 && qstrcmp(argv[1], "gallery") == 0;
+    if (captions && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> application =
+        captions ? std::make_unique<QGuiApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
+    QCoreApplication& app = *application;
     QCoreApplication::setOrganizationName(QStringLiteral("TFDesigner"));
     QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(TFD_VERSION_STRING));
@@ -391,8 +475,9 @@ int main(int argc, char** argv) {
                                         "                one image through the CPU reference renderer\n"
                                         "  plugins       list the plugins found and why any failed to load\n"
                                         "  boundary [PATH] [--json]   sigma, boundary values and p(v)\n"
-                                        "  gallery [PATH] [--seed S] [--count N] -o sheet.png\n"
-                                        "                the boundary-emphasis gallery as a contact sheet\n"
+                                        "  gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]\n"
+                                        "          [--azimuth A --elevation E] [--json] -o sheet.png\n"
+                                        "                the boundary-emphasis gallery as a contact sheet (one tile per look)\n"
                                         "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
                                         "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
                                         "                .vp.json, ImageVis3D .1dt and Voreen .tfi\n"
@@ -439,7 +524,10 @@ int main(int argc, char** argv) {
     QCommandLineOption noPreintegration(QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render)."));
     QCommandLineOption fullPreintegration(QStringLiteral("full-preintegration"),
                                           text("Full pre-integration, self-attenuation inside each slab (render)."));
-    for (const auto* o : {&tfOption, &sizeOption, &azimuthOption, &elevationOption, &stepOption, &shadingOption, &noPreintegration, &fullPreintegration})
+    QCommandLineOption paletteOption(QStringLiteral("palette"), text("Colours of generated TFs: random or tissue (gallery)."),
+                                     QStringLiteral("name"), QStringLiteral("random"));
+    for (const auto* o : {&tfOption, &sizeOption, &azimuthOption, &elevationOption, &stepOption, &shadingOption, &noPreintegration,
+                          &fullPreintegration, &paletteOption})
         parser.addOption(*o);
     parser.process(app);
 
@@ -475,13 +563,35 @@ int main(int argc, char** argv) {
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
     if (command == QLatin1String("boundary")) return commandBoundary(args, parser.isSet(json));
     if (command == QLatin1String("gallery")) {
+        GalleryArguments g;
         bool ok = false;
-        const int n = parser.value(count).toInt(&ok);
-        if (!ok || n < 1 || n > 400) {
+        g.count = parser.value(count).toInt(&ok);
+        if (!ok || g.count < 1 || g.count > 400) {
             err() << text("--count must be a whole number from 1 to 400.") << Qt::endl;
             return 2;
         }
-        return commandGallery(args, parser.value(seed).toULongLong(), n, parser.value(output));
+        g.seed = parser.value(seed).toULongLong();
+        g.output = parser.value(output);
+        g.json = parser.isSet(json);
+        g.palette = parser.value(paletteOption);
+        if (g.palette != QLatin1String("random") && g.palette != QLatin1String("tissue")) {
+            err() << text("--palette is random or tissue.") << Qt::endl;
+            return 2;
+        }
+        if (parser.isSet(sizeOption)) {
+            g.tileSize = parser.value(sizeOption).section(QLatin1Char('x'), 0, 0).toInt(&ok);
+            if (!ok || g.tileSize < 32 || g.tileSize > 1024) {
+                err() << text("--size is the tile size in pixels, 32 to 1024.") << Qt::endl;
+                return 2;
+            }
+        }
+        if (parser.isSet(azimuthOption) || parser.isSet(elevationOption)) {
+            tfd::Camera c;
+            c.azimuth = parser.value(azimuthOption).toFloat();
+            c.elevation = parser.value(elevationOption).toFloat();
+            g.camera = c;
+        }
+        return commandGallery(args, g);
     }
     if (command == QLatin1String("som")) {
         SomOptions o{parser.value(attributes), parser.value(weights), parser.value(mapOption), parser.value(steps1),

@@ -18,6 +18,23 @@ VolumeFrame::VolumeFrame(const Volume& volume) {
     minSpacing = float(std::min({s[0], s[1], s[2]}));
 }
 
+float thumbnailStep(const Volume& volume, QSize size) {
+    constexpr float kThumbnailStepPerPixel = 0.35f;
+    // The bounding sphere fills the image at zoom 1: a pixel spans its diameter over the width.
+    const VolumeFrame frame(volume);
+    const float pixel = 2.f * frame.radius / float(std::max(1, std::min(size.width(), size.height())));
+    return std::max(1.f, kThumbnailStepPerPixel * pixel / frame.minSpacing);
+}
+
+RenderOptions thumbnailOptions(const Volume& volume, QSize size, bool shading) {
+    RenderOptions options;
+    options.size = size;
+    options.stepVoxels = thumbnailStep(volume, size);
+    options.preIntegrated = true;  // many TFs at once, with thin features: the gallery's case
+    options.shading = shading;
+    return options;
+}
+
 namespace {
 
 struct Sampler {

@@ -19,45 +19,42 @@ void HostContext::showStatusMessage(const QString& message, int timeoutMs) {
     else qInfo().noquote() << message;
 }
 
-int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
                                   std::function<void(std::vector<QImage>)> done) {
-    if (!m_thumbnailRenderer || !m_doc.volume()) return renderOnCpu(std::move(tfs), size, std::move(done));
+    ViewState view = m_doc.viewState();
+    if (options.camera) view.camera = *options.camera;
+    if (!m_thumbnailRenderer || !m_doc.volume()) return renderOnCpu(std::move(tfs), view, options, std::move(done));
     const auto volume = m_doc.volume();
     const int count = int(tfs.size());
     // GL: drawn when the (empty) job finishes, on the GUI thread where the context lives, so the
     // request keeps its id, its place in the job list and its cancellation.
     return m_jobs.submit(
         QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count), [](JobControl&) {},
-        [this, volume, tfs = std::move(tfs), size, done = std::move(done)](const JobOutcome& outcome) mutable {
+        [this, volume, view, options, tfs = std::move(tfs), done = std::move(done)](const JobOutcome& outcome) mutable {
             if (outcome.status != JobOutcome::Status::Finished || !done) return;
-            std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, size) : std::vector<QImage>();
+            std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, view, options) : std::vector<QImage>();
             // No GL after all, or the volume changed meanwhile: the CPU renderer, in the background.
-            if (drawn.size() != tfs.size()) renderOnCpu(std::move(tfs), size, std::move(done));
+            if (drawn.size() != tfs.size()) renderOnCpu(std::move(tfs), view, options, std::move(done));
             else done(std::move(drawn));
         });
 }
 
-int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
-                             std::function<void(std::vector<QImage>)> done) {
+int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ViewState& view,
+                             const ThumbnailOptions& options, std::function<void(std::vector<QImage>)> done) {
     auto volume = m_doc.volume();
-    const ViewState view = m_doc.viewState();
     auto images = std::make_shared<std::vector<QImage>>();
     const int count = int(tfs.size());
     return m_jobs.submit(
         QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count),
-        [volume, view, tfs = std::move(tfs), size, images](JobControl& control) {
-            RenderOptions options;
-            options.size = size;
-            options.stepVoxels = 1.0f;
-            options.preIntegrated = true;  // many TFs at once, with thin features: the gallery's case
+        [volume, view, tfs = std::move(tfs), options, images](JobControl& control) {
             for (std::size_t i = 0; i < tfs.size(); ++i) {
                 control.throwIfCancelled();
                 if (volume && tfs[i]) {
                     // Any kind the CPU renderer knows (1D, maps); others give the empty box.
-                    images->push_back(renderVolume(*volume, *tfs[i], view, options, &control));
+                    images->push_back(renderVolume(*volume, *tfs[i], view, thumbnailOptions(*volume, options.size, options.shading), &control));
                 } else {
                     // No volume or no TF: a neutral tile keeps the batch aligned.
-                    QImage blank(size, QImage::Format_RGB32);
+                    QImage blank(options.size, QImage::Format_RGB32);
                     blank.fill(QColor(70, 40, 40));
                     images->push_back(blank);
                 }

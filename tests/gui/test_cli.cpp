@@ -7,6 +7,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
+
 #include "../data/SyntheticDicom.h"
 
 namespace {
@@ -138,21 +141,52 @@ private slots:
         QVERIFY(!o.value("boundary_values").toArray().isEmpty());
         const double lo = o.value("values").toArray().first().toDouble(), hi = o.value("values").toArray().last().toDouble();
         for (const auto& v : o.value("boundary_values").toArray()) QVERIFY(v.toDouble() >= lo && v.toDouble() <= hi);
+        // Distinct boundaries: intervals inside the range, centre inside, between two materials.
+        const QJsonArray boundaries = o.value("boundaries").toArray();
+        QVERIFY(!boundaries.isEmpty());
+        for (const auto& v : boundaries) {
+            const QJsonObject b = v.toObject();
+            QVERIFY(b.value("lower").toDouble() <= b.value("centre").toDouble() && b.value("centre").toDouble() <= b.value("upper").toDouble());
+            QVERIFY(b.value("below").toDouble() < b.value("lower").toDouble() && b.value("upper").toDouble() < b.value("above").toDouble());
+            QVERIFY(b.value("strength").toDouble() > 0);
+            QCOMPARE(b.value("width").toDouble(), b.value("upper").toDouble() - b.value("lower").toDouble());
+        }
+        QVERIFY(o.value("materials").toArray().size() >= 2);
+        QVERIFY(o.value("sigma_mm").toDouble() > 0);
     }
 
     void galleryWritesAContactSheet() {
         const QString sheet = m_dir.filePath(QStringLiteral("sheet.png"));
         const Run run = cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"),
-                             QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), sheet});
+                             QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), sheet, QStringLiteral("--json")});
         QCOMPARE(run.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(run.out).object();
+        const QJsonArray tiles = o.value("tiles").toArray();
+        // At most the tiles asked for; near-duplicates fold into one tile with their count.
+        QVERIFY2(tiles.size() >= 2 && tiles.size() <= 9, run.out.constData());
+        int folded = 0;
+        for (const auto& t : tiles) folded += t.toObject().value("count").toInt();
+        QVERIFY(folded >= tiles.size());
+        QCOMPARE(o.value("distinct_looks").toInt() <= tiles.size(), true);
+        // Every boundary alone in one tile at least.
+        for (int b = 0; b < o.value("boundaries").toInt(); ++b)
+            QVERIFY2(std::any_of(tiles.begin(), tiles.end(), [&](const QJsonValue& t) {
+                         return t.toObject().value("boundaries").toArray() == QJsonArray{b} && t.toObject().value("materials").toArray().isEmpty();
+                     }),
+                     qPrintable(QStringLiteral("boundary %1").arg(b)));
         const QImage image(sheet);
-        QCOMPARE(image.size(), QSize(3 * 132 + 4, 3 * 132 + 4));
+        const int columns = int(std::ceil(std::sqrt(double(tiles.size())))), rows = int((tiles.size() + columns - 1) / columns);
+        QCOMPARE(image.size(), QSize(columns * 132 + 4, rows * (132 + 14) + 4));  // 128 px tiles, 4 px gaps, 14 px captions
         // The same seed gives the same sheet.
         const QString again = m_dir.filePath(QStringLiteral("again.png"));
         QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--count"),
                       QStringLiteral("9"), QStringLiteral("-o"), again}).code, 0);
         QCOMPARE(QImage(again), image);
         QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40")}).code, 2);  // no -o
+        const Run palette = cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--palette"), QStringLiteral("pastel"),
+                                 QStringLiteral("-o"), again});
+        QCOMPARE(palette.code, 2);
+        QVERIFY(palette.err.contains("--palette"));
     }
 
     void pluginsListsTheBundledOnes() {

@@ -51,6 +51,14 @@ struct TFCORE_EXPORT VolumeFrame {
 // Entry i holds {int r, int g, int b, int tau} from entry 0 to entry i.
 TFCORE_EXPORT std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table);
 
+// The options every thumbnail is drawn with (the gallery's, the CLI's contact sheet, the service
+// without GL): simplified pre-integration, shaded (unless `shading` is off), and a sample distance
+// of half a pixel's footprint (at least one voxel): with pre-integration, finer steps than the
+// pixels resolve change nothing a thumbnail shows, and a 512 x 512 CT costs a fifth of the time.
+TFCORE_EXPORT RenderOptions thumbnailOptions(const Volume& volume, QSize size, bool shading = true);
+// The sample distance those options use, in units of the finest spacing.
+TFCORE_EXPORT float thumbnailStep(const Volume& volume, QSize size);
+
 TFCORE_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction1D& tf, const ViewState& view,
                                   const RenderOptions& options, const JobControl* control = nullptr);
 // A map TF, classified through the voxels' map coordinates (post-classification: pre-integration

@@ -18,9 +18,10 @@ class TFCORE_EXPORT HostContext final : public PluginContext, public RenderServi
 public:
     using SnapshotFn = std::function<QImage(QSize)>;
     using StatusFn = std::function<void(const QString&, int)>;
-    // Renders one image per TF of the document's volume at `size` (GUI thread), or returns an
-    // empty vector when it cannot (no GL): the CPU renderer then takes over.
-    using ThumbnailFn = std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&, QSize)>;
+    // Renders one image per TF of the document's volume (GUI thread), or returns an empty vector
+    // when it cannot (no GL): the CPU renderer then takes over.
+    using ThumbnailFn = std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&,
+                                                          const ViewState&, const ThumbnailOptions&)>;
     // Without a snapshot function, snapshots come from the CPU renderer.
     HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot = {}, StatusFn status = {});
 
@@ -30,14 +31,16 @@ public:
     RenderServices& renderer() override { return *this; }
     void showStatusMessage(const QString& message, int timeoutMs) override;
 
-    int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+    using RenderServices::renderThumbnails;
+    int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
                          std::function<void(std::vector<QImage>)> done) override;
     QImage snapshot(QSize size) override;
     void setThumbnailRenderer(ThumbnailFn renderer) { m_thumbnailRenderer = std::move(renderer); }
 
 private:
     // The CPU reference renderer on the job runner: the service without GL, and its fallback.
-    int renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size, std::function<void(std::vector<QImage>)> done);
+    int renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ViewState& view, const ThumbnailOptions& options,
+                    std::function<void(std::vector<QImage>)> done);
 
     Document& m_doc;
     JobRunner& m_jobs;

@@ -6,6 +6,7 @@
 // Plugins see only this SDK: the context hands them the document, the undo stack, a background
 // job runner and renderer services; they never reach into the shell.
 
+#include "tfd/ViewState.h"
 #include "tfd/tfcore_export.h"
 
 #include <QImage>
@@ -16,6 +17,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QUndoStack;
@@ -27,14 +29,28 @@ class Document;
 class JobRunner;
 class TransferFunction;
 
+// How thumbnails are drawn: shaded and pre-integrated (simplified pre-integration: one table per
+// TF, built in microseconds), so thin opacity peaks do not speckle.
+struct ThumbnailOptions {
+    QSize size{128, 128};
+    std::optional<Camera> camera;  // the 3D view's camera when not given
+    bool shading = true;
+};
+
 // Rendering that plugins may ask of the application's renderer.
 class TFCORE_EXPORT RenderServices {
 public:
     virtual ~RenderServices();
-    // Renders the document's volume once per TF, at `size`, without touching the main view, and
-    // calls `done` on the GUI thread with one image per TF, in order. Returns a request id.
-    virtual int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+    // Renders the document's volume once per TF without touching the main view, and calls `done`
+    // on the GUI thread with one image per TF, in order. Returns a request id.
+    virtual int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
                                  std::function<void(std::vector<QImage>)> done) = 0;
+    int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
+                         std::function<void(std::vector<QImage>)> done) {
+        ThumbnailOptions options;
+        options.size = size;
+        return renderThumbnails(std::move(tfs), options, std::move(done));
+    }
     // A picture of the main view as it is now (for history snapshots).
     virtual QImage snapshot(QSize size) = 0;
 };
