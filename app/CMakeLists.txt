@@ -21,7 +21,8 @@ qt_add_library(tfdesigner_shell STATIC
   RenderSettingsPanel.cpp RenderSettingsPanel.h
   RawImportDialog.cpp RawImportDialog.h
   Translations.cpp Translations.h
-  VolumeView.cpp VolumeView.h)
+  VolumeView.cpp VolumeView.h
+  WorkspaceLayout.cpp WorkspaceLayout.h)
 target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

@@ -10,6 +10,7 @@
 #include "JobProgressWidget.h"
 #include "PreferencesDialog.h"
 #include "VolumeView.h"
+#include "WorkspaceLayout.h"
 
 #include "tfd/Session.h"
 #include "tfd/TfFormats.h"
@@ -24,12 +25,15 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QImageWriter>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoView>
@@ -38,6 +42,16 @@ namespace tfd::app {
 
 namespace {
 constexpr int kMaxRecentFiles = 10;
+
+// A dock's content in a scroll area: a panel that wants more room than its dock has scrolls
+// instead of pushing the 3D view (or the window) aside.
+QWidget* scrollable(QWidget* panel) {
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    return scroll;
+}
 const QString kRecentKey = QStringLiteral("files/recent");
 }  // namespace
 
@@ -48,12 +62,13 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     setDockNestingEnabled(true);
 
     m_view = new VolumeView(&m_doc, this);
-    setCentralWidget(m_view);
+    m_workspace = std::make_unique<WorkspaceLayout>(this, m_view);
     m_context = std::make_unique<HostContext>(
         m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
         [this](const QString& message, int timeout) { statusBar()->showMessage(message, timeout); });
     m_context->setThumbnailRenderer(
         [this](const auto& tfs, const ViewState& view, const ThumbnailOptions& options) { return renderThumbnailsGl(tfs, view, options); });
+    m_context->setWorkspace(m_workspace.get());
 
     m_volumeLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_volumeLabel);
@@ -84,8 +99,11 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     connect(m_doc.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::scheduleAutosave);
     connect(m_doc.history(), &HistoryTree::changed, this, &MainWindow::scheduleAutosave);
 
+    // The default arrangement (View > Reset Layout brings it back), then what the user left.
     QSettings settings;
-    resize(1280, 800);
+    const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect(0, 0, 1600, 1000);
+    resize(std::min(1600, screen.width()), std::min(1000, screen.height()));
+    m_workspace->captureDefault();
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     updateTitle();
@@ -189,6 +207,7 @@ void MainWindow::createActions() {
         m_doc.editClippingPlane(c, on ? tr("Enable clipping plane") : tr("Disable clipping plane"));
     });
     connect(&m_doc, &Document::viewStateChanged, clip, [this, clip] { clip->setChecked(m_doc.viewState().clip.enabled); });
+    m_viewMenu->addAction(tr("Reset &Layout"), this, [this] { m_workspace->resetLayout(); });
     m_viewMenu->addSeparator();
     auto* undoDock = new QDockWidget(tr("Undo History"), this);
     undoDock->setObjectName(QStringLiteral("dock_undo_history"));
@@ -217,7 +236,7 @@ void MainWindow::createPluginDocks() {
         if (!panel) continue;
         auto* dock = new QDockWidget(spec->instance->panelTitle(), this);
         dock->setObjectName(QStringLiteral("dock_") + spec->id);
-        dock->setWidget(panel);
+        dock->setWidget(scrollable(panel));
         const Qt::DockWidgetArea area = spec->dockArea == QLatin1String("left")    ? Qt::LeftDockWidgetArea
                                         : spec->dockArea == QLatin1String("right") ? Qt::RightDockWidgetArea
                                                                                    : Qt::BottomDockWidgetArea;
@@ -255,15 +274,8 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
         r.uploadVolume(*volume);
         m_thumbnailVolume = volume;
     }
-    // The thumbnails' settings, as the CPU reference draws them (thumbnailOptions): simplified
-    // pre-integration (one table per TF, built in microseconds), shaded, half a pixel's footprint
-    // per step; the main view's lighting.
-    gl::RenderSettings s = m_view->settings();
-    s.backend = gl::Backend::RayCast;
-    s.preIntegration = gl::PreIntegrationMode::Simplified;
-    s.stepVoxels = thumbnailStep(*volume, size);
-    s.shading = options.shading;
-    s.resolutionScale = 1.f;
+    // As the CPU reference draws thumbnails (thumbnailOptions), with the main view's lighting.
+    const gl::RenderSettings s = gl::thumbnailSettings(m_view->settings(), *volume, size, options.shading);
     std::vector<QImage> images;
     for (const auto& tf : tfs) {
         if (!tf) {
@@ -281,7 +293,7 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
 void MainWindow::createRenderDock() {
     m_renderDock = new QDockWidget(tr("Rendering"), this);
     m_renderDock->setObjectName(QStringLiteral("dock_rendering"));
-    m_renderDock->setWidget(new RenderSettingsPanel(m_view, &m_doc, m_renderDock));
+    m_renderDock->setWidget(scrollable(new RenderSettingsPanel(m_view, &m_doc, m_renderDock)));
     addDockWidget(Qt::RightDockWidgetArea, m_renderDock);
     // A tab beside the right-hand designers, so the 3D view keeps its width.
     for (QDockWidget* other : std::as_const(m_pluginDocks))
@@ -322,7 +334,7 @@ void MainWindow::createSliceDock() {
     m_sliceDock = new QDockWidget(tr("Slices (MPR)"), this);
     m_sliceDock->setObjectName(QStringLiteral("dock_mpr"));
     m_mpr = new MprPanel(&m_doc, m_sliceDock);
-    m_sliceDock->setWidget(m_mpr);
+    m_sliceDock->setWidget(scrollable(m_mpr));
     QDockWidget* sibling = nullptr;
     for (QDockWidget* other : std::as_const(m_pluginDocks))
         if (dockWidgetArea(other) == Qt::LeftDockWidgetArea && !sibling) sibling = other;

@@ -29,6 +29,7 @@ namespace tfd::app {
 
 class MprPanel;
 class VolumeView;
+class WorkspaceLayout;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -44,6 +45,7 @@ public:
     PluginContext& pluginContext();  // what the plugins see (tests drive the services through it)
     MprPanel* slices() const { return m_mpr; }
     QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
+    WorkspaceLayout& workspace() { return *m_workspace; }
 
     // Opens a volume source (file, folder, or "sample:") in the background.
     void openSource(const QString& source);
@@ -105,6 +107,7 @@ private:
     std::vector<QImage> renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, const ViewState& view,
                                            const ThumbnailOptions& options);
     VolumeView* m_view = nullptr;
+    std::unique_ptr<WorkspaceLayout> m_workspace;
     MprPanel* m_mpr = nullptr;
     QDockWidget* m_renderDock = nullptr;
     QDockWidget* m_sliceDock = nullptr;

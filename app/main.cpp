@@ -10,6 +10,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QTimer>
 
 int main(int argc, char** argv) {
@@ -51,11 +52,22 @@ int main(int argc, char** argv) {
 
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
+        // Once the background work the opening set off (the gallery, the analyses) is done, or
+        // after a minute at most, with a second for the views to settle.
         auto grab = [&window, file](int code) {
-            QTimer::singleShot(1500, &window, [&window, file, code] {
-                const bool ok = window.grab().save(file);
-                QApplication::exit(ok ? code : 1);
+            auto* poll = new QTimer(&window);
+            auto* waited = new QElapsedTimer;
+            waited->start();
+            QObject::connect(poll, &QTimer::timeout, &window, [&window, file, code, poll, waited] {
+                if (window.jobs().activeCount() > 0 && waited->elapsed() < 60000) return;
+                poll->stop();
+                delete waited;
+                QTimer::singleShot(1000, &window, [&window, file, code] {
+                    const bool ok = window.grab().save(file);
+                    QApplication::exit(ok ? code : 1);
+                });
             });
+            QTimer::singleShot(1500, poll, [poll] { poll->start(200); });
         };
         QObject::connect(&window, &tfd::app::MainWindow::volumeOpened, &window, [grab] { grab(0); });
         QObject::connect(&window, &tfd::app::MainWindow::openFailed, &window, [grab] { grab(2); });

@@ -164,8 +164,9 @@ int commandBenchRender(const QStringList& arguments) {
         editTimes.push_back(double(timer.nsecsElapsed()) * 1e-6);
     }
     gl.end();
-    // The thumbnail service's work: 36 TFs (shifted copies) at 128 x 128, simplified
-    // pre-integration, one-voxel steps, each read back; and the CPU reference doing the same.
+    // The thumbnail service's work: 36 TFs (shifted copies) at 128 x 128 with the gallery's
+    // settings (shaded, simplified pre-integration, thumbnailStep), each read back; and the CPU
+    // reference doing the same with thumbnailOptions.
     std::vector<tfd::TransferFunction1D> gallery;
     for (int i = 0; i < 36; ++i) {
         auto shifted = *tf;
@@ -174,10 +175,7 @@ int commandBenchRender(const QStringList& arguments) {
         shifted.setPoints(points);
         gallery.push_back(shifted);
     }
-    tfd::gl::RenderSettings thumb = settings;
-    thumb.preIntegration = tfd::gl::PreIntegrationMode::Simplified;
-    thumb.stepVoxels = 1.f;
-    thumb.resolutionScale = 1.f;
+    const tfd::gl::RenderSettings thumb = tfd::gl::thumbnailSettings(settings, *volume, QSize(128, 128));
     timer.restart();
     gl.begin(QSize(128, 128));
     for (const auto& t : gallery) {
@@ -188,11 +186,7 @@ int commandBenchRender(const QStringList& arguments) {
     gl.end();
     const double thumbnailsMs = double(timer.nsecsElapsed()) * 1e-6;
     timer.restart();
-    tfd::RenderOptions cpuThumb;
-    cpuThumb.size = QSize(128, 128);
-    cpuThumb.stepVoxels = 1.f;
-    cpuThumb.preIntegrated = true;
-    cpuThumb.shading = settings.shading;
+    const tfd::RenderOptions cpuThumb = tfd::thumbnailOptions(*volume, QSize(128, 128));
     for (const auto& t : gallery) (void)tfd::renderVolume(*volume, t, view, cpuThumb);
     const double thumbnailsCpuMs = double(timer.nsecsElapsed()) * 1e-6;
     std::vector<double> tableTimes;

@@ -34,6 +34,16 @@ RenderOptions referenceOptions(const RenderSettings& s, QSize size) {
     return o;
 }
 
+RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volume, QSize size, bool shading) {
+    RenderSettings s = view;
+    s.backend = Backend::RayCast;
+    s.preIntegration = PreIntegrationMode::Simplified;
+    s.stepVoxels = thumbnailStep(volume, size);
+    s.shading = shading;
+    s.resolutionScale = 1.f;
+    return s;
+}
+
 namespace {
 
 QByteArray shaderSource(const QString& name) {

@@ -48,6 +48,11 @@ struct RenderSettings {
 // tests' oracle.
 RenderOptions referenceOptions(const RenderSettings& settings, QSize size);
 
+// What thumbnails are drawn with, from the 3D view's settings (for its lighting and background):
+// the ray caster with simplified pre-integration, at the CPU thumbnails' sample distance
+// (thumbnailStep), shaded unless `shading` is off.
+RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volume, QSize size, bool shading = true);
+
 class GlVolumeRenderer : protected QOpenGLFunctions_3_3_Core {
 public:
     GlVolumeRenderer();

@@ -14,6 +14,7 @@ namespace tfd {
 
 RenderServices::~RenderServices() = default;
 PluginContext::~PluginContext() = default;
+WorkspaceServices::~WorkspaceServices() = default;
 TFDesignerPlugin::~TFDesignerPlugin() = default;
 
 namespace {

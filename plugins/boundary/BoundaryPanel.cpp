@@ -4,13 +4,15 @@
 #include "tfd/JobRunner.h"
 
 #include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPointer>
+#include <QComboBox>
 #include <QPushButton>
+#include <QTimer>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -50,28 +52,52 @@ void BoundaryPlots::paintEvent(QPaintEvent*) {
         return;
     }
     const auto& a = *m_analysis;
-    const QRectF top(4, 4, width() - 8, height() * 0.58 - 6), bottom(4, height() * 0.58 + 2, width() - 8, height() * 0.42 - 6);
+    const QRectF top(4, 4, width() - 8, height() * 0.58 - 6), bottom(4, height() * 0.58 + 2, width() - 8, height() * 0.42 - 18);
+    const int n = int(a.binCentres.size());
+    // Data value to x, over the bins' range (both pictures share it).
+    auto xOf = [&](const QRectF& r, double v) { return r.left() + (v - a.binRange.min) / std::max(1e-12, a.binRange.span()) * r.width(); };
+    auto xAt = [&](const QRectF& r, int i) { return xOf(r, a.binCentres[std::size_t(i)]); };
+    // The boundaries: their intervals as bands, numbered as the gallery labels them, centres as lines.
+    auto bands = [&](const QRectF& r, bool numbers) {
+        for (int b = 0; b < int(a.boundaries.size()); ++b) {
+            const Boundary& bd = a.boundaries[std::size_t(b)];
+            const QColor c = QColor::fromHsvF(float(std::fmod(0.12 + 0.27 * b, 1.0)), 0.7f, 1.f);
+            QColor fill = c;
+            fill.setAlpha(50);
+            const double x0 = xOf(r, bd.lower), x1 = std::max(x0 + 2.0, xOf(r, bd.upper));
+            p.fillRect(QRectF(x0, r.top(), x1 - x0, r.height()), fill);
+            p.setPen(QPen(c, 1.5));
+            p.drawLine(QPointF(xOf(r, bd.centre), r.top()), QPointF(xOf(r, bd.centre), r.bottom()));
+            if (numbers) p.drawText(QRectF(x0, r.top() + 2, std::max(14.0, x1 - x0), 14), Qt::AlignHCenter | Qt::AlignTop, QString::number(b + 1));
+        }
+    };
     // The v-g histogram (arches) with g(v) over it.
     p.drawImage(top, m_vg);
-    const int n = int(a.binCentres.size());
-    auto xAt = [&](const QRectF& r, int i) { return r.left() + (i + 0.5) / n * r.width(); };
+    bands(top, true);
     QPainterPath gPath;
+    bool drawing = false;
     for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(a.g[std::size_t(i)])) {
+            drawing = false;
+            continue;
+        }
         const QPointF pt(xAt(top, i), top.bottom() - std::min(1.0, a.g[std::size_t(i)] / std::max(1e-9, a.gHistMax)) * top.height());
-        i == 0 ? gPath.moveTo(pt) : gPath.lineTo(pt);
+        drawing ? gPath.lineTo(pt) : gPath.moveTo(pt);
+        drawing = true;
     }
     p.setPen(QPen(QColor(255, 200, 60), 1.5));
     p.drawPath(gPath);
     p.setPen(QColor(220, 220, 230));
-    p.drawText(top.adjusted(4, 2, -4, -2), Qt::AlignLeft | Qt::AlignTop, tr("v-g histogram, g(v)"));
-    // p(v), clipped to +-4 sigma, with the boundary values.
+    p.drawText(top.adjusted(4, 16, -4, -2), Qt::AlignLeft | Qt::AlignTop, tr("v-g histogram, g(v)"));
+    // p(v), clipped to +-4 sigma, with the boundaries' intervals.
     p.fillRect(bottom, QColor(28, 30, 36));
+    bands(bottom, false);
     const double lim = 4.0 * std::max(0.5, a.sigmaMeasured);
     const double zero = bottom.center().y();
     p.setPen(QColor(90, 90, 100));
     p.drawLine(QPointF(bottom.left(), zero), QPointF(bottom.right(), zero));
     QPainterPath pPath;
-    bool drawing = false;
+    drawing = false;
     for (int i = 0; i < n; ++i) {
         const double v = a.p[std::size_t(i)];
         if (!std::isfinite(v)) {
@@ -84,21 +110,31 @@ void BoundaryPlots::paintEvent(QPaintEvent*) {
     }
     p.setPen(QPen(QColor(120, 200, 255), 1.5));
     p.drawPath(pPath);
-    p.setPen(QPen(QColor(255, 80, 80), 1));
-    for (int b : a.boundaryBins) p.drawLine(QPointF(xAt(bottom, b), bottom.top()), QPointF(xAt(bottom, b), bottom.bottom()));
+    // Materials: ticks under the plot.
+    p.setPen(QPen(QColor(230, 230, 235), 1));
+    for (const Material& m : a.materials) {
+        const double x = xOf(bottom, m.value);
+        const QPointF tip(x, bottom.bottom() + 1);
+        p.drawLine(tip, QPointF(x, bottom.bottom() + (m.minor ? 4 : 7)));
+    }
     p.setPen(QColor(220, 220, 230));
     p.drawText(bottom.adjusted(4, 2, -4, -2), Qt::AlignLeft | Qt::AlignTop,
-               tr("p(v) (voxels), boundary values in red; sigma = %1").arg(a.sigma, 0, 'f', 2));
+               tr("p(v) with the boundaries; sigma = %1 mm (%2 voxels)").arg(a.sigmaMm(), 0, 'f', 2).arg(a.sigma, 0, 'f', 2));
+    const QRectF axis(bottom.left(), bottom.bottom() + 2, bottom.width(), 14);
+    p.drawText(axis, Qt::AlignLeft | Qt::AlignBottom, QString::number(a.binRange.min, 'g', 5));
+    p.drawText(axis, Qt::AlignRight | Qt::AlignBottom, QString::number(a.binRange.max, 'g', 5));
+    p.drawText(axis, Qt::AlignHCenter | Qt::AlignBottom, tr("value (ticks: materials)"));
 }
 
 BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
     : QWidget(parent), m_context(context), m_plots(new BoundaryPlots(this)), m_kernel(new QDoubleSpinBox(this)),
       m_gradientThreshold(new QDoubleSpinBox(this)), m_positionThreshold(new QDoubleSpinBox(this)), m_minOpacity(new QDoubleSpinBox(this)),
       m_maxOpacity(new QDoubleSpinBox(this)), m_width(new QDoubleSpinBox(this)), m_maxPoints(new QSpinBox(this)), m_seed(new QSpinBox(this)),
-      m_generate(new QPushButton(tr("Generate TF"), this)), m_status(new QLabel(this)) {
+      m_colours(new QComboBox(this)), m_generate(new QPushButton(tr("Generate TF"), this)), m_status(new QLabel(this)),
+      m_list(new QLabel(this)) {
     setObjectName(QStringLiteral("boundaryPanel"));
     auto* layout = new QHBoxLayout(this);
-    auto* form = new QFormLayout;
+    auto* form = new QGridLayout;
     auto spin = [](QDoubleSpinBox* s, double lo, double hi, double v, double step, int decimals, const QString& suffix) {
         s->setRange(lo, hi);
         s->setValue(v);
@@ -113,28 +149,48 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
     spin(m_positionThreshold, 0.1, 5.0, bp.positionThreshold, 0.1, 2, tr(" sigma"));
     spin(m_minOpacity, 0.0, 1.0, gp.minOpacity, 0.05, 2, {});
     spin(m_maxOpacity, 0.0, 1.0, gp.maxOpacity, 0.05, 2, {});
-    spin(m_width, 0.5, 50.0, gp.triangleWidth * 100, 0.5, 1, tr(" % of range"));
+    spin(m_width, 10.0, 150.0, gp.maxWidthFactor * 100, 5, 0, tr(" % of its interval"));
+    m_width->setToolTip(tr("The widest a boundary's triangle may be; each is drawn between 40 % of this and this"));
+    m_colours->setObjectName(QStringLiteral("boundaryColoursCombo"));
+    m_colours->addItem(tr("Random (two per boundary)"), int(BoundaryColours::Random));
+    m_colours->addItem(tr("Tissue (CT by HU, MR grey-white)"), int(BoundaryColours::Tissue));
     m_maxPoints->setRange(1, 16);
     m_maxPoints->setValue(gp.maxPoints);
     m_seed->setRange(0, std::numeric_limits<int>::max());
     m_seed->setValue(1998);
-    form->addRow(tr("Derivative scale"), m_kernel);
-    form->addRow(tr("Gradient threshold"), m_gradientThreshold);
-    form->addRow(tr("|p(v)| below"), m_positionThreshold);
-    form->addRow(tr("Opacity from"), m_minOpacity);
-    form->addRow(tr("Opacity to"), m_maxOpacity);
-    form->addRow(tr("Triangle width"), m_width);
-    form->addRow(tr("Control points up to"), m_maxPoints);
-    form->addRow(tr("Seed"), m_seed);
+    // Two columns of settings, so the panel fits a bottom dock beside its pictures.
+    auto add = [&](int row, int column, const QString& label, QWidget* field) {
+        auto* l = new QLabel(label, this);
+        l->setBuddy(field);
+        form->addWidget(l, row, 2 * column);
+        form->addWidget(field, row, 2 * column + 1);
+    };
+    add(0, 0, tr("Derivative scale"), m_kernel);
+    add(0, 1, tr("Gradient threshold"), m_gradientThreshold);
+    add(1, 0, tr("|p(v)| below"), m_positionThreshold);
+    add(1, 1, tr("Colours"), m_colours);
+    add(2, 0, tr("Opacity from"), m_minOpacity);
+    add(2, 1, tr("Opacity to"), m_maxOpacity);
+    add(3, 0, tr("Triangle width up to"), m_width);
+    add(3, 1, tr("Control points up to"), m_maxPoints);
+    add(4, 0, tr("Seed"), m_seed);
     auto* analyseButton = new QPushButton(tr("Analyse"), this);
     analyseButton->setObjectName(QStringLiteral("analyseButton"));
     m_generate->setObjectName(QStringLiteral("generateButton"));
     m_generate->setEnabled(false);
-    form->addRow(analyseButton, m_generate);
+    form->addWidget(analyseButton, 5, 1);
+    form->addWidget(m_generate, 5, 3);
     m_status->setWordWrap(true);
-    form->addRow(m_status);
+    form->addWidget(m_status, 6, 0, 1, 4);
+    form->setRowStretch(7, 1);
     layout->addLayout(form);
-    layout->addWidget(m_plots, 1);
+    auto* right = new QVBoxLayout;
+    right->addWidget(m_plots, 1);
+    m_list->setObjectName(QStringLiteral("boundaryList"));
+    m_list->setWordWrap(true);
+    m_list->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    right->addWidget(m_list);
+    layout->addLayout(right, 1);
     connect(analyseButton, &QPushButton::clicked, this, &BoundaryPanel::analyse);
     connect(m_generate, &QPushButton::clicked, this, &BoundaryPanel::generate);
     connect(m_seed, &QSpinBox::valueChanged, this, [this](int s) { m_rng.seed(quint64(s)); });
@@ -146,13 +202,48 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
             auto copy = std::make_shared<BoundaryAnalysis>(*m_analysis);
             copy->selectBoundaries(parameters());
             m_analysis = copy;
-            m_plots->setAnalysis(m_analysis);
+            showAnalysis();
         });
     connect(&m_context.document(), &Document::volumeChanged, this, [this] {
         m_analysis.reset();
-        m_plots->setAnalysis(nullptr);
-        m_generate->setEnabled(false);
+        showAnalysis();
+        // The gallery analyses every new volume; this panel shares that analysis (cached).
+        QTimer::singleShot(0, this, &BoundaryPanel::analyse);
     });
+}
+
+QString BoundaryPanel::materialName(double value) const {
+    const auto& volume = m_context.document().volume();
+    if (!volume || volume->modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) != 0) return QString::number(value, 'g', 4);
+    // Hounsfield units name the tissue.
+    const QString name = value < -900 ? tr("air") : value < -400 ? tr("lung") : value < -30 ? tr("fat") : value < 150 ? tr("soft tissue")
+                         : value < 400 ? tr("dense tissue") : tr("bone");
+    return tr("%1 (%2 HU)").arg(name).arg(value, 0, 'f', 0);
+}
+
+void BoundaryPanel::showAnalysis() {
+    m_plots->setAnalysis(m_analysis);
+    m_generate->setEnabled(bool(m_analysis));
+    if (!m_analysis) {
+        m_list->clear();
+        return;
+    }
+    const auto& a = *m_analysis;
+    m_status->setText(tr("sigma %1 mm (%2 voxels), %n boundar(ies).", nullptr, int(a.boundaries.size()))
+                          .arg(a.sigmaMm(), 0, 'f', 2)
+                          .arg(a.sigma, 0, 'f', 2));
+    QStringList lines;
+    for (int i = 0; i < int(a.boundaries.size()); ++i) {
+        const Boundary& b = a.boundaries[std::size_t(i)];
+        lines << tr("%1: centre %2, interval [%3, %4], between %5 and %6, strength %7")
+                     .arg(i + 1)
+                     .arg(b.centre, 0, 'g', 4)
+                     .arg(b.lower, 0, 'g', 4)
+                     .arg(b.upper, 0, 'g', 4)
+                     .arg(materialName(b.below), materialName(b.above))
+                     .arg(b.strength, 0, 'g', 3);
+    }
+    m_list->setText(lines.isEmpty() ? tr("No boundary found: the data may be constant or very noisy.") : lines.join(QLatin1Char('\n')));
 }
 
 BoundaryParameters BoundaryPanel::parameters() const {
@@ -160,7 +251,6 @@ BoundaryParameters BoundaryPanel::parameters() const {
     p.kernelScale = m_kernel->value();
     p.gradientThreshold = m_gradientThreshold->value() / 100.0;
     p.positionThreshold = m_positionThreshold->value();
-    if (const auto* tf = m_context.document().transferFunction1D()) p.valueBins = std::min(tf->tableSize(), 512);
     return p;
 }
 
@@ -183,10 +273,7 @@ void BoundaryPanel::analyse() {
                 return;
             }
             self->m_analysis = *result;
-            self->m_plots->setAnalysis(self->m_analysis);
-            self->m_generate->setEnabled(true);
-            self->m_status->setText(tr("sigma %1 voxels, %n boundary value(s).", nullptr, int(self->m_analysis->boundaryValues.size()))
-                                        .arg(self->m_analysis->sigma, 0, 'f', 2));
+            self->showAnalysis();
             emit self->analysed();
         });
 }
@@ -196,7 +283,10 @@ void BoundaryPanel::generate() {
     TfGenerationParameters gp;
     gp.minOpacity = float(std::min(m_minOpacity->value(), m_maxOpacity->value()));
     gp.maxOpacity = float(std::max(m_minOpacity->value(), m_maxOpacity->value()));
-    gp.triangleWidth = m_width->value() / 100.0;
+    gp.maxWidthFactor = m_width->value() / 100.0;
+    gp.minWidthFactor = 0.4 * gp.maxWidthFactor;
+    gp.colours = BoundaryColours(m_colours->currentData().toInt());
+    if (const auto& v = m_context.document().volume()) gp.modality = v->modality;
     gp.maxPoints = m_maxPoints->value();
     if (const auto* tf = m_context.document().transferFunction1D()) gp.tableSize = tf->tableSize();
     m_context.document().editTransferFunction(std::make_unique<TransferFunction1D>(generateBoundaryTf(*m_analysis, gp, m_rng)),

@@ -10,6 +10,7 @@
 
 #include <random>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -44,6 +45,8 @@ signals:
 
 private:
     BoundaryParameters parameters() const;
+    void showAnalysis();
+    QString materialName(double value) const;
     PluginContext& m_context;
     std::shared_ptr<const BoundaryAnalysis> m_analysis;
     std::mt19937_64 m_rng;
@@ -56,8 +59,10 @@ private:
     QDoubleSpinBox* m_width;
     QSpinBox* m_maxPoints;
     QSpinBox* m_seed;
+    QComboBox* m_colours;
     QPushButton* m_generate;
     QLabel* m_status;
+    QLabel* m_list;
     bool m_busy = false;
 };
 

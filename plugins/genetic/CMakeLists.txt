@@ -1,4 +1,5 @@
-add_library(tfd_genetic_widgets STATIC GalleryPanel.cpp GalleryPanel.h ThumbnailGrid.cpp ThumbnailGrid.h)
+add_library(tfd_genetic_widgets STATIC GalleryPanel.cpp GalleryPanel.h ThumbnailGrid.cpp ThumbnailGrid.h
+  GalleryModel.cpp GalleryModel.h GalleryCommands.cpp GalleryCommands.h)
 set_target_properties(tfd_genetic_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tfd_genetic_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tfd_genetic_widgets PUBLIC tfcore Qt6::Widgets PRIVATE tfd_warnings)

@@ -1,11 +1,18 @@
 #include "GalleryPanel.h"
 
+#include "GalleryCommands.h"
+
 #include "tfd/Commands.h"
+#include "tfd/Genetic.h"
 #include "tfd/JobRunner.h"
 
+#include <QAction>
+#include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QJsonArray>
 #include <QLabel>
+#include <QMenu>
 #include <QPointer>
 #include <QPushButton>
 #include <QScrollArea>
@@ -14,47 +21,92 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include <cmath>
 #include <limits>
 
 namespace tfd::plugins {
 
 namespace {
-constexpr int kThumbnailSize = 128;
 constexpr int kDefaultCount = 36;
-int columnsFor(int count) { return std::max(1, int(std::ceil(std::sqrt(double(count))))); }
+const QString kSelf = QStringLiteral("org.tfdesigner.genetic");
+// Level 2 brings the source system's editors forward: manual design and boundary emphasis.
+const QStringList kLevelTwoPanels{QStringLiteral("org.tfdesigner.manual"), QStringLiteral("org.tfdesigner.boundary")};
+
+QString describe(const GalleryTile& t) {
+    QString text = t.label.isEmpty() || t.label == QLatin1String("-") ? GalleryPanel::tr("a child of the genetic operators")
+                                                                      : GalleryPanel::tr("emphasises %1").arg(t.label);
+    if (t.count > 1) text += GalleryPanel::tr("; stands for %1 near-duplicates (More Like This shows variations)").arg(t.count);
+    return text;
+}
 }  // namespace
 
 GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
-    : QWidget(parent), m_context(context), m_doc(context.document()), m_stack(new QStackedWidget(this)),
-      m_grid(new ThumbnailGrid(this)), m_seed(new QSpinBox(this)), m_count(new QSpinBox(this)),
-      m_evolve(new QPushButton(tr("Evolve"), this)), m_boundary(new QPushButton(tr("Boundary Emphasis"), this)),
-      m_save(new QPushButton(tr("Save Picks to History"), this)), m_status(new QLabel(this)), m_levelLabel(new QLabel(this)) {
+    : QWidget(parent), m_context(context), m_doc(context.document()), m_model(this), m_stack(new QStackedWidget(this)),
+      m_grid(new ThumbnailGrid(this)), m_seed(new QSpinBox(this)), m_count(new QSpinBox(this)), m_palette(new QComboBox(this)),
+      m_tileSize(new QComboBox(this)), m_view(new QComboBox(this)), m_evolve(new QPushButton(tr("Evolve"), this)),
+      m_boundary(new QPushButton(tr("Boundary Emphasis"), this)), m_more(new QPushButton(tr("More Like This"), this)),
+      m_save(new QPushButton(tr("Save Picks"), this)), m_status(new QLabel(this)), m_levelLabel(new QLabel(this)),
+      m_backAction(new QAction(tr("Back to Gallery"), this)), m_keepAction(new QAction(tr("Keep as New Tile"), this)) {
     setObjectName(QStringLiteral("galleryPanel"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    auto* tools = new QHBoxLayout;
+    auto* tools = new QGridLayout;
     m_boundary->setObjectName(QStringLiteral("boundaryEmphasisButton"));
-    m_boundary->setToolTip(tr("Generate the gallery from the data's boundaries (Kindlmann-Durkin)"));
+    m_boundary->setToolTip(tr("Fill the gallery from the data's boundaries (Kindlmann-Durkin): one tile per look"));
     m_evolve->setObjectName(QStringLiteral("evolveButton"));
     m_evolve->setToolTip(tr("Keep the selected thumbnails as parents and fill the gallery with their children"));
+    m_more->setObjectName(QStringLiteral("moreLikeThisButton"));
+    m_more->setToolTip(tr("Fill the gallery with variations of the selected thumbnail"));
+    m_save->setObjectName(QStringLiteral("savePicksButton"));
     m_save->setToolTip(tr("Add the selected thumbnails' TFs to the history tree"));
+    tools->addWidget(m_boundary, 0, 0);
+    tools->addWidget(m_evolve, 0, 1);
+    tools->addWidget(m_more, 1, 0);
+    tools->addWidget(m_save, 1, 1);
+    layout->addLayout(tools);
+
+    auto* options = new QGridLayout;
+    m_palette->setObjectName(QStringLiteral("paletteCombo"));
+    m_palette->addItem(tr("Random colours"), int(BoundaryColours::Random));
+    m_palette->addItem(tr("Tissue colours"), int(BoundaryColours::Tissue));
+    m_palette->setToolTip(tr("Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by "
+                             "Hounsfield unit, MR grey to white. From the next Boundary Emphasis on."));
+    m_tileSize->setObjectName(QStringLiteral("thumbnailSizeCombo"));
+    for (int side : {96, 128, 160, 192}) m_tileSize->addItem(tr("%1 px").arg(side), side);
+    m_tileSize->setCurrentIndex(1);
+    m_tileSize->setToolTip(tr("The thumbnails' size"));
+    m_view->setObjectName(QStringLiteral("thumbnailViewCombo"));
+    m_view->addItem(tr("As the 3D view"), -1);
+    const std::pair<StandardView, QString> named[] = {{StandardView::Anterior, tr("Anterior")}, {StandardView::Posterior, tr("Posterior")},
+                                                      {StandardView::Left, tr("Left")},         {StandardView::Right, tr("Right")},
+                                                      {StandardView::Superior, tr("Superior")}, {StandardView::Inferior, tr("Inferior")}};
+    for (const auto& [view, name] : named) m_view->addItem(name, int(view));
+    m_view->setToolTip(tr("The direction the thumbnails look from"));
     m_seed->setObjectName(QStringLiteral("seedSpin"));
     m_seed->setRange(0, std::numeric_limits<int>::max());
     m_seed->setValue(2007);
-    m_seed->setPrefix(tr("seed "));
     m_seed->setToolTip(tr("The random generator's seed: the same seed, data and picks give the same gallery"));
     m_count->setRange(4, 100);
     m_count->setValue(kDefaultCount);
-    m_count->setPrefix(tr("size "));
-    m_count->setToolTip(tr("Thumbnails in the gallery, from the next Boundary Emphasis or Evolve on"));
-    tools->addWidget(m_boundary);
-    tools->addWidget(m_evolve);
-    tools->addWidget(m_save);
-    tools->addStretch();
-    tools->addWidget(m_count);
-    tools->addWidget(m_seed);
-    layout->addLayout(tools);
+    m_count->setToolTip(tr("Tiles in the gallery at most, from the next Boundary Emphasis or Evolve on"));
+    options->addWidget(new QLabel(tr("Colours"), this), 0, 0);
+    options->addWidget(m_palette, 0, 1);
+    options->addWidget(new QLabel(tr("View"), this), 0, 2);
+    options->addWidget(m_view, 0, 3);
+    options->addWidget(new QLabel(tr("Tiles"), this), 1, 0);
+    options->addWidget(m_count, 1, 1);
+    options->addWidget(new QLabel(tr("Size"), this), 1, 2);
+    options->addWidget(m_tileSize, 1, 3);
+    options->addWidget(new QLabel(tr("Seed"), this), 2, 0);
+    options->addWidget(m_seed, 2, 1);
+    options->setColumnStretch(1, 1);
+    options->setColumnStretch(3, 1);
+    // Narrow docks: the combos show what fits and give the rest in their lists.
+    for (QComboBox* c : {m_palette, m_tileSize, m_view}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(6);
+    }
+    for (QSpinBox* b : {m_count, m_seed}) b->setMinimumWidth(60);
+    layout->addLayout(options);
 
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(m_grid);
@@ -65,29 +117,50 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     m_levelLabel->setWordWrap(true);
     auto* back = new QPushButton(tr("Back to Gallery"), level2);
     back->setObjectName(QStringLiteral("backToGalleryButton"));
-    connect(back, &QPushButton::clicked, this, &GalleryPanel::backToGallery);
+    auto* keep = new QPushButton(tr("Keep as New Tile"), level2);
+    keep->setObjectName(QStringLiteral("keepAsNewTileButton"));
+    connect(back, &QPushButton::clicked, m_backAction, &QAction::trigger);
+    connect(keep, &QPushButton::clicked, m_keepAction, &QAction::trigger);
     l2->addWidget(m_levelLabel);
     l2->addWidget(back);
+    l2->addWidget(keep);
     l2->addStretch();
     m_stack->addWidget(level2);
     layout->addWidget(m_stack, 1);
+    m_status->setWordWrap(true);
     layout->addWidget(m_status);
 
+    m_backAction->setObjectName(QStringLiteral("backToGalleryAction"));
+    m_backAction->setToolTip(tr("Back to the gallery; its tiles are as they were"));
+    m_keepAction->setObjectName(QStringLiteral("keepAsNewTileAction"));
+    m_keepAction->setToolTip(tr("Back to the gallery, with the TF as you edited it added as a new tile"));
+    connect(m_backAction, &QAction::triggered, this, [this] { backToGallery(false); });
+    connect(m_keepAction, &QAction::triggered, this, [this] { backToGallery(true); });
     connect(m_boundary, &QPushButton::clicked, this, &GalleryPanel::generate);
     connect(m_evolve, &QPushButton::clicked, this, &GalleryPanel::evolve);
+    connect(m_more, &QPushButton::clicked, this, [this] {
+        if (m_grid->selection().size() == 1) moreLikeThis(*m_grid->selection().begin());
+    });
     connect(m_save, &QPushButton::clicked, this, &GalleryPanel::savePicksToHistory);
     connect(m_grid, &ThumbnailGrid::selectionChanged, this, &GalleryPanel::refreshButtons);
     connect(m_grid, &ThumbnailGrid::activated, this, &GalleryPanel::openTile);
+    connect(m_grid, &ThumbnailGrid::menuRequested, this, &GalleryPanel::showTileMenu);
+    connect(m_tileSize, &QComboBox::currentIndexChanged, this, [this] {
+        m_grid->setPreferredTileSize(std::min(m_tileSize->currentData().toInt(), 128));
+        rerenderThumbnails();
+    });
+    connect(m_view, &QComboBox::currentIndexChanged, this, &GalleryPanel::rerenderThumbnails);
+    connect(&m_model, &GalleryModel::tilesChanged, this, &GalleryPanel::showTiles);
+    connect(&m_model, &GalleryModel::thumbnailChanged, this, [this](int i) {
+        m_grid->setImage(i, m_model.tiles()[std::size_t(i)].thumbnail);
+    });
+    connect(&m_model, &GalleryModel::levelChanged, this, &GalleryPanel::applyLevel);
     connect(&m_doc, &Document::volumeChanged, this, [this] {
-        // A new volume: the old gallery no longer means anything.
+        // A new volume: the old gallery no longer means anything (the undo stack is cleared too).
         m_analysis.reset();
-        m_population.clear();
-        m_level = 1;
-        m_editing = -1;
-        m_stack->setCurrentIndex(0);
+        m_assembly.reset();
         ++m_generation;
-        m_grid->setCount(0, 1);
-        refreshButtons();
+        m_model.setTiles({});
         // Level 1 starts filled, as in the source system: generate once the volume is in.
         QTimer::singleShot(0, this, &GalleryPanel::generate);
     });
@@ -98,165 +171,374 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
 quint32 GalleryPanel::seed() const { return quint32(m_seed->value()); }
 void GalleryPanel::setSeed(quint32 seed) { m_seed->setValue(int(std::min<quint32>(seed, quint32(std::numeric_limits<int>::max())))); }
 void GalleryPanel::setCount(int count) { m_count->setValue(count); }
-
-void GalleryPanel::refreshButtons() {
-    const bool idle = !m_analysing;
-    m_boundary->setEnabled(idle && m_doc.volume() != nullptr && m_level == 1);
-    m_evolve->setEnabled(idle && m_level == 1 && !m_grid->selection().empty());
-    m_save->setEnabled(!m_grid->selection().empty() || m_level == 2);
+void GalleryPanel::setPalette(BoundaryColours colours) { m_palette->setCurrentIndex(m_palette->findData(int(colours))); }
+void GalleryPanel::setThumbnailSize(int side) {
+    const int i = m_tileSize->findData(side);
+    if (i >= 0) m_tileSize->setCurrentIndex(i);
 }
 
-void GalleryPanel::generate() {
+std::vector<TransferFunction1D> GalleryPanel::population() const {
+    std::vector<TransferFunction1D> out;
+    for (const auto& t : m_model.tiles()) out.push_back(t.tf);
+    return out;
+}
+
+std::vector<QImage> GalleryPanel::thumbnails() const {
+    std::vector<QImage> out;
+    for (const auto& t : m_model.tiles()) out.push_back(t.thumbnail);
+    return out;
+}
+
+void GalleryPanel::refreshButtons() {
+    const bool idle = !isBusy() && m_doc.volume() != nullptr && m_model.level() == 1;
+    m_boundary->setEnabled(!m_analysing && !m_assembly && m_doc.volume() != nullptr && m_model.level() == 1);
+    m_evolve->setEnabled(idle && !m_grid->selection().empty());
+    m_more->setEnabled(idle && m_grid->selection().size() == 1);
+    m_save->setEnabled(!m_grid->selection().empty());
+}
+
+TfGenerationParameters GalleryPanel::generation() const {
+    TfGenerationParameters gen;
+    gen.colours = BoundaryColours(m_palette->currentData().toInt());
+    if (const auto& v = m_doc.volume()) gen.modality = v->modality;
+    if (const auto* tf = m_doc.transferFunction1D()) gen.tableSize = tf->tableSize();
+    return gen;
+}
+
+ThumbnailOptions GalleryPanel::thumbnailOptions(int side) const {
+    ThumbnailOptions o;
+    o.size = QSize(side, side);
+    if (const int view = m_view->currentData().toInt(); view >= 0 && m_doc.volume()) {
+        Camera c = m_doc.viewState().camera;
+        c.setStandardView(StandardView(view), m_doc.volume()->direction());
+        o.camera = c;
+    }
+    return o;
+}
+
+void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const BoundaryAnalysis>)> next) {
     const auto volume = m_doc.volume();
+    if (!volume) return;
+    if (m_analysis) {
+        next(m_analysis);
+        return;
+    }
     const TransferFunction1D* current = m_doc.transferFunction1D();
-    if (!volume || m_analysing) return;
-    m_rng.seed(seed());
     const ValueRange range = current ? current->range() : volume->primary().range();
     m_analysing = true;
     refreshButtons();
     m_status->setText(tr("Analysing boundaries..."));
-    const int count = m_count->value();
-    auto population = std::make_shared<std::vector<TransferFunction1D>>();
-    auto analysis = std::make_shared<std::shared_ptr<const BoundaryAnalysis>>();
-    const int tableSize = current ? current->tableSize() : TransferFunction1D::kDefaultTableSize;
-    // The generator runs on the job thread but only after the analysis, in one sequence, so the
-    // result depends on the seed alone.
-    auto rng = std::make_shared<std::mt19937_64>(m_rng);
+    auto result = std::make_shared<std::shared_ptr<const BoundaryAnalysis>>();
+    const int generation = m_generation;
     m_context.jobs().submit(
         tr("Boundary emphasis"),
-        [volume, range, count, tableSize, population, analysis, rng](JobControl& control) {
-            BoundaryParameters params;
-            params.valueBins = std::min(tableSize, 512);
-            *analysis = BoundaryAnalysis::cached(volume, range, params, &control);
-            TfGenerationParameters gen;
-            gen.tableSize = tableSize;
-            for (int i = 0; i < count; ++i) population->push_back(generateBoundaryTf(**analysis, gen, *rng));
-        },
-        [self = QPointer<GalleryPanel>(this), population, analysis, rng](const JobOutcome& outcome) {
-            if (!self) return;
+        [volume, range, result](JobControl& control) { *result = BoundaryAnalysis::cached(volume, range, BoundaryParameters{}, &control); },
+        [self = QPointer<GalleryPanel>(this), result, generation, next = std::move(next)](const JobOutcome& outcome) {
+            if (!self || generation != self->m_generation) return;
             self->m_analysing = false;
             if (outcome.status != JobOutcome::Status::Finished) {
                 self->m_status->setText(outcome.status == JobOutcome::Status::Cancelled ? tr("Cancelled.") : outcome.error);
                 self->refreshButtons();
                 return;
             }
-            self->m_rng = *rng;
-            self->m_analysis = *analysis;
-            self->setPopulation(std::move(*population), {});
-            self->m_status->setText(tr("%n boundary value(s) found; sigma %1 voxels. Pick parents and press Evolve.", nullptr,
-                                       int(self->m_analysis->boundaryValues.size()))
-                                        .arg(self->m_analysis->sigma, 0, 'f', 2));
+            self->m_analysis = *result;
+            next(self->m_analysis);
         });
+}
+
+void GalleryPanel::generate() {
+    if (!m_doc.volume() || m_analysing || m_assembly || m_model.level() != 1) return;
+    m_rng.seed(seed());
+    withAnalysis([this](std::shared_ptr<const BoundaryAnalysis> analysis) {
+        gallery::SelectionRules rules;
+        rules.count = m_count->value();
+        // The assembly draws from a generator of its own, seeded from ours.
+        auto assembly = std::make_shared<gallery::GalleryAssembly>(
+            gallery::GalleryAssembly::fresh(analysis, generation(), rules, std::mt19937_64(m_rng()), QColor(24, 26, 32).rgb()));
+        run(std::move(assembly), {},
+            tr("%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.", nullptr,
+               int(analysis->boundaries.size()))
+                .arg(analysis->sigmaMm(), 0, 'f', 2));
+    });
 }
 
 void GalleryPanel::evolve() {
     const auto& picks = m_grid->selection();
-    if (picks.empty() || m_level != 1) return;
+    if (picks.empty() || m_model.level() != 1 || isBusy()) return;
     std::vector<TransferFunction1D> parents;
     std::vector<QImage> parentImages;
+    std::vector<gallery::Design> candidates;
     for (int i : picks) {
-        parents.push_back(m_population[std::size_t(i)]);
-        parentImages.push_back(m_thumbnails[std::size_t(i)]);
+        const GalleryTile& t = m_model.tiles()[std::size_t(i)];
+        parents.push_back(t.tf);
+        parentImages.push_back(t.thumbnail);
+        candidates.push_back({t.tf, t.emphasis});
     }
-    const int parentCount = int(parents.size());
-    setPopulation(genetic::evolve(parents, std::max(m_count->value(), parentCount), {}, m_rng), parentImages);
-    m_status->setText(tr("Evolved from %n parent(s).", nullptr, parentCount));
+    const int p = int(parents.size()), count = std::max(m_count->value(), p);
+    // Children: crossover and M1-M4 as ever; more of them than places, grouped by look, so the
+    // new population aims at different looks too.
+    auto children = genetic::evolve(parents, p + gallery::kCandidatesPerTile * std::max(1, count - p), {}, m_rng);
+    for (std::size_t i = parents.size(); i < children.size(); ++i) candidates.push_back({std::move(children[i]), {}});
+    gallery::SelectionRules rules;
+    rules.count = count;
+    rules.reserved = p;
+    run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, QColor(24, 26, 32).rgb()), parentImages,
+        tr("Evolved from %n parent(s).", nullptr, p));
 }
 
-void GalleryPanel::setPopulation(std::vector<TransferFunction1D> population, const std::vector<QImage>& firstImages) {
-    m_population = std::move(population);
-    ++m_generation;
-    m_grid->setCount(int(m_population.size()), columnsFor(int(m_population.size())));
-    m_thumbnails.assign(m_population.size(), QImage());
-    m_pendingThumbnails = 0;
-    for (int i = 0; i < int(m_population.size()); ++i) {
-        // Parents move to the first tiles unchanged: their thumbnails come with them.
-        if (std::size_t(i) < firstImages.size() && !firstImages[std::size_t(i)].isNull()) {
-            m_thumbnails[std::size_t(i)] = firstImages[std::size_t(i)];
-            m_grid->setImage(i, firstImages[std::size_t(i)]);
-        } else {
-            renderTile(i);
-        }
+void GalleryPanel::moreLikeThis(int index) {
+    if (index < 0 || index >= int(m_model.tiles().size()) || m_model.level() != 1 || isBusy()) return;
+    const GalleryTile t = m_model.tiles()[std::size_t(index)];
+    withAnalysis([this, t, index](std::shared_ptr<const BoundaryAnalysis> analysis) {
+        const gallery::Design design{t.tf, t.emphasis};
+        std::vector<gallery::Design> candidates{design};
+        auto variations = gallery::variationsOf(design, *analysis, gallery::kCandidatesPerTile * std::max(1, m_count->value() - 1), generation(),
+                                                m_rng);
+        candidates.insert(candidates.end(), variations.begin(), variations.end());
+        gallery::SelectionRules rules;
+        rules.count = m_count->value();
+        rules.reserved = 1;
+        rules.threshold = gallery::kNearlyIdentical;  // variations of one look: only copies fold
+        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, QColor(24, 26, 32).rgb()), {t.thumbnail},
+            tr("Variations of tile %1.").arg(index + 1));
+    });
+}
+
+void GalleryPanel::run(std::shared_ptr<gallery::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message) {
+    m_assembly = std::move(assembly);
+    m_reservedImages = std::move(reservedImages);
+    m_doneMessage = std::move(message);
+    refreshButtons();
+    advance(++m_generation);
+}
+
+void GalleryPanel::advance(int generation) {
+    if (!m_assembly || generation != m_generation) return;
+    auto done = [self = QPointer<GalleryPanel>(this), generation](auto&& apply) {
+        return [self, generation, apply](std::vector<QImage> images) {
+            if (!self || generation != self->m_generation || !self->m_assembly) return;
+            apply(*self, std::move(images));
+        };
+    };
+    const auto previews = m_assembly->previewRequests();
+    if (!previews.empty()) {
+        m_status->setText(tr("Looking at %n candidate(s)...", nullptr, int(previews.size())));
+        std::vector<std::shared_ptr<const TransferFunction>> tfs;
+        for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
+        m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(gallery::kPreviewSize),
+                                              done([generation](GalleryPanel& p, std::vector<QImage> images) {
+                                                  p.m_assembly->setPreviews(images);
+                                                  if (p.m_assembly->previewRequests().empty())
+                                                      // Parents keep the thumbnails they had.
+                                                      for (int t = 0; t < int(p.m_assembly->tiles().size()); ++t) {
+                                                          const int d = p.m_assembly->tiles()[std::size_t(t)].design;
+                                                          if (d < int(p.m_reservedImages.size()) && !p.m_reservedImages[std::size_t(d)].isNull())
+                                                              p.m_assembly->setThumbnail(t, p.m_reservedImages[std::size_t(d)]);
+                                                      }
+                                                  p.advance(generation);
+                                              }));
+        return;
     }
+    const std::vector<int> pending = m_assembly->pendingTiles();
+    if (pending.empty()) {
+        if (m_assembly->settle()) advance(generation);
+        else finish();
+        return;
+    }
+    m_status->setText(tr("Rendering %n thumbnail(s)...", nullptr, int(pending.size())));
+    std::vector<std::shared_ptr<const TransferFunction>> tfs;
+    for (int t : pending) tfs.push_back(std::make_shared<TransferFunction1D>(m_assembly->design(t).tf));
+    m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(m_tileSize->currentData().toInt()),
+                                          done([pending, generation](GalleryPanel& p, std::vector<QImage> images) {
+                                              for (std::size_t i = 0; i < pending.size() && i < images.size(); ++i)
+                                                  p.m_assembly->setThumbnail(pending[i], images[i]);
+                                              if (p.m_assembly->settle()) p.advance(generation);
+                                              else p.finish();
+                                          }));
+}
+
+void GalleryPanel::finish() {
+    const auto assembly = std::move(m_assembly);
+    m_assembly.reset();
+    std::vector<GalleryTile> tiles;
+    for (int t = 0; t < int(assembly->tiles().size()); ++t) {
+        const gallery::Design& d = assembly->design(t);
+        tiles.push_back({-1, d.tf, d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()), assembly->thumbnails()[std::size_t(t)]});
+    }
+    m_model.setTiles(std::move(tiles));
+    m_status->setText(m_doneMessage);
+    refreshButtons();
+    emit thumbnailsReady();
+}
+
+void GalleryPanel::showTiles() {
+    const auto& tiles = m_model.tiles();
+    m_grid->setCount(int(tiles.size()));
+    for (int i = 0; i < int(tiles.size()); ++i) {
+        const auto& t = tiles[std::size_t(i)];
+        m_grid->setImage(i, t.thumbnail);
+        m_grid->setDetails(i, t.count, tr("Tile %1: %2").arg(i + 1).arg(describe(t)));
+    }
+    renderMissingThumbnails();
     refreshButtons();
     emit populationChanged();
-    if (m_pendingThumbnails == 0) emit thumbnailsReady();
 }
 
-void GalleryPanel::renderTile(int index) {
-    ++m_pendingThumbnails;
-    const int generation = m_generation;
-    m_context.renderer().renderThumbnails({std::make_shared<TransferFunction1D>(m_population[std::size_t(index)])},
-                                          QSize(kThumbnailSize, kThumbnailSize),
-                                          [self = QPointer<GalleryPanel>(this), index, generation](std::vector<QImage> images) {
-                                              if (!self || generation != self->m_generation) return;
-                                              if (!images.empty()) {
-                                                  self->m_thumbnails[std::size_t(index)] = images.front();
-                                                  self->m_grid->setImage(index, images.front());
-                                              }
-                                              if (--self->m_pendingThumbnails == 0) emit self->thumbnailsReady();
-                                          });
+void GalleryPanel::renderMissingThumbnails() {
+    const int side = m_tileSize->currentData().toInt();
+    for (const auto& t : m_model.tiles()) {
+        if (!t.thumbnail.isNull()) continue;
+        ++m_pendingThumbnails;
+        const int id = t.id, generation = m_generation;
+        m_context.renderer().renderThumbnails({std::make_shared<TransferFunction1D>(t.tf)}, thumbnailOptions(side),
+                                              [self = QPointer<GalleryPanel>(this), id, generation](std::vector<QImage> images) {
+                                                  if (!self) return;
+                                                  if (generation == self->m_generation && !images.empty())
+                                                      self->m_model.setThumbnail(self->m_model.indexOf(id), images.front());
+                                                  if (--self->m_pendingThumbnails == 0) {
+                                                      self->refreshButtons();
+                                                      emit self->thumbnailsReady();
+                                                  }
+                                              });
+    }
+}
+
+void GalleryPanel::rerenderThumbnails() {
+    if (m_model.tiles().empty() || m_assembly) return;
+    ++m_generation;
+    // Same tiles, new pictures: the ids (commands refer to them) stay.
+    for (int i = 0; i < int(m_model.tiles().size()); ++i) m_model.setThumbnail(i, QImage());
+    renderMissingThumbnails();
+}
+
+void GalleryPanel::showTileMenu(int index, const QPoint& globalPos) {
+    QMenu menu(this);
+    menu.addAction(tr("Open (Level 2)"), this, [this, index] { openTile(index); });
+    menu.addAction(tr("More Like This"), this, [this, index] { moreLikeThis(index); })->setEnabled(!isBusy() && m_model.level() == 1);
+    menu.addAction(tr("Save to History"), this, [this, index] {
+        const GalleryTile& t = m_model.tiles()[std::size_t(index)];
+        m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
+    });
+    menu.exec(globalPos);
 }
 
 void GalleryPanel::openTile(int index) {
-    if (index < 0 || index >= int(m_population.size())) return;
-    m_level = 2;
-    m_editing = index;
-    m_doc.editTransferFunction(std::make_unique<TransferFunction1D>(m_population[std::size_t(index)]),
-                               tr("Open gallery TF %1").arg(index + 1));
-    m_levelLabel->setText(tr("Level 2: gallery TF %1 is in the main view. Refine it with the manual editor; the other "
-                             "gallery TFs are not affected.").arg(index + 1));
-    m_stack->setCurrentIndex(1);
-    refreshButtons();
+    if (index < 0 || index >= int(m_model.tiles().size())) return;
+    const GalleryTile t = m_model.tiles()[std::size_t(index)];
+    const QString name = tr("Open gallery TF %1").arg(index + 1);
+    UndoMacroGuard guard(m_doc.undoStack(), name);
+    m_doc.undoStack()->push(new GalleryLevelCommand(&m_model, t.id, name));
+    m_doc.editTransferFunction(std::make_unique<TransferFunction1D>(t.tf), name);
+    // The history tree keeps what was opened, with its thumbnail.
+    m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
 }
 
-void GalleryPanel::backToGallery() {
-    if (m_level != 2) return;
-    if (const auto* tf = m_doc.transferFunction1D(); tf && m_editing >= 0 && m_editing < int(m_population.size())) {
-        // Only the edited tile changes: the other TFs and thumbnails stay as they were.
-        m_population[std::size_t(m_editing)] = *tf;
-        renderTile(m_editing);
+void GalleryPanel::backToGallery(bool keepAsNewTile) {
+    if (m_model.level() != 2) return;
+    const int index = m_model.indexOf(m_model.editing());
+    const GalleryTile* opened = m_model.tile(m_model.editing());
+    const TransferFunction1D* current = m_doc.transferFunction1D();
+    UndoMacroGuard guard(m_doc.undoStack(), keepAsNewTile ? tr("Back to the gallery with a new tile") : tr("Back to the gallery"));
+    if (opened && current && !current->equals(opened->tf))
+        m_doc.saveToHistory(m_context.renderer().snapshot(QSize(192, 144)), tr("Gallery TF %1, refined").arg(index + 1));
+    if (keepAsNewTile && current && opened) {
+        GalleryTile tile{-1, *current, opened->emphasis, opened->label + QStringLiteral("'"), 1, {}};
+        m_doc.undoStack()->push(new AddGalleryTileCommand(&m_model, index + 1, std::move(tile), tr("Add the edited TF to the gallery")));
     }
-    m_level = 1;
-    m_editing = -1;
-    m_stack->setCurrentIndex(0);
+    m_doc.undoStack()->push(new GalleryLevelCommand(&m_model, -1, tr("Back to the gallery")));
+}
+
+void GalleryPanel::applyLevel() {
+    const bool two = m_model.level() == 2;
+    m_stack->setCurrentIndex(two ? 1 : 0);
+    WorkspaceServices& workspace = m_context.workspace();
+    if (two) {
+        const int index = m_model.indexOf(m_model.editing());
+        const QString text = tr("Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; "
+                                "the other tiles are not affected.")
+                                 .arg(index + 1);
+        m_levelLabel->setText(text);
+        workspace.focusPanels(kLevelTwoPanels, {kSelf});
+        workspace.showBanner(text, {m_backAction, m_keepAction});
+    } else {
+        workspace.showBanner({}, {});
+        workspace.restoreLayout();
+    }
     refreshButtons();
-    emit populationChanged();
 }
 
 void GalleryPanel::savePicksToHistory() {
     std::vector<int> picks(m_grid->selection().begin(), m_grid->selection().end());
-    if (m_level == 2) {
-        m_doc.saveToHistory(m_context.renderer().snapshot(QSize(192, 144)), tr("Gallery TF %1 (refined)").arg(m_editing + 1));
-        return;
-    }
+    if (picks.empty()) return;
     UndoMacroGuard guard(m_doc.undoStack(), tr("Save gallery picks to history"));
     for (int i : picks) {
-        m_doc.saveToHistory(std::make_shared<TransferFunction1D>(m_population[std::size_t(i)]), m_thumbnails[std::size_t(i)],
-                            tr("Gallery TF %1").arg(i + 1));
+        const GalleryTile& t = m_model.tiles()[std::size_t(i)];
+        m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(i + 1).arg(t.label));
     }
 }
 
 QJsonObject GalleryPanel::saveState() const {
-    QJsonArray tfs;
-    for (const auto& tf : m_population) tfs.append(tf.toJson());
+    QJsonArray tiles;
+    for (const auto& t : m_model.tiles()) {
+        QJsonArray emphasis;
+        for (const Emphasis& e : t.emphasis)
+            emphasis.append(QJsonObject{{"kind", e.kind == Emphasis::Kind::Boundary ? "boundary" : "material"},
+                                        {"index", e.index},
+                                        {"part", int(e.part)},
+                                        {"opacity", QJsonArray{e.minOpacity, e.maxOpacity}}});
+        tiles.append(QJsonObject{{"tf", t.tf.toJson()}, {"label", t.label}, {"count", t.count}, {"emphasis", emphasis}});
+    }
     QJsonArray selected;
     for (int i : m_grid->selection()) selected.append(i);
-    return {{"seed", int(seed())}, {"count", m_count->value()}, {"population", tfs}, {"selected", selected}};
+    return {{"seed", int(seed())},
+            {"count", m_count->value()},
+            {"palette", m_palette->currentData().toInt()},
+            {"thumbnailSize", m_tileSize->currentData().toInt()},
+            {"view", m_view->currentData().toInt()},
+            {"tiles", tiles},
+            {"selected", selected}};
 }
 
 void GalleryPanel::restoreState(const QJsonObject& state) {
     setSeed(quint32(state.value("seed").toInt(int(seed()))));
     m_count->setValue(state.value("count").toInt(m_count->value()));
-    std::vector<TransferFunction1D> population;
-    for (const auto& v : state.value("population").toArray()) {
+    setPalette(BoundaryColours(state.value("palette").toInt(int(BoundaryColours::Random))));
+    setThumbnailSize(state.value("thumbnailSize").toInt(128));
+    m_view->setCurrentIndex(std::max(0, m_view->findData(state.value("view").toInt(-1))));
+    std::vector<GalleryTile> tiles;
+    auto read = [&](const QJsonObject& tfJson, GalleryTile tile) {
         QString error;
-        if (auto tf = TransferFunction1D::fromJson1D(v.toObject(), &error)) population.push_back(*tf);
+        if (auto tf = TransferFunction1D::fromJson1D(tfJson, &error)) {
+            tile.tf = *tf;
+            tiles.push_back(std::move(tile));
+        }
+    };
+    for (const auto& v : state.value("tiles").toArray()) {
+        const QJsonObject o = v.toObject();
+        GalleryTile tile;
+        tile.label = o.value("label").toString();
+        tile.count = std::max(1, o.value("count").toInt(1));
+        for (const auto& e : o.value("emphasis").toArray()) {
+            const QJsonObject eo = e.toObject();
+            Emphasis em;
+            em.kind = eo.value("kind").toString() == QLatin1String("material") ? Emphasis::Kind::Material : Emphasis::Kind::Boundary;
+            em.index = eo.value("index").toInt();
+            em.part = Emphasis::Part(std::clamp(eo.value("part").toInt(), 0, 2));
+            em.minOpacity = float(eo.value("opacity").toArray().at(0).toDouble(0.2));
+            em.maxOpacity = float(eo.value("opacity").toArray().at(1).toDouble(0.9));
+            tile.emphasis.push_back(em);
+        }
+        read(o.value("tf").toObject(), std::move(tile));
     }
-    if (population.empty()) return;
-    setPopulation(std::move(population), {});
+    // Sessions from before tiles: a list of TFs.
+    for (const auto& v : state.value("population").toArray()) read(v.toObject(), GalleryTile());
+    if (tiles.empty()) return;
+    ++m_generation;
+    m_assembly.reset();
+    m_model.setTiles(std::move(tiles));
     std::set<int> selected;
-    for (const auto& v : state.value("selected").toArray()) selected.insert(v.toInt());
+    for (const auto& v : state.value("selected").toArray())
+        if (v.toInt() >= 0 && v.toInt() < int(m_model.tiles().size())) selected.insert(v.toInt());
     m_grid->setSelection(selected);
 }
 

@@ -1,8 +1,11 @@
 #include "ThumbnailGrid.h"
 
 #include <QApplication>
+#include <QContextMenuEvent>
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 
 #include <algorithm>
 
@@ -20,9 +23,10 @@ ThumbnailGrid::ThumbnailGrid(QWidget* parent) : QWidget(parent) {
     setSizePolicy(policy);
 }
 
-void ThumbnailGrid::setCount(int count, int columns) {
+void ThumbnailGrid::setCount(int count) {
     m_images.assign(std::size_t(std::max(0, count)), QImage());
-    m_columns = std::max(1, columns);
+    m_folded.assign(m_images.size(), 1);
+    m_tooltips.assign(m_images.size(), QString());
     m_selected.clear();
     updateGeometry();
     update();
@@ -40,6 +44,21 @@ void ThumbnailGrid::clearImages() {
     update();
 }
 
+void ThumbnailGrid::setDetails(int index, int folded, const QString& tooltip) {
+    if (index < 0 || index >= count()) return;
+    m_folded[std::size_t(index)] = folded;
+    m_tooltips[std::size_t(index)] = tooltip;
+    update(tileRect(index));
+}
+
+void ThumbnailGrid::setPreferredTileSize(int side) {
+    m_preferred = std::max(48, side);
+    updateGeometry();
+    update();
+}
+
+int ThumbnailGrid::columns() const { return std::max(1, (width() - kGap) / (m_preferred + kGap)); }
+
 bool ThumbnailGrid::hasImage(int index) const { return index >= 0 && index < count() && !m_images[std::size_t(index)].isNull(); }
 
 void ThumbnailGrid::setSelection(std::set<int> selection) {
@@ -49,10 +68,9 @@ void ThumbnailGrid::setSelection(std::set<int> selection) {
 }
 
 QRect ThumbnailGrid::tileRect(int index) const {
-    const int rows = (count() + m_columns - 1) / m_columns;
-    const int side = std::max(16, std::min((width() - kGap * (m_columns + 1)) / m_columns,
-                                           rows > 0 ? (height() - kGap * (rows + 1)) / rows : height()));
-    const int row = index / m_columns, col = index % m_columns;
+    const int cols = columns();
+    const int side = std::max(16, (width() - kGap * (cols + 1)) / cols);
+    const int row = index / cols, col = index % cols;
     return QRect(kGap + col * (side + kGap), kGap + row * (side + kGap), side, side);
 }
 
@@ -62,11 +80,15 @@ int ThumbnailGrid::tileAt(const QPoint& pos) const {
     return -1;
 }
 
-QSize ThumbnailGrid::sizeHint() const { return {m_columns * (128 + kGap) + kGap, heightForWidth(m_columns * (128 + kGap) + kGap)}; }
+QSize ThumbnailGrid::sizeHint() const {
+    const int w = 3 * (m_preferred + kGap) + kGap;
+    return {w, heightForWidth(w)};
+}
 
 int ThumbnailGrid::heightForWidth(int w) const {
-    const int rows = (count() + m_columns - 1) / m_columns;
-    const int side = (w - kGap * (m_columns + 1)) / m_columns;
+    const int cols = std::max(1, (w - kGap) / (m_preferred + kGap));
+    const int rows = (count() + cols - 1) / cols;
+    const int side = (w - kGap * (cols + 1)) / cols;
     return rows * (side + kGap) + kGap;
 }
 
@@ -86,7 +108,32 @@ void ThumbnailGrid::paintEvent(QPaintEvent*) {
         }
         p.setPen(selected ? Qt::white : QColor(170, 170, 180));
         p.drawText(r.adjusted(4, 2, -4, -2), Qt::AlignLeft | Qt::AlignTop, QString::number(i + 1));
+        if (const int folded = m_folded[std::size_t(i)]; folded > 1) {
+            // Near-duplicates folded into this tile: "More like this" shows their kind.
+            const QString badge = tr("x%1").arg(folded);
+            const QRect b = p.fontMetrics().boundingRect(badge).adjusted(-4, -1, 4, 1);
+            const QRect at(r.right() - b.width() - 3, r.bottom() - b.height() - 3, b.width(), b.height());
+            p.fillRect(at, QColor(0, 0, 0, 170));
+            p.setPen(QColor(235, 235, 240));
+            p.drawText(at, Qt::AlignCenter, badge);
+        }
     }
+}
+
+void ThumbnailGrid::contextMenuEvent(QContextMenuEvent* event) {
+    const int i = tileAt(event->pos());
+    if (i >= 0) emit menuRequested(i, event->globalPos());
+}
+
+bool ThumbnailGrid::event(QEvent* event) {
+    if (event->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(event);
+        const int i = tileAt(help->pos());
+        if (i >= 0 && !m_tooltips[std::size_t(i)].isEmpty()) QToolTip::showText(help->globalPos(), m_tooltips[std::size_t(i)], this);
+        else QToolTip::hideText();
+        return true;
+    }
+    return QWidget::event(event);
 }
 
 void ThumbnailGrid::mousePressEvent(QMouseEvent* event) {

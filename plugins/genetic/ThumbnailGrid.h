@@ -1,6 +1,8 @@
 #pragma once
 // A grid of thumbnails: click toggles a tile's selection (parents, framed in red as in the source
-// system), double-click opens it. Tiles without an image yet show a placeholder.
+// system), double-click opens it, right-click asks for the tile's menu. Tiles without an image yet
+// show a placeholder; a tile standing for several near-duplicates shows their count. As many
+// columns as the width holds at the preferred tile size.
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -15,8 +17,12 @@ class ThumbnailGrid : public QWidget {
     Q_OBJECT
 public:
     explicit ThumbnailGrid(QWidget* parent = nullptr);
-    void setCount(int count, int columns);
+    void setCount(int count);
     void setImage(int index, const QImage& image);
+    // The badge ("x3") and tooltip of a tile.
+    void setDetails(int index, int folded, const QString& tooltip);
+    void setPreferredTileSize(int side);
+    int columns() const;
     void clearImages();
     const std::set<int>& selection() const { return m_selected; }
     void setSelection(std::set<int> selection);
@@ -31,18 +37,23 @@ public:
 signals:
     void selectionChanged();
     void activated(int index);
+    void menuRequested(int index, const QPoint& globalPos);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    bool event(QEvent* event) override;
 
 private:
     std::vector<QImage> m_images;
+    std::vector<int> m_folded;
+    std::vector<QString> m_tooltips;
     std::set<int> m_selected;
     std::set<int> m_beforeDoubleClick;
     QElapsedTimer m_lastPress;
-    int m_columns = 6;
+    int m_preferred = 112;
 };
 
 }  // namespace tfd::plugins

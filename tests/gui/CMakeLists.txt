@@ -19,3 +19,6 @@ tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shel
 tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data ENVIRONMENT ${gui_env})
 tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
 add_dependencies(test_render_panel tfd_manual tfd_history)
+tfd_add_test(test_gallery_window SOURCES test_gallery_window.cpp LIBRARIES tfdesigner_shell LABELS gui data ENVIRONMENT ${gui_env})
+target_compile_definitions(test_gallery_window PRIVATE TFD_SHARED_DATA="${TFD_SHARED_DATA}")
+add_dependencies(test_gallery_window tfd_manual tfd_history tfd_genetic tfd_boundary tfd_som)

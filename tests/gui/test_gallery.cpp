@@ -1,6 +1,8 @@
-// The gallery driven with QTest clicks: boundary emphasis fills it, parents are picked and
-// evolved (they survive unchanged, thumbnails included), a double-click opens level 2, an edit
-// there changes that tile only, and the same seed and picks give the same gallery.
+// The gallery driven with QTest clicks: boundary emphasis fills it with one tile per look (every
+// boundary alone among them), parents are picked and evolved (they survive unchanged, thumbnails
+// included), "More Like This" fills it with variations of one tile, a double-click opens level 2
+// (an undo step and a history node), an edit there changes no tile, Back returns and Keep as New
+// Tile adds the edit as a tile (both undoable), and the same seed and picks give the same gallery.
 #include "GalleryPanel.h"
 
 #include "tfd/HostContext.h"
@@ -25,20 +27,19 @@ struct Setup {
         doc.setVolume(std::move(volume), VolumeIO::sampleSource(48));
         panel = std::make_unique<GalleryPanel>(context);
         panel->setCount(12);
+        panel->setThumbnailSize(96);
         panel->resize(700, 600);
         panel->show();
     }
-    bool generate() {
+    bool press(const char* button) {
         QSignalSpy ready(panel.get(), &GalleryPanel::thumbnailsReady);
-        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("boundaryEmphasisButton")), Qt::LeftButton);
-        return ready.wait(60000);
+        QTest::mouseClick(panel->findChild<QPushButton*>(QLatin1String(button)), Qt::LeftButton);
+        return ready.count() > 0 || ready.wait(90000);
     }
+    bool generate() { return press("boundaryEmphasisButton"); }
+    bool evolve() { return press("evolveButton"); }
     void clickTile(int i) { QTest::mouseClick(panel->grid(), Qt::LeftButton, {}, panel->grid()->tileRect(i).center()); }
-    bool evolve() {
-        QSignalSpy ready(panel.get(), &GalleryPanel::thumbnailsReady);
-        QTest::mouseClick(panel->findChild<QPushButton*>(QStringLiteral("evolveButton")), Qt::LeftButton);
-        return ready.count() > 0 || ready.wait(60000);
-    }
+    int tiles() const { return int(panel->model().tiles().size()); }
 };
 
 }  // namespace
@@ -48,56 +49,127 @@ class TestGallery : public QObject {
     std::shared_ptr<Volume> m_volume = SamplePhantom::create(48);
 
 private slots:
+    void boundaryEmphasisGivesOneTilePerLook() {
+        Setup s(m_volume);
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QVERIFY(s.generate());
+        QVERIFY2(s.tiles() >= 3 && s.tiles() <= 12, qPrintable(QString::number(s.tiles())));
+        for (int i = 0; i < s.tiles(); ++i) QVERIFY(s.panel->grid()->hasImage(i));
+        // No two tiles look the same, and near-duplicates were folded (counted) rather than shown.
+        std::vector<gallery::LookSignature> looks;
+        int folded = 0;
+        for (const auto& t : s.panel->model().tiles()) {
+            looks.push_back(gallery::LookSignature::of(t.thumbnail, QColor(24, 26, 32).rgb()));
+            folded += t.count;
+        }
+        QVERIFY(folded > s.tiles());
+        const int singles = int(std::count_if(s.panel->model().tiles().begin(), s.panel->model().tiles().end(),
+                                              [](const auto& t) { return t.emphasis.size() == 1 && t.emphasis[0].kind == Emphasis::Kind::Boundary &&
+                                                                         t.emphasis[0].part == Emphasis::Part::Whole; }));
+        QVERIFY(singles >= 1);
+        QVERIFY(gallery::distinctLooks(looks) >= s.tiles() - singles);  // only boundaries' own views may repeat a look
+    }
+
     void pickEvolveOpenEditBack() {
         Setup s(m_volume);
         QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
         QVERIFY(s.generate());
-        QCOMPARE(int(s.panel->population().size()), 12);
-        for (int i = 0; i < 12; ++i) QVERIFY(s.panel->grid()->hasImage(i));
-        // The TFs differ from each other: the gallery is a choice.
-        QVERIFY(!s.panel->population()[0].equals(s.panel->population()[1]));
-
-        s.clickTile(2);
-        s.clickTile(7);
-        QCOMPARE(s.panel->grid()->selection(), (std::set<int>{2, 7}));
-        s.clickTile(7);  // unselect
-        s.clickTile(7);  // and select again
-        const auto parentA = s.panel->population()[2], parentB = s.panel->population()[7];
-        const QImage thumbA = s.panel->thumbnails()[2];
+        const int last = s.tiles() - 1;
+        QVERIFY(last >= 2);
+        s.clickTile(1);
+        s.clickTile(last);
+        QCOMPARE(s.panel->grid()->selection(), (std::set<int>{1, last}));
+        s.clickTile(last);  // unselect
+        s.clickTile(last);  // and select again
+        const auto parentA = s.panel->population()[1], parentB = s.panel->population()[std::size_t(last)];
+        const QImage thumbA = s.panel->thumbnails()[1];
         QVERIFY(s.evolve());
         QVERIFY(s.panel->population()[0].equals(parentA));
         QVERIFY(s.panel->population()[1].equals(parentB));
         QCOMPARE(s.panel->thumbnails()[0], thumbA);  // a parent's thumbnail travels with it
-        for (int i = 2; i < 12; ++i) QVERIFY(!s.panel->population()[std::size_t(i)].equals(parentA));
+        QVERIFY(s.tiles() >= 3);
+        for (int i = 2; i < s.tiles(); ++i) QVERIFY(!s.panel->population()[std::size_t(i)].equals(parentA));
         QVERIFY(s.panel->grid()->selection().empty());
 
-        // Level 2 on tile 5, an edit there, back to the gallery.
+        // Level 2 on tile 2: one undo step, a history node, the tile's TF in the main view.
         const auto before = s.panel->population();
-        QTest::mouseDClick(s.panel->grid(), Qt::LeftButton, {}, s.panel->grid()->tileRect(5).center());
+        const auto tfBefore = s.doc.transferFunctionShared();
+        const int undoBefore = s.doc.undoStack()->count();
+        QTest::mouseDClick(s.panel->grid(), Qt::LeftButton, {}, s.panel->grid()->tileRect(2).center());
         QCOMPARE(s.panel->level(), 2);
-        QCOMPARE(s.panel->editingIndex(), 5);
-        QVERIFY(s.doc.transferFunction().equals(before[5]));
+        QCOMPARE(s.panel->editingIndex(), 2);
+        QVERIFY(s.doc.transferFunction().equals(before[2]));
+        QCOMPARE(s.doc.undoStack()->count(), undoBefore + 1);
+        QCOMPARE(s.doc.history()->size(), 1);
         auto edited = std::make_unique<TransferFunction1D>(*s.doc.transferFunction1D());
         edited->addPoint({0.0, {0, 1, 0, 1}});
         const TransferFunction1D expected = *edited;
         s.doc.editTransferFunction(std::move(edited), QStringLiteral("manual touch"));
-        for (int i = 0; i < 12; ++i) QVERIFY(s.panel->population()[std::size_t(i)].equals(before[std::size_t(i)]));  // untouched so far
-        QSignalSpy ready(s.panel.get(), &GalleryPanel::thumbnailsReady);
+        // Back: the tiles are as they were; the refined TF is in the history tree.
         QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("backToGalleryButton")), Qt::LeftButton);
         QCOMPARE(s.panel->level(), 1);
-        QVERIFY(s.panel->population()[5].equals(expected));
-        for (int i = 0; i < 12; ++i)
-            if (i != 5) QVERIFY(s.panel->population()[std::size_t(i)].equals(before[std::size_t(i)]));
+        QCOMPARE(s.tiles(), int(before.size()));
+        for (int i = 0; i < s.tiles(); ++i) QVERIFY(s.panel->population()[std::size_t(i)].equals(before[std::size_t(i)]));
+        QCOMPARE(s.doc.history()->size(), 2);
+        QVERIFY(s.doc.transferFunction().equals(expected));  // the main view keeps the edit
+        // Undo walks back through level 2 to level 1 and the TF before.
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.panel->level(), 2);
+        QCOMPARE(s.doc.history()->size(), 1);
+        s.doc.undoStack()->undo();  // the edit
+        QVERIFY(s.doc.transferFunction().equals(before[2]));
+        s.doc.undoStack()->undo();  // the opening
+        QCOMPARE(s.panel->level(), 1);
+        QVERIFY(s.doc.transferFunction().equals(*tfBefore));
+        QCOMPARE(s.doc.history()->size(), 0);
+        s.doc.undoStack()->redo();
+        QCOMPARE(s.panel->level(), 2);
+
+        // Keep as New Tile: the edit joins the gallery after the opened tile, with a thumbnail.
+        auto again = std::make_unique<TransferFunction1D>(*s.doc.transferFunction1D());
+        again->addPoint({1.0, {1, 0, 1, 1}});
+        const TransferFunction1D kept = *again;
+        s.doc.editTransferFunction(std::move(again), QStringLiteral("another touch"));
+        QSignalSpy ready(s.panel.get(), &GalleryPanel::thumbnailsReady);
+        QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("keepAsNewTileButton")), Qt::LeftButton);
+        QCOMPARE(s.panel->level(), 1);
+        QCOMPARE(s.tiles(), int(before.size()) + 1);
+        QVERIFY(s.panel->population()[3].equals(kept));
         QVERIFY(ready.wait(30000));
+        QVERIFY(s.panel->grid()->hasImage(3));
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.tiles(), int(before.size()));
+        QCOMPARE(s.panel->level(), 2);
 
         // Picks go to the history tree, in one undo step.
-        s.clickTile(0);
-        s.clickTile(5);
-        s.panel->savePicksToHistory();
-        QCOMPARE(s.doc.history()->size(), 2);
-        QVERIFY(!s.doc.history()->node(s.doc.history()->roots()[0])->snapshot.isNull());
         s.doc.undoStack()->undo();
-        QCOMPARE(s.doc.history()->size(), 0);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.panel->level(), 1);
+        const int nodes = s.doc.history()->size();
+        s.clickTile(0);
+        s.clickTile(2);
+        s.panel->savePicksToHistory();
+        QCOMPARE(s.doc.history()->size(), nodes + 2);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.doc.history()->size(), nodes);
+    }
+
+    void moreLikeThisFillsWithVariations() {
+        Setup s(m_volume);
+        QVERIFY(s.generate());
+        s.clickTile(1);
+        const auto original = s.panel->population()[1];
+        const auto emphasis = s.panel->model().tiles()[1].emphasis;
+        QVERIFY(s.press("moreLikeThisButton"));
+        QVERIFY(s.panel->population()[0].equals(original));
+        QVERIFY(s.tiles() >= 4);
+        // Variations: most emphasise the same structures; none is a copy.
+        int same = 0;
+        for (int i = 1; i < s.tiles(); ++i) {
+            QVERIFY(!s.panel->population()[std::size_t(i)].equals(original));
+            same += s.panel->model().tiles()[std::size_t(i)].emphasis == emphasis;
+        }
+        QVERIFY(same >= 1);
     }
 
     void sameSeedSameGallery() {
@@ -106,30 +178,40 @@ private slots:
         b.panel->setSeed(77);
         QVERIFY(a.generate());
         QVERIFY(b.generate());
+        QCOMPARE(a.tiles(), b.tiles());
         for (auto* s : {&a, &b}) {
-            s->clickTile(1);
-            s->clickTile(4);
+            s->clickTile(0);
+            s->clickTile(2);
             QVERIFY(s->evolve());
         }
-        for (int i = 0; i < 12; ++i) QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
+        QCOMPARE(a.tiles(), b.tiles());
+        for (int i = 0; i < a.tiles(); ++i) QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
         Setup c(m_volume);
         c.panel->setSeed(78);
         QVERIFY(c.generate());
-        bool differs = false;
-        for (int i = 0; i < 12; ++i) differs = differs || !c.panel->population()[std::size_t(i)].equals(a.panel->population()[std::size_t(i)]);
+        bool differs = c.tiles() != a.tiles();
+        for (int i = 0; i < std::min(a.tiles(), c.tiles()); ++i)
+            differs = differs || !c.panel->population()[std::size_t(i)].equals(a.panel->population()[std::size_t(i)]);
         QVERIFY(differs);
     }
 
     void stateRoundTrips() {
         Setup a(m_volume);
         QVERIFY(a.generate());
-        a.clickTile(3);
+        a.clickTile(1);
+        a.panel->setPalette(BoundaryColours::Tissue);
         const QJsonObject state = a.panel->saveState();
         Setup b(m_volume);
         QSignalSpy ready(b.panel.get(), &GalleryPanel::thumbnailsReady);
         b.panel->restoreState(state);
-        QCOMPARE(b.panel->grid()->selection(), (std::set<int>{3}));
-        for (int i = 0; i < 12; ++i) QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
+        QCOMPARE(b.panel->grid()->selection(), (std::set<int>{1}));
+        QCOMPARE(b.tiles(), a.tiles());
+        for (int i = 0; i < a.tiles(); ++i) {
+            QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
+            QCOMPARE(b.panel->model().tiles()[std::size_t(i)].count, a.panel->model().tiles()[std::size_t(i)].count);
+            QCOMPARE(b.panel->model().tiles()[std::size_t(i)].emphasis, a.panel->model().tiles()[std::size_t(i)].emphasis);
+        }
+        QCOMPARE(b.panel->saveState().value("palette").toInt(), int(BoundaryColours::Tissue));
         QVERIFY(ready.wait(30000));
     }
 };

@@ -167,11 +167,8 @@ private slots:
             QVERIFY2(tfd::test::psnr(images[i], images[i + 1]) < 60.0, qPrintable(QString::number(i)));
         }
         // The same pictures as the CPU reference with the gallery's settings.
-        RenderOptions o;
-        o.size = QSize(128, 128);
-        o.stepVoxels = 1.f;
-        o.preIntegrated = true;
-        o.shading = view->shading();
+        RenderOptions o = thumbnailOptions(volume, QSize(128, 128));
+        o.lighting = view->settings().lighting;
         const QImage cpu = renderVolume(volume, *tfs[10], w.document().viewState(), o);
         qInfo("GL thumbnail vs CPU reference: PSNR %.1f dB", tfd::test::psnr(images[10], cpu));
         QVERIFY(tfd::test::psnr(images[10], cpu) >= 30.0);

@@ -238,9 +238,7 @@ private slots:
         w.document().setCamera(front);
         tfd::app::VolumeView* view = w.view();
         const QPoint centre(view->width() / 2, view->height() / 2);
-        // Via a nearby point: a move to where the pointer already is sends no event.
-        QTest::mouseMove(view, centre + QPoint(6, 6));
-        QTest::mouseMove(view, centre);
+        tfd::test::hover(view, centre);
         QTRY_VERIFY(w.document().probe().has_value());
         const double value = w.document().probe()->value;
         QVERIFY(std::abs(value - 40.0) < 30.0);  // soft tissue at the centre of the phantom
@@ -257,8 +255,7 @@ private slots:
         QVERIFY(insetWidget && insetWidget->isVisible());
         const QPoint inset(insetWidget->width() / 2, insetWidget->width() / 2);
         w.document().setProbe(std::nullopt);
-        QTest::mouseMove(insetWidget, inset + QPoint(4, 4));
-        QTest::mouseMove(insetWidget, inset);
+        tfd::test::hover(insetWidget, inset);
         QTRY_VERIFY(w.document().probe().has_value());
         QVERIFY(std::abs(w.document().probe()->voxel.y() - 32.f) < 1.5f);  // the plane y = 0 of the 64^3 sample
         const int before2 = w.document().undoStack()->count();

@@ -30,6 +30,9 @@ public:
     JobRunner& jobs() override { return m_jobs; }
     RenderServices& renderer() override { return *this; }
     void showStatusMessage(const QString& message, int timeoutMs) override;
+    WorkspaceServices& workspace() override { return m_workspace ? *m_workspace : m_noWindow; }
+    // The shell's layout service; without one, layout requests do nothing.
+    void setWorkspace(WorkspaceServices* workspace) { m_workspace = workspace; }
 
     using RenderServices::renderThumbnails;
     int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
@@ -47,6 +50,12 @@ private:
     SnapshotFn m_snapshot;
     StatusFn m_status;
     ThumbnailFn m_thumbnailRenderer;
+    struct NoWindow final : WorkspaceServices {
+        void focusPanels(const QStringList&, const QStringList&) override {}
+        void restoreLayout() override {}
+        void showBanner(const QString&, const QList<QAction*>&) override {}
+    } m_noWindow;
+    WorkspaceServices* m_workspace = nullptr;
 };
 
 }  // namespace tfd

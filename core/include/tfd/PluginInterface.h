@@ -11,6 +11,8 @@
 
 #include <QImage>
 #include <QJsonObject>
+#include <QList>
+#include <QStringList>
 #include <QSize>
 #include <QString>
 #include <QtPlugin>
@@ -20,6 +22,7 @@
 #include <optional>
 #include <vector>
 
+class QAction;
 class QUndoStack;
 class QWidget;
 
@@ -55,6 +58,21 @@ public:
     virtual QImage snapshot(QSize size) = 0;
 };
 
+// The shell's layout, as a designer may ask it to change (level 2 of the gallery puts one TF in
+// the large view with the editors in front, the gallery hidden). Hosts without a window (the
+// CLI, tests) do nothing.
+class TFCORE_EXPORT WorkspaceServices {
+public:
+    virtual ~WorkspaceServices();
+    // Brings the panels of the plugins `front` (by id) forward and hides those of `hidden` with
+    // whatever shares their place, so the 3D view takes it; the layout from before the first call
+    // is kept for restoreLayout().
+    virtual void focusPanels(const QStringList& front, const QStringList& hidden) = 0;
+    virtual void restoreLayout() = 0;
+    // A bar over the 3D view with a message and a button per action; an empty message hides it.
+    virtual void showBanner(const QString& message, const QList<QAction*>& actions) = 0;
+};
+
 class TFCORE_EXPORT PluginContext {
 public:
     virtual ~PluginContext();
@@ -63,6 +81,7 @@ public:
     virtual JobRunner& jobs() = 0;
     virtual RenderServices& renderer() = 0;
     virtual void showStatusMessage(const QString& message, int timeoutMs = 4000) = 0;
+    virtual WorkspaceServices& workspace() = 0;
 };
 
 class TFCORE_EXPORT TFDesignerPlugin {
