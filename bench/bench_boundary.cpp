@@ -2,7 +2,8 @@
 // 256^3 8-bit volume and a 512 x 512 x 400 16-bit CT, against a naive single-threaded
 // implementation of the same maths (a direct, non-separable 3D Gaussian per voxel, then the same
 // differences and histogram) in the same run. (2) Boundary emphasis to a full gallery of 36
-// thumbnails, and one Evolve, through the gallery panel as the app runs it.
+// thumbnails, and one Evolve, through the gallery panel as the app runs it, on the sample and on
+// the real scans (ch2, the shared CT).
 #include "BenchVolumes.h"
 #include "GalleryPanel.h"
 
@@ -14,6 +15,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QTimer>
 
 #include <cmath>
@@ -76,7 +78,10 @@ double fastSeconds(const std::shared_ptr<Volume>& v, int reps = 3) {
     for (int i = 0; i < reps; ++i) {
         QElapsedTimer t;
         t.start();
-        const auto a = BoundaryAnalysis::compute(*v, v->primary().range());
+        // Like for like: the naive version filters with sigma 1 voxel too (the default is 0.5).
+        BoundaryParameters p;
+        p.kernelScale = 1.0;
+        const auto a = BoundaryAnalysis::compute(*v, v->primary().range(), p);
         s.push_back(double(t.nsecsElapsed()) / 1e9);
         if (a.binCentres.empty()) std::printf("-");
     }
@@ -117,25 +122,38 @@ int main(int argc, char** argv) {
     ct.reset();
     u8.reset();
 
-    // The gallery as the app runs it: the sample phantom, 36 thumbnails at 128 x 128.
-    Document doc;
-    JobRunner jobs;
-    HostContext context(doc, jobs);
-    doc.setVolume(SamplePhantom::create(), VolumeIO::sampleSource());
-    plugins::GalleryPanel panel(context);
-    panel.resize(900, 900);
-    panel.show();
-    QElapsedTimer t;
-    t.start();
-    panel.generate();
-    waitFor(&panel, SIGNAL(thumbnailsReady()), 120000);
-    const double galleryMs = double(t.elapsed());
-    panel.grid()->setSelection({0, 5, 11});
-    t.start();
-    panel.evolve();
-    if (panel.isBusy()) waitFor(&panel, SIGNAL(thumbnailsReady()), 120000);
-    const double evolveMs = double(t.elapsed());
-    std::printf("gallery_36_thumbnails_from_boundary_emphasis_ms %.0f (analysis cached: no)\n", galleryMs);
-    std::printf("evolve_36_thumbnails_ms %.0f (3 parents kept, 33 children rendered)\n", evolveMs);
+    // The gallery as the app runs it (the panel on the CPU thumbnail service, 36 tiles at most,
+    // 128 x 128): the sample phantom, then the real scans when they are here.
+    const QString shared = qEnvironmentVariable("TFD_SHARED_DATA", QStringLiteral("/work/shared/data"));
+    for (const QString& source : {VolumeIO::sampleSource(), QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz"),
+                                  shared + QStringLiteral("/ct-philips-head-5mm")}) {
+        NullJobControl control;
+        QString error;
+        auto volume = VolumeIO::open(source, control, &error);
+        if (!volume) {
+            std::printf("gallery %s: not here (%s)\n", qPrintable(source), qPrintable(error));
+            continue;
+        }
+        Document doc;
+        JobRunner jobs;
+        HostContext context(doc, jobs);
+        plugins::GalleryPanel panel(context);
+        panel.resize(900, 900);
+        panel.show();
+        QElapsedTimer t;
+        t.start();
+        doc.setVolume(std::move(volume), source);  // the panel fills itself, as in the app
+        waitFor(&panel, SIGNAL(thumbnailsReady()), 300000);
+        const double galleryMs = double(t.elapsed());
+        const int tiles = int(panel.model().tiles().size());
+        panel.grid()->setSelection({0, std::min(5, tiles - 1), std::min(11, tiles - 1)});
+        const int parents = int(panel.grid()->selection().size());
+        t.start();
+        panel.evolve();
+        if (panel.isBusy()) waitFor(&panel, SIGNAL(thumbnailsReady()), 300000);
+        const double evolveMs = double(t.elapsed());
+        std::printf("gallery %s: from opening to %d tiles %.0f ms (analysis included); one Evolve (%d parents) %.0f ms\n",
+                    qPrintable(QFileInfo(source).fileName()), tiles, galleryMs, parents, evolveMs);
+    }
     return 0;
 }

@@ -172,7 +172,10 @@ int commandGallery(const QStringList& args, const GalleryArguments& g) {
     auto volume = openOrFail(args.value(1, tfd::VolumeIO::sampleSource()));
     if (!volume) return 1;
     const auto base = tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality);
+    QElapsedTimer analysisTimer;
+    analysisTimer.start();
     const auto a = tfd::BoundaryAnalysis::compute(*volume, base.range());
+    const qint64 analysisMs = analysisTimer.elapsed();
     std::mt19937_64 rng(g.seed);
     tfd::TfGenerationParameters gen;
     gen.colours = g.palette == QLatin1String("tissue") ? tfd::BoundaryColours::Tissue : tfd::BoundaryColours::Random;
@@ -231,7 +234,8 @@ int commandGallery(const QStringList& args, const GalleryArguments& g) {
     if (g.json) {
         out() << QJsonDocument(QJsonObject{{"sheet", g.output}, {"seed", double(g.seed)}, {"tiles", tileList},
                                            {"candidates", int(gallery.candidates().size())}, {"distinct_looks", distinct},
-                                           {"boundaries", int(a.boundaries.size())}, {"sigma", a.sigma}, {"milliseconds", double(ms)}})
+                                           {"boundaries", int(a.boundaries.size())}, {"sigma", a.sigma}, {"milliseconds", double(ms)},
+                                           {"analysis_milliseconds", double(analysisMs)}})
                      .toJson(QJsonDocument::Compact)
               << Qt::endl;
         return 0;

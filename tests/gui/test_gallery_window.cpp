@@ -129,6 +129,13 @@ private slots:
         dock(w, "org.tfdesigner.genetic")->raise();  // a DICOM series brings the slices forward
         QTest::qWait(1000);
         QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/") + picture));
+        // Level 2 on the fifth tile, for the picture.
+        auto* grid = tile(w);
+        QVERIFY(grid);
+        QTest::mouseDClick(grid, Qt::LeftButton, {}, QPoint(grid->width() * 5 / 6, grid->width() / 2));
+        QTRY_VERIFY(!dock(w, "org.tfdesigner.genetic")->isVisible());
+        QTest::qWait(2500);
+        QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/level2-") + picture));
     }
 };
 
