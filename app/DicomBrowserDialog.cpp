@@ -53,7 +53,9 @@ DicomBrowserDialog::DicomBrowserDialog(const QString& path, const dicom::ScanRes
         const auto& d = s.dimensions;
         const QString title = QStringLiteral("%1  %2").arg(s.seriesNumber).arg(s.seriesDescription.isEmpty() ? tr("(no description)") : s.seriesDescription);
         auto* item = new QTreeWidgetItem(study, {title, s.modality, dicomDate(s.seriesDate.isEmpty() ? s.studyDate : s.seriesDate),
-                                                 QString::number(s.slices.size()), QStringLiteral("%1 x %2 x %3").arg(d[0]).arg(d[1]).arg(d[2]),
+                                                 s.volumes.empty() ? QString::number(s.slices.size())
+                                                                   : tr("%1 x %n volume(s)", nullptr, int(s.volumes.size())).arg(s.slices.size()),
+                                                 QStringLiteral("%1 x %2 x %3").arg(d[0]).arg(d[1]).arg(d[2]),
                                                  QStringLiteral("%1 x %2 x %3").arg(s.spacing[0], 0, 'g', 4).arg(s.spacing[1], 0, 'g', 4).arg(s.spacing[2], 0, 'g', 4),
                                                  s.warnings.join(QStringLiteral("; "))});
         item->setData(0, kIndexRole, i);

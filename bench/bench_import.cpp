@@ -20,9 +20,12 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <fcntl.h>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -83,6 +86,30 @@ Run ours(const QString& self, const QString& source) {
     r.ms = wall;  // the whole process, as the peers are timed
     r.peakMb = parts[1].toDouble();
     r.volumeMb = parts[2].toDouble() / (1024.0 * 1024.0);
+    return r;
+}
+
+// Another program's wall time and peak resident memory (wait4), for peers that report neither.
+Run spawned(const QString& program, const QStringList& args) {
+    std::vector<QByteArray> storage{QFile::encodeName(program)};
+    for (const QString& a : args) storage.push_back(QFile::encodeName(a));
+    std::vector<char*> argv;
+    for (auto& b : storage) argv.push_back(b.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    QElapsedTimer t;
+    t.start();
+    pid_t pid = 0;
+    Run r;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) return r;
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    posix_spawn_file_actions_destroy(&actions);
+    r.ms = double(t.nsecsElapsed()) * 1e-6;
+    r.peakMb = double(usage.ru_maxrss) / 1024.0;
     return r;
 }
 
@@ -166,6 +193,46 @@ int main(int argc, char** argv) {
     out() << QStringLiteral("  peak memory %1 MB for a %2 MB volume; limit 1.3 x volume + 100 MB = %3 MB (%4)")
                  .arg(median(peaks), 0, 'f', 0).arg(volumeMb, 0, 'f', 0).arg(limitMb, 0, 'f', 0)
                  .arg(median(peaks) <= limitMb ? QStringLiteral("met") : QStringLiteral("missed"))
+          << Qt::endl;
+    // Gantry tilt (issue 14): 16.5 degrees, every slice sheared back onto a grid grown to hold it;
+    // dcm2niix writes its tilt-corrected copy (_Tilt_1) beside the uncorrected one.
+    const QString tilted = QDir(data).filePath(QStringLiteral("ct_tilt_512x512x%1").arg(slices));
+    if (!QFileInfo::exists(QDir(tilted).filePath(QStringLiteral(".complete")))) {
+        out() << "writing the tilted benchmark CT series into " << tilted << Qt::endl;
+        QDir(tilted).removeRecursively();
+        QString error;
+        if (!synthetic::writeLargeCt(tilted, 512, 512, slices, &error, 16.5)) {
+            QTextStream(stderr) << error << Qt::endl;
+            return 1;
+        }
+        QFile marker(QDir(tilted).filePath(QStringLiteral(".complete")));
+        marker.open(QIODevice::WriteOnly);
+    }
+    QStringList tiltArgs = dcm2niixArgs;
+    tiltArgs.last() = tilted;
+    ours(self, tilted);
+    if (!dcm2niix.isEmpty()) spawned(dcm2niix, tiltArgs);
+    std::vector<double> oursTilt, oursTiltPeak, theirsTilt, theirsTiltPeak;
+    double tiltMb = 0;
+    for (int i = 0; i < 3; ++i) {
+        const Run r = ours(self, tilted);
+        oursTilt.push_back(r.ms);
+        oursTiltPeak.push_back(r.peakMb);
+        tiltMb = r.volumeMb;
+        if (!dcm2niix.isEmpty()) {
+            QDir(niiOut.path()).removeRecursively();
+            QDir().mkpath(niiOut.path());
+            const Run t = spawned(dcm2niix, tiltArgs);
+            theirsTilt.push_back(t.ms);
+            theirsTiltPeak.push_back(t.peakMb);
+        }
+    }
+    out() << QStringLiteral("Tilted CT 512x512x%1 (16.5 degrees, a %2 MB volume after the grid grew): ours %3 ms, %4 MB peak; dcm2niix %5 ms, %6 MB peak; "
+                            "ratios %7 time (target <= 1.5), %8 memory (target <= 1.3)")
+                 .arg(slices).arg(tiltMb, 0, 'f', 0).arg(median(oursTilt), 0, 'f', 0).arg(median(oursTiltPeak), 0, 'f', 0)
+                 .arg(median(theirsTilt), 0, 'f', 0).arg(median(theirsTiltPeak), 0, 'f', 0)
+                 .arg(theirsTilt.empty() ? 0.0 : median(oursTilt) / median(theirsTilt), 0, 'f', 2)
+                 .arg(theirsTiltPeak.empty() ? 0.0 : median(oursTiltPeak) / median(theirsTiltPeak), 0, 'f', 2)
           << Qt::endl;
     out() << QStringLiteral("NRRD 256^3 int16 gzip: ours %1 ms, teem-unu %2 ms, ratio %3 (target <= 1.2)")
                  .arg(median(oursNrrd), 0, 'f', 0).arg(median(theirsNrrd), 0, 'f', 0)

@@ -78,6 +78,24 @@ VolumeFacts describe(const tfd::Volume& v, int index, const QString& modality, i
     return facts;
 }
 
+// What the importer did to a series (resampled, sheared, grid grown, split and why, ...) and its
+// volumes: for the user and for scripts.
+void addSeriesFacts(VolumeFacts& facts, const tfd::dicom::Series& s) {
+    QJsonArray corrections;
+    for (const auto& c : s.corrections) {
+        corrections.append(QJsonObject{{"kind", c.kind}, {"detail", c.detail}});
+        facts.lines << text("  Correction:  %1: %2").arg(c.kind, c.detail);
+    }
+    QJsonArray volumes;
+    for (const auto& v : s.volumes) volumes.append(v.name);
+    if (!s.volumes.empty()) facts.lines << text("  Volumes:     %1").arg(s.volumes.size());
+    facts.json["corrections"] = corrections;
+    facts.json["volumes"] = volumes;
+    facts.json["splitReason"] = s.splitReason;
+    facts.json["seriesNumber"] = s.seriesNumber;
+    facts.json["seriesInstanceUID"] = s.seriesUid;
+}
+
 bool isDicomInput(const QString& path) {
     const QFileInfo info(path);
     if (!info.exists()) return false;
@@ -143,8 +161,7 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
             }
             if (volume) {
                 VolumeFacts facts = describe(*volume, i, s.modality, s.fileCount(), s.warnings);
-                facts.json["seriesNumber"] = s.seriesNumber;
-                facts.json["seriesInstanceUID"] = s.seriesUid;
+                addSeriesFacts(facts, s);
                 facts.json["patient"] = s.patientName;
                 facts.json["studyDescription"] = s.studyDescription;
                 facts.json["studyDate"] = s.studyDate;
@@ -156,20 +173,22 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
             // A series that cannot be opened is still listed, with why.
             QStringList warnings = s.warnings;
             if (!warnings.contains(loadError)) warnings << loadError;
-            seriesList.append(QJsonObject{{"index", i},
-                                          {"description", s.seriesDescription},
-                                          {"modality", s.modality},
-                                          {"files", s.fileCount()},
-                                          {"dimensions", QJsonArray{s.dimensions[0], s.dimensions[1], s.dimensions[2]}},
-                                          {"spacing", array3(s.spacing)},
-                                          {"origin", array3(s.origin)},
-                                          {"direction", array9(s.direction)},
-                                          {"type", tfd::scalarTypeName(s.outputType)},
-                                          {"range", QJsonValue()},
-                                          {"seriesNumber", s.seriesNumber},
-                                          {"seriesInstanceUID", s.seriesUid},
-                                          {"warnings", QJsonArray::fromStringList(warnings)}});
-            lines << text("Series %1: %2 (%3 files): cannot be opened: %4").arg(i).arg(s.seriesDescription).arg(s.fileCount()).arg(loadError);
+            VolumeFacts facts;
+            facts.json = QJsonObject{{"index", i},
+                                     {"description", s.seriesDescription},
+                                     {"modality", s.modality},
+                                     {"files", s.fileCount()},
+                                     {"dimensions", QJsonArray{s.dimensions[0], s.dimensions[1], s.dimensions[2]}},
+                                     {"spacing", array3(s.spacing)},
+                                     {"origin", array3(s.origin)},
+                                     {"direction", array9(s.direction)},
+                                     {"type", tfd::scalarTypeName(s.outputType)},
+                                     {"range", QJsonValue()},
+                                     {"warnings", QJsonArray::fromStringList(warnings)}};
+            facts.lines << text("Series %1: %2 (%3 files): cannot be opened: %4").arg(i).arg(s.seriesDescription).arg(s.fileCount()).arg(loadError);
+            addSeriesFacts(facts, s);
+            seriesList.append(facts.json);
+            lines << facts.lines;
             status = 1;
         }
         for (const auto& skipped : scan.skipped) {
@@ -198,13 +217,81 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
     return status;
 }
 
-int commandConvert(const QStringList& paths, const QString& series, const QString& raw, const QString& output) {
-    if (paths.isEmpty() || output.isEmpty()) {
+namespace {
+
+// "{index}" and "{number}" in an output name, for several series written in one run.
+QString outputName(const QString& pattern, int index, int seriesNumber) {
+    QString name = pattern;
+    return name.replace(QStringLiteral("{index}"), QString::number(index)).replace(QStringLiteral("{number}"), QString::number(seriesNumber));
+}
+
+bool writeVolume(const tfd::Volume& volume, const QString& output) {
+    for (const QString& w : volume.warnings) err() << text("warning: %1").arg(w) << Qt::endl;
+    QString error;
+    if (!tfd::VolumeIO::write(volume, output, &error)) {
+        err() << error << Qt::endl;
+        return false;
+    }
+    const auto& d = volume.dimensions();
+    out() << text("Wrote %1 (%2 x %3 x %4%5, %6)")
+                 .arg(output).arg(d[0]).arg(d[1]).arg(d[2])
+                 .arg(volume.fieldCount() > 1 ? text(" x %1 fields").arg(volume.fieldCount()) : QString())
+                 .arg(tfd::scalarTypeName(volume.primary().type()))
+          << Qt::endl;
+    return true;
+}
+
+}  // namespace
+
+int commandConvert(const QStringList& paths, const ConvertArguments& a) {
+    if (paths.isEmpty() || a.output.isEmpty()) {
         err() << text("convert needs PATH and -o OUT (.nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz).") << Qt::endl;
         return 2;
     }
+    const bool several = a.all || a.series.contains(QLatin1Char(','));
+    if (several) {
+        // One scan, every series asked for: a folder is read once however many series it holds.
+        if (!a.output.contains(QStringLiteral("{index}")) && !a.output.contains(QStringLiteral("{number}"))) {
+            err() << text("with --all or a list of series, -o needs {index} or {number} in the name (e.g. -o out/series_{index}.nii.gz).") << Qt::endl;
+            return 2;
+        }
+        std::vector<int> wanted;
+        for (const QString& part : a.series.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            bool ok = false;
+            const int n = part.trimmed().toInt(&ok);
+            if (!ok || n < 0) {
+                err() << text("--series takes series indices as `info` prints them: 0, 1, ... or a list 0,2,5.") << Qt::endl;
+                return 2;
+            }
+            wanted.push_back(n);
+        }
+        StderrProgress scanProgress(text("scanning %1").arg(paths.front()));
+        const auto scan = tfd::dicom::Importer::scan(paths.front(), scanProgress);
+        if (a.all)
+            for (int i = 0; i < int(scan.series.size()); ++i) wanted.push_back(i);
+        int status = 0;
+        for (int i : wanted) {
+            if (i >= int(scan.series.size())) {
+                err() << text("%1: there is no series %2 (the scan found %3).").arg(paths.front()).arg(i).arg(scan.series.size()) << Qt::endl;
+                status = 1;
+                continue;
+            }
+            const auto& s = scan.series[std::size_t(i)];
+            StderrProgress loadProgress(text("reading series %1").arg(i));
+            QString error;
+            auto volume = tfd::dicom::Importer::load(s, loadProgress, &error, a.volume);
+            if (!volume) {
+                err() << error << Qt::endl;
+                status = 1;
+                continue;
+            }
+            if (!writeVolume(*volume, outputName(a.output, i, s.seriesNumber))) status = 1;
+        }
+        return status;
+    }
     QString error;
-    const QString source = sourceFrom(paths, series, raw, &error);
+    const QString source = a.volume >= 0 && !a.series.isEmpty() ? tfd::VolumeIO::dicomSeriesSource(paths.front(), a.series.toInt(), a.volume)
+                                                                : sourceFrom(paths, a.series, a.raw, &error);
     if (source.isEmpty()) {
         err() << error << Qt::endl;
         return 2;
@@ -215,14 +302,7 @@ int commandConvert(const QStringList& paths, const QString& series, const QStrin
         err() << error << Qt::endl;
         return 1;
     }
-    for (const QString& w : volume->warnings) err() << text("warning: %1").arg(w) << Qt::endl;
-    if (!tfd::VolumeIO::write(*volume, output, &error)) {
-        err() << error << Qt::endl;
-        return 1;
-    }
-    const auto& d = volume->dimensions();
-    out() << text("Wrote %1 (%2 x %3 x %4, %5)").arg(output).arg(d[0]).arg(d[1]).arg(d[2]).arg(tfd::scalarTypeName(volume->primary().type())) << Qt::endl;
-    return 0;
+    return writeVolume(*volume, a.output) ? 0 : 1;
 }
 
 }  // namespace cli

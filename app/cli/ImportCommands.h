@@ -10,6 +10,12 @@ namespace cli {
 QString sourceFrom(const QStringList& paths, const QString& series, const QString& raw, QString* error);
 
 int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json);
-int commandConvert(const QStringList& paths, const QString& series, const QString& raw, const QString& output);
+struct ConvertArguments {
+    QString series;  // an index, or a list "0,2,5"
+    bool all = false;
+    int volume = -1; // of a 4D series, only this volume
+    QString raw, output;
+};
+int commandConvert(const QStringList& paths, const ConvertArguments& arguments);
 
 }  // namespace cli

@@ -2,7 +2,7 @@
 //   info [PATH...] [--series N] [--raw SPEC] [--json]
 //                            every DICOM series (and skipped file) of a folder, DICOMDIR or file, or
 //                            one volume: dimensions, type, spacing, origin, direction, value range
-//   convert PATH [--series N] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
+//   convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
 //                            writes one volume with its full geometry
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
 //          [--shading] [--no-preintegration | --full-preintegration]
@@ -472,8 +472,9 @@ int main(int argc, char** argv) {
                                         "  info [PATH...] [--series N] [--raw SPEC] [--json]\n"
                                         "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
                                         "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
-                                        "  convert PATH [--series N] [--raw SPEC] -o OUT\n"
-                                        "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry\n"
+                                        "  convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT\n"
+                                        "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry; several\n"
+                                        "                series from one scan with {index} or {number} in OUT\n"
                                         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
                                         "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
                                         "                one image through the CPU reference renderer\n"
@@ -514,11 +515,16 @@ int main(int argc, char** argv) {
     QCommandLineOption background(QStringLiteral("background"), text("Remove background below this normalised value (som train)."),
                                   QStringLiteral("T"));
     for (const auto* o : {&attributes, &weights, &mapOption, &steps1, &steps2, &background}) parser.addOption(*o);
-    QCommandLineOption seriesOption(QStringLiteral("series"), text("DICOM series index, as info lists them (info, convert)."), QStringLiteral("N"));
+    QCommandLineOption seriesOption(QStringLiteral("series"), text("DICOM series index, as info lists them (info, convert; a list N,M,... for convert)."),
+                                    QStringLiteral("N"));
     QCommandLineOption rawOption(QStringLiteral("raw"), text("Read PATH as raw voxels: WxHxD:TYPE[:little|big[:HEADERBYTES[:SXxSYxSZ]]]."),
                                  QStringLiteral("spec"));
     parser.addOption(seriesOption);
     parser.addOption(rawOption);
+    QCommandLineOption allOption(QStringLiteral("all"), text("Every series of a DICOM folder, from one scan (convert; -o with {index} or {number})."));
+    QCommandLineOption volumeOption(QStringLiteral("volume"), text("Of a 4D DICOM series, only this volume (convert)."), QStringLiteral("V"));
+    parser.addOption(allOption);
+    parser.addOption(volumeOption);
     QCommandLineOption tfOption(QStringLiteral("tf"), text("Transfer function file, any format tf convert reads (render)."), QStringLiteral("file"));
     QCommandLineOption sizeOption(QStringLiteral("size"), text("Image size WxH (render)."), QStringLiteral("WxH"), QStringLiteral("512x512"));
     QCommandLineOption azimuthOption(QStringLiteral("azimuth"), text("Camera azimuth in degrees (render)."), QStringLiteral("A"), QStringLiteral("30"));
@@ -562,8 +568,22 @@ int main(int argc, char** argv) {
         r.fullPreIntegration = parser.isSet(fullPreintegration);
         return cli::commandRender(r);
     }
-    if (command == QLatin1String("convert"))
-        return cli::commandConvert(args.mid(1), parser.value(seriesOption), parser.value(rawOption), parser.value(output));
+    if (command == QLatin1String("convert")) {
+        cli::ConvertArguments c;
+        c.series = parser.value(seriesOption);
+        c.all = parser.isSet(allOption);
+        c.raw = parser.value(rawOption);
+        c.output = parser.value(output);
+        if (parser.isSet(volumeOption)) {
+            bool ok = false;
+            c.volume = parser.value(volumeOption).toInt(&ok);
+            if (!ok || c.volume < 0) {
+                err() << text("--volume takes a volume index of a 4D series (0, 1, ...).") << Qt::endl;
+                return 2;
+            }
+        }
+        return cli::commandConvert(args.mid(1), c);
+    }
     if (command == QLatin1String("plugins")) return commandPlugins(parser.isSet(json));
     if (command == QLatin1String("boundary")) return commandBoundary(args, parser.isSet(json));
     if (command == QLatin1String("gallery")) {

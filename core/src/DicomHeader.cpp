@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QSet>
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dccodec.h>
@@ -20,16 +21,18 @@
 #include <dcmtk/dcmfg/fgplanpo.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace tfd::dicom::internal {
 
 QString tr(const char* text) { return QCoreApplication::translate("tfd::dicom::Importer", text); }
+QString tr(const char* text, const char* disambiguation, int n) { return QCoreApplication::translate("tfd::dicom::Importer", text, disambiguation, n); }
 
 namespace {
 
-QString stringOf(DcmItem& item, const DcmTagKey& tag) {
+QString stringOf(DcmItem& item, const DcmTagKey& tag, bool searchIntoSub = false) {
     OFString value;
-    if (item.findAndGetOFStringArray(tag, value).good()) return QString::fromUtf8(value.c_str()).trimmed();
+    if (item.findAndGetOFStringArray(tag, value, searchIntoSub).good()) return QString::fromUtf8(value.c_str()).trimmed();
     return {};
 }
 
@@ -68,6 +71,90 @@ std::optional<double> parsed(const OFString& text) {
     return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
 }
 
+// A private element by its vendor: the block whose creator (gggg,00xx) contains `creator` holds
+// it at (gggg, xx << 8 | low). Real files use block 0x10 almost always; looking the block up
+// keeps another vendor's data in the same group from being misread.
+DcmElement* privateElement(DcmItem& item, Uint16 group, Uint16 low, const char* creator) {
+    for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+        OFString name;
+        if (item.findAndGetOFString(DcmTagKey(group, block), name).bad()) continue;
+        if (QString::fromLatin1(name.c_str()).contains(QLatin1String(creator), Qt::CaseInsensitive)) {
+            DcmElement* e = nullptr;
+            return item.findAndGetElement(DcmTagKey(group, Uint16(block << 8 | low)), e).good() ? e : nullptr;
+        }
+    }
+    return nullptr;
+}
+
+std::optional<double> numberOf(DcmElement* e, unsigned long pos = 0) {
+    if (!e) return std::nullopt;
+    // Implicit-VR files leave private elements untyped (UN), which DCMTK shows as hex bytes: two
+    // bytes are a US, anything else is read as text.
+    if (e->getVR() == EVR_UN || e->getVR() == EVR_UNKNOWN || e->getVR() == EVR_UNKNOWN2B || e->getVR() == EVR_OB) {
+        Uint8* bytes = nullptr;
+        if (pos != 0 || e->getUint8Array(bytes).bad() || !bytes) return std::nullopt;
+        const Uint32 length = e->getLength();
+        if (length == 2) return double(Uint16(bytes[0] | bytes[1] << 8));
+        return parsed(OFString(reinterpret_cast<const char*>(bytes), length));
+    }
+    Float64 f = 0;
+    if (e->getFloat64(f, pos).good() && std::isfinite(f)) return f;
+    Float32 g = 0;
+    if (e->getFloat32(g, pos).good() && std::isfinite(g)) return double(g);
+    Sint32 i = 0;
+    if (e->getSint32(i, pos).good()) return double(i);
+    Uint16 u = 0;
+    if (e->getUint16(u, pos).good()) return double(u);
+    OFString text;
+    if (e->getOFString(text, pos).good()) return parsed(text);
+    return std::nullopt;
+}
+
+std::optional<Volume::Vector3> vectorOf(DcmElement* a, DcmElement* b, DcmElement* c) {
+    const auto x = numberOf(a), y = numberOf(b), z = numberOf(c);
+    if (!x || !y || !z) return std::nullopt;
+    return Volume::Vector3{*x, *y, *z};
+}
+
+// Diffusion weighting: the standard attributes (searched into sequences, where enhanced objects
+// keep them), else the vendors' private ones.
+std::optional<Diffusion> diffusionOf(DcmItem& item, bool searchIntoSub) {
+    if (auto b = doubleOf(item, DCM_DiffusionBValue, 0, searchIntoSub)) {
+        Diffusion d{*b, {}};
+        const auto x = doubleOf(item, DCM_DiffusionGradientOrientation, 0, searchIntoSub), y = doubleOf(item, DCM_DiffusionGradientOrientation, 1, searchIntoSub),
+                   z = doubleOf(item, DCM_DiffusionGradientOrientation, 2, searchIntoSub);
+        if (x && y && z) d.direction = Volume::Vector3{*x, *y, *z};
+        return d;
+    }
+    if (auto* b = privateElement(item, 0x0019, 0x0C, "SIEMENS")) {  // B_value, DiffusionGradientDirection
+        if (auto v = numberOf(b)) {
+            Diffusion d{*v, {}};
+            if (auto* dir = privateElement(item, 0x0019, 0x0E, "SIEMENS")) {
+                const auto x = numberOf(dir, 0), y = numberOf(dir, 1), z = numberOf(dir, 2);
+                if (x && y && z) d.direction = Volume::Vector3{*x, *y, *z};
+            }
+            return d;
+        }
+    }
+    if (auto* b = privateElement(item, 0x0043, 0x39, "GEMS_PARM")) {  // slop_int_6: b-value, offset by 1e9 on some versions
+        if (auto v = numberOf(b)) {
+            Diffusion d{std::fmod(*v, 1e9), {}};
+            d.direction = vectorOf(privateElement(item, 0x0019, 0xBB, "GEMS_ACQU"), privateElement(item, 0x0019, 0xBC, "GEMS_ACQU"),
+                                   privateElement(item, 0x0019, 0xBD, "GEMS_ACQU"));
+            return d;
+        }
+    }
+    if (auto* b = privateElement(item, 0x2001, 0x03, "Philips Imaging")) {
+        if (auto v = numberOf(b)) {
+            Diffusion d{*v, {}};
+            d.direction = vectorOf(privateElement(item, 0x2005, 0xB0, "Philips MR Imaging"), privateElement(item, 0x2005, 0xB1, "Philips MR Imaging"),
+                                   privateElement(item, 0x2005, 0xB2, "Philips MR Imaging"));
+            return d;
+        }
+    }
+    return std::nullopt;
+}
+
 // Enhanced multi-frame objects keep geometry and rescale in functional groups; DCMTK's dcmfg
 // reads them, the per-frame group winning over the shared one.
 void readFunctionalGroups(DcmItem& dataset, FileHeader& h) {
@@ -96,6 +183,27 @@ void readFunctionalGroups(DcmItem& dataset, FileHeader& h) {
             OFString slope, intercept;
             if (tf->getRescaleSlope(slope).good()) g.slope = parsed(slope);
             if (tf->getRescaleIntercept(intercept).good()) g.intercept = parsed(intercept);
+        }
+    }
+    // What tells frames apart, read from each frame's functional groups (the shared ones as the
+    // fallback): FrameType, FrameContent's temporal position, acquisition number and dimension
+    // index values, and diffusion.
+    DcmItem* shared = nullptr;
+    dataset.findAndGetSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, 0);
+    for (std::size_t f = 0; f < h.frameGeometry.size(); ++f) {
+        FrameGeometry& g = h.frameGeometry[f];
+        DcmItem* own = nullptr;
+        dataset.findAndGetSequenceItem(DCM_PerFrameFunctionalGroupsSequence, own, long(f));
+        for (DcmItem* item : {own, shared}) {
+            if (!item) continue;
+            if (g.frameType.isEmpty()) g.frameType = stringOf(*item, DCM_FrameType, true).toUpper();
+            Uint32 v = 0;
+            if (!g.temporalPosition && item->findAndGetUint32(DCM_TemporalPositionIndex, v, 0, OFTrue).good()) g.temporalPosition = int(v);
+            Uint16 a = 0;
+            if (!g.acquisitionNumber && item->findAndGetUint16(DCM_FrameAcquisitionNumber, a, 0, OFTrue).good()) g.acquisitionNumber = int(a);
+            if (g.dimensionIndex.empty())
+                for (unsigned long k = 0; item->findAndGetUint32(DCM_DimensionIndexValues, v, k, OFTrue).good(); ++k) g.dimensionIndex.push_back(int(v));
+            if (!g.diffusion) g.diffusion = diffusionOf(*item, true);
         }
     }
 }
@@ -130,6 +238,10 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
     h.path = path;
     h.sopClassUid = stringOf(ds, DCM_SOPClassUID);
     h.modality = stringOf(ds, DCM_Modality);
+    if (ds.tagExists(DCM_DirectoryRecordSequence)) {
+        *reason = tr("a directory file (it lists other files, as a DICOMDIR does).");
+        return std::nullopt;
+    }
     if (!ds.tagExists(DCM_PixelData) && !ds.tagExists(DCM_FloatPixelData) && !ds.tagExists(DCM_DoubleFloatPixelData)) {
         *reason = h.modality.isEmpty() ? tr("no image in it (no pixel data).") : tr("no image in it (a %1 object without pixel data).").arg(h.modality);
         return std::nullopt;
@@ -192,6 +304,29 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
     if (auto s = doublesOf<2>(ds, DCM_PixelSpacing)) h.pixelSpacing = *s;
     else if (auto s2 = doublesOf<2>(ds, DCM_ImagerPixelSpacing)) h.pixelSpacing = *s2;
     h.sliceThickness = doubleOf(ds, DCM_SliceThickness).value_or(0.0);
+    h.spacingBetweenSlices = doubleOf(ds, DCM_SpacingBetweenSlices).value_or(0.0);
+    h.manufacturer = stringOf(ds, DCM_Manufacturer);
+    h.diffusion = diffusionOf(ds, false);
+    if (h.imageType.contains(QLatin1String("MOSAIC"))) {
+        if (auto n = numberOf(privateElement(ds, 0x0019, 0x0A, "SIEMENS"))) h.mosaicImages = int(*n);
+        for (Uint16 low : {Uint16(0x10), Uint16(0x20)}) {
+            DcmElement* csa = privateElement(ds, 0x0029, low, "SIEMENS CSA HEADER");
+            Uint8* bytes = nullptr;
+            if (!csa || csa->getUint8Array(bytes).bad() || !bytes) continue;
+            const auto values = parseCsaHeader(bytes, csa->getLength());
+            if (h.mosaicImages <= 0)
+                if (auto it = values.find(QStringLiteral("NumberOfImagesInMosaic")); it != values.end() && !it->second.isEmpty())
+                    h.mosaicImages = it->second.front().toInt();
+            if (auto it = values.find(QStringLiteral("SliceNormalVector")); it != values.end() && it->second.size() >= 3)
+                h.csaSliceNormal = Volume::Vector3{it->second[0].toDouble(), it->second[1].toDouble(), it->second[2].toDouble()};
+            if (h.csaSliceNormal) break;
+        }
+    }
+    if (auto* name = privateElement(ds, 0x0019, 0x9C, "GEMS_ACQU")) {
+        OFString text;
+        if (name->getOFStringArray(text).good()) h.pulseSequenceName = QString::fromLatin1(text.c_str()).trimmed();
+        if (auto ud = numberOf(privateElement(ds, 0x0019, 0xB3, "GEMS_ACQU"))) h.geUserData12 = int(*ud);
+    }
     h.gantryTilt = doubleOf(ds, DCM_GantryDetectorTilt).value_or(0.0);
     h.slope = doubleOf(ds, DCM_RescaleSlope).value_or(1.0);
     h.intercept = doubleOf(ds, DCM_RescaleIntercept).value_or(0.0);
@@ -242,31 +377,106 @@ QString resolveCaseInsensitive(const QString& base, const QStringList& component
     return current;
 }
 
-QStringList readDicomDir(const QString& path, int* listed, int* missing, QString* error) {
-    *listed = 0;
-    *missing = 0;
-    DcmFileFormat file;
-    const OFCondition status = file.loadFile(OFFilename(QFile::encodeName(path).constData()));
-    if (status.bad()) {
-        *error = tr("the DICOMDIR cannot be read (%1).").arg(QString::fromLatin1(status.text()));
-        return {};
-    }
+namespace {
+
+// A file holding directory records is a directory file, whatever its name.
+bool isDirectoryFile(DcmFileFormat& file) {
     DcmSequenceOfItems* records = nullptr;
-    if (file.getDataset()->findAndGetSequence(DCM_DirectoryRecordSequence, records).bad() || !records) {
-        *error = tr("the DICOMDIR has no directory records.");
-        return {};
-    }
-    const QString base = QFileInfo(path).absolutePath();
-    QStringList out;
-    for (unsigned long i = 0; i < records->card(); ++i) {
+    return file.getDataset()->findAndGetSequence(DCM_DirectoryRecordSequence, records).good() && records && !file.getDataset()->tagExists(DCM_PixelData);
+}
+
+// Lists the records of one directory file. File IDs are relative to the file set's root (the
+// folder of the DICOMDIR the chain started from); a lower directory file's IDs are tried against
+// its own folder as well, as some exports write them so.
+void listDirectory(const QString& root, const QString& here, DcmFileFormat& file, DicomDirListing& out, QSet<QString>& visited, int depth) {
+    DcmSequenceOfItems* records = nullptr;
+    file.getDataset()->findAndGetSequence(DCM_DirectoryRecordSequence, records);
+    for (unsigned long i = 0; records && i < records->card(); ++i) {
         DcmItem* record = records->getItem(i);
         OFString fileId;
         if (!record || record->findAndGetOFStringArray(DCM_ReferencedFileID, fileId).bad() || fileId.empty()) continue;
-        ++*listed;
         const QStringList parts = QString::fromLatin1(fileId.c_str()).trimmed().split(QRegularExpression(QStringLiteral("[\\\\/]")), Qt::SkipEmptyParts);
-        const QString resolved = resolveCaseInsensitive(base, parts);
-        if (resolved.isEmpty()) ++*missing;
-        else out << resolved;
+        QString resolved = resolveCaseInsensitive(root, parts);
+        if (resolved.isEmpty() && here != root) resolved = resolveCaseInsensitive(here, parts);
+        if (resolved.isEmpty()) {
+            ++out.listed;
+            ++out.missing;
+            continue;
+        }
+        const QString canonical = QFileInfo(resolved).canonicalFilePath();
+        DcmFileFormat referenced;
+        const bool readable = referenced.loadFile(OFFilename(QFile::encodeName(resolved).constData()), EXS_Unknown, EGL_noChange, 256).good();
+        if (readable && isDirectoryFile(referenced)) {
+            ++out.directories;
+            out.directoryFiles << resolved;
+            if (visited.contains(canonical)) {
+                out.error = tr("the directory file %1 refers back to itself or an upper one.").arg(resolved);
+                continue;
+            }
+            if (depth >= 16) {
+                out.error = tr("directory files nested more than 16 deep (at %1).").arg(resolved);
+                continue;
+            }
+            visited.insert(canonical);
+            DcmFileFormat lower;
+            if (lower.loadFile(OFFilename(QFile::encodeName(resolved).constData())).good())
+                listDirectory(root, QFileInfo(resolved).absolutePath(), lower, out, visited, depth + 1);
+            continue;
+        }
+        ++out.listed;
+        out.images << resolved;
+    }
+}
+
+}  // namespace
+
+DicomDirListing readDicomDir(const QString& path) {
+    DicomDirListing out;
+    DcmFileFormat file;
+    const OFCondition status = file.loadFile(OFFilename(QFile::encodeName(path).constData()));
+    if (status.bad()) {
+        out.error = tr("the DICOMDIR cannot be read (%1).").arg(QString::fromLatin1(status.text()));
+        return out;
+    }
+    if (!isDirectoryFile(file)) {
+        out.error = tr("the DICOMDIR has no directory records.");
+        return out;
+    }
+    QSet<QString> visited{QFileInfo(path).canonicalFilePath()};
+    const QString root = QFileInfo(path).absolutePath();
+    listDirectory(root, root, file, out, visited, 1);
+    out.images.removeDuplicates();
+    return out;
+}
+
+std::map<QString, QStringList> parseCsaHeader(const std::uint8_t* data, std::size_t size) {
+    // CSA2 (Siemens syngo): "SV10", 4 unused bytes, the tag count, one unused word; per tag a
+    // 64-byte name, VM, VR, syngo type, the item count and one word; per item four words (the
+    // second its length) and the value, padded to 4 bytes. Every length is checked against the
+    // buffer: a private blob may hold anything.
+    std::map<QString, QStringList> out;
+    std::size_t at = 0;
+    auto u32 = [&](std::size_t pos) {
+        return std::uint32_t(data[pos]) | std::uint32_t(data[pos + 1]) << 8 | std::uint32_t(data[pos + 2]) << 16 | std::uint32_t(data[pos + 3]) << 24;
+    };
+    if (size < 16 || std::memcmp(data, "SV10", 4) != 0) return out;
+    const std::uint32_t tags = u32(8);
+    at = 16;
+    for (std::uint32_t t = 0; t < tags && t < 1000; ++t) {
+        if (at + 84 > size) return out;
+        const QString name = QString::fromLatin1(reinterpret_cast<const char*>(data + at), int(strnlen(reinterpret_cast<const char*>(data + at), 64)));
+        const std::uint32_t items = u32(at + 76);
+        at += 84;
+        QStringList values;
+        for (std::uint32_t i = 0; i < items && i < 10000; ++i) {
+            if (at + 16 > size) return out;
+            const std::uint32_t length = u32(at + 4);
+            at += 16;
+            if (length > size - at) return out;
+            if (length > 0) values << QString::fromLatin1(reinterpret_cast<const char*>(data + at), int(strnlen(reinterpret_cast<const char*>(data + at), length))).trimmed();
+            at += (length + 3u) & ~3u;
+        }
+        out[name] = values;
     }
     return out;
 }

@@ -190,6 +190,16 @@ ScalarField& Volume::adoptField(std::unique_ptr<ScalarField> field) {
     return *m_fields.back();
 }
 
+ScalarField& Volume::replaceField(int i, std::unique_ptr<ScalarField> field) {
+    if (!field || field->voxelCount() != m_voxelCount)
+        throw VolumeError(QCoreApplication::translate("tfd::Volume", "A field of %1 voxels does not fit a grid of %2.")
+                              .arg(field ? field->voxelCount() : 0)
+                              .arg(m_voxelCount)
+                              .toStdString());
+    m_fields.at(std::size_t(i)) = std::move(field);
+    return *m_fields[std::size_t(i)];
+}
+
 std::unique_ptr<ScalarField> Volume::takeField(int i) {
     auto field = std::move(m_fields.at(std::size_t(i)));
     m_fields.erase(m_fields.begin() + i);

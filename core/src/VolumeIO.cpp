@@ -45,7 +45,9 @@ QString VolumeIO::sampleSource(int size) { return size > 0 ? kSamplePrefix + QSt
 
 bool VolumeIO::isSample(const QString& source) { return source.startsWith(kSamplePrefix); }
 
-QString VolumeIO::dicomSeriesSource(const QString& path, int series) { return kDicomSeriesPrefix + QString::number(series) + QLatin1Char(':') + path; }
+QString VolumeIO::dicomSeriesSource(const QString& path, int series, int volume) {
+    return kDicomSeriesPrefix + QString::number(series) + (volume >= 0 ? QStringLiteral(".%1").arg(volume) : QString()) + QLatin1Char(':') + path;
+}
 
 QString VolumeIO::fieldsSource(const QStringList& paths) { return kFieldsPrefix + paths.join(QLatin1Char('|')); }
 
@@ -187,16 +189,18 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         if (auto raw = RawParameters::fromSource(source, &rawPath)) return io::readRaw(rawPath, *raw, control, error);
         if (source.startsWith(kDicomSeriesPrefix)) {
             const qsizetype colon = source.indexOf(QLatin1Char(':'), kDicomSeriesPrefix.size());
-            bool ok = false;
-            const int index = source.mid(kDicomSeriesPrefix.size(), colon - kDicomSeriesPrefix.size()).toInt(&ok);
+            bool ok = false, okVolume = true;
+            const QString number = source.mid(kDicomSeriesPrefix.size(), colon - kDicomSeriesPrefix.size());
+            const int index = number.section(QLatin1Char('.'), 0, 0).toInt(&ok);
+            const int volumeIndex = number.contains(QLatin1Char('.')) ? number.section(QLatin1Char('.'), 1, 1).toInt(&okVolume) : -1;
             const QString path = source.mid(colon + 1);
-            if (colon < 0 || !ok) return fail(tr("%1: not a DICOM series source (dicom-series:N:PATH).").arg(source));
+            if (colon < 0 || !ok || !okVolume) return fail(tr("%1: not a DICOM series source (dicom-series:N[.V]:PATH).").arg(source));
             ScaledJobControl scanPart(control, 0.0, 0.1);
             const auto scan = dicom::Importer::scan(path, scanPart);
             if (index < 0 || index >= int(scan.series.size()))
                 return fail(tr("%1: there is no series %2 (the scan found %3).").arg(path).arg(index).arg(scan.series.size()));
             ScaledJobControl loadPart(control, 0.1, 1.0);
-            return dicom::Importer::load(scan.series[std::size_t(index)], loadPart, error);
+            return dicom::Importer::load(scan.series[std::size_t(index)], loadPart, error, volumeIndex);
         }
         const QFileInfo info(source);
         if (!info.exists()) return fail(tr("%1: no such file or folder.").arg(source));

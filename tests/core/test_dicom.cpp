@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tfd;
@@ -27,6 +28,10 @@ bool copyTree(const QString& from, const QString& to) {
         if (e.isDir() ? !copyTree(e.filePath(), target) : !QFile::copy(e.filePath(), target)) return false;
     }
     return true;
+}
+
+bool hasCorrection(const Series& s, const QString& kind) {
+    return std::any_of(s.corrections.begin(), s.corrections.end(), [&](const Correction& c) { return c.kind == kind; });
 }
 
 }  // namespace
@@ -152,6 +157,9 @@ private slots:
         const Series& s = scan.series.front();
         QVERIFY2(std::abs(s.tiltDegrees - 15.0) < 0.01, qPrintable(QString::number(s.tiltDegrees)));
         QVERIFY(s.warnings.join(' ').contains(QStringLiteral("gantry tilt of 15.00 degrees")));
+        // The grid grows by the largest shift (19 x 1.5 x tan(15) / 0.8 = 9.5 rows) instead of
+        // cutting shifted rows off.
+        QCOMPARE(v->dimensions(), (Volume::Dimensions{32, 34, 20}));
         // The output grid is orthogonal: slice z sits above slice 0; its content moved by
         // -z * 1.5 * tan(15) / 0.8 rows, interpolated linearly (the values are linear in y at x = 0).
         QCOMPARE(v->direction(), (Volume::Matrix3{1, 0, 0, 0, 1, 0, 0, 0, 1}));
@@ -165,14 +173,162 @@ private slots:
         }
     }
 
-    void phasesAtTheSamePositionsAreSplit() {
+    void phasesAtTheSamePositionsAreVolumesOfOneSeries() {
         const ScanResult scan = scanCase(QStringLiteral("two_phases"));
+        QCOMPARE(int(scan.series.size()), 1);
+        const Series& s = scan.series.front();
+        QCOMPARE(s.dimensions, (Volume::Dimensions{32, 24, 10}));
+        QVERIFY(s.refusal.isEmpty());
+        QCOMPARE(int(s.volumes.size()), 2);
+        QCOMPARE(s.volumes[0].name, QStringLiteral("trigger time 0 ms"));
+        QCOMPARE(s.volumes[1].name, QStringLiteral("trigger time 400 ms"));
+        QVERIFY(hasCorrection(s, QStringLiteral("4d")));
+        NullJobControl control;
+        QString error;
+        auto both = Importer::load(s, control, &error);
+        QVERIFY2(both, qPrintable(error));
+        QCOMPARE(both->fieldCount(), 2);
+        QCOMPARE(both->field(1).name(), QStringLiteral("trigger time 400 ms"));
+        auto second = Importer::load(s, control, &error, 1);
+        QVERIFY2(second, qPrintable(error));
+        QCOMPARE(second->fieldCount(), 1);
+        QVERIFY(!Importer::load(s, control, &error, 2));
+        QVERIFY2(error.contains(QStringLiteral("no volume 2")), qPrintable(error));
+    }
+
+    // Volumes whose stored values are storedValue + 100 x volume, in the order of `names`.
+    void checkVolumes(const QString& name, const QStringList& names) {
+        const ScanResult scan = scanCase(name);
+        QCOMPARE(int(scan.series.size()), 1);
+        const Series& s = scan.series.front();
+        QCOMPARE(int(s.volumes.size()), names.size());
+        for (int v = 0; v < names.size(); ++v) QCOMPARE(s.volumes[std::size_t(v)].name, names[v]);
+        NullJobControl control;
+        QString error;
+        auto volume = Importer::load(s, control, &error);
+        QVERIFY2(volume, qPrintable(error));
+        QCOMPARE(volume->fieldCount(), names.size());
+        for (int v = 0; v < names.size(); ++v)
+            for (int z : {0, 4, 9})
+                for (int y : {0, 11, 23}) {
+                    const ScalarField& f = volume->field(v);
+                    QCOMPARE(f.value(volume->index(3, y, z)), double(synthetic::storedValue(3, y, z) + 100 * v));
+                }
+    }
+
+    void diffusionVolumesOfOneSeries() {
+        checkVolumes(QStringLiteral("dti"), {QStringLiteral("b = 0 s/mm2"), QStringLiteral("b = 1000 s/mm2, direction (1.000, 0.000, 0.000)"),
+                                             QStringLiteral("b = 1000 s/mm2, direction (0.000, 1.000, 0.000)")});
+    }
+
+    void volumesToldApartByInstanceNumbersOnly() {
+        checkVolumes(QStringLiteral("instance_order"), {QStringLiteral("instance order 1"), QStringLiteral("instance order 2"), QStringLiteral("instance order 3")});
+    }
+
+    void gePepolarRowsPutBack() {
+        // The second volume was stored upside down; read back, it matches its value pattern.
+        checkVolumes(QStringLiteral("ge_pepolar"), {QStringLiteral("temporal position 1"), QStringLiteral("temporal position 2")});
+        const ScanResult scan = scanCase(QStringLiteral("ge_pepolar"));
+        QVERIFY(hasCorrection(scan.series.front(), QStringLiteral("rows-flipped")));
+        QVERIFY(!scan.series.front().volumes[0].slices.front().flipRows);
+        QVERIFY(scan.series.front().volumes[1].slices.front().flipRows);
+    }
+
+    void seriesNumbersSharingOneUidAreSplit() {
+        const ScanResult scan = scanCase(QStringLiteral("series_numbers"));
         QCOMPARE(int(scan.series.size()), 2);
+        QCOMPARE(scan.series[0].seriesNumber, 3);
+        QCOMPARE(scan.series[1].seriesNumber, 4);
         for (const Series& s : scan.series) {
-            QCOMPARE(s.dimensions, (Volume::Dimensions{32, 24, 10}));
             QVERIFY(s.refusal.isEmpty());
-            QVERIFY2(s.splitReason.contains(QStringLiteral("trigger time")), qPrintable(s.splitReason));
+            QVERIFY(hasCorrection(s, QStringLiteral("split")));
         }
+        NullJobControl control;
+        QString error;
+        auto second = Importer::load(scan.series[1], control, &error);
+        QVERIFY2(second, qPrintable(error));
+        QCOMPARE(second->primary().value(second->index(2, 3, 4)), synthetic::storedValue(2, 3, 4) + 50 - 1024.0);
+    }
+
+    void nestedDirectoryFilesAreFollowed() {
+        const ScanResult scan = scanCase(QStringLiteral("nested_dicomdir"));
+        QVERIFY2(scan.notes.join(' ').contains(QStringLiteral("lists 10 images through 2 directory file(s)")), qPrintable(scan.notes.join('\n')));
+        QCOMPARE(int(scan.series.size()), 1);
+        QCOMPARE(int(scan.series.front().slices.size()), 10);
+        QVERIFY(scan.skipped.empty());
+        // The DICOMDIR itself, as a CD's root is often given.
+        NullJobControl control;
+        const ScanResult direct = Importer::scan(m_dir.filePath(QStringLiteral("nested_dicomdir/DICOMDIR")), control);
+        QCOMPARE(int(direct.series.size()), 1);
+    }
+
+    void directoryFilesInACycleFallBackToTheFolder() {
+        const ScanResult scan = scanCase(QStringLiteral("dicomdir_cycle"));
+        QVERIFY2(scan.notes.join(' ').contains(QStringLiteral("refers back")) && scan.notes.join(' ').contains(QStringLiteral("Scanned the folder instead")),
+                 qPrintable(scan.notes.join('\n')));
+        QCOMPARE(int(scan.series.size()), 1);
+        QCOMPARE(int(scan.series.front().slices.size()), 10);
+        for (const auto& k : scan.skipped) QVERIFY2(k.reason.contains(QStringLiteral("directory file")), qPrintable(k.reason));
+    }
+
+    void mixedThicknessIsOneSeriesOnAnEvenGrid() {
+        ScanResult scan;
+        auto v = loadOnly(QStringLiteral("mixed_thickness"), &scan);
+        QVERIFY(v);
+        const Series& s = scan.series.front();
+        QVERIFY(hasCorrection(s, QStringLiteral("merged")));
+        QVERIFY(hasCorrection(s, QStringLiteral("resampled")));
+        // 4 mm then 7 mm: the even grid keeps the finer step (150 mm in 38 steps of 3.947 mm).
+        QCOMPARE(v->dimensions()[2], 39);
+        QVERIFY(std::abs(v->spacing()[2] - 150.0 / 38.0) < 1e-9);
+        for (int y : {0, 12, 23}) {
+            QCOMPARE(v->primary().value(v->index(5, y, 0)), synthetic::storedValue(5, y, 0) - 1024.0);
+            QCOMPARE(v->primary().value(v->index(5, y, 38)), synthetic::storedValue(5, y, 27) - 1024.0);
+        }
+    }
+
+    void tiltedContentAtTheEdgeIsNotLost() {
+        ScanResult scan;
+        auto v = loadOnly(QStringLiteral("tilt_edge"), &scan);
+        QVERIFY(v);
+        const Series& s = scan.series.front();
+        QVERIFY(hasCorrection(s, QStringLiteral("sheared")));
+        QVERIFY(hasCorrection(s, QStringLiteral("grid-grown")));
+        // 19 slices x 1.5 mm x tan(20 degrees) / 0.8 mm = 12.97 rows of shift: 13 rows more.
+        QCOMPARE(v->dimensions(), (Volume::Dimensions{32, 37, 20}));
+        // Every bright voxel of the input is still there: as many voxels above the background or
+        // more (interpolation spreads them), and the same sum above it (shifts keep sums).
+        double inputSum = 0, outputSum = 0;
+        std::size_t inputCount = 0, outputCount = 0;
+        for (int z = 0; z < 20; ++z)
+            for (int y = 0; y < 24; ++y)
+                for (int x = 0; x < 32; ++x) {
+                    const int stored = x >= 6 && x <= 25 ? 1500 + ((x + 2 * y + 3 * z) % 40) : 0;
+                    inputSum += stored;
+                    inputCount += stored > 0;
+                }
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) {
+            const double above = v->primary().value(i) + 1024.0;
+            outputSum += above;
+            outputCount += above > 24.0;
+        }
+        QVERIFY2(outputCount >= inputCount, qPrintable(QStringLiteral("%1 of %2").arg(outputCount).arg(inputCount)));
+        QVERIFY2(std::abs(outputSum - inputSum) <= 1e-4 * inputSum, qPrintable(QStringLiteral("%1 vs %2").arg(outputSum).arg(inputSum)));
+    }
+
+    void realMosaicIsCutIntoSlices() {
+        const QString file = QStringLiteral(TFD_SHARED_DATA "/dicom-validation/ts/In/1.dcm");
+        if (!QFileInfo::exists(file)) QSKIP("the shared DICOM validation sets are not here");
+        NullJobControl control;
+        const ScanResult scan = Importer::scan(file, control);
+        QCOMPARE(int(scan.series.size()), 1);
+        const Series& s = scan.series.front();
+        QCOMPARE(s.dimensions, (Volume::Dimensions{64, 64, 35}));
+        QVERIFY(hasCorrection(s, QStringLiteral("mosaic")));
+        QVERIFY(std::abs(s.spacing[2] - 3.6) < 1e-6);  // SpacingBetweenSlices, not SliceThickness (3)
+        // The first slice's corner: the montage's, moved by half its surplus ((384 - 64) / 2
+        // pixels of 3.25 mm) along the row and column directions (dcm2niix gives the same).
+        QVERIFY(std::abs(s.origin[0] - (-104.0)) < 1e-3);
     }
 
     void duplicatePositionsWithoutATellAreRefused() {

@@ -8,6 +8,10 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcrleerg.h>
 #include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmdata/dcmetinf.h>
+#include <dcmtk/dcmdata/dcvrfd.h>
+#include <dcmtk/dcmdata/dcvrlo.h>
+#include <dcmtk/dcmdata/dcvrss.h>
 #include <dcmtk/dcmjpeg/djencode.h>
 #include <dcmtk/dcmjpeg/djrplol.h>
 #include <dcmtk/dcmjpls/djencode.h>
@@ -15,6 +19,7 @@
 #include <dcmtk/oflog/oflog.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -41,6 +46,13 @@ struct SliceSpec {
     QString imageType = QStringLiteral("ORIGINAL\\PRIMARY\\AXIAL");
     double gantryTilt = 0.0;
     double triggerTime = -1.0;  // written when >= 0
+    QString modality = QStringLiteral("CT");
+    int temporalPosition = -1;  // written when >= 0
+    double bValue = -1.0;       // DiffusionBValue, written when >= 0, with the direction when it has one
+    std::array<double, 3> bDirection{0, 0, 0};
+    bool hasDirection = false;
+    QString pulseSequence;      // GE: PulseSequenceName (0019,109C) and UserData12 (0019,10B3)
+    int userData12 = -1;
     E_TransferSyntax xfer = EXS_LittleEndianExplicit;
     bool noMeta = false;
     std::vector<Uint16> pixels;
@@ -70,7 +82,7 @@ void fillCommon(DcmDataset& ds, const SliceSpec& s, const char* sopClass) {
     put(ds, DCM_SOPInstanceUID, QString::fromLatin1(dcmGenerateUniqueIdentifier(uid, SITE_INSTANCE_UID_ROOT)));
     put(ds, DCM_StudyInstanceUID, s.studyUid);
     put(ds, DCM_SeriesInstanceUID, s.seriesUid);
-    put(ds, DCM_Modality, QStringLiteral("CT"));
+    put(ds, DCM_Modality, s.modality);
     put(ds, DCM_PatientName, QStringLiteral("Synthetic^Phantom"));
     put(ds, DCM_PatientID, QStringLiteral("TFD0001"));
     put(ds, DCM_StudyDate, QStringLiteral("20261213"));
@@ -130,6 +142,26 @@ bool writeSlice(const QString& path, const SliceSpec& s, QString* error) {
     put(ds, DCM_SliceThickness, QString::number(s.thickness));
     if (s.gantryTilt != 0.0) put(ds, DCM_GantryDetectorTilt, QString::number(s.gantryTilt));
     if (s.triggerTime >= 0.0) put(ds, DCM_TriggerTime, QString::number(s.triggerTime));
+    if (s.temporalPosition >= 0) put(ds, DCM_TemporalPositionIdentifier, QString::number(s.temporalPosition));
+    if (s.bValue >= 0.0) {
+        ds.putAndInsertFloat64(DCM_DiffusionBValue, s.bValue);
+        if (s.hasDirection) {
+            auto* direction = new DcmFloatingPointDouble(DCM_DiffusionGradientOrientation);
+            direction->putFloat64Array(s.bDirection.data(), 3);
+            ds.insert(direction, true);
+        }
+    }
+    if (!s.pulseSequence.isEmpty()) {
+        // GE's private acquisition block (creator GEMS_ACQU_01 at 0019,0010).
+        put(ds, DCM_Manufacturer, QStringLiteral("GE MEDICAL SYSTEMS"));
+        put(ds, DcmTag(0x0019, 0x0010, EVR_LO), QStringLiteral("GEMS_ACQU_01"));
+        auto* name = new DcmLongString(DcmTag(0x0019, 0x109C, EVR_LO));
+        name->putString(s.pulseSequence.toLatin1().constData());
+        ds.insert(name, true);
+        auto* userData = new DcmSignedShort(DcmTag(0x0019, 0x10B3, EVR_SS));
+        userData->putSint16(Sint16(s.userData12));
+        ds.insert(userData, true);
+    }
     put(ds, DCM_RescaleSlope, QString::number(s.slope, 'g', 10));
     put(ds, DCM_RescaleIntercept, QString::number(s.intercept, 'g', 10));
     return save(file, path, s, error);
@@ -161,6 +193,20 @@ QString newUid() {
 
 struct SeriesOptions {
     QString folder, prefix = QStringLiteral("IM");
+    // Per-slice overrides: the offset along the normal (else z x step), the image type, the
+    // stored value at (x, y) of slice z (else storedValue).
+    std::vector<double> offsets;
+    std::function<QString(int z)> imageType;
+    std::function<int(int x, int y, int z)> value;
+    int instanceBase = 0;
+    QString modality = QStringLiteral("CT");
+    int temporalPosition = -1;
+    double bValue = -1.0;
+    std::array<double, 3> bDirection{0, 0, 0};
+    bool hasDirection = false;
+    QString pulseSequence;
+    int userData12 = -1;
+    bool noExtension = false;
     Geometry g;
     double slope = 1.0, intercept = -1024.0;
     bool shuffleNames = false, reverse = false, isSigned = false, garbage = false;
@@ -192,8 +238,9 @@ bool writeSeries(const SeriesOptions& o, QString* error) {
         s.seriesNumber = o.seriesNumber;
         s.description = o.description;
         // Instance numbers follow the file names, not the positions: sorting must use positions.
-        s.instanceNumber = i + 1;
-        s.position = slicePosition(o.g, o.reverse ? double(o.g.slices - 1 - z) : double(z));
+        s.instanceNumber = o.instanceBase + i + 1;
+        s.position = o.offsets.empty() ? slicePosition(o.g, o.reverse ? double(o.g.slices - 1 - z) : double(z))
+                                       : slicePosition(o.g, o.offsets[std::size_t(z)] / o.g.sliceStep);
         if (o.tiltDegrees != 0.0) s.position[1] += double(z) * o.g.sliceStep * std::tan(o.tiltDegrees * M_PI / 180.0);
         s.orientation = o.g.orientation;
         s.columns = o.g.columns, s.rows = o.g.rows;
@@ -204,8 +251,16 @@ bool writeSeries(const SeriesOptions& o, QString* error) {
         s.xfer = o.xfer, s.noMeta = o.noMeta;
         s.gantryTilt = o.tiltDegrees;
         s.triggerTime = o.triggerTime;
+        s.modality = o.modality;
+        s.temporalPosition = o.temporalPosition;
+        s.bValue = o.bValue, s.bDirection = o.bDirection, s.hasDirection = o.hasDirection;
+        s.pulseSequence = o.pulseSequence, s.userData12 = o.userData12;
+        if (o.imageType) s.imageType = o.imageType(z);
         s.pixels = slicePixels(o.g, o.reverse ? o.g.slices - 1 - z : z, o.isSigned, o.garbage);
-        const QString name = QStringLiteral("%1%2.dcm").arg(o.prefix).arg(i * 37 % 1000 + 1000);
+        if (o.value)
+            for (int y = 0; y < o.g.rows; ++y)
+                for (int x = 0; x < o.g.columns; ++x) s.pixels[std::size_t(y) * std::size_t(o.g.columns) + std::size_t(x)] = Uint16(o.value(x, y, z));
+        const QString name = QStringLiteral("%1%2%3").arg(o.prefix).arg(i * 37 % 1000 + 1000).arg(o.noExtension ? QString() : QStringLiteral(".dcm"));
         if (!writeSlice(QDir(o.folder).filePath(name), s, error)) return false;
     }
     return true;
@@ -259,6 +314,47 @@ bool writeEnhanced(const QString& folder, const Geometry& g, QString* error) {
     return save(file, QDir(folder).filePath(QStringLiteral("enhanced.dcm")), s, error);
 }
 
+// A directory file (a DICOMDIR, or Philips' lower-level DIRFILEs): one record of `recordType` per
+// file ID (relative to the file set's root, '\\'-separated).
+bool writeDirectoryFile(const QString& path, const QString& recordType, const QStringList& fileIds, QString* error) {
+    DcmFileFormat file;
+    DcmMetaInfo& meta = *file.getMetaInfo();
+    put(meta, DCM_MediaStorageSOPClassUID, QString::fromLatin1(UID_MediaStorageDirectoryStorage));
+    put(meta, DCM_MediaStorageSOPInstanceUID, newUid());
+    DcmDataset& ds = *file.getDataset();
+    put(ds, DCM_FileSetID, QStringLiteral("TFD"));
+    for (const QString& id : fileIds) {
+        DcmItem* record = nullptr;
+        ds.findOrCreateSequenceItem(DCM_DirectoryRecordSequence, record, -2);
+        put(*record, DCM_DirectoryRecordType, recordType);
+        put(*record, DCM_ReferencedFileID, id);
+    }
+    const OFCondition status = file.saveFile(OFFilename(QFile::encodeName(path).constData()), EXS_LittleEndianExplicit);
+    if (status.bad()) {
+        if (error) *error = QStringLiteral("%1: %2").arg(path, QString::fromLatin1(status.text()));
+        return false;
+    }
+    return true;
+}
+
+// A Philips CD/DVD export: DICOMDIR -> STUDY -> S0001\DIRFILE -> SERIES -> S0001\SE01\DIRFILE ->
+// IMAGE records; the images have no extension. With `cycle`, the series' directory file refers
+// back to the study's instead of listing images.
+bool writeNestedDicomDir(const QString& folder, const Geometry& g, bool cycle, QString* error) {
+    SeriesOptions o;
+    o.folder = QDir(folder).filePath(QStringLiteral("S0001/SE01"));
+    o.g = g;
+    o.g.slices = 10;
+    o.noExtension = true;
+    if (!writeSeries(o, error)) return false;
+    QStringList images;
+    for (const QString& f : QDir(o.folder).entryList(QDir::Files, QDir::Name)) images << QStringLiteral("S0001\\SE01\\") + f;
+    return writeDirectoryFile(QDir(folder).filePath(QStringLiteral("DICOMDIR")), QStringLiteral("STUDY"), {QStringLiteral("S0001\\DIRFILE")}, error) &&
+           writeDirectoryFile(QDir(folder).filePath(QStringLiteral("S0001/DIRFILE")), QStringLiteral("SERIES"), {QStringLiteral("S0001\\SE01\\DIRFILE")}, error) &&
+           writeDirectoryFile(QDir(folder).filePath(QStringLiteral("S0001/SE01/DIRFILE")), cycle ? QStringLiteral("SERIES") : QStringLiteral("IMAGE"),
+                              cycle ? QStringList{QStringLiteral("S0001\\DIRFILE")} : images, error);
+}
+
 }  // namespace
 
 QList<Case> cases() {
@@ -286,6 +382,14 @@ QList<Case> cases() {
         {QStringLiteral("two_phases"), QStringLiteral("two cardiac phases at the same positions, told apart by TriggerTime"), axial, 1.0, -1024.0, 2},
         {QStringLiteral("duplicates"), QStringLiteral("every position twice, nothing to tell the copies apart"), axial},
         {QStringLiteral("enhanced"), QStringLiteral("enhanced multi-frame CT, frames out of order, per-frame rescale"), axial},
+        {QStringLiteral("nested_dicomdir"), QStringLiteral("a Philips disc: DICOMDIR -> DIRFILE -> DIRFILE -> images"), axial},
+        {QStringLiteral("dicomdir_cycle"), QStringLiteral("directory files that refer back to each other"), axial},
+        {QStringLiteral("mixed_thickness"), QStringLiteral("one acquisition: 14 slices at 4 mm (type ...\\ADD), then 14 at 7 mm"), axial},
+        {QStringLiteral("tilt_edge"), QStringLiteral("gantry tilt of 20 degrees, content up to the grid's top and bottom rows"), axial},
+        {QStringLiteral("dti"), QStringLiteral("three diffusion volumes at the same positions (b-value and direction)"), axial},
+        {QStringLiteral("instance_order"), QStringLiteral("three volumes at the same positions, only instance numbers tell them apart"), axial},
+        {QStringLiteral("series_numbers"), QStringLiteral("two series numbers sharing one SeriesInstanceUID"), axial, 1.0, -1024.0, 2},
+        {QStringLiteral("ge_pepolar"), QStringLiteral("GE epi_pepolar: the second volume stored with its rows reversed"), axial},
     };
     return list;
 }
@@ -313,6 +417,57 @@ QStringList writeAll(const QString& folder, QString* error) {
         else if (c.name == QLatin1String("deflate")) o.xfer = EXS_DeflatedLittleEndianExplicit;
         if (c.name == QLatin1String("enhanced")) {
             ok = writeEnhanced(o.folder, c.geometry, error);
+        } else if (c.name == QLatin1String("nested_dicomdir") || c.name == QLatin1String("dicomdir_cycle")) {
+            ok = writeNestedDicomDir(o.folder, c.geometry, c.name == QLatin1String("dicomdir_cycle"), error);
+        } else if (c.name == QLatin1String("mixed_thickness")) {
+            o.g.slices = 28;
+            for (int z = 0; z < 28; ++z) o.offsets.push_back(z < 14 ? 4.0 * z : 4.0 * 13 + 7.0 * (z - 13));
+            o.imageType = [](int z) { return z < 14 ? QStringLiteral("ORIGINAL\\PRIMARY\\AXIAL\\ADD") : QStringLiteral("ORIGINAL\\PRIMARY\\AXIAL"); };
+            ok = writeSeries(o, error);
+        } else if (c.name == QLatin1String("tilt_edge")) {
+            // A band of bone-bright values over every row, columns 6 to 25: any row shifted out
+            // of a cropped grid would take bone with it.
+            o.tiltDegrees = 20.0;
+            o.value = [](int x, int y, int z) { return x >= 6 && x <= 25 ? 1500 + ((x + 2 * y + 3 * z) % 40) : 0; };
+            ok = writeSeries(o, error);
+        } else if (c.name == QLatin1String("dti") || c.name == QLatin1String("instance_order") || c.name == QLatin1String("ge_pepolar")) {
+            // Volumes at the same 10 positions, each with its own values: stored + 100 x volume
+            // (ge_pepolar: the second one stored upside down, as the scanner writes it).
+            o.studyUid = newUid();
+            o.seriesUid = newUid();
+            o.g.slices = 10;
+            o.modality = QStringLiteral("MR");
+            o.intercept = 0.0;
+            const int volumes = c.name == QLatin1String("ge_pepolar") ? 2 : 3;
+            for (int v = 0; v < volumes && ok; ++v) {
+                SeriesOptions part = o;
+                part.prefix = QStringLiteral("V%1_").arg(v);
+                part.instanceBase = v * o.g.slices;
+                const int rows = o.g.rows;
+                const bool upsideDown = c.name == QLatin1String("ge_pepolar") && v == 1;
+                part.value = [v, rows, upsideDown](int x, int y, int z) { return storedValue(x, upsideDown ? rows - 1 - y : y, z) + 100 * v; };
+                if (c.name == QLatin1String("dti")) {
+                    part.bValue = v == 0 ? 0.0 : 1000.0;
+                    part.hasDirection = v > 0;
+                    part.bDirection = v == 1 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0};
+                } else if (c.name == QLatin1String("ge_pepolar")) {
+                    part.temporalPosition = v + 1;
+                    part.pulseSequence = QStringLiteral("research/ABCD/epi_pepolar");
+                    part.userData12 = 2;  // the odd volumes reversed
+                }
+                ok = writeSeries(part, error);
+            }
+        } else if (c.name == QLatin1String("series_numbers")) {
+            o.studyUid = newUid();
+            o.seriesUid = newUid();
+            o.g.slices = 10;
+            o.seriesNumber = 3;
+            ok = writeSeries(o, error);
+            SeriesOptions second = o;
+            second.prefix = QStringLiteral("B");
+            second.seriesNumber = 4;
+            second.value = [](int x, int y, int z) { return storedValue(x, y, z) + 50; };
+            ok = ok && writeSeries(second, error);
         } else if (c.name == QLatin1String("two_series")) {
             ok = writeSeries(o, error);
             SeriesOptions second = o;
@@ -366,13 +521,14 @@ QStringList writeAll(const QString& folder, QString* error) {
     return names;
 }
 
-bool writeLargeCt(const QString& folder, int columns, int rows, int slices, QString* error) {
+bool writeLargeCt(const QString& folder, int columns, int rows, int slices, QString* error, double tiltDegrees) {
     SeriesOptions o;
     o.folder = folder;
     o.g.columns = columns, o.g.rows = rows, o.g.slices = slices;
     o.g.columnSpacing = o.g.rowSpacing = 0.7;
     o.g.sliceStep = 0.625;
     o.shuffleNames = true;
+    o.tiltDegrees = tiltDegrees;
     o.description = QStringLiteral("Benchmark CT");
     return writeSeries(o, error);
 }

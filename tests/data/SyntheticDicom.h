@@ -38,6 +38,7 @@ QList<Case> cases();
 QStringList writeAll(const QString& folder, QString* error);
 
 // A CT series of `slices` 512 x 512 slices (int16 stored, intercept -1024) for the benchmark.
-bool writeLargeCt(const QString& folder, int columns, int rows, int slices, QString* error);
+// With `tiltDegrees`, the slices' positions are sheared as a tilted gantry writes them.
+bool writeLargeCt(const QString& folder, int columns, int rows, int slices, QString* error, double tiltDegrees = 0.0);
 
 }  // namespace synthetic

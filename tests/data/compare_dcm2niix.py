@@ -45,7 +45,6 @@ def index_map(a_ours, a_theirs, shape_ours, shape_theirs):
 KNOWN = {
     "signed12": "dcm2niix keeps the overlay bits above BitsStored: values may differ by multiples of 4096",
     "enhanced": "dcm2niix applies one rescale intercept to all frames: the frames with intercept -1000 differ by 24",
-    "tilt": "dcm2niix's tilt correction (new, as it says) samples half a row off the slice positions: interior values within one row's step (13)",
 }
 
 
@@ -53,7 +52,10 @@ KNOWN = {
 # comparable voxel for voxel (test_dicom checks ours against the exact geometry instead).
 RESAMPLED = {
     "tilt": "dcm2niix's _Tilt_1 grid is taller and sampled half a row off; ours is checked analytically in test_dicom",
+    "tilt_edge": "as tilt; test_dicom checks that no voxel above the background is lost, by count and by sum",
     "missing_slice": "dcm2niix's _Eq_1 grid differs from ours; ours is checked analytically in test_dicom",
+    "mixed_thickness": "dcm2niix's _Eq_1 grid differs from ours (ours keeps the finer 4 mm step); checked analytically in test_dicom",
+    "ge_pepolar": "dcm2niix writes the reversed volume as series 1001, flipped; test_dicom checks ours analytically",
 }
 
 
@@ -65,34 +67,34 @@ def acceptable(case, diff, a, b):
     return False
 
 
-def compare(ours_path, theirs_path, tolerance, case="", volume=0):
+def compare(ours_path, theirs_path, tolerance, case=""):
     ours, theirs = nib.load(ours_path), nib.load(theirs_path)
     a = ours.get_fdata(dtype=np.float64)
     b = theirs.get_fdata(dtype=np.float64)
-    a = a.reshape(a.shape[:3])
-    # dcm2niix writes phases at the same positions as one 4D file; we open each as a series.
-    b = b[..., volume] if b.ndim == 4 and b.shape[3] > 1 else b.reshape(b.shape[:3])
-    m, off, worst = index_map(ours.affine, theirs.affine, a.shape, b.shape)
+    # Volumes at the same positions (phases, b-values): a 4D file from both tools.
+    a = a.reshape(a.shape[:3] + (-1,))
+    b = b.reshape(b.shape[:3] + (-1,))
+    if a.shape[3] != b.shape[3]:
+        return False, "%d volumes here, %d in dcm2niix's" % (a.shape[3], b.shape[3])
+    m, off, worst = index_map(ours.affine, theirs.affine, a.shape[:3], b.shape[:3])
     if m is None:
         return False, "the grids do not map voxel to voxel (residual %.2g)" % worst
     if worst > 1e-3:
         return False, "voxel centres differ by %.3g mm" % worst
-    idx = np.indices(a.shape).reshape(3, -1)
+    idx = np.indices(a.shape[:3]).reshape(3, -1)
     mapped = m @ idx + off[:, None]
-    if np.any(mapped < 0) or np.any(mapped.T >= np.array(b.shape)):
+    if np.any(mapped < 0) or np.any(mapped.T >= np.array(b.shape[:3])):
         return False, "the grids cover different regions"
-    av, bv = a.reshape(-1), b[tuple(mapped)]
-    if case == "tilt":  # compare where both hold data, not their fill values
-        keep = (av > av.min()) & (bv > bv.min())
-        av, bv = av[keep], bv[keep]
-    diff = np.abs(av - bv)
-    if case in KNOWN and float(diff.max()) > tolerance and acceptable(case, diff, av, bv):
+    diffs = []
+    for v in range(a.shape[3]):
+        av, bv = a[..., v].reshape(-1), b[..., v][tuple(mapped)]
+        diffs.append((av, bv, np.abs(av - bv)))
+    diff = np.concatenate([d[2] for d in diffs])
+    if case in KNOWN and float(diff.max()) > tolerance and acceptable(case, diff, None, None):
         return True, "known dcm2niix difference: %s" % KNOWN[case]
-    if case == "tilt" and float(diff.max()) <= 13.0:
-        return True, "within %g where both hold data; %s" % (float(diff.max()), KNOWN[case])
     if float(diff.max()) > tolerance:
         return False, "values differ by up to %g (%d voxels over %g)" % (diff.max(), int((diff > tolerance).sum()), tolerance)
-    return True, "same grid within %.1g mm, values within %g" % (worst, float(diff.max()))
+    return True, "%d volume(s), same grid within %.1g mm, values within %g" % (a.shape[3], worst, float(diff.max()))
 
 
 def main():
@@ -132,8 +134,7 @@ def main():
             if case in RESAMPLED:
                 print("%-16s series %d: not compared: %s" % (case, s["index"], RESAMPLED[case]))
                 continue
-            phase = s["index"] if len(info["series"]) > 1 and all(x["seriesNumber"] == s["seriesNumber"] for x in info["series"]) else 0
-            ok, why = compare(ours_path, candidates[0], 0.0, case, phase)
+            ok, why = compare(ours_path, candidates[0], 0.0, case)
             compared += 1
             print("%-16s series %d: %s" % (case, s["index"], why))
             if not ok:

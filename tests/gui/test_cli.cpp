@@ -1,4 +1,5 @@
 // tfdesigner-cli as scripts use it: info (text and JSON), plugins, tf convert, and clear errors.
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -75,6 +76,32 @@ private slots:
         const Run bad = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("7"), QStringLiteral("-o"), out});
         QCOMPARE(bad.code, 1);
         QVERIFY2(bad.err.contains("no series 7"), bad.err.constData());
+        // Every series from one scan: --all with {index} in the name.
+        const QString pattern = m_dir.filePath(QStringLiteral("all_{index}_{number}.nrrd"));
+        const Run all = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--all"), QStringLiteral("-o"), pattern});
+        QCOMPARE(all.code, 0);
+        QVERIFY(QFileInfo::exists(m_dir.filePath(QStringLiteral("all_0_1.nrrd"))));
+        QVERIFY(QFileInfo::exists(m_dir.filePath(QStringLiteral("all_1_2.nrrd"))));
+        QCOMPARE(all.err.count(QByteArray("scanning ") + QFile::encodeName(twoSeries) + " 100%"), 1);  // one scan for both series
+        const Run noPattern = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("0,1"), QStringLiteral("-o"), out});
+        QCOMPARE(noPattern.code, 2);
+        QVERIFY(noPattern.err.contains("{index}"));
+        // A 4D series: its volumes named in info, one of them alone with --volume.
+        const Run phases = cli({QStringLiteral("info"), m_dir.filePath(QStringLiteral("dicom/two_phases")), QStringLiteral("--json")});
+        const QJsonObject four = QJsonDocument::fromJson(phases.out).object().value("series").toArray().first().toObject();
+        QCOMPARE(four.value("volumes").toArray(), (QJsonArray{QStringLiteral("trigger time 0 ms"), QStringLiteral("trigger time 400 ms")}));
+        QCOMPARE(four.value("corrections").toArray().first().toObject().value("kind").toString(), QStringLiteral("4d"));
+        const QString one = m_dir.filePath(QStringLiteral("phase1.nrrd"));
+        QCOMPARE(cli({QStringLiteral("convert"), m_dir.filePath(QStringLiteral("dicom/two_phases")), QStringLiteral("--series"), QStringLiteral("0"),
+                      QStringLiteral("--volume"), QStringLiteral("1"), QStringLiteral("-o"), one}).code, 0);
+        const Run back1 = cli({QStringLiteral("info"), one, QStringLiteral("--json")});
+        QCOMPARE(QJsonDocument::fromJson(back1.out).object().value("series").toArray().first().toObject().value("fields").toArray().size(), 1);
+        // The corrections a tilted series went through, for scripts.
+        const Run tilt = cli({QStringLiteral("info"), m_dir.filePath(QStringLiteral("dicom/tilt")), QStringLiteral("--json")});
+        QStringList kinds;
+        for (const auto& c : QJsonDocument::fromJson(tilt.out).object().value("series").toArray().first().toObject().value("corrections").toArray())
+            kinds << c.toObject().value("kind").toString();
+        QCOMPARE(kinds, (QStringList{QStringLiteral("sheared"), QStringLiteral("grid-grown")}));
         const Run raw = cli({QStringLiteral("info"), out, QStringLiteral("--raw"), QStringLiteral("bad")});
         QCOMPARE(raw.code, 2);
         QVERIFY(raw.err.contains("--raw"));

@@ -3,6 +3,7 @@
 // apply, hovering probes the voxel for the TF editors and a double-click puts the clipping plane
 // on the slice (one undo step). A screenshot goes to the test output.
 #include "MprPanel.h"
+#include "WindowTestSupport.h"
 
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
@@ -82,8 +83,8 @@ private slots:
     void hoverProbesAndDoubleClickClips() {
         SliceView* axial = m_panel->view(Mpr::Plane::Axial);
         const QPointF at = axial->widgetPointOf(QPoint(12, 15));
-        QTest::mouseMove(axial, at.toPoint());
-        QTRY_VERIFY(m_doc->probe().has_value());
+        tfd::test::hover(axial, at.toPoint());  // an event, not a pointer warp: tests share one display
+        QVERIFY(m_doc->probe().has_value());
         QCOMPARE(m_doc->probe()->voxel, QVector3D(12, 15, 20));
         const auto& volume = *m_doc->volume();
         QCOMPARE(m_doc->probe()->value, volume.primary().value(volume.index(12, 15, 20)));

@@ -138,6 +138,8 @@ public:
     // VolumeError for a field of another voxel count.
     ScalarField& adoptField(std::unique_ptr<ScalarField> field);
     std::unique_ptr<ScalarField> takeField(int i);
+    // Puts `field` in place of field i (a reader that retyped it); throws VolumeError as adoptField.
+    ScalarField& replaceField(int i, std::unique_ptr<ScalarField> field);
     int fieldCount() const { return int(m_fields.size()); }
     const ScalarField& field(int i) const { return *m_fields.at(std::size_t(i)); }
     ScalarField& field(int i) { return *m_fields.at(std::size_t(i)); }

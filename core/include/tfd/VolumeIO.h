@@ -45,7 +45,8 @@ struct TFCORE_EXPORT VolumeIO {
 public:
     static QString sampleSource(int size = 0);  // "sample:" or "sample:N"
     static bool isSample(const QString& source);
-    static QString dicomSeriesSource(const QString& path, int series);
+    // Series `series` of a DICOM scan; of a 4D series, only volume `volume` when it is 0 or more.
+    static QString dicomSeriesSource(const QString& path, int series, int volume = -1);
     static QString fieldsSource(const QStringList& paths);
     // The file or folder a source reads (for recent files and messages); empty for the sample.
     static QString pathOf(const QString& source);
