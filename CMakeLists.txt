@@ -18,6 +18,7 @@ option(TFD_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
 option(TFD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 include(GNUInstallDirs)
+include(GenerateExportHeader)
 
 # The build tree mirrors the install tree (bin/, <libdir>/, <libdir>/tfdesigner/plugins), so the
 # application finds its plugins in the same relative place in both.
@@ -27,7 +28,13 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(TFD_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${TFD_PLUGIN_INSTALL_DIR}")
 
-# Relocatable installs: executables find libtfcore next door, plugins find it two levels up.
+# Designers' method libraries (shared between plugins, not part of the SDK) live beside the
+# plugin folder, not in it: <libdir>/tfdesigner.
+set(TFD_PRIVATE_LIB_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/tfdesigner")
+set(TFD_PRIVATE_LIB_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${TFD_PRIVATE_LIB_INSTALL_DIR}")
+
+# Relocatable installs: executables find the core's libraries next door, plugins find them two
+# levels up.
 file(RELATIVE_PATH TFD_BIN_TO_LIB "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${TFD_BIN_TO_LIB}")
 
@@ -48,11 +55,18 @@ if(TFD_WARNINGS_AS_ERRORS)
 endif()
 
 include(cmake/TFDesignerPlugin.cmake)
+if(TFD_BUILD_TESTS)
+  include(cmake/TFDesignerTesting.cmake)
+endif()
 
 add_subdirectory(core)
+# The plugins' method libraries and their tests build without the app too (the sanitizer build);
+# panels and plugin modules need it.
+if(TFD_BUILD_APP OR TFD_BUILD_TESTS)
+  add_subdirectory(plugins)
+endif()
 if(TFD_BUILD_APP)
   add_subdirectory(app)
-  add_subdirectory(plugins)
   add_subdirectory(packaging)
   if(TFD_BUILD_BENCH)
     if(NOT TFD_BUILD_TESTS)

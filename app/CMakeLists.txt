@@ -9,7 +9,7 @@ qt_add_resources(tfd_glrender tfd_shaders PREFIX /tfdesigner BASE ${PROJECT_SOUR
   FILES ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.vert ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
         ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.vert ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.frag
         ${PROJECT_SOURCE_DIR}/resources/shaders/volume_common.glsl)
-target_link_libraries(tfd_glrender PUBLIC tfcore Qt6::Gui Qt6::OpenGL PRIVATE tfd_warnings)
+target_link_libraries(tfd_glrender PUBLIC tfcore tfrender Qt6::Gui Qt6::OpenGL PRIVATE tfd_warnings)
 
 qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
@@ -27,21 +27,23 @@ target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)
-target_link_libraries(tfdesigner_shell PUBLIC tfd_glrender tfcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
+target_link_libraries(tfdesigner_shell PUBLIC tfd_glrender tfcore tfimport tfrender tfhost Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
 
 qt_add_executable(tfdesigner main.cpp)
 target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)
 
 file(GLOB TFD_TRANSLATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
-     ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/tfd/*.h
-     ${PROJECT_SOURCE_DIR}/plugins/*/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/*.h)
+     ${PROJECT_SOURCE_DIR}/core/*/src/*.cpp ${PROJECT_SOURCE_DIR}/core/*/include/tfd/*.h
+     ${PROJECT_SOURCE_DIR}/plugins/*/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/*.h
+     ${PROJECT_SOURCE_DIR}/plugins/*/method/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/method/*.h)
 # Translations: lupdate scans the shell, core and bundled plugin sources (target update_translations);
 # the build compiles the .ts files to .qm and embeds them under :/i18n.
 qt_add_translations(tfdesigner_shell
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/tfdesigner_pt_BR.ts
   SOURCES ${TFD_TRANSLATED_SOURCES}
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core/include
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core/sdk/include ${PROJECT_SOURCE_DIR}/core/import/include
+                      ${PROJECT_SOURCE_DIR}/core/render/include ${PROJECT_SOURCE_DIR}/core/host/include
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
 add_subdirectory(cli)

@@ -61,14 +61,16 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     setAcceptDrops(true);
     setDockNestingEnabled(true);
 
-    m_view = new VolumeView(&m_doc, this);
-    m_workspace = std::make_unique<WorkspaceLayout>(this, m_view);
     m_context = std::make_unique<HostContext>(
         m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
         [this](const QString& message, int timeout) { statusBar()->showMessage(message, timeout); });
+    m_view = new VolumeView(&m_doc, &m_context->interaction(), this);
+    m_workspace = std::make_unique<WorkspaceLayout>(this, m_view);
     m_context->setThumbnailRenderer(
         [this](const auto& tfs, const ViewState& view, const ThumbnailOptions& options) { return renderThumbnailsGl(tfs, view, options); });
     m_context->setWorkspace(m_workspace.get());
+    m_context->setThumbnailBackground(m_view->settings().background);
+    connect(m_view, &VolumeView::settingsChanged, this, [this] { m_context->setThumbnailBackground(m_view->settings().background); });
 
     m_volumeLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_volumeLabel);
@@ -195,8 +197,8 @@ void MainWindow::createActions() {
     mapHighQuality->setObjectName(QStringLiteral("mapHighQualityAction"));
     mapHighQuality->setCheckable(true);
     mapHighQuality->setChecked(m_view->mapHighQuality());
-    mapHighQuality->setToolTip(tr("SOM map TFs: evaluate the TF at every voxel and shade with the opacity gradient "
-                                  "(slower to update; the live preview keeps the fast path)"));
+    mapHighQuality->setToolTip(tr("Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and "
+                                  "shade with the opacity gradient (slower to update; the live preview keeps the fast path)"));
     connect(mapHighQuality, &QAction::toggled, m_view, &VolumeView::setMapHighQuality);
     QAction* clip = m_viewMenu->addAction(tr("&Clipping Plane"));
     clip->setCheckable(true);
@@ -282,7 +284,11 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
             images.emplace_back();
             continue;
         }
-        r.uploadTransferFunction(*tf, false);
+        r.uploadClassification(*volume, m_doc.classify(*tf));
+        if (!r.canDraw()) {  // the CPU path draws the batch, marking what cannot be drawn
+            m_thumbnailGl->end();
+            return {};
+        }
         r.draw(size, view, s);
         images.push_back(m_thumbnailGl->image());
     }
@@ -333,7 +339,7 @@ void MainWindow::createRenderDock() {
 void MainWindow::createSliceDock() {
     m_sliceDock = new QDockWidget(tr("Slices (MPR)"), this);
     m_sliceDock->setObjectName(QStringLiteral("dock_mpr"));
-    m_mpr = new MprPanel(&m_doc, m_sliceDock);
+    m_mpr = new MprPanel(&m_doc, &m_context->interaction(), m_sliceDock);
     m_sliceDock->setWidget(scrollable(m_mpr));
     QDockWidget* sibling = nullptr;
     for (QDockWidget* other : std::as_const(m_pluginDocks))
@@ -478,7 +484,8 @@ void MainWindow::openScannedSeries(const QString& path, std::shared_ptr<const di
 }
 
 QJsonObject MainWindow::pluginStates() const {
-    QJsonObject states;
+    // What the session held for plugins not loaded now goes back as it came.
+    QJsonObject states = m_unloadedPluginStates;
     for (const PluginSpec* spec : m_plugins.initialized()) {
         const QJsonObject state = spec->instance->saveState();
         if (!state.isEmpty()) states.insert(spec->id, state);
@@ -500,9 +507,27 @@ void MainWindow::applySession(const QString& path) {
         if (answer != QMessageBox::Yes) return;
     }
     const QJsonObject plugins = contents->plugins;
-    if (!Session::apply(std::move(*contents), m_doc, &why)) return showError(tr("Open Session"), why);
-    for (const PluginSpec* spec : m_plugins.initialized())
+    QStringList notes;
+    if (!Session::apply(std::move(*contents), m_doc, &why, &notes)) return showError(tr("Open Session"), why);
+    m_unloadedPluginStates = plugins;
+    for (const PluginSpec* spec : m_plugins.initialized()) {
+        m_unloadedPluginStates.remove(spec->id);
         if (plugins.contains(spec->id)) spec->instance->restoreState(plugins.value(spec->id).toObject());
+    }
+    for (auto it = m_unloadedPluginStates.begin(); it != m_unloadedPluginStates.end(); ++it)
+        notes << tr("The state of the plugin \"%1\" is kept unchanged: the plugin is not loaded.").arg(it.key());
+    m_sessionNotes = notes;
+    if (!notes.isEmpty()) {
+        notes.removeDuplicates();
+        qWarning("%s", qPrintable(notes.join(QLatin1Char('\n'))));
+        // A bar over the 3D view until dismissed: not a dialog, so scripted runs never stop at it.
+        auto* dismiss = new QAction(tr("Dismiss"), this);
+        connect(dismiss, &QAction::triggered, this, [this, dismiss] {
+            m_workspace->showBanner({}, {});
+            dismiss->deleteLater();
+        });
+        m_workspace->showBanner(notes.join(QLatin1Char(' ')), {dismiss});
+    }
     if (path.endsWith(QLatin1String(".recovered"))) {
         // Recovered work is unsaved work: no session path, and closing will ask.
         QFile::remove(path);
@@ -518,7 +543,7 @@ bool MainWindow::importTransferFunction(const QString& path) {
     QString error;
     std::optional<ValueRange> range;
     if (m_doc.volume()) range = m_doc.volume()->primary().range();
-    auto tf = TfFormats::read(path, range, &error);
+    auto tf = TfFormats::readAny(path, range, &error);
     if (!tf) {
         showError(tr("Import Transfer Function"), error);
         return false;
@@ -530,12 +555,7 @@ bool MainWindow::importTransferFunction(const QString& path) {
 
 bool MainWindow::exportTransferFunction(const QString& path) {
     QString error;
-    const TransferFunction1D* tf = m_doc.transferFunction1D();
-    if (!tf) {
-        showError(tr("Export Transfer Function"), tr("Only one-dimensional transfer functions can be exported to other tools."));
-        return false;
-    }
-    if (!TfFormats::write(*tf, path, &error)) {
+    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error)) {
         showError(tr("Export Transfer Function"), error);
         return false;
     }

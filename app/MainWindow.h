@@ -46,6 +46,9 @@ public:
     MprPanel* slices() const { return m_mpr; }
     QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
     WorkspaceLayout& workspace() { return *m_workspace; }
+    // What the last session opened could not show (TF kinds and plugin states whose plugin is not
+    // loaded): kept unchanged and saved back.
+    const QStringList& sessionNotes() const { return m_sessionNotes; }
 
     // Opens a volume source (file, folder, or "sample:") in the background.
     void openSource(const QString& source);
@@ -117,6 +120,8 @@ private:
     QList<QDockWidget*> m_pluginDocks;
     QString m_sessionPath;
     QString m_pendingSession;  // a session waiting for its volume to load
+    QJsonObject m_unloadedPluginStates;
+    QStringList m_sessionNotes;
     int m_loadJob = 0;
     int m_scanJob = 0;
     QTimer* m_autosave = nullptr;

@@ -21,7 +21,8 @@ const QColor kPlaneColours[3] = {QColor(80, 160, 255), QColor(90, 220, 120), QCo
 int planeIndex(Mpr::Plane p) { return p == Mpr::Plane::Axial ? 0 : p == Mpr::Plane::Coronal ? 1 : 2; }
 }  // namespace
 
-MprPanel::MprPanel(Document* document, QWidget* parent) : QWidget(parent), m_doc(document) {
+MprPanel::MprPanel(Document* document, InteractionState* interaction, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_interaction(interaction) {
     setObjectName(QStringLiteral("mprPanel"));
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(2, 2, 2, 2);
@@ -164,9 +165,9 @@ void SliceView::paintEvent(QPaintEvent*) {
 
 void SliceView::probeAt(QPointF at) {
     const auto& volume = m_doc->volume();
-    if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_doc->setProbe(std::nullopt);
+    if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_panel->interaction()->setProbe(std::nullopt);
     const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(at));
-    m_doc->setProbe(ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
+    m_panel->interaction()->setProbe(ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
 }
 
 void SliceView::mousePressEvent(QMouseEvent* event) {
@@ -222,6 +223,6 @@ void SliceView::wheelEvent(QWheelEvent* event) {
     event->accept();
 }
 
-void SliceView::leaveEvent(QEvent*) { m_doc->setProbe(std::nullopt); }
+void SliceView::leaveEvent(QEvent*) { m_panel->interaction()->setProbe(std::nullopt); }
 
 }  // namespace tfd::app

@@ -6,6 +6,7 @@
 // plane on that slice.
 
 #include "tfd/Document.h"
+#include "tfd/InteractionState.h"
 #include "tfd/Mpr.h"
 
 #include <QWidget>
@@ -20,7 +21,8 @@ class SliceView;
 class MprPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit MprPanel(Document* document, QWidget* parent = nullptr);
+    MprPanel(Document* document, InteractionState* interaction, QWidget* parent = nullptr);
+    InteractionState* interaction() const { return m_interaction; }
 
     const Mpr::Voxel& cursor() const { return m_cursor; }
     void setCursor(const Mpr::Voxel& voxel);
@@ -38,6 +40,7 @@ private:
     void updateLabel();
 
     Document* m_doc;
+    InteractionState* m_interaction;
     Mpr::Voxel m_cursor{0, 0, 0};
     double m_centre = 0.5, m_width = 1.0;
     SliceView* m_views[3] = {};

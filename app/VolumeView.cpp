@@ -2,7 +2,6 @@
 
 #include "tfd/Commands.h"
 #include "tfd/Probe.h"
-#include "tfd/TransferFunction1D.h"
 
 #include <QLabel>
 #include <QMouseEvent>
@@ -18,7 +17,8 @@
 
 namespace tfd::app {
 
-VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(parent), m_doc(document) {
+VolumeView::VolumeView(Document* document, InteractionState* interaction, QWidget* parent)
+    : QOpenGLWidget(parent), m_doc(document), m_interaction(interaction) {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // hovering the clipping plane probes voxels
@@ -33,14 +33,16 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     });
     connect(m_doc, &Document::viewStateChanged, this, &VolumeView::placeInset);
     connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
-    connect(m_doc, &Document::previewChanged, this, [this] { m_tfDirty = true; update(); });
-    connect(m_doc, &Document::sliceColouringChanged, this, [this] {
+    connect(m_interaction, &InteractionState::previewChanged, this, [this] { m_tfDirty = true; update(); });
+    // A TF waiting for derived data (map coordinates, gradients) classifies once it is there.
+    connect(m_doc, &Document::derivedDataChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_interaction, &InteractionState::sliceColouringChanged, this, [this] {
         m_slice.reset();
         if (m_insetWidget) m_insetWidget->update();
     });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
-    connect(m_doc, &Document::interactionChanged, this, [this] {
+    connect(m_interaction, &InteractionState::interactionChanged, this, [this] {
         if (m_mapHighQuality) m_tfDirty = true;  // the drag used the fast path; classify again
         update();
     });
@@ -56,6 +58,21 @@ VolumeView::VolumeView(Document* document, QWidget* parent) : QOpenGLWidget(pare
     notice->setStyleSheet(QStringLiteral("QLabel { background: rgba(120, 80, 0, 200); color: white; padding: 4px; }"));
     notice->hide();
     m_noticeLabel = notice;
+    auto* error = new QLabel(this);
+    error->setObjectName(QStringLiteral("drawError"));
+    error->setWordWrap(true);
+    error->setAlignment(Qt::AlignCenter);
+    error->setStyleSheet(QStringLiteral("QLabel { background: rgba(110, 30, 30, 210); color: white; padding: 8px; }"));
+    error->hide();
+    m_errorLabel = error;
+}
+
+void VolumeView::showDrawError(const QString& error) {
+    if (error == m_drawError) return;
+    m_drawError = error;
+    auto* label = static_cast<QLabel*>(m_errorLabel);
+    label->setText(error);
+    label->setVisible(!error.isEmpty());
 }
 
 void VolumeView::requestSurfaceFormat() {
@@ -118,7 +135,7 @@ gl::RenderSettings VolumeView::frameSettings(bool interactive) const {
     return s;
 }
 
-bool VolumeView::interactiveNow() const { return (m_drag != Drag::None && !m_paused) || m_doc->isInteracting(); }
+bool VolumeView::interactiveNow() const { return (m_drag != Drag::None && !m_paused) || m_interaction->isInteracting(); }
 
 void VolumeView::initializeGL() {
     QString error;
@@ -153,8 +170,14 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     }
     if (m_tfDirty) {
         m_tfDirty = false;
-        m_renderer.uploadTransferFunction(m_doc->displayedTransferFunction(),
-                                          m_mapHighQuality && !m_doc->previewTransferFunction() && !m_doc->isInteracting());
+        if (const auto& volume = m_doc->volume()) {
+            const Classification c = m_doc->classify(*m_interaction->displayedTransferFunction());
+            m_renderer.uploadClassification(*volume, c,
+                                            m_mapHighQuality && !m_interaction->previewTransferFunction() && !m_interaction->isInteracting());
+            // Called from paintGL: the label changes after the frame.
+            const QString error = m_renderer.canDraw() ? QString() : c.isDrawable() ? m_renderer.drawError() : c.refusal();
+            QMetaObject::invokeMethod(this, [this, error] { showDrawError(error); }, Qt::QueuedConnection);
+        }
     }
     m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
 }
@@ -178,8 +201,8 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     const auto& volume = m_doc->volume();
     if (!volume) return {};
     RenderOptions options = gl::referenceOptions(frameSettings(interactive), size);
-    options.mapPreClassified = m_mapHighQuality && !m_doc->previewTransferFunction();
-    return renderVolume(*volume, m_doc->displayedTransferFunction(), m_doc->viewState(), options);
+    options.preClassifyLookups = m_mapHighQuality && !m_interaction->previewTransferFunction();
+    return renderVolume(*volume, *m_interaction->displayedTransferFunction(), m_doc->viewState(), options, nullptr, &m_doc->derived());
 }
 
 // The clipping plane's slice as a grey-level inset at the view's top right, with the probed voxel
@@ -187,12 +210,12 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
 // grabs) and takes its own mouse events: hovering probes, clicking raises the opacity.
 class SliceInset : public QWidget {
 public:
-    SliceInset(VolumeView* view, Document* doc) : QWidget(view), m_view(view), m_doc(doc) {
+    SliceInset(VolumeView* view, Document* doc, InteractionState* interaction) : QWidget(view), m_view(view), m_doc(doc), m_interaction(interaction) {
         setObjectName(QStringLiteral("clippingPlaneInset"));
         setMouseTracking(true);
         setCursor(Qt::CrossCursor);
         setToolTip(VolumeView::tr("The clipping plane's slice: hover to probe a voxel, click to raise its opacity"));
-        connect(m_doc, &Document::probeChanged, this, qOverload<>(&QWidget::update));
+        connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
     }
 
 protected:
@@ -204,7 +227,7 @@ protected:
         p.drawImage(r, slice->image);
         p.setPen(QColor(200, 200, 210));
         p.drawRect(r.adjusted(0, 0, -1, -1));
-        if (const auto& probe = m_doc->probe()) {
+        if (const auto& probe = m_interaction->probe()) {
             const QPointF at = slice->pixelOf(*m_doc->volume(), probe->voxel);
             const QPointF c(at.x() * r.width() / slice->image.width(), at.y() * r.height() / slice->image.height());
             p.setPen(QPen(QColor(80, 160, 255), 2));
@@ -218,20 +241,21 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override {
         const PlaneSlice* slice = m_view->inset();
         if (!slice || !m_doc->volume() || event->position().y() >= width()) return;
-        m_doc->setProbe(slice->probe(*m_doc->volume(), event->position() * double(slice->image.width()) / width()));
+        m_interaction->setProbe(slice->probe(*m_doc->volume(), event->position() * double(slice->image.width()) / width()));
     }
     void mouseReleaseEvent(QMouseEvent* event) override {
-        if (event->button() == Qt::LeftButton && m_doc->probe()) m_doc->clickProbe(*m_doc->probe());
+        if (event->button() == Qt::LeftButton && m_interaction->probe()) m_interaction->clickProbe(*m_interaction->probe());
     }
-    void leaveEvent(QEvent*) override { m_doc->setProbe(std::nullopt); }
+    void leaveEvent(QEvent*) override { m_interaction->setProbe(std::nullopt); }
 
 private:
     VolumeView* m_view;
     Document* m_doc;
+    InteractionState* m_interaction;
 };
 
 void VolumeView::placeInset() {
-    if (!m_insetWidget) m_insetWidget = new SliceInset(this, m_doc);
+    if (!m_insetWidget) m_insetWidget = new SliceInset(this, m_doc, m_interaction);
     const QRect r = insetRect();
     m_insetWidget->setGeometry(r.x(), r.y(), r.width(), r.height() + 18);
     m_insetWidget->setVisible(m_doc->volume() && m_doc->viewState().clip.enabled);
@@ -242,6 +266,7 @@ void VolumeView::resizeEvent(QResizeEvent* event) {
     QOpenGLWidget::resizeEvent(event);
     placeInset();
     m_noticeLabel->setGeometry(8, height() - 52, std::max(100, width() - 16), 44);
+    m_errorLabel->setGeometry(16, height() / 2 - 40, std::max(100, width() - 32), 80);
 }
 
 QRect VolumeView::insetRect() const {
@@ -257,8 +282,8 @@ const PlaneSlice* VolumeView::inset() {
         m_slice = PlaneSlice::compute(*volume, clip, 192);
         m_sliceClip = clip;
         // A designer's colouring of the slice (the SOM designer's map coordinates), over the grey.
-        if (const auto& colouring = m_doc->sliceColouring()) {
-            const float op = m_doc->sliceColouringOpacity();
+        if (const auto& colouring = m_interaction->sliceColouring()) {
+            const float op = m_interaction->sliceColouringOpacity();
             QImage& img = m_slice->image;
             img = img.convertToFormat(QImage::Format_RGB32);
             for (int y = 0; y < img.height(); ++y) {
@@ -304,7 +329,7 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     case Drag::None:
         // Hovering the clipping plane, or its slice in the inset, probes the voxel under the pointer.
         if (const auto& volume = m_doc->volume()) {
-            m_doc->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
+            m_interaction->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
         }
         return;
     case Drag::Rotate: {
@@ -350,7 +375,7 @@ void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
     // A click (no drag) on the clipping plane asks the editors to act on the probed value.
     const bool click = (event->position().toPoint() - m_pressPos).manhattanLength() < 4;
     if (m_drag == Drag::Rotate && click && m_doc->volume()) {
-        if (auto probe = probeClippingPlane(*m_doc->volume(), m_doc->viewState(), event->position(), size())) m_doc->clickProbe(*probe);
+        if (auto probe = probeClippingPlane(*m_doc->volume(), m_doc->viewState(), event->position(), size())) m_interaction->clickProbe(*probe);
     }
     if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
     if (m_drag == Drag::TurnPlane) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Turn clipping plane"), EditPhase::Finished);
@@ -360,7 +385,7 @@ void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
     update();  // the full-quality frame
 }
 
-void VolumeView::leaveEvent(QEvent*) { m_doc->setProbe(std::nullopt); }
+void VolumeView::leaveEvent(QEvent*) { m_interaction->setProbe(std::nullopt); }
 
 void VolumeView::wheelEvent(QWheelEvent* event) {
     Camera cam = m_doc->viewState().camera;

@@ -1,12 +1,13 @@
 #pragma once
-// The central 3D view: a QOpenGLWidget that ray casts the document's volume with its TF. It reads
-// the document (volume, TF, view state) and writes only the camera (navigation) and the clipping
-// plane (through undoable commands).
+// The central 3D view: a QOpenGLWidget that ray casts the document's volume with the
+// classification of the displayed TF (the interaction state's preview, else the document's TF).
+// It reads the document (volume, TF, view state, derived data) and writes only the camera
+// (navigation), the clipping plane (through undoable commands) and the probe. A TF that cannot be
+// drawn is named over the view with the reason.
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
-#include "tfd/MapTransferFunction.h"
-#include "tfd/SomReduction.h"
+#include "tfd/InteractionState.h"
 #include "tfd/Probe.h"
 #include "render/GlVolumeRenderer.h"
 
@@ -20,7 +21,7 @@ namespace tfd::app {
 class VolumeView : public QOpenGLWidget {
     Q_OBJECT
 public:
-    explicit VolumeView(Document* document, QWidget* parent = nullptr);
+    VolumeView(Document* document, InteractionState* interaction, QWidget* parent = nullptr);
     ~VolumeView() override;
 
     // The ray caster needs OpenGL 3.3 core: call before the QApplication makes any context.
@@ -47,10 +48,13 @@ public:
     // The settings of a frame: `interactive` (the user drags and has not paused) takes about a
     // quarter of the samples or slices at 0.4 of the resolution.
     gl::RenderSettings frameSettings(bool interactive) const;
-    // Map TFs: classify every voxel into an RGBA volume (shaded by its opacity gradient) instead of
-    // looking the TF up per sample; while the user drags or previews, the lookup path is used.
+    // Coordinate lookups (map TFs): evaluate the lookup at every voxel into an RGBA volume (shaded
+    // by its opacity gradient) instead of per sample; while the user drags or previews, the
+    // per-sample path is used.
     bool mapHighQuality() const { return m_mapHighQuality; }
     void setMapHighQuality(bool on);
+    // Why the displayed TF cannot be drawn (empty when it can); shown over the view.
+    QString drawError() const { return m_drawError; }
 
 signals:
     void glReady(bool ok, const QString& description);
@@ -75,7 +79,9 @@ private:
     void placeInset();
     bool interactiveNow() const;
 
+    void showDrawError(const QString& error);
     Document* m_doc;
+    InteractionState* m_interaction;
     gl::GlVolumeRenderer m_renderer;
     gl::RenderSettings m_settings;
     bool m_volumeDirty = true, m_tfDirty = true;
@@ -87,6 +93,8 @@ private:
     QTimer m_pauseTimer;
     bool m_paused = false;
     QWidget* m_noticeLabel = nullptr;
+    QWidget* m_errorLabel = nullptr;
+    QString m_drawError;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep, TurnPlane };
     Drag m_drag = Drag::None;

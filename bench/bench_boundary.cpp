@@ -7,7 +7,7 @@
 #include "BenchVolumes.h"
 #include "GalleryPanel.h"
 
-#include "tfd/BoundaryEmphasis.h"
+#include "BoundaryEmphasis.h"
 #include "tfd/HostContext.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"

@@ -5,7 +5,7 @@
 
 #include "tfd/SamplePhantom.h"
 #include "tfd/Session.h"
-#include "tfd/TfEdits.h"
+#include "TfEdits.h"
 #include "tfd/VolumeIO.h"
 
 #include <QApplication>

@@ -10,7 +10,7 @@
 #include "BenchVolumes.h"
 
 #include "tfd/SamplePhantom.h"
-#include "tfd/SomReduction.h"
+#include "SomReduction.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

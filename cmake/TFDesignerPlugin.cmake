@@ -36,7 +36,9 @@ function(tfd_add_plugin name)
       set(TFD_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/tfdesigner/plugins")
     endif()
     # Plugins find libtfcore two folders up (<libdir>/tfdesigner/plugins -> <libdir>).
-    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+    # Plugins find the core two folders up (<libdir>/tfdesigner/plugins -> <libdir>) and the
+    # bundled designers' method libraries one up (<libdir>/tfdesigner).
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..:$ORIGIN/..")
     install(TARGETS ${name} LIBRARY DESTINATION "${TFD_PLUGIN_INSTALL_DIR}" COMPONENT runtime)
   endif()
 endfunction()

@@ -26,7 +26,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # Library dependencies come from dpkg-shlibdeps; the -dev package needs the runtime and Qt's
 # development files (its CMake package finds Qt6).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}" "${TFD_PRIVATE_LIB_OUTPUT_DIR}")
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "tfdesigner (= ${PROJECT_VERSION}), qt6-base-dev")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
 set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "Transfer-function designer for direct volume rendering

@@ -5,7 +5,9 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/PreIntegration.h"
+#include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
+#include "tfd/TransferFunction.h"
 #include "tfd/VolumeIO.h"
 
 #include <QCommandLineParser>
@@ -15,6 +17,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <optional>
 
 namespace cli {
 
@@ -26,9 +29,20 @@ double median(std::vector<double> v) {
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-}  // namespace
+double msSince(const QElapsedTimer& timer) { return double(timer.nsecsElapsed()) * 1e-6; }
 
-int commandBenchRender(const QStringList& arguments) {
+struct BenchOptions {
+    QString volume, tf;
+    QSize size;
+    int frames = 30;
+    double azimuthStep = 2.0;
+    QString mode;  // pre-integration: post, simplified, full
+    tfd::gl::RenderSettings settings;
+    bool json = false;
+};
+
+// Parses the arguments; nullopt (with the exit status in `status`) on --help or a usage error.
+std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& status) {
     QCommandLineParser parser;
     parser.setApplicationDescription(text("Median milliseconds per frame of a GL back-end, the camera turning by --azimuth "
                                           "degrees per frame."));
@@ -51,60 +65,229 @@ int commandBenchRender(const QStringList& arguments) {
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
                        interactiveOption, noSkipOption, jsonOption});
-    if (!parser.parse(arguments)) {
-        err() << parser.errorText() << Qt::endl;
-        return 2;
-    }
+    auto usage = [&](const QString& message) -> std::optional<BenchOptions> {
+        err() << message << Qt::endl;
+        status = 2;
+        return std::nullopt;
+    };
+    if (!parser.parse(arguments)) return usage(parser.errorText());
     if (parser.isSet(QStringLiteral("help"))) {
         out() << parser.helpText();
-        return 0;
+        status = 0;
+        return std::nullopt;
     }
-    QSize size;
-    {
-        const QStringList wh = parser.value(sizeOption).split(QLatin1Char('x'));
-        const int w = wh.value(0).toInt(), h = wh.size() > 1 ? wh.value(1).toInt() : w;
-        if (w < 1 || h < 1 || w > 16384 || h > 16384 || wh.size() > 2) {
-            err() << text("--size must be N or WxH, from 1 to 16384.") << Qt::endl;
-            return 2;
-        }
-        size = QSize(w, h);
-    }
+    BenchOptions o;
+    const QStringList wh = parser.value(sizeOption).split(QLatin1Char('x'));
+    const int w = wh.value(0).toInt(), h = wh.size() > 1 ? wh.value(1).toInt() : w;
+    if (w < 1 || h < 1 || w > 16384 || h > 16384 || wh.size() > 2) return usage(text("--size must be N or WxH, from 1 to 16384."));
+    o.size = QSize(w, h);
     bool okStep = false, okFrames = false, okAzimuth = false;
     const double step = parser.value(stepOption).toDouble(&okStep);
-    const int frames = parser.value(framesOption).toInt(&okFrames);
-    const double azimuthStep = parser.value(azimuthOption).toDouble(&okAzimuth);
-    if (!okStep || !(step >= 0.05 && step <= 16.0) || !okFrames || frames < 1 || frames > 100000 || !okAzimuth) {
-        err() << text("--step takes 0.05 to 16 voxels, --frames a count from 1, --azimuth degrees.") << Qt::endl;
-        return 2;
-    }
+    o.frames = parser.value(framesOption).toInt(&okFrames);
+    o.azimuthStep = parser.value(azimuthOption).toDouble(&okAzimuth);
+    if (!okStep || !(step >= 0.05 && step <= 16.0) || !okFrames || o.frames < 1 || o.frames > 100000 || !okAzimuth)
+        return usage(text("--step takes 0.05 to 16 voxels, --frames a count from 1, --azimuth degrees."));
     const auto backend = tfd::gl::backendFromName(parser.value(backendOption));
-    if (!backend) {
-        err() << text("--backend is raycast or slicer, not \"%1\".").arg(parser.value(backendOption)) << Qt::endl;
-        return 2;
+    if (!backend) return usage(text("--backend is raycast or slicer, not \"%1\".").arg(parser.value(backendOption)));
+    o.mode = parser.value(preOption);
+    if (o.mode != QLatin1String("post") && o.mode != QLatin1String("simplified") && o.mode != QLatin1String("full"))
+        return usage(text("--preintegration is post, simplified or full."));
+    o.volume = parser.value(volumeOption);
+    o.tf = parser.value(tfOption);
+    o.json = parser.isSet(jsonOption);
+    tfd::gl::RenderSettings& s = o.settings;
+    s.backend = *backend;
+    s.stepVoxels = float(step);
+    s.shading = parser.isSet(shadingOption);
+    s.preIntegration = o.mode == QLatin1String("post")         ? tfd::gl::PreIntegrationMode::Post
+                       : o.mode == QLatin1String("simplified") ? tfd::gl::PreIntegrationMode::Simplified
+                                                               : tfd::gl::PreIntegrationMode::Full;
+    s.emptySpaceSkipping = !parser.isSet(noSkipOption);
+    if (parser.isSet(interactiveOption)) {  // as VolumeView::frameSettings
+        s.stepVoxels = std::max(s.stepVoxels * 4.f, 2.f);
+        s.resolutionScale = 0.4f;
     }
-    const QString mode = parser.value(preOption);
-    if (mode != QLatin1String("post") && mode != QLatin1String("simplified") && mode != QLatin1String("full")) {
-        err() << text("--preintegration is post, simplified or full.") << Qt::endl;
-        return 2;
+    return o;
+}
+
+struct Timings {
+    double uploadMs = 0, msPerFrame = 0, editToFrameMs = 0, thumbnailsMs = 0, thumbnailsCpuMs = 0, fullTableMs = 0;
+    int slices = 0;
+    QImage last;
+};
+
+// The edits and gallery TFs are made on the classification's table, so the benchmark measures
+// any TF kind whose classification is a 1D table the same way.
+tfd::Table1D scaledLastEntry(const tfd::Table1D& table, float factor) {
+    tfd::Table1D edited = table;
+    auto& entries = edited.table;
+    for (auto it = entries.rbegin(); it != entries.rend(); ++it)
+        if (it->a > 0.f) {
+            it->a = std::clamp(it->a * factor, 0.f, 1.f);
+            break;
+        }
+    return edited;
+}
+
+tfd::Table1D shifted(const tfd::Table1D& table, double by) {
+    tfd::Table1D moved = table;
+    moved.axis.range.min += by;
+    moved.axis.range.max += by;
+    return moved;
+}
+
+// Frames on a turning camera after two warm-up frames (shader caches, tables).
+void timeFrames(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, tfd::ViewState& view, Timings& t) {
+    for (int i = 0; i < 2; ++i) gl.renderer().draw(o.size, view, o.settings);
+    gl.finish();
+    std::vector<double> times;
+    QElapsedTimer timer;
+    for (int i = 0; i < o.frames; ++i) {
+        view.camera.azimuth = float(std::fmod(o.azimuthStep * (i + 1), 360.0));
+        timer.restart();
+        t.slices = gl.renderer().draw(o.size, view, o.settings);
+        gl.finish();
+        times.push_back(msSince(timer));
     }
+    t.msPerFrame = median(times);
+    t.last = gl.image();
+}
+
+// A TF edit to the updated frame: the table(s) rebuilt and uploaded, then one frame.
+void timeEdits(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, const tfd::Volume& volume, const tfd::Classification& base,
+               const tfd::ViewState& view, Timings& t) {
+    const auto* table = base.as<tfd::Table1D>();
+    std::vector<double> times;
+    QElapsedTimer timer;
+    for (int i = 0; i < std::min(o.frames, 10); ++i) {
+        const tfd::Classification edited = table ? tfd::Classification(scaledLastEntry(*table, i % 2 ? 1.05f : 0.95f)) : base;
+        timer.restart();
+        gl.renderer().uploadClassification(volume, edited);
+        gl.renderer().draw(o.size, view, o.settings);
+        gl.finish();
+        times.push_back(msSince(timer));
+    }
+    t.editToFrameMs = median(times);
+}
+
+// The thumbnail service's work: 36 TFs (shifted copies) at 128 x 128 with the gallery's settings
+// (shaded, simplified pre-integration, thumbnailStep), each read back; and the CPU reference
+// doing the same with thumbnailOptions.
+void timeThumbnails(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, const tfd::Volume& volume, const tfd::Classification& base,
+                    const tfd::ViewState& view, Timings& t) {
+    std::vector<tfd::Classification> gallery;
+    const auto* table = base.as<tfd::Table1D>();
+    for (int i = 0; i < 36; ++i)
+        gallery.push_back(table ? tfd::Classification(shifted(*table, (i - 18) * volume.primary().range().span() / 200.0)) : base);
+    const QSize thumb(128, 128);
+    const tfd::gl::RenderSettings settings = tfd::gl::thumbnailSettings(o.settings, volume, thumb);
+    QElapsedTimer timer;
+    timer.start();
+    gl.begin(thumb);
+    for (const auto& c : gallery) {
+        gl.renderer().uploadClassification(volume, c);
+        gl.renderer().draw(thumb, view, settings);
+        (void)gl.image();
+    }
+    gl.end();
+    t.thumbnailsMs = msSince(timer);
+    timer.restart();
+    const tfd::RenderOptions cpu = tfd::thumbnailOptions(volume, thumb);
+    for (const auto& c : gallery) (void)tfd::renderVolume(volume, c, view, cpu);
+    t.thumbnailsCpuMs = msSince(timer);
+}
+
+void timeTables(const BenchOptions& o, const tfd::Classification& base, Timings& t) {
+    const auto* table = base.as<tfd::Table1D>();
+    if (!table) return;
+    std::vector<double> times;
+    QElapsedTimer timer;
+    for (int i = 0; i < 20; ++i) {
+        timer.restart();
+        const auto full = tfd::FullPreIntegrationTable::build(table->table, o.settings.stepVoxels);
+        times.push_back(msSince(timer));
+    }
+    t.fullTableMs = median(times);
+}
+
+int litPixels(const QImage& image, const QColor& background) {
+    int lit = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) lit += image.pixelColor(x, y) != background;
+    return lit;
+}
+
+void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::OffscreenRenderer& gl, const QString& notice, const Timings& t) {
+    const auto& d = volume.dimensions();
+    const tfd::gl::RenderSettings& s = o.settings;
+    if (o.json) {
+        out() << QJsonDocument(QJsonObject{{"backend", tfd::gl::backendName(s.backend)},
+                                           {"renderer", gl.description()},
+                                           {"volume", QJsonArray{d[0], d[1], d[2]}},
+                                           {"size", QJsonArray{o.size.width(), o.size.height()}},
+                                           {"step", s.stepVoxels},
+                                           {"shading", s.shading},
+                                           {"preintegration", o.mode},
+                                           {"msPerFrame", t.msPerFrame},
+                                           {"fps", t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0},
+                                           {"slices", t.slices},
+                                           {"uploadMs", t.uploadMs},
+                                           {"editToFrameMs", t.editToFrameMs},
+                                           {"fullTableMs", t.fullTableMs},
+                                           {"thumbnails36Ms", t.thumbnailsMs},
+                                           {"thumbnails36CpuMs", t.thumbnailsCpuMs},
+                                           {"downsampleNotice", notice},
+                                           {"litPixels", litPixels(t.last, s.background)}})
+                     .toJson(QJsonDocument::Compact)
+              << Qt::endl;
+        return;
+    }
+    out() << text("%1, %2 x %3 x %4 at %5 x %6, step %7, %8, %9 pre-integration: %10 ms/frame (%11 fps)%12")
+                 .arg(tfd::gl::backendName(s.backend))
+                 .arg(d[0]).arg(d[1]).arg(d[2])
+                 .arg(o.size.width()).arg(o.size.height())
+                 .arg(double(s.stepVoxels))
+                 .arg(s.shading ? text("shaded") : text("unshaded"), o.mode)
+                 .arg(t.msPerFrame, 0, 'f', 1)
+                 .arg(t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0, 0, 'f', 1)
+                 .arg(t.slices ? text(", %1 slices").arg(t.slices) : QString())
+          << Qt::endl;
+    out() << text("TF edit to frame: %1 ms; full pre-integration table: %2 ms; upload: %3 ms; on %4")
+                 .arg(t.editToFrameMs, 0, 'f', 1)
+                 .arg(t.fullTableMs, 0, 'f', 2)
+                 .arg(t.uploadMs, 0, 'f', 0)
+                 .arg(gl.description())
+          << Qt::endl;
+    out() << text("36 thumbnails at 128 x 128: GL %1 ms, CPU reference %2 ms").arg(t.thumbnailsMs, 0, 'f', 0).arg(t.thumbnailsCpuMs, 0, 'f', 0)
+          << Qt::endl;
+    if (!notice.isEmpty()) out() << notice << Qt::endl;
+}
+
+}  // namespace
+
+int commandBenchRender(const QStringList& arguments) {
+    int status = 0;
+    const auto options = parseOptions(arguments, status);
+    if (!options) return status;
+    const BenchOptions& o = *options;
 
     tfd::NullJobControl control;
     QString error;
-    const QString source = parser.value(volumeOption);
-    auto volume = tfd::VolumeIO::open(source, control, &error);
+    auto volume = tfd::VolumeIO::open(o.volume, control, &error);
     if (!volume) {
         err() << error << Qt::endl;
         return 1;
     }
-    std::unique_ptr<tfd::TransferFunction1D> tf;
-    if (parser.isSet(tfOption)) {
-        tf = tfd::TfFormats::read(parser.value(tfOption), volume->primary().range(), &error);
-        if (!tf) {
-            err() << error << Qt::endl;
-            return 1;
-        }
-    } else {
-        tf = std::make_unique<tfd::TransferFunction1D>(tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality));
+    std::unique_ptr<tfd::TransferFunction> tf =
+        o.tf.isEmpty() ? tfd::defaultTransferFunction(*volume) : tfd::TfFormats::readAny(o.tf, volume->primary().range(), &error);
+    if (!tf) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    const tfd::Classification base = tf->classification({*volume, nullptr});
+    if (!base.isDrawable()) {
+        err() << base.refusal() << Qt::endl;
+        return 1;
     }
 
     tfd::gl::OffscreenRenderer gl;
@@ -112,137 +295,28 @@ int commandBenchRender(const QStringList& arguments) {
         err() << text("bench-render needs OpenGL 3.3 (run it under xvfb-run): %1").arg(error) << Qt::endl;
         return 1;
     }
-    tfd::gl::RenderSettings settings;
-    settings.backend = *backend;
-    settings.stepVoxels = float(step);
-    settings.shading = parser.isSet(shadingOption);
-    settings.preIntegration = mode == QLatin1String("post")         ? tfd::gl::PreIntegrationMode::Post
-                              : mode == QLatin1String("simplified") ? tfd::gl::PreIntegrationMode::Simplified
-                                                                    : tfd::gl::PreIntegrationMode::Full;
-    settings.emptySpaceSkipping = !parser.isSet(noSkipOption);
-    if (parser.isSet(interactiveOption)) {  // as VolumeView::frameSettings
-        settings.stepVoxels = std::max(settings.stepVoxels * 4.f, 2.f);
-        settings.resolutionScale = 0.4f;
-    }
-
     tfd::ViewState view;
     view.camera.elevation = 0.f;
     view.camera.azimuth = 0.f;
+    Timings t;
     QElapsedTimer timer;
-    gl.begin(size);
+    gl.begin(o.size);
     timer.start();
     gl.renderer().uploadVolume(*volume);
-    gl.renderer().uploadTransferFunction(*tf, false);
+    gl.renderer().uploadClassification(*volume, base);
     gl.finish();
-    const double uploadMs = double(timer.nsecsElapsed()) * 1e-6;
-    // Two frames to warm the shader caches and build the tables.
-    for (int i = 0; i < 2; ++i) gl.renderer().draw(size, view, settings);
-    gl.finish();
-    std::vector<double> times;
-    int slices = 0;
-    for (int i = 0; i < frames; ++i) {
-        view.camera.azimuth = float(std::fmod(azimuthStep * (i + 1), 360.0));
-        timer.restart();
-        slices = gl.renderer().draw(size, view, settings);
-        gl.finish();
-        times.push_back(double(timer.nsecsElapsed()) * 1e-6);
+    t.uploadMs = msSince(timer);
+    if (!gl.renderer().canDraw()) {
+        err() << gl.renderer().drawError() << Qt::endl;
+        gl.end();
+        return 1;
     }
-    const QImage last = gl.image();
-    // A TF edit to the updated frame: the table(s) rebuilt and uploaded, then one frame.
-    std::vector<double> editTimes;
-    for (int i = 0; i < std::min(frames, 10); ++i) {
-        auto edited = *tf;
-        auto points = edited.points();
-        if (!points.empty()) {
-            points.back().colour.a = std::clamp(points.back().colour.a * (i % 2 ? 1.05f : 0.95f), 0.f, 1.f);
-            edited.setPoints(points);
-        }
-        timer.restart();
-        gl.renderer().uploadTransferFunction(edited, false);
-        gl.renderer().draw(size, view, settings);
-        gl.finish();
-        editTimes.push_back(double(timer.nsecsElapsed()) * 1e-6);
-    }
+    timeFrames(gl, o, view, t);
+    timeEdits(gl, o, *volume, base, view, t);
     gl.end();
-    // The thumbnail service's work: 36 TFs (shifted copies) at 128 x 128 with the gallery's
-    // settings (shaded, simplified pre-integration, thumbnailStep), each read back; and the CPU
-    // reference doing the same with thumbnailOptions.
-    std::vector<tfd::TransferFunction1D> gallery;
-    for (int i = 0; i < 36; ++i) {
-        auto shifted = *tf;
-        auto points = shifted.points();
-        for (auto& p : points) p.value += (i - 18) * volume->primary().range().span() / 200.0;
-        shifted.setPoints(points);
-        gallery.push_back(shifted);
-    }
-    const tfd::gl::RenderSettings thumb = tfd::gl::thumbnailSettings(settings, *volume, QSize(128, 128));
-    timer.restart();
-    gl.begin(QSize(128, 128));
-    for (const auto& t : gallery) {
-        gl.renderer().uploadTransferFunction(t, false);
-        gl.renderer().draw(QSize(128, 128), view, thumb);
-        (void)gl.image();
-    }
-    gl.end();
-    const double thumbnailsMs = double(timer.nsecsElapsed()) * 1e-6;
-    timer.restart();
-    const tfd::RenderOptions cpuThumb = tfd::thumbnailOptions(*volume, QSize(128, 128));
-    for (const auto& t : gallery) (void)tfd::renderVolume(*volume, t, view, cpuThumb);
-    const double thumbnailsCpuMs = double(timer.nsecsElapsed()) * 1e-6;
-    std::vector<double> tableTimes;
-    for (int i = 0; i < 20; ++i) {
-        timer.restart();
-        const auto table = tfd::FullPreIntegrationTable::build(tf->table(), settings.stepVoxels);
-        tableTimes.push_back(double(timer.nsecsElapsed()) * 1e-6);
-    }
-    const double ms = median(times);
-    const auto& d = volume->dimensions();
-    if (parser.isSet(jsonOption)) {
-        out() << QJsonDocument(QJsonObject{{"backend", tfd::gl::backendName(*backend)},
-                                           {"renderer", gl.description()},
-                                           {"volume", QJsonArray{d[0], d[1], d[2]}},
-                                           {"size", QJsonArray{size.width(), size.height()}},
-                                           {"step", settings.stepVoxels},
-                                           {"shading", settings.shading},
-                                           {"preintegration", mode},
-                                           {"msPerFrame", ms},
-                                           {"fps", ms > 0 ? 1000.0 / ms : 0.0},
-                                           {"slices", slices},
-                                           {"uploadMs", uploadMs},
-                                           {"editToFrameMs", median(editTimes)},
-                                           {"fullTableMs", median(tableTimes)},
-                                           {"thumbnails36Ms", thumbnailsMs},
-                                           {"thumbnails36CpuMs", thumbnailsCpuMs},
-                                           {"downsampleNotice", gl.renderer().notice()},
-                                           {"litPixels", [&] {
-                                                int lit = 0;
-                                                for (int y = 0; y < last.height(); ++y)
-                                                    for (int x = 0; x < last.width(); ++x) lit += last.pixelColor(x, y) != settings.background;
-                                                return lit;
-                                            }()}})
-                     .toJson(QJsonDocument::Compact)
-              << Qt::endl;
-    } else {
-        out() << text("%1, %2 x %3 x %4 at %5 x %6, step %7, %8, %9 pre-integration: %10 ms/frame (%11 fps)%12")
-                     .arg(tfd::gl::backendName(*backend))
-                     .arg(d[0]).arg(d[1]).arg(d[2])
-                     .arg(size.width()).arg(size.height())
-                     .arg(double(settings.stepVoxels))
-                     .arg(settings.shading ? text("shaded") : text("unshaded"), mode)
-                     .arg(ms, 0, 'f', 1)
-                     .arg(ms > 0 ? 1000.0 / ms : 0.0, 0, 'f', 1)
-                     .arg(slices ? text(", %1 slices").arg(slices) : QString())
-              << Qt::endl;
-        out() << text("TF edit to frame: %1 ms; full pre-integration table: %2 ms; upload: %3 ms; on %4")
-                     .arg(median(editTimes), 0, 'f', 1)
-                     .arg(median(tableTimes), 0, 'f', 2)
-                     .arg(uploadMs, 0, 'f', 0)
-                     .arg(gl.description())
-              << Qt::endl;
-        out() << text("36 thumbnails at 128 x 128: GL %1 ms, CPU reference %2 ms").arg(thumbnailsMs, 0, 'f', 0).arg(thumbnailsCpuMs, 0, 'f', 0)
-              << Qt::endl;
-        if (!gl.renderer().notice().isEmpty()) out() << gl.renderer().notice() << Qt::endl;
-    }
+    timeThumbnails(gl, o, *volume, base, view, t);
+    timeTables(o, base, t);
+    report(o, *volume, gl, gl.renderer().notice(), t);
     return 0;
 }
 

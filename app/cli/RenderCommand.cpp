@@ -2,8 +2,9 @@
 #include "CliOutput.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
-#include "tfd/TransferFunction1D.h"
+#include "tfd/TransferFunction.h"
 #include "tfd/VolumeIO.h"
 
 #include <QElapsedTimer>
@@ -34,11 +35,12 @@ int commandRender(const RenderArguments& a) {
         err() << error << Qt::endl;
         return 1;
     }
-    std::unique_ptr<tfd::TransferFunction1D> tf;
+    std::unique_ptr<tfd::TransferFunction> tf;
     if (a.tfPath.isEmpty()) {
-        tf = std::make_unique<tfd::TransferFunction1D>(tfd::TransferFunction1D::defaultFor(volume->primary(), volume->modality));
+        tf = tfd::defaultTransferFunction(*volume);
     } else {
-        tf = tfd::TfFormats::read(a.tfPath, volume->primary().range(), &error);
+        // Any kind: a plugin's own kind reads through the factory its plugin registered.
+        tf = tfd::TfFormats::readAny(a.tfPath, volume->primary().range(), &error);
         if (!tf) {
             err() << error << Qt::endl;
             return 1;
@@ -55,8 +57,12 @@ int commandRender(const RenderArguments& a) {
     options.fullPreIntegration = a.fullPreIntegration;
     QElapsedTimer timer;
     timer.start();
-    const QImage image = tfd::renderVolume(*volume, *tf, view, options);
+    const QImage image = tfd::renderVolume(*volume, *tf, view, options, nullptr, nullptr, &error);
     const double ms = double(timer.nsecsElapsed()) * 1e-6;
+    if (image.isNull()) {
+        err() << error << Qt::endl;
+        return 1;
+    }
     if (!image.save(a.output)) {
         err() << text("%1: cannot be written.").arg(a.output) << Qt::endl;
         return 1;

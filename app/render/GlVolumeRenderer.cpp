@@ -1,9 +1,6 @@
 #include "GlVolumeRenderer.h"
 
 #include "tfd/CpuRenderer.h"
-#include "tfd/MapTransferFunction.h"
-#include "tfd/SomReduction.h"
-#include "tfd/TransferFunction1D.h"
 
 #include <QFile>
 #include <QOpenGLShaderProgram>
@@ -66,7 +63,7 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     if (classification != 0) preIntegration = 0, skipping = false;
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = false;
-    normals = normals && shading && classification != 3;
+    normals = normals && shading && classification != kVoxelColours;
     const int key = (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
@@ -117,7 +114,7 @@ bool GlVolumeRenderer::initialize(QString* error) {
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
     for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
-                      &m_rgbaTex, &m_normalTex}) {
+                      &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -132,7 +129,11 @@ void GlVolumeRenderer::release() {
     m_ready = false;
     m_hasVolume = false;
     m_classification = -1;
-    m_coordId.clear();
+    m_coordSource.reset();
+    m_valueKeep.reset();
+    m_valueSource = nullptr;
+    m_attrSource = nullptr;
+    m_attrKeep.reset();
 }
 
 int GlVolumeRenderer::maxTextureSize() {
@@ -159,6 +160,11 @@ GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::
 
 void GlVolumeRenderer::clearVolume() {
     m_hasVolume = false;
+    m_valueSource = nullptr;
+    m_valueKeep.reset();
+    m_attrSource = nullptr;
+    m_attrKeep.reset();
+    m_coordSource.reset();
     m_normalsReady = false;
     m_textureData.clear();
     m_textureData.shrink_to_fit();
@@ -169,86 +175,146 @@ void GlVolumeRenderer::clearVolume() {
 void GlVolumeRenderer::uploadVolume(const Volume& volume) {
     clearVolume();
     if (!m_ready || volume.fieldCount() == 0) return;
-    // The voxel budget: the side's cube, but at most 2^30 voxels (2 GiB at 16 bits); a 2048^3
-    // texture, which drivers may advertise, would not fit the GPUs this runs on.
+    const VolumeFrame frame(volume);
+    m_halfExtent = frame.halfExtent;
+    m_minSpacing = frame.minSpacing;
+    m_radius = frame.radius;
+    m_fullDims = volume.dimensions();
+    m_hasVolume = true;
+    TableAxis primary;
+    uploadValues(volume, primary);
+}
+
+std::uint64_t GlVolumeRenderer::voxelBudget() {
+    // The side's cube, but at most 2^30 voxels (2 GiB at 16 bits); a 2048^3 texture, which
+    // drivers may advertise, would not fit the GPUs this runs on.
     const int side = maxTextureSize();
-    const std::uint64_t budget = std::min<std::uint64_t>(std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side),
-                                                         std::uint64_t(1) << 30);
-    const TextureVolume texture = TextureVolume::make(volume, side, budget);
+    return std::min<std::uint64_t>(std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side), std::uint64_t(1) << 30);
+}
+
+void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis) {
+    AxisTexture values = AxisTexture::of(volume, axis);
+    if (values.owned.empty() && values.data == m_valueSource) return;
+    const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
     m_notice = texture.notice;
     texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
     m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
     // Precomputed normals take 4 bytes a voxel on the GPU: up to 2^27 voxels (512 MiB); larger
     // volumes shade with central differences on the fly.
+    m_normalsReady = false;
+    m_textureData.clear();
     if (texture.data.size() <= (std::size_t(1) << 27)) m_textureData = texture.data;
     const auto& b = m_blocks->blocks();
     m_volumeDims = texture.dims;
     m_textureSpacing = texture.spacing;
-    const VolumeFrame frame(volume);
-    m_halfExtent = frame.halfExtent;
-    m_minSpacing = frame.minSpacing;
-    m_radius = frame.radius;
-    m_dataRange = volume.primary().range();
+    m_dataRange = values.range;
+    m_valueSource = values.owned.empty() ? values.data : nullptr;
+    m_valueKeep = axis.derived;
     std::vector<std::uint8_t> none(m_blocks->blockCount(), 255);
     texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
-    m_hasVolume = true;
     m_occupancyDirty = true;
 }
 
-void GlVolumeRenderer::uploadTransferFunction(const TransferFunction& tf, bool mapPreClassified) {
+void GlVolumeRenderer::uploadAttribute(const Volume& volume, const TableAxis& axis) {
+    AxisTexture values = AxisTexture::of(volume, axis);
+    m_attrRange = values.range;
+    if (values.owned.empty() && values.data == m_attrSource && m_attrTex) return;
+    const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
+    texture3D(m_attrTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    m_attrSource = values.owned.empty() ? values.data : nullptr;
+    m_attrKeep = axis.derived;
+}
+
+void GlVolumeRenderer::uploadTable(GLuint& name, const std::vector<Rgba>& entries, int width, int height) {
+    if (!name) glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, entries.data());
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+}
+
+void GlVolumeRenderer::uploadClassification(const Volume& volume, const Classification& classification, bool preClassifyLookups) {
     m_classification = -1;
+    m_drawError.clear();
     if (!m_ready) return;
-    if (const auto* map = dynamic_cast<const MapTransferFunction*>(&tf)) {
-        const auto coords = MapCoordinates::find(map->coordinatesId());
-        if (!coords || !m_hasVolume || coords->dimensions() != m_volumeDims) return;
-        const auto& d = coords->dimensions();
-        if (m_coordId != coords->id() || !m_coordTex) {
-            texture3D(m_coordTex, GL_RGB16, d, GL_RGB, GL_UNSIGNED_SHORT, coords->data(), GL_LINEAR);
-            m_coordId = coords->id();
-        }
-        if (mapPreClassified) {
-            const auto rgba = classifyMapVolume(*map, *coords);
-            texture3D(m_rgbaTex, GL_RGBA8, d, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data(), GL_LINEAR);
-            m_classification = 3;
-            return;
-        }
-        const int r = map->resolution();
-        if (map->mapKind() == SomTopology::Kind::Grid) {
-            if (!m_mapTex) glGenTextures(1, &m_mapTex);
-            glBindTexture(GL_TEXTURE_2D, m_mapTex);
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT, map->texels().data());
-            for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
-            for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
-            m_classification = 1;
-        } else {
-            if (!m_mapCube) glGenTextures(1, &m_mapCube);
-            glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
-            for (int face = 0; face < 6; ++face)
-                glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT,
-                             map->texels().data() + std::size_t(face) * std::size_t(r) * std::size_t(r));
-            for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_LINEAR);
-            for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_CLAMP_TO_EDGE);
-            m_classification = 2;
-        }
+    if (!m_hasVolume) {
+        m_drawError = QStringLiteral("no volume is uploaded");
         return;
     }
-    const auto* tf1 = dynamic_cast<const TransferFunction1D*>(&tf);
-    if (!tf1) return;
-    m_table = tf1->table();
-    m_mapping = TableMapping::of(*tf1, m_dataRange);
-    // The table and its integrals for simplified pre-integration (RGBA32F: the integrals exceed 1).
-    const std::vector<Rgba> cum = preIntegrationTable(m_table);
-    for (auto [name, entries] : {std::pair<GLuint*, const std::vector<Rgba>*>{&m_tfTex, &m_table}, std::pair<GLuint*, const std::vector<Rgba>*>{&m_cumTex, &cum}}) {
-        if (!*name) glGenTextures(1, name);
-        glBindTexture(GL_TEXTURE_2D, *name);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, GLsizei(entries->size()), 1, 0, GL_RGBA, GL_FLOAT, entries->data());
-        for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
-        for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
+    if (QString why = classification.validate(volume); !why.isEmpty()) {
+        m_drawError = why;
+        return;
     }
-    m_classification = 0;
+    if (const auto* t = classification.as<Table1D>()) return uploadTable1D(volume, *t);
+    if (const auto* t = classification.as<Table2D>()) return uploadTable2D(volume, *t);
+    if (const auto* l = classification.as<CoordinateLookup>()) {
+        if (preClassifyLookups) return uploadVoxelColours(volume, evaluatePerVoxel(*l));
+        return uploadLookup(volume, *l);
+    }
+    if (const auto* v = classification.as<VoxelColours>()) return uploadVoxelColours(volume, *v);
+}
+
+void GlVolumeRenderer::uploadTable1D(const Volume& volume, const Table1D& t) {
+    uploadValues(volume, t.axis);
+    m_table = t.table;
+    m_mapping = TableMapping::of(t.axis.range, int(m_table.size()), m_dataRange);
+    // The table and its integrals for simplified pre-integration (RGBA32F: the integrals exceed 1).
+    uploadTable(m_tfTex, m_table, GLsizei(m_table.size()), 1);
+    uploadTable(m_cumTex, preIntegrationTable(m_table), GLsizei(m_table.size()), 1);
+    m_classification = kTable1D;
     m_occupancyDirty = true;
     m_fullDirty = true;
     m_correctedLength = -1.f;
+}
+
+void GlVolumeRenderer::uploadTable2D(const Volume& volume, const Table2D& t) {
+    uploadValues(volume, t.x);
+    uploadAttribute(volume, t.y);
+    uploadTable(m_table2Tex, t.table, t.width, t.height);
+    const TableMapping mx = TableMapping::of(t.x.range, t.width, m_dataRange), my = TableMapping::of(t.y.range, t.height, m_attrRange);
+    // In texture units, entry centres at (i + 0.5) / n.
+    m_table2Scale = QVector2D(mx.scale / float(t.width), my.scale / float(t.height));
+    m_table2Offset = QVector2D((mx.offset + 0.5f) / float(t.width), (my.offset + 0.5f) / float(t.height));
+    m_table2HalfTexel = QVector2D(0.5f / float(t.width), 0.5f / float(t.height));
+    m_classification = kTable2D;
+}
+
+void GlVolumeRenderer::uploadLookup(const Volume& volume, const CoordinateLookup& l) {
+    // Shading reads the primary field.
+    uploadValues(volume, TableAxis{});
+    if (m_volumeDims != volume.dimensions()) {
+        m_drawError = QStringLiteral("the volume is too large for this GPU to look up its per-voxel coordinates at full resolution");
+        return;
+    }
+    const auto& d = l.coordinates->dimensions();
+    if (m_coordSource != l.coordinates || !m_coordTex) {
+        texture3D(m_coordTex, GL_RGB16, d, GL_RGB, GL_UNSIGNED_SHORT, l.coordinates->words(), GL_LINEAR);
+        m_coordSource = l.coordinates;
+    }
+    const int r = l.resolution;
+    if (l.space == CoordinateLookup::Space::Plane) {
+        uploadTable(m_mapTex, l.texels, r, r);
+        m_classification = kPlaneLookup;
+        return;
+    }
+    if (!m_mapCube) glGenTextures(1, &m_mapCube);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, m_mapCube);
+    for (int face = 0; face < 6; ++face)
+        glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), 0, GL_RGBA32F, r, r, 0, GL_RGBA, GL_FLOAT,
+                     l.texels.data() + std::size_t(face) * std::size_t(r) * std::size_t(r));
+    for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_LINEAR);
+    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTexParameteri(GL_TEXTURE_CUBE_MAP, p, GL_CLAMP_TO_EDGE);
+    m_classification = kSphereLookup;
+}
+
+void GlVolumeRenderer::uploadVoxelColours(const Volume& volume, const VoxelColours& v) {
+    uploadValues(volume, TableAxis{});
+    if (m_volumeDims != volume.dimensions()) {
+        m_drawError = QStringLiteral("the volume is too large for this GPU to hold its per-voxel colours at full resolution");
+        return;
+    }
+    texture3D(m_rgbaTex, GL_RGBA8, volume.dimensions(), GL_RGBA, GL_UNSIGNED_BYTE, v.rgba->data(), GL_LINEAR);
+    m_classification = kVoxelColours;
 }
 
 bool GlVolumeRenderer::canDraw() const { return m_ready && m_hasVolume && m_classification >= 0; }
@@ -292,7 +358,7 @@ bool GlVolumeRenderer::ensureNormals() {
 }
 
 void GlVolumeRenderer::updateOccupancy() {
-    if (!m_occupancyDirty || !m_blocks || m_classification != 0) return;
+    if (!m_occupancyDirty || !m_blocks || m_classification != kTable1D) return;
     const auto occupied = m_blocks->occupancy(m_table, m_mapping.scale, m_mapping.offset);
     const auto& b = m_blocks->blocks();
     texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, occupied.data(), GL_NEAREST);
@@ -300,7 +366,7 @@ void GlVolumeRenderer::updateOccupancy() {
 }
 
 void GlVolumeRenderer::bindTextures(GLuint table) {
-    const std::array<std::pair<GLenum, GLuint>, 10> units{{{GL_TEXTURE_3D, m_volumeTex},
+    const std::array<std::pair<GLenum, GLuint>, 12> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
@@ -309,7 +375,9 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_3D, m_rgbaTex},
                                                            {GL_TEXTURE_2D, m_fullTex},
                                                            {GL_TEXTURE_3D, m_occupancyTex},
-                                                           {GL_TEXTURE_3D, m_normalTex}}};
+                                                           {GL_TEXTURE_3D, m_normalTex},
+                                                           {GL_TEXTURE_3D, m_attrTex},
+                                                           {GL_TEXTURE_2D, m_table2Tex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -335,8 +403,12 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("shininess", s.lighting.shininess);
     program.setUniformValue("headlight", s.lighting.headlight);
     program.setUniformValue("lightDir", s.lighting.direction.normalized());
-    const char* samplers[] = {"volumeTex", "tfTex", "cumTex", "coordTex", "mapTex", "mapCube", "rgbaTex", "fullTex", "occupancyTex", "normalTex"};
-    for (int i = 0; i < 10; ++i) program.setUniformValue(samplers[i], i);
+    program.setUniformValue("table2Scale", m_table2Scale);
+    program.setUniformValue("table2Offset", m_table2Offset);
+    program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
+    const char* samplers[] = {"volumeTex", "tfTex",        "cumTex",    "coordTex", "mapTex",  "mapCube",
+                              "rgbaTex",   "fullTex",      "occupancyTex", "normalTex", "attrTex", "table2Tex"};
+    for (int i = 0; i < 12; ++i) program.setUniformValue(samplers[i], i);
 }
 
 int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSettings& s) {
@@ -390,19 +462,19 @@ void GlVolumeRenderer::bindScratch(QSize pixels) {
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
-    const bool skipping = s.emptySpaceSkipping && m_classification == 0 && m_blocks;
-    const int pre = m_classification == 0 ? int(s.preIntegration) : 0;
+    const bool skipping = s.emptySpaceSkipping && m_classification == kTable1D && m_blocks;
+    const int pre = m_classification == kTable1D ? int(s.preIntegration) : 0;
     // Uploads first: they use the active texture unit, which binding then sets per unit.
     if (skipping) updateOccupancy();
     if (pre == 2) ensureFullTable(step);
-    if (m_classification == 0) ensureCorrectedTable(step);
-    const bool normals = s.shading && m_classification != 3 && ensureNormals();
+    if (m_classification == kTable1D) ensureCorrectedTable(step);
+    const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
     QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, s.shading, skipping, normals);
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
     setCommonUniforms(program, s);
-    bindTextures(m_classification == 0 ? m_correctedTex : m_tfTex);
+    bindTextures(m_classification == kTable1D ? m_correctedTex : m_tfTex);
     program.setUniformValue("dims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
@@ -483,9 +555,9 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
                 vertices.insert(vertices.end(), {q.x(), q.y(), q.z()});
             }
     }
-    const int pre = m_classification == 0 ? int(s.preIntegration) : 0;
+    const int pre = m_classification == kTable1D ? int(s.preIntegration) : 0;
     if (pre == 2) ensureFullTable(step);
-    const bool normals = s.shading && m_classification != 3 && ensureNormals();
+    const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
     QOpenGLShaderProgram* variant = program(Backend::Slicer, pre, s.shading, false, normals);
     if (!variant) return 0;
     QOpenGLShaderProgram& program = *variant;

@@ -1,20 +1,22 @@
 #pragma once
 // The GL volume renderer behind the 3D view, the image export, the GL thumbnail service and
 // `tfdesigner-cli bench-render`: two back-ends (single-pass ray casting, and the source system's
-// view-aligned slicer) over the same textures, shared classification (post-classification,
-// simplified or full pre-integration, map TFs) and Blinn-Phong shading. It draws into whatever
-// framebuffer is bound in the current context; the model (core) never sees GL.
+// view-aligned slicer) over the same textures, drawing every classification of the render
+// contract (1D tables with post-classification or simplified or full pre-integration, 2D tables,
+// coordinate lookups, per-voxel colours) with Blinn-Phong shading. It never sees a TF kind. It
+// draws into whatever framebuffer is bound in the current context; the model never sees GL.
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/RenderSupport.h"
-#include "tfd/TransferFunction.h"
+#include "tfd/Classification.h"
 #include "tfd/ViewState.h"
 #include "tfd/Volume.h"
 
 #include <QColor>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QSize>
+#include <QVector2D>
 #include <QString>
 
 #include <map>
@@ -70,18 +72,35 @@ public:
     int maxTextureSize();
 
     // Uploads in the current context. The volume's primary field; the notice says when it had to
-    // be downsampled. `mapPreClassified`: map TFs are classified per voxel into an RGBA volume.
+    // be downsampled.
     void uploadVolume(const Volume& volume);
     void clearVolume();
-    void uploadTransferFunction(const TransferFunction& tf, bool mapPreClassified);
+    // The classification to draw over `volume` (the one uploaded). A classification that reads
+    // another quantity than the uploaded one (another field, a derived attribute) uploads it.
+    // `preClassifyLookups`: coordinate lookups are evaluated per voxel into an RGBA volume.
+    // When it cannot be drawn, canDraw() is false and drawError() says why.
+    void uploadClassification(const Volume& volume, const Classification& classification, bool preClassifyLookups = false);
     const QString& notice() const { return m_notice; }
     bool canDraw() const;
+    const QString& drawError() const { return m_drawError; }
 
     // Draws into the bound framebuffer (viewport `pixels`). Returns the slices drawn (slicer) or
     // 0 (ray caster).
     int draw(QSize pixels, const ViewState& view, const RenderSettings& settings);
 
 private:
+    // The shaders' CLASSIFICATION values (volume_common.glsl).
+    static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4;
+    std::uint64_t voxelBudget();
+    // The value texture (the quantity a 1D table or a 2D table's x axis reads), re-made only when
+    // its source changes; the attribute texture (a 2D table's y axis).
+    void uploadValues(const Volume& volume, const TableAxis& axis);
+    void uploadAttribute(const Volume& volume, const TableAxis& axis);
+    void uploadTable(GLuint& name, const std::vector<Rgba>& entries, int width, int height);
+    void uploadTable1D(const Volume& volume, const Table1D& table);
+    void uploadTable2D(const Volume& volume, const Table2D& table);
+    void uploadLookup(const Volume& volume, const CoordinateLookup& lookup);
+    void uploadVoxelColours(const Volume& volume, const VoxelColours& colours);
     void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings);
     void bindTextures(GLuint table);
     void ensureFullTable(float lengthVoxels);
@@ -107,27 +126,35 @@ private:
     GLuint m_accumFbo = 0, m_accumTex = 0;
     QSize m_accumSize;
     GLuint m_volumeTex = 0, m_occupancyTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
-    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0;
+    GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     std::vector<std::uint16_t> m_textureData;  // kept for the normals, computed on the first shaded frame
     bool m_normalsReady = false;
     int m_maxTextureSize = 0;
 
     // The volume as uploaded.
     bool m_hasVolume = false;
-    Volume::Dimensions m_volumeDims{0, 0, 0};
+    Volume::Dimensions m_fullDims{0, 0, 0};
+    Volume::Dimensions m_volumeDims{0, 0, 0};  // of the textures (downsampled when too large)
+    const std::uint16_t* m_valueSource = nullptr;  // what the value texture was made from
+    std::shared_ptr<const DerivedField> m_valueKeep;
+    const std::uint16_t* m_attrSource = nullptr;
+    std::shared_ptr<const DerivedField> m_attrKeep;
+    ValueRange m_attrRange;
     QVector3D m_halfExtent, m_textureSpacing;
     float m_minSpacing = 1.f, m_radius = 1.f;
     ValueRange m_dataRange;
     std::optional<BlockRanges> m_blocks;
     QString m_notice;
 
-    // The TF as uploaded.
+    // The classification as uploaded.
     int m_classification = -1;  // -1: nothing drawable
+    QString m_drawError;
+    QVector2D m_table2Scale, m_table2Offset, m_table2HalfTexel;
     std::vector<Rgba> m_table;
     TableMapping m_mapping;
     bool m_occupancyDirty = true, m_fullDirty = true;
     float m_fullLength = -1.f, m_correctedLength = -1.f;
-    QString m_coordId;
+    std::shared_ptr<const DerivedField> m_coordSource;
 };
 
 }  // namespace tfd::gl

@@ -263,8 +263,10 @@ void BoundaryPanel::analyse() {
     auto result = std::make_shared<std::shared_ptr<const BoundaryAnalysis>>();
     m_busy = true;
     m_status->setText(tr("Computing derivatives and the histogram volume..."));
+    DerivedData* store = &doc.derived();
     m_context.jobs().submit(
-        tr("Boundary analysis"), [volume, range, params, result](JobControl& c) { *result = BoundaryAnalysis::cached(volume, range, params, &c); },
+        tr("Boundary analysis"),
+        [store, volume, range, params, result](JobControl& c) { *result = BoundaryAnalysis::obtain(store, volume, range, params, &c); },
         [self = QPointer<BoundaryPanel>(this), result](const JobOutcome& outcome) {
             if (!self) return;
             self->m_busy = false;

@@ -3,7 +3,7 @@
 // with its arches and g(v); p(v) with the chosen boundary values) and "Generate TF", which puts a
 // TF generated from the boundaries into the main view as one undoable edit.
 
-#include "tfd/BoundaryEmphasis.h"
+#include "BoundaryEmphasis.h"
 #include "tfd/PluginInterface.h"
 
 #include <QWidget>

@@ -13,6 +13,7 @@ public:
     void initialize(PluginContext& context) override { m_context = &context; }
     QWidget* createPanel(QWidget* parent) override;
     QString panelTitle() const override { return tr("Boundary Emphasis"); }
+    std::vector<std::shared_ptr<CliCommand>> cliCommands() override;
 
 private:
     PluginContext* m_context = nullptr;

@@ -3,7 +3,7 @@
 // near-duplicates it stands for) and its level (1: the gallery; 2: one tile's TF in the large view
 // with the editors). The panel draws it; undo commands change its level and add tiles.
 
-#include "tfd/BoundaryEmphasis.h"
+#include "BoundaryEmphasis.h"
 
 #include <QImage>
 #include <QObject>

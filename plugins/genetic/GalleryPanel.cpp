@@ -3,7 +3,7 @@
 #include "GalleryCommands.h"
 
 #include "tfd/Commands.h"
-#include "tfd/Genetic.h"
+#include "Genetic.h"
 #include "tfd/JobRunner.h"
 
 #include <QAction>
@@ -230,9 +230,10 @@ void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const Boundar
     m_status->setText(tr("Analysing boundaries..."));
     auto result = std::make_shared<std::shared_ptr<const BoundaryAnalysis>>();
     const int generation = m_generation;
+    DerivedData* store = &m_doc.derived();
     m_context.jobs().submit(
         tr("Boundary emphasis"),
-        [volume, range, result](JobControl& control) { *result = BoundaryAnalysis::cached(volume, range, BoundaryParameters{}, &control); },
+        [store, volume, range, result](JobControl& control) { *result = BoundaryAnalysis::obtain(store, volume, range, BoundaryParameters{}, &control); },
         [self = QPointer<GalleryPanel>(this), result, generation, next = std::move(next)](const JobOutcome& outcome) {
             if (!self || generation != self->m_generation) return;
             self->m_analysing = false;
@@ -254,7 +255,7 @@ void GalleryPanel::generate() {
         rules.count = m_count->value();
         // The assembly draws from a generator of its own, seeded from ours.
         auto assembly = std::make_shared<gallery::GalleryAssembly>(
-            gallery::GalleryAssembly::fresh(analysis, generation(), rules, std::mt19937_64(m_rng()), QColor(24, 26, 32).rgb()));
+            gallery::GalleryAssembly::fresh(analysis, generation(), rules, std::mt19937_64(m_rng()), m_context.renderer().thumbnailBackground().rgb()));
         run(std::move(assembly), {},
             tr("%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.", nullptr,
                int(analysis->boundaries.size()))
@@ -282,7 +283,7 @@ void GalleryPanel::evolve() {
     gallery::SelectionRules rules;
     rules.count = count;
     rules.reserved = p;
-    run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, QColor(24, 26, 32).rgb()), parentImages,
+    run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()), parentImages,
         tr("Evolved from %n parent(s).", nullptr, p));
 }
 
@@ -299,7 +300,7 @@ void GalleryPanel::moreLikeThis(int index) {
         rules.count = m_count->value();
         rules.reserved = 1;
         rules.threshold = gallery::kNearlyIdentical;  // variations of one look: only copies fold
-        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, QColor(24, 26, 32).rgb()), {t.thumbnail},
+        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()), {t.thumbnail},
             tr("Variations of tile %1.").arg(index + 1));
     });
 }

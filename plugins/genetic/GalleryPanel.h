@@ -17,9 +17,9 @@
 #include "GalleryModel.h"
 #include "ThumbnailGrid.h"
 
-#include "tfd/BoundaryEmphasis.h"
+#include "BoundaryEmphasis.h"
 #include "tfd/Document.h"
-#include "tfd/GalleryDesign.h"
+#include "GalleryDesign.h"
 #include "tfd/PluginInterface.h"
 
 #include <QJsonObject>

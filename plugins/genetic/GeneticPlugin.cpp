@@ -1,4 +1,5 @@
 #include "GeneticPlugin.h"
+#include "GalleryCommand.h"
 #include "GalleryPanel.h"
 
 namespace tfd::plugins {
@@ -9,6 +10,8 @@ QWidget* GeneticPlugin::createPanel(QWidget* parent) {
 }
 
 QJsonObject GeneticPlugin::saveState() const { return m_panel ? m_panel->saveState() : QJsonObject(); }
+
+std::vector<std::shared_ptr<CliCommand>> GeneticPlugin::cliCommands() { return {std::make_shared<GalleryCommand>()}; }
 
 void GeneticPlugin::restoreState(const QJsonObject& state) {
     if (m_panel) m_panel->restoreState(state);

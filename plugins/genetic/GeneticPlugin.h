@@ -18,6 +18,7 @@ public:
     QString panelTitle() const override { return tr("Gallery"); }
     QJsonObject saveState() const override;
     void restoreState(const QJsonObject& state) override;
+    std::vector<std::shared_ptr<CliCommand>> cliCommands() override;
 
 private:
     PluginContext* m_context = nullptr;

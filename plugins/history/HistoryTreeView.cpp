@@ -1,5 +1,5 @@
 #include "HistoryTreeView.h"
-#include "tfd/HistoryLayout.h"
+#include "HistoryLayout.h"
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>

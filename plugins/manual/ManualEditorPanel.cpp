@@ -20,8 +20,8 @@
 
 namespace tfd::plugins {
 
-ManualEditorPanel::ManualEditorPanel(Document* document, PluginContext* context, QWidget* parent)
-    : QWidget(parent), m_doc(document), m_context(context), m_plot(new TransferFunctionPlot(document, this)),
+ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* interaction, PluginContext* context, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_context(context), m_plot(new TransferFunctionPlot(document, interaction, this)),
       m_presets(new QComboBox(this)), m_value(new QDoubleSpinBox(this)), m_opacity(new QDoubleSpinBox(this)),
       m_colour(new QToolButton(this)), m_scale(new QDoubleSpinBox(this)), m_hover(new QLabel(this)) {
     setObjectName(QStringLiteral("manualEditorPanel"));

@@ -23,7 +23,8 @@ class ManualEditorPanel : public QWidget {
     Q_OBJECT
 public:
     // `context` may be null (tests): presets then have no preview images.
-    ManualEditorPanel(Document* document, PluginContext* context, QWidget* parent = nullptr);
+    // `interaction` links the plot to the views' probe; both it and `context` may be null (tests).
+    ManualEditorPanel(Document* document, InteractionState* interaction, PluginContext* context, QWidget* parent = nullptr);
     TransferFunctionPlot* plot() const { return m_plot; }
     void applyPreset(const QString& id);
 

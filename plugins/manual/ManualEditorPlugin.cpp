@@ -2,11 +2,12 @@
 #include "ManualEditorPanel.h"
 
 #include "tfd/Document.h"
+#include "tfd/InteractionState.h"
 
 namespace tfd::plugins {
 
 QWidget* ManualEditorPlugin::createPanel(QWidget* parent) {
-    return new ManualEditorPanel(&m_context->document(), m_context, parent);
+    return new ManualEditorPanel(&m_context->document(), &m_context->interaction(), m_context, parent);
 }
 
 }  // namespace tfd::plugins

@@ -20,7 +20,8 @@ QColor toColor(const Rgba& c, float alpha = 1.f) { return QColor::fromRgbF(c.r, 
 Rgba toRgba(const QColor& c, float alpha) { return {float(c.redF()), float(c.greenF()), float(c.blueF()), alpha}; }
 }  // namespace
 
-TransferFunctionPlot::TransferFunctionPlot(Document* document, QWidget* parent) : QWidget(parent), m_doc(document) {
+TransferFunctionPlot::TransferFunctionPlot(Document* document, InteractionState* interaction, QWidget* parent)
+    : QWidget(parent), m_doc(document), m_interaction(interaction) {
     setObjectName(QStringLiteral("transferFunctionPlot"));
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
@@ -42,11 +43,13 @@ TransferFunctionPlot::TransferFunctionPlot(Document* document, QWidget* parent) 
         update();
         emit selectionChanged();
     });
-    connect(m_doc, &Document::probeChanged, this, qOverload<>(&QWidget::update));
-    // The dual-domain click: raise the opacity at the probed value.
-    connect(m_doc, &Document::probeClicked, this, [this](const ProbeSample& s) {
-        if (tf()) commit(edits::raiseOpacityAt(*tf(), s.value, 0.15f), tr("Raise opacity at probed value"));
-    });
+    if (m_interaction) {
+        connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
+        // The dual-domain click: raise the opacity at the probed value.
+        connect(m_interaction, &InteractionState::probeClicked, this, [this](const ProbeSample& s) {
+            if (tf()) commit(edits::raiseOpacityAt(*tf(), s.value, 0.15f), tr("Raise opacity at probed value"));
+        });
+    }
     resetView();
     recomputeHistogram();
 }
@@ -234,7 +237,7 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
         }
     }
     // The probed voxel's value: a white square on the curve.
-    if (const auto& probe = m_doc->probe()) {
+    if (const auto* probe = m_interaction && m_interaction->probe() ? &*m_interaction->probe() : nullptr) {
         const QPointF c = toScreen(probe->value, f->evaluate(probe->value).a);
         p.setPen(QPen(Qt::black, 1));
         p.setBrush(Qt::white);

@@ -10,7 +10,8 @@
 // Every change is one undoable command; a drag is one command.
 
 #include "tfd/Document.h"
-#include "tfd/TfEdits.h"
+#include "tfd/InteractionState.h"
+#include "TfEdits.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QWidget>
@@ -28,7 +29,8 @@ public:
         double lo, hi;
     };
 
-    explicit TransferFunctionPlot(Document* document, QWidget* parent = nullptr);
+    // `interaction` may be null (no probe marks or clicks then).
+    TransferFunctionPlot(Document* document, InteractionState* interaction, QWidget* parent = nullptr);
 
     Mode mode() const { return m_mode; }
     void setMode(Mode mode);
@@ -84,6 +86,7 @@ private:
     void commit(TransferFunction1D edited, const QString& text, EditPhase phase = EditPhase::Single);
 
     Document* m_doc;
+    InteractionState* m_interaction;
     Mode m_mode = Mode::Points;
     bool m_logHistogram = true;
     ValueRange m_view{0.0, 1.0};

@@ -1,10 +1,23 @@
-# The map designer's widgets are a static library so that widget tests drive them directly.
-add_library(tfd_som_widgets STATIC MapView.cpp MapView.h SomPanel.cpp SomPanel.h)
-set_target_properties(tfd_som_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
-target_include_directories(tfd_som_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tfd_som_widgets PUBLIC tfcore Qt6::Widgets PRIVATE tfd_warnings)
-
-tfd_add_plugin(tfd_som
-  METADATA som.json
-  SOURCES SomPlugin.cpp SomPlugin.h
-  LIBRARIES tfd_som_widgets)
+# The SOM map designer (thesis, chapter 5). method/: voxel signatures, the map and its training,
+# the RBF reduction of every voxel to map coordinates, and the map TF kind ("som-map", registered
+# by the plugin).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+tfd_add_method(tfd_som_method
+  SOURCES method/SomMap.cpp method/SomMap.h method/SomReduction.cpp method/SomReduction.h
+          method/SomSignatures.cpp method/SomSignatures.h method/MapTransferFunction.cpp method/MapTransferFunction.h
+  LIBRARIES Eigen3::Eigen)
+tfd_optimise_always(method/SomMap.cpp method/SomReduction.cpp method/SomSignatures.cpp)
+if(TFD_BUILD_APP)
+  # The map designer's widgets are a static library so that widget tests drive them directly.
+  add_library(tfd_som_widgets STATIC MapView.cpp MapView.h SomPanel.cpp SomPanel.h)
+  set_target_properties(tfd_som_widgets PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(tfd_som_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(tfd_som_widgets PUBLIC tfd_som_method Qt6::Widgets PRIVATE tfd_warnings)
+  tfd_add_plugin(tfd_som
+    METADATA som.json
+    SOURCES SomPlugin.cpp SomPlugin.h SomCommands.cpp SomCommands.h
+    LIBRARIES tfd_som_widgets)
+endif()
+if(TFD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -6,8 +6,8 @@
 // sigma, its colour k from blue (0) to red (1). Wheel, +/- change sigma; Up/Down change k; Space
 // commits. A cross marks the map position of the voxel probed in the 3D view.
 
-#include "tfd/MapTransferFunction.h"
-#include "tfd/SomReduction.h"
+#include "MapTransferFunction.h"
+#include "SomReduction.h"
 
 #include <QImage>
 #include <QQuaternion>

@@ -1,6 +1,7 @@
 #include "SomPanel.h"
 
 #include "tfd/Document.h"
+#include "tfd/InteractionState.h"
 #include "tfd/JobRunner.h"
 
 #include <QCheckBox>
@@ -72,13 +73,13 @@ SomPanel::SomPanel(PluginContext& context, QWidget* parent) : QWidget(parent), m
         m_model = {};
         m_coords.reset();
         m_mapView->setMap(nullptr, {}, 0);
-        m_context.document().setSliceColouring(nullptr);
+        m_context.interaction().setSliceColouring(nullptr);
         m_status->setText(tr("Not trained."));
         fillAttributes();
     });
     connect(&doc, &Document::transferFunctionChanged, this, [this] { m_mapView->setTransferFunction(currentMapTf()); });
-    connect(&doc, &Document::probeChanged, this, &SomPanel::onProbe);
-    connect(&doc, &Document::probeClicked, this, &SomPanel::onProbeClicked);
+    connect(&m_context.interaction(), &InteractionState::probeChanged, this, &SomPanel::onProbe);
+    connect(&m_context.interaction(), &InteractionState::probeClicked, this, &SomPanel::onProbeClicked);
     connect(m_mapView, &MapView::gaussianChanged, this, &SomPanel::updatePreview);
     connect(m_mapView, &MapView::gaussianLeft, this, &SomPanel::clearPreview);
     connect(m_mapView, &MapView::commitRequested, this, &SomPanel::commitGaussian);
@@ -336,12 +337,12 @@ int SomPanel::train() {
     m_status->setText(tr("Training %1 (%2 cells)...").arg(topology->text()).arg(topology->cellCount()));
     m_job = m_context.jobs().run<Result>(
         tr("Training the map"),
-        [volume, sig, topology, params, checksum](JobControl& control) {
+        [volume, store = &doc.derived(), sig, topology, params, checksum](JobControl& control) {
             Result r;
             QElapsedTimer timer;
             timer.start();
             SubProgress sigProgress(control, 0.0, 0.1);
-            const Signatures signatures = Signatures::compute(*volume, sig, {}, &sigProgress);
+            const Signatures signatures = Signatures::compute(volume, store, sig, {}, &sigProgress);
             r.model.signature = sig;
             r.model.ranges = signatures.ranges();
             const std::vector<float> cases = signatures.sampleCases(1'000'000, params.seed);
@@ -373,7 +374,10 @@ int SomPanel::train() {
 void SomPanel::adopt(Result result, bool startTf) {
     m_model = std::move(result.model);
     m_coords = std::move(result.coords);
-    MapCoordinates::publish(m_coords);
+    // In the document's derived data: the map TF's classification reads the coordinates there,
+    // and the session saves them.
+    Document& doc = m_context.document();
+    doc.derived().insert(doc.volume(), MapCoordinates::derivedKey(m_coords->id()), m_coords->field());
     const auto kind = m_model.map->topology().kind();
     m_mapView->setMap(m_model.map, std::move(result.histogram),
                       MapTransferFunction::defaultResolution(kind));
@@ -392,18 +396,18 @@ void SomPanel::adopt(Result result, bool startTf) {
         m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(kind, m_coords->id()), tr("Start a map TF"));
     // The 3D view and the map show the (possibly restored) TF with the new coordinates.
     m_mapView->setTransferFunction(currentMapTf());
-    m_context.document().setPreviewTransferFunction(nullptr);
+    m_context.interaction().setPreviewTransferFunction(nullptr);
 }
 
 void SomPanel::applySliceColouring() {
-    Document& doc = m_context.document();
+    InteractionState& interaction = m_context.interaction();
     if (!m_coords || !m_sliceColour->isChecked()) {
-        doc.setSliceColouring(nullptr);
+        interaction.setSliceColouring(nullptr);
         return;
     }
     std::weak_ptr<const MapCoordinates> weak = m_coords;
     const auto dims = m_coords->dimensions();
-    doc.setSliceColouring(
+    interaction.setSliceColouring(
         [weak, dims](const QVector3D& voxel) -> std::optional<QColor> {
             const auto coords = weak.lock();
             if (!coords) return std::nullopt;
@@ -460,11 +464,11 @@ void SomPanel::updatePreview() {
     const MapTransferFunction start = base ? *base : MapTransferFunction(m_coords->kind(), m_coords->id());
     auto preview = std::make_shared<const MapTransferFunction>(start.withGaussian(m_mapView->gaussian(), colouring(), m_model.map.get()));
     m_mapView->setTransferFunction(preview);
-    m_context.document().setPreviewTransferFunction(preview);
+    m_context.interaction().setPreviewTransferFunction(preview);
 }
 
 void SomPanel::clearPreview() {
-    m_context.document().setPreviewTransferFunction(nullptr);
+    m_context.interaction().setPreviewTransferFunction(nullptr);
     m_mapView->setTransferFunction(currentMapTf());
 }
 
@@ -473,7 +477,7 @@ void SomPanel::commitGaussian() {
     auto base = currentMapTf();
     const MapTransferFunction start = base ? *base : MapTransferFunction(m_coords->kind(), m_coords->id());
     const MapGaussian& g = m_mapView->gaussian();
-    m_context.document().setPreviewTransferFunction(nullptr);
+    m_context.interaction().setPreviewTransferFunction(nullptr);
     m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(start.withGaussian(g, colouring(), m_model.map.get())),
                                               tr("Add Gaussian on the map (k %1, sigma %2)").arg(double(g.k), 0, 'f', 2).arg(double(g.sigma), 0, 'f', 3));
 }
@@ -491,7 +495,7 @@ std::optional<QVector3D> SomPanel::mapPositionOfVoxel(const QVector3D& voxel) co
 }
 
 void SomPanel::onProbe() {
-    const auto& probe = m_context.document().probe();
+    const auto& probe = m_context.interaction().probe();
     m_mapView->setHoverMark(probe ? mapPositionOfVoxel(probe->voxel) : std::nullopt);
 }
 
@@ -535,14 +539,19 @@ void SomPanel::restoreState(const QJsonObject& state) {
     m_context.jobs().cancel(m_job);
     m_job = m_context.jobs().run<Result>(
         tr("Restoring the map"),
-        [volume, model = *model, checksum](JobControl& control) {
+        [volume, store = &doc.derived(), model = *model, checksum](JobControl& control) {
             Result r;
             r.model = model;
-            SubProgress sigProgress(control, 0.0, 0.4);
-            const Signatures signatures = Signatures::compute(*volume, model.signature, model.ranges, &sigProgress);
-            const RbfMap rbf(*model.map);
-            SubProgress reduceProgress(control, 0.5, 1.0);
-            r.coords = rbf.reduce(signatures, model.id(checksum), &reduceProgress);
+            const QString id = model.id(checksum);
+            // The session keeps the coordinates with its derived data: then nothing is recomputed.
+            if (auto saved = store->find<DerivedField>(MapCoordinates::derivedKey(id))) r.coords = MapCoordinates::fromField(saved);
+            if (!r.coords) {
+                SubProgress sigProgress(control, 0.0, 0.4);
+                const Signatures signatures = Signatures::compute(volume, store, model.signature, model.ranges, &sigProgress);
+                const RbfMap rbf(*model.map);
+                SubProgress reduceProgress(control, 0.5, 1.0);
+                r.coords = rbf.reduce(signatures, id, &reduceProgress);
+            }
             r.histogram = histogramOf(*r.coords, MapTransferFunction::defaultResolution(model.map->topology().kind()));
             return r;
         },
@@ -566,8 +575,6 @@ void SomPanel::restoreState(const QJsonObject& state) {
             g.k = float(gaussian.value("k").toDouble(0.5));
             m_mapView->setGaussian(g);
             clearPreview();
-            // A TF restored before its coordinates existed is drawn now.
-            emit m_context.document().transferFunctionChanged();
         });
 }
 

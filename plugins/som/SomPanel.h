@@ -8,8 +8,9 @@
 #include "MapView.h"
 
 #include "tfd/Document.h"
+#include "tfd/InteractionState.h"
 #include "tfd/PluginInterface.h"
-#include "tfd/SomReduction.h"
+#include "SomReduction.h"
 
 #include <QJsonObject>
 #include <QWidget>

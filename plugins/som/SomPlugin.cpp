@@ -1,7 +1,18 @@
 #include "SomPlugin.h"
+#include "MapTransferFunction.h"
+#include "SomCommands.h"
 #include "SomPanel.h"
 
 namespace tfd::plugins {
+
+void SomPlugin::initialize(PluginContext& context) {
+    m_context = &context;
+    registerMapKind();
+}
+
+void SomPlugin::shutdown() { TransferFunction::unregisterKind(MapTransferFunction::kindName()); }
+
+std::vector<std::shared_ptr<CliCommand>> SomPlugin::cliCommands() { return {std::make_shared<SomCommand>()}; }
 
 QWidget* SomPlugin::createPanel(QWidget* parent) {
     m_panel = new SomPanel(*m_context, parent);

@@ -1,6 +1,7 @@
 // Shared by both GL back-ends (the ray caster and the slicer), prepended to each fragment shader
-// after the variant's defines: CLASSIFICATION (0: 1D table; 1: grid map; 2: spherical map;
-// 3: pre-classified RGBA volume), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
+// after the variant's defines: CLASSIFICATION (0: 1D table; 1: coordinate lookup into a plane
+// texture; 2: coordinate lookup into a cube map; 3: per-voxel RGBA volume; 4: 2D table over the
+// value texture and the attribute texture), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
 // SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
 // Each variant is compiled on first use, so the loops carry no branches on settings. The maths
 // is the CPU reference renderer's (core/src/CpuRenderer.cpp), which the tests hold these to.
@@ -28,6 +29,11 @@ uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z 
 uniform sampler2D mapTex;
 uniform samplerCube mapCube;
 uniform sampler3D rgbaTex;     // CLASSIFICATION 3: the TF evaluated per voxel
+uniform sampler3D attrTex;     // CLASSIFICATION 4: the 2D table's second quantity, normalised
+uniform sampler2D table2Tex;   // CLASSIFICATION 4: width x height RGBA table
+uniform vec2 table2Scale;      // normalised (value, attribute) -> table coordinates, texture units
+uniform vec2 table2Offset;
+uniform vec2 table2HalfTexel;
 
 float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
 vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
@@ -43,9 +49,14 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #if CLASSIFICATION == 3
     vec4 c = textureLod(rgbaTex, tc, 0.0);
     return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+#elif CLASSIFICATION == 4
+    // 2D table, post-classified: both quantities at the segment's end, the table bilinearly.
+    vec2 q = vec2(textureLod(volumeTex, tc, 0.0).r, textureLod(attrTex, tc, 0.0).r);
+    vec4 c = textureLod(table2Tex, clamp(q * table2Scale + table2Offset, table2HalfTexel, 1.0 - table2HalfTexel), 0.0);
+    return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
 #elif CLASSIFICATION != 0
-    // Map TF: the TF at the voxel's map coordinates; background fades by a smooth step of the
-    // flag (grid) or of the coordinate vector's norm (sphere).
+    // Coordinate lookup: the texture at the voxel's coordinates; background fades by a smooth step
+    // of the third coordinate (plane) or of the direction's length (cube map).
     vec3 mc = textureLod(coordTex, tc, 0.0).rgb;
 #if CLASSIFICATION == 1
     float fade = smoothstep(0.25, 0.75, mc.b);

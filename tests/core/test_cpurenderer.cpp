@@ -2,6 +2,7 @@
 // background, a constant TF over a slab gives 1 - (1 - a)^L, the clipping plane removes what it
 // should, and the camera frames the volume.
 #include "tfd/CpuRenderer.h"
+#include "tfd/TransferFunction1D.h"
 
 #include <QTest>
 

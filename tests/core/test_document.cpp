@@ -28,6 +28,7 @@ public:
         auto* m = dynamic_cast<const MapTf*>(&o);
         return m && m->sigma == sigma;
     }
+    Classification classify(const ClassifyContext&) const override { return Classification::refused(QStringLiteral("a test kind")); }
 };
 
 std::unique_ptr<TransferFunction1D> withPoint(const Document& doc, double value, float alpha) {
@@ -189,7 +190,7 @@ private slots:
         const auto tfB = doc.transferFunction().clone();
         const int b = doc.saveToHistory(solid(Qt::green), QStringLiteral("B"));
         const int c = doc.saveToHistory(solid(Qt::blue), QStringLiteral("C"));
-        HistoryTree& tree = *doc.history();
+        const HistoryTree& tree = *doc.history();
         QCOMPARE(tree.size(), 3);
         QCOMPARE(tree.node(b)->parent, a);
         QCOMPARE(tree.node(c)->parent, b);

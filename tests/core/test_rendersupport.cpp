@@ -4,6 +4,7 @@
 // independent lookAt, the trackball, standard views in patient LPS).
 
 #include "tfd/RenderSupport.h"
+#include "tfd/TransferFunction1D.h"
 #include "tfd/ViewState.h"
 
 #include <QJsonArray>
@@ -111,7 +112,7 @@ private slots:
         const auto r = BlockRanges::compute(f.as<std::uint16_t>(), v.dimensions(), 8);
         TransferFunction1D tf(ValueRange{0, 65535});
         tf.setPoints({{32000, {1, 1, 1, 0}}, {33000, {1, 1, 1, 0.5f}}, {65535, {1, 1, 1, 0.5f}}});
-        const auto m = TableMapping::of(tf, ValueRange{0, 65535});
+        const auto m = TableMapping::of(tf.range(), tf.tableSize(), ValueRange{0, 65535});
         auto occupied = r.occupancy(tf.table(), m.scale, m.offset);
         // Block 0's apron reaches x = 8 (60000): it is occupied; a block of low values alone is not.
         QCOMPARE(int(occupied[0]), 255);

@@ -8,9 +8,6 @@ add_executable(tfd_make_dicom make_dicom.cpp)
 target_link_libraries(tfd_make_dicom PRIVATE tfd_synthetic_dicom)
 
 if(TFD_BUILD_APP AND TFD_BUILD_TESTS)
-  # The designers on real scans: ch2 (mricron-data) and the shared Philips head CT.
-  tfd_add_test(test_designers_real SOURCES test_designers_real.cpp LABELS data)
-  target_compile_definitions(test_designers_real PRIVATE TFD_SHARED_DATA="${TFD_SHARED_DATA}")
 
   # Python with pydicom, numpy, nibabel from Debian (/usr/bin/python3, not a pyenv shim).
   add_test(NAME test_dicom_vs_pydicom COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/pydicom_reference.py" "$<TARGET_FILE:tfdesigner-cli>")

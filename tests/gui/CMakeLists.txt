@@ -1,24 +1,21 @@
-# GUI suites: real widgets driven by QTest events under Xvfb (scripts/test runs ctest in xvfb-run).
-set(gui_env "QT_QPA_PLATFORM=xcb" "LIBGL_ALWAYS_SOFTWARE=1")
-tfd_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
-tfd_add_test(test_translations SOURCES test_translations.cpp LIBRARIES tfdesigner_shell LABELS gui
-             ENVIRONMENT ${gui_env} "LANG=pt_BR.UTF-8" "LC_ALL=pt_BR.UTF-8" "LANGUAGE=pt_BR")
+# The shell's suites: the main window, its views and dialogs, the CLI, and the bundled plugins
+# working together in the window, driven by QTest events under Xvfb. Each designer's own widget
+# suites live in its plugin folder.
+tfd_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
+tfd_add_test(test_translations SOURCES test_translations.cpp LIBRARIES tfdesigner_shell LABELS gui GUI
+             ENVIRONMENT "LANG=pt_BR.UTF-8" "LC_ALL=pt_BR.UTF-8" "LANGUAGE=pt_BR")
 add_dependencies(test_mainwindow tfd_manual tfd_history tfd_som tfd_test_good tfd_test_throwing tfd_test_wrongiid)
 add_dependencies(test_translations tfd_manual tfd_history)
-tfd_add_test(test_manualeditor SOURCES test_manualeditor.cpp LIBRARIES tfd_manual_widgets Qt6::Widgets LABELS gui ENVIRONMENT ${gui_env})
-tfd_add_test(test_sessions_window SOURCES test_sessions_window.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
-add_dependencies(test_sessions_window tfd_manual tfd_history)
+tfd_add_test(test_sessions_window SOURCES test_sessions_window.cpp LIBRARIES tfdesigner_shell tfd_som_method tfd_boundary_method LABELS gui GUI)
+add_dependencies(test_sessions_window tfd_manual tfd_history tfd_som)
 tfd_add_test(test_cli SOURCES test_cli.cpp LIBRARIES tfd_synthetic_dicom LABELS app)
 target_compile_definitions(test_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
-add_dependencies(test_cli tfdesigner-cli tfd_manual tfd_history)
-tfd_add_test(test_gallery SOURCES test_gallery.cpp LIBRARIES tfd_genetic_widgets Qt6::Widgets LABELS gui ENVIRONMENT ${gui_env})
-tfd_add_test(test_som_panel SOURCES test_som_panel.cpp LIBRARIES tfd_som_widgets Qt6::Widgets LABELS gui ENVIRONMENT ${gui_env})
-tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesigner_shell tfd_synthetic_dicom LABELS gui data ENVIRONMENT ${gui_env})
+add_dependencies(test_cli tfdesigner-cli tfd_manual tfd_history tfd_boundary tfd_genetic tfd_som)
+tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesigner_shell tfd_synthetic_dicom LABELS gui data GUI)
 add_dependencies(test_import_window tfd_manual tfd_history)
-tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
-tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data ENVIRONMENT ${gui_env})
-tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigner_shell LABELS gui ENVIRONMENT ${gui_env})
+tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
+tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data GUI)
+tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
 add_dependencies(test_render_panel tfd_manual tfd_history)
-tfd_add_test(test_gallery_window SOURCES test_gallery_window.cpp LIBRARIES tfdesigner_shell LABELS gui data ENVIRONMENT ${gui_env})
-target_compile_definitions(test_gallery_window PRIVATE TFD_SHARED_DATA="${TFD_SHARED_DATA}")
+tfd_add_test(test_gallery_window SOURCES test_gallery_window.cpp LIBRARIES tfdesigner_shell LABELS gui data GUI)
 add_dependencies(test_gallery_window tfd_manual tfd_history tfd_genetic tfd_boundary tfd_som)

@@ -211,7 +211,7 @@ private slots:
         // colour TFs).
         w.findChild<QComboBox*>(QStringLiteral("somColourSource"))->setCurrentIndex(2);
         for (const QVector3D voxel : {QVector3D(40, 58, 40), QVector3D(46, 29, 40), QVector3D(52, 44, 24)}) {
-            w.document().clickProbe(ProbeSample{voxel, 0.0});
+            w.pluginContext().interaction().clickProbe(ProbeSample{voxel, 0.0});
             map->setFocus();
             for (int i = 0; i < 4; ++i) {
                 QTest::keyClick(map, Qt::Key_Up);

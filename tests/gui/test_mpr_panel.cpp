@@ -20,6 +20,7 @@ using tfd::app::SliceView;
 class TestMprPanel : public QObject {
     Q_OBJECT
     std::unique_ptr<Document> m_doc;
+    std::unique_ptr<InteractionState> m_interaction;
     std::unique_ptr<MprPanel> m_panel;
 
 private slots:
@@ -28,13 +29,15 @@ private slots:
         auto volume = SamplePhantom::create(40);
         volume->windows = {{40, 400, QStringLiteral("SOFT TISSUE")}, {400, 1800, QStringLiteral("BONE")}};
         m_doc->setVolume(volume, VolumeIO::sampleSource(40));
-        m_panel = std::make_unique<MprPanel>(m_doc.get());
+        m_interaction = std::make_unique<InteractionState>(*m_doc);
+        m_panel = std::make_unique<MprPanel>(m_doc.get(), m_interaction.get());
         m_panel->resize(700, 700);
         m_panel->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_panel.get()));
     }
     void cleanup() {
         m_panel.reset();
+        m_interaction.reset();
         m_doc.reset();
     }
 
@@ -84,10 +87,10 @@ private slots:
         SliceView* axial = m_panel->view(Mpr::Plane::Axial);
         const QPointF at = axial->widgetPointOf(QPoint(12, 15));
         tfd::test::hover(axial, at.toPoint());  // an event, not a pointer warp: tests share one display
-        QVERIFY(m_doc->probe().has_value());
-        QCOMPARE(m_doc->probe()->voxel, QVector3D(12, 15, 20));
+        QVERIFY(m_interaction->probe().has_value());
+        QCOMPARE(m_interaction->probe()->voxel, QVector3D(12, 15, 20));
         const auto& volume = *m_doc->volume();
-        QCOMPARE(m_doc->probe()->value, volume.primary().value(volume.index(12, 15, 20)));
+        QCOMPARE(m_interaction->probe()->value, volume.primary().value(volume.index(12, 15, 20)));
         const int steps = m_doc->undoStack()->count();
         QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, at.toPoint());
         QCOMPARE(m_doc->undoStack()->count(), steps + 1);

@@ -8,6 +8,7 @@
 #include "render/OffscreenRenderer.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/Derivatives.h"
 #include "tfd/TransferFunction1D.h"
 #include "tfd/VolumeIO.h"
 
@@ -61,7 +62,7 @@ class TestRenderer : public QObject {
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
         if (!m_gl.begin(size)) return {};
         m_gl.renderer().uploadVolume(volume);
-        m_gl.renderer().uploadTransferFunction(tf, false);
+        m_gl.renderer().uploadClassification(volume, tf.classification({volume, nullptr}));
         m_gl.renderer().draw(size, view, s);
         QImage image = m_gl.image();
         m_gl.end();
@@ -123,6 +124,79 @@ private slots:
             cpu.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-%1-cpu.png").arg(volume));
         }
         QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+    }
+
+    // The render contract's other classifications through both back-ends: a 2D table over value
+    // and gradient magnitude (real data: ch2 when installed), and per-voxel colours.
+    void twoDimensionalTablesAndVoxelColoursAgreeWithTheCpuReference_data() {
+        QTest::addColumn<int>("backend");
+        QTest::addColumn<bool>("shading");
+        for (Backend backend : {Backend::RayCast, Backend::Slicer})
+            for (bool shading : {false, true})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(gl::backendName(backend), shading ? "shaded" : "unshaded")))
+                    << int(backend) << shading;
+    }
+
+    void twoDimensionalTablesAndVoxelColoursAgreeWithTheCpuReference() {
+        QFETCH(int, backend);
+        QFETCH(bool, shading);
+        const auto& v = m_ch2 ? m_ch2 : m_sample;
+        const auto g = derived::computeDerivatives(*v, 0, 0.5, false).gradient;
+        // Opaque where the value is in the upper half and the gradient is strong: surfaces.
+        Table2D t;
+        t.width = 64;
+        t.height = 32;
+        t.x.range = v->primary().range();
+        t.y.derived = g;
+        t.y.range = {0.0, g->range().max * 0.6};
+        for (int j = 0; j < t.height; ++j)
+            for (int i = 0; i < t.width; ++i)
+                t.table.push_back(Rgba{float(i) / 63.f, 0.4f, 1.f - float(j) / 31.f, i > 24 && j > 6 ? 0.05f + 0.3f * float(j) / 31.f : 0.f});
+        VoxelColours colours;
+        auto rgba = std::make_shared<std::vector<std::array<std::uint8_t, 4>>>(v->voxelCount());
+        for (std::size_t i = 0; i < rgba->size(); ++i) {
+            const double value = (v->primary().value(i) - v->primary().range().min) / v->primary().range().span();
+            (*rgba)[i] = {std::uint8_t(255 * value), 90, std::uint8_t(255 * (1 - value)), std::uint8_t(value > 0.45 ? 40 : 0)};
+        }
+        colours.rgba = rgba;
+        ViewState view;
+        view.camera.zoom = 1.4f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = shading;
+        s.preIntegration = PreIntegrationMode::Post;
+        const QSize size(160, 160);
+        for (const Classification& c : {Classification(t), Classification(colours)}) {
+            QVERIFY(m_gl.begin(size));
+            m_gl.renderer().uploadVolume(*v);
+            m_gl.renderer().uploadClassification(*v, c);
+            QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
+            m_gl.renderer().draw(size, view, s);
+            const QImage gl = m_gl.image();
+            m_gl.end();
+            const QImage cpu = renderVolume(*v, c, view, gl::referenceOptions(s, size));
+            int lit = 0;
+            for (int y = 0; y < gl.height(); ++y)
+                for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
+            QVERIFY(lit > gl.width() * gl.height() / 10);
+            const double db = psnr(gl, cpu);
+            qInfo("%s: GL vs CPU PSNR %.1f dB, %d pixels lit", qPrintable(Classification::kindName(c.kind())), db, lit);
+            QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+        }
+    }
+
+    void aClassificationThatDoesNotFitIsRefusedWithTheReason() {
+        Table2D t;  // a 2D table whose table is missing
+        t.width = t.height = 8;
+        QVERIFY(m_gl.begin(QSize(32, 32)));
+        m_gl.renderer().uploadVolume(*m_sample);
+        m_gl.renderer().uploadClassification(*m_sample, Classification(t));
+        QVERIFY(!m_gl.renderer().canDraw());
+        QVERIFY2(m_gl.renderer().drawError().contains(QStringLiteral("8 x 8")), qPrintable(m_gl.renderer().drawError()));
+        m_gl.renderer().uploadClassification(*m_sample, Classification::refused(QStringLiteral("not computed yet")));
+        QVERIFY(!m_gl.renderer().canDraw());
+        QCOMPARE(m_gl.renderer().drawError(), QStringLiteral("not computed yet"));
+        m_gl.end();
     }
 
     void emptySpaceSkippingChangesNothing() {
@@ -238,7 +312,7 @@ private slots:
         const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
         QVERIFY(small.begin(QSize(160, 160)));
         small.renderer().uploadVolume(*m_sample);
-        small.renderer().uploadTransferFunction(tf, false);
+        small.renderer().uploadClassification(*m_sample, tf.classification({*m_sample, nullptr}));
         const QString notice = small.renderer().notice();
         small.renderer().draw(QSize(160, 160), ViewState{}, gl::RenderSettings{});
         const QImage image = small.image();

@@ -5,10 +5,11 @@
 #include "ImageCompare.h"
 #include "WindowTestSupport.h"
 
-#include "tfd/BoundaryEmphasis.h"
+#include "BoundaryEmphasis.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Session.h"
-#include "tfd/SomReduction.h"
+#include "MapTransferFunction.h"
+#include "SomReduction.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -184,7 +185,7 @@ private slots:
             p.steps2 = 20000;
             map.train(cases.data(), cases.size() / 3, p);
             std::shared_ptr<const MapCoordinates> coords = RbfMap(map).reduce(sig, QStringLiteral("gl-test-") + topology);
-            MapCoordinates::publish(coords);
+            w.document().derived().insert(w.document().volume(), MapCoordinates::derivedKey(coords->id()), coords->field());
             MapTransferFunction tf(topo->kind(), coords->id());
             // Two Gaussians where voxels are: at the map positions of two voxels of the phantom.
             for (const auto& [voxel, colour] : {std::pair{volume.index(32, 32, 32), QColor(240, 200, 150)},
@@ -204,8 +205,8 @@ private slots:
                 o.size = QSize(160, 120);
                 o.stepVoxels = view->stepVoxels();
                 o.shading = hq;
-                o.mapPreClassified = hq;
-                const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o);
+                o.preClassifyLookups = hq;
+                const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o, nullptr, &w.document().derived());
                 int lit = 0;
                 for (int y = 0; y < gl.height(); ++y)
                     for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
@@ -239,8 +240,8 @@ private slots:
         tfd::app::VolumeView* view = w.view();
         const QPoint centre(view->width() / 2, view->height() / 2);
         tfd::test::hover(view, centre);
-        QTRY_VERIFY(w.document().probe().has_value());
-        const double value = w.document().probe()->value;
+        QTRY_VERIFY(w.pluginContext().interaction().probe().has_value());
+        const double value = w.pluginContext().interaction().probe()->value;
         QVERIFY(std::abs(value - 40.0) < 30.0);  // soft tissue at the centre of the phantom
         const float before = w.document().transferFunction1D()->evaluate(value).a;
         const int steps = w.document().undoStack()->count();
@@ -254,10 +255,10 @@ private slots:
         auto* insetWidget = view->findChild<QWidget*>(QStringLiteral("clippingPlaneInset"));
         QVERIFY(insetWidget && insetWidget->isVisible());
         const QPoint inset(insetWidget->width() / 2, insetWidget->width() / 2);
-        w.document().setProbe(std::nullopt);
+        w.pluginContext().interaction().setProbe(std::nullopt);
         tfd::test::hover(insetWidget, inset);
-        QTRY_VERIFY(w.document().probe().has_value());
-        QVERIFY(std::abs(w.document().probe()->voxel.y() - 32.f) < 1.5f);  // the plane y = 0 of the 64^3 sample
+        QTRY_VERIFY(w.pluginContext().interaction().probe().has_value());
+        QVERIFY(std::abs(w.pluginContext().interaction().probe()->voxel.y() - 32.f) < 1.5f);  // the plane y = 0 of the 64^3 sample
         const int before2 = w.document().undoStack()->count();
         QTest::mouseClick(insetWidget, Qt::LeftButton, {}, inset);
         QCOMPARE(w.document().undoStack()->count(), before2 + 1);

@@ -1,0 +1,64 @@
+#pragma once
+#include "tfd/tfhost_export.h"
+// Reading and writing 1D TFs in other tools' formats, so TFs move to and from ParaView, 3D Slicer,
+// ImageVis3D and Voreen. Every format is written here by hand: each is a few lines of text, JSON
+// or XML that Qt's own QJsonDocument / QXmlStreamReader already parse, and no Debian library reads
+// them.
+//
+//   native      .json (object with "kind": "tf1d")      points in data units, exact
+//   paraview    .json (array of colour maps)            RGBPoints x,r,g,b; Points x,alpha,midpoint,sharpness
+//   slicer-vp   .vp                                     interpolation, shade, ambient, diffuse,
+//                                                       specular, power, counted opacity,
+//                                                       gradient opacity and colour lines
+//   slicer-json .vp.json                                Slicer's volume-property schema 1.0.0
+//   imagevis3d  .1dt                                    count, then "r g b a" lines spanning the range
+//                                                       (written with one entry per unit, up to 4096)
+//   voreen      .tfi                                    XML keys, intensities in [0, 1] of the domain
+//
+// Formats that separate colour and opacity curves (ParaView, Slicer, Voreen) are merged into our
+// RGBA points at the union of their positions; formats without data units (ImageVis3D, normalised
+// Voreen domains) map through the data range given on import.
+
+#include "tfd/TransferFunction1D.h"
+
+#include <QCoreApplication>
+#include <QStringList>
+
+#include <optional>
+
+namespace tfd {
+
+class TFHOST_EXPORT TfFormats {
+    Q_DECLARE_TR_FUNCTIONS(tfd::TfFormats)
+
+public:
+    enum class Format { Native, ParaView, SlicerVp, SlicerJson, ImageVis3D, Voreen };
+
+    // By file name: ".vp.json", ".vp", ".1dt", ".tfi", ".pv.json" (ParaView), other ".json" (native).
+    static std::optional<Format> formatForPath(const QString& path);
+    static std::optional<Format> formatByName(const QString& name);  // "native", "paraview", ...
+    static QString name(Format format);
+    static QStringList nameFilters();
+
+    // `range`: the data range for formats without data units (and the TF's range for all).
+    static std::unique_ptr<TransferFunction1D> read(const QString& path, std::optional<ValueRange> range, QString* error,
+                                                    std::optional<Format> format = std::nullopt);
+    static bool write(const TransferFunction1D& tf, const QString& path, QString* error,
+                      std::optional<Format> format = std::nullopt);
+
+    // Any TF kind: the native format holds every registered kind (a plugin's too, read through
+    // its factory); the other tools' formats are 1D, and writing another kind to them is refused
+    // with a message naming the kind.
+    static std::unique_ptr<TransferFunction> readAny(const QString& path, std::optional<ValueRange> range, QString* error,
+                                                     std::optional<Format> format = std::nullopt);
+    static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
+    // What a TF holds, in a few words ("12 points over [-1000, 3000]", "kind som-map").
+    static QString describe(const TransferFunction& tf);
+
+    // In-memory forms, for tests and the CLI.
+    static std::unique_ptr<TransferFunction1D> parse(const QByteArray& data, Format format, std::optional<ValueRange> range,
+                                                     QString* error);
+    static QByteArray serialise(const TransferFunction1D& tf, Format format);
+};
+
+}  // namespace tfd

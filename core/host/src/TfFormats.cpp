@@ -1,0 +1,488 @@
+#include "tfd/TfFormats.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <QTextStream>
+#include <QXmlStreamReader>
+#include <QXmlStreamWriter>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace tfd {
+
+namespace {
+
+// Separate colour and opacity curves, as ParaView, Slicer and Voreen keep them.
+struct Curves {
+    std::vector<std::pair<double, std::array<float, 3>>> colour;
+    std::vector<std::pair<double, float>> opacity;
+};
+
+template <class T, class F>
+auto interpolate(const std::vector<std::pair<double, T>>& pts, double v, F lerp) {
+    if (v <= pts.front().first) return pts.front().second;
+    if (v >= pts.back().first) return pts.back().second;
+    auto hi = std::upper_bound(pts.begin(), pts.end(), v, [](double x, const auto& p) { return x < p.first; });
+    auto lo = hi - 1;
+    const double t = hi->first > lo->first ? (v - lo->first) / (hi->first - lo->first) : 1.0;
+    return lerp(lo->second, hi->second, float(t));
+}
+
+// Merges the curves into RGBA points at the union of their positions.
+std::vector<ControlPoint> merge(Curves c) {
+    auto byX = [](const auto& a, const auto& b) { return a.first < b.first; };
+    std::stable_sort(c.colour.begin(), c.colour.end(), byX);
+    std::stable_sort(c.opacity.begin(), c.opacity.end(), byX);
+    if (c.colour.empty()) c.colour.push_back({0.0, {1.f, 1.f, 1.f}});
+    if (c.opacity.empty()) c.opacity.push_back({0.0, 1.f});
+    std::vector<double> xs;
+    for (const auto& p : c.colour) xs.push_back(p.first);
+    for (const auto& p : c.opacity) xs.push_back(p.first);
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    std::vector<ControlPoint> out;
+    for (double x : xs) {
+        const auto rgb = interpolate(c.colour, x, [](const std::array<float, 3>& a, const std::array<float, 3>& b, float t) {
+            return std::array<float, 3>{a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
+        });
+        const float alpha = interpolate(c.opacity, x, [](float a, float b, float t) { return a + (b - a) * t; });
+        out.push_back({x, {rgb[0], rgb[1], rgb[2], alpha}});
+    }
+    return out;
+}
+
+ValueRange rangeOf(const std::vector<ControlPoint>& pts, std::optional<ValueRange> given) {
+    if (given) return *given;
+    if (pts.empty()) return {0.0, 1.0};
+    return {pts.front().value, pts.back().value};
+}
+
+std::unique_ptr<TransferFunction1D> make(std::vector<ControlPoint> pts, std::optional<ValueRange> range, int tableSize = 256) {
+    auto tf = std::make_unique<TransferFunction1D>(rangeOf(pts, range), tableSize);
+    tf->setPoints(std::move(pts));
+    return tf;
+}
+
+QString fmt(double v) { return QString::number(v, 'g', 10); }
+
+// --- ParaView -----------------------------------------------------------------------------------
+
+std::unique_ptr<TransferFunction1D> parseParaView(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error) {
+    const QJsonObject map = doc.isArray() ? doc.array().first().toObject() : doc.object();
+    const QJsonArray rgb = map.value("RGBPoints").toArray(), alpha = map.value("Points").toArray();
+    if (rgb.isEmpty() || rgb.size() % 4 != 0) {
+        if (error) *error = TfFormats::tr("ParaView colour map: \"RGBPoints\" must hold x, r, g, b groups.");
+        return nullptr;
+    }
+    if (alpha.size() % 4 != 0) {
+        if (error) *error = TfFormats::tr("ParaView colour map: \"Points\" must hold x, alpha, midpoint, sharpness groups.");
+        return nullptr;
+    }
+    Curves c;
+    for (qsizetype i = 0; i < rgb.size(); i += 4)
+        c.colour.push_back({rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
+    for (qsizetype i = 0; i < alpha.size(); i += 4) c.opacity.push_back({alpha[i].toDouble(), float(alpha[i + 1].toDouble())});
+    return make(merge(std::move(c)), range);
+}
+
+QByteArray writeParaView(const TransferFunction1D& tf) {
+    QJsonArray rgb, alpha;
+    for (const auto& p : tf.points()) {
+        rgb.append(p.value);
+        rgb.append(double(p.colour.r));
+        rgb.append(double(p.colour.g));
+        rgb.append(double(p.colour.b));
+        alpha.append(p.value);
+        alpha.append(double(p.colour.a));
+        alpha.append(0.5);  // midpoint 0.5 and sharpness 0: plain linear interpolation
+        alpha.append(0.0);
+    }
+    QJsonObject map{{"ColorSpace", "RGB"}, {"Name", "TF Designer"}, {"RGBPoints", rgb}, {"Points", alpha}};
+    return QJsonDocument(QJsonArray{map}).toJson(QJsonDocument::Indented);
+}
+
+// --- Slicer .vp ---------------------------------------------------------------------------------
+
+std::unique_ptr<TransferFunction1D> parseSlicerVp(const QByteArray& data, std::optional<ValueRange> range, QString* error) {
+    QList<QByteArray> lines;
+    for (const QByteArray& l : data.split('\n'))
+        if (!l.trimmed().isEmpty()) lines.append(l.trimmed());
+    auto fail = [&](const QString& why) -> std::unique_ptr<TransferFunction1D> {
+        if (error) *error = TfFormats::tr("Slicer volume property: %1").arg(why);
+        return nullptr;
+    };
+    if (lines.size() < 9) return fail(TfFormats::tr("expected 9 lines, found %1.").arg(lines.size()));
+    auto numbers = [&](int line, int tupleSize, std::vector<double>& out) {
+        const QList<QByteArray> f = lines[line].split(' ');
+        bool ok = !f.isEmpty();
+        const int count = ok ? f[0].toInt(&ok) : 0;
+        if (!ok || count != f.size() - 1 || count % tupleSize != 0) return false;
+        for (int i = 1; i < f.size(); ++i) {
+            out.push_back(f[i].toDouble(&ok));
+            if (!ok || !std::isfinite(out.back())) return false;
+        }
+        return true;
+    };
+    std::vector<double> opacity, colour, gradient;
+    if (!numbers(6, 2, opacity)) return fail(TfFormats::tr("line 7 (scalar opacity) must be a count and value, opacity pairs."));
+    if (!numbers(7, 2, gradient)) return fail(TfFormats::tr("line 8 (gradient opacity) must be a count and pairs."));
+    if (!numbers(8, 4, colour)) return fail(TfFormats::tr("line 9 (colour) must be a count and value, r, g, b groups."));
+    Curves c;
+    for (std::size_t i = 0; i < opacity.size(); i += 2) c.opacity.push_back({opacity[i], float(opacity[i + 1])});
+    for (std::size_t i = 0; i < colour.size(); i += 4)
+        c.colour.push_back({colour[i], {float(colour[i + 1]), float(colour[i + 2]), float(colour[i + 3])}});
+    return make(merge(std::move(c)), range);
+}
+
+QByteArray writeSlicerVp(const TransferFunction1D& tf) {
+    QString opacity, colour;
+    for (const auto& p : tf.points()) {
+        opacity += QStringLiteral(" %1 %2").arg(fmt(p.value), fmt(p.colour.a));
+        colour += QStringLiteral(" %1 %2 %3 %4").arg(fmt(p.value), fmt(p.colour.r), fmt(p.colour.g), fmt(p.colour.b));
+    }
+    const auto n = tf.points().size();
+    QString out;
+    QTextStream s(&out);
+    // Linear interpolation, shading on, Slicer's usual lighting; no gradient opacity (0 -> 1).
+    s << "1\n1\n0.2\n0.9\n0.3\n10\n"
+      << 2 * n << opacity << "\n"
+      << "4 0 1 255 1\n"
+      << 4 * n << colour << "\n";
+    return out.toUtf8();
+}
+
+// --- Slicer .vp.json ----------------------------------------------------------------------------
+
+std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error) {
+    const QJsonObject vp = doc.object().value("volumeProperties").toArray().first().toObject();
+    const QJsonObject comp = vp.value("components").toArray().first().toObject();
+    const QJsonArray op = comp.value("scalarOpacity").toObject().value("points").toArray();
+    const QJsonArray col = comp.value("rgbTransferFunction").toObject().value("points").toArray();
+    if (op.isEmpty() && col.isEmpty()) {
+        if (error) *error = TfFormats::tr("Slicer volume property JSON: no scalarOpacity or rgbTransferFunction points.");
+        return nullptr;
+    }
+    Curves c;
+    for (const auto& v : op) c.opacity.push_back({v.toObject().value("x").toDouble(), float(v.toObject().value("y").toDouble())});
+    for (const auto& v : col) {
+        const QJsonArray rgb = v.toObject().value("color").toArray();
+        c.colour.push_back({v.toObject().value("x").toDouble(), {float(rgb[0].toDouble()), float(rgb[1].toDouble()), float(rgb[2].toDouble())}});
+    }
+    if (!range) {
+        const QJsonArray r = vp.value("effectiveRange").toArray();
+        if (r.size() == 2 && r[1].toDouble() > r[0].toDouble()) range = ValueRange{r[0].toDouble(), r[1].toDouble()};
+    }
+    return make(merge(std::move(c)), range);
+}
+
+QByteArray writeSlicerJson(const TransferFunction1D& tf) {
+    QJsonArray op, col;
+    for (const auto& p : tf.points()) {
+        op.append(QJsonObject{{"x", p.value}, {"y", double(p.colour.a)}, {"midpoint", 0.5}, {"sharpness", 0.0}});
+        col.append(QJsonObject{{"x", p.value},
+                               {"color", QJsonArray{double(p.colour.r), double(p.colour.g), double(p.colour.b)}},
+                               {"midpoint", 0.5}, {"sharpness", 0.0}});
+    }
+    const QJsonObject component{{"componentWeight", 1.0}, {"shade", true},
+                                {"lighting", QJsonObject{{"ambient", 0.2}, {"diffuse", 0.9}, {"specular", 0.3}, {"specularPower", 10.0}}},
+                                {"disableGradientOpacity", true}, {"scalarOpacityUnitDistance", 1.0},
+                                {"scalarOpacity", QJsonObject{{"points", op}}}, {"rgbTransferFunction", QJsonObject{{"points", col}}}};
+    const QJsonObject vp{{"effectiveRange", QJsonArray{tf.range().min, tf.range().max}}, {"interpolationType", "linear"},
+                         {"independentComponents", true}, {"components", QJsonArray{component}}};
+    return QJsonDocument(QJsonObject{{"@schema", "https://raw.githubusercontent.com/Slicer/Slicer/main/Modules/Loadable/"
+                                                 "VolumeRendering/Resources/Schema/volume-property-schema-v1.0.0.json#"},
+                                     {"volumeProperties", QJsonArray{vp}}})
+        .toJson(QJsonDocument::Indented);
+}
+
+// --- ImageVis3D .1dt ------------------------------------------------------------------------------
+
+std::unique_ptr<TransferFunction1D> parseImageVis3D(const QByteArray& data, std::optional<ValueRange> range, QString* error) {
+    QTextStream s(data);
+    long long n = -1;
+    s >> n;
+    auto fail = [&](const QString& why) -> std::unique_ptr<TransferFunction1D> {
+        if (error) *error = TfFormats::tr("ImageVis3D 1D TF: %1").arg(why);
+        return nullptr;
+    };
+    if (s.status() != QTextStream::Ok || n < 2 || n > TransferFunction1D::kMaxTableSize)
+        return fail(TfFormats::tr("the first number must be the entry count, from 2 to %1.").arg(TransferFunction1D::kMaxTableSize));
+    std::vector<Rgba> table(static_cast<std::size_t>(n));
+    for (auto& e : table) {
+        s >> e.r >> e.g >> e.b >> e.a;
+        if (s.status() != QTextStream::Ok) return fail(TfFormats::tr("the file ends before its %1 entries.").arg(n));
+    }
+    // Entry i stands for min + i / (n - 1) of the range: the first and last entries sit on its ends.
+    const ValueRange r = range.value_or(ValueRange{0.0, double(n - 1)});
+    std::vector<ControlPoint> pts;
+    for (long long i = 0; i < n; ++i) pts.push_back({r.min + r.span() * double(i) / double(n - 1), table[std::size_t(i)]});
+    return make(std::move(pts), r, int(n));
+}
+
+QByteArray writeImageVis3D(const TransferFunction1D& tf) {
+    // Sampled at n points spanning the range end to end (the layout parseImageVis3D reads). ImageVis3D
+    // keeps one entry per data value (4096 for 12-bit CT): use one per unit of the range, up to 4096,
+    // so integer-valued points land on entries exactly.
+    const int n = int(std::clamp(std::lround(tf.range().span()) + 1, long(tf.tableSize()), 4096L));
+    QString out = QString::number(n) + QLatin1Char('\n');
+    for (int i = 0; i < n; ++i) {
+        const Rgba c = tf.evaluate(tf.range().min + tf.range().span() * i / (n - 1));
+        out += QStringLiteral("%1 %2 %3 %4\n").arg(fmt(c.r), fmt(c.g), fmt(c.b), fmt(c.a));
+    }
+    return out.toUtf8();
+}
+
+// --- Voreen .tfi -----------------------------------------------------------------------------------
+
+std::unique_ptr<TransferFunction1D> parseVoreen(const QByteArray& data, std::optional<ValueRange> range, QString* error) {
+    QXmlStreamReader xml(data);
+    std::vector<ControlPoint> pts;
+    double domainLo = 0.0, domainHi = 1.0;
+    double intensity = 0.0;
+    bool inKey = false, split = false;
+    Rgba left, right;
+    auto colour = [&] {
+        const auto a = xml.attributes();
+        return Rgba{a.value("r").toFloat() / 255.f, a.value("g").toFloat() / 255.f, a.value("b").toFloat() / 255.f,
+                    a.value("a").toFloat() / 255.f};
+    };
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()) {
+            const auto n = xml.name();
+            if (n == QLatin1String("key")) {
+                inKey = true;
+                split = false;
+            } else if (inKey && n == QLatin1String("intensity")) {
+                intensity = xml.attributes().value("value").toDouble();
+            } else if (inKey && n == QLatin1String("split")) {
+                const auto v = xml.attributes().value("value");
+                split = v == QLatin1String("true") || v == QLatin1String("1");
+            } else if (inKey && n == QLatin1String("colorL")) {
+                left = colour();
+            } else if (inKey && n == QLatin1String("colorR")) {
+                right = colour();
+            } else if (n == QLatin1String("domain")) {
+                domainLo = xml.attributes().value("x").toDouble();
+                domainHi = xml.attributes().value("y").toDouble();
+            }
+        } else if (xml.isEndElement() && xml.name() == QLatin1String("key")) {
+            inKey = false;
+            pts.push_back({intensity, left});
+            // A split key is a jump: the right colour starts just above the left one.
+            if (split) pts.push_back({std::nextafter(intensity, 2.0), right});
+        }
+    }
+    if (xml.hasError() || pts.empty()) {
+        if (error)
+            *error = xml.hasError() ? TfFormats::tr("Voreen TF: %1 (line %2).").arg(xml.errorString()).arg(xml.lineNumber())
+                                    : TfFormats::tr("Voreen TF: no keys.");
+        return nullptr;
+    }
+    // Intensities are fractions of the domain; a normalised domain maps through the data range.
+    const bool normalised = domainLo == 0.0 && domainHi == 1.0;
+    const ValueRange target = normalised && range ? *range : ValueRange{domainLo, domainHi};
+    for (auto& p : pts) p.value = target.min + p.value * target.span();
+    return make(std::move(pts), range ? range : std::optional<ValueRange>(target));
+}
+
+QByteArray writeVoreen(const TransferFunction1D& tf) {
+    QByteArray out;
+    QXmlStreamWriter xml(&out);
+    xml.setAutoFormatting(true);
+    xml.writeStartDocument();
+    xml.writeStartElement("VoreenData");
+    xml.writeAttribute("version", "1");
+    xml.writeStartElement("TransFuncIntensity");
+    xml.writeAttribute("type", "TransFuncIntensity");
+    xml.writeStartElement("Keys");
+    const ValueRange r = tf.range();
+    for (const auto& p : tf.points()) {
+        xml.writeStartElement("key");
+        xml.writeAttribute("type", "TransFuncMappingKey");
+        xml.writeEmptyElement("intensity");
+        xml.writeAttribute("value", fmt((p.value - r.min) / r.span()));
+        xml.writeEmptyElement("split");
+        xml.writeAttribute("value", "false");
+        xml.writeEmptyElement("colorL");
+        for (auto [name, v] : {std::pair{"r", p.colour.r}, {"g", p.colour.g}, {"b", p.colour.b}, {"a", p.colour.a}})
+            xml.writeAttribute(name, QString::number(std::lround(v * 255.f)));
+        xml.writeEndElement();
+    }
+    xml.writeEndElement();
+    xml.writeEmptyElement("lower");
+    xml.writeAttribute("value", "0");
+    xml.writeEmptyElement("upper");
+    xml.writeAttribute("value", "1");
+    xml.writeEmptyElement("domain");
+    xml.writeAttribute("x", fmt(r.min));
+    xml.writeAttribute("y", fmt(r.max));
+    xml.writeEndElement();
+    xml.writeEndElement();
+    xml.writeEndDocument();
+    return out;
+}
+
+}  // namespace
+
+std::optional<TfFormats::Format> TfFormats::formatForPath(const QString& path) {
+    const QString p = path.toLower();
+    if (p.endsWith(".vp.json")) return Format::SlicerJson;
+    if (p.endsWith(".vp")) return Format::SlicerVp;
+    if (p.endsWith(".1dt")) return Format::ImageVis3D;
+    if (p.endsWith(".tfi")) return Format::Voreen;
+    if (p.endsWith(".pv.json") || p.endsWith(".paraview.json")) return Format::ParaView;
+    if (p.endsWith(".json")) return Format::Native;
+    return std::nullopt;
+}
+
+std::optional<TfFormats::Format> TfFormats::formatByName(const QString& n) {
+    for (Format f : {Format::Native, Format::ParaView, Format::SlicerVp, Format::SlicerJson, Format::ImageVis3D, Format::Voreen})
+        if (name(f) == n) return f;
+    return std::nullopt;
+}
+
+QString TfFormats::name(Format f) {
+    switch (f) {
+    case Format::Native: return QStringLiteral("native");
+    case Format::ParaView: return QStringLiteral("paraview");
+    case Format::SlicerVp: return QStringLiteral("slicer-vp");
+    case Format::SlicerJson: return QStringLiteral("slicer-json");
+    case Format::ImageVis3D: return QStringLiteral("imagevis3d");
+    case Format::Voreen: return QStringLiteral("voreen");
+    }
+    return {};
+}
+
+QStringList TfFormats::nameFilters() {
+    return {tr("All transfer functions (*.json *.vp *.1dt *.tfi)"), tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
+            tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"), tr("Voreen (*.tfi)")};
+}
+
+std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error) {
+    auto json = [&](QJsonDocument& doc) {
+        QJsonParseError e;
+        doc = QJsonDocument::fromJson(data, &e);
+        if (doc.isNull() && error) *error = tr("not valid JSON (%1 at byte %2).").arg(e.errorString()).arg(e.offset);
+        return !doc.isNull();
+    };
+    QJsonDocument doc;
+    switch (format) {
+    case Format::Native:
+    case Format::ParaView: {
+        if (!json(doc)) return nullptr;
+        // ".json" is both ours and ParaView's: the content decides.
+        if (doc.isArray() || doc.object().contains("RGBPoints")) return parseParaView(doc, range, error);
+        auto tf = TransferFunction1D::fromJson1D(doc.object(), error);
+        if (tf && range) tf->setRange(*range);
+        return tf;
+    }
+    case Format::SlicerVp: return parseSlicerVp(data, range, error);
+    case Format::SlicerJson: return json(doc) ? parseSlicerJson(doc, range, error) : nullptr;
+    case Format::ImageVis3D: return parseImageVis3D(data, range, error);
+    case Format::Voreen: return parseVoreen(data, range, error);
+    }
+    return nullptr;
+}
+
+QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format) {
+    switch (format) {
+    case Format::Native: return QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented);
+    case Format::ParaView: return writeParaView(tf);
+    case Format::SlicerVp: return writeSlicerVp(tf);
+    case Format::SlicerJson: return writeSlicerJson(tf);
+    case Format::ImageVis3D: return writeImageVis3D(tf);
+    case Format::Voreen: return writeVoreen(tf);
+    }
+    return {};
+}
+
+std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::optional<ValueRange> range, QString* error,
+                                                    std::optional<Format> format) {
+    if (!format) format = formatForPath(path);
+    if (!format) {
+        if (error) *error = tr("%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt or .tfi).").arg(path);
+        return nullptr;
+    }
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
+        return nullptr;
+    }
+    if (file.size() > 64 * 1024 * 1024) {
+        if (error) *error = tr("%1: %2 bytes is too large for a transfer function.").arg(path).arg(file.size());
+        return nullptr;
+    }
+    QString why;
+    auto tf = parse(file.readAll(), *format, range, &why);
+    if (!tf && error) *error = tr("%1: %2").arg(path, why);
+    return tf;
+}
+
+bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format) {
+    if (!format) format = formatForPath(path);
+    if (!format) {
+        if (error) *error = tr("%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt or .tfi).").arg(path);
+        return false;
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(serialise(tf, *format)) < 0 || !file.commit()) {
+        if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::optional<ValueRange> range, QString* error,
+                                                     std::optional<Format> format) {
+    if (!format) format = formatForPath(path);
+    if (format == Format::Native) {
+        QFile file(path);
+        if (file.open(QIODevice::ReadOnly) && file.size() <= 64 * 1024 * 1024) {
+            const QJsonDocument doc = QJsonDocument::fromJson(file.readAll());
+            const QString kind = doc.object().value("kind").toString();
+            if (doc.isObject() && !kind.isEmpty() && kind != TransferFunction1D::kindName()) {
+                QString why;
+                auto tf = TransferFunction::fromJson(doc.object(), &why);
+                if (!tf && error)
+                    *error = TransferFunction::isKindRegistered(kind)
+                                 ? tr("%1: %2").arg(path, why)
+                                 : tr("%1: the transfer function kind \"%2\" is provided by a plugin that is not loaded.").arg(path, kind);
+                return tf;
+            }
+        }
+    }
+    return read(path, range, error, format);
+}
+
+bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format) {
+    if (!format) format = formatForPath(path);
+    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format);
+    if (format != Format::Native) {
+        if (error)
+            *error = tr("%1: only one-dimensional transfer functions can be written for other tools; this one is of kind \"%2\" "
+                        "(save it as TF Designer .json).")
+                         .arg(path, tf.kind());
+        return false;
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented)) < 0 || !file.commit()) {
+        if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+QString TfFormats::describe(const TransferFunction& tf) {
+    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf))
+        return tr("%1 points over [%2, %3]").arg(one->points().size()).arg(one->range().min).arg(one->range().max);
+    return tr("kind %1").arg(tf.kind());
+}
+
+}  // namespace tfd

@@ -1,0 +1,73 @@
+#pragma once
+#include "tfd/tfrender_export.h"
+/// @file
+/// The CPU reference renderer: front-to-back ray casting of the volume-rendering integral over
+/// any classification of the render contract (Classification.h), with opacity corrected for the
+/// sample distance. Multi-threaded, no GL: it is the oracle for the GL renderers' tests, the
+/// thumbnail renderer when no GL context exists, and the CLI's renderer.
+
+#include "tfd/Classification.h"
+#include "tfd/JobRunner.h"
+#include "tfd/RenderSupport.h"
+#include "tfd/ViewState.h"
+#include "tfd/Volume.h"
+
+#include <QColor>
+#include <QImage>
+
+namespace tfd {
+
+class TransferFunction;
+
+struct RenderOptions {
+    QSize size{256, 256};
+    float stepVoxels = 0.5f;  // sample distance, in units of the smallest voxel spacing
+    bool shading = false;     // Blinn-Phong with gradient normals
+    Lighting lighting;        // its coefficients and light
+    QColor background{24, 26, 32};
+    int threads = 0;          // 0: all cores
+    // Simplified pre-integration (Engel et al. 2001, no attenuation inside a slab): each step
+    // integrates the TF between the values at its two ends, so thin TF features are not missed
+    // between samples. The thesis uses it for the gallery, where many TFs change at once.
+    bool preIntegrated = false;
+    // With preIntegrated: full pre-integration (self-attenuation inside each slab, the
+    // FullPreIntegrationTable) instead of the simplified tables.
+    bool fullPreIntegration = false;
+    // Coordinate lookups (map TFs) only: evaluate the lookup at every voxel into an RGBA volume
+    // first and shade with the negated gradient of its opacity (the thesis's high-quality option)
+    // instead of looking up at interpolated coordinates.
+    bool preClassifyLookups = false;
+};
+
+// The geometry every renderer shares: the volume box centred on the origin, in millimetres.
+struct TFRENDER_EXPORT VolumeFrame {
+    explicit VolumeFrame(const Volume& volume);
+    QVector3D halfExtent;
+    float radius;        // of the bounding sphere
+    float minSpacing;
+};
+
+// The running integrals of extinction tau = -ln(1 - alpha) and of tau * colour over a TF table
+// (trapezoids between entries): what simplified pre-integration looks up, on the CPU and in GL.
+// Entry i holds {int r, int g, int b, int tau} from entry 0 to entry i.
+TFRENDER_EXPORT std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table);
+
+// The options every thumbnail is drawn with (the gallery's, the CLI's contact sheet, the service
+// without GL): simplified pre-integration, shaded (unless `shading` is off), and a sample distance
+// of half a pixel's footprint (at least one voxel): with pre-integration, finer steps than the
+// pixels resolve change nothing a thumbnail shows, and a 512 x 512 CT costs a fifth of the time.
+TFRENDER_EXPORT RenderOptions thumbnailOptions(const Volume& volume, QSize size, bool shading = true);
+// The sample distance those options use, in units of the finest spacing.
+TFRENDER_EXPORT float thumbnailStep(const Volume& volume, QSize size);
+
+/// Draws a classification. A null image, with `error` set, when it cannot be drawn over this
+/// volume (Classification::validate) or is a refusal.
+TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view,
+                                  const RenderOptions& options, const JobControl* control = nullptr, QString* error = nullptr);
+/// Classifies the TF (with the document's derived data, when given) and draws it; a null image
+/// with `error` naming the kind and the reason when it cannot be drawn.
+TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view,
+                                  const RenderOptions& options, const JobControl* control = nullptr,
+                                  const DerivedData* derived = nullptr, QString* error = nullptr);
+
+}  // namespace tfd

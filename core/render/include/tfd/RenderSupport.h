@@ -1,0 +1,104 @@
+#pragma once
+#include "tfd/tfrender_export.h"
+// What the GL renderers need from a volume and a TF, computed on the CPU without GL so it can be
+// tested: the texture the volume is uploaded as (downsampled, with a notice, when the GPU cannot
+// hold it), the coarse min/max block grid for empty-space skipping, and the lighting parameters
+// the CPU reference and the shaders share.
+
+#include "tfd/Classification.h"
+#include "tfd/Volume.h"
+
+#include <QJsonObject>
+#include <QString>
+#include <QVector3D>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace tfd {
+
+// Blinn-Phong with two-sided gradient normals: colour * (ambient + diffuse * N.L) + specular *
+// (N.H)^shininess. The headlight sits at the eye; otherwise the light shines from `direction`,
+// fixed in the volume's frame, so turning the volume shows its other sides in shadow.
+struct TFRENDER_EXPORT Lighting {
+    float ambient = 0.25f;
+    float diffuse = 0.75f;
+    float specular = 0.3f;
+    float shininess = 32.f;
+    bool headlight = true;
+    QVector3D direction{-0.5f, -0.5f, 0.7071f};  // towards the light (volume frame), normalised on use
+
+    QJsonObject toJson() const;
+    static Lighting fromJson(const QJsonObject& json);
+    bool operator==(const Lighting&) const = default;
+};
+
+// The primary field as the GL renderers upload it: normalised to 16 bits over the data range,
+// box-filtered by an integer factor per axis when a dimension exceeds `maxDimension` or the voxel
+// count exceeds `maxVoxels`. `notice` says so, for the user, when it happened.
+struct TFRENDER_EXPORT TextureVolume {
+    std::vector<std::uint16_t> data;
+    Volume::Dimensions dims{0, 0, 0};
+    std::array<int, 3> factor{1, 1, 1};
+    QVector3D spacing;  // of the texture's voxels, mm
+    QString notice;
+
+    static TextureVolume make(const Volume& volume, int maxDimension, std::uint64_t maxVoxels);
+    // Any 16-bit quantity over the volume's grid (a field, a table axis's derived data).
+    static TextureVolume make(const Volume& volume, const std::uint16_t* source, int maxDimension, std::uint64_t maxVoxels);
+    bool downsampled() const { return factor[0] * factor[1] * factor[2] > 1; }
+};
+
+// The coarse grid for empty-space skipping: the value range of every block of `blockSize`^3
+// voxels, apron included (the voxel after each block, since trilinear samples in the block reach
+// it), so any sample, and any slab between samples in empty blocks, stays in the union of ranges.
+class TFRENDER_EXPORT BlockRanges {
+public:
+    static constexpr int kBlockSize = 8;
+    static BlockRanges compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize = kBlockSize);
+
+    const std::array<int, 3>& blocks() const { return m_blocks; }
+    int blockSize() const { return m_blockSize; }
+    std::uint16_t min(std::size_t block) const { return m_min[block]; }
+    std::uint16_t max(std::size_t block) const { return m_max[block]; }
+    std::size_t blockCount() const { return m_min.size(); }
+
+    // 255 for every block where the TF has some opacity between the block's minimum and maximum,
+    // 0 elsewhere. `tableScale`/`tableOffset` map a normalised sample (0..1) to a table coordinate,
+    // as the shaders do.
+    std::vector<std::uint8_t> occupancy(const std::vector<Rgba>& table, float tableScale, float tableOffset) const;
+
+private:
+    std::array<int, 3> m_blocks{0, 0, 0};
+    int m_blockSize = kBlockSize;
+    std::vector<std::uint16_t> m_min, m_max;
+};
+
+// Unit gradient directions of a 16-bit volume by central differences (one-sided at the faces),
+// per millimetre of `spacing`, encoded as RGBA8: rgb = n * 0.5 + 0.5, a = 255 where the gradient
+// is not zero. The GL shading's precomputed normals: one texture fetch instead of six.
+TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing);
+
+// The table mapping both renderers use: normalised sample (0..1) over `dataRange` -> coordinate
+// in a table of `entries` entries over `tableRange` (entry centres at integers).
+struct TFRENDER_EXPORT TableMapping {
+    float scale = 1.f, offset = 0.f;
+    static TableMapping of(const ValueRange& tableRange, int entries, const ValueRange& dataRange);
+};
+
+// A table axis's per-voxel quantity as the renderers sample it: 16 bits normalised over `range`
+// (a field's normalised16(), a UInt16 derived field's words, or a float derived field quantised
+// over its range).
+struct TFRENDER_EXPORT AxisTexture {
+    const std::uint16_t* data = nullptr;
+    ValueRange range;
+    std::vector<std::uint16_t> owned;  // when the quantity had to be converted; `data` points into it
+    static AxisTexture of(const Volume& volume, const TableAxis& axis);
+    AxisTexture() = default;
+    AxisTexture(AxisTexture&&) = default;  // the vector's buffer moves with it, so `data` stays valid
+    AxisTexture(const AxisTexture&) = delete;
+    AxisTexture& operator=(const AxisTexture&) = delete;
+};
+
+}  // namespace tfd

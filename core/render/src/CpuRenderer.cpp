@@ -1,0 +1,407 @@
+#include "tfd/CpuRenderer.h"
+#include "tfd/PreIntegration.h"
+#include "tfd/TransferFunction.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace tfd {
+
+VolumeFrame::VolumeFrame(const Volume& volume) {
+    const auto e = volume.extent();
+    halfExtent = QVector3D(float(e[0]), float(e[1]), float(e[2])) * 0.5f;
+    radius = halfExtent.length();
+    const auto& s = volume.spacing();
+    minSpacing = float(std::min({s[0], s[1], s[2]}));
+}
+
+float thumbnailStep(const Volume& volume, QSize size) {
+    constexpr float kThumbnailStepPerPixel = 0.35f;
+    // The bounding sphere fills the image at zoom 1: a pixel spans its diameter over the width.
+    const VolumeFrame frame(volume);
+    const float pixel = 2.f * frame.radius / float(std::max(1, std::min(size.width(), size.height())));
+    return std::max(1.f, kThumbnailStepPerPixel * pixel / frame.minSpacing);
+}
+
+RenderOptions thumbnailOptions(const Volume& volume, QSize size, bool shading) {
+    RenderOptions options;
+    options.size = size;
+    options.stepVoxels = thumbnailStep(volume, size);
+    options.preIntegrated = true;  // many TFs at once, with thin features: the gallery's case
+    options.shading = shading;
+    return options;
+}
+
+namespace {
+
+struct Sampler {
+    const std::uint16_t* data;
+    int nx, ny, nz;
+    QVector3D halfExtent, spacing;
+
+    // Trilinear sample of the normalised field at a point of the centred physical frame, in [0, 1].
+    float sample(const QVector3D& p) const {
+        const float fx = std::clamp((p.x() + halfExtent.x()) / spacing.x() - 0.5f, 0.f, float(nx - 1));
+        const float fy = std::clamp((p.y() + halfExtent.y()) / spacing.y() - 0.5f, 0.f, float(ny - 1));
+        const float fz = std::clamp((p.z() + halfExtent.z()) / spacing.z() - 0.5f, 0.f, float(nz - 1));
+        const int x0 = std::min(int(fx), nx - 2 < 0 ? 0 : nx - 2), y0 = std::min(int(fy), ny - 2 < 0 ? 0 : ny - 2),
+                  z0 = std::min(int(fz), nz - 2 < 0 ? 0 : nz - 2);
+        const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1), z1 = std::min(z0 + 1, nz - 1);
+        const float tx = fx - float(x0), ty = fy - float(y0), tz = fz - float(z0);
+        auto at = [&](int x, int y, int z) {
+            return float(data[std::size_t(x) + std::size_t(nx) * (std::size_t(y) + std::size_t(ny) * std::size_t(z))]);
+        };
+        const float c00 = at(x0, y0, z0) + (at(x1, y0, z0) - at(x0, y0, z0)) * tx;
+        const float c10 = at(x0, y1, z0) + (at(x1, y1, z0) - at(x0, y1, z0)) * tx;
+        const float c01 = at(x0, y0, z1) + (at(x1, y0, z1) - at(x0, y0, z1)) * tx;
+        const float c11 = at(x0, y1, z1) + (at(x1, y1, z1) - at(x0, y1, z1)) * tx;
+        const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+        return (c0 + (c1 - c0) * tz) * (1.f / 65535.f);
+    }
+
+    QVector3D gradient(const QVector3D& p) const {
+        const float hx = spacing.x(), hy = spacing.y(), hz = spacing.z();
+        return QVector3D((sample(p + QVector3D(hx, 0, 0)) - sample(p - QVector3D(hx, 0, 0))) / (2 * hx),
+                         (sample(p + QVector3D(0, hy, 0)) - sample(p - QVector3D(0, hy, 0))) / (2 * hy),
+                         (sample(p + QVector3D(0, 0, hz)) - sample(p - QVector3D(0, 0, hz))) / (2 * hz));
+    }
+};
+
+// Blinn-Phong with a two-sided normal, as the shaders do (volume_common.glsl: shade).
+void shade(const Lighting& l, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) {
+    const float len = n.length();
+    if (len <= 1e-6f) return;
+    n /= len;
+    if (QVector3D::dotProduct(n, toEye) < 0.f) n = -n;
+    const QVector3D toLight = l.headlight ? toEye : l.direction;
+    const float diffuse = std::max(QVector3D::dotProduct(n, toLight), 0.f);
+    const QVector3D half = (toLight + toEye).normalized();
+    const float specular = l.specular * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), l.shininess);
+    const float lit = l.ambient + l.diffuse * diffuse;
+    r = r * lit + specular;
+    g = g * lit + specular;
+    b = b * lit + specular;
+}
+
+// Slab test of a ray against the box [-h, h]; returns false when it misses.
+bool intersectBox(const QVector3D& o, const QVector3D& d, const QVector3D& h, float& t0, float& t1) {
+    t0 = 0.f;
+    t1 = std::numeric_limits<float>::max();
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(d[i]) < 1e-12f) {
+            if (o[i] < -h[i] || o[i] > h[i]) return false;
+            continue;
+        }
+        float a = (-h[i] - o[i]) / d[i], b = (h[i] - o[i]) / d[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    return t0 < t1;
+}
+
+}  // namespace
+
+std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
+    std::vector<Rgba> cum(table.size());
+    auto tau = [&](std::size_t i) { return -std::log(1.f - std::min(table[i].a, 0.9999f)); };
+    for (std::size_t i = 1; i < table.size(); ++i) {
+        const float t0 = tau(i - 1), t1 = tau(i);
+        const Rgba &c0 = table[i - 1], &c1 = table[i];
+        cum[i] = {cum[i - 1].r + 0.5f * (t0 * c0.r + t1 * c1.r), cum[i - 1].g + 0.5f * (t0 * c0.g + t1 * c1.g),
+                  cum[i - 1].b + 0.5f * (t0 * c0.b + t1 * c1.b), cum[i - 1].a + 0.5f * (t0 + t1)};
+    }
+    return cum;
+}
+
+namespace {
+
+// Casts one ray per pixel through the box and composites front to back what `classify` gives:
+// classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
+// step) and colour. `reset` is true at the first sample after a gap (clipping).
+template <class Classify, class Normal>
+QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                Classify&& classify, Normal&& gradientAt) {
+    const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
+    QImage image(w, h, QImage::Format_RGB32);
+    const VolumeFrame frame(volume);
+    const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
+    const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();
+    const float step = options.stepVoxels * frame.minSpacing;
+    const QColor bg = options.background;
+    const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
+    const ClippingPlane& clip = view.clip;
+    Lighting lighting = options.lighting;
+    lighting.direction = lighting.direction.normalized();
+
+    std::atomic<int> nextRow{0};
+    auto worker = [&] {
+        for (int y; (y = nextRow.fetch_add(1)) < h;) {
+            if (control && control->isCancelled()) return;
+            auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+            for (int x = 0; x < w; ++x) {
+                const float ndcX = (2.f * (float(x) + 0.5f) / float(w)) - 1.f;
+                const float ndcY = 1.f - (2.f * (float(y) + 0.5f) / float(h));
+                const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f));
+                const QVector3D pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
+                const QVector3D dir = (pFar - pNear).normalized();
+                float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
+                float t0, t1;
+                if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+                    bool reset = true;
+                    for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
+                        const QVector3D p = pNear + dir * t;
+                        if (clip.removes(p)) {
+                            reset = true;
+                            continue;
+                        }
+                        float alpha, cr, cg, cb;
+                        const bool contributes = classify(p, reset, alpha, cr, cg, cb);
+                        reset = false;
+                        if (!contributes) continue;
+                        if (options.shading) shade(lighting, gradientAt(p), -dir, cr, cg, cb);
+                        const float weight = (1.f - a) * alpha;
+                        r += weight * cr;
+                        g += weight * cg;
+                        b += weight * cb;
+                        a += weight;
+                    }
+                }
+                auto to8 = [](float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
+                line[x] = qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
+            }
+        }
+    };
+    const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& th : pool) th.join();
+    return image;
+}
+
+// A sampler over any 16-bit per-voxel quantity of the volume's grid.
+Sampler samplerOf(const Volume& volume, const std::uint16_t* data) {
+    const VolumeFrame frame(volume);
+    const auto& s = volume.spacing();
+    const auto& dims = volume.dimensions();
+    return Sampler{data, dims[0], dims[1], dims[2], frame.halfExtent, QVector3D(float(s[0]), float(s[1]), float(s[2]))};
+}
+
+// The eight voxels around a point of the centred physical frame and their weights: the trilinear
+// interpolation GL applies to a 3D texture, for any per-voxel quantity.
+struct TrilinearCell {
+    std::size_t corner[8];  // x fastest: (0,0,0), (1,0,0), (0,1,0), (1,1,0), then z + 1
+    float tx, ty, tz;
+    TrilinearCell(const Volume& volume, const VolumeFrame& frame, const QVector3D& p) {
+        const auto& s = volume.spacing();
+        const auto& d = volume.dimensions();
+        const float fx = std::clamp((p.x() + frame.halfExtent.x()) / float(s[0]) - 0.5f, 0.f, float(d[0] - 1));
+        const float fy = std::clamp((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f, 0.f, float(d[1] - 1));
+        const float fz = std::clamp((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f, 0.f, float(d[2] - 1));
+        const int x0 = std::min(int(fx), std::max(0, d[0] - 2)), y0 = std::min(int(fy), std::max(0, d[1] - 2)),
+                  z0 = std::min(int(fz), std::max(0, d[2] - 2));
+        const int x1 = std::min(x0 + 1, d[0] - 1), y1 = std::min(y0 + 1, d[1] - 1), z1 = std::min(z0 + 1, d[2] - 1);
+        tx = fx - float(x0);
+        ty = fy - float(y0);
+        tz = fz - float(z0);
+        int k = 0;
+        for (int z : {z0, z1})
+            for (int y : {y0, y1})
+                for (int x : {x0, x1}) corner[k++] = volume.index(x, y, z);
+    }
+    template <class F>
+    float mix(F value) const {
+        const float c00 = value(corner[0]) + (value(corner[1]) - value(corner[0])) * tx;
+        const float c10 = value(corner[2]) + (value(corner[3]) - value(corner[2])) * tx;
+        const float c01 = value(corner[4]) + (value(corner[5]) - value(corner[4])) * tx;
+        const float c11 = value(corner[6]) + (value(corner[7]) - value(corner[6])) * tx;
+        const float c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+        return c0 + (c1 - c0) * tz;
+    }
+};
+
+// A 1D table over one field: post-classification, or simplified or full pre-integration.
+QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& view, const RenderOptions& options, const JobControl* control) {
+    const AxisTexture axis = AxisTexture::of(volume, t.axis);
+    const Sampler sampler = samplerOf(volume, axis.data);
+    const std::vector<Rgba>& table = t.table;
+    const int n = int(table.size());
+    // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
+    // integrals of tau and tau * colour over the table (trapezoids between entries).
+    const std::vector<Rgba> cum = options.preIntegrated && !options.fullPreIntegration ? preIntegrationTable(table) : std::vector<Rgba>();
+    const FullPreIntegrationTable full =
+        options.preIntegrated && options.fullPreIntegration ? FullPreIntegrationTable::build(table, options.stepVoxels) : FullPreIntegrationTable{};
+    auto cumAt = [&](float u) {
+        const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
+        const int i1 = std::min(i0 + 1, n - 1);
+        const float f = u - float(i0);
+        const Rgba &a0 = cum[std::size_t(i0)], &a1 = cum[std::size_t(i1)];
+        return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
+    };
+    const TableMapping mapping = TableMapping::of(t.axis.range, n, axis.range);
+    const float tableScale = mapping.scale, tableOffset = mapping.offset;
+    const float alphaExponent = options.stepVoxels;  // opacity is defined per voxel-length of ray
+    // The table coordinate at the ray's previous sample; each thread casts one ray at a time and
+    // every ray starts with reset.
+    thread_local float previous = -1.f;
+    return castRays(volume, view, options, control,
+                    [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
+                        if (reset) previous = -1.f;
+                        const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+                        if (full.size() > 0 && previous >= 0.f) {
+                            // The slab from the previous sample to this one, attenuation inside it included.
+                            const Rgba slab = full.lookup(previous, tc);
+                            previous = tc;
+                            if (slab.a <= 0.f) return false;
+                            alpha = slab.a;
+                            cr = slab.r / slab.a;
+                            cg = slab.g / slab.a;
+                            cb = slab.b / slab.a;
+                            return true;
+                        }
+                        if (options.preIntegrated && !options.fullPreIntegration && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
+                            // The slab from the previous sample to this one: mean extinction and
+                            // extinction-weighted colour between the two table coordinates.
+                            const float du = tc - previous;
+                            const Rgba back = cumAt(tc), front = cumAt(previous);
+                            previous = tc;
+                            const float meanTau = (back.a - front.a) / du;
+                            if (meanTau <= 0.f) return false;
+                            alpha = 1.f - std::exp(-meanTau * alphaExponent);
+                            cr = (back.r - front.r) / du / meanTau;
+                            cg = (back.g - front.g) / du / meanTau;
+                            cb = (back.b - front.b) / du / meanTau;
+                            return true;
+                        }
+                        previous = tc;
+                        const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+                        const float f = tc - float(i0);
+                        const Rgba& c0 = table[std::size_t(i0)];
+                        const Rgba& c1 = table[std::size_t(i1)];
+                        const float alpha0 = c0.a + (c1.a - c0.a) * f;
+                        if (alpha0 <= 0.f) return false;
+                        alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
+                        cr = c0.r + (c1.r - c0.r) * f;
+                        cg = c0.g + (c1.g - c0.g) * f;
+                        cb = c0.b + (c1.b - c0.b) * f;
+                        return true;
+                    },
+                    [&](const QVector3D& p) { return sampler.gradient(p); });
+}
+
+// A 2D table over two per-voxel quantities, post-classified: both sampled trilinearly (as GL
+// samples their R16 textures), the table bilinearly, the opacity corrected for the step.
+QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& view, const RenderOptions& options, const JobControl* control) {
+    const AxisTexture xAxis = AxisTexture::of(volume, t.x), yAxis = AxisTexture::of(volume, t.y);
+    const Sampler xs = samplerOf(volume, xAxis.data), ys = samplerOf(volume, yAxis.data);
+    const TableMapping mx = TableMapping::of(t.x.range, t.width, xAxis.range), my = TableMapping::of(t.y.range, t.height, yAxis.range);
+    const float alphaExponent = options.stepVoxels;
+    return castRays(volume, view, options, control,
+                    [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+                        const float u = std::clamp(xs.sample(p) * mx.scale + mx.offset, 0.f, float(t.width - 1));
+                        const float v = std::clamp(ys.sample(p) * my.scale + my.offset, 0.f, float(t.height - 1));
+                        const int i0 = std::min(int(u), t.width - 2), j0 = std::min(int(v), t.height - 2);
+                        const float fu = u - float(i0), fv = v - float(j0);
+                        auto mix = [&](const Rgba& a, const Rgba& b, float f) {
+                            return Rgba{a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
+                        };
+                        const Rgba c = mix(mix(t.at(i0, j0), t.at(i0 + 1, j0), fu), mix(t.at(i0, j0 + 1), t.at(i0 + 1, j0 + 1), fu), fv);
+                        if (c.a <= 0.f) return false;
+                        alpha = 1.f - std::pow(1.f - std::min(c.a, 0.9999f), alphaExponent);
+                        cr = c.r;
+                        cg = c.g;
+                        cb = c.b;
+                        return true;
+                    },
+                    [&](const QVector3D& p) { return xs.gradient(p); });
+}
+
+// Per-voxel colours, sampled trilinearly (as GL samples an RGBA8 3D texture); normals from the
+// negated opacity gradient.
+QImage renderVoxelColours(const Volume& volume, const VoxelColours& colours, const ViewState& view, const RenderOptions& options,
+                          const JobControl* control) {
+    const VolumeFrame frame(volume);
+    const auto& s = volume.spacing();
+    const auto& rgba = *colours.rgba;
+    const float alphaExponent = options.stepVoxels;
+    auto channelAt = [&](const QVector3D& p, int ch) {
+        return TrilinearCell(volume, frame, p).mix([&](std::size_t i) { return float(rgba[i][std::size_t(ch)]); }) * (1.f / 255.f);
+    };
+    const QVector3D sp{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])};
+    return castRays(
+        volume, view, options, control,
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+            const float a0 = channelAt(p, 3);
+            if (a0 <= 0.f) return false;
+            alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
+            cr = channelAt(p, 0);
+            cg = channelAt(p, 1);
+            cb = channelAt(p, 2);
+            return true;
+        },
+        [&](const QVector3D& p) {
+            return -QVector3D((channelAt(p + QVector3D(sp.x(), 0, 0), 3) - channelAt(p - QVector3D(sp.x(), 0, 0), 3)) / (2 * sp.x()),
+                              (channelAt(p + QVector3D(0, sp.y(), 0), 3) - channelAt(p - QVector3D(0, sp.y(), 0), 3)) / (2 * sp.y()),
+                              (channelAt(p + QVector3D(0, 0, sp.z()), 3) - channelAt(p - QVector3D(0, 0, sp.z()), 3)) / (2 * sp.z()));
+        });
+}
+
+// A lookup through per-voxel coordinates, post-classified: the coordinates interpolated
+// trilinearly (as GL samples their RGB16 texture), then looked up; shaded with the field's gradient.
+QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const ViewState& view, const RenderOptions& options,
+                    const JobControl* control) {
+    const Sampler sampler = samplerOf(volume, volume.primary().normalised16().data());
+    const VolumeFrame frame(volume);
+    const std::uint16_t* words = lookup.coordinates->words();
+    const float alphaExponent = options.stepVoxels;
+    return castRays(volume, view, options, control,
+                    [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+                        const TrilinearCell cell(volume, frame, p);
+                        float c[3];
+                        for (int ch = 0; ch < 3; ++ch)
+                            c[ch] = cell.mix([&](std::size_t i) { return float(words[i * 3 + std::size_t(ch)]); }) * (1.f / 65535.f);
+                        const Rgba rgba = lookup.classify(c);
+                        if (rgba.a <= 0.f) return false;
+                        alpha = 1.f - std::pow(1.f - std::min(rgba.a, 0.9999f), alphaExponent);
+                        cr = rgba.r;
+                        cg = rgba.g;
+                        cb = rgba.b;
+                        return true;
+                    },
+                    [&](const QVector3D& p) { return sampler.gradient(p); });
+}
+
+}  // namespace
+
+QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
+                    const JobControl* control, QString* error) {
+    if (const QString why = classification.validate(volume); !why.isEmpty()) {
+        if (error) *error = why;
+        return {};
+    }
+    if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, options, control);
+    if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, options, control);
+    if (const auto* l = classification.as<CoordinateLookup>()) {
+        if (options.preClassifyLookups) return renderVoxelColours(volume, evaluatePerVoxel(*l), view, options, control);
+        return renderLookup(volume, *l, view, options, control);
+    }
+    if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, options, control);
+    if (error) *error = classification.refusal();
+    return {};
+}
+
+QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,
+                    const JobControl* control, const DerivedData* derived, QString* error) {
+    const Classification classification = tf.classification({volume, derived});
+    if (!classification.isDrawable()) {
+        if (error) *error = classification.refusal();
+        return {};
+    }
+    return renderVolume(volume, classification, view, options, control, error);
+}
+
+}  // namespace tfd

@@ -1,0 +1,207 @@
+#include "tfd/RenderSupport.h"
+
+#include "tfd/Parallel.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd {
+
+QJsonObject Lighting::toJson() const {
+    return {{"ambient", ambient}, {"diffuse", diffuse}, {"specular", specular}, {"shininess", shininess},
+            {"headlight", headlight}, {"direction", QJsonArray{direction.x(), direction.y(), direction.z()}}};
+}
+
+Lighting Lighting::fromJson(const QJsonObject& j) {
+    Lighting l;
+    auto coefficient = [&](const char* key, float fallback, float hi) {
+        const double v = j.value(QLatin1String(key)).toDouble(fallback);
+        return std::isfinite(v) ? std::clamp(float(v), 0.f, hi) : fallback;
+    };
+    l.ambient = coefficient("ambient", l.ambient, 1.f);
+    l.diffuse = coefficient("diffuse", l.diffuse, 1.f);
+    l.specular = coefficient("specular", l.specular, 1.f);
+    l.shininess = std::max(1.f, coefficient("shininess", l.shininess, 512.f));
+    l.headlight = j.value("headlight").toBool(l.headlight);
+    const QJsonArray d = j.value("direction").toArray();
+    if (d.size() == 3) {
+        const QVector3D v(float(d[0].toDouble()), float(d[1].toDouble()), float(d[2].toDouble()));
+        if (std::isfinite(v.lengthSquared()) && v.lengthSquared() > 1e-8f) l.direction = v.normalized();
+    }
+    return l;
+}
+
+TextureVolume TextureVolume::make(const Volume& volume, int maxDimension, std::uint64_t maxVoxels) {
+    return make(volume, volume.primary().normalised16().data(), maxDimension, maxVoxels);
+}
+
+TextureVolume TextureVolume::make(const Volume& volume, const std::uint16_t* sourceData, int maxDimension, std::uint64_t maxVoxels) {
+    TextureVolume t;
+    const auto& d = volume.dimensions();
+    const auto& s = volume.spacing();
+    maxDimension = std::max(maxDimension, 2);
+    for (int i = 0; i < 3; ++i) t.factor[std::size_t(i)] = (d[std::size_t(i)] + maxDimension - 1) / maxDimension;
+    auto voxels = [&] {
+        std::uint64_t n = 1;
+        for (int i = 0; i < 3; ++i) n *= std::uint64_t((d[std::size_t(i)] + t.factor[std::size_t(i)] - 1) / t.factor[std::size_t(i)]);
+        return n;
+    };
+    // Over the voxel budget: halve the finest axis (physically) first, so the texture stays as
+    // isotropic as the data allows.
+    while (voxels() > std::max<std::uint64_t>(maxVoxels, 8)) {
+        int finest = 0;
+        double best = 1e300;
+        for (int i = 0; i < 3; ++i) {
+            const auto k = std::size_t(i);
+            if (d[k] / t.factor[k] < 2) continue;
+            const double sp = s[k] * t.factor[k];
+            if (sp < best) best = sp, finest = i;
+        }
+        t.factor[std::size_t(finest)] *= 2;
+    }
+    for (int i = 0; i < 3; ++i) {
+        const auto k = std::size_t(i);
+        t.dims[k] = (d[k] + t.factor[k] - 1) / t.factor[k];
+        t.spacing[i] = float(s[k] * double(d[k]) / double(t.dims[k]));  // the texture spans the same box
+    }
+    const std::uint16_t* source = sourceData;
+    if (!t.downsampled()) {
+        t.data.assign(source, source + volume.voxelCount());
+        return t;
+    }
+    t.data.resize(std::size_t(t.dims[0]) * std::size_t(t.dims[1]) * std::size_t(t.dims[2]));
+    const int fx = t.factor[0], fy = t.factor[1], fz = t.factor[2];  // not a structured binding: clang 14 cannot capture those
+    detail::parallelFor(t.dims[2], detail::threadCount(), [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < t.dims[1]; ++y)
+                for (int x = 0; x < t.dims[0]; ++x) {
+                    // Box filter over the source voxels this texel covers (fewer at the far edges).
+                    std::uint64_t sum = 0, count = 0;
+                    for (int k = z * fz; k < std::min(d[2], (z + 1) * fz); ++k)
+                        for (int j = y * fy; j < std::min(d[1], (y + 1) * fy); ++j)
+                            for (int i = x * fx; i < std::min(d[0], (x + 1) * fx); ++i, ++count) sum += source[volume.index(i, j, k)];
+                    t.data[std::size_t(x) + std::size_t(t.dims[0]) * (std::size_t(y) + std::size_t(t.dims[1]) * std::size_t(z))] =
+                        static_cast<std::uint16_t>((sum + count / 2) / std::max<std::uint64_t>(count, 1));
+                }
+    });
+    t.notice = QCoreApplication::translate("tfd::TextureVolume",
+                                           "The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. "
+                                           "Measurements and the CPU renderer use the full data.")
+                   .arg(d[0]).arg(d[1]).arg(d[2]).arg(t.dims[0]).arg(t.dims[1]).arg(t.dims[2]);
+    return t;
+}
+
+BlockRanges BlockRanges::compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize) {
+    BlockRanges r;
+    r.m_blockSize = std::max(blockSize, 1);
+    for (std::size_t i = 0; i < 3; ++i) r.m_blocks[i] = (dims[i] + r.m_blockSize - 1) / r.m_blockSize;
+    const std::size_t count = std::size_t(r.m_blocks[0]) * std::size_t(r.m_blocks[1]) * std::size_t(r.m_blocks[2]);
+    r.m_min.assign(count, 65535);
+    r.m_max.assign(count, 0);
+    const int b = r.m_blockSize;
+    auto at = [&](int x, int y, int z) {
+        return data[std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))];
+    };
+    detail::parallelFor(r.m_blocks[2], detail::threadCount(), [&](int bz0, int bz1) {
+        for (int bz = bz0; bz < bz1; ++bz)
+            for (int by = 0; by < r.m_blocks[1]; ++by)
+                for (int bx = 0; bx < r.m_blocks[0]; ++bx) {
+                    std::uint16_t lo = 65535, hi = 0;
+                    // Voxels [b*k, b*(k+1)] on each axis: the block and its one-voxel apron.
+                    for (int z = bz * b; z <= std::min(dims[2] - 1, (bz + 1) * b); ++z)
+                        for (int y = by * b; y <= std::min(dims[1] - 1, (by + 1) * b); ++y)
+                            for (int x = bx * b; x <= std::min(dims[0] - 1, (bx + 1) * b); ++x) {
+                                const std::uint16_t v = at(x, y, z);
+                                lo = std::min(lo, v);
+                                hi = std::max(hi, v);
+                            }
+                    const std::size_t i = std::size_t(bx) + std::size_t(r.m_blocks[0]) * (std::size_t(by) + std::size_t(r.m_blocks[1]) * std::size_t(bz));
+                    r.m_min[i] = lo;
+                    r.m_max[i] = hi;
+                }
+    });
+    return r;
+}
+
+std::vector<std::uint8_t> BlockRanges::occupancy(const std::vector<Rgba>& table, float tableScale, float tableOffset) const {
+    const int n = int(table.size());
+    // Running count of entries with opacity: a block is occupied when its table interval holds one.
+    std::vector<int> opaque(std::size_t(n) + 1, 0);
+    for (int i = 0; i < n; ++i) opaque[std::size_t(i) + 1] = opaque[std::size_t(i)] + (table[std::size_t(i)].a > 0.f ? 1 : 0);
+    auto entry = [&](std::uint16_t v, bool up) {
+        const float u = std::clamp(float(v) / 65535.f * tableScale + tableOffset, 0.f, float(std::max(n - 1, 0)));
+        return up ? std::min(n - 1, int(std::ceil(u))) : int(std::floor(u));
+    };
+    std::vector<std::uint8_t> occupied(m_min.size(), 0);
+    if (n == 0) return occupied;
+    for (std::size_t i = 0; i < m_min.size(); ++i) {
+        if (m_min[i] > m_max[i]) continue;
+        const int lo = entry(m_min[i], false), hi = entry(m_max[i], true);
+        occupied[i] = opaque[std::size_t(hi) + 1] - opaque[std::size_t(lo)] > 0 ? 255 : 0;
+    }
+    return occupied;
+}
+
+std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
+    const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
+    detail::parallelFor(dims[2], detail::threadCount(), [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims[1]; ++y)
+                for (int x = 0; x < dims[0]; ++x) {
+                    const std::size_t i = std::size_t(x) * sx + std::size_t(y) * sy + std::size_t(z) * sz;
+                    auto diff = [&](int c, int n, std::size_t stride, float h) {
+                        const std::size_t lo = c > 0 ? i - stride : i, hi = c < n - 1 ? i + stride : i;
+                        const int span = (c > 0 ? 1 : 0) + (c < n - 1 ? 1 : 0);
+                        return span ? (float(data[hi]) - float(data[lo])) / (float(span) * h) : 0.f;
+                    };
+                    const QVector3D g(diff(x, dims[0], sx, spacing.x()), diff(y, dims[1], sy, spacing.y()), diff(z, dims[2], sz, spacing.z()));
+                    const float len = g.length();
+                    std::uint8_t* o = &out[i * 4];
+                    if (len <= 0.f) {
+                        o[0] = o[1] = o[2] = 128;
+                        o[3] = 0;
+                        continue;
+                    }
+                    for (int c = 0; c < 3; ++c)
+                        o[c] = static_cast<std::uint8_t>(std::lround(std::clamp(g[c] / len * 127.5f + 127.5f, 0.f, 255.f)));
+                    o[3] = 255;
+                }
+    });
+    return out;
+}
+
+TableMapping TableMapping::of(const ValueRange& tableRange, int n, const ValueRange& dataRange) {
+    const double span = tableRange.span() > 0.0 ? tableRange.span() : 1.0;
+    return {float(dataRange.span() / span * n), float((dataRange.min - tableRange.min) / span * n) - 0.5f};
+}
+
+AxisTexture AxisTexture::of(const Volume& volume, const TableAxis& axis) {
+    AxisTexture t;
+    if (!axis.derived) {
+        const ScalarField& field = volume.field(axis.field);
+        t.data = field.normalised16().data();
+        t.range = field.range();
+        return t;
+    }
+    const DerivedField& d = *axis.derived;
+    t.range = d.range(0);
+    if (d.storage() == DerivedField::Storage::UInt16 && d.components() == 1) {
+        t.data = d.words();
+        return t;
+    }
+    // Another layout: component 0, quantised over its range.
+    t.owned.resize(d.voxelCount());
+    const double lo = t.range.min, scale = t.range.span() > 0 ? 65535.0 / t.range.span() : 0.0;
+    for (std::size_t i = 0; i < d.voxelCount(); ++i) {
+        const double v = d.value(i, 0);
+        t.owned[i] = std::isfinite(v) ? std::uint16_t(std::lround(std::clamp((v - lo) * scale, 0.0, 65535.0))) : 0;
+    }
+    t.data = t.owned.data();
+    return t;
+}
+
+}  // namespace tfd

@@ -1,0 +1,65 @@
+# libtfcore: the plugin SDK. The model (volume, TFs, the render contract, document, commands,
+# history, derived data), the plugin contract and the job runner. Installed with -dev; nothing
+# here needs DCMTK, GL or a designer's internals.
+file(RELATIVE_PATH TFD_BIN_TO_PLUGIN_DIR "/${CMAKE_INSTALL_BINDIR}" "/${TFD_PLUGIN_INSTALL_DIR}")
+configure_file(include/tfd/Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/Version.h" @ONLY)
+
+set(TFCORE_PUBLIC_HEADERS
+  include/tfd/Classification.h
+  include/tfd/Commands.h
+  include/tfd/DerivedData.h
+  include/tfd/Derivatives.h
+  include/tfd/Document.h
+  include/tfd/HistoryTree.h
+  include/tfd/InteractionState.h
+  include/tfd/JobRunner.h
+  include/tfd/Parallel.h
+  include/tfd/PluginInterface.h
+  include/tfd/Presets.h
+  include/tfd/SDK.h
+  include/tfd/TransferFunction.h
+  include/tfd/TransferFunction1D.h
+  include/tfd/ViewState.h
+  include/tfd/Volume.h)
+tfd_core_library(tfcore
+  PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
+  SOURCES
+    src/Classification.cpp
+    src/Commands.cpp
+    src/DerivedData.cpp
+    src/Derivatives.cpp
+    src/Document.cpp
+    src/HistoryTree.cpp
+    src/InteractionState.cpp
+    src/JobRunner.cpp
+    src/PluginInterface.cpp
+    src/Presets.cpp
+    src/TransferFunction.cpp
+    src/TransferFunction1D.cpp
+    src/ViewState.cpp
+    src/Volume.cpp)
+add_library(TFDesigner::core ALIAS tfcore)
+set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
+tfd_optimise_always(src/Derivatives.cpp src/Classification.cpp)
+target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE Threads::Threads)
+
+install(TARGETS tfcore EXPORT TFDesignerTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner)
+install(FILES ${TFCORE_PUBLIC_HEADERS}
+  "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/tfcore_export.h"
+  "${CMAKE_CURRENT_BINARY_DIR}/include/tfd/Version.h"
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tfdesigner/tfd COMPONENT dev)
+
+# The CMake package: find_package(TFDesigner) gives TFDesigner::core and tfd_add_plugin().
+include(CMakePackageConfigHelpers)
+set(TFD_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/TFDesigner")
+install(EXPORT TFDesignerTargets NAMESPACE TFDesigner:: DESTINATION ${TFD_CMAKE_DIR} COMPONENT dev)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/TFDesignerConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfig.cmake" INSTALL_DESTINATION ${TFD_CMAKE_DIR})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/TFDesignerConfigVersion.cmake"
+  "${PROJECT_SOURCE_DIR}/cmake/TFDesignerPlugin.cmake"
+  DESTINATION ${TFD_CMAKE_DIR} COMPONENT dev)

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// The derived fields every designer shares: gradient magnitude g and the second derivative along
+/// the gradient h of a field. Boundary emphasis, the SOM's signatures and 2D TFs all read them;
+/// computed once per volume, field and kernel, and kept in the document's derived data.
+///
+/// The field is smoothed by a Gaussian of `kernel` finest-voxel spacings (the same width in
+/// millimetres on every axis; 0: no smoothing), then differentiated by central differences over
+/// each axis's spacing (one-sided at the faces). Lengths are in units of the finest spacing: g in
+/// value per voxel, h in value per voxel squared. Stored as 16-bit fields quantised over their
+/// range (g from 0 to its maximum, h over [min, max]): a tenth of a percent of a CT's range per
+/// step is far below what a histogram bin or a table entry resolves.
+
+#include "tfd/DerivedData.h"
+#include "tfd/JobRunner.h"
+#include "tfd/Volume.h"
+
+#include <memory>
+
+namespace tfd::derived {
+
+/// Keys in the document's derived data ("gradient-magnitude:f0:k0.5").
+TFCORE_EXPORT QString gradientMagnitudeKey(int field, double kernel);
+TFCORE_EXPORT QString secondDerivativeKey(int field, double kernel);
+
+struct Derivatives {
+    std::shared_ptr<const DerivedField> gradient;  ///< g, one component
+    std::shared_ptr<const DerivedField> second;    ///< h, one component (null when not asked for)
+};
+
+/// Computes g (and h when `second`) of one field. All cores; cancellable through `control`.
+TFCORE_EXPORT Derivatives computeDerivatives(const Volume& volume, int field, double kernel, bool second,
+                                             const JobControl* control = nullptr);
+
+/// The same through a store: taken from it when there, otherwise computed once and stored (a
+/// second thread asking meanwhile waits for the first). `store` may be null: computed, not kept.
+TFCORE_EXPORT Derivatives derivatives(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field, double kernel,
+                                      bool second, const JobControl* control = nullptr);
+
+}  // namespace tfd::derived

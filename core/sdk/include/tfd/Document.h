@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The document: the volume, the active TF, the view state, the history tree of saved TFs and the
+/// derived data designers computed from the volume. Every change of the TF, the clipping plane or
+/// the history tree goes through a command on the undo stack (Commands.h); the document's own
+/// mutators take a CommandKey that only commands can make, so nothing can change the document
+/// behind the undo stack's back. Camera navigation is the one exception: orbiting a view is not
+/// an edit. What the user is doing right now (probe, preview, dragging) is not the document's:
+/// see InteractionState. No GL here.
+
+#include "tfd/DerivedData.h"
+#include "tfd/HistoryTree.h"
+#include "tfd/TransferFunction.h"
+#include "tfd/ViewState.h"
+#include "tfd/Volume.h"
+
+#include <QObject>
+#include <QUndoStack>
+
+#include <memory>
+#include <optional>
+
+namespace tfd {
+
+class TransferFunction1D;
+
+/// How an edit relates to its neighbours on the undo stack: a drag pushes Dragging edits while the
+/// mouse moves and a Finished edit on release; they merge into one command.
+enum class EditPhase { Single, Dragging, Finished };
+
+/// Made only by the document's commands: the key to the document's mutators.
+class CommandKey {
+    CommandKey() = default;
+    friend class Document;
+    friend class SetTransferFunctionCommand;
+    friend class SetClippingPlaneCommand;
+    friend class AddHistoryNodeCommand;
+    friend class DeleteHistoryBranchCommand;
+    friend class SetCurrentHistoryNodeCommand;
+};
+
+class TFCORE_EXPORT Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+    ~Document() override;
+
+    /// Opening a volume starts over: a default TF for its primary field, an empty undo stack,
+    /// history tree and derived data, the default view.
+    void setVolume(std::shared_ptr<const Volume> volume, const QString& source);
+    const std::shared_ptr<const Volume>& volume() const { return m_volume; }
+    const QString& volumeSource() const { return m_source; }
+
+    const TransferFunction& transferFunction() const { return *m_tf; }
+    std::shared_ptr<const TransferFunction> transferFunctionShared() const { return m_tf; }
+    /// The active TF when it is 1D, otherwise nullptr.
+    const TransferFunction1D* transferFunction1D() const;
+
+    QUndoStack* undoStack() { return &m_undo; }
+    /// The saved TFs. Read-only: the tree changes only through commands (saveToHistory(),
+    /// restoreHistoryNode(), deleteHistoryBranch() or Commands.h).
+    const HistoryTree* history() const { return &m_history; }
+    const ViewState& viewState() const { return m_view; }
+
+    /// Derived data of the current volume (gradients, map coordinates, analyses), shared by the
+    /// designers; dropped when the volume changes; persistent fields are saved with the session.
+    DerivedData& derived() { return m_derived; }
+    const DerivedData& derived() const { return m_derived; }
+    /// The context the TF classifies in: this volume and this derived data.
+    Classification classify(const TransferFunction& tf) const;
+
+    /// Undoable edits (each pushes a command).
+    void editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text,
+                              EditPhase phase = EditPhase::Single);
+    void editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase = EditPhase::Single);
+    /// Saves the active TF with a snapshot as a child of the current node; returns the node id.
+    int saveToHistory(const QImage& snapshot, const QString& label = {});
+    /// Saves a given TF (a gallery pick, say) rather than the active one.
+    int saveToHistory(std::shared_ptr<const TransferFunction> tf, const QImage& snapshot, const QString& label);
+    void restoreHistoryNode(int id);
+    void deleteHistoryBranch(int id);
+
+    /// Navigation, not undoable.
+    void setCamera(const Camera& camera);
+
+    /// "sha1:<hex>" of the volume's dimensions, types and voxels; computed once per volume.
+    QString volumeChecksum() const;
+
+    /// Replaces the whole state (a session being opened): clears the undo stack. The history and
+    /// the derived data are checked before anything changes; on failure nothing does.
+    bool restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history,
+                      const QJsonObject& derived, QString* error, QStringList* notes = nullptr);
+    /// Only the TF and the view (the history and derived data stay): clears the undo stack.
+    void restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view);
+
+    /// For commands only.
+    void applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf);
+    void applyClippingPlane(CommandKey, const ClippingPlane& clip);
+    HistoryTree& historyForEdit(CommandKey) { return m_history; }
+
+signals:
+    void volumeChanged();
+    void transferFunctionChanged();
+    void viewStateChanged();
+    /// An edit is being pushed, as part of a drag or not (InteractionState follows it).
+    void edited(tfd::EditPhase phase);
+    /// Derived data under `key` was stored or dropped (empty: all of it).
+    void derivedDataChanged(const QString& key);
+
+private:
+    std::shared_ptr<const Volume> m_volume;
+    QString m_source;
+    std::shared_ptr<const TransferFunction> m_tf;
+    QUndoStack m_undo;
+    HistoryTree m_history;
+    ViewState m_view;
+    DerivedData m_derived;
+    mutable QString m_checksum;
+};
+
+}  // namespace tfd

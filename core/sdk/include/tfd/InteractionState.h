@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// What the user is doing right now, shared between the host's views and the designers but not
+/// part of the document: the voxel under the pointer (the dual-domain probe), a designer's live
+/// preview TF, how the clipping plane's slice is coloured, and whether an editor is dragging.
+/// None of it is undoable or saved. The host owns one; plugins reach it through
+/// PluginContext::interaction().
+
+#include "tfd/TransferFunction.h"
+#include "tfd/tfcore_export.h"
+
+#include <QColor>
+#include <QObject>
+#include <QVector3D>
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace tfd {
+
+class Document;
+enum class EditPhase;
+
+/// A voxel under the user's pointer (on the clipping plane or a slice): the views report it, the
+/// editors mark its value.
+struct ProbeSample {
+    QVector3D voxel;  ///< grid coordinates
+    double value = 0.0;
+};
+
+class TFCORE_EXPORT InteractionState : public QObject {
+    Q_OBJECT
+public:
+    /// Follows `document`: a new volume clears the probe and the preview; an edit's phase sets
+    /// isInteracting().
+    explicit InteractionState(Document& document, QObject* parent = nullptr);
+    ~InteractionState() override;
+
+    /// The dual-domain probe. clickProbe() asks the editors to act on the probed value (the manual
+    /// editor raises its opacity, as one undoable edit).
+    void setProbe(std::optional<ProbeSample> probe);
+    const std::optional<ProbeSample>& probe() const { return m_probe; }
+    void clickProbe(const ProbeSample& sample);
+
+    /// A designer's live preview (the SOM designer's Gaussian under the mouse); renderers show it
+    /// instead of the document's TF while it is set. nullptr ends the preview.
+    void setPreviewTransferFunction(std::shared_ptr<const TransferFunction> tf);
+    const std::shared_ptr<const TransferFunction>& previewTransferFunction() const { return m_preview; }
+    /// What renderers draw: the preview when there is one, otherwise the document's TF.
+    std::shared_ptr<const TransferFunction> displayedTransferFunction() const;
+
+    /// How the clipping plane's slice is coloured (grey otherwise): a colour for a voxel (grid
+    /// coordinates) or nothing to keep the grey, blended over it by `opacity`.
+    using SliceColouring = std::function<std::optional<QColor>(const QVector3D& voxel)>;
+    void setSliceColouring(SliceColouring colouring, float opacity = 0.6f);
+    const SliceColouring& sliceColouring() const { return m_sliceColouring; }
+    float sliceColouringOpacity() const { return m_sliceColouringOpacity; }
+
+    /// True while an editor drags (between its first Dragging edit and the Finished one):
+    /// renderers draw their fast previews meanwhile.
+    bool isInteracting() const { return m_interacting; }
+
+signals:
+    void probeChanged();
+    void probeClicked(const tfd::ProbeSample& sample);
+    void previewChanged();
+    void sliceColouringChanged();
+    void interactionChanged(bool interacting);
+
+private:
+    void onEdit(EditPhase phase);
+    Document& m_doc;
+    std::optional<ProbeSample> m_probe;
+    std::shared_ptr<const TransferFunction> m_preview;
+    SliceColouring m_sliceColouring;
+    float m_sliceColouringOpacity = 0.6f;
+    bool m_interacting = false;
+};
+
+}  // namespace tfd

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// The abstract transfer function that the document, the history tree, sessions and renderers
+/// hold. A 1D TF over data values is the SDK's own kind; plugins add theirs (the SOM designer's
+/// map kind, a 2D kind) by registering a factory in initialize(). Nothing outside a kind's own
+/// code may assume which kind it holds: renderers only see its Classification.
+
+#include "tfd/Classification.h"
+#include "tfd/tfcore_export.h"
+
+#include <QCoreApplication>
+#include <QJsonObject>
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace tfd {
+
+class TFCORE_EXPORT TransferFunction {
+    Q_DECLARE_TR_FUNCTIONS(tfd::TransferFunction)
+
+public:
+    virtual ~TransferFunction();
+
+    /// A stable identifier of the kind, stored as "kind" in JSON ("tf1d", ...).
+    virtual QString kind() const = 0;
+    virtual std::unique_ptr<TransferFunction> clone() const = 0;
+    /// The full state, including "kind"; fromJson(toJson()) gives an equal TF.
+    virtual QJsonObject toJson() const = 0;
+    virtual bool equals(const TransferFunction& other) const = 0;
+    /// What the renderers draw: one of the render contract's classifications, or a refusal
+    /// saying why not (the data it reads is not computed yet, say).
+    virtual Classification classify(const ClassifyContext& context) const = 0;
+
+    /// classify(), with a refusal's reason prefixed by the kind ("Transfer function kind
+    /// \"som-map\": ..."), so every message names it.
+    Classification classification(const ClassifyContext& context) const;
+
+    using Factory = std::function<std::unique_ptr<TransferFunction>(const QJsonObject&, QString* error)>;
+    /// Kinds register a factory so sessions and the history tree can rebuild any TF. The 1D kind
+    /// is registered by the SDK itself; plugins register theirs in initialize().
+    static void registerKind(const QString& kind, Factory factory);
+    static void unregisterKind(const QString& kind);
+    static bool isKindRegistered(const QString& kind);
+    static QStringList registeredKinds();
+    /// Returns nullptr and sets *error (naming the problem) for unknown kinds or bad content.
+    static std::unique_ptr<TransferFunction> fromJson(const QJsonObject& json, QString* error = nullptr);
+    /// As fromJson, but a kind no loaded plugin provides becomes an UnknownTransferFunction that
+    /// keeps its JSON untouched (sessions and history keep what they cannot show); `note` then
+    /// says so. Broken content of a known kind still fails.
+    static std::unique_ptr<TransferFunction> fromJsonKeepingUnknown(const QJsonObject& json, QString* error, QString* note);
+
+protected:
+    TransferFunction() = default;
+    TransferFunction(const TransferFunction&) = default;
+    TransferFunction& operator=(const TransferFunction&) = default;
+};
+
+/// A TF whose kind no loaded plugin provides: its JSON is kept exactly and written back
+/// unchanged; it cannot be drawn (its classification is a refusal naming the kind).
+class TFCORE_EXPORT UnknownTransferFunction final : public TransferFunction {
+    Q_DECLARE_TR_FUNCTIONS(tfd::UnknownTransferFunction)
+
+public:
+    explicit UnknownTransferFunction(QJsonObject json) : m_json(std::move(json)) {}
+    QString kind() const override;
+    std::unique_ptr<TransferFunction> clone() const override { return std::make_unique<UnknownTransferFunction>(*this); }
+    QJsonObject toJson() const override { return m_json; }
+    bool equals(const TransferFunction& other) const override;
+    Classification classify(const ClassifyContext& context) const override;
+
+private:
+    QJsonObject m_json;
+};
+
+}  // namespace tfd

@@ -1,0 +1,141 @@
+#include "tfd/Document.h"
+
+#include "tfd/Commands.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QCryptographicHash>
+#include <QMetaObject>
+#include <QPointer>
+
+namespace tfd {
+
+Document::Document(QObject* parent) : QObject(parent), m_tf(std::make_shared<TransferFunction1D>()) {
+    // Derived data may be stored from job threads: tell the GUI thread.
+    m_derived.setChangeCallback([this](const QString& key) {
+        QMetaObject::invokeMethod(this, [this, key] { emit derivedDataChanged(key); }, Qt::QueuedConnection);
+    });
+}
+
+Document::~Document() { m_derived.setChangeCallback({}); }
+
+void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& source) {
+    m_volume = std::move(volume);
+    m_source = source;
+    m_undo.clear();
+    m_history.clear();
+    m_derived.reset(m_volume);
+    m_view = ViewState{};
+    if (m_volume) m_view.camera = Camera::home(m_volume->direction());
+    m_checksum.clear();
+    if (m_volume && m_volume->fieldCount() > 0)
+        m_tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->primary(), m_volume->modality));
+    else
+        m_tf = std::make_shared<TransferFunction1D>();
+    emit volumeChanged();
+    emit transferFunctionChanged();
+    emit viewStateChanged();
+}
+
+const TransferFunction1D* Document::transferFunction1D() const { return dynamic_cast<const TransferFunction1D*>(m_tf.get()); }
+
+Classification Document::classify(const TransferFunction& tf) const {
+    if (!m_volume || m_volume->fieldCount() == 0) return Classification::refused(tr("No volume is open."));
+    return tf.classification({*m_volume, &m_derived});
+}
+
+void Document::editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text, EditPhase phase) {
+    if (!tf) return;
+    emit edited(phase);
+    m_undo.push(new SetTransferFunctionCommand(this, m_tf, std::shared_ptr<const TransferFunction>(std::move(tf)), text, phase));
+}
+
+void Document::editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase) {
+    emit edited(phase);
+    m_undo.push(new SetClippingPlaneCommand(this, m_view.clip, clip, text, phase));
+}
+
+int Document::saveToHistory(const QImage& snapshot, const QString& label) {
+    auto* cmd = new AddHistoryNodeCommand(this, m_history.currentId(), m_tf, snapshot, label);
+    m_undo.push(cmd);
+    return cmd->nodeId();
+}
+
+int Document::saveToHistory(std::shared_ptr<const TransferFunction> tf, const QImage& snapshot, const QString& label) {
+    if (!tf) return -1;
+    auto* cmd = new AddHistoryNodeCommand(this, m_history.currentId(), std::move(tf), snapshot, label);
+    m_undo.push(cmd);
+    return cmd->nodeId();
+}
+
+void Document::restoreHistoryNode(int id) {
+    const HistoryNode* node = m_history.node(id);
+    if (!node || !node->tf) return;
+    UndoMacroGuard guard(&m_undo, tr("Restore saved transfer function"));
+    m_undo.push(new SetTransferFunctionCommand(this, m_tf, node->tf, tr("Restore saved transfer function"), EditPhase::Single));
+    m_undo.push(new SetCurrentHistoryNodeCommand(this, id));
+}
+
+void Document::deleteHistoryBranch(int id) {
+    if (!m_history.node(id)) return;
+    m_undo.push(new DeleteHistoryBranchCommand(this, id));
+}
+
+void Document::setCamera(const Camera& camera) {
+    if (camera == m_view.camera) return;
+    m_view.camera = camera;
+    emit viewStateChanged();
+}
+
+QString Document::volumeChecksum() const {
+    if (!m_checksum.isEmpty() || !m_volume) return m_checksum;
+    QCryptographicHash hash(QCryptographicHash::Sha1);
+    const auto& d = m_volume->dimensions();
+    hash.addData(QByteArray::number(d[0]) + 'x' + QByteArray::number(d[1]) + 'x' + QByteArray::number(d[2]));
+    for (int i = 0; i < m_volume->fieldCount(); ++i) {
+        const ScalarField& f = m_volume->field(i);
+        hash.addData(scalarTypeName(f.type()).toLatin1());
+        hash.addData(QByteArrayView(static_cast<const char*>(f.data()), qsizetype(f.byteSize())));
+    }
+    m_checksum = QStringLiteral("sha1:") + QString::fromLatin1(hash.result().toHex());
+    return m_checksum;
+}
+
+bool Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history,
+                            const QJsonObject& derived, QString* error, QStringList* notes) {
+    HistoryTree checked;
+    if (!checked.fromJson(history, error, notes)) return false;
+    if (!derived.isEmpty() && m_volume) {
+        // Checked on a scratch store first, so that a broken entry changes nothing.
+        DerivedData scratch;
+        scratch.reset(m_volume);
+        if (!scratch.restorePersistent(derived, error)) return false;
+    }
+    m_undo.clear();
+    m_history.fromJson(history, nullptr);
+    if (!derived.isEmpty() && m_volume) m_derived.restorePersistent(derived, nullptr);
+    if (tf) m_tf = std::shared_ptr<const TransferFunction>(std::move(tf));
+    m_view = view;
+    emit transferFunctionChanged();
+    emit viewStateChanged();
+    return true;
+}
+
+void Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view) {
+    m_undo.clear();
+    if (tf) m_tf = std::shared_ptr<const TransferFunction>(std::move(tf));
+    m_view = view;
+    emit transferFunctionChanged();
+    emit viewStateChanged();
+}
+
+void Document::applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf) {
+    m_tf = std::move(tf);
+    emit transferFunctionChanged();
+}
+
+void Document::applyClippingPlane(CommandKey, const ClippingPlane& clip) {
+    m_view.clip = clip;
+    emit viewStateChanged();
+}
+
+}  // namespace tfd

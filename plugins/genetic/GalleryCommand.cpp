@@ -1,0 +1,168 @@
+#include "GalleryCommand.h"
+
+#include "BoundaryEmphasis.h"
+#include "GalleryDesign.h"
+
+#include "tfd/Document.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPainter>
+
+#include <cmath>
+#include <optional>
+#include <random>
+
+namespace tfd::plugins {
+
+namespace {
+
+QString text(const char* s) { return QString::fromUtf8(s); }
+
+struct GalleryArguments {
+    QString source;
+    quint64 seed = 2007;
+    int count = 36;
+    int tileSize = 128;
+    QString palette = QStringLiteral("random");
+    std::optional<Camera> camera;
+    QString output;
+    bool json = false;
+};
+
+std::optional<GalleryArguments> parseArguments(const QStringList& arguments, const QString& usage, QTextStream& err) {
+    QCommandLineParser parser;
+    const QCommandLineOption seed(QStringLiteral("seed"), text("Random seed."), QStringLiteral("S"), QStringLiteral("2007"));
+    const QCommandLineOption count(QStringLiteral("count"), text("Number of candidate thumbnails."), QStringLiteral("N"), QStringLiteral("36"));
+    const QCommandLineOption palette(QStringLiteral("palette"), text("random or tissue."), QStringLiteral("name"), QStringLiteral("random"));
+    const QCommandLineOption size(QStringLiteral("size"), text("Tile size in pixels."), QStringLiteral("N"));
+    const QCommandLineOption azimuth(QStringLiteral("azimuth"), text("Camera azimuth, degrees."), QStringLiteral("A"), QStringLiteral("30"));
+    const QCommandLineOption elevation(QStringLiteral("elevation"), text("Camera elevation, degrees."), QStringLiteral("E"), QStringLiteral("20"));
+    const QCommandLineOption json(QStringLiteral("json"), text("Print JSON."));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The sheet (PNG)."), QStringLiteral("file"));
+    parser.addOptions({seed, count, palette, size, azimuth, elevation, json, output});
+    auto fail = [&](const QString& why) -> std::optional<GalleryArguments> {
+        err << why << Qt::endl;
+        return std::nullopt;
+    };
+    if (!parser.parse(QStringList{QStringLiteral("gallery")} + arguments)) return fail(parser.errorText());
+    if (parser.positionalArguments().size() > 1) return fail(text("usage: tfdesigner-cli ") + usage);
+    GalleryArguments g;
+    g.source = parser.positionalArguments().value(0);
+    bool ok = false;
+    g.count = parser.value(count).toInt(&ok);
+    if (!ok || g.count < 1 || g.count > 400) return fail(text("--count must be a whole number from 1 to 400."));
+    g.seed = parser.value(seed).toULongLong();
+    g.output = parser.value(output);
+    if (g.output.isEmpty()) return fail(text("gallery needs -o sheet.png"));
+    g.json = parser.isSet(json);
+    g.palette = parser.value(palette);
+    if (g.palette != QLatin1String("random") && g.palette != QLatin1String("tissue")) return fail(text("--palette is random or tissue."));
+    if (parser.isSet(size)) {
+        g.tileSize = parser.value(size).section(QLatin1Char('x'), 0, 0).toInt(&ok);
+        if (!ok || g.tileSize < 32 || g.tileSize > 1024) return fail(text("--size is the tile size in pixels, 32 to 1024."));
+    }
+    if (parser.isSet(azimuth) || parser.isSet(elevation)) {
+        Camera c;
+        c.azimuth = parser.value(azimuth).toFloat();
+        c.elevation = parser.value(elevation).toFloat();
+        g.camera = c;
+    }
+    return g;
+}
+
+// The sheet: tiles in a square-ish grid, each captioned with what it emphasises and how many
+// near-duplicates it folds.
+QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& tileList, std::vector<gallery::LookSignature>& looks, QRgb background) {
+    const int tiles = int(gallery.thumbnails().size());
+    const int columns = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, tiles)))))), rows = (tiles + columns - 1) / columns;
+    constexpr int kGap = 4, kCaption = 14;
+    QImage sheet(columns * (tile + kGap) + kGap, std::max(1, rows) * (tile + kGap + kCaption) + kGap, QImage::Format_RGB32);
+    sheet.fill(QColor(12, 12, 14));
+    QPainter painter(&sheet);
+    QFont font = painter.font();
+    font.setPixelSize(10);
+    painter.setFont(font);
+    for (int i = 0; i < tiles; ++i) {
+        const auto& t = gallery.tiles()[std::size_t(i)];
+        const auto& design = gallery.design(i);
+        const int x = kGap + (i % columns) * (tile + kGap), y = kGap + (i / columns) * (tile + kGap + kCaption);
+        painter.drawImage(x, y, gallery.thumbnails()[std::size_t(i)]);
+        QString caption = design.label();
+        if (t.members.size() > 1) caption += text("  x%1").arg(t.members.size());
+        painter.setPen(QColor(200, 200, 210));
+        painter.drawText(QRect(x, y + tile, tile, kCaption), Qt::AlignCenter, caption);
+        looks.push_back(gallery::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background));
+        QJsonArray bs, mats;
+        for (const auto& e : design.emphasis) (e.kind == Emphasis::Kind::Boundary ? bs : mats).append(e.index);
+        tileList.append(QJsonObject{{"boundaries", bs}, {"materials", mats}, {"count", int(t.members.size())},
+                                    {"visible", looks.back().visibleFraction}, {"speckle", looks.back().speckleFraction}});
+    }
+    return sheet;
+}
+
+}  // namespace
+
+int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
+    const auto g = parseArguments(arguments, synopsis(), context.err());
+    if (!g) return 2;
+    const auto volume = context.openVolume(g->source);
+    if (!volume) return 1;
+    Document& doc = context.document();
+    const TransferFunction1D base = doc.transferFunction1D() ? *doc.transferFunction1D() : TransferFunction1D::defaultFor(volume->primary(), volume->modality);
+    QElapsedTimer analysisTimer;
+    analysisTimer.start();
+    const auto analysis = BoundaryAnalysis::obtain(&doc.derived(), volume, base.range(), BoundaryParameters{});
+    const qint64 analysisMs = analysisTimer.elapsed();
+    std::mt19937_64 rng(g->seed);
+    TfGenerationParameters gen;
+    gen.colours = g->palette == QLatin1String("tissue") ? BoundaryColours::Tissue : BoundaryColours::Random;
+    gen.modality = volume->modality;
+    gen.tableSize = base.tableSize();
+    ThumbnailOptions options;
+    options.camera = g->camera.value_or(Camera::home(volume->direction()));
+    const QRgb background = context.thumbnailBackground().rgb();
+    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size) {
+        std::vector<std::shared_ptr<const TransferFunction>> shared;
+        for (const auto& tf : tfs) shared.push_back(std::make_shared<TransferFunction1D>(tf));
+        ThumbnailOptions o = options;
+        o.size = size;
+        return context.renderThumbnails(shared, o);
+    };
+    QElapsedTimer timer;
+    timer.start();
+    gallery::SelectionRules rules;
+    rules.count = g->count;
+    const auto built = gallery::buildGallery(gallery::GalleryAssembly::fresh(analysis, gen, rules, rng, background),
+                                             QSize(g->tileSize, g->tileSize), render);
+    const qint64 ms = timer.elapsed();
+    QJsonArray tileList;
+    std::vector<gallery::LookSignature> looks;
+    const QImage sheet = drawSheet(built, g->tileSize, tileList, looks, background);
+    if (!sheet.save(g->output)) {
+        context.err() << text("%1: cannot be written.").arg(g->output) << Qt::endl;
+        return 1;
+    }
+    const int distinct = gallery::distinctLooks(looks);
+    const int tiles = int(built.thumbnails().size());
+    if (g->json) {
+        context.out() << QJsonDocument(QJsonObject{{"sheet", g->output}, {"seed", double(g->seed)}, {"tiles", tileList},
+                                                   {"candidates", int(built.candidates().size())}, {"distinct_looks", distinct},
+                                                   {"boundaries", int(analysis->boundaries.size())}, {"sigma", analysis->sigma},
+                                                   {"milliseconds", double(ms)}, {"analysis_milliseconds", double(analysisMs)}})
+                             .toJson(QJsonDocument::Compact)
+                      << Qt::endl;
+        return 0;
+    }
+    context.out() << text("%1: %2 tiles (%3 distinct looks) from %4 candidates over %5 boundaries, seed %6, sigma %7 voxels, %8 ms")
+                         .arg(g->output).arg(tiles).arg(distinct).arg(built.candidates().size()).arg(analysis->boundaries.size()).arg(g->seed)
+                         .arg(analysis->sigma, 0, 'f', 2).arg(ms)
+                  << Qt::endl;
+    return 0;
+}
+
+}  // namespace tfd::plugins

@@ -1,0 +1,121 @@
+#include "Genetic.h"
+
+#include <QColor>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd::genetic {
+
+namespace {
+
+Region clampRegion(Region r, int size) {
+    if (r.last < r.first) std::swap(r.first, r.last);
+    return {std::clamp(r.first, 0, size - 1), std::clamp(r.last, 0, size - 1)};
+}
+
+Region randomRegion(int size, const EvolutionParameters& p, std::mt19937_64& rng) {
+    const int minW = std::max(2, int(p.minRegion * size)), maxW = std::max(minW, int(p.maxRegion * size));
+    const int width = std::uniform_int_distribution<int>(minW, maxW)(rng);
+    const int centre = std::uniform_int_distribution<int>(0, size - 1)(rng);
+    return clampRegion({centre - width / 2, centre + width / 2}, size);
+}
+
+}  // namespace
+
+std::vector<Rgba> crossover(const std::vector<Rgba>& middle, const std::vector<Rgba>& outer, int cut1, int cut2) {
+    if (cut2 < cut1) std::swap(cut1, cut2);
+    std::vector<Rgba> child = outer;
+    const int n = int(std::min(middle.size(), outer.size()));
+    for (int i = std::max(0, cut1); i < std::min(cut2, n); ++i) child[std::size_t(i)] = middle[std::size_t(i)];
+    return child;
+}
+
+void mutateTriangular(std::vector<Rgba>& genes, Region region, float centreOpacity) {
+    region = clampRegion(region, int(genes.size()));
+    const float a0 = genes[std::size_t(region.first)].a, a1 = genes[std::size_t(region.last)].a;
+    const double centre = 0.5 * (region.first + region.last);
+    centreOpacity = std::clamp(centreOpacity, 0.f, 1.f);
+    for (int i = region.first; i <= region.last; ++i) {
+        float a;
+        if (i <= centre) a = centre > region.first ? a0 + (centreOpacity - a0) * float((i - region.first) / (centre - region.first)) : centreOpacity;
+        else a = region.last > centre ? centreOpacity + (a1 - centreOpacity) * float((i - centre) / (region.last - centre)) : centreOpacity;
+        genes[std::size_t(i)].a = std::clamp(a, 0.f, 1.f);
+    }
+}
+
+void mutateRandom(std::vector<Rgba>& genes, Region region, float lo, float hi, std::mt19937_64& rng) {
+    region = clampRegion(region, int(genes.size()));
+    std::uniform_real_distribution<float> u(std::clamp(std::min(lo, hi), 0.f, 1.f), std::clamp(std::max(lo, hi), 0.f, 1.f));
+    for (int i = region.first; i <= region.last; ++i) genes[std::size_t(i)].a = u(rng);
+}
+
+void mutateRectangular(std::vector<Rgba>& genes, Region region, float opacity) {
+    region = clampRegion(region, int(genes.size()));
+    for (int i = region.first; i <= region.last; ++i) genes[std::size_t(i)].a = std::clamp(opacity, 0.f, 1.f);
+}
+
+void mutateScale(std::vector<Rgba>& genes, float factor) {
+    for (auto& g : genes) g.a = std::clamp(g.a * factor, 0.f, 1.f);
+}
+
+void mutateColour(std::vector<Rgba>& genes, Region region, const Rgba& colour) {
+    region = clampRegion(region, int(genes.size()));
+    const double centre = 0.5 * (region.first + region.last), half = std::max(0.5, 0.5 * (region.last - region.first));
+    for (int i = region.first; i <= region.last; ++i) {
+        const float w = float(std::max(0.0, 1.0 - std::abs(i - centre) / half));
+        Rgba& g = genes[std::size_t(i)];
+        g.r += (colour.r - g.r) * w;
+        g.g += (colour.g - g.g) * w;
+        g.b += (colour.b - g.b) * w;
+    }
+}
+
+std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size, const EvolutionParameters& p,
+                                       std::mt19937_64& rng) {
+    std::vector<TransferFunction1D> next(parents.begin(), parents.end());
+    if (parents.empty()) return next;
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const int n = parents.front().tableSize();
+    while (int(next.size()) < size) {
+        const auto& a = parents[std::uniform_int_distribution<std::size_t>(0, parents.size() - 1)(rng)];
+        std::vector<Rgba> genes = a.table();
+        bool changed = false;
+        if (parents.size() >= 2 && u01(rng) < p.crossoverProbability) {
+            std::size_t j = std::uniform_int_distribution<std::size_t>(0, parents.size() - 2)(rng);
+            const auto& b = parents[j >= std::size_t(&a - parents.data()) ? j + 1 : j];
+            if (b.tableSize() == n) {
+                const int c1 = std::uniform_int_distribution<int>(0, n - 1)(rng), c2 = std::uniform_int_distribution<int>(0, n - 1)(rng);
+                genes = crossover(b.table(), a.table(), c1, c2);
+                changed = true;
+            }
+        }
+        // A child that neither crossed over nor mutated would copy its parent: always mutate then.
+        if (!changed || u01(rng) < p.mutationProbability) {
+            const int count = std::uniform_int_distribution<int>(1, std::max(1, p.maxMutations))(rng);
+            for (int m = 0; m < count; ++m) {
+                const Region region = randomRegion(n, p, rng);
+                switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+                case 0: mutateTriangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
+                case 1: {
+                    const float centre = float(u01(rng)) * p.maxOpacity;
+                    mutateRandom(genes, region, std::max(0.f, centre - 0.15f), std::min(1.f, centre + 0.15f), rng);
+                    break;
+                }
+                case 2: mutateRectangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
+                case 3: mutateScale(genes, float(p.minScale + (p.maxScale - p.minScale) * u01(rng))); break;
+                }
+                if (u01(rng) < p.colourProbability) {
+                    const QColor c = QColor::fromHsvF(float(u01(rng)), float(0.5 + 0.5 * u01(rng)), float(0.7 + 0.3 * u01(rng)));
+                    mutateColour(genes, region, {float(c.redF()), float(c.greenF()), float(c.blueF()), 0.f});
+                }
+            }
+        }
+        TransferFunction1D child = a;
+        child.setTable(genes);
+        next.push_back(std::move(child));
+    }
+    return next;
+}
+
+}  // namespace tfd::genetic

@@ -1,0 +1,353 @@
+// The automatic designers on real scans: mricron's ch2 T1 MRI (Debian's mricron-data) and a
+// Philips head-phantom CT (../shared/data/ct-philips-head-5mm, 512 x 512 x 28, 0.45 x 0.45 x 5 mm).
+//
+// Boundary emphasis must find boundaries that mean something there (checked against references
+// computed here independently of the analysis: histogram modes, a line-profile fit, renders), and
+// the gallery must show different looks, clean, each boundary alone at least once.
+#include "BoundaryEmphasis.h"
+#include "tfd/CpuRenderer.h"
+#include "GalleryDesign.h"
+#include "tfd/VolumeIO.h"
+
+#include <QDir>
+#include <QTest>
+
+#include <cmath>
+#include <map>
+
+using namespace tfd;
+
+namespace {
+
+const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
+
+QString ctFolder() {
+    for (const QString& base : {qEnvironmentVariable("TFD_SHARED_DATA"), QStringLiteral(TFD_SHARED_DATA)})
+        if (!base.isEmpty() && QDir(base + QStringLiteral("/ct-philips-head-5mm")).exists()) return base + QStringLiteral("/ct-philips-head-5mm");
+    return {};
+}
+
+std::shared_ptr<Volume> open(const QString& path) {
+    NullJobControl control;
+    QString error;
+    auto v = VolumeIO::open(path, control, &error);
+    if (!v) qWarning("%s: %s", qPrintable(path), qPrintable(error));
+    return v;
+}
+
+double psnr(const QImage& a, const QImage& b) {
+    double se = 0;
+    std::size_t n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            for (int d : {qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q)}) {
+                se += double(d) * d;
+                ++n;
+            }
+        }
+    return se == 0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / (se / double(n)));
+}
+
+// The blur of one edge: f(x) = a + (b - a) Phi((x - x0) / sigma), fitted by least squares (a grid
+// over x0 and sigma, a and b solved exactly for each), in samples.
+double erfFitSigma(const std::vector<double>& f) {
+    double best = 1e300, bestSigma = 0;
+    const int n = int(f.size());
+    for (double x0 = 2; x0 < n - 2; x0 += 0.05)
+        for (double s = 0.3; s < 4.0; s += 0.02) {
+            // f = a + (b - a) t: linear in (a, d = b - a).
+            double st = 0, stt = 0, sf = 0, stf = 0;
+            for (int i = 0; i < n; ++i) {
+                const double t = 0.5 * std::erfc(-(i - x0) / (s * std::sqrt(2.0)));
+                st += t;
+                stt += t * t;
+                sf += f[std::size_t(i)];
+                stf += t * f[std::size_t(i)];
+            }
+            const double det = n * stt - st * st;
+            if (std::abs(det) < 1e-12) continue;
+            const double d = (n * stf - st * sf) / det, a = (sf - d * st) / n;
+            double r = 0;
+            for (int i = 0; i < n; ++i) {
+                const double e = a + d * 0.5 * std::erfc(-(i - x0) / (s * std::sqrt(2.0))) - f[std::size_t(i)];
+                r += e * e;
+            }
+            if (r < best) {
+                best = r;
+                bestSigma = s;
+            }
+        }
+    return bestSigma;
+}
+
+// The CT skull's outer table, measured by hand as a radiologist would: along image rows through
+// the middle slices, the first voxel above 300 HU from each side (skipping the head-rest at the
+// image border) marks the air/bone edge; 14 samples outside to 2 inside are fitted with an erf.
+// Returns the median sigma in mm.
+double skullProfileSigma(const Volume& v) {
+    const auto& d = v.dimensions();
+    std::vector<double> sigmas;
+    for (int z = d[2] / 2 - 4; z <= d[2] / 2 + 4; z += 2)
+        for (int y = d[1] * 35 / 100; y < d[1] * 65 / 100; y += d[1] / 34) {
+            auto value = [&](int x) { return v.primary().value(v.index(x, y, z)); };
+            int left = -1, right = -1;
+            for (int x = d[0] / 8; x < d[0] * 7 / 8 && left < 0; ++x)
+                if (value(x) > 300) left = x;
+            for (int x = d[0] * 7 / 8; x > d[0] / 8 && right < 0; --x)
+                if (value(x) > 300) right = x;
+            if (left < 16 || right < 0) continue;
+            std::vector<double> a, b;
+            for (int i = left - 14; i <= left + 2; ++i) a.push_back(value(i));
+            for (int i = right + 14; i >= right - 2; --i) b.push_back(value(i));
+            for (const auto& f : {a, b})
+                if (f.back() - f.front() > 800) sigmas.push_back(erfFitSigma(f) * v.spacing()[0]);
+        }
+    if (sigmas.size() < 20) return -1;
+    std::nth_element(sigmas.begin(), sigmas.begin() + std::ptrdiff_t(sigmas.size() / 2), sigmas.end());
+    return sigmas[sigmas.size() / 2];
+}
+
+// The two largest count peaks between 60 and 140 in ch2: grey and white matter.
+std::pair<double, double> greyAndWhite(const Volume& v) {
+    const auto h = v.primary().histogram(256, {-0.5, 255.5});
+    std::vector<int> peaks;
+    for (int i = 61; i < 140; ++i)
+        if (h[std::size_t(i)] >= h[std::size_t(i - 1)] && h[std::size_t(i)] > h[std::size_t(i + 1)] && h[std::size_t(i)] >= h[std::size_t(i - 3)] &&
+            h[std::size_t(i)] >= h[std::size_t(i + 3)])
+            peaks.push_back(i);
+    std::sort(peaks.begin(), peaks.end(), [&](int x, int y) { return h[std::size_t(x)] > h[std::size_t(y)]; });
+    if (peaks.size() < 2) return {-1, -1};
+    return {std::min(peaks[0], peaks[1]), std::max(peaks[0], peaks[1])};
+}
+
+QImage visibleMask(const QImage& img, QRgb bg) {
+    QImage m(img.size(), QImage::Format_Grayscale8);
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QRgb c = img.pixel(x, y);
+            const int diff = std::max({std::abs(qRed(c) - qRed(bg)), std::abs(qGreen(c) - qGreen(bg)), std::abs(qBlue(c) - qBlue(bg))});
+            m.setPixel(x, y, diff > 10 ? 255 : 0);
+        }
+    return m;
+}
+
+double iou(const QImage& a, const QImage& b) {
+    int both = 0, either = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const bool p = qGray(a.pixel(x, y)) > 0, q = qGray(b.pixel(x, y)) > 0;
+            both += p && q;
+            either += p || q;
+        }
+    return either ? double(both) / either : 1.0;
+}
+
+struct GalleryRun {
+    std::shared_ptr<const BoundaryAnalysis> analysis;
+    gallery::GalleryAssembly assembly;
+    ViewState view;
+};
+
+GalleryRun buildRun(const Volume& v, BoundaryColours colours) {
+    const auto base = TransferFunction1D::defaultFor(v.primary(), v.modality);
+    auto analysis = std::make_shared<BoundaryAnalysis>(BoundaryAnalysis::compute(v, base.range()));
+    ViewState view;
+    view.camera = Camera::home(v.direction());
+    TfGenerationParameters gen;
+    gen.colours = colours;
+    gen.modality = v.modality;
+    gallery::SelectionRules rules;
+    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size) {
+        std::vector<QImage> out;
+        const RenderOptions o = thumbnailOptions(v, size);
+        for (const auto& tf : tfs) out.push_back(renderVolume(v, tf, view, o));
+        return out;
+    };
+    auto assembly = gallery::buildGallery(
+        gallery::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
+    return {analysis, std::move(assembly), view};
+}
+
+// Each gallery is built once and shared by the tests that look at it.
+const GalleryRun& runGallery(const Volume& v, BoundaryColours colours = BoundaryColours::Random) {
+    static std::map<std::pair<const Volume*, int>, GalleryRun> runs;
+    const auto key = std::pair(&v, int(colours));
+    auto it = runs.find(key);
+    if (it == runs.end()) it = runs.emplace(key, buildRun(v, colours)).first;
+    return it->second;
+}
+
+}  // namespace
+
+class TestDesignersReal : public QObject {
+    Q_OBJECT
+    std::shared_ptr<Volume> m_ch2, m_ct;
+
+private slots:
+    void initTestCase() {
+        if (QFile::exists(QLatin1String(kCh2))) m_ch2 = open(QLatin1String(kCh2));
+        if (const QString ct = ctFolder(); !ct.isEmpty()) m_ct = open(ct);
+    }
+
+    void ctBoundariesMeanSomething() {
+        if (!m_ct) QSKIP("the shared CT (../shared/data/ct-philips-head-5mm, or $TFD_SHARED_DATA) is not here");
+        const auto base = TransferFunction1D::defaultFor(m_ct->primary(), m_ct->modality);
+        const auto a = BoundaryAnalysis::compute(*m_ct, base.range());
+        QVERIFY2(!a.boundaries.empty() && a.boundaries.size() <= 8, qPrintable(QString::number(a.boundaries.size())));
+        // Air (-1000 HU) to soft tissue (about 0 to 100): the surface of everything, centred
+        // about half-way (-500 HU, within 100).
+        const bool airSoft = std::any_of(a.boundaries.begin(), a.boundaries.end(), [](const Boundary& b) {
+            return b.below < -900 && b.above > -100 && b.above < 200 && b.centre > -600 && b.centre < -400;
+        });
+        // Soft tissue to bone: centred between 150 and 500 HU, from a material at soft tissue or
+        // above to one at bone density (300 HU or more).
+        const bool softBone = std::any_of(a.boundaries.begin(), a.boundaries.end(), [](const Boundary& b) {
+            return b.centre >= 150 && b.centre <= 500 && b.below > -100 && b.above >= 300;
+        });
+        QString found;
+        for (const auto& b : a.boundaries) found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
+        QVERIFY2(airSoft, qPrintable(found));
+        QVERIFY2(softBone, qPrintable(found));
+    }
+
+    void ctSigmaAgreesWithALineProfile() {
+        if (!m_ct) QSKIP("the shared CT is not here");
+        const double profile = skullProfileSigma(*m_ct);
+        QVERIFY2(profile > 0.3 && profile < 1.2, qPrintable(QString::number(profile)));
+        const auto a = BoundaryAnalysis::compute(*m_ct, TransferFunction1D::defaultFor(m_ct->primary(), m_ct->modality).range());
+        // The analysis averages the blur over every surface's orientation; in-plane the profile
+        // measures it, through-plane the 5 mm slices add their box blur (sigma = 5 / sqrt(12)).
+        // So: between the in-plane profile (less 10 %) and both together (plus 10 %).
+        const double dz = m_ct->spacing()[2];
+        const double lo = 0.9 * profile, hi = 1.1 * std::sqrt(profile * profile + dz * dz / 12.0);
+        qInfo("sigma %.3f mm from the analysis; line profile across the skull %.3f mm; band [%.3f, %.3f] mm", a.sigmaMm(), profile, lo, hi);
+        QVERIFY(a.sigmaMm() >= lo && a.sigmaMm() <= hi);
+    }
+
+    void ch2BoundariesIncludeScalpAndGreyWhite() {
+        if (!m_ch2) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        const auto base = TransferFunction1D::defaultFor(m_ch2->primary(), m_ch2->modality);
+        const auto a = BoundaryAnalysis::compute(*m_ch2, base.range());
+        QVERIFY2(a.sigma > 0.3, qPrintable(QString::number(a.sigma)));  // was 0 before: defined now
+        const auto [grey, white] = greyAndWhite(*m_ch2);
+        QVERIFY2(grey > 70 && white > grey + 15, qPrintable(QStringLiteral("%1 %2").arg(grey).arg(white)));
+        QString found;
+        for (const auto& b : a.boundaries) found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
+        // Grey/white: between the two histogram modes, within 6 values.
+        const bool greyWhite = std::any_of(a.boundaries.begin(), a.boundaries.end(), [&, grey = grey, white = white](const Boundary& b) {
+            return std::abs(b.below - grey) <= 6 && std::abs(b.above - white) <= 6;
+        });
+        QVERIFY2(greyWhite, qPrintable(found));
+        // Background/scalp: a boundary below grey matter that, emphasised alone, shows the head's
+        // outer surface: its silhouette is the head's (everything above the background).
+        ViewState view;
+        view.camera = Camera::home(m_ch2->direction());
+        RenderOptions o = thumbnailOptions(*m_ch2, QSize(96, 96));
+        TransferFunction1D everything(base.range(), 256);
+        everything.setPoints({{9.5, {1, 1, 1, 0}}, {10.5, {1, 1, 1, 1}}, {254, {1, 1, 1, 1}}});
+        const QRgb bg = o.background.rgb();
+        const QImage head = visibleMask(renderVolume(*m_ch2, everything, view, o), bg);
+        bool scalp = false;
+        TfGenerationParameters strong;
+        strong.minOpacity = strong.maxOpacity = 0.9f;
+        for (int i = 0; i < int(a.boundaries.size()); ++i) {
+            if (a.boundaries[std::size_t(i)].upper >= grey) continue;
+            std::mt19937_64 rng(1);
+            const double overlap = iou(head, visibleMask(renderVolume(*m_ch2, boundaryTf(a, {i}, strong, rng), view, o), bg));
+            qInfo("boundary %d (%.0f, below grey matter): silhouette IoU with the head %.3f", i + 1, a.boundaries[std::size_t(i)].centre, overlap);
+            scalp = scalp || overlap >= 0.9;
+        }
+        QVERIFY2(scalp, qPrintable(found));
+    }
+
+    void ch2SigmaAndPAreStable() {
+        if (!m_ch2) QSKIP("ch2.nii.gz is not installed");
+        const ValueRange range = TransferFunction1D::defaultFor(m_ch2->primary(), m_ch2->modality).range();
+        BoundaryParameters p;
+        std::vector<double> sigmas;
+        for (int bins : {128, 256}) {
+            p.valueBins = bins;
+            const auto a = BoundaryAnalysis::compute(*m_ch2, range, p);
+            int used = 0, defined = 0;
+            for (std::size_t i = 0; i < a.counts.size(); ++i)
+                if (a.counts[i] > 0 && a.binCentres[i] > 5) {
+                    ++used;
+                    defined += std::isfinite(a.p[i]);
+                }
+            QVERIFY2(defined >= 0.9 * used, qPrintable(QStringLiteral("%1 of %2").arg(defined).arg(used)));
+            sigmas.push_back(a.sigma);
+        }
+        QVERIFY2(std::abs(sigmas[0] - sigmas[1]) <= 0.15 * sigmas[1], qPrintable(QStringLiteral("%1 %2").arg(sigmas[0]).arg(sigmas[1])));
+    }
+
+    void galleryShowsDifferentLooks_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<int>("palette");
+        QTest::addColumn<int>("minimum");
+        // ch2: twelve looks, as the issue asks. The CT phantom (a skull with air inside, a head-rest
+        // and a few inserts) has fewer that a 1D TF can tell apart: a random search over 600
+        // one-to-three-triangle TFs found eleven by the same rule, three of them fog of air noise.
+        QTest::newRow("ch2, random colours") << QStringLiteral("ch2") << int(BoundaryColours::Random) << 12;
+        QTest::newRow("ch2, tissue colours") << QStringLiteral("ch2") << int(BoundaryColours::Tissue) << 10;
+        QTest::newRow("CT, random colours") << QStringLiteral("ct") << int(BoundaryColours::Random) << 7;
+        QTest::newRow("CT, tissue colours") << QStringLiteral("ct") << int(BoundaryColours::Tissue) << 7;
+    }
+
+    // The rule: each tile's luminance over 21 x 21 blocks, normalised; the same look when these
+    // correlate at 0.8 or more over the blocks either shows (gallery::lookCorrelation). Distinct
+    // looks are counted greedily in tile order.
+    void galleryShowsDifferentLooks() {
+        QFETCH(QString, volume);
+        QFETCH(int, palette);
+        QFETCH(int, minimum);
+        const auto& v = volume == QLatin1String("ch2") ? m_ch2 : m_ct;
+        if (!v) QSKIP("the volume is not here");
+        const GalleryRun& run = runGallery(*v, BoundaryColours(palette));
+        const auto& g = run.assembly;
+        const QRgb bg = RenderOptions{}.background.rgb();
+        std::vector<gallery::LookSignature> looks, structure;
+        for (int t = 0; t < int(g.tiles().size()); ++t) {
+            looks.push_back(gallery::LookSignature::of(g.thumbnails()[std::size_t(t)], bg));
+            // Structure alone: the same TF in one grey, so colour cannot make a look.
+            structure.push_back(gallery::LookSignature::of(
+                renderVolume(*v, gallery::structureOnly(g.design(t).tf), run.view, thumbnailOptions(*v, QSize(128, 128))), bg));
+        }
+        const int distinct = gallery::distinctLooks(looks), structural = gallery::distinctLooks(structure);
+        qInfo("%s: %d tiles, %d distinct looks (%d in grey), %d boundaries", qPrintable(volume), int(g.tiles().size()), distinct, structural,
+              int(run.analysis->boundaries.size()));
+        QVERIFY2(distinct >= minimum, qPrintable(QString::number(distinct)));
+        QVERIFY2(structural >= minimum - 1, qPrintable(QString::number(structural)));
+        // Every boundary alone at least once; no tile mostly speckle or nearly empty unless it is
+        // that boundary's only view.
+        for (int b = 0; b < int(run.analysis->boundaries.size()); ++b) {
+            int alone = 0;
+            for (int t = 0; t < int(g.tiles().size()); ++t) alone += g.design(t).singleBoundary() == b;
+            QVERIFY2(alone >= 1, qPrintable(QStringLiteral("boundary %1 is never shown alone").arg(b + 1)));
+        }
+        for (int t = 0; t < int(g.tiles().size()); ++t) {
+            const auto& l = looks[std::size_t(t)];
+            if (!l.speckled() && !l.nearlyEmpty()) continue;
+            QVERIFY2(g.design(t).singleBoundary() >= 0,
+                     qPrintable(QStringLiteral("tile %1: visible %2, speckle %3").arg(t).arg(l.visibleFraction).arg(l.speckleFraction)));
+        }
+    }
+
+    // Shaded and pre-integrated: within 30 dB of the same TF at a quarter of the sample distance.
+    void ctThumbnailsAreClean() {
+        if (!m_ct) QSKIP("the shared CT is not here");
+        const GalleryRun& run = runGallery(*m_ct);
+        double worst = 99;
+        for (int t = 0; t < int(run.assembly.tiles().size()); ++t) {
+            RenderOptions fine = thumbnailOptions(*m_ct, QSize(128, 128));
+            fine.stepVoxels *= 0.25f;
+            const double p = psnr(run.assembly.thumbnails()[std::size_t(t)], renderVolume(*m_ct, run.assembly.design(t).tf, run.view, fine));
+            worst = std::min(worst, p);
+            QVERIFY2(p >= 30.0, qPrintable(QStringLiteral("tile %1 (%2): %3 dB").arg(t).arg(run.assembly.design(t).label()).arg(p)));
+        }
+        qInfo("worst of %d thumbnails: %.1f dB against a quarter of the sample distance", int(run.assembly.tiles().size()), worst);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDesignersReal)
+#include "test_designers_real.moc"

@@ -1,0 +1,1 @@
+tfd_add_test(test_historylayout SOURCES test_historylayout.cpp LIBRARIES tfd_history_method LABELS core)

@@ -1,0 +1,619 @@
+#include "SomReduction.h"
+
+#include "tfd/Parallel.h"
+
+#include <Eigen/Dense>
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cstdio>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <mutex>
+
+namespace tfd {
+
+namespace {
+
+// Value and Jacobian of the multiquadric interpolant at x, in T.
+template <class T>
+inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2, const T* x, T* valueOut,
+                T* jacobianOut, bool withJacobian = true) {
+    // Sums over blocks of 64 centres in T (vectorised), across blocks in double: a float kernel
+    // then loses no more than one block's rounding, whatever the number of centres.
+    double value[3] = {0, 0, 0}, jacobian[3 * 8] = {};
+    constexpr int B = 64;
+    T phi[B], inv[B], diff[8][B];
+    for (int j0 = 0; j0 < k; j0 += B) {
+        const int len = std::min(B, k - j0);
+        for (int j = 0; j < len; ++j) phi[j] = c2;
+        for (int a = 0; a < n; ++a) {
+            const T* ca = centres + std::size_t(a) * std::size_t(k) + std::size_t(j0);
+            const T xa = x[a], wa = attrWeights[a];
+            T* da = diff[a];
+            for (int j = 0; j < len; ++j) {
+                da[j] = xa - ca[j];
+                phi[j] += wa * da[j] * da[j];
+            }
+        }
+        for (int j = 0; j < len; ++j) phi[j] = std::sqrt(phi[j]);
+        if (withJacobian)
+            for (int j = 0; j < len; ++j) inv[j] = T(1) / phi[j];
+        for (int m = 0; m < outputs; ++m) {
+            const T* lm = lambda + std::size_t(m) * std::size_t(k) + std::size_t(j0);
+            T v = 0;
+            for (int j = 0; j < len; ++j) v += lm[j] * phi[j];
+            value[m] += double(v);
+            for (int a = 0; a < n && withJacobian; ++a) {
+                const T* da = diff[a];
+                T g = 0;
+                for (int j = 0; j < len; ++j) g += lm[j] * da[j] * inv[j];
+                jacobian[m * n + a] += double(g * attrWeights[a]);
+            }
+        }
+    }
+    for (int m = 0; m < outputs; ++m) valueOut[m] = T(value[m]);
+    if (withJacobian)
+        for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
+}
+
+TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2,
+                        const float* x, float* value, float* jacobian, bool withJacobian) {
+    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
+}
+
+
+// Whole-volume reduction in double: the weights of a map folded over large homogeneous regions
+// are large and cancel, so float evaluation there loses every digit. Vectorised four lanes wide
+// with AVX2; the table it fills is float.
+TFD_WIDE void rbfKernel(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs, double c2,
+                        const double* x, float* valueOut, float* jacobianOut) {
+    double value[3], jacobian[3 * 8];
+    rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, jacobianOut != nullptr);
+    for (int m = 0; m < outputs; ++m) valueOut[m] = float(value[m]);
+    if (jacobianOut)
+        for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = float(jacobian[i]);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+MapCoordinates::MapCoordinates(SomTopology::Kind kind, Volume::Dimensions dims, QString id, bool uninitialised)
+    : m_kind(kind), m_id(std::move(id)), m_writable(std::make_shared<DerivedField>(dims, 3, DerivedField::Storage::UInt16)) {
+    m_field = m_writable;
+    m_writable->description = QCoreApplication::translate("tfd::MapCoordinates", "map coordinates (%1)").arg(m_id);
+    m_writable->meta = {{"topology", kind == SomTopology::Kind::Grid ? "grid" : "sphere"}, {"id", m_id}};
+    m_writable->persistent = true;
+    // Background: grid flag 0 (the zeroed words); sphere the zero vector (32768 encodes 0 in [-1, 1]).
+    if (!uninitialised && kind == SomTopology::Kind::Sphere)
+        std::fill(m_writable->words(), m_writable->words() + m_writable->voxelCount() * 3, std::uint16_t(32768));
+}
+
+MapCoordinates::MapCoordinates(SomTopology::Kind kind, QString id, std::shared_ptr<const DerivedField> field)
+    : m_kind(kind), m_id(std::move(id)), m_field(std::move(field)) {}
+
+std::shared_ptr<MapCoordinates> MapCoordinates::fromField(std::shared_ptr<const DerivedField> field, QString* error) {
+    auto fail = [&](const QString& why) -> std::shared_ptr<MapCoordinates> {
+        if (error) *error = why;
+        return nullptr;
+    };
+    if (!field || field->components() != 3 || field->storage() != DerivedField::Storage::UInt16)
+        return fail(QCoreApplication::translate("tfd::MapCoordinates", "map coordinates need three 16-bit components per voxel"));
+    const QString topology = field->meta.value("topology").toString();
+    if (topology != QLatin1String("grid") && topology != QLatin1String("sphere"))
+        return fail(QCoreApplication::translate("tfd::MapCoordinates", "map coordinates of unknown topology \"%1\"").arg(topology));
+    return std::shared_ptr<MapCoordinates>(new MapCoordinates(topology == QLatin1String("grid") ? SomTopology::Kind::Grid : SomTopology::Kind::Sphere,
+                                                              field->meta.value("id").toString(), std::move(field)));
+}
+
+float MapCoordinates::channel(std::size_t voxel, int c) const {
+    const float u = float(m_field->words()[voxel * 3 + std::size_t(c)]) * (1.f / 65535.f);
+    return m_kind == SomTopology::Kind::Grid ? u : 2.f * u - 1.f;
+}
+
+void MapCoordinates::set(std::size_t voxel, float c0, float c1, float c2) {
+    const float v[3] = {c0, c1, c2};
+    std::uint16_t* words = m_writable->words();
+    for (int c = 0; c < 3; ++c) {
+        const float u = m_kind == SomTopology::Kind::Grid ? v[c] : 0.5f * (v[c] + 1.f);
+        words[voxel * 3 + std::size_t(c)] = std::uint16_t(std::lround(std::clamp(u, 0.f, 1.f) * 65535.f));
+    }
+}
+
+bool MapCoordinates::isBackground(std::size_t voxel) const {
+    if (m_kind == SomTopology::Kind::Grid) return m_field->words()[voxel * 3 + 2] < 32768;
+    float n2 = 0.f;
+    for (int c = 0; c < 3; ++c) n2 += channel(voxel, c) * channel(voxel, c);
+    return n2 < 0.25f;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// Below this reciprocal condition the system is numerically singular in double; a ridge keeps
+// the interpolant well-posed.
+constexpr double kMinRcond = 1e-12;
+// From here on the weights are small enough for float evaluation to stay within 1e-4 (measured).
+constexpr double kWellConditioned = 1e-7;
+
+RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) {
+    const SomTopology& topo = map.topology();
+    m_n = map.dimension();
+    m_outputs = m_kind == SomTopology::Kind::Grid ? 2 : 3;
+    for (float w : map.attributeWeights()) m_attrWeights.push_back(double(w));
+    // Cells that converged onto the same signature (large homogeneous regions do that) would make
+    // the system singular: they become one centre at the mean of their map positions.
+    // "The same" is relative: closer than a quarter of the median distance between neighbouring cells.
+    std::vector<double> w(static_cast<std::size_t>(m_n));
+    std::vector<double> all(std::size_t(topo.cellCount()) * std::size_t(m_n));
+    for (int c = 0; c < topo.cellCount(); ++c)
+        for (int i = 0; i < m_n; ++i) all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)] = double(map.weight(c, i));
+    std::vector<double> nearest(std::size_t(topo.cellCount()), std::numeric_limits<double>::max());
+    for (int a = 0; a < topo.cellCount(); ++a)
+        for (int b = 0; b < a; ++b) {
+            double d2 = 0.0;
+            for (int i = 0; i < m_n; ++i) {
+                const double d = all[std::size_t(a) * std::size_t(m_n) + std::size_t(i)] - all[std::size_t(b) * std::size_t(m_n) + std::size_t(i)];
+                d2 += m_attrWeights[std::size_t(i)] * d * d;
+            }
+            nearest[std::size_t(a)] = std::min(nearest[std::size_t(a)], d2);
+            nearest[std::size_t(b)] = std::min(nearest[std::size_t(b)], d2);
+        }
+    std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2), nearest.end());
+    const double medianNearest2 = std::max(1e-16, nearest[nearest.size() / 2]);
+    auto dist2 = [&](const double* a, const double* b) {
+        double s2 = 0.0;
+        for (int i = 0; i < m_n; ++i) s2 += m_attrWeights[std::size_t(i)] * (a[i] - b[i]) * (a[i] - b[i]);
+        return s2;
+    };
+    std::vector<std::vector<double>> targets;
+    Eigen::MatrixXd r2, y;
+    double h = 0.0;
+    // Merges cells closer than sqrt(factor) times the median neighbour distance and sets up the
+    // system: squared distances, targets and the centres' typical spacing h.
+    auto build = [&](double factor) {
+        m_centres.clear();
+        targets.clear();
+        std::vector<int> members;
+        for (int c = 0; c < topo.cellCount(); ++c) {
+            for (int i = 0; i < m_n; ++i) w[std::size_t(i)] = all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)];
+            int found = -1;
+            for (int kept = 0; kept < int(members.size()) && found < 0; ++kept)
+                if (dist2(w.data(), m_centres.data() + std::size_t(kept) * std::size_t(m_n)) < factor * medianNearest2) found = kept;
+            const QVector3D& p = topo.position(c);
+            if (found < 0) {
+                m_centres.insert(m_centres.end(), w.begin(), w.end());
+                targets.push_back({double(p.x()), double(p.y()), double(p.z())});
+                members.push_back(1);
+            } else {
+                auto& t = targets[std::size_t(found)];
+                const double m = members[std::size_t(found)]++;
+                for (int o = 0; o < 3; ++o) t[std::size_t(o)] = (t[std::size_t(o)] * m + double(p[o])) / (m + 1.0);
+            }
+        }
+        m_k = int(members.size());
+        m_merged = topo.cellCount() - m_k;
+        r2.resize(m_k, m_k);
+        for (int i = 0; i < m_k; ++i)
+            for (int j = i; j < m_k; ++j)
+                r2(i, j) = r2(j, i) = dist2(m_centres.data() + std::size_t(i) * std::size_t(m_n), m_centres.data() + std::size_t(j) * std::size_t(m_n));
+        y.resize(m_k, m_outputs);
+        for (int c = 0; c < m_k; ++c)
+            for (int m = 0; m < m_outputs; ++m) y(c, m) = targets[std::size_t(c)][std::size_t(m)];
+        h = 0.0;
+        for (int i = 0; i < m_k; ++i) {
+            double best = std::numeric_limits<double>::max();
+            for (int j = 0; j < m_k; ++j)
+                if (j != i) best = std::min(best, r2(i, j));
+            h += std::sqrt(best);
+        }
+        h = std::max(h / std::max(1, m_k), 1e-6);
+    };
+    // Cells that converged onto (nearly) the same signature, as large homogeneous regions make
+    // them, fold the map so steeply that the system is near-singular. Start by merging cells
+    // closer than a quarter of the median neighbour distance; while the system at c = h is still
+    // worse conditioned than kWellConditioned, merge at twice the distance (at most 4 times the
+    // median). Well-spread maps merge nothing.
+    double factor = 0.0625;
+    build(factor);
+    while (factor < 16.0) {
+        Eigen::PartialPivLU<Eigen::MatrixXd> probe((r2.array() + h * h).sqrt().matrix());
+        if (probe.rcond() >= kWellConditioned) break;
+        factor *= 4.0;
+        build(factor);
+    }
+    const int k = m_k;
+
+    std::vector<double> candidates;
+    if (shape > 0.0) candidates = {shape};
+    else candidates = {0.5 * h, h, 2.0 * h, 4.0 * h};
+    Eigen::MatrixXd bestLambda;
+    double bestError = std::numeric_limits<double>::max();
+    for (double c : candidates) {
+        Eigen::MatrixXd a = (r2.array() + c * c).sqrt().matrix();
+        Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+        double rcond = lu.rcond();
+        // Still too ill-conditioned (centres crowded along a line or a plane): a small ridge turns
+        // interpolation into the nearest well-posed smoothing, raised until the system is sound.
+        double ridge = 0.0;
+        for (int attempt = 0; rcond < kMinRcond && attempt < 12; ++attempt) {
+            ridge = ridge == 0.0 ? 1e-10 * a.cwiseAbs().maxCoeff() : ridge * 10.0;
+            a.diagonal().array() += ridge - (attempt == 0 ? 0.0 : ridge / 10.0);
+            lu.compute(a);
+            rcond = lu.rcond();
+        }
+        const Eigen::MatrixXd lambda = lu.solve(y);
+        double err = 0.0;
+        if (candidates.size() > 1) {
+            // Rippa's leave-one-out error: e_i = lambda_i / (A^-1)_ii.
+            const Eigen::MatrixXd inv = lu.inverse();
+            for (int i = 0; i < k; ++i) err += lambda.row(i).squaredNorm() / (inv(i, i) * inv(i, i));
+            err = std::sqrt(err / k);
+        }
+        if (!std::isfinite(err)) continue;
+        // Prefer shapes whose system is well conditioned (float evaluation is exact enough).
+        const bool better = bestLambda.size() == 0 || (rcond >= kWellConditioned && m_rcond < kWellConditioned) ||
+                            ((rcond >= kWellConditioned) == (m_rcond >= kWellConditioned) && err < bestError);
+        if (better) {
+            bestError = err;
+            bestLambda = lambda;
+            m_shape = c;
+            m_rcond = rcond;
+            m_ridge = ridge;
+        }
+    }
+    m_looError = bestError;
+    m_lambda.resize(std::size_t(k) * std::size_t(m_outputs));
+    for (int i = 0; i < k; ++i)
+        for (int m = 0; m < m_outputs; ++m) m_lambda[std::size_t(i) * std::size_t(m_outputs) + std::size_t(m)] = bestLambda(i, m);
+
+    m_centresF.resize(m_centres.size());
+    for (int c = 0; c < k; ++c)
+        for (int a = 0; a < m_n; ++a)
+            m_centresF[std::size_t(a) * std::size_t(k) + std::size_t(c)] = float(m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)]);
+    m_centresD.resize(m_centres.size());
+    for (int c = 0; c < k; ++c)
+        for (int a = 0; a < m_n; ++a)
+            m_centresD[std::size_t(a) * std::size_t(k) + std::size_t(c)] = m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)];
+    m_lambdaD.resize(m_lambda.size());
+    for (int c = 0; c < k; ++c)
+        for (int m = 0; m < m_outputs; ++m)
+            m_lambdaD[std::size_t(m) * std::size_t(k) + std::size_t(c)] = m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)];
+    m_lambdaF.resize(m_lambda.size());
+    for (int c = 0; c < k; ++c)
+        for (int m = 0; m < m_outputs; ++m)
+            m_lambdaF[std::size_t(m) * std::size_t(k) + std::size_t(c)] = float(m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)]);
+    for (double aw : m_attrWeights) m_attrWeightsF.push_back(float(aw));
+}
+
+void RbfMap::evaluate(const double* x, double* out) const {
+    for (int m = 0; m < m_outputs; ++m) out[m] = 0.0;
+    const double c2 = m_shape * m_shape;
+    for (int i = 0; i < m_k; ++i) {
+        double r2 = 0.0;
+        for (int a = 0; a < m_n; ++a) {
+            const double d = x[a] - m_centres[std::size_t(i) * std::size_t(m_n) + std::size_t(a)];
+            r2 += m_attrWeights[std::size_t(a)] * d * d;
+        }
+        const double phi = std::sqrt(r2 + c2);
+        for (int m = 0; m < m_outputs; ++m) out[m] += m_lambda[std::size_t(i) * std::size_t(m_outputs) + std::size_t(m)] * phi;
+    }
+}
+
+void RbfMap::evaluateFloat(const float* x, float* out, float* jacobian) const {
+    float jac[3 * 8];
+    float* j = jacobian ? jacobian : jac;
+    if (m_n > 8) {
+        // The kernel keeps 8 attribute rows on the stack; wider signatures evaluate in double.
+        std::vector<double> xd(x, x + m_n);
+        double o[3];
+        evaluate(xd.data(), o);
+        for (int m = 0; m < m_outputs; ++m) out[m] = float(o[m]);
+        if (jacobian) std::fill(jacobian, jacobian + m_outputs * m_n, 0.f);
+        return;
+    }
+    rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, m_n, m_outputs, float(m_shape * m_shape), x, out, j, true);
+}
+
+namespace {
+
+// Distinct keys and a compact id for each: open addressing with linear probing, grown at half load.
+// (std::unordered_map allocates per node, which costs more than the RBF for millions of voxels.)
+class KeyIndex {
+public:
+    KeyIndex() { rehash(std::size_t(1) << 16); }
+    std::uint32_t idOf(std::uint64_t key) {
+        std::size_t slot = hash(key) & m_mask;
+        while (m_ids[slot] != kEmpty) {
+            if (m_keys[slot] == key) return m_ids[slot];
+            slot = (slot + 1) & m_mask;
+        }
+        const auto id = std::uint32_t(m_order.size());
+        m_keys[slot] = key;
+        m_ids[slot] = id;
+        m_order.push_back(key);
+        if (m_order.size() * 2 > m_keys.size()) rehash(m_keys.size() * 2);
+        return id;
+    }
+    const std::vector<std::uint64_t>& keys() const { return m_order; }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;
+    static std::size_t hash(std::uint64_t x) {
+        x ^= x >> 33;
+        x *= 0xff51afd7ed558ccdULL;
+        x ^= x >> 33;
+        return std::size_t(x);
+    }
+    void rehash(std::size_t capacity) {
+        m_keys.assign(capacity, 0);
+        m_ids.assign(capacity, kEmpty);
+        m_mask = capacity - 1;
+        for (std::uint32_t id = 0; id < m_order.size(); ++id) {
+            std::size_t slot = hash(m_order[id]) & m_mask;
+            while (m_ids[slot] != kEmpty) slot = (slot + 1) & m_mask;
+            m_keys[slot] = m_order[id];
+            m_ids[slot] = id;
+        }
+    }
+    std::vector<std::uint64_t> m_keys;
+    std::vector<std::uint32_t> m_ids;
+    std::vector<std::uint64_t> m_order;
+    std::size_t m_mask = 0;
+};
+
+}  // namespace
+
+std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QString& id, const JobControl* control,
+                                               int quantBits) const {
+    if (sig.dimension() != m_n)
+        throw std::runtime_error(QCoreApplication::translate("tfd::som", "The signatures have %1 attributes but the map was trained on %2.")
+                                     .arg(sig.dimension()).arg(m_n).toStdString());
+    if (m_n > 32) throw std::runtime_error(QCoreApplication::translate("tfd::som", "Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
+    auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id, true);
+    const std::size_t voxels = sig.voxelCount();
+    const int n = m_n;
+    // Keys must fit 64 bits: wide signatures are quantised (and then corrected to first order).
+    const int q = std::min(std::clamp(quantBits, 2, 16), 64 / n);
+    const bool exact = q == 16;
+    const int shift = 16 - q;
+    auto* progress = const_cast<JobControl*>(control);
+    auto keyOf = [&](const std::uint16_t* s) {
+        std::uint64_t key = 0;
+        for (int a = 0; a < n; ++a) key = (key << q) | std::uint64_t(s[a] >> shift);
+        return key;
+    };
+    // 1. The distinct (quantised) signatures of the foreground, and each voxel's. The keys are
+    // split between the threads by one bit of their hash, each thread indexing its half; a
+    // voxel's id is kept in the output's first two channels until step 3 overwrites them (no
+    // second voxel-sized buffer: page faults cost more than the hashing on virtual machines).
+    constexpr std::uint32_t kBackground = 0xffffffffu;
+    std::uint16_t* out = coords->data();
+    auto storeId = [out](std::size_t i, std::uint32_t v) {
+        out[i * 3] = std::uint16_t(v & 0xffffu);
+        out[i * 3 + 1] = std::uint16_t(v >> 16);
+    };
+    auto loadId = [out](std::size_t i) { return std::uint32_t(out[i * 3]) | (std::uint32_t(out[i * 3 + 1]) << 16); };
+    const int shards = std::clamp(detail::threadCount(), 1, 8);
+    std::vector<KeyIndex> indices(static_cast<std::size_t>(shards));
+    auto shardOf = [shards](std::uint64_t key) { return int(((key * 0x9e3779b97f4a7c15ULL) >> 61) % std::uint64_t(shards)); };
+    std::atomic<bool> cancelled{false};
+    detail::parallelFor(shards, shards, [&](int s0, int s1) {
+        for (int shard = s0; shard < s1; ++shard) {
+            // Neighbouring voxels often share a signature (homogeneous regions): remember the last.
+            std::uint64_t lastKey = ~std::uint64_t(0);
+            std::uint32_t lastId = 0;
+            for (std::size_t i = 0; i < voxels; ++i) {
+                if ((i & 0xfffff) == 0 && control && control->isCancelled()) {
+                    cancelled = true;
+                    return;
+                }
+                if (sig.isBackground(i)) {
+                    if (shard == 0) storeId(i, kBackground);
+                    continue;
+                }
+                const std::uint64_t key = keyOf(sig.voxel(i));
+                if (key == lastKey) {
+                    storeId(i, lastId);
+                    continue;
+                }
+                if (shardOf(key) != shard) continue;
+                lastKey = key;
+                lastId = indices[std::size_t(shard)].idOf(key) * std::uint32_t(shards) + std::uint32_t(shard);
+                storeId(i, lastId);
+            }
+        }
+    });
+    if (cancelled) throw JobCancelled{};
+    // Ids interleave the shards (id * shards + shard): the table below is laid out the same way.
+    std::size_t largest = 0;
+    for (const auto& ix : indices) largest = std::max(largest, ix.keys().size());
+    std::vector<std::uint64_t> uniqueKeys(largest * std::size_t(shards), 0);
+    std::vector<std::uint8_t> used(uniqueKeys.size(), 0);
+    for (int shard = 0; shard < shards; ++shard)
+        for (std::size_t u = 0; u < indices[std::size_t(shard)].keys().size(); ++u) {
+            uniqueKeys[u * std::size_t(shards) + std::size_t(shard)] = indices[std::size_t(shard)].keys()[u];
+            used[u * std::size_t(shards) + std::size_t(shard)] = 1;
+        }
+    if (progress) progress->setProgress(0.2);
+
+    // 2. The RBF at every distinct signature (exact) or bin centre (value and Jacobian).
+    const int outs = m_outputs;
+    const std::size_t per = exact ? std::size_t(outs) : std::size_t(outs) * std::size_t(1 + n);
+    std::vector<float> table(uniqueKeys.size() * per);
+    const float binScale = float(1 << shift) / 65535.f;
+    const int uniqueCount = int(uniqueKeys.size());
+    detail::parallelFor(uniqueCount, detail::threadCount(), [&](int begin, int end) {
+        float x[32];
+        double xd[32], outD[3];
+        for (int u = begin; u < end; ++u) {
+            if (control && (u & 1023) == 0 && control->isCancelled()) return;
+            if (!used[std::size_t(u)]) continue;
+            std::uint64_t key = uniqueKeys[std::size_t(u)];
+            const std::uint64_t mask = (std::uint64_t(1) << q) - 1;
+            for (int a = n - 1; a >= 0; --a) {
+                x[a] = exact ? float(double(key & mask) / 65535.0) : (float(key & mask) + 0.5f) * binScale;
+                key >>= q;
+            }
+            float* entry = table.data() + std::size_t(u) * per;
+            if (n <= 8 && m_rcond >= kWellConditioned) {
+                rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, n, outs, float(m_shape * m_shape), x, entry,
+                          entry + outs, !exact);
+            } else if (n <= 8) {
+                for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
+                rbfKernel(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
+                               exact ? nullptr : entry + outs);
+            } else {
+                for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
+                evaluate(xd, outD);
+                for (int m = 0; m < outs; ++m) entry[m] = float(outD[m]);
+                std::fill(entry + outs, entry + per, 0.f);
+            }
+        }
+    });
+    if (control) control->throwIfCancelled();
+    if (progress) progress->setProgress(0.8);
+
+    // 3. Every voxel: its signature's value, or the bin's value plus Jacobian x offset.
+    const bool sphere = m_kind == SomTopology::Kind::Sphere;
+    const int zCount = sig.dimensions()[2];
+    const std::size_t slice = voxels / std::size_t(std::max(1, zCount));
+    detail::parallelFor(zCount, detail::threadCount(), [&](int z0, int z1) {
+        for (std::size_t i = std::size_t(z0) * slice; i < std::size_t(z1) * slice; ++i) {
+            const std::uint32_t vid = loadId(i);
+            if (vid == kBackground) {
+                coords->set(i, 0.f, 0.f, 0.f);
+                continue;
+            }
+            const float* entry = table.data() + std::size_t(vid) * per;
+            float v[3] = {0.f, 0.f, 0.f};
+            for (int m = 0; m < outs; ++m) v[m] = entry[m];
+            if (!exact) {
+                const std::uint16_t* s = sig.voxel(i);
+                for (int m = 0; m < outs; ++m)
+                    for (int a = 0; a < n; ++a) {
+                        const float centre = (float(s[a] >> shift) + 0.5f) * binScale;
+                        v[m] += entry[outs + m * n + a] * (float(s[a]) * (1.f / 65535.f) - centre);
+                    }
+            }
+            if (sphere) {
+                const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                if (len > 1e-6f) coords->set(i, v[0] / len, v[1] / len, v[2] / len);
+                else coords->set(i, 1.f, 0.f, 0.f);
+            } else {
+                coords->set(i, v[0], v[1], 1.f);
+            }
+        }
+    });
+    if (control) control->throwIfCancelled();
+    if (progress) progress->setProgress(1.0);
+    return coords;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+QJsonObject SomModel::toJson() const {
+    QJsonArray r;
+    for (const auto& range : ranges) r.append(QJsonArray{range.min, range.max});
+    QJsonArray curve;
+    for (double q : report.qeCurve) curve.append(q);
+    return {{"format", QStringLiteral("tfdesigner-som")},
+            {"version", 1},
+            {"signature", signature.toJson()},
+            {"ranges", r},
+            {"map", map ? map->toJson() : QJsonObject()},
+            {"training", QJsonObject{{"qe1", report.afterStage1.quantizationError},
+                                     {"te1", report.afterStage1.topographicError},
+                                     {"qe2", report.afterStage2.quantizationError},
+                                     {"te2", report.afterStage2.topographicError},
+                                     {"seconds1", report.seconds1},
+                                     {"seconds2", report.seconds2},
+                                     {"qeCurve", curve}}}};
+}
+
+std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* error) {
+    if (json.value("format").toString() != QLatin1String("tfdesigner-som")) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "This is not a TF Designer map (no \"format\": \"tfdesigner-som\").");
+        return std::nullopt;
+    }
+    SomModel m;
+    auto sig = SignatureParameters::fromJson(json.value("signature").toObject(), error);
+    if (!sig) return std::nullopt;
+    m.signature = *sig;
+    for (const auto& v : json.value("ranges").toArray()) {
+        const QJsonArray a = v.toArray();
+        m.ranges.push_back({a.at(0).toDouble(), a.at(1).toDouble()});
+    }
+    if (m.ranges.size() != m.signature.attributes.size()) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "The map has %1 normalisation ranges for %2 attributes.").arg(m.ranges.size()).arg(m.signature.attributes.size());
+        return std::nullopt;
+    }
+    auto map = SomMap::fromJson(json.value("map").toObject(), error);
+    if (!map) return std::nullopt;
+    if (map->dimension() != int(m.signature.attributes.size())) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "The map's cells have %1 weights for %2 attributes.").arg(map->dimension()).arg(m.signature.attributes.size());
+        return std::nullopt;
+    }
+    m.map = std::make_shared<SomMap>(std::move(*map));
+    const QJsonObject t = json.value("training").toObject();
+    m.report.afterStage1 = {t.value("qe1").toDouble(), t.value("te1").toDouble()};
+    m.report.afterStage2 = {t.value("qe2").toDouble(), t.value("te2").toDouble()};
+    m.report.seconds1 = t.value("seconds1").toDouble();
+    m.report.seconds2 = t.value("seconds2").toDouble();
+    for (const auto& v : t.value("qeCurve").toArray()) m.report.qeCurve.push_back(v.toDouble());
+    return m;
+}
+
+QString SomModel::id(const QString& volumeChecksum) const {
+    QCryptographicHash h(QCryptographicHash::Sha1);
+    h.addData(QJsonDocument(signature.toJson()).toJson(QJsonDocument::Compact));
+    if (map) h.addData(QJsonDocument(map->toJson()).toJson(QJsonDocument::Compact));
+    h.addData(volumeChecksum.toUtf8());
+    return QStringLiteral("som:") + QString::fromLatin1(h.result().toHex());
+}
+
+bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, const QString& path, QString* error) {
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "Cannot write %1: %2").arg(path, f.errorString());
+        return false;
+    }
+    const auto& d = c.dimensions();
+    const auto& s = geometry.spacing();
+    const auto& dir = geometry.direction();
+    const auto& o = geometry.origin();
+    auto vec = [&](int axis) {
+        return QStringLiteral("(%1,%2,%3)").arg(dir[0 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17)
+            .arg(dir[1 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17)
+            .arg(dir[2 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17);
+    };
+    QString header = QStringLiteral("NRRD0005\n# TF Designer map coordinates (%1): %2\n")
+                         .arg(c.kind() == SomTopology::Kind::Grid ? QStringLiteral("grid: x, y in [0,1] and foreground flag")
+                                                                    : QStringLiteral("sphere: x, y, z in [-1,1], background = 0"),
+                              c.id());
+    header += QStringLiteral("type: uint16\ndimension: 4\nspace: left-posterior-superior\nsizes: 3 %1 %2 %3\n").arg(d[0]).arg(d[1]).arg(d[2]);
+    header += QStringLiteral("space directions: none %1 %2 %3\n").arg(vec(0), vec(1), vec(2));
+    header += QStringLiteral("kinds: vector domain domain domain\nendian: little\nencoding: raw\n");
+    header += QStringLiteral("space origin: (%1,%2,%3)\n\n").arg(o[0], 0, 'g', 17).arg(o[1], 0, 'g', 17).arg(o[2], 0, 'g', 17);
+    f.write(header.toLatin1());
+    static_assert(Q_BYTE_ORDER == Q_LITTLE_ENDIAN, "the raw writer assumes a little-endian host");
+    const qint64 bytes = qint64(c.voxelCount() * 3 * sizeof(std::uint16_t));
+    if (f.write(reinterpret_cast<const char*>(c.data()), bytes) != bytes) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "Cannot write %1: %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace tfd
+
+

@@ -1,0 +1,349 @@
+#include "SomSignatures.h"
+#include "tfd/Derivatives.h"
+
+#include "tfd/Parallel.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace tfd {
+
+namespace {
+
+struct AttributeNames {
+    SomAttribute attribute;
+    const char* name;
+};
+constexpr AttributeNames kNames[] = {
+    {SomAttribute::Scalar, "scalar"},       {SomAttribute::Gradient, "gradient"},    {SomAttribute::SecondDerivative, "d2"},
+    {SomAttribute::LocalMean, "mean"},      {SomAttribute::LocalStdDev, "stddev"},   {SomAttribute::LocalSkewness, "skew"},
+    {SomAttribute::PositionX, "x"},         {SomAttribute::PositionY, "y"},          {SomAttribute::PositionZ, "z"},
+};
+
+// The primary field as floats in [0, 1].
+std::vector<float> normalisedPrimary(const Volume& volume) {
+    const auto& n16 = volume.primary().normalised16();
+    std::vector<float> f(n16.size());
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] = float(n16[i]) * (1.f / 65535.f);
+    return f;
+}
+
+// In-place box mean over (2r+1) voxels along each axis, borders replicated: three separable passes.
+void boxMean(std::vector<float>& data, const Volume::Dimensions& d, int r) {
+    const int nx = d[0], ny = d[1], nz = d[2];
+    const int strides[3] = {1, nx, nx * ny};
+    const int lengths[3] = {nx, ny, nz};
+    for (int axis = 0; axis < 3; ++axis) {
+        const int len = lengths[axis];
+        const std::size_t stride = std::size_t(strides[axis]);
+        // Lines along `axis`: enumerate their starts by the other two coordinates.
+        const int a = axis == 0 ? ny : nx, b = axis == 2 ? ny : nz;
+        detail::parallelFor(a * b, detail::threadCount(), [&](int begin, int end) {
+            std::vector<double> line(static_cast<std::size_t>(len));
+            for (int l = begin; l < end; ++l) {
+                const int u = l % a, v = l / a;
+                std::size_t start;
+                if (axis == 0) start = std::size_t(nx) * (std::size_t(u) + std::size_t(ny) * std::size_t(v));
+                else if (axis == 1) start = std::size_t(u) + std::size_t(nx) * std::size_t(ny) * std::size_t(v);
+                else start = std::size_t(u) + std::size_t(nx) * std::size_t(v);
+                for (int i = 0; i < len; ++i) line[std::size_t(i)] = data[start + std::size_t(i) * stride];
+                auto at = [&](int i) { return line[std::size_t(std::clamp(i, 0, len - 1))]; };
+                double sum = 0.0;
+                for (int i = -r; i <= r; ++i) sum += at(i);
+                const double inv = 1.0 / double(2 * r + 1);
+                for (int i = 0; i < len; ++i) {
+                    data[start + std::size_t(i) * stride] = float(sum * inv);
+                    sum += at(i + r + 1) - at(i - r);
+                }
+            }
+        });
+    }
+}
+
+// Gradient magnitude or second derivative along the gradient of the normalised primary field:
+// the shared derived fields (central differences per finest voxel, no smoothing) over the data
+// range, so they measure the same slopes as the normalised scalar.
+std::vector<float> derivative(const std::shared_ptr<const Volume>& volume, DerivedData* store, bool second, const JobControl* control) {
+    const derived::Derivatives d = derived::derivatives(store, volume, 0, 0.0, second, control);
+    const DerivedField& f = second ? *d.second : *d.gradient;
+    const double span = volume->primary().range().span();
+    const float scale = float(span > 0 ? 1.0 / span : 1.0);
+    std::vector<float> out(f.voxelCount());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = f.value(i) * scale;
+    return out;
+}
+
+// Local mean, standard deviation or cube root of the third central moment over the box.
+std::vector<float> localStatistic(const std::vector<float>& f, const Volume& volume, int radius, SomAttribute which) {
+    std::vector<float> m1 = f;
+    boxMean(m1, volume.dimensions(), radius);
+    if (which == SomAttribute::LocalMean) return m1;
+    std::vector<float> m2(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) m2[i] = f[i] * f[i];
+    boxMean(m2, volume.dimensions(), radius);
+    if (which == SomAttribute::LocalStdDev) {
+        for (std::size_t i = 0; i < f.size(); ++i) m2[i] = std::sqrt(std::max(0.f, m2[i] - m1[i] * m1[i]));
+        return m2;
+    }
+    std::vector<float> m3(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) m3[i] = f[i] * f[i] * f[i];
+    boxMean(m3, volume.dimensions(), radius);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        const double m = m1[i];
+        const double mu3 = double(m3[i]) - 3.0 * m * double(m2[i]) + 2.0 * m * m * m;
+        m3[i] = float(std::cbrt(mu3));
+    }
+    return m3;
+}
+
+std::vector<float> positions(const Volume& volume, int axis) {
+    const auto& d = volume.dimensions();
+    std::vector<float> out(volume.voxelCount());
+    const float scale = d[axis] > 1 ? 1.f / float(d[axis] - 1) : 0.f;
+    for (int z = 0; z < d[2]; ++z)
+        for (int y = 0; y < d[1]; ++y)
+            for (int x = 0; x < d[0]; ++x) {
+                const int c[3] = {x, y, z};
+                out[volume.index(x, y, z)] = float(c[axis]) * scale;
+            }
+    return out;
+}
+
+std::vector<float> fieldValues(const Volume& volume, int field) {
+    if (field < 0 || field >= volume.fieldCount())
+        throw VolumeError(QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
+    std::vector<float> out(volume.voxelCount());
+    visitTyped(volume.field(field), [&](const auto* p) {
+        for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(p[i]);
+    });
+    return out;
+}
+
+// The normalisation range: exact min/max of finite values, or percentiles of a strided sample.
+ValueRange measureRange(const std::vector<float>& v, double clipPercentile) {
+    std::vector<float> sample;
+    const std::size_t stride = std::max<std::size_t>(1, v.size() / 400000);
+    sample.reserve(v.size() / stride + 1);
+    for (std::size_t i = 0; i < v.size(); i += stride)
+        if (std::isfinite(v[i])) sample.push_back(v[i]);
+    if (sample.empty()) return {0.0, 1.0};
+    ValueRange r;
+    if (clipPercentile <= 0.0) {
+        const auto [lo, hi] = std::minmax_element(sample.begin(), sample.end());
+        r = {double(*lo), double(*hi)};
+    } else {
+        const std::size_t k = std::size_t(double(sample.size() - 1) * clipPercentile / 100.0);
+        std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(k), sample.end());
+        const double lo = sample[k];
+        std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(sample.size() - 1 - k), sample.end());
+        r = {lo, double(sample[sample.size() - 1 - k])};
+    }
+    if (!(r.span() > 0.0)) r.max = r.min + 1.0;
+    return r;
+}
+
+bool isDerived(SomAttribute a) {
+    return a == SomAttribute::Gradient || a == SomAttribute::SecondDerivative || a == SomAttribute::LocalStdDev ||
+           a == SomAttribute::LocalSkewness;
+}
+
+}  // namespace
+
+QString somAttributeName(const SomAttributeSpec& spec) {
+    if (spec.attribute == SomAttribute::Field) return QStringLiteral("field:%1").arg(spec.field);
+    for (const auto& n : kNames)
+        if (n.attribute == spec.attribute) return QString::fromLatin1(n.name);
+    return {};
+}
+
+std::optional<SomAttributeSpec> parseSomAttribute(const QString& name) {
+    const QString s = name.trimmed().toLower();
+    if (s.startsWith(QLatin1String("field:"))) {
+        bool ok = false;
+        const int k = s.mid(6).toInt(&ok);
+        if (!ok || k < 0) return std::nullopt;
+        return SomAttributeSpec{SomAttribute::Field, k, 1.0};
+    }
+    for (const auto& n : kNames)
+        if (s == QLatin1String(n.name)) return SomAttributeSpec{n.attribute, 0, 1.0};
+    return std::nullopt;
+}
+
+QJsonObject SignatureParameters::toJson() const {
+    QJsonArray attrs;
+    for (const auto& a : attributes) attrs.append(QJsonObject{{"name", somAttributeName(a)}, {"weight", a.weight}});
+    return {{"attributes", attrs}, {"neighbourhoodRadius", neighbourhoodRadius}, {"removeBackground", removeBackground},
+            {"backgroundThreshold", backgroundThreshold}, {"clipPercentile", clipPercentile}};
+}
+
+std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObject& json, QString* error) {
+    SignatureParameters p;
+    p.attributes.clear();
+    for (const auto& v : json.value("attributes").toArray()) {
+        const auto spec = parseSomAttribute(v.toObject().value("name").toString());
+        if (!spec) {
+            if (error) *error = QCoreApplication::translate("tfd::som", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
+            return std::nullopt;
+        }
+        SomAttributeSpec s = *spec;
+        s.weight = v.toObject().value("weight").toDouble(1.0);
+        p.attributes.push_back(s);
+    }
+    if (p.attributes.empty()) {
+        if (error) *error = QCoreApplication::translate("tfd::som", "The signature has no attributes.");
+        return std::nullopt;
+    }
+    p.neighbourhoodRadius = std::clamp(json.value("neighbourhoodRadius").toInt(1), 1, 8);
+    p.removeBackground = json.value("removeBackground").toBool(false);
+    p.backgroundThreshold = json.value("backgroundThreshold").toDouble(0.05);
+    p.clipPercentile = std::clamp(json.value("clipPercentile").toDouble(0.1), 0.0, 10.0);
+    return p;
+}
+
+std::vector<std::uint8_t> growBackground(const Volume& volume, double threshold) {
+    const auto& n16 = volume.primary().normalised16();
+    const auto& d = volume.dimensions();
+    const std::uint16_t limit = std::uint16_t(std::clamp(threshold, 0.0, 1.0) * 65535.0);
+    std::vector<std::uint8_t> mask(n16.size(), 0);
+    std::vector<std::size_t> queue;
+    auto seed = [&](int x, int y, int z) {
+        const std::size_t i = volume.index(x, y, z);
+        if (!mask[i] && n16[i] <= limit) {
+            mask[i] = 1;
+            queue.push_back(i);
+        }
+    };
+    for (int z = 0; z < d[2]; ++z)
+        for (int y = 0; y < d[1]; ++y)
+            for (int x = 0; x < d[0]; ++x)
+                if (x == 0 || y == 0 || z == 0 || x == d[0] - 1 || y == d[1] - 1 || z == d[2] - 1) seed(x, y, z);
+    // Breadth-first growth through 6-connected voxels under the threshold.
+    const std::size_t sx = 1, sy = std::size_t(d[0]), sz = std::size_t(d[0]) * std::size_t(d[1]);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::size_t i = queue[head];
+        const int x = int(i % sy), y = int((i / sy) % std::size_t(d[1])), z = int(i / sz);
+        auto visit = [&](std::size_t j) {
+            if (!mask[j] && n16[j] <= limit) {
+                mask[j] = 1;
+                queue.push_back(j);
+            }
+        };
+        if (x > 0) visit(i - sx);
+        if (x < d[0] - 1) visit(i + sx);
+        if (y > 0) visit(i - sy);
+        if (y < d[1] - 1) visit(i + sy);
+        if (z > 0) visit(i - sz);
+        if (z < d[2] - 1) visit(i + sz);
+    }
+    return mask;
+}
+
+Signatures Signatures::compute(const Volume& volume, const SignatureParameters& params, const std::vector<ValueRange>& ranges,
+                               const JobControl* control) {
+    // Not owned: nothing outlives this call, and without a store nothing is kept.
+    const std::shared_ptr<const Volume> unowned(&volume, [](const Volume*) {});
+    return compute(unowned, nullptr, params, ranges, control);
+}
+
+Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, DerivedData* store, const SignatureParameters& params,
+                               const std::vector<ValueRange>& ranges, const JobControl* control) {
+    const Volume& volume = *shared;
+    if (params.attributes.empty()) throw VolumeError(QCoreApplication::translate("tfd::som", "The signature has no attributes.").toStdString());
+    if (!ranges.empty() && ranges.size() != params.attributes.size())
+        throw VolumeError(QCoreApplication::translate("tfd::som", "The saved map has %1 normalisation ranges for %2 attributes.")
+                              .arg(ranges.size()).arg(params.attributes.size()).toStdString());
+    Signatures s;
+    s.m_n = int(params.attributes.size());
+    s.m_voxels = volume.voxelCount();
+    s.m_dims = volume.dimensions();
+    s.m_params = params;
+    s.m_values.resize(s.m_voxels * std::size_t(s.m_n));
+    std::vector<float> primary;
+    auto primaryF = [&]() -> const std::vector<float>& {
+        if (primary.empty()) primary = normalisedPrimary(volume);
+        return primary;
+    };
+    auto* progress = const_cast<JobControl*>(control);
+    for (int a = 0; a < s.m_n; ++a) {
+        if (control) control->throwIfCancelled();
+        const SomAttributeSpec& spec = params.attributes[std::size_t(a)];
+        std::vector<float> raw;
+        switch (spec.attribute) {
+        case SomAttribute::Scalar: raw = primaryF(); break;
+        case SomAttribute::Gradient: raw = derivative(shared, store, false, control); break;
+        case SomAttribute::SecondDerivative: raw = derivative(shared, store, true, control); break;
+        case SomAttribute::LocalMean:
+        case SomAttribute::LocalStdDev:
+        case SomAttribute::LocalSkewness:
+            raw = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
+            break;
+        case SomAttribute::PositionX: raw = positions(volume, 0); break;
+        case SomAttribute::PositionY: raw = positions(volume, 1); break;
+        case SomAttribute::PositionZ: raw = positions(volume, 2); break;
+        case SomAttribute::Field: raw = fieldValues(volume, spec.field); break;
+        }
+        ValueRange r;
+        if (!ranges.empty()) r = ranges[std::size_t(a)];
+        else if (spec.attribute == SomAttribute::Scalar || spec.attribute == SomAttribute::LocalMean ||
+                 spec.attribute >= SomAttribute::PositionX)
+            r = spec.attribute == SomAttribute::Field ? measureRange(raw, 0.0) : ValueRange{0.0, 1.0};
+        else r = measureRange(raw, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
+        if (!(r.span() > 0.0)) r.max = r.min + 1.0;
+        s.m_ranges.push_back(r);
+        const float lo = float(r.min), scale = float(65535.0 / r.span());
+        const std::size_t n = std::size_t(s.m_n);
+        for (std::size_t i = 0; i < s.m_voxels; ++i) {
+            const float v = std::isfinite(raw[i]) ? (raw[i] - lo) * scale : 0.f;
+            s.m_values[i * n + std::size_t(a)] = std::uint16_t(std::lround(std::clamp(v, 0.f, 65535.f)));
+        }
+        if (progress) progress->setProgress(double(a + 1) / double(s.m_n + (params.removeBackground ? 1 : 0)));
+    }
+    if (params.removeBackground) {
+        s.m_background = growBackground(volume, params.backgroundThreshold);
+        s.m_backgroundCount = std::size_t(std::count(s.m_background.begin(), s.m_background.end(), std::uint8_t(1)));
+        if (progress) progress->setProgress(1.0);
+    }
+    return s;
+}
+
+std::vector<float> Signatures::weights() const {
+    std::vector<float> w;
+    for (const auto& a : m_params.attributes) w.push_back(float(std::max(0.0, a.weight)));
+    return w;
+}
+
+std::vector<float> Signatures::sampleCases(std::size_t maxCases, std::uint64_t seed) const {
+    const std::size_t n = std::size_t(m_n);
+    const std::size_t foreground = m_voxels - m_backgroundCount;
+    std::vector<float> cases;
+    if (foreground == 0) return cases;
+    auto push = [&](std::size_t i) {
+        for (std::size_t a = 0; a < n; ++a) cases.push_back(float(m_values[i * n + a]) * (1.f / 65535.f));
+    };
+    if (foreground <= maxCases) {
+        // Every foreground voxel, in a seeded random order.
+        std::vector<std::size_t> order;
+        order.reserve(foreground);
+        for (std::size_t i = 0; i < m_voxels; ++i)
+            if (!isBackground(i)) order.push_back(i);
+        std::mt19937_64 rng(seed);
+        std::shuffle(order.begin(), order.end(), rng);
+        cases.reserve(order.size() * n);
+        for (std::size_t i : order) push(i);
+        return cases;
+    }
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<std::size_t> pick(0, m_voxels - 1);
+    cases.reserve(maxCases * n);
+    while (cases.size() < maxCases * n) {
+        const std::size_t i = pick(rng);
+        if (!isBackground(i)) push(i);
+    }
+    return cases;
+}
+
+}  // namespace tfd

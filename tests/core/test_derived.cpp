@@ -1,0 +1,257 @@
+// The render contract and the derived data against independent answers: derivatives of fields
+// with closed-form gradients, the store's sharing, dropping and persistence, classifications that
+// cannot be drawn (named, never an empty picture), a 2D table that does not depend on its second
+// axis against the equivalent 1D table, and a kind no plugin provides kept byte for byte.
+#include "tfd/Classification.h"
+#include "tfd/CpuRenderer.h"
+#include "tfd/DerivedData.h"
+#include "tfd/Derivatives.h"
+#include "tfd/Document.h"
+#include "tfd/TransferFunction1D.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QTest>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+using namespace tfd;
+
+namespace {
+
+// f(x, y, z) = a x + b y^2 over an anisotropic grid (spacing 1, 1, 2 mm): g = |(a, 2 b y, 0)| per
+// finest voxel (1 mm), h along the gradient = (2 b (2 b y)^2) / g^2 in the interior.
+std::shared_ptr<Volume> analyticVolume(double a, double b) {
+    auto v = std::make_shared<Volume>(Volume::Dimensions{24, 20, 10});
+    v->setSpacing({1.0, 1.0, 2.0});
+    auto& f = v->addField(QStringLiteral("f"), ScalarType::Float32);
+    for (int z = 0; z < 10; ++z)
+        for (int y = 0; y < 20; ++y)
+            for (int x = 0; x < 24; ++x) f.as<float>()[v->index(x, y, z)] = float(a * x + b * y * y);
+    return v;
+}
+
+// Values rise as x^2: the gradient grows along x, so a table over (value, gradient) can tell the
+// low-x voxels from the high-x ones by their gradient as well.
+std::shared_ptr<Volume> parabolaVolume(int n) {
+    auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+    auto& f = v->addField(QStringLiteral("parabola"), ScalarType::UInt8);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) f.as<std::uint8_t>()[v->index(x, y, z)] = std::uint8_t(255 * x * x / ((n - 1) * (n - 1)));
+    return v;
+}
+
+std::shared_ptr<Volume> rampVolume(int n) {
+    auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+    auto& f = v->addField(QStringLiteral("ramp"), ScalarType::UInt8);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) f.as<std::uint8_t>()[v->index(x, y, z)] = std::uint8_t(255 * x / (n - 1));
+    return v;
+}
+
+class FakeKind final : public TransferFunction {
+public:
+    QString kind() const override { return QStringLiteral("test-refuses"); }
+    std::unique_ptr<TransferFunction> clone() const override { return std::make_unique<FakeKind>(); }
+    QJsonObject toJson() const override { return {{"kind", kind()}}; }
+    bool equals(const TransferFunction& other) const override { return other.kind() == kind(); }
+    Classification classify(const ClassifyContext&) const override { return Classification::refused(QStringLiteral("its data is not computed")); }
+};
+
+double meanDifference(const QImage& a, const QImage& b) {
+    double sum = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q));
+        }
+    return sum / (3.0 * a.width() * a.height());
+}
+
+}  // namespace
+
+class TestDerived : public QObject {
+    Q_OBJECT
+
+private slots:
+    void derivativesMatchTheClosedForm() {
+        const double a = 3.0, b = 0.5;
+        const auto v = analyticVolume(a, b);
+        const auto d = derived::computeDerivatives(*v, 0, 0.0, true);
+        QVERIFY(d.gradient && d.second);
+        for (int y = 2; y < 18; y += 3)
+            for (int x = 2; x < 22; x += 5) {
+                const std::size_t i = v->index(x, y, 5);
+                const double gy = 2 * b * y, g = std::hypot(a, gy);
+                // 16-bit quantisation over the field's range: a part in 65535 of it.
+                QVERIFY2(std::abs(d.gradient->value(i) - g) < 1e-3 * g + d.gradient->range().span() / 65535.0,
+                         qPrintable(QStringLiteral("g at %1,%2: %3 vs %4").arg(x).arg(y).arg(d.gradient->value(i)).arg(g)));
+                const double h = 2 * b * gy * gy / (g * g);
+                QVERIFY2(std::abs(d.second->value(i) - h) < 1e-3 + d.second->range().span() / 65535.0,
+                         qPrintable(QStringLiteral("h at %1,%2: %3 vs %4").arg(x).arg(y).arg(d.second->value(i)).arg(h)));
+            }
+        // The z spacing is 2 mm: a slope along z in value per mm is reported per finest voxel (1 mm).
+        auto vz = std::make_shared<Volume>(Volume::Dimensions{6, 6, 12});
+        vz->setSpacing({1.0, 1.0, 2.0});
+        auto& f = vz->addField(QStringLiteral("z"), ScalarType::Float32);
+        for (int z = 0; z < 12; ++z)
+            for (int y = 0; y < 6; ++y)
+                for (int x = 0; x < 6; ++x) f.as<float>()[vz->index(x, y, z)] = float(4.0 * z);  // 2 per mm
+        const auto dz = derived::computeDerivatives(*vz, 0, 0.0, false);
+        QVERIFY(std::abs(dz.gradient->value(vz->index(3, 3, 6)) - 2.0) < 1e-3);
+    }
+
+    void theStoreSharesOneComputationAndDropsItWithTheVolume() {
+        const std::shared_ptr<const Volume> v = rampVolume(16);
+        DerivedData store;
+        store.reset(v);
+        std::atomic<int> computed{0};
+        auto compute = [&] {
+            ++computed;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            return std::shared_ptr<const DerivedItem>(std::make_shared<DerivedField>(v->dimensions(), 1, DerivedField::Storage::Float32));
+        };
+        std::shared_ptr<const DerivedItem> first, second;
+        std::thread t1([&] { first = store.obtain(v, QStringLiteral("k"), compute); });
+        std::thread t2([&] { second = store.obtain(v, QStringLiteral("k"), compute); });
+        t1.join();
+        t2.join();
+        QCOMPARE(computed.load(), 1);
+        QCOMPARE(first.get(), second.get());
+        QVERIFY(store.find(QStringLiteral("k")));
+        // Another volume: everything goes, and an item for the old one is not stored.
+        const std::shared_ptr<const Volume> w = rampVolume(8);
+        store.reset(w);
+        QVERIFY(!store.find(QStringLiteral("k")));
+        QVERIFY(!store.insert(v, QStringLiteral("old"), first));
+        QVERIFY(!store.find(QStringLiteral("old")));
+        // A failing computation stores nothing and lets the next caller try.
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, store.obtain(w, QStringLiteral("x"), []() -> std::shared_ptr<const DerivedItem> {
+            throw std::runtime_error("cancelled");
+        }));
+        QVERIFY(store.obtain(w, QStringLiteral("x"), compute));
+    }
+
+    void derivativesComeFromTheStoreOnce() {
+        const std::shared_ptr<const Volume> v = rampVolume(12);
+        DerivedData store;
+        store.reset(v);
+        const auto a = derived::derivatives(&store, v, 0, 0.5, true);
+        const auto b = derived::derivatives(&store, v, 0, 0.5, false);
+        QCOMPARE(a.gradient.get(), b.gradient.get());
+        QVERIFY(store.find(derived::secondDerivativeKey(0, 0.5)));
+        QVERIFY(!store.find(derived::gradientMagnitudeKey(0, 1.0)));
+    }
+
+    void persistentFieldsRoundTripAndAreCheckedAgainstTheGrid() {
+        const std::shared_ptr<const Volume> v = rampVolume(10);
+        DerivedData store;
+        store.reset(v);
+        auto f = std::make_shared<DerivedField>(v->dimensions(), 3, DerivedField::Storage::UInt16);
+        for (std::size_t i = 0; i < f->voxelCount() * 3; ++i) f->words()[i] = std::uint16_t(i * 7);
+        f->persistent = true;
+        f->meta = {{"topology", "grid"}};
+        store.insert(v, QStringLiteral("coords"), f);
+        store.insert(v, QStringLiteral("scratch"), std::make_shared<DerivedField>(v->dimensions(), 1, DerivedField::Storage::Float32));
+        const QJsonObject json = store.persistentToJson();
+        QCOMPARE(json.keys(), QStringList{QStringLiteral("coords")});
+        DerivedData restored;
+        restored.reset(v);
+        QString error;
+        QVERIFY2(restored.restorePersistent(json, &error), qPrintable(error));
+        const auto back = restored.find<DerivedField>(QStringLiteral("coords"));
+        QVERIFY(back);
+        QVERIFY(std::equal(f->words(), f->words() + f->voxelCount() * 3, back->words()));
+        QCOMPARE(back->meta.value("topology").toString(), QStringLiteral("grid"));
+        // Byte for byte when written again.
+        QCOMPARE(QJsonDocument(restored.persistentToJson()).toJson(), QJsonDocument(json).toJson());
+        DerivedData other;
+        other.reset(rampVolume(9));
+        QVERIFY(!other.restorePersistent(json, &error));
+        QVERIFY2(error.contains(QStringLiteral("coords")), qPrintable(error));
+    }
+
+    void refusalsNameTheKindAndNeverDrawAnEmptyBox() {
+        const auto v = rampVolume(16);
+        FakeKind tf;
+        QString error;
+        const QImage image = renderVolume(*v, tf, ViewState{}, RenderOptions{}, nullptr, nullptr, &error);
+        QVERIFY(image.isNull());
+        QVERIFY2(error.contains(QStringLiteral("test-refuses")) && error.contains(QStringLiteral("not computed")), qPrintable(error));
+        // A classification that does not fit the volume is refused as well.
+        Table2D bad;
+        bad.width = bad.height = 4;
+        bad.table.resize(3);
+        QVERIFY(!Classification(bad).validate(*v).isEmpty());
+        CoordinateLookup lookup;
+        lookup.coordinates = std::make_shared<DerivedField>(Volume::Dimensions{4, 4, 4}, 3, DerivedField::Storage::UInt16);
+        lookup.resolution = 2;
+        lookup.texels.resize(4);
+        QVERIFY(renderVolume(*v, Classification(lookup), ViewState{}, RenderOptions{}, nullptr, &error).isNull());
+        QVERIFY2(error.contains(QStringLiteral("coordinates")), qPrintable(error));
+    }
+
+    void aTableFlatAlongItsSecondAxisDrawsAsTheOneDimensionalTable() {
+        const std::shared_ptr<const Volume> v = parabolaVolume(32);
+        TransferFunction1D tf({0, 255}, 64);
+        tf.setPoints({{60, {0.9f, 0.4f, 0.1f, 0.0f}}, {120, {0.9f, 0.4f, 0.1f, 0.5f}}, {200, {0.2f, 0.6f, 1.0f, 0.3f}}});
+        const Classification one = tf.classification({*v, nullptr});
+        QVERIFY(one.as<Table1D>());
+        Table2D two;
+        two.width = 64;
+        two.height = 8;
+        two.x.range = {0, 255};
+        const auto g = derived::computeDerivatives(*v, 0, 0.0, false);
+        two.y.derived = g.gradient;
+        two.y.range = g.gradient->range();
+        for (int j = 0; j < two.height; ++j) two.table.insert(two.table.end(), tf.table().begin(), tf.table().end());
+        RenderOptions options;
+        options.size = QSize(96, 96);
+        options.preIntegrated = false;  // a 2D table is post-classified
+        ViewState view;
+        view.camera.azimuth = 35;
+        const QImage a = renderVolume(*v, one, view, options), b = renderVolume(*v, Classification(two), view, options);
+        QVERIFY(!a.isNull() && !b.isNull());
+        QVERIFY2(meanDifference(a, b) < 0.5, qPrintable(QString::number(meanDifference(a, b))));
+        // And it does depend on the second axis when the table does: transparent at high gradient
+        // (where the visible values lie).
+        for (int j = two.height / 2; j < two.height; ++j)
+            for (int i = 0; i < two.width; ++i) two.table[std::size_t(j * two.width + i)].a = 0.f;
+        const QImage c = renderVolume(*v, Classification(two), view, options);
+        QVERIFY2(meanDifference(a, c) > 2.0, qPrintable(QString::number(meanDifference(a, c))));
+    }
+
+    void aKindNoPluginProvidesIsKeptUnchanged() {
+        QJsonObject json;
+        json.insert("kind", "from-a-missing-plugin");
+        json.insert("payload", QJsonArray({1, 2.5, QStringLiteral("x")}));
+        json.insert("nested", QJsonObject{{"a", true}});
+        QString error, note;
+        QVERIFY(!TransferFunction::fromJson(json, &error));
+        auto kept = TransferFunction::fromJsonKeepingUnknown(json, &error, &note);
+        QVERIFY(kept);
+        QVERIFY2(note.contains(QStringLiteral("from-a-missing-plugin")), qPrintable(note));
+        QCOMPARE(kept->kind(), QStringLiteral("from-a-missing-plugin"));
+        QCOMPARE(QJsonDocument(kept->toJson()).toJson(QJsonDocument::Compact), QJsonDocument(json).toJson(QJsonDocument::Compact));
+        const auto v = rampVolume(8);
+        const Classification c = kept->classification({*v, nullptr});
+        QVERIFY(!c.isDrawable());
+        QVERIFY(c.refusal().contains(QStringLiteral("from-a-missing-plugin")));
+    }
+
+    void theDocumentDropsDerivedDataWithItsVolume() {
+        Document doc;
+        doc.setVolume(rampVolume(8), QStringLiteral("sample:8"));
+        doc.derived().insert(doc.volume(), QStringLiteral("k"), std::make_shared<DerivedField>(Volume::Dimensions{8, 8, 8}, 1, DerivedField::Storage::Float32));
+        QVERIFY(doc.derived().find(QStringLiteral("k")));
+        doc.setVolume(rampVolume(8), QStringLiteral("sample:8"));
+        QVERIFY(!doc.derived().find(QStringLiteral("k")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDerived)
+#include "test_derived.moc"
