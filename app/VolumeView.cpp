@@ -281,7 +281,7 @@ const PlaneSlice* VolumeView::inset() {
     if (!m_slice || !(clip == m_sliceClip)) {
         m_slice = PlaneSlice::compute(*volume, clip, 192);
         m_sliceClip = clip;
-        // A designer's colouring of the slice (the SOM designer's map coordinates), over the grey.
+        // A designer's colouring of the slice (map coordinates, say), over the grey.
         if (const auto& colouring = m_interaction->sliceColouring()) {
             const float op = m_interaction->sliceColouringOpacity();
             QImage& img = m_slice->image;

@@ -13,6 +13,8 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include <cstdio>
+
 int main(int argc, char** argv) {
     tfd::app::VolumeView::requestSurfaceFormat();
 
@@ -31,12 +33,18 @@ int main(int argc, char** argv) {
     parser.addPositionalArgument(QStringLiteral("paths"),
                                  QApplication::translate("main", "Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted."));
     QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                  QApplication::translate("main", "Save a picture of the window to <file> once the volume is shown, then quit."),
+                                  QApplication::translate("main", "Save a picture of the window to <file> once the volume is shown, then quit "
+                                                                  "(exit status 3 when the view cannot draw the transfer function)."),
                                   QStringLiteral("file"));
     parser.addOption(screenshot);
+    QCommandLineOption pluginPath(QStringLiteral("plugin-path"),
+                                  QApplication::translate("main", "Load plugins from <folder> only (repeatable) instead of the bundled, "
+                                                                  "TFDESIGNER_PLUGIN_PATH and user folders."),
+                                  QStringLiteral("folder"));
+    parser.addOption(pluginPath);
     parser.process(app);
 
-    tfd::app::MainWindow window;
+    tfd::app::MainWindow window(parser.values(pluginPath));
     window.show();
     const QStringList paths = parser.positionalArguments();
     const QString path = paths.value(0);
@@ -64,7 +72,10 @@ int main(int argc, char** argv) {
                 delete waited;
                 QTimer::singleShot(1000, &window, [&window, file, code] {
                     const bool ok = window.grab().save(file);
-                    QApplication::exit(ok ? code : 1);
+                    // A picture of a TF the view cannot draw is not what was asked for: say why.
+                    const QString drawError = window.view()->drawError();
+                    if (!drawError.isEmpty()) fprintf(stderr, "tfdesigner: %s\n", qPrintable(drawError));
+                    QApplication::exit(!ok ? 1 : !drawError.isEmpty() ? 3 : code);
                 });
             });
             QTimer::singleShot(1500, poll, [poll] { poll->start(200); });

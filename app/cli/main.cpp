@@ -13,7 +13,7 @@
 //   tf convert IN OUT [--range MIN MAX] [--format NAME]
 //                            converts a TF between TF Designer, ParaView, Slicer, ImageVis3D and
 //                            Voreen formats (chosen by extension, or --format for OUT)
-// and the commands the loaded plugins provide (boundary, gallery, som, ...: --help lists them).
+// and the commands the loaded plugins provide (--help lists them).
 // --plugin-path DIR (repeatable) loads plugins from DIR only, as the app's option does. No PATH
 // means the built-in sample.
 

@@ -545,6 +545,7 @@ void SomPanel::restoreState(const QJsonObject& state) {
             const QString id = model.id(checksum);
             // The session keeps the coordinates with its derived data: then nothing is recomputed.
             if (auto saved = store->find<DerivedField>(MapCoordinates::derivedKey(id))) r.coords = MapCoordinates::fromField(saved);
+            r.coordinatesFromSession = r.coords != nullptr;
             if (!r.coords) {
                 SubProgress sigProgress(control, 0.0, 0.4);
                 const Signatures signatures = Signatures::compute(volume, store, model.signature, model.ranges, &sigProgress);
@@ -560,7 +561,9 @@ void SomPanel::restoreState(const QJsonObject& state) {
                 m_status->setText(tr("Restoring the map failed: %1").arg(outcome.error));
                 return;
             }
+            const bool fromSession = result->coordinatesFromSession;
             adopt(std::move(*result), false);
+            if (fromSession) m_status->setText(m_status->text() + QLatin1Char(' ') + tr("Map and voxel coordinates from the session: nothing recomputed."));
             MapColouring c;
             c.source = MapColourSource(std::clamp(colouringJson.value("source").toInt(), 0, 2));
             c.colour = QColor(colouringJson.value("colour").toString(QStringLiteral("#e6c8a0")));

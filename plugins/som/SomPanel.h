@@ -53,6 +53,7 @@ private:
         SomModel model;
         std::shared_ptr<MapCoordinates> coords;
         std::vector<std::uint32_t> histogram;
+        bool coordinatesFromSession = false;  // found in the document's derived data: nothing reduced
     };
     void buildUi();
     void fillAttributes();

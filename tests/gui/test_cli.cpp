@@ -226,6 +226,60 @@ private slots:
         QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.history")));
     }
 
+    void helpListsThePluginsCommands() {
+        const Run run = cli({QStringLiteral("--help")});
+        QCOMPARE(run.code, 0);
+        QVERIFY(run.out.contains("Commands from plugins:"));
+        for (const char* command : {"boundary [PATH] [--json]", "gallery [PATH]", "som train VOLUME", "som reduce VOLUME"})
+            QVERIFY2(run.out.contains(command), command);
+        QVERIFY(run.out.contains("[org.tfdesigner.som]"));
+        QVERIFY(run.out.contains("--plugin-path"));
+        const Run plugins = cli({QStringLiteral("plugins"), QStringLiteral("--json")});
+        QStringList commands;
+        for (const auto& c : QJsonDocument::fromJson(plugins.out).object().value("commands").toArray())
+            commands << c.toObject().value("name").toString();
+        commands.sort();
+        QCOMPARE(commands, (QStringList{QStringLiteral("boundary"), QStringLiteral("gallery"), QStringLiteral("som")}));
+    }
+
+    void aMissingPluginsCommandNamesThePlugin() {
+        // An empty plugin path loads nothing: the SOM designer's command is not there, and the
+        // message says which plugin provides it (found by its metadata where the CLI looks by
+        // default) and why it is not loaded.
+        QTemporaryDir empty;
+        const Run run = cli({QStringLiteral("--plugin-path"), empty.path(), QStringLiteral("som"), QStringLiteral("train"),
+                             QStringLiteral("sample:16"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("none.json"))});
+        QCOMPARE(run.code, 2);
+        QVERIFY2(run.err.contains("\"som\"") && run.err.contains("SOM Map Designer") && run.err.contains("org.tfdesigner.som") &&
+                     run.err.contains("not loaded"),
+                 run.err.constData());
+        QVERIFY2(run.err.contains(empty.path().toUtf8()), run.err.constData());
+        // Its help says no plugin gives commands there.
+        const Run help = cli({QStringLiteral("--plugin-path"), empty.path(), QStringLiteral("--help")});
+        QVERIFY(help.out.contains("(none: no loaded plugin provides a command)"));
+        // A command nobody provides.
+        const Run unknown = cli({QStringLiteral("frobnicate")});
+        QCOMPARE(unknown.code, 2);
+        QVERIFY2(unknown.err.contains("Unknown command \"frobnicate\""), unknown.err.constData());
+        // Without the SOM plugin its TF kind cannot be read for rendering: the message names it.
+        const QString tf = m_dir.filePath(QStringLiteral("map-tf.json"));
+        QFile f(tf);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        const QJsonObject mapTf{{"kind", "som-map"}, {"map", "grid"}, {"resolution", 8}, {"coordinates", "x"},
+                                {"rgba16", QString::fromLatin1(qCompress(QByteArray(8 * 8 * 8, '\0')).toBase64())}};
+        f.write(QJsonDocument(mapTf).toJson());
+        f.close();
+        const Run render = cli({QStringLiteral("--plugin-path"), empty.path(), QStringLiteral("render"), QStringLiteral("sample:16"),
+                                QStringLiteral("--tf"), tf, QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.png"))});
+        QCOMPARE(render.code, 1);
+        QVERIFY2(render.err.contains("som-map") && render.err.contains("not loaded"), render.err.constData());
+        // With the plugin the kind reads, and rendering says what is missing: its coordinates.
+        const Run withPlugin = cli({QStringLiteral("render"), QStringLiteral("sample:16"), QStringLiteral("--tf"), tf, QStringLiteral("-o"),
+                                    m_dir.filePath(QStringLiteral("y.png"))});
+        QCOMPARE(withPlugin.code, 1);
+        QVERIFY2(withPlugin.err.contains("som-map") && withPlugin.err.contains("coordinates"), withPlugin.err.constData());
+    }
+
     void somTrainThenReduce() {
         const QString map = m_dir.filePath(QStringLiteral("map.json"));
         const Run train = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:32"), QStringLiteral("--attributes"),

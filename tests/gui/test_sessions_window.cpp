@@ -55,6 +55,53 @@ private slots:
         QCoreApplication::setApplicationName(QStringLiteral("tfdesigner-test-window"));
     }
 
+    void aSessionWhosePluginIsMissingOpensWithANoteAndRoundTripsByteForByte() {
+        // A session made with the SOM designer: a map TF as the active TF and in the history, its
+        // coordinates in the derived data.
+        const QString first = m_dir.filePath(QStringLiteral("map.tfds")), second = m_dir.filePath(QStringLiteral("map-again.tfds"));
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(tfd::test::openAndWait(w, QStringLiteral("sample:32")));
+            const auto& volume = w.document().volume();
+            auto coords = std::make_shared<MapCoordinates>(SomTopology::Kind::Grid, volume->dimensions(), QStringLiteral("session-map"));
+            for (std::size_t i = 0; i < volume->voxelCount(); ++i) coords->set(i, 0.3f + 0.4f * float(i % 32) / 31.f, 0.5f, 1.f);
+            w.document().derived().insert(volume, MapCoordinates::derivedKey(coords->id()), coords->field());
+            MapTransferFunction tf(SomTopology::Kind::Grid, coords->id(), 32);
+            tf = tf.withGaussian({{0.5f, 0.5f, 0.f}, 0.15f, 0.8f}, {MapColourSource::Constant, QColor(250, 210, 160), {0, 1, 2}}, nullptr);
+            w.document().editTransferFunction(std::make_unique<MapTransferFunction>(tf), QStringLiteral("map"));
+            QTRY_VERIFY(w.view()->drawError().isEmpty());
+            w.document().saveToHistory(w.view()->renderImage(QSize(48, 36)), QStringLiteral("map node"));
+            QVERIFY(w.saveSession(first));
+        }
+        // Opened where only the manual editor and the history tree are installed.
+        QTemporaryDir only;
+        for (const char* plugin : {"libtfd_manual.so", "libtfd_history.so"})
+            QVERIFY(QFile::link(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR "/") + QLatin1String(plugin), only.filePath(QLatin1String(plugin))));
+        MainWindow w({only.path()});
+        w.show();
+        QSignalSpy opened(&w, &MainWindow::volumeOpened);
+        w.openSession(first);
+        QVERIFY(opened.wait(30000));
+        QTRY_VERIFY(!w.sessionNotes().isEmpty());
+        const QString notes = w.sessionNotes().join(QLatin1Char(' '));
+        QVERIFY2(notes.contains(QStringLiteral("som-map")) && notes.contains(QStringLiteral("kept unchanged")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("History node")), qPrintable(notes));
+        QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("som-map"));
+        // The view says what it cannot draw, naming the kind.
+        QTRY_VERIFY(!w.view()->drawError().isEmpty());
+        QVERIFY2(w.view()->drawError().contains(QStringLiteral("som-map")), qPrintable(w.view()->drawError()));
+        auto* banner = w.findChild<QWidget*>(QStringLiteral("workspaceBanner"));
+        QVERIFY(banner && banner->isVisible());
+        w.grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/session-missing-plugin.png"));
+        QVERIFY(w.saveSession(second));
+        QFile a(first), b(second);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QByteArray before = a.readAll(), after = b.readAll();
+        QCOMPARE(after.size(), before.size());
+        QVERIFY2(after == before, "the session changed on the way through a window without its plugin");
+    }
+
     void sessionRoundTripThroughTheWindow() {
         const QString path = m_dir.filePath(QStringLiteral("work.tfds"));
         std::unique_ptr<TransferFunction> savedTf;

@@ -25,6 +25,8 @@ grep -q "usr/share/icons/hicolor/48x48/apps/tfdesigner.png" <<<"$runtime_files" 
 grep -q "tfdesigner/plugins/libtfd_manual.so" <<<"$runtime_files" || fail "no bundled plugins"
 grep -q "usr/include/tfdesigner/tfd/PluginInterface.h" <<<"$dev_files" || fail "no SDK headers"
 grep -q "cmake/TFDesigner/TFDesignerConfig.cmake" <<<"$dev_files" || fail "no CMake package"
+grep -q "usr/share/doc/tfdesigner-dev/html/index.html" <<<"$dev_files" || fail "no API reference in -dev"
+grep -q "classtfd_1_1TransferFunction.html" <<<"$dev_files" || fail "the API reference does not document TransferFunction"
 if grep -q "testplugins\|test_" <<<"$runtime_files"; then fail "test files leaked into the package"; fi
 
 root="$work/root"
@@ -41,26 +43,91 @@ echo "-- example plugin against the installed SDK"
 cmake -S "$src/examples/plugin-template" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/usr" \
       -DCMAKE_BUILD_TYPE=Release >"$work/example.log" 2>&1 || { cat "$work/example.log"; fail "example configure"; }
 cmake --build "$work/example" >>"$work/example.log" 2>&1 || { cat "$work/example.log"; fail "example build"; }
-grep -q "$root/usr/lib" "$work/example/CMakeCache.txt" <<<"$runtime_files" || fail "the example did not use the installed SDK"
+grep -q "$root/usr/lib" "$work/example/CMakeCache.txt" || fail "the example did not use the installed SDK"
+(cd "$work/example" && LD_LIBRARY_PATH="$root/usr/lib/$(gcc -print-multiarch)" ctest --output-on-failure >"$work/example-tests.log" 2>&1) \
+  || { cat "$work/example-tests.log"; fail "the example's own tests"; }
 plugin=$(ls "$work"/example/plugins/*.so)
 echo "built $plugin"
+# Nothing of the designers' internals or DCMTK in the SDK.
+if grep -q "dcmtk\|BoundaryEmphasis\|SomMap\|MapTransferFunction" <<<"$dev_files"; then fail "designer internals or DCMTK in the SDK"; fi
+grep -rq "dcmtk\|DicomImport\|SomReduction" "$root/usr/include/tfdesigner" && fail "an SDK header includes import or designer internals"
 
-echo "-- installed plugin manager loads it"
-json=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" XDG_DATA_HOME="$work/xdg" "$root/usr/bin/tfdesigner-cli" plugins --json)
+cli=("$root/usr/bin/tfdesigner-cli")
+export XDG_DATA_HOME="$work/xdg" XDG_CONFIG_HOME="$work/xdg"
+echo "-- installed plugin manager loads it with the bundled plugins"
+json=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" plugins --json)
 echo "$json"
 python3 - "$json" <<'PY'
 import json, sys
 d = json.loads(sys.argv[1])
 loaded = {p["id"] for p in d["plugins"] if p["loaded"]}
-need = {"org.example.opacity-tools", "org.tfdesigner.manual", "org.tfdesigner.history"}
+need = {"org.example.bands", "org.tfdesigner.manual", "org.tfdesigner.history", "org.tfdesigner.som"}
 missing = need - loaded
 assert not missing, f"not loaded: {missing}; failures: {[p for p in d['plugins'] if not p['loaded']]}"
+commands = {c["name"]: c["plugin"] for c in d["commands"]}
+assert commands.get("bands") == "org.example.bands", commands
 PY
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" --help | grep -q "bands \[--volume" || fail "--help does not list the example's command"
+
+echo "-- the example's kind renders through the installed CLI as its table says"
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" bands --volume sample:64 --band 40:120:#f0c8a0:0.5 \
+  --band 700:300:#ffffff:0.9 -o "$work/bands.json" --as-1d "$work/one.json" || fail "bands command"
+grep -q '"kind": "org.example.bands"' "$work/bands.json" || fail "bands.json is not of the example's kind"
+for tf in bands one; do
+  TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/$tf.json" --size 160x160 \
+    --shading -o "$work/$tf.png" || fail "render with $tf.json"
+done
+python3 - "$work/bands.png" "$work/one.png" <<'PY'
+import sys, zlib, struct
+def pixels(path):
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w, h = 8, b"", 0, 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR": w, h, depth, colour = struct.unpack(">IIBB", body[:10]); assert depth == 8
+        if kind == b"IDAT": idat += body
+        pos += 12 + n
+    raw, bpp = zlib.decompress(idat), {2: 3, 6: 4}[colour]
+    rows, prev = [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (w * bpp + 1)], bytearray(raw[y * (w * bpp + 1) + 1:(y + 1) * (w * bpp + 1)])
+        for i in range(len(line)):
+            a = line[i - bpp] if i >= bpp else 0; b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
+            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else b if pb <= pc else c][f]) & 255
+        rows.append(line); prev = line
+    return w, h, bpp, rows
+wa, ha, ba, a = pixels(sys.argv[1]); wb, hb, bb, b = pixels(sys.argv[2])
+assert (wa, ha) == (wb, hb)
+worst = max(abs(a[y][x * ba + c] - b[y][x * bb + c]) for y in range(ha) for x in range(wa) for c in range(3))
+lit = sum(1 for y in range(ha) for x in range(wa) if tuple(a[y][x * ba:x * ba + 3]) != (24, 26, 32))
+print(f"bands kind vs its 1D table: largest channel difference {worst}, {lit} pixels lit")
+assert worst <= 1, worst
+assert lit > wa * ha // 10, lit
+PY
+# Without the plugin the kind is named, not drawn as an empty box.
+if out=$("${cli[@]}" --plugin-path "$work/nowhere" render sample:64 --tf "$work/bands.json" -o "$work/x.png" 2>&1); then
+  fail "rendering a kind whose plugin is missing succeeded"
+fi
+grep -q "org.example.bands" <<<"$out" || fail "the missing kind is not named: $out"
 
 if [[ -n "${DISPLAY:-}" ]]; then
-  echo "-- installed app starts with it"
-  TFDESIGNER_PLUGIN_PATH="$work/example/plugins" XDG_CONFIG_HOME="$work/xdg" XDG_DATA_HOME="$work/xdg" \
-    timeout 120 "$root/usr/bin/tfdesigner" --screenshot "$work/app.png" || fail "installed app failed"
+  echo "-- installed app starts with it and draws its kind"
+  python3 - "$work/bands.json" "$work/bands.tfds" <<'PY'
+import json, sys
+tf = json.load(open(sys.argv[1]))
+json.dump({"format": "tfdesigner-session", "version": 1, "volume": {"source": "sample:64"}, "transferFunction": tf,
+           "view": {}, "history": {}}, open(sys.argv[2], "w"))
+PY
+  TFDESIGNER_PLUGIN_PATH="$work/example/plugins" timeout 120 "$root/usr/bin/tfdesigner" --screenshot "$work/app.png" "$work/bands.tfds" \
+    || fail "installed app failed (status $?) on a session with the example's kind"
   [[ -s "$work/app.png" ]] || fail "installed app wrote no screenshot"
+  status=0
+  timeout 120 "$root/usr/bin/tfdesigner" --plugin-path "$work/nowhere" --screenshot "$work/app-missing.png" "$work/bands.tfds" \
+    2>"$work/app-missing.log" || status=$?
+  [[ $status == 3 ]] || { cat "$work/app-missing.log"; fail "without the plugin the app should report the undrawable kind (status $status)"; }
+  grep -q "org.example.bands" "$work/app-missing.log" || fail "the app did not name the missing kind"
 fi
 echo "package test passed"

@@ -112,8 +112,9 @@ std::shared_ptr<MapCoordinates> MapCoordinates::fromField(std::shared_ptr<const 
     const QString topology = field->meta.value("topology").toString();
     if (topology != QLatin1String("grid") && topology != QLatin1String("sphere"))
         return fail(QCoreApplication::translate("tfd::MapCoordinates", "map coordinates of unknown topology \"%1\"").arg(topology));
-    return std::shared_ptr<MapCoordinates>(new MapCoordinates(topology == QLatin1String("grid") ? SomTopology::Kind::Grid : SomTopology::Kind::Sphere,
-                                                              field->meta.value("id").toString(), std::move(field)));
+    const auto kind = topology == QLatin1String("grid") ? SomTopology::Kind::Grid : SomTopology::Kind::Sphere;
+    QString id = field->meta.value("id").toString();
+    return std::shared_ptr<MapCoordinates>(new MapCoordinates(kind, std::move(id), std::move(field)));
 }
 
 float MapCoordinates::channel(std::size_t voxel, int c) const {

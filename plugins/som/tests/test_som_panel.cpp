@@ -11,6 +11,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QPushButton>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
@@ -194,6 +195,24 @@ private slots:
         QCOMPARE(t.panel->coordinates()->id(), s.panel->coordinates()->id());
         QVERIFY(std::equal(t.panel->coordinates()->data(), t.panel->coordinates()->data() + 3 * t.panel->coordinates()->voxelCount(),
                            s.panel->coordinates()->data()));
+
+        // With the session's derived data (the coordinates saved with it), nothing is reduced:
+        // the panel adopts the very field the document restored.
+        Setup u(m_volume);
+        QString error;
+        QVERIFY(u.doc.restoreState(tf->clone(), u.doc.viewState(), QJsonObject{}, s.doc.derived().persistentToJson(), &error));
+        const auto restoredField = u.doc.derived().find<DerivedField>(MapCoordinates::derivedKey(s.panel->coordinates()->id()));
+        QVERIFY(restoredField);
+        u.panel->restoreState(state);
+        QTRY_VERIFY_WITH_TIMEOUT(u.panel->isTrained(), 60000);
+        QCOMPARE(u.panel->coordinates()->field().get(), restoredField.get());
+        QVERIFY(u.panel->findChild<QLabel*>(QStringLiteral("somStatus"))->text().contains(QStringLiteral("nothing recomputed")));
+        // And the map TF draws from them.
+        RenderOptions options;
+        options.size = QSize(64, 64);
+        QString why;
+        QVERIFY2(!renderVolume(*u.doc.volume(), u.doc.transferFunction(), u.doc.viewState(), options, nullptr, &u.doc.derived(), &why).isNull(),
+                 qPrintable(why));
     }
 };
 
