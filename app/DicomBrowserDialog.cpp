@@ -34,7 +34,8 @@ DicomBrowserDialog::DicomBrowserDialog(const QString& path, const dicom::ScanRes
 
     m_tree = new QTreeWidget(this);
     m_tree->setObjectName(QStringLiteral("dicomSeriesTree"));
-    m_tree->setHeaderLabels({tr("Patient / study / series"), tr("Modality"), tr("Date"), tr("Images"), tr("Dimensions"), tr("Spacing (mm)"), tr("Warnings")});
+    m_tree->setHeaderLabels(
+        {tr("Patient / study / series"), tr("Modality"), tr("Date"), tr("Images"), tr("Dimensions"), tr("Spacing (mm)"), tr("Warnings")});
     m_tree->setAlternatingRowColors(true);
     std::map<QString, QTreeWidgetItem*> patients, studies;
     for (int i = 0; i < int(scan.series.size()); ++i) {
@@ -42,22 +43,26 @@ DicomBrowserDialog::DicomBrowserDialog(const QString& path, const dicom::ScanRes
         const QString patientKey = s.patientId + QLatin1Char('|') + s.patientName;
         QTreeWidgetItem*& patient = patients[patientKey];
         if (!patient) {
-            patient = new QTreeWidgetItem(m_tree, {s.patientName.isEmpty() ? tr("(no name)") : QStringLiteral("%1 (%2)").arg(s.patientName, s.patientId)});
+            patient = new QTreeWidgetItem(m_tree,
+                                          {s.patientName.isEmpty() ? tr("(no name)") : QStringLiteral("%1 (%2)").arg(s.patientName, s.patientId)});
             patient->setFlags(Qt::ItemIsEnabled);
         }
         QTreeWidgetItem*& study = studies[s.studyUid + patientKey];
         if (!study) {
-            study = new QTreeWidgetItem(patient, {s.studyDescription.isEmpty() ? tr("(study)") : s.studyDescription, QString(), dicomDate(s.studyDate)});
+            study = new QTreeWidgetItem(patient,
+                                        {s.studyDescription.isEmpty() ? tr("(study)") : s.studyDescription, QString(), dicomDate(s.studyDate)});
             study->setFlags(Qt::ItemIsEnabled);
         }
         const auto& d = s.dimensions;
-        const QString title = QStringLiteral("%1  %2").arg(s.seriesNumber).arg(s.seriesDescription.isEmpty() ? tr("(no description)") : s.seriesDescription);
-        auto* item = new QTreeWidgetItem(study, {title, s.modality, dicomDate(s.seriesDate.isEmpty() ? s.studyDate : s.seriesDate),
-                                                 s.volumes.empty() ? QString::number(s.slices.size())
-                                                                   : tr("%1 x %n volume(s)", nullptr, int(s.volumes.size())).arg(s.slices.size()),
-                                                 QStringLiteral("%1 x %2 x %3").arg(d[0]).arg(d[1]).arg(d[2]),
-                                                 QStringLiteral("%1 x %2 x %3").arg(s.spacing[0], 0, 'g', 4).arg(s.spacing[1], 0, 'g', 4).arg(s.spacing[2], 0, 'g', 4),
-                                                 s.warnings.join(QStringLiteral("; "))});
+        const QString title =
+            QStringLiteral("%1  %2").arg(s.seriesNumber).arg(s.seriesDescription.isEmpty() ? tr("(no description)") : s.seriesDescription);
+        auto* item = new QTreeWidgetItem(
+            study,
+            {title, s.modality, dicomDate(s.seriesDate.isEmpty() ? s.studyDate : s.seriesDate),
+             s.volumes.empty() ? QString::number(s.slices.size()) : tr("%1 x %n volume(s)", nullptr, int(s.volumes.size())).arg(s.slices.size()),
+             QStringLiteral("%1 x %2 x %3").arg(d[0]).arg(d[1]).arg(d[2]),
+             QStringLiteral("%1 x %2 x %3").arg(s.spacing[0], 0, 'g', 4).arg(s.spacing[1], 0, 'g', 4).arg(s.spacing[2], 0, 'g', 4),
+             s.warnings.join(QStringLiteral("; "))});
         item->setData(0, kIndexRole, i);
         item->setToolTip(6, s.warnings.join(QLatin1Char('\n')));
         if (!s.refusal.isEmpty()) {

@@ -13,7 +13,7 @@ class QToolButton;
 namespace tfd {
 class JobRunner;
 struct JobOutcome;
-}
+}  // namespace tfd
 
 namespace tfd::app {
 

@@ -1,16 +1,16 @@
 #include "MainWindow.h"
 #include "DicomBrowserDialog.h"
 #include "MprPanel.h"
-#include "RenderSettingsPanel.h"
 #include "RawImportDialog.h"
+#include "RenderSettingsPanel.h"
 
 #include "AboutPluginsDialog.h"
-#include "tfd/CpuRenderer.h"
-#include "tfd/HostContext.h"
 #include "JobProgressWidget.h"
 #include "PreferencesDialog.h"
 #include "VolumeView.h"
 #include "WorkspaceLayout.h"
+#include "tfd/CpuRenderer.h"
+#include "tfd/HostContext.h"
 
 #include "tfd/Session.h"
 #include "tfd/TfFormats.h"
@@ -26,13 +26,13 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
-#include <QScreen>
 #include <QImageWriter>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -76,8 +76,10 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     statusBar()->addPermanentWidget(m_volumeLabel);
     statusBar()->addPermanentWidget(new JobProgressWidget(&m_jobs, this));
     connect(m_view, &VolumeView::glReady, this, [this](bool ok, const QString& description) {
-        if (!ok) showError(tr("3D view"), description);
-        else statusBar()->showMessage(tr("Rendering with %1").arg(description), 5000);
+        if (!ok)
+            showError(tr("3D view"), description);
+        else
+            statusBar()->showMessage(tr("Rendering with %1").arg(description), 5000);
     });
     connect(&m_doc, &Document::volumeChanged, this, &MainWindow::updateTitle);
     connect(m_doc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
@@ -85,14 +87,12 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     createActions();
     if (!pluginPaths.isEmpty()) m_plugins.setSearchPaths(pluginPaths);
     m_plugins.loadAll(*m_context);
-    for (const PluginSpec* failed : m_plugins.failed())
-        qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
+    for (const PluginSpec* failed : m_plugins.failed()) qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
     createPluginDocks();
     createSliceDock();
     createRenderDock();
     if (!m_plugins.failed().empty())
-        statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr,
-                                    int(m_plugins.failed().size())), 8000);
+        statusBar()->showMessage(tr("%n plugin(s) could not be loaded: see Plugins > About Plugins.", nullptr, int(m_plugins.failed().size())), 8000);
 
     // Autosave: a few seconds after a change, and at most once a minute, to the recovery file.
     m_autosave = new QTimer(this);
@@ -131,10 +131,12 @@ void MainWindow::createActions() {
         if (!paths.isEmpty()) openPaths(paths);
     });
     open->setShortcut(QKeySequence::Open);
-    file->addAction(tr("Open &DICOM Folder..."), this, [this] {
-        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder (a PACS export, CD or USB)"));
-        if (!folder.isEmpty()) openPaths({folder});
-    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    file->addAction(tr("Open &DICOM Folder..."), this,
+                    [this] {
+                        const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder (a PACS export, CD or USB)"));
+                        if (!folder.isEmpty()) openPaths({folder});
+                    })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
     file->addAction(tr("Open &Sample Volume"), this, [this] { openSource(VolumeIO::sampleSource()); });
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
@@ -151,10 +153,13 @@ void MainWindow::createActions() {
         saveSession(path);
     });
     save->setShortcut(QKeySequence::SaveAs);
-    file->addAction(tr("&Import Transfer Function..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import Transfer Function"), {}, TfFormats::nameFilters().join(";;"));
-        if (!path.isEmpty()) importTransferFunction(path);
-    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    file->addAction(tr("&Import Transfer Function..."), this,
+                    [this] {
+                        const QString path = QFileDialog::getOpenFileName(this, tr("Import Transfer Function"), {},
+                                                                          TfFormats::nameFilters().join(";;"));
+                        if (!path.isEmpty()) importTransferFunction(path);
+                    })
+        ->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     file->addAction(tr("E&xport Transfer Function..."), this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Export Transfer Function"), QStringLiteral("transfer-function.json"),
                                                           TfFormats::nameFilters().join(";;"));
@@ -178,8 +183,7 @@ void MainWindow::createActions() {
     edit->addAction(tr("&Preferences..."), this, &MainWindow::showPreferences)->setShortcut(QKeySequence::Preferences);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
-    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] { RenderSettingsPanel::resetCamera(m_doc); })
-        ->setShortcut(QKeySequence(Qt::Key_Home));
+    m_viewMenu->addAction(tr("&Reset Camera"), this, [this] { RenderSettingsPanel::resetCamera(m_doc); })->setShortcut(QKeySequence(Qt::Key_Home));
     QAction* shading = m_viewMenu->addAction(tr("&Shading"));
     shading->setCheckable(true);
     shading->setChecked(m_view->shading());
@@ -197,8 +201,9 @@ void MainWindow::createActions() {
     mapHighQuality->setObjectName(QStringLiteral("mapHighQualityAction"));
     mapHighQuality->setCheckable(true);
     mapHighQuality->setChecked(m_view->mapHighQuality());
-    mapHighQuality->setToolTip(tr("Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and "
-                                  "shade with the opacity gradient (slower to update; the live preview keeps the fast path)"));
+    mapHighQuality->setToolTip(
+        tr("Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and "
+           "shade with the opacity gradient (slower to update; the live preview keeps the fast path)"));
     connect(mapHighQuality, &QAction::toggled, m_view, &VolumeView::setMapHighQuality);
     QAction* clip = m_viewMenu->addAction(tr("&Clipping Plane"));
     clip->setCheckable(true);
@@ -328,9 +333,7 @@ void MainWindow::createRenderDock() {
         c.perspective = on;
         m_doc.setCamera(c);
     });
-    connect(&m_doc, &Document::viewStateChanged, perspective, [this, perspective] {
-        perspective->setChecked(m_doc.viewState().camera.perspective);
-    });
+    connect(&m_doc, &Document::viewStateChanged, perspective, [this, perspective] { perspective->setChecked(m_doc.viewState().camera.perspective); });
     connect(m_view, &VolumeView::noticeChanged, this, [this](const QString& notice) {
         if (!notice.isEmpty()) statusBar()->showMessage(notice, 15000);
     });
@@ -411,15 +414,17 @@ void MainWindow::openPaths(const QStringList& paths) {
     const QFileInfo info(path);
     if (info.suffix().compare(QLatin1String("tfds"), Qt::CaseInsensitive) == 0) return openSession(path);
     const QString lower = info.fileName().toLower();
-    const bool researchFormat = lower.endsWith(QLatin1String(".nrrd")) || lower.endsWith(QLatin1String(".nhdr")) || lower.endsWith(QLatin1String(".mha")) ||
-                                lower.endsWith(QLatin1String(".mhd")) || lower.endsWith(QLatin1String(".nii")) || lower.endsWith(QLatin1String(".nii.gz")) ||
+    const bool researchFormat = lower.endsWith(QLatin1String(".nrrd")) || lower.endsWith(QLatin1String(".nhdr")) ||
+                                lower.endsWith(QLatin1String(".mha")) || lower.endsWith(QLatin1String(".mhd")) ||
+                                lower.endsWith(QLatin1String(".nii")) || lower.endsWith(QLatin1String(".nii.gz")) ||
                                 lower.endsWith(QLatin1String(".hdr"));
     if (!researchFormat && dicom::Importer::canOpen(path)) return scanDicom(path);
     if (!researchFormat && info.isFile()) {
         bool complete = false;
         RawParameters::guessFromName(path, info.size(), &complete);
         const QString suffix = info.suffix().toLower();
-        const bool rawSuffix = suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol");
+        const bool rawSuffix = suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") ||
+                               suffix == QLatin1String("vol");
         if (!complete && (rawSuffix || !suffix.isEmpty())) {
             RawImportDialog dialog(path, this);
             if (dialog.exec() == QDialog::Accepted) openSource(dialog.source());
@@ -452,7 +457,9 @@ void MainWindow::scanDicom(const QString& path) {
                     reasons << QStringLiteral("%1: %2").arg(QFileInfo(s.file).fileName(), s.reason);
                 }
                 return showError(tr("Open DICOM"), tr("%1 holds no DICOM series that can be opened (%2 files skipped).\n%3")
-                                                       .arg(path).arg(result.skipped.size()).arg(reasons.join(QLatin1Char('\n'))));
+                                                       .arg(path)
+                                                       .arg(result.skipped.size())
+                                                       .arg(reasons.join(QLatin1Char('\n'))));
             }
             DicomBrowserDialog browser(path, result, this);
             if (browser.exec() == QDialog::Accepted && browser.selectedIndex() >= 0) openScannedSeries(path, *scan, browser.selectedIndex());
@@ -468,7 +475,8 @@ void MainWindow::openScannedSeries(const QString& path, std::shared_ptr<const di
     auto error = std::make_shared<QString>();
     // The scan is kept: loading does not read the headers again.
     m_loadJob = m_jobs.run<std::shared_ptr<Volume>>(
-        tr("Opening %1").arg(label), [scan, index, error](JobControl& control) { return dicom::Importer::load(scan->series[std::size_t(index)], control, error.get()); },
+        tr("Opening %1").arg(label),
+        [scan, index, error](JobControl& control) { return dicom::Importer::load(scan->series[std::size_t(index)], control, error.get()); },
         [this, source, error, scan](const JobOutcome& outcome, std::optional<std::shared_ptr<Volume>>& volume) {
             m_loadJob = 0;
             if (outcome.status == JobOutcome::Status::Cancelled) return statusBar()->showMessage(tr("Opening was cancelled."), 5000);
@@ -478,7 +486,9 @@ void MainWindow::openScannedSeries(const QString& path, std::shared_ptr<const di
                 emit openFailed(why);
                 return;
             }
-            if (!scan->skipped.empty()) (*volume)->warnings << tr("%n file(s) in the folder were skipped (File > Open DICOM Folder lists them).", nullptr, int(scan->skipped.size()));
+            if (!scan->skipped.empty())
+                (*volume)->warnings << tr("%n file(s) in the folder were skipped (File > Open DICOM Folder lists them).", nullptr,
+                                          int(scan->skipped.size()));
             finishOpening(source, *volume);
         });
 }
@@ -635,8 +645,10 @@ void MainWindow::openSession(const QString& path) {
         if (source.isEmpty()) return;
     }
     m_pendingSession = path;
-    if (source == m_doc.volumeSource() && m_doc.volume()) applySession(std::exchange(m_pendingSession, QString()));
-    else openSource(source);
+    if (source == m_doc.volumeSource() && m_doc.volume())
+        applySession(std::exchange(m_pendingSession, QString()));
+    else
+        openSource(source);
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -654,19 +666,22 @@ void MainWindow::rebuildRecentMenu() {
     m_recentMenu->clear();
     const QStringList recent = QSettings().value(kRecentKey).toStringList();
     for (const QString& path : recent) {
-        m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (path.endsWith(QLatin1String(".tfds"))) openSession(path);
-            else openSource(path);  // recent entries are sources: a DICOM series, raw parameters included
-        })->setToolTip(VolumeIO::pathOf(path).isEmpty() ? path : VolumeIO::pathOf(path));
+        m_recentMenu
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            if (path.endsWith(QLatin1String(".tfds")))
+                                openSession(path);
+                            else
+                                openSource(path);  // recent entries are sources: a DICOM series, raw parameters included
+                        })
+            ->setToolTip(VolumeIO::pathOf(path).isEmpty() ? path : VolumeIO::pathOf(path));
     }
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::updateTitle() {
     const QString source = m_doc.volumeSource();
-    const QString name = source.isEmpty() ? tr("No volume")
-                         : VolumeIO::isSample(source) ? tr("Sample phantom")
-                                                      : QFileInfo(source).fileName();
+    const QString name = source.isEmpty() ? tr("No volume") : VolumeIO::isSample(source) ? tr("Sample phantom") : QFileInfo(source).fileName();
     setWindowTitle(tr("%1%2 - TF Designer").arg(name, m_doc.undoStack()->isClean() ? QString() : QStringLiteral(" *")));
 }
 
@@ -695,8 +710,10 @@ void MainWindow::exportImage() {
     if (path.isEmpty()) return;
     const QImage image = m_view->renderImage(QSize(w, h));
     QImageWriter writer(path, "png");
-    if (!writer.write(image)) showError(tr("Export Image"), tr("%1: %2").arg(path, writer.errorString()));
-    else statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(w).arg(h), 5000);
+    if (!writer.write(image))
+        showError(tr("Export Image"), tr("%1: %2").arg(path, writer.errorString()));
+    else
+        statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(w).arg(h), 5000);
 }
 
 void MainWindow::showAboutPlugins() {
@@ -714,7 +731,8 @@ void MainWindow::showAbout() {
                        tr("<h3>TF Designer %1</h3><p>Design transfer functions for direct volume rendering: "
                           "a gallery generated by boundary emphasis and evolved by picking parents, a manual editor, "
                           "a history tree, and self-organizing maps for multi-attribute data.</p>"
-                          "<p>Renderer: %2</p>").arg(QStringLiteral(TFD_VERSION_STRING), m_view->glDescription()));
+                          "<p>Renderer: %2</p>")
+                           .arg(QStringLiteral(TFD_VERSION_STRING), m_view->glDescription()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -724,9 +742,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
                                                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
         if (answer == QMessageBox::Cancel) return event->ignore();
         if (answer == QMessageBox::Save) {
-            QString path = m_sessionPath.isEmpty()
-                               ? QFileDialog::getSaveFileName(this, tr("Save Session"), {}, tr("TF Designer sessions (*.tfds)"))
-                               : m_sessionPath;
+            QString path = m_sessionPath.isEmpty() ? QFileDialog::getSaveFileName(this, tr("Save Session"), {}, tr("TF Designer sessions (*.tfds)"))
+                                                   : m_sessionPath;
             if (path.isEmpty() || !saveSession(path)) return event->ignore();
         }
     }

@@ -3,11 +3,11 @@
 // The shell's main window: the 3D view in the centre, one dock per plugin panel, the menus,
 // the status bar with background-job progress, recent files, drag and drop, window state.
 
+#include "render/OffscreenRenderer.h"
 #include "tfd/DicomImport.h"
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
-#include "render/OffscreenRenderer.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>

@@ -49,7 +49,8 @@ MprPanel::MprPanel(Document* document, InteractionState* interaction, QWidget* p
     connect(m_presets, &QComboBox::activated, this, [this](int index) {
         const auto& volume = m_doc->volume();
         if (!volume) return;
-        if (index < int(volume->windows.size())) setWindow(volume->windows[std::size_t(index)].centre, volume->windows[std::size_t(index)].width);
+        if (index < int(volume->windows.size()))
+            setWindow(volume->windows[std::size_t(index)].centre, volume->windows[std::size_t(index)].width);
         else {  // the full range
             const ValueRange r = volume->primary().range();
             setWindow((r.min + r.max) / 2.0 + 0.5, std::max(1.0, r.span() + 1.0));
@@ -152,8 +153,10 @@ void SliceView::paintEvent(QPaintEvent*) {
         if (other == m_plane) continue;
         painter.setPen(QPen(kPlaneColours[planeIndex(other)], 1));
         const Mpr::Mapping mine = Mpr::mapping(*volume, m_plane), theirs = Mpr::mapping(*volume, other);
-        if (theirs.sliceAxis == mine.xAxis) painter.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()));
-        else painter.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
+        if (theirs.sliceAxis == mine.xAxis)
+            painter.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()));
+        else
+            painter.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
     }
     // Orientation letters (radiological convention).
     painter.setPen(QColor(200, 200, 200));
@@ -167,7 +170,8 @@ void SliceView::probeAt(QPointF at) {
     const auto& volume = m_doc->volume();
     if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_panel->interaction()->setProbe(std::nullopt);
     const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(at));
-    m_panel->interaction()->setProbe(ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
+    m_panel->interaction()->setProbe(
+        ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
 }
 
 void SliceView::mousePressEvent(QMouseEvent* event) {

@@ -14,7 +14,7 @@
 namespace tfd::app {
 
 namespace {
-const ScalarType kTypes[] = {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16,
+const ScalarType kTypes[] = {ScalarType::UInt8,  ScalarType::Int8,  ScalarType::UInt16, ScalarType::Int16,
                              ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32};
 }
 

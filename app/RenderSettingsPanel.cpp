@@ -31,8 +31,7 @@ QDoubleSpinBox* coefficient(double max, double step, int decimals, QWidget* pare
 
 }  // namespace
 
-RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, QWidget* parent)
-    : QWidget(parent), m_view(view), m_doc(document) {
+RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, QWidget* parent) : QWidget(parent), m_view(view), m_doc(document) {
     setObjectName(QStringLiteral("renderSettings"));
     auto* layout = new QVBoxLayout(this);
 
@@ -42,8 +41,9 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     m_backend->setObjectName(QStringLiteral("backend"));
     m_backend->addItem(tr("Ray casting (faster)"), int(gl::Backend::RayCast));
     m_backend->addItem(tr("View-aligned slices"), int(gl::Backend::Slicer));
-    m_backend->setToolTip(tr("Ray casting stops at opaque material and skips empty blocks; the slicer is the source "
-                             "system's 3D-texture method"));
+    m_backend->setToolTip(
+        tr("Ray casting stops at opaque material and skips empty blocks; the slicer is the source "
+           "system's 3D-texture method"));
     form->addRow(tr("Back-end:"), m_backend);
     m_step = coefficient(8.0, 0.05, 2, quality);
     m_step->setObjectName(QStringLiteral("sampleDistance"));
@@ -59,8 +59,9 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     m_preIntegration->addItem(tr("Full pre-integration"), int(gl::PreIntegrationMode::Full));
     m_preIntegration->addItem(tr("Simplified pre-integration"), int(gl::PreIntegrationMode::Simplified));
     m_preIntegration->addItem(tr("Post-classification"), int(gl::PreIntegrationMode::Post));
-    m_preIntegration->setToolTip(tr("Pre-integration integrates the TF between samples, so thin features show at few "
-                                    "samples; full pre-integration also attenuates inside each slab"));
+    m_preIntegration->setToolTip(
+        tr("Pre-integration integrates the TF between samples, so thin features show at few "
+           "samples; full pre-integration also attenuates inside each slab"));
     form->addRow(tr("Classification:"), m_preIntegration);
     m_skipping = new QCheckBox(tr("Skip empty space"), quality);
     m_skipping->setObjectName(QStringLiteral("skipping"));
@@ -101,9 +102,9 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     m_perspective = new QCheckBox(tr("Perspective projection"), camera);
     m_perspective->setObjectName(QStringLiteral("perspective"));
     grid->addWidget(m_perspective, 0, 0, 1, 3);
-    const std::pair<StandardView, QString> views[] = {
-        {StandardView::Anterior, tr("Anterior")}, {StandardView::Posterior, tr("Posterior")}, {StandardView::Left, tr("Left")},
-        {StandardView::Right, tr("Right")},       {StandardView::Superior, tr("Superior")},   {StandardView::Inferior, tr("Inferior")}};
+    const std::pair<StandardView, QString> views[] = {{StandardView::Anterior, tr("Anterior")}, {StandardView::Posterior, tr("Posterior")},
+                                                      {StandardView::Left, tr("Left")},         {StandardView::Right, tr("Right")},
+                                                      {StandardView::Superior, tr("Superior")}, {StandardView::Inferior, tr("Inferior")}};
     int i = 0;
     for (const auto& [standard, name] : views) {
         auto* button = new QPushButton(name, camera);

@@ -31,8 +31,8 @@ public:
     static void resetCamera(Document& document);
 
 private:
-    void showSettings();  // from the view into the controls
-    void applySettings(); // from the controls into the view
+    void showSettings();   // from the view into the controls
+    void applySettings();  // from the controls into the view
 
     VolumeView* m_view;
     Document* m_doc;

@@ -6,10 +6,10 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <QPainter>
 #include <QSurfaceFormat>
-#include <QOpenGLFramebufferObject>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -22,8 +22,9 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, QWidge
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // hovering the clipping plane probes voxels
-    setToolTip(tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
-                  "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it"));
+    setToolTip(
+        tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
+           "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it"));
     connect(m_doc, &Document::volumeChanged, this, [this] {
         m_volumeDirty = true;
         m_tfDirty = true;
@@ -32,10 +33,19 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, QWidge
         update();
     });
     connect(m_doc, &Document::viewStateChanged, this, &VolumeView::placeInset);
-    connect(m_doc, &Document::transferFunctionChanged, this, [this] { m_tfDirty = true; update(); });
-    connect(m_interaction, &InteractionState::previewChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_doc, &Document::transferFunctionChanged, this, [this] {
+        m_tfDirty = true;
+        update();
+    });
+    connect(m_interaction, &InteractionState::previewChanged, this, [this] {
+        m_tfDirty = true;
+        update();
+    });
     // A TF waiting for derived data (map coordinates, gradients) classifies once it is there.
-    connect(m_doc, &Document::derivedDataChanged, this, [this] { m_tfDirty = true; update(); });
+    connect(m_doc, &Document::derivedDataChanged, this, [this] {
+        m_tfDirty = true;
+        update();
+    });
     connect(m_interaction, &InteractionState::sliceColouringChanged, this, [this] {
         m_slice.reset();
         if (m_insetWidget) m_insetWidget->update();
@@ -142,7 +152,7 @@ void VolumeView::initializeGL() {
     m_glOk = m_renderer.initialize(&error);
     if (!m_glOk) qWarning("Volume renderer unavailable: %s", qPrintable(error));
     m_glDescription = m_glOk ? QStringLiteral("%1 (%2)").arg(reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER)),
-                                                              reinterpret_cast<const char*>(context()->functions()->glGetString(GL_VERSION)))
+                                                             reinterpret_cast<const char*>(context()->functions()->glGetString(GL_VERSION)))
                              : tr("OpenGL 3.3 is not available; the view cannot draw");
     emit glReady(m_glOk, m_glDescription);
 }
@@ -157,14 +167,17 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     if (m_volumeDirty) {
         m_volumeDirty = false;
         const QString before = m_renderer.notice();
-        if (const auto& volume = m_doc->volume()) m_renderer.uploadVolume(*volume);
-        else m_renderer.clearVolume();
+        if (const auto& volume = m_doc->volume())
+            m_renderer.uploadVolume(*volume);
+        else
+            m_renderer.clearVolume();
         if (m_renderer.notice() != before) {
             if (m_noticeLabel) {
                 static_cast<QLabel*>(m_noticeLabel)->setText(m_renderer.notice());
                 m_noticeLabel->setVisible(!m_renderer.notice().isEmpty());
             }
-            QMetaObject::invokeMethod(this, [this] { emit noticeChanged(m_renderer.notice()); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this, [this] { emit noticeChanged(m_renderer.notice()); }, Qt::QueuedConnection);
         }
         m_tfDirty = true;
     }
@@ -176,7 +189,8 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
                                             m_mapHighQuality && !m_interaction->previewTransferFunction() && !m_interaction->isInteracting());
             // Called from paintGL: the label changes after the frame.
             const QString error = m_renderer.canDraw() ? QString() : c.isDrawable() ? m_renderer.drawError() : c.refusal();
-            QMetaObject::invokeMethod(this, [this, error] { showDrawError(error); }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this, [this, error] { showDrawError(error); }, Qt::QueuedConnection);
         }
     }
     m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
@@ -306,9 +320,12 @@ const PlaneSlice* VolumeView::inset() {
 void VolumeView::mousePressEvent(QMouseEvent* event) {
     m_lastPos = m_pressPos = event->position().toPoint();
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
-    if (event->button() == Qt::LeftButton) m_drag = ctrl && shift ? Drag::TurnPlane : ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
-    else if (event->button() == Qt::MiddleButton) m_drag = Drag::Pan;
-    else if (event->button() == Qt::RightButton) m_drag = Drag::Zoom;
+    if (event->button() == Qt::LeftButton)
+        m_drag = ctrl && shift ? Drag::TurnPlane : ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
+    else if (event->button() == Qt::MiddleButton)
+        m_drag = Drag::Pan;
+    else if (event->button() == Qt::RightButton)
+        m_drag = Drag::Zoom;
     if ((m_drag == Drag::Sweep || m_drag == Drag::TurnPlane) && !m_doc->viewState().clip.enabled) {
         ClippingPlane clip = m_doc->viewState().clip;
         clip.enabled = true;
@@ -326,47 +343,43 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     }
     Camera cam = m_doc->viewState().camera;
     switch (m_drag) {
-    case Drag::None:
-        // Hovering the clipping plane, or its slice in the inset, probes the voxel under the pointer.
-        if (const auto& volume = m_doc->volume()) {
-            m_interaction->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
+        case Drag::None:
+            // Hovering the clipping plane, or its slice in the inset, probes the voxel under the pointer.
+            if (const auto& volume = m_doc->volume()) {
+                m_interaction->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
+            }
+            return;
+        case Drag::Rotate: {
+            // Trackball: the drag turns the volume about the view axis perpendicular to it, half a
+            // degree a pixel, whatever the current orientation.
+            const float length = std::hypot(float(d.x()), float(d.y()));
+            if (length <= 0.f) return;
+            cam.rotateInView(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
+            break;
         }
-        return;
-    case Drag::Rotate: {
-        // Trackball: the drag turns the volume about the view axis perpendicular to it, half a
-        // degree a pixel, whatever the current orientation.
-        const float length = std::hypot(float(d.x()), float(d.y()));
-        if (length <= 0.f) return;
-        cam.rotateInView(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
-        break;
-    }
-    case Drag::Pan:
-        cam.pan += QVector2D(float(d.x()), float(-d.y())) * (2.f / float(std::max(1, height())) / cam.zoom);
-        break;
-    case Drag::Zoom:
-        cam.zoom = std::clamp(cam.zoom * std::exp(-0.01f * float(d.y())), 0.1f, 20.f);
-        break;
-    case Drag::TurnPlane: {
-        // The plane's normal turns like the trackball turns the volume: about the view axis
-        // perpendicular to the drag, half a degree a pixel; the plane keeps its offset.
-        const float length = std::hypot(float(d.x()), float(d.y()));
-        if (length <= 0.f) return;
-        ClippingPlane clip = m_doc->viewState().clip;
-        const QMatrix4x4 toView = cam.rotationMatrix();
-        QMatrix4x4 turn;
-        turn.rotate(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
-        clip.normal = (toView.inverted() * turn * toView).mapVector(clip.normal).normalized();
-        m_doc->editClippingPlane(clip, tr("Turn clipping plane"), EditPhase::Dragging);
-        return;
-    }
-    case Drag::Sweep: {
-        ClippingPlane clip = m_doc->viewState().clip;
-        const auto& volume = m_doc->volume();
-        const float radius = volume ? VolumeFrame(*volume).radius : 1.f;
-        clip.offset = std::clamp(clip.offset - float(d.y()) * radius / float(std::max(1, height())) * 2.f, -radius, radius);
-        m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
-        return;
-    }
+        case Drag::Pan: cam.pan += QVector2D(float(d.x()), float(-d.y())) * (2.f / float(std::max(1, height())) / cam.zoom); break;
+        case Drag::Zoom: cam.zoom = std::clamp(cam.zoom * std::exp(-0.01f * float(d.y())), 0.1f, 20.f); break;
+        case Drag::TurnPlane: {
+            // The plane's normal turns like the trackball turns the volume: about the view axis
+            // perpendicular to the drag, half a degree a pixel; the plane keeps its offset.
+            const float length = std::hypot(float(d.x()), float(d.y()));
+            if (length <= 0.f) return;
+            ClippingPlane clip = m_doc->viewState().clip;
+            const QMatrix4x4 toView = cam.rotationMatrix();
+            QMatrix4x4 turn;
+            turn.rotate(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
+            clip.normal = (toView.inverted() * turn * toView).mapVector(clip.normal).normalized();
+            m_doc->editClippingPlane(clip, tr("Turn clipping plane"), EditPhase::Dragging);
+            return;
+        }
+        case Drag::Sweep: {
+            ClippingPlane clip = m_doc->viewState().clip;
+            const auto& volume = m_doc->volume();
+            const float radius = volume ? VolumeFrame(*volume).radius : 1.f;
+            clip.offset = std::clamp(clip.offset - float(d.y()) * radius / float(std::max(1, height())) * 2.f, -radius, radius);
+            m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
+            return;
+        }
     }
     m_doc->setCamera(cam);
 }

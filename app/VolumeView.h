@@ -5,11 +5,11 @@
 // (navigation), the clipping plane (through undoable commands) and the probe. A TF that cannot be
 // drawn is named over the view with the reason.
 
+#include "render/GlVolumeRenderer.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
 #include "tfd/Probe.h"
-#include "render/GlVolumeRenderer.h"
 
 #include <QOpenGLWidget>
 #include <QTimer>

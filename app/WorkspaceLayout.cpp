@@ -44,10 +44,10 @@ void WorkspaceLayout::applyDefaultSizes() {
     for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
         if (dock->isFloating() || dock->isHidden()) continue;
         switch (m_window->dockWidgetArea(dock)) {
-        case Qt::LeftDockWidgetArea: left << dock; break;
-        case Qt::RightDockWidgetArea: right << dock; break;
-        case Qt::BottomDockWidgetArea: bottom << dock; break;
-        default: break;
+            case Qt::LeftDockWidgetArea: left << dock; break;
+            case Qt::RightDockWidgetArea: right << dock; break;
+            case Qt::BottomDockWidgetArea: bottom << dock; break;
+            default: break;
         }
     }
     const int w = m_window->width(), h = m_window->height();

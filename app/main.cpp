@@ -2,8 +2,8 @@
 // otherwise the volume or session named on the command line.
 
 #include "MainWindow.h"
-#include "VolumeView.h"
 #include "Translations.h"
+#include "VolumeView.h"
 
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
@@ -30,16 +30,20 @@ int main(int argc, char** argv) {
     parser.setApplicationDescription(QApplication::translate("main", "Design transfer functions for direct volume rendering."));
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("paths"),
-                                 QApplication::translate("main", "Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted."));
+    parser.addPositionalArgument(
+        QStringLiteral("paths"),
+        QApplication::translate(
+            "main", "Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted."));
     QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                  QApplication::translate("main", "Save a picture of the window to <file> once the volume is shown, then quit "
-                                                                  "(exit status 3 when the view cannot draw the transfer function)."),
+                                  QApplication::translate("main",
+                                                          "Save a picture of the window to <file> once the volume is shown, then quit "
+                                                          "(exit status 3 when the view cannot draw the transfer function)."),
                                   QStringLiteral("file"));
     parser.addOption(screenshot);
     QCommandLineOption pluginPath(QStringLiteral("plugin-path"),
-                                  QApplication::translate("main", "Load plugins from <folder> only (repeatable) instead of the bundled, "
-                                                                  "TFDESIGNER_PLUGIN_PATH and user folders."),
+                                  QApplication::translate("main",
+                                                          "Load plugins from <folder> only (repeatable) instead of the bundled, "
+                                                          "TFDESIGNER_PLUGIN_PATH and user folders."),
                                   QStringLiteral("folder"));
     parser.addOption(pluginPath);
     parser.process(app);
@@ -52,10 +56,14 @@ int main(int argc, char** argv) {
     // interactive start, and its file is left as it is; a DICOM folder opens its largest series
     // instead of showing the browser.
     if (parser.isSet(screenshot) || !window.offerRecovery()) {
-        if (paths.isEmpty()) window.openSource(tfd::VolumeIO::sampleSource());
-        else if (path.endsWith(QLatin1String(".tfds"))) window.openSession(path);
-        else if (parser.isSet(screenshot)) window.openSource(paths.size() > 1 ? tfd::VolumeIO::fieldsSource(paths) : path);
-        else window.openPaths(paths);
+        if (paths.isEmpty())
+            window.openSource(tfd::VolumeIO::sampleSource());
+        else if (path.endsWith(QLatin1String(".tfds")))
+            window.openSession(path);
+        else if (parser.isSet(screenshot))
+            window.openSource(paths.size() > 1 ? tfd::VolumeIO::fieldsSource(paths) : path);
+        else
+            window.openPaths(paths);
     }
 
     if (parser.isSet(screenshot)) {

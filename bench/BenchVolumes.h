@@ -35,8 +35,10 @@ inline std::shared_ptr<Volume> resampled(const Volume& src, Volume::Dimensions d
                 const double c01 = at(0, 0, 1) * (1 - tx) + at(1, 0, 1) * tx, c11 = at(0, 1, 1) * (1 - tx) + at(1, 1, 1) * tx;
                 const double value = (c00 * (1 - ty) + c10 * ty) * (1 - tz) + (c01 * (1 - ty) + c11 * ty) * tz;
                 const std::size_t i = v->index(x, y, z);
-                if (type == ScalarType::UInt8) f.as<std::uint8_t>()[i] = std::uint8_t(std::lround((value - lo) / span * 255.0));
-                else f.as<std::int16_t>()[i] = std::int16_t(std::lround(value));
+                if (type == ScalarType::UInt8)
+                    f.as<std::uint8_t>()[i] = std::uint8_t(std::lround((value - lo) / span * 255.0));
+                else
+                    f.as<std::int16_t>()[i] = std::int16_t(std::lround(value));
             }
         }
     }

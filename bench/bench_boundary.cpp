@@ -47,8 +47,8 @@ double naiveSeconds(const Volume& volume, double sigma, int zEnd) {
                     for (int b = -r; b <= r; ++b)
                         for (int a = -r; a <= r; ++a)
                             s += k[std::size_t(a + r)] * k[std::size_t(b + r)] * k[std::size_t(c + r)] *
-                                 float(volume.primary().value(volume.index(std::clamp(x + a, 0, d[0] - 1), std::clamp(y + b, 0, d[1] - 1),
-                                                                           std::clamp(z + c, 0, d[2] - 1))));
+                                 float(volume.primary().value(
+                                     volume.index(std::clamp(x + a, 0, d[0] - 1), std::clamp(y + b, 0, d[1] - 1), std::clamp(z + c, 0, d[2] - 1))));
                 smooth[std::size_t(x) + std::size_t(d[0]) * (std::size_t(y) + std::size_t(d[1]) * z)] = s;
             }
     std::vector<std::uint32_t> hist(256 * 128 * 128);
@@ -65,8 +65,10 @@ double naiveSeconds(const Volume& volume, double sigma, int zEnd) {
                 const float fxz = 0.25f * (f[i + sx + sz] - f[i + sx - sz] - f[i - sx + sz] + f[i - sx - sz]);
                 const float fyz = 0.25f * (f[i + sy + sz] - f[i + sy - sz] - f[i - sy + sz] + f[i - sy - sz]);
                 const float g2 = gx * gx + gy * gy + gz * gz;
-                const float h = g2 > 0 ? (gx * gx * fxx + gy * gy * fyy + gz * gz * fzz + 2 * (gx * gy * fxy + gx * gz * fxz + gy * gz * fyz)) / g2 : 0;
-                ++hist[(std::size_t(i % 256) * 128 + std::size_t(std::min(127.f, std::sqrt(g2)))) * 128 + std::size_t(std::clamp(h + 64.f, 0.f, 127.f))];
+                const float h = g2 > 0 ? (gx * gx * fxx + gy * gy * fyy + gz * gz * fzz + 2 * (gx * gy * fxy + gx * gz * fxz + gy * gz * fyz)) / g2
+                                       : 0;
+                ++hist[(std::size_t(i % 256) * 128 + std::size_t(std::min(127.f, std::sqrt(g2)))) * 128 +
+                       std::size_t(std::clamp(h + 64.f, 0.f, 127.f))];
                 acc += h;
             }
     if (acc == 12345.678) std::printf("-");  // keeps the loop from being optimised away
@@ -110,8 +112,8 @@ int main(int argc, char** argv) {
     const double fast8 = fastSeconds(u8);
     const int naiveSlices8 = quick ? 16 : 256;
     const double naive8 = naiveSeconds(*u8, 1.0, naiveSlices8) * 256.0 / naiveSlices8;
-    std::printf("boundary_256cube_u8_s %.3f naive_single_thread_s %.2f%s ratio %.1f\n", fast8, naive8,
-                naiveSlices8 < 256 ? " (extrapolated)" : "", naive8 / fast8);
+    std::printf("boundary_256cube_u8_s %.3f naive_single_thread_s %.2f%s ratio %.1f\n", fast8, naive8, naiveSlices8 < 256 ? " (extrapolated)" : "",
+                naive8 / fast8);
 
     auto ct = resampled(*phantom, {512, 512, 400}, ScalarType::Int16);
     const double fastCt = fastSeconds(ct, quick ? 1 : 3);
@@ -125,8 +127,8 @@ int main(int argc, char** argv) {
     // The gallery as the app runs it (the panel on the CPU thumbnail service, 36 tiles at most,
     // 128 x 128): the sample phantom, then the real scans when they are here.
     const QString shared = qEnvironmentVariable("TFD_SHARED_DATA", QStringLiteral("/work/shared/data"));
-    for (const QString& source : {VolumeIO::sampleSource(), QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz"),
-                                  shared + QStringLiteral("/ct-philips-head-5mm")}) {
+    for (const QString& source :
+         {VolumeIO::sampleSource(), QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz"), shared + QStringLiteral("/ct-philips-head-5mm")}) {
         NullJobControl control;
         QString error;
         auto volume = VolumeIO::open(source, control, &error);

@@ -3,9 +3,9 @@
 // saving a session with 200 snapshots. Prints one line per figure; run under Xvfb for the GL part.
 #include "VolumeView.h"
 
+#include "TfEdits.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/Session.h"
-#include "TfEdits.h"
 #include "tfd/VolumeIO.h"
 
 #include <QApplication>
@@ -52,8 +52,7 @@ int main(int argc, char** argv) {
         editMs.push_back(double(t.nsecsElapsed()) / 1e6);
     }
     doc.editTransferFunction(doc.transferFunction().clone(), QStringLiteral("Draw"), EditPhase::Finished);
-    std::printf("edit_1024_entries_median_ms %.4f (undo steps after %d events: %d)\n", median(editMs), events,
-                doc.undoStack()->count());
+    std::printf("edit_1024_entries_median_ms %.4f (undo steps after %d events: %d)\n", median(editMs), events, doc.undoStack()->count());
 
     // 2. The frame after an edit, at 512 x 512.
     app::VolumeView view(&doc);
@@ -67,8 +66,8 @@ int main(int argc, char** argv) {
     std::vector<double> frameMs, editToFrameMs;
     for (int i = 0; i < 15; ++i) {
         t.start();
-        auto edited = std::make_unique<TransferFunction1D>(edits::drawOpacity(*doc.transferFunction1D(), r.min + 10.0 * i, 0.f,
-                                                                              r.min + 10.0 * i + 30.0, 0.f));
+        auto edited = std::make_unique<TransferFunction1D>(
+            edits::drawOpacity(*doc.transferFunction1D(), r.min + 10.0 * i, 0.f, r.min + 10.0 * i + 30.0, 0.f));
         doc.editTransferFunction(std::move(edited), QStringLiteral("Draw"), EditPhase::Single);
         // The frame is drawn offscreen and read back: a little more than the on-screen frame costs.
         (void)view.renderImage(QSize(512, 512));
@@ -111,7 +110,6 @@ int main(int argc, char** argv) {
         Session::save(doc, dir.filePath(QStringLiteral("s.tfds")), &error);
         saveMs.push_back(double(t.nsecsElapsed()) / 1e6);
     }
-    std::printf("session_save_200_snapshots_median_ms %.1f (%lld bytes)\n", median(saveMs),
-                QFileInfo(dir.filePath(QStringLiteral("s.tfds"))).size());
+    std::printf("session_save_200_snapshots_median_ms %.1f (%lld bytes)\n", median(saveMs), QFileInfo(dir.filePath(QStringLiteral("s.tfds"))).size());
     return 0;
 }

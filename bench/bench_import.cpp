@@ -24,8 +24,8 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
-#include <algorithm>
 #include <fcntl.h>
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -151,7 +151,8 @@ int main(int argc, char** argv) {
         const auto& src = volume->primary();
         const ValueRange range = src.range();
         for (std::size_t i = 0; i < f.voxelCount(); ++i)
-            f.as<std::int16_t>()[i] = std::int16_t(std::clamp((src.value(i) - range.min) / range.span() * 3000.0 - 1000.0 + noise(rng), -32768.0, 32767.0));
+            f.as<std::int16_t>()[i] = std::int16_t(
+                std::clamp((src.value(i) - range.min) / range.span() * 3000.0 - 1000.0 + noise(rng), -32768.0, 32767.0));
         QString error;
         if (!VolumeIO::write(*noisy, nrrd, &error)) {
             QTextStream(stderr) << error << Qt::endl;
@@ -161,10 +162,12 @@ int main(int argc, char** argv) {
     const QString dcm2niix = QStandardPaths::findExecutable(QStringLiteral("dcm2niix"));
     const QString unu = QStandardPaths::findExecutable(QStringLiteral("teem-unu"));
     QTemporaryDir niiOut;
-    const QStringList dcm2niixArgs = {QStringLiteral("-z"), QStringLiteral("n"), QStringLiteral("-b"), QStringLiteral("n"), QStringLiteral("-f"),
-                                      QStringLiteral("ct"), QStringLiteral("-o"), niiOut.path(), ct};
-    const QStringList unuArgs = {QStringLiteral("save"), QStringLiteral("-i"), nrrd, QStringLiteral("-f"), QStringLiteral("nrrd"),
-                                 QStringLiteral("-e"), QStringLiteral("raw"), QStringLiteral("-o"), QStringLiteral("/dev/null")};
+    const QStringList dcm2niixArgs = {QStringLiteral("-z"), QStringLiteral("n"),  QStringLiteral("-b"),
+                                      QStringLiteral("n"),  QStringLiteral("-f"), QStringLiteral("ct"),
+                                      QStringLiteral("-o"), niiOut.path(),        ct};
+    const QStringList unuArgs = {QStringLiteral("save"), QStringLiteral("-i"),   nrrd,
+                                 QStringLiteral("-f"),   QStringLiteral("nrrd"), QStringLiteral("-e"),
+                                 QStringLiteral("raw"),  QStringLiteral("-o"),   QStringLiteral("/dev/null")};
     // Warm-up: every file in the page cache for every tool.
     ours(self, ct);
     ours(self, nrrd);
@@ -187,11 +190,16 @@ int main(int argc, char** argv) {
     }
     const double limitMb = 1.3 * volumeMb + 100.0;
     out() << QStringLiteral("DICOM CT 512x512x%1 (%2 files): ours %3 ms, dcm2niix %4 ms, ratio %5 (target <= 1.5)")
-                 .arg(slices).arg(slices).arg(median(oursCt), 0, 'f', 0).arg(median(theirsCt), 0, 'f', 0)
+                 .arg(slices)
+                 .arg(slices)
+                 .arg(median(oursCt), 0, 'f', 0)
+                 .arg(median(theirsCt), 0, 'f', 0)
                  .arg(theirsCt.empty() ? 0.0 : median(oursCt) / median(theirsCt), 0, 'f', 2)
           << Qt::endl;
     out() << QStringLiteral("  peak memory %1 MB for a %2 MB volume; limit 1.3 x volume + 100 MB = %3 MB (%4)")
-                 .arg(median(peaks), 0, 'f', 0).arg(volumeMb, 0, 'f', 0).arg(limitMb, 0, 'f', 0)
+                 .arg(median(peaks), 0, 'f', 0)
+                 .arg(volumeMb, 0, 'f', 0)
+                 .arg(limitMb, 0, 'f', 0)
                  .arg(median(peaks) <= limitMb ? QStringLiteral("met") : QStringLiteral("missed"))
           << Qt::endl;
     // Gantry tilt (issue 14): 16.5 degrees, every slice sheared back onto a grid grown to hold it;
@@ -227,15 +235,21 @@ int main(int argc, char** argv) {
             theirsTiltPeak.push_back(t.peakMb);
         }
     }
-    out() << QStringLiteral("Tilted CT 512x512x%1 (16.5 degrees, a %2 MB volume after the grid grew): ours %3 ms, %4 MB peak; dcm2niix %5 ms, %6 MB peak; "
-                            "ratios %7 time (target <= 1.5), %8 memory (target <= 1.3)")
-                 .arg(slices).arg(tiltMb, 0, 'f', 0).arg(median(oursTilt), 0, 'f', 0).arg(median(oursTiltPeak), 0, 'f', 0)
-                 .arg(median(theirsTilt), 0, 'f', 0).arg(median(theirsTiltPeak), 0, 'f', 0)
+    out() << QStringLiteral(
+                 "Tilted CT 512x512x%1 (16.5 degrees, a %2 MB volume after the grid grew): ours %3 ms, %4 MB peak; dcm2niix %5 ms, %6 MB peak; "
+                 "ratios %7 time (target <= 1.5), %8 memory (target <= 1.3)")
+                 .arg(slices)
+                 .arg(tiltMb, 0, 'f', 0)
+                 .arg(median(oursTilt), 0, 'f', 0)
+                 .arg(median(oursTiltPeak), 0, 'f', 0)
+                 .arg(median(theirsTilt), 0, 'f', 0)
+                 .arg(median(theirsTiltPeak), 0, 'f', 0)
                  .arg(theirsTilt.empty() ? 0.0 : median(oursTilt) / median(theirsTilt), 0, 'f', 2)
                  .arg(theirsTiltPeak.empty() ? 0.0 : median(oursTiltPeak) / median(theirsTiltPeak), 0, 'f', 2)
           << Qt::endl;
     out() << QStringLiteral("NRRD 256^3 int16 gzip: ours %1 ms, teem-unu %2 ms, ratio %3 (target <= 1.2)")
-                 .arg(median(oursNrrd), 0, 'f', 0).arg(median(theirsNrrd), 0, 'f', 0)
+                 .arg(median(oursNrrd), 0, 'f', 0)
+                 .arg(median(theirsNrrd), 0, 'f', 0)
                  .arg(theirsNrrd.empty() ? 0.0 : median(oursNrrd) / median(theirsNrrd), 0, 'f', 2)
           << Qt::endl;
     return 0;

@@ -9,8 +9,8 @@
 // Usage: tfd_bench_som [--steps N] [--no-r] [--no-carp]
 #include "BenchVolumes.h"
 
-#include "tfd/SamplePhantom.h"
 #include "SomReduction.h"
+#include "tfd/SamplePhantom.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -62,12 +62,14 @@ RResult runKohonen(const std::vector<float>& cases, int n, const std::vector<flo
     f.close();
     const long long rlen = std::max(1LL, steps / static_cast<long long>(count));
     const QString script = QStringLiteral(
-        "suppressMessages(library(kohonen)); set.seed(1);"
-        "X <- as.matrix(read.csv('%1', header=FALSE));"
-        "t <- system.time(s <- som(X, grid=somgrid(%2, %2, 'rectangular'), rlen=%3, mode='online'))[['elapsed']];"
-        "codes <- getCodes(s); qe <- mean(sqrt(rowSums((X - codes[s$unit.classif, , drop=FALSE])^2)));"
-        "cat(sprintf('%.4f %.6f\\n', t, qe))")
-                               .arg(csv).arg(side).arg(rlen);
+                               "suppressMessages(library(kohonen)); set.seed(1);"
+                               "X <- as.matrix(read.csv('%1', header=FALSE));"
+                               "t <- system.time(s <- som(X, grid=somgrid(%2, %2, 'rectangular'), rlen=%3, mode='online'))[['elapsed']];"
+                               "codes <- getCodes(s); qe <- mean(sqrt(rowSums((X - codes[s$unit.classif, , drop=FALSE])^2)));"
+                               "cat(sprintf('%.4f %.6f\\n', t, qe))")
+                               .arg(csv)
+                               .arg(side)
+                               .arg(rlen);
     QProcess p;
     p.start(rscript, {QStringLiteral("-e"), script});
     if (!p.waitForFinished(600000) || p.exitCode() != 0) {
@@ -138,22 +140,24 @@ int main(int argc, char** argv) {
     sphere.trainStage(1, cases.data(), caseCount, tp);
     const double ourSphere = seconds(t);
     const SomQuality qs = sphere.quality(cases.data(), caseCount, caseCount);
-    std::printf("stage 1, sphere 10 (%d nodes), %lld steps: %.3f s, QE %.5f, TE %.4f\n", sphere.topology().cellCount(), steps,
-                ourSphere, qs.quantizationError, qs.topographicError);
+    std::printf("stage 1, sphere 10 (%d nodes), %lld steps: %.3f s, QE %.5f, TE %.4f\n", sphere.topology().cellCount(), steps, ourSphere,
+                qs.quantizationError, qs.topographicError);
 
     if (withR) {
         const RResult r = runKohonen(cases, 3, weights, steps, 32);
         if (r.ok)
-            std::printf("kohonen som(), online, grid 32x32, %lld presentations: %.3f s, QE %.5f  -> ours %.1fx faster, QE ratio %.3f\n",
-                        steps, r.seconds, r.qe, r.seconds / ourGrid, q.quantizationError / r.qe);
-        else std::printf("kohonen: not run (%s)\n", qPrintable(r.message));
+            std::printf("kohonen som(), online, grid 32x32, %lld presentations: %.3f s, QE %.5f  -> ours %.1fx faster, QE ratio %.3f\n", steps,
+                        r.seconds, r.qe, r.seconds / ourGrid, q.quantizationError / r.qe);
+        else
+            std::printf("kohonen: not run (%s)\n", qPrintable(r.message));
     }
 
     t.restart();
     const RbfMap rbf(grid);
-    std::printf("RBF fit, 1024 cells (%d centres after merging coinciding cells; shape by leave-one-out): %.3f s, c = %.4f, "
-                "LOO error %.2e, rcond %.1e, ridge %.1e\n",
-                rbf.centreCount(), seconds(t), rbf.shape(), rbf.leaveOneOutError(), rbf.reciprocalCondition(), rbf.ridge());
+    std::printf(
+        "RBF fit, 1024 cells (%d centres after merging coinciding cells; shape by leave-one-out): %.3f s, c = %.4f, "
+        "LOO error %.2e, rcond %.1e, ridge %.1e\n",
+        rbf.centreCount(), seconds(t), rbf.shape(), rbf.leaveOneOutError(), rbf.reciprocalCondition(), rbf.ridge());
     t.restart();
     auto coords = rbf.reduce(sig, QStringLiteral("bench"));
     const double engineSeconds = seconds(t);
@@ -181,8 +185,8 @@ int main(int argc, char** argv) {
         t.restart();
         auto carpCoords = carpRbf.reduce(sigCarp, QStringLiteral("bench-carp"));
         const double carpSeconds = seconds(t);
-        std::printf("reduction, Carp-sized 256x256x512 (32.8 M voxels), %d centres: %.3f s, max deviation from double %.2e\n",
-                    carpRbf.centreCount(), carpSeconds, reductionError(carpRbf, sigCarp, *carpCoords, 200000));
+        std::printf("reduction, Carp-sized 256x256x512 (32.8 M voxels), %d centres: %.3f s, max deviation from double %.2e\n", carpRbf.centreCount(),
+                    carpSeconds, reductionError(carpRbf, sigCarp, *carpCoords, 200000));
     }
     std::printf("thesis (Athlon 64 3700+): 3 M steps 57 s (grid), sphere 151 s; reduction Engine 140 s, Carp 845 s\n");
     return 0;

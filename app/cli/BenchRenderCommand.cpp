@@ -44,8 +44,9 @@ struct BenchOptions {
 // Parses the arguments; nullopt (with the exit status in `status`) on --help or a usage error.
 std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& status) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(text("Median milliseconds per frame of a GL back-end, the camera turning by --azimuth "
-                                          "degrees per frame."));
+    parser.setApplicationDescription(
+        text("Median milliseconds per frame of a GL back-end, the camera turning by --azimuth "
+             "degrees per frame."));
     parser.addHelpOption();
     const QCommandLineOption volumeOption(QStringLiteral("volume"), text("The volume (a file or source; default: the sample)."),
                                           QStringLiteral("PATH"), QStringLiteral("sample:"));
@@ -59,8 +60,9 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
     const QCommandLineOption azimuthOption(QStringLiteral("azimuth"), text("Degrees turned per frame."), QStringLiteral("A"), QStringLiteral("2"));
     const QCommandLineOption preOption(QStringLiteral("preintegration"), text("post, simplified or full."), QStringLiteral("MODE"),
                                        QStringLiteral("full"));
-    const QCommandLineOption interactiveOption(QStringLiteral("interactive"),
-                                               text("The reduced settings the view uses while the user rotates (a quarter of the samples, 0.4 of the resolution)."));
+    const QCommandLineOption interactiveOption(
+        QStringLiteral("interactive"),
+        text("The reduced settings the view uses while the user rotates (a quarter of the samples, 0.4 of the resolution)."));
     const QCommandLineOption noSkipOption(QStringLiteral("no-skipping"), text("Ray caster without empty-space skipping."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
@@ -244,8 +246,11 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
     }
     out() << text("%1, %2 x %3 x %4 at %5 x %6, step %7, %8, %9 pre-integration: %10 ms/frame (%11 fps)%12")
                  .arg(tfd::gl::backendName(s.backend))
-                 .arg(d[0]).arg(d[1]).arg(d[2])
-                 .arg(o.size.width()).arg(o.size.height())
+                 .arg(d[0])
+                 .arg(d[1])
+                 .arg(d[2])
+                 .arg(o.size.width())
+                 .arg(o.size.height())
                  .arg(double(s.stepVoxels))
                  .arg(s.shading ? text("shaded") : text("unshaded"), o.mode)
                  .arg(t.msPerFrame, 0, 'f', 1)
@@ -278,8 +283,8 @@ int commandBenchRender(const QStringList& arguments) {
         err() << error << Qt::endl;
         return 1;
     }
-    std::unique_ptr<tfd::TransferFunction> tf =
-        o.tf.isEmpty() ? tfd::defaultTransferFunction(*volume) : tfd::TfFormats::readAny(o.tf, volume->primary().range(), &error);
+    std::unique_ptr<tfd::TransferFunction> tf = o.tf.isEmpty() ? tfd::defaultTransferFunction(*volume)
+                                                               : tfd::TfFormats::readAny(o.tf, volume->primary().range(), &error);
     if (!tf) {
         err() << error << Qt::endl;
         return 1;

@@ -59,16 +59,18 @@ QString CliHost::missingCommand(const QString& name) {
         for (const QFileInfo& file : QDir(folder).entryInfoList({QStringLiteral("*.so")}, QDir::Files, QDir::Name)) {
             const QJsonObject meta = QPluginLoader(file.absoluteFilePath()).metaData().value(QStringLiteral("MetaData")).toObject();
             if (!meta.value(QStringLiteral("commands")).toArray().contains(name)) continue;
-            const QString plugin = text("\"%1\" (%2)").arg(meta.value(QStringLiteral("name")).toString(), meta.value(QStringLiteral("id")).toString());
+            const QString plugin =
+                text("\"%1\" (%2)").arg(meta.value(QStringLiteral("name")).toString(), meta.value(QStringLiteral("id")).toString());
             QString why = text("its folder %1 is not searched (plugin path: %2)").arg(folder, m_manager.searchPaths().join(QStringLiteral(", ")));
             for (const tfd::PluginSpec& spec : m_manager.plugins())
-                if (QFileInfo(spec.file) == file) why = spec.state == tfd::PluginSpec::State::Failed ? text("it failed to load: %1").arg(spec.error) : text("it is loaded but did not provide it");
+                if (QFileInfo(spec.file) == file)
+                    why = spec.state == tfd::PluginSpec::State::Failed ? text("it failed to load: %1").arg(spec.error)
+                                                                       : text("it is loaded but did not provide it");
             return text("The command \"%1\" is provided by the plugin %2 (%3), which is not loaded: %4.")
                 .arg(name, plugin, file.absoluteFilePath(), why);
         }
     }
-    return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.")
-        .arg(name, folders.join(QStringLiteral(", ")));
+    return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.").arg(name, folders.join(QStringLiteral(", ")));
 }
 
 QTextStream& CliHost::out() { return cli::out(); }

@@ -19,7 +19,6 @@ namespace cli {
 
 namespace {
 
-
 QJsonArray array3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 QJsonArray array9(const std::array<double, 9>& a) {
     QJsonArray out;
@@ -27,7 +26,6 @@ QJsonArray array9(const std::array<double, 9>& a) {
     return out;
 }
 QJsonValue finiteOrNull(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
-
 
 struct VolumeFacts {
     QJsonObject json;
@@ -40,7 +38,8 @@ VolumeFacts describe(const tfd::Volume& v, int index, const QString& modality, i
     const auto range = f.range();
     QJsonArray fields;
     for (int i = 0; i < v.fieldCount(); ++i)
-        fields.append(QJsonObject{{"name", v.field(i).name()}, {"type", tfd::scalarTypeName(v.field(i).type())},
+        fields.append(QJsonObject{{"name", v.field(i).name()},
+                                  {"type", tfd::scalarTypeName(v.field(i).type())},
                                   {"range", QJsonArray{v.field(i).range().min, v.field(i).range().max}}});
     QJsonArray windows;
     for (const auto& w : v.windows) windows.append(QJsonObject{{"centre", w.centre}, {"width", w.width}, {"name", w.name}});
@@ -63,17 +62,22 @@ VolumeFacts describe(const tfd::Volume& v, int index, const QString& modality, i
     const auto& s = v.spacing();
     const auto& o = v.origin();
     const auto& m = v.direction();
-    facts.lines << text("Series %1: %2").arg(index).arg(v.description)
-                << text("  Modality:    %1").arg(modality)
+    facts.lines << text("Series %1: %2").arg(index).arg(v.description) << text("  Modality:    %1").arg(modality)
                 << text("  Files:       %1").arg(files)
                 << text("  Dimensions:  %1 x %2 x %3 (%4 voxels)").arg(d[0]).arg(d[1]).arg(d[2]).arg(v.voxelCount())
-                << text("  Type:        %1").arg(tfd::scalarTypeName(f.type()))
-                << text("  Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2])
+                << text("  Type:        %1").arg(tfd::scalarTypeName(f.type())) << text("  Spacing:     %1 x %2 x %3").arg(s[0]).arg(s[1]).arg(s[2])
                 << text("  Origin:      %1, %2, %3").arg(o[0]).arg(o[1]).arg(o[2])
                 << text("  Direction:   (%1, %2, %3) (%4, %5, %6) (%7, %8, %9)")
-                       .arg(m[0]).arg(m[3]).arg(m[6]).arg(m[1]).arg(m[4]).arg(m[7]).arg(m[2]).arg(m[5]).arg(m[8])
-                << text("  Value range: %1 .. %2").arg(range.min).arg(range.max)
-                << text("  Fields:      %1").arg(v.fieldCount());
+                       .arg(m[0])
+                       .arg(m[3])
+                       .arg(m[6])
+                       .arg(m[1])
+                       .arg(m[4])
+                       .arg(m[7])
+                       .arg(m[2])
+                       .arg(m[5])
+                       .arg(m[8])
+                << text("  Value range: %1 .. %2").arg(range.min).arg(range.max) << text("  Fields:      %1").arg(v.fieldCount());
     for (const QString& w : warnings) facts.lines << text("  Warning:     %1").arg(w);
     return facts;
 }
@@ -211,8 +215,10 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
             status = 1;
         }
     }
-    if (json) out() << QJsonDocument(QJsonObject{{"series", seriesList}, {"skipped", skippedList}}).toJson(QJsonDocument::Indented);
-    else out() << lines.join(QLatin1Char('\n')) << Qt::endl;
+    if (json)
+        out() << QJsonDocument(QJsonObject{{"series", seriesList}, {"skipped", skippedList}}).toJson(QJsonDocument::Indented);
+    else
+        out() << lines.join(QLatin1Char('\n')) << Qt::endl;
     if (!json && status != 0 && seriesList.isEmpty()) err() << error << Qt::endl;
     return status;
 }
@@ -234,7 +240,10 @@ bool writeVolume(const tfd::Volume& volume, const QString& output) {
     }
     const auto& d = volume.dimensions();
     out() << text("Wrote %1 (%2 x %3 x %4%5, %6)")
-                 .arg(output).arg(d[0]).arg(d[1]).arg(d[2])
+                 .arg(output)
+                 .arg(d[0])
+                 .arg(d[1])
+                 .arg(d[2])
                  .arg(volume.fieldCount() > 1 ? text(" x %1 fields").arg(volume.fieldCount()) : QString())
                  .arg(tfd::scalarTypeName(volume.primary().type()))
           << Qt::endl;
@@ -252,7 +261,8 @@ int commandConvert(const QStringList& paths, const ConvertArguments& a) {
     if (several) {
         // One scan, every series asked for: a folder is read once however many series it holds.
         if (!a.output.contains(QStringLiteral("{index}")) && !a.output.contains(QStringLiteral("{number}"))) {
-            err() << text("with --all or a list of series, -o needs {index} or {number} in the name (e.g. -o out/series_{index}.nii.gz).") << Qt::endl;
+            err() << text("with --all or a list of series, -o needs {index} or {number} in the name (e.g. -o out/series_{index}.nii.gz).")
+                  << Qt::endl;
             return 2;
         }
         std::vector<int> wanted;

@@ -13,7 +13,7 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
 struct ConvertArguments {
     QString series;  // an index, or a list "0,2,5"
     bool all = false;
-    int volume = -1; // of a 4D series, only this volume
+    int volume = -1;  // of a 4D series, only this volume
     QString raw, output;
 };
 int commandConvert(const QStringList& paths, const ConvertArguments& arguments);

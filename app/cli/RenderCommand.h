@@ -7,9 +7,9 @@
 namespace cli {
 
 struct RenderArguments {
-    QString source;       // a VolumeIO source
-    QString tfPath;       // any format TfFormats reads; empty: the modality's default
-    QString output;       // .png
+    QString source;  // a VolumeIO source
+    QString tfPath;  // any format TfFormats reads; empty: the modality's default
+    QString output;  // .png
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;

@@ -44,8 +44,8 @@ using cli::err;
 using cli::out;
 using cli::text;
 
-const QStringList kBuiltins{QStringLiteral("info"), QStringLiteral("convert"), QStringLiteral("render"), QStringLiteral("bench-render"),
-                            QStringLiteral("plugins"), QStringLiteral("tf")};
+const QStringList kBuiltins{QStringLiteral("info"),         QStringLiteral("convert"), QStringLiteral("render"),
+                            QStringLiteral("bench-render"), QStringLiteral("plugins"), QStringLiteral("tf")};
 
 // The command line split: --plugin-path folders taken out, the command found (the first word
 // that is not an option), everything else kept in order.
@@ -60,33 +60,38 @@ Invocation split(const QStringList& argv) {
     in.arguments << argv.value(0);
     for (qsizetype i = 1; i < argv.size(); ++i) {
         const QString& a = argv[i];
-        if (a == QLatin1String("--plugin-path") && i + 1 < argv.size()) in.pluginPaths << argv[++i];
-        else if (a.startsWith(QLatin1String("--plugin-path="))) in.pluginPaths << a.mid(14);
-        else if (in.command.isEmpty() && !a.startsWith(QLatin1Char('-'))) in.command = a;
-        else in.arguments << a;
+        if (a == QLatin1String("--plugin-path") && i + 1 < argv.size())
+            in.pluginPaths << argv[++i];
+        else if (a.startsWith(QLatin1String("--plugin-path=")))
+            in.pluginPaths << a.mid(14);
+        else if (in.command.isEmpty() && !a.startsWith(QLatin1Char('-')))
+            in.command = a;
+        else
+            in.arguments << a;
     }
     return in;
 }
 
 QString builtinHelp() {
-    return text("Commands:\n"
-                "  info [PATH...] [--series N] [--raw SPEC] [--json]\n"
-                "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
-                "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
-                "  convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT\n"
-                "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry; several\n"
-                "                series from one scan with {index} or {number} in OUT\n"
-                "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
-                "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
-                "                one image through the CPU reference renderer (any TF kind a loaded\n"
-                "                plugin provides)\n"
-                "  bench-render [--volume PATH] [--tf TF] [--backend raycast|slicer] ... (--help for all)\n"
-                "                GL frame times on a turning camera (needs a display)\n"
-                "  plugins [--json]\n"
-                "                list the plugins found and why any failed to load\n"
-                "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
-                "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
-                "                .vp.json, ImageVis3D .1dt and Voreen .tfi\n");
+    return text(
+        "Commands:\n"
+        "  info [PATH...] [--series N] [--raw SPEC] [--json]\n"
+        "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
+        "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
+        "  convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT\n"
+        "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry; several\n"
+        "                series from one scan with {index} or {number} in OUT\n"
+        "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
+        "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
+        "                one image through the CPU reference renderer (any TF kind a loaded\n"
+        "                plugin provides)\n"
+        "  bench-render [--volume PATH] [--tf TF] [--backend raycast|slicer] ... (--help for all)\n"
+        "                GL frame times on a turning camera (needs a display)\n"
+        "  plugins [--json]\n"
+        "                list the plugins found and why any failed to load\n"
+        "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
+        "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
+        "                .vp.json, ImageVis3D .1dt and Voreen .tfi\n");
 }
 
 QString pluginHelp(cli::CliHost& host) {
@@ -107,13 +112,18 @@ int commandPlugins(cli::CliHost& host, bool json) {
         QJsonArray list;
         for (const auto& spec : manager.plugins()) {
             const bool ok = spec.state == tfd::PluginSpec::State::Initialized;
-            list.append(QJsonObject{{"file", spec.file}, {"id", spec.id}, {"name", spec.name}, {"version", spec.version},
-                                    {"category", spec.category}, {"loaded", ok}, {"error", spec.error}});
+            list.append(QJsonObject{{"file", spec.file},
+                                    {"id", spec.id},
+                                    {"name", spec.name},
+                                    {"version", spec.version},
+                                    {"category", spec.category},
+                                    {"loaded", ok},
+                                    {"error", spec.error}});
         }
         QJsonArray commands;
         for (const auto& p : host.commands()) commands.append(QJsonObject{{"name", p.command->name()}, {"plugin", p.plugin->id}});
-        out() << QJsonDocument(QJsonObject{{"searchPaths", QJsonArray::fromStringList(manager.searchPaths())}, {"plugins", list},
-                                           {"commands", commands}})
+        out() << QJsonDocument(
+                     QJsonObject{{"searchPaths", QJsonArray::fromStringList(manager.searchPaths())}, {"plugins", list}, {"commands", commands}})
                      .toJson(QJsonDocument::Indented);
     } else {
         out() << text("Searched: %1").arg(manager.searchPaths().join(QStringLiteral(", "))) << '\n';
@@ -164,18 +174,22 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
 
 struct BuiltinOptions {
     QCommandLineOption json{QStringLiteral("json"), text("Print JSON instead of text.")};
-    QCommandLineOption range{QStringLiteral("range"), text("Data range MIN MAX for formats without data units (tf convert)."), QStringLiteral("min max")};
+    QCommandLineOption range{QStringLiteral("range"), text("Data range MIN MAX for formats without data units (tf convert)."),
+                             QStringLiteral("min max")};
     QCommandLineOption format{QStringLiteral("format"), text("Output format for tf convert."), QStringLiteral("name")};
     QCommandLineOption output{{QStringLiteral("o"), QStringLiteral("output")}, text("Output file."), QStringLiteral("file")};
     QCommandLineOption series{QStringLiteral("series"), text("DICOM series index, as info lists them (info, convert; a list N,M,... for convert)."),
                               QStringLiteral("N")};
-    QCommandLineOption raw{QStringLiteral("raw"), text("Read PATH as raw voxels: WxHxD:TYPE[:little|big[:HEADERBYTES[:SXxSYxSZ]]]."), QStringLiteral("spec")};
+    QCommandLineOption raw{QStringLiteral("raw"), text("Read PATH as raw voxels: WxHxD:TYPE[:little|big[:HEADERBYTES[:SXxSYxSZ]]]."),
+                           QStringLiteral("spec")};
     QCommandLineOption all{QStringLiteral("all"), text("Every series of a DICOM folder, from one scan (convert; -o with {index} or {number}).")};
     QCommandLineOption volume{QStringLiteral("volume"), text("Of a 4D DICOM series, only this volume (convert)."), QStringLiteral("V")};
-    QCommandLineOption tf{QStringLiteral("tf"), text("Transfer function file, any format tf convert reads, any loaded kind (render)."), QStringLiteral("file")};
+    QCommandLineOption tf{QStringLiteral("tf"), text("Transfer function file, any format tf convert reads, any loaded kind (render)."),
+                          QStringLiteral("file")};
     QCommandLineOption size{QStringLiteral("size"), text("Image size WxH (render)."), QStringLiteral("WxH"), QStringLiteral("512x512")};
     QCommandLineOption azimuth{QStringLiteral("azimuth"), text("Camera azimuth in degrees (render)."), QStringLiteral("A"), QStringLiteral("30")};
-    QCommandLineOption elevation{QStringLiteral("elevation"), text("Camera elevation in degrees (render)."), QStringLiteral("E"), QStringLiteral("20")};
+    QCommandLineOption elevation{QStringLiteral("elevation"), text("Camera elevation in degrees (render)."), QStringLiteral("E"),
+                                 QStringLiteral("20")};
     QCommandLineOption step{QStringLiteral("step"), text("Sample distance in voxels (render)."), QStringLiteral("S"), QStringLiteral("0.5")};
     QCommandLineOption shading{QStringLiteral("shading"), text("Phong shading with gradient normals (render).")};
     QCommandLineOption noPre{QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render).")};
@@ -281,8 +295,10 @@ int main(int argc, char** argv) {
     // rest runs headless.
     if (!builtin && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     std::unique_ptr<QCoreApplication> app;
-    if (in.command == QLatin1String("bench-render") || !builtin) app = std::make_unique<QGuiApplication>(argc, argv);
-    else app = std::make_unique<QCoreApplication>(argc, argv);
+    if (in.command == QLatin1String("bench-render") || !builtin)
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    else
+        app = std::make_unique<QCoreApplication>(argc, argv);
     describeApplication();
     cli::CliHost host(in.pluginPaths);
     if (in.command == QLatin1String("bench-render")) {

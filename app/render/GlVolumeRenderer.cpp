@@ -67,9 +67,9 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     const int key = (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
-    const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) +
-                               "\n#define PREINTEGRATION " + QByteArray::number(preIntegration) + "\n#define SHADING " +
-                               QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " + QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
+    const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
+                               QByteArray::number(preIntegration) + "\n#define SHADING " + QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " +
+                               QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
                                "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
@@ -113,8 +113,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
 
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
-    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
-                      &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
+    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex,
+                      &m_normalTex, &m_attrTex, &m_table2Tex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -146,8 +146,8 @@ int GlVolumeRenderer::maxTextureSize() {
     return m_maxTextureSize;
 }
 
-GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type,
-                                   const void* data, GLint filter) {
+GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data,
+                                   GLint filter) {
     if (!name) glGenTextures(1, &name);
     glBindTexture(GL_TEXTURE_3D, name);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -406,8 +406,8 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex", "tfTex",        "cumTex",    "coordTex", "mapTex",  "mapCube",
-                              "rgbaTex",   "fullTex",      "occupancyTex", "normalTex", "attrTex", "table2Tex"};
+    const char* samplers[] = {"volumeTex", "tfTex",   "cumTex",       "coordTex",  "mapTex",  "mapCube",
+                              "rgbaTex",   "fullTex", "occupancyTex", "normalTex", "attrTex", "table2Tex"};
     for (int i = 0; i < 12; ++i) program.setUniformValue(samplers[i], i);
 }
 
@@ -432,8 +432,10 @@ int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSett
         glClear(GL_COLOR_BUFFER_BIT);
     }
     int slices = 0;
-    if (s.backend == Backend::Slicer) slices = drawSlices(scaled, view, s, step);
-    else drawRays(scaled, view, s, step);
+    if (s.backend == Backend::Slicer)
+        slices = drawSlices(scaled, view, s, step);
+    else
+        drawRays(scaled, view, s, step);
     if (scratch) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, m_accumFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));

@@ -6,18 +6,18 @@
 // coordinate lookups, per-voxel colours) with Blinn-Phong shading. It never sees a TF kind. It
 // draws into whatever framebuffer is bound in the current context; the model never sees GL.
 
+#include "tfd/Classification.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/RenderSupport.h"
-#include "tfd/Classification.h"
 #include "tfd/ViewState.h"
 #include "tfd/Volume.h"
 
 #include <QColor>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QSize>
-#include <QVector2D>
 #include <QString>
+#include <QVector2D>
 
 #include <map>
 #include <memory>
@@ -111,8 +111,7 @@ private:
     void bindScratch(QSize pixels);
     int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
     void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
-    GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data,
-                     GLint filter);
+    GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data, GLint filter);
 
     bool m_ready = false;
     // Shader variants by back-end, classification, pre-integration, shading and skipping,
@@ -134,7 +133,7 @@ private:
     // The volume as uploaded.
     bool m_hasVolume = false;
     Volume::Dimensions m_fullDims{0, 0, 0};
-    Volume::Dimensions m_volumeDims{0, 0, 0};  // of the textures (downsampled when too large)
+    Volume::Dimensions m_volumeDims{0, 0, 0};      // of the textures (downsampled when too large)
     const std::uint16_t* m_valueSource = nullptr;  // what the value texture was made from
     std::shared_ptr<const DerivedField> m_valueKeep;
     const std::uint16_t* m_attrSource = nullptr;

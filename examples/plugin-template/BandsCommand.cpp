@@ -31,7 +31,8 @@ int BandsCommand::run(const QStringList& arguments, tfd::CliContext& context) {
     QCommandLineParser parser;
     const QCommandLineOption volume(QStringLiteral("volume"), QStringLiteral("The volume whose range the TF spans."), QStringLiteral("PATH"));
     const QCommandLineOption range(QStringLiteral("range"), QStringLiteral("The range MIN,MAX."), QStringLiteral("MIN,MAX"));
-    const QCommandLineOption band(QStringLiteral("band"), QStringLiteral("A band CENTRE:WIDTH:#RRGGBB:OPACITY (repeatable)."), QStringLiteral("band"));
+    const QCommandLineOption band(QStringLiteral("band"), QStringLiteral("A band CENTRE:WIDTH:#RRGGBB:OPACITY (repeatable)."),
+                                  QStringLiteral("band"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The bands TF."), QStringLiteral("file"));
     const QCommandLineOption oneD(QStringLiteral("as-1d"), QStringLiteral("Also the same table as a 1D TF."), QStringLiteral("file"));
     parser.addOptions({volume, range, band, output, oneD});
@@ -69,7 +70,8 @@ int BandsCommand::run(const QStringList& arguments, tfd::CliContext& context) {
         one.setTable(tf.table());
         if (!writeJson(one.toJson(), parser.value(oneD), context.err())) return 1;
     }
-    context.out() << QStringLiteral("%1: %2 band(s) over [%3, %4]").arg(parser.value(output)).arg(tf.bands().size()).arg(r.min).arg(r.max) << Qt::endl;
+    context.out() << QStringLiteral("%1: %2 band(s) over [%3, %4]").arg(parser.value(output)).arg(tf.bands().size()).arg(r.min).arg(r.max)
+                  << Qt::endl;
     return 0;
 }
 

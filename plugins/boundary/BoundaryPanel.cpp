@@ -3,6 +3,7 @@
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -10,10 +11,9 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPointer>
-#include <QComboBox>
 #include <QPushButton>
-#include <QTimer>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -127,10 +127,20 @@ void BoundaryPlots::paintEvent(QPaintEvent*) {
 }
 
 BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
-    : QWidget(parent), m_context(context), m_plots(new BoundaryPlots(this)), m_kernel(new QDoubleSpinBox(this)),
-      m_gradientThreshold(new QDoubleSpinBox(this)), m_positionThreshold(new QDoubleSpinBox(this)), m_minOpacity(new QDoubleSpinBox(this)),
-      m_maxOpacity(new QDoubleSpinBox(this)), m_width(new QDoubleSpinBox(this)), m_maxPoints(new QSpinBox(this)), m_seed(new QSpinBox(this)),
-      m_colours(new QComboBox(this)), m_generate(new QPushButton(tr("Generate TF"), this)), m_status(new QLabel(this)),
+    : QWidget(parent),
+      m_context(context),
+      m_plots(new BoundaryPlots(this)),
+      m_kernel(new QDoubleSpinBox(this)),
+      m_gradientThreshold(new QDoubleSpinBox(this)),
+      m_positionThreshold(new QDoubleSpinBox(this)),
+      m_minOpacity(new QDoubleSpinBox(this)),
+      m_maxOpacity(new QDoubleSpinBox(this)),
+      m_width(new QDoubleSpinBox(this)),
+      m_maxPoints(new QSpinBox(this)),
+      m_seed(new QSpinBox(this)),
+      m_colours(new QComboBox(this)),
+      m_generate(new QPushButton(tr("Generate TF"), this)),
+      m_status(new QLabel(this)),
       m_list(new QLabel(this)) {
     setObjectName(QStringLiteral("boundaryPanel"));
     auto* layout = new QHBoxLayout(this);
@@ -216,8 +226,12 @@ QString BoundaryPanel::materialName(double value) const {
     const auto& volume = m_context.document().volume();
     if (!volume || volume->modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) != 0) return QString::number(value, 'g', 4);
     // Hounsfield units name the tissue.
-    const QString name = value < -900 ? tr("air") : value < -400 ? tr("lung") : value < -30 ? tr("fat") : value < 150 ? tr("soft tissue")
-                         : value < 400 ? tr("dense tissue") : tr("bone");
+    const QString name = value < -900   ? tr("air")
+                         : value < -400 ? tr("lung")
+                         : value < -30  ? tr("fat")
+                         : value < 150  ? tr("soft tissue")
+                         : value < 400  ? tr("dense tissue")
+                                        : tr("bone");
     return tr("%1 (%2 HU)").arg(name).arg(value, 0, 'f', 0);
 }
 
@@ -229,9 +243,8 @@ void BoundaryPanel::showAnalysis() {
         return;
     }
     const auto& a = *m_analysis;
-    m_status->setText(tr("sigma %1 mm (%2 voxels), %n boundar(ies).", nullptr, int(a.boundaries.size()))
-                          .arg(a.sigmaMm(), 0, 'f', 2)
-                          .arg(a.sigma, 0, 'f', 2));
+    m_status->setText(
+        tr("sigma %1 mm (%2 voxels), %n boundar(ies).", nullptr, int(a.boundaries.size())).arg(a.sigmaMm(), 0, 'f', 2).arg(a.sigma, 0, 'f', 2));
     QStringList lines;
     for (int i = 0; i < int(a.boundaries.size()); ++i) {
         const Boundary& b = a.boundaries[std::size_t(i)];

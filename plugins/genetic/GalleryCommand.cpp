@@ -77,7 +77,8 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
 
 // The sheet: tiles in a square-ish grid, each captioned with what it emphasises and how many
 // near-duplicates it folds.
-QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& tileList, std::vector<gallery::LookSignature>& looks, QRgb background) {
+QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& tileList, std::vector<gallery::LookSignature>& looks,
+                 QRgb background) {
     const int tiles = int(gallery.thumbnails().size());
     const int columns = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, tiles)))))), rows = (tiles + columns - 1) / columns;
     constexpr int kGap = 4, kCaption = 14;
@@ -99,8 +100,11 @@ QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& 
         looks.push_back(gallery::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background));
         QJsonArray bs, mats;
         for (const auto& e : design.emphasis) (e.kind == Emphasis::Kind::Boundary ? bs : mats).append(e.index);
-        tileList.append(QJsonObject{{"boundaries", bs}, {"materials", mats}, {"count", int(t.members.size())},
-                                    {"visible", looks.back().visibleFraction}, {"speckle", looks.back().speckleFraction}});
+        tileList.append(QJsonObject{{"boundaries", bs},
+                                    {"materials", mats},
+                                    {"count", int(t.members.size())},
+                                    {"visible", looks.back().visibleFraction},
+                                    {"speckle", looks.back().speckleFraction}});
     }
     return sheet;
 }
@@ -113,7 +117,8 @@ int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
     const auto volume = context.openVolume(g->source);
     if (!volume) return 1;
     Document& doc = context.document();
-    const TransferFunction1D base = doc.transferFunction1D() ? *doc.transferFunction1D() : TransferFunction1D::defaultFor(volume->primary(), volume->modality);
+    const TransferFunction1D base = doc.transferFunction1D() ? *doc.transferFunction1D()
+                                                             : TransferFunction1D::defaultFor(volume->primary(), volume->modality);
     QElapsedTimer analysisTimer;
     analysisTimer.start();
     const auto analysis = BoundaryAnalysis::obtain(&doc.derived(), volume, base.range(), BoundaryParameters{});
@@ -137,8 +142,8 @@ int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
     timer.start();
     gallery::SelectionRules rules;
     rules.count = g->count;
-    const auto built = gallery::buildGallery(gallery::GalleryAssembly::fresh(analysis, gen, rules, rng, background),
-                                             QSize(g->tileSize, g->tileSize), render);
+    const auto built = gallery::buildGallery(gallery::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
+                                             render);
     const qint64 ms = timer.elapsed();
     QJsonArray tileList;
     std::vector<gallery::LookSignature> looks;
@@ -150,17 +155,28 @@ int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
     const int distinct = gallery::distinctLooks(looks);
     const int tiles = int(built.thumbnails().size());
     if (g->json) {
-        context.out() << QJsonDocument(QJsonObject{{"sheet", g->output}, {"seed", double(g->seed)}, {"tiles", tileList},
-                                                   {"candidates", int(built.candidates().size())}, {"distinct_looks", distinct},
-                                                   {"boundaries", int(analysis->boundaries.size())}, {"sigma", analysis->sigma},
-                                                   {"milliseconds", double(ms)}, {"analysis_milliseconds", double(analysisMs)}})
+        context.out() << QJsonDocument(QJsonObject{{"sheet", g->output},
+                                                   {"seed", double(g->seed)},
+                                                   {"tiles", tileList},
+                                                   {"candidates", int(built.candidates().size())},
+                                                   {"distinct_looks", distinct},
+                                                   {"boundaries", int(analysis->boundaries.size())},
+                                                   {"sigma", analysis->sigma},
+                                                   {"milliseconds", double(ms)},
+                                                   {"analysis_milliseconds", double(analysisMs)}})
                              .toJson(QJsonDocument::Compact)
                       << Qt::endl;
         return 0;
     }
     context.out() << text("%1: %2 tiles (%3 distinct looks) from %4 candidates over %5 boundaries, seed %6, sigma %7 voxels, %8 ms")
-                         .arg(g->output).arg(tiles).arg(distinct).arg(built.candidates().size()).arg(analysis->boundaries.size()).arg(g->seed)
-                         .arg(analysis->sigma, 0, 'f', 2).arg(ms)
+                         .arg(g->output)
+                         .arg(tiles)
+                         .arg(distinct)
+                         .arg(built.candidates().size())
+                         .arg(analysis->boundaries.size())
+                         .arg(g->seed)
+                         .arg(analysis->sigma, 0, 'f', 2)
+                         .arg(ms)
                   << Qt::endl;
     return 0;
 }

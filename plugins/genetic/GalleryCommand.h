@@ -12,8 +12,9 @@ class GalleryCommand final : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("gallery"); }
     QString synopsis() const override {
-        return QStringLiteral("gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]\n"
-                              "        [--azimuth A --elevation E] [--json] -o sheet.png");
+        return QStringLiteral(
+            "gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]\n"
+            "        [--azimuth A --elevation E] [--json] -o sheet.png");
     }
     QString summary() const override { return QStringLiteral("the boundary-emphasis gallery as a contact sheet (one tile per look)"); }
     int run(const QStringList& arguments, CliContext& context) override;

@@ -2,8 +2,8 @@
 
 #include "GalleryCommands.h"
 
-#include "tfd/Commands.h"
 #include "Genetic.h"
+#include "tfd/Commands.h"
 #include "tfd/JobRunner.h"
 
 #include <QAction>
@@ -40,12 +40,25 @@ QString describe(const GalleryTile& t) {
 }  // namespace
 
 GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
-    : QWidget(parent), m_context(context), m_doc(context.document()), m_model(this), m_stack(new QStackedWidget(this)),
-      m_grid(new ThumbnailGrid(this)), m_seed(new QSpinBox(this)), m_count(new QSpinBox(this)), m_palette(new QComboBox(this)),
-      m_tileSize(new QComboBox(this)), m_view(new QComboBox(this)), m_evolve(new QPushButton(tr("Evolve"), this)),
-      m_boundary(new QPushButton(tr("Boundary Emphasis"), this)), m_more(new QPushButton(tr("More Like This"), this)),
-      m_save(new QPushButton(tr("Save Picks"), this)), m_status(new QLabel(this)), m_levelLabel(new QLabel(this)),
-      m_backAction(new QAction(tr("Back to Gallery"), this)), m_keepAction(new QAction(tr("Keep as New Tile"), this)) {
+    : QWidget(parent),
+      m_context(context),
+      m_doc(context.document()),
+      m_model(this),
+      m_stack(new QStackedWidget(this)),
+      m_grid(new ThumbnailGrid(this)),
+      m_seed(new QSpinBox(this)),
+      m_count(new QSpinBox(this)),
+      m_palette(new QComboBox(this)),
+      m_tileSize(new QComboBox(this)),
+      m_view(new QComboBox(this)),
+      m_evolve(new QPushButton(tr("Evolve"), this)),
+      m_boundary(new QPushButton(tr("Boundary Emphasis"), this)),
+      m_more(new QPushButton(tr("More Like This"), this)),
+      m_save(new QPushButton(tr("Save Picks"), this)),
+      m_status(new QLabel(this)),
+      m_levelLabel(new QLabel(this)),
+      m_backAction(new QAction(tr("Back to Gallery"), this)),
+      m_keepAction(new QAction(tr("Keep as New Tile"), this)) {
     setObjectName(QStringLiteral("galleryPanel"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -68,8 +81,9 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     m_palette->setObjectName(QStringLiteral("paletteCombo"));
     m_palette->addItem(tr("Random colours"), int(BoundaryColours::Random));
     m_palette->addItem(tr("Tissue colours"), int(BoundaryColours::Tissue));
-    m_palette->setToolTip(tr("Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by "
-                             "Hounsfield unit, MR grey to white. From the next Boundary Emphasis on."));
+    m_palette->setToolTip(
+        tr("Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by "
+           "Hounsfield unit, MR grey to white. From the next Boundary Emphasis on."));
     m_tileSize->setObjectName(QStringLiteral("thumbnailSizeCombo"));
     for (int side : {96, 128, 160, 192}) m_tileSize->addItem(tr("%1 px").arg(side), side);
     m_tileSize->setCurrentIndex(1);
@@ -151,9 +165,7 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     });
     connect(m_view, &QComboBox::currentIndexChanged, this, &GalleryPanel::rerenderThumbnails);
     connect(&m_model, &GalleryModel::tilesChanged, this, &GalleryPanel::showTiles);
-    connect(&m_model, &GalleryModel::thumbnailChanged, this, [this](int i) {
-        m_grid->setImage(i, m_model.tiles()[std::size_t(i)].thumbnail);
-    });
+    connect(&m_model, &GalleryModel::thumbnailChanged, this, [this](int i) { m_grid->setImage(i, m_model.tiles()[std::size_t(i)].thumbnail); });
     connect(&m_model, &GalleryModel::levelChanged, this, &GalleryPanel::applyLevel);
     connect(&m_doc, &Document::volumeChanged, this, [this] {
         // A new volume: the old gallery no longer means anything (the undo stack is cleared too).
@@ -233,7 +245,9 @@ void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const Boundar
     DerivedData* store = &m_doc.derived();
     m_context.jobs().submit(
         tr("Boundary emphasis"),
-        [store, volume, range, result](JobControl& control) { *result = BoundaryAnalysis::obtain(store, volume, range, BoundaryParameters{}, &control); },
+        [store, volume, range, result](JobControl& control) {
+            *result = BoundaryAnalysis::obtain(store, volume, range, BoundaryParameters{}, &control);
+        },
         [self = QPointer<GalleryPanel>(this), result, generation, next = std::move(next)](const JobOutcome& outcome) {
             if (!self || generation != self->m_generation) return;
             self->m_analysing = false;
@@ -254,8 +268,8 @@ void GalleryPanel::generate() {
         gallery::SelectionRules rules;
         rules.count = m_count->value();
         // The assembly draws from a generator of its own, seeded from ours.
-        auto assembly = std::make_shared<gallery::GalleryAssembly>(
-            gallery::GalleryAssembly::fresh(analysis, generation(), rules, std::mt19937_64(m_rng()), m_context.renderer().thumbnailBackground().rgb()));
+        auto assembly = std::make_shared<gallery::GalleryAssembly>(gallery::GalleryAssembly::fresh(
+            analysis, generation(), rules, std::mt19937_64(m_rng()), m_context.renderer().thumbnailBackground().rgb()));
         run(std::move(assembly), {},
             tr("%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.", nullptr,
                int(analysis->boundaries.size()))
@@ -300,8 +314,8 @@ void GalleryPanel::moreLikeThis(int index) {
         rules.count = m_count->value();
         rules.reserved = 1;
         rules.threshold = gallery::kNearlyIdentical;  // variations of one look: only copies fold
-        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()), {t.thumbnail},
-            tr("Variations of tile %1.").arg(index + 1));
+        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()),
+            {t.thumbnail}, tr("Variations of tile %1.").arg(index + 1));
     });
 }
 
@@ -342,8 +356,10 @@ void GalleryPanel::advance(int generation) {
     }
     const std::vector<int> pending = m_assembly->pendingTiles();
     if (pending.empty()) {
-        if (m_assembly->settle()) advance(generation);
-        else finish();
+        if (m_assembly->settle())
+            advance(generation);
+        else
+            finish();
         return;
     }
     m_status->setText(tr("Rendering %n thumbnail(s)...", nullptr, int(pending.size())));
@@ -353,8 +369,10 @@ void GalleryPanel::advance(int generation) {
                                           done([pending, generation](GalleryPanel& p, std::vector<QImage> images) {
                                               for (std::size_t i = 0; i < pending.size() && i < images.size(); ++i)
                                                   p.m_assembly->setThumbnail(pending[i], images[i]);
-                                              if (p.m_assembly->settle()) p.advance(generation);
-                                              else p.finish();
+                                              if (p.m_assembly->settle())
+                                                  p.advance(generation);
+                                              else
+                                                  p.finish();
                                           }));
 }
 
@@ -364,7 +382,8 @@ void GalleryPanel::finish() {
     std::vector<GalleryTile> tiles;
     for (int t = 0; t < int(assembly->tiles().size()); ++t) {
         const gallery::Design& d = assembly->design(t);
-        tiles.push_back({-1, d.tf, d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()), assembly->thumbnails()[std::size_t(t)]});
+        tiles.push_back(
+            {-1, d.tf, d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()), assembly->thumbnails()[std::size_t(t)]});
     }
     m_model.setTiles(std::move(tiles));
     m_status->setText(m_doneMessage);

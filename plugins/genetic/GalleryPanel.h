@@ -18,8 +18,8 @@
 #include "ThumbnailGrid.h"
 
 #include "BoundaryEmphasis.h"
-#include "tfd/Document.h"
 #include "GalleryDesign.h"
+#include "tfd/Document.h"
 #include "tfd/PluginInterface.h"
 
 #include <QJsonObject>

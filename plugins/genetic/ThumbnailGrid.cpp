@@ -129,8 +129,10 @@ bool ThumbnailGrid::event(QEvent* event) {
     if (event->type() == QEvent::ToolTip) {
         auto* help = static_cast<QHelpEvent*>(event);
         const int i = tileAt(help->pos());
-        if (i >= 0 && !m_tooltips[std::size_t(i)].isEmpty()) QToolTip::showText(help->globalPos(), m_tooltips[std::size_t(i)], this);
-        else QToolTip::hideText();
+        if (i >= 0 && !m_tooltips[std::size_t(i)].isEmpty())
+            QToolTip::showText(help->globalPos(), m_tooltips[std::size_t(i)], this);
+        else
+            QToolTip::hideText();
         return true;
     }
     return QWidget::event(event);

@@ -44,21 +44,20 @@ void HistoryTreeView::rebuild() {
     const QPen edgePen(QColor(150, 150, 160), 1.5);
     for (const auto& [id, centre] : m_centres) {
         const HistoryNode* n = tree.node(id);
-        if (n->parent != -1)
-            s->addLine(QLineF(m_centres[n->parent] + QPointF(0, kThumbH / 2), centre - QPointF(0, kThumbH / 2)), edgePen);
+        if (n->parent != -1) s->addLine(QLineF(m_centres[n->parent] + QPointF(0, kThumbH / 2), centre - QPointF(0, kThumbH / 2)), edgePen);
     }
     for (const auto& [id, centre] : m_centres) {
         const HistoryNode* n = tree.node(id);
         const QRectF box(centre.x() - kThumbW / 2, centre.y() - kThumbH / 2, kThumbW, kThumbH);
-        auto* frame = s->addRect(box, QPen(id == tree.currentId() ? QColor(230, 40, 40) : QColor(120, 120, 130),
-                                           id == tree.currentId() ? 4 : 1),
+        auto* frame = s->addRect(box, QPen(id == tree.currentId() ? QColor(230, 40, 40) : QColor(120, 120, 130), id == tree.currentId() ? 4 : 1),
                                  QColor(15, 15, 18));
         frame->setData(kNodeIdRole, id);
-        frame->setToolTip(tr("%1\nsaved %2\nClick to restore").arg(n->label.isEmpty() ? tr("Transfer function %1").arg(id) : n->label,
-                                                                     n->created.toLocalTime().toString(Qt::TextDate)));
+        frame->setToolTip(
+            tr("%1\nsaved %2\nClick to restore")
+                .arg(n->label.isEmpty() ? tr("Transfer function %1").arg(id) : n->label, n->created.toLocalTime().toString(Qt::TextDate)));
         if (!n->snapshot.isNull()) {
-            auto* pix = s->addPixmap(QPixmap::fromImage(n->snapshot.scaled(int(kThumbW) - 4, int(kThumbH) - 4, Qt::KeepAspectRatio,
-                                                                           Qt::SmoothTransformation)));
+            auto* pix = s->addPixmap(
+                QPixmap::fromImage(n->snapshot.scaled(int(kThumbW) - 4, int(kThumbH) - 4, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
             pix->setPos(box.center() - QPointF(pix->boundingRect().width() / 2, pix->boundingRect().height() / 2));
             pix->setData(kNodeIdRole, id);
         }

@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "tfd/Presets.h"
 #include "tfd/PluginInterface.h"
+#include "tfd/Presets.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -21,9 +21,16 @@
 namespace tfd::plugins {
 
 ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* interaction, PluginContext* context, QWidget* parent)
-    : QWidget(parent), m_doc(document), m_context(context), m_plot(new TransferFunctionPlot(document, interaction, this)),
-      m_presets(new QComboBox(this)), m_value(new QDoubleSpinBox(this)), m_opacity(new QDoubleSpinBox(this)),
-      m_colour(new QToolButton(this)), m_scale(new QDoubleSpinBox(this)), m_hover(new QLabel(this)) {
+    : QWidget(parent),
+      m_doc(document),
+      m_context(context),
+      m_plot(new TransferFunctionPlot(document, interaction, this)),
+      m_presets(new QComboBox(this)),
+      m_value(new QDoubleSpinBox(this)),
+      m_opacity(new QDoubleSpinBox(this)),
+      m_colour(new QToolButton(this)),
+      m_scale(new QDoubleSpinBox(this)),
+      m_hover(new QLabel(this)) {
     setObjectName(QStringLiteral("manualEditorPanel"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -43,8 +50,12 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     auto* modes = new QButtonGroup(this);
     modes->addButton(points);
     modes->addButton(draw);
-    connect(points, &QToolButton::toggled, this, [this](bool on) { if (on) m_plot->setMode(TransferFunctionPlot::Mode::Points); });
-    connect(draw, &QToolButton::toggled, this, [this](bool on) { if (on) m_plot->setMode(TransferFunctionPlot::Mode::Draw); });
+    connect(points, &QToolButton::toggled, this, [this](bool on) {
+        if (on) m_plot->setMode(TransferFunctionPlot::Mode::Points);
+    });
+    connect(draw, &QToolButton::toggled, this, [this](bool on) {
+        if (on) m_plot->setMode(TransferFunctionPlot::Mode::Draw);
+    });
 
     auto* log = new QCheckBox(tr("Log histogram"), this);
     log->setChecked(true);
@@ -64,11 +75,10 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     shapes->setPopupMode(QToolButton::InstantPopup);
     auto* shapeMenu = new QMenu(shapes);
     const std::pair<QString, edits::Shape> shapeList[] = {{tr("Triangle"), edits::Shape::Triangle},
-                                                           {tr("Trapezoid"), edits::Shape::Trapezoid},
-                                                           {tr("Ramp"), edits::Shape::Ramp},
-                                                           {tr("Gaussian"), edits::Shape::Gaussian}};
-    for (const auto& [label, shape] : shapeList)
-        shapeMenu->addAction(label, this, [this, s = shape] { m_plot->insertShape(s, 0.6f); });
+                                                          {tr("Trapezoid"), edits::Shape::Trapezoid},
+                                                          {tr("Ramp"), edits::Shape::Ramp},
+                                                          {tr("Gaussian"), edits::Shape::Gaussian}};
+    for (const auto& [label, shape] : shapeList) shapeMenu->addAction(label, this, [this, s = shape] { m_plot->insertShape(s, 0.6f); });
     shapes->setMenu(shapeMenu);
 
     auto* paint = new QToolButton(this);
@@ -192,7 +202,8 @@ void ManualEditorPanel::refreshPresets() {
     // Previews render in the background and arrive when they are ready.
     m_context->renderer().renderThumbnails(previews, QSize(96, 72), [combo = QPointer<QComboBox>(m_presets)](std::vector<QImage> images) {
         if (!combo) return;
-        for (int i = 0; i < int(images.size()) && i + 1 < combo->count(); ++i) combo->setItemIcon(i + 1, QIcon(QPixmap::fromImage(images[std::size_t(i)])));
+        for (int i = 0; i < int(images.size()) && i + 1 < combo->count(); ++i)
+            combo->setItemIcon(i + 1, QIcon(QPixmap::fromImage(images[std::size_t(i)])));
     });
 }
 

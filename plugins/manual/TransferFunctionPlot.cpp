@@ -26,9 +26,10 @@ TransferFunctionPlot::TransferFunctionPlot(Document* document, InteractionState*
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 150);
-    setToolTip(tr("Points mode: click adds a point, drag moves it, double-click picks its colour, right-click removes it.\n"
-                  "Draw mode: drag to draw the opacity.\nRight-drag: select an interval (Up/Down scale its opacity).\n"
-                  "Wheel: zoom · Middle or Alt+drag: pan"));
+    setToolTip(
+        tr("Points mode: click adds a point, drag moves it, double-click picks its colour, right-click removes it.\n"
+           "Draw mode: drag to draw the opacity.\nRight-drag: select an interval (Up/Down scale its opacity).\n"
+           "Wheel: zoom · Middle or Alt+drag: pan"));
     connect(m_doc, &Document::volumeChanged, this, [this] {
         m_selected = -1;
         m_interval.reset();
@@ -221,8 +222,10 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
         p.setPen(QPen(toColor(c), 1.0));
         p.drawLine(QPointF(r.left() + x + 0.5, r.bottom() + 4), QPointF(r.left() + x + 0.5, height() - 4));
         const QPointF at(r.left() + x + 0.5, r.bottom() - double(f->evaluate(value).a) * r.height());
-        if (x == 0) curve.moveTo(at);
-        else curve.lineTo(at);
+        if (x == 0)
+            curve.moveTo(at);
+        else
+            curve.lineTo(at);
     }
     p.setPen(QPen(QColor(235, 235, 235), 1.5));
     p.setBrush(Qt::NoBrush);
@@ -261,8 +264,7 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
     p.setPen(QColor(190, 190, 200));
     p.drawText(QRectF(r.left() + 4, r.top() + 2, 200, 16), Qt::AlignLeft, QString::number(m_view.min, 'f', 1));
     p.drawText(QRectF(r.right() - 204, r.top() + 2, 200, 16), Qt::AlignRight, QString::number(m_view.max, 'f', 1));
-    p.drawText(QRectF(r.left(), r.top() + 2, r.width(), 16), Qt::AlignHCenter,
-               m_mode == Mode::Draw ? tr("Draw") : tr("Points"));
+    p.drawText(QRectF(r.left(), r.top() + 2, r.width(), 16), Qt::AlignHCenter, m_mode == Mode::Draw ? tr("Draw") : tr("Points"));
 }
 
 int TransferFunctionPlot::pointNear(const QPointF& pos) const {
@@ -333,34 +335,31 @@ void TransferFunctionPlot::mouseMoveEvent(QMouseEvent* event) {
     const QString unit = m_doc->volume() && m_doc->volume()->modality == QLatin1String("CT") ? tr(" HU") : QString();
     m_hover = pos;
     update();
-    emit hoverChanged(tr("value %1%2, opacity %3 (TF %4)")
-                          .arg(value, 0, 'f', 1)
-                          .arg(unit)
-                          .arg(opacity, 0, 'f', 2)
-                          .arg(double(tf()->evaluate(value).a), 0, 'f', 2));
+    emit hoverChanged(
+        tr("value %1%2, opacity %3 (TF %4)").arg(value, 0, 'f', 1).arg(unit).arg(opacity, 0, 'f', 2).arg(double(tf()->evaluate(value).a), 0, 'f', 2));
     switch (m_drag) {
-    case Drag::None: return;
-    case Drag::Pan: {
-        const double dv = valueAt(m_dragLast.x()) - value;
-        setViewRange({m_view.min + dv, m_view.max + dv});
-        break;
-    }
-    case Drag::Interval: setInterval(Interval{m_intervalAnchor, value}); break;
-    case Drag::Draw:
-        commit(edits::drawOpacity(*tf(), valueAt(m_dragLast.x()), float(opacityAt(m_dragLast.y())), value, float(opacity)),
-               tr("Draw opacity"), EditPhase::Dragging);
-        break;
-    case Drag::Point: {
-        if (m_selected < 0) break;
-        ControlPoint point = tf()->points()[std::size_t(m_selected)];
-        point.value = std::clamp(value, tf()->range().min, tf()->range().max);
-        point.colour.a = float(opacity);
-        TransferFunction1D edited = *tf();
-        m_selected = edited.movePoint(m_selected, point);
-        commit(std::move(edited), tr("Move control point"), EditPhase::Dragging);
-        emit selectionChanged();
-        break;
-    }
+        case Drag::None: return;
+        case Drag::Pan: {
+            const double dv = valueAt(m_dragLast.x()) - value;
+            setViewRange({m_view.min + dv, m_view.max + dv});
+            break;
+        }
+        case Drag::Interval: setInterval(Interval{m_intervalAnchor, value}); break;
+        case Drag::Draw:
+            commit(edits::drawOpacity(*tf(), valueAt(m_dragLast.x()), float(opacityAt(m_dragLast.y())), value, float(opacity)), tr("Draw opacity"),
+                   EditPhase::Dragging);
+            break;
+        case Drag::Point: {
+            if (m_selected < 0) break;
+            ControlPoint point = tf()->points()[std::size_t(m_selected)];
+            point.value = std::clamp(value, tf()->range().min, tf()->range().max);
+            point.colour.a = float(opacity);
+            TransferFunction1D edited = *tf();
+            m_selected = edited.movePoint(m_selected, point);
+            commit(std::move(edited), tr("Move control point"), EditPhase::Dragging);
+            emit selectionChanged();
+            break;
+        }
     }
     m_dragLast = pos;
 }
@@ -393,28 +392,28 @@ void TransferFunctionPlot::wheelEvent(QWheelEvent* event) {
 
 void TransferFunctionPlot::keyPressEvent(QKeyEvent* event) {
     switch (event->key()) {
-    case Qt::Key_Delete:
-    case Qt::Key_Backspace:
-        if (m_selected >= 0 && tf()) {
-            TransferFunction1D edited = *tf();
-            edited.removePoint(m_selected);
-            select(-1);
-            commit(std::move(edited), tr("Remove control point"));
-            return;
-        }
-        break;
-    case Qt::Key_Up:
-    case Qt::Key_Plus:
-        if (m_interval) return scaleInterval(1.1f);
-        break;
-    case Qt::Key_Down:
-    case Qt::Key_Minus:
-        if (m_interval) return scaleInterval(1.f / 1.1f);
-        break;
-    case Qt::Key_Escape:
-        if (m_interval) return setInterval(std::nullopt);
-        break;
-    default: break;
+        case Qt::Key_Delete:
+        case Qt::Key_Backspace:
+            if (m_selected >= 0 && tf()) {
+                TransferFunction1D edited = *tf();
+                edited.removePoint(m_selected);
+                select(-1);
+                commit(std::move(edited), tr("Remove control point"));
+                return;
+            }
+            break;
+        case Qt::Key_Up:
+        case Qt::Key_Plus:
+            if (m_interval) return scaleInterval(1.1f);
+            break;
+        case Qt::Key_Down:
+        case Qt::Key_Minus:
+            if (m_interval) return scaleInterval(1.f / 1.1f);
+            break;
+        case Qt::Key_Escape:
+            if (m_interval) return setInterval(std::nullopt);
+            break;
+        default: break;
     }
     QWidget::keyPressEvent(event);
 }

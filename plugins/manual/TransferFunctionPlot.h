@@ -9,9 +9,9 @@
 // The probed voxel's value (the renderer's clipping plane) is marked with a white square.
 // Every change is one undoable command; a drag is one command.
 
+#include "TfEdits.h"
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
-#include "TfEdits.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QWidget>

@@ -15,8 +15,9 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(200, 200);
-    setToolTip(tr("Move the circle over the map; wheel or +/- changes its width, Up/Down its opacity, Space commits it. "
-                  "Right-drag turns a spherical map."));
+    setToolTip(
+        tr("Move the circle over the map; wheel or +/- changes its width, Up/Down its opacity, Space commits it. "
+           "Right-drag turns a spherical map."));
 }
 
 void MapView::setMap(std::shared_ptr<const SomMap> map, std::vector<std::uint32_t> histogram, int histogramResolution) {
@@ -108,44 +109,44 @@ QImage MapView::renderLayer(int size) const {
             if (!p) continue;
             float cr = 0, cg = 0, cb = 0;
             switch (m_layer) {
-            case Layer::Signature: {
-                const std::vector<float> w = interpolateMapWeights(*m_map, *p);
-                auto el = [&](int i) { return i >= 0 && i < int(w.size()) ? std::clamp(w[std::size_t(i)], 0.f, 1.f) : 0.f; };
-                cr = el(m_elements[0]);
-                cg = el(m_elements[1]);
-                cb = el(m_elements[2]);
-                break;
-            }
-            case Layer::TransferFunction: {
-                const bool dark = ((x / 12) + (y / 12)) % 2 == 0;
-                const float checker = dark ? 0.35f : 0.6f;
-                const Rgba c = m_tf ? m_tf->lookup(*p) : Rgba{};
-                const float a = MapTransferFunction::blendedAlpha(c.a);
-                cr = c.r * a + checker * (1 - a);
-                cg = c.g * a + checker * (1 - a);
-                cb = c.b * a + checker * (1 - a);
-                break;
-            }
-            case Layer::Histogram: {
-                if (m_histogram.empty()) break;
-                // The histogram's bins are laid out as a map TF's texels: find this pixel's bin.
-                int bin;
-                const int res = std::max(1, m_histogramRes);
-                if (!isSphere()) {
-                    bin = std::clamp(int(p->y() * float(res)), 0, res - 1) * res + std::clamp(int(p->x() * float(res)), 0, res - 1);
-                } else {
-                    int face;
-                    float s, t;
-                    cubeMapAddress(*p, face, s, t);
-                    bin = face * res * res + std::clamp(int(t * float(res)), 0, res - 1) * res + std::clamp(int(s * float(res)), 0, res - 1);
+                case Layer::Signature: {
+                    const std::vector<float> w = interpolateMapWeights(*m_map, *p);
+                    auto el = [&](int i) { return i >= 0 && i < int(w.size()) ? std::clamp(w[std::size_t(i)], 0.f, 1.f) : 0.f; };
+                    cr = el(m_elements[0]);
+                    cg = el(m_elements[1]);
+                    cb = el(m_elements[2]);
+                    break;
                 }
-                if (std::size_t(bin) >= m_histogram.size()) break;
-                const float v = float(std::log1p(double(m_histogram[std::size_t(bin)])) / logMax);
-                cr = std::min(1.f, 3 * v);
-                cg = std::clamp(3 * v - 1, 0.f, 1.f);
-                cb = std::clamp(3 * v - 2, 0.f, 1.f);
-                break;
-            }
+                case Layer::TransferFunction: {
+                    const bool dark = ((x / 12) + (y / 12)) % 2 == 0;
+                    const float checker = dark ? 0.35f : 0.6f;
+                    const Rgba c = m_tf ? m_tf->lookup(*p) : Rgba{};
+                    const float a = MapTransferFunction::blendedAlpha(c.a);
+                    cr = c.r * a + checker * (1 - a);
+                    cg = c.g * a + checker * (1 - a);
+                    cb = c.b * a + checker * (1 - a);
+                    break;
+                }
+                case Layer::Histogram: {
+                    if (m_histogram.empty()) break;
+                    // The histogram's bins are laid out as a map TF's texels: find this pixel's bin.
+                    int bin;
+                    const int res = std::max(1, m_histogramRes);
+                    if (!isSphere()) {
+                        bin = std::clamp(int(p->y() * float(res)), 0, res - 1) * res + std::clamp(int(p->x() * float(res)), 0, res - 1);
+                    } else {
+                        int face;
+                        float s, t;
+                        cubeMapAddress(*p, face, s, t);
+                        bin = face * res * res + std::clamp(int(t * float(res)), 0, res - 1) * res + std::clamp(int(s * float(res)), 0, res - 1);
+                    }
+                    if (std::size_t(bin) >= m_histogram.size()) break;
+                    const float v = float(std::log1p(double(m_histogram[std::size_t(bin)])) / logMax);
+                    cr = std::min(1.f, 3 * v);
+                    cg = std::clamp(3 * v - 1, 0.f, 1.f);
+                    cb = std::clamp(3 * v - 2, 0.f, 1.f);
+                    break;
+                }
             }
             line[x] = qRgb(int(cr * 255), int(cg * 255), int(cb * 255));
         }
@@ -158,8 +159,7 @@ void MapView::paintEvent(QPaintEvent*) {
     p.fillRect(rect(), palette().window());
     if (!m_map) {
         p.setPen(palette().text().color());
-        p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
-                   tr("Train a map to lay the voxels' signatures out here."));
+        p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, tr("Train a map to lay the voxels' signatures out here."));
         return;
     }
     if (!m_cacheValid) {
@@ -172,8 +172,10 @@ void MapView::paintEvent(QPaintEvent*) {
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(QPen(palette().mid().color(), 1));
     p.setBrush(Qt::NoBrush);
-    if (isSphere()) p.drawEllipse(r);
-    else p.drawRect(r);
+    if (isSphere())
+        p.drawEllipse(r);
+    else
+        p.drawRect(r);
     if (m_active) {
         if (const auto c = pixelOf(m_gaussian.centre)) {
             const double radius = isSphere() ? std::sin(std::min(double(m_gaussian.sigma), 1.5)) * r.width() / 2
@@ -201,8 +203,8 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
         const QPoint d = event->position().toPoint() - m_rotateFrom;
         m_rotateFrom = event->position().toPoint();
         const float scale = 180.f / float(std::max(1.0, mapRect().width()));
-        m_rotation = QQuaternion::fromAxisAndAngle(0, 1, 0, float(d.x()) * scale) *
-                     QQuaternion::fromAxisAndAngle(1, 0, 0, float(d.y()) * scale) * m_rotation;
+        m_rotation = QQuaternion::fromAxisAndAngle(0, 1, 0, float(d.x()) * scale) * QQuaternion::fromAxisAndAngle(1, 0, 0, float(d.y()) * scale) *
+                     m_rotation;
         m_cacheValid = false;
         update();
         return;
@@ -249,15 +251,15 @@ void MapView::wheelEvent(QWheelEvent* event) {
 void MapView::keyPressEvent(QKeyEvent* event) {
     if (!m_map) return QWidget::keyPressEvent(event);
     switch (event->key()) {
-    case Qt::Key_Plus:
-    case Qt::Key_Equal: changeSigma(1.1f); break;
-    case Qt::Key_Minus: changeSigma(1.f / 1.1f); break;
-    case Qt::Key_Up: changeK(0.05f); break;
-    case Qt::Key_Down: changeK(-0.05f); break;
-    case Qt::Key_Space:
-        if (m_active) emit commitRequested();
-        break;
-    default: QWidget::keyPressEvent(event); return;
+        case Qt::Key_Plus:
+        case Qt::Key_Equal: changeSigma(1.1f); break;
+        case Qt::Key_Minus: changeSigma(1.f / 1.1f); break;
+        case Qt::Key_Up: changeK(0.05f); break;
+        case Qt::Key_Down: changeK(-0.05f); break;
+        case Qt::Key_Space:
+            if (m_active) emit commitRequested();
+            break;
+        default: QWidget::keyPressEvent(event); return;
     }
     event->accept();
 }

@@ -40,8 +40,15 @@ std::optional<SomOptions> parseOptions(const QStringList& arguments, QTextStream
         err << parser.errorText() << Qt::endl;
         return std::nullopt;
     }
-    return SomOptions{parser.positionalArguments(), parser.value(attributes), parser.value(weights), parser.value(map), parser.value(steps1),
-                      parser.value(steps2), parser.value(background), parser.value(output), parser.value(seed).toULongLong()};
+    return SomOptions{parser.positionalArguments(),
+                      parser.value(attributes),
+                      parser.value(weights),
+                      parser.value(map),
+                      parser.value(steps1),
+                      parser.value(steps2),
+                      parser.value(background),
+                      parser.value(output),
+                      parser.value(seed).toULongLong()};
 }
 
 // The signature's attributes and weights from --attributes and --weights; false (printed) on error.
@@ -103,24 +110,32 @@ bool stepsFrom(const SomOptions& o, SomTrainingParameters& params, QTextStream& 
 void reportTraining(const SomModel& model, const Signatures& sig, const SomTopology& topology, const SomTrainingParameters& params,
                     std::size_t caseCount, double sigSeconds, QTextStream& out) {
     out << text("signatures: %1 voxels, %2 attributes, %3 background, %4 s")
-               .arg(sig.voxelCount()).arg(sig.dimension()).arg(sig.backgroundCount()).arg(sigSeconds, 0, 'f', 3)
+               .arg(sig.voxelCount())
+               .arg(sig.dimension())
+               .arg(sig.backgroundCount())
+               .arg(sigSeconds, 0, 'f', 3)
         << Qt::endl;
     out << text("map: %1 (%2 cells), %3 training cases").arg(topology.text()).arg(topology.cellCount()).arg(caseCount) << Qt::endl;
     out << text("stage 1: %1 steps, %2 s, QE %3, TE %4")
-               .arg(params.steps1).arg(model.report.seconds1, 0, 'f', 3)
-               .arg(model.report.afterStage1.quantizationError, 0, 'f', 5).arg(model.report.afterStage1.topographicError, 0, 'f', 4)
+               .arg(params.steps1)
+               .arg(model.report.seconds1, 0, 'f', 3)
+               .arg(model.report.afterStage1.quantizationError, 0, 'f', 5)
+               .arg(model.report.afterStage1.topographicError, 0, 'f', 4)
         << Qt::endl;
     out << text("stage 2: %1 steps, %2 s, QE %3, TE %4")
-               .arg(params.steps2).arg(model.report.seconds2, 0, 'f', 3)
-               .arg(model.report.afterStage2.quantizationError, 0, 'f', 5).arg(model.report.afterStage2.topographicError, 0, 'f', 4)
+               .arg(params.steps2)
+               .arg(model.report.seconds2, 0, 'f', 3)
+               .arg(model.report.afterStage2.quantizationError, 0, 'f', 5)
+               .arg(model.report.afterStage2.topographicError, 0, 'f', 4)
         << Qt::endl;
 }
 
 int train(const SomOptions& o, CliContext& context) {
     QTextStream& err = context.err();
     if (o.positional.size() < 2 || o.output.isEmpty()) {
-        err << text("Usage: som train VOLUME [--attributes scalar,gradient,d2] [--weights 1,1,0.7] [--map grid:32x32|sphere:10] "
-                    "[--steps1 N] [--steps2 N] [--seed S] [--background T] -o map.json")
+        err << text(
+                   "Usage: som train VOLUME [--attributes scalar,gradient,d2] [--weights 1,1,0.7] [--map grid:32x32|sphere:10] "
+                   "[--steps1 N] [--steps2 N] [--seed S] [--background T] -o map.json")
             << Qt::endl;
         return 2;
     }
@@ -202,8 +217,13 @@ int reduce(const SomOptions& o, CliContext& context) {
             return 1;
         }
         context.out() << text("signatures %1 s; RBF fit %2 s (%3 centres, shape %4, LOO error %5); reduction %6 s; wrote %7")
-                             .arg(sigSeconds, 0, 'f', 3).arg(fitSeconds, 0, 'f', 3).arg(rbf.centreCount()).arg(rbf.shape(), 0, 'g', 4)
-                             .arg(rbf.leaveOneOutError(), 0, 'g', 3).arg(reduceSeconds, 0, 'f', 3).arg(o.output)
+                             .arg(sigSeconds, 0, 'f', 3)
+                             .arg(fitSeconds, 0, 'f', 3)
+                             .arg(rbf.centreCount())
+                             .arg(rbf.shape(), 0, 'g', 4)
+                             .arg(rbf.leaveOneOutError(), 0, 'g', 3)
+                             .arg(reduceSeconds, 0, 'f', 3)
+                             .arg(o.output)
                       << Qt::endl;
     } catch (const std::exception& e) {
         err << QString::fromStdString(e.what()) << Qt::endl;

@@ -46,17 +46,19 @@ struct AttributeRow {
 
 QString attributeLabel(const SomAttributeSpec& spec, const Volume* volume) {
     switch (spec.attribute) {
-    case SomAttribute::Scalar: return SomPanel::tr("Scalar value");
-    case SomAttribute::Gradient: return SomPanel::tr("Gradient magnitude");
-    case SomAttribute::SecondDerivative: return SomPanel::tr("Second derivative");
-    case SomAttribute::LocalMean: return SomPanel::tr("Local mean");
-    case SomAttribute::LocalStdDev: return SomPanel::tr("Local standard deviation");
-    case SomAttribute::LocalSkewness: return SomPanel::tr("Local third moment (cube root)");
-    case SomAttribute::PositionX: return SomPanel::tr("Position x");
-    case SomAttribute::PositionY: return SomPanel::tr("Position y");
-    case SomAttribute::PositionZ: return SomPanel::tr("Position z");
-    case SomAttribute::Field:
-        return SomPanel::tr("Field %1: %2").arg(spec.field).arg(volume && spec.field < volume->fieldCount() ? volume->field(spec.field).name() : QString());
+        case SomAttribute::Scalar: return SomPanel::tr("Scalar value");
+        case SomAttribute::Gradient: return SomPanel::tr("Gradient magnitude");
+        case SomAttribute::SecondDerivative: return SomPanel::tr("Second derivative");
+        case SomAttribute::LocalMean: return SomPanel::tr("Local mean");
+        case SomAttribute::LocalStdDev: return SomPanel::tr("Local standard deviation");
+        case SomAttribute::LocalSkewness: return SomPanel::tr("Local third moment (cube root)");
+        case SomAttribute::PositionX: return SomPanel::tr("Position x");
+        case SomAttribute::PositionY: return SomPanel::tr("Position y");
+        case SomAttribute::PositionZ: return SomPanel::tr("Position z");
+        case SomAttribute::Field:
+            return SomPanel::tr("Field %1: %2")
+                .arg(spec.field)
+                .arg(volume && spec.field < volume->fieldCount() ? volume->field(spec.field).name() : QString());
     }
     return {};
 }
@@ -87,14 +89,28 @@ SomPanel::SomPanel(PluginContext& context, QWidget* parent) : QWidget(parent), m
 
 void SomPanel::buildUi() {
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(buildTrainingGroup());
+    layout->addWidget(buildDesignGroup(), 1);
+    refreshElementChoices();
+}
+
+QGroupBox* SomPanel::buildTrainingGroup() {
     auto* settings = new QGroupBox(tr("Map and training"), this);
     auto* form = new QFormLayout(settings);
+    addMapRow(form, settings);
+    addSignatureRows(form, settings);
+    addTrainingRows(form, settings);
+    return settings;
+}
+
+// The map's topology and size; choosing the sphere resets the size and stage-2 steps to its defaults.
+void SomPanel::addMapRow(QFormLayout* form, QWidget* parent) {
     auto* mapRow = new QHBoxLayout;
-    m_mapKind = new QComboBox(settings);
+    m_mapKind = new QComboBox(parent);
     m_mapKind->setObjectName(QStringLiteral("somMapKind"));
     m_mapKind->addItem(tr("Grid"));
     m_mapKind->addItem(tr("Sphere"));
-    m_mapSize = new QSpinBox(settings);
+    m_mapSize = new QSpinBox(parent);
     m_mapSize->setObjectName(QStringLiteral("somMapSize"));
     m_mapSize->setRange(8, 64);
     m_mapSize->setValue(32);
@@ -108,27 +124,33 @@ void SomPanel::buildUi() {
         m_mapSize->setValue(sphere ? 10 : 32);
         m_steps2->setValue(sphere ? 5'250'000 : 4'500'000);
     });
+}
 
-    m_attributes = new QTableWidget(0, 2, settings);
+// The signature's attributes with their weights, and the neighbourhood of the local statistics.
+void SomPanel::addSignatureRows(QFormLayout* form, QWidget* parent) {
+    m_attributes = new QTableWidget(0, 2, parent);
     m_attributes->setObjectName(QStringLiteral("somAttributes"));
     m_attributes->setHorizontalHeaderLabels({tr("Attribute"), tr("Weight")});
     m_attributes->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_attributes->verticalHeader()->hide();
     m_attributes->setMinimumHeight(120);
     form->addRow(tr("Signature"), m_attributes);
-    m_radius = new QSpinBox(settings);
+    m_radius = new QSpinBox(parent);
     m_radius->setRange(1, 8);
     m_radius->setValue(1);
     m_radius->setToolTip(tr("Half-width of the neighbourhood of the local statistics, in voxels"));
     form->addRow(tr("Neighbourhood radius"), m_radius);
+}
 
-    m_steps1 = new QSpinBox(settings);
+// Training steps, seed, background removal, the Train button and the status line.
+void SomPanel::addTrainingRows(QFormLayout* form, QWidget* parent) {
+    m_steps1 = new QSpinBox(parent);
     m_steps1->setObjectName(QStringLiteral("somSteps1"));
     m_steps1->setRange(0, 1'000'000'000);
     m_steps1->setSingleStep(100'000);
     m_steps1->setGroupSeparatorShown(true);
     m_steps1->setValue(3'000'000);
-    m_steps2 = new QSpinBox(settings);
+    m_steps2 = new QSpinBox(parent);
     m_steps2->setObjectName(QStringLiteral("somSteps2"));
     m_steps2->setRange(0, 1'000'000'000);
     m_steps2->setSingleStep(100'000);
@@ -136,17 +158,18 @@ void SomPanel::buildUi() {
     m_steps2->setValue(4'500'000);
     form->addRow(tr("Stage 1 steps"), m_steps1);
     form->addRow(tr("Stage 2 steps"), m_steps2);
-    m_seed = new QSpinBox(settings);
+    m_seed = new QSpinBox(parent);
     m_seed->setRange(0, 1'000'000);
     m_seed->setValue(1);
     form->addRow(tr("Seed"), m_seed);
     auto* bgRow = new QHBoxLayout;
-    m_background = new QCheckBox(tr("Remove background below"), settings);
+    m_background = new QCheckBox(tr("Remove background below"), parent);
     // On by default: scans are surrounded by air, which would otherwise own much of the map.
     m_background->setChecked(true);
-    m_background->setToolTip(tr("Region growing from the volume's outer faces through voxels under the threshold; "
-                                "those voxels are not trained on and stay transparent"));
-    m_backgroundThreshold = new QDoubleSpinBox(settings);
+    m_background->setToolTip(
+        tr("Region growing from the volume's outer faces through voxels under the threshold; "
+           "those voxels are not trained on and stay transparent"));
+    m_backgroundThreshold = new QDoubleSpinBox(parent);
     m_backgroundThreshold->setRange(0.0, 1.0);
     m_backgroundThreshold->setSingleStep(0.01);
     m_backgroundThreshold->setDecimals(3);
@@ -154,28 +177,40 @@ void SomPanel::buildUi() {
     bgRow->addWidget(m_background);
     bgRow->addWidget(m_backgroundThreshold);
     form->addRow(bgRow);
-    m_trainButton = new QPushButton(tr("Train Map"), settings);
+    m_trainButton = new QPushButton(tr("Train Map"), parent);
     m_trainButton->setObjectName(QStringLiteral("somTrainButton"));
     connect(m_trainButton, &QPushButton::clicked, this, [this] { train(); });
     form->addRow(m_trainButton);
-    m_status = new QLabel(tr("Not trained."), settings);
+    m_status = new QLabel(tr("Not trained."), parent);
     m_status->setObjectName(QStringLiteral("somStatus"));
     m_status->setWordWrap(true);
     form->addRow(m_status);
-    layout->addWidget(settings);
+}
 
+QGroupBox* SomPanel::buildDesignGroup() {
     auto* design = new QGroupBox(tr("Design on the map"), this);
     auto* dl = new QVBoxLayout(design);
+    addMapViewRows(dl, design);
+    addColourRow(dl, design);
+    addSliceRow(dl, design);
+    addDesignButtons(dl, design);
+    return design;
+}
+
+// What the map shows (signature as RGB, the TF, the voxel histogram) and the map itself.
+void SomPanel::addMapViewRows(QVBoxLayout* dl, QWidget* parent) {
     auto* viewRow = new QHBoxLayout;
-    m_layer = new QComboBox(design);
+    m_layer = new QComboBox(parent);
     m_layer->setObjectName(QStringLiteral("somLayer"));
     m_layer->addItems({tr("Signature as RGB"), tr("Transfer function"), tr("Voxel histogram")});
-    viewRow->addWidget(new QLabel(tr("Show"), design));
+    viewRow->addWidget(new QLabel(tr("Show"), parent));
     viewRow->addWidget(m_layer, 1);
     for (int c = 0; c < 3; ++c) {
-        m_elements[c] = new QComboBox(design);
+        m_elements[c] = new QComboBox(parent);
         m_elements[c]->setToolTip(tr("The signature element shown (and used as colour) in the %1 channel")
-                                      .arg(c == 0 ? tr("red") : c == 1 ? tr("green") : tr("blue")));
+                                      .arg(c == 0   ? tr("red")
+                                           : c == 1 ? tr("green")
+                                                    : tr("blue")));
         viewRow->addWidget(m_elements[c]);
         connect(m_elements[c], &QComboBox::currentIndexChanged, this, [this] {
             m_mapView->setElements({m_elements[0]->currentIndex() - 1, m_elements[1]->currentIndex() - 1, m_elements[2]->currentIndex() - 1});
@@ -183,15 +218,18 @@ void SomPanel::buildUi() {
         });
     }
     dl->addLayout(viewRow);
-    m_mapView = new MapView(design);
+    m_mapView = new MapView(parent);
     dl->addWidget(m_mapView, 1);
     connect(m_layer, &QComboBox::currentIndexChanged, this, [this](int i) { m_mapView->setLayer(MapView::Layer(i)); });
+}
 
+// Where a Gaussian's colour comes from.
+void SomPanel::addColourRow(QVBoxLayout* dl, QWidget* parent) {
     auto* colourRow = new QHBoxLayout;
-    m_colourSource = new QComboBox(design);
+    m_colourSource = new QComboBox(parent);
     m_colourSource->setObjectName(QStringLiteral("somColourSource"));
     m_colourSource->addItems({tr("Constant colour"), tr("Map coordinates as RGB"), tr("Signature elements as RGB")});
-    m_colourButton = new QToolButton(design);
+    m_colourButton = new QToolButton(parent);
     m_colourButton->setToolTip(tr("The constant colour"));
     auto paintSwatch = [this] {
         QPixmap swatch(16, 16);
@@ -209,17 +247,22 @@ void SomPanel::buildUi() {
     connect(m_colourSource, &QComboBox::currentIndexChanged, this, [this] {
         if (m_mapView->isGaussianActive()) updatePreview();
     });
-    colourRow->addWidget(new QLabel(tr("Colour"), design));
+    colourRow->addWidget(new QLabel(tr("Colour"), parent));
     colourRow->addWidget(m_colourSource, 1);
     colourRow->addWidget(m_colourButton);
     dl->addLayout(colourRow);
+}
+
+// The clipping plane's slice coloured by map position, and how strongly.
+void SomPanel::addSliceRow(QVBoxLayout* dl, QWidget* parent) {
     auto* sliceRow = new QHBoxLayout;
-    m_sliceColour = new QCheckBox(tr("Colour the clipping plane by map position"), design);
+    m_sliceColour = new QCheckBox(tr("Colour the clipping plane by map position"), parent);
     m_sliceColour->setObjectName(QStringLiteral("somSliceColour"));
     m_sliceColour->setChecked(true);
-    m_sliceColour->setToolTip(tr("The clipping plane's slice shows each voxel's map coordinates as colour; "
-                                 "hover it to see the voxel on the map, click it to move the Gaussian there"));
-    m_sliceOpacity = new QDoubleSpinBox(design);
+    m_sliceColour->setToolTip(
+        tr("The clipping plane's slice shows each voxel's map coordinates as colour; "
+           "hover it to see the voxel on the map, click it to move the Gaussian there"));
+    m_sliceOpacity = new QDoubleSpinBox(parent);
     m_sliceOpacity->setRange(0.0, 1.0);
     m_sliceOpacity->setSingleStep(0.1);
     m_sliceOpacity->setValue(0.6);
@@ -229,22 +272,22 @@ void SomPanel::buildUi() {
     sliceRow->addWidget(m_sliceColour, 1);
     sliceRow->addWidget(m_sliceOpacity);
     dl->addLayout(sliceRow);
+}
+
+void SomPanel::addDesignButtons(QVBoxLayout* dl, QWidget* parent) {
     auto* buttons = new QHBoxLayout;
-    m_commitButton = new QPushButton(tr("Commit Gaussian (Space)"), design);
+    m_commitButton = new QPushButton(tr("Commit Gaussian (Space)"), parent);
     m_commitButton->setObjectName(QStringLiteral("somCommitButton"));
     connect(m_commitButton, &QPushButton::clicked, this, &SomPanel::commitGaussian);
-    m_clearButton = new QPushButton(tr("Clear Map TF"), design);
+    m_clearButton = new QPushButton(tr("Clear Map TF"), parent);
     m_clearButton->setObjectName(QStringLiteral("somClearButton"));
     connect(m_clearButton, &QPushButton::clicked, this, [this] {
         if (!m_coords) return;
-        m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(m_coords->kind(), m_coords->id()),
-                                                  tr("Clear map TF"));
+        m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(m_coords->kind(), m_coords->id()), tr("Clear map TF"));
     });
     buttons->addWidget(m_commitButton);
     buttons->addWidget(m_clearButton);
     dl->addLayout(buttons);
-    layout->addWidget(design, 1);
-    refreshElementChoices();
 }
 
 void SomPanel::fillAttributes() {
@@ -361,7 +404,7 @@ int SomPanel::train() {
             m_trainButton->setEnabled(true);
             if (outcome.status != JobOutcome::Status::Finished || !result) {
                 m_status->setText(outcome.status == JobOutcome::Status::Cancelled ? tr("Training cancelled.")
-                                                                                   : tr("Training failed: %1").arg(outcome.error));
+                                                                                  : tr("Training failed: %1").arg(outcome.error));
                 emit trainingFinished(false);
                 return;
             }
@@ -379,8 +422,7 @@ void SomPanel::adopt(Result result, bool startTf) {
     Document& doc = m_context.document();
     doc.derived().insert(doc.volume(), MapCoordinates::derivedKey(m_coords->id()), m_coords->field());
     const auto kind = m_model.map->topology().kind();
-    m_mapView->setMap(m_model.map, std::move(result.histogram),
-                      MapTransferFunction::defaultResolution(kind));
+    m_mapView->setMap(m_model.map, std::move(result.histogram), MapTransferFunction::defaultResolution(kind));
     refreshElementChoices();
     applySliceColouring();
     const auto& rep = m_model.report;
@@ -392,8 +434,7 @@ void SomPanel::adopt(Result result, bool startTf) {
                           .arg(rep.afterStage2.topographicError, 0, 'f', 3)
                           .arg(rep.seconds1, 0, 'f', 1)
                           .arg(rep.seconds2, 0, 'f', 1));
-    if (startTf)
-        m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(kind, m_coords->id()), tr("Start a map TF"));
+    if (startTf) m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(kind, m_coords->id()), tr("Start a map TF"));
     // The 3D view and the map show the (possibly restored) TF with the new coordinates.
     m_mapView->setTransferFunction(currentMapTf());
     m_context.interaction().setPreviewTransferFunction(nullptr);
@@ -428,7 +469,8 @@ void SomPanel::refreshElementChoices() {
         QSignalBlocker block(m_elements[c]);
         m_elements[c]->clear();
         m_elements[c]->addItem(tr("none"));
-        for (int a = 0; a < n; ++a) m_elements[c]->addItem(attributeLabel(m_model.signature.attributes[std::size_t(a)], m_context.document().volume().get()));
+        for (int a = 0; a < n; ++a)
+            m_elements[c]->addItem(attributeLabel(m_model.signature.attributes[std::size_t(a)], m_context.document().volume().get()));
         m_elements[c]->setCurrentIndex(c < n ? c + 1 : 0);
     }
     m_mapView->setElements({m_elements[0]->currentIndex() - 1, m_elements[1]->currentIndex() - 1, m_elements[2]->currentIndex() - 1});
@@ -478,8 +520,9 @@ void SomPanel::commitGaussian() {
     const MapTransferFunction start = base ? *base : MapTransferFunction(m_coords->kind(), m_coords->id());
     const MapGaussian& g = m_mapView->gaussian();
     m_context.interaction().setPreviewTransferFunction(nullptr);
-    m_context.document().editTransferFunction(std::make_unique<MapTransferFunction>(start.withGaussian(g, colouring(), m_model.map.get())),
-                                              tr("Add Gaussian on the map (k %1, sigma %2)").arg(double(g.k), 0, 'f', 2).arg(double(g.sigma), 0, 'f', 3));
+    m_context.document().editTransferFunction(
+        std::make_unique<MapTransferFunction>(start.withGaussian(g, colouring(), m_model.map.get())),
+        tr("Add Gaussian on the map (k %1, sigma %2)").arg(double(g.k), 0, 'f', 2).arg(double(g.sigma), 0, 'f', 3));
 }
 
 std::optional<QVector3D> SomPanel::mapPositionOfVoxel(const QVector3D& voxel) const {
@@ -512,12 +555,12 @@ QJsonObject SomPanel::saveState() const {
     if (!m_model.map) return {};
     const MapGaussian& g = m_mapView->gaussian();
     const MapColouring c = colouring();
-    return {{"model", m_model.toJson()},
-            {"gaussian", QJsonObject{{"centre", QJsonArray{g.centre.x(), g.centre.y(), g.centre.z()}}, {"sigma", g.sigma}, {"k", g.k}}},
-            {"colouring", QJsonObject{{"source", int(c.source)},
-                                      {"colour", c.colour.name()},
-                                      {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}}}},
-            {"layer", int(m_mapView->layer())}};
+    return {
+        {"model", m_model.toJson()},
+        {"gaussian", QJsonObject{{"centre", QJsonArray{g.centre.x(), g.centre.y(), g.centre.z()}}, {"sigma", g.sigma}, {"k", g.k}}},
+        {"colouring",
+         QJsonObject{{"source", int(c.source)}, {"colour", c.colour.name()}, {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}}}},
+        {"layer", int(m_mapView->layer())}};
 }
 
 void SomPanel::restoreState(const QJsonObject& state) {
@@ -563,7 +606,8 @@ void SomPanel::restoreState(const QJsonObject& state) {
             }
             const bool fromSession = result->coordinatesFromSession;
             adopt(std::move(*result), false);
-            if (fromSession) m_status->setText(m_status->text() + QLatin1Char(' ') + tr("Map and voxel coordinates from the session: nothing recomputed."));
+            if (fromSession)
+                m_status->setText(m_status->text() + QLatin1Char(' ') + tr("Map and voxel coordinates from the session: nothing recomputed."));
             MapColouring c;
             c.source = MapColourSource(std::clamp(colouringJson.value("source").toInt(), 0, 2));
             c.colour = QColor(colouringJson.value("colour").toString(QStringLiteral("#e6c8a0")));

@@ -7,16 +7,19 @@
 
 #include "MapView.h"
 
+#include "SomReduction.h"
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
 #include "tfd/PluginInterface.h"
-#include "SomReduction.h"
 
 #include <QJsonObject>
 #include <QWidget>
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
+class QGroupBox;
+class QVBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -56,6 +59,15 @@ private:
         bool coordinatesFromSession = false;  // found in the document's derived data: nothing reduced
     };
     void buildUi();
+    QGroupBox* buildTrainingGroup();
+    void addMapRow(QFormLayout* form, QWidget* parent);
+    void addSignatureRows(QFormLayout* form, QWidget* parent);
+    void addTrainingRows(QFormLayout* form, QWidget* parent);
+    QGroupBox* buildDesignGroup();
+    void addMapViewRows(QVBoxLayout* layout, QWidget* parent);
+    void addColourRow(QVBoxLayout* layout, QWidget* parent);
+    void addSliceRow(QVBoxLayout* layout, QWidget* parent);
+    void addDesignButtons(QVBoxLayout* layout, QWidget* parent);
     void fillAttributes();
     SignatureParameters signatureFromUi() const;
     void adopt(Result result, bool startTf);

@@ -69,10 +69,10 @@ private slots:
         ViewState view = frontOrtho();
         view.clip.enabled = true;
         view.clip.normal = QVector3D(0, -1, 0);  // everything facing the camera (anterior, -y) ...
-        view.clip.offset = -100.f;                // ... is beyond the plane: all removed
+        view.clip.offset = -100.f;               // ... is beyond the plane: all removed
         const QImage img = renderVolume(*v, constantTf(1.f), view, o);
         QCOMPARE(img.pixelColor(16, 16), o.background);
-        view.clip.offset = 0.f;                   // half removed: the back half still renders
+        view.clip.offset = 0.f;  // half removed: the back half still renders
         const QImage half = renderVolume(*v, constantTf(1.f, {1, 0, 0, 0}), view, o);
         QCOMPARE(half.pixelColor(16, 16).red(), 255);
     }

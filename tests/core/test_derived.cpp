@@ -4,8 +4,8 @@
 // axis against the equivalent 1D table, and a kind no plugin provides kept byte for byte.
 #include "tfd/Classification.h"
 #include "tfd/CpuRenderer.h"
-#include "tfd/DerivedData.h"
 #include "tfd/Derivatives.h"
+#include "tfd/DerivedData.h"
 #include "tfd/Document.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -246,7 +246,8 @@ private slots:
     void theDocumentDropsDerivedDataWithItsVolume() {
         Document doc;
         doc.setVolume(rampVolume(8), QStringLiteral("sample:8"));
-        doc.derived().insert(doc.volume(), QStringLiteral("k"), std::make_shared<DerivedField>(Volume::Dimensions{8, 8, 8}, 1, DerivedField::Storage::Float32));
+        doc.derived().insert(doc.volume(), QStringLiteral("k"),
+                             std::make_shared<DerivedField>(Volume::Dimensions{8, 8, 8}, 1, DerivedField::Storage::Float32));
         QVERIFY(doc.derived().find(QStringLiteral("k")));
         doc.setVolume(rampVolume(8), QStringLiteral("sample:8"));
         QVERIFY(!doc.derived().find(QStringLiteral("k")));

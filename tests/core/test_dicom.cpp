@@ -222,7 +222,8 @@ private slots:
     }
 
     void volumesToldApartByInstanceNumbersOnly() {
-        checkVolumes(QStringLiteral("instance_order"), {QStringLiteral("instance order 1"), QStringLiteral("instance order 2"), QStringLiteral("instance order 3")});
+        checkVolumes(QStringLiteral("instance_order"),
+                     {QStringLiteral("instance order 1"), QStringLiteral("instance order 2"), QStringLiteral("instance order 3")});
     }
 
     void gePepolarRowsPutBack() {
@@ -264,7 +265,8 @@ private slots:
 
     void directoryFilesInACycleFallBackToTheFolder() {
         const ScanResult scan = scanCase(QStringLiteral("dicomdir_cycle"));
-        QVERIFY2(scan.notes.join(' ').contains(QStringLiteral("refers back")) && scan.notes.join(' ').contains(QStringLiteral("Scanned the folder instead")),
+        QVERIFY2(scan.notes.join(' ').contains(QStringLiteral("refers back")) &&
+                     scan.notes.join(' ').contains(QStringLiteral("Scanned the folder instead")),
                  qPrintable(scan.notes.join('\n')));
         QCOMPARE(int(scan.series.size()), 1);
         QCOMPARE(int(scan.series.front().slices.size()), 10);
@@ -368,7 +370,8 @@ private slots:
         QVERIFY(v);
         const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
         const Volume::Matrix3 expected{c, 0, -s, s, 0, c, 0, -1, 0};
-        for (int i = 0; i < 9; ++i) QVERIFY2(std::abs(v->direction()[std::size_t(i)] - expected[std::size_t(i)]) < 1e-6, qPrintable(QString::number(i)));
+        for (int i = 0; i < 9; ++i)
+            QVERIFY2(std::abs(v->direction()[std::size_t(i)] - expected[std::size_t(i)]) < 1e-6, qPrintable(QString::number(i)));
         QCOMPARE(v->origin(), (Volume::Vector3{-10.0, -20.0, 30.0}));
         QCOMPARE(v->primary().value(v->index(5, 6, 7)), synthetic::storedValue(5, 6, 7) - 1024.0);
     }
@@ -379,7 +382,8 @@ private slots:
         QCOMPARE(v->dimensions(), (Volume::Dimensions{32, 24, 20}));
         QVERIFY(std::abs(v->spacing()[2] - 1.5) < 1e-9);
         QCOMPARE(v->origin(), (Volume::Vector3{-10.0, -20.0, 30.0}));
-        for (int z = 0; z < 20; ++z) QCOMPARE(v->primary().value(v->index(3, 4, z)), synthetic::storedValue(3, 4, z) - (z % 2 == 0 ? 1024.0 : 1000.0));
+        for (int z = 0; z < 20; ++z)
+            QCOMPARE(v->primary().value(v->index(3, 4, z)), synthetic::storedValue(3, 4, z) - (z % 2 == 0 ? 1024.0 : 1000.0));
     }
 
     void memoryRefusedWithNumbers() {

@@ -91,8 +91,7 @@ private slots:
         Document doc;
         doc.setVolume(m_volume, QStringLiteral("sample:24"));
         const auto original = doc.transferFunction().clone();
-        for (int i = 0; i < 20; ++i)
-            doc.editTransferFunction(withPoint(doc, -500.0 + 10 * i, 0.3f), QStringLiteral("Drag"), EditPhase::Dragging);
+        for (int i = 0; i < 20; ++i) doc.editTransferFunction(withPoint(doc, -500.0 + 10 * i, 0.3f), QStringLiteral("Drag"), EditPhase::Dragging);
         doc.editTransferFunction(withPoint(doc, 0.0, 0.3f), QStringLiteral("Drag"), EditPhase::Finished);
         QCOMPARE(doc.undoStack()->count(), 1);
         QCOMPARE(int(doc.transferFunction1D()->points().size()), int(static_cast<const TransferFunction1D&>(*original).points().size()) + 21);

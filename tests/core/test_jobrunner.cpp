@@ -20,21 +20,22 @@ private slots:
         QThread* workerThread = nullptr;
         QThread* doneThread = nullptr;
         std::optional<int> result;
-        jobs.run<int>(QStringLiteral("sum"),
-                      [&](JobControl& c) {
-                          workerThread = QThread::currentThread();
-                          int s = 0;
-                          for (int i = 1; i <= 100; ++i) {
-                              s += i;
-                              c.setProgress(i / 100.0);
-                          }
-                          return s;
-                      },
-                      [&](const JobOutcome& o, std::optional<int>& value) {
-                          QCOMPARE(o.status, JobOutcome::Status::Finished);
-                          doneThread = QThread::currentThread();
-                          result = value;
-                      });
+        jobs.run<int>(
+            QStringLiteral("sum"),
+            [&](JobControl& c) {
+                workerThread = QThread::currentThread();
+                int s = 0;
+                for (int i = 1; i <= 100; ++i) {
+                    s += i;
+                    c.setProgress(i / 100.0);
+                }
+                return s;
+            },
+            [&](const JobOutcome& o, std::optional<int>& value) {
+                QCOMPARE(o.status, JobOutcome::Status::Finished);
+                doneThread = QThread::currentThread();
+                result = value;
+            });
         QTRY_VERIFY(result.has_value());
         QCOMPARE(*result, 5050);
         QVERIFY(workerThread != QThread::currentThread());
@@ -48,15 +49,16 @@ private slots:
         JobRunner jobs;
         std::atomic<bool> started{false};
         std::optional<JobOutcome> outcome;
-        const int id = jobs.submit(QStringLiteral("forever"),
-                                   [&](JobControl& c) {
-                                       started = true;
-                                       for (;;) {
-                                           c.throwIfCancelled();
-                                           QThread::msleep(1);
-                                       }
-                                   },
-                                   [&](const JobOutcome& o) { outcome = o; });
+        const int id = jobs.submit(
+            QStringLiteral("forever"),
+            [&](JobControl& c) {
+                started = true;
+                for (;;) {
+                    c.throwIfCancelled();
+                    QThread::msleep(1);
+                }
+            },
+            [&](const JobOutcome& o) { outcome = o; });
         QTRY_VERIFY(started.load());
         jobs.cancel(id);
         QTRY_VERIFY(outcome.has_value());
@@ -67,8 +69,8 @@ private slots:
         JobRunner jobs;
         QSignalSpy finished(&jobs, &JobRunner::jobFinished);
         std::optional<JobOutcome> outcome;
-        jobs.submit(QStringLiteral("bad"), [](JobControl&) { throw std::runtime_error("disk on fire"); },
-                    [&](const JobOutcome& o) { outcome = o; });
+        jobs.submit(
+            QStringLiteral("bad"), [](JobControl&) { throw std::runtime_error("disk on fire"); }, [&](const JobOutcome& o) { outcome = o; });
         QTRY_VERIFY(outcome.has_value());
         QCOMPARE(outcome->status, JobOutcome::Status::Failed);
         QCOMPARE(outcome->error, QStringLiteral("disk on fire"));

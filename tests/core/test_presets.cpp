@@ -38,7 +38,6 @@ private slots:
         for (const auto& p : TfPreset::all()) QVERIFY(!p.name.isEmpty() && !p.points.empty());
     }
 
-
     void probeFindsTheVoxelOnThePlane() {
         auto v = SamplePhantom::create(64);
         ViewState view;

@@ -74,8 +74,9 @@ class TestReaders : public QObject {
 
 private slots:
     void nrrdRawLittleEndianWithGeometry() {
-        const QByteArray header = "NRRD0004\n# a comment\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: 4 3 2\n"
-                                  "space directions: (0.5,0,0) (0,0.75,0) (0,0,2.5)\nspace origin: (-10,20.5,3)\nendian: little\nencoding: raw\n\n";
+        const QByteArray header =
+            "NRRD0004\n# a comment\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: 4 3 2\n"
+            "space directions: (0.5,0,0) (0,0.75,0) (0,0,2.5)\nspace origin: (-10,20.5,3)\nendian: little\nencoding: raw\n\n";
         auto v = open(write(QStringLiteral("a.nrrd"), header + bytes(m_values.data(), m_values.size() * 2)));
         QVERIFY(v);
         checkValues(*v);
@@ -85,8 +86,9 @@ private slots:
     }
 
     void nrrdBigEndianGzipAndRas() {
-        const QByteArray header = "NRRD0005\ntype: int16\ndimension: 3\nspace: right-anterior-superior\nsizes: 4 3 2\n"
-                                  "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (5,6,7)\nendian: big\nencoding: gzip\n\n";
+        const QByteArray header =
+            "NRRD0005\ntype: int16\ndimension: 3\nspace: right-anterior-superior\nsizes: 4 3 2\n"
+            "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (5,6,7)\nendian: big\nencoding: gzip\n\n";
         auto v = open(write(QStringLiteral("b.nrrd"), header + gzip(swapped16(bytes(m_values.data(), m_values.size() * 2)))));
         QVERIFY(v);
         checkValues(*v);
@@ -129,7 +131,7 @@ private slots:
         std::vector<double> values(24);
         for (std::size_t i = 0; i < values.size(); ++i) values[i] = double(i) * 0.37 - 3.0;
         auto v = open(write(QStringLiteral("dbl.nrrd"), QByteArray("NRRD0004\ntype: double\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n\n") +
-                                                           bytes(values.data(), values.size() * sizeof(double))));
+                                                            bytes(values.data(), values.size() * sizeof(double))));
         QVERIFY(v);
         QCOMPARE(v->primary().type(), ScalarType::Float32);
         QCOMPARE(v->primary().value(23), double(float(23 * 0.37 - 3.0)));
@@ -221,9 +223,10 @@ private slots:
     }
 
     void metaImageLocalDetachedAndCompressed() {
-        const QByteArray header = "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-                                  "TransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 1 2 3\nElementSpacing = 0.8 0.8 1.5\nDimSize = 4 3 2\n"
-                                  "ElementType = MET_SHORT\n";
+        const QByteArray header =
+            "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+            "TransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 1 2 3\nElementSpacing = 0.8 0.8 1.5\nDimSize = 4 3 2\n"
+            "ElementType = MET_SHORT\n";
         const QByteArray data = bytes(m_values.data(), m_values.size() * 2);
         auto local = open(write(QStringLiteral("a.mha"), header + "ElementDataFile = LOCAL\n" + data));
         QVERIFY(local);

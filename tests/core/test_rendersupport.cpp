@@ -230,9 +230,9 @@ private slots:
                 QVector3D towardsViewer, up, right;
             };
             // The viewer's right: the patient's left seen from the front, their right from behind.
-            for (const Case& k : {Case{StandardView::Anterior, -P, S, L}, Case{StandardView::Posterior, P, S, -L},
-                                  Case{StandardView::Left, L, S, P}, Case{StandardView::Right, -L, S, -P},
-                                  Case{StandardView::Superior, S, -P, -L}, Case{StandardView::Inferior, -S, -P, L}}) {
+            for (const Case& k :
+                 {Case{StandardView::Anterior, -P, S, L}, Case{StandardView::Posterior, P, S, -L}, Case{StandardView::Left, L, S, P},
+                  Case{StandardView::Right, -L, S, -P}, Case{StandardView::Superior, S, -P, -L}, Case{StandardView::Inferior, -S, -P, L}}) {
                 Camera c;
                 c.zoom = 1.7f;
                 c.setStandardView(k.view, d);

@@ -78,7 +78,8 @@ private slots:
         }
         QVERIFY(size > 10'000'000);  // large enough that a kill lands inside a write
         // No temporary file is left looking like a session.
-        for (const QString& f : QDir(dir.path()).entryList(QDir::Files)) QVERIFY2(f == QStringLiteral("big.tfds") || !f.endsWith(QStringLiteral(".tfds")), qPrintable(f));
+        for (const QString& f : QDir(dir.path()).entryList(QDir::Files))
+            QVERIFY2(f == QStringLiteral("big.tfds") || !f.endsWith(QStringLiteral(".tfds")), qPrintable(f));
     }
 };
 

@@ -14,8 +14,11 @@ namespace {
 
 TransferFunction1D sampleTf() {
     TransferFunction1D tf({-1024.0, 3071.0}, 256);
-    tf.setPoints({{-1024, {0, 0, 0, 0}}, {-300, {0.8f, 0.5f, 0.3f, 0.0f}}, {40, {0.9f, 0.2f, 0.2f, 0.15f}},
-                  {400, {1.0f, 0.9f, 0.8f, 0.7f}}, {3071, {1, 1, 1, 0.9f}}});
+    tf.setPoints({{-1024, {0, 0, 0, 0}},
+                  {-300, {0.8f, 0.5f, 0.3f, 0.0f}},
+                  {40, {0.9f, 0.2f, 0.2f, 0.15f}},
+                  {400, {1.0f, 0.9f, 0.8f, 0.7f}},
+                  {3071, {1, 1, 1, 0.9f}}});
     return tf;
 }
 
@@ -51,7 +54,7 @@ private slots:
         QTest::newRow("paraview") << int(F::ParaView) << 1e-6;
         QTest::newRow("slicer-vp") << int(F::SlicerVp) << 1e-6;
         QTest::newRow("slicer-json") << int(F::SlicerJson) << 1e-6;
-        QTest::newRow("imagevis3d") << int(F::ImageVis3D) << 0.02;  // resampled at 256 entries
+        QTest::newRow("imagevis3d") << int(F::ImageVis3D) << 0.02;        // resampled at 256 entries
         QTest::newRow("voreen") << int(F::Voreen) << 0.5 / 255.0 + 1e-6;  // 8-bit colours
     }
     void roundTripsEveryFormat() {

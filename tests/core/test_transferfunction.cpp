@@ -11,7 +11,7 @@ using namespace tfd;
 
 namespace {
 bool near(float a, float b, float eps = 1e-6f) { return std::abs(a - b) <= eps; }
-}
+}  // namespace
 
 class TestTransferFunction : public QObject {
     Q_OBJECT
@@ -24,8 +24,8 @@ private slots:
         // Bin centres are 5, 15, ..., 95.
         QCOMPARE(tf.binCentre(0), 5.0);
         QCOMPARE(tf.binCentre(9), 95.0);
-        QCOMPARE(t[0], (Rgba{1, 0, 0, 0}));   // constant before the first point
-        QCOMPARE(t[9], (Rgba{0, 0, 1, 0.8f})); // constant after the last
+        QCOMPARE(t[0], (Rgba{1, 0, 0, 0}));     // constant before the first point
+        QCOMPARE(t[9], (Rgba{0, 0, 1, 0.8f}));  // constant after the last
         // 45 lies 25/40 of the way from 20 to 60.
         QVERIFY(near(t[4].a, 0.8f * 25.f / 40.f));
         QVERIFY(near(t[4].r, 1.f - 25.f / 40.f));
@@ -42,7 +42,7 @@ private slots:
         QCOMPARE(tf.addPoint({5, {0, 0, 0, 0.5f}}), 0);
         QCOMPARE(tf.addPoint({2, {0, 0, 0, 2.0f}}), 0);  // opacity clamped to 1
         QCOMPARE(tf.points()[0].colour.a, 1.f);
-        QCOMPARE(tf.addPoint({std::nan(""), {}}), -1);    // NaN refused
+        QCOMPARE(tf.addPoint({std::nan(""), {}}), -1);  // NaN refused
         QCOMPARE(tf.movePoint(0, {9, {0, 0, 0, 0.1f}}), 1);
         QCOMPARE(tf.points()[1].value, 9.0);
         tf.removePoint(0);
@@ -69,8 +69,8 @@ private slots:
         QCOMPARE(tf.binOf(0.0), 0);
         QCOMPARE(tf.binOf(255.0), 255);
         QCOMPARE(tf.binOf(128.0), 128);
-        QCOMPARE(tf.binOf(-5.0), 0);    // clamped
-        QCOMPARE(tf.binOf(300.0), 255); // clamped
+        QCOMPARE(tf.binOf(-5.0), 0);     // clamped
+        QCOMPARE(tf.binOf(300.0), 255);  // clamped
     }
 
     void valueRangeMappingSigned16Hounsfield() {

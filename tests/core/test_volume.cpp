@@ -15,8 +15,8 @@ class TestVolume : public QObject {
     Q_OBJECT
 private slots:
     void scalarTypesRoundTripNames() {
-        for (ScalarType t : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16, ScalarType::UInt32,
-                             ScalarType::Int32, ScalarType::Float32}) {
+        for (ScalarType t : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16, ScalarType::UInt32, ScalarType::Int32,
+                             ScalarType::Float32}) {
             QCOMPARE(scalarTypeFromName(scalarTypeName(t)), std::optional<ScalarType>(t));
         }
         QCOMPARE(scalarSize(ScalarType::Int16), std::size_t(2));

@@ -6,9 +6,9 @@
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcrleerg.h>
 #include <dcmtk/dcmdata/dcuid.h>
-#include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcvrfd.h>
 #include <dcmtk/dcmdata/dcvrlo.h>
 #include <dcmtk/dcmdata/dcvrss.h>
@@ -19,8 +19,8 @@
 #include <dcmtk/oflog/oflog.h>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <random>
 #include <vector>
@@ -51,7 +51,7 @@ struct SliceSpec {
     double bValue = -1.0;       // DiffusionBValue, written when >= 0, with the direction when it has one
     std::array<double, 3> bDirection{0, 0, 0};
     bool hasDirection = false;
-    QString pulseSequence;      // GE: PulseSequenceName (0019,109C) and UserData12 (0019,10B3)
+    QString pulseSequence;  // GE: PulseSequenceName (0019,109C) and UserData12 (0019,10B3)
     int userData12 = -1;
     E_TransferSyntax xfer = EXS_LittleEndianExplicit;
     bool noMeta = false;
@@ -114,8 +114,10 @@ bool save(DcmFileFormat& file, const QString& path, const SliceSpec& s, QString*
         DJ_RPLossless jpegParams(6, 0);
         DJLSRepresentationParameter lsParams(0, OFTrue);
         const DcmRepresentationParameter* params = nullptr;
-        if (s.xfer == EXS_JPEGProcess14SV1) params = &jpegParams;
-        else if (s.xfer == EXS_JPEGLSLossless) params = &lsParams;
+        if (s.xfer == EXS_JPEGProcess14SV1)
+            params = &jpegParams;
+        else if (s.xfer == EXS_JPEGLSLossless)
+            params = &lsParams;
         if (ds.chooseRepresentation(s.xfer, params).bad() || !ds.canWriteXfer(s.xfer)) {
             if (error) *error = QStringLiteral("DCMTK cannot encode %1").arg(QString::fromLatin1(DcmXfer(s.xfer).getXferName()));
             return false;
@@ -349,8 +351,10 @@ bool writeNestedDicomDir(const QString& folder, const Geometry& g, bool cycle, Q
     if (!writeSeries(o, error)) return false;
     QStringList images;
     for (const QString& f : QDir(o.folder).entryList(QDir::Files, QDir::Name)) images << QStringLiteral("S0001\\SE01\\") + f;
-    return writeDirectoryFile(QDir(folder).filePath(QStringLiteral("DICOMDIR")), QStringLiteral("STUDY"), {QStringLiteral("S0001\\DIRFILE")}, error) &&
-           writeDirectoryFile(QDir(folder).filePath(QStringLiteral("S0001/DIRFILE")), QStringLiteral("SERIES"), {QStringLiteral("S0001\\SE01\\DIRFILE")}, error) &&
+    return writeDirectoryFile(QDir(folder).filePath(QStringLiteral("DICOMDIR")), QStringLiteral("STUDY"), {QStringLiteral("S0001\\DIRFILE")},
+                              error) &&
+           writeDirectoryFile(QDir(folder).filePath(QStringLiteral("S0001/DIRFILE")), QStringLiteral("SERIES"),
+                              {QStringLiteral("S0001\\SE01\\DIRFILE")}, error) &&
            writeDirectoryFile(QDir(folder).filePath(QStringLiteral("S0001/SE01/DIRFILE")), cycle ? QStringLiteral("SERIES") : QStringLiteral("IMAGE"),
                               cycle ? QStringList{QStringLiteral("S0001\\DIRFILE")} : images, error);
 }
@@ -403,18 +407,30 @@ QStringList writeAll(const QString& folder, QString* error) {
         o.slope = c.slope;
         o.intercept = c.intercept;
         bool ok = true;
-        if (c.name == QLatin1String("shuffled")) o.shuffleNames = true;
-        else if (c.name == QLatin1String("reverse")) o.reverse = true;
-        else if (c.name == QLatin1String("missing_slice")) o.skipSlice = 7;
-        else if (c.name == QLatin1String("tilt")) o.tiltDegrees = 15.0;
-        else if (c.name == QLatin1String("signed12")) o.isSigned = true, o.garbage = true;
-        else if (c.name == QLatin1String("monochrome1")) o.photometric = QStringLiteral("MONOCHROME1");
-        else if (c.name == QLatin1String("no_meta")) o.noMeta = true, o.xfer = EXS_LittleEndianImplicit;
-        else if (c.name == QLatin1String("big_endian")) o.xfer = EXS_BigEndianExplicit;
-        else if (c.name == QLatin1String("jpeg_lossless")) o.xfer = EXS_JPEGProcess14SV1;
-        else if (c.name == QLatin1String("jpeg_ls")) o.xfer = EXS_JPEGLSLossless;
-        else if (c.name == QLatin1String("rle")) o.xfer = EXS_RLELossless;
-        else if (c.name == QLatin1String("deflate")) o.xfer = EXS_DeflatedLittleEndianExplicit;
+        if (c.name == QLatin1String("shuffled"))
+            o.shuffleNames = true;
+        else if (c.name == QLatin1String("reverse"))
+            o.reverse = true;
+        else if (c.name == QLatin1String("missing_slice"))
+            o.skipSlice = 7;
+        else if (c.name == QLatin1String("tilt"))
+            o.tiltDegrees = 15.0;
+        else if (c.name == QLatin1String("signed12"))
+            o.isSigned = true, o.garbage = true;
+        else if (c.name == QLatin1String("monochrome1"))
+            o.photometric = QStringLiteral("MONOCHROME1");
+        else if (c.name == QLatin1String("no_meta"))
+            o.noMeta = true, o.xfer = EXS_LittleEndianImplicit;
+        else if (c.name == QLatin1String("big_endian"))
+            o.xfer = EXS_BigEndianExplicit;
+        else if (c.name == QLatin1String("jpeg_lossless"))
+            o.xfer = EXS_JPEGProcess14SV1;
+        else if (c.name == QLatin1String("jpeg_ls"))
+            o.xfer = EXS_JPEGLSLossless;
+        else if (c.name == QLatin1String("rle"))
+            o.xfer = EXS_RLELossless;
+        else if (c.name == QLatin1String("deflate"))
+            o.xfer = EXS_DeflatedLittleEndianExplicit;
         if (c.name == QLatin1String("enhanced")) {
             ok = writeEnhanced(o.folder, c.geometry, error);
         } else if (c.name == QLatin1String("nested_dicomdir") || c.name == QLatin1String("dicomdir_cycle")) {

@@ -83,7 +83,8 @@ private slots:
         QVERIFY(QFileInfo::exists(m_dir.filePath(QStringLiteral("all_0_1.nrrd"))));
         QVERIFY(QFileInfo::exists(m_dir.filePath(QStringLiteral("all_1_2.nrrd"))));
         QCOMPARE(all.err.count(QByteArray("scanning ") + QFile::encodeName(twoSeries) + " 100%"), 1);  // one scan for both series
-        const Run noPattern = cli({QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("0,1"), QStringLiteral("-o"), out});
+        const Run noPattern = cli(
+            {QStringLiteral("convert"), twoSeries, QStringLiteral("--series"), QStringLiteral("0,1"), QStringLiteral("-o"), out});
         QCOMPARE(noPattern.code, 2);
         QVERIFY(noPattern.err.contains("{index}"));
         // A 4D series: its volumes named in info, one of them alone with --volume.
@@ -93,7 +94,9 @@ private slots:
         QCOMPARE(four.value("corrections").toArray().first().toObject().value("kind").toString(), QStringLiteral("4d"));
         const QString one = m_dir.filePath(QStringLiteral("phase1.nrrd"));
         QCOMPARE(cli({QStringLiteral("convert"), m_dir.filePath(QStringLiteral("dicom/two_phases")), QStringLiteral("--series"), QStringLiteral("0"),
-                      QStringLiteral("--volume"), QStringLiteral("1"), QStringLiteral("-o"), one}).code, 0);
+                      QStringLiteral("--volume"), QStringLiteral("1"), QStringLiteral("-o"), one})
+                     .code,
+                 0);
         const Run back1 = cli({QStringLiteral("info"), one, QStringLiteral("--json")});
         QCOMPARE(QJsonDocument::fromJson(back1.out).object().value("series").toArray().first().toObject().value("fields").toArray().size(), 1);
         // The corrections a tilted series went through, for scripts.
@@ -115,7 +118,8 @@ private slots:
         const QImage image(png);
         QCOMPARE(image.size(), QSize(160, 120));
         QVERIFY(image.pixelColor(80, 60) != image.pixelColor(2, 2));  // the volume shows over the background
-        const Run bad = cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("big")});
+        const Run bad = cli(
+            {QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("big")});
         QCOMPARE(bad.code, 2);
         QVERIFY(bad.err.contains("--size"));
     }
@@ -141,8 +145,8 @@ private slots:
         const QString tfi = m_dir.filePath(QStringLiteral("ct.tfi"));
         const QString dt = m_dir.filePath(QStringLiteral("ct.1dt"));
         QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, tfi}).code, 0);
-        const Run second = cli({QStringLiteral("tf"), QStringLiteral("convert"), tfi, dt, QStringLiteral("--range"), QStringLiteral("-1000"),
-                                QStringLiteral("3000")});
+        const Run second = cli(
+            {QStringLiteral("tf"), QStringLiteral("convert"), tfi, dt, QStringLiteral("--range"), QStringLiteral("-1000"), QStringLiteral("3000")});
         QCOMPARE(second.code, 0);
         QVERIFY(second.out.contains("[-1000, 3000]"));
         QFile d(dt);
@@ -150,7 +154,12 @@ private slots:
         QCOMPARE(d.readLine().trimmed(), QByteArray("4001"));  // one entry per HU
         const QString pv = m_dir.filePath(QStringLiteral("out.json"));
         QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, pv, QStringLiteral("--format"), QStringLiteral("paraview")}).code, 0);
-        QVERIFY(QJsonDocument::fromJson([&] { QFile p(pv); p.open(QIODevice::ReadOnly); return p.readAll(); }()).isArray());
+        QVERIFY(QJsonDocument::fromJson([&] {
+                    QFile p(pv);
+                    p.open(QIODevice::ReadOnly);
+                    return p.readAll();
+                }())
+                    .isArray());
         const Run bad = cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("x.png"))});
         QCOMPARE(bad.code, 1);
         QVERIFY(bad.err.contains("unknown transfer function format"));
@@ -197,17 +206,21 @@ private slots:
         QCOMPARE(o.value("distinct_looks").toInt() <= tiles.size(), true);
         // Every boundary alone in one tile at least.
         for (int b = 0; b < o.value("boundaries").toInt(); ++b)
-            QVERIFY2(std::any_of(tiles.begin(), tiles.end(), [&](const QJsonValue& t) {
-                         return t.toObject().value("boundaries").toArray() == QJsonArray{b} && t.toObject().value("materials").toArray().isEmpty();
-                     }),
+            QVERIFY2(std::any_of(tiles.begin(), tiles.end(),
+                                 [&](const QJsonValue& t) {
+                                     return t.toObject().value("boundaries").toArray() == QJsonArray{b} &&
+                                            t.toObject().value("materials").toArray().isEmpty();
+                                 }),
                      qPrintable(QStringLiteral("boundary %1").arg(b)));
         const QImage image(sheet);
         const int columns = int(std::ceil(std::sqrt(double(tiles.size())))), rows = int((tiles.size() + columns - 1) / columns);
         QCOMPARE(image.size(), QSize(columns * 132 + 4, rows * (132 + 14) + 4));  // 128 px tiles, 4 px gaps, 14 px captions
         // The same seed gives the same sheet.
         const QString again = m_dir.filePath(QStringLiteral("again.png"));
-        QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"), QStringLiteral("--count"),
-                      QStringLiteral("9"), QStringLiteral("-o"), again}).code, 0);
+        QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"),
+                      QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), again})
+                     .code,
+                 0);
         QCOMPARE(QImage(again), image);
         QCOMPARE(cli({QStringLiteral("gallery"), QStringLiteral("sample:40")}).code, 2);  // no -o
         const Run palette = cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--palette"), QStringLiteral("pastel"),
@@ -265,7 +278,10 @@ private slots:
         const QString tf = m_dir.filePath(QStringLiteral("map-tf.json"));
         QFile f(tf);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        const QJsonObject mapTf{{"kind", "som-map"}, {"map", "grid"}, {"resolution", 8}, {"coordinates", "x"},
+        const QJsonObject mapTf{{"kind", "som-map"},
+                                {"map", "grid"},
+                                {"resolution", 8},
+                                {"coordinates", "x"},
                                 {"rgba16", QString::fromLatin1(qCompress(QByteArray(8 * 8 * 8, '\0')).toBase64())}};
         f.write(QJsonDocument(mapTf).toJson());
         f.close();
@@ -283,10 +299,9 @@ private slots:
     void somTrainThenReduce() {
         const QString map = m_dir.filePath(QStringLiteral("map.json"));
         const Run train = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:32"), QStringLiteral("--attributes"),
-                               QStringLiteral("scalar,gradient,d2"), QStringLiteral("--weights"), QStringLiteral("1,1,0.7"),
-                               QStringLiteral("--map"), QStringLiteral("grid:8x8"), QStringLiteral("--steps1"), QStringLiteral("20000"),
-                               QStringLiteral("--steps2"), QStringLiteral("10000"), QStringLiteral("--seed"), QStringLiteral("4"),
-                               QStringLiteral("-o"), map});
+                               QStringLiteral("scalar,gradient,d2"), QStringLiteral("--weights"), QStringLiteral("1,1,0.7"), QStringLiteral("--map"),
+                               QStringLiteral("grid:8x8"), QStringLiteral("--steps1"), QStringLiteral("20000"), QStringLiteral("--steps2"),
+                               QStringLiteral("10000"), QStringLiteral("--seed"), QStringLiteral("4"), QStringLiteral("-o"), map});
         QVERIFY2(train.code == 0, train.err.constData());
         QVERIFY(train.out.contains("stage 1: 20000 steps"));
         QVERIFY(train.out.contains("QE"));

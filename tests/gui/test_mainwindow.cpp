@@ -10,11 +10,11 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QComboBox>
 #include <QSpinBox>
 #include <QTest>
 
@@ -23,9 +23,7 @@ using tfd::app::MainWindow;
 
 namespace {
 
-QStringList bundledPluginFiles() {
-    return QDir(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR)).entryList({QStringLiteral("*.so")}, QDir::Files);
-}
+QStringList bundledPluginFiles() { return QDir(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR)).entryList({QStringLiteral("*.so")}, QDir::Files); }
 
 QAction* actionNamed(QWidget& w, const QString& name) {
     for (QAction* a : w.findChildren<QAction*>())

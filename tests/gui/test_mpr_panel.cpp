@@ -76,8 +76,8 @@ private slots:
                          Qt::RightButton, Qt::NoModifier);
         QApplication::sendEvent(axial, &move);
         QTest::mouseRelease(axial, Qt::RightButton, Qt::NoModifier, start + QPoint(50, -20));
-        QVERIFY(m_panel->windowWidth() > 400.0);   // right: wider
-        QVERIFY(m_panel->windowCentre() > 40.0);   // up: brighter structures centred
+        QVERIFY(m_panel->windowWidth() > 400.0);  // right: wider
+        QVERIFY(m_panel->windowCentre() > 40.0);  // up: brighter structures centred
         emit const_cast<QComboBox*>(presets)->activated(1);
         QCOMPARE(m_panel->windowCentre(), 400.0);
         QCOMPARE(m_panel->windowWidth(), 1800.0);

@@ -3,9 +3,9 @@
 // controls reach the renderer (back-end, classification, lighting), standard views look from the
 // patient side, and the view's image follows each setting.
 
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "VolumeView.h"
-#include "ImageCompare.h"
 #include "WindowTestSupport.h"
 
 #include "tfd/CpuRenderer.h"
@@ -15,11 +15,11 @@
 
 #include <QApplication>
 #include <QCheckBox>
-#include <QMouseEvent>
-#include <QElapsedTimer>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -75,8 +75,8 @@ private slots:
         const auto mods = Qt::ControlModifier | Qt::ShiftModifier;
         QTest::mousePress(view, Qt::LeftButton, mods, c);
         for (int i = 1; i <= 12; ++i) {
-            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(0, 5 * i)), view->mapToGlobal(QPointF(c + QPoint(0, 5 * i))),
-                             Qt::NoButton, Qt::LeftButton, mods);
+            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(0, 5 * i)), view->mapToGlobal(QPointF(c + QPoint(0, 5 * i))), Qt::NoButton,
+                             Qt::LeftButton, mods);
             QApplication::sendEvent(view, &move);
         }
         QTest::mouseRelease(view, Qt::LeftButton, mods, c + QPoint(0, 60));

@@ -92,7 +92,9 @@ private slots:
                         const QString name = QStringLiteral("%1 %2 %3 %4")
                                                  .arg(QLatin1String(volume), gl::backendName(backend))
                                                  .arg(int(mode))
-                                                 .arg(shading == 0 ? "unshaded" : shading == 1 ? "headlight" : "fixed light");
+                                                 .arg(shading == 0   ? "unshaded"
+                                                      : shading == 1 ? "headlight"
+                                                                     : "fixed light");
                         QTest::newRow(qPrintable(name)) << QString::fromLatin1(volume) << int(backend) << int(mode) << shading;
                     }
     }
@@ -251,8 +253,8 @@ private slots:
                 error[int(mode)] = rmsDifference(image, reference);
                 image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-spiky-%1-%2.png").arg(gl::backendName(backend)).arg(int(mode)));
             }
-            qInfo("%s at 4-voxel steps, RMS vs reference: post %.1f, simplified %.1f, full %.1f", qPrintable(gl::backendName(backend)),
-                  error[0], error[1], error[2]);
+            qInfo("%s at 4-voxel steps, RMS vs reference: post %.1f, simplified %.1f, full %.1f", qPrintable(gl::backendName(backend)), error[0],
+                  error[1], error[2]);
             QVERIFY(error[2] < 0.6 * error[0]);
             QVERIFY(error[1] < 0.6 * error[0]);
         }

@@ -1,15 +1,15 @@
 // Sessions, autosave, recovery, TF import/export and the dual-domain probe through the real main
 // window and its GL view.
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "VolumeView.h"
-#include "ImageCompare.h"
 #include "WindowTestSupport.h"
 
 #include "BoundaryEmphasis.h"
-#include "tfd/CpuRenderer.h"
-#include "tfd/Session.h"
 #include "MapTransferFunction.h"
 #include "SomReduction.h"
+#include "tfd/CpuRenderer.h"
+#include "tfd/Session.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -143,8 +143,7 @@ private slots:
             QVERIFY(w.importTransferFunction(path));
             const auto* back = w.document().transferFunction1D();
             const auto* want = static_cast<const TransferFunction1D*>(original.get());
-            for (double v : {-900.0, -100.0, 150.0, 200.0, 600.0})
-                QVERIFY2(std::abs(back->evaluate(v).a - want->evaluate(v).a) < 0.02f, name);
+            for (double v : {-900.0, -100.0, 150.0, 200.0, 600.0}) QVERIFY2(std::abs(back->evaluate(v).a - want->evaluate(v).a) < 0.02f, name);
         }
         QSignalSpy failed(&w, &MainWindow::openFailed);
         QVERIFY(!w.importTransferFunction(m_dir.filePath(QStringLiteral("missing.vp"))));
@@ -235,8 +234,8 @@ private slots:
             w.document().derived().insert(w.document().volume(), MapCoordinates::derivedKey(coords->id()), coords->field());
             MapTransferFunction tf(topo->kind(), coords->id());
             // Two Gaussians where voxels are: at the map positions of two voxels of the phantom.
-            for (const auto& [voxel, colour] : {std::pair{volume.index(32, 32, 32), QColor(240, 200, 150)},
-                                                std::pair{volume.index(32, 12, 32), QColor(90, 160, 255)}}) {
+            for (const auto& [voxel, colour] :
+                 {std::pair{volume.index(32, 32, 32), QColor(240, 200, 150)}, std::pair{volume.index(32, 12, 32), QColor(90, 160, 255)}}) {
                 QVector3D centre(coords->channel(voxel, 0), coords->channel(voxel, 1),
                                  topo->kind() == SomTopology::Kind::Grid ? 0.f : coords->channel(voxel, 2));
                 tf = tf.withGaussian({centre, topo->kind() == SomTopology::Kind::Grid ? 0.12f : 0.5f, 0.6f},
@@ -253,14 +252,15 @@ private slots:
                 o.stepVoxels = view->stepVoxels();
                 o.shading = hq;
                 o.preClassifyLookups = hq;
-                const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o, nullptr, &w.document().derived());
+                const QImage cpu = renderVolume(volume, w.document().transferFunction(), w.document().viewState(), o, nullptr,
+                                                &w.document().derived());
                 int lit = 0;
                 for (int y = 0; y < gl.height(); ++y)
                     for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != QColor(24, 26, 32);
                 QVERIFY(lit > gl.width() * gl.height() / 20);
                 const double db = psnr(gl, cpu);
-                qInfo("map TF (%s%s), GL vs CPU: PSNR %.1f dB, %d pixels show the volume", qPrintable(topology),
-                      hq ? ", high quality, shaded" : "", db, lit);
+                qInfo("map TF (%s%s), GL vs CPU: PSNR %.1f dB, %d pixels show the volume", qPrintable(topology), hq ? ", high quality, shaded" : "",
+                      db, lit);
                 gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/map-tf-gl-%1%2.png")
                             .arg(topo->kind() == SomTopology::Kind::Grid ? "grid" : "sphere", hq ? "-hq" : ""));
                 QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
@@ -314,8 +314,7 @@ private slots:
         const QImage shown = view->grab().toImage();
         shown.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/clipping-inset.png"));
         const QColor insetCentre = shown.pixelColor(insetWidget->geometry().topLeft() + inset);
-        QVERIFY2(insetCentre.red() == insetCentre.green() && insetCentre.red() > 40,
-                 qPrintable(insetCentre.name()));
+        QVERIFY2(insetCentre.red() == insetCentre.green() && insetCentre.red() > 40, qPrintable(insetCentre.name()));
         ClippingPlane off = w.document().viewState().clip;
         off.enabled = false;
         w.document().editClippingPlane(off, QStringLiteral("off"));

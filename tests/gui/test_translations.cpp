@@ -15,11 +15,10 @@ private slots:
         tfd::app::MainWindow w;
         QStringList titles;
         for (QAction* a : w.menuBar()->actions()) titles << a->text();
-        QCOMPARE(titles, (QStringList{QStringLiteral("&Arquivo"), QStringLiteral("&Editar"), QStringLiteral("E&xibir"),
-                                      QStringLiteral("&Plugins"), QStringLiteral("Aj&uda")}));
+        QCOMPARE(titles, (QStringList{QStringLiteral("&Arquivo"), QStringLiteral("&Editar"), QStringLiteral("E&xibir"), QStringLiteral("&Plugins"),
+                                      QStringLiteral("Aj&uda")}));
         // Plural forms and arguments translate too.
-        QCOMPARE(QCoreApplication::translate("tfd::app::MainWindow", "Opened %1").arg(QStringLiteral("x")),
-                 QStringLiteral("Aberto: x"));
+        QCOMPARE(QCoreApplication::translate("tfd::app::MainWindow", "Opened %1").arg(QStringLiteral("x")), QStringLiteral("Aberto: x"));
     }
 
     void englishWhenChosenInPreferences() {

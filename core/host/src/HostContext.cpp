@@ -38,8 +38,10 @@ QImage refusedTile(QSize size, QColor background) {
 QUndoStack& HostContext::undoStack() { return *m_doc.undoStack(); }
 
 void HostContext::showStatusMessage(const QString& message, int timeoutMs) {
-    if (m_status) m_status(message, timeoutMs);
-    else qInfo().noquote() << message;
+    if (m_status)
+        m_status(message, timeoutMs);
+    else
+        qInfo().noquote() << message;
 }
 
 int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
@@ -57,13 +59,15 @@ int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunc
             if (outcome.status != JobOutcome::Status::Finished || !done) return;
             std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, view, options) : std::vector<QImage>();
             // No GL after all, or the volume changed meanwhile: the CPU renderer, in the background.
-            if (drawn.size() != tfs.size()) renderOnCpu(std::move(tfs), view, options, std::move(done));
-            else done(std::move(drawn));
+            if (drawn.size() != tfs.size())
+                renderOnCpu(std::move(tfs), view, options, std::move(done));
+            else
+                done(std::move(drawn));
         });
 }
 
-int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ViewState& view,
-                             const ThumbnailOptions& options, std::function<void(std::vector<QImage>)> done) {
+int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ViewState& view, const ThumbnailOptions& options,
+                             std::function<void(std::vector<QImage>)> done) {
     auto volume = m_doc.volume();
     auto images = std::make_shared<std::vector<QImage>>();
     auto refusals = std::make_shared<QStringList>();

@@ -71,8 +71,7 @@ QString PluginManager::checkMetaData(const QJsonObject& qt, PluginSpec& spec) {
     if (!idRe.match(spec.id).hasMatch()) return tr("metadata has a missing or malformed \"id\" (\"%1\")").arg(spec.id);
     if (spec.name.isEmpty()) return tr("metadata has no \"name\"");
     if (!isVersion(spec.version)) return tr("metadata has a missing or malformed \"version\" (\"%1\")").arg(spec.version);
-    if (!isVersion(spec.compatVersion))
-        return tr("metadata has a missing or malformed \"compatVersion\" (\"%1\")").arg(spec.compatVersion);
+    if (!isVersion(spec.compatVersion)) return tr("metadata has a missing or malformed \"compatVersion\" (\"%1\")").arg(spec.compatVersion);
     if (compareVersions(spec.compatVersion, spec.version) > 0)
         return tr("\"compatVersion\" %1 is newer than \"version\" %2").arg(spec.compatVersion, spec.version);
     return {};

@@ -4,11 +4,11 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QRegularExpression>
-#include <QStandardPaths>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <QSaveFile>
+#include <QStandardPaths>
 
 namespace tfd {
 
@@ -20,9 +20,14 @@ QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates
         if (v->fieldCount() > 0) volume.insert("type", scalarTypeName(v->primary().type()));
         volume.insert("checksum", doc.volumeChecksum());
     }
-    return {{"format", kFormatName}, {"version", kFormatVersion}, {"volume", volume},
-            {"transferFunction", doc.transferFunction().toJson()}, {"view", doc.viewState().toJson()},
-            {"history", doc.history()->toJson()}, {"derived", doc.derived().persistentToJson()}, {"plugins", pluginStates}};
+    return {{"format", kFormatName},
+            {"version", kFormatVersion},
+            {"volume", volume},
+            {"transferFunction", doc.transferFunction().toJson()},
+            {"view", doc.viewState().toJson()},
+            {"history", doc.history()->toJson()},
+            {"derived", doc.derived().persistentToJson()},
+            {"plugins", pluginStates}};
 }
 
 bool Session::save(const Document& doc, const QString& path, QString* error, const QJsonObject& pluginStates) {
@@ -66,8 +71,7 @@ std::optional<Session::Contents> Session::fromJson(const QJsonObject& json, QStr
     const int version = json.value("version").toInt(0);
     if (version < 1) return fail(tr("the session has no valid format version."));
     if (version > kFormatVersion)
-        return fail(tr("the session was written by a newer TF Designer (format %1; this version reads up to %2).")
-                        .arg(version).arg(kFormatVersion));
+        return fail(tr("the session was written by a newer TF Designer (format %1; this version reads up to %2).").arg(version).arg(kFormatVersion));
     Contents c;
     c.volumeSource = json.value("volume").toObject().value("source").toString();
     c.volumeChecksum = json.value("volume").toObject().value("checksum").toString();

@@ -187,16 +187,23 @@ QByteArray writeSlicerJson(const TransferFunction1D& tf) {
         op.append(QJsonObject{{"x", p.value}, {"y", double(p.colour.a)}, {"midpoint", 0.5}, {"sharpness", 0.0}});
         col.append(QJsonObject{{"x", p.value},
                                {"color", QJsonArray{double(p.colour.r), double(p.colour.g), double(p.colour.b)}},
-                               {"midpoint", 0.5}, {"sharpness", 0.0}});
+                               {"midpoint", 0.5},
+                               {"sharpness", 0.0}});
     }
-    const QJsonObject component{{"componentWeight", 1.0}, {"shade", true},
+    const QJsonObject component{{"componentWeight", 1.0},
+                                {"shade", true},
                                 {"lighting", QJsonObject{{"ambient", 0.2}, {"diffuse", 0.9}, {"specular", 0.3}, {"specularPower", 10.0}}},
-                                {"disableGradientOpacity", true}, {"scalarOpacityUnitDistance", 1.0},
-                                {"scalarOpacity", QJsonObject{{"points", op}}}, {"rgbTransferFunction", QJsonObject{{"points", col}}}};
-    const QJsonObject vp{{"effectiveRange", QJsonArray{tf.range().min, tf.range().max}}, {"interpolationType", "linear"},
-                         {"independentComponents", true}, {"components", QJsonArray{component}}};
-    return QJsonDocument(QJsonObject{{"@schema", "https://raw.githubusercontent.com/Slicer/Slicer/main/Modules/Loadable/"
-                                                 "VolumeRendering/Resources/Schema/volume-property-schema-v1.0.0.json#"},
+                                {"disableGradientOpacity", true},
+                                {"scalarOpacityUnitDistance", 1.0},
+                                {"scalarOpacity", QJsonObject{{"points", op}}},
+                                {"rgbTransferFunction", QJsonObject{{"points", col}}}};
+    const QJsonObject vp{{"effectiveRange", QJsonArray{tf.range().min, tf.range().max}},
+                         {"interpolationType", "linear"},
+                         {"independentComponents", true},
+                         {"components", QJsonArray{component}}};
+    return QJsonDocument(QJsonObject{{"@schema",
+                                      "https://raw.githubusercontent.com/Slicer/Slicer/main/Modules/Loadable/"
+                                      "VolumeRendering/Resources/Schema/volume-property-schema-v1.0.0.json#"},
                                      {"volumeProperties", QJsonArray{vp}}})
         .toJson(QJsonDocument::Indented);
 }
@@ -249,8 +256,7 @@ std::unique_ptr<TransferFunction1D> parseVoreen(const QByteArray& data, std::opt
     Rgba left, right;
     auto colour = [&] {
         const auto a = xml.attributes();
-        return Rgba{a.value("r").toFloat() / 255.f, a.value("g").toFloat() / 255.f, a.value("b").toFloat() / 255.f,
-                    a.value("a").toFloat() / 255.f};
+        return Rgba{a.value("r").toFloat() / 255.f, a.value("g").toFloat() / 255.f, a.value("b").toFloat() / 255.f, a.value("a").toFloat() / 255.f};
     };
     while (!xml.atEnd()) {
         xml.readNext();
@@ -350,19 +356,19 @@ std::optional<TfFormats::Format> TfFormats::formatByName(const QString& n) {
 
 QString TfFormats::name(Format f) {
     switch (f) {
-    case Format::Native: return QStringLiteral("native");
-    case Format::ParaView: return QStringLiteral("paraview");
-    case Format::SlicerVp: return QStringLiteral("slicer-vp");
-    case Format::SlicerJson: return QStringLiteral("slicer-json");
-    case Format::ImageVis3D: return QStringLiteral("imagevis3d");
-    case Format::Voreen: return QStringLiteral("voreen");
+        case Format::Native: return QStringLiteral("native");
+        case Format::ParaView: return QStringLiteral("paraview");
+        case Format::SlicerVp: return QStringLiteral("slicer-vp");
+        case Format::SlicerJson: return QStringLiteral("slicer-json");
+        case Format::ImageVis3D: return QStringLiteral("imagevis3d");
+        case Format::Voreen: return QStringLiteral("voreen");
     }
     return {};
 }
 
 QStringList TfFormats::nameFilters() {
     return {tr("All transfer functions (*.json *.vp *.1dt *.tfi)"), tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
-            tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"), tr("Voreen (*.tfi)")};
+            tr("3D Slicer volume property (*.vp *.vp.json)"),       tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)")};
 }
 
 std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error) {
@@ -374,31 +380,31 @@ std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, For
     };
     QJsonDocument doc;
     switch (format) {
-    case Format::Native:
-    case Format::ParaView: {
-        if (!json(doc)) return nullptr;
-        // ".json" is both ours and ParaView's: the content decides.
-        if (doc.isArray() || doc.object().contains("RGBPoints")) return parseParaView(doc, range, error);
-        auto tf = TransferFunction1D::fromJson1D(doc.object(), error);
-        if (tf && range) tf->setRange(*range);
-        return tf;
-    }
-    case Format::SlicerVp: return parseSlicerVp(data, range, error);
-    case Format::SlicerJson: return json(doc) ? parseSlicerJson(doc, range, error) : nullptr;
-    case Format::ImageVis3D: return parseImageVis3D(data, range, error);
-    case Format::Voreen: return parseVoreen(data, range, error);
+        case Format::Native:
+        case Format::ParaView: {
+            if (!json(doc)) return nullptr;
+            // ".json" is both ours and ParaView's: the content decides.
+            if (doc.isArray() || doc.object().contains("RGBPoints")) return parseParaView(doc, range, error);
+            auto tf = TransferFunction1D::fromJson1D(doc.object(), error);
+            if (tf && range) tf->setRange(*range);
+            return tf;
+        }
+        case Format::SlicerVp: return parseSlicerVp(data, range, error);
+        case Format::SlicerJson: return json(doc) ? parseSlicerJson(doc, range, error) : nullptr;
+        case Format::ImageVis3D: return parseImageVis3D(data, range, error);
+        case Format::Voreen: return parseVoreen(data, range, error);
     }
     return nullptr;
 }
 
 QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format) {
     switch (format) {
-    case Format::Native: return QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented);
-    case Format::ParaView: return writeParaView(tf);
-    case Format::SlicerVp: return writeSlicerVp(tf);
-    case Format::SlicerJson: return writeSlicerJson(tf);
-    case Format::ImageVis3D: return writeImageVis3D(tf);
-    case Format::Voreen: return writeVoreen(tf);
+        case Format::Native: return QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented);
+        case Format::ParaView: return writeParaView(tf);
+        case Format::SlicerVp: return writeSlicerVp(tf);
+        case Format::SlicerJson: return writeSlicerJson(tf);
+        case Format::ImageVis3D: return writeImageVis3D(tf);
+        case Format::Voreen: return writeVoreen(tf);
     }
     return {};
 }

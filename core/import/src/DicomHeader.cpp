@@ -26,7 +26,9 @@
 namespace tfd::dicom::internal {
 
 QString tr(const char* text) { return QCoreApplication::translate("tfd::dicom::Importer", text); }
-QString tr(const char* text, const char* disambiguation, int n) { return QCoreApplication::translate("tfd::dicom::Importer", text, disambiguation, n); }
+QString tr(const char* text, const char* disambiguation, int n) {
+    return QCoreApplication::translate("tfd::dicom::Importer", text, disambiguation, n);
+}
 
 namespace {
 
@@ -121,7 +123,8 @@ std::optional<Volume::Vector3> vectorOf(DcmElement* a, DcmElement* b, DcmElement
 std::optional<Diffusion> diffusionOf(DcmItem& item, bool searchIntoSub) {
     if (auto b = doubleOf(item, DCM_DiffusionBValue, 0, searchIntoSub)) {
         Diffusion d{*b, {}};
-        const auto x = doubleOf(item, DCM_DiffusionGradientOrientation, 0, searchIntoSub), y = doubleOf(item, DCM_DiffusionGradientOrientation, 1, searchIntoSub),
+        const auto x = doubleOf(item, DCM_DiffusionGradientOrientation, 0, searchIntoSub),
+                   y = doubleOf(item, DCM_DiffusionGradientOrientation, 1, searchIntoSub),
                    z = doubleOf(item, DCM_DiffusionGradientOrientation, 2, searchIntoSub);
         if (x && y && z) d.direction = Volume::Vector3{*x, *y, *z};
         return d;
@@ -202,7 +205,8 @@ void readFunctionalGroups(DcmItem& dataset, FileHeader& h) {
             Uint16 a = 0;
             if (!g.acquisitionNumber && item->findAndGetUint16(DCM_FrameAcquisitionNumber, a, 0, OFTrue).good()) g.acquisitionNumber = int(a);
             if (g.dimensionIndex.empty())
-                for (unsigned long k = 0; item->findAndGetUint32(DCM_DimensionIndexValues, v, k, OFTrue).good(); ++k) g.dimensionIndex.push_back(int(v));
+                for (unsigned long k = 0; item->findAndGetUint32(DCM_DimensionIndexValues, v, k, OFTrue).good(); ++k)
+                    g.dimensionIndex.push_back(int(v));
             if (!g.diffusion) g.diffusion = diffusionOf(*item, true);
         }
     }
@@ -243,7 +247,8 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
         return std::nullopt;
     }
     if (!ds.tagExists(DCM_PixelData) && !ds.tagExists(DCM_FloatPixelData) && !ds.tagExists(DCM_DoubleFloatPixelData)) {
-        *reason = h.modality.isEmpty() ? tr("no image in it (no pixel data).") : tr("no image in it (a %1 object without pixel data).").arg(h.modality);
+        *reason = h.modality.isEmpty() ? tr("no image in it (no pixel data).")
+                                       : tr("no image in it (a %1 object without pixel data).").arg(h.modality);
         return std::nullopt;
     }
     if (!ds.tagExists(DCM_PixelData)) {
@@ -290,7 +295,10 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
     }
     if (f.rows > 65535 || f.columns > 65535 || f.bitsAllocated <= 0 || f.bitsAllocated > 32 || f.bitsStored <= 0 || f.bitsStored > f.bitsAllocated) {
         *reason = tr("the header is inconsistent (Rows %1, Columns %2, Bits Allocated %3, Bits Stored %4).")
-                      .arg(f.rows).arg(f.columns).arg(f.bitsAllocated).arg(f.bitsStored);
+                      .arg(f.rows)
+                      .arg(f.columns)
+                      .arg(f.bitsAllocated)
+                      .arg(f.bitsStored);
         return std::nullopt;
     }
     if (f.samplesPerPixel != 1 && f.samplesPerPixel != 3) {
@@ -301,8 +309,10 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
 
     if (auto p = doublesOf<3>(ds, DCM_ImagePositionPatient)) h.position = Volume::Vector3{(*p)[0], (*p)[1], (*p)[2]};
     if (auto o = doublesOf<6>(ds, DCM_ImageOrientationPatient)) h.orientation = *o;
-    if (auto s = doublesOf<2>(ds, DCM_PixelSpacing)) h.pixelSpacing = *s;
-    else if (auto s2 = doublesOf<2>(ds, DCM_ImagerPixelSpacing)) h.pixelSpacing = *s2;
+    if (auto s = doublesOf<2>(ds, DCM_PixelSpacing))
+        h.pixelSpacing = *s;
+    else if (auto s2 = doublesOf<2>(ds, DCM_ImagerPixelSpacing))
+        h.pixelSpacing = *s2;
     h.sliceThickness = doubleOf(ds, DCM_SliceThickness).value_or(0.0);
     h.spacingBetweenSlices = doubleOf(ds, DCM_SpacingBetweenSlices).value_or(0.0);
     h.manufacturer = stringOf(ds, DCM_Manufacturer);
@@ -382,7 +392,8 @@ namespace {
 // A file holding directory records is a directory file, whatever its name.
 bool isDirectoryFile(DcmFileFormat& file) {
     DcmSequenceOfItems* records = nullptr;
-    return file.getDataset()->findAndGetSequence(DCM_DirectoryRecordSequence, records).good() && records && !file.getDataset()->tagExists(DCM_PixelData);
+    return file.getDataset()->findAndGetSequence(DCM_DirectoryRecordSequence, records).good() && records &&
+           !file.getDataset()->tagExists(DCM_PixelData);
 }
 
 // Lists the records of one directory file. File IDs are relative to the file set's root (the
@@ -395,7 +406,8 @@ void listDirectory(const QString& root, const QString& here, DcmFileFormat& file
         DcmItem* record = records->getItem(i);
         OFString fileId;
         if (!record || record->findAndGetOFStringArray(DCM_ReferencedFileID, fileId).bad() || fileId.empty()) continue;
-        const QStringList parts = QString::fromLatin1(fileId.c_str()).trimmed().split(QRegularExpression(QStringLiteral("[\\\\/]")), Qt::SkipEmptyParts);
+        const QStringList parts =
+            QString::fromLatin1(fileId.c_str()).trimmed().split(QRegularExpression(QStringLiteral("[\\\\/]")), Qt::SkipEmptyParts);
         QString resolved = resolveCaseInsensitive(root, parts);
         if (resolved.isEmpty() && here != root) resolved = resolveCaseInsensitive(here, parts);
         if (resolved.isEmpty()) {
@@ -464,7 +476,8 @@ std::map<QString, QStringList> parseCsaHeader(const std::uint8_t* data, std::siz
     at = 16;
     for (std::uint32_t t = 0; t < tags && t < 1000; ++t) {
         if (at + 84 > size) return out;
-        const QString name = QString::fromLatin1(reinterpret_cast<const char*>(data + at), int(strnlen(reinterpret_cast<const char*>(data + at), 64)));
+        const QString name = QString::fromLatin1(reinterpret_cast<const char*>(data + at),
+                                                 int(strnlen(reinterpret_cast<const char*>(data + at), 64)));
         const std::uint32_t items = u32(at + 76);
         at += 84;
         QStringList values;
@@ -473,7 +486,10 @@ std::map<QString, QStringList> parseCsaHeader(const std::uint8_t* data, std::siz
             const std::uint32_t length = u32(at + 4);
             at += 16;
             if (length > size - at) return out;
-            if (length > 0) values << QString::fromLatin1(reinterpret_cast<const char*>(data + at), int(strnlen(reinterpret_cast<const char*>(data + at), length))).trimmed();
+            if (length > 0)
+                values << QString::fromLatin1(reinterpret_cast<const char*>(data + at),
+                                              int(strnlen(reinterpret_cast<const char*>(data + at), length)))
+                              .trimmed();
             at += (length + 3u) & ~3u;
         }
         out[name] = values;

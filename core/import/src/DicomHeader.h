@@ -48,7 +48,7 @@ struct FileHeader {
     bool enhanced = false;  // geometry from the functional groups
 
     QString manufacturer;
-    std::optional<Diffusion> diffusion;   // standard or vendor tags
+    std::optional<Diffusion> diffusion;  // standard or vendor tags
     // Siemens mosaics: several slices tiled in one image (ImageType MOSAIC, (0019,100A)), with the
     // slice normal of the CSA header (its sign orders the tiles).
     int mosaicImages = 0;

@@ -33,13 +33,13 @@ namespace {
 template <class F>
 void visitTypedMutable(ScalarType type, void* data, F&& fn) {
     switch (type) {
-    case ScalarType::UInt8: fn(static_cast<std::uint8_t*>(data)); break;
-    case ScalarType::Int8: fn(static_cast<std::int8_t*>(data)); break;
-    case ScalarType::UInt16: fn(static_cast<std::uint16_t*>(data)); break;
-    case ScalarType::Int16: fn(static_cast<std::int16_t*>(data)); break;
-    case ScalarType::UInt32: fn(static_cast<std::uint32_t*>(data)); break;
-    case ScalarType::Int32: fn(static_cast<std::int32_t*>(data)); break;
-    case ScalarType::Float32: fn(static_cast<float*>(data)); break;
+        case ScalarType::UInt8: fn(static_cast<std::uint8_t*>(data)); break;
+        case ScalarType::Int8: fn(static_cast<std::int8_t*>(data)); break;
+        case ScalarType::UInt16: fn(static_cast<std::uint16_t*>(data)); break;
+        case ScalarType::Int16: fn(static_cast<std::int16_t*>(data)); break;
+        case ScalarType::UInt32: fn(static_cast<std::uint32_t*>(data)); break;
+        case ScalarType::Int32: fn(static_cast<std::int32_t*>(data)); break;
+        case ScalarType::Float32: fn(static_cast<float*>(data)); break;
     }
 }
 
@@ -72,15 +72,20 @@ public:
         // values come back unscaled.
         const int bits = std::clamp(f.bitsStored, 1, 32);
         const void* rgb = image.getOutputData(bits, 0, 1 /* planar */);
-        if (!rgb) throw LoadFailure{tr("%1: the colour pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image.getStatus())))};
+        if (!rgb)
+            throw LoadFailure{
+                tr("%1: the colour pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image.getStatus())))};
         const std::size_t planeSize = std::size_t(image.getWidth()) * std::size_t(image.getHeight());
         out.resize(4);
         for (int c = 0; c < 3; ++c) {
             out[std::size_t(c + 1)].resize(count);
             double* dst = out[std::size_t(c + 1)].data();
-            if (bits <= 8) copyRescaled(slice, static_cast<const Uint8*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
-            else if (bits <= 16) copyRescaled(slice, static_cast<const Uint16*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
-            else copyRescaled(slice, static_cast<const Uint32*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
+            if (bits <= 8)
+                copyRescaled(slice, static_cast<const Uint8*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
+            else if (bits <= 16)
+                copyRescaled(slice, static_cast<const Uint16*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
+            else
+                copyRescaled(slice, static_cast<const Uint32*>(rgb) + std::size_t(c) * planeSize, dst, 1.0, 0.0);
         }
         out[0].resize(count);
         for (std::size_t i = 0; i < count; ++i) out[0][i] = std::round(0.299 * out[1][i] + 0.587 * out[2][i] + 0.114 * out[3][i]);  // Rec. 601 luma
@@ -118,11 +123,12 @@ private:
         const PixelFormat& f = m_series.format;
         const Mosaic& m = m_series.mosaic;
         const std::size_t stride = m.active() ? std::size_t(m.montageColumns) : std::size_t(f.columns);
-        const int tx = m.active() && slice.tile >= 0 ? slice.tile % m.tilesPerRow : 0, ty = m.active() && slice.tile >= 0 ? slice.tile / m.tilesPerRow : 0;
+        const int tx = m.active() && slice.tile >= 0 ? slice.tile % m.tilesPerRow : 0,
+                  ty = m.active() && slice.tile >= 0 ? slice.tile / m.tilesPerRow : 0;
         for (int y = 0; y < f.rows; ++y) {
             const int row = slice.flipRows ? f.rows - 1 - y : y;
-            fn(std::size_t(y) * std::size_t(f.columns), (std::size_t(ty) * std::size_t(f.rows) + std::size_t(row)) * stride + std::size_t(tx) * std::size_t(f.columns),
-               f.columns);
+            fn(std::size_t(y) * std::size_t(f.columns),
+               (std::size_t(ty) * std::size_t(f.rows) + std::size_t(row)) * stride + std::size_t(tx) * std::size_t(f.columns), f.columns);
         }
     }
 
@@ -137,12 +143,12 @@ private:
     static void visitRepresentation(const DiPixel* inter, F&& fn) {
         const void* data = inter->getData();
         switch (inter->getRepresentation()) {
-        case EPR_Uint8: fn(static_cast<const Uint8*>(data)); break;
-        case EPR_Sint8: fn(static_cast<const Sint8*>(data)); break;
-        case EPR_Uint16: fn(static_cast<const Uint16*>(data)); break;
-        case EPR_Sint16: fn(static_cast<const Sint16*>(data)); break;
-        case EPR_Uint32: fn(static_cast<const Uint32*>(data)); break;
-        case EPR_Sint32: fn(static_cast<const Sint32*>(data)); break;
+            case EPR_Uint8: fn(static_cast<const Uint8*>(data)); break;
+            case EPR_Sint8: fn(static_cast<const Sint8*>(data)); break;
+            case EPR_Uint16: fn(static_cast<const Uint16*>(data)); break;
+            case EPR_Sint16: fn(static_cast<const Sint16*>(data)); break;
+            case EPR_Uint32: fn(static_cast<const Uint32*>(data)); break;
+            case EPR_Sint32: fn(static_cast<const Sint32*>(data)); break;
         }
     }
 
@@ -153,13 +159,20 @@ private:
         if (slice.file != m_path) open(slice.file);
         m_image.reset();
         const PixelFormat& f = m_series.format;
-        auto image = std::make_unique<DicomImage>(m_file.get(), m_file->getDataset()->getOriginalXfer(), m_flags, static_cast<unsigned long>(slice.frame), 1);
+        auto image = std::make_unique<DicomImage>(m_file.get(), m_file->getDataset()->getOriginalXfer(), m_flags,
+                                                  static_cast<unsigned long>(slice.frame), 1);
         if (image->getStatus() != EIS_Normal)
-            throw LoadFailure{tr("%1: the pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image->getStatus())))};
+            throw LoadFailure{
+                tr("%1: the pixels cannot be decoded (%2).").arg(slice.file, QString::fromLatin1(DicomImage::getString(image->getStatus())))};
         const int width = m_series.mosaic.active() ? m_series.mosaic.montageColumns : f.columns;
         const int height = m_series.mosaic.active() ? m_series.mosaic.montageRows : f.rows;
         if (int(image->getWidth()) != width || int(image->getHeight()) != height)
-            throw LoadFailure{tr("%1: the image is %2 x %3, not the %4 x %5 of its series.").arg(slice.file).arg(image->getWidth()).arg(image->getHeight()).arg(width).arg(height)};
+            throw LoadFailure{tr("%1: the image is %2 x %3, not the %4 x %5 of its series.")
+                                  .arg(slice.file)
+                                  .arg(image->getWidth())
+                                  .arg(image->getHeight())
+                                  .arg(width)
+                                  .arg(height)};
         m_image = std::move(image);
         m_frame = slice.frame;
         return *m_image;
@@ -180,10 +193,12 @@ private:
         if (status.bad()) throw LoadFailure{tr("%1: cannot be read (%2).").arg(path, QString::fromLatin1(status.text()))};
         // Uncompressed pixel data shorter than the image it must hold: a truncated file.
         const PixelFormat& f = m_series.format;
-        const std::uint64_t pixelsPerImage = m_series.mosaic.active() ? std::uint64_t(m_series.mosaic.montageColumns) * std::uint64_t(m_series.mosaic.montageRows)
-                                                                      : std::uint64_t(f.rows) * std::uint64_t(f.columns);
+        const std::uint64_t pixelsPerImage = m_series.mosaic.active()
+                                                 ? std::uint64_t(m_series.mosaic.montageColumns) * std::uint64_t(m_series.mosaic.montageRows)
+                                                 : std::uint64_t(f.rows) * std::uint64_t(f.columns);
         DcmElement* pixels = nullptr;
-        if (m_file->getDataset()->findAndGetElement(DCM_PixelData, pixels).good() && pixels && !DcmXfer(m_file->getDataset()->getOriginalXfer()).isEncapsulated()) {
+        if (m_file->getDataset()->findAndGetElement(DCM_PixelData, pixels).good() && pixels &&
+            !DcmXfer(m_file->getDataset()->getOriginalXfer()).isEncapsulated()) {
             // YBR_FULL_422 stores two samples per pixel (chroma shared by pixel pairs).
             const std::uint64_t samples = f.photometric == QLatin1String("YBR_FULL_422") ? 2u : std::uint64_t(f.samplesPerPixel);
             const auto expected = pixelsPerImage * samples * std::uint64_t(f.bitsAllocated) / 8u;
@@ -222,10 +237,13 @@ private:
         for (unsigned long i = 1; i < sequence->card(); ++i) {
             DcmPixelItem* item = nullptr;
             Uint8* data = nullptr;
-            if (sequence->getItem(item, i).bad() || !item || item->getUint8Array(data).bad() || !data) throw corrupt(tr("fragment %1 unreadable").arg(i));
+            if (sequence->getItem(item, i).bad() || !item || item->getUint8Array(data).bad() || !data)
+                throw corrupt(tr("fragment %1 unreadable").arg(i));
             const Uint32 length = item->getLength();
             if (length < 64) throw corrupt(tr("fragment %1 is shorter than its header").arg(i));
-            auto word = [&](int k) { return Uint32(data[4 * k]) | Uint32(data[4 * k + 1]) << 8 | Uint32(data[4 * k + 2]) << 16 | Uint32(data[4 * k + 3]) << 24; };
+            auto word = [&](int k) {
+                return Uint32(data[4 * k]) | Uint32(data[4 * k + 1]) << 8 | Uint32(data[4 * k + 2]) << 16 | Uint32(data[4 * k + 3]) << 24;
+            };
             const Uint32 count = word(0);
             if (count != segments) throw corrupt(tr("fragment %1 has %2 segments, the image needs %3").arg(i).arg(count).arg(segments));
             Uint32 previous = 63;
@@ -259,13 +277,13 @@ void storeSlice(ScalarField& field, std::size_t offset, const SliceValues& value
 
 void store(ScalarField& field, std::size_t offset, const SliceValues& values) {
     switch (field.type()) {
-    case ScalarType::UInt8: storeSlice<std::uint8_t>(field, offset, values); break;
-    case ScalarType::Int8: storeSlice<std::int8_t>(field, offset, values); break;
-    case ScalarType::UInt16: storeSlice<std::uint16_t>(field, offset, values); break;
-    case ScalarType::Int16: storeSlice<std::int16_t>(field, offset, values); break;
-    case ScalarType::UInt32: storeSlice<std::uint32_t>(field, offset, values); break;
-    case ScalarType::Int32: storeSlice<std::int32_t>(field, offset, values); break;
-    case ScalarType::Float32: storeSlice<float>(field, offset, values); break;
+        case ScalarType::UInt8: storeSlice<std::uint8_t>(field, offset, values); break;
+        case ScalarType::Int8: storeSlice<std::int8_t>(field, offset, values); break;
+        case ScalarType::UInt16: storeSlice<std::uint16_t>(field, offset, values); break;
+        case ScalarType::Int16: storeSlice<std::int16_t>(field, offset, values); break;
+        case ScalarType::UInt32: storeSlice<std::uint32_t>(field, offset, values); break;
+        case ScalarType::Int32: storeSlice<std::int32_t>(field, offset, values); break;
+        case ScalarType::Float32: storeSlice<float>(field, offset, values); break;
     }
 }
 
@@ -287,7 +305,8 @@ SliceValues shearSlice(const SliceValues& in, int columns, int rows, int outColu
                     const int xi = x0 + a, yi = y0 + b;
                     const double w = (a ? fx : 1 - fx) * (b ? fy : 1 - fy);
                     if (w <= 0) continue;
-                    sum += w * (xi < 0 || yi < 0 || xi >= columns || yi >= rows ? fill : in[std::size_t(yi) * std::size_t(columns) + std::size_t(xi)]);
+                    sum += w *
+                           (xi < 0 || yi < 0 || xi >= columns || yi >= rows ? fill : in[std::size_t(yi) * std::size_t(columns) + std::size_t(xi)]);
                 }
             out[std::size_t(j) * std::size_t(outColumns) + std::size_t(i)] = sum;
         }
@@ -302,13 +321,13 @@ ScalarType storedTypeOf(const PixelFormat& f) {
 
 bool fits(ScalarType t, double lo, double hi) {
     switch (t) {
-    case ScalarType::UInt8: return lo >= 0 && hi <= 255;
-    case ScalarType::Int8: return lo >= -128 && hi <= 127;
-    case ScalarType::UInt16: return lo >= 0 && hi <= 65535;
-    case ScalarType::Int16: return lo >= -32768 && hi <= 32767;
-    case ScalarType::UInt32: return lo >= 0 && hi <= 4294967295.0;
-    case ScalarType::Int32: return lo >= -2147483648.0 && hi <= 2147483647.0;
-    case ScalarType::Float32: return true;
+        case ScalarType::UInt8: return lo >= 0 && hi <= 255;
+        case ScalarType::Int8: return lo >= -128 && hi <= 127;
+        case ScalarType::UInt16: return lo >= 0 && hi <= 65535;
+        case ScalarType::Int16: return lo >= -32768 && hi <= 32767;
+        case ScalarType::UInt32: return lo >= 0 && hi <= 4294967295.0;
+        case ScalarType::Int32: return lo >= -2147483648.0 && hi <= 2147483647.0;
+        case ScalarType::Float32: return true;
     }
     return false;
 }
@@ -360,8 +379,10 @@ void rescaleInPlace(Volume& volume, int index, const std::vector<Slice>& slices,
             });
         });
     });
-    if (inPlace) source.reinterpret(target);
-    else volume.replaceField(index, std::move(wider));
+    if (inPlace)
+        source.reinterpret(target);
+    else
+        volume.replaceField(index, std::move(wider));
 }
 
 QString seriesLabel(const Series& s) {
@@ -390,8 +411,10 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
         const std::vector<Slice>* slices;
     };
     std::vector<Wanted> wanted;
-    if (s.volumes.empty()) wanted.push_back({{}, &s.slices});
-    else if (volumeIndex >= 0) wanted.push_back({s.volumes[std::size_t(volumeIndex)].name, &s.volumes[std::size_t(volumeIndex)].slices});
+    if (s.volumes.empty())
+        wanted.push_back({{}, &s.slices});
+    else if (volumeIndex >= 0)
+        wanted.push_back({s.volumes[std::size_t(volumeIndex)].name, &s.volumes[std::size_t(volumeIndex)].slices});
     else
         for (const SeriesVolume& v : s.volumes) wanted.push_back({v.name, &v.slices});
     if (colour && wanted.size() > 1)
@@ -410,19 +433,27 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
             std::uint64_t images = 0;
             for (const Wanted& w : wanted) images += w.slices->size();
             // A mosaic's tiles share their montage: count the montages' pixels once.
-            const std::uint64_t claimed = std::uint64_t(inputVoxels) * std::uint64_t(s.format.samplesPerPixel) * std::uint64_t(s.format.bitsAllocated) / 8u * images;
-            const bool packed = s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2") && s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2.1") &&
+            const std::uint64_t claimed = std::uint64_t(inputVoxels) * std::uint64_t(s.format.samplesPerPixel) *
+                                          std::uint64_t(s.format.bitsAllocated) / 8u * images;
+            const bool packed = s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2") &&
+                                s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2.1") &&
                                 s.format.transferSyntax != QLatin1String("1.2.840.10008.1.2.2");
-            if (claimed > (packed ? onDisk * 1032u + 4096u : onDisk + 4096u) && !(s.format.photometric == QLatin1String("YBR_FULL_422") && claimed <= onDisk * 3 / 2 + 4096u))
+            if (claimed > (packed ? onDisk * 1032u + 4096u : onDisk + 4096u) &&
+                !(s.format.photometric == QLatin1String("YBR_FULL_422") && claimed <= onDisk * 3 / 2 + 4096u))
                 return fail(tr("%1, %2: the headers claim %3 bytes of pixels, more than its %4 files hold (%5 bytes): truncated or lying headers.")
-                                .arg(firstFile, seriesLabel(s)).arg(claimed).arg(s.fileCount()).arg(onDisk));
+                                .arg(firstFile, seriesLabel(s))
+                                .arg(claimed)
+                                .arg(s.fileCount())
+                                .arg(onDisk));
         }
         io::checkMemory(s.byteSize() / std::size_t(s.volumeCount()) * wanted.size() + inputBytes, tr("%1, %2").arg(firstFile, seriesLabel(s)));
         Volume::checkedVoxelCount(s.dimensions);
         auto volume = std::make_shared<Volume>(s.dimensions);
         QStringList names;
-        if (colour) names = {tr("luminance"), tr("red"), tr("green"), tr("blue")};
-        else if (wanted.size() == 1 && wanted.front().name.isEmpty()) names = {s.modality.isEmpty() ? tr("intensity") : s.modality};
+        if (colour)
+            names = {tr("luminance"), tr("red"), tr("green"), tr("blue")};
+        else if (wanted.size() == 1 && wanted.front().name.isEmpty())
+            names = {s.modality.isEmpty() ? tr("intensity") : s.modality};
         else
             for (const Wanted& w : wanted) names << w.name;
         // Integer data that is not resampled is stored as read and rescaled in place afterwards,
@@ -476,11 +507,14 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
                                 const double du = (d[0] * rowDir[0] + d[1] * rowDir[1] + d[2] * rowDir[2]) / s.spacing[0];
                                 const double dv = (d[0] * colDir[0] + d[1] * colDir[1] + d[2] * colDir[2]) / s.spacing[1];
                                 for (SliceValues& plane : planes)
-                                    plane = shearSlice(plane, s.format.columns, s.format.rows, s.dimensions[0], s.dimensions[1], du, dv, s.leadColumns, s.leadRows);
+                                    plane = shearSlice(plane, s.format.columns, s.format.rows, s.dimensions[0], s.dimensions[1], du, dv,
+                                                       s.leadColumns, s.leadRows);
                             }
                             for (std::size_t c = 0; c < planes.size(); ++c) {
-                                if (s.resampleEvenly) resampleInput[std::size_t(k) * planeCount + c].assign(planes[c].begin(), planes[c].end());
-                                else store(fieldOf(c), std::size_t(k) * outputVoxels, planes[c]);
+                                if (s.resampleEvenly)
+                                    resampleInput[std::size_t(k) * planeCount + c].assign(planes[c].begin(), planes[c].end());
+                                else
+                                    store(fieldOf(c), std::size_t(k) * outputVoxels, planes[c]);
                             }
                         }
                     } catch (const LoadFailure& e) {

@@ -12,8 +12,8 @@
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcobject.h>
-#include <dcmtk/dcmdata/dcvr.h>
 #include <dcmtk/dcmdata/dcrledrg.h>
+#include <dcmtk/dcmdata/dcvr.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
 #include <dcmtk/dcmjpls/djdecode.h>
 #include <dcmtk/oflog/oflog.h>
@@ -183,7 +183,8 @@ std::vector<Image> mosaicTiles(const FileHeader& h, const MosaicLayout& layout) 
         t.tile = k;
         Vec p;
         for (int c = 0; c < 3; ++c)
-            p[std::size_t(c)] = corner[std::size_t(c)] + du * row[std::size_t(c)] + dv * column[std::size_t(c)] + double(k) * along * normal[std::size_t(c)];
+            p[std::size_t(c)] = corner[std::size_t(c)] + du * row[std::size_t(c)] + dv * column[std::size_t(c)] +
+                                double(k) * along * normal[std::size_t(c)];
         t.position = p;
         tiles.push_back(t);
     }
@@ -215,7 +216,8 @@ SplitKey splitKeyOf(const Image& im) {
     const PixelFormat& f = im.header->format;
     const MosaicLayout mosaic = im.tile >= 0 ? mosaicLayout(*im.header) : MosaicLayout{};
     return {orientationKey(im.orientation),
-            mosaic.tilesPerRow ? QStringLiteral("%1x%2").arg(mosaic.tileColumns).arg(mosaic.tileRows) : QStringLiteral("%1x%2").arg(f.columns).arg(f.rows),
+            mosaic.tilesPerRow ? QStringLiteral("%1x%2").arg(mosaic.tileColumns).arg(mosaic.tileRows)
+                               : QStringLiteral("%1x%2").arg(f.columns).arg(f.rows),
             QString::number(im.header->echoNumber), im.type,
             QStringLiteral("%1 %2 %3 %4").arg(f.samplesPerPixel).arg(f.bitsAllocated).arg(f.isSigned).arg(f.photometric)};
 }
@@ -228,9 +230,7 @@ QString splitReasonOf(const SplitKey& key, const SplitKey& main) {
     return tr("another pixel format (%1)").arg(key.pixels);
 }
 
-bool isLocalizer(const FileHeader& h) {
-    return h.imageType.contains(QLatin1String("LOCALIZER")) || h.imageType.contains(QLatin1String("SCOUT"));
-}
+bool isLocalizer(const FileHeader& h) { return h.imageType.contains(QLatin1String("LOCALIZER")) || h.imageType.contains(QLatin1String("SCOUT")); }
 
 double offsetOf(const Image& im, const Vec& normal) { return im.position ? dot(*im.position, normal) : 0.0; }
 
@@ -279,7 +279,8 @@ std::vector<Part> splitDuplicates(const std::vector<Image>& images, const Vec& n
              const Diffusion& d = *im.diffusion;
              if (!d.direction) return std::pair{d.bValue, tr("b = %1 s/mm2").arg(d.bValue)};
              const Vec& v = *d.direction;
-             return std::pair{d.bValue, tr("b = %1 s/mm2, direction (%2, %3, %4)").arg(d.bValue).arg(v[0], 0, 'f', 3).arg(v[1], 0, 'f', 3).arg(v[2], 0, 'f', 3)};
+             return std::pair{
+                 d.bValue, tr("b = %1 s/mm2, direction (%2, %3, %4)").arg(d.bValue).arg(v[0], 0, 'f', 3).arg(v[1], 0, 'f', 3).arg(v[2], 0, 'f', 3)};
          }},
         {tr("acquisition number"),
          [](const Image& im) -> std::optional<std::pair<double, QString>> {
@@ -320,9 +321,8 @@ std::vector<Part> splitDuplicates(const std::vector<Image>& images, const Vec& n
             for (const Image& im : p.images) lowest = std::min(lowest, im.header->instanceNumber);
             return lowest;
         };
-        std::stable_sort(out.begin(), out.end(), [&](const Part& x, const Part& y) {
-            return std::pair(x.order, firstInstance(x)) < std::pair(y.order, firstInstance(y));
-        });
+        std::stable_sort(out.begin(), out.end(),
+                         [&](const Part& x, const Part& y) { return std::pair(x.order, firstInstance(x)) < std::pair(y.order, firstInstance(y)); });
         return out;
     }
     // The k-th instance number at each position is volume k: series whose copies nothing else
@@ -414,7 +414,8 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
     s.origin = first.position.value_or(Vec{0, 0, 0});
     if (n > 1) {
         std::vector<double> steps;
-        for (int i = 1; i < n; ++i) steps.push_back(sorted[std::size_t(i)].position ? s.slices[std::size_t(i)].offset - s.slices[std::size_t(i - 1)].offset : zSpacing);
+        for (int i = 1; i < n; ++i)
+            steps.push_back(sorted[std::size_t(i)].position ? s.slices[std::size_t(i)].offset - s.slices[std::size_t(i - 1)].offset : zSpacing);
         std::vector<double> sortedSteps = steps;
         std::sort(sortedSteps.begin(), sortedSteps.end());
         const double median = sortedSteps[sortedSteps.size() / 2];
@@ -428,7 +429,8 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
             uneven = true;
             const double ratio = step / median;
             if (ratio > 1.5 && gaps.size() < 5)
-                gaps << tr("%1 mm between slices %2 and %3 (about %4 missing)").arg(step, 0, 'f', 2).arg(i + 1).arg(i + 2).arg(std::lround(ratio) - 1);
+                gaps
+                    << tr("%1 mm between slices %2 and %3 (about %4 missing)").arg(step, 0, 'f', 2).arg(i + 1).arg(i + 2).arg(std::lround(ratio) - 1);
         }
         if (uneven) {
             // The even grid takes the finest regular step, so no slice's detail is lost: a head CT
@@ -441,14 +443,19 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
             // Interpolating more slices than there are is inventing data: refuse, and say why.
             if (count > 2 * n + 2) {
                 s.refusal = tr("its %1 slices are too sparse for an even grid (%2); resampling would invent %3 of %4 slices.")
-                                .arg(n).arg(gaps.isEmpty() ? tr("uneven spacing") : gaps.join(QStringLiteral("; "))).arg(count - n).arg(count);
+                                .arg(n)
+                                .arg(gaps.isEmpty() ? tr("uneven spacing") : gaps.join(QStringLiteral("; ")))
+                                .arg(count - n)
+                                .arg(count);
                 s.warnings << s.refusal;
             }
             zSpacing = length / double(count - 1);
             s.resampleEvenly = true;
-            const QString why = gaps.isEmpty() ? tr("uneven slice spacing (from %1 to %2 mm)").arg(sortedSteps.front(), 0, 'f', 3).arg(sortedSteps.back(), 0, 'f', 3)
-                                               : tr("missing slices: %1").arg(gaps.join(QStringLiteral("; ")));
-            const QString what = tr("resampled to an even grid of %1 slices %2 mm apart (linear interpolation along the normal).").arg(count).arg(zSpacing, 0, 'f', 3);
+            const QString why =
+                gaps.isEmpty() ? tr("uneven slice spacing (from %1 to %2 mm)").arg(sortedSteps.front(), 0, 'f', 3).arg(sortedSteps.back(), 0, 'f', 3)
+                               : tr("missing slices: %1").arg(gaps.join(QStringLiteral("; ")));
+            const QString what =
+                tr("resampled to an even grid of %1 slices %2 mm apart (linear interpolation along the normal).").arg(count).arg(zSpacing, 0, 'f', 3);
             s.warnings << why << what;
             s.addCorrection(QStringLiteral("resampled"), why + QStringLiteral("; ") + what);
             s.dimensions = {f.columns, f.rows, count};
@@ -509,7 +516,11 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
     if (f.samplesPerPixel == 3) s.warnings << tr("colour (%1): opened as luminance with red, green and blue fields.").arg(f.photometric);
     if (s.mosaic.active()) {
         const QString m = tr("Siemens mosaic: %1 slices of %2 x %3 cut from each %4 x %5 image.")
-                              .arg(n).arg(f.columns).arg(f.rows).arg(s.mosaic.montageColumns).arg(s.mosaic.montageRows);
+                              .arg(n)
+                              .arg(f.columns)
+                              .arg(f.rows)
+                              .arg(s.mosaic.montageColumns)
+                              .arg(s.mosaic.montageRows);
         s.warnings << m;
         s.addCorrection(QStringLiteral("mosaic"), m);
     }
@@ -530,7 +541,8 @@ void flipPepolar(Series& s, int mode) {
     }
     if (!s.volumes.empty()) s.slices = s.volumes.front().slices;
     if (flipped == 0) return;
-    const QString note = tr("GE epi_pepolar (UserData12 %1): the rows of %n reversed-polarity volume(s) put back in order.", nullptr, flipped).arg(mode);
+    const QString note =
+        tr("GE epi_pepolar (UserData12 %1): the rows of %n reversed-polarity volume(s) put back in order.", nullptr, flipped).arg(mode);
     s.warnings << note;
     s.addCorrection(QStringLiteral("rows-flipped"), note);
 }
@@ -555,7 +567,8 @@ void buildStack(const Series& base, std::vector<Image> images, std::vector<Serie
     const Vec normal = normalized(cross(rowDir, colDir));
     auto sortImages = [&](std::vector<Image>& list) {
         if (positioned) {
-            std::stable_sort(list.begin(), list.end(), [&](const Image& a, const Image& b) { return dot(*a.position, normal) < dot(*b.position, normal); });
+            std::stable_sort(list.begin(), list.end(),
+                             [&](const Image& a, const Image& b) { return dot(*a.position, normal) < dot(*b.position, normal); });
         } else {
             std::stable_sort(list.begin(), list.end(), [](const Image& a, const Image& b) {
                 return std::tie(a.header->instanceNumber, a.frame, a.tile) < std::tie(b.header->instanceNumber, b.frame, b.tile);
@@ -578,7 +591,8 @@ void buildStack(const Series& base, std::vector<Image> images, std::vector<Serie
                 for (std::size_t i = 1; i < s.slices.size(); ++i) duplicates += s.slices[i].offset - s.slices[i - 1].offset <= tolerance;
                 s.refusal = tr("%1 of its %2 images share a position with another, and nothing tells them apart (time, trigger, diffusion, "
                                "acquisition, dimension index, instance order).")
-                                .arg(duplicates).arg(s.slices.size());
+                                .arg(duplicates)
+                                .arg(s.slices.size());
                 s.warnings << s.refusal;
                 s.dimensions = {s.format.columns, s.format.rows, int(s.slices.size())};
                 out.push_back(std::move(s));
@@ -613,7 +627,8 @@ void buildStack(const Series& base, std::vector<Image> images, std::vector<Serie
                                       .arg(parts.size())
                                       .arg(reference.size())
                                       .arg(parts.front().attribute)
-                                      .arg(names.size() <= 4 ? names.join(QStringLiteral("; ")) : names.mid(0, 3).join(QStringLiteral("; ")) + QStringLiteral("; ..."));
+                                      .arg(names.size() <= 4 ? names.join(QStringLiteral("; "))
+                                                             : names.mid(0, 3).join(QStringLiteral("; ")) + QStringLiteral("; ..."));
             s.warnings << fourD;
             s.addCorrection(QStringLiteral("4d"), fourD);
             flipPepolar(s, pepolar);
@@ -652,8 +667,10 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
     QString dicomDir;
     if (info.isDir()) {
         const QString candidate = resolveCaseInsensitive(path, {QStringLiteral("DICOMDIR")});
-        if (!candidate.isEmpty() && QFileInfo(candidate).isFile()) dicomDir = candidate;
-        else files = scanFolder(path);
+        if (!candidate.isEmpty() && QFileInfo(candidate).isFile())
+            dicomDir = candidate;
+        else
+            files = scanFolder(path);
     } else if (isDicomDirName(path)) {
         dicomDir = path;
     } else if (info.isFile()) {
@@ -674,7 +691,8 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
         // another file set nested below (a subfolder with a DICOMDIR of its own).
         QStringList otherSets;
         for (const QString& f : listFiles(folder))
-            if (isDicomDirName(f) && QFileInfo(f).absolutePath() != QFileInfo(dicomDir).absolutePath()) otherSets << QFileInfo(f).absolutePath() + QLatin1Char('/');
+            if (isDicomDirName(f) && QFileInfo(f).absolutePath() != QFileInfo(dicomDir).absolutePath())
+                otherSets << QFileInfo(f).absolutePath() + QLatin1Char('/');
         int dicomFiles = 0;
         for (const QString& f : onDisk) {
             const QFileInfo fi(f);
@@ -686,11 +704,17 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
         const QString nested = listing.directories > 0 ? tr(" through %n directory file(s)", nullptr, listing.directories) : QString();
         if (!listing.error.isEmpty() || listed == 0 || listing.missing > 0 || listed < dicomFiles) {
             result.notes << (!listing.error.isEmpty() ? tr("%1: %2 Scanned the folder instead.").arg(dicomDir, listing.error)
-                             : listed == 0           ? tr("%1 lists no images%2; scanned the folder instead.").arg(dicomDir, nested)
-                             : listing.missing > 0   ? tr("%1 lists %2 files%3, %4 of them missing; scanned the folder instead.")
-                                                         .arg(dicomDir).arg(listing.listed).arg(nested).arg(listing.missing)
-                                                     : tr("%1 lists %2 images%3 but the folder holds %4 DICOM files; scanned the folder instead.")
-                                                         .arg(dicomDir).arg(listed).arg(nested).arg(dicomFiles));
+                             : listed == 0            ? tr("%1 lists no images%2; scanned the folder instead.").arg(dicomDir, nested)
+                             : listing.missing > 0    ? tr("%1 lists %2 files%3, %4 of them missing; scanned the folder instead.")
+                                                         .arg(dicomDir)
+                                                         .arg(listing.listed)
+                                                         .arg(nested)
+                                                         .arg(listing.missing)
+                                                   : tr("%1 lists %2 images%3 but the folder holds %4 DICOM files; scanned the folder instead.")
+                                                         .arg(dicomDir)
+                                                         .arg(listed)
+                                                         .arg(nested)
+                                                         .arg(dicomFiles));
             files = onDisk;
         } else {
             result.notes << tr("%1 lists %2 images%3.").arg(dicomDir).arg(listed).arg(nested);
@@ -709,9 +733,12 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
             const QString& file = files[i];
             const QFileInfo fi(file);
             QString& reason = reasons[std::size_t(i)];
-            if (fi.size() == 0) reason = tr("empty file (0 bytes).");
-            else if (!looksLikeDicom(file)) reason = tr("not a DICOM file.");
-            else headers[std::size_t(i)] = readHeader(file, &reason);
+            if (fi.size() == 0)
+                reason = tr("empty file (0 bytes).");
+            else if (!looksLikeDicom(file))
+                reason = tr("not a DICOM file.");
+            else
+                headers[std::size_t(i)] = readHeader(file, &reason);
             const int n = ++done;
             if (begin == 0) {
                 control.setProgress(double(n) / double(files.size()));
@@ -745,7 +772,9 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
         if (const auto& numbers = numbersOfUid[{key.study, key.uid}]; numbers.size() > 1) {
             QStringList list;
             for (int n : numbers) list << QString::number(n);
-            corrections.push_back({QStringLiteral("split"), tr("its SeriesInstanceUID is shared by series numbers %1: split by series number.").arg(list.join(QStringLiteral(", ")))});
+            corrections.push_back(
+                {QStringLiteral("split"),
+                 tr("its SeriesInstanceUID is shared by series numbers %1: split by series number.").arg(list.join(QStringLiteral(", ")))});
         }
         const bool allLocalizers = std::all_of(members.begin(), members.end(), [](const FileHeader* h) { return isLocalizer(*h); });
         std::vector<Image> images;
@@ -782,11 +811,13 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
                 merged.emplace_back(splitKey, std::move(list));
                 continue;
             }
-            corrections.push_back({QStringLiteral("merged"), tr("image types %1 and %2 on slices that do not overlap: one acquisition, kept together.")
-                                                                  .arg(same->first.imageType, splitKey.imageType)});
+            corrections.push_back(
+                {QStringLiteral("merged"), tr("image types %1 and %2 on slices that do not overlap: one acquisition, kept together.")
+                                               .arg(same->first.imageType, splitKey.imageType)});
             same->second.insert(same->second.end(), list.begin(), list.end());
         }
-        const auto largest = std::max_element(merged.begin(), merged.end(), [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+        const auto largest = std::max_element(merged.begin(), merged.end(),
+                                              [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
         const SplitKey mainKey = largest->first;
         const std::size_t mainCount = largest->second.size();
         for (std::size_t p = 0; p < merged.size(); ++p) {
@@ -796,7 +827,9 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
             // the LOCALIZER image type. They are listed, not opened as a series of their own.
             if (!isMain && splitKey.orientation != mainKey.orientation && list.size() <= 3 && mainCount >= 10) {
                 for (const Image& im : list)
-                    result.skipped.push_back({im.header->path, tr("image with another orientation than the rest of series %1 (a localizer?), left out.").arg(im.header->seriesNumber)});
+                    result.skipped.push_back(
+                        {im.header->path,
+                         tr("image with another orientation than the rest of series %1 (a localizer?), left out.").arg(im.header->seriesNumber)});
                 continue;
             }
             Series base = seriesFrom(*list.front().header, {});

@@ -3,9 +3,9 @@
 // claims are checked against the file (or, for gzip, against the largest size the compressed
 // bytes can inflate to) before the library allocates anything.
 
-#include "ResearchFormats.h"
-#include "ReaderSupport.h"
 #include "MemoryCheck.h"
+#include "ReaderSupport.h"
+#include "ResearchFormats.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -30,27 +30,27 @@ using NiftiPtr = std::unique_ptr<nifti_image, NiftiDeleter>;
 
 std::optional<ScalarType> scalarTypeOf(int datatype) {
     switch (datatype) {
-    case DT_UINT8: return ScalarType::UInt8;
-    case DT_INT8: return ScalarType::Int8;
-    case DT_UINT16: return ScalarType::UInt16;
-    case DT_INT16: return ScalarType::Int16;
-    case DT_UINT32: return ScalarType::UInt32;
-    case DT_INT32: return ScalarType::Int32;
-    case DT_FLOAT32: return ScalarType::Float32;
-    case DT_FLOAT64: return ScalarType::Float32;  // narrowed: renderers and TFs work in float
-    default: return std::nullopt;
+        case DT_UINT8: return ScalarType::UInt8;
+        case DT_INT8: return ScalarType::Int8;
+        case DT_UINT16: return ScalarType::UInt16;
+        case DT_INT16: return ScalarType::Int16;
+        case DT_UINT32: return ScalarType::UInt32;
+        case DT_INT32: return ScalarType::Int32;
+        case DT_FLOAT32: return ScalarType::Float32;
+        case DT_FLOAT64: return ScalarType::Float32;  // narrowed: renderers and TFs work in float
+        default: return std::nullopt;
     }
 }
 
 int datatypeOf(ScalarType type) {
     switch (type) {
-    case ScalarType::UInt8: return DT_UINT8;
-    case ScalarType::Int8: return DT_INT8;
-    case ScalarType::UInt16: return DT_UINT16;
-    case ScalarType::Int16: return DT_INT16;
-    case ScalarType::UInt32: return DT_UINT32;
-    case ScalarType::Int32: return DT_INT32;
-    case ScalarType::Float32: return DT_FLOAT32;
+        case ScalarType::UInt8: return DT_UINT8;
+        case ScalarType::Int8: return DT_INT8;
+        case ScalarType::UInt16: return DT_UINT16;
+        case ScalarType::Int16: return DT_INT16;
+        case ScalarType::UInt32: return DT_UINT32;
+        case ScalarType::Int32: return DT_INT32;
+        case ScalarType::Float32: return DT_FLOAT32;
     }
     return DT_FLOAT32;
 }
@@ -65,7 +65,8 @@ void copyScaled(const T* in, ScalarField& out, double slope, double intercept) {
             const double v = double(in[i]) * slope + intercept;
             if constexpr (std::numeric_limits<Out>::is_integer)  // saturating: the type was chosen to fit
                 o[i] = Out(std::clamp(std::round(v), double(std::numeric_limits<Out>::lowest()), double(std::numeric_limits<Out>::max())));
-            else o[i] = Out(v);
+            else
+                o[i] = Out(v);
         }
     });
 }
@@ -84,7 +85,8 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
             fail(tr("%1: NIfTI data type %2 (%3) is not supported (8, 16 or 32-bit integers, float or double).")
                      .arg(path, QString::fromLatin1(nifti_datatype_string(h.datatype)))
                      .arg(h.datatype));
-        if (h.dim[0] < 2 || h.dim[0] > 7) fail(tr("%1: a %2-dimensional NIfTI image; 3D volumes (or 4D as fields) can be opened.").arg(path).arg(h.dim[0]));
+        if (h.dim[0] < 2 || h.dim[0] > 7)
+            fail(tr("%1: a %2-dimensional NIfTI image; 3D volumes (or 4D as fields) can be opened.").arg(path).arg(h.dim[0]));
         for (int d = 5; d <= h.dim[0]; ++d)
             if (h.dim[d] > 1) fail(tr("%1: NIfTI dimension %2 has %3 entries; only 3D and 4D images can be opened.").arg(path).arg(d).arg(h.dim[d]));
         const Volume::Dimensions dims{int(std::clamp<int64_t>(h.nx, 0, std::numeric_limits<int>::max())),
@@ -104,7 +106,11 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
         const bool gz = dataPath.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive);
         const std::uint64_t offset = std::uint64_t(std::max<int64_t>(h.iname_offset, 0));
         if (!gz && onDisk < offset + bytes)
-            fail(tr("%1: truncated: the header promises %2 bytes of voxels after offset %3, the file holds %4 bytes.").arg(dataPath).arg(bytes).arg(offset).arg(onDisk));
+            fail(tr("%1: truncated: the header promises %2 bytes of voxels after offset %3, the file holds %4 bytes.")
+                     .arg(dataPath)
+                     .arg(bytes)
+                     .arg(offset)
+                     .arg(onDisk));
         if (gz && bytes > onDisk * 1032u + 1024u)  // deflate cannot expand more than about 1032:1
             fail(tr("%1: the header promises %2 bytes of voxels, more than its %3 compressed bytes can hold.").arg(dataPath).arg(bytes).arg(onDisk));
         checkMemory(std::size_t(bytes) * 2, path);  // the library's buffer, then ours
@@ -126,12 +132,12 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
             // Integer scaling stays integer when every stored value maps into int32.
             double lo = 0, hi = 0;
             switch (*type) {
-            case ScalarType::UInt8: lo = 0, hi = 255; break;
-            case ScalarType::Int8: lo = -128, hi = 127; break;
-            case ScalarType::UInt16: lo = 0, hi = 65535; break;
-            case ScalarType::Int16: lo = -32768, hi = 32767; break;
-            case ScalarType::UInt32: lo = 0, hi = 4294967295.0; break;
-            default: lo = -2147483648.0, hi = 2147483647.0; break;
+                case ScalarType::UInt8: lo = 0, hi = 255; break;
+                case ScalarType::Int8: lo = -128, hi = 127; break;
+                case ScalarType::UInt16: lo = 0, hi = 65535; break;
+                case ScalarType::Int16: lo = -32768, hi = 32767; break;
+                case ScalarType::UInt32: lo = 0, hi = 4294967295.0; break;
+                default: lo = -2147483648.0, hi = 2147483647.0; break;
             }
             const double a = lo * slope + intercept, b = hi * slope + intercept;
             outType = std::min(a, b) >= -2147483648.0 && std::max(a, b) <= 2147483647.0 ? ScalarType::Int32 : ScalarType::Float32;
@@ -146,15 +152,15 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
                 continue;
             }
             switch (h.datatype) {
-            case DT_UINT8: copyScaled(reinterpret_cast<const std::uint8_t*>(src), field, slope, intercept); break;
-            case DT_INT8: copyScaled(reinterpret_cast<const std::int8_t*>(src), field, slope, intercept); break;
-            case DT_UINT16: copyScaled(reinterpret_cast<const std::uint16_t*>(src), field, slope, intercept); break;
-            case DT_INT16: copyScaled(reinterpret_cast<const std::int16_t*>(src), field, slope, intercept); break;
-            case DT_UINT32: copyScaled(reinterpret_cast<const std::uint32_t*>(src), field, slope, intercept); break;
-            case DT_INT32: copyScaled(reinterpret_cast<const std::int32_t*>(src), field, slope, intercept); break;
-            case DT_FLOAT32: copyScaled(reinterpret_cast<const float*>(src), field, slope, intercept); break;
-            case DT_FLOAT64: copyScaled(reinterpret_cast<const double*>(src), field, slope, intercept); break;
-            default: break;
+                case DT_UINT8: copyScaled(reinterpret_cast<const std::uint8_t*>(src), field, slope, intercept); break;
+                case DT_INT8: copyScaled(reinterpret_cast<const std::int8_t*>(src), field, slope, intercept); break;
+                case DT_UINT16: copyScaled(reinterpret_cast<const std::uint16_t*>(src), field, slope, intercept); break;
+                case DT_INT16: copyScaled(reinterpret_cast<const std::int16_t*>(src), field, slope, intercept); break;
+                case DT_UINT32: copyScaled(reinterpret_cast<const std::uint32_t*>(src), field, slope, intercept); break;
+                case DT_INT32: copyScaled(reinterpret_cast<const std::int32_t*>(src), field, slope, intercept); break;
+                case DT_FLOAT32: copyScaled(reinterpret_cast<const float*>(src), field, slope, intercept); break;
+                case DT_FLOAT64: copyScaled(reinterpret_cast<const double*>(src), field, slope, intercept); break;
+                default: break;
             }
             field.invalidateStatistics();
         }
@@ -162,7 +168,8 @@ std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QStr
         // the LPS the rest of the program uses (x and y negated).
         const nifti_dmat44& m = h.sform_code > 0 ? h.sto_xyz : h.qto_xyz;
         const bool hasTransform = h.sform_code > 0 || h.qform_code > 0;
-        Volume::Vector3 spacing{std::abs(h.dx) > 0 ? std::abs(h.dx) : 1.0, std::abs(h.dy) > 0 ? std::abs(h.dy) : 1.0, std::abs(h.dz) > 0 ? std::abs(h.dz) : 1.0};
+        Volume::Vector3 spacing{std::abs(h.dx) > 0 ? std::abs(h.dx) : 1.0, std::abs(h.dy) > 0 ? std::abs(h.dy) : 1.0,
+                                std::abs(h.dz) > 0 ? std::abs(h.dz) : 1.0};
         Volume::Matrix3 direction{1, 0, 0, 0, 1, 0, 0, 0, 1};
         Volume::Vector3 origin{0, 0, 0};
         if (hasTransform) {
@@ -190,7 +197,10 @@ bool writeNifti(const Volume& volume, const QString& path, QString* error) {
     const ScalarType type = volume.primary().type();
     for (int i = 1; i < fields; ++i)
         if (volume.field(i).type() != type) {
-            if (error) *error = tr("%1: NIfTI needs one data type for all fields; %2 is %3, %4 is %5.").arg(path, volume.primary().name(), scalarTypeName(type), volume.field(i).name(), scalarTypeName(volume.field(i).type()));
+            if (error)
+                *error = tr("%1: NIfTI needs one data type for all fields; %2 is %3, %4 is %5.")
+                             .arg(path, volume.primary().name(), scalarTypeName(type), volume.field(i).name(),
+                                  scalarTypeName(volume.field(i).type()));
             return false;
         }
     const auto& d = volume.dimensions();
@@ -228,7 +238,8 @@ bool writeNifti(const Volume& volume, const QString& path, QString* error) {
     std::strncpy(nim->descrip, volume.description.left(79).toUtf8().constData(), 79);
     // The fields are contiguous per field, as NIfTI's 4th dimension wants: one copy.
     std::vector<char> data(std::size_t(nim->nvox) * std::size_t(nim->nbyper));
-    for (int i = 0; i < fields; ++i) std::memcpy(data.data() + std::size_t(i) * volume.field(i).byteSize(), volume.field(i).data(), volume.field(i).byteSize());
+    for (int i = 0; i < fields; ++i)
+        std::memcpy(data.data() + std::size_t(i) * volume.field(i).byteSize(), volume.field(i).data(), volume.field(i).byteSize());
     const QByteArray name = QFile::encodeName(path);
     if (nifti_set_filenames(nim.get(), name.constData(), 0, 1) != 0) {
         if (error) *error = tr("%1: not a NIfTI file name (.nii or .nii.gz).").arg(path);

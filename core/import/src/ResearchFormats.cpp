@@ -1,6 +1,6 @@
 #include "ResearchFormats.h"
-#include "ReaderSupport.h"
 #include "MemoryCheck.h"
+#include "ReaderSupport.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -65,7 +65,8 @@ void readPayload(QFile& file, void* out, std::size_t bytes, bool compressed, Job
         control.setProgress(double(produced) / double(bytes));
     }
     inflateEnd(&z);
-    if (produced < bytes) fail(tr("%1: truncated: the compressed data holds %2 of the %3 bytes the header promises.").arg(path).arg(produced).arg(bytes));
+    if (produced < bytes)
+        fail(tr("%1: truncated: the compressed data holds %2 of the %3 bytes the header promises.").arg(path).arg(produced).arg(bytes));
 }
 
 std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType type, const QString& path) {
@@ -81,7 +82,8 @@ std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType ty
 
 // Before any allocation: the data file must be able to hold what the header claims (compressed
 // data cannot inflate more than about 1032:1), and the volume must fit in memory.
-void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed, qint64 offset) {
+void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed,
+                qint64 offset) {
     std::uint64_t voxels = 0;
     try {
         voxels = Volume::checkedVoxelCount(dims);
@@ -133,16 +135,33 @@ void setGeometry(Volume& v, const std::vector<double>& spacing, const std::vecto
 
 std::optional<ScalarType> nrrdType(QString t) {
     t = t.simplified().toLower();
-    static const std::map<QString, ScalarType> types = {
-        {"uchar", ScalarType::UInt8}, {"unsigned char", ScalarType::UInt8}, {"uint8", ScalarType::UInt8}, {"uint8_t", ScalarType::UInt8},
-        {"signed char", ScalarType::Int8}, {"int8", ScalarType::Int8}, {"int8_t", ScalarType::Int8},
-        {"short", ScalarType::Int16}, {"short int", ScalarType::Int16}, {"signed short", ScalarType::Int16},
-        {"signed short int", ScalarType::Int16}, {"int16", ScalarType::Int16}, {"int16_t", ScalarType::Int16},
-        {"ushort", ScalarType::UInt16}, {"unsigned short", ScalarType::UInt16}, {"unsigned short int", ScalarType::UInt16},
-        {"uint16", ScalarType::UInt16}, {"uint16_t", ScalarType::UInt16},
-        {"int", ScalarType::Int32}, {"signed int", ScalarType::Int32}, {"int32", ScalarType::Int32}, {"int32_t", ScalarType::Int32},
-        {"uint", ScalarType::UInt32}, {"unsigned int", ScalarType::UInt32}, {"uint32", ScalarType::UInt32}, {"uint32_t", ScalarType::UInt32},
-        {"float", ScalarType::Float32}};
+    static const std::map<QString, ScalarType> types = {{"uchar", ScalarType::UInt8},
+                                                        {"unsigned char", ScalarType::UInt8},
+                                                        {"uint8", ScalarType::UInt8},
+                                                        {"uint8_t", ScalarType::UInt8},
+                                                        {"signed char", ScalarType::Int8},
+                                                        {"int8", ScalarType::Int8},
+                                                        {"int8_t", ScalarType::Int8},
+                                                        {"short", ScalarType::Int16},
+                                                        {"short int", ScalarType::Int16},
+                                                        {"signed short", ScalarType::Int16},
+                                                        {"signed short int", ScalarType::Int16},
+                                                        {"int16", ScalarType::Int16},
+                                                        {"int16_t", ScalarType::Int16},
+                                                        {"ushort", ScalarType::UInt16},
+                                                        {"unsigned short", ScalarType::UInt16},
+                                                        {"unsigned short int", ScalarType::UInt16},
+                                                        {"uint16", ScalarType::UInt16},
+                                                        {"uint16_t", ScalarType::UInt16},
+                                                        {"int", ScalarType::Int32},
+                                                        {"signed int", ScalarType::Int32},
+                                                        {"int32", ScalarType::Int32},
+                                                        {"int32_t", ScalarType::Int32},
+                                                        {"uint", ScalarType::UInt32},
+                                                        {"unsigned int", ScalarType::UInt32},
+                                                        {"uint32", ScalarType::UInt32},
+                                                        {"uint32_t", ScalarType::UInt32},
+                                                        {"float", ScalarType::Float32}};
     auto it = types.find(t);
     if (it == types.end()) return std::nullopt;
     return it->second;
@@ -178,7 +197,8 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         if (dimension != 3 && dimension != 4)
             fail(tr("%1: a %2-dimensional NRRD; 3D volumes (or 4D, the last axis as fields) can be opened.").arg(path, fields["dimension"]));
         const auto sizes = numbers(fields["sizes"]);
-        if (int(sizes.size()) != dimension || std::any_of(sizes.begin(), sizes.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
+        if (int(sizes.size()) != dimension ||
+            std::any_of(sizes.begin(), sizes.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
             fail(tr("%1: NRRD \"sizes\" must be %2 positive whole numbers (\"%3\").").arg(path).arg(dimension).arg(fields["sizes"]));
         const int fieldCount = dimension == 4 ? int(sizes[3]) : 1;
         if (fieldCount > 64) fail(tr("%1: a 4D NRRD with %2 entries on its last axis; at most 64 fields can be opened.").arg(path).arg(fieldCount));
@@ -195,7 +215,8 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
                 fail(tr("%1: NRRD data split over several files is not supported.").arg(path));
             dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
             detached.setFileName(dataPath);
-            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
+            if (!detached.open(QIODevice::ReadOnly))
+                fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
             data = &detached;
         }
         const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
@@ -232,8 +253,10 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         const bool staged = fieldCount > 1 || isDouble;
         if (staged) all.resize(fieldBytes * std::size_t(fieldCount));
         void* target = staged ? static_cast<void*>(all.data()) : volume->field(0).data();
-        if (skip == -1 && !gzip) data->seek(data->size() - qint64(fieldBytes * std::size_t(fieldCount)));
-        else if (skip > 0) data->seek(data->pos() + skip);
+        if (skip == -1 && !gzip)
+            data->seek(data->size() - qint64(fieldBytes * std::size_t(fieldCount)));
+        else if (skip > 0)
+            data->seek(data->pos() + skip);
         readPayload(*data, target, fieldBytes * std::size_t(fieldCount), gzip, control, dataPath);
         const bool big = fields["endian"].toLower() == QLatin1String("big");
         if (staged && big && valueSize > 1) swapBytes(all.data(), all.size() / valueSize, valueSize);
@@ -275,10 +298,9 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
             if (key == QLatin1String("elementdatafile")) break;
         }
         if (fields["ndims"].toInt() != 3) fail(tr("%1: a %2-dimensional MetaImage; only 3D volumes can be opened.").arg(path, fields["ndims"]));
-        static const std::map<QString, ScalarType> types = {{"MET_UCHAR", ScalarType::UInt8},   {"MET_CHAR", ScalarType::Int8},
-                                                            {"MET_USHORT", ScalarType::UInt16}, {"MET_SHORT", ScalarType::Int16},
-                                                            {"MET_UINT", ScalarType::UInt32},   {"MET_INT", ScalarType::Int32},
-                                                            {"MET_FLOAT", ScalarType::Float32}};
+        static const std::map<QString, ScalarType> types = {
+            {"MET_UCHAR", ScalarType::UInt8}, {"MET_CHAR", ScalarType::Int8}, {"MET_USHORT", ScalarType::UInt16}, {"MET_SHORT", ScalarType::Int16},
+            {"MET_UINT", ScalarType::UInt32}, {"MET_INT", ScalarType::Int32}, {"MET_FLOAT", ScalarType::Float32}};
         const auto t = types.find(fields["elementtype"].toUpper());
         if (t == types.end()) fail(tr("%1: MetaImage element type \"%2\" is not supported.").arg(path, fields["elementtype"]));
         if (fields.count("elementnumberofchannels") && fields["elementnumberofchannels"].toInt() != 1)
@@ -287,7 +309,8 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
         if (dims.size() != 3 || std::any_of(dims.begin(), dims.end(), [](double s) { return !(s >= 1) || s > 1e9 || s != std::floor(s); }))
             fail(tr("%1: MetaImage DimSize must be three positive whole numbers (\"%2\").").arg(path, fields["dimsize"]));
         const bool compressed = fields["compresseddata"].toLower() == QLatin1String("true");
-        const bool msb = fields["binarydatabyteordermsb"].toLower() == QLatin1String("true") || fields["elementbyteordermsb"].toLower() == QLatin1String("true");
+        const bool msb = fields["binarydatabyteordermsb"].toLower() == QLatin1String("true") ||
+                         fields["elementbyteordermsb"].toLower() == QLatin1String("true");
         QFile detached;
         QFile* data = &file;
         QString dataPath = path;
@@ -297,15 +320,20 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
                 fail(tr("%1: MetaImage data split over several files is not supported.").arg(path));
             dataPath = QFileInfo(name).isAbsolute() ? name : QFileInfo(path).dir().filePath(name);
             detached.setFileName(dataPath);
-            if (!detached.open(QIODevice::ReadOnly)) fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
+            if (!detached.open(QIODevice::ReadOnly))
+                fail(tr("%1: its data file %2 cannot be opened (%3).").arg(path, dataPath, detached.errorString()));
             data = &detached;
         }
         const Volume::Dimensions mhaDims{int(dims[0]), int(dims[1]), int(dims[2])};
         checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0);
         auto volume = makeVolume(mhaDims, t->second, path);
         std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
-        std::vector<double> origin = numbers(fields.count("offset") ? fields["offset"] : fields.count("origin") ? fields["origin"] : fields["position"]);
-        std::vector<double> direction = numbers(fields.count("transformmatrix") ? fields["transformmatrix"] : fields.count("orientation") ? fields["orientation"] : fields["rotation"]);
+        std::vector<double> origin = numbers(fields.count("offset")   ? fields["offset"]
+                                             : fields.count("origin") ? fields["origin"]
+                                                                      : fields["position"]);
+        std::vector<double> direction = numbers(fields.count("transformmatrix") ? fields["transformmatrix"]
+                                                : fields.count("orientation")   ? fields["orientation"]
+                                                                                : fields["rotation"]);
         setGeometry(*volume, spacing, origin, direction, path);
         ScalarField& f = volume->field(0);
         readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
@@ -334,8 +362,14 @@ std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, Job
         const qint64 offset = p.headerBytes == -1 && !gz ? file.size() - qint64(bytes) : std::max<qint64>(p.headerBytes, 0);
         if (offset < 0 || (!gz && std::uint64_t(file.size() - offset) < bytes))
             fail(tr("%1: the file holds %2 bytes, but %3 x %4 x %5 voxels of %6 after a %7-byte header need %8.")
-                     .arg(path).arg(file.size()).arg(p.dimensions[0]).arg(p.dimensions[1]).arg(p.dimensions[2])
-                     .arg(scalarTypeName(p.type)).arg(std::max<qint64>(offset, 0)).arg(std::max<qint64>(offset, 0) + qint64(bytes)));
+                     .arg(path)
+                     .arg(file.size())
+                     .arg(p.dimensions[0])
+                     .arg(p.dimensions[1])
+                     .arg(p.dimensions[2])
+                     .arg(scalarTypeName(p.type))
+                     .arg(std::max<qint64>(offset, 0))
+                     .arg(std::max<qint64>(offset, 0) + qint64(bytes)));
         checkClaim(file, path, p.dimensions, p.type, 1, gz, offset);
         auto volume = makeVolume(p.dimensions, p.type, path);
         try {

@@ -11,7 +11,9 @@ namespace tfd {
 
 namespace {
 
-struct P { double x, y, z; };
+struct P {
+    double x, y, z;
+};
 
 // Signed-distance approximations, negative inside, in normalised units.
 double ellipsoid(P p, P c, P r) {
@@ -51,15 +53,17 @@ double phantom(P p, double sigma) {
 
 // Deterministic per-voxel noise in [-1, 1] (a integer hash, so every platform agrees).
 double noise(std::uint32_t i) {
-    i ^= i >> 16; i *= 0x7feb352dU; i ^= i >> 15; i *= 0x846ca68bU; i ^= i >> 16;
+    i ^= i >> 16;
+    i *= 0x7feb352dU;
+    i ^= i >> 15;
+    i *= 0x846ca68bU;
+    i ^= i >> 16;
     return double(i & 0xffffU) / 32767.5 - 1.0;
 }
 
 }  // namespace
 
-double SamplePhantom::valueAt(double x, double y, double z, int size) {
-    return phantom({x, y, z}, kBlurVoxels * 2.0 / size);
-}
+double SamplePhantom::valueAt(double x, double y, double z, int size) { return phantom({x, y, z}, kBlurVoxels * 2.0 / size); }
 
 std::shared_ptr<Volume> SamplePhantom::create(int size) {
     size = std::clamp(size, 8, 1024);

@@ -63,19 +63,21 @@ QString VolumeIO::pathOf(const QString& source) {
 // --- raw parameters ---------------------------------------------------------------------------
 
 QString RawParameters::toSource(const QString& path) const {
-    return kRawPrefix + QStringLiteral("%1:%2:%3:%4:%5x%6x%7:")
-                            .arg(dimsText(dimensions), scalarTypeName(type), bigEndian ? QStringLiteral("big") : QStringLiteral("little"))
-                            .arg(headerBytes)
-                            .arg(spacing[0], 0, 'g', 17)
-                            .arg(spacing[1], 0, 'g', 17)
-                            .arg(spacing[2], 0, 'g', 17) +
+    return kRawPrefix +
+           QStringLiteral("%1:%2:%3:%4:%5x%6x%7:")
+               .arg(dimsText(dimensions), scalarTypeName(type), bigEndian ? QStringLiteral("big") : QStringLiteral("little"))
+               .arg(headerBytes)
+               .arg(spacing[0], 0, 'g', 17)
+               .arg(spacing[1], 0, 'g', 17)
+               .arg(spacing[2], 0, 'g', 17) +
            path;
 }
 
 std::optional<RawParameters> RawParameters::fromSource(const QString& source, QString* path) {
     if (!source.startsWith(kRawPrefix)) return std::nullopt;
-    static const QRegularExpression form(QStringLiteral("^raw:(\\d+)x(\\d+)x(\\d+):(\\w+):(big|little):(-?\\d+):([0-9.eE+-]+)x([0-9.eE+-]+)x([0-9.eE+-]+):(.+)\\z"),
-                                           QRegularExpression::DotMatchesEverythingOption);
+    static const QRegularExpression form(
+        QStringLiteral("^raw:(\\d+)x(\\d+)x(\\d+):(\\w+):(big|little):(-?\\d+):([0-9.eE+-]+)x([0-9.eE+-]+)x([0-9.eE+-]+):(.+)\\z"),
+        QRegularExpression::DotMatchesEverythingOption);
     const auto m = form.match(source);
     if (!m.hasMatch()) return std::nullopt;
     RawParameters p;
@@ -111,11 +113,11 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
     if (const auto s = spacing.match(name); s.hasMatch())
         for (int i = 0; i < 3; ++i) p.spacing[std::size_t(i)] = std::max(1e-6, s.captured(1 + i).toDouble());
     static const std::map<QString, ScalarType> types = {
-        {"uint8", ScalarType::UInt8},   {"uchar", ScalarType::UInt8},   {"u8", ScalarType::UInt8},     {"8bit", ScalarType::UInt8},
-        {"int8", ScalarType::Int8},     {"char", ScalarType::Int8},     {"i8", ScalarType::Int8},      {"uint16", ScalarType::UInt16},
-        {"ushort", ScalarType::UInt16}, {"u16", ScalarType::UInt16},    {"16bit", ScalarType::UInt16}, {"int16", ScalarType::Int16},
-        {"short", ScalarType::Int16},   {"i16", ScalarType::Int16},     {"uint32", ScalarType::UInt32}, {"u32", ScalarType::UInt32},
-        {"int32", ScalarType::Int32},   {"int", ScalarType::Int32},     {"i32", ScalarType::Int32},    {"float", ScalarType::Float32},
+        {"uint8", ScalarType::UInt8},     {"uchar", ScalarType::UInt8}, {"u8", ScalarType::UInt8},      {"8bit", ScalarType::UInt8},
+        {"int8", ScalarType::Int8},       {"char", ScalarType::Int8},   {"i8", ScalarType::Int8},       {"uint16", ScalarType::UInt16},
+        {"ushort", ScalarType::UInt16},   {"u16", ScalarType::UInt16},  {"16bit", ScalarType::UInt16},  {"int16", ScalarType::Int16},
+        {"short", ScalarType::Int16},     {"i16", ScalarType::Int16},   {"uint32", ScalarType::UInt32}, {"u32", ScalarType::UInt32},
+        {"int32", ScalarType::Int32},     {"int", ScalarType::Int32},   {"i32", ScalarType::Int32},     {"float", ScalarType::Float32},
         {"float32", ScalarType::Float32}, {"f32", ScalarType::Float32}};
     auto tokens = token.globalMatch(name);
     while (tokens.hasNext()) {
@@ -127,9 +129,12 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
     const qint64 voxels = haveDims ? qint64(p.dimensions[0]) * p.dimensions[1] * p.dimensions[2] : 0;
     if (haveDims && !haveType && fileSize > 0 && voxels > 0 && fileSize % voxels == 0) {
         const qint64 perVoxel = fileSize / voxels;
-        if (perVoxel == 1) p.type = ScalarType::UInt8, haveType = true;
-        else if (perVoxel == 2) p.type = ScalarType::UInt16, haveType = false;  // signed or not: ask
-        else if (perVoxel == 4) p.type = ScalarType::Float32, haveType = false;
+        if (perVoxel == 1)
+            p.type = ScalarType::UInt8, haveType = true;
+        else if (perVoxel == 2)
+            p.type = ScalarType::UInt16, haveType = false;  // signed or not: ask
+        else if (perVoxel == 4)
+            p.type = ScalarType::Float32, haveType = false;
     }
     bool sizeMatches = true;
     if (haveDims && haveType && fileSize > 0) {
@@ -153,8 +158,7 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
             bool ok = true;
             const QString arg = source.mid(kSamplePrefix.size());
             const int size = arg.isEmpty() ? SamplePhantom::kDefaultSize : arg.toInt(&ok);
-            if (!ok || size < 8 || size > 1024)
-                return fail(tr("The sample size \"%1\" must be a whole number from 8 to 1024.").arg(arg));
+            if (!ok || size < 8 || size > 1024) return fail(tr("The sample size \"%1\" must be a whole number from 8 to 1024.").arg(arg));
             control.setProgress(0.0);
             auto volume = SamplePhantom::create(size);
             control.setProgress(1.0);
@@ -223,9 +227,11 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
                     if (reasons.size() >= 3) break;
                     reasons << tr("%1: %2").arg(QFileInfo(s.file).fileName(), s.reason);
                 }
-                return fail(scan.skipped.size() + scan.series.size() == 0
-                                ? tr("%1: no files in it.").arg(source)
-                                : tr("%1: no DICOM series that can be opened (%2 files skipped). %3").arg(source).arg(scan.skipped.size()).arg(reasons.join(QStringLiteral("; "))));
+                return fail(scan.skipped.size() + scan.series.size() == 0 ? tr("%1: no files in it.").arg(source)
+                                                                          : tr("%1: no DICOM series that can be opened (%2 files skipped). %3")
+                                                                                .arg(source)
+                                                                                .arg(scan.skipped.size())
+                                                                                .arg(reasons.join(QStringLiteral("; "))));
             }
             ScaledJobControl loadPart(control, 0.1, 1.0);
             auto volume = dicom::Importer::load(scan.series[std::size_t(index)], loadPart, error);
@@ -238,7 +244,8 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         }
         bool complete = false;
         const RawParameters guess = RawParameters::guessFromName(source, info.size(), &complete);
-        if (suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol") || complete) {
+        if (suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol") ||
+            complete) {
             if (complete) return io::readRaw(source, guess, control, error);
             return fail(tr("%1: a raw file whose name does not give its dimensions and type (e.g. name_256x256x128_uint8.raw); "
                            "open it with the raw dialog or give --raw WxHxD:TYPE.")
@@ -263,13 +270,15 @@ bool VolumeIO::write(const Volume& volume, const QString& path, QString* error) 
 }
 
 QStringList VolumeIO::nameFilters() {
-    return {tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)"), tr("DICOM (*.dcm *.ima DICOMDIR *)"),
-            tr("NRRD (*.nrrd *.nhdr)"), tr("MetaImage (*.mha *.mhd)"), tr("NIfTI (*.nii *.nii.gz *.hdr)"), tr("Raw (*.raw *.img *.dat *.vol)"),
+    return {tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)"),
+            tr("DICOM (*.dcm *.ima DICOMDIR *)"),
+            tr("NRRD (*.nrrd *.nhdr)"),
+            tr("MetaImage (*.mha *.mhd)"),
+            tr("NIfTI (*.nii *.nii.gz *.hdr)"),
+            tr("Raw (*.raw *.img *.dat *.vol)"),
             tr("All files (*)")};
 }
 
-QStringList VolumeIO::writeNameFilters() {
-    return {tr("NRRD (*.nrrd)"), tr("NIfTI (*.nii.gz *.nii)"), tr("MetaImage (*.mha)")};
-}
+QStringList VolumeIO::writeNameFilters() { return {tr("NRRD (*.nrrd)"), tr("NIfTI (*.nii.gz *.nii)"), tr("MetaImage (*.mha)")}; }
 
 }  // namespace tfd

@@ -4,9 +4,9 @@
 
 #include "ResearchFormats.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDir>
-#include <QBuffer>
 #include <QFileInfo>
 #include <QSaveFile>
 
@@ -24,26 +24,26 @@ QByteArray number(double v) { return QByteArray::number(v, 'g', 17); }
 
 const char* nrrdTypeName(ScalarType t) {
     switch (t) {
-    case ScalarType::UInt8: return "uint8";
-    case ScalarType::Int8: return "int8";
-    case ScalarType::UInt16: return "uint16";
-    case ScalarType::Int16: return "int16";
-    case ScalarType::UInt32: return "uint32";
-    case ScalarType::Int32: return "int32";
-    case ScalarType::Float32: return "float";
+        case ScalarType::UInt8: return "uint8";
+        case ScalarType::Int8: return "int8";
+        case ScalarType::UInt16: return "uint16";
+        case ScalarType::Int16: return "int16";
+        case ScalarType::UInt32: return "uint32";
+        case ScalarType::Int32: return "int32";
+        case ScalarType::Float32: return "float";
     }
     return "float";
 }
 
 const char* metaTypeName(ScalarType t) {
     switch (t) {
-    case ScalarType::UInt8: return "MET_UCHAR";
-    case ScalarType::Int8: return "MET_CHAR";
-    case ScalarType::UInt16: return "MET_USHORT";
-    case ScalarType::Int16: return "MET_SHORT";
-    case ScalarType::UInt32: return "MET_UINT";
-    case ScalarType::Int32: return "MET_INT";
-    case ScalarType::Float32: return "MET_FLOAT";
+        case ScalarType::UInt8: return "MET_UCHAR";
+        case ScalarType::Int8: return "MET_CHAR";
+        case ScalarType::UInt16: return "MET_USHORT";
+        case ScalarType::Int16: return "MET_SHORT";
+        case ScalarType::UInt32: return "MET_UINT";
+        case ScalarType::Int32: return "MET_INT";
+        case ScalarType::Float32: return "MET_FLOAT";
     }
     return "MET_FLOAT";
 }
@@ -113,7 +113,6 @@ bool sameTypes(const Volume& v, const QString& path, QString* error) {
         }
     return true;
 }
-
 
 // Writes `header` to `path` and the voxels after it, or into `dataName` beside it when that is
 // given (a detached header: .nhdr, .mhd). Each file is committed whole or not at all.

@@ -123,8 +123,8 @@ namespace {
 // classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
 // step) and colour. `reset` is true at the first sample after a gap (clipping).
 template <class Classify, class Normal>
-QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control,
-                Classify&& classify, Normal&& gradientAt) {
+QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Classify&& classify,
+                Normal&& gradientAt) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
     const VolumeFrame frame(volume);
@@ -233,8 +233,9 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
     // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
     // integrals of tau and tau * colour over the table (trapezoids between entries).
     const std::vector<Rgba> cum = options.preIntegrated && !options.fullPreIntegration ? preIntegrationTable(table) : std::vector<Rgba>();
-    const FullPreIntegrationTable full =
-        options.preIntegrated && options.fullPreIntegration ? FullPreIntegrationTable::build(table, options.stepVoxels) : FullPreIntegrationTable{};
+    const FullPreIntegrationTable full = options.preIntegrated && options.fullPreIntegration
+                                             ? FullPreIntegrationTable::build(table, options.stepVoxels)
+                                             : FullPreIntegrationTable{};
     auto cumAt = [&](float u) {
         const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
         const int i1 = std::min(i0 + 1, n - 1);
@@ -248,49 +249,50 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
     // The table coordinate at the ray's previous sample; each thread casts one ray at a time and
     // every ray starts with reset.
     thread_local float previous = -1.f;
-    return castRays(volume, view, options, control,
-                    [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
-                        if (reset) previous = -1.f;
-                        const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
-                        if (full.size() > 0 && previous >= 0.f) {
-                            // The slab from the previous sample to this one, attenuation inside it included.
-                            const Rgba slab = full.lookup(previous, tc);
-                            previous = tc;
-                            if (slab.a <= 0.f) return false;
-                            alpha = slab.a;
-                            cr = slab.r / slab.a;
-                            cg = slab.g / slab.a;
-                            cb = slab.b / slab.a;
-                            return true;
-                        }
-                        if (options.preIntegrated && !options.fullPreIntegration && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
-                            // The slab from the previous sample to this one: mean extinction and
-                            // extinction-weighted colour between the two table coordinates.
-                            const float du = tc - previous;
-                            const Rgba back = cumAt(tc), front = cumAt(previous);
-                            previous = tc;
-                            const float meanTau = (back.a - front.a) / du;
-                            if (meanTau <= 0.f) return false;
-                            alpha = 1.f - std::exp(-meanTau * alphaExponent);
-                            cr = (back.r - front.r) / du / meanTau;
-                            cg = (back.g - front.g) / du / meanTau;
-                            cb = (back.b - front.b) / du / meanTau;
-                            return true;
-                        }
-                        previous = tc;
-                        const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
-                        const float f = tc - float(i0);
-                        const Rgba& c0 = table[std::size_t(i0)];
-                        const Rgba& c1 = table[std::size_t(i1)];
-                        const float alpha0 = c0.a + (c1.a - c0.a) * f;
-                        if (alpha0 <= 0.f) return false;
-                        alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
-                        cr = c0.r + (c1.r - c0.r) * f;
-                        cg = c0.g + (c1.g - c0.g) * f;
-                        cb = c0.b + (c1.b - c0.b) * f;
-                        return true;
-                    },
-                    [&](const QVector3D& p) { return sampler.gradient(p); });
+    return castRays(
+        volume, view, options, control,
+        [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
+            if (reset) previous = -1.f;
+            const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+            if (full.size() > 0 && previous >= 0.f) {
+                // The slab from the previous sample to this one, attenuation inside it included.
+                const Rgba slab = full.lookup(previous, tc);
+                previous = tc;
+                if (slab.a <= 0.f) return false;
+                alpha = slab.a;
+                cr = slab.r / slab.a;
+                cg = slab.g / slab.a;
+                cb = slab.b / slab.a;
+                return true;
+            }
+            if (options.preIntegrated && !options.fullPreIntegration && previous >= 0.f && std::abs(tc - previous) > 1e-3f) {
+                // The slab from the previous sample to this one: mean extinction and
+                // extinction-weighted colour between the two table coordinates.
+                const float du = tc - previous;
+                const Rgba back = cumAt(tc), front = cumAt(previous);
+                previous = tc;
+                const float meanTau = (back.a - front.a) / du;
+                if (meanTau <= 0.f) return false;
+                alpha = 1.f - std::exp(-meanTau * alphaExponent);
+                cr = (back.r - front.r) / du / meanTau;
+                cg = (back.g - front.g) / du / meanTau;
+                cb = (back.b - front.b) / du / meanTau;
+                return true;
+            }
+            previous = tc;
+            const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+            const float f = tc - float(i0);
+            const Rgba& c0 = table[std::size_t(i0)];
+            const Rgba& c1 = table[std::size_t(i1)];
+            const float alpha0 = c0.a + (c1.a - c0.a) * f;
+            if (alpha0 <= 0.f) return false;
+            alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
+            cr = c0.r + (c1.r - c0.r) * f;
+            cg = c0.g + (c1.g - c0.g) * f;
+            cb = c0.b + (c1.b - c0.b) * f;
+            return true;
+        },
+        [&](const QVector3D& p) { return sampler.gradient(p); });
 }
 
 // A 2D table over two per-voxel quantities, post-classified: both sampled trilinearly (as GL
@@ -300,24 +302,25 @@ QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& vi
     const Sampler xs = samplerOf(volume, xAxis.data), ys = samplerOf(volume, yAxis.data);
     const TableMapping mx = TableMapping::of(t.x.range, t.width, xAxis.range), my = TableMapping::of(t.y.range, t.height, yAxis.range);
     const float alphaExponent = options.stepVoxels;
-    return castRays(volume, view, options, control,
-                    [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
-                        const float u = std::clamp(xs.sample(p) * mx.scale + mx.offset, 0.f, float(t.width - 1));
-                        const float v = std::clamp(ys.sample(p) * my.scale + my.offset, 0.f, float(t.height - 1));
-                        const int i0 = std::min(int(u), t.width - 2), j0 = std::min(int(v), t.height - 2);
-                        const float fu = u - float(i0), fv = v - float(j0);
-                        auto mix = [&](const Rgba& a, const Rgba& b, float f) {
-                            return Rgba{a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
-                        };
-                        const Rgba c = mix(mix(t.at(i0, j0), t.at(i0 + 1, j0), fu), mix(t.at(i0, j0 + 1), t.at(i0 + 1, j0 + 1), fu), fv);
-                        if (c.a <= 0.f) return false;
-                        alpha = 1.f - std::pow(1.f - std::min(c.a, 0.9999f), alphaExponent);
-                        cr = c.r;
-                        cg = c.g;
-                        cb = c.b;
-                        return true;
-                    },
-                    [&](const QVector3D& p) { return xs.gradient(p); });
+    return castRays(
+        volume, view, options, control,
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+            const float u = std::clamp(xs.sample(p) * mx.scale + mx.offset, 0.f, float(t.width - 1));
+            const float v = std::clamp(ys.sample(p) * my.scale + my.offset, 0.f, float(t.height - 1));
+            const int i0 = std::min(int(u), t.width - 2), j0 = std::min(int(v), t.height - 2);
+            const float fu = u - float(i0), fv = v - float(j0);
+            auto mix = [&](const Rgba& a, const Rgba& b, float f) {
+                return Rgba{a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
+            };
+            const Rgba c = mix(mix(t.at(i0, j0), t.at(i0 + 1, j0), fu), mix(t.at(i0, j0 + 1), t.at(i0 + 1, j0 + 1), fu), fv);
+            if (c.a <= 0.f) return false;
+            alpha = 1.f - std::pow(1.f - std::min(c.a, 0.9999f), alphaExponent);
+            cr = c.r;
+            cg = c.g;
+            cb = c.b;
+            return true;
+        },
+        [&](const QVector3D& p) { return xs.gradient(p); });
 }
 
 // Per-voxel colours, sampled trilinearly (as GL samples an RGBA8 3D texture); normals from the
@@ -358,21 +361,21 @@ QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const 
     const VolumeFrame frame(volume);
     const std::uint16_t* words = lookup.coordinates->words();
     const float alphaExponent = options.stepVoxels;
-    return castRays(volume, view, options, control,
-                    [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
-                        const TrilinearCell cell(volume, frame, p);
-                        float c[3];
-                        for (int ch = 0; ch < 3; ++ch)
-                            c[ch] = cell.mix([&](std::size_t i) { return float(words[i * 3 + std::size_t(ch)]); }) * (1.f / 65535.f);
-                        const Rgba rgba = lookup.classify(c);
-                        if (rgba.a <= 0.f) return false;
-                        alpha = 1.f - std::pow(1.f - std::min(rgba.a, 0.9999f), alphaExponent);
-                        cr = rgba.r;
-                        cg = rgba.g;
-                        cb = rgba.b;
-                        return true;
-                    },
-                    [&](const QVector3D& p) { return sampler.gradient(p); });
+    return castRays(
+        volume, view, options, control,
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+            const TrilinearCell cell(volume, frame, p);
+            float c[3];
+            for (int ch = 0; ch < 3; ++ch) c[ch] = cell.mix([&](std::size_t i) { return float(words[i * 3 + std::size_t(ch)]); }) * (1.f / 65535.f);
+            const Rgba rgba = lookup.classify(c);
+            if (rgba.a <= 0.f) return false;
+            alpha = 1.f - std::pow(1.f - std::min(rgba.a, 0.9999f), alphaExponent);
+            cr = rgba.r;
+            cg = rgba.g;
+            cb = rgba.b;
+            return true;
+        },
+        [&](const QVector3D& p) { return sampler.gradient(p); });
 }
 
 }  // namespace
@@ -394,8 +397,8 @@ QImage renderVolume(const Volume& volume, const Classification& classification, 
     return {};
 }
 
-QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,
-                    const JobControl* control, const DerivedData* derived, QString* error) {
+QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                    const DerivedData* derived, QString* error) {
     const Classification classification = tf.classification({volume, derived});
     if (!classification.isDrawable()) {
         if (error) *error = classification.refusal();

@@ -42,9 +42,9 @@ Mpr::Mapping Mpr::mapping(const Volume& volume, Plane plane) {
 
 QString Mpr::name(Plane plane) {
     switch (plane) {
-    case Plane::Axial: return tr("Axial");
-    case Plane::Coronal: return tr("Coronal");
-    case Plane::Sagittal: return tr("Sagittal");
+        case Plane::Axial: return tr("Axial");
+        case Plane::Coronal: return tr("Coronal");
+        case Plane::Sagittal: return tr("Sagittal");
     }
     return {};
 }

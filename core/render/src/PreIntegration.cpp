@@ -55,7 +55,7 @@ void slidingWindows(const std::vector<Segment>& seq, int k, std::vector<Segment>
     out.assign(std::size_t(std::max(0, m - k + 1)), Segment{});
     if (k > m) return;
     std::vector<Segment> frontAgg;  // frontAgg.back(): the oldest element composed with all newer ones in the stack
-    Segment backAgg;  // the newer elements, in order
+    Segment backAgg;                // the newer elements, in order
     int backBegin = 0, next = 0;
     auto push = [&] {
         backAgg = compose(backAgg, seq[std::size_t(next)]);
@@ -105,7 +105,8 @@ FullPreIntegrationTable FullPreIntegrationTable::build(const std::vector<Rgba>& 
     for (int i = 0; i < n; ++i) {
         const double transmit = std::exp(-e[std::size_t(i)].tau * d);
         const double alpha = 1.0 - transmit;
-        out.m_entries[std::size_t(i) * std::size_t(n) + std::size_t(i)] = toRgba({e[std::size_t(i)].r * alpha, e[std::size_t(i)].g * alpha, e[std::size_t(i)].b * alpha, transmit});
+        out.m_entries[std::size_t(i) * std::size_t(n) + std::size_t(i)] = toRgba(
+            {e[std::size_t(i)].r * alpha, e[std::size_t(i)].g * alpha, e[std::size_t(i)].b * alpha, transmit});
     }
     std::vector<Segment> up(std::size_t(std::max(0, n - 1))), down(up.size()), windows;
     for (int k = 1; k < n; ++k) {

@@ -11,8 +11,8 @@
 namespace tfd {
 
 QJsonObject Lighting::toJson() const {
-    return {{"ambient", ambient}, {"diffuse", diffuse}, {"specular", specular}, {"shininess", shininess},
-            {"headlight", headlight}, {"direction", QJsonArray{direction.x(), direction.y(), direction.z()}}};
+    return {{"ambient", ambient},     {"diffuse", diffuse},     {"specular", specular},
+            {"shininess", shininess}, {"headlight", headlight}, {"direction", QJsonArray{direction.x(), direction.y(), direction.z()}}};
 }
 
 Lighting Lighting::fromJson(const QJsonObject& j) {
@@ -90,7 +90,12 @@ TextureVolume TextureVolume::make(const Volume& volume, const std::uint16_t* sou
     t.notice = QCoreApplication::translate("tfd::TextureVolume",
                                            "The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. "
                                            "Measurements and the CPU renderer use the full data.")
-                   .arg(d[0]).arg(d[1]).arg(d[2]).arg(t.dims[0]).arg(t.dims[1]).arg(t.dims[2]);
+                   .arg(d[0])
+                   .arg(d[1])
+                   .arg(d[2])
+                   .arg(t.dims[0])
+                   .arg(t.dims[1])
+                   .arg(t.dims[2]);
     return t;
 }
 
@@ -118,7 +123,8 @@ BlockRanges BlockRanges::compute(const std::uint16_t* data, const Volume::Dimens
                                 lo = std::min(lo, v);
                                 hi = std::max(hi, v);
                             }
-                    const std::size_t i = std::size_t(bx) + std::size_t(r.m_blocks[0]) * (std::size_t(by) + std::size_t(r.m_blocks[1]) * std::size_t(bz));
+                    const std::size_t i = std::size_t(bx) +
+                                          std::size_t(r.m_blocks[0]) * (std::size_t(by) + std::size_t(r.m_blocks[1]) * std::size_t(bz));
                     r.m_min[i] = lo;
                     r.m_max[i] = hi;
                 }
@@ -166,8 +172,7 @@ std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volum
                         o[3] = 0;
                         continue;
                     }
-                    for (int c = 0; c < 3; ++c)
-                        o[c] = static_cast<std::uint8_t>(std::lround(std::clamp(g[c] / len * 127.5f + 127.5f, 0.f, 255.f)));
+                    for (int c = 0; c < 3; ++c) o[c] = static_cast<std::uint8_t>(std::lround(std::clamp(g[c] / len * 127.5f + 127.5f, 0.f, 255.f)));
                     o[3] = 255;
                 }
     });

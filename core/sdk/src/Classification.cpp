@@ -93,11 +93,11 @@ Classification::Kind Classification::kind() const {
 
 QString Classification::kindName(Kind kind) {
     switch (kind) {
-    case Kind::Table1D: return tr("1D table");
-    case Kind::Table2D: return tr("2D table");
-    case Kind::CoordinateLookup: return tr("coordinate lookup");
-    case Kind::VoxelColours: return tr("per-voxel colours");
-    case Kind::Refused: return tr("refused");
+        case Kind::Table1D: return tr("1D table");
+        case Kind::Table2D: return tr("2D table");
+        case Kind::CoordinateLookup: return tr("coordinate lookup");
+        case Kind::VoxelColours: return tr("per-voxel colours");
+        case Kind::Refused: return tr("refused");
     }
     return {};
 }

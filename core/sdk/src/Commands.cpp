@@ -5,8 +5,8 @@
 namespace tfd {
 
 SetTransferFunctionCommand::SetTransferFunctionCommand(Document* doc, std::shared_ptr<const TransferFunction> before,
-                                                       std::shared_ptr<const TransferFunction> after, const QString& text,
-                                                       EditPhase phase, QUndoCommand* parent)
+                                                       std::shared_ptr<const TransferFunction> after, const QString& text, EditPhase phase,
+                                                       QUndoCommand* parent)
     : ValueCommand(std::move(before), std::move(after), text, phase, parent), m_doc(doc) {}
 
 void SetTransferFunctionCommand::apply(const std::shared_ptr<const TransferFunction>& tf) { m_doc->applyTransferFunction({}, tf); }
@@ -19,8 +19,8 @@ bool SetTransferFunctionCommand::sameTarget(const ValueCommand& other) const {
     return static_cast<const SetTransferFunctionCommand&>(other).m_doc == m_doc;
 }
 
-SetClippingPlaneCommand::SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after,
-                                                 const QString& text, EditPhase phase, QUndoCommand* parent)
+SetClippingPlaneCommand::SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after, const QString& text,
+                                                 EditPhase phase, QUndoCommand* parent)
     : ValueCommand(before, after, text, phase, parent), m_doc(doc) {}
 
 void SetClippingPlaneCommand::apply(const ClippingPlane& clip) { m_doc->applyClippingPlane({}, clip); }
@@ -29,10 +29,14 @@ bool SetClippingPlaneCommand::sameTarget(const ValueCommand& other) const {
     return static_cast<const SetClippingPlaneCommand&>(other).m_doc == m_doc;
 }
 
-AddHistoryNodeCommand::AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf,
-                                             QImage snapshot, const QString& label, QUndoCommand* parentCommand)
-    : QUndoCommand(QCoreApplication::translate("tfd::Commands", "Save to history"), parentCommand), m_doc(doc),
-      m_parent(parent), m_tf(std::move(tf)), m_snapshot(std::move(snapshot)), m_label(label),
+AddHistoryNodeCommand::AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot,
+                                             const QString& label, QUndoCommand* parentCommand)
+    : QUndoCommand(QCoreApplication::translate("tfd::Commands", "Save to history"), parentCommand),
+      m_doc(doc),
+      m_parent(parent),
+      m_tf(std::move(tf)),
+      m_snapshot(std::move(snapshot)),
+      m_label(label),
       m_created(QDateTime::currentDateTimeUtc()) {}
 
 void AddHistoryNodeCommand::redo() {
@@ -55,8 +59,10 @@ void DeleteHistoryBranchCommand::redo() { m_branch = m_doc->historyForEdit({}).t
 void DeleteHistoryBranchCommand::undo() { m_doc->historyForEdit({}).restoreBranch(m_branch); }
 
 SetCurrentHistoryNodeCommand::SetCurrentHistoryNodeCommand(Document* doc, int id, QUndoCommand* parent)
-    : QUndoCommand(QCoreApplication::translate("tfd::Commands", "Select saved transfer function"), parent), m_doc(doc),
-      m_before(doc->history()->currentId()), m_after(id) {}
+    : QUndoCommand(QCoreApplication::translate("tfd::Commands", "Select saved transfer function"), parent),
+      m_doc(doc),
+      m_before(doc->history()->currentId()),
+      m_after(id) {}
 
 void SetCurrentHistoryNodeCommand::redo() { m_doc->historyForEdit({}).setCurrent(m_after); }
 void SetCurrentHistoryNodeCommand::undo() { m_doc->historyForEdit({}).setCurrent(m_before); }

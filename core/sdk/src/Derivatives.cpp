@@ -72,7 +72,8 @@ std::vector<float> smoothedField(const Volume& volume, int field, const std::arr
                     std::fill(out_row, out_row + nx, 0.f);
                     for (int j = -r; j <= r; ++j) {
                         const int src = std::clamp(i + j, 0, len - 1);
-                        const std::size_t from = axis == 1 ? std::size_t(o) * nxy + std::size_t(src) * nx : std::size_t(src) * nxy + std::size_t(o) * nx;
+                        const std::size_t from = axis == 1 ? std::size_t(o) * nxy + std::size_t(src) * nx
+                                                           : std::size_t(src) * nxy + std::size_t(o) * nx;
                         const float* in_row = &data[from];
                         const float w = k[std::size_t(j + r)];
                         for (std::size_t x = 0; x < nx; ++x) out_row[x] += w * in_row[x];
@@ -117,13 +118,9 @@ QString kernelText(double kernel) { return QString::number(kernel, 'g', 4); }
 
 }  // namespace
 
-QString gradientMagnitudeKey(int field, double kernel) {
-    return QStringLiteral("gradient-magnitude:f%1:k%2").arg(field).arg(kernelText(kernel));
-}
+QString gradientMagnitudeKey(int field, double kernel) { return QStringLiteral("gradient-magnitude:f%1:k%2").arg(field).arg(kernelText(kernel)); }
 
-QString secondDerivativeKey(int field, double kernel) {
-    return QStringLiteral("second-derivative:f%1:k%2").arg(field).arg(kernelText(kernel));
-}
+QString secondDerivativeKey(int field, double kernel) { return QStringLiteral("second-derivative:f%1:k%2").arg(field).arg(kernelText(kernel)); }
 
 Derivatives computeDerivatives(const Volume& volume, int field, double kernel, bool second, const JobControl* control) {
     const int threads = threadCount(0);
@@ -135,8 +132,9 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
     const std::array<double, 3> sigma{kernel * unit / sp[0], kernel * unit / sp[1], kernel * unit / sp[2]};
     const std::vector<float> smooth = smoothedField(volume, field, sigma, threads);
     if (control) control->throwIfCancelled();
-    const Stencil st{smooth.data(), d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * std::size_t(d[1]),
-                     float(unit / sp[0]), float(unit / sp[1]), float(unit / sp[2])};
+    const Stencil st{
+        smooth.data(),      d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * std::size_t(d[1]), float(unit / sp[0]), float(unit / sp[1]),
+        float(unit / sp[2])};
     // Pass 1: the ranges the words are quantised over. Pass 2 computes again and quantises: it
     // costs the stencil twice, but never holds more than the smoothed field and the results.
     std::vector<float> gMax(std::size_t(threads), 0.f), hMin(std::size_t(threads), 0.f), hMax(std::size_t(threads), 0.f);
@@ -161,14 +159,16 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
     if (control) control->throwIfCancelled();
     auto g = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
     g->setRange(0, {0.0, std::max(1e-6, double(*std::max_element(gMax.begin(), gMax.end())))});
-    g->description = QCoreApplication::translate("tfd::derived", "gradient magnitude (field %1, kernel %2 voxels)").arg(field).arg(kernelText(kernel));
+    g->description =
+        QCoreApplication::translate("tfd::derived", "gradient magnitude (field %1, kernel %2 voxels)").arg(field).arg(kernelText(kernel));
     std::shared_ptr<DerivedField> h;
     if (second) {
         h = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
         const double lo = *std::min_element(hMin.begin(), hMin.end()), hi = *std::max_element(hMax.begin(), hMax.end());
         h->setRange(0, {lo, hi > lo ? hi : lo + 1e-6});
-        h->description =
-            QCoreApplication::translate("tfd::derived", "second derivative along the gradient (field %1, kernel %2 voxels)").arg(field).arg(kernelText(kernel));
+        h->description = QCoreApplication::translate("tfd::derived", "second derivative along the gradient (field %1, kernel %2 voxels)")
+                             .arg(field)
+                             .arg(kernelText(kernel));
     }
     const double gScale = 65535.0 / g->range(0).span();
     const double hLo = h ? h->range(0).min : 0.0, hScale = h ? 65535.0 / h->range(0).span() : 0.0;
@@ -200,15 +200,15 @@ Derivatives derivatives(DerivedData* store, const std::shared_ptr<const Volume>&
     // Both come from one computation: the second key is filled as a side effect of the first.
     std::shared_ptr<const DerivedField> computedSecond;
     out.gradient = store->obtain<DerivedField>(volume, gKey, std::function<std::shared_ptr<const DerivedField>()>([&] {
-        Derivatives d = computeDerivatives(*volume, field, kernel, second, control);
-        computedSecond = d.second;
-        return d.gradient;
-    }));
+                                                   Derivatives d = computeDerivatives(*volume, field, kernel, second, control);
+                                                   computedSecond = d.second;
+                                                   return d.gradient;
+                                               }));
     if (second) {
         out.second = store->obtain<DerivedField>(volume, hKey, std::function<std::shared_ptr<const DerivedField>()>([&] {
-            if (computedSecond) return computedSecond;
-            return computeDerivatives(*volume, field, kernel, true, control).second;
-        }));
+                                                     if (computedSecond) return computedSecond;
+                                                     return computeDerivatives(*volume, field, kernel, true, control).second;
+                                                 }));
     }
     return out;
 }

@@ -15,20 +15,23 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("tfd::DerivedData", text); }
 
-bool sameOwner(const std::weak_ptr<const Volume>& a, const std::shared_ptr<const Volume>& b) {
-    return b && !a.owner_before(b) && !b.owner_before(a);
-}
+bool sameOwner(const std::weak_ptr<const Volume>& a, const std::shared_ptr<const Volume>& b) { return b && !a.owner_before(b) && !b.owner_before(a); }
 
 }  // namespace
 
 DerivedItem::~DerivedItem() = default;
 
 DerivedField::DerivedField(Volume::Dimensions dims, int components, Storage storage)
-    : m_dims(dims), m_voxels(Volume::checkedVoxelCount(dims)), m_components(std::clamp(components, 1, 4)), m_storage(storage),
+    : m_dims(dims),
+      m_voxels(Volume::checkedVoxelCount(dims)),
+      m_components(std::clamp(components, 1, 4)),
+      m_storage(storage),
       m_ranges(std::size_t(m_components), ValueRange{0.0, 1.0}) {
     const std::size_t n = m_voxels * std::size_t(m_components);
-    if (storage == Storage::Float32) m_floats.assign(n, 0.f);
-    else m_words.assign(n, 0);
+    if (storage == Storage::Float32)
+        m_floats.assign(n, 0.f);
+    else
+        m_words.assign(n, 0);
 }
 
 std::size_t DerivedField::byteSize() const { return m_floats.size() * sizeof(float) + m_words.size() * sizeof(std::uint16_t); }
@@ -56,7 +59,8 @@ std::uint16_t DerivedField::quantise(float value, int component) const {
 QJsonObject DerivedField::toJson() const {
     const QByteArray raw = m_storage == Storage::Float32
                                ? QByteArray::fromRawData(reinterpret_cast<const char*>(m_floats.data()), qsizetype(m_floats.size() * sizeof(float)))
-                               : QByteArray::fromRawData(reinterpret_cast<const char*>(m_words.data()), qsizetype(m_words.size() * sizeof(std::uint16_t)));
+                               : QByteArray::fromRawData(reinterpret_cast<const char*>(m_words.data()),
+                                                         qsizetype(m_words.size() * sizeof(std::uint16_t)));
     QJsonArray ranges;
     for (const ValueRange& r : m_ranges) ranges.append(QJsonArray{r.min, r.max});
     return {{"dimensions", QJsonArray{m_dims[0], m_dims[1], m_dims[2]}},
@@ -80,7 +84,8 @@ std::shared_ptr<DerivedField> DerivedField::fromJson(const QJsonObject& json, QS
     const int components = json.value("components").toInt();
     const QString storage = json.value("storage").toString();
     if (components < 1 || components > 4) return fail(tr("a derived field with %1 components (1 to 4)").arg(components));
-    if (storage != QLatin1String("float32") && storage != QLatin1String("uint16")) return fail(tr("a derived field of unknown storage \"%1\"").arg(storage));
+    if (storage != QLatin1String("float32") && storage != QLatin1String("uint16"))
+        return fail(tr("a derived field of unknown storage \"%1\"").arg(storage));
     std::shared_ptr<DerivedField> f;
     try {
         f = std::make_shared<DerivedField>(dims, components, storage == QLatin1String("float32") ? Storage::Float32 : Storage::UInt16);
@@ -90,8 +95,10 @@ std::shared_ptr<DerivedField> DerivedField::fromJson(const QJsonObject& json, QS
     const QByteArray raw = qUncompress(QByteArray::fromBase64(json.value("data").toString().toLatin1()));
     if (std::size_t(raw.size()) != f->byteSize())
         return fail(tr("a derived field holding %1 bytes where its layout needs %2").arg(raw.size()).arg(f->byteSize()));
-    if (f->m_storage == Storage::Float32) std::memcpy(f->m_floats.data(), raw.constData(), f->byteSize());
-    else std::memcpy(f->m_words.data(), raw.constData(), f->byteSize());
+    if (f->m_storage == Storage::Float32)
+        std::memcpy(f->m_floats.data(), raw.constData(), f->byteSize());
+    else
+        std::memcpy(f->m_words.data(), raw.constData(), f->byteSize());
     const QJsonArray ranges = json.value("ranges").toArray();
     for (int c = 0; c < components && c < ranges.size(); ++c) {
         const QJsonArray r = ranges[c].toArray();
@@ -216,8 +223,7 @@ bool DerivedData::restorePersistent(const QJsonObject& json, QString* error) {
     for (auto it = json.begin(); it != json.end(); ++it) {
         QString why;
         auto field = DerivedField::fromJson(it.value().toObject(), &why);
-        if (field && (!volume || field->dimensions() != volume->dimensions()))
-            why = tr("its grid is not the volume's"), field.reset();
+        if (field && (!volume || field->dimensions() != volume->dimensions())) why = tr("its grid is not the volume's"), field.reset();
         if (!field) {
             if (error) *error = tr("derived data \"%1\": %2").arg(it.key(), why);
             return false;

@@ -12,7 +12,8 @@ namespace tfd {
 Document::Document(QObject* parent) : QObject(parent), m_tf(std::make_shared<TransferFunction1D>()) {
     // Derived data may be stored from job threads: tell the GUI thread.
     m_derived.setChangeCallback([this](const QString& key) {
-        QMetaObject::invokeMethod(this, [this, key] { emit derivedDataChanged(key); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, key] { emit derivedDataChanged(key); }, Qt::QueuedConnection);
     });
 }
 
@@ -100,8 +101,8 @@ QString Document::volumeChecksum() const {
     return m_checksum;
 }
 
-bool Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history,
-                            const QJsonObject& derived, QString* error, QStringList* notes) {
+bool Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history, const QJsonObject& derived,
+                            QString* error, QStringList* notes) {
     HistoryTree checked;
     if (!checked.fromJson(history, error, notes)) return false;
     if (!derived.isEmpty() && m_volume) {

@@ -38,8 +38,7 @@ void HistoryTree::setCurrent(int id) {
     emit currentChanged(id);
 }
 
-int HistoryTree::addNode(int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot, QString label,
-                         int id, QDateTime created) {
+int HistoryTree::addNode(int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot, QString label, int id, QDateTime created) {
     HistoryNode* p = parent == -1 ? nullptr : mutableNode(parent);
     if (parent != -1 && !p) parent = -1;
     if (id == -1 || node(id)) id = m_nextId;
@@ -53,8 +52,10 @@ int HistoryTree::addNode(int parent, std::shared_ptr<const TransferFunction> tf,
     n.created = std::move(created);
     m_nodes.push_back(std::move(n));
     // Re-look the parent up: the push_back may have moved it.
-    if (parent != -1) mutableNode(parent)->children.push_back(id);
-    else m_roots.push_back(id);
+    if (parent != -1)
+        mutableNode(parent)->children.push_back(id);
+    else
+        m_roots.push_back(id);
     emit changed();
     return id;
 }
@@ -121,7 +122,9 @@ QJsonObject HistoryTree::toJson() const {
             buffer.open(QIODevice::WriteOnly);
             n->snapshot.save(&buffer, "PNG");
         }
-        nodes.append(QJsonObject{{"id", n->id}, {"parent", n->parent}, {"label", n->label},
+        nodes.append(QJsonObject{{"id", n->id},
+                                 {"parent", n->parent},
+                                 {"label", n->label},
                                  {"created", n->created.toString(Qt::ISODateWithMs)},
                                  {"tf", n->tf ? n->tf->toJson() : QJsonObject()},
                                  {"snapshot", QString::fromLatin1(png.toBase64())}});
@@ -130,7 +133,14 @@ QJsonObject HistoryTree::toJson() const {
 }
 
 bool HistoryTree::fromJson(const QJsonObject& json, QString* error, QStringList* notes) {
-    struct Parsed { int id, parent; std::shared_ptr<const TransferFunction> tf; QImage snapshot; QByteArray png; QString label; QDateTime created; };
+    struct Parsed {
+        int id, parent;
+        std::shared_ptr<const TransferFunction> tf;
+        QImage snapshot;
+        QByteArray png;
+        QString label;
+        QDateTime created;
+    };
     std::vector<Parsed> parsed;
     std::unordered_map<int, bool> seen;
     const QJsonArray nodes = json.value("nodes").toArray();

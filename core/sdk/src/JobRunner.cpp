@@ -26,15 +26,17 @@ struct JobRunner::Job final : JobControl {
         const int percent = int(std::lround(std::clamp(fraction, 0.0, 1.0) * 100.0));
         // Post at most one update per percent: progress may be reported per voxel row.
         if (lastPercent.exchange(percent) == percent) return;
-        QMetaObject::invokeMethod(runner, [r = runner, jobId = id, fraction] {
-            if (r) emit r->jobProgress(jobId, fraction);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            runner,
+            [r = runner, jobId = id, fraction] {
+                if (r) emit r->jobProgress(jobId, fraction);
+            },
+            Qt::QueuedConnection);
     }
     bool isCancelled() const override { return cancelled.load(); }
 };
 
-JobRunner::JobRunner(QObject* parent)
-    : QObject(parent), m_pool(new QThreadPool(this)), m_alive(std::make_shared<std::atomic<bool>>(true)) {
+JobRunner::JobRunner(QObject* parent) : QObject(parent), m_pool(new QThreadPool(this)), m_alive(std::make_shared<std::atomic<bool>>(true)) {
     qRegisterMetaType<tfd::JobOutcome>("tfd::JobOutcome");
 }
 
@@ -63,13 +65,16 @@ int JobRunner::submit(const QString& title, Work work, Done done) {
             outcome = {JobOutcome::Status::Failed, QCoreApplication::translate("tfd::JobRunner", "unknown error")};
         }
         if (!alive->load()) return;
-        QMetaObject::invokeMethod(job->runner, [job, done = std::move(done), outcome] {
-            JobRunner* r = job->runner;
-            if (!r) return;
-            std::erase(r->m_jobs, job);
-            if (done) done(outcome);
-            emit r->jobFinished(job->id, outcome);
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            job->runner,
+            [job, done = std::move(done), outcome] {
+                JobRunner* r = job->runner;
+                if (!r) return;
+                std::erase(r->m_jobs, job);
+                if (done) done(outcome);
+                emit r->jobFinished(job->id, outcome);
+            },
+            Qt::QueuedConnection);
     });
     return job->id;
 }

@@ -29,14 +29,11 @@ TransferFunction1D TransferFunction1D::defaultFor(const ScalarField& field, cons
     return TfPreset::defaultFor(field, modality).apply(field, tableSize);
 }
 
-std::unique_ptr<TransferFunction> TransferFunction1D::clone() const {
-    return std::make_unique<TransferFunction1D>(*this);
-}
+std::unique_ptr<TransferFunction> TransferFunction1D::clone() const { return std::make_unique<TransferFunction1D>(*this); }
 
 QJsonObject TransferFunction1D::toJson() const {
     QJsonArray pts;
-    for (const auto& p : m_points)
-        pts.append(QJsonArray{p.value, double(p.colour.r), double(p.colour.g), double(p.colour.b), double(p.colour.a)});
+    for (const auto& p : m_points) pts.append(QJsonArray{p.value, double(p.colour.r), double(p.colour.g), double(p.colour.b), double(p.colour.a)});
     return QJsonObject{{QStringLiteral("kind"), kindName()},
                        {QStringLiteral("range"), QJsonArray{m_range.min, m_range.max}},
                        {QStringLiteral("tableSize"), m_tableSize},
@@ -51,11 +48,9 @@ std::unique_ptr<TransferFunction1D> TransferFunction1D::fromJson1D(const QJsonOb
     if (json.value(QStringLiteral("kind")).toString() != kindName())
         return fail(tr("Not a 1D transfer function (kind \"%1\").").arg(json.value(QStringLiteral("kind")).toString()));
     const QJsonArray range = json.value(QStringLiteral("range")).toArray();
-    if (range.size() != 2 || !range[0].isDouble() || !range[1].isDouble())
-        return fail(tr("The transfer function's \"range\" must be two numbers."));
+    if (range.size() != 2 || !range[0].isDouble() || !range[1].isDouble()) return fail(tr("The transfer function's \"range\" must be two numbers."));
     const double lo = range[0].toDouble(), hi = range[1].toDouble();
-    if (!std::isfinite(lo) || !std::isfinite(hi) || hi < lo)
-        return fail(tr("The transfer function's range [%1, %2] is not valid.").arg(lo).arg(hi));
+    if (!std::isfinite(lo) || !std::isfinite(hi) || hi < lo) return fail(tr("The transfer function's range [%1, %2] is not valid.").arg(lo).arg(hi));
     const int size = json.value(QStringLiteral("tableSize")).toInt(kDefaultTableSize);
     if (size < kMinTableSize || size > kMaxTableSize)
         return fail(tr("The table size %1 is outside [%2, %3].").arg(size).arg(kMinTableSize).arg(kMaxTableSize));
@@ -63,8 +58,7 @@ std::unique_ptr<TransferFunction1D> TransferFunction1D::fromJson1D(const QJsonOb
     const QJsonArray pts = json.value(QStringLiteral("points")).toArray();
     for (qsizetype i = 0; i < pts.size(); ++i) {
         const QJsonArray p = pts[i].toArray();
-        if (p.size() != 5)
-            return fail(tr("Control point %1 must be [value, r, g, b, a].").arg(i));
+        if (p.size() != 5) return fail(tr("Control point %1 must be [value, r, g, b, a].").arg(i));
         for (const auto& c : p)
             if (!c.isDouble()) return fail(tr("Control point %1 holds a value that is not a number.").arg(i));
         points.push_back({p[0].toDouble(), {float(p[1].toDouble()), float(p[2].toDouble()), float(p[3].toDouble()), float(p[4].toDouble())}});
@@ -112,8 +106,7 @@ void TransferFunction1D::setPoints(std::vector<ControlPoint> points) {
 int TransferFunction1D::addPoint(ControlPoint point) {
     if (!std::isfinite(point.value)) return -1;
     point.colour = clamped(point.colour);
-    auto it = std::upper_bound(m_points.begin(), m_points.end(), point.value,
-                               [](double v, const ControlPoint& p) { return v < p.value; });
+    auto it = std::upper_bound(m_points.begin(), m_points.end(), point.value, [](double v, const ControlPoint& p) { return v < p.value; });
     it = m_points.insert(it, point);
     m_table.clear();
     return int(it - m_points.begin());
@@ -135,17 +128,14 @@ Rgba TransferFunction1D::evaluate(double value) const {
     if (m_points.empty()) return {};
     if (!(value > m_points.front().value)) return m_points.front().colour;
     if (!(value < m_points.back().value)) return m_points.back().colour;
-    auto hi = std::upper_bound(m_points.begin(), m_points.end(), value,
-                               [](double v, const ControlPoint& p) { return v < p.value; });
+    auto hi = std::upper_bound(m_points.begin(), m_points.end(), value, [](double v, const ControlPoint& p) { return v < p.value; });
     auto lo = hi - 1;
     const double w = hi->value - lo->value;
     const float t = w > 0.0 ? float((value - lo->value) / w) : 1.f;
     return lerp(lo->colour, hi->colour, t);
 }
 
-double TransferFunction1D::binCentre(int bin) const {
-    return m_range.min + (bin + 0.5) * m_range.span() / m_tableSize;
-}
+double TransferFunction1D::binCentre(int bin) const { return m_range.min + (bin + 0.5) * m_range.span() / m_tableSize; }
 
 int TransferFunction1D::binOf(double value) const {
     if (!std::isfinite(value)) return 0;

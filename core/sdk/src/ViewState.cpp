@@ -18,12 +18,7 @@ QVector3D Camera::eyePosition(float radius) const {
 namespace {
 
 // Volume frame (x right, y posterior, z superior) to the view's world frame (y up).
-QMatrix4x4 volumeToWorld() {
-    return QMatrix4x4(1, 0, 0, 0,
-                      0, 0, 1, 0,
-                      0, -1, 0, 0,
-                      0, 0, 0, 1);
-}
+QMatrix4x4 volumeToWorld() { return QMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1); }
 
 QMatrix4x4 angleRotation(const Camera& c) {
     QMatrix4x4 r;
@@ -69,12 +64,12 @@ void Camera::setStandardView(StandardView view, const std::array<double, 9>& d) 
     // Patient directions (LPS) as seen from the eye: where the eye sits, and which way is up.
     QVector3D eye, up(0, 0, 1);
     switch (view) {
-    case StandardView::Anterior: eye = {0, -1, 0}; break;
-    case StandardView::Posterior: eye = {0, 1, 0}; break;
-    case StandardView::Left: eye = {1, 0, 0}; break;
-    case StandardView::Right: eye = {-1, 0, 0}; break;
-    case StandardView::Superior: eye = {0, 0, 1}, up = {0, -1, 0}; break;  // anterior at the top
-    case StandardView::Inferior: eye = {0, 0, -1}, up = {0, -1, 0}; break;
+        case StandardView::Anterior: eye = {0, -1, 0}; break;
+        case StandardView::Posterior: eye = {0, 1, 0}; break;
+        case StandardView::Left: eye = {1, 0, 0}; break;
+        case StandardView::Right: eye = {-1, 0, 0}; break;
+        case StandardView::Superior: eye = {0, 0, 1}, up = {0, -1, 0}; break;  // anterior at the top
+        case StandardView::Inferior: eye = {0, 0, -1}, up = {0, -1, 0}; break;
     }
     // Into the grid's frame: v_grid = D^T v_lps (D's columns are the grid axes in LPS).
     auto toGrid = [&](const QVector3D& v) {
@@ -118,8 +113,8 @@ Camera Camera::home(const std::array<double, 9>& direction) {
 }
 
 QJsonObject Camera::toJson() const {
-    return {{"azimuth", azimuth}, {"elevation", elevation}, {"roll", roll}, {"zoom", zoom},
-            {"pan", QJsonArray{pan.x(), pan.y()}}, {"perspective", perspective}, {"fieldOfView", fieldOfView}};
+    return {{"azimuth", azimuth},         {"elevation", elevation},    {"roll", roll}, {"zoom", zoom}, {"pan", QJsonArray{pan.x(), pan.y()}},
+            {"perspective", perspective}, {"fieldOfView", fieldOfView}};
 }
 
 Camera Camera::fromJson(const QJsonObject& j) {

@@ -10,33 +10,33 @@ namespace tfd {
 
 std::size_t scalarSize(ScalarType type) {
     switch (type) {
-    case ScalarType::UInt8:
-    case ScalarType::Int8: return 1;
-    case ScalarType::UInt16:
-    case ScalarType::Int16: return 2;
-    case ScalarType::UInt32:
-    case ScalarType::Int32:
-    case ScalarType::Float32: return 4;
+        case ScalarType::UInt8:
+        case ScalarType::Int8: return 1;
+        case ScalarType::UInt16:
+        case ScalarType::Int16: return 2;
+        case ScalarType::UInt32:
+        case ScalarType::Int32:
+        case ScalarType::Float32: return 4;
     }
     return 1;
 }
 
 QString scalarTypeName(ScalarType type) {
     switch (type) {
-    case ScalarType::UInt8: return QStringLiteral("uint8");
-    case ScalarType::Int8: return QStringLiteral("int8");
-    case ScalarType::UInt16: return QStringLiteral("uint16");
-    case ScalarType::Int16: return QStringLiteral("int16");
-    case ScalarType::UInt32: return QStringLiteral("uint32");
-    case ScalarType::Int32: return QStringLiteral("int32");
-    case ScalarType::Float32: return QStringLiteral("float32");
+        case ScalarType::UInt8: return QStringLiteral("uint8");
+        case ScalarType::Int8: return QStringLiteral("int8");
+        case ScalarType::UInt16: return QStringLiteral("uint16");
+        case ScalarType::Int16: return QStringLiteral("int16");
+        case ScalarType::UInt32: return QStringLiteral("uint32");
+        case ScalarType::Int32: return QStringLiteral("int32");
+        case ScalarType::Float32: return QStringLiteral("float32");
     }
     return {};
 }
 
 std::optional<ScalarType> scalarTypeFromName(const QString& name) {
-    for (ScalarType t : {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16,
-                         ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32}) {
+    for (ScalarType t :
+         {ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16, ScalarType::Int16, ScalarType::UInt32, ScalarType::Int32, ScalarType::Float32}) {
         if (scalarTypeName(t) == name.toLower()) return t;
     }
     return std::nullopt;
@@ -60,13 +60,13 @@ ScalarField::ScalarField(QString name, ScalarType type, std::size_t voxelCount)
 
 double ScalarField::value(std::size_t i) const {
     switch (m_type) {
-    case ScalarType::UInt8: return as<std::uint8_t>()[i];
-    case ScalarType::Int8: return as<std::int8_t>()[i];
-    case ScalarType::UInt16: return as<std::uint16_t>()[i];
-    case ScalarType::Int16: return as<std::int16_t>()[i];
-    case ScalarType::UInt32: return as<std::uint32_t>()[i];
-    case ScalarType::Int32: return as<std::int32_t>()[i];
-    case ScalarType::Float32: return double(as<float>()[i]);
+        case ScalarType::UInt8: return as<std::uint8_t>()[i];
+        case ScalarType::Int8: return as<std::int8_t>()[i];
+        case ScalarType::UInt16: return as<std::uint16_t>()[i];
+        case ScalarType::Int16: return as<std::int16_t>()[i];
+        case ScalarType::UInt32: return as<std::uint32_t>()[i];
+        case ScalarType::Int32: return as<std::int32_t>()[i];
+        case ScalarType::Float32: return double(as<float>()[i]);
     }
     return 0.0;
 }
@@ -85,7 +85,10 @@ void ScalarField::computeStatistics() const {
     double hi = -lo;
     bool nonFinite = false;
     dispatch(*this, [&](std::size_t, double v) {
-        if (!std::isfinite(v)) { nonFinite = true; return; }
+        if (!std::isfinite(v)) {
+            nonFinite = true;
+            return;
+        }
         lo = std::min(lo, v);
         hi = std::max(hi, v);
     });
@@ -110,7 +113,9 @@ std::vector<std::uint64_t> ScalarField::histogram(int bins, ValueRange over) con
     std::vector<std::uint64_t> counts(std::size_t(std::max(bins, 1)), 0);
     const double span = over.span();
     if (!(span > 0.0)) {
-        dispatch(*this, [&](std::size_t, double v) { if (v == over.min) ++counts[0]; });
+        dispatch(*this, [&](std::size_t, double v) {
+            if (v == over.min) ++counts[0];
+        });
         return counts;
     }
     const double scale = double(counts.size()) / span;
@@ -143,11 +148,18 @@ std::size_t Volume::checkedVoxelCount(const Dimensions& dims) {
     for (int d : dims) {
         if (d <= 0)
             throw VolumeError(QCoreApplication::translate("tfd::Volume", "Invalid volume dimensions %1 x %2 x %3: every dimension must be positive.")
-                                  .arg(dims[0]).arg(dims[1]).arg(dims[2]).toStdString());
+                                  .arg(dims[0])
+                                  .arg(dims[1])
+                                  .arg(dims[2])
+                                  .toStdString());
         n *= std::uint64_t(d);
         if (n > kMaxVoxelCount)
             throw VolumeError(QCoreApplication::translate("tfd::Volume", "Volume dimensions %1 x %2 x %3 exceed the supported maximum of %4 voxels.")
-                                  .arg(dims[0]).arg(dims[1]).arg(dims[2]).arg(kMaxVoxelCount).toStdString());
+                                  .arg(dims[0])
+                                  .arg(dims[1])
+                                  .arg(dims[2])
+                                  .arg(kMaxVoxelCount)
+                                  .toStdString());
     }
     return std::size_t(n);
 }
@@ -158,13 +170,14 @@ void Volume::setSpacing(const Vector3& spacing) {
     for (double s : spacing)
         if (!(s > 0.0) || !std::isfinite(s))
             throw VolumeError(QCoreApplication::translate("tfd::Volume", "Invalid voxel spacing %1 x %2 x %3: spacing must be positive and finite.")
-                                  .arg(spacing[0]).arg(spacing[1]).arg(spacing[2]).toStdString());
+                                  .arg(spacing[0])
+                                  .arg(spacing[1])
+                                  .arg(spacing[2])
+                                  .toStdString());
     m_spacing = spacing;
 }
 
-Volume::Vector3 Volume::extent() const {
-    return {m_dims[0] * m_spacing[0], m_dims[1] * m_spacing[1], m_dims[2] * m_spacing[2]};
-}
+Volume::Vector3 Volume::extent() const { return {m_dims[0] * m_spacing[0], m_dims[1] * m_spacing[1], m_dims[2] * m_spacing[2]}; }
 
 ScalarField& Volume::addField(const QString& name, ScalarType type) {
     m_fields.push_back(std::make_unique<ScalarField>(name, type, m_voxelCount));

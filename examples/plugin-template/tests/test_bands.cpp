@@ -18,10 +18,10 @@ private slots:
 
     void tentsAndTheMoreOpaqueBandWin() {
         const BandsTransferFunction tf({0, 100}, {Band{40, 20, Qt::red, 0.8f}, Band{50, 40, Qt::blue, 0.5f}});
-        QCOMPARE(tf.evaluate(40).a, 0.8f);                  // the red band's peak
+        QCOMPARE(tf.evaluate(40).a, 0.8f);                    // the red band's peak
         QVERIFY(std::abs(tf.evaluate(45).a - 0.4f) < 1e-6f);  // red 0.4 against blue 0.375
         QCOMPARE(tf.evaluate(45).r, 1.f);
-        QCOMPARE(tf.evaluate(65).b, 1.f);                   // only blue reaches 65
+        QCOMPARE(tf.evaluate(65).b, 1.f);  // only blue reaches 65
         QCOMPARE(tf.evaluate(90).a, 0.f);
     }
 

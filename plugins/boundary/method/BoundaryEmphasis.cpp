@@ -1,7 +1,7 @@
 #include "BoundaryEmphasis.h"
 
-#include "tfd/Parallel.h"
 #include "tfd/Derivatives.h"
+#include "tfd/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,14 +59,13 @@ int BoundaryAnalysis::binOf(double value) const {
     return std::clamp(int(std::floor((value - (binCentres[0] - 0.5 * width)) / width)), 0, n - 1);
 }
 
-BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange range, const BoundaryParameters& params,
-                                           const JobControl* control) {
+BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange range, const BoundaryParameters& params, const JobControl* control) {
     const derived::Derivatives gh = derived::computeDerivatives(volume, 0, params.kernelScale, true, control);
     return compute(volume, gh, range, params, control);
 }
 
-BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range,
-                                           const BoundaryParameters& params, const JobControl* control) {
+BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range, const BoundaryParameters& params,
+                                           const JobControl* control) {
     BoundaryAnalysis a;
     const ValueBins bins = valueBins(volume.primary(), range, params.valueBins);
     a.range = range;
@@ -389,7 +388,8 @@ void BoundaryAnalysis::selectBoundaries(const BoundaryParameters& params) {
         if (std::any_of(peaks.begin(), peaks.end(), [&](const Peak& k) { return std::abs(k.bin - q.bin) <= std::max(3, nv / 50); })) continue;
         Material m{binCentres[std::size_t(q.bin)], q.prominence, q.fraction, q.halfWidth * binWidth, false};
         m.minor = true;
-        materials.insert(std::upper_bound(materials.begin(), materials.end(), m, [](const Material& x, const Material& y) { return x.value < y.value; }), m);
+        materials.insert(
+            std::upper_bound(materials.begin(), materials.end(), m, [](const Material& x, const Material& y) { return x.value < y.value; }), m);
     }
     for (const auto& run : runs)
         for (int i : run) {
@@ -412,18 +412,22 @@ struct AnalysisItem final : DerivedItem {
 
 QString BoundaryAnalysis::derivedKey(ValueRange range, const BoundaryParameters& p) {
     return QStringLiteral("boundary-analysis:%1:%2:k%3:%4x%5x%6")
-        .arg(range.min, 0, 'g', 10).arg(range.max, 0, 'g', 10).arg(p.kernelScale, 0, 'g', 4)
-        .arg(p.valueBins).arg(p.gradientBins).arg(p.secondBins);
+        .arg(range.min, 0, 'g', 10)
+        .arg(range.max, 0, 'g', 10)
+        .arg(p.kernelScale, 0, 'g', 4)
+        .arg(p.valueBins)
+        .arg(p.gradientBins)
+        .arg(p.secondBins);
 }
 
-std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::obtain(DerivedData* store, const std::shared_ptr<const Volume>& volume,
-                                                                 ValueRange range, const BoundaryParameters& params,
-                                                                 const JobControl* control) {
+std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::obtain(DerivedData* store, const std::shared_ptr<const Volume>& volume, ValueRange range,
+                                                                 const BoundaryParameters& params, const JobControl* control) {
     if (!store) return std::make_shared<BoundaryAnalysis>(compute(*volume, range, params, control));
     const auto item = store->obtain<AnalysisItem>(volume, derivedKey(range, params), std::function<std::shared_ptr<const AnalysisItem>()>([&] {
-        const derived::Derivatives gh = derived::derivatives(store, volume, 0, params.kernelScale, true, control);
-        return std::make_shared<const AnalysisItem>(compute(*volume, gh, range, params, control));
-    }));
+                                                      const derived::Derivatives gh = derived::derivatives(store, volume, 0, params.kernelScale, true,
+                                                                                                           control);
+                                                      return std::make_shared<const AnalysisItem>(compute(*volume, gh, range, params, control));
+                                                  }));
     // Thresholds are cheap: this request's are applied on a copy.
     auto copy = std::make_shared<BoundaryAnalysis>(item->analysis);
     copy->selectBoundaries(params);

@@ -38,51 +38,51 @@
 namespace tfd {
 
 struct BoundaryParameters {
-    double kernelScale = 0.5;          // Gaussian sigma of the derivative filters, finest voxels (0: none)
-    int valueBins = 256;               // at most this many bins along v, over `range` (the TF's range)
+    double kernelScale = 0.5;  // Gaussian sigma of the derivative filters, finest voxels (0: none)
+    int valueBins = 256;       // at most this many bins along v, over `range` (the TF's range)
     int gradientBins = 128;
     int secondBins = 128;
-    double gradientThreshold = 0.05;   // fraction of g_max under which p(v) is undefined
-    double positionThreshold = 1.0;    // |p(v)| in units of sigma (boundary values lie within)
-    double minBinFraction = 1e-6;      // bins with fewer voxels than this fraction (or 8) are ignored
-    int maxBoundaries = 8;             // the strongest ones are kept
+    double gradientThreshold = 0.05;  // fraction of g_max under which p(v) is undefined
+    double positionThreshold = 1.0;   // |p(v)| in units of sigma (boundary values lie within)
+    double minBinFraction = 1e-6;     // bins with fewer voxels than this fraction (or 8) are ignored
+    int maxBoundaries = 8;            // the strongest ones are kept
 };
 
 // A material: a value many voxels share (a prominent histogram peak), or an end of the data
 // where a boundary runs out of the range without reaching a peak (`implicit`).
 struct Material {
     double value = 0.0;
-    double prominence = 0.0;           // natural log of the peak over its higher saddle
-    double fraction = 0.0;             // of the voxels in range, within the peak
-    double spread = 0.0;               // half the peak's width at half its height, data units
+    double prominence = 0.0;  // natural log of the peak over its higher saddle
+    double fraction = 0.0;    // of the voxels in range, within the peak
+    double spread = 0.0;      // half the peak's width at half its height, data units
     bool implicit = false;
-    bool minor = false;                // a thin structure inside a boundary: emphasised, but no boundary ends at it
+    bool minor = false;  // a thin structure inside a boundary: emphasised, but no boundary ends at it
 };
 
 // One boundary between two materials, as a value interval.
 struct Boundary {
-    double lower = 0.0, upper = 0.0;   // the interval of boundary values (small |p|, strong g)
-    double centre = 0.0;               // the materials' mean if inside, else the g- and p-weighted centre
-    double strength = 0.0;             // peak g(v) in the interval, data units per voxel
-    double below = 0.0, above = 0.0;   // the materials it joins (values)
-    std::uint64_t voxels = 0;          // voxels with values in the interval
+    double lower = 0.0, upper = 0.0;  // the interval of boundary values (small |p|, strong g)
+    double centre = 0.0;              // the materials' mean if inside, else the g- and p-weighted centre
+    double strength = 0.0;            // peak g(v) in the interval, data units per voxel
+    double below = 0.0, above = 0.0;  // the materials it joins (values)
+    std::uint64_t voxels = 0;         // voxels with values in the interval
     double width() const { return upper - lower; }
 };
 
 struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
-    ValueRange range;                  // asked for (the TF's range): generated TFs span it
-    ValueRange binRange;               // of the value bins (whole units wide for integer data)
-    std::vector<double> binCentres;    // data units
-    std::vector<double> g, h, p;       // per value bin, smoothed along v (NaN where undefined)
-    std::vector<std::uint64_t> counts; // voxels per value bin
-    std::vector<double> gSums, hSums;  // per value bin, unsmoothed: what selectBoundaries() starts from
-    double voxelSize = 1.0;            // the finest spacing, mm: the unit of the lengths below
-    double kernel = 0.0;               // the derivative filters' sigma, voxels
-    double sigmaMeasured = 0.0;        // the blur the filters see (data blur and kernel together)
-    double sigma = 0.0;                // the data's own blur: sqrt(measured^2 - kernel^2), voxels
+    ValueRange range;                   // asked for (the TF's range): generated TFs span it
+    ValueRange binRange;                // of the value bins (whole units wide for integer data)
+    std::vector<double> binCentres;     // data units
+    std::vector<double> g, h, p;        // per value bin, smoothed along v (NaN where undefined)
+    std::vector<std::uint64_t> counts;  // voxels per value bin
+    std::vector<double> gSums, hSums;   // per value bin, unsmoothed: what selectBoundaries() starts from
+    double voxelSize = 1.0;             // the finest spacing, mm: the unit of the lengths below
+    double kernel = 0.0;                // the derivative filters' sigma, voxels
+    double sigmaMeasured = 0.0;         // the blur the filters see (data blur and kernel together)
+    double sigma = 0.0;                 // the data's own blur: sqrt(measured^2 - kernel^2), voxels
     double gMax = 0.0, hMin = 0.0, hMax = 0.0;
-    std::vector<Material> materials;   // by value
-    std::vector<Boundary> boundaries;  // by value
+    std::vector<Material> materials;     // by value
+    std::vector<Boundary> boundaries;    // by value
     std::vector<double> boundaryValues;  // data units: the bins inside the boundaries
     std::vector<int> boundaryBins;
     // The v-g histogram (the arches), bins x gradientBins, g from 0 to gHistMax.
@@ -94,14 +94,14 @@ struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
     // The background: the material at an end of the range that holds 30 % of the voxels or more
     // (air around a CT, zeros around an MRI). Emphasising it fills the box.
     bool isBackground(int material) const;
-    int binOf(double value) const;     // clamped
+    int binOf(double value) const;  // clamped
 
     // Computes everything for the volume's primary field over `range` (its g and h too).
     static BoundaryAnalysis compute(const Volume& volume, ValueRange range, const BoundaryParameters& params = {},
                                     const JobControl* control = nullptr);
     // From g and h computed already (with params.kernelScale).
-    static BoundaryAnalysis compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range,
-                                    const BoundaryParameters& params = {}, const JobControl* control = nullptr);
+    static BoundaryAnalysis compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range, const BoundaryParameters& params = {},
+                                    const JobControl* control = nullptr);
     // Recomputes sigma, p(v), the materials and the boundaries for new thresholds (cheap).
     void selectBoundaries(const BoundaryParameters& params);
 
@@ -115,24 +115,24 @@ struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
 
 // How generated TFs are coloured.
 enum class BoundaryColours {
-    Random,   // the thesis: two random colours per control point, so colour jumps at each boundary
-    Tissue,   // by modality: CT tissue colours by Hounsfield unit, MR grey to white by value
+    Random,  // the thesis: two random colours per control point, so colour jumps at each boundary
+    Tissue,  // by modality: CT tissue colours by Hounsfield unit, MR grey to white by value
 };
 
 struct TfGenerationParameters {
-    int minPoints = 1, maxPoints = 4;      // control points per TF
+    int minPoints = 1, maxPoints = 4;  // control points per TF
     float minOpacity = 0.2f, maxOpacity = 0.9f;
-    double triangleWidth = 0.05;           // full width of each triangle, fraction of the range
-                                           // (when the analysis found no boundary interval)
+    double triangleWidth = 0.05;                        // full width of each triangle, fraction of the range
+                                                        // (when the analysis found no boundary interval)
     double minWidthFactor = 0.4, maxWidthFactor = 1.0;  // triangle width / boundary width
     BoundaryColours colours = BoundaryColours::Random;
-    QString modality;                      // for BoundaryColours::Tissue
+    QString modality;  // for BoundaryColours::Tissue
     int tableSize = TransferFunction1D::kDefaultTableSize;
 };
 
 // Generates one TF from an analysis; nothing but the generator's state decides the result.
 TFD_BOUNDARY_METHOD_EXPORT TransferFunction1D generateBoundaryTf(const BoundaryAnalysis& analysis, const TfGenerationParameters& params,
-                                                    std::mt19937_64& rng);
+                                                                 std::mt19937_64& rng);
 // One structure a generated TF emphasises, and the band its opacity is drawn from. A boundary gets
 // a triangle inside its interval; a material a narrow triangle on its value (its bulk, behind the
 // surfaces of the boundaries around it).
@@ -148,11 +148,11 @@ struct Emphasis {
     bool operator==(const Emphasis&) const = default;
 };
 TFD_BOUNDARY_METHOD_EXPORT TransferFunction1D emphasisTf(const BoundaryAnalysis& analysis, const std::vector<Emphasis>& chosen,
-                                            const TfGenerationParameters& params, std::mt19937_64& rng);
+                                                         const TfGenerationParameters& params, std::mt19937_64& rng);
 // One TF emphasising exactly the boundaries `chosen` (indices into analysis.boundaries), each
 // with an opacity in the parameters' band.
 TFD_BOUNDARY_METHOD_EXPORT TransferFunction1D boundaryTf(const BoundaryAnalysis& analysis, const std::vector<int>& chosen,
-                                            const TfGenerationParameters& params, std::mt19937_64& rng);
+                                                         const TfGenerationParameters& params, std::mt19937_64& rng);
 // The colour the tissue palette gives a value (CT: by HU; otherwise grey to white over `range`).
 TFD_BOUNDARY_METHOD_EXPORT Rgba tissueColour(double value, const QString& modality, ValueRange range);
 

@@ -20,9 +20,7 @@ struct ControlSite {
     Rgba below, above;
 };
 
-Rgba lerp(const Rgba& a, const Rgba& b, float t) {
-    return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t, 0.f};
-}
+Rgba lerp(const Rgba& a, const Rgba& b, float t) { return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t, 0.f}; }
 
 Rgba randomColour(std::mt19937_64& rng) {
     // A random hue, saturated, at one luminance (0.6 to 0.7): colour jumps at the boundaries as the
@@ -62,9 +60,12 @@ TransferFunction1D tableFromSites(ValueRange range, int tableSize, std::vector<C
         if (sites.empty()) continue;
         auto upper = std::find_if(sites.begin(), sites.end(), [&](const ControlSite& s) { return s.value > v; });
         Rgba c;
-        if (upper == sites.begin()) c = sites.front().below;
-        else if (upper == sites.end()) c = sites.back().above;
-        else c = lerp((upper - 1)->above, upper->below, float((v - (upper - 1)->value) / (upper->value - (upper - 1)->value)));
+        if (upper == sites.begin())
+            c = sites.front().below;
+        else if (upper == sites.end())
+            c = sites.back().above;
+        else
+            c = lerp((upper - 1)->above, upper->below, float((v - (upper - 1)->value) / (upper->value - (upper - 1)->value)));
         e.r = c.r;
         e.g = c.g;
         e.b = c.b;
@@ -87,8 +88,7 @@ Rgba tissueColour(double value, const QString& modality, ValueRange range) {
                                      {1500, {1.0f, 1.0f, 0.97f, 0}}};
         if (value <= stops[0].hu) return stops[0].c;
         for (std::size_t i = 1; i < std::size(stops); ++i)
-            if (value <= stops[i].hu)
-                return lerp(stops[i - 1].c, stops[i].c, float((value - stops[i - 1].hu) / (stops[i].hu - stops[i - 1].hu)));
+            if (value <= stops[i].hu) return lerp(stops[i - 1].c, stops[i].c, float((value - stops[i - 1].hu) / (stops[i].hu - stops[i - 1].hu)));
         return std::end(stops)[-1].c;
     }
     // MR and anything else: grey to a warm white over the range, so grey and white matter read as
@@ -129,7 +129,8 @@ TransferFunction1D emphasisTf(const BoundaryAnalysis& a, const std::vector<Empha
             // boundaries cross so narrow a band in a fraction of a voxel and barely show.
             const auto m = std::size_t(e.index);
             centre = below = above = a.materials[m].value;
-            const double left = m > 0 ? a.materials[m - 1].value : a.range.min, right = m + 1 < a.materials.size() ? a.materials[m + 1].value : a.range.max;
+            const double left = m > 0 ? a.materials[m - 1].value : a.range.min,
+                         right = m + 1 < a.materials.size() ? a.materials[m + 1].value : a.range.max;
             const double half = std::clamp(2.0 * a.materials[m].spread, bin, std::max(bin, 0.3 * std::min(centre - left, right - centre)));
             lower = centre - half;
             upper = centre + half;
@@ -156,8 +157,7 @@ TransferFunction1D emphasisTf(const BoundaryAnalysis& a, const std::vector<Empha
     return tableFromSites(a.range, params.tableSize, std::move(sites));
 }
 
-TransferFunction1D boundaryTf(const BoundaryAnalysis& a, const std::vector<int>& chosen, const TfGenerationParameters& params,
-                              std::mt19937_64& rng) {
+TransferFunction1D boundaryTf(const BoundaryAnalysis& a, const std::vector<int>& chosen, const TfGenerationParameters& params, std::mt19937_64& rng) {
     std::vector<Emphasis> e;
     for (int b : chosen) e.push_back({Emphasis::Kind::Boundary, b, params.minOpacity, params.maxOpacity});
     return emphasisTf(a, e, params, rng);

@@ -13,15 +13,13 @@ using namespace tfd;
 namespace {
 
 struct Slabs {
-    double a, b, c;      // materials: x < x0 is a, x0 < x < x1 is b, x > x1 is c (a < b < c)
+    double a, b, c;  // materials: x < x0 is a, x0 < x < x1 is b, x > x1 is c (a < b < c)
     double x0, x1, sigma;
 };
 
 double phi(double t) { return 0.5 * std::erfc(-t / std::sqrt(2.0)); }
 
-double profile(const Slabs& s, double x) {
-    return s.a + (s.b - s.a) * phi((x - s.x0) / s.sigma) + (s.c - s.b) * phi((x - s.x1) / s.sigma);
-}
+double profile(const Slabs& s, double x) { return s.a + (s.b - s.a) * phi((x - s.x0) / s.sigma) + (s.c - s.b) * phi((x - s.x1) / s.sigma); }
 
 std::shared_ptr<Volume> makeSlabs(const Slabs& s, ScalarType type, int n = 64) {
     auto v = std::make_shared<Volume>(Volume::Dimensions{n, 24, 24});
@@ -33,8 +31,10 @@ std::shared_ptr<Volume> makeSlabs(const Slabs& s, ScalarType type, int n = 64) {
                 const double d = ((x + 0.5) + 0.37 * (y + 0.5) + 0.21 * (z + 0.5)) / std::sqrt(1.0 + 0.37 * 0.37 + 0.21 * 0.21);
                 const double value = std::round(profile(s, d));
                 const std::size_t i = v->index(x, y, z);
-                if (type == ScalarType::UInt8) f.as<std::uint8_t>()[i] = std::uint8_t(value);
-                else f.as<std::int16_t>()[i] = std::int16_t(value);
+                if (type == ScalarType::UInt8)
+                    f.as<std::uint8_t>()[i] = std::uint8_t(value);
+                else
+                    f.as<std::int16_t>()[i] = std::int16_t(value);
             }
     f.invalidateStatistics();
     return v;
@@ -68,8 +68,7 @@ void checkAnalysis(const Slabs& s, ScalarType type, int bins) {
             if (t < 0.1 || t > 0.9 || a.counts[i] == 0) continue;
             QVERIFY2(std::isfinite(a.p[i]), qPrintable(QStringLiteral("p undefined at %1").arg(v)));
             const double expected = trueDistance(v, lo, hi, s.sigma);
-            QVERIFY2(std::abs(a.p[i] - expected) <= 0.5,
-                     qPrintable(QStringLiteral("p(%1) = %2, true distance %3").arg(v).arg(a.p[i]).arg(expected)));
+            QVERIFY2(std::abs(a.p[i] - expected) <= 0.5, qPrintable(QStringLiteral("p(%1) = %2, true distance %3").arg(v).arg(a.p[i]).arg(expected)));
             ++checked;
         }
     }
@@ -77,7 +76,7 @@ void checkAnalysis(const Slabs& s, ScalarType type, int bins) {
     QVERIFY(!a.boundaryValues.empty());
     bool inFirst = false, inSecond = false;
     for (double v : a.boundaryValues) {
-        const bool first = v > s.a && v < s.b, second = v > s.b && v < s.c;
+        const bool first = v > s.a && v<s.b, second = v> s.b && v < s.c;
         QVERIFY2(first || second, qPrintable(QStringLiteral("boundary value %1 outside the transitions").arg(v)));
         inFirst = inFirst || first;
         inSecond = inSecond || second;
@@ -114,7 +113,6 @@ private slots:
         for (double v : a.boundaryValues) nearBoundary = nearBoundary || std::abs(v - peakValue) <= 0.5 * gen.triangleWidth * 210 + 3;
         QVERIFY(nearBoundary);
     }
-
 };
 
 QTEST_GUILESS_MAIN(TestBoundary)

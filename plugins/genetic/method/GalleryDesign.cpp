@@ -99,8 +99,12 @@ int Design::singleBoundary() const {
 QString Design::label() const {
     QStringList parts;
     for (const Emphasis& e : emphasis) {
-        if (e.kind == Emphasis::Kind::Material) parts << QStringLiteral("m%1").arg(e.index + 1);
-        else parts << QString::number(e.index + 1) + (e.part == Emphasis::Part::Lower ? QStringLiteral("a") : e.part == Emphasis::Part::Upper ? QStringLiteral("b") : QString());
+        if (e.kind == Emphasis::Kind::Material)
+            parts << QStringLiteral("m%1").arg(e.index + 1);
+        else
+            parts << QString::number(e.index + 1) + (e.part == Emphasis::Part::Lower   ? QStringLiteral("a")
+                                                     : e.part == Emphasis::Part::Upper ? QStringLiteral("b")
+                                                                                       : QString());
     }
     return parts.isEmpty() ? QStringLiteral("-") : parts.join(QLatin1Char('+'));
 }
@@ -299,8 +303,10 @@ Selection selectTiles(const std::vector<Design>& candidates, const std::vector<L
         auto same = std::find_if(s.tiles.begin(), s.tiles.end(), [&](const Tile& t) {
             return lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold;
         });
-        if (same != s.tiles.end()) same->members.push_back(i);
-        else open(i);
+        if (same != s.tiles.end())
+            same->members.push_back(i);
+        else
+            open(i);
     }
     return s;
 }

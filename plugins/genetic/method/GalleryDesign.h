@@ -24,17 +24,17 @@
 
 namespace tfd::gallery {
 
-inline constexpr int kLookGrid = 21;          // blocks per side
-inline constexpr double kSameLook = 0.8;      // correlation at or above which two looks are one
+inline constexpr int kLookGrid = 21;              // blocks per side
+inline constexpr double kSameLook = 0.8;          // correlation at or above which two looks are one
 inline constexpr double kNearlyIdentical = 0.97;  // for "More like this": only copies collapse
-inline constexpr double kMaxSpeckle = 0.10;   // of the visible pixels with at most one visible neighbour
-inline constexpr double kMinVisible = 0.02;   // of the tile
+inline constexpr double kMaxSpeckle = 0.10;       // of the visible pixels with at most one visible neighbour
+inline constexpr double kMinVisible = 0.02;       // of the tile
 
 struct LookSignature {
-    std::vector<float> luminance;         // per block, 0..1
-    std::vector<std::uint8_t> visible;    // per block: a quarter of its pixels show the volume
-    double visibleFraction = 0.0;         // of the tile's pixels
-    double speckleFraction = 0.0;         // of the visible pixels, with at most one visible neighbour
+    std::vector<float> luminance;       // per block, 0..1
+    std::vector<std::uint8_t> visible;  // per block: a quarter of its pixels show the volume
+    double visibleFraction = 0.0;       // of the tile's pixels
+    double speckleFraction = 0.0;       // of the visible pixels, with at most one visible neighbour
 
     // A pixel shows the volume when it differs from the background by more than 10 of 255 in a
     // channel.
@@ -69,33 +69,30 @@ std::pair<float, float> opacityLevel(const TfGenerationParameters& params, int l
 // material that is neither background nor an end of the range.
 std::vector<Emphasis> emphasisTargets(const BoundaryAnalysis& analysis);
 // Every target alone in each opacity level: whole boundaries first, then the others.
-std::vector<Design> singleDesigns(const BoundaryAnalysis& analysis, const TfGenerationParameters& params,
-                                                std::mt19937_64& rng);
+std::vector<Design> singleDesigns(const BoundaryAnalysis& analysis, const TfGenerationParameters& params, std::mt19937_64& rng);
 // Up to `count` pairs and triples of targets (at least one boundary among them), each with a level
 // `allowed` accepts (all when empty).
-std::vector<Design> combinationDesigns(const BoundaryAnalysis& analysis, int count, const TfGenerationParameters& params,
-                                                     std::mt19937_64& rng,
-                                                     const std::function<bool(const Emphasis&, int level)>& allowed);
+std::vector<Design> combinationDesigns(const BoundaryAnalysis& analysis, int count, const TfGenerationParameters& params, std::mt19937_64& rng,
+                                       const std::function<bool(const Emphasis&, int level)>& allowed);
 // `count` designs for coverage: the singles, then combinations.
-std::vector<Design> coverageDesigns(const BoundaryAnalysis& analysis, int count, const TfGenerationParameters& params,
-                                                  std::mt19937_64& rng);
+std::vector<Design> coverageDesigns(const BoundaryAnalysis& analysis, int count, const TfGenerationParameters& params, std::mt19937_64& rng);
 // Variations of one design ("More like this"): its boundaries with other opacities, widths,
 // positions and colours, then with one boundary added or left out, then small mutations.
-std::vector<Design> variationsOf(const Design& design, const BoundaryAnalysis& analysis, int count,
-                                               const TfGenerationParameters& params, std::mt19937_64& rng);
+std::vector<Design> variationsOf(const Design& design, const BoundaryAnalysis& analysis, int count, const TfGenerationParameters& params,
+                                 std::mt19937_64& rng);
 // The TF with one neutral colour and its opacities: what the candidates are grouped by.
 TransferFunction1D structureOnly(const TransferFunction1D& tf);
 
 // A tile of the gallery: the design shown and the near-duplicates folded into it.
 struct Tile {
-    int design = -1;             // index into the candidates
-    std::vector<int> members;    // every candidate of its group, design first
+    int design = -1;           // index into the candidates
+    std::vector<int> members;  // every candidate of its group, design first
 };
 
 struct SelectionRules {
     int count = 36;
     double threshold = kSameLook;
-    int reserved = 0;            // the first candidates (parents) are tiles whatever they look like
+    int reserved = 0;  // the first candidates (parents) are tiles whatever they look like
 };
 
 // Groups candidates by look: the reserved ones first, then one single view of every boundary (the
@@ -107,8 +104,7 @@ struct Selection {
     std::vector<Tile> tiles;
     std::vector<int> rejected;
 };
-Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount,
-                                    const SelectionRules& rules);
+Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules);
 
 // Candidates per tile, and the size their structure-only previews are drawn at: six times the
 // tiles at a quarter of the pixels cost one and a half sets of full thumbnails.
@@ -132,8 +128,8 @@ public:
     // A fresh gallery over an analysis, in two rounds of previews: every target alone first, then
     // pairs and triples that leave out the (target, level) pairs whose single view only repeats
     // the dominant look (an opaque outer surface hides whatever it is combined with).
-    static GalleryAssembly fresh(std::shared_ptr<const BoundaryAnalysis> analysis, const TfGenerationParameters& params,
-                                 const SelectionRules& rules, std::mt19937_64 rng, QRgb background);
+    static GalleryAssembly fresh(std::shared_ptr<const BoundaryAnalysis> analysis, const TfGenerationParameters& params, const SelectionRules& rules,
+                                 std::mt19937_64 rng, QRgb background);
 
     // The candidates still to preview (none once every round is in).
     std::vector<TransferFunction1D> previewRequests() const;

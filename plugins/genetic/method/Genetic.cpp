@@ -38,8 +38,10 @@ void mutateTriangular(std::vector<Rgba>& genes, Region region, float centreOpaci
     centreOpacity = std::clamp(centreOpacity, 0.f, 1.f);
     for (int i = region.first; i <= region.last; ++i) {
         float a;
-        if (i <= centre) a = centre > region.first ? a0 + (centreOpacity - a0) * float((i - region.first) / (centre - region.first)) : centreOpacity;
-        else a = region.last > centre ? centreOpacity + (a1 - centreOpacity) * float((i - centre) / (region.last - centre)) : centreOpacity;
+        if (i <= centre)
+            a = centre > region.first ? a0 + (centreOpacity - a0) * float((i - region.first) / (centre - region.first)) : centreOpacity;
+        else
+            a = region.last > centre ? centreOpacity + (a1 - centreOpacity) * float((i - centre) / (region.last - centre)) : centreOpacity;
         genes[std::size_t(i)].a = std::clamp(a, 0.f, 1.f);
     }
 }
@@ -71,8 +73,7 @@ void mutateColour(std::vector<Rgba>& genes, Region region, const Rgba& colour) {
     }
 }
 
-std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size, const EvolutionParameters& p,
-                                       std::mt19937_64& rng) {
+std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size, const EvolutionParameters& p, std::mt19937_64& rng) {
     std::vector<TransferFunction1D> next(parents.begin(), parents.end());
     if (parents.empty()) return next;
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -96,14 +97,14 @@ std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& pa
             for (int m = 0; m < count; ++m) {
                 const Region region = randomRegion(n, p, rng);
                 switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
-                case 0: mutateTriangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
-                case 1: {
-                    const float centre = float(u01(rng)) * p.maxOpacity;
-                    mutateRandom(genes, region, std::max(0.f, centre - 0.15f), std::min(1.f, centre + 0.15f), rng);
-                    break;
-                }
-                case 2: mutateRectangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
-                case 3: mutateScale(genes, float(p.minScale + (p.maxScale - p.minScale) * u01(rng))); break;
+                    case 0: mutateTriangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
+                    case 1: {
+                        const float centre = float(u01(rng)) * p.maxOpacity;
+                        mutateRandom(genes, region, std::max(0.f, centre - 0.15f), std::min(1.f, centre + 0.15f), rng);
+                        break;
+                    }
+                    case 2: mutateRectangular(genes, region, float(u01(rng)) * p.maxOpacity); break;
+                    case 3: mutateScale(genes, float(p.minScale + (p.maxScale - p.minScale) * u01(rng))); break;
                 }
                 if (u01(rng) < p.colourProbability) {
                     const QColor c = QColor::fromHsvF(float(u01(rng)), float(0.5 + 0.5 * u01(rng)), float(0.7 + 0.3 * u01(rng)));

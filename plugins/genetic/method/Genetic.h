@@ -33,15 +33,15 @@ void mutateColour(std::vector<Rgba>& genes, Region region, const Rgba& colour);
 struct EvolutionParameters {
     double crossoverProbability = 0.6;
     double mutationProbability = 0.8;
-    int maxMutations = 2;                 // applied one after another
+    int maxMutations = 2;                       // applied one after another
     double minRegion = 0.03, maxRegion = 0.25;  // region width, fraction of the table
     float maxOpacity = 0.9f;
-    float minScale = 0.6f, maxScale = 1.5f;     // M4
-    double colourProbability = 0.3;       // chance a mutation also paints a random colour
+    float minScale = 0.6f, maxScale = 1.5f;  // M4
+    double colourProbability = 0.3;          // chance a mutation also paints a random colour
 };
 
 // The next population of `size`: the parents first, unchanged, then children.
-std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size,
-                                                     const EvolutionParameters& params, std::mt19937_64& rng);
+std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size, const EvolutionParameters& params,
+                                       std::mt19937_64& rng);
 
 }  // namespace tfd::genetic

@@ -5,8 +5,8 @@
 // computed here independently of the analysis: histogram modes, a line-profile fit, renders), and
 // the gallery must show different looks, clean, each boundary alone at least once.
 #include "BoundaryEmphasis.h"
-#include "tfd/CpuRenderer.h"
 #include "GalleryDesign.h"
+#include "tfd/CpuRenderer.h"
 #include "tfd/VolumeIO.h"
 
 #include <QDir>
@@ -202,11 +202,11 @@ private slots:
         });
         // Soft tissue to bone: centred between 150 and 500 HU, from a material at soft tissue or
         // above to one at bone density (300 HU or more).
-        const bool softBone = std::any_of(a.boundaries.begin(), a.boundaries.end(), [](const Boundary& b) {
-            return b.centre >= 150 && b.centre <= 500 && b.below > -100 && b.above >= 300;
-        });
+        const bool softBone = std::any_of(a.boundaries.begin(), a.boundaries.end(),
+                                          [](const Boundary& b) { return b.centre >= 150 && b.centre <= 500 && b.below > -100 && b.above >= 300; });
         QString found;
-        for (const auto& b : a.boundaries) found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
+        for (const auto& b : a.boundaries)
+            found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
         QVERIFY2(airSoft, qPrintable(found));
         QVERIFY2(softBone, qPrintable(found));
     }
@@ -233,7 +233,8 @@ private slots:
         const auto [grey, white] = greyAndWhite(*m_ch2);
         QVERIFY2(grey > 70 && white > grey + 15, qPrintable(QStringLiteral("%1 %2").arg(grey).arg(white)));
         QString found;
-        for (const auto& b : a.boundaries) found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
+        for (const auto& b : a.boundaries)
+            found += QStringLiteral(" %1 [%2, %3] %4/%5;").arg(b.centre).arg(b.lower).arg(b.upper).arg(b.below).arg(b.above);
         // Grey/white: between the two histogram modes, within 6 values.
         const bool greyWhite = std::any_of(a.boundaries.begin(), a.boundaries.end(), [&, grey = grey, white = white](const Boundary& b) {
             return std::abs(b.below - grey) <= 6 && std::abs(b.above - white) <= 6;

@@ -63,9 +63,9 @@ private slots:
             folded += t.count;
         }
         QVERIFY(folded > s.tiles());
-        const int singles = int(std::count_if(s.panel->model().tiles().begin(), s.panel->model().tiles().end(),
-                                              [](const auto& t) { return t.emphasis.size() == 1 && t.emphasis[0].kind == Emphasis::Kind::Boundary &&
-                                                                         t.emphasis[0].part == Emphasis::Part::Whole; }));
+        const int singles = int(std::count_if(s.panel->model().tiles().begin(), s.panel->model().tiles().end(), [](const auto& t) {
+            return t.emphasis.size() == 1 && t.emphasis[0].kind == Emphasis::Kind::Boundary && t.emphasis[0].part == Emphasis::Part::Whole;
+        }));
         QVERIFY(singles >= 1);
         QVERIFY(gallery::distinctLooks(looks) >= s.tiles() - singles);  // only boundaries' own views may repeat a look
     }

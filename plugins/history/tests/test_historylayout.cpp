@@ -40,7 +40,6 @@ private slots:
             for (std::size_t i = 1; i < xs.size(); ++i) QVERIFY(xs[i] - xs[i - 1] >= 1.0 - 1e-9);
         }
     }
-
 };
 
 QTEST_GUILESS_MAIN(TestHistoryLayout)

@@ -93,19 +93,19 @@ TransferFunction1D insertShape(const TransferFunction1D& tf, Shape shape, double
         points.push_back(colourAt(lo, tf.evaluate(lo).a));
         points.push_back(colourAt(hi, tf.evaluate(hi).a));
         switch (shape) {
-        case Shape::Triangle: points.push_back(colourAt(lo + 0.5 * w, peak)); break;
-        case Shape::Trapezoid:
-            points.push_back(colourAt(lo + 0.25 * w, peak));
-            points.push_back(colourAt(hi - 0.25 * w, peak));
-            break;
-        case Shape::Gaussian:
-            // Sigma = w / 6 so the interval holds +-3 sigma; 11 points keep it smooth and editable.
-            for (int i = 1; i < 12; ++i) {
-                const double v = lo + w * i / 12.0, z = (v - (lo + 0.5 * w)) / (w / 6.0);
-                points.push_back(colourAt(v, peak * float(std::exp(-0.5 * z * z))));
-            }
-            break;
-        case Shape::Ramp: break;
+            case Shape::Triangle: points.push_back(colourAt(lo + 0.5 * w, peak)); break;
+            case Shape::Trapezoid:
+                points.push_back(colourAt(lo + 0.25 * w, peak));
+                points.push_back(colourAt(hi - 0.25 * w, peak));
+                break;
+            case Shape::Gaussian:
+                // Sigma = w / 6 so the interval holds +-3 sigma; 11 points keep it smooth and editable.
+                for (int i = 1; i < 12; ++i) {
+                    const double v = lo + w * i / 12.0, z = (v - (lo + 0.5 * w)) / (w / 6.0);
+                    points.push_back(colourAt(v, peak * float(std::exp(-0.5 * z * z))));
+                }
+                break;
+            case Shape::Ramp: break;
         }
     }
     TransferFunction1D out = tf;

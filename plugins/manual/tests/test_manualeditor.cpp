@@ -8,8 +8,8 @@
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
-#include <QDoubleSpinBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -194,8 +194,8 @@ private slots:
     void zoomKeepsTheValueUnderTheCursor() {
         const QPoint cursor = at(*m_plot, 250, 0.5);
         const double before = m_plot->valueAt(cursor.x());
-        QWheelEvent wheel(QPointF(cursor), m_plot->mapToGlobal(QPointF(cursor)), {}, QPoint(0, 480), Qt::NoButton, Qt::NoModifier,
-                          Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(cursor), m_plot->mapToGlobal(QPointF(cursor)), {}, QPoint(0, 480), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                          false);
         QApplication::sendEvent(m_plot, &wheel);
         QVERIFY(m_plot->viewRange().span() < 2000.0 * 0.7);
         QVERIFY(std::abs(m_plot->valueAt(cursor.x()) - before) < 1e-6);

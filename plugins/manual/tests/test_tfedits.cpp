@@ -23,12 +23,12 @@ private slots:
     void drawOpacitySetsTheSweptBins() {
         const auto tf = edits::drawOpacity(flat(0.1f), 10.0, 0.0f, 30.0, 1.0f);
         const auto& t = tf.table();
-        QVERIFY(near(t[5].a, 0.1f));    // before the stroke: untouched
+        QVERIFY(near(t[5].a, 0.1f));          // before the stroke: untouched
         QVERIFY(near(t[10].a, 0.5f / 20.f));  // centre 10.5 is 0.5/20 of the way
         QVERIFY(near(t[20].a, 10.5f / 20.f));
         QVERIFY(near(t[29].a, 19.5f / 20.f));
-        QVERIFY(near(t[31].a, 0.1f));   // after: untouched
-        QCOMPARE(t[20].r, 0.2f);        // colour untouched
+        QVERIFY(near(t[31].a, 0.1f));  // after: untouched
+        QCOMPARE(t[20].r, 0.2f);       // colour untouched
         // A stroke drawn backwards is the same stroke.
         QCOMPARE(edits::drawOpacity(flat(0.1f), 30.0, 1.0f, 10.0, 0.0f).table(), t);
         // A click (zero-length stroke) sets the bin under the cursor.
@@ -46,7 +46,7 @@ private slots:
         QVERIFY(near(t[24].r, 0.2f + 0.8f * 0.45f));
         QVERIFY(near(t[24].b, 0.6f + (0.f - 0.6f) * 0.45f));
         QCOMPARE(t[15], flat(0.3f).table()[15]);  // outside: untouched
-        QVERIFY(near(t[29].a, 0.3f));              // opacity untouched
+        QVERIFY(near(t[29].a, 0.3f));             // opacity untouched
     }
 
     void scaleAndRaiseOpacity() {
@@ -68,7 +68,7 @@ private slots:
         QVERIFY(near(tri.evaluate(30).a, 0.5f));  // halfway up from 0.1
         QVERIFY(near(tri.evaluate(10).a, 0.1f));
         QVERIFY(near(tri.evaluate(80).a, 0.1f));
-        QVERIFY(tri.points().size() <= 8);        // stays editable
+        QVERIFY(tri.points().size() <= 8);  // stays editable
         const auto trap = edits::insertShape(base, edits::Shape::Trapezoid, 20, 60, 0.9f);
         QVERIFY(near(trap.evaluate(35).a, 0.9f) && near(trap.evaluate(45).a, 0.9f));
         QVERIFY(near(trap.evaluate(25).a, 0.5f));
@@ -84,7 +84,6 @@ private slots:
         // Colours are kept from the TF as it was.
         QVERIFY(near(tri.evaluate(40).g, 0.4f));
     }
-
 };
 
 QTEST_GUILESS_MAIN(TestTfEdits)

@@ -1,13 +1,12 @@
 #include "MapTransferFunction.h"
 #include "SomReduction.h"
 
-
 #include <QByteArray>
 #include <QJsonObject>
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 
 namespace tfd {
 
@@ -17,12 +16,12 @@ namespace {
 QVector3D cubeDirection(int face, float s, float t) {
     const float sc = 2.f * s - 1.f, tc = 2.f * t - 1.f;
     switch (face) {
-    case 0: return {1.f, -tc, -sc};
-    case 1: return {-1.f, -tc, sc};
-    case 2: return {sc, 1.f, tc};
-    case 3: return {sc, -1.f, -tc};
-    case 4: return {sc, -tc, 1.f};
-    default: return {-sc, -tc, -1.f};
+        case 0: return {1.f, -tc, -sc};
+        case 1: return {-1.f, -tc, sc};
+        case 2: return {sc, 1.f, tc};
+        case 3: return {sc, -1.f, -tc};
+        case 4: return {sc, -tc, 1.f};
+        default: return {-sc, -tc, -1.f};
     }
 }
 
@@ -70,7 +69,8 @@ std::unique_ptr<MapTransferFunction> MapTransferFunction::fromJsonMap(const QJso
         return nullptr;
     };
     const QString map = json.value("map").toString();
-    if (map != QLatin1String("grid") && map != QLatin1String("sphere")) return fail(tr("A map TF's \"map\" must be grid or sphere, not \"%1\".").arg(map));
+    if (map != QLatin1String("grid") && map != QLatin1String("sphere"))
+        return fail(tr("A map TF's \"map\" must be grid or sphere, not \"%1\".").arg(map));
     const int res = json.value("resolution").toInt();
     if (res < 8 || res > 512) return fail(tr("A map TF's resolution %1 is outside 8 to 512.").arg(res));
     auto tf = std::make_unique<MapTransferFunction>(map == QLatin1String("grid") ? SomTopology::Kind::Grid : SomTopology::Kind::Sphere,
@@ -137,16 +137,16 @@ float MapTransferFunction::blendedAlpha(float a) { return std::log(1.f + 200.f *
 
 Rgba MapTransferFunction::sourceColour(const MapColouring& c, SomTopology::Kind kind, const QVector3D& p, const SomMap* map) {
     switch (c.source) {
-    case MapColourSource::Constant: return {float(c.colour.redF()), float(c.colour.greenF()), float(c.colour.blueF()), 1.f};
-    case MapColourSource::MapCoordinates:
-        if (kind == SomTopology::Kind::Grid) return {p.x(), p.y(), 1.f - 0.5f * (p.x() + p.y()), 1.f};
-        return {0.5f * (p.x() + 1.f), 0.5f * (p.y() + 1.f), 0.5f * (p.z() + 1.f), 1.f};
-    case MapColourSource::WeightElements: {
-        if (!map) return {0.5f, 0.5f, 0.5f, 1.f};
-        const std::vector<float> w = interpolateMapWeights(*map, p);
-        auto el = [&](int i) { return i >= 0 && i < int(w.size()) ? std::clamp(w[std::size_t(i)], 0.f, 1.f) : 0.f; };
-        return {el(c.elements[0]), el(c.elements[1]), el(c.elements[2]), 1.f};
-    }
+        case MapColourSource::Constant: return {float(c.colour.redF()), float(c.colour.greenF()), float(c.colour.blueF()), 1.f};
+        case MapColourSource::MapCoordinates:
+            if (kind == SomTopology::Kind::Grid) return {p.x(), p.y(), 1.f - 0.5f * (p.x() + p.y()), 1.f};
+            return {0.5f * (p.x() + 1.f), 0.5f * (p.y() + 1.f), 0.5f * (p.z() + 1.f), 1.f};
+        case MapColourSource::WeightElements: {
+            if (!map) return {0.5f, 0.5f, 0.5f, 1.f};
+            const std::vector<float> w = interpolateMapWeights(*map, p);
+            auto el = [&](int i) { return i >= 0 && i < int(w.size()) ? std::clamp(w[std::size_t(i)], 0.f, 1.f) : 0.f; };
+            return {el(c.elements[0]), el(c.elements[1]), el(c.elements[2]), 1.f};
+        }
     }
     return {};
 }

@@ -7,16 +7,15 @@
 #include <QRegularExpression>
 
 #include <algorithm>
-#include <cstring>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <random>
 #include <set>
 #include <tuple>
-
 
 namespace tfd {
 
@@ -193,8 +192,7 @@ std::shared_ptr<const SomTopology> SomTopology::parse(const QString& text) {
 }
 
 QString SomTopology::text() const {
-    return m_kind == Kind::Grid ? QStringLiteral("grid:%1x%2").arg(m_width).arg(m_height)
-                                : QStringLiteral("sphere:%1").arg(m_subdivisions);
+    return m_kind == Kind::Grid ? QStringLiteral("grid:%1x%2").arg(m_width).arg(m_height) : QStringLiteral("sphere:%1").arg(m_subdivisions);
 }
 
 SomTrainingParameters SomTrainingParameters::defaultsFor(const SomTopology& topology) {
@@ -207,9 +205,12 @@ SomTrainingParameters SomTrainingParameters::defaultsFor(const SomTopology& topo
 // Map and training
 
 SomMap::SomMap(std::shared_ptr<const SomTopology> topology, std::vector<float> attributeWeights, std::uint64_t seed)
-    : m_topology(std::move(topology)), m_n(int(attributeWeights.size())), m_cells(m_topology->cellCount()),
+    : m_topology(std::move(topology)),
+      m_n(int(attributeWeights.size())),
+      m_cells(m_topology->cellCount()),
       m_attrWeights(std::move(attributeWeights)) {
-    if (m_n < 1 || m_n > 64) throw std::invalid_argument(QCoreApplication::translate("tfd::som", "A map needs 1 to 64 attributes, not %1.").arg(m_n).toStdString());
+    if (m_n < 1 || m_n > 64)
+        throw std::invalid_argument(QCoreApplication::translate("tfd::som", "A map needs 1 to 64 attributes, not %1.").arg(m_n).toStdString());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<float> unit(0.f, 1.f);
     m_w.resize(std::size_t(m_n) * std::size_t(m_cells));
@@ -223,8 +224,8 @@ namespace {
 
 // One row of the grid update: cells [x0, x1) of a row move towards the case by
 // rate * kernel[|x - bx|]; their norms are refreshed. Vectorised over x.
-TFD_WIDE void updateRow(float* const* w, float* norm, const float* attrWeights, int n, int rowStart, int x0, int x1, int bx,
-                        const float* x, float rate, const float* kernel) {
+TFD_WIDE void updateRow(float* const* w, float* norm, const float* attrWeights, int n, int rowStart, int x0, int x1, int bx, const float* x,
+                        float rate, const float* kernel) {
     float alpha[64];
     const int len = x1 - x0;
     for (int i = 0; i < len; ++i) alpha[i] = rate * kernel[std::abs(x0 + i - bx)];
@@ -330,14 +331,14 @@ SomQuality SomMap::quality(const float* cases, std::size_t caseCount, std::size_
     return q;
 }
 
-void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, const SomTrainingParameters& p,
-                        JobControl* control, double progressFrom, double progressTo, std::vector<double>* qeCurve) {
-    if (caseCount == 0) throw std::runtime_error(QCoreApplication::translate("tfd::som", "There are no training cases (is everything background?).").toStdString());
+void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, const SomTrainingParameters& p, JobControl* control,
+                        double progressFrom, double progressTo, std::vector<double>* qeCurve) {
+    if (caseCount == 0)
+        throw std::runtime_error(QCoreApplication::translate("tfd::som", "There are no training cases (is everything background?).").toStdString());
     const long long steps = stage == 1 ? p.steps1 : p.steps2;
     if (steps <= 0) return;
     const SomTopology& topo = *m_topology;
-    const double defaultSigma = topo.kind() == SomTopology::Kind::Grid ? std::max(topo.width(), topo.height()) / 6.0
-                                                                       : topo.subdivisions() / 2.0;
+    const double defaultSigma = topo.kind() == SomTopology::Kind::Grid ? std::max(topo.width(), topo.height()) / 6.0 : topo.subdivisions() / 2.0;
     const double s0 = stage == 1 ? (p.sigma1Start > 0 ? p.sigma1Start : std::max(1.0, defaultSigma)) : p.sigma2Start;
     const double s1 = stage == 1 ? p.sigma1End : p.sigma2End;
     const double eta0 = stage == 1 ? p.eta1 : p.eta2;
@@ -440,12 +441,17 @@ std::optional<SomMap> SomMap::fromJson(const QJsonObject& json, QString* error) 
         return std::nullopt;
     };
     auto topo = SomTopology::parse(json.value("topology").toString());
-    if (!topo) return fail(QCoreApplication::translate("tfd::som", "The map's topology \"%1\" is not grid:WxH or sphere:F.").arg(json.value("topology").toString()));
+    if (!topo)
+        return fail(
+            QCoreApplication::translate("tfd::som", "The map's topology \"%1\" is not grid:WxH or sphere:F.").arg(json.value("topology").toString()));
     const int n = json.value("dimension").toInt();
     const QJsonArray aw = json.value("attributeWeights").toArray();
     const QJsonArray w = json.value("weights").toArray();
     if (n < 1 || n > 64 || aw.size() != n || w.size() != qsizetype(n) * topo->cellCount())
-        return fail(QCoreApplication::translate("tfd::som", "The map holds %1 weights for %2 cells of dimension %3.").arg(w.size()).arg(topo->cellCount()).arg(n));
+        return fail(QCoreApplication::translate("tfd::som", "The map holds %1 weights for %2 cells of dimension %3.")
+                        .arg(w.size())
+                        .arg(topo->cellCount())
+                        .arg(n));
     std::vector<float> attr;
     for (const auto& v : aw) attr.push_back(float(v.toDouble()));
     SomMap map(topo, attr, 0);
@@ -453,7 +459,8 @@ std::optional<SomMap> SomMap::fromJson(const QJsonObject& json, QString* error) 
     for (int c = 0; c < topo->cellCount(); ++c) {
         for (int a = 0; a < n; ++a) {
             const double v = w[qsizetype(c) * n + a].toDouble(std::nan(""));
-            if (!std::isfinite(v)) return fail(QCoreApplication::translate("tfd::som", "The map's weight %1 of cell %2 is not a number.").arg(a).arg(c));
+            if (!std::isfinite(v))
+                return fail(QCoreApplication::translate("tfd::som", "The map's weight %1 of cell %2 is not a number.").arg(a).arg(c));
             cell[std::size_t(a)] = float(v);
         }
         map.setCellWeights(c, cell.data());

@@ -72,10 +72,10 @@ struct SomTrainingParameters {
     long long steps1 = 3'000'000;
     long long steps2 = 4'500'000;  // the thesis: 5,250,000 for the sphere (see defaultsFor)
     double eta1 = 0.3, eta2 = 0.5;
-    double sigma1Start = 0.0;      // 0: max(W, H) / 6 (grid), subdivisions / 2 (sphere)
+    double sigma1Start = 0.0;  // 0: max(W, H) / 6 (grid), subdivisions / 2 (sphere)
     double sigma1End = 0.5;
     double sigma2Start = 1.5, sigma2End = 0.5;
-    double etaCooling = 0.02;      // eta ends at eta0 * etaCooling
+    double etaCooling = 0.02;  // eta ends at eta0 * etaCooling
     double cutoffSigmas = 2.5;
     std::uint64_t seed = 1;
     static SomTrainingParameters defaultsFor(const SomTopology& topology);
@@ -89,7 +89,7 @@ struct SomQuality {
 struct SomTrainingReport {
     SomQuality afterStage1, afterStage2;
     double seconds1 = 0.0, seconds2 = 0.0;
-    std::vector<double> qeCurve;     // QE at every tenth of stage 1, then of stage 2
+    std::vector<double> qeCurve;  // QE at every tenth of stage 1, then of stage 2
 };
 
 class SomMap {
@@ -112,12 +112,10 @@ public:
     // One stage of online training on `cases` (case-major, dimension() floats each), cases drawn
     // at random. Stage 2 uses the distance-weighted neighbourhood. Progress goes to `control`,
     // which may cancel (JobCancelled).
-    void trainStage(int stage, const float* cases, std::size_t caseCount, const SomTrainingParameters& params,
-                    JobControl* control = nullptr, double progressFrom = 0.0, double progressTo = 1.0,
-                    std::vector<double>* qeCurve = nullptr);
+    void trainStage(int stage, const float* cases, std::size_t caseCount, const SomTrainingParameters& params, JobControl* control = nullptr,
+                    double progressFrom = 0.0, double progressTo = 1.0, std::vector<double>* qeCurve = nullptr);
     // Both stages, with quality after each.
-    SomTrainingReport train(const float* cases, std::size_t caseCount, const SomTrainingParameters& params,
-                            JobControl* control = nullptr);
+    SomTrainingReport train(const float* cases, std::size_t caseCount, const SomTrainingParameters& params, JobControl* control = nullptr);
 
     QJsonObject toJson() const;
     static std::optional<SomMap> fromJson(const QJsonObject& json, QString* error);

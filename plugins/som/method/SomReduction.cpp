@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -26,8 +26,8 @@ namespace {
 
 // Value and Jacobian of the multiquadric interpolant at x, in T.
 template <class T>
-inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2, const T* x, T* valueOut,
-                T* jacobianOut, bool withJacobian = true) {
+inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T* lambda, const T* attrWeights, int k, int n, int outputs, T c2,
+                                                      const T* x, T* valueOut, T* jacobianOut, bool withJacobian = true) {
     // Sums over blocks of 64 centres in T (vectorised), across blocks in double: a float kernel
     // then loses no more than one block's rounding, whatever the number of centres.
     double value[3] = {0, 0, 0}, jacobian[3 * 8] = {};
@@ -66,17 +66,16 @@ inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T*
         for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
 }
 
-TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2,
-                        const float* x, float* value, float* jacobian, bool withJacobian) {
+TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2, const float* x,
+                        float* value, float* jacobian, bool withJacobian) {
     rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
 }
-
 
 // Whole-volume reduction in double: the weights of a map folded over large homogeneous regions
 // are large and cancel, so float evaluation there loses every digit. Vectorised four lanes wide
 // with AVX2; the table it fills is float.
-TFD_WIDE void rbfKernel(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs, double c2,
-                        const double* x, float* valueOut, float* jacobianOut) {
+TFD_WIDE void rbfKernel(const double* centres, const double* lambda, const double* attrWeights, int k, int n, int outputs, double c2, const double* x,
+                        float* valueOut, float* jacobianOut) {
     double value[3], jacobian[3 * 8];
     rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, jacobianOut != nullptr);
     for (int m = 0; m < outputs; ++m) valueOut[m] = float(value[m]);
@@ -146,153 +145,195 @@ constexpr double kMinRcond = 1e-12;
 // From here on the weights are small enough for float evaluation to stay within 1e-4 (measured).
 constexpr double kWellConditioned = 1e-7;
 
+namespace {
+
+// The squared weighted distance between two signatures.
+double weightedDistance2(const double* a, const double* b, const std::vector<double>& weights) {
+    double s2 = 0.0;
+    for (std::size_t i = 0; i < weights.size(); ++i) s2 += weights[i] * (a[i] - b[i]) * (a[i] - b[i]);
+    return s2;
+}
+
+// The median over cells of the squared distance to the nearest other cell: what "close" means.
+double medianNearestDistance2(const std::vector<double>& cells, int count, const std::vector<double>& weights) {
+    const std::size_t n = weights.size();
+    std::vector<double> nearest(std::size_t(count), std::numeric_limits<double>::max());
+    for (int a = 0; a < count; ++a)
+        for (int b = 0; b < a; ++b) {
+            const double d2 = weightedDistance2(&cells[std::size_t(a) * n], &cells[std::size_t(b) * n], weights);
+            nearest[std::size_t(a)] = std::min(nearest[std::size_t(a)], d2);
+            nearest[std::size_t(b)] = std::min(nearest[std::size_t(b)], d2);
+        }
+    std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2), nearest.end());
+    return std::max(1e-16, nearest[nearest.size() / 2]);
+}
+
+// The interpolation problem: centres (merged cells), their squared distances, the map positions
+// they map to, and the centres' typical spacing h.
+struct RbfSystem {
+    std::vector<double> centres;  // k x n
+    Eigen::MatrixXd r2, y;
+    double h = 0.0;
+    int k = 0;
+};
+
+// Merges cells closer than sqrt(factor) times the median neighbour distance into one centre at
+// the mean of their map positions, and sets up the system.
+RbfSystem buildSystem(const SomTopology& topo, const std::vector<double>& cells, const std::vector<double>& weights, double factor,
+                      double medianNearest2, int outputs) {
+    const std::size_t n = weights.size();
+    RbfSystem sys;
+    std::vector<std::array<double, 3>> targets;
+    std::vector<int> members;
+    for (int c = 0; c < topo.cellCount(); ++c) {
+        const double* w = &cells[std::size_t(c) * n];
+        int found = -1;
+        for (int kept = 0; kept < int(members.size()) && found < 0; ++kept)
+            if (weightedDistance2(w, sys.centres.data() + std::size_t(kept) * n, weights) < factor * medianNearest2) found = kept;
+        const QVector3D& p = topo.position(c);
+        if (found < 0) {
+            sys.centres.insert(sys.centres.end(), w, w + n);
+            targets.push_back({double(p.x()), double(p.y()), double(p.z())});
+            members.push_back(1);
+        } else {
+            auto& t = targets[std::size_t(found)];
+            const double m = members[std::size_t(found)]++;
+            for (int o = 0; o < 3; ++o) t[std::size_t(o)] = (t[std::size_t(o)] * m + double(p[o])) / (m + 1.0);
+        }
+    }
+    const int k = sys.k = int(members.size());
+    sys.r2.resize(k, k);
+    for (int i = 0; i < k; ++i)
+        for (int j = i; j < k; ++j)
+            sys.r2(i, j) = sys.r2(j, i) = weightedDistance2(sys.centres.data() + std::size_t(i) * n, sys.centres.data() + std::size_t(j) * n,
+                                                            weights);
+    sys.y.resize(k, outputs);
+    for (int c = 0; c < k; ++c)
+        for (int m = 0; m < outputs; ++m) sys.y(c, m) = targets[std::size_t(c)][std::size_t(m)];
+    for (int i = 0; i < k; ++i) {
+        double best = std::numeric_limits<double>::max();
+        for (int j = 0; j < k; ++j)
+            if (j != i) best = std::min(best, sys.r2(i, j));
+        sys.h += std::sqrt(best);
+    }
+    sys.h = std::max(sys.h / std::max(1, k), 1e-6);
+    return sys;
+}
+
+// Cells that converged onto (nearly) the same signature, as large homogeneous regions make them,
+// fold the map so steeply that the system is near-singular. Start by merging cells closer than a
+// quarter of the median neighbour distance; while the system at c = h is still worse
+// conditioned than kWellConditioned, merge at twice the distance (at most 4 times the median).
+// Well-spread maps merge nothing.
+RbfSystem mergeUntilConditioned(const SomTopology& topo, const std::vector<double>& cells, const std::vector<double>& weights, int outputs) {
+    const double medianNearest2 = medianNearestDistance2(cells, topo.cellCount(), weights);
+    double factor = 0.0625;
+    RbfSystem sys = buildSystem(topo, cells, weights, factor, medianNearest2, outputs);
+    while (factor < 16.0) {
+        Eigen::PartialPivLU<Eigen::MatrixXd> probe((sys.r2.array() + sys.h * sys.h).sqrt().matrix());
+        if (probe.rcond() >= kWellConditioned) break;
+        factor *= 4.0;
+        sys = buildSystem(topo, cells, weights, factor, medianNearest2, outputs);
+    }
+    return sys;
+}
+
+struct ShapeFit {
+    Eigen::MatrixXd lambda;
+    double shape = 0.0, rcond = 0.0, ridge = 0.0, error = std::numeric_limits<double>::max();
+};
+
+// Solves the system for one shape c; with `leaveOneOut`, Rippa's leave-one-out error
+// e_i = lambda_i / (A^-1)_ii. A system still too ill-conditioned (centres crowded along a line
+// or a plane) gets a small ridge, raised until it is sound: interpolation becomes the nearest
+// well-posed smoothing.
+ShapeFit fitShape(const RbfSystem& sys, double c, bool leaveOneOut) {
+    ShapeFit fit;
+    fit.shape = c;
+    Eigen::MatrixXd a = (sys.r2.array() + c * c).sqrt().matrix();
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+    fit.rcond = lu.rcond();
+    for (int attempt = 0; fit.rcond < kMinRcond && attempt < 12; ++attempt) {
+        fit.ridge = fit.ridge == 0.0 ? 1e-10 * a.cwiseAbs().maxCoeff() : fit.ridge * 10.0;
+        a.diagonal().array() += fit.ridge - (attempt == 0 ? 0.0 : fit.ridge / 10.0);
+        lu.compute(a);
+        fit.rcond = lu.rcond();
+    }
+    fit.lambda = lu.solve(sys.y);
+    fit.error = 0.0;
+    if (leaveOneOut) {
+        const Eigen::MatrixXd inv = lu.inverse();
+        for (int i = 0; i < sys.k; ++i) fit.error += fit.lambda.row(i).squaredNorm() / (inv(i, i) * inv(i, i));
+        fit.error = std::sqrt(fit.error / sys.k);
+    }
+    return fit;
+}
+
+// The shape: the one given, or among multiples of h the one with the smallest leave-one-out
+// error, preferring shapes whose system is well conditioned (float evaluation is exact enough).
+ShapeFit chooseShape(const RbfSystem& sys, double shape) {
+    const std::vector<double> candidates = shape > 0.0 ? std::vector<double>{shape}
+                                                       : std::vector<double>{0.5 * sys.h, sys.h, 2.0 * sys.h, 4.0 * sys.h};
+    ShapeFit best;
+    bool found = false;
+    for (double c : candidates) {
+        ShapeFit fit = fitShape(sys, c, candidates.size() > 1);
+        if (!std::isfinite(fit.error)) continue;
+        const bool wellConditioned = fit.rcond >= kWellConditioned, bestWell = best.rcond >= kWellConditioned;
+        if (!found || (wellConditioned && !bestWell) || (wellConditioned == bestWell && fit.error < best.error)) {
+            best = std::move(fit);
+            found = true;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
 RbfMap::RbfMap(const SomMap& map, double shape) : m_kind(map.topology().kind()) {
     const SomTopology& topo = map.topology();
     m_n = map.dimension();
     m_outputs = m_kind == SomTopology::Kind::Grid ? 2 : 3;
     for (float w : map.attributeWeights()) m_attrWeights.push_back(double(w));
-    // Cells that converged onto the same signature (large homogeneous regions do that) would make
-    // the system singular: they become one centre at the mean of their map positions.
-    // "The same" is relative: closer than a quarter of the median distance between neighbouring cells.
-    std::vector<double> w(static_cast<std::size_t>(m_n));
-    std::vector<double> all(std::size_t(topo.cellCount()) * std::size_t(m_n));
+    std::vector<double> cells(std::size_t(topo.cellCount()) * std::size_t(m_n));
     for (int c = 0; c < topo.cellCount(); ++c)
-        for (int i = 0; i < m_n; ++i) all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)] = double(map.weight(c, i));
-    std::vector<double> nearest(std::size_t(topo.cellCount()), std::numeric_limits<double>::max());
-    for (int a = 0; a < topo.cellCount(); ++a)
-        for (int b = 0; b < a; ++b) {
-            double d2 = 0.0;
-            for (int i = 0; i < m_n; ++i) {
-                const double d = all[std::size_t(a) * std::size_t(m_n) + std::size_t(i)] - all[std::size_t(b) * std::size_t(m_n) + std::size_t(i)];
-                d2 += m_attrWeights[std::size_t(i)] * d * d;
-            }
-            nearest[std::size_t(a)] = std::min(nearest[std::size_t(a)], d2);
-            nearest[std::size_t(b)] = std::min(nearest[std::size_t(b)], d2);
-        }
-    std::nth_element(nearest.begin(), nearest.begin() + std::ptrdiff_t(nearest.size() / 2), nearest.end());
-    const double medianNearest2 = std::max(1e-16, nearest[nearest.size() / 2]);
-    auto dist2 = [&](const double* a, const double* b) {
-        double s2 = 0.0;
-        for (int i = 0; i < m_n; ++i) s2 += m_attrWeights[std::size_t(i)] * (a[i] - b[i]) * (a[i] - b[i]);
-        return s2;
-    };
-    std::vector<std::vector<double>> targets;
-    Eigen::MatrixXd r2, y;
-    double h = 0.0;
-    // Merges cells closer than sqrt(factor) times the median neighbour distance and sets up the
-    // system: squared distances, targets and the centres' typical spacing h.
-    auto build = [&](double factor) {
-        m_centres.clear();
-        targets.clear();
-        std::vector<int> members;
-        for (int c = 0; c < topo.cellCount(); ++c) {
-            for (int i = 0; i < m_n; ++i) w[std::size_t(i)] = all[std::size_t(c) * std::size_t(m_n) + std::size_t(i)];
-            int found = -1;
-            for (int kept = 0; kept < int(members.size()) && found < 0; ++kept)
-                if (dist2(w.data(), m_centres.data() + std::size_t(kept) * std::size_t(m_n)) < factor * medianNearest2) found = kept;
-            const QVector3D& p = topo.position(c);
-            if (found < 0) {
-                m_centres.insert(m_centres.end(), w.begin(), w.end());
-                targets.push_back({double(p.x()), double(p.y()), double(p.z())});
-                members.push_back(1);
-            } else {
-                auto& t = targets[std::size_t(found)];
-                const double m = members[std::size_t(found)]++;
-                for (int o = 0; o < 3; ++o) t[std::size_t(o)] = (t[std::size_t(o)] * m + double(p[o])) / (m + 1.0);
-            }
-        }
-        m_k = int(members.size());
-        m_merged = topo.cellCount() - m_k;
-        r2.resize(m_k, m_k);
-        for (int i = 0; i < m_k; ++i)
-            for (int j = i; j < m_k; ++j)
-                r2(i, j) = r2(j, i) = dist2(m_centres.data() + std::size_t(i) * std::size_t(m_n), m_centres.data() + std::size_t(j) * std::size_t(m_n));
-        y.resize(m_k, m_outputs);
-        for (int c = 0; c < m_k; ++c)
-            for (int m = 0; m < m_outputs; ++m) y(c, m) = targets[std::size_t(c)][std::size_t(m)];
-        h = 0.0;
-        for (int i = 0; i < m_k; ++i) {
-            double best = std::numeric_limits<double>::max();
-            for (int j = 0; j < m_k; ++j)
-                if (j != i) best = std::min(best, r2(i, j));
-            h += std::sqrt(best);
-        }
-        h = std::max(h / std::max(1, m_k), 1e-6);
-    };
-    // Cells that converged onto (nearly) the same signature, as large homogeneous regions make
-    // them, fold the map so steeply that the system is near-singular. Start by merging cells
-    // closer than a quarter of the median neighbour distance; while the system at c = h is still
-    // worse conditioned than kWellConditioned, merge at twice the distance (at most 4 times the
-    // median). Well-spread maps merge nothing.
-    double factor = 0.0625;
-    build(factor);
-    while (factor < 16.0) {
-        Eigen::PartialPivLU<Eigen::MatrixXd> probe((r2.array() + h * h).sqrt().matrix());
-        if (probe.rcond() >= kWellConditioned) break;
-        factor *= 4.0;
-        build(factor);
-    }
+        for (int i = 0; i < m_n; ++i) cells[std::size_t(c) * std::size_t(m_n) + std::size_t(i)] = double(map.weight(c, i));
+    const RbfSystem sys = mergeUntilConditioned(topo, cells, m_attrWeights, m_outputs);
+    m_centres = sys.centres;
+    m_k = sys.k;
+    m_merged = topo.cellCount() - m_k;
+    const ShapeFit fit = chooseShape(sys, shape);
+    m_shape = fit.shape;
+    m_rcond = fit.rcond;
+    m_ridge = fit.ridge;
+    m_looError = fit.error;
+    m_lambda.resize(std::size_t(m_k) * std::size_t(m_outputs));
+    for (int i = 0; i < m_k; ++i)
+        for (int m = 0; m < m_outputs; ++m) m_lambda[std::size_t(i) * std::size_t(m_outputs) + std::size_t(m)] = fit.lambda(i, m);
+    layoutForEvaluation();
+}
+
+// Attribute-major (and output-major) copies of the centres and weights, in float and double,
+// for the vectorised evaluation.
+void RbfMap::layoutForEvaluation() {
     const int k = m_k;
-
-    std::vector<double> candidates;
-    if (shape > 0.0) candidates = {shape};
-    else candidates = {0.5 * h, h, 2.0 * h, 4.0 * h};
-    Eigen::MatrixXd bestLambda;
-    double bestError = std::numeric_limits<double>::max();
-    for (double c : candidates) {
-        Eigen::MatrixXd a = (r2.array() + c * c).sqrt().matrix();
-        Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
-        double rcond = lu.rcond();
-        // Still too ill-conditioned (centres crowded along a line or a plane): a small ridge turns
-        // interpolation into the nearest well-posed smoothing, raised until the system is sound.
-        double ridge = 0.0;
-        for (int attempt = 0; rcond < kMinRcond && attempt < 12; ++attempt) {
-            ridge = ridge == 0.0 ? 1e-10 * a.cwiseAbs().maxCoeff() : ridge * 10.0;
-            a.diagonal().array() += ridge - (attempt == 0 ? 0.0 : ridge / 10.0);
-            lu.compute(a);
-            rcond = lu.rcond();
-        }
-        const Eigen::MatrixXd lambda = lu.solve(y);
-        double err = 0.0;
-        if (candidates.size() > 1) {
-            // Rippa's leave-one-out error: e_i = lambda_i / (A^-1)_ii.
-            const Eigen::MatrixXd inv = lu.inverse();
-            for (int i = 0; i < k; ++i) err += lambda.row(i).squaredNorm() / (inv(i, i) * inv(i, i));
-            err = std::sqrt(err / k);
-        }
-        if (!std::isfinite(err)) continue;
-        // Prefer shapes whose system is well conditioned (float evaluation is exact enough).
-        const bool better = bestLambda.size() == 0 || (rcond >= kWellConditioned && m_rcond < kWellConditioned) ||
-                            ((rcond >= kWellConditioned) == (m_rcond >= kWellConditioned) && err < bestError);
-        if (better) {
-            bestError = err;
-            bestLambda = lambda;
-            m_shape = c;
-            m_rcond = rcond;
-            m_ridge = ridge;
-        }
-    }
-    m_looError = bestError;
-    m_lambda.resize(std::size_t(k) * std::size_t(m_outputs));
-    for (int i = 0; i < k; ++i)
-        for (int m = 0; m < m_outputs; ++m) m_lambda[std::size_t(i) * std::size_t(m_outputs) + std::size_t(m)] = bestLambda(i, m);
-
     m_centresF.resize(m_centres.size());
-    for (int c = 0; c < k; ++c)
-        for (int a = 0; a < m_n; ++a)
-            m_centresF[std::size_t(a) * std::size_t(k) + std::size_t(c)] = float(m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)]);
     m_centresD.resize(m_centres.size());
     for (int c = 0; c < k; ++c)
-        for (int a = 0; a < m_n; ++a)
-            m_centresD[std::size_t(a) * std::size_t(k) + std::size_t(c)] = m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)];
+        for (int a = 0; a < m_n; ++a) {
+            const double v = m_centres[std::size_t(c) * std::size_t(m_n) + std::size_t(a)];
+            m_centresD[std::size_t(a) * std::size_t(k) + std::size_t(c)] = v;
+            m_centresF[std::size_t(a) * std::size_t(k) + std::size_t(c)] = float(v);
+        }
     m_lambdaD.resize(m_lambda.size());
-    for (int c = 0; c < k; ++c)
-        for (int m = 0; m < m_outputs; ++m)
-            m_lambdaD[std::size_t(m) * std::size_t(k) + std::size_t(c)] = m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)];
     m_lambdaF.resize(m_lambda.size());
     for (int c = 0; c < k; ++c)
-        for (int m = 0; m < m_outputs; ++m)
-            m_lambdaF[std::size_t(m) * std::size_t(k) + std::size_t(c)] = float(m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)]);
+        for (int m = 0; m < m_outputs; ++m) {
+            const double v = m_lambda[std::size_t(c) * std::size_t(m_outputs) + std::size_t(m)];
+            m_lambdaD[std::size_t(m) * std::size_t(k) + std::size_t(c)] = v;
+            m_lambdaF[std::size_t(m) * std::size_t(k) + std::size_t(c)] = float(v);
+        }
+    m_attrWeightsF.clear();
     for (double aw : m_attrWeights) m_attrWeightsF.push_back(float(aw));
 }
 
@@ -374,36 +415,50 @@ private:
 
 }  // namespace
 
-std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QString& id, const JobControl* control,
-                                               int quantBits) const {
-    if (sig.dimension() != m_n)
-        throw std::runtime_error(QCoreApplication::translate("tfd::som", "The signatures have %1 attributes but the map was trained on %2.")
-                                     .arg(sig.dimension()).arg(m_n).toStdString());
-    if (m_n > 32) throw std::runtime_error(QCoreApplication::translate("tfd::som", "Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
-    auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id, true);
-    const std::size_t voxels = sig.voxelCount();
-    const int n = m_n;
-    // Keys must fit 64 bits: wide signatures are quantised (and then corrected to first order).
-    const int q = std::min(std::clamp(quantBits, 2, 16), 64 / n);
-    const bool exact = q == 16;
-    const int shift = 16 - q;
-    auto* progress = const_cast<JobControl*>(control);
-    auto keyOf = [&](const std::uint16_t* s) {
+namespace {
+
+constexpr std::uint32_t kBackgroundId = 0xffffffffu;
+
+// How signatures become 64-bit keys: q bits per attribute (16: exact; fewer for wide signatures,
+// corrected to first order per voxel).
+struct Quantisation {
+    int n = 0, q = 16, shift = 0;
+    bool exact = true;
+    Quantisation(int attributes, int quantBits)
+        : n(attributes), q(std::min(std::clamp(quantBits, 2, 16), 64 / attributes)), shift(16 - q), exact(q == 16) {}
+    std::uint64_t keyOf(const std::uint16_t* s) const {
         std::uint64_t key = 0;
         for (int a = 0; a < n; ++a) key = (key << q) | std::uint64_t(s[a] >> shift);
         return key;
-    };
-    // 1. The distinct (quantised) signatures of the foreground, and each voxel's. The keys are
-    // split between the threads by one bit of their hash, each thread indexing its half; a
-    // voxel's id is kept in the output's first two channels until step 3 overwrites them (no
-    // second voxel-sized buffer: page faults cost more than the hashing on virtual machines).
-    constexpr std::uint32_t kBackground = 0xffffffffu;
-    std::uint16_t* out = coords->data();
-    auto storeId = [out](std::size_t i, std::uint32_t v) {
-        out[i * 3] = std::uint16_t(v & 0xffffu);
-        out[i * 3 + 1] = std::uint16_t(v >> 16);
-    };
-    auto loadId = [out](std::size_t i) { return std::uint32_t(out[i * 3]) | (std::uint32_t(out[i * 3 + 1]) << 16); };
+    }
+    // Normalised attribute values of a key: exact, or the bin centres.
+    void valuesOf(std::uint64_t key, float* x) const {
+        const std::uint64_t mask = (std::uint64_t(1) << q) - 1;
+        for (int a = n - 1; a >= 0; --a) {
+            x[a] = exact ? float(double(key & mask) / 65535.0) : (float(key & mask) + 0.5f) * binScale();
+            key >>= q;
+        }
+    }
+    float binScale() const { return float(1 << shift) / 65535.f; }
+};
+
+// A voxel's id lives in its first two output channels until the coordinates overwrite them (no
+// second voxel-sized buffer: page faults cost more than the hashing on virtual machines).
+void storeId(std::uint16_t* out, std::size_t i, std::uint32_t v) {
+    out[i * 3] = std::uint16_t(v & 0xffffu);
+    out[i * 3 + 1] = std::uint16_t(v >> 16);
+}
+std::uint32_t loadId(const std::uint16_t* out, std::size_t i) { return std::uint32_t(out[i * 3]) | (std::uint32_t(out[i * 3 + 1]) << 16); }
+
+struct DistinctKeys {
+    std::vector<std::uint64_t> keys;  // by id
+    std::vector<std::uint8_t> used;   // ids interleave the shards, leaving gaps
+};
+
+// Step 1: the distinct (quantised) signatures of the foreground, and each voxel's id. The keys
+// are split between the threads by bits of their hash, each thread indexing its part.
+DistinctKeys indexSignatures(const Signatures& sig, const Quantisation& quant, std::uint16_t* out, const JobControl* control) {
+    const std::size_t voxels = sig.voxelCount();
     const int shards = std::clamp(detail::threadCount(), 1, 8);
     std::vector<KeyIndex> indices(static_cast<std::size_t>(shards));
     auto shardOf = [shards](std::uint64_t key) { return int(((key * 0x9e3779b97f4a7c15ULL) >> 61) % std::uint64_t(shards)); };
@@ -419,60 +474,100 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
                     return;
                 }
                 if (sig.isBackground(i)) {
-                    if (shard == 0) storeId(i, kBackground);
+                    if (shard == 0) storeId(out, i, kBackgroundId);
                     continue;
                 }
-                const std::uint64_t key = keyOf(sig.voxel(i));
+                const std::uint64_t key = quant.keyOf(sig.voxel(i));
                 if (key == lastKey) {
-                    storeId(i, lastId);
+                    storeId(out, i, lastId);
                     continue;
                 }
                 if (shardOf(key) != shard) continue;
                 lastKey = key;
                 lastId = indices[std::size_t(shard)].idOf(key) * std::uint32_t(shards) + std::uint32_t(shard);
-                storeId(i, lastId);
+                storeId(out, i, lastId);
             }
         }
     });
     if (cancelled) throw JobCancelled{};
-    // Ids interleave the shards (id * shards + shard): the table below is laid out the same way.
+    // Ids interleave the shards (id * shards + shard): the table is laid out the same way.
     std::size_t largest = 0;
     for (const auto& ix : indices) largest = std::max(largest, ix.keys().size());
-    std::vector<std::uint64_t> uniqueKeys(largest * std::size_t(shards), 0);
-    std::vector<std::uint8_t> used(uniqueKeys.size(), 0);
+    DistinctKeys d;
+    d.keys.assign(largest * std::size_t(shards), 0);
+    d.used.assign(d.keys.size(), 0);
     for (int shard = 0; shard < shards; ++shard)
         for (std::size_t u = 0; u < indices[std::size_t(shard)].keys().size(); ++u) {
-            uniqueKeys[u * std::size_t(shards) + std::size_t(shard)] = indices[std::size_t(shard)].keys()[u];
-            used[u * std::size_t(shards) + std::size_t(shard)] = 1;
+            d.keys[u * std::size_t(shards) + std::size_t(shard)] = indices[std::size_t(shard)].keys()[u];
+            d.used[u * std::size_t(shards) + std::size_t(shard)] = 1;
         }
-    if (progress) progress->setProgress(0.2);
+    return d;
+}
 
-    // 2. The RBF at every distinct signature (exact) or bin centre (value and Jacobian).
-    const int outs = m_outputs;
-    const std::size_t per = exact ? std::size_t(outs) : std::size_t(outs) * std::size_t(1 + n);
-    std::vector<float> table(uniqueKeys.size() * per);
-    const float binScale = float(1 << shift) / 65535.f;
-    const int uniqueCount = int(uniqueKeys.size());
-    detail::parallelFor(uniqueCount, detail::threadCount(), [&](int begin, int end) {
+// Step 3: every voxel its signature's value, or its bin's value plus Jacobian x offset.
+void writeCoordinates(const Signatures& sig, const Quantisation& quant, const std::vector<float>& table, int outs, bool sphere,
+                      MapCoordinates& coords) {
+    const std::size_t voxels = sig.voxelCount(), per = quant.exact ? std::size_t(outs) : std::size_t(outs) * std::size_t(1 + quant.n);
+    const int n = quant.n, zCount = sig.dimensions()[2];
+    const float binScale = quant.binScale();
+    const std::size_t slice = voxels / std::size_t(std::max(1, zCount));
+    const std::uint16_t* ids = coords.data();
+    detail::parallelFor(zCount, detail::threadCount(), [&](int z0, int z1) {
+        for (std::size_t i = std::size_t(z0) * slice; i < std::size_t(z1) * slice; ++i) {
+            const std::uint32_t vid = loadId(ids, i);
+            if (vid == kBackgroundId) {
+                coords.set(i, 0.f, 0.f, 0.f);
+                continue;
+            }
+            const float* entry = table.data() + std::size_t(vid) * per;
+            float v[3] = {0.f, 0.f, 0.f};
+            for (int m = 0; m < outs; ++m) v[m] = entry[m];
+            if (!quant.exact) {
+                const std::uint16_t* s = sig.voxel(i);
+                for (int m = 0; m < outs; ++m)
+                    for (int a = 0; a < n; ++a) {
+                        const float centre = (float(s[a] >> quant.shift) + 0.5f) * binScale;
+                        v[m] += entry[outs + m * n + a] * (float(s[a]) * (1.f / 65535.f) - centre);
+                    }
+            }
+            if (sphere) {
+                const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+                if (len > 1e-6f)
+                    coords.set(i, v[0] / len, v[1] / len, v[2] / len);
+                else
+                    coords.set(i, 1.f, 0.f, 0.f);
+            } else {
+                coords.set(i, v[0], v[1], 1.f);
+            }
+        }
+    });
+}
+
+}  // namespace
+
+// Step 2: the RBF at every distinct signature (exact) or bin centre (value and Jacobian), in
+// float where the system is well conditioned, in double otherwise.
+std::vector<float> RbfMap::evaluateKeys(const std::vector<std::uint64_t>& keys, const std::vector<std::uint8_t>& used, int quantBits,
+                                        const JobControl* control) const {
+    const Quantisation quant(m_n, quantBits);
+    const int n = m_n, outs = m_outputs;
+    const std::size_t per = quant.exact ? std::size_t(outs) : std::size_t(outs) * std::size_t(1 + n);
+    std::vector<float> table(keys.size() * per);
+    detail::parallelFor(int(keys.size()), detail::threadCount(), [&](int begin, int end) {
         float x[32];
         double xd[32], outD[3];
         for (int u = begin; u < end; ++u) {
             if (control && (u & 1023) == 0 && control->isCancelled()) return;
             if (!used[std::size_t(u)]) continue;
-            std::uint64_t key = uniqueKeys[std::size_t(u)];
-            const std::uint64_t mask = (std::uint64_t(1) << q) - 1;
-            for (int a = n - 1; a >= 0; --a) {
-                x[a] = exact ? float(double(key & mask) / 65535.0) : (float(key & mask) + 0.5f) * binScale;
-                key >>= q;
-            }
+            quant.valuesOf(keys[std::size_t(u)], x);
             float* entry = table.data() + std::size_t(u) * per;
             if (n <= 8 && m_rcond >= kWellConditioned) {
-                rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, n, outs, float(m_shape * m_shape), x, entry,
-                          entry + outs, !exact);
+                rbfKernel(m_centresF.data(), m_lambdaF.data(), m_attrWeightsF.data(), m_k, n, outs, float(m_shape * m_shape), x, entry, entry + outs,
+                          !quant.exact);
             } else if (n <= 8) {
                 for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
                 rbfKernel(m_centresD.data(), m_lambdaD.data(), m_attrWeights.data(), m_k, n, outs, m_shape * m_shape, xd, entry,
-                               exact ? nullptr : entry + outs);
+                          quant.exact ? nullptr : entry + outs);
             } else {
                 for (int a = 0; a < n; ++a) xd[a] = double(x[a]);
                 evaluate(xd, outD);
@@ -482,39 +577,27 @@ std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QStr
         }
     });
     if (control) control->throwIfCancelled();
-    if (progress) progress->setProgress(0.8);
+    return table;
+}
 
-    // 3. Every voxel: its signature's value, or the bin's value plus Jacobian x offset.
-    const bool sphere = m_kind == SomTopology::Kind::Sphere;
-    const int zCount = sig.dimensions()[2];
-    const std::size_t slice = voxels / std::size_t(std::max(1, zCount));
-    detail::parallelFor(zCount, detail::threadCount(), [&](int z0, int z1) {
-        for (std::size_t i = std::size_t(z0) * slice; i < std::size_t(z1) * slice; ++i) {
-            const std::uint32_t vid = loadId(i);
-            if (vid == kBackground) {
-                coords->set(i, 0.f, 0.f, 0.f);
-                continue;
-            }
-            const float* entry = table.data() + std::size_t(vid) * per;
-            float v[3] = {0.f, 0.f, 0.f};
-            for (int m = 0; m < outs; ++m) v[m] = entry[m];
-            if (!exact) {
-                const std::uint16_t* s = sig.voxel(i);
-                for (int m = 0; m < outs; ++m)
-                    for (int a = 0; a < n; ++a) {
-                        const float centre = (float(s[a] >> shift) + 0.5f) * binScale;
-                        v[m] += entry[outs + m * n + a] * (float(s[a]) * (1.f / 65535.f) - centre);
-                    }
-            }
-            if (sphere) {
-                const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-                if (len > 1e-6f) coords->set(i, v[0] / len, v[1] / len, v[2] / len);
-                else coords->set(i, 1.f, 0.f, 0.f);
-            } else {
-                coords->set(i, v[0], v[1], 1.f);
-            }
-        }
-    });
+std::shared_ptr<MapCoordinates> RbfMap::reduce(const Signatures& sig, const QString& id, const JobControl* control, int quantBits) const {
+    if (sig.dimension() != m_n)
+        throw std::runtime_error(QCoreApplication::translate("tfd::som", "The signatures have %1 attributes but the map was trained on %2.")
+                                     .arg(sig.dimension())
+                                     .arg(m_n)
+                                     .toStdString());
+    if (m_n > 32)
+        throw std::runtime_error(
+            QCoreApplication::translate("tfd::som", "Signatures of %1 attributes are too wide to reduce.").arg(m_n).toStdString());
+    auto coords = std::make_shared<MapCoordinates>(m_kind, sig.dimensions(), id, true);
+    // Keys must fit 64 bits: wide signatures are quantised (and then corrected to first order).
+    const Quantisation quant(m_n, quantBits);
+    auto* progress = const_cast<JobControl*>(control);
+    const DistinctKeys distinct = indexSignatures(sig, quant, coords->data(), control);
+    if (progress) progress->setProgress(0.2);
+    const std::vector<float> table = evaluateKeys(distinct.keys, distinct.used, quant.q, control);
+    if (progress) progress->setProgress(0.8);
+    writeCoordinates(sig, quant, table, m_outputs, m_kind == SomTopology::Kind::Sphere, *coords);
     if (control) control->throwIfCancelled();
     if (progress) progress->setProgress(1.0);
     return coords;
@@ -555,13 +638,19 @@ std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* err
         m.ranges.push_back({a.at(0).toDouble(), a.at(1).toDouble()});
     }
     if (m.ranges.size() != m.signature.attributes.size()) {
-        if (error) *error = QCoreApplication::translate("tfd::som", "The map has %1 normalisation ranges for %2 attributes.").arg(m.ranges.size()).arg(m.signature.attributes.size());
+        if (error)
+            *error = QCoreApplication::translate("tfd::som", "The map has %1 normalisation ranges for %2 attributes.")
+                         .arg(m.ranges.size())
+                         .arg(m.signature.attributes.size());
         return std::nullopt;
     }
     auto map = SomMap::fromJson(json.value("map").toObject(), error);
     if (!map) return std::nullopt;
     if (map->dimension() != int(m.signature.attributes.size())) {
-        if (error) *error = QCoreApplication::translate("tfd::som", "The map's cells have %1 weights for %2 attributes.").arg(map->dimension()).arg(m.signature.attributes.size());
+        if (error)
+            *error = QCoreApplication::translate("tfd::som", "The map's cells have %1 weights for %2 attributes.")
+                         .arg(map->dimension())
+                         .arg(m.signature.attributes.size());
         return std::nullopt;
     }
     m.map = std::make_shared<SomMap>(std::move(*map));
@@ -593,13 +682,14 @@ bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, co
     const auto& dir = geometry.direction();
     const auto& o = geometry.origin();
     auto vec = [&](int axis) {
-        return QStringLiteral("(%1,%2,%3)").arg(dir[0 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17)
+        return QStringLiteral("(%1,%2,%3)")
+            .arg(dir[0 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17)
             .arg(dir[1 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17)
             .arg(dir[2 * 3 + std::size_t(axis)] * s[std::size_t(axis)], 0, 'g', 17);
     };
     QString header = QStringLiteral("NRRD0005\n# TF Designer map coordinates (%1): %2\n")
                          .arg(c.kind() == SomTopology::Kind::Grid ? QStringLiteral("grid: x, y in [0,1] and foreground flag")
-                                                                    : QStringLiteral("sphere: x, y, z in [-1,1], background = 0"),
+                                                                  : QStringLiteral("sphere: x, y, z in [-1,1], background = 0"),
                               c.id());
     header += QStringLiteral("type: uint16\ndimension: 4\nspace: left-posterior-superior\nsizes: 3 %1 %2 %3\n").arg(d[0]).arg(d[1]).arg(d[2]);
     header += QStringLiteral("space directions: none %1 %2 %3\n").arg(vec(0), vec(1), vec(2));
@@ -616,5 +706,3 @@ bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, co
 }
 
 }  // namespace tfd
-
-

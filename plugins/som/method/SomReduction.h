@@ -21,8 +21,8 @@
 // signatures dominates (docs/BENCHMARKS.md), so it is not the default.
 
 #include "SomMap.h"
-#include "tfd/DerivedData.h"
 #include "SomSignatures.h"
+#include "tfd/DerivedData.h"
 
 #include <QString>
 
@@ -93,20 +93,23 @@ public:
     void evaluateFloat(const float* signature, float* out, float* jacobian) const;
 
     // Map coordinates for every voxel of `signatures` (background voxels get background codes).
-    std::shared_ptr<MapCoordinates> reduce(const Signatures& signatures, const QString& id,
-                                           const JobControl* control = nullptr, int quantBits = 16) const;
+    std::shared_ptr<MapCoordinates> reduce(const Signatures& signatures, const QString& id, const JobControl* control = nullptr,
+                                           int quantBits = 16) const;
 
 private:
+    void layoutForEvaluation();
+    std::vector<float> evaluateKeys(const std::vector<std::uint64_t>& keys, const std::vector<std::uint8_t>& used, int quantBits,
+                                    const JobControl* control) const;
     SomTopology::Kind m_kind;
     int m_n = 0, m_k = 0, m_outputs = 0, m_merged = 0;
     double m_shape = 0.0, m_looError = 0.0, m_rcond = 0.0, m_ridge = 0.0;
-    std::vector<double> m_centres;    // k x n, case-major
-    std::vector<double> m_lambda;     // k x outputs
+    std::vector<double> m_centres;  // k x n, case-major
+    std::vector<double> m_lambda;   // k x outputs
     std::vector<double> m_attrWeights;
-    std::vector<float> m_centresF;    // n x k, attribute-major (vectorised evaluation)
-    std::vector<float> m_lambdaF;     // outputs x k
-    std::vector<double> m_lambdaD;    // outputs x k, double
-    std::vector<double> m_centresD;   // n x k, attribute-major, double
+    std::vector<float> m_centresF;   // n x k, attribute-major (vectorised evaluation)
+    std::vector<float> m_lambdaF;    // outputs x k
+    std::vector<double> m_lambdaD;   // outputs x k, double
+    std::vector<double> m_centresD;  // n x k, attribute-major, double
     std::vector<float> m_attrWeightsF;
 };
 
@@ -127,7 +130,6 @@ struct SomModel {
 
 // Writes the coordinates as a NRRD (3 x uint16 per voxel, raw, little-endian) with the volume's
 // geometry, readable by teem, 3D Slicer and ITK. Returns false and sets *error on failure.
-bool writeMapCoordinatesNrrd(const MapCoordinates& coordinates, const Volume& geometry, const QString& path,
-                                           QString* error);
+bool writeMapCoordinatesNrrd(const MapCoordinates& coordinates, const Volume& geometry, const QString& path, QString* error);
 
 }  // namespace tfd

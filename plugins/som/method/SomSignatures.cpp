@@ -19,9 +19,9 @@ struct AttributeNames {
     const char* name;
 };
 constexpr AttributeNames kNames[] = {
-    {SomAttribute::Scalar, "scalar"},       {SomAttribute::Gradient, "gradient"},    {SomAttribute::SecondDerivative, "d2"},
-    {SomAttribute::LocalMean, "mean"},      {SomAttribute::LocalStdDev, "stddev"},   {SomAttribute::LocalSkewness, "skew"},
-    {SomAttribute::PositionX, "x"},         {SomAttribute::PositionY, "y"},          {SomAttribute::PositionZ, "z"},
+    {SomAttribute::Scalar, "scalar"},  {SomAttribute::Gradient, "gradient"},  {SomAttribute::SecondDerivative, "d2"},
+    {SomAttribute::LocalMean, "mean"}, {SomAttribute::LocalStdDev, "stddev"}, {SomAttribute::LocalSkewness, "skew"},
+    {SomAttribute::PositionX, "x"},    {SomAttribute::PositionY, "y"},        {SomAttribute::PositionZ, "z"},
 };
 
 // The primary field as floats in [0, 1].
@@ -47,9 +47,12 @@ void boxMean(std::vector<float>& data, const Volume::Dimensions& d, int r) {
             for (int l = begin; l < end; ++l) {
                 const int u = l % a, v = l / a;
                 std::size_t start;
-                if (axis == 0) start = std::size_t(nx) * (std::size_t(u) + std::size_t(ny) * std::size_t(v));
-                else if (axis == 1) start = std::size_t(u) + std::size_t(nx) * std::size_t(ny) * std::size_t(v);
-                else start = std::size_t(u) + std::size_t(nx) * std::size_t(v);
+                if (axis == 0)
+                    start = std::size_t(nx) * (std::size_t(u) + std::size_t(ny) * std::size_t(v));
+                else if (axis == 1)
+                    start = std::size_t(u) + std::size_t(nx) * std::size_t(ny) * std::size_t(v);
+                else
+                    start = std::size_t(u) + std::size_t(nx) * std::size_t(v);
                 for (int i = 0; i < len; ++i) line[std::size_t(i)] = data[start + std::size_t(i) * stride];
                 auto at = [&](int i) { return line[std::size_t(std::clamp(i, 0, len - 1))]; };
                 double sum = 0.0;
@@ -115,7 +118,8 @@ std::vector<float> positions(const Volume& volume, int axis) {
 
 std::vector<float> fieldValues(const Volume& volume, int field) {
     if (field < 0 || field >= volume.fieldCount())
-        throw VolumeError(QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
+        throw VolumeError(
+            QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
     std::vector<float> out(volume.voxelCount());
     visitTyped(volume.field(field), [&](const auto* p) {
         for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(p[i]);
@@ -147,8 +151,7 @@ ValueRange measureRange(const std::vector<float>& v, double clipPercentile) {
 }
 
 bool isDerived(SomAttribute a) {
-    return a == SomAttribute::Gradient || a == SomAttribute::SecondDerivative || a == SomAttribute::LocalStdDev ||
-           a == SomAttribute::LocalSkewness;
+    return a == SomAttribute::Gradient || a == SomAttribute::SecondDerivative || a == SomAttribute::LocalStdDev || a == SomAttribute::LocalSkewness;
 }
 
 }  // namespace
@@ -176,8 +179,11 @@ std::optional<SomAttributeSpec> parseSomAttribute(const QString& name) {
 QJsonObject SignatureParameters::toJson() const {
     QJsonArray attrs;
     for (const auto& a : attributes) attrs.append(QJsonObject{{"name", somAttributeName(a)}, {"weight", a.weight}});
-    return {{"attributes", attrs}, {"neighbourhoodRadius", neighbourhoodRadius}, {"removeBackground", removeBackground},
-            {"backgroundThreshold", backgroundThreshold}, {"clipPercentile", clipPercentile}};
+    return {{"attributes", attrs},
+            {"neighbourhoodRadius", neighbourhoodRadius},
+            {"removeBackground", removeBackground},
+            {"backgroundThreshold", backgroundThreshold},
+            {"clipPercentile", clipPercentile}};
 }
 
 std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObject& json, QString* error) {
@@ -186,7 +192,8 @@ std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObje
     for (const auto& v : json.value("attributes").toArray()) {
         const auto spec = parseSomAttribute(v.toObject().value("name").toString());
         if (!spec) {
-            if (error) *error = QCoreApplication::translate("tfd::som", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
+            if (error)
+                *error = QCoreApplication::translate("tfd::som", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
             return std::nullopt;
         }
         SomAttributeSpec s = *spec;
@@ -255,7 +262,9 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
     if (params.attributes.empty()) throw VolumeError(QCoreApplication::translate("tfd::som", "The signature has no attributes.").toStdString());
     if (!ranges.empty() && ranges.size() != params.attributes.size())
         throw VolumeError(QCoreApplication::translate("tfd::som", "The saved map has %1 normalisation ranges for %2 attributes.")
-                              .arg(ranges.size()).arg(params.attributes.size()).toStdString());
+                              .arg(ranges.size())
+                              .arg(params.attributes.size())
+                              .toStdString());
     Signatures s;
     s.m_n = int(params.attributes.size());
     s.m_voxels = volume.voxelCount();
@@ -273,25 +282,26 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
         const SomAttributeSpec& spec = params.attributes[std::size_t(a)];
         std::vector<float> raw;
         switch (spec.attribute) {
-        case SomAttribute::Scalar: raw = primaryF(); break;
-        case SomAttribute::Gradient: raw = derivative(shared, store, false, control); break;
-        case SomAttribute::SecondDerivative: raw = derivative(shared, store, true, control); break;
-        case SomAttribute::LocalMean:
-        case SomAttribute::LocalStdDev:
-        case SomAttribute::LocalSkewness:
-            raw = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
-            break;
-        case SomAttribute::PositionX: raw = positions(volume, 0); break;
-        case SomAttribute::PositionY: raw = positions(volume, 1); break;
-        case SomAttribute::PositionZ: raw = positions(volume, 2); break;
-        case SomAttribute::Field: raw = fieldValues(volume, spec.field); break;
+            case SomAttribute::Scalar: raw = primaryF(); break;
+            case SomAttribute::Gradient: raw = derivative(shared, store, false, control); break;
+            case SomAttribute::SecondDerivative: raw = derivative(shared, store, true, control); break;
+            case SomAttribute::LocalMean:
+            case SomAttribute::LocalStdDev:
+            case SomAttribute::LocalSkewness:
+                raw = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
+                break;
+            case SomAttribute::PositionX: raw = positions(volume, 0); break;
+            case SomAttribute::PositionY: raw = positions(volume, 1); break;
+            case SomAttribute::PositionZ: raw = positions(volume, 2); break;
+            case SomAttribute::Field: raw = fieldValues(volume, spec.field); break;
         }
         ValueRange r;
-        if (!ranges.empty()) r = ranges[std::size_t(a)];
-        else if (spec.attribute == SomAttribute::Scalar || spec.attribute == SomAttribute::LocalMean ||
-                 spec.attribute >= SomAttribute::PositionX)
+        if (!ranges.empty())
+            r = ranges[std::size_t(a)];
+        else if (spec.attribute == SomAttribute::Scalar || spec.attribute == SomAttribute::LocalMean || spec.attribute >= SomAttribute::PositionX)
             r = spec.attribute == SomAttribute::Field ? measureRange(raw, 0.0) : ValueRange{0.0, 1.0};
-        else r = measureRange(raw, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
+        else
+            r = measureRange(raw, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
         if (!(r.span() > 0.0)) r.max = r.min + 1.0;
         s.m_ranges.push_back(r);
         const float lo = float(r.min), scale = float(65535.0 / r.span());

@@ -11,8 +11,8 @@
 // Storage is 16 bits per attribute per voxel (interleaved), which keeps a 32.8 M-voxel volume
 // with three attributes at 197 MB and is exact to 1.5e-5, far below the map's resolution.
 
-#include "tfd/JobRunner.h"
 #include "tfd/DerivedData.h"
+#include "tfd/JobRunner.h"
 #include "tfd/Volume.h"
 
 #include <QJsonObject>
@@ -39,10 +39,9 @@ std::optional<SomAttributeSpec> parseSomAttribute(const QString& name);
 
 struct SignatureParameters {
     // The thesis's defaults: scalar, gradient and second derivative weighted 1.3, 1.0 and 0.7.
-    std::vector<SomAttributeSpec> attributes{{SomAttribute::Scalar, 0, 1.3},
-                                             {SomAttribute::Gradient, 0, 1.0},
-                                             {SomAttribute::SecondDerivative, 0, 0.7}};
-    int neighbourhoodRadius = 1;       // of the local statistics, voxels
+    std::vector<SomAttributeSpec> attributes{
+        {SomAttribute::Scalar, 0, 1.3}, {SomAttribute::Gradient, 0, 1.0}, {SomAttribute::SecondDerivative, 0, 0.7}};
+    int neighbourhoodRadius = 1;  // of the local statistics, voxels
     bool removeBackground = false;
     double backgroundThreshold = 0.05;  // normalised primary value
     // Derived attributes (derivatives, statistics) are normalised between these percentiles of
@@ -58,8 +57,8 @@ public:
     // Computes every voxel's signature. `ranges` (one per attribute, from an earlier computation)
     // fixes the normalisation, as reducing a volume with a saved map needs; empty: measured here.
     // Throws VolumeError for attributes the volume cannot give (a missing field).
-    static Signatures compute(const Volume& volume, const SignatureParameters& params,
-                              const std::vector<ValueRange>& ranges = {}, const JobControl* control = nullptr);
+    static Signatures compute(const Volume& volume, const SignatureParameters& params, const std::vector<ValueRange>& ranges = {},
+                              const JobControl* control = nullptr);
     // The same, taking the gradient magnitude and second derivative from the document's derived
     // data (unsmoothed, kernel 0), shared with the other designers, when `store` is given.
     static Signatures compute(const std::shared_ptr<const Volume>& volume, DerivedData* store, const SignatureParameters& params,

@@ -4,9 +4,9 @@
 // cluster's share as in the thesis's figure 5.5), RBF reduction (exact at the centres, smooth,
 // float vs double, background excluded, whole-volume reduction vs direct evaluation), signatures
 // on analytic volumes, background growing, and the map TF's formulas and cube-map addressing.
-#include "tfd/CpuRenderer.h"
 #include "MapTransferFunction.h"
 #include "SomReduction.h"
+#include "tfd/CpuRenderer.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -21,8 +21,8 @@ using namespace tfd;
 namespace {
 
 // Cases from Gaussian blobs around `centres` with the given shares.
-std::vector<float> clusteredCases(const std::vector<std::array<float, 3>>& centres, const std::vector<double>& shares,
-                                  std::size_t count, float spread, std::vector<int>* labels, std::uint64_t seed = 3) {
+std::vector<float> clusteredCases(const std::vector<std::array<float, 3>>& centres, const std::vector<double>& shares, std::size_t count,
+                                  float spread, std::vector<int>* labels, std::uint64_t seed = 3) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<float> noise(0.f, spread);
     std::discrete_distribution<int> which(shares.begin(), shares.end());
@@ -229,8 +229,8 @@ private slots:
             double x[3], out[2];
             for (int a = 0; a < 3; ++a) x[a] = double(map.weight(c, a));
             rbf.evaluate(x, out);
-            worst = std::max({worst, std::abs(out[0] - double(map.topology().position(c).x())),
-                              std::abs(out[1] - double(map.topology().position(c).y()))});
+            worst = std::max(
+                {worst, std::abs(out[0] - double(map.topology().position(c).x())), std::abs(out[1] - double(map.topology().position(c).y()))});
         }
         qInfo("RBF at the centres: max error %.2e (shape %.4f, rcond %.1e)", worst, rbf.shape(), rbf.reciprocalCondition());
         QVERIFY(worst < 1e-6);
@@ -302,8 +302,7 @@ private slots:
         std::size_t outside = 0;
         for (int z = 0; z < 24; ++z)
             for (int y = 0; y < 24; ++y)
-                for (int x = 0; x < 24; ++x)
-                    outside += std::sqrt(std::pow(x - 11.5, 2) + std::pow(y - 11.5, 2) + std::pow(z - 11.5, 2)) >= 9;
+                for (int x = 0; x < 24; ++x) outside += std::sqrt(std::pow(x - 11.5, 2) + std::pow(y - 11.5, 2) + std::pow(z - 11.5, 2)) >= 9;
         QCOMPARE(sig.backgroundCount(), outside);
         const auto cases = sig.sampleCases(100000, 1);
         QCOMPARE(cases.size(), (volume->voxelCount() - outside) * 3);
@@ -346,8 +345,8 @@ private slots:
         f.invalidateStatistics();
         g.invalidateStatistics();
         SignatureParameters sp;
-        sp.attributes = {{SomAttribute::Scalar, 0, 1}, {SomAttribute::Gradient, 0, 1}, {SomAttribute::SecondDerivative, 0, 1},
-                         {SomAttribute::PositionX, 0, 1}, {SomAttribute::Field, 1, 1}, {SomAttribute::LocalMean, 0, 1}};
+        sp.attributes = {{SomAttribute::Scalar, 0, 1},    {SomAttribute::Gradient, 0, 1}, {SomAttribute::SecondDerivative, 0, 1},
+                         {SomAttribute::PositionX, 0, 1}, {SomAttribute::Field, 1, 1},    {SomAttribute::LocalMean, 0, 1}};
         sp.clipPercentile = 0.0;
         const Signatures s = Signatures::compute(*volume, sp);
         // Interior voxel (x = 7): gradient = 1/19 per voxel in normalised units, d2 = 0.
@@ -356,8 +355,8 @@ private slots:
         QVERIFY(std::abs(s.value(i, 3) - 7.f / 19.f) < 1e-4f);
         QVERIFY(std::abs(s.ranges()[1].max - 1.0 / 19.0) < 1e-4);  // interior gradient is the maximum
         QVERIFY(std::abs(s.value(i, 1) - 1.f) < 1e-4f);
-        QVERIFY(std::abs(s.value(i, 4) - 3.f / 5.f) < 1e-4f);        // field 1, y = 3 of 0..5 tens
-        QVERIFY(std::abs(s.value(i, 5) - s.value(i, 0)) < 1e-4f);    // the mean of a ramp is the ramp
+        QVERIFY(std::abs(s.value(i, 4) - 3.f / 5.f) < 1e-4f);      // field 1, y = 3 of 0..5 tens
+        QVERIFY(std::abs(s.value(i, 5) - s.value(i, 0)) < 1e-4f);  // the mean of a ramp is the ramp
         const float d2range = float(s.ranges()[2].span());
         QVERIFY(std::abs(float(s.ranges()[2].min) + s.value(i, 2) * d2range) < 1e-4f);
         // A missing field is refused with the numbers.

@@ -10,8 +10,8 @@
 
 #include <QComboBox>
 #include <QDir>
-#include <QPushButton>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>

@@ -22,8 +22,8 @@ public:
     using StatusFn = std::function<void(const QString&, int)>;
     // Renders one image per TF of the document's volume (GUI thread), or returns an empty vector
     // when it cannot (no GL): the CPU renderer then takes over.
-    using ThumbnailFn = std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&,
-                                                          const ViewState&, const ThumbnailOptions&)>;
+    using ThumbnailFn =
+        std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&, const ViewState&, const ThumbnailOptions&)>;
     // Without a snapshot function, snapshots come from the CPU renderer.
     HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot = {}, StatusFn status = {});
 

@@ -21,7 +21,7 @@ struct TFHOST_EXPORT PluginSpec {
     enum class State { Found, Loaded, Initialized, Failed };
     QString file;
     QString id, name, version, compatVersion, description, category;
-    QString dockArea;  // optional metadata: "left", "right" or "bottom" (the default)
+    QString dockArea;      // optional metadata: "left", "right" or "bottom" (the default)
     QStringList commands;  // metadata: the CLI commands it provides
     QStringList kinds;     // the TF kinds it registered in initialize(), unregistered at shutdown
     State state = State::Found;

@@ -43,8 +43,7 @@ public:
     // `range`: the data range for formats without data units (and the TF's range for all).
     static std::unique_ptr<TransferFunction1D> read(const QString& path, std::optional<ValueRange> range, QString* error,
                                                     std::optional<Format> format = std::nullopt);
-    static bool write(const TransferFunction1D& tf, const QString& path, QString* error,
-                      std::optional<Format> format = std::nullopt);
+    static bool write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
 
     // Any TF kind: the native format holds every registered kind (a plugin's too, read through
     // its factory); the other tools' formats are 1D, and writing another kind to them is refused
@@ -56,8 +55,7 @@ public:
     static QString describe(const TransferFunction& tf);
 
     // In-memory forms, for tests and the CLI.
-    static std::unique_ptr<TransferFunction1D> parse(const QByteArray& data, Format format, std::optional<ValueRange> range,
-                                                     QString* error);
+    static std::unique_ptr<TransferFunction1D> parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error);
     static QByteArray serialise(const TransferFunction1D& tf, Format format);
 };
 

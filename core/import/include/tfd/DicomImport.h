@@ -29,13 +29,13 @@ struct WindowPreset {
 // One 2D image of a series: a file, one frame of a multi-frame file, or one tile of a mosaic.
 struct Slice {
     QString file;
-    int frame = 0;                              // 0-based frame within the file
-    int tile = -1;                              // a Siemens mosaic's tile (row-major), or -1
-    Volume::Vector3 position{0.0, 0.0, 0.0};    // ImagePositionPatient of its first pixel (LPS, mm)
-    double offset = 0.0;                        // position projected on the slice normal
+    int frame = 0;                            // 0-based frame within the file
+    int tile = -1;                            // a Siemens mosaic's tile (row-major), or -1
+    Volume::Vector3 position{0.0, 0.0, 0.0};  // ImagePositionPatient of its first pixel (LPS, mm)
+    double offset = 0.0;                      // position projected on the slice normal
     double slope = 1.0;
     double intercept = 0.0;
-    bool flipRows = false;                      // stored with its rows reversed (GE epi_pepolar)
+    bool flipRows = false;  // stored with its rows reversed (GE epi_pepolar)
 };
 
 // A Siemens mosaic: the slices of a volume tiled in one image. Slices' tiles are cut from a
@@ -66,9 +66,9 @@ struct PixelFormat {
     int bitsAllocated = 16;
     int bitsStored = 16;
     bool isSigned = false;
-    QString photometric;        // MONOCHROME2, MONOCHROME1, RGB, YBR_FULL, ...
-    QString transferSyntax;     // UID
-    QString transferSyntaxName; // as DCMTK names it
+    QString photometric;         // MONOCHROME2, MONOCHROME1, RGB, YBR_FULL, ...
+    QString transferSyntax;      // UID
+    QString transferSyntaxName;  // as DCMTK names it
 };
 
 struct TFIMPORT_EXPORT Series {
@@ -79,8 +79,8 @@ struct TFIMPORT_EXPORT Series {
     QString splitReason;    // why this stack was split from the others of its SeriesInstanceUID
     double splitOrder = 0;  // the value it was split by, for a numeric order (acquisition 2 before 10)
 
-    PixelFormat format;         // of each slice (a mosaic's tile)
-    std::vector<Slice> slices;  // sorted by offset along the normal (a 4D series: its first volume's)
+    PixelFormat format;                 // of each slice (a mosaic's tile)
+    std::vector<Slice> slices;          // sorted by offset along the normal (a 4D series: its first volume's)
     std::vector<SeriesVolume> volumes;  // a 4D series: every volume (more than one); else empty
     Mosaic mosaic;
 
@@ -96,8 +96,8 @@ struct TFIMPORT_EXPORT Series {
     // The tilt's shear moves slices within the plane: the grid grows to hold every shifted
     // slice, with this many columns and rows before the first slice's origin.
     int leadColumns = 0, leadRows = 0;
-    QString refusal;              // non-empty: the series cannot be loaded, and this says why
-    QStringList warnings;         // what the user should know (gaps, tilt, left-out images, ...)
+    QString refusal;       // non-empty: the series cannot be loaded, and this says why
+    QStringList warnings;  // what the user should know (gaps, tilt, left-out images, ...)
     std::vector<Correction> corrections;
     std::vector<WindowPreset> windows;
 

@@ -13,8 +13,7 @@ namespace tfd {
 
 struct SamplePhantom {
     // Materials, in HU, as painted.
-    static constexpr double kAir = -1000, kLung = -850, kFat = -100, kSoftTissue = 40, kBrain = 30,
-                            kVessel = 300, kSpine = 700, kShell = 900;
+    static constexpr double kAir = -1000, kLung = -850, kFat = -100, kSoftTissue = 40, kBrain = 30, kVessel = 300, kSpine = 700, kShell = 900;
     static constexpr int kDefaultSize = 160;
     // Boundary blur, Gaussian sigma in voxels.
     static constexpr double kBlurVoxels = 1.2;

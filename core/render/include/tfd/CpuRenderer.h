@@ -25,7 +25,7 @@ struct RenderOptions {
     bool shading = false;     // Blinn-Phong with gradient normals
     Lighting lighting;        // its coefficients and light
     QColor background{24, 26, 32};
-    int threads = 0;          // 0: all cores
+    int threads = 0;  // 0: all cores
     // Simplified pre-integration (Engel et al. 2001, no attenuation inside a slab): each step
     // integrates the TF between the values at its two ends, so thin TF features are not missed
     // between samples. The thesis uses it for the gallery, where many TFs change at once.
@@ -43,7 +43,7 @@ struct RenderOptions {
 struct TFRENDER_EXPORT VolumeFrame {
     explicit VolumeFrame(const Volume& volume);
     QVector3D halfExtent;
-    float radius;        // of the bounding sphere
+    float radius;  // of the bounding sphere
     float minSpacing;
 };
 
@@ -62,12 +62,11 @@ TFRENDER_EXPORT float thumbnailStep(const Volume& volume, QSize size);
 
 /// Draws a classification. A null image, with `error` set, when it cannot be drawn over this
 /// volume (Classification::validate) or is a refusal.
-TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view,
-                                  const RenderOptions& options, const JobControl* control = nullptr, QString* error = nullptr);
+TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
+                                    const JobControl* control = nullptr, QString* error = nullptr);
 /// Classifies the TF (with the document's derived data, when given) and draws it; a null image
 /// with `error` naming the kind and the reason when it cannot be drawn.
-TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view,
-                                  const RenderOptions& options, const JobControl* control = nullptr,
-                                  const DerivedData* derived = nullptr, QString* error = nullptr);
+TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,
+                                    const JobControl* control = nullptr, const DerivedData* derived = nullptr, QString* error = nullptr);
 
 }  // namespace tfd

@@ -8,8 +8,8 @@
 
 #include <QImage>
 #include <QPointF>
-#include <QVector3D>
 #include <QSize>
+#include <QVector3D>
 
 #include <optional>
 

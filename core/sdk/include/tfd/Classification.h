@@ -40,7 +40,7 @@ struct TFCORE_EXPORT TableAxis {
     int field = 0;                                // a field of the volume, unless `derived` is set
     std::shared_ptr<const DerivedField> derived;  // a derived per-voxel quantity (component 0)
     ValueRange range{0.0, 1.0};
-    QString label;                                // for the user ("gradient magnitude")
+    QString label;  // for the user ("gradient magnitude")
 
     /// The quantity's own range over the volume (the field's, or the derived field's).
     ValueRange dataRange(const Volume& volume) const;

@@ -23,7 +23,10 @@ template <class Value, int Id>
 class ValueCommand : public QUndoCommand {
 public:
     ValueCommand(Value before, Value after, const QString& text, EditPhase phase, QUndoCommand* parent = nullptr)
-        : QUndoCommand(text, parent), m_before(std::move(before)), m_after(std::move(after)), m_open(phase == EditPhase::Dragging),
+        : QUndoCommand(text, parent),
+          m_before(std::move(before)),
+          m_after(std::move(after)),
+          m_open(phase == EditPhase::Dragging),
           m_fromDrag(phase != EditPhase::Single) {}
 
     void redo() override {
@@ -55,8 +58,7 @@ private:
     bool m_fromDrag;  // made by a drag (Dragging or Finished); only those merge
 };
 
-class TFCORE_EXPORT SetTransferFunctionCommand final
-    : public ValueCommand<std::shared_ptr<const TransferFunction>, kSetTransferFunctionId> {
+class TFCORE_EXPORT SetTransferFunctionCommand final : public ValueCommand<std::shared_ptr<const TransferFunction>, kSetTransferFunctionId> {
 public:
     SetTransferFunctionCommand(Document* doc, std::shared_ptr<const TransferFunction> before, std::shared_ptr<const TransferFunction> after,
                                const QString& text, EditPhase phase, QUndoCommand* parent = nullptr);
@@ -72,8 +74,8 @@ private:
 
 class TFCORE_EXPORT SetClippingPlaneCommand final : public ValueCommand<ClippingPlane, kSetClippingPlaneId> {
 public:
-    SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after, const QString& text,
-                            EditPhase phase, QUndoCommand* parent = nullptr);
+    SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after, const QString& text, EditPhase phase,
+                            QUndoCommand* parent = nullptr);
 
 protected:
     void apply(const ClippingPlane& clip) override;
@@ -86,8 +88,8 @@ private:
 
 class TFCORE_EXPORT AddHistoryNodeCommand : public QUndoCommand {
 public:
-    AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot,
-                          const QString& label, QUndoCommand* parentCommand = nullptr);
+    AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot, const QString& label,
+                          QUndoCommand* parentCommand = nullptr);
     void redo() override;
     void undo() override;
     int nodeId() const { return m_id; }

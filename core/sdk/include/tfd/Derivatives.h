@@ -29,12 +29,11 @@ struct Derivatives {
 };
 
 /// Computes g (and h when `second`) of one field. All cores; cancellable through `control`.
-TFCORE_EXPORT Derivatives computeDerivatives(const Volume& volume, int field, double kernel, bool second,
-                                             const JobControl* control = nullptr);
+TFCORE_EXPORT Derivatives computeDerivatives(const Volume& volume, int field, double kernel, bool second, const JobControl* control = nullptr);
 
 /// The same through a store: taken from it when there, otherwise computed once and stored (a
 /// second thread asking meanwhile waits for the first). `store` may be null: computed, not kept.
-TFCORE_EXPORT Derivatives derivatives(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field, double kernel,
-                                      bool second, const JobControl* control = nullptr);
+TFCORE_EXPORT Derivatives derivatives(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field, double kernel, bool second,
+                                      const JobControl* control = nullptr);
 
 }  // namespace tfd::derived

@@ -70,8 +70,7 @@ public:
     Classification classify(const TransferFunction& tf) const;
 
     /// Undoable edits (each pushes a command).
-    void editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text,
-                              EditPhase phase = EditPhase::Single);
+    void editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text, EditPhase phase = EditPhase::Single);
     void editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase = EditPhase::Single);
     /// Saves the active TF with a snapshot as a child of the current node; returns the node id.
     int saveToHistory(const QImage& snapshot, const QString& label = {});
@@ -88,8 +87,8 @@ public:
 
     /// Replaces the whole state (a session being opened): clears the undo stack. The history and
     /// the derived data are checked before anything changes; on failure nothing does.
-    bool restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history,
-                      const QJsonObject& derived, QString* error, QStringList* notes = nullptr);
+    bool restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view, const QJsonObject& history, const QJsonObject& derived,
+                      QString* error, QStringList* notes = nullptr);
     /// Only the TF and the view (the history and derived data stay): clears the undo stack.
     void restoreState(std::unique_ptr<TransferFunction> tf, const ViewState& view);
 

@@ -69,11 +69,11 @@ public:
 
     // Convenience for work that computes a value: `done` gets it when the job finished.
     template <class T>
-    int run(const QString& title, std::function<T(JobControl&)> work,
-            std::function<void(const JobOutcome&, std::optional<T>&)> done) {
+    int run(const QString& title, std::function<T(JobControl&)> work, std::function<void(const JobOutcome&, std::optional<T>&)> done) {
         auto result = std::make_shared<std::optional<T>>();
-        return submit(title, [work = std::move(work), result](JobControl& c) { result->emplace(work(c)); },
-                      [done = std::move(done), result](const JobOutcome& o) { done(o, *result); });
+        return submit(
+            title, [work = std::move(work), result](JobControl& c) { result->emplace(work(c)); },
+            [done = std::move(done), result](const JobOutcome& o) { done(o, *result); });
     }
 
     void cancel(int id);

@@ -16,9 +16,7 @@
 
 namespace tfd::detail {
 
-inline int threadCount(int requested = 0) {
-    return requested > 0 ? requested : int(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
-}
+inline int threadCount(int requested = 0) { return requested > 0 ? requested : int(std::clamp(std::thread::hardware_concurrency(), 1u, 64u)); }
 
 // Calls fn(begin, end) on `threads` contiguous, equal parts of [0, n), the first on this thread.
 template <class F>

@@ -18,10 +18,10 @@
 #include <QImage>
 #include <QJsonObject>
 #include <QList>
-#include <QStringList>
-#include <QTextStream>
 #include <QSize>
 #include <QString>
+#include <QStringList>
+#include <QTextStream>
 #include <QtPlugin>
 
 #include <functional>
@@ -58,8 +58,7 @@ public:
     // on the GUI thread with one image per TF, in order. Returns a request id.
     virtual int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ThumbnailOptions& options,
                                  std::function<void(std::vector<QImage>)> done) = 0;
-    int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size,
-                         std::function<void(std::vector<QImage>)> done) {
+    int renderThumbnails(std::vector<std::shared_ptr<const TransferFunction>> tfs, QSize size, std::function<void(std::vector<QImage>)> done) {
         ThumbnailOptions options;
         options.size = size;
         return renderThumbnails(std::move(tfs), options, std::move(done));

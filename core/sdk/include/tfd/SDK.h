@@ -6,8 +6,8 @@
 /// application's import, renderers or other designers.
 #include "tfd/Classification.h"
 #include "tfd/Commands.h"
-#include "tfd/DerivedData.h"
 #include "tfd/Derivatives.h"
+#include "tfd/DerivedData.h"
 #include "tfd/Document.h"
 #include "tfd/HistoryTree.h"
 #include "tfd/InteractionState.h"

@@ -31,8 +31,7 @@ public:
 
     // The first TF for a field: the modality's default preset (Presets.h): for CT in Hounsfield
     // units clear air and fat, faint soft tissue, red contrast and opaque bone; otherwise a ramp.
-    static TransferFunction1D defaultFor(const ScalarField& field, const QString& modality = {},
-                                         int tableSize = kDefaultTableSize);
+    static TransferFunction1D defaultFor(const ScalarField& field, const QString& modality = {}, int tableSize = kDefaultTableSize);
 
     QString kind() const override { return kindName(); }
     std::unique_ptr<TransferFunction> clone() const override;
@@ -45,7 +44,7 @@ public:
     const ValueRange& range() const { return m_range; }
     void setRange(ValueRange range);  // control points keep their data values
     int tableSize() const { return m_tableSize; }
-    void setTableSize(int size);      // clamped to [kMinTableSize, kMaxTableSize]
+    void setTableSize(int size);  // clamped to [kMinTableSize, kMaxTableSize]
 
     const std::vector<ControlPoint>& points() const { return m_points; }
     void setPoints(std::vector<ControlPoint> points);  // sorted by value; non-finite points dropped

@@ -55,9 +55,7 @@ struct TFCORE_EXPORT ClippingPlane {
     QVector3D normal{0.f, 0.f, 1.f};  // unit; voxels on the positive side are removed
     float offset = 0.f;               // signed distance of the plane from the volume centre, mm
 
-    bool removes(const QVector3D& pointFromCentre) const {
-        return enabled && QVector3D::dotProduct(pointFromCentre, normal) > offset;
-    }
+    bool removes(const QVector3D& pointFromCentre) const { return enabled && QVector3D::dotProduct(pointFromCentre, normal) > offset; }
     QJsonObject toJson() const;
     static ClippingPlane fromJson(const QJsonObject& json);
     bool operator==(const ClippingPlane&) const = default;

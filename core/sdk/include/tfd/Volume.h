@@ -47,10 +47,20 @@ public:
     ScalarType type() const { return m_type; }
     std::size_t voxelCount() const { return m_voxelCount; }
     std::size_t byteSize() const { return m_bytes.size(); }
-    void* data() { invalidateStatistics(); return m_bytes.data(); }
+    void* data() {
+        invalidateStatistics();
+        return m_bytes.data();
+    }
     const void* data() const { return m_bytes.data(); }
-    template <class T> T* as() { invalidateStatistics(); return reinterpret_cast<T*>(m_bytes.data()); }
-    template <class T> const T* as() const { return reinterpret_cast<const T*>(m_bytes.data()); }
+    template <class T>
+    T* as() {
+        invalidateStatistics();
+        return reinterpret_cast<T*>(m_bytes.data());
+    }
+    template <class T>
+    const T* as() const {
+        return reinterpret_cast<const T*>(m_bytes.data());
+    }
 
     // Changes how the bytes are read, for in-place conversions between types of one size (a
     // reader rescaling uint16 storage into int16 values); throws VolumeError for another size.
@@ -92,13 +102,13 @@ private:
 template <class F>
 void visitTyped(const ScalarField& field, F&& fn) {
     switch (field.type()) {
-    case ScalarType::UInt8: fn(field.as<std::uint8_t>()); break;
-    case ScalarType::Int8: fn(field.as<std::int8_t>()); break;
-    case ScalarType::UInt16: fn(field.as<std::uint16_t>()); break;
-    case ScalarType::Int16: fn(field.as<std::int16_t>()); break;
-    case ScalarType::UInt32: fn(field.as<std::uint32_t>()); break;
-    case ScalarType::Int32: fn(field.as<std::int32_t>()); break;
-    case ScalarType::Float32: fn(field.as<float>()); break;
+        case ScalarType::UInt8: fn(field.as<std::uint8_t>()); break;
+        case ScalarType::Int8: fn(field.as<std::int8_t>()); break;
+        case ScalarType::UInt16: fn(field.as<std::uint16_t>()); break;
+        case ScalarType::Int16: fn(field.as<std::int16_t>()); break;
+        case ScalarType::UInt32: fn(field.as<std::uint32_t>()); break;
+        case ScalarType::Int32: fn(field.as<std::int32_t>()); break;
+        case ScalarType::Float32: fn(field.as<float>()); break;
     }
 }
 
