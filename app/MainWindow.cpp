@@ -20,6 +20,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFile>
@@ -36,6 +37,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QUndoView>
 
 namespace tfd::app {
@@ -85,6 +87,7 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     connect(m_doc.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
 
     createActions();
+    createFieldSelector();
     if (!pluginPaths.isEmpty()) m_plugins.setSearchPaths(pluginPaths);
     m_plugins.loadAll(*m_context);
     for (const PluginSpec* failed : m_plugins.failed()) qWarning("Plugin %s: %s", qPrintable(failed->file), qPrintable(failed->error));
@@ -337,6 +340,37 @@ void MainWindow::createRenderDock() {
     connect(m_view, &VolumeView::noticeChanged, this, [this](const QString& notice) {
         if (!notice.isEmpty()) statusBar()->showMessage(notice, 15000);
     });
+}
+
+// The field everything works on (a multivariate volume's, an RGB image's channel): shown only when
+// the volume has several; choosing one is an undoable step (and a 1D TF over it).
+void MainWindow::createFieldSelector() {
+    auto* bar = addToolBar(tr("Field"));
+    bar->setObjectName(QStringLiteral("fieldToolBar"));
+    bar->setMovable(false);
+    auto* label = new QLabel(tr(" Field "), bar);
+    m_fieldSelector = new QComboBox(bar);
+    m_fieldSelector->setObjectName(QStringLiteral("fieldSelector"));
+    m_fieldSelector->setToolTip(tr("The field the transfer function, its histogram, boundary emphasis, the slice views and the probe use"));
+    bar->addWidget(label);
+    bar->addWidget(m_fieldSelector);
+    auto refill = [this, bar] {
+        const QSignalBlocker block(m_fieldSelector);
+        m_fieldSelector->clear();
+        const auto& volume = m_doc.volume();
+        const int n = volume ? volume->fieldCount() : 0;
+        for (int f = 0; f < n; ++f) m_fieldSelector->addItem(volume->field(f).name().isEmpty() ? tr("field %1").arg(f) : volume->field(f).name());
+        m_fieldSelector->setCurrentIndex(m_doc.activeField());
+        bar->setVisible(n > 1);
+    };
+    connect(&m_doc, &Document::volumeChanged, this, refill);
+    connect(&m_doc, &Document::viewStateChanged, this, [this] {
+        if (m_fieldSelector->currentIndex() == m_doc.activeField()) return;
+        const QSignalBlocker block(m_fieldSelector);
+        m_fieldSelector->setCurrentIndex(m_doc.activeField());
+    });
+    connect(m_fieldSelector, &QComboBox::activated, this, [this](int field) { m_doc.setActiveField(field); });
+    refill();
 }
 
 void MainWindow::createSliceDock() {

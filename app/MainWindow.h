@@ -17,6 +17,7 @@
 
 #include <memory>
 
+class QComboBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -81,6 +82,7 @@ protected:
 private:
     void createActions();
     void createPluginDocks();
+    void createFieldSelector();
     void createSliceDock();
     void createRenderDock();
     void addRecentFile(const QString& path);
@@ -117,6 +119,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     QMenu* m_recentMenu = nullptr;
     QLabel* m_volumeLabel = nullptr;
+    QComboBox* m_fieldSelector = nullptr;
     QList<QDockWidget*> m_pluginDocks;
     QString m_sessionPath;
     QString m_pendingSession;  // a session waiting for its volume to load

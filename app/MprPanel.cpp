@@ -52,11 +52,18 @@ MprPanel::MprPanel(Document* document, InteractionState* interaction, QWidget* p
         if (index < int(volume->windows.size()))
             setWindow(volume->windows[std::size_t(index)].centre, volume->windows[std::size_t(index)].width);
         else {  // the full range
-            const ValueRange r = volume->primary().range();
+            const ValueRange r = volume->field(m_field).range();
             setWindow((r.min + r.max) / 2.0 + 0.5, std::max(1.0, r.span() + 1.0));
         }
     });
     connect(m_doc, &Document::volumeChanged, this, &MprPanel::volumeChanged);
+    // Another field chosen: its window, the slices redrawn.
+    connect(m_doc, &Document::viewStateChanged, this, [this] {
+        if (m_doc->activeField() == m_field || !m_doc->volume()) return;
+        m_field = m_doc->activeField();
+        fillPresets();
+        emit cursorChanged();
+    });
     volumeChanged();
 }
 
@@ -85,11 +92,20 @@ void MprPanel::volumeChanged() {
     if (!volume) return;
     const auto& d = volume->dimensions();
     m_cursor = {d[0] / 2, d[1] / 2, d[2] / 2};
-    for (const auto& w : volume->windows) m_presets->addItem(tr("%1 (C %2, W %3)").arg(w.name).arg(w.centre).arg(w.width));
-    m_presets->addItem(tr("Full range"));
-    const auto [c, w] = Mpr::defaultWindow(*volume);
-    setWindow(c, w);
+    m_field = m_doc->activeField();
+    fillPresets();
     emit cursorChanged();
+}
+
+// The data's window presets (the primary field's, as DICOM gives them) and the full range.
+void MprPanel::fillPresets() {
+    const auto& volume = m_doc->volume();
+    m_presets->clear();
+    if (m_field == 0)
+        for (const auto& w : volume->windows) m_presets->addItem(tr("%1 (C %2, W %3)").arg(w.name).arg(w.centre).arg(w.width));
+    m_presets->addItem(tr("Full range"));
+    const auto [c, w] = Mpr::defaultWindow(*volume, m_field);
+    setWindow(c, w);
 }
 
 void MprPanel::updateLabel() { m_label->setText(tr("Centre %1, width %2").arg(m_centre, 0, 'g', 5).arg(m_width, 0, 'g', 5)); }
@@ -111,7 +127,7 @@ int SliceView::slice() const {
 
 void SliceView::refresh() {
     const auto& volume = m_doc->volume();
-    m_image = volume ? Mpr::render(*volume, m_plane, slice(), m_panel->windowCentre(), m_panel->windowWidth()) : QImage();
+    m_image = volume ? Mpr::render(*volume, m_plane, slice(), m_panel->windowCentre(), m_panel->windowWidth(), m_panel->field()) : QImage();
     update();
 }
 
@@ -171,7 +187,7 @@ void SliceView::probeAt(QPointF at) {
     if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_panel->interaction()->setProbe(std::nullopt);
     const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(at));
     m_panel->interaction()->setProbe(
-        ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->primary().value(volume->index(v[0], v[1], v[2]))});
+        ProbeSample{QVector3D(float(v[0]), float(v[1]), float(v[2])), volume->field(m_panel->field()).value(volume->index(v[0], v[1], v[2]))});
 }
 
 void SliceView::mousePressEvent(QMouseEvent* event) {
@@ -190,7 +206,7 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
     if (event->buttons() & Qt::RightButton) {
         // Window/level as on a PACS workstation: right-left changes the width, up-down the centre,
         // in steps that scale with the data's range.
-        const double unit = std::max(1.0, volume->primary().range().span()) / 500.0;
+        const double unit = std::max(1.0, volume->field(m_panel->field()).range().span()) / 500.0;
         const QPoint d = event->position().toPoint() - m_dragStart;
         m_panel->setWindow(m_dragCentre - d.y() * unit, std::max(1.0, m_dragWidth + d.x() * unit));
         return;

@@ -23,6 +23,8 @@ class MprPanel : public QWidget {
 public:
     MprPanel(Document* document, InteractionState* interaction, QWidget* parent = nullptr);
     InteractionState* interaction() const { return m_interaction; }
+    // The field shown (the document's active field).
+    int field() const { return m_field; }
 
     const Mpr::Voxel& cursor() const { return m_cursor; }
     void setCursor(const Mpr::Voxel& voxel);
@@ -37,10 +39,12 @@ signals:
 
 private:
     void volumeChanged();
+    void fillPresets();
     void updateLabel();
 
     Document* m_doc;
     InteractionState* m_interaction;
+    int m_field = 0;
     Mpr::Voxel m_cursor{0, 0, 0};
     double m_centre = 0.5, m_width = 1.0;
     SliceView* m_views[3] = {};

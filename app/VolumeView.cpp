@@ -292,9 +292,10 @@ const PlaneSlice* VolumeView::inset() {
     const auto& volume = m_doc->volume();
     const ClippingPlane& clip = m_doc->viewState().clip;
     if (!volume || !clip.enabled) return nullptr;
-    if (!m_slice || !(clip == m_sliceClip)) {
-        m_slice = PlaneSlice::compute(*volume, clip, 192);
+    if (!m_slice || !(clip == m_sliceClip) || m_sliceField != m_doc->activeField()) {
+        m_slice = PlaneSlice::compute(*volume, clip, 192, m_doc->activeField());
         m_sliceClip = clip;
+        m_sliceField = m_doc->activeField();
         // A designer's colouring of the slice (map coordinates, say), over the grey.
         if (const auto& colouring = m_interaction->sliceColouring()) {
             const float op = m_interaction->sliceColouringOpacity();

@@ -102,6 +102,7 @@ private:
     QPoint m_pressPos;
     std::optional<PlaneSlice> m_slice;
     ClippingPlane m_sliceClip;
+    int m_sliceField = 0;
     QWidget* m_insetWidget = nullptr;
 };
 

@@ -2,6 +2,7 @@
 // command merge + table), the GL frame that follows (TF upload + ray casting at 512 x 512), and
 // saving a session with 200 snapshots. Prints one line per figure; run under Xvfb for the GL part.
 #include "VolumeView.h"
+#include "tfd/InteractionState.h"
 
 #include "TfEdits.h"
 #include "tfd/SamplePhantom.h"
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
     std::printf("edit_1024_entries_median_ms %.4f (undo steps after %d events: %d)\n", median(editMs), events, doc.undoStack()->count());
 
     // 2. The frame after an edit, at 512 x 512.
-    app::VolumeView view(&doc);
+    InteractionState interaction(doc);
+    app::VolumeView view(&doc, &interaction);
     view.resize(512, 512);
     view.show();
     // Wait until the GL context exists.

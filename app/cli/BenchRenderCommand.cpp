@@ -289,7 +289,10 @@ int commandBenchRender(const QStringList& arguments) {
         err() << error << Qt::endl;
         return 1;
     }
-    const tfd::Classification base = tf->classification({*volume, nullptr});
+    tfd::DerivedData derived;
+    derived.reset(volume);
+    tf->prepare({volume, &derived, nullptr});
+    const tfd::Classification base = tf->classification({*volume, &derived});
     if (!base.isDrawable()) {
         err() << base.refusal() << Qt::endl;
         return 1;

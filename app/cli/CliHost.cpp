@@ -100,6 +100,7 @@ std::vector<QImage> CliHost::renderThumbnails(const std::vector<std::shared_ptr<
     o.background = thumbnailBackground();
     for (const auto& tf : tfs) {
         QString why;
+        if (tf) tf->prepare({volume, &m_doc.derived(), nullptr});
         QImage image = tf ? tfd::renderVolume(*volume, *tf, view, o, nullptr, &m_doc.derived(), &why) : QImage();
         if (image.isNull()) {
             if (!why.isEmpty()) err() << why << Qt::endl;

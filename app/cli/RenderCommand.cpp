@@ -2,6 +2,7 @@
 #include "CliOutput.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/DerivedData.h"
 #include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction.h"
@@ -57,7 +58,16 @@ int commandRender(const RenderArguments& a) {
     options.fullPreIntegration = a.fullPreIntegration;
     QElapsedTimer timer;
     timer.start();
-    const QImage image = tfd::renderVolume(*volume, *tf, view, options, nullptr, nullptr, &error);
+    // What the TF's classification reads (a 2D TF's gradient magnitude) is computed first.
+    tfd::DerivedData derived;
+    derived.reset(volume);
+    try {
+        tf->prepare({volume, &derived, nullptr});
+    } catch (const std::exception& e) {
+        err() << QString::fromUtf8(e.what()) << Qt::endl;
+        return 1;
+    }
+    const QImage image = tfd::renderVolume(*volume, *tf, view, options, nullptr, &derived, &error);
     const double ms = double(timer.nsecsElapsed()) * 1e-6;
     if (image.isNull()) {
         err() << error << Qt::endl;

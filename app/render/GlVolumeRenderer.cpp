@@ -60,7 +60,8 @@ GlVolumeRenderer::GlVolumeRenderer() = default;
 
 QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals) {
     const int classification = std::max(m_classification, 0);
-    if (classification != 0) preIntegration = 0, skipping = false;
+    if (classification != kTable1D) preIntegration = 0;
+    if (classification != kTable1D && classification != kTable2D) skipping = false;
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = false;
     normals = normals && shading && classification != kVoxelColours;
@@ -159,6 +160,7 @@ GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::
 }
 
 void GlVolumeRenderer::clearVolume() {
+    m_attrBlocks.reset();
     m_hasVolume = false;
     m_valueSource = nullptr;
     m_valueKeep.reset();
@@ -221,6 +223,7 @@ void GlVolumeRenderer::uploadAttribute(const Volume& volume, const TableAxis& ax
     if (values.owned.empty() && values.data == m_attrSource && m_attrTex) return;
     const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
     texture3D(m_attrTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    m_attrBlocks = BlockRanges::compute(texture.data.data(), texture.dims);
     m_attrSource = values.owned.empty() ? values.data : nullptr;
     m_attrKeep = axis.derived;
 }
@@ -276,7 +279,12 @@ void GlVolumeRenderer::uploadTable2D(const Volume& volume, const Table2D& t) {
     m_table2Scale = QVector2D(mx.scale / float(t.width), my.scale / float(t.height));
     m_table2Offset = QVector2D((mx.offset + 0.5f) / float(t.width), (my.offset + 0.5f) / float(t.height));
     m_table2HalfTexel = QVector2D(0.5f / float(t.width), 0.5f / float(t.height));
+    m_table2 = t.table;
+    m_table2Size = QSize(t.width, t.height);
+    m_table2Mapping[0] = mx;
+    m_table2Mapping[1] = my;
     m_classification = kTable2D;
+    m_occupancyDirty = true;
 }
 
 void GlVolumeRenderer::uploadLookup(const Volume& volume, const CoordinateLookup& l) {
@@ -358,8 +366,15 @@ bool GlVolumeRenderer::ensureNormals() {
 }
 
 void GlVolumeRenderer::updateOccupancy() {
-    if (!m_occupancyDirty || !m_blocks || m_classification != kTable1D) return;
-    const auto occupied = m_blocks->occupancy(m_table, m_mapping.scale, m_mapping.offset);
+    if (!m_occupancyDirty || !m_blocks) return;
+    std::vector<std::uint8_t> occupied;
+    if (m_classification == kTable1D)
+        occupied = m_blocks->occupancy(m_table, m_mapping.scale, m_mapping.offset);
+    else if (m_classification == kTable2D && m_attrBlocks)
+        occupied = m_blocks->occupancy2D(*m_attrBlocks, m_table2, m_table2Size.width(), m_table2Size.height(), m_table2Mapping[0],
+                                         m_table2Mapping[1]);
+    else
+        return;
     const auto& b = m_blocks->blocks();
     texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, occupied.data(), GL_NEAREST);
     m_occupancyDirty = false;
@@ -464,7 +479,7 @@ void GlVolumeRenderer::bindScratch(QSize pixels) {
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
-    const bool skipping = s.emptySpaceSkipping && m_classification == kTable1D && m_blocks;
+    const bool skipping = s.emptySpaceSkipping && (m_classification == kTable1D || (m_classification == kTable2D && m_attrBlocks)) && m_blocks;
     const int pre = m_classification == kTable1D ? int(s.preIntegration) : 0;
     // Uploads first: they use the active texture unit, which binding then sets per unit.
     if (skipping) updateOccupancy();

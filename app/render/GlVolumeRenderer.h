@@ -139,6 +139,10 @@ private:
     const std::uint16_t* m_attrSource = nullptr;
     std::shared_ptr<const DerivedField> m_attrKeep;
     ValueRange m_attrRange;
+    std::optional<BlockRanges> m_attrBlocks;
+    std::vector<Rgba> m_table2;
+    QSize m_table2Size;
+    TableMapping m_table2Mapping[2];
     QVector3D m_halfExtent, m_textureSpacing;
     float m_minSpacing = 1.f, m_radius = 1.f;
     ValueRange m_dataRange;

@@ -7,6 +7,8 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QLabel>
 #include <QPainter>
 #include <QPainterPath>
@@ -140,6 +142,7 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
       m_seed(new QSpinBox(this)),
       m_colours(new QComboBox(this)),
       m_generate(new QPushButton(tr("Generate TF"), this)),
+      m_make2d(new QPushButton(tr("Make 2D TF"), this)),
       m_status(new QLabel(this)),
       m_list(new QLabel(this)) {
     setObjectName(QStringLiteral("boundaryPanel"));
@@ -190,6 +193,9 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
     m_generate->setEnabled(false);
     form->addWidget(analyseButton, 5, 1);
     form->addWidget(m_generate, 5, 3);
+    m_make2d->setObjectName(QStringLiteral("make2dButton"));
+    m_make2d->setEnabled(false);
+    form->addWidget(m_make2d, 5, 2);
     m_status->setWordWrap(true);
     form->addWidget(m_status, 6, 0, 1, 4);
     form->setRowStretch(7, 1);
@@ -203,6 +209,7 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
     layout->addLayout(right, 1);
     connect(analyseButton, &QPushButton::clicked, this, &BoundaryPanel::analyse);
     connect(m_generate, &QPushButton::clicked, this, &BoundaryPanel::generate);
+    connect(m_make2d, &QPushButton::clicked, this, &BoundaryPanel::make2d);
     connect(m_seed, &QSpinBox::valueChanged, this, [this](int s) { m_rng.seed(quint64(s)); });
     m_rng.seed(quint64(m_seed->value()));
     // New thresholds re-select boundary values at once: no new derivatives are needed.
@@ -238,6 +245,10 @@ QString BoundaryPanel::materialName(double value) const {
 void BoundaryPanel::showAnalysis() {
     m_plots->setAnalysis(m_analysis);
     m_generate->setEnabled(bool(m_analysis));
+    const bool has2d = TransferFunction::isKindRegistered(QStringLiteral("tf2d"));
+    m_make2d->setEnabled(m_analysis && has2d && !m_analysis->boundaries.empty());
+    m_make2d->setToolTip(has2d ? tr("One Kniss triangle per boundary in a 2D TF over value and gradient magnitude")
+                               : tr("Needs the 2D transfer function plugin, which is not loaded"));
     if (!m_analysis) {
         m_list->clear();
         return;
@@ -261,6 +272,7 @@ void BoundaryPanel::showAnalysis() {
 
 BoundaryParameters BoundaryPanel::parameters() const {
     BoundaryParameters p;
+    p.field = m_context.document().activeField();
     p.kernelScale = m_kernel->value();
     p.gradientThreshold = m_gradientThreshold->value() / 100.0;
     p.positionThreshold = m_positionThreshold->value();
@@ -271,8 +283,10 @@ void BoundaryPanel::analyse() {
     Document& doc = m_context.document();
     const auto volume = doc.volume();
     if (!volume || m_busy) return;
-    const ValueRange range = doc.transferFunction1D() ? doc.transferFunction1D()->range() : volume->primary().range();
     const BoundaryParameters params = parameters();
+    // Over the active 1D TF's range when it is over the analysed field (generated TFs replace it).
+    const TransferFunction1D* one = doc.transferFunction1D();
+    const ValueRange range = one && one->field() == params.field ? one->range() : volume->field(params.field).range();
     auto result = std::make_shared<std::shared_ptr<const BoundaryAnalysis>>();
     m_busy = true;
     m_status->setText(tr("Computing derivatives and the histogram volume..."));
@@ -293,8 +307,7 @@ void BoundaryPanel::analyse() {
         });
 }
 
-void BoundaryPanel::generate() {
-    if (!m_analysis) return;
+TfGenerationParameters BoundaryPanel::generationParameters() const {
     TfGenerationParameters gp;
     gp.minOpacity = float(std::min(m_minOpacity->value(), m_maxOpacity->value()));
     gp.maxOpacity = float(std::max(m_minOpacity->value(), m_maxOpacity->value()));
@@ -304,8 +317,56 @@ void BoundaryPanel::generate() {
     if (const auto& v = m_context.document().volume()) gp.modality = v->modality;
     gp.maxPoints = m_maxPoints->value();
     if (const auto* tf = m_context.document().transferFunction1D()) gp.tableSize = tf->tableSize();
-    m_context.document().editTransferFunction(std::make_unique<TransferFunction1D>(generateBoundaryTf(*m_analysis, gp, m_rng)),
+    return gp;
+}
+
+void BoundaryPanel::generate() {
+    if (!m_analysis) return;
+    m_context.document().editTransferFunction(std::make_unique<TransferFunction1D>(generateBoundaryTf(*m_analysis, generationParameters(), m_rng)),
                                               tr("Generate TF from boundaries"));
+}
+
+void BoundaryPanel::make2d() {
+    const auto& volume = m_context.document().volume();
+    if (!m_analysis || !volume) return;
+    const BoundaryAnalysis& a = *m_analysis;
+    // Colours and opacities as the 1D result gives them: a TF emphasising every boundary.
+    TfGenerationParameters gp = generationParameters();
+    std::vector<int> all(a.boundaries.size());
+    for (std::size_t b = 0; b < all.size(); ++b) all[b] = int(b);
+    const TransferFunction1D colours = boundaryTf(a, all, gp, m_rng);
+    // Gradients per mm; a boundary of blur sigma holds |v - centre| <= sigma * g.
+    const double perMm = 1.0 / a.voxelSize, sigmaMm = std::max(a.sigmaMm(), 0.5 * a.voxelSize);
+    QJsonArray widgets;
+    double top = 0.0;
+    for (const Boundary& b : a.boundaries) {
+        const double peak = b.strength * perMm;
+        top = std::max(top, peak);
+        Rgba c = colours.evaluate(b.centre);
+        float opacity = c.a;
+        for (double v = b.lower; v <= b.upper; v += std::max(1e-9, b.width() / 16)) opacity = std::max(opacity, colours.evaluate(v).a);
+        const double y1 = 1.2 * peak;
+        widgets.append(QJsonObject{{"shape", "triangle"},
+                                   {"value", b.centre},
+                                   {"halfWidth", sigmaMm * y1},
+                                   {"gradient", QJsonArray{0.15 * peak, y1}},
+                                   {"color", QJsonArray{c.r, c.g, c.b}},
+                                   {"opacity", std::clamp(double(opacity), 0.2, 0.9)},
+                                   {"falloff", 0.4}});
+    }
+    const QJsonObject json{{"kind", "tf2d"},
+                           {"attributes", QJsonArray{"value", "gradient-magnitude"}},
+                           {"kernel", parameters().kernelScale},
+                           {"aspect", top > 0 ? 1.2 * top / std::max(1e-9, a.range.span()) : 1.0},
+                           {"widgets", widgets}};
+    QString error;
+    auto tf = TransferFunction::fromJson(json, &error);
+    if (!tf) {
+        m_status->setText(tr("No 2D TF: %1").arg(error));
+        return;
+    }
+    m_context.document().editTransferFunction(std::move(tf), tr("Make 2D TF from boundaries"));
+    m_status->setText(tr("A 2D TF with %n triangle(s), one per boundary.", nullptr, int(a.boundaries.size())));
 }
 
 }  // namespace tfd::plugins

@@ -38,6 +38,11 @@ public:
     explicit BoundaryPanel(PluginContext& context, QWidget* parent = nullptr);
     void analyse();
     void generate();
+    // A 2D TF (value x gradient magnitude) with one Kniss triangle per boundary: apex at its
+    // value at zero gradient, its gradient band around the boundary's peak, as wide as the blur
+    // (sigma) at each gradient, coloured like the 1D result. Built through the "tf2d" kind's
+    // documented JSON, so it needs the 2D TF plugin (the button says so when it is missing).
+    void make2d();
     std::shared_ptr<const BoundaryAnalysis> analysis() const { return m_analysis; }
 
 signals:
@@ -45,6 +50,7 @@ signals:
 
 private:
     BoundaryParameters parameters() const;
+    TfGenerationParameters generationParameters() const;
     void showAnalysis();
     QString materialName(double value) const;
     PluginContext& m_context;
@@ -61,6 +67,7 @@ private:
     QSpinBox* m_seed;
     QComboBox* m_colours;
     QPushButton* m_generate;
+    QPushButton* m_make2d;
     QLabel* m_status;
     QLabel* m_list;
     bool m_busy = false;

@@ -55,6 +55,7 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
       m_boundary(new QPushButton(tr("Boundary Emphasis"), this)),
       m_more(new QPushButton(tr("More Like This"), this)),
       m_save(new QPushButton(tr("Save Picks"), this)),
+      m_fromActive(new QPushButton(tr("Evolve Active TF"), this)),
       m_status(new QLabel(this)),
       m_levelLabel(new QLabel(this)),
       m_backAction(new QAction(tr("Back to Gallery"), this)),
@@ -75,6 +76,9 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
     tools->addWidget(m_evolve, 0, 1);
     tools->addWidget(m_more, 1, 0);
     tools->addWidget(m_save, 1, 1);
+    m_fromActive->setObjectName(QStringLiteral("evolveActiveButton"));
+    m_fromActive->setToolTip(tr("Make the TF in the main view (1D or 2D) the gallery's parent: a 2D TF's children fill the gallery"));
+    tools->addWidget(m_fromActive, 2, 0, 1, 2);
     layout->addLayout(tools);
 
     auto* options = new QGridLayout;
@@ -156,6 +160,7 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
         if (m_grid->selection().size() == 1) moreLikeThis(*m_grid->selection().begin());
     });
     connect(m_save, &QPushButton::clicked, this, &GalleryPanel::savePicksToHistory);
+    connect(m_fromActive, &QPushButton::clicked, this, &GalleryPanel::adoptCurrentTf);
     connect(m_grid, &ThumbnailGrid::selectionChanged, this, &GalleryPanel::refreshButtons);
     connect(m_grid, &ThumbnailGrid::activated, this, &GalleryPanel::openTile);
     connect(m_grid, &ThumbnailGrid::menuRequested, this, &GalleryPanel::showTileMenu);
@@ -189,8 +194,8 @@ void GalleryPanel::setThumbnailSize(int side) {
     if (i >= 0) m_tileSize->setCurrentIndex(i);
 }
 
-std::vector<TransferFunction1D> GalleryPanel::population() const {
-    std::vector<TransferFunction1D> out;
+std::vector<std::shared_ptr<const TransferFunction>> GalleryPanel::population() const {
+    std::vector<std::shared_ptr<const TransferFunction>> out;
     for (const auto& t : m_model.tiles()) out.push_back(t.tf);
     return out;
 }
@@ -207,6 +212,7 @@ void GalleryPanel::refreshButtons() {
     m_evolve->setEnabled(idle && !m_grid->selection().empty());
     m_more->setEnabled(idle && m_grid->selection().size() == 1);
     m_save->setEnabled(!m_grid->selection().empty());
+    m_fromActive->setEnabled(idle);
 }
 
 TfGenerationParameters GalleryPanel::generation() const {
@@ -236,7 +242,9 @@ void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const Boundar
         return;
     }
     const TransferFunction1D* current = m_doc.transferFunction1D();
-    const ValueRange range = current ? current->range() : volume->primary().range();
+    BoundaryParameters params;
+    params.field = m_doc.activeField();
+    const ValueRange range = current && current->field() == params.field ? current->range() : volume->field(params.field).range();
     m_analysing = true;
     refreshButtons();
     m_status->setText(tr("Analysing boundaries..."));
@@ -245,9 +253,7 @@ void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const Boundar
     DerivedData* store = &m_doc.derived();
     m_context.jobs().submit(
         tr("Boundary emphasis"),
-        [store, volume, range, result](JobControl& control) {
-            *result = BoundaryAnalysis::obtain(store, volume, range, BoundaryParameters{}, &control);
-        },
+        [store, volume, range, params, result](JobControl& control) { *result = BoundaryAnalysis::obtain(store, volume, range, params, &control); },
         [self = QPointer<GalleryPanel>(this), result, generation, next = std::move(next)](const JobOutcome& outcome) {
             if (!self || generation != self->m_generation) return;
             self->m_analysing = false;
@@ -283,11 +289,24 @@ void GalleryPanel::evolve() {
     std::vector<TransferFunction1D> parents;
     std::vector<QImage> parentImages;
     std::vector<gallery::Design> candidates;
+    std::vector<const GalleryTile*> widgetParents;
     for (int i : picks) {
         const GalleryTile& t = m_model.tiles()[std::size_t(i)];
-        parents.push_back(t.tf);
-        parentImages.push_back(t.thumbnail);
-        candidates.push_back({t.tf, t.emphasis});
+        if (const auto* one = dynamic_cast<const TransferFunction1D*>(t.tf.get())) {
+            parents.push_back(*one);
+            parentImages.push_back(t.thumbnail);
+            candidates.push_back({*one, t.emphasis});
+        } else {
+            widgetParents.push_back(&t);
+        }
+    }
+    if (!widgetParents.empty()) {
+        if (!parents.empty()) {
+            m_status->setText(tr("Pick parents of one kind: 1D tables and 2D widgets do not cross."));
+            return;
+        }
+        return evolveWidgets(widgetParents, std::max(m_count->value(), int(widgetParents.size())),
+                             tr("Evolved from %n 2D parent(s).", nullptr, int(widgetParents.size())));
     }
     const int p = int(parents.size()), count = std::max(m_count->value(), p);
     // Children: crossover and M1-M4 as ever; more of them than places, grouped by look, so the
@@ -304,8 +323,10 @@ void GalleryPanel::evolve() {
 void GalleryPanel::moreLikeThis(int index) {
     if (index < 0 || index >= int(m_model.tiles().size()) || m_model.level() != 1 || isBusy()) return;
     const GalleryTile t = m_model.tiles()[std::size_t(index)];
-    withAnalysis([this, t, index](std::shared_ptr<const BoundaryAnalysis> analysis) {
-        const gallery::Design design{t.tf, t.emphasis};
+    const auto* one = dynamic_cast<const TransferFunction1D*>(t.tf.get());
+    if (!one) return evolveWidgets({&m_model.tiles()[std::size_t(index)]}, m_count->value(), tr("Variations of tile %1.").arg(index + 1));
+    withAnalysis([this, t, one = *one, index](std::shared_ptr<const BoundaryAnalysis> analysis) {
+        const gallery::Design design{one, t.emphasis};
         std::vector<gallery::Design> candidates{design};
         auto variations = gallery::variationsOf(design, *analysis, gallery::kCandidatesPerTile * std::max(1, m_count->value() - 1), generation(),
                                                 m_rng);
@@ -317,6 +338,38 @@ void GalleryPanel::moreLikeThis(int index) {
         run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()),
             {t.thumbnail}, tr("Variations of tile %1.").arg(index + 1));
     });
+}
+
+// The widget operators on 2D TFs (their documented JSON): the parents first, then their children,
+// whose thumbnails the renderer draws as they come.
+void GalleryPanel::evolveWidgets(const std::vector<const GalleryTile*>& parents, int count, const QString& message) {
+    std::vector<QJsonObject> json;
+    for (const GalleryTile* t : parents) json.push_back(t->tf->toJson());
+    std::vector<GalleryTile> tiles;
+    for (const GalleryTile* t : parents) tiles.push_back({-1, t->tf, {}, t->label, 1, t->thumbnail});
+    const std::vector<QJsonObject> children = genetic::evolveWidgets(json, std::max(count, int(parents.size())), m_rng);
+    for (std::size_t i = parents.size(); i < children.size(); ++i) {
+        QString error;
+        if (auto tf = TransferFunction::fromJson(children[i], &error))
+            tiles.push_back({-1, std::shared_ptr<const TransferFunction>(std::move(tf)), {}, tr("2D child"), 1, {}});
+    }
+    ++m_generation;
+    m_model.setTiles(std::move(tiles));
+    m_status->setText(message);
+}
+
+// Makes the active TF (of any kind the operators know) the gallery's one parent, for Evolve.
+void GalleryPanel::adoptCurrentTf() {
+    if (m_model.level() != 1 || isBusy()) return;
+    const auto tf = m_doc.transferFunctionShared();
+    const GalleryTile tile{-1, tf, {}, tr("current TF"), 1, {}};
+    if (dynamic_cast<const TransferFunction1D*>(tf.get())) {
+        std::vector<GalleryTile> tiles{tile};
+        m_model.setTiles(std::move(tiles));
+    } else {
+        evolveWidgets({&tile}, m_count->value(), tr("Children of the active 2D TF."));
+    }
+    m_grid->setSelection({0});
 }
 
 void GalleryPanel::run(std::shared_ptr<gallery::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message) {
@@ -382,8 +435,8 @@ void GalleryPanel::finish() {
     std::vector<GalleryTile> tiles;
     for (int t = 0; t < int(assembly->tiles().size()); ++t) {
         const gallery::Design& d = assembly->design(t);
-        tiles.push_back(
-            {-1, d.tf, d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()), assembly->thumbnails()[std::size_t(t)]});
+        tiles.push_back({-1, std::make_shared<TransferFunction1D>(d.tf), d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()),
+                         assembly->thumbnails()[std::size_t(t)]});
     }
     m_model.setTiles(std::move(tiles));
     m_status->setText(m_doneMessage);
@@ -410,7 +463,7 @@ void GalleryPanel::renderMissingThumbnails() {
         if (!t.thumbnail.isNull()) continue;
         ++m_pendingThumbnails;
         const int id = t.id, generation = m_generation;
-        m_context.renderer().renderThumbnails({std::make_shared<TransferFunction1D>(t.tf)}, thumbnailOptions(side),
+        m_context.renderer().renderThumbnails({t.tf}, thumbnailOptions(side),
                                               [self = QPointer<GalleryPanel>(this), id, generation](std::vector<QImage> images) {
                                                   if (!self) return;
                                                   if (generation == self->m_generation && !images.empty())
@@ -437,7 +490,7 @@ void GalleryPanel::showTileMenu(int index, const QPoint& globalPos) {
     menu.addAction(tr("More Like This"), this, [this, index] { moreLikeThis(index); })->setEnabled(!isBusy() && m_model.level() == 1);
     menu.addAction(tr("Save to History"), this, [this, index] {
         const GalleryTile& t = m_model.tiles()[std::size_t(index)];
-        m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
+        m_doc.saveToHistory(t.tf, t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
     });
     menu.exec(globalPos);
 }
@@ -448,21 +501,21 @@ void GalleryPanel::openTile(int index) {
     const QString name = tr("Open gallery TF %1").arg(index + 1);
     UndoMacroGuard guard(m_doc.undoStack(), name);
     m_doc.undoStack()->push(new GalleryLevelCommand(&m_model, t.id, name));
-    m_doc.editTransferFunction(std::make_unique<TransferFunction1D>(t.tf), name);
+    m_doc.editTransferFunction(t.tf->clone(), name);
     // The history tree keeps what was opened, with its thumbnail.
-    m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
+    m_doc.saveToHistory(t.tf, t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
 }
 
 void GalleryPanel::backToGallery(bool keepAsNewTile) {
     if (m_model.level() != 2) return;
     const int index = m_model.indexOf(m_model.editing());
     const GalleryTile* opened = m_model.tile(m_model.editing());
-    const TransferFunction1D* current = m_doc.transferFunction1D();
+    const std::shared_ptr<const TransferFunction> current = m_doc.transferFunctionShared();
     UndoMacroGuard guard(m_doc.undoStack(), keepAsNewTile ? tr("Back to the gallery with a new tile") : tr("Back to the gallery"));
-    if (opened && current && !current->equals(opened->tf))
+    if (opened && current && !current->equals(*opened->tf))
         m_doc.saveToHistory(m_context.renderer().snapshot(QSize(192, 144)), tr("Gallery TF %1, refined").arg(index + 1));
     if (keepAsNewTile && current && opened) {
-        GalleryTile tile{-1, *current, opened->emphasis, opened->label + QStringLiteral("'"), 1, {}};
+        GalleryTile tile{-1, current, opened->emphasis, opened->label + QStringLiteral("'"), 1, {}};
         m_doc.undoStack()->push(new AddGalleryTileCommand(&m_model, index + 1, std::move(tile), tr("Add the edited TF to the gallery")));
     }
     m_doc.undoStack()->push(new GalleryLevelCommand(&m_model, -1, tr("Back to the gallery")));
@@ -493,7 +546,7 @@ void GalleryPanel::savePicksToHistory() {
     UndoMacroGuard guard(m_doc.undoStack(), tr("Save gallery picks to history"));
     for (int i : picks) {
         const GalleryTile& t = m_model.tiles()[std::size_t(i)];
-        m_doc.saveToHistory(std::make_shared<TransferFunction1D>(t.tf), t.thumbnail, tr("Gallery TF %1 (%2)").arg(i + 1).arg(t.label));
+        m_doc.saveToHistory(t.tf, t.thumbnail, tr("Gallery TF %1 (%2)").arg(i + 1).arg(t.label));
     }
 }
 
@@ -506,7 +559,7 @@ QJsonObject GalleryPanel::saveState() const {
                                         {"index", e.index},
                                         {"part", int(e.part)},
                                         {"opacity", QJsonArray{e.minOpacity, e.maxOpacity}}});
-        tiles.append(QJsonObject{{"tf", t.tf.toJson()}, {"label", t.label}, {"count", t.count}, {"emphasis", emphasis}});
+        tiles.append(QJsonObject{{"tf", t.tf->toJson()}, {"label", t.label}, {"count", t.count}, {"emphasis", emphasis}});
     }
     QJsonArray selected;
     for (int i : m_grid->selection()) selected.append(i);
@@ -528,8 +581,8 @@ void GalleryPanel::restoreState(const QJsonObject& state) {
     std::vector<GalleryTile> tiles;
     auto read = [&](const QJsonObject& tfJson, GalleryTile tile) {
         QString error;
-        if (auto tf = TransferFunction1D::fromJson1D(tfJson, &error)) {
-            tile.tf = *tf;
+        if (auto tf = TransferFunction::fromJson(tfJson, &error)) {
+            tile.tf = std::shared_ptr<const TransferFunction>(std::move(tf));
             tiles.push_back(std::move(tile));
         }
     };

@@ -44,6 +44,8 @@ public:
     void generate();
     void evolve();
     void moreLikeThis(int index);
+    // The active TF becomes the gallery's one parent (a 2D TF: its children fill the gallery).
+    void adoptCurrentTf();
     void openTile(int index);
     void backToGallery(bool keepAsNewTile = false);
     void savePicksToHistory();
@@ -51,7 +53,7 @@ public:
     const GalleryModel& model() const { return m_model; }
     int level() const { return m_model.level(); }
     int editingIndex() const { return m_model.indexOf(m_model.editing()); }
-    std::vector<TransferFunction1D> population() const;
+    std::vector<std::shared_ptr<const TransferFunction>> population() const;
     std::vector<QImage> thumbnails() const;
     ThumbnailGrid* grid() const { return m_grid; }
     quint32 seed() const;
@@ -70,6 +72,7 @@ signals:
 
 private:
     void run(std::shared_ptr<gallery::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message);
+    void evolveWidgets(const std::vector<const GalleryTile*>& parents, int count, const QString& message);
     void advance(int generation);
     void finish();
     void withAnalysis(std::function<void(std::shared_ptr<const BoundaryAnalysis>)> next);
@@ -105,6 +108,7 @@ private:
     QPushButton* m_boundary;
     QPushButton* m_more;
     QPushButton* m_save;
+    QPushButton* m_fromActive;
     QLabel* m_status;
     QLabel* m_levelLabel;
     QAction* m_backAction;

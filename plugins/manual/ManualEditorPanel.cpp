@@ -161,6 +161,10 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
 
     connect(m_plot, &TransferFunctionPlot::selectionChanged, this, &ManualEditorPanel::refreshPointEditor);
     connect(m_doc, &Document::volumeChanged, this, &ManualEditorPanel::refreshPresets);
+    // Presets preview over the field being worked on.
+    connect(m_doc, &Document::viewStateChanged, this, [this] {
+        if (m_doc->activeField() != m_presetField) refreshPresets();
+    });
     refreshPointEditor();
     refreshPresets();
 }
@@ -176,11 +180,18 @@ void ManualEditorPanel::applyPreset(const QString& id) {
     }
     const TfPreset* preset = window ? &*window : TfPreset::byId(id);
     if (!preset) return;
-    m_doc->editTransferFunction(std::make_unique<TransferFunction1D>(preset->apply(m_doc->volume()->primary())),
-                                tr("Apply preset \"%1\"").arg(preset->name));
+    m_doc->editTransferFunction(std::make_unique<TransferFunction1D>(overActiveField(*preset)), tr("Apply preset \"%1\"").arg(preset->name));
+}
+
+TransferFunction1D ManualEditorPanel::overActiveField(const TfPreset& preset) const {
+    const int field = std::min(m_doc->activeField(), m_doc->volume()->fieldCount() - 1);
+    TransferFunction1D tf = preset.apply(m_doc->volume()->field(field));
+    tf.setField(field);
+    return tf;
 }
 
 void ManualEditorPanel::refreshPresets() {
+    m_presetField = m_doc->activeField();
     m_presets->clear();
     m_presets->addItem(tr("Presets..."), QString());
     const auto& volume = m_doc->volume();
@@ -189,14 +200,14 @@ void ManualEditorPanel::refreshPresets() {
         // CT presets only mean something for data in Hounsfield units.
         if (p.units == TfPreset::Units::Hounsfield && (!volume || volume->modality != QLatin1String("CT"))) continue;
         m_presets->addItem(p.name, p.id);
-        if (volume) previews.push_back(std::make_shared<TransferFunction1D>(p.apply(volume->primary())));
+        if (volume) previews.push_back(std::make_shared<TransferFunction1D>(overActiveField(p)));
     }
     // The windows the data itself carries (DICOM presets), after the built-in ones.
     if (volume)
         for (int i = 0; i < int(volume->windows.size()); ++i) {
             const TfPreset p = TfPreset::fromWindow(volume->windows[std::size_t(i)], i, volume->invertedDisplay);
             m_presets->addItem(p.name, p.id);
-            previews.push_back(std::make_shared<TransferFunction1D>(p.apply(volume->primary())));
+            previews.push_back(std::make_shared<TransferFunction1D>(overActiveField(p)));
         }
     if (!m_context || previews.empty()) return;
     // Previews render in the background and arrive when they are ready.

@@ -3,6 +3,7 @@
 // interval paint and scale, presets with previews) and numeric entry of the selected point.
 
 #include "TransferFunctionPlot.h"
+#include "tfd/Presets.h"
 
 #include <QWidget>
 
@@ -31,9 +32,12 @@ public:
 private:
     void refreshPointEditor();
     void refreshPresets();
+    // A preset over the field the document works on.
+    TransferFunction1D overActiveField(const TfPreset& preset) const;
     void commitPointEditor();
 
     Document* m_doc;
+    int m_presetField = 0;
     PluginContext* m_context;
     TransferFunctionPlot* m_plot;
     QComboBox* m_presets;

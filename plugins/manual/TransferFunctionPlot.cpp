@@ -40,7 +40,7 @@ TransferFunctionPlot::TransferFunctionPlot(Document* document, InteractionState*
     });
     connect(m_doc, &Document::transferFunctionChanged, this, [this] {
         if (!tf() || m_selected >= int(tf()->points().size()) || !pointsVisible()) select(-1);
-        if (tf() && (m_counts.empty() || !(tf()->range() == m_histogramRange))) recomputeHistogram();
+        if (tf() && (m_counts.empty() || !(tf()->range() == m_histogramRange) || tf()->field() != m_histogramField)) recomputeHistogram();
         update();
         emit selectionChanged();
     });
@@ -89,8 +89,9 @@ void TransferFunctionPlot::fitToWindow() {
 void TransferFunctionPlot::fitToData() {
     const auto& volume = m_doc->volume();
     if (!volume || !tf()) return;
-    const ValueRange r = volume->primary().range();
-    const auto counts = volume->primary().histogram(kHistogramBins, r);
+    const ScalarField& field = volume->field(std::min(tf()->field(), volume->fieldCount() - 1));
+    const ValueRange r = field.range();
+    const auto counts = field.histogram(kHistogramBins, r);
     std::uint64_t total = 0;
     for (auto c : counts) total += c;
     if (total == 0) return;
@@ -159,7 +160,8 @@ void TransferFunctionPlot::recomputeHistogram() {
     const auto& volume = m_doc->volume();
     if (!volume || !tf()) return;
     m_histogramRange = tf()->range();
-    m_counts = volume->primary().histogram(kHistogramBins, m_histogramRange);
+    m_histogramField = tf()->field();
+    m_counts = volume->field(std::min(m_histogramField, volume->fieldCount() - 1)).histogram(kHistogramBins, m_histogramRange);
 }
 
 bool TransferFunctionPlot::pointsVisible() const { return tf() && tf()->points().size() <= kMaxDrawnPoints; }

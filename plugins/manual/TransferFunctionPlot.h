@@ -87,6 +87,7 @@ private:
 
     Document* m_doc;
     InteractionState* m_interaction;
+    int m_histogramField = 0;
     Mode m_mode = Mode::Points;
     bool m_logHistogram = true;
     ValueRange m_view{0.0, 1.0};

@@ -207,7 +207,10 @@ private slots:
         two.x.range = {0, 255};
         const auto g = derived::computeDerivatives(*v, 0, 0.0, false);
         two.y.derived = g.gradient;
-        two.y.range = g.gradient->range();
+        // The table spans the gradients that occur (the field's own range has headroom above them).
+        double steepest = 0;
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) steepest = std::max(steepest, double(g.gradient->value(i)));
+        two.y.range = {0.0, steepest};
         for (int j = 0; j < two.height; ++j) two.table.insert(two.table.end(), tf.table().begin(), tf.table().end());
         RenderOptions options;
         options.size = QSize(96, 96);

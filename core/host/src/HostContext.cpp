@@ -10,7 +10,28 @@
 namespace tfd {
 
 HostContext::HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot, StatusFn status)
-    : m_doc(document), m_jobs(jobs), m_interaction(document), m_snapshot(std::move(snapshot)), m_status(std::move(status)) {}
+    : m_doc(document), m_jobs(jobs), m_interaction(document), m_snapshot(std::move(snapshot)), m_status(std::move(status)) {
+    QObject::connect(&m_doc, &Document::transferFunctionChanged, &m_interaction, [this] { prepareDisplayed(); });
+    QObject::connect(&m_interaction, &InteractionState::previewChanged, &m_interaction, [this] { prepareDisplayed(); });
+}
+
+void HostContext::prepareDisplayed() {
+    const auto volume = m_doc.volume();
+    const auto tf = m_interaction.displayedTransferFunction();
+    if (!volume || !tf) return;
+    // Nothing to do for most kinds (and nothing again once the data is there): a quick job.
+    if (m_doc.classify(*tf).isDrawable()) return;
+    m_jobs.cancel(m_prepareJob);
+    DerivedData* derived = &m_doc.derived();
+    m_prepareJob = m_jobs.submit(
+        QCoreApplication::translate("tfd::HostContext", "Preparing the transfer function"),
+        [volume, tf, derived](JobControl& control) {
+            tf->prepare({volume, derived, &control});
+        },
+        [this](const JobOutcome& outcome) {
+            if (outcome.status == JobOutcome::Status::Failed) showStatusMessage(outcome.error, 8000);
+        });
+}
 
 namespace {
 
@@ -72,7 +93,7 @@ int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>
     auto images = std::make_shared<std::vector<QImage>>();
     auto refusals = std::make_shared<QStringList>();
     const int count = int(tfs.size());
-    const DerivedData* derived = &m_doc.derived();
+    DerivedData* derived = &m_doc.derived();
     return m_jobs.submit(
         QCoreApplication::translate("tfd::HostContext", "Rendering %n thumbnail(s)", nullptr, count),
         [volume, view, tfs = std::move(tfs), options, images, refusals, derived, background = m_thumbnailBackground](JobControl& control) {
@@ -83,7 +104,9 @@ int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>
                     o.background = background;
                     QString why;
                     // The derived data only while it still belongs to this volume.
-                    QImage image = renderVolume(*volume, *tfs[i], view, o, &control, derived->isFor(volume) ? derived : nullptr, &why);
+                    DerivedData* store = derived->isFor(volume) ? derived : nullptr;
+                    if (store) tfs[i]->prepare({volume, store, &control});
+                    QImage image = renderVolume(*volume, *tfs[i], view, o, &control, store, &why);
                     if (image.isNull()) {
                         image = refusedTile(options.size, o.background);
                         if (!refusals->contains(why)) *refusals << why;

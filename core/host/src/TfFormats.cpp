@@ -109,7 +109,15 @@ QByteArray writeParaView(const TransferFunction1D& tf) {
 
 // --- Slicer .vp ---------------------------------------------------------------------------------
 
-std::unique_ptr<TransferFunction1D> parseSlicerVp(const QByteArray& data, std::optional<ValueRange> range, QString* error) {
+// Slicer's gradient opacity: (gradient magnitude per mm, opacity) points.
+using GradientCurve = std::vector<std::pair<double, float>>;
+
+bool trivial(const GradientCurve& g) {
+    return std::all_of(g.begin(), g.end(), [](const auto& p) { return p.second >= 0.999f; });
+}
+
+std::unique_ptr<TransferFunction1D> parseSlicerVp(const QByteArray& data, std::optional<ValueRange> range, QString* error,
+                                                  GradientCurve* gradientOut = nullptr) {
     QList<QByteArray> lines;
     for (const QByteArray& l : data.split('\n'))
         if (!l.trimmed().isEmpty()) lines.append(l.trimmed());
@@ -137,10 +145,12 @@ std::unique_ptr<TransferFunction1D> parseSlicerVp(const QByteArray& data, std::o
     for (std::size_t i = 0; i < opacity.size(); i += 2) c.opacity.push_back({opacity[i], float(opacity[i + 1])});
     for (std::size_t i = 0; i < colour.size(); i += 4)
         c.colour.push_back({colour[i], {float(colour[i + 1]), float(colour[i + 2]), float(colour[i + 3])}});
+    if (gradientOut)
+        for (std::size_t i = 0; i + 1 < gradient.size(); i += 2) gradientOut->emplace_back(gradient[i], float(std::clamp(gradient[i + 1], 0.0, 1.0)));
     return make(merge(std::move(c)), range);
 }
 
-QByteArray writeSlicerVp(const TransferFunction1D& tf) {
+QByteArray writeSlicerVp(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr) {
     QString opacity, colour;
     for (const auto& p : tf.points()) {
         opacity += QStringLiteral(" %1 %2").arg(fmt(p.value), fmt(p.colour.a));
@@ -149,17 +159,21 @@ QByteArray writeSlicerVp(const TransferFunction1D& tf) {
     const auto n = tf.points().size();
     QString out;
     QTextStream s(&out);
-    // Linear interpolation, shading on, Slicer's usual lighting; no gradient opacity (0 -> 1).
-    s << "1\n1\n0.2\n0.9\n0.3\n10\n"
-      << 2 * n << opacity << "\n"
-      << "4 0 1 255 1\n"
-      << 4 * n << colour << "\n";
+    // Linear interpolation, shading on, Slicer's usual lighting; the gradient opacity given, or
+    // none (0 -> 1).
+    QString gradientLine = QStringLiteral("4 0 1 255 1");
+    if (gradient && !gradient->empty()) {
+        gradientLine = QString::number(2 * gradient->size());
+        for (const auto& [g, a] : *gradient) gradientLine += QStringLiteral(" %1 %2").arg(fmt(g), fmt(a));
+    }
+    s << "1\n1\n0.2\n0.9\n0.3\n10\n" << 2 * n << opacity << "\n" << gradientLine << "\n" << 4 * n << colour << "\n";
     return out.toUtf8();
 }
 
 // --- Slicer .vp.json ----------------------------------------------------------------------------
 
-std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error) {
+std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error,
+                                                    GradientCurve* gradientOut = nullptr) {
     const QJsonObject vp = doc.object().value("volumeProperties").toArray().first().toObject();
     const QJsonObject comp = vp.value("components").toArray().first().toObject();
     const QJsonArray op = comp.value("scalarOpacity").toObject().value("points").toArray();
@@ -174,6 +188,9 @@ std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, st
         const QJsonArray rgb = v.toObject().value("color").toArray();
         c.colour.push_back({v.toObject().value("x").toDouble(), {float(rgb[0].toDouble()), float(rgb[1].toDouble()), float(rgb[2].toDouble())}});
     }
+    if (gradientOut && !comp.value("disableGradientOpacity").toBool(false))
+        for (const auto& v : comp.value("gradientOpacity").toObject().value("points").toArray())
+            gradientOut->emplace_back(v.toObject().value("x").toDouble(), float(std::clamp(v.toObject().value("y").toDouble(1.0), 0.0, 1.0)));
     if (!range) {
         const QJsonArray r = vp.value("effectiveRange").toArray();
         if (r.size() == 2 && r[1].toDouble() > r[0].toDouble()) range = ValueRange{r[0].toDouble(), r[1].toDouble()};
@@ -181,8 +198,10 @@ std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, st
     return make(merge(std::move(c)), range);
 }
 
-QByteArray writeSlicerJson(const TransferFunction1D& tf) {
-    QJsonArray op, col;
+QByteArray writeSlicerJson(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr) {
+    QJsonArray op, col, grad;
+    if (gradient)
+        for (const auto& [g, a] : *gradient) grad.append(QJsonObject{{"x", g}, {"y", double(a)}, {"midpoint", 0.5}, {"sharpness", 0.0}});
     for (const auto& p : tf.points()) {
         op.append(QJsonObject{{"x", p.value}, {"y", double(p.colour.a)}, {"midpoint", 0.5}, {"sharpness", 0.0}});
         col.append(QJsonObject{{"x", p.value},
@@ -190,13 +209,15 @@ QByteArray writeSlicerJson(const TransferFunction1D& tf) {
                                {"midpoint", 0.5},
                                {"sharpness", 0.0}});
     }
-    const QJsonObject component{{"componentWeight", 1.0},
-                                {"shade", true},
-                                {"lighting", QJsonObject{{"ambient", 0.2}, {"diffuse", 0.9}, {"specular", 0.3}, {"specularPower", 10.0}}},
-                                {"disableGradientOpacity", true},
-                                {"scalarOpacityUnitDistance", 1.0},
-                                {"scalarOpacity", QJsonObject{{"points", op}}},
-                                {"rgbTransferFunction", QJsonObject{{"points", col}}}};
+    const QJsonObject component{
+        {"componentWeight", 1.0},
+        {"shade", true},
+        {"lighting", QJsonObject{{"ambient", 0.2}, {"diffuse", 0.9}, {"specular", 0.3}, {"specularPower", 10.0}}},
+        {"disableGradientOpacity", grad.isEmpty()},
+        {"scalarOpacityUnitDistance", 1.0},
+        {"scalarOpacity", QJsonObject{{"points", op}}},
+        {"rgbTransferFunction", QJsonObject{{"points", col}}},
+        {"gradientOpacity", QJsonObject{{"points", grad.isEmpty() ? QJsonArray{QJsonObject{{"x", 0.0}, {"y", 1.0}}} : grad}}}};
     const QJsonObject vp{{"effectiveRange", QJsonArray{tf.range().min, tf.range().max}},
                          {"interpolationType", "linear"},
                          {"independentComponents", true},
@@ -464,12 +485,81 @@ std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::o
             }
         }
     }
+    if ((format == Format::SlicerVp || format == Format::SlicerJson) && TransferFunction::isKindRegistered(QStringLiteral("tf2d"))) {
+        // Slicer's gradient opacity, when it does something, makes the TF separable 2D: a 1D TF
+        // over the value times an opacity over the gradient magnitude (the 2D designer's kind,
+        // through its documented JSON). Without that plugin it is dropped, as Slicer's own 1D
+        // export would.
+        QFile file(path);
+        if (file.open(QIODevice::ReadOnly) && file.size() <= 64 * 1024 * 1024) {
+            const QByteArray data = file.readAll();
+            GradientCurve gradient;
+            QString why;
+            std::unique_ptr<TransferFunction1D> one = format == Format::SlicerVp
+                                                          ? parseSlicerVp(data, range, &why, &gradient)
+                                                          : parseSlicerJson(QJsonDocument::fromJson(data), range, &why, &gradient);
+            if (!one) {
+                if (error) *error = tr("%1: %2").arg(path, why);
+                return nullptr;
+            }
+            if (trivial(gradient)) return one;
+            QJsonArray second;
+            for (const auto& [g, a] : gradient) second.append(QJsonArray{g, double(a)});
+            // Slicer's gradients are unsmoothed central differences: kernel 0.
+            const QJsonObject json{{"kind", "tf2d"},
+                                   {"attributes", QJsonArray{"value", "gradient-magnitude"}},
+                                   {"kernel", 0.0},
+                                   {"widgets", QJsonArray{}},
+                                   {"separable", QJsonObject{{"value", one->toJson()}, {"secondOpacity", second}}}};
+            auto tf = TransferFunction::fromJson(json, &why);
+            if (!tf && error) *error = tr("%1: %2").arg(path, why);
+            return tf;
+        }
+    }
     return read(path, range, error, format);
+}
+
+// A 2D TF's separable part for Slicer (a 1D TF and a gradient opacity), from its documented JSON;
+// nullopt, with the reason, when it has more than Slicer can hold.
+std::optional<std::pair<TransferFunction1D, GradientCurve>> slicerPartsOf(const TransferFunction& tf, QString& why) {
+    const QJsonObject json = tf.toJson();
+    const QJsonArray attributes = json.value("attributes").toArray();
+    const QJsonObject separable = json.value("separable").toObject();
+    if (tf.kind() != QLatin1String("tf2d") || attributes != QJsonArray{"value", "gradient-magnitude"} || separable.isEmpty() ||
+        !json.value("widgets").toArray().isEmpty()) {
+        why = TfFormats::tr(
+                  "3D Slicer holds a 1D TF with a gradient opacity; this TF of kind \"%1\" is more than that "
+                  "(save it as TF Designer .json).")
+                  .arg(tf.kind());
+        return std::nullopt;
+    }
+    auto one = TransferFunction1D::fromJson1D(separable.value("value").toObject(), &why);
+    if (!one) return std::nullopt;
+    GradientCurve gradient;
+    for (const QJsonValue& p : separable.value("secondOpacity").toArray())
+        gradient.emplace_back(p.toArray().at(0).toDouble(), float(p.toArray().at(1).toDouble()));
+    return std::make_pair(*one, gradient);
 }
 
 bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format) {
     if (!format) format = formatForPath(path);
     if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format);
+    if (format == Format::SlicerVp || format == Format::SlicerJson) {
+        QString why;
+        const auto parts = slicerPartsOf(tf, why);
+        if (!parts) {
+            if (error) *error = tr("%1: %2").arg(path, why);
+            return false;
+        }
+        QSaveFile file(path);
+        const QByteArray bytes = format == Format::SlicerVp ? writeSlicerVp(parts->first, &parts->second)
+                                                            : writeSlicerJson(parts->first, &parts->second);
+        if (!file.open(QIODevice::WriteOnly) || file.write(bytes) < 0 || !file.commit()) {
+            if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
+            return false;
+        }
+        return true;
+    }
     if (format != Format::Native) {
         if (error)
             *error = tr("%1: only one-dimensional transfer functions can be written for other tools; this one is of kind \"%2\" "

@@ -796,7 +796,10 @@ ScanResult Importer::scan(const QString& path, JobControl& control) {
         std::map<SplitKey, std::vector<Image>> parts;
         for (const Image& im : images) parts[splitKeyOf(im)].push_back(im);
         std::vector<std::pair<SplitKey, std::vector<Image>>> merged;
-        for (auto& [splitKey, list] : parts) {
+        for (auto& part : parts) {
+            // Named references, not a structured binding: clang 14 cannot capture bindings.
+            const SplitKey& splitKey = part.first;
+            std::vector<Image>& list = part.second;
             auto same = std::find_if(merged.begin(), merged.end(), [&](const auto& m) {
                 const SplitKey& k = m.first;
                 if (k.orientation != splitKey.orientation || k.size != splitKey.size || k.echo != splitKey.echo || k.pixels != splitKey.pixels ||

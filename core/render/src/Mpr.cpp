@@ -92,7 +92,7 @@ QPoint Mpr::pixelOf(const Volume& volume, Plane plane, const Voxel& voxel) {
 
 int Mpr::sliceOf(const Volume& volume, Plane plane, const Voxel& voxel) { return voxel[std::size_t(mapping(volume, plane).sliceAxis)]; }
 
-QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, double width) {
+QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, double width, int field) {
     // The mapping once per image, then a stride walk: this runs on every crosshair move.
     const Mapping m = mapping(volume, plane);
     const auto& d = volume.dimensions();
@@ -103,20 +103,21 @@ QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, 
     const Voxel corner = voxelAt(volume, plane, slice, {0, 0});
     const std::ptrdiff_t start = std::ptrdiff_t(volume.index(corner[0], corner[1], corner[2]));
     QImage image(nx, ny, QImage::Format_Grayscale8);
-    const ScalarField& field = volume.primary();
+    const ScalarField& values = volume.field(std::clamp(field, 0, volume.fieldCount() - 1));
     for (int y = 0; y < ny; ++y) {
         uchar* line = image.scanLine(y);
         for (int x = 0; x < nx; ++x) {
-            const int g = grey(field.value(std::size_t(start + y * sy + x * sx)), centre, width);
+            const int g = grey(values.value(std::size_t(start + y * sy + x * sx)), centre, width);
             line[x] = uchar(volume.invertedDisplay ? 255 - g : g);
         }
     }
     return image;
 }
 
-std::pair<double, double> Mpr::defaultWindow(const Volume& volume) {
-    if (!volume.windows.empty()) return {volume.windows.front().centre, volume.windows.front().width};
-    const ValueRange r = volume.primary().range();
+std::pair<double, double> Mpr::defaultWindow(const Volume& volume, int field) {
+    // The data's window presets are the primary field's (DICOM's); other fields show their range.
+    if (field == 0 && !volume.windows.empty()) return {volume.windows.front().centre, volume.windows.front().width};
+    const ValueRange r = volume.field(std::clamp(field, 0, volume.fieldCount() - 1)).range();
     return {(r.min + r.max) / 2.0 + 0.5, std::max(1.0, r.span() + 1.0)};
 }
 

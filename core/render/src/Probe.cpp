@@ -1,13 +1,14 @@
 #include "tfd/Probe.h"
 #include "tfd/CpuRenderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tfd {
 
 namespace {
 
-std::optional<ProbeSample> voxelAt(const Volume& volume, const QVector3D& p) {
+std::optional<ProbeSample> voxelAt(const Volume& volume, const QVector3D& p, int field) {
     const VolumeFrame frame(volume);
     const auto& s = volume.spacing();
     const auto& d = volume.dimensions();
@@ -15,13 +16,15 @@ std::optional<ProbeSample> voxelAt(const Volume& volume, const QVector3D& p) {
     const int y = int(std::lround((p.y() + frame.halfExtent.y()) / float(s[1]) - 0.5f));
     const int z = int(std::lround((p.z() + frame.halfExtent.z()) / float(s[2]) - 0.5f));
     if (x < 0 || y < 0 || z < 0 || x >= d[0] || y >= d[1] || z >= d[2]) return std::nullopt;
-    return ProbeSample{QVector3D(float(x), float(y), float(z)), volume.primary().value(volume.index(x, y, z))};
+    const ScalarField& f = volume.field(std::clamp(field, 0, volume.fieldCount() - 1));
+    return ProbeSample{QVector3D(float(x), float(y), float(z)), f.value(volume.index(x, y, z))};
 }
 
 }  // namespace
 
-PlaneSlice PlaneSlice::compute(const Volume& volume, const ClippingPlane& clip, int size) {
+PlaneSlice PlaneSlice::compute(const Volume& volume, const ClippingPlane& clip, int size, int field) {
     PlaneSlice s;
+    s.field = std::clamp(field, 0, std::max(0, volume.fieldCount() - 1));
     const VolumeFrame frame(volume);
     const QVector3D n = clip.normal.normalized();
     s.centre = n * clip.offset;
@@ -32,7 +35,7 @@ PlaneSlice PlaneSlice::compute(const Volume& volume, const ClippingPlane& clip, 
     s.halfSize = frame.radius;
     size = std::max(8, size);
     s.image = QImage(size, size, QImage::Format_RGB32);
-    const ValueRange r = volume.primary().range();
+    const ValueRange r = volume.field(s.field).range();
     for (int j = 0; j < size; ++j) {
         auto* line = reinterpret_cast<QRgb*>(s.image.scanLine(j));
         for (int i = 0; i < size; ++i) {
@@ -49,7 +52,7 @@ std::optional<ProbeSample> PlaneSlice::probe(const Volume& volume, QPointF pixel
     if (image.isNull()) return std::nullopt;
     const float a = float(2.0 * pixel.x() / image.width() - 1.0) * halfSize;
     const float b = float(1.0 - 2.0 * pixel.y() / image.height()) * halfSize;
-    return voxelAt(volume, centre + u * a + v * b);
+    return voxelAt(volume, centre + u * a + v * b, field);
 }
 
 QPointF PlaneSlice::pixelOf(const Volume& volume, const QVector3D& voxel) const {
@@ -73,7 +76,7 @@ std::optional<ProbeSample> probeClippingPlane(const Volume& volume, const ViewSt
     if (std::abs(denom) < 1e-6f) return std::nullopt;
     const float t = (view.clip.offset - QVector3D::dotProduct(pNear, view.clip.normal)) / denom;
     if (t < 0.f) return std::nullopt;
-    return voxelAt(volume, pNear + dir * t);
+    return voxelAt(volume, pNear + dir * t, view.field);
 }
 
 }  // namespace tfd

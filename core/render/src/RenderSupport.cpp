@@ -151,6 +151,35 @@ std::vector<std::uint8_t> BlockRanges::occupancy(const std::vector<Rgba>& table,
     return occupied;
 }
 
+std::vector<std::uint8_t> BlockRanges::occupancy2D(const BlockRanges& second, const std::vector<Rgba>& table, int width, int height,
+                                                   const TableMapping& first, const TableMapping& other) const {
+    std::vector<std::uint8_t> occupied(m_min.size(), 0);
+    if (width <= 0 || height <= 0 || table.size() != std::size_t(width) * std::size_t(height) || second.m_min.size() != m_min.size()) {
+        std::fill(occupied.begin(), occupied.end(), std::uint8_t(255));  // no test possible: nothing is skipped
+        return occupied;
+    }
+    // Summed-area table of entries with opacity: a block is occupied when its rectangle of table
+    // entries (both quantities' ranges in the block, one entry wider for the bilinear lookup)
+    // holds one.
+    std::vector<int> sat(std::size_t(width + 1) * std::size_t(height + 1), 0);
+    auto at = [&](int i, int j) -> int& { return sat[std::size_t(j) * std::size_t(width + 1) + std::size_t(i)]; };
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i)
+            at(i + 1, j + 1) = at(i, j + 1) + at(i + 1, j) - at(i, j) + (table[std::size_t(j) * std::size_t(width) + std::size_t(i)].a > 0.f ? 1 : 0);
+    auto entry = [](std::uint16_t v, const TableMapping& m, int n, bool up) {
+        const float u = std::clamp(float(v) / 65535.f * m.scale + m.offset, 0.f, float(std::max(n - 1, 0)));
+        return up ? std::min(n - 1, int(std::ceil(u))) : int(std::floor(u));
+    };
+    for (std::size_t b = 0; b < m_min.size(); ++b) {
+        if (m_min[b] > m_max[b] || second.m_min[b] > second.m_max[b]) continue;
+        const int i0 = entry(m_min[b], first, width, false), i1 = entry(m_max[b], first, width, true);
+        const int j0 = entry(second.m_min[b], other, height, false), j1 = entry(second.m_max[b], other, height, true);
+        const int count = at(i1 + 1, j1 + 1) - at(i0, j1 + 1) - at(i1 + 1, j0) + at(i0, j0);
+        occupied[b] = count > 0 ? 255 : 0;
+    }
+    return occupied;
+}
+
 std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
     const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);

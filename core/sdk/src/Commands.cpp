@@ -29,6 +29,13 @@ bool SetClippingPlaneCommand::sameTarget(const ValueCommand& other) const {
     return static_cast<const SetClippingPlaneCommand&>(other).m_doc == m_doc;
 }
 
+SetActiveFieldCommand::SetActiveFieldCommand(Document* doc, int before, int after, const QString& text, QUndoCommand* parent)
+    : ValueCommand(before, after, text, EditPhase::Single, parent), m_doc(doc) {}
+
+void SetActiveFieldCommand::apply(const int& field) { m_doc->applyActiveField({}, field); }
+
+bool SetActiveFieldCommand::sameTarget(const ValueCommand& other) const { return static_cast<const SetActiveFieldCommand&>(other).m_doc == m_doc; }
+
 AddHistoryNodeCommand::AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot,
                                              const QString& label, QUndoCommand* parentCommand)
     : QUndoCommand(QCoreApplication::translate("tfd::Commands", "Save to history"), parentCommand),

@@ -135,37 +135,37 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
     const Stencil st{
         smooth.data(),      d[0], d[1], d[2], std::size_t(d[0]), std::size_t(d[0]) * std::size_t(d[1]), float(unit / sp[0]), float(unit / sp[1]),
         float(unit / sp[2])};
-    // Pass 1: the ranges the words are quantised over. Pass 2 computes again and quantises: it
-    // costs the stencil twice, but never holds more than the smoothed field and the results.
-    std::vector<float> gMax(std::size_t(threads), 0.f), hMin(std::size_t(threads), 0.f), hMax(std::size_t(threads), 0.f);
-    parallelFor(threads, threads, [&](int t0, int t1) {
-        for (int t = t0; t < t1; ++t) {
-            const int zBegin = d[2] * t / threads, zEnd = d[2] * (t + 1) / threads;
-            float gm = 0.f, hlo = 0.f, hhi = 0.f;
-            for (int z = zBegin; z < zEnd; ++z) {
-                if (control && control->isCancelled()) return;
-                for (int y = 0; y < d[1]; ++y)
-                    for (int x = 0; x < d[0]; ++x) {
-                        float g, h = 0.f;
-                        st.at(x, y, z, second, g, h);
-                        gm = std::max(gm, g);
-                        hlo = std::min(hlo, h);
-                        hhi = std::max(hhi, h);
-                    }
-            }
-            gMax[std::size_t(t)] = gm, hMin[std::size_t(t)] = hlo, hMax[std::size_t(t)] = hhi;
+    // The ranges the words are quantised over, from a sample of about 200 000 voxels: four times
+    // the 99.9th percentile of |g| and |h| (or the sample's largest, if larger). The rare values
+    // beyond clamp to the ends; consumers bin far inside them (boundary emphasis at the 99.9th
+    // percentile, the 2D histogram at the 99.8th). One pass over the volume, not two.
+    std::vector<float> gs, hs;
+    {
+        const std::size_t n = volume.voxelCount(), step = std::max<std::size_t>(1, n / 200000) | 1;
+        for (std::size_t i = 0; i < n; i += step) {
+            const int x = int(i % std::size_t(d[0])), y = int((i / std::size_t(d[0])) % std::size_t(d[1])), z = int(i / (std::size_t(d[0]) * d[1]));
+            float g, h = 0.f;
+            st.at(x, y, z, second, g, h);
+            gs.push_back(g);
+            hs.push_back(std::abs(h));
         }
-    });
-    if (control) control->throwIfCancelled();
+    }
+    auto bound = [](std::vector<float>& v) {
+        if (v.empty()) return 1e-6;
+        const double largest = *std::max_element(v.begin(), v.end());
+        const std::size_t k = std::min(v.size() - 1, std::size_t(double(v.size()) * 0.999));
+        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+        return std::max({4.0 * double(v[k]), largest, 1e-6});
+    };
+    const double gTop = bound(gs), hTop = second ? bound(hs) : 1.0;
     auto g = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
-    g->setRange(0, {0.0, std::max(1e-6, double(*std::max_element(gMax.begin(), gMax.end())))});
+    g->setRange(0, {0.0, gTop});
     g->description =
         QCoreApplication::translate("tfd::derived", "gradient magnitude (field %1, kernel %2 voxels)").arg(field).arg(kernelText(kernel));
     std::shared_ptr<DerivedField> h;
     if (second) {
         h = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
-        const double lo = *std::min_element(hMin.begin(), hMin.end()), hi = *std::max_element(hMax.begin(), hMax.end());
-        h->setRange(0, {lo, hi > lo ? hi : lo + 1e-6});
+        h->setRange(0, {-hTop, hTop});
         h->description = QCoreApplication::translate("tfd::derived", "second derivative along the gradient (field %1, kernel %2 voxels)")
                              .arg(field)
                              .arg(kernelText(kernel));
@@ -182,7 +182,7 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
                     float gv, hv = 0.f;
                     st.at(x, y, z, second, gv, hv);
                     const std::size_t i = volume.index(x, y, z);
-                    gw[i] = std::uint16_t(std::min(65535.0, double(gv) * gScale + 0.5));
+                    gw[i] = std::uint16_t(std::clamp(double(gv) * gScale + 0.5, 0.0, 65535.0));
                     if (hw) hw[i] = std::uint16_t(std::clamp((double(hv) - hLo) * hScale + 0.5, 0.0, 65535.0));
                 }
         }

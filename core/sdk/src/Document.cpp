@@ -81,6 +81,23 @@ void Document::deleteHistoryBranch(int id) {
     m_undo.push(new DeleteHistoryBranchCommand(this, id));
 }
 
+void Document::setActiveField(int field) {
+    if (!m_volume || field < 0 || field >= m_volume->fieldCount() || field == m_view.field) return;
+    const QString name = m_volume->field(field).name().isEmpty() ? tr("field %1").arg(field) : m_volume->field(field).name();
+    UndoMacroGuard guard(&m_undo, tr("Work on %1").arg(name));
+    m_undo.push(new SetActiveFieldCommand(this, m_view.field, field, tr("Work on %1").arg(name)));
+    if (const auto* one = transferFunction1D(); one && one->field() != field) {
+        auto tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->field(field), m_volume->modality));
+        tf->setField(field);
+        m_undo.push(new SetTransferFunctionCommand(this, m_tf, tf, tr("Work on %1").arg(name), EditPhase::Single));
+    }
+}
+
+void Document::applyActiveField(CommandKey, int field) {
+    m_view.field = field;
+    emit viewStateChanged();
+}
+
 void Document::setCamera(const Camera& camera) {
     if (camera == m_view.camera) return;
     m_view.camera = camera;
@@ -116,6 +133,7 @@ bool Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewStat
     if (!derived.isEmpty() && m_volume) m_derived.restorePersistent(derived, nullptr);
     if (tf) m_tf = std::shared_ptr<const TransferFunction>(std::move(tf));
     m_view = view;
+    if (!m_volume || m_view.field >= m_volume->fieldCount()) m_view.field = 0;
     emit transferFunctionChanged();
     emit viewStateChanged();
     return true;
@@ -125,6 +143,7 @@ void Document::restoreState(std::unique_ptr<TransferFunction> tf, const ViewStat
     m_undo.clear();
     if (tf) m_tf = std::shared_ptr<const TransferFunction>(std::move(tf));
     m_view = view;
+    if (!m_volume || m_view.field >= m_volume->fieldCount()) m_view.field = 0;
     emit transferFunctionChanged();
     emit viewStateChanged();
 }

@@ -32,6 +32,8 @@ Registry& registry() {
 
 TransferFunction::~TransferFunction() = default;
 
+void TransferFunction::prepare(const PrepareContext&) const {}
+
 void TransferFunction::registerKind(const QString& kind, Factory factory) {
     auto& r = registry();
     std::lock_guard lock(r.mutex);

@@ -34,10 +34,12 @@ std::unique_ptr<TransferFunction> TransferFunction1D::clone() const { return std
 QJsonObject TransferFunction1D::toJson() const {
     QJsonArray pts;
     for (const auto& p : m_points) pts.append(QJsonArray{p.value, double(p.colour.r), double(p.colour.g), double(p.colour.b), double(p.colour.a)});
-    return QJsonObject{{QStringLiteral("kind"), kindName()},
-                       {QStringLiteral("range"), QJsonArray{m_range.min, m_range.max}},
-                       {QStringLiteral("tableSize"), m_tableSize},
-                       {QStringLiteral("points"), pts}};
+    QJsonObject json{{QStringLiteral("kind"), kindName()},
+                     {QStringLiteral("range"), QJsonArray{m_range.min, m_range.max}},
+                     {QStringLiteral("tableSize"), m_tableSize},
+                     {QStringLiteral("points"), pts}};
+    if (m_field != 0) json.insert(QStringLiteral("field"), m_field);  // TFs of the primary field stay as they were
+    return json;
 }
 
 std::unique_ptr<TransferFunction1D> TransferFunction1D::fromJson1D(const QJsonObject& json, QString* error) {
@@ -65,20 +67,21 @@ std::unique_ptr<TransferFunction1D> TransferFunction1D::fromJson1D(const QJsonOb
     }
     auto tf = std::make_unique<TransferFunction1D>(ValueRange{lo, hi}, size);
     tf->setPoints(std::move(points));
+    tf->setField(json.value(QStringLiteral("field")).toInt(0));
     return tf;
 }
 
 Classification TransferFunction1D::classify(const ClassifyContext&) const {
     Table1D t;
     t.table = table();
-    t.axis.field = 0;
+    t.axis.field = m_field;
     t.axis.range = m_range;
     return t;
 }
 
 bool TransferFunction1D::equals(const TransferFunction& other) const {
     const auto* o = dynamic_cast<const TransferFunction1D*>(&other);
-    return o && o->m_range == m_range && o->m_tableSize == m_tableSize && o->m_points == m_points;
+    return o && o->m_range == m_range && o->m_field == m_field && o->m_tableSize == m_tableSize && o->m_points == m_points;
 }
 
 void TransferFunction1D::setRange(ValueRange range) {

@@ -146,10 +146,15 @@ ClippingPlane ClippingPlane::fromJson(const QJsonObject& j) {
     return c;
 }
 
-QJsonObject ViewState::toJson() const { return {{"camera", camera.toJson()}, {"clip", clip.toJson()}}; }
+QJsonObject ViewState::toJson() const {
+    QJsonObject json{{"camera", camera.toJson()}, {"clip", clip.toJson()}};
+    if (field != 0) json.insert("field", field);  // sessions of single-field volumes stay as they were
+    return json;
+}
 
 ViewState ViewState::fromJson(const QJsonObject& j) {
-    return {Camera::fromJson(j.value("camera").toObject()), ClippingPlane::fromJson(j.value("clip").toObject())};
+    return {Camera::fromJson(j.value("camera").toObject()), ClippingPlane::fromJson(j.value("clip").toObject()),
+            std::max(0, j.value("field").toInt(0))};
 }
 
 }  // namespace tfd

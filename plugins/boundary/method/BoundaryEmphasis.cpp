@@ -60,14 +60,16 @@ int BoundaryAnalysis::binOf(double value) const {
 }
 
 BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange range, const BoundaryParameters& params, const JobControl* control) {
-    const derived::Derivatives gh = derived::computeDerivatives(volume, 0, params.kernelScale, true, control);
+    const derived::Derivatives gh = derived::computeDerivatives(volume, params.field, params.kernelScale, true, control);
     return compute(volume, gh, range, params, control);
 }
 
 BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range, const BoundaryParameters& params,
                                            const JobControl* control) {
     BoundaryAnalysis a;
-    const ValueBins bins = valueBins(volume.primary(), range, params.valueBins);
+    a.field = std::clamp(params.field, 0, volume.fieldCount() - 1);
+    const ScalarField& field = volume.field(a.field);
+    const ValueBins bins = valueBins(field, range, params.valueBins);
     a.range = range;
     a.binRange = {bins.first, bins.first + bins.width * bins.count};
     const int nv = bins.count, ng = std::max(2, params.gradientBins), nh = std::max(2, params.secondBins);
@@ -97,7 +99,7 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::
     const double vScale = 1.0 / bins.width;
     // The histogram volume over (v, g, h), per thread, filled in the same pass as the derivatives.
     std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
-    visitTyped(volume.primary(), [&](const auto* src) {
+    visitTyped(field, [&](const auto* src) {
         parallelFor(threads, threads, [&](int t0, int t1) {
             for (int t = t0; t < t1; ++t) {
                 auto& hist = partial[std::size_t(t)];
@@ -411,21 +413,22 @@ struct AnalysisItem final : DerivedItem {
 }  // namespace
 
 QString BoundaryAnalysis::derivedKey(ValueRange range, const BoundaryParameters& p) {
-    return QStringLiteral("boundary-analysis:%1:%2:k%3:%4x%5x%6")
+    return QStringLiteral("boundary-analysis:f%7:%1:%2:k%3:%4x%5x%6")
         .arg(range.min, 0, 'g', 10)
         .arg(range.max, 0, 'g', 10)
         .arg(p.kernelScale, 0, 'g', 4)
         .arg(p.valueBins)
         .arg(p.gradientBins)
-        .arg(p.secondBins);
+        .arg(p.secondBins)
+        .arg(p.field);
 }
 
 std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::obtain(DerivedData* store, const std::shared_ptr<const Volume>& volume, ValueRange range,
                                                                  const BoundaryParameters& params, const JobControl* control) {
     if (!store) return std::make_shared<BoundaryAnalysis>(compute(*volume, range, params, control));
     const auto item = store->obtain<AnalysisItem>(volume, derivedKey(range, params), std::function<std::shared_ptr<const AnalysisItem>()>([&] {
-                                                      const derived::Derivatives gh = derived::derivatives(store, volume, 0, params.kernelScale, true,
-                                                                                                           control);
+                                                      const derived::Derivatives gh = derived::derivatives(store, volume, params.field,
+                                                                                                           params.kernelScale, true, control);
                                                       return std::make_shared<const AnalysisItem>(compute(*volume, gh, range, params, control));
                                                   }));
     // Thresholds are cheap: this request's are applied on a copy.

@@ -38,6 +38,7 @@
 namespace tfd {
 
 struct BoundaryParameters {
+    int field = 0;             // the field analysed (the document's active field)
     double kernelScale = 0.5;  // Gaussian sigma of the derivative filters, finest voxels (0: none)
     int valueBins = 256;       // at most this many bins along v, over `range` (the TF's range)
     int gradientBins = 128;
@@ -71,6 +72,7 @@ struct Boundary {
 
 struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
     ValueRange range;                   // asked for (the TF's range): generated TFs span it
+    int field = 0;                      // analysed; generated TFs apply to it
     ValueRange binRange;                // of the value bins (whole units wide for integer data)
     std::vector<double> binCentres;     // data units
     std::vector<double> g, h, p;        // per value bin, smoothed along v (NaN where undefined)
@@ -96,7 +98,7 @@ struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
     bool isBackground(int material) const;
     int binOf(double value) const;  // clamped
 
-    // Computes everything for the volume's primary field over `range` (its g and h too).
+    // Computes everything for params.field over `range` (its g and h too).
     static BoundaryAnalysis compute(const Volume& volume, ValueRange range, const BoundaryParameters& params = {},
                                     const JobControl* control = nullptr);
     // From g and h computed already (with params.kernelScale).

@@ -46,9 +46,10 @@ Rgba randomColour(std::mt19937_64& rng) {
 
 // The table from control sites: opacity the maximum of the triangles, colour from the "above"
 // colour of the site below to the "below" colour of the site above.
-TransferFunction1D tableFromSites(ValueRange range, int tableSize, std::vector<ControlSite> sites) {
+TransferFunction1D tableFromSites(ValueRange range, int field, int tableSize, std::vector<ControlSite> sites) {
     std::sort(sites.begin(), sites.end(), [](const ControlSite& a, const ControlSite& b) { return a.value < b.value; });
     TransferFunction1D tf(range, tableSize);
+    tf.setField(field);
     std::vector<Rgba> table(std::size_t(tf.tableSize()));
     for (int i = 0; i < tf.tableSize(); ++i) {
         const double v = tf.binCentre(i);
@@ -154,7 +155,7 @@ TransferFunction1D emphasisTf(const BoundaryAnalysis& a, const std::vector<Empha
         }
         sites.push_back({value, half, alpha, colourBelow, colourAbove});
     }
-    return tableFromSites(a.range, params.tableSize, std::move(sites));
+    return tableFromSites(a.range, a.field, params.tableSize, std::move(sites));
 }
 
 TransferFunction1D boundaryTf(const BoundaryAnalysis& a, const std::vector<int>& chosen, const TfGenerationParameters& params, std::mt19937_64& rng) {
@@ -194,7 +195,7 @@ TransferFunction1D generateBoundaryTf(const BoundaryAnalysis& a, const TfGenerat
         Rgba above = params.colours == BoundaryColours::Tissue ? below : randomColour(rng);
         sites.push_back({value, 0.5 * params.triangleWidth * a.range.span(), alpha, below, above});
     }
-    return tableFromSites(a.range, params.tableSize, std::move(sites));
+    return tableFromSites(a.range, a.field, params.tableSize, std::move(sites));
 }
 
 }  // namespace tfd

@@ -265,6 +265,7 @@ TransferFunction1D structureOnly(const TransferFunction1D& tf) {
     std::vector<Rgba> table = tf.table();
     for (Rgba& e : table) e = {0.85f, 0.85f, 0.85f, e.a};
     TransferFunction1D grey(tf.range(), tf.tableSize());
+    grey.setField(tf.field());
     grey.setTable(table);
     return grey;
 }

@@ -1,6 +1,7 @@
 #include "Genetic.h"
 
 #include <QColor>
+#include <QJsonArray>
 
 #include <algorithm>
 #include <cmath>
@@ -115,6 +116,87 @@ std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& pa
         TransferFunction1D child = a;
         child.setTable(genes);
         next.push_back(std::move(child));
+    }
+    return next;
+}
+
+namespace {
+
+double number(const QJsonObject& o, const char* key, double fallback = 0.0) { return o.value(QLatin1String(key)).toDouble(fallback); }
+
+QJsonArray scaledPair(const QJsonArray& a, double centreShift, double scale) {
+    const double lo = a.at(0).toDouble(), hi = a.at(1).toDouble(), c = 0.5 * (lo + hi) + centreShift, h = 0.5 * (hi - lo) * scale;
+    return QJsonArray{c - h, c + h};
+}
+
+// One widget, mutated: position, size, opacity, colour, turn, each with its probability.
+QJsonObject mutateWidget(QJsonObject w, const WidgetEvolutionParameters& p, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+    const QString shape = w.value("shape").toString();
+    const bool move = unit(rng) < p.moveProbability, size = unit(rng) < p.sizeProbability;
+    const double scale = size ? std::pow(1.6, sym(rng)) : 1.0;
+    if (shape == QLatin1String("rectangle")) {
+        const QJsonArray v = w.value("value").toArray(), g = w.value("gradient").toArray();
+        const double sv = v.at(1).toDouble() - v.at(0).toDouble(), sg = g.at(1).toDouble() - g.at(0).toDouble();
+        w["value"] = scaledPair(v, move ? sym(rng) * sv / 3 : 0.0, scale);
+        QJsonArray ng = scaledPair(g, move ? sym(rng) * sg / 3 : 0.0, scale);
+        if (ng.at(0).toDouble() < 0 && g.at(0).toDouble() >= 0) ng = QJsonArray{0.0, ng.at(1).toDouble() - ng.at(0).toDouble()};
+        w["gradient"] = ng;
+    } else if (shape == QLatin1String("triangle")) {
+        const double hw = number(w, "halfWidth", 1.0);
+        if (move) w["value"] = number(w, "value") + sym(rng) * hw / 3;
+        w["halfWidth"] = hw * scale;
+        const QJsonArray g = w.value("gradient").toArray();
+        const double lo = g.at(0).toDouble(), hi = g.at(1).toDouble();
+        const double top = std::max(hi * (size ? std::pow(1.6, sym(rng)) : 1.0), lo + 1e-9);
+        w["gradient"] = QJsonArray{lo, top};
+    } else if (shape == QLatin1String("gaussian")) {
+        const QJsonArray c = w.value("centre").toArray(), s = w.value("sigma").toArray();
+        const double sx = s.at(0).toDouble(), sy = s.at(1).toDouble();
+        if (move) w["centre"] = QJsonArray{c.at(0).toDouble() + sym(rng) * sx / 3, c.at(1).toDouble() + sym(rng) * sy / 3};
+        w["sigma"] = QJsonArray{sx * scale, sy * scale};
+        if (unit(rng) < p.turnProbability) w["angle"] = number(w, "angle") + 40.0 * sym(rng);
+    }
+    if (unit(rng) < p.opacityProbability) w["opacity"] = std::clamp(number(w, "opacity", 0.5) * std::pow(1.5, sym(rng)), 0.05, 1.0);
+    if (unit(rng) < p.colourProbability) {
+        const QJsonArray rgb = w.value("color").toArray();
+        QColor c = QColor::fromRgbF(float(rgb.at(0).toDouble()), float(rgb.at(1).toDouble()), float(rgb.at(2).toDouble()));
+        float h, sat, val;
+        c.getHsvF(&h, &sat, &val);
+        h = std::fmod((h < 0 ? 0.f : h) + float(0.15 * sym(rng)) + 1.f, 1.f);
+        c = QColor::fromHsvF(h, sat, val);
+        w["color"] = QJsonArray{c.redF(), c.greenF(), c.blueF()};
+    }
+    return w;
+}
+
+}  // namespace
+
+std::vector<QJsonObject> evolveWidgets(const std::vector<QJsonObject>& parents, int size, std::mt19937_64& rng, const WidgetEvolutionParameters& p) {
+    std::vector<QJsonObject> next(parents.begin(), parents.end());
+    if (parents.empty()) return next;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::uniform_int_distribution<std::size_t> pick(0, parents.size() - 1);
+    while (int(next.size()) < size) {
+        QJsonObject child = parents[pick(rng)];
+        QJsonArray widgets = child.value("widgets").toArray();
+        if (parents.size() > 1 && unit(rng) < p.crossoverProbability) {
+            // Each place from one parent or the other; the longer parent's extra widgets, by chance.
+            const QJsonArray other = parents[pick(rng)].value("widgets").toArray();
+            QJsonArray mixed;
+            for (qsizetype i = 0; i < std::max(widgets.size(), other.size()); ++i) {
+                const bool fromOther = unit(rng) < 0.5;
+                if (fromOther && i < other.size())
+                    mixed.append(other[i]);
+                else if (!fromOther && i < widgets.size())
+                    mixed.append(widgets[i]);
+            }
+            if (!mixed.isEmpty()) widgets = mixed;
+        }
+        QJsonArray mutated;
+        for (const QJsonValue& w : widgets) mutated.append(mutateWidget(w.toObject(), p, rng));
+        child["widgets"] = mutated;
+        next.push_back(child);
     }
     return next;
 }

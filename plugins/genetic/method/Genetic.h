@@ -7,6 +7,8 @@
 
 #include "tfd/TransferFunction1D.h"
 
+#include <QJsonObject>
+
 #include <random>
 #include <vector>
 
@@ -43,5 +45,18 @@ struct EvolutionParameters {
 // The next population of `size`: the parents first, unchanged, then children.
 std::vector<TransferFunction1D> evolve(const std::vector<TransferFunction1D>& parents, int size, const EvolutionParameters& params,
                                        std::mt19937_64& rng);
+
+// The operators on 2D TFs, whose genes are their widgets' parameters (through the kind's documented
+// JSON, docs/TF2D.md, so the gallery needs no link to the 2D designer): crossover gives a child
+// each widget of one parent or the other; mutations move a widget by up to a third of its size,
+// scale its size by up to a factor 1.6 either way, its opacity by up to 1.5, turn a Gaussian by up
+// to 40 degrees and shift a colour's hue. The next population of `size`: the parents first,
+// unchanged, then children.
+struct WidgetEvolutionParameters {
+    double crossoverProbability = 0.5;
+    double moveProbability = 0.7, sizeProbability = 0.5, opacityProbability = 0.5, colourProbability = 0.3, turnProbability = 0.4;
+};
+std::vector<QJsonObject> evolveWidgets(const std::vector<QJsonObject>& parents, int size, std::mt19937_64& rng,
+                                       const WidgetEvolutionParameters& params = {});
 
 }  // namespace tfd::genetic

@@ -84,11 +84,11 @@ private slots:
         const auto parentA = s.panel->population()[1], parentB = s.panel->population()[std::size_t(last)];
         const QImage thumbA = s.panel->thumbnails()[1];
         QVERIFY(s.evolve());
-        QVERIFY(s.panel->population()[0].equals(parentA));
-        QVERIFY(s.panel->population()[1].equals(parentB));
+        QVERIFY(s.panel->population()[0]->equals(*parentA));
+        QVERIFY(s.panel->population()[1]->equals(*parentB));
         QCOMPARE(s.panel->thumbnails()[0], thumbA);  // a parent's thumbnail travels with it
         QVERIFY(s.tiles() >= 3);
-        for (int i = 2; i < s.tiles(); ++i) QVERIFY(!s.panel->population()[std::size_t(i)].equals(parentA));
+        for (int i = 2; i < s.tiles(); ++i) QVERIFY(!s.panel->population()[std::size_t(i)]->equals(*parentA));
         QVERIFY(s.panel->grid()->selection().empty());
 
         // Level 2 on tile 2: one undo step, a history node, the tile's TF in the main view.
@@ -98,7 +98,7 @@ private slots:
         QTest::mouseDClick(s.panel->grid(), Qt::LeftButton, {}, s.panel->grid()->tileRect(2).center());
         QCOMPARE(s.panel->level(), 2);
         QCOMPARE(s.panel->editingIndex(), 2);
-        QVERIFY(s.doc.transferFunction().equals(before[2]));
+        QVERIFY(s.doc.transferFunction().equals(*before[2]));
         QCOMPARE(s.doc.undoStack()->count(), undoBefore + 1);
         QCOMPARE(s.doc.history()->size(), 1);
         auto edited = std::make_unique<TransferFunction1D>(*s.doc.transferFunction1D());
@@ -109,7 +109,7 @@ private slots:
         QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("backToGalleryButton")), Qt::LeftButton);
         QCOMPARE(s.panel->level(), 1);
         QCOMPARE(s.tiles(), int(before.size()));
-        for (int i = 0; i < s.tiles(); ++i) QVERIFY(s.panel->population()[std::size_t(i)].equals(before[std::size_t(i)]));
+        for (int i = 0; i < s.tiles(); ++i) QVERIFY(s.panel->population()[std::size_t(i)]->equals(*before[std::size_t(i)]));
         QCOMPARE(s.doc.history()->size(), 2);
         QVERIFY(s.doc.transferFunction().equals(expected));  // the main view keeps the edit
         // Undo walks back through level 2 to level 1 and the TF before.
@@ -117,7 +117,7 @@ private slots:
         QCOMPARE(s.panel->level(), 2);
         QCOMPARE(s.doc.history()->size(), 1);
         s.doc.undoStack()->undo();  // the edit
-        QVERIFY(s.doc.transferFunction().equals(before[2]));
+        QVERIFY(s.doc.transferFunction().equals(*before[2]));
         s.doc.undoStack()->undo();  // the opening
         QCOMPARE(s.panel->level(), 1);
         QVERIFY(s.doc.transferFunction().equals(*tfBefore));
@@ -134,7 +134,7 @@ private slots:
         QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("keepAsNewTileButton")), Qt::LeftButton);
         QCOMPARE(s.panel->level(), 1);
         QCOMPARE(s.tiles(), int(before.size()) + 1);
-        QVERIFY(s.panel->population()[3].equals(kept));
+        QVERIFY(s.panel->population()[3]->equals(kept));
         QVERIFY(ready.wait(30000));
         QVERIFY(s.panel->grid()->hasImage(3));
         s.doc.undoStack()->undo();
@@ -161,12 +161,12 @@ private slots:
         const auto original = s.panel->population()[1];
         const auto emphasis = s.panel->model().tiles()[1].emphasis;
         QVERIFY(s.press("moreLikeThisButton"));
-        QVERIFY(s.panel->population()[0].equals(original));
+        QVERIFY(s.panel->population()[0]->equals(*original));
         QVERIFY(s.tiles() >= 4);
         // Variations: most emphasise the same structures; none is a copy.
         int same = 0;
         for (int i = 1; i < s.tiles(); ++i) {
-            QVERIFY(!s.panel->population()[std::size_t(i)].equals(original));
+            QVERIFY(!s.panel->population()[std::size_t(i)]->equals(*original));
             same += s.panel->model().tiles()[std::size_t(i)].emphasis == emphasis;
         }
         QVERIFY(same >= 1);
@@ -185,13 +185,13 @@ private slots:
             QVERIFY(s->evolve());
         }
         QCOMPARE(a.tiles(), b.tiles());
-        for (int i = 0; i < a.tiles(); ++i) QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
+        for (int i = 0; i < a.tiles(); ++i) QVERIFY(a.panel->population()[std::size_t(i)]->equals(*b.panel->population()[std::size_t(i)]));
         Setup c(m_volume);
         c.panel->setSeed(78);
         QVERIFY(c.generate());
         bool differs = c.tiles() != a.tiles();
         for (int i = 0; i < std::min(a.tiles(), c.tiles()); ++i)
-            differs = differs || !c.panel->population()[std::size_t(i)].equals(a.panel->population()[std::size_t(i)]);
+            differs = differs || !c.panel->population()[std::size_t(i)]->equals(*a.panel->population()[std::size_t(i)]);
         QVERIFY(differs);
     }
 
@@ -207,7 +207,7 @@ private slots:
         QCOMPARE(b.panel->grid()->selection(), (std::set<int>{1}));
         QCOMPARE(b.tiles(), a.tiles());
         for (int i = 0; i < a.tiles(); ++i) {
-            QVERIFY(a.panel->population()[std::size_t(i)].equals(b.panel->population()[std::size_t(i)]));
+            QVERIFY(a.panel->population()[std::size_t(i)]->equals(*b.panel->population()[std::size_t(i)]));
             QCOMPARE(b.panel->model().tiles()[std::size_t(i)].count, a.panel->model().tiles()[std::size_t(i)].count);
             QCOMPARE(b.panel->model().tiles()[std::size_t(i)].emphasis, a.panel->model().tiles()[std::size_t(i)].emphasis);
         }

@@ -24,7 +24,9 @@ public:
     // when it cannot (no GL): the CPU renderer then takes over.
     using ThumbnailFn =
         std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&, const ViewState&, const ThumbnailOptions&)>;
-    // Without a snapshot function, snapshots come from the CPU renderer.
+    // Without a snapshot function, snapshots come from the CPU renderer. The displayed TF (the
+    // document's, or the interaction state's preview) is prepared on the job runner whenever it
+    // changes, so what its classification reads is computed once, in the background.
     HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot = {}, StatusFn status = {});
 
     Document& document() override { return m_doc; }
@@ -46,6 +48,7 @@ public:
     void setThumbnailRenderer(ThumbnailFn renderer) { m_thumbnailRenderer = std::move(renderer); }
 
 private:
+    void prepareDisplayed();
     // The CPU reference renderer on the job runner: the service without GL, and its fallback.
     int renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>> tfs, const ViewState& view, const ThumbnailOptions& options,
                     std::function<void(std::vector<QImage>)> done);
@@ -62,6 +65,7 @@ private:
         void showBanner(const QString&, const QList<QAction*>&) override {}
     } m_noWindow;
     WorkspaceServices* m_workspace = nullptr;
+    int m_prepareJob = 0;
     QColor m_thumbnailBackground{24, 26, 32};
 };
 

@@ -40,7 +40,7 @@ public:
     // Slice `slice` of the primary field as grey levels through the window (DICOM PS3.3
     // C.11.2.1.2: linear from centre - 0.5 - (width - 1) / 2 to centre - 0.5 + (width - 1) / 2),
     // inverted for MONOCHROME1 data.
-    static QImage render(const Volume& volume, Plane plane, int slice, double centre, double width);
+    static QImage render(const Volume& volume, Plane plane, int slice, double centre, double width, int field = 0);
     static int grey(double value, double centre, double width);
 
     static Voxel voxelAt(const Volume& volume, Plane plane, int slice, QPoint pixel);
@@ -48,7 +48,7 @@ public:
     static int sliceOf(const Volume& volume, Plane plane, const Voxel& voxel);
 
     // The window a view starts with: the data's first window preset, else the full value range.
-    static std::pair<double, double> defaultWindow(const Volume& volume);
+    static std::pair<double, double> defaultWindow(const Volume& volume, int field = 0);
 };
 
 }  // namespace tfd

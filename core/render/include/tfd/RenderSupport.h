@@ -53,6 +53,8 @@ struct TFRENDER_EXPORT TextureVolume {
 // The coarse grid for empty-space skipping: the value range of every block of `blockSize`^3
 // voxels, apron included (the voxel after each block, since trilinear samples in the block reach
 // it), so any sample, and any slab between samples in empty blocks, stays in the union of ranges.
+struct TableMapping;
+
 class TFRENDER_EXPORT BlockRanges {
 public:
     static constexpr int kBlockSize = 8;
@@ -68,6 +70,11 @@ public:
     // 0 elsewhere. `tableScale`/`tableOffset` map a normalised sample (0..1) to a table coordinate,
     // as the shaders do.
     std::vector<std::uint8_t> occupancy(const std::vector<Rgba>& table, float tableScale, float tableOffset) const;
+    // The same for a 2D table (width x height, row-major): `second` holds the block ranges of the
+    // table's second quantity on the same grid; `first` and `other` map normalised samples to
+    // table entries along each axis.
+    std::vector<std::uint8_t> occupancy2D(const BlockRanges& second, const std::vector<Rgba>& table, int width, int height, const TableMapping& first,
+                                          const TableMapping& other) const;
 
 private:
     std::array<int, 3> m_blocks{0, 0, 0};

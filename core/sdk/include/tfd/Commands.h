@@ -12,7 +12,7 @@
 namespace tfd {
 
 /// Ids of the SDK's mergeable commands. Plugins pick theirs above kFirstPluginCommandId.
-enum CommandId { kSetTransferFunctionId = 1001, kSetClippingPlaneId = 1002, kFirstPluginCommandId = 2000 };
+enum CommandId { kSetTransferFunctionId = 1001, kSetClippingPlaneId = 1002, kSetActiveFieldId = 1003, kFirstPluginCommandId = 2000 };
 
 /// Sets one value, remembering the one before. Phases as EditPhase: a Dragging command stays
 /// open and absorbs the next Dragging or Finished command of the same id and target; a Single or
@@ -80,6 +80,19 @@ public:
 protected:
     void apply(const ClippingPlane& clip) override;
     bool same(const ClippingPlane& a, const ClippingPlane& b) const override { return a == b; }
+    bool sameTarget(const ValueCommand& other) const override;
+
+private:
+    Document* m_doc;
+};
+
+class TFCORE_EXPORT SetActiveFieldCommand final : public ValueCommand<int, kSetActiveFieldId> {
+public:
+    SetActiveFieldCommand(Document* doc, int before, int after, const QString& text, QUndoCommand* parent = nullptr);
+
+protected:
+    void apply(const int& field) override;
+    bool same(const int& a, const int& b) const override { return a == b; }
     bool sameTarget(const ValueCommand& other) const override;
 
 private:

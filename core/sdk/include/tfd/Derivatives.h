@@ -7,9 +7,10 @@
 /// The field is smoothed by a Gaussian of `kernel` finest-voxel spacings (the same width in
 /// millimetres on every axis; 0: no smoothing), then differentiated by central differences over
 /// each axis's spacing (one-sided at the faces). Lengths are in units of the finest spacing: g in
-/// value per voxel, h in value per voxel squared. Stored as 16-bit fields quantised over their
-/// range (g from 0 to its maximum, h over [min, max]): a tenth of a percent of a CT's range per
-/// step is far below what a histogram bin or a table entry resolves.
+/// value per voxel, h in value per voxel squared. Stored as 16-bit fields quantised over [0, gTop]
+/// and [-hTop, hTop], where the tops are four times the 99.9th percentile of a sample of 200 000
+/// voxels (or the sample's largest value, if larger): a step of a few millionths of the data's
+/// range, far below what a histogram bin or a table entry resolves. The rare values beyond clamp.
 
 #include "tfd/DerivedData.h"
 #include "tfd/JobRunner.h"

@@ -34,6 +34,7 @@ class CommandKey {
     friend class Document;
     friend class SetTransferFunctionCommand;
     friend class SetClippingPlaneCommand;
+    friend class SetActiveFieldCommand;
     friend class AddHistoryNodeCommand;
     friend class DeleteHistoryBranchCommand;
     friend class SetCurrentHistoryNodeCommand;
@@ -79,6 +80,12 @@ public:
     void restoreHistoryNode(int id);
     void deleteHistoryBranch(int id);
 
+    /// The field designers, slice views and the probe work on (viewState().field). Choosing
+    /// another one is one undoable step: the field, and a default 1D TF over it when the active
+    /// TF is 1D over another field.
+    int activeField() const { return m_view.field; }
+    void setActiveField(int field);
+
     /// Navigation, not undoable.
     void setCamera(const Camera& camera);
 
@@ -95,6 +102,7 @@ public:
     /// For commands only.
     void applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf);
     void applyClippingPlane(CommandKey, const ClippingPlane& clip);
+    void applyActiveField(CommandKey, int field);
     HistoryTree& historyForEdit(CommandKey) { return m_history; }
 
 signals:

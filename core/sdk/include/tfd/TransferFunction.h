@@ -17,6 +17,16 @@
 
 namespace tfd {
 
+class JobControl;
+
+/// What a TF may compute before it classifies: the volume (shared, so derived items can be
+/// stored for it), the document's derived data and a job's control (progress, cancel).
+struct PrepareContext {
+    std::shared_ptr<const Volume> volume;
+    DerivedData* derived = nullptr;
+    const JobControl* control = nullptr;
+};
+
 class TFCORE_EXPORT TransferFunction {
     Q_DECLARE_TR_FUNCTIONS(tfd::TransferFunction)
 
@@ -32,6 +42,10 @@ public:
     /// What the renderers draw: one of the render contract's classifications, or a refusal
     /// saying why not (the data it reads is not computed yet, say).
     virtual Classification classify(const ClassifyContext& context) const = 0;
+    /// Computes the derived data classify() reads (a 2D TF's gradient magnitude), once per
+    /// volume: hosts call it on their job runner when the TF is shown, the CLI before it renders.
+    /// It may take long and may throw JobCancelled. Default: nothing to compute.
+    virtual void prepare(const PrepareContext& context) const;
 
     /// classify(), with a refusal's reason prefixed by the kind ("Transfer function kind
     /// \"som-map\": ..."), so every message names it.

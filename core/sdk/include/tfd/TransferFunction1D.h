@@ -37,10 +37,13 @@ public:
     std::unique_ptr<TransferFunction> clone() const override;
     QJsonObject toJson() const override;
     bool equals(const TransferFunction& other) const override;
-    /// A Table1D over field 0 (the primary field) spanning range().
+    /// A Table1D over field() spanning range().
     Classification classify(const ClassifyContext& context) const override;
     static std::unique_ptr<TransferFunction1D> fromJson1D(const QJsonObject& json, QString* error);
 
+    // The field of the volume it applies to (0: the primary field).
+    int field() const { return m_field; }
+    void setField(int field) { m_field = field < 0 ? 0 : field; }
     const ValueRange& range() const { return m_range; }
     void setRange(ValueRange range);  // control points keep their data values
     int tableSize() const { return m_tableSize; }
@@ -63,6 +66,7 @@ public:
 
 private:
     ValueRange m_range;
+    int m_field = 0;
     int m_tableSize;
     std::vector<ControlPoint> m_points;
     mutable std::vector<Rgba> m_table;  // cache; empty when stale

@@ -64,6 +64,9 @@ struct TFCORE_EXPORT ClippingPlane {
 struct TFCORE_EXPORT ViewState {
     Camera camera;
     ClippingPlane clip;
+    // The field the designers, the slice views and the probe work on (a multivariate volume's, an
+    // RGB image's channel). Saved with the session.
+    int field = 0;
     QJsonObject toJson() const;
     static ViewState fromJson(const QJsonObject& json);
     bool operator==(const ViewState&) const = default;

@@ -1,0 +1,70 @@
+#pragma once
+// The 2D designer's panel: the attribute pair (value x gradient magnitude, value x second
+// derivative, or two fields of a multivariate volume), the shape double-clicks add, the plot
+// (Histogram2DView) and the numbers of the selected widget. The histogram is computed in the
+// background (its derivatives come from, and go to, the document's derived data).
+
+#include "Histogram2DView.h"
+
+#include "tfd/PluginInterface.h"
+
+#include <QJsonObject>
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QPushButton;
+class QToolButton;
+
+namespace tfd::plugins {
+
+class Tf2dPanel : public QWidget {
+    Q_OBJECT
+public:
+    Tf2dPanel(PluginContext& context, QWidget* parent = nullptr);
+
+    Histogram2DView* view() const { return m_view; }
+    // Makes the document's TF a new, empty 2D TF over the chosen attributes (one edit).
+    void startNew();
+    // Recomputes the histogram for the current attributes (a job; returns its id, 0 when idle).
+    int refreshHistogram();
+    bool histogramReady() const { return m_view->histogram() != nullptr && m_job == 0; }
+
+    QJsonObject saveState() const;
+    void restoreState(const QJsonObject& state);
+
+private:
+    const tf2d::TransferFunction2D* current() const;
+    tf2d::TransferFunction2D fromChoices() const;
+    void fillFieldChoices();
+    void onTfChanged();
+    void showSelected();
+    void editSelected();
+    void applyAttributes();
+
+    PluginContext& m_context;
+    Histogram2DView* m_view = nullptr;
+    QComboBox* m_pair = nullptr;
+    QComboBox* m_fieldA = nullptr;
+    QComboBox* m_fieldB = nullptr;
+    QComboBox* m_shape = nullptr;
+    QPushButton* m_new = nullptr;
+    QPushButton* m_delete = nullptr;
+    QLabel* m_status = nullptr;
+    QFormLayout* m_form = nullptr;
+    QDoubleSpinBox* m_numbers[6] = {};
+    QLabel* m_numberLabels[6] = {};
+    QDoubleSpinBox* m_opacity = nullptr;
+    QDoubleSpinBox* m_falloff = nullptr;
+    QToolButton* m_colour = nullptr;
+    QWidget* m_editor = nullptr;
+    int m_job = 0;
+    int m_generation = 0;
+    bool m_showing = false;
+    std::shared_ptr<const Volume> m_histogramVolume;
+    QString m_histogramKey;
+};
+
+}  // namespace tfd::plugins

@@ -1,0 +1,103 @@
+#include "Histogram2D.h"
+
+#include "tfd/Derivatives.h"
+#include "tfd/Parallel.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd::tf2d {
+
+namespace {
+
+// Per-voxel values of one attribute in the TF's units, without a call per voxel where it matters.
+struct AttributeReader {
+    const ScalarField* field = nullptr;
+    const DerivedField* derived = nullptr;
+    double scale = 1.0;
+    double at(std::size_t i) const { return derived ? double(derived->value(i)) * scale : field->value(i); }
+};
+
+AttributeReader readerOf(const Attribute& a, const TransferFunction2D& tf, const Volume& volume, const derived::Derivatives& d) {
+    AttributeReader r;
+    if (a.kind == Attribute::Kind::Value) r.field = &volume.field(tf.field());
+    else if (a.kind == Attribute::Kind::Field) r.field = &volume.field(std::min(a.field, volume.fieldCount() - 1));
+    else {
+        r.derived = a.kind == Attribute::Kind::GradientMagnitude ? d.gradient.get() : d.second.get();
+        r.scale = TransferFunction2D::unitScale(a, volume);
+    }
+    return r;
+}
+
+// The axis range: a field's own; a derivative's robust one (99.8th percentile of |value| on a
+// sample), from 0 for the gradient, symmetric for the second derivative.
+ValueRange axisRange(const Attribute& a, const AttributeReader& r, std::size_t voxels) {
+    if (r.field) {
+        ValueRange range = r.field->range();
+        if (!(range.span() > 0)) range.max = range.min + 1.0;
+        return range;
+    }
+    std::vector<double> sample;
+    const std::size_t step = std::max<std::size_t>(1, voxels / 200000) | 1;
+    for (std::size_t i = 0; i < voxels; i += step) sample.push_back(std::abs(r.at(i)));
+    const std::size_t k = std::min(sample.size() - 1, std::size_t(double(sample.size()) * 0.998));
+    std::nth_element(sample.begin(), sample.begin() + std::ptrdiff_t(k), sample.end());
+    const double m = std::max(sample[k], 1e-9);
+    return a.kind == Attribute::Kind::GradientMagnitude ? ValueRange{0.0, m} : ValueRange{-m, m};
+}
+
+}  // namespace
+
+Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, DerivedData* store, const TransferFunction2D& tf, int width,
+                                 int height, const JobControl* control) {
+    Histogram2D h;
+    h.width = std::max(2, width);
+    h.height = std::max(2, height);
+    h.xAttribute = tf.x();
+    h.yAttribute = tf.y();
+    const bool second = tf.x().kind == Attribute::Kind::SecondDerivative || tf.y().kind == Attribute::Kind::SecondDerivative;
+    const bool anyDerived = tf.x().isDerived() || tf.y().isDerived();
+    const derived::Derivatives d =
+        anyDerived ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control) : derived::Derivatives{};
+    const std::size_t n = volume->voxelCount();
+    const AttributeReader rx = readerOf(tf.x(), tf, *volume, d), ry = readerOf(tf.y(), tf, *volume, d);
+    h.x = axisRange(tf.x(), rx, n);
+    h.y = axisRange(tf.y(), ry, n);
+    const double sx = h.width / h.x.span(), sy = h.height / h.y.span();
+    const int threads = detail::threadCount();
+    std::vector<std::vector<std::uint32_t>> partial(std::size_t(threads), std::vector<std::uint32_t>(std::size_t(h.width) * std::size_t(h.height), 0));
+    detail::parallelFor(threads, threads, [&](int t0, int t1) {
+        for (int t = t0; t < t1; ++t) {
+            auto& counts = partial[std::size_t(t)];
+            const std::size_t begin = n * std::size_t(t) / std::size_t(threads), end = n * std::size_t(t + 1) / std::size_t(threads);
+            for (std::size_t i = begin; i < end; ++i) {
+                if ((i & 0xfffff) == 0 && control && control->isCancelled()) return;
+                const double vx = rx.at(i), vy = ry.at(i);
+                if (!std::isfinite(vx) || !std::isfinite(vy)) continue;
+                const int bx = std::clamp(int((vx - h.x.min) * sx), 0, h.width - 1), by = std::clamp(int((vy - h.y.min) * sy), 0, h.height - 1);
+                ++counts[std::size_t(by) * std::size_t(h.width) + std::size_t(bx)];
+            }
+        }
+    });
+    if (control) control->throwIfCancelled();
+    h.counts = std::move(partial[0]);
+    for (int t = 1; t < threads; ++t)
+        for (std::size_t i = 0; i < h.counts.size(); ++i) h.counts[i] += partial[std::size_t(t)][i];
+    h.maxCount = h.counts.empty() ? 0 : *std::max_element(h.counts.begin(), h.counts.end());
+    return h;
+}
+
+int Histogram2D::binX(double v) const { return std::clamp(int(std::floor((v - x.min) / x.span() * width)), 0, width - 1); }
+int Histogram2D::binY(double v) const { return std::clamp(int(std::floor((v - y.min) / y.span() * height)), 0, height - 1); }
+
+QImage Histogram2D::image() const {
+    QImage img(width, height, QImage::Format_Grayscale8);
+    const double top = std::log1p(double(std::max<std::uint32_t>(1, maxCount)));
+    for (int j = 0; j < height; ++j) {
+        uchar* line = img.scanLine(height - 1 - j);
+        for (int i = 0; i < width; ++i) line[i] = uchar(std::lround(255.0 * std::log1p(double(count(i, j))) / top));
+    }
+    return img;
+}
+
+}  // namespace tfd::tf2d

@@ -1,0 +1,235 @@
+// The 2D TF kind against its definitions and against the reason it exists: widgets' opacity by
+// hand, the documented JSON read as written, the classification a table over value and gradient
+// magnitude from the derived data, and an analytic volume with a false boundary (a bright core
+// touching the background, its blurred edge passing through a middle material's value): a 1D TF
+// on the middle value lights the false shell, a 2D rectangle at that value and low gradient does
+// not.
+#include "Histogram2D.h"
+#include "TransferFunction2D.h"
+
+#include "tfd/CpuRenderer.h"
+#include "tfd/Derivatives.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+#include <cmath>
+
+using namespace tfd;
+using namespace tfd::tf2d;
+
+namespace {
+
+double phi(double t) { return 0.5 * std::erfc(-t / std::sqrt(2.0)); }
+
+// A slab of 100 (x from 6 to 22) and a sphere of 200 (centre x 44, radius 12) in a background of
+// 0, every edge blurred by a Gaussian of 1.5 voxels.
+std::shared_ptr<Volume> falseBoundaryVolume() {
+    const int n = 64;
+    const double sigma = 1.5;
+    auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+    auto& f = v->addField(QStringLiteral("phantom"), ScalarType::Float32);
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double slab = 100.0 * phi((x - 6.0) / sigma) * phi((22.0 - x) / sigma) * phi((y - 12.0) / sigma) *
+                                    phi((52.0 - y) / sigma) * phi((z - 12.0) / sigma) * phi((52.0 - z) / sigma);
+                const double r = std::sqrt((x - 44.0) * (x - 44.0) + (y - 32.0) * (y - 32.0) + (z - 32.0) * (z - 32.0));
+                const double sphere = 200.0 * phi((12.0 - r) / sigma);
+                f.as<float>()[v->index(x, y, z)] = float(slab + sphere);
+            }
+    f.invalidateStatistics();
+    return v;
+}
+
+Widget rectangle(double x0, double x1, double y0, double y1, float opacity, float falloff = 0.f) {
+    Widget w;
+    w.shape = Widget::Shape::Rectangle;
+    w.x0 = x0, w.x1 = x1, w.y0 = y0, w.y1 = y1;
+    w.colour = {1.f, 0.8f, 0.6f, opacity};
+    w.falloff = falloff;
+    return w;
+}
+
+// Lit pixels (not the background) in the image's columns [c0, c1).
+int litColumns(const QImage& image, int c0, int c1) {
+    int lit = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = c0; x < c1; ++x) lit += qGray(image.pixel(x, y)) > 40;
+    return lit;
+}
+
+}  // namespace
+
+class TestTf2d : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { registerKind(); }
+
+    void widgetsFollowTheirDefinitions() {
+        const Widget r = rectangle(10, 20, 0, 4, 0.8f);
+        QCOMPARE(r.opacityAt(15, 2), 0.8f);
+        QCOMPARE(r.opacityAt(9.9, 2), 0.f);
+        QCOMPARE(r.opacityAt(15, 4.1), 0.f);
+        const Widget soft = rectangle(10, 20, 0, 4, 0.8f, 0.5f);  // ramps over the outer half
+        QVERIFY(std::abs(soft.opacityAt(11.25, 2) - 0.4f) < 1e-5f);  // t = 0.75 -> (1 - 0.75) / 0.5
+        QCOMPARE(soft.opacityAt(15, 2), 0.8f);
+
+        Widget t;
+        t.shape = Widget::Shape::Triangle;
+        t.centreX = 100, t.halfWidth = 20, t.y0 = 0, t.y1 = 50;
+        t.colour.a = 0.6f;
+        QCOMPARE(t.opacityAt(100, 0), 0.f);      // zero wide at zero gradient
+        QCOMPARE(t.opacityAt(119, 50), 0.6f);    // halfWidth wide at the top of its band
+        QCOMPARE(t.opacityAt(111, 25), 0.f);     // half as wide half way up: 10
+        QCOMPARE(t.opacityAt(109, 25), 0.6f);
+        QCOMPARE(t.opacityAt(100, 51), 0.f);     // above its band
+
+        Widget g;
+        g.shape = Widget::Shape::Gaussian;
+        g.centreX = 0, g.centreY = 0, g.sigmaX = 2, g.sigmaY = 10;
+        g.colour.a = 1.f;
+        QVERIFY(std::abs(g.opacityAt(2, 0) - std::exp(-0.5f)) < 1e-6f);
+        QVERIFY(std::abs(g.opacityAt(0, 10) - std::exp(-0.5f)) < 1e-6f);
+        // In the plane of aspect 5 (y units per x unit) sigmas 2 and 20 are axes 2 and 4 long.
+        // Turned by 90 degrees the long one lies along x: 4 x units is one sigma.
+        g.sigmaY = 20;
+        g.angleDegrees = 90;
+        QVERIFY(std::abs(g.opacityAt(4, 0, 5.0) - std::exp(-0.5f)) < 1e-5f);
+        // Turned by 45 degrees the long axis points along (-1, 1) of that plane, (1, -5) in data
+        // units: there d^2 = (sqrt 2 / 4)^2; across it, at (1, 5), d^2 = (sqrt 2 / 2)^2.
+        g.angleDegrees = 45;
+        const float along = g.opacityAt(1, -5, 5.0), across = g.opacityAt(1, 5, 5.0);
+        QVERIFY2(std::abs(along - std::exp(-0.0625f)) < 1e-5f, qPrintable(QString::number(along)));
+        QVERIFY2(std::abs(across - std::exp(-0.25f)) < 1e-5f, qPrintable(QString::number(across)));
+        QCOMPARE(g.opacityAt(100, 0), 0.f);  // beyond 3 sigma
+    }
+
+    void theDocumentedFormReadsAsWritten() {
+        // As docs/TF2D.md writes it (no raw string: moc reads this file).
+        const QByteArray text =
+            "{\"kind\": \"tf2d\", \"attributes\": [\"value\", \"gradient-magnitude\"], \"widgets\": ["
+            "{\"shape\": \"rectangle\", \"value\": [80, 120], \"gradient\": [0, 5], \"color\": [1, 0.5, 0], \"opacity\": 0.7},"
+            "{\"shape\": \"triangle\", \"value\": 150, \"halfWidth\": 30, \"gradient\": [10, 60], \"color\": [0, 0, 1], \"opacity\": 0.4},"
+            "{\"shape\": \"gaussian\", \"centre\": [200, 20], \"sigma\": [5, 4], \"angle\": 30, \"color\": [0, 1, 0], \"opacity\": 0.9}]}";
+        QString error;
+        const auto tf = TransferFunction::fromJson(QJsonDocument::fromJson(text).object(), &error);
+        QVERIFY2(tf, qPrintable(error));
+        const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
+        QVERIFY(two);
+        QCOMPARE(int(two->widgets().size()), 3);
+        const Rgba a = two->evaluate(100, 2);
+        QVERIFY(std::abs(a.a - 0.7f) < 1e-6f && a.r == 1.f && std::abs(a.g - 0.5f) < 1e-6f);
+        QCOMPARE(two->evaluate(150, 9).a, 0.f);   // below the triangle's band
+        QVERIFY(two->evaluate(150, 30).a > 0.39f);
+        QVERIFY(std::abs(two->evaluate(200, 20).a - 0.9f) < 1e-6f);
+        // Written back and read again: the same TF.
+        const auto again = TransferFunction::fromJson(tf->toJson(), &error);
+        QVERIFY2(again && again->equals(*tf), qPrintable(error));
+        // Bad content is named.
+        QJsonObject bad = QJsonDocument::fromJson(text).object();
+        QJsonArray widgets = bad["widgets"].toArray();
+        QJsonObject w = widgets[1].toObject();
+        w["halfWidth"] = -1;
+        widgets[1] = w;
+        bad["widgets"] = widgets;
+        QVERIFY(!TransferFunction::fromJson(bad, &error));
+        QVERIFY2(error.contains(QStringLiteral("Widget 1")), qPrintable(error));
+    }
+
+    void classifiesIntoATableOverValueAndGradient() {
+        const std::shared_ptr<const Volume> v = falseBoundaryVolume();
+        TransferFunction2D tf;
+        tf.setWidgets({rectangle(80, 120, 0, 8, 0.9f)});
+        // Before its gradient is computed: a refusal that says so.
+        DerivedData store;
+        store.reset(v);
+        const Classification before = tf.classification({*v, &store});
+        QVERIFY(!before.isDrawable());
+        QVERIFY2(before.refusal().contains(QStringLiteral("tf2d")) && before.refusal().contains(QStringLiteral("gradient")), qPrintable(before.refusal()));
+        tf.prepare({v, &store, nullptr});
+        QVERIFY(store.find(derived::gradientMagnitudeKey(0, TransferFunction2D::kDefaultKernel)));
+        const Classification c = tf.classification({*v, &store});
+        const auto* t = c.as<Table2D>();
+        QVERIFY2(t, qPrintable(c.refusal()));
+        QCOMPARE(t->width, TransferFunction2D::kDefaultWidth);
+        QVERIFY(t->y.derived);
+        QCOMPARE(t->x.range, v->primary().range());
+        // The entry at value 100 and the lowest gradient row is the rectangle's; high rows are not.
+        const int i = int((100.0 - t->x.range.min) / t->x.range.span() * t->width);
+        QVERIFY(t->at(i, 0).a > 0.85f);
+        QCOMPARE(t->at(i, t->height - 1).a, 0.f);
+    }
+
+    void aRectangleAtLowGradientSkipsTheFalseBoundary() {
+        const std::shared_ptr<const Volume> v = falseBoundaryVolume();
+        DerivedData store;
+        store.reset(v);
+        // 1D: a band around 100.
+        TransferFunction1D one(v->primary().range(), 512);
+        const Rgba c{1.f, 0.8f, 0.6f, 0.f};
+        one.setPoints({{75, c}, {90, {c.r, c.g, c.b, 0.6f}}, {110, {c.r, c.g, c.b, 0.6f}}, {125, c}});
+        // 2D: the same band, only where the gradient is low (the slab's interior).
+        TransferFunction2D two;
+        two.setWidgets({rectangle(75, 125, 0, 6, 0.6f, 0.3f)});
+        two.prepare({v, &store, nullptr});
+        ViewState view;
+        view.camera.azimuth = 0;
+        view.camera.elevation = 0;
+        view.camera.perspective = false;
+        RenderOptions options;
+        options.size = QSize(128, 128);
+        options.background = Qt::black;
+        options.preIntegrated = false;
+        QString error;
+        const QImage a = renderVolume(*v, one, view, options, nullptr, &store, &error), b = renderVolume(*v, two, view, options, nullptr, &store, &error);
+        QVERIFY2(!a.isNull() && !b.isNull(), qPrintable(error));
+        a.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/false-boundary-1d.png"));
+        b.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/false-boundary-2d.png"));
+        // Seen from the front the slab (x 6..22 of 64) projects left of the image's centre, the
+        // sphere (centred at x 44) right of it.
+        const int slab1 = litColumns(a, 0, 56), slab2 = litColumns(b, 0, 56);
+        const int shell1 = litColumns(a, 56, 128), shell2 = litColumns(b, 56, 128);
+        qInfo("slab: %d px (1D), %d px (2D); false shell: %d px (1D), %d px (2D)", slab1, slab2, shell1, shell2);
+        QVERIFY(slab1 > 150 && slab2 * 2 > slab1);  // the true material in both (the 2D TF drops its edges)
+        QVERIFY(shell1 > 400);                      // the 1D TF lights the sphere's blurred edge
+        QVERIFY2(shell2 * 20 < shell1, qPrintable(QString::number(shell2)));  // the 2D TF does not
+    }
+
+    void theHistogramHoldsTheArches() {
+        const std::shared_ptr<const Volume> v = falseBoundaryVolume();
+        DerivedData store;
+        store.reset(v);
+        const TransferFunction2D tf;
+        const Histogram2D h = Histogram2D::compute(v, &store, tf, 128, 64);
+        QCOMPARE(h.x, v->primary().range());
+        QVERIFY(h.y.min == 0.0 && h.y.max > 10.0);
+        // Materials at zero gradient; the sphere's edge passes 100 with a high gradient (about
+        // 200 / (1.5 sqrt(2 pi)) = 53 per mm at its midpoint, smoothed by the kernel).
+        // (The slab's interior is a hair under 100 and the sphere's under 200: count the bins around.)
+        const auto near = [&](double value) {
+            std::uint64_t sum = 0;
+            for (int i = h.binX(value - 1.5); i <= h.binX(value); ++i) sum += h.count(i, 0);
+            return sum;
+        };
+        QVERIFY(h.count(h.binX(0), 0) > 10000);
+        QVERIFY2(near(100) > 1000, qPrintable(QString::number(near(100))));
+        QVERIFY2(near(200) > 1000, qPrintable(QString::number(near(200))));
+        std::uint64_t high = 0;
+        // Values 80..120 lie in a shell about 0.75 voxels thick at r = 12: some 1400 voxels, most
+        // of them steeper than 25 per mm. The slab's edges (steepness 100 / (1.5 sqrt(2 pi)) = 27)
+        // add a few.
+        for (int j = h.binY(25); j < h.height; ++j)
+            for (int i = h.binX(80); i <= h.binX(120); ++i) high += h.count(i, j);
+        QVERIFY2(high > 500, qPrintable(QString::number(high)));
+        // The derivatives went into the store: a 2D TF on the same volume finds them.
+        QVERIFY(store.find(derived::gradientMagnitudeKey(0, TransferFunction2D::kDefaultKernel)));
+        QCOMPARE(h.image().size(), QSize(128, 64));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTf2d)
+#include "test_tf2d.moc"

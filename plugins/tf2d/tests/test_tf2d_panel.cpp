@@ -1,0 +1,124 @@
+// The 2D designer's panel driven by real mouse and key events: a new 2D TF, a widget added by
+// double-click, moved and resized by dragging (each gesture one undo step), turned (a Gaussian),
+// edited by numbers, deleted with the Delete key, and the probed voxel marked on the histogram.
+#include "Tf2dPanel.h"
+
+#include "tfd/HostContext.h"
+#include "tfd/SamplePhantom.h"
+#include "tfd/VolumeIO.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QTest>
+
+using namespace tfd;
+using namespace tfd::plugins;
+using tf2d::TransferFunction2D;
+using tf2d::Widget;
+
+namespace {
+
+struct Setup {
+    Document doc;
+    JobRunner jobs;
+    HostContext context{doc, jobs};
+    std::unique_ptr<Tf2dPanel> panel;
+    Setup() {
+        doc.setVolume(SamplePhantom::create(48), VolumeIO::sampleSource(48));
+        panel = std::make_unique<Tf2dPanel>(context);
+        panel->resize(900, 560);
+        panel->show();
+    }
+    ~Setup() {
+        panel.reset();
+        jobs.cancelAll();
+        jobs.waitForDone();
+    }
+    const TransferFunction2D* tf() const { return dynamic_cast<const TransferFunction2D*>(&doc.transferFunction()); }
+};
+
+}  // namespace
+
+class TestTf2dPanel : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { tf2d::registerKind(); }
+
+    void drawWidgetsWithTheMouse() {
+        Setup s;
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(s.panel->histogramReady(), 30000);
+        QVERIFY(!s.tf());
+        QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("tf2dNew")), Qt::LeftButton);
+        QVERIFY(s.tf());
+        QCOMPARE(s.tf()->y().kind, tf2d::Attribute::Kind::GradientMagnitude);
+        const int base = s.doc.undoStack()->count();
+        Histogram2DView* view = s.panel->view();
+
+        // Double-click: a triangle (the default shape) with its apex at the clicked value.
+        const QPointF at = view->toScreen(40.0, view->histogram()->y.max * 0.5);
+        QTest::mouseDClick(view, Qt::LeftButton, {}, at.toPoint());
+        QCOMPARE(int(s.tf()->widgets().size()), 1);
+        QCOMPARE(s.doc.undoStack()->count(), base + 1);
+        const Widget added = s.tf()->widgets()[0];
+        QCOMPARE(added.shape, Widget::Shape::Triangle);
+        QVERIFY(std::abs(added.centreX - 40.0) < view->histogram()->x.span() / 100);
+
+        // Drag it sideways: one step, moved by the drag's value.
+        const QPointF inside = view->toScreen(added.centreX, added.y1 * 0.8);
+        const double dv = view->histogram()->x.span() * 0.1;
+        QTest::mousePress(view, Qt::LeftButton, {}, inside.toPoint());
+        for (int k = 1; k <= 5; ++k) QTest::mouseMove(view, (inside + (view->toScreen(dv * k / 5, 0) - view->toScreen(0, 0))).toPoint());
+        const QPointF end = inside + (view->toScreen(dv, 0) - view->toScreen(0, 0));
+        QTest::mouseRelease(view, Qt::LeftButton, {}, end.toPoint());
+        QCOMPARE(s.doc.undoStack()->count(), base + 2);
+        const double moved = s.tf()->widgets()[0].centreX - added.centreX;
+        QVERIFY2(std::abs(moved - dv) < view->histogram()->x.span() / 100, qPrintable(QString::number(moved)));
+
+        // Drag its top corner outwards: wider, one step.
+        const auto handles = view->handles(0);
+        QCOMPARE(int(handles.size()), 2);
+        QTest::mousePress(view, Qt::LeftButton, {}, handles[0].toPoint());
+        QTest::mouseMove(view, (handles[0] + QPointF(30, 0)).toPoint());
+        QTest::mouseRelease(view, Qt::LeftButton, {}, (handles[0] + QPointF(30, 0)).toPoint());
+        QCOMPARE(s.doc.undoStack()->count(), base + 3);
+        QVERIFY(s.tf()->widgets()[0].halfWidth > added.halfWidth * 1.2);
+
+        // The numbers: opacity 0.8.
+        auto* opacity = s.panel->findChild<QDoubleSpinBox*>(QStringLiteral("tf2dOpacity"));
+        opacity->setValue(0.8);
+        QCOMPARE(s.tf()->widgets()[0].colour.a, 0.8f);
+        QCOMPARE(s.doc.undoStack()->count(), base + 4);
+
+        // A Gaussian, turned with Shift+drag.
+        s.panel->findChild<QComboBox*>(QStringLiteral("tf2dShape"))->setCurrentIndex(2);
+        const QPointF g = view->toScreen(view->histogram()->x.min + view->histogram()->x.span() * 0.7, view->histogram()->y.max * 0.5);
+        QTest::mouseDClick(view, Qt::LeftButton, {}, g.toPoint());
+        QCOMPARE(int(s.tf()->widgets().size()), 2);
+        QCOMPARE(s.tf()->widgets()[1].shape, Widget::Shape::Gaussian);
+        QTest::mousePress(view, Qt::LeftButton, Qt::ShiftModifier, (g + QPointF(6, 0)).toPoint());
+        QTest::mouseMove(view, (g + QPointF(6, -6)).toPoint());
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::ShiftModifier, (g + QPointF(6, -6)).toPoint());
+        QVERIFY(std::abs(s.tf()->widgets()[1].angleDegrees) > 5.0);
+
+        // The probe marks the voxel's (value, gradient) on the plot.
+        s.context.interaction().setProbe(ProbeSample{QVector3D(24, 24, 24), 0.0});
+        QTest::qWait(20);
+        s.panel->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/tf2d-panel.png"));
+
+        // Delete removes the selected one; undo brings it back.
+        view->setFocus();
+        QTest::keyClick(view, Qt::Key_Delete);
+        QCOMPARE(int(s.tf()->widgets().size()), 1);
+        s.doc.undoStack()->undo();
+        QCOMPARE(int(s.tf()->widgets().size()), 2);
+
+        // The TF draws: its classification is a 2D table once its gradient is prepared.
+        QTRY_VERIFY_WITH_TIMEOUT(s.doc.classify(s.doc.transferFunction()).isDrawable(), 30000);
+    }
+};
+
+QTEST_MAIN(TestTf2dPanel)
+#include "test_tf2d_panel.moc"
