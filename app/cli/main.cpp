@@ -17,6 +17,7 @@
 // --plugin-path DIR (repeatable) loads plugins from DIR only, as the app's option does. No PATH
 // means the built-in sample.
 
+#include "tfd/KindFileFormats.h"
 #include "tfd/PluginManager.h"
 #include "tfd/TfFormats.h"
 #include "tfd/Version.h"
@@ -155,16 +156,23 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
         r = tfd::ValueRange{lo, hi};
     }
     std::optional<tfd::TfFormats::Format> outFormat;
+    std::optional<tfd::KindFileFormat> kindFormat;  // a plugin's
     if (!format.isEmpty()) {
         outFormat = tfd::TfFormats::formatByName(format);
-        if (!outFormat) {
-            err() << text("Unknown --format \"%1\" (native, paraview, slicer-vp, slicer-json, imagevis3d, voreen).").arg(format) << Qt::endl;
+        kindFormat = tfd::KindFileFormat::byName(format);
+        if (!outFormat && !kindFormat) {
+            QStringList names{QStringLiteral("native"),      QStringLiteral("paraview"),   QStringLiteral("slicer-vp"),
+                              QStringLiteral("slicer-json"), QStringLiteral("imagevis3d"), QStringLiteral("voreen")};
+            for (const auto& f : tfd::KindFileFormat::all()) names << f.name;
+            err() << text("Unknown --format \"%1\" (%2).").arg(format, names.join(QStringLiteral(", "))) << Qt::endl;
             return 2;
         }
     }
     QString error;
     auto tf = tfd::TfFormats::readAny(args[1], r, &error);
-    if (!tf || !tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat)) {
+    const bool written = tf && (kindFormat ? tfd::TfFormats::writeWith(*kindFormat, *tf, args[2], &error)
+                                           : tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat));
+    if (!written) {
         err() << error << Qt::endl;
         return 1;
     }

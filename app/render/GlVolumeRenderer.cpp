@@ -65,13 +65,16 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = false;
     normals = normals && shading && classification != kVoxelColours;
-    const int key = (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    const bool paired = classification == kTable2D && m_attrPaired;
+    const int key = (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) +
+                    (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
                                QByteArray::number(preIntegration) + "\n#define SHADING " + QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " +
                                QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
-                               "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n";
+                               "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
+                               QByteArray(paired ? "1" : "0") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
@@ -200,6 +203,7 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
     m_notice = texture.notice;
     texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    ++m_valueUploads;
     m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
     // Precomputed normals take 4 bytes a voxel on the GPU: up to 2^27 voxels (512 MiB); larger
     // volumes shade with central differences on the fly.
@@ -220,11 +224,22 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
 void GlVolumeRenderer::uploadAttribute(const Volume& volume, const TableAxis& axis) {
     AxisTexture values = AxisTexture::of(volume, axis);
     m_attrRange = values.range;
-    if (values.owned.empty() && values.data == m_attrSource && m_attrTex) return;
+    if (values.owned.empty() && values.data == m_attrSource && m_attrTex && m_attrPairedWith == m_valueUploads) return;
     const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
-    texture3D(m_attrTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    // Value and attribute interleaved in one RG16 texture where the value texture's words are
+    // kept: a 2D table then costs one 3D fetch a sample, as a 1D table does (two separate
+    // fetches made a 2D frame 40 to 60% dearer than a 1D one under llvmpipe).
+    m_attrPaired = m_textureData.size() == texture.data.size();
+    if (m_attrPaired) {
+        std::vector<std::uint16_t> pairs(2 * texture.data.size());
+        for (std::size_t i = 0; i < texture.data.size(); ++i) pairs[2 * i] = m_textureData[i], pairs[2 * i + 1] = texture.data[i];
+        texture3D(m_attrTex, GL_RG16, texture.dims, GL_RG, GL_UNSIGNED_SHORT, pairs.data(), GL_LINEAR);
+    } else {
+        texture3D(m_attrTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    }
     m_attrBlocks = BlockRanges::compute(texture.data.data(), texture.dims);
     m_attrSource = values.owned.empty() ? values.data : nullptr;
+    m_attrPairedWith = m_valueUploads;
     m_attrKeep = axis.derived;
 }
 

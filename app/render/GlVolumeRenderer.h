@@ -140,6 +140,9 @@ private:
     std::shared_ptr<const DerivedField> m_attrKeep;
     ValueRange m_attrRange;
     std::optional<BlockRanges> m_attrBlocks;
+    bool m_attrPaired = false;           // attrTex is RG16: (value, attribute)
+    std::uint64_t m_valueUploads = 0;    // counts value textures, so a pairing knows its own
+    std::uint64_t m_attrPairedWith = 0;  // the value upload it was interleaved with
     std::vector<Rgba> m_table2;
     QSize m_table2Size;
     TableMapping m_table2Mapping[2];

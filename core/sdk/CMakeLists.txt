@@ -13,6 +13,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HistoryTree.h
   include/tfd/InteractionState.h
   include/tfd/JobRunner.h
+  include/tfd/KindFileFormats.h
   include/tfd/Parallel.h
   include/tfd/PluginInterface.h
   include/tfd/Presets.h
@@ -32,6 +33,7 @@ tfd_core_library(tfcore
     src/HistoryTree.cpp
     src/InteractionState.cpp
     src/JobRunner.cpp
+    src/KindFileFormats.cpp
     src/PluginInterface.cpp
     src/Presets.cpp
     src/TransferFunction.cpp

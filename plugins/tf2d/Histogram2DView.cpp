@@ -45,9 +45,10 @@ Histogram2DView::Histogram2DView(Document* document, InteractionState* interacti
     setObjectName(QStringLiteral("histogram2DView"));
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumSize(320, 220);
-    setToolTip(tr("Double-click: add a widget · drag: move · drag a handle: resize · Shift+drag a Gaussian: turn it · "
-                  "Delete: remove · wheel: zoom · middle or Alt+drag: pan"));
+    setMinimumSize(320, 160);
+    setToolTip(
+        tr("Double-click: add a widget · drag: move · drag a handle: resize · Shift+drag a Gaussian: turn it · "
+           "Delete: remove · wheel: zoom · middle or Alt+drag: pan"));
     connect(m_doc, &Document::transferFunctionChanged, this, [this] {
         if (!tf() || m_selected >= int(tf()->widgets().size())) select(-1);
         update();
@@ -147,7 +148,7 @@ void Histogram2DView::paintAxes(QPainter& p, const QRectF& r) const {
     const QString xUnit = xName == QLatin1String("value") ? tr("data units") : QString();
     const QString yUnit = yName == QLatin1String("gradient-magnitude")  ? tr("per mm")
                           : yName == QLatin1String("second-derivative") ? tr("per mm²")
-                                                                         : QString();
+                                                                        : QString();
     p.drawText(QRectF(r.left(), r.bottom() + 18, r.width(), 14), Qt::AlignCenter,
                xUnit.isEmpty() ? xName : QStringLiteral("%1 (%2)").arg(xName, xUnit));
     p.save();
@@ -252,7 +253,10 @@ int Histogram2DView::addWidget(double x, double y) {
     std::vector<tf2d::Widget> widgets = t->widgets();
     widgets.push_back(w);
     const int index = int(widgets.size()) - 1;
-    commit(std::move(widgets), tr("Add %1").arg(m_shape == Shape::Rectangle ? tr("rectangle") : m_shape == Shape::Triangle ? tr("triangle") : tr("Gaussian")),
+    commit(std::move(widgets),
+           tr("Add %1").arg(m_shape == Shape::Rectangle  ? tr("rectangle")
+                            : m_shape == Shape::Triangle ? tr("triangle")
+                                                         : tr("Gaussian")),
            EditPhase::Single);
     select(index);
     return index;
@@ -327,8 +331,10 @@ void Histogram2DView::dragTo(QPointF screen, EditPhase phase) {
         } else {
             const double a = w.angleDegrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
             const double X = at.x() - w.centreX, Y = (at.y() - w.centreY) / k;
-            if (m_handle == 0) w.sigmaX = std::max(std::abs(c * X + s * Y), 1e-9);
-            else w.sigmaY = std::max(std::abs(-s * X + c * Y) * k, 1e-9);
+            if (m_handle == 0)
+                w.sigmaX = std::max(std::abs(c * X + s * Y), 1e-9);
+            else
+                w.sigmaY = std::max(std::abs(-s * X + c * Y) * k, 1e-9);
         }
     }
     std::vector<tf2d::Widget> widgets = t->widgets();

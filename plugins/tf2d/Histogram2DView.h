@@ -80,7 +80,7 @@ private:
     int m_selected = -1;
     Drag m_drag = Drag::None;
     int m_handle = -1;
-    QPointF m_pressPlot;       // plot coordinates where the drag began
+    QPointF m_pressPlot;  // plot coordinates where the drag began
     QPointF m_lastScreen;
     tf2d::Widget m_pressWidget;  // the widget as it was when the drag began
     ValueRange m_pressViewX, m_pressViewY;

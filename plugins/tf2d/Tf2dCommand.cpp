@@ -36,8 +36,13 @@ int Tf2dCommand::run(const QStringList& arguments, CliContext& context) {
     const auto x = tf2d::Attribute::parse(names.value(0)), y = tf2d::Attribute::parse(names.value(1));
     const QStringList wh = parser.value(bins).split(QLatin1Char('x'));
     const int w = wh.value(0).toInt(), h = wh.value(1).toInt();
-    if (names.size() != 2 || !x || !y || w < 2 || h < 2 || w > 4096 || h > 4096) {
-        context.err() << text("--attributes takes two of value, gradient, d2, field:K; --bins WxH from 2 to 4096.") << Qt::endl;
+    if (names.size() != 2 || !x || !y) {
+        const QString bad = names.size() != 2 ? parser.value(attributes) : !x ? names[0] : names[1];
+        context.err() << text("--attributes: \"%1\" is not two of value, gradient, d2, field:K.").arg(bad) << Qt::endl;
+        return 2;
+    }
+    if (w < 2 || h < 2 || w > 4096 || h > 4096) {
+        context.err() << text("--bins: \"%1\" is not WxH from 2 to 4096.").arg(parser.value(bins)) << Qt::endl;
         return 2;
     }
     const auto volume = context.openVolume(parser.positionalArguments()[1]);

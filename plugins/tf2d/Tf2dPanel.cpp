@@ -2,15 +2,17 @@
 
 #include "tfd/JobRunner.h"
 
+#include <QBoxLayout>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPointer>
-#include <QGridLayout>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QStandardItemModel>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -63,13 +65,18 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     for (QPushButton* b : {m_new, m_delete, fit}) top->addWidget(b);
     layout->addLayout(top);
     m_view = new Histogram2DView(&context.document(), &context.interaction(), this);
-    layout->addWidget(m_view, 1);
+    // The histogram and the numbers side by side in a wide dock (the bottom one), stacked in a
+    // narrow one: the histogram keeps the height either way.
+    m_body = new QBoxLayout(QBoxLayout::TopToBottom);
+    m_body->addWidget(m_view, 1);
+    layout->addLayout(m_body, 1);
 
     m_editor = new QWidget(this);
-    auto* editorRow = new QHBoxLayout(m_editor);
-    editorRow->setContentsMargins(0, 0, 0, 0);
+    m_editorRow = new QBoxLayout(QBoxLayout::LeftToRight, m_editor);
+    m_editorRow->setContentsMargins(0, 0, 0, 0);
     m_form = new QFormLayout;
-    auto* numbers = new QGridLayout;
+    m_numberGrid = new QGridLayout;
+    QGridLayout* numbers = m_numberGrid;
     for (int k = 0; k < 6; ++k) {
         m_numberLabels[k] = new QLabel(m_editor);
         m_numbers[k] = new QDoubleSpinBox(m_editor);
@@ -97,9 +104,10 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     m_form->addRow(tr("Opacity"), m_opacity);
     m_form->addRow(tr("Falloff"), m_falloff);
     m_form->addRow(tr("Colour"), m_colour);
-    editorRow->addLayout(numbers, 3);
-    editorRow->addLayout(m_form, 1);
-    layout->addWidget(m_editor);
+    m_editorRow->addLayout(numbers, 3);
+    m_editorRow->addLayout(m_form, 1);
+    m_editorRow->addStretch(0);
+    m_body->addWidget(m_editor, 0, Qt::AlignTop);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("tf2dStatus"));
     m_status->setWordWrap(true);
@@ -108,9 +116,10 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     connect(m_new, &QPushButton::clicked, this, &Tf2dPanel::startNew);
     connect(m_delete, &QPushButton::clicked, m_view, &Histogram2DView::removeSelected);
     connect(fit, &QPushButton::clicked, m_view, &Histogram2DView::fitToHistogram);
-    connect(m_shape, &QComboBox::currentIndexChanged, this, [this](int i) { m_view->setShape(i == 0 ? Shape::Triangle : i == 1 ? Shape::Rectangle : Shape::Gaussian); });
-    for (QComboBox* c : {m_pair, m_fieldA, m_fieldB})
-        connect(c, &QComboBox::activated, this, [this] { applyAttributes(); });
+    connect(m_shape, &QComboBox::currentIndexChanged, this, [this](int i) {
+        m_view->setShape(i == 0 ? Shape::Triangle : i == 1 ? Shape::Rectangle : Shape::Gaussian);
+    });
+    for (QComboBox* c : {m_pair, m_fieldA, m_fieldB}) connect(c, &QComboBox::activated, this, [this] { applyAttributes(); });
     connect(m_colour, &QToolButton::clicked, this, [this] {
         const auto* tf = current();
         const int s = m_view->selected();
@@ -161,9 +170,11 @@ TransferFunction2D Tf2dPanel::fromChoices() const {
     TransferFunction2D tf;
     const int a = std::max(0, m_fieldA->currentIndex()), b = std::max(0, m_fieldB->currentIndex());
     tf.setField(a);
-    if (m_pair->currentIndex() == TwoFields) tf.setAttributes({Attribute::Kind::Field, a}, {Attribute::Kind::Field, b});
-    else tf.setAttributes({Attribute::Kind::Value, 0},
-                          {m_pair->currentIndex() == ValueSecond ? Attribute::Kind::SecondDerivative : Attribute::Kind::GradientMagnitude, 0});
+    if (m_pair->currentIndex() == TwoFields)
+        tf.setAttributes({Attribute::Kind::Field, a}, {Attribute::Kind::Field, b});
+    else
+        tf.setAttributes({Attribute::Kind::Value, 0},
+                         {m_pair->currentIndex() == ValueSecond ? Attribute::Kind::SecondDerivative : Attribute::Kind::GradientMagnitude, 0});
     return tf;
 }
 
@@ -196,7 +207,7 @@ void Tf2dPanel::onTfChanged() {
     if (tf) {
         // The choices follow the active 2D TF (undo, a session, an imported file).
         const QSignalBlocker b1(m_pair), b2(m_fieldA), b3(m_fieldB);
-        m_pair->setCurrentIndex(tf->x().kind == Attribute::Kind::Field ? TwoFields
+        m_pair->setCurrentIndex(tf->x().kind == Attribute::Kind::Field              ? TwoFields
                                 : tf->y().kind == Attribute::Kind::SecondDerivative ? ValueSecond
                                                                                     : ValueGradient);
         m_fieldA->setCurrentIndex(tf->x().kind == Attribute::Kind::Field ? tf->x().field : tf->field());
@@ -282,9 +293,12 @@ void Tf2dPanel::editSelected() {
     Widget w = tf->widgets()[std::size_t(s)];
     const double v[6] = {m_numbers[0]->value(), m_numbers[1]->value(), m_numbers[2]->value(),
                          m_numbers[3]->value(), m_numbers[4]->value(), m_numbers[5]->value()};
-    if (w.shape == Shape::Rectangle) w.x0 = std::min(v[0], v[1]), w.x1 = std::max(v[0], v[1]), w.y0 = std::min(v[3], v[4]), w.y1 = std::max(v[3], v[4]);
-    else if (w.shape == Shape::Triangle) w.centreX = v[0], w.halfWidth = std::max(v[1], 1e-9), w.y0 = std::max(0.0, v[3]), w.y1 = std::max(v[4], w.y0 + 1e-9);
-    else w.centreX = v[0], w.sigmaX = std::max(v[1], 1e-9), w.angleDegrees = v[2], w.centreY = v[3], w.sigmaY = std::max(v[4], 1e-9);
+    if (w.shape == Shape::Rectangle)
+        w.x0 = std::min(v[0], v[1]), w.x1 = std::max(v[0], v[1]), w.y0 = std::min(v[3], v[4]), w.y1 = std::max(v[3], v[4]);
+    else if (w.shape == Shape::Triangle)
+        w.centreX = v[0], w.halfWidth = std::max(v[1], 1e-9), w.y0 = std::max(0.0, v[3]), w.y1 = std::max(v[4], w.y0 + 1e-9);
+    else
+        w.centreX = v[0], w.sigmaX = std::max(v[1], 1e-9), w.angleDegrees = v[2], w.centreY = v[3], w.sigmaY = std::max(v[4], 1e-9);
     w.colour.a = float(m_opacity->value());
     w.falloff = float(m_falloff->value());
     if (w == tf->widgets()[std::size_t(s)]) return;
@@ -296,7 +310,10 @@ void Tf2dPanel::editSelected() {
 }
 
 QJsonObject Tf2dPanel::saveState() const {
-    return {{"pair", m_pair->currentIndex()}, {"fieldA", m_fieldA->currentIndex()}, {"fieldB", m_fieldB->currentIndex()}, {"shape", m_shape->currentIndex()}};
+    return {{"pair", m_pair->currentIndex()},
+            {"fieldA", m_fieldA->currentIndex()},
+            {"fieldB", m_fieldB->currentIndex()},
+            {"shape", m_shape->currentIndex()}};
 }
 
 void Tf2dPanel::restoreState(const QJsonObject& state) {
@@ -307,6 +324,22 @@ void Tf2dPanel::restoreState(const QJsonObject& state) {
     m_shape->setCurrentIndex(std::clamp(state.value("shape").toInt(), 0, 2));
     onTfChanged();
     refreshHistogram();
+}
+
+void Tf2dPanel::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    const bool side = width() >= 2 * std::max(1, height()) && width() >= 900;
+    if (side == (m_body->direction() == QBoxLayout::LeftToRight)) return;
+    m_body->setDirection(side ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom);
+    // Beside the histogram: two numbers per row (three rows, as low as the histogram may be);
+    // under it: three.
+    const int columns = side ? 2 : 3;
+    for (int k = 0; k < 6; ++k) {
+        m_numberGrid->removeWidget(m_numberLabels[k]);
+        m_numberGrid->removeWidget(m_numbers[k]);
+        m_numberGrid->addWidget(m_numberLabels[k], k / columns, (k % columns) * 2);
+        m_numberGrid->addWidget(m_numbers[k], k / columns, (k % columns) * 2 + 1);
+    }
 }
 
 }  // namespace tfd::plugins

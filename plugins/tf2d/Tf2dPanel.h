@@ -11,9 +11,11 @@
 #include <QJsonObject>
 #include <QWidget>
 
+class QBoxLayout;
 class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
+class QGridLayout;
 class QLabel;
 class QPushButton;
 class QToolButton;
@@ -34,6 +36,9 @@ public:
 
     QJsonObject saveState() const;
     void restoreState(const QJsonObject& state);
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     const tf2d::TransferFunction2D* current() const;
@@ -60,6 +65,9 @@ private:
     QDoubleSpinBox* m_falloff = nullptr;
     QToolButton* m_colour = nullptr;
     QWidget* m_editor = nullptr;
+    QBoxLayout* m_body = nullptr;       // histogram and editor
+    QBoxLayout* m_editorRow = nullptr;  // numbers and the opacity / falloff / colour form
+    QGridLayout* m_numberGrid = nullptr;
     int m_job = 0;
     int m_generation = 0;
     bool m_showing = false;

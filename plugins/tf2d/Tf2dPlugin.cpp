@@ -1,5 +1,6 @@
 #include "Tf2dPlugin.h"
 #include "Tf2dCommand.h"
+#include "Tf2dFileFormats.h"
 #include "Tf2dPanel.h"
 #include "TransferFunction2D.h"
 
@@ -8,6 +9,7 @@ namespace tfd::plugins {
 void Tf2dPlugin::initialize(PluginContext& context) {
     m_context = &context;
     tf2d::registerKind();
+    tf2d::registerFileFormats();  // ParaView's 2D boxes, Slicer's gradient opacity
 }
 
 QWidget* Tf2dPlugin::createPanel(QWidget* parent) {

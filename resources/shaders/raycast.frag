@@ -72,7 +72,9 @@ void main() {
             float exitK = k + blockExit(tc * 2.0 * halfExtent - halfExtent, dir, block) / stepMm;
             float last = clamp(floor(exitK - 1e-4), k, kEnd - 1.0);
             k = last;
+#if CLASSIFICATION == 0
             front = tableCoordAt(tcBase + k * tcStep);
+#endif
             continue;
         }
 #endif

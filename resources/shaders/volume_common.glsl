@@ -2,7 +2,7 @@
 // after the variant's defines: CLASSIFICATION (0: 1D table; 1: coordinate lookup into a plane
 // texture; 2: coordinate lookup into a cube map; 3: per-voxel RGBA volume; 4: 2D table over the
 // value texture and the attribute texture), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
-// SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
+// PAIRED (CLASSIFICATION 4: value and attribute in one texture), SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
 // Each variant is compiled on first use, so the loops carry no branches on settings. The maths
 // is the CPU reference renderer's (core/src/CpuRenderer.cpp), which the tests hold these to.
 // Positions are texture coordinates tc in [0, 1]^3 over the volume box.
@@ -29,7 +29,7 @@ uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z 
 uniform sampler2D mapTex;
 uniform samplerCube mapCube;
 uniform sampler3D rgbaTex;     // CLASSIFICATION 3: the TF evaluated per voxel
-uniform sampler3D attrTex;     // CLASSIFICATION 4: the 2D table's second quantity, normalised
+uniform sampler3D attrTex;     // CLASSIFICATION 4: the 2D table's second quantity, normalised (PAIRED: value in r, it in g)
 uniform sampler2D table2Tex;   // CLASSIFICATION 4: width x height RGBA table
 uniform vec2 table2Scale;      // normalised (value, attribute) -> table coordinates, texture units
 uniform vec2 table2Offset;
@@ -51,7 +51,11 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
     return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
 #elif CLASSIFICATION == 4
     // 2D table, post-classified: both quantities at the segment's end, the table bilinearly.
+#if PAIRED
+    vec2 q = textureLod(attrTex, tc, 0.0).rg;  // (value, attribute) interleaved: one fetch
+#else
     vec2 q = vec2(textureLod(volumeTex, tc, 0.0).r, textureLod(attrTex, tc, 0.0).r);
+#endif
     vec4 c = textureLod(table2Tex, clamp(q * table2Scale + table2Offset, table2HalfTexel, 1.0 - table2HalfTexel), 0.0);
     return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
 #elif CLASSIFICATION != 0

@@ -12,18 +12,11 @@
 #include <cmath>
 
 #include "../data/SyntheticDicom.h"
+#include "CliRun.h"
 
 namespace {
-struct Run {
-    int code;
-    QByteArray out, err;
-};
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(TFD_CLI), args);
-    p.waitForFinished(60000);
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = tfd::test::CliRun;
+using tfd::test::cli;
 }  // namespace
 
 class TestCli : public QObject {

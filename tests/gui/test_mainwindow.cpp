@@ -13,9 +13,13 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace tfd;
@@ -124,6 +128,62 @@ private slots:
         QVERIFY(w.document().transferFunction().equals(*w.document().history()->node(first)->tf));
     }
 
+    void theFieldSelectorSetsTheFieldEveryDesignerUses() {
+        // An RGB DICOM (pydicom's test file) opens as luminance, red, green and blue: picking
+        // green in the shell's selector moves the TF, its histogram, the slice views and the probe
+        // to that field, in one undo step, and the session keeps it.
+        const QString rgb = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files/SC_rgb_rle_2frame.dcm");
+        if (!QFile::exists(rgb)) QSKIP("pydicom's test files (python3-pydicom) are not installed");
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("rgb.tfsession"));
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QVERIFY(tfd::test::openAndWait(w, rgb));
+            auto* selector = w.findChild<QComboBox*>(QStringLiteral("fieldSelector"));
+            QVERIFY(selector && selector->isVisible());
+            QCOMPARE(selector->count(), 4);
+            QCOMPARE(selector->itemText(2), QStringLiteral("green"));
+            auto* axial = w.findChild<QWidget*>(QStringLiteral("mprAxial"));
+            QVERIFY(axial);
+            const QImage luminance = axial->grab().toImage();
+            const int undo = w.document().undoStack()->count();
+            selector->setFocus();
+            QTest::keyClick(selector, Qt::Key_Down);
+            QCOMPARE(w.document().activeField(), 1);
+            QCOMPARE(w.document().undoStack()->count(), undo + 1);  // each pick one step
+            QTest::keyClick(selector, Qt::Key_Down);
+            QCOMPARE(selector->currentIndex(), 2);
+            QCOMPARE(w.document().activeField(), 2);
+            QCOMPARE(w.document().transferFunction1D()->field(), 2);
+            QCOMPARE(w.document().undoStack()->count(), undo + 2);
+            QTest::qWait(200);
+            QVERIFY2(axial->grab().toImage() != luminance, "the slice view still shows the luminance");
+            // The probe over the slice view reads the selected field's value.
+            const auto& v = *w.document().volume();
+            tfd::test::hover(axial, axial->rect().center());
+            const auto probe = w.pluginContext().interaction().probe();
+            QVERIFY(probe);
+            const std::size_t i = v.index(int(probe->voxel.x()), int(probe->voxel.y()), int(probe->voxel.z()));
+            QCOMPARE(probe->value, v.field(2).value(i));
+            w.document().undoStack()->undo();
+            QCOMPARE(w.document().activeField(), 1);
+            QCOMPARE(selector->currentIndex(), 1);
+            w.document().undoStack()->redo();
+            QCOMPARE(selector->currentIndex(), 2);
+            QVERIFY(w.saveSession(session));
+        }
+        MainWindow again;
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QSignalSpy opened(&again, &MainWindow::volumeOpened);
+        again.openSession(session);
+        QVERIFY(opened.wait(30000));
+        QTRY_COMPARE(again.document().activeField(), 2);
+        QCOMPARE(again.findChild<QComboBox*>(QStringLiteral("fieldSelector"))->currentIndex(), 2);
+    }
+
     void brokenPluginsDoNotStopTheShell() {
         MainWindow w({QStringLiteral(TFD_BUNDLED_PLUGIN_DIR), QStringLiteral(TFD_TEST_PLUGIN_DIR)});
         w.show();
@@ -183,6 +243,51 @@ private slots:
         const QImage exported = w.view()->renderImage(QSize(640, 360));
         QCOMPARE(exported.size(), QSize(640, 360));
         QVERIFY(exported.pixelColor(320, 180) != QColor(24, 26, 32));
+    }
+
+    void twoDimensionalTfFromBoundariesOnARealScan() {
+        // As a user reaches it on ch2: boundary emphasis, Make 2D TF (one Kniss triangle per
+        // boundary), the 2D designer's dock showing the histogram under them, the 3D view drawing
+        // the 2D TF. The window is saved as docs/screenshots/tf2d-ch2.png is.
+        const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
+        if (!QFile::exists(ch2)) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(tfd::test::openAndWait(w, ch2));
+        w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.boundary"))->raise();
+        QObject* boundary = w.findChild<QObject*>(QStringLiteral("boundaryPanel"));
+        QVERIFY(boundary);
+        QSignalSpy analysed(boundary, SIGNAL(analysed()));
+        QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("analyseButton")), Qt::LeftButton);
+        QVERIFY(analysed.wait(60000));
+        auto* make2d = w.findChild<QPushButton*>(QStringLiteral("make2dButton"));
+        QVERIFY(make2d && make2d->isEnabled());
+        const int undo = w.document().undoStack()->count();
+        QTest::mouseClick(make2d, Qt::LeftButton);
+        QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("tf2d"));
+        QCOMPARE(w.document().undoStack()->count(), undo + 1);
+        const QJsonArray widgets = w.document().transferFunction().toJson().value("widgets").toArray();
+        QVERIFY(!widgets.isEmpty());
+        for (const QJsonValue& widget : widgets) QCOMPARE(widget.toObject().value("shape").toString(), QStringLiteral("triangle"));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.tf2d"));
+        dock->raise();
+        w.resizeDocks({dock}, {420}, Qt::Vertical);  // as a user drags the dock's edge up
+        QWidget* histogram = w.findChild<QWidget*>(QStringLiteral("histogram2DView"));
+        QVERIFY(histogram);
+        QTRY_VERIFY_WITH_TIMEOUT(histogram->isVisible(), 5000);
+        QTest::qWait(1500);  // the histogram job and the frame
+        QVERIFY2(w.view()->drawError().isEmpty(), qPrintable(w.view()->drawError()));
+        const QImage view = w.view()->grabFramebuffer();
+        int lit = 0;
+        for (int y = 0; y < view.height(); y += 4)
+            for (int x = 0; x < view.width(); x += 4) lit += view.pixelColor(x, y) != QColor(24, 26, 32);
+        QVERIFY2(lit > view.width() * view.height() / 16 / 20, qPrintable(QString::number(lit)));
+        QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/tf2d-ch2.png")));
+        // Undo in the shell takes the 1D TF back.
+        w.document().undoStack()->undo();
+        QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("tf1d"));
     }
 
     void somDesignerFromTheWindow() {

@@ -1,4 +1,5 @@
 #include "tfd/TfFormats.h"
+#include "tfd/KindFileFormats.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -110,7 +111,7 @@ QByteArray writeParaView(const TransferFunction1D& tf) {
 // --- Slicer .vp ---------------------------------------------------------------------------------
 
 // Slicer's gradient opacity: (gradient magnitude per mm, opacity) points.
-using GradientCurve = std::vector<std::pair<double, float>>;
+using GradientCurve = GradientOpacityCurve;
 
 bool trivial(const GradientCurve& g) {
     return std::all_of(g.begin(), g.end(), [](const auto& p) { return p.second >= 0.999f; });
@@ -388,8 +389,16 @@ QString TfFormats::name(Format f) {
 }
 
 QStringList TfFormats::nameFilters() {
-    return {tr("All transfer functions (*.json *.vp *.1dt *.tfi)"), tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
-            tr("3D Slicer volume property (*.vp *.vp.json)"),       tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)")};
+    // The plugins' formats join the list (and "all") while their kinds are registered.
+    QString globs = QStringLiteral("*.json *.vp *.1dt *.tfi");
+    QStringList plugins;
+    for (const KindFileFormat& f : KindFileFormat::all()) {
+        for (const QString& suffix : f.suffixes) globs += QStringLiteral(" *") + suffix;
+        plugins << f.filter;
+    }
+    return QStringList{tr("All transfer functions (%1)").arg(globs),     tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
+                       tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)")} +
+           plugins;
 }
 
 std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error) {
@@ -468,6 +477,8 @@ bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString
 
 std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::optional<ValueRange> range, QString* error,
                                                      std::optional<Format> format) {
+    if (!format)
+        if (const auto kindFormat = KindFileFormat::forPath(path)) return readWith(*kindFormat, path, error);
     if (!format) format = formatForPath(path);
     if (format == Format::Native) {
         QFile file(path);
@@ -485,11 +496,11 @@ std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::o
             }
         }
     }
-    if ((format == Format::SlicerVp || format == Format::SlicerJson) && TransferFunction::isKindRegistered(QStringLiteral("tf2d"))) {
-        // Slicer's gradient opacity, when it does something, makes the TF separable 2D: a 1D TF
-        // over the value times an opacity over the gradient magnitude (the 2D designer's kind,
-        // through its documented JSON). Without that plugin it is dropped, as Slicer's own 1D
-        // export would.
+    const auto separable = SeparableGradientKind::current();
+    if ((format == Format::SlicerVp || format == Format::SlicerJson) && separable) {
+        // Slicer's gradient opacity, when it does something, makes the TF separable: a 1D TF
+        // over the value times an opacity over the gradient magnitude, in the kind a plugin
+        // registered for that. Without one it is dropped, as Slicer's own 1D export would.
         QFile file(path);
         if (file.open(QIODevice::ReadOnly) && file.size() <= 64 * 1024 * 1024) {
             const QByteArray data = file.readAll();
@@ -503,45 +514,28 @@ std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::o
                 return nullptr;
             }
             if (trivial(gradient)) return one;
-            QJsonArray second;
-            for (const auto& [g, a] : gradient) second.append(QJsonArray{g, double(a)});
-            // Slicer's gradients are unsmoothed central differences: kernel 0.
-            const QJsonObject json{{"kind", "tf2d"},
-                                   {"attributes", QJsonArray{"value", "gradient-magnitude"}},
-                                   {"kernel", 0.0},
-                                   {"widgets", QJsonArray{}},
-                                   {"separable", QJsonObject{{"value", one->toJson()}, {"secondOpacity", second}}}};
-            auto tf = TransferFunction::fromJson(json, &why);
-            if (!tf && error) *error = tr("%1: %2").arg(path, why);
-            return tf;
+            return separable->make(*one, gradient);
         }
     }
     return read(path, range, error, format);
 }
 
-// A 2D TF's separable part for Slicer (a 1D TF and a gradient opacity), from its documented JSON;
-// nullopt, with the reason, when it has more than Slicer can hold.
+// A TF's separable parts for Slicer (a 1D TF and a gradient opacity), through the kind that
+// holds them; nullopt, with the reason, when it has more than Slicer can hold.
 std::optional<std::pair<TransferFunction1D, GradientCurve>> slicerPartsOf(const TransferFunction& tf, QString& why) {
-    const QJsonObject json = tf.toJson();
-    const QJsonArray attributes = json.value("attributes").toArray();
-    const QJsonObject separable = json.value("separable").toObject();
-    if (tf.kind() != QLatin1String("tf2d") || attributes != QJsonArray{"value", "gradient-magnitude"} || separable.isEmpty() ||
-        !json.value("widgets").toArray().isEmpty()) {
-        why = TfFormats::tr(
-                  "3D Slicer holds a 1D TF with a gradient opacity; this TF of kind \"%1\" is more than that "
-                  "(save it as TF Designer .json).")
-                  .arg(tf.kind());
-        return std::nullopt;
-    }
-    auto one = TransferFunction1D::fromJson1D(separable.value("value").toObject(), &why);
-    if (!one) return std::nullopt;
-    GradientCurve gradient;
-    for (const QJsonValue& p : separable.value("secondOpacity").toArray())
-        gradient.emplace_back(p.toArray().at(0).toDouble(), float(p.toArray().at(1).toDouble()));
-    return std::make_pair(*one, gradient);
+    const auto separable = SeparableGradientKind::current();
+    if (separable && separable->kind == tf.kind())
+        if (auto parts = separable->split(tf, &why)) return parts;
+    why = TfFormats::tr(
+              "3D Slicer holds a 1D TF with a gradient opacity; this TF of kind \"%1\" is more than that "
+              "(save it as TF Designer .json).")
+              .arg(tf.kind());
+    return std::nullopt;
 }
 
 bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format) {
+    if (!format)
+        if (const auto kindFormat = KindFileFormat::forPath(path)) return writeWith(*kindFormat, tf, path, error);
     if (!format) format = formatForPath(path);
     if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format);
     if (format == Format::SlicerVp || format == Format::SlicerJson) {
@@ -569,6 +563,44 @@ bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QStrin
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented)) < 0 || !file.commit()) {
+        if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+std::unique_ptr<TransferFunction> TfFormats::readWith(const KindFileFormat& format, const QString& path, QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("%1: cannot be read (%2).").arg(path, file.errorString());
+        return nullptr;
+    }
+    if (file.size() > 256 * 1024 * 1024) {
+        if (error) *error = tr("%1: %2 MiB is too large for a %3 file.").arg(path).arg(file.size() >> 20).arg(format.name);
+        return nullptr;
+    }
+    QString why;
+    auto tf = format.read ? format.read(file.readAll(), &why) : nullptr;
+    if (!tf && error) *error = tr("%1 (%2): %3").arg(path, format.name, format.read ? why : tr("the format is written only"));
+    return tf;
+}
+
+bool TfFormats::writeWith(const KindFileFormat& format, const TransferFunction& tf, const QString& path, QString* error) {
+    if (tf.kind() != format.kind || !format.write) {
+        if (error)
+            *error = !format.write ? tr("%1: the %2 format is read only.").arg(path, format.name)
+                                   : tr("%1: the %2 format holds transfer functions of kind \"%3\"; this one is of kind \"%4\".")
+                                         .arg(path, format.name, format.kind, tf.kind());
+        return false;
+    }
+    QString why;
+    const std::optional<QByteArray> bytes = format.write(tf, &why);
+    if (!bytes) {
+        if (error) *error = tr("%1 (%2): %3").arg(path, format.name, why);
+        return false;
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(*bytes) < 0 || !file.commit()) {
         if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
         return false;
     }

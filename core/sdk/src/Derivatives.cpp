@@ -174,10 +174,29 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
     const double hLo = h ? h->range(0).min : 0.0, hScale = h ? 65535.0 / h->range(0).span() : 0.0;
     std::uint16_t* gw = g->words();
     std::uint16_t* hw = h ? h->words() : nullptr;
+    const float gScaleF = float(gScale);
     parallelFor(d[2], threads, [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z) {
             if (control && control->isCancelled()) return;
-            for (int y = 0; y < d[1]; ++y)
+            for (int y = 0; y < d[1]; ++y) {
+                if (!second && y > 0 && y + 1 < d[1] && z > 0 && z + 1 < d[2] && d[0] > 2) {
+                    // An interior row, gradient only (the 2D TF's and the renderers' case): the
+                    // stencil without its face tests, which the compiler vectorises.
+                    const std::size_t row = st.sy * std::size_t(y) + st.sz * std::size_t(z);
+                    const float *c = st.f + row, *ym = c - st.sy, *yp = c + st.sy, *zm = c - st.sz, *zp = c + st.sz;
+                    const float hx = 0.5f * st.ix, hy = 0.5f * st.iy, hz = 0.5f * st.iz;
+                    std::uint16_t* out = gw + row;
+                    for (int x = 1; x + 1 < d[0]; ++x) {
+                        const float gx = hx * (c[x + 1] - c[x - 1]), gy = hy * (yp[x] - ym[x]), gz = hz * (zp[x] - zm[x]);
+                        out[x] = std::uint16_t(std::min(std::sqrt(gx * gx + gy * gy + gz * gz) * gScaleF + 0.5f, 65535.f));
+                    }
+                    for (int x : {0, d[0] - 1}) {
+                        float gv, hv = 0.f;
+                        st.at(x, y, z, false, gv, hv);
+                        out[x] = std::uint16_t(std::clamp(double(gv) * gScale + 0.5, 0.0, 65535.0));
+                    }
+                    continue;
+                }
                 for (int x = 0; x < d[0]; ++x) {
                     float gv, hv = 0.f;
                     st.at(x, y, z, second, gv, hv);
@@ -185,6 +204,7 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
                     gw[i] = std::uint16_t(std::clamp(double(gv) * gScale + 0.5, 0.0, 65535.0));
                     if (hw) hw[i] = std::uint16_t(std::clamp((double(hv) - hLo) * hScale + 0.5, 0.0, 65535.0));
                 }
+            }
         }
     });
     if (control) control->throwIfCancelled();

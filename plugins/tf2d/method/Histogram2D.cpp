@@ -20,8 +20,10 @@ struct AttributeReader {
 
 AttributeReader readerOf(const Attribute& a, const TransferFunction2D& tf, const Volume& volume, const derived::Derivatives& d) {
     AttributeReader r;
-    if (a.kind == Attribute::Kind::Value) r.field = &volume.field(tf.field());
-    else if (a.kind == Attribute::Kind::Field) r.field = &volume.field(std::min(a.field, volume.fieldCount() - 1));
+    if (a.kind == Attribute::Kind::Value)
+        r.field = &volume.field(tf.field());
+    else if (a.kind == Attribute::Kind::Field)
+        r.field = &volume.field(std::min(a.field, volume.fieldCount() - 1));
     else {
         r.derived = a.kind == Attribute::Kind::GradientMagnitude ? d.gradient.get() : d.second.get();
         r.scale = TransferFunction2D::unitScale(a, volume);
@@ -46,10 +48,46 @@ ValueRange axisRange(const Attribute& a, const AttributeReader& r, std::size_t v
     return a.kind == Attribute::Kind::GradientMagnitude ? ValueRange{0.0, m} : ValueRange{-m, m};
 }
 
+// The bin of each voxel along one axis, a block of voxels at a time: the field at its own type
+// (no per-voxel type switch), 16-bit derived words through a table of 65536 bins. -1: no bin
+// (not finite).
+class AxisBinner {
+public:
+    AxisBinner(const AttributeReader& r, const ValueRange& range, int bins)
+        : m_reader(r), m_min(range.min), m_scale(bins / range.span()), m_bins(bins) {
+        if (r.derived && r.derived->storage() == DerivedField::Storage::UInt16) {
+            m_lut.resize(65536);
+            const ValueRange& q = r.derived->range(0);
+            for (int w = 0; w < 65536; ++w) m_lut[std::size_t(w)] = bin((q.min + double(w) * (q.span() / 65535.0)) * r.scale);
+        }
+    }
+
+    void fill(std::size_t begin, std::size_t end, int* out) const {
+        if (!m_lut.empty()) {
+            const std::uint16_t* w = m_reader.derived->words();
+            for (std::size_t i = begin; i < end; ++i) *out++ = m_lut[w[i]];
+        } else if (m_reader.derived) {
+            for (std::size_t i = begin; i < end; ++i) *out++ = bin(m_reader.at(i));
+        } else {
+            visitTyped(*m_reader.field, [&](const auto* p) {
+                for (std::size_t i = begin; i < end; ++i) *out++ = bin(double(p[i]));
+            });
+        }
+    }
+
+private:
+    int bin(double v) const { return std::isfinite(v) ? std::clamp(int((v - m_min) * m_scale), 0, m_bins - 1) : -1; }
+
+    AttributeReader m_reader;
+    double m_min, m_scale;
+    int m_bins;
+    std::vector<int> m_lut;
+};
+
 }  // namespace
 
-Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, DerivedData* store, const TransferFunction2D& tf, int width,
-                                 int height, const JobControl* control) {
+Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, DerivedData* store, const TransferFunction2D& tf, int width, int height,
+                                 const JobControl* control) {
     Histogram2D h;
     h.width = std::max(2, width);
     h.height = std::max(2, height);
@@ -57,25 +95,29 @@ Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, De
     h.yAttribute = tf.y();
     const bool second = tf.x().kind == Attribute::Kind::SecondDerivative || tf.y().kind == Attribute::Kind::SecondDerivative;
     const bool anyDerived = tf.x().isDerived() || tf.y().isDerived();
-    const derived::Derivatives d =
-        anyDerived ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control) : derived::Derivatives{};
+    const derived::Derivatives d = anyDerived ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control)
+                                              : derived::Derivatives{};
     const std::size_t n = volume->voxelCount();
     const AttributeReader rx = readerOf(tf.x(), tf, *volume, d), ry = readerOf(tf.y(), tf, *volume, d);
     h.x = axisRange(tf.x(), rx, n);
     h.y = axisRange(tf.y(), ry, n);
-    const double sx = h.width / h.x.span(), sy = h.height / h.y.span();
+    const AxisBinner binX(rx, h.x, h.width), binY(ry, h.y, h.height);
     const int threads = detail::threadCount();
-    std::vector<std::vector<std::uint32_t>> partial(std::size_t(threads), std::vector<std::uint32_t>(std::size_t(h.width) * std::size_t(h.height), 0));
+    std::vector<std::vector<std::uint32_t>> partial(std::size_t(threads),
+                                                    std::vector<std::uint32_t>(std::size_t(h.width) * std::size_t(h.height), 0));
     detail::parallelFor(threads, threads, [&](int t0, int t1) {
+        constexpr std::size_t kBlock = 16384;
+        std::vector<int> bx(kBlock), by(kBlock);
         for (int t = t0; t < t1; ++t) {
             auto& counts = partial[std::size_t(t)];
             const std::size_t begin = n * std::size_t(t) / std::size_t(threads), end = n * std::size_t(t + 1) / std::size_t(threads);
-            for (std::size_t i = begin; i < end; ++i) {
-                if ((i & 0xfffff) == 0 && control && control->isCancelled()) return;
-                const double vx = rx.at(i), vy = ry.at(i);
-                if (!std::isfinite(vx) || !std::isfinite(vy)) continue;
-                const int bx = std::clamp(int((vx - h.x.min) * sx), 0, h.width - 1), by = std::clamp(int((vy - h.y.min) * sy), 0, h.height - 1);
-                ++counts[std::size_t(by) * std::size_t(h.width) + std::size_t(bx)];
+            for (std::size_t b = begin; b < end; b += kBlock) {
+                if (control && control->isCancelled()) return;
+                const std::size_t e = std::min(end, b + kBlock);
+                binX.fill(b, e, bx.data());
+                binY.fill(b, e, by.data());
+                for (std::size_t k = 0; k < e - b; ++k)
+                    if ((bx[k] | by[k]) >= 0) ++counts[std::size_t(by[k]) * std::size_t(h.width) + std::size_t(bx[k])];
             }
         }
     });

@@ -19,7 +19,7 @@ namespace tfd::tf2d {
 
 struct Histogram2D {
     int width = 0, height = 0;
-    ValueRange x, y;  // in the TF's units (data units, per mm, per mm^2)
+    ValueRange x, y;                    // in the TF's units (data units, per mm, per mm^2)
     std::vector<std::uint32_t> counts;  // row j holds y bin j (y grows upwards)
     std::uint32_t maxCount = 0;
     Attribute xAttribute, yAttribute;

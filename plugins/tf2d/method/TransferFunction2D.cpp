@@ -31,10 +31,10 @@ bool readPair(const QJsonObject& o, const char* key, double& a, double& b) {
 
 QString Attribute::name() const {
     switch (kind) {
-    case Kind::Value: return QStringLiteral("value");
-    case Kind::GradientMagnitude: return QStringLiteral("gradient-magnitude");
-    case Kind::SecondDerivative: return QStringLiteral("second-derivative");
-    case Kind::Field: return QStringLiteral("field:%1").arg(field);
+        case Kind::Value: return QStringLiteral("value");
+        case Kind::GradientMagnitude: return QStringLiteral("gradient-magnitude");
+        case Kind::SecondDerivative: return QStringLiteral("second-derivative");
+        case Kind::Field: return QStringLiteral("field:%1").arg(field);
     }
     return {};
 }
@@ -53,48 +53,44 @@ std::optional<Attribute> Attribute::parse(const QString& name) {
 
 float Widget::opacityAt(double x, double y, double aspect) const {
     switch (shape) {
-    case Shape::Rectangle: {
-        const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
-        if (hx <= 0 || hy <= 0) return 0.f;
-        const double t = std::max(std::abs(x - 0.5 * (x0 + x1)) / hx, std::abs(y - 0.5 * (y0 + y1)) / hy);
-        return colour.a * ramp(t, falloff);
-    }
-    case Shape::Triangle: {
-        // Zero wide at y = 0, halfWidth wide at y = y1: a boundary's arch in value x gradient.
-        if (y < y0 || y > y1 || y <= 0.0 || y1 <= 0.0) return 0.f;
-        const double hw = halfWidth * y / y1;
-        if (hw <= 0) return 0.f;
-        return colour.a * ramp(std::abs(x - centreX) / hw, falloff);
-    }
-    case Shape::Gaussian: {
-        if (sigmaX <= 0 || sigmaY <= 0 || aspect <= 0) return 0.f;
-        // Turned in the plane where y is measured in units of `aspect` (the TF's, so that a turn
-        // looks like one on the histogram): there the ellipse's axes are sigmaX and sigmaY / aspect.
-        const double a = angleDegrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
-        const double dx = x - centreX, dy = (y - centreY) / aspect;
-        const double u = c * dx + s * dy, v = -s * dx + c * dy;
-        const double d2 = (u / sigmaX) * (u / sigmaX) + (v * aspect / sigmaY) * (v * aspect / sigmaY);
-        if (d2 > 9.0) return 0.f;
-        return colour.a * float(std::exp(-0.5 * d2));
-    }
+        case Shape::Rectangle: {
+            const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
+            if (hx <= 0 || hy <= 0) return 0.f;
+            const double t = std::max(std::abs(x - 0.5 * (x0 + x1)) / hx, std::abs(y - 0.5 * (y0 + y1)) / hy);
+            return colour.a * ramp(t, falloff);
+        }
+        case Shape::Triangle: {
+            // Zero wide at y = 0, halfWidth wide at y = y1: a boundary's arch in value x gradient.
+            if (y < y0 || y > y1 || y <= 0.0 || y1 <= 0.0) return 0.f;
+            const double hw = halfWidth * y / y1;
+            if (hw <= 0) return 0.f;
+            return colour.a * ramp(std::abs(x - centreX) / hw, falloff);
+        }
+        case Shape::Gaussian: {
+            if (sigmaX <= 0 || sigmaY <= 0 || aspect <= 0) return 0.f;
+            // Turned in the plane where y is measured in units of `aspect` (the TF's, so that a turn
+            // looks like one on the histogram): there the ellipse's axes are sigmaX and sigmaY / aspect.
+            const double a = angleDegrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+            const double dx = x - centreX, dy = (y - centreY) / aspect;
+            const double u = c * dx + s * dy, v = -s * dx + c * dy;
+            const double d2 = (u / sigmaX) * (u / sigmaX) + (v * aspect / sigmaY) * (v * aspect / sigmaY);
+            if (d2 > 9.0) return 0.f;
+            return colour.a * float(std::exp(-0.5 * d2));
+        }
     }
     return 0.f;
 }
 
 void Widget::bounds(double& left, double& right, double& bottom, double& top, double aspect) const {
     switch (shape) {
-    case Shape::Rectangle:
-        left = x0, right = x1, bottom = y0, top = y1;
-        return;
-    case Shape::Triangle:
-        left = centreX - halfWidth, right = centreX + halfWidth, bottom = std::max(0.0, y0), top = y1;
-        return;
-    case Shape::Gaussian: {
-        // Three sigmas of the longer axis, in any direction (the turn is in the aspect's plane).
-        const double r = 3.0 * std::max(sigmaX, sigmaY / std::max(aspect, 1e-300));
-        left = centreX - r, right = centreX + r, bottom = centreY - r * aspect, top = centreY + r * aspect;
-        return;
-    }
+        case Shape::Rectangle: left = x0, right = x1, bottom = y0, top = y1; return;
+        case Shape::Triangle: left = centreX - halfWidth, right = centreX + halfWidth, bottom = std::max(0.0, y0), top = y1; return;
+        case Shape::Gaussian: {
+            // Three sigmas of the longer axis, in any direction (the turn is in the aspect's plane).
+            const double r = 3.0 * std::max(sigmaX, sigmaY / std::max(aspect, 1e-300));
+            left = centreX - r, right = centreX + r, bottom = centreY - r * aspect, top = centreY + r * aspect;
+            return;
+        }
     }
 }
 
@@ -172,7 +168,8 @@ Classification TransferFunction2D::classify(const ClassifyContext& context) cons
         const Attribute& a = *attrs[k];
         ranges[k] = rangeOf(a, volume, context.derived);
         if (!ranges[k]) {
-            if (a.kind == Attribute::Kind::Field) return Classification::refused(tr("it reads field %1, which the volume does not have.").arg(a.field));
+            if (a.kind == Attribute::Kind::Field)
+                return Classification::refused(tr("it reads field %1, which the volume does not have.").arg(a.field));
             return Classification::refused(tr("the %1 of field %2 (kernel %3 voxels) is not computed yet.")
                                                .arg(a.kind == Attribute::Kind::GradientMagnitude ? tr("gradient magnitude") : tr("second derivative"))
                                                .arg(m_field)
@@ -219,34 +216,30 @@ QJsonObject TransferFunction2D::toJson() const {
     for (const Widget& w : m_widgets) {
         QJsonObject o{{"color", QJsonArray{w.colour.r, w.colour.g, w.colour.b}}, {"opacity", w.colour.a}};
         switch (w.shape) {
-        case Widget::Shape::Rectangle:
-            o.insert("shape", "rectangle");
-            o.insert("value", pair(w.x0, w.x1));
-            o.insert("gradient", pair(w.y0, w.y1));
-            o.insert("falloff", w.falloff);
-            break;
-        case Widget::Shape::Triangle:
-            o.insert("shape", "triangle");
-            o.insert("value", w.centreX);
-            o.insert("halfWidth", w.halfWidth);
-            o.insert("gradient", pair(w.y0, w.y1));
-            o.insert("falloff", w.falloff);
-            break;
-        case Widget::Shape::Gaussian:
-            o.insert("shape", "gaussian");
-            o.insert("centre", pair(w.centreX, w.centreY));
-            o.insert("sigma", pair(w.sigmaX, w.sigmaY));
-            o.insert("angle", w.angleDegrees);
-            break;
+            case Widget::Shape::Rectangle:
+                o.insert("shape", "rectangle");
+                o.insert("value", pair(w.x0, w.x1));
+                o.insert("gradient", pair(w.y0, w.y1));
+                o.insert("falloff", w.falloff);
+                break;
+            case Widget::Shape::Triangle:
+                o.insert("shape", "triangle");
+                o.insert("value", w.centreX);
+                o.insert("halfWidth", w.halfWidth);
+                o.insert("gradient", pair(w.y0, w.y1));
+                o.insert("falloff", w.falloff);
+                break;
+            case Widget::Shape::Gaussian:
+                o.insert("shape", "gaussian");
+                o.insert("centre", pair(w.centreX, w.centreY));
+                o.insert("sigma", pair(w.sigmaX, w.sigmaY));
+                o.insert("angle", w.angleDegrees);
+                break;
         }
         widgets.append(o);
     }
-    QJsonObject json{{"kind", kindName()},
-                     {"attributes", QJsonArray{m_x.name(), m_y.name()}},
-                     {"field", m_field},
-                     {"kernel", m_kernel},
-                     {"resolution", QJsonArray{m_width, m_height}},
-                     {"aspect", m_aspect},
+    QJsonObject json{{"kind", kindName()}, {"attributes", QJsonArray{m_x.name(), m_y.name()}}, {"field", m_field},
+                     {"kernel", m_kernel}, {"resolution", QJsonArray{m_width, m_height}},      {"aspect", m_aspect},
                      {"widgets", widgets}};
     if (m_separable) {
         QJsonArray second;
@@ -265,8 +258,7 @@ std::unique_ptr<TransferFunction2D> TransferFunction2D::fromJson2D(const QJsonOb
     if (json.contains("attributes")) {
         const QJsonArray a = json.value("attributes").toArray();
         const auto x = Attribute::parse(a.at(0).toString()), y = Attribute::parse(a.at(1).toString());
-        if (a.size() != 2 || !x || !y)
-            return fail(tr("A 2D TF's \"attributes\" are two of value, gradient-magnitude, second-derivative, field:K."));
+        if (a.size() != 2 || !x || !y) return fail(tr("A 2D TF's \"attributes\" are two of value, gradient-magnitude, second-derivative, field:K."));
         tf->m_x = *x;
         tf->m_y = *y;
     }
@@ -279,14 +271,22 @@ std::unique_ptr<TransferFunction2D> TransferFunction2D::fromJson2D(const QJsonOb
     tf->m_height = std::clamp(res.at(1).toInt(kDefaultHeight), 2, 1024);
     const QJsonArray widgets = json.value("widgets").toArray();
     for (qsizetype i = 0; i < widgets.size(); ++i) {
+        // Numbered from 1 in messages, as a user counts them in the file.
+        const qsizetype n = i + 1;
+        if (!widgets[i].isObject()) return fail(tr("Widget %1 is not a JSON object.").arg(n));
         const QJsonObject o = widgets[i].toObject();
         Widget w;
         const QString shape = o.value("shape").toString();
-        const QJsonArray c = o.value("color").toArray(o.value("colour").toArray());
-        if (c.size() != 3) return fail(tr("Widget %1 needs \"color\": [r, g, b] from 0 to 1.").arg(i));
+        if (shape != QLatin1String("rectangle") && shape != QLatin1String("triangle") && shape != QLatin1String("gaussian"))
+            return fail(tr("Widget %1 has the unknown shape \"%2\" (rectangle, triangle or gaussian).").arg(n).arg(shape));
+        // Colour: white when absent; three numbers from 0 to 1 when given.
+        const QJsonValue colour = o.contains("color") ? o.value("color") : o.value("colour");
+        const QJsonArray c = colour.isUndefined() ? QJsonArray{1.0, 1.0, 1.0} : colour.toArray();
+        if (c.size() != 3 || !c[0].isDouble() || !c[1].isDouble() || !c[2].isDouble())
+            return fail(tr("Widget %1 needs \"color\": [r, g, b] from 0 to 1.").arg(n));
         w.colour = {float(std::clamp(c[0].toDouble(), 0.0, 1.0)), float(std::clamp(c[1].toDouble(), 0.0, 1.0)),
                     float(std::clamp(c[2].toDouble(), 0.0, 1.0)), float(std::clamp(o.value("opacity").toDouble(-1), -1.0, 1.0))};
-        if (w.colour.a < 0.f) return fail(tr("Widget %1 needs an \"opacity\" from 0 to 1.").arg(i));
+        if (w.colour.a < 0.f) return fail(tr("Widget %1 needs an \"opacity\" from 0 to 1.").arg(n));
         w.falloff = float(std::clamp(o.value("falloff").toDouble(0.0), 0.0, 1.0));
         bool ok = true;
         if (shape == QLatin1String("rectangle")) {
@@ -297,15 +297,13 @@ std::unique_ptr<TransferFunction2D> TransferFunction2D::fromJson2D(const QJsonOb
             w.centreX = o.value("value").toDouble(std::nan(""));
             w.halfWidth = o.value("halfWidth").toDouble(-1);
             ok = std::isfinite(w.centreX) && w.halfWidth > 0 && readPair(o, "gradient", w.y0, w.y1) && w.y1 > w.y0 && w.y1 > 0;
-        } else if (shape == QLatin1String("gaussian")) {
+        } else {
             w.shape = Widget::Shape::Gaussian;
             w.angleDegrees = o.value("angle").toDouble(0.0);
             ok = readPair(o, "centre", w.centreX, w.centreY) && readPair(o, "sigma", w.sigmaX, w.sigmaY) && w.sigmaX > 0 && w.sigmaY > 0 &&
                  std::isfinite(w.angleDegrees);
-        } else {
-            return fail(tr("Widget %1 has the unknown shape \"%2\" (rectangle, triangle or gaussian).").arg(i).arg(shape));
         }
-        if (!ok) return fail(tr("Widget %1 (%2) has missing or invalid extents.").arg(i).arg(shape));
+        if (!ok) return fail(tr("Widget %1 (%2) has missing or invalid extents.").arg(n).arg(shape));
         tf->m_widgets.push_back(w);
     }
     if (json.contains("separable")) {

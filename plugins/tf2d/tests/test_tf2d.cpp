@@ -5,11 +5,14 @@
 // on the middle value lights the false shell, a 2D rectangle at that value and low gradient does
 // not.
 #include "Histogram2D.h"
+#include "Tf2dFileFormats.h"
 #include "TransferFunction2D.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
+#include "tfd/KindFileFormats.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -34,8 +37,8 @@ std::shared_ptr<Volume> falseBoundaryVolume() {
     for (int z = 0; z < n; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
-                const double slab = 100.0 * phi((x - 6.0) / sigma) * phi((22.0 - x) / sigma) * phi((y - 12.0) / sigma) *
-                                    phi((52.0 - y) / sigma) * phi((z - 12.0) / sigma) * phi((52.0 - z) / sigma);
+                const double slab = 100.0 * phi((x - 6.0) / sigma) * phi((22.0 - x) / sigma) * phi((y - 12.0) / sigma) * phi((52.0 - y) / sigma) *
+                                    phi((z - 12.0) / sigma) * phi((52.0 - z) / sigma);
                 const double r = std::sqrt((x - 44.0) * (x - 44.0) + (y - 32.0) * (y - 32.0) + (z - 32.0) * (z - 32.0));
                 const double sphere = 200.0 * phi((12.0 - r) / sigma);
                 f.as<float>()[v->index(x, y, z)] = float(slab + sphere);
@@ -67,14 +70,17 @@ class TestTf2d : public QObject {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { registerKind(); }
+    void initTestCase() {
+        registerKind();
+        registerFileFormats();
+    }
 
     void widgetsFollowTheirDefinitions() {
         const Widget r = rectangle(10, 20, 0, 4, 0.8f);
         QCOMPARE(r.opacityAt(15, 2), 0.8f);
         QCOMPARE(r.opacityAt(9.9, 2), 0.f);
         QCOMPARE(r.opacityAt(15, 4.1), 0.f);
-        const Widget soft = rectangle(10, 20, 0, 4, 0.8f, 0.5f);  // ramps over the outer half
+        const Widget soft = rectangle(10, 20, 0, 4, 0.8f, 0.5f);     // ramps over the outer half
         QVERIFY(std::abs(soft.opacityAt(11.25, 2) - 0.4f) < 1e-5f);  // t = 0.75 -> (1 - 0.75) / 0.5
         QCOMPARE(soft.opacityAt(15, 2), 0.8f);
 
@@ -82,11 +88,11 @@ private slots:
         t.shape = Widget::Shape::Triangle;
         t.centreX = 100, t.halfWidth = 20, t.y0 = 0, t.y1 = 50;
         t.colour.a = 0.6f;
-        QCOMPARE(t.opacityAt(100, 0), 0.f);      // zero wide at zero gradient
-        QCOMPARE(t.opacityAt(119, 50), 0.6f);    // halfWidth wide at the top of its band
-        QCOMPARE(t.opacityAt(111, 25), 0.f);     // half as wide half way up: 10
+        QCOMPARE(t.opacityAt(100, 0), 0.f);    // zero wide at zero gradient
+        QCOMPARE(t.opacityAt(119, 50), 0.6f);  // halfWidth wide at the top of its band
+        QCOMPARE(t.opacityAt(111, 25), 0.f);   // half as wide half way up: 10
         QCOMPARE(t.opacityAt(109, 25), 0.6f);
-        QCOMPARE(t.opacityAt(100, 51), 0.f);     // above its band
+        QCOMPARE(t.opacityAt(100, 51), 0.f);  // above its band
 
         Widget g;
         g.shape = Widget::Shape::Gaussian;
@@ -123,7 +129,7 @@ private slots:
         QCOMPARE(int(two->widgets().size()), 3);
         const Rgba a = two->evaluate(100, 2);
         QVERIFY(std::abs(a.a - 0.7f) < 1e-6f && a.r == 1.f && std::abs(a.g - 0.5f) < 1e-6f);
-        QCOMPARE(two->evaluate(150, 9).a, 0.f);   // below the triangle's band
+        QCOMPARE(two->evaluate(150, 9).a, 0.f);  // below the triangle's band
         QVERIFY(two->evaluate(150, 30).a > 0.39f);
         QVERIFY(std::abs(two->evaluate(200, 20).a - 0.9f) < 1e-6f);
         // Written back and read again: the same TF.
@@ -137,7 +143,7 @@ private slots:
         widgets[1] = w;
         bad["widgets"] = widgets;
         QVERIFY(!TransferFunction::fromJson(bad, &error));
-        QVERIFY2(error.contains(QStringLiteral("Widget 1")), qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("Widget 2")), qPrintable(error));
     }
 
     void classifiesIntoATableOverValueAndGradient() {
@@ -149,7 +155,8 @@ private slots:
         store.reset(v);
         const Classification before = tf.classification({*v, &store});
         QVERIFY(!before.isDrawable());
-        QVERIFY2(before.refusal().contains(QStringLiteral("tf2d")) && before.refusal().contains(QStringLiteral("gradient")), qPrintable(before.refusal()));
+        QVERIFY2(before.refusal().contains(QStringLiteral("tf2d")) && before.refusal().contains(QStringLiteral("gradient")),
+                 qPrintable(before.refusal()));
         tf.prepare({v, &store, nullptr});
         QVERIFY(store.find(derived::gradientMagnitudeKey(0, TransferFunction2D::kDefaultKernel)));
         const Classification c = tf.classification({*v, &store});
@@ -185,7 +192,8 @@ private slots:
         options.background = Qt::black;
         options.preIntegrated = false;
         QString error;
-        const QImage a = renderVolume(*v, one, view, options, nullptr, &store, &error), b = renderVolume(*v, two, view, options, nullptr, &store, &error);
+        const QImage a = renderVolume(*v, one, view, options, nullptr, &store, &error),
+                     b = renderVolume(*v, two, view, options, nullptr, &store, &error);
         QVERIFY2(!a.isNull() && !b.isNull(), qPrintable(error));
         a.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/false-boundary-1d.png"));
         b.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/false-boundary-2d.png"));
@@ -194,8 +202,8 @@ private slots:
         const int slab1 = litColumns(a, 0, 56), slab2 = litColumns(b, 0, 56);
         const int shell1 = litColumns(a, 56, 128), shell2 = litColumns(b, 56, 128);
         qInfo("slab: %d px (1D), %d px (2D); false shell: %d px (1D), %d px (2D)", slab1, slab2, shell1, shell2);
-        QVERIFY(slab1 > 150 && slab2 * 2 > slab1);  // the true material in both (the 2D TF drops its edges)
-        QVERIFY(shell1 > 400);                      // the 1D TF lights the sphere's blurred edge
+        QVERIFY(slab1 > 150 && slab2 * 2 > slab1);                            // the true material in both (the 2D TF drops its edges)
+        QVERIFY(shell1 > 400);                                                // the 1D TF lights the sphere's blurred edge
         QVERIFY2(shell2 * 20 < shell1, qPrintable(QString::number(shell2)));  // the 2D TF does not
     }
 
@@ -228,6 +236,100 @@ private slots:
         // The derivatives went into the store: a 2D TF on the same volume finds them.
         QVERIFY(store.find(derived::gradientMagnitudeKey(0, TransferFunction2D::kDefaultKernel)));
         QCOMPARE(h.image().size(), QSize(128, 64));
+    }
+
+    // ParaView 5.11's own files (written by its pvbatch: a wavelet with two 2D TF boxes, as XML
+    // state and as Python state) read as the two rectangles ParaView holds.
+    void paraViewsStateFilesReadAsItWroteThem_data() {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("xml state") << QStringLiteral("paraview-5.11-wavelet-two-boxes.pvsm");
+        QTest::newRow("python state") << QStringLiteral("paraview-5.11-wavelet-two-boxes.py");
+    }
+
+    void paraViewsStateFilesReadAsItWroteThem() {
+        QFETCH(QString, file);
+        const QString path = QStringLiteral(TFD_SOURCE_DIR "/plugins/tf2d/tests/data/") + file;
+        const auto format = KindFileFormat::forPath(path);
+        QVERIFY(format);
+        QCOMPARE(format->name, QStringLiteral("paraview-2d"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QString error;
+        const auto tf = format->read(f.readAll(), &error);
+        QVERIFY2(tf, qPrintable(error));
+        const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
+        QVERIFY(two);
+        QCOMPARE(two->y().kind, Attribute::Kind::GradientMagnitude);
+        QCOMPARE(two->kernel(), 0.0);
+        QCOMPARE(int(two->widgets().size()), 2);
+        const Widget& a = two->widgets()[0];
+        const Widget& b = two->widgets()[1];
+        QCOMPARE(a.shape, Widget::Shape::Rectangle);
+        QCOMPARE(a.x0, 40.0);
+        QCOMPARE(a.x1, 140.0);
+        QCOMPARE(a.y1, 10.0);
+        QCOMPARE(a.colour.a, 0.5f);
+        QCOMPARE(b.x0, 150.0);
+        QCOMPARE(b.y0, 20.0);
+        QCOMPARE(b.y1, 50.0);
+        QCOMPARE(b.colour.b, 1.f);
+        QCOMPARE(b.colour.a, 0.8f);
+        // Written back as ParaView's Python, it reads the same.
+        const auto script = writeParaViewPython(*two, &error);
+        QVERIFY2(script, qPrintable(error));
+        QVERIFY(script->contains("GetTransferFunction2D(array)"));
+        const auto back = readParaViewPython(*script, &error);
+        QVERIFY2(back && back->equals(*two), qPrintable(error));
+    }
+
+    void paraViewGetsWhatABoxHoldsAndBadFilesAreNamed() {
+        TransferFunction2D tf;
+        Widget triangle;
+        tf.setWidgets({rectangle(0, 10, 0, 5, 0.5f), triangle});
+        QString error;
+        QVERIFY(!writeParaViewPython(tf, &error));
+        QVERIFY2(error.contains(QStringLiteral("widget 2 is a triangle")), qPrintable(error));
+        tf.setWidgets({rectangle(0, 10, 0, 5, 0.5f, 0.2f)});
+        QVERIFY(!writeParaViewPython(tf, &error));
+        QVERIFY2(error.contains(QStringLiteral("falloff")), qPrintable(error));
+        tf.setAttributes({Attribute::Kind::Value, 0}, {Attribute::Kind::SecondDerivative, 0});
+        QVERIFY(!writeParaViewPython(tf, &error));
+        QVERIFY2(error.contains(QStringLiteral("second-derivative")), qPrintable(error));
+        // Truncated XML, boxes that are not eight numbers each, a state without a 2D TF.
+        QVERIFY(!readParaViewState("<ServerManagerState><Proxy type=\"TransferFunction2D\"><Property name=\"Boxes\">", &error));
+        QVERIFY2(error.contains(QStringLiteral("XML")), qPrintable(error));
+        QVERIFY(!readParaViewPython("tf.Boxes = [1, 2, 3]", &error));
+        QVERIFY2(error.contains(QStringLiteral("multiple of 8")), qPrintable(error));
+        QVERIFY(!readParaViewPython("tf.Boxes = [0, 0, -1, 1, 1, 1, 1, 1]", &error));
+        QVERIFY2(error.contains(QStringLiteral("box 1")), qPrintable(error));
+        QVERIFY(!readParaViewState("<ServerManagerState/>", &error));
+        QVERIFY2(error.contains(QStringLiteral("no 2D")), qPrintable(error));
+    }
+
+    void slicersGradientOpacityIsASeparableTf() {
+        const auto separable = SeparableGradientKind::current();
+        QVERIFY(separable);
+        QCOMPARE(separable->kind, TransferFunction2D::kindName());
+        TransferFunction1D value({0, 255}, 256);
+        value.setPoints({{50, {1, 0, 0, 0}}, {200, {1, 1, 0, 0.8f}}});
+        const GradientOpacityCurve gradient{{0.0, 0.f}, {20.0, 1.f}};
+        const auto tf = separable->make(value, gradient);
+        QVERIFY(tf);
+        const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
+        QVERIFY(two && two->separable());
+        // Opacity is the product: half way up the gradient ramp, half the value's opacity.
+        const Rgba at = two->evaluate(200, 10);
+        QVERIFY2(std::abs(at.a - 0.4f) < 1e-4f, qPrintable(QString::number(at.a)));
+        QString why;
+        const auto parts = separable->split(*tf, &why);
+        QVERIFY2(parts, qPrintable(why));
+        QVERIFY(parts->first.equals(value));
+        QCOMPARE(parts->second, gradient);
+        // With widgets it is more than Slicer holds.
+        TransferFunction2D more = *two;
+        more.setWidgets({rectangle(0, 10, 0, 5, 0.5f)});
+        QVERIFY(!separable->split(more, &why));
+        QVERIFY(!why.isEmpty());
     }
 };
 

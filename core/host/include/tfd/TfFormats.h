@@ -17,7 +17,9 @@
 //
 // Formats that separate colour and opacity curves (ParaView, Slicer, Voreen) are merged into our
 // RGBA points at the union of their positions; formats without data units (ImageVis3D, normalised
-// Voreen domains) map through the data range given on import.
+// Voreen domains) map through the data range given on import. Formats of other kinds (ParaView's
+// 2D boxes, Slicer's gradient opacity as a separable 2D TF) come from the plugins that provide
+// the kinds (KindFileFormats.h); no kind is named here.
 
 #include "tfd/TransferFunction1D.h"
 
@@ -27,6 +29,8 @@
 #include <optional>
 
 namespace tfd {
+
+struct KindFileFormat;
 
 class TFHOST_EXPORT TfFormats {
     Q_DECLARE_TR_FUNCTIONS(tfd::TfFormats)
@@ -51,6 +55,10 @@ public:
     static std::unique_ptr<TransferFunction> readAny(const QString& path, std::optional<ValueRange> range, QString* error,
                                                      std::optional<Format> format = std::nullopt);
     static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
+    // With a format a plugin registered for its kind (KindFileFormats.h): `tf convert --format`
+    // by name. readAny and writeAny pick these by file name before the 1D formats.
+    static std::unique_ptr<TransferFunction> readWith(const KindFileFormat& format, const QString& path, QString* error);
+    static bool writeWith(const KindFileFormat& format, const TransferFunction& tf, const QString& path, QString* error);
     // What a TF holds, in a few words ("12 points over [-1000, 3000]", "kind som-map").
     static QString describe(const TransferFunction& tf);
 

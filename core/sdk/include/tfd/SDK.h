@@ -12,6 +12,7 @@
 #include "tfd/HistoryTree.h"
 #include "tfd/InteractionState.h"
 #include "tfd/JobRunner.h"
+#include "tfd/KindFileFormats.h"
 #include "tfd/Parallel.h"
 #include "tfd/PluginInterface.h"
 #include "tfd/Presets.h"

@@ -1,0 +1,150 @@
+// The 2D designer's command line, as scripts use it: render --tf with the documented JSON,
+// tf convert through Slicer's gradient opacity and ParaView's 2D boxes (and, where Debian's
+// paraview is installed, through ParaView itself), and tf2d histogram.
+#include "CliRun.h"
+
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using tfd::test::cli;
+
+namespace {
+
+bool writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+QByteArray readFile(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+int litPixels(const QImage& image) {
+    const QRgb background = image.pixel(0, 0);
+    int lit = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) lit += image.pixel(x, y) != background;
+    return lit;
+}
+
+}  // namespace
+
+class TestTf2dCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+private slots:
+    void renderReadsTheDocumentedForm() {
+        // The sample's values are CT-like (HU): soft tissue near 40, bone above 300.
+        const QString tf = m_dir.filePath(QStringLiteral("bone.tf2d.json"));
+        QVERIFY(writeFile(tf,
+                          "{\"kind\": \"tf2d\", \"attributes\": [\"value\", \"gradient-magnitude\"],\n"
+                          " \"widgets\": [\n"
+                          "  {\"shape\": \"triangle\", \"value\": 700, \"halfWidth\": 400, \"gradient\": [0, 2000], \"color\": [1, 0.9, 0.8], "
+                          "\"opacity\": 0.8},\n"
+                          "  {\"shape\": \"rectangle\", \"value\": [0, 100], \"gradient\": [0, 30], \"color\": [0.8, 0.3, 0.2], \"opacity\": 0.05},\n"
+                          "  {\"shape\": \"gaussian\", \"centre\": [300, 200], \"sigma\": [80, 100], \"angle\": 20, \"color\": [0.2, 0.5, 1], "
+                          "\"opacity\": 0.5}]}\n"));
+        const QString out = m_dir.filePath(QStringLiteral("bone.png"));
+        const auto run = cli({QStringLiteral("render"), QStringLiteral("sample:64"), QStringLiteral("--tf"), tf, QStringLiteral("--size"),
+                              QStringLiteral("128x128"), QStringLiteral("-o"), out});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QImage image(out);
+        QCOMPARE(image.size(), QSize(128, 128));
+        QVERIFY2(litPixels(image) > 128 * 128 / 10, qPrintable(QString::number(litPixels(image))));
+        // A widget list that is not one is named.
+        const QString bad = m_dir.filePath(QStringLiteral("bad.tf2d.json"));
+        QVERIFY(writeFile(bad, "{\"kind\": \"tf2d\", \"widgets\": [{\"shape\": \"hexagon\"}]}"));
+        const auto refused = cli({QStringLiteral("render"), QStringLiteral("sample:64"), QStringLiteral("--tf"), bad, QStringLiteral("-o"), out});
+        QCOMPARE(refused.code, 1);
+        QVERIFY2(refused.err.contains("bad.tf2d.json") && refused.err.contains("hexagon"), refused.err.constData());
+    }
+
+    void slicersGradientOpacitySurvivesTheRoundTrip() {
+        // A .vp as Slicer writes it: shading, lighting, scalar opacity, gradient opacity, colour.
+        const QString vp = m_dir.filePath(QStringLiteral("ct.vp"));
+        QVERIFY(writeFile(vp, "1\n1\n0.2\n0.9\n0.3\n10\n6 -1000 0 200 0.1 1500 0.9\n6 0 0 40 0.5 200 1\n8 -1000 0 0 0 1500 1 1 0.9\n"));
+        const QString json = m_dir.filePath(QStringLiteral("ct.json"));
+        const auto in = cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, json});
+        QVERIFY2(in.code == 0, in.err.constData());
+        QVERIFY2(in.out.contains("kind tf2d"), in.out.constData());
+        const QJsonObject tf = QJsonDocument::fromJson(readFile(json)).object();
+        QCOMPARE(tf.value("kind").toString(), QStringLiteral("tf2d"));
+        QCOMPARE(tf.value("separable").toObject().value("secondOpacity").toArray().size(), 3);
+        const QString back = m_dir.filePath(QStringLiteral("back.vp"));
+        const auto out = cli({QStringLiteral("tf"), QStringLiteral("convert"), json, back});
+        QVERIFY2(out.code == 0, out.err.constData());
+        const QList<QByteArray> lines = readFile(back).split('\n');
+        QVERIFY(lines.size() > 7);
+        QCOMPARE(lines[7].simplified(), QByteArray("6 0 0 40 0.5 200 1"));
+        // A Slicer file is 1D times a gradient opacity: widgets do not fit and are refused.
+        const QString box = m_dir.filePath(QStringLiteral("box.tf2d.json"));
+        QVERIFY(writeFile(box, "{\"kind\": \"tf2d\", \"widgets\": [{\"shape\": \"rectangle\", \"value\": [0, 1], \"gradient\": [0, 1], \"opacity\": 1}]}"));
+        const auto refused = cli({QStringLiteral("tf"), QStringLiteral("convert"), box, m_dir.filePath(QStringLiteral("box.vp"))});
+        QCOMPARE(refused.code, 1);
+        QVERIFY2(refused.err.contains("Slicer"), refused.err.constData());
+    }
+
+    void paraViewsBoxesConvertBothWays() {
+        const QString state = QStringLiteral(TFD_SOURCE_DIR "/plugins/tf2d/tests/data/paraview-5.11-wavelet-two-boxes.pvsm");
+        const QString json = m_dir.filePath(QStringLiteral("boxes.json"));
+        const auto in = cli({QStringLiteral("tf"), QStringLiteral("convert"), state, json});
+        QVERIFY2(in.code == 0, in.err.constData());
+        QCOMPARE(QJsonDocument::fromJson(readFile(json)).object().value("widgets").toArray().size(), 2);
+        const QString script = m_dir.filePath(QStringLiteral("boxes.py"));
+        const auto out = cli({QStringLiteral("tf"), QStringLiteral("convert"), json, script});
+        QVERIFY2(out.code == 0, out.err.constData());
+        QVERIFY(readFile(script).contains("tf2d.Boxes = [40, 0, 100, 10, 1, 0, 0, 0.5, 150, 20, 60, 30, 0.2"));
+        // Through ParaView itself: its pvbatch runs the script on a wavelet and saves its state,
+        // which reads back as the same two boxes.
+        const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
+        if (pvbatch.isEmpty()) QSKIP("Debian's paraview (pvbatch) is not installed: the round trip through ParaView is not run");
+        const QString driver = m_dir.filePath(QStringLiteral("driver.py"));
+        QVERIFY(writeFile(driver,
+                          "import sys\n"
+                          "from paraview.simple import *\n"
+                          "w = Wavelet()\n"
+                          "d = Show(w, GetActiveViewOrCreate('RenderView'))\n"
+                          "d.ColorArrayName = ['POINTS', 'RTData']\n"
+                          "SetActiveSource(w)\n"
+                          "exec(open(sys.argv[1]).read())\n"
+                          "SaveState(sys.argv[2])\n"));
+        const QString saved = m_dir.filePath(QStringLiteral("saved.pvsm"));
+        QProcess p;
+        p.start(pvbatch, {driver, script, saved});
+        QVERIFY(p.waitForFinished(120000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        const QString again = m_dir.filePath(QStringLiteral("again.json"));
+        QVERIFY(cli({QStringLiteral("tf"), QStringLiteral("convert"), saved, again}).code == 0);
+        QCOMPARE(QJsonDocument::fromJson(readFile(again)).object().value("widgets"), QJsonDocument::fromJson(readFile(json)).object().value("widgets"));
+    }
+
+    void histogramWritesTheImageAndItsAxes() {
+        const QString out = m_dir.filePath(QStringLiteral("hist.png"));
+        const auto run = cli({QStringLiteral("tf2d"), QStringLiteral("histogram"), QStringLiteral("sample:64"), QStringLiteral("--bins"),
+                              QStringLiteral("128x64"), QStringLiteral("-o"), out, QStringLiteral("--json")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(run.out).object();
+        QCOMPARE(j.value("attributes").toArray(), (QJsonArray{QStringLiteral("value"), QStringLiteral("gradient-magnitude")}));
+        QCOMPARE(j.value("bins").toArray(), (QJsonArray{128, 64}));
+        QCOMPARE(j.value("y").toArray().at(0).toDouble(), 0.0);
+        QVERIFY(j.value("y").toArray().at(1).toDouble() > 0.0);
+        QVERIFY(j.value("occupied_bins").toDouble() > 100);
+        QCOMPARE(QImage(out).size(), QSize(128, 64));
+        const auto bad = cli({QStringLiteral("tf2d"), QStringLiteral("histogram"), QStringLiteral("sample:64"), QStringLiteral("--attributes"),
+                              QStringLiteral("value,colour"), QStringLiteral("-o"), out});
+        QCOMPARE(bad.code, 2);
+        QVERIFY2(bad.err.contains("colour"), bad.err.constData());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTf2dCli)
+#include "test_tf2d_cli.moc"
