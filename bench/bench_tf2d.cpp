@@ -55,9 +55,10 @@ void measure(const char* name, const std::shared_ptr<const Volume>& v) {
         if (a.binCentres.empty()) std::printf("-");
     });
     const auto& d = v->dimensions();
-    std::printf("tf2d_histogram %s %dx%dx%d: 256x256 bins %.3f s (gradient included; %zu bins occupied), derivatives cached %.3f s; "
-                "boundary analysis %.3f s; histogram / analysis %.2f\n",
-                name, d[0], d[1], d[2], histogram, occupied, cached, analysis, histogram / analysis);
+    std::printf(
+        "tf2d_histogram %s %dx%dx%d: 256x256 bins %.3f s (gradient included; %zu bins occupied), derivatives cached %.3f s; "
+        "boundary analysis %.3f s; histogram / analysis %.2f\n",
+        name, d[0], d[1], d[2], histogram, occupied, cached, analysis, histogram / analysis);
 }
 
 }  // namespace
@@ -72,8 +73,10 @@ int main(int argc, char** argv) {
         NullJobControl control;
         QString error;
         std::shared_ptr<const Volume> v(VolumeIO::open(ch2, control, &error));
-        if (v) measure("ch2", v);
-        else std::printf("ch2: %s\n", qPrintable(error));
+        if (v)
+            measure("ch2", v);
+        else
+            std::printf("ch2: %s\n", qPrintable(error));
     }
     return 0;
 }

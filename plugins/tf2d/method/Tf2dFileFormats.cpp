@@ -70,7 +70,8 @@ std::unique_ptr<TransferFunction2D> readParaViewState(const QByteArray& xml, QSt
         reader.readNext();
         if (reader.isStartElement()) {
             const auto a = reader.attributes();
-            if (reader.name() == QLatin1String("Proxy")) inTf2d = a.value("type") == QLatin1String("TransferFunction2D");
+            if (reader.name() == QLatin1String("Proxy"))
+                inTf2d = a.value("type") == QLatin1String("TransferFunction2D");
             else if (reader.name() == QLatin1String("Property")) {
                 property = a.value("name").toString();
                 inBoxes = inTf2d && property == QLatin1String("Boxes") && !found;
@@ -99,8 +100,8 @@ std::unique_ptr<TransferFunction2D> readParaViewPython(const QByteArray& script,
     const QString text = QString::fromUtf8(script);
     std::vector<double> values;
     for (auto it = boxes.globalMatch(text); it.hasNext() && values.empty();) values = numbersIn(it.next().captured(1));
-    return fromBoxes(values, noGradient.match(text).hasMatch() ? Attribute{Attribute::Kind::Field, 1} : Attribute{Attribute::Kind::GradientMagnitude, 0},
-                     error);
+    return fromBoxes(
+        values, noGradient.match(text).hasMatch() ? Attribute{Attribute::Kind::Field, 1} : Attribute{Attribute::Kind::GradientMagnitude, 0}, error);
 }
 
 std::optional<QByteArray> writeParaViewPython(const TransferFunction2D& tf, QString* error) {

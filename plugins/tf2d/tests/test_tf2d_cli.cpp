@@ -87,7 +87,8 @@ private slots:
         QCOMPARE(lines[7].simplified(), QByteArray("6 0 0 40 0.5 200 1"));
         // A Slicer file is 1D times a gradient opacity: widgets do not fit and are refused.
         const QString box = m_dir.filePath(QStringLiteral("box.tf2d.json"));
-        QVERIFY(writeFile(box, "{\"kind\": \"tf2d\", \"widgets\": [{\"shape\": \"rectangle\", \"value\": [0, 1], \"gradient\": [0, 1], \"opacity\": 1}]}"));
+        QVERIFY(writeFile(
+            box, "{\"kind\": \"tf2d\", \"widgets\": [{\"shape\": \"rectangle\", \"value\": [0, 1], \"gradient\": [0, 1], \"opacity\": 1}]}"));
         const auto refused = cli({QStringLiteral("tf"), QStringLiteral("convert"), box, m_dir.filePath(QStringLiteral("box.vp"))});
         QCOMPARE(refused.code, 1);
         QVERIFY2(refused.err.contains("Slicer"), refused.err.constData());
@@ -124,7 +125,8 @@ private slots:
         QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
         const QString again = m_dir.filePath(QStringLiteral("again.json"));
         QVERIFY(cli({QStringLiteral("tf"), QStringLiteral("convert"), saved, again}).code == 0);
-        QCOMPARE(QJsonDocument::fromJson(readFile(again)).object().value("widgets"), QJsonDocument::fromJson(readFile(json)).object().value("widgets"));
+        QCOMPARE(QJsonDocument::fromJson(readFile(again)).object().value("widgets"),
+                 QJsonDocument::fromJson(readFile(json)).object().value("widgets"));
     }
 
     void histogramWritesTheImageAndItsAxes() {

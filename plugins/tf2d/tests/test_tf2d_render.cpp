@@ -93,9 +93,9 @@ private slots:
             for (Backend backend : {Backend::RayCast, Backend::Slicer})
                 for (bool shading : {false, true})
                     for (bool clipped : {false, true})
-                        QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3%4")
-                                                     .arg(QLatin1String(volume), gl::backendName(backend), shading ? "shaded" : "unshaded",
-                                                          clipped ? " clipped" : "")))
+                        QTest::newRow(qPrintable(
+                            QStringLiteral("%1 %2 %3%4")
+                                .arg(QLatin1String(volume), gl::backendName(backend), shading ? "shaded" : "unshaded", clipped ? " clipped" : "")))
                             << QString::fromLatin1(volume) << int(backend) << shading << clipped;
     }
 
