@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
     <name>main</name>
@@ -7,12 +8,78 @@
         <translation>Projete funções de transferência para visualização volumétrica direta.</translation>
     </message>
     <message>
-        <source>Save a picture of the window to &lt;file&gt; once the volume is shown, then quit.</source>
-        <translation>Salva uma imagem da janela em &lt;file&gt; quando o volume for exibido e encerra.</translation>
-    </message>
-    <message>
         <source>Volume, DICOM folder or session (.tfds) to open (several volumes: one multi-field volume); the sample when omitted.</source>
         <translation>Volume, pasta DICOM ou sessão (.tfds) a abrir (vários volumes: um volume de vários campos); a amostra quando omitido.</translation>
+    </message>
+    <message>
+        <source>Save a picture of the window to &lt;file&gt; once the volume is shown, then quit (exit status 3 when the view cannot draw the transfer function).</source>
+        <translation>Salva uma imagem da janela em &lt;file&gt; assim que o volume for exibido e sai (código de saída 3 quando a vista não consegue desenhar a função de transferência).</translation>
+    </message>
+    <message>
+        <source>Load plugins from &lt;folder&gt; only (repeatable) instead of the bundled, TFDESIGNER_PLUGIN_PATH and user folders.</source>
+        <translation>Carrega plugins apenas de &lt;folder&gt; (repetível) em vez dos incluídos, de TFDESIGNER_PLUGIN_PATH e das pastas do usuário.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd</name>
+    <message>
+        <source>its %1 axis reads derived data of another grid</source>
+        <translation>seu eixo %1 lê dados derivados de outra grade</translation>
+    </message>
+    <message>
+        <source>its %1 axis reads field %2, which the volume does not have</source>
+        <translation>seu eixo %1 lê o campo %2, que o volume não tem</translation>
+    </message>
+    <message>
+        <source>its %1 axis has an empty range</source>
+        <translation>seu eixo %1 tem um intervalo vazio</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::Classification</name>
+    <message>
+        <source>1D table</source>
+        <translation>tabela 1D</translation>
+    </message>
+    <message>
+        <source>2D table</source>
+        <translation>tabela 2D</translation>
+    </message>
+    <message>
+        <source>coordinate lookup</source>
+        <translation>consulta por coordenadas</translation>
+    </message>
+    <message>
+        <source>per-voxel colours</source>
+        <translation>cores por voxel</translation>
+    </message>
+    <message>
+        <source>refused</source>
+        <translation>recusada</translation>
+    </message>
+    <message>
+        <source>the volume has no field</source>
+        <translation>o volume não tem campo</translation>
+    </message>
+    <message>
+        <source>its table has fewer than two entries</source>
+        <translation>sua tabela tem menos de duas entradas</translation>
+    </message>
+    <message>
+        <source>its %1 x %2 table holds %3 entries</source>
+        <translation>sua tabela %1 x %2 contém %3 entradas</translation>
+    </message>
+    <message>
+        <source>its per-voxel coordinates do not fit the volume (three 16-bit components per voxel are needed)</source>
+        <translation>suas coordenadas por voxel não cabem no volume (são necessárias três componentes de 16 bits por voxel)</translation>
+    </message>
+    <message>
+        <source>its lookup texture holds %1 texels for resolution %2</source>
+        <translation>sua textura de consulta contém %1 texels para a resolução %2</translation>
+    </message>
+    <message>
+        <source>its per-voxel colours do not cover the volume</source>
+        <translation>suas cores por voxel não cobrem o volume</translation>
     </message>
 </context>
 <context>
@@ -31,10 +98,52 @@
     </message>
 </context>
 <context>
+    <name>tfd::DerivedData</name>
+    <message>
+        <source>its grid is not the volume&apos;s</source>
+        <translation>sua grade não é a do volume</translation>
+    </message>
+    <message>
+        <source>derived data &quot;%1&quot;: %2</source>
+        <translation>dados derivados &quot;%1&quot;: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::DerivedField</name>
+    <message>
+        <source>a derived field without three dimensions</source>
+        <translation>um campo derivado sem três dimensões</translation>
+    </message>
+    <message>
+        <source>a derived field with %1 components (1 to 4)</source>
+        <translation>um campo derivado com %1 componentes (1 a 4)</translation>
+    </message>
+    <message>
+        <source>a derived field of unknown storage &quot;%1&quot;</source>
+        <translation>um campo derivado de armazenamento desconhecido &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>a derived field holding %1 bytes where its layout needs %2</source>
+        <translation>um campo derivado com %1 bytes onde seu formato precisa de %2</translation>
+    </message>
+</context>
+<context>
     <name>tfd::Document</name>
     <message>
         <source>Restore saved transfer function</source>
         <translation>Restaurar função de transferência salva</translation>
+    </message>
+    <message>
+        <source>No volume is open.</source>
+        <translation>Nenhum volume está aberto.</translation>
+    </message>
+    <message>
+        <source>field %1</source>
+        <translation>campo %1</translation>
+    </message>
+    <message>
+        <source>Work on %1</source>
+        <translation>Trabalhar em %1</translation>
     </message>
 </context>
 <context>
@@ -61,6 +170,10 @@
             <numerusform>Renderizando %n miniaturas</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Preparing the transfer function</source>
+        <translation>Preparando a função de transferência</translation>
+    </message>
 </context>
 <context>
     <name>tfd::JobRunner</name>
@@ -70,18 +183,37 @@
     </message>
 </context>
 <context>
-    <name>tfd::MapTransferFunction</name>
+    <name>tfd::MapCoordinates</name>
     <message>
-        <source>A map TF's "map" must be grid or sphere, not "%1".</source>
-        <translation>O "map" de uma FT de mapa deve ser grid ou sphere, não "%1".</translation>
+        <source>map coordinates (%1)</source>
+        <translation>coordenadas no mapa (%1)</translation>
     </message>
     <message>
-        <source>A map TF's resolution %1 is outside 8 to 512.</source>
+        <source>map coordinates need three 16-bit components per voxel</source>
+        <translation>as coordenadas no mapa precisam de três componentes de 16 bits por voxel</translation>
+    </message>
+    <message>
+        <source>map coordinates of unknown topology &quot;%1&quot;</source>
+        <translation>coordenadas no mapa de topologia desconhecida &quot;%1&quot;</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::MapTransferFunction</name>
+    <message>
+        <source>A map TF&apos;s &quot;map&quot; must be grid or sphere, not &quot;%1&quot;.</source>
+        <translation>O &quot;map&quot; de uma FT de mapa deve ser grid ou sphere, não &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <source>A map TF&apos;s resolution %1 is outside 8 to 512.</source>
         <translation>A resolução %1 de uma FT de mapa está fora de 8 a 512.</translation>
     </message>
     <message>
         <source>A map TF holds %1 bytes of texels where %2 are needed.</source>
         <translation>Uma FT de mapa contém %1 bytes de texels onde são necessários %2.</translation>
+    </message>
+    <message>
+        <source>the voxels&apos; map coordinates (%1) are not computed for this volume: train the map, or open the session that holds them.</source>
+        <translation>as coordenadas no mapa dos voxels (%1) não foram calculadas para este volume: treine o mapa ou abra a sessão que as contém.</translation>
     </message>
 </context>
 <context>
@@ -110,32 +242,32 @@
         <translation>compilado para a versão %1 da interface de plugins, mas este aplicativo oferece a %2</translation>
     </message>
     <message>
-        <source>wrong interface id "%1" (expected "%2")</source>
-        <translation>identificador de interface errado "%1" (esperado "%2")</translation>
+        <source>wrong interface id &quot;%1&quot; (expected &quot;%2&quot;)</source>
+        <translation>identificador de interface errado &quot;%1&quot; (esperado &quot;%2&quot;)</translation>
     </message>
     <message>
-        <source>metadata has a missing or malformed "id" ("%1")</source>
-        <translation>metadados com "id" ausente ou malformado ("%1")</translation>
+        <source>metadata has a missing or malformed &quot;id&quot; (&quot;%1&quot;)</source>
+        <translation>metadados com &quot;id&quot; ausente ou malformado (&quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>metadata has no "name"</source>
-        <translation>metadados sem "name"</translation>
+        <source>metadata has no &quot;name&quot;</source>
+        <translation>metadados sem &quot;name&quot;</translation>
     </message>
     <message>
-        <source>metadata has a missing or malformed "version" ("%1")</source>
-        <translation>metadados com "version" ausente ou malformado ("%1")</translation>
+        <source>metadata has a missing or malformed &quot;version&quot; (&quot;%1&quot;)</source>
+        <translation>metadados com &quot;version&quot; ausente ou malformado (&quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>metadata has a missing or malformed "compatVersion" ("%1")</source>
-        <translation>metadados com "compatVersion" ausente ou malformado ("%1")</translation>
+        <source>metadata has a missing or malformed &quot;compatVersion&quot; (&quot;%1&quot;)</source>
+        <translation>metadados com &quot;compatVersion&quot; ausente ou malformado (&quot;%1&quot;)</translation>
     </message>
     <message>
-        <source>"compatVersion" %1 is newer than "version" %2</source>
-        <translation>"compatVersion" %1 é mais recente que "version" %2</translation>
+        <source>&quot;compatVersion&quot; %1 is newer than &quot;version&quot; %2</source>
+        <translation>&quot;compatVersion&quot; %1 é mais recente que &quot;version&quot; %2</translation>
     </message>
     <message>
-        <source>duplicate plugin id "%1" (already loaded from %2)</source>
-        <translation>identificador de plugin duplicado "%1" (já carregado de %2)</translation>
+        <source>duplicate plugin id &quot;%1&quot; (already loaded from %2)</source>
+        <translation>identificador de plugin duplicado &quot;%1&quot; (já carregado de %2)</translation>
     </message>
     <message>
         <source>cannot be loaded: %1</source>
@@ -196,23 +328,27 @@
         <source>its history tree is broken: %1</source>
         <translation>sua árvore de histórico está corrompida: %1</translation>
     </message>
+    <message>
+        <source>the session cannot be applied: %1</source>
+        <translation>a sessão não pode ser aplicada: %1</translation>
+    </message>
 </context>
 <context>
     <name>tfd::TextureVolume</name>
     <message>
-        <source>The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. Measurements and the CPU renderer use the full data.</source>
+        <source>The volume (%1 x %2 x %3) exceeds the GPU&apos;s limits; it is shown downsampled to %4 x %5 x %6. Measurements and the CPU renderer use the full data.</source>
         <translation>O volume (%1 x %2 x %3) excede os limites da GPU; ele é exibido reduzido para %4 x %5 x %6. As medições e o renderizador de CPU usam os dados completos.</translation>
     </message>
 </context>
 <context>
     <name>tfd::TfFormats</name>
     <message>
-        <source>ParaView colour map: "RGBPoints" must hold x, r, g, b groups.</source>
-        <translation>Mapa de cores do ParaView: "RGBPoints" deve conter grupos x, r, g, b.</translation>
+        <source>ParaView colour map: &quot;RGBPoints&quot; must hold x, r, g, b groups.</source>
+        <translation>Mapa de cores do ParaView: &quot;RGBPoints&quot; deve conter grupos x, r, g, b.</translation>
     </message>
     <message>
-        <source>ParaView colour map: "Points" must hold x, alpha, midpoint, sharpness groups.</source>
-        <translation>Mapa de cores do ParaView: "Points" deve conter grupos x, alfa, ponto médio, nitidez.</translation>
+        <source>ParaView colour map: &quot;Points&quot; must hold x, alpha, midpoint, sharpness groups.</source>
+        <translation>Mapa de cores do ParaView: &quot;Points&quot; deve conter grupos x, alfa, ponto médio, nitidez.</translation>
     </message>
     <message>
         <source>Slicer volume property: %1</source>
@@ -257,10 +393,6 @@
     <message>
         <source>Voreen TF: no keys.</source>
         <translation>FT do Voreen: nenhuma chave.</translation>
-    </message>
-    <message>
-        <source>All transfer functions (*.json *.vp *.1dt *.tfi)</source>
-        <translation>Todas as funções de transferência (*.json *.vp *.1dt *.tfi)</translation>
     </message>
     <message>
         <source>TF Designer (*.json)</source>
@@ -309,6 +441,54 @@
     <message>
         <source>%1: cannot be written (%2).</source>
         <translation>%1: não pode ser gravado (%2).</translation>
+    </message>
+    <message>
+        <source>All transfer functions (%1)</source>
+        <translation>Todas as funções de transferência (%1)</translation>
+    </message>
+    <message>
+        <source>%1: the transfer function kind &quot;%2&quot; is provided by a plugin that is not loaded.</source>
+        <translation>%1: o tipo de função de transferência &quot;%2&quot; é fornecido por um plugin que não está carregado.</translation>
+    </message>
+    <message>
+        <source>3D Slicer holds a 1D TF with a gradient opacity; this TF of kind &quot;%1&quot; is more than that (save it as TF Designer .json).</source>
+        <translation>O 3D Slicer guarda uma TF 1D com opacidade por gradiente; esta TF do tipo &quot;%1&quot; é mais do que isso (salve-a como .json do TF Designer).</translation>
+    </message>
+    <message>
+        <source>%1: only one-dimensional transfer functions can be written for other tools; this one is of kind &quot;%2&quot; (save it as TF Designer .json).</source>
+        <translation>%1: apenas funções de transferência unidimensionais podem ser gravadas para outras ferramentas; esta é do tipo &quot;%2&quot; (salve-a como .json do TF Designer).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read (%2).</source>
+        <translation>%1: não pode ser lido (%2).</translation>
+    </message>
+    <message>
+        <source>%1: %2 MiB is too large for a %3 file.</source>
+        <translation>%1: %2 MiB é grande demais para um arquivo %3.</translation>
+    </message>
+    <message>
+        <source>%1 (%2): %3</source>
+        <translation>%1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>the format is written only</source>
+        <translation>o formato é apenas de gravação</translation>
+    </message>
+    <message>
+        <source>%1: the %2 format is read only.</source>
+        <translation>%1: o formato %2 é apenas de leitura.</translation>
+    </message>
+    <message>
+        <source>%1: the %2 format holds transfer functions of kind &quot;%3&quot;; this one is of kind &quot;%4&quot;.</source>
+        <translation>%1: o formato %2 guarda funções de transferência do tipo &quot;%3&quot;; esta é do tipo &quot;%4&quot;.</translation>
+    </message>
+    <message>
+        <source>%1 points over [%2, %3]</source>
+        <translation>%1 pontos sobre [%2, %3]</translation>
+    </message>
+    <message>
+        <source>kind %1</source>
+        <translation>tipo %1</translation>
     </message>
 </context>
 <context>
@@ -361,22 +541,34 @@
 <context>
     <name>tfd::TransferFunction</name>
     <message>
-        <source>Unknown transfer function kind "%1".</source>
-        <translation>Tipo de função de transferência desconhecido "%1".</translation>
+        <source>Unknown transfer function kind &quot;%1&quot;.</source>
+        <translation>Tipo de função de transferência desconhecido &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <source>The transfer function kind &quot;%1&quot; is provided by a plugin that is not loaded: it is kept unchanged (and saved back as it is), but cannot be shown or edited.</source>
+        <translation>O tipo de função de transferência &quot;%1&quot; é fornecido por um plugin que não está carregado: ela é mantida inalterada (e salva de volta como está), mas não pode ser exibida nem editada.</translation>
+    </message>
+    <message>
+        <source>Transfer function kind &quot;%1&quot;: %2.</source>
+        <translation>Tipo de função de transferência &quot;%1&quot;: %2.</translation>
+    </message>
+    <message>
+        <source>Transfer function kind &quot;%1&quot;: %2</source>
+        <translation>Tipo de função de transferência &quot;%1&quot;: %2</translation>
     </message>
 </context>
 <context>
     <name>tfd::TransferFunction1D</name>
     <message>
-        <source>Not a 1D transfer function (kind "%1").</source>
-        <translation>Não é uma função de transferência 1D (tipo "%1").</translation>
+        <source>Not a 1D transfer function (kind &quot;%1&quot;).</source>
+        <translation>Não é uma função de transferência 1D (tipo &quot;%1&quot;).</translation>
     </message>
     <message>
-        <source>The transfer function's "range" must be two numbers.</source>
-        <translation>O "range" da função de transferência deve ter dois números.</translation>
+        <source>The transfer function&apos;s &quot;range&quot; must be two numbers.</source>
+        <translation>O &quot;range&quot; da função de transferência deve ter dois números.</translation>
     </message>
     <message>
-        <source>The transfer function's range [%1, %2] is not valid.</source>
+        <source>The transfer function&apos;s range [%1, %2] is not valid.</source>
         <translation>O intervalo [%1, %2] da função de transferência não é válido.</translation>
     </message>
     <message>
@@ -390,6 +582,13 @@
     <message>
         <source>Control point %1 holds a value that is not a number.</source>
         <translation>O ponto de controle %1 contém um valor que não é um número.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::UnknownTransferFunction</name>
+    <message>
+        <source>no loaded plugin provides this kind, so it cannot be drawn (it is kept unchanged).</source>
+        <translation>nenhum plugin carregado fornece este tipo, então ela não pode ser desenhada (é mantida inalterada).</translation>
     </message>
 </context>
 <context>
@@ -418,8 +617,8 @@
 <context>
     <name>tfd::VolumeIO</name>
     <message>
-        <source>The sample size "%1" must be a whole number from 8 to 1024.</source>
-        <translation>O tamanho da amostra "%1" deve ser um número inteiro de 8 a 1024.</translation>
+        <source>The sample size &quot;%1&quot; must be a whole number from 8 to 1024.</source>
+        <translation>O tamanho da amostra &quot;%1&quot; deve ser um número inteiro de 8 a 1024.</translation>
     </message>
     <message>
         <source>%1: no such file or folder.</source>
@@ -462,12 +661,8 @@
         <translation>%1 tem %2 voxels, mas %3 tem %4: os campos de um volume devem compartilhar a grade.</translation>
     </message>
     <message>
-        <source>%1 has another voxel spacing than %2; the first file's geometry is used.</source>
+        <source>%1 has another voxel spacing than %2; the first file&apos;s geometry is used.</source>
         <translation>%1 tem outro espaçamento de voxel que %2; usa-se a geometria do primeiro arquivo.</translation>
-    </message>
-    <message>
-        <source>%1: not a DICOM series source (dicom-series:N:PATH).</source>
-        <translation>%1: não é uma fonte de série DICOM (dicom-series:N:CAMINHO).</translation>
     </message>
     <message>
         <source>%1: there is no series %2 (the scan found %3).</source>
@@ -536,6 +731,10 @@
     <message>
         <source>MetaImage (*.mha)</source>
         <translation>MetaImage (*.mha)</translation>
+    </message>
+    <message>
+        <source>%1: not a DICOM series source (dicom-series:N[.V]:PATH).</source>
+        <translation>%1: não é uma fonte de série DICOM (dicom-series:N[.V]:CAMINHO).</translation>
     </message>
 </context>
 <context>
@@ -645,6 +844,13 @@
     <message>
         <source>Reason</source>
         <translation>Motivo</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 x %n volume(s)</source>
+        <translation>
+            <numerusform>%1 x %n volume</numerusform>
+            <numerusform>%1 x %n volumes</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -847,8 +1053,8 @@
         <translation>Tamanho (largura x altura):</translation>
     </message>
     <message>
-        <source>"%1" is not a size from 1x1 to 16384x16384.</source>
-        <translation>"%1" não é um tamanho de 1x1 a 16384x16384.</translation>
+        <source>&quot;%1&quot; is not a size from 1x1 to 16384x16384.</source>
+        <translation>&quot;%1&quot; não é um tamanho de 1x1 a 16384x16384.</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
@@ -895,7 +1101,7 @@
         <translation>Exportar função de transferência</translation>
     </message>
     <message>
-        <source>%1 is not the volume this session was made with (its checksum differs). Apply the session's transfer functions to it anyway?</source>
+        <source>%1 is not the volume this session was made with (its checksum differs). Apply the session&apos;s transfer functions to it anyway?</source>
         <translation>%1 não é o volume com que esta sessão foi feita (a soma de verificação difere). Aplicar as funções de transferência da sessão mesmo assim?</translation>
     </message>
     <message>
@@ -913,10 +1119,6 @@
     <message>
         <source>Imported %1</source>
         <translation>Importado: %1</translation>
-    </message>
-    <message>
-        <source>Only one-dimensional transfer functions can be exported to other tools.</source>
-        <translation>Somente funções de transferência unidimensionais podem ser exportadas para outras ferramentas.</translation>
     </message>
     <message>
         <source>Exported %1</source>
@@ -949,10 +1151,6 @@
     <message>
         <source>High-Quality &amp;Map TFs</source>
         <translation>&amp;FTs de Mapa em Alta Qualidade</translation>
-    </message>
-    <message>
-        <source>SOM map TFs: evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
-        <translation>FTs de mapa SOM: avaliar a FT em cada voxel e sombrear com o gradiente da opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
     </message>
     <message>
         <source>Open Volume (several files: one multi-field volume)</source>
@@ -1051,6 +1249,38 @@
         <source>P&amp;erspective Projection</source>
         <translation>Projeção em p&amp;erspectiva</translation>
     </message>
+    <message>
+        <source>Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
+        <translation>TFs de mapa (consultadas pelas coordenadas no mapa de cada voxel): avalia a TF em cada voxel e sombreia com o gradiente de opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
+    </message>
+    <message>
+        <source>Reset &amp;Layout</source>
+        <translation>Restaurar &amp;Layout</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source> Field </source>
+        <translation> Campo </translation>
+    </message>
+    <message>
+        <source>The field the transfer function, its histogram, boundary emphasis, the slice views and the probe use</source>
+        <translation>O campo que a função de transferência, seu histograma, a ênfase de fronteiras, as fatias e a sonda usam</translation>
+    </message>
+    <message>
+        <source>field %1</source>
+        <translation>campo %1</translation>
+    </message>
+    <message>
+        <source>The state of the plugin &quot;%1&quot; is kept unchanged: the plugin is not loaded.</source>
+        <translation>O estado do plugin &quot;%1&quot; é mantido inalterado: o plugin não está carregado.</translation>
+    </message>
+    <message>
+        <source>Dismiss</source>
+        <translation>Dispensar</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MprPanel</name>
@@ -1143,7 +1373,7 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>O arquivo contém exatamente estes %1 bytes.</translation>
     </message>
     <message>
-        <source>These voxels take %1 of the file's %2 bytes; the rest is left unread.</source>
+        <source>These voxels take %1 of the file&apos;s %2 bytes; the rest is left unread.</source>
         <translation>Estes voxels ocupam %1 dos %2 bytes do arquivo; o resto não é lido.</translation>
     </message>
     <message>
@@ -1166,7 +1396,7 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Fatias alinhadas à vista</translation>
     </message>
     <message>
-        <source>Ray casting stops at opaque material and skips empty blocks; the slicer is the source system's 3D-texture method</source>
+        <source>Ray casting stops at opaque material and skips empty blocks; the slicer is the source system&apos;s 3D-texture method</source>
         <translation>O lançamento de raios para em material opaco e salta blocos vazios; as fatias são o método de textura 3D do sistema original</translation>
     </message>
     <message>
@@ -1324,7 +1554,7 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Deslocar plano de corte</translation>
     </message>
     <message>
-        <source>The clipping plane's slice: hover to probe a voxel, click to raise its opacity</source>
+        <source>The clipping plane&apos;s slice: hover to probe a voxel, click to raise its opacity</source>
         <translation>A fatia do plano de corte: passe o mouse para sondar um voxel, clique para aumentar sua opacidade</translation>
     </message>
     <message>
@@ -1338,6 +1568,17 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Turn clipping plane</source>
         <translation>Girar plano de corte</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::derived</name>
+    <message>
+        <source>gradient magnitude (field %1, kernel %2 voxels)</source>
+        <translation>magnitude do gradiente (campo %1, núcleo de %2 voxels)</translation>
+    </message>
+    <message>
+        <source>second derivative along the gradient (field %1, kernel %2 voxels)</source>
+        <translation>segunda derivada ao longo do gradiente (campo %1, núcleo de %2 voxels)</translation>
     </message>
 </context>
 <context>
@@ -1395,10 +1636,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>espaçamento irregular</translation>
     </message>
     <message>
-        <source>uneven slice spacing (median %1 mm)</source>
-        <translation>espaçamento irregular entre fatias (mediana %1 mm)</translation>
-    </message>
-    <message>
         <source>missing slices: %1</source>
         <translation>fatias faltando: %1</translation>
     </message>
@@ -1431,8 +1668,93 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>sem posições de fatia: empilhado por número de instância e quadro.</translation>
     </message>
     <message>
-        <source>%1 of its %2 images share a position with another, and no time, trigger or acquisition attribute tells them apart.</source>
-        <translation>%1 de suas %2 imagens compartilham a posição com outra, e nenhum atributo de tempo, disparo ou aquisição as distingue.</translation>
+        <source>temporal position %1</source>
+        <translation>posição temporal %1</translation>
+    </message>
+    <message>
+        <source>trigger time %1 ms</source>
+        <translation>tempo de disparo %1 ms</translation>
+    </message>
+    <message>
+        <source>diffusion (b-value and direction)</source>
+        <translation>difusão (valor b e direção)</translation>
+    </message>
+    <message>
+        <source>b = %1 s/mm2</source>
+        <translation>b = %1 s/mm2</translation>
+    </message>
+    <message>
+        <source>b = %1 s/mm2, direction (%2, %3, %4)</source>
+        <translation>b = %1 s/mm2, direção (%2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>acquisition %1</source>
+        <translation>aquisição %1</translation>
+    </message>
+    <message>
+        <source>dimension index %1</source>
+        <translation>índice de dimensão %1</translation>
+    </message>
+    <message>
+        <source>dimension index %1 = %2</source>
+        <translation>índice de dimensão %1 = %2</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>arquivo</translation>
+    </message>
+    <message>
+        <source>file %1</source>
+        <translation>arquivo %1</translation>
+    </message>
+    <message>
+        <source>instance order %1</source>
+        <translation>ordem de instância %1</translation>
+    </message>
+    <message>
+        <source>the order of instance numbers</source>
+        <translation>a ordem dos números de instância</translation>
+    </message>
+    <message>
+        <source>uneven slice spacing (from %1 to %2 mm)</source>
+        <translation>espaçamento irregular entre fatias (de %1 a %2 mm)</translation>
+    </message>
+    <message numerus="yes">
+        <source>grid grown by %n row(s)</source>
+        <translation>
+            <numerusform>grade aumentada em %n linha</numerusform>
+            <numerusform>grade aumentada em %n linhas</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source> and %n column(s)</source>
+        <translation>
+            <numerusform> e %n coluna</numerusform>
+            <numerusform> e %n colunas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> to %1 x %2, so no shifted slice is cut off.</source>
+        <translation> para %1 x %2, para que nenhuma fatia deslocada seja cortada.</translation>
+    </message>
+    <message>
+        <source>Siemens mosaic: %1 slices of %2 x %3 cut from each %4 x %5 image.</source>
+        <translation>Mosaico Siemens: %1 fatias de %2 x %3 recortadas de cada imagem de %4 x %5.</translation>
+    </message>
+    <message numerus="yes">
+        <source>GE epi_pepolar (UserData12 %1): the rows of %n reversed-polarity volume(s) put back in order.</source>
+        <translation>
+            <numerusform>GE epi_pepolar (UserData12 %1): as linhas de %n volume de polaridade invertida foram reordenadas.</numerusform>
+            <numerusform>GE epi_pepolar (UserData12 %1): as linhas de %n volumes de polaridade invertida foram reordenadas.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 of its %2 images share a position with another, and nothing tells them apart (time, trigger, diffusion, acquisition, dimension index, instance order).</source>
+        <translation>%1 de suas %2 imagens compartilham uma posição com outra, e nada as distingue (tempo, disparo, difusão, aquisição, índice de dimensão, ordem de instância).</translation>
+    </message>
+    <message>
+        <source>%1 volumes at the same %2 positions, told apart by %3: opened as one field each (%4).</source>
+        <translation>%1 volumes nas mesmas %2 posições, distinguidos por %3: abertos como um campo cada (%4).</translation>
     </message>
 </context>
 <context>
@@ -1494,18 +1816,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>%1: %2 A pasta foi varrida em seu lugar.</translation>
     </message>
     <message>
-        <source>%1 lists no images; scanned the folder instead.</source>
-        <translation>%1 não lista imagens; a pasta foi varrida em seu lugar.</translation>
-    </message>
-    <message>
-        <source>%1 lists %2 files, %3 of them missing; scanned the folder instead.</source>
-        <translation>%1 lista %2 arquivos, %3 deles ausentes; a pasta foi varrida em seu lugar.</translation>
-    </message>
-    <message>
-        <source>%1 lists %2 images.</source>
-        <translation>%1 lista %2 imagens.</translation>
-    </message>
-    <message>
         <source>empty file (0 bytes).</source>
         <translation>arquivo vazio (0 bytes).</translation>
     </message>
@@ -1518,16 +1828,51 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>imagem localizadora (%1) da série %2, deixada de fora.</translation>
     </message>
     <message>
-        <source>multi-frame file %1</source>
-        <translation>arquivo multiquadro %1</translation>
-    </message>
-    <message>
         <source>image with another orientation than the rest of series %1 (a localizer?), left out.</source>
         <translation>imagem com orientação diferente do resto da série %1 (localizadora?), deixada de fora.</translation>
     </message>
     <message>
         <source>split from series %1: %2.</source>
         <translation>separada da série %1: %2.</translation>
+    </message>
+    <message>
+        <source>%1, %2: there is no volume %3 (it has %4).</source>
+        <translation>%1, %2: não há volume %3 (há %4).</translation>
+    </message>
+    <message>
+        <source>%1, %2: a colour series of %3 volumes; open one volume at a time.</source>
+        <translation>%1, %2: uma série colorida de %3 volumes; abra um volume por vez.</translation>
+    </message>
+    <message numerus="yes">
+        <source> through %n directory file(s)</source>
+        <translation>
+            <numerusform> por %n arquivo de diretório</numerusform>
+            <numerusform> por %n arquivos de diretório</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 lists no images%2; scanned the folder instead.</source>
+        <translation>%1 não lista imagens%2; a pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists %2 files%3, %4 of them missing; scanned the folder instead.</source>
+        <translation>%1 lista %2 arquivos%3, %4 deles ausentes; a pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists %2 images%3 but the folder holds %4 DICOM files; scanned the folder instead.</source>
+        <translation>%1 lista %2 imagens%3, mas a pasta contém %4 arquivos DICOM; a pasta foi varrida em seu lugar.</translation>
+    </message>
+    <message>
+        <source>%1 lists %2 images%3.</source>
+        <translation>%1 lista %2 imagens%3.</translation>
+    </message>
+    <message>
+        <source>its SeriesInstanceUID is shared by series numbers %1: split by series number.</source>
+        <translation>seu SeriesInstanceUID é compartilhado pelos números de série %1: separado por número de série.</translation>
+    </message>
+    <message>
+        <source>image types %1 and %2 on slices that do not overlap: one acquisition, kept together.</source>
+        <translation>tipos de imagem %1 e %2 em fatias que não se sobrepõem: uma só aquisição, mantida junta.</translation>
     </message>
 </context>
 <context>
@@ -1608,11 +1953,11 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>dados de pixel em ponto flutuante (mapas paramétricos) não são suportados.</translation>
     </message>
     <message>
-        <source>compressed as %1 (%2), which this build's DCMTK cannot decode%3.</source>
+        <source>compressed as %1 (%2), which this build&apos;s DCMTK cannot decode%3.</source>
         <translation>comprimido como %1 (%2), que o DCMTK desta compilação não decodifica%3.</translation>
     </message>
     <message>
-        <source> (Debian's DCMTK has no JPEG 2000 decoder)</source>
+        <source> (Debian&apos;s DCMTK has no JPEG 2000 decoder)</source>
         <translation> (o DCMTK do Debian não tem decodificador JPEG 2000)</translation>
     </message>
     <message>
@@ -1634,6 +1979,18 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>the DICOMDIR has no directory records.</source>
         <translation>o DICOMDIR não tem registros de diretório.</translation>
+    </message>
+    <message>
+        <source>a directory file (it lists other files, as a DICOMDIR does).</source>
+        <translation>um arquivo de diretório (lista outros arquivos, como um DICOMDIR).</translation>
+    </message>
+    <message>
+        <source>the directory file %1 refers back to itself or an upper one.</source>
+        <translation>o arquivo de diretório %1 refere-se de volta a si mesmo ou a um superior.</translation>
+    </message>
+    <message>
+        <source>directory files nested more than 16 deep (at %1).</source>
+        <translation>arquivos de diretório aninhados a mais de 16 níveis (em %1).</translation>
     </message>
 </context>
 <context>
@@ -1667,16 +2024,16 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>%1: não pode ser aberto (%2).</translation>
     </message>
     <message>
-        <source>%1: not a NRRD file (it does not start with "NRRD000").</source>
-        <translation>%1: não é um arquivo NRRD (não começa com "NRRD000").</translation>
+        <source>%1: not a NRRD file (it does not start with &quot;NRRD000&quot;).</source>
+        <translation>%1: não é um arquivo NRRD (não começa com &quot;NRRD000&quot;).</translation>
     </message>
     <message>
         <source>%1: the NRRD header never ends (no blank line before the data).</source>
         <translation>%1: o cabeçalho NRRD não termina (não há linha em branco antes dos dados).</translation>
     </message>
     <message>
-        <source>%1: NRRD encoding "%2" is not supported (raw or gzip).</source>
-        <translation>%1: a codificação NRRD "%2" não é suportada (raw ou gzip).</translation>
+        <source>%1: NRRD encoding &quot;%2&quot; is not supported (raw or gzip).</source>
+        <translation>%1: a codificação NRRD &quot;%2&quot; não é suportada (raw ou gzip).</translation>
     </message>
     <message>
         <source>%1: NRRD data split over several files is not supported.</source>
@@ -1695,16 +2052,16 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>%1: um MetaImage de %2 dimensões; somente volumes 3D podem ser abertos.</translation>
     </message>
     <message>
-        <source>%1: MetaImage element type "%2" is not supported.</source>
-        <translation>%1: o tipo de elemento MetaImage "%2" não é suportado.</translation>
+        <source>%1: MetaImage element type &quot;%2&quot; is not supported.</source>
+        <translation>%1: o tipo de elemento MetaImage &quot;%2&quot; não é suportado.</translation>
     </message>
     <message>
         <source>%1: MetaImage with %2 channels; only scalar volumes can be opened.</source>
         <translation>%1: MetaImage com %2 canais; somente volumes escalares podem ser abertos.</translation>
     </message>
     <message>
-        <source>%1: MetaImage DimSize must be three positive whole numbers ("%2").</source>
-        <translation>%1: DimSize do MetaImage deve ter três números inteiros positivos ("%2").</translation>
+        <source>%1: MetaImage DimSize must be three positive whole numbers (&quot;%2&quot;).</source>
+        <translation>%1: DimSize do MetaImage deve ter três números inteiros positivos (&quot;%2&quot;).</translation>
     </message>
     <message>
         <source>%1: MetaImage data split over several files is not supported.</source>
@@ -1775,8 +2132,8 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>%1: um NRRD de %2 dimensões; podem ser abertos volumes 3D (ou 4D, o último eixo como campos).</translation>
     </message>
     <message>
-        <source>%1: NRRD "sizes" must be %2 positive whole numbers ("%3").</source>
-        <translation>%1: "sizes" do NRRD deve ter %2 números inteiros positivos ("%3").</translation>
+        <source>%1: NRRD &quot;sizes&quot; must be %2 positive whole numbers (&quot;%3&quot;).</source>
+        <translation>%1: &quot;sizes&quot; do NRRD deve ter %2 números inteiros positivos (&quot;%3&quot;).</translation>
     </message>
     <message>
         <source>%1: a 4D NRRD with %2 entries on its last axis; at most 64 fields can be opened.</source>
@@ -1807,8 +2164,8 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>%1: MetaImage guarda um só campo aqui; grave um .nrrd ou .nii.gz para todos os %2 campos.</translation>
     </message>
     <message>
-        <source>%1: NRRD type "%2" is not supported (8, 16 or 32-bit integers, float or double).</source>
-        <translation>%1: o tipo NRRD "%2" não é suportado (inteiros de 8, 16 ou 32 bits, float ou double).</translation>
+        <source>%1: NRRD type &quot;%2&quot; is not supported (8, 16 or 32-bit integers, float or double).</source>
+        <translation>%1: o tipo NRRD &quot;%2&quot; não é suportado (inteiros de 8, 16 ou 32 bits, float ou double).</translation>
     </message>
     <message>
         <source>%1: the voxels cannot be compressed.</source>
@@ -1834,10 +2191,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation> sigma</translation>
     </message>
     <message>
-        <source> % of range</source>
-        <translation> % do intervalo</translation>
-    </message>
-    <message>
         <source>Derivative scale</source>
         <translation>Escala das derivadas</translation>
     </message>
@@ -1856,10 +2209,6 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Opacity to</source>
         <translation>Opacidade até</translation>
-    </message>
-    <message>
-        <source>Triangle width</source>
-        <translation>Largura do triângulo</translation>
     </message>
     <message>
         <source>Control points up to</source>
@@ -1885,16 +2234,103 @@ Clique duplo: plano de corte aqui.</translation>
         <source>Cancelled.</source>
         <translation>Cancelado.</translation>
     </message>
-    <message numerus="yes">
-        <source>sigma %1 voxels, %n boundary value(s).</source>
-        <translation>
-            <numerusform>sigma %1 voxels, %n valor de fronteira.</numerusform>
-            <numerusform>sigma %1 voxels, %n valores de fronteira.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Generate TF from boundaries</source>
         <translation>Gerar FT a partir das fronteiras</translation>
+    </message>
+    <message>
+        <source>Make 2D TF</source>
+        <translation>Criar TF 2D</translation>
+    </message>
+    <message>
+        <source> % of its interval</source>
+        <translation> % de seu intervalo</translation>
+    </message>
+    <message>
+        <source>The widest a boundary&apos;s triangle may be; each is drawn between 40 % of this and this</source>
+        <translation>A maior largura que o triângulo de uma fronteira pode ter; cada um é desenhado entre 40 % disto e isto</translation>
+    </message>
+    <message>
+        <source>Random (two per boundary)</source>
+        <translation>Aleatórias (duas por fronteira)</translation>
+    </message>
+    <message>
+        <source>Tissue (CT by HU, MR grey-white)</source>
+        <translation>Tecidos (TC por HU, RM cinza-branco)</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Cores</translation>
+    </message>
+    <message>
+        <source>Triangle width up to</source>
+        <translation>Largura do triângulo até</translation>
+    </message>
+    <message>
+        <source>air</source>
+        <translation>ar</translation>
+    </message>
+    <message>
+        <source>lung</source>
+        <translation>pulmão</translation>
+    </message>
+    <message>
+        <source>fat</source>
+        <translation>gordura</translation>
+    </message>
+    <message>
+        <source>soft tissue</source>
+        <translation>tecido mole</translation>
+    </message>
+    <message>
+        <source>dense tissue</source>
+        <translation>tecido denso</translation>
+    </message>
+    <message>
+        <source>bone</source>
+        <translation>osso</translation>
+    </message>
+    <message>
+        <source>%1 (%2 HU)</source>
+        <translation>%1 (%2 HU)</translation>
+    </message>
+    <message>
+        <source>One Kniss triangle per boundary in a 2D TF over value and gradient magnitude</source>
+        <translation>Um triângulo de Kniss por fronteira numa TF 2D sobre valor e magnitude do gradiente</translation>
+    </message>
+    <message>
+        <source>Needs the 2D transfer function plugin, which is not loaded</source>
+        <translation>Precisa do plugin de função de transferência 2D, que não está carregado</translation>
+    </message>
+    <message numerus="yes">
+        <source>sigma %1 mm (%2 voxels), %n boundar(ies).</source>
+        <translation>
+            <numerusform>sigma %1 mm (%2 voxels), %n fronteira.</numerusform>
+            <numerusform>sigma %1 mm (%2 voxels), %n fronteiras.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: centre %2, interval [%3, %4], between %5 and %6, strength %7</source>
+        <translation>%1: centro %2, intervalo [%3, %4], entre %5 e %6, intensidade %7</translation>
+    </message>
+    <message>
+        <source>No boundary found: the data may be constant or very noisy.</source>
+        <translation>Nenhuma fronteira encontrada: os dados podem ser constantes ou muito ruidosos.</translation>
+    </message>
+    <message>
+        <source>No 2D TF: %1</source>
+        <translation>Sem TF 2D: %1</translation>
+    </message>
+    <message>
+        <source>Make 2D TF from boundaries</source>
+        <translation>Criar TF 2D a partir das fronteiras</translation>
+    </message>
+    <message numerus="yes">
+        <source>A 2D TF with %n triangle(s), one per boundary.</source>
+        <translation>
+            <numerusform>Uma TF 2D com %n triângulo, um por fronteira.</numerusform>
+            <numerusform>Uma TF 2D com %n triângulos, um por fronteira.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1908,8 +2344,12 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>histograma v-g, g(v)</translation>
     </message>
     <message>
-        <source>p(v) (voxels), boundary values in red; sigma = %1</source>
-        <translation>p(v) (voxels), valores de fronteira em vermelho; sigma = %1</translation>
+        <source>p(v) with the boundaries; sigma = %1 mm (%2 voxels)</source>
+        <translation>p(v) com as fronteiras; sigma = %1 mm (%2 voxels)</translation>
+    </message>
+    <message>
+        <source>value (ticks: materials)</source>
+        <translation>valor (marcas: materiais)</translation>
     </message>
 </context>
 <context>
@@ -1930,40 +2370,24 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Ênfase de fronteiras</translation>
     </message>
     <message>
-        <source>Save Picks to History</source>
-        <translation>Salvar escolhidas no histórico</translation>
-    </message>
-    <message>
-        <source>Generate the gallery from the data's boundaries (Kindlmann-Durkin)</source>
-        <translation>Gerar a galeria a partir das fronteiras dos dados (Kindlmann-Durkin)</translation>
-    </message>
-    <message>
         <source>Keep the selected thumbnails as parents and fill the gallery with their children</source>
         <translation>Manter as miniaturas selecionadas como pais e preencher a galeria com seus filhos</translation>
     </message>
     <message>
-        <source>Add the selected thumbnails' TFs to the history tree</source>
+        <source>Add the selected thumbnails&apos; TFs to the history tree</source>
         <translation>Adicionar as FTs das miniaturas selecionadas à árvore de histórico</translation>
     </message>
     <message>
-        <source>seed </source>
-        <translation>semente </translation>
-    </message>
-    <message>
-        <source>The random generator's seed: the same seed, data and picks give the same gallery</source>
+        <source>The random generator&apos;s seed: the same seed, data and picks give the same gallery</source>
         <translation>A semente do gerador aleatório: a mesma semente, dados e escolhas dão a mesma galeria</translation>
-    </message>
-    <message>
-        <source>size </source>
-        <translation>tamanho </translation>
     </message>
     <message>
         <source>Back to Gallery</source>
         <translation>Voltar à galeria</translation>
     </message>
     <message>
-        <source>Press "Boundary Emphasis" to fill the gallery.</source>
-        <translation>Pressione "Ênfase de fronteiras" para preencher a galeria.</translation>
+        <source>Press &quot;Boundary Emphasis&quot; to fill the gallery.</source>
+        <translation>Pressione &quot;Ênfase de fronteiras&quot; para preencher a galeria.</translation>
     </message>
     <message>
         <source>Analysing boundaries...</source>
@@ -1978,13 +2402,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Cancelado.</translation>
     </message>
     <message numerus="yes">
-        <source>%n boundary value(s) found; sigma %1 voxels. Pick parents and press Evolve.</source>
-        <translation>
-            <numerusform>%n valor de fronteira encontrado; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform>
-            <numerusform>%n valores de fronteira encontrados; sigma %1 voxels. Escolha pais e pressione Evoluir.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>Evolved from %n parent(s).</source>
         <translation>
             <numerusform>Evoluída a partir de %n pai.</numerusform>
@@ -1996,24 +2413,216 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Abrir FT %1 da galeria</translation>
     </message>
     <message>
-        <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor; the other gallery TFs are not affected.</source>
-        <translation>Nível 2: a FT %1 da galeria está na vista principal. Refine-a com o editor manual; as outras FTs da galeria não são afetadas.</translation>
-    </message>
-    <message>
-        <source>Gallery TF %1 (refined)</source>
-        <translation>FT %1 da galeria (refinada)</translation>
-    </message>
-    <message>
         <source>Save gallery picks to history</source>
         <translation>Salvar escolhidas da galeria no histórico</translation>
     </message>
     <message>
-        <source>Gallery TF %1</source>
-        <translation>FT %1 da galeria</translation>
+        <source>a child of the genetic operators</source>
+        <translation>um filho dos operadores genéticos</translation>
     </message>
     <message>
-        <source>Thumbnails in the gallery, from the next Boundary Emphasis or Evolve on</source>
-        <translation>Miniaturas na galeria, a partir da próxima ênfase de fronteiras ou evolução</translation>
+        <source>emphasises %1</source>
+        <translation>destaca %1</translation>
+    </message>
+    <message>
+        <source>; stands for %1 near-duplicates (More Like This shows variations)</source>
+        <translation>; representa %1 quase duplicatas (Mais Como Esta mostra variações)</translation>
+    </message>
+    <message>
+        <source>More Like This</source>
+        <translation>Mais Como Esta</translation>
+    </message>
+    <message>
+        <source>Save Picks</source>
+        <translation>Salvar Escolhas</translation>
+    </message>
+    <message>
+        <source>Evolve Active TF</source>
+        <translation>Evoluir TF Ativa</translation>
+    </message>
+    <message>
+        <source>Keep as New Tile</source>
+        <translation>Manter como Novo Quadro</translation>
+    </message>
+    <message>
+        <source>Fill the gallery from the data&apos;s boundaries (Kindlmann-Durkin): one tile per look</source>
+        <translation>Preenche a galeria a partir das fronteiras dos dados (Kindlmann-Durkin): um quadro por aparência</translation>
+    </message>
+    <message>
+        <source>Fill the gallery with variations of the selected thumbnail</source>
+        <translation>Preenche a galeria com variações da miniatura selecionada</translation>
+    </message>
+    <message>
+        <source>Make the TF in the main view (1D or 2D) the gallery&apos;s parent: a 2D TF&apos;s children fill the gallery</source>
+        <translation>Torna a TF da vista principal (1D ou 2D) o pai da galeria: os filhos de uma TF 2D preenchem a galeria</translation>
+    </message>
+    <message>
+        <source>Random colours</source>
+        <translation>Cores aleatórias</translation>
+    </message>
+    <message>
+        <source>Tissue colours</source>
+        <translation>Cores de tecidos</translation>
+    </message>
+    <message>
+        <source>Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by Hounsfield unit, MR grey to white. From the next Boundary Emphasis on.</source>
+        <translation>Aleatórias: duas cores por fronteira, para que a cor mude ali (a tese). Tecidos: cores de TC por unidade Hounsfield, RM de cinza a branco. A partir da próxima Ênfase de Fronteiras.</translation>
+    </message>
+    <message>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <source>The thumbnails&apos; size</source>
+        <translation>O tamanho das miniaturas</translation>
+    </message>
+    <message>
+        <source>As the 3D view</source>
+        <translation>Como a vista 3D</translation>
+    </message>
+    <message>
+        <source>Anterior</source>
+        <translation>Anterior</translation>
+    </message>
+    <message>
+        <source>Posterior</source>
+        <translation>Posterior</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>Superior</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Inferior</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <source>The direction the thumbnails look from</source>
+        <translation>A direção de onde as miniaturas olham</translation>
+    </message>
+    <message>
+        <source>Tiles in the gallery at most, from the next Boundary Emphasis or Evolve on</source>
+        <translation>No máximo este número de quadros na galeria, a partir da próxima Ênfase de Fronteiras ou Evolução</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Cores</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>Tiles</source>
+        <translation>Quadros</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Tamanho</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semente</translation>
+    </message>
+    <message>
+        <source>Back to the gallery; its tiles are as they were</source>
+        <translation>De volta à galeria; seus quadros estão como estavam</translation>
+    </message>
+    <message>
+        <source>Back to the gallery, with the TF as you edited it added as a new tile</source>
+        <translation>De volta à galeria, com a TF como você a editou adicionada como novo quadro</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.</source>
+        <translation>
+            <numerusform>%n fronteira encontrada (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
+            <numerusform>%n fronteiras encontradas (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Pick parents of one kind: 1D tables and 2D widgets do not cross.</source>
+        <translation>Escolha pais de um mesmo tipo: tabelas 1D e widgets 2D não se cruzam.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Evolved from %n 2D parent(s).</source>
+        <translation>
+            <numerusform>Evoluída a partir de %n pai 2D.</numerusform>
+            <numerusform>Evoluída a partir de %n pais 2D.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Variations of tile %1.</source>
+        <translation>Variações do quadro %1.</translation>
+    </message>
+    <message>
+        <source>2D child</source>
+        <translation>filho 2D</translation>
+    </message>
+    <message>
+        <source>current TF</source>
+        <translation>TF atual</translation>
+    </message>
+    <message>
+        <source>Children of the active 2D TF.</source>
+        <translation>Filhos da TF 2D ativa.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Looking at %n candidate(s)...</source>
+        <translation>
+            <numerusform>Examinando %n candidato...</numerusform>
+            <numerusform>Examinando %n candidatos...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Rendering %n thumbnail(s)...</source>
+        <translation>
+            <numerusform>Desenhando %n miniatura...</numerusform>
+            <numerusform>Desenhando %n miniaturas...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tile %1: %2</source>
+        <translation>Quadro %1: %2</translation>
+    </message>
+    <message>
+        <source>Open (Level 2)</source>
+        <translation>Abrir (Nível 2)</translation>
+    </message>
+    <message>
+        <source>Save to History</source>
+        <translation>Salvar no Histórico</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1 (%2)</source>
+        <translation>TF da galeria %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Back to the gallery with a new tile</source>
+        <translation>De volta à galeria com um novo quadro</translation>
+    </message>
+    <message>
+        <source>Back to the gallery</source>
+        <translation>De volta à galeria</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1, refined</source>
+        <translation>TF da galeria %1, refinada</translation>
+    </message>
+    <message>
+        <source>Add the edited TF to the gallery</source>
+        <translation>Adiciona a TF editada à galeria</translation>
+    </message>
+    <message>
+        <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; the other tiles are not affected.</source>
+        <translation>Nível 2: a TF %1 da galeria está na vista principal. Refine-a com o editor manual e a ênfase de fronteiras; os outros quadros não são afetados.</translation>
     </message>
 </context>
 <context>
@@ -2021,6 +2630,68 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Gallery</source>
         <translation>Galeria</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::Histogram2DView</name>
+    <message>
+        <source>Double-click: add a widget · drag: move · drag a handle: resize · Shift+drag a Gaussian: turn it · Delete: remove · wheel: zoom · middle or Alt+drag: pan</source>
+        <translation>Clique duplo: adicionar um widget · arrastar: mover · arrastar uma alça: redimensionar · Shift+arrastar uma gaussiana: girá-la · Delete: remover · roda: zoom · botão do meio ou Alt+arrastar: deslocar</translation>
+    </message>
+    <message>
+        <source>The active transfer function is not a 2D TF: New 2D TF starts one.</source>
+        <translation>A função de transferência ativa não é uma TF 2D: Nova TF 2D inicia uma.</translation>
+    </message>
+    <message>
+        <source>data units</source>
+        <translation>unidades dos dados</translation>
+    </message>
+    <message>
+        <source>per mm</source>
+        <translation>por mm</translation>
+    </message>
+    <message>
+        <source>per mm²</source>
+        <translation>por mm²</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>Adicionar %1</translation>
+    </message>
+    <message>
+        <source>rectangle</source>
+        <translation>retângulo</translation>
+    </message>
+    <message>
+        <source>triangle</source>
+        <translation>triângulo</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>gaussiana</translation>
+    </message>
+    <message>
+        <source>Remove widget</source>
+        <translation>Remover widget</translation>
+    </message>
+    <message>
+        <source>Move widget</source>
+        <translation>Mover widget</translation>
+    </message>
+    <message>
+        <source>Turn Gaussian</source>
+        <translation>Girar gaussiana</translation>
+    </message>
+    <message>
+        <source>Resize widget</source>
+        <translation>Redimensionar widget</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %2, %3 %4: %n voxel(s)</source>
+        <translation>
+            <numerusform>%1 %2, %3 %4: %n voxel</numerusform>
+            <numerusform>%1 %2, %3 %4: %n voxels</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2104,7 +2775,7 @@ Clique para restaurar</translation>
         <translation>Ajustar à janela</translation>
     </message>
     <message>
-        <source>Show the transfer function's whole range</source>
+        <source>Show the transfer function&apos;s whole range</source>
         <translation>Mostrar todo o intervalo da função de transferência</translation>
     </message>
     <message>
@@ -2144,7 +2815,7 @@ Clique para restaurar</translation>
         <translation>Cor do intervalo</translation>
     </message>
     <message>
-        <source>Factor for the interval's opacities (Up/Down keys in the plot scale by 1.1)</source>
+        <source>Factor for the interval&apos;s opacities (Up/Down keys in the plot scale by 1.1)</source>
         <translation>Fator para as opacidades do intervalo (as setas para cima/baixo no gráfico escalam por 1,1)</translation>
     </message>
     <message>
@@ -2172,8 +2843,8 @@ Clique para restaurar</translation>
         <translation>Cor do ponto de controle</translation>
     </message>
     <message>
-        <source>Apply preset "%1"</source>
-        <translation>Aplicar predefinição "%1"</translation>
+        <source>Apply preset &quot;%1&quot;</source>
+        <translation>Aplicar predefinição &quot;%1&quot;</translation>
     </message>
     <message>
         <source>Presets...</source>
@@ -2194,7 +2865,7 @@ Clique para restaurar</translation>
         <translation>Mova o círculo sobre o mapa; a roda ou +/- mudam sua largura, Cima/Baixo sua opacidade, Espaço o confirma. Arrastar com o botão direito gira um mapa esférico.</translation>
     </message>
     <message>
-        <source>Train a map to lay the voxels' signatures out here.</source>
+        <source>Train a map to lay the voxels&apos; signatures out here.</source>
         <translation>Treine um mapa para dispor aqui as assinaturas dos voxels.</translation>
     </message>
     <message>
@@ -2305,7 +2976,7 @@ Clique para restaurar</translation>
         <translation>Remover fundo abaixo de</translation>
     </message>
     <message>
-        <source>Region growing from the volume's outer faces through voxels under the threshold; those voxels are not trained on and stay transparent</source>
+        <source>Region growing from the volume&apos;s outer faces through voxels under the threshold; those voxels are not trained on and stay transparent</source>
         <translation>Crescimento de região a partir das faces externas do volume pelos voxels abaixo do limiar; esses voxels não entram no treinamento e ficam transparentes</translation>
     </message>
     <message>
@@ -2377,11 +3048,11 @@ Clique para restaurar</translation>
         <translation>Colorir o plano de corte pela posição no mapa</translation>
     </message>
     <message>
-        <source>The clipping plane's slice shows each voxel's map coordinates as colour; hover it to see the voxel on the map, click it to move the Gaussian there</source>
+        <source>The clipping plane&apos;s slice shows each voxel&apos;s map coordinates as colour; hover it to see the voxel on the map, click it to move the Gaussian there</source>
         <translation>A fatia do plano de corte mostra as coordenadas de mapa de cada voxel como cor; passe o mouse para ver o voxel no mapa, clique para mover a Gaussiana até lá</translation>
     </message>
     <message>
-        <source>Opacity of the map colours over the slice's grey levels</source>
+        <source>Opacity of the map colours over the slice&apos;s grey levels</source>
         <translation>Opacidade das cores do mapa sobre os tons de cinza da fatia</translation>
     </message>
     <message>
@@ -2433,11 +3104,11 @@ Clique para restaurar</translation>
         <translation>Adicionar Gaussiana no mapa (k %1, sigma %2)</translation>
     </message>
     <message>
-        <source>The session's map could not be read: %1</source>
+        <source>The session&apos;s map could not be read: %1</source>
         <translation>O mapa da sessão não pôde ser lido: %1</translation>
     </message>
     <message>
-        <source>Restoring the session's map (no retraining)...</source>
+        <source>Restoring the session&apos;s map (no retraining)...</source>
         <translation>Restaurando o mapa da sessão (sem retreinar)...</translation>
     </message>
     <message>
@@ -2448,6 +3119,10 @@ Clique para restaurar</translation>
         <source>Restoring the map failed: %1</source>
         <translation>A restauração do mapa falhou: %1</translation>
     </message>
+    <message>
+        <source>Map and voxel coordinates from the session: nothing recomputed.</source>
+        <translation>Mapa e coordenadas dos voxels vindos da sessão: nada foi recalculado.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::plugins::SomPlugin</name>
@@ -2457,10 +3132,156 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
+    <name>tfd::plugins::Tf2dPanel</name>
+    <message>
+        <source>Value × gradient magnitude</source>
+        <translation>Valor × magnitude do gradiente</translation>
+    </message>
+    <message>
+        <source>Value × second derivative</source>
+        <translation>Valor × segunda derivada</translation>
+    </message>
+    <message>
+        <source>Field × field</source>
+        <translation>Campo × campo</translation>
+    </message>
+    <message>
+        <source>Triangle</source>
+        <translation>Triângulo</translation>
+    </message>
+    <message>
+        <source>Rectangle</source>
+        <translation>Retângulo</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>Gaussiana</translation>
+    </message>
+    <message>
+        <source>The shape a double-click on the histogram adds</source>
+        <translation>A forma que um clique duplo no histograma adiciona</translation>
+    </message>
+    <message>
+        <source>New 2D TF</source>
+        <translation>Nova TF 2D</translation>
+    </message>
+    <message>
+        <source>Make the active transfer function an empty 2D TF over these attributes</source>
+        <translation>Torna a função de transferência ativa uma TF 2D vazia sobre estes atributos</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Excluir</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Ajustar</translation>
+    </message>
+    <message>
+        <source>Attributes</source>
+        <translation>Atributos</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Adicionar</translation>
+    </message>
+    <message>
+        <source>The part of the widget&apos;s half size over which its opacity ramps up from the edge</source>
+        <translation>A parte da meia largura do widget ao longo da qual sua opacidade sobe a partir da borda</translation>
+    </message>
+    <message>
+        <source>The widget&apos;s colour</source>
+        <translation>A cor do widget</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacidade</translation>
+    </message>
+    <message>
+        <source>Falloff</source>
+        <translation>Atenuação</translation>
+    </message>
+    <message>
+        <source>Colour</source>
+        <translation>Cor</translation>
+    </message>
+    <message>
+        <source>Widget Colour</source>
+        <translation>Cor do Widget</translation>
+    </message>
+    <message>
+        <source>Widget colour</source>
+        <translation>Cor do widget</translation>
+    </message>
+    <message>
+        <source>field %1</source>
+        <translation>campo %1</translation>
+    </message>
+    <message>
+        <source>2D TF attributes</source>
+        <translation>Atributos da TF 2D</translation>
+    </message>
+    <message>
+        <source>Computing the joint histogram...</source>
+        <translation>Calculando o histograma conjunto...</translation>
+    </message>
+    <message>
+        <source>2D histogram</source>
+        <translation>Histograma 2D</translation>
+    </message>
+    <message>
+        <source>%1 x %2 over %3 voxels: double-click to add a widget.</source>
+        <translation>%1 x %2 sobre %3 voxels: clique duas vezes para adicionar um widget.</translation>
+    </message>
+    <message>
+        <source>%1 from</source>
+        <translation>%1 de</translation>
+    </message>
+    <message>
+        <source>%1 to</source>
+        <translation>%1 até</translation>
+    </message>
+    <message>
+        <source>apex %1</source>
+        <translation>ápice %1</translation>
+    </message>
+    <message>
+        <source>half width</source>
+        <translation>meia largura</translation>
+    </message>
+    <message>
+        <source>centre %1</source>
+        <translation>centro %1</translation>
+    </message>
+    <message>
+        <source>sigma %1</source>
+        <translation>sigma %1</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>ângulo</translation>
+    </message>
+    <message>
+        <source>Edit widget</source>
+        <translation>Editar widget</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::plugins::Tf2dPlugin</name>
+    <message>
+        <source>2D Transfer Function</source>
+        <translation>Função de Transferência 2D</translation>
+    </message>
+</context>
+<context>
     <name>tfd::plugins::ThumbnailGrid</name>
     <message>
         <source>rendering...</source>
         <translation>renderizando...</translation>
+    </message>
+    <message>
+        <source>x%1</source>
+        <translation>x%1</translation>
     </message>
 </context>
 <context>
@@ -2547,15 +3368,15 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <translation>Não há casos de treinamento (tudo é fundo?).</translation>
     </message>
     <message>
-        <source>The map's topology "%1" is not grid:WxH or sphere:F.</source>
-        <translation>A topologia do mapa "%1" não é grid:LxA nem sphere:F.</translation>
+        <source>The map&apos;s topology &quot;%1&quot; is not grid:WxH or sphere:F.</source>
+        <translation>A topologia do mapa &quot;%1&quot; não é grid:LxA nem sphere:F.</translation>
     </message>
     <message>
         <source>The map holds %1 weights for %2 cells of dimension %3.</source>
         <translation>O mapa contém %1 pesos para %2 células de dimensão %3.</translation>
     </message>
     <message>
-        <source>The map's weight %1 of cell %2 is not a number.</source>
+        <source>The map&apos;s weight %1 of cell %2 is not a number.</source>
         <translation>O peso %1 da célula %2 do mapa não é um número.</translation>
     </message>
     <message>
@@ -2567,15 +3388,15 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <translation>Assinaturas de %1 atributos são largas demais para reduzir.</translation>
     </message>
     <message>
-        <source>This is not a TF Designer map (no "format": "tfdesigner-som").</source>
-        <translation>Isto não é um mapa do TF Designer (sem "format": "tfdesigner-som").</translation>
+        <source>This is not a TF Designer map (no &quot;format&quot;: &quot;tfdesigner-som&quot;).</source>
+        <translation>Isto não é um mapa do TF Designer (sem &quot;format&quot;: &quot;tfdesigner-som&quot;).</translation>
     </message>
     <message>
         <source>The map has %1 normalisation ranges for %2 attributes.</source>
         <translation>O mapa tem %1 intervalos de normalização para %2 atributos.</translation>
     </message>
     <message>
-        <source>The map's cells have %1 weights for %2 attributes.</source>
+        <source>The map&apos;s cells have %1 weights for %2 attributes.</source>
         <translation>As células do mapa têm %1 pesos para %2 atributos.</translation>
     </message>
     <message>
@@ -2587,8 +3408,8 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <translation>O volume não tem o campo %1 (ele tem %2).</translation>
     </message>
     <message>
-        <source>Unknown signature attribute "%1".</source>
-        <translation>Atributo de assinatura desconhecido "%1".</translation>
+        <source>Unknown signature attribute &quot;%1&quot;.</source>
+        <translation>Atributo de assinatura desconhecido &quot;%1&quot;.</translation>
     </message>
     <message>
         <source>The signature has no attributes.</source>
@@ -2597,6 +3418,116 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
         <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::tf2d</name>
+    <message>
+        <source>it holds no 2D transfer function boxes.</source>
+        <translation>não contém caixas de função de transferência 2D.</translation>
+    </message>
+    <message>
+        <source>its Boxes hold %1 numbers, not a multiple of 8 (x, y, width, height, r, g, b, alpha).</source>
+        <translation>suas Boxes contêm %1 números, não um múltiplo de 8 (x, y, largura, altura, r, g, b, alfa).</translation>
+    </message>
+    <message>
+        <source>box %1 is not a box (a size that is not positive, or a number that is not finite).</source>
+        <translation>a caixa %1 não é uma caixa (um tamanho não positivo ou um número não finito).</translation>
+    </message>
+    <message>
+        <source>not a ParaView state file (XML error at line %1: %2).</source>
+        <translation>não é um arquivo de estado do ParaView (erro de XML na linha %1: %2).</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF is over value x gradient magnitude or value x a second array; this one is over %1 x %2.</source>
+        <translation>A TF 2D do ParaView é sobre valor x magnitude do gradiente ou valor x um segundo array; esta é sobre %1 x %2.</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF holds boxes only; this one has a separable part (save it for 3D Slicer, .vp).</source>
+        <translation>A TF 2D do ParaView contém apenas caixas; esta tem uma parte separável (salve-a para o 3D Slicer, .vp).</translation>
+    </message>
+    <message>
+        <source>it has no widgets, and ParaView&apos;s 2D TF is its boxes.</source>
+        <translation>não tem widgets, e a TF 2D do ParaView são suas caixas.</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF holds flat boxes; widget %1 is a %2.</source>
+        <translation>A TF 2D do ParaView contém caixas planas; o widget %1 é um %2.</translation>
+    </message>
+    <message>
+        <source>triangle</source>
+        <translation>triângulo</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>gaussiana</translation>
+    </message>
+    <message>
+        <source>rectangle with a falloff</source>
+        <translation>retângulo com atenuação</translation>
+    </message>
+    <message>
+        <source>ParaView 2D transfer function (*.pvsm *.py)</source>
+        <translation>Função de transferência 2D do ParaView (*.pvsm *.py)</translation>
+    </message>
+    <message>
+        <source>only a separable 2D TF over value x gradient magnitude without widgets is what Slicer holds.</source>
+        <translation>o 3D Slicer guarda apenas uma TF 2D separável sobre valor x magnitude do gradiente, sem widgets.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::tf2d::TransferFunction2D</name>
+    <message>
+        <source>it reads field %1, which the volume does not have.</source>
+        <translation>lê o campo %1, que o volume não tem.</translation>
+    </message>
+    <message>
+        <source>the %1 of field %2 (kernel %3 voxels) is not computed yet.</source>
+        <translation>a %1 do campo %2 (núcleo de %3 voxels) ainda não foi calculada.</translation>
+    </message>
+    <message>
+        <source>gradient magnitude</source>
+        <translation>magnitude do gradiente</translation>
+    </message>
+    <message>
+        <source>second derivative</source>
+        <translation>segunda derivada</translation>
+    </message>
+    <message>
+        <source>A 2D TF&apos;s &quot;attributes&quot; are two of value, gradient-magnitude, second-derivative, field:K.</source>
+        <translation>Os &quot;attributes&quot; de uma TF 2D são dois entre value, gradient-magnitude, second-derivative, field:K.</translation>
+    </message>
+    <message>
+        <source>A 2D TF&apos;s &quot;aspect&quot; must be a positive number.</source>
+        <translation>O &quot;aspect&quot; de uma TF 2D deve ser um número positivo.</translation>
+    </message>
+    <message>
+        <source>Widget %1 is not a JSON object.</source>
+        <translation>O widget %1 não é um objeto JSON.</translation>
+    </message>
+    <message>
+        <source>Widget %1 has the unknown shape &quot;%2&quot; (rectangle, triangle or gaussian).</source>
+        <translation>O widget %1 tem a forma desconhecida &quot;%2&quot; (rectangle, triangle ou gaussian).</translation>
+    </message>
+    <message>
+        <source>Widget %1 needs &quot;color&quot;: [r, g, b] from 0 to 1.</source>
+        <translation>O widget %1 precisa de &quot;color&quot;: [r, g, b] de 0 a 1.</translation>
+    </message>
+    <message>
+        <source>Widget %1 needs an &quot;opacity&quot; from 0 to 1.</source>
+        <translation>O widget %1 precisa de uma &quot;opacity&quot; de 0 a 1.</translation>
+    </message>
+    <message>
+        <source>Widget %1 (%2) has missing or invalid extents.</source>
+        <translation>O widget %1 (%2) tem extensões ausentes ou inválidas.</translation>
+    </message>
+    <message>
+        <source>The separable part: %1</source>
+        <translation>A parte separável: %1</translation>
+    </message>
+    <message>
+        <source>The separable part&apos;s &quot;secondOpacity&quot; holds pairs [value, opacity].</source>
+        <translation>O &quot;secondOpacity&quot; da parte separável contém pares [valor, opacidade].</translation>
     </message>
 </context>
 </TS>

@@ -58,6 +58,17 @@ void OffscreenRenderer::end() {
     m_context->doneCurrent();
 }
 
+QImage OffscreenRenderer::render(const Volume& volume, const Classification& classification, const ViewState& view, const RenderSettings& settings,
+                                 QSize size) {
+    if (!begin(size)) return {};
+    m_renderer.uploadVolume(volume);
+    m_renderer.uploadClassification(volume, classification);
+    m_renderer.draw(size, view, settings);
+    QImage result = image();
+    end();
+    return result;
+}
+
 QImage OffscreenRenderer::render(QSize size, const ViewState& view, const RenderSettings& settings) {
     if (!begin(size)) return {};
     m_renderer.draw(size, view, settings);

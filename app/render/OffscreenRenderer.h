@@ -33,6 +33,10 @@ public:
 
     // One call: draw the current volume and TF and read the image back.
     QImage render(QSize size, const ViewState& view, const RenderSettings& settings);
+    // One call from nothing: upload `volume` and `classification`, draw, read back (tests and
+    // benchmarks comparing against the CPU reference). A classification the renderer cannot
+    // draw gives the background, and its reason is renderer().drawError().
+    QImage render(const Volume& volume, const Classification& classification, const ViewState& view, const RenderSettings& settings, QSize size);
     QString description() const { return m_description; }
 
 private:

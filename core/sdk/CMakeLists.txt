@@ -20,6 +20,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/SDK.h
   include/tfd/TransferFunction.h
   include/tfd/TransferFunction1D.h
+  include/tfd/Translate.h
   include/tfd/ViewState.h
   include/tfd/Volume.h)
 tfd_core_library(tfcore

@@ -6,6 +6,8 @@
 
 #include <QTest>
 
+#include <atomic>
+
 #include <cmath>
 
 using namespace tfd;
@@ -122,15 +124,34 @@ private slots:
     }
 
     void cancelStopsRendering() {
-        struct Cancelled : JobControl {
+        // Cancelled after its first few checks (each row asks once): the render stops there, so
+        // most rows are never drawn and keep the background; uncancelled, every row shows the
+        // opaque volume.
+        struct CancelAfter : JobControl {
+            mutable std::atomic<int> checks{0};
+            int allowed;
+            explicit CancelAfter(int n) : allowed(n) {}
             void setProgress(double) override {}
-            bool isCancelled() const override { return true; }
-        } cancelled;
+            bool isCancelled() const override { return checks.fetch_add(1) >= allowed; }
+        };
         auto v = constantVolume(8, 100);
         RenderOptions o;
-        o.size = {16, 16};
-        const QImage img = renderVolume(*v, constantTf(1.f), frontOrtho(), o, &cancelled);
-        QCOMPARE(img.size(), QSize(16, 16));  // returns at once, never crashes
+        o.size = {64, 64};
+        o.background = Qt::black;
+        auto drawnRows = [](const QImage& img) {
+            int rows = 0;
+            for (int y = 0; y < img.height(); ++y) rows += img.pixel(img.width() / 2, y) != qRgb(0, 0, 0);
+            return rows;
+        };
+        CancelAfter never(1 << 30);
+        const QImage full = renderVolume(*v, constantTf(1.f, {1, 1, 1, 0}), frontOrtho(), o, &never);
+        QVERIFY2(drawnRows(full) > 24, qPrintable(QString::number(drawnRows(full))));
+        CancelAfter early(4);
+        const QImage cut = renderVolume(*v, constantTf(1.f, {1, 1, 1, 0}), frontOrtho(), o, &early);
+        QCOMPARE(cut.size(), QSize(64, 64));
+        QVERIFY2(drawnRows(cut) <= 4 + 8, qPrintable(QString::number(drawnRows(cut))));  // a few rows per thread at most
+        CancelAfter atOnce(0);
+        QCOMPARE(drawnRows(renderVolume(*v, constantTf(1.f, {1, 1, 1, 0}), frontOrtho(), o, &atOnce)), 0);
     }
 };
 

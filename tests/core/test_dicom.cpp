@@ -2,6 +2,7 @@
 // DICOMDIR test tree: series found, splits, sorting, geometry, rescale, codecs, what is skipped.
 
 #include "tfd/DicomImport.h"
+#include "tfd/Mpr.h"
 #include "tfd/VolumeIO.h"
 
 #include "../data/SyntheticDicom.h"
@@ -363,6 +364,43 @@ private slots:
         QVERIFY(v);
         QVERIFY(v->invertedDisplay);
         checkAxialStack(*v);
+        // Shown inverted: the slice view of the same stored values as MONOCHROME2 (the
+        // "shuffled" case), pixel for pixel 255 - grey, under the same window.
+        auto plain = loadOnly(QStringLiteral("shuffled"));
+        QVERIFY(plain && !plain->invertedDisplay);
+        const ValueRange r = plain->primary().range();
+        const double centre = 0.5 * (r.min + r.max), width = r.span();
+        const QImage inverted = Mpr::render(*v, Mpr::Plane::Axial, 10, centre, width),
+                     normal = Mpr::render(*plain, Mpr::Plane::Axial, 10, centre, width);
+        QCOMPARE(inverted.size(), normal.size());
+        int differing = 0, mid = 0;
+        for (int y = 0; y < normal.height(); ++y)
+            for (int x = 0; x < normal.width(); ++x) {
+                const int a = qGray(inverted.pixel(x, y)), b = qGray(normal.pixel(x, y));
+                differing += std::abs(a - (255 - b)) > 1;
+                mid += b > 10 && b < 245;
+            }
+        QCOMPARE(differing, 0);
+        QVERIFY2(mid > normal.width() * normal.height() / 4, qPrintable(QString::number(mid)));  // the window shows grey levels
+    }
+
+    void jpeg2000IsRefusedWithTheReason() {
+        // Debian's DCMTK has no JPEG 2000 decoder: pydicom's JPEG 2000 file is skipped with a
+        // message naming the file, the syntax and why.
+        const QString file = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files/JPEG2000.dcm");
+        if (!QFile::exists(file)) QSKIP("pydicom's test files (python3-pydicom) are not installed");
+        NullJobControl control;
+        const ScanResult scan = Importer::scan(file, control);
+        QVERIFY(scan.series.empty());
+        QCOMPARE(int(scan.skipped.size()), 1);
+        const QString reason = scan.skipped.front().reason;
+        QVERIFY2(scan.skipped.front().file.endsWith(QStringLiteral("JPEG2000.dcm")), qPrintable(scan.skipped.front().file));
+        QVERIFY2(reason.contains(QStringLiteral("JPEG 2000")) && reason.contains(QStringLiteral("1.2.840.10008.1.2.4.9")) &&
+                     reason.contains(QStringLiteral("no JPEG 2000 decoder")),
+                 qPrintable(reason));
+        QString error;
+        QVERIFY(!VolumeIO::open(file, control, &error));
+        QVERIFY2(error.contains(QStringLiteral("JPEG2000.dcm")) && error.contains(QStringLiteral("JPEG 2000")), qPrintable(error));
     }
 
     void obliqueGeometry() {

@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -232,6 +233,23 @@ private slots:
         QVERIFY(ids.contains(QStringLiteral("org.tfdesigner.history")));
     }
 
+    void benchRenderTimesAFrame() {
+        // The benchmark command as scripts/bench runs it, reduced to one small frame: it draws the
+        // volume with the GL back-end it names and reports every figure.
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("bench-render needs a display (ctest runs under xvfb-run in scripts/test)");
+        const Run run = cli({QStringLiteral("bench-render"), QStringLiteral("--volume"), QStringLiteral("sample:48"), QStringLiteral("--frames"),
+                             QStringLiteral("1"), QStringLiteral("--size"), QStringLiteral("96"), QStringLiteral("--json")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(run.out).object();
+        QCOMPARE(j.value("backend").toString(), QStringLiteral("raycast"));
+        QCOMPARE(j.value("size").toArray(), (QJsonArray{96, 96}));
+        QVERIFY(j.value("msPerFrame").toDouble() > 0.0);
+        QVERIFY(j.value("editToFrameMs").toDouble() > 0.0);
+        QVERIFY(j.value("thumbnails36Ms").toDouble() > 0.0);
+        QVERIFY2(j.value("litPixels").toInt() > 96 * 96 / 10, run.out.constData());
+        QVERIFY(j.value("renderer").toString().contains(QStringLiteral("llvmpipe")) || !j.value("renderer").toString().isEmpty());
+    }
+
     void helpListsThePluginsCommands() {
         const Run run = cli({QStringLiteral("--help")});
         QCOMPARE(run.code, 0);
@@ -318,6 +336,24 @@ private slots:
         QVERIFY(header.contains("sizes: 3 32 32 32"));
         QVERIFY(header.contains("type: uint16"));
         QCOMPARE(all.size() - headerEnd, qsizetype(32 * 32 * 32 * 3 * 2));
+        // The coordinates themselves (3 x uint16 per voxel, little-endian, x fastest): voxels
+        // spread over the 8 x 8 map, not a constant; the background corner and the phantom's
+        // centre land on different places; voxels of one constant region share one place.
+        const auto* words = reinterpret_cast<const std::uint16_t*>(all.constData() + headerEnd);
+        auto at = [&](int x, int y, int z, int k) {
+            return int(words[3 * (std::size_t(x) + 32 * (std::size_t(y) + 32 * std::size_t(z))) + std::size_t(k)]);
+        };
+        int lo = 65535, hi = 0;
+        QSet<quint32> places;
+        for (int i = 0; i < 32 * 32 * 32; ++i) {
+            lo = std::min(lo, int(words[3 * i])), hi = std::max(hi, int(words[3 * i]));
+            places.insert((quint32(words[3 * i]) >> 10) << 16 | (quint32(words[3 * i + 1]) >> 10));  // 64 x 64 bins
+        }
+        QVERIFY2(hi - lo > 65535 / 2, qPrintable(QStringLiteral("%1..%2").arg(lo).arg(hi)));
+        QVERIFY2(places.size() >= 8, qPrintable(QString::number(places.size())));
+        QVERIFY(at(0, 0, 0, 0) != at(16, 16, 16, 0) || at(0, 0, 0, 1) != at(16, 16, 16, 1));
+        QCOMPARE(at(0, 0, 0, 0), at(1, 0, 0, 0));
+        QCOMPARE(at(0, 0, 0, 1), at(0, 1, 0, 1));
 
         // The sphere trains too.
         const Run sphere = cli({QStringLiteral("som"), QStringLiteral("train"), QStringLiteral("sample:24"), QStringLiteral("--map"),

@@ -14,6 +14,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QGraphicsRectItem>
+#include <QGraphicsView>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QPushButton>
@@ -124,8 +126,22 @@ private slots:
         QTest::mouseClick(save, Qt::LeftButton);
         QCOMPARE(w.document().history()->size(), 2);
         QCOMPARE(w.document().history()->node(w.document().history()->currentId())->parent, first);
-        w.document().restoreHistoryNode(first);
+        // A click on the first node's thumbnail in the tree view restores it (one undo step).
+        auto* view = w.findChild<QGraphicsView*>(QStringLiteral("historyTreeView"));
+        QVERIFY(view && view->scene());
+        QGraphicsItem* node = nullptr;
+        for (QGraphicsItem* item : view->scene()->items())
+            if (item->data(0).isValid() && item->data(0).toInt() == first && dynamic_cast<QGraphicsRectItem*>(item)) node = item;
+        QVERIFY(node);
+        view->ensureVisible(node);
+        const QPoint at = view->mapFromScene(node->sceneBoundingRect().center());
+        QVERIFY(view->viewport()->rect().contains(at));
+        QVERIFY(!w.document().transferFunction().equals(*w.document().history()->node(first)->tf));
+        const int undo = w.document().undoStack()->count();
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
         QVERIFY(w.document().transferFunction().equals(*w.document().history()->node(first)->tf));
+        QCOMPARE(w.document().history()->currentId(), first);
+        QCOMPARE(w.document().undoStack()->count(), undo + 1);
     }
 
     void theFieldSelectorSetsTheFieldEveryDesignerUses() {
@@ -220,8 +236,12 @@ private slots:
         QObject* gallery = w.findChild<QObject*>(QStringLiteral("galleryPanel"));
         QVERIFY(gallery);
         QSignalSpy galleryReady(gallery, SIGNAL(thumbnailsReady()));
-        galleryReady.wait(30000);
+        QVERIFY(galleryReady.count() > 0 || galleryReady.wait(60000));
         QTest::qWait(800);
+        // What the picture shows: three saved TFs, the plane's inset, the volume in the view.
+        QCOMPARE(w.document().history()->size(), 3);
+        QWidget* inset = w.findChild<QWidget*>(QStringLiteral("clippingPlaneInset"));
+        QVERIFY(inset && inset->isVisible());
         const QImage shot = w.grab().toImage();
         const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/main-window.png");
         QVERIFY(shot.save(path));
@@ -233,7 +253,14 @@ private slots:
         QSignalSpy analysed(boundary, SIGNAL(analysed()));
         QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("analyseButton")), Qt::LeftButton);
         QVERIFY(analysed.wait(30000));
+        const auto before = w.document().transferFunction().clone();
+        const int undo = w.document().undoStack()->count();
         QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("generateButton")), Qt::LeftButton);
+        // Generate TF made a new 1D TF (triangles on boundaries) as one undo step.
+        QVERIFY(!w.document().transferFunction().equals(*before));
+        QVERIFY(w.document().transferFunction1D());
+        QVERIFY(w.document().transferFunction1D()->points().size() >= 3);
+        QCOMPARE(w.document().undoStack()->count(), undo + 1);
         QTest::qWait(800);
         QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/boundary-panel.png")));
         // The 3D view drew the volume: its centre is not the plain background.

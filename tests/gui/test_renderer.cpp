@@ -60,13 +60,7 @@ class TestRenderer : public QObject {
     std::shared_ptr<Volume> m_sample, m_ch2;
 
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
-        if (!m_gl.begin(size)) return {};
-        m_gl.renderer().uploadVolume(volume);
-        m_gl.renderer().uploadClassification(volume, tf.classification({volume, nullptr}));
-        m_gl.renderer().draw(size, view, s);
-        QImage image = m_gl.image();
-        m_gl.end();
-        return image;
+        return m_gl.render(volume, tf.classification({volume, nullptr}), view, s, size);
     }
 
 private slots:

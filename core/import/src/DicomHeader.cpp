@@ -1,4 +1,5 @@
 #include "DicomHeader.h"
+#include "tfd/Translate.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -25,9 +26,11 @@
 
 namespace tfd::dicom::internal {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::dicom::Importer", text); }
+// The helper serves the importer's members and the free functions of tfd::dicom and its
+// internal namespace: lupdate files their messages under those three contexts.
+QString tr(const char* text) { return translateFirst({"tfd::dicom::Importer", "tfd::dicom", "tfd::dicom::internal"}, text); }
 QString tr(const char* text, const char* disambiguation, int n) {
-    return QCoreApplication::translate("tfd::dicom::Importer", text, disambiguation, n);
+    return translateFirst({"tfd::dicom::Importer", "tfd::dicom", "tfd::dicom::internal"}, text, disambiguation, n);
 }
 
 namespace {

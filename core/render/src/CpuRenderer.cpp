@@ -127,6 +127,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                 Normal&& gradientAt) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
+    image.fill(options.background);  // rows a cancelled render never reaches show the background
     const VolumeFrame frame(volume);
     const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
     const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();

@@ -1,6 +1,7 @@
 #include "tfd/Classification.h"
 
 #include "tfd/Parallel.h"
+#include "tfd/Translate.h"
 
 #include <QCoreApplication>
 
@@ -12,7 +13,7 @@ namespace tfd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::Classification", text); }
+QString tr(const char* text) { return translateFirst({"tfd::Classification", "tfd"}, text); }
 
 Rgba lerp(const Rgba& a, const Rgba& b, float f) {
     return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};

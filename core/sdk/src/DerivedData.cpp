@@ -1,4 +1,5 @@
 #include "tfd/DerivedData.h"
+#include "tfd/Translate.h"
 
 #include <QByteArray>
 #include <QCoreApplication>
@@ -13,7 +14,7 @@ namespace tfd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::DerivedData", text); }
+QString tr(const char* text) { return translateFirst({"tfd::DerivedData", "tfd::DerivedField", "tfd"}, text); }
 
 bool sameOwner(const std::weak_ptr<const Volume>& a, const std::shared_ptr<const Volume>& b) { return b && !a.owner_before(b) && !b.owner_before(a); }
 

@@ -13,7 +13,8 @@ namespace tfd::tf2d {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("tfd::tf2d::Tf2dFileFormats", text); }
+// The context lupdate gives a free tr() in this namespace.
+QString tr(const char* text) { return QCoreApplication::translate("tfd::tf2d", text); }
 
 constexpr int kBoxValues = 8;  // x, y, width, height, r, g, b, alpha
 

@@ -68,13 +68,8 @@ class TestTf2dRender : public QObject {
     gl::OffscreenRenderer m_gl;
 
     QImage renderGl(const Volume& volume, const Classification& c, const ViewState& view, const gl::RenderSettings& s, QSize size) {
-        if (!m_gl.begin(size)) return {};
-        m_gl.renderer().uploadVolume(volume);
-        m_gl.renderer().uploadClassification(volume, c);
-        if (!m_gl.renderer().canDraw()) qWarning("%s", qPrintable(m_gl.renderer().drawError()));
-        m_gl.renderer().draw(size, view, s);
-        QImage image = m_gl.image();
-        m_gl.end();
+        QImage image = m_gl.render(volume, c, view, s, size);
+        if (!m_gl.renderer().drawError().isEmpty()) qWarning("%s", qPrintable(m_gl.renderer().drawError()));
         return image;
     }
 

@@ -1,0 +1,42 @@
+# A test (ctest test_translations_complete): lupdate over the translated sources into a copy of
+# each .ts file; fails when any message is new or unfinished there, i.e. when a string the user
+# can see has no translation. Run with -DLUPDATE=... -DSOURCES_FILE=... -DINCLUDES=... -DTS_FILES=...
+# -DWORK_DIR=...
+file(READ "${SOURCES_FILE}" sources)
+string(REPLACE "\n" ";" sources "${sources}")
+list(FILTER sources EXCLUDE REGEX "^$")
+string(REPLACE "|" ";" INCLUDES "${INCLUDES}")
+set(include_args)
+foreach(dir IN LISTS INCLUDES)
+  list(APPEND include_args "-I${dir}")
+endforeach()
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(failures 0)
+foreach(ts IN LISTS TS_FILES)
+  get_filename_component(name "${ts}" NAME)
+  set(copy "${WORK_DIR}/${name}")
+  configure_file("${ts}" "${copy}" COPYONLY)
+  execute_process(COMMAND "${LUPDATE}" -no-obsolete -locations none ${include_args} ${sources} -ts "${copy}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "lupdate failed on ${name}: ${err}")
+  endif()
+  file(READ "${copy}" text)
+  string(REPLACE ";" "&#59;" text "${text}")  # list separators: messages hold semicolons
+  # Each message without a finished translation, with its source text, for the log.
+  string(REGEX MATCHALL "<source>[^<]*</source>[^<]*(<comment>[^<]*</comment>[^<]*)?<translation type=\"unfinished\"" unfinished "${text}")
+  list(LENGTH unfinished n)
+  if(n GREATER 0)
+    math(EXPR failures "${failures} + ${n}")
+    message("${name}: ${n} message(s) without a translation (new in the sources or unfinished):")
+    foreach(m IN LISTS unfinished)
+      string(REGEX REPLACE "<source>([^<]*)</source>.*" "\\1" s "${m}")
+      string(REPLACE "&#59;" ";" s "${s}")
+      message("  ${s}")
+    endforeach()
+  endif()
+endforeach()
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} message(s) to translate: run the update_translations target and translate them.")
+endif()
+message("every message is translated")
