@@ -1,6 +1,8 @@
 # libFuzzer targets (clang; the `fuzz` preset builds libtfcore with ASan + UBSan and coverage).
 # scripts/fuzz makes a seed corpus and runs each target for a bounded time.
-foreach(format nrrd mha nifti dicom)
+foreach(format nrrd mha nifti dicom vti vtk)
+  set(suffix_vti ".vti")
+  set(suffix_vtk ".vtk")
   set(suffix_nrrd ".nrrd")
   set(suffix_mha ".mha")
   set(suffix_nifti ".nii")

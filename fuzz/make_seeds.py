@@ -11,8 +11,13 @@ import nibabel as nib
 import numpy as np
 
 out = sys.argv[1]
-for d in ("nrrd", "mha", "nifti", "dicom", "rawname"):
+for d in ("nrrd", "mha", "nifti", "dicom", "rawname", "vti", "vtk"):
     os.makedirs(os.path.join(out, d), exist_ok=True)
+# VTK: the fixtures ParaView's own writers made (tests/data/vtk), every encoding of both formats.
+vtk_fixtures = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "data", "vtk")
+for name in sorted(os.listdir(vtk_fixtures)):
+    if name.endswith(".vti") or name.endswith(".vtk"):
+        shutil.copy(os.path.join(vtk_fixtures, name), os.path.join(out, name[-3:], name))
 data = (np.arange(4 * 3 * 2) * 37 % 251).astype(np.uint8).reshape(2, 3, 4)
 short = (np.arange(4 * 3 * 2) * 1000 - 9000).astype(np.int16).reshape(2, 3, 4)
 

@@ -697,18 +697,6 @@
         <translation>%1: um arquivo bruto cujo nome não informa dimensões e tipo (p.ex. nome_256x256x128_uint8.raw); abra-o pelo diálogo de dados brutos ou dê --raw LxAxP:TIPO.</translation>
     </message>
     <message>
-        <source>%1: not a volume this program reads (NRRD, MetaImage, NIfTI, DICOM or raw).</source>
-        <translation>%1: não é um volume que este programa lê (NRRD, MetaImage, NIfTI, DICOM ou bruto).</translation>
-    </message>
-    <message>
-        <source>%1: choose .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz.</source>
-        <translation>%1: escolha .nrrd, .nhdr, .mha, .mhd, .nii ou .nii.gz.</translation>
-    </message>
-    <message>
-        <source>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)</source>
-        <translation>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)</translation>
-    </message>
-    <message>
         <source>DICOM (*.dcm *.ima DICOMDIR *)</source>
         <translation>DICOM (*.dcm *.ima DICOMDIR *)</translation>
     </message>
@@ -735,6 +723,26 @@
     <message>
         <source>%1: not a DICOM series source (dicom-series:N[.V]:PATH).</source>
         <translation>%1: não é uma fonte de série DICOM (dicom-series:N[.V]:CAMINHO).</translation>
+    </message>
+    <message>
+        <source>%1: not a volume this program reads (NRRD, MetaImage, NIfTI, VTK, DICOM or raw).</source>
+        <translation>%1: não é um volume que este programa lê (NRRD, MetaImage, NIfTI, VTK, DICOM ou raw).</translation>
+    </message>
+    <message>
+        <source>%1: choose .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti.</source>
+        <translation>%1: escolha .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz ou .vti.</translation>
+    </message>
+    <message>
+        <source>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.vti *.vtk *.dcm *.raw DICOMDIR)</source>
+        <translation>Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.vti *.vtk *.dcm *.raw DICOMDIR)</translation>
+    </message>
+    <message>
+        <source>VTK image data (*.vti *.vtk)</source>
+        <translation>Dados de imagem VTK (*.vti *.vtk)</translation>
+    </message>
+    <message>
+        <source>VTK image data (*.vti)</source>
+        <translation>Dados de imagem VTK (*.vti)</translation>
     </message>
 </context>
 <context>
@@ -2170,6 +2178,190 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>%1: the voxels cannot be compressed.</source>
         <translation>%1: os voxels não podem ser comprimidos.</translation>
+    </message>
+    <message>
+        <source>%1: truncated before its data&apos;s length.</source>
+        <translation>%1: truncado antes do comprimento de seus dados.</translation>
+    </message>
+    <message>
+        <source>%1: its data claims %2 bytes where its size needs %3.</source>
+        <translation>%1: seus dados declaram %2 bytes onde seu tamanho precisa de %3.</translation>
+    </message>
+    <message>
+        <source>%1: truncated in its compression header.</source>
+        <translation>%1: truncado em seu cabeçalho de compressão.</translation>
+    </message>
+    <message>
+        <source>%1: its compression header (%2 blocks of %3 bytes) does not fit its size of %4 bytes.</source>
+        <translation>%1: seu cabeçalho de compressão (%2 blocos de %3 bytes) não corresponde ao seu tamanho de %4 bytes.</translation>
+    </message>
+    <message>
+        <source>%1: truncated: %2 of its %3 bytes are there.</source>
+        <translation>%1: truncado: %2 de seus %3 bytes estão presentes.</translation>
+    </message>
+    <message>
+        <source>%1: truncated: %2 of its %3 compressed bytes are there.</source>
+        <translation>%1: truncado: %2 de seus %3 bytes comprimidos estão presentes.</translation>
+    </message>
+    <message>
+        <source>%1: compressed block %2 is corrupt.</source>
+        <translation>%1: o bloco comprimido %2 está corrompido.</translation>
+    </message>
+    <message>
+        <source>%1: its compression header (%2 blocks) does not fit its size of %3 bytes.</source>
+        <translation>%1: seu cabeçalho de compressão (%2 blocos) não corresponde ao seu tamanho de %3 bytes.</translation>
+    </message>
+    <message>
+        <source>%1: its AppendedData has no &quot;_&quot; before the data.</source>
+        <translation>%1: seu AppendedData não tem &quot;_&quot; antes dos dados.</translation>
+    </message>
+    <message>
+        <source>%1: a VTK XML file of type &quot;%2&quot;; image data (.vti) can be opened.</source>
+        <translation>%1: um arquivo VTK XML do tipo &quot;%2&quot;; dados de imagem (.vti) podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: header_type &quot;%2&quot; is not UInt32 or UInt64.</source>
+        <translation>%1: header_type &quot;%2&quot; não é UInt32 nem UInt64.</translation>
+    </message>
+    <message>
+        <source>%1: compressed with %2; zlib (vtkZLibDataCompressor) can be read.</source>
+        <translation>%1: comprimido com %2; zlib (vtkZLibDataCompressor) pode ser lido.</translation>
+    </message>
+    <message>
+        <source>%1: its WholeExtent &quot;%2&quot; is not six ordered integers.</source>
+        <translation>%1: seu WholeExtent &quot;%2&quot; não são seis inteiros ordenados.</translation>
+    </message>
+    <message>
+        <source>%1: a Piece&apos;s Extent &quot;%2&quot; is not six ordered integers.</source>
+        <translation>%1: o Extent &quot;%2&quot; de uma Piece não são seis inteiros ordenados.</translation>
+    </message>
+    <message>
+        <source>%1: a Piece&apos;s Extent &quot;%2&quot; lies outside the WholeExtent.</source>
+        <translation>%1: o Extent &quot;%2&quot; de uma Piece fica fora do WholeExtent.</translation>
+    </message>
+    <message>
+        <source>%1: array &quot;%2&quot; has the type &quot;%3&quot; (Int8 to Float64 can be read).</source>
+        <translation>%1: o array &quot;%2&quot; tem o tipo &quot;%3&quot; (de Int8 a Float64 podem ser lidos).</translation>
+    </message>
+    <message>
+        <source>%1: array &quot;%2&quot; has %3 components (1 to 16 can be read).</source>
+        <translation>%1: o array &quot;%2&quot; tem %3 componentes (de 1 a 16 podem ser lidos).</translation>
+    </message>
+    <message>
+        <source>%1: array &quot;%2&quot; has no valid offset into the appended data.</source>
+        <translation>%1: o array &quot;%2&quot; não tem um deslocamento válido nos dados anexados.</translation>
+    </message>
+    <message>
+        <source>%1: array &quot;%2&quot; has the format &quot;%3&quot; (ascii, binary or appended).</source>
+        <translation>%1: o array &quot;%2&quot; tem o formato &quot;%3&quot; (ascii, binary ou appended).</translation>
+    </message>
+    <message>
+        <source>%1: not a VTK XML file (XML error at line %2: %3).</source>
+        <translation>%1: não é um arquivo VTK XML (erro de XML na linha %2: %3).</translation>
+    </message>
+    <message>
+        <source>%1: not VTK XML image data (no VTKFile of type ImageData).</source>
+        <translation>%1: não são dados de imagem VTK XML (nenhum VTKFile do tipo ImageData).</translation>
+    </message>
+    <message>
+        <source>%1: it holds no point data to show.</source>
+        <translation>%1: não contém dados de pontos para exibir.</translation>
+    </message>
+    <message>
+        <source>%1, array &quot;%2&quot;</source>
+        <translation>%1, array &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>%1: its pieces disagree on its number of components.</source>
+        <translation>%1: suas partes discordam quanto ao número de componentes.</translation>
+    </message>
+    <message>
+        <source>%1: %2 numbers where its size needs %3.</source>
+        <translation>%1: %2 números onde seu tamanho precisa de %3.</translation>
+    </message>
+    <message>
+        <source>%1: it refers to appended data the file does not have.</source>
+        <translation>%1: refere-se a dados anexados que o arquivo não tem.</translation>
+    </message>
+    <message>
+        <source>%1: its offset %2 lies beyond the appended data.</source>
+        <translation>%1: seu deslocamento %2 fica além dos dados anexados.</translation>
+    </message>
+    <message>
+        <source>%1: appended data of encoding &quot;%2&quot; (raw or base64).</source>
+        <translation>%1: dados anexados com codificação &quot;%2&quot; (raw ou base64).</translation>
+    </message>
+    <message>
+        <source>%1: its Origin and Spacing must be three numbers each.</source>
+        <translation>%1: sua Origin e seu Spacing devem ter três números cada.</translation>
+    </message>
+    <message>
+        <source>64-bit data narrowed to float.</source>
+        <translation>dados de 64 bits reduzidos para float.</translation>
+    </message>
+    <message>
+        <source>%1: the file ends inside its header.</source>
+        <translation>%1: o arquivo termina dentro de seu cabeçalho.</translation>
+    </message>
+    <message>
+        <source>%1: not a legacy VTK file (no &quot;# vtk DataFile&quot; line).</source>
+        <translation>%1: não é um arquivo VTK legado (sem a linha &quot;# vtk DataFile&quot;).</translation>
+    </message>
+    <message>
+        <source>%1: neither ASCII nor BINARY (&quot;%2&quot;).</source>
+        <translation>%1: nem ASCII nem BINARY (&quot;%2&quot;).</translation>
+    </message>
+    <message>
+        <source>%1: a legacy VTK &quot;%2&quot;; STRUCTURED_POINTS can be opened.</source>
+        <translation>%1: um VTK legado &quot;%2&quot;; STRUCTURED_POINTS pode ser aberto.</translation>
+    </message>
+    <message>
+        <source>%1: it holds cell data only; point data can be opened.</source>
+        <translation>%1: contém apenas dados de células; dados de pontos podem ser abertos.</translation>
+    </message>
+    <message>
+        <source>%1: its DIMENSIONS are not three positive integers.</source>
+        <translation>%1: suas DIMENSIONS não são três inteiros positivos.</translation>
+    </message>
+    <message>
+        <source>%1: POINT_DATA %2 where DIMENSIONS give %3 points.</source>
+        <translation>%1: POINT_DATA %2 onde DIMENSIONS dão %3 pontos.</translation>
+    </message>
+    <message>
+        <source>%1, array &quot;%2&quot;: truncated: %3 of its %4 bytes are there.</source>
+        <translation>%1, array &quot;%2&quot;: truncado: %3 de seus %4 bytes estão presentes.</translation>
+    </message>
+    <message>
+        <source>%1, array &quot;%2&quot;: %3 numbers where its size needs %4.</source>
+        <translation>%1, array &quot;%2&quot;: %3 números onde seu tamanho precisa de %4.</translation>
+    </message>
+    <message>
+        <source>%1: SCALARS &quot;%2&quot; of type &quot;%3&quot; cannot be read.</source>
+        <translation>%1: SCALARS &quot;%2&quot; do tipo &quot;%3&quot; não pode ser lido.</translation>
+    </message>
+    <message>
+        <source>%1: FIELD array line &quot;%2&quot; is not NAME COMPONENTS TUPLES TYPE.</source>
+        <translation>%1: a linha de array FIELD &quot;%2&quot; não é NOME COMPONENTES TUPLAS TIPO.</translation>
+    </message>
+    <message>
+        <source>%1, array &quot;%2&quot;: %3 tuples where the grid has %4 points.</source>
+        <translation>%1, array &quot;%2&quot;: %3 tuplas onde a grade tem %4 pontos.</translation>
+    </message>
+    <message>
+        <source>%1: %2 &quot;%3&quot; of type &quot;%4&quot; cannot be read.</source>
+        <translation>%1: %2 &quot;%3&quot; do tipo &quot;%4&quot; não pode ser lido.</translation>
+    </message>
+    <message>
+        <source>%1: unexpected &quot;%2&quot; in its point data.</source>
+        <translation>%1: &quot;%2&quot; inesperado em seus dados de pontos.</translation>
+    </message>
+    <message>
+        <source>%1: its SPACING and ORIGIN must be three numbers each.</source>
+        <translation>%1: seu SPACING e sua ORIGIN devem ter três números cada.</translation>
+    </message>
+    <message>
+        <source>%1: compression failed.</source>
+        <translation>%1: a compressão falhou.</translation>
     </message>
 </context>
 <context>

@@ -105,7 +105,7 @@ bool isDicomInput(const QString& path) {
     if (!info.exists()) return false;
     if (info.isDir()) return true;
     const QString name = info.fileName().toLower();
-    for (const char* s : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".hdr", ".raw"})
+    for (const char* s : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".hdr", ".raw", ".vti", ".vtk"})
         if (name.endsWith(QLatin1String(s))) return false;
     return tfd::dicom::Importer::canOpen(path);
 }
@@ -254,7 +254,7 @@ bool writeVolume(const tfd::Volume& volume, const QString& output) {
 
 int commandConvert(const QStringList& paths, const ConvertArguments& a) {
     if (paths.isEmpty() || a.output.isEmpty()) {
-        err() << text("convert needs PATH and -o OUT (.nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz).") << Qt::endl;
+        err() << text("convert needs PATH and -o OUT (.nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti).") << Qt::endl;
         return 2;
     }
     const bool several = a.all || a.series.contains(QLatin1Char(','));

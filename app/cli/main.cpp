@@ -2,7 +2,7 @@
 //   info [PATH...] [--series N] [--raw SPEC] [--json]
 //                            every DICOM series (and skipped file) of a folder, DICOMDIR or file, or
 //                            one volume: dimensions, type, spacing, origin, direction, value range
-//   convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz
+//   convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz|.vti
 //                            writes volumes with their full geometry
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
 //          [--shading] [--no-preintegration | --full-preintegration]
@@ -80,7 +80,7 @@ QString builtinHelp() {
         "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
         "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
         "  convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT\n"
-        "                write .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz with full geometry; several\n"
+        "                write .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti with full geometry; several\n"
         "                series from one scan with {index} or {number} in OUT\n"
         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
         "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"

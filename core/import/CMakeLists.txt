@@ -14,7 +14,7 @@ tfd_core_library(tfimport
     src/MemoryCheck.cpp src/MemoryCheck.h
     src/NiftiIO.cpp
     src/ReaderSupport.h
-    src/ResearchFormats.cpp src/ResearchFormats.h
+    src/ResearchFormats.cpp src/ResearchFormats.h src/VtkFormats.cpp src/VtkFormats.h
     src/SamplePhantom.cpp
     src/VolumeIO.cpp
     src/VolumeWriters.cpp)

@@ -4,6 +4,7 @@
 
 #include "MemoryCheck.h"
 #include "ResearchFormats.h"
+#include "VtkFormats.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -214,6 +215,8 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error);
         if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error);
         if (hasSuffix(source, {".nii", ".nii.gz", ".hdr"})) return io::readNifti(source, control, error);
+        if (suffix == QLatin1String("vti")) return io::readVti(source, control, error);
+        if (suffix == QLatin1String("vtk")) return io::readLegacyVtk(source, control, error);
         if (info.isDir() || dicom::Importer::canOpen(source)) {
             ScaledJobControl scanPart(control, 0.0, 0.1);
             const auto scan = dicom::Importer::scan(source, scanPart);
@@ -251,7 +254,7 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
                            "open it with the raw dialog or give --raw WxHxD:TYPE.")
                             .arg(source));
         }
-        return fail(tr("%1: not a volume this program reads (NRRD, MetaImage, NIfTI, DICOM or raw).").arg(source));
+        return fail(tr("%1: not a volume this program reads (NRRD, MetaImage, NIfTI, VTK, DICOM or raw).").arg(source));
     } catch (const VolumeError& e) {
         return fail(tr("%1: %2").arg(source, QString::fromUtf8(e.what())));
     } catch (const io::MemoryError& e) {
@@ -265,20 +268,24 @@ bool VolumeIO::write(const Volume& volume, const QString& path, QString* error) 
     if (hasSuffix(path, {".nii", ".nii.gz"})) return io::writeNifti(volume, path, error);
     if (hasSuffix(path, {".nrrd", ".nhdr"})) return io::writeNrrd(volume, path, error);
     if (hasSuffix(path, {".mha", ".mhd"})) return io::writeMetaImage(volume, path, error);
-    if (error) *error = tr("%1: choose .nrrd, .nhdr, .mha, .mhd, .nii or .nii.gz.").arg(path);
+    if (hasSuffix(path, {".vti"})) return io::writeVti(volume, path, error);
+    if (error) *error = tr("%1: choose .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti.").arg(path);
     return false;
 }
 
 QStringList VolumeIO::nameFilters() {
-    return {tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.dcm *.raw DICOMDIR)"),
+    return {tr("Volumes (*.nrrd *.nhdr *.mha *.mhd *.nii *.nii.gz *.hdr *.vti *.vtk *.dcm *.raw DICOMDIR)"),
             tr("DICOM (*.dcm *.ima DICOMDIR *)"),
             tr("NRRD (*.nrrd *.nhdr)"),
             tr("MetaImage (*.mha *.mhd)"),
             tr("NIfTI (*.nii *.nii.gz *.hdr)"),
+            tr("VTK image data (*.vti *.vtk)"),
             tr("Raw (*.raw *.img *.dat *.vol)"),
             tr("All files (*)")};
 }
 
-QStringList VolumeIO::writeNameFilters() { return {tr("NRRD (*.nrrd)"), tr("NIfTI (*.nii.gz *.nii)"), tr("MetaImage (*.mha)")}; }
+QStringList VolumeIO::writeNameFilters() {
+    return {tr("NRRD (*.nrrd)"), tr("NIfTI (*.nii.gz *.nii)"), tr("MetaImage (*.mha)"), tr("VTK image data (*.vti)")};
+}
 
 }  // namespace tfd
