@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <type_traits>
 
 namespace tfd::io {
 
@@ -128,15 +129,28 @@ double valueAt(const unsigned char* p, VtkType t, bool swap) {
     return 0.0;
 }
 
+// A value in the field's type: saturated at its limits (an ascii number out of range, a 64-bit
+// value beyond float), NaN as 0 for integers; floats keep infinities and NaN.
+template <class T>
+T saturated(double v) {
+    if constexpr (std::is_floating_point_v<T>) {
+        if (!std::isfinite(v)) return T(v);
+        return T(std::clamp(v, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+    } else {
+        if (std::isnan(v)) return T(0);
+        return T(std::clamp(v, double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+    }
+}
+
 void store(ScalarField& f, std::size_t i, double v) {
     switch (f.type()) {
-        case ScalarType::UInt8: f.as<std::uint8_t>()[i] = std::uint8_t(v); break;
-        case ScalarType::Int8: f.as<std::int8_t>()[i] = std::int8_t(v); break;
-        case ScalarType::UInt16: f.as<std::uint16_t>()[i] = std::uint16_t(v); break;
-        case ScalarType::Int16: f.as<std::int16_t>()[i] = std::int16_t(v); break;
-        case ScalarType::UInt32: f.as<std::uint32_t>()[i] = std::uint32_t(v); break;
-        case ScalarType::Int32: f.as<std::int32_t>()[i] = std::int32_t(v); break;
-        case ScalarType::Float32: f.as<float>()[i] = float(v); break;
+        case ScalarType::UInt8: f.as<std::uint8_t>()[i] = saturated<std::uint8_t>(v); break;
+        case ScalarType::Int8: f.as<std::int8_t>()[i] = saturated<std::int8_t>(v); break;
+        case ScalarType::UInt16: f.as<std::uint16_t>()[i] = saturated<std::uint16_t>(v); break;
+        case ScalarType::Int16: f.as<std::int16_t>()[i] = saturated<std::int16_t>(v); break;
+        case ScalarType::UInt32: f.as<std::uint32_t>()[i] = saturated<std::uint32_t>(v); break;
+        case ScalarType::Int32: f.as<std::int32_t>()[i] = saturated<std::int32_t>(v); break;
+        case ScalarType::Float32: f.as<float>()[i] = saturated<float>(v); break;
     }
 }
 
@@ -545,7 +559,7 @@ std::shared_ptr<Volume> parseLegacyVtk(const QByteArray& bytes, const QString& p
                 spacing = rest;
             else if (key == QLatin1String("ORIGIN"))
                 origin = rest;
-            else if (key == QLatin1String("POINT_DATA") && rest.size() == 1 && rest[0] >= 0)
+            else if (key == QLatin1String("POINT_DATA") && rest.size() == 1 && rest[0] >= 0 && rest[0] < 1e15)
                 points = qint64(rest[0]);
             else if (key == QLatin1String("CELL_DATA"))
                 fail(tr("%1: it holds cell data only; point data can be opened.").arg(path));
