@@ -28,16 +28,48 @@ grep -q "cmake/TFDesigner/TFDesignerConfig.cmake" <<<"$dev_files" || fail "no CM
 grep -q "usr/share/doc/tfdesigner-dev/html/index.html" <<<"$dev_files" || fail "no API reference in -dev"
 grep -q "classtfd_1_1TransferFunction.html" <<<"$dev_files" || fail "the API reference does not document TransferFunction"
 if grep -q "testplugins\|test_" <<<"$runtime_files"; then fail "test files leaked into the package"; fi
+# What Debian asks of a package: copyright, changelog, manual pages, AppStream, under /usr.
+for f in usr/share/doc/tfdesigner/copyright usr/share/doc/tfdesigner/changelog.gz usr/share/man/man1/tfdesigner.1.gz \
+         usr/share/man/man1/tfdesigner-cli.1.gz usr/share/metainfo/org.tfdesigner.TFDesigner.metainfo.xml; do
+  grep -q "$f" <<<"$runtime_files" || fail "no $f"
+done
+grep -q "usr/share/doc/tfdesigner-dev/copyright" <<<"$dev_files" || fail "no copyright file in -dev"
+if grep -q "usr/local" <<<"$runtime_files$dev_files"; then fail "files under /usr/local"; fi
+[[ -n "$(dpkg-deb --ctrl-tarfile "$runtime" | tar -t | grep -x "./triggers")" ]] || fail "no ldconfig trigger"
+[[ -n "$(dpkg-deb --ctrl-tarfile "$runtime" | tar -t | grep -x "./shlibs")" ]] || fail "no shlibs file"
+desktop-file-validate "$src/packaging/tfdesigner.desktop" || fail "desktop-file-validate"
+appstreamcli validate --no-net "$src/packaging/org.tfdesigner.TFDesigner.metainfo.xml" >/dev/null || fail "appstreamcli validate"
+# lintian: no error and no warning (the overrides in packaging/debian say why each remaining tag is
+# accepted). Run on the release-like package only when the build strips (every build here does:
+# CPACK_STRIP_FILES).
+echo "-- lintian"
+lintian --tag-display-limit 0 "$runtime" "$dev" >"$work/lintian.log" 2>&1 || true
+grep -v "root privileges" "$work/lintian.log" || true
+if grep -qE "^(E|W): " "$work/lintian.log"; then fail "lintian reports errors or warnings"; fi
 
 root="$work/root"
-dpkg-deb -x "$runtime" "$root"
-dpkg-deb -x "$dev" "$root"
+if [[ $(id -u) -eq 0 ]]; then
+  # Installed by dpkg into a throw-away root with its own package database (dependencies are the
+  # host's, so they are not checked there; maintainer scripts run without chroot).
+  echo "-- dpkg --root install"
+  mkdir -p "$root/var/lib/dpkg/info" "$root/var/lib/dpkg/updates" && touch "$root/var/lib/dpkg/status"
+  dpkg --root="$root" --force-depends --force-script-chrootless --log=/dev/null -i "$runtime" "$dev" >"$work/dpkg.log" 2>&1 \
+    || { cat "$work/dpkg.log"; fail "dpkg could not install the packages"; }
+  status=$(dpkg --root="$root" -s tfdesigner)
+  grep -q "Status: install ok installed" <<<"$status" || fail "tfdesigner is not installed in the scratch root"
+  listed=$(dpkg --root="$root" -L tfdesigner)
+  grep -q "/usr/bin/tfdesigner-cli" <<<"$listed" || fail "dpkg does not list the CLI"
+else
+  dpkg-deb -x "$runtime" "$root"
+  dpkg-deb -x "$dev" "$root"
+fi
 
 echo "-- installed CLI"
 info=$("$root/usr/bin/tfdesigner-cli" info)
 echo "$info"
 grep -q "160 x 160 x 160" <<<"$info" || fail "installed CLI did not describe the sample"
-"$root/usr/bin/tfdesigner-cli" --version | grep -q "0\.[0-9]" || fail "no version"
+version=$("$root/usr/bin/tfdesigner-cli" --version)
+grep -q "0\.[0-9]" <<<"$version" || fail "no version"
 
 echo "-- example plugin against the installed SDK"
 cmake -S "$src/examples/plugin-template" -B "$work/example" -G Ninja -DCMAKE_PREFIX_PATH="$root/usr" \
@@ -67,7 +99,9 @@ assert not missing, f"not loaded: {missing}; failures: {[p for p in d['plugins']
 commands = {c["name"]: c["plugin"] for c in d["commands"]}
 assert commands.get("bands") == "org.example.bands", commands
 PY
-TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" --help | grep -q "bands \[--volume" || fail "--help does not list the example's command"
+# (Captured first: grep -q stops reading early, and under pipefail the writer's SIGPIPE would fail.)
+help=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" --help)
+grep -q "bands \[--volume" <<<"$help" || fail "--help does not list the example's command"
 
 echo "-- the example's kind renders through the installed CLI as its table says"
 TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" bands --volume sample:64 --band 40:120:#f0c8a0:0.5 \
