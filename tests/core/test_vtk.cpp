@@ -4,6 +4,7 @@
 // with their values, types, geometry and fields; our .vti writer read back bit for bit, and, where
 // Debian's paraview is installed, read by ParaView's reader with the same values; bad files named
 // with their problem.
+#include "FileSupport.h"
 #include "tfd/VolumeIO.h"
 
 #include <QFile>
@@ -37,15 +38,8 @@ double expected(std::size_t i, int k, bool isSigned, bool isFloat) {
     return isFloat ? v * 0.25 - 7.5 : isSigned ? v - 100.0 : v;
 }
 
-bool writeFile(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
-
-QByteArray readFile(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+using tfd::test::readFile;
+using tfd::test::writeFile;
 
 }  // namespace
 

@@ -505,7 +505,12 @@ std::shared_ptr<Volume> parseVti(const QByteArray& bytes, const QString& path, J
     });
 }
 
-std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error) {
+namespace {
+
+// The whole file in memory (both formats are parsed from bytes: the fuzz targets' way in too),
+// after checking that it fits.
+template <class Parse>
+std::shared_ptr<Volume> readWhole(const QString& path, JobControl& control, QString* error, Parse&& parse) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
@@ -517,8 +522,12 @@ std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QStrin
         if (error) *error = e.message;
         return nullptr;
     }
-    return parseVti(file.readAll(), path, control, error);
+    return parse(file.readAll(), path, control, error);
 }
+
+}  // namespace
+
+std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error) { return readWhole(path, control, error, parseVti); }
 
 // --- Legacy .vtk ----------------------------------------------------------------------------
 
@@ -661,18 +670,7 @@ std::shared_ptr<Volume> parseLegacyVtk(const QByteArray& bytes, const QString& p
 }
 
 std::shared_ptr<Volume> readLegacyVtk(const QString& path, JobControl& control, QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
-        return nullptr;
-    }
-    try {
-        checkMemory(std::size_t(file.size()), path);
-    } catch (const MemoryError& e) {
-        if (error) *error = e.message;
-        return nullptr;
-    }
-    return parseLegacyVtk(file.readAll(), path, control, error);
+    return readWhole(path, control, error, parseLegacyVtk);
 }
 
 // --- Writing .vti ---------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 // tf convert through Slicer's gradient opacity and ParaView's 2D boxes (and, where Debian's
 // paraview is installed, through ParaView itself), and tf2d histogram.
 #include "CliRun.h"
+#include "FileSupport.h"
 
 #include <QFile>
 #include <QImage>
@@ -17,15 +18,8 @@ using tfd::test::cli;
 
 namespace {
 
-bool writeFile(const QString& path, const QByteArray& bytes) {
-    QFile f(path);
-    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
-}
-
-QByteArray readFile(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+using tfd::test::readFile;
+using tfd::test::writeFile;
 
 int litPixels(const QImage& image) {
     const QRgb background = image.pixel(0, 0);
