@@ -509,8 +509,9 @@ namespace {
 
 // The whole file in memory (both formats are parsed from bytes: the fuzz targets' way in too),
 // after checking that it fits.
-template <class Parse>
-std::shared_ptr<Volume> readWhole(const QString& path, JobControl& control, QString* error, Parse&& parse) {
+using Parser = std::shared_ptr<Volume> (*)(const QByteArray&, const QString&, JobControl&, QString*);
+
+std::shared_ptr<Volume> readWhole(const QString& path, JobControl& control, QString* error, Parser parse) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
