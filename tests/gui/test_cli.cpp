@@ -247,7 +247,7 @@ private slots:
         QVERIFY(j.value("editToFrameMs").toDouble() > 0.0);
         QVERIFY(j.value("thumbnails36Ms").toDouble() > 0.0);
         QVERIFY2(j.value("litPixels").toInt() > 96 * 96 / 10, run.out.constData());
-        QVERIFY(j.value("renderer").toString().contains(QStringLiteral("llvmpipe")) || !j.value("renderer").toString().isEmpty());
+        QVERIFY(!j.value("renderer").toString().isEmpty());
     }
 
     void helpListsThePluginsCommands() {

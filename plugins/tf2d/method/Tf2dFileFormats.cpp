@@ -42,11 +42,8 @@ std::unique_ptr<TransferFunction2D> fromBoxes(const std::vector<double>& values,
     }
     auto tf = std::make_unique<TransferFunction2D>();
     tf->setAttributes({Attribute::Kind::Value, 0}, y);
-    // ParaView's gradient is the mapper's unsmoothed central difference.
-    QJsonObject json = tf->toJson();
-    json.insert("kernel", 0.0);
-    tf = TransferFunction2D::fromJson2D(json, error);
-    if (tf) tf->setWidgets(std::move(widgets));
+    tf->setKernel(0.0);  // ParaView's gradient is the mapper's unsmoothed central difference
+    tf->setWidgets(std::move(widgets));
     return tf;
 }
 
@@ -179,10 +176,7 @@ void registerFileFormats() {
     separable.kind = TransferFunction2D::kindName();
     separable.make = [](const TransferFunction1D& value, const GradientOpacityCurve& gradient) -> std::unique_ptr<TransferFunction> {
         auto tf = std::make_unique<TransferFunction2D>();
-        // Slicer's gradients are unsmoothed central differences: kernel 0.
-        QJsonObject json = tf->toJson();
-        json.insert("kernel", 0.0);
-        tf = TransferFunction2D::fromJson2D(json, nullptr);
+        tf->setKernel(0.0);  // Slicer's gradients are unsmoothed central differences
         tf->setSeparable(TransferFunction2D::Separable{value, gradient});
         return tf;
     };

@@ -19,6 +19,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -93,6 +94,8 @@ public:
     const Attribute& y() const { return m_y; }
     void setAttributes(Attribute x, Attribute y) { m_x = x, m_y = y; }
     double kernel() const { return m_kernel; }
+    // The derivatives' Gaussian in finest voxels (0: unsmoothed central differences).
+    void setKernel(double kernel) { m_kernel = std::max(0.0, kernel); }
     const std::vector<Widget>& widgets() const { return m_widgets; }
     void setWidgets(std::vector<Widget> widgets) { m_widgets = std::move(widgets); }
     const std::optional<Separable>& separable() const { return m_separable; }
