@@ -236,6 +236,7 @@ void MainWindow::createActions() {
 
 void MainWindow::createPluginDocks() {
     m_viewMenu->addSeparator();
+    QList<QDockWidget*> front;
     for (const PluginSpec* spec : m_plugins.initialized()) {
         QWidget* panel = nullptr;
         try {
@@ -258,7 +259,13 @@ void MainWindow::createPluginDocks() {
         if (sibling) tabifyDockWidget(sibling, dock);
         m_viewMenu->addAction(dock->toggleViewAction());
         m_pluginDocks.append(dock);
+        if (spec->dockFront) front.append(dock);
     }
+    // Tabbing puts the last panel in front; the ones that ask to be first are raised instead.
+    // A tab bar exists only once the window is laid out, so raise them when the event loop runs.
+    QTimer::singleShot(0, this, [front] {
+        for (QDockWidget* dock : front) dock->raise();
+    });
 }
 
 PluginContext& MainWindow::pluginContext() { return *m_context; }

@@ -68,6 +68,11 @@ private slots:
         }
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual")));
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.history")));
+        // The manual editor (dockFront) is the bottom area's front tab, not the last panel loaded.
+        auto* plot = w.findChild<QWidget*>(QStringLiteral("transferFunctionPlot"));
+        QVERIFY(plot);
+        QTRY_VERIFY(plot->isVisible());
+        QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.tf2d"))->widget()->visibleRegion().isEmpty());
     }
 
     void mouseEditOnTheTfPlotUndoesAndRedoes() {

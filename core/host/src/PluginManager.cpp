@@ -66,6 +66,7 @@ QString PluginManager::checkMetaData(const QJsonObject& qt, PluginSpec& spec) {
     spec.description = md.value(QStringLiteral("description")).toString();
     spec.category = md.value(QStringLiteral("category")).toString();
     spec.dockArea = md.value(QStringLiteral("dockArea")).toString();
+    spec.dockFront = md.value(QStringLiteral("dockFront")).toBool(false);
     for (const QJsonValue& c : md.value(QStringLiteral("commands")).toArray()) spec.commands << c.toString();
     static const QRegularExpression idRe(QStringLiteral("^[a-z0-9][a-z0-9._-]*$"));
     if (!idRe.match(spec.id).hasMatch()) return tr("metadata has a missing or malformed \"id\" (\"%1\")").arg(spec.id);

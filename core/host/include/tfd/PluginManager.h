@@ -22,6 +22,7 @@ struct TFHOST_EXPORT PluginSpec {
     QString file;
     QString id, name, version, compatVersion, description, category;
     QString dockArea;      // optional metadata: "left", "right" or "bottom" (the default)
+    bool dockFront = false;  // optional metadata: the panel is the front tab of its area at first
     QStringList commands;  // metadata: the CLI commands it provides
     QStringList kinds;     // the TF kinds it registered in initialize(), unregistered at shutdown
     State state = State::Found;
