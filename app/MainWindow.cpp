@@ -571,13 +571,7 @@ void MainWindow::applySession(const QString& path) {
     if (!notes.isEmpty()) {
         notes.removeDuplicates();
         qWarning("%s", qPrintable(notes.join(QLatin1Char('\n'))));
-        // A bar over the 3D view until dismissed: not a dialog, so scripted runs never stop at it.
-        auto* dismiss = new QAction(tr("Dismiss"), this);
-        connect(dismiss, &QAction::triggered, this, [this, dismiss] {
-            m_workspace->showBanner({}, {});
-            dismiss->deleteLater();
-        });
-        m_workspace->showBanner(notes.join(QLatin1Char(' ')), {dismiss});
+        showNotice(notes.join(QLatin1Char(' ')));
     }
     if (path.endsWith(QLatin1String(".recovered"))) {
         // Recovered work is unsaved work: no session path, and closing will ask.
@@ -590,16 +584,39 @@ void MainWindow::applySession(const QString& path) {
     statusBar()->showMessage(tr("Session %1 opened").arg(path), 5000);
 }
 
+void MainWindow::showNotice(const QString& text) {
+    // A bar over the 3D view until dismissed: not a dialog, so scripted runs never stop at it.
+    auto* dismiss = new QAction(tr("Dismiss"), this);
+    connect(dismiss, &QAction::triggered, this, [this, dismiss] {
+        m_workspace->showBanner({}, {});
+        dismiss->deleteLater();
+    });
+    m_workspace->showBanner(text, {dismiss});
+}
+
 bool MainWindow::importTransferFunction(const QString& path) {
     QString error;
     std::optional<ValueRange> range;
     if (m_doc.volume()) range = m_doc.volume()->primary().range();
-    auto tf = TfFormats::readAny(path, range, &error);
+    // A ParaView preset file of several maps: the user picks one by name.
+    QString map;
+    const QStringList maps = TfFormats::paraViewMapNames(path);
+    if (maps.size() > 1) {
+        QInputDialog chooser(this);
+        chooser.setObjectName(QStringLiteral("paraViewMapChooser"));
+        chooser.setWindowTitle(tr("Import Transfer Function"));
+        chooser.setLabelText(tr("%1 holds %2 colour maps. Import:").arg(QFileInfo(path).fileName()).arg(maps.size()));
+        chooser.setComboBoxItems(maps);
+        if (chooser.exec() != QDialog::Accepted) return false;
+        map = chooser.textValue();
+    }
+    auto tf = TfFormats::readAny(path, range, &error, std::nullopt, map);
     if (!tf) {
         showError(tr("Import Transfer Function"), error);
         return false;
     }
-    m_doc.editTransferFunction(std::move(tf), tr("Import %1").arg(QFileInfo(path).fileName()));
+    m_doc.editTransferFunction(std::move(tf), map.isEmpty() ? tr("Import %1").arg(QFileInfo(path).fileName())
+                                                            : tr("Import %1 from %2").arg(map, QFileInfo(path).fileName()));
     statusBar()->showMessage(tr("Imported %1").arg(path), 5000);
     return true;
 }
@@ -611,6 +628,12 @@ bool MainWindow::exportTransferFunction(const QString& path) {
         return false;
     }
     statusBar()->showMessage(tr("Exported %1").arg(path), 5000);
+    // What the other tool's format could not keep, said where the user looks, until dismissed.
+    const auto format = TfFormats::formatForPath(path);
+    const QStringList lost = format ? TfFormats::lostIn(m_doc.transferFunction(), *format) : QStringList{};
+    if (!lost.isEmpty()) {
+        showNotice(tr("Exported %1; the format cannot hold: %2.").arg(QFileInfo(path).fileName(), lost.join(QStringLiteral("; "))));
+    }
     return true;
 }
 

@@ -62,6 +62,8 @@ public:
     void openSession(const QString& path);
     bool importTransferFunction(const QString& path);
     bool exportTransferFunction(const QString& path);
+    // A note over the 3D view with a Dismiss button (session notes, what an export dropped).
+    void showNotice(const QString& text);
     // Writes the recovery file now (autosave does this on its own after changes).
     bool autosaveNow();
     // Offers the recovery files crashed sessions left behind; returns whether one was opened.

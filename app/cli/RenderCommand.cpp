@@ -1,5 +1,6 @@
 #include "RenderCommand.h"
 #include "CliOutput.h"
+#include "TfFiles.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/DerivedData.h"
@@ -41,7 +42,7 @@ int commandRender(const RenderArguments& a) {
         tf = tfd::defaultTransferFunction(*volume);
     } else {
         // Any kind: a plugin's own kind reads through the factory its plugin registered.
-        tf = tfd::TfFormats::readAny(a.tfPath, volume->primary().range(), &error);
+        tf = readTransferFunction(a.tfPath, a.tfMap, volume->primary().range(), &error);
         if (!tf) {
             err() << error << Qt::endl;
             return 1;

@@ -9,6 +9,7 @@ namespace cli {
 struct RenderArguments {
     QString source;  // a VolumeIO source
     QString tfPath;  // any format TfFormats reads; empty: the modality's default
+    QString tfMap;   // which map of a ParaView preset file (empty: the first)
     QString output;  // .png
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;

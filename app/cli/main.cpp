@@ -28,6 +28,7 @@
 #include "CliOutput.h"
 #include "ImportCommands.h"
 #include "RenderCommand.h"
+#include "TfFiles.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -139,9 +140,9 @@ int commandPlugins(cli::CliHost& host, bool json) {
     return manager.failed().empty() ? 0 : 3;
 }
 
-int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format) {
+int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format, const QString& map) {
     if (args.size() != 3 || args[0] != QLatin1String("convert")) {
-        err() << text("usage: tfdesigner-cli tf convert IN OUT [--range MIN MAX] [--format NAME]") << Qt::endl;
+        err() << text("usage: tfdesigner-cli tf convert IN OUT [--range MIN MAX] [--format NAME] [--map NAME]") << Qt::endl;
         return 2;
     }
     std::optional<tfd::ValueRange> r;
@@ -162,20 +163,22 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
         kindFormat = tfd::KindFileFormat::byName(format);
         if (!outFormat && !kindFormat) {
             QStringList names{QStringLiteral("native"),      QStringLiteral("paraview"),   QStringLiteral("slicer-vp"),
-                              QStringLiteral("slicer-json"), QStringLiteral("imagevis3d"), QStringLiteral("voreen")};
+                              QStringLiteral("slicer-json"), QStringLiteral("imagevis3d"), QStringLiteral("voreen"),
+                              QStringLiteral("inviwo")};
             for (const auto& f : tfd::KindFileFormat::all()) names << f.name;
             err() << text("Unknown --format \"%1\" (%2).").arg(format, names.join(QStringLiteral(", "))) << Qt::endl;
             return 2;
         }
     }
     QString error;
-    auto tf = tfd::TfFormats::readAny(args[1], r, &error);
+    auto tf = cli::readTransferFunction(args[1], map, r, &error);
     const bool written = tf && (kindFormat ? tfd::TfFormats::writeWith(*kindFormat, *tf, args[2], &error)
                                            : tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat));
     if (!written) {
         err() << error << Qt::endl;
         return 1;
     }
+    if (!kindFormat) cli::noteWhatIsLost(*tf, args[2], outFormat);
     out() << text("%1 -> %2: %3").arg(args[1], args[2], tfd::TfFormats::describe(*tf)) << Qt::endl;
     return 0;
 }
@@ -192,6 +195,8 @@ struct BuiltinOptions {
                            QStringLiteral("spec")};
     QCommandLineOption all{QStringLiteral("all"), text("Every series of a DICOM folder, from one scan (convert; -o with {index} or {number}).")};
     QCommandLineOption volume{QStringLiteral("volume"), text("Of a 4D DICOM series, only this volume (convert)."), QStringLiteral("V")};
+    QCommandLineOption map{QStringLiteral("map"), text("Which colour map of a ParaView preset file, by name (tf convert, render)."),
+                           QStringLiteral("name")};
     QCommandLineOption tf{QStringLiteral("tf"), text("Transfer function file, any format tf convert reads, any loaded kind (render)."),
                           QStringLiteral("file")};
     QCommandLineOption size{QStringLiteral("size"), text("Image size WxH (render)."), QStringLiteral("WxH"), QStringLiteral("512x512")};
@@ -204,7 +209,7 @@ struct BuiltinOptions {
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json, range, format, output, series, raw, all, volume, tf, size, azimuth, elevation, step, shading, noPre, fullPre});
+        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre});
     }
 };
 
@@ -217,6 +222,7 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
         return 2;
     }
     r.tfPath = parser.value(o.tf);
+    r.tfMap = parser.value(o.map);
     r.output = parser.value(o.output);
     r.size = parser.value(o.size);
     bool okA = false, okE = false, okS = false;
@@ -282,7 +288,7 @@ int runBuiltin(const Invocation& in, cli::CliHost& host) {
     QStringList rest = args;
     QStringList rangeValues = parser.values(o.range);
     if (!rangeValues.isEmpty() && rest.size() == 4) rangeValues << rest.takeLast();
-    return commandTfConvert(rest, rangeValues, parser.value(o.format));
+    return commandTfConvert(rest, rangeValues, parser.value(o.format), parser.value(o.map));
 }
 
 void describeApplication() {

@@ -6,6 +6,7 @@ configure_file(include/tfd/Version.h.in "${CMAKE_CURRENT_BINARY_DIR}/include/tfd
 
 set(TFCORE_PUBLIC_HEADERS
   include/tfd/Classification.h
+  include/tfd/ColourMaps.h
   include/tfd/Commands.h
   include/tfd/DerivedData.h
   include/tfd/Derivatives.h
@@ -27,6 +28,7 @@ tfd_core_library(tfcore
   PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
   SOURCES
     src/Classification.cpp
+    src/ColourMaps.cpp
     src/Commands.cpp
     src/DerivedData.cpp
     src/Derivatives.cpp
@@ -45,6 +47,9 @@ add_library(TFDesigner::core ALIAS tfcore)
 set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
 tfd_optimise_always(src/Derivatives.cpp src/Classification.cpp)
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE Threads::Threads)
+# The colour-map presets (ColourMaps.h), taken from ParaView by scripts/make-colourmaps.py.
+qt_add_resources(tfcore tfd_colourmaps PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/colourmaps/paraview-5.11.json)
 
 install(TARGETS tfcore EXPORT TFDesignerTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT dev

@@ -10,6 +10,7 @@ tfd_add_test(test_pluginmanager SOURCES test_pluginmanager.cpp LABELS core)
 add_dependencies(test_pluginmanager tfd_test_good tfd_test_wrongiid tfd_test_oldapi tfd_test_throwing
                  tfd_test_missingsymbol tfd_test_badmeta tfd_test_notaplugin)
 tfd_add_test(test_tfformats SOURCES test_tfformats.cpp LABELS core)
+tfd_add_test(test_colourmaps SOURCES test_colourmaps.cpp LABELS core data)
 add_executable(tfd_session_writer session_writer.cpp)
 target_link_libraries(tfd_session_writer PRIVATE tfcore tfimport tfhost)
 tfd_add_test(test_session SOURCES test_session.cpp LABELS core)

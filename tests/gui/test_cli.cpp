@@ -158,6 +158,33 @@ private slots:
         QCOMPARE(bad.code, 1);
         QVERIFY(bad.err.contains("unknown transfer function format"));
         QCOMPARE(cli({QStringLiteral("tf"), QStringLiteral("convert"), vp}).code, 2);
+
+        // Voreen's 8-bit colours: the export says what it could not keep.
+        const Run lossy = cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("again.tfi"))});
+        QCOMPARE(lossy.code, 0);
+        QVERIFY2(lossy.err.contains("cannot hold") && lossy.err.contains("1/255"), lossy.err.constData());
+        QVERIFY(!cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("again.vp.json"))}).err.contains("cannot hold"));
+    }
+
+    void tfConvertPicksAParaViewMapByName() {
+        const QString presets = m_dir.filePath(QStringLiteral("presets.json"));
+        QFile f(presets);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("[{\"Name\": \"grey\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]},"
+                " {\"Name\": \"cool warm\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [0, 0.23, 0.299, 0.754, 1, 0.706, 0.016, 0.150]}]");
+        f.close();
+        const QString out = m_dir.filePath(QStringLiteral("picked.json"));
+        const Run first = cli({QStringLiteral("tf"), QStringLiteral("convert"), presets, out});
+        QCOMPARE(first.code, 0);
+        QVERIFY2(first.err.contains("holds 2 colour maps") && first.err.contains("cool warm"), first.err.constData());
+        QVERIFY(first.out.contains("2 points"));
+        const Run picked = cli({QStringLiteral("tf"), QStringLiteral("convert"), presets, out, QStringLiteral("--map"), QStringLiteral("cool warm")});
+        QCOMPARE(picked.code, 0);
+        QVERIFY(picked.err.isEmpty());
+        QVERIFY2(!picked.out.contains(" 2 points"), picked.out.constData());  // the diverging curve needs more than its 2 nodes
+        const Run missing = cli({QStringLiteral("tf"), QStringLiteral("convert"), presets, out, QStringLiteral("--map"), QStringLiteral("nope")});
+        QCOMPARE(missing.code, 1);
+        QVERIFY(missing.err.contains("no map named \"nope\""));
     }
 
     void boundaryPrintsTheAnalysisAsJson() {

@@ -18,6 +18,10 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QInputDialog>
+#include <QLabel>
+#include <QFrame>
+#include <QTimer>
 #include <QTest>
 
 #include <cmath>
@@ -136,7 +140,7 @@ private slots:
         QVERIFY(openSample(w));
         w.document().editTransferFunction(edited(w.document(), 200.0), QStringLiteral("edit"));
         const auto original = w.document().transferFunction().clone();
-        for (const char* name : {"x.json", "x.pv.json", "x.vp", "x.vp.json", "x.tfi", "x.1dt"}) {
+        for (const char* name : {"x.json", "x.pv.json", "x.vp", "x.vp.json", "x.tfi", "x.1dt", "x.itf"}) {
             const QString path = m_dir.filePath(QString::fromLatin1(name));
             QVERIFY(w.exportTransferFunction(path));
             w.document().undoStack()->setIndex(1);
@@ -147,6 +151,48 @@ private slots:
         }
         QSignalSpy failed(&w, &MainWindow::openFailed);
         QVERIFY(!w.importTransferFunction(m_dir.filePath(QStringLiteral("missing.vp"))));
+
+        // Voreen keeps 8 bits a channel: the export says so over the view.
+        auto* banner = w.findChild<QFrame*>(QStringLiteral("workspaceBanner"));
+        QVERIFY(banner);
+        QVERIFY(w.exportTransferFunction(m_dir.filePath(QStringLiteral("again.tfi"))));
+        QVERIFY(banner->isVisible());
+        QVERIFY(banner->findChild<QLabel*>()->text().contains(QLatin1String("1/255")));
+    }
+
+    void importOffersEveryMapOfAParaViewPresetFile() {
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        const QString path = m_dir.filePath(QStringLiteral("presets.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("[{\"Name\": \"first\", \"ColorSpace\": \"RGB\", \"RGBPoints\": [-1000, 0, 0, 0, 3000, 1, 1, 1]},"
+                " {\"Name\": \"second\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [-1000, 0.23, 0.299, 0.754, 3000, 0.706, 0.016, 0.150],"
+                " \"Points\": [-1000, 0, 0.5, 0, 3000, 1, 0.5, 0]}]");
+        f.close();
+        // The chooser lists both maps; the user picks the second.
+        QStringList offered;
+        QTimer::singleShot(0, &w, [&] {
+            auto* chooser = w.findChild<QInputDialog*>(QStringLiteral("paraViewMapChooser"));
+            QVERIFY(chooser);
+            offered = chooser->comboBoxItems();
+            chooser->setTextValue(QStringLiteral("second"));
+            chooser->accept();
+        });
+        QVERIFY(w.importTransferFunction(path));
+        QCOMPARE(offered, (QStringList{QStringLiteral("first"), QStringLiteral("second")}));
+        const auto* tf = w.document().transferFunction1D();
+        QVERIFY(tf);
+        // The diverging map's white middle, not the grey an RGB blend gives.
+        const Rgba middle = tf->evaluate(1000.0);
+        QVERIFY2(middle.r > 0.8f && middle.g > 0.8f && middle.b > 0.8f, qPrintable(QString::number(middle.g)));
+        QVERIFY(w.document().undoStack()->undoText().contains(QLatin1String("second")));
+        // Cancelling the chooser imports nothing.
+        const int steps = w.document().undoStack()->count();
+        QTimer::singleShot(0, &w, [&] { w.findChild<QInputDialog*>(QStringLiteral("paraViewMapChooser"))->reject(); });
+        QVERIFY(!w.importTransferFunction(path));
+        QCOMPARE(w.document().undoStack()->count(), steps);
     }
 
     void autosaveAndRecoveryAfterACrash() {

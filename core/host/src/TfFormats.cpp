@@ -1,4 +1,5 @@
 #include "tfd/TfFormats.h"
+#include "tfd/ColourMaps.h"
 #include "tfd/KindFileFormats.h"
 
 #include <QFile>
@@ -74,8 +75,24 @@ QString fmt(double v) { return QString::number(v, 'g', 10); }
 
 // --- ParaView -----------------------------------------------------------------------------------
 
-std::unique_ptr<TransferFunction1D> parseParaView(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error) {
-    const QJsonObject map = doc.isArray() ? doc.array().first().toObject() : doc.object();
+// A ParaView preset file is one map or an array of them; `name` picks one (empty: the first).
+std::optional<QJsonObject> paraViewMap(const QJsonDocument& doc, const QString& name, QString* error) {
+    if (!doc.isArray()) return doc.object();
+    for (const QJsonValue& v : doc.array())
+        if (v.isObject() && v.toObject().contains("RGBPoints") && (name.isEmpty() || v.toObject().value("Name").toString() == name))
+            return v.toObject();
+    if (error)
+        *error = name.isEmpty() ? TfFormats::tr("ParaView colour maps: the file holds no map with \"RGBPoints\".")
+                                : TfFormats::tr("ParaView colour maps: no map named \"%1\" (the file has: %2).")
+                                      .arg(name, TfFormats::paraViewMapNames(doc).join(QStringLiteral(", ")));
+    return std::nullopt;
+}
+
+std::unique_ptr<TransferFunction1D> parseParaView(const QJsonDocument& doc, std::optional<ValueRange> range, QString* error,
+                                                  const QString& mapName = {}) {
+    const std::optional<QJsonObject> found = paraViewMap(doc, mapName, error);
+    if (!found) return nullptr;
+    const QJsonObject& map = *found;
     const QJsonArray rgb = map.value("RGBPoints").toArray(), alpha = map.value("Points").toArray();
     if (rgb.isEmpty() || rgb.size() % 4 != 0) {
         if (error) *error = TfFormats::tr("ParaView colour map: \"RGBPoints\" must hold x, r, g, b groups.");
@@ -85,14 +102,35 @@ std::unique_ptr<TransferFunction1D> parseParaView(const QJsonDocument& doc, std:
         if (error) *error = TfFormats::tr("ParaView colour map: \"Points\" must hold x, alpha, midpoint, sharpness groups.");
         return nullptr;
     }
-    Curves c;
+    const QString spaceName = map.value("ColorSpace").toString(QStringLiteral("RGB"));
+    const std::optional<ColourSpace> space = colourSpaceByName(spaceName);
+    if (!space) {
+        if (error) *error = TfFormats::tr("ParaView colour map: unknown \"ColorSpace\" \"%1\" (RGB, HSV, Lab, Diverging or Step).").arg(spaceName);
+        return nullptr;
+    }
+    // Interpolated as ParaView does (ColourMaps.h), then laid down as RGB points close enough
+    // that nobody can tell: a Lab or diverging map does not come back as an RGB blend.
+    ColourRamp ramp;
+    ramp.space = *space;
+    ramp.hsvWrap = map.value("HSVWrap").toBool(false);  // ParaView's default
     for (qsizetype i = 0; i < rgb.size(); i += 4)
-        c.colour.push_back({rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
-    for (qsizetype i = 0; i < alpha.size(); i += 4) c.opacity.push_back({alpha[i].toDouble(), float(alpha[i + 1].toDouble())});
-    return make(merge(std::move(c)), range);
+        ramp.nodes.push_back({rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
+    std::vector<OpacityNode> opacity;
+    for (qsizetype i = 0; i < alpha.size(); i += 4)
+        opacity.push_back({alpha[i].toDouble(), float(alpha[i + 1].toDouble()), float(alpha[i + 2].toDouble(0.5)), float(alpha[i + 3].toDouble(0.0))});
+    auto byX = [](const auto& a, const auto& b) { return a.x < b.x; };
+    std::stable_sort(ramp.nodes.begin(), ramp.nodes.end(), byX);
+    std::stable_sort(opacity.begin(), opacity.end(), byX);
+    const bool finite = std::all_of(ramp.nodes.begin(), ramp.nodes.end(), [](const auto& n) { return std::isfinite(n.x); }) &&
+                        std::all_of(opacity.begin(), opacity.end(), [](const auto& n) { return std::isfinite(n.x); });
+    if (!finite) {
+        if (error) *error = TfFormats::tr("ParaView colour map: a point is not a finite number.");
+        return nullptr;
+    }
+    return make(linearise(ramp, opacity), range);
 }
 
-QByteArray writeParaView(const TransferFunction1D& tf) {
+QByteArray writeParaView(const TransferFunction1D& tf, const QString& name = {}) {
     QJsonArray rgb, alpha;
     for (const auto& p : tf.points()) {
         rgb.append(p.value);
@@ -104,7 +142,8 @@ QByteArray writeParaView(const TransferFunction1D& tf) {
         alpha.append(0.5);  // midpoint 0.5 and sharpness 0: plain linear interpolation
         alpha.append(0.0);
     }
-    QJsonObject map{{"ColorSpace", "RGB"}, {"Name", "TF Designer"}, {"RGBPoints", rgb}, {"Points", alpha}};
+    // Our points are linear in RGB, so RGB is the space that says exactly what they mean.
+    QJsonObject map{{"ColorSpace", "RGB"}, {"Name", name.isEmpty() ? QStringLiteral("TF Designer") : name}, {"RGBPoints", rgb}, {"Points", alpha}};
     return QJsonDocument(QJsonArray{map}).toJson(QJsonDocument::Indented);
 }
 
@@ -357,6 +396,87 @@ QByteArray writeVoreen(const TransferFunction1D& tf) {
     return out;
 }
 
+
+// --- Inviwo .itf -------------------------------------------------------------------------------
+
+// Inviwo's TF (TransferFunction serialised as an "InviwoWorkspace" version 2): points with a
+// position and an RGBA colour, positions relative to the data range (type 0) or in data units
+// (type 1). Inviwo's older files ("InviwoTreeData", <dataPoints><point><pos x y/>) are read too.
+std::unique_ptr<TransferFunction1D> parseInviwo(const QByteArray& data, std::optional<ValueRange> range, QString* error) {
+    QXmlStreamReader xml(data);
+    std::vector<ControlPoint> pts;
+    bool absolute = false, inPoint = false, rootSeen = false;
+    ControlPoint current;
+    auto number = [&](const char* attribute) { return xml.attributes().value(QLatin1String(attribute)).toDouble(); };
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()) {
+            const auto n = xml.name();
+            if (!rootSeen) {
+                rootSeen = true;
+                if (n != QLatin1String("InviwoWorkspace") && n != QLatin1String("InviwoTreeData")) {
+                    if (error) *error = TfFormats::tr("Inviwo TF: the document is <%1>, not <InviwoWorkspace>.").arg(n.toString());
+                    return nullptr;
+                }
+            } else if (n == QLatin1String("type")) {
+                absolute = xml.attributes().value("content") == QLatin1String("1");
+            } else if (n == QLatin1String("Point") || n == QLatin1String("point")) {
+                inPoint = true;
+                current = {};
+            } else if (inPoint && n == QLatin1String("pos")) {
+                // Version 2: content="x"; the old layout: x (position) and y (opacity).
+                const auto a = xml.attributes();
+                current.value = a.hasAttribute("content") ? number("content") : number("x");
+            } else if (inPoint && n == QLatin1String("rgba")) {
+                current.colour = Rgba{float(number("x")), float(number("y")), float(number("z")), float(number("w"))};
+            }
+        } else if (xml.isEndElement() && (xml.name() == QLatin1String("Point") || xml.name() == QLatin1String("point"))) {
+            inPoint = false;
+            pts.push_back(current);
+        }
+    }
+    if (xml.hasError() || pts.empty()) {
+        if (error)
+            *error = xml.hasError() ? TfFormats::tr("Inviwo TF: %1 (line %2).").arg(xml.errorString()).arg(xml.lineNumber())
+                                    : TfFormats::tr("Inviwo TF: no points.");
+        return nullptr;
+    }
+    if (!absolute) {
+        const ValueRange target = range.value_or(ValueRange{0.0, 1.0});
+        for (auto& p : pts) p.value = target.min + p.value * target.span();
+    }
+    return make(std::move(pts), range);
+}
+
+QByteArray writeInviwo(const TransferFunction1D& tf) {
+    QByteArray out;
+    QXmlStreamWriter xml(&out);
+    xml.setAutoFormatting(true);
+    xml.writeStartDocument();
+    xml.writeStartElement("InviwoWorkspace");
+    xml.writeAttribute("version", "2");
+    auto content = [&](const char* element, const QString& value) {
+        xml.writeEmptyElement(element);
+        xml.writeAttribute("content", value);
+    };
+    content("maskMin", "0");
+    content("maskMax", "1");
+    content("type", "0");  // relative positions: what every Inviwo version reads
+    xml.writeStartElement("Points");
+    const ValueRange r = tf.range();
+    for (const auto& p : tf.points()) {
+        xml.writeStartElement("Point");
+        content("pos", fmt((p.value - r.min) / r.span()));
+        xml.writeEmptyElement("rgba");
+        for (auto [name, v] : {std::pair{"x", p.colour.r}, {"y", p.colour.g}, {"z", p.colour.b}, {"w", p.colour.a}}) xml.writeAttribute(name, fmt(v));
+        xml.writeEndElement();
+    }
+    xml.writeEndElement();
+    xml.writeEndElement();
+    xml.writeEndDocument();
+    return out;
+}
+
 }  // namespace
 
 std::optional<TfFormats::Format> TfFormats::formatForPath(const QString& path) {
@@ -365,13 +485,14 @@ std::optional<TfFormats::Format> TfFormats::formatForPath(const QString& path) {
     if (p.endsWith(".vp")) return Format::SlicerVp;
     if (p.endsWith(".1dt")) return Format::ImageVis3D;
     if (p.endsWith(".tfi")) return Format::Voreen;
+    if (p.endsWith(".itf")) return Format::Inviwo;
     if (p.endsWith(".pv.json") || p.endsWith(".paraview.json")) return Format::ParaView;
     if (p.endsWith(".json")) return Format::Native;
     return std::nullopt;
 }
 
 std::optional<TfFormats::Format> TfFormats::formatByName(const QString& n) {
-    for (Format f : {Format::Native, Format::ParaView, Format::SlicerVp, Format::SlicerJson, Format::ImageVis3D, Format::Voreen})
+    for (Format f : {Format::Native, Format::ParaView, Format::SlicerVp, Format::SlicerJson, Format::ImageVis3D, Format::Voreen, Format::Inviwo})
         if (name(f) == n) return f;
     return std::nullopt;
 }
@@ -384,20 +505,22 @@ QString TfFormats::name(Format f) {
         case Format::SlicerJson: return QStringLiteral("slicer-json");
         case Format::ImageVis3D: return QStringLiteral("imagevis3d");
         case Format::Voreen: return QStringLiteral("voreen");
+        case Format::Inviwo: return QStringLiteral("inviwo");
     }
     return {};
 }
 
 QStringList TfFormats::nameFilters() {
     // The plugins' formats join the list (and "all") while their kinds are registered.
-    QString globs = QStringLiteral("*.json *.vp *.1dt *.tfi");
+    QString globs = QStringLiteral("*.json *.vp *.1dt *.tfi *.itf");
     QStringList plugins;
     for (const KindFileFormat& f : KindFileFormat::all()) {
         for (const QString& suffix : f.suffixes) globs += QStringLiteral(" *") + suffix;
         plugins << f.filter;
     }
     return QStringList{tr("All transfer functions (%1)").arg(globs),     tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
-                       tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)")} +
+                       tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)"),
+                       tr("Inviwo (*.itf)")} +
            plugins;
 }
 
@@ -423,6 +546,7 @@ std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, For
         case Format::SlicerJson: return json(doc) ? parseSlicerJson(doc, range, error) : nullptr;
         case Format::ImageVis3D: return parseImageVis3D(data, range, error);
         case Format::Voreen: return parseVoreen(data, range, error);
+        case Format::Inviwo: return parseInviwo(data, range, error);
     }
     return nullptr;
 }
@@ -435,6 +559,7 @@ QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format) {
         case Format::SlicerJson: return writeSlicerJson(tf);
         case Format::ImageVis3D: return writeImageVis3D(tf);
         case Format::Voreen: return writeVoreen(tf);
+        case Format::Inviwo: return writeInviwo(tf);
     }
     return {};
 }
@@ -443,7 +568,7 @@ std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::op
                                                     std::optional<Format> format) {
     if (!format) format = formatForPath(path);
     if (!format) {
-        if (error) *error = tr("%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt or .tfi).").arg(path);
+        if (error) *error = tr("%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt, .tfi or .itf).").arg(path);
         return nullptr;
     }
     QFile file(path);
@@ -464,7 +589,7 @@ std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::op
 bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format) {
     if (!format) format = formatForPath(path);
     if (!format) {
-        if (error) *error = tr("%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt or .tfi).").arg(path);
+        if (error) *error = tr("%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi or .itf).").arg(path);
         return false;
     }
     QSaveFile file(path);
@@ -475,8 +600,64 @@ bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString
     return true;
 }
 
+QStringList TfFormats::paraViewMapNames(const QJsonDocument& doc) {
+    QStringList names;
+    const QJsonArray maps = doc.isArray() ? doc.array() : QJsonArray{doc.object()};
+    for (const QJsonValue& v : maps)
+        if (v.toObject().contains("RGBPoints")) names << v.toObject().value("Name").toString();
+    return names;
+}
+
+QStringList TfFormats::paraViewMapNames(const QString& path) {
+    QFile file(path);
+    if (formatForPath(path).value_or(Format::Voreen) != Format::Native && formatForPath(path) != Format::ParaView) return {};
+    if (!file.open(QIODevice::ReadOnly) || file.size() > 64 * 1024 * 1024) return {};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll());
+    if (!doc.isArray() && !doc.object().contains("RGBPoints")) return {};
+    return paraViewMapNames(doc);
+}
+
+std::unique_ptr<TransferFunction1D> TfFormats::readParaViewMap(const QString& path, const QString& mapName, std::optional<ValueRange> range,
+                                                               QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
+        return nullptr;
+    }
+    if (file.size() > 64 * 1024 * 1024) {
+        if (error) *error = tr("%1: %2 bytes is too large for a transfer function.").arg(path).arg(file.size());
+        return nullptr;
+    }
+    QJsonParseError e;
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &e);
+    QString why = tr("not valid JSON (%1 at byte %2).").arg(e.errorString()).arg(e.offset);
+    auto tf = doc.isNull() ? nullptr : parseParaView(doc, range, &why, mapName);
+    if (!tf && error) *error = tr("%1: %2").arg(path, why);
+    return tf;
+}
+
+QStringList TfFormats::lostIn(const TransferFunction& tf, Format format) {
+    QStringList lost;
+    if (format == Format::Native) return lost;
+    const auto* one = dynamic_cast<const TransferFunction1D*>(&tf);
+    if (!one) return lost;  // writeAny refuses, or a plugin's format says what it cannot hold
+    if (one->field() != 0) lost << tr("which field it colours (field %1): the file applies to the first field").arg(one->field());
+    if (one->tableSize() != TransferFunction1D::kDefaultTableSize && format != Format::ImageVis3D)
+        lost << tr("the lookup table size (%1 entries)").arg(one->tableSize());
+    switch (format) {
+        case Format::ImageVis3D:
+            lost << tr("the control points: the file holds a table, one entry per data unit up to 4096, without data units");
+            break;
+        case Format::Voreen: lost << tr("precision: colours and opacities are stored in steps of 1/255"); break;
+        case Format::Inviwo: lost << tr("the data units: positions are stored as fractions of [%1, %2]").arg(fmt(one->range().min), fmt(one->range().max)); break;
+        default: break;
+    }
+    return lost;
+}
+
 std::unique_ptr<TransferFunction> TfFormats::readAny(const QString& path, std::optional<ValueRange> range, QString* error,
-                                                     std::optional<Format> format) {
+                                                     std::optional<Format> format, const QString& paraViewMap) {
+    if (!paraViewMap.isEmpty()) return readParaViewMap(path, paraViewMap, range, error);
     if (!format)
         if (const auto kindFormat = KindFileFormat::forPath(path)) return readWith(*kindFormat, path, error);
     if (!format) format = formatForPath(path);

@@ -14,6 +14,12 @@
 //   imagevis3d  .1dt                                    count, then "r g b a" lines spanning the range
 //                                                       (written with one entry per unit, up to 4096)
 //   voreen      .tfi                                    XML keys, intensities in [0, 1] of the domain
+//   inviwo      .itf                                    XML points, positions in [0, 1] of the range
+//                                                       (or in data units, type 1)
+//
+// ParaView maps are interpolated in their ColorSpace (RGB, HSV, Lab, Diverging, Step) with the
+// opacity midpoints and sharpness honoured (ColourMaps.h), and come in as RGB points close
+// enough to that curve; a preset file of several maps offers each by name.
 //
 // Formats that separate colour and opacity curves (ParaView, Slicer, Voreen) are merged into our
 // RGBA points at the union of their positions; formats without data units (ImageVis3D, normalised
@@ -24,6 +30,7 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <QCoreApplication>
+#include <QJsonDocument>
 #include <QStringList>
 
 #include <optional>
@@ -36,7 +43,7 @@ class TFHOST_EXPORT TfFormats {
     Q_DECLARE_TR_FUNCTIONS(tfd::TfFormats)
 
 public:
-    enum class Format { Native, ParaView, SlicerVp, SlicerJson, ImageVis3D, Voreen };
+    enum class Format { Native, ParaView, SlicerVp, SlicerJson, ImageVis3D, Voreen, Inviwo };
 
     // By file name: ".vp.json", ".vp", ".1dt", ".tfi", ".pv.json" (ParaView), other ".json" (native).
     static std::optional<Format> formatForPath(const QString& path);
@@ -52,13 +59,23 @@ public:
     // Any TF kind: the native format holds every registered kind (a plugin's too, read through
     // its factory); the other tools' formats are 1D, and writing another kind to them is refused
     // with a message naming the kind.
+    // `paraViewMap`: which map of a ParaView preset file (empty: the first).
     static std::unique_ptr<TransferFunction> readAny(const QString& path, std::optional<ValueRange> range, QString* error,
-                                                     std::optional<Format> format = std::nullopt);
+                                                     std::optional<Format> format = std::nullopt, const QString& paraViewMap = {});
     static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
     // With a format a plugin registered for its kind (KindFileFormats.h): `tf convert --format`
     // by name. readAny and writeAny pick these by file name before the 1D formats.
     static std::unique_ptr<TransferFunction> readWith(const KindFileFormat& format, const QString& path, QString* error);
     static bool writeWith(const KindFileFormat& format, const TransferFunction& tf, const QString& path, QString* error);
+    // The maps of a ParaView preset file, by name, in file order (empty when it is not one).
+    static QStringList paraViewMapNames(const QString& path);
+    static QStringList paraViewMapNames(const QJsonDocument& doc);
+    // One map of a ParaView preset file, by name (empty: the first).
+    static std::unique_ptr<TransferFunction1D> readParaViewMap(const QString& path, const QString& mapName, std::optional<ValueRange> range,
+                                                               QString* error);
+    // What writing `tf` in `format` cannot keep, one phrase each (empty: nothing). The shell and
+    // the CLI say it whenever they export.
+    static QStringList lostIn(const TransferFunction& tf, Format format);
     // What a TF holds, in a few words ("12 points over [-1000, 3000]", "kind som-map").
     static QString describe(const TransferFunction& tf);
 

@@ -5,6 +5,7 @@
 /// and CLI commands, the interaction state, the job runner and the 1D presets. Nothing of the
 /// application's import, renderers or other designers.
 #include "tfd/Classification.h"
+#include "tfd/ColourMaps.h"
 #include "tfd/Commands.h"
 #include "tfd/Derivatives.h"
 #include "tfd/DerivedData.h"

@@ -1,0 +1,16 @@
+#pragma once
+// Reading and writing TF files for the CLI's commands, with the notes a user needs on stderr:
+// which map of a ParaView preset file was taken, and what an export's format could not hold.
+
+#include "tfd/TfFormats.h"
+
+namespace cli {
+
+// Any kind and format TfFormats reads; `map` picks a map of a ParaView preset file by name.
+// Without one, a file of several maps gives its first, with a note naming the others.
+std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, const QString& map, std::optional<tfd::ValueRange> range,
+                                                            QString* error);
+// After a write: "note: FORMAT cannot hold ..." for what the format dropped, if anything.
+void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, std::optional<tfd::TfFormats::Format> format);
+
+}  // namespace cli
