@@ -1,4 +1,5 @@
 #include "BoundaryPanel.h"
+#include "tfd/ColourMaps.h"
 
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
@@ -165,8 +166,12 @@ BoundaryPanel::BoundaryPanel(PluginContext& context, QWidget* parent)
     spin(m_width, 10.0, 150.0, gp.maxWidthFactor * 100, 5, 0, tr(" % of its interval"));
     m_width->setToolTip(tr("The widest a boundary's triangle may be; each is drawn between 40 % of this and this"));
     m_colours->setObjectName(QStringLiteral("boundaryColoursCombo"));
-    m_colours->addItem(tr("Random (two per boundary)"), int(BoundaryColours::Random));
-    m_colours->addItem(tr("Tissue (CT by HU, MR grey-white)"), int(BoundaryColours::Tissue));
+    m_colours->addItem(tr("Random (two per boundary)"), QStringLiteral("random"));
+    m_colours->addItem(tr("Tissue (CT by HU, MR grey-white)"), QStringLiteral("tissue"));
+    // Colour maps: each material takes the map's colour at its value.
+    for (const auto& [name, title] : palettes())
+        if (m_colours->findData(name) < 0)
+            m_colours->addItem(QIcon(QPixmap::fromImage(colourMapStrip(*ColourMap::byId(name), QSize(32, 12)))), title, name);
     m_maxPoints->setRange(1, 16);
     m_maxPoints->setValue(gp.maxPoints);
     m_seed->setRange(0, std::numeric_limits<int>::max());
@@ -313,7 +318,7 @@ TfGenerationParameters BoundaryPanel::generationParameters() const {
     gp.maxOpacity = float(std::max(m_minOpacity->value(), m_maxOpacity->value()));
     gp.maxWidthFactor = m_width->value() / 100.0;
     gp.minWidthFactor = 0.4 * gp.maxWidthFactor;
-    gp.colours = BoundaryColours(m_colours->currentData().toInt());
+    tfd::setPalette(m_colours->currentData().toString(), gp);
     if (const auto& v = m_context.document().volume()) gp.modality = v->modality;
     gp.maxPoints = m_maxPoints->value();
     if (const auto* tf = m_context.document().transferFunction1D()) gp.tableSize = tf->tableSize();

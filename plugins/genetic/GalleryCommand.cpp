@@ -38,7 +38,8 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     QCommandLineParser parser;
     const QCommandLineOption seed(QStringLiteral("seed"), text("Random seed."), QStringLiteral("S"), QStringLiteral("2007"));
     const QCommandLineOption count(QStringLiteral("count"), text("Number of candidate thumbnails."), QStringLiteral("N"), QStringLiteral("36"));
-    const QCommandLineOption palette(QStringLiteral("palette"), text("random or tissue."), QStringLiteral("name"), QStringLiteral("random"));
+    const QCommandLineOption palette(QStringLiteral("palette"), text("random, tissue or a colour map (viridis, inferno, cool-to-warm, ...)."),
+                                     QStringLiteral("name"), QStringLiteral("random"));
     const QCommandLineOption size(QStringLiteral("size"), text("Tile size in pixels."), QStringLiteral("N"));
     const QCommandLineOption azimuth(QStringLiteral("azimuth"), text("Camera azimuth, degrees."), QStringLiteral("A"), QStringLiteral("30"));
     const QCommandLineOption elevation(QStringLiteral("elevation"), text("Camera elevation, degrees."), QStringLiteral("E"), QStringLiteral("20"));
@@ -61,7 +62,11 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     if (g.output.isEmpty()) return fail(text("gallery needs -o sheet.png"));
     g.json = parser.isSet(json);
     g.palette = parser.value(palette);
-    if (g.palette != QLatin1String("random") && g.palette != QLatin1String("tissue")) return fail(text("--palette is random or tissue."));
+    if (TfGenerationParameters probe; !setPalette(g.palette, probe)) {
+        QStringList names;
+        for (const auto& p : palettes()) names << p.first;
+        return fail(text("--palette is one of: %1.").arg(names.join(QStringLiteral(", "))));
+    }
     if (parser.isSet(size)) {
         g.tileSize = parser.value(size).section(QLatin1Char('x'), 0, 0).toInt(&ok);
         if (!ok || g.tileSize < 32 || g.tileSize > 1024) return fail(text("--size is the tile size in pixels, 32 to 1024."));
@@ -125,7 +130,7 @@ int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
     const qint64 analysisMs = analysisTimer.elapsed();
     std::mt19937_64 rng(g->seed);
     TfGenerationParameters gen;
-    gen.colours = g->palette == QLatin1String("tissue") ? BoundaryColours::Tissue : BoundaryColours::Random;
+    setPalette(g->palette, gen);
     gen.modality = volume->modality;
     gen.tableSize = base.tableSize();
     ThumbnailOptions options;

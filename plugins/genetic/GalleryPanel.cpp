@@ -1,4 +1,5 @@
 #include "GalleryPanel.h"
+#include "tfd/ColourMaps.h"
 
 #include "GalleryCommands.h"
 
@@ -83,11 +84,13 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
 
     auto* options = new QGridLayout;
     m_palette->setObjectName(QStringLiteral("paletteCombo"));
-    m_palette->addItem(tr("Random colours"), int(BoundaryColours::Random));
-    m_palette->addItem(tr("Tissue colours"), int(BoundaryColours::Tissue));
+    for (const auto& [name, title] : palettes()) {
+        const ColourMap* map = ColourMap::byId(name);
+        m_palette->addItem(map ? QIcon(QPixmap::fromImage(colourMapStrip(*map, QSize(32, 12)))) : QIcon(), title, name);
+    }
     m_palette->setToolTip(
         tr("Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by "
-           "Hounsfield unit, MR grey to white. From the next Boundary Emphasis on."));
+           "Hounsfield unit, MR grey to white. A colour map: each material its map colour by value. From the next Boundary Emphasis on."));
     m_tileSize->setObjectName(QStringLiteral("thumbnailSizeCombo"));
     for (int side : {96, 128, 160, 192}) m_tileSize->addItem(tr("%1 px").arg(side), side);
     m_tileSize->setCurrentIndex(1);
@@ -188,7 +191,7 @@ GalleryPanel::GalleryPanel(PluginContext& context, QWidget* parent)
 quint32 GalleryPanel::seed() const { return quint32(m_seed->value()); }
 void GalleryPanel::setSeed(quint32 seed) { m_seed->setValue(int(std::min<quint32>(seed, quint32(std::numeric_limits<int>::max())))); }
 void GalleryPanel::setCount(int count) { m_count->setValue(count); }
-void GalleryPanel::setPalette(BoundaryColours colours) { m_palette->setCurrentIndex(m_palette->findData(int(colours))); }
+void GalleryPanel::setPalette(const QString& name) { m_palette->setCurrentIndex(std::max(0, m_palette->findData(name))); }
 void GalleryPanel::setThumbnailSize(int side) {
     const int i = m_tileSize->findData(side);
     if (i >= 0) m_tileSize->setCurrentIndex(i);
@@ -217,7 +220,7 @@ void GalleryPanel::refreshButtons() {
 
 TfGenerationParameters GalleryPanel::generation() const {
     TfGenerationParameters gen;
-    gen.colours = BoundaryColours(m_palette->currentData().toInt());
+    tfd::setPalette(m_palette->currentData().toString(), gen);
     if (const auto& v = m_doc.volume()) gen.modality = v->modality;
     if (const auto* tf = m_doc.transferFunction1D()) gen.tableSize = tf->tableSize();
     return gen;
@@ -565,7 +568,7 @@ QJsonObject GalleryPanel::saveState() const {
     for (int i : m_grid->selection()) selected.append(i);
     return {{"seed", int(seed())},
             {"count", m_count->value()},
-            {"palette", m_palette->currentData().toInt()},
+            {"palette", m_palette->currentData().toString()},
             {"thumbnailSize", m_tileSize->currentData().toInt()},
             {"view", m_view->currentData().toInt()},
             {"tiles", tiles},
@@ -575,7 +578,9 @@ QJsonObject GalleryPanel::saveState() const {
 void GalleryPanel::restoreState(const QJsonObject& state) {
     setSeed(quint32(state.value("seed").toInt(int(seed()))));
     m_count->setValue(state.value("count").toInt(m_count->value()));
-    setPalette(BoundaryColours(state.value("palette").toInt(int(BoundaryColours::Random))));
+    // By name; sessions written before colour maps kept the palette as 0 (random) or 1 (tissue).
+    const QJsonValue palette = state.value("palette");
+    setPalette(palette.isString() ? palette.toString() : palette.toInt() == 1 ? QStringLiteral("tissue") : QStringLiteral("random"));
     setThumbnailSize(state.value("thumbnailSize").toInt(128));
     m_view->setCurrentIndex(std::max(0, m_view->findData(state.value("view").toInt(-1))));
     std::vector<GalleryTile> tiles;

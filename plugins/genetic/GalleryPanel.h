@@ -59,7 +59,7 @@ public:
     quint32 seed() const;
     void setSeed(quint32 seed);
     void setCount(int count);
-    void setPalette(BoundaryColours colours);
+    void setPalette(const QString& name);  // "random", "tissue" or a colour map id
     void setThumbnailSize(int side);
     bool isBusy() const { return bool(m_assembly) || m_analysing || m_pendingThumbnails > 0; }
 

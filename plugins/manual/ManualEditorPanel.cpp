@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "tfd/PluginInterface.h"
+#include "tfd/ColourMaps.h"
 #include "tfd/Presets.h"
 
 #include <QButtonGroup>
@@ -172,6 +173,14 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
 void ManualEditorPanel::applyPreset(const QString& id) {
     const auto& volume = m_doc->volume();
     if (!volume) return;
+    if (id.startsWith(QLatin1String("colourmap:"))) {
+        // A colour map recolours the TF being edited and keeps its opacity.
+        const ColourMap* map = ColourMap::byId(id.mid(10));
+        const TransferFunction1D* current = m_doc->transferFunction1D();
+        if (!map || !current) return;
+        m_doc->editTransferFunction(std::make_unique<TransferFunction1D>(recoloured(*current, *map)), tr("Colour map \"%1\"").arg(map->name));
+        return;
+    }
     std::optional<TfPreset> window;
     if (id.startsWith(QLatin1String("window:"))) {
         const int index = id.mid(7).toInt();
@@ -209,6 +218,15 @@ void ManualEditorPanel::refreshPresets() {
             m_presets->addItem(p.name, p.id);
             previews.push_back(std::make_shared<TransferFunction1D>(overActiveField(p)));
         }
+    // Colour maps (ParaView's library) after the TFs: each recolours the current TF.
+    m_presets->insertSeparator(m_presets->count());
+    for (const ColourMap& map : ColourMap::all()) {
+        m_presets->addItem(QIcon(QPixmap::fromImage(colourMapStrip(map, m_presets->iconSize()))), map.name, QStringLiteral("colourmap:") + map.id);
+        QString origin = map.creator.isEmpty() ? tr("from ParaView 5.11's presets") : tr("by %1, from ParaView 5.11's presets").arg(map.creator);
+        if (!map.licence.isEmpty()) origin += tr("; licence %1").arg(map.licence);
+        m_presets->setItemData(m_presets->count() - 1, tr("Recolour the transfer function with %1 (%2), keeping its opacity").arg(map.name, origin),
+                               Qt::ToolTipRole);
+    }
     if (!m_context || previews.empty()) return;
     // Previews render in the background and arrive when they are ready.
     m_context->renderer().renderThumbnails(previews, QSize(96, 72), [combo = QPointer<QComboBox>(m_presets)](std::vector<QImage> images) {

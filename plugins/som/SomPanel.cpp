@@ -1,4 +1,5 @@
 #include "SomPanel.h"
+#include "tfd/ColourMaps.h"
 
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
@@ -228,7 +229,15 @@ void SomPanel::addColourRow(QVBoxLayout* dl, QWidget* parent) {
     auto* colourRow = new QHBoxLayout;
     m_colourSource = new QComboBox(parent);
     m_colourSource->setObjectName(QStringLiteral("somColourSource"));
-    m_colourSource->addItems({tr("Constant colour"), tr("Map coordinates as RGB"), tr("Signature elements as RGB")});
+    m_colourSource->addItems({tr("Constant colour"), tr("Map coordinates as RGB"), tr("Signature elements as RGB"),
+                              tr("Colour map over the red element")});
+    // Which colour map, when the source is one.
+    m_colourMap = new QComboBox(parent);
+    m_colourMap->setObjectName(QStringLiteral("somColourMap"));
+    m_colourMap->setToolTip(tr("The colour map, over the value of the signature element shown in red"));
+    for (const ColourMap& map : ColourMap::all())
+        m_colourMap->addItem(QIcon(QPixmap::fromImage(colourMapStrip(map, QSize(32, 12)))), map.name, map.id);
+    m_colourMap->setVisible(false);
     m_colourButton = new QToolButton(parent);
     m_colourButton->setToolTip(tr("The constant colour"));
     auto paintSwatch = [this] {
@@ -245,10 +254,15 @@ void SomPanel::addColourRow(QVBoxLayout* dl, QWidget* parent) {
         m_colourSource->setCurrentIndex(0);
     });
     connect(m_colourSource, &QComboBox::currentIndexChanged, this, [this] {
+        m_colourMap->setVisible(MapColourSource(m_colourSource->currentIndex()) == MapColourSource::ColourMap);
+        if (m_mapView->isGaussianActive()) updatePreview();
+    });
+    connect(m_colourMap, &QComboBox::currentIndexChanged, this, [this] {
         if (m_mapView->isGaussianActive()) updatePreview();
     });
     colourRow->addWidget(new QLabel(tr("Colour"), parent));
     colourRow->addWidget(m_colourSource, 1);
+    colourRow->addWidget(m_colourMap, 1);
     colourRow->addWidget(m_colourButton);
     dl->addLayout(colourRow);
 }
@@ -481,6 +495,7 @@ MapColouring SomPanel::colouring() const {
     c.source = MapColourSource(m_colourSource->currentIndex());
     c.colour = m_colour;
     c.elements = {m_elements[0]->currentIndex() - 1, m_elements[1]->currentIndex() - 1, m_elements[2]->currentIndex() - 1};
+    c.colourMap = m_colourMap->currentData().toString();
     return c;
 }
 
@@ -490,6 +505,7 @@ void SomPanel::setColouring(const MapColouring& c) {
     swatch.fill(m_colour);
     m_colourButton->setIcon(QIcon(swatch));
     for (int i = 0; i < 3; ++i) m_elements[i]->setCurrentIndex(std::clamp(c.elements[std::size_t(i)] + 1, 0, m_elements[i]->count() - 1));
+    m_colourMap->setCurrentIndex(std::max(0, m_colourMap->findData(c.colourMap)));
     m_colourSource->setCurrentIndex(int(c.source));
 }
 
@@ -559,7 +575,10 @@ QJsonObject SomPanel::saveState() const {
         {"model", m_model.toJson()},
         {"gaussian", QJsonObject{{"centre", QJsonArray{g.centre.x(), g.centre.y(), g.centre.z()}}, {"sigma", g.sigma}, {"k", g.k}}},
         {"colouring",
-         QJsonObject{{"source", int(c.source)}, {"colour", c.colour.name()}, {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}}}},
+         QJsonObject{{"source", int(c.source)},
+                     {"colour", c.colour.name()},
+                     {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}},
+                     {"colourMap", c.colourMap}}},
         {"layer", int(m_mapView->layer())}};
 }
 
@@ -609,7 +628,8 @@ void SomPanel::restoreState(const QJsonObject& state) {
             if (fromSession)
                 m_status->setText(m_status->text() + QLatin1Char(' ') + tr("Map and voxel coordinates from the session: nothing recomputed."));
             MapColouring c;
-            c.source = MapColourSource(std::clamp(colouringJson.value("source").toInt(), 0, 2));
+            c.source = MapColourSource(std::clamp(colouringJson.value("source").toInt(), 0, int(MapColourSource::ColourMap)));
+            c.colourMap = colouringJson.value("colourMap").toString(c.colourMap);
             c.colour = QColor(colouringJson.value("colour").toString(QStringLiteral("#e6c8a0")));
             const QJsonArray el = colouringJson.value("elements").toArray();
             for (int i = 0; i < 3; ++i) c.elements[std::size_t(i)] = el.at(i).toInt(i);

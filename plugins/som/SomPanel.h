@@ -100,6 +100,7 @@ private:
     QComboBox* m_layer = nullptr;
     QComboBox* m_elements[3] = {nullptr, nullptr, nullptr};
     QComboBox* m_colourSource = nullptr;
+    QComboBox* m_colourMap = nullptr;
     QToolButton* m_colourButton = nullptr;
     QColor m_colour{230, 200, 160};
     QCheckBox* m_sliceColour = nullptr;

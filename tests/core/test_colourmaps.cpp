@@ -192,12 +192,23 @@ private slots:
     void recolouringKeepsTheOpacityCurve() {
         TransferFunction1D tf({-1000.0, 3000.0});
         tf.setPoints({{-1000, {1, 1, 1, 0}}, {200, {1, 1, 1, 0}}, {400, {1, 0, 0, 0.6f}}, {3000, {1, 1, 1, 0.9f}}});
-        const TransferFunction1D out = recoloured(tf, *ColourMap::byId(QStringLiteral("inferno")));
+        // Visible from 200 (where the ramp up starts) to the end: the map spans that.
+        QCOMPARE(visibleRange(tf).min, 200.0);
+        QCOMPARE(visibleRange(tf).max, 3000.0);
+        const ColourMap& inferno = *ColourMap::byId(QStringLiteral("inferno"));
+        const TransferFunction1D out = recoloured(tf, inferno);
         for (double x = -1000; x <= 3000; x += 37) {
             QVERIFY(std::abs(out.evaluate(x).a - tf.evaluate(x).a) < 1e-5f);
             const Rgba c = out.evaluate(x);
-            QVERIFY(maxDifference({c.r, c.g, c.b}, ColourMap::byId(QStringLiteral("inferno"))->at((x + 1000) / 4000)) <= 0.3f / 255.f);
+            QVERIFY(maxDifference({c.r, c.g, c.b}, inferno.at(std::max(0.0, (x - 200) / 2800))) <= 0.3f / 255.f);
         }
+        // Nothing visible: the whole range.
+        TransferFunction1D clear({0.0, 10.0});
+        clear.setPoints({{0, {1, 1, 1, 0}}, {10, {1, 1, 1, 0}}});
+        QCOMPARE(visibleRange(clear).max, 10.0);
+        const QImage strip = colourMapStrip(inferno, QSize(64, 4));
+        QCOMPARE(strip.pixelColor(0, 0).red(), int(std::lround(inferno.at(0)[0] * 255)));
+        QVERIFY(strip.pixelColor(63, 3).red() > 200);  // inferno ends pale yellow
     }
 
     void importPicksAMapByNameAndSaysWhichExist() {

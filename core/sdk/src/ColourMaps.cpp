@@ -300,8 +300,31 @@ const ColourMap* ColourMap::byId(const QString& id) {
     return nullptr;
 }
 
+ValueRange visibleRange(const TransferFunction1D& tf) {
+    const auto& pts = tf.points();
+    // A point with opacity is visible from the point before it (the ramp up) to the one after.
+    std::optional<double> lo, hi;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (!(pts[i].colour.a > 0.f)) continue;
+        if (!lo) lo = i == 0 ? tf.range().min : pts[i - 1].value;
+        hi = i + 1 == pts.size() ? tf.range().max : pts[i + 1].value;
+    }
+    if (!lo || !hi || !(*hi > *lo)) return tf.range();
+    return {*lo, *hi};
+}
+
+QImage colourMapStrip(const ColourMap& map, QSize size) {
+    QImage image(size, QImage::Format_RGB32);
+    for (int x = 0; x < size.width(); ++x) {
+        const Rgb c = map.at(size.width() > 1 ? double(x) / (size.width() - 1) : 0.0);
+        const QRgb rgb = qRgb(int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)), int(std::lround(c[2] * 255)));
+        for (int y = 0; y < size.height(); ++y) image.setPixel(x, y, rgb);
+    }
+    return image;
+}
+
 TransferFunction1D recoloured(const TransferFunction1D& tf, const ColourMap& map) {
-    const ValueRange r = tf.range();
+    const ValueRange r = visibleRange(tf);
     ColourRamp ramp = map.ramp;
     for (auto& n : ramp.nodes) n.x = r.min + n.x * r.span();
     std::vector<double> xs;

@@ -119,6 +119,7 @@ struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
 enum class BoundaryColours {
     Random,  // the thesis: two random colours per control point, so colour jumps at each boundary
     Tissue,  // by modality: CT tissue colours by Hounsfield unit, MR grey to white by value
+    Map,     // a colour map (ColourMaps.h) over the data range: each material its map colour
 };
 
 struct TfGenerationParameters {
@@ -128,7 +129,8 @@ struct TfGenerationParameters {
                                                         // (when the analysis found no boundary interval)
     double minWidthFactor = 0.4, maxWidthFactor = 1.0;  // triangle width / boundary width
     BoundaryColours colours = BoundaryColours::Random;
-    QString modality;  // for BoundaryColours::Tissue
+    QString modality;   // for BoundaryColours::Tissue
+    QString colourMap;  // a ColourMap id, for BoundaryColours::Map
     int tableSize = TransferFunction1D::kDefaultTableSize;
 };
 
@@ -157,5 +159,12 @@ TFD_BOUNDARY_METHOD_EXPORT TransferFunction1D boundaryTf(const BoundaryAnalysis&
                                                          const TfGenerationParameters& params, std::mt19937_64& rng);
 // The colour the tissue palette gives a value (CT: by HU; otherwise grey to white over `range`).
 TFD_BOUNDARY_METHOD_EXPORT Rgba tissueColour(double value, const QString& modality, ValueRange range);
+
+// A palette by name, as panels, sessions and the CLI's --palette say it: "random", "tissue" or a
+// colour map's id ("viridis"). Unknown names leave `params` unchanged and return false.
+TFD_BOUNDARY_METHOD_EXPORT bool setPalette(const QString& name, TfGenerationParameters& params);
+TFD_BOUNDARY_METHOD_EXPORT QString paletteName(const TfGenerationParameters& params);
+// Every palette: name and what a user reads ("Random colours", "Viridis (matplotlib)").
+TFD_BOUNDARY_METHOD_EXPORT std::vector<std::pair<QString, QString>> palettes();
 
 }  // namespace tfd

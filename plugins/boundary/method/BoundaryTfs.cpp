@@ -2,8 +2,10 @@
 // boundary, two colours per control point (one below, one above) interpolated between points, so
 // colour jumps at each boundary.
 #include "BoundaryEmphasis.h"
+#include "tfd/ColourMaps.h"
 
 #include <QColor>
+#include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
@@ -77,6 +79,42 @@ TransferFunction1D tableFromSites(ValueRange range, int field, int tableSize, st
 
 }  // namespace
 
+// A material's colour by its value: the tissue palette, or the colour map over the data range.
+static Rgba materialColour(double value, const TfGenerationParameters& params, ValueRange range) {
+    if (params.colours == BoundaryColours::Map)
+        if (const ColourMap* map = ColourMap::byId(params.colourMap)) {
+            const Rgb c = map->at(range.span() > 0 ? (value - range.min) / range.span() : 0.0);
+            return {c[0], c[1], c[2], 0.f};
+        }
+    return tissueColour(value, params.modality, range);
+}
+
+bool setPalette(const QString& name, TfGenerationParameters& params) {
+    if (name == QLatin1String("random")) params.colours = BoundaryColours::Random;
+    else if (name == QLatin1String("tissue")) params.colours = BoundaryColours::Tissue;
+    else if (const ColourMap* map = ColourMap::byId(name)) {
+        params.colours = BoundaryColours::Map;
+        params.colourMap = map->id;
+    } else return false;
+    return true;
+}
+
+QString paletteName(const TfGenerationParameters& params) {
+    switch (params.colours) {
+        case BoundaryColours::Random: return QStringLiteral("random");
+        case BoundaryColours::Tissue: return QStringLiteral("tissue");
+        case BoundaryColours::Map: return params.colourMap;
+    }
+    return {};
+}
+
+std::vector<std::pair<QString, QString>> palettes() {
+    std::vector<std::pair<QString, QString>> out{{QStringLiteral("random"), QCoreApplication::translate("tfd::BoundaryPalette", "Random colours")},
+                                                 {QStringLiteral("tissue"), QCoreApplication::translate("tfd::BoundaryPalette", "Tissue colours")}};
+    for (const ColourMap& m : ColourMap::all()) out.emplace_back(m.id, m.name);
+    return out;
+}
+
 Rgba tissueColour(double value, const QString& modality, ValueRange range) {
     if (modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) == 0) {
         // By Hounsfield unit: air, lung, fat, soft tissue, cancellous bone, cortical bone.
@@ -146,12 +184,12 @@ TransferFunction1D emphasisTf(const BoundaryAnalysis& a, const std::vector<Empha
         const double half = std::max(minHalf, std::min(room, 0.5 * factor * width));
         const float alpha = float(e.minOpacity + (e.maxOpacity - e.minOpacity) * u(rng));
         Rgba colourBelow, colourAbove;
-        if (params.colours == BoundaryColours::Tissue) {
-            colourBelow = tissueColour(below, params.modality, a.range);
-            colourAbove = tissueColour(above, params.modality, a.range);
-        } else {
+        if (params.colours == BoundaryColours::Random) {
             colourBelow = randomColour(rng);
             colourAbove = randomColour(rng);
+        } else {
+            colourBelow = materialColour(below, params, a.range);
+            colourAbove = materialColour(above, params, a.range);
         }
         sites.push_back({value, half, alpha, colourBelow, colourAbove});
     }
@@ -191,8 +229,8 @@ TransferFunction1D generateBoundaryTf(const BoundaryAnalysis& a, const TfGenerat
     for (int i = 0; i < count; ++i) {
         const double value = a.binCentres[order[std::size_t(i)]];
         const float alpha = float(params.minOpacity + (params.maxOpacity - params.minOpacity) * u(rng));
-        Rgba below = params.colours == BoundaryColours::Tissue ? tissueColour(value, params.modality, a.range) : randomColour(rng);
-        Rgba above = params.colours == BoundaryColours::Tissue ? below : randomColour(rng);
+        Rgba below = params.colours == BoundaryColours::Random ? randomColour(rng) : materialColour(value, params, a.range);
+        Rgba above = params.colours == BoundaryColours::Random ? randomColour(rng) : below;
         sites.push_back({value, 0.5 * params.triangleWidth * a.range.span(), alpha, below, above});
     }
     return tableFromSites(a.range, a.field, params.tableSize, std::move(sites));

@@ -4,6 +4,8 @@
 // be within 10 %, and the chosen boundary values must lie inside the true transitions.
 #include "BoundaryEmphasis.h"
 
+#include "tfd/ColourMaps.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -112,6 +114,38 @@ private slots:
         bool nearBoundary = false;
         for (double v : a.boundaryValues) nearBoundary = nearBoundary || std::abs(v - peakValue) <= 0.5 * gen.triangleWidth * 210 + 3;
         QVERIFY(nearBoundary);
+    }
+
+    void colourMapPaletteColoursEachMaterialByItsValue() {
+        auto volume = makeSlabs({20, 110, 230, 20, 44, 2.0}, ScalarType::UInt8);
+        BoundaryParameters params;
+        params.valueBins = 100;
+        const BoundaryAnalysis a = BoundaryAnalysis::compute(*volume, volume->primary().range(), params);
+        TfGenerationParameters gen;
+        QVERIFY(setPalette(QStringLiteral("viridis"), gen));
+        QCOMPARE(gen.colours, BoundaryColours::Map);
+        QCOMPARE(paletteName(gen), QStringLiteral("viridis"));
+        QVERIFY(!setPalette(QStringLiteral("no-such-map"), gen));
+        QCOMPARE(paletteName(gen), QStringLiteral("viridis"));  // unchanged
+        std::mt19937_64 rng(7);
+        const TransferFunction1D tf = generateBoundaryTf(a, gen, rng);
+        // Every visible entry's colour lies on viridis (a blend of two nearby map colours at most).
+        const ColourMap& viridis = *ColourMap::byId(QStringLiteral("viridis"));
+        int visible = 0;
+        for (int i = 0; i < tf.tableSize(); ++i) {
+            const Rgba c = tf.table()[std::size_t(i)];
+            if (c.a < 0.05f) continue;
+            ++visible;
+            float nearest = 1.f;
+            for (int k = 0; k <= 1000; ++k) {
+                const Rgb m = viridis.at(k / 1000.0);
+                nearest = std::min(nearest, std::max({std::abs(m[0] - c.r), std::abs(m[1] - c.g), std::abs(m[2] - c.b)}));
+            }
+            QVERIFY2(nearest < 0.08f, qPrintable(QStringLiteral("entry %1 is %2 off viridis").arg(i).arg(nearest)));
+        }
+        QVERIFY(visible > 0);
+        QVERIFY(palettes().size() >= 20);  // random, tissue and the colour maps
+        QCOMPARE(palettes()[2].first, ColourMap::all().front().id);
     }
 };
 

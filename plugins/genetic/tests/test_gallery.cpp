@@ -199,7 +199,7 @@ private slots:
         Setup a(m_volume);
         QVERIFY(a.generate());
         a.clickTile(1);
-        a.panel->setPalette(BoundaryColours::Tissue);
+        a.panel->setPalette(QStringLiteral("tissue"));
         const QJsonObject state = a.panel->saveState();
         Setup b(m_volume);
         QSignalSpy ready(b.panel.get(), &GalleryPanel::thumbnailsReady);
@@ -211,7 +211,7 @@ private slots:
             QCOMPARE(b.panel->model().tiles()[std::size_t(i)].count, a.panel->model().tiles()[std::size_t(i)].count);
             QCOMPARE(b.panel->model().tiles()[std::size_t(i)].emphasis, a.panel->model().tiles()[std::size_t(i)].emphasis);
         }
-        QCOMPARE(b.panel->saveState().value("palette").toInt(), int(BoundaryColours::Tissue));
+        QCOMPARE(b.panel->saveState().value("palette").toString(), QStringLiteral("tissue"));
         QVERIFY(ready.wait(30000));
     }
 };

@@ -10,6 +10,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include "tfd/ColourMaps.h"
+
 #include <QTest>
 #include <QWheelEvent>
 
@@ -253,6 +255,32 @@ private slots:
         QCOMPARE(tf().evaluate(-160.0).a, 0.f);
         QVERIFY(std::abs(tf().evaluate(240.0).a - 0.6f) < 0.01f);
         QVERIFY(tf().evaluate(240.0).r > 0.95f);  // white at the top of the window
+    }
+
+    void colourMapPresetRecoloursAndKeepsOpacity() {
+        auto* combo = m_panel->findChild<QComboBox*>(QStringLiteral("presetCombo"));
+        const int index = combo->findData(QStringLiteral("colourmap:viridis"));
+        QVERIFY(index > 0);
+        QVERIFY(combo->itemText(index).contains(QStringLiteral("Viridis")));
+        QVERIFY(combo->itemData(index, Qt::ToolTipRole).toString().contains(QStringLiteral("CC0")));
+        QVERIFY(!combo->itemIcon(index).isNull());
+        const TransferFunction1D before = tf();
+        // Pick it with the keyboard, as a user would: focus, then type to select, Enter.
+        combo->setFocus();
+        combo->setCurrentIndex(index - 1);
+        QTest::keyClick(combo, Qt::Key_Down);
+        emit combo->activated(combo->currentIndex());
+        QCOMPARE(m_doc->undoStack()->undoText(), QStringLiteral("Colour map \"Viridis (matplotlib)\""));
+        const ValueRange visible = visibleRange(before);
+        for (int i = 0; i <= 50; ++i) {
+            const double x = before.range().min + before.range().span() * i / 50.0;
+            QVERIFY(std::abs(tf().evaluate(x).a - before.evaluate(x).a) < 1e-5f);
+        }
+        // Viridis's dark purple where the TF starts to show, its yellow where it stops.
+        const Rgba low = tf().evaluate(visible.min), high = tf().evaluate(visible.max);
+        QVERIFY(low.b > low.g && low.r < 0.3f);
+        QVERIFY(high.r > 0.9f && high.g > 0.85f && high.b < 0.2f);
+        QCOMPARE(combo->currentIndex(), 0);  // back to "Presets..."
     }
 };
 

@@ -1,4 +1,5 @@
 #include "MapTransferFunction.h"
+#include "tfd/ColourMaps.h"
 #include "SomReduction.h"
 
 #include <QByteArray>
@@ -146,6 +147,14 @@ Rgba MapTransferFunction::sourceColour(const MapColouring& c, SomTopology::Kind 
             const std::vector<float> w = interpolateMapWeights(*map, p);
             auto el = [&](int i) { return i >= 0 && i < int(w.size()) ? std::clamp(w[std::size_t(i)], 0.f, 1.f) : 0.f; };
             return {el(c.elements[0]), el(c.elements[1]), el(c.elements[2]), 1.f};
+        }
+        case MapColourSource::ColourMap: {
+            const ColourMap* colours = ColourMap::byId(c.colourMap);
+            if (!map || !colours) return {0.5f, 0.5f, 0.5f, 1.f};
+            const std::vector<float> w = interpolateMapWeights(*map, p);
+            const int e = c.elements[0];
+            const Rgb rgb = colours->at(e >= 0 && e < int(w.size()) ? std::clamp(double(w[std::size_t(e)]), 0.0, 1.0) : 0.0);
+            return {rgb[0], rgb[1], rgb[2], 1.f};
         }
     }
     return {};

@@ -26,12 +26,15 @@ struct MapGaussian {
     float k = 0.5f;                     // peak opacity, [0, 1]
 };
 
-enum class MapColourSource { Constant, MapCoordinates, WeightElements };
+// ColourMap: a colour map (ColourMaps.h) over the first (red) signature element, so a Gaussian
+// on soft tissue and one on bone differ as they would in a 1D TF with that map.
+enum class MapColourSource { Constant, MapCoordinates, WeightElements, ColourMap };
 
 struct MapColouring {
     MapColourSource source = MapColourSource::Constant;
     QColor colour{230, 200, 160};
     std::array<int, 3> elements{0, 1, 2};  // weight-vector elements feeding R, G, B (-1: none)
+    QString colourMap = QStringLiteral("viridis");  // for MapColourSource::ColourMap
 };
 
 // Registers the kind's factory (the SOM plugin does in initialize(); tests do themselves).

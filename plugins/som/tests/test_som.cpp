@@ -10,6 +10,8 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include "tfd/ColourMaps.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -417,6 +419,11 @@ private slots:
         MapColouring elements{MapColourSource::WeightElements, Qt::white, {1, 0, -1}};
         const Rgba we = MapTransferFunction::sourceColour(elements, SomTopology::Kind::Grid, {0.25f, 0.5f, 0.f}, &map);
         QVERIFY(std::abs(we.r - 0.5f) < 1e-6f && std::abs(we.g - 0.25f) < 1e-6f && we.b == 0.f);
+        // A colour map over the red element: element 1 is 0.5 there, so magma's middle colour.
+        MapColouring magma{MapColourSource::ColourMap, Qt::white, {1, 0, -1}, QStringLiteral("magma")};
+        const Rgba cm = MapTransferFunction::sourceColour(magma, SomTopology::Kind::Grid, {0.25f, 0.5f, 0.f}, &map);
+        const Rgb expected = ColourMap::byId(QStringLiteral("magma"))->at(0.5);
+        QVERIFY(std::abs(cm.r - expected[0]) < 1e-5f && std::abs(cm.g - expected[1]) < 1e-5f && std::abs(cm.b - expected[2]) < 1e-5f);
         // Committing into a TF, then JSON round trip.
         MapTransferFunction tf(SomTopology::Kind::Grid, QStringLiteral("id"), 32);
         const MapColouring red{MapColourSource::Constant, QColor(255, 0, 0), {0, 1, 2}};

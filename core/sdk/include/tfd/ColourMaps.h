@@ -15,6 +15,7 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <QCoreApplication>
+#include <QImage>
 #include <QString>
 
 #include <array>
@@ -82,8 +83,14 @@ public:
     static const ColourMap* byId(const QString& id);  // by id, or by ParaView's name
 };
 
-/// `tf` with its colours from `map` spread over its range and its opacity unchanged: points at
-/// the map's (linearised) positions and at the TF's own, so neither curve loses a corner.
+/// `tf` with its colours from `map` and its opacity unchanged: points at the map's (linearised)
+/// positions and at the TF's own, so neither curve loses a corner. The map spans where the TF is
+/// visible (opacity above zero), as ParaView's "rescale to visible range", so the tissue shown
+/// gets the whole map; a TF with no opacity anywhere gets it over its whole range.
 TFCORE_EXPORT TransferFunction1D recoloured(const TransferFunction1D& tf, const ColourMap& map);
+/// The interval where a TF's opacity is above zero (its range when there is none).
+TFCORE_EXPORT ValueRange visibleRange(const TransferFunction1D& tf);
+/// A horizontal strip of the map, for previews and legends.
+TFCORE_EXPORT QImage colourMapStrip(const ColourMap& map, QSize size);
 
 }  // namespace tfd
