@@ -4,6 +4,7 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/DerivedData.h"
+#include "tfd/ParaViewExport.h"
 #include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction.h"
@@ -12,51 +13,107 @@
 #include <QElapsedTimer>
 #include <QRegularExpression>
 
+#include <optional>
+
 namespace cli {
+
+namespace {
+
+// What render and export-paraview share: the size, the volume and the TF, checked.
+struct Scene {
+    QSize size;
+    std::shared_ptr<tfd::Volume> volume;
+    std::unique_ptr<tfd::TransferFunction> tf;
+    tfd::ViewState view;
+    tfd::RenderOptions options;
+};
+
+std::optional<Scene> loadScene(const RenderArguments& a, int* code) {
+    *code = 2;
+    static const QRegularExpression sizeForm(QStringLiteral("^(\\d+)x(\\d+)$"));
+    const auto size = sizeForm.match(a.size);
+    if (!size.hasMatch() || size.captured(1).toInt() < 1 || size.captured(2).toInt() < 1 || size.captured(1).toInt() > 16384 ||
+        size.captured(2).toInt() > 16384) {
+        err() << text("--size must be WxH, each from 1 to 16384 (e.g. 3840x2160).") << Qt::endl;
+        return std::nullopt;
+    }
+    if (!(a.step > 0.01 && a.step <= 16.0)) {
+        err() << text("--step must be a sample distance in voxels from 0.01 to 16.") << Qt::endl;
+        return std::nullopt;
+    }
+    *code = 1;
+    Scene scene;
+    tfd::NullJobControl control;
+    QString error;
+    scene.volume = tfd::VolumeIO::open(a.source, control, &error);
+    if (!scene.volume) {
+        err() << error << Qt::endl;
+        return std::nullopt;
+    }
+    if (a.tfPath.isEmpty()) {
+        scene.tf = tfd::defaultTransferFunction(*scene.volume);
+    } else {
+        // Any kind: a plugin's own kind reads through the factory its plugin registered.
+        scene.tf = readTransferFunction(a.tfPath, a.tfMap, scene.volume->primary().range(), &error);
+        if (!scene.tf) {
+            err() << error << Qt::endl;
+            return std::nullopt;
+        }
+    }
+    scene.view.camera.azimuth = float(a.azimuth);
+    scene.view.camera.elevation = float(a.elevation);
+    scene.options.size = QSize(size.captured(1).toInt(), size.captured(2).toInt());
+    scene.options.stepVoxels = float(a.step);
+    scene.options.shading = a.shading;
+    scene.options.preIntegrated = a.preIntegrated || a.fullPreIntegration;
+    scene.options.fullPreIntegration = a.fullPreIntegration;
+    return scene;
+}
+
+}  // namespace
+
+int commandExportParaView(const RenderArguments& a, bool referenceOriginal) {
+    if (a.output.isEmpty()) {
+        err() << text("export-paraview needs -o FOLDER") << Qt::endl;
+        return 2;
+    }
+    int code = 0;
+    std::optional<Scene> scene = loadScene(a, &code);
+    if (!scene) return code;
+    tfd::ParaViewExportRequest request;
+    request.volume = scene->volume.get();
+    request.tf = scene->tf.get();
+    request.view = scene->view;
+    request.render = scene->options;
+    request.sourcePath = tfd::VolumeIO::pathOf(a.source);
+    request.referenceOriginal = referenceOriginal;
+    request.directory = a.output;
+    QString error;
+    const auto result = tfd::ParaViewExport::write(request, &error);
+    if (!result) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    if (!result->notes.isEmpty()) err() << text("note: ParaView does not get %1").arg(result->notes.join(QStringLiteral("; "))) << Qt::endl;
+    out() << text("%1: volume %2, TF %3, script %4 (run: pvbatch %4 --screenshot out.png)")
+                 .arg(a.output, result->dataPath, result->tfPath, result->scriptPath)
+          << Qt::endl;
+    return 0;
+}
 
 int commandRender(const RenderArguments& a) {
     if (a.output.isEmpty()) {
         err() << text("render needs -o image.png") << Qt::endl;
         return 2;
     }
-    static const QRegularExpression sizeForm(QStringLiteral("^(\\d+)x(\\d+)$"));
-    const auto size = sizeForm.match(a.size);
-    if (!size.hasMatch() || size.captured(1).toInt() < 1 || size.captured(2).toInt() < 1 || size.captured(1).toInt() > 16384 ||
-        size.captured(2).toInt() > 16384) {
-        err() << text("--size must be WxH, each from 1 to 16384 (e.g. 3840x2160).") << Qt::endl;
-        return 2;
-    }
-    if (!(a.step > 0.01 && a.step <= 16.0)) {
-        err() << text("--step must be a sample distance in voxels from 0.01 to 16.") << Qt::endl;
-        return 2;
-    }
-    tfd::NullJobControl control;
+    int code = 0;
+    std::optional<Scene> scene = loadScene(a, &code);
+    if (!scene) return code;
+    auto& volume = scene->volume;
+    auto& tf = scene->tf;
+    const tfd::ViewState& view = scene->view;
+    const tfd::RenderOptions& options = scene->options;
     QString error;
-    auto volume = tfd::VolumeIO::open(a.source, control, &error);
-    if (!volume) {
-        err() << error << Qt::endl;
-        return 1;
-    }
-    std::unique_ptr<tfd::TransferFunction> tf;
-    if (a.tfPath.isEmpty()) {
-        tf = tfd::defaultTransferFunction(*volume);
-    } else {
-        // Any kind: a plugin's own kind reads through the factory its plugin registered.
-        tf = readTransferFunction(a.tfPath, a.tfMap, volume->primary().range(), &error);
-        if (!tf) {
-            err() << error << Qt::endl;
-            return 1;
-        }
-    }
-    tfd::ViewState view;
-    view.camera.azimuth = float(a.azimuth);
-    view.camera.elevation = float(a.elevation);
-    tfd::RenderOptions options;
-    options.size = QSize(size.captured(1).toInt(), size.captured(2).toInt());
-    options.stepVoxels = float(a.step);
-    options.shading = a.shading;
-    options.preIntegrated = a.preIntegrated || a.fullPreIntegration;
-    options.fullPreIntegration = a.fullPreIntegration;
     QElapsedTimer timer;
     timer.start();
     // What the TF's classification reads (a 2D TF's gradient magnitude) is computed first.

@@ -1,6 +1,7 @@
 #pragma once
 // tfdesigner-cli render: one image of a volume with a TF through the CPU reference renderer
-// (no GL context needed), with the camera, size, step and shading given.
+// (no GL context needed), with the camera, size, step and shading given; and the same scene
+// handed to ParaView.
 
 #include <QString>
 
@@ -17,5 +18,8 @@ struct RenderArguments {
 };
 
 int commandRender(const RenderArguments& args);
+// tfdesigner-cli export-paraview: the volume, the TF as ParaView JSON and a pvpython script that
+// renders the same view in ParaView (pvpython, pvbatch, mpiexec pvbatch). `output` is the folder.
+int commandExportParaView(const RenderArguments& args, bool referenceOriginal);
 
 }  // namespace cli

@@ -7,6 +7,8 @@
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
 //          [--shading] [--no-preintegration | --full-preintegration]
 //                            one image through the CPU reference renderer (no display needed)
+//   export-paraview [PATH] [--tf TF] -o FOLDER ...
+//                            the scene for ParaView: volume, TF (ParaView JSON), pvpython script
 //   bench-render [--volume PATH] [--tf TF] ...
 //                            median ms/frame of a GL back-end on a turning camera (needs a display)
 //   plugins [--json]         the plugins the application would load, and why any failed
@@ -47,7 +49,8 @@ using cli::out;
 using cli::text;
 
 const QStringList kBuiltins{QStringLiteral("info"),         QStringLiteral("convert"), QStringLiteral("render"),
-                            QStringLiteral("bench-render"), QStringLiteral("plugins"), QStringLiteral("tf")};
+                            QStringLiteral("bench-render"), QStringLiteral("plugins"), QStringLiteral("tf"),
+                            QStringLiteral("export-paraview")};
 
 // The command line split: --plugin-path folders taken out, the command found (the first word
 // that is not an option), everything else kept in order.
@@ -87,13 +90,19 @@ QString builtinHelp() {
         "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
         "                one image through the CPU reference renderer (any TF kind a loaded\n"
         "                plugin provides)\n"
+        "  export-paraview [PATH] [--tf TF] -o FOLDER [--size WxH] [--azimuth A] [--elevation E]\n"
+        "         [--shading] [--reference]\n"
+        "                the volume (.vti, or with --reference the original file), the TF as ParaView\n"
+        "                JSON and render.py, which pvpython, pvbatch and mpiexec pvbatch run to draw\n"
+        "                the same view in ParaView\n"
         "  bench-render [--volume PATH] [--tf TF] [--backend raycast|slicer] ... (--help for all)\n"
         "                GL frame times on a turning camera (needs a display)\n"
         "  plugins [--json]\n"
         "                list the plugins found and why any failed to load\n"
         "  tf convert IN OUT [--range MIN MAX] [--format NAME]\n"
         "                convert a TF between native .json, ParaView .pv.json, Slicer .vp and\n"
-        "                .vp.json, ImageVis3D .1dt and Voreen .tfi\n");
+        "                .vp.json, ImageVis3D .1dt, Voreen .tfi and Inviwo .itf (--map NAME: a map of a\n"
+        "                ParaView preset file)\n");
 }
 
 QString pluginHelp(cli::CliHost& host) {
@@ -206,14 +215,16 @@ struct BuiltinOptions {
     QCommandLineOption step{QStringLiteral("step"), text("Sample distance in voxels (render)."), QStringLiteral("S"), QStringLiteral("0.5")};
     QCommandLineOption shading{QStringLiteral("shading"), text("Phong shading with gradient normals (render).")};
     QCommandLineOption noPre{QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render).")};
+    QCommandLineOption reference{QStringLiteral("reference"),
+                                 text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre});
+        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference});
     }
 };
 
-int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths) {
+int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths, bool paraView = false) {
     cli::RenderArguments r;
     QString error;
     r.source = cli::sourceFrom(paths, parser.value(o.series), parser.value(o.raw), &error);
@@ -236,7 +247,7 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.shading = parser.isSet(o.shading);
     r.preIntegrated = !parser.isSet(o.noPre);
     r.fullPreIntegration = parser.isSet(o.fullPre);
-    return cli::commandRender(r);
+    return paraView ? cli::commandExportParaView(r, parser.isSet(o.reference)) : cli::commandRender(r);
 }
 
 int runConvert(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths) {
@@ -284,6 +295,7 @@ int runBuiltin(const Invocation& in, cli::CliHost& host) {
     // Plugins' TF kinds read and render.
     host.plugins();
     if (in.command == QLatin1String("render")) return runRender(parser, o, args);
+    if (in.command == QLatin1String("export-paraview")) return runRender(parser, o, args, true);
     // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.
     QStringList rest = args;
     QStringList rangeValues = parser.values(o.range);

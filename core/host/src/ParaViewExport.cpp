@@ -1,0 +1,190 @@
+#include "tfd/ParaViewExport.h"
+#include "tfd/TfFormats.h"
+#include "tfd/Version.h"
+#include "tfd/VolumeIO.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace tfd {
+
+namespace {
+
+QString number(double v) { return QString::number(v, 'g', 12); }
+QString vec(const QVector3D& v) { return QStringLiteral("[%1, %2, %3]").arg(number(v.x()), number(v.y()), number(v.z())); }
+
+// The camera in the volume's frame, relative to the centre of its box: where the eye is, where it
+// looks and which way is up. Our view matrix is translate(pan, -distance) * R with R the rotation
+// from the volume frame to the view frame (Camera::rotationMatrix), so the eye (the view's
+// origin) is R^T (-pan, distance) and the focal point R^T (-pan, 0).
+struct Pose {
+    QVector3D position, focal, up;
+};
+
+Pose poseOf(const Camera& camera, float radius) {
+    const QMatrix4x4 r = camera.rotationMatrix();
+    const QMatrix4x4 back = r.transposed();
+    const float distance = camera.eyePosition(radius).length();
+    const QVector3D pan(-camera.pan.x() * radius, -camera.pan.y() * radius, 0.f);
+    return {back.map(pan + QVector3D(0.f, 0.f, distance)), back.map(pan), back.mapVector(QVector3D(0.f, 1.f, 0.f)).normalized()};
+}
+
+QString pythonString(const QString& s) {
+    QString out = s;
+    out.replace(QLatin1Char('\\'), QStringLiteral("\\\\")).replace(QLatin1Char('"'), QStringLiteral("\\\""));
+    return QLatin1Char('"') + out + QLatin1Char('"');
+}
+
+bool save(const QString& path, const QByteArray& bytes, QString* error) {
+    QSaveFile file(path);
+    if (file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() && file.commit()) return true;
+    if (error) *error = ParaViewExport::tr("%1: cannot be written (%2).").arg(path, file.errorString());
+    return false;
+}
+
+}  // namespace
+
+bool ParaViewExport::paraViewReads(const QString& path) {
+    const QString p = path.toLower();
+    for (const char* suffix : {".vti", ".mha", ".mhd", ".nrrd", ".nhdr", ".vtk"})
+        if (p.endsWith(QLatin1String(suffix))) return true;
+    return false;
+}
+
+std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRequest& q, QString* error) {
+    auto fail = [&](const QString& why) -> std::optional<ParaViewExportResult> {
+        if (error) *error = why;
+        return std::nullopt;
+    };
+    if (!q.volume || !q.tf) return fail(tr("Export to ParaView needs a volume and a transfer function."));
+    const auto* tf = dynamic_cast<const TransferFunction1D*>(q.tf);
+    if (!tf)
+        return fail(tr("ParaView's volume representation takes a 1D transfer function; this one is of kind \"%1\" (design a 1D TF, or "
+                       "save this one as TF Designer .json).")
+                        .arg(q.tf->kind()));
+    if (!QDir().mkpath(q.directory)) return fail(tr("%1: the folder cannot be made.").arg(q.directory));
+    const QDir dir(q.directory);
+    ParaViewExportResult result;
+
+    // The data: the original file when ParaView reads it and the user asks, otherwise .vti.
+    QString dataInScript;
+    const bool reference = q.referenceOriginal && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) && QFileInfo::exists(q.sourcePath);
+    if (reference) {
+        result.dataPath = QFileInfo(q.sourcePath).absoluteFilePath();
+        dataInScript = pythonString(result.dataPath);
+    } else {
+        result.dataPath = dir.filePath(QStringLiteral("volume.vti"));
+        QString why;
+        if (!VolumeIO::write(*q.volume, result.dataPath, &why)) return fail(why);
+        dataInScript = QStringLiteral("os.path.join(HERE, \"volume.vti\")");
+    }
+    if (q.referenceOriginal && !reference)
+        result.notes << tr("ParaView cannot read %1 directly: the volume is written as volume.vti").arg(QFileInfo(q.sourcePath).fileName());
+    if (tf->field() != 0 && tf->field() < q.volume->fieldCount())
+        result.notes << tr("the TF applies to field \"%1\"").arg(q.volume->field(tf->field()).name());
+
+    result.tfPath = dir.filePath(QStringLiteral("transfer_function.json"));
+    if (!TfFormats::write(*tf, result.tfPath, error, TfFormats::Format::ParaView)) return std::nullopt;
+    result.notes << TfFormats::lostIn(*tf, TfFormats::Format::ParaView);
+    if (q.view.clip.enabled) result.notes << tr("the clipping plane: ParaView's volume representation has none");
+    const auto& d = q.volume->direction();
+    const bool identity = d == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    if (!identity && !reference) result.notes << tr("the direction matrix is written, and ParaView applies it; the camera is set in the grid's axes");
+
+    const VolumeFrame frame(*q.volume);
+    const Pose pose = poseOf(q.view.camera, frame.radius);
+    const QString field = q.volume->field(std::clamp(tf->field(), 0, q.volume->fieldCount() - 1)).name();
+    const Lighting& l = q.render.lighting;
+    const QColor bg = q.render.background;
+    QString s;
+    s += QStringLiteral(
+             "# Written by TF Designer %1: the volume rendering designed there, in ParaView.\n"
+             "#   pvpython render.py --screenshot out.png       (one process)\n"
+             "#   pvbatch render.py --screenshot out.png        (offscreen)\n"
+             "#   mpiexec -n 4 pvbatch render.py --screenshot out.png   (distributed, IceT compositing)\n"
+             "# Without --screenshot, pvpython opens an interactive window.\n"
+             "import argparse\nimport json\nimport os\n\nfrom paraview.simple import *\n\n"
+             "HERE = os.path.dirname(os.path.abspath(__file__))\n"
+             "DATA = %2\n"
+             "TF = os.path.join(HERE, \"transfer_function.json\")\n"
+             "FIELD = %3\n\n")
+             .arg(QStringLiteral(TFD_VERSION_STRING), dataInScript, pythonString(field));
+    s += QStringLiteral(
+             "parser = argparse.ArgumentParser()\n"
+             "parser.add_argument(\"--screenshot\", help=\"PNG to write instead of opening a window\")\n"
+             "parser.add_argument(\"--size\", type=int, nargs=2, default=[%1, %2])\n"
+             "parser.add_argument(\"--data\", default=DATA, help=\"the volume file (e.g. the full-resolution original)\")\n"
+             "args = parser.parse_args()\n\n")
+             .arg(q.render.size.width())
+             .arg(q.render.size.height());
+    s += QStringLiteral(
+             "reader = OpenDataFile(args.data)\n"
+             "view = GetActiveViewOrCreate(\"RenderView\")\n"
+             "view.ViewSize = args.size\n"
+             "view.OrientationAxesVisibility = 0\n"
+             "if hasattr(view, \"UseColorPaletteForBackground\"):\n"
+             "    view.UseColorPaletteForBackground = 0\n"
+             "view.Background = [%1, %2, %3]\n"
+             "display = Show(reader, view)\n"
+             "display.SetRepresentationType(\"Volume\")\n"
+             "ColorBy(display, (\"POINTS\", FIELD))\n"
+             "display.SetScalarBarVisibility(view, False)\n\n")
+             .arg(number(bg.redF()), number(bg.greenF()), number(bg.blueF()));
+    s += QStringLiteral(
+             "# The TF, exactly: RGB points and opacity points in data units (ParaView JSON beside).\n"
+             "with open(TF) as f:\n"
+             "    tf = json.load(f)[0]\n"
+             "lut = GetColorTransferFunction(FIELD)\n"
+             "lut.AutomaticRescaleRangeMode = \"Never\"\n"
+             "lut.ColorSpace = tf[\"ColorSpace\"]\n"
+             "lut.RGBPoints = tf[\"RGBPoints\"]\n"
+             "pwf = GetOpacityTransferFunction(FIELD)\n"
+             "pwf.Points = tf[\"Points\"]\n\n"
+             "# Opacity per %1 mm (the smallest voxel spacing), as TF Designer's renderers count it.\n"
+             "display.ScalarOpacityUnitDistance = %1\n"
+             "display.Shade = %2\n"
+             "display.Ambient = %3\n"
+             "display.Diffuse = %4\n"
+             "display.Specular = %5\n"
+             "display.SpecularPower = %6\n")
+             .arg(number(frame.minSpacing), q.render.shading ? QStringLiteral("1") : QStringLiteral("0"), number(l.ambient), number(l.diffuse),
+                  number(l.specular), number(l.shininess));
+    if (q.render.shading)
+        s += QStringLiteral(
+            "# One light at the eye, as TF Designer's headlight.\n"
+            "view.UseLight = 0\n"
+            "light = AddLight(view=view)\n"
+            "light.Type = \"HeadLight\"\n"
+            "light.Intensity = 1.0\n");
+    s += QStringLiteral(
+             "\n# The camera, relative to the centre of the data's box (TF Designer's azimuth %1, elevation %2,\n"
+             "# roll %3, zoom %4).\n"
+             "b = reader.GetDataInformation().GetBounds()\n"
+             "centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]\n"
+             "view.CameraFocalPoint = [c + o for c, o in zip(centre, %5)]\n"
+             "view.CameraPosition = [c + o for c, o in zip(centre, %6)]\n"
+             "view.CameraViewUp = %7\n"
+             "view.CameraViewAngle = %8\n"
+             "view.CameraParallelProjection = %9\n")
+             .arg(number(q.view.camera.azimuth), number(q.view.camera.elevation), number(q.view.camera.roll), number(q.view.camera.zoom),
+                  vec(pose.focal), vec(pose.position), vec(pose.up), number(q.view.camera.fieldOfView),
+                  q.view.camera.perspective ? QStringLiteral("0") : QStringLiteral("1"));
+    if (!q.view.camera.perspective)
+        s += QStringLiteral("view.CameraParallelScale = %1\n").arg(number(frame.radius / std::max(q.view.camera.zoom, 1e-3f)));
+    s += QStringLiteral(
+        "\nif args.screenshot:\n"
+        "    Render(view)\n"
+        "    SaveScreenshot(args.screenshot, view, ImageResolution=args.size)\n"
+        "    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()\n"
+        "    print(f\"{args.screenshot}: rendered by {ranks} process(es)\")\n"
+        "else:\n"
+        "    Interact(view)\n");
+    result.scriptPath = dir.filePath(QStringLiteral("render.py"));
+    if (!save(result.scriptPath, s.toUtf8(), error)) return std::nullopt;
+    return result;
+}
+
+}  // namespace tfd

@@ -1,0 +1,118 @@
+// tfdesigner-cli export-paraview, run as a ParaView user would: the exported script under
+// Debian's pvbatch and under `mpiexec -n 2 pvbatch` (two processes, each reading part of the
+// .vti, composited by IceT), both images against each other and against our CPU reference
+// renderer on the same volume, TF and camera. The PSNR bars are measured (see the constants):
+// VTK's GPU mapper samples and composites differently from ours, so the bar against ours is set
+// from what it gives, not from hope; a wrong camera, TF or opacity unit drops far below it.
+#include "CliRun.h"
+#include "FileSupport.h"
+#include "ImageCompare.h"
+
+#include <QDir>
+#include <QImage>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+using tfd::test::cli;
+using tfd::test::CliRun;
+
+namespace {
+
+// Measured on the 2-core Intel Xeon VM, Mesa 22.3 llvmpipe, ParaView 5.11, 256 x 256, sample:64.
+constexpr double kSerialVsDistributedDb = 45.0;  // one process against two: measured 52.2 dB (IceT's
+                                                 // sort-last blend differs by a level at the seam)
+constexpr double kParaViewVsOursDb = 35.0;       // ParaView against our renderer: measured 39.5 dB
+constexpr double kWrongCameraDb = 32.0;          // against ours ten degrees off: measured 26.6 dB, so
+                                                 // the bar above tells a right camera from a wrong one
+
+struct PvRun {
+    int code;
+    QString output;
+};
+
+PvRun run(const QStringList& command) {
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(command.first(), command.mid(1));
+    if (!p.waitForFinished(300000)) return {-1, QStringLiteral("timed out")};
+    return {p.exitCode(), QString::fromUtf8(p.readAll())};
+}
+
+}  // namespace
+
+class TestExportParaView : public QObject {
+    Q_OBJECT
+private slots:
+    void writesVolumeTfAndScript() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("scene"));
+        const CliRun r = cli({QStringLiteral("export-paraview"), QStringLiteral("sample:48"), QStringLiteral("-o"), out});
+        QVERIFY2(r.code == 0, r.err.constData());
+        for (const char* f : {"volume.vti", "transfer_function.json", "render.py"}) QVERIFY2(QFileInfo::exists(out + QLatin1Char('/') + f), f);
+        const QByteArray script = tfd::test::readFile(out + QStringLiteral("/render.py"));
+        QVERIFY(script.contains("ScalarOpacityUnitDistance"));
+        QVERIFY(script.contains("CameraViewAngle = 30"));
+        QVERIFY(script.contains("--data"));  // point it at the full-resolution file
+        // A 2D TF cannot go: said, with the kind, and nothing claims success.
+        const QString tf2 = dir.filePath(QStringLiteral("box.json"));
+        QVERIFY(tfd::test::writeFile(tf2, "{\"kind\": \"no-such-kind\"}"));
+        const CliRun bad = cli({QStringLiteral("export-paraview"), QStringLiteral("sample:48"), QStringLiteral("--tf"), tf2, QStringLiteral("-o"), out});
+        QCOMPARE(bad.code, 1);
+        QVERIFY(bad.err.contains("no-such-kind"));
+        QCOMPARE(cli({QStringLiteral("export-paraview"), QStringLiteral("sample:48")}).code, 2);  // no -o
+    }
+
+    void referencesTheOriginalWhenParaViewReadsIt() {
+        QTemporaryDir dir;
+        const QString mha = dir.filePath(QStringLiteral("v.mha"));
+        QCOMPARE(cli({QStringLiteral("convert"), QStringLiteral("sample:32"), QStringLiteral("-o"), mha}).code, 0);
+        const QString out = dir.filePath(QStringLiteral("scene"));
+        const CliRun r = cli({QStringLiteral("export-paraview"), mha, QStringLiteral("--reference"), QStringLiteral("-o"), out});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(!QFileInfo::exists(out + QStringLiteral("/volume.vti")));
+        QVERIFY(tfd::test::readFile(out + QStringLiteral("/render.py")).contains(QFileInfo(mha).absoluteFilePath().toUtf8()));
+    }
+
+    void pvbatchSerialAndDistributedMatchUs() {
+        const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
+        const QString mpiexec = QStandardPaths::findExecutable(QStringLiteral("mpiexec"));
+        if (pvbatch.isEmpty() || mpiexec.isEmpty())
+            QSKIP("Debian's paraview (pvbatch, mpiexec) is not installed: the exported script is not run (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("Debian's pvbatch renders through X: run under xvfb-run");
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("scene"));
+        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"), QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                                QStringLiteral("30"), QStringLiteral("--elevation"), QStringLiteral("20")};
+        QCOMPARE(cli(QStringList{QStringLiteral("export-paraview")} + scene + QStringList{QStringLiteral("-o"), out}).code, 0);
+        const QString ours = dir.filePath(QStringLiteral("ours.png"));
+        QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + QStringList{QStringLiteral("-o"), ours}).code, 0);
+        const QString off = dir.filePath(QStringLiteral("off.png"));
+        QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("sample:64"), QStringLiteral("--size"), QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                      QStringLiteral("40"), QStringLiteral("--elevation"), QStringLiteral("20"), QStringLiteral("-o"), off})
+                     .code,
+                 0);
+
+        const QString script = out + QStringLiteral("/render.py");
+        const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
+        const PvRun one = run({pvbatch, script, QStringLiteral("--screenshot"), serial});
+        QVERIFY2(one.code == 0 && one.output.contains(QLatin1String("rendered by 1 process")), qPrintable(one.output.right(2000)));
+        const PvRun two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"), QStringLiteral("2"),
+                               pvbatch, script, QStringLiteral("--screenshot"), distributed});
+        QVERIFY2(two.code == 0 && two.output.contains(QLatin1String("rendered by 2 process")), qPrintable(two.output.right(2000)));
+
+        const QImage a(serial), b(distributed), o(ours), wrong(off);
+        QVERIFY(!a.isNull() && !b.isNull() && a.size() == o.size() && b.size() == o.size());
+        QVERIFY(tfd::test::pixelsShowingVolume(a) > 2000);
+        const double serialVsDistributed = tfd::test::psnr(a, b), paraViewVsOurs = tfd::test::psnr(a, o), wrongCamera = tfd::test::psnr(a, wrong);
+        qInfo("PSNR: pvbatch vs mpiexec -n 2 pvbatch %.1f dB; pvbatch vs ours %.1f dB; vs ours 10 degrees off %.1f dB", serialVsDistributed,
+              paraViewVsOurs, wrongCamera);
+        QVERIFY(serialVsDistributed >= kSerialVsDistributedDb);
+        QVERIFY(paraViewVsOurs >= kParaViewVsOursDb);
+        QVERIFY(wrongCamera < kWrongCameraDb);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestExportParaView)
+#include "test_export_paraview.moc"
