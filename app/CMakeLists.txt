@@ -14,6 +14,7 @@ target_link_libraries(tfd_glrender PUBLIC tfcore tfrender Qt6::Gui Qt6::OpenGL P
 qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
   DicomBrowserDialog.cpp DicomBrowserDialog.h
+  ExportImageDialog.cpp ExportImageDialog.h
   JobProgressWidget.cpp JobProgressWidget.h
   MainWindow.cpp MainWindow.h
   MprPanel.cpp MprPanel.h

@@ -9,6 +9,9 @@
 #include "PreferencesDialog.h"
 #include "VolumeView.h"
 #include "WorkspaceLayout.h"
+#include "tfd/ParaViewExport.h"
+#include "tfd/ColourLegend.h"
+#include "ExportImageDialog.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/HostContext.h"
 
@@ -169,6 +172,10 @@ void MainWindow::createActions() {
         if (!path.isEmpty()) exportTransferFunction(path);
     });
     file->addAction(tr("&Export Image..."), this, &MainWindow::exportImage)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addAction(tr("Export to &ParaView..."), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Export to ParaView: choose a folder"));
+        if (!dir.isEmpty()) exportToParaView(dir);
+    });
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -759,25 +766,51 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 void MainWindow::exportImage() {
-    bool ok = false;
-    const QStringList sizes{QStringLiteral("1920x1080"), QStringLiteral("3840x2160"), QStringLiteral("1024x1024"),
-                            QStringLiteral("%1x%2").arg(m_view->width()).arg(m_view->height())};
-    const QString choice = QInputDialog::getItem(this, tr("Export Image"), tr("Size (width x height):"), sizes, 0, true, &ok);
-    if (!ok) return;
-    const QStringList wh = choice.split(QLatin1Char('x'));
-    const int w = wh.value(0).trimmed().toInt(), h = wh.value(1).trimmed().toInt();
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-        showError(tr("Export Image"), tr("\"%1\" is not a size from 1x1 to 16384x16384.").arg(choice));
-        return;
+    ExportImageDialog options(m_view->size(), m_doc.transferFunction1D() != nullptr, this);
+    if (options.exec() != QDialog::Accepted) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QStringLiteral("tfdesigner.png"), tr("PNG images (*.png)"));
+    if (!path.isEmpty()) exportImageTo(path, options.imageSize(), options.legend());
+}
+
+bool MainWindow::exportImageTo(const QString& path, QSize size, bool legend) {
+    QImage image = m_view->renderImage(size);
+    if (legend && m_doc.volume()) {
+        const TransferFunction1D* tf = m_doc.transferFunction1D();
+        paintColourLegend(image, tf, legendTitle(*m_doc.volume(), tf ? tf->field() : 0));
     }
-    QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QStringLiteral("tfdesigner.png"), tr("PNG images (*.png)"));
-    if (path.isEmpty()) return;
-    const QImage image = m_view->renderImage(QSize(w, h));
     QImageWriter writer(path, "png");
-    if (!writer.write(image))
+    if (!writer.write(image)) {
         showError(tr("Export Image"), tr("%1: %2").arg(path, writer.errorString()));
-    else
-        statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(w).arg(h), 5000);
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(size.width()).arg(size.height()), 5000);
+    return true;
+}
+
+bool MainWindow::exportToParaView(const QString& directory) {
+    if (!m_doc.volume()) return false;
+    ParaViewExportRequest request;
+    request.volume = m_doc.volume().get();
+    request.tf = &m_doc.transferFunction();
+    request.view = m_doc.viewState();
+    request.render.size = m_view->size();
+    request.render.stepVoxels = m_view->stepVoxels();
+    request.render.shading = m_view->shading();
+    request.render.lighting = m_view->settings().lighting;
+    request.sourcePath = VolumeIO::pathOf(m_doc.volumeSource());
+    request.referenceOriginal = true;  // the file the user opened, when ParaView reads it
+    request.directory = directory;
+    QString error;
+    const auto result = ParaViewExport::write(request, &error);
+    if (!result) {
+        showError(tr("Export to ParaView"), error);
+        return false;
+    }
+    QString text = tr("Exported to ParaView in %1: run \"pvpython %2\" (or pvbatch, or mpiexec -n N pvbatch, with --screenshot out.png).")
+                       .arg(directory, QFileInfo(result->scriptPath).fileName());
+    if (!result->notes.isEmpty()) text += QLatin1Char(' ') + tr("ParaView does not get: %1.").arg(result->notes.join(QStringLiteral("; ")));
+    showNotice(text);
+    return true;
 }
 
 void MainWindow::showAboutPlugins() {

@@ -62,6 +62,10 @@ public:
     void openSession(const QString& path);
     bool importTransferFunction(const QString& path);
     bool exportTransferFunction(const QString& path);
+    // The main view as a PNG of `size`, with a colour legend when asked (File > Export Image).
+    bool exportImageTo(const QString& path, QSize size, bool legend);
+    // The volume, TF and a pvpython script for the same view (File > Export to ParaView).
+    bool exportToParaView(const QString& directory);
     // A note over the 3D view with a Dismiss button (session notes, what an export dropped).
     void showNotice(const QString& text);
     // Writes the recovery file now (autosave does this on its own after changes).

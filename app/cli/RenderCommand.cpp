@@ -2,6 +2,7 @@
 #include "CliOutput.h"
 #include "TfFiles.h"
 
+#include "tfd/ColourLegend.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/DerivedData.h"
 #include "tfd/ParaViewExport.h"
@@ -125,11 +126,16 @@ int commandRender(const RenderArguments& a) {
         err() << QString::fromUtf8(e.what()) << Qt::endl;
         return 1;
     }
-    const QImage image = tfd::renderVolume(*volume, *tf, view, options, nullptr, &derived, &error);
+    QImage image = tfd::renderVolume(*volume, *tf, view, options, nullptr, &derived, &error);
     const double ms = double(timer.nsecsElapsed()) * 1e-6;
     if (image.isNull()) {
         err() << error << Qt::endl;
         return 1;
+    }
+    if (a.legend) {
+        const auto* one = dynamic_cast<const tfd::TransferFunction1D*>(tf.get());
+        if (!tfd::paintColourLegend(image, one, tfd::legendTitle(*volume, one ? one->field() : 0)))
+            err() << text("note: no colour legend: a TF of kind \"%1\" has no single colour per value").arg(tf->kind()) << Qt::endl;
     }
     if (!image.save(a.output)) {
         err() << text("%1: cannot be written.").arg(a.output) << Qt::endl;

@@ -15,6 +15,7 @@ struct RenderArguments {
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;
+    bool legend = false;  // a colour legend in data units at the right edge
 };
 
 int commandRender(const RenderArguments& args);

@@ -87,7 +87,7 @@ QString builtinHelp() {
         "                write .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti with full geometry; several\n"
         "                series from one scan with {index} or {number} in OUT\n"
         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
-        "         [--step S] [--shading] [--no-preintegration | --full-preintegration]\n"
+        "         [--step S] [--shading] [--no-preintegration | --full-preintegration] [--legend]\n"
         "                one image through the CPU reference renderer (any TF kind a loaded\n"
         "                plugin provides)\n"
         "  export-paraview [PATH] [--tf TF] -o FOLDER [--size WxH] [--azimuth A] [--elevation E]\n"
@@ -215,12 +215,13 @@ struct BuiltinOptions {
     QCommandLineOption step{QStringLiteral("step"), text("Sample distance in voxels (render)."), QStringLiteral("S"), QStringLiteral("0.5")};
     QCommandLineOption shading{QStringLiteral("shading"), text("Phong shading with gradient normals (render).")};
     QCommandLineOption noPre{QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render).")};
+    QCommandLineOption legend{QStringLiteral("legend"), text("Paint a colour legend in data units at the right edge (render, movie).")};
     QCommandLineOption reference{QStringLiteral("reference"),
                                  text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference});
+        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference, legend});
     }
 };
 
@@ -247,6 +248,7 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.shading = parser.isSet(o.shading);
     r.preIntegrated = !parser.isSet(o.noPre);
     r.fullPreIntegration = parser.isSet(o.fullPre);
+    r.legend = parser.isSet(o.legend);
     return paraView ? cli::commandExportParaView(r, parser.isSet(o.reference)) : cli::commandRender(r);
 }
 
@@ -316,12 +318,13 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i) argvList << QString::fromLocal8Bit(argv[i]);
     const Invocation in = split(argvList);
     const bool builtin = in.command.isEmpty() || kBuiltins.contains(in.command);
-    // bench-render needs a GL context (a display); plugins' commands get a GUI application on
-    // the offscreen platform (fonts for captions, images) unless a platform is asked for; the
-    // rest runs headless.
-    if (!builtin && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    // bench-render needs a GL context (a display); plugins' commands and those that paint text
+    // (render's and movie's legend) get a GUI application on the offscreen platform (fonts)
+    // unless a platform is asked for; the rest runs headless.
+    const bool paints = !builtin || in.command == QLatin1String("render") || in.command == QLatin1String("movie");
+    if (paints && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     std::unique_ptr<QCoreApplication> app;
-    if (in.command == QLatin1String("bench-render") || !builtin)
+    if (in.command == QLatin1String("bench-render") || paints)
         app = std::make_unique<QGuiApplication>(argc, argv);
     else
         app = std::make_unique<QCoreApplication>(argc, argv);

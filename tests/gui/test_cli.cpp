@@ -116,6 +116,18 @@ private slots:
             {QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("big")});
         QCOMPARE(bad.code, 2);
         QVERIFY(bad.err.contains("--size"));
+        // --legend: the same image with a scalar bar at the right edge, the middle untouched.
+        const QString legend = m_dir.filePath(QStringLiteral("legend.png"));
+        QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), legend, QStringLiteral("--size"),
+                      QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("75"), QStringLiteral("--shading"), QStringLiteral("--legend")})
+                     .code,
+                 0);
+        const QImage withLegend(legend);
+        int right = 0, middle = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) (x >= 80 ? right : middle) += withLegend.pixel(x, y) != image.pixel(x, y);
+        QVERIFY2(right > 200, qPrintable(QString::number(right)));
+        QCOMPARE(middle, 0);
     }
 
     void errorsNameTheProblem() {

@@ -1,6 +1,7 @@
 // Sessions, autosave, recovery, TF import/export and the dual-domain probe through the real main
 // window and its GL view.
 #include "ImageCompare.h"
+#include "ExportImageDialog.h"
 #include "MainWindow.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
@@ -22,6 +23,12 @@
 #include <QLabel>
 #include <QFrame>
 #include <QTimer>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QImage>
 #include <QTest>
 
 #include <cmath>
@@ -158,6 +165,55 @@ private slots:
         QVERIFY(w.exportTransferFunction(m_dir.filePath(QStringLiteral("again.tfi"))));
         QVERIFY(banner->isVisible());
         QVERIFY(banner->findChild<QLabel*>()->text().contains(QLatin1String("1/255")));
+    }
+
+    void exportImageDialogAndLegend() {
+        // The dialog: a typed size is checked as the user types; the legend is offered for 1D TFs.
+        tfd::app::ExportImageDialog dialog(QSize(640, 480), true);
+        auto* size = dialog.findChild<QComboBox*>(QStringLiteral("exportImageSize"));
+        auto* legend = dialog.findChild<QCheckBox*>(QStringLiteral("exportImageLegend"));
+        QVERIFY(size && legend);
+        size->lineEdit()->selectAll();
+        QTest::keyClicks(size->lineEdit(), QStringLiteral("800x600"));
+        QCOMPARE(dialog.imageSize(), QSize(800, 600));
+        size->lineEdit()->selectAll();
+        QTest::keyClicks(size->lineEdit(), QStringLiteral("800 by 600"));
+        QVERIFY(!dialog.imageSize().isValid());
+        QVERIFY(!dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->isEnabled());
+        QTest::mouseClick(legend, Qt::LeftButton, {}, QPoint(8, legend->height() / 2));
+        QVERIFY(dialog.legend());
+        QVERIFY(!tfd::app::ExportImageDialog(QSize(10, 10), false).legend());
+
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        const QString plain = m_dir.filePath(QStringLiteral("plain.png")), withLegend = m_dir.filePath(QStringLiteral("legend.png"));
+        QVERIFY(w.exportImageTo(plain, QSize(400, 300), false));
+        QVERIFY(w.exportImageTo(withLegend, QSize(400, 300), true));
+        const QImage a(plain), b(withLegend);
+        QCOMPARE(b.size(), QSize(400, 300));
+        // The legend sits at the right edge: the bar's colours there, the volume's middle untouched.
+        int changedRight = 0, changedMiddle = 0;
+        for (int y = 0; y < 300; ++y)
+            for (int x = 0; x < 400; ++x) (x > 300 ? changedRight : changedMiddle) += a.pixel(x, y) != b.pixel(x, y);
+        QVERIFY2(changedRight > 1500, qPrintable(QString::number(changedRight)));
+        QCOMPARE(changedMiddle, 0);
+    }
+
+    void exportToParaViewWritesTheSceneAndSaysWhatIsLeft() {
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        ClippingPlane clip = w.document().viewState().clip;
+        clip.enabled = true;
+        w.document().editClippingPlane(clip, QStringLiteral("clip"));
+        const QString dir = m_dir.filePath(QStringLiteral("paraview"));
+        QVERIFY(w.exportToParaView(dir));
+        for (const char* f : {"volume.vti", "transfer_function.json", "render.py"}) QVERIFY2(QFileInfo::exists(dir + QLatin1Char('/') + f), f);
+        auto* banner = w.findChild<QFrame*>(QStringLiteral("workspaceBanner"));
+        QVERIFY(banner->isVisible());
+        const QString text = banner->findChild<QLabel*>()->text();
+        QVERIFY2(text.contains(QLatin1String("render.py")) && text.contains(QLatin1String("clipping plane")), qPrintable(text));
     }
 
     void importOffersEveryMapOfAParaViewPresetFile() {
