@@ -17,6 +17,7 @@ qt_add_library(tfdesigner_shell STATIC
   ExportImageDialog.cpp ExportImageDialog.h
   JobProgressWidget.cpp JobProgressWidget.h
   MainWindow.cpp MainWindow.h
+  MovieDialog.cpp MovieDialog.h
   MprPanel.cpp MprPanel.h
   PreferencesDialog.cpp PreferencesDialog.h
   RenderSettingsPanel.cpp RenderSettingsPanel.h
@@ -28,7 +29,7 @@ target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)
-target_link_libraries(tfdesigner_shell PUBLIC tfd_glrender tfcore tfimport tfrender tfhost Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
+target_link_libraries(tfdesigner_shell PUBLIC tfd_glrender tfcore tfimport tfrender tfhost tfmovie Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE tfd_warnings)
 
 qt_add_executable(tfdesigner main.cpp)
 target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)

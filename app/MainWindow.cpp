@@ -9,6 +9,8 @@
 #include "PreferencesDialog.h"
 #include "VolumeView.h"
 #include "WorkspaceLayout.h"
+#include "tfd/Movie.h"
+#include "MovieDialog.h"
 #include "tfd/ParaViewExport.h"
 #include "tfd/ColourLegend.h"
 #include "ExportImageDialog.h"
@@ -172,6 +174,7 @@ void MainWindow::createActions() {
         if (!path.isEmpty()) exportTransferFunction(path);
     });
     file->addAction(tr("&Export Image..."), this, &MainWindow::exportImage)->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addAction(tr("Export &Movie..."), this, &MainWindow::exportMovie);
     file->addAction(tr("Export to &ParaView..."), this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Export to ParaView: choose a folder"));
         if (!dir.isEmpty()) exportToParaView(dir);
@@ -785,6 +788,48 @@ bool MainWindow::exportImageTo(const QString& path, QSize size, bool legend) {
     }
     statusBar()->showMessage(tr("Exported %1 (%2 x %3)").arg(path).arg(size.width()).arg(size.height()), 5000);
     return true;
+}
+
+void MainWindow::exportMovie() {
+    if (!m_doc.volume()) return;
+    MovieDialog options(m_view->size(), int(m_doc.history()->nodeIds().size()), m_doc.transferFunction1D() != nullptr, this);
+    if (options.exec() != QDialog::Accepted) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Movie"), QStringLiteral("tfdesigner.mp4"),
+                                                      tr("MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;PNG frames (a folder name)"));
+    if (path.isEmpty()) return;
+    MovieRequest request = options.request();
+    exportMovieTo(path, request);
+}
+
+int MainWindow::exportMovieTo(const QString& path, MovieRequest request) {
+    if (!m_doc.volume()) return 0;
+    request.volume = m_doc.volume();
+    request.start = m_doc.viewState();
+    request.tf = m_doc.transferFunctionShared();
+    for (int id : m_doc.history()->nodeIds()) request.walk.push_back(m_doc.history()->node(id)->tf);
+    request.render.stepVoxels = m_view->stepVoxels();
+    request.render.shading = m_view->shading();
+    request.render.lighting = m_view->settings().lighting;
+    request.path = path;
+    auto error = std::make_shared<QString>();
+    // In the background, with the job bar's progress and cancel; the view stays usable.
+    return m_jobs.run<MovieResult>(
+        tr("Movie %1").arg(QFileInfo(path).fileName()),
+        [request, error](JobControl& control) {
+            auto result = Movie::make(request, control, error.get());
+            if (!result) throw std::runtime_error(error->toStdString());
+            return *result;
+        },
+        [this, path](const JobOutcome& outcome, std::optional<MovieResult>& result) {
+            if (outcome.status == JobOutcome::Status::Finished && result) {
+                statusBar()->showMessage(tr("Exported %1: %2 frames in %3 s").arg(path).arg(result->frames).arg(result->totalSeconds, 0, 'f', 1), 8000);
+                emit movieExported(path, true);
+            } else {
+                if (outcome.status == JobOutcome::Status::Failed) showError(tr("Export Movie"), outcome.error);
+                else statusBar()->showMessage(tr("The movie %1 was cancelled.").arg(path), 5000);
+                emit movieExported(path, false);
+            }
+        });
 }
 
 bool MainWindow::exportToParaView(const QString& directory) {

@@ -7,6 +7,7 @@
 #include "tfd/DicomImport.h"
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
+#include "tfd/Movie.h"
 #include "tfd/PluginManager.h"
 
 #include <QElapsedTimer>
@@ -64,10 +65,14 @@ public:
     bool exportTransferFunction(const QString& path);
     // The main view as a PNG of `size`, with a colour legend when asked (File > Export Image).
     bool exportImageTo(const QString& path, QSize size, bool legend);
+    // A movie of the main view in the background (File > Export Movie); returns the job's id.
+    // `request` gives the motion, frames, rate, turn, size and legend; movieExported follows.
+    int exportMovieTo(const QString& path, MovieRequest request);
     // The volume, TF and a pvpython script for the same view (File > Export to ParaView).
     bool exportToParaView(const QString& directory);
     // A note over the 3D view with a Dismiss button (session notes, what an export dropped).
     void showNotice(const QString& text);
+    void exportMovie();
     // Writes the recovery file now (autosave does this on its own after changes).
     bool autosaveNow();
     // Offers the recovery files crashed sessions left behind; returns whether one was opened.
@@ -79,6 +84,7 @@ signals:
     // A DICOM scan finished; the browser comes next when it found several series.
     void dicomScanned(const QString& path, int seriesCount);
     void openFailed(const QString& message);
+    void movieExported(const QString& path, bool written);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

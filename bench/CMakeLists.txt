@@ -13,3 +13,5 @@ target_link_libraries(tfd_bench_preintegration PRIVATE tfcore tfrender tfimport 
 add_executable(tfd_bench_tf2d bench_tf2d.cpp)
 target_include_directories(tfd_bench_tf2d PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tfd_bench_tf2d PRIVATE tfd_tf2d_method tfd_boundary_method tfimport tfrender tfd_warnings)
+add_executable(tfd_bench_movie bench_movie.cpp)
+target_link_libraries(tfd_bench_movie PRIVATE tfmovie tfimport tfrender Qt6::Gui tfd_warnings)

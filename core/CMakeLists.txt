@@ -5,7 +5,8 @@
 #   render/  libtfrender the CPU reference renderer, pre-integration, what the GL renderer uploads,
 #                        slice images and the probe
 #   host/    libtfhost   the plugin host: plugin manager, host context (thumbnails), sessions,
-#                        TF file formats
+#                        TF file formats, the export to ParaView
+#   movie/   libtfmovie  movies (turntables, clipping sweeps, history walks) through FFmpeg
 find_package(Threads REQUIRED)
 
 # tfd_core_library(<name> <export alias> SOURCES ... [PUBLIC_HEADERS ...]): a shared library of
@@ -38,3 +39,4 @@ add_subdirectory(sdk)
 add_subdirectory(import)
 add_subdirectory(render)
 add_subdirectory(host)
+add_subdirectory(movie)

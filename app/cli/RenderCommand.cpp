@@ -5,6 +5,8 @@
 #include "tfd/ColourLegend.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/DerivedData.h"
+#include "tfd/Movie.h"
+#include "tfd/MovieWriter.h"
 #include "tfd/ParaViewExport.h"
 #include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
@@ -98,6 +100,57 @@ int commandExportParaView(const RenderArguments& a, bool referenceOriginal) {
     if (!result->notes.isEmpty()) err() << text("note: ParaView does not get %1").arg(result->notes.join(QStringLiteral("; "))) << Qt::endl;
     out() << text("%1: volume %2, TF %3, script %4 (run: pvbatch %4 --screenshot out.png)")
                  .arg(a.output, result->dataPath, result->tfPath, result->scriptPath)
+          << Qt::endl;
+    return 0;
+}
+
+int commandMovie(const RenderArguments& a) {
+    if (a.output.isEmpty()) {
+        err() << text("movie needs -o out.mp4 (or .webm, or a folder / name with %04d for PNG frames)") << Qt::endl;
+        return 2;
+    }
+    const auto motion = tfd::Movie::motionByName(a.motion);
+    if (!motion || *motion == tfd::MovieMotion::HistoryWalk) {
+        err() << text("--motion is azimuth, elevation or clip (a walk through history nodes is in the app's File > Export Movie).") << Qt::endl;
+        return 2;
+    }
+    if (a.frames < 1 || a.frames > 100000 || a.framesPerSecond < 1 || a.framesPerSecond > 240) {
+        err() << text("--frames is 1 to 100000 and --fps 1 to 240.") << Qt::endl;
+        return 2;
+    }
+    QString error;
+    if (!tfd::MovieWriter::kindForPath(a.output, &error)) {
+        err() << error << Qt::endl;
+        return 2;
+    }
+    int code = 0;
+    std::optional<Scene> scene = loadScene(a, &code);
+    if (!scene) return code;
+    tfd::MovieRequest request;
+    request.volume = scene->volume;
+    request.motion = *motion;
+    request.start = scene->view;
+    request.tf = std::shared_ptr<const tfd::TransferFunction>(std::move(scene->tf));
+    request.frames = a.frames;
+    request.framesPerSecond = a.framesPerSecond;
+    request.degrees = a.degrees;
+    request.render = scene->options;
+    request.legend = a.legend;
+    request.path = a.output;
+    StderrProgress progress(text("movie"));
+    const auto result = tfd::Movie::make(request, progress, &error);
+    if (!result) {
+        err() << error << Qt::endl;
+        return 1;
+    }
+    out() << text("%1: %2 frames of %3 x %4 in %5 s (rendering %6 s, %7x the frames alone)")
+                 .arg(a.output)
+                 .arg(result->frames)
+                 .arg(request.render.size.width())
+                 .arg(request.render.size.height())
+                 .arg(result->totalSeconds, 0, 'f', 2)
+                 .arg(result->renderSeconds, 0, 'f', 2)
+                 .arg(result->renderSeconds > 0 ? result->totalSeconds / result->renderSeconds : 0.0, 0, 'f', 3)
           << Qt::endl;
     return 0;
 }

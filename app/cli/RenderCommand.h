@@ -16,11 +16,18 @@ struct RenderArguments {
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;
     bool legend = false;  // a colour legend in data units at the right edge
+    // movie
+    int frames = 120, framesPerSecond = 30;
+    double degrees = 360.0;
+    QString motion = QStringLiteral("azimuth");  // azimuth, elevation or clip
 };
 
 int commandRender(const RenderArguments& args);
 // tfdesigner-cli export-paraview: the volume, the TF as ParaView JSON and a pvpython script that
 // renders the same view in ParaView (pvpython, pvbatch, mpiexec pvbatch). `output` is the folder.
 int commandExportParaView(const RenderArguments& args, bool referenceOriginal);
+// tfdesigner-cli movie: a turntable (azimuth or elevation) or a clipping-plane sweep, rendered by
+// the CPU renderer and written as MP4 (H.264), WebM (VP9) or numbered PNGs.
+int commandMovie(const RenderArguments& args);
 
 }  // namespace cli

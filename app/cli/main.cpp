@@ -7,6 +7,8 @@
 //   render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E] [--step S]
 //          [--shading] [--no-preintegration | --full-preintegration]
 //                            one image through the CPU reference renderer (no display needed)
+//   movie [PATH] [--tf TF] -o out.mp4 [--frames N] ...
+//                            a turntable or clipping sweep through FFmpeg
 //   export-paraview [PATH] [--tf TF] -o FOLDER ...
 //                            the scene for ParaView: volume, TF (ParaView JSON), pvpython script
 //   bench-render [--volume PATH] [--tf TF] ...
@@ -50,7 +52,7 @@ using cli::text;
 
 const QStringList kBuiltins{QStringLiteral("info"),         QStringLiteral("convert"), QStringLiteral("render"),
                             QStringLiteral("bench-render"), QStringLiteral("plugins"), QStringLiteral("tf"),
-                            QStringLiteral("export-paraview")};
+                            QStringLiteral("export-paraview"), QStringLiteral("movie")};
 
 // The command line split: --plugin-path folders taken out, the command found (the first word
 // that is not an option), everything else kept in order.
@@ -95,6 +97,10 @@ QString builtinHelp() {
         "                the volume (.vti, or with --reference the original file), the TF as ParaView\n"
         "                JSON and render.py, which pvpython, pvbatch and mpiexec pvbatch run to draw\n"
         "                the same view in ParaView\n"
+        "  movie [PATH] [--tf TF] -o out.mp4|out.webm|frames/ [--frames N] [--fps F]\n"
+        "         [--motion azimuth|elevation|clip] [--degrees D] [--size WxH] [--legend] [--shading]\n"
+        "                a turntable or a clipping-plane sweep, encoded with FFmpeg (H.264, VP9) or as\n"
+        "                numbered PNGs\n"
         "  bench-render [--volume PATH] [--tf TF] [--backend raycast|slicer] ... (--help for all)\n"
         "                GL frame times on a turning camera (needs a display)\n"
         "  plugins [--json]\n"
@@ -216,16 +222,24 @@ struct BuiltinOptions {
     QCommandLineOption shading{QStringLiteral("shading"), text("Phong shading with gradient normals (render).")};
     QCommandLineOption noPre{QStringLiteral("no-preintegration"), text("Post-classification instead of pre-integration (render).")};
     QCommandLineOption legend{QStringLiteral("legend"), text("Paint a colour legend in data units at the right edge (render, movie).")};
+    QCommandLineOption frames{QStringLiteral("frames"), text("Frames of the movie (movie)."), QStringLiteral("N"), QStringLiteral("120")};
+    QCommandLineOption fps{QStringLiteral("fps"), text("Frames per second (movie)."), QStringLiteral("F"), QStringLiteral("30")};
+    QCommandLineOption motion{QStringLiteral("motion"), text("azimuth, elevation (turntables) or clip (a clipping-plane sweep) (movie)."),
+                              QStringLiteral("name"), QStringLiteral("azimuth")};
+    QCommandLineOption degrees{QStringLiteral("degrees"), text("The turn over the whole movie (movie)."), QStringLiteral("D"), QStringLiteral("360")};
     QCommandLineOption reference{QStringLiteral("reference"),
                                  text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference, legend});
+        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference, legend, frames, fps, motion,
+                           degrees});
     }
 };
 
-int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths, bool paraView = false) {
+enum class SceneCommand { Render, ExportParaView, Movie };
+
+int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths, SceneCommand command = SceneCommand::Render) {
     cli::RenderArguments r;
     QString error;
     r.source = cli::sourceFrom(paths, parser.value(o.series), parser.value(o.raw), &error);
@@ -249,7 +263,21 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.preIntegrated = !parser.isSet(o.noPre);
     r.fullPreIntegration = parser.isSet(o.fullPre);
     r.legend = parser.isSet(o.legend);
-    return paraView ? cli::commandExportParaView(r, parser.isSet(o.reference)) : cli::commandRender(r);
+    bool okF = false, okR = false, okD = false;
+    r.frames = parser.value(o.frames).toInt(&okF);
+    r.framesPerSecond = parser.value(o.fps).toInt(&okR);
+    r.degrees = parser.value(o.degrees).toDouble(&okD);
+    r.motion = parser.value(o.motion);
+    if (!okF || !okR || !okD) {
+        err() << text("--frames, --fps and --degrees take numbers.") << Qt::endl;
+        return 2;
+    }
+    switch (command) {
+        case SceneCommand::ExportParaView: return cli::commandExportParaView(r, parser.isSet(o.reference));
+        case SceneCommand::Movie: return cli::commandMovie(r);
+        case SceneCommand::Render: break;
+    }
+    return cli::commandRender(r);
 }
 
 int runConvert(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths) {
@@ -297,7 +325,8 @@ int runBuiltin(const Invocation& in, cli::CliHost& host) {
     // Plugins' TF kinds read and render.
     host.plugins();
     if (in.command == QLatin1String("render")) return runRender(parser, o, args);
-    if (in.command == QLatin1String("export-paraview")) return runRender(parser, o, args, true);
+    if (in.command == QLatin1String("export-paraview")) return runRender(parser, o, args, SceneCommand::ExportParaView);
+    if (in.command == QLatin1String("movie")) return runRender(parser, o, args, SceneCommand::Movie);
     // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.
     QStringList rest = args;
     QStringList rangeValues = parser.values(o.range);

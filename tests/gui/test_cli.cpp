@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
+#include <QDir>
 #include <QTest>
 
 #include <algorithm>
@@ -128,6 +129,27 @@ private slots:
             for (int x = 0; x < 160; ++x) (x >= 80 ? right : middle) += withLegend.pixel(x, y) != image.pixel(x, y);
         QVERIFY2(right > 200, qPrintable(QString::number(right)));
         QCOMPARE(middle, 0);
+    }
+
+    void movieWritesATurntable() {
+        const QString webm = m_dir.filePath(QStringLiteral("turn.webm"));
+        const Run r = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--frames"), QStringLiteral("8"),
+                           QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--legend")});
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(r.out.contains("8 frames of 64 x 48"));
+        QVERIFY(QFileInfo(webm).size() > 500);
+        const QString frames = m_dir.filePath(QStringLiteral("sweep"));
+        QCOMPARE(cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), frames, QStringLiteral("--frames"), QStringLiteral("3"),
+                      QStringLiteral("--size"), QStringLiteral("32x32"), QStringLiteral("--motion"), QStringLiteral("clip")})
+                     .code,
+                 0);
+        QCOMPARE(QDir(frames).entryList({QStringLiteral("frame-*.png")}).size(), 3);
+        const Run badPath = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.avi"))});
+        QCOMPARE(badPath.code, 2);
+        QVERIFY(badPath.err.contains("x.avi"));
+        const Run badMotion = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--motion"), QStringLiteral("spin")});
+        QCOMPARE(badMotion.code, 2);
+        QVERIFY(badMotion.err.contains("--motion"));
     }
 
     void errorsNameTheProblem() {

@@ -3,6 +3,7 @@
 #include "ImageCompare.h"
 #include "ExportImageDialog.h"
 #include "MainWindow.h"
+#include "MovieDialog.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
@@ -29,6 +30,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QImage>
+#include <QSpinBox>
+#include <QStandardItemModel>
 #include <QTest>
 
 #include <cmath>
@@ -198,6 +201,45 @@ private slots:
             for (int x = 0; x < 400; ++x) (x > 300 ? changedRight : changedMiddle) += a.pixel(x, y) != b.pixel(x, y);
         QVERIFY2(changedRight > 1500, qPrintable(QString::number(changedRight)));
         QCOMPARE(changedMiddle, 0);
+    }
+
+    void exportMovieInTheBackgroundAndCancel() {
+        // The dialog: what the user sets is what the request says; no nodes, no history walk.
+        tfd::app::MovieDialog dialog(QSize(321, 200), 0, true);
+        auto* motion = dialog.findChild<QComboBox*>(QStringLiteral("movieMotion"));
+        auto* frames = dialog.findChild<QSpinBox*>(QStringLiteral("movieFrames"));
+        QVERIFY(motion && frames);
+        QVERIFY(!qobject_cast<QStandardItemModel*>(motion->model())->item(3)->isEnabled());
+        motion->setFocus();
+        QTest::keyClick(motion, Qt::Key_Down);  // the turntable over the top
+        frames->selectAll();
+        QTest::keyClicks(frames, QStringLiteral("48"));
+        MovieRequest chosen = dialog.request();
+        QCOMPARE(chosen.motion, MovieMotion::Elevation);
+        QCOMPARE(chosen.frames, 48);
+        QCOMPARE(chosen.render.size, QSize(320, 200));  // even, for the video codecs
+
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        QSignalSpy done(&w, &MainWindow::movieExported);
+        MovieRequest q;
+        q.frames = 6;
+        q.render.size = QSize(96, 64);
+        const QString path = m_dir.filePath(QStringLiteral("turn.mp4"));
+        QVERIFY(w.exportMovieTo(path, q) > 0);
+        QVERIFY(done.wait(60000));
+        QCOMPARE(done.last().at(1).toBool(), true);
+        QVERIFY(QFileInfo(path).size() > 1000);
+        // A long one, cancelled through the job runner (the job bar's Cancel): no file left.
+        q.frames = 5000;
+        const QString cancelled = m_dir.filePath(QStringLiteral("long.mp4"));
+        const int job = w.exportMovieTo(cancelled, q);
+        QTest::qWait(300);
+        w.jobs().cancel(job);
+        QVERIFY(done.wait(60000));
+        QCOMPARE(done.last().at(1).toBool(), false);
+        QVERIFY(!QFileInfo::exists(cancelled));
     }
 
     void exportToParaViewWritesTheSceneAndSaysWhatIsLeft() {
