@@ -227,13 +227,17 @@ struct BuiltinOptions {
     QCommandLineOption motion{QStringLiteral("motion"), text("azimuth, elevation (turntables) or clip (a clipping-plane sweep) (movie)."),
                               QStringLiteral("name"), QStringLiteral("azimuth")};
     QCommandLineOption degrees{QStringLiteral("degrees"), text("The turn over the whole movie (movie)."), QStringLiteral("D"), QStringLiteral("360")};
+    QCommandLineOption reduce{QStringLiteral("reduce"),
+                              text("Open a reduced copy, every NxNxN block averaged while streaming (raw, NRRD, MetaImage); files too large "
+                                   "for the free memory are reduced to fit without it (render, movie, export-paraview)."),
+                              QStringLiteral("N")};
     QCommandLineOption reference{QStringLiteral("reference"),
                                  text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
         parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference, legend, frames, fps, motion,
-                           degrees});
+                           degrees, reduce});
     }
 };
 
@@ -246,6 +250,15 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     if (r.source.isEmpty()) {
         err() << error << Qt::endl;
         return 2;
+    }
+    if (parser.isSet(o.reduce)) {
+        bool ok = false;
+        const int factor = parser.value(o.reduce).toInt(&ok);
+        if (!ok || factor < 1 || factor > 64) {
+            err() << text("--reduce takes a whole number from 1 (the whole volume) to 64.") << Qt::endl;
+            return 2;
+        }
+        r.source = tfd::VolumeIO::reducedSource(r.source, factor);
     }
     r.tfPath = parser.value(o.tf);
     r.tfMap = parser.value(o.map);

@@ -14,6 +14,7 @@ tfd_core_library(tfimport
     src/MemoryCheck.cpp src/MemoryCheck.h
     src/NiftiIO.cpp
     src/ReaderSupport.h
+    src/ReducedRead.cpp src/ReducedRead.h
     src/ResearchFormats.cpp src/ResearchFormats.h src/VtkFormats.cpp src/VtkFormats.h
     src/SamplePhantom.cpp
     src/VolumeIO.cpp

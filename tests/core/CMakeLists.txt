@@ -11,6 +11,7 @@ add_dependencies(test_pluginmanager tfd_test_good tfd_test_wrongiid tfd_test_old
                  tfd_test_missingsymbol tfd_test_badmeta tfd_test_notaplugin)
 tfd_add_test(test_tfformats SOURCES test_tfformats.cpp LABELS core)
 tfd_add_test(test_colourmaps SOURCES test_colourmaps.cpp LABELS core data)
+tfd_add_test(test_reduced SOURCES test_reduced.cpp LABELS core)
 tfd_add_test(test_movie SOURCES test_movie.cpp LIBRARIES tfmovie PkgConfig::TFD_FFMPEG LABELS core)
 add_executable(tfd_session_writer session_writer.cpp)
 target_link_libraries(tfd_session_writer PRIVATE tfcore tfimport tfhost)

@@ -71,7 +71,10 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
 
     // The data: the original file when ParaView reads it and the user asks, otherwise .vti.
     QString dataInScript;
-    const bool reference = q.referenceOriginal && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) && QFileInfo::exists(q.sourcePath);
+    // A reduced copy is a design aid: ParaView gets the full-resolution file whenever it reads it.
+    const bool reduced = q.volume->reducedBy > 1;
+    const bool reference =
+        (q.referenceOriginal || reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) && QFileInfo::exists(q.sourcePath);
     if (reference) {
         result.dataPath = QFileInfo(q.sourcePath).absoluteFilePath();
         dataInScript = pythonString(result.dataPath);
@@ -81,8 +84,12 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
         if (!VolumeIO::write(*q.volume, result.dataPath, &why)) return fail(why);
         dataInScript = QStringLiteral("os.path.join(HERE, \"volume.vti\")");
     }
-    if (q.referenceOriginal && !reference)
+    if ((q.referenceOriginal || reduced) && !reference)
         result.notes << tr("ParaView cannot read %1 directly: the volume is written as volume.vti").arg(QFileInfo(q.sourcePath).fileName());
+    if (reduced && !reference)
+        result.notes << tr("the full resolution: volume.vti is the reduced copy (every %1^3 block averaged); give the script --data FILE for "
+                           "the original")
+                            .arg(q.volume->reducedBy);
     if (tf->field() != 0 && tf->field() < q.volume->fieldCount())
         result.notes << tr("the TF applies to field \"%1\"").arg(q.volume->field(tf->field()).name());
 

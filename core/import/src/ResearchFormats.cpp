@@ -1,6 +1,7 @@
 #include "ResearchFormats.h"
 #include "MemoryCheck.h"
 #include "ReaderSupport.h"
+#include "ReducedRead.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -83,7 +84,7 @@ std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType ty
 // Before any allocation: the data file must be able to hold what the header claims (compressed
 // data cannot inflate more than about 1032:1), and the volume must fit in memory.
 void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed,
-                qint64 offset) {
+                qint64 offset, bool wholeInMemory = true) {
     std::uint64_t voxels = 0;
     try {
         voxels = Volume::checkedVoxelCount(dims);
@@ -96,11 +97,17 @@ void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& 
         fail(tr("%1: truncated: the header promises %2 bytes of voxels, the file holds %3.").arg(dataPath).arg(bytes).arg(available));
     if (compressed && bytes > available * 1032u + 1024u)
         fail(tr("%1: the header promises %2 bytes of voxels, more than %3 compressed bytes can hold.").arg(dataPath).arg(bytes).arg(available));
+    if (!wholeInMemory) return;  // a reduced copy checks its own size
     try {
         checkMemory(std::size_t(bytes) * (fieldCount > 1 ? 2 : 1), dataPath);
     } catch (const MemoryError& e) {
         fail(e.message);
     }
+}
+
+// A reduced copy was asked for a volume the streaming reader cannot take.
+void refuseReduction(const QString& path, const QString& what) {
+    fail(tr("%1: a reduced copy streams one field of 8 to 32-bit integers or float; this volume has %2.").arg(path, what));
 }
 
 std::vector<double> numbers(const QString& text) {
@@ -169,7 +176,7 @@ std::optional<ScalarType> nrrdType(QString t) {
 
 }  // namespace
 
-std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error) {
+std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, Reduction reduce) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -221,8 +228,11 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
         const Volume::Dimensions nrrdDims{int(sizes[0]), int(sizes[1]), int(sizes[2])};
-        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1), gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0));
-        auto volume = makeVolume(nrrdDims, *type, path);
+        const int factor = reductionFactor(reduce, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1));
+        if (reduce > 1 && factor == 1) refuseReduction(path, isDouble ? tr("double values") : tr("%1 fields").arg(fieldCount));
+        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1), gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0),
+                   factor == 1);
+        auto volume = factor == 1 ? makeVolume(nrrdDims, *type, path) : nullptr;
         // Geometry: space directions hold spacing and direction together; LPS is the default frame.
         std::vector<double> spacing = numbers(fields["spacings"]), origin = numbers(fields["space origin"]), direction;
         auto dirs = numbers(fields["space directions"]);
@@ -243,6 +253,17 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
             for (std::size_t i = 0; i < direction.size(); ++i)
                 if (i % 3 != 2) direction[i] = -direction[i];
             if (origin.size() == 3) origin[0] = -origin[0], origin[1] = -origin[1];
+        }
+        if (factor > 1) {
+            // Streamed and box-filtered: the whole volume never sits in memory.
+            if (skip == -1 && !gzip) data->seek(data->size() - qint64(Volume::checkedVoxelCount(nrrdDims) * scalarSize(*type)));
+            else if (skip > 0) data->seek(data->pos() + skip);
+            volume = readReduced(*data, dataPath, nrrdDims, *type, fields["endian"].toLower() == QLatin1String("big"), gzip, factor,
+                                 QFileInfo(path).completeBaseName(), control);
+            setGeometry(*volume, spacing, origin, direction, path);
+            describeReduction(*volume, nrrdDims, factor, path);
+            volume->description = QFileInfo(path).fileName();
+            return volume;
         }
         setGeometry(*volume, spacing, origin, direction, path);
         for (int i = 1; i < fieldCount; ++i) volume->addField(QStringLiteral("%1[%2]").arg(volume->field(0).name()).arg(i), *type);
@@ -283,7 +304,7 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
     });
 }
 
-std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error) {
+std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, Reduction reduce) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -325,8 +346,10 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
             data = &detached;
         }
         const Volume::Dimensions mhaDims{int(dims[0]), int(dims[1]), int(dims[2])};
-        checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0);
-        auto volume = makeVolume(mhaDims, t->second, path);
+        const int factor = reductionFactor(reduce, mhaDims, t->second, 1);
+        checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0, factor == 1);
+        auto volume = factor == 1 ? makeVolume(mhaDims, t->second, path)
+                                  : readReduced(*data, dataPath, mhaDims, t->second, msb, compressed, factor, QFileInfo(path).completeBaseName(), control);
         std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
         std::vector<double> origin = numbers(fields.count("offset")   ? fields["offset"]
                                              : fields.count("origin") ? fields["origin"]
@@ -335,17 +358,21 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
                                                 : fields.count("orientation")   ? fields["orientation"]
                                                                                 : fields["rotation"]);
         setGeometry(*volume, spacing, origin, direction, path);
-        ScalarField& f = volume->field(0);
-        readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
-        if (msb && scalarSize(t->second) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(t->second));
-        f.invalidateStatistics();
+        if (factor > 1) {
+            describeReduction(*volume, mhaDims, factor, path);
+        } else {
+            ScalarField& f = volume->field(0);
+            readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
+            if (msb && scalarSize(t->second) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(t->second));
+            f.invalidateStatistics();
+        }
         volume->description = QFileInfo(path).fileName();
         volume->modality = fields.count("modality") && fields["modality"].contains(QLatin1String("CT")) ? QStringLiteral("CT") : QString();
         return volume;
     });
 }
 
-std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error) {
+std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error, Reduction reduce) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -370,18 +397,24 @@ std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, Job
                      .arg(scalarTypeName(p.type))
                      .arg(std::max<qint64>(offset, 0))
                      .arg(std::max<qint64>(offset, 0) + qint64(bytes)));
-        checkClaim(file, path, p.dimensions, p.type, 1, gz, offset);
-        auto volume = makeVolume(p.dimensions, p.type, path);
+        const int factor = reductionFactor(reduce, p.dimensions, p.type, 1);
+        checkClaim(file, path, p.dimensions, p.type, 1, gz, offset, factor == 1);
+        if (!gz) file.seek(offset);
+        auto volume = factor == 1 ? makeVolume(p.dimensions, p.type, path)
+                                  : readReduced(file, path, p.dimensions, p.type, p.bigEndian, gz, factor, QFileInfo(path).completeBaseName(), control);
         try {
             volume->setSpacing(p.spacing);
         } catch (const VolumeError& e) {
             fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
         }
-        if (!gz) file.seek(offset);
-        ScalarField& f = volume->field(0);
-        readPayload(file, f.data(), f.byteSize(), gz, control, path);
-        if (p.bigEndian && scalarSize(p.type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(p.type));
-        f.invalidateStatistics();
+        if (factor > 1) {
+            describeReduction(*volume, p.dimensions, factor, path);
+        } else {
+            ScalarField& f = volume->field(0);
+            readPayload(file, f.data(), f.byteSize(), gz, control, path);
+            if (p.bigEndian && scalarSize(p.type) > 1) swapBytes(f.data(), f.voxelCount(), scalarSize(p.type));
+            f.invalidateStatistics();
+        }
         volume->description = QFileInfo(path).fileName();
         return volume;
     });

@@ -16,10 +16,12 @@
 
 namespace tfd::io {
 
-std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error);
-std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error);
+// `reduce` (ReducedRead.h): 0 opens a reduced copy only when the volume does not fit in memory,
+// 1 never, N by N.
+std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, int reduce = 0);
+std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, int reduce = 0);
 std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QString* error);
-std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& parameters, JobControl& control, QString* error);
+std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& parameters, JobControl& control, QString* error, int reduce = 0);
 
 bool writeNrrd(const Volume& volume, const QString& path, QString* error);
 bool writeMetaImage(const Volume& volume, const QString& path, QString* error);

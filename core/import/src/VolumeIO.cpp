@@ -20,6 +20,17 @@ const QString kSamplePrefix = QStringLiteral("sample:");
 const QString kDicomSeriesPrefix = QStringLiteral("dicom-series:");
 const QString kFieldsPrefix = QStringLiteral("fields:");
 const QString kRawPrefix = QStringLiteral("raw:");
+const QString kReducePrefix = QStringLiteral("reduce:");
+
+// "reduce:N:SOURCE": the factor (1 or more) and the source; nullopt when it is not that form.
+std::optional<std::pair<int, QString>> reducedForm(const QString& source) {
+    if (!source.startsWith(kReducePrefix)) return std::nullopt;
+    const qsizetype colon = source.indexOf(QLatin1Char(':'), kReducePrefix.size());
+    bool ok = false;
+    const int factor = colon > 0 ? source.mid(kReducePrefix.size(), colon - kReducePrefix.size()).toInt(&ok) : 0;
+    if (!ok || factor < 1) return std::pair<int, QString>{0, QString()};
+    return std::pair<int, QString>{factor, source.mid(colon + 1)};
+}
 
 bool hasSuffix(const QString& path, std::initializer_list<const char*> suffixes) {
     for (const char* s : suffixes)
@@ -52,7 +63,10 @@ QString VolumeIO::dicomSeriesSource(const QString& path, int series, int volume)
 
 QString VolumeIO::fieldsSource(const QStringList& paths) { return kFieldsPrefix + paths.join(QLatin1Char('|')); }
 
+QString VolumeIO::reducedSource(const QString& source, int factor) { return kReducePrefix + QString::number(factor) + QLatin1Char(':') + source; }
+
 QString VolumeIO::pathOf(const QString& source) {
+    if (const auto reduced = reducedForm(source)) return pathOf(reduced->second);
     if (isSample(source)) return {};
     if (source.startsWith(kDicomSeriesPrefix)) return source.mid(source.indexOf(QLatin1Char(':'), kDicomSeriesPrefix.size()) + 1);
     if (source.startsWith(kFieldsPrefix)) return source.mid(kFieldsPrefix.size()).split(QLatin1Char('|')).value(0);
@@ -150,9 +164,24 @@ RawParameters RawParameters::guessFromName(const QString& fileName, qint64 fileS
 // --- opening ----------------------------------------------------------------------------------
 
 std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& control, QString* error) {
+    if (const auto reduced = reducedForm(source)) {
+        if (reduced->first < 1 || reduced->second.isEmpty()) {
+            if (error) *error = tr("%1: a reduced copy is asked for as reduce:N:SOURCE, N a whole number from 1.").arg(source);
+            return nullptr;
+        }
+        return openReduced(reduced->second, reduced->first, control, error);
+    }
+    return openReduced(source, 0, control, error);
+}
+
+std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce, JobControl& control, QString* error) {
     auto fail = [&](const QString& why) -> std::shared_ptr<Volume> {
         if (error) *error = why;
         return nullptr;
+    };
+    // Only the raw layouts stream: raw files, NRRD and MetaImage (raw or gzip).
+    auto refuse = [&](const QString& path) {
+        return fail(tr("%1: a reduced copy is read from raw, NRRD and MetaImage files; open this one whole.").arg(path));
     };
     try {
         if (isSample(source)) {
@@ -191,8 +220,10 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
             return combined;
         }
         QString rawPath;
-        if (auto raw = RawParameters::fromSource(source, &rawPath)) return io::readRaw(rawPath, *raw, control, error);
+        if (auto raw = RawParameters::fromSource(source, &rawPath)) return io::readRaw(rawPath, *raw, control, error, reduce);
+        if (reduce > 1 && (isSample(source) || source.startsWith(kFieldsPrefix))) return refuse(source);
         if (source.startsWith(kDicomSeriesPrefix)) {
+            if (reduce > 1) return refuse(source);
             const qsizetype colon = source.indexOf(QLatin1Char(':'), kDicomSeriesPrefix.size());
             bool ok = false, okVolume = true;
             const QString number = source.mid(kDicomSeriesPrefix.size(), colon - kDicomSeriesPrefix.size());
@@ -212,8 +243,9 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         if (!info.isReadable()) return fail(tr("%1: the file cannot be read (permission denied).").arg(source));
         if (info.isFile() && info.size() == 0) return fail(tr("%1: the file is empty (0 bytes).").arg(source));
         const QString suffix = info.suffix().toLower();
-        if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error);
-        if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error);
+        if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error, reduce);
+        if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error, reduce);
+        if (reduce > 1 && !hasSuffix(source, {".raw", ".img", ".dat", ".vol"})) return refuse(source);
         if (hasSuffix(source, {".nii", ".nii.gz", ".hdr"})) return io::readNifti(source, control, error);
         if (suffix == QLatin1String("vti")) return io::readVti(source, control, error);
         if (suffix == QLatin1String("vtk")) return io::readLegacyVtk(source, control, error);
@@ -249,7 +281,7 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
         const RawParameters guess = RawParameters::guessFromName(source, info.size(), &complete);
         if (suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol") ||
             complete) {
-            if (complete) return io::readRaw(source, guess, control, error);
+            if (complete) return io::readRaw(source, guess, control, error, reduce);
             return fail(tr("%1: a raw file whose name does not give its dimensions and type (e.g. name_256x256x128_uint8.raw); "
                            "open it with the raw dialog or give --raw WxHxD:TYPE.")
                             .arg(source));

@@ -49,11 +49,21 @@ public:
     // Series `series` of a DICOM scan; of a 4D series, only volume `volume` when it is 0 or more.
     static QString dicomSeriesSource(const QString& path, int series, int volume = -1);
     static QString fieldsSource(const QStringList& paths);
+    // "reduce:N:SOURCE": a copy with every N^3 block averaged, streamed from the file (raw, NRRD,
+    // MetaImage). Without it, such files too large for the free memory open reduced by the
+    // smallest factor that fits, with a note (Volume::reducedBy).
+    static QString reducedSource(const QString& source, int factor);
     // The file or folder a source reads (for recent files and messages); empty for the sample.
     static QString pathOf(const QString& source);
 
     // Returns nullptr and sets *error to a message that names the file and the problem.
     static std::shared_ptr<Volume> open(const QString& source, JobControl& control, QString* error);
+
+private:
+    // `reduce`: 0 reduces only what does not fit, 1 never, N by N.
+    static std::shared_ptr<Volume> openReduced(const QString& source, int reduce, JobControl& control, QString* error);
+
+public:
 
     // Writes .nrrd (gzip), .nhdr (+ .raw.gz), .mha, .mhd (+ .raw) or .nii / .nii.gz, with the
     // full geometry; several fields become a 4D NRRD or NIfTI.

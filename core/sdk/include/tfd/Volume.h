@@ -170,6 +170,10 @@ public:
     std::vector<DisplayWindow> windows;
     bool invertedDisplay = false;
     QStringList warnings;
+    // A reduced copy of a volume too large to open whole (each reducedBy^3 block averaged while
+    // streaming the file): the file's own dimensions, for exports that point at the original.
+    int reducedBy = 1;
+    Dimensions fullDimensions{0, 0, 0};
 
 private:
     Dimensions m_dims;

@@ -1,0 +1,182 @@
+#include "ReducedRead.h"
+#include "MemoryCheck.h"
+#include "ReaderSupport.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace tfd::io {
+
+namespace {
+
+// Bytes in order from the file's current position, raw or inflated (zlib or gzip headers).
+class PayloadStream {
+public:
+    PayloadStream(QFile& file, QString path, bool compressed) : m_file(file), m_path(std::move(path)), m_compressed(compressed) {
+        if (m_compressed && inflateInit2(&m_z, 15 + 32) != Z_OK) fail(tr("%1: cannot start decompression.").arg(m_path));
+        if (m_compressed) m_in.resize(std::size_t(1) << 20);
+    }
+    ~PayloadStream() {
+        if (m_compressed) inflateEnd(&m_z);
+    }
+    PayloadStream(const PayloadStream&) = delete;
+    PayloadStream& operator=(const PayloadStream&) = delete;
+
+    void read(char* out, std::size_t bytes) {
+        if (!m_compressed) {
+            if (m_file.read(out, qint64(bytes)) != qint64(bytes))
+                fail(tr("%1: truncated: the file ends before the voxels the header promises.").arg(m_path));
+            return;
+        }
+        m_z.next_out = reinterpret_cast<Bytef*>(out);
+        m_z.avail_out = uInt(bytes);
+        while (m_z.avail_out > 0) {
+            if (m_z.avail_in == 0) {
+                const qint64 n = m_file.read(m_in.data(), qint64(m_in.size()));
+                if (n <= 0) fail(tr("%1: truncated: the compressed data ends before the voxels the header promises.").arg(m_path));
+                m_z.next_in = reinterpret_cast<Bytef*>(m_in.data());
+                m_z.avail_in = uInt(n);
+            }
+            const int status = inflate(&m_z, Z_NO_FLUSH);
+            if (status == Z_STREAM_END && m_z.avail_out > 0)
+                fail(tr("%1: truncated: the compressed data ends before the voxels the header promises.").arg(m_path));
+            if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR)
+                fail(tr("%1: the compressed data is corrupt (%2).").arg(m_path, QString::fromLatin1(m_z.msg ? m_z.msg : "zlib error")));
+        }
+    }
+
+private:
+    QFile& m_file;
+    QString m_path;
+    bool m_compressed;
+    z_stream m_z{};
+    std::vector<char> m_in;
+};
+
+int reducedSize(int full, int factor) { return (full + factor - 1) / factor; }
+
+template <class T>
+void accumulate(const char* bytes, std::size_t count, bool swap, int factor, int width, int reducedWidth, int reducedRow, std::vector<double>& sums) {
+    for (std::size_t i = 0; i < count; ++i) {
+        T v;
+        std::memcpy(&v, bytes + i * sizeof(T), sizeof(T));
+        if (swap && sizeof(T) > 1) {
+            auto* b = reinterpret_cast<unsigned char*>(&v);
+            std::reverse(b, b + sizeof(T));
+        }
+        const int x = int(i % std::size_t(width));
+        const double value = double(v);
+        sums[std::size_t(reducedRow) * std::size_t(reducedWidth) + std::size_t(x / factor)] += std::isfinite(value) ? value : 0.0;
+    }
+}
+
+template <class T>
+void store(const std::vector<double>& sums, const std::vector<int>& counts, T* out) {
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+        const double mean = counts[i] > 0 ? sums[i] / counts[i] : 0.0;
+        if constexpr (std::is_floating_point_v<T>) out[i] = T(mean);
+        else out[i] = T(std::clamp(std::round(mean), double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+    }
+}
+
+}  // namespace
+
+int reductionFactor(Reduction request, const Volume::Dimensions& dims, ScalarType type, int fields) {
+    if (request == 1 || fields != 1) return 1;
+    if (request > 1) return std::min(request, std::max({dims[0], dims[1], dims[2]}));
+    const std::size_t free = availableMemory();
+    if (free == 0) return 1;
+    // As checkMemory: nine tenths of what is free, for the volume and the renderers' copies.
+    const auto bytes = [&](int f) {
+        return double(reducedSize(dims[0], f)) * reducedSize(dims[1], f) * reducedSize(dims[2], f) * double(scalarSize(type));
+    };
+    const double budget = double(free) / 10.0 * 9.0;
+    for (int f = 1; f <= 64; ++f)
+        if (bytes(f) <= budget) return f;
+    return 64;
+}
+
+std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const Volume::Dimensions& full, ScalarType type, bool bigEndian,
+                                    bool compressed, int factor, const QString& fieldName, JobControl& control) {
+    const Volume::Dimensions reduced{reducedSize(full[0], factor), reducedSize(full[1], factor), reducedSize(full[2], factor)};
+    try {
+        Volume::checkedVoxelCount(reduced);
+    } catch (const VolumeError& e) {
+        fail(tr("%1: %2").arg(dataPath, QString::fromUtf8(e.what())));
+    }
+    const std::size_t size = scalarSize(type);
+    checkMemory(std::size_t(reduced[0]) * reduced[1] * reduced[2] * size + std::size_t(full[0]) * full[1] * size * 2, dataPath);
+    auto volume = std::make_shared<Volume>(reduced);
+    ScalarField& field = volume->addField(fieldName, type);
+    PayloadStream stream(file, dataPath, compressed);
+    const std::size_t planeVoxels = std::size_t(reduced[0]) * std::size_t(reduced[1]);
+    std::vector<char> row(std::size_t{static_cast<std::size_t>(full[0]) * size});
+    std::vector<double> sums(planeVoxels);
+    std::vector<int> counts(planeVoxels);
+    const bool swap = bigEndian != (Q_BYTE_ORDER == Q_BIG_ENDIAN);
+    for (int rz = 0; rz < reduced[2]; ++rz) {
+        control.throwIfCancelled();
+        std::fill(sums.begin(), sums.end(), 0.0);
+        std::fill(counts.begin(), counts.end(), 0);
+        const int slices = std::min(factor, full[2] - rz * factor);
+        for (int s = 0; s < slices; ++s)
+            for (int y = 0; y < full[1]; ++y) {
+                stream.read(row.data(), row.size());
+                const int ry = y / factor;
+                switch (type) {
+                    case ScalarType::UInt8: accumulate<std::uint8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::Int8: accumulate<std::int8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::UInt16: accumulate<std::uint16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::Int16: accumulate<std::int16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::UInt32: accumulate<std::uint32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::Int32: accumulate<std::int32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::Float32: accumulate<float>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                }
+            }
+        // How many voxels each block got: blocks at the far faces are partial.
+        for (int ry = 0; ry < reduced[1]; ++ry)
+            for (int rx = 0; rx < reduced[0]; ++rx)
+                counts[std::size_t(ry) * std::size_t(reduced[0]) + std::size_t(rx)] =
+                    slices * std::min(factor, full[1] - ry * factor) * std::min(factor, full[0] - rx * factor);
+        char* plane = static_cast<char*>(field.data()) + std::size_t(rz) * planeVoxels * size;
+        visitTyped(field, [&](auto* p) {
+            using T = std::remove_const_t<std::remove_pointer_t<decltype(p)>>;
+            store(sums, counts, reinterpret_cast<T*>(plane));
+        });
+        control.setProgress(double(rz + 1) / double(reduced[2]));
+    }
+    field.invalidateStatistics();
+    return volume;
+}
+
+void describeReduction(Volume& volume, const Volume::Dimensions& full, int factor, const QString& path) {
+    if (factor <= 1) return;
+    const auto s = volume.spacing();
+    const auto& d = volume.direction();
+    auto origin = volume.origin();
+    // The first block's centre lies (factor - 1) / 2 voxels into the grid along each axis.
+    for (int axis = 0; axis < 3; ++axis)
+        for (int row = 0; row < 3; ++row)
+            origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
+    volume.setSpacing({s[0] * factor, s[1] * factor, s[2] * factor});
+    volume.setOrigin(origin);
+    volume.reducedBy = factor;
+    volume.fullDimensions = full;
+    volume.warnings << tr("%1 is %2 x %3 x %4 voxels, more than this machine's free memory holds (or a reduced copy was asked for): opened "
+                          "as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; Export to ParaView points "
+                          "ParaView at the full-resolution file.")
+                           .arg(path)
+                           .arg(full[0])
+                           .arg(full[1])
+                           .arg(full[2])
+                           .arg(factor)
+                           .arg(volume.dimensions()[0])
+                           .arg(volume.dimensions()[1])
+                           .arg(volume.dimensions()[2]);
+}
+
+}  // namespace tfd::io

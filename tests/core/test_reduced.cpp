@@ -1,0 +1,156 @@
+// Reduced copies of volumes too large to open whole: raw, NRRD (raw and gzip) and MetaImage files
+// streamed and box-filtered, against a box filter computed here from the whole volume (partial
+// blocks at odd sizes included), with the geometry that keeps the volume's extent; the automatic
+// reduction when the free memory is short (TFD_MEMORY_LIMIT_MB), what cannot be reduced, and a
+// truncated file, each named in the message.
+#include "FileSupport.h"
+#include "tfd/ParaViewExport.h"
+#include "tfd/Presets.h"
+#include "tfd/SamplePhantom.h"
+#include "tfd/VolumeIO.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace tfd;
+
+namespace {
+
+std::shared_ptr<Volume> open(const QString& source, QString* error = nullptr) {
+    NullJobControl control;
+    QString e;
+    auto v = VolumeIO::open(source, control, &e);
+    if (error) *error = e;
+    return v;
+}
+
+// The expected copy: each f^3 block's mean (the blocks at the far faces over what they hold),
+// rounded for integers.
+double blockMean(const Volume& v, int f, int bx, int by, int bz) {
+    const auto& d = v.dimensions();
+    double sum = 0;
+    int n = 0;
+    for (int z = bz * f; z < std::min(d[2], bz * f + f); ++z)
+        for (int y = by * f; y < std::min(d[1], by * f + f); ++y)
+            for (int x = bx * f; x < std::min(d[0], bx * f + f); ++x, ++n) sum += v.primary().value(v.index(x, y, z));
+    return sum / n;
+}
+
+}  // namespace
+
+class TestReduced : public QObject {
+    Q_OBJECT
+private slots:
+    void cleanup() { qunsetenv("TFD_MEMORY_LIMIT_MB"); }
+
+    void streamsEveryRawLayoutAsABoxFilter_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("factor");
+        QTest::newRow("nrrd raw, 2") << QStringLiteral("v.nhdr") << 2;
+        QTest::newRow("nrrd gzip, 3") << QStringLiteral("v.nrrd") << 3;
+        QTest::newRow("metaimage, 2") << QStringLiteral("v.mha") << 2;
+        QTest::newRow("metaimage, 4") << QStringLiteral("v.mhd") << 4;
+    }
+    void streamsEveryRawLayoutAsABoxFilter() {
+        QFETCH(QString, file);
+        QFETCH(int, factor);
+        QTemporaryDir dir;
+        auto full = SamplePhantom::create(37);  // odd: the far blocks are partial
+        full->setSpacing({0.5, 0.75, 1.25});
+        full->setOrigin({-10.0, 20.0, 5.0});
+        const QString path = dir.filePath(file);
+        QString error;
+        QVERIFY2(VolumeIO::write(*full, path, &error), qPrintable(error));
+        auto reduced = open(VolumeIO::reducedSource(path, factor), &error);
+        QVERIFY2(reduced, qPrintable(error));
+        const int n = (37 + factor - 1) / factor;
+        QCOMPARE(reduced->dimensions(), (Volume::Dimensions{n, n, n}));
+        QCOMPARE(reduced->reducedBy, factor);
+        QCOMPARE(reduced->fullDimensions, full->dimensions());
+        QCOMPARE(reduced->primary().type(), full->primary().type());
+        for (int z = 0; z < n; ++z)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) {
+                    const double want = std::round(blockMean(*full, factor, x, y, z));
+                    const double got = reduced->primary().value(reduced->index(x, y, z));
+                    if (got != want) QFAIL(qPrintable(QStringLiteral("block %1 %2 %3: %4, expected %5").arg(x).arg(y).arg(z).arg(got).arg(want)));
+                }
+        // The same extent: spacing times the factor, the origin at the first block's centre.
+        QCOMPARE(reduced->spacing()[0], 0.5 * factor);
+        QCOMPARE(reduced->spacing()[2], 1.25 * factor);
+        QVERIFY(std::abs(reduced->origin()[1] - (20.0 + 0.75 * (factor - 1) / 2.0)) < 1e-9);
+        QVERIFY(reduced->warnings.join(' ').contains(QLatin1String("reduced copy")));
+    }
+
+    void rawFilesByTheirParameters() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("v.raw"));
+        auto full = SamplePhantom::create(20);
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(static_cast<const char*>(full->primary().data()), qint64(full->primary().byteSize()));
+        f.close();
+        RawParameters p;
+        p.dimensions = full->dimensions();
+        p.type = full->primary().type();
+        QString error;
+        auto reduced = open(VolumeIO::reducedSource(p.toSource(path), 2), &error);
+        QVERIFY2(reduced, qPrintable(error));
+        QCOMPARE(reduced->dimensions()[0], 10);
+        QCOMPARE(reduced->primary().value(reduced->index(3, 4, 5)), std::round(blockMean(*full, 2, 3, 4, 5)));
+    }
+
+    void reducesByItselfWhenMemoryIsShort() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("big.nrrd"));
+        auto full = SamplePhantom::create(128);  // 4 MiB of int16
+        QString error;
+        QVERIFY(VolumeIO::write(*full, path, &error));
+        qputenv("TFD_MEMORY_LIMIT_MB", "2");
+        auto reduced = open(path, &error);
+        QVERIFY2(reduced, qPrintable(error));
+        QCOMPARE(reduced->reducedBy, 2);  // 4 MiB does not fit 2 MiB; 0.5 MiB does
+        QVERIFY(reduced->warnings.join(' ').contains(path));
+        // Export to ParaView then points at the full-resolution file, not at the copy.
+        QTemporaryDir out;
+        ParaViewExportRequest request;
+        request.volume = reduced.get();
+        auto tf = defaultTransferFunction(*reduced);
+        request.tf = tf.get();
+        request.sourcePath = path;
+        request.directory = out.path();
+        const auto result = ParaViewExport::write(request, &error);
+        QVERIFY2(result, qPrintable(error));
+        QCOMPARE(result->dataPath, QFileInfo(path).absoluteFilePath());
+        QVERIFY(!QFile::exists(out.filePath(QStringLiteral("volume.vti"))));
+        // reduce:1 insists on the whole volume: the memory check answers, naming the file.
+        QVERIFY(!open(VolumeIO::reducedSource(path, 1), &error));
+        QVERIFY2(error.contains(path) && error.contains(QLatin1String("MB")), qPrintable(error));
+    }
+
+    void saysWhatCannotBeReduced() {
+        QTemporaryDir dir;
+        QString error;
+        const QString nii = dir.filePath(QStringLiteral("v.nii"));
+        QVERIFY(VolumeIO::write(*SamplePhantom::create(16), nii, &error));
+        QVERIFY(!open(VolumeIO::reducedSource(nii, 2), &error));
+        QVERIFY2(error.contains(nii) && error.contains(QLatin1String("raw, NRRD and MetaImage")), qPrintable(error));
+        QVERIFY(!open(QStringLiteral("reduce:x:") + nii, &error));
+        QVERIFY2(error.contains(QLatin1String("reduce:N:SOURCE")), qPrintable(error));
+        // A truncated file: the stream runs out, and says so.
+        const QString mha = dir.filePath(QStringLiteral("cut.mha"));
+        QVERIFY(VolumeIO::write(*SamplePhantom::create(16), mha, &error));
+        QFile f(mha);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QVERIFY(f.resize(f.size() - 4000));
+        f.close();
+        QVERIFY(!open(VolumeIO::reducedSource(mha, 2), &error));
+        QVERIFY2(error.contains(QLatin1String("cut.mha")) && error.contains(QLatin1String("truncated")), qPrintable(error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReduced)
+#include "test_reduced.moc"
