@@ -46,6 +46,7 @@ qt_add_translations(tfdesigner_shell
   SOURCES ${TFD_TRANSLATED_SOURCES}
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core/sdk/include ${PROJECT_SOURCE_DIR}/core/import/include
                       ${PROJECT_SOURCE_DIR}/core/render/include ${PROJECT_SOURCE_DIR}/core/host/include
+                      ${PROJECT_SOURCE_DIR}/core/movie/include
   LUPDATE_OPTIONS -no-obsolete -locations none)
 if(TFD_BUILD_TESTS)
   # Every message the user can see is translated: lupdate into a copy of each .ts, failing on any
@@ -53,7 +54,8 @@ if(TFD_BUILD_TESTS)
   string(REPLACE ";" "\n" tfd_sources_text "${TFD_TRANSLATED_SOURCES}")
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/translated_sources.txt" "${tfd_sources_text}")
   set(tfd_translation_includes ${PROJECT_SOURCE_DIR}/core/sdk/include ${PROJECT_SOURCE_DIR}/core/import/include
-                               ${PROJECT_SOURCE_DIR}/core/render/include ${PROJECT_SOURCE_DIR}/core/host/include)
+                               ${PROJECT_SOURCE_DIR}/core/render/include ${PROJECT_SOURCE_DIR}/core/host/include
+                      ${PROJECT_SOURCE_DIR}/core/movie/include)
   string(REPLACE ";" "|" tfd_translation_includes "${tfd_translation_includes}")
   add_test(NAME test_translations_complete
            COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DSOURCES_FILE=${CMAKE_CURRENT_BINARY_DIR}/translated_sources.txt

@@ -11,7 +11,10 @@
 namespace tfd::app {
 
 ExportImageDialog::ExportImageDialog(QSize viewSize, bool legendAvailable, QWidget* parent)
-    : QDialog(parent), m_size(new QComboBox(this)), m_legend(new QCheckBox(tr("Colour legend (scalar bar in data units)"), this)), m_problem(new QLabel(this)) {
+    : QDialog(parent),
+      m_size(new QComboBox(this)),
+      m_legend(new QCheckBox(tr("Colour legend (scalar bar in data units)"), this)),
+      m_problem(new QLabel(this)) {
     setWindowTitle(tr("Export Image"));
     setObjectName(QStringLiteral("exportImageDialog"));
     m_size->setObjectName(QStringLiteral("exportImageSize"));

@@ -5,17 +5,17 @@
 #include "RenderSettingsPanel.h"
 
 #include "AboutPluginsDialog.h"
+#include "ExportImageDialog.h"
 #include "JobProgressWidget.h"
+#include "MovieDialog.h"
 #include "PreferencesDialog.h"
 #include "VolumeView.h"
 #include "WorkspaceLayout.h"
-#include "tfd/Movie.h"
-#include "MovieDialog.h"
-#include "tfd/ParaViewExport.h"
 #include "tfd/ColourLegend.h"
-#include "ExportImageDialog.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/HostContext.h"
+#include "tfd/Movie.h"
+#include "tfd/ParaViewExport.h"
 
 #include "tfd/Session.h"
 #include "tfd/TfFormats.h"
@@ -822,11 +822,14 @@ int MainWindow::exportMovieTo(const QString& path, MovieRequest request) {
         },
         [this, path](const JobOutcome& outcome, std::optional<MovieResult>& result) {
             if (outcome.status == JobOutcome::Status::Finished && result) {
-                statusBar()->showMessage(tr("Exported %1: %2 frames in %3 s").arg(path).arg(result->frames).arg(result->totalSeconds, 0, 'f', 1), 8000);
+                statusBar()->showMessage(tr("Exported %1: %2 frames in %3 s").arg(path).arg(result->frames).arg(result->totalSeconds, 0, 'f', 1),
+                                         8000);
                 emit movieExported(path, true);
             } else {
-                if (outcome.status == JobOutcome::Status::Failed) showError(tr("Export Movie"), outcome.error);
-                else statusBar()->showMessage(tr("The movie %1 was cancelled.").arg(path), 5000);
+                if (outcome.status == JobOutcome::Status::Failed)
+                    showError(tr("Export Movie"), outcome.error);
+                else
+                    statusBar()->showMessage(tr("The movie %1 was cancelled.").arg(path), 5000);
                 emit movieExported(path, false);
             }
         });

@@ -36,6 +36,17 @@
     </message>
 </context>
 <context>
+    <name>tfd::BoundaryPalette</name>
+    <message>
+        <source>Random colours</source>
+        <translation>Cores aleatórias</translation>
+    </message>
+    <message>
+        <source>Tissue colours</source>
+        <translation>Cores de tecido</translation>
+    </message>
+</context>
+<context>
     <name>tfd::Classification</name>
     <message>
         <source>1D table</source>
@@ -217,6 +228,84 @@
     </message>
 </context>
 <context>
+    <name>tfd::Movie</name>
+    <message>
+        <source>A movie needs a volume.</source>
+        <translation>Um filme precisa de um volume.</translation>
+    </message>
+    <message>
+        <source>A movie has 1 to 100000 frames (asked: %1).</source>
+        <translation>Um filme tem de 1 a 100000 quadros (pedido: %1).</translation>
+    </message>
+    <message>
+        <source>A walk through the history needs saved nodes; the history is empty.</source>
+        <translation>Um passeio pelo histórico precisa de nós salvos; o histórico está vazio.</translation>
+    </message>
+    <message>
+        <source>A movie needs a transfer function.</source>
+        <translation>Um filme precisa de uma função de transferência.</translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 was not written.</source>
+        <translation>Cancelado: %1 não foi gravado.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::MovieWriter</name>
+    <message>
+        <source>%1: the encoder failed (%2).</source>
+        <translation>%1: o codificador falhou (%2).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2).</source>
+        <translation>%1: não pode ser gravado (%2).</translation>
+    </message>
+    <message>
+        <source>%1: a movie is .mp4 (H.264), .webm (VP9), or PNG frames (a folder, or a name with %04d).</source>
+        <translation>%1: um filme é .mp4 (H.264), .webm (VP9) ou quadros PNG (uma pasta, ou um nome com %04d).</translation>
+    </message>
+    <message>
+        <source>%1: a movie needs at least 2 x 2 pixels and 1 to 240 frames per second.</source>
+        <translation>%1: um filme precisa de pelo menos 2 x 2 pixels e de 1 a 240 quadros por segundo.</translation>
+    </message>
+    <message>
+        <source>%1: the folder cannot be made.</source>
+        <translation>%1: a pasta não pode ser criada.</translation>
+    </message>
+    <message>
+        <source>%1: this FFmpeg has no %2 encoder.</source>
+        <translation>%1: este FFmpeg não tem o codificador %2.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: out of memory for the frame buffers.</source>
+        <translation>%1: memória insuficiente para os buffers de quadro.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written.</source>
+        <translation>%1: não pode ser gravado.</translation>
+    </message>
+    <message>
+        <source>%1: the movie is not open.</source>
+        <translation>%1: o filme não está aberto.</translation>
+    </message>
+    <message>
+        <source>%1: out of memory for a frame.</source>
+        <translation>%1: memória insuficiente para um quadro.</translation>
+    </message>
+    <message>
+        <source>%1: the encoder refused a frame (%2).</source>
+        <translation>%1: o codificador recusou um quadro (%2).</translation>
+    </message>
+    <message>
+        <source>%1: cannot be finished (%2).</source>
+        <translation>%1: não pode ser finalizado (%2).</translation>
+    </message>
+</context>
+<context>
     <name>tfd::Mpr</name>
     <message>
         <source>Axial</source>
@@ -229,6 +318,45 @@
     <message>
         <source>Sagittal</source>
         <translation>Sagital</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::ParaViewExport</name>
+    <message>
+        <source>%1: cannot be written (%2).</source>
+        <translation>%1: não pode ser gravado (%2).</translation>
+    </message>
+    <message>
+        <source>Export to ParaView needs a volume and a transfer function.</source>
+        <translation>Exportar para o ParaView precisa de um volume e de uma função de transferência.</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s volume representation takes a 1D transfer function; this one is of kind &quot;%1&quot; (design a 1D TF, or save this one as TF Designer .json).</source>
+        <translation>A representação de volume do ParaView aceita uma função de transferência 1D; esta é do tipo &quot;%1&quot; (projete uma FT 1D, ou salve esta como .json do TF Designer).</translation>
+    </message>
+    <message>
+        <source>%1: the folder cannot be made.</source>
+        <translation>%1: a pasta não pode ser criada.</translation>
+    </message>
+    <message>
+        <source>ParaView cannot read %1 directly: the volume is written as volume.vti</source>
+        <translation>o ParaView não lê %1 diretamente: o volume é gravado como volume.vti</translation>
+    </message>
+    <message>
+        <source>the full resolution: volume.vti is the reduced copy (every %1^3 block averaged); give the script --data FILE for the original</source>
+        <translation>a resolução completa: volume.vti é a cópia reduzida (cada bloco de %1^3 em média); passe --data ARQUIVO ao script para o original</translation>
+    </message>
+    <message>
+        <source>the TF applies to field &quot;%1&quot;</source>
+        <translation>a FT se aplica ao campo &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>the clipping plane: ParaView&apos;s volume representation has none</source>
+        <translation>o plano de corte: a representação de volume do ParaView não tem um</translation>
+    </message>
+    <message>
+        <source>the direction matrix is written, and ParaView applies it; the camera is set in the grid&apos;s axes</source>
+        <translation>a matriz de direção é gravada e o ParaView a aplica; a câmera é definida nos eixos da grade</translation>
     </message>
 </context>
 <context>
@@ -419,10 +547,6 @@
         <translation>JSON inválido (%1 no byte %2).</translation>
     </message>
     <message>
-        <source>%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt or .tfi).</source>
-        <translation>%1: formato de função de transferência desconhecido (use .json, .vp, .vp.json, .1dt ou .tfi).</translation>
-    </message>
-    <message>
         <source>%1: cannot be opened (%2).</source>
         <translation>%1: não pode ser aberto (%2).</translation>
     </message>
@@ -433,10 +557,6 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt or .tfi).</source>
-        <translation>%1: formato de função de transferência desconhecido (use .json, .pv.json, .vp, .vp.json, .1dt ou .tfi).</translation>
     </message>
     <message>
         <source>%1: cannot be written (%2).</source>
@@ -489,6 +609,66 @@
     <message>
         <source>kind %1</source>
         <translation>tipo %1</translation>
+    </message>
+    <message>
+        <source>ParaView colour maps: the file holds no map with &quot;RGBPoints&quot;.</source>
+        <translation>Mapas de cores do ParaView: o arquivo não contém nenhum mapa com &quot;RGBPoints&quot;.</translation>
+    </message>
+    <message>
+        <source>ParaView colour maps: no map named &quot;%1&quot; (the file has: %2).</source>
+        <translation>Mapas de cores do ParaView: nenhum mapa chamado &quot;%1&quot; (o arquivo tem: %2).</translation>
+    </message>
+    <message>
+        <source>ParaView colour map: unknown &quot;ColorSpace&quot; &quot;%1&quot; (RGB, HSV, Lab, Diverging or Step).</source>
+        <translation>Mapa de cores do ParaView: &quot;ColorSpace&quot; &quot;%1&quot; desconhecido (RGB, HSV, Lab, Diverging ou Step).</translation>
+    </message>
+    <message>
+        <source>ParaView colour map: a point is not a finite number.</source>
+        <translation>Mapa de cores do ParaView: um ponto não é um número finito.</translation>
+    </message>
+    <message>
+        <source>Inviwo TF: the document is &lt;%1&gt;, not &lt;InviwoWorkspace&gt;.</source>
+        <translation>FT do Inviwo: o documento é &lt;%1&gt;, não &lt;InviwoWorkspace&gt;.</translation>
+    </message>
+    <message>
+        <source>Inviwo TF: %1 (line %2).</source>
+        <translation>FT do Inviwo: %1 (linha %2).</translation>
+    </message>
+    <message>
+        <source>Inviwo TF: no points.</source>
+        <translation>FT do Inviwo: nenhum ponto.</translation>
+    </message>
+    <message>
+        <source>Inviwo (*.itf)</source>
+        <translation>Inviwo (*.itf)</translation>
+    </message>
+    <message>
+        <source>%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt, .tfi or .itf).</source>
+        <translation>%1: formato de função de transferência desconhecido (use .json, .vp, .vp.json, .1dt, .tfi ou .itf).</translation>
+    </message>
+    <message>
+        <source>%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi or .itf).</source>
+        <translation>%1: formato de função de transferência desconhecido (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi ou .itf).</translation>
+    </message>
+    <message>
+        <source>which field it colours (field %1): the file applies to the first field</source>
+        <translation>qual campo ela colore (campo %1): o arquivo se aplica ao primeiro campo</translation>
+    </message>
+    <message>
+        <source>the lookup table size (%1 entries)</source>
+        <translation>o tamanho da tabela de consulta (%1 entradas)</translation>
+    </message>
+    <message>
+        <source>the control points: the file holds a table, one entry per data unit up to 4096, without data units</source>
+        <translation>os pontos de controle: o arquivo guarda uma tabela, uma entrada por unidade de dado até 4096, sem unidades</translation>
+    </message>
+    <message>
+        <source>precision: colours and opacities are stored in steps of 1/255</source>
+        <translation>precisão: cores e opacidades são guardadas em passos de 1/255</translation>
+    </message>
+    <message>
+        <source>the data units: positions are stored as fractions of [%1, %2]</source>
+        <translation>as unidades dos dados: as posições são guardadas como frações de [%1, %2]</translation>
     </message>
 </context>
 <context>
@@ -744,6 +924,14 @@
         <source>VTK image data (*.vti)</source>
         <translation>Dados de imagem VTK (*.vti)</translation>
     </message>
+    <message>
+        <source>%1: a reduced copy is asked for as reduce:N:SOURCE, N a whole number from 1.</source>
+        <translation>%1: uma cópia reduzida é pedida como reduce:N:ORIGEM, N um número inteiro a partir de 1.</translation>
+    </message>
+    <message>
+        <source>%1: a reduced copy is read from raw, NRRD and MetaImage files; open this one whole.</source>
+        <translation>%1: uma cópia reduzida é lida de arquivos raw, NRRD e MetaImage; abra este inteiro.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::AboutPluginsDialog</name>
@@ -859,6 +1047,29 @@
             <numerusform>%1 x %n volume</numerusform>
             <numerusform>%1 x %n volumes</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::ExportImageDialog</name>
+    <message>
+        <source>Colour legend (scalar bar in data units)</source>
+        <translation>Legenda de cores (barra escalar em unidades dos dados)</translation>
+    </message>
+    <message>
+        <source>Export Image</source>
+        <translation>Exportar Imagem</translation>
+    </message>
+    <message>
+        <source>Only a 1D transfer function has one colour per value</source>
+        <translation>Só uma função de transferência 1D tem uma cor por valor</translation>
+    </message>
+    <message>
+        <source>Size (width x height):</source>
+        <translation>Tamanho (largura x altura):</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a size from 1x1 to 16384x16384.</source>
+        <translation>&quot;%1&quot; não é um tamanho de 1x1 a 16384x16384.</translation>
     </message>
 </context>
 <context>
@@ -1055,14 +1266,6 @@
     <message>
         <source>Export Image</source>
         <translation>Exportar imagem</translation>
-    </message>
-    <message>
-        <source>Size (width x height):</source>
-        <translation>Tamanho (largura x altura):</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; is not a size from 1x1 to 16384x16384.</source>
-        <translation>&quot;%1&quot; não é um tamanho de 1x1 a 16384x16384.</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
@@ -1288,6 +1491,120 @@
     <message>
         <source>Dismiss</source>
         <translation>Dispensar</translation>
+    </message>
+    <message>
+        <source>Export &amp;Movie...</source>
+        <translation>Exportar &amp;Filme...</translation>
+    </message>
+    <message>
+        <source>Export to &amp;ParaView...</source>
+        <translation>Exportar para o &amp;ParaView...</translation>
+    </message>
+    <message>
+        <source>Export to ParaView: choose a folder</source>
+        <translation>Exportar para o ParaView: escolha uma pasta</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 colour maps. Import:</source>
+        <translation>%1 contém %2 mapas de cores. Importar:</translation>
+    </message>
+    <message>
+        <source>Import %1 from %2</source>
+        <translation>Importar %1 de %2</translation>
+    </message>
+    <message>
+        <source>Exported %1; the format cannot hold: %2.</source>
+        <translation>%1 exportado; o formato não comporta: %2.</translation>
+    </message>
+    <message>
+        <source>Export Movie</source>
+        <translation>Exportar Filme</translation>
+    </message>
+    <message>
+        <source>MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;PNG frames (a folder name)</source>
+        <translation>Vídeo MP4, H.264 (*.mp4);;Vídeo WebM, VP9 (*.webm);;Quadros PNG (um nome de pasta)</translation>
+    </message>
+    <message>
+        <source>Movie %1</source>
+        <translation>Filme %1</translation>
+    </message>
+    <message>
+        <source>Exported %1: %2 frames in %3 s</source>
+        <translation>%1 exportado: %2 quadros em %3 s</translation>
+    </message>
+    <message>
+        <source>The movie %1 was cancelled.</source>
+        <translation>O filme %1 foi cancelado.</translation>
+    </message>
+    <message>
+        <source>Export to ParaView</source>
+        <translation>Exportar para o ParaView</translation>
+    </message>
+    <message>
+        <source>Exported to ParaView in %1: run &quot;pvpython %2&quot; (or pvbatch, or mpiexec -n N pvbatch, with --screenshot out.png).</source>
+        <translation>Exportado para o ParaView em %1: execute &quot;pvpython %2&quot; (ou pvbatch, ou mpiexec -n N pvbatch, com --screenshot saida.png).</translation>
+    </message>
+    <message>
+        <source>ParaView does not get: %1.</source>
+        <translation>O ParaView não recebe: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::MovieDialog</name>
+    <message>
+        <source>Colour legend (scalar bar in data units)</source>
+        <translation>Legenda de cores (barra escalar em unidades dos dados)</translation>
+    </message>
+    <message>
+        <source>Export Movie</source>
+        <translation>Exportar Filme</translation>
+    </message>
+    <message>
+        <source>Turntable (around the vertical axis)</source>
+        <translation>Giro (em torno do eixo vertical)</translation>
+    </message>
+    <message>
+        <source>Turntable (over the top)</source>
+        <translation>Giro (por cima)</translation>
+    </message>
+    <message>
+        <source>Sweep of the clipping plane</source>
+        <translation>Varredura do plano de corte</translation>
+    </message>
+    <message numerus="yes">
+        <source>Walk through the history&apos;s %n node(s)</source>
+        <translation>
+            <numerusform>Passeio pelo nó do histórico (%n)</numerusform>
+            <numerusform>Passeio pelos %n nós do histórico</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> degrees</source>
+        <translation> graus</translation>
+    </message>
+    <message>
+        <source> frames/s</source>
+        <translation> quadros/s</translation>
+    </message>
+    <message>
+        <source>Motion:</source>
+        <translation>Movimento:</translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation>Giro:</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>Quadros:</translation>
+    </message>
+    <message>
+        <source>Rate:</source>
+        <translation>Taxa:</translation>
+    </message>
+    <message>
+        <source>Size (width, height):</source>
+        <translation>Tamanho (largura, altura):</translation>
     </message>
 </context>
 <context>
@@ -2363,6 +2680,30 @@ Clique duplo: plano de corte aqui.</translation>
         <source>%1: compression failed.</source>
         <translation>%1: a compressão falhou.</translation>
     </message>
+    <message>
+        <source>%1 is %2 x %3 x %4 voxels, more than this machine&apos;s free memory holds (or a reduced copy was asked for): opened as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; Export to ParaView points ParaView at the full-resolution file.</source>
+        <translation>%1 tem %2 x %3 x %4 voxels, mais do que a memória livre desta máquina comporta (ou uma cópia reduzida foi pedida): aberto como cópia reduzida, cada bloco de %5 x %5 x %5 em média (%6 x %7 x %8). Projete sobre ela; Exportar para o ParaView aponta o ParaView para o arquivo em resolução completa.</translation>
+    </message>
+    <message>
+        <source>%1: a reduced copy streams one field of 8 to 32-bit integers or float; this volume has %2.</source>
+        <translation>%1: uma cópia reduzida lê em fluxo um campo de inteiros de 8 a 32 bits ou float; este volume tem %2.</translation>
+    </message>
+    <message>
+        <source>double values</source>
+        <translation>valores double</translation>
+    </message>
+    <message>
+        <source>%1 fields</source>
+        <translation>%1 campos</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the file ends before the voxels the header promises.</source>
+        <translation>%1: truncado: o arquivo termina antes dos voxels que o cabeçalho promete.</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the compressed data ends before the voxels the header promises.</source>
+        <translation>%1: truncado: os dados comprimidos terminam antes dos voxels que o cabeçalho promete.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::plugins::BoundaryPanel</name>
@@ -2649,18 +2990,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Torna a TF da vista principal (1D ou 2D) o pai da galeria: os filhos de uma TF 2D preenchem a galeria</translation>
     </message>
     <message>
-        <source>Random colours</source>
-        <translation>Cores aleatórias</translation>
-    </message>
-    <message>
-        <source>Tissue colours</source>
-        <translation>Cores de tecidos</translation>
-    </message>
-    <message>
-        <source>Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by Hounsfield unit, MR grey to white. From the next Boundary Emphasis on.</source>
-        <translation>Aleatórias: duas cores por fronteira, para que a cor mude ali (a tese). Tecidos: cores de TC por unidade Hounsfield, RM de cinza a branco. A partir da próxima Ênfase de Fronteiras.</translation>
-    </message>
-    <message>
         <source>%1 px</source>
         <translation>%1 px</translation>
     </message>
@@ -2815,6 +3144,10 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; the other tiles are not affected.</source>
         <translation>Nível 2: a TF %1 da galeria está na vista principal. Refine-a com o editor manual e a ênfase de fronteiras; os outros quadros não são afetados.</translation>
+    </message>
+    <message>
+        <source>Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by Hounsfield unit, MR grey to white. A colour map: each material its map colour by value. From the next Boundary Emphasis on.</source>
+        <translation>Aleatórias: duas cores por fronteira, então a cor salta ali (a tese). Tecido: cores de TC por unidade Hounsfield, RM de cinza a branco. Um mapa de cores: cada material com a cor do mapa pelo seu valor. A partir da próxima Ênfase de Fronteiras.</translation>
     </message>
 </context>
 <context>
@@ -3041,6 +3374,26 @@ Clique para restaurar</translation>
     <message>
         <source>Presets...</source>
         <translation>Predefinições...</translation>
+    </message>
+    <message>
+        <source>Colour map &quot;%1&quot;</source>
+        <translation>Mapa de cores &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>from ParaView 5.11&apos;s presets</source>
+        <translation>dos presets do ParaView 5.11</translation>
+    </message>
+    <message>
+        <source>by %1, from ParaView 5.11&apos;s presets</source>
+        <translation>de %1, dos presets do ParaView 5.11</translation>
+    </message>
+    <message>
+        <source>; licence %1</source>
+        <translation>; licença %1</translation>
+    </message>
+    <message>
+        <source>Recolour the transfer function with %1 (%2), keeping its opacity</source>
+        <translation>Recolorir a função de transferência com %1 (%2), mantendo sua opacidade</translation>
     </message>
 </context>
 <context>
@@ -3314,6 +3667,14 @@ Clique para restaurar</translation>
     <message>
         <source>Map and voxel coordinates from the session: nothing recomputed.</source>
         <translation>Mapa e coordenadas dos voxels vindos da sessão: nada foi recalculado.</translation>
+    </message>
+    <message>
+        <source>Colour map over the red element</source>
+        <translation>Mapa de cores sobre o elemento vermelho</translation>
+    </message>
+    <message>
+        <source>The colour map, over the value of the signature element shown in red</source>
+        <translation>O mapa de cores, sobre o valor do elemento da assinatura mostrado em vermelho</translation>
     </message>
 </context>
 <context>

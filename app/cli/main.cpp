@@ -50,9 +50,8 @@ using cli::err;
 using cli::out;
 using cli::text;
 
-const QStringList kBuiltins{QStringLiteral("info"),         QStringLiteral("convert"), QStringLiteral("render"),
-                            QStringLiteral("bench-render"), QStringLiteral("plugins"), QStringLiteral("tf"),
-                            QStringLiteral("export-paraview"), QStringLiteral("movie")};
+const QStringList kBuiltins{QStringLiteral("info"),    QStringLiteral("convert"), QStringLiteral("render"),          QStringLiteral("bench-render"),
+                            QStringLiteral("plugins"), QStringLiteral("tf"),      QStringLiteral("export-paraview"), QStringLiteral("movie")};
 
 // The command line split: --plugin-path folders taken out, the command found (the first word
 // that is not an option), everything else kept in order.
@@ -177,9 +176,8 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
         outFormat = tfd::TfFormats::formatByName(format);
         kindFormat = tfd::KindFileFormat::byName(format);
         if (!outFormat && !kindFormat) {
-            QStringList names{QStringLiteral("native"),      QStringLiteral("paraview"),   QStringLiteral("slicer-vp"),
-                              QStringLiteral("slicer-json"), QStringLiteral("imagevis3d"), QStringLiteral("voreen"),
-                              QStringLiteral("inviwo")};
+            QStringList names{QStringLiteral("native"),     QStringLiteral("paraview"), QStringLiteral("slicer-vp"), QStringLiteral("slicer-json"),
+                              QStringLiteral("imagevis3d"), QStringLiteral("voreen"),   QStringLiteral("inviwo")};
             for (const auto& f : tfd::KindFileFormat::all()) names << f.name;
             err() << text("Unknown --format \"%1\" (%2).").arg(format, names.join(QStringLiteral(", "))) << Qt::endl;
             return 2;
@@ -236,8 +234,8 @@ struct BuiltinOptions {
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json, range, format, output, series, raw, all, volume, map, tf, size, azimuth, elevation, step, shading, noPre, fullPre, reference, legend, frames, fps, motion,
-                           degrees, reduce});
+        parser.addOptions({json,      range, format,  output, series,  raw,       all,    volume, map, tf,     size,    azimuth,
+                           elevation, step,  shading, noPre,  fullPre, reference, legend, frames, fps, motion, degrees, reduce});
     }
 };
 

@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "tfd/PluginInterface.h"
 #include "tfd/ColourMaps.h"
+#include "tfd/PluginInterface.h"
 #include "tfd/Presets.h"
 
 #include <QButtonGroup>

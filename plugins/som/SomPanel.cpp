@@ -229,8 +229,8 @@ void SomPanel::addColourRow(QVBoxLayout* dl, QWidget* parent) {
     auto* colourRow = new QHBoxLayout;
     m_colourSource = new QComboBox(parent);
     m_colourSource->setObjectName(QStringLiteral("somColourSource"));
-    m_colourSource->addItems({tr("Constant colour"), tr("Map coordinates as RGB"), tr("Signature elements as RGB"),
-                              tr("Colour map over the red element")});
+    m_colourSource->addItems(
+        {tr("Constant colour"), tr("Map coordinates as RGB"), tr("Signature elements as RGB"), tr("Colour map over the red element")});
     // Which colour map, when the source is one.
     m_colourMap = new QComboBox(parent);
     m_colourMap->setObjectName(QStringLiteral("somColourMap"));
@@ -571,15 +571,13 @@ QJsonObject SomPanel::saveState() const {
     if (!m_model.map) return {};
     const MapGaussian& g = m_mapView->gaussian();
     const MapColouring c = colouring();
-    return {
-        {"model", m_model.toJson()},
-        {"gaussian", QJsonObject{{"centre", QJsonArray{g.centre.x(), g.centre.y(), g.centre.z()}}, {"sigma", g.sigma}, {"k", g.k}}},
-        {"colouring",
-         QJsonObject{{"source", int(c.source)},
-                     {"colour", c.colour.name()},
-                     {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}},
-                     {"colourMap", c.colourMap}}},
-        {"layer", int(m_mapView->layer())}};
+    return {{"model", m_model.toJson()},
+            {"gaussian", QJsonObject{{"centre", QJsonArray{g.centre.x(), g.centre.y(), g.centre.z()}}, {"sigma", g.sigma}, {"k", g.k}}},
+            {"colouring", QJsonObject{{"source", int(c.source)},
+                                      {"colour", c.colour.name()},
+                                      {"elements", QJsonArray{c.elements[0], c.elements[1], c.elements[2]}},
+                                      {"colourMap", c.colourMap}}},
+            {"layer", int(m_mapView->layer())}};
 }
 
 void SomPanel::restoreState(const QJsonObject& state) {

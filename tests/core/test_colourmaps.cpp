@@ -25,9 +25,7 @@ namespace {
 const QString kBundled = QStringLiteral(TFD_SOURCE_DIR "/resources/colourmaps/paraview-5.11.json");
 const QString kSampler = QStringLiteral(TFD_SOURCE_DIR "/tests/data/paraview_sample_colourmap.py");
 
-float maxDifference(const Rgb& a, const Rgb& b) {
-    return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
-}
+float maxDifference(const Rgb& a, const Rgb& b) { return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])}); }
 
 // A preset file exercising what the bundled maps do not: HSV, Step, opacity midpoints and
 // sharpness (0, between, 1) and a map range that is not [0, 1].
@@ -45,9 +43,7 @@ QByteArray craftedPresets() {
                     {"ColorSpace", "Lab"},
                     {"RGBPoints", QJsonArray{0, 0.05, 0.1, 0.8, 1000, 1, 0.9, 0.1}},
                     {"Points", QJsonArray{0, 0, 0.5, 0, 1000, 1, 0.5, 0}}},
-        QJsonObject{{"Name", "diverging-green-purple"},
-                    {"ColorSpace", "Diverging"},
-                    {"RGBPoints", QJsonArray{-1, 0.1, 0.6, 0.2, 1, 0.5, 0.1, 0.6}}},
+        QJsonObject{{"Name", "diverging-green-purple"}, {"ColorSpace", "Diverging"}, {"RGBPoints", QJsonArray{-1, 0.1, 0.6, 0.2, 1, 0.5, 0.1, 0.6}}},
     };
     return QJsonDocument(maps).toJson();
 }
@@ -170,7 +166,8 @@ private slots:
                 const Rgba c = tf.evaluate(x);
                 w = std::max(w, maxDifference({c.r, c.g, c.b}, map.at(x)));
             }
-            QVERIFY2(w <= 0.26f / 255.f || map.ramp.space == ColourSpace::Step, qPrintable(map.name + QStringLiteral(": ") + QString::number(w * 255)));
+            QVERIFY2(w <= 0.26f / 255.f || map.ramp.space == ColourSpace::Step,
+                     qPrintable(map.name + QStringLiteral(": ") + QString::number(w * 255)));
             QVERIFY2(pts.size() < 4000, qPrintable(map.name));
         }
     }
@@ -215,17 +212,16 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("maps.json"));
         QVERIFY(test::writeFile(path, craftedPresets()));
-        QCOMPARE(TfFormats::paraViewMapNames(path),
-                 (QStringList{QStringLiteral("hsv-wrap"), QStringLiteral("step-and-sharp"), QStringLiteral("lab-blue-yellow"),
-                              QStringLiteral("diverging-green-purple")}));
+        QCOMPARE(TfFormats::paraViewMapNames(path), (QStringList{QStringLiteral("hsv-wrap"), QStringLiteral("step-and-sharp"),
+                                                                 QStringLiteral("lab-blue-yellow"), QStringLiteral("diverging-green-purple")}));
         QString error;
         auto lab = TfFormats::readParaViewMap(path, QStringLiteral("lab-blue-yellow"), std::nullopt, &error);
         QVERIFY2(lab, qPrintable(error));
         QCOMPARE(lab->range().max, 1000.0);
         QVERIFY(!TfFormats::readParaViewMap(path, QStringLiteral("nope"), std::nullopt, &error));
         QVERIFY2(error.contains(QLatin1String("nope")) && error.contains(QLatin1String("step-and-sharp")) && error.contains(path), qPrintable(error));
-        QVERIFY(!TfFormats::parse("[{\"Name\": \"x\", \"ColorSpace\": \"CMYK\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]}]", TfFormats::Format::ParaView,
-                                  std::nullopt, &error));
+        QVERIFY(!TfFormats::parse("[{\"Name\": \"x\", \"ColorSpace\": \"CMYK\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]}]",
+                                  TfFormats::Format::ParaView, std::nullopt, &error));
         QVERIFY2(error.contains(QLatin1String("CMYK")), qPrintable(error));
         // The first map when no name is given, as before.
         auto first = TfFormats::read(path, std::nullopt, &error);
@@ -251,7 +247,8 @@ private slots:
         TransferFunction1D tf({-1000.0, 3000.0});
         tf.setPoints({{-1000, {0, 0, 0, 0}}, {200, {0.8f, 0.2f, 0.1f, 0.3f}}, {3000, {1, 1, 0.9f, 0.95f}}});
         QString error;
-        auto back = TfFormats::parse(TfFormats::serialise(tf, TfFormats::Format::Inviwo), TfFormats::Format::Inviwo, ValueRange{-1000.0, 3000.0}, &error);
+        auto back = TfFormats::parse(TfFormats::serialise(tf, TfFormats::Format::Inviwo), TfFormats::Format::Inviwo, ValueRange{-1000.0, 3000.0},
+                                     &error);
         QVERIFY2(back, qPrintable(error));
         QCOMPARE(back->points().size(), tf.points().size());
         for (std::size_t i = 0; i < tf.points().size(); ++i) {

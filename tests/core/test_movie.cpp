@@ -28,7 +28,7 @@ namespace {
 struct Decoded {
     QString codec;
     int width = 0, height = 0, frames = 0;
-    int y = -1;  // luma at the centre of the first frame
+    int y = -1;            // luma at the centre of the first frame
     long long stored = 0;  // the container's frame count
 };
 

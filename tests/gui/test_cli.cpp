@@ -1,4 +1,5 @@
 // tfdesigner-cli as scripts use it: info (text and JSON), plugins, tf convert, and clear errors.
+#include <QDir>
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
@@ -7,7 +8,6 @@
 #include <QProcess>
 #include <QSet>
 #include <QTemporaryDir>
-#include <QDir>
 #include <QTest>
 
 #include <algorithm>
@@ -120,7 +120,8 @@ private slots:
         // --legend: the same image with a scalar bar at the right edge, the middle untouched.
         const QString legend = m_dir.filePath(QStringLiteral("legend.png"));
         QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), legend, QStringLiteral("--size"),
-                      QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("75"), QStringLiteral("--shading"), QStringLiteral("--legend")})
+                      QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("75"), QStringLiteral("--shading"),
+                      QStringLiteral("--legend")})
                      .code,
                  0);
         const QImage withLegend(legend);
@@ -133,21 +134,23 @@ private slots:
 
     void movieWritesATurntable() {
         const QString webm = m_dir.filePath(QStringLiteral("turn.webm"));
-        const Run r = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--frames"), QStringLiteral("8"),
-                           QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--legend")});
+        const Run r = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--frames"),
+                           QStringLiteral("8"), QStringLiteral("--size"), QStringLiteral("64x48"), QStringLiteral("--legend")});
         QVERIFY2(r.code == 0, r.err.constData());
         QVERIFY(r.out.contains("8 frames of 64 x 48"));
         QVERIFY(QFileInfo(webm).size() > 500);
         const QString frames = m_dir.filePath(QStringLiteral("sweep"));
-        QCOMPARE(cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), frames, QStringLiteral("--frames"), QStringLiteral("3"),
-                      QStringLiteral("--size"), QStringLiteral("32x32"), QStringLiteral("--motion"), QStringLiteral("clip")})
+        QCOMPARE(cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), frames, QStringLiteral("--frames"),
+                      QStringLiteral("3"), QStringLiteral("--size"), QStringLiteral("32x32"), QStringLiteral("--motion"), QStringLiteral("clip")})
                      .code,
                  0);
         QCOMPARE(QDir(frames).entryList({QStringLiteral("frame-*.png")}).size(), 3);
-        const Run badPath = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.avi"))});
+        const Run badPath = cli(
+            {QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.avi"))});
         QCOMPARE(badPath.code, 2);
         QVERIFY(badPath.err.contains("x.avi"));
-        const Run badMotion = cli({QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--motion"), QStringLiteral("spin")});
+        const Run badMotion = cli(
+            {QStringLiteral("movie"), QStringLiteral("sample:32"), QStringLiteral("-o"), webm, QStringLiteral("--motion"), QStringLiteral("spin")});
         QCOMPARE(badMotion.code, 2);
         QVERIFY(badMotion.err.contains("--motion"));
     }
@@ -197,15 +200,17 @@ private slots:
         const Run lossy = cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("again.tfi"))});
         QCOMPARE(lossy.code, 0);
         QVERIFY2(lossy.err.contains("cannot hold") && lossy.err.contains("1/255"), lossy.err.constData());
-        QVERIFY(!cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("again.vp.json"))}).err.contains("cannot hold"));
+        QVERIFY(
+            !cli({QStringLiteral("tf"), QStringLiteral("convert"), vp, m_dir.filePath(QStringLiteral("again.vp.json"))}).err.contains("cannot hold"));
     }
 
     void tfConvertPicksAParaViewMapByName() {
         const QString presets = m_dir.filePath(QStringLiteral("presets.json"));
         QFile f(presets);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("[{\"Name\": \"grey\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]},"
-                " {\"Name\": \"cool warm\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [0, 0.23, 0.299, 0.754, 1, 0.706, 0.016, 0.150]}]");
+        f.write(
+            "[{\"Name\": \"grey\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]},"
+            " {\"Name\": \"cool warm\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [0, 0.23, 0.299, 0.754, 1, 0.706, 0.016, 0.150]}]");
         f.close();
         const QString out = m_dir.filePath(QStringLiteral("picked.json"));
         const Run first = cli({QStringLiteral("tf"), QStringLiteral("convert"), presets, out});

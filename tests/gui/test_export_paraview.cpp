@@ -58,7 +58,8 @@ private slots:
         // A 2D TF cannot go: said, with the kind, and nothing claims success.
         const QString tf2 = dir.filePath(QStringLiteral("box.json"));
         QVERIFY(tfd::test::writeFile(tf2, "{\"kind\": \"no-such-kind\"}"));
-        const CliRun bad = cli({QStringLiteral("export-paraview"), QStringLiteral("sample:48"), QStringLiteral("--tf"), tf2, QStringLiteral("-o"), out});
+        const CliRun bad = cli(
+            {QStringLiteral("export-paraview"), QStringLiteral("sample:48"), QStringLiteral("--tf"), tf2, QStringLiteral("-o"), out});
         QCOMPARE(bad.code, 1);
         QVERIFY(bad.err.contains("no-such-kind"));
         QCOMPARE(cli({QStringLiteral("export-paraview"), QStringLiteral("sample:48")}).code, 2);  // no -o
@@ -83,23 +84,24 @@ private slots:
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("Debian's pvbatch renders through X: run under xvfb-run");
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("scene"));
-        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"), QStringLiteral("256x256"), QStringLiteral("--azimuth"),
-                                QStringLiteral("30"), QStringLiteral("--elevation"), QStringLiteral("20")};
+        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"),      QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                                QStringLiteral("30"),        QStringLiteral("--elevation"), QStringLiteral("20")};
         QCOMPARE(cli(QStringList{QStringLiteral("export-paraview")} + scene + QStringList{QStringLiteral("-o"), out}).code, 0);
         const QString ours = dir.filePath(QStringLiteral("ours.png"));
         QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + QStringList{QStringLiteral("-o"), ours}).code, 0);
         const QString off = dir.filePath(QStringLiteral("off.png"));
-        QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("sample:64"), QStringLiteral("--size"), QStringLiteral("256x256"), QStringLiteral("--azimuth"),
-                      QStringLiteral("40"), QStringLiteral("--elevation"), QStringLiteral("20"), QStringLiteral("-o"), off})
-                     .code,
-                 0);
+        QCOMPARE(
+            cli({QStringLiteral("render"), QStringLiteral("sample:64"), QStringLiteral("--size"), QStringLiteral("256x256"),
+                 QStringLiteral("--azimuth"), QStringLiteral("40"), QStringLiteral("--elevation"), QStringLiteral("20"), QStringLiteral("-o"), off})
+                .code,
+            0);
 
         const QString script = out + QStringLiteral("/render.py");
         const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
         const PvRun one = run({pvbatch, script, QStringLiteral("--screenshot"), serial});
         QVERIFY2(one.code == 0 && one.output.contains(QLatin1String("rendered by 1 process")), qPrintable(one.output.right(2000)));
-        const PvRun two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"), QStringLiteral("2"),
-                               pvbatch, script, QStringLiteral("--screenshot"), distributed});
+        const PvRun two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"),
+                               QStringLiteral("2"), pvbatch, script, QStringLiteral("--screenshot"), distributed});
         QVERIFY2(two.code == 0 && two.output.contains(QLatin1String("rendered by 2 process")), qPrintable(two.output.right(2000)));
 
         const QImage a(serial), b(distributed), o(ours), wrong(off);

@@ -1,7 +1,7 @@
 // Sessions, autosave, recovery, TF import/export and the dual-domain probe through the real main
 // window and its GL view.
-#include "ImageCompare.h"
 #include "ExportImageDialog.h"
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MovieDialog.h"
 #include "VolumeView.h"
@@ -15,24 +15,24 @@
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
 
-#include <QDir>
-#include <QFile>
-#include <QSignalSpy>
-#include <QStandardPaths>
-#include <QTemporaryDir>
-#include <QInputDialog>
-#include <QLabel>
-#include <QFrame>
-#include <QTimer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
+#include <QFile>
+#include <QFrame>
+#include <QImage>
+#include <QInputDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QImage>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardItemModel>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <cmath>
 
@@ -265,9 +265,10 @@ private slots:
         const QString path = m_dir.filePath(QStringLiteral("presets.json"));
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("[{\"Name\": \"first\", \"ColorSpace\": \"RGB\", \"RGBPoints\": [-1000, 0, 0, 0, 3000, 1, 1, 1]},"
-                " {\"Name\": \"second\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [-1000, 0.23, 0.299, 0.754, 3000, 0.706, 0.016, 0.150],"
-                " \"Points\": [-1000, 0, 0.5, 0, 3000, 1, 0.5, 0]}]");
+        f.write(
+            "[{\"Name\": \"first\", \"ColorSpace\": \"RGB\", \"RGBPoints\": [-1000, 0, 0, 0, 3000, 1, 1, 1]},"
+            " {\"Name\": \"second\", \"ColorSpace\": \"Diverging\", \"RGBPoints\": [-1000, 0.23, 0.299, 0.754, 3000, 0.706, 0.016, 0.150],"
+            " \"Points\": [-1000, 0, 0.5, 0, 3000, 1, 0.5, 0]}]");
         f.close();
         // The chooser lists both maps; the user picks the second.
         QStringList offered;

@@ -73,8 +73,8 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     QString dataInScript;
     // A reduced copy is a design aid: ParaView gets the full-resolution file whenever it reads it.
     const bool reduced = q.volume->reducedBy > 1;
-    const bool reference =
-        (q.referenceOriginal || reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) && QFileInfo::exists(q.sourcePath);
+    const bool reference = (q.referenceOriginal || reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) &&
+                           QFileInfo::exists(q.sourcePath);
     if (reference) {
         result.dataPath = QFileInfo(q.sourcePath).absoluteFilePath();
         dataInScript = pythonString(result.dataPath);

@@ -117,7 +117,8 @@ std::unique_ptr<TransferFunction1D> parseParaView(const QJsonDocument& doc, std:
         ramp.nodes.push_back({rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
     std::vector<OpacityNode> opacity;
     for (qsizetype i = 0; i < alpha.size(); i += 4)
-        opacity.push_back({alpha[i].toDouble(), float(alpha[i + 1].toDouble()), float(alpha[i + 2].toDouble(0.5)), float(alpha[i + 3].toDouble(0.0))});
+        opacity.push_back(
+            {alpha[i].toDouble(), float(alpha[i + 1].toDouble()), float(alpha[i + 2].toDouble(0.5)), float(alpha[i + 3].toDouble(0.0))});
     auto byX = [](const auto& a, const auto& b) { return a.x < b.x; };
     std::stable_sort(ramp.nodes.begin(), ramp.nodes.end(), byX);
     std::stable_sort(opacity.begin(), opacity.end(), byX);
@@ -396,7 +397,6 @@ QByteArray writeVoreen(const TransferFunction1D& tf) {
     return out;
 }
 
-
 // --- Inviwo .itf -------------------------------------------------------------------------------
 
 // Inviwo's TF (TransferFunction serialised as an "InviwoWorkspace" version 2): points with a
@@ -518,8 +518,12 @@ QStringList TfFormats::nameFilters() {
         for (const QString& suffix : f.suffixes) globs += QStringLiteral(" *") + suffix;
         plugins << f.filter;
     }
-    return QStringList{tr("All transfer functions (%1)").arg(globs),     tr("TF Designer (*.json)"), tr("ParaView colour map (*.pv.json *.json)"),
-                       tr("3D Slicer volume property (*.vp *.vp.json)"), tr("ImageVis3D (*.1dt)"),   tr("Voreen (*.tfi)"),
+    return QStringList{tr("All transfer functions (%1)").arg(globs),
+                       tr("TF Designer (*.json)"),
+                       tr("ParaView colour map (*.pv.json *.json)"),
+                       tr("3D Slicer volume property (*.vp *.vp.json)"),
+                       tr("ImageVis3D (*.1dt)"),
+                       tr("Voreen (*.tfi)"),
                        tr("Inviwo (*.itf)")} +
            plugins;
 }
@@ -649,7 +653,9 @@ QStringList TfFormats::lostIn(const TransferFunction& tf, Format format) {
             lost << tr("the control points: the file holds a table, one entry per data unit up to 4096, without data units");
             break;
         case Format::Voreen: lost << tr("precision: colours and opacities are stored in steps of 1/255"); break;
-        case Format::Inviwo: lost << tr("the data units: positions are stored as fractions of [%1, %2]").arg(fmt(one->range().min), fmt(one->range().max)); break;
+        case Format::Inviwo:
+            lost << tr("the data units: positions are stored as fractions of [%1, %2]").arg(fmt(one->range().min), fmt(one->range().max));
+            break;
         default: break;
     }
     return lost;

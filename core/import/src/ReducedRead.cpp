@@ -13,11 +13,21 @@ namespace tfd::io {
 
 namespace {
 
+// The stream's messages, at namespace scope: tr() here is the readers' ("tfd::io").
+QString truncated(const QString& path) { return tr("%1: truncated: the file ends before the voxels the header promises.").arg(path); }
+QString truncatedCompressed(const QString& path) {
+    return tr("%1: truncated: the compressed data ends before the voxels the header promises.").arg(path);
+}
+QString corrupt(const QString& path, const char* why) {
+    return tr("%1: the compressed data is corrupt (%2).").arg(path, QString::fromLatin1(why ? why : "zlib error"));
+}
+QString noInflate(const QString& path) { return tr("%1: cannot start decompression.").arg(path); }
+
 // Bytes in order from the file's current position, raw or inflated (zlib or gzip headers).
 class PayloadStream {
 public:
     PayloadStream(QFile& file, QString path, bool compressed) : m_file(file), m_path(std::move(path)), m_compressed(compressed) {
-        if (m_compressed && inflateInit2(&m_z, 15 + 32) != Z_OK) fail(tr("%1: cannot start decompression.").arg(m_path));
+        if (m_compressed && inflateInit2(&m_z, 15 + 32) != Z_OK) fail(noInflate(m_path));
         if (m_compressed) m_in.resize(std::size_t(1) << 20);
     }
     ~PayloadStream() {
@@ -28,8 +38,7 @@ public:
 
     void read(char* out, std::size_t bytes) {
         if (!m_compressed) {
-            if (m_file.read(out, qint64(bytes)) != qint64(bytes))
-                fail(tr("%1: truncated: the file ends before the voxels the header promises.").arg(m_path));
+            if (m_file.read(out, qint64(bytes)) != qint64(bytes)) fail(truncated(m_path));
             return;
         }
         m_z.next_out = reinterpret_cast<Bytef*>(out);
@@ -37,15 +46,13 @@ public:
         while (m_z.avail_out > 0) {
             if (m_z.avail_in == 0) {
                 const qint64 n = m_file.read(m_in.data(), qint64(m_in.size()));
-                if (n <= 0) fail(tr("%1: truncated: the compressed data ends before the voxels the header promises.").arg(m_path));
+                if (n <= 0) fail(truncatedCompressed(m_path));
                 m_z.next_in = reinterpret_cast<Bytef*>(m_in.data());
                 m_z.avail_in = uInt(n);
             }
             const int status = inflate(&m_z, Z_NO_FLUSH);
-            if (status == Z_STREAM_END && m_z.avail_out > 0)
-                fail(tr("%1: truncated: the compressed data ends before the voxels the header promises.").arg(m_path));
-            if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR)
-                fail(tr("%1: the compressed data is corrupt (%2).").arg(m_path, QString::fromLatin1(m_z.msg ? m_z.msg : "zlib error")));
+            if (status == Z_STREAM_END && m_z.avail_out > 0) fail(truncatedCompressed(m_path));
+            if (status != Z_OK && status != Z_STREAM_END && status != Z_BUF_ERROR) fail(corrupt(m_path, m_z.msg));
         }
     }
 
@@ -78,8 +85,10 @@ template <class T>
 void store(const std::vector<double>& sums, const std::vector<int>& counts, T* out) {
     for (std::size_t i = 0; i < sums.size(); ++i) {
         const double mean = counts[i] > 0 ? sums[i] / counts[i] : 0.0;
-        if constexpr (std::is_floating_point_v<T>) out[i] = T(mean);
-        else out[i] = T(std::clamp(std::round(mean), double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
+        if constexpr (std::is_floating_point_v<T>)
+            out[i] = T(mean);
+        else
+            out[i] = T(std::clamp(std::round(mean), double(std::numeric_limits<T>::lowest()), double(std::numeric_limits<T>::max())));
     }
 }
 
@@ -128,20 +137,32 @@ std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const 
                 stream.read(row.data(), row.size());
                 const int ry = y / factor;
                 switch (type) {
-                    case ScalarType::UInt8: accumulate<std::uint8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                    case ScalarType::Int8: accumulate<std::int8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                    case ScalarType::UInt16: accumulate<std::uint16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                    case ScalarType::Int16: accumulate<std::int16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                    case ScalarType::UInt32: accumulate<std::uint32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                    case ScalarType::Int32: accumulate<std::int32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
+                    case ScalarType::UInt8:
+                        accumulate<std::uint8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
+                    case ScalarType::Int8:
+                        accumulate<std::int8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
+                    case ScalarType::UInt16:
+                        accumulate<std::uint16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
+                    case ScalarType::Int16:
+                        accumulate<std::int16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
+                    case ScalarType::UInt32:
+                        accumulate<std::uint32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
+                    case ScalarType::Int32:
+                        accumulate<std::int32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
+                        break;
                     case ScalarType::Float32: accumulate<float>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
                 }
             }
         // How many voxels each block got: blocks at the far faces are partial.
         for (int ry = 0; ry < reduced[1]; ++ry)
             for (int rx = 0; rx < reduced[0]; ++rx)
-                counts[std::size_t(ry) * std::size_t(reduced[0]) + std::size_t(rx)] =
-                    slices * std::min(factor, full[1] - ry * factor) * std::min(factor, full[0] - rx * factor);
+                counts[std::size_t(ry) * std::size_t(reduced[0]) + std::size_t(rx)] = slices * std::min(factor, full[1] - ry * factor) *
+                                                                                      std::min(factor, full[0] - rx * factor);
         char* plane = static_cast<char*>(field.data()) + std::size_t(rz) * planeVoxels * size;
         visitTyped(field, [&](auto* p) {
             using T = std::remove_const_t<std::remove_pointer_t<decltype(p)>>;
@@ -160,8 +181,7 @@ void describeReduction(Volume& volume, const Volume::Dimensions& full, int facto
     auto origin = volume.origin();
     // The first block's centre lies (factor - 1) / 2 voxels into the grid along each axis.
     for (int axis = 0; axis < 3; ++axis)
-        for (int row = 0; row < 3; ++row)
-            origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
+        for (int row = 0; row < 3; ++row) origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
     volume.setSpacing({s[0] * factor, s[1] * factor, s[2] * factor});
     volume.setOrigin(origin);
     volume.reducedBy = factor;

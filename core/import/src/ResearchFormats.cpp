@@ -83,8 +83,8 @@ std::shared_ptr<Volume> makeVolume(const Volume::Dimensions& dims, ScalarType ty
 
 // Before any allocation: the data file must be able to hold what the header claims (compressed
 // data cannot inflate more than about 1032:1), and the volume must fit in memory.
-void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed,
-                qint64 offset, bool wholeInMemory = true) {
+void checkClaim(QFile& data, const QString& dataPath, const Volume::Dimensions& dims, ScalarType type, int fieldCount, bool compressed, qint64 offset,
+                bool wholeInMemory = true) {
     std::uint64_t voxels = 0;
     try {
         voxels = Volume::checkedVoxelCount(dims);
@@ -256,8 +256,10 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         if (factor > 1) {
             // Streamed and box-filtered: the whole volume never sits in memory.
-            if (skip == -1 && !gzip) data->seek(data->size() - qint64(Volume::checkedVoxelCount(nrrdDims) * scalarSize(*type)));
-            else if (skip > 0) data->seek(data->pos() + skip);
+            if (skip == -1 && !gzip)
+                data->seek(data->size() - qint64(Volume::checkedVoxelCount(nrrdDims) * scalarSize(*type)));
+            else if (skip > 0)
+                data->seek(data->pos() + skip);
             volume = readReduced(*data, dataPath, nrrdDims, *type, fields["endian"].toLower() == QLatin1String("big"), gzip, factor,
                                  QFileInfo(path).completeBaseName(), control);
             setGeometry(*volume, spacing, origin, direction, path);
@@ -348,8 +350,9 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
         const Volume::Dimensions mhaDims{int(dims[0]), int(dims[1]), int(dims[2])};
         const int factor = reductionFactor(reduce, mhaDims, t->second, 1);
         checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0, factor == 1);
-        auto volume = factor == 1 ? makeVolume(mhaDims, t->second, path)
-                                  : readReduced(*data, dataPath, mhaDims, t->second, msb, compressed, factor, QFileInfo(path).completeBaseName(), control);
+        auto volume = factor == 1
+                          ? makeVolume(mhaDims, t->second, path)
+                          : readReduced(*data, dataPath, mhaDims, t->second, msb, compressed, factor, QFileInfo(path).completeBaseName(), control);
         std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
         std::vector<double> origin = numbers(fields.count("offset")   ? fields["offset"]
                                              : fields.count("origin") ? fields["origin"]
@@ -400,8 +403,9 @@ std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, Job
         const int factor = reductionFactor(reduce, p.dimensions, p.type, 1);
         checkClaim(file, path, p.dimensions, p.type, 1, gz, offset, factor == 1);
         if (!gz) file.seek(offset);
-        auto volume = factor == 1 ? makeVolume(p.dimensions, p.type, path)
-                                  : readReduced(file, path, p.dimensions, p.type, p.bigEndian, gz, factor, QFileInfo(path).completeBaseName(), control);
+        auto volume = factor == 1
+                          ? makeVolume(p.dimensions, p.type, path)
+                          : readReduced(file, path, p.dimensions, p.type, p.bigEndian, gz, factor, QFileInfo(path).completeBaseName(), control);
         try {
             volume->setSpacing(p.spacing);
         } catch (const VolumeError& e) {

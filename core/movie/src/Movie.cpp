@@ -96,7 +96,8 @@ std::optional<MovieResult> Movie::make(const MovieRequest& q, JobControl& contro
     };
     if (!q.volume) return fail(tr("A movie needs a volume."));
     if (q.frames < 1 || q.frames > 100000) return fail(tr("A movie has 1 to 100000 frames (asked: %1).").arg(q.frames));
-    if (q.motion == MovieMotion::HistoryWalk && q.walk.empty()) return fail(tr("A walk through the history needs saved nodes; the history is empty."));
+    if (q.motion == MovieMotion::HistoryWalk && q.walk.empty())
+        return fail(tr("A walk through the history needs saved nodes; the history is empty."));
     if (q.motion != MovieMotion::HistoryWalk && !q.tf) return fail(tr("A movie needs a transfer function."));
     const std::vector<MovieFrame> frames = Movie::frames(q);
 
@@ -145,7 +146,7 @@ std::optional<MovieResult> Movie::make(const MovieRequest& q, JobControl& contro
     const bool finished = writer.finish(&finishError);
     if (cancelled || !renderError.isEmpty() || !encodeError.isEmpty() || !finished) {
         removeOutput(q.path);
-        return fail(cancelled ? tr("Cancelled: %1 was not written.").arg(q.path)
+        return fail(cancelled                ? tr("Cancelled: %1 was not written.").arg(q.path)
                     : !renderError.isEmpty() ? renderError
                     : !encodeError.isEmpty() ? encodeError
                                              : finishError);

@@ -134,7 +134,8 @@ bool MovieWriter::open(const QString& path, QSize size, int framesPerSecond, QSt
     const AVCodec* encoder = avcodec_find_encoder_by_name(d->kind == Kind::Mp4 ? "libx264" : "libvpx-vp9");
     if (r < 0 || !d->format || !encoder) {
         if (error)
-            *error = !encoder ? tr("%1: this FFmpeg has no %2 encoder.").arg(path, d->kind == Kind::Mp4 ? QStringLiteral("H.264 (libx264)") : QStringLiteral("VP9 (libvpx)"))
+            *error = !encoder ? tr("%1: this FFmpeg has no %2 encoder.")
+                                    .arg(path, d->kind == Kind::Mp4 ? QStringLiteral("H.264 (libx264)") : QStringLiteral("VP9 (libvpx)"))
                               : tr("%1: %2").arg(path, averror(r));
         d->release();
         return false;
@@ -175,8 +176,8 @@ bool MovieWriter::open(const QString& path, QSize size, int framesPerSecond, QSt
     d->frame->height = d->size.height();
     d->packet = av_packet_alloc();
     // QImage's RGB32 is B, G, R, A in memory on little-endian machines.
-    d->scale = sws_getContext(d->size.width(), d->size.height(), Q_BYTE_ORDER == Q_LITTLE_ENDIAN ? AV_PIX_FMT_BGRA : AV_PIX_FMT_ARGB,
-                              d->size.width(), d->size.height(), AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    d->scale = sws_getContext(d->size.width(), d->size.height(), Q_BYTE_ORDER == Q_LITTLE_ENDIAN ? AV_PIX_FMT_BGRA : AV_PIX_FMT_ARGB, d->size.width(),
+                              d->size.height(), AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr, nullptr, nullptr);
     if (av_frame_get_buffer(d->frame, 0) < 0 || !d->scale) {
         if (error) *error = tr("%1: out of memory for the frame buffers.").arg(path);
         d->release();

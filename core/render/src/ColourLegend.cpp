@@ -61,8 +61,10 @@ bool paintColourLegend(QImage& image, const TransferFunction1D* tf, const QStrin
     for (int y = 0; y < barHeight; ++y) {
         const double v = r.max - r.span() * (y + 0.5) / barHeight;
         const QPointF pt(barLeft + barWidth * double(std::clamp(tf->evaluate(v).a, 0.f, 1.f)), barTop + y + 0.5);
-        if (y == 0) opacity.moveTo(pt);
-        else opacity.lineTo(pt);
+        if (y == 0)
+            opacity.moveTo(pt);
+        else
+            opacity.lineTo(pt);
     }
     p.setPen(QPen(QColor(255, 255, 255, 200), std::max(1.0, barWidth / 8.0)));
     p.drawPath(opacity);

@@ -52,9 +52,12 @@ Vec3 hsvFromRgb(const Rgb& c) {
     const double v = top, s = top > 0.0 ? range / top : 0.0;
     double h = 0.0;
     if (s > 0.0) {
-        if (r == top) h = (g - b) / range / 6.0;
-        else if (g == top) h = (2.0 + (b - r) / range) / 6.0;
-        else h = (4.0 + (r - g) / range) / 6.0;
+        if (r == top)
+            h = (g - b) / range / 6.0;
+        else if (g == top)
+            h = (2.0 + (b - r) / range) / 6.0;
+        else
+            h = (4.0 + (r - g) / range) / 6.0;
         if (h < 0.0) h += 1.0;
     }
     return {h, s, v};
@@ -93,8 +96,7 @@ double angleBetween(double a, double b) {
 // The hue an unsaturated end takes so that the path towards the saturated one stays smooth.
 double spunHue(const Vec3& saturated, double unsaturatedM) {
     if (saturated[0] >= unsaturatedM - 0.1) return saturated[2];
-    const double spin =
-        saturated[1] * std::sqrt(unsaturatedM * unsaturatedM - saturated[0] * saturated[0]) / (saturated[0] * std::sin(saturated[1]));
+    const double spin = saturated[1] * std::sqrt(unsaturatedM * unsaturatedM - saturated[0] * saturated[0]) / (saturated[0] * std::sin(saturated[1]));
     return saturated[2] > -0.3 * kPi ? saturated[2] + spin : saturated[2] - spin;
 }
 
@@ -111,8 +113,10 @@ Rgb diverging(double s, const Rgb& a, const Rgb& b) {
             s = 2.0 * s - 1.0;
         }
     }
-    if (m1[1] < 0.05 && m2[1] > 0.05) m1[2] = spunHue(m2, m1[0]);
-    else if (m2[1] < 0.05 && m1[1] > 0.05) m2[2] = spunHue(m1, m2[0]);
+    if (m1[1] < 0.05 && m2[1] > 0.05)
+        m1[2] = spunHue(m2, m1[0]);
+    else if (m2[1] < 0.05 && m1[1] > 0.05)
+        m2[2] = spunHue(m1, m2[0]);
     Vec3 m;
     for (int i = 0; i < 3; ++i) m[i] = (1.0 - s) * m1[i] + s * m2[i];
     return rgbFromLab(labFromMsh(m));
@@ -151,8 +155,10 @@ double shaped(double a, double b, double s, float midpoint, float sharpness) {
     if (sharpness > 0.99f) return s < 0.5 ? a : b;
     if (sharpness < 0.01f) return a + (b - a) * s;
     const double power = 1.0 + 10.0 * sharpness;
-    if (s < 0.5) s = 0.5 * std::pow(2.0 * s, power);
-    else if (s > 0.5) s = 1.0 - 0.5 * std::pow(2.0 * (1.0 - s), power);
+    if (s < 0.5)
+        s = 0.5 * std::pow(2.0 * s, power);
+    else if (s > 0.5)
+        s = 1.0 - 0.5 * std::pow(2.0 * (1.0 - s), power);
     const double ss = s * s, sss = ss * s;
     const double tangent = (1.0 - sharpness) * (b - a);
     return (2 * sss - 3 * ss + 1) * a + (-2 * sss + 3 * ss) * b + (2 * sss - 3 * ss + s) * tangent;
@@ -282,7 +288,8 @@ const std::vector<ColourMap>& ColourMap::all() {
             map.ramp.space = colourSpaceByName(o.value("ColorSpace").toString()).value_or(ColourSpace::RGB);
             const QJsonArray rgb = o.value("RGBPoints").toArray();
             for (qsizetype i = 0; i + 3 < rgb.size(); i += 4)
-                map.ramp.nodes.push_back({rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
+                map.ramp.nodes.push_back(
+                    {rgb[i].toDouble(), {float(rgb[i + 1].toDouble()), float(rgb[i + 2].toDouble()), float(rgb[i + 3].toDouble())}});
             if (map.ramp.nodes.size() < 2) continue;
             // Over [0, 1], whatever range ParaView stored it for.
             const double lo = map.ramp.nodes.front().x, span = map.ramp.nodes.back().x - lo;

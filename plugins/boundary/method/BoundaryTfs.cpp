@@ -90,12 +90,15 @@ static Rgba materialColour(double value, const TfGenerationParameters& params, V
 }
 
 bool setPalette(const QString& name, TfGenerationParameters& params) {
-    if (name == QLatin1String("random")) params.colours = BoundaryColours::Random;
-    else if (name == QLatin1String("tissue")) params.colours = BoundaryColours::Tissue;
+    if (name == QLatin1String("random"))
+        params.colours = BoundaryColours::Random;
+    else if (name == QLatin1String("tissue"))
+        params.colours = BoundaryColours::Tissue;
     else if (const ColourMap* map = ColourMap::byId(name)) {
         params.colours = BoundaryColours::Map;
         params.colourMap = map->id;
-    } else return false;
+    } else
+        return false;
     return true;
 }
 

@@ -1,6 +1,6 @@
 #include "MapTransferFunction.h"
-#include "tfd/ColourMaps.h"
 #include "SomReduction.h"
+#include "tfd/ColourMaps.h"
 
 #include <QByteArray>
 #include <QJsonObject>

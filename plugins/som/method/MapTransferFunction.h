@@ -33,7 +33,7 @@ enum class MapColourSource { Constant, MapCoordinates, WeightElements, ColourMap
 struct MapColouring {
     MapColourSource source = MapColourSource::Constant;
     QColor colour{230, 200, 160};
-    std::array<int, 3> elements{0, 1, 2};  // weight-vector elements feeding R, G, B (-1: none)
+    std::array<int, 3> elements{0, 1, 2};           // weight-vector elements feeding R, G, B (-1: none)
     QString colourMap = QStringLiteral("viridis");  // for MapColourSource::ColourMap
 };
 

@@ -24,10 +24,10 @@ struct ParaViewExportRequest {
     const Volume* volume = nullptr;
     const TransferFunction* tf = nullptr;
     ViewState view;
-    RenderOptions render;   // size, step, shading, lighting, background
-    QString sourcePath;     // the volume's file, for referencing it instead of copying
+    RenderOptions render;            // size, step, shading, lighting, background
+    QString sourcePath;              // the volume's file, for referencing it instead of copying
     bool referenceOriginal = false;  // point the script at sourcePath when ParaView reads its format
-    QString directory;      // created if missing
+    QString directory;               // created if missing
 };
 
 struct ParaViewExportResult {

@@ -21,10 +21,10 @@ struct TFHOST_EXPORT PluginSpec {
     enum class State { Found, Loaded, Initialized, Failed };
     QString file;
     QString id, name, version, compatVersion, description, category;
-    QString dockArea;      // optional metadata: "left", "right" or "bottom" (the default)
+    QString dockArea;        // optional metadata: "left", "right" or "bottom" (the default)
     bool dockFront = false;  // optional metadata: the panel is the front tab of its area at first
-    QStringList commands;  // metadata: the CLI commands it provides
-    QStringList kinds;     // the TF kinds it registered in initialize(), unregistered at shutdown
+    QStringList commands;    // metadata: the CLI commands it provides
+    QStringList kinds;       // the TF kinds it registered in initialize(), unregistered at shutdown
     State state = State::Found;
     QString error;                         // why it failed, for the user
     TFDesignerPlugin* instance = nullptr;  // owned by its loader

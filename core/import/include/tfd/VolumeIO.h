@@ -64,7 +64,6 @@ private:
     static std::shared_ptr<Volume> openReduced(const QString& source, int reduce, JobControl& control, QString* error);
 
 public:
-
     // Writes .nrrd (gzip), .nhdr (+ .raw.gz), .mha, .mhd (+ .raw) or .nii / .nii.gz, with the
     // full geometry; several fields become a 4D NRRD or NIfTI.
     static bool write(const Volume& volume, const QString& path, QString* error);

@@ -30,8 +30,8 @@ struct MovieFrame {
 struct MovieRequest {
     std::shared_ptr<const Volume> volume;
     MovieMotion motion = MovieMotion::Azimuth;
-    ViewState start;                                  // the camera and clipping plane to start from
-    std::shared_ptr<const TransferFunction> tf;       // for the motions that keep one TF
+    ViewState start;                                            // the camera and clipping plane to start from
+    std::shared_ptr<const TransferFunction> tf;                 // for the motions that keep one TF
     std::vector<std::shared_ptr<const TransferFunction>> walk;  // HistoryWalk: the nodes' TFs, in order
     int frames = 120;
     int framesPerSecond = 30;

@@ -60,8 +60,7 @@ TFCORE_EXPORT float opacityAt(const std::vector<OpacityNode>& nodes, double x);
 
 /// Piecewise-linear RGBA points within `tolerance` (per channel, 0..1) of the colour ramp and
 /// the opacity curve; every node of both is a point, jumps are two points a hair apart.
-TFCORE_EXPORT std::vector<ControlPoint> linearise(const ColourRamp& colour, const std::vector<OpacityNode>& opacity,
-                                                  float tolerance = 0.25f / 255.f);
+TFCORE_EXPORT std::vector<ControlPoint> linearise(const ColourRamp& colour, const std::vector<OpacityNode>& opacity, float tolerance = 0.25f / 255.f);
 
 /// A colour map offered as a preset: ParaView's definition over [0, 1], with where it comes from.
 struct TFCORE_EXPORT ColourMap {
