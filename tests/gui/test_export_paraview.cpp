@@ -100,8 +100,15 @@ private slots:
         const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
         const PvRun one = run({pvbatch, script, QStringLiteral("--screenshot"), serial});
         QVERIFY2(one.code == 0 && one.output.contains(QLatin1String("rendered by 1 process")), qPrintable(one.output.right(2000)));
-        const PvRun two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"),
-                               QStringLiteral("2"), pvbatch, script, QStringLiteral("--screenshot"), distributed});
+        // Two ranks opening their X connections at once sometimes lose one under Xvfb ("bad X
+        // server connection", ParaView's abort, not ours): that start is tried again, twice at most.
+        PvRun two{-1, {}};
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"), QStringLiteral("2"),
+                       pvbatch, script, QStringLiteral("--screenshot"), distributed});
+            if (two.code == 0 || !two.output.contains(QLatin1String("bad X server connection"))) break;
+            qInfo("mpiexec pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
+        }
         QVERIFY2(two.code == 0 && two.output.contains(QLatin1String("rendered by 2 process")), qPrintable(two.output.right(2000)));
 
         const QImage a(serial), b(distributed), o(ours), wrong(off);
