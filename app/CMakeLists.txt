@@ -2,7 +2,7 @@
 # executable and the tfdesigner-cli command-line tool.
 # The GL volume renderer: shared by the shell (the 3D view, export, GL thumbnails) and the CLI's
 # bench-render.
-qt_add_library(tfd_glrender STATIC render/GlVolumeRenderer.cpp render/GlVolumeRenderer.h
+qt_add_library(tfd_glrender STATIC render/GlVolumeRenderer.cpp render/GlVolumeRenderer.h render/LevelOfDetail.cpp render/LevelOfDetail.h
   render/OffscreenRenderer.cpp render/OffscreenRenderer.h)
 target_include_directories(tfd_glrender PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 qt_add_resources(tfd_glrender tfd_shaders PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

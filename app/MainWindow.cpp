@@ -627,13 +627,33 @@ bool MainWindow::importTransferFunction(const QString& path) {
     }
     m_doc.editTransferFunction(std::move(tf), map.isEmpty() ? tr("Import %1").arg(QFileInfo(path).fileName())
                                                             : tr("Import %1 from %2").arg(map, QFileInfo(path).fileName()));
+    // Slicer keeps the shading with the TF: the view takes it, and says so.
+    if (const auto shading = TfFormats::slicerShading(path)) {
+        gl::RenderSettings settings = m_view->settings();
+        settings.shading = shading->shade;
+        settings.lighting.ambient = shading->ambient;
+        settings.lighting.diffuse = shading->diffuse;
+        settings.lighting.specular = shading->specular;
+        settings.lighting.shininess = shading->power;
+        m_view->setSettings(settings);
+        showNotice(tr("Imported %1 with its shading: %2, ambient %3, diffuse %4, specular %5, power %6 (View > Rendering).")
+                       .arg(QFileInfo(path).fileName(), shading->shade ? tr("on") : tr("off"))
+                       .arg(double(shading->ambient))
+                       .arg(double(shading->diffuse))
+                       .arg(double(shading->specular))
+                       .arg(double(shading->power)));
+    }
     statusBar()->showMessage(tr("Imported %1").arg(path), 5000);
     return true;
 }
 
 bool MainWindow::exportTransferFunction(const QString& path) {
     QString error;
-    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error)) {
+    // Slicer's files keep the view's shading too.
+    const gl::RenderSettings& settings = m_view->settings();
+    const SlicerShading shading{settings.shading, settings.lighting.ambient, settings.lighting.diffuse, settings.lighting.specular,
+                                settings.lighting.shininess};
+    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error, std::nullopt, &shading)) {
         showError(tr("Export Transfer Function"), error);
         return false;
     }
@@ -647,11 +667,15 @@ bool MainWindow::exportTransferFunction(const QString& path) {
     return true;
 }
 
+void MainWindow::setAutosaveSchedule(int delayMs, int minIntervalMs) {
+    m_autosaveDelayMs = std::max(0, delayMs);
+    m_autosaveIntervalMs = std::max(m_autosaveDelayMs, minIntervalMs);
+}
+
 void MainWindow::scheduleAutosave() {
     if (m_autosave->isActive() || !m_doc.volume()) return;
-    constexpr qint64 kMinInterval = 60'000, kDelay = 3'000;
-    const qint64 since = m_sinceAutosave.isValid() ? m_sinceAutosave.elapsed() : kMinInterval;
-    m_autosave->start(int(std::max(kDelay, kMinInterval - since)));
+    const qint64 since = m_sinceAutosave.isValid() ? m_sinceAutosave.elapsed() : m_autosaveIntervalMs;
+    m_autosave->start(int(std::max<qint64>(m_autosaveDelayMs, m_autosaveIntervalMs - since)));
 }
 
 bool MainWindow::autosaveNow() {

@@ -75,6 +75,9 @@ public:
     void exportMovie();
     // Writes the recovery file now (autosave does this on its own after changes).
     bool autosaveNow();
+    // Autosave's schedule: `delay` after a change, at most once per `minInterval` (3 s and 60 s;
+    // tests shorten them to see the timer fire).
+    void setAutosaveSchedule(int delayMs, int minIntervalMs);
     // Offers the recovery files crashed sessions left behind; returns whether one was opened.
     // TFD_RECOVERY=accept|discard answers without asking (tests, scripts).
     bool offerRecovery();
@@ -140,6 +143,7 @@ private:
     int m_loadJob = 0;
     int m_scanJob = 0;
     QTimer* m_autosave = nullptr;
+    int m_autosaveDelayMs = 3'000, m_autosaveIntervalMs = 60'000;
     QElapsedTimer m_sinceAutosave;
 };
 

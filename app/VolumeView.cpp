@@ -1,5 +1,7 @@
 #include "VolumeView.h"
 
+#include <QElapsedTimer>
+
 #include "tfd/Commands.h"
 #include "tfd/Probe.h"
 
@@ -136,11 +138,13 @@ void VolumeView::setMapHighQuality(bool on) {
 
 gl::RenderSettings VolumeView::frameSettings(bool interactive) const {
     gl::RenderSettings s = m_settings;
-    // A quarter of the samples (or slices; pre-integration keeps thin features) at 0.4 of the resolution while the user drags keeps
-    // software GL interactive; the full frame follows when the drag pauses or ends.
+    // While the user drags, the share of samples (or slices; pre-integration keeps thin features)
+    // and pixels that the measured frame time allows for the target rate; the full frame follows
+    // when the drag pauses or ends.
     if (interactive) {
-        s.stepVoxels = std::max(s.stepVoxels * 4.f, 2.f);
-        s.resolutionScale = 0.4f;
+        const gl::LevelOfDetail::Reduction r = m_lod.reduction();
+        s.stepVoxels *= r.stepFactor;
+        s.resolutionScale = r.resolutionScale;
     }
     return s;
 }
@@ -196,7 +200,20 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
 }
 
-void VolumeView::paintGL() { drawVolume(size() * devicePixelRatioF(), interactiveNow()); }
+void VolumeView::paintGL() {
+    const bool interactive = interactiveNow();
+    if (!interactive) {
+        drawVolume(size() * devicePixelRatioF(), false);
+        return;
+    }
+    // An interactive frame is timed to the end of its drawing (glFinish: GL otherwise returns
+    // before the work is done), and the next one adapts to it.
+    QElapsedTimer clock;
+    clock.start();
+    drawVolume(size() * devicePixelRatioF(), true);
+    context()->functions()->glFinish();
+    m_lod.measured(double(clock.nsecsElapsed()) * 1e-6);
+}
 
 QImage VolumeView::renderImage(QSize size, bool interactive) {
     size = size.boundedTo(QSize(16384, 16384)).expandedTo(QSize(1, 1));

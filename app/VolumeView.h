@@ -6,6 +6,7 @@
 // drawn is named over the view with the reason.
 
 #include "render/GlVolumeRenderer.h"
+#include "render/LevelOfDetail.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
@@ -45,9 +46,10 @@ public:
     QString notice() const { return m_renderer.notice(); }
     // Slices drawn in the last frame by the slicer back-end (0 for the ray caster).
     int lastSliceCount() const { return m_lastSlices; }
-    // The settings of a frame: `interactive` (the user drags and has not paused) takes about a
-    // quarter of the samples or slices at 0.4 of the resolution.
+    // The settings of a frame: `interactive` (the user drags and has not paused) takes the share
+    // of samples and pixels the level of detail chose from the last frames' measured times.
     gl::RenderSettings frameSettings(bool interactive) const;
+    gl::LevelOfDetail& levelOfDetail() { return m_lod; }
     // Coordinate lookups (map TFs): evaluate the lookup at every voxel into an RGBA volume (shaded
     // by its opacity gradient) instead of per sample; while the user drags or previews, the
     // per-sample path is used.
@@ -84,6 +86,7 @@ private:
     InteractionState* m_interaction;
     gl::GlVolumeRenderer m_renderer;
     gl::RenderSettings m_settings;
+    gl::LevelOfDetail m_lod;
     bool m_volumeDirty = true, m_tfDirty = true;
     bool m_glOk = false;
     QString m_glDescription;

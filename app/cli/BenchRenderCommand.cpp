@@ -1,6 +1,7 @@
 #include "BenchRenderCommand.h"
 #include "CliOutput.h"
 
+#include "render/LevelOfDetail.h"
 #include "render/OffscreenRenderer.h"
 
 #include "tfd/CpuRenderer.h"
@@ -38,6 +39,7 @@ struct BenchOptions {
     double azimuthStep = 2.0;
     QString mode;  // pre-integration: post, simplified, full
     tfd::gl::RenderSettings settings;
+    bool interactive = false;  // frames adapt as the view's do while the user drags
     bool json = false;
 };
 
@@ -62,7 +64,8 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                                        QStringLiteral("full"));
     const QCommandLineOption interactiveOption(
         QStringLiteral("interactive"),
-        text("The reduced settings the view uses while the user rotates (a quarter of the samples, 0.4 of the resolution)."));
+        text("Frames as the view draws them while the user rotates: samples and resolution adapted to the measured frame time for 20 "
+             "frames per second (the view's level of detail)."));
     const QCommandLineOption noSkipOption(QStringLiteral("no-skipping"), text("Ray caster without empty-space skipping."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
@@ -105,15 +108,13 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                        : o.mode == QLatin1String("simplified") ? tfd::gl::PreIntegrationMode::Simplified
                                                                : tfd::gl::PreIntegrationMode::Full;
     s.emptySpaceSkipping = !parser.isSet(noSkipOption);
-    if (parser.isSet(interactiveOption)) {  // as VolumeView::frameSettings
-        s.stepVoxels = std::max(s.stepVoxels * 4.f, 2.f);
-        s.resolutionScale = 0.4f;
-    }
+    o.interactive = parser.isSet(interactiveOption);
     return o;
 }
 
 struct Timings {
     double uploadMs = 0, msPerFrame = 0, editToFrameMs = 0, thumbnailsMs = 0, thumbnailsCpuMs = 0, fullTableMs = 0;
+    double lodQuality = 1.0, lodResolution = 1.0, lodStepFactor = 1.0;  // where --interactive settled
     int slices = 0;
     QImage last;
 };
@@ -144,14 +145,28 @@ void timeFrames(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, tfd::View
     gl.finish();
     std::vector<double> times;
     QElapsedTimer timer;
-    for (int i = 0; i < o.frames; ++i) {
+    // --interactive: the view's level of detail, settling over the first frames (not timed).
+    tfd::gl::LevelOfDetail lod;
+    const int settle = o.interactive ? 8 : 0;
+    for (int i = 0; i < o.frames + settle; ++i) {
         view.camera.azimuth = float(std::fmod(o.azimuthStep * (i + 1), 360.0));
+        tfd::gl::RenderSettings settings = o.settings;
+        if (o.interactive) {
+            const auto r = lod.reduction();
+            settings.stepVoxels *= r.stepFactor;
+            settings.resolutionScale = r.resolutionScale;
+        }
         timer.restart();
-        t.slices = gl.renderer().draw(o.size, view, o.settings);
+        t.slices = gl.renderer().draw(o.size, view, settings);
         gl.finish();
-        times.push_back(msSince(timer));
+        const double ms = msSince(timer);
+        if (o.interactive) lod.measured(ms);
+        if (i >= settle) times.push_back(ms);
     }
     t.msPerFrame = median(times);
+    t.lodQuality = lod.quality();
+    t.lodResolution = lod.reduction().resolutionScale;
+    t.lodStepFactor = lod.reduction().stepFactor;
     t.last = gl.image();
 }
 
@@ -239,6 +254,10 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                                            {"thumbnails36Ms", t.thumbnailsMs},
                                            {"thumbnails36CpuMs", t.thumbnailsCpuMs},
                                            {"downsampleNotice", notice},
+                                           {"interactive", o.interactive},
+                                           {"lodQuality", t.lodQuality},
+                                           {"lodResolution", t.lodResolution},
+                                           {"lodStepFactor", t.lodStepFactor},
                                            {"litPixels", litPixels(t.last, s.background)}})
                      .toJson(QJsonDocument::Compact)
               << Qt::endl;
@@ -257,6 +276,12 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                  .arg(t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0, 0, 'f', 1)
                  .arg(t.slices ? text(", %1 slices").arg(t.slices) : QString())
           << Qt::endl;
+    if (o.interactive)
+        out() << text("level of detail settled at %1 of the full cost: resolution x%2, step x%3")
+                     .arg(t.lodQuality, 0, 'f', 3)
+                     .arg(t.lodResolution, 0, 'f', 2)
+                     .arg(t.lodStepFactor, 0, 'f', 2)
+              << Qt::endl;
     out() << text("TF edit to frame: %1 ms; full pre-integration table: %2 ms; upload: %3 ms; on %4")
                  .arg(t.editToFrameMs, 0, 'f', 1)
                  .arg(t.fullTableMs, 0, 'f', 2)

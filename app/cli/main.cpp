@@ -185,8 +185,10 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
     }
     QString error;
     auto tf = cli::readTransferFunction(args[1], map, r, &error);
+    // Slicer to Slicer keeps the shading the file records.
+    const std::optional<tfd::SlicerShading> shading = tfd::TfFormats::slicerShading(args[1]);
     const bool written = tf && (kindFormat ? tfd::TfFormats::writeWith(*kindFormat, *tf, args[2], &error)
-                                           : tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat));
+                                           : tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat, shading ? &*shading : nullptr));
     if (!written) {
         err() << error << Qt::endl;
         return 1;

@@ -2,6 +2,7 @@
 // export read back gives the same table within the format's precision.
 #include "tfd/TfFormats.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -36,6 +37,36 @@ float maxTableError(const TransferFunction1D& a, const TransferFunction1D& b) {
 class TestTfFormats : public QObject {
     Q_OBJECT
 private slots:
+    void slicerShadingIsReadAndWrittenBack() {
+        QTemporaryDir dir;
+        const QString vp = dir.filePath(QStringLiteral("in.vp"));
+        QFile f(vp);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("1\n0\n0.35\n0.6\n0.45\n24\n4 -1000 0 3000 1\n4 0 1 255 1\n8 -1000 0 0 0 3000 1 1 1\n");
+        f.close();
+        const auto shading = TfFormats::slicerShading(vp);
+        QVERIFY(shading);
+        QCOMPARE(shading->shade, false);
+        QCOMPARE(shading->ambient, 0.35f);
+        QCOMPARE(shading->power, 24.f);
+        QString error;
+        auto tf = TfFormats::readAny(vp, std::nullopt, &error);
+        QVERIFY2(tf, qPrintable(error));
+        // Written back with it, in both of Slicer's formats; read again, the same.
+        for (const char* name : {"out.vp", "out.vp.json"}) {
+            const QString out = dir.filePath(QLatin1String(name));
+            QVERIFY2(TfFormats::writeAny(*tf, out, &error, std::nullopt, &*shading), qPrintable(error));
+            QCOMPARE(TfFormats::slicerShading(out), shading);
+        }
+        // Without one, Slicer's usual values; other formats have none.
+        const QString plain = dir.filePath(QStringLiteral("plain.vp"));
+        QVERIFY(TfFormats::writeAny(*tf, plain, &error));
+        QCOMPARE(TfFormats::slicerShading(plain), std::optional<SlicerShading>(SlicerShading{}));
+        const QString pv = dir.filePath(QStringLiteral("x.pv.json"));
+        QVERIFY(TfFormats::writeAny(*tf, pv, &error));
+        QVERIFY(!TfFormats::slicerShading(pv));
+    }
+
     void formatsByName() {
         QCOMPARE(TfFormats::formatForPath(QStringLiteral("a/b.VP.json")), std::optional<F>(F::SlicerJson));
         QCOMPARE(TfFormats::formatForPath(QStringLiteral("x.vp")), std::optional<F>(F::SlicerVp));

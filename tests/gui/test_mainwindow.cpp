@@ -2,6 +2,7 @@
 // has its dock, a TF edit made with the mouse on the manual editor undoes and redoes through the
 // Edit menu's actions, the history panel saves a node, broken plugins do not stop the shell, and a
 // screenshot of the window is written to the test output.
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
@@ -381,6 +382,41 @@ private slots:
         QVERIFY2(coloured > slice.width() * slice.height() / 10, qPrintable(QString::number(coloured)));
         const QImage shot = w.grab().toImage();
         QVERIFY(shot.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/som-designer.png")));
+    }
+
+    void colourMapPresetAndLegendOnARealCt() {
+        // The Philips head CT, as a user would: Presets > Inferno on the CT default TF, then an
+        // exported image with its colour legend in HU (saved as docs/screenshots/colourmap-ct.png).
+        const QString ct = QStringLiteral(TFD_SHARED_DATA "/ct-philips-head-5mm");
+        if (!QDir(ct).exists()) QSKIP("the Philips head CT (../shared/data) is not here");
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(tfd::test::openAndWait(w, ct));
+        QCOMPARE(w.document().volume()->modality, QStringLiteral("CT"));
+        w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual"))->raise();
+        auto* presets = w.findChild<QComboBox*>(QStringLiteral("presetCombo"));
+        QVERIFY(presets);
+        const int inferno = presets->findData(QStringLiteral("colourmap:inferno"));
+        QVERIFY(inferno > 0);
+        const TransferFunction1D before = *w.document().transferFunction1D();
+        emit presets->activated(inferno);
+        const TransferFunction1D* after = w.document().transferFunction1D();
+        QVERIFY(after && !after->equals(before));
+        // Bone (1000 HU) shows, and in inferno's pale yellow end; the opacity curve is the same.
+        QCOMPARE(after->evaluate(1000.0).a, before.evaluate(1000.0).a);
+        QTest::qWait(300);
+        const QString path = QStringLiteral(TFD_TEST_OUTPUT_DIR "/colourmap-ct.png");
+        QVERIFY(w.exportImageTo(path, QSize(960, 720), true));
+        const QImage image(path);
+        QCOMPARE(image.size(), QSize(960, 720));
+        // The legend's bar: a column of inferno colours near the right edge, dark at the bottom.
+        int legendColumn = -1;
+        for (int x = 959; x > 700 && legendColumn < 0; --x)
+            if (image.pixelColor(x, 360).red() > 120 && image.pixelColor(x, 520).red() < image.pixelColor(x, 200).red()) legendColumn = x;
+        QVERIFY2(legendColumn > 0, "no legend bar near the right edge");
+        QVERIFY(tfd::test::pixelsShowingVolume(image) > 20000);
     }
 };
 

@@ -19,6 +19,7 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFrame>
 #include <QImage>
@@ -162,6 +163,22 @@ private slots:
         QSignalSpy failed(&w, &MainWindow::openFailed);
         QVERIFY(!w.importTransferFunction(m_dir.filePath(QStringLiteral("missing.vp"))));
 
+        // A Slicer file's shading comes with it: the view takes it and says so.
+        const QString vp = m_dir.filePath(QStringLiteral("shaded.vp"));
+        QFile vpFile(vp);
+        QVERIFY(vpFile.open(QIODevice::WriteOnly));
+        vpFile.write("1\n1\n0.4\n0.5\n0.6\n20\n4 -1000 0 3000 1\n4 0 1 255 1\n8 -1000 0 0 0 3000 1 1 1\n");
+        vpFile.close();
+        QVERIFY(w.importTransferFunction(vp));
+        QVERIFY(w.view()->settings().shading);
+        QCOMPARE(w.view()->settings().lighting.ambient, 0.4f);
+        QCOMPARE(w.view()->settings().lighting.shininess, 20.f);
+        QVERIFY(w.findChild<QFrame*>(QStringLiteral("workspaceBanner"))->findChild<QLabel*>()->text().contains(QLatin1String("ambient 0.4")));
+        // ... and goes back out with the view's settings.
+        const QString back = m_dir.filePath(QStringLiteral("back.vp.json"));
+        QVERIFY(w.exportTransferFunction(back));
+        QCOMPARE(TfFormats::slicerShading(back)->diffuse, 0.5f);
+
         // Voreen keeps 8 bits a channel: the export says so over the view.
         auto* banner = w.findChild<QFrame*>(QStringLiteral("workspaceBanner"));
         QVERIFY(banner);
@@ -292,6 +309,32 @@ private slots:
         QTimer::singleShot(0, &w, [&] { w.findChild<QInputDialog*>(QStringLiteral("paraViewMapChooser"))->reject(); });
         QVERIFY(!w.importTransferFunction(path));
         QCOMPARE(w.document().undoStack()->count(), steps);
+    }
+
+    void autosaveFiresByItsTimer() {
+        MainWindow w;
+        w.show();
+        QVERIFY(openSample(w));
+        QFile::remove(Session::recoveryPath());
+        // The schedule shortened: 200 ms after a change, at most once a second.
+        w.setAutosaveSchedule(200, 1000);
+        QElapsedTimer clock;
+        clock.start();
+        w.document().editTransferFunction(edited(w.document(), 80.0), QStringLiteral("change"));
+        QVERIFY(!QFile::exists(Session::recoveryPath()));  // not at once: after the delay
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(Session::recoveryPath()), 10000);
+        QVERIFY(clock.elapsed() >= 150);
+        QString error;
+        const auto loaded = Session::load(Session::recoveryPath(), &error);
+        QVERIFY2(loaded, qPrintable(error));
+        QVERIFY(loaded->tf->equals(w.document().transferFunction()));
+        // A second change within the interval waits for the interval, then lands too.
+        const QDateTime first = QFileInfo(Session::recoveryPath()).lastModified();
+        QTest::qWait(20);
+        w.document().editTransferFunction(edited(w.document(), 120.0), QStringLiteral("again"));
+        QTest::qWait(400);
+        QCOMPARE(QFileInfo(Session::recoveryPath()).lastModified(), first);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(Session::recoveryPath()).lastModified() > first, 10000);
     }
 
     void autosaveAndRecoveryAfterACrash() {

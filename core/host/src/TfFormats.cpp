@@ -191,7 +191,37 @@ std::unique_ptr<TransferFunction1D> parseSlicerVp(const QByteArray& data, std::o
     return make(merge(std::move(c)), range);
 }
 
-QByteArray writeSlicerVp(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr) {
+// Lines 2 to 6 of a .vp: shade, ambient, diffuse, specular, specular power.
+std::optional<SlicerShading> shadingOfVp(const QByteArray& data) {
+    QList<QByteArray> lines;
+    for (const QByteArray& l : data.split('\n'))
+        if (!l.trimmed().isEmpty()) lines.append(l.trimmed());
+    if (lines.size() < 6) return std::nullopt;
+    bool ok[5] = {};
+    SlicerShading s;
+    s.shade = lines[1].toInt(&ok[0]) != 0;
+    s.ambient = lines[2].toFloat(&ok[1]);
+    s.diffuse = lines[3].toFloat(&ok[2]);
+    s.specular = lines[4].toFloat(&ok[3]);
+    s.power = lines[5].toFloat(&ok[4]);
+    if (!std::all_of(std::begin(ok), std::end(ok), [](bool b) { return b; })) return std::nullopt;
+    return s;
+}
+
+std::optional<SlicerShading> shadingOfSlicerJson(const QJsonDocument& doc) {
+    const QJsonObject comp = doc.object().value("volumeProperties").toArray().first().toObject().value("components").toArray().first().toObject();
+    if (!comp.contains("shade") && !comp.contains("lighting")) return std::nullopt;
+    const QJsonObject l = comp.value("lighting").toObject();
+    SlicerShading s;
+    s.shade = comp.value("shade").toBool(s.shade);
+    s.ambient = float(l.value("ambient").toDouble(s.ambient));
+    s.diffuse = float(l.value("diffuse").toDouble(s.diffuse));
+    s.specular = float(l.value("specular").toDouble(s.specular));
+    s.power = float(l.value("specularPower").toDouble(s.power));
+    return s;
+}
+
+QByteArray writeSlicerVp(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr, const SlicerShading* shading = nullptr) {
     QString opacity, colour;
     for (const auto& p : tf.points()) {
         opacity += QStringLiteral(" %1 %2").arg(fmt(p.value), fmt(p.colour.a));
@@ -200,14 +230,23 @@ QByteArray writeSlicerVp(const TransferFunction1D& tf, const GradientCurve* grad
     const auto n = tf.points().size();
     QString out;
     QTextStream s(&out);
-    // Linear interpolation, shading on, Slicer's usual lighting; the gradient opacity given, or
+    // Linear interpolation, the shading given (or Slicer's usual); the gradient opacity given, or
     // none (0 -> 1).
+    const SlicerShading sh = shading ? *shading : SlicerShading{};
     QString gradientLine = QStringLiteral("4 0 1 255 1");
     if (gradient && !gradient->empty()) {
         gradientLine = QString::number(2 * gradient->size());
         for (const auto& [g, a] : *gradient) gradientLine += QStringLiteral(" %1 %2").arg(fmt(g), fmt(a));
     }
-    s << "1\n1\n0.2\n0.9\n0.3\n10\n" << 2 * n << opacity << "\n" << gradientLine << "\n" << 4 * n << colour << "\n";
+    s << "1\n"
+      << (sh.shade ? 1 : 0) << "\n"
+      << fmt(sh.ambient) << "\n"
+      << fmt(sh.diffuse) << "\n"
+      << fmt(sh.specular) << "\n"
+      << fmt(sh.power) << "\n"
+      << 2 * n << opacity << "\n"
+      << gradientLine << "\n"
+      << 4 * n << colour << "\n";
     return out.toUtf8();
 }
 
@@ -239,7 +278,8 @@ std::unique_ptr<TransferFunction1D> parseSlicerJson(const QJsonDocument& doc, st
     return make(merge(std::move(c)), range);
 }
 
-QByteArray writeSlicerJson(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr) {
+QByteArray writeSlicerJson(const TransferFunction1D& tf, const GradientCurve* gradient = nullptr, const SlicerShading* shading = nullptr) {
+    const SlicerShading sh = shading ? *shading : SlicerShading{};
     QJsonArray op, col, grad;
     if (gradient)
         for (const auto& [g, a] : *gradient) grad.append(QJsonObject{{"x", g}, {"y", double(a)}, {"midpoint", 0.5}, {"sharpness", 0.0}});
@@ -252,8 +292,11 @@ QByteArray writeSlicerJson(const TransferFunction1D& tf, const GradientCurve* gr
     }
     const QJsonObject component{
         {"componentWeight", 1.0},
-        {"shade", true},
-        {"lighting", QJsonObject{{"ambient", 0.2}, {"diffuse", 0.9}, {"specular", 0.3}, {"specularPower", 10.0}}},
+        {"shade", sh.shade},
+        {"lighting", QJsonObject{{"ambient", double(sh.ambient)},
+                                 {"diffuse", double(sh.diffuse)},
+                                 {"specular", double(sh.specular)},
+                                 {"specularPower", double(sh.power)}}},
         {"disableGradientOpacity", grad.isEmpty()},
         {"scalarOpacityUnitDistance", 1.0},
         {"scalarOpacity", QJsonObject{{"points", op}}},
@@ -555,12 +598,12 @@ std::unique_ptr<TransferFunction1D> TfFormats::parse(const QByteArray& data, For
     return nullptr;
 }
 
-QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format) {
+QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format, const SlicerShading* shading) {
     switch (format) {
         case Format::Native: return QJsonDocument(tf.toJson()).toJson(QJsonDocument::Indented);
         case Format::ParaView: return writeParaView(tf);
-        case Format::SlicerVp: return writeSlicerVp(tf);
-        case Format::SlicerJson: return writeSlicerJson(tf);
+        case Format::SlicerVp: return writeSlicerVp(tf, nullptr, shading);
+        case Format::SlicerJson: return writeSlicerJson(tf, nullptr, shading);
         case Format::ImageVis3D: return writeImageVis3D(tf);
         case Format::Voreen: return writeVoreen(tf);
         case Format::Inviwo: return writeInviwo(tf);
@@ -590,14 +633,14 @@ std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::op
     return tf;
 }
 
-bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format) {
+bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format, const SlicerShading* shading) {
     if (!format) format = formatForPath(path);
     if (!format) {
         if (error) *error = tr("%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi or .itf).").arg(path);
         return false;
     }
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(serialise(tf, *format)) < 0 || !file.commit()) {
+    if (!file.open(QIODevice::WriteOnly) || file.write(serialise(tf, *format, shading)) < 0 || !file.commit()) {
         if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
         return false;
     }
@@ -720,11 +763,21 @@ std::optional<std::pair<TransferFunction1D, GradientCurve>> slicerPartsOf(const 
     return std::nullopt;
 }
 
-bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format) {
+std::optional<SlicerShading> TfFormats::slicerShading(const QString& path) {
+    const auto format = formatForPath(path);
+    if (format != Format::SlicerVp && format != Format::SlicerJson) return std::nullopt;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly) || file.size() > 64 * 1024 * 1024) return std::nullopt;
+    const QByteArray data = file.readAll();
+    return format == Format::SlicerVp ? shadingOfVp(data) : shadingOfSlicerJson(QJsonDocument::fromJson(data));
+}
+
+bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format,
+                         const SlicerShading* shading) {
     if (!format)
         if (const auto kindFormat = KindFileFormat::forPath(path)) return writeWith(*kindFormat, tf, path, error);
     if (!format) format = formatForPath(path);
-    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format);
+    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format, shading);
     if (format == Format::SlicerVp || format == Format::SlicerJson) {
         QString why;
         const auto parts = slicerPartsOf(tf, why);
@@ -733,8 +786,8 @@ bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QStrin
             return false;
         }
         QSaveFile file(path);
-        const QByteArray bytes = format == Format::SlicerVp ? writeSlicerVp(parts->first, &parts->second)
-                                                            : writeSlicerJson(parts->first, &parts->second);
+        const QByteArray bytes = format == Format::SlicerVp ? writeSlicerVp(parts->first, &parts->second, shading)
+                                                            : writeSlicerJson(parts->first, &parts->second, shading);
         if (!file.open(QIODevice::WriteOnly) || file.write(bytes) < 0 || !file.commit()) {
             if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
             return false;

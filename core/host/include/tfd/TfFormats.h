@@ -39,6 +39,15 @@ namespace tfd {
 
 struct KindFileFormat;
 
+// 3D Slicer's volume property keeps the shading with the TF: on or off, and the Phong
+// coefficients. Ours are render settings, so they travel beside the TF: read from a Slicer file
+// (slicerShading) and given when one is written (writeAny's `shading`).
+struct SlicerShading {
+    bool shade = true;
+    float ambient = 0.2f, diffuse = 0.9f, specular = 0.3f, power = 10.f;
+    bool operator==(const SlicerShading&) const = default;
+};
+
 class TFHOST_EXPORT TfFormats {
     Q_DECLARE_TR_FUNCTIONS(tfd::TfFormats)
 
@@ -54,7 +63,9 @@ public:
     // `range`: the data range for formats without data units (and the TF's range for all).
     static std::unique_ptr<TransferFunction1D> read(const QString& path, std::optional<ValueRange> range, QString* error,
                                                     std::optional<Format> format = std::nullopt);
-    static bool write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
+    // `shading`: what a Slicer file records (Slicer's usual values when null); other formats ignore it.
+    static bool write(const TransferFunction1D& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt,
+                      const SlicerShading* shading = nullptr);
 
     // Any TF kind: the native format holds every registered kind (a plugin's too, read through
     // its factory); the other tools' formats are 1D, and writing another kind to them is refused
@@ -62,7 +73,10 @@ public:
     // `paraViewMap`: which map of a ParaView preset file (empty: the first).
     static std::unique_ptr<TransferFunction> readAny(const QString& path, std::optional<ValueRange> range, QString* error,
                                                      std::optional<Format> format = std::nullopt, const QString& paraViewMap = {});
-    static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt);
+    static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt,
+                         const SlicerShading* shading = nullptr);
+    // The shading a Slicer .vp or .vp.json file records; nullopt for other files or none.
+    static std::optional<SlicerShading> slicerShading(const QString& path);
     // With a format a plugin registered for its kind (KindFileFormats.h): `tf convert --format`
     // by name. readAny and writeAny pick these by file name before the 1D formats.
     static std::unique_ptr<TransferFunction> readWith(const KindFileFormat& format, const QString& path, QString* error);
@@ -81,7 +95,7 @@ public:
 
     // In-memory forms, for tests and the CLI.
     static std::unique_ptr<TransferFunction1D> parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error);
-    static QByteArray serialise(const TransferFunction1D& tf, Format format);
+    static QByteArray serialise(const TransferFunction1D& tf, Format format, const SlicerShading* shading = nullptr);
 };
 
 }  // namespace tfd

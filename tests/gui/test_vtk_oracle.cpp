@@ -1,0 +1,94 @@
+// An independent oracle for the renderer (issue 17): our CPU reference renderer against VTK 9.1's
+// CPU fixed-point ray-cast mapper (python3-vtk9, bench/vtk_render.py) on the same volume, TF,
+// image size, sample distance, opacity unit and camera, post-classified as VTK is. Our GL paths
+// are tested against our CPU renderer elsewhere; this catches a modelling error all of ours would
+// share (opacity correction, the camera, where voxel centres sit, the TF's data units). The bar is
+// the PSNR measured here, with the same comparison ten degrees off as the negative control.
+#include "ImageCompare.h"
+#include "tfd/CpuRenderer.h"
+#include "tfd/SamplePhantom.h"
+#include "tfd/TfFormats.h"
+#include "tfd/TransferFunction1D.h"
+#include "tfd/VolumeIO.h"
+
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace tfd;
+
+namespace {
+
+// Measured on the 2-core Intel Xeon VM, VTK 9.1 under Xvfb, the sample at 96^3, 256 x 256, step
+// 0.5, unshaded, bench/render_scene.pv.json: ours against VTK 45.0 dB; the same with the camera 30
+// degrees off 28.9 dB, and with the TF 60 HU off 33.7 dB. The bar sits between.
+constexpr double kOursVsVtkDb = 41.0;
+constexpr double kWrongDb = 37.0;
+
+const QString kScript = QStringLiteral(TFD_SOURCE_DIR "/bench/vtk_render.py");
+const QString kTf = QStringLiteral(TFD_SOURCE_DIR "/bench/render_scene.pv.json");
+
+bool haveVtk() {
+    QProcess p;
+    p.start(QStringLiteral("/usr/bin/python3"), {QStringLiteral("-c"), QStringLiteral("import vtk")});
+    return p.waitForFinished(60000) && p.exitCode() == 0;
+}
+
+QImage ours(const Volume& volume, const TransferFunction& tf, float azimuth) {
+    ViewState view;
+    view.camera.azimuth = azimuth;
+    view.camera.elevation = 0.f;
+    RenderOptions options;
+    options.size = QSize(256, 256);
+    options.stepVoxels = 0.5f;
+    options.preIntegrated = false;  // post-classified, as VTK's mappers are
+    return renderVolume(volume, tf, view, options);
+}
+
+}  // namespace
+
+class TestVtkOracle : public QObject {
+    Q_OBJECT
+private slots:
+    void cpuReferenceAgreesWithVtkFixedPoint() {
+        if (!haveVtk()) QSKIP("python3-vtk9 is not installed: the comparison with VTK's CPU mapper is not run (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("VTK's render window needs X: run under xvfb-run");
+        QTemporaryDir dir;
+        auto volume = SamplePhantom::create(96);
+        const QString mha = dir.filePath(QStringLiteral("phantom.mha"));
+        QString error;
+        QVERIFY2(VolumeIO::write(*volume, mha, &error), qPrintable(error));
+        auto tf = TfFormats::readAny(kTf, volume->primary().range(), &error);
+        QVERIFY2(tf, qPrintable(error));
+        const QString vtkPng = dir.filePath(QStringLiteral("vtk.png"));
+        QProcess p;
+        p.setProcessChannelMode(QProcess::MergedChannels);
+        p.start(QStringLiteral("/usr/bin/python3"), {kScript, QStringLiteral("--volume"), mha, QStringLiteral("--tf"), kTf, QStringLiteral("--size"),
+                                                     QStringLiteral("256"), QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--azimuth"),
+                                                     QStringLiteral("0"), QStringLiteral("--mapper"), QStringLiteral("cpu"), QStringLiteral("--save"), vtkPng});
+        QVERIFY(p.waitForFinished(300000));
+        QVERIFY2(p.exitCode() == 0, p.readAll().constData());
+        const QImage theirs = QImage(vtkPng).convertToFormat(QImage::Format_RGB32);
+        const QImage right = ours(*volume, *tf, 0.f).convertToFormat(QImage::Format_RGB32);
+        const QImage turned = ours(*volume, *tf, 30.f).convertToFormat(QImage::Format_RGB32);
+        // The TF 60 HU off: what a data-unit error (a rescale slope or intercept) would look like.
+        auto shifted = std::unique_ptr<TransferFunction1D>(static_cast<TransferFunction1D*>(tf->clone().release()));
+        auto pts = shifted->points();
+        for (auto& pt : pts) pt.value += 60.0;
+        shifted->setPoints(pts);
+        const QImage offUnits = ours(*volume, *shifted, 0.f).convertToFormat(QImage::Format_RGB32);
+        QCOMPARE(theirs.size(), right.size());
+        QVERIFY(test::pixelsShowingVolume(theirs) > 3000);
+        const double agree = test::psnr(right, theirs), off = test::psnr(turned, theirs), units = test::psnr(offUnits, theirs);
+        qInfo("PSNR against VTK's fixed-point mapper: %.1f dB (30 degrees off: %.1f dB; the TF 60 HU off: %.1f dB)", agree, off, units);
+        right.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/oracle-ours.png"));
+        theirs.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/oracle-vtk.png"));
+        QVERIFY(agree >= kOursVsVtkDb);
+        QVERIFY(off < kWrongDb);
+        QVERIFY(units < kWrongDb);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestVtkOracle)
+#include "test_vtk_oracle.moc"
