@@ -33,7 +33,7 @@ for shading in "" "--shading"; do
   done
 done
 echo
-echo "| While rotating (--interactive: step 2, 0.4 resolution) | ms/frame | fps |"
+echo "| While rotating (--interactive: samples and pixels adapted to 20 fps) | ms/frame | fps |"
 echo "|---|---|---|"
 for config in "raycast" "raycast --shading" "slicer" "slicer --shading"; do
   ours=$(run "$cli" bench-render --volume "$volume" --tf "$tf" --size 512 --step 0.5 --backend $config --frames "$frames" --interactive --json)
