@@ -1548,6 +1548,18 @@
         <source>ParaView does not get: %1.</source>
         <translation>O ParaView não recebe: %1.</translation>
     </message>
+    <message>
+        <source>Imported %1 with its shading: %2, ambient %3, diffuse %4, specular %5, power %6 (View &gt; Rendering).</source>
+        <translation>%1 importado com seu sombreamento: %2, ambiente %3, difusa %4, especular %5, expoente %6 (Exibir &gt; Renderização).</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ligado</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>desligado</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MovieDialog</name>

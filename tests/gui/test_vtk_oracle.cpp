@@ -64,9 +64,10 @@ private slots:
         const QString vtkPng = dir.filePath(QStringLiteral("vtk.png"));
         QProcess p;
         p.setProcessChannelMode(QProcess::MergedChannels);
-        p.start(QStringLiteral("/usr/bin/python3"), {kScript, QStringLiteral("--volume"), mha, QStringLiteral("--tf"), kTf, QStringLiteral("--size"),
-                                                     QStringLiteral("256"), QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--azimuth"),
-                                                     QStringLiteral("0"), QStringLiteral("--mapper"), QStringLiteral("cpu"), QStringLiteral("--save"), vtkPng});
+        p.start(QStringLiteral("/usr/bin/python3"),
+                {kScript, QStringLiteral("--volume"), mha, QStringLiteral("--tf"), kTf, QStringLiteral("--size"), QStringLiteral("256"),
+                 QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--azimuth"), QStringLiteral("0"), QStringLiteral("--mapper"),
+                 QStringLiteral("cpu"), QStringLiteral("--save"), vtkPng});
         QVERIFY(p.waitForFinished(300000));
         QVERIFY2(p.exitCode() == 0, p.readAll().constData());
         const QImage theirs = QImage(vtkPng).convertToFormat(QImage::Format_RGB32);
