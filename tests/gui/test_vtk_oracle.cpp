@@ -1,5 +1,6 @@
-// An independent oracle for the renderer (issue 17): our CPU reference renderer against VTK 9.1's
-// CPU fixed-point ray-cast mapper (python3-vtk9, bench/vtk_render.py) on the same volume, TF,
+// An independent oracle for the renderer (issue 17): our CPU reference renderer against VTK's CPU
+// fixed-point ray-cast mapper (bench/vtk_render.py, with the VTK Python module Debian gives: 9.1
+// from python3-vtk9, or 9.2 from python3-paraview; the two packages conflict) on the same volume, TF,
 // image size, sample distance, opacity unit and camera, post-classified as VTK is. Our GL paths
 // are tested against our CPU renderer elsewhere; this catches a modelling error all of ours would
 // share (opacity correction, the camera, where voxel centres sit, the TF's data units). The bar is
@@ -20,7 +21,7 @@ using namespace tfd;
 
 namespace {
 
-// Measured on the 2-core Intel Xeon VM, VTK 9.1 under Xvfb, the sample at 96^3, 256 x 256, step
+// Measured on the 2-core Intel Xeon VM, VTK 9.2 (python3-paraview) under Xvfb, the sample at 96^3, 256 x 256, step
 // 0.5, unshaded, bench/render_scene.pv.json: ours against VTK 45.0 dB; the same with the camera 30
 // degrees off 28.9 dB, and with the TF 60 HU off 33.7 dB. The bar sits between.
 constexpr double kOursVsVtkDb = 41.0;
@@ -52,7 +53,10 @@ class TestVtkOracle : public QObject {
     Q_OBJECT
 private slots:
     void cpuReferenceAgreesWithVtkFixedPoint() {
-        if (!haveVtk()) QSKIP("python3-vtk9 is not installed: the comparison with VTK's CPU mapper is not run (scripts/deps --test installs it)");
+        if (!haveVtk())
+            QSKIP(
+                "no VTK Python module (python3-paraview or python3-vtk9): the comparison with VTK's CPU mapper is not run "
+                "(scripts/deps --test installs python3-paraview)");
         if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("VTK's render window needs X: run under xvfb-run");
         QTemporaryDir dir;
         auto volume = SamplePhantom::create(96);

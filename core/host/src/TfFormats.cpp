@@ -611,6 +611,20 @@ QByteArray TfFormats::serialise(const TransferFunction1D& tf, Format format, con
     return {};
 }
 
+// A TF file's bytes, refused (naming the file) when it cannot be opened or is too large to be one.
+std::optional<QByteArray> TfFormats::readTfFile(const QString& path, QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
+        return std::nullopt;
+    }
+    if (file.size() > 64 * 1024 * 1024) {
+        if (error) *error = tr("%1: %2 bytes is too large for a transfer function.").arg(path).arg(file.size());
+        return std::nullopt;
+    }
+    return file.readAll();
+}
+
 std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::optional<ValueRange> range, QString* error,
                                                     std::optional<Format> format) {
     if (!format) format = formatForPath(path);
@@ -618,17 +632,10 @@ std::unique_ptr<TransferFunction1D> TfFormats::read(const QString& path, std::op
         if (error) *error = tr("%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt, .tfi or .itf).").arg(path);
         return nullptr;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
-        return nullptr;
-    }
-    if (file.size() > 64 * 1024 * 1024) {
-        if (error) *error = tr("%1: %2 bytes is too large for a transfer function.").arg(path).arg(file.size());
-        return nullptr;
-    }
+    const std::optional<QByteArray> bytes = readTfFile(path, error);
+    if (!bytes) return nullptr;
     QString why;
-    auto tf = parse(file.readAll(), *format, range, &why);
+    auto tf = parse(*bytes, *format, range, &why);
     if (!tf && error) *error = tr("%1: %2").arg(path, why);
     return tf;
 }
@@ -666,17 +673,10 @@ QStringList TfFormats::paraViewMapNames(const QString& path) {
 
 std::unique_ptr<TransferFunction1D> TfFormats::readParaViewMap(const QString& path, const QString& mapName, std::optional<ValueRange> range,
                                                                QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = tr("%1: cannot be opened (%2).").arg(path, file.errorString());
-        return nullptr;
-    }
-    if (file.size() > 64 * 1024 * 1024) {
-        if (error) *error = tr("%1: %2 bytes is too large for a transfer function.").arg(path).arg(file.size());
-        return nullptr;
-    }
+    const std::optional<QByteArray> bytes = readTfFile(path, error);
+    if (!bytes) return nullptr;
     QJsonParseError e;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &e);
+    const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &e);
     QString why = tr("not valid JSON (%1 at byte %2).").arg(e.errorString()).arg(e.offset);
     auto tf = doc.isNull() ? nullptr : parseParaView(doc, range, &why, mapName);
     if (!tf && error) *error = tr("%1: %2").arg(path, why);

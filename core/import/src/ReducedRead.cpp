@@ -66,6 +66,20 @@ private:
 
 int reducedSize(int full, int factor) { return (full + factor - 1) / factor; }
 
+// Calls `f` with a value of the C++ type of `type`, for code written once over all of them.
+template <class F>
+void byType(ScalarType type, F&& f) {
+    switch (type) {
+        case ScalarType::UInt8: f(std::uint8_t{}); break;
+        case ScalarType::Int8: f(std::int8_t{}); break;
+        case ScalarType::UInt16: f(std::uint16_t{}); break;
+        case ScalarType::Int16: f(std::int16_t{}); break;
+        case ScalarType::UInt32: f(std::uint32_t{}); break;
+        case ScalarType::Int32: f(std::int32_t{}); break;
+        case ScalarType::Float32: f(float{}); break;
+    }
+}
+
 template <class T>
 void accumulate(const char* bytes, std::size_t count, bool swap, int factor, int width, int reducedWidth, int reducedRow, std::vector<double>& sums) {
     for (std::size_t i = 0; i < count; ++i) {
@@ -136,27 +150,8 @@ std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const 
             for (int y = 0; y < full[1]; ++y) {
                 stream.read(row.data(), row.size());
                 const int ry = y / factor;
-                switch (type) {
-                    case ScalarType::UInt8:
-                        accumulate<std::uint8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::Int8:
-                        accumulate<std::int8_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::UInt16:
-                        accumulate<std::uint16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::Int16:
-                        accumulate<std::int16_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::UInt32:
-                        accumulate<std::uint32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::Int32:
-                        accumulate<std::int32_t>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums);
-                        break;
-                    case ScalarType::Float32: accumulate<float>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); break;
-                }
+                byType(type,
+                       [&](auto zero) { accumulate<decltype(zero)>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); });
             }
         // How many voxels each block got: blocks at the far faces are partial.
         for (int ry = 0; ry < reduced[1]; ++ry)

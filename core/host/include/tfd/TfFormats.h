@@ -93,6 +93,9 @@ public:
     // What a TF holds, in a few words ("12 points over [-1000, 3000]", "kind som-map").
     static QString describe(const TransferFunction& tf);
 
+    // A TF file's bytes; nullopt, with the message, when it cannot be read or is over 64 MiB.
+    static std::optional<QByteArray> readTfFile(const QString& path, QString* error);
+
     // In-memory forms, for tests and the CLI.
     static std::unique_ptr<TransferFunction1D> parse(const QByteArray& data, Format format, std::optional<ValueRange> range, QString* error);
     static QByteArray serialise(const TransferFunction1D& tf, Format format, const SlicerShading* shading = nullptr);
