@@ -929,8 +929,8 @@
         <translation>%1: uma cópia reduzida é pedida como reduce:N:ORIGEM, N um número inteiro a partir de 1.</translation>
     </message>
     <message>
-        <source>%1: a reduced copy is read from raw, NRRD and MetaImage files; open this one whole.</source>
-        <translation>%1: uma cópia reduzida é lida de arquivos raw, NRRD e MetaImage; abra este inteiro.</translation>
+        <source>%1: a reduced copy is read from raw, NRRD, MetaImage and .vti files; open this one whole.</source>
+        <translation>%1: uma cópia reduzida é lida de arquivos raw, NRRD, MetaImage e .vti; abra este inteiro.</translation>
     </message>
 </context>
 <context>
@@ -2715,6 +2715,46 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>%1: truncated: the compressed data ends before the voxels the header promises.</source>
         <translation>%1: truncado: os dados comprimidos terminam antes dos voxels que o cabeçalho promete.</translation>
+    </message>
+    <message>
+        <source>%1: a reduced copy streams one scalar array of 8 to 32-bit values, appended raw and uncompressed; this file has %2.</source>
+        <translation>%1: uma cópia reduzida lê em fluxo um array escalar de valores de 8 a 32 bits, anexado bruto e sem compressão; este arquivo tem %2.</translation>
+    </message>
+    <message>
+        <source>no appended data</source>
+        <translation>nenhum dado anexado</translation>
+    </message>
+    <message>
+        <source>%1 arrays or pieces</source>
+        <translation>%1 arrays ou peças</translation>
+    </message>
+    <message>
+        <source>%1 data</source>
+        <translation>dados %1</translation>
+    </message>
+    <message>
+        <source>compressed data</source>
+        <translation>dados comprimidos</translation>
+    </message>
+    <message>
+        <source>%1 components</source>
+        <translation>%1 componentes</translation>
+    </message>
+    <message>
+        <source>64-bit values</source>
+        <translation>valores de 64 bits</translation>
+    </message>
+    <message>
+        <source>a piece smaller than the image</source>
+        <translation>uma peça menor que a imagem</translation>
+    </message>
+    <message>
+        <source>%1: truncated: the file ends before the %2 bytes of array &quot;%3&quot;.</source>
+        <translation>%1: truncado: o arquivo termina antes dos %2 bytes do array &quot;%3&quot;.</translation>
+    </message>
+    <message>
+        <source>%1: array &quot;%2&quot; says it holds %3 bytes; its size needs %4.</source>
+        <translation>%1: o array &quot;%2&quot; diz conter %3 bytes; seu tamanho precisa de %4.</translation>
     </message>
 </context>
 <context>

@@ -103,6 +103,27 @@ private slots:
         QCOMPARE(reduced->primary().value(reduced->index(3, 4, 5)), std::round(blockMean(*full, 2, 3, 4, 5)));
     }
 
+    void vtiAppendedRawAsParaViewWritesIt() {
+        // ParaView 5.11's own appended raw .vti (tests/data/vtk), streamed and averaged.
+        const QString vti = QStringLiteral(TFD_SOURCE_DIR "/tests/data/vtk/appended-raw-f32.vti");
+        QString error;
+        auto full = open(vti, &error);
+        QVERIFY2(full, qPrintable(error));
+        auto reduced = open(VolumeIO::reducedSource(vti, 2), &error);
+        QVERIFY2(reduced, qPrintable(error));
+        QCOMPARE(reduced->reducedBy, 2);
+        const auto& d = full->dimensions();
+        QCOMPARE(reduced->dimensions(), (Volume::Dimensions{(d[0] + 1) / 2, (d[1] + 1) / 2, (d[2] + 1) / 2}));
+        for (int z = 0; z < reduced->dimensions()[2]; ++z)
+            for (int y = 0; y < reduced->dimensions()[1]; ++y)
+                for (int x = 0; x < reduced->dimensions()[0]; ++x)
+                    QVERIFY(std::abs(reduced->primary().value(reduced->index(x, y, z)) - blockMean(*full, 2, x, y, z)) < 1e-4);
+        QCOMPARE(reduced->spacing()[0], full->spacing()[0] * 2);
+        // zlib-compressed appended data (what our writer makes) is read whole; asked to reduce, it says why.
+        QVERIFY(!open(VolumeIO::reducedSource(QStringLiteral(TFD_SOURCE_DIR "/tests/data/vtk/appended-raw-zlib-i32-two.vti"), 2), &error));
+        QVERIFY2(error.contains(QLatin1String("appended raw and uncompressed")), qPrintable(error));
+    }
+
     void reducesByItselfWhenMemoryIsShort() {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("big.nrrd"));
@@ -137,7 +158,7 @@ private slots:
         const QString nii = dir.filePath(QStringLiteral("v.nii"));
         QVERIFY(VolumeIO::write(*SamplePhantom::create(16), nii, &error));
         QVERIFY(!open(VolumeIO::reducedSource(nii, 2), &error));
-        QVERIFY2(error.contains(nii) && error.contains(QLatin1String("raw, NRRD and MetaImage")), qPrintable(error));
+        QVERIFY2(error.contains(nii) && error.contains(QLatin1String("raw, NRRD, MetaImage and .vti")), qPrintable(error));
         QVERIFY(!open(QStringLiteral("reduce:x:") + nii, &error));
         QVERIFY2(error.contains(QLatin1String("reduce:N:SOURCE")), qPrintable(error));
         // A truncated file: the stream runs out, and says so.

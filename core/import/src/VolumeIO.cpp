@@ -181,7 +181,7 @@ std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce,
     };
     // Only the raw layouts stream: raw files, NRRD and MetaImage (raw or gzip).
     auto refuse = [&](const QString& path) {
-        return fail(tr("%1: a reduced copy is read from raw, NRRD and MetaImage files; open this one whole.").arg(path));
+        return fail(tr("%1: a reduced copy is read from raw, NRRD, MetaImage and .vti files; open this one whole.").arg(path));
     };
     try {
         if (isSample(source)) {
@@ -245,9 +245,9 @@ std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce,
         const QString suffix = info.suffix().toLower();
         if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error, reduce);
         if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error, reduce);
-        if (reduce > 1 && !hasSuffix(source, {".raw", ".img", ".dat", ".vol"})) return refuse(source);
+        if (reduce > 1 && !hasSuffix(source, {".raw", ".img", ".dat", ".vol", ".vti"})) return refuse(source);
         if (hasSuffix(source, {".nii", ".nii.gz", ".hdr"})) return io::readNifti(source, control, error);
-        if (suffix == QLatin1String("vti")) return io::readVti(source, control, error);
+        if (suffix == QLatin1String("vti")) return io::readVti(source, control, error, reduce);
         if (suffix == QLatin1String("vtk")) return io::readLegacyVtk(source, control, error);
         if (info.isDir() || dicom::Importer::canOpen(source)) {
             ScaledJobControl scanPart(control, 0.0, 0.1);

@@ -1,6 +1,7 @@
 #include "VtkFormats.h"
 #include "MemoryCheck.h"
 #include "ReaderSupport.h"
+#include "ReducedRead.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -325,104 +326,125 @@ std::optional<std::array<int, 6>> extentOf(const QString& text) {
 
 }  // namespace
 
+// What a .vti says before its data: the file's block format, the grid, its geometry and the
+// arrays, and where the appended data begins. Throws Failure.
+struct VtiHeader {
+    BlockFormat format;
+    bool littleEndian = true;
+    std::array<int, 6> whole{};
+    std::vector<double> origin{0, 0, 0}, spacing{1, 1, 1}, direction;
+    QString appendedEncoding;
+    qint64 appendedStart = -1, appendedEnd = -1;
+    std::vector<ArraySpec> arrays;
+};
+
+VtiHeader parseVtiHeader(const QByteArray& bytes, const QString& path) {
+    // The appended section is not XML (raw bytes after "_"): the XML reader sees only what
+    // comes before its content.
+    const qsizetype appendedTag = bytes.indexOf("<AppendedData");
+    qsizetype xmlEnd = bytes.size(), appendedStart = -1, appendedEnd = -1;
+    if (appendedTag >= 0) {
+        const qsizetype close = bytes.indexOf('>', appendedTag);
+        const qsizetype underscore = close < 0 ? -1 : bytes.indexOf('_', close);
+        if (underscore < 0) fail(tr("%1: its AppendedData has no \"_\" before the data.").arg(path));
+        xmlEnd = close + 1;
+        appendedStart = underscore + 1;
+        appendedEnd = bytes.lastIndexOf("</AppendedData>");
+        if (appendedEnd < appendedStart) appendedEnd = bytes.size();  // a truncated file: its arrays say what is missing
+    }
+    QXmlStreamReader xml(bytes.left(xmlEnd));
+    BlockFormat format;
+    bool sawFile = false, sawImage = false, littleEndian = true;
+    std::optional<std::array<int, 6>> whole;
+    std::vector<double> origin{0, 0, 0}, spacing{1, 1, 1}, direction;
+    std::optional<std::array<int, 6>> piece;
+    QString appendedEncoding;
+    std::vector<ArraySpec> arrays;
+    int depthInPointData = 0;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()) {
+            const auto a = xml.attributes();
+            const auto name = xml.name();
+            if (name == QLatin1String("VTKFile")) {
+                sawFile = true;
+                if (a.value("type") != QLatin1String("ImageData"))
+                    fail(tr("%1: a VTK XML file of type \"%2\"; image data (.vti) can be opened.").arg(path, a.value("type").toString()));
+                littleEndian = a.value("byte_order") != QLatin1String("BigEndian");
+                format.swap = littleEndian != (Q_BYTE_ORDER == Q_LITTLE_ENDIAN);
+                const auto header = a.value("header_type");
+                format.headerSize = header == QLatin1String("UInt64") ? 8 : 4;
+                if (!header.isEmpty() && header != QLatin1String("UInt64") && header != QLatin1String("UInt32"))
+                    fail(tr("%1: header_type \"%2\" is not UInt32 or UInt64.").arg(path, header.toString()));
+                const auto compressor = a.value("compressor");
+                format.compressed = !compressor.isEmpty();
+                if (format.compressed && compressor != QLatin1String("vtkZLibDataCompressor"))
+                    fail(tr("%1: compressed with %2; zlib (vtkZLibDataCompressor) can be read.").arg(path, compressor.toString()));
+            } else if (name == QLatin1String("ImageData")) {
+                sawImage = true;
+                whole = extentOf(a.value("WholeExtent").toString());
+                if (!whole) fail(tr("%1: its WholeExtent \"%2\" is not six ordered integers.").arg(path, a.value("WholeExtent").toString()));
+                if (a.hasAttribute("Origin")) origin = numbersOf(a.value("Origin").toString());
+                if (a.hasAttribute("Spacing")) spacing = numbersOf(a.value("Spacing").toString());
+                if (a.hasAttribute("Direction")) direction = numbersOf(a.value("Direction").toString());
+            } else if (name == QLatin1String("Piece")) {
+                piece = extentOf(a.value("Extent").toString());
+                if (!piece || !whole) fail(tr("%1: a Piece's Extent \"%2\" is not six ordered integers.").arg(path, a.value("Extent").toString()));
+                for (int k = 0; k < 3; ++k)
+                    if ((*piece)[std::size_t(2 * k)] < (*whole)[std::size_t(2 * k)] ||
+                        (*piece)[std::size_t(2 * k + 1)] > (*whole)[std::size_t(2 * k + 1)])
+                        fail(tr("%1: a Piece's Extent \"%2\" lies outside the WholeExtent.").arg(path, a.value("Extent").toString()));
+            } else if (name == QLatin1String("PointData")) {
+                ++depthInPointData;
+            } else if (name == QLatin1String("DataArray") && depthInPointData > 0 && piece) {
+                ArraySpec s;
+                s.name = a.value("Name").toString();
+                const auto type = xmlType(a.value("type").toString());
+                if (!type)
+                    fail(tr("%1: array \"%2\" has the type \"%3\" (Int8 to Float64 can be read).").arg(path, s.name, a.value("type").toString()));
+                s.type = *type;
+                s.components = a.hasAttribute("NumberOfComponents") ? a.value("NumberOfComponents").toInt() : 1;
+                if (s.components < 1 || s.components > 16)
+                    fail(tr("%1: array \"%2\" has %3 components (1 to 16 can be read).").arg(path, s.name, a.value("NumberOfComponents").toString()));
+                s.format = a.value("format").toString();
+                if (s.format == QLatin1String("appended")) {
+                    bool ok = false;
+                    s.offset = a.value("offset").toLongLong(&ok);
+                    if (!ok || s.offset < 0) fail(tr("%1: array \"%2\" has no valid offset into the appended data.").arg(path, s.name));
+                } else if (s.format == QLatin1String("ascii") || s.format == QLatin1String("binary")) {
+                    s.inlineText = xml.readElementText().toLatin1();
+                } else {
+                    fail(tr("%1: array \"%2\" has the format \"%3\" (ascii, binary or appended).").arg(path, s.name, s.format));
+                }
+                for (int k = 0; k < 3; ++k) {
+                    s.map.offset[std::size_t(k)] = (*piece)[std::size_t(2 * k)] - (*whole)[std::size_t(2 * k)];
+                    s.map.size[std::size_t(k)] = (*piece)[std::size_t(2 * k + 1)] - (*piece)[std::size_t(2 * k)] + 1;
+                }
+                arrays.push_back(std::move(s));
+            } else if (name == QLatin1String("AppendedData")) {
+                appendedEncoding = a.value("encoding").toString();
+                break;
+            }
+        } else if (xml.isEndElement() && xml.name() == QLatin1String("PointData")) {
+            --depthInPointData;
+        }
+    }
+    if (xml.hasError() && xml.error() != QXmlStreamReader::PrematureEndOfDocumentError)
+        fail(tr("%1: not a VTK XML file (XML error at line %2: %3).").arg(path).arg(xml.lineNumber()).arg(xml.errorString()));
+    if (!sawFile || !sawImage || !whole) fail(tr("%1: not VTK XML image data (no VTKFile of type ImageData).").arg(path));
+    if (arrays.empty()) fail(tr("%1: it holds no point data to show.").arg(path));
+    return VtiHeader{format, littleEndian, *whole, origin, spacing, direction, appendedEncoding, appendedStart, appendedEnd, std::move(arrays)};
+}
+
 std::shared_ptr<Volume> parseVti(const QByteArray& bytes, const QString& path, JobControl& control, QString* error) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
-        // The appended section is not XML (raw bytes after "_"): the XML reader sees only what
-        // comes before its content.
-        const qsizetype appendedTag = bytes.indexOf("<AppendedData");
-        qsizetype xmlEnd = bytes.size(), appendedStart = -1, appendedEnd = -1;
-        if (appendedTag >= 0) {
-            const qsizetype close = bytes.indexOf('>', appendedTag);
-            const qsizetype underscore = close < 0 ? -1 : bytes.indexOf('_', close);
-            if (underscore < 0) fail(tr("%1: its AppendedData has no \"_\" before the data.").arg(path));
-            xmlEnd = close + 1;
-            appendedStart = underscore + 1;
-            appendedEnd = bytes.lastIndexOf("</AppendedData>");
-            if (appendedEnd < appendedStart) appendedEnd = bytes.size();  // a truncated file: its arrays say what is missing
-        }
-        QXmlStreamReader xml(bytes.left(xmlEnd));
-        BlockFormat format;
-        bool sawFile = false, sawImage = false, littleEndian = true;
-        std::optional<std::array<int, 6>> whole;
-        std::vector<double> origin{0, 0, 0}, spacing{1, 1, 1}, direction;
-        std::optional<std::array<int, 6>> piece;
-        QString appendedEncoding;
-        std::vector<ArraySpec> arrays;
-        int depthInPointData = 0;
-        while (!xml.atEnd()) {
-            xml.readNext();
-            if (xml.isStartElement()) {
-                const auto a = xml.attributes();
-                const auto name = xml.name();
-                if (name == QLatin1String("VTKFile")) {
-                    sawFile = true;
-                    if (a.value("type") != QLatin1String("ImageData"))
-                        fail(tr("%1: a VTK XML file of type \"%2\"; image data (.vti) can be opened.").arg(path, a.value("type").toString()));
-                    littleEndian = a.value("byte_order") != QLatin1String("BigEndian");
-                    format.swap = littleEndian != (Q_BYTE_ORDER == Q_LITTLE_ENDIAN);
-                    const auto header = a.value("header_type");
-                    format.headerSize = header == QLatin1String("UInt64") ? 8 : 4;
-                    if (!header.isEmpty() && header != QLatin1String("UInt64") && header != QLatin1String("UInt32"))
-                        fail(tr("%1: header_type \"%2\" is not UInt32 or UInt64.").arg(path, header.toString()));
-                    const auto compressor = a.value("compressor");
-                    format.compressed = !compressor.isEmpty();
-                    if (format.compressed && compressor != QLatin1String("vtkZLibDataCompressor"))
-                        fail(tr("%1: compressed with %2; zlib (vtkZLibDataCompressor) can be read.").arg(path, compressor.toString()));
-                } else if (name == QLatin1String("ImageData")) {
-                    sawImage = true;
-                    whole = extentOf(a.value("WholeExtent").toString());
-                    if (!whole) fail(tr("%1: its WholeExtent \"%2\" is not six ordered integers.").arg(path, a.value("WholeExtent").toString()));
-                    if (a.hasAttribute("Origin")) origin = numbersOf(a.value("Origin").toString());
-                    if (a.hasAttribute("Spacing")) spacing = numbersOf(a.value("Spacing").toString());
-                    if (a.hasAttribute("Direction")) direction = numbersOf(a.value("Direction").toString());
-                } else if (name == QLatin1String("Piece")) {
-                    piece = extentOf(a.value("Extent").toString());
-                    if (!piece || !whole)
-                        fail(tr("%1: a Piece's Extent \"%2\" is not six ordered integers.").arg(path, a.value("Extent").toString()));
-                    for (int k = 0; k < 3; ++k)
-                        if ((*piece)[std::size_t(2 * k)] < (*whole)[std::size_t(2 * k)] ||
-                            (*piece)[std::size_t(2 * k + 1)] > (*whole)[std::size_t(2 * k + 1)])
-                            fail(tr("%1: a Piece's Extent \"%2\" lies outside the WholeExtent.").arg(path, a.value("Extent").toString()));
-                } else if (name == QLatin1String("PointData")) {
-                    ++depthInPointData;
-                } else if (name == QLatin1String("DataArray") && depthInPointData > 0 && piece) {
-                    ArraySpec s;
-                    s.name = a.value("Name").toString();
-                    const auto type = xmlType(a.value("type").toString());
-                    if (!type)
-                        fail(tr("%1: array \"%2\" has the type \"%3\" (Int8 to Float64 can be read).").arg(path, s.name, a.value("type").toString()));
-                    s.type = *type;
-                    s.components = a.hasAttribute("NumberOfComponents") ? a.value("NumberOfComponents").toInt() : 1;
-                    if (s.components < 1 || s.components > 16)
-                        fail(tr("%1: array \"%2\" has %3 components (1 to 16 can be read).")
-                                 .arg(path, s.name, a.value("NumberOfComponents").toString()));
-                    s.format = a.value("format").toString();
-                    if (s.format == QLatin1String("appended")) {
-                        bool ok = false;
-                        s.offset = a.value("offset").toLongLong(&ok);
-                        if (!ok || s.offset < 0) fail(tr("%1: array \"%2\" has no valid offset into the appended data.").arg(path, s.name));
-                    } else if (s.format == QLatin1String("ascii") || s.format == QLatin1String("binary")) {
-                        s.inlineText = xml.readElementText().toLatin1();
-                    } else {
-                        fail(tr("%1: array \"%2\" has the format \"%3\" (ascii, binary or appended).").arg(path, s.name, s.format));
-                    }
-                    for (int k = 0; k < 3; ++k) {
-                        s.map.offset[std::size_t(k)] = (*piece)[std::size_t(2 * k)] - (*whole)[std::size_t(2 * k)];
-                        s.map.size[std::size_t(k)] = (*piece)[std::size_t(2 * k + 1)] - (*piece)[std::size_t(2 * k)] + 1;
-                    }
-                    arrays.push_back(std::move(s));
-                } else if (name == QLatin1String("AppendedData")) {
-                    appendedEncoding = a.value("encoding").toString();
-                    break;
-                }
-            } else if (xml.isEndElement() && xml.name() == QLatin1String("PointData")) {
-                --depthInPointData;
-            }
-        }
-        if (xml.hasError() && xml.error() != QXmlStreamReader::PrematureEndOfDocumentError)
-            fail(tr("%1: not a VTK XML file (XML error at line %2: %3).").arg(path).arg(xml.lineNumber()).arg(xml.errorString()));
-        if (!sawFile || !sawImage || !whole) fail(tr("%1: not VTK XML image data (no VTKFile of type ImageData).").arg(path));
-        if (arrays.empty()) fail(tr("%1: it holds no point data to show.").arg(path));
+        VtiHeader h = parseVtiHeader(bytes, path);
+        const BlockFormat& format = h.format;
+        const std::optional<std::array<int, 6>> whole = h.whole;
+        const std::vector<double>&origin = h.origin, &spacing = h.spacing, &direction = h.direction;
+        const QString& appendedEncoding = h.appendedEncoding;
+        const qint64 appendedStart = h.appendedStart, appendedEnd = h.appendedEnd;
+        std::vector<ArraySpec>& arrays = h.arrays;
         const Volume::Dimensions dims{(*whole)[1] - (*whole)[0] + 1, (*whole)[3] - (*whole)[2] + 1, (*whole)[5] - (*whole)[4] + 1};
         std::uint64_t voxels = 0;
         try {
@@ -528,7 +550,91 @@ std::shared_ptr<Volume> readWhole(const QString& path, JobControl& control, QStr
 
 }  // namespace
 
-std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error) { return readWhole(path, control, error, parseVti); }
+// A .vti of one scalar array, appended raw and uncompressed, in one piece: streamed into a reduced
+// copy (ReducedRead.h) when it does not fit in memory or one is asked for. Anything else is read
+// whole (or refused, when a reduction was asked for).
+std::shared_ptr<Volume> readReducedVti(const QString& path, Reduction reduce, JobControl& control, QString* error, bool* handled) {
+    *handled = false;
+    return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
+        // The XML before the appended data: at most 16 MiB of it.
+        QByteArray head;
+        qsizetype underscore = -1;
+        while (head.size() < (16 << 20) && !file.atEnd()) {
+            head += file.read(1 << 16);
+            const qsizetype tag = head.indexOf("<AppendedData");
+            const qsizetype close = tag < 0 ? -1 : head.indexOf('>', tag);
+            underscore = close < 0 ? -1 : head.indexOf('_', close);
+            if (underscore >= 0) break;
+        }
+        auto refuse = [&](const QString& what) -> std::shared_ptr<Volume> {
+            if (reduce > 1)
+                fail(tr("%1: a reduced copy streams one scalar array of 8 to 32-bit values, appended raw and uncompressed; this file has %2.")
+                         .arg(path, what));
+            return nullptr;
+        };
+        if (underscore < 0) return refuse(tr("no appended data"));
+        const VtiHeader h = parseVtiHeader(head, path);
+        const Volume::Dimensions dims{h.whole[1] - h.whole[0] + 1, h.whole[3] - h.whole[2] + 1, h.whole[5] - h.whole[4] + 1};
+        if (h.arrays.size() != 1) return refuse(tr("%1 arrays or pieces").arg(h.arrays.size()));
+        const ArraySpec& a = h.arrays.front();
+        if (a.format != QLatin1String("appended") || h.appendedEncoding != QLatin1String("raw")) return refuse(tr("%1 data").arg(a.format));
+        if (h.format.compressed) return refuse(tr("compressed data"));
+        if (a.components != 1) return refuse(tr("%1 components").arg(a.components));
+        if (narrowed(a.type)) return refuse(tr("64-bit values"));
+        for (int k = 0; k < 3; ++k)
+            if (a.map.offset[std::size_t(k)] != 0 || a.map.size[std::size_t(k)] != dims[std::size_t(k)])
+                return refuse(tr("a piece smaller than the image"));
+        const ScalarType type = storedAs(a.type);
+        const int factor = reductionFactor(reduce, dims, type, 1);
+        if (factor <= 1) return nullptr;
+        *handled = true;
+        // The array's block: its byte count (UInt32 or UInt64), then the values.
+        const qint64 begin = h.appendedStart + a.offset;
+        const std::uint64_t expected = Volume::checkedVoxelCount(dims) * sizeOf(a.type);
+        if (!file.seek(begin) || file.size() - begin < qint64(h.format.headerSize) + qint64(expected))
+            fail(tr("%1: truncated: the file ends before the %2 bytes of array \"%3\".").arg(path).arg(expected).arg(a.name));
+        unsigned char count[8] = {};
+        file.read(reinterpret_cast<char*>(count), h.format.headerSize);
+        if (word(count, h.format) != expected)
+            fail(tr("%1: array \"%2\" says it holds %3 bytes; its size needs %4.").arg(path, a.name).arg(word(count, h.format)).arg(expected));
+        auto volume = readReduced(file, path, dims, type, !h.littleEndian, false, factor,
+                                  a.name.isEmpty() ? QFileInfo(path).completeBaseName() : a.name, control);
+        Volume::Matrix3 d{1, 0, 0, 0, 1, 0, 0, 0, 1};
+        if (h.direction.size() == 9 && std::all_of(h.direction.begin(), h.direction.end(), [](double v) { return std::isfinite(v); }))
+            for (int i = 0; i < 9; ++i) d[std::size_t(i)] = h.direction[std::size_t(i)];
+        if (h.origin.size() != 3 || h.spacing.size() != 3) fail(tr("%1: its Origin and Spacing must be three numbers each.").arg(path));
+        try {
+            volume->setSpacing({h.spacing[0], h.spacing[1], h.spacing[2]});
+            volume->setDirection(d);
+        } catch (const VolumeError& e) {
+            fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
+        }
+        Volume::Vector3 o{h.origin[0], h.origin[1], h.origin[2]};
+        for (int row = 0; row < 3; ++row)
+            for (int axis = 0; axis < 3; ++axis)
+                o[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * h.whole[std::size_t(2 * axis)] * h.spacing[std::size_t(axis)];
+        volume->setOrigin(o);
+        describeReduction(*volume, dims, factor, path);
+        volume->description = QFileInfo(path).fileName();
+        return volume;
+    });
+}
+
+std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error, int reduce) {
+    if (reduce != 1) {
+        bool handled = false;
+        QString why;
+        auto reduced = readReducedVti(path, reduce, control, &why, &handled);
+        if (reduced) return reduced;
+        if (handled || (reduce > 1 && !why.isEmpty())) {
+            if (error) *error = why;
+            return nullptr;
+        }
+    }
+    return readWhole(path, control, error, parseVti);
+}
 
 // --- Legacy .vtk ----------------------------------------------------------------------------
 

@@ -25,7 +25,9 @@
 
 namespace tfd::io {
 
-std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error);
+// `reduce` as the other readers' (ReducedRead.h): one scalar array appended raw streams into a
+// reduced copy; other layouts are read whole.
+std::shared_ptr<Volume> readVti(const QString& path, JobControl& control, QString* error, int reduce = 0);
 std::shared_ptr<Volume> readLegacyVtk(const QString& path, JobControl& control, QString* error);
 bool writeVti(const Volume& volume, const QString& path, QString* error);
 
