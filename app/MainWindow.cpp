@@ -831,9 +831,8 @@ int MainWindow::exportMovieTo(const QString& path, MovieRequest request) {
     request.start = m_doc.viewState();
     request.tf = m_doc.transferFunctionShared();
     for (int id : m_doc.history()->nodeIds()) request.walk.push_back(m_doc.history()->node(id)->tf);
-    request.render.stepVoxels = m_view->stepVoxels();
-    request.render.shading = m_view->shading();
-    request.render.lighting = m_view->settings().lighting;
+    // The view's classification, sample distance, shading and background, at the movie's size.
+    request.render = gl::referenceOptions(m_view->settings(), request.render.size);
     request.path = path;
     auto error = std::make_shared<QString>();
     // In the background, with the job bar's progress and cancel; the view stays usable.
@@ -865,10 +864,7 @@ bool MainWindow::exportToParaView(const QString& directory) {
     request.volume = m_doc.volume().get();
     request.tf = &m_doc.transferFunction();
     request.view = m_doc.viewState();
-    request.render.size = m_view->size();
-    request.render.stepVoxels = m_view->stepVoxels();
-    request.render.shading = m_view->shading();
-    request.render.lighting = m_view->settings().lighting;
+    request.render = gl::referenceOptions(m_view->settings(), m_view->size());
     request.sourcePath = VolumeIO::pathOf(m_doc.volumeSource());
     request.referenceOriginal = true;  // the file the user opened, when ParaView reads it
     request.directory = directory;

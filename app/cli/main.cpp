@@ -227,10 +227,11 @@ struct BuiltinOptions {
     QCommandLineOption motion{QStringLiteral("motion"), text("azimuth, elevation (turntables) or clip (a clipping-plane sweep) (movie)."),
                               QStringLiteral("name"), QStringLiteral("azimuth")};
     QCommandLineOption degrees{QStringLiteral("degrees"), text("The turn over the whole movie (movie)."), QStringLiteral("D"), QStringLiteral("360")};
-    QCommandLineOption reduce{QStringLiteral("reduce"),
-                              text("Open a reduced copy, every NxNxN block averaged while streaming (raw, NRRD, MetaImage); files too large "
-                                   "for the free memory are reduced to fit without it (render, movie, export-paraview)."),
-                              QStringLiteral("N")};
+    QCommandLineOption reduce{
+        QStringLiteral("reduce"),
+        text("Open a reduced copy, every NxNxN block averaged while streaming (raw, NRRD, MetaImage, appended raw .vti); files too large "
+             "for the free memory are reduced to fit without it (render, movie, export-paraview)."),
+        QStringLiteral("N")};
     QCommandLineOption reference{QStringLiteral("reference"),
                                  text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};

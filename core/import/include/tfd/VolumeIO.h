@@ -49,7 +49,7 @@ public:
     // Series `series` of a DICOM scan; of a 4D series, only volume `volume` when it is 0 or more.
     static QString dicomSeriesSource(const QString& path, int series, int volume = -1);
     static QString fieldsSource(const QStringList& paths);
-    // "reduce:N:SOURCE": a copy with every N^3 block averaged, streamed from the file (raw, NRRD,
+    // "reduce:N:SOURCE": a copy with every N^3 block averaged, streamed from the file (raw, NRRD, appended raw .vti,
     // MetaImage). Without it, such files too large for the free memory open reduced by the
     // smallest factor that fits, with a note (Volume::reducedBy).
     static QString reducedSource(const QString& source, int factor);
