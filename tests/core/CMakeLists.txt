@@ -12,7 +12,8 @@ add_dependencies(test_pluginmanager tfd_test_good tfd_test_wrongiid tfd_test_old
 tfd_add_test(test_tfformats SOURCES test_tfformats.cpp LABELS core)
 tfd_add_test(test_colourmaps SOURCES test_colourmaps.cpp LABELS core data)
 tfd_add_test(test_reduced SOURCES test_reduced.cpp LABELS core)
-tfd_add_test(test_movie SOURCES test_movie.cpp LIBRARIES tfmovie PkgConfig::TFD_FFMPEG LABELS core)
+# Legends paint text: a GUI application on the offscreen platform (the ASan run has no display).
+tfd_add_test(test_movie SOURCES test_movie.cpp LIBRARIES tfmovie PkgConfig::TFD_FFMPEG LABELS core ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 add_executable(tfd_session_writer session_writer.cpp)
 target_link_libraries(tfd_session_writer PRIVATE tfcore tfimport tfhost)
 tfd_add_test(test_session SOURCES test_session.cpp LABELS core)
