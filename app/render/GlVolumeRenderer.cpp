@@ -58,23 +58,23 @@ QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
 
 GlVolumeRenderer::GlVolumeRenderer() = default;
 
-QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals) {
+QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting) {
     const int classification = std::max(m_classification, 0);
     if (classification != kTable1D) preIntegration = 0;
     if (classification != kTable1D && classification != kTable2D) skipping = false;
     const bool slicer = backend == Backend::Slicer;
-    if (slicer) skipping = false;
+    if (slicer) skipping = counting = false;
     normals = normals && shading && classification != kVoxelColours;
     const bool paired = classification == kTable2D && m_attrPaired;
-    const int key = (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) +
-                    (skipping ? 1 : 0);
+    const int key = (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 +
+                    (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
                                QByteArray::number(preIntegration) + "\n#define SHADING " + QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " +
                                QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
                                "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
-                               QByteArray(paired ? "1" : "0") + "\n";
+                               QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
@@ -501,7 +501,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     if (pre == 2) ensureFullTable(step);
     if (m_classification == kTable1D) ensureCorrectedTable(step);
     const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
-    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, s.shading, skipping, normals);
+    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, s.shading, skipping, normals, s.countSamples);
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();

@@ -43,6 +43,10 @@ struct RenderSettings {
     bool jitter = false;             // ray caster only: a random start per pixel, hiding rings
     float resolutionScale = 1.f;     // < 1: drawn at that fraction of the size and scaled up (interaction)
     QColor background{24, 26, 32};
+    // Ray caster, for tests: instead of colours, each pixel holds the number of samples its ray
+    // classified, as red * 256 + green (8-bit levels): proof that skipping and early termination
+    // take samples away, which the image alone cannot show.
+    bool countSamples = false;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -116,7 +120,7 @@ private:
     bool m_ready = false;
     // Shader variants by back-end, classification, pre-integration, shading and skipping,
     // compiled on first use (see volume_common.glsl).
-    QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals);
+    QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting = false);
     std::map<int, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
     QString m_shaderError;
     GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;

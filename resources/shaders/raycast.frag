@@ -61,7 +61,8 @@ void main() {
     vec3 tcBase = (pNear + dir * base + halfExtent) * toTex;
     vec3 tcStep = dir * stepMm * toTex;
     vec4 acc = vec4(0.0);
-    float front = -1.0;  // table coordinate at the slab's front
+    float counted = 0.0;  // samples classified (COUNT_SAMPLES)
+    float front = -1.0;   // table coordinate at the slab's front
     for (float k = kBegin; k < kEnd; k += 1.0) {
         vec3 tc = tcBase + k * tcStep;
 #if SKIPPING
@@ -84,6 +85,7 @@ void main() {
         float u = 0.0;
 #endif
         vec4 c = classifySegment(tc, u, front, alphaExponent);
+        counted += 1.0;
         front = u;
 #if SHADING
         if (c.a > 0.0) c = shade(c, tc, -dir);
@@ -91,5 +93,9 @@ void main() {
         acc += (1.0 - acc.a) * c;
         if (acc.a >= 0.995) break;
     }
+#if COUNT_SAMPLES
+    fragColor = vec4(floor(counted / 256.0) / 255.0, mod(counted, 256.0) / 255.0, 0.0, 1.0);
+#else
     fragColor = vec4(clamp(acc.rgb + (1.0 - acc.a) * background, 0.0, 1.0), 1.0);
+#endif
 }

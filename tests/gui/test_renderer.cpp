@@ -210,6 +210,37 @@ private slots:
         }
     }
 
+    void raysSkipEmptyBlocksAndStopWhenOpaque() {
+        // The samples each ray classified (RenderSettings::countSamples), summed over the image.
+        auto samples = [&](const TransferFunction& tf, bool skipping) {
+            gl::RenderSettings s;
+            s.shading = false;
+            s.emptySpaceSkipping = skipping;
+            s.countSamples = true;
+            const QImage counts = renderGl(*m_sample, tf, ViewState{}, s, QSize(128, 128));
+            qint64 total = 0;
+            for (int y = 0; y < counts.height(); ++y)
+                for (int x = 0; x < counts.width(); ++x) total += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
+            return total;
+        };
+        // Skipping: the CT default leaves air and fat transparent, so whole blocks are crossed.
+        const TransferFunction1D ct = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
+        const qint64 all = samples(ct, false), skipped = samples(ct, true);
+        qInfo("samples classified: %lld without skipping, %lld with", all, skipped);
+        QVERIFY(all > 0);
+        QVERIFY2(skipped < all * 7 / 10, "skipping took almost no samples away");
+        // Early termination: opaque everywhere, each ray stops after its first few samples; the
+        // same volume nearly transparent everywhere (never opaque, nothing to skip) walks to the end.
+        const ValueRange r = m_sample->primary().range();
+        TransferFunction1D opaque(r), faint(r);
+        opaque.setPoints({{r.min, {1, 1, 1, 1}}, {r.max, {1, 1, 1, 1}}});
+        faint.setPoints({{r.min, {1, 1, 1, 0.0005f}}, {r.max, {1, 1, 1, 0.0005f}}});
+        const qint64 stopped = samples(opaque, false), walked = samples(faint, false);
+        qInfo("samples classified: %lld opaque (rays stop), %lld faint (rays walk through)", stopped, walked);
+        QVERIFY(walked > 0);
+        QVERIFY2(stopped < walked / 10, "rays did not stop when the colour was opaque");
+    }
+
     void jitterTradesRingsForNoise() {
         // A jittered start stays close to the reference (unbiased), and differs from the unjittered
         // image (it is applied).
