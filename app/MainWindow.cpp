@@ -801,10 +801,7 @@ void MainWindow::exportImage() {
 
 bool MainWindow::exportImageTo(const QString& path, QSize size, bool legend) {
     QImage image = m_view->renderImage(size);
-    if (legend && m_doc.volume()) {
-        const TransferFunction1D* tf = m_doc.transferFunction1D();
-        paintColourLegend(image, tf, legendTitle(*m_doc.volume(), tf ? tf->field() : 0));
-    }
+    if (legend && m_doc.volume()) paintColourLegend(image, m_doc.transferFunction(), *m_doc.volume());
     QImageWriter writer(path, "png");
     if (!writer.write(image)) {
         showError(tr("Export Image"), tr("%1: %2").arg(path, writer.errorString()));

@@ -143,7 +143,7 @@ int commandMovie(const RenderArguments& a) {
         err() << error << Qt::endl;
         return 1;
     }
-    out() << text("%1: %2 frames of %3 x %4 in %5 s (rendering %6 s, %7x the frames alone)")
+    out() << text("%1: %2 frames of %3 x %4 in %5 s (%6 s of it rendering, %7x that)")
                  .arg(a.output)
                  .arg(result->frames)
                  .arg(request.render.size.width())
@@ -185,10 +185,8 @@ int commandRender(const RenderArguments& a) {
         err() << error << Qt::endl;
         return 1;
     }
-    if (a.legend) {
-        const auto* one = dynamic_cast<const tfd::TransferFunction1D*>(tf.get());
-        if (!tfd::paintColourLegend(image, one, tfd::legendTitle(*volume, one ? one->field() : 0)))
-            err() << text("note: no colour legend: a TF of kind \"%1\" has no single colour per value").arg(tf->kind()) << Qt::endl;
+    if (a.legend && !tfd::paintColourLegend(image, *tf, *volume)) {
+        err() << text("note: no colour legend: a TF of kind \"%1\" has no single colour per value").arg(tf->kind()) << Qt::endl;
     }
     if (!image.save(a.output)) {
         err() << text("%1: cannot be written.").arg(a.output) << Qt::endl;

@@ -105,8 +105,13 @@ std::optional<MovieResult> Movie::make(const MovieRequest& q, JobControl& contro
     DerivedData derived;
     derived.reset(q.volume);
     try {
+        // Once per distinct TF: a turntable has one, a history walk one per node.
+        const TransferFunction* last = nullptr;
         for (const MovieFrame& f : frames)
-            if (f.tf) f.tf->prepare({q.volume, &derived, nullptr});
+            if (f.tf && f.tf.get() != last) {
+                f.tf->prepare({q.volume, &derived, nullptr});
+                last = f.tf.get();
+            }
     } catch (const std::exception& e) {
         return fail(QString::fromUtf8(e.what()));
     }
@@ -131,10 +136,7 @@ std::optional<MovieResult> Movie::make(const MovieRequest& q, JobControl& contro
         frameClock.start();
         QImage image = renderVolume(*q.volume, *frames[i].tf, frames[i].view, q.render, &control, &derived, &renderError);
         if (image.isNull()) break;
-        if (q.legend) {
-            const auto* one = dynamic_cast<const TransferFunction1D*>(frames[i].tf.get());
-            if (one) paintColourLegend(image, one, legendTitle(*q.volume, one->field()));
-        }
+        if (q.legend) paintColourLegend(image, *frames[i].tf, *q.volume);
         result.renderSeconds += double(frameClock.nsecsElapsed()) * 1e-9;
         queue.push(std::move(image));
         control.setProgress(double(i + 1) / double(frames.size()));

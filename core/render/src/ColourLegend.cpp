@@ -32,6 +32,11 @@ std::vector<double> legendTicks(double lo, double hi, int count) {
     return ticks;
 }
 
+bool paintColourLegend(QImage& image, const TransferFunction& tf, const Volume& volume) {
+    const auto* one = dynamic_cast<const TransferFunction1D*>(&tf);
+    return one && paintColourLegend(image, one, legendTitle(volume, one->field()));
+}
+
 bool paintColourLegend(QImage& image, const TransferFunction1D* tf, const QString& title) {
     if (!tf || image.isNull()) return false;
     const ValueRange r = visibleRange(*tf);

@@ -21,5 +21,8 @@ TFRENDER_EXPORT std::vector<double> legendTicks(double lo, double hi, int count 
 // Paints the legend at the image's right edge, sized to the image. Only a 1D TF has one colour
 // per value; `tf` null paints nothing and returns false.
 TFRENDER_EXPORT bool paintColourLegend(QImage& image, const TransferFunction1D* tf, const QString& title);
+// The same for any TF over `volume`, titled by the field it colours: false (nothing painted) for
+// kinds without one colour per value.
+TFRENDER_EXPORT bool paintColourLegend(QImage& image, const TransferFunction& tf, const Volume& volume);
 
 }  // namespace tfd
