@@ -52,6 +52,38 @@ TransferFunction1D spikyTf(const ValueRange& range) {
     return tf;
 }
 
+// Bias of an image against a reference, in 8-bit levels of luminance: the RMS over blocks of the
+// difference of block means, and the mean signed difference over the frame.
+struct BlockBias {
+    double blockRms = 0, meanSigned = 0;
+};
+
+BlockBias blockBias(const QImage& image, const QImage& reference, int block) {
+    const QImage a = image.convertToFormat(QImage::Format_RGB32), b = reference.convertToFormat(QImage::Format_RGB32);
+    BlockBias out;
+    double sumSquares = 0, sumSigned = 0;
+    int blocks = 0;
+    for (int by = 0; by + block <= a.height(); by += block)
+        for (int bx = 0; bx + block <= a.width(); bx += block) {
+            double d = 0;
+            for (int y = by; y < by + block; ++y)
+                for (int x = bx; x < bx + block; ++x) d += qGray(a.pixel(x, y)) - qGray(b.pixel(x, y));
+            d /= block * block;
+            sumSquares += d * d;
+            sumSigned += d;
+            ++blocks;
+        }
+    out.blockRms = std::sqrt(sumSquares / blocks);
+    out.meanSigned = sumSigned / blocks;
+    return out;
+}
+
+// Measured on llvmpipe (jitterIsUnbiased's qInfo): block means 0.19 levels RMS jittered, 0.54 with a
+// fixed start, 0.37 with offsets squeezed into the first half of the step (a deliberately biased
+// jitter, tried once); mean signed -0.007. The bounds sit between what is right and what is wrong.
+constexpr double kJitterMeanBound = 0.2;
+constexpr double kJitterBlockBound = 0.3;
+
 }  // namespace
 
 class TestRenderer : public QObject {
@@ -241,17 +273,51 @@ private slots:
         QVERIFY2(stopped < walked / 10, "rays did not stop when the colour was opaque");
     }
 
-    void jitterTradesRingsForNoise() {
-        // A jittered start stays close to the reference (unbiased), and differs from the unjittered
-        // image (it is applied).
-        const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
-        gl::RenderSettings s;
-        const QImage plain = renderGl(*m_sample, tf, ViewState{}, s, QSize(160, 160));
-        s.jitter = true;
-        const QImage jittered = renderGl(*m_sample, tf, ViewState{}, s, QSize(160, 160));
-        qInfo("jitter vs none: PSNR %.1f dB", psnr(plain, jittered));
-        QVERIFY(psnr(plain, jittered) < 99.0);
-        QVERIFY(psnr(plain, jittered) >= 30.0);
+    void jitterIsUnbiased() {
+        // A ball of faint, constant material at 3-voxel steps against a 0.25-voxel reference.
+        // With a fixed start, the number of samples on a chord steps as the chord's length
+        // varies across the image: rings, the same error over whole bands of pixels. A jittered
+        // start (uniform over one step) makes the expected sample count equal the chord over the
+        // step, so averaging over pixel blocks (each pixel has its own offset) approximates that
+        // expectation and comes back to the reference. A start that is not uniform over the step
+        // (offsets clustered, or part of the first step skipped) moves every block the same way.
+        auto ball = std::make_shared<Volume>(Volume::Dimensions{64, 64, 64});
+        auto& field = ball->addField(QStringLiteral("density"), ScalarType::Int16);
+        auto* data = field.as<std::int16_t>();
+        for (int z = 0; z < 64; ++z)
+            for (int y = 0; y < 64; ++y)
+                for (int x = 0; x < 64; ++x) {
+                    const double dx = x - 31.5, dy = y - 31.5, dz = z - 31.5;
+                    data[(std::size_t(z) * 64 + y) * 64 + x] = dx * dx + dy * dy + dz * dz < 29.0 * 29.0 ? 1000 : 0;
+                }
+        const ValueRange r{0, 1000};
+        TransferFunction1D tf(r);
+        tf.setPoints({{0, {1.f, 1.f, 1.f, 0.f}}, {500, {1.f, 1.f, 1.f, 0.f}}, {1000, {1.f, 1.f, 1.f, 0.015f}}});
+        ViewState view;
+        view.camera.zoom = 1.3f;
+        const QSize size(192, 192);
+        gl::RenderSettings ref;
+        ref.shading = false;
+        ref.preIntegration = PreIntegrationMode::Post;
+        ref.stepVoxels = 0.25f;
+        gl::RenderSettings coarse = ref;
+        coarse.stepVoxels = 4.0f;
+        const QImage reference = renderGl(*ball, tf, view, ref, size);
+        const QImage plain = renderGl(*ball, tf, view, coarse, size);
+        coarse.jitter = true;
+        const QImage jittered = renderGl(*ball, tf, view, coarse, size);
+        reference.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-jitter-reference.png"));
+        plain.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-jitter-plain.png"));
+        jittered.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-jitter-jittered.png"));
+        const BlockBias p = blockBias(plain, reference, 8), j = blockBias(jittered, reference, 8);
+        qInfo(
+            "against the 0.25-voxel reference: per-pixel RMS %.2f plain, %.2f jittered; "
+            "8x8 block means RMS %.2f plain, %.2f jittered; mean signed %.3f plain, %.3f jittered",
+            rmsDifference(plain, reference), rmsDifference(jittered, reference), p.blockRms, j.blockRms, p.meanSigned, j.meanSigned);
+        QVERIFY(psnr(plain, jittered) < 99.0);  // it is applied
+        QVERIFY2(std::abs(j.meanSigned) < kJitterMeanBound, "the jittered image is biased over the whole frame");
+        QVERIFY2(j.blockRms < kJitterBlockBound, "the jittered block means stray from the reference");
+        QVERIFY2(j.blockRms < p.blockRms, "jitter did not bring the block means closer than a fixed start");
     }
 
     void preIntegrationBeatsPostClassificationAtFewSlices() {
