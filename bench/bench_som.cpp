@@ -6,16 +6,22 @@
 //   (3) the RBF fit and the reduction of an Engine-sized (5.3 M voxels) and a Carp-sized
 //       (32.8 M voxels) volume with 1024 centres, with the largest deviation from a direct
 //       double-precision evaluation over 200,000 random voxels.
-// Usage: tfd_bench_som [--steps N] [--no-r] [--no-carp]
+//   (4) as a user runs it: `tfdesigner-cli som train ch2.nii.gz --attributes scalar,gradient,d2
+//       --map grid:32x32 --steps1 3000000 --steps2 0`, the whole process (load, signatures,
+//       training, write) timed from outside, against kohonen's online som() on the same million
+//       cases (computed here as the CLI computes them) for the same 3 M presentations.
+// Usage: tfd_bench_som [--steps N] [--no-r] [--no-carp] [--no-ch2] [--only-ch2]
 #include "BenchVolumes.h"
 
 #include "SomReduction.h"
 #include "tfd/SamplePhantom.h"
+#include "tfd/VolumeIO.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextStream>
@@ -105,6 +111,51 @@ double reductionError(const RbfMap& rbf, const Signatures& sig, const MapCoordin
 
 }  // namespace
 
+// Section (4): the CLI on mricron's ch2 MRI, whole process and training, against kohonen.
+void benchCh2AsAUserRunsIt(bool withR) {
+    const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
+    const QString cli = QCoreApplication::applicationDirPath() + QStringLiteral("/tfdesigner-cli");
+    if (!QFile::exists(ch2) || !QFile::exists(cli)) {
+        std::printf("ch2 as a user runs it: not run (needs %s and %s)\n", qPrintable(ch2), qPrintable(cli));
+        return;
+    }
+    QTemporaryDir dir;
+    QProcess p;
+    QElapsedTimer t;
+    t.start();
+    p.start(cli, {QStringLiteral("som"), QStringLiteral("train"), ch2, QStringLiteral("--attributes"), QStringLiteral("scalar,gradient,d2"),
+                  QStringLiteral("--map"), QStringLiteral("grid:32x32"), QStringLiteral("--steps1"), QStringLiteral("3000000"),
+                  QStringLiteral("--steps2"), QStringLiteral("0"), QStringLiteral("-o"), dir.filePath(QStringLiteral("ch2.som"))});
+    if (!p.waitForFinished(300000) || p.exitCode() != 0) {
+        std::printf("ch2 as a user runs it: the CLI failed: %s\n", qPrintable(QString::fromLocal8Bit(p.readAllStandardError())));
+        return;
+    }
+    const double whole = seconds(t);
+    const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
+    static const QRegularExpression stage1(QStringLiteral("stage 1: \\d+ steps, ([0-9.]+) s, QE ([0-9.]+)"));
+    const auto m = stage1.match(out);
+    const double training = m.hasMatch() ? m.captured(1).toDouble() : 0.0;
+    std::printf("ch2 (181x217x181), som train grid 32x32, 3 M steps: whole process %.3f s, training %.3f s, QE %s\n", whole, training,
+                qPrintable(m.captured(2)));
+    if (!withR) return;
+    NullJobControl control;
+    QString error;
+    const auto volume = VolumeIO::open(ch2, control, &error);
+    if (!volume) return;
+    SignatureParameters params;
+    params.attributes.clear();  // the CLI's --attributes replaces the default list
+    for (const char* name : {"scalar", "gradient", "d2"}) params.attributes.push_back(*parseSomAttribute(QLatin1String(name)));
+    const Signatures sig = Signatures::compute(*volume, params);
+    const std::vector<float> cases = sig.sampleCases(1'000'000, 1);
+    const RResult r = runKohonen(cases, sig.dimension(), sig.weights(), 3'000'000, 32);
+    if (!r.ok) {
+        std::printf("kohonen on ch2: not run (%s)\n", qPrintable(r.message));
+        return;
+    }
+    std::printf("kohonen som(), online, ch2's %zu cases, 3 M presentations: %.3f s, QE %.5f -> ours %.1fx (whole process), %.1fx (training)\n",
+                cases.size() / std::size_t(sig.dimension()), r.seconds, r.qe, r.seconds / whole, training > 0 ? r.seconds / training : 0.0);
+}
+
 int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     const QStringList args = app.arguments();
@@ -112,6 +163,8 @@ int main(int argc, char** argv) {
     if (const int i = int(args.indexOf(QStringLiteral("--steps"))); i > 0 && i + 1 < args.size()) steps = args[i + 1].toLongLong();
     const bool withR = !args.contains(QStringLiteral("--no-r"));
     const bool withCarp = !args.contains(QStringLiteral("--no-carp"));
+    if (!args.contains(QStringLiteral("--no-ch2"))) benchCh2AsAUserRunsIt(withR);
+    if (args.contains(QStringLiteral("--only-ch2"))) return 0;
 
     auto phantom = SamplePhantom::create(160);
     auto engine = bench::resampled(*phantom, {256, 256, 128}, ScalarType::UInt8);

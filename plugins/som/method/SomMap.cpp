@@ -25,44 +25,82 @@ namespace {
 // one AVX register with AVX2), so the search vectorises without relying on the auto-vectoriser.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = int __attribute__((vector_size(32)));
+using Float16 = float __attribute__((vector_size(64)));
+using Int16 = int __attribute__((vector_size(64)));
+// Room for one block of eight past the last cell of the weight and norm arrays (updateSquareImpl).
+constexpr std::size_t kSpill = 8;
 
 // The best-matching unit by the expanded distance norm_j - 2 sum_a w_a x_a W_aj (the case's own
-// norm is the same for every cell): coeff[a] = -2 w_a x_a.
-TFD_WIDE int argminExpanded(const float* norm, const float* w, int cells, int n, const float* coeff) {
-    Float8 best;
-    Int8 bestIndex = {0, 0, 0, 0, 0, 0, 0, 0};
-    Int8 index = {0, 1, 2, 3, 4, 5, 6, 7};
-    for (int l = 0; l < 8; ++l) best[l] = std::numeric_limits<float>::max();
-    const Int8 eight = {8, 8, 8, 8, 8, 8, 8, 8};
-    int j = 0;
-    for (; j + 8 <= cells; j += 8) {
-        Float8 acc, wa;
-        std::memcpy(&acc, norm + j, sizeof acc);
-        for (int a = 0; a < n; ++a) {
-            std::memcpy(&wa, w + std::size_t(a) * std::size_t(cells) + std::size_t(j), sizeof wa);
-            acc += coeff[a] * wa;
+// norm is the same for every cell): coeff[a] = -2 w_a x_a. Four running minima over interleaved
+// blocks of eight cells: with one, every compare-and-select waits for the one before it, and that
+// chain, not the arithmetic, set the pace. N > 0 fixes the attribute count at compile time (the
+// common small signatures keep their coefficients in registers); N == 0 reads it from n. Ties go
+// to the lowest index, as a plain scan would choose.
+// always_inline: each clone of argminExpanded compiles its own copy for its own target.
+template <int N>
+[[gnu::always_inline]] inline int argminExpandedImpl(const float* norm, const float* w, int cells, int n, const float* coeff) {
+    const int dims = N > 0 ? N : n;
+    // Each minimum keeps the block start where it was found (one register, not a lane index per
+    // accumulator, which spilled); the cell is that start + 16 k + lane. Sixteen lanes: one
+    // AVX-512 register, two AVX2 ones, four SSE ones.
+    constexpr int kAcc = 2, kLanes = 16, kBlock = kAcc * kLanes;
+    Float16 best[kAcc];
+    Int16 bestStart[kAcc];
+    for (int k = 0; k < kAcc; ++k)
+        for (int l = 0; l < kLanes; ++l) {
+            best[k][l] = std::numeric_limits<float>::max();
+            bestStart[k][l] = 0;
         }
-        const Int8 lower = acc < best;
-        best = lower ? acc : best;
-        bestIndex = lower ? index : bestIndex;
-        index += eight;
+    Int16 start = {};
+    const Int16 step = start + kBlock;
+    Float16 c[N > 0 ? N : 1];
+    if constexpr (N > 0)
+        for (int a = 0; a < N; ++a) c[a] = coeff[a] - Float16{};
+    int j = 0;
+    for (; j + kBlock <= cells; j += kBlock) {
+        for (int k = 0; k < kAcc; ++k) {
+            Float16 acc, wa;
+            std::memcpy(&acc, norm + j + kLanes * k, sizeof acc);
+            for (int a = 0; a < dims; ++a) {
+                std::memcpy(&wa, w + std::size_t(a) * std::size_t(cells) + std::size_t(j + kLanes * k), sizeof wa);
+                if constexpr (N > 0)
+                    acc += c[a] * wa;
+                else
+                    acc += coeff[a] * wa;
+            }
+            const Int16 lower = acc < best[k];
+            best[k] = lower ? acc : best[k];
+            bestStart[k] = lower ? start : bestStart[k];
+        }
+        start += step;
     }
     float b = std::numeric_limits<float>::max();
     int bi = 0;
-    for (int l = 0; l < 8; ++l)
-        if (best[l] < b || (best[l] == b && bestIndex[l] < bi)) {
-            b = best[l];
-            bi = bestIndex[l];
-        }
+    for (int k = 0; k < kAcc; ++k)
+        for (int l = 0; l < kLanes; ++l)
+            if (const int cell = bestStart[k][l] + kLanes * k + l; best[k][l] < b || (best[k][l] == b && cell < bi)) {
+                b = best[k][l];
+                bi = cell;
+            }
     for (; j < cells; ++j) {
         float acc = norm[j];
-        for (int a = 0; a < n; ++a) acc += coeff[a] * w[std::size_t(a) * std::size_t(cells) + std::size_t(j)];
+        for (int a = 0; a < dims; ++a) acc += coeff[a] * w[std::size_t(a) * std::size_t(cells) + std::size_t(j)];
         if (acc < b) {
             b = acc;
             bi = j;
         }
     }
     return bi;
+}
+
+TFD_WIDE512 int argminExpanded(const float* norm, const float* w, int cells, int n, const float* coeff) {
+    switch (n) {
+        case 1: return argminExpandedImpl<1>(norm, w, cells, n, coeff);
+        case 2: return argminExpandedImpl<2>(norm, w, cells, n, coeff);
+        case 3: return argminExpandedImpl<3>(norm, w, cells, n, coeff);
+        case 4: return argminExpandedImpl<4>(norm, w, cells, n, coeff);
+        default: return argminExpandedImpl<0>(norm, w, cells, n, coeff);
+    }
 }
 
 }  // namespace
@@ -213,33 +251,69 @@ SomMap::SomMap(std::shared_ptr<const SomTopology> topology, std::vector<float> a
         throw std::invalid_argument(QCoreApplication::translate("tfd::som", "A map needs 1 to 64 attributes, not %1.").arg(m_n).toStdString());
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<float> unit(0.f, 1.f);
-    m_w.resize(std::size_t(m_n) * std::size_t(m_cells));
+    m_w.resize(std::size_t(m_n) * std::size_t(m_cells) + kSpill);
     for (int c = 0; c < m_cells; ++c)
         for (int a = 0; a < m_n; ++a) m_w[std::size_t(a) * std::size_t(m_cells) + std::size_t(c)] = unit(rng);
-    m_norm.resize(std::size_t(m_cells));
+    m_norm.resize(std::size_t(m_cells) + kSpill);
     for (int c = 0; c < m_cells; ++c) updateNorm(c);
 }
 
 namespace {
 
-// One row of the grid update: cells [x0, x1) of a row move towards the case by
-// rate * kernel[|x - bx|]; their norms are refreshed. Vectorised over x.
-TFD_WIDE void updateRow(float* const* w, float* norm, const float* attrWeights, int n, int rowStart, int x0, int x1, int bx, const float* x,
-                        float rate, const float* kernel) {
-    float alpha[64];
-    const int len = x1 - x0;
-    for (int i = 0; i < len; ++i) alpha[i] = rate * kernel[std::abs(x0 + i - bx)];
-    for (int a = 0; a < n; ++a) {
-        float* row = w[a] + rowStart + x0;
-        const float xa = x[a];
-        for (int i = 0; i < len; ++i) row[i] += alpha[i] * (xa - row[i]);
+// The grid update over the square [x0, x1) x [y0, y1) around the BMU (bx, by): each cell moves
+// towards the case by rate * kernel[|y - by|] * kernel[|x - bx|], and its norm is refreshed.
+// Rows go in whole blocks of eight cells from x0; lanes past x1 get a rate of exactly zero, so
+// they store back the weights they read (w + 0 * (x - w) == w) and recompute the norm those
+// weights already have. That spill (into the next row, or past the last cell: the arrays are
+// padded) is what lets every block be one full vector operation: rows here are 3 to 27 cells, and
+// a scalar tail per row and attribute cost more than the vector body.
+template <int N>
+[[gnu::always_inline]] inline void updateSquareImpl(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, int width, int bx,
+                                                    int by, int x0, int x1, int y0, int y1, const float* x, float rate, const float* kernel) {
+    const int dims = N > 0 ? N : n;
+    constexpr int kMaxDims = N > 0 ? N : 64;
+    Float8 xa[kMaxDims], wa[kMaxDims];
+    for (int a = 0; a < dims; ++a) {
+        xa[a] = x[a] - Float8{};
+        wa[a] = attrWeights[a] - Float8{};
     }
-    float* nrm = norm + rowStart + x0;
-    for (int i = 0; i < len; ++i) nrm[i] = 0.f;
-    for (int a = 0; a < n; ++a) {
-        const float* row = w[a] + rowStart + x0;
-        const float wa = attrWeights[a];
-        for (int i = 0; i < len; ++i) nrm[i] += wa * row[i] * row[i];
+    for (int gs = x0; gs < x1; gs += 64) {
+        const int ge = std::min(x1, gs + 64);
+        const int blocks = (ge - gs + 7) / 8;
+        Float8 kx[8];
+        for (int c = 0; c < blocks; ++c)
+            for (int l = 0; l < 8; ++l) {
+                const int cx = gs + 8 * c + l;
+                kx[c][l] = cx < ge ? kernel[std::abs(cx - bx)] : 0.f;
+            }
+        for (int y = y0; y < y1; ++y) {
+            const float ry = rate * kernel[std::abs(y - by)];
+            const std::size_t rowStart = std::size_t(y) * std::size_t(width) + std::size_t(gs);
+            for (int c = 0; c < blocks; ++c) {
+                const Float8 alpha = kx[c] * ry;
+                Float8 nrm = {};
+                for (int a = 0; a < dims; ++a) {
+                    float* p = w + std::size_t(a) * cells + rowStart + std::size_t(8 * c);
+                    Float8 v;
+                    std::memcpy(&v, p, sizeof v);
+                    v += alpha * (xa[a] - v);
+                    std::memcpy(p, &v, sizeof v);
+                    nrm += wa[a] * v * v;
+                }
+                std::memcpy(norm + rowStart + std::size_t(8 * c), &nrm, sizeof nrm);
+            }
+        }
+    }
+}
+
+TFD_WIDE void updateSquare(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, int width, int bx, int by, int x0, int x1,
+                           int y0, int y1, const float* x, float rate, const float* kernel) {
+    switch (n) {
+        case 1: return updateSquareImpl<1>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
+        case 2: return updateSquareImpl<2>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
+        case 3: return updateSquareImpl<3>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
+        case 4: return updateSquareImpl<4>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
+        default: return updateSquareImpl<0>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
     }
 }
 
@@ -250,14 +324,7 @@ void SomMap::updateGridSquare(int bmu, const float* x, float rate, const std::ve
     const int bx = bmu % width, by = bmu / width;
     const int x0 = std::max(0, bx - radius), x1 = std::min(width, bx + radius + 1);
     const int y0 = std::max(0, by - radius), y1 = std::min(height, by + radius + 1);
-    float* rows[64];
-    for (int a = 0; a < m_n && a < 64; ++a) rows[a] = m_w.data() + std::size_t(a) * std::size_t(m_cells);
-    for (int y = y0; y < y1; ++y) {
-        // Rows wider than 64 cells are done in pieces.
-        for (int xs = x0; xs < x1; xs += 64)
-            updateRow(rows, m_norm.data(), m_attrWeights.data(), m_n, y * width, xs, std::min(x1, xs + 64), bx, x,
-                      rate * kernel[std::size_t(std::abs(y - by))], kernel.data());
-    }
+    updateSquare(m_w.data(), m_norm.data(), std::size_t(m_cells), m_attrWeights.data(), m_n, width, bx, by, x0, x1, y0, y1, x, rate, kernel.data());
 }
 
 void SomMap::updateNorm(int cell) {
@@ -295,39 +362,91 @@ int SomMap::bestMatch(const float* x, float* distanceSquared) const {
     return best;
 }
 
+namespace {
+
+// The two best cells of one case by exact weighted distance (not the expanded form: this is the
+// measurement), eight cells at a time: per lane the best and second best, merged at the end.
+TFD_WIDE void twoBest(const float* w, std::size_t cells, const float* attrWeights, int n, const float* x, float* d1, int* i1, int* i2) {
+    Float8 b1, b2;
+    Int8 j1 = {}, j2 = {};
+    for (int l = 0; l < 8; ++l) b1[l] = b2[l] = std::numeric_limits<float>::max();
+    Int8 index = {0, 1, 2, 3, 4, 5, 6, 7};
+    const Int8 eight = {8, 8, 8, 8, 8, 8, 8, 8};
+    std::size_t j = 0;
+    for (; j + 8 <= cells; j += 8, index += eight) {
+        Float8 d = {};
+        for (int a = 0; a < n; ++a) {
+            Float8 wa;
+            std::memcpy(&wa, w + std::size_t(a) * cells + j, sizeof wa);
+            const Float8 diff = x[a] - wa;
+            d += attrWeights[a] * diff * diff;
+        }
+        const Int8 lt1 = d < b1, lt2 = d < b2;
+        b2 = lt1 ? b1 : (lt2 ? d : b2);
+        j2 = lt1 ? j1 : (lt2 ? index : j2);
+        b1 = lt1 ? d : b1;
+        j1 = lt1 ? index : j1;
+    }
+    float best = std::numeric_limits<float>::max(), second = best;
+    int bi = 0, si = 0;
+    auto offer = [&](float d, int i) {
+        if (d < best || (d == best && i < bi)) {
+            second = best;
+            si = bi;
+            best = d;
+            bi = i;
+        } else if (d < second || (d == second && i < si)) {
+            second = d;
+            si = i;
+        }
+    };
+    for (int l = 0; l < 8; ++l) {
+        if (b1[l] < std::numeric_limits<float>::max()) offer(b1[l], j1[l]);
+        if (b2[l] < std::numeric_limits<float>::max()) offer(b2[l], j2[l]);
+    }
+    for (; j < cells; ++j) {
+        float d = 0.f;
+        for (int a = 0; a < n; ++a) {
+            const float diff = x[a] - w[std::size_t(a) * cells + j];
+            d += attrWeights[a] * diff * diff;
+        }
+        offer(d, int(j));
+    }
+    *d1 = best;
+    *i1 = bi;
+    *i2 = si;
+}
+
+}  // namespace
+
 SomQuality SomMap::quality(const float* cases, std::size_t caseCount, std::size_t maxCases) const {
     SomQuality q;
     if (caseCount == 0) return q;
     const std::size_t stride = std::max<std::size_t>(1, caseCount / std::max<std::size_t>(1, maxCases));
-    double qe = 0.0;
-    std::size_t count = 0, topoErrors = 0;
+    const std::size_t count = (caseCount + stride - 1) / stride;
     const int adjacentTd2 = m_topology->kind() == SomTopology::Kind::Grid ? 2 : 1;
-    for (std::size_t i = 0; i < caseCount; i += stride, ++count) {
-        const float* x = cases + i * std::size_t(m_n);
-        // Exact distances here (not the expanded form): this is the measurement.
-        float b1 = std::numeric_limits<float>::max(), b2 = b1;
-        int i1 = 0, i2 = 0;
-        for (int c = 0; c < m_cells; ++c) {
-            float d = 0.f;
-            for (int a = 0; a < m_n; ++a) {
-                const float diff = x[a] - weight(c, a);
-                d += m_attrWeights[std::size_t(a)] * diff * diff;
+    // Read-only over the map, so the cases split over the cores; each part sums on its own.
+    const int threads = count >= 4096 ? detail::threadCount() : 1;
+    std::vector<double> qe(std::size_t(threads), 0.0);
+    std::vector<std::size_t> topoErrors(std::size_t(threads), 0);
+    detail::parallelFor(threads, threads, [&](int t0, int t1) {
+        for (int t = t0; t < t1; ++t)
+            for (std::size_t k = count * std::size_t(t) / std::size_t(threads); k < count * std::size_t(t + 1) / std::size_t(threads); ++k) {
+                float d1 = 0.f;
+                int i1 = 0, i2 = 0;
+                twoBest(m_w.data(), std::size_t(m_cells), m_attrWeights.data(), m_n, cases + k * stride * std::size_t(m_n), &d1, &i1, &i2);
+                qe[std::size_t(t)] += std::sqrt(double(d1));
+                if (m_topology->distanceSquared(i1, i2) > adjacentTd2) ++topoErrors[std::size_t(t)];
             }
-            if (d < b1) {
-                b2 = b1;
-                i2 = i1;
-                b1 = d;
-                i1 = c;
-            } else if (d < b2) {
-                b2 = d;
-                i2 = c;
-            }
-        }
-        qe += std::sqrt(double(b1));
-        if (m_topology->distanceSquared(i1, i2) > adjacentTd2) ++topoErrors;
+    });
+    double qeSum = 0.0;
+    std::size_t errors = 0;
+    for (int t = 0; t < threads; ++t) {
+        qeSum += qe[std::size_t(t)];
+        errors += topoErrors[std::size_t(t)];
     }
-    q.quantizationError = qe / double(count);
-    q.topographicError = double(topoErrors) / double(count);
+    q.quantizationError = qeSum / double(count);
+    q.topographicError = double(errors) / double(count);
     return q;
 }
 
@@ -354,6 +473,8 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
     float eta = float(eta0);
     constexpr long long kBlock = 1024;  // steps between schedule updates (sigma, eta, progress)
     const long long curvePoint = std::max(1LL, steps / 10);
+    auto drawCase = [&] { return std::min(std::size_t(double(rng() >> 11) * 0x1.0p-53 * double(caseCount)), caseCount - 1); };
+    std::size_t nextCase = drawCase();
     for (long long t = 0; t < steps; ++t) {
         if (t % kBlock == 0) {
             const double f = double(t) / double(steps);
@@ -373,8 +494,11 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
             }
         }
         if (qeCurve && t % curvePoint == 0) qeCurve->push_back(quality(cases, caseCount, 2000).quantizationError);
-        const std::size_t pick = std::size_t(double(rng() >> 11) * 0x1.0p-53 * double(caseCount));
-        const float* x = cases + std::min(pick, caseCount - 1) * n;
+        // Cases are drawn one step ahead and prefetched: a random case out of a million is a cache
+        // miss, and waiting for it was a sixth of the step. The draws are the same as before.
+        const float* x = cases + nextCase * n;
+        nextCase = drawCase();
+        __builtin_prefetch(cases + nextCase * n);
         for (std::size_t a = 0; a < n; ++a) coeff[a] = -2.f * m_attrWeights[a] * x[a];
         const int bmu = argminExpanded(m_norm.data(), m_w.data(), m_cells, m_n, coeff.data());
         float rate = eta;
@@ -423,7 +547,7 @@ SomTrainingReport SomMap::train(const float* cases, std::size_t caseCount, const
     t0 = Clock::now();
     trainStage(2, cases, caseCount, p, control, split, 1.0, &r.qeCurve);
     r.seconds2 = std::chrono::duration<double>(Clock::now() - t0).count();
-    r.afterStage2 = quality(cases, caseCount);
+    r.afterStage2 = p.steps2 > 0 ? quality(cases, caseCount) : r.afterStage1;
     return r;
 }
 

@@ -16,6 +16,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <limits>
 #include <mutex>
@@ -66,8 +67,90 @@ inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T*
         for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
 }
 
+using Float8 = float __attribute__((vector_size(32)));
+
+// Values only (the exact reduction's case), N attributes and M outputs fixed: one pass over the
+// centres eight at a time, distance, root and weighted sums in registers. The general kernel
+// above goes through block arrays in memory and reduces every output per block, which cost
+// three times this. Same summation shape: float within a block of 64 centres, double across.
+// GCC 12 reports the lanes of r2 as maybe uninitialised once this is inlined for four attributes
+// and three outputs; every lane is set from c2v before use.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+template <int N, int M>
+[[gnu::always_inline]] inline void rbfValuesImpl(const float* centres, const float* lambda, const float* attrWeights, int k, float c2, const float* x,
+                                                 float* out) {
+    constexpr int B = 64;
+    double total[M] = {};
+    Float8 xa[N], wa[N];
+    for (int a = 0; a < N; ++a) {
+        xa[a] = x[a] - Float8{};
+        wa[a] = attrWeights[a] - Float8{};
+    }
+    const Float8 c2v = {c2, c2, c2, c2, c2, c2, c2, c2};
+    for (int j0 = 0; j0 < k; j0 += B) {
+        const int end = std::min(k, j0 + B);
+        Float8 acc[M] = {};
+        int j = j0;
+        for (; j + 8 <= end; j += 8) {
+            Float8 r2 = c2v;
+            for (int a = 0; a < N; ++a) {
+                Float8 ca;
+                std::memcpy(&ca, centres + std::size_t(a) * std::size_t(k) + std::size_t(j), sizeof ca);
+                const Float8 d = xa[a] - ca;
+                r2 += wa[a] * d * d;
+            }
+            Float8 phi;
+            for (int l = 0; l < 8; ++l) phi[l] = std::sqrt(r2[l]);
+            for (int m = 0; m < M; ++m) {
+                Float8 lm;
+                std::memcpy(&lm, lambda + std::size_t(m) * std::size_t(k) + std::size_t(j), sizeof lm);
+                acc[m] += lm * phi;
+            }
+        }
+        float block[M];
+        for (int m = 0; m < M; ++m) {
+            block[m] = 0.f;
+            for (int l = 0; l < 8; ++l) block[m] += acc[m][l];
+        }
+        for (; j < end; ++j) {
+            float r2 = c2;
+            for (int a = 0; a < N; ++a) {
+                const float d = x[a] - centres[std::size_t(a) * std::size_t(k) + std::size_t(j)];
+                r2 += attrWeights[a] * d * d;
+            }
+            const float phi = std::sqrt(r2);
+            for (int m = 0; m < M; ++m) block[m] += lambda[std::size_t(m) * std::size_t(k) + std::size_t(j)] * phi;
+        }
+        for (int m = 0; m < M; ++m) total[m] += double(block[m]);
+    }
+    for (int m = 0; m < M; ++m) out[m] = float(total[m]);
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+template <int M>
+[[gnu::always_inline]] inline bool rbfValuesFor(const float* centres, const float* lambda, const float* attrWeights, int k, int n, float c2,
+                                                const float* x, float* out) {
+    switch (n) {
+        case 1: rbfValuesImpl<1, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
+        case 2: rbfValuesImpl<2, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
+        case 3: rbfValuesImpl<3, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
+        case 4: rbfValuesImpl<4, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
+        default: return false;
+    }
+}
+
 TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2, const float* x,
                         float* value, float* jacobian, bool withJacobian) {
+    if (!withJacobian) {
+        if (outputs == 2 && rbfValuesFor<2>(centres, lambda, attrWeights, k, n, c2, x, value)) return;
+        if (outputs == 3 && rbfValuesFor<3>(centres, lambda, attrWeights, k, n, c2, x, value)) return;
+    }
     rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
 }
 
@@ -370,45 +453,50 @@ namespace {
 
 // Distinct keys and a compact id for each: open addressing with linear probing, grown at half load.
 // (std::unordered_map allocates per node, which costs more than the RBF for millions of voxels.)
+// Key and id share one 16-byte slot, so a probe is one cache line, and callers hash ahead and
+// prefetch (slotAddress) so that the misses of many voxels overlap instead of queueing: with
+// millions of distinct signatures the table is far out of cache and the misses were the cost.
 class KeyIndex {
 public:
     KeyIndex() { rehash(std::size_t(1) << 16); }
-    std::uint32_t idOf(std::uint64_t key) {
-        std::size_t slot = hash(key) & m_mask;
-        while (m_ids[slot] != kEmpty) {
-            if (m_keys[slot] == key) return m_ids[slot];
-            slot = (slot + 1) & m_mask;
-        }
-        const auto id = std::uint32_t(m_order.size());
-        m_keys[slot] = key;
-        m_ids[slot] = id;
-        m_order.push_back(key);
-        if (m_order.size() * 2 > m_keys.size()) rehash(m_keys.size() * 2);
-        return id;
-    }
-    const std::vector<std::uint64_t>& keys() const { return m_order; }
-
-private:
-    static constexpr std::uint32_t kEmpty = 0xffffffffu;
     static std::size_t hash(std::uint64_t x) {
         x ^= x >> 33;
         x *= 0xff51afd7ed558ccdULL;
         x ^= x >> 33;
         return std::size_t(x);
     }
+    const void* slotAddress(std::size_t h) const { return &m_slots[h & m_mask]; }
+    std::uint32_t idOf(std::uint64_t key, std::size_t h) {
+        std::size_t slot = h & m_mask;
+        while (m_slots[slot].id != kEmpty) {
+            if (m_slots[slot].key == key) return m_slots[slot].id;
+            slot = (slot + 1) & m_mask;
+        }
+        const auto id = std::uint32_t(m_order.size());
+        m_slots[slot] = {key, id};
+        m_order.push_back(key);
+        if (m_order.size() * 2 > m_slots.size()) rehash(m_slots.size() * 2);
+        return id;
+    }
+    std::uint32_t idOf(std::uint64_t key) { return idOf(key, hash(key)); }
+    const std::vector<std::uint64_t>& keys() const { return m_order; }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xffffffffu;
+    struct alignas(16) Slot {
+        std::uint64_t key = 0;
+        std::uint32_t id = kEmpty;
+    };
     void rehash(std::size_t capacity) {
-        m_keys.assign(capacity, 0);
-        m_ids.assign(capacity, kEmpty);
+        m_slots.assign(capacity, Slot{});
         m_mask = capacity - 1;
         for (std::uint32_t id = 0; id < m_order.size(); ++id) {
             std::size_t slot = hash(m_order[id]) & m_mask;
-            while (m_ids[slot] != kEmpty) slot = (slot + 1) & m_mask;
-            m_keys[slot] = m_order[id];
-            m_ids[slot] = id;
+            while (m_slots[slot].id != kEmpty) slot = (slot + 1) & m_mask;
+            m_slots[slot] = {m_order[id], id};
         }
     }
-    std::vector<std::uint64_t> m_keys;
-    std::vector<std::uint32_t> m_ids;
+    std::vector<Slot> m_slots;
     std::vector<std::uint64_t> m_order;
     std::size_t m_mask = 0;
 };
@@ -464,28 +552,54 @@ DistinctKeys indexSignatures(const Signatures& sig, const Quantisation& quant, s
     auto shardOf = [shards](std::uint64_t key) { return int(((key * 0x9e3779b97f4a7c15ULL) >> 61) % std::uint64_t(shards)); };
     std::atomic<bool> cancelled{false};
     detail::parallelFor(shards, shards, [&](int s0, int s1) {
+        // Voxels go in chunks: the first pass makes the chunk's keys and prefetches their slots,
+        // the second looks them up in voxel order (the prefetched lines have arrived by then).
+        constexpr std::size_t kChunk = 2048;
+        enum : std::uint8_t { kNotMine, kSameAsBefore, kLookUp };
+        std::vector<std::uint8_t> kinds(kChunk);
+        std::vector<std::uint64_t> keys(kChunk);
+        std::vector<std::size_t> hashes(kChunk);
         for (int shard = s0; shard < s1; ++shard) {
+            KeyIndex& index = indices[std::size_t(shard)];
             // Neighbouring voxels often share a signature (homogeneous regions): remember the last.
-            std::uint64_t lastKey = ~std::uint64_t(0);
+            bool hasPrevious = false;
+            std::uint64_t previous = 0;
             std::uint32_t lastId = 0;
-            for (std::size_t i = 0; i < voxels; ++i) {
-                if ((i & 0xfffff) == 0 && control && control->isCancelled()) {
+            for (std::size_t c0 = 0; c0 < voxels; c0 += kChunk) {
+                if ((c0 & 0xfffff) == 0 && control && control->isCancelled()) {
                     cancelled = true;
                     return;
                 }
-                if (sig.isBackground(i)) {
-                    if (shard == 0) storeId(out, i, kBackgroundId);
-                    continue;
+                const std::size_t c1 = std::min(voxels, c0 + kChunk);
+                for (std::size_t i = c0; i < c1; ++i) {
+                    std::uint8_t& kind = kinds[i - c0];
+                    if (sig.isBackground(i)) {
+                        if (shard == 0) storeId(out, i, kBackgroundId);
+                        kind = kNotMine;
+                        continue;
+                    }
+                    const std::uint64_t key = quant.keyOf(sig.voxel(i));
+                    if (hasPrevious && key == previous) {
+                        kind = kSameAsBefore;
+                        continue;
+                    }
+                    if (shardOf(key) != shard) {
+                        kind = kNotMine;
+                        continue;
+                    }
+                    hasPrevious = true;
+                    previous = key;
+                    kind = kLookUp;
+                    keys[i - c0] = key;
+                    hashes[i - c0] = KeyIndex::hash(key);
+                    __builtin_prefetch(index.slotAddress(hashes[i - c0]));
                 }
-                const std::uint64_t key = quant.keyOf(sig.voxel(i));
-                if (key == lastKey) {
+                for (std::size_t i = c0; i < c1; ++i) {
+                    const std::uint8_t kind = kinds[i - c0];
+                    if (kind == kNotMine) continue;
+                    if (kind == kLookUp) lastId = index.idOf(keys[i - c0], hashes[i - c0]) * std::uint32_t(shards) + std::uint32_t(shard);
                     storeId(out, i, lastId);
-                    continue;
                 }
-                if (shardOf(key) != shard) continue;
-                lastKey = key;
-                lastId = indices[std::size_t(shard)].idOf(key) * std::uint32_t(shards) + std::uint32_t(shard);
-                storeId(out, i, lastId);
             }
         }
     });

@@ -10,8 +10,11 @@
 // stay portable and machines that have wide vectors use them.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define TFD_WIDE __attribute__((target_clones("avx2", "default")))
+// Also AVX-512, for the few kernels measured faster with it (twice the registers, mask compares).
+#define TFD_WIDE512 __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define TFD_WIDE
+#define TFD_WIDE512
 #endif
 
 namespace tfd::detail {
