@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The renderer benchmark (issue 4): tfdesigner-cli bench-render against VTK 9.1's GPU and CPU
-# ray-cast mappers (bench/vtk_render.py) on the same 256^3 volume, TF, 512 x 512 image, 0.5-voxel
-# step and turning camera, in one run, under Xvfb with Mesa llvmpipe. Prints a Markdown table.
+# The renderer benchmark (issues 4 and 17): tfdesigner-cli bench-render against VTK 9.1's GPU and
+# CPU ray-cast mappers (bench/vtk_render.py) on the same volume, TF, 512 x 512 image, 0.5-voxel step
+# and turning camera, in one run, under Xvfb with Mesa llvmpipe: the 256^3 phantom, and mricron's
+# ch2 MRI with bench/render_ch2.pv.json. Prints Markdown tables.
 # Usage: bench/render_vs_vtk.sh BUILD_DIR [FRAMES]
 set -euo pipefail
 build=${1:?usage: render_vs_vtk.sh BUILD_DIR [FRAMES]}
@@ -18,20 +19,33 @@ field() { /usr/bin/python3 -c "import json,sys; print(round(json.loads(sys.argv[
 
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(free -g | awk '/Mem:/ {print $2}') GB"
 echo
-echo "| Scene (256^3, 512 x 512, step 0.5) | VTK GPU ms | VTK CPU ms | TF Designer | ms | vs VTK GPU | vs VTK CPU |"
-echo "|---|---|---|---|---|---|---|"
-for shading in "" "--shading"; do
-  gpu=$(run /usr/bin/python3 "$here/vtk_render.py" --volume "$volume" --tf "$tf" --frames "$frames" --mapper gpu $shading)
-  cpu=$(run /usr/bin/python3 "$here/vtk_render.py" --volume "$volume" --tf "$tf" --frames "$frames" --mapper cpu $shading)
-  g=$(field msPerFrame "$gpu"); c=$(field msPerFrame "$cpu")
-  for config in "raycast post" "raycast full" "slicer post" "slicer full"; do
-    set -- $config
-    ours=$(run "$cli" bench-render --volume "$volume" --tf "$tf" --size 512 --step 0.5 --backend "$1" --preintegration "$2" --frames "$frames" --json $shading)
-    o=$(field msPerFrame "$ours")
-    label=unshaded; [[ -n $shading ]] && label=shaded
-    echo "| $label | $g | $c | $1, $2 | $o | $(/usr/bin/python3 -c "print(f'{$g/$o:.2f}x')") | $(/usr/bin/python3 -c "print(f'{$c/$o:.2f}x')") |"
+# One scene against both VTK mappers: VOLUME TF LABEL CONFIGS...
+scene() {
+  local volume=$1 tf=$2 label=$3; shift 3
+  local configs=("$@")
+  for shading in "" "--shading"; do
+    gpu=$(run /usr/bin/python3 "$here/vtk_render.py" --volume "$volume" --tf "$tf" --frames "$frames" --mapper gpu $shading)
+    cpu=$(run /usr/bin/python3 "$here/vtk_render.py" --volume "$volume" --tf "$tf" --frames "$frames" --mapper cpu $shading)
+    g=$(field msPerFrame "$gpu"); c=$(field msPerFrame "$cpu")
+    for config in "${configs[@]}"; do
+      set -- $config
+      ours=$(run "$cli" bench-render --volume "$volume" --tf "$tf" --size 512 --step 0.5 --backend "$1" --preintegration "$2" --frames "$frames" --json $shading)
+      o=$(field msPerFrame "$ours")
+      local light=unshaded; [[ -n $shading ]] && light=shaded
+      echo "| $label, $light | $g | $c | $1, $2 | $o | $(/usr/bin/python3 -c "print(f'{$g/$o:.2f}x')") | $(/usr/bin/python3 -c "print(f'{$c/$o:.2f}x')") |"
+    done
   done
-done
+}
+
+echo "| Scene (512 x 512, step 0.5) | VTK GPU ms | VTK CPU ms | TF Designer | ms | vs VTK GPU | vs VTK CPU |"
+echo "|---|---|---|---|---|---|---|"
+scene "$volume" "$tf" "phantom 256^3" "raycast post" "raycast full" "slicer post" "slicer full"
+# mricron's ch2 MRI (181 x 217 x 181, 8-bit) with an MR ramp, where it is installed.
+ch2=/usr/share/mricron/templates/ch2.nii.gz
+if [[ -f $ch2 ]]; then
+  "$cli" convert "$ch2" -o "$work/ch2.mha" >/dev/null 2>&1
+  scene "$work/ch2.mha" "$here/render_ch2.pv.json" "ch2 MRI" "raycast post" "raycast full"
+fi
 echo
 echo "| While rotating (--interactive: samples and pixels adapted to 20 fps) | ms/frame | fps |"
 echo "|---|---|---|"

@@ -74,7 +74,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
                                QByteArray::number(preIntegration) + "\n#define SHADING " + QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " +
                                QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
                                "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
-                               QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") + "\n";
+                               QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
+                               "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");

@@ -63,20 +63,48 @@ void main() {
     vec4 acc = vec4(0.0);
     float counted = 0.0;  // samples classified (COUNT_SAMPLES)
     float front = -1.0;   // table coordinate at the slab's front
+#if FRONT_KNOWN
+    // The first sample has no slab before it: it is classified on its own (post-classified) here,
+    // out of the loop, so that every sample in the loop has a front and the slab lookup needs no
+    // fallback. On SIMD rasterisers such as llvmpipe a fallback inside the loop ran for every
+    // sample (a branch taken by any lane costs all of them), a second table fetch per sample.
+    if (kBegin < kEnd) {
+        vec3 tc = tcBase + kBegin * tcStep;
+        float u = tableCoordAt(tc);
+        vec4 c = tableAt(tfTex, u);
+        c = vec4(c.rgb * c.a, c.a);
+        counted += 1.0;
+        front = u;
+#if SHADING
+        if (c.a > 0.0) c = shade(c, tc, -dir);
+#endif
+        acc = c;
+        kBegin += 1.0;
+    }
+#endif
+#if SKIPPING
+    // The occupancy is read once per block the ray enters, not per sample: on entering, the
+    // samples left in the block are counted (blockExit), and an occupied block's samples then go
+    // without a check; a transparent block is crossed in one jump.
+    float checkAt = kBegin;
+#endif
     for (float k = kBegin; k < kEnd; k += 1.0) {
         vec3 tc = tcBase + k * tcStep;
 #if SKIPPING
-        vec3 block = min(floor(max(tc * blockScale - blockBias, 0.0)), blockCount - 1.0);
-        if (texelFetch(occupancyTex, ivec3(block), 0).r < 0.5) {
-            // Jump to the last lattice sample inside this transparent block: it contributes
-            // nothing, but is the front of the next slab.
+        if (k >= checkAt) {
+            vec3 block = min(floor(max(tc * blockScale - blockBias, 0.0)), blockCount - 1.0);
             float exitK = k + blockExit(tc * 2.0 * halfExtent - halfExtent, dir, block) / stepMm;
             float last = clamp(floor(exitK - 1e-4), k, kEnd - 1.0);
-            k = last;
+            if (texelFetch(occupancyTex, ivec3(block), 0).r < 0.5) {
+                // Jump to the last lattice sample inside this transparent block: it contributes
+                // nothing, but is the front of the next slab.
+                k = last;
 #if CLASSIFICATION == 0
-            front = tableCoordAt(tcBase + k * tcStep);
+                front = tableCoordAt(tcBase + k * tcStep);
 #endif
-            continue;
+                continue;
+            }
+            checkAt = last + 1.0;
         }
 #endif
 #if CLASSIFICATION == 0

@@ -2,6 +2,7 @@
 // after the variant's defines: CLASSIFICATION (0: 1D table; 1: coordinate lookup into a plane
 // texture; 2: coordinate lookup into a cube map; 3: per-voxel RGBA volume; 4: 2D table over the
 // value texture and the attribute texture), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
+// FRONT_KNOWN (ray caster, CLASSIFICATION 0 with PREINTEGRATION 2: every slab has a front),
 // PAIRED (CLASSIFICATION 4: value and attribute in one texture), SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
 // Each variant is compiled on first use, so the loops carry no branches on settings. The maths
 // is the CPU reference renderer's (core/src/CpuRenderer.cpp), which the tests hold these to.
@@ -75,7 +76,11 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #else
 #if PREINTEGRATION == 2
     // Full pre-integration: the slab with the attenuation inside it, from the 2D table.
+#if FRONT_KNOWN
+    return textureLod(fullTex, vec2(u, front), 0.0);
+#else
     if (front >= 0.0) return textureLod(fullTex, vec2(u, front), 0.0);
+#endif
 #elif PREINTEGRATION == 1
     // Simplified pre-integration (no attenuation inside the slab): the mean extinction and
     // extinction-weighted colour between the slab's two values, from the integral table.
