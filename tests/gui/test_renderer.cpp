@@ -274,7 +274,7 @@ private slots:
     }
 
     void jitterIsUnbiased() {
-        // A ball of faint, constant material at 3-voxel steps against a 0.25-voxel reference.
+        // A ball of faint, constant material at 4-voxel steps against a 0.25-voxel reference.
         // With a fixed start, the number of samples on a chord steps as the chord's length
         // varies across the image: rings, the same error over whole bands of pixels. A jittered
         // start (uniform over one step) makes the expected sample count equal the chord over the
