@@ -7,6 +7,10 @@ tfd_add_method(tfd_som_method
           method/SomSignatures.cpp method/SomSignatures.h method/MapTransferFunction.cpp method/MapTransferFunction.h
   LIBRARIES Eigen3::Eigen)
 tfd_optimise_always(method/SomMap.cpp method/SomReduction.cpp method/SomSignatures.cpp)
+# The same seed trains the same map on every machine: without contraction, the AVX-512, AVX2 and
+# baseline clones of the training kernels do the same IEEE operations in the same order (fused
+# multiply-adds round differently and break near-ties between almost equal cells differently).
+set_property(SOURCE method/SomMap.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 if(TFD_BUILD_APP)
   # The map designer's widgets are a static library so that widget tests drive them directly.
   add_library(tfd_som_widgets STATIC MapView.cpp MapView.h SomPanel.cpp SomPanel.h)

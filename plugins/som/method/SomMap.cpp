@@ -317,6 +317,39 @@ TFD_WIDE void updateSquare(float* w, float* norm, std::size_t cells, const float
     }
 }
 
+// The sphere's update: the cells in order of distance from the BMU up to the cut-off, each moved
+// by rate * lut[d^2]. The attribute count fixed at compile time for small signatures (the generic
+// loop over attributes cost more than the arithmetic); the same operations in the same order.
+template <int N>
+[[gnu::always_inline]] inline void updateNeighboursImpl(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, const int* order,
+                                                        const std::uint16_t* td2, int cutoff2, const float* lut, const float* x, float rate) {
+    const int dims = N > 0 ? N : n;
+    for (std::size_t k = 0; k < cells; ++k) {
+        const std::size_t cell = std::size_t(order[k]);
+        const int d2 = td2[cell];
+        if (d2 > cutoff2) break;
+        const float alpha = rate * lut[d2];
+        float nrm = 0.f;
+        for (int a = 0; a < dims; ++a) {
+            float& v = w[std::size_t(a) * cells + cell];
+            v += alpha * (x[a] - v);
+            nrm += attrWeights[a] * v * v;
+        }
+        norm[cell] = nrm;
+    }
+}
+
+TFD_WIDE void updateNeighbours(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, const int* order, const std::uint16_t* td2,
+                               int cutoff2, const float* lut, const float* x, float rate) {
+    switch (n) {
+        case 1: return updateNeighboursImpl<1>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+        case 2: return updateNeighboursImpl<2>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+        case 3: return updateNeighboursImpl<3>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+        case 4: return updateNeighboursImpl<4>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+        default: return updateNeighboursImpl<0>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+    }
+}
+
 }  // namespace
 
 void SomMap::updateGridSquare(int bmu, const float* x, float rate, const std::vector<float>& kernel, int radius) {
@@ -516,20 +549,8 @@ void SomMap::trainStage(int stage, const float* cases, std::size_t caseCount, co
             updateGridSquare(bmu, x, rate, gaussian1d, radius);
             continue;
         }
-        const int* order = topo.neighboursByDistance(bmu);
-        for (int k = 0; k < m_cells; ++k) {
-            const int cell = order[k];
-            const int d2 = topo.distanceSquared(bmu, cell);
-            if (d2 > cutoff2) break;
-            const float alpha = rate * lut[std::size_t(d2)];
-            float norm = 0.f;
-            for (std::size_t a = 0; a < n; ++a) {
-                float& w = m_w[a * std::size_t(m_cells) + std::size_t(cell)];
-                w += alpha * (x[a] - w);
-                norm += m_attrWeights[a] * w * w;
-            }
-            m_norm[std::size_t(cell)] = norm;
-        }
+        updateNeighbours(m_w.data(), m_norm.data(), std::size_t(m_cells), m_attrWeights.data(), m_n, topo.neighboursByDistance(bmu),
+                         topo.distancesFrom(bmu), cutoff2, lut.data(), x, rate);
     }
     if (qeCurve) qeCurve->push_back(quality(cases, caseCount, 2000).quantizationError);
     if (control) control->setProgress(progressTo);

@@ -49,6 +49,8 @@ public:
     const QVector3D& position(int cell) const { return m_positions[std::size_t(cell)]; }
     // Squared topological distance between two cells.
     int distanceSquared(int a, int b) const { return m_td2[std::size_t(a) * std::size_t(m_cells) + std::size_t(b)]; }
+    // Squared topological distances from `cell` to every cell, by cell index.
+    const std::uint16_t* distancesFrom(int cell) const { return m_td2.data() + std::size_t(cell) * std::size_t(m_cells); }
     // Sphere: the triangles of the subdivided icosahedron (cell indices), for interpolation.
     const std::vector<std::array<int, 3>>& triangles() const { return m_triangles; }
     // Cells in order of increasing distance from `cell`, and their squared distances.
