@@ -71,8 +71,7 @@ void main() {
     if (kBegin < kEnd) {
         vec3 tc = tcBase + kBegin * tcStep;
         float u = tableCoordAt(tc);
-        vec4 c = tableAt(tfTex, u);
-        c = vec4(c.rgb * c.a, c.a);
+        vec4 c = classifyValue(u, alphaExponent);
         counted += 1.0;
         front = u;
 #if SHADING

@@ -44,6 +44,17 @@ vec4 correctedOpacity(vec3 rgb, float a0, float lengthVoxels) {
     return vec4(rgb * a, a);
 }
 
+// One sample of the 1D table at table coordinate u, post-classified: what a segment without a
+// front gets. Premultiplied colour and opacity.
+vec4 classifyValue(float u, float lengthVoxels) {
+    vec4 c = tableAt(tfTex, u);
+#if CORRECTED_TABLE
+    return vec4(c.rgb * c.a, c.a);
+#else
+    return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+#endif
+}
+
 // The segment ending at tc, `lengthVoxels` long, whose front had table coordinate `front` (< 0:
 // none, e.g. after a clipped gap) and whose back has `u` (both in texture units). Returns premultiplied colour and opacity.
 vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
@@ -91,12 +102,7 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
         return vec4(d.rgb / d.a * a, a);
     }
 #endif
-    vec4 c = tableAt(tfTex, u);
-#if CORRECTED_TABLE
-    return vec4(c.rgb * c.a, c.a);
-#else
-    return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
-#endif
+    return classifyValue(u, lengthVoxels);
 #endif
 }
 

@@ -1,5 +1,7 @@
 #include "SomMap.h"
 
+#include "SomKernels.h"
+
 #include "tfd/Parallel.h"
 
 #include <QCoreApplication>
@@ -21,22 +23,22 @@ namespace tfd {
 
 namespace {
 
-// GCC/Clang vector extensions: eight lanes whatever the target (two SSE halves on the baseline,
-// one AVX register with AVX2), so the search vectorises without relying on the auto-vectoriser.
-using Float8 = float __attribute__((vector_size(32)));
-using Int8 = int __attribute__((vector_size(32)));
-using Float16 = float __attribute__((vector_size(64)));
-using Int16 = int __attribute__((vector_size(64)));
+// Explicit vector lanes (SomKernels.h), so the kernels vectorise without relying on the
+// auto-vectoriser.
+using somkernels::Float16;
+using somkernels::Float8;
+using somkernels::Int16;
+using somkernels::Int8;
+using somkernels::withAttributeCount;
 // Room for one block of eight past the last cell of the weight and norm arrays (updateSquareImpl).
 constexpr std::size_t kSpill = 8;
 
 // The best-matching unit by the expanded distance norm_j - 2 sum_a w_a x_a W_aj (the case's own
-// norm is the same for every cell): coeff[a] = -2 w_a x_a. Four running minima over interleaved
-// blocks of eight cells: with one, every compare-and-select waits for the one before it, and that
-// chain, not the arithmetic, set the pace. N > 0 fixes the attribute count at compile time (the
-// common small signatures keep their coefficients in registers); N == 0 reads it from n. Ties go
-// to the lowest index, as a plain scan would choose.
-// always_inline: each clone of argminExpanded compiles its own copy for its own target.
+// norm is the same for every cell): coeff[a] = -2 w_a x_a. Two running minima over interleaved
+// blocks of sixteen cells: with one, every compare-and-select waits for the one before it, and
+// that chain, not the arithmetic, set the pace. N > 0 fixes the attribute count at compile time
+// (the common small signatures keep their coefficients in registers); N == 0 reads it from n.
+// Ties go to the lowest index, as a plain scan would choose.
 template <int N>
 [[gnu::always_inline]] inline int argminExpandedImpl(const float* norm, const float* w, int cells, int n, const float* coeff) {
     const int dims = N > 0 ? N : n;
@@ -94,13 +96,8 @@ template <int N>
 }
 
 TFD_WIDE512 int argminExpanded(const float* norm, const float* w, int cells, int n, const float* coeff) {
-    switch (n) {
-        case 1: return argminExpandedImpl<1>(norm, w, cells, n, coeff);
-        case 2: return argminExpandedImpl<2>(norm, w, cells, n, coeff);
-        case 3: return argminExpandedImpl<3>(norm, w, cells, n, coeff);
-        case 4: return argminExpandedImpl<4>(norm, w, cells, n, coeff);
-        default: return argminExpandedImpl<0>(norm, w, cells, n, coeff);
-    }
+    return withAttributeCount(
+        n, [&](auto dims) __attribute__((always_inline)) { return argminExpandedImpl<decltype(dims)::value>(norm, w, cells, n, coeff); });
 }
 
 }  // namespace
@@ -308,13 +305,10 @@ template <int N>
 
 TFD_WIDE void updateSquare(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, int width, int bx, int by, int x0, int x1,
                            int y0, int y1, const float* x, float rate, const float* kernel) {
-    switch (n) {
-        case 1: return updateSquareImpl<1>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
-        case 2: return updateSquareImpl<2>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
-        case 3: return updateSquareImpl<3>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
-        case 4: return updateSquareImpl<4>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
-        default: return updateSquareImpl<0>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
-    }
+    withAttributeCount(
+        n, [&](auto dims) __attribute__((always_inline)) {
+            updateSquareImpl<decltype(dims)::value>(w, norm, cells, attrWeights, n, width, bx, by, x0, x1, y0, y1, x, rate, kernel);
+        });
 }
 
 // The sphere's update: the cells in order of distance from the BMU up to the cut-off, each moved
@@ -341,13 +335,10 @@ template <int N>
 
 TFD_WIDE void updateNeighbours(float* w, float* norm, std::size_t cells, const float* attrWeights, int n, const int* order, const std::uint16_t* td2,
                                int cutoff2, const float* lut, const float* x, float rate) {
-    switch (n) {
-        case 1: return updateNeighboursImpl<1>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
-        case 2: return updateNeighboursImpl<2>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
-        case 3: return updateNeighboursImpl<3>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
-        case 4: return updateNeighboursImpl<4>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
-        default: return updateNeighboursImpl<0>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
-    }
+    withAttributeCount(
+        n, [&](auto dims) __attribute__((always_inline)) {
+            updateNeighboursImpl<decltype(dims)::value>(w, norm, cells, attrWeights, n, order, td2, cutoff2, lut, x, rate);
+        });
 }
 
 }  // namespace

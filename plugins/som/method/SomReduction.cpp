@@ -1,5 +1,7 @@
 #include "SomReduction.h"
 
+#include "SomKernels.h"
+
 #include "tfd/Parallel.h"
 
 #include <Eigen/Dense>
@@ -67,7 +69,7 @@ inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T*
         for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
 }
 
-using Float8 = float __attribute__((vector_size(32)));
+using somkernels::Float8;
 
 // Values only (the exact reduction's case), N attributes and M outputs fixed: one pass over the
 // centres eight at a time, distance, root and weighted sums in registers. The general kernel
@@ -133,23 +135,22 @@ template <int N, int M>
 #pragma GCC diagnostic pop
 #endif
 
-template <int M>
-[[gnu::always_inline]] inline bool rbfValuesFor(const float* centres, const float* lambda, const float* attrWeights, int k, int n, float c2,
-                                                const float* x, float* out) {
-    switch (n) {
-        case 1: rbfValuesImpl<1, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
-        case 2: rbfValuesImpl<2, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
-        case 3: rbfValuesImpl<3, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
-        case 4: rbfValuesImpl<4, M>(centres, lambda, attrWeights, k, c2, x, out); return true;
-        default: return false;
-    }
-}
-
 TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* attrWeights, int k, int n, int outputs, float c2, const float* x,
                         float* value, float* jacobian, bool withJacobian) {
     if (!withJacobian) {
-        if (outputs == 2 && rbfValuesFor<2>(centres, lambda, attrWeights, k, n, c2, x, value)) return;
-        if (outputs == 3 && rbfValuesFor<3>(centres, lambda, attrWeights, k, n, c2, x, value)) return;
+        // Fused for 1 to 4 attributes and 2 or 3 outputs; anything else takes the general kernel.
+        const bool fused = somkernels::withAttributeCount(
+            n, [&](auto dims) __attribute__((always_inline)) {
+                constexpr int N = decltype(dims)::value;
+                if constexpr (N == 0) {
+                    return false;
+                } else {
+                    if (outputs == 2) rbfValuesImpl<N, 2>(centres, lambda, attrWeights, k, c2, x, value);
+                    if (outputs == 3) rbfValuesImpl<N, 3>(centres, lambda, attrWeights, k, c2, x, value);
+                    return outputs == 2 || outputs == 3;
+                }
+            });
+        if (fused) return;
     }
     rbfKernelT(centres, lambda, attrWeights, k, n, outputs, c2, x, value, jacobian, withJacobian);
 }
@@ -478,7 +479,6 @@ public:
         if (m_order.size() * 2 > m_slots.size()) rehash(m_slots.size() * 2);
         return id;
     }
-    std::uint32_t idOf(std::uint64_t key) { return idOf(key, hash(key)); }
     const std::vector<std::uint64_t>& keys() const { return m_order; }
 
 private:
