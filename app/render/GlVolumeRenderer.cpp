@@ -43,6 +43,8 @@ RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volum
 
 namespace {
 
+constexpr std::size_t kFloatTexelLimit = std::size_t(1) << 27;
+
 QByteArray shaderSource(const QString& name) {
     QFile file(QStringLiteral(":/tfdesigner/shaders/") + name);
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
@@ -203,7 +205,17 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     if (values.owned.empty() && values.data == m_valueSource) return;
     const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
     m_notice = texture.notice;
-    texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    // 32-bit float texels up to 2^27 voxels (512 MiB): the same values as R16's normalisation
+    // (word / 65535), and a software rasteriser filters floats without converting each texel, so
+    // frames on llvmpipe are about 10 % faster (docs/BENCHMARKS.md, issue 17). Larger volumes stay
+    // 16-bit, at half the memory.
+    if (texture.data.size() <= kFloatTexelLimit) {
+        std::vector<float> normalised(texture.data.size());
+        std::transform(texture.data.begin(), texture.data.end(), normalised.begin(), [](std::uint16_t w) { return float(w) / 65535.f; });
+        texture3D(m_volumeTex, GL_R32F, texture.dims, GL_RED, GL_FLOAT, normalised.data(), GL_LINEAR);
+    } else {
+        texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+    }
     ++m_valueUploads;
     m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
     // Precomputed normals take 4 bytes a voxel on the GPU: up to 2^27 voxels (512 MiB); larger
@@ -217,7 +229,7 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     m_dataRange = values.range;
     m_valueSource = values.owned.empty() ? values.data : nullptr;
     m_valueKeep = axis.derived;
-    std::vector<std::uint8_t> none(m_blocks->blockCount(), 255);
+    std::vector<std::uint8_t> none(m_blocks->blockCount(), 0);  // every block occupied until the TF is known
     texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
     m_occupancyDirty = true;
 }
@@ -392,7 +404,8 @@ void GlVolumeRenderer::updateOccupancy() {
     else
         return;
     const auto& b = m_blocks->blocks();
-    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, occupied.data(), GL_NEAREST);
+    const auto distance = m_blocks->distanceToOccupied(occupied);
+    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, distance.data(), GL_NEAREST);
     m_occupancyDirty = false;
 }
 
@@ -519,7 +532,6 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     if (m_blocks) {
         const auto& b = m_blocks->blocks();
         program.setUniformValue("blockCount", QVector3D(float(b[0]), float(b[1]), float(b[2])));
-        program.setUniformValue("blockSize", float(m_blocks->blockSize()));
         const float bs = float(m_blocks->blockSize());
         program.setUniformValue("blockScale", QVector3D(float(m_volumeDims[0]) / bs, float(m_volumeDims[1]) / bs, float(m_volumeDims[2]) / bs));
         program.setUniformValue("blockBias", 0.5f / bs);

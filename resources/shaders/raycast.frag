@@ -1,6 +1,6 @@
 // The ray-casting back-end: one ray per pixel, front to back, with early ray termination,
-// empty-space skipping over a coarse block grid (SKIPPING: blocks where the TF is transparent are
-// crossed in one step; the samples stay on the same lattice, so the image is the same as without
+// empty-space skipping over a coarse block grid (SKIPPING: runs of blocks where the TF is
+// transparent are crossed in one step, as far as a distance map says they reach; the samples stay on the same lattice, so the image is the same as without
 // skipping) and an optional jittered start that turns slicing rings into fine noise. The clipping
 // plane cuts each ray's sample range once, before the loop.
 in vec2 ndc;
@@ -12,24 +12,29 @@ uniform float alphaExponent;   // sample distance in voxel lengths
 uniform bool clipEnabled;
 uniform vec3 clipNormal;
 uniform float clipOffset;
-uniform sampler3D occupancyTex;  // one texel per block: 1 where the TF has opacity in its range
+uniform sampler3D occupancyTex;  // one texel per block: chessboard distance in blocks to the nearest block where the TF has opacity in its range, / 255 (0: that block)
 uniform vec3 blockCount;
-uniform float blockSize;         // voxels
 uniform vec3 dims;               // the texture's voxels
 uniform vec3 blockScale;         // dims / blockSize: texture coordinates -> block coordinates
 uniform float blockBias;         // 0.5 / blockSize: voxel centres sit half a voxel in
 uniform bool jitter;
 
-#if SKIPPING
-// How far along the ray (mm) p leaves its block; blocks on the volume's faces reach the faces.
-float blockExit(vec3 p, vec3 dir, vec3 block) {
-    vec3 lo = mix((block * blockSize + 0.5) * spacing - halfExtent, -halfExtent, equal(block, vec3(0.0)));
-    vec3 hi = mix(((block + 1.0) * blockSize + 0.5) * spacing - halfExtent, halfExtent, equal(block, blockCount - 1.0));
-    vec3 safeDir = mix(dir, vec3(1e-12), lessThan(abs(dir), vec3(1e-12)));
-    vec3 t = max((lo - p) / safeDir, (hi - p) / safeDir);
-    return min(min(t.x, t.y), t.z);
-}
+// One sample of the ray at tc: its slab classified (front: the table coordinate of the sample
+// before) and composited when `take` holds; `front` moves on either way.
+void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inout float counted) {
+#if CLASSIFICATION == 0
+    float u = tableCoordAt(tc);
+#else
+    float u = 0.0;
 #endif
+    vec4 c = classifySegment(tc, u, front, alphaExponent);
+    counted += take ? 1.0 : 0.0;
+    front = u;
+#if SHADING
+    if (c.a > 0.0) c = shade(c, tc, -dir);
+#endif
+    acc += take ? (1.0 - acc.a) * c : vec4(0.0);
+}
 
 void main() {
     vec4 n4 = invViewProj * vec4(ndc, -1.0, 1.0);
@@ -82,42 +87,34 @@ void main() {
     }
 #endif
 #if SKIPPING
-    // The occupancy is read once per block the ray enters, not per sample: on entering, the
-    // samples left in the block are counted (blockExit), and an occupied block's samples then go
-    // without a check; a transparent block is crossed in one jump.
-    float checkAt = kBegin;
+    vec3 blockStep = tcStep * blockScale;  // block coordinates per sample
+    vec3 perBlock = 1.0 / mix(blockStep, vec3(1e-12), lessThan(abs(blockStep), vec3(1e-12)));
 #endif
     for (float k = kBegin; k < kEnd; k += 1.0) {
-        vec3 tc = tcBase + k * tcStep;
 #if SKIPPING
-        if (k >= checkAt) {
-            vec3 block = min(floor(max(tc * blockScale - blockBias, 0.0)), blockCount - 1.0);
-            float exitK = k + blockExit(tc * 2.0 * halfExtent - halfExtent, dir, block) / stepMm;
-            float last = clamp(floor(exitK - 1e-4), k, kEnd - 1.0);
-            if (texelFetch(occupancyTex, ivec3(block), 0).r < 0.5) {
-                // Jump to the last lattice sample inside this transparent block: it contributes
-                // nothing, but is the front of the next slab.
-                k = last;
-#if CLASSIFICATION == 0
-                front = tableCoordAt(tcBase + k * tcStep);
+        // Every block within d - 1 blocks of this sample's block is empty (d: occupancyTex, the
+        // chessboard distance to the nearest occupied block), so the samples before the ray
+        // leaves that cube contribute nothing: the ray goes on from the last of them. That sample
+        // is classified as usual (transparent), so the next slab has its front, and the slab
+        // across the jump, between values of empty blocks only, is transparent too: the image is
+        // the one without skipping. One nearest fetch and a few operations per iteration, and no
+        // branch: on SIMD rasterisers such as llvmpipe every lane runs a branch any lane takes,
+        // which made the exact per-block exits this replaces cost more than they saved on ch2.
+        vec3 cell = (tcBase + k * tcStep) * blockScale - blockBias;
+        vec3 block = clamp(floor(cell), vec3(0.0), blockCount - 1.0);
+        float d = texelFetch(occupancyTex, ivec3(block), 0).r * 255.0;
+        vec3 leave = max((block - (d - 1.0) - cell) * perBlock, (block + d - cell) * perBlock);
+        float jump = max(ceil(min(min(leave.x, leave.y), leave.z) - 1e-3) - 1.0, 0.0);
+        k = d > 0.5 ? min(k + jump, kEnd - 1.0) : k;
 #endif
-                continue;
-            }
-            checkAt = last + 1.0;
-        }
-#endif
-#if CLASSIFICATION == 0
-        float u = tableCoordAt(tc);
-#else
-        float u = 0.0;
-#endif
-        vec4 c = classifySegment(tc, u, front, alphaExponent);
-        counted += 1.0;
-        front = u;
-#if SHADING
-        if (c.a > 0.0) c = shade(c, tc, -dir);
-#endif
-        acc += (1.0 - acc.a) * c;
+        // Three samples per iteration: a software rasteriser pays the loop's bookkeeping (masks,
+        // the exit test) per iteration, so this is 15-20 % faster than one sample per iteration
+        // on llvmpipe (four measured the same as three). The second and third are taken only
+        // inside the ray and before it is opaque, so the image is the one-sample loop's.
+        march(tcBase + k * tcStep, true, dir, acc, front, counted);
+        march(tcBase + (k + 1.0) * tcStep, k + 1.0 < kEnd && acc.a < 0.995, dir, acc, front, counted);
+        march(tcBase + (k + 2.0) * tcStep, k + 2.0 < kEnd && acc.a < 0.995, dir, acc, front, counted);
+        k += 2.0;
         if (acc.a >= 0.995) break;
     }
 #if COUNT_SAMPLES

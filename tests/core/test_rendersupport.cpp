@@ -125,6 +125,37 @@ private slots:
         for (auto o : narrow.occupancy(tf.table(), m.scale, m.offset)) QCOMPARE(int(o), 0);
     }
 
+    void distanceToOccupiedIsTheChessboardDistance() {
+        // Against brute force on random grids (a 13 x 9 x 7 block grid with sparse occupied
+        // blocks, so distances grow past 1), including the grid without any occupied block.
+        Volume::Dimensions dims{13 * 4, 9 * 4, 7 * 4};
+        std::vector<std::uint16_t> data(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]), 0);
+        const auto r = BlockRanges::compute(data.data(), dims, 4);
+        QCOMPARE(r.blocks(), (std::array<int, 3>{13, 9, 7}));
+        std::mt19937 random(7);
+        for (int trial = 0; trial < 4; ++trial) {
+            std::vector<std::uint8_t> occupied(r.blockCount(), 0);
+            if (trial > 0)
+                for (auto& o : occupied) o = random() % (trial * 12) == 0 ? 255 : 0;
+            const auto d = r.distanceToOccupied(occupied);
+            QCOMPARE(d.size(), occupied.size());
+            for (int z = 0; z < 7; ++z)
+                for (int y = 0; y < 9; ++y)
+                    for (int x = 0; x < 13; ++x) {
+                        int best = 255;
+                        for (int oz = 0; oz < 7; ++oz)
+                            for (int oy = 0; oy < 9; ++oy)
+                                for (int ox = 0; ox < 13; ++ox)
+                                    if (occupied[std::size_t(ox + 13 * (oy + 9 * oz))])
+                                        best = std::min(best, std::max({std::abs(x - ox), std::abs(y - oy), std::abs(z - oz)}));
+                        QCOMPARE(int(d[std::size_t(x + 13 * (y + 9 * z))]), best);
+                    }
+            if (trial == 3) QVERIFY(*std::max_element(d.begin(), d.end()) >= 3);  // sparse enough to test chains
+        }
+        // A mask of the wrong size skips nothing.
+        for (auto v : r.distanceToOccupied({})) QCOMPARE(int(v), 0);
+    }
+
     void gradientNormalsOfARamp() {
         // v = 100 x + 50 z with spacing (1, 1, 2): the gradient per mm is (100, 0, 25).
         Volume::Dimensions dims{6, 5, 4};

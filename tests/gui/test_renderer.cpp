@@ -273,6 +273,48 @@ private slots:
         QVERIFY2(stopped < walked / 10, "rays did not stop when the colour was opaque");
     }
 
+    void raysJumpRunsOfEmptyBlocks() {
+        // A small opaque ball in a large empty box, seen from a corner: the distance map lets a
+        // ray in the empty space jump all the blocks it knows to be empty at once, so rays cross
+        // the box in a few samples, and the image is the one without skipping. Measured: 1/24 of
+        // the samples; with the distances capped at 1 (a skip block by block) it was 1/2.2.
+        auto box = std::make_shared<Volume>(Volume::Dimensions{128, 128, 128});
+        auto& field = box->addField(QStringLiteral("density"), ScalarType::Int16);
+        auto* data = field.as<std::int16_t>();
+        for (int z = 0; z < 128; ++z)
+            for (int y = 0; y < 128; ++y)
+                for (int x = 0; x < 128; ++x) {
+                    const double dx = x - 70.5, dy = y - 60.5, dz = z - 64.5;
+                    data[(std::size_t(z) * 128 + y) * 128 + x] = dx * dx + dy * dy + dz * dz < 12.0 * 12.0 ? 1000 : 0;
+                }
+        const ValueRange r{0, 1000};
+        TransferFunction1D tf(r);
+        tf.setPoints({{0, {1.f, 1.f, 1.f, 0.f}}, {500, {1.f, 1.f, 1.f, 0.f}}, {1000, {1.f, 0.8f, 0.6f, 0.9f}}});
+        ViewState view;
+        view.camera.azimuth = 35.f;
+        view.camera.elevation = 25.f;
+        auto draw = [&](bool skipping, bool count) {
+            gl::RenderSettings s;
+            s.shading = false;
+            s.emptySpaceSkipping = skipping;
+            s.countSamples = count;
+            return renderGl(*box, tf, view, s, QSize(128, 128));
+        };
+        auto total = [](const QImage& counts) {
+            qint64 n = 0;
+            for (int y = 0; y < counts.height(); ++y)
+                for (int x = 0; x < counts.width(); ++x) n += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
+            return n;
+        };
+        const qint64 all = total(draw(false, true)), skipped = total(draw(true, true));
+        qInfo("samples classified: %lld without skipping, %lld with", all, skipped);
+        QVERIFY(all > 0);
+        QVERIFY2(skipped * 12 < all, "rays did not jump runs of empty blocks");
+        const double db = psnr(draw(false, false), draw(true, false));
+        qInfo("skipping on vs off: PSNR %.1f dB", db);
+        QVERIFY(db >= 50.0);
+    }
+
     void jitterIsUnbiased() {
         // A ball of faint, constant material at 4-voxel steps against a 0.25-voxel reference.
         // With a fixed start, the number of samples on a chord steps as the chord's length

@@ -180,6 +180,51 @@ std::vector<std::uint8_t> BlockRanges::occupancy2D(const BlockRanges& second, co
     return occupied;
 }
 
+std::vector<std::uint8_t> BlockRanges::distanceToOccupied(const std::vector<std::uint8_t>& occupied) const {
+    const int nx = m_blocks[0], ny = m_blocks[1], nz = m_blocks[2];
+    std::vector<std::uint8_t> d(m_min.size(), 255);
+    if (occupied.size() != d.size()) return std::vector<std::uint8_t>(d.size(), 0);  // nothing known: nothing skipped
+    for (std::size_t i = 0; i < d.size(); ++i)
+        if (occupied[i]) d[i] = 0;
+    // A chamfer transform with unit weights over the 26-neighbourhood is exact for the chessboard
+    // metric: a forward raster pass takes the 13 neighbours before each block, a backward pass the
+    // 13 after it. Per row, the 12 of them in earlier rows (three of the row before, nine of the
+    // layer before) are independent of the row and go first, over whole rows (vectorised); only
+    // the neighbour in the row itself is a running minimum. A 128^3-block grid (a 512^3 volume)
+    // takes a few milliseconds, which matters because this runs on every TF edit.
+    const std::size_t row = std::size_t(nx), layer = row * std::size_t(ny);
+    std::vector<std::uint8_t> nearest(row + 2), spread(row);
+    auto pass = [&](int sign) {
+        for (int zi = 0; zi < nz; ++zi)
+            for (int yi = 0; yi < ny; ++yi) {
+                const int z = sign > 0 ? zi : nz - 1 - zi, y = sign > 0 ? yi : ny - 1 - yi;
+                std::uint8_t* here = &d[std::size_t(z) * layer + std::size_t(y) * row];
+                // The minimum over the earlier rows' blocks at x (nearest[x + 1], padded with 255).
+                std::fill(nearest.begin(), nearest.end(), std::uint8_t(255));
+                auto take = [&](int ry, int rz) {
+                    if (ry < 0 || rz < 0 || ry >= ny || rz >= nz) return;
+                    const std::uint8_t* r = &d[std::size_t(rz) * layer + std::size_t(ry) * row];
+                    for (std::size_t x = 0; x < row; ++x) nearest[x + 1] = std::min(nearest[x + 1], r[x]);
+                };
+                take(y - sign, z);
+                for (int dy = -1; dy <= 1; ++dy) take(y + dy, z - sign);
+                for (std::size_t x = 0; x < row; ++x) {
+                    const std::uint8_t m = std::min(std::min(nearest[x], nearest[x + 1]), nearest[x + 2]);
+                    spread[x] = std::min(here[x], std::uint8_t(m == 255 ? 255 : m + 1));
+                }
+                if (sign > 0) {
+                    for (std::size_t x = 0; x < row; ++x) here[x] = x > 0 && spread[x] > here[x - 1] + 1 ? std::uint8_t(here[x - 1] + 1) : spread[x];
+                } else {
+                    for (std::size_t x = row; x-- > 0;)
+                        here[x] = x + 1 < row && spread[x] > here[x + 1] + 1 ? std::uint8_t(here[x + 1] + 1) : spread[x];
+                }
+            }
+    };
+    pass(1);
+    pass(-1);
+    return d;
+}
+
 std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
     const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);

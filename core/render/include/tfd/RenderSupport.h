@@ -57,7 +57,10 @@ struct TableMapping;
 
 class TFRENDER_EXPORT BlockRanges {
 public:
-    static constexpr int kBlockSize = 8;
+    // 4 voxels: with the distance map, finer blocks cost no more per sample and let rays skip
+    // closer to the tissue; against 8, frames measured the same to 5 % faster, and 2 was no
+    // faster than 4.
+    static constexpr int kBlockSize = 4;
     static BlockRanges compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize = kBlockSize);
 
     const std::array<int, 3>& blocks() const { return m_blocks; }
@@ -75,6 +78,11 @@ public:
     // table entries along each axis.
     std::vector<std::uint8_t> occupancy2D(const BlockRanges& second, const std::vector<Rgba>& table, int width, int height, const TableMapping& first,
                                           const TableMapping& other) const;
+    // What the ray caster skips by: for every block, the chessboard distance in blocks to the
+    // nearest block that `occupied` (as occupancy() makes it) marks, 0 for occupied blocks, capped
+    // at 255 (also where nothing is occupied). A sample in a block at distance d can move d - 1
+    // blocks along every axis, plus its way to its own block's faces, and stay in empty blocks.
+    std::vector<std::uint8_t> distanceToOccupied(const std::vector<std::uint8_t>& occupied) const;
 
 private:
     std::array<int, 3> m_blocks{0, 0, 0};
