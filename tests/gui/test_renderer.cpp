@@ -84,6 +84,35 @@ BlockBias blockBias(const QImage& image, const QImage& reference, int block) {
 constexpr double kJitterMeanBound = 0.2;
 constexpr double kJitterBlockBound = 0.3;
 
+// An n^3 Int16 volume: 1000 inside the ball (centre in voxel indices, radius in voxels), 0 outside.
+std::shared_ptr<Volume> ballVolume(int n, std::array<double, 3> centre, double radius) {
+    auto ball = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+    auto* data = ball->addField(QStringLiteral("density"), ScalarType::Int16).as<std::int16_t>();
+    for (int z = 0; z < n; ++z)
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double dx = x - centre[0], dy = y - centre[1], dz = z - centre[2];
+                data[(std::size_t(z) * std::size_t(n) + std::size_t(y)) * std::size_t(n) + std::size_t(x)] =
+                    dx * dx + dy * dy + dz * dz < radius * radius ? 1000 : 0;
+            }
+    return ball;
+}
+
+// For ballVolume: transparent up to 500, rising to `inside` at the ball's 1000.
+TransferFunction1D ballTf(Rgba inside) {
+    TransferFunction1D tf(ValueRange{0, 1000});
+    tf.setPoints({{0, {inside.r, inside.g, inside.b, 0.f}}, {500, {inside.r, inside.g, inside.b, 0.f}}, {1000, inside}});
+    return tf;
+}
+
+// The samples each ray classified, summed over an image drawn with RenderSettings::countSamples.
+qint64 sampleTotal(const QImage& counts) {
+    qint64 total = 0;
+    for (int y = 0; y < counts.height(); ++y)
+        for (int x = 0; x < counts.width(); ++x) total += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
+    return total;
+}
+
 }  // namespace
 
 class TestRenderer : public QObject {
@@ -249,11 +278,7 @@ private slots:
             s.shading = false;
             s.emptySpaceSkipping = skipping;
             s.countSamples = true;
-            const QImage counts = renderGl(*m_sample, tf, ViewState{}, s, QSize(128, 128));
-            qint64 total = 0;
-            for (int y = 0; y < counts.height(); ++y)
-                for (int x = 0; x < counts.width(); ++x) total += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
-            return total;
+            return sampleTotal(renderGl(*m_sample, tf, ViewState{}, s, QSize(128, 128)));
         };
         // Skipping: the CT default leaves air and fat transparent, so whole blocks are crossed.
         const TransferFunction1D ct = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
@@ -278,18 +303,8 @@ private slots:
         // ray in the empty space jump all the blocks it knows to be empty at once, so rays cross
         // the box in a few samples, and the image is the one without skipping. Measured: 1/24 of
         // the samples; with the distances capped at 1 (a skip block by block) it was 1/2.2.
-        auto box = std::make_shared<Volume>(Volume::Dimensions{128, 128, 128});
-        auto& field = box->addField(QStringLiteral("density"), ScalarType::Int16);
-        auto* data = field.as<std::int16_t>();
-        for (int z = 0; z < 128; ++z)
-            for (int y = 0; y < 128; ++y)
-                for (int x = 0; x < 128; ++x) {
-                    const double dx = x - 70.5, dy = y - 60.5, dz = z - 64.5;
-                    data[(std::size_t(z) * 128 + y) * 128 + x] = dx * dx + dy * dy + dz * dz < 12.0 * 12.0 ? 1000 : 0;
-                }
-        const ValueRange r{0, 1000};
-        TransferFunction1D tf(r);
-        tf.setPoints({{0, {1.f, 1.f, 1.f, 0.f}}, {500, {1.f, 1.f, 1.f, 0.f}}, {1000, {1.f, 0.8f, 0.6f, 0.9f}}});
+        const auto box = ballVolume(128, {70.5, 60.5, 64.5}, 12.0);
+        const TransferFunction1D tf = ballTf({1.f, 0.8f, 0.6f, 0.9f});
         ViewState view;
         view.camera.azimuth = 35.f;
         view.camera.elevation = 25.f;
@@ -300,13 +315,7 @@ private slots:
             s.countSamples = count;
             return renderGl(*box, tf, view, s, QSize(128, 128));
         };
-        auto total = [](const QImage& counts) {
-            qint64 n = 0;
-            for (int y = 0; y < counts.height(); ++y)
-                for (int x = 0; x < counts.width(); ++x) n += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
-            return n;
-        };
-        const qint64 all = total(draw(false, true)), skipped = total(draw(true, true));
+        const qint64 all = sampleTotal(draw(false, true)), skipped = sampleTotal(draw(true, true));
         qInfo("samples classified: %lld without skipping, %lld with", all, skipped);
         QVERIFY(all > 0);
         QVERIFY2(skipped * 12 < all, "rays did not jump runs of empty blocks");
@@ -323,18 +332,8 @@ private slots:
         // step, so averaging over pixel blocks (each pixel has its own offset) approximates that
         // expectation and comes back to the reference. A start that is not uniform over the step
         // (offsets clustered, or part of the first step skipped) moves every block the same way.
-        auto ball = std::make_shared<Volume>(Volume::Dimensions{64, 64, 64});
-        auto& field = ball->addField(QStringLiteral("density"), ScalarType::Int16);
-        auto* data = field.as<std::int16_t>();
-        for (int z = 0; z < 64; ++z)
-            for (int y = 0; y < 64; ++y)
-                for (int x = 0; x < 64; ++x) {
-                    const double dx = x - 31.5, dy = y - 31.5, dz = z - 31.5;
-                    data[(std::size_t(z) * 64 + y) * 64 + x] = dx * dx + dy * dy + dz * dz < 29.0 * 29.0 ? 1000 : 0;
-                }
-        const ValueRange r{0, 1000};
-        TransferFunction1D tf(r);
-        tf.setPoints({{0, {1.f, 1.f, 1.f, 0.f}}, {500, {1.f, 1.f, 1.f, 0.f}}, {1000, {1.f, 1.f, 1.f, 0.015f}}});
+        const auto ball = ballVolume(64, {31.5, 31.5, 31.5}, 29.0);
+        const TransferFunction1D tf = ballTf({1.f, 1.f, 1.f, 0.015f});
         ViewState view;
         view.camera.zoom = 1.3f;
         const QSize size(192, 192);
