@@ -120,8 +120,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
 
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
-    for (GLuint* t : {&m_volumeTex, &m_occupancyTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube, &m_rgbaTex,
-                      &m_normalTex, &m_attrTex, &m_table2Tex}) {
+    for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
+                      &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -141,6 +141,7 @@ void GlVolumeRenderer::release() {
     m_valueSource = nullptr;
     m_attrSource = nullptr;
     m_attrKeep.reset();
+    m_occupied.clear();
 }
 
 int GlVolumeRenderer::maxTextureSize() {
@@ -230,7 +231,8 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     m_valueSource = values.owned.empty() ? values.data : nullptr;
     m_valueKeep = axis.derived;
     std::vector<std::uint8_t> none(m_blocks->blockCount(), 0);  // every block occupied until the TF is known
-    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
+    texture3D(m_emptyDistanceTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
+    m_occupied.clear();
     m_occupancyDirty = true;
 }
 
@@ -403,10 +405,14 @@ void GlVolumeRenderer::updateOccupancy() {
                                          m_table2Mapping[1]);
     else
         return;
+    m_occupancyDirty = false;
+    // Most TF edits (colours, opacities above zero) leave the occupied blocks as they were: then
+    // the distance map (25 ms on a 512^3 volume) is not rebuilt.
+    if (occupied == m_occupied) return;
     const auto& b = m_blocks->blocks();
     const auto distance = m_blocks->distanceToOccupied(occupied);
-    texture3D(m_occupancyTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, distance.data(), GL_NEAREST);
-    m_occupancyDirty = false;
+    texture3D(m_emptyDistanceTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, distance.data(), GL_NEAREST);
+    m_occupied = std::move(occupied);
 }
 
 void GlVolumeRenderer::bindTextures(GLuint table) {
@@ -418,7 +424,7 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_CUBE_MAP, m_mapCube},
                                                            {GL_TEXTURE_3D, m_rgbaTex},
                                                            {GL_TEXTURE_2D, m_fullTex},
-                                                           {GL_TEXTURE_3D, m_occupancyTex},
+                                                           {GL_TEXTURE_3D, m_emptyDistanceTex},
                                                            {GL_TEXTURE_3D, m_normalTex},
                                                            {GL_TEXTURE_3D, m_attrTex},
                                                            {GL_TEXTURE_2D, m_table2Tex}}};
@@ -450,8 +456,8 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex", "tfTex",   "cumTex",       "coordTex",  "mapTex",  "mapCube",
-                              "rgbaTex",   "fullTex", "occupancyTex", "normalTex", "attrTex", "table2Tex"};
+    const char* samplers[] = {"volumeTex", "tfTex",   "cumTex",           "coordTex",  "mapTex",  "mapCube",
+                              "rgbaTex",   "fullTex", "emptyDistanceTex", "normalTex", "attrTex", "table2Tex"};
     for (int i = 0; i < 12; ++i) program.setUniformValue(samplers[i], i);
 }
 
@@ -521,7 +527,6 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     program.bind();
     setCommonUniforms(program, s);
     bindTextures(m_classification == kTable1D ? m_correctedTex : m_tfTex);
-    program.setUniformValue("dims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);

@@ -128,7 +128,7 @@ private:
     // accumulates in a half-float target and blits the result into the caller's framebuffer.
     GLuint m_accumFbo = 0, m_accumTex = 0;
     QSize m_accumSize;
-    GLuint m_volumeTex = 0, m_occupancyTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
+    GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     std::vector<std::uint16_t> m_textureData;  // kept for the normals, computed on the first shaded frame
     bool m_normalsReady = false;
@@ -163,6 +163,7 @@ private:
     std::vector<Rgba> m_table;
     TableMapping m_mapping;
     bool m_occupancyDirty = true, m_fullDirty = true;
+    std::vector<std::uint8_t> m_occupied;  // the occupancy the distance map was built from (empty: none yet)
     float m_fullLength = -1.f, m_correctedLength = -1.f;
     std::shared_ptr<const DerivedField> m_coordSource;
 };

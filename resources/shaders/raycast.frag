@@ -1,7 +1,7 @@
 // The ray-casting back-end: one ray per pixel, front to back, with early ray termination,
 // empty-space skipping over a coarse block grid (SKIPPING: runs of blocks where the TF is
-// transparent are crossed in one step, as far as a distance map says they reach; the samples stay on the same lattice, so the image is the same as without
-// skipping) and an optional jittered start that turns slicing rings into fine noise. The clipping
+// transparent are crossed in one step, as far as a distance map says they reach; the samples stay
+// on the same lattice, so the image is the same as without skipping) and an optional jittered start that turns slicing rings into fine noise. The clipping
 // plane cuts each ray's sample range once, before the loop.
 in vec2 ndc;
 out vec4 fragColor;
@@ -12,12 +12,22 @@ uniform float alphaExponent;   // sample distance in voxel lengths
 uniform bool clipEnabled;
 uniform vec3 clipNormal;
 uniform float clipOffset;
-uniform sampler3D occupancyTex;  // one texel per block: chessboard distance in blocks to the nearest block where the TF has opacity in its range, / 255 (0: that block)
+// One texel per block: the chessboard distance in blocks to the nearest block where the TF has
+// opacity in the block's range, / 255 (0: such a block).
+uniform sampler3D emptyDistanceTex;
 uniform vec3 blockCount;
-uniform vec3 dims;               // the texture's voxels
 uniform vec3 blockScale;         // dims / blockSize: texture coordinates -> block coordinates
 uniform float blockBias;         // 0.5 / blockSize: voxel centres sit half a voxel in
 uniform bool jitter;
+
+// The classified sample c at tc shaded and composited behind acc, when `take` holds.
+void composite(vec4 c, vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float counted) {
+    counted += take ? 1.0 : 0.0;
+#if SHADING
+    if (c.a > 0.0) c = shade(c, tc, -dir);
+#endif
+    acc += take ? (1.0 - acc.a) * c : vec4(0.0);
+}
 
 // One sample of the ray at tc: its slab classified (front: the table coordinate of the sample
 // before) and composited when `take` holds; `front` moves on either way.
@@ -27,13 +37,8 @@ void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inou
 #else
     float u = 0.0;
 #endif
-    vec4 c = classifySegment(tc, u, front, alphaExponent);
-    counted += take ? 1.0 : 0.0;
+    composite(classifySegment(tc, u, front, alphaExponent), tc, take, dir, acc, counted);
     front = u;
-#if SHADING
-    if (c.a > 0.0) c = shade(c, tc, -dir);
-#endif
-    acc += take ? (1.0 - acc.a) * c : vec4(0.0);
 }
 
 void main() {
@@ -75,14 +80,8 @@ void main() {
     // sample (a branch taken by any lane costs all of them), a second table fetch per sample.
     if (kBegin < kEnd) {
         vec3 tc = tcBase + kBegin * tcStep;
-        float u = tableCoordAt(tc);
-        vec4 c = classifyValue(u, alphaExponent);
-        counted += 1.0;
-        front = u;
-#if SHADING
-        if (c.a > 0.0) c = shade(c, tc, -dir);
-#endif
-        acc = c;
+        front = tableCoordAt(tc);
+        composite(classifyValue(front, alphaExponent), tc, true, dir, acc, counted);
         kBegin += 1.0;
     }
 #endif
@@ -92,7 +91,7 @@ void main() {
 #endif
     for (float k = kBegin; k < kEnd; k += 1.0) {
 #if SKIPPING
-        // Every block within d - 1 blocks of this sample's block is empty (d: occupancyTex, the
+        // Every block within d - 1 blocks of this sample's block is empty (d: emptyDistanceTex, the
         // chessboard distance to the nearest occupied block), so the samples before the ray
         // leaves that cube contribute nothing: the ray goes on from the last of them. That sample
         // is classified as usual (transparent), so the next slab has its front, and the slab
@@ -102,7 +101,7 @@ void main() {
         // which made the exact per-block exits this replaces cost more than they saved on ch2.
         vec3 cell = (tcBase + k * tcStep) * blockScale - blockBias;
         vec3 block = clamp(floor(cell), vec3(0.0), blockCount - 1.0);
-        float d = texelFetch(occupancyTex, ivec3(block), 0).r * 255.0;
+        float d = texelFetch(emptyDistanceTex, ivec3(block), 0).r * 255.0;
         vec3 leave = max((block - (d - 1.0) - cell) * perBlock, (block + d - cell) * perBlock);
         float jump = max(ceil(min(min(leave.x, leave.y), leave.z) - 1e-3) - 1.0, 0.0);
         k = d > 0.5 ? min(k + jump, kEnd - 1.0) : k;

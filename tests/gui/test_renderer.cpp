@@ -322,6 +322,28 @@ private slots:
         const double db = psnr(draw(false, false), draw(true, false));
         qInfo("skipping on vs off: PSNR %.1f dB", db);
         QVERIFY(db >= 50.0);
+        // TF edits on the uploaded volume, as the view makes them: the distance map is kept while
+        // the occupancy stays the same (a colour edit) and rebuilt when it changes (the empty
+        // space made faintly visible: nothing left to skip; then back to the ball's TF).
+        const QSize size(128, 128);
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(*box);
+        m_gl.end();
+        auto edit = [&](const TransferFunction1D& next, bool skipping) {
+            m_gl.renderer().uploadClassification(*box, next.classification({*box, nullptr}));
+            gl::RenderSettings s;
+            s.shading = false;
+            s.emptySpaceSkipping = skipping;
+            s.countSamples = true;
+            return sampleTotal(m_gl.render(size, view, s));
+        };
+        QCOMPARE(edit(tf, true), skipped);
+        const TransferFunction1D recoloured = ballTf({0.2f, 0.5f, 1.f, 0.9f});
+        QCOMPARE(edit(recoloured, true), skipped);
+        TransferFunction1D faint = tf;
+        faint.setPoints({{0, {1.f, 1.f, 1.f, 0.002f}}, {1000, {1.f, 0.8f, 0.6f, 0.9f}}});
+        QCOMPARE(edit(faint, true), edit(faint, false));
+        QCOMPARE(edit(tf, true), skipped);
     }
 
     void jitterIsUnbiased() {

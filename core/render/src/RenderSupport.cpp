@@ -191,7 +191,7 @@ std::vector<std::uint8_t> BlockRanges::distanceToOccupied(const std::vector<std:
     // 13 after it. Per row, the 12 of them in earlier rows (three of the row before, nine of the
     // layer before) are independent of the row and go first, over whole rows (vectorised); only
     // the neighbour in the row itself is a running minimum. A 128^3-block grid (a 512^3 volume)
-    // takes a few milliseconds, which matters because this runs on every TF edit.
+    // takes about 25 ms, and it runs on every TF edit that changes the occupied blocks.
     const std::size_t row = std::size_t(nx), layer = row * std::size_t(ny);
     std::vector<std::uint8_t> nearest(row + 2), spread(row);
     auto pass = [&](int sign) {
