@@ -227,13 +227,23 @@ private slots:
                      {QStringLiteral("instance order 1"), QStringLiteral("instance order 2"), QStringLiteral("instance order 3")});
     }
 
+    void gePepolarRowsPutBack_data() {
+        QTest::addColumn<int>("mode");
+        for (int mode = 0; mode <= 3; ++mode) QTest::addRow("UserData12 %d", mode) << mode;
+    }
+
     void gePepolarRowsPutBack() {
-        // The second volume was stored upside down; read back, it matches its value pattern.
-        checkVolumes(QStringLiteral("ge_pepolar"), {QStringLiteral("temporal position 1"), QStringLiteral("temporal position 2")});
-        const ScanResult scan = scanCase(QStringLiteral("ge_pepolar"));
-        QVERIFY(hasCorrection(scan.series.front(), QStringLiteral("rows-flipped")));
-        QVERIFY(!scan.series.front().volumes[0].slices.front().flipRows);
-        QVERIFY(scan.series.front().volumes[1].slices.front().flipRows);
+        // Four volumes, the reversed-polarity ones of each mode stored upside down; read back,
+        // every volume matches its value pattern, and exactly those were flipped.
+        QFETCH(int, mode);
+        const QString name = QStringLiteral("ge_pepolar_%1").arg(mode);
+        checkVolumes(name, {QStringLiteral("temporal position 1"), QStringLiteral("temporal position 2"), QStringLiteral("temporal position 3"),
+                            QStringLiteral("temporal position 4")});
+        const ScanResult scan = scanCase(name);
+        const Series& s = scan.series.front();
+        QCOMPARE(hasCorrection(s, QStringLiteral("rows-flipped")), mode != 0);
+        for (int v = 0; v < 4; ++v)
+            for (const auto& slice : s.volumes[std::size_t(v)].slices) QCOMPARE(slice.flipRows, synthetic::pepolarReversed(mode, v));
     }
 
     void seriesNumbersSharingOneUidAreSplit() {

@@ -9,6 +9,7 @@
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcrleerg.h>
 #include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmdata/dcvrds.h>
 #include <dcmtk/dcmdata/dcvrfd.h>
 #include <dcmtk/dcmdata/dcvrlo.h>
 #include <dcmtk/dcmdata/dcvrss.h>
@@ -28,6 +29,8 @@
 namespace synthetic {
 
 int storedValue(int x, int y, int z) { return (x * 7 + y * 13 + z * 29) % 1500 + 100; }
+
+bool pepolarReversed(int mode, int volume) { return mode == 1 || (mode == 2 && volume % 2 == 0) || (mode == 3 && volume % 2 == 1); }
 
 namespace {
 
@@ -53,6 +56,7 @@ struct SliceSpec {
     bool hasDirection = false;
     QString pulseSequence;  // GE: PulseSequenceName (0019,109C) and UserData12 (0019,10B3)
     int userData12 = -1;
+    int locationsInAcquisition = 0;  // GE: slices a volume (0021,104F)
     E_TransferSyntax xfer = EXS_LittleEndianExplicit;
     bool noMeta = false;
     std::vector<Uint16> pixels;
@@ -160,9 +164,18 @@ bool writeSlice(const QString& path, const SliceSpec& s, QString* error) {
         auto* name = new DcmLongString(DcmTag(0x0019, 0x109C, EVR_LO));
         name->putString(s.pulseSequence.toLatin1().constData());
         ds.insert(name, true);
-        auto* userData = new DcmSignedShort(DcmTag(0x0019, 0x10B3, EVR_SS));
-        userData->putSint16(Sint16(s.userData12));
+        // UserData12 as GE writes it (a decimal string), and the slices of one volume in
+        // LocationsInAcquisition (0021,104F; creator GEMS_RELA_01), which dcm2niix counts the
+        // volumes by.
+        auto* userData = new DcmDecimalString(DcmTag(0x0019, 0x10B3, EVR_DS));
+        userData->putString(QByteArray::number(s.userData12).constData());
         ds.insert(userData, true);
+        if (s.locationsInAcquisition > 0) {
+            put(ds, DcmTag(0x0021, 0x0010, EVR_LO), QStringLiteral("GEMS_RELA_01"));
+            auto* locations = new DcmSignedShort(DcmTag(0x0021, 0x104F, EVR_SS));
+            locations->putSint16(Sint16(s.locationsInAcquisition));
+            ds.insert(locations, true);
+        }
     }
     put(ds, DCM_RescaleSlope, QString::number(s.slope, 'g', 10));
     put(ds, DCM_RescaleIntercept, QString::number(s.intercept, 'g', 10));
@@ -208,6 +221,7 @@ struct SeriesOptions {
     bool hasDirection = false;
     QString pulseSequence;
     int userData12 = -1;
+    int locationsInAcquisition = 0;
     bool noExtension = false;
     Geometry g;
     double slope = 1.0, intercept = -1024.0;
@@ -256,7 +270,7 @@ bool writeSeries(const SeriesOptions& o, QString* error) {
         s.modality = o.modality;
         s.temporalPosition = o.temporalPosition;
         s.bValue = o.bValue, s.bDirection = o.bDirection, s.hasDirection = o.hasDirection;
-        s.pulseSequence = o.pulseSequence, s.userData12 = o.userData12;
+        s.pulseSequence = o.pulseSequence, s.userData12 = o.userData12, s.locationsInAcquisition = o.locationsInAcquisition;
         if (o.imageType) s.imageType = o.imageType(z);
         s.pixels = slicePixels(o.g, o.reverse ? o.g.slices - 1 - z : z, o.isSigned, o.garbage);
         if (o.value)
@@ -393,7 +407,10 @@ QList<Case> cases() {
         {QStringLiteral("dti"), QStringLiteral("three diffusion volumes at the same positions (b-value and direction)"), axial},
         {QStringLiteral("instance_order"), QStringLiteral("three volumes at the same positions, only instance numbers tell them apart"), axial},
         {QStringLiteral("series_numbers"), QStringLiteral("two series numbers sharing one SeriesInstanceUID"), axial, 1.0, -1024.0, 2},
-        {QStringLiteral("ge_pepolar"), QStringLiteral("GE epi_pepolar: the second volume stored with its rows reversed"), axial},
+        {QStringLiteral("ge_pepolar_0"), QStringLiteral("GE epi_pepolar, UserData12 0 (fwd): no volume reversed"), axial},
+        {QStringLiteral("ge_pepolar_1"), QStringLiteral("GE epi_pepolar, UserData12 1 (rev): every volume stored with its rows reversed"), axial},
+        {QStringLiteral("ge_pepolar_2"), QStringLiteral("GE epi_pepolar, UserData12 2 (rev-fwd): volumes 1 and 3 reversed"), axial},
+        {QStringLiteral("ge_pepolar_3"), QStringLiteral("GE epi_pepolar, UserData12 3 (fwd-rev): volumes 2 and 4 reversed"), axial},
     };
     return list;
 }
@@ -446,30 +463,34 @@ QStringList writeAll(const QString& folder, QString* error) {
             o.tiltDegrees = 20.0;
             o.value = [](int x, int y, int z) { return x >= 6 && x <= 25 ? 1500 + ((x + 2 * y + 3 * z) % 40) : 0; };
             ok = writeSeries(o, error);
-        } else if (c.name == QLatin1String("dti") || c.name == QLatin1String("instance_order") || c.name == QLatin1String("ge_pepolar")) {
+        } else if (c.name == QLatin1String("dti") || c.name == QLatin1String("instance_order") || c.name.startsWith(QLatin1String("ge_pepolar_"))) {
             // Volumes at the same 10 positions, each with its own values: stored + 100 x volume
-            // (ge_pepolar: the second one stored upside down, as the scanner writes it).
+            // (ge_pepolar_M: the reversed-polarity ones of mode M stored upside down, as the
+            // scanner writes them).
             o.studyUid = newUid();
             o.seriesUid = newUid();
             o.g.slices = 10;
             o.modality = QStringLiteral("MR");
             o.intercept = 0.0;
-            const int volumes = c.name == QLatin1String("ge_pepolar") ? 2 : 3;
+            const bool pepolar = c.name.startsWith(QLatin1String("ge_pepolar_"));
+            const int pepolarMode = pepolar ? c.name.right(1).toInt() : -1;
+            const int volumes = pepolar ? 4 : 3;
             for (int v = 0; v < volumes && ok; ++v) {
                 SeriesOptions part = o;
                 part.prefix = QStringLiteral("V%1_").arg(v);
                 part.instanceBase = v * o.g.slices;
                 const int rows = o.g.rows;
-                const bool upsideDown = c.name == QLatin1String("ge_pepolar") && v == 1;
+                const bool upsideDown = pepolar && pepolarReversed(pepolarMode, v);
                 part.value = [v, rows, upsideDown](int x, int y, int z) { return storedValue(x, upsideDown ? rows - 1 - y : y, z) + 100 * v; };
                 if (c.name == QLatin1String("dti")) {
                     part.bValue = v == 0 ? 0.0 : 1000.0;
                     part.hasDirection = v > 0;
                     part.bDirection = v == 1 ? std::array<double, 3>{1, 0, 0} : std::array<double, 3>{0, 1, 0};
-                } else if (c.name == QLatin1String("ge_pepolar")) {
+                } else if (pepolar) {
                     part.temporalPosition = v + 1;
                     part.pulseSequence = QStringLiteral("research/ABCD/epi_pepolar");
-                    part.userData12 = 2;  // the odd volumes reversed
+                    part.userData12 = pepolarMode;
+                    part.locationsInAcquisition = o.g.slices;
                 }
                 ok = writeSeries(part, error);
             }

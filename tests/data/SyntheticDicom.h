@@ -21,6 +21,11 @@ struct Geometry {
 
 // The stored (pre-rescale) value at column x, row y of slice z: distinct along every axis.
 int storedValue(int x, int y, int z);
+// GE epi_pepolar: whether volume `volume` (0-based, in acquisition order) of a series in
+// UserData12 mode `mode` has reversed phase-encoding polarity, and so is stored with its rows
+// reversed. The rule as the public dcm_qa_polar set states it: 0 fwd, 1 rev, 2 rev-fwd (the 1st,
+// 3rd, ... volumes reversed), 3 fwd-rev (the 2nd, 4th, ...).
+bool pepolarReversed(int mode, int volume);
 
 struct Case {
     QString name;         // folder name below the output folder

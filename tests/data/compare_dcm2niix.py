@@ -55,8 +55,37 @@ RESAMPLED = {
     "tilt_edge": "as tilt; test_dicom checks that no voxel above the background is lost, by count and by sum",
     "missing_slice": "dcm2niix's _Eq_1 grid differs from ours; ours is checked analytically in test_dicom",
     "mixed_thickness": "dcm2niix's _Eq_1 grid differs from ours (ours keeps the finer 4 mm step); checked analytically in test_dicom",
-    "ge_pepolar": "dcm2niix writes the reversed volume as series 1001, flipped; test_dicom checks ours analytically",
 }
+
+
+def pepolar_reversed(mode, volume):
+    """dcm_qa_polar's rule: UserData12 0 fwd, 1 rev, 2 rev-fwd, 3 fwd-rev (volume counted from 0)."""
+    return mode == 1 or (mode == 2 and volume % 2 == 0) or (mode == 3 and volume % 2 == 1)
+
+
+def pepolar_reference(theirs_dir, number, uid, mode, out_path):
+    """GE epi_pepolar: dcm2niix writes the forward volumes as series N and the reversed ones, rows
+    put back, as series N + 1000 (all of mode 1's stay in N). Interleaved again in acquisition
+    order, they are the reference for our one 4D series: a volume we flipped wrongly, or did not
+    flip, differs row for row."""
+    def volumes(n):
+        files = glob.glob(os.path.join(theirs_dir, "%d_%s*.nii" % (n, uid)))
+        if not files:
+            return None, []
+        img = nib.load(files[0])
+        data = img.get_fdata(dtype=np.float64)
+        return img, [data[..., v] for v in range(data.shape[3])] if data.ndim == 4 else [data]
+    fwd_img, fwd = volumes(number)
+    rev_img, rev = volumes(number + 1000)
+    if mode == 1:  # every volume reversed: dcm2niix keeps the series number
+        fwd, rev = [], fwd
+    img = fwd_img if fwd_img is not None else rev_img
+    total = len(fwd) + len(rev)
+    if img is None or sum(pepolar_reversed(mode, v) for v in range(total)) != len(rev):
+        return "dcm2niix split %d forward and %d reversed volumes, not mode %d's" % (len(fwd), len(rev), mode)
+    merged = [rev.pop(0) if pepolar_reversed(mode, v) else fwd.pop(0) for v in range(total)]
+    nib.save(nib.Nifti1Image(np.stack(merged, axis=3), img.affine), out_path)
+    return None
 
 
 def acceptable(case, diff, a, b):
@@ -134,7 +163,14 @@ def main():
             if case in RESAMPLED:
                 print("%-16s series %d: not compared: %s" % (case, s["index"], RESAMPLED[case]))
                 continue
-            ok, why = compare(ours_path, candidates[0], 0.0, case)
+            reference = candidates[0]
+            if case.startswith("ge_pepolar_"):
+                reference = os.path.join(work, "theirs_%s.nii" % case)
+                why = pepolar_reference(theirs_dir, s["seriesNumber"], s["seriesInstanceUID"], int(case[-1]), reference)
+                if why:
+                    failures.append("%s series %d: %s" % (case, s["index"], why))
+                    continue
+            ok, why = compare(ours_path, reference, 0.0, case)
             compared += 1
             print("%-16s series %d: %s" % (case, s["index"], why))
             if not ok:

@@ -528,13 +528,14 @@ void finishGrid(Series& s, const std::vector<Image>& sorted, const Vec& rowDir, 
 
 // GE's research EPI with reversed phase encoding (PulseSequenceName "epi_pepolar") stores the
 // reversed volumes with their rows in reverse order and nothing else changed; UserData12
-// (0019,10B3) says which: 1 every volume, 2 the odd ones, 3 the even ones after the first (as
-// dcm2niix reads it, its issue 532). Those rows are put back, so each volume matches its twin.
+// (0019,10B3) names the order the polarities were acquired in: 0 fwd, 1 rev, 2 rev-fwd (volumes
+// 1, 3, ... reversed, counting from 1), 3 fwd-rev (volumes 2, 4, ...), as the public dcm_qa_polar
+// set states and dcm2niix converts it. Those rows are put back, so each volume matches its twin.
 void flipPepolar(Series& s, int mode) {
     if (mode < 1 || mode > 3 || s.slices.empty()) return;
     int flipped = 0;
     for (int k = 0; k < s.volumeCount(); ++k) {
-        const bool flip = mode == 1 || (mode == 2 && k % 2 == 1) || (mode == 3 && k > 0 && k % 2 == 0);
+        const bool flip = mode == 1 || (mode == 2 && k % 2 == 0) || (mode == 3 && k % 2 == 1);
         if (!flip) continue;
         for (Slice& sl : s.volumes.empty() ? s.slices : s.volumes[std::size_t(k)].slices) sl.flipRows = true;
         ++flipped;
