@@ -14,6 +14,7 @@
 #include "tfd/ColourLegend.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/HostContext.h"
+#include "tfd/MemoryAccount.h"
 #include "tfd/Movie.h"
 #include "tfd/ParaViewExport.h"
 
@@ -240,6 +241,7 @@ void MainWindow::createActions() {
     plugins->addAction(tr("&About Plugins..."), this, &MainWindow::showAboutPlugins);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Memory..."), this, &MainWindow::showMemory);
     help->addAction(tr("&About TF Designer"), this, &MainWindow::showAbout);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
@@ -293,6 +295,9 @@ std::vector<QImage> MainWindow::renderThumbnailsGl(const std::vector<std::shared
             m_thumbnailGlFailed = true;
             return {};
         }
+        // Tiles are at most a few hundred pixels: 256^3 texels resolve them, and a clinical scan's
+        // second full-resolution copy (its own textures, its own context) is not needed.
+        m_thumbnailGl->renderer().setVoxelLimit(std::uint64_t(1) << 24);
     }
     const QSize size = options.size;
     if (!m_thumbnailGl->begin(size)) return {};
@@ -895,6 +900,27 @@ void MainWindow::showAbout() {
                           "a history tree, and self-organizing maps for multi-attribute data.</p>"
                           "<p>Renderer: %2</p>")
                            .arg(QStringLiteral(TFD_VERSION_STRING), m_view->glDescription()));
+}
+
+MemoryAccount MainWindow::memoryAccount() const {
+    MemoryAccount account;
+    if (const auto& volume = m_doc.volume()) account.addVolume(*volume);
+    account.addDerived(m_doc.derived());
+    auto what = [](const QString& use) { return QCoreApplication::translate("tfd::gl::GlVolumeRenderer", use.toUtf8().constData()); };
+    for (const auto& use : m_view->textureMemory()) account.add(tr("3D view: %1").arg(what(use.what)), use.bytes, use.texture);
+    if (m_thumbnailGl)
+        for (const auto& use : m_thumbnailGl->renderer().textureMemory())
+            account.add(tr("thumbnails: %1").arg(what(use.what)), use.bytes, use.texture);
+    return account;
+}
+
+void MainWindow::showMemory() {
+    const MemoryAccount account = memoryAccount();
+    QMessageBox box(QMessageBox::Information, tr("Memory"),
+                    m_doc.volume() ? tr("Where the memory for the open volume goes (MiB):") : tr("No volume is open."), QMessageBox::Close, this);
+    box.setInformativeText(QStringLiteral("<pre>%1</pre>").arg(account.toLines().join(QLatin1Char('\n')).toHtmlEscaped()));
+    box.setObjectName(QStringLiteral("memoryDialog"));
+    box.exec();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

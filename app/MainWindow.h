@@ -7,6 +7,7 @@
 #include "tfd/DicomImport.h"
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
+#include "tfd/MemoryAccount.h"
 #include "tfd/Movie.h"
 #include "tfd/PluginManager.h"
 
@@ -44,6 +45,9 @@ public:
     JobRunner& jobs() { return m_jobs; }
     const PluginManager& plugins() const { return m_plugins; }
     VolumeView* view() const { return m_view; }
+    // Every copy of the open volume the window holds: its fields, derived data, the 3D view's and
+    // the thumbnail service's textures (Help > Memory, --memory-report).
+    MemoryAccount memoryAccount() const;
     PluginContext& pluginContext();  // what the plugins see (tests drive the services through it)
     MprPanel* slices() const { return m_mpr; }
     QList<QDockWidget*> pluginDocks() const { return m_pluginDocks; }
@@ -108,6 +112,8 @@ private:
     void showAboutPlugins();
     void showPreferences();
     void showAbout();
+    // Help > Memory: where the open volume's memory goes (MemoryAccount).
+    void showMemory();
     void scheduleAutosave();
     QJsonObject pluginStates() const;
     void applySession(const QString& path);

@@ -44,6 +44,8 @@ public:
     void setPreIntegration(bool on);  // on: full pre-integration; off: post-classification
     // Shown over the view and in the status bar: the volume had to be downsampled for the GPU.
     QString notice() const { return m_renderer.notice(); }
+    // The textures and copies the view's renderer holds (Help > Memory).
+    std::vector<gl::GlVolumeRenderer::MemoryUse> textureMemory() const { return m_renderer.textureMemory(); }
     // Slices drawn in the last frame by the slicer back-end (0 for the ray caster).
     int lastSliceCount() const { return m_lastSlices; }
     // The settings of a frame: `interactive` (the user drags and has not paused) takes the share

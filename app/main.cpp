@@ -11,6 +11,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
 #include <QTimer>
 
 #include <cstdio>
@@ -46,6 +48,12 @@ int main(int argc, char** argv) {
                                                           "TFDESIGNER_PLUGIN_PATH and user folders."),
                                   QStringLiteral("folder"));
     parser.addOption(pluginPath);
+    QCommandLineOption memoryReport(QStringLiteral("memory-report"),
+                                    QApplication::translate("main",
+                                                            "With --screenshot: write the memory account (Help > Memory) and the peak "
+                                                            "resident size to <file> as JSON before quitting."),
+                                    QStringLiteral("file"));
+    parser.addOption(memoryReport);
     parser.process(app);
 
     tfd::app::MainWindow window(parser.values(pluginPath));
@@ -68,18 +76,23 @@ int main(int argc, char** argv) {
 
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
+        const QString report = parser.value(memoryReport);
         // Once the background work the opening set off (the gallery, the analyses) is done, or
         // after a minute at most, with a second for the views to settle.
-        auto grab = [&window, file](int code) {
+        auto grab = [&window, file, report](int code) {
             auto* poll = new QTimer(&window);
             auto* waited = new QElapsedTimer;
             waited->start();
-            QObject::connect(poll, &QTimer::timeout, &window, [&window, file, code, poll, waited] {
+            QObject::connect(poll, &QTimer::timeout, &window, [&window, file, report, code, poll, waited] {
                 if (window.jobs().activeCount() > 0 && waited->elapsed() < 60000) return;
                 poll->stop();
                 delete waited;
-                QTimer::singleShot(1000, &window, [&window, file, code] {
-                    const bool ok = window.grab().save(file);
+                QTimer::singleShot(1000, &window, [&window, file, report, code] {
+                    bool ok = window.grab().save(file);
+                    if (!report.isEmpty()) {
+                        QFile out(report);
+                        ok = ok && out.open(QIODevice::WriteOnly) && out.write(QJsonDocument(window.memoryAccount().toJson()).toJson()) > 0;
+                    }
                     // A picture of a TF the view cannot draw is not what was asked for: say why.
                     const QString drawError = window.view()->drawError();
                     if (!drawError.isEmpty()) fprintf(stderr, "tfdesigner: %s\n", qPrintable(drawError));

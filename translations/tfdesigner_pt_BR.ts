@@ -19,6 +19,10 @@
         <source>Load plugins from &lt;folder&gt; only (repeatable) instead of the bundled, TFDESIGNER_PLUGIN_PATH and user folders.</source>
         <translation>Carrega plugins apenas de &lt;folder&gt; (repetível) em vez dos incluídos, de TFDESIGNER_PLUGIN_PATH e das pastas do usuário.</translation>
     </message>
+    <message>
+        <source>With --screenshot: write the memory account (Help &gt; Memory) and the peak resident size to &lt;file&gt; as JSON before quitting.</source>
+        <translation>Com --screenshot: grava a contabilidade de memória (Ajuda &gt; Memória) e o pico de memória residente em &lt;file&gt; como JSON antes de sair.</translation>
+    </message>
 </context>
 <context>
     <name>tfd</name>
@@ -225,6 +229,37 @@
     <message>
         <source>the voxels&apos; map coordinates (%1) are not computed for this volume: train the map, or open the session that holds them.</source>
         <translation>as coordenadas no mapa dos voxels (%1) não foram calculadas para este volume: treine o mapa ou abra a sessão que as contém.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::MemoryAccount</name>
+    <message>
+        <source>field &quot;%1&quot; (%2)</source>
+        <translation>campo &quot;%1&quot; (%2)</translation>
+    </message>
+    <message>
+        <source>field &quot;%1&quot;: normalised 16-bit copy</source>
+        <translation>campo &quot;%1&quot;: cópia normalizada de 16 bits</translation>
+    </message>
+    <message>
+        <source>derived: %1</source>
+        <translation>derivado: %1</translation>
+    </message>
+    <message>
+        <source>  %1 MiB  %2%3</source>
+        <translation>  %1 MiB  %2%3</translation>
+    </message>
+    <message>
+        <source> (texture)</source>
+        <translation> (textura)</translation>
+    </message>
+    <message>
+        <source>  %1 MiB  accounted for (%2 MiB in textures)</source>
+        <translation>  %1 MiB  contabilizados (%2 MiB em texturas)</translation>
+    </message>
+    <message>
+        <source>  process: %1 MiB resident, %2 MiB at the peak</source>
+        <translation>  processo: %1 MiB residentes, %2 MiB no pico</translation>
     </message>
 </context>
 <context>
@@ -1560,6 +1595,30 @@
         <source>off</source>
         <translation>desligado</translation>
     </message>
+    <message>
+        <source>&amp;Memory...</source>
+        <translation>&amp;Memória...</translation>
+    </message>
+    <message>
+        <source>3D view: %1</source>
+        <translation>vista 3D: %1</translation>
+    </message>
+    <message>
+        <source>thumbnails: %1</source>
+        <translation>miniaturas: %1</translation>
+    </message>
+    <message>
+        <source>Memory</source>
+        <translation>Memória</translation>
+    </message>
+    <message>
+        <source>Where the memory for the open volume goes (MiB):</source>
+        <translation>Para onde vai a memória do volume aberto (MiB):</translation>
+    </message>
+    <message>
+        <source>No volume is open.</source>
+        <translation>Nenhum volume está aberto.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MovieDialog</name>
@@ -2328,6 +2387,37 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>directory files nested more than 16 deep (at %1).</source>
         <translation>arquivos de diretório aninhados a mais de 16 níveis (em %1).</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::gl::GlVolumeRenderer</name>
+    <message>
+        <source>value texture</source>
+        <translation>textura de valores</translation>
+    </message>
+    <message>
+        <source>normal texture</source>
+        <translation>textura de normais</translation>
+    </message>
+    <message>
+        <source>attribute texture</source>
+        <translation>textura do atributo</translation>
+    </message>
+    <message>
+        <source>per-voxel colour texture</source>
+        <translation>textura de cores por voxel</translation>
+    </message>
+    <message>
+        <source>map-coordinate texture</source>
+        <translation>textura de coordenadas do mapa</translation>
+    </message>
+    <message>
+        <source>empty-space distance map</source>
+        <translation>mapa de distâncias do espaço vazio</translation>
+    </message>
+    <message>
+        <source>renderer&apos;s own words (downsampled or converted)</source>
+        <translation>palavras próprias do renderizador (reduzidas ou convertidas)</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include "render/OffscreenRenderer.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/MemoryAccount.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/Presets.h"
 #include "tfd/TfFormats.h"
@@ -117,6 +118,10 @@ struct Timings {
     double lodQuality = 1.0, lodResolution = 1.0, lodStepFactor = 1.0;  // where --interactive settled
     int slices = 0;
     QImage last;
+    // What the GL path holds once it has drawn (before the CPU reference's thumbnails, which
+    // normalise the volume again), and the process's peak resident size at that point.
+    tfd::MemoryAccount memory;
+    std::size_t peakAfterGl = 0;
 };
 
 // The edits and gallery TFs are made on the classification's table, so the benchmark measures
@@ -258,7 +263,9 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                                            {"lodQuality", t.lodQuality},
                                            {"lodResolution", t.lodResolution},
                                            {"lodStepFactor", t.lodStepFactor},
-                                           {"litPixels", litPixels(t.last, s.background)}})
+                                           {"litPixels", litPixels(t.last, s.background)},
+                                           {"memory", t.memory.toJson()},
+                                           {"peakResidentBytesGl", double(t.peakAfterGl)}})
                      .toJson(QJsonDocument::Compact)
               << Qt::endl;
         return;
@@ -291,6 +298,8 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
     out() << text("36 thumbnails at 128 x 128: GL %1 ms, CPU reference %2 ms").arg(t.thumbnailsMs, 0, 'f', 0).arg(t.thumbnailsCpuMs, 0, 'f', 0)
           << Qt::endl;
     if (!notice.isEmpty()) out() << notice << Qt::endl;
+    out() << text("Memory after the GL frames (peak resident %1 MiB then):").arg(double(t.peakAfterGl) / 1048576.0, 0, 'f', 1) << Qt::endl;
+    out() << t.memory.toLines().join(QLatin1Char('\n')) << Qt::endl;
 }
 
 }  // namespace
@@ -347,6 +356,10 @@ int commandBenchRender(const QStringList& arguments) {
     timeFrames(gl, o, view, t);
     timeEdits(gl, o, *volume, base, view, t);
     gl.end();
+    t.memory.addVolume(*volume);
+    t.memory.addDerived(derived);
+    for (const auto& use : gl.renderer().textureMemory()) t.memory.add(use.what, use.bytes, use.texture);
+    t.peakAfterGl = tfd::MemoryAccount::peakResidentBytes();
     timeThumbnails(gl, o, *volume, base, view, t);
     timeTables(o, base, t);
     report(o, *volume, gl, gl.renderer().notice(), t);

@@ -4,7 +4,10 @@
 #include "ImportCommands.h"
 #include "CliOutput.h"
 
+#include "render/GlVolumeRenderer.h"
+
 #include "tfd/DicomImport.h"
+#include "tfd/MemoryAccount.h"
 #include "tfd/VolumeIO.h"
 
 #include <QFileInfo>
@@ -139,7 +142,29 @@ QString sourceFrom(const QStringList& paths, const QString& series, const QStrin
     return paths.front();
 }
 
-int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json) {
+// info --memory: what the open volume holds now, and what the view's renderer will add for it on
+// a hardware GPU and under a software rasteriser (GlVolumeRenderer's own choices).
+void addMemory(VolumeFacts& facts, const tfd::Volume& volume) {
+    tfd::MemoryAccount held;
+    held.addVolume(volume);
+    QJsonObject json = held.toJson();
+    facts.lines << text("Memory held (%1 B a voxel):").arg(double(held.total()) / double(volume.voxelCount()), 0, 'f', 2) << held.toLines();
+    for (const bool software : {false, true}) {
+        tfd::MemoryAccount view;
+        for (const auto& use : tfd::gl::GlVolumeRenderer::plannedTextures(volume, software)) view.add(use.what, use.bytes, use.texture);
+        const QString where = software ? text("softwareRasteriser") : text("hardwareGpu");
+        QJsonObject planned = view.toJson();
+        planned.remove(QStringLiteral("residentBytes"));
+        planned.remove(QStringLiteral("peakResidentBytes"));
+        json[where] = planned;
+        facts.lines << (software ? text("The 3D view adds, under a software rasteriser (process memory):")
+                                 : text("The 3D view adds, on a hardware GPU:"));
+        for (const auto& item : view.items()) facts.lines << text("  %1 MiB  %2").arg(double(item.bytes) / 1048576.0, 8, 'f', 1).arg(item.what);
+    }
+    facts.json["memory"] = json;
+}
+
+int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json, bool memory) {
     QString error;
     const QString source = sourceFrom(paths, series, raw, &error);
     if (source.isEmpty()) {
@@ -166,6 +191,7 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
             if (volume) {
                 VolumeFacts facts = describe(*volume, i, s.modality, s.fileCount(), s.warnings);
                 addSeriesFacts(facts, s);
+                if (memory) addMemory(facts, *volume);
                 facts.json["patient"] = s.patientName;
                 facts.json["studyDescription"] = s.studyDescription;
                 facts.json["studyDate"] = s.studyDate;
@@ -205,6 +231,7 @@ int commandInfo(const QStringList& paths, const QString& series, const QString& 
         auto volume = tfd::VolumeIO::open(source, progress, &error);
         if (volume) {
             VolumeFacts facts = describe(*volume, 0, volume->modality, int(std::max<qsizetype>(paths.size(), 1)), {});
+            if (memory) addMemory(facts, *volume);
             seriesList.append(facts.json);
             lines << text("Source: %1").arg(source) << facts.lines;
         } else {

@@ -9,7 +9,7 @@ namespace cli {
 // The VolumeIO source for PATHs and the --series / --raw options; empty with *error on a bad option.
 QString sourceFrom(const QStringList& paths, const QString& series, const QString& raw, QString* error);
 
-int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json);
+int commandInfo(const QStringList& paths, const QString& series, const QString& raw, bool json, bool memory = false);
 struct ConvertArguments {
     QString series;  // an index, or a list "0,2,5"
     bool all = false;

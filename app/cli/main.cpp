@@ -1,5 +1,5 @@
 // tfdesigner-cli: TF Designer without a display. Built-in commands:
-//   info [PATH...] [--series N] [--raw SPEC] [--json]
+//   info [PATH...] [--series N] [--raw SPEC] [--json] [--memory]
 //                            every DICOM series (and skipped file) of a folder, DICOMDIR or file, or
 //                            one volume: dimensions, type, spacing, origin, direction, value range
 //   convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT.nrrd|.nhdr|.mha|.mhd|.nii|.nii.gz|.vti
@@ -81,7 +81,7 @@ Invocation split(const QStringList& argv) {
 QString builtinHelp() {
     return text(
         "Commands:\n"
-        "  info [PATH...] [--series N] [--raw SPEC] [--json]\n"
+        "  info [PATH...] [--series N] [--raw SPEC] [--json] [--memory]\n"
         "                every DICOM series of a folder/DICOMDIR/file and the files skipped, or\n"
         "                one volume (several PATHs: one multi-field volume; none: the sample)\n"
         "  convert PATH [--series N | --series N,M,... | --all] [--volume V] [--raw SPEC] -o OUT\n"
@@ -200,6 +200,9 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
 
 struct BuiltinOptions {
     QCommandLineOption json{QStringLiteral("json"), text("Print JSON instead of text.")};
+    QCommandLineOption memory{QStringLiteral("memory"),
+                              text("The memory account of each volume: its fields and caches, and the 3D view's textures on a GPU and "
+                                   "under a software rasteriser (info).")};
     QCommandLineOption range{QStringLiteral("range"), text("Data range MIN MAX for formats without data units (tf convert)."),
                              QStringLiteral("min max")};
     QCommandLineOption format{QStringLiteral("format"), text("Output format for tf convert."), QStringLiteral("name")};
@@ -237,8 +240,8 @@ struct BuiltinOptions {
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json,      range, format,  output, series,  raw,       all,    volume, map, tf,     size,    azimuth,
-                           elevation, step,  shading, noPre,  fullPre, reference, legend, frames, fps, motion, degrees, reduce});
+        parser.addOptions({json,      memory, range,   format, output,  series,    raw,    all,    volume, map,    tf,      size,  azimuth,
+                           elevation, step,   shading, noPre,  fullPre, reference, legend, frames, fps,    motion, degrees, reduce});
     }
 };
 
@@ -333,7 +336,8 @@ int runBuiltin(const Invocation& in, cli::CliHost& host) {
         return parser.isSet(help) ? 0 : 2;
     }
     const QStringList args = parser.positionalArguments();
-    if (in.command == QLatin1String("info")) return cli::commandInfo(args, parser.value(o.series), parser.value(o.raw), parser.isSet(o.json));
+    if (in.command == QLatin1String("info"))
+        return cli::commandInfo(args, parser.value(o.series), parser.value(o.raw), parser.isSet(o.json), parser.isSet(o.memory));
     if (in.command == QLatin1String("convert")) return runConvert(parser, o, args);
     if (in.command == QLatin1String("plugins")) return commandPlugins(host, parser.isSet(o.json));
     // Plugins' TF kinds read and render.

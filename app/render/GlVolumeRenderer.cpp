@@ -43,7 +43,36 @@ RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volum
 
 namespace {
 
-constexpr std::size_t kFloatTexelLimit = std::size_t(1) << 27;
+// Texel formats (the memory budget of issue 24). The value texture is the data's own format where
+// GL has one (R8, R16, R16_SNORM: uploaded straight from the field, no copy) and normalised R16
+// words otherwise, on every driver:
+// - a hardware GPU filters 8- and 16-bit texels at full rate, and R32F would double the memory;
+// - under llvmpipe R32F was faster than normalised R16 words (issue 17), but the field's own
+//   texels are as fast or faster than R32F: ch2 (R8) 146 against 148 ms, the phantom (R16_SNORM)
+//   71 against 78 ms, the 1 mm head CT 82 against 95 ms (docs/BENCHMARKS.md, "Memory"), at a
+//   quarter or half of the memory, which there is the process's own.
+// TFD_GL_TEXELS=float makes R32F texels again, for the benchmark that measures it.
+// Precomputed normals (RGBA8, 4 bytes a voxel) save five fetches per shaded sample. On a
+// hardware GPU they live in device memory: up to 2^27 voxels (512 MiB). Under llvmpipe they are
+// process memory, twice a 16-bit volume's: up to 2^25 voxels; larger volumes shade with central
+// differences in the shader (docs/BENCHMARKS.md, "Memory"). TFD_GL_NORMALS=texture|shader
+// overrides the choice, for the benchmark that measures it.
+constexpr std::size_t kHardwareNormalsLimit = std::size_t(1) << 27;
+constexpr std::size_t kSoftwareNormalsLimit = std::size_t(1) << 25;
+
+std::size_t texelBytes(GLenum internal) {
+    switch (internal) {
+        case GL_R8:
+        case GL_R8_SNORM: return 1;
+        case GL_R16:
+        case GL_R16_SNORM: return 2;
+        case GL_RGB16: return 6;
+        case GL_RG16:
+        case GL_R32F:
+        case GL_RGBA8: return 4;
+        default: return 4;
+    }
+}
 
 QByteArray shaderSource(const QString& name) {
     QFile file(QStringLiteral(":/tfdesigner/shaders/") + name);
@@ -114,6 +143,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     glBindVertexArray(0);
     maxTextureSize();  // reads the limit (and its test override) now
+    const QByteArray renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    m_softwareRasteriser = renderer.contains("llvmpipe") || renderer.contains("softpipe") || renderer.contains("SWR");
     m_ready = true;
     return true;
 }
@@ -132,6 +163,7 @@ void GlVolumeRenderer::release() {
     glDeleteVertexArrays(1, &m_emptyVao);
     glDeleteVertexArrays(1, &m_sliceVao);
     glDeleteBuffers(1, &m_sliceVbo);
+    m_textureBytes.clear();
     m_programs.clear();
     m_ready = false;
     m_hasVolume = false;
@@ -157,6 +189,7 @@ int GlVolumeRenderer::maxTextureSize() {
 GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data,
                                    GLint filter) {
     if (!name) glGenTextures(1, &name);
+    m_textureBytes[name] = std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]) * texelBytes(internal);
     glBindTexture(GL_TEXTURE_3D, name);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage3D(GL_TEXTURE_3D, 0, GLint(internal), dims[0], dims[1], dims[2], 0, format, type, data);
@@ -175,8 +208,11 @@ void GlVolumeRenderer::clearVolume() {
     m_attrKeep.reset();
     m_coordSource.reset();
     m_normalsReady = false;
-    m_textureData.clear();
-    m_textureData.shrink_to_fit();
+    m_words = nullptr;
+    m_nativeSource = nullptr;
+    m_downsampledSource = nullptr;
+    m_ownedWords.clear();
+    m_ownedWords.shrink_to_fit();
     m_blocks.reset();
     m_notice.clear();
 }
@@ -198,42 +234,106 @@ std::uint64_t GlVolumeRenderer::voxelBudget() {
     // The side's cube, but at most 2^30 voxels (2 GiB at 16 bits); a 2048^3 texture, which
     // drivers may advertise, would not fit the GPUs this runs on.
     const int side = maxTextureSize();
-    return std::min<std::uint64_t>(std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side), std::uint64_t(1) << 30);
+    return std::min<std::uint64_t>({std::uint64_t(side) * std::uint64_t(side) * std::uint64_t(side), std::uint64_t(1) << 30, m_voxelLimit});
 }
 
 void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis) {
-    AxisTexture values = AxisTexture::of(volume, axis);
-    if (values.owned.empty() && values.data == m_valueSource) return;
-    const TextureVolume texture = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget());
-    m_notice = texture.notice;
-    // 32-bit float texels up to 2^27 voxels (512 MiB): the same values as R16's normalisation
-    // (word / 65535), and a software rasteriser filters floats without converting each texel, so
-    // frames on llvmpipe are about 10 % faster (docs/BENCHMARKS.md, issue 17). Larger volumes stay
-    // 16-bit, at half the memory.
-    if (texture.data.size() <= kFloatTexelLimit) {
-        std::vector<float> normalised(texture.data.size());
-        std::transform(texture.data.begin(), texture.data.end(), normalised.begin(), [](std::uint16_t w) { return float(w) / 65535.f; });
-        texture3D(m_volumeTex, GL_R32F, texture.dims, GL_RED, GL_FLOAT, normalised.data(), GL_LINEAR);
+    const TextureVolume layout = TextureVolume::layout(volume, maxTextureSize(), voxelBudget());
+    const ScalarField* field = axis.derived ? nullptr : &volume.field(axis.field);
+    const bool floatTexels = useFloatTexels(layout.voxelCount());
+    const NativeTexels native = field && !layout.downsampled() && !floatTexels ? NativeTexels::of(*field) : NativeTexels{};
+    if (native.format != NativeTexels::Format::None) {
+        if (field == m_nativeSource && m_volumeTex) return;
+        // The field's own voxels, straight from its storage: no staging copy.
+        const GLenum internal = native.format == NativeTexels::Format::UNorm8    ? GL_R8
+                                : native.format == NativeTexels::Format::UNorm16 ? GL_R16
+                                                                                 : GL_R16_SNORM;
+        const GLenum type = native.format == NativeTexels::Format::UNorm8    ? GL_UNSIGNED_BYTE
+                            : native.format == NativeTexels::Format::UNorm16 ? GL_UNSIGNED_SHORT
+                                                                             : GL_SHORT;
+        texture3D(m_volumeTex, internal, layout.dims, GL_RED, type, field->data(), GL_LINEAR);
+        m_blocks = BlockRanges::compute(*field, layout.dims);
+        m_ownedWords.clear();
+        m_ownedWords.shrink_to_fit();
+        m_words = nullptr;
+        m_nativeSource = field;
+        m_downsampledSource = nullptr;
+        m_valueScale = native.scale;
+        m_valueOffset = native.offset;
+        m_dataRange = field->range();
+        m_valueSource = nullptr;
+        m_valueKeep.reset();
+    } else if (field && layout.downsampled()) {
+        // Too large for the GPU: box-filtered from the field's own values.
+        if (field == m_downsampledSource && m_volumeTex) return;
+        m_ownedWords = TextureVolume::make(volume, *field, maxTextureSize(), voxelBudget()).data;
+        m_ownedWords.shrink_to_fit();
+        m_words = m_ownedWords.data();
+        uploadWords(layout, floatTexels);
+        m_nativeSource = nullptr;
+        m_downsampledSource = field;
+        m_valueScale = 1.f;
+        m_valueOffset = 0.f;
+        m_dataRange = field->range();
+        m_valueSource = nullptr;
+        m_valueKeep.reset();
     } else {
-        texture3D(m_volumeTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
+        AxisTexture values = AxisTexture::of(volume, axis);
+        if (values.owned.empty() && values.data == m_valueSource && !m_nativeSource && m_volumeTex) return;
+        const bool converted = !values.owned.empty();
+        m_ownedWords.clear();
+        if (layout.downsampled())
+            m_ownedWords = TextureVolume::make(volume, values.data, maxTextureSize(), voxelBudget()).data;
+        else if (converted)
+            m_ownedWords = std::move(values.owned);  // the buffer moves: values.data stays valid
+        m_ownedWords.shrink_to_fit();
+        m_words = m_ownedWords.empty() ? values.data : m_ownedWords.data();
+        uploadWords(layout, floatTexels);
+        m_nativeSource = nullptr;
+        m_downsampledSource = nullptr;
+        m_valueScale = 1.f;
+        m_valueOffset = 0.f;
+        m_dataRange = values.range;
+        m_valueSource = converted ? nullptr : values.data;
+        m_valueKeep = axis.derived;
     }
+    m_notice = layout.notice;
     ++m_valueUploads;
-    m_blocks = BlockRanges::compute(texture.data.data(), texture.dims);
-    // Precomputed normals take 4 bytes a voxel on the GPU: up to 2^27 voxels (512 MiB); larger
-    // volumes shade with central differences on the fly.
     m_normalsReady = false;
-    m_textureData.clear();
-    if (texture.data.size() <= (std::size_t(1) << 27)) m_textureData = texture.data;
     const auto& b = m_blocks->blocks();
-    m_volumeDims = texture.dims;
-    m_textureSpacing = texture.spacing;
-    m_dataRange = values.range;
-    m_valueSource = values.owned.empty() ? values.data : nullptr;
-    m_valueKeep = axis.derived;
+    m_volumeDims = layout.dims;
+    m_textureSpacing = layout.spacing;
     std::vector<std::uint8_t> none(m_blocks->blockCount(), 0);  // every block occupied until the TF is known
     texture3D(m_emptyDistanceTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
     m_occupied.clear();
     m_occupancyDirty = true;
+}
+
+void GlVolumeRenderer::uploadWords(const TextureVolume& layout, bool floatTexels) {
+    if (floatTexels) {
+        // 32-bit float texels holding the same values as R16's normalisation (word / 65535).
+        std::vector<float> normalised(layout.voxelCount());
+        std::transform(m_words, m_words + normalised.size(), normalised.begin(), [](std::uint16_t w) { return float(w) / 65535.f; });
+        texture3D(m_volumeTex, GL_R32F, layout.dims, GL_RED, GL_FLOAT, normalised.data(), GL_LINEAR);
+    } else {
+        texture3D(m_volumeTex, GL_R16, layout.dims, GL_RED, GL_UNSIGNED_SHORT, m_words, GL_LINEAR);
+    }
+    m_blocks = BlockRanges::compute(m_words, layout.dims);
+}
+
+void GlVolumeRenderer::copyValueWords(std::uint16_t* out, std::size_t stride) const {
+    const std::size_t n = std::size_t(m_volumeDims[0]) * std::size_t(m_volumeDims[1]) * std::size_t(m_volumeDims[2]);
+    if (m_words) {
+        for (std::size_t i = 0; i < n; ++i) out[i * stride] = m_words[i];
+        return;
+    }
+    if (!m_nativeSource) return;
+    // The field's normalisation (ScalarField::normalised16()), computed here without its cache.
+    const double span = m_dataRange.span(), lo = m_dataRange.min, scale = span > 0.0 ? 65535.0 / span : 0.0;
+    visitTyped(*m_nativeSource, [&](const auto* data) {
+        for (std::size_t i = 0; i < n; ++i)
+            out[i * stride] = static_cast<std::uint16_t>(std::lround(std::clamp((double(data[i]) - lo) * scale, 0.0, 65535.0)));
+    });
 }
 
 void GlVolumeRenderer::uploadAttribute(const Volume& volume, const TableAxis& axis) {
@@ -244,10 +344,11 @@ void GlVolumeRenderer::uploadAttribute(const Volume& volume, const TableAxis& ax
     // Value and attribute interleaved in one RG16 texture where the value texture's words are
     // kept: a 2D table then costs one 3D fetch a sample, as a 1D table does (two separate
     // fetches made a 2D frame 40 to 60% dearer than a 1D one under llvmpipe).
-    m_attrPaired = m_textureData.size() == texture.data.size();
+    m_attrPaired = (m_words || m_nativeSource) && texture.dims == m_volumeDims;
     if (m_attrPaired) {
         std::vector<std::uint16_t> pairs(2 * texture.data.size());
-        for (std::size_t i = 0; i < texture.data.size(); ++i) pairs[2 * i] = m_textureData[i], pairs[2 * i + 1] = texture.data[i];
+        copyValueWords(pairs.data(), 2);
+        for (std::size_t i = 0; i < texture.data.size(); ++i) pairs[2 * i + 1] = texture.data[i];
         texture3D(m_attrTex, GL_RG16, texture.dims, GL_RG, GL_UNSIGNED_SHORT, pairs.data(), GL_LINEAR);
     } else {
         texture3D(m_attrTex, GL_R16, texture.dims, GL_RED, GL_UNSIGNED_SHORT, texture.data.data(), GL_LINEAR);
@@ -305,9 +406,11 @@ void GlVolumeRenderer::uploadTable2D(const Volume& volume, const Table2D& t) {
     uploadAttribute(volume, t.y);
     uploadTable(m_table2Tex, t.table, t.width, t.height);
     const TableMapping mx = TableMapping::of(t.x.range, t.width, m_dataRange), my = TableMapping::of(t.y.range, t.height, m_attrRange);
-    // In texture units, entry centres at (i + 0.5) / n.
-    m_table2Scale = QVector2D(mx.scale / float(t.width), my.scale / float(t.height));
-    m_table2Offset = QVector2D((mx.offset + 0.5f) / float(t.width), (my.offset + 0.5f) / float(t.height));
+    // In texture units, entry centres at (i + 0.5) / n. The value read from the value texture
+    // (not paired) takes its texels' encoding; the paired texture holds normalised words.
+    const float vs = m_attrPaired ? 1.f : m_valueScale, vo = m_attrPaired ? 0.f : m_valueOffset;
+    m_table2Scale = QVector2D(vs * mx.scale / float(t.width), my.scale / float(t.height));
+    m_table2Offset = QVector2D((vo * mx.scale + mx.offset + 0.5f) / float(t.width), (my.offset + 0.5f) / float(t.height));
     m_table2HalfTexel = QVector2D(0.5f / float(t.width), 0.5f / float(t.height));
     m_table2 = t.table;
     m_table2Size = QSize(t.width, t.height);
@@ -384,15 +487,72 @@ void GlVolumeRenderer::ensureCorrectedTable(float lengthVoxels) {
     m_correctedLength = lengthVoxels;
 }
 
+bool GlVolumeRenderer::useFloatTexels(std::size_t voxels) { return qgetenv("TFD_GL_TEXELS") == "float" && voxels <= kHardwareNormalsLimit; }
+
+bool GlVolumeRenderer::useNormalTexture(std::size_t voxels, bool software) {
+    const QByteArray forced = qgetenv("TFD_GL_NORMALS");
+    if (forced == "shader") return false;
+    if (forced == "texture") return voxels <= kHardwareNormalsLimit;
+    return voxels <= (software ? kSoftwareNormalsLimit : kHardwareNormalsLimit);
+}
+
+bool GlVolumeRenderer::normalsWanted() const {
+    return useNormalTexture(std::size_t(m_volumeDims[0]) * std::size_t(m_volumeDims[1]) * std::size_t(m_volumeDims[2]), m_softwareRasteriser);
+}
+
+std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::plannedTextures(const Volume& volume, bool software, int maxSide) {
+    std::vector<MemoryUse> items;
+    if (volume.fieldCount() == 0) return items;
+    const std::uint64_t budget = std::min<std::uint64_t>(std::uint64_t(maxSide) * std::uint64_t(maxSide) * std::uint64_t(maxSide), std::uint64_t(1)
+                                                                                                                                       << 30);
+    const TextureVolume layout = TextureVolume::layout(volume, maxSide, budget);
+    const std::size_t n = layout.voxelCount();
+    const bool floatTexels = useFloatTexels(n);
+    const NativeTexels native = !layout.downsampled() && !floatTexels ? NativeTexels::of(volume.primary()) : NativeTexels{};
+    const char* format = floatTexels                                      ? "R32F"
+                         : native.format == NativeTexels::Format::UNorm8  ? "R8"
+                         : native.format == NativeTexels::Format::SNorm16 ? "R16_SNORM"
+                                                                          : "R16";
+    items.push_back({QStringLiteral("value texture (%1)").arg(QLatin1String(format)), n * (floatTexels                                     ? 4
+                                                                                           : native.format == NativeTexels::Format::UNorm8 ? 1
+                                                                                                                                           : 2)});
+    if (useNormalTexture(n, software)) items.push_back({QStringLiteral("normal texture (RGBA8, shaded frames)"), n * 4});
+    if (layout.downsampled()) items.push_back({QStringLiteral("renderer's own words (downsampled)"), n * 2, false});
+    if (native.format == NativeTexels::Format::None)
+        items.push_back({QStringLiteral("normalised 16-bit copy of the field"), volume.voxelCount() * 2, false});
+    return items;
+}
+
 bool GlVolumeRenderer::ensureNormals() {
     if (m_normalsReady) return true;
-    if (m_textureData.empty()) return false;
-    const auto normals = gradientNormals(m_textureData.data(), m_volumeDims, m_textureSpacing);
+    if (!normalsWanted() || (!m_words && !m_nativeSource)) return false;
+    const auto normals = m_words ? gradientNormals(m_words, m_volumeDims, m_textureSpacing)
+                                 : gradientNormals(*m_nativeSource, m_volumeDims, m_textureSpacing);
     texture3D(m_normalTex, GL_RGBA8, m_volumeDims, GL_RGBA, GL_UNSIGNED_BYTE, normals.data(), GL_LINEAR);
-    m_textureData.clear();
-    m_textureData.shrink_to_fit();
     m_normalsReady = true;
     return true;
+}
+
+std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::textureMemory() const {
+    auto bytesOf = [&](GLuint name) {
+        const auto it = m_textureBytes.find(name);
+        return name && it != m_textureBytes.end() ? it->second : std::size_t(0);
+    };
+    std::vector<MemoryUse> items;
+    auto add = [&](const char* what, std::size_t bytes, bool texture = true) {
+        if (bytes) items.push_back({QString::fromLatin1(what), bytes, texture});
+    };
+    // English here (the CLI's output); the app shows them through QCoreApplication::translate
+    // with this context.
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "value texture"), bytesOf(m_volumeTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "normal texture"), m_normalsReady ? bytesOf(m_normalTex) : 0);
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "attribute texture"), bytesOf(m_attrTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "per-voxel colour texture"), bytesOf(m_rgbaTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "map-coordinate texture"), bytesOf(m_coordTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "empty-space distance map"), bytesOf(m_emptyDistanceTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "renderer's own words (downsampled or converted)"),
+        m_ownedWords.capacity() * sizeof(std::uint16_t), false);
+    return items;
 }
 
 void GlVolumeRenderer::updateOccupancy() {
@@ -442,8 +602,11 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
                                                    m_textureSpacing.z() / (2.f * m_halfExtent.z())));
     // Table coordinates in texture units: entry i's centre at (i + 0.5) / n.
     const float n = float(std::max<std::size_t>(m_table.size(), 1));
-    program.setUniformValue("tableScale", m_mapping.scale / n);
-    program.setUniformValue("tableOffset", (m_mapping.offset + 0.5f) / n);
+    // The value texture's texels map to the normalisation by m_valueScale and m_valueOffset (1 and
+    // 0 for normalised words): folded into the table mapping, so a sample costs nothing more.
+    program.setUniformValue("tableScale", m_valueScale * m_mapping.scale / n);
+    program.setUniformValue("tableOffset", (m_valueOffset * m_mapping.scale + m_mapping.offset + 0.5f) / n);
+    program.setUniformValue("gradientScale", m_classification == kVoxelColours ? 1.f : m_valueScale);
     program.setUniformValue("tableSize", n);
     program.setUniformValue("halfTexel", 0.5f / n);
     program.setUniformValue("background", QVector3D(float(s.background.redF()), float(s.background.greenF()), float(s.background.blueF())));

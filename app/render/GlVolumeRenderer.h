@@ -19,6 +19,7 @@
 #include <QString>
 #include <QVector2D>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -92,6 +93,25 @@ public:
     // 0 (ray caster).
     int draw(QSize pixels, const ViewState& view, const RenderSettings& settings);
 
+    // The memory the renderer holds for the uploaded volume and TF: each texture (device memory
+    // on a GPU, process memory under a software rasteriser) and its own CPU copies, in bytes.
+    struct MemoryUse {
+        QString what;
+        std::size_t bytes = 0;
+        bool texture = true;  // false: the renderer's CPU copies
+    };
+    std::vector<MemoryUse> textureMemory() const;
+    bool isSoftwareRasteriser() const { return m_softwareRasteriser; }
+    // At most `voxels` texels a volume texture (box-filtered beyond, with a notice): the thumbnail
+    // service, whose small images need no full-resolution copy of a clinical scan.
+    void setVoxelLimit(std::uint64_t voxels) { m_voxelLimit = std::max<std::uint64_t>(voxels, 8); }
+    // What uploading `volume` (its primary field) will hold, before any GL: the same choices as
+    // uploadVolume() makes, for a hardware GPU or a software rasteriser with `maxSide` texels a side.
+    static std::vector<MemoryUse> plannedTextures(const Volume& volume, bool software, int maxSide = 2048);
+    // The texel and normal choices (see the .cpp): R32F value texels, a precomputed normal texture.
+    static bool useFloatTexels(std::size_t voxels);
+    static bool useNormalTexture(std::size_t voxels, bool software);
+
 private:
     // The shaders' CLASSIFICATION values (volume_common.glsl).
     static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4;
@@ -109,7 +129,12 @@ private:
     void bindTextures(GLuint table);
     void ensureFullTable(float lengthVoxels);
     void ensureCorrectedTable(float lengthVoxels);
+    bool normalsWanted() const;
     bool ensureNormals();
+    // The value texture's normalised words, written to out[i * stride].
+    void copyValueWords(std::uint16_t* out, std::size_t stride) const;
+    // The value texture from m_words (R32F or R16) and its block ranges.
+    void uploadWords(const TextureVolume& layout, bool floatTexels);
     void updateOccupancy();
     // The half-float scratch target (created or resized to `pixels`), bound for drawing.
     void bindScratch(QSize pixels);
@@ -130,7 +155,17 @@ private:
     QSize m_accumSize;
     GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
-    std::vector<std::uint16_t> m_textureData;  // kept for the normals, computed on the first shaded frame
+    // What the value texture was made from, for the normals (computed on the first shaded frame)
+    // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when
+    // downsampled or converted), or the field itself when it went up in its own format.
+    const std::uint16_t* m_words = nullptr;
+    std::vector<std::uint16_t> m_ownedWords;
+    const ScalarField* m_nativeSource = nullptr;
+    const ScalarField* m_downsampledSource = nullptr;  // the field m_ownedWords were filtered from
+    float m_valueScale = 1.f, m_valueOffset = 0.f;     // texel -> normalisation over m_dataRange
+    bool m_softwareRasteriser = false;
+    std::uint64_t m_voxelLimit = ~std::uint64_t(0);
+    std::map<GLuint, std::size_t> m_textureBytes;  // by texture name, for textureMemory()
     bool m_normalsReady = false;
     int m_maxTextureSize = 0;
 

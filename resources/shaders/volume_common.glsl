@@ -11,7 +11,7 @@
 uniform vec3 halfExtent;
 uniform vec3 spacing;          // of the texture's voxels, mm
 uniform vec3 texelStep;        // one voxel along each axis, in texture coordinates
-uniform sampler3D volumeTex;   // normalised to [0, 1] over the data range
+uniform sampler3D volumeTex;   // the values: normalised over the data range, or the field's own texels (tableScale/Offset map either)
 uniform sampler2D tfTex;       // N x 1 RGBA lookup table
 uniform float tableScale;      // normalised sample -> table coordinate, in texture units
 uniform float tableOffset;     // (entry centres at (i + 0.5) / tableSize, so lookups need no division)
@@ -120,10 +120,12 @@ float fieldAt(vec3 tc) {
 #endif
 }
 
+uniform float gradientScale;   // texel -> normalised value (a field in its own texel format)
+
 vec3 gradientAt(vec3 tc) {
     return vec3(fieldAt(tc + vec3(texelStep.x, 0, 0)) - fieldAt(tc - vec3(texelStep.x, 0, 0)),
                 fieldAt(tc + vec3(0, texelStep.y, 0)) - fieldAt(tc - vec3(0, texelStep.y, 0)),
-                fieldAt(tc + vec3(0, 0, texelStep.z)) - fieldAt(tc - vec3(0, 0, texelStep.z))) / (2.0 * spacing);
+                fieldAt(tc + vec3(0, 0, texelStep.z)) - fieldAt(tc - vec3(0, 0, texelStep.z))) * (gradientScale / (2.0 * spacing));
 }
 #endif
 

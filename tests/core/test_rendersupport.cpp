@@ -78,6 +78,63 @@ private slots:
         QCOMPARE(b.factor[2], 1);
     }
 
+    // A field read in its own type (int16 over a CT's range, uint8, float): the texel map, the
+    // block ranges and the box filter agree with what the normalised words give.
+    void ownTypeReadsAgreeWithTheNormalisedWords_data() {
+        QTest::addColumn<int>("type");
+        for (ScalarType t : {ScalarType::Int16, ScalarType::UInt8, ScalarType::UInt16, ScalarType::Float32})
+            QTest::newRow(qPrintable(scalarTypeName(t))) << int(t);
+    }
+
+    void ownTypeReadsAgreeWithTheNormalisedWords() {
+        QFETCH(int, type);
+        const ScalarType t = ScalarType(type);
+        const Volume::Dimensions dims{19, 11, 8};
+        auto v = std::make_shared<Volume>(dims);
+        ScalarField& f = v->addField(QStringLiteral("v"), t);
+        std::mt19937 rng(7);
+        const double lo = t == ScalarType::UInt8 ? 3 : t == ScalarType::Int16 ? -1024 : 100, hi = t == ScalarType::UInt8 ? 250 : 3071;
+        std::uniform_real_distribution<double> value(lo, hi);
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) {
+            const double x = std::round(value(rng));
+            switch (t) {
+                case ScalarType::Int16: f.as<std::int16_t>()[i] = std::int16_t(x); break;
+                case ScalarType::UInt8: f.as<std::uint8_t>()[i] = std::uint8_t(x); break;
+                case ScalarType::UInt16: f.as<std::uint16_t>()[i] = std::uint16_t(x); break;
+                default: f.as<float>()[i] = float(x) + 0.25f; break;
+            }
+        }
+        // The texel GL samples (c / 255, c / 65535, c / 32767), mapped back, is the normalisation.
+        const NativeTexels native = NativeTexels::of(f);
+        QCOMPARE(native.format == NativeTexels::Format::None, t == ScalarType::Float32);
+        const ValueRange r = f.range();
+        if (native.format != NativeTexels::Format::None) {
+            const double full = t == ScalarType::UInt8 ? 255.0 : t == ScalarType::UInt16 ? 65535.0 : 32767.0;
+            for (std::size_t i = 0; i < v->voxelCount(); i += 97) {
+                const double texel = f.value(i) / full;
+                QVERIFY(std::abs(texel * native.scale + native.offset - (f.value(i) - r.min) / r.span()) < 1e-5);
+            }
+        }
+        const BlockRanges fromField = BlockRanges::compute(f, dims, 4);
+        const TextureVolume boxed = TextureVolume::make(*v, f, 8, 1u << 20);
+        QCOMPARE(f.cacheBytes(), std::size_t(0));  // neither made the normalised copy
+        const auto& words = f.normalised16();
+        const BlockRanges fromWords = BlockRanges::compute(words.data(), dims, 4);
+        QCOMPARE(fromField.blockCount(), fromWords.blockCount());
+        for (std::size_t b = 0; b < fromWords.blockCount(); ++b) {
+            // Rounded outwards: never narrower than the words' range, at most a word wider.
+            QVERIFY(fromField.min(b) <= fromWords.min(b) && fromWords.min(b) - fromField.min(b) <= 1);
+            QVERIFY(fromField.max(b) >= fromWords.max(b) && fromField.max(b) - fromWords.max(b) <= 1);
+        }
+        QCOMPARE(boxed.data, TextureVolume::make(*v, words.data(), 8, 1u << 20).data);
+        QVERIFY(boxed.downsampled());
+        // Normals from the field's own values point the way the words' do.
+        const auto a = gradientNormals(f, dims, QVector3D(1, 1, 1)), n = gradientNormals(words.data(), dims, QVector3D(1, 1, 1));
+        int off = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) off = std::max(off, std::abs(int(a[i]) - int(n[i])));
+        QVERIFY2(off <= 2, qPrintable(QString::number(off)));
+    }
+
     void blockRangesCoverTheirVoxelsAndApron() {
         auto v = randomVolume({19, 11, 8}, 3);
         const auto& d = v->primary().normalised16();

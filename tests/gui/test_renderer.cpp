@@ -183,6 +183,74 @@ private slots:
         QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
     }
 
+    // The field's own texels (R16_SNORM for the int16 sample, R16 for a uint16 copy, R8 for
+    // ch2's uint8), uploaded with no normalised copy, normals precomputed or by central
+    // differences in the shader (TFD_GL_NORMALS): each against the CPU reference and against R32F
+    // texels of the normalised words (TFD_GL_TEXELS=float, issue 17's format).
+    void fieldTexelsAgreeWithTheCpuReference_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<int>("backend");
+        QTest::addColumn<QString>("normals");
+        for (const char* volume : {"sample int16", "sample uint16", "ch2 uint8"})
+            for (Backend backend : {Backend::RayCast, Backend::Slicer})
+                for (const char* normals : {"texture", "shader"})
+                    QTest::newRow(
+                        qPrintable(QStringLiteral("%1 %2 %3 normals").arg(QLatin1String(volume), gl::backendName(backend), QLatin1String(normals))))
+                        << QString::fromLatin1(volume) << int(backend) << QString::fromLatin1(normals);
+    }
+
+    void fieldTexelsAgreeWithTheCpuReference() {
+        QFETCH(QString, volume);
+        QFETCH(int, backend);
+        QFETCH(QString, normals);
+        std::shared_ptr<Volume> v = volume.startsWith(QLatin1String("ch2")) ? m_ch2 : m_sample;
+        if (!v) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        if (volume.endsWith(QLatin1String("uint16"))) {
+            // The sample shifted into uint16 storage: the same picture from other texels.
+            auto u = std::make_shared<Volume>(m_sample->dimensions());
+            u->setSpacing(m_sample->spacing());
+            auto* out = u->addField(QStringLiteral("density"), ScalarType::UInt16).as<std::uint16_t>();
+            const auto* in = m_sample->primary().as<std::int16_t>();
+            for (std::size_t i = 0; i < u->voxelCount(); ++i) out[i] = std::uint16_t(int(in[i]) + 32768);
+            v = u;
+        }
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(v->primary(), v->modality);
+        ViewState view;
+        view.camera.zoom = 1.6f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = true;
+        const QSize size(200, 160);
+        const bool fresh = v->primary().cacheBytes() == 0;
+        qputenv("TFD_GL_NORMALS", normals.toLatin1());
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(*v);
+        m_gl.renderer().uploadClassification(*v, tf.classification({*v, nullptr}));
+        m_gl.renderer().draw(size, view, s);
+        const QImage own = m_gl.image();
+        std::size_t valueBytes = 0, normalBytes = 0;
+        for (const auto& use : m_gl.renderer().textureMemory()) {
+            if (use.what == QLatin1String("value texture")) valueBytes = use.bytes;
+            if (use.what == QLatin1String("normal texture")) normalBytes = use.bytes;
+        }
+        const std::size_t cacheAfter = v->primary().cacheBytes();
+        m_gl.end();
+        qputenv("TFD_GL_TEXELS", "float");
+        const QImage floats = m_gl.render(*v, tf.classification({*v, nullptr}), view, s, size);
+        qunsetenv("TFD_GL_TEXELS");
+        qunsetenv("TFD_GL_NORMALS");
+        // The field went up in its own format (1 or 2 bytes a voxel), with no copy of its own.
+        QCOMPARE(valueBytes, v->voxelCount() * scalarSize(v->primary().type()));
+        QCOMPARE(normalBytes, normals == QLatin1String("texture") ? v->voxelCount() * 4 : std::size_t(0));
+        if (fresh) QCOMPARE(cacheAfter, std::size_t(0));
+        const QImage cpu = renderVolume(*v, tf, view, gl::referenceOptions(s, size));
+        const double toCpu = psnr(own, cpu), toFloats = psnr(own, floats);
+        qInfo("field texels vs CPU %.1f dB, vs R32F texels %.1f dB", toCpu, toFloats);
+        QVERIFY(tfd::test::pixelsShowingVolume(own) > size.width() * size.height() / 8);
+        QVERIFY2(toCpu >= 30.0, qPrintable(QString::number(toCpu)));
+        QVERIFY2(toFloats >= 40.0, qPrintable(QString::number(toFloats)));
+    }
+
     // The render contract's other classifications through both back-ends: a 2D table over value
     // and gradient magnitude (real data: ch2 when installed), and per-voxel colours.
     void twoDimensionalTablesAndVoxelColoursAgreeWithTheCpuReference_data() {

@@ -38,7 +38,7 @@ TextureVolume TextureVolume::make(const Volume& volume, int maxDimension, std::u
     return make(volume, volume.primary().normalised16().data(), maxDimension, maxVoxels);
 }
 
-TextureVolume TextureVolume::make(const Volume& volume, const std::uint16_t* sourceData, int maxDimension, std::uint64_t maxVoxels) {
+TextureVolume TextureVolume::layout(const Volume& volume, int maxDimension, std::uint64_t maxVoxels) {
     TextureVolume t;
     const auto& d = volume.dimensions();
     const auto& s = volume.spacing();
@@ -67,36 +67,140 @@ TextureVolume TextureVolume::make(const Volume& volume, const std::uint16_t* sou
         t.dims[k] = (d[k] + t.factor[k] - 1) / t.factor[k];
         t.spacing[i] = float(s[k] * double(d[k]) / double(t.dims[k]));  // the texture spans the same box
     }
-    const std::uint16_t* source = sourceData;
-    if (!t.downsampled()) {
-        t.data.assign(source, source + volume.voxelCount());
-        return t;
-    }
-    t.data.resize(std::size_t(t.dims[0]) * std::size_t(t.dims[1]) * std::size_t(t.dims[2]));
+    if (t.downsampled())
+        t.notice = QCoreApplication::translate("tfd::TextureVolume",
+                                               "The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. "
+                                               "Measurements and the CPU renderer use the full data.")
+                       .arg(d[0])
+                       .arg(d[1])
+                       .arg(d[2])
+                       .arg(t.dims[0])
+                       .arg(t.dims[1])
+                       .arg(t.dims[2]);
+    return t;
+}
+
+namespace {
+
+// Fills t.data, a downsampled texture, by a box filter over the source voxels each texel covers
+// (fewer at the far edges); `word(i)` is voxel i's normalised word.
+template <class Word>
+void boxFilter(TextureVolume& t, const Volume& volume, Word word) {
+    const auto& d = volume.dimensions();
+    t.data.resize(t.voxelCount());
     const int fx = t.factor[0], fy = t.factor[1], fz = t.factor[2];  // not a structured binding: clang 14 cannot capture those
     detail::parallelFor(t.dims[2], detail::threadCount(), [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z)
             for (int y = 0; y < t.dims[1]; ++y)
                 for (int x = 0; x < t.dims[0]; ++x) {
-                    // Box filter over the source voxels this texel covers (fewer at the far edges).
                     std::uint64_t sum = 0, count = 0;
                     for (int k = z * fz; k < std::min(d[2], (z + 1) * fz); ++k)
                         for (int j = y * fy; j < std::min(d[1], (y + 1) * fy); ++j)
-                            for (int i = x * fx; i < std::min(d[0], (x + 1) * fx); ++i, ++count) sum += source[volume.index(i, j, k)];
+                            for (int i = x * fx; i < std::min(d[0], (x + 1) * fx); ++i, ++count) sum += word(volume.index(i, j, k));
                     t.data[std::size_t(x) + std::size_t(t.dims[0]) * (std::size_t(y) + std::size_t(t.dims[1]) * std::size_t(z))] =
                         static_cast<std::uint16_t>((sum + count / 2) / std::max<std::uint64_t>(count, 1));
                 }
     });
-    t.notice = QCoreApplication::translate("tfd::TextureVolume",
-                                           "The volume (%1 x %2 x %3) exceeds the GPU's limits; it is shown downsampled to %4 x %5 x %6. "
-                                           "Measurements and the CPU renderer use the full data.")
-                   .arg(d[0])
-                   .arg(d[1])
-                   .arg(d[2])
-                   .arg(t.dims[0])
-                   .arg(t.dims[1])
-                   .arg(t.dims[2]);
+}
+
+}  // namespace
+
+TextureVolume TextureVolume::make(const Volume& volume, const std::uint16_t* source, int maxDimension, std::uint64_t maxVoxels) {
+    TextureVolume t = layout(volume, maxDimension, maxVoxels);
+    if (!t.downsampled())
+        t.data.assign(source, source + volume.voxelCount());
+    else
+        boxFilter(t, volume, [source](std::size_t i) { return source[i]; });
     return t;
+}
+
+TextureVolume TextureVolume::make(const Volume& volume, const ScalarField& field, int maxDimension, std::uint64_t maxVoxels) {
+    TextureVolume t = layout(volume, maxDimension, maxVoxels);
+    if (!t.downsampled()) {
+        t.data = field.normalised16();
+        return t;
+    }
+    // The field's normalisation (ScalarField::normalised16()) voxel by voxel, without its cache:
+    // a volume too large for the GPU is the one whose full-size copy would cost the most.
+    const ValueRange r = field.range();
+    const double scale = r.span() > 0.0 ? 65535.0 / r.span() : 0.0;
+    visitTyped(field, [&](const auto* data) {
+        boxFilter(t, volume, [&](std::size_t i) {
+            const double v = double(data[i]);
+            return std::isfinite(v) ? static_cast<std::uint16_t>(std::lround(std::clamp((v - r.min) * scale, 0.0, 65535.0))) : std::uint16_t(0);
+        });
+    });
+    return t;
+}
+
+NativeTexels NativeTexels::of(const ScalarField& field) {
+    NativeTexels t;
+    double full = 0.0;  // the value a texel of 1.0 stands for
+    switch (field.type()) {
+        case ScalarType::UInt8: t.format = Format::UNorm8, full = 255.0; break;
+        case ScalarType::UInt16: t.format = Format::UNorm16, full = 65535.0; break;
+        case ScalarType::Int16: t.format = Format::SNorm16, full = 32767.0; break;
+        default: return t;
+    }
+    // normalised16() maps [min, max] to [0, 1] and a flat field to 0.
+    const ValueRange r = field.range();
+    const double span = r.span();
+    t.scale = span > 0.0 ? float(full / span) : 0.f;
+    t.offset = span > 0.0 ? float(-r.min / span) : 0.f;
+    return t;
+}
+
+namespace {
+
+// The block grid's shape and the value range of every block (apron included) through `at`,
+// which gives a voxel's value at (x, y, z) in any type; `store` keeps a block's minimum and maximum.
+template <class At, class Store>
+void forEachBlockRange(const std::array<int, 3>& blocks, int b, const Volume::Dimensions& dims, At at, Store store) {
+    using T = decltype(at(0, 0, 0));
+    detail::parallelFor(blocks[2], detail::threadCount(), [&](int bz0, int bz1) {
+        for (int bz = bz0; bz < bz1; ++bz)
+            for (int by = 0; by < blocks[1]; ++by)
+                for (int bx = 0; bx < blocks[0]; ++bx) {
+                    T lo = at(bx * b, by * b, bz * b), hi = lo;
+                    // Voxels [b*k, b*(k+1)] on each axis: the block and its one-voxel apron.
+                    for (int z = bz * b; z <= std::min(dims[2] - 1, (bz + 1) * b); ++z)
+                        for (int y = by * b; y <= std::min(dims[1] - 1, (by + 1) * b); ++y)
+                            for (int x = bx * b; x <= std::min(dims[0] - 1, (bx + 1) * b); ++x) {
+                                const T v = at(x, y, z);
+                                lo = std::min(lo, v);
+                                hi = std::max(hi, v);
+                            }
+                    store(std::size_t(bx) + std::size_t(blocks[0]) * (std::size_t(by) + std::size_t(blocks[1]) * std::size_t(bz)), lo, hi);
+                }
+    });
+}
+
+}  // namespace
+
+BlockRanges BlockRanges::compute(const ScalarField& field, const Volume::Dimensions& dims, int blockSize) {
+    BlockRanges r;
+    r.m_blockSize = std::max(blockSize, 1);
+    for (std::size_t i = 0; i < 3; ++i) r.m_blocks[i] = (dims[i] + r.m_blockSize - 1) / r.m_blockSize;
+    const std::size_t count = std::size_t(r.m_blocks[0]) * std::size_t(r.m_blocks[1]) * std::size_t(r.m_blocks[2]);
+    r.m_min.assign(count, 65535);
+    r.m_max.assign(count, 0);
+    const ValueRange range = field.range();
+    const double scale = range.span() > 0.0 ? 65535.0 / range.span() : 0.0;
+    auto word = [&](double v, bool up) {
+        if (!std::isfinite(v)) return std::uint16_t(0);
+        const double w = std::clamp((v - range.min) * scale, 0.0, 65535.0);
+        return std::uint16_t(up ? std::ceil(w) : std::floor(w));
+    };
+    visitTyped(field, [&](const auto* data) {
+        auto at = [&](int x, int y, int z) {
+            return data[std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))];
+        };
+        forEachBlockRange(r.m_blocks, r.m_blockSize, dims, at, [&](std::size_t i, auto lo, auto hi) {
+            r.m_min[i] = word(double(lo), false);
+            r.m_max[i] = word(double(hi), true);
+        });
+    });
+    return r;
 }
 
 BlockRanges BlockRanges::compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize) {
@@ -106,28 +210,12 @@ BlockRanges BlockRanges::compute(const std::uint16_t* data, const Volume::Dimens
     const std::size_t count = std::size_t(r.m_blocks[0]) * std::size_t(r.m_blocks[1]) * std::size_t(r.m_blocks[2]);
     r.m_min.assign(count, 65535);
     r.m_max.assign(count, 0);
-    const int b = r.m_blockSize;
     auto at = [&](int x, int y, int z) {
         return data[std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))];
     };
-    detail::parallelFor(r.m_blocks[2], detail::threadCount(), [&](int bz0, int bz1) {
-        for (int bz = bz0; bz < bz1; ++bz)
-            for (int by = 0; by < r.m_blocks[1]; ++by)
-                for (int bx = 0; bx < r.m_blocks[0]; ++bx) {
-                    std::uint16_t lo = 65535, hi = 0;
-                    // Voxels [b*k, b*(k+1)] on each axis: the block and its one-voxel apron.
-                    for (int z = bz * b; z <= std::min(dims[2] - 1, (bz + 1) * b); ++z)
-                        for (int y = by * b; y <= std::min(dims[1] - 1, (by + 1) * b); ++y)
-                            for (int x = bx * b; x <= std::min(dims[0] - 1, (bx + 1) * b); ++x) {
-                                const std::uint16_t v = at(x, y, z);
-                                lo = std::min(lo, v);
-                                hi = std::max(hi, v);
-                            }
-                    const std::size_t i = std::size_t(bx) +
-                                          std::size_t(r.m_blocks[0]) * (std::size_t(by) + std::size_t(r.m_blocks[1]) * std::size_t(bz));
-                    r.m_min[i] = lo;
-                    r.m_max[i] = hi;
-                }
+    forEachBlockRange(r.m_blocks, r.m_blockSize, dims, at, [&](std::size_t i, std::uint16_t lo, std::uint16_t hi) {
+        r.m_min[i] = lo;
+        r.m_max[i] = hi;
     });
     return r;
 }
@@ -225,7 +313,10 @@ std::vector<std::uint8_t> BlockRanges::distanceToOccupied(const std::vector<std:
     return d;
 }
 
-std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
+namespace {
+
+template <class T>
+std::vector<std::uint8_t> normalsOf(const T* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
     const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
     detail::parallelFor(dims[2], detail::threadCount(), [&](int z0, int z1) {
@@ -241,7 +332,7 @@ std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volum
                     const QVector3D g(diff(x, dims[0], sx, spacing.x()), diff(y, dims[1], sy, spacing.y()), diff(z, dims[2], sz, spacing.z()));
                     const float len = g.length();
                     std::uint8_t* o = &out[i * 4];
-                    if (len <= 0.f) {
+                    if (!(len > 0.f)) {  // also NaN (a float field's non-finite values)
                         o[0] = o[1] = o[2] = 128;
                         o[3] = 0;
                         continue;
@@ -250,6 +341,18 @@ std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volum
                     o[3] = 255;
                 }
     });
+    return out;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
+    return normalsOf(data, dims, spacing);
+}
+
+std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing) {
+    std::vector<std::uint8_t> out;
+    visitTyped(field, [&](const auto* data) { out = normalsOf(data, dims, spacing); });
     return out;
 }
 

@@ -41,7 +41,6 @@ std::vector<float> smoothedField(const Volume& volume, int field, const std::arr
             }
         });
     });
-    std::vector<float> b(n);
     // x: along each row, through a padded copy of the row.
     if (const auto k = gaussianKernel(sigma[0]); k.size() > 1) {
         const int r = int(k.size() / 2);
@@ -58,29 +57,33 @@ std::vector<float> smoothedField(const Volume& volume, int field, const std::arr
             }
         });
     }
-    // y, then z: each output row is a weighted sum of whole input rows.
+    // y, then z: each output row is a weighted sum of whole input rows. The rows of one line
+    // along the axis (a z plane's rows for y, a y row's planes for z) depend only on that line, so
+    // each is filtered into a scratch line and written back in place: no second volume (4 bytes a
+    // voxel less at the peak, issue 24), the same sums in the same order.
     auto rowsPass = [&](std::vector<float>& data, int axis) {
         const auto k = gaussianKernel(sigma[std::size_t(axis)]);
         if (k.size() == 1) return;
         const int r = int(k.size() / 2);
         const int len = d[axis];
         parallelFor(axis == 1 ? d[2] : d[1], threads, [&](int o0, int o1) {
-            for (int o = o0; o < o1; ++o)
+            std::vector<float> scratch(std::size_t(len) * nx);
+            auto rowOf = [&](int o, int i) {
+                return axis == 1 ? std::size_t(o) * nxy + std::size_t(i) * nx : std::size_t(i) * nxy + std::size_t(o) * nx;
+            };
+            for (int o = o0; o < o1; ++o) {
                 for (int i = 0; i < len; ++i) {
-                    const std::size_t dst = axis == 1 ? std::size_t(o) * nxy + std::size_t(i) * nx : std::size_t(i) * nxy + std::size_t(o) * nx;
-                    float* out_row = &b[dst];
+                    float* out_row = &scratch[std::size_t(i) * nx];
                     std::fill(out_row, out_row + nx, 0.f);
                     for (int j = -r; j <= r; ++j) {
-                        const int src = std::clamp(i + j, 0, len - 1);
-                        const std::size_t from = axis == 1 ? std::size_t(o) * nxy + std::size_t(src) * nx
-                                                           : std::size_t(src) * nxy + std::size_t(o) * nx;
-                        const float* in_row = &data[from];
+                        const float* in_row = &data[rowOf(o, std::clamp(i + j, 0, len - 1))];
                         const float w = k[std::size_t(j + r)];
                         for (std::size_t x = 0; x < nx; ++x) out_row[x] += w * in_row[x];
                     }
                 }
+                for (int i = 0; i < len; ++i) std::copy_n(&scratch[std::size_t(i) * nx], nx, &data[rowOf(o, i)]);
+            }
         });
-        data.swap(b);
     };
     rowsPass(a, 1);
     rowsPass(a, 2);

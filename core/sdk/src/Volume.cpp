@@ -1,10 +1,14 @@
 #include "tfd/Volume.h"
 
+#include "tfd/Parallel.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <vector>
 
 namespace tfd {
 
@@ -78,22 +82,68 @@ void ScalarField::invalidateStatistics() {
     m_normalised.shrink_to_fit();
 }
 
+namespace {
+
+// Minimum and maximum of the finite values of p[0, n), in the field's own type: integers need no
+// finiteness test, so that loop vectorises (the DICOM scan's `info` computes every series' range,
+// and a per-voxel double conversion was a seventh of its time, issue 24).
+struct Extremes {
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+    bool nonFinite = false;
+};
+
+template <class T>
+Extremes extremesOf(const T* p, std::size_t n) {
+    Extremes e;
+    if constexpr (std::is_integral_v<T>) {
+        if (n == 0) return e;
+        T lo = p[0], hi = p[0];
+        for (std::size_t i = 1; i < n; ++i) {
+            lo = std::min(lo, p[i]);
+            hi = std::max(hi, p[i]);
+        }
+        e.lo = double(lo), e.hi = double(hi);
+    } else {
+        T lo = std::numeric_limits<T>::infinity(), hi = -lo;
+        for (std::size_t i = 0; i < n; ++i) {
+            const T v = p[i];
+            if (!std::isfinite(v)) {
+                e.nonFinite = true;
+                continue;
+            }
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        e.lo = double(lo), e.hi = double(hi);
+    }
+    return e;
+}
+
+}  // namespace
+
 void ScalarField::computeStatistics() const {
     // Caller holds m_cacheMutex.
     if (m_statsValid) return;
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
-    bool nonFinite = false;
-    dispatch(*this, [&](std::size_t, double v) {
-        if (!std::isfinite(v)) {
-            nonFinite = true;
-            return;
+    Extremes all;
+    visitTyped(*this, [&](const auto* p) {
+        // Slabs over the cores for large fields; each slab's extremes are merged after.
+        constexpr std::size_t kSlab = std::size_t(1) << 22;
+        const int slabs = int((m_voxelCount + kSlab - 1) / kSlab);
+        std::vector<Extremes> parts(std::size_t(std::max(slabs, 1)));
+        detail::parallelFor(slabs, slabs > 1 ? detail::threadCount() : 1, [&](int s0, int s1) {
+            for (int s = s0; s < s1; ++s) {
+                const std::size_t begin = std::size_t(s) * kSlab;
+                parts[std::size_t(s)] = extremesOf(p + begin, std::min(kSlab, m_voxelCount - begin));
+            }
+        });
+        for (const Extremes& e : parts) {
+            all.lo = std::min(all.lo, e.lo);
+            all.hi = std::max(all.hi, e.hi);
+            all.nonFinite = all.nonFinite || e.nonFinite;
         }
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
     });
-    m_range = lo <= hi ? ValueRange{lo, hi} : ValueRange{0.0, 0.0};
-    m_nonFinite = nonFinite;
+    m_range = all.lo <= all.hi ? ValueRange{all.lo, all.hi} : ValueRange{0.0, 0.0};
+    m_nonFinite = all.nonFinite;
     m_statsValid = true;
 }
 
@@ -141,6 +191,11 @@ const std::vector<std::uint16_t>& ScalarField::normalised16() const {
         out[i] = std::isfinite(v) ? static_cast<std::uint16_t>(std::lround(std::clamp((v - lo) * scale, 0.0, 65535.0))) : 0;
     });
     return m_normalised;
+}
+
+std::size_t ScalarField::cacheBytes() const {
+    std::lock_guard lock(m_cacheMutex);
+    return m_normalised.capacity() * sizeof(std::uint16_t);
 }
 
 std::size_t Volume::checkedVoxelCount(const Dimensions& dims) {

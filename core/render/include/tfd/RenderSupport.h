@@ -44,10 +44,30 @@ struct TFRENDER_EXPORT TextureVolume {
     QVector3D spacing;  // of the texture's voxels, mm
     QString notice;
 
+    // The texture's shape alone (dims, factor, spacing, notice), with no data: a renderer that
+    // uploads the source as it is when nothing is downsampled asks this first.
+    static TextureVolume layout(const Volume& volume, int maxDimension, std::uint64_t maxVoxels);
     static TextureVolume make(const Volume& volume, int maxDimension, std::uint64_t maxVoxels);
     // Any 16-bit quantity over the volume's grid (a field, a table axis's derived data).
     static TextureVolume make(const Volume& volume, const std::uint16_t* source, int maxDimension, std::uint64_t maxVoxels);
+    // A field, from its own values (downsampled without its normalised16() cache).
+    static TextureVolume make(const Volume& volume, const ScalarField& field, int maxDimension, std::uint64_t maxVoxels);
     bool downsampled() const { return factor[0] * factor[1] * factor[2] > 1; }
+    std::size_t voxelCount() const { return std::size_t(dims[0]) * std::size_t(dims[1]) * std::size_t(dims[2]); }
+};
+
+// How the GL renderers upload a field's own voxels, with no normalised copy: 8-bit unsigned,
+// 16-bit unsigned and 16-bit signed fields go up as R8, R16 and R16_SNORM texels, which GL
+// normalises on sampling; `scale` and `offset` map the sampled texel to the field's normalisation
+// over its range (normalised = texel * scale + offset), so the shaders' table lookup takes them in
+// its own scale and offset at no cost per sample. Other types (8-bit signed, 32-bit, float) have
+// no such format and go up as normalised 16-bit words (Format::None). R16_SNORM reads the one
+// value -32768 as -32767: a 1/65535 step of the range at the very bottom, inside any TF entry.
+struct TFRENDER_EXPORT NativeTexels {
+    enum class Format { None, UNorm8, UNorm16, SNorm16 };
+    Format format = Format::None;
+    float scale = 1.f, offset = 0.f;
+    static NativeTexels of(const ScalarField& field);
 };
 
 // The coarse grid for empty-space skipping: the value range of every block of `blockSize`^3
@@ -62,6 +82,9 @@ public:
     // faster than 4.
     static constexpr int kBlockSize = 4;
     static BlockRanges compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize = kBlockSize);
+    // The same from a field's own values, in the words of its normalisation (normalised16()), the
+    // minimum rounded down and the maximum up: no normalised copy is made.
+    static BlockRanges compute(const ScalarField& field, const Volume::Dimensions& dims, int blockSize = kBlockSize);
 
     const std::array<int, 3>& blocks() const { return m_blocks; }
     int blockSize() const { return m_blockSize; }
@@ -94,6 +117,8 @@ private:
 // per millimetre of `spacing`, encoded as RGBA8: rgb = n * 0.5 + 0.5, a = 255 where the gradient
 // is not zero. The GL shading's precomputed normals: one texture fetch instead of six.
 TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing);
+// The same from a field's own values (the directions of its normalisation's gradient).
+TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing);
 
 // The table mapping both renderers use: normalised sample (0..1) over `dataRange` -> coordinate
 // in a table of `entries` entries over `tableRange` (entry centres at integers).

@@ -79,6 +79,8 @@ public:
     // The field mapped linearly from range() to [0, 65535] (non-finite values to 0): the form the
     // renderers upload and sample. Cached like range().
     const std::vector<std::uint16_t>& normalised16() const;
+    // Bytes the caches hold (normalised16()), for the memory account: 0 until something asks.
+    std::size_t cacheBytes() const;
 
     void invalidateStatistics();
 
