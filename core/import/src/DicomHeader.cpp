@@ -79,13 +79,21 @@ std::optional<double> parsed(const OFString& text) {
 // A private element by its vendor: the block whose creator (gggg,00xx) contains `creator` holds
 // it at (gggg, xx << 8 | low). Real files use block 0x10 almost always; looking the block up
 // keeps another vendor's data in the same group from being misread.
+// The creators are found in one walk over the item's elements (kept in tag order, so the walk
+// stops past the group's creators), not by looking up each of the 240 possible blocks: each
+// lookup is a linear search of the item, and for files without the vendor's block those searches
+// were the largest part of a folder scan (issue 24).
 DcmElement* privateElement(DcmItem& item, Uint16 group, Uint16 low, const char* creator) {
-    for (Uint16 block = 0x10; block <= 0xFF; ++block) {
+    for (DcmObject* o = item.nextInContainer(nullptr); o; o = item.nextInContainer(o)) {
+        const DcmTagKey key = o->getTag();
+        if (key.getGroup() < group || (key.getGroup() == group && key.getElement() < 0x10)) continue;
+        if (key.getGroup() > group || key.getElement() > 0xFF) break;
         OFString name;
-        if (item.findAndGetOFString(DcmTagKey(group, block), name).bad()) continue;
+        auto* element = dynamic_cast<DcmElement*>(o);
+        if (!element || element->getOFString(name, 0).bad()) continue;
         if (QString::fromLatin1(name.c_str()).contains(QLatin1String(creator), Qt::CaseInsensitive)) {
             DcmElement* e = nullptr;
-            return item.findAndGetElement(DcmTagKey(group, Uint16(block << 8 | low)), e).good() ? e : nullptr;
+            return item.findAndGetElement(DcmTagKey(group, Uint16(key.getElement() << 8 | low)), e).good() ? e : nullptr;
         }
     }
     return nullptr;
