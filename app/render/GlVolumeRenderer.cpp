@@ -1,6 +1,7 @@
 #include "GlVolumeRenderer.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/VolumeIO.h"
 
 #include <QFile>
 #include <QOpenGLShaderProgram>
@@ -52,13 +53,15 @@ namespace {
 //   71 against 78 ms, the 1 mm head CT 82 against 95 ms (docs/BENCHMARKS.md, "Memory"), at a
 //   quarter or half of the memory, which there is the process's own.
 // TFD_GL_TEXELS=float makes R32F texels again, for the benchmark that measures it.
-// Precomputed normals (RGBA8, 4 bytes a voxel) save five fetches per shaded sample. On a
-// hardware GPU they live in device memory: up to 2^27 voxels (512 MiB). Under llvmpipe they are
-// process memory, twice a 16-bit volume's: up to 2^25 voxels; larger volumes shade with central
-// differences in the shader (docs/BENCHMARKS.md, "Memory"). TFD_GL_NORMALS=texture|shader
-// overrides the choice, for the benchmark that measures it.
+// Precomputed normals (RGBA8, 4 bytes a voxel) save five fetches per shaded sample: shaded frames
+// of the 1 mm head CT under llvmpipe took 179 ms with them against 285 ms with central differences
+// in the shader (docs/BENCHMARKS.md, "Memory"). On a hardware GPU they live in device memory: up
+// to 2^27 voxels (512 MiB). Under a software rasteriser they are process memory, so they are also
+// kept to an eighth of the memory the system has free; larger volumes shade with central
+// differences. They are uploaded slab by slab (kNormalSlab slices), never staged whole.
+// TFD_GL_NORMALS=texture|shader overrides the choice, for the benchmark that measures it.
+constexpr int kNormalSlab = 16;
 constexpr std::size_t kHardwareNormalsLimit = std::size_t(1) << 27;
-constexpr std::size_t kSoftwareNormalsLimit = std::size_t(1) << 25;
 
 std::size_t texelBytes(GLenum internal) {
     switch (internal) {
@@ -492,8 +495,10 @@ bool GlVolumeRenderer::useFloatTexels(std::size_t voxels) { return qgetenv("TFD_
 bool GlVolumeRenderer::useNormalTexture(std::size_t voxels, bool software) {
     const QByteArray forced = qgetenv("TFD_GL_NORMALS");
     if (forced == "shader") return false;
-    if (forced == "texture") return voxels <= kHardwareNormalsLimit;
-    return voxels <= (software ? kSoftwareNormalsLimit : kHardwareNormalsLimit);
+    if (voxels > kHardwareNormalsLimit) return false;
+    if (forced == "texture" || !software) return true;
+    const std::size_t free = VolumeIO::availableMemory();
+    return free == 0 || 4 * voxels <= free / 8;
 }
 
 bool GlVolumeRenderer::normalsWanted() const {
@@ -526,9 +531,13 @@ std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::plannedTextures(const
 bool GlVolumeRenderer::ensureNormals() {
     if (m_normalsReady) return true;
     if (!normalsWanted() || (!m_words && !m_nativeSource)) return false;
-    const auto normals = m_words ? gradientNormals(m_words, m_volumeDims, m_textureSpacing)
-                                 : gradientNormals(*m_nativeSource, m_volumeDims, m_textureSpacing);
-    texture3D(m_normalTex, GL_RGBA8, m_volumeDims, GL_RGBA, GL_UNSIGNED_BYTE, normals.data(), GL_LINEAR);
+    texture3D(m_normalTex, GL_RGBA8, m_volumeDims, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR);
+    for (int z = 0; z < m_volumeDims[2]; z += kNormalSlab) {
+        const int z1 = std::min(z + kNormalSlab, m_volumeDims[2]);
+        const auto normals = m_words ? gradientNormals(m_words, m_volumeDims, m_textureSpacing, z, z1)
+                                     : gradientNormals(*m_nativeSource, m_volumeDims, m_textureSpacing, z, z1);
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, m_volumeDims[0], m_volumeDims[1], z1 - z, GL_RGBA, GL_UNSIGNED_BYTE, normals.data());
+    }
     m_normalsReady = true;
     return true;
 }

@@ -133,6 +133,14 @@ private slots:
         int off = 0;
         for (std::size_t i = 0; i < a.size(); ++i) off = std::max(off, std::abs(int(a[i]) - int(n[i])));
         QVERIFY2(off <= 2, qPrintable(QString::number(off)));
+        // Slab by slab (as the renderer uploads them), the same bytes as the whole volume's.
+        std::vector<std::uint8_t> slabs;
+        for (int z = 0; z < dims[2]; z += 3) {
+            const auto part = gradientNormals(f, dims, QVector3D(1, 1, 1), z, std::min(z + 3, dims[2]));
+            QCOMPARE(part.size(), std::size_t(dims[0] * dims[1] * (std::min(z + 3, dims[2]) - z) * 4));
+            slabs.insert(slabs.end(), part.begin(), part.end());
+        }
+        QCOMPARE(slabs, a);
     }
 
     void blockRangesCoverTheirVoxelsAndApron() {

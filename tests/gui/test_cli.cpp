@@ -39,6 +39,24 @@ private slots:
         QVERIFY(series.value("range").toArray()[0].toDouble() < -900);
     }
 
+    void infoMemoryAccountsForTheVolume() {
+        // 40^3 int16: the field's 128000 bytes, and the view's value texture in the same format.
+        const Run json = cli({QStringLiteral("info"), QStringLiteral("sample:40"), QStringLiteral("--json"), QStringLiteral("--memory")});
+        QCOMPARE(json.code, 0);
+        const QJsonObject memory = QJsonDocument::fromJson(json.out).object().value("series").toArray().first().toObject().value("memory").toObject();
+        QCOMPARE(memory.value("totalBytes").toDouble(), 40.0 * 40 * 40 * 2);
+        QVERIFY(memory.value("peakResidentBytes").toDouble() > memory.value("totalBytes").toDouble());
+        for (const char* where : {"hardwareGpu", "softwareRasteriser"}) {
+            const QJsonArray items = memory.value(QLatin1String(where)).toObject().value("items").toArray();
+            QVERIFY2(!items.isEmpty(), where);
+            QCOMPARE(items.first().toObject().value("what").toString(), QStringLiteral("value texture (R16_SNORM)"));
+            QCOMPARE(items.first().toObject().value("bytes").toDouble(), 40.0 * 40 * 40 * 2);
+        }
+        const Run text = cli({QStringLiteral("info"), QStringLiteral("sample:40"), QStringLiteral("--memory")});
+        QVERIFY(text.out.contains("Memory held (2.00 B a voxel)"));
+        QVERIFY(text.out.contains("The 3D view adds, on a hardware GPU:"));
+    }
+
     void infoAndConvertOnADicomFolder() {
         QString error;
         QVERIFY2(!synthetic::writeAll(m_dir.filePath(QStringLiteral("dicom")), &error).isEmpty(), qPrintable(error));
@@ -314,6 +332,10 @@ private slots:
         QVERIFY(j.value("thumbnails36Ms").toDouble() > 0.0);
         QVERIFY2(j.value("litPixels").toInt() > 96 * 96 / 10, run.out.constData());
         QVERIFY(!j.value("renderer").toString().isEmpty());
+        // Its memory account: the field and the view's value texture in its own format.
+        const QJsonObject memory = j.value("memory").toObject();
+        QCOMPARE(memory.value("textureBytes").toDouble() >= 48.0 * 48 * 48 * 2, true);
+        QVERIFY(j.value("peakResidentBytesGl").toDouble() > 0.0);
     }
 
     void helpListsThePluginsCommands() {

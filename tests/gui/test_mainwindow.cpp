@@ -19,11 +19,13 @@
 #include <QGraphicsView>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 using namespace tfd;
 using tfd::app::MainWindow;
@@ -215,6 +217,39 @@ private slots:
         for (const PluginSpec* f : w.plugins().failed()) QVERIFY(!f->error.isEmpty() && !f->file.isEmpty());
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.test.good")));
         QVERIFY(w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual")));
+    }
+
+    // Help > Memory, through the real menu: the open volume's field, the view's textures in the
+    // field's own format (2 bytes a voxel for the int16 sample) and the process's sizes.
+    void helpMemoryAccountsForTheOpenVolume() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForVolume(w));
+        const Volume& v = *w.document().volume();
+        const MemoryAccount account = w.memoryAccount();
+        std::size_t field = 0, valueTexture = 0;
+        for (const auto& item : account.items()) {
+            if (item.what.startsWith(QLatin1String("field \"")) && !item.what.contains(QLatin1String("normalised"))) field = item.bytes;
+            if (item.what == QLatin1String("3D view: value texture")) valueTexture = item.bytes;
+        }
+        QCOMPARE(field, v.voxelCount() * 2);
+        QCOMPARE(valueTexture, v.voxelCount() * 2);
+        QVERIFY(account.total() >= field + valueTexture);
+        QAction* memory = nullptr;
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == QLatin1String("&Memory...")) memory = a;
+        QVERIFY(memory);
+        QString shown;
+        QTimer::singleShot(200, [&shown] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box) return;
+            shown = box->informativeText();
+            QTest::keyClick(box, Qt::Key_Escape);
+        });
+        memory->trigger();
+        QVERIFY2(shown.contains(QLatin1String("3D view: value texture")), qPrintable(shown));
+        QVERIFY(shown.contains(QLatin1String("at the peak")));
     }
 
     void screenshotOfTheWindow() {

@@ -316,11 +316,14 @@ std::vector<std::uint8_t> BlockRanges::distanceToOccupied(const std::vector<std:
 namespace {
 
 template <class T>
-std::vector<std::uint8_t> normalsOf(const T* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) * 4);
+std::vector<std::uint8_t> normalsOf(const T* data, const Volume::Dimensions& dims, const QVector3D& spacing, int first, int last) {
+    first = std::clamp(first, 0, dims[2]);
+    last = std::clamp(last, first, dims[2]);
     const std::size_t sx = 1, sy = std::size_t(dims[0]), sz = sy * std::size_t(dims[1]);
-    detail::parallelFor(dims[2], detail::threadCount(), [&](int z0, int z1) {
-        for (int z = z0; z < z1; ++z)
+    std::vector<std::uint8_t> out(sz * std::size_t(last - first) * 4);
+    const std::size_t origin = sz * std::size_t(first);  // the first slice's voxel index
+    detail::parallelFor(last - first, detail::threadCount(), [&](int z0, int z1) {
+        for (int z = first + z0; z < first + z1; ++z)
             for (int y = 0; y < dims[1]; ++y)
                 for (int x = 0; x < dims[0]; ++x) {
                     const std::size_t i = std::size_t(x) * sx + std::size_t(y) * sy + std::size_t(z) * sz;
@@ -331,7 +334,7 @@ std::vector<std::uint8_t> normalsOf(const T* data, const Volume::Dimensions& dim
                     };
                     const QVector3D g(diff(x, dims[0], sx, spacing.x()), diff(y, dims[1], sy, spacing.y()), diff(z, dims[2], sz, spacing.z()));
                     const float len = g.length();
-                    std::uint8_t* o = &out[i * 4];
+                    std::uint8_t* o = &out[(i - origin) * 4];
                     if (!(len > 0.f)) {  // also NaN (a float field's non-finite values)
                         o[0] = o[1] = o[2] = 128;
                         o[3] = 0;
@@ -347,12 +350,20 @@ std::vector<std::uint8_t> normalsOf(const T* data, const Volume::Dimensions& dim
 }  // namespace
 
 std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing) {
-    return normalsOf(data, dims, spacing);
+    return normalsOf(data, dims, spacing, 0, dims[2]);
 }
 
 std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing) {
+    return gradientNormals(field, dims, spacing, 0, dims[2]);
+}
+
+std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing, int z0, int z1) {
+    return normalsOf(data, dims, spacing, z0, z1);
+}
+
+std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing, int z0, int z1) {
     std::vector<std::uint8_t> out;
-    visitTyped(field, [&](const auto* data) { out = normalsOf(data, dims, spacing); });
+    visitTyped(field, [&](const auto* data) { out = normalsOf(data, dims, spacing, z0, z1); });
     return out;
 }
 

@@ -119,6 +119,12 @@ private:
 TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing);
 // The same from a field's own values (the directions of its normalisation's gradient).
 TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing);
+// Only slices [z0, z1) of either (the differences still read the slices beside them): a renderer
+// uploads the normal texture slab by slab, with no whole-volume staging copy.
+TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const std::uint16_t* data, const Volume::Dimensions& dims, const QVector3D& spacing, int z0,
+                                                          int z1);
+TFRENDER_EXPORT std::vector<std::uint8_t> gradientNormals(const ScalarField& field, const Volume::Dimensions& dims, const QVector3D& spacing, int z0,
+                                                          int z1);
 
 // The table mapping both renderers use: normalised sample (0..1) over `dataRange` -> coordinate
 // in a table of `entries` entries over `tableRange` (entry centres at integers).
