@@ -236,21 +236,27 @@ bool writeNifti(const Volume& volume, const QString& path, QString* error) {
     nim->scl_slope = 1.0;
     nim->scl_inter = 0.0;
     std::strncpy(nim->descrip, volume.description.left(79).toUtf8().constData(), 79);
-    // The fields are contiguous per field, as NIfTI's 4th dimension wants: one copy.
-    std::vector<char> data(std::size_t(nim->nvox) * std::size_t(nim->nbyper));
-    for (int i = 0; i < fields; ++i)
-        std::memcpy(data.data() + std::size_t(i) * volume.field(i).byteSize(), volume.field(i).data(), volume.field(i).byteSize());
+    // The fields are contiguous per field, as NIfTI's 4th dimension wants: one copy for several,
+    // none for one (the library only reads the buffer; a copy was most of `convert --all`'s
+    // time past the scan, issue 24).
+    std::vector<char> data;
+    if (fields > 1) {
+        data.resize(std::size_t(nim->nvox) * std::size_t(nim->nbyper));
+        for (int i = 0; i < fields; ++i)
+            std::memcpy(data.data() + std::size_t(i) * volume.field(i).byteSize(), volume.field(i).data(), volume.field(i).byteSize());
+    }
+    const std::size_t bytes = std::size_t(nim->nvox) * std::size_t(nim->nbyper);
     const QByteArray name = QFile::encodeName(path);
     if (nifti_set_filenames(nim.get(), name.constData(), 0, 1) != 0) {
         if (error) *error = tr("%1: not a NIfTI file name (.nii or .nii.gz).").arg(path);
         return false;
     }
-    nim->data = data.data();
+    nim->data = fields > 1 ? data.data() : const_cast<void*>(volume.primary().data());
     QFile::remove(path);
     nifti_image_write(nim.get());  // reports nothing: the file's presence tells
     nim->data = nullptr;           // ours, not the library's to free
     const qint64 written = QFileInfo(path).size();
-    if (written <= 0 || (!path.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive) && written < 352 + qint64(data.size()))) {
+    if (written <= 0 || (!path.endsWith(QLatin1String(".gz"), Qt::CaseInsensitive) && written < 352 + qint64(bytes))) {
         if (error) *error = tr("%1: cannot be written.").arg(path);
         return false;
     }
