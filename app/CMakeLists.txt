@@ -9,7 +9,7 @@ qt_add_resources(tfd_glrender tfd_shaders PREFIX /tfdesigner BASE ${PROJECT_SOUR
   FILES ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.vert ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
         ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.vert ${PROJECT_SOURCE_DIR}/resources/shaders/slicer.frag
         ${PROJECT_SOURCE_DIR}/resources/shaders/volume_common.glsl)
-target_link_libraries(tfd_glrender PUBLIC tfcore tfrender Qt6::Gui Qt6::OpenGL PRIVATE tfimport tfd_warnings)
+target_link_libraries(tfd_glrender PUBLIC tfcore tfrender Qt6::Gui Qt6::OpenGL PRIVATE tfd_warnings)
 
 qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h

@@ -1976,6 +1976,10 @@ Clique duplo: plano de corte aqui.</translation>
         <source>second derivative along the gradient (field %1, kernel %2 voxels)</source>
         <translation>segunda derivada ao longo do gradiente (campo %1, núcleo de %2 voxels)</translation>
     </message>
+    <message>
+        <source>The derivatives of a %1 x %2 x %3 volume need %4 MB, but only %5 MB of memory are free: open a reduced copy of the volume, or close other programs.</source>
+        <translation>As derivadas de um volume de %1 x %2 x %3 precisam de %4 MB, mas só há %5 MB de memória livre: abra uma cópia reduzida do volume ou feche outros programas.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::dicom</name>

@@ -1,7 +1,6 @@
 #include "GlVolumeRenderer.h"
 
 #include "tfd/CpuRenderer.h"
-#include "tfd/VolumeIO.h"
 
 #include <QFile>
 #include <QOpenGLShaderProgram>
@@ -497,7 +496,7 @@ bool GlVolumeRenderer::useNormalTexture(std::size_t voxels, bool software) {
     if (forced == "shader") return false;
     if (voxels > kHardwareNormalsLimit) return false;
     if (forced == "texture" || !software) return true;
-    const std::size_t free = VolumeIO::availableMemory();
+    const std::size_t free = availableMemory();
     return free == 0 || 4 * voxels <= free / 8;
 }
 

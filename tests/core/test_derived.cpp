@@ -105,6 +105,25 @@ private slots:
         QVERIFY(std::abs(dz.gradient->value(vz->index(3, 3, 6)) - 2.0) < 1e-3);
     }
 
+    void derivativesThatDoNotFitAreRefusedWithTheFigures() {
+        // 64^3 voxels need 2 MB for the float copy and both results; a 1 MB limit refuses them
+        // with a message that names the volume and both figures, and nothing is half-computed.
+        auto v = std::make_shared<Volume>(Volume::Dimensions{64, 64, 64});
+        v->addField(QStringLiteral("v"), ScalarType::Int16);
+        qputenv("TFD_MEMORY_LIMIT_MB", "1");
+        QString message;
+        try {
+            (void)derived::computeDerivatives(*v, 0, 0.5, true);
+        } catch (const VolumeError& e) {
+            message = QString::fromUtf8(e.what());
+        }
+        qunsetenv("TFD_MEMORY_LIMIT_MB");
+        QVERIFY2(message.contains(QLatin1String("64 x 64 x 64")) && message.contains(QLatin1String("need 2 MB")) &&
+                     message.contains(QLatin1String("only 1 MB")),
+                 qPrintable(message));
+        QVERIFY(derived::computeDerivatives(*v, 0, 0.5, true).second);  // with the memory, it runs
+    }
+
     void theStoreSharesOneComputationAndDropsItWithTheVolume() {
         const std::shared_ptr<const Volume> v = rampVolume(16);
         DerivedData store;

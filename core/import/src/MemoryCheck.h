@@ -12,8 +12,7 @@ struct MemoryError {
     QString message;
 };
 
-// Bytes the system can give us now: MemAvailable from /proc/meminfo, or TFD_MEMORY_LIMIT_MB when
-// set (tests and users who want a stricter cap); 0 when unknown.
+// tfd::availableMemory() (MemAvailable, or TFD_MEMORY_LIMIT_MB when set; 0 when unknown).
 std::size_t availableMemory();
 
 // Throws MemoryError naming `what`, the bytes needed and the bytes free, when `bytes` will not fit.

@@ -57,8 +57,6 @@ QString VolumeIO::sampleSource(int size) { return size > 0 ? kSamplePrefix + QSt
 
 bool VolumeIO::isSample(const QString& source) { return source.startsWith(kSamplePrefix); }
 
-std::size_t VolumeIO::availableMemory() { return io::availableMemory(); }
-
 QString VolumeIO::dicomSeriesSource(const QString& path, int series, int volume) {
     return kDicomSeriesPrefix + QString::number(series) + (volume >= 0 ? QStringLiteral(".%1").arg(volume) : QString()) + QLatin1Char(':') + path;
 }

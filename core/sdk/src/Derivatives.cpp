@@ -133,6 +133,19 @@ Derivatives computeDerivatives(const Volume& volume, int field, double kernel, b
     kernel = std::max(0.0, kernel);
     // The same physical width on every axis: `kernel` finest voxels.
     const std::array<double, 3> sigma{kernel * unit / sp[0], kernel * unit / sp[1], kernel * unit / sp[2]};
+    // The smoothed float copy and the 16-bit results must fit what the system has free: refused
+    // with the figures, rather than left to the allocator (or the kernel's OOM killer).
+    const std::size_t need = volume.voxelCount() * (sizeof(float) + sizeof(std::uint16_t) * (second ? 2 : 1));
+    if (const std::size_t free = availableMemory(); free > 0 && need > free / 10 * 9)
+        throw VolumeError(QCoreApplication::translate("tfd::derived",
+                                                      "The derivatives of a %1 x %2 x %3 volume need %4 MB, but only %5 MB of memory are free: "
+                                                      "open a reduced copy of the volume, or close other programs.")
+                              .arg(d[0])
+                              .arg(d[1])
+                              .arg(d[2])
+                              .arg(need >> 20)
+                              .arg(free >> 20)
+                              .toStdString());
     const std::vector<float> smooth = smoothedField(volume, field, sigma, threads);
     if (control) control->throwIfCancelled();
     const Stencil st{

@@ -3,6 +3,7 @@
 #include "tfd/Parallel.h"
 
 #include <QCoreApplication>
+#include <QFile>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,17 @@
 #include <vector>
 
 namespace tfd {
+
+std::size_t availableMemory() {
+    bool ok = false;
+    const qulonglong limit = qEnvironmentVariable("TFD_MEMORY_LIMIT_MB").toULongLong(&ok);
+    if (ok && limit > 0) return std::size_t(limit) << 20;
+    QFile meminfo(QStringLiteral("/proc/meminfo"));
+    if (!meminfo.open(QIODevice::ReadOnly)) return 0;
+    for (const QByteArray& line : meminfo.readAll().split('\n'))
+        if (line.startsWith("MemAvailable:")) return std::size_t(line.mid(13).trimmed().split(' ').value(0).toULongLong()) << 10;
+    return 0;
+}
 
 std::size_t scalarSize(ScalarType type) {
     switch (type) {

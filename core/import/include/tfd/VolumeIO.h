@@ -71,10 +71,6 @@ public:
     // File-dialog filters for what open() reads.
     static QStringList nameFilters();
     static QStringList writeNameFilters();
-
-    // Bytes the system can give now (MemAvailable, or TFD_MEMORY_LIMIT_MB when set; 0 when
-    // unknown): what the readers check a volume against, and what budgets derived copies.
-    static std::size_t availableMemory();
 };
 
 }  // namespace tfd

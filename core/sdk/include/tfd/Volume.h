@@ -20,6 +20,11 @@ namespace tfd {
 
 enum class ScalarType { UInt8, Int8, UInt16, Int16, UInt32, Int32, Float32 };
 
+// Bytes the system can give now: MemAvailable from /proc/meminfo, or TFD_MEMORY_LIMIT_MB when set
+// (tests, and users who want a stricter cap); 0 when unknown. What readers check a volume
+// against, and what derived copies and textures are budgeted by.
+TFCORE_EXPORT std::size_t availableMemory();
+
 TFCORE_EXPORT std::size_t scalarSize(ScalarType type);
 TFCORE_EXPORT QString scalarTypeName(ScalarType type);  // "uint8", "int16", "float32", ...
 TFCORE_EXPORT std::optional<ScalarType> scalarTypeFromName(const QString& name);
