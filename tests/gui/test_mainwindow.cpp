@@ -245,6 +245,7 @@ private slots:
             auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
             if (!box) return;
             shown = box->informativeText();
+            box->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/memory-dialog.png"));
             QTest::keyClick(box, Qt::Key_Escape);
         });
         memory->trigger();

@@ -7,6 +7,8 @@
 #include <QFile>
 #include <QJsonArray>
 
+#include <algorithm>
+
 namespace tfd {
 
 namespace {
@@ -76,6 +78,7 @@ QStringList MemoryAccount::toLines() const {
 }
 
 std::size_t MemoryAccount::residentBytes() { return statusBytes("VmRSS"); }
-std::size_t MemoryAccount::peakResidentBytes() { return statusBytes("VmHWM"); }
+// The kernel updates the high-water mark lazily: it can read a little below the current size.
+std::size_t MemoryAccount::peakResidentBytes() { return std::max(statusBytes("VmHWM"), statusBytes("VmRSS")); }
 
 }  // namespace tfd
