@@ -276,7 +276,10 @@ bool writeSeries(const SeriesOptions& o, QString* error) {
         if (o.value)
             for (int y = 0; y < o.g.rows; ++y)
                 for (int x = 0; x < o.g.columns; ++x) s.pixels[std::size_t(y) * std::size_t(o.g.columns) + std::size_t(x)] = Uint16(o.value(x, y, z));
-        const QString name = QStringLiteral("%1%2%3").arg(o.prefix).arg(i * 37 % 1000 + 1000).arg(o.noExtension ? QString() : QStringLiteral(".dcm"));
+        // Names in an order other than the slices' (37 is prime to any power of ten, so i * 37 mod
+        // `span` visits every name once: a 1500-slice series has 1500 files, not 1000 with gaps).
+        const int span = o.g.slices <= 1000 ? 1000 : o.g.slices <= 10000 ? 10000 : 100000;
+        const QString name = QStringLiteral("%1%2%3").arg(o.prefix).arg(i * 37 % span + span).arg(o.noExtension ? QString() : QStringLiteral(".dcm"));
         if (!writeSlice(QDir(o.folder).filePath(name), s, error)) return false;
     }
     return true;
