@@ -177,17 +177,22 @@ void forEachBlockRange(const std::array<int, 3>& blocks, int b, const Volume::Di
 
 }  // namespace
 
-BlockRanges BlockRanges::compute(const ScalarField& field, const Volume::Dimensions& dims, int blockSize) {
+BlockRanges BlockRanges::shaped(const Volume::Dimensions& dims, int blockSize) {
     BlockRanges r;
     r.m_blockSize = std::max(blockSize, 1);
     for (std::size_t i = 0; i < 3; ++i) r.m_blocks[i] = (dims[i] + r.m_blockSize - 1) / r.m_blockSize;
     const std::size_t count = std::size_t(r.m_blocks[0]) * std::size_t(r.m_blocks[1]) * std::size_t(r.m_blocks[2]);
     r.m_min.assign(count, 65535);
     r.m_max.assign(count, 0);
+    return r;
+}
+
+BlockRanges BlockRanges::compute(const ScalarField& field, const Volume::Dimensions& dims, int blockSize) {
+    BlockRanges r = shaped(dims, blockSize);
     const ValueRange range = field.range();
     const double scale = range.span() > 0.0 ? 65535.0 / range.span() : 0.0;
     auto word = [&](double v, bool up) {
-        if (!std::isfinite(v)) return std::uint16_t(0);
+        if (!std::isfinite(v)) return std::uint16_t(up ? 65535 : 0);  // a float block with NaN: the whole range
         const double w = std::clamp((v - range.min) * scale, 0.0, 65535.0);
         return std::uint16_t(up ? std::ceil(w) : std::floor(w));
     };
@@ -204,12 +209,7 @@ BlockRanges BlockRanges::compute(const ScalarField& field, const Volume::Dimensi
 }
 
 BlockRanges BlockRanges::compute(const std::uint16_t* data, const Volume::Dimensions& dims, int blockSize) {
-    BlockRanges r;
-    r.m_blockSize = std::max(blockSize, 1);
-    for (std::size_t i = 0; i < 3; ++i) r.m_blocks[i] = (dims[i] + r.m_blockSize - 1) / r.m_blockSize;
-    const std::size_t count = std::size_t(r.m_blocks[0]) * std::size_t(r.m_blocks[1]) * std::size_t(r.m_blocks[2]);
-    r.m_min.assign(count, 65535);
-    r.m_max.assign(count, 0);
+    BlockRanges r = shaped(dims, blockSize);
     auto at = [&](int x, int y, int z) {
         return data[std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))];
     };

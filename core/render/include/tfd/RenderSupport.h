@@ -108,6 +108,8 @@ public:
     std::vector<std::uint8_t> distanceToOccupied(const std::vector<std::uint8_t>& occupied) const;
 
 private:
+    // The grid of blocks over `dims`, every range empty (minimum above maximum).
+    static BlockRanges shaped(const Volume::Dimensions& dims, int blockSize);
     std::array<int, 3> m_blocks{0, 0, 0};
     int m_blockSize = kBlockSize;
     std::vector<std::uint16_t> m_min, m_max;
