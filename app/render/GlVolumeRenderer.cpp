@@ -507,22 +507,25 @@ bool GlVolumeRenderer::normalsWanted() const {
 std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::plannedTextures(const Volume& volume, bool software, int maxSide) {
     std::vector<MemoryUse> items;
     if (volume.fieldCount() == 0) return items;
-    const std::uint64_t budget = std::min<std::uint64_t>(std::uint64_t(maxSide) * std::uint64_t(maxSide) * std::uint64_t(maxSide), std::uint64_t(1)
-                                                                                                                                       << 30);
-    const TextureVolume layout = TextureVolume::layout(volume, maxSide, budget);
+    const std::uint64_t side = std::uint64_t(maxSide);
+    const TextureVolume layout = TextureVolume::layout(volume, maxSide, std::min<std::uint64_t>(side * side * side, std::uint64_t(1) << 30));
     const std::size_t n = layout.voxelCount();
     const bool floatTexels = useFloatTexels(n);
     const NativeTexels native = !layout.downsampled() && !floatTexels ? NativeTexels::of(volume.primary()) : NativeTexels{};
-    const char* format = floatTexels                                      ? "R32F"
-                         : native.format == NativeTexels::Format::UNorm8  ? "R8"
-                         : native.format == NativeTexels::Format::SNorm16 ? "R16_SNORM"
-                                                                          : "R16";
-    items.push_back({QStringLiteral("value texture (%1)").arg(QLatin1String(format)), n * (floatTexels                                     ? 4
-                                                                                           : native.format == NativeTexels::Format::UNorm8 ? 1
-                                                                                                                                           : 2)});
+    QString format = QStringLiteral("R16");
+    std::size_t texel = 2;
+    if (floatTexels)
+        format = QStringLiteral("R32F"), texel = 4;
+    else if (native.format == NativeTexels::Format::UNorm8)
+        format = QStringLiteral("R8"), texel = 1;
+    else if (native.format == NativeTexels::Format::SNorm16)
+        format = QStringLiteral("R16_SNORM");
+    items.push_back({QStringLiteral("value texture (%1)").arg(format), n * texel});
     if (useNormalTexture(n, software)) items.push_back({QStringLiteral("normal texture (RGBA8, shaded frames)"), n * 4});
     if (layout.downsampled()) items.push_back({QStringLiteral("renderer's own words (downsampled)"), n * 2, false});
-    if (native.format == NativeTexels::Format::None)
+    // The field's normalised16() cache: the words path at full size (a downsampled texture is
+    // filtered from the field itself).
+    if (!layout.downsampled() && native.format == NativeTexels::Format::None)
         items.push_back({QStringLiteral("normalised 16-bit copy of the field"), volume.voxelCount() * 2, false});
     return items;
 }
