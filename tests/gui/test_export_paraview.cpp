@@ -98,17 +98,22 @@ private slots:
 
         const QString script = out + QStringLiteral("/render.py");
         const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
-        const PvRun one = run({pvbatch, script, QStringLiteral("--screenshot"), serial});
+        // pvbatch opening its X connection under Xvfb on a loaded machine, and two ranks opening
+        // theirs at once, sometimes lose it ("bad X server connection", ParaView's abort, not
+        // ours): that start is tried again, twice at most; any other failure fails at once.
+        auto runRetryingXLoss = [](const QStringList& args) {
+            PvRun r{-1, {}};
+            for (int attempt = 0; attempt < 3; ++attempt) {
+                r = run(args);
+                if (r.code == 0 || !r.output.contains(QLatin1String("bad X server connection"))) break;
+                qInfo("pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
+            }
+            return r;
+        };
+        const PvRun one = runRetryingXLoss({pvbatch, script, QStringLiteral("--screenshot"), serial});
         QVERIFY2(one.code == 0 && one.output.contains(QLatin1String("rendered by 1 process")), qPrintable(one.output.right(2000)));
-        // Two ranks opening their X connections at once sometimes lose one under Xvfb ("bad X
-        // server connection", ParaView's abort, not ours): that start is tried again, twice at most.
-        PvRun two{-1, {}};
-        for (int attempt = 0; attempt < 3; ++attempt) {
-            two = run({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"), QStringLiteral("2"),
-                       pvbatch, script, QStringLiteral("--screenshot"), distributed});
-            if (two.code == 0 || !two.output.contains(QLatin1String("bad X server connection"))) break;
-            qInfo("mpiexec pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
-        }
+        const PvRun two = runRetryingXLoss({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"),
+                                            QStringLiteral("2"), pvbatch, script, QStringLiteral("--screenshot"), distributed});
         QVERIFY2(two.code == 0 && two.output.contains(QLatin1String("rendered by 2 process")), qPrintable(two.output.right(2000)));
 
         const QImage a(serial), b(distributed), o(ours), wrong(off);

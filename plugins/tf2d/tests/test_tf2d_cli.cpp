@@ -113,10 +113,21 @@ private slots:
                           "exec(open(sys.argv[1]).read())\n"
                           "SaveState(sys.argv[2])\n"));
         const QString saved = m_dir.filePath(QStringLiteral("saved.pvsm"));
-        QProcess p;
-        p.start(pvbatch, {driver, script, saved});
-        QVERIFY(p.waitForFinished(120000));
-        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        // Debian's pvbatch renders through X: under Xvfb on a loaded machine it sometimes loses
+        // its connection while opening the window and aborts (as test_export_paraview sees), so
+        // that one failure is tried again; any other failure fails at once.
+        QByteArray errors;
+        int exitCode = -1;
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            QProcess p;
+            p.start(pvbatch, {driver, script, saved});
+            QVERIFY(p.waitForFinished(120000));
+            exitCode = p.exitCode();
+            errors = p.readAllStandardError();
+            if (exitCode == 0 || !errors.contains("bad X server connection")) break;
+            qInfo("pvbatch lost its X connection (attempt %d); trying again", attempt + 1);
+        }
+        QVERIFY2(exitCode == 0, errors.constData());
         const QString again = m_dir.filePath(QStringLiteral("again.json"));
         QVERIFY(cli({QStringLiteral("tf"), QStringLiteral("convert"), saved, again}).code == 0);
         QCOMPARE(QJsonDocument::fromJson(readFile(again)).object().value("widgets"),
