@@ -33,7 +33,7 @@ for i in $(seq 0 "$runs"); do
 done
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); $(dcm2niix -v 2>&1 | head -1 | cut -c1-60)"
 echo
-echo "| 5,721 files, 61 series | wall s | CPU s | peak RSS MiB | wall vs dcm2niix |"
+echo "| 5,721 files, 61 series | wall s | user CPU s | peak RSS MiB | wall vs dcm2niix |"
 echo "|---|---|---|---|---|"
 d=$(median ${wall[dcm2niix]})
 for tool in info convert dcm2niix; do
