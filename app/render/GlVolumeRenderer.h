@@ -108,7 +108,8 @@ public:
     // What uploading `volume` (its primary field) will hold, before any GL: the same choices as
     // uploadVolume() makes, for a hardware GPU or a software rasteriser with `maxSide` texels a side.
     static std::vector<MemoryUse> plannedTextures(const Volume& volume, bool software, int maxSide = 2048);
-    // The texel and normal choices (see the .cpp): R32F value texels, a precomputed normal texture.
+    // The texel and normal choices (see the .cpp): R32F value texels (only when TFD_GL_TEXELS=float),
+    // a precomputed normal texture.
     static bool useFloatTexels(std::size_t voxels);
     static bool useNormalTexture(std::size_t voxels, bool software);
 
