@@ -305,6 +305,9 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     const auto& b = m_blocks->blocks();
     m_volumeDims = layout.dims;
     m_textureSpacing = layout.spacing;
+    // Decided once per upload: the choice reads the environment and /proc/meminfo, not for
+    // every shaded frame.
+    m_normalTextureWanted = normalsWanted();
     std::vector<std::uint8_t> none(m_blocks->blockCount(), 0);  // every block occupied until the TF is known
     texture3D(m_emptyDistanceTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
     m_occupied.clear();
@@ -532,7 +535,7 @@ std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::plannedTextures(const
 
 bool GlVolumeRenderer::ensureNormals() {
     if (m_normalsReady) return true;
-    if (!normalsWanted() || (!m_words && !m_nativeSource)) return false;
+    if (!m_normalTextureWanted || (!m_words && !m_nativeSource)) return false;
     texture3D(m_normalTex, GL_RGBA8, m_volumeDims, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR);
     for (int z = 0; z < m_volumeDims[2]; z += kNormalSlab) {
         const int z1 = std::min(z + kNormalSlab, m_volumeDims[2]);

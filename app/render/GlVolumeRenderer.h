@@ -168,6 +168,7 @@ private:
     std::uint64_t m_voxelLimit = ~std::uint64_t(0);
     std::map<GLuint, std::size_t> m_textureBytes;  // by texture name, for textureMemory()
     bool m_normalsReady = false;
+    bool m_normalTextureWanted = false;  // normalsWanted() at the last upload
     int m_maxTextureSize = 0;
 
     // The volume as uploaded.
