@@ -55,6 +55,7 @@ if(TFD_WARNINGS_AS_ERRORS)
 endif()
 
 include(cmake/TFDesignerPlugin.cmake)
+include(cmake/TFDesignerData.cmake)
 if(TFD_BUILD_TESTS)
   include(cmake/TFDesignerTesting.cmake)
 endif()

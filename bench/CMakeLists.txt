@@ -1,4 +1,6 @@
 # Benchmarks: run with ./scripts/bench (figures go to docs/BENCHMARKS.md; never asserted in tests).
+# They read the real scans where the tests do (TFD_REAL_DATA, TFD_CH2: cmake/TFDesignerData.cmake).
+add_compile_definitions(${TFD_DATA_DEFINITIONS})
 add_executable(tfd_bench_edit bench_edit.cpp)
 target_link_libraries(tfd_bench_edit PRIVATE tfdesigner_shell tfd_manual_method tfd_warnings)
 add_executable(tfd_bench_boundary bench_boundary.cpp)

@@ -126,9 +126,7 @@ int main(int argc, char** argv) {
 
     // The gallery as the app runs it (the panel on the CPU thumbnail service, 36 tiles at most,
     // 128 x 128): the sample phantom, then the real scans when they are here.
-    const QString shared = qEnvironmentVariable("TFD_SHARED_DATA", QStringLiteral("/work/shared/data"));
-    for (const QString& source :
-         {VolumeIO::sampleSource(), QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz"), shared + QStringLiteral("/ct-philips-head-5mm")}) {
+    for (const QString& source : {VolumeIO::sampleSource(), QStringLiteral(TFD_CH2), QStringLiteral(TFD_REAL_DATA "/ct-philips-head-5mm")}) {
         NullJobControl control;
         QString error;
         auto volume = VolumeIO::open(source, control, &error);

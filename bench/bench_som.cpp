@@ -113,7 +113,7 @@ double reductionError(const RbfMap& rbf, const Signatures& sig, const MapCoordin
 
 // Section (4): the CLI on mricron's ch2 MRI, whole process and training, against kohonen.
 void benchCh2AsAUserRunsIt(bool withR) {
-    const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
+    const QString ch2 = QStringLiteral(TFD_CH2);
     const QString cli = QCoreApplication::applicationDirPath() + QStringLiteral("/tfdesigner-cli");
     if (!QFile::exists(ch2) || !QFile::exists(cli)) {
         std::printf("ch2 as a user runs it: not run (needs %s and %s)\n", qPrintable(ch2), qPrintable(cli));

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     auto phantom = SamplePhantom::create(200);
     measure("sample-u8", tfd::bench::resampled(*phantom, {256, 256, 256}, ScalarType::UInt8));
     phantom.reset();
-    const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
+    const QString ch2 = QStringLiteral(TFD_CH2);
     if (QFileInfo::exists(ch2)) {
         NullJobControl control;
         QString error;

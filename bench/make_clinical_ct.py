@@ -23,8 +23,6 @@ import pydicom
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.join(HERE, "..", "tests", "data", "real", "ct-philips-head-5mm")
-if not os.path.isdir(SOURCE):
-    SOURCE = os.path.join(HERE, "..", "..", "shared", "data", "ct-philips-head-5mm")
 
 
 def read_series(folder):

@@ -9,14 +9,13 @@ set -euo pipefail
 build=${1:-build/release}
 cli="$build/bin/tfdesigner-cli"
 here=$(cd "$(dirname "$0")" && pwd)
-shared=${TFD_SHARED_DATA:-$here/../../shared/data}
-[[ -d "$shared" ]] || shared=/work/shared/data
+real=$here/../tests/data/real
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 ms() { /usr/bin/python3 -c "import json,sys; print(round(json.loads(sys.argv[1])['msPerFrame'], 1))" "$1"; }
 echo "| volume | shading | 1D ms/frame | separable 2D | ratio | 3 widgets 2D | ratio |"
 echo "|---|---|---|---|---|---|---|"
-for v in /usr/share/mricron/templates/ch2.nii.gz "$shared/ct-philips-head-5mm"; do
+for v in /usr/share/mricron/templates/ch2.nii.gz "$real/ct-philips-head-5mm"; do
   [[ -e "$v" ]] || { echo "| $v: not here | | | | | | |"; continue; }
   info=$("$cli" info "$v" --json 2>/dev/null)
   # The TFs, placed by the volume's range: a ramp over the upper 60% in 1D; in 2D the same as a

@@ -2,15 +2,6 @@
 # tfd_add_test(), the real scans' folder and an environment that keeps tests off the user's
 # settings and plugin folders. Included before the plugins, so their test folders can use it.
 
-# Real scans the project shares beside its clone (../shared/data): a Philips head CT, DICOM
-# validation sets. Tests that need them skip with a message when they are absent.
-if(NOT DEFINED TFD_SHARED_DATA)
-  set(TFD_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
-  if(NOT EXISTS "${TFD_SHARED_DATA}" AND EXISTS "/work/shared/data")
-    set(TFD_SHARED_DATA "/work/shared/data")
-  endif()
-endif()
-get_filename_component(TFD_SHARED_DATA "${TFD_SHARED_DATA}" ABSOLUTE)
 set(TFD_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test-output")
 set(TFD_TEST_PLUGIN_DIR "${CMAKE_BINARY_DIR}/tests/testplugins")
 file(MAKE_DIRECTORY "${TFD_TEST_OUTPUT_DIR}")
@@ -34,7 +25,7 @@ function(tfd_add_test name)
   target_compile_definitions(${name} PRIVATE
     TFD_TEST_OUTPUT_DIR="${TFD_TEST_OUTPUT_DIR}" TFD_TEST_PLUGIN_DIR="${TFD_TEST_PLUGIN_DIR}"
     TFD_BUNDLED_PLUGIN_DIR="${TFD_PLUGIN_OUTPUT_DIR}" TFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    TFD_SHARED_DATA="${TFD_SHARED_DATA}")
+    ${TFD_DATA_DEFINITIONS})
   add_test(NAME ${name} COMMAND ${name})
   set(env ${TFD_TEST_ENVIRONMENT} ${arg_ENVIRONMENT})
   if(arg_GUI)

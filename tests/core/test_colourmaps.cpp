@@ -276,7 +276,7 @@ private slots:
 
     void paraViewSamplesEveryMapAsWeReadIt() {
         const QString pvpython = QStandardPaths::findExecutable(QStringLiteral("pvpython"));
-        if (pvpython.isEmpty()) QSKIP("Debian's paraview (pvpython) is not installed: the comparison with ParaView's own sampling is not run");
+        if (pvpython.isEmpty()) QFAIL("Debian's paraview (pvpython) is not installed: the comparison with ParaView's own sampling is not run");
         QTemporaryDir dir;
         const QString crafted = dir.filePath(QStringLiteral("crafted.json"));
         QVERIFY(test::writeFile(crafted, craftedPresets()));
@@ -302,7 +302,7 @@ private slots:
 
     void paraViewReadsWhatWeWriteBackTheSame() {
         const QString pvpython = QStandardPaths::findExecutable(QStringLiteral("pvpython"));
-        if (pvpython.isEmpty()) QSKIP("Debian's paraview (pvpython) is not installed: the round trip through ParaView's reader is not run");
+        if (pvpython.isEmpty()) QFAIL("Debian's paraview (pvpython) is not installed: the round trip through ParaView's reader is not run");
         QTemporaryDir dir;
         const QString crafted = dir.filePath(QStringLiteral("crafted.json"));
         QVERIFY(test::writeFile(crafted, craftedPresets()));

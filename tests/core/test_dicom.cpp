@@ -7,6 +7,8 @@
 
 #include "../data/SyntheticDicom.h"
 
+#include "TestData.h"
+
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -20,7 +22,7 @@ using namespace tfd::dicom;
 
 namespace {
 
-const QString kPydicomDicomDirs = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files/dicomdirtests");
+const QString kPydicomDicomDirs = test::pydicomFile(QStringLiteral("dicomdirtests"));
 
 bool copyTree(const QString& from, const QString& to) {
     QDir().mkpath(to);
@@ -330,8 +332,8 @@ private slots:
     }
 
     void realMosaicIsCutIntoSlices() {
-        const QString file = QStringLiteral(TFD_SHARED_DATA "/dicom-validation/ts/In/1.dcm");
-        if (!QFileInfo::exists(file)) QSKIP("the shared DICOM validation sets are not here");
+        const QString file = test::realData(QStringLiteral("dicom-validation/ts/In/1.dcm"));
+        TFD_REQUIRE_FILE(file, "tests/data/real in the clone");
         NullJobControl control;
         const ScanResult scan = Importer::scan(file, control);
         QCOMPARE(int(scan.series.size()), 1);
@@ -397,8 +399,8 @@ private slots:
     void jpeg2000IsRefusedWithTheReason() {
         // Debian's DCMTK has no JPEG 2000 decoder: pydicom's JPEG 2000 file is skipped with a
         // message naming the file, the syntax and why.
-        const QString file = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files/JPEG2000.dcm");
-        if (!QFile::exists(file)) QSKIP("pydicom's test files (python3-pydicom) are not installed");
+        const QString file = test::pydicomFile(QStringLiteral("JPEG2000.dcm"));
+        TFD_REQUIRE_FILE(file, "Debian's python3-pydicom");
         NullJobControl control;
         const ScanResult scan = Importer::scan(file, control);
         QVERIFY(scan.series.empty());
@@ -450,7 +452,7 @@ private slots:
     }
 
     void pydicomDicomDir() {
-        if (!QFileInfo::exists(kPydicomDicomDirs)) QSKIP("python3-pydicom is not installed");
+        TFD_REQUIRE_FILE(kPydicomDicomDirs, "Debian's python3-pydicom");
         NullJobControl control;
         const ScanResult scan = Importer::scan(kPydicomDicomDirs + QStringLiteral("/DICOMDIR"), control);
         QVERIFY2(scan.notes.join(' ').contains(QStringLiteral("lists 31 images")), qPrintable(scan.notes.join('\n')));
@@ -461,7 +463,7 @@ private slots:
     }
 
     void dicomDirWithMissingFilesFallsBackToTheFolder() {
-        if (!QFileInfo::exists(kPydicomDicomDirs)) QSKIP("python3-pydicom is not installed");
+        TFD_REQUIRE_FILE(kPydicomDicomDirs, "Debian's python3-pydicom");
         QTemporaryDir copy;
         QVERIFY(copyTree(kPydicomDicomDirs, copy.path()));
         // CD exports: upper-case names in the DICOMDIR, other case on disk.

@@ -9,6 +9,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QLibrary>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -104,12 +105,28 @@ private slots:
         QCOMPARE(QDir(paths.first()).canonicalPath(), QDir(QStringLiteral(TFD_BUNDLED_PLUGIN_DIR)).canonicalPath());
     }
 
+    // Shutting down twice (the shell's close, then the manager's destructor) shuts each plugin
+    // down once: a second shutdown() would free what a plugin already freed.
     void shutdownIsSafeTwice() {
+        QLibrary good(QStringLiteral(TFD_TEST_PLUGIN_DIR "/libtfd_test_good.so"));
+        QVERIFY2(good.load(), qPrintable(good.errorString()));
+        using Counter = int (*)();
+        const auto initializations = reinterpret_cast<Counter>(good.resolve("tfd_test_good_initializations"));
+        const auto shutdowns = reinterpret_cast<Counter>(good.resolve("tfd_test_good_shutdowns"));
+        QVERIFY(initializations && shutdowns);
+        const int initializedBefore = initializations(), shutBefore = shutdowns();
+
         PluginManager manager;
         manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR)});
         manager.loadAll(m_context);
+        QCOMPARE(initializations(), initializedBefore + 1);
+        QCOMPARE(manager.initialized().size(), std::size_t(1));
         manager.shutdownAll();
+        QCOMPARE(shutdowns(), shutBefore + 1);
+        QVERIFY(manager.initialized().empty());
+        QCOMPARE(byFile(manager, QStringLiteral("tfd_test_good"))->state, PluginSpec::State::Loaded);
         manager.shutdownAll();
+        QCOMPARE(shutdowns(), shutBefore + 1);
     }
 };
 

@@ -3,15 +3,14 @@
 #include "tfd/Probe.h"
 #include "tfd/SamplePhantom.h"
 
+#include "Numeric.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace tfd;
-
-namespace {
-bool near(float a, float b, float eps = 1e-5f) { return std::abs(a - b) <= eps; }
-}  // namespace
+using tfd::test::near;
 
 class TestPresets : public QObject {
     Q_OBJECT

@@ -3,15 +3,14 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <QJsonArray>
+#include "Numeric.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace tfd;
-
-namespace {
-bool near(float a, float b, float eps = 1e-6f) { return std::abs(a - b) <= eps; }
-}  // namespace
+using tfd::test::near;
 
 class TestTransferFunction : public QObject {
     Q_OBJECT

@@ -132,7 +132,7 @@ private slots:
         // ParaView's own reader (pvpython, Debian's paraview) on what we write: every fixture,
         // converted to .vti by us, must give ParaView the values and geometry we read.
         const QString pvpython = QStandardPaths::findExecutable(QStringLiteral("pvpython"));
-        if (pvpython.isEmpty()) QSKIP("Debian's paraview (pvpython) is not installed: the check through ParaView's reader is not run");
+        if (pvpython.isEmpty()) QFAIL("Debian's paraview (pvpython) is not installed: the check through ParaView's reader is not run");
         const QString script = m_dir.filePath(QStringLiteral("check.py"));
         QVERIFY(writeFile(
             script,

@@ -15,9 +15,9 @@ if(TFD_BUILD_APP AND TFD_BUILD_TESTS)
            "$<TARGET_FILE:tfdesigner-cli>" "$<TARGET_FILE:tfd_make_dicom>" "${CMAKE_BINARY_DIR}/test-output/dcm2niix")
   add_test(NAME test_formats_interop COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/interop.py" "$<TARGET_FILE:tfdesigner-cli>"
            "${CMAKE_BINARY_DIR}/test-output/interop")
-  # Real scanner data (../shared/data) against dcm2niix: mosaics, 12-bit, enhanced multi-frame, a CT.
+  # Real scanner data (tests/data/real) against dcm2niix: mosaics, 12-bit, enhanced multi-frame, a CT.
   add_test(NAME test_real_dicom_vs_dcm2niix COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/compare_real_dcm2niix.py"
-           "$<TARGET_FILE:tfdesigner-cli>" "${TFD_SHARED_DATA}" "${CMAKE_BINARY_DIR}/test-output/real-dcm2niix")
+           "$<TARGET_FILE:tfdesigner-cli>" "${TFD_REAL_DATA}" "${CMAKE_BINARY_DIR}/test-output/real-dcm2niix")
   set_tests_properties(test_dicom_vs_pydicom test_dicom_vs_dcm2niix test_real_dicom_vs_dcm2niix test_formats_interop PROPERTIES LABELS data TIMEOUT 600
                        ENVIRONMENT "${TFD_TEST_ENVIRONMENT}")
 endif()

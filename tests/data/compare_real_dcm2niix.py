@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """TF Designer's DICOM import against dcm2niix on real scanner data.
 
-The sets in ../shared/data: dcm2niix's validation inputs (Siemens mosaics in nine transfer syntaxes,
+The sets in tests/data/real: dcm2niix's validation inputs (Siemens mosaics in nine transfer syntaxes,
 12-bit mosaics, enhanced multi-frame Siemens XA10 and Philips objects) and the Philips head CT.
 For every series we open, `tfdesigner-cli convert --all` writes it once (one scan of the folder);
 each is matched with the dcm2niix output of the same series number and compared voxel for voxel
@@ -87,13 +87,13 @@ def main():
         "ct-philips-head-5mm": os.path.join(shared, "ct-philips-head-5mm"),
     }
     if shutil.which("dcm2niix") is None:
-        print("SKIP: dcm2niix is not installed (scripts/deps --test installs it)")
-        return 0
+        print("FAIL: dcm2niix is not installed (scripts/deps --test installs it)")
+        return 1
     shutil.rmtree(work, ignore_errors=True)
     failures, compared = [], 0
     for name, folder in sets.items():
         if not os.path.isdir(folder):
-            print("SKIP %s: %s is not here" % (name, folder))
+            failures.append("%s: %s is missing (tests/data/real in the clone)" % (name, folder))
             continue
         theirs_dir = os.path.join(work, "dcm2niix", name)
         ours_dir = os.path.join(work, "ours", name)

@@ -320,7 +320,7 @@ private slots:
     void benchRenderTimesAFrame() {
         // The benchmark command as scripts/bench runs it, reduced to one small frame: it draws the
         // volume with the GL back-end it names and reports every figure.
-        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("bench-render needs a display (ctest runs under xvfb-run in scripts/test)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("bench-render needs a display (ctest runs under xvfb-run in scripts/test)");
         const Run run = cli({QStringLiteral("bench-render"), QStringLiteral("--volume"), QStringLiteral("sample:48"), QStringLiteral("--frames"),
                              QStringLiteral("1"), QStringLiteral("--size"), QStringLiteral("96"), QStringLiteral("--json")});
         QVERIFY2(run.code == 0, run.err.constData());

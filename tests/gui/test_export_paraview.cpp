@@ -80,8 +80,8 @@ private slots:
         const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
         const QString mpiexec = QStandardPaths::findExecutable(QStringLiteral("mpiexec"));
         if (pvbatch.isEmpty() || mpiexec.isEmpty())
-            QSKIP("Debian's paraview (pvbatch, mpiexec) is not installed: the exported script is not run (scripts/deps --test installs it)");
-        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("Debian's pvbatch renders through X: run under xvfb-run");
+            QFAIL("Debian's paraview (pvbatch, mpiexec) is not installed: the exported script is not run (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("Debian's pvbatch renders through X: run under xvfb-run");
         QTemporaryDir dir;
         const QString out = dir.filePath(QStringLiteral("scene"));
         const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"),      QStringLiteral("256x256"), QStringLiteral("--azimuth"),

@@ -9,6 +9,8 @@
 #include "WindowTestSupport.h"
 #include "WorkspaceLayout.h"
 
+#include "TestData.h"
+
 #include <QDir>
 #include <QDockWidget>
 #include <QFrame>
@@ -21,13 +23,6 @@ using namespace tfd;
 using tfd::app::MainWindow;
 
 namespace {
-
-const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
-
-QString ctFolder() {
-    const QString folder = QStringLiteral(TFD_SHARED_DATA "/ct-philips-head-5mm");
-    return QDir(folder).exists() ? folder : QString();
-}
 
 QDockWidget* dock(MainWindow& w, const char* id) { return w.findChild<QDockWidget*>(QStringLiteral("dock_") + QLatin1String(id)); }
 
@@ -112,14 +107,14 @@ private slots:
     void galleryOnRealScans_data() {
         QTest::addColumn<QString>("source");
         QTest::addColumn<QString>("picture");
-        QTest::newRow("ch2") << QString::fromLatin1(kCh2) << QStringLiteral("gallery-ch2.png");
-        QTest::newRow("CT") << ctFolder() << QStringLiteral("gallery-ct.png");
+        QTest::newRow("ch2") << test::ch2Path() << QStringLiteral("gallery-ch2.png");
+        QTest::newRow("CT") << test::philipsCtFolder() << QStringLiteral("gallery-ct.png");
     }
 
     void galleryOnRealScans() {
         QFETCH(QString, source);
         QFETCH(QString, picture);
-        if (source.isEmpty() || !QFileInfo::exists(source)) QSKIP("the scan is not here");
+        TFD_REQUIRE_FILE(source, "tests/data/real, or Debian's mricron-data for ch2");
         MainWindow w;
         w.resize(1600, 1000);
         w.show();

@@ -9,6 +9,8 @@
 
 #include "tfd/TransferFunction1D.h"
 
+#include "TestData.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -156,8 +158,8 @@ private slots:
         // An RGB DICOM (pydicom's test file) opens as luminance, red, green and blue: picking
         // green in the shell's selector moves the TF, its histogram, the slice views and the probe
         // to that field, in one undo step, and the session keeps it.
-        const QString rgb = QStringLiteral("/usr/lib/python3/dist-packages/pydicom/data/test_files/SC_rgb_rle_2frame.dcm");
-        if (!QFile::exists(rgb)) QSKIP("pydicom's test files (python3-pydicom) are not installed");
+        const QString rgb = test::pydicomFile(QStringLiteral("SC_rgb_rle_2frame.dcm"));
+        TFD_REQUIRE_FILE(rgb, "Debian's python3-pydicom");
         QTemporaryDir dir;
         const QString session = dir.filePath(QStringLiteral("rgb.tfsession"));
         {
@@ -318,8 +320,8 @@ private slots:
         // As a user reaches it on ch2: boundary emphasis, Make 2D TF (one Kniss triangle per
         // boundary), the 2D designer's dock showing the histogram under them, the 3D view drawing
         // the 2D TF. The window is saved as docs/screenshots/tf2d-ch2.png is.
-        const QString ch2 = QStringLiteral("/usr/share/mricron/templates/ch2.nii.gz");
-        if (!QFile::exists(ch2)) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        const QString ch2 = test::ch2Path();
+        TFD_REQUIRE_FILE(ch2, "Debian's mricron-data");
         MainWindow w;
         w.resize(1600, 1000);
         w.show();
@@ -423,8 +425,8 @@ private slots:
     void colourMapPresetAndLegendOnARealCt() {
         // The Philips head CT, as a user would: Presets > Inferno on the CT default TF, then an
         // exported image with its colour legend in HU (saved as docs/screenshots/colourmap-ct.png).
-        const QString ct = QStringLiteral(TFD_SHARED_DATA "/ct-philips-head-5mm");
-        if (!QDir(ct).exists()) QSKIP("the Philips head CT (../shared/data) is not here");
+        const QString ct = test::philipsCtFolder();
+        TFD_REQUIRE_FILE(ct, "tests/data/real in the clone");
         MainWindow w;
         w.resize(1600, 1000);
         w.show();

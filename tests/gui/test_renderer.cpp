@@ -12,6 +12,8 @@
 #include "tfd/TransferFunction1D.h"
 #include "tfd/VolumeIO.h"
 
+#include "TestData.h"
+
 #include <QFile>
 #include <QGuiApplication>
 #include <QTest>
@@ -25,8 +27,6 @@ using tfd::test::psnr;
 using tfd::test::rmsDifference;
 
 namespace {
-
-const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
 
 std::shared_ptr<Volume> load(const QString& source) {
     NullJobControl control;
@@ -131,7 +131,9 @@ private slots:
         qInfo("GL: %s", qPrintable(m_gl.description()));
         m_sample = load(VolumeIO::sampleSource());
         QVERIFY(m_sample);
-        if (QFile::exists(QLatin1String(kCh2))) m_ch2 = load(QLatin1String(kCh2));
+        TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
+        m_ch2 = load(test::ch2Path());
+        QVERIFY(m_ch2);
     }
 
     void backendsAgreeWithTheCpuReference_data() {
@@ -160,7 +162,6 @@ private slots:
         QFETCH(int, mode);
         QFETCH(int, shading);
         const auto& v = volume == QLatin1String("sample") ? m_sample : m_ch2;
-        if (!v) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
         const TransferFunction1D tf = TransferFunction1D::defaultFor(v->primary(), v->modality);
         ViewState view;
         view.camera.zoom = 1.6f;
@@ -204,7 +205,6 @@ private slots:
         QFETCH(int, backend);
         QFETCH(QString, normals);
         std::shared_ptr<Volume> v = volume.startsWith(QLatin1String("ch2")) ? m_ch2 : m_sample;
-        if (!v) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
         if (volume.endsWith(QLatin1String("uint16"))) {
             // The sample shifted into uint16 storage: the same picture from other texels.
             auto u = std::make_shared<Volume>(m_sample->dimensions());

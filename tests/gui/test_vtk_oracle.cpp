@@ -54,10 +54,10 @@ class TestVtkOracle : public QObject {
 private slots:
     void cpuReferenceAgreesWithVtkFixedPoint() {
         if (!haveVtk())
-            QSKIP(
+            QFAIL(
                 "no VTK Python module (python3-paraview or python3-vtk9): the comparison with VTK's CPU mapper is not run "
                 "(scripts/deps --test installs python3-paraview)");
-        if (qEnvironmentVariableIsEmpty("DISPLAY")) QSKIP("VTK's render window needs X: run under xvfb-run");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("VTK's render window needs X: run under xvfb-run");
         QTemporaryDir dir;
         auto volume = SamplePhantom::create(96);
         const QString mha = dir.filePath(QStringLiteral("phantom.mha"));

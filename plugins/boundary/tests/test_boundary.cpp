@@ -6,11 +6,14 @@
 
 #include "tfd/ColourMaps.h"
 
+#include "Numeric.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace tfd;
+using tfd::test::phi;
 
 namespace {
 
@@ -18,8 +21,6 @@ struct Slabs {
     double a, b, c;  // materials: x < x0 is a, x0 < x < x1 is b, x > x1 is c (a < b < c)
     double x0, x1, sigma;
 };
-
-double phi(double t) { return 0.5 * std::erfc(-t / std::sqrt(2.0)); }
 
 double profile(const Slabs& s, double x) { return s.a + (s.b - s.a) * phi((x - s.x0) / s.sigma) + (s.c - s.b) * phi((x - s.x1) / s.sigma); }
 

@@ -1,5 +1,5 @@
 // The automatic designers on real scans: mricron's ch2 T1 MRI (Debian's mricron-data) and a
-// Philips head-phantom CT (../shared/data/ct-philips-head-5mm, 512 x 512 x 28, 0.45 x 0.45 x 5 mm).
+// Philips head-phantom CT (tests/data/real/ct-philips-head-5mm, 512 x 512 x 28, 0.45 x 0.45 x 5 mm).
 //
 // Boundary emphasis must find boundaries that mean something there (checked against references
 // computed here independently of the analysis: histogram modes, a line-profile fit, renders), and
@@ -9,6 +9,9 @@
 #include "tfd/CpuRenderer.h"
 #include "tfd/VolumeIO.h"
 
+#include "ImageCompare.h"
+#include "TestData.h"
+
 #include <QDir>
 #include <QTest>
 
@@ -16,16 +19,9 @@
 #include <map>
 
 using namespace tfd;
+using tfd::test::psnr;
 
 namespace {
-
-const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
-
-QString ctFolder() {
-    for (const QString& base : {qEnvironmentVariable("TFD_SHARED_DATA"), QStringLiteral(TFD_SHARED_DATA)})
-        if (!base.isEmpty() && QDir(base + QStringLiteral("/ct-philips-head-5mm")).exists()) return base + QStringLiteral("/ct-philips-head-5mm");
-    return {};
-}
 
 std::shared_ptr<Volume> open(const QString& path) {
     NullJobControl control;
@@ -33,20 +29,6 @@ std::shared_ptr<Volume> open(const QString& path) {
     auto v = VolumeIO::open(path, control, &error);
     if (!v) qWarning("%s: %s", qPrintable(path), qPrintable(error));
     return v;
-}
-
-double psnr(const QImage& a, const QImage& b) {
-    double se = 0;
-    std::size_t n = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            for (int d : {qRed(p) - qRed(q), qGreen(p) - qGreen(q), qBlue(p) - qBlue(q)}) {
-                se += double(d) * d;
-                ++n;
-            }
-        }
-    return se == 0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / (se / double(n)));
 }
 
 // The blur of one edge: f(x) = a + (b - a) Phi((x - x0) / sigma), fitted by least squares (a grid
@@ -186,12 +168,14 @@ class TestDesignersReal : public QObject {
 
 private slots:
     void initTestCase() {
-        if (QFile::exists(QLatin1String(kCh2))) m_ch2 = open(QLatin1String(kCh2));
-        if (const QString ct = ctFolder(); !ct.isEmpty()) m_ct = open(ct);
+        TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
+        TFD_REQUIRE_FILE(test::philipsCtFolder(), "tests/data/real in the clone");
+        m_ch2 = open(test::ch2Path());
+        m_ct = open(test::philipsCtFolder());
+        QVERIFY(m_ch2 && m_ct);
     }
 
     void ctBoundariesMeanSomething() {
-        if (!m_ct) QSKIP("the shared CT (../shared/data/ct-philips-head-5mm, or $TFD_SHARED_DATA) is not here");
         const auto base = TransferFunction1D::defaultFor(m_ct->primary(), m_ct->modality);
         const auto a = BoundaryAnalysis::compute(*m_ct, base.range());
         QVERIFY2(!a.boundaries.empty() && a.boundaries.size() <= 8, qPrintable(QString::number(a.boundaries.size())));
@@ -212,7 +196,6 @@ private slots:
     }
 
     void ctSigmaAgreesWithALineProfile() {
-        if (!m_ct) QSKIP("the shared CT is not here");
         const double profile = skullProfileSigma(*m_ct);
         QVERIFY2(profile > 0.3 && profile < 1.2, qPrintable(QString::number(profile)));
         const auto a = BoundaryAnalysis::compute(*m_ct, TransferFunction1D::defaultFor(m_ct->primary(), m_ct->modality).range());
@@ -226,7 +209,6 @@ private slots:
     }
 
     void ch2BoundariesIncludeScalpAndGreyWhite() {
-        if (!m_ch2) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
         const auto base = TransferFunction1D::defaultFor(m_ch2->primary(), m_ch2->modality);
         const auto a = BoundaryAnalysis::compute(*m_ch2, base.range());
         QVERIFY2(a.sigma > 0.3, qPrintable(QString::number(a.sigma)));  // was 0 before: defined now
@@ -263,7 +245,6 @@ private slots:
     }
 
     void ch2SigmaAndPAreStable() {
-        if (!m_ch2) QSKIP("ch2.nii.gz is not installed");
         const ValueRange range = TransferFunction1D::defaultFor(m_ch2->primary(), m_ch2->modality).range();
         BoundaryParameters p;
         std::vector<double> sigmas;
@@ -303,7 +284,6 @@ private slots:
         QFETCH(int, palette);
         QFETCH(int, minimum);
         const auto& v = volume == QLatin1String("ch2") ? m_ch2 : m_ct;
-        if (!v) QSKIP("the volume is not here");
         const GalleryRun& run = runGallery(*v, BoundaryColours(palette));
         const auto& g = run.assembly;
         const QRgb bg = RenderOptions{}.background.rgb();
@@ -336,7 +316,6 @@ private slots:
 
     // Shaded and pre-integrated: within 30 dB of the same TF at a quarter of the sample distance.
     void ctThumbnailsAreClean() {
-        if (!m_ct) QSKIP("the shared CT is not here");
         const GalleryRun& run = runGallery(*m_ct);
         double worst = 99;
         for (int t = 0; t < int(run.assembly.tiles().size()); ++t) {

@@ -5,7 +5,7 @@
 // Tile adds the edit as a tile (both undoable), and the same seed and picks give the same gallery.
 #include "GalleryPanel.h"
 
-#include "tfd/HostContext.h"
+#include "PanelFixture.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
@@ -18,17 +18,10 @@ using tfd::plugins::GalleryPanel;
 
 namespace {
 
-struct Setup {
-    Document doc;
-    JobRunner jobs;
-    HostContext context{doc, jobs};
-    std::unique_ptr<GalleryPanel> panel;
-    explicit Setup(std::shared_ptr<Volume> volume) {
-        doc.setVolume(std::move(volume), VolumeIO::sampleSource(48));
-        panel = std::make_unique<GalleryPanel>(context);
+struct Setup : test::PanelFixture<GalleryPanel> {
+    explicit Setup(std::shared_ptr<Volume> volume) : PanelFixture(std::move(volume), VolumeIO::sampleSource(48), QSize(700, 600)) {
         panel->setCount(12);
         panel->setThumbnailSize(96);
-        panel->resize(700, 600);
         panel->show();
     }
     bool press(const char* button) {

@@ -1,14 +1,16 @@
 // The manual editor's operations against hand-computed tables.
 #include "TfEdits.h"
 
+#include "Numeric.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace tfd;
+using tfd::test::near;
 
 namespace {
-bool near(float a, float b, float eps = 1e-5f) { return std::abs(a - b) <= eps; }
 TransferFunction1D flat(float alpha, Rgba colour = {0.2f, 0.4f, 0.6f, 0.f}) {
     TransferFunction1D tf({0.0, 100.0}, 100);  // bin i is centred on i + 0.5
     colour.a = alpha;

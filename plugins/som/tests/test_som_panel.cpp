@@ -3,8 +3,8 @@
 // the wheel and keys, commit with Space, undo and redo; the probe links voxel and map.
 #include "SomPanel.h"
 
+#include "PanelFixture.h"
 #include "tfd/CpuRenderer.h"
-#include "tfd/HostContext.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
@@ -22,15 +22,9 @@ using tfd::plugins::SomPanel;
 
 namespace {
 
-struct Setup {
-    Document doc;
-    JobRunner jobs;
-    HostContext context{doc, jobs};
-    std::unique_ptr<SomPanel> panel;
-    explicit Setup(std::shared_ptr<Volume> volume, bool sphere = false) {
-        doc.setVolume(std::move(volume), VolumeIO::sampleSource(40));
-        panel = std::make_unique<SomPanel>(context);
-        panel->resize(460, 900);
+struct Setup : test::PanelFixture<SomPanel> {
+    explicit Setup(std::shared_ptr<Volume> volume, bool sphere = false)
+        : PanelFixture(std::move(volume), VolumeIO::sampleSource(40), QSize(460, 900)) {
         panel->show();
         if (sphere) panel->findChild<QComboBox*>(QStringLiteral("somMapKind"))->setCurrentIndex(1);
         panel->findChild<QSpinBox*>(QStringLiteral("somMapSize"))->setValue(sphere ? 4 : 12);

@@ -16,16 +16,17 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include "Numeric.h"
+
 #include <QTest>
 
 #include <cmath>
 
 using namespace tfd;
+using tfd::test::phi;
 using namespace tfd::tf2d;
 
 namespace {
-
-double phi(double t) { return 0.5 * std::erfc(-t / std::sqrt(2.0)); }
 
 // A slab of 100 (x from 6 to 22) and a sphere of 200 (centre x 44, radius 12) in a background of
 // 0, every edge blurred by a Gaussian of 1.5 voxels.

@@ -101,7 +101,7 @@ private slots:
         // Through ParaView itself: its pvbatch runs the script on a wavelet and saves its state,
         // which reads back as the same two boxes.
         const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
-        if (pvbatch.isEmpty()) QSKIP("Debian's paraview (pvbatch) is not installed: the round trip through ParaView is not run");
+        if (pvbatch.isEmpty()) QFAIL("Debian's paraview (pvbatch) is not installed: the round trip through ParaView is not run");
         const QString driver = m_dir.filePath(QStringLiteral("driver.py"));
         QVERIFY(writeFile(driver,
                           "import sys\n"

@@ -3,7 +3,7 @@
 // edited by numbers, deleted with the Delete key, and the probed voxel marked on the histogram.
 #include "Tf2dPanel.h"
 
-#include "tfd/HostContext.h"
+#include "PanelFixture.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
@@ -19,22 +19,8 @@ using tf2d::Widget;
 
 namespace {
 
-struct Setup {
-    Document doc;
-    JobRunner jobs;
-    HostContext context{doc, jobs};
-    std::unique_ptr<Tf2dPanel> panel;
-    Setup() {
-        doc.setVolume(SamplePhantom::create(48), VolumeIO::sampleSource(48));
-        panel = std::make_unique<Tf2dPanel>(context);
-        panel->resize(900, 560);
-        panel->show();
-    }
-    ~Setup() {
-        panel.reset();
-        jobs.cancelAll();
-        jobs.waitForDone();
-    }
+struct Setup : test::PanelFixture<Tf2dPanel> {
+    Setup() : PanelFixture(SamplePhantom::create(48), VolumeIO::sampleSource(48), QSize(900, 560)) { panel->show(); }
     const TransferFunction2D* tf() const { return dynamic_cast<const TransferFunction2D*>(&doc.transferFunction()); }
 };
 

@@ -10,6 +10,8 @@
 #include "tfd/DerivedData.h"
 #include "tfd/VolumeIO.h"
 
+#include "TestData.h"
+
 #include <QFile>
 #include <QGuiApplication>
 #include <QTest>
@@ -20,8 +22,6 @@ using tfd::gl::Backend;
 using tfd::test::psnr;
 
 namespace {
-
-const char* const kCh2 = "/usr/share/mricron/templates/ch2.nii.gz";
 
 std::shared_ptr<const Volume> load(const QString& source) {
     NullJobControl control;
@@ -99,8 +99,7 @@ private slots:
         QFETCH(int, backend);
         QFETCH(bool, shading);
         QFETCH(bool, clipped);
-        const auto v = load(volume == QLatin1String("sample") ? VolumeIO::sampleSource() : QString::fromLatin1(kCh2));
-        if (!v && volume == QLatin1String("ch2")) QSKIP("ch2.nii.gz (package mricron-data) is not installed");
+        const auto v = load(volume == QLatin1String("sample") ? VolumeIO::sampleSource() : test::ch2Path());
         QVERIFY(v);
         DerivedData store;
         store.reset(v);
@@ -137,7 +136,7 @@ private slots:
     }
 
     void emptySpaceSkippingOverTheTableChangesNothing() {
-        const auto v = load(QFile::exists(QLatin1String(kCh2)) ? QString::fromLatin1(kCh2) : VolumeIO::sampleSource());
+        const auto v = load(test::ch2Path());
         QVERIFY(v);
         DerivedData store;
         store.reset(v);
