@@ -15,6 +15,8 @@ qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
   DicomBrowserDialog.cpp DicomBrowserDialog.h
   ExportImageDialog.cpp ExportImageDialog.h
+  Exporter.cpp Exporter.h
+  FieldSelector.cpp FieldSelector.h
   JobProgressWidget.cpp JobProgressWidget.h
   MainWindow.cpp MainWindow.h
   MovieDialog.cpp MovieDialog.h
@@ -22,9 +24,14 @@ qt_add_library(tfdesigner_shell STATIC
   PreferencesDialog.cpp PreferencesDialog.h
   RenderSettingsPanel.cpp RenderSettingsPanel.h
   RawImportDialog.cpp RawImportDialog.h
+  SessionController.cpp SessionController.h
   Translations.cpp Translations.h
+  UserMessages.h
+  ViewActions.cpp ViewActions.h
+  VolumeOpener.cpp VolumeOpener.h
   VolumeView.cpp VolumeView.h
-  WorkspaceLayout.cpp WorkspaceLayout.h)
+  WorkspaceLayout.cpp WorkspaceLayout.h
+  render/GlThumbnailService.cpp render/GlThumbnailService.h)
 target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

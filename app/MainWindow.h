@@ -1,21 +1,20 @@
 #pragma once
 
-// The shell's main window: the 3D view in the centre, one dock per plugin panel, the menus,
-// the status bar with background-job progress, recent files, drag and drop, window state.
+// The shell's main window composes: the 3D view in the centre, one dock per plugin panel, the
+// menus, the status bar with background-job progress, drag and drop and window state. The work
+// behind the menus is its controllers': VolumeOpener (opening, DICOM scans), SessionController
+// (sessions, autosave, recovery, recent files), Exporter (TF, image, movie, ParaView), and the GL
+// thumbnail service (render/GlThumbnailService).
 
-#include "render/OffscreenRenderer.h"
-#include "tfd/DicomImport.h"
+#include "UserMessages.h"
+#include "render/GlThumbnailService.h"
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
 #include "tfd/MemoryAccount.h"
 #include "tfd/Movie.h"
 #include "tfd/PluginManager.h"
 
-#include <QElapsedTimer>
-#include <QJsonObject>
-
 #include <QMainWindow>
-#include <QTimer>
 
 #include <memory>
 
@@ -30,11 +29,14 @@ class HostContext;
 
 namespace tfd::app {
 
+class Exporter;
 class MprPanel;
+class SessionController;
+class VolumeOpener;
 class VolumeView;
 class WorkspaceLayout;
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public UserMessages {
     Q_OBJECT
 public:
     // pluginPaths: where to look for plugins (empty: PluginManager::defaultSearchPaths()).
@@ -54,14 +56,16 @@ public:
     WorkspaceLayout& workspace() { return *m_workspace; }
     // What the last session opened could not show (TF kinds and plugin states whose plugin is not
     // loaded): kept unchanged and saved back.
-    const QStringList& sessionNotes() const { return m_sessionNotes; }
+    const QStringList& sessionNotes() const;
+
+    // The shell's controllers (opening volumes, sessions, files out), composed here.
+    VolumeOpener& opener() { return *m_opener; }
+    SessionController& sessions() { return *m_sessions; }
+    Exporter& exporter() { return *m_exporter; }
 
     // Opens a volume source (file, folder, or "sample:") in the background.
     void openSource(const QString& source);
-    // What the user picked or dropped: a session, a DICOM folder / DICOMDIR / file (scanned in
-    // the background, the browser shown when it holds several series), a raw file (the raw
-    // dialog when its name does not say enough), several files (one multi-field volume), or any
-    // other volume file.
+    // What the user picked or dropped (VolumeOpener::openPaths).
     void openPaths(const QStringList& paths);
     bool saveSession(const QString& path);
     void openSession(const QString& path);
@@ -70,21 +74,20 @@ public:
     // The main view as a PNG of `size`, with a colour legend when asked (File > Export Image).
     bool exportImageTo(const QString& path, QSize size, bool legend);
     // A movie of the main view in the background (File > Export Movie); returns the job's id.
-    // `request` gives the motion, frames, rate, turn, size and legend; movieExported follows.
     int exportMovieTo(const QString& path, MovieRequest request);
     // The volume, TF and a pvpython script for the same view (File > Export to ParaView).
     bool exportToParaView(const QString& directory);
-    // A note over the 3D view with a Dismiss button (session notes, what an export dropped).
-    void showNotice(const QString& text);
-    void exportMovie();
     // Writes the recovery file now (autosave does this on its own after changes).
     bool autosaveNow();
-    // Autosave's schedule: `delay` after a change, at most once per `minInterval` (3 s and 60 s;
-    // tests shorten them to see the timer fire).
+    // Autosave's schedule (tests shorten it to see the timer fire).
     void setAutosaveSchedule(int delayMs, int minIntervalMs);
     // Offers the recovery files crashed sessions left behind; returns whether one was opened.
-    // TFD_RECOVERY=accept|discard answers without asking (tests, scripts).
     bool offerRecovery();
+
+    // UserMessages: the status bar, a non-modal error box, a dismissable bar over the 3D view.
+    void showStatus(const QString& text, int timeoutMs = 0) override;
+    void showError(const QString& title, const QString& text) override;
+    void showNotice(const QString& text) override;
 
 signals:
     void volumeOpened(const QString& source);
@@ -100,40 +103,29 @@ protected:
 
 private:
     void createActions();
+    void createFileMenu();
+    void createViewMenu();
     void createPluginDocks();
     void createFieldSelector();
     void createSliceDock();
     void createRenderDock();
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
+    void createControllers();
     void updateTitle();
-    void showError(const QString& title, const QString& text);
-    void exportImage();
-    void showAboutPlugins();
-    void showPreferences();
     void showAbout();
     // Help > Memory: where the open volume's memory goes (MemoryAccount).
     void showMemory();
-    void scheduleAutosave();
-    QJsonObject pluginStates() const;
-    void applySession(const QString& path);
-    void scanDicom(const QString& path);
-    void openScannedSeries(const QString& path, std::shared_ptr<const dicom::ScanResult> scan, int index);
     void finishOpening(const QString& source, const std::shared_ptr<Volume>& volume);
-    void showImportWarnings(const QString& source, const Volume& volume);
 
     Document m_doc;
     JobRunner m_jobs;
     PluginManager m_plugins;
     std::unique_ptr<HostContext> m_context;
-    // The thumbnail service's GL renderer: its own context, so the main view is never disturbed.
-    std::unique_ptr<gl::OffscreenRenderer> m_thumbnailGl;
-    std::weak_ptr<const Volume> m_thumbnailVolume;
-    bool m_thumbnailGlFailed = false;
-    std::vector<QImage> renderThumbnailsGl(const std::vector<std::shared_ptr<const TransferFunction>>& tfs, const ViewState& view,
-                                           const ThumbnailOptions& options);
+    std::unique_ptr<gl::GlThumbnailService> m_thumbnails;
     VolumeView* m_view = nullptr;
     std::unique_ptr<WorkspaceLayout> m_workspace;
+    VolumeOpener* m_opener = nullptr;
+    SessionController* m_sessions = nullptr;
+    Exporter* m_exporter = nullptr;
     MprPanel* m_mpr = nullptr;
     QDockWidget* m_renderDock = nullptr;
     QDockWidget* m_sliceDock = nullptr;
@@ -142,15 +134,6 @@ private:
     QLabel* m_volumeLabel = nullptr;
     QComboBox* m_fieldSelector = nullptr;
     QList<QDockWidget*> m_pluginDocks;
-    QString m_sessionPath;
-    QString m_pendingSession;  // a session waiting for its volume to load
-    QJsonObject m_unloadedPluginStates;
-    QStringList m_sessionNotes;
-    int m_loadJob = 0;
-    int m_scanJob = 0;
-    QTimer* m_autosave = nullptr;
-    int m_autosaveDelayMs = 3'000, m_autosaveIntervalMs = 60'000;
-    QElapsedTimer m_sinceAutosave;
 };
 
 }  // namespace tfd::app

@@ -1108,6 +1108,120 @@
     </message>
 </context>
 <context>
+    <name>tfd::app::Exporter</name>
+    <message>
+        <source>Import Transfer Function</source>
+        <translation>Importar função de transferência</translation>
+    </message>
+    <message>
+        <source>%1 holds %2 colour maps. Import:</source>
+        <translation>%1 contém %2 mapas de cores. Importar:</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>Importar %1</translation>
+    </message>
+    <message>
+        <source>Import %1 from %2</source>
+        <translation>Importar %1 de %2</translation>
+    </message>
+    <message>
+        <source>Imported %1 with its shading: %2, ambient %3, diffuse %4, specular %5, power %6 (View &gt; Rendering).</source>
+        <translation>%1 importado com seu sombreamento: %2, ambiente %3, difusa %4, especular %5, expoente %6 (Exibir &gt; Renderização).</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ligado</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>desligado</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>Importado: %1</translation>
+    </message>
+    <message>
+        <source>Export Transfer Function</source>
+        <translation>Exportar função de transferência</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportado: %1</translation>
+    </message>
+    <message>
+        <source>Exported %1; the format cannot hold: %2.</source>
+        <translation>%1 exportado; o formato não comporta: %2.</translation>
+    </message>
+    <message>
+        <source>Export Image</source>
+        <translation>Exportar imagem</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Exported %1 (%2 x %3)</source>
+        <translation>Exportado %1 (%2 x %3)</translation>
+    </message>
+    <message>
+        <source>Export Movie</source>
+        <translation>Exportar Filme</translation>
+    </message>
+    <message>
+        <source>MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;PNG frames (a folder name)</source>
+        <translation>Vídeo MP4, H.264 (*.mp4);;Vídeo WebM, VP9 (*.webm);;Quadros PNG (um nome de pasta)</translation>
+    </message>
+    <message>
+        <source>Movie %1</source>
+        <translation>Filme %1</translation>
+    </message>
+    <message>
+        <source>Exported %1: %2 frames in %3 s</source>
+        <translation>%1 exportado: %2 quadros em %3 s</translation>
+    </message>
+    <message>
+        <source>The movie %1 was cancelled.</source>
+        <translation>O filme %1 foi cancelado.</translation>
+    </message>
+    <message>
+        <source>Export to ParaView</source>
+        <translation>Exportar para o ParaView</translation>
+    </message>
+    <message>
+        <source>Exported to ParaView in %1: run &quot;pvpython %2&quot; (or pvbatch, or mpiexec -n N pvbatch, with --screenshot out.png).</source>
+        <translation>Exportado para o ParaView em %1: execute &quot;pvpython %2&quot; (ou pvbatch, ou mpiexec -n N pvbatch, com --screenshot saida.png).</translation>
+    </message>
+    <message>
+        <source>ParaView does not get: %1.</source>
+        <translation>O ParaView não recebe: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::FieldSelector</name>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>The field the transfer function, its histogram, boundary emphasis, the slice views and the probe use</source>
+        <translation>O campo que a função de transferência, seu histograma, a ênfase de fronteiras, as fatias e a sonda usam</translation>
+    </message>
+    <message>
+        <source> Field </source>
+        <translation> Campo </translation>
+    </message>
+    <message>
+        <source>field %1</source>
+        <translation>campo %1</translation>
+    </message>
+</context>
+<context>
     <name>tfd::app::JobProgressWidget</name>
     <message>
         <source>Cancel</source>
@@ -1149,10 +1263,6 @@
     <message>
         <source>&amp;Open Volume...</source>
         <translation>&amp;Abrir volume...</translation>
-    </message>
-    <message>
-        <source>Open Volume</source>
-        <translation>Abrir volume</translation>
     </message>
     <message>
         <source>Open &amp;Sample Volume</source>
@@ -1211,30 +1321,6 @@
         <translation>E&amp;xibir</translation>
     </message>
     <message>
-        <source>&amp;Reset Camera</source>
-        <translation>&amp;Redefinir câmera</translation>
-    </message>
-    <message>
-        <source>&amp;Shading</source>
-        <translation>&amp;Sombreamento</translation>
-    </message>
-    <message>
-        <source>&amp;Clipping Plane</source>
-        <translation>Plano de &amp;corte</translation>
-    </message>
-    <message>
-        <source>Ctrl+drag in the view sweeps the plane</source>
-        <translation>Ctrl+arrastar na vista desloca o plano</translation>
-    </message>
-    <message>
-        <source>Enable clipping plane</source>
-        <translation>Ativar plano de corte</translation>
-    </message>
-    <message>
-        <source>Disable clipping plane</source>
-        <translation>Desativar plano de corte</translation>
-    </message>
-    <message>
         <source>Undo History</source>
         <translation>Histórico de desfazer</translation>
     </message>
@@ -1259,32 +1345,12 @@
         <translation>Sobre o &amp;Qt</translation>
     </message>
     <message>
-        <source>Opening %1...</source>
-        <translation>Abrindo %1...</translation>
-    </message>
-    <message>
-        <source>Opening %1</source>
-        <translation>Abrindo %1</translation>
-    </message>
-    <message>
-        <source>Opening %1 was cancelled.</source>
-        <translation>A abertura de %1 foi cancelada.</translation>
-    </message>
-    <message>
         <source>%1 x %2 x %3 %4</source>
         <translation>%1 x %2 x %3 %4</translation>
     </message>
     <message>
         <source>Opened %1</source>
         <translation>Aberto: %1</translation>
-    </message>
-    <message>
-        <source>Session saved to %1</source>
-        <translation>Sessão salva em %1</translation>
-    </message>
-    <message>
-        <source>%1: the session names no volume.</source>
-        <translation>%1: a sessão não indica nenhum volume.</translation>
     </message>
     <message>
         <source>No volume</source>
@@ -1299,36 +1365,12 @@
         <translation>%1%2 - TF Designer</translation>
     </message>
     <message>
-        <source>Export Image</source>
-        <translation>Exportar imagem</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>Imagens PNG (*.png)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>Exported %1 (%2 x %3)</source>
-        <translation>Exportado %1 (%2 x %3)</translation>
-    </message>
-    <message>
         <source>About TF Designer</source>
         <translation>Sobre o TF Designer</translation>
     </message>
     <message>
         <source>&lt;h3&gt;TF Designer %1&lt;/h3&gt;&lt;p&gt;Design transfer functions for direct volume rendering: a gallery generated by boundary emphasis and evolved by picking parents, a manual editor, a history tree, and self-organizing maps for multi-attribute data.&lt;/p&gt;&lt;p&gt;Renderer: %2&lt;/p&gt;</source>
         <translation>&lt;h3&gt;TF Designer %1&lt;/h3&gt;&lt;p&gt;Projete funções de transferência para visualização volumétrica direta: uma galeria gerada por ênfase de fronteiras e evoluída pela escolha de pais, um editor manual, uma árvore de histórico e mapas auto-organizáveis para dados multiatributo.&lt;/p&gt;&lt;p&gt;Renderizador: %2&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Unsaved Changes</source>
-        <translation>Alterações não salvas</translation>
-    </message>
-    <message>
-        <source>The transfer function has changed since the session was last saved. Save the session first?</source>
-        <translation>A função de transferência mudou desde que a sessão foi salva. Salvar a sessão primeiro?</translation>
     </message>
     <message>
         <source>&amp;Import Transfer Function...</source>
@@ -1347,58 +1389,6 @@
         <translation>Exportar função de transferência</translation>
     </message>
     <message>
-        <source>%1 is not the volume this session was made with (its checksum differs). Apply the session&apos;s transfer functions to it anyway?</source>
-        <translation>%1 não é o volume com que esta sessão foi feita (a soma de verificação difere). Aplicar as funções de transferência da sessão mesmo assim?</translation>
-    </message>
-    <message>
-        <source>Recovered the autosaved work.</source>
-        <translation>O trabalho salvo automaticamente foi recuperado.</translation>
-    </message>
-    <message>
-        <source>Session %1 opened</source>
-        <translation>Sessão %1 aberta</translation>
-    </message>
-    <message>
-        <source>Import %1</source>
-        <translation>Importar %1</translation>
-    </message>
-    <message>
-        <source>Imported %1</source>
-        <translation>Importado: %1</translation>
-    </message>
-    <message>
-        <source>Exported %1</source>
-        <translation>Exportado: %1</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>Falha no salvamento automático: %1</translation>
-    </message>
-    <message>
-        <source>Recover Work</source>
-        <translation>Recuperar trabalho</translation>
-    </message>
-    <message>
-        <source>TF Designer did not close normally. Recover the work autosaved at %1?</source>
-        <translation>O TF Designer não foi fechado normalmente. Recuperar o trabalho salvo automaticamente em %1?</translation>
-    </message>
-    <message>
-        <source>Where is %1 now?</source>
-        <translation>Onde está %1 agora?</translation>
-    </message>
-    <message>
-        <source>&amp;Pre-integration</source>
-        <translation>&amp;Pré-integração</translation>
-    </message>
-    <message>
-        <source>Integrate the TF between samples: thin TF features show without rings</source>
-        <translation>Integrar a FT entre amostras: detalhes finos da FT aparecem sem anéis</translation>
-    </message>
-    <message>
-        <source>High-Quality &amp;Map TFs</source>
-        <translation>&amp;FTs de Mapa em Alta Qualidade</translation>
-    </message>
-    <message>
         <source>Open Volume (several files: one multi-field volume)</source>
         <translation>Abrir volume (vários arquivos: um volume de vários campos)</translation>
     </message>
@@ -1411,51 +1401,6 @@
         <translation>Abrir pasta DICOM (exportação de PACS, CD ou USB)</translation>
     </message>
     <message>
-        <source>Opened with Notes</source>
-        <translation>Aberto com observações</translation>
-    </message>
-    <message>
-        <source>%1 was opened; please note:</source>
-        <translation>%1 foi aberto; observe:</translation>
-    </message>
-    <message>
-        <source>Looking for DICOM series in %1...</source>
-        <translation>Procurando séries DICOM em %1...</translation>
-    </message>
-    <message>
-        <source>Scanning %1</source>
-        <translation>Varrendo %1</translation>
-    </message>
-    <message>
-        <source>Scanning %1 was cancelled.</source>
-        <translation>A varredura de %1 foi cancelada.</translation>
-    </message>
-    <message>
-        <source>Open DICOM</source>
-        <translation>Abrir DICOM</translation>
-    </message>
-    <message>
-        <source>%1 holds no DICOM series that can be opened (%2 files skipped).
-%3</source>
-        <translation>%1 não contém série DICOM que possa ser aberta (%2 arquivos ignorados).
-%3</translation>
-    </message>
-    <message>
-        <source>series %1</source>
-        <translation>série %1</translation>
-    </message>
-    <message>
-        <source>Opening was cancelled.</source>
-        <translation>A abertura foi cancelada.</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n file(s) in the folder were skipped (File &gt; Open DICOM Folder lists them).</source>
-        <translation>
-            <numerusform>%n arquivo da pasta foi ignorado (Arquivo &gt; Abrir pasta DICOM o lista).</numerusform>
-            <numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform>
-        </translation>
-    </message>
-    <message>
         <source>Slices (MPR)</source>
         <translation>Fatias (MPR)</translation>
     </message>
@@ -1464,64 +1409,8 @@
         <translation>Renderização</translation>
     </message>
     <message>
-        <source>Standard &amp;Views</source>
-        <translation>&amp;Vistas padrão</translation>
-    </message>
-    <message>
-        <source>&amp;Anterior</source>
-        <translation>&amp;Anterior</translation>
-    </message>
-    <message>
-        <source>&amp;Posterior</source>
-        <translation>&amp;Posterior</translation>
-    </message>
-    <message>
-        <source>&amp;Left</source>
-        <translation>&amp;Esquerda</translation>
-    </message>
-    <message>
-        <source>&amp;Right</source>
-        <translation>&amp;Direita</translation>
-    </message>
-    <message>
-        <source>&amp;Superior</source>
-        <translation>&amp;Superior</translation>
-    </message>
-    <message>
-        <source>&amp;Inferior</source>
-        <translation>&amp;Inferior</translation>
-    </message>
-    <message>
-        <source>P&amp;erspective Projection</source>
-        <translation>Projeção em p&amp;erspectiva</translation>
-    </message>
-    <message>
-        <source>Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
-        <translation>TFs de mapa (consultadas pelas coordenadas no mapa de cada voxel): avalia a TF em cada voxel e sombreia com o gradiente de opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
-    </message>
-    <message>
         <source>Reset &amp;Layout</source>
         <translation>Restaurar &amp;Layout</translation>
-    </message>
-    <message>
-        <source>Field</source>
-        <translation>Campo</translation>
-    </message>
-    <message>
-        <source> Field </source>
-        <translation> Campo </translation>
-    </message>
-    <message>
-        <source>The field the transfer function, its histogram, boundary emphasis, the slice views and the probe use</source>
-        <translation>O campo que a função de transferência, seu histograma, a ênfase de fronteiras, as fatias e a sonda usam</translation>
-    </message>
-    <message>
-        <source>field %1</source>
-        <translation>campo %1</translation>
-    </message>
-    <message>
-        <source>The state of the plugin &quot;%1&quot; is kept unchanged: the plugin is not loaded.</source>
-        <translation>O estado do plugin &quot;%1&quot; é mantido inalterado: o plugin não está carregado.</translation>
     </message>
     <message>
         <source>Dismiss</source>
@@ -1538,62 +1427,6 @@
     <message>
         <source>Export to ParaView: choose a folder</source>
         <translation>Exportar para o ParaView: escolha uma pasta</translation>
-    </message>
-    <message>
-        <source>%1 holds %2 colour maps. Import:</source>
-        <translation>%1 contém %2 mapas de cores. Importar:</translation>
-    </message>
-    <message>
-        <source>Import %1 from %2</source>
-        <translation>Importar %1 de %2</translation>
-    </message>
-    <message>
-        <source>Exported %1; the format cannot hold: %2.</source>
-        <translation>%1 exportado; o formato não comporta: %2.</translation>
-    </message>
-    <message>
-        <source>Export Movie</source>
-        <translation>Exportar Filme</translation>
-    </message>
-    <message>
-        <source>MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;PNG frames (a folder name)</source>
-        <translation>Vídeo MP4, H.264 (*.mp4);;Vídeo WebM, VP9 (*.webm);;Quadros PNG (um nome de pasta)</translation>
-    </message>
-    <message>
-        <source>Movie %1</source>
-        <translation>Filme %1</translation>
-    </message>
-    <message>
-        <source>Exported %1: %2 frames in %3 s</source>
-        <translation>%1 exportado: %2 quadros em %3 s</translation>
-    </message>
-    <message>
-        <source>The movie %1 was cancelled.</source>
-        <translation>O filme %1 foi cancelado.</translation>
-    </message>
-    <message>
-        <source>Export to ParaView</source>
-        <translation>Exportar para o ParaView</translation>
-    </message>
-    <message>
-        <source>Exported to ParaView in %1: run &quot;pvpython %2&quot; (or pvbatch, or mpiexec -n N pvbatch, with --screenshot out.png).</source>
-        <translation>Exportado para o ParaView em %1: execute &quot;pvpython %2&quot; (ou pvbatch, ou mpiexec -n N pvbatch, com --screenshot saida.png).</translation>
-    </message>
-    <message>
-        <source>ParaView does not get: %1.</source>
-        <translation>O ParaView não recebe: %1.</translation>
-    </message>
-    <message>
-        <source>Imported %1 with its shading: %2, ambient %3, diffuse %4, specular %5, power %6 (View &gt; Rendering).</source>
-        <translation>%1 importado com seu sombreamento: %2, ambiente %3, difusa %4, especular %5, expoente %6 (Exibir &gt; Renderização).</translation>
-    </message>
-    <message>
-        <source>on</source>
-        <translation>ligado</translation>
-    </message>
-    <message>
-        <source>off</source>
-        <translation>desligado</translation>
     </message>
     <message>
         <source>&amp;Memory...</source>
@@ -1929,6 +1762,69 @@ Clique duplo: plano de corte aqui.</translation>
     </message>
 </context>
 <context>
+    <name>tfd::app::SessionController</name>
+    <message>
+        <source>Open Session</source>
+        <translation>Abrir sessão</translation>
+    </message>
+    <message>
+        <source>%1 is not the volume this session was made with (its checksum differs). Apply the session&apos;s transfer functions to it anyway?</source>
+        <translation>%1 não é o volume com que esta sessão foi feita (a soma de verificação difere). Aplicar as funções de transferência da sessão mesmo assim?</translation>
+    </message>
+    <message>
+        <source>The state of the plugin &quot;%1&quot; is kept unchanged: the plugin is not loaded.</source>
+        <translation>O estado do plugin &quot;%1&quot; é mantido inalterado: o plugin não está carregado.</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved work.</source>
+        <translation>O trabalho salvo automaticamente foi recuperado.</translation>
+    </message>
+    <message>
+        <source>Session %1 opened</source>
+        <translation>Sessão %1 aberta</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Falha no salvamento automático: %1</translation>
+    </message>
+    <message>
+        <source>Recover Work</source>
+        <translation>Recuperar trabalho</translation>
+    </message>
+    <message>
+        <source>TF Designer did not close normally. Recover the work autosaved at %1?</source>
+        <translation>O TF Designer não foi fechado normalmente. Recuperar o trabalho salvo automaticamente em %1?</translation>
+    </message>
+    <message>
+        <source>Save Session</source>
+        <translation>Salvar sessão</translation>
+    </message>
+    <message>
+        <source>Session saved to %1</source>
+        <translation>Sessão salva em %1</translation>
+    </message>
+    <message>
+        <source>%1: the session names no volume.</source>
+        <translation>%1: a sessão não indica nenhum volume.</translation>
+    </message>
+    <message>
+        <source>Where is %1 now?</source>
+        <translation>Onde está %1 agora?</translation>
+    </message>
+    <message>
+        <source>Unsaved Changes</source>
+        <translation>Alterações não salvas</translation>
+    </message>
+    <message>
+        <source>The transfer function has changed since the session was last saved. Save the session first?</source>
+        <translation>A função de transferência mudou desde que a sessão foi salva. Salvar a sessão primeiro?</translation>
+    </message>
+    <message>
+        <source>TF Designer sessions (*.tfds)</source>
+        <translation>Sessões do TF Designer (*.tfds)</translation>
+    </message>
+</context>
+<context>
     <name>tfd::app::SliceView</name>
     <message>
         <source>%1  %2 / %3</source>
@@ -1937,6 +1833,145 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Clip at the %1 slice</source>
         <translation>Cortar na fatia %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::ViewActions</name>
+    <message>
+        <source>&amp;Reset Camera</source>
+        <translation>&amp;Redefinir câmera</translation>
+    </message>
+    <message>
+        <source>&amp;Shading</source>
+        <translation>&amp;Sombreamento</translation>
+    </message>
+    <message>
+        <source>&amp;Pre-integration</source>
+        <translation>&amp;Pré-integração</translation>
+    </message>
+    <message>
+        <source>Integrate the TF between samples: thin TF features show without rings</source>
+        <translation>Integrar a FT entre amostras: detalhes finos da FT aparecem sem anéis</translation>
+    </message>
+    <message>
+        <source>High-Quality &amp;Map TFs</source>
+        <translation>&amp;FTs de Mapa em Alta Qualidade</translation>
+    </message>
+    <message>
+        <source>Map TFs (looked up through per-voxel map coordinates): evaluate the TF at every voxel and shade with the opacity gradient (slower to update; the live preview keeps the fast path)</source>
+        <translation>TFs de mapa (consultadas pelas coordenadas no mapa de cada voxel): avalia a TF em cada voxel e sombreia com o gradiente de opacidade (mais lento para atualizar; a pré-visualização ao vivo mantém o caminho rápido)</translation>
+    </message>
+    <message>
+        <source>&amp;Clipping Plane</source>
+        <translation>Plano de &amp;corte</translation>
+    </message>
+    <message>
+        <source>Ctrl+drag in the view sweeps the plane</source>
+        <translation>Ctrl+arrastar na vista desloca o plano</translation>
+    </message>
+    <message>
+        <source>Enable clipping plane</source>
+        <translation>Ativar plano de corte</translation>
+    </message>
+    <message>
+        <source>Disable clipping plane</source>
+        <translation>Desativar plano de corte</translation>
+    </message>
+    <message>
+        <source>Standard &amp;Views</source>
+        <translation>&amp;Vistas padrão</translation>
+    </message>
+    <message>
+        <source>&amp;Anterior</source>
+        <translation>&amp;Anterior</translation>
+    </message>
+    <message>
+        <source>&amp;Posterior</source>
+        <translation>&amp;Posterior</translation>
+    </message>
+    <message>
+        <source>&amp;Left</source>
+        <translation>&amp;Esquerda</translation>
+    </message>
+    <message>
+        <source>&amp;Right</source>
+        <translation>&amp;Direita</translation>
+    </message>
+    <message>
+        <source>&amp;Superior</source>
+        <translation>&amp;Superior</translation>
+    </message>
+    <message>
+        <source>&amp;Inferior</source>
+        <translation>&amp;Inferior</translation>
+    </message>
+    <message>
+        <source>P&amp;erspective Projection</source>
+        <translation>Projeção em p&amp;erspectiva</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::VolumeOpener</name>
+    <message>
+        <source>Opened with Notes</source>
+        <translation>Aberto com observações</translation>
+    </message>
+    <message>
+        <source>%1 was opened; please note:</source>
+        <translation>%1 foi aberto; observe:</translation>
+    </message>
+    <message>
+        <source>Opening %1...</source>
+        <translation>Abrindo %1...</translation>
+    </message>
+    <message>
+        <source>Opening %1</source>
+        <translation>Abrindo %1</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled.</source>
+        <translation>A abertura de %1 foi cancelada.</translation>
+    </message>
+    <message>
+        <source>Open Volume</source>
+        <translation>Abrir volume</translation>
+    </message>
+    <message>
+        <source>Looking for DICOM series in %1...</source>
+        <translation>Procurando séries DICOM em %1...</translation>
+    </message>
+    <message>
+        <source>Scanning %1</source>
+        <translation>Varrendo %1</translation>
+    </message>
+    <message>
+        <source>Scanning %1 was cancelled.</source>
+        <translation>A varredura de %1 foi cancelada.</translation>
+    </message>
+    <message>
+        <source>Open DICOM</source>
+        <translation>Abrir DICOM</translation>
+    </message>
+    <message>
+        <source>%1 holds no DICOM series that can be opened (%2 files skipped).
+%3</source>
+        <translation>%1 não contém série DICOM que possa ser aberta (%2 arquivos ignorados).
+%3</translation>
+    </message>
+    <message>
+        <source>series %1</source>
+        <translation>série %1</translation>
+    </message>
+    <message>
+        <source>Opening was cancelled.</source>
+        <translation>A abertura foi cancelada.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n file(s) in the folder were skipped (File &gt; Open DICOM Folder lists them).</source>
+        <translation>
+            <numerusform>%n arquivo da pasta foi ignorado (Arquivo &gt; Abrir pasta DICOM o lista).</numerusform>
+            <numerusform>%n arquivos da pasta foram ignorados (Arquivo &gt; Abrir pasta DICOM os lista).</numerusform>
+        </translation>
     </message>
 </context>
 <context>
