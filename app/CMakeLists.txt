@@ -26,6 +26,7 @@ qt_add_library(tfdesigner_shell STATIC
   RawImportDialog.cpp RawImportDialog.h
   SessionController.cpp SessionController.h
   Translations.cpp Translations.h
+  UserGuideDialog.cpp UserGuideDialog.h
   UserMessages.h
   ViewActions.cpp ViewActions.h
   VolumeOpener.cpp VolumeOpener.h
@@ -33,6 +34,8 @@ qt_add_library(tfdesigner_shell STATIC
   WorkspaceLayout.cpp WorkspaceLayout.h
   render/GlThumbnailService.cpp render/GlThumbnailService.h)
 target_include_directories(tfdesigner_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Help > User Guide reads the sources' docs/ in a build tree (the package installs them).
+target_compile_definitions(tfdesigner_shell PRIVATE TFD_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 # Target-based resources: Qt links them as objects, so a static library's resources are not lost.
 qt_add_resources(tfdesigner_shell tfdesigner_resources PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/icons/tfdesigner.svg)

@@ -53,11 +53,11 @@ bool Exporter::importTransferFunction(const QString& path) {
         settings.lighting.shininess = shading->power;
         m_view.setSettings(settings);
         m_messages.showNotice(tr("Imported %1 with its shading: %2, ambient %3, diffuse %4, specular %5, power %6 (View > Rendering).")
-                       .arg(QFileInfo(path).fileName(), shading->shade ? tr("on") : tr("off"))
-                       .arg(double(shading->ambient))
-                       .arg(double(shading->diffuse))
-                       .arg(double(shading->specular))
-                       .arg(double(shading->power)));
+                                  .arg(QFileInfo(path).fileName(), shading->shade ? tr("on") : tr("off"))
+                                  .arg(double(shading->ambient))
+                                  .arg(double(shading->diffuse))
+                                  .arg(double(shading->specular))
+                                  .arg(double(shading->power)));
     }
     m_messages.showStatus(tr("Imported %1").arg(path), 5000);
     return true;
@@ -69,22 +69,30 @@ bool Exporter::exportTransferFunction(const QString& path) {
     const gl::RenderSettings& settings = m_view.settings();
     const SlicerShading shading{settings.shading, settings.lighting.ambient, settings.lighting.diffuse, settings.lighting.specular,
                                 settings.lighting.shininess};
-    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error, std::nullopt, &shading)) {
+    // Classified over the open volume: a plugin's kind with one colour per value goes to other
+    // tools' formats as its 1D table.
+    std::optional<ClassifyContext> context;
+    if (m_doc.volume()) context.emplace(ClassifyContext{*m_doc.volume(), &m_doc.derived()});
+    const ClassifyContext* classify = context ? &*context : nullptr;
+    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error, std::nullopt, &shading, classify)) {
         m_messages.showError(tr("Export Transfer Function"), error);
         return false;
     }
     m_messages.showStatus(tr("Exported %1").arg(path), 5000);
     // What the other tool's format could not keep, said where the user looks, until dismissed.
     const auto format = TfFormats::formatForPath(path);
-    const QStringList lost = format ? TfFormats::lostIn(m_doc.transferFunction(), *format) : QStringList{};
+    const QStringList lost = format ? TfFormats::lostIn(m_doc.transferFunction(), *format, classify) : QStringList{};
     if (!lost.isEmpty()) {
         m_messages.showNotice(tr("Exported %1; the format cannot hold: %2.").arg(QFileInfo(path).fileName(), lost.join(QStringLiteral("; "))));
     }
     return true;
 }
 
+// Offered for every TF with one colour per value, of whichever kind (its classification says).
+bool Exporter::hasLegend() const { return m_doc.volume() && legendTable(m_doc.transferFunction(), *m_doc.volume()).has_value(); }
+
 void Exporter::exportImage() {
-    ExportImageDialog options(m_view.size(), m_doc.transferFunction1D() != nullptr, m_dialogParent);
+    ExportImageDialog options(m_view.size(), hasLegend(), m_dialogParent);
     if (options.exec() != QDialog::Accepted) return;
     const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Image"), QStringLiteral("tfdesigner.png"), tr("PNG images (*.png)"));
     if (!path.isEmpty()) exportImageTo(path, options.imageSize(), options.legend());
@@ -104,7 +112,7 @@ bool Exporter::exportImageTo(const QString& path, QSize size, bool legend) {
 
 void Exporter::exportMovie() {
     if (!m_doc.volume()) return;
-    MovieDialog options(m_view.size(), int(m_doc.history()->nodeIds().size()), m_doc.transferFunction1D() != nullptr, m_dialogParent);
+    MovieDialog options(m_view.size(), int(m_doc.history()->nodeIds().size()), hasLegend(), m_dialogParent);
     if (options.exec() != QDialog::Accepted) return;
     const QString path = QFileDialog::getSaveFileName(m_dialogParent, tr("Export Movie"), QStringLiteral("tfdesigner.mp4"),
                                                       tr("MP4 video, H.264 (*.mp4);;WebM video, VP9 (*.webm);;PNG frames (a folder name)"));
@@ -133,8 +141,7 @@ int Exporter::exportMovieTo(const QString& path, MovieRequest request) {
         },
         [this, path](const JobOutcome& outcome, std::optional<MovieResult>& result) {
             if (outcome.status == JobOutcome::Status::Finished && result) {
-                m_messages.showStatus(tr("Exported %1: %2 frames in %3 s").arg(path).arg(result->frames).arg(result->totalSeconds, 0, 'f', 1),
-                                         8000);
+                m_messages.showStatus(tr("Exported %1: %2 frames in %3 s").arg(path).arg(result->frames).arg(result->totalSeconds, 0, 'f', 1), 8000);
                 emit movieExported(path, true);
             } else {
                 if (outcome.status == JobOutcome::Status::Failed)

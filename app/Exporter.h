@@ -42,6 +42,8 @@ signals:
     void movieExported(const QString& path, bool written);
 
 private:
+    bool hasLegend() const;
+
     Document& m_doc;
     VolumeView& m_view;
     JobRunner& m_jobs;

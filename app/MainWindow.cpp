@@ -8,6 +8,7 @@
 #include "PreferencesDialog.h"
 #include "RenderSettingsPanel.h"
 #include "SessionController.h"
+#include "UserGuideDialog.h"
 #include "ViewActions.h"
 #include "VolumeOpener.h"
 #include "VolumeView.h"
@@ -199,6 +200,9 @@ void MainWindow::createActions() {
     plugins->addAction(tr("&About Plugins..."), this, [this] { AboutPluginsDialog(m_plugins, this).exec(); });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* guide = help->addAction(tr("&User Guide"), this, [this] { UserGuideDialog::showBeside(this); });
+    guide->setObjectName(QStringLiteral("userGuideAction"));
+    guide->setShortcut(QKeySequence::HelpContents);
     help->addAction(tr("&Memory..."), this, &MainWindow::showMemory);
     help->addAction(tr("&About TF Designer"), this, &MainWindow::showAbout);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);

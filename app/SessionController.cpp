@@ -71,6 +71,15 @@ void SessionController::apply(const QString& path) {
     }
     for (auto it = m_unloadedPluginStates.begin(); it != m_unloadedPluginStates.end(); ++it)
         notes << tr("The state of the plugin \"%1\" is kept unchanged: the plugin is not loaded.").arg(it.key());
+    // Which plugin a kept-unchanged TF needs, and what became of it (the plugins' "kinds").
+    QStringList missingKinds;
+    auto noteKind = [&](const TransferFunction& tf) {
+        if (!TransferFunction::isKindRegistered(tf.kind()) && !missingKinds.contains(tf.kind())) missingKinds << tf.kind();
+    };
+    noteKind(m_doc.transferFunction());
+    for (int id : m_doc.history()->nodeIds())
+        if (const HistoryNode* node = m_doc.history()->node(id); node && node->tf) noteKind(*node->tf);
+    for (const QString& kind : std::as_const(missingKinds)) notes << m_plugins.explainMissingKind(kind);
     m_notes = notes;
     if (!notes.isEmpty()) {
         notes.removeDuplicates();
@@ -112,7 +121,7 @@ bool SessionController::autosaveNow() {
 bool SessionController::offerRecovery() {
     const QStringList files = Session::orphanedRecoveryFiles();
     if (files.isEmpty()) return false;
-    const QString newest = files.first();
+    const QString& newest = files.first();
     const QString policy = qEnvironmentVariable("TFD_RECOVERY");
     bool accept = policy == QLatin1String("accept");
     if (policy.isEmpty()) {
@@ -171,8 +180,8 @@ bool SessionController::mayClose() {
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Cancel) return false;
     if (answer == QMessageBox::Discard) return true;
-    const QString path =
-        m_path.isEmpty() ? QFileDialog::getSaveFileName(m_dialogParent, tr("Save Session"), {}, tr("TF Designer sessions (*.tfds)")) : m_path;
+    const QString path = m_path.isEmpty() ? QFileDialog::getSaveFileName(m_dialogParent, tr("Save Session"), {}, tr("TF Designer sessions (*.tfds)"))
+                                          : m_path;
     return !path.isEmpty() && save(path);
 }
 

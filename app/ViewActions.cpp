@@ -60,7 +60,8 @@ void ViewActions::addTo(QMenu* menu, VolumeView* view, Document* doc) {
         c.perspective = on;
         doc->setCamera(c);
     });
-    QObject::connect(doc, &Document::viewStateChanged, perspective, [doc, perspective] { perspective->setChecked(doc->viewState().camera.perspective); });
+    QObject::connect(doc, &Document::viewStateChanged, perspective,
+                     [doc, perspective] { perspective->setChecked(doc->viewState().camera.perspective); });
 }
 
 }  // namespace tfd::app

@@ -34,7 +34,8 @@ void VolumeOpener::fail(const QString& title, const QString& why) {
 void VolumeOpener::showImportWarnings(const QString& source, const Volume& volume) {
     // Not modal: the volume is open and usable; the notice says what was done to it.
     auto* box = new QMessageBox(QMessageBox::Information, tr("Opened with Notes"),
-                                tr("%1 was opened; please note:").arg(QFileInfo(VolumeIO::pathOf(source)).fileName()), QMessageBox::Close, m_dialogParent);
+                                tr("%1 was opened; please note:").arg(QFileInfo(VolumeIO::pathOf(source)).fileName()), QMessageBox::Close,
+                                m_dialogParent);
     box->setObjectName(QStringLiteral("importWarnings"));
     box->setInformativeText(QStringLiteral("\u2022 ") + volume.warnings.join(QStringLiteral("\n\u2022 ")));
     box->setAttribute(Qt::WA_DeleteOnClose);
@@ -120,7 +121,7 @@ void VolumeOpener::scanDicom(const QString& path) {
         });
 }
 
-void VolumeOpener::openScannedSeries(const QString& path, std::shared_ptr<const dicom::ScanResult> scan, int index) {
+void VolumeOpener::openScannedSeries(const QString& path, const std::shared_ptr<const dicom::ScanResult>& scan, int index) {
     if (m_loadJob) m_jobs.cancel(m_loadJob);
     const QString source = VolumeIO::dicomSeriesSource(path, index);
     const dicom::Series& series = scan->series[std::size_t(index)];

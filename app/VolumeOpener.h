@@ -41,7 +41,7 @@ signals:
 
 private:
     void scanDicom(const QString& path);
-    void openScannedSeries(const QString& path, std::shared_ptr<const dicom::ScanResult> scan, int index);
+    void openScannedSeries(const QString& path, const std::shared_ptr<const dicom::ScanResult>& scan, int index);
     void fail(const QString& title, const QString& why);
     // What the import did to the volume (resampled, skipped files, ...), in a non-modal box.
     void showImportWarnings(const QString& source, const Volume& volume);

@@ -58,6 +58,10 @@ foreach(package_component tfdesigner:runtime tfdesigner-dev:dev)
   install(FILES "${tfd_debian}/copyright" "${CMAKE_CURRENT_BINARY_DIR}/changelog.gz" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${package}
           COMPONENT ${component})
 endforeach()
+# The user guide and the guides it links to, with their screenshots: Help > User Guide shows them.
+file(GLOB tfd_user_docs "${PROJECT_SOURCE_DIR}/docs/*.md")
+install(FILES ${tfd_user_docs} DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tfdesigner COMPONENT runtime)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/docs/screenshots" DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/tfdesigner COMPONENT runtime)
 install(FILES "${tfd_debian}/tfdesigner.lintian-overrides" DESTINATION ${CMAKE_INSTALL_DATADIR}/lintian/overrides RENAME tfdesigner
         COMPONENT runtime)
 install(FILES org.tfdesigner.TFDesigner.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo COMPONENT runtime)

@@ -448,6 +448,46 @@
         <source>initialization failed with an unknown exception</source>
         <translation>falha na inicialização com uma exceção desconhecida</translation>
     </message>
+    <message>
+        <source>metadata has a malformed dependency (&quot;%1&quot; version &quot;%2&quot;): each needs an &quot;id&quot; and a &quot;version&quot;</source>
+        <translation>os metadados têm uma dependência malformada (&quot;%1&quot; versão &quot;%2&quot;): cada uma precisa de &quot;id&quot; e &quot;version&quot;</translation>
+    </message>
+    <message>
+        <source>metadata &quot;kinds&quot; holds an empty name</source>
+        <translation>os metadados &quot;kinds&quot; contêm um nome vazio</translation>
+    </message>
+    <message>
+        <source>needs the plugin &quot;%1&quot; (version %2), which is not installed</source>
+        <translation>precisa do plugin &quot;%1&quot; (versão %2), que não está instalado</translation>
+    </message>
+    <message>
+        <source>needs the plugin &quot;%1&quot; version %2; version %3 is installed (compatible back to %4)</source>
+        <translation>precisa do plugin &quot;%1&quot; versão %2; a versão %3 está instalada (compatível até a %4)</translation>
+    </message>
+    <message>
+        <source>needs the plugin &quot;%1&quot;, which failed to load: %2</source>
+        <translation>precisa do plugin &quot;%1&quot;, que não pôde ser carregado: %2</translation>
+    </message>
+    <message>
+        <source>its dependencies form a cycle (it needs %1, which need it in turn)</source>
+        <translation>suas dependências formam um ciclo (ele precisa de %1, que por sua vez precisam dele)</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; (%2, %3)</source>
+        <translation>&quot;%1&quot; (%2, %3)</translation>
+    </message>
+    <message>
+        <source>The transfer function kind &quot;%1&quot; is provided by the plugin %2, which failed to load: %3</source>
+        <translation>O tipo de função de transferência &quot;%1&quot; é fornecido pelo plugin %2, que não pôde ser carregado: %3</translation>
+    </message>
+    <message>
+        <source>The transfer function kind &quot;%1&quot; is declared by the plugin %2, which is loaded but did not register it.</source>
+        <translation>O tipo de função de transferência &quot;%1&quot; é declarado pelo plugin %2, que está carregado mas não o registrou.</translation>
+    </message>
+    <message>
+        <source>The transfer function kind &quot;%1&quot; is provided by no plugin found in %2.</source>
+        <translation>O tipo de função de transferência &quot;%1&quot; não é fornecido por nenhum plugin encontrado em %2.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::Session</name>
@@ -704,6 +744,10 @@
     <message>
         <source>the data units: positions are stored as fractions of [%1, %2]</source>
         <translation>as unidades dos dados: as posições são guardadas como frações de [%1, %2]</translation>
+    </message>
+    <message>
+        <source>the kind &quot;%1&quot;: it is written as its 1D table (%2 points)</source>
+        <translation>o tipo &quot;%1&quot;: é gravado como sua tabela 1D (%2 pontos)</translation>
     </message>
 </context>
 <context>
@@ -1452,6 +1496,10 @@
         <source>No volume is open.</source>
         <translation>Nenhum volume está aberto.</translation>
     </message>
+    <message>
+        <source>&amp;User Guide</source>
+        <translation>&amp;Guia do Usuário</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MovieDialog</name>
@@ -1833,6 +1881,17 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Clip at the %1 slice</source>
         <translation>Cortar na fatia %1</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::UserGuideDialog</name>
+    <message>
+        <source>TF Designer User Guide</source>
+        <translation>Guia do Usuário do TF Designer</translation>
+    </message>
+    <message>
+        <source>The user guide (USER_GUIDE.md) is not installed here: it is in the package&apos;s share/doc/tfdesigner folder, and in docs/ of the sources.</source>
+        <translation>O guia do usuário (USER_GUIDE.md) não está instalado aqui: ele fica na pasta share/doc/tfdesigner do pacote e em docs/ das fontes.</translation>
     </message>
 </context>
 <context>

@@ -11,7 +11,7 @@
 
 namespace cli {
 
-CliHost::CliHost(QStringList pluginPaths) : m_context(m_doc, m_jobs) {
+CliHost::CliHost(const QStringList& pluginPaths) : m_context(m_doc, m_jobs) {
     if (!pluginPaths.isEmpty()) m_manager.setSearchPaths(pluginPaths);
 }
 

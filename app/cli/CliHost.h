@@ -19,7 +19,7 @@ namespace cli {
 class CliHost final : public tfd::CliContext {
 public:
     // `pluginPaths` empty: the default search paths.
-    explicit CliHost(QStringList pluginPaths);
+    explicit CliHost(const QStringList& pluginPaths);
     ~CliHost() override;
 
     // Loads and initializes the plugins (once).

@@ -122,7 +122,7 @@ QString sourceFrom(const QStringList& paths, const QString& series, const QStrin
         const QStringList parts = raw.split(QLatin1Char(':'));
         QStringList full = {parts.value(0), parts.value(1), parts.value(2, QStringLiteral("little")), parts.value(3, QStringLiteral("0")),
                             parts.value(4, QStringLiteral("1x1x1"))};
-        const QString source = QStringLiteral("raw:") + full.join(QLatin1Char(':')) + QLatin1Char(':') + paths.front();
+        QString source = QStringLiteral("raw:") + full.join(QLatin1Char(':')) + QLatin1Char(':') + paths.front();
         if (!tfd::RawParameters::fromSource(source, nullptr)) {
             *error = text("--raw must be WxHxD:TYPE[:little|big[:HEADERBYTES[:SXxSYxSZ]]], e.g. 256x256x128:uint16:big:0:1x1x2.");
             return {};

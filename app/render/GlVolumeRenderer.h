@@ -63,7 +63,7 @@ RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volum
 class GlVolumeRenderer : protected QOpenGLFunctions_3_3_Core {
 public:
     GlVolumeRenderer();
-    ~GlVolumeRenderer();  // call release() first, with the context current
+    ~GlVolumeRenderer() override;  // call release() first, with the context current
     GlVolumeRenderer(const GlVolumeRenderer&) = delete;
     GlVolumeRenderer& operator=(const GlVolumeRenderer&) = delete;
 

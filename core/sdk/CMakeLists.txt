@@ -15,13 +15,11 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/InteractionState.h
   include/tfd/JobRunner.h
   include/tfd/KindFileFormats.h
-  include/tfd/Parallel.h
   include/tfd/PluginInterface.h
   include/tfd/Presets.h
   include/tfd/SDK.h
   include/tfd/TransferFunction.h
   include/tfd/TransferFunction1D.h
-  include/tfd/Translate.h
   include/tfd/ViewState.h
   include/tfd/Volume.h)
 tfd_core_library(tfcore
@@ -43,6 +41,10 @@ tfd_core_library(tfcore
     src/TransferFunction1D.cpp
     src/ViewState.cpp
     src/Volume.cpp)
+# Helpers the bundled code shares but the SDK does not promise (not installed): the loop splitter
+# and its AVX dispatch macros (Parallel.h), and translation across lupdate contexts (Translate.h).
+target_sources(tfcore PRIVATE internal/tfd/Parallel.h internal/tfd/Translate.h)
+target_include_directories(tfcore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>")
 add_library(TFDesigner::core ALIAS tfcore)
 set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
 tfd_optimise_always(src/Derivatives.cpp src/Classification.cpp)

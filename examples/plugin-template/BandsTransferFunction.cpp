@@ -26,7 +26,7 @@ std::unique_ptr<BandsTransferFunction> BandsTransferFunction::fromJsonBands(cons
     const QJsonArray range = json.value("range").toArray();
     if (range.size() != 2 || !(range[1].toDouble() > range[0].toDouble())) return fail(tr("A bands TF needs a range [min, max] with min < max."));
     std::vector<Band> bands;
-    for (const QJsonValue& v : json.value("bands").toArray()) {
+    for (const auto& v : json.value("bands").toArray()) {
         const QJsonObject o = v.toObject();
         Band b{o.value("centre").toDouble(), o.value("width").toDouble(), QColor(o.value("colour").toString()), float(o.value("opacity").toDouble())};
         if (!(b.width > 0) || !b.colour.isValid() || !(b.opacity >= 0.f && b.opacity <= 1.f))

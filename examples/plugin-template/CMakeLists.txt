@@ -12,7 +12,8 @@ find_package(TFDesigner 0.1 REQUIRED)
 tfd_add_plugin(tfd_example_bands
   METADATA example.json
   SOURCES BandsPlugin.cpp BandsPlugin.h BandsTransferFunction.cpp BandsTransferFunction.h
-          BandsPanel.cpp BandsPanel.h BandsCommand.cpp BandsCommand.h
+          BandsPanel.cpp BandsPanel.h BandsCliCommand.cpp BandsCliCommand.h BandsFileFormat.cpp BandsFileFormat.h
+          EdgeBandsTransferFunction.cpp EdgeBandsTransferFunction.h
   OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/plugins")
 
 # Its tests: the kind against its definition, through the SDK's render contract.
@@ -20,7 +21,8 @@ option(TFD_EXAMPLE_TESTS "Build the example's tests" ON)
 if(TFD_EXAMPLE_TESTS)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   enable_testing()
-  add_executable(test_bands tests/test_bands.cpp BandsTransferFunction.cpp BandsTransferFunction.h)
+  add_executable(test_bands tests/test_bands.cpp BandsTransferFunction.cpp BandsTransferFunction.h BandsFileFormat.cpp BandsFileFormat.h
+                 EdgeBandsTransferFunction.cpp EdgeBandsTransferFunction.h)
   target_include_directories(test_bands PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   set_target_properties(test_bands PROPERTIES AUTOMOC ON)
   target_link_libraries(test_bands PRIVATE TFDesigner::core Qt6::Test)

@@ -1,11 +1,11 @@
 #include "BoundaryPlugin.h"
-#include "BoundaryCommand.h"
+#include "BoundaryCliCommand.h"
 #include "BoundaryPanel.h"
 
 namespace tfd::plugins {
 
 QWidget* BoundaryPlugin::createPanel(QWidget* parent) { return new BoundaryPanel(*m_context, parent); }
 
-std::vector<std::shared_ptr<CliCommand>> BoundaryPlugin::cliCommands() { return {std::make_shared<BoundaryCommand>()}; }
+std::vector<std::shared_ptr<CliCommand>> BoundaryPlugin::cliCommands() { return {std::make_shared<BoundaryCliCommand>()}; }
 
 }  // namespace tfd::plugins

@@ -7,7 +7,7 @@ tfd_optimise_always(method/BoundaryEmphasis.cpp)
 if(TFD_BUILD_APP)
   tfd_add_plugin(tfd_boundary
     METADATA boundary.json
-    SOURCES BoundaryPlugin.cpp BoundaryPlugin.h BoundaryPanel.cpp BoundaryPanel.h BoundaryCommand.cpp BoundaryCommand.h
+    SOURCES BoundaryPlugin.cpp BoundaryPlugin.h BoundaryPanel.cpp BoundaryPanel.h BoundaryCliCommand.cpp BoundaryCliCommand.h
     LIBRARIES tfd_boundary_method)
 endif()
 if(TFD_BUILD_TESTS)

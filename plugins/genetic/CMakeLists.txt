@@ -12,7 +12,7 @@ if(TFD_BUILD_APP)
   target_link_libraries(tfd_genetic_widgets PUBLIC tfd_genetic_method Qt6::Widgets PRIVATE tfd_warnings)
   tfd_add_plugin(tfd_genetic
     METADATA genetic.json
-    SOURCES GeneticPlugin.cpp GeneticPlugin.h GalleryCommand.cpp GalleryCommand.h
+    SOURCES GeneticPlugin.cpp GeneticPlugin.h GalleryCliCommand.cpp GalleryCliCommand.h
     LIBRARIES tfd_genetic_widgets)
 endif()
 if(TFD_BUILD_TESTS)

@@ -273,7 +273,7 @@ void GalleryPanel::withAnalysis(std::function<void(std::shared_ptr<const Boundar
 void GalleryPanel::generate() {
     if (!m_doc.volume() || m_analysing || m_assembly || m_model.level() != 1) return;
     m_rng.seed(seed());
-    withAnalysis([this](std::shared_ptr<const BoundaryAnalysis> analysis) {
+    withAnalysis([this](const std::shared_ptr<const BoundaryAnalysis>& analysis) {
         gallery::SelectionRules rules;
         rules.count = m_count->value();
         // The assembly draws from a generator of its own, seeded from ours.
@@ -328,7 +328,7 @@ void GalleryPanel::moreLikeThis(int index) {
     const GalleryTile t = m_model.tiles()[std::size_t(index)];
     const auto* one = dynamic_cast<const TransferFunction1D*>(t.tf.get());
     if (!one) return evolveWidgets({&m_model.tiles()[std::size_t(index)]}, m_count->value(), tr("Variations of tile %1.").arg(index + 1));
-    withAnalysis([this, t, one = *one, index](std::shared_ptr<const BoundaryAnalysis> analysis) {
+    withAnalysis([this, t, one = *one, index](const std::shared_ptr<const BoundaryAnalysis>& analysis) {
         const gallery::Design design{one, t.emphasis};
         std::vector<gallery::Design> candidates{design};
         auto variations = gallery::variationsOf(design, *analysis, gallery::kCandidatesPerTile * std::max(1, m_count->value() - 1), generation(),
@@ -397,7 +397,7 @@ void GalleryPanel::advance(int generation) {
         std::vector<std::shared_ptr<const TransferFunction>> tfs;
         for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
         m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(gallery::kPreviewSize),
-                                              done([generation](GalleryPanel& p, std::vector<QImage> images) {
+                                              done([generation](GalleryPanel& p, const std::vector<QImage>& images) {
                                                   p.m_assembly->setPreviews(images);
                                                   if (p.m_assembly->previewRequests().empty())
                                                       // Parents keep the thumbnails they had.

@@ -1,5 +1,5 @@
 #include "GeneticPlugin.h"
-#include "GalleryCommand.h"
+#include "GalleryCliCommand.h"
 #include "GalleryPanel.h"
 
 namespace tfd::plugins {
@@ -11,7 +11,7 @@ QWidget* GeneticPlugin::createPanel(QWidget* parent) {
 
 QJsonObject GeneticPlugin::saveState() const { return m_panel ? m_panel->saveState() : QJsonObject(); }
 
-std::vector<std::shared_ptr<CliCommand>> GeneticPlugin::cliCommands() { return {std::make_shared<GalleryCommand>()}; }
+std::vector<std::shared_ptr<CliCommand>> GeneticPlugin::cliCommands() { return {std::make_shared<GalleryCliCommand>()}; }
 
 void GeneticPlugin::restoreState(const QJsonObject& state) {
     if (m_panel) m_panel->restoreState(state);

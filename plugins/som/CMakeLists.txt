@@ -20,7 +20,7 @@ if(TFD_BUILD_APP)
   target_link_libraries(tfd_som_widgets PUBLIC tfd_som_method Qt6::Widgets PRIVATE tfd_warnings)
   tfd_add_plugin(tfd_som
     METADATA som.json
-    SOURCES SomPlugin.cpp SomPlugin.h SomCommands.cpp SomCommands.h
+    SOURCES SomPlugin.cpp SomPlugin.h SomCliCommand.cpp SomCliCommand.h
     LIBRARIES tfd_som_widgets)
 endif()
 if(TFD_BUILD_TESTS)

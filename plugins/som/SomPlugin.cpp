@@ -1,6 +1,6 @@
 #include "SomPlugin.h"
 #include "MapTransferFunction.h"
-#include "SomCommands.h"
+#include "SomCliCommand.h"
 #include "SomPanel.h"
 
 namespace tfd::plugins {
@@ -12,7 +12,7 @@ void SomPlugin::initialize(PluginContext& context) {
 
 void SomPlugin::shutdown() { TransferFunction::unregisterKind(MapTransferFunction::kindName()); }
 
-std::vector<std::shared_ptr<CliCommand>> SomPlugin::cliCommands() { return {std::make_shared<SomCommand>()}; }
+std::vector<std::shared_ptr<CliCommand>> SomPlugin::cliCommands() { return {std::make_shared<SomCliCommand>()}; }
 
 QWidget* SomPlugin::createPanel(QWidget* parent) {
     m_panel = new SomPanel(*m_context, parent);

@@ -11,7 +11,7 @@ if(TFD_BUILD_APP)
   target_link_libraries(tfd_tf2d_widgets PUBLIC tfd_tf2d_method Qt6::Widgets PRIVATE tfd_warnings)
   tfd_add_plugin(tfd_tf2d
     METADATA tf2d.json
-    SOURCES Tf2dPlugin.cpp Tf2dPlugin.h Tf2dCommand.cpp Tf2dCommand.h
+    SOURCES Tf2dPlugin.cpp Tf2dPlugin.h Tf2dCliCommand.cpp Tf2dCliCommand.h
     LIBRARIES tfd_tf2d_widgets)
 endif()
 if(TFD_BUILD_TESTS)

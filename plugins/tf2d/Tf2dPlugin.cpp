@@ -1,5 +1,5 @@
 #include "Tf2dPlugin.h"
-#include "Tf2dCommand.h"
+#include "Tf2dCliCommand.h"
 #include "Tf2dFileFormats.h"
 #include "Tf2dPanel.h"
 #include "TransferFunction2D.h"
@@ -23,6 +23,6 @@ void Tf2dPlugin::restoreState(const QJsonObject& state) {
     if (m_panel) m_panel->restoreState(state);
 }
 
-std::vector<std::shared_ptr<CliCommand>> Tf2dPlugin::cliCommands() { return {std::make_shared<Tf2dCommand>()}; }
+std::vector<std::shared_ptr<CliCommand>> Tf2dPlugin::cliCommands() { return {std::make_shared<Tf2dCliCommand>()}; }
 
 }  // namespace tfd::plugins

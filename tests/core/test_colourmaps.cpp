@@ -101,7 +101,7 @@ struct MapInfo {
 
 std::vector<MapInfo> mapsOf(const QByteArray& json) {
     std::vector<MapInfo> out;
-    for (const QJsonValue& v : QJsonDocument::fromJson(json).array()) {
+    for (const auto& v : QJsonDocument::fromJson(json).array()) {
         const QJsonArray rgb = v.toObject().value("RGBPoints").toArray();
         double lo = HUGE_VAL, hi = -HUGE_VAL;
         for (qsizetype i = 0; i < rgb.size(); i += 4) lo = std::min(lo, rgb[i].toDouble()), hi = std::max(hi, rgb[i].toDouble());

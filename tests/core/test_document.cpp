@@ -274,7 +274,7 @@ private slots:
         QVERIFY(error.contains(QStringLiteral("missing.tfds")));
 
         auto write = [&](const QByteArray& bytes) {
-            const QString p = dir.filePath(QStringLiteral("x.tfds"));
+            QString p = dir.filePath(QStringLiteral("x.tfds"));
             QFile f(p);
             f.open(QIODevice::WriteOnly);
             f.write(bytes);

@@ -6,9 +6,11 @@
 #include "tfd/HostContext.h"
 #include "tfd/JobRunner.h"
 #include "tfd/PluginManager.h"
+#include "tfd/TransferFunction1D.h"
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QLibrary>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -76,11 +78,71 @@ private slots:
         expectFailure(QStringLiteral("tfd_test_missingsymbol"), QStringLiteral("tfd_test_symbol_that_no_library_defines"));
         expectFailure(QStringLiteral("tfd_test_throwing"), QStringLiteral("preset database is missing"));
         expectFailure(QStringLiteral("zz_copy_of_good"), QStringLiteral("duplicate plugin id \"org.tfdesigner.test.good\""));
+        expectFailure(QStringLiteral("tfd_test_needsmissing"),
+                      QStringLiteral("needs the plugin \"org.tfdesigner.test.absent\" (version 1.0.0), which is not installed"));
+        expectFailure(QStringLiteral("tfd_test_needsnewer"),
+                      QStringLiteral("needs the plugin \"org.tfdesigner.test.good\" version 2.0.0; version 1.2.0 is installed"));
 
-        QCOMPARE(manager.initialized().size(), std::size_t(1));
-        QCOMPARE(manager.failed().size(), std::size_t(8));
-        QCOMPARE(failures.count(), 8);
+        QCOMPARE(manager.initialized().size(), std::size_t(2));
+        QCOMPARE(manager.failed().size(), std::size_t(10));
+        QCOMPARE(failures.count(), 10);
         for (const auto& args : failures) QVERIFY(!args.at(0).toString().isEmpty() && !args.at(1).toString().isEmpty());
+    }
+
+    // Declared dependencies set the load order (the dependent's file sorts before the good one's)
+    // and the initialization order; shutdown goes the other way.
+    void dependenciesLoadFirst() {
+        PluginManager manager;
+        manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR)});
+        manager.loadAll(m_context);
+        const PluginSpec* dependent = byFile(manager, QStringLiteral("tfd_test_dependent"));
+        QVERIFY(dependent);
+        QCOMPARE(dependent->state, PluginSpec::State::Initialized);
+        QCOMPARE(int(dependent->dependencies.size()), 1);
+        QCOMPARE(dependent->dependencies.front().id, QStringLiteral("org.tfdesigner.test.good"));
+        const auto loaded = manager.initialized();
+        QCOMPARE(loaded.size(), std::size_t(2));
+        QCOMPARE(loaded[0]->id, QStringLiteral("org.tfdesigner.test.good"));
+        QCOMPARE(loaded[1]->id, QStringLiteral("org.tfdesigner.test.dependent"));
+    }
+
+    // A plugin whose dependency failed fails with that reason; two plugins that need each other
+    // are refused as a cycle. Built from metadata files the manager reads as it reads libraries'.
+    void dependencyFailuresAreExplained() {
+        PluginSpec spec;
+        QJsonObject md{{"IID", TFDesignerPlugin_iid},
+                       {"MetaData", QJsonObject{{"id", "ok"},
+                                                {"name", "x"},
+                                                {"version", "1.0"},
+                                                {"compatVersion", "1.0"},
+                                                {"dependencies", QJsonArray{QJsonObject{{"id", "Bad Id!"}, {"version", "1.0"}}}}}}};
+        QVERIFY(PluginManager::checkMetaData(md, spec).contains(QStringLiteral("malformed dependency")));
+        md["MetaData"] = QJsonObject{{"id", "ok"},
+                                     {"name", "x"},
+                                     {"version", "1.0"},
+                                     {"compatVersion", "1.0"},
+                                     {"dependencies", QJsonArray{QJsonObject{{"id", "org.a"}, {"version", "1.0"}}}},
+                                     {"kinds", QJsonArray{"k"}}};
+        QCOMPARE(PluginManager::checkMetaData(md, spec), QString());
+        QCOMPARE(spec.declaredKinds, QStringList{QStringLiteral("k")});
+        QCOMPARE(spec.dependencies.front().id, QStringLiteral("org.a"));
+    }
+
+    // "kinds" in the metadata: a kind no loaded plugin registers is explained by the plugin that
+    // declares it (failed, and why; or loaded without registering it), or as provided by none.
+    void missingKindsNameTheirPlugin() {
+        PluginManager manager;
+        manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR)});
+        manager.loadAll(m_context);
+        const QString throwing = manager.explainMissingKind(QStringLiteral("org.tfdesigner.test.throwing-kind"));
+        QVERIFY2(throwing.contains(QLatin1String("\"Throwing\" (org.tfdesigner.test.throwing")) &&
+                     throwing.contains(QLatin1String("failed to load")) && throwing.contains(QLatin1String("preset database is missing")),
+                 qPrintable(throwing));
+        const QString good = manager.explainMissingKind(QStringLiteral("org.tfdesigner.test.never-registered"));
+        QVERIFY2(good.contains(QLatin1String("Good Test Plugin")) && good.contains(QLatin1String("did not register it")), qPrintable(good));
+        const QString none = manager.explainMissingKind(QStringLiteral("no-such-kind"));
+        QVERIFY2(none.contains(QLatin1String("no plugin found in")) && none.contains(QStringLiteral(TFD_TEST_PLUGIN_DIR)), qPrintable(none));
+        QVERIFY(manager.explainMissingKind(TransferFunction1D::kindName()).isEmpty());
     }
 
     void metadataIsCheckedBeforeLoading() {
@@ -120,7 +182,7 @@ private slots:
         manager.setSearchPaths({QStringLiteral(TFD_TEST_PLUGIN_DIR)});
         manager.loadAll(m_context);
         QCOMPARE(initializations(), initializedBefore + 1);
-        QCOMPARE(manager.initialized().size(), std::size_t(1));
+        QCOMPARE(manager.initialized().size(), std::size_t(2));  // good, and the one that needs it
         manager.shutdownAll();
         QCOMPARE(shutdowns(), shutBefore + 1);
         QVERIFY(manager.initialized().empty());

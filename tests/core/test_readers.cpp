@@ -53,7 +53,7 @@ class TestReaders : public QObject {
     const std::vector<std::int16_t> m_values = ramp(4 * 3 * 2);
 
     QString write(const QString& name, const QByteArray& content) {
-        const QString path = m_dir.filePath(name);
+        QString path = m_dir.filePath(name);
         QFile f(path);
         f.open(QIODevice::WriteOnly);
         f.write(content);

@@ -4,12 +4,11 @@
 // screenshot of the window is written to the test output.
 #include "ImageCompare.h"
 #include "MainWindow.h"
+#include "TestData.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
 #include "tfd/TransferFunction1D.h"
-
-#include "TestData.h"
 
 #include <QAction>
 #include <QApplication>
@@ -27,6 +26,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBrowser>
 #include <QTimer>
 
 using namespace tfd;
@@ -255,6 +255,34 @@ private slots:
         QVERIFY(shown.contains(QLatin1String("at the peak")));
     }
 
+    // Help > User Guide (F1) shows docs/USER_GUIDE.md rendered, its screenshots loaded from beside
+    // it, and following a link to another guide stays in the browser.
+    void helpUserGuideShowsTheLocalDocs() {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* action = w.findChild<QAction*>(QStringLiteral("userGuideAction"));
+        QVERIFY(action);
+        QCOMPARE(action->shortcut(), QKeySequence(QKeySequence::HelpContents));
+        action->trigger();
+        QDialog* guide = nullptr;
+        QTRY_VERIFY((guide = w.findChild<QDialog*>(QStringLiteral("userGuide"))) != nullptr && guide->isVisible());
+        auto* browser = guide->findChild<QTextBrowser*>(QStringLiteral("userGuideBrowser"));
+        QVERIFY(browser);
+        QCOMPARE(QFileInfo(browser->source().toLocalFile()).fileName(), QStringLiteral("USER_GUIDE.md"));
+        const QString text = browser->toPlainText();
+        QVERIFY2(text.contains(QLatin1String("Opening data")) && text.contains(QLatin1String("boundary emphasis")), qPrintable(text.left(300)));
+        QVERIFY(!text.contains(QLatin1String("](screenshots/")));  // Markdown, not shown as source
+        const QVariant shot = browser->document()->resource(QTextDocument::ImageResource, QUrl(QStringLiteral("screenshots/gallery-ch2.png")));
+        QVERIFY2(shot.isValid() && !qvariant_cast<QImage>(shot).isNull(), "the guide's screenshot did not load");
+        QTest::qWait(200);
+        guide->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/user-guide.png"));
+        browser->setSource(browser->source().resolved(QUrl(QStringLiteral("PLUGINS.md"))));  // as a click on the link does
+        QVERIFY(browser->source().toLocalFile().endsWith(QLatin1String("PLUGINS.md")));
+        QVERIFY(browser->toPlainText().contains(QLatin1String("plugin")));
+        guide->close();
+    }
+
     void screenshotOfTheWindow() {
         MainWindow w;
         w.resize(1280, 800);
@@ -341,7 +369,7 @@ private slots:
         QCOMPARE(w.document().undoStack()->count(), undo + 1);
         const QJsonArray widgets = w.document().transferFunction().toJson().value("widgets").toArray();
         QVERIFY(!widgets.isEmpty());
-        for (const QJsonValue& widget : widgets) QCOMPARE(widget.toObject().value("shape").toString(), QStringLiteral("triangle"));
+        for (const auto& widget : widgets) QCOMPARE(widget.toObject().value("shape").toString(), QStringLiteral("triangle"));
         auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.tf2d"));
         dock->raise();
         w.resizeDocks({dock}, {420}, Qt::Vertical);  // as a user drags the dock's edge up

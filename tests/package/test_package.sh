@@ -26,10 +26,13 @@ grep -q "tfdesigner/plugins/libtfd_manual.so" <<<"$runtime_files" || fail "no bu
 grep -q "usr/include/tfdesigner/tfd/PluginInterface.h" <<<"$dev_files" || fail "no SDK headers"
 grep -q "cmake/TFDesigner/TFDesignerConfig.cmake" <<<"$dev_files" || fail "no CMake package"
 grep -q "usr/share/doc/tfdesigner-dev/html/index.html" <<<"$dev_files" || fail "no API reference in -dev"
+for internal in Parallel.h Translate.h; do  # shared by the bundled code, not promised by the SDK
+  grep -q "usr/include/tfdesigner/tfd/$internal" <<<"$dev_files" && fail "-dev installs the internal header $internal"
+done
 grep -q "classtfd_1_1TransferFunction.html" <<<"$dev_files" || fail "the API reference does not document TransferFunction"
 if grep -q "testplugins\|test_" <<<"$runtime_files"; then fail "test files leaked into the package"; fi
 # What Debian asks of a package: copyright, changelog, manual pages, AppStream, under /usr.
-for f in usr/share/doc/tfdesigner/copyright usr/share/doc/tfdesigner/changelog.gz usr/share/man/man1/tfdesigner.1.gz \
+for f in usr/share/doc/tfdesigner/copyright usr/share/doc/tfdesigner/USER_GUIDE.md usr/share/doc/tfdesigner/screenshots/gallery-ch2.png usr/share/doc/tfdesigner/changelog.gz usr/share/man/man1/tfdesigner.1.gz \
          usr/share/man/man1/tfdesigner-cli.1.gz usr/share/metainfo/org.tfdesigner.TFDesigner.metainfo.xml; do
   grep -q "$f" <<<"$runtime_files" || fail "no $f"
 done
@@ -141,6 +144,76 @@ print(f"bands kind vs its 1D table: largest channel difference {worst}, {lit} pi
 assert worst <= 1, worst
 assert lit > wa * ha // 10, lit
 PY
+echo "-- the example's kind gets what a 1D TF gets: a legend, a ParaView export, other tools' TF files"
+# Keyed on its classification (a 1D table), not on its kind: the legend bar appears at the right
+# edge, ParaView gets its table as RGB points, and a Slicer file holds it too.
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/bands.json" --size 160x160 --legend \
+  -o "$work/bands-legend.png" || fail "render --legend with the example's kind"
+cmp -s "$work/bands.png" "$work/bands-legend.png" && fail "--legend drew nothing for the example's kind"
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" export-paraview sample:64 --tf "$work/bands.json" -o "$work/bands-pv" \
+  >"$work/bands-pv.log" 2>&1 || { cat "$work/bands-pv.log"; fail "export-paraview with the example's kind"; }
+python3 - "$work/bands-pv/transfer_function.json" <<'PY' || fail "ParaView's TF for the example's kind"
+import json, sys
+maps = json.load(open(sys.argv[1]))
+rgb, alpha = maps[0]["RGBPoints"], maps[0]["Points"]
+assert len(rgb) == 4 * 512 and len(alpha) == 4 * 512, (len(rgb), len(alpha))
+# The band at 40 (opacity 0.5, #f0c8a0) peaks there, in its colour; the white band (700, 0.9),
+# cut by the sample's range (up to 687), is the most opaque, in white.
+near = min(range(0, len(alpha), 4), key=lambda i: abs(alpha[i] - 40))
+assert abs(alpha[near] - 40) < 3 and abs(alpha[near + 1] - 0.5) < 0.02, alpha[near:near + 2]
+assert all(abs(rgb[near + 1 + k] - c / 255) < 0.01 for k, c in enumerate((0xf0, 0xc8, 0xa0))), rgb[near:near + 4]
+best = max(range(0, len(alpha), 4), key=lambda i: alpha[i + 1])
+assert alpha[best] > 600 and alpha[best + 1] > 0.75 and min(rgb[best + 1:best + 4]) > 0.99, (alpha[best:best + 2], rgb[best:best + 4])
+print("ParaView map of the bands kind: 512 points; %.2f at %.0f; peak %.2f at %.0f" % (alpha[near + 1], alpha[near], alpha[best + 1], alpha[best]))
+PY
+grep -q "written as its 1D table" "$work/bands-pv.log" || fail "export-paraview did not say the kind goes as its table"
+# The example's file format (a KindFileFormat it registers): there and back through tf convert.
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" tf convert "$work/bands.json" "$work/bands.bands.csv" \
+  || fail "tf convert to the example's format"
+grep -q "^# range" "$work/bands.bands.csv" || fail "the example's format was not written"
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" tf convert "$work/bands.bands.csv" "$work/bands-back.json" \
+  || fail "tf convert from the example's format"
+grep -q '"kind": "org.example.bands"' "$work/bands-back.json" || fail "the example's format did not read back as its kind"
+
+echo "-- the example's 2D kind (a table over value and the derived gradient) renders, on boundaries only"
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" bands --volume sample:64 --band 40:120:#f0c8a0:0.5 \
+  --band 700:300:#ffffff:0.9 --edge 0.05:0.3 -o "$work/edge.json" || fail "bands --edge"
+grep -q '"kind": "org.example.edge-bands"' "$work/edge.json" || fail "edge.json is not of the example's 2D kind"
+TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/edge.json" --size 160x160 --shading \
+  -o "$work/edge.png" || fail "render with the example's 2D kind"
+python3 - "$work/edge.png" "$work/bands.png" <<'PY' || fail "the 2D kind's picture"
+import sys, zlib, struct
+def lit(path):
+    data = open(path, "rb").read()
+    pos, idat = 8, b""
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR": w, h, depth, colour = struct.unpack(">IIBB", body[:10])
+        if kind == b"IDAT": idat += body
+        pos += 12 + n
+    raw, bpp = zlib.decompress(idat), {2: 3, 6: 4}[colour]
+    rows, prev = [], bytearray(w * bpp)
+    for y in range(h):
+        f, line = raw[y * (w * bpp + 1)], bytearray(raw[y * (w * bpp + 1) + 1:(y + 1) * (w * bpp + 1)])
+        for i in range(len(line)):
+            a = line[i - bpp] if i >= bpp else 0; b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
+            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else b if pb <= pc else c][f]) & 255
+        rows.append(line); prev = line
+    return sum(1 for y in range(h) for x in range(w) if tuple(rows[y][x * bpp:x * bpp + 3]) != (24, 26, 32)), w * h
+edge, n = lit(sys.argv[1]); full, _ = lit(sys.argv[2])
+print(f"edge-bands: {edge} pixels lit, bands: {full}")
+assert edge > n // 50, edge
+PY
+# A 2D table has no one colour per value: no legend (said), and Slicer's 1D file refuses it by kind.
+out=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/edge.json" --size 64x64 --legend \
+  -o "$work/edge-legend.png" 2>&1) || fail "render --legend with the 2D kind: $out"
+grep -q "no colour legend" <<<"$out" || fail "the missing legend is not said: $out"
+if out=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" tf convert "$work/edge.json" "$work/edge.vp" 2>&1); then
+  fail "a 2D kind was written as a Slicer 1D file"
+fi
+grep -q "org.example.edge-bands" <<<"$out" || fail "the refusal does not name the kind: $out"
 # Without the plugin the kind is named, not drawn as an empty box.
 if out=$("${cli[@]}" --plugin-path "$work/nowhere" render sample:64 --tf "$work/bands.json" -o "$work/x.png" 2>&1); then
   fail "rendering a kind whose plugin is missing succeeded"

@@ -23,8 +23,7 @@ inline QString missingMessage(const QString& path, const char* providedBy) {
 }  // namespace tfd::test
 
 // Fails the current test function when `path` does not exist; `providedBy` says where it comes from.
-#define TFD_REQUIRE_FILE(path, providedBy) \
-    QVERIFY2(QFileInfo::exists(path), qPrintable(::tfd::test::missingMessage((path), (providedBy))))
+#define TFD_REQUIRE_FILE(path, providedBy) QVERIFY2(QFileInfo::exists(path), qPrintable(::tfd::test::missingMessage((path), (providedBy))))
 
 // Fails the current test function when a program the suite runs is not installed.
 #define TFD_REQUIRE_PROGRAM(found, what) QVERIFY2(!(found).isEmpty(), what " is not installed: scripts/deps --test installs it")

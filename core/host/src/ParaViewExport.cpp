@@ -60,11 +60,14 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
         return std::nullopt;
     };
     if (!q.volume || !q.tf) return fail(tr("Export to ParaView needs a volume and a transfer function."));
-    const auto* tf = dynamic_cast<const TransferFunction1D*>(q.tf);
-    if (!tf)
+    // Any kind with one colour per value goes as its 1D table (the 1D kind as its own points).
+    const ClassifyContext context{*q.volume, nullptr};
+    const std::unique_ptr<TransferFunction1D> one = q.tf->toOneDimensional(&context);
+    if (!one)
         return fail(tr("ParaView's volume representation takes a 1D transfer function; this one is of kind \"%1\" (design a 1D TF, or "
                        "save this one as TF Designer .json).")
                         .arg(q.tf->kind()));
+    const TransferFunction1D* tf = one.get();
     if (!QDir().mkpath(q.directory)) return fail(tr("%1: the folder cannot be made.").arg(q.directory));
     const QDir dir(q.directory);
     ParaViewExportResult result;
@@ -95,7 +98,7 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
 
     result.tfPath = dir.filePath(QStringLiteral("transfer_function.json"));
     if (!TfFormats::write(*tf, result.tfPath, error, TfFormats::Format::ParaView)) return std::nullopt;
-    result.notes << TfFormats::lostIn(*tf, TfFormats::Format::ParaView);
+    result.notes << TfFormats::lostIn(*q.tf, TfFormats::Format::ParaView, &context);
     if (q.view.clip.enabled) result.notes << tr("the clipping plane: ParaView's volume representation has none");
     const auto& d = q.volume->direction();
     const bool identity = d == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};

@@ -67,7 +67,11 @@ QString PluginManager::checkMetaData(const QJsonObject& qt, PluginSpec& spec) {
     spec.category = md.value(QStringLiteral("category")).toString();
     spec.dockArea = md.value(QStringLiteral("dockArea")).toString();
     spec.dockFront = md.value(QStringLiteral("dockFront")).toBool(false);
-    for (const QJsonValue& c : md.value(QStringLiteral("commands")).toArray()) spec.commands << c.toString();
+    for (const auto& c : md.value(QStringLiteral("commands")).toArray()) spec.commands << c.toString();
+    for (const auto& k : md.value(QStringLiteral("kinds")).toArray()) spec.declaredKinds << k.toString();
+    spec.dependencies.clear();
+    for (const auto& d : md.value(QStringLiteral("dependencies")).toArray())
+        spec.dependencies.push_back({d.toObject().value(QStringLiteral("id")).toString(), d.toObject().value(QStringLiteral("version")).toString()});
     static const QRegularExpression idRe(QStringLiteral("^[a-z0-9][a-z0-9._-]*$"));
     if (!idRe.match(spec.id).hasMatch()) return tr("metadata has a missing or malformed \"id\" (\"%1\")").arg(spec.id);
     if (spec.name.isEmpty()) return tr("metadata has no \"name\"");
@@ -75,34 +79,113 @@ QString PluginManager::checkMetaData(const QJsonObject& qt, PluginSpec& spec) {
     if (!isVersion(spec.compatVersion)) return tr("metadata has a missing or malformed \"compatVersion\" (\"%1\")").arg(spec.compatVersion);
     if (compareVersions(spec.compatVersion, spec.version) > 0)
         return tr("\"compatVersion\" %1 is newer than \"version\" %2").arg(spec.compatVersion, spec.version);
+    for (const auto& d : spec.dependencies)
+        if (!idRe.match(d.id).hasMatch() || !isVersion(d.version))
+            return tr("metadata has a malformed dependency (\"%1\" version \"%2\"): each needs an \"id\" and a \"version\"").arg(d.id, d.version);
+    for (const QString& k : std::as_const(spec.declaredKinds))
+        if (k.isEmpty()) return tr("metadata \"kinds\" holds an empty name");
     return {};
 }
 
+struct PluginManager::Candidate {
+    PluginSpec spec;
+    std::shared_ptr<QPluginLoader> loader;
+    QString error;  // set once it cannot be loaded
+    bool done = false;
+};
+
+void PluginManager::fail(PluginSpec spec, const QString& reason) {
+    spec.state = PluginSpec::State::Failed;
+    spec.error = reason;
+    spec.instance = nullptr;
+    if (spec.loader && spec.loader->isLoaded()) spec.loader->unload();
+    emit pluginFailed(spec.file, reason);
+    m_specs.push_back(std::move(spec));
+}
+
 void PluginManager::loadAll(PluginContext& context) {
+    // Every library's metadata first, read without loading it.
+    std::vector<Candidate> found;
     for (const QString& dir : std::as_const(m_paths)) {
         const QFileInfoList files = QDir(dir).entryInfoList({QStringLiteral("*.so")}, QDir::Files, QDir::Name);
-        for (const QFileInfo& f : files) loadOne(f.absoluteFilePath(), context);
+        for (const QFileInfo& f : files) {
+            Candidate c;
+            c.spec.file = f.absoluteFilePath();
+            c.loader = std::make_shared<QPluginLoader>(c.spec.file);
+            // Resolve every symbol at load time: a missing one is reported now, not as a crash later.
+            c.loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
+            c.error = checkMetaData(c.loader->metaData(), c.spec);
+            auto sameId = [&](const PluginSpec& other) { return other.state != PluginSpec::State::Failed && other.id == c.spec.id; };
+            for (const auto& other : found)
+                if (c.error.isEmpty() && other.error.isEmpty() && other.spec.id == c.spec.id)
+                    c.error = tr("duplicate plugin id \"%1\" (already loaded from %2)").arg(c.spec.id, other.spec.file);
+            for (const auto& other : m_specs)
+                if (c.error.isEmpty() && sameId(other))
+                    c.error = tr("duplicate plugin id \"%1\" (already loaded from %2)").arg(c.spec.id, other.file);
+            found.push_back(std::move(c));
+        }
+    }
+    auto byId = [&](const QString& id) -> Candidate* {
+        for (auto& c : found)
+            if (c.error.isEmpty() && c.spec.id == id) return &c;
+        return nullptr;
+    };
+    // Then in dependency order: a pass loads each plugin whose dependencies are all initialized,
+    // and fails each whose dependency is missing, too old or new, or failed; what a pass cannot
+    // settle waits on itself (a cycle).
+    for (bool progress = true; progress;) {
+        progress = false;
+        for (auto& c : found) {
+            if (c.done) continue;
+            QString why = c.error;
+            bool ready = true;
+            for (const auto& d : c.spec.dependencies) {
+                if (!why.isEmpty()) break;
+                const Candidate* dep = byId(d.id);
+                const PluginSpec* loaded = nullptr;
+                for (const auto& s : m_specs)
+                    if (s.id == d.id && s.state == PluginSpec::State::Initialized) loaded = &s;
+                const PluginSpec* provider = loaded ? loaded : dep ? &dep->spec : nullptr;
+                if (!provider) {
+                    why = tr("needs the plugin \"%1\" (version %2), which is not installed").arg(d.id, d.version);
+                } else if (compareVersions(d.version, provider->version) > 0 || compareVersions(d.version, provider->compatVersion) < 0) {
+                    why = tr("needs the plugin \"%1\" version %2; version %3 is installed (compatible back to %4)")
+                              .arg(d.id, d.version, provider->version, provider->compatVersion);
+                } else if (!loaded) {
+                    if (dep->done) {
+                        QString reason;
+                        for (const auto& s : m_specs)
+                            if (s.file == dep->spec.file) reason = s.error;
+                        why = tr("needs the plugin \"%1\", which failed to load: %2").arg(d.id, reason);
+                    } else {
+                        ready = false;
+                    }
+                }
+            }
+            if (!why.isEmpty()) {
+                c.done = progress = true;
+                fail(std::move(c.spec), why);
+            } else if (ready) {
+                c.done = progress = true;
+                load(c, context);
+            }
+        }
+    }
+    for (auto& c : found) {
+        if (c.done) continue;
+        QStringList needs;
+        for (const auto& d : c.spec.dependencies) needs << d.id;
+        fail(std::move(c.spec), tr("its dependencies form a cycle (it needs %1, which need it in turn)").arg(needs.join(QStringLiteral(", "))));
     }
 }
 
-void PluginManager::loadOne(const QString& file, PluginContext& context) {
-    PluginSpec spec;
-    spec.file = file;
+void PluginManager::load(Candidate& candidate, PluginContext& context) {
+    PluginSpec spec = std::move(candidate.spec);
+    auto loader = candidate.loader;
     auto fail = [&](const QString& reason) {
-        spec.state = PluginSpec::State::Failed;
-        spec.error = reason;
-        spec.instance = nullptr;
-        if (spec.loader && spec.loader->isLoaded()) spec.loader->unload();
-        emit pluginFailed(file, reason);
-        m_specs.push_back(std::move(spec));
+        spec.loader = loader;
+        this->fail(std::move(spec), reason);
     };
-    auto loader = std::make_shared<QPluginLoader>(file);
-    // Resolve every symbol at load time: a missing one is reported now, not as a crash later.
-    loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
-    if (QString why = checkMetaData(loader->metaData(), spec); !why.isEmpty()) return fail(why);
-    for (const auto& other : m_specs)
-        if (other.state != PluginSpec::State::Failed && other.id == spec.id)
-            return fail(tr("duplicate plugin id \"%1\" (already loaded from %2)").arg(spec.id, other.file));
     spec.loader = loader;
     QObject* root = loader->instance();
     if (!root) return fail(tr("cannot be loaded: %1").arg(loader->errorString()));
@@ -145,6 +228,18 @@ void PluginManager::shutdownAll() {
         for (const QString& k : std::as_const(it->kinds)) TransferFunction::unregisterKind(k);
         it->state = PluginSpec::State::Loaded;
     }
+}
+
+QString PluginManager::explainMissingKind(const QString& kind) const {
+    if (TransferFunction::isKindRegistered(kind)) return {};
+    for (const auto& s : m_specs) {
+        if (!s.declaredKinds.contains(kind)) continue;
+        const QString plugin = tr("\"%1\" (%2, %3)").arg(s.name, s.id, s.file);
+        if (s.state == PluginSpec::State::Failed)
+            return tr("The transfer function kind \"%1\" is provided by the plugin %2, which failed to load: %3").arg(kind, plugin, s.error);
+        return tr("The transfer function kind \"%1\" is declared by the plugin %2, which is loaded but did not register it.").arg(kind, plugin);
+    }
+    return tr("The transfer function kind \"%1\" is provided by no plugin found in %2.").arg(kind, m_paths.join(QStringLiteral(", ")));
 }
 
 std::vector<const PluginSpec*> PluginManager::initialized() const {

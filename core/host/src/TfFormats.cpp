@@ -78,7 +78,7 @@ QString fmt(double v) { return QString::number(v, 'g', 10); }
 // A ParaView preset file is one map or an array of them; `name` picks one (empty: the first).
 std::optional<QJsonObject> paraViewMap(const QJsonDocument& doc, const QString& name, QString* error) {
     if (!doc.isArray()) return doc.object();
-    for (const QJsonValue& v : doc.array())
+    for (const auto& v : doc.array())
         if (v.isObject() && v.toObject().contains("RGBPoints") && (name.isEmpty() || v.toObject().value("Name").toString() == name))
             return v.toObject();
     if (error)
@@ -657,7 +657,7 @@ bool TfFormats::write(const TransferFunction1D& tf, const QString& path, QString
 QStringList TfFormats::paraViewMapNames(const QJsonDocument& doc) {
     QStringList names;
     const QJsonArray maps = doc.isArray() ? doc.array() : QJsonArray{doc.object()};
-    for (const QJsonValue& v : maps)
+    for (const auto& v : maps)
         if (v.toObject().contains("RGBPoints")) names << v.toObject().value("Name").toString();
     return names;
 }
@@ -683,11 +683,13 @@ std::unique_ptr<TransferFunction1D> TfFormats::readParaViewMap(const QString& pa
     return tf;
 }
 
-QStringList TfFormats::lostIn(const TransferFunction& tf, Format format) {
+QStringList TfFormats::lostIn(const TransferFunction& tf, Format format, const ClassifyContext* context) {
     QStringList lost;
     if (format == Format::Native) return lost;
-    const auto* one = dynamic_cast<const TransferFunction1D*>(&tf);
+    const std::unique_ptr<TransferFunction1D> converted = tf.toOneDimensional(context);
+    const TransferFunction1D* one = converted.get();
     if (!one) return lost;  // writeAny refuses, or a plugin's format says what it cannot hold
+    if (tf.kind() != one->kind()) lost << tr("the kind \"%1\": it is written as its 1D table (%2 points)").arg(tf.kind()).arg(one->points().size());
     if (one->field() != 0) lost << tr("which field it colours (field %1): the file applies to the first field").arg(one->field());
     if (one->tableSize() != TransferFunction1D::kDefaultTableSize && format != Format::ImageVis3D)
         lost << tr("the lookup table size (%1 entries)").arg(one->tableSize());
@@ -772,12 +774,14 @@ std::optional<SlicerShading> TfFormats::slicerShading(const QString& path) {
     return format == Format::SlicerVp ? shadingOfVp(data) : shadingOfSlicerJson(QJsonDocument::fromJson(data));
 }
 
-bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format,
-                         const SlicerShading* shading) {
+bool TfFormats::writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format, const SlicerShading* shading,
+                         const ClassifyContext* context) {
     if (!format)
         if (const auto kindFormat = KindFileFormat::forPath(path)) return writeWith(*kindFormat, tf, path, error);
     if (!format) format = formatForPath(path);
-    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf)) return write(*one, path, error, format, shading);
+    // The native format keeps every kind as it is; other tools' take a 1D TF (or its table).
+    if (format != Format::Native)
+        if (const auto one = tf.toOneDimensional(context)) return write(*one, path, error, format, shading);
     if (format == Format::SlicerVp || format == Format::SlicerJson) {
         QString why;
         const auto parts = slicerPartsOf(tf, why);
@@ -848,7 +852,7 @@ bool TfFormats::writeWith(const KindFileFormat& format, const TransferFunction& 
 }
 
 QString TfFormats::describe(const TransferFunction& tf) {
-    if (const auto* one = dynamic_cast<const TransferFunction1D*>(&tf))
+    if (const auto one = tf.toOneDimensional(nullptr))  // the 1D kind, without classifying
         return tr("%1 points over [%2, %3]").arg(one->points().size()).arg(one->range().min).arg(one->range().max);
     return tr("kind %1").arg(tf.kind());
 }

@@ -106,7 +106,8 @@ public:
                         const auto v = in[src + std::size_t(x)];
                         lo = std::min(lo, v);
                         hi = std::max(hi, v);
-                        o[dst + std::size_t(x)] = Out(v);
+                        o[dst + std::size_t(x)] = Out(
+                            v);  // NOLINT(bugprone-signed-char-misuse): signed pixels into a type the range was checked to hold
                     }
                 });
                 range = {double(lo), double(hi)};

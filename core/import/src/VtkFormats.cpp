@@ -645,13 +645,13 @@ std::shared_ptr<Volume> parseLegacyVtk(const QByteArray& bytes, const QString& p
             if (pos >= bytes.size()) fail(tr("%1: the file ends inside its header.").arg(path));
             qsizetype end = bytes.indexOf('\n', pos);
             if (end < 0) end = bytes.size();
-            const QString l = QString::fromLatin1(bytes.constData() + pos, end - pos).trimmed();
+            QString l = QString::fromLatin1(bytes.constData() + pos, end - pos).trimmed();
             pos = end + 1;
             return l;
         };
         auto nextLine = [&]() -> QString {  // skipping blank lines
             for (;;) {
-                const QString l = line();
+                QString l = line();
                 if (!l.isEmpty()) return l;
             }
         };

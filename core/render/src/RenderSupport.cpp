@@ -124,9 +124,9 @@ TextureVolume TextureVolume::make(const Volume& volume, const ScalarField& field
     // a volume too large for the GPU is the one whose full-size copy would cost the most.
     const ValueRange r = field.range();
     const double scale = r.span() > 0.0 ? 65535.0 / r.span() : 0.0;
-    visitTyped(field, [&](const auto* data) {
+    visitTyped(field, [&](const auto* values) {
         boxFilter(t, volume, [&](std::size_t i) {
-            const double v = double(data[i]);
+            const double v = double(values[i]);
             return std::isfinite(v) ? static_cast<std::uint16_t>(std::lround(std::clamp((v - r.min) * scale, 0.0, 65535.0))) : std::uint16_t(0);
         });
     });

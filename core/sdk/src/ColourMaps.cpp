@@ -273,15 +273,15 @@ const std::vector<ColourMap>& ColourMap::all() {
         std::vector<ColourMap> out;
         QFile file(QStringLiteral(":/tfdesigner/colourmaps/paraview-5.11.json"));
         if (!file.open(QIODevice::ReadOnly)) return out;
-        for (const QJsonValue& v : QJsonDocument::fromJson(file.readAll()).array()) {
+        for (const auto& v : QJsonDocument::fromJson(file.readAll()).array()) {
             const QJsonObject o = v.toObject();
             ColourMap map;
             map.name = o.value("Name").toString();
             // "Viridis (matplotlib)" -> "viridis", "Cool to Warm (Extended)" -> "cool-to-warm-extended"
-            QString id = map.name.toLower();
-            id.remove(QStringLiteral("(matplotlib)"));
-            id.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
-            map.id = id.remove(QRegularExpression(QStringLiteral("^-+|-+$")));
+            QString slug = map.name.toLower();
+            slug.remove(QStringLiteral("(matplotlib)"));
+            slug.replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-"));
+            map.id = slug.remove(QRegularExpression(QStringLiteral("^-+|-+$")));
             map.creator = o.value("Creator").toString();
             map.source = o.value("Source").toString();
             map.licence = o.value("License").toString();

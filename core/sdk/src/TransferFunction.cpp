@@ -38,7 +38,7 @@ void TransferFunction::prepare(const PrepareContext&) const {}
 void TransferFunction::registerKind(const QString& kind, Factory factory) {
     auto& r = registry();
     std::lock_guard lock(r.mutex);
-    r.factories.insert(kind, std::move(factory));
+    r.factories[kind] = std::move(factory);  // QHash::insert copies; assignment moves
 }
 
 bool TransferFunction::isKindRegistered(const QString& kind) {
@@ -87,6 +87,13 @@ std::unique_ptr<TransferFunction> TransferFunction::fromJsonKeepingUnknown(const
         return std::make_unique<UnknownTransferFunction>(json);
     }
     return fromJson(json, error);
+}
+
+std::unique_ptr<TransferFunction1D> TransferFunction::toOneDimensional(const ClassifyContext* context) const {
+    if (!context) return nullptr;
+    const Classification c = classification(*context);
+    const Table1D* t = c.as<Table1D>();
+    return t && !t->axis.derived ? TransferFunction1D::fromTable(*t) : nullptr;
 }
 
 Classification TransferFunction::classification(const ClassifyContext& context) const {

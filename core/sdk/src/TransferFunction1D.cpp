@@ -79,6 +79,25 @@ Classification TransferFunction1D::classify(const ClassifyContext&) const {
     return t;
 }
 
+std::unique_ptr<TransferFunction1D> TransferFunction1D::toOneDimensional(const ClassifyContext*) const {
+    return std::make_unique<TransferFunction1D>(*this);
+}
+
+std::unique_ptr<TransferFunction1D> TransferFunction1D::fromTable(const Table1D& t) {
+    const int n = int(t.table.size());
+    auto tf = std::make_unique<TransferFunction1D>(t.axis.range, std::clamp(n, kMinTableSize, kMaxTableSize));
+    tf->setField(t.axis.field);
+    std::vector<ControlPoint> points;
+    points.reserve(t.table.size());
+    // Entry i at the centre of bin i; between centres the table interpolates as these points do.
+    for (int i = 0; i < n; ++i) {
+        const Rgba& c = t.table[std::size_t(i)];
+        points.push_back({t.axis.range.min + (i + 0.5) * t.axis.range.span() / n, {c.r, c.g, c.b, c.a}});
+    }
+    tf->setPoints(std::move(points));
+    return tf;
+}
+
 bool TransferFunction1D::equals(const TransferFunction& other) const {
     const auto* o = dynamic_cast<const TransferFunction1D*>(&other);
     return o && o->m_range == m_range && o->m_field == m_field && o->m_tableSize == m_tableSize && o->m_points == m_points;

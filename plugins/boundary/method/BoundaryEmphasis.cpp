@@ -113,10 +113,10 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::
                             const double v = double(src[volume.index(x, y, z)]);
                             if (!(v >= a.binRange.min && v < a.binRange.max)) continue;
                             const std::size_t i = volume.index(x, y, z);
-                            const float g = gField.value(i), h = hField.value(i);
+                            const float gv = gField.value(i), hv = hField.value(i);
                             const int bv = std::min(nv - 1, int((v - a.binRange.min) * vScale));
-                            const int bg = std::min(ng - 1, int(g * gScale));
-                            const int bh = std::clamp(int((h * hScale + 0.5f) * float(nh)), 0, nh - 1);
+                            const int bg = std::min(ng - 1, int(gv * gScale));
+                            const int bh = std::clamp(int((hv * hScale + 0.5f) * float(nh)), 0, nh - 1);
                             ++hist[(std::size_t(bv) * ng + std::size_t(bg)) * nh + std::size_t(bh)];
                         }
                 }

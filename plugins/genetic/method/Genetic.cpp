@@ -194,7 +194,7 @@ std::vector<QJsonObject> evolveWidgets(const std::vector<QJsonObject>& parents, 
             if (!mixed.isEmpty()) widgets = mixed;
         }
         QJsonArray mutated;
-        for (const QJsonValue& w : widgets) mutated.append(mutateWidget(w.toObject(), p, rng));
+        for (const auto& w : widgets) mutated.append(mutateWidget(w.toObject(), p, rng));
         child["widgets"] = mutated;
         next.push_back(child);
     }

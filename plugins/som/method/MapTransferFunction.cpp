@@ -92,7 +92,8 @@ bool MapTransferFunction::equals(const TransferFunction& other) const {
 
 QVector3D MapTransferFunction::texelPosition(int i) const {
     const int face = i / (m_res * m_res), rem = i % (m_res * m_res);
-    const float s = (float(rem % m_res) + 0.5f) / float(m_res), t = (float(rem / m_res) + 0.5f) / float(m_res);
+    const float s = (float(rem % m_res) + 0.5f) / float(m_res),
+                t = (float(rem / m_res) + 0.5f) / float(m_res);  // NOLINT(bugprone-integer-division): the row index, meant
     if (m_kind == SomTopology::Kind::Grid) return {s, t, 0.f};
     return cubeDirection(face, s, t).normalized();
 }

@@ -109,7 +109,7 @@ Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, De
         constexpr std::size_t kBlock = 16384;
         std::vector<int> bx(kBlock), by(kBlock);
         for (int t = t0; t < t1; ++t) {
-            auto& counts = partial[std::size_t(t)];
+            auto& mine = partial[std::size_t(t)];
             const std::size_t begin = n * std::size_t(t) / std::size_t(threads), end = n * std::size_t(t + 1) / std::size_t(threads);
             for (std::size_t b = begin; b < end; b += kBlock) {
                 if (control && control->isCancelled()) return;
@@ -117,7 +117,7 @@ Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, De
                 binX.fill(b, e, bx.data());
                 binY.fill(b, e, by.data());
                 for (std::size_t k = 0; k < e - b; ++k)
-                    if ((bx[k] | by[k]) >= 0) ++counts[std::size_t(by[k]) * std::size_t(h.width) + std::size_t(bx[k])];
+                    if ((bx[k] | by[k]) >= 0) ++mine[std::size_t(by[k]) * std::size_t(h.width) + std::size_t(bx[k])];
             }
         }
     });

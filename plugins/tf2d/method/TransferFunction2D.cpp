@@ -312,7 +312,7 @@ std::unique_ptr<TransferFunction2D> TransferFunction2D::fromJson2D(const QJsonOb
         auto value = TransferFunction1D::fromJson1D(s.value("value").toObject(), &why);
         if (!value) return fail(tr("The separable part: %1").arg(why));
         Separable sep{*value, {}};
-        for (const QJsonValue& p : s.value("secondOpacity").toArray()) {
+        for (const auto& p : s.value("secondOpacity").toArray()) {
             const QJsonArray a = p.toArray();
             if (a.size() != 2) return fail(tr("The separable part's \"secondOpacity\" holds pairs [value, opacity]."));
             sep.secondOpacity.emplace_back(a[0].toDouble(), float(std::clamp(a[1].toDouble(), 0.0, 1.0)));

@@ -1,8 +1,10 @@
 #pragma once
 #include "tfd/tfhost_export.h"
-// Finds, checks, loads and initializes TF Designer plugins. Metadata is read and checked before
-// a library is loaded; every failure is recorded with the file and the reason, and loading goes
-// on with the next plugin.
+// Finds, checks, loads and initializes TF Designer plugins. Every library's metadata is read and
+// checked before any is loaded; plugins are then loaded in dependency order (each after the
+// plugins its metadata says it needs, as Qt Creator's plugin specs do). Every failure is recorded
+// with the file and the reason (a missing or failed dependency, a cycle, a bad library), and
+// loading goes on with the next plugin.
 
 #include "tfd/PluginInterface.h"
 
@@ -21,10 +23,15 @@ struct TFHOST_EXPORT PluginSpec {
     enum class State { Found, Loaded, Initialized, Failed };
     QString file;
     QString id, name, version, compatVersion, description, category;
-    QString dockArea;        // optional metadata: "left", "right" or "bottom" (the default)
-    bool dockFront = false;  // optional metadata: the panel is the front tab of its area at first
-    QStringList commands;    // metadata: the CLI commands it provides
-    QStringList kinds;       // the TF kinds it registered in initialize(), unregistered at shutdown
+    QString dockArea;           // optional metadata: "left", "right" or "bottom" (the default)
+    bool dockFront = false;     // optional metadata: the panel is the front tab of its area at first
+    QStringList commands;       // metadata: the CLI commands it provides
+    QStringList declaredKinds;  // metadata "kinds": the TF kinds it says it provides (read unloaded)
+    struct Dependency {
+        QString id, version;  // metadata "dependencies": [{"id": ..., "version": ...}]
+    };
+    std::vector<Dependency> dependencies;
+    QStringList kinds;  // the TF kinds it registered in initialize(), unregistered at shutdown
     State state = State::Found;
     QString error;                         // why it failed, for the user
     TFDesignerPlugin* instance = nullptr;  // owned by its loader
@@ -54,11 +61,18 @@ public:
     // acceptable, or an empty string.
     static QString checkMetaData(const QJsonObject& qtMetaData, PluginSpec& spec);
 
+    // Why the TF kind `kind` is not available, naming the plugin that declares it and what became
+    // of it (failed, and why; loaded without registering it), or saying that none found declares
+    // it; empty when the kind is registered.
+    QString explainMissingKind(const QString& kind) const;
+
 signals:
     void pluginFailed(const QString& file, const QString& reason);
 
 private:
-    void loadOne(const QString& file, PluginContext& context);
+    struct Candidate;
+    void load(Candidate& candidate, PluginContext& context);
+    void fail(PluginSpec spec, const QString& reason);
     QStringList m_paths;
     std::vector<PluginSpec> m_specs;
 };

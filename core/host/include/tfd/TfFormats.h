@@ -68,13 +68,14 @@ public:
                       const SlicerShading* shading = nullptr);
 
     // Any TF kind: the native format holds every registered kind (a plugin's too, read through
-    // its factory); the other tools' formats are 1D, and writing another kind to them is refused
-    // with a message naming the kind.
+    // its factory); the other tools' formats are 1D: a kind with one colour per value goes as its
+    // 1D table (TransferFunction::toOneDimensional, which needs `context`, the volume it is
+    // designed for; the 1D kind needs none), and any other kind is refused with a message naming it.
     // `paraViewMap`: which map of a ParaView preset file (empty: the first).
     static std::unique_ptr<TransferFunction> readAny(const QString& path, std::optional<ValueRange> range, QString* error,
                                                      std::optional<Format> format = std::nullopt, const QString& paraViewMap = {});
     static bool writeAny(const TransferFunction& tf, const QString& path, QString* error, std::optional<Format> format = std::nullopt,
-                         const SlicerShading* shading = nullptr);
+                         const SlicerShading* shading = nullptr, const ClassifyContext* context = nullptr);
     // The shading a Slicer .vp or .vp.json file records; nullopt for other files or none.
     static std::optional<SlicerShading> slicerShading(const QString& path);
     // With a format a plugin registered for its kind (KindFileFormats.h): `tf convert --format`
@@ -89,7 +90,7 @@ public:
                                                                QString* error);
     // What writing `tf` in `format` cannot keep, one phrase each (empty: nothing). The shell and
     // the CLI say it whenever they export.
-    static QStringList lostIn(const TransferFunction& tf, Format format);
+    static QStringList lostIn(const TransferFunction& tf, Format format, const ClassifyContext* context = nullptr);
     // What a TF holds, in a few words ("12 points over [-1000, 3000]", "kind som-map").
     static QString describe(const TransferFunction& tf);
 

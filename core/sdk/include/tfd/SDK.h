@@ -14,7 +14,6 @@
 #include "tfd/InteractionState.h"
 #include "tfd/JobRunner.h"
 #include "tfd/KindFileFormats.h"
-#include "tfd/Parallel.h"
 #include "tfd/PluginInterface.h"
 #include "tfd/Presets.h"
 #include "tfd/TransferFunction.h"

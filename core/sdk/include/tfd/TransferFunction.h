@@ -18,6 +18,7 @@
 namespace tfd {
 
 class JobControl;
+class TransferFunction1D;
 
 /// What a TF may compute before it classifies: the volume (shared, so derived items can be
 /// stored for it), the document's derived data and a job's control (progress, cancel).
@@ -50,6 +51,12 @@ public:
     /// classify(), with a refusal's reason prefixed by the kind ("Transfer function kind
     /// \"som-map\": ..."), so every message names it.
     Classification classification(const ClassifyContext& context) const;
+
+    /// The TF as a 1D TF, for what holds only those (other tools' files, ParaView, a legend):
+    /// by default its classification's 1D table over a field, one point per entry (needs
+    /// `context`); null for kinds without one colour per value, or without a context. The 1D kind
+    /// returns itself, exactly.
+    virtual std::unique_ptr<TransferFunction1D> toOneDimensional(const ClassifyContext* context) const;
 
     using Factory = std::function<std::unique_ptr<TransferFunction>(const QJsonObject&, QString* error)>;
     /// Kinds register a factory so sessions and the history tree can rebuild any TF. The 1D kind

@@ -39,6 +39,9 @@ public:
     bool equals(const TransferFunction& other) const override;
     /// A Table1D over field() spanning range().
     Classification classify(const ClassifyContext& context) const override;
+    std::unique_ptr<TransferFunction1D> toOneDimensional(const ClassifyContext* context) const override;
+    /// A 1D TF that draws as `table` does: one point per entry at its bin centre, over its field.
+    static std::unique_ptr<TransferFunction1D> fromTable(const Table1D& table);
     static std::unique_ptr<TransferFunction1D> fromJson1D(const QJsonObject& json, QString* error);
 
     // The field of the volume it applies to (0: the primary field).

@@ -1,4 +1,4 @@
-#include "Tf2dCommand.h"
+#include "Tf2dCliCommand.h"
 
 #include "Histogram2D.h"
 
@@ -16,7 +16,7 @@ namespace {
 QString text(const char* s) { return QString::fromUtf8(s); }
 }  // namespace
 
-int Tf2dCommand::run(const QStringList& arguments, CliContext& context) {
+int Tf2dCliCommand::run(const QStringList& arguments, CliContext& context) {
     QCommandLineParser parser;
     const QCommandLineOption attributes(QStringLiteral("attributes"), text("Two of value, gradient, d2, field:K."), QStringLiteral("A,B"),
                                         QStringLiteral("value,gradient"));

@@ -1,4 +1,4 @@
-#include "GalleryCommand.h"
+#include "GalleryCliCommand.h"
 
 #include "BoundaryEmphasis.h"
 #include "GalleryDesign.h"
@@ -116,7 +116,7 @@ QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& 
 
 }  // namespace
 
-int GalleryCommand::run(const QStringList& arguments, CliContext& context) {
+int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     const auto g = parseArguments(arguments, synopsis(), context.err());
     if (!g) return 2;
     const auto volume = context.openVolume(g->source);

@@ -1,4 +1,4 @@
-#include "BoundaryCommand.h"
+#include "BoundaryCliCommand.h"
 
 #include "BoundaryEmphasis.h"
 
@@ -88,7 +88,7 @@ void printText(const BoundaryAnalysis& a, QTextStream& out) {
 
 }  // namespace
 
-int BoundaryCommand::run(const QStringList& arguments, CliContext& context) {
+int BoundaryCliCommand::run(const QStringList& arguments, CliContext& context) {
     QCommandLineParser parser;
     const QCommandLineOption json(QStringLiteral("json"), text("Print JSON instead of text."));
     parser.addOption(json);

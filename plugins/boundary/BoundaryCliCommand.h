@@ -6,7 +6,7 @@
 
 namespace tfd::plugins {
 
-class BoundaryCommand final : public CliCommand {
+class BoundaryCliCommand final : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("boundary"); }
     QString synopsis() const override { return QStringLiteral("boundary [PATH] [--json]"); }

@@ -7,7 +7,7 @@
 
 namespace tfd::plugins {
 
-class SomCommand final : public CliCommand {
+class SomCliCommand final : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("som"); }
     QString synopsis() const override {

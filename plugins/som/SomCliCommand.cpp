@@ -1,4 +1,4 @@
-#include "SomCommands.h"
+#include "SomCliCommand.h"
 
 #include "SomReduction.h"
 
@@ -234,7 +234,7 @@ int reduce(const SomOptions& o, CliContext& context) {
 
 }  // namespace
 
-int SomCommand::run(const QStringList& arguments, CliContext& context) {
+int SomCliCommand::run(const QStringList& arguments, CliContext& context) {
     const auto options = parseOptions(arguments, context.err());
     if (!options) return 2;
     const QString sub = options->positional.value(0);

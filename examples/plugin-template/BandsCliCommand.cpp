@@ -1,5 +1,6 @@
-#include "BandsCommand.h"
+#include "BandsCliCommand.h"
 #include "BandsTransferFunction.h"
+#include "EdgeBandsTransferFunction.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -27,7 +28,7 @@ std::optional<Band> parseBand(const QString& text) {
 
 }  // namespace
 
-int BandsCommand::run(const QStringList& arguments, tfd::CliContext& context) {
+int BandsCliCommand::run(const QStringList& arguments, tfd::CliContext& context) {
     QCommandLineParser parser;
     const QCommandLineOption volume(QStringLiteral("volume"), QStringLiteral("The volume whose range the TF spans."), QStringLiteral("PATH"));
     const QCommandLineOption range(QStringLiteral("range"), QStringLiteral("The range MIN,MAX."), QStringLiteral("MIN,MAX"));
@@ -35,7 +36,11 @@ int BandsCommand::run(const QStringList& arguments, tfd::CliContext& context) {
                                   QStringLiteral("band"));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, QStringLiteral("The bands TF."), QStringLiteral("file"));
     const QCommandLineOption oneD(QStringLiteral("as-1d"), QStringLiteral("Also the same table as a 1D TF."), QStringLiteral("file"));
-    parser.addOptions({volume, range, band, output, oneD});
+    const QCommandLineOption edge(QStringLiteral("edge"),
+                                  QStringLiteral("Only on boundaries: an edge-bands TF whose opacity ramps up over the gradient magnitude "
+                                                 "from FROM to TO (fractions of its largest value)."),
+                                  QStringLiteral("FROM:TO"));
+    parser.addOptions({volume, range, band, output, oneD, edge});
     if (!parser.parse(QStringList{name()} + arguments) || parser.value(output).isEmpty() || parser.values(band).isEmpty()) {
         context.err() << (parser.errorText().isEmpty() ? QStringLiteral("usage: tfdesigner-cli ") + synopsis() : parser.errorText()) << Qt::endl;
         return 2;
@@ -63,7 +68,18 @@ int BandsCommand::run(const QStringList& arguments, tfd::CliContext& context) {
         bands.push_back(*b);
     }
     const BandsTransferFunction tf(r, std::move(bands));
-    if (!writeJson(tf.toJson(), parser.value(output), context.err())) return 1;
+    if (parser.isSet(edge)) {
+        const QStringList ft = parser.value(edge).split(QLatin1Char(':'));
+        bool ok1 = false, ok2 = false;
+        const EdgeRamp ramp{ft.value(0).toDouble(&ok1), ft.value(1).toDouble(&ok2)};
+        if (ft.size() != 2 || !ok1 || !ok2 || ramp.from < 0 || ramp.to < ramp.from || ramp.to > 1) {
+            context.err() << QStringLiteral("--edge needs FROM:TO with 0 <= FROM <= TO <= 1.") << Qt::endl;
+            return 2;
+        }
+        if (!writeJson(EdgeBandsTransferFunction(tf, ramp).toJson(), parser.value(output), context.err())) return 1;
+    } else if (!writeJson(tf.toJson(), parser.value(output), context.err())) {
+        return 1;
+    }
     if (parser.isSet(oneD)) {
         // The SDK's 1D kind holding exactly this table: one point per bin centre.
         tfd::TransferFunction1D one(r, BandsTransferFunction::kTableSize);

@@ -7,7 +7,7 @@
 
 namespace tfd::plugins {
 
-class Tf2dCommand final : public CliCommand {
+class Tf2dCliCommand final : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("tf2d"); }
     QString synopsis() const override {

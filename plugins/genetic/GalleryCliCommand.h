@@ -8,7 +8,7 @@
 
 namespace tfd::plugins {
 
-class GalleryCommand final : public CliCommand {
+class GalleryCliCommand final : public CliCommand {
 public:
     QString name() const override { return QStringLiteral("gallery"); }
     QString synopsis() const override {
