@@ -46,7 +46,7 @@ target_link_libraries(tfdesigner PRIVATE tfdesigner_shell tfd_warnings)
 
 file(GLOB TFD_TRANSLATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
      ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
-     ${PROJECT_SOURCE_DIR}/core/*/src/*.cpp ${PROJECT_SOURCE_DIR}/core/*/include/tfd/*.h
+     ${PROJECT_SOURCE_DIR}/core/*/src/*.cpp ${PROJECT_SOURCE_DIR}/core/*/src/*/*.cpp ${PROJECT_SOURCE_DIR}/core/*/include/tfd/*.h
      ${PROJECT_SOURCE_DIR}/plugins/*/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/*.h
      ${PROJECT_SOURCE_DIR}/plugins/*/method/*.cpp ${PROJECT_SOURCE_DIR}/plugins/*/method/*.h)
 # Translations: lupdate scans the shell, core and bundled plugin sources (target update_translations);

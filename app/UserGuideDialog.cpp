@@ -32,8 +32,9 @@ UserGuideDialog::UserGuideDialog(QWidget* parent) : QDialog(parent), m_browser(n
     m_browser->setOpenExternalLinks(true);
     const QString path = guidePath();
     if (path.isEmpty())
-        m_browser->setPlainText(tr("The user guide (USER_GUIDE.md) is not installed here: it is in the package's share/doc/tfdesigner "
-                                   "folder, and in docs/ of the sources."));
+        m_browser->setPlainText(
+            tr("The user guide (USER_GUIDE.md) is not installed here: it is in the package's share/doc/tfdesigner "
+               "folder, and in docs/ of the sources."));
     else
         m_browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);

@@ -25,29 +25,34 @@ set(TFCORE_PUBLIC_HEADERS
 tfd_core_library(tfcore
   PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
   SOURCES
-    src/Classification.cpp
-    src/ColourMaps.cpp
-    src/Commands.cpp
-    src/DerivedData.cpp
-    src/Derivatives.cpp
-    src/Document.cpp
-    src/HistoryTree.cpp
-    src/InteractionState.cpp
-    src/JobRunner.cpp
-    src/KindFileFormats.cpp
-    src/PluginInterface.cpp
-    src/Presets.cpp
-    src/TransferFunction.cpp
-    src/TransferFunction1D.cpp
-    src/ViewState.cpp
-    src/Volume.cpp)
+    # The model: volumes, TFs and the render contract, the document, undo commands, history,
+    # the plugin contract and other tools' files for plugin kinds.
+    src/model/Classification.cpp
+    src/model/Commands.cpp
+    src/model/Document.cpp
+    src/model/HistoryTree.cpp
+    src/model/InteractionState.cpp
+    src/model/KindFileFormats.cpp
+    src/model/PluginInterface.cpp
+    src/model/TransferFunction.cpp
+    src/model/TransferFunction1D.cpp
+    src/model/ViewState.cpp
+    src/model/Volume.cpp
+    # Background jobs (and, in internal/, the loop splitter they share).
+    src/jobs/JobRunner.cpp
+    # Colour maps (ParaView's presets) and the TF presets.
+    src/colour/ColourMaps.cpp
+    src/colour/Presets.cpp
+    # Derived data and the derivatives every designer reads.
+    src/derived/DerivedData.cpp
+    src/derived/Derivatives.cpp)
 # Helpers the bundled code shares but the SDK does not promise (not installed): the loop splitter
 # and its AVX dispatch macros (Parallel.h), and translation across lupdate contexts (Translate.h).
 target_sources(tfcore PRIVATE internal/tfd/Parallel.h internal/tfd/Translate.h)
 target_include_directories(tfcore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>")
 add_library(TFDesigner::core ALIAS tfcore)
 set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
-tfd_optimise_always(src/Derivatives.cpp src/Classification.cpp)
+tfd_optimise_always(src/derived/Derivatives.cpp src/model/Classification.cpp)
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE Threads::Threads)
 # The colour-map presets (ColourMaps.h), taken from ParaView by scripts/make-colourmaps.py.
 qt_add_resources(tfcore tfd_colourmaps PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

@@ -49,7 +49,12 @@ std::optional<QByteArray> writeCsv(const tfd::TransferFunction& tf, QString* err
     }
     QByteArray out = QStringLiteral("# range %1 %2\n").arg(bands->range().min, 0, 'g', 17).arg(bands->range().max, 0, 'g', 17).toUtf8();
     for (const Band& b : bands->bands())
-        out += QStringLiteral("%1,%2,%3,%4\n").arg(b.centre, 0, 'g', 17).arg(b.width, 0, 'g', 17).arg(b.colour.name()).arg(double(b.opacity), 0, 'g', 9).toUtf8();
+        out += QStringLiteral("%1,%2,%3,%4\n")
+                   .arg(b.centre, 0, 'g', 17)
+                   .arg(b.width, 0, 'g', 17)
+                   .arg(b.colour.name())
+                   .arg(double(b.opacity), 0, 'g', 9)
+                   .toUtf8();
     return out;
 }
 

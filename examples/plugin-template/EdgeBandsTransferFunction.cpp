@@ -52,8 +52,7 @@ void EdgeBandsTransferFunction::prepare(const tfd::PrepareContext& context) cons
 }
 
 tfd::Classification EdgeBandsTransferFunction::classify(const tfd::ClassifyContext& context) const {
-    const auto gradient =
-        context.derived ? context.derived->find<tfd::DerivedField>(tfd::derived::gradientMagnitudeKey(0, kKernel)) : nullptr;
+    const auto gradient = context.derived ? context.derived->find<tfd::DerivedField>(tfd::derived::gradientMagnitudeKey(0, kKernel)) : nullptr;
     if (!gradient) return tfd::Classification::refused(tr("the gradient magnitude of the primary field is not computed yet."));
     const double largest = std::max(1e-12, gradient->range(0).max);
     tfd::Table2D t;
@@ -67,8 +66,8 @@ tfd::Classification EdgeBandsTransferFunction::classify(const tfd::ClassifyConte
     t.table.resize(std::size_t(t.width) * std::size_t(t.height));
     for (int j = 0; j < t.height; ++j)
         for (int i = 0; i < t.width; ++i)
-            t.table[std::size_t(j) * std::size_t(t.width) + std::size_t(i)] =
-                evaluate(t.x.range.min + (i + 0.5) * t.x.range.span() / t.width, (j + 0.5) / t.height);
+            t.table[std::size_t(j) * std::size_t(t.width) + std::size_t(i)] = evaluate(t.x.range.min + (i + 0.5) * t.x.range.span() / t.width,
+                                                                                       (j + 0.5) / t.height);
     return t;
 }
 

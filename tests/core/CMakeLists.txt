@@ -11,6 +11,8 @@ add_dependencies(test_pluginmanager tfd_test_good tfd_test_wrongiid tfd_test_old
                  tfd_test_missingsymbol tfd_test_badmeta tfd_test_notaplugin)
 tfd_add_test(test_tfformats SOURCES test_tfformats.cpp LABELS core)
 tfd_add_test(test_colourmaps SOURCES test_colourmaps.cpp LABELS core data)
+# pvpython: one ParaView process at a time (tests/gui/CMakeLists.txt says why).
+set_tests_properties(test_colourmaps PROPERTIES RESOURCE_LOCK paraview)
 tfd_add_test(test_reduced SOURCES test_reduced.cpp LABELS core)
 # Legends paint text: a GUI application on the offscreen platform (the ASan run has no display).
 tfd_add_test(test_movie SOURCES test_movie.cpp LIBRARIES tfmovie PkgConfig::TFD_FFMPEG LABELS core ENVIRONMENT QT_QPA_PLATFORM=offscreen)
@@ -26,3 +28,4 @@ tfd_add_test(test_mpr SOURCES test_mpr.cpp LABELS core)
 tfd_add_test(test_derived SOURCES test_derived.cpp LABELS core)
 tfd_add_test(test_presets SOURCES test_presets.cpp LABELS core)
 tfd_add_test(test_vtk SOURCES test_vtk.cpp LABELS core data)
+set_tests_properties(test_vtk PROPERTIES RESOURCE_LOCK paraview)

@@ -16,10 +16,12 @@ tfd_add_test(test_export_paraview SOURCES test_export_paraview.cpp LABELS app da
 target_compile_definitions(test_export_paraview PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
 add_dependencies(test_export_paraview tfdesigner-cli tfd_manual tfd_history tfd_boundary tfd_genetic tfd_som)
 # pvbatch (serial, then two MPI ranks) creating its render windows on the Xvfb display while another
-# pvbatch does the same aborted in vtkSMRenderViewProxy::CreateVTKObjects under ctest -j2: the suites
-# that start pvbatch take turns. The GL suites may still run beside them (that load is what the
-# retry in the test absorbs).
-set_tests_properties(test_export_paraview PROPERTIES RESOURCE_LOCK pvbatch)
+# ParaView or VTK process does the same aborted in vtkSMRenderViewProxy::CreateVTKObjects, or hung,
+# under ctest -j2: the suites that start ParaView or VTK (pvbatch, pvpython, VTK's Python) take
+# turns. The GL suites may still run beside them (that load is what the retries absorb); three
+# runs of two minutes at most fit the longer timeout.
+set_tests_properties(test_export_paraview PROPERTIES RESOURCE_LOCK paraview TIMEOUT 900)
+set_tests_properties(test_vtk_oracle PROPERTIES RESOURCE_LOCK paraview)
 tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesigner_shell tfd_synthetic_dicom LABELS gui data GUI)
 add_dependencies(test_import_window tfd_manual tfd_history)
 tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)

@@ -32,11 +32,21 @@ struct PvRun {
     QString output;
 };
 
+// A run takes 10 to 40 s here; one that has not ended after two minutes is stuck (pvbatch waiting
+// on an X connection it lost): it is stopped (SIGTERM first, which mpiexec passes to its ranks)
+// and reported as timed out.
 PvRun run(const QStringList& command) {
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
     p.start(command.first(), command.mid(1));
-    if (!p.waitForFinished(300000)) return {-1, QStringLiteral("timed out")};
+    if (!p.waitForFinished(120000)) {
+        p.terminate();
+        if (!p.waitForFinished(10000)) {
+            p.kill();
+            p.waitForFinished(5000);
+        }
+        return {-1, QStringLiteral("timed out after 120 s: ") + QString::fromUtf8(p.readAll()).right(1000)};
+    }
     return {p.exitCode(), QString::fromUtf8(p.readAll())};
 }
 
@@ -100,12 +110,14 @@ private slots:
         const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
         // pvbatch opening its X connection under Xvfb on a loaded machine, and two ranks opening
         // theirs at once, sometimes lose it ("bad X server connection", ParaView's abort, not
-        // ours): that start is tried again, twice at most; any other failure fails at once.
+        // ours) or hang on it: that start is tried again, twice at most; any other failure fails
+        // at once.
         auto runRetryingXLoss = [](const QStringList& args) {
             PvRun r{-1, {}};
             for (int attempt = 0; attempt < 3; ++attempt) {
                 r = run(args);
-                if (r.code == 0 || !r.output.contains(QLatin1String("bad X server connection"))) break;
+                const bool lostX = r.output.contains(QLatin1String("bad X server connection")) || r.output.startsWith(QLatin1String("timed out"));
+                if (r.code == 0 || !lostX) break;
                 qInfo("pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
             }
             return r;

@@ -5,5 +5,5 @@ if(TFD_BUILD_APP)
   tfd_add_test(test_tf2d_cli SOURCES test_tf2d_cli.cpp LABELS app)
   target_compile_definitions(test_tf2d_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
   add_dependencies(test_tf2d_cli tfdesigner-cli tfd_tf2d)
-  set_tests_properties(test_tf2d_cli PROPERTIES RESOURCE_LOCK pvbatch)  # see tests/gui/CMakeLists.txt
+  set_tests_properties(test_tf2d_cli PROPERTIES RESOURCE_LOCK paraview)  # see tests/gui/CMakeLists.txt
 endif()
