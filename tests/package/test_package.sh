@@ -114,32 +114,14 @@ for tf in bands one; do
   TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/$tf.json" --size 160x160 \
     --shading -o "$work/$tf.png" || fail "render with $tf.json"
 done
-python3 - "$work/bands.png" "$work/one.png" <<'PY'
-import sys, zlib, struct
-def pixels(path):
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, w, h = 8, b"", 0, 0
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR": w, h, depth, colour = struct.unpack(">IIBB", body[:10]); assert depth == 8
-        if kind == b"IDAT": idat += body
-        pos += 12 + n
-    raw, bpp = zlib.decompress(idat), {2: 3, 6: 4}[colour]
-    rows, prev = [], bytearray(w * bpp)
-    for y in range(h):
-        f, line = raw[y * (w * bpp + 1)], bytearray(raw[y * (w * bpp + 1) + 1:(y + 1) * (w * bpp + 1)])
-        for i in range(len(line)):
-            a = line[i - bpp] if i >= bpp else 0; b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else b if pb <= pc else c][f]) & 255
-        rows.append(line); prev = line
-    return w, h, bpp, rows
+python3 - "$work/bands.png" "$work/one.png" "$src/tests/package" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[3])
+from png_pixels import BACKGROUND, pixels
 wa, ha, ba, a = pixels(sys.argv[1]); wb, hb, bb, b = pixels(sys.argv[2])
 assert (wa, ha) == (wb, hb)
 worst = max(abs(a[y][x * ba + c] - b[y][x * bb + c]) for y in range(ha) for x in range(wa) for c in range(3))
-lit = sum(1 for y in range(ha) for x in range(wa) if tuple(a[y][x * ba:x * ba + 3]) != (24, 26, 32))
+lit = sum(1 for y in range(ha) for x in range(wa) if tuple(a[y][x * ba:x * ba + 3]) != BACKGROUND)
 print(f"bands kind vs its 1D table: largest channel difference {worst}, {lit} pixels lit")
 assert worst <= 1, worst
 assert lit > wa * ha // 10, lit
@@ -181,30 +163,13 @@ TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" bands --volume sample
 grep -q '"kind": "org.example.edge-bands"' "$work/edge.json" || fail "edge.json is not of the example's 2D kind"
 TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/edge.json" --size 160x160 --shading \
   -o "$work/edge.png" || fail "render with the example's 2D kind"
-python3 - "$work/edge.png" "$work/bands.png" <<'PY' || fail "the 2D kind's picture"
-import sys, zlib, struct
-def lit(path):
-    data = open(path, "rb").read()
-    pos, idat = 8, b""
-    while pos < len(data):
-        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b"IHDR": w, h, depth, colour = struct.unpack(">IIBB", body[:10])
-        if kind == b"IDAT": idat += body
-        pos += 12 + n
-    raw, bpp = zlib.decompress(idat), {2: 3, 6: 4}[colour]
-    rows, prev = [], bytearray(w * bpp)
-    for y in range(h):
-        f, line = raw[y * (w * bpp + 1)], bytearray(raw[y * (w * bpp + 1) + 1:(y + 1) * (w * bpp + 1)])
-        for i in range(len(line)):
-            a = line[i - bpp] if i >= bpp else 0; b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + [0, a, b, (a + b) // 2, a if pa <= pb and pa <= pc else b if pb <= pc else c][f]) & 255
-        rows.append(line); prev = line
-    return sum(1 for y in range(h) for x in range(w) if tuple(rows[y][x * bpp:x * bpp + 3]) != (24, 26, 32)), w * h
+python3 - "$work/edge.png" "$work/bands.png" "$src/tests/package" <<'PY' || fail "the 2D kind's picture"
+import sys
+sys.path.insert(0, sys.argv[3])
+from png_pixels import lit
 edge, n = lit(sys.argv[1]); full, _ = lit(sys.argv[2])
 print(f"edge-bands: {edge} pixels lit, bands: {full}")
-assert edge > n // 50, edge
+assert n // 50 < edge < full, (edge, full)  # something, and less than the bands everywhere
 PY
 # A 2D table has no one colour per value: no legend (said), and Slicer's 1D file refuses it by kind.
 out=$(TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" render sample:64 --tf "$work/edge.json" --size 64x64 --legend \
