@@ -83,9 +83,14 @@ private slots:
         expectFailure(QStringLiteral("tfd_test_needsnewer"),
                       QStringLiteral("needs the plugin \"org.tfdesigner.test.good\" version 2.0.0; version 1.2.0 is installed"));
 
+        // Its file sorts before the one it needs, which throws: the reason is the dependency's.
+        expectFailure(QStringLiteral("tfd_test_needsthrowing"),
+                      QStringLiteral("needs the plugin \"org.tfdesigner.test.throwing\", which failed to load: initialization failed: preset "
+                                     "database is missing"));
+
         QCOMPARE(manager.initialized().size(), std::size_t(2));
-        QCOMPARE(manager.failed().size(), std::size_t(10));
-        QCOMPARE(failures.count(), 10);
+        QCOMPARE(manager.failed().size(), std::size_t(11));
+        QCOMPARE(failures.count(), 11);
         for (const auto& args : failures) QVERIFY(!args.at(0).toString().isEmpty() && !args.at(1).toString().isEmpty());
     }
 

@@ -125,9 +125,10 @@ void PluginManager::loadAll(PluginContext& context) {
             found.push_back(std::move(c));
         }
     }
-    auto byId = [&](const QString& id) -> Candidate* {
-        for (auto& c : found)
-            if (c.error.isEmpty() && c.spec.id == id) return &c;
+    // A dependency not settled yet (once a candidate is settled its spec lives in m_specs).
+    auto pendingById = [&](const QString& id) -> const Candidate* {
+        for (const auto& c : found)
+            if (!c.done && c.error.isEmpty() && c.spec.id == id) return &c;
         return nullptr;
     };
     // Then in dependency order: a pass loads each plugin whose dependencies are all initialized,
@@ -141,25 +142,23 @@ void PluginManager::loadAll(PluginContext& context) {
             bool ready = true;
             for (const auto& d : c.spec.dependencies) {
                 if (!why.isEmpty()) break;
-                const Candidate* dep = byId(d.id);
-                const PluginSpec* loaded = nullptr;
-                for (const auto& s : m_specs)
-                    if (s.id == d.id && s.state == PluginSpec::State::Initialized) loaded = &s;
-                const PluginSpec* provider = loaded ? loaded : dep ? &dep->spec : nullptr;
+                const PluginSpec *loaded = nullptr, *failed = nullptr;
+                for (const auto& s : m_specs) {
+                    if (s.id != d.id) continue;
+                    if (s.state == PluginSpec::State::Initialized) loaded = &s;
+                    if (s.state == PluginSpec::State::Failed && !failed) failed = &s;
+                }
+                const Candidate* pending = loaded ? nullptr : pendingById(d.id);
+                const PluginSpec* provider = loaded ? loaded : pending ? &pending->spec : failed;
                 if (!provider) {
                     why = tr("needs the plugin \"%1\" (version %2), which is not installed").arg(d.id, d.version);
                 } else if (compareVersions(d.version, provider->version) > 0 || compareVersions(d.version, provider->compatVersion) < 0) {
                     why = tr("needs the plugin \"%1\" version %2; version %3 is installed (compatible back to %4)")
                               .arg(d.id, d.version, provider->version, provider->compatVersion);
+                } else if (!loaded && pending) {
+                    ready = false;
                 } else if (!loaded) {
-                    if (dep->done) {
-                        QString reason;
-                        for (const auto& s : m_specs)
-                            if (s.file == dep->spec.file) reason = s.error;
-                        why = tr("needs the plugin \"%1\", which failed to load: %2").arg(d.id, reason);
-                    } else {
-                        ready = false;
-                    }
+                    why = tr("needs the plugin \"%1\", which failed to load: %2").arg(d.id, failed->error);
                 }
             }
             if (!why.isEmpty()) {
