@@ -89,7 +89,7 @@ bool Exporter::exportTransferFunction(const QString& path) {
 }
 
 // Offered for every TF with one colour per value, of whichever kind (its classification says).
-bool Exporter::hasLegend() const { return m_doc.volume() && legendTable(m_doc.transferFunction(), *m_doc.volume()).has_value(); }
+bool Exporter::hasLegend() const { return m_doc.volume() && legendTransferFunction(m_doc.transferFunction(), *m_doc.volume()) != nullptr; }
 
 void Exporter::exportImage() {
     ExportImageDialog options(m_view.size(), hasLegend(), m_dialogParent);

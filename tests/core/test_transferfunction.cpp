@@ -10,7 +10,12 @@
 #include <cmath>
 
 using namespace tfd;
-using tfd::test::near;
+
+namespace {
+// This suite's tolerance is tighter than the shared default: the table is computed in float from
+// exact control points.
+bool near(double a, double b) { return tfd::test::near(a, b, 1e-6); }
+}  // namespace
 
 class TestTransferFunction : public QObject {
     Q_OBJECT

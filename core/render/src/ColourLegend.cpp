@@ -1,4 +1,5 @@
 #include "tfd/ColourLegend.h"
+#include "tfd/ColourMaps.h"
 
 #include <QFont>
 #include <QPainter>
@@ -31,52 +32,19 @@ std::vector<double> legendTicks(double lo, double hi, int count) {
     return ticks;
 }
 
-namespace {
-
-// Colour and opacity at a value, from a table's entries at their bin centres (linear between
-// them, the end entries held beyond), as the renderers read a 1D table.
-Rgba sample(const Table1D& t, double v) {
-    const int n = int(t.table.size());
-    const double x = (v - t.axis.range.min) / t.axis.range.span() * n - 0.5;
-    const int i = std::clamp(int(std::floor(x)), 0, n - 1), j = std::min(i + 1, n - 1);
-    const float f = float(std::clamp(x - i, 0.0, 1.0));
-    const Rgba& a = t.table[std::size_t(i)];
-    const Rgba& b = t.table[std::size_t(j)];
-    return {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
-}
-
-// Where the table has opacity: from the bin before the first visible entry to the bin after the
-// last (the ramps up and down), or the whole axis when nothing is visible.
-ValueRange visibleRange(const Table1D& t) {
-    const int n = int(t.table.size());
-    int first = -1, last = -1;
-    for (int i = 0; i < n; ++i)
-        if (t.table[std::size_t(i)].a > 0.f) {
-            if (first < 0) first = i;
-            last = i;
-        }
-    if (first < 0) return t.axis.range;
-    const double bin = t.axis.range.span() / n;
-    return {t.axis.range.min + std::max(0, first - 1) * bin, t.axis.range.min + std::min(n, last + 2) * bin};
-}
-
-}  // namespace
-
-std::optional<Table1D> legendTable(const TransferFunction& tf, const Volume& volume, const DerivedData* derived) {
-    const Classification c = tf.classification({volume, derived});
-    const Table1D* t = c.as<Table1D>();
-    if (!t || t->table.empty() || !(t->axis.range.span() > 0) || t->axis.derived) return std::nullopt;
-    return *t;
+std::unique_ptr<TransferFunction1D> legendTransferFunction(const TransferFunction& tf, const Volume& volume, const DerivedData* derived) {
+    const ClassifyContext context{volume, derived};
+    return tf.toOneDimensional(&context);
 }
 
 bool paintColourLegend(QImage& image, const TransferFunction& tf, const Volume& volume, const DerivedData* derived) {
-    const auto table = legendTable(tf, volume, derived);
-    return table && paintColourLegend(image, *table, legendTitle(volume, table->axis.field));
+    const auto one = legendTransferFunction(tf, volume, derived);
+    return one && paintColourLegend(image, *one, legendTitle(volume, one->field()));
 }
 
-bool paintColourLegend(QImage& image, const Table1D& table, const QString& title) {
-    if (image.isNull() || table.table.empty() || !(table.axis.range.span() > 0)) return false;
-    const ValueRange r = visibleRange(table);
+bool paintColourLegend(QImage& image, const TransferFunction1D& tf, const QString& title) {
+    if (image.isNull()) return false;
+    const ValueRange r = visibleRange(tf);
     const int h = image.height(), w = image.width();
     const int barHeight = std::max(16, int(h * 0.6)), barWidth = std::max(6, int(std::min(w, h) * 0.035));
     const int fontPixels = std::max(8, int(std::min(w, h) * 0.028));
@@ -95,14 +63,14 @@ bool paintColourLegend(QImage& image, const Table1D& table, const QString& title
     // The colours, top = the high end, as scalar bars read.
     for (int y = 0; y < barHeight; ++y) {
         const double v = r.max - r.span() * (y + 0.5) / barHeight;
-        const Rgba c = sample(table, v);
+        const Rgba c = tf.evaluate(v);
         p.fillRect(QRect(barLeft, barTop + y, barWidth, 1), QColor::fromRgbF(c.r, c.g, c.b));
     }
     // The opacity across the bar (0 at the left edge, 1 at the right).
     QPainterPath opacity;
     for (int y = 0; y < barHeight; ++y) {
         const double v = r.max - r.span() * (y + 0.5) / barHeight;
-        const QPointF pt(barLeft + barWidth * double(std::clamp(sample(table, v).a, 0.f, 1.f)), barTop + y + 0.5);
+        const QPointF pt(barLeft + barWidth * double(std::clamp(tf.evaluate(v).a, 0.f, 1.f)), barTop + y + 0.5);
         if (y == 0)
             opacity.moveTo(pt);
         else

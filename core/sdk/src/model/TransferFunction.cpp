@@ -93,7 +93,9 @@ std::unique_ptr<TransferFunction1D> TransferFunction::toOneDimensional(const Cla
     if (!context) return nullptr;
     const Classification c = classification(*context);
     const Table1D* t = c.as<Table1D>();
-    return t && !t->axis.derived ? TransferFunction1D::fromTable(*t) : nullptr;
+    const bool holdable = t && !t->axis.derived && t->table.size() >= std::size_t(TransferFunction1D::kMinTableSize) &&
+                          t->table.size() <= std::size_t(TransferFunction1D::kMaxTableSize);
+    return holdable ? TransferFunction1D::fromTable(*t) : nullptr;
 }
 
 Classification TransferFunction::classification(const ClassifyContext& context) const {

@@ -84,17 +84,9 @@ std::unique_ptr<TransferFunction1D> TransferFunction1D::toOneDimensional(const C
 }
 
 std::unique_ptr<TransferFunction1D> TransferFunction1D::fromTable(const Table1D& t) {
-    const int n = int(t.table.size());
-    auto tf = std::make_unique<TransferFunction1D>(t.axis.range, std::clamp(n, kMinTableSize, kMaxTableSize));
+    auto tf = std::make_unique<TransferFunction1D>(t.axis.range, int(t.table.size()));
     tf->setField(t.axis.field);
-    std::vector<ControlPoint> points;
-    points.reserve(t.table.size());
-    // Entry i at the centre of bin i; between centres the table interpolates as these points do.
-    for (int i = 0; i < n; ++i) {
-        const Rgba& c = t.table[std::size_t(i)];
-        points.push_back({t.axis.range.min + (i + 0.5) * t.axis.range.span() / n, {c.r, c.g, c.b, c.a}});
-    }
-    tf->setPoints(std::move(points));
+    tf->setTable(t.table);  // one point per entry, at its bin centre
     return tf;
 }
 
