@@ -7,6 +7,7 @@
 #include "tfd/ColourLegend.h"
 #include "tfd/Document.h"
 #include "tfd/ParaViewExport.h"
+#include "tfd/TfFileDetails.h"
 #include "tfd/TfFormats.h"
 #include "tfd/VolumeIO.h"
 
@@ -26,7 +27,7 @@ bool Exporter::importTransferFunction(const QString& path) {
     if (m_doc.volume()) range = m_doc.volume()->primary().range();
     // A ParaView preset file of several maps: the user picks one by name.
     QString map;
-    const QStringList maps = TfFormats::paraViewMapNames(path);
+    const QStringList maps = paraViewMapNames(path);
     if (maps.size() > 1) {
         QInputDialog chooser(m_dialogParent);
         chooser.setObjectName(QStringLiteral("paraViewMapChooser"));
@@ -36,7 +37,7 @@ bool Exporter::importTransferFunction(const QString& path) {
         if (chooser.exec() != QDialog::Accepted) return false;
         map = chooser.textValue();
     }
-    auto tf = TfFormats::readAny(path, range, &error, std::nullopt, map);
+    auto tf = TfFormats::read(path, TfReadOptions{range, map}, &error);
     if (!tf) {
         m_messages.showError(tr("Import Transfer Function"), error);
         return false;
@@ -44,7 +45,7 @@ bool Exporter::importTransferFunction(const QString& path) {
     m_doc.editTransferFunction(std::move(tf), map.isEmpty() ? tr("Import %1").arg(QFileInfo(path).fileName())
                                                             : tr("Import %1 from %2").arg(map, QFileInfo(path).fileName()));
     // Slicer keeps the shading with the TF: the view takes it, and says so.
-    if (const auto shading = TfFormats::slicerShading(path)) {
+    if (const auto shading = slicerShading(path)) {
         gl::RenderSettings settings = m_view.settings();
         settings.shading = shading->shade;
         settings.lighting.ambient = shading->ambient;
@@ -74,13 +75,13 @@ bool Exporter::exportTransferFunction(const QString& path) {
     std::optional<ClassifyContext> context;
     if (m_doc.volume()) context.emplace(ClassifyContext{*m_doc.volume(), &m_doc.derived()});
     const ClassifyContext* classify = context ? &*context : nullptr;
-    if (!TfFormats::writeAny(m_doc.transferFunction(), path, &error, std::nullopt, &shading, classify)) {
+    if (!TfFormats::write(m_doc.transferFunction(), path, TfWriteOptions{classify, shading}, &error)) {
         m_messages.showError(tr("Export Transfer Function"), error);
         return false;
     }
     m_messages.showStatus(tr("Exported %1").arg(path), 5000);
     // What the other tool's format could not keep, said where the user looks, until dismissed.
-    const auto format = TfFormats::formatForPath(path);
+    const auto format = TfFormats::formatForPath(path, &m_doc.transferFunction(), classify);
     const QStringList lost = format ? TfFormats::lostIn(m_doc.transferFunction(), *format, classify) : QStringList{};
     if (!lost.isEmpty()) {
         m_messages.showNotice(tr("Exported %1; the format cannot hold: %2.").arg(QFileInfo(path).fileName(), lost.join(QStringLiteral("; "))));

@@ -62,7 +62,7 @@ MainWindow::MainWindow(const QStringList& pluginPaths, QWidget* parent) : QMainW
     m_context = std::make_unique<HostContext>(
         m_doc, m_jobs, [this](QSize size) { return m_view->renderImage(size); },
         [this](const QString& message, int timeout) { showStatus(message, timeout); });
-    m_view = new VolumeView(&m_doc, &m_context->interaction(), this);
+    m_view = new VolumeView(&m_doc, &m_context->interaction(), &m_jobs, this);
     m_workspace = std::make_unique<WorkspaceLayout>(this, m_view);
     m_thumbnails = std::make_unique<gl::GlThumbnailService>(m_doc, [this] { return m_view->settings(); });
     m_context->setThumbnailRenderer(

@@ -11,6 +11,7 @@
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
 #include <QPainter>
+#include <QPointer>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
@@ -19,8 +20,8 @@
 
 namespace tfd::app {
 
-VolumeView::VolumeView(Document* document, InteractionState* interaction, QWidget* parent)
-    : QOpenGLWidget(parent), m_doc(document), m_interaction(interaction) {
+VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRunner* jobs, QWidget* parent)
+    : QOpenGLWidget(parent), m_doc(document), m_interaction(interaction), m_jobs(jobs) {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // hovering the clipping plane probes voxels
@@ -96,6 +97,7 @@ void VolumeView::requestSurfaceFormat() {
 }
 
 VolumeView::~VolumeView() {
+    if (m_jobs) m_jobs->cancel(m_voxelColoursJob);
     if (m_glOk) {
         makeCurrent();
         m_renderer.release();
@@ -188,16 +190,54 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
     if (m_tfDirty) {
         m_tfDirty = false;
         if (const auto& volume = m_doc->volume()) {
-            const Classification c = m_doc->classify(*m_interaction->displayedTransferFunction());
-            m_renderer.uploadClassification(*volume, c,
-                                            m_mapHighQuality && !m_interaction->previewTransferFunction() && !m_interaction->isInteracting());
+            // Classified once per change, shared with the host (InteractionState).
+            const auto shown = m_interaction->displayedClassification();
+            const bool perVoxel = shown && m_mapHighQuality && !m_interaction->previewTransferFunction() && !m_interaction->isInteracting() &&
+                                  shown->drawable() && shown->classification.as<CoordinateLookup>();
+            if (m_voxelColoursFrom != shown) m_voxelColours.reset(), m_voxelColoursFrom.reset();  // 4 bytes a voxel, gone
+            if (!shown) {
+                m_renderer.uploadClassification(*volume, Classification::refused(tr("no transfer function")));
+            } else if (perVoxel && m_voxelColours) {
+                m_renderer.uploadClassification(*volume, *m_voxelColours);
+            } else {
+                m_renderer.uploadClassification(*volume, *shown);
+                if (perVoxel)
+                    QMetaObject::invokeMethod(
+                        this, [this, shown] { evaluateVoxelColours(shown); }, Qt::QueuedConnection);
+            }
             // Called from paintGL: the label changes after the frame.
-            const QString error = m_renderer.canDraw() ? QString() : c.isDrawable() ? m_renderer.drawError() : c.refusal();
+            const QString error = m_renderer.canDraw() ? QString() : m_renderer.drawError();
             QMetaObject::invokeMethod(
                 this, [this, error] { showDrawError(error); }, Qt::QueuedConnection);
         }
     }
     m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
+}
+
+void VolumeView::evaluateVoxelColours(const std::shared_ptr<const ValidatedClassification>& from) {
+    if (m_voxelColoursPending == from || (m_voxelColoursFrom == from && m_voxelColours)) return;
+    const auto volume = m_doc->volume();
+    if (!volume || !m_jobs) return;
+    m_jobs->cancel(m_voxelColoursJob);
+    m_voxelColoursPending = from;
+    auto result = std::make_shared<std::shared_ptr<const ValidatedClassification>>();
+    m_voxelColoursJob = m_jobs->submit(
+        tr("Colouring every voxel of the map TF"),
+        [from, volume, result](JobControl& control) {
+            Classification colours(evaluatePerVoxel(*from->classification.as<CoordinateLookup>()));
+            control.throwIfCancelled();
+            *result = std::make_shared<const ValidatedClassification>(ValidatedClassification::of(std::move(colours), *volume));
+        },
+        [view = QPointer<VolumeView>(this), from, result](const JobOutcome& outcome) {
+            if (!view) return;
+            if (view->m_voxelColoursPending == from) view->m_voxelColoursPending.reset();
+            // A TF changed meanwhile: the next frame asks again for the new one.
+            if (outcome.status != JobOutcome::Status::Finished || view->m_interaction->displayedClassification() != from) return;
+            view->m_voxelColoursFrom = from;
+            view->m_voxelColours = *result;
+            view->m_tfDirty = true;
+            view->update();
+        });
 }
 
 void VolumeView::paintGL() {

@@ -10,9 +10,11 @@
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
+#include "tfd/JobRunner.h"
 #include "tfd/Probe.h"
 
 #include <QOpenGLWidget>
+#include <QPointer>
 #include <QTimer>
 
 #include <memory>
@@ -22,7 +24,8 @@ namespace tfd::app {
 class VolumeView : public QOpenGLWidget {
     Q_OBJECT
 public:
-    VolumeView(Document* document, InteractionState* interaction, QWidget* parent = nullptr);
+    // `jobs` evaluates the high-quality map colours (every voxel's) in the background.
+    VolumeView(Document* document, InteractionState* interaction, JobRunner* jobs, QWidget* parent = nullptr);
     ~VolumeView() override;
 
     // The ray caster needs OpenGL 3.3 core: call before the QApplication makes any context.
@@ -56,6 +59,9 @@ public:
     // by its opacity gradient) instead of per sample; while the user drags or previews, the
     // per-sample path is used.
     bool mapHighQuality() const { return m_mapHighQuality; }
+    // With high-quality map TFs: whether every voxel's colour of the displayed TF is evaluated (the
+    // next frame draws them; until then the lookup is drawn).
+    bool voxelColoursReady() const { return m_voxelColours && m_voxelColoursFrom == m_interaction->displayedClassification(); }
     void setMapHighQuality(bool on);
     // Why the displayed TF cannot be drawn (empty when it can); shown over the view.
     QString drawError() const { return m_drawError; }
@@ -84,8 +90,15 @@ private:
     bool interactiveNow() const;
 
     void showDrawError(const QString& error);
+    // The high-quality path of map TFs (thesis 5.5): every voxel's colour, evaluated on the job
+    // runner from one displayed classification and uploaded by the frame after it is done; the
+    // lookup is drawn meanwhile. Never in paintGL: at 37 M voxels it takes seconds.
+    void evaluateVoxelColours(const std::shared_ptr<const ValidatedClassification>& from);
     Document* m_doc;
     InteractionState* m_interaction;
+    QPointer<JobRunner> m_jobs;  // the window's: it may go before the view
+    std::shared_ptr<const ValidatedClassification> m_voxelColoursFrom, m_voxelColours, m_voxelColoursPending;
+    int m_voxelColoursJob = 0;
     gl::GlVolumeRenderer m_renderer;
     gl::RenderSettings m_settings;
     gl::LevelOfDetail m_lod;

@@ -537,22 +537,7 @@
     </message>
 </context>
 <context>
-    <name>tfd::TextureVolume</name>
-    <message>
-        <source>The volume (%1 x %2 x %3) exceeds the GPU&apos;s limits; it is shown downsampled to %4 x %5 x %6. Measurements and the CPU renderer use the full data.</source>
-        <translation>O volume (%1 x %2 x %3) excede os limites da GPU; ele é exibido reduzido para %4 x %5 x %6. As medições e o renderizador de CPU usam os dados completos.</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::TfFormats</name>
-    <message>
-        <source>ParaView colour map: &quot;RGBPoints&quot; must hold x, r, g, b groups.</source>
-        <translation>Mapa de cores do ParaView: &quot;RGBPoints&quot; deve conter grupos x, r, g, b.</translation>
-    </message>
-    <message>
-        <source>ParaView colour map: &quot;Points&quot; must hold x, alpha, midpoint, sharpness groups.</source>
-        <translation>Mapa de cores do ParaView: &quot;Points&quot; deve conter grupos x, alfa, ponto médio, nitidez.</translation>
-    </message>
+    <name>tfd::SlicerVolumeProperty</name>
     <message>
         <source>Slicer volume property: %1</source>
         <translation>Propriedade de volume do Slicer: %1</translation>
@@ -574,8 +559,30 @@
         <translation>a linha 9 (cor) deve ter uma contagem e grupos valor, r, g, b.</translation>
     </message>
     <message>
+        <source>Slicer volume property JSON: not valid JSON (%1 at byte %2).</source>
+        <translation>JSON de propriedade de volume do Slicer: JSON inválido (%1 no byte %2).</translation>
+    </message>
+    <message>
         <source>Slicer volume property JSON: no scalarOpacity or rgbTransferFunction points.</source>
         <translation>JSON de propriedade de volume do Slicer: sem pontos scalarOpacity ou rgbTransferFunction.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::TextureVolume</name>
+    <message>
+        <source>The volume (%1 x %2 x %3) exceeds the GPU&apos;s limits; it is shown downsampled to %4 x %5 x %6. Measurements and the CPU renderer use the full data.</source>
+        <translation>O volume (%1 x %2 x %3) excede os limites da GPU; ele é exibido reduzido para %4 x %5 x %6. As medições e o renderizador de CPU usam os dados completos.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::TfFormats</name>
+    <message>
+        <source>ParaView colour map: &quot;RGBPoints&quot; must hold x, r, g, b groups.</source>
+        <translation>Mapa de cores do ParaView: &quot;RGBPoints&quot; deve conter grupos x, r, g, b.</translation>
+    </message>
+    <message>
+        <source>ParaView colour map: &quot;Points&quot; must hold x, alpha, midpoint, sharpness groups.</source>
+        <translation>Mapa de cores do ParaView: &quot;Points&quot; deve conter grupos x, alfa, ponto médio, nitidez.</translation>
     </message>
     <message>
         <source>ImageVis3D 1D TF: %1</source>
@@ -606,10 +613,6 @@
         <translation>Mapa de cores do ParaView (*.pv.json *.json)</translation>
     </message>
     <message>
-        <source>3D Slicer volume property (*.vp *.vp.json)</source>
-        <translation>Propriedade de volume do 3D Slicer (*.vp *.vp.json)</translation>
-    </message>
-    <message>
         <source>ImageVis3D (*.1dt)</source>
         <translation>ImageVis3D (*.1dt)</translation>
     </message>
@@ -630,10 +633,6 @@
         <translation>%1: %2 bytes é grande demais para uma função de transferência.</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
         <source>%1: cannot be written (%2).</source>
         <translation>%1: não pode ser gravado (%2).</translation>
     </message>
@@ -642,40 +641,8 @@
         <translation>Todas as funções de transferência (%1)</translation>
     </message>
     <message>
-        <source>%1: the transfer function kind &quot;%2&quot; is provided by a plugin that is not loaded.</source>
-        <translation>%1: o tipo de função de transferência &quot;%2&quot; é fornecido por um plugin que não está carregado.</translation>
-    </message>
-    <message>
-        <source>3D Slicer holds a 1D TF with a gradient opacity; this TF of kind &quot;%1&quot; is more than that (save it as TF Designer .json).</source>
-        <translation>O 3D Slicer guarda uma TF 1D com opacidade por gradiente; esta TF do tipo &quot;%1&quot; é mais do que isso (salve-a como .json do TF Designer).</translation>
-    </message>
-    <message>
-        <source>%1: only one-dimensional transfer functions can be written for other tools; this one is of kind &quot;%2&quot; (save it as TF Designer .json).</source>
-        <translation>%1: apenas funções de transferência unidimensionais podem ser gravadas para outras ferramentas; esta é do tipo &quot;%2&quot; (salve-a como .json do TF Designer).</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read (%2).</source>
-        <translation>%1: não pode ser lido (%2).</translation>
-    </message>
-    <message>
-        <source>%1: %2 MiB is too large for a %3 file.</source>
-        <translation>%1: %2 MiB é grande demais para um arquivo %3.</translation>
-    </message>
-    <message>
         <source>%1 (%2): %3</source>
         <translation>%1 (%2): %3</translation>
-    </message>
-    <message>
-        <source>the format is written only</source>
-        <translation>o formato é apenas de gravação</translation>
-    </message>
-    <message>
-        <source>%1: the %2 format is read only.</source>
-        <translation>%1: o formato %2 é apenas de leitura.</translation>
-    </message>
-    <message>
-        <source>%1: the %2 format holds transfer functions of kind &quot;%3&quot;; this one is of kind &quot;%4&quot;.</source>
-        <translation>%1: o formato %2 guarda funções de transferência do tipo &quot;%3&quot;; esta é do tipo &quot;%4&quot;.</translation>
     </message>
     <message>
         <source>%1 points over [%2, %3]</source>
@@ -718,14 +685,6 @@
         <translation>Inviwo (*.itf)</translation>
     </message>
     <message>
-        <source>%1: unknown transfer function format (use .json, .vp, .vp.json, .1dt, .tfi or .itf).</source>
-        <translation>%1: formato de função de transferência desconhecido (use .json, .vp, .vp.json, .1dt, .tfi ou .itf).</translation>
-    </message>
-    <message>
-        <source>%1: unknown transfer function format (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi or .itf).</source>
-        <translation>%1: formato de função de transferência desconhecido (use .json, .pv.json, .vp, .vp.json, .1dt, .tfi ou .itf).</translation>
-    </message>
-    <message>
         <source>which field it colours (field %1): the file applies to the first field</source>
         <translation>qual campo ela colore (campo %1): o arquivo se aplica ao primeiro campo</translation>
     </message>
@@ -748,6 +707,46 @@
     <message>
         <source>the kind &quot;%1&quot;: it is written as its 1D table (%2 points)</source>
         <translation>o tipo &quot;%1&quot;: é gravado como sua tabela 1D (%2 pontos)</translation>
+    </message>
+    <message>
+        <source>%1: unknown transfer function format (use %2).</source>
+        <translation>%1: formato de função de transferência desconhecido (use %2).</translation>
+    </message>
+    <message>
+        <source>%1: unknown format &quot;%2&quot; (%3).</source>
+        <translation>%1: formato desconhecido &quot;%2&quot; (%3).</translation>
+    </message>
+    <message>
+        <source>the %1 format is written only.</source>
+        <translation>o formato %1 é apenas de gravação.</translation>
+    </message>
+    <message>
+        <source>the %1 format is read only.</source>
+        <translation>o formato %1 é apenas de leitura.</translation>
+    </message>
+    <message>
+        <source>the %1 format holds transfer functions of kind &quot;%2&quot;; this one is of kind &quot;%3&quot;.</source>
+        <translation>o formato %1 contém funções de transferência do tipo &quot;%2&quot;; esta é do tipo &quot;%3&quot;.</translation>
+    </message>
+    <message>
+        <source>unknown format &quot;%1&quot; (%2).</source>
+        <translation>formato desconhecido &quot;%1&quot; (%2).</translation>
+    </message>
+    <message>
+        <source>the transfer function kind &quot;%1&quot; is provided by a plugin that is not loaded.</source>
+        <translation>o tipo de função de transferência &quot;%1&quot; é fornecido por um plugin que não está carregado.</translation>
+    </message>
+    <message>
+        <source>only one-dimensional transfer functions can be written for other tools; this one is of kind &quot;%1&quot; (save it as TF Designer .json).</source>
+        <translation>apenas funções de transferência unidimensionais podem ser gravadas para outras ferramentas; esta é do tipo &quot;%1&quot; (salve-a como .json do TF Designer).</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property (*.vp)</source>
+        <translation>Propriedade de volume do 3D Slicer (*.vp)</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property JSON (*.vp.json)</source>
+        <translation>Propriedade de volume do 3D Slicer em JSON (*.vp.json)</translation>
     </message>
 </context>
 <context>
@@ -2058,6 +2057,14 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Turn clipping plane</source>
         <translation>Girar plano de corte</translation>
+    </message>
+    <message>
+        <source>no transfer function</source>
+        <translation>nenhuma função de transferência</translation>
+    </message>
+    <message>
+        <source>Colouring every voxel of the map TF</source>
+        <translation>Colorindo cada voxel da FT de mapa</translation>
     </message>
 </context>
 <context>
@@ -4264,8 +4271,16 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <translation>Função de transferência 2D do ParaView (*.pvsm *.py)</translation>
     </message>
     <message>
-        <source>only a separable 2D TF over value x gradient magnitude without widgets is what Slicer holds.</source>
-        <translation>o 3D Slicer guarda apenas uma TF 2D separável sobre valor x magnitude do gradiente, sem widgets.</translation>
+        <source>3D Slicer volume property (*.vp)</source>
+        <translation>Propriedade de volume do 3D Slicer (*.vp)</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property JSON (*.vp.json)</source>
+        <translation>Propriedade de volume do 3D Slicer em JSON (*.vp.json)</translation>
+    </message>
+    <message>
+        <source>3D Slicer holds a 1D TF with a gradient opacity; only a separable 2D TF over value x gradient magnitude without widgets is that (save it as TF Designer .json).</source>
+        <translation>O 3D Slicer guarda uma FT 1D com opacidade do gradiente; só uma FT 2D separável sobre valor x magnitude do gradiente, sem widgets, é isso (salve-a como .json do TF Designer).</translation>
     </message>
 </context>
 <context>

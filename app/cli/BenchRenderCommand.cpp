@@ -317,8 +317,9 @@ int commandBenchRender(const QStringList& arguments) {
         err() << error << Qt::endl;
         return 1;
     }
-    std::unique_ptr<tfd::TransferFunction> tf = o.tf.isEmpty() ? tfd::defaultTransferFunction(*volume)
-                                                               : tfd::TfFormats::readAny(o.tf, volume->primary().range(), &error);
+    std::unique_ptr<tfd::TransferFunction> tf = o.tf.isEmpty()
+                                                    ? tfd::defaultTransferFunction(*volume)
+                                                    : tfd::TfFormats::read(o.tf, tfd::TfReadOptions{volume->primary().range(), {}}, &error);
     if (!tf) {
         err() << error << Qt::endl;
         return 1;

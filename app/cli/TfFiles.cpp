@@ -1,12 +1,13 @@
 #include "TfFiles.h"
 #include "CliOutput.h"
+#include "tfd/TfFileDetails.h"
 
 namespace cli {
 
 std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, const QString& map, std::optional<tfd::ValueRange> range,
                                                             QString* error) {
     if (map.isEmpty()) {
-        const QStringList maps = tfd::TfFormats::paraViewMapNames(path);
+        const QStringList maps = tfd::paraViewMapNames(path);
         if (maps.size() > 1)
             err() << text("note: %1 holds %2 colour maps; reading the first, \"%3\" (choose one with --map: %4)")
                          .arg(path)
@@ -14,15 +15,14 @@ std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path,
                          .arg(maps.first(), maps.join(QStringLiteral(", ")))
                   << Qt::endl;
     }
-    return tfd::TfFormats::readAny(path, range, error, std::nullopt, map);
+    return tfd::TfFormats::read(path, tfd::TfReadOptions{range, map}, error);
 }
 
-void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, std::optional<tfd::TfFormats::Format> format) {
-    if (!format) format = tfd::TfFormats::formatForPath(path);
+void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, const QString& formatName) {
+    const auto format = formatName.isEmpty() ? tfd::TfFormats::formatForPath(path, &tf) : tfd::TfFormats::formatByName(formatName, &tf);
     if (!format) return;
     const QStringList lost = tfd::TfFormats::lostIn(tf, *format);
-    if (!lost.isEmpty())
-        err() << text("note: %1 (%2) cannot hold %3").arg(path, tfd::TfFormats::name(*format), lost.join(QStringLiteral("; "))) << Qt::endl;
+    if (!lost.isEmpty()) err() << text("note: %1 (%2) cannot hold %3").arg(path, format->name, lost.join(QStringLiteral("; "))) << Qt::endl;
 }
 
 }  // namespace cli

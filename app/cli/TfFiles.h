@@ -11,6 +11,7 @@ namespace cli {
 std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, const QString& map, std::optional<tfd::ValueRange> range,
                                                             QString* error);
 // After a write: "note: FORMAT cannot hold ..." for what the format dropped, if anything.
-void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, std::optional<tfd::TfFormats::Format> format);
+// `formatName` empty: the format the file's name picks.
+void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, const QString& formatName);
 
 }  // namespace cli

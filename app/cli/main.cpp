@@ -21,8 +21,8 @@
 // --plugin-path DIR (repeatable) loads plugins from DIR only, as the app's option does. No PATH
 // means the built-in sample.
 
-#include "tfd/KindFileFormats.h"
 #include "tfd/PluginManager.h"
+#include "tfd/TfFileDetails.h"
 #include "tfd/TfFormats.h"
 #include "tfd/Version.h"
 #include "tfd/VolumeIO.h"
@@ -170,30 +170,20 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
         }
         r = tfd::ValueRange{lo, hi};
     }
-    std::optional<tfd::TfFormats::Format> outFormat;
-    std::optional<tfd::KindFileFormat> kindFormat;  // a plugin's
-    if (!format.isEmpty()) {
-        outFormat = tfd::TfFormats::formatByName(format);
-        kindFormat = tfd::KindFileFormat::byName(format);
-        if (!outFormat && !kindFormat) {
-            QStringList names{QStringLiteral("native"),     QStringLiteral("paraview"), QStringLiteral("slicer-vp"), QStringLiteral("slicer-json"),
-                              QStringLiteral("imagevis3d"), QStringLiteral("voreen"),   QStringLiteral("inviwo")};
-            for (const auto& f : tfd::KindFileFormat::all()) names << f.name;
-            err() << text("Unknown --format \"%1\" (%2).").arg(format, names.join(QStringLiteral(", "))) << Qt::endl;
-            return 2;
-        }
+    if (!format.isEmpty() && !tfd::TfFormats::formatByName(format)) {
+        err() << text("Unknown --format \"%1\" (%2).").arg(format, tfd::TfFormats::formatNames().join(QStringLiteral(", "))) << Qt::endl;
+        return 2;
     }
     QString error;
     auto tf = cli::readTransferFunction(args[1], map, r, &error);
     // Slicer to Slicer keeps the shading the file records.
-    const std::optional<tfd::SlicerShading> shading = tfd::TfFormats::slicerShading(args[1]);
-    const bool written = tf && (kindFormat ? tfd::TfFormats::writeWith(*kindFormat, *tf, args[2], &error)
-                                           : tfd::TfFormats::writeAny(*tf, args[2], &error, outFormat, shading ? &*shading : nullptr));
-    if (!written) {
+    tfd::TfWriteOptions options;
+    options.shading = tfd::slicerShading(args[1]);
+    if (!tf || !tfd::TfFormats::write(*tf, args[2], options, &error, format)) {
         err() << error << Qt::endl;
         return 1;
     }
-    if (!kindFormat) cli::noteWhatIsLost(*tf, args[2], outFormat);
+    cli::noteWhatIsLost(*tf, args[2], format);
     out() << text("%1 -> %2: %3").arg(args[1], args[2], tfd::TfFormats::describe(*tf)) << Qt::endl;
     return 0;
 }

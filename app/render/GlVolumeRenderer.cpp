@@ -373,6 +373,14 @@ void GlVolumeRenderer::uploadTable(GLuint& name, const std::vector<Rgba>& entrie
 }
 
 void GlVolumeRenderer::uploadClassification(const Volume& volume, const Classification& classification, bool preClassifyLookups) {
+    uploadChecked(volume, classification, classification.validate(volume), preClassifyLookups);
+}
+
+void GlVolumeRenderer::uploadClassification(const Volume& volume, const ValidatedClassification& validated, bool preClassifyLookups) {
+    uploadChecked(volume, validated.classification, validated.problem, preClassifyLookups);
+}
+
+void GlVolumeRenderer::uploadChecked(const Volume& volume, const Classification& classification, const QString& problem, bool preClassifyLookups) {
     m_classification = -1;
     m_drawError.clear();
     if (!m_ready) return;
@@ -380,8 +388,8 @@ void GlVolumeRenderer::uploadClassification(const Volume& volume, const Classifi
         m_drawError = QStringLiteral("no volume is uploaded");
         return;
     }
-    if (QString why = classification.validate(volume); !why.isEmpty()) {
-        m_drawError = why;
+    if (!problem.isEmpty()) {
+        m_drawError = problem;
         return;
     }
     if (const auto* t = classification.as<Table1D>()) return uploadTable1D(volume, *t);

@@ -85,6 +85,9 @@ public:
     // `preClassifyLookups`: coordinate lookups are evaluated per voxel into an RGBA volume.
     // When it cannot be drawn, canDraw() is false and drawError() says why.
     void uploadClassification(const Volume& volume, const Classification& classification, bool preClassifyLookups = false);
+    // One already validated against `volume` (InteractionState::displayedClassification): not
+    // checked again.
+    void uploadClassification(const Volume& volume, const ValidatedClassification& classification, bool preClassifyLookups = false);
     const QString& notice() const { return m_notice; }
     bool canDraw() const;
     const QString& drawError() const { return m_drawError; }
@@ -114,6 +117,7 @@ public:
     static bool useNormalTexture(std::size_t voxels, bool software);
 
 private:
+    void uploadChecked(const Volume& volume, const Classification& classification, const QString& problem, bool preClassifyLookups);
     // The shaders' CLASSIFICATION values (volume_common.glsl).
     static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4;
     std::uint64_t voxelBudget();

@@ -14,10 +14,11 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HistoryTree.h
   include/tfd/InteractionState.h
   include/tfd/JobRunner.h
-  include/tfd/KindFileFormats.h
   include/tfd/PluginInterface.h
   include/tfd/Presets.h
   include/tfd/SDK.h
+  include/tfd/SlicerVolumeProperty.h
+  include/tfd/TfFileFormat.h
   include/tfd/TransferFunction.h
   include/tfd/TransferFunction1D.h
   include/tfd/ViewState.h
@@ -26,14 +27,14 @@ tfd_core_library(tfcore
   PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
   SOURCES
     # The model: volumes, TFs and the render contract, the document, undo commands, history,
-    # the plugin contract and other tools' files for plugin kinds.
+    # the plugin contract and the TF file-format registry.
     src/model/Classification.cpp
     src/model/Commands.cpp
     src/model/Document.cpp
     src/model/HistoryTree.cpp
     src/model/InteractionState.cpp
-    src/model/KindFileFormats.cpp
     src/model/PluginInterface.cpp
+    src/model/TfFileFormat.cpp
     src/model/TransferFunction.cpp
     src/model/TransferFunction1D.cpp
     src/model/ViewState.cpp
@@ -43,6 +44,8 @@ tfd_core_library(tfcore
     # Colour maps (ParaView's presets) and the TF presets.
     src/colour/ColourMaps.cpp
     src/colour/Presets.cpp
+    # Other tools' files that more than one format reads (3D Slicer's volume property).
+    src/formats/SlicerVolumeProperty.cpp
     # Derived data and the derivatives every designer reads.
     src/derived/DerivedData.cpp
     src/derived/Derivatives.cpp)

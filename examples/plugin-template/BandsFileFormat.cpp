@@ -9,7 +9,7 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("example::BandsFileFormat", text); }
 
-std::unique_ptr<tfd::TransferFunction> readCsv(const QByteArray& bytes, QString* error) {
+std::unique_ptr<tfd::TransferFunction> readCsv(const QByteArray& bytes, const tfd::TfReadOptions& /*options*/, QString* error) {
     auto fail = [&](const QString& why) -> std::unique_ptr<tfd::TransferFunction> {
         if (error) *error = why;
         return nullptr;
@@ -41,7 +41,7 @@ std::unique_ptr<tfd::TransferFunction> readCsv(const QByteArray& bytes, QString*
     return std::make_unique<BandsTransferFunction>(*range, std::move(bands));
 }
 
-std::optional<QByteArray> writeCsv(const tfd::TransferFunction& tf, QString* error) {
+std::optional<QByteArray> writeCsv(const tfd::TransferFunction& tf, const tfd::TfWriteOptions& /*options*/, QString* error) {
     const auto* bands = dynamic_cast<const BandsTransferFunction*>(&tf);  // the plugin's own kind
     if (!bands) {
         if (error) *error = tr("only a bands TF can be written as a bands table.");
@@ -60,8 +60,8 @@ std::optional<QByteArray> writeCsv(const tfd::TransferFunction& tf, QString* err
 
 }  // namespace
 
-tfd::KindFileFormat bandsCsvFormat() {
-    tfd::KindFileFormat f;
+tfd::TfFileFormat bandsCsvFormat() {
+    tfd::TfFileFormat f;
     f.name = QStringLiteral("bands-csv");
     f.kind = BandsTransferFunction::kindName();
     f.suffixes = {QStringLiteral(".bands.csv")};

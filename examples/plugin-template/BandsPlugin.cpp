@@ -17,7 +17,7 @@ void BandsPlugin::initialize(tfd::PluginContext& context) {
     tfd::TransferFunction::registerKind(EdgeBandsTransferFunction::kindName(), [](const QJsonObject& json, QString* error) {
         return std::unique_ptr<tfd::TransferFunction>(EdgeBandsTransferFunction::fromJsonEdgeBands(json, error));
     });
-    tfd::KindFileFormat::add(bandsCsvFormat());
+    tfd::TfFileFormat::add(bandsCsvFormat());
 }
 
 QWidget* BandsPlugin::createPanel(QWidget* parent) { return new BandsPanel(*m_context, parent); }

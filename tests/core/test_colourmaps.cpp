@@ -6,6 +6,7 @@
 // back by ParaView the same way.
 #include "FileSupport.h"
 #include "tfd/ColourMaps.h"
+#include "tfd/TfFileDetails.h"
 #include "tfd/TfFormats.h"
 
 #include <QJsonArray>
@@ -21,6 +22,22 @@
 using namespace tfd;
 
 namespace {
+
+std::unique_ptr<TransferFunction1D> as1D(std::unique_ptr<TransferFunction> tf) {
+    if (!dynamic_cast<TransferFunction1D*>(tf.get())) return nullptr;
+    return std::unique_ptr<TransferFunction1D>(static_cast<TransferFunction1D*>(tf.release()));
+}
+
+// One map of a ParaView preset file, by name (empty: the first).
+std::unique_ptr<TransferFunction1D> readMap(const QString& path, const QString& name, QString* error) {
+    return as1D(TfFormats::read(path, TfReadOptions{std::nullopt, name}, error));
+}
+
+std::unique_ptr<TransferFunction1D> parse(const QByteArray& bytes, const QString& format, std::optional<ValueRange> range, QString* error) {
+    return as1D(TfFormats::parse(bytes, format, TfReadOptions{range, {}}, error));
+}
+
+QStringList lostIn(const TransferFunction& tf, const QString& format) { return TfFormats::lostIn(tf, TfFormats::formatByName(format).value()); }
 
 const QString kBundled = QStringLiteral(TFD_SOURCE_DIR "/resources/colourmaps/paraview-5.11.json");
 const QString kSampler = QStringLiteral(TFD_SOURCE_DIR "/tests/data/paraview_sample_colourmap.py");
@@ -212,19 +229,19 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("maps.json"));
         QVERIFY(test::writeFile(path, craftedPresets()));
-        QCOMPARE(TfFormats::paraViewMapNames(path), (QStringList{QStringLiteral("hsv-wrap"), QStringLiteral("step-and-sharp"),
-                                                                 QStringLiteral("lab-blue-yellow"), QStringLiteral("diverging-green-purple")}));
+        QCOMPARE(paraViewMapNames(path), (QStringList{QStringLiteral("hsv-wrap"), QStringLiteral("step-and-sharp"), QStringLiteral("lab-blue-yellow"),
+                                                      QStringLiteral("diverging-green-purple")}));
         QString error;
-        auto lab = TfFormats::readParaViewMap(path, QStringLiteral("lab-blue-yellow"), std::nullopt, &error);
+        auto lab = readMap(path, QStringLiteral("lab-blue-yellow"), &error);
         QVERIFY2(lab, qPrintable(error));
         QCOMPARE(lab->range().max, 1000.0);
-        QVERIFY(!TfFormats::readParaViewMap(path, QStringLiteral("nope"), std::nullopt, &error));
+        QVERIFY(!readMap(path, QStringLiteral("nope"), &error));
         QVERIFY2(error.contains(QLatin1String("nope")) && error.contains(QLatin1String("step-and-sharp")) && error.contains(path), qPrintable(error));
-        QVERIFY(!TfFormats::parse("[{\"Name\": \"x\", \"ColorSpace\": \"CMYK\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]}]",
-                                  TfFormats::Format::ParaView, std::nullopt, &error));
+        QVERIFY(!parse("[{\"Name\": \"x\", \"ColorSpace\": \"CMYK\", \"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1]}]", QStringLiteral("paraview"),
+                       std::nullopt, &error));
         QVERIFY2(error.contains(QLatin1String("CMYK")), qPrintable(error));
         // The first map when no name is given, as before.
-        auto first = TfFormats::read(path, std::nullopt, &error);
+        auto first = readMap(path, {}, &error);
         QVERIFY(first);
         QCOMPARE(first->range().min, -50.0);
     }
@@ -233,22 +250,22 @@ private slots:
         TransferFunction1D tf({0.0, 100.0}, 1024);
         tf.setField(1);
         tf.setPoints({{0, {0, 0, 0, 0}}, {100, {1, 1, 1, 1}}});
-        QVERIFY(TfFormats::lostIn(tf, TfFormats::Format::Native).isEmpty());
-        const QStringList pv = TfFormats::lostIn(tf, TfFormats::Format::ParaView);
+        QVERIFY(lostIn(tf, QStringLiteral("native")).isEmpty());
+        const QStringList pv = lostIn(tf, QStringLiteral("paraview"));
         QCOMPARE(pv.size(), 2);  // which field, and the table size
-        QVERIFY(TfFormats::lostIn(tf, TfFormats::Format::Voreen).join(' ').contains(QLatin1String("1/255")));
-        QVERIFY(TfFormats::lostIn(tf, TfFormats::Format::Inviwo).join(' ').contains(QLatin1String("fractions")));
+        QVERIFY(lostIn(tf, QStringLiteral("voreen")).join(' ').contains(QLatin1String("1/255")));
+        QVERIFY(lostIn(tf, QStringLiteral("inviwo")).join(' ').contains(QLatin1String("fractions")));
         TransferFunction1D plain({0.0, 100.0});
-        QVERIFY(TfFormats::lostIn(plain, TfFormats::Format::ParaView).isEmpty());
-        QVERIFY(TfFormats::lostIn(plain, TfFormats::Format::SlicerJson).isEmpty());
+        QVERIFY(lostIn(plain, QStringLiteral("paraview")).isEmpty());
+        QVERIFY(lostIn(plain, QStringLiteral("slicer-json")).isEmpty());
     }
 
     void inviwoRoundTripsAndReadsBothLayouts() {
         TransferFunction1D tf({-1000.0, 3000.0});
         tf.setPoints({{-1000, {0, 0, 0, 0}}, {200, {0.8f, 0.2f, 0.1f, 0.3f}}, {3000, {1, 1, 0.9f, 0.95f}}});
         QString error;
-        auto back = TfFormats::parse(TfFormats::serialise(tf, TfFormats::Format::Inviwo), TfFormats::Format::Inviwo, ValueRange{-1000.0, 3000.0},
-                                     &error);
+        auto back = parse(TfFormats::serialise(tf, QStringLiteral("inviwo"), {}, &error).value(), QStringLiteral("inviwo"),
+                          ValueRange{-1000.0, 3000.0}, &error);
         QVERIFY2(back, qPrintable(error));
         QCOMPARE(back->points().size(), tf.points().size());
         for (std::size_t i = 0; i < tf.points().size(); ++i) {
@@ -260,18 +277,18 @@ private slots:
             "<?xml version=\"1.0\" ?><InviwoWorkspace version=\"2\"><maskMin content=\"0\" /><maskMax content=\"1\" /><type content=\"1\" />"
             "<Points><Point><pos content=\"120\" /><rgba x=\"1\" y=\"0\" z=\"0\" w=\"0.5\" /></Point>"
             "<Point><pos content=\"400\" /><rgba x=\"0\" y=\"1\" z=\"0\" w=\"1\" /></Point></Points></InviwoWorkspace>";
-        auto abs = TfFormats::parse(absolute, TfFormats::Format::Inviwo, ValueRange{0.0, 1000.0}, &error);
+        auto abs = parse(absolute, QStringLiteral("inviwo"), ValueRange{0.0, 1000.0}, &error);
         QVERIFY2(abs, qPrintable(error));
         QCOMPARE(abs->points().front().value, 120.0);
         const QByteArray old =
             "<?xml version=\"1.0\" ?><InviwoTreeData version=\"1.0\"><maskMin content=\"0\" /><maskMax content=\"1\" /><dataPoints>"
             "<point><pos x=\"0.25\" y=\"0.5\" /><rgba x=\"1\" y=\"0\" z=\"0\" w=\"0.5\" /></point></dataPoints></InviwoTreeData>";
-        auto older = TfFormats::parse(old, TfFormats::Format::Inviwo, ValueRange{0.0, 100.0}, &error);
+        auto older = parse(old, QStringLiteral("inviwo"), ValueRange{0.0, 100.0}, &error);
         QVERIFY2(older, qPrintable(error));
         QCOMPARE(older->points().front().value, 25.0);
-        QVERIFY(!TfFormats::parse("<VoreenData/>", TfFormats::Format::Inviwo, std::nullopt, &error));
+        QVERIFY(!parse("<VoreenData/>", QStringLiteral("inviwo"), std::nullopt, &error));
         QVERIFY2(error.contains(QLatin1String("VoreenData")), qPrintable(error));
-        QCOMPARE(TfFormats::formatForPath(QStringLiteral("a.ITF")), TfFormats::Format::Inviwo);
+        QCOMPARE(TfFormats::formatForPath(QStringLiteral("a.ITF"))->name, QStringLiteral("inviwo"));
     }
 
     void paraViewSamplesEveryMapAsWeReadIt() {
@@ -291,7 +308,7 @@ private slots:
             const auto theirs = paraViewSamples(pvpython, path, names, &error);
             QVERIFY2(theirs.size() == maps.size(), qPrintable(error));
             for (const MapInfo& m : maps) {
-                auto tf = TfFormats::readParaViewMap(path, m.name, std::nullopt, &error);
+                auto tf = readMap(path, m.name, &error);
                 QVERIFY2(tf, qPrintable(error));
                 int where = 0;
                 const float w = worst(ourSamples(*tf, m.lo, m.hi), theirs.at(m.name), m.opacity, &where);
@@ -310,10 +327,10 @@ private slots:
         // A diverging map, a Step one with a sharp opacity step, and Lab: read, written back as
         // ParaView JSON (RGB points), and sampled by ParaView against our own sampling.
         for (const MapInfo& m : mapsOf(craftedPresets())) {
-            auto tf = TfFormats::readParaViewMap(crafted, m.name, std::nullopt, &error);
+            auto tf = readMap(crafted, m.name, &error);
             QVERIFY2(tf, qPrintable(error));
             const QString out = dir.filePath(QStringLiteral("back-%1.json").arg(m.name));
-            QVERIFY2(TfFormats::write(*tf, out, &error, TfFormats::Format::ParaView), qPrintable(error));
+            QVERIFY2(TfFormats::write(*tf, out, {}, &error, QStringLiteral("paraview")), qPrintable(error));
             const auto theirs = paraViewSamples(pvpython, out, {QStringLiteral("TF Designer")}, &error);
             QVERIFY2(theirs.size() == 1, qPrintable(error));
             int where = 0;

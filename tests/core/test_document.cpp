@@ -1,6 +1,8 @@
 // The document and its commands: undo/redo of every command, drags merged into one step, macro
 // guards, the history tree (with a non-1D TF kind), and sessions.
 #include "tfd/Commands.h"
+#include "tfd/HostContext.h"
+#include "tfd/JobRunner.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/Session.h"
 #include "tfd/TransferFunction1D.h"
@@ -29,6 +31,20 @@ public:
         return m && m->sigma == sigma;
     }
     Classification classify(const ClassifyContext&) const override { return Classification::refused(QStringLiteral("a test kind")); }
+};
+
+// Counts its classifications: the host and the views share one per change.
+int g_classified = 0;
+class CountingTf final : public TransferFunction {
+public:
+    QString kind() const override { return QStringLiteral("test-count"); }
+    std::unique_ptr<TransferFunction> clone() const override { return std::make_unique<CountingTf>(); }
+    QJsonObject toJson() const override { return {{"kind", kind()}}; }
+    bool equals(const TransferFunction& o) const override { return o.kind() == kind(); }
+    Classification classify(const ClassifyContext& c) const override {
+        ++g_classified;
+        return TransferFunction1D(c.volume.primary().range()).classify(c);
+    }
 };
 
 std::unique_ptr<TransferFunction1D> withPoint(const Document& doc, double value, float alpha) {
@@ -295,6 +311,41 @@ private slots:
         const QString path = QStringLiteral("/nonexistent-folder/session.tfds");
         QVERIFY(!Session::save(doc, path, &error));
         QVERIFY(error.contains(path));
+    }
+
+    // Each change of the displayed TF is classified once: the host (which prepares what a
+    // classification waits for) and every view share InteractionState's.
+    void theDisplayedTfIsClassifiedOncePerChange() {
+        Document doc;
+        JobRunner jobs;
+        HostContext host(doc, jobs);
+        InteractionState& interaction = host.interaction();
+        doc.setVolume(m_volume, QStringLiteral("sample:24"));
+        g_classified = 0;
+        doc.editTransferFunction(std::make_unique<CountingTf>(), QStringLiteral("count"));
+        QCOMPARE(g_classified, 1);                                 // the host asked, on the change
+        const auto first = interaction.displayedClassification();  // a view asks
+        QVERIFY(first && first->drawable());
+        QCOMPARE(interaction.displayedClassification(), first);  // another view
+        QCOMPARE(g_classified, 1);
+        // A preview is its own classification, and the document's comes back after it.
+        interaction.setPreviewTransferFunction(std::make_shared<CountingTf>());
+        QCOMPARE(g_classified, 2);
+        interaction.setPreviewTransferFunction(nullptr);
+        QCOMPARE(g_classified, 3);
+        QVERIFY(interaction.displayedClassification() != first);
+        QCOMPARE(g_classified, 3);
+        // New derived data may make a refused classification drawable: classified again once.
+        doc.derived().insert(doc.volume(), QStringLiteral("k"),
+                             std::make_shared<DerivedField>(m_volume->dimensions(), 1, DerivedField::Storage::Float32));
+        QCoreApplication::processEvents();  // the document says so queued
+        (void)interaction.displayedClassification();
+        QCOMPARE(g_classified, 4);
+        (void)interaction.displayedClassification();
+        QCOMPARE(g_classified, 4);
+        // No volume, nothing to classify.
+        doc.setVolume(nullptr, {});
+        QVERIFY(!interaction.displayedClassification());
     }
 };
 

@@ -12,6 +12,7 @@
 #include "SomReduction.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Session.h"
+#include "tfd/TfFileDetails.h"
 #include "tfd/TfFormats.h"
 #include "tfd/TransferFunction1D.h"
 
@@ -177,7 +178,7 @@ private slots:
         // ... and goes back out with the view's settings.
         const QString back = m_dir.filePath(QStringLiteral("back.vp.json"));
         QVERIFY(w.exportTransferFunction(back));
-        QCOMPARE(TfFormats::slicerShading(back)->diffuse, 0.5f);
+        QCOMPARE(slicerShading(back)->diffuse, 0.5f);
 
         // Voreen keeps 8 bits a channel: the export says so over the view.
         auto* banner = w.findChild<QFrame*>(QStringLiteral("workspaceBanner"));
@@ -434,6 +435,13 @@ private slots:
             for (bool hq : {false, true}) {
                 view->setMapHighQuality(hq);
                 view->setShading(hq);
+                if (hq) {
+                    // Every voxel's colour is evaluated on the job runner, not in the frame: the
+                    // first frame draws the lookup and asks for them.
+                    (void)view->renderImage(QSize(160, 120));
+                    QVERIFY(!view->voxelColoursReady());
+                    QTRY_VERIFY_WITH_TIMEOUT(view->voxelColoursReady(), 30000);
+                }
                 const QImage gl = view->renderImage(QSize(160, 120));
                 RenderOptions o;
                 o.size = QSize(160, 120);

@@ -63,7 +63,7 @@ private slots:
         const QString mha = dir.filePath(QStringLiteral("phantom.mha"));
         QString error;
         QVERIFY2(VolumeIO::write(*volume, mha, &error), qPrintable(error));
-        auto tf = TfFormats::readAny(kTf, volume->primary().range(), &error);
+        auto tf = TfFormats::read(kTf, TfReadOptions{volume->primary().range(), {}}, &error);
         QVERIFY2(tf, qPrintable(error));
         const QString vtkPng = dir.filePath(QStringLiteral("vtk.png"));
         QProcess p;

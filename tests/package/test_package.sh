@@ -149,7 +149,7 @@ assert alpha[best] > 600 and alpha[best + 1] > 0.75 and min(rgb[best + 1:best + 
 print("ParaView map of the bands kind: 512 points; %.2f at %.0f; peak %.2f at %.0f" % (alpha[near + 1], alpha[near], alpha[best + 1], alpha[best]))
 PY
 grep -q "written as its 1D table" "$work/bands-pv.log" || fail "export-paraview did not say the kind goes as its table"
-# The example's file format (a KindFileFormat it registers): there and back through tf convert.
+# The example's file format (a TfFileFormat it registers): there and back through tf convert.
 TFDESIGNER_PLUGIN_PATH="$work/example/plugins" "${cli[@]}" tf convert "$work/bands.json" "$work/bands.bands.csv" \
   || fail "tf convert to the example's format"
 grep -q "^# range" "$work/bands.bands.csv" || fail "the example's format was not written"

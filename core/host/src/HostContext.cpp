@@ -19,8 +19,9 @@ void HostContext::prepareDisplayed() {
     const auto volume = m_doc.volume();
     const auto tf = m_interaction.displayedTransferFunction();
     if (!volume || !tf) return;
-    // Nothing to do for most kinds (and nothing again once the data is there): a quick job.
-    if (m_doc.classify(*tf).isDrawable()) return;
+    // Nothing to do for most kinds (and nothing again once the data is there). The classification
+    // is the one the views upload: made once per change, shared.
+    if (m_interaction.displayedClassification()->classification.isDrawable()) return;
     m_jobs.cancel(m_prepareJob);
     DerivedData* derived = &m_doc.derived();
     m_prepareJob = m_jobs.submit(

@@ -97,8 +97,9 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
         result.notes << tr("the TF applies to field \"%1\"").arg(q.volume->field(tf->field()).name());
 
     result.tfPath = dir.filePath(QStringLiteral("transfer_function.json"));
-    if (!TfFormats::write(*tf, result.tfPath, error, TfFormats::Format::ParaView)) return std::nullopt;
-    result.notes << TfFormats::lostIn(*q.tf, TfFormats::Format::ParaView, &context);
+    const auto paraView = TfFormats::formatByName(QStringLiteral("paraview"));
+    if (!paraView || !TfFormats::write(*tf, result.tfPath, {}, error, paraView->name)) return std::nullopt;
+    result.notes << TfFormats::lostIn(*q.tf, *paraView, &context);
     if (q.view.clip.enabled) result.notes << tr("the clipping plane: ParaView's volume representation has none");
     const auto& d = q.volume->direction();
     const bool identity = d == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};

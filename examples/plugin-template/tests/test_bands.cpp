@@ -80,18 +80,18 @@ private slots:
 
     // The plugin's file format: written and read back equal; a file that is not one is named so.
     void bandsCsvRoundTrips() {
-        const tfd::KindFileFormat f = example::bandsCsvFormat();
+        const tfd::TfFileFormat f = example::bandsCsvFormat();
         const BandsTransferFunction tf({-1000, 3000}, {Band{300, 200, QColor(250, 220, 180), 0.6f}, Band{1200, 400, Qt::white, 0.9f}});
         QString error;
-        const auto bytes = f.write(tf, &error);
+        const auto bytes = f.write(tf, {}, &error);
         QVERIFY2(bytes, qPrintable(error));
-        const auto back = f.read(*bytes, &error);
+        const auto back = f.read(*bytes, {}, &error);
         QVERIFY2(back && back->equals(tf), qPrintable(error + QString::fromUtf8(*bytes)));
-        QVERIFY(!f.read("centre,width\n", &error));  // not a band
+        QVERIFY(!f.read("centre,width\n", {}, &error));  // not a band
         QVERIFY2(error.contains(QLatin1String("line 1")), qPrintable(error));
-        QVERIFY(!f.read("100,50,#ffffff,0.5\n", &error));  // bands, but no range
+        QVERIFY(!f.read("100,50,#ffffff,0.5\n", {}, &error));  // bands, but no range
         QVERIFY2(error.contains(QLatin1String("range")), qPrintable(error));
-        QVERIFY(!f.write(EdgeBandsTransferFunction(tf), &error));
+        QVERIFY(!f.write(EdgeBandsTransferFunction(tf), {}, &error));
     }
 };
 

@@ -1,6 +1,7 @@
 #include "Tf2dFileFormats.h"
 
-#include "tfd/KindFileFormats.h"
+#include "tfd/SlicerVolumeProperty.h"
+#include "tfd/TfFileFormat.h"
 
 #include <QCoreApplication>
 #include <QRegularExpression>
@@ -154,42 +155,70 @@ std::optional<QByteArray> writeParaViewPython(const TransferFunction2D& tf, QStr
     return s.toUtf8();
 }
 
-void registerFileFormats() {
-    auto as2d = [](const TransferFunction& tf) { return dynamic_cast<const TransferFunction2D*>(&tf); };
-    KindFileFormat paraview;
-    paraview.name = QStringLiteral("paraview-2d");
-    paraview.kind = TransferFunction2D::kindName();
-    paraview.suffixes = {QStringLiteral(".pvsm"), QStringLiteral(".py")};
-    paraview.filter = tr("ParaView 2D transfer function (*.pvsm *.py)");
-    paraview.read = [](const QByteArray& bytes, QString* error) -> std::unique_ptr<TransferFunction> {
+namespace {
+
+const TransferFunction2D* as2d(const TransferFunction& tf) { return dynamic_cast<const TransferFunction2D*>(&tf); }
+
+TfFileFormat paraViewBoxesFormat() {
+    TfFileFormat f;
+    f.name = QStringLiteral("paraview-2d");
+    f.kind = TransferFunction2D::kindName();
+    f.suffixes = {QStringLiteral(".pvsm"), QStringLiteral(".py")};
+    f.filter = tr("ParaView 2D transfer function (*.pvsm *.py)");
+    f.read = [](const QByteArray& bytes, const TfReadOptions&, QString* error) -> std::unique_ptr<TransferFunction> {
         if (bytes.trimmed().startsWith('<')) return readParaViewState(bytes, error);
         return readParaViewPython(bytes, error);
     };
-    paraview.write = [as2d](const TransferFunction& tf, QString* error) -> std::optional<QByteArray> {
+    f.write = [](const TransferFunction& tf, const TfWriteOptions&, QString* error) -> std::optional<QByteArray> {
         const auto* two = as2d(tf);
         if (!two) return std::nullopt;
         return writeParaViewPython(*two, error);
     };
-    KindFileFormat::add(paraview);
+    return f;
+}
 
-    SeparableGradientKind separable;
-    separable.kind = TransferFunction2D::kindName();
-    separable.make = [](const TransferFunction1D& value, const GradientOpacityCurve& gradient) -> std::unique_ptr<TransferFunction> {
+// 3D Slicer's volume property with its gradient opacity: a separable 2D TF, a 1D TF over the value
+// times an opacity over the gradient magnitude. Asked before the host's 1D Slicer formats (which
+// drop the gradient opacity); a file whose gradient opacity changes nothing reads as a 1D TF.
+TfFileFormat slicerGradientFormat(SlicerVolumeProperty::Layout layout) {
+    const bool vp = layout == SlicerVolumeProperty::Layout::Vp;
+    TfFileFormat f;
+    f.name = vp ? QStringLiteral("slicer-vp") : QStringLiteral("slicer-json");
+    f.kind = TransferFunction2D::kindName();
+    f.priority = 1;
+    f.suffixes = {vp ? QStringLiteral(".vp") : QStringLiteral(".vp.json")};
+    f.filter = vp ? tr("3D Slicer volume property (*.vp)") : tr("3D Slicer volume property JSON (*.vp.json)");
+    f.read = [layout](const QByteArray& bytes, const TfReadOptions& options, QString* error) -> std::unique_ptr<TransferFunction> {
+        GradientOpacityCurve gradient;
+        std::unique_ptr<TransferFunction1D> value = SlicerVolumeProperty::read(bytes, layout, options.range, error, &gradient);
+        if (!value || SlicerVolumeProperty::isTrivial(gradient)) return value;
         auto tf = std::make_unique<TransferFunction2D>();
         tf->setKernel(0.0);  // Slicer's gradients are unsmoothed central differences
-        tf->setSeparable(TransferFunction2D::Separable{value, gradient});
+        tf->setSeparable(TransferFunction2D::Separable{*value, gradient});
         return tf;
     };
-    separable.split = [as2d](const TransferFunction& tf, QString* why) -> std::optional<std::pair<TransferFunction1D, GradientOpacityCurve>> {
+    f.write = [layout](const TransferFunction& tf, const TfWriteOptions& options, QString* error) -> std::optional<QByteArray> {
         const auto* two = as2d(tf);
         if (!two || !two->separable() || !two->widgets().empty() || two->x().kind != Attribute::Kind::Value ||
             two->y().kind != Attribute::Kind::GradientMagnitude) {
-            if (why) *why = tr("only a separable 2D TF over value x gradient magnitude without widgets is what Slicer holds.");
+            if (error)
+                *error = tr(
+                    "3D Slicer holds a 1D TF with a gradient opacity; only a separable 2D TF over value x gradient magnitude without "
+                    "widgets is that (save it as TF Designer .json).");
             return std::nullopt;
         }
-        return std::make_pair(two->separable()->value, two->separable()->secondOpacity);
+        return SlicerVolumeProperty::write(two->separable()->value, layout, &two->separable()->secondOpacity,
+                                           options.shading ? &*options.shading : nullptr);
     };
-    SeparableGradientKind::set(separable);
+    return f;
+}
+
+}  // namespace
+
+void registerFileFormats() {
+    TfFileFormat::add(paraViewBoxesFormat());
+    TfFileFormat::add(slicerGradientFormat(SlicerVolumeProperty::Layout::Vp));
+    TfFileFormat::add(slicerGradientFormat(SlicerVolumeProperty::Layout::Json));
 }
 
 }  // namespace tfd::tf2d

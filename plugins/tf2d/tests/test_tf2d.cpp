@@ -10,7 +10,8 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
-#include "tfd/KindFileFormats.h"
+#include "tfd/SlicerVolumeProperty.h"
+#include "tfd/TfFileFormat.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -250,13 +251,14 @@ private slots:
     void paraViewsStateFilesReadAsItWroteThem() {
         QFETCH(QString, file);
         const QString path = QStringLiteral(TFD_SOURCE_DIR "/plugins/tf2d/tests/data/") + file;
-        const auto format = KindFileFormat::forPath(path);
-        QVERIFY(format);
+        const auto formats = TfFileFormat::forPath(path);
+        QVERIFY(!formats.empty());
+        const TfFileFormat* format = &formats.front();
         QCOMPARE(format->name, QStringLiteral("paraview-2d"));
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
         QString error;
-        const auto tf = format->read(f.readAll(), &error);
+        const auto tf = format->read(f.readAll(), {}, &error);
         QVERIFY2(tf, qPrintable(error));
         const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
         QVERIFY(two);
@@ -307,30 +309,44 @@ private slots:
         QVERIFY2(error.contains(QStringLiteral("no 2D")), qPrintable(error));
     }
 
+    // The plugin registers 3D Slicer's formats with the gradient opacity, asked before the host's
+    // 1D ones: a file whose gradient opacity does something reads as a separable 2D TF and is
+    // written back as the same 1D TF and gradient opacity.
     void slicersGradientOpacityIsASeparableTf() {
-        const auto separable = SeparableGradientKind::current();
-        QVERIFY(separable);
-        QCOMPARE(separable->kind, TransferFunction2D::kindName());
-        TransferFunction1D value({0, 255}, 256);
-        value.setPoints({{50, {1, 0, 0, 0}}, {200, {1, 1, 0, 0.8f}}});
-        const GradientOpacityCurve gradient{{0.0, 0.f}, {20.0, 1.f}};
-        const auto tf = separable->make(value, gradient);
-        QVERIFY(tf);
-        const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
-        QVERIFY(two && two->separable());
-        // Opacity is the product: half way up the gradient ramp, half the value's opacity.
-        const Rgba at = two->evaluate(200, 10);
-        QVERIFY2(std::abs(at.a - 0.4f) < 1e-4f, qPrintable(QString::number(at.a)));
-        QString why;
-        const auto parts = separable->split(*tf, &why);
-        QVERIFY2(parts, qPrintable(why));
-        QVERIFY(parts->first.equals(value));
-        QCOMPARE(parts->second, gradient);
-        // With widgets it is more than Slicer holds.
-        TransferFunction2D more = *two;
-        more.setWidgets({rectangle(0, 10, 0, 5, 0.5f)});
-        QVERIFY(!separable->split(more, &why));
-        QVERIFY(!why.isEmpty());
+        for (const auto layout : {SlicerVolumeProperty::Layout::Vp, SlicerVolumeProperty::Layout::Json}) {
+            const auto formats = TfFileFormat::byName(layout == SlicerVolumeProperty::Layout::Vp ? QStringLiteral("slicer-vp")
+                                                                                                 : QStringLiteral("slicer-json"));
+            QVERIFY(!formats.empty());
+            const TfFileFormat& format = formats.front();
+            QCOMPARE(format.kind, TransferFunction2D::kindName());
+            QCOMPARE(format.priority, 1);
+            TransferFunction1D value({0, 255}, 256);
+            value.setPoints({{50, {1, 0, 0, 0}}, {200, {1, 1, 0, 0.8f}}});
+            const GradientOpacityCurve gradient{{0.0, 0.f}, {20.0, 1.f}};
+            QString error;
+            const auto tf = format.read(SlicerVolumeProperty::write(value, layout, &gradient), TfReadOptions{ValueRange{0, 255}, {}}, &error);
+            QVERIFY2(tf, qPrintable(error));
+            const auto* two = dynamic_cast<const TransferFunction2D*>(tf.get());
+            QVERIFY(two && two->separable());
+            // Opacity is the product: half way up the gradient ramp, half the value's opacity.
+            const Rgba at = two->evaluate(200, 10);
+            QVERIFY2(std::abs(at.a - 0.4f) < 1e-4f, qPrintable(QString::number(at.a)));
+            QVERIFY(format.canWrite(*tf, nullptr));
+            const auto bytes = format.write(*tf, {}, &error);
+            QVERIFY2(bytes, qPrintable(error));
+            GradientOpacityCurve back;
+            const auto valueBack = SlicerVolumeProperty::read(*bytes, layout, ValueRange{0, 255}, &error, &back);
+            QVERIFY2(valueBack && valueBack->equals(value), qPrintable(error));
+            QCOMPARE(back, gradient);
+            // A gradient opacity that changes nothing reads as the 1D TF.
+            const auto plain = format.read(SlicerVolumeProperty::write(value, layout), TfReadOptions{ValueRange{0, 255}, {}}, &error);
+            QVERIFY(plain && plain->kind() == TransferFunction1D::kindName());
+            // With widgets it is more than Slicer holds.
+            TransferFunction2D more = *two;
+            more.setWidgets({rectangle(0, 10, 0, 5, 0.5f)});
+            QVERIFY(!format.write(more, {}, &error));
+            QVERIFY2(error.contains(QStringLiteral("separable")), qPrintable(error));
+        }
     }
 };
 

@@ -115,6 +115,15 @@ private:
     QString m_refusal;
 };
 
+/// A classification checked against the volume it is drawn over, once: `problem` is the
+/// refusal, or what validate() found, or empty when it can be drawn.
+struct TFCORE_EXPORT ValidatedClassification {
+    Classification classification;
+    QString problem;
+    bool drawable() const { return problem.isEmpty() && classification.isDrawable(); }
+    static ValidatedClassification of(Classification classification, const Volume& volume);
+};
+
 /// What a TF may consult while classifying: the volume and the document's derived data.
 struct ClassifyContext {
     const Volume& volume;

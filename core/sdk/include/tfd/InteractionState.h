@@ -6,6 +6,7 @@
 /// None of it is undoable or saved. The host owns one; plugins reach it through
 /// PluginContext::interaction().
 
+#include "tfd/Classification.h"
 #include "tfd/TransferFunction.h"
 #include "tfd/tfcore_export.h"
 
@@ -49,6 +50,11 @@ public:
     const std::shared_ptr<const TransferFunction>& previewTransferFunction() const { return m_preview; }
     /// What renderers draw: the preview when there is one, otherwise the document's TF.
     std::shared_ptr<const TransferFunction> displayedTransferFunction() const;
+    /// The displayed TF classified over the document's volume and validated against it, once per
+    /// change of the TF, the preview, the volume or the derived data, and shared by the host (which
+    /// prepares what it waits for) and every view (which uploads it): a classification may build a
+    /// 65536-entry or a 2D table. Null without a volume or a TF. GUI thread.
+    std::shared_ptr<const ValidatedClassification> displayedClassification() const;
 
     /// How the clipping plane's slice is coloured (grey otherwise): a colour for a voxel (grid
     /// coordinates) or nothing to keep the grey, blended over it by `opacity`.
@@ -70,7 +76,13 @@ signals:
 
 private:
     void onEdit(EditPhase phase);
+    void forgetClassification() { m_classified.reset(); }
     Document& m_doc;
+    // The displayed classification and what it was made from (a TF or volume replaced without a
+    // signal cannot be served stale).
+    mutable std::shared_ptr<const ValidatedClassification> m_classified;
+    mutable const TransferFunction* m_classifiedTf = nullptr;
+    mutable const Volume* m_classifiedVolume = nullptr;
     std::optional<ProbeSample> m_probe;
     std::shared_ptr<const TransferFunction> m_preview;
     SliceColouring m_sliceColouring;

@@ -103,6 +103,11 @@ QString Classification::kindName(Kind kind) {
     return {};
 }
 
+ValidatedClassification ValidatedClassification::of(Classification classification, const Volume& volume) {
+    QString problem = classification.validate(volume);
+    return {std::move(classification), std::move(problem)};
+}
+
 QString Classification::validate(const Volume& volume) const {
     if (!m_value) return m_refusal;
     if (volume.fieldCount() == 0) return tr("the volume has no field");

@@ -7,10 +7,15 @@
 namespace tfd {
 
 InteractionState::InteractionState(Document& document, QObject* parent) : QObject(parent), m_doc(document) {
+    // Connected first, so the cached classification is gone before any view or the host hears
+    // of the change.
     connect(&m_doc, &Document::volumeChanged, this, [this] {
+        forgetClassification();
         setProbe(std::nullopt);
         setPreviewTransferFunction(nullptr);
     });
+    connect(&m_doc, &Document::transferFunctionChanged, this, &InteractionState::forgetClassification);
+    connect(&m_doc, &Document::derivedDataChanged, this, &InteractionState::forgetClassification);
     connect(&m_doc, &Document::edited, this, &InteractionState::onEdit);
 }
 
@@ -28,11 +33,24 @@ void InteractionState::clickProbe(const ProbeSample& sample) { emit probeClicked
 void InteractionState::setPreviewTransferFunction(std::shared_ptr<const TransferFunction> tf) {
     if (!tf && !m_preview) return;
     m_preview = std::move(tf);
+    forgetClassification();
     emit previewChanged();
 }
 
 std::shared_ptr<const TransferFunction> InteractionState::displayedTransferFunction() const {
     return m_preview ? m_preview : m_doc.transferFunctionShared();
+}
+
+std::shared_ptr<const ValidatedClassification> InteractionState::displayedClassification() const {
+    const auto volume = m_doc.volume();
+    const auto tf = displayedTransferFunction();
+    if (!volume || !tf) return nullptr;
+    if (!m_classified || m_classifiedTf != tf.get() || m_classifiedVolume != volume.get()) {
+        m_classified = std::make_shared<const ValidatedClassification>(ValidatedClassification::of(m_doc.classify(*tf), *volume));
+        m_classifiedTf = tf.get();
+        m_classifiedVolume = volume.get();
+    }
+    return m_classified;
 }
 
 void InteractionState::setSliceColouring(SliceColouring colouring, float opacity) {

@@ -1,5 +1,5 @@
 #include "tfd/TransferFunction.h"
-#include "tfd/KindFileFormats.h"
+#include "tfd/TfFileFormat.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QCoreApplication>
@@ -66,7 +66,7 @@ void TransferFunction::unregisterKind(const QString& kind) {
     auto& r = registry();
     std::lock_guard lock(r.mutex);
     if (kind != TransferFunction1D::kindName()) r.factories.remove(kind);
-    KindFileFormat::removeKind(kind);  // its files' code is the plugin's too
+    TfFileFormat::removeKind(kind);  // its files' code is the plugin's too
 }
 
 QStringList TransferFunction::registeredKinds() {
