@@ -22,6 +22,8 @@
 #include <cstdio>
 
 using namespace tfd;
+using namespace tfd::boundary;
+using namespace tfd::genetic;
 using tfd::bench::resampled;
 
 namespace {
@@ -137,7 +139,7 @@ int main(int argc, char** argv) {
         Document doc;
         JobRunner jobs;
         HostContext context(doc, jobs);
-        plugins::GalleryPanel panel(context);
+        genetic::GalleryPanel panel(context);
         panel.resize(900, 900);
         panel.show();
         QElapsedTimer t;

@@ -20,6 +20,7 @@
 #include <vector>
 
 using namespace tfd;
+using namespace tfd::manual;
 
 namespace {
 double median(std::vector<double> v) {
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
         t.start();
         const double v0 = r.min + r.span() * (i % 200) / 200.0, v1 = v0 + r.span() / 200.0;
         auto edited = std::make_unique<TransferFunction1D>(
-            edits::drawOpacity(*doc.transferFunction1D(), v0, float(i % 7) / 7.f, v1, float((i + 1) % 7) / 7.f));
+            manual::drawOpacity(*doc.transferFunction1D(), v0, float(i % 7) / 7.f, v1, float((i + 1) % 7) / 7.f));
         doc.editTransferFunction(std::move(edited), QStringLiteral("Draw"), EditPhase::Dragging);
         (void)doc.transferFunction1D()->table();  // what the renderer pulls next
         editMs.push_back(double(t.nsecsElapsed()) / 1e6);
@@ -69,7 +70,7 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 15; ++i) {
         t.start();
         auto edited = std::make_unique<TransferFunction1D>(
-            edits::drawOpacity(*doc.transferFunction1D(), r.min + 10.0 * i, 0.f, r.min + 10.0 * i + 30.0, 0.f));
+            manual::drawOpacity(*doc.transferFunction1D(), r.min + 10.0 * i, 0.f, r.min + 10.0 * i + 30.0, 0.f));
         doc.editTransferFunction(std::move(edited), QStringLiteral("Draw"), EditPhase::Single);
         // The frame is drawn offscreen and read back: a little more than the on-screen frame costs.
         (void)view.renderImage(QSize(512, 512));

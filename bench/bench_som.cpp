@@ -31,6 +31,7 @@
 #include <random>
 
 using namespace tfd;
+using namespace tfd::som;
 
 namespace {
 

@@ -21,6 +21,8 @@
 #include <vector>
 
 using namespace tfd;
+using namespace tfd::tf2d;
+using namespace tfd::boundary;
 
 namespace {
 

@@ -213,25 +213,6 @@
     </message>
 </context>
 <context>
-    <name>tfd::MapTransferFunction</name>
-    <message>
-        <source>A map TF&apos;s &quot;map&quot; must be grid or sphere, not &quot;%1&quot;.</source>
-        <translation>O &quot;map&quot; de uma FT de mapa deve ser grid ou sphere, não &quot;%1&quot;.</translation>
-    </message>
-    <message>
-        <source>A map TF&apos;s resolution %1 is outside 8 to 512.</source>
-        <translation>A resolução %1 de uma FT de mapa está fora de 8 a 512.</translation>
-    </message>
-    <message>
-        <source>A map TF holds %1 bytes of texels where %2 are needed.</source>
-        <translation>Uma FT de mapa contém %1 bytes de texels onde são necessários %2.</translation>
-    </message>
-    <message>
-        <source>the voxels&apos; map coordinates (%1) are not computed for this volume: train the map, or open the session that holds them.</source>
-        <translation>as coordenadas no mapa dos voxels (%1) não foram calculadas para este volume: treine o mapa ou abra a sessão que as contém.</translation>
-    </message>
-</context>
-<context>
     <name>tfd::MemoryAccount</name>
     <message>
         <source>field &quot;%1&quot; (%2)</source>
@@ -2068,6 +2049,193 @@ Clique duplo: plano de corte aqui.</translation>
     </message>
 </context>
 <context>
+    <name>tfd::boundary::BoundaryPanel</name>
+    <message>
+        <source>Generate TF</source>
+        <translation>Gerar FT</translation>
+    </message>
+    <message>
+        <source>Make 2D TF</source>
+        <translation>Criar TF 2D</translation>
+    </message>
+    <message>
+        <source> vx</source>
+        <translation> vx</translation>
+    </message>
+    <message>
+        <source> % of g max</source>
+        <translation> % do g máx</translation>
+    </message>
+    <message>
+        <source> sigma</source>
+        <translation> sigma</translation>
+    </message>
+    <message>
+        <source> % of its interval</source>
+        <translation> % de seu intervalo</translation>
+    </message>
+    <message>
+        <source>The widest a boundary&apos;s triangle may be; each is drawn between 40 % of this and this</source>
+        <translation>A maior largura que o triângulo de uma fronteira pode ter; cada um é desenhado entre 40 % disto e isto</translation>
+    </message>
+    <message>
+        <source>Random (two per boundary)</source>
+        <translation>Aleatórias (duas por fronteira)</translation>
+    </message>
+    <message>
+        <source>Tissue (CT by HU, MR grey-white)</source>
+        <translation>Tecidos (TC por HU, RM cinza-branco)</translation>
+    </message>
+    <message>
+        <source>Derivative scale</source>
+        <translation>Escala das derivadas</translation>
+    </message>
+    <message>
+        <source>Gradient threshold</source>
+        <translation>Limiar do gradiente</translation>
+    </message>
+    <message>
+        <source>|p(v)| below</source>
+        <translation>|p(v)| abaixo de</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Cores</translation>
+    </message>
+    <message>
+        <source>Opacity from</source>
+        <translation>Opacidade de</translation>
+    </message>
+    <message>
+        <source>Opacity to</source>
+        <translation>Opacidade até</translation>
+    </message>
+    <message>
+        <source>Triangle width up to</source>
+        <translation>Largura do triângulo até</translation>
+    </message>
+    <message>
+        <source>Control points up to</source>
+        <translation>Pontos de controle até</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semente</translation>
+    </message>
+    <message>
+        <source>Analyse</source>
+        <translation>Analisar</translation>
+    </message>
+    <message>
+        <source>air</source>
+        <translation>ar</translation>
+    </message>
+    <message>
+        <source>lung</source>
+        <translation>pulmão</translation>
+    </message>
+    <message>
+        <source>fat</source>
+        <translation>gordura</translation>
+    </message>
+    <message>
+        <source>soft tissue</source>
+        <translation>tecido mole</translation>
+    </message>
+    <message>
+        <source>dense tissue</source>
+        <translation>tecido denso</translation>
+    </message>
+    <message>
+        <source>bone</source>
+        <translation>osso</translation>
+    </message>
+    <message>
+        <source>%1 (%2 HU)</source>
+        <translation>%1 (%2 HU)</translation>
+    </message>
+    <message>
+        <source>One Kniss triangle per boundary in a 2D TF over value and gradient magnitude</source>
+        <translation>Um triângulo de Kniss por fronteira numa TF 2D sobre valor e magnitude do gradiente</translation>
+    </message>
+    <message>
+        <source>Needs the 2D transfer function plugin, which is not loaded</source>
+        <translation>Precisa do plugin de função de transferência 2D, que não está carregado</translation>
+    </message>
+    <message numerus="yes">
+        <source>sigma %1 mm (%2 voxels), %n boundar(ies).</source>
+        <translation>
+            <numerusform>sigma %1 mm (%2 voxels), %n fronteira.</numerusform>
+            <numerusform>sigma %1 mm (%2 voxels), %n fronteiras.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: centre %2, interval [%3, %4], between %5 and %6, strength %7</source>
+        <translation>%1: centro %2, intervalo [%3, %4], entre %5 e %6, intensidade %7</translation>
+    </message>
+    <message>
+        <source>No boundary found: the data may be constant or very noisy.</source>
+        <translation>Nenhuma fronteira encontrada: os dados podem ser constantes ou muito ruidosos.</translation>
+    </message>
+    <message>
+        <source>Computing derivatives and the histogram volume...</source>
+        <translation>Calculando derivadas e o volume de histograma...</translation>
+    </message>
+    <message>
+        <source>Boundary analysis</source>
+        <translation>Análise de fronteiras</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>Generate TF from boundaries</source>
+        <translation>Gerar FT a partir das fronteiras</translation>
+    </message>
+    <message>
+        <source>No 2D TF: %1</source>
+        <translation>Sem TF 2D: %1</translation>
+    </message>
+    <message>
+        <source>Make 2D TF from boundaries</source>
+        <translation>Criar TF 2D a partir das fronteiras</translation>
+    </message>
+    <message numerus="yes">
+        <source>A 2D TF with %n triangle(s), one per boundary.</source>
+        <translation>
+            <numerusform>Uma TF 2D com %n triângulo, um por fronteira.</numerusform>
+            <numerusform>Uma TF 2D com %n triângulos, um por fronteira.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>tfd::boundary::BoundaryPlots</name>
+    <message>
+        <source>Analyse the volume to see its boundaries.</source>
+        <translation>Analise o volume para ver suas fronteiras.</translation>
+    </message>
+    <message>
+        <source>v-g histogram, g(v)</source>
+        <translation>histograma v-g, g(v)</translation>
+    </message>
+    <message>
+        <source>p(v) with the boundaries; sigma = %1 mm (%2 voxels)</source>
+        <translation>p(v) com as fronteiras; sigma = %1 mm (%2 voxels)</translation>
+    </message>
+    <message>
+        <source>value (ticks: materials)</source>
+        <translation>valor (marcas: materiais)</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::boundary::BoundaryPlugin</name>
+    <message>
+        <source>Boundary Emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+</context>
+<context>
     <name>tfd::derived</name>
     <message>
         <source>gradient magnitude (field %1, kernel %2 voxels)</source>
@@ -2495,6 +2663,282 @@ Clique duplo: plano de corte aqui.</translation>
     </message>
 </context>
 <context>
+    <name>tfd::genetic::GalleryPanel</name>
+    <message>
+        <source>a child of the genetic operators</source>
+        <translation>um filho dos operadores genéticos</translation>
+    </message>
+    <message>
+        <source>emphasises %1</source>
+        <translation>destaca %1</translation>
+    </message>
+    <message>
+        <source>; stands for %1 near-duplicates (More Like This shows variations)</source>
+        <translation>; representa %1 quase duplicatas (Mais Como Esta mostra variações)</translation>
+    </message>
+    <message>
+        <source>Evolve</source>
+        <translation>Evoluir</translation>
+    </message>
+    <message>
+        <source>Boundary Emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+    <message>
+        <source>More Like This</source>
+        <translation>Mais Como Esta</translation>
+    </message>
+    <message>
+        <source>Save Picks</source>
+        <translation>Salvar Escolhas</translation>
+    </message>
+    <message>
+        <source>Evolve Active TF</source>
+        <translation>Evoluir TF Ativa</translation>
+    </message>
+    <message>
+        <source>Back to Gallery</source>
+        <translation>Voltar à galeria</translation>
+    </message>
+    <message>
+        <source>Keep as New Tile</source>
+        <translation>Manter como Novo Quadro</translation>
+    </message>
+    <message>
+        <source>Fill the gallery from the data&apos;s boundaries (Kindlmann-Durkin): one tile per look</source>
+        <translation>Preenche a galeria a partir das fronteiras dos dados (Kindlmann-Durkin): um quadro por aparência</translation>
+    </message>
+    <message>
+        <source>Keep the selected thumbnails as parents and fill the gallery with their children</source>
+        <translation>Manter as miniaturas selecionadas como pais e preencher a galeria com seus filhos</translation>
+    </message>
+    <message>
+        <source>Fill the gallery with variations of the selected thumbnail</source>
+        <translation>Preenche a galeria com variações da miniatura selecionada</translation>
+    </message>
+    <message>
+        <source>Add the selected thumbnails&apos; TFs to the history tree</source>
+        <translation>Adicionar as FTs das miniaturas selecionadas à árvore de histórico</translation>
+    </message>
+    <message>
+        <source>Make the TF in the main view (1D or 2D) the gallery&apos;s parent: a 2D TF&apos;s children fill the gallery</source>
+        <translation>Torna a TF da vista principal (1D ou 2D) o pai da galeria: os filhos de uma TF 2D preenchem a galeria</translation>
+    </message>
+    <message>
+        <source>Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by Hounsfield unit, MR grey to white. A colour map: each material its map colour by value. From the next Boundary Emphasis on.</source>
+        <translation>Aleatórias: duas cores por fronteira, então a cor salta ali (a tese). Tecido: cores de TC por unidade Hounsfield, RM de cinza a branco. Um mapa de cores: cada material com a cor do mapa pelo seu valor. A partir da próxima Ênfase de Fronteiras.</translation>
+    </message>
+    <message>
+        <source>%1 px</source>
+        <translation>%1 px</translation>
+    </message>
+    <message>
+        <source>The thumbnails&apos; size</source>
+        <translation>O tamanho das miniaturas</translation>
+    </message>
+    <message>
+        <source>As the 3D view</source>
+        <translation>Como a vista 3D</translation>
+    </message>
+    <message>
+        <source>Anterior</source>
+        <translation>Anterior</translation>
+    </message>
+    <message>
+        <source>Posterior</source>
+        <translation>Posterior</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>Superior</source>
+        <translation>Superior</translation>
+    </message>
+    <message>
+        <source>Inferior</source>
+        <translation>Inferior</translation>
+    </message>
+    <message>
+        <source>The direction the thumbnails look from</source>
+        <translation>A direção de onde as miniaturas olham</translation>
+    </message>
+    <message>
+        <source>The random generator&apos;s seed: the same seed, data and picks give the same gallery</source>
+        <translation>A semente do gerador aleatório: a mesma semente, dados e escolhas dão a mesma galeria</translation>
+    </message>
+    <message>
+        <source>Tiles in the gallery at most, from the next Boundary Emphasis or Evolve on</source>
+        <translation>No máximo este número de quadros na galeria, a partir da próxima Ênfase de Fronteiras ou Evolução</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Cores</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>Tiles</source>
+        <translation>Quadros</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Tamanho</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Semente</translation>
+    </message>
+    <message>
+        <source>Back to the gallery; its tiles are as they were</source>
+        <translation>De volta à galeria; seus quadros estão como estavam</translation>
+    </message>
+    <message>
+        <source>Back to the gallery, with the TF as you edited it added as a new tile</source>
+        <translation>De volta à galeria, com a TF como você a editou adicionada como novo quadro</translation>
+    </message>
+    <message>
+        <source>Press &quot;Boundary Emphasis&quot; to fill the gallery.</source>
+        <translation>Pressione &quot;Ênfase de fronteiras&quot; para preencher a galeria.</translation>
+    </message>
+    <message>
+        <source>Analysing boundaries...</source>
+        <translation>Analisando fronteiras...</translation>
+    </message>
+    <message>
+        <source>Boundary emphasis</source>
+        <translation>Ênfase de fronteiras</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.</source>
+        <translation>
+            <numerusform>%n fronteira encontrada (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
+            <numerusform>%n fronteiras encontradas (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Pick parents of one kind: 1D tables and 2D widgets do not cross.</source>
+        <translation>Escolha pais de um mesmo tipo: tabelas 1D e widgets 2D não se cruzam.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Evolved from %n 2D parent(s).</source>
+        <translation>
+            <numerusform>Evoluída a partir de %n pai 2D.</numerusform>
+            <numerusform>Evoluída a partir de %n pais 2D.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Evolved from %n parent(s).</source>
+        <translation>
+            <numerusform>Evoluída a partir de %n pai.</numerusform>
+            <numerusform>Evoluída a partir de %n pais.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Variations of tile %1.</source>
+        <translation>Variações do quadro %1.</translation>
+    </message>
+    <message>
+        <source>2D child</source>
+        <translation>filho 2D</translation>
+    </message>
+    <message>
+        <source>current TF</source>
+        <translation>TF atual</translation>
+    </message>
+    <message>
+        <source>Children of the active 2D TF.</source>
+        <translation>Filhos da TF 2D ativa.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Looking at %n candidate(s)...</source>
+        <translation>
+            <numerusform>Examinando %n candidato...</numerusform>
+            <numerusform>Examinando %n candidatos...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Rendering %n thumbnail(s)...</source>
+        <translation>
+            <numerusform>Desenhando %n miniatura...</numerusform>
+            <numerusform>Desenhando %n miniaturas...</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tile %1: %2</source>
+        <translation>Quadro %1: %2</translation>
+    </message>
+    <message>
+        <source>Open (Level 2)</source>
+        <translation>Abrir (Nível 2)</translation>
+    </message>
+    <message>
+        <source>Save to History</source>
+        <translation>Salvar no Histórico</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1 (%2)</source>
+        <translation>TF da galeria %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Open gallery TF %1</source>
+        <translation>Abrir FT %1 da galeria</translation>
+    </message>
+    <message>
+        <source>Back to the gallery with a new tile</source>
+        <translation>De volta à galeria com um novo quadro</translation>
+    </message>
+    <message>
+        <source>Back to the gallery</source>
+        <translation>De volta à galeria</translation>
+    </message>
+    <message>
+        <source>Gallery TF %1, refined</source>
+        <translation>TF da galeria %1, refinada</translation>
+    </message>
+    <message>
+        <source>Add the edited TF to the gallery</source>
+        <translation>Adiciona a TF editada à galeria</translation>
+    </message>
+    <message>
+        <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; the other tiles are not affected.</source>
+        <translation>Nível 2: a TF %1 da galeria está na vista principal. Refine-a com o editor manual e a ênfase de fronteiras; os outros quadros não são afetados.</translation>
+    </message>
+    <message>
+        <source>Save gallery picks to history</source>
+        <translation>Salvar escolhidas da galeria no histórico</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::genetic::GeneticPlugin</name>
+    <message>
+        <source>Gallery</source>
+        <translation>Galeria</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::genetic::ThumbnailGrid</name>
+    <message>
+        <source>rendering...</source>
+        <translation>renderizando...</translation>
+    </message>
+    <message>
+        <source>x%1</source>
+        <translation>x%1</translation>
+    </message>
+</context>
+<context>
     <name>tfd::gl::GlVolumeRenderer</name>
     <message>
         <source>value texture</source>
@@ -2523,6 +2967,52 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>renderer&apos;s own words (downsampled or converted)</source>
         <translation>palavras próprias do renderizador (reduzidas ou convertidas)</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::history::HistoryPlugin</name>
+    <message>
+        <source>Save Current TF</source>
+        <translation>Salvar FT atual</translation>
+    </message>
+    <message>
+        <source>Add the current transfer function and a snapshot under the current node (Ctrl+T)</source>
+        <translation>Adiciona a função de transferência atual e uma imagem sob o nó atual (Ctrl+T)</translation>
+    </message>
+    <message>
+        <source>Transfer function saved to the history tree.</source>
+        <translation>Função de transferência salva na árvore de histórico.</translation>
+    </message>
+    <message>
+        <source>Delete Branch</source>
+        <translation>Excluir ramo</translation>
+    </message>
+    <message>
+        <source>Delete the current node and everything below it (undoable)</source>
+        <translation>Exclui o nó atual e tudo abaixo dele (pode ser desfeito)</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Ajustar</translation>
+    </message>
+    <message>
+        <source>History Tree</source>
+        <translation>Árvore de histórico</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::history::HistoryTreeView</name>
+    <message>
+        <source>%1
+saved %2
+Click to restore</source>
+        <translation>%1
+salva em %2
+Clique para restaurar</translation>
+    </message>
+    <message>
+        <source>Transfer function %1</source>
+        <translation>Função de transferência %1</translation>
     </message>
 </context>
 <context>
@@ -2953,567 +3443,7 @@ Clique duplo: plano de corte aqui.</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::BoundaryPanel</name>
-    <message>
-        <source>Generate TF</source>
-        <translation>Gerar FT</translation>
-    </message>
-    <message>
-        <source> vx</source>
-        <translation> vx</translation>
-    </message>
-    <message>
-        <source> % of g max</source>
-        <translation> % do g máx</translation>
-    </message>
-    <message>
-        <source> sigma</source>
-        <translation> sigma</translation>
-    </message>
-    <message>
-        <source>Derivative scale</source>
-        <translation>Escala das derivadas</translation>
-    </message>
-    <message>
-        <source>Gradient threshold</source>
-        <translation>Limiar do gradiente</translation>
-    </message>
-    <message>
-        <source>|p(v)| below</source>
-        <translation>|p(v)| abaixo de</translation>
-    </message>
-    <message>
-        <source>Opacity from</source>
-        <translation>Opacidade de</translation>
-    </message>
-    <message>
-        <source>Opacity to</source>
-        <translation>Opacidade até</translation>
-    </message>
-    <message>
-        <source>Control points up to</source>
-        <translation>Pontos de controle até</translation>
-    </message>
-    <message>
-        <source>Seed</source>
-        <translation>Semente</translation>
-    </message>
-    <message>
-        <source>Analyse</source>
-        <translation>Analisar</translation>
-    </message>
-    <message>
-        <source>Computing derivatives and the histogram volume...</source>
-        <translation>Calculando derivadas e o volume de histograma...</translation>
-    </message>
-    <message>
-        <source>Boundary analysis</source>
-        <translation>Análise de fronteiras</translation>
-    </message>
-    <message>
-        <source>Cancelled.</source>
-        <translation>Cancelado.</translation>
-    </message>
-    <message>
-        <source>Generate TF from boundaries</source>
-        <translation>Gerar FT a partir das fronteiras</translation>
-    </message>
-    <message>
-        <source>Make 2D TF</source>
-        <translation>Criar TF 2D</translation>
-    </message>
-    <message>
-        <source> % of its interval</source>
-        <translation> % de seu intervalo</translation>
-    </message>
-    <message>
-        <source>The widest a boundary&apos;s triangle may be; each is drawn between 40 % of this and this</source>
-        <translation>A maior largura que o triângulo de uma fronteira pode ter; cada um é desenhado entre 40 % disto e isto</translation>
-    </message>
-    <message>
-        <source>Random (two per boundary)</source>
-        <translation>Aleatórias (duas por fronteira)</translation>
-    </message>
-    <message>
-        <source>Tissue (CT by HU, MR grey-white)</source>
-        <translation>Tecidos (TC por HU, RM cinza-branco)</translation>
-    </message>
-    <message>
-        <source>Colours</source>
-        <translation>Cores</translation>
-    </message>
-    <message>
-        <source>Triangle width up to</source>
-        <translation>Largura do triângulo até</translation>
-    </message>
-    <message>
-        <source>air</source>
-        <translation>ar</translation>
-    </message>
-    <message>
-        <source>lung</source>
-        <translation>pulmão</translation>
-    </message>
-    <message>
-        <source>fat</source>
-        <translation>gordura</translation>
-    </message>
-    <message>
-        <source>soft tissue</source>
-        <translation>tecido mole</translation>
-    </message>
-    <message>
-        <source>dense tissue</source>
-        <translation>tecido denso</translation>
-    </message>
-    <message>
-        <source>bone</source>
-        <translation>osso</translation>
-    </message>
-    <message>
-        <source>%1 (%2 HU)</source>
-        <translation>%1 (%2 HU)</translation>
-    </message>
-    <message>
-        <source>One Kniss triangle per boundary in a 2D TF over value and gradient magnitude</source>
-        <translation>Um triângulo de Kniss por fronteira numa TF 2D sobre valor e magnitude do gradiente</translation>
-    </message>
-    <message>
-        <source>Needs the 2D transfer function plugin, which is not loaded</source>
-        <translation>Precisa do plugin de função de transferência 2D, que não está carregado</translation>
-    </message>
-    <message numerus="yes">
-        <source>sigma %1 mm (%2 voxels), %n boundar(ies).</source>
-        <translation>
-            <numerusform>sigma %1 mm (%2 voxels), %n fronteira.</numerusform>
-            <numerusform>sigma %1 mm (%2 voxels), %n fronteiras.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>%1: centre %2, interval [%3, %4], between %5 and %6, strength %7</source>
-        <translation>%1: centro %2, intervalo [%3, %4], entre %5 e %6, intensidade %7</translation>
-    </message>
-    <message>
-        <source>No boundary found: the data may be constant or very noisy.</source>
-        <translation>Nenhuma fronteira encontrada: os dados podem ser constantes ou muito ruidosos.</translation>
-    </message>
-    <message>
-        <source>No 2D TF: %1</source>
-        <translation>Sem TF 2D: %1</translation>
-    </message>
-    <message>
-        <source>Make 2D TF from boundaries</source>
-        <translation>Criar TF 2D a partir das fronteiras</translation>
-    </message>
-    <message numerus="yes">
-        <source>A 2D TF with %n triangle(s), one per boundary.</source>
-        <translation>
-            <numerusform>Uma TF 2D com %n triângulo, um por fronteira.</numerusform>
-            <numerusform>Uma TF 2D com %n triângulos, um por fronteira.</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::BoundaryPlots</name>
-    <message>
-        <source>Analyse the volume to see its boundaries.</source>
-        <translation>Analise o volume para ver suas fronteiras.</translation>
-    </message>
-    <message>
-        <source>v-g histogram, g(v)</source>
-        <translation>histograma v-g, g(v)</translation>
-    </message>
-    <message>
-        <source>p(v) with the boundaries; sigma = %1 mm (%2 voxels)</source>
-        <translation>p(v) com as fronteiras; sigma = %1 mm (%2 voxels)</translation>
-    </message>
-    <message>
-        <source>value (ticks: materials)</source>
-        <translation>valor (marcas: materiais)</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::BoundaryPlugin</name>
-    <message>
-        <source>Boundary Emphasis</source>
-        <translation>Ênfase de fronteiras</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::GalleryPanel</name>
-    <message>
-        <source>Evolve</source>
-        <translation>Evoluir</translation>
-    </message>
-    <message>
-        <source>Boundary Emphasis</source>
-        <translation>Ênfase de fronteiras</translation>
-    </message>
-    <message>
-        <source>Keep the selected thumbnails as parents and fill the gallery with their children</source>
-        <translation>Manter as miniaturas selecionadas como pais e preencher a galeria com seus filhos</translation>
-    </message>
-    <message>
-        <source>Add the selected thumbnails&apos; TFs to the history tree</source>
-        <translation>Adicionar as FTs das miniaturas selecionadas à árvore de histórico</translation>
-    </message>
-    <message>
-        <source>The random generator&apos;s seed: the same seed, data and picks give the same gallery</source>
-        <translation>A semente do gerador aleatório: a mesma semente, dados e escolhas dão a mesma galeria</translation>
-    </message>
-    <message>
-        <source>Back to Gallery</source>
-        <translation>Voltar à galeria</translation>
-    </message>
-    <message>
-        <source>Press &quot;Boundary Emphasis&quot; to fill the gallery.</source>
-        <translation>Pressione &quot;Ênfase de fronteiras&quot; para preencher a galeria.</translation>
-    </message>
-    <message>
-        <source>Analysing boundaries...</source>
-        <translation>Analisando fronteiras...</translation>
-    </message>
-    <message>
-        <source>Boundary emphasis</source>
-        <translation>Ênfase de fronteiras</translation>
-    </message>
-    <message>
-        <source>Cancelled.</source>
-        <translation>Cancelado.</translation>
-    </message>
-    <message numerus="yes">
-        <source>Evolved from %n parent(s).</source>
-        <translation>
-            <numerusform>Evoluída a partir de %n pai.</numerusform>
-            <numerusform>Evoluída a partir de %n pais.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Open gallery TF %1</source>
-        <translation>Abrir FT %1 da galeria</translation>
-    </message>
-    <message>
-        <source>Save gallery picks to history</source>
-        <translation>Salvar escolhidas da galeria no histórico</translation>
-    </message>
-    <message>
-        <source>a child of the genetic operators</source>
-        <translation>um filho dos operadores genéticos</translation>
-    </message>
-    <message>
-        <source>emphasises %1</source>
-        <translation>destaca %1</translation>
-    </message>
-    <message>
-        <source>; stands for %1 near-duplicates (More Like This shows variations)</source>
-        <translation>; representa %1 quase duplicatas (Mais Como Esta mostra variações)</translation>
-    </message>
-    <message>
-        <source>More Like This</source>
-        <translation>Mais Como Esta</translation>
-    </message>
-    <message>
-        <source>Save Picks</source>
-        <translation>Salvar Escolhas</translation>
-    </message>
-    <message>
-        <source>Evolve Active TF</source>
-        <translation>Evoluir TF Ativa</translation>
-    </message>
-    <message>
-        <source>Keep as New Tile</source>
-        <translation>Manter como Novo Quadro</translation>
-    </message>
-    <message>
-        <source>Fill the gallery from the data&apos;s boundaries (Kindlmann-Durkin): one tile per look</source>
-        <translation>Preenche a galeria a partir das fronteiras dos dados (Kindlmann-Durkin): um quadro por aparência</translation>
-    </message>
-    <message>
-        <source>Fill the gallery with variations of the selected thumbnail</source>
-        <translation>Preenche a galeria com variações da miniatura selecionada</translation>
-    </message>
-    <message>
-        <source>Make the TF in the main view (1D or 2D) the gallery&apos;s parent: a 2D TF&apos;s children fill the gallery</source>
-        <translation>Torna a TF da vista principal (1D ou 2D) o pai da galeria: os filhos de uma TF 2D preenchem a galeria</translation>
-    </message>
-    <message>
-        <source>%1 px</source>
-        <translation>%1 px</translation>
-    </message>
-    <message>
-        <source>The thumbnails&apos; size</source>
-        <translation>O tamanho das miniaturas</translation>
-    </message>
-    <message>
-        <source>As the 3D view</source>
-        <translation>Como a vista 3D</translation>
-    </message>
-    <message>
-        <source>Anterior</source>
-        <translation>Anterior</translation>
-    </message>
-    <message>
-        <source>Posterior</source>
-        <translation>Posterior</translation>
-    </message>
-    <message>
-        <source>Left</source>
-        <translation>Esquerda</translation>
-    </message>
-    <message>
-        <source>Right</source>
-        <translation>Direita</translation>
-    </message>
-    <message>
-        <source>Superior</source>
-        <translation>Superior</translation>
-    </message>
-    <message>
-        <source>Inferior</source>
-        <translation>Inferior</translation>
-    </message>
-    <message>
-        <source>The direction the thumbnails look from</source>
-        <translation>A direção de onde as miniaturas olham</translation>
-    </message>
-    <message>
-        <source>Tiles in the gallery at most, from the next Boundary Emphasis or Evolve on</source>
-        <translation>No máximo este número de quadros na galeria, a partir da próxima Ênfase de Fronteiras ou Evolução</translation>
-    </message>
-    <message>
-        <source>Colours</source>
-        <translation>Cores</translation>
-    </message>
-    <message>
-        <source>View</source>
-        <translation>Vista</translation>
-    </message>
-    <message>
-        <source>Tiles</source>
-        <translation>Quadros</translation>
-    </message>
-    <message>
-        <source>Size</source>
-        <translation>Tamanho</translation>
-    </message>
-    <message>
-        <source>Seed</source>
-        <translation>Semente</translation>
-    </message>
-    <message>
-        <source>Back to the gallery; its tiles are as they were</source>
-        <translation>De volta à galeria; seus quadros estão como estavam</translation>
-    </message>
-    <message>
-        <source>Back to the gallery, with the TF as you edited it added as a new tile</source>
-        <translation>De volta à galeria, com a TF como você a editou adicionada como novo quadro</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.</source>
-        <translation>
-            <numerusform>%n fronteira encontrada (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
-            <numerusform>%n fronteiras encontradas (sigma %1 mm); um quadro por aparência. Escolha pais e pressione Evoluir, ou abra um quadro.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Pick parents of one kind: 1D tables and 2D widgets do not cross.</source>
-        <translation>Escolha pais de um mesmo tipo: tabelas 1D e widgets 2D não se cruzam.</translation>
-    </message>
-    <message numerus="yes">
-        <source>Evolved from %n 2D parent(s).</source>
-        <translation>
-            <numerusform>Evoluída a partir de %n pai 2D.</numerusform>
-            <numerusform>Evoluída a partir de %n pais 2D.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Variations of tile %1.</source>
-        <translation>Variações do quadro %1.</translation>
-    </message>
-    <message>
-        <source>2D child</source>
-        <translation>filho 2D</translation>
-    </message>
-    <message>
-        <source>current TF</source>
-        <translation>TF atual</translation>
-    </message>
-    <message>
-        <source>Children of the active 2D TF.</source>
-        <translation>Filhos da TF 2D ativa.</translation>
-    </message>
-    <message numerus="yes">
-        <source>Looking at %n candidate(s)...</source>
-        <translation>
-            <numerusform>Examinando %n candidato...</numerusform>
-            <numerusform>Examinando %n candidatos...</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>Rendering %n thumbnail(s)...</source>
-        <translation>
-            <numerusform>Desenhando %n miniatura...</numerusform>
-            <numerusform>Desenhando %n miniaturas...</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Tile %1: %2</source>
-        <translation>Quadro %1: %2</translation>
-    </message>
-    <message>
-        <source>Open (Level 2)</source>
-        <translation>Abrir (Nível 2)</translation>
-    </message>
-    <message>
-        <source>Save to History</source>
-        <translation>Salvar no Histórico</translation>
-    </message>
-    <message>
-        <source>Gallery TF %1 (%2)</source>
-        <translation>TF da galeria %1 (%2)</translation>
-    </message>
-    <message>
-        <source>Back to the gallery with a new tile</source>
-        <translation>De volta à galeria com um novo quadro</translation>
-    </message>
-    <message>
-        <source>Back to the gallery</source>
-        <translation>De volta à galeria</translation>
-    </message>
-    <message>
-        <source>Gallery TF %1, refined</source>
-        <translation>TF da galeria %1, refinada</translation>
-    </message>
-    <message>
-        <source>Add the edited TF to the gallery</source>
-        <translation>Adiciona a TF editada à galeria</translation>
-    </message>
-    <message>
-        <source>Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; the other tiles are not affected.</source>
-        <translation>Nível 2: a TF %1 da galeria está na vista principal. Refine-a com o editor manual e a ênfase de fronteiras; os outros quadros não são afetados.</translation>
-    </message>
-    <message>
-        <source>Random: two colours per boundary, so colour jumps there (the thesis). Tissue: CT colours by Hounsfield unit, MR grey to white. A colour map: each material its map colour by value. From the next Boundary Emphasis on.</source>
-        <translation>Aleatórias: duas cores por fronteira, então a cor salta ali (a tese). Tecido: cores de TC por unidade Hounsfield, RM de cinza a branco. Um mapa de cores: cada material com a cor do mapa pelo seu valor. A partir da próxima Ênfase de Fronteiras.</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::GeneticPlugin</name>
-    <message>
-        <source>Gallery</source>
-        <translation>Galeria</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::Histogram2DView</name>
-    <message>
-        <source>Double-click: add a widget · drag: move · drag a handle: resize · Shift+drag a Gaussian: turn it · Delete: remove · wheel: zoom · middle or Alt+drag: pan</source>
-        <translation>Clique duplo: adicionar um widget · arrastar: mover · arrastar uma alça: redimensionar · Shift+arrastar uma gaussiana: girá-la · Delete: remover · roda: zoom · botão do meio ou Alt+arrastar: deslocar</translation>
-    </message>
-    <message>
-        <source>The active transfer function is not a 2D TF: New 2D TF starts one.</source>
-        <translation>A função de transferência ativa não é uma TF 2D: Nova TF 2D inicia uma.</translation>
-    </message>
-    <message>
-        <source>data units</source>
-        <translation>unidades dos dados</translation>
-    </message>
-    <message>
-        <source>per mm</source>
-        <translation>por mm</translation>
-    </message>
-    <message>
-        <source>per mm²</source>
-        <translation>por mm²</translation>
-    </message>
-    <message>
-        <source>Add %1</source>
-        <translation>Adicionar %1</translation>
-    </message>
-    <message>
-        <source>rectangle</source>
-        <translation>retângulo</translation>
-    </message>
-    <message>
-        <source>triangle</source>
-        <translation>triângulo</translation>
-    </message>
-    <message>
-        <source>Gaussian</source>
-        <translation>gaussiana</translation>
-    </message>
-    <message>
-        <source>Remove widget</source>
-        <translation>Remover widget</translation>
-    </message>
-    <message>
-        <source>Move widget</source>
-        <translation>Mover widget</translation>
-    </message>
-    <message>
-        <source>Turn Gaussian</source>
-        <translation>Girar gaussiana</translation>
-    </message>
-    <message>
-        <source>Resize widget</source>
-        <translation>Redimensionar widget</translation>
-    </message>
-    <message numerus="yes">
-        <source>%1 %2, %3 %4: %n voxel(s)</source>
-        <translation>
-            <numerusform>%1 %2, %3 %4: %n voxel</numerusform>
-            <numerusform>%1 %2, %3 %4: %n voxels</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::HistoryPlugin</name>
-    <message>
-        <source>Save Current TF</source>
-        <translation>Salvar FT atual</translation>
-    </message>
-    <message>
-        <source>Add the current transfer function and a snapshot under the current node (Ctrl+T)</source>
-        <translation>Adiciona a função de transferência atual e uma imagem sob o nó atual (Ctrl+T)</translation>
-    </message>
-    <message>
-        <source>Transfer function saved to the history tree.</source>
-        <translation>Função de transferência salva na árvore de histórico.</translation>
-    </message>
-    <message>
-        <source>Delete Branch</source>
-        <translation>Excluir ramo</translation>
-    </message>
-    <message>
-        <source>Delete the current node and everything below it (undoable)</source>
-        <translation>Exclui o nó atual e tudo abaixo dele (pode ser desfeito)</translation>
-    </message>
-    <message>
-        <source>Fit</source>
-        <translation>Ajustar</translation>
-    </message>
-    <message>
-        <source>History Tree</source>
-        <translation>Árvore de histórico</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::HistoryTreeView</name>
-    <message>
-        <source>%1
-saved %2
-Click to restore</source>
-        <translation>%1
-salva em %2
-Clique para restaurar</translation>
-    </message>
-    <message>
-        <source>Transfer function %1</source>
-        <translation>Função de transferência %1</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::ManualEditorPanel</name>
+    <name>tfd::manual::ManualEditorPanel</name>
     <message>
         <source>Points</source>
         <translation>Pontos</translation>
@@ -3615,16 +3545,16 @@ Clique para restaurar</translation>
         <translation>Cor do ponto de controle</translation>
     </message>
     <message>
+        <source>Colour map &quot;%1&quot;</source>
+        <translation>Mapa de cores &quot;%1&quot;</translation>
+    </message>
+    <message>
         <source>Apply preset &quot;%1&quot;</source>
         <translation>Aplicar predefinição &quot;%1&quot;</translation>
     </message>
     <message>
         <source>Presets...</source>
         <translation>Predefinições...</translation>
-    </message>
-    <message>
-        <source>Colour map &quot;%1&quot;</source>
-        <translation>Mapa de cores &quot;%1&quot;</translation>
     </message>
     <message>
         <source>from ParaView 5.11&apos;s presets</source>
@@ -3644,14 +3574,169 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::ManualEditorPlugin</name>
+    <name>tfd::manual::ManualEditorPlugin</name>
     <message>
         <source>Transfer Function</source>
         <translation>Função de transferência</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::MapView</name>
+    <name>tfd::manual::TransferFunctionPlot</name>
+    <message>
+        <source>Points mode: click adds a point, drag moves it, double-click picks its colour, right-click removes it.
+Draw mode: drag to draw the opacity.
+Right-drag: select an interval (Up/Down scale its opacity).
+Wheel: zoom · Middle or Alt+drag: pan</source>
+        <translation>Modo pontos: clique adiciona um ponto, arrastar o move, clique duplo escolhe sua cor, botão direito o remove.
+Modo desenho: arraste para desenhar a opacidade.
+Arrastar com o botão direito: seleciona um intervalo (setas para cima/baixo escalam sua opacidade).
+Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
+    </message>
+    <message>
+        <source>Raise opacity at probed value</source>
+        <translation>Aumentar a opacidade no valor sondado</translation>
+    </message>
+    <message>
+        <source>Paint interval</source>
+        <translation>Pintar intervalo</translation>
+    </message>
+    <message>
+        <source>Scale interval opacity</source>
+        <translation>Escalar a opacidade do intervalo</translation>
+    </message>
+    <message>
+        <source>Insert shape</source>
+        <translation>Inserir forma</translation>
+    </message>
+    <message>
+        <source>Edit control point</source>
+        <translation>Editar ponto de controle</translation>
+    </message>
+    <message>
+        <source>The active transfer function is not one-dimensional.</source>
+        <translation>A função de transferência ativa não é unidimensional.</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>Desenhar</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Pontos</translation>
+    </message>
+    <message>
+        <source>Remove control point</source>
+        <translation>Remover ponto de controle</translation>
+    </message>
+    <message>
+        <source>Draw opacity</source>
+        <translation>Desenhar opacidade</translation>
+    </message>
+    <message>
+        <source>Add control point</source>
+        <translation>Adicionar ponto de controle</translation>
+    </message>
+    <message>
+        <source> HU</source>
+        <translation> HU</translation>
+    </message>
+    <message>
+        <source>value %1%2, opacity %3 (TF %4)</source>
+        <translation>valor %1%2, opacidade %3 (FT %4)</translation>
+    </message>
+    <message>
+        <source>Move control point</source>
+        <translation>Mover ponto de controle</translation>
+    </message>
+    <message>
+        <source>Control Point Colour</source>
+        <translation>Cor do ponto de controle</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::som</name>
+    <message>
+        <source>A map needs 1 to 64 attributes, not %1.</source>
+        <translation>Um mapa precisa de 1 a 64 atributos, não %1.</translation>
+    </message>
+    <message>
+        <source>There are no training cases (is everything background?).</source>
+        <translation>Não há casos de treinamento (tudo é fundo?).</translation>
+    </message>
+    <message>
+        <source>The map&apos;s topology &quot;%1&quot; is not grid:WxH or sphere:F.</source>
+        <translation>A topologia do mapa &quot;%1&quot; não é grid:LxA nem sphere:F.</translation>
+    </message>
+    <message>
+        <source>The map holds %1 weights for %2 cells of dimension %3.</source>
+        <translation>O mapa contém %1 pesos para %2 células de dimensão %3.</translation>
+    </message>
+    <message>
+        <source>The map&apos;s weight %1 of cell %2 is not a number.</source>
+        <translation>O peso %1 da célula %2 do mapa não é um número.</translation>
+    </message>
+    <message>
+        <source>The signatures have %1 attributes but the map was trained on %2.</source>
+        <translation>As assinaturas têm %1 atributos, mas o mapa foi treinado com %2.</translation>
+    </message>
+    <message>
+        <source>Signatures of %1 attributes are too wide to reduce.</source>
+        <translation>Assinaturas de %1 atributos são largas demais para reduzir.</translation>
+    </message>
+    <message>
+        <source>This is not a TF Designer map (no &quot;format&quot;: &quot;tfdesigner-som&quot;).</source>
+        <translation>Isto não é um mapa do TF Designer (sem &quot;format&quot;: &quot;tfdesigner-som&quot;).</translation>
+    </message>
+    <message>
+        <source>The map has %1 normalisation ranges for %2 attributes.</source>
+        <translation>O mapa tem %1 intervalos de normalização para %2 atributos.</translation>
+    </message>
+    <message>
+        <source>The map&apos;s cells have %1 weights for %2 attributes.</source>
+        <translation>As células do mapa têm %1 pesos para %2 atributos.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>Não foi possível gravar %1: %2</translation>
+    </message>
+    <message>
+        <source>The volume has no field %1 (it has %2).</source>
+        <translation>O volume não tem o campo %1 (ele tem %2).</translation>
+    </message>
+    <message>
+        <source>Unknown signature attribute &quot;%1&quot;.</source>
+        <translation>Atributo de assinatura desconhecido &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <source>The signature has no attributes.</source>
+        <translation>A assinatura não tem atributos.</translation>
+    </message>
+    <message>
+        <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
+        <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::som::MapTransferFunction</name>
+    <message>
+        <source>A map TF&apos;s &quot;map&quot; must be grid or sphere, not &quot;%1&quot;.</source>
+        <translation>O &quot;map&quot; de uma FT de mapa deve ser grid ou sphere, não &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <source>A map TF&apos;s resolution %1 is outside 8 to 512.</source>
+        <translation>A resolução %1 de uma FT de mapa está fora de 8 a 512.</translation>
+    </message>
+    <message>
+        <source>A map TF holds %1 bytes of texels where %2 are needed.</source>
+        <translation>Uma FT de mapa contém %1 bytes de texels onde são necessários %2.</translation>
+    </message>
+    <message>
+        <source>the voxels&apos; map coordinates (%1) are not computed for this volume: train the map, or open the session that holds them.</source>
+        <translation>as coordenadas no mapa dos voxels (%1) não foram calculadas para este volume: treine o mapa ou abra a sessão que as contém.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::som::MapView</name>
     <message>
         <source>Move the circle over the map; wheel or +/- changes its width, Up/Down its opacity, Space commits it. Right-drag turns a spherical map.</source>
         <translation>Mova o círculo sobre o mapa; a roda ou +/- mudam sua largura, Cima/Baixo sua opacidade, Espaço o confirma. Arrastar com o botão direito gira um mapa esférico.</translation>
@@ -3666,7 +3751,7 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::SomPanel</name>
+    <name>tfd::som::SomPanel</name>
     <message>
         <source>Scalar value</source>
         <translation>Valor escalar</translation>
@@ -3824,6 +3909,14 @@ Clique para restaurar</translation>
         <translation>Elementos da assinatura como RGB</translation>
     </message>
     <message>
+        <source>Colour map over the red element</source>
+        <translation>Mapa de cores sobre o elemento vermelho</translation>
+    </message>
+    <message>
+        <source>The colour map, over the value of the signature element shown in red</source>
+        <translation>O mapa de cores, sobre o valor do elemento da assinatura mostrado em vermelho</translation>
+    </message>
+    <message>
         <source>The constant colour</source>
         <translation>A cor constante</translation>
     </message>
@@ -3915,24 +4008,141 @@ Clique para restaurar</translation>
         <source>Map and voxel coordinates from the session: nothing recomputed.</source>
         <translation>Mapa e coordenadas dos voxels vindos da sessão: nada foi recalculado.</translation>
     </message>
-    <message>
-        <source>Colour map over the red element</source>
-        <translation>Mapa de cores sobre o elemento vermelho</translation>
-    </message>
-    <message>
-        <source>The colour map, over the value of the signature element shown in red</source>
-        <translation>O mapa de cores, sobre o valor do elemento da assinatura mostrado em vermelho</translation>
-    </message>
 </context>
 <context>
-    <name>tfd::plugins::SomPlugin</name>
+    <name>tfd::som::SomPlugin</name>
     <message>
         <source>SOM Map</source>
         <translation>Mapa SOM</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::Tf2dPanel</name>
+    <name>tfd::tf2d</name>
+    <message>
+        <source>it holds no 2D transfer function boxes.</source>
+        <translation>não contém caixas de função de transferência 2D.</translation>
+    </message>
+    <message>
+        <source>its Boxes hold %1 numbers, not a multiple of 8 (x, y, width, height, r, g, b, alpha).</source>
+        <translation>suas Boxes contêm %1 números, não um múltiplo de 8 (x, y, largura, altura, r, g, b, alfa).</translation>
+    </message>
+    <message>
+        <source>box %1 is not a box (a size that is not positive, or a number that is not finite).</source>
+        <translation>a caixa %1 não é uma caixa (um tamanho não positivo ou um número não finito).</translation>
+    </message>
+    <message>
+        <source>not a ParaView state file (XML error at line %1: %2).</source>
+        <translation>não é um arquivo de estado do ParaView (erro de XML na linha %1: %2).</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF is over value x gradient magnitude or value x a second array; this one is over %1 x %2.</source>
+        <translation>A TF 2D do ParaView é sobre valor x magnitude do gradiente ou valor x um segundo array; esta é sobre %1 x %2.</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF holds boxes only; this one has a separable part (save it for 3D Slicer, .vp).</source>
+        <translation>A TF 2D do ParaView contém apenas caixas; esta tem uma parte separável (salve-a para o 3D Slicer, .vp).</translation>
+    </message>
+    <message>
+        <source>it has no widgets, and ParaView&apos;s 2D TF is its boxes.</source>
+        <translation>não tem widgets, e a TF 2D do ParaView são suas caixas.</translation>
+    </message>
+    <message>
+        <source>ParaView&apos;s 2D TF holds flat boxes; widget %1 is a %2.</source>
+        <translation>A TF 2D do ParaView contém caixas planas; o widget %1 é um %2.</translation>
+    </message>
+    <message>
+        <source>triangle</source>
+        <translation>triângulo</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>gaussiana</translation>
+    </message>
+    <message>
+        <source>rectangle with a falloff</source>
+        <translation>retângulo com atenuação</translation>
+    </message>
+    <message>
+        <source>ParaView 2D transfer function (*.pvsm *.py)</source>
+        <translation>Função de transferência 2D do ParaView (*.pvsm *.py)</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property (*.vp)</source>
+        <translation>Propriedade de volume do 3D Slicer (*.vp)</translation>
+    </message>
+    <message>
+        <source>3D Slicer volume property JSON (*.vp.json)</source>
+        <translation>Propriedade de volume do 3D Slicer em JSON (*.vp.json)</translation>
+    </message>
+    <message>
+        <source>3D Slicer holds a 1D TF with a gradient opacity; only a separable 2D TF over value x gradient magnitude without widgets is that (save it as TF Designer .json).</source>
+        <translation>O 3D Slicer guarda uma FT 1D com opacidade do gradiente; só uma FT 2D separável sobre valor x magnitude do gradiente, sem widgets, é isso (salve-a como .json do TF Designer).</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::tf2d::Histogram2DView</name>
+    <message>
+        <source>Double-click: add a widget · drag: move · drag a handle: resize · Shift+drag a Gaussian: turn it · Delete: remove · wheel: zoom · middle or Alt+drag: pan</source>
+        <translation>Clique duplo: adicionar um widget · arrastar: mover · arrastar uma alça: redimensionar · Shift+arrastar uma gaussiana: girá-la · Delete: remover · roda: zoom · botão do meio ou Alt+arrastar: deslocar</translation>
+    </message>
+    <message>
+        <source>The active transfer function is not a 2D TF: New 2D TF starts one.</source>
+        <translation>A função de transferência ativa não é uma TF 2D: Nova TF 2D inicia uma.</translation>
+    </message>
+    <message>
+        <source>data units</source>
+        <translation>unidades dos dados</translation>
+    </message>
+    <message>
+        <source>per mm</source>
+        <translation>por mm</translation>
+    </message>
+    <message>
+        <source>per mm²</source>
+        <translation>por mm²</translation>
+    </message>
+    <message>
+        <source>Add %1</source>
+        <translation>Adicionar %1</translation>
+    </message>
+    <message>
+        <source>rectangle</source>
+        <translation>retângulo</translation>
+    </message>
+    <message>
+        <source>triangle</source>
+        <translation>triângulo</translation>
+    </message>
+    <message>
+        <source>Gaussian</source>
+        <translation>Gaussiana</translation>
+    </message>
+    <message>
+        <source>Remove widget</source>
+        <translation>Remover widget</translation>
+    </message>
+    <message>
+        <source>Move widget</source>
+        <translation>Mover widget</translation>
+    </message>
+    <message>
+        <source>Turn Gaussian</source>
+        <translation>Girar gaussiana</translation>
+    </message>
+    <message>
+        <source>Resize widget</source>
+        <translation>Redimensionar widget</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 %2, %3 %4: %n voxel(s)</source>
+        <translation>
+            <numerusform>%1 %2, %3 %4: %n voxel</numerusform>
+            <numerusform>%1 %2, %3 %4: %n voxels</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>tfd::tf2d::Tf2dPanel</name>
     <message>
         <source>Value × gradient magnitude</source>
         <translation>Valor × magnitude do gradiente</translation>
@@ -4067,220 +4277,10 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
-    <name>tfd::plugins::Tf2dPlugin</name>
+    <name>tfd::tf2d::Tf2dPlugin</name>
     <message>
         <source>2D Transfer Function</source>
         <translation>Função de Transferência 2D</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::ThumbnailGrid</name>
-    <message>
-        <source>rendering...</source>
-        <translation>renderizando...</translation>
-    </message>
-    <message>
-        <source>x%1</source>
-        <translation>x%1</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::plugins::TransferFunctionPlot</name>
-    <message>
-        <source>The active transfer function is not one-dimensional.</source>
-        <translation>A função de transferência ativa não é unidimensional.</translation>
-    </message>
-    <message>
-        <source>Remove control point</source>
-        <translation>Remover ponto de controle</translation>
-    </message>
-    <message>
-        <source>Add control point</source>
-        <translation>Adicionar ponto de controle</translation>
-    </message>
-    <message>
-        <source> HU</source>
-        <translation> HU</translation>
-    </message>
-    <message>
-        <source>Move control point</source>
-        <translation>Mover ponto de controle</translation>
-    </message>
-    <message>
-        <source>Control Point Colour</source>
-        <translation>Cor do ponto de controle</translation>
-    </message>
-    <message>
-        <source>Points mode: click adds a point, drag moves it, double-click picks its colour, right-click removes it.
-Draw mode: drag to draw the opacity.
-Right-drag: select an interval (Up/Down scale its opacity).
-Wheel: zoom · Middle or Alt+drag: pan</source>
-        <translation>Modo pontos: clique adiciona um ponto, arrastar o move, clique duplo escolhe sua cor, botão direito o remove.
-Modo desenho: arraste para desenhar a opacidade.
-Arrastar com o botão direito: seleciona um intervalo (setas para cima/baixo escalam sua opacidade).
-Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
-    </message>
-    <message>
-        <source>Raise opacity at probed value</source>
-        <translation>Aumentar a opacidade no valor sondado</translation>
-    </message>
-    <message>
-        <source>Paint interval</source>
-        <translation>Pintar intervalo</translation>
-    </message>
-    <message>
-        <source>Scale interval opacity</source>
-        <translation>Escalar a opacidade do intervalo</translation>
-    </message>
-    <message>
-        <source>Insert shape</source>
-        <translation>Inserir forma</translation>
-    </message>
-    <message>
-        <source>Edit control point</source>
-        <translation>Editar ponto de controle</translation>
-    </message>
-    <message>
-        <source>Draw</source>
-        <translation>Desenhar</translation>
-    </message>
-    <message>
-        <source>Points</source>
-        <translation>Pontos</translation>
-    </message>
-    <message>
-        <source>Draw opacity</source>
-        <translation>Desenhar opacidade</translation>
-    </message>
-    <message>
-        <source>value %1%2, opacity %3 (TF %4)</source>
-        <translation>valor %1%2, opacidade %3 (FT %4)</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::som</name>
-    <message>
-        <source>A map needs 1 to 64 attributes, not %1.</source>
-        <translation>Um mapa precisa de 1 a 64 atributos, não %1.</translation>
-    </message>
-    <message>
-        <source>There are no training cases (is everything background?).</source>
-        <translation>Não há casos de treinamento (tudo é fundo?).</translation>
-    </message>
-    <message>
-        <source>The map&apos;s topology &quot;%1&quot; is not grid:WxH or sphere:F.</source>
-        <translation>A topologia do mapa &quot;%1&quot; não é grid:LxA nem sphere:F.</translation>
-    </message>
-    <message>
-        <source>The map holds %1 weights for %2 cells of dimension %3.</source>
-        <translation>O mapa contém %1 pesos para %2 células de dimensão %3.</translation>
-    </message>
-    <message>
-        <source>The map&apos;s weight %1 of cell %2 is not a number.</source>
-        <translation>O peso %1 da célula %2 do mapa não é um número.</translation>
-    </message>
-    <message>
-        <source>The signatures have %1 attributes but the map was trained on %2.</source>
-        <translation>As assinaturas têm %1 atributos, mas o mapa foi treinado com %2.</translation>
-    </message>
-    <message>
-        <source>Signatures of %1 attributes are too wide to reduce.</source>
-        <translation>Assinaturas de %1 atributos são largas demais para reduzir.</translation>
-    </message>
-    <message>
-        <source>This is not a TF Designer map (no &quot;format&quot;: &quot;tfdesigner-som&quot;).</source>
-        <translation>Isto não é um mapa do TF Designer (sem &quot;format&quot;: &quot;tfdesigner-som&quot;).</translation>
-    </message>
-    <message>
-        <source>The map has %1 normalisation ranges for %2 attributes.</source>
-        <translation>O mapa tem %1 intervalos de normalização para %2 atributos.</translation>
-    </message>
-    <message>
-        <source>The map&apos;s cells have %1 weights for %2 attributes.</source>
-        <translation>As células do mapa têm %1 pesos para %2 atributos.</translation>
-    </message>
-    <message>
-        <source>Cannot write %1: %2</source>
-        <translation>Não foi possível gravar %1: %2</translation>
-    </message>
-    <message>
-        <source>The volume has no field %1 (it has %2).</source>
-        <translation>O volume não tem o campo %1 (ele tem %2).</translation>
-    </message>
-    <message>
-        <source>Unknown signature attribute &quot;%1&quot;.</source>
-        <translation>Atributo de assinatura desconhecido &quot;%1&quot;.</translation>
-    </message>
-    <message>
-        <source>The signature has no attributes.</source>
-        <translation>A assinatura não tem atributos.</translation>
-    </message>
-    <message>
-        <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
-        <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
-    </message>
-</context>
-<context>
-    <name>tfd::tf2d</name>
-    <message>
-        <source>it holds no 2D transfer function boxes.</source>
-        <translation>não contém caixas de função de transferência 2D.</translation>
-    </message>
-    <message>
-        <source>its Boxes hold %1 numbers, not a multiple of 8 (x, y, width, height, r, g, b, alpha).</source>
-        <translation>suas Boxes contêm %1 números, não um múltiplo de 8 (x, y, largura, altura, r, g, b, alfa).</translation>
-    </message>
-    <message>
-        <source>box %1 is not a box (a size that is not positive, or a number that is not finite).</source>
-        <translation>a caixa %1 não é uma caixa (um tamanho não positivo ou um número não finito).</translation>
-    </message>
-    <message>
-        <source>not a ParaView state file (XML error at line %1: %2).</source>
-        <translation>não é um arquivo de estado do ParaView (erro de XML na linha %1: %2).</translation>
-    </message>
-    <message>
-        <source>ParaView&apos;s 2D TF is over value x gradient magnitude or value x a second array; this one is over %1 x %2.</source>
-        <translation>A TF 2D do ParaView é sobre valor x magnitude do gradiente ou valor x um segundo array; esta é sobre %1 x %2.</translation>
-    </message>
-    <message>
-        <source>ParaView&apos;s 2D TF holds boxes only; this one has a separable part (save it for 3D Slicer, .vp).</source>
-        <translation>A TF 2D do ParaView contém apenas caixas; esta tem uma parte separável (salve-a para o 3D Slicer, .vp).</translation>
-    </message>
-    <message>
-        <source>it has no widgets, and ParaView&apos;s 2D TF is its boxes.</source>
-        <translation>não tem widgets, e a TF 2D do ParaView são suas caixas.</translation>
-    </message>
-    <message>
-        <source>ParaView&apos;s 2D TF holds flat boxes; widget %1 is a %2.</source>
-        <translation>A TF 2D do ParaView contém caixas planas; o widget %1 é um %2.</translation>
-    </message>
-    <message>
-        <source>triangle</source>
-        <translation>triângulo</translation>
-    </message>
-    <message>
-        <source>Gaussian</source>
-        <translation>gaussiana</translation>
-    </message>
-    <message>
-        <source>rectangle with a falloff</source>
-        <translation>retângulo com atenuação</translation>
-    </message>
-    <message>
-        <source>ParaView 2D transfer function (*.pvsm *.py)</source>
-        <translation>Função de transferência 2D do ParaView (*.pvsm *.py)</translation>
-    </message>
-    <message>
-        <source>3D Slicer volume property (*.vp)</source>
-        <translation>Propriedade de volume do 3D Slicer (*.vp)</translation>
-    </message>
-    <message>
-        <source>3D Slicer volume property JSON (*.vp.json)</source>
-        <translation>Propriedade de volume do 3D Slicer em JSON (*.vp.json)</translation>
-    </message>
-    <message>
-        <source>3D Slicer holds a 1D TF with a gradient opacity; only a separable 2D TF over value x gradient magnitude without widgets is that (save it as TF Designer .json).</source>
-        <translation>O 3D Slicer guarda uma FT 1D com opacidade do gradiente; só uma FT 2D separável sobre valor x magnitude do gradiente, sem widgets, é isso (salve-a como .json do TF Designer).</translation>
     </message>
 </context>
 <context>

@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::boundary {
 
 namespace {
 
@@ -110,4 +110,4 @@ int BoundaryCliCommand::run(const QStringList& arguments, CliContext& context) {
     return 0;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::boundary

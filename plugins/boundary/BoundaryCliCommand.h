@@ -4,7 +4,7 @@
 
 #include "tfd/PluginInterface.h"
 
-namespace tfd::plugins {
+namespace tfd::boundary {
 
 class BoundaryCliCommand final : public CliCommand {
 public:
@@ -14,4 +14,4 @@ public:
     int run(const QStringList& arguments, CliContext& context) override;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::boundary

@@ -21,7 +21,7 @@
 
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::boundary {
 
 BoundaryPlots::BoundaryPlots(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("boundaryPlots"));
@@ -318,7 +318,7 @@ TfGenerationParameters BoundaryPanel::generationParameters() const {
     gp.maxOpacity = float(std::max(m_minOpacity->value(), m_maxOpacity->value()));
     gp.maxWidthFactor = m_width->value() / 100.0;
     gp.minWidthFactor = 0.4 * gp.maxWidthFactor;
-    tfd::setPalette(m_colours->currentData().toString(), gp);
+    boundary::setPalette(m_colours->currentData().toString(), gp);
     if (const auto& v = m_context.document().volume()) gp.modality = v->modality;
     gp.maxPoints = m_maxPoints->value();
     if (const auto* tf = m_context.document().transferFunction1D()) gp.tableSize = tf->tableSize();
@@ -374,4 +374,4 @@ void BoundaryPanel::make2d() {
     m_status->setText(tr("A 2D TF with %n triangle(s), one per boundary.", nullptr, int(a.boundaries.size())));
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::boundary

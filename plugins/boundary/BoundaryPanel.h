@@ -16,7 +16,7 @@ class QLabel;
 class QPushButton;
 class QSpinBox;
 
-namespace tfd::plugins {
+namespace tfd::boundary {
 
 class BoundaryPlots : public QWidget {
 public:
@@ -73,4 +73,4 @@ private:
     bool m_busy = false;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::boundary

@@ -3,7 +3,7 @@
 
 #include <QObject>
 
-namespace tfd::plugins {
+namespace tfd::boundary {
 
 class BoundaryPlugin : public QObject, public TFDesignerPlugin {
     Q_OBJECT
@@ -19,4 +19,4 @@ private:
     PluginContext* m_context = nullptr;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::boundary

@@ -17,7 +17,7 @@
 #include <optional>
 #include <random>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 namespace {
 
@@ -82,7 +82,7 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
 
 // The sheet: tiles in a square-ish grid, each captioned with what it emphasises and how many
 // near-duplicates it folds.
-QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& tileList, std::vector<gallery::LookSignature>& looks,
+QImage drawSheet(const genetic::GalleryAssembly& gallery, int tile, QJsonArray& tileList, std::vector<genetic::LookSignature>& looks,
                  QRgb background) {
     const int tiles = int(gallery.thumbnails().size());
     const int columns = std::max(1, int(std::ceil(std::sqrt(double(std::max(1, tiles)))))), rows = (tiles + columns - 1) / columns;
@@ -102,7 +102,7 @@ QImage drawSheet(const gallery::GalleryAssembly& gallery, int tile, QJsonArray& 
         if (t.members.size() > 1) caption += text("  x%1").arg(t.members.size());
         painter.setPen(QColor(200, 200, 210));
         painter.drawText(QRect(x, y + tile, tile, kCaption), Qt::AlignCenter, caption);
-        looks.push_back(gallery::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background));
+        looks.push_back(genetic::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background));
         QJsonArray bs, mats;
         for (const auto& e : design.emphasis) (e.kind == Emphasis::Kind::Boundary ? bs : mats).append(e.index);
         tileList.append(QJsonObject{{"boundaries", bs},
@@ -145,19 +145,19 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     };
     QElapsedTimer timer;
     timer.start();
-    gallery::SelectionRules rules;
+    genetic::SelectionRules rules;
     rules.count = g->count;
-    const auto built = gallery::buildGallery(gallery::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
+    const auto built = genetic::buildGallery(genetic::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
                                              render);
     const qint64 ms = timer.elapsed();
     QJsonArray tileList;
-    std::vector<gallery::LookSignature> looks;
+    std::vector<genetic::LookSignature> looks;
     const QImage sheet = drawSheet(built, g->tileSize, tileList, looks, background);
     if (!sheet.save(g->output)) {
         context.err() << text("%1: cannot be written.").arg(g->output) << Qt::endl;
         return 1;
     }
-    const int distinct = gallery::distinctLooks(looks);
+    const int distinct = genetic::distinctLooks(looks);
     const int tiles = int(built.thumbnails().size());
     if (g->json) {
         context.out() << QJsonDocument(QJsonObject{{"sheet", g->output},
@@ -186,4 +186,4 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     return 0;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

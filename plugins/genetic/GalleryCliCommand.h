@@ -6,7 +6,7 @@
 
 #include "tfd/PluginInterface.h"
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 class GalleryCliCommand final : public CliCommand {
 public:
@@ -20,4 +20,4 @@ public:
     int run(const QStringList& arguments, CliContext& context) override;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -1,6 +1,6 @@
 #include "GalleryCommands.h"
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 GalleryLevelCommand::GalleryLevelCommand(GalleryModel* model, int id, const QString& text, QUndoCommand* parent)
     : QUndoCommand(text, parent), m_model(model), m_before(model->editing()), m_after(id) {}
@@ -24,4 +24,4 @@ void AddGalleryTileCommand::undo() {
     if (m_model) m_model->removeTile(m_id);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -8,7 +8,7 @@
 #include <QPointer>
 #include <QUndoCommand>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 // Level 2 on the tile `id`, or back to level 1 with -1.
 class GalleryLevelCommand : public QUndoCommand {
@@ -36,4 +36,4 @@ private:
     int m_id = -1;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

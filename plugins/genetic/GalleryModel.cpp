@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 int GalleryModel::indexOf(int id) const {
     const auto it = std::find_if(m_tiles.begin(), m_tiles.end(), [id](const GalleryTile& t) { return t.id == id; });
@@ -55,4 +55,4 @@ void GalleryModel::setEditing(int id) {
     emit levelChanged();
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -10,15 +10,15 @@
 
 #include <vector>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 struct GalleryTile {
     int id = -1;  // stable while the tile lives: what commands refer to
     // Any kind: boundary emphasis and the 1D operators make 1D TFs, the widget operators 2D ones.
     std::shared_ptr<const TransferFunction> tf;
-    std::vector<Emphasis> emphasis;  // empty for a child of the genetic operators
-    QString label;                   // what it emphasises, e.g. "1+3" or "2+m1"
-    int count = 1;                   // near-duplicates folded into it, itself included
+    std::vector<boundary::Emphasis> emphasis;  // empty for a child of the genetic operators
+    QString label;                             // what it emphasises, e.g. "1+3" or "2+m1"
+    int count = 1;                             // near-duplicates folded into it, itself included
     QImage thumbnail;
 };
 
@@ -52,4 +52,4 @@ private:
     int m_editing = -1;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -24,7 +24,7 @@
 
 #include <limits>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 namespace {
 constexpr int kDefaultCount = 36;
@@ -220,7 +220,7 @@ void GalleryPanel::refreshButtons() {
 
 TfGenerationParameters GalleryPanel::generation() const {
     TfGenerationParameters gen;
-    tfd::setPalette(m_palette->currentData().toString(), gen);
+    boundary::setPalette(m_palette->currentData().toString(), gen);
     if (const auto& v = m_doc.volume()) gen.modality = v->modality;
     if (const auto* tf = m_doc.transferFunction1D()) gen.tableSize = tf->tableSize();
     return gen;
@@ -274,10 +274,10 @@ void GalleryPanel::generate() {
     if (!m_doc.volume() || m_analysing || m_assembly || m_model.level() != 1) return;
     m_rng.seed(seed());
     withAnalysis([this](const std::shared_ptr<const BoundaryAnalysis>& analysis) {
-        gallery::SelectionRules rules;
+        genetic::SelectionRules rules;
         rules.count = m_count->value();
         // The assembly draws from a generator of its own, seeded from ours.
-        auto assembly = std::make_shared<gallery::GalleryAssembly>(gallery::GalleryAssembly::fresh(
+        auto assembly = std::make_shared<genetic::GalleryAssembly>(genetic::GalleryAssembly::fresh(
             analysis, generation(), rules, std::mt19937_64(m_rng()), m_context.renderer().thumbnailBackground().rgb()));
         run(std::move(assembly), {},
             tr("%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.", nullptr,
@@ -291,7 +291,7 @@ void GalleryPanel::evolve() {
     if (picks.empty() || m_model.level() != 1 || isBusy()) return;
     std::vector<TransferFunction1D> parents;
     std::vector<QImage> parentImages;
-    std::vector<gallery::Design> candidates;
+    std::vector<genetic::Design> candidates;
     std::vector<const GalleryTile*> widgetParents;
     for (int i : picks) {
         const GalleryTile& t = m_model.tiles()[std::size_t(i)];
@@ -314,12 +314,12 @@ void GalleryPanel::evolve() {
     const int p = int(parents.size()), count = std::max(m_count->value(), p);
     // Children: crossover and M1-M4 as ever; more of them than places, grouped by look, so the
     // new population aims at different looks too.
-    auto children = genetic::evolve(parents, p + gallery::kCandidatesPerTile * std::max(1, count - p), {}, m_rng);
+    auto children = genetic::evolve(parents, p + genetic::kCandidatesPerTile * std::max(1, count - p), {}, m_rng);
     for (std::size_t i = parents.size(); i < children.size(); ++i) candidates.push_back({std::move(children[i]), {}});
-    gallery::SelectionRules rules;
+    genetic::SelectionRules rules;
     rules.count = count;
     rules.reserved = p;
-    run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()), parentImages,
+    run(std::make_shared<genetic::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()), parentImages,
         tr("Evolved from %n parent(s).", nullptr, p));
 }
 
@@ -329,16 +329,16 @@ void GalleryPanel::moreLikeThis(int index) {
     const auto* one = dynamic_cast<const TransferFunction1D*>(t.tf.get());
     if (!one) return evolveWidgets({&m_model.tiles()[std::size_t(index)]}, m_count->value(), tr("Variations of tile %1.").arg(index + 1));
     withAnalysis([this, t, one = *one, index](const std::shared_ptr<const BoundaryAnalysis>& analysis) {
-        const gallery::Design design{one, t.emphasis};
-        std::vector<gallery::Design> candidates{design};
-        auto variations = gallery::variationsOf(design, *analysis, gallery::kCandidatesPerTile * std::max(1, m_count->value() - 1), generation(),
+        const genetic::Design design{one, t.emphasis};
+        std::vector<genetic::Design> candidates{design};
+        auto variations = genetic::variationsOf(design, *analysis, genetic::kCandidatesPerTile * std::max(1, m_count->value() - 1), generation(),
                                                 m_rng);
         candidates.insert(candidates.end(), variations.begin(), variations.end());
-        gallery::SelectionRules rules;
+        genetic::SelectionRules rules;
         rules.count = m_count->value();
         rules.reserved = 1;
-        rules.threshold = gallery::kNearlyIdentical;  // variations of one look: only copies fold
-        run(std::make_shared<gallery::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()),
+        rules.threshold = genetic::kNearlyIdentical;  // variations of one look: only copies fold
+        run(std::make_shared<genetic::GalleryAssembly>(std::move(candidates), 0, rules, m_context.renderer().thumbnailBackground().rgb()),
             {t.thumbnail}, tr("Variations of tile %1.").arg(index + 1));
     });
 }
@@ -375,7 +375,7 @@ void GalleryPanel::adoptCurrentTf() {
     m_grid->setSelection({0});
 }
 
-void GalleryPanel::run(std::shared_ptr<gallery::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message) {
+void GalleryPanel::run(std::shared_ptr<genetic::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message) {
     m_assembly = std::move(assembly);
     m_reservedImages = std::move(reservedImages);
     m_doneMessage = std::move(message);
@@ -396,7 +396,7 @@ void GalleryPanel::advance(int generation) {
         m_status->setText(tr("Looking at %n candidate(s)...", nullptr, int(previews.size())));
         std::vector<std::shared_ptr<const TransferFunction>> tfs;
         for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
-        m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(gallery::kPreviewSize),
+        m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(genetic::kPreviewSize),
                                               done([generation](GalleryPanel& p, const std::vector<QImage>& images) {
                                                   p.m_assembly->setPreviews(images);
                                                   if (p.m_assembly->previewRequests().empty())
@@ -437,7 +437,7 @@ void GalleryPanel::finish() {
     m_assembly.reset();
     std::vector<GalleryTile> tiles;
     for (int t = 0; t < int(assembly->tiles().size()); ++t) {
-        const gallery::Design& d = assembly->design(t);
+        const genetic::Design& d = assembly->design(t);
         tiles.push_back({-1, std::make_shared<TransferFunction1D>(d.tf), d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()),
                          assembly->thumbnails()[std::size_t(t)]});
     }
@@ -620,4 +620,4 @@ void GalleryPanel::restoreState(const QJsonObject& state) {
     m_grid->setSelection(selected);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

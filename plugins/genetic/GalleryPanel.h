@@ -34,7 +34,7 @@ class QPushButton;
 class QSpinBox;
 class QStackedWidget;
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 class GalleryPanel : public QWidget {
     Q_OBJECT
@@ -71,7 +71,7 @@ signals:
     void thumbnailsReady();
 
 private:
-    void run(std::shared_ptr<gallery::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message);
+    void run(std::shared_ptr<genetic::GalleryAssembly> assembly, std::vector<QImage> reservedImages, QString message);
     void evolveWidgets(const std::vector<const GalleryTile*>& parents, int count, const QString& message);
     void advance(int generation);
     void finish();
@@ -90,7 +90,7 @@ private:
     GalleryModel m_model;
     std::mt19937_64 m_rng;
     std::shared_ptr<const BoundaryAnalysis> m_analysis;
-    std::shared_ptr<gallery::GalleryAssembly> m_assembly;  // a gallery being built
+    std::shared_ptr<genetic::GalleryAssembly> m_assembly;  // a gallery being built
     std::vector<QImage> m_reservedImages;                  // its parents' thumbnails
     QString m_doneMessage;
     int m_generation = 0;  // results of an older request are dropped
@@ -115,4 +115,4 @@ private:
     QAction* m_keepAction;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -2,7 +2,7 @@
 #include "GalleryCliCommand.h"
 #include "GalleryPanel.h"
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 QWidget* GeneticPlugin::createPanel(QWidget* parent) {
     m_panel = new GalleryPanel(*m_context, parent);
@@ -17,4 +17,4 @@ void GeneticPlugin::restoreState(const QJsonObject& state) {
     if (m_panel) m_panel->restoreState(state);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

@@ -4,7 +4,7 @@
 #include <QObject>
 #include <QPointer>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 class GalleryPanel;
 
@@ -25,4 +25,4 @@ private:
     QPointer<GalleryPanel> m_panel;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

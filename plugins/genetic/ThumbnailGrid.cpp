@@ -9,7 +9,7 @@
 
 #include <algorithm>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 namespace {
 constexpr int kGap = 6;
@@ -159,4 +159,4 @@ void ThumbnailGrid::mouseDoubleClickEvent(QMouseEvent* event) {
     emit activated(i);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

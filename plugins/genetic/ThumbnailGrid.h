@@ -11,7 +11,7 @@
 #include <set>
 #include <vector>
 
-namespace tfd::plugins {
+namespace tfd::genetic {
 
 class ThumbnailGrid : public QWidget {
     Q_OBJECT
@@ -56,4 +56,4 @@ private:
     int m_preferred = 112;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::genetic

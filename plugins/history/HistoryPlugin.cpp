@@ -7,7 +7,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-namespace tfd::plugins {
+namespace tfd::history {
 
 QWidget* HistoryPlugin::createPanel(QWidget* parent) {
     auto* panel = new QWidget(parent);
@@ -43,4 +43,4 @@ QWidget* HistoryPlugin::createPanel(QWidget* parent) {
     return panel;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::history

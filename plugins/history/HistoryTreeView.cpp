@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::history {
 
 namespace {
 constexpr double kThumbW = 96, kThumbH = 72, kGapX = 24, kGapY = 40;
@@ -83,4 +83,4 @@ void HistoryTreeView::wheelEvent(QWheelEvent* event) {
     scale(factor, factor);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::history

@@ -7,7 +7,7 @@
 
 #include <QGraphicsView>
 
-namespace tfd::plugins {
+namespace tfd::history {
 
 class HistoryTreeView : public QGraphicsView {
     Q_OBJECT
@@ -26,4 +26,4 @@ private:
     std::map<int, QPointF> m_centres;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::history

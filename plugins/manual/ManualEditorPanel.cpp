@@ -19,7 +19,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* interaction, PluginContext* context, QWidget* parent)
     : QWidget(parent),
@@ -75,10 +75,10 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     shapes->setToolTip(tr("Insert a shape over the selected interval (or the middle of the view)"));
     shapes->setPopupMode(QToolButton::InstantPopup);
     auto* shapeMenu = new QMenu(shapes);
-    const std::pair<QString, edits::Shape> shapeList[] = {{tr("Triangle"), edits::Shape::Triangle},
-                                                          {tr("Trapezoid"), edits::Shape::Trapezoid},
-                                                          {tr("Ramp"), edits::Shape::Ramp},
-                                                          {tr("Gaussian"), edits::Shape::Gaussian}};
+    const std::pair<QString, manual::Shape> shapeList[] = {{tr("Triangle"), manual::Shape::Triangle},
+                                                           {tr("Trapezoid"), manual::Shape::Trapezoid},
+                                                           {tr("Ramp"), manual::Shape::Ramp},
+                                                           {tr("Gaussian"), manual::Shape::Gaussian}};
     for (const auto& [label, shape] : shapeList) shapeMenu->addAction(label, this, [this, s = shape] { m_plot->insertShape(s, 0.6f); });
     shapes->setMenu(shapeMenu);
 
@@ -262,4 +262,4 @@ void ManualEditorPanel::commitPointEditor() {
     m_plot->editSelectedPoint(m_value->value(), float(m_opacity->value()), m_pointColour);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

@@ -18,7 +18,7 @@ namespace tfd {
 class PluginContext;
 }
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 class ManualEditorPanel : public QWidget {
     Q_OBJECT
@@ -50,4 +50,4 @@ private:
     bool m_updating = false;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

@@ -4,10 +4,10 @@
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 QWidget* ManualEditorPlugin::createPanel(QWidget* parent) {
     return new ManualEditorPanel(&m_context->document(), &m_context->interaction(), m_context, parent);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

@@ -3,7 +3,7 @@
 
 #include <QObject>
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 class ManualEditorPlugin : public QObject, public TFDesignerPlugin {
     Q_OBJECT
@@ -18,4 +18,4 @@ private:
     PluginContext* m_context = nullptr;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

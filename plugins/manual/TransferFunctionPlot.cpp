@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 namespace {
 constexpr double kPickRadius = 7.0;
@@ -48,7 +48,7 @@ TransferFunctionPlot::TransferFunctionPlot(Document* document, InteractionState*
         connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
         // The dual-domain click: raise the opacity at the probed value.
         connect(m_interaction, &InteractionState::probeClicked, this, [this](const ProbeSample& s) {
-            if (tf()) commit(edits::raiseOpacityAt(*tf(), s.value, 0.15f), tr("Raise opacity at probed value"));
+            if (tf()) commit(manual::raiseOpacityAt(*tf(), s.value, 0.15f), tr("Raise opacity at probed value"));
         });
     }
     resetView();
@@ -116,18 +116,18 @@ void TransferFunctionPlot::commit(TransferFunction1D edited, const QString& text
 
 void TransferFunctionPlot::paintInterval(const QColor& colour) {
     if (!tf() || !m_interval || !colour.isValid()) return;
-    commit(edits::paintInterval(*tf(), m_interval->lo, m_interval->hi, toRgba(colour, 1.f)), tr("Paint interval"));
+    commit(manual::paintInterval(*tf(), m_interval->lo, m_interval->hi, toRgba(colour, 1.f)), tr("Paint interval"));
 }
 
 void TransferFunctionPlot::scaleInterval(float factor) {
     if (!tf() || !m_interval) return;
-    commit(edits::scaleOpacity(*tf(), m_interval->lo, m_interval->hi, factor), tr("Scale interval opacity"));
+    commit(manual::scaleOpacity(*tf(), m_interval->lo, m_interval->hi, factor), tr("Scale interval opacity"));
 }
 
-void TransferFunctionPlot::insertShape(edits::Shape shape, float peak) {
+void TransferFunctionPlot::insertShape(manual::Shape shape, float peak) {
     if (!tf()) return;
     const Interval where = m_interval.value_or(Interval{m_view.min + m_view.span() / 3.0, m_view.max - m_view.span() / 3.0});
-    commit(edits::insertShape(*tf(), shape, where.lo, where.hi, peak), tr("Insert shape"));
+    commit(manual::insertShape(*tf(), shape, where.lo, where.hi, peak), tr("Insert shape"));
 }
 
 void TransferFunctionPlot::editSelectedPoint(double value, float opacity, const QColor& colour) {
@@ -311,7 +311,7 @@ void TransferFunctionPlot::mousePressEvent(QMouseEvent* event) {
         m_drag = Drag::Draw;
         const double v = valueAt(pos.x());
         const float a = float(opacityAt(pos.y()));
-        commit(edits::drawOpacity(*tf(), v, a, v, a), tr("Draw opacity"), EditPhase::Dragging);
+        commit(manual::drawOpacity(*tf(), v, a, v, a), tr("Draw opacity"), EditPhase::Dragging);
         return;
     }
     if (hit >= 0) {
@@ -348,7 +348,7 @@ void TransferFunctionPlot::mouseMoveEvent(QMouseEvent* event) {
         }
         case Drag::Interval: setInterval(Interval{m_intervalAnchor, value}); break;
         case Drag::Draw:
-            commit(edits::drawOpacity(*tf(), valueAt(m_dragLast.x()), float(opacityAt(m_dragLast.y())), value, float(opacity)), tr("Draw opacity"),
+            commit(manual::drawOpacity(*tf(), valueAt(m_dragLast.x()), float(opacityAt(m_dragLast.y())), value, float(opacity)), tr("Draw opacity"),
                    EditPhase::Dragging);
             break;
         case Drag::Point: {
@@ -426,4 +426,4 @@ void TransferFunctionPlot::leaveEvent(QEvent*) {
     emit hoverChanged(QString());
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-namespace tfd::plugins {
+namespace tfd::manual {
 
 class TransferFunctionPlot : public QWidget {
     Q_OBJECT
@@ -48,7 +48,7 @@ public:
     void paintInterval(const QColor& colour);
     void scaleInterval(float factor);
     // Inserts a shape over the interval (or over the middle third of the view without one).
-    void insertShape(edits::Shape shape, float peak);
+    void insertShape(manual::Shape shape, float peak);
 
     int selectedPoint() const { return m_selected; }
     void editSelectedPoint(double value, float opacity, const QColor& colour);
@@ -101,4 +101,4 @@ private:
     std::optional<QPointF> m_hover;  // where the value box is drawn
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::manual

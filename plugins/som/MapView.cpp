@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 MapView::MapView(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("somMapView"));
@@ -270,4 +270,4 @@ void MapView::leaveEvent(QEvent*) {
 
 void MapView::resizeEvent(QResizeEvent*) { m_cacheValid = false; }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

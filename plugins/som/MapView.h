@@ -16,7 +16,7 @@
 #include <memory>
 #include <optional>
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 class MapView : public QWidget {
     Q_OBJECT
@@ -81,4 +81,4 @@ private:
     bool m_rotating = false;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <optional>
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 namespace {
 
@@ -244,4 +244,4 @@ int SomCliCommand::run(const QStringList& arguments, CliContext& context) {
     return 2;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

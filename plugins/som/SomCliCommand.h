@@ -5,7 +5,7 @@
 
 #include "tfd/PluginInterface.h"
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 class SomCliCommand final : public CliCommand {
 public:
@@ -20,4 +20,4 @@ public:
     int run(const QStringList& arguments, CliContext& context) override;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

@@ -24,7 +24,7 @@
 
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 namespace {
 
@@ -643,4 +643,4 @@ void SomPanel::restoreState(const QJsonObject& state) {
         });
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

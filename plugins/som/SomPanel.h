@@ -27,7 +27,7 @@ class QSpinBox;
 class QTableWidget;
 class QToolButton;
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 class SomPanel : public QWidget {
     Q_OBJECT
@@ -110,4 +110,4 @@ private:
     MapView* m_mapView = nullptr;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

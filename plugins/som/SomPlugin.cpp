@@ -3,7 +3,7 @@
 #include "SomCliCommand.h"
 #include "SomPanel.h"
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 void SomPlugin::initialize(PluginContext& context) {
     m_context = &context;
@@ -25,4 +25,4 @@ void SomPlugin::restoreState(const QJsonObject& state) {
     if (m_panel) m_panel->restoreState(state);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

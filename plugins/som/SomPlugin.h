@@ -4,7 +4,7 @@
 #include <QObject>
 #include <QPointer>
 
-namespace tfd::plugins {
+namespace tfd::som {
 
 class SomPanel;
 
@@ -27,4 +27,4 @@ private:
     QPointer<SomPanel> m_panel;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::som

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 namespace {
 
@@ -400,4 +400,4 @@ void Histogram2DView::keyPressEvent(QKeyEvent* event) {
     QWidget::keyPressEvent(event);
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

@@ -19,7 +19,7 @@
 #include <memory>
 #include <optional>
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 class Histogram2DView : public QWidget {
     Q_OBJECT
@@ -86,4 +86,4 @@ private:
     ValueRange m_pressViewX, m_pressViewY;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

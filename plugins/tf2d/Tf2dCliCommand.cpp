@@ -10,7 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 namespace {
 QString text(const char* s) { return QString::fromUtf8(s); }
@@ -93,4 +93,4 @@ int Tf2dCliCommand::run(const QStringList& arguments, CliContext& context) {
     return 0;
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

@@ -5,7 +5,7 @@
 
 #include "tfd/PluginInterface.h"
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 class Tf2dCliCommand final : public CliCommand {
 public:
@@ -17,4 +17,4 @@ public:
     int run(const QStringList& arguments, CliContext& context) override;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

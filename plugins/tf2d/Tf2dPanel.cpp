@@ -19,7 +19,7 @@
 
 #include <cmath>
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 namespace {
 
@@ -342,4 +342,4 @@ void Tf2dPanel::resizeEvent(QResizeEvent* event) {
     }
 }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

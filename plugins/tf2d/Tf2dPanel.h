@@ -20,7 +20,7 @@ class QLabel;
 class QPushButton;
 class QToolButton;
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 class Tf2dPanel : public QWidget {
     Q_OBJECT
@@ -75,4 +75,4 @@ private:
     QString m_histogramKey;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

@@ -4,7 +4,7 @@
 #include "Tf2dPanel.h"
 #include "TransferFunction2D.h"
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 void Tf2dPlugin::initialize(PluginContext& context) {
     m_context = &context;
@@ -25,4 +25,4 @@ void Tf2dPlugin::restoreState(const QJsonObject& state) {
 
 std::vector<std::shared_ptr<CliCommand>> Tf2dPlugin::cliCommands() { return {std::make_shared<Tf2dCliCommand>()}; }
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

@@ -5,7 +5,7 @@
 #include <QObject>
 #include <QPointer>
 
-namespace tfd::plugins {
+namespace tfd::tf2d {
 
 class Tf2dPanel;
 
@@ -26,4 +26,4 @@ private:
     QPointer<Tf2dPanel> m_panel;
 };
 
-}  // namespace tfd::plugins
+}  // namespace tfd::tf2d

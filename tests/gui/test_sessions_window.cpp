@@ -39,6 +39,8 @@
 #include <cmath>
 
 using namespace tfd;
+using namespace tfd::boundary;
+using namespace tfd::som;
 using tfd::app::MainWindow;
 
 namespace {

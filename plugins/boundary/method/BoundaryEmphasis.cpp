@@ -10,7 +10,7 @@
 #include <numeric>
 #include <optional>
 
-namespace tfd {
+namespace tfd::boundary {
 
 namespace {
 
@@ -437,4 +437,4 @@ std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::obtain(DerivedData* st
     return copy;
 }
 
-}  // namespace tfd
+}  // namespace tfd::boundary

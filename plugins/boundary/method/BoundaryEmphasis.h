@@ -35,7 +35,7 @@
 #include <random>
 #include <vector>
 
-namespace tfd {
+namespace tfd::boundary {
 
 struct BoundaryParameters {
     int field = 0;             // the field analysed (the document's active field)
@@ -167,4 +167,4 @@ TFD_BOUNDARY_METHOD_EXPORT QString paletteName(const TfGenerationParameters& par
 // Every palette: name and what a user reads ("Random colours", "Viridis (matplotlib)").
 TFD_BOUNDARY_METHOD_EXPORT std::vector<std::pair<QString, QString>> palettes();
 
-}  // namespace tfd
+}  // namespace tfd::boundary

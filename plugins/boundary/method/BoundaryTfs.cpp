@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace tfd {
+namespace tfd::boundary {
 
 namespace {
 
@@ -239,4 +239,4 @@ TransferFunction1D generateBoundaryTf(const BoundaryAnalysis& a, const TfGenerat
     return tableFromSites(a.range, a.field, params.tableSize, std::move(sites));
 }
 
-}  // namespace tfd
+}  // namespace tfd::boundary

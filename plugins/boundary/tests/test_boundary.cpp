@@ -13,6 +13,7 @@
 #include <cmath>
 
 using namespace tfd;
+using namespace tfd::boundary;
 using tfd::test::phi;
 
 namespace {

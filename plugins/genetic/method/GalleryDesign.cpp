@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace tfd::gallery {
+namespace tfd::genetic {
 
 LookSignature LookSignature::of(const QImage& thumbnail, QRgb background) {
     LookSignature s;
@@ -466,4 +466,4 @@ GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRende
     return g;
 }
 
-}  // namespace tfd::gallery
+}  // namespace tfd::genetic

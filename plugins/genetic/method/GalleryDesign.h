@@ -22,7 +22,23 @@
 #include <random>
 #include <vector>
 
-namespace tfd::gallery {
+namespace tfd::genetic {
+
+// The gallery is built on boundary emphasis (the plugin declares the dependency): its analysis,
+// emphases and TF generation, by their own names.
+using boundary::Boundary;
+using boundary::BoundaryAnalysis;
+using boundary::BoundaryColours;
+using boundary::BoundaryParameters;
+using boundary::boundaryTf;
+using boundary::Emphasis;
+using boundary::emphasisTf;
+using boundary::generateBoundaryTf;
+using boundary::Material;
+using boundary::paletteName;
+using boundary::palettes;
+using boundary::TfGenerationParameters;
+using boundary::tissueColour;
 
 inline constexpr int kLookGrid = 21;              // blocks per side
 inline constexpr double kSameLook = 0.8;          // correlation at or above which two looks are one
@@ -165,4 +181,4 @@ using ThumbnailRenderer = std::function<std::vector<QImage>(const std::vector<Tr
 // Runs an assembly to the end with a synchronous renderer (the CLI, tests).
 GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render);
 
-}  // namespace tfd::gallery
+}  // namespace tfd::genetic

@@ -19,6 +19,8 @@
 #include <map>
 
 using namespace tfd;
+using namespace tfd::genetic;
+using namespace tfd::boundary;
 using tfd::test::psnr;
 
 namespace {
@@ -127,7 +129,7 @@ double iou(const QImage& a, const QImage& b) {
 
 struct GalleryRun {
     std::shared_ptr<const BoundaryAnalysis> analysis;
-    gallery::GalleryAssembly assembly;
+    genetic::GalleryAssembly assembly;
     ViewState view;
 };
 
@@ -139,15 +141,15 @@ GalleryRun buildRun(const Volume& v, BoundaryColours colours) {
     TfGenerationParameters gen;
     gen.colours = colours;
     gen.modality = v.modality;
-    gallery::SelectionRules rules;
+    genetic::SelectionRules rules;
     auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size) {
         std::vector<QImage> out;
         const RenderOptions o = thumbnailOptions(v, size);
         for (const auto& tf : tfs) out.push_back(renderVolume(v, tf, view, o));
         return out;
     };
-    auto assembly = gallery::buildGallery(
-        gallery::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
+    auto assembly = genetic::buildGallery(
+        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
     return {analysis, std::move(assembly), view};
 }
 
@@ -277,7 +279,7 @@ private slots:
     }
 
     // The rule: each tile's luminance over 21 x 21 blocks, normalised; the same look when these
-    // correlate at 0.8 or more over the blocks either shows (gallery::lookCorrelation). Distinct
+    // correlate at 0.8 or more over the blocks either shows (genetic::lookCorrelation). Distinct
     // looks are counted greedily in tile order.
     void galleryShowsDifferentLooks() {
         QFETCH(QString, volume);
@@ -287,14 +289,14 @@ private slots:
         const GalleryRun& run = runGallery(*v, BoundaryColours(palette));
         const auto& g = run.assembly;
         const QRgb bg = RenderOptions{}.background.rgb();
-        std::vector<gallery::LookSignature> looks, structure;
+        std::vector<genetic::LookSignature> looks, structure;
         for (int t = 0; t < int(g.tiles().size()); ++t) {
-            looks.push_back(gallery::LookSignature::of(g.thumbnails()[std::size_t(t)], bg));
+            looks.push_back(genetic::LookSignature::of(g.thumbnails()[std::size_t(t)], bg));
             // Structure alone: the same TF in one grey, so colour cannot make a look.
-            structure.push_back(gallery::LookSignature::of(
-                renderVolume(*v, gallery::structureOnly(g.design(t).tf), run.view, thumbnailOptions(*v, QSize(128, 128))), bg));
+            structure.push_back(genetic::LookSignature::of(
+                renderVolume(*v, genetic::structureOnly(g.design(t).tf), run.view, thumbnailOptions(*v, QSize(128, 128))), bg));
         }
-        const int distinct = gallery::distinctLooks(looks), structural = gallery::distinctLooks(structure);
+        const int distinct = genetic::distinctLooks(looks), structural = genetic::distinctLooks(structure);
         qInfo("%s: %d tiles, %d distinct looks (%d in grey), %d boundaries", qPrintable(volume), int(g.tiles().size()), distinct, structural,
               int(run.analysis->boundaries.size()));
         QVERIFY2(distinct >= minimum, qPrintable(QString::number(distinct)));

@@ -14,7 +14,9 @@
 #include <QTest>
 
 using namespace tfd;
-using tfd::plugins::GalleryPanel;
+using namespace tfd::genetic;
+using namespace tfd::boundary;
+using tfd::genetic::GalleryPanel;
 
 namespace {
 
@@ -49,10 +51,10 @@ private slots:
         QVERIFY2(s.tiles() >= 3 && s.tiles() <= 12, qPrintable(QString::number(s.tiles())));
         for (int i = 0; i < s.tiles(); ++i) QVERIFY(s.panel->grid()->hasImage(i));
         // No two tiles look the same, and near-duplicates were folded (counted) rather than shown.
-        std::vector<gallery::LookSignature> looks;
+        std::vector<genetic::LookSignature> looks;
         int folded = 0;
         for (const auto& t : s.panel->model().tiles()) {
-            looks.push_back(gallery::LookSignature::of(t.thumbnail, QColor(24, 26, 32).rgb()));
+            looks.push_back(genetic::LookSignature::of(t.thumbnail, QColor(24, 26, 32).rgb()));
             folded += t.count;
         }
         QVERIFY(folded > s.tiles());
@@ -60,7 +62,7 @@ private slots:
             return t.emphasis.size() == 1 && t.emphasis[0].kind == Emphasis::Kind::Boundary && t.emphasis[0].part == Emphasis::Part::Whole;
         }));
         QVERIFY(singles >= 1);
-        QVERIFY(gallery::distinctLooks(looks) >= s.tiles() - singles);  // only boundaries' own views may repeat a look
+        QVERIFY(genetic::distinctLooks(looks) >= s.tiles() - singles);  // only boundaries' own views may repeat a look
     }
 
     void pickEvolveOpenEditBack() {

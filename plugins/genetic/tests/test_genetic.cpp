@@ -7,6 +7,7 @@
 #include <random>
 
 using namespace tfd;
+using namespace tfd::genetic;
 
 namespace {
 float opacityAt(const std::vector<Rgba>& t, int i) { return t[std::size_t(i)].a; }

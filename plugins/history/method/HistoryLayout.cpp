@@ -2,7 +2,7 @@
 
 #include <functional>
 
-namespace tfd {
+namespace tfd::history {
 
 std::map<int, QPointF> layoutHistoryTree(const HistoryTree& tree) {
     std::map<int, QPointF> pos;
@@ -26,4 +26,4 @@ std::map<int, QPointF> layoutHistoryTree(const HistoryTree& tree) {
     return pos;
 }
 
-}  // namespace tfd
+}  // namespace tfd::history

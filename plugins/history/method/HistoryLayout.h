@@ -9,9 +9,9 @@
 
 #include <map>
 
-namespace tfd {
+namespace tfd::history {
 
 // Node id -> (column, row) in layout units.
 std::map<int, QPointF> layoutHistoryTree(const HistoryTree& tree);
 
-}  // namespace tfd
+}  // namespace tfd::history

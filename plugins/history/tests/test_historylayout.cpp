@@ -10,6 +10,7 @@
 #include <set>
 
 using namespace tfd;
+using namespace tfd::history;
 
 class TestHistoryLayout : public QObject {
     Q_OBJECT

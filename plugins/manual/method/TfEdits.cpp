@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tfd::edits {
+namespace tfd::manual {
 
 namespace {
 
@@ -113,4 +113,4 @@ TransferFunction1D insertShape(const TransferFunction1D& tf, Shape shape, double
     return out;
 }
 
-}  // namespace tfd::edits
+}  // namespace tfd::manual

@@ -6,7 +6,7 @@
 
 #include "tfd/TransferFunction1D.h"
 
-namespace tfd::edits {
+namespace tfd::manual {
 
 // Freehand: sets the opacity of every bin whose centre lies between v0 and v1 by linear
 // interpolation from a0 to a1 (the segment a mouse drag swept since its last event).
@@ -31,4 +31,4 @@ enum class Shape { Triangle, Trapezoid, Ramp, Gaussian };
 // peak at hi and keeps the peak above hi.
 TransferFunction1D insertShape(const TransferFunction1D& tf, Shape shape, double lo, double hi, float peak);
 
-}  // namespace tfd::edits
+}  // namespace tfd::manual

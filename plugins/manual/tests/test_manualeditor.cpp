@@ -18,8 +18,9 @@
 #include <cmath>
 
 using namespace tfd;
-using tfd::plugins::ManualEditorPanel;
-using tfd::plugins::TransferFunctionPlot;
+using namespace tfd::manual;
+using tfd::manual::ManualEditorPanel;
+using tfd::manual::TransferFunctionPlot;
 
 namespace {
 
@@ -180,7 +181,7 @@ private slots:
     void shapesInsertDraggablePoints() {
         m_plot->setInterval(TransferFunctionPlot::Interval{0, 400});
         const auto before = tf().clone();
-        m_plot->insertShape(edits::Shape::Triangle, 0.9f);
+        m_plot->insertShape(manual::Shape::Triangle, 0.9f);
         QVERIFY(std::abs(tf().evaluate(200).a - 0.9f) < 1e-5f);
         QCOMPARE(int(tf().points().size()), 5);
         // Its peak is a control point the mouse can drag.

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-namespace tfd {
+namespace tfd::som {
 
 namespace {
 
@@ -220,4 +220,4 @@ std::vector<float> interpolateMapWeights(const SomMap& map, const QVector3D& p) 
     return out;
 }
 
-}  // namespace tfd
+}  // namespace tfd::som

@@ -18,7 +18,7 @@
 #include <array>
 #include <cstdint>
 
-namespace tfd {
+namespace tfd::som {
 
 struct MapGaussian {
     QVector3D centre{0.5f, 0.5f, 0.f};  // grid: (x, y, 0) in [0, 1]^2; sphere: a unit vector
@@ -41,7 +41,7 @@ struct MapColouring {
 void registerMapKind();
 
 class MapTransferFunction final : public TransferFunction {
-    Q_DECLARE_TR_FUNCTIONS(tfd::MapTransferFunction)
+    Q_DECLARE_TR_FUNCTIONS(tfd::som::MapTransferFunction)
 
 public:
     static QString kindName() { return QStringLiteral("som-map"); }
@@ -100,4 +100,4 @@ private:
 // sphere, inverse-distance weighting of the three nearest nodes.
 std::vector<float> interpolateMapWeights(const SomMap& map, const QVector3D& p);
 
-}  // namespace tfd
+}  // namespace tfd::som

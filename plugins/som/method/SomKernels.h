@@ -6,7 +6,7 @@
 
 #include <type_traits>
 
-namespace tfd::somkernels {
+namespace tfd::som::kernels {
 
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = int __attribute__((vector_size(32)));
@@ -27,4 +27,4 @@ template <class F>
     }
 }
 
-}  // namespace tfd::somkernels
+}  // namespace tfd::som::kernels

@@ -19,17 +19,17 @@
 #include <set>
 #include <tuple>
 
-namespace tfd {
+namespace tfd::som {
 
 namespace {
 
 // Explicit vector lanes (SomKernels.h), so the kernels vectorise without relying on the
 // auto-vectoriser.
-using somkernels::Float16;
-using somkernels::Float8;
-using somkernels::Int16;
-using somkernels::Int8;
-using somkernels::withAttributeCount;
+using kernels::Float16;
+using kernels::Float8;
+using kernels::Int16;
+using kernels::Int8;
+using kernels::withAttributeCount;
 // Room for one block of eight past the last cell of the weight and norm arrays (updateSquareImpl).
 constexpr std::size_t kSpill = 8;
 
@@ -604,4 +604,4 @@ std::optional<SomMap> SomMap::fromJson(const QJsonObject& json, QString* error) 
     return map;
 }
 
-}  // namespace tfd
+}  // namespace tfd::som

@@ -28,7 +28,7 @@
 #include <optional>
 #include <vector>
 
-namespace tfd {
+namespace tfd::som {
 
 class SomTopology {
 public:
@@ -133,4 +133,4 @@ private:
     std::vector<float> m_norm;  // sum_a w_a W_a^2 per cell, for the expanded distance
 };
 
-}  // namespace tfd
+}  // namespace tfd::som

@@ -23,7 +23,7 @@
 #include <limits>
 #include <mutex>
 
-namespace tfd {
+namespace tfd::som {
 
 namespace {
 
@@ -69,7 +69,7 @@ inline __attribute__((always_inline)) void rbfKernelT(const T* centres, const T*
         for (int i = 0; i < outputs * n; ++i) jacobianOut[i] = T(jacobian[i]);
 }
 
-using somkernels::Float8;
+using kernels::Float8;
 
 // Values only (the exact reduction's case), N attributes and M outputs fixed: one pass over the
 // centres eight at a time, distance, root and weighted sums in registers. The general kernel
@@ -139,7 +139,7 @@ TFD_WIDE void rbfKernel(const float* centres, const float* lambda, const float* 
                         float* value, float* jacobian, bool withJacobian) {
     if (!withJacobian) {
         // Fused for 1 to 4 attributes and 2 or 3 outputs; anything else takes the general kernel.
-        const bool fused = somkernels::withAttributeCount(
+        const bool fused = kernels::withAttributeCount(
             n, [&](auto dims) __attribute__((always_inline)) {
                 constexpr int N = decltype(dims)::value;
                 if constexpr (N == 0) {
@@ -819,4 +819,4 @@ bool writeMapCoordinatesNrrd(const MapCoordinates& c, const Volume& geometry, co
     return true;
 }
 
-}  // namespace tfd
+}  // namespace tfd::som

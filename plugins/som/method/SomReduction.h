@@ -29,7 +29,7 @@
 #include <memory>
 #include <vector>
 
-namespace tfd {
+namespace tfd::som {
 
 // The map coordinates of every voxel, three 16-bit channels per voxel:
 //   grid:   x, y in [0, 1] and a foreground flag (1 = voxel on the map, 0 = background);
@@ -132,4 +132,4 @@ struct SomModel {
 // geometry, readable by teem, 3D Slicer and ITK. Returns false and sets *error on failure.
 bool writeMapCoordinatesNrrd(const MapCoordinates& coordinates, const Volume& geometry, const QString& path, QString* error);
 
-}  // namespace tfd
+}  // namespace tfd::som

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-namespace tfd {
+namespace tfd::som {
 
 namespace {
 
@@ -356,4 +356,4 @@ std::vector<float> Signatures::sampleCases(std::size_t maxCases, std::uint64_t s
     return cases;
 }
 
-}  // namespace tfd
+}  // namespace tfd::som

@@ -22,7 +22,7 @@
 #include <optional>
 #include <vector>
 
-namespace tfd {
+namespace tfd::som {
 
 enum class SomAttribute { Scalar, Gradient, SecondDerivative, LocalMean, LocalStdDev, LocalSkewness, PositionX, PositionY, PositionZ, Field };
 
@@ -97,4 +97,4 @@ private:
 // The background mask alone (1 = background), for previews on the slice views.
 std::vector<std::uint8_t> growBackground(const Volume& volume, double threshold);
 
-}  // namespace tfd
+}  // namespace tfd::som

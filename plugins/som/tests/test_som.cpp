@@ -19,6 +19,7 @@
 #include <set>
 
 using namespace tfd;
+using namespace tfd::som;
 
 namespace {
 

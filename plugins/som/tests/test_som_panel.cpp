@@ -17,8 +17,9 @@
 #include <QTest>
 
 using namespace tfd;
-using tfd::plugins::MapView;
-using tfd::plugins::SomPanel;
+using namespace tfd::som;
+using tfd::som::MapView;
+using tfd::som::SomPanel;
 
 namespace {
 

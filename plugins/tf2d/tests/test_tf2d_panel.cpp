@@ -13,7 +13,7 @@
 #include <QTest>
 
 using namespace tfd;
-using namespace tfd::plugins;
+using namespace tfd::tf2d;
 using tf2d::TransferFunction2D;
 using tf2d::Widget;
 

@@ -97,7 +97,8 @@ TfFileFormat inviwoFormat() {
     c.parse = parseInviwo;
     c.serialise = [](const TransferFunction1D& tf, const TfWriteOptions&) { return writeInviwo(tf); };
     c.losses = [](const TransferFunction1D& tf) {
-        return QStringList{TfFormats::tr("the data units: positions are stored as fractions of [%1, %2]").arg(fmt(tf.range().min), fmt(tf.range().max))};
+        return QStringList{
+            TfFormats::tr("the data units: positions are stored as fractions of [%1, %2]").arg(fmt(tf.range().min), fmt(tf.range().max))};
     };
     return oneDimensionalFormat(c);
 }

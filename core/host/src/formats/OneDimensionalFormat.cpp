@@ -25,8 +25,9 @@ TfFileFormat oneDimensionalFormat(OneDimensionalCodec codec) {
         // A kind with one colour per value goes as its 1D table; any other is refused by name.
         if (const auto one = tf.toOneDimensional(options.context)) return serialise(*one, options);
         if (error)
-            *error = TfFormats::tr("only one-dimensional transfer functions can be written for other tools; this one is of kind \"%1\" "
-                                   "(save it as TF Designer .json).")
+            *error = TfFormats::tr(
+                         "only one-dimensional transfer functions can be written for other tools; this one is of kind \"%1\" "
+                         "(save it as TF Designer .json).")
                          .arg(tf.kind());
         return std::nullopt;
     };

@@ -69,7 +69,8 @@ QList<QByteArray> nonEmptyLines(const QByteArray& data) {
     return lines;
 }
 
-std::unique_ptr<TransferFunction1D> readVp(const QByteArray& data, std::optional<ValueRange> range, QString* error, GradientOpacityCurve* gradientOut) {
+std::unique_ptr<TransferFunction1D> readVp(const QByteArray& data, std::optional<ValueRange> range, QString* error,
+                                           GradientOpacityCurve* gradientOut) {
     const QList<QByteArray> lines = nonEmptyLines(data);
     auto fail = [&](const QString& why) -> std::unique_ptr<TransferFunction1D> {
         if (error) *error = SlicerVolumeProperty::tr("Slicer volume property: %1").arg(why);
@@ -110,7 +111,8 @@ std::unique_ptr<TransferFunction1D> readJson(const QByteArray& data, std::option
     QJsonParseError e;
     const QJsonDocument doc = QJsonDocument::fromJson(data, &e);
     if (doc.isNull()) {
-        if (error) *error = SlicerVolumeProperty::tr("Slicer volume property JSON: not valid JSON (%1 at byte %2).").arg(e.errorString()).arg(e.offset);
+        if (error)
+            *error = SlicerVolumeProperty::tr("Slicer volume property JSON: not valid JSON (%1 at byte %2).").arg(e.errorString()).arg(e.offset);
         return nullptr;
     }
     const QJsonObject vp = doc.object().value("volumeProperties").toArray().first().toObject();
@@ -199,12 +201,13 @@ QByteArray writeJson(const TransferFunction1D& tf, const GradientOpacityCurve* g
 
 }  // namespace
 
-std::unique_ptr<TransferFunction1D> SlicerVolumeProperty::read(const QByteArray& bytes, Layout layout, std::optional<ValueRange> range, QString* error,
-                                                               GradientOpacityCurve* gradient) {
+std::unique_ptr<TransferFunction1D> SlicerVolumeProperty::read(const QByteArray& bytes, Layout layout, std::optional<ValueRange> range,
+                                                               QString* error, GradientOpacityCurve* gradient) {
     return layout == Layout::Vp ? readVp(bytes, range, error, gradient) : readJson(bytes, range, error, gradient);
 }
 
-QByteArray SlicerVolumeProperty::write(const TransferFunction1D& tf, Layout layout, const GradientOpacityCurve* gradient, const SlicerShading* shading) {
+QByteArray SlicerVolumeProperty::write(const TransferFunction1D& tf, Layout layout, const GradientOpacityCurve* gradient,
+                                       const SlicerShading* shading) {
     const SlicerShading sh = shading ? *shading : SlicerShading{};
     return layout == Layout::Vp ? writeVp(tf, gradient, sh) : writeJson(tf, gradient, sh);
 }
