@@ -5,6 +5,7 @@
 #include "tfd/InteractionState.h"
 
 #include "TfEdits.h"
+#include "tfd/JobRunner.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/Session.h"
 #include "tfd/VolumeIO.h"
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
 
     // 2. The frame after an edit, at 512 x 512.
     InteractionState interaction(doc);
-    app::VolumeView view(&doc, &interaction);
+    JobRunner jobs;
+    app::VolumeView view(&doc, &interaction, &jobs);
     view.resize(512, 512);
     view.show();
     // Wait until the GL context exists.

@@ -49,16 +49,17 @@ std::shared_ptr<tfd::CliCommand> CliHost::find(const QString& name) {
     return nullptr;
 }
 
-QString CliHost::missingCommand(const QString& name) {
+// The plugin file (where the CLI would look by default, or where it looked now) whose metadata
+// lists `name` under `key` ("commands", "kinds"), read without loading the libraries; and why it
+// does not provide it here. Empty when no plugin lists it.
+QString CliHost::whoProvides(const QString& key, const QString& name, const QString& what) {
     plugins();
-    // The metadata of every plugin file where the CLI would look by default and where it looked
-    // now: read without loading the libraries.
     QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
     folders.removeDuplicates();
     for (const QString& folder : std::as_const(folders)) {
         for (const QFileInfo& file : QDir(folder).entryInfoList({QStringLiteral("*.so")}, QDir::Files, QDir::Name)) {
             const QJsonObject meta = QPluginLoader(file.absoluteFilePath()).metaData().value(QStringLiteral("MetaData")).toObject();
-            if (!meta.value(QStringLiteral("commands")).toArray().contains(name)) continue;
+            if (!meta.value(key).toArray().contains(name)) continue;
             const QString plugin =
                 text("\"%1\" (%2)").arg(meta.value(QStringLiteral("name")).toString(), meta.value(QStringLiteral("id")).toString());
             QString why = text("its folder %1 is not searched (plugin path: %2)").arg(folder, m_manager.searchPaths().join(QStringLiteral(", ")));
@@ -66,11 +67,26 @@ QString CliHost::missingCommand(const QString& name) {
                 if (QFileInfo(spec.file) == file)
                     why = spec.state == tfd::PluginSpec::State::Failed ? text("it failed to load: %1").arg(spec.error)
                                                                        : text("it is loaded but did not provide it");
-            return text("The command \"%1\" is provided by the plugin %2 (%3), which is not loaded: %4.")
-                .arg(name, plugin, file.absoluteFilePath(), why);
+            return text("%1 is provided by the plugin %2 (%3), which is not loaded: %4.").arg(what, plugin, file.absoluteFilePath(), why);
         }
     }
+    return {};
+}
+
+QString CliHost::missingCommand(const QString& name) {
+    const QString provider = whoProvides(QStringLiteral("commands"), name, text("The command \"%1\"").arg(name));
+    if (!provider.isEmpty()) return provider;
+    QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
+    folders.removeDuplicates();
     return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.").arg(name, folders.join(QStringLiteral(", ")));
+}
+
+QString CliHost::missingKind(const QString& kind) {
+    const QString provider = whoProvides(QStringLiteral("kinds"), kind, text("The transfer function kind \"%1\"").arg(kind));
+    if (!provider.isEmpty()) return provider;
+    QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
+    folders.removeDuplicates();
+    return text("The transfer function kind \"%1\" is provided by no plugin found in %2.").arg(kind, folders.join(QStringLiteral(", ")));
 }
 
 QTextStream& CliHost::out() { return cli::out(); }

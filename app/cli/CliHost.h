@@ -35,6 +35,8 @@ public:
     // Why no loaded plugin provides `name`: which plugin's metadata names it (found in the
     // folders searched or the default ones) and why that plugin is not loaded; or that none does.
     QString missingCommand(const QString& name);
+    // The same for a TF kind a file names and no loaded plugin registered (the metadata's "kinds").
+    QString missingKind(const QString& kind);
 
     QTextStream& out() override;
     QTextStream& err() override;
@@ -46,6 +48,7 @@ public:
     std::unique_ptr<tfd::JobControl> progress(const QString& label) override;
 
 private:
+    QString whoProvides(const QString& key, const QString& name, const QString& what);
     tfd::Document m_doc;
     tfd::JobRunner m_jobs;
     tfd::HostContext m_context;

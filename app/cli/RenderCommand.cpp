@@ -57,7 +57,7 @@ std::optional<Scene> loadScene(const RenderArguments& a, int* code) {
         scene.tf = tfd::defaultTransferFunction(*scene.volume);
     } else {
         // Any kind: a plugin's own kind reads through the factory its plugin registered.
-        scene.tf = readTransferFunction(a.tfPath, a.tfMap, scene.volume->primary().range(), &error);
+        scene.tf = readTransferFunction(a.tfPath, a.tfMap, scene.volume->primary().range(), &error, a.explainMissingKind);
         if (!scene.tf) {
             err() << error << Qt::endl;
             return std::nullopt;

@@ -5,13 +5,16 @@
 
 #include <QString>
 
+#include <functional>
+
 namespace cli {
 
 struct RenderArguments {
-    QString source;  // a VolumeIO source
-    QString tfPath;  // any format TfFormats reads; empty: the modality's default
-    QString tfMap;   // which map of a ParaView preset file (empty: the first)
-    QString output;  // .png
+    QString source;                                                  // a VolumeIO source
+    QString tfPath;                                                  // any format TfFormats reads; empty: the modality's default
+    QString tfMap;                                                   // which map of a ParaView preset file (empty: the first)
+    std::function<QString(const QString& kind)> explainMissingKind;  // which plugin a TF kind needs
+    QString output;                                                  // .png
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;

@@ -2,10 +2,13 @@
 #include "CliOutput.h"
 #include "tfd/TfFileDetails.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+
 namespace cli {
 
 std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, const QString& map, std::optional<tfd::ValueRange> range,
-                                                            QString* error) {
+                                                            QString* error, const std::function<QString(const QString&)>& explainMissingKind) {
     if (map.isEmpty()) {
         const QStringList maps = tfd::paraViewMapNames(path);
         if (maps.size() > 1)
@@ -15,7 +18,14 @@ std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path,
                          .arg(maps.first(), maps.join(QStringLiteral(", ")))
                   << Qt::endl;
     }
-    return tfd::TfFormats::read(path, tfd::TfReadOptions{range, map}, error);
+    auto tf = tfd::TfFormats::read(path, tfd::TfReadOptions{range, map}, error);
+    if (!tf && explainMissingKind && error) {
+        // A TF Designer file of a kind nobody registered: say which plugin it needs.
+        const auto bytes = tfd::TfFormats::readTfFile(path, nullptr);
+        const QString kind = bytes ? QJsonDocument::fromJson(*bytes).object().value(QStringLiteral("kind")).toString() : QString();
+        if (!kind.isEmpty() && !tfd::TransferFunction::isKindRegistered(kind)) *error = text("%1: %2").arg(path, explainMissingKind(kind));
+    }
+    return tf;
 }
 
 void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, const QString& formatName) {

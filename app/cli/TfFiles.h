@@ -4,12 +4,16 @@
 
 #include "tfd/TfFormats.h"
 
+#include <functional>
+
 namespace cli {
 
 // Any kind and format TfFormats reads; `map` picks a map of a ParaView preset file by name.
-// Without one, a file of several maps gives its first, with a note naming the others.
+// Without one, a file of several maps gives its first, with a note naming the others. A TF of a
+// kind no loaded plugin registers is refused with what `explainMissingKind` says of it (which
+// plugin declares it, and why that one is not loaded).
 std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, const QString& map, std::optional<tfd::ValueRange> range,
-                                                            QString* error);
+                                                            QString* error, const std::function<QString(const QString&)>& explainMissingKind = {});
 // After a write: "note: FORMAT cannot hold ..." for what the format dropped, if anything.
 // `formatName` empty: the format the file's name picks.
 void noteWhatIsLost(const tfd::TransferFunction& tf, const QString& path, const QString& formatName);

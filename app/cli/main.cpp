@@ -154,7 +154,8 @@ int commandPlugins(cli::CliHost& host, bool json) {
     return manager.failed().empty() ? 0 : 3;
 }
 
-int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format, const QString& map) {
+int commandTfConvert(const QStringList& args, const QStringList& range, const QString& format, const QString& map,
+                     const std::function<QString(const QString&)>& explainMissingKind) {
     if (args.size() != 3 || args[0] != QLatin1String("convert")) {
         err() << text("usage: tfdesigner-cli tf convert IN OUT [--range MIN MAX] [--format NAME] [--map NAME]") << Qt::endl;
         return 2;
@@ -175,7 +176,7 @@ int commandTfConvert(const QStringList& args, const QStringList& range, const QS
         return 2;
     }
     QString error;
-    auto tf = cli::readTransferFunction(args[1], map, r, &error);
+    auto tf = cli::readTransferFunction(args[1], map, r, &error, explainMissingKind);
     // Slicer to Slicer keeps the shading the file records.
     tfd::TfWriteOptions options;
     options.shading = tfd::slicerShading(args[1]);
@@ -237,8 +238,10 @@ struct BuiltinOptions {
 
 enum class SceneCommand { Render, ExportParaView, Movie };
 
-int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths, SceneCommand command = SceneCommand::Render) {
+int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const QStringList& paths,
+              const std::function<QString(const QString&)>& explainMissingKind, SceneCommand command = SceneCommand::Render) {
     cli::RenderArguments r;
+    r.explainMissingKind = explainMissingKind;
     QString error;
     r.source = cli::sourceFrom(paths, parser.value(o.series), parser.value(o.raw), &error);
     if (r.source.isEmpty()) {
@@ -332,14 +335,15 @@ int runBuiltin(const Invocation& in, cli::CliHost& host) {
     if (in.command == QLatin1String("plugins")) return commandPlugins(host, parser.isSet(o.json));
     // Plugins' TF kinds read and render.
     host.plugins();
-    if (in.command == QLatin1String("render")) return runRender(parser, o, args);
-    if (in.command == QLatin1String("export-paraview")) return runRender(parser, o, args, SceneCommand::ExportParaView);
-    if (in.command == QLatin1String("movie")) return runRender(parser, o, args, SceneCommand::Movie);
+    const auto explainMissingKind = [&host](const QString& kind) { return host.missingKind(kind); };
+    if (in.command == QLatin1String("render")) return runRender(parser, o, args, explainMissingKind);
+    if (in.command == QLatin1String("export-paraview")) return runRender(parser, o, args, explainMissingKind, SceneCommand::ExportParaView);
+    if (in.command == QLatin1String("movie")) return runRender(parser, o, args, explainMissingKind, SceneCommand::Movie);
     // "--range MIN MAX": the option takes MIN; MAX is the next positional argument.
     QStringList rest = args;
     QStringList rangeValues = parser.values(o.range);
     if (!rangeValues.isEmpty() && rest.size() == 4) rangeValues << rest.takeLast();
-    return commandTfConvert(rest, rangeValues, parser.value(o.format), parser.value(o.map));
+    return commandTfConvert(rest, rangeValues, parser.value(o.format), parser.value(o.map), explainMissingKind);
 }
 
 void describeApplication() {

@@ -387,7 +387,14 @@ private slots:
         const Run render = cli({QStringLiteral("--plugin-path"), empty.path(), QStringLiteral("render"), QStringLiteral("sample:16"),
                                 QStringLiteral("--tf"), tf, QStringLiteral("-o"), m_dir.filePath(QStringLiteral("x.png"))});
         QCOMPARE(render.code, 1);
-        QVERIFY2(render.err.contains("som-map") && render.err.contains("not loaded"), render.err.constData());
+        // ... and which plugin provides it, found by its metadata, and why that one is not loaded.
+        QVERIFY2(render.err.contains("som-map") && render.err.contains("org.tfdesigner.som") && render.err.contains("not loaded") &&
+                     render.err.contains(empty.path().toUtf8()),
+                 render.err.constData());
+        const Run convert = cli({QStringLiteral("--plugin-path"), empty.path(), QStringLiteral("tf"), QStringLiteral("convert"), tf,
+                                 m_dir.filePath(QStringLiteral("map-tf.vp"))});
+        QCOMPARE(convert.code, 1);
+        QVERIFY2(convert.err.contains("som-map") && convert.err.contains("SOM Map Designer"), convert.err.constData());
         // With the plugin the kind reads, and rendering says what is missing: its coordinates.
         const Run withPlugin = cli({QStringLiteral("render"), QStringLiteral("sample:16"), QStringLiteral("--tf"), tf, QStringLiteral("-o"),
                                     m_dir.filePath(QStringLiteral("y.png"))});
