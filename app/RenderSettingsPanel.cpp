@@ -45,6 +45,17 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
         tr("Ray casting stops at opaque material and skips empty blocks; the slicer is the source "
            "system's 3D-texture method"));
     form->addRow(tr("Back-end:"), m_backend);
+    m_blend = new QComboBox(quality);
+    m_blend->setObjectName(QStringLiteral("blendMode"));
+    m_blend->addItem(tr("Composite (volume rendering)"), int(BlendMode::Composite));
+    m_blend->addItem(tr("Maximum intensity (MIP)"), int(BlendMode::Maximum));
+    m_blend->addItem(tr("Minimum intensity (MinIP)"), int(BlendMode::Minimum));
+    m_blend->addItem(tr("Average intensity"), int(BlendMode::Average));
+    m_blend->setToolTip(
+        tr("MIP, MinIP and average project one value per ray (the highest, the lowest or the mean) and show the TF's colour "
+           "and opacity for it: CT angiography, lung, bone. They apply to 1D TFs and are drawn by ray casting, unshaded; "
+           "other TF kinds are composited"));
+    form->addRow(tr("Projection:"), m_blend);
     m_step = coefficient(8.0, 0.05, 2, quality);
     m_step->setObjectName(QStringLiteral("sampleDistance"));
     m_step->setMinimum(0.05);
@@ -121,7 +132,7 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     layout->addWidget(camera);
     layout->addStretch(1);
 
-    for (QComboBox* combo : {m_backend, m_preIntegration, m_light})
+    for (QComboBox* combo : {m_backend, m_blend, m_preIntegration, m_light})
         connect(combo, qOverload<int>(&QComboBox::currentIndexChanged), this, &RenderSettingsPanel::applySettings);
     for (QDoubleSpinBox* spin : {m_step, m_ambient, m_diffuse, m_specular, m_shininess})
         connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &RenderSettingsPanel::applySettings);
@@ -157,18 +168,23 @@ void RenderSettingsPanel::showSettings() {
     const gl::RenderSettings& s = m_view->settings();
     m_backend->setCurrentIndex(m_backend->findData(int(s.backend)));
     m_preIntegration->setCurrentIndex(m_preIntegration->findData(int(s.preIntegration)));
+    m_blend->setCurrentIndex(m_blend->findData(int(s.blend)));
+    // A projection has one value per ray: no classification between samples, no shading.
+    const bool composite = s.blend == BlendMode::Composite;
+    m_preIntegration->setEnabled(composite);
     m_step->setValue(double(s.stepVoxels));
     m_skipping->setChecked(s.emptySpaceSkipping);
-    m_skipping->setEnabled(s.backend == gl::Backend::RayCast);
+    m_skipping->setEnabled(s.backend == gl::Backend::RayCast && composite);
     m_jitter->setChecked(s.jitter);
     m_jitter->setEnabled(s.backend == gl::Backend::RayCast);
     m_shading->setChecked(s.shading);
+    m_shading->setEnabled(composite);
     m_light->setCurrentIndex(s.lighting.headlight ? 0 : 1);
     m_ambient->setValue(double(s.lighting.ambient));
     m_diffuse->setValue(double(s.lighting.diffuse));
     m_specular->setValue(double(s.lighting.specular));
     m_shininess->setValue(double(s.lighting.shininess));
-    for (QWidget* w : std::initializer_list<QWidget*>{m_light, m_ambient, m_diffuse, m_specular, m_shininess}) w->setEnabled(s.shading);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_light, m_ambient, m_diffuse, m_specular, m_shininess}) w->setEnabled(s.shading && composite);
     m_perspective->setChecked(m_doc->viewState().camera.perspective);
     if (const auto& volume = m_doc->volume()) {
         // Samples along the longest ray, the diagonal: what the step costs.
@@ -186,6 +202,7 @@ void RenderSettingsPanel::applySettings() {
     gl::RenderSettings s = m_view->settings();
     s.backend = gl::Backend(m_backend->currentData().toInt());
     s.preIntegration = gl::PreIntegrationMode(m_preIntegration->currentData().toInt());
+    s.blend = BlendMode(m_blend->currentData().toInt());
     s.stepVoxels = float(m_step->value());
     s.emptySpaceSkipping = m_skipping->isChecked();
     s.jitter = m_jitter->isChecked();

@@ -37,7 +37,7 @@ private:
     VolumeView* m_view;
     Document* m_doc;
     bool m_updating = false;
-    QComboBox *m_backend, *m_preIntegration, *m_light;
+    QComboBox *m_backend, *m_blend, *m_preIntegration, *m_light;
     QDoubleSpinBox *m_step, *m_ambient, *m_diffuse, *m_specular, *m_shininess;
     QCheckBox *m_shading, *m_skipping, *m_jitter, *m_perspective;
     QLabel* m_samples;

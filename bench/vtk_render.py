@@ -27,6 +27,8 @@ def main():
     p.add_argument("--azimuth", type=float, default=2.0)
     p.add_argument("--mapper", choices=["gpu", "cpu"], default="gpu")
     p.add_argument("--save", help="PNG of the last frame")
+    p.add_argument("--blend", choices=["composite", "mip", "minip", "average"], default="composite",
+                   help="the mapper's blend mode (average: the GPU mapper only)")
     a = p.parse_args()
 
     reader = vtk.vtkMetaImageReader()
@@ -77,6 +79,8 @@ def main():
         mapper.SetImageSampleDistance(1.0)
         mapper.SetNumberOfThreads(vtk.vtkMultiThreader.GetGlobalDefaultNumberOfThreads())
     mapper.SetInputConnection(change.GetOutputPort())
+    {"composite": mapper.SetBlendModeToComposite, "mip": mapper.SetBlendModeToMaximumIntensity,
+     "minip": mapper.SetBlendModeToMinimumIntensity, "average": mapper.SetBlendModeToAverageIntensity}[a.blend]()
 
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)

@@ -1788,6 +1788,30 @@ Clique duplo: plano de corte aqui.</translation>
         <source>up to %1 samples a ray</source>
         <translation>até %1 amostras por raio</translation>
     </message>
+    <message>
+        <source>Composite (volume rendering)</source>
+        <translation>Composição (renderização volumétrica)</translation>
+    </message>
+    <message>
+        <source>Maximum intensity (MIP)</source>
+        <translation>Intensidade máxima (MIP)</translation>
+    </message>
+    <message>
+        <source>Minimum intensity (MinIP)</source>
+        <translation>Intensidade mínima (MinIP)</translation>
+    </message>
+    <message>
+        <source>Average intensity</source>
+        <translation>Intensidade média</translation>
+    </message>
+    <message>
+        <source>MIP, MinIP and average project one value per ray (the highest, the lowest or the mean) and show the TF&apos;s colour and opacity for it: CT angiography, lung, bone. They apply to 1D TFs and are drawn by ray casting, unshaded; other TF kinds are composited</source>
+        <translation>MIP, MinIP e média projetam um valor por raio (o maior, o menor ou a média) e mostram a cor e a opacidade da FT para ele: angiotomografia, pulmão, osso. Aplicam-se a FTs 1D e são desenhadas por lançamento de raios, sem sombreamento; outros tipos de FT são compostos</translation>
+    </message>
+    <message>
+        <source>Projection:</source>
+        <translation>Projeção:</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::SessionController</name>

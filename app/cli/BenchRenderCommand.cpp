@@ -69,8 +69,10 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
              "frames per second (the view's level of detail)."));
     const QCommandLineOption noSkipOption(QStringLiteral("no-skipping"), text("Ray caster without empty-space skipping."));
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
+    const QCommandLineOption blendOption(QStringLiteral("blend"), text("composite, mip, minip or average (projections: 1D TFs, the ray caster)."),
+                                         QStringLiteral("MODE"), QStringLiteral("composite"));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
-                       interactiveOption, noSkipOption, jsonOption});
+                       interactiveOption, noSkipOption, jsonOption, blendOption});
     auto usage = [&](const QString& message) -> std::optional<BenchOptions> {
         err() << message << Qt::endl;
         status = 2;
@@ -98,6 +100,8 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
     o.mode = parser.value(preOption);
     if (o.mode != QLatin1String("post") && o.mode != QLatin1String("simplified") && o.mode != QLatin1String("full"))
         return usage(text("--preintegration is post, simplified or full."));
+    const auto blend = tfd::blendModeFromName(parser.value(blendOption));
+    if (!blend) return usage(text("--blend is composite, mip, minip or average, not \"%1\".").arg(parser.value(blendOption)));
     o.volume = parser.value(volumeOption);
     o.tf = parser.value(tfOption);
     o.json = parser.isSet(jsonOption);
@@ -109,6 +113,7 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                        : o.mode == QLatin1String("simplified") ? tfd::gl::PreIntegrationMode::Simplified
                                                                : tfd::gl::PreIntegrationMode::Full;
     s.emptySpaceSkipping = !parser.isSet(noSkipOption);
+    s.blend = *blend;
     o.interactive = parser.isSet(interactiveOption);
     return o;
 }
@@ -250,6 +255,7 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                                            {"step", s.stepVoxels},
                                            {"shading", s.shading},
                                            {"preintegration", o.mode},
+                                           {"blend", tfd::blendModeName(s.blend)},
                                            {"msPerFrame", t.msPerFrame},
                                            {"fps", t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0},
                                            {"slices", t.slices},

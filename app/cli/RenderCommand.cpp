@@ -70,6 +70,13 @@ std::optional<Scene> loadScene(const RenderArguments& a, int* code) {
     scene.options.shading = a.shading;
     scene.options.preIntegrated = a.preIntegrated || a.fullPreIntegration;
     scene.options.fullPreIntegration = a.fullPreIntegration;
+    const auto blend = tfd::blendModeFromName(a.blend);
+    if (!blend) {
+        err() << text("--blend is composite, mip, minip or average, not \"%1\".").arg(a.blend) << Qt::endl;
+        *code = 2;
+        return std::nullopt;
+    }
+    scene.options.blend = *blend;
     return scene;
 }
 

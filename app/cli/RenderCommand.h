@@ -18,7 +18,8 @@ struct RenderArguments {
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;
-    bool legend = false;  // a colour legend in data units at the right edge
+    bool legend = false;                          // a colour legend in data units at the right edge
+    QString blend = QStringLiteral("composite");  // composite, mip, minip or average
     // movie
     int frames = 120, framesPerSecond = 30;
     double degrees = 360.0;

@@ -88,7 +88,7 @@ QString builtinHelp() {
         "                write .nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz or .vti with full geometry; several\n"
         "                series from one scan with {index} or {number} in OUT\n"
         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
-        "         [--step S] [--shading] [--no-preintegration | --full-preintegration] [--legend]\n"
+        "         [--step S] [--shading] [--no-preintegration | --full-preintegration] [--blend mip|minip|average] [--legend]\n"
         "                one image through the CPU reference renderer (any TF kind a loaded\n"
         "                plugin provides)\n"
         "  export-paraview [PATH] [--tf TF] -o FOLDER [--size WxH] [--azimuth A] [--elevation E]\n"
@@ -229,10 +229,13 @@ struct BuiltinOptions {
     QCommandLineOption reference{QStringLiteral("reference"),
                                  text("Point the ParaView script at the original volume file instead of writing .vti (export-paraview).")};
     QCommandLineOption fullPre{QStringLiteral("full-preintegration"), text("Full pre-integration, self-attenuation inside each slab (render).")};
+    QCommandLineOption blend{QStringLiteral("blend"),
+                             text("composite (default), mip, minip or average: a projection of the value with the 1D TF's colour (render, movie)."),
+                             QStringLiteral("mode"), QStringLiteral("composite")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json,      memory, range,   format, output,  series,    raw,    all,    volume, map,    tf,      size,  azimuth,
-                           elevation, step,   shading, noPre,  fullPre, reference, legend, frames, fps,    motion, degrees, reduce});
+        parser.addOptions({json,      memory, range,   format, output,  series,    raw,    all,    volume, map,    tf,      size,   azimuth,
+                           elevation, step,   shading, noPre,  fullPre, reference, legend, frames, fps,    motion, degrees, reduce, blend});
     }
 };
 
@@ -272,6 +275,7 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.shading = parser.isSet(o.shading);
     r.preIntegrated = !parser.isSet(o.noPre);
     r.fullPreIntegration = parser.isSet(o.fullPre);
+    r.blend = parser.value(o.blend);
     r.legend = parser.isSet(o.legend);
     bool okF = false, okR = false, okD = false;
     r.frames = parser.value(o.frames).toInt(&okF);

@@ -28,12 +28,14 @@ RenderOptions referenceOptions(const RenderSettings& s, QSize size) {
     o.preIntegrated = s.preIntegration != PreIntegrationMode::Post;
     o.fullPreIntegration = s.preIntegration == PreIntegrationMode::Full;
     o.background = s.background;
+    o.blend = s.blend;
     return o;
 }
 
 RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volume, QSize size, bool shading) {
     RenderSettings s = view;
     s.backend = Backend::RayCast;
+    s.blend = BlendMode::Composite;  // a gallery compares designs as they composite
     s.preIntegration = PreIntegrationMode::Simplified;
     s.stepVoxels = thumbnailStep(volume, size);
     s.shading = shading;
@@ -91,16 +93,18 @@ QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
 
 GlVolumeRenderer::GlVolumeRenderer() = default;
 
-QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting) {
+QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting,
+                                                int blend) {
     const int classification = std::max(m_classification, 0);
+    if (classification != kTable1D || backend == Backend::Slicer) blend = 0;
     if (classification != kTable1D) preIntegration = 0;
     if (classification != kTable1D && classification != kTable2D) skipping = false;
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = counting = false;
     normals = normals && shading && classification != kVoxelColours;
     const bool paired = classification == kTable2D && m_attrPaired;
-    const int key = (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 +
-                    (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    const int key = blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 +
+                    preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
@@ -108,7 +112,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
                                QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
                                "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
                                QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
-                               "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") + "\n";
+                               "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") +
+                               "\n#define BLEND " + QByteArray::number(blend) + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
@@ -667,7 +672,9 @@ int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSett
         glClear(GL_COLOR_BUFFER_BIT);
     }
     int slices = 0;
-    if (s.backend == Backend::Slicer)
+    // A projection is the ray caster's, whichever back-end composites.
+    const bool projection = s.blend != BlendMode::Composite && m_classification == kTable1D;
+    if (s.backend == Backend::Slicer && !projection)
         slices = drawSlices(scaled, view, s, step);
     else
         drawRays(scaled, view, s, step);
@@ -699,19 +706,24 @@ void GlVolumeRenderer::bindScratch(QSize pixels) {
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
-    const bool skipping = s.emptySpaceSkipping && (m_classification == kTable1D || (m_classification == kTable2D && m_attrBlocks)) && m_blocks;
-    const int pre = m_classification == kTable1D ? int(s.preIntegration) : 0;
+    // A projection reads the plain table (one value, not a path: no step correction), without
+    // skipping, pre-integration or shading.
+    const int blend = m_classification == kTable1D ? int(s.blend) : 0;
+    const bool skipping = !blend && s.emptySpaceSkipping && (m_classification == kTable1D || (m_classification == kTable2D && m_attrBlocks)) &&
+                          m_blocks;
+    const int pre = m_classification == kTable1D && !blend ? int(s.preIntegration) : 0;
+    const bool shading = s.shading && !blend;
     // Uploads first: they use the active texture unit, which binding then sets per unit.
     if (skipping) updateOccupancy();
     if (pre == 2) ensureFullTable(step);
-    if (m_classification == kTable1D) ensureCorrectedTable(step);
-    const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
-    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, s.shading, skipping, normals, s.countSamples);
+    if (m_classification == kTable1D && !blend) ensureCorrectedTable(step);
+    const bool normals = shading && m_classification != kVoxelColours && ensureNormals();
+    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples, blend);
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
     setCommonUniforms(program, s);
-    bindTextures(m_classification == kTable1D ? m_correctedTex : m_tfTex);
+    bindTextures(m_classification == kTable1D && !blend ? m_correctedTex : m_tfTex);
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);

@@ -48,6 +48,9 @@ struct RenderSettings {
     // classified, as red * 256 + green (8-bit levels): proof that skipping and early termination
     // take samples away, which the image alone cannot show.
     bool countSamples = false;
+    // MIP, MinIP or average of a 1D TF's value (CpuRenderer.h); drawn by the ray caster whichever
+    // back-end is chosen (the slicer composites slices). Other classifications composite.
+    BlendMode blend = BlendMode::Composite;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -150,7 +153,8 @@ private:
     bool m_ready = false;
     // Shader variants by back-end, classification, pre-integration, shading and skipping,
     // compiled on first use (see volume_common.glsl).
-    QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting = false);
+    QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting = false,
+                                  int blend = 0);
     std::map<int, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
     QString m_shaderError;
     GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;

@@ -70,6 +70,34 @@ void main() {
     vec3 toTex = 1.0 / (2.0 * halfExtent);
     vec3 tcBase = (pNear + dir * base + halfExtent) * toTex;
     vec3 tcStep = dir * stepMm * toTex;
+#if BLEND != 0
+    // A projection of the value along the ray (MIP 1, MinIP 2, average 3): the highest, lowest or
+    // mean table coordinate of the samples compositing would take, then the table's colour and
+    // opacity over the background, as the CPU reference does (CpuRenderer.cpp, projectTable1D).
+    // No skipping (a transparent block may hold the maximum) and no early termination.
+    float best = BLEND == 1 ? -1.0 : (BLEND == 2 ? 2.0 : 0.0);
+    float taken = max(kEnd - kBegin, 0.0);
+    // Four samples per iteration, as the compositing loop takes three: a software rasteriser pays
+    // the loop's bookkeeping per iteration. Samples past the ray's end repeat its last one, which
+    // changes no maximum or minimum; the average counts only the ones inside.
+    float last = kEnd - 1.0;
+    for (float k = kBegin; k < kEnd; k += 4.0) {
+        float u0 = tableCoordAt(tcBase + k * tcStep);
+        float u1 = tableCoordAt(tcBase + min(k + 1.0, last) * tcStep);
+        float u2 = tableCoordAt(tcBase + min(k + 2.0, last) * tcStep);
+        float u3 = tableCoordAt(tcBase + min(k + 3.0, last) * tcStep);
+#if BLEND == 1
+        best = max(best, max(max(u0, u1), max(u2, u3)));
+#elif BLEND == 2
+        best = min(best, min(min(u0, u1), min(u2, u3)));
+#else
+        best += u0 + (k + 1.0 < kEnd ? u1 : 0.0) + (k + 2.0 < kEnd ? u2 : 0.0) + (k + 3.0 < kEnd ? u3 : 0.0);
+#endif
+    }
+    vec4 projected = taken > 0.0 ? tableAt(tfTex, BLEND == 3 ? best / taken : best) : vec4(0.0);
+    fragColor = vec4(clamp(projected.rgb * projected.a + (1.0 - projected.a) * background, 0.0, 1.0), 1.0);
+    return;
+#endif
     vec4 acc = vec4(0.0);
     float counted = 0.0;  // samples classified (COUNT_SAMPLES)
     float front = -1.0;   // table coordinate at the slab's front

@@ -79,6 +79,32 @@ private slots:
         QCOMPARE(half.pixelColor(16, 16).red(), 255);
     }
 
+    // MIP, MinIP and average of a ramp along the view axis (values 10 j in slice j = 0..15), with
+    // an opaque grey TF (the pixel is the value): the highest value 150, the lowest 0, and the
+    // mean of the ray's samples, 75.
+    void projectionsFindTheHighestLowestAndMeanValue() {
+        const int n = 16;
+        auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+        auto& f = v->addField(QStringLiteral("ramp"), ScalarType::UInt8);
+        for (int z = 0; z < n; ++z)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) f.as<std::uint8_t>()[v->index(x, y, z)] = std::uint8_t(10 * y);
+        TransferFunction1D grey({0, 255}, 256);
+        grey.setPoints({{0.0, {0, 0, 0, 1}}, {255.0, {1, 1, 1, 1}}});
+        RenderOptions o;
+        o.size = {33, 33};
+        o.stepVoxels = 0.25f;
+        for (auto [mode, expected] : {std::pair{BlendMode::Maximum, 150}, {BlendMode::Minimum, 0}, {BlendMode::Average, 75}}) {
+            o.blend = mode;
+            const QImage img = renderVolume(*v, grey, frontOrtho(), o);
+            const int got = img.pixelColor(16, 16).red();
+            QVERIFY2(std::abs(got - expected) <= 2,
+                     qPrintable(QStringLiteral("%1: got %2, expected %3").arg(blendModeName(mode)).arg(got).arg(expected)));
+        }
+        QCOMPARE(blendModeFromName(QStringLiteral("minip")), std::optional<BlendMode>(BlendMode::Minimum));
+        QVERIFY(!blendModeFromName(QStringLiteral("sum")));
+    }
+
     void cameraFramesTheVolume() {
         auto v = constantVolume(16, 200);
         RenderOptions o;

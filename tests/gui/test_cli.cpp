@@ -148,6 +148,22 @@ private slots:
             for (int x = 0; x < 160; ++x) (x >= 80 ? right : middle) += withLegend.pixel(x, y) != image.pixel(x, y);
         QVERIFY2(right > 200, qPrintable(QString::number(right)));
         QCOMPARE(middle, 0);
+        // --blend mip: a maximum intensity projection, not the composited picture; a mode that is
+        // not one is refused by name.
+        const QString mip = m_dir.filePath(QStringLiteral("mip.png"));
+        QCOMPARE(cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), mip, QStringLiteral("--size"),
+                      QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("75"), QStringLiteral("--blend"), QStringLiteral("mip")})
+                     .code,
+                 0);
+        const QImage projected(mip);
+        int differ = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) differ += projected.pixel(x, y) != image.pixel(x, y);
+        QVERIFY2(differ > 160 * 120 / 20, qPrintable(QString::number(differ)));
+        const Run badBlend = cli({QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), mip, QStringLiteral("--blend"),
+                                  QStringLiteral("brightest")});
+        QCOMPARE(badBlend.code, 2);
+        QVERIFY2(badBlend.err.contains("brightest"), badBlend.err.constData());
     }
 
     void movieWritesATurntable() {

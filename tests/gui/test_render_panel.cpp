@@ -135,6 +135,22 @@ private slots:
         pre->setCurrentIndex(pre->findData(int(gl::PreIntegrationMode::Post)));
         QVERIFY(!view->preIntegration());
 
+        // A maximum intensity projection from the dock: one value per ray, so no shading and no
+        // classification between samples; the picture changes, and composite brings it back.
+        auto* blend = dock->findChild<QComboBox*>(QStringLiteral("blendMode"));
+        QVERIFY(blend);
+        const QImage composited = view->renderImage(QSize(160, 120));
+        blend->setFocus();
+        QTest::keyClick(blend, Qt::Key_Down);
+        QCOMPARE(view->settings().blend, BlendMode::Maximum);
+        QVERIFY(!shading->isEnabled() && !pre->isEnabled());
+        const QImage mip = view->renderImage(QSize(160, 120));
+        QVERIFY(tfd::test::pixelsShowingVolume(mip) > 160 * 120 / 10);
+        QVERIFY(tfd::test::psnr(mip, composited) < 30.0);
+        QTest::keyClick(blend, Qt::Key_Up);
+        QCOMPARE(view->settings().blend, BlendMode::Composite);
+        QVERIFY(shading->isEnabled() && pre->isEnabled());
+
         // Orthographic projection from the dock's check box; the View menu's action follows.
         auto* perspective = dock->findChild<QCheckBox*>(QStringLiteral("perspective"));
         QTest::mouseClick(perspective, Qt::LeftButton, {}, QPoint(8, perspective->height() / 2));

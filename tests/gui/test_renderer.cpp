@@ -18,6 +18,7 @@
 #include <QGuiApplication>
 #include <QTest>
 
+#include <map>
 #include <random>
 
 using namespace tfd;
@@ -182,6 +183,65 @@ private slots:
             cpu.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/renderer-%1-cpu.png").arg(volume));
         }
         QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+    }
+
+    // MIP, MinIP and average (issue 25): the GL ray caster (also when the slicer is chosen: a
+    // projection is the ray caster's) against the CPU reference, on the sample, ch2 and the
+    // Philips CT. With an opaque grey ramp (the pixel is the projected value), each pixel orders
+    // as the projections must: MIP >= average >= MinIP.
+    void projectionsAgreeWithTheCpuReferenceAndOrder_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<int>("backend");
+        for (const char* volume : {"sample", "ch2", "ct"})
+            for (Backend backend : {Backend::RayCast, Backend::Slicer})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(QLatin1String(volume), gl::backendName(backend))))
+                    << QString::fromLatin1(volume) << int(backend);
+    }
+
+    void projectionsAgreeWithTheCpuReferenceAndOrder() {
+        QFETCH(QString, volume);
+        QFETCH(int, backend);
+        std::shared_ptr<Volume> v = volume == QLatin1String("sample") ? m_sample : volume == QLatin1String("ch2") ? m_ch2 : nullptr;
+        if (!v) {
+            TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
+            v = load(test::philipsCtFolder());
+            QVERIFY(v);
+        }
+        const ValueRange r = v->primary().range();
+        TransferFunction1D ramp(r);
+        ramp.setPoints({{r.min, {0, 0, 0, 1}}, {r.max, {1, 1, 1, 1}}});
+        ViewState view;
+        view.camera.zoom = 1.6f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = true;  // ignored by projections
+        const QSize size(160, 128);
+        std::map<BlendMode, QImage> cpuOf;
+        for (BlendMode mode : {BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average}) {
+            s.blend = mode;
+            const QImage gl = renderGl(*v, ramp, view, s, size);
+            const QImage cpu = renderVolume(*v, ramp, view, gl::referenceOptions(s, size));
+            const double db = psnr(gl, cpu);
+            qInfo("%s: GL vs CPU PSNR %.1f dB", qPrintable(blendModeName(mode)), db);
+            QVERIFY2(db >= 35.0, qPrintable(QString::number(db)));
+            cpuOf[mode] = cpu;
+            if (volume == QLatin1String("ct") && backend == int(Backend::RayCast))
+                gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/projection-ct-%1.png").arg(blendModeName(mode)));
+        }
+        int ordered = 0, inside = 0;
+        const QColor bg = s.background;
+        for (int y = 0; y < size.height(); ++y)
+            for (int x = 0; x < size.width(); ++x) {
+                const int mip = cpuOf[BlendMode::Maximum].pixelColor(x, y).red(), avg = cpuOf[BlendMode::Average].pixelColor(x, y).red(),
+                          minip = cpuOf[BlendMode::Minimum].pixelColor(x, y).red();
+                if (cpuOf[BlendMode::Maximum].pixelColor(x, y) == bg) continue;  // the ray misses the box
+                ++inside;
+                ordered += mip >= avg && avg >= minip;
+            }
+        QVERIFY(inside > size.width() * size.height() / 8);
+        QCOMPARE(ordered, inside);
+        // The maximum is brighter than the mean somewhere: the projections differ.
+        QVERIFY(psnr(cpuOf[BlendMode::Maximum], cpuOf[BlendMode::Average]) < 30.0);
     }
 
     // The field's own texels (R16_SNORM for the int16 sample, R16 for a uint16 copy, R8 for

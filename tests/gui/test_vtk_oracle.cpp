@@ -6,6 +6,7 @@
 // share (opacity correction, the camera, where voxel centres sit, the TF's data units). The bar is
 // the PSNR measured here, with the same comparison ten degrees off as the negative control.
 #include "ImageCompare.h"
+#include "TestData.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/TfFormats.h"
@@ -45,6 +46,21 @@ QImage ours(const Volume& volume, const TransferFunction& tf, float azimuth) {
     options.stepVoxels = 0.5f;
     options.preIntegrated = false;  // post-classified, as VTK's mappers are
     return renderVolume(volume, tf, view, options);
+}
+
+// VTK's GPU mapper (it has every blend mode) on `mha` with `tf`, 256 x 256, straight on.
+QImage vtkImage(const QString& mha, const QString& tf, const QString& blend, const QString& step, const QString& png, QString* log) {
+    QProcess p;
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(QStringLiteral("/usr/bin/python3"),
+            {kScript, QStringLiteral("--volume"), mha, QStringLiteral("--tf"), tf, QStringLiteral("--size"), QStringLiteral("256"),
+             QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--azimuth"), QStringLiteral("0"), QStringLiteral("--mapper"),
+             QStringLiteral("gpu"), QStringLiteral("--blend"), blend, QStringLiteral("--step"), step, QStringLiteral("--save"), png});
+    if (!p.waitForFinished(300000) || p.exitCode() != 0) {
+        *log = QString::fromUtf8(p.readAll());
+        return {};
+    }
+    return QImage(png).convertToFormat(QImage::Format_RGB32);
 }
 
 }  // namespace
@@ -92,6 +108,62 @@ private slots:
         QVERIFY(agree >= kOursVsVtkDb);
         QVERIFY(off < kWrongDb);
         QVERIFY(units < kWrongDb);
+    }
+
+    // MIP and MinIP (issue 25): our CPU reference against VTK's GPU mapper's blend modes, step
+    // 0.25, on ch2 and the Philips CT, with the TFs the benchmarks use. Measured on the 2-core
+    // AMD EPYC VM, VTK 9.2 (python3-paraview): ch2 MIP 40.8 dB (whole image), MinIP identical
+    // (both transparent air); the CT's MIP 56.0 dB in the central band of rows and 31.2 dB over
+    // the whole image: the rest is the top and bottom half-voxel shell, which our box includes
+    // (voxel edges, as GL textures are) and VTK's does not (voxel centres), 2.5 mm at the CT's 5 mm
+    // slices. The negative control: our composite against VTK's MIP, 16-17 dB. VTK's average
+    // blend is left out: it draws the average with full opacity, ours with the TF's opacity for it
+    // (as MIP does), so they differ by definition (24-25 dB).
+    void projectionsAgreeWithVtksBlendModes() {
+        if (!haveVtk()) QFAIL("no VTK Python module (python3-paraview or python3-vtk9): scripts/deps --test installs python3-paraview");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("VTK's render window needs X: run under xvfb-run");
+        QTemporaryDir dir;
+        QString error;
+        struct Case {
+            QString name, source, tf;
+            bool band;  // compare the central band of rows only (the CT's thick slices)
+        };
+        const Case cases[] = {{QStringLiteral("ch2"), test::ch2Path(), QStringLiteral(TFD_SOURCE_DIR "/bench/render_ch2.pv.json"), false},
+                              {QStringLiteral("ct"), test::philipsCtFolder(), QStringLiteral(TFD_SOURCE_DIR "/bench/render_ct.pv.json"), true}};
+        for (const Case& c : cases) {
+            NullJobControl control;
+            auto volume = VolumeIO::open(c.source, control, &error);
+            QVERIFY2(volume, qPrintable(error));
+            const QString mha = dir.filePath(c.name + QStringLiteral(".mha"));
+            QVERIFY2(VolumeIO::write(*volume, mha, &error), qPrintable(error));
+            auto tf = TfFormats::read(c.tf, TfReadOptions{volume->primary().range(), {}}, &error);
+            QVERIFY2(tf, qPrintable(error));
+            ViewState view;
+            view.camera.azimuth = 0.f;
+            view.camera.elevation = 0.f;
+            RenderOptions options;
+            options.size = QSize(256, 256);
+            options.stepVoxels = 0.25f;
+            auto band = [&](const QImage& image) { return c.band ? image.copy(0, 90, 256, 76) : image; };
+            const QImage composite = renderVolume(*volume, *tf, view, options);
+            for (BlendMode mode : {BlendMode::Maximum, BlendMode::Minimum}) {
+                options.blend = mode;
+                const QImage theirs = vtkImage(mha, c.tf, blendModeName(mode), QStringLiteral("0.25"),
+                                               dir.filePath(c.name + blendModeName(mode) + QStringLiteral(".png")), &error);
+                QVERIFY2(!theirs.isNull(), qPrintable(error));
+                const QImage mine = renderVolume(*volume, *tf, view, options).convertToFormat(QImage::Format_RGB32);
+                const double agree = test::psnr(band(mine), band(theirs));
+                qInfo("%s %s against VTK's GPU mapper: %.1f dB%s", qPrintable(c.name), qPrintable(blendModeName(mode)), agree,
+                      c.band ? " (central rows)" : "");
+                QVERIFY2(agree >= 40.0, qPrintable(QString::number(agree)));
+                if (mode == BlendMode::Maximum) {
+                    QVERIFY(test::pixelsShowingVolume(theirs) > 3000);
+                    const double negative = test::psnr(band(composite.convertToFormat(QImage::Format_RGB32)), band(theirs));
+                    qInfo("  negative control, our composite against VTK's MIP: %.1f dB", negative);
+                    QVERIFY(negative < 25.0);
+                }
+            }
+        }
     }
 };
 

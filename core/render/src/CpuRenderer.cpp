@@ -18,6 +18,22 @@ VolumeFrame::VolumeFrame(const Volume& volume) {
     minSpacing = float(std::min({s[0], s[1], s[2]}));
 }
 
+QString blendModeName(BlendMode mode) {
+    switch (mode) {
+        case BlendMode::Composite: return QStringLiteral("composite");
+        case BlendMode::Maximum: return QStringLiteral("mip");
+        case BlendMode::Minimum: return QStringLiteral("minip");
+        case BlendMode::Average: return QStringLiteral("average");
+    }
+    return {};
+}
+
+std::optional<BlendMode> blendModeFromName(const QString& name) {
+    for (BlendMode m : {BlendMode::Composite, BlendMode::Maximum, BlendMode::Minimum, BlendMode::Average})
+        if (blendModeName(m) == name) return m;
+    return std::nullopt;
+}
+
 float thumbnailStep(const Volume& volume, QSize size) {
     constexpr float kThumbnailStepPerPixel = 0.35f;
     // The bounding sphere fills the image at zoom 1: a pixel spans its diameter over the width.
@@ -119,25 +135,17 @@ std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
 
 namespace {
 
-// Casts one ray per pixel through the box and composites front to back what `classify` gives:
-// classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
-// step) and colour. `reset` is true at the first sample after a gap (clipping).
-template <class Classify, class Normal>
-QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Classify&& classify,
-                Normal&& gradientAt) {
+// One ray per pixel of the image (eye ray through the pixel centre, in the centred physical
+// frame), on all cores a row at a time: `pixel(pNear, dir)` gives its colour. Rows a cancelled
+// render never reaches show the background.
+template <class Pixel>
+QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Pixel&& pixel) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
-    image.fill(options.background);  // rows a cancelled render never reaches show the background
+    image.fill(options.background);
     const VolumeFrame frame(volume);
     const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
     const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();
-    const float step = options.stepVoxels * frame.minSpacing;
-    const QColor bg = options.background;
-    const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
-    const ClippingPlane& clip = view.clip;
-    Lighting lighting = options.lighting;
-    lighting.direction = lighting.direction.normalized();
-
     std::atomic<int> nextRow{0};
     auto worker = [&] {
         for (int y; (y = nextRow.fetch_add(1)) < h;) {
@@ -148,31 +156,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                 const float ndcY = 1.f - (2.f * (float(y) + 0.5f) / float(h));
                 const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f));
                 const QVector3D pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
-                const QVector3D dir = (pFar - pNear).normalized();
-                float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
-                float t0, t1;
-                if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
-                    bool reset = true;
-                    for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
-                        const QVector3D p = pNear + dir * t;
-                        if (clip.removes(p)) {
-                            reset = true;
-                            continue;
-                        }
-                        float alpha, cr, cg, cb;
-                        const bool contributes = classify(p, reset, alpha, cr, cg, cb);
-                        reset = false;
-                        if (!contributes) continue;
-                        if (options.shading) shade(lighting, gradientAt(p), -dir, cr, cg, cb);
-                        const float weight = (1.f - a) * alpha;
-                        r += weight * cr;
-                        g += weight * cg;
-                        b += weight * cb;
-                        a += weight;
-                    }
-                }
-                auto to8 = [](float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
-                line[x] = qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
+                line[x] = pixel(pNear, (pFar - pNear).normalized());
             }
         }
     };
@@ -182,6 +166,84 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
     worker();
     for (auto& th : pool) th.join();
     return image;
+}
+
+int to8(float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); }
+
+// Casts one ray per pixel through the box and composites front to back what `classify` gives:
+// classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
+// step) and colour. `reset` is true at the first sample after a gap (clipping).
+template <class Classify, class Normal>
+QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Classify&& classify,
+                Normal&& gradientAt) {
+    const VolumeFrame frame(volume);
+    const float step = options.stepVoxels * frame.minSpacing;
+    const QColor bg = options.background;
+    const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
+    const ClippingPlane& clip = view.clip;
+    Lighting lighting = options.lighting;
+    lighting.direction = lighting.direction.normalized();
+    return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
+        float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
+        float t0, t1;
+        if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+            bool reset = true;
+            for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
+                const QVector3D p = pNear + dir * t;
+                if (clip.removes(p)) {
+                    reset = true;
+                    continue;
+                }
+                float alpha, cr, cg, cb;
+                const bool contributes = classify(p, reset, alpha, cr, cg, cb);
+                reset = false;
+                if (!contributes) continue;
+                if (options.shading) shade(lighting, gradientAt(p), -dir, cr, cg, cb);
+                const float weight = (1.f - a) * alpha;
+                r += weight * cr;
+                g += weight * cg;
+                b += weight * cb;
+                a += weight;
+            }
+        }
+        return qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
+    });
+}
+
+// A projection (MIP, MinIP, average) of a 1D table's value along each ray: the highest, lowest or
+// mean table coordinate of the samples the composite rays would take, then the table's colour and
+// opacity (not corrected for the step: one value, not a path) over the background.
+QImage projectTable1D(const Volume& volume, const Sampler& sampler, const std::vector<Rgba>& table, float tableScale, float tableOffset,
+                      const ViewState& view, const RenderOptions& options, const JobControl* control) {
+    const VolumeFrame frame(volume);
+    const float step = options.stepVoxels * frame.minSpacing;
+    const int n = int(table.size());
+    const QColor bg = options.background;
+    const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
+    const ClippingPlane& clip = view.clip;
+    const BlendMode mode = options.blend;
+    return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
+        float t0, t1;
+        float best = mode == BlendMode::Maximum ? -1.f : mode == BlendMode::Minimum ? float(n) : 0.f;
+        int taken = 0;
+        if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+            for (float t = t0 + 0.5f * step; t < t1; t += step) {
+                const QVector3D p = pNear + dir * t;
+                if (clip.removes(p)) continue;
+                const float u = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+                best = mode == BlendMode::Maximum ? std::max(best, u) : mode == BlendMode::Minimum ? std::min(best, u) : best + u;
+                ++taken;
+            }
+        }
+        if (taken == 0) return qRgb(to8(bgR), to8(bgG), to8(bgB));
+        const float u = mode == BlendMode::Average ? best / float(taken) : best;
+        const int i0 = std::min(int(u), n - 1), i1 = std::min(i0 + 1, n - 1);
+        const float f = u - float(i0);
+        const Rgba &c0 = table[std::size_t(i0)], &c1 = table[std::size_t(i1)];
+        const float a = c0.a + (c1.a - c0.a) * f;
+        const float r = c0.r + (c1.r - c0.r) * f, g = c0.g + (c1.g - c0.g) * f, b = c0.b + (c1.b - c0.b) * f;
+        return qRgb(to8(r * a + (1.f - a) * bgR), to8(g * a + (1.f - a) * bgG), to8(b * a + (1.f - a) * bgB));
+    });
 }
 
 // A sampler over any 16-bit per-voxel quantity of the volume's grid.
@@ -231,6 +293,10 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
     const Sampler sampler = samplerOf(volume, axis.data);
     const std::vector<Rgba>& table = t.table;
     const int n = int(table.size());
+    if (options.blend != BlendMode::Composite) {
+        const TableMapping m = TableMapping::of(t.axis.range, n, axis.range);
+        return projectTable1D(volume, sampler, table, m.scale, m.offset, view, options, control);
+    }
     // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
     // integrals of tau and tau * colour over the table (trapezoids between entries).
     const std::vector<Rgba> cum = options.preIntegrated && !options.fullPreIntegration ? preIntegrationTable(table) : std::vector<Rgba>();

@@ -15,9 +15,20 @@
 #include <QColor>
 #include <QImage>
 
+#include <optional>
+
 namespace tfd {
 
 class TransferFunction;
+
+// How samples along a ray become a pixel. Composite is direct volume rendering (front to back,
+// with opacity). The projections find one value along the ray, the highest (MIP), the lowest
+// (MinIP) or the mean, and apply the TF's colour and opacity to it over the background, as 3D
+// Slicer's and VTK's mappers do; they need a value table (a 1D TF): other classifications are
+// composited. Shading does not apply to them.
+enum class BlendMode { Composite = 0, Maximum = 1, Minimum = 2, Average = 3 };
+TFRENDER_EXPORT QString blendModeName(BlendMode mode);  // "composite", "mip", "minip", "average"
+TFRENDER_EXPORT std::optional<BlendMode> blendModeFromName(const QString& name);
 
 struct RenderOptions {
     QSize size{256, 256};
@@ -37,6 +48,7 @@ struct RenderOptions {
     // first and shade with the negated gradient of its opacity (the thesis's high-quality option)
     // instead of looking up at interpolated coordinates.
     bool preClassifyLookups = false;
+    BlendMode blend = BlendMode::Composite;
 };
 
 // The geometry every renderer shares: the volume box centred on the origin, in millimetres.

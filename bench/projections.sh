@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Projections (issue 25): MIP, MinIP and average frames of tfdesigner-cli bench-render (the GL ray
+# caster, 512 x 512, step 0.5, 15 frames on a turning camera) against VTK's GPU mapper's blend
+# modes (bench/vtk_render.py) on the same volume and TF, in one run, under Xvfb with Mesa llvmpipe:
+# mricron's ch2 MRI with bench/render_ch2.pv.json and the 1 mm head CT (bench/make_clinical_ct.py)
+# with bench/render_ct.pv.json. Prints a Markdown table.
+# Usage: bench/projections.sh BUILD_DIR [FRAMES]
+set -euo pipefail
+build=${1:?usage: projections.sh BUILD_DIR [FRAMES]}
+frames=${2:-15}
+here=$(cd "$(dirname "$0")" && pwd)
+cli="$build/bin/tfdesigner-cli"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+run() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@" 2>/dev/null | tail -1; }
+field() { /usr/bin/python3 -c "import json,sys; print(round(json.loads(sys.argv[1])['$1'], 1))" "$2"; }
+mapfile -t ct < <(/usr/bin/python3 "$here/make_clinical_ct.py" "$build/bench-data")
+"$cli" convert "${ct[0]}" -o "$work/ct.mha" >/dev/null 2>&1
+"$cli" convert /usr/share/mricron/templates/ch2.nii.gz -o "$work/ch2.mha" >/dev/null 2>&1
+echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'); $(/usr/bin/python3 -c 'import vtk; print("VTK", vtk.vtkVersion.GetVTKVersion())')"
+echo
+echo "| Volume | Blend | VTK GPU ms | TF Designer ms | vs VTK GPU |"
+echo "|---|---|---|---|---|"
+for scene in "ch2.mha render_ch2 ch2 MRI" "ct.mha render_ct 1 mm head CT"; do
+  set -- $scene
+  volume=$work/$1 tf=$here/$2.pv.json; shift 2
+  for blend in mip minip average; do
+    theirs=$(run /usr/bin/python3 "$here/vtk_render.py" --volume "$volume" --tf "$tf" --frames "$frames" --mapper gpu --blend $blend)
+    ours=$(run "$cli" bench-render --volume "$volume" --tf "$tf" --size 512 --step 0.5 --backend raycast --blend $blend --frames "$frames" --json)
+    t=$(field msPerFrame "$theirs"); o=$(field msPerFrame "$ours")
+    echo "| $* | $blend | $t | $o | $(/usr/bin/python3 -c "print(f'{$t/$o:.2f}x')") |"
+  done
+done
