@@ -374,6 +374,10 @@
         <source>the direction matrix is written, and ParaView applies it; the camera is set in the grid&apos;s axes</source>
         <translation>a matriz de direção é gravada e o ParaView a aplica; a câmera é definida nos eixos da grade</translation>
     </message>
+    <message>
+        <source>the projection (%1): ParaView 5.11&apos;s volume representation composites; the script draws it composited</source>
+        <translation>a projeção (%1): a representação de volume do ParaView 5.11 faz composição; o script a desenha por composição</translation>
+    </message>
 </context>
 <context>
     <name>tfd::PluginManager</name>
@@ -2991,6 +2995,10 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>renderer&apos;s own words (downsampled or converted)</source>
         <translation>palavras próprias do renderizador (reduzidas ou convertidas)</translation>
+    </message>
+    <message>
+        <source>block value ranges</source>
+        <translation>faixas de valores dos blocos</translation>
     </message>
 </context>
 <context>

@@ -52,11 +52,16 @@ std::shared_ptr<tfd::CliCommand> CliHost::find(const QString& name) {
 // The plugin file (where the CLI would look by default, or where it looked now) whose metadata
 // lists `name` under `key` ("commands", "kinds"), read without loading the libraries; and why it
 // does not provide it here. Empty when no plugin lists it.
-QString CliHost::whoProvides(const QString& key, const QString& name, const QString& what) {
-    plugins();
+QStringList CliHost::foldersToLookIn() {
     QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
     folders.removeDuplicates();
-    for (const QString& folder : std::as_const(folders)) {
+    return folders;
+}
+
+QString CliHost::whoProvides(const QString& key, const QString& name, const QString& what) {
+    plugins();
+    const QStringList folders = foldersToLookIn();
+    for (const QString& folder : folders) {
         for (const QFileInfo& file : QDir(folder).entryInfoList({QStringLiteral("*.so")}, QDir::Files, QDir::Name)) {
             const QJsonObject meta = QPluginLoader(file.absoluteFilePath()).metaData().value(QStringLiteral("MetaData")).toObject();
             if (!meta.value(key).toArray().contains(name)) continue;
@@ -76,17 +81,14 @@ QString CliHost::whoProvides(const QString& key, const QString& name, const QStr
 QString CliHost::missingCommand(const QString& name) {
     const QString provider = whoProvides(QStringLiteral("commands"), name, text("The command \"%1\"").arg(name));
     if (!provider.isEmpty()) return provider;
-    QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
-    folders.removeDuplicates();
-    return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.").arg(name, folders.join(QStringLiteral(", ")));
+    return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.")
+        .arg(name, foldersToLookIn().join(QStringLiteral(", ")));
 }
 
 QString CliHost::missingKind(const QString& kind) {
     const QString provider = whoProvides(QStringLiteral("kinds"), kind, text("The transfer function kind \"%1\"").arg(kind));
     if (!provider.isEmpty()) return provider;
-    QStringList folders = tfd::PluginManager::defaultSearchPaths() + m_manager.searchPaths();
-    folders.removeDuplicates();
-    return text("The transfer function kind \"%1\" is provided by no plugin found in %2.").arg(kind, folders.join(QStringLiteral(", ")));
+    return text("The transfer function kind \"%1\" is provided by no plugin found in %2.").arg(kind, foldersToLookIn().join(QStringLiteral(", ")));
 }
 
 QTextStream& CliHost::out() { return cli::out(); }

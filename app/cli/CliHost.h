@@ -48,6 +48,7 @@ public:
     std::unique_ptr<tfd::JobControl> progress(const QString& label) override;
 
 private:
+    QStringList foldersToLookIn();  // where the CLI looks by default and where it looked now
     QString whoProvides(const QString& key, const QString& name, const QString& what);
     tfd::Document m_doc;
     tfd::JobRunner m_jobs;

@@ -158,8 +158,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
 
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
-    for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
-                      &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
+    for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex,
+                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -315,6 +315,10 @@ void GlVolumeRenderer::uploadValues(const Volume& volume, const TableAxis& axis)
     m_normalTextureWanted = normalsWanted();
     std::vector<std::uint8_t> none(m_blocks->blockCount(), 0);  // every block occupied until the TF is known
     texture3D(m_emptyDistanceTex, GL_R8, {b[0], b[1], b[2]}, GL_RED, GL_UNSIGNED_BYTE, none.data(), GL_NEAREST);
+    // The blocks' value ranges, for the projections' skipping (TF-independent: once per volume).
+    std::vector<std::uint16_t> ranges(2 * m_blocks->blockCount());
+    for (std::size_t i = 0; i < m_blocks->blockCount(); ++i) ranges[2 * i] = m_blocks->min(i), ranges[2 * i + 1] = m_blocks->max(i);
+    texture3D(m_blockRangeTex, GL_RG16, {b[0], b[1], b[2]}, GL_RG, GL_UNSIGNED_SHORT, ranges.data(), GL_NEAREST);
     m_occupied.clear();
     m_occupancyDirty = true;
 }
@@ -577,6 +581,7 @@ std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::textureMemory() const
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "per-voxel colour texture"), bytesOf(m_rgbaTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "map-coordinate texture"), bytesOf(m_coordTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "empty-space distance map"), bytesOf(m_emptyDistanceTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "block value ranges"), bytesOf(m_blockRangeTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "renderer's own words (downsampled or converted)"),
         m_ownedWords.capacity() * sizeof(std::uint16_t), false);
     return items;
@@ -602,8 +607,23 @@ void GlVolumeRenderer::updateOccupancy() {
     m_occupied = std::move(occupied);
 }
 
+float GlVolumeRenderer::projectionStart(BlendMode mode) const {
+    // The run of transparent entries from the bottom (MIP) or the top (MinIP) of the 1D table: an
+    // extreme inside it draws the background, as the run's last entry does (the interpolation
+    // between two transparent entries is transparent).
+    const int n = int(m_table.size());
+    if (mode == BlendMode::Maximum) {
+        int last = -1;
+        while (last + 1 < n && m_table[std::size_t(last + 1)].a <= 0.f) ++last;
+        return last < 0 ? -1.f : (float(last) + 0.5f) / float(n);
+    }
+    int first = n;
+    while (first - 1 >= 0 && m_table[std::size_t(first - 1)].a <= 0.f) --first;
+    return first >= n ? 2.f : (float(first) + 0.5f) / float(n);
+}
+
 void GlVolumeRenderer::bindTextures(GLuint table) {
-    const std::array<std::pair<GLenum, GLuint>, 12> units{{{GL_TEXTURE_3D, m_volumeTex},
+    const std::array<std::pair<GLenum, GLuint>, 13> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
@@ -614,7 +634,8 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_3D, m_emptyDistanceTex},
                                                            {GL_TEXTURE_3D, m_normalTex},
                                                            {GL_TEXTURE_3D, m_attrTex},
-                                                           {GL_TEXTURE_2D, m_table2Tex}}};
+                                                           {GL_TEXTURE_2D, m_table2Tex},
+                                                           {GL_TEXTURE_3D, m_blockRangeTex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -646,9 +667,12 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex", "tfTex",   "cumTex",           "coordTex",  "mapTex",  "mapCube",
-                              "rgbaTex",   "fullTex", "emptyDistanceTex", "normalTex", "attrTex", "table2Tex"};
-    for (int i = 0; i < 12; ++i) program.setUniformValue(samplers[i], i);
+    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",       "mapCube", "rgbaTex", "fullTex",
+                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex"};
+    for (int i = 0; i < 13; ++i) program.setUniformValue(samplers[i], i);
+    // Block ranges are normalised words, not texels: the table mapping without the texel encoding.
+    program.setUniformValue("blockTableScale", m_mapping.scale / n);
+    program.setUniformValue("blockTableOffset", (m_mapping.offset + 0.5f) / n);
 }
 
 int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSettings& s) {
@@ -731,6 +755,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     program.setUniformValue("clipNormal", view.clip.normal);
     program.setUniformValue("clipOffset", view.clip.offset);
     program.setUniformValue("jitter", s.jitter);
+    if (blend == int(BlendMode::Maximum) || blend == int(BlendMode::Minimum)) program.setUniformValue("projectionStart", projectionStart(s.blend));
     if (m_blocks) {
         const auto& b = m_blocks->blocks();
         program.setUniformValue("blockCount", QVector3D(float(b[0]), float(b[1]), float(b[2])));

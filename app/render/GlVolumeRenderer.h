@@ -120,6 +120,7 @@ public:
     static bool useNormalTexture(std::size_t voxels, bool software);
 
 private:
+    float projectionStart(BlendMode mode) const;
     void uploadChecked(const Volume& volume, const Classification& classification, const QString& problem, bool preClassifyLookups);
     // The shaders' CLASSIFICATION values (volume_common.glsl).
     static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4;
@@ -162,7 +163,7 @@ private:
     // accumulates in a half-float target and blits the result into the caller's framebuffer.
     GLuint m_accumFbo = 0, m_accumTex = 0;
     QSize m_accumSize;
-    GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
+    GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_blockRangeTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     // What the value texture was made from, for the normals (computed on the first shaded frame)
     // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when

@@ -19,6 +19,19 @@ uniform vec3 blockCount;
 uniform vec3 blockScale;         // dims / blockSize: texture coordinates -> block coordinates
 uniform float blockBias;         // 0.5 / blockSize: voxel centres sit half a voxel in
 uniform bool jitter;
+#if BLEND == 1 || BLEND == 2
+// Per block, the lowest and highest normalised value (apron included), and their map to table
+// coordinates: MIP and MinIP cross a block that cannot change the ray's extreme in one step.
+uniform sampler3D blockRangeTex;
+uniform float blockTableScale, blockTableOffset;
+#endif
+#if BLEND != 0
+// Where the extreme starts: for MIP the highest table coordinate below which the TF is transparent
+// throughout (-1: none), for MinIP the lowest above which it is (2: none). Any extreme beyond it
+// draws the background, as the start does, so the image is the same, and blocks of air or of
+// other transparent values are skipped from the ray's first sample.
+uniform float projectionStart;
+#endif
 
 // The classified sample c at tc shaded and composited behind acc, when `take` holds.
 void composite(vec4 c, vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float counted) {
@@ -75,13 +88,34 @@ void main() {
     // mean table coordinate of the samples compositing would take, then the table's colour and
     // opacity over the background, as the CPU reference does (CpuRenderer.cpp, projectTable1D).
     // No skipping (a transparent block may hold the maximum) and no early termination.
-    float best = BLEND == 1 ? -1.0 : (BLEND == 2 ? 2.0 : 0.0);
+    float best = BLEND == 3 ? 0.0 : projectionStart;
     float taken = max(kEnd - kBegin, 0.0);
     // Four samples per iteration, as the compositing loop takes three: a software rasteriser pays
     // the loop's bookkeeping per iteration. Samples past the ray's end repeat its last one, which
     // changes no maximum or minimum; the average counts only the ones inside.
     float last = kEnd - 1.0;
+#if BLEND == 1 || BLEND == 2
+    vec3 projectionBlockStep = tcStep * blockScale;
+    vec3 projectionPerBlock = 1.0 / mix(projectionBlockStep, vec3(1e-12), lessThan(abs(projectionBlockStep), vec3(1e-12)));
+#endif
     for (float k = kBegin; k < kEnd; k += 4.0) {
+#if BLEND == 1 || BLEND == 2
+        // Every sample in a block lies in the block's value range, so a block whose highest value
+        // (MIP; lowest, MinIP) cannot beat the ray's extreme so far is left at once: the ray goes
+        // on from its first sample past the block. The image is the one without skipping. No
+        // branch: the step is chosen, as the compositing loop's skipping does.
+        vec3 cell = (tcBase + k * tcStep) * blockScale - blockBias;
+        vec3 block = clamp(floor(cell), vec3(0.0), blockCount - 1.0);
+        vec2 range = texelFetch(blockRangeTex, ivec3(block), 0).rg * blockTableScale + blockTableOffset;
+#if BLEND == 1
+        bool useless = range.g <= best;
+#else
+        bool useless = range.r >= best;
+#endif
+        vec3 leave = max((block - cell) * projectionPerBlock, (block + 1.0 - cell) * projectionPerBlock);
+        float exitStep = max(ceil(min(min(leave.x, leave.y), leave.z) - 1e-3), 0.0);
+        k = useless ? min(k + exitStep, last) : k;
+#endif
         float u0 = tableCoordAt(tcBase + k * tcStep);
         float u1 = tableCoordAt(tcBase + min(k + 1.0, last) * tcStep);
         float u2 = tableCoordAt(tcBase + min(k + 2.0, last) * tcStep);

@@ -225,6 +225,12 @@ private slots:
             qInfo("%s: GL vs CPU PSNR %.1f dB", qPrintable(blendModeName(mode)), db);
             QVERIFY2(db >= 35.0, qPrintable(QString::number(db)));
             cpuOf[mode] = cpu;
+            // The modality's default TF, transparent below (or above) a value: the GL projection
+            // starts past that run and skips its blocks, and must still draw the same picture.
+            const TransferFunction1D preset = TransferFunction1D::defaultFor(v->primary(), v->modality);
+            const double presetDb = psnr(renderGl(*v, preset, view, s, size), renderVolume(*v, preset, view, gl::referenceOptions(s, size)));
+            qInfo("%s, default TF: GL vs CPU PSNR %.1f dB", qPrintable(blendModeName(mode)), presetDb);
+            QVERIFY2(presetDb >= 35.0, qPrintable(QString::number(presetDb)));
             if (volume == QLatin1String("ct") && backend == int(Backend::RayCast))
                 gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/projection-ct-%1.png").arg(blendModeName(mode)));
         }

@@ -101,6 +101,10 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     if (!paraView || !TfFormats::write(*tf, result.tfPath, {}, error, paraView->name)) return std::nullopt;
     result.notes << TfFormats::lostIn(*q.tf, *paraView, &context);
     if (q.view.clip.enabled) result.notes << tr("the clipping plane: ParaView's volume representation has none");
+    // ParaView 5.11's volume representation blends as Composite, Isosurface or Slice: no projection.
+    if (q.render.blend != BlendMode::Composite)
+        result.notes << tr("the projection (%1): ParaView 5.11's volume representation composites; the script draws it composited")
+                            .arg(blendModeName(q.render.blend));
     const auto& d = q.volume->direction();
     const bool identity = d == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1};
     if (!identity && !reference) result.notes << tr("the direction matrix is written, and ParaView applies it; the camera is set in the grid's axes");
