@@ -79,14 +79,14 @@ QString CliHost::whoProvides(const QString& key, const QString& name, const QStr
 }
 
 QString CliHost::missingCommand(const QString& name) {
-    const QString provider = whoProvides(QStringLiteral("commands"), name, text("The command \"%1\"").arg(name));
+    QString provider = whoProvides(QStringLiteral("commands"), name, text("The command \"%1\"").arg(name));
     if (!provider.isEmpty()) return provider;
     return text("Unknown command \"%1\": it is not built in, and no plugin found in %2 provides it.")
         .arg(name, foldersToLookIn().join(QStringLiteral(", ")));
 }
 
 QString CliHost::missingKind(const QString& kind) {
-    const QString provider = whoProvides(QStringLiteral("kinds"), kind, text("The transfer function kind \"%1\"").arg(kind));
+    QString provider = whoProvides(QStringLiteral("kinds"), kind, text("The transfer function kind \"%1\"").arg(kind));
     if (!provider.isEmpty()) return provider;
     return text("The transfer function kind \"%1\" is provided by no plugin found in %2.").arg(kind, foldersToLookIn().join(QStringLiteral(", ")));
 }

@@ -41,7 +41,7 @@ struct OneDimensionalCodec {
     std::function<QStringList(const TransferFunction1D& tf)> losses;  // what this format drops of any 1D TF
     bool keepsTableSize = false;                                      // a table format keeps its size
 };
-TfFileFormat oneDimensionalFormat(OneDimensionalCodec codec);
+TfFileFormat oneDimensionalFormat(const OneDimensionalCodec& codec);
 
 TfFileFormat nativeFormat();
 TfFileFormat paraViewFormat();

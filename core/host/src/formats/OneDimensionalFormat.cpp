@@ -12,7 +12,7 @@ std::unique_ptr<TransferFunction1D> makeTf(std::vector<ControlPoint> points, std
     return tf;
 }
 
-TfFileFormat oneDimensionalFormat(OneDimensionalCodec codec) {
+TfFileFormat oneDimensionalFormat(const OneDimensionalCodec& codec) {
     TfFileFormat f;
     f.name = codec.name;
     f.suffixes = codec.suffixes;
