@@ -3,7 +3,9 @@
 #include "tfd/CpuRenderer.h"  // VolumeFrame
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
@@ -41,6 +43,34 @@ MprPanel::MprPanel(Document* document, InteractionState* interaction, QWidget* p
     column->addWidget(new QLabel(tr("Window / level: right-drag in a view, or"), controls));
     column->addWidget(m_presets);
     column->addWidget(m_label);
+    // Thick-slab MIP / MinIP / mean: CT angiography and lung are read on slabs, not single slices.
+    auto* slabRow = new QHBoxLayout;
+    m_slabMode = new QComboBox(controls);
+    m_slabMode->setObjectName(QStringLiteral("mprSlabMode"));
+    m_slabMode->addItem(tr("Slice"), int(Mpr::SlabMode::Off));
+    m_slabMode->addItem(tr("Slab MIP"), int(Mpr::SlabMode::Maximum));
+    m_slabMode->addItem(tr("Slab MinIP"), int(Mpr::SlabMode::Minimum));
+    m_slabMode->addItem(tr("Slab mean"), int(Mpr::SlabMode::Mean));
+    m_slabMode->setToolTip(tr("Show the highest, lowest or mean value of the slices within the slab around each slice"));
+    m_slabThickness = new QDoubleSpinBox(controls);
+    m_slabThickness->setObjectName(QStringLiteral("mprSlabThickness"));
+    m_slabThickness->setRange(0.5, 200.0);
+    m_slabThickness->setDecimals(1);
+    m_slabThickness->setSuffix(tr(" mm"));
+    m_slabThickness->setValue(m_slab.thicknessMm);
+    m_slabThickness->setEnabled(false);
+    m_slabThickness->setToolTip(tr("Slab thickness along each view's slice direction"));
+    slabRow->addWidget(m_slabMode, 1);
+    slabRow->addWidget(m_slabThickness);
+    column->addLayout(slabRow);
+    auto applySlab = [this] {
+        Mpr::Slab slab;
+        slab.mode = Mpr::SlabMode(m_slabMode->currentData().toInt());
+        slab.thicknessMm = m_slabThickness->value();
+        setSlab(slab);
+    };
+    connect(m_slabMode, qOverload<int>(&QComboBox::currentIndexChanged), this, applySlab);
+    connect(m_slabThickness, qOverload<double>(&QDoubleSpinBox::valueChanged), this, applySlab);
     column->addWidget(new QLabel(tr("Click: move the crosshair. Wheel: next slice.\nDouble-click: clipping plane here."), controls));
     column->addStretch();
     grid->addWidget(controls, 1, 1);
@@ -86,6 +116,12 @@ void MprPanel::setWindow(double centre, double width) {
     emit windowChanged();
 }
 
+void MprPanel::setSlab(const Mpr::Slab& slab) {
+    m_slab = slab;
+    m_slabThickness->setEnabled(slab.mode != Mpr::SlabMode::Off);
+    emit windowChanged();  // the views redraw
+}
+
 void MprPanel::volumeChanged() {
     const auto& volume = m_doc->volume();
     m_presets->clear();
@@ -127,7 +163,8 @@ int SliceView::slice() const {
 
 void SliceView::refresh() {
     const auto& volume = m_doc->volume();
-    m_image = volume ? Mpr::render(*volume, m_plane, slice(), m_panel->windowCentre(), m_panel->windowWidth(), m_panel->field()) : QImage();
+    m_image = volume ? Mpr::render(*volume, m_plane, slice(), m_panel->windowCentre(), m_panel->windowWidth(), m_panel->field(), m_panel->slab())
+                     : QImage();
     update();
 }
 
@@ -158,8 +195,19 @@ void SliceView::paintEvent(QPaintEvent*) {
     const QColor colour = kPlaneColours[planeIndex(m_plane)];
     const auto& volume = m_doc->volume();
     painter.setPen(colour);
-    painter.drawText(QRect(4, 0, width() - 8, 16), Qt::AlignLeft | Qt::AlignVCenter,
-                     volume ? tr("%1  %2 / %3").arg(Mpr::name(m_plane)).arg(slice() + 1).arg(Mpr::sliceCount(*volume, m_plane)) : Mpr::name(m_plane));
+    QString title = volume ? tr("%1  %2 / %3").arg(Mpr::name(m_plane)).arg(slice() + 1).arg(Mpr::sliceCount(*volume, m_plane)) : Mpr::name(m_plane);
+    if (volume && m_panel->slab().mode != Mpr::SlabMode::Off) {
+        // A slab is not the slice: say which slices it spans.
+        const auto [first, last] = Mpr::slabSlices(*volume, m_plane, slice(), m_panel->slab());
+        const Mpr::SlabMode mode = m_panel->slab().mode;
+        title += tr("  · %1 of %2-%3")
+                     .arg(mode == Mpr::SlabMode::Maximum   ? tr("MIP")
+                          : mode == Mpr::SlabMode::Minimum ? tr("MinIP")
+                                                           : tr("mean"))
+                     .arg(first + 1)
+                     .arg(last + 1);
+    }
+    painter.drawText(QRect(4, 0, width() - 8, 16), Qt::AlignLeft | Qt::AlignVCenter, title);
     if (m_image.isNull()) return;
     const QRectF r = imageRect();
     painter.drawImage(r, m_image);

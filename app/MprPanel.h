@@ -12,6 +12,7 @@
 #include <QWidget>
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 
 namespace tfd::app {
@@ -31,6 +32,9 @@ public:
     double windowCentre() const { return m_centre; }
     double windowWidth() const { return m_width; }
     void setWindow(double centre, double width);
+    // The thick slab every view shows (Off: the slice itself).
+    const Mpr::Slab& slab() const { return m_slab; }
+    void setSlab(const Mpr::Slab& slab);
     SliceView* view(Mpr::Plane plane) const;
 
 signals:
@@ -50,6 +54,9 @@ private:
     SliceView* m_views[3] = {};
     QComboBox* m_presets = nullptr;
     QLabel* m_label = nullptr;
+    Mpr::Slab m_slab;
+    QComboBox* m_slabMode = nullptr;
+    QDoubleSpinBox* m_slabThickness = nullptr;
 };
 
 // One plane: the slice at the cursor, scaled to the widget with the voxels' true proportions.

@@ -1567,6 +1567,34 @@ Clique duplo: plano de corte aqui.</translation>
         <source>Centre %1, width %2</source>
         <translation>Centro %1, largura %2</translation>
     </message>
+    <message>
+        <source>Slice</source>
+        <translation>Corte</translation>
+    </message>
+    <message>
+        <source>Slab MIP</source>
+        <translation>MIP em placa</translation>
+    </message>
+    <message>
+        <source>Slab MinIP</source>
+        <translation>MinIP em placa</translation>
+    </message>
+    <message>
+        <source>Slab mean</source>
+        <translation>Média em placa</translation>
+    </message>
+    <message>
+        <source>Show the highest, lowest or mean value of the slices within the slab around each slice</source>
+        <translation>Mostra o maior, o menor ou o valor médio dos cortes dentro da placa em torno de cada corte</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Slab thickness along each view&apos;s slice direction</source>
+        <translation>Espessura da placa na direção dos cortes de cada vista</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::PreferencesDialog</name>
@@ -1889,6 +1917,22 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Clip at the %1 slice</source>
         <translation>Cortar na fatia %1</translation>
+    </message>
+    <message>
+        <source>  · %1 of %2-%3</source>
+        <translation>  · %1 de %2-%3</translation>
+    </message>
+    <message>
+        <source>MIP</source>
+        <translation>MIP</translation>
+    </message>
+    <message>
+        <source>MinIP</source>
+        <translation>MinIP</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>média</translation>
     </message>
 </context>
 <context>

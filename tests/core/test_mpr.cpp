@@ -54,6 +54,36 @@ private slots:
         QCOMPARE(Mpr::voxelAt(*v, Mpr::Plane::Sagittal, 3, QPoint(4, 8)), bright);
     }
 
+    // Thick slabs: a bright voxel 3 slices away shows in a slab MIP that reaches it (spacing 2 mm
+    // along z: 3 slices need a 12 mm slab) and not in a 10 mm one; MinIP and mean of a ramp.
+    void thickSlabsProjectTheSlicesAround() {
+        const Mpr::Voxel bright{3, 4, 8};
+        auto v = volumeWithVoxel({1, 0, 0, 0, 1, 0, 0, 0, 1}, bright);
+        Mpr::Slab slab{Mpr::SlabMode::Maximum, 12.0};
+        QCOMPARE(Mpr::slabSlices(*v, Mpr::Plane::Axial, 5, slab), (std::pair<int, int>{2, 8}));
+        const QImage reaches = Mpr::render(*v, Mpr::Plane::Axial, 5, 500, 1000, 0, slab);
+        QCOMPARE(brightestPixel(reaches), QPoint(3, 4));
+        QCOMPARE(qGray(reaches.pixel(3, 4)), 255);
+        slab.thicknessMm = 10.0;  // 2 slices either side: 3 to 7
+        QCOMPARE(qGray(Mpr::render(*v, Mpr::Plane::Axial, 5, 500, 1000, 0, slab).pixel(3, 4)), 0);
+        // Clamped at the volume's ends.
+        QCOMPARE(Mpr::slabSlices(*v, Mpr::Plane::Axial, 1, Mpr::Slab{Mpr::SlabMode::Mean, 40.0}), (std::pair<int, int>{0, 11}));
+        // A ramp along z (value 100 z): MinIP, mean and MIP of slices 3..7 around 5.
+        auto ramp = std::make_shared<Volume>(Volume::Dimensions{4, 4, 14});
+        auto& f = ramp->addField(QStringLiteral("z"), ScalarType::Int16);
+        for (int z = 0; z < 14; ++z)
+            for (int i = 0; i < 16; ++i) f.as<std::int16_t>()[std::size_t(z) * 16 + std::size_t(i)] = std::int16_t(100 * z);
+        ramp->setSpacing({1.0, 1.0, 2.0});
+        auto greyOf = [&](Mpr::SlabMode mode) {
+            // Window 0..1400 linear: grey = value * 255 / 1400 (within a level).
+            return qGray(Mpr::render(*ramp, Mpr::Plane::Axial, 5, 700.5, 1401.0, 0, Mpr::Slab{mode, 10.0}).pixel(1, 1));
+        };
+        QVERIFY(std::abs(greyOf(Mpr::SlabMode::Minimum) - 300 * 255 / 1400) <= 1);
+        QVERIFY(std::abs(greyOf(Mpr::SlabMode::Mean) - 500 * 255 / 1400) <= 1);
+        QVERIFY(std::abs(greyOf(Mpr::SlabMode::Maximum) - 700 * 255 / 1400) <= 1);
+        QVERIFY(std::abs(greyOf(Mpr::SlabMode::Off) - 500 * 255 / 1400) <= 1);
+    }
+
     void sagittallyStoredGrid() {
         // A sagittal acquisition: grid x runs posterior (LPS y), grid y runs inferior (-z), the
         // slices (grid z) run toward the patient's left (LPS x). Columns of the matrix: the axes.

@@ -9,6 +9,7 @@
 #include "tfd/VolumeIO.h"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
@@ -81,6 +82,33 @@ private slots:
         emit const_cast<QComboBox*>(presets)->activated(1);
         QCOMPARE(m_panel->windowCentre(), 400.0);
         QCOMPARE(m_panel->windowWidth(), 1800.0);
+    }
+
+    // The slab controls: a slab MIP makes the axial view at least as bright everywhere as the
+    // slice, and brighter somewhere; the thickness is enabled only with a slab.
+    void slabMipFromTheControls() {
+        auto* mode = m_panel->findChild<QComboBox*>(QStringLiteral("mprSlabMode"));
+        auto* thickness = m_panel->findChild<QDoubleSpinBox*>(QStringLiteral("mprSlabThickness"));
+        QVERIFY(mode && thickness);
+        QVERIFY(!thickness->isEnabled());
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        const QImage slice = axial->image();
+        mode->setFocus();
+        QTest::keyClick(mode, Qt::Key_Down);
+        QCOMPARE(m_panel->slab().mode, Mpr::SlabMode::Maximum);
+        QVERIFY(thickness->isEnabled());
+        thickness->setValue(20.0);
+        const QImage slab = axial->image();
+        QCOMPARE(slab.size(), slice.size());
+        int brighter = 0, darker = 0;
+        for (int y = 0; y < slab.height(); ++y)
+            for (int x = 0; x < slab.width(); ++x) {
+                brighter += qGray(slab.pixel(x, y)) > qGray(slice.pixel(x, y));
+                darker += qGray(slab.pixel(x, y)) < qGray(slice.pixel(x, y));
+            }
+        QCOMPARE(darker, 0);
+        QVERIFY(brighter > 0);
+        m_panel->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/mpr-slab-mip.png"));
     }
 
     void hoverProbesAndDoubleClickClips() {

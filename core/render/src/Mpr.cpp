@@ -93,6 +93,19 @@ QPoint Mpr::pixelOf(const Volume& volume, Plane plane, const Voxel& voxel) {
 int Mpr::sliceOf(const Volume& volume, Plane plane, const Voxel& voxel) { return voxel[std::size_t(mapping(volume, plane).sliceAxis)]; }
 
 QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, double width, int field) {
+    return render(volume, plane, slice, centre, width, field, Slab{});
+}
+
+std::pair<int, int> Mpr::slabSlices(const Volume& volume, Plane plane, int slice, const Slab& slab) {
+    if (slab.mode == SlabMode::Off) return {slice, slice};
+    const int axis = mapping(volume, plane).sliceAxis;
+    const double spacing = volume.spacing()[std::size_t(axis)];
+    const int half = spacing > 0 ? int(std::floor(std::max(0.0, slab.thicknessMm) / 2.0 / spacing + 1e-9)) : 0;
+    const int count = sliceCount(volume, plane);
+    return {std::clamp(slice - half, 0, count - 1), std::clamp(slice + half, 0, count - 1)};
+}
+
+QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, double width, int field, const Slab& slab) {
     // The mapping once per image, then a stride walk: this runs on every crosshair move.
     const Mapping m = mapping(volume, plane);
     const auto& d = volume.dimensions();
@@ -104,10 +117,21 @@ QImage Mpr::render(const Volume& volume, Plane plane, int slice, double centre, 
     const std::ptrdiff_t start = std::ptrdiff_t(volume.index(corner[0], corner[1], corner[2]));
     QImage image(nx, ny, QImage::Format_Grayscale8);
     const ScalarField& values = volume.field(std::clamp(field, 0, volume.fieldCount() - 1));
+    // The slab's slices relative to this one (0 and 0 without a slab), along the grid's slice axis.
+    const auto [first, last] = slabSlices(volume, plane, slice, slab);
+    const std::ptrdiff_t sz = stride[std::size_t(m.sliceAxis)];
+    const int from = first - slice, to = last - slice;
     for (int y = 0; y < ny; ++y) {
         uchar* line = image.scanLine(y);
         for (int x = 0; x < nx; ++x) {
-            const int g = grey(values.value(std::size_t(start + y * sy + x * sx)), centre, width);
+            const std::ptrdiff_t at = start + y * sy + x * sx;
+            double v = values.value(std::size_t(at + from * sz));
+            for (int k = from + 1; k <= to; ++k) {
+                const double w = values.value(std::size_t(at + k * sz));
+                v = slab.mode == SlabMode::Maximum ? std::max(v, w) : slab.mode == SlabMode::Minimum ? std::min(v, w) : v + w;
+            }
+            if (slab.mode == SlabMode::Mean) v /= double(to - from + 1);
+            const int g = grey(v, centre, width);
             line[x] = uchar(volume.invertedDisplay ? 255 - g : g);
         }
     }

@@ -41,6 +41,18 @@ public:
     // C.11.2.1.2: linear from centre - 0.5 - (width - 1) / 2 to centre - 0.5 + (width - 1) / 2),
     // inverted for MONOCHROME1 data.
     static QImage render(const Volume& volume, Plane plane, int slice, double centre, double width, int field = 0);
+
+    // A thick slab around the slice: the highest (MIP), lowest (MinIP) or mean value of the slices
+    // within half the thickness either side (in mm along the slice axis), per pixel, through the
+    // same window. What radiologists read CT angiography (MIP) and lung (MinIP) on.
+    enum class SlabMode { Off, Maximum, Minimum, Mean };
+    struct Slab {
+        SlabMode mode = SlabMode::Off;
+        double thicknessMm = 10.0;
+    };
+    static QImage render(const Volume& volume, Plane plane, int slice, double centre, double width, int field, const Slab& slab);
+    // The slices a slab spans around `slice`, clamped to the volume: [first, last].
+    static std::pair<int, int> slabSlices(const Volume& volume, Plane plane, int slice, const Slab& slab);
     static int grey(double value, double centre, double width);
 
     static Voxel voxelAt(const Volume& volume, Plane plane, int slice, QPoint pixel);
