@@ -15,13 +15,18 @@ qt_add_library(tfdesigner_shell STATIC
   AboutPluginsDialog.cpp AboutPluginsDialog.h
   DicomBrowserDialog.cpp DicomBrowserDialog.h
   ExportImageDialog.cpp ExportImageDialog.h
+  CropBoxHandles.cpp CropBoxHandles.h
+  ClippingPlanesPanel.cpp ClippingPlanesPanel.h
+  CropBoxPanel.cpp CropBoxPanel.h
   Exporter.cpp Exporter.h
   FieldSelector.cpp FieldSelector.h
   JobProgressWidget.cpp JobProgressWidget.h
+  LightKitPanel.cpp LightKitPanel.h
   MainWindow.cpp MainWindow.h
   MovieDialog.cpp MovieDialog.h
   MprPanel.cpp MprPanel.h
   PreferencesDialog.cpp PreferencesDialog.h
+  RenderSettingsCommand.cpp RenderSettingsCommand.h
   RenderSettingsPanel.cpp RenderSettingsPanel.h
   RawImportDialog.cpp RawImportDialog.h
   SessionController.cpp SessionController.h

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AboutPluginsDialog.h"
+#include "CropBoxPanel.h"
 #include "Exporter.h"
 #include "FieldSelector.h"
 #include "JobProgressWidget.h"
@@ -247,7 +248,9 @@ PluginContext& MainWindow::pluginContext() { return *m_context; }
 void MainWindow::createRenderDock() {
     m_renderDock = new QDockWidget(tr("Rendering"), this);
     m_renderDock->setObjectName(QStringLiteral("dock_rendering"));
-    m_renderDock->setWidget(scrollable(new RenderSettingsPanel(m_view, &m_doc, m_renderDock)));
+    auto* renderPanel = new RenderSettingsPanel(m_view, &m_doc, m_renderDock);
+    connect(renderPanel->cropPanel(), &CropBoxPanel::cropToBoxRequested, this, [this] { CropBoxPanel::cropToBox(m_doc, m_jobs); });
+    m_renderDock->setWidget(scrollable(renderPanel));
     addDockWidget(Qt::RightDockWidgetArea, m_renderDock);
     // A tab beside the right-hand designers, so the 3D view keeps its width.
     for (QDockWidget* other : std::as_const(m_pluginDocks))
@@ -266,6 +269,8 @@ void MainWindow::createControllers() {
     m_opener = new VolumeOpener(m_jobs, *this, this);
     m_recentMenu = new QMenu(tr("Open &Recent"), this);
     m_sessions = new SessionController(m_doc, m_plugins, *this, this, m_recentMenu);
+    m_sessions->setRenderSettingsAccess([this] { return gl::settingsToJson(m_view->settings()); },
+                                        [this](const QJsonObject& json) { m_view->setSettings(gl::settingsFromJson(json, m_view->settings())); });
     m_exporter = new Exporter(m_doc, *m_view, m_jobs, *this, this);
     connect(m_opener, &VolumeOpener::volumeReady, this, &MainWindow::finishOpening);
     connect(m_opener, &VolumeOpener::openAbandoned, m_sessions, &SessionController::volumeAbandoned);

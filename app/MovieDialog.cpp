@@ -26,6 +26,7 @@ MovieDialog::MovieDialog(QSize viewSize, int historyNodes, bool legendAvailable,
     m_motion->addItem(tr("Turntable (around the vertical axis)"), int(MovieMotion::Azimuth));
     m_motion->addItem(tr("Turntable (over the top)"), int(MovieMotion::Elevation));
     m_motion->addItem(tr("Sweep of the clipping plane"), int(MovieMotion::ClipSweep));
+    m_motion->addItem(tr("Sweep of the crop box's top face"), int(MovieMotion::CropSweep));
     m_motion->addItem(tr("Walk through the history's %n node(s)", nullptr, historyNodes), int(MovieMotion::HistoryWalk));
     if (historyNodes == 0)
         if (auto* model = qobject_cast<QStandardItemModel*>(m_motion->model())) model->item(3)->setEnabled(false);

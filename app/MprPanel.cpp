@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPen>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
@@ -71,7 +72,8 @@ MprPanel::MprPanel(Document* document, InteractionState* interaction, QWidget* p
     };
     connect(m_slabMode, qOverload<int>(&QComboBox::currentIndexChanged), this, applySlab);
     connect(m_slabThickness, qOverload<double>(&QDoubleSpinBox::valueChanged), this, applySlab);
-    column->addWidget(new QLabel(tr("Click: move the crosshair. Wheel: next slice.\nDouble-click: clipping plane here."), controls));
+    column->addWidget(
+        new QLabel(tr("Click: move the crosshair. Wheel: next slice.\nDouble-click: clipping plane here (Shift: another one)."), controls));
     column->addStretch();
     grid->addWidget(controls, 1, 1);
     for (int i = 0; i < 2; ++i) grid->setRowStretch(i, 1), grid->setColumnStretch(i, 1);
@@ -154,6 +156,7 @@ SliceView::SliceView(Document* document, MprPanel* panel, Mpr::Plane plane, QWid
     setAttribute(Qt::WA_OpaquePaintEvent);
     connect(panel, &MprPanel::cursorChanged, this, &SliceView::refresh);
     connect(panel, &MprPanel::windowChanged, this, &SliceView::refresh);
+    connect(document, &Document::viewStateChanged, this, qOverload<>(&QWidget::update));  // the crop outline
 }
 
 int SliceView::slice() const {
@@ -222,12 +225,40 @@ void SliceView::paintEvent(QPaintEvent*) {
         else
             painter.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
     }
+    paintCropOutline(painter);
     // Orientation letters (radiological convention).
     painter.setPen(QColor(200, 200, 200));
     const QString left = m_plane == Mpr::Plane::Sagittal ? QStringLiteral("A") : QStringLiteral("R");
     const QString top = m_plane == Mpr::Plane::Axial ? QStringLiteral("A") : QStringLiteral("S");
     painter.drawText(QRectF(r.left() + 2, r.center().y() - 8, 16, 16), Qt::AlignCenter, left);
     painter.drawText(QRectF(r.center().x() - 8, r.top() + 2, 16, 16), Qt::AlignCenter, top);
+}
+
+// The 3D view's cropping box where it cuts this slice: solid on slices it holds, dotted on the
+// others (the box's outline seen through them); dashed when the box is scooped out.
+void SliceView::paintCropOutline(QPainter& painter) const {
+    const auto& volume = m_doc->volume();
+    const CropBox box = m_doc->viewState().crop.normalised();
+    if (!volume || !box.enabled || box.isTrivial()) return;
+    const auto range = box.voxelRange(volume->dimensions());
+    const Mpr::Voxel first{range[0], range[2], range[4]}, last{range[1], range[3], range[5]};
+    const QPointF a = widgetPointOf(Mpr::pixelOf(*volume, m_plane, first)), b = widgetPointOf(Mpr::pixelOf(*volume, m_plane, last));
+    const QRectF image = imageRect();
+    const double halfX = image.width() / m_image.width() / 2.0, halfY = image.height() / m_image.height() / 2.0;
+    const QRectF outline(QPointF(std::min(a.x(), b.x()) - halfX, std::min(a.y(), b.y()) - halfY),
+                         QPointF(std::max(a.x(), b.x()) + halfX, std::max(a.y(), b.y()) + halfY));
+    const int axis = Mpr::mapping(*volume, m_plane).sliceAxis;
+    const int here = slice();
+    // slice() counts along the view's slice direction, which may run against the grid's axis.
+    const int voxel = Mpr::voxelAt(*volume, m_plane, here, QPoint(0, 0))[std::size_t(axis)];
+    const bool holds = voxel >= range[std::size_t(2 * axis)] && voxel <= range[std::size_t(2 * axis + 1)];
+    QPen pen(QColor(255, 210, 60), holds ? 1.5 : 1.0);
+    pen.setStyle(!holds ? Qt::DotLine : box.keepInside ? Qt::SolidLine : Qt::DashLine);
+    painter.save();
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(outline);
+    painter.restore();
 }
 
 void SliceView::probeAt(QPointF at) {
@@ -277,6 +308,15 @@ void SliceView::mouseDoubleClickEvent(QMouseEvent* event) {
     clip.enabled = true;
     clip.normal = QVector3D(a == 0, a == 1, a == 2);
     clip.offset = float((slice() + 0.5) * s) - half;
+    // Shift: another plane beside the ones there are (up to six), which becomes the active one.
+    ClippingPlanes planes = m_doc->viewState().clipping;
+    if ((event->modifiers() & Qt::ShiftModifier) && int(planes.planes.size()) < ClippingPlanes::kMaxPlanes) {
+        planes.planes.push_back(clip);
+        planes.active = int(planes.planes.size()) - 1;
+        m_doc->editClippingPlanes(planes, tr("Add a clipping plane at the %1 slice").arg(Mpr::name(m_plane).toLower()));
+        return;
+    }
+    clip.inset = planes.activePlane().inset;
     m_doc->editClippingPlane(clip, tr("Clip at the %1 slice").arg(Mpr::name(m_plane).toLower()));
 }
 

@@ -3,7 +3,7 @@
 // one window/level for all three (right-drag, or the data's DICOM presets), the wheel steps
 // through slices, a click moves the crosshair that links the three views, hovering probes the
 // voxel for the TF editors (as the clipping plane does), and a double-click puts the clipping
-// plane on that slice.
+// plane on that slice. The 3D view's cropping box is outlined where it cuts each slice.
 
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
@@ -14,6 +14,7 @@
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QPainter;
 
 namespace tfd::app {
 
@@ -83,6 +84,7 @@ protected:
 private:
     void refresh();
     void probeAt(QPointF at);
+    void paintCropOutline(QPainter& painter) const;
 
     Document* m_doc;
     MprPanel* m_panel;

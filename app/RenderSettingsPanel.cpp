@@ -1,5 +1,8 @@
 #include "RenderSettingsPanel.h"
 
+#include "ClippingPlanesPanel.h"
+#include "CropBoxPanel.h"
+#include "LightKitPanel.h"
 #include "VolumeView.h"
 
 #include "tfd/CpuRenderer.h"
@@ -88,11 +91,6 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     m_shading = new QCheckBox(tr("Blinn-Phong shading"), lighting);
     m_shading->setObjectName(QStringLiteral("shadingEnabled"));
     lform->addRow(m_shading);
-    m_light = new QComboBox(lighting);
-    m_light->setObjectName(QStringLiteral("lightSource"));
-    m_light->addItem(tr("At the viewer"));
-    m_light->addItem(tr("Fixed above left (turns with the volume)"));
-    lform->addRow(tr("Light:"), m_light);
     m_ambient = coefficient(1.0, 0.05, 2, lighting);
     m_ambient->setObjectName(QStringLiteral("ambient"));
     m_diffuse = coefficient(1.0, 0.05, 2, lighting);
@@ -107,6 +105,11 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     lform->addRow(tr("Specular:"), m_specular);
     lform->addRow(tr("Shininess:"), m_shininess);
     layout->addWidget(lighting);
+    layout->addWidget(new LightKitPanel(m_view, this));
+
+    m_cropPanel = new CropBoxPanel(m_doc, this);
+    layout->addWidget(m_cropPanel);
+    layout->addWidget(new ClippingPlanesPanel(m_doc, this));
 
     auto* camera = new QGroupBox(tr("Camera"), this);
     auto* grid = new QGridLayout(camera);
@@ -132,7 +135,7 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     layout->addWidget(camera);
     layout->addStretch(1);
 
-    for (QComboBox* combo : {m_backend, m_blend, m_preIntegration, m_light})
+    for (QComboBox* combo : {m_backend, m_blend, m_preIntegration})
         connect(combo, qOverload<int>(&QComboBox::currentIndexChanged), this, &RenderSettingsPanel::applySettings);
     for (QDoubleSpinBox* spin : {m_step, m_ambient, m_diffuse, m_specular, m_shininess})
         connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &RenderSettingsPanel::applySettings);
@@ -179,12 +182,11 @@ void RenderSettingsPanel::showSettings() {
     m_jitter->setEnabled(s.backend == gl::Backend::RayCast);
     m_shading->setChecked(s.shading);
     m_shading->setEnabled(composite);
-    m_light->setCurrentIndex(s.lighting.headlight ? 0 : 1);
     m_ambient->setValue(double(s.lighting.ambient));
     m_diffuse->setValue(double(s.lighting.diffuse));
     m_specular->setValue(double(s.lighting.specular));
     m_shininess->setValue(double(s.lighting.shininess));
-    for (QWidget* w : std::initializer_list<QWidget*>{m_light, m_ambient, m_diffuse, m_specular, m_shininess}) w->setEnabled(s.shading && composite);
+    for (QWidget* w : std::initializer_list<QWidget*>{m_ambient, m_diffuse, m_specular, m_shininess}) w->setEnabled(s.shading && composite);
     m_perspective->setChecked(m_doc->viewState().camera.perspective);
     if (const auto& volume = m_doc->volume()) {
         // Samples along the longest ray, the diagonal: what the step costs.
@@ -207,12 +209,17 @@ void RenderSettingsPanel::applySettings() {
     s.emptySpaceSkipping = m_skipping->isChecked();
     s.jitter = m_jitter->isChecked();
     s.shading = m_shading->isChecked();
-    s.lighting.headlight = m_light->currentIndex() == 0;
     s.lighting.ambient = float(m_ambient->value());
     s.lighting.diffuse = float(m_diffuse->value());
     s.lighting.specular = float(m_specular->value());
     s.lighting.shininess = float(m_shininess->value());
-    m_view->setSettings(s);
+    // One undo step per control (clicks on one spin box in a row merge), named as the dock names it.
+    QString control;
+    if (auto* box = qobject_cast<QCheckBox*>(sender())) control = box->text();
+    for (auto* form : findChildren<QFormLayout*>())
+        if (auto* label = qobject_cast<QLabel*>(form->labelForField(qobject_cast<QWidget*>(sender())))) control = label->text();
+    control.remove(QLatin1Char(':'));
+    m_view->editSettings(s, control.isEmpty() ? tr("Change the rendering") : tr("Change %1").arg(control.toLower()));
 }
 
 }  // namespace tfd::app

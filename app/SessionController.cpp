@@ -34,6 +34,11 @@ SessionController::SessionController(Document& document, const PluginManager& pl
     rebuildRecentMenu();
 }
 
+void SessionController::setRenderSettingsAccess(std::function<QJsonObject()> save, std::function<void(const QJsonObject&)> restore) {
+    m_saveRender = std::move(save);
+    m_restoreRender = std::move(restore);
+}
+
 QJsonObject SessionController::pluginStates() const {
     // What the session held for plugins not loaded now goes back as it came.
     QJsonObject states = m_unloadedPluginStates;
@@ -52,6 +57,7 @@ void SessionController::apply(const QString& path) {
     QString why;
     auto contents = Session::load(path, &why);
     if (!contents) return m_messages.showError(tr("Open Session"), why);
+    if (!Session::cropAsSaved(*contents, m_doc, &why)) return m_messages.showError(tr("Open Session"), tr("%1: %2").arg(path, why));
     const QString expected = contents->volumeChecksum, actual = m_doc.volumeChecksum();
     if (!expected.isEmpty() && expected != actual) {
         const auto answer = QMessageBox::question(
@@ -62,9 +68,11 @@ void SessionController::apply(const QString& path) {
         if (answer != QMessageBox::Yes) return;
     }
     const QJsonObject plugins = contents->plugins;
+    const QJsonObject render = contents->render;
     QStringList notes;
     if (!Session::apply(std::move(*contents), m_doc, &why, &notes)) return m_messages.showError(tr("Open Session"), why);
     m_unloadedPluginStates = plugins;
+    if (!render.isEmpty() && m_restoreRender) m_restoreRender(render);
     for (const PluginSpec* spec : m_plugins.initialized()) {
         m_unloadedPluginStates.remove(spec->id);
         if (plugins.contains(spec->id)) spec->instance->restoreState(plugins.value(spec->id).toObject());
@@ -111,7 +119,7 @@ void SessionController::scheduleAutosave() {
 bool SessionController::autosaveNow() {
     QString error;
     m_sinceAutosave.start();
-    if (!Session::save(m_doc, Session::recoveryPath(), &error, pluginStates())) {
+    if (!Session::save(m_doc, Session::recoveryPath(), &error, pluginStates(), m_saveRender ? m_saveRender() : QJsonObject())) {
         m_messages.showStatus(tr("Autosave failed: %1").arg(error), 8000);
         return false;
     }
@@ -143,7 +151,7 @@ bool SessionController::offerRecovery() {
 
 bool SessionController::save(const QString& path) {
     QString error;
-    if (!Session::save(m_doc, path, &error, pluginStates())) {
+    if (!Session::save(m_doc, path, &error, pluginStates(), m_saveRender ? m_saveRender() : QJsonObject())) {
         m_messages.showError(tr("Save Session"), error);
         return false;
     }

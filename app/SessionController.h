@@ -8,6 +8,8 @@
 #include <QObject>
 #include <QStringList>
 
+#include <functional>
+
 class QMenu;
 class QTimer;
 class QWidget;
@@ -44,6 +46,10 @@ public:
     // question); false when the user cancels or the save fails.
     bool mayClose();
 
+    // The 3D view's rendering settings go with the session: `save` gives them as JSON, `restore`
+    // takes them back (not undoable: opening a session starts over).
+    void setRenderSettingsAccess(std::function<QJsonObject()> save, std::function<void(const QJsonObject&)> restore);
+
     // Writes the recovery file now (autosave does this on its own after changes).
     bool autosaveNow();
     // Autosave's schedule: `delay` after a change, at most once per `minInterval` (3 s and 60 s).
@@ -64,6 +70,8 @@ private:
 
     Document& m_doc;
     const PluginManager& m_plugins;
+    std::function<QJsonObject()> m_saveRender;
+    std::function<void(const QJsonObject&)> m_restoreRender;
     UserMessages& m_messages;
     QWidget* m_dialogParent;
     QMenu* m_recentMenu;

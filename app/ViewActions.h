@@ -1,6 +1,7 @@
 #pragma once
 // The View menu's own actions over the 3D view and the document: reset camera, shading,
-// pre-integration, high-quality map TFs, the clipping plane, the standard views and perspective.
+// pre-integration, high-quality map TFs, the clipping plane, the crop box, the standard views and
+// perspective.
 // Each follows the state it toggles, whoever changes it (the Rendering dock, undo, a session).
 
 #include <QCoreApplication>

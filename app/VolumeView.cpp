@@ -1,4 +1,5 @@
 #include "VolumeView.h"
+#include "RenderSettingsCommand.h"
 
 #include <QElapsedTimer>
 
@@ -20,6 +21,50 @@
 
 namespace tfd::app {
 
+namespace {
+
+// The cropping box over the GL content: its edges and the six face handles (the dragged or
+// hovered one highlighted). A child widget, as the slice inset, so it shows in grabs too; it
+// takes no mouse events: the view hit-tests the handles itself.
+class CropBoxOverlay : public QWidget {
+public:
+    CropBoxOverlay(VolumeView* view, const Document* doc) : QWidget(view), m_view(view), m_doc(doc) {
+        setObjectName(QStringLiteral("cropBoxOverlay"));
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        const auto handles = m_view->cropHandles();
+        if (!handles) return;
+        QPainter p(this);
+        p.setRenderHint(QPainter::Antialiasing);
+        const QColor colour(255, 210, 60);
+        QPen pen(colour, 1.5);
+        if (!m_doc->viewState().crop.keepInside) pen.setStyle(Qt::DashLine);  // a scoop
+        p.setPen(pen);
+        for (const QLineF& e : handles->edges())
+            if (!e.isNull()) p.drawLine(e);
+        const auto active = m_view->activeCropFace();
+        for (int i = 0; i < 6; ++i) {
+            const auto face = CropBoxHandles::faceOf(i);
+            const auto at = handles->handle(face);
+            if (!at) continue;
+            const bool hot = active && *active == face;
+            p.setPen(QPen(Qt::black, 1));
+            p.setBrush(hot ? QColor(255, 255, 255) : colour);
+            p.drawEllipse(*at, hot ? 6.5 : 5.0, hot ? 6.5 : 5.0);
+        }
+    }
+
+private:
+    VolumeView* m_view;
+    const Document* m_doc;
+};
+
+}  // namespace
+
 VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRunner* jobs, QWidget* parent)
     : QOpenGLWidget(parent), m_doc(document), m_interaction(interaction), m_jobs(jobs) {
     setMinimumSize(320, 240);
@@ -27,11 +72,12 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
     setMouseTracking(true);  // hovering the clipping plane probes voxels
     setToolTip(
         tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
-           "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it"));
+           "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it · "
+           "drag a crop box handle: move that face"));
     connect(m_doc, &Document::volumeChanged, this, [this] {
         m_volumeDirty = true;
         m_tfDirty = true;
-        m_slice.reset();
+        for (InsetCache& cache : m_insetCache) cache.slice.reset();
         placeInset();
         update();
     });
@@ -50,8 +96,9 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
         update();
     });
     connect(m_interaction, &InteractionState::sliceColouringChanged, this, [this] {
-        m_slice.reset();
-        if (m_insetWidget) m_insetWidget->update();
+        for (InsetCache& cache : m_insetCache) cache.slice.reset();
+        for (QWidget* inset : m_insets)
+            if (inset) inset->update();
     });
     connect(m_doc, &Document::viewStateChanged, this, qOverload<>(&VolumeView::update));
     // The full-quality frame once an editor's drag ends.
@@ -78,6 +125,21 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
     error->setStyleSheet(QStringLiteral("QLabel { background: rgba(110, 30, 30, 210); color: white; padding: 8px; }"));
     error->hide();
     m_errorLabel = error;
+    m_cropOverlay = new CropBoxOverlay(this, m_doc);
+    auto showCrop = [this] {
+        m_cropOverlay->setVisible(m_doc->volume() && m_doc->viewState().crop.enabled);
+        m_cropOverlay->update();
+    };
+    connect(m_doc, &Document::viewStateChanged, this, showCrop);
+    connect(m_doc, &Document::volumeChanged, this, showCrop);
+    showCrop();
+}
+
+std::optional<CropBoxHandles> VolumeView::cropHandles() const {
+    const auto& volume = m_doc->volume();
+    if (!volume || !m_doc->viewState().crop.enabled) return std::nullopt;
+    const VolumeFrame frame(*volume);
+    return CropBoxHandles(m_doc->viewState().crop, m_doc->viewState().camera, frame.halfExtent, frame.radius, size());
 }
 
 void VolumeView::showDrawError(const QString& error) {
@@ -112,6 +174,10 @@ void VolumeView::setSettings(const gl::RenderSettings& settings) {
     m_settings = s;
     emit settingsChanged();
     update();
+}
+
+void VolumeView::editSettings(const gl::RenderSettings& settings, const QString& text) {
+    m_doc->undoStack()->push(new SetRenderSettingsCommand(this, m_settings, settings, text));
 }
 
 void VolumeView::setStepVoxels(float step) {
@@ -276,28 +342,36 @@ QImage VolumeView::renderImage(QSize size, bool interactive) {
     return renderVolume(*volume, *m_interaction->displayedTransferFunction(), m_doc->viewState(), options, nullptr, &m_doc->derived());
 }
 
-// The clipping plane's slice as a grey-level inset at the view's top right, with the probed voxel
-// marked (thesis 4.3.5). A child widget, so it composes over the GL content everywhere (screen,
-// grabs) and takes its own mouse events: hovering probes, clicking raises the opacity.
+// A clipping plane's slice as a grey-level inset at the view's top right, with the probed voxel
+// marked (thesis 4.3.5); one per plane that is on with its inset, the active plane's framed. A
+// child widget, so it composes over the GL content everywhere (screen, grabs) and takes its own
+// mouse events: hovering probes, clicking raises the opacity.
 class SliceInset : public QWidget {
 public:
-    SliceInset(VolumeView* view, Document* doc, InteractionState* interaction) : QWidget(view), m_view(view), m_doc(doc), m_interaction(interaction) {
-        setObjectName(QStringLiteral("clippingPlaneInset"));
+    SliceInset(VolumeView* view, Document* doc, InteractionState* interaction, int plane)
+        : QWidget(view), m_view(view), m_doc(doc), m_interaction(interaction), m_plane(plane) {
+        // The first keeps the name it has always had (tests, scripts).
+        setObjectName(plane == 0 ? QStringLiteral("clippingPlaneInset") : QStringLiteral("clippingPlaneInset%1").arg(plane + 1));
         setMouseTracking(true);
         setCursor(Qt::CrossCursor);
-        setToolTip(VolumeView::tr("The clipping plane's slice: hover to probe a voxel, click to raise its opacity"));
+        setToolTip(VolumeView::tr("Clipping plane %1's slice: hover to probe a voxel, click to raise its opacity").arg(plane + 1));
         connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
     }
 
 protected:
     void paintEvent(QPaintEvent*) override {
-        const PlaneSlice* slice = m_view->inset();
+        const PlaneSlice* slice = m_view->inset(m_plane);
         if (!slice) return;
         QPainter p(this);
         const QRect r(0, 0, width(), width());
         p.drawImage(r, slice->image);
-        p.setPen(QColor(200, 200, 210));
+        const bool active = m_doc->viewState().clipping.active == m_plane;
+        p.setPen(QPen(active ? QColor(255, 210, 60) : QColor(200, 200, 210), active ? 2 : 1));
         p.drawRect(r.adjusted(0, 0, -1, -1));
+        if (m_doc->viewState().clipping.planes.size() > 1) {
+            p.setPen(Qt::white);
+            p.drawText(r.adjusted(4, 2, -4, -2), Qt::AlignLeft | Qt::AlignTop, QString::number(m_plane + 1));
+        }
         if (const auto& probe = m_interaction->probe()) {
             const QPointF at = slice->pixelOf(*m_doc->volume(), probe->voxel);
             const QPointF c(at.x() * r.width() / slice->image.width(), at.y() * r.height() / slice->image.height());
@@ -310,7 +384,7 @@ protected:
         }
     }
     void mouseMoveEvent(QMouseEvent* event) override {
-        const PlaneSlice* slice = m_view->inset();
+        const PlaneSlice* slice = m_view->inset(m_plane);
         if (!slice || !m_doc->volume() || event->position().y() >= width()) return;
         m_interaction->setProbe(slice->probe(*m_doc->volume(), event->position() * double(slice->image.width()) / width()));
     }
@@ -323,45 +397,62 @@ private:
     VolumeView* m_view;
     Document* m_doc;
     InteractionState* m_interaction;
+    int m_plane;
 };
 
 void VolumeView::placeInset() {
-    if (!m_insetWidget) m_insetWidget = new SliceInset(this, m_doc, m_interaction);
-    const QRect r = insetRect();
-    m_insetWidget->setGeometry(r.x(), r.y(), r.width(), r.height() + 18);
-    m_insetWidget->setVisible(m_doc->volume() && m_doc->viewState().clip.enabled);
-    m_insetWidget->update();
+    const auto& planes = m_doc->viewState().clipping.planes;
+    int shown = 0;
+    for (std::size_t i = 0; i < planes.size(); ++i) shown += planes[i].enabled && planes[i].inset;
+    for (int i = 0; i < ClippingPlanes::kMaxPlanes; ++i) {
+        if (!m_insets[std::size_t(i)]) m_insets[std::size_t(i)] = new SliceInset(this, m_doc, m_interaction, i);
+        m_insets[std::size_t(i)]->hide();
+    }
+    // Stacked down the right edge, smaller as there are more.
+    int row = 0;
+    for (std::size_t i = 0; i < planes.size() && m_doc->volume(); ++i) {
+        if (!planes[i].enabled || !planes[i].inset) continue;
+        const QRect r = insetRect(row++, shown);
+        m_insets[i]->setGeometry(r.x(), r.y(), r.width(), r.height() + 18);
+        m_insets[i]->show();
+        m_insets[i]->update();
+    }
 }
 
 void VolumeView::resizeEvent(QResizeEvent* event) {
     QOpenGLWidget::resizeEvent(event);
     placeInset();
     m_noticeLabel->setGeometry(8, height() - 52, std::max(100, width() - 16), 44);
+    m_cropOverlay->setGeometry(rect());
+    m_cropOverlay->lower();  // under the inset and the labels
     m_errorLabel->setGeometry(16, height() / 2 - 40, std::max(100, width() - 32), 80);
 }
 
-QRect VolumeView::insetRect() const {
-    const int side = std::clamp(std::min(width(), height()) / 4, 96, 240);
-    return QRect(width() - side - 8, 8, side, side);
+QRect VolumeView::insetRect(int row, int rows) const {
+    int side = std::clamp(std::min(width(), height()) / 4, 96, 240);
+    side = std::max(48, std::min(side, (height() - 16) / std::max(1, rows) - 26));
+    return QRect(width() - side - 8, 8 + row * (side + 26), side, side);
 }
 
-const PlaneSlice* VolumeView::inset() {
+const PlaneSlice* VolumeView::inset(int plane) {
     const auto& volume = m_doc->volume();
-    const ClippingPlane& clip = m_doc->viewState().clip;
-    if (!volume || !clip.enabled) return nullptr;
-    if (!m_slice || !(clip == m_sliceClip) || m_sliceField != m_doc->activeField()) {
-        m_slice = PlaneSlice::compute(*volume, clip, 192, m_doc->activeField());
-        m_sliceClip = clip;
-        m_sliceField = m_doc->activeField();
+    const auto& planes = m_doc->viewState().clipping.planes;
+    if (!volume || plane < 0 || plane >= int(planes.size()) || !planes[std::size_t(plane)].enabled) return nullptr;
+    const ClippingPlane& clip = planes[std::size_t(plane)];
+    InsetCache& cache = m_insetCache[std::size_t(plane)];
+    if (!cache.slice || !(clip == cache.plane) || cache.field != m_doc->activeField()) {
+        cache.slice = PlaneSlice::compute(*volume, clip, 192, m_doc->activeField());
+        cache.plane = clip;
+        cache.field = m_doc->activeField();
         // A designer's colouring of the slice (map coordinates, say), over the grey.
         if (const auto& colouring = m_interaction->sliceColouring()) {
             const float op = m_interaction->sliceColouringOpacity();
-            QImage& img = m_slice->image;
+            QImage& img = cache.slice->image;
             img = img.convertToFormat(QImage::Format_RGB32);
             for (int y = 0; y < img.height(); ++y) {
                 auto* line = reinterpret_cast<QRgb*>(img.scanLine(y));
                 for (int x = 0; x < img.width(); ++x) {
-                    const auto voxel = m_slice->probe(*volume, QPointF(x + 0.5, y + 0.5));
+                    const auto voxel = cache.slice->probe(*volume, QPointF(x + 0.5, y + 0.5));
                     if (!voxel) continue;
                     const auto c = colouring(voxel->voxel);
                     if (!c) continue;
@@ -372,20 +463,25 @@ const PlaneSlice* VolumeView::inset() {
             }
         }
     }
-    return &*m_slice;
+    return &*cache.slice;
 }
 
 void VolumeView::mousePressEvent(QMouseEvent* event) {
     m_lastPos = m_pressPos = event->position().toPoint();
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
-    if (event->button() == Qt::LeftButton)
+    const auto handles = cropHandles();
+    const auto face = handles && !ctrl && !shift ? handles->faceAt(event->position()) : std::nullopt;
+    if (event->button() == Qt::LeftButton && face) {
+        m_drag = Drag::CropFace;
+        m_cropFace = face;
+    } else if (event->button() == Qt::LeftButton)
         m_drag = ctrl && shift ? Drag::TurnPlane : ctrl ? Drag::Sweep : shift ? Drag::Pan : Drag::Rotate;
     else if (event->button() == Qt::MiddleButton)
         m_drag = Drag::Pan;
     else if (event->button() == Qt::RightButton)
         m_drag = Drag::Zoom;
-    if ((m_drag == Drag::Sweep || m_drag == Drag::TurnPlane) && !m_doc->viewState().clip.enabled) {
-        ClippingPlane clip = m_doc->viewState().clip;
+    if ((m_drag == Drag::Sweep || m_drag == Drag::TurnPlane) && !m_doc->viewState().clip().enabled) {
+        ClippingPlane clip = m_doc->viewState().clip();
         clip.enabled = true;
         m_doc->editClippingPlane(clip, tr("Sweep clipping plane"), EditPhase::Dragging);
     }
@@ -401,12 +497,28 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
     }
     Camera cam = m_doc->viewState().camera;
     switch (m_drag) {
-        case Drag::None:
+        case Drag::None: {
             // Hovering the clipping plane, or its slice in the inset, probes the voxel under the pointer.
             if (const auto& volume = m_doc->volume()) {
                 m_interaction->setProbe(probeClippingPlane(*volume, m_doc->viewState(), event->position(), size()));
             }
+            // A crop box face handle under the pointer is highlighted: a press drags it.
+            const auto handles = cropHandles();
+            const auto face = handles ? handles->faceAt(event->position()) : std::nullopt;
+            if (face != m_cropFace) {
+                m_cropFace = face;
+                setCursor(face ? Qt::SizeAllCursor : Qt::ArrowCursor);
+                m_cropOverlay->update();
+            }
             return;
+        }
+        case Drag::CropFace: {
+            const auto handles = cropHandles();
+            if (!handles || !m_cropFace) return;
+            const CropBox box = handles->dragged(*m_cropFace, QPointF(pos - d), QPointF(pos), m_doc->volume()->dimensions());
+            m_doc->editCropBox(box, tr("Move a face of the crop box"), EditPhase::Dragging);
+            return;
+        }
         case Drag::Rotate: {
             // Trackball: the drag turns the volume about the view axis perpendicular to it, half a
             // degree a pixel, whatever the current orientation.
@@ -422,7 +534,7 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
             // perpendicular to the drag, half a degree a pixel; the plane keeps its offset.
             const float length = std::hypot(float(d.x()), float(d.y()));
             if (length <= 0.f) return;
-            ClippingPlane clip = m_doc->viewState().clip;
+            ClippingPlane clip = m_doc->viewState().clip();
             const QMatrix4x4 toView = cam.rotationMatrix();
             QMatrix4x4 turn;
             turn.rotate(QQuaternion::fromAxisAndAngle(QVector3D(float(d.y()), float(d.x()), 0.f) / length, 0.5f * length));
@@ -431,7 +543,7 @@ void VolumeView::mouseMoveEvent(QMouseEvent* event) {
             return;
         }
         case Drag::Sweep: {
-            ClippingPlane clip = m_doc->viewState().clip;
+            ClippingPlane clip = m_doc->viewState().clip();
             const auto& volume = m_doc->volume();
             const float radius = volume ? VolumeFrame(*volume).radius : 1.f;
             clip.offset = std::clamp(clip.offset - float(d.y()) * radius / float(std::max(1, height())) * 2.f, -radius, radius);
@@ -448,8 +560,9 @@ void VolumeView::mouseReleaseEvent(QMouseEvent* event) {
     if (m_drag == Drag::Rotate && click && m_doc->volume()) {
         if (auto probe = probeClippingPlane(*m_doc->volume(), m_doc->viewState(), event->position(), size())) m_interaction->clickProbe(*probe);
     }
-    if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Sweep clipping plane"), EditPhase::Finished);
-    if (m_drag == Drag::TurnPlane) m_doc->editClippingPlane(m_doc->viewState().clip, tr("Turn clipping plane"), EditPhase::Finished);
+    if (m_drag == Drag::Sweep) m_doc->editClippingPlane(m_doc->viewState().clip(), tr("Sweep clipping plane"), EditPhase::Finished);
+    if (m_drag == Drag::TurnPlane) m_doc->editClippingPlane(m_doc->viewState().clip(), tr("Turn clipping plane"), EditPhase::Finished);
+    if (m_drag == Drag::CropFace) m_doc->editCropBox(m_doc->viewState().crop, tr("Move a face of the crop box"), EditPhase::Finished);
     m_drag = Drag::None;
     m_pauseTimer.stop();
     m_paused = false;

@@ -2,9 +2,11 @@
 // The central 3D view: a QOpenGLWidget that ray casts the document's volume with the
 // classification of the displayed TF (the interaction state's preview, else the document's TF).
 // It reads the document (volume, TF, view state, derived data) and writes only the camera
-// (navigation), the clipping plane (through undoable commands) and the probe. A TF that cannot be
+// (navigation), the clipping plane and the cropping box (through undoable commands: Ctrl+drags
+// and the box's face handles) and the probe. A TF that cannot be
 // drawn is named over the view with the reason.
 
+#include "CropBoxHandles.h"
 #include "render/GlVolumeRenderer.h"
 #include "render/LevelOfDetail.h"
 #include "tfd/CpuRenderer.h"
@@ -39,6 +41,9 @@ public:
     // Back-end, sample distance, pre-integration, shading and lighting of the main view.
     const gl::RenderSettings& settings() const { return m_settings; }
     void setSettings(const gl::RenderSettings& settings);
+    // The same as one undo step on the document's stack, named `text` (the dock's and the View
+    // menu's edits).
+    void editSettings(const gl::RenderSettings& settings, const QString& text);
     float stepVoxels() const { return m_settings.stepVoxels; }
     void setStepVoxels(float step);
     bool shading() const { return m_settings.shading; }
@@ -65,6 +70,10 @@ public:
     void setMapHighQuality(bool on);
     // Why the displayed TF cannot be drawn (empty when it can); shown over the view.
     QString drawError() const { return m_drawError; }
+    // The cropping box's edges and face handles in this view (nullopt: no box is on).
+    std::optional<CropBoxHandles> cropHandles() const;
+    // The face handle under the pointer or being dragged.
+    std::optional<CropBoxHandles::Face> activeCropFace() const { return m_cropFace; }
 
 signals:
     void glReady(bool ok, const QString& description);
@@ -84,8 +93,8 @@ protected:
 private:
     void drawVolume(QSize pixels, bool interactive);
     friend class SliceInset;
-    QRect insetRect() const;
-    const PlaneSlice* inset();  // the clipping plane's slice, recomputed when the plane changes
+    QRect insetRect(int row, int rows) const;
+    const PlaneSlice* inset(int plane);  // a clipping plane's slice, recomputed when the plane changes
     void placeInset();
     bool interactiveNow() const;
 
@@ -114,14 +123,19 @@ private:
     QWidget* m_errorLabel = nullptr;
     QString m_drawError;
 
-    enum class Drag { None, Rotate, Pan, Zoom, Sweep, TurnPlane };
+    enum class Drag { None, Rotate, Pan, Zoom, Sweep, TurnPlane, CropFace };
     Drag m_drag = Drag::None;
+    std::optional<CropBoxHandles::Face> m_cropFace;
+    QWidget* m_cropOverlay = nullptr;
     QPoint m_lastPos;
     QPoint m_pressPos;
-    std::optional<PlaneSlice> m_slice;
-    ClippingPlane m_sliceClip;
-    int m_sliceField = 0;
-    QWidget* m_insetWidget = nullptr;
+    struct InsetCache {
+        std::optional<PlaneSlice> slice;
+        ClippingPlane plane;
+        int field = 0;
+    };
+    std::array<InsetCache, ClippingPlanes::kMaxPlanes> m_insetCache;
+    std::array<QWidget*, ClippingPlanes::kMaxPlanes> m_insets{};
 };
 
 }  // namespace tfd::app

@@ -367,16 +367,24 @@
         <translation>a FT se aplica ao campo &quot;%1&quot;</translation>
     </message>
     <message>
-        <source>the clipping plane: ParaView&apos;s volume representation has none</source>
-        <translation>o plano de corte: a representação de volume do ParaView não tem um</translation>
-    </message>
-    <message>
         <source>the direction matrix is written, and ParaView applies it; the camera is set in the grid&apos;s axes</source>
         <translation>a matriz de direção é gravada e o ParaView a aplica; a câmera é definida nos eixos da grade</translation>
     </message>
     <message>
         <source>the projection (%1): ParaView 5.11&apos;s volume representation composites; the script draws it composited</source>
         <translation>a projeção (%1): a representação de volume do ParaView 5.11 faz composição; o script a desenha por composição</translation>
+    </message>
+    <message>
+        <source>the crop box, set on the data&apos;s bounds in ParaView&apos;s frame (the grid is turned there)</source>
+        <translation>a caixa de recorte, definida sobre os limites dos dados no referencial do ParaView (a grade está girada lá)</translation>
+    </message>
+    <message>
+        <source>the crop box scooped out: ParaView&apos;s volume representation keeps a box&apos;s inside only</source>
+        <translation>a caixa de recorte retirada: a representação de volume do ParaView só mantém o interior de uma caixa</translation>
+    </message>
+    <message>
+        <source>the clipping planes: ParaView&apos;s volume representation has none</source>
+        <translation>os planos de corte: a representação de volume do ParaView não tem nenhum</translation>
     </message>
 </context>
 <context>
@@ -519,6 +527,22 @@
     <message>
         <source>the session cannot be applied: %1</source>
         <translation>a sessão não pode ser aplicada: %1</translation>
+    </message>
+    <message>
+        <source>its volume crop is not six voxel indices.</source>
+        <translation>seu recorte de volume não são seis índices de voxel.</translation>
+    </message>
+    <message>
+        <source>the open volume is cropped differently from the session&apos;s: open %1 again first.</source>
+        <translation>o volume aberto está recortado de outro modo que o da sessão: abra %1 de novo primeiro.</translation>
+    </message>
+    <message>
+        <source>its volume crop does not fit %1 (%2 x %3 x %4 voxels).</source>
+        <translation>seu recorte de volume não cabe em %1 (%2 x %3 x %4 voxels).</translation>
+    </message>
+    <message>
+        <source>Crop to box</source>
+        <translation>Recortar à caixa</translation>
     </message>
 </context>
 <context>
@@ -856,6 +880,10 @@
         <source>A field of %1 voxels does not fit a grid of %2.</source>
         <translation>Um campo de %1 voxels não cabe numa grade de %2.</translation>
     </message>
+    <message>
+        <source>Cropped to voxels %1-%2 x %3-%4 x %5-%6 of %7 x %8 x %9.</source>
+        <translation>Recortado aos voxels %1-%2 x %3-%4 x %5-%6 de %7 x %8 x %9.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::VolumeIO</name>
@@ -1041,6 +1069,240 @@
     <message>
         <source>No plugins were found.</source>
         <translation>Nenhum plugin foi encontrado.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::ClippingPlanesPanel</name>
+    <message>
+        <source>Clipping planes</source>
+        <translation>Planos de corte</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>The active plane&apos;s distance from the volume&apos;s centre along its normal (Ctrl+drag in the 3D view sweeps it)</source>
+        <translation>A distância do plano ativo ao centro do volume ao longo de sua normal (Ctrl+arrastar na vista 3D o varre)</translation>
+    </message>
+    <message>
+        <source>Active plane at:</source>
+        <translation>Plano ativo em:</translation>
+    </message>
+    <message>
+        <source>Remove what any plane removes</source>
+        <translation>Remover o que qualquer plano remove</translation>
+    </message>
+    <message>
+        <source>Remove only what all planes remove (a wedge)</source>
+        <translation>Remover só o que todos os planos removem (uma cunha)</translation>
+    </message>
+    <message>
+        <source>Several planes: keep what every plane keeps, or cut out only the part every plane removes</source>
+        <translation>Vários planos: manter o que todos os planos mantêm, ou recortar só a parte que todos removem</translation>
+    </message>
+    <message>
+        <source>Planes:</source>
+        <translation>Planos:</translation>
+    </message>
+    <message>
+        <source>Add Plane</source>
+        <translation>Adicionar plano</translation>
+    </message>
+    <message>
+        <source>A plane through the centre facing you, its near half removed (or Shift+double-click in a slice view)</source>
+        <translation>Um plano pelo centro voltado para você, sua metade próxima removida (ou Shift+duplo clique numa vista de fatia)</translation>
+    </message>
+    <message>
+        <source>Move clipping plane</source>
+        <translation>Mover o plano de corte</translation>
+    </message>
+    <message>
+        <source>Clip only what all planes remove</source>
+        <translation>Cortar só o que todos os planos removem</translation>
+    </message>
+    <message>
+        <source>Clip what any plane removes</source>
+        <translation>Cortar o que qualquer plano remove</translation>
+    </message>
+    <message>
+        <source>Add a clipping plane</source>
+        <translation>Adicionar um plano de corte</translation>
+    </message>
+    <message>
+        <source>Plane %1</source>
+        <translation>Plano %1</translation>
+    </message>
+    <message>
+        <source>Make plane %1 the active one</source>
+        <translation>Tornar o plano %1 o ativo</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ligado</translation>
+    </message>
+    <message>
+        <source>inset</source>
+        <translation>miniatura</translation>
+    </message>
+    <message>
+        <source>Show the plane&apos;s slice over the 3D view</source>
+        <translation>Mostrar a fatia do plano sobre a vista 3D</translation>
+    </message>
+    <message>
+        <source>Flip</source>
+        <translation>Inverter</translation>
+    </message>
+    <message>
+        <source>Remove the other side</source>
+        <translation>Remover o outro lado</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Remover</translation>
+    </message>
+    <message>
+        <source>Make plane %1 active</source>
+        <translation>Tornar o plano %1 ativo</translation>
+    </message>
+    <message>
+        <source>Enable clipping plane %1</source>
+        <translation>Ativar o plano de corte %1</translation>
+    </message>
+    <message>
+        <source>Disable clipping plane %1</source>
+        <translation>Desativar o plano de corte %1</translation>
+    </message>
+    <message>
+        <source>Show plane %1&apos;s slice</source>
+        <translation>Mostrar a fatia do plano %1</translation>
+    </message>
+    <message>
+        <source>Hide plane %1&apos;s slice</source>
+        <translation>Ocultar a fatia do plano %1</translation>
+    </message>
+    <message>
+        <source>Flip clipping plane %1</source>
+        <translation>Inverter o plano de corte %1</translation>
+    </message>
+    <message>
+        <source>Remove clipping plane %1</source>
+        <translation>Remover o plano de corte %1</translation>
+    </message>
+    <message>
+        <source>Normal (%1, %2, %3), %4 mm from the centre</source>
+        <translation>Normal (%1, %2, %3), a %4 mm do centro</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::CropBoxPanel</name>
+    <message>
+        <source>Cropping</source>
+        <translation>Recorte</translation>
+    </message>
+    <message>
+        <source>Crop to a box</source>
+        <translation>Recortar a uma caixa</translation>
+    </message>
+    <message>
+        <source>Show only part of the volume; drag the box&apos;s handles in the 3D view to move its faces</source>
+        <translation>Mostrar só parte do volume; arraste as alças da caixa na vista 3D para mover suas faces</translation>
+    </message>
+    <message>
+        <source>Keep the inside</source>
+        <translation>Manter o interior</translation>
+    </message>
+    <message>
+        <source>Remove the inside</source>
+        <translation>Remover o interior</translation>
+    </message>
+    <message>
+        <source>Keep what lies in the box, or scoop the box out of the volume</source>
+        <translation>Manter o que está na caixa, ou retirar a caixa do volume</translation>
+    </message>
+    <message>
+        <source>voxels</source>
+        <translation>voxels</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>Voxels: the first and last voxel kept along each grid axis. mm: the faces&apos; distance from the grid&apos;s first face</source>
+        <translation>Voxels: o primeiro e o último voxel mantidos ao longo de cada eixo da grade. mm: a distância das faces à primeira face da grade</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>de</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>até</translation>
+    </message>
+    <message>
+        <source>x (columns):</source>
+        <translation>x (colunas):</translation>
+    </message>
+    <message>
+        <source>y (rows):</source>
+        <translation>y (linhas):</translation>
+    </message>
+    <message>
+        <source>z (slices):</source>
+        <translation>z (fatias):</translation>
+    </message>
+    <message>
+        <source>Whole volume</source>
+        <translation>Volume inteiro</translation>
+    </message>
+    <message>
+        <source>Put the box&apos;s faces back on the volume&apos;s</source>
+        <translation>Pôr as faces da caixa de volta nas do volume</translation>
+    </message>
+    <message>
+        <source>Crop to Box</source>
+        <translation>Recortar à caixa</translation>
+    </message>
+    <message>
+        <source>Replace the volume by the box&apos;s voxels: less memory, and what exports write (undoable)</source>
+        <translation>Substituir o volume pelos voxels da caixa: menos memória, e o que as exportações gravam (pode ser desfeito)</translation>
+    </message>
+    <message>
+        <source>Show the crop box</source>
+        <translation>Mostrar a caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Hide the crop box</source>
+        <translation>Ocultar a caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Keep the crop box&apos;s inside</source>
+        <translation>Manter o interior da caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Remove the crop box&apos;s inside</source>
+        <translation>Remover o interior da caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Crop box on the whole volume</source>
+        <translation>Caixa de recorte no volume inteiro</translation>
+    </message>
+    <message>
+        <source>Cropping the volume to the box</source>
+        <translation>Recortando o volume à caixa</translation>
+    </message>
+    <message>
+        <source>Crop to box</source>
+        <translation>Recortar à caixa</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Move the crop box</source>
+        <translation>Mover a caixa de recorte</translation>
     </message>
 </context>
 <context>
@@ -1265,6 +1527,85 @@
             <numerusform>%1 (+%n outro)</numerusform>
             <numerusform>%1 (+%n outros)</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>tfd::app::LightKitPanel</name>
+    <message>
+        <source>Lights</source>
+        <translation>Luzes</translation>
+    </message>
+    <message>
+        <source>Default (head light)</source>
+        <translation>Padrão (luz de cabeça)</translation>
+    </message>
+    <message>
+        <source>Studio (key, fill, back, head)</source>
+        <translation>Estúdio (principal, preenchimento, traseira, cabeça)</translation>
+    </message>
+    <message>
+        <source>Flat (even, matte)</source>
+        <translation>Plana (uniforme, fosca)</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Personalizada</translation>
+    </message>
+    <message>
+        <source>Preset:</source>
+        <translation>Predefinição:</translation>
+    </message>
+    <message>
+        <source>Lights follow the camera</source>
+        <translation>As luzes seguem a câmera</translation>
+    </message>
+    <message>
+        <source>On: key, fill and back lights turn with the view. Off: they stay fixed to the volume, which shows its other sides in shadow as it turns (the head light is always at the eye)</source>
+        <translation>Ligado: as luzes principal, de preenchimento e traseira giram com a vista. Desligado: ficam fixas no volume, que mostra seus outros lados na sombra ao girar (a luz de cabeça está sempre no olho)</translation>
+    </message>
+    <message>
+        <source>azimuth</source>
+        <translation>azimute</translation>
+    </message>
+    <message>
+        <source>elevation</source>
+        <translation>elevação</translation>
+    </message>
+    <message>
+        <source>intensity</source>
+        <translation>intensidade</translation>
+    </message>
+    <message>
+        <source>warmth</source>
+        <translation>calor</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Principal</translation>
+    </message>
+    <message>
+        <source>Fill</source>
+        <translation>Preenchimento</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Traseira</translation>
+    </message>
+    <message>
+        <source>Head</source>
+        <translation>Cabeça</translation>
+    </message>
+    <message>
+        <source>0: cool (blue-white), 0.5: white, 1: warm (yellow-white)</source>
+        <translation>0: fria (branco-azulada), 0,5: branca, 1: quente (branco-amarelada)</translation>
+    </message>
+    <message>
+        <source>Change the lights</source>
+        <translation>Alterar as luzes</translation>
+    </message>
+    <message>
+        <source>Light preset: %1</source>
+        <translation>Predefinição de luzes: %1</translation>
     </message>
 </context>
 <context>
@@ -1542,18 +1883,16 @@
         <source>Size (width, height):</source>
         <translation>Tamanho (largura, altura):</translation>
     </message>
+    <message>
+        <source>Sweep of the crop box&apos;s top face</source>
+        <translation>Varredura da face superior da caixa de recorte</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::MprPanel</name>
     <message>
         <source>Window / level: right-drag in a view, or</source>
         <translation>Janela / nível: arraste com o botão direito numa vista, ou</translation>
-    </message>
-    <message>
-        <source>Click: move the crosshair. Wheel: next slice.
-Double-click: clipping plane here.</source>
-        <translation>Clique: move a mira. Roda: próxima fatia.
-Clique duplo: plano de corte aqui.</translation>
     </message>
     <message>
         <source>%1 (C %2, W %3)</source>
@@ -1594,6 +1933,12 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Slab thickness along each view&apos;s slice direction</source>
         <translation>Espessura da placa na direção dos cortes de cada vista</translation>
+    </message>
+    <message>
+        <source>Click: move the crosshair. Wheel: next slice.
+Double-click: clipping plane here (Shift: another one).</source>
+        <translation>Clique: mover a mira. Roda: próxima fatia.
+Duplo clique: plano de corte aqui (Shift: outro).</translation>
     </message>
 </context>
 <context>
@@ -1745,18 +2090,6 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Sombreamento de Blinn-Phong</translation>
     </message>
     <message>
-        <source>At the viewer</source>
-        <translation>No observador</translation>
-    </message>
-    <message>
-        <source>Fixed above left (turns with the volume)</source>
-        <translation>Fixa acima à esquerda (gira com o volume)</translation>
-    </message>
-    <message>
-        <source>Light:</source>
-        <translation>Luz:</translation>
-    </message>
-    <message>
         <source>Ambient:</source>
         <translation>Ambiente:</translation>
     </message>
@@ -1844,6 +2177,14 @@ Clique duplo: plano de corte aqui.</translation>
         <source>Projection:</source>
         <translation>Projeção:</translation>
     </message>
+    <message>
+        <source>Change the rendering</source>
+        <translation>Alterar a renderização</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Alterar %1</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::SessionController</name>
@@ -1907,6 +2248,10 @@ Clique duplo: plano de corte aqui.</translation>
         <source>TF Designer sessions (*.tfds)</source>
         <translation>Sessões do TF Designer (*.tfds)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::SliceView</name>
@@ -1933,6 +2278,10 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>mean</source>
         <translation>média</translation>
+    </message>
+    <message>
+        <source>Add a clipping plane at the %1 slice</source>
+        <translation>Adicionar um plano de corte na fatia %1</translation>
     </message>
 </context>
 <context>
@@ -2020,6 +2369,38 @@ Clique duplo: plano de corte aqui.</translation>
         <source>P&amp;erspective Projection</source>
         <translation>Projeção em p&amp;erspectiva</translation>
     </message>
+    <message>
+        <source>Crop &amp;Box</source>
+        <translation>Caixa de &amp;recorte</translation>
+    </message>
+    <message>
+        <source>Show part of the volume: drag the box&apos;s handles in the view, or set its faces in the Rendering dock</source>
+        <translation>Mostrar parte do volume: arraste as alças da caixa na vista, ou defina suas faces no painel Renderização</translation>
+    </message>
+    <message>
+        <source>Show the crop box</source>
+        <translation>Mostrar a caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Hide the crop box</source>
+        <translation>Ocultar a caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Shading on</source>
+        <translation>Sombreamento ligado</translation>
+    </message>
+    <message>
+        <source>Shading off</source>
+        <translation>Sombreamento desligado</translation>
+    </message>
+    <message>
+        <source>Pre-integration on</source>
+        <translation>Pré-integração ligada</translation>
+    </message>
+    <message>
+        <source>Pre-integration off</source>
+        <translation>Pré-integração desligada</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::VolumeOpener</name>
@@ -2096,16 +2477,8 @@ Clique duplo: plano de corte aqui.</translation>
         <translation>Deslocar plano de corte</translation>
     </message>
     <message>
-        <source>The clipping plane&apos;s slice: hover to probe a voxel, click to raise its opacity</source>
-        <translation>A fatia do plano de corte: passe o mouse para sondar um voxel, clique para aumentar sua opacidade</translation>
-    </message>
-    <message>
         <source>value %1</source>
         <translation>valor %1</translation>
-    </message>
-    <message>
-        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it</source>
-        <translation>Arrastar com o botão esquerdo: girar · Botão do meio ou Shift+esquerdo: deslocar · Botão direito ou roda: zoom · Ctrl+esquerdo: mover o plano de corte · Ctrl+Shift+esquerdo: girá-lo</translation>
     </message>
     <message>
         <source>Turn clipping plane</source>
@@ -2118,6 +2491,18 @@ Clique duplo: plano de corte aqui.</translation>
     <message>
         <source>Colouring every voxel of the map TF</source>
         <translation>Colorindo cada voxel da FT de mapa</translation>
+    </message>
+    <message>
+        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it · drag a crop box handle: move that face</source>
+        <translation>Arrastar com o esquerdo: girar · Meio ou Shift+esquerdo: deslocar · Direito ou roda: zoom · Ctrl+esquerdo: varrer o plano de corte · Ctrl+Shift+esquerdo: girá-lo · arrastar uma alça da caixa de recorte: mover essa face</translation>
+    </message>
+    <message>
+        <source>Move a face of the crop box</source>
+        <translation>Mover uma face da caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Clipping plane %1&apos;s slice: hover to probe a voxel, click to raise its opacity</source>
+        <translation>Fatia do plano de corte %1: passe o cursor para sondar um voxel, clique para aumentar sua opacidade</translation>
     </message>
 </context>
 <context>

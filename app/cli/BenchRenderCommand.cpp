@@ -1,5 +1,6 @@
 #include "BenchRenderCommand.h"
 #include "CliOutput.h"
+#include "CutOptions.h"
 
 #include "render/LevelOfDetail.h"
 #include "render/OffscreenRenderer.h"
@@ -41,6 +42,8 @@ struct BenchOptions {
     QString mode;  // pre-integration: post, simplified, full
     tfd::gl::RenderSettings settings;
     bool interactive = false;  // frames adapt as the view's do while the user drags
+    std::optional<CropRequest> crop;
+    tfd::ClippingPlanes planes;
     bool json = false;
 };
 
@@ -71,8 +74,19 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
     const QCommandLineOption jsonOption(QStringLiteral("json"), text("One JSON object on stdout."));
     const QCommandLineOption blendOption(QStringLiteral("blend"), text("composite, mip, minip or average (projections: 1D TFs, the ray caster)."),
                                          QStringLiteral("MODE"), QStringLiteral("composite"));
+    const QCommandLineOption cropOption(QStringLiteral("crop"), text("Keep only the voxels x0..x1, y0..y1, z0..z1 (indices, inclusive)."),
+                                        QStringLiteral("x0,x1,y0,y1,z0,z1"));
+    const QCommandLineOption cropOutsideOption(QStringLiteral("crop-outside"), text("Scoop the --crop box out instead of keeping it."));
+    const QCommandLineOption planeOption(QStringLiteral("plane"),
+                                         text("A clipping plane: a point (mm from the volume's centre) and the normal towards the side removed."),
+                                         QStringLiteral("x,y,z,nx,ny,nz"));
+    const QCommandLineOption lightsOption(QStringLiteral("lights"), text("The light kit: default, studio or flat."), QStringLiteral("preset"),
+                                          QStringLiteral("default"));
+    const QCommandLineOption planesRemoveOption(QStringLiteral("planes-remove"), text("any (default) or all: which voxels the planes remove."),
+                                                QStringLiteral("any|all"), QStringLiteral("any"));
     parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
-                       interactiveOption, noSkipOption, jsonOption, blendOption});
+                       interactiveOption, noSkipOption, jsonOption, blendOption, cropOption, cropOutsideOption, planeOption, planesRemoveOption,
+                       lightsOption});
     auto usage = [&](const QString& message) -> std::optional<BenchOptions> {
         err() << message << Qt::endl;
         status = 2;
@@ -114,6 +128,20 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                                                                : tfd::gl::PreIntegrationMode::Full;
     s.emptySpaceSkipping = !parser.isSet(noSkipOption);
     s.blend = *blend;
+    const auto lights = tfd::Lighting::presetFromName(parser.value(lightsOption));
+    if (!lights) return usage(text("--lights is default, studio or flat, not \"%1\".").arg(parser.value(lightsOption)));
+    s.lighting = tfd::Lighting::preset(*lights);
+    if (parser.isSet(cropOption)) {
+        QString error;
+        o.crop = parseCrop(parser.value(cropOption), parser.isSet(cropOutsideOption), &error);
+        if (!o.crop) return usage(error);
+    }
+    {
+        QString error;
+        const auto planes = parsePlanes(parser.values(planeOption), parser.value(planesRemoveOption), &error);
+        if (!planes) return usage(error);
+        o.planes = *planes;
+    }
     o.interactive = parser.isSet(interactiveOption);
     return o;
 }
@@ -256,6 +284,11 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                                            {"shading", s.shading},
                                            {"preintegration", o.mode},
                                            {"blend", tfd::blendModeName(s.blend)},
+                                           {"crop", o.crop ? QJsonValue(QJsonArray{o.crop->range[0], o.crop->range[1], o.crop->range[2],
+                                                                                   o.crop->range[3], o.crop->range[4], o.crop->range[5]})
+                                                           : QJsonValue()},
+                                           {"cropOutside", o.crop && o.crop->outside},
+                                           {"planes", o.planes.enabledCount()},
                                            {"msPerFrame", t.msPerFrame},
                                            {"fps", t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0},
                                            {"slices", t.slices},
@@ -347,6 +380,15 @@ int commandBenchRender(const QStringList& arguments) {
     tfd::ViewState view;
     view.camera.elevation = 0.f;
     view.camera.azimuth = 0.f;
+    if (o.crop) {
+        const auto box = cropBoxFor(*o.crop, volume->dimensions(), &error);
+        if (!box) {
+            err() << error << Qt::endl;
+            return 2;
+        }
+        view.crop = *box;
+    }
+    view.clipping = o.planes;
     Timings t;
     QElapsedTimer timer;
     gl.begin(o.size);

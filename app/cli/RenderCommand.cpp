@@ -77,6 +77,29 @@ std::optional<Scene> loadScene(const RenderArguments& a, int* code) {
         return std::nullopt;
     }
     scene.options.blend = *blend;
+    if (a.crop) {
+        const auto box = cropBoxFor(*a.crop, scene.volume->dimensions(), &error);
+        if (!box) {
+            err() << error << Qt::endl;
+            *code = 2;
+            return std::nullopt;
+        }
+        scene.view.crop = *box;
+    }
+    const auto planes = parsePlanes(a.planes, a.planesRemove, &error);
+    if (!planes) {
+        err() << error << Qt::endl;
+        *code = 2;
+        return std::nullopt;
+    }
+    scene.view.clipping = *planes;
+    const auto lights = tfd::Lighting::presetFromName(a.lights);
+    if (!lights) {
+        err() << text("--lights is default, studio or flat, not \"%1\".").arg(a.lights) << Qt::endl;
+        *code = 2;
+        return std::nullopt;
+    }
+    scene.options.lighting = tfd::Lighting::preset(*lights);
     return scene;
 }
 
@@ -118,7 +141,7 @@ int commandMovie(const RenderArguments& a) {
     }
     const auto motion = tfd::Movie::motionByName(a.motion);
     if (!motion || *motion == tfd::MovieMotion::HistoryWalk) {
-        err() << text("--motion is azimuth, elevation or clip (a walk through history nodes is in the app's File > Export Movie).") << Qt::endl;
+        err() << text("--motion is azimuth, elevation, clip or crop (a walk through history nodes is in the app's File > Export Movie).") << Qt::endl;
         return 2;
     }
     if (a.frames < 1 || a.frames > 100000 || a.framesPerSecond < 1 || a.framesPerSecond > 240) {

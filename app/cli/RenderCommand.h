@@ -3,6 +3,8 @@
 // (no GL context needed), with the camera, size, step and shading given; and the same scene
 // handed to ParaView.
 
+#include "CutOptions.h"
+
 #include <QString>
 
 #include <functional>
@@ -18,8 +20,12 @@ struct RenderArguments {
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;
     bool shading = false, preIntegrated = true, fullPreIntegration = false;
-    bool legend = false;                          // a colour legend in data units at the right edge
-    QString blend = QStringLiteral("composite");  // composite, mip, minip or average
+    bool legend = false;                           // a colour legend in data units at the right edge
+    QString blend = QStringLiteral("composite");   // composite, mip, minip or average
+    std::optional<CropRequest> crop;               // --crop (and --crop-outside)
+    QStringList planes;                            // --plane x,y,z,nx,ny,nz, each
+    QString planesRemove = QStringLiteral("any");  // --planes-remove any|all
+    QString lights = QStringLiteral("default");    // --lights default|studio|flat
     // movie
     int frames = 120, framesPerSecond = 30;
     double degrees = 360.0;

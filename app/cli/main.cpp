@@ -89,6 +89,8 @@ QString builtinHelp() {
         "                series from one scan with {index} or {number} in OUT\n"
         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
         "         [--step S] [--shading] [--no-preintegration | --full-preintegration] [--blend mip|minip|average] [--legend]\n"
+        "         [--crop x0,x1,y0,y1,z0,z1 [--crop-outside]] [--plane x,y,z,nx,ny,nz ...] [--planes-remove any|all]\n"
+        "         [--lights default|studio|flat]\n"
         "                one image through the CPU reference renderer (any TF kind a loaded\n"
         "                plugin provides)\n"
         "  export-paraview [PATH] [--tf TF] -o FOLDER [--size WxH] [--azimuth A] [--elevation E]\n"
@@ -97,8 +99,8 @@ QString builtinHelp() {
         "                JSON and render.py, which pvpython, pvbatch and mpiexec pvbatch run to draw\n"
         "                the same view in ParaView\n"
         "  movie [PATH] [--tf TF] -o out.mp4|out.webm|frames/ [--frames N] [--fps F]\n"
-        "         [--motion azimuth|elevation|clip] [--degrees D] [--size WxH] [--legend] [--shading]\n"
-        "                a turntable or a clipping-plane sweep, encoded with FFmpeg (H.264, VP9) or as\n"
+        "         [--motion azimuth|elevation|clip|crop] [--degrees D] [--size WxH] [--legend] [--shading]\n"
+        "                a turntable, a clipping-plane sweep or a crop-box sweep, encoded with FFmpeg (H.264, VP9) or as\n"
         "                numbered PNGs\n"
         "  bench-render [--volume PATH] [--tf TF] [--backend raycast|slicer] ... (--help for all)\n"
         "                GL frame times on a turning camera (needs a display)\n"
@@ -218,7 +220,8 @@ struct BuiltinOptions {
     QCommandLineOption legend{QStringLiteral("legend"), text("Paint a colour legend in data units at the right edge (render, movie).")};
     QCommandLineOption frames{QStringLiteral("frames"), text("Frames of the movie (movie)."), QStringLiteral("N"), QStringLiteral("120")};
     QCommandLineOption fps{QStringLiteral("fps"), text("Frames per second (movie)."), QStringLiteral("F"), QStringLiteral("30")};
-    QCommandLineOption motion{QStringLiteral("motion"), text("azimuth, elevation (turntables) or clip (a clipping-plane sweep) (movie)."),
+    QCommandLineOption motion{QStringLiteral("motion"),
+                              text("azimuth, elevation (turntables), clip (a clipping-plane sweep) or crop (the crop box's top face down) (movie)."),
                               QStringLiteral("name"), QStringLiteral("azimuth")};
     QCommandLineOption degrees{QStringLiteral("degrees"), text("The turn over the whole movie (movie)."), QStringLiteral("D"), QStringLiteral("360")};
     QCommandLineOption reduce{
@@ -232,10 +235,25 @@ struct BuiltinOptions {
     QCommandLineOption blend{QStringLiteral("blend"),
                              text("composite (default), mip, minip or average: a projection of the value with the 1D TF's colour (render, movie)."),
                              QStringLiteral("mode"), QStringLiteral("composite")};
+    QCommandLineOption crop{QStringLiteral("crop"),
+                            text("Keep only the voxels x0..x1, y0..y1, z0..z1 (indices, inclusive) (render, movie, export-paraview)."),
+                            QStringLiteral("x0,x1,y0,y1,z0,z1")};
+    QCommandLineOption cropOutside{QStringLiteral("crop-outside"), text("Scoop the --crop box out instead of keeping it.")};
+    QCommandLineOption plane{QStringLiteral("plane"),
+                             text("A clipping plane: a point on it (mm from the volume's centre) and the normal towards the side removed; up "
+                                  "to six (render, movie, export-paraview)."),
+                             QStringLiteral("x,y,z,nx,ny,nz")};
+    QCommandLineOption lights{QStringLiteral("lights"),
+                              text("The light kit: default (a head light), studio (key, fill, back, head) or flat (render, movie, export-paraview)."),
+                              QStringLiteral("preset"), QStringLiteral("default")};
+    QCommandLineOption planesRemove{QStringLiteral("planes-remove"),
+                                    text("any: a voxel goes when any --plane removes it (default); all: only when every one does (a wedge)."),
+                                    QStringLiteral("any|all"), QStringLiteral("any")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json,      memory, range,   format, output,  series,    raw,    all,    volume, map,    tf,      size,   azimuth,
-                           elevation, step,   shading, noPre,  fullPre, reference, legend, frames, fps,    motion, degrees, reduce, blend});
+        parser.addOptions({json,   memory,  range,     format, output,  series,      raw,     all,          volume, map,    tf,
+                           size,   azimuth, elevation, step,   shading, noPre,       fullPre, reference,    legend, frames, fps,
+                           motion, degrees, reduce,    blend,  crop,    cropOutside, plane,   planesRemove, lights});
     }
 };
 
@@ -276,6 +294,19 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.preIntegrated = !parser.isSet(o.noPre);
     r.fullPreIntegration = parser.isSet(o.fullPre);
     r.blend = parser.value(o.blend);
+    if (parser.isSet(o.crop)) {
+        r.crop = cli::parseCrop(parser.value(o.crop), parser.isSet(o.cropOutside), &error);
+        if (!r.crop) {
+            err() << error << Qt::endl;
+            return 2;
+        }
+    } else if (parser.isSet(o.cropOutside)) {
+        err() << text("--crop-outside needs --crop x0,x1,y0,y1,z0,z1.") << Qt::endl;
+        return 2;
+    }
+    r.planes = parser.values(o.plane);
+    r.planesRemove = parser.value(o.planesRemove);
+    r.lights = parser.value(o.lights);
     r.legend = parser.isSet(o.legend);
     bool okF = false, okR = false, okD = false;
     r.frames = parser.value(o.frames).toInt(&okF);

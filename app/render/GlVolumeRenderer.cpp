@@ -13,6 +13,35 @@ namespace tfd::gl {
 
 QString backendName(Backend backend) { return backend == Backend::Slicer ? QStringLiteral("slicer") : QStringLiteral("raycast"); }
 
+QJsonObject settingsToJson(const RenderSettings& s) {
+    static const char* const modes[3] = {"post", "simplified", "full"};
+    return {{"backend", backendName(s.backend)},
+            {"step", s.stepVoxels},
+            {"classification", QLatin1String(modes[int(s.preIntegration)])},
+            {"shading", s.shading},
+            {"lighting", s.lighting.toJson()},
+            {"skipping", s.emptySpaceSkipping},
+            {"jitter", s.jitter},
+            {"blend", blendModeName(s.blend)}};
+}
+
+RenderSettings settingsFromJson(const QJsonObject& j, const RenderSettings& fallback) {
+    RenderSettings s = fallback;
+    if (const auto b = backendFromName(j.value("backend").toString())) s.backend = *b;
+    const double step = j.value("step").toDouble(double(s.stepVoxels));
+    if (std::isfinite(step)) s.stepVoxels = std::clamp(float(step), 0.05f, 8.f);
+    const QString mode = j.value("classification").toString();
+    if (mode == QLatin1String("post")) s.preIntegration = PreIntegrationMode::Post;
+    if (mode == QLatin1String("simplified")) s.preIntegration = PreIntegrationMode::Simplified;
+    if (mode == QLatin1String("full")) s.preIntegration = PreIntegrationMode::Full;
+    s.shading = j.value("shading").toBool(s.shading);
+    if (j.value("lighting").isObject()) s.lighting = Lighting::fromJson(j.value("lighting").toObject());
+    s.emptySpaceSkipping = j.value("skipping").toBool(s.emptySpaceSkipping);
+    s.jitter = j.value("jitter").toBool(s.jitter);
+    if (const auto blend = blendModeFromName(j.value("blend").toString())) s.blend = *blend;
+    return s;
+}
+
 std::optional<Backend> backendFromName(const QString& name) {
     if (name == QLatin1String("raycast")) return Backend::RayCast;
     if (name == QLatin1String("slicer")) return Backend::Slicer;
@@ -662,8 +691,6 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("diffuseK", s.lighting.diffuse);
     program.setUniformValue("specularK", s.lighting.specular);
     program.setUniformValue("shininess", s.lighting.shininess);
-    program.setUniformValue("headlight", s.lighting.headlight);
-    program.setUniformValue("lightDir", s.lighting.direction.normalized());
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
@@ -727,6 +754,36 @@ void GlVolumeRenderer::bindScratch(QSize pixels) {
     glBindFramebuffer(GL_FRAMEBUFFER, m_accumFbo);
 }
 
+void GlVolumeRenderer::setViewUniforms(QOpenGLShaderProgram& program, const ViewState& view, const RenderSettings& s) const {
+    // The light kit for this camera.
+    const std::vector<Lighting::Resolved> lights = s.lighting.resolve(view.camera.rotationMatrix());
+    std::array<QVector3D, 4> directions{}, colours{};
+    std::array<GLint, 4> atEye{};
+    const int lightCount = std::min<int>(int(lights.size()), 4);
+    for (int i = 0; i < lightCount; ++i) {
+        directions[std::size_t(i)] = lights[std::size_t(i)].toLight;
+        colours[std::size_t(i)] = lights[std::size_t(i)].colour;
+        atEye[std::size_t(i)] = lights[std::size_t(i)].atEye;
+    }
+    program.setUniformValue("lightCount", lightCount);
+    program.setUniformValueArray("lightDirs", directions.data(), 4);
+    program.setUniformValueArray("lightColours", colours.data(), 4);
+    program.setUniformValueArray("lightAtEye", atEye.data(), 4);
+    // The enabled planes only, so the shaders loop over what cuts.
+    std::array<QVector4D, ClippingPlanes::kMaxPlanes> planes{};
+    int count = 0;
+    for (const ClippingPlane& p : view.clipping.planes)
+        if (p.enabled && count < ClippingPlanes::kMaxPlanes) planes[std::size_t(count++)] = QVector4D(p.normal.normalized(), p.offset);
+    program.setUniformValue("planeCount", count);
+    program.setUniformValueArray("planes", planes.data(), ClippingPlanes::kMaxPlanes);
+    program.setUniformValue("planesAllRemove", view.clipping.combination == ClippingPlanes::Combination::AllRemove);
+    const CropBox crop = view.crop.normalised();
+    program.setUniformValue("cropEnabled", !crop.isTrivial());
+    program.setUniformValue("cropKeepInside", crop.keepInside);
+    program.setUniformValue("cropLower", crop.lowerMm(m_halfExtent));
+    program.setUniformValue("cropUpper", crop.upperMm(m_halfExtent));
+}
+
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
@@ -751,9 +808,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);
-    program.setUniformValue("clipEnabled", view.clip.enabled);
-    program.setUniformValue("clipNormal", view.clip.normal);
-    program.setUniformValue("clipOffset", view.clip.offset);
+    setViewUniforms(program, view, s);
     program.setUniformValue("jitter", s.jitter);
     if (blend == int(BlendMode::Maximum) || blend == int(BlendMode::Minimum)) program.setUniformValue("projectionStart", projectionStart(s.blend));
     if (m_blocks) {
@@ -783,9 +838,12 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
 
     // Proxy polygons: each slice plane (perpendicular to the view axis) cut with the box's edges,
     // the intersection points sorted around their centroid, triangulated as a fan. Back to front.
-    const QVector3D h = m_halfExtent;
+    // The box is the cropping box when it keeps its inside: no fragments outside it.
+    const CropBox crop = view.crop.normalised();
+    const bool cropped = !crop.isTrivial() && crop.keepInside;
+    const QVector3D lo = cropped ? crop.lowerMm(m_halfExtent) : -m_halfExtent, hi = cropped ? crop.upperMm(m_halfExtent) : m_halfExtent;
     std::array<QVector3D, 8> corners;
-    for (int i = 0; i < 8; ++i) corners[std::size_t(i)] = QVector3D(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+    for (int i = 0; i < 8; ++i) corners[std::size_t(i)] = QVector3D(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
     static constexpr int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
     std::array<float, 8> depth;
     float dmin = 1e30f, dmax = -1e30f;
@@ -842,9 +900,7 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     program.setUniformValue("perspective", perspective);
     program.setUniformValue("sliceMm", sliceMm);
     program.setUniformValue("sliceVoxels", step);
-    program.setUniformValue("clipEnabled", view.clip.enabled);
-    program.setUniformValue("clipNormal", view.clip.normal);
-    program.setUniformValue("clipOffset", view.clip.offset);
+    setViewUniforms(program, view, s);
     glBindVertexArray(m_sliceVao);
     glBindBuffer(GL_ARRAY_BUFFER, m_sliceVbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);

@@ -14,6 +14,7 @@
 #include "tfd/Volume.h"
 
 #include <QColor>
+#include <QJsonObject>
 #include <QOpenGLFunctions_3_3_Core>
 #include <QSize>
 #include <QString>
@@ -53,6 +54,11 @@ struct RenderSettings {
     BlendMode blend = BlendMode::Composite;
     bool operator==(const RenderSettings&) const = default;
 };
+
+// What a session keeps of the settings (back-end, sample distance, classification, shading,
+// lights, skipping, jitter, projection); fromJson starts from `fallback` for what is missing or wrong.
+QJsonObject settingsToJson(const RenderSettings& settings);
+RenderSettings settingsFromJson(const QJsonObject& json, const RenderSettings& fallback = {});
 
 // The CPU reference renderer's options for the same picture: the fallback without GL and the
 // tests' oracle.
@@ -149,6 +155,9 @@ private:
     void bindScratch(QSize pixels);
     int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
     void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
+    // The clipping planes, the cropping box and the light kit for the view's camera, as the
+    // shaders name them.
+    void setViewUniforms(QOpenGLShaderProgram& program, const ViewState& view, const RenderSettings& settings) const;
     GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data, GLint filter);
 
     bool m_ready = false;

@@ -2,16 +2,23 @@
 // empty-space skipping over a coarse block grid (SKIPPING: runs of blocks where the TF is
 // transparent are crossed in one step, as far as a distance map says they reach; the samples stay
 // on the same lattice, so the image is the same as without skipping) and an optional jittered start that turns slicing rings into fine noise. The clipping
-// plane cuts each ray's sample range once, before the loop.
+// planes and the cropping box cut each ray's sample range once, before the loop: planes that each
+// remove their side and a box that keeps its inside narrow the range (so the skipping and the loop
+// cover what is kept only); planes that remove only what all of them do (a wedge) and a box that
+// scoops its inside out leave holes of samples the loop steps over.
 in vec2 ndc;
 out vec4 fragColor;
 
 uniform mat4 invViewProj;
 uniform float stepMm;
 uniform float alphaExponent;   // sample distance in voxel lengths
-uniform bool clipEnabled;
-uniform vec3 clipNormal;
-uniform float clipOffset;
+uniform int planeCount;           // the enabled clipping planes: normal in xyz, offset in w
+uniform vec4 planes[6];
+uniform bool planesAllRemove;     // a voxel goes when every plane removes it (else: any plane)
+uniform bool cropEnabled;
+uniform bool cropKeepInside;
+uniform vec3 cropLower;          // the box, mm in the volume's centred frame
+uniform vec3 cropUpper;
 // One texel per block: the chessboard distance in blocks to the nearest block where the TF has
 // opacity in the block's range, / 255 (0: such a block).
 uniform sampler3D emptyDistanceTex;
@@ -54,6 +61,31 @@ void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inou
     front = u;
 }
 
+// A run of samples [h.x, h.y) left out of the ray's [kBegin, kEnd): at an end it shortens the
+// ray and returns no hole (1e30); in the middle it is returned as a hole.
+vec2 cutHole(vec2 h, inout float kBegin, inout float kEnd) {
+    if (!(h.x < h.y) || h.y <= kBegin || h.x >= kEnd) return vec2(1e30);
+    if (h.x <= kBegin) {
+        kBegin = h.y;
+        return vec2(1e30);
+    }
+    if (h.y >= kEnd) {
+        kEnd = h.x;
+        return vec2(1e30);
+    }
+    return h;
+}
+
+// The first sample at or after k outside both holes.
+float pastHoles(float k, vec2 a, vec2 b) {
+    k = k >= a.x && k < a.y ? a.y : k;
+    k = k >= b.x && k < b.y ? b.y : k;
+    return k >= a.x && k < a.y ? a.y : k;
+}
+
+// Where the run of samples from k ends: the ray's end or the next hole.
+float runEnd(float k, float kEnd, vec2 a, vec2 b) { return min(kEnd, min(k < a.x ? a.x : 1e30, k < b.x ? b.x : 1e30)); }
+
 void main() {
     vec4 n4 = invViewProj * vec4(ndc, -1.0, 1.0);
     vec4 f4 = invViewProj * vec4(ndc, 1.0, 1.0);
@@ -69,16 +101,47 @@ void main() {
     // Samples at t = base + k * stepMm for k in [kBegin, kEnd).
     float base = t0 + offset * stepMm;
     float kBegin = 0.0, kEnd = max(ceil((t1 - base) / stepMm), 0.0);
-    if (clipEnabled) {
-        // The removed half-space, dot(p, n) > offset, takes one end off the ray.
-        float dn = dot(dir, clipNormal), pn = dot(pNear, clipNormal);
+    // The sample range each removed half-space, dot(p, n) > offset, leaves: [lo, hi).
+    vec2 wedge = vec2(-1e30, 1e30);  // AllRemove: the samples every plane removes (a convex run)
+    for (int i = 0; i < planeCount; ++i) {
+        float dn = dot(dir, planes[i].xyz), pn = dot(pNear, planes[i].xyz);
+        vec2 removed;
         if (abs(dn) < 1e-9) {
-            if (pn > clipOffset) kEnd = 0.0;
+            removed = pn > planes[i].w ? vec2(-1e30, 1e30) : vec2(1e30);
         } else {
-            float k = ((clipOffset - pn) / dn - base) / stepMm;
-            if (dn > 0.0) kEnd = min(kEnd, floor(k) + 1.0);
-            else kBegin = max(kBegin, ceil(k));
+            float k = ((planes[i].w - pn) / dn - base) / stepMm;
+            removed = dn > 0.0 ? vec2(floor(k) + 1.0, 1e30) : vec2(-1e30, ceil(k));
         }
+        if (planesAllRemove) {
+            wedge = vec2(max(wedge.x, removed.x), min(wedge.y, removed.y));
+        } else {
+            // Any plane removes: each takes one end off the ray.
+            kBegin = removed.x <= -1e29 ? max(kBegin, removed.y) : kBegin;
+            kEnd = removed.y >= 1e29 ? min(kEnd, removed.x) : kEnd;
+        }
+    }
+    if (planeCount == 0 || !planesAllRemove) wedge = vec2(1e30);
+    // The samples inside the cropping box: kept alone, or a hole.
+    vec2 box = vec2(1e30);
+    if (cropEnabled) {
+        vec3 ca = (cropLower - pNear) / safeDir, cb = (cropUpper - pNear) / safeDir;
+        vec3 cmin = min(ca, cb), cmax = max(ca, cb);
+        float c0 = max(max(cmin.x, cmin.y), cmin.z), c1 = min(min(cmax.x, cmax.y), cmax.z);
+        float h0 = ceil((c0 - base) / stepMm), h1 = floor((c1 - base) / stepMm) + 1.0;
+        bool hit = c0 <= c1 && h0 < h1;
+        if (cropKeepInside) {
+            kBegin = hit ? max(kBegin, h0) : 0.0;
+            kEnd = hit ? min(kEnd, h1) : 0.0;
+        } else if (hit) {
+            box = vec2(h0, h1);
+        }
+    }
+    // A hole at either end shortens the ray; one in its middle stays a hole, which the loops step
+    // over. Trimming by one hole can bring the other to an end: three passes settle it.
+    vec2 holeA = vec2(1e30), holeB = vec2(1e30);
+    for (int pass = 0; pass < 3; ++pass) {
+        holeA = cutHole(box, kBegin, kEnd);
+        holeB = cutHole(wedge, kBegin, kEnd);
     }
     vec3 toTex = 1.0 / (2.0 * halfExtent);
     vec3 tcBase = (pNear + dir * base + halfExtent) * toTex;
@@ -89,16 +152,24 @@ void main() {
     // opacity over the background, as the CPU reference does (CpuRenderer.cpp, projectTable1D).
     // No skipping (a transparent block may hold the maximum) and no early termination.
     float best = BLEND == 3 ? 0.0 : projectionStart;
-    float taken = max(kEnd - kBegin, 0.0);
+    float taken = max(kEnd - kBegin, 0.0);  // less the holes' samples (no hole: both 1e30)
+    taken -= max(min(holeA.y, kEnd) - holeA.x, 0.0) + max(min(holeB.y, kEnd) - holeB.x, 0.0);
+    // (Overlapping holes: their overlap counted twice.)
+    taken += max(min(min(holeA.y, holeB.y), kEnd) - max(holeA.x, holeB.x), 0.0);
     // Four samples per iteration, as the compositing loop takes three: a software rasteriser pays
-    // the loop's bookkeeping per iteration. Samples past the ray's end repeat its last one, which
-    // changes no maximum or minimum; the average counts only the ones inside.
-    float last = kEnd - 1.0;
+    // the loop's bookkeeping per iteration. Samples past the ray's end (or the cropping hole's
+    // start) repeat the last one before it, which changes no maximum or minimum; the average
+    // counts only the ones inside.
 #if BLEND == 1 || BLEND == 2
     vec3 projectionBlockStep = tcStep * blockScale;
     vec3 projectionPerBlock = 1.0 / mix(projectionBlockStep, vec3(1e-12), lessThan(abs(projectionBlockStep), vec3(1e-12)));
 #endif
     for (float k = kBegin; k < kEnd; k += 4.0) {
+        // Out of the holes (the scooped box, the planes' wedge); this iteration's samples stay in
+        // the run before the next one.
+        k = pastHoles(k, holeA, holeB);
+        float segEnd = runEnd(k, kEnd, holeA, holeB);
+        float segLast = segEnd - 1.0;
 #if BLEND == 1 || BLEND == 2
         // Every sample in a block lies in the block's value range, so a block whose highest value
         // (MIP; lowest, MinIP) cannot beat the ray's extreme so far is left at once: the ray goes
@@ -114,19 +185,20 @@ void main() {
 #endif
         vec3 leave = max((block - cell) * projectionPerBlock, (block + 1.0 - cell) * projectionPerBlock);
         float exitStep = max(ceil(min(min(leave.x, leave.y), leave.z) - 1e-3), 0.0);
-        k = useless ? min(k + exitStep, last) : k;
+        k = useless ? min(k + exitStep, segLast) : k;
 #endif
         float u0 = tableCoordAt(tcBase + k * tcStep);
-        float u1 = tableCoordAt(tcBase + min(k + 1.0, last) * tcStep);
-        float u2 = tableCoordAt(tcBase + min(k + 2.0, last) * tcStep);
-        float u3 = tableCoordAt(tcBase + min(k + 3.0, last) * tcStep);
+        float u1 = tableCoordAt(tcBase + min(k + 1.0, segLast) * tcStep);
+        float u2 = tableCoordAt(tcBase + min(k + 2.0, segLast) * tcStep);
+        float u3 = tableCoordAt(tcBase + min(k + 3.0, segLast) * tcStep);
 #if BLEND == 1
         best = max(best, max(max(u0, u1), max(u2, u3)));
 #elif BLEND == 2
         best = min(best, min(min(u0, u1), min(u2, u3)));
 #else
-        best += u0 + (k + 1.0 < kEnd ? u1 : 0.0) + (k + 2.0 < kEnd ? u2 : 0.0) + (k + 3.0 < kEnd ? u3 : 0.0);
+        best += u0 + (k + 1.0 < segEnd ? u1 : 0.0) + (k + 2.0 < segEnd ? u2 : 0.0) + (k + 3.0 < segEnd ? u3 : 0.0);
 #endif
+        k = min(k, segEnd - 4.0);  // the next iteration starts at the run's end at the latest
     }
     vec4 projected = taken > 0.0 ? tableAt(tfTex, BLEND == 3 ? best / taken : best) : vec4(0.0);
     fragColor = vec4(clamp(projected.rgb * projected.a + (1.0 - projected.a) * background, 0.0, 1.0), 1.0);
@@ -152,6 +224,17 @@ void main() {
     vec3 perBlock = 1.0 / mix(blockStep, vec3(1e-12), lessThan(abs(blockStep), vec3(1e-12)));
 #endif
     for (float k = kBegin; k < kEnd; k += 1.0) {
+        // Past a hole, the ray starts over: the first sample after it has no front, as the ray's
+        // first sample (the CPU reference's reset).
+        float resumed = pastHoles(k, holeA, holeB);
+        bool restart = resumed != k;
+        k = resumed;
+#if FRONT_KNOWN
+        front = restart ? tableCoordAt(tcBase + k * tcStep) : front;
+#else
+        front = restart ? -1.0 : front;
+#endif
+        float segEnd = runEnd(k, kEnd, holeA, holeB);
 #if SKIPPING
         // Every block within d - 1 blocks of this sample's block is empty (d: emptyDistanceTex, the
         // chessboard distance to the nearest occupied block), so the samples before the ray
@@ -166,16 +249,16 @@ void main() {
         float d = texelFetch(emptyDistanceTex, ivec3(block), 0).r * 255.0;
         vec3 leave = max((block - (d - 1.0) - cell) * perBlock, (block + d - cell) * perBlock);
         float jump = max(ceil(min(min(leave.x, leave.y), leave.z) - 1e-3) - 1.0, 0.0);
-        k = d > 0.5 ? min(k + jump, kEnd - 1.0) : k;
+        k = d > 0.5 ? min(k + jump, segEnd - 1.0) : k;
 #endif
         // Three samples per iteration: a software rasteriser pays the loop's bookkeeping (masks,
         // the exit test) per iteration, so this is 15-20 % faster than one sample per iteration
         // on llvmpipe (four measured the same as three). The second and third are taken only
         // inside the ray and before it is opaque, so the image is the one-sample loop's.
         march(tcBase + k * tcStep, true, dir, acc, front, counted);
-        march(tcBase + (k + 1.0) * tcStep, k + 1.0 < kEnd && acc.a < 0.995, dir, acc, front, counted);
-        march(tcBase + (k + 2.0) * tcStep, k + 2.0 < kEnd && acc.a < 0.995, dir, acc, front, counted);
-        k += 2.0;
+        march(tcBase + (k + 1.0) * tcStep, k + 1.0 < segEnd && acc.a < 0.995, dir, acc, front, counted);
+        march(tcBase + (k + 2.0) * tcStep, k + 2.0 < segEnd && acc.a < 0.995, dir, acc, front, counted);
+        k = min(k + 2.0, segEnd - 1.0);  // the next iteration starts at the run's end at the latest
         if (acc.a >= 0.995) break;
     }
 #if COUNT_SAMPLES

@@ -10,11 +10,22 @@ uniform vec3 forward;        // unit view axis, volume frame
 uniform bool perspective;
 uniform float sliceMm;       // distance between slices along the view axis
 uniform float sliceVoxels;   // the same, in voxel lengths
-uniform bool clipEnabled;
-uniform vec3 clipNormal;
-uniform float clipOffset;
+uniform int planeCount;      // the enabled clipping planes: normal in xyz, offset in w
+uniform vec4 planes[6];
+uniform bool planesAllRemove;
+uniform bool cropEnabled;
+uniform bool cropKeepInside;
+uniform vec3 cropLower;      // the cropping box, mm in the volume's centred frame
+uniform vec3 cropUpper;
 
-bool clipped(vec3 p) { return clipEnabled && dot(p, clipNormal) > clipOffset; }
+// Removed by the clipping planes or the cropping box (ViewState::removes).
+bool clipped(vec3 p) {
+    int removing = 0;
+    for (int i = 0; i < planeCount; ++i) removing += dot(p, planes[i].xyz) > planes[i].w ? 1 : 0;
+    bool byPlanes = planesAllRemove ? planeCount > 0 && removing == planeCount : removing > 0;
+    bool inBox = all(greaterThanEqual(p, cropLower)) && all(lessThanEqual(p, cropUpper));
+    return byPlanes || (cropEnabled && inBox != cropKeepInside);
+}
 
 void main() {
     vec3 p = volumePos;

@@ -22,8 +22,10 @@ uniform float ambient;
 uniform float diffuseK;
 uniform float specularK;
 uniform float shininess;
-uniform bool headlight;
-uniform vec3 lightDir;         // towards the light, volume frame, unit (when not a headlight)
+uniform int lightCount;        // the light kit's enabled lights (Lighting::resolve)
+uniform vec3 lightDirs[4];     // towards each light, volume frame, unit (unless at the eye)
+uniform vec3 lightColours[4];  // intensity times warmth colour
+uniform bool lightAtEye[4];    // the head light: from the eye
 uniform sampler2D cumTex;      // N x 1: running integrals of tau*r, tau*g, tau*b, tau (simplified)
 uniform sampler2D fullTex;     // N x N: premultiplied slab colour and opacity, row = front entry
 uniform sampler3D coordTex;    // grid: x, y, foreground flag; sphere: (x, y, z + 1) / 2
@@ -140,9 +142,12 @@ vec4 shade(vec4 c, vec3 tc, vec3 toEye) {
 #endif
     vec3 n = g / len;
     if (dot(n, toEye) < 0.0) n = -n;
-    vec3 toLight = headlight ? toEye : lightDir;
-    float diffuse = max(dot(n, toLight), 0.0);
-    float specular = specularK * pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess);
-    return vec4(c.rgb * (ambient + diffuseK * diffuse) + specular * c.a, c.a);
+    vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+    for (int i = 0; i < lightCount; ++i) {
+        vec3 toLight = lightAtEye[i] ? toEye : lightDirs[i];
+        diffuse += lightColours[i] * max(dot(n, toLight), 0.0);
+        specular += lightColours[i] * pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess);
+    }
+    return vec4(c.rgb * (ambient + diffuseK * diffuse) + specularK * specular * c.a, c.a);
 }
 #endif

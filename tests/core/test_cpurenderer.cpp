@@ -69,14 +69,73 @@ private slots:
         RenderOptions o;
         o.size = {32, 32};
         ViewState view = frontOrtho();
-        view.clip.enabled = true;
-        view.clip.normal = QVector3D(0, -1, 0);  // everything facing the camera (anterior, -y) ...
-        view.clip.offset = -100.f;               // ... is beyond the plane: all removed
+        view.clip().enabled = true;
+        view.clip().normal = QVector3D(0, -1, 0);  // everything facing the camera (anterior, -y) ...
+        view.clip().offset = -100.f;               // ... is beyond the plane: all removed
         const QImage img = renderVolume(*v, constantTf(1.f), view, o);
         QCOMPARE(img.pixelColor(16, 16), o.background);
-        view.clip.offset = 0.f;  // half removed: the back half still renders
+        view.clip().offset = 0.f;  // half removed: the back half still renders
         const QImage half = renderVolume(*v, constantTf(1.f, {1, 0, 0, 0}), view, o);
         QCOMPARE(half.pixelColor(16, 16).red(), 255);
+    }
+
+    // Two planes, seen from the front: removing what either removes leaves a quadrant; removing
+    // only what both remove cuts that quadrant out (a wedge) and leaves the rest.
+    void twoPlanesKeepAQuadrantOrCutOneOut() {
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {32, 32};
+        o.background = Qt::black;
+        ViewState view = frontOrtho();
+        ClippingPlane right, up;
+        right.enabled = up.enabled = true;
+        right.normal = QVector3D(1, 0, 0);  // removes x > 0
+        up.normal = QVector3D(0, 0, 1);     // removes z > 0 (up on the screen)
+        view.clipping.planes = {right, up};
+        const TransferFunction1D tf = constantTf(1.f);
+        const QImage any = renderVolume(*v, tf, view, o);
+        view.clipping.combination = ClippingPlanes::Combination::AllRemove;
+        const QImage all = renderVolume(*v, tf, view, o);
+        // From the front (anterior, -y), +x (the patient's left) is on the viewer's right.
+        const QPoint upperRight(24, 8), upperLeft(8, 8), lowerLeft(8, 24), lowerRight(24, 24);
+        QCOMPARE(any.pixelColor(upperRight), QColor(Qt::black));
+        QCOMPARE(any.pixelColor(upperLeft), QColor(Qt::black));
+        QCOMPARE(any.pixelColor(lowerRight), QColor(Qt::black));
+        QVERIFY(any.pixelColor(lowerLeft) != QColor(Qt::black));
+        QCOMPARE(all.pixelColor(upperRight), QColor(Qt::black));
+        for (QPoint kept : {upperLeft, lowerLeft, lowerRight}) QVERIFY(all.pixelColor(kept) != QColor(Qt::black));
+    }
+
+    // The cropping box: keeping its inside leaves the rays outside its projection empty and those
+    // through it as without the box when the box holds what they meet; scooping it out removes
+    // exactly that; the whole-volume box changes nothing.
+    void croppingKeepsOrScoopsTheBox() {
+        auto v = constantVolume(16, 200);
+        RenderOptions o;
+        o.size = {32, 32};
+        o.background = Qt::black;
+        o.stepVoxels = 0.25f;
+        const TransferFunction1D tf = constantTf(0.1f);
+        const QImage plain = renderVolume(*v, tf, frontOrtho(), o);
+        ViewState view = frontOrtho();
+        view.crop.enabled = true;
+        QCOMPARE(renderVolume(*v, tf, view, o), plain);  // the whole volume: nothing changes
+        // x 4..11 (of 16) and the front half in depth (y, towards the camera: anterior is -y).
+        view.crop = CropBox::fromVoxelRange({4, 11, 0, 7, 0, 15}, v->dimensions());
+        const QImage kept = renderVolume(*v, tf, view, o);
+        QCOMPARE(kept.pixelColor(2, 16), QColor(Qt::black));  // outside the box's x range
+        const double halfDepth = 1.0 - std::pow(1.0 - 0.1, 8.0);
+        QVERIFY2(std::abs(kept.pixelColor(16, 16).redF() - halfDepth) < 2.5 / 255.0, qPrintable(QString::number(kept.pixelColor(16, 16).redF())));
+        view.crop.keepInside = false;
+        const QImage scooped = renderVolume(*v, tf, view, o);
+        QCOMPARE(scooped.pixelColor(2, 16), plain.pixelColor(2, 16));  // not behind the box
+        QVERIFY2(std::abs(scooped.pixelColor(16, 16).redF() - halfDepth) < 2.5 / 255.0,
+                 qPrintable(QString::number(scooped.pixelColor(16, 16).redF())));  // the back half is left
+        // Projections honour it too: a MIP of the scooped ramp's box.
+        o.blend = BlendMode::Maximum;
+        view.crop = CropBox::fromVoxelRange({0, 15, 0, 15, 0, 15}, v->dimensions());
+        view.crop.keepInside = false;
+        QCOMPARE(renderVolume(*v, constantTf(1.f), view, o).pixelColor(16, 16), QColor(Qt::black));
     }
 
     // MIP, MinIP and average of a ramp along the view axis (values 10 j in slice j = 0..15), with

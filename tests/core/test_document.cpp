@@ -151,7 +151,7 @@ private slots:
     void clippingPlaneCommands() {
         Document doc;
         doc.setVolume(m_volume, QStringLiteral("sample:24"));
-        ClippingPlane c = doc.viewState().clip;
+        ClippingPlane c = doc.viewState().clip();
         c.enabled = true;
         doc.editClippingPlane(c, QStringLiteral("Enable"));
         for (int i = 1; i <= 5; ++i) {
@@ -160,12 +160,111 @@ private slots:
         }
         doc.editClippingPlane(c, QStringLiteral("Sweep"), EditPhase::Finished);
         QCOMPARE(doc.undoStack()->count(), 2);
-        QCOMPARE(doc.viewState().clip.offset, 5.f);
+        QCOMPARE(doc.viewState().clip().offset, 5.f);
         doc.undoStack()->undo();
-        QCOMPARE(doc.viewState().clip.offset, 0.f);
-        QVERIFY(doc.viewState().clip.enabled);
+        QCOMPARE(doc.viewState().clip().offset, 0.f);
+        QVERIFY(doc.viewState().clip().enabled);
         doc.undoStack()->undo();
-        QVERIFY(!doc.viewState().clip.enabled);
+        QVERIFY(!doc.viewState().clip().enabled);
+    }
+
+    // The cropping box: undoable, a drag one step, normalised (bounds ordered and within the
+    // volume), saved in sessions; voxel ranges round-trip through the fractions.
+    void cropBoxCommands() {
+        Document doc;
+        doc.setVolume(m_volume, QStringLiteral("sample:24"));
+        CropBox box = doc.viewState().crop;
+        QVERIFY(!box.enabled && box.isTrivial());
+        box.enabled = true;
+        doc.editCropBox(box, QStringLiteral("Show"));
+        QVERIFY(doc.viewState().crop.enabled && doc.viewState().crop.isTrivial());
+        for (int i = 1; i <= 4; ++i) {
+            box.upper.setZ(1.f - 0.1f * float(i));
+            doc.editCropBox(box, QStringLiteral("Drag"), EditPhase::Dragging);
+        }
+        doc.editCropBox(box, QStringLiteral("Drag"), EditPhase::Finished);
+        QCOMPARE(doc.undoStack()->count(), 2);
+        QVERIFY(std::abs(doc.viewState().crop.upper.z() - 0.6f) < 1e-6f);
+        QVERIFY(!doc.viewState().crop.isTrivial());
+        doc.undoStack()->undo();
+        QCOMPARE(doc.viewState().crop.upper.z(), 1.f);
+        doc.undoStack()->redo();
+        // Out-of-order and out-of-range bounds are put right.
+        CropBox wild = doc.viewState().crop;
+        wild.lower = QVector3D(0.8f, -3.f, 0.5f);
+        wild.upper = QVector3D(0.2f, 7.f, 0.5f);
+        doc.editCropBox(wild, QStringLiteral("Wild"));
+        QCOMPARE(doc.viewState().crop.lower, QVector3D(0.2f, 0.f, 0.5f));
+        QCOMPARE(doc.viewState().crop.upper, QVector3D(0.8f, 1.f, 0.5f));
+        // Voxel ranges: first and last voxel kept, through fractions and back.
+        const std::array<int, 3> dims{24, 24, 24};
+        const std::array<int, 6> range{3, 20, 0, 23, 10, 10};
+        const CropBox fromRange = CropBox::fromVoxelRange(range, dims);
+        QCOMPARE(fromRange.voxelRange(dims), range);
+        QVERIFY(fromRange.enabled && fromRange.keepInside);
+        // What the renderers test: voxel 3's centre is in, voxel 2's is out.
+        const QVector3D half(12.f, 12.f, 12.f);  // 24 voxels of 1 mm
+        QVERIFY(fromRange.contains(QVector3D(3.5f - 12.f, 0.f, 10.5f - 12.f), half));
+        QVERIFY(!fromRange.contains(QVector3D(2.5f - 12.f, 0.f, 10.5f - 12.f), half));
+        CropBox scoop = fromRange;
+        scoop.keepInside = false;
+        QVERIFY(scoop.removes(QVector3D(3.5f - 12.f, 0.f, 10.5f - 12.f), half));
+        QVERIFY(!scoop.removes(QVector3D(2.5f - 12.f, 0.f, 10.5f - 12.f), half));
+        // JSON: what sessions store.
+        QCOMPARE(CropBox::fromJson(scoop.toJson()), scoop);
+        ViewState view = doc.viewState();
+        view.crop = scoop;
+        QCOMPARE(ViewState::fromJson(view.toJson()), view);
+        QVERIFY(!ViewState{}.toJson().contains(QStringLiteral("crop")));  // older sessions' shape stays
+    }
+
+    // Several clipping planes: editing "the" plane edits the active one; any-removes against
+    // all-remove; sessions keep every plane, and a session of one plane keeps its old shape.
+    void severalClippingPlanes() {
+        Document doc;
+        doc.setVolume(m_volume, QStringLiteral("sample:24"));
+        ClippingPlanes planes = doc.viewState().clipping;
+        QCOMPARE(int(planes.planes.size()), 1);
+        ClippingPlane x, y;
+        x.enabled = y.enabled = true;
+        x.normal = QVector3D(1, 0, 0);
+        y.normal = QVector3D(0, 1, 0);
+        planes.planes = {x, y};
+        planes.active = 1;
+        doc.editClippingPlanes(planes, QStringLiteral("two"));
+        ClippingPlane moved = doc.viewState().clip();
+        QCOMPARE(moved, y);
+        moved.offset = 3.f;
+        doc.editClippingPlane(moved, QStringLiteral("move the active one"));
+        QCOMPARE(doc.viewState().clipping.planes[0], x);
+        QCOMPARE(doc.viewState().clipping.planes[1].offset, 3.f);
+        // (5, 5, 0) is removed by both planes, (5, -5, 0) by x only, (-5, -5, 0) by neither.
+        const ClippingPlanes& now = doc.viewState().clipping;
+        QVERIFY(now.removes({5, 5, 0}) && now.removes({5, -5, 0}) && !now.removes({-5, -5, 0}));
+        ClippingPlanes wedge = now;
+        wedge.combination = ClippingPlanes::Combination::AllRemove;
+        QVERIFY(wedge.removes({5, 5, 0}) && !wedge.removes({5, -5, 0}) && !wedge.removes({-5, -5, 0}));
+        wedge.planes[0].enabled = false;  // the planes that are on decide
+        QVERIFY(wedge.removes({-5, 5, 0}));
+        QCOMPARE(x.flipped().flipped(), x);
+        QVERIFY(x.flipped().removes({-5, 0, 0}) && !x.flipped().removes({5, 0, 0}));
+        // JSON: every plane, the active one, the combination; a lone plane as before ("clip" only).
+        ViewState view = doc.viewState();
+        view.clipping = wedge;
+        QCOMPARE(ViewState::fromJson(view.toJson()), view);
+        QVERIFY(!ViewState{}.toJson().contains(QStringLiteral("planes")));
+        QJsonObject old = ViewState{}.toJson();
+        old.insert(QStringLiteral("clip"), x.toJson());
+        QCOMPARE(ViewState::fromJson(old).clip(), x);
+        // More than six, or an active index off the list, are put right.
+        ClippingPlanes many;
+        many.planes.assign(9, x);
+        many.active = 12;
+        doc.editClippingPlanes(many, QStringLiteral("many"));
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), ClippingPlanes::kMaxPlanes);
+        QCOMPARE(doc.viewState().clipping.active, ClippingPlanes::kMaxPlanes - 1);
+        doc.undoStack()->undo();
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), 2);
     }
 
     void cameraIsNavigationNotAnEdit() {
@@ -193,7 +292,7 @@ private slots:
         QCOMPARE(doc.undoStack()->undoText(), QStringLiteral("Compound"));
         doc.undoStack()->undo();
         QVERIFY(doc.transferFunction().equals(*original));
-        QVERIFY(!doc.viewState().clip.enabled);
+        QVERIFY(!doc.viewState().clip().enabled);
     }
 
     void historyAddRestoreDeleteAreUndoable() {
@@ -281,6 +380,57 @@ private slots:
         QCOMPARE(other.viewState(), doc.viewState());
         QCOMPARE(other.history()->size(), 1);
         QCOMPARE(other.history()->node(other.history()->roots()[0])->label, QStringLiteral("kept"));
+    }
+
+    // Crop to box is one undoable step that keeps the TF; a session saved after it crops its
+    // freshly opened source the same way, so the checksum matches and the view applies.
+    void cropToBoxAndItsSession() {
+        Document doc;
+        doc.setVolume(m_volume, QStringLiteral("sample:24"));
+        doc.editTransferFunction(withPoint(doc, 123.0, 0.4f), QStringLiteral("edit"));
+        ClippingPlane plane;
+        plane.enabled = true;
+        plane.normal = QVector3D(1, 0, 0);
+        plane.offset = 2.f;
+        doc.editClippingPlane(plane, QStringLiteral("clip"));
+        const std::array<int, 6> range{4, 15, 0, 23, 6, 20};
+        const auto tf = doc.transferFunctionShared();
+        doc.cropVolume(cropVolume(*m_volume, range), range, QStringLiteral("Crop to box"));
+        QCOMPARE(doc.volume()->dimensions(), (Volume::Dimensions{12, 24, 15}));
+        QCOMPARE(doc.volume()->primary().value(doc.volume()->index(0, 3, 0)), m_volume->primary().value(m_volume->index(4, 3, 6)));
+        const auto& s = m_volume->spacing();
+        QCOMPARE(doc.volume()->origin()[0], m_volume->origin()[0] + 4 * s[0]);  // identity direction
+        // The plane stays put in the patient: x = 2 mm from the old centre is 2 - (10 - 12) mm from the new one.
+        QVERIFY(std::abs(doc.viewState().clip().offset - float(2.0 - (10.0 - 12.0) * s[0])) < 1e-4f);
+        QCOMPARE(doc.transferFunctionShared(), tf);
+        QCOMPARE(doc.undoStack()->count(), 3);
+        QVERIFY(doc.sourceCrop() == std::optional(range));
+        // A crop of the crop is in the source's grid.
+        const std::array<int, 6> inner{1, 10, 0, 23, 0, 14};
+        doc.cropVolume(cropVolume(*doc.volume(), inner), inner, QStringLiteral("again"));
+        QVERIFY(doc.sourceCrop() == std::optional(std::array<int, 6>{5, 14, 0, 23, 6, 20}));
+        doc.undoStack()->undo();
+        QVERIFY(doc.sourceCrop() == std::optional(range));
+
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("cropped.tfds"));
+        QString error;
+        QVERIFY2(Session::save(doc, path, &error), qPrintable(error));
+        auto contents = Session::load(path, &error);
+        QVERIFY2(contents, qPrintable(error));
+        QVERIFY(contents->volumeCrop == std::optional(range));
+        Document other;
+        other.setVolume(m_volume, contents->volumeSource);
+        QVERIFY2(Session::cropAsSaved(*contents, other, &error), qPrintable(error));
+        QCOMPARE(other.volumeChecksum(), contents->volumeChecksum);
+        QVERIFY2(Session::apply(std::move(*contents), other, &error), qPrintable(error));
+        QCOMPARE(other.viewState(), doc.viewState());
+        // A crop that does not fit the volume is refused by name.
+        auto again = Session::load(path, &error);
+        Document small;
+        small.setVolume(cropVolume(*m_volume, {0, 9, 0, 9, 0, 9}), QStringLiteral("sample:10"));
+        QVERIFY(!Session::cropAsSaved(*again, small, &error));
+        QVERIFY2(error.contains(QLatin1String("does not fit")), qPrintable(error));
     }
 
     void sessionErrorsAreClear() {

@@ -172,9 +172,25 @@ private slots:
         QCOMPARE(Movie::frames(q)[2].view.camera.elevation, q.start.camera.elevation + 20.f);
         q.motion = MovieMotion::ClipSweep;
         f = Movie::frames(q);
-        QVERIFY(f.front().view.clip.enabled);
-        QVERIFY(f.front().view.clip.offset > 0.f && f.back().view.clip.offset < 0.f);
-        QCOMPARE(f.front().view.clip.offset, -f.back().view.clip.offset);
+        QVERIFY(f.front().view.clip().enabled);
+        QVERIFY(f.front().view.clip().offset > 0.f && f.back().view.clip().offset < 0.f);
+        QCOMPARE(f.front().view.clip().offset, -f.back().view.clip().offset);
+        // The crop sweep: the box's top face from where the box has it down to its bottom face,
+        // the other faces kept; no box on: the whole volume's.
+        q.motion = MovieMotion::CropSweep;
+        q.start.crop = CropBox::fromVoxelRange({2, 20, 3, 21, 4, 16}, {24, 24, 24});
+        f = Movie::frames(q);
+        QCOMPARE(f.front().view.crop, q.start.crop);
+        QCOMPARE(f.back().view.crop.upper.z(), q.start.crop.lower.z());
+        QCOMPARE(f.back().view.crop.lower, q.start.crop.lower);
+        QVERIFY(f[1].view.crop.upper.z() < f[0].view.crop.upper.z());
+        q.start.crop = CropBox{};
+        f = Movie::frames(q);
+        QVERIFY(f.front().view.crop.enabled);
+        QCOMPARE(f.front().view.crop.upper.z(), 1.f);
+        QCOMPARE(f.back().view.crop.upper.z(), 0.f);
+        QCOMPARE(Movie::motionByName(QStringLiteral("crop")), std::optional<MovieMotion>(MovieMotion::CropSweep));
+        q.start = ViewState{};
         q.motion = MovieMotion::HistoryWalk;
         q.frames = 6;
         q.walk = {q.tf, std::make_shared<TransferFunction1D>(), q.tf};

@@ -43,9 +43,9 @@ private slots:
         view.camera.azimuth = 0;
         view.camera.elevation = 0;
         view.camera.perspective = false;
-        view.clip.enabled = true;
-        view.clip.normal = QVector3D(0, -1, 0);  // removes the anterior half; the plane is y = 0
-        view.clip.offset = 0;
+        view.clip().enabled = true;
+        view.clip().normal = QVector3D(0, -1, 0);  // removes the anterior half; the plane is y = 0
+        view.clip().offset = 0;
         QVERIFY(!probeClippingPlane(*v, ViewState{}, QPointF(50, 50), QSize(100, 100)));  // plane off
         const auto centre = probeClippingPlane(*v, view, QPointF(50, 50), QSize(100, 100));
         QVERIFY(centre);
@@ -57,7 +57,7 @@ private slots:
 
         // The plane's slice as an image: its centre is the voxel at the plane's centre, grey
         // levels follow the data range, and pixels and voxels map both ways.
-        const PlaneSlice slice = PlaneSlice::compute(*v, view.clip, 128);
+        const PlaneSlice slice = PlaneSlice::compute(*v, view.clip(), 128);
         QCOMPARE(slice.image.size(), QSize(128, 128));
         const auto mid = slice.probe(*v, QPointF(64, 64));
         QVERIFY(mid);

@@ -241,17 +241,54 @@ private slots:
     }
 
     void lightingRoundTripsAndRejectsNonsense() {
-        Lighting l;
+        Lighting l = Lighting::preset(LightPreset::Studio);
         l.ambient = 0.1f;
         l.specular = 0.7f;
         l.shininess = 80.f;
-        l.headlight = false;
-        l.direction = QVector3D(0, 0, 1);
+        l.followsCamera = false;
+        l.light(LightRole::Back).warmth = 0.9f;
         QCOMPARE(Lighting::fromJson(l.toJson()), l);
-        const Lighting bad = Lighting::fromJson(QJsonObject{{"ambient", -3}, {"shininess", 1e9}, {"direction", QJsonArray{0, 0, 0}}});
+        QCOMPARE(l.matchingPreset(), std::nullopt);
+        QCOMPARE(Lighting::preset(LightPreset::Flat).matchingPreset(), std::optional(LightPreset::Flat));
+        QCOMPARE(Lighting{}.matchingPreset(), std::optional(LightPreset::Default));
+        const Lighting bad = Lighting::fromJson(
+            QJsonObject{{"ambient", -3},
+                        {"shininess", 1e9},
+                        {"lights", QJsonArray{QJsonObject{{"intensity", 50}}, QJsonObject{}, QJsonObject{}, QJsonObject{}}}});
         QCOMPARE(bad.ambient, 0.f);
         QCOMPARE(bad.shininess, 512.f);
-        QCOMPARE(bad.direction, Lighting{}.direction);
+        QCOMPARE(bad.light(LightRole::Key).intensity, 2.f);
+        // Settings from before the kit: a light fixed to the volume from "direction" is the key
+        // light, fixed to the volume, pointing there.
+        const Lighting old = Lighting::fromJson(QJsonObject{{"headlight", false}, {"direction", QJsonArray{0, -1, 1}}});
+        QVERIFY(!old.followsCamera && !old.light(LightRole::Head).enabled && old.light(LightRole::Key).enabled);
+        const auto resolved = old.resolve(QMatrix4x4());
+        QCOMPARE(int(resolved.size()), 1);
+        QVERIFY((resolved[0].toLight - QVector3D(0, -1, 1).normalized()).length() < 1e-5f);
+    }
+
+    // The kit's lights: the head light at the eye; a camera light at azimuth 90 comes from the
+    // view's right whatever the camera; warmth tints cool to warm through white.
+    void lightKitResolvesForTheCamera() {
+        Lighting l = Lighting::preset(LightPreset::Studio);
+        Camera cam;
+        cam.azimuth = 70.f;
+        cam.elevation = -10.f;
+        l.light(LightRole::Key).azimuth = 90.f;
+        l.light(LightRole::Key).elevation = 0.f;
+        const auto lights = l.resolve(cam.rotationMatrix());
+        QCOMPARE(int(lights.size()), 4);
+        const QVector3D right = cam.rotationMatrix().inverted().mapVector(QVector3D(1, 0, 0));
+        QVERIFY((lights[0].toLight - right).length() < 1e-5f);
+        QVERIFY(lights[3].atEye);
+        QCOMPARE(Light{}.colour(), QVector3D(1, 1, 1));
+        Light warm{true, 0, 0, 1, 1}, cool{true, 0, 0, 1, 0};
+        QVERIFY(warm.colour().x() > warm.colour().z());
+        QVERIFY(cool.colour().z() > cool.colour().x());
+        Light off = warm;
+        off.enabled = false;
+        l.light(LightRole::Key) = off;
+        QCOMPARE(int(l.resolve(cam.rotationMatrix()).size()), 3);
     }
 
     void cameraAnglesMatchALookAt() {

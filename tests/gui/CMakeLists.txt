@@ -26,6 +26,7 @@ tfd_add_test(test_import_window SOURCES test_import_window.cpp LIBRARIES tfdesig
 add_dependencies(test_import_window tfd_manual tfd_history)
 tfd_add_test(test_mpr_panel SOURCES test_mpr_panel.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
 tfd_add_test(test_renderer SOURCES test_renderer.cpp LIBRARIES tfd_glrender LABELS gui data GUI)
+tfd_add_test(test_renderer_view SOURCES test_renderer_view.cpp LIBRARIES tfd_glrender LABELS gui data GUI)
 tfd_add_test(test_level_of_detail SOURCES test_level_of_detail.cpp LIBRARIES tfd_glrender LABELS gui)
 tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
 add_dependencies(test_render_panel tfd_manual tfd_history)

@@ -164,6 +164,68 @@ private slots:
                                   QStringLiteral("brightest")});
         QCOMPARE(badBlend.code, 2);
         QVERIFY2(badBlend.err.contains("brightest"), badBlend.err.constData());
+        // --crop: the left half of the columns kept, so the image's other half is background; the
+        // same box scooped out (--crop-outside) shows it again; bounds off the grid are refused.
+        const QString cropped = m_dir.filePath(QStringLiteral("crop.png"));
+        auto render = [&](const QStringList& extra) {
+            return cli(QStringList{QStringLiteral("render"), QStringLiteral("sample:48"), QStringLiteral("-o"), cropped, QStringLiteral("--size"),
+                                   QStringLiteral("160x120"), QStringLiteral("--azimuth"), QStringLiteral("0"), QStringLiteral("--elevation"),
+                                   QStringLiteral("0")} +
+                       extra);
+        };
+        QCOMPARE(render({}).code, 0);
+        const QImage front(cropped);
+        const Run keptRun = render({QStringLiteral("--crop"), QStringLiteral("0,23,0,47,0,47")});
+        QVERIFY2(keptRun.code == 0, keptRun.err.constData());
+        const QImage kept(cropped);
+        QVERIFY2(render({QStringLiteral("--crop"), QStringLiteral("0,23,0,47,0,47"), QStringLiteral("--crop-outside")}).code == 0, "crop-outside");
+        const QImage scooped(cropped);
+        int keptLit = 0, scoopedLit = 0, frontLit = 0;
+        const QRgb bg = front.pixel(1, 1);
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) {
+                frontLit += front.pixel(x, y) != bg;
+                keptLit += kept.pixel(x, y) != bg;
+                scoopedLit += scooped.pixel(x, y) != bg;
+            }
+        qInfo("lit pixels: %d whole, %d kept half, %d the other half", frontLit, keptLit, scoopedLit);
+        QVERIFY(keptLit > frontLit / 4 && keptLit < frontLit * 3 / 4);
+        QVERIFY(scoopedLit > frontLit / 4 && scoopedLit < frontLit * 3 / 4);
+        const Run offGrid = render({QStringLiteral("--crop"), QStringLiteral("0,60,0,47,0,47")});
+        QCOMPARE(offGrid.code, 2);
+        QVERIFY2(offGrid.err.contains("0-47"), offGrid.err.constData());
+        const Run notSix = render({QStringLiteral("--crop"), QStringLiteral("1,2,3")});
+        QCOMPARE(notSix.code, 2);
+        QVERIFY2(notSix.err.contains("six voxel indices"), notSix.err.constData());
+        QCOMPARE(render({QStringLiteral("--crop-outside")}).code, 2);
+        // --plane: through the centre, removing the viewer's right half (+x, the patient's left,
+        // from the front); with a second removing the top, --planes-remove all cuts only the
+        // upper right quarter out.
+        QVERIFY(render({QStringLiteral("--plane"), QStringLiteral("0,0,0,1,0,0")}).code == 0);
+        const QImage halfPlane(cropped);
+        QVERIFY(render({QStringLiteral("--plane"), QStringLiteral("0,0,0,1,0,0"), QStringLiteral("--plane"), QStringLiteral("0,0,0,0,0,1"),
+                        QStringLiteral("--planes-remove"), QStringLiteral("all")})
+                    .code == 0);
+        const QImage wedge(cropped);
+        int halfRight = 0, halfLeft = 0, wedgeUpperRight = 0, wedgeLowerRight = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 160; ++x) {
+                // A few pixels either side of the centre lines are left out: the cut's edge.
+                const bool lit = halfPlane.pixel(x, y) != bg, wedgeLit = wedge.pixel(x, y) != bg;
+                if (x > 84) halfRight += lit;
+                if (x < 76) halfLeft += lit;
+                if (x > 84 && y < 56) wedgeUpperRight += wedgeLit;
+                if (x > 84 && y > 64) wedgeLowerRight += wedgeLit;
+            }
+        qInfo("--plane: %d lit right, %d left; the wedge: %d upper right, %d lower right", halfRight, halfLeft, wedgeUpperRight, wedgeLowerRight);
+        QCOMPARE(halfRight, 0);
+        QVERIFY(halfLeft > 200);
+        QCOMPARE(wedgeUpperRight, 0);
+        QVERIFY(wedgeLowerRight > 100);
+        const Run badPlane = render({QStringLiteral("--plane"), QStringLiteral("0,0,0,0,0,0")});
+        QCOMPARE(badPlane.code, 2);
+        QVERIFY2(badPlane.err.contains("not zero"), badPlane.err.constData());
+        QCOMPARE(render({QStringLiteral("--planes-remove"), QStringLiteral("some")}).code, 2);
     }
 
     void movieWritesATurntable() {

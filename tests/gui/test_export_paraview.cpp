@@ -50,6 +50,20 @@ PvRun run(const QStringList& command) {
     return {p.exitCode(), QString::fromUtf8(p.readAll())};
 }
 
+// pvbatch opening its X connection under Xvfb on a loaded machine, and two ranks opening theirs at
+// once, sometimes lose it ("bad X server connection", ParaView's abort, not ours) or hang on it:
+// that start is tried again, twice at most; any other failure fails at once.
+PvRun runRetryingXLoss(const QStringList& args) {
+    PvRun r{-1, {}};
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        r = run(args);
+        const bool lostX = r.output.contains(QLatin1String("bad X server connection")) || r.output.startsWith(QLatin1String("timed out"));
+        if (r.code == 0 || !lostX) break;
+        qInfo("pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
+    }
+    return r;
+}
+
 }  // namespace
 
 class TestExportParaView : public QObject {
@@ -108,20 +122,6 @@ private slots:
 
         const QString script = out + QStringLiteral("/render.py");
         const QString serial = dir.filePath(QStringLiteral("serial.png")), distributed = dir.filePath(QStringLiteral("distributed.png"));
-        // pvbatch opening its X connection under Xvfb on a loaded machine, and two ranks opening
-        // theirs at once, sometimes lose it ("bad X server connection", ParaView's abort, not
-        // ours) or hang on it: that start is tried again, twice at most; any other failure fails
-        // at once.
-        auto runRetryingXLoss = [](const QStringList& args) {
-            PvRun r{-1, {}};
-            for (int attempt = 0; attempt < 3; ++attempt) {
-                r = run(args);
-                const bool lostX = r.output.contains(QLatin1String("bad X server connection")) || r.output.startsWith(QLatin1String("timed out"));
-                if (r.code == 0 || !lostX) break;
-                qInfo("pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
-            }
-            return r;
-        };
         const PvRun one = runRetryingXLoss({pvbatch, script, QStringLiteral("--screenshot"), serial});
         QVERIFY2(one.code == 0 && one.output.contains(QLatin1String("rendered by 1 process")), qPrintable(one.output.right(2000)));
         const PvRun two = runRetryingXLoss({mpiexec, QStringLiteral("--allow-run-as-root"), QStringLiteral("--oversubscribe"), QStringLiteral("-n"),
@@ -137,6 +137,46 @@ private slots:
         QVERIFY(serialVsDistributed >= kSerialVsDistributedDb);
         QVERIFY(paraViewVsOurs >= kParaViewVsOursDb);
         QVERIFY(wrongCamera < kWrongCameraDb);
+    }
+
+    // The crop box goes to ParaView as its cropping (CroppingOrigin, CroppingScale): pvbatch's
+    // cropped picture against ours cropped, and against ours with the box's back face 5 voxels further, which
+    // must fall below the bar (VTK 9.2's GPU mapper as the oracle for cropping).
+    void pvbatchCropsAsWeDo() {
+        const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
+        if (pvbatch.isEmpty()) QFAIL("Debian's paraview (pvbatch) is not installed (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("Debian's pvbatch renders through X: run under xvfb-run");
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("scene"));
+        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"),      QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                                QStringLiteral("30"),        QStringLiteral("--elevation"), QStringLiteral("20")};
+        const QStringList crop{QStringLiteral("--crop"), QStringLiteral("10,50,0,40,8,63")};
+        const CliRun exported = cli(QStringList{QStringLiteral("export-paraview")} + scene + crop + QStringList{QStringLiteral("-o"), out});
+        QVERIFY2(exported.code == 0, exported.err.constData());
+        QVERIFY(tfd::test::readFile(out + QStringLiteral("/render.py")).contains("UseCropping = 1"));
+        const QString ours = dir.filePath(QStringLiteral("ours.png")), shifted = dir.filePath(QStringLiteral("shifted.png")),
+                      whole = dir.filePath(QStringLiteral("whole.png")), theirs = dir.filePath(QStringLiteral("paraview.png"));
+        QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + crop + QStringList{QStringLiteral("-o"), ours}).code, 0);
+        QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene +
+                     QStringList{QStringLiteral("--crop"), QStringLiteral("10,50,0,45,8,63"), QStringLiteral("-o"), shifted})
+                     .code,
+                 0);
+        QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + QStringList{QStringLiteral("-o"), whole}).code, 0);
+        const PvRun r = runRetryingXLoss({pvbatch, out + QStringLiteral("/render.py"), QStringLiteral("--screenshot"), theirs});
+        QVERIFY2(r.code == 0, qPrintable(r.output.right(2000)));
+        const QImage p(theirs), o(ours), s5(shifted), w(whole);
+        QVERIFY(tfd::test::pixelsShowingVolume(p) > 2000);
+        const double match = tfd::test::psnr(p, o), moved = tfd::test::psnr(p, s5), uncropped = tfd::test::psnr(p, w);
+        qInfo("PSNR: ParaView cropped vs ours cropped %.1f dB; vs ours with the back face 5 voxels further %.1f dB; vs ours uncropped %.1f dB", match,
+              moved, uncropped);
+        QVERIFY(match >= kParaViewVsOursDb);
+        QVERIFY(moved < match - 3.0);
+        QVERIFY(uncropped < match - 3.0);
+        // Scooping out cannot go: said.
+        const CliRun scoop = cli(QStringList{QStringLiteral("export-paraview")} + scene + crop +
+                                 QStringList{QStringLiteral("--crop-outside"), QStringLiteral("-o"), dir.filePath(QStringLiteral("scoop"))});
+        QCOMPARE(scoop.code, 0);
+        QVERIFY2(scoop.err.contains("scooped out"), scoop.err.constData());
     }
 };
 

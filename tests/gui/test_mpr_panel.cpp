@@ -122,7 +122,7 @@ private slots:
         const int steps = m_doc->undoStack()->count();
         QTest::mouseDClick(axial, Qt::LeftButton, Qt::NoModifier, at.toPoint());
         QCOMPARE(m_doc->undoStack()->count(), steps + 1);
-        const ClippingPlane& clip = m_doc->viewState().clip;
+        const ClippingPlane& clip = m_doc->viewState().clip();
         QVERIFY(clip.enabled);
         QCOMPARE(clip.normal, QVector3D(0, 0, 1));
         // Through the centres of slice 20 of 40 (spacing 1): 20.5 - 20 = 0.5 mm from the centre.

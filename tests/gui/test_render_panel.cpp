@@ -3,8 +3,10 @@
 // controls reach the renderer (back-end, classification, lighting), standard views look from the
 // patient side, and the view's image follows each setting.
 
+#include "CropBoxHandles.h"
 #include "ImageCompare.h"
 #include "MainWindow.h"
+#include "MprPanel.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
@@ -13,6 +15,7 @@
 #include "tfd/PluginInterface.h"
 #include "tfd/TransferFunction1D.h"
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -80,7 +83,7 @@ private slots:
             QApplication::sendEvent(view, &move);
         }
         QTest::mouseRelease(view, Qt::LeftButton, mods, c + QPoint(0, 60));
-        const ClippingPlane clip = w.document().viewState().clip;
+        const ClippingPlane clip = w.document().viewState().clip();
         QVERIFY(clip.enabled);
         // 60 pixels: 30 degrees.
         const float turned = qRadiansToDegrees(std::acos(std::clamp(QVector3D::dotProduct(clip.normal, ClippingPlane{}.normal), -1.f, 1.f)));
@@ -91,7 +94,7 @@ private slots:
         // One undo step for the whole drag (the plane was switched on by it, in the same step or
         // the one before).
         w.document().undoStack()->undo();
-        QVERIFY(!(w.document().viewState().clip.normal == clip.normal));
+        QVERIFY(!(w.document().viewState().clip().normal == clip.normal));
         // A large export through the offscreen framebuffer.
         const QImage big = view->renderImage(QSize(3840, 2160));
         QCOMPARE(big.size(), QSize(3840, 2160));
@@ -190,6 +193,205 @@ private slots:
         QVERIFY(tfd::test::psnr(images[10], cpu) >= 30.0);
         // The main view did not change.
         QCOMPARE(tfd::test::psnr(view->renderImage(QSize(160, 120)), before), 99.0);
+    }
+
+    // The cropping box from the dock (on, a face as a voxel index and in mm, scoop), from the 3D
+    // view's face handles (a drag moves one face, as one undo step), outlined in the slice views,
+    // and Crop to Box: a smaller volume, undoable back to the whole one.
+    void cropBoxFromTheDockTheHandlesAndCropToBox() {
+        MainWindow w;
+        QVERIFY(showSample(w, QSize(1200, 800)));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
+        dock->show();
+        dock->raise();
+        Document& doc = w.document();
+        auto* view = w.view();
+        const auto dims = doc.volume()->dimensions();
+        const QImage whole = view->renderImage(QSize(160, 120));
+        auto* enabled = dock->findChild<QCheckBox*>(QStringLiteral("cropEnabled"));
+        QVERIFY(enabled);
+        QTest::mouseClick(enabled, Qt::LeftButton, {}, QPoint(8, enabled->height() / 2));
+        QVERIFY(doc.viewState().crop.enabled);
+        QVERIFY(w.findChild<QAction*>(QStringLiteral("cropBoxAction"))->isChecked());
+        QCOMPARE(tfd::test::psnr(view->renderImage(QSize(160, 120)), whole), 99.0);  // the whole volume: nothing cut yet
+        auto* x0 = dock->findChild<QDoubleSpinBox*>(QStringLiteral("cropX0"));
+        QVERIFY(x0 && x0->isEnabled());
+        x0->setFocus();
+        x0->selectAll();
+        QTest::keyClicks(x0, QStringLiteral("32"));
+        QTest::keyClick(x0, Qt::Key_Return);
+        QCOMPARE(doc.viewState().crop.voxelRange(dims)[0], 32);
+        const QImage cropped = view->renderImage(QSize(160, 120));
+        QVERIFY(tfd::test::psnr(cropped, whole) < 40.0);
+        // mm: the face sits at 32 voxels of the sample's spacing from the grid's first face.
+        auto* units = dock->findChild<QComboBox*>(QStringLiteral("cropUnits"));
+        units->setCurrentIndex(1);
+        QVERIFY(std::abs(x0->value() - 32.0 * doc.volume()->spacing()[0]) < 0.06);
+        units->setCurrentIndex(0);
+        // Scoop it out instead: another picture.
+        auto* keep = dock->findChild<QComboBox*>(QStringLiteral("cropKeep"));
+        keep->setCurrentIndex(1);
+        QVERIFY(!doc.viewState().crop.keepInside);
+        QVERIFY(tfd::test::psnr(view->renderImage(QSize(160, 120)), cropped) < 40.0);
+        keep->setCurrentIndex(0);
+
+        // A face handle dragged in the 3D view: from the front, +x runs to the viewer's left or
+        // right; dragging the x-upper handle towards the box's centre moves that face in.
+        Camera front;
+        front.setStandardView(StandardView::Anterior, doc.volume()->direction());
+        doc.setCamera(front);
+        QTRY_VERIFY(view->cropHandles().has_value());
+        const auto handles = *view->cropHandles();
+        const tfd::app::CropBoxHandles::Face upperX{0, true};
+        const QPointF at = *handles.handle(upperX), lowerAt = *handles.handle({0, false});
+        QCOMPARE(handles.faceAt(at), std::optional<tfd::app::CropBoxHandles::Face>(upperX));
+        const int stepsBefore = doc.undoStack()->count();
+        const float upperBefore = doc.viewState().crop.upper.x();
+        const QPoint start = at.toPoint(), inwards = ((lowerAt - at) / 4.0).toPoint();
+        QTest::mouseMove(view, start);
+        QTest::mousePress(view, Qt::LeftButton, {}, start);
+        for (int i = 1; i <= 5; ++i) QTest::mouseMove(view, start + inwards * i / 5);
+        QTest::mouseRelease(view, Qt::LeftButton, {}, start + inwards);
+        const float upperAfter = doc.viewState().crop.upper.x();
+        qInfo("x-upper face: %.3f -> %.3f", double(upperBefore), double(upperAfter));
+        QVERIFY(upperAfter < upperBefore - 0.1f);
+        QCOMPARE(doc.viewState().crop.lower.x(), 32.f / float(dims[0]));  // the other face stayed
+        QCOMPARE(doc.undoStack()->count(), stepsBefore + 1);              // one step for the drag
+        QCOMPARE(doc.viewState().camera, front);                          // the camera did not turn
+        view->grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/crop-handles.png"));
+
+        // The slice views outline the box.
+        auto* mpr = w.findChild<tfd::app::MprPanel*>();
+        QVERIFY(mpr);
+        auto* axial = mpr->view(Mpr::Plane::Axial);
+        const QImage slice = axial->grab().toImage();
+        int outline = 0;
+        for (int y = 0; y < slice.height(); ++y)
+            for (int x = 0; x < slice.width(); ++x) {
+                const QColor c = slice.pixelColor(x, y);
+                outline += c.red() > 200 && c.green() > 160 && c.blue() < 120;
+            }
+        QVERIFY2(outline > 40, qPrintable(QString::number(outline)));
+
+        // Crop to Box: the volume becomes the box's voxels; undo gives the whole volume back.
+        const auto range = doc.viewState().crop.voxelRange(dims);
+        auto* crop = dock->findChild<QPushButton*>(QStringLiteral("cropToBox"));
+        QVERIFY(crop->isEnabled());
+        const auto original = doc.volume();
+        QTest::mouseClick(crop, Qt::LeftButton);
+        QTRY_VERIFY(doc.volume() != original);
+        QCOMPARE(doc.volume()->dimensions()[0], range[1] - range[0] + 1);
+        QCOMPARE(doc.volume()->dimensions()[1], dims[1]);
+        QVERIFY(!doc.viewState().crop.enabled);
+        QVERIFY(doc.sourceCrop() && *doc.sourceCrop() == range);
+        QCOMPARE(doc.volume()->primary().value(doc.volume()->index(0, 5, 7)), original->primary().value(original->index(range[0], 5, 7)));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.volume(), original);
+        QVERIFY(doc.viewState().crop.enabled);
+        QVERIFY(!doc.sourceCrop());
+    }
+
+    // Several clipping planes: added from the dock (facing the viewer) and by Shift+double-click in
+    // a slice view, each with its inset; the active one is what Ctrl+drag sweeps; flip, off, the
+    // wedge and remove, each one undo step.
+    void clippingPlanesFromTheDockAndTheSlices() {
+        MainWindow w;
+        QVERIFY(showSample(w, QSize(1200, 800)));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
+        dock->show();
+        dock->raise();
+        Document& doc = w.document();
+        auto* view = w.view();
+        auto* add = dock->findChild<QPushButton*>(QStringLiteral("clipAdd"));
+        QVERIFY(add && add->isEnabled());
+        QTest::mouseClick(add, Qt::LeftButton);
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), 1);  // the first (off) plane is used
+        QVERIFY(doc.viewState().clip().enabled);
+        const QVector3D towardsEye = doc.viewState().camera.rotationMatrix().inverted().mapVector(QVector3D(0, 0, 1));
+        QVERIFY((doc.viewState().clip().normal - towardsEye.normalized()).length() < 1e-4f);
+        // A second plane from the axial slice view (Shift+double-click), now the active one.
+        auto* mpr = w.findChild<tfd::app::MprPanel*>();
+        auto* axial = mpr->view(Mpr::Plane::Axial);
+        QTest::mouseDClick(axial, Qt::LeftButton, Qt::ShiftModifier, axial->imageRect().center().toPoint());
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), 2);
+        QCOMPARE(doc.viewState().clipping.active, 1);
+        QCOMPARE(doc.viewState().clip().normal, QVector3D(0, 0, 1));
+        // Both insets show; the dock lists both planes.
+        QTRY_VERIFY(view->findChild<QWidget*>(QStringLiteral("clippingPlaneInset"))->isVisible());
+        QVERIFY(view->findChild<QWidget*>(QStringLiteral("clippingPlaneInset2"))->isVisible());
+        QVERIFY(dock->findChild<QCheckBox*>(QStringLiteral("clipOn2"))->isChecked());
+        // Ctrl+drag sweeps the active plane only.
+        const ClippingPlane first = doc.viewState().clipping.planes[0];
+        const float before = doc.viewState().clip().offset;
+        const QPoint c = view->rect().center();
+        QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, c);
+        for (int i = 1; i <= 6; ++i) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(0, 5 * i)), view->mapToGlobal(QPointF(c + QPoint(0, 5 * i))), Qt::NoButton,
+                             Qt::LeftButton, Qt::ControlModifier);
+            QApplication::sendEvent(view, &move);
+        }
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, c + QPoint(0, 30));
+        QVERIFY(doc.viewState().clip().offset < before - 1.f);
+        QCOMPARE(doc.viewState().clipping.planes[0], first);
+        // The dock: make the first active, flip it, switch to the wedge, remove the second.
+        const int steps = doc.undoStack()->count();
+        QTest::mouseClick(dock->findChild<QAbstractButton*>(QStringLiteral("clipActive1")), Qt::LeftButton);
+        QCOMPARE(doc.viewState().clipping.active, 0);
+        QTest::mouseClick(dock->findChild<QPushButton*>(QStringLiteral("clipFlip1")), Qt::LeftButton);
+        QCOMPARE(doc.viewState().clipping.planes[0], first.flipped());
+        auto* combination = dock->findChild<QComboBox*>(QStringLiteral("clipCombination"));
+        QVERIFY(combination->isEnabled());
+        combination->setCurrentIndex(1);
+        QCOMPARE(doc.viewState().clipping.combination, ClippingPlanes::Combination::AllRemove);
+        const QImage wedge = view->renderImage(QSize(160, 120));
+        combination->setCurrentIndex(0);
+        QVERIFY(tfd::test::psnr(view->renderImage(QSize(160, 120)), wedge) < 40.0);
+        auto* offset = dock->findChild<QDoubleSpinBox*>(QStringLiteral("clipOffset"));
+        QCOMPARE(offset->value(), double(doc.viewState().clip().offset));
+        QTest::mouseClick(dock->findChild<QPushButton*>(QStringLiteral("clipRemove2")), Qt::LeftButton);
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), 1);
+        QTRY_VERIFY(!view->findChild<QWidget*>(QStringLiteral("clippingPlaneInset2"))->isVisible());
+        QCOMPARE(doc.undoStack()->count(), steps + 5);
+        for (int i = 0; i < 5; ++i) doc.undoStack()->undo();
+        QCOMPARE(int(doc.viewState().clipping.planes.size()), 2);
+        QCOMPARE(doc.viewState().clipping.active, 1);
+        w.grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/clipping-planes.png"));
+    }
+
+    // The light kit from the dock: Studio turns on key, fill, back and head lights and changes the
+    // picture; moving a light makes it Custom; Default gives the head light back.
+    void lightKitFromTheDock() {
+        MainWindow w;
+        QVERIFY(showSample(w, QSize(1200, 800)));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
+        dock->show();
+        dock->raise();
+        auto* view = w.view();
+        const QImage headOnly = view->renderImage(QSize(160, 120));
+        auto* preset = dock->findChild<QComboBox*>(QStringLiteral("lightPreset"));
+        QVERIFY(preset && preset->isEnabled());
+        QCOMPARE(preset->currentData().toInt(), int(LightPreset::Default));
+        preset->setCurrentIndex(preset->findData(int(LightPreset::Studio)));
+        QVERIFY(view->settings().lighting.light(LightRole::Key).enabled);
+        QVERIFY(view->settings().lighting.light(LightRole::Back).enabled);
+        const QImage studio = view->renderImage(QSize(160, 120));
+        qInfo("Studio vs the head light: PSNR %.1f dB", tfd::test::psnr(studio, headOnly));
+        QVERIFY(tfd::test::psnr(studio, headOnly) < 40.0);
+        auto* keyAzimuth = dock->findChild<QDoubleSpinBox*>(QStringLiteral("lightKeyAzimuth"));
+        keyAzimuth->setFocus();
+        for (int i = 0; i < 6; ++i) QTest::keyClick(keyAzimuth, Qt::Key_Up);
+        QCOMPARE(view->settings().lighting.light(LightRole::Key).azimuth, 40.f);
+        QCOMPARE(preset->currentIndex(), preset->count() - 1);  // Custom
+        auto* follows = dock->findChild<QCheckBox*>(QStringLiteral("lightsFollowCamera"));
+        QTest::mouseClick(follows, Qt::LeftButton, {}, QPoint(8, follows->height() / 2));
+        QVERIFY(!view->settings().lighting.followsCamera);
+        preset->setCurrentIndex(preset->findData(int(LightPreset::Default)));
+        QVERIFY(!view->settings().lighting.light(LightRole::Key).enabled);
+        QVERIFY(view->settings().lighting.light(LightRole::Head).enabled);
+        // Without shading the kit has nothing to light: greyed.
+        auto* shading = dock->findChild<QCheckBox*>(QStringLiteral("shadingEnabled"));
+        QTest::mouseClick(shading, Qt::LeftButton, {}, QPoint(8, shading->height() / 2));
+        QVERIFY(!dock->findChild<QWidget*>(QStringLiteral("lightKitPanel"))->isEnabled());
     }
 
     void standardViewButtonsLookFromThePatientSide() {

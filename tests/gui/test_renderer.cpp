@@ -5,6 +5,7 @@
 // over the GPU limits are downsampled with a notice.
 
 #include "ImageCompare.h"
+#include "RenderTestSupport.h"
 #include "render/OffscreenRenderer.h"
 
 #include "tfd/CpuRenderer.h"
@@ -24,18 +25,14 @@
 using namespace tfd;
 using tfd::gl::Backend;
 using tfd::gl::PreIntegrationMode;
+using tfd::test::ballTf;
+using tfd::test::ballVolume;
+using tfd::test::load;
 using tfd::test::psnr;
 using tfd::test::rmsDifference;
+using tfd::test::sampleTotal;
 
 namespace {
-
-std::shared_ptr<Volume> load(const QString& source) {
-    NullJobControl control;
-    QString error;
-    auto volume = VolumeIO::open(source, control, &error);
-    if (!volume) qWarning("%s: %s", qPrintable(source), qPrintable(error));
-    return std::shared_ptr<Volume>(std::move(volume));
-}
 
 // Narrow opacity spikes: a TF whose features fall between samples at large steps.
 TransferFunction1D spikyTf(const ValueRange& range) {
@@ -85,35 +82,6 @@ BlockBias blockBias(const QImage& image, const QImage& reference, int block) {
 constexpr double kJitterMeanBound = 0.2;
 constexpr double kJitterBlockBound = 0.3;
 
-// An n^3 Int16 volume: 1000 inside the ball (centre in voxel indices, radius in voxels), 0 outside.
-std::shared_ptr<Volume> ballVolume(int n, std::array<double, 3> centre, double radius) {
-    auto ball = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
-    auto* data = ball->addField(QStringLiteral("density"), ScalarType::Int16).as<std::int16_t>();
-    for (int z = 0; z < n; ++z)
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) {
-                const double dx = x - centre[0], dy = y - centre[1], dz = z - centre[2];
-                data[(std::size_t(z) * std::size_t(n) + std::size_t(y)) * std::size_t(n) + std::size_t(x)] =
-                    dx * dx + dy * dy + dz * dz < radius * radius ? 1000 : 0;
-            }
-    return ball;
-}
-
-// For ballVolume: transparent up to 500, rising to `inside` at the ball's 1000.
-TransferFunction1D ballTf(Rgba inside) {
-    TransferFunction1D tf(ValueRange{0, 1000});
-    tf.setPoints({{0, {inside.r, inside.g, inside.b, 0.f}}, {500, {inside.r, inside.g, inside.b, 0.f}}, {1000, inside}});
-    return tf;
-}
-
-// The samples each ray classified, summed over an image drawn with RenderSettings::countSamples.
-qint64 sampleTotal(const QImage& counts) {
-    qint64 total = 0;
-    for (int y = 0; y < counts.height(); ++y)
-        for (int x = 0; x < counts.width(); ++x) total += qint64(counts.pixelColor(x, y).red()) * 256 + counts.pixelColor(x, y).green();
-    return total;
-}
-
 }  // namespace
 
 class TestRenderer : public QObject {
@@ -141,18 +109,19 @@ private slots:
         QTest::addColumn<QString>("volume");
         QTest::addColumn<int>("backend");
         QTest::addColumn<int>("mode");
-        QTest::addColumn<int>("shading");  // 0 off, 1 headlight, 2 fixed light
+        QTest::addColumn<int>("shading");  // 0 off, 1 headlight, 2 fixed light, 3 the Studio kit
         for (const char* volume : {"sample", "ch2"})
             for (Backend backend : {Backend::RayCast, Backend::Slicer})
                 for (PreIntegrationMode mode : {PreIntegrationMode::Post, PreIntegrationMode::Simplified, PreIntegrationMode::Full})
-                    for (int shading : {0, 1, 2}) {
-                        if (mode != PreIntegrationMode::Full && shading == 2) continue;
+                    for (int shading : {0, 1, 2, 3}) {
+                        if (mode != PreIntegrationMode::Full && shading >= 2) continue;
                         const QString name = QStringLiteral("%1 %2 %3 %4")
                                                  .arg(QLatin1String(volume), gl::backendName(backend))
                                                  .arg(int(mode))
                                                  .arg(shading == 0   ? "unshaded"
                                                       : shading == 1 ? "headlight"
-                                                                     : "fixed light");
+                                                      : shading == 2 ? "fixed light"
+                                                                     : "studio kit");
                         QTest::newRow(qPrintable(name)) << QString::fromLatin1(volume) << int(backend) << int(mode) << shading;
                     }
     }
@@ -170,7 +139,16 @@ private slots:
         s.backend = Backend(backend);
         s.preIntegration = PreIntegrationMode(mode);
         s.shading = shading > 0;
-        s.lighting.headlight = shading != 2;
+        if (shading == 2) {
+            // One light fixed to the volume, above left: the kit's key light alone.
+            s.lighting.followsCamera = false;
+            s.lighting.light(LightRole::Head).enabled = false;
+            s.lighting.light(LightRole::Key) = Light{true, -45.f, 45.f, 1.f, 0.5f};
+        } else if (shading == 3) {
+            const float shininess = s.lighting.shininess;
+            s.lighting = Lighting::preset(LightPreset::Studio);
+            s.lighting.shininess = shininess;
+        }
         const QSize size(200, 160);
         const QImage gl = renderGl(*v, tf, view, s, size);
         const QImage cpu = renderVolume(*v, tf, view, gl::referenceOptions(s, size));
@@ -578,7 +556,7 @@ private slots:
         data[1] = std::int16_t(hi);
         const TransferFunction1D tf = TransferFunction1D::defaultFor(m_sample->primary(), m_sample->modality);
         ViewState view;
-        view.clip = clip;
+        view.clip() = clip;
         for (Backend backend : {Backend::RayCast, Backend::Slicer}) {
             gl::RenderSettings s;
             s.backend = backend;
@@ -587,9 +565,9 @@ private slots:
             const QImage changed = renderGl(*scrambled, tf, view, s, QSize(160, 160));
             qInfo("%s: clipped original vs scrambled removed side: PSNR %.1f dB", qPrintable(gl::backendName(backend)), psnr(original, changed));
             QVERIFY(psnr(original, changed) >= 40.0);
-            view.clip.enabled = false;
+            view.clip().enabled = false;
             const QImage unclipped = renderGl(*scrambled, tf, view, s, QSize(160, 160));
-            view.clip.enabled = true;
+            view.clip().enabled = true;
             QVERIFY(psnr(unclipped, changed) < 30.0);  // without the plane the scrambled half shows
         }
     }

@@ -131,6 +131,25 @@ private slots:
             w.document().saveToHistory(w.view()->renderImage(QSize(64, 48)), QStringLiteral("first"));
             w.document().editTransferFunction(edited(w.document(), 300.0), QStringLiteral("edit 2"));
             w.document().saveToHistory(w.view()->renderImage(QSize(64, 48)), QStringLiteral("second"));
+            // The view goes with the session: a crop box, two planes, a MIP with the Studio kit,
+            // each an undo step.
+            CropBox crop = CropBox::fromVoxelRange({4, 40, 0, 63, 10, 50}, w.document().volume()->dimensions());
+            w.document().editCropBox(crop, QStringLiteral("crop"));
+            ClippingPlanes planes;
+            planes.planes = {ClippingPlane{true, QVector3D(1, 0, 0), 3.f, true}, ClippingPlane{true, QVector3D(0, 0, 1), -2.f, false}};
+            planes.combination = ClippingPlanes::Combination::AllRemove;
+            w.document().editClippingPlanes(planes, QStringLiteral("planes"));
+            gl::RenderSettings settings = w.view()->settings();
+            settings.blend = BlendMode::Maximum;
+            settings.lighting = Lighting::preset(LightPreset::Studio);
+            settings.backend = gl::Backend::Slicer;
+            const int steps = w.document().undoStack()->count();
+            w.view()->editSettings(settings, QStringLiteral("settings"));
+            QCOMPARE(w.document().undoStack()->count(), steps + 1);
+            w.document().undoStack()->undo();
+            QCOMPARE(w.view()->settings().blend, BlendMode::Composite);
+            w.document().undoStack()->redo();
+            QCOMPARE(w.view()->settings(), settings);
             QVERIFY(!w.document().undoStack()->isClean());
             QVERIFY(w.saveSession(path));
             QVERIFY(w.document().undoStack()->isClean());
@@ -146,6 +165,13 @@ private slots:
         QCOMPARE(w.document().history()->node(w.document().history()->currentId())->label, QStringLiteral("second"));
         QVERIFY(!w.document().history()->node(w.document().history()->currentId())->snapshot.isNull());
         QVERIFY(w.document().undoStack()->isClean());
+        QCOMPARE(w.document().viewState().crop.voxelRange(w.document().volume()->dimensions()), (std::array<int, 6>{4, 40, 0, 63, 10, 50}));
+        QCOMPARE(int(w.document().viewState().clipping.planes.size()), 2);
+        QCOMPARE(w.document().viewState().clipping.combination, ClippingPlanes::Combination::AllRemove);
+        QVERIFY(!w.document().viewState().clipping.planes[1].inset);
+        QCOMPARE(w.view()->settings().blend, BlendMode::Maximum);
+        QCOMPARE(w.view()->settings().backend, gl::Backend::Slicer);
+        QCOMPARE(w.view()->settings().lighting, Lighting::preset(LightPreset::Studio));
     }
 
     void importAndExportTransferFunctions() {
@@ -266,7 +292,7 @@ private slots:
         MainWindow w;
         w.show();
         QVERIFY(openSample(w));
-        ClippingPlane clip = w.document().viewState().clip;
+        ClippingPlane clip = w.document().viewState().clip();
         clip.enabled = true;
         w.document().editClippingPlane(clip, QStringLiteral("clip"));
         const QString dir = m_dir.filePath(QStringLiteral("paraview"));
@@ -513,7 +539,7 @@ private slots:
         shown.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/clipping-inset.png"));
         const QColor insetCentre = shown.pixelColor(insetWidget->geometry().topLeft() + inset);
         QVERIFY2(insetCentre.red() == insetCentre.green() && insetCentre.red() > 40, qPrintable(insetCentre.name()));
-        ClippingPlane off = w.document().viewState().clip;
+        ClippingPlane off = w.document().viewState().clip();
         off.enabled = false;
         w.document().editClippingPlane(off, QStringLiteral("off"));
         QVERIFY(!insetWidget->isVisible());  // no plane, no inset

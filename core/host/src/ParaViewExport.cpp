@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QSaveFile>
+#include <QtMath>
 
 #include <cmath>
 
@@ -100,7 +101,7 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     const auto paraView = TfFormats::formatByName(QStringLiteral("paraview"));
     if (!paraView || !TfFormats::write(*tf, result.tfPath, {}, error, paraView->name)) return std::nullopt;
     result.notes << TfFormats::lostIn(*q.tf, *paraView, &context);
-    if (q.view.clip.enabled) result.notes << tr("the clipping plane: ParaView's volume representation has none");
+    if (q.view.clipping.enabledCount() > 0) result.notes << tr("the clipping planes: ParaView's volume representation has none");
     // ParaView 5.11's volume representation blends as Composite, Isosurface or Slice: no projection.
     if (q.render.blend != BlendMode::Composite)
         result.notes << tr("the projection (%1): ParaView 5.11's volume representation composites; the script draws it composited")
@@ -167,13 +168,6 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
              "display.SpecularPower = %6\n")
              .arg(number(frame.minSpacing), q.render.shading ? QStringLiteral("1") : QStringLiteral("0"), number(l.ambient), number(l.diffuse),
                   number(l.specular), number(l.shininess));
-    if (q.render.shading)
-        s += QStringLiteral(
-            "# One light at the eye, as TF Designer's headlight.\n"
-            "view.UseLight = 0\n"
-            "light = AddLight(view=view)\n"
-            "light.Type = \"HeadLight\"\n"
-            "light.Intensity = 1.0\n");
     s += QStringLiteral(
              "\n# The camera, relative to the centre of the data's box (TF Designer's azimuth %1, elevation %2,\n"
              "# roll %3, zoom %4).\n"
@@ -189,6 +183,59 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
                   q.view.camera.perspective ? QStringLiteral("0") : QStringLiteral("1"));
     if (!q.view.camera.perspective)
         s += QStringLiteral("view.CameraParallelScale = %1\n").arg(number(frame.radius / std::max(q.view.camera.zoom, 1e-3f)));
+    if (q.render.shading) {
+        // The light kit, light by light: the head light at the eye, the others as camera lights
+        // (positions in the camera's frame, VTK's: x right, y up, z towards the viewer) or, fixed
+        // to the volume, as scene lights around the data's centre.
+        s += QStringLiteral("\n# TF Designer's light kit (%1).\nview.UseLight = 0\n")
+                 .arg(l.matchingPreset() ? Lighting::presetName(*l.matchingPreset()) : QStringLiteral("custom"));
+        const std::vector<Lighting::Resolved> fixed = l.resolve(QMatrix4x4());  // volume-frame directions
+        int resolvedIndex = 0;
+        for (std::size_t i = 0; i < l.lights.size(); ++i) {
+            const Light& light = l.lights[i];
+            if (!light.enabled || light.intensity <= 0.f) continue;
+            const Lighting::Resolved& r = fixed[std::size_t(resolvedIndex++)];
+            const QVector3D c = light.colour() / std::max(light.intensity, 1e-6f);
+            s += QStringLiteral("light = AddLight(view=view)\nlight.Intensity = %1\nlight.DiffuseColor = %2\n").arg(number(light.intensity), vec(c));
+            if (LightRole(i) == LightRole::Head) {
+                s += QStringLiteral("light.Type = \"HeadLight\"\n");
+            } else if (l.followsCamera) {
+                const float a = qDegreesToRadians(light.azimuth), e = qDegreesToRadians(light.elevation);
+                s += QStringLiteral("light.Type = \"CameraLight\"\nlight.Position = %1\nlight.FocalPoint = [0, 0, 0]\n")
+                         .arg(vec(QVector3D(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a))));
+            } else {
+                s += QStringLiteral(
+                         "light.Type = \"SceneLight\"\nlight.Position = [c + %2 * d for c, d in zip(centre, %1)]\nlight.FocalPoint = centre\n")
+                         .arg(vec(r.toLight), number(10.f * frame.radius));
+            }
+        }
+    }
+    const CropBox crop = q.view.crop.normalised();
+    if (!crop.isTrivial() && crop.keepInside) {
+        if (!identity) result.notes << tr("the crop box, set on the data's bounds in ParaView's frame (the grid is turned there)");
+        // ParaView's box is CroppingOrigin + CroppingScale * (the data's bounds), measured with
+        // pvbatch 5.11; the bounds run between voxel centres, TF Designer's box between faces.
+        const auto& dims = q.volume->dimensions();
+        const auto& sp = q.volume->spacing();
+        QStringList faces;
+        for (int a = 0; a < 3; ++a) {
+            const double n = dims[std::size_t(a)], step = sp[std::size_t(a)];
+            faces << QStringLiteral("[%1, %2]")
+                         .arg(number(float((double(crop.lower[a]) * n - 0.5) * step)), number(float((double(crop.upper[a]) * n - 0.5) * step)));
+        }
+        s += QStringLiteral(
+                 "\n# The crop box, kept inside: mm along each axis from the first voxel's centre.\n"
+                 "CROP = [%1]\n"
+                 "lo = [min(max(b[2 * i] + CROP[i][0], b[2 * i]), b[2 * i + 1]) for i in range(3)]\n"
+                 "hi = [min(max(b[2 * i] + CROP[i][1], b[2 * i]), b[2 * i + 1]) for i in range(3)]\n"
+                 "scale = [(hi[i] - lo[i]) / (b[2 * i + 1] - b[2 * i]) if b[2 * i + 1] > b[2 * i] else 1.0 for i in range(3)]\n"
+                 "display.UseCropping = 1\n"
+                 "display.CroppingScale = scale\n"
+                 "display.CroppingOrigin = [lo[i] - scale[i] * b[2 * i] for i in range(3)]\n")
+                 .arg(faces.join(QStringLiteral(", ")));
+    } else if (!crop.isTrivial()) {
+        result.notes << tr("the crop box scooped out: ParaView's volume representation keeps a box's inside only");
+    }
     s += QStringLiteral(
         "\nif args.screenshot:\n"
         "    Render(view)\n"

@@ -12,7 +12,7 @@
 
 namespace tfd {
 
-QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates) {
+QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates, const QJsonObject& render) {
     QJsonObject volume{{"source", doc.volumeSource()}};
     if (const auto& v = doc.volume()) {
         const auto& d = v->dimensions();
@@ -20,23 +20,30 @@ QJsonObject Session::toJson(const Document& doc, const QJsonObject& pluginStates
         if (v->fieldCount() > 0) volume.insert("type", scalarTypeName(v->primary().type()));
         volume.insert("checksum", doc.volumeChecksum());
     }
-    return {{"format", kFormatName},
-            {"version", kFormatVersion},
-            {"volume", volume},
-            {"transferFunction", doc.transferFunction().toJson()},
-            {"view", doc.viewState().toJson()},
-            {"history", doc.history()->toJson()},
-            {"derived", doc.derived().persistentToJson()},
-            {"plugins", pluginStates}};
+    if (const auto& crop = doc.sourceCrop()) {
+        QJsonArray range;
+        for (int i : *crop) range.append(i);
+        volume.insert("crop", range);
+    }
+    QJsonObject json{{"format", kFormatName},
+                     {"version", kFormatVersion},
+                     {"volume", volume},
+                     {"transferFunction", doc.transferFunction().toJson()},
+                     {"view", doc.viewState().toJson()},
+                     {"history", doc.history()->toJson()},
+                     {"derived", doc.derived().persistentToJson()},
+                     {"plugins", pluginStates}};
+    if (!render.isEmpty()) json.insert("render", render);
+    return json;
 }
 
-bool Session::save(const Document& doc, const QString& path, QString* error, const QJsonObject& pluginStates) {
+bool Session::save(const Document& doc, const QString& path, QString* error, const QJsonObject& pluginStates, const QJsonObject& render) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
         if (error) *error = tr("%1: cannot be written (%2).").arg(path, file.errorString());
         return false;
     }
-    file.write(QJsonDocument(toJson(doc, pluginStates)).toJson(QJsonDocument::Compact));
+    file.write(QJsonDocument(toJson(doc, pluginStates, render)).toJson(QJsonDocument::Compact));
     if (!file.commit()) {
         if (error) *error = tr("%1: saving failed (%2); the previous file is unchanged.").arg(path, file.errorString());
         return false;
@@ -75,6 +82,17 @@ std::optional<Session::Contents> Session::fromJson(const QJsonObject& json, QStr
     Contents c;
     c.volumeSource = json.value("volume").toObject().value("source").toString();
     c.volumeChecksum = json.value("volume").toObject().value("checksum").toString();
+    if (json.value("volume").toObject().contains("crop")) {
+        const QJsonArray range = json.value("volume").toObject().value("crop").toArray();
+        std::array<int, 6> r{};
+        bool ok = range.size() == 6;
+        for (int i = 0; ok && i < 6; ++i) {
+            ok = range[i].isDouble() && range[i].toInt(-1) >= 0;
+            r[std::size_t(i)] = range[i].toInt();
+        }
+        if (!ok) return fail(tr("its volume crop is not six voxel indices."));
+        c.volumeCrop = r;
+    }
     QString why, note;
     c.tf = TransferFunction::fromJsonKeepingUnknown(json.value("transferFunction").toObject(), &why, &note);
     if (!c.tf) return fail(tr("its transfer function is broken: %1").arg(why));
@@ -86,6 +104,7 @@ std::optional<Session::Contents> Session::fromJson(const QJsonObject& json, QStr
     if (!probe.fromJson(c.history, &why, &c.notes)) return fail(tr("its history tree is broken: %1").arg(why));
     c.derived = json.value("derived").toObject();
     c.plugins = json.value("plugins").toObject();
+    c.render = json.value("render").toObject();
     return c;
 }
 
@@ -108,6 +127,22 @@ QStringList Session::orphanedRecoveryFiles() {
         out << f.absoluteFilePath();
     }
     return out;
+}
+
+bool Session::cropAsSaved(const Contents& contents, Document& document, QString* error) {
+    if (contents.volumeCrop == document.sourceCrop() || !document.volume()) return true;
+    if (document.sourceCrop() || !contents.volumeCrop) {
+        if (error) *error = tr("the open volume is cropped differently from the session's: open %1 again first.").arg(document.volumeSource());
+        return false;
+    }
+    const auto& r = *contents.volumeCrop;
+    const auto& d = document.volume()->dimensions();
+    if (r[1] >= d[0] || r[3] >= d[1] || r[5] >= d[2] || r[0] > r[1] || r[2] > r[3] || r[4] > r[5]) {
+        if (error) *error = tr("its volume crop does not fit %1 (%2 x %3 x %4 voxels).").arg(document.volumeSource()).arg(d[0]).arg(d[1]).arg(d[2]);
+        return false;
+    }
+    document.cropVolume(tfd::cropVolume(*document.volume(), r), r, tr("Crop to box"));
+    return true;
 }
 
 bool Session::apply(Contents contents, Document& document, QString* error, QStringList* notes) {

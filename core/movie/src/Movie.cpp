@@ -60,6 +60,7 @@ std::optional<MovieMotion> Movie::motionByName(const QString& name) {
     if (name == QLatin1String("azimuth")) return MovieMotion::Azimuth;
     if (name == QLatin1String("elevation")) return MovieMotion::Elevation;
     if (name == QLatin1String("clip")) return MovieMotion::ClipSweep;
+    if (name == QLatin1String("crop")) return MovieMotion::CropSweep;
     if (name == QLatin1String("history")) return MovieMotion::HistoryWalk;
     return std::nullopt;
 }
@@ -77,9 +78,17 @@ std::vector<MovieFrame> Movie::frames(const MovieRequest& q) {
             case MovieMotion::Elevation: f.view.camera.elevation = float(q.start.camera.elevation + q.degrees * t); break;
             case MovieMotion::ClipSweep:
                 // From nothing removed to everything removed, along the plane's normal.
-                f.view.clip.enabled = true;
-                f.view.clip.offset = float(radius * (1.0 - 2.0 * along));
+                f.view.clip().enabled = true;
+                f.view.clip().offset = float(radius * (1.0 - 2.0 * along));
                 break;
+            case MovieMotion::CropSweep: {
+                CropBox& box = f.view.crop;
+                if (!box.enabled) box = CropBox{true, true, {0.f, 0.f, 0.f}, {1.f, 1.f, 1.f}};
+                box = box.normalised();
+                box.keepInside = true;
+                box.upper.setZ(float(double(box.upper.z()) - double(box.upper.z() - box.lower.z()) * along));
+                break;
+            }
             case MovieMotion::HistoryWalk:
                 if (!q.walk.empty()) f.tf = q.walk[std::min(q.walk.size() - 1, std::size_t(t * double(q.walk.size())))];
                 break;

@@ -87,19 +87,21 @@ struct Sampler {
 };
 
 // Blinn-Phong with a two-sided normal, as the shaders do (volume_common.glsl: shade).
-void shade(const Lighting& l, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) {
+void shade(const Lighting& l, const std::vector<Lighting::Resolved>& lights, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) {
     const float len = n.length();
     if (len <= 1e-6f) return;
     n /= len;
     if (QVector3D::dotProduct(n, toEye) < 0.f) n = -n;
-    const QVector3D toLight = l.headlight ? toEye : l.direction;
-    const float diffuse = std::max(QVector3D::dotProduct(n, toLight), 0.f);
-    const QVector3D half = (toLight + toEye).normalized();
-    const float specular = l.specular * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), l.shininess);
-    const float lit = l.ambient + l.diffuse * diffuse;
-    r = r * lit + specular;
-    g = g * lit + specular;
-    b = b * lit + specular;
+    QVector3D diffuse, specular;  // summed over the lights, per channel
+    for (const Lighting::Resolved& light : lights) {
+        const QVector3D toLight = light.atEye ? toEye : light.toLight;
+        const QVector3D half = (toLight + toEye).normalized();
+        diffuse += light.colour * std::max(QVector3D::dotProduct(n, toLight), 0.f);
+        specular += light.colour * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), l.shininess);
+    }
+    r = r * (l.ambient + l.diffuse * diffuse.x()) + l.specular * specular.x();
+    g = g * (l.ambient + l.diffuse * diffuse.y()) + l.specular * specular.y();
+    b = b * (l.ambient + l.diffuse * diffuse.z()) + l.specular * specular.z();
 }
 
 // Slab test of a ray against the box [-h, h]; returns false when it misses.
@@ -180,9 +182,10 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
     const float step = options.stepVoxels * frame.minSpacing;
     const QColor bg = options.background;
     const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
-    const ClippingPlane& clip = view.clip;
-    Lighting lighting = options.lighting;
-    lighting.direction = lighting.direction.normalized();
+    ViewState cut = view;  // the planes and the box, normalised once
+    cut.crop = view.crop.normalised();
+    const Lighting& lighting = options.lighting;
+    const std::vector<Lighting::Resolved> lights = lighting.resolve(view.camera.rotationMatrix());
     return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
         float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
         float t0, t1;
@@ -190,7 +193,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
             bool reset = true;
             for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
                 const QVector3D p = pNear + dir * t;
-                if (clip.removes(p)) {
+                if (cut.removes(p, frame.halfExtent)) {
                     reset = true;
                     continue;
                 }
@@ -198,7 +201,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                 const bool contributes = classify(p, reset, alpha, cr, cg, cb);
                 reset = false;
                 if (!contributes) continue;
-                if (options.shading) shade(lighting, gradientAt(p), -dir, cr, cg, cb);
+                if (options.shading) shade(lighting, lights, gradientAt(p), -dir, cr, cg, cb);
                 const float weight = (1.f - a) * alpha;
                 r += weight * cr;
                 g += weight * cg;
@@ -220,7 +223,8 @@ QImage projectTable1D(const Volume& volume, const Sampler& sampler, const std::v
     const int n = int(table.size());
     const QColor bg = options.background;
     const float bgR = float(bg.redF()), bgG = float(bg.greenF()), bgB = float(bg.blueF());
-    const ClippingPlane& clip = view.clip;
+    ViewState cut = view;
+    cut.crop = view.crop.normalised();
     const BlendMode mode = options.blend;
     return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
         float t0, t1;
@@ -229,7 +233,7 @@ QImage projectTable1D(const Volume& volume, const Sampler& sampler, const std::v
         if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
             for (float t = t0 + 0.5f * step; t < t1; t += step) {
                 const QVector3D p = pNear + dir * t;
-                if (clip.removes(p)) continue;
+                if (cut.removes(p, frame.halfExtent)) continue;
                 const float u = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
                 best = mode == BlendMode::Maximum ? std::max(best, u) : mode == BlendMode::Minimum ? std::min(best, u) : best + u;
                 ++taken;

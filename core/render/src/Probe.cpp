@@ -65,16 +65,16 @@ QPointF PlaneSlice::pixelOf(const Volume& volume, const QVector3D& voxel) const 
 }
 
 std::optional<ProbeSample> probeClippingPlane(const Volume& volume, const ViewState& view, QPointF pixel, QSize size) {
-    if (!view.clip.enabled || volume.fieldCount() == 0 || size.isEmpty()) return std::nullopt;
+    if (!view.clip().enabled || volume.fieldCount() == 0 || size.isEmpty()) return std::nullopt;
     const VolumeFrame frame(volume);
     const QMatrix4x4 inv =
         (view.camera.projectionMatrix(frame.radius, float(size.width()) / float(size.height())) * view.camera.viewMatrix(frame.radius)).inverted();
     const float ndcX = float(2.0 * pixel.x() / size.width() - 1.0), ndcY = float(1.0 - 2.0 * pixel.y() / size.height());
     const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f)), pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
     const QVector3D dir = (pFar - pNear).normalized();
-    const float denom = QVector3D::dotProduct(dir, view.clip.normal);
+    const float denom = QVector3D::dotProduct(dir, view.clip().normal);
     if (std::abs(denom) < 1e-6f) return std::nullopt;
-    const float t = (view.clip.offset - QVector3D::dotProduct(pNear, view.clip.normal)) / denom;
+    const float t = (view.clip().offset - QVector3D::dotProduct(pNear, view.clip().normal)) / denom;
     if (t < 0.f) return std::nullopt;
     return voxelAt(volume, pNear + dir * t, view.field);
 }

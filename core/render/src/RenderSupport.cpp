@@ -4,32 +4,143 @@
 
 #include <QCoreApplication>
 #include <QJsonArray>
+#include <QtMath>
 
 #include <algorithm>
 #include <cmath>
 
 namespace tfd {
 
+QVector3D Light::colour() const {
+    // Cool to warm through white: a blue-white at 0, white at 0.5, a yellow-white at 1.
+    static const QVector3D cool(0.75f, 0.85f, 1.f), white(1.f, 1.f, 1.f), warm(1.f, 0.86f, 0.66f);
+    const float w = std::clamp(warmth, 0.f, 1.f);
+    const QVector3D tint = w < 0.5f ? cool + (white - cool) * (2.f * w) : white + (warm - white) * (2.f * w - 1.f);
+    return tint * std::clamp(intensity, 0.f, 2.f);
+}
+
+std::array<Light, 4> Lighting::defaultLights() {
+    // The key, fill and back lights where the Studio preset has them, off; the head light on.
+    std::array<Light, 4> l;
+    l[std::size_t(LightRole::Key)] = {false, 10.f, 50.f, 0.75f, 0.6f};
+    l[std::size_t(LightRole::Fill)] = {false, -10.f, -75.f, 0.25f, 0.4f};
+    l[std::size_t(LightRole::Back)] = {false, 110.f, 0.f, 0.21f, 0.5f};
+    l[std::size_t(LightRole::Head)] = {true, 0.f, 0.f, 1.f, 0.5f};
+    return l;
+}
+
+Lighting Lighting::preset(LightPreset preset) {
+    Lighting l;
+    switch (preset) {
+        case LightPreset::Default: break;
+        case LightPreset::Studio:
+            // VTK's vtkLightKit: key intensity 0.75, key-to-fill 3, key-to-back 3.5, key-to-head 3.
+            for (LightRole r : {LightRole::Key, LightRole::Fill, LightRole::Back, LightRole::Head}) l.light(r).enabled = true;
+            l.light(LightRole::Head).intensity = 0.25f;
+            l.ambient = 0.2f;
+            break;
+        case LightPreset::Flat:
+            l.ambient = 0.6f;
+            l.diffuse = 0.4f;
+            l.specular = 0.f;
+            break;
+    }
+    return l;
+}
+
+QString Lighting::presetName(LightPreset preset) {
+    switch (preset) {
+        case LightPreset::Default: return QStringLiteral("default");
+        case LightPreset::Studio: return QStringLiteral("studio");
+        case LightPreset::Flat: return QStringLiteral("flat");
+    }
+    return {};
+}
+
+std::optional<LightPreset> Lighting::presetFromName(const QString& name) {
+    for (LightPreset p : {LightPreset::Default, LightPreset::Studio, LightPreset::Flat})
+        if (name == presetName(p)) return p;
+    return std::nullopt;
+}
+
+std::optional<LightPreset> Lighting::matchingPreset() const {
+    for (LightPreset p : {LightPreset::Default, LightPreset::Studio, LightPreset::Flat}) {
+        Lighting candidate = preset(p);
+        candidate.shininess = shininess;  // the material's own; not part of a kit
+        candidate.followsCamera = followsCamera;
+        if (candidate == *this) return p;
+    }
+    return std::nullopt;
+}
+
+std::vector<Lighting::Resolved> Lighting::resolve(const QMatrix4x4& volumeToView) const {
+    std::vector<Resolved> out;
+    const QMatrix4x4 viewToVolume = volumeToView.inverted();
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& l = lights[i];
+        if (!l.enabled || l.intensity <= 0.f) continue;
+        if (LightRole(i) == LightRole::Head) {
+            out.push_back({QVector3D(), l.colour(), true});
+            continue;
+        }
+        const float a = qDegreesToRadians(l.azimuth), e = qDegreesToRadians(l.elevation);
+        QVector3D toLight;
+        if (followsCamera) {
+            // The view frame: x right, y up, z towards the viewer.
+            toLight = viewToVolume.mapVector(QVector3D(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a)));
+        } else {
+            // The volume frame (x left, y posterior, z superior in LPS): from the anterior side.
+            toLight = QVector3D(std::cos(e) * std::sin(a), -std::cos(e) * std::cos(a), std::sin(e));
+        }
+        out.push_back({toLight.normalized(), l.colour(), false});
+    }
+    return out;
+}
+
 QJsonObject Lighting::toJson() const {
-    return {{"ambient", ambient},     {"diffuse", diffuse},     {"specular", specular},
-            {"shininess", shininess}, {"headlight", headlight}, {"direction", QJsonArray{direction.x(), direction.y(), direction.z()}}};
+    QJsonArray kit;
+    for (const Light& l : lights)
+        kit.append(QJsonObject{
+            {"enabled", l.enabled}, {"azimuth", l.azimuth}, {"elevation", l.elevation}, {"intensity", l.intensity}, {"warmth", l.warmth}});
+    return {{"ambient", ambient},     {"diffuse", diffuse}, {"specular", specular},
+            {"shininess", shininess}, {"lights", kit},      {"followsCamera", followsCamera}};
 }
 
 Lighting Lighting::fromJson(const QJsonObject& j) {
     Lighting l;
-    auto coefficient = [&](const char* key, float fallback, float hi) {
-        const double v = j.value(QLatin1String(key)).toDouble(fallback);
-        return std::isfinite(v) ? std::clamp(float(v), 0.f, hi) : fallback;
+    auto coefficient = [&](const QJsonObject& o, const char* key, float fallback, float lo, float hi) {
+        const double v = o.value(QLatin1String(key)).toDouble(fallback);
+        return std::isfinite(v) ? std::clamp(float(v), lo, hi) : fallback;
     };
-    l.ambient = coefficient("ambient", l.ambient, 1.f);
-    l.diffuse = coefficient("diffuse", l.diffuse, 1.f);
-    l.specular = coefficient("specular", l.specular, 1.f);
-    l.shininess = std::max(1.f, coefficient("shininess", l.shininess, 512.f));
-    l.headlight = j.value("headlight").toBool(l.headlight);
-    const QJsonArray d = j.value("direction").toArray();
-    if (d.size() == 3) {
-        const QVector3D v(float(d[0].toDouble()), float(d[1].toDouble()), float(d[2].toDouble()));
-        if (std::isfinite(v.lengthSquared()) && v.lengthSquared() > 1e-8f) l.direction = v.normalized();
+    l.ambient = coefficient(j, "ambient", l.ambient, 0.f, 1.f);
+    l.diffuse = coefficient(j, "diffuse", l.diffuse, 0.f, 1.f);
+    l.specular = coefficient(j, "specular", l.specular, 0.f, 1.f);
+    l.shininess = coefficient(j, "shininess", l.shininess, 1.f, 512.f);
+    l.followsCamera = j.value("followsCamera").toBool(true);
+    const QJsonArray kit = j.value("lights").toArray();
+    if (kit.size() == int(l.lights.size())) {
+        for (int i = 0; i < kit.size(); ++i) {
+            const QJsonObject o = kit[i].toObject();
+            Light& light = l.lights[std::size_t(i)];
+            light.enabled = o.value("enabled").toBool(light.enabled);
+            light.azimuth = coefficient(o, "azimuth", light.azimuth, -360.f, 360.f);
+            light.elevation = coefficient(o, "elevation", light.elevation, -90.f, 90.f);
+            light.intensity = coefficient(o, "intensity", light.intensity, 0.f, 2.f);
+            light.warmth = coefficient(o, "warmth", light.warmth, 0.f, 1.f);
+        }
+    } else if (!j.value("headlight").toBool(true)) {
+        // Settings from before the light kit: one light fixed to the volume from `direction`.
+        const QJsonArray d = j.value("direction").toArray();
+        QVector3D v(-0.5f, -0.5f, 0.7071f);
+        if (d.size() == 3) {
+            const QVector3D given(float(d[0].toDouble()), float(d[1].toDouble()), float(d[2].toDouble()));
+            if (std::isfinite(given.lengthSquared()) && given.lengthSquared() > 1e-8f) v = given;
+        }
+        v.normalize();
+        l.followsCamera = false;
+        l.light(LightRole::Head).enabled = false;
+        Light& key = l.light(LightRole::Key);
+        key = Light{true, qRadiansToDegrees(std::atan2(v.x(), -v.y())), qRadiansToDegrees(std::asin(std::clamp(v.z(), -1.f, 1.f))), 1.f, 0.5f};
     }
     return l;
 }

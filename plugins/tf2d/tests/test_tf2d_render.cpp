@@ -113,9 +113,9 @@ private slots:
         view.camera.zoom = 1.4f;
         view.camera.azimuth = 30;
         if (clipped) {
-            view.clip.enabled = true;
-            view.clip.normal = QVector3D(0.3f, 0.f, 1.f).normalized();
-            view.clip.offset = 0.f;
+            view.clip().enabled = true;
+            view.clip().normal = QVector3D(0.3f, 0.f, 1.f).normalized();
+            view.clip().offset = 0.f;
         }
         gl::RenderSettings s;
         s.backend = Backend(backend);

@@ -29,19 +29,25 @@ public:
 
     struct Contents {
         QString volumeSource;
-        QString volumeChecksum;  // empty in files that have none
+        QString volumeChecksum;                        // empty in files that have none
+        std::optional<std::array<int, 6>> volumeCrop;  // the source's voxels the session's volume is (Crop to box)
         std::unique_ptr<TransferFunction> tf;
         ViewState view;
         QJsonObject history;
         QJsonObject derived;
         QJsonObject plugins;
-        QStringList notes;  // what could not be shown (a TF kind whose plugin is not loaded)
+        QJsonObject render;  // the 3D view's rendering settings (back-end, projection, shading, lights); empty in older files
+        QStringList notes;   // what could not be shown (a TF kind whose plugin is not loaded)
     };
 
-    static QJsonObject toJson(const Document& document, const QJsonObject& pluginStates = {});
+    static QJsonObject toJson(const Document& document, const QJsonObject& pluginStates = {}, const QJsonObject& render = {});
+    // Before the checksum is compared: a session of a cropped volume crops the freshly opened
+    // source the same way. False with *error when the open volume is cropped otherwise.
+    static bool cropAsSaved(const Contents& contents, Document& document, QString* error);
     // The TF, view, history and derived data into a document whose volume is already open;
     // `notes` receives what is kept but cannot be shown.
-    static bool save(const Document& document, const QString& path, QString* error, const QJsonObject& pluginStates = {});
+    static bool save(const Document& document, const QString& path, QString* error, const QJsonObject& pluginStates = {},
+                     const QJsonObject& render = {});
     // Parses and checks everything before anything is applied; nullopt with *error naming the file
     // and the problem (not a session, newer version, broken TF or history).
     static std::optional<Contents> load(const QString& path, QString* error);

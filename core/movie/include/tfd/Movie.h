@@ -20,7 +20,9 @@ namespace tfd {
 
 class DerivedData;
 
-enum class MovieMotion { Azimuth, Elevation, ClipSweep, HistoryWalk };
+// CropSweep: the crop box's top face (grid z) from where it is down to the box's bottom, the
+// volume peeled away slice by slice (the whole volume when no box is on).
+enum class MovieMotion { Azimuth, Elevation, ClipSweep, HistoryWalk, CropSweep };
 
 struct MovieFrame {
     ViewState view;
@@ -56,7 +58,7 @@ public:
     // Renders and writes the whole movie; progress per frame, cancel between frames (the file
     // written so far is removed). nullopt with `error` set on failure or cancel.
     static std::optional<MovieResult> make(const MovieRequest& request, JobControl& control, QString* error);
-    static std::optional<MovieMotion> motionByName(const QString& name);  // azimuth, elevation, clip, history
+    static std::optional<MovieMotion> motionByName(const QString& name);  // azimuth, elevation, clip, crop, history
 };
 
 }  // namespace tfd

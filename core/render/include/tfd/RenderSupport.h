@@ -9,25 +9,67 @@
 #include "tfd/Volume.h"
 
 #include <QJsonObject>
+#include <QMatrix4x4>
 #include <QString>
 #include <QVector3D>
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace tfd {
 
-// Blinn-Phong with two-sided gradient normals: colour * (ambient + diffuse * N.L) + specular *
-// (N.H)^shininess. The headlight sits at the eye; otherwise the light shines from `direction`,
-// fixed in the volume's frame, so turning the volume shows its other sides in shadow.
+// One light of the kit (3D Slicer's Lights module, VTK's light kit): where it shines from, how
+// bright and how warm. Azimuth and elevation are degrees from the view direction when the kit
+// follows the camera (0, 0: from the eye; azimuth to the right, elevation up), or from the
+// volume's anterior side when it is fixed to the volume. The head light always shines from the eye.
+struct TFRENDER_EXPORT Light {
+    bool enabled = false;
+    float azimuth = 0.f;
+    float elevation = 0.f;
+    float intensity = 1.f;  // 0 to 2
+    float warmth = 0.5f;    // 0 cool (blue-white), 0.5 white, 1 warm (yellow-white)
+
+    // Intensity times the warmth's colour (0.5: white, (1, 1, 1) at intensity 1).
+    QVector3D colour() const;
+    bool operator==(const Light&) const = default;
+};
+
+enum class LightRole { Key, Fill, Back, Head };
+// Default: the head light alone (what TF Designer always drew). Studio: VTK's light kit (key 0.75
+// from above right, warm; fill from below left at a third, cool; back lights behind; a head light
+// at a third). Flat: an even, matte light from the eye (no highlights, strong ambient).
+enum class LightPreset { Default, Studio, Flat };
+
+// Blinn-Phong with two-sided gradient normals, summed over the kit's lights: colour * (ambient +
+// diffuse * sum(light colour * N.L)) + specular * sum(light colour * (N.H)^shininess).
 struct TFRENDER_EXPORT Lighting {
     float ambient = 0.25f;
     float diffuse = 0.75f;
     float specular = 0.3f;
     float shininess = 32.f;
-    bool headlight = true;
-    QVector3D direction{-0.5f, -0.5f, 0.7071f};  // towards the light (volume frame), normalised on use
+    std::array<Light, 4> lights = defaultLights();  // by LightRole
+    bool followsCamera = true;                      // key, fill and back turn with the camera; else fixed to the volume
+
+    // A light the renderers apply: unit vector towards it in the volume's frame (none for the eye).
+    struct Resolved {
+        QVector3D toLight;
+        QVector3D colour;
+        bool atEye = false;
+    };
+    // The enabled lights for a camera whose rotation from the volume's frame to the view's is
+    // `volumeToView` (Camera::rotationMatrix()).
+    std::vector<Resolved> resolve(const QMatrix4x4& volumeToView) const;
+    Light& light(LightRole role) { return lights[std::size_t(role)]; }
+    const Light& light(LightRole role) const { return lights[std::size_t(role)]; }
+    static std::array<Light, 4> defaultLights();
+    // The preset's lights and coefficients.
+    static Lighting preset(LightPreset preset);
+    static QString presetName(LightPreset preset);  // "default", "studio", "flat"
+    static std::optional<LightPreset> presetFromName(const QString& name);
+    // Which preset this is, if any.
+    std::optional<LightPreset> matchingPreset() const;
 
     QJsonObject toJson() const;
     static Lighting fromJson(const QJsonObject& json);

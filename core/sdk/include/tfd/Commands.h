@@ -12,7 +12,13 @@
 namespace tfd {
 
 /// Ids of the SDK's mergeable commands. Plugins pick theirs above kFirstPluginCommandId.
-enum CommandId { kSetTransferFunctionId = 1001, kSetClippingPlaneId = 1002, kSetActiveFieldId = 1003, kFirstPluginCommandId = 2000 };
+enum CommandId {
+    kSetTransferFunctionId = 1001,
+    kSetClippingPlaneId = 1002,
+    kSetActiveFieldId = 1003,
+    kSetCropBoxId = 1004,
+    kFirstPluginCommandId = 2000
+};
 
 /// Sets one value, remembering the one before. Phases as EditPhase: a Dragging command stays
 /// open and absorbs the next Dragging or Finished command of the same id and target; a Single or
@@ -72,14 +78,29 @@ private:
     Document* m_doc;
 };
 
-class TFCORE_EXPORT SetClippingPlaneCommand final : public ValueCommand<ClippingPlane, kSetClippingPlaneId> {
+/// The clipping planes, all of them (one plane's edit is the set with that plane changed).
+class TFCORE_EXPORT SetClippingPlaneCommand final : public ValueCommand<ClippingPlanes, kSetClippingPlaneId> {
 public:
-    SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after, const QString& text, EditPhase phase,
+    SetClippingPlaneCommand(Document* doc, const ClippingPlanes& before, const ClippingPlanes& after, const QString& text, EditPhase phase,
                             QUndoCommand* parent = nullptr);
 
 protected:
-    void apply(const ClippingPlane& clip) override;
-    bool same(const ClippingPlane& a, const ClippingPlane& b) const override { return a == b; }
+    void apply(const ClippingPlanes& planes) override;
+    bool same(const ClippingPlanes& a, const ClippingPlanes& b) const override { return a == b; }
+    bool sameTarget(const ValueCommand& other) const override;
+
+private:
+    Document* m_doc;
+};
+
+class TFCORE_EXPORT SetCropBoxCommand final : public ValueCommand<CropBox, kSetCropBoxId> {
+public:
+    SetCropBoxCommand(Document* doc, const CropBox& before, const CropBox& after, const QString& text, EditPhase phase,
+                      QUndoCommand* parent = nullptr);
+
+protected:
+    void apply(const CropBox& crop) override;
+    bool same(const CropBox& a, const CropBox& b) const override { return a == b; }
     bool sameTarget(const ValueCommand& other) const override;
 
 private:
@@ -97,6 +118,23 @@ protected:
 
 private:
     Document* m_doc;
+};
+
+/// Crop to box: one volume for another, with the view and the source crop each goes with.
+class TFCORE_EXPORT CropVolumeCommand : public QUndoCommand {
+public:
+    struct State {
+        std::shared_ptr<const Volume> volume;
+        ViewState view;
+        std::optional<std::array<int, 6>> sourceCrop;
+    };
+    CropVolumeCommand(Document* doc, State before, State after, const QString& text, QUndoCommand* parent = nullptr);
+    void redo() override;
+    void undo() override;
+
+private:
+    Document* m_doc;
+    State m_before, m_after;
 };
 
 class TFCORE_EXPORT AddHistoryNodeCommand : public QUndoCommand {

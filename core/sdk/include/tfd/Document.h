@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The document: the volume, the active TF, the view state, the history tree of saved TFs and the
-/// derived data designers computed from the volume. Every change of the TF, the clipping plane or
+/// derived data designers computed from the volume. Every change of the TF, the clipping planes, the cropping box or
 /// the history tree goes through a command on the undo stack (Commands.h); the document's own
 /// mutators take a CommandKey that only commands can make, so nothing can change the document
 /// behind the undo stack's back. Camera navigation is the one exception: orbiting a view is not
@@ -34,6 +34,8 @@ class CommandKey {
     friend class Document;
     friend class SetTransferFunctionCommand;
     friend class SetClippingPlaneCommand;
+    friend class SetCropBoxCommand;
+    friend class CropVolumeCommand;
     friend class SetActiveFieldCommand;
     friend class AddHistoryNodeCommand;
     friend class DeleteHistoryBranchCommand;
@@ -72,7 +74,11 @@ public:
 
     /// Undoable edits (each pushes a command).
     void editTransferFunction(std::unique_ptr<TransferFunction> tf, const QString& text, EditPhase phase = EditPhase::Single);
+    /// The active clipping plane (viewState().clip()); editClippingPlanes: all of them.
     void editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase = EditPhase::Single);
+    void editClippingPlanes(const ClippingPlanes& planes, const QString& text, EditPhase phase = EditPhase::Single);
+    /// The cropping box, normalised (CropBox::normalised()).
+    void editCropBox(const CropBox& crop, const QString& text, EditPhase phase = EditPhase::Single);
     /// Saves the active TF with a snapshot as a child of the current node; returns the node id.
     int saveToHistory(const QImage& snapshot, const QString& label = {});
     /// Saves a given TF (a gallery pick, say) rather than the active one.
@@ -85,6 +91,15 @@ public:
     /// TF is 1D over another field.
     int activeField() const { return m_view.field; }
     void setActiveField(int field);
+
+    /// "Crop to box": the volume replaced by `cropped`, the voxels `range` of the current one
+    /// (CropBox::voxelRange, cropVolume()), as one undoable step. The TF and the history stay, the
+    /// derived data starts over, the crop box goes off, and the clipping planes stay where they were
+    /// in the patient.
+    void cropVolume(std::shared_ptr<const Volume> cropped, const std::array<int, 6>& range, const QString& text);
+    /// Where the volume lies in the grid of volumeSource() after Crop to box (nullopt: all of it);
+    /// sessions save it, so that reopening crops the source again.
+    const std::optional<std::array<int, 6>>& sourceCrop() const { return m_sourceCrop; }
 
     /// Navigation, not undoable.
     void setCamera(const Camera& camera);
@@ -101,7 +116,9 @@ public:
 
     /// For commands only.
     void applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf);
-    void applyClippingPlane(CommandKey, const ClippingPlane& clip);
+    void applyClippingPlanes(CommandKey, const ClippingPlanes& planes);
+    void applyCropBox(CommandKey, const CropBox& crop);
+    void applyVolume(CommandKey, std::shared_ptr<const Volume> volume, const ViewState& view, const std::optional<std::array<int, 6>>& sourceCrop);
     void applyActiveField(CommandKey, int field);
     HistoryTree& historyForEdit(CommandKey) { return m_history; }
 
@@ -122,6 +139,7 @@ private:
     HistoryTree m_history;
     ViewState m_view;
     DerivedData m_derived;
+    std::optional<std::array<int, 6>> m_sourceCrop;
     mutable QString m_checksum;
 };
 

@@ -151,10 +151,10 @@ public:
 };
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
-inline constexpr int kPluginApiMajor = 3;
+inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
 inline constexpr int kPluginApiMinor = 0;
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/3.0"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.0"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

@@ -191,4 +191,9 @@ private:
     std::vector<std::unique_ptr<ScalarField>> m_fields;
 };
 
+// The voxels x0..x1, y0..y1, z0..z1 (range = {x0, x1, y0, y1, z0, z1}, inclusive, clamped to the
+// grid) of every field, on the same spacing and direction, the origin moved to the first voxel
+// kept; the display facts stay, with a warning saying what was kept. "Crop to box".
+TFCORE_EXPORT std::unique_ptr<Volume> cropVolume(const Volume& volume, const std::array<int, 6>& range);
+
 }  // namespace tfd

@@ -19,15 +19,23 @@ bool SetTransferFunctionCommand::sameTarget(const ValueCommand& other) const {
     return static_cast<const SetTransferFunctionCommand&>(other).m_doc == m_doc;
 }
 
-SetClippingPlaneCommand::SetClippingPlaneCommand(Document* doc, const ClippingPlane& before, const ClippingPlane& after, const QString& text,
+SetClippingPlaneCommand::SetClippingPlaneCommand(Document* doc, const ClippingPlanes& before, const ClippingPlanes& after, const QString& text,
                                                  EditPhase phase, QUndoCommand* parent)
     : ValueCommand(before, after, text, phase, parent), m_doc(doc) {}
 
-void SetClippingPlaneCommand::apply(const ClippingPlane& clip) { m_doc->applyClippingPlane({}, clip); }
+void SetClippingPlaneCommand::apply(const ClippingPlanes& planes) { m_doc->applyClippingPlanes({}, planes); }
 
 bool SetClippingPlaneCommand::sameTarget(const ValueCommand& other) const {
     return static_cast<const SetClippingPlaneCommand&>(other).m_doc == m_doc;
 }
+
+SetCropBoxCommand::SetCropBoxCommand(Document* doc, const CropBox& before, const CropBox& after, const QString& text, EditPhase phase,
+                                     QUndoCommand* parent)
+    : ValueCommand(before, after, text, phase, parent), m_doc(doc) {}
+
+void SetCropBoxCommand::apply(const CropBox& crop) { m_doc->applyCropBox({}, crop); }
+
+bool SetCropBoxCommand::sameTarget(const ValueCommand& other) const { return static_cast<const SetCropBoxCommand&>(other).m_doc == m_doc; }
 
 SetActiveFieldCommand::SetActiveFieldCommand(Document* doc, int before, int after, const QString& text, QUndoCommand* parent)
     : ValueCommand(before, after, text, EditPhase::Single, parent), m_doc(doc) {}
@@ -35,6 +43,13 @@ SetActiveFieldCommand::SetActiveFieldCommand(Document* doc, int before, int afte
 void SetActiveFieldCommand::apply(const int& field) { m_doc->applyActiveField({}, field); }
 
 bool SetActiveFieldCommand::sameTarget(const ValueCommand& other) const { return static_cast<const SetActiveFieldCommand&>(other).m_doc == m_doc; }
+
+CropVolumeCommand::CropVolumeCommand(Document* doc, State before, State after, const QString& text, QUndoCommand* parent)
+    : QUndoCommand(text, parent), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
+
+void CropVolumeCommand::redo() { m_doc->applyVolume({}, m_after.volume, m_after.view, m_after.sourceCrop); }
+
+void CropVolumeCommand::undo() { m_doc->applyVolume({}, m_before.volume, m_before.view, m_before.sourceCrop); }
 
 AddHistoryNodeCommand::AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot,
                                              const QString& label, QUndoCommand* parentCommand)

@@ -27,6 +27,7 @@ void Document::setVolume(std::shared_ptr<const Volume> volume, const QString& so
     m_derived.reset(m_volume);
     m_view = ViewState{};
     if (m_volume) m_view.camera = Camera::home(m_volume->direction());
+    m_sourceCrop.reset();
     m_checksum.clear();
     if (m_volume && m_volume->fieldCount() > 0)
         m_tf = std::make_shared<TransferFunction1D>(TransferFunction1D::defaultFor(m_volume->primary(), m_volume->modality));
@@ -51,8 +52,41 @@ void Document::editTransferFunction(std::unique_ptr<TransferFunction> tf, const 
 }
 
 void Document::editClippingPlane(const ClippingPlane& clip, const QString& text, EditPhase phase) {
+    ClippingPlanes planes = m_view.clipping;
+    planes.activePlane() = clip;
+    editClippingPlanes(planes, text, phase);
+}
+
+void Document::editClippingPlanes(const ClippingPlanes& planes, const QString& text, EditPhase phase) {
     emit edited(phase);
-    m_undo.push(new SetClippingPlaneCommand(this, m_view.clip, clip, text, phase));
+    m_undo.push(new SetClippingPlaneCommand(this, m_view.clipping, planes.normalised(), text, phase));
+}
+
+void Document::editCropBox(const CropBox& crop, const QString& text, EditPhase phase) {
+    emit edited(phase);
+    m_undo.push(new SetCropBoxCommand(this, m_view.crop, crop.normalised(), text, phase));
+}
+
+void Document::cropVolume(std::shared_ptr<const Volume> cropped, const std::array<int, 6>& range, const QString& text) {
+    if (!m_volume || !cropped) return;
+    CropVolumeCommand::State before{m_volume, m_view, m_sourceCrop};
+    CropVolumeCommand::State after{std::move(cropped), m_view, m_sourceCrop};
+    after.view.crop = CropBox{};
+    // The centred frame moves to the new volume's centre: the plane keeps its place in the patient.
+    const auto& d = m_volume->dimensions();
+    const auto& s = m_volume->spacing();
+    QVector3D shift;
+    for (int a = 0; a < 3; ++a)
+        shift[a] = float((double(range[std::size_t(2 * a)] + range[std::size_t(2 * a + 1)] + 1) * 0.5 - double(d[std::size_t(a)]) * 0.5) *
+                         s[std::size_t(a)]);
+    for (ClippingPlane& plane : after.view.clipping.planes) plane.offset -= QVector3D::dotProduct(plane.normal, shift);
+    // In the source's grid: a crop of a crop adds up.
+    std::array<int, 6> inSource = range;
+    if (m_sourceCrop)
+        for (std::size_t i = 0; i < 6; ++i) inSource[i] += (*m_sourceCrop)[i & ~std::size_t(1)];
+    after.sourceCrop = inSource;
+    emit edited(EditPhase::Single);
+    m_undo.push(new CropVolumeCommand(this, std::move(before), std::move(after), text));
 }
 
 int Document::saveToHistory(const QImage& snapshot, const QString& label) {
@@ -153,8 +187,24 @@ void Document::applyTransferFunction(CommandKey, std::shared_ptr<const TransferF
     emit transferFunctionChanged();
 }
 
-void Document::applyClippingPlane(CommandKey, const ClippingPlane& clip) {
-    m_view.clip = clip;
+void Document::applyClippingPlanes(CommandKey, const ClippingPlanes& planes) {
+    m_view.clipping = planes;
+    emit viewStateChanged();
+}
+
+void Document::applyVolume(CommandKey, std::shared_ptr<const Volume> volume, const ViewState& view,
+                           const std::optional<std::array<int, 6>>& sourceCrop) {
+    m_volume = std::move(volume);
+    m_derived.reset(m_volume);
+    m_view = view;
+    m_sourceCrop = sourceCrop;
+    m_checksum.clear();
+    emit volumeChanged();
+    emit viewStateChanged();
+}
+
+void Document::applyCropBox(CommandKey, const CropBox& crop) {
+    m_view.crop = crop;
     emit viewStateChanged();
 }
 

@@ -130,8 +130,17 @@ Camera Camera::fromJson(const QJsonObject& j) {
     return c;
 }
 
+ClippingPlane ClippingPlane::flipped() const {
+    ClippingPlane p = *this;
+    p.normal = -normal;
+    p.offset = -offset;
+    return p;
+}
+
 QJsonObject ClippingPlane::toJson() const {
-    return {{"enabled", enabled}, {"normal", QJsonArray{normal.x(), normal.y(), normal.z()}}, {"offset", offset}};
+    QJsonObject json{{"enabled", enabled}, {"normal", QJsonArray{normal.x(), normal.y(), normal.z()}}, {"offset", offset}};
+    if (!inset) json.insert("inset", false);
+    return json;
 }
 
 ClippingPlane ClippingPlane::fromJson(const QJsonObject& j) {
@@ -143,18 +152,134 @@ ClippingPlane ClippingPlane::fromJson(const QJsonObject& j) {
         if (v.lengthSquared() > 1e-12f) c.normal = v.normalized();
     }
     c.offset = float(j.value("offset").toDouble(0.0));
+    if (!std::isfinite(c.offset)) c.offset = 0.f;
+    c.inset = j.value("inset").toBool(true);
     return c;
 }
 
+int ClippingPlanes::enabledCount() const {
+    return int(std::count_if(planes.begin(), planes.end(), [](const ClippingPlane& p) { return p.enabled; }));
+}
+
+bool ClippingPlanes::removes(const QVector3D& p) const {
+    int on = 0, removing = 0;
+    for (const ClippingPlane& plane : planes) {
+        if (!plane.enabled) continue;
+        ++on;
+        removing += plane.removes(p);
+    }
+    return combination == Combination::AnyRemoves ? removing > 0 : on > 0 && removing == on;
+}
+
+ClippingPlanes ClippingPlanes::normalised() const {
+    ClippingPlanes n = *this;
+    if (n.planes.empty()) n.planes.emplace_back();
+    if (int(n.planes.size()) > kMaxPlanes) n.planes.resize(std::size_t(kMaxPlanes));
+    n.active = std::clamp(n.active, 0, int(n.planes.size()) - 1);
+    return n;
+}
+
+QString ClippingPlanes::combinationName(Combination c) { return c == Combination::AllRemove ? QStringLiteral("all") : QStringLiteral("any"); }
+
+bool CropBox::contains(const QVector3D& p, const QVector3D& halfExtent) const {
+    const QVector3D lo = lowerMm(halfExtent), hi = upperMm(halfExtent);
+    return p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y() && p.z() >= lo.z() && p.z() <= hi.z();
+}
+
+bool CropBox::isTrivial() const {
+    const CropBox n = normalised();
+    return !enabled || (keepInside && n.lower == QVector3D(0.f, 0.f, 0.f) && n.upper == QVector3D(1.f, 1.f, 1.f));
+}
+
+CropBox CropBox::normalised() const {
+    CropBox n = *this;
+    for (int a = 0; a < 3; ++a) {
+        const float lo = std::clamp(std::isfinite(lower[a]) ? lower[a] : 0.f, 0.f, 1.f);
+        const float hi = std::clamp(std::isfinite(upper[a]) ? upper[a] : 1.f, 0.f, 1.f);
+        n.lower[a] = std::min(lo, hi);
+        n.upper[a] = std::max(lo, hi);
+    }
+    return n;
+}
+
+std::array<int, 6> CropBox::voxelRange(const std::array<int, 3>& dims) const {
+    const CropBox n = normalised();
+    std::array<int, 6> r{};
+    for (int a = 0; a < 3; ++a) {
+        const int size = std::max(1, dims[std::size_t(a)]);
+        // Voxel i is kept when its centre, (i + 0.5) / size, lies in the box: what the renderers'
+        // samples at voxel centres see.
+        const int first = int(std::ceil(double(n.lower[a]) * size - 0.5));
+        const int last = int(std::floor(double(n.upper[a]) * size - 0.5));
+        r[std::size_t(2 * a)] = std::clamp(first, 0, size - 1);
+        r[std::size_t(2 * a + 1)] = std::clamp(std::max(last, first), 0, size - 1);
+    }
+    return r;
+}
+
+CropBox CropBox::fromVoxelRange(const std::array<int, 6>& range, const std::array<int, 3>& dims) {
+    CropBox box;
+    box.enabled = true;
+    for (int a = 0; a < 3; ++a) {
+        const int size = std::max(1, dims[std::size_t(a)]);
+        const int first = std::clamp(std::min(range[std::size_t(2 * a)], range[std::size_t(2 * a + 1)]), 0, size - 1);
+        const int last = std::clamp(std::max(range[std::size_t(2 * a)], range[std::size_t(2 * a + 1)]), 0, size - 1);
+        // The faces between voxels: the box holds voxels first..last whole.
+        box.lower[a] = float(first) / float(size);
+        box.upper[a] = float(last + 1) / float(size);
+    }
+    return box;
+}
+
+QJsonObject CropBox::toJson() const {
+    return {{"enabled", enabled},
+            {"keep", keepInside ? "inside" : "outside"},
+            {"lower", QJsonArray{lower.x(), lower.y(), lower.z()}},
+            {"upper", QJsonArray{upper.x(), upper.y(), upper.z()}}};
+}
+
+CropBox CropBox::fromJson(const QJsonObject& j) {
+    CropBox c;
+    c.enabled = j.value("enabled").toBool(false);
+    c.keepInside = j.value("keep").toString("inside") != QLatin1String("outside");
+    const QJsonArray lo = j.value("lower").toArray(), hi = j.value("upper").toArray();
+    if (lo.size() == 3) c.lower = QVector3D(float(lo[0].toDouble(0.0)), float(lo[1].toDouble(0.0)), float(lo[2].toDouble(0.0)));
+    if (hi.size() == 3) c.upper = QVector3D(float(hi[0].toDouble(1.0)), float(hi[1].toDouble(1.0)), float(hi[2].toDouble(1.0)));
+    return c.normalised();
+}
+
 QJsonObject ViewState::toJson() const {
-    QJsonObject json{{"camera", camera.toJson()}, {"clip", clip.toJson()}};
+    // "clip" is the active plane, as sessions from before several planes have it.
+    QJsonObject json{{"camera", camera.toJson()}, {"clip", clip().toJson()}};
+    if (clipping.planes.size() > 1 || clipping.combination != ClippingPlanes::Combination::AnyRemoves) {
+        QJsonArray planes;
+        for (const ClippingPlane& p : clipping.planes) planes.append(p.toJson());
+        json.insert("planes", planes);
+        json.insert("activePlane", clipping.active);
+        json.insert("planeCombination", ClippingPlanes::combinationName(clipping.combination));
+    }
     if (field != 0) json.insert("field", field);  // sessions of single-field volumes stay as they were
+    if (crop != CropBox{}) json.insert("crop", crop.toJson());
     return json;
 }
 
 ViewState ViewState::fromJson(const QJsonObject& j) {
-    return {Camera::fromJson(j.value("camera").toObject()), ClippingPlane::fromJson(j.value("clip").toObject()),
-            std::max(0, j.value("field").toInt(0))};
+    ViewState v;
+    v.camera = Camera::fromJson(j.value("camera").toObject());
+    if (j.value("planes").isArray() && !j.value("planes").toArray().isEmpty()) {
+        v.clipping.planes.clear();
+        const QJsonArray planes = j.value("planes").toArray();
+        for (const auto& p : planes) v.clipping.planes.push_back(ClippingPlane::fromJson(p.toObject()));
+        v.clipping.active = j.value("activePlane").toInt(0);
+        v.clipping.combination = j.value("planeCombination").toString() == QLatin1String("all") ? ClippingPlanes::Combination::AllRemove
+                                                                                                : ClippingPlanes::Combination::AnyRemoves;
+        v.clipping = v.clipping.normalised();
+    } else {
+        v.clipping.planes = {ClippingPlane::fromJson(j.value("clip").toObject())};
+    }
+    v.field = std::max(0, j.value("field").toInt(0));
+    v.crop = CropBox::fromJson(j.value("crop").toObject());
+    return v;
 }
 
 }  // namespace tfd

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -284,6 +285,61 @@ std::unique_ptr<ScalarField> Volume::takeField(int i) {
     auto field = std::move(m_fields.at(std::size_t(i)));
     m_fields.erase(m_fields.begin() + i);
     return field;
+}
+
+std::unique_ptr<Volume> cropVolume(const Volume& volume, const std::array<int, 6>& range) {
+    const auto& d = volume.dimensions();
+    std::array<int, 6> r{};
+    for (std::size_t a = 0; a < 3; ++a) {
+        const int first = std::clamp(std::min(range[2 * a], range[2 * a + 1]), 0, d[a] - 1);
+        r[2 * a] = first;
+        r[2 * a + 1] = std::clamp(std::max(range[2 * a], range[2 * a + 1]), first, d[a] - 1);
+    }
+    const Volume::Dimensions dims{r[1] - r[0] + 1, r[3] - r[2] + 1, r[5] - r[4] + 1};
+    auto out = std::make_unique<Volume>(dims);
+    out->setSpacing(volume.spacing());
+    out->setDirection(volume.direction());
+    // The first voxel kept, in the patient frame: origin + direction * (index * spacing).
+    const auto& o = volume.origin();
+    const auto& m = volume.direction();
+    const auto& s = volume.spacing();
+    Volume::Vector3 origin = o;
+    for (std::size_t row = 0; row < 3; ++row)
+        for (std::size_t a = 0; a < 3; ++a) origin[row] += m[row * 3 + a] * double(r[2 * a]) * s[a];
+    out->setOrigin(origin);
+    for (int f = 0; f < volume.fieldCount(); ++f) {
+        const ScalarField& from = volume.field(f);
+        ScalarField& to = out->addField(from.name(), from.type());
+        const std::size_t bytes = scalarSize(from.type());
+        const auto* src = static_cast<const std::uint8_t*>(from.data());
+        auto* dst = static_cast<std::uint8_t*>(to.data());
+        const std::size_t row = std::size_t(dims[0]) * bytes;
+        // One row of x at a time: the copy runs at memory speed.
+        detail::parallelFor(dims[2], detail::threadCount(), [&](int z0, int z1) {
+            for (int z = z0; z < z1; ++z)
+                for (int y = 0; y < dims[1]; ++y)
+                    std::memcpy(dst + out->index(0, y, z) * bytes, src + volume.index(r[0], r[2] + y, r[4] + z) * bytes, row);
+        });
+    }
+    out->description = volume.description;
+    out->modality = volume.modality;
+    out->windows = volume.windows;
+    out->invertedDisplay = volume.invertedDisplay;
+    out->warnings = volume.warnings;
+    out->warnings << QCoreApplication::translate("tfd::Volume", "Cropped to voxels %1-%2 x %3-%4 x %5-%6 of %7 x %8 x %9.")
+                         .arg(r[0])
+                         .arg(r[1])
+                         .arg(r[2])
+                         .arg(r[3])
+                         .arg(r[4])
+                         .arg(r[5])
+                         .arg(d[0])
+                         .arg(d[1])
+                         .arg(d[2]);
+    // A crop of a reduced copy is not the file's grid: exports write it rather than point at the file.
+    out->reducedBy = 1;
+    out->fullDimensions = dims;
+    return out;
 }
 
 }  // namespace tfd
