@@ -54,7 +54,7 @@ ClippingPlanesPanel::ClippingPlanesPanel(Document* document, QWidget* parent) : 
         ClippingPlanes planes = m_doc->viewState().clipping;
         planes.combination = ClippingPlanes::Combination(m_combination->currentData().toInt());
         edit(planes, planes.combination == ClippingPlanes::Combination::AllRemove ? tr("Clip only what all planes remove")
-                                                                                   : tr("Clip what any plane removes"));
+                                                                                  : tr("Clip what any plane removes"));
     });
     connect(m_doc, &Document::viewStateChanged, this, &ClippingPlanesPanel::showPlanes);
     connect(m_doc, &Document::volumeChanged, this, &ClippingPlanesPanel::showPlanes);

@@ -63,7 +63,7 @@ CropBox CropBoxHandles::dragged(const Face& face, QPointF from, QPointF to, cons
     if (!p0 || !p1 || length <= 0.f) return box;
     const QPointF axis = *p1 - *p0;
     const double axisSquared = QPointF::dotProduct(axis, axis);
-    if (axisSquared < 1.0) return box;  // the axis points at the viewer: no drag moves it sensibly
+    if (axisSquared < 1.0) return box;                                              // the axis points at the viewer: no drag moves it sensibly
     const double moved = QPointF::dotProduct(to - from, axis) / axisSquared * 0.1;  // fraction of the extent
     const float voxel = 1.f / float(std::max(1, dims[std::size_t(a)]));
     if (face.upper)

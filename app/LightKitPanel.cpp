@@ -39,8 +39,9 @@ LightKitPanel::LightKitPanel(VolumeView* view, QWidget* parent) : QGroupBox(tr("
     grid->addWidget(m_preset, 0, 1, 1, 4);
     m_followsCamera = new QCheckBox(tr("Lights follow the camera"), this);
     m_followsCamera->setObjectName(QStringLiteral("lightsFollowCamera"));
-    m_followsCamera->setToolTip(tr("On: key, fill and back lights turn with the view. Off: they stay fixed to the volume, which shows its other sides "
-                                   "in shadow as it turns (the head light is always at the eye)"));
+    m_followsCamera->setToolTip(
+        tr("On: key, fill and back lights turn with the view. Off: they stay fixed to the volume, which shows its other sides "
+           "in shadow as it turns (the head light is always at the eye)"));
     grid->addWidget(m_followsCamera, 1, 0, 1, 5);
     const QString headers[4] = {tr("azimuth"), tr("elevation"), tr("intensity"), tr("warmth")};
     for (int c = 0; c < 4; ++c) grid->addWidget(new QLabel(headers[c], this), 2, 1 + c, Qt::AlignCenter);

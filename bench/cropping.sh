@@ -24,9 +24,11 @@ echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
 echo
 echo "| Volume | Cut | ms per frame | vs uncropped |"
 echo "|---|---|---|---|"
-for scene in "ch2.mha render_ch2 181 217 181 ch2 MRI" "ct.mha render_ct 512 512 140 1 mm head CT"; do
+dims() { "$cli" info "$1" --json 2>/dev/null | /usr/bin/python3 -c "import json,sys; print(*json.load(sys.stdin)['series'][0]['dimensions'])"; }
+for scene in "ch2.mha render_ch2 ch2 MRI" "ct.mha render_ct 1 mm head CT"; do
   set -- $scene
-  volume=$work/$1 tf=$here/$2.pv.json nx=$3 ny=$4 nz=$5; shift 5
+  volume=$work/$1 tf=$here/$2.pv.json; shift 2
+  read -r nx ny nz < <(dims "$volume")
   half="0,$((nx - 1)),0,$((ny / 2)),0,$((nz - 1))"
   most="2,$((nx - 3)),2,$((ny - 3)),2,$((nz - 3))"
   base=""

@@ -43,8 +43,7 @@ std::optional<tfd::CropBox> cropBoxFor(const CropRequest& request, const std::ar
 std::optional<tfd::ClippingPlanes> parsePlanes(const QStringList& values, const QString& remove, QString* error) {
     tfd::ClippingPlanes planes;
     if (remove != QLatin1String("any") && remove != QLatin1String("all")) {
-        *error = text("--planes-remove is any (a voxel goes when any plane removes it) or all (only when every plane does), not \"%1\".")
-                     .arg(remove);
+        *error = text("--planes-remove is any (a voxel goes when any plane removes it) or all (only when every plane does), not \"%1\".").arg(remove);
         return std::nullopt;
     }
     planes.combination = remove == QLatin1String("all") ? tfd::ClippingPlanes::Combination::AllRemove : tfd::ClippingPlanes::Combination::AnyRemoves;
@@ -63,8 +62,9 @@ std::optional<tfd::ClippingPlanes> parsePlanes(const QStringList& values, const 
         }
         const QVector3D point{float(v[0]), float(v[1]), float(v[2])}, normal{float(v[3]), float(v[4]), float(v[5])};
         if (!ok || normal.lengthSquared() < 1e-12f) {
-            *error = text("--plane takes a point and a normal, x,y,z,nx,ny,nz (mm from the volume's centre; the normal points to the side removed, "
-                          "not zero), not \"%1\".")
+            *error = text(
+                         "--plane takes a point and a normal, x,y,z,nx,ny,nz (mm from the volume's centre; the normal points to the side removed, "
+                         "not zero), not \"%1\".")
                          .arg(value);
             return std::nullopt;
         }

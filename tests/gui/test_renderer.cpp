@@ -87,7 +87,12 @@ constexpr double kJitterBlockBound = 0.3;
 class TestRenderer : public QObject {
     Q_OBJECT
     gl::OffscreenRenderer m_gl;
-    std::shared_ptr<Volume> m_sample, m_ch2;
+    std::shared_ptr<Volume> m_sample, m_ch2, m_ct;
+
+    // The volumes the data rows name: "sample", "ch2" or "ct" (the Philips head CT, read once).
+    const std::shared_ptr<Volume>& scan(const QString& name) const {
+        return name == QLatin1String("sample") ? m_sample : name == QLatin1String("ch2") ? m_ch2 : m_ct;
+    }
 
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
         return m_gl.render(volume, tf.classification({volume, nullptr}), view, s, size);
@@ -103,6 +108,9 @@ private slots:
         TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
         m_ch2 = load(test::ch2Path());
         QVERIFY(m_ch2);
+        TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
+        m_ct = load(test::philipsCtFolder());
+        QVERIFY(m_ct);
     }
 
     void backendsAgreeWithTheCpuReference_data() {
@@ -179,12 +187,7 @@ private slots:
     void projectionsAgreeWithTheCpuReferenceAndOrder() {
         QFETCH(QString, volume);
         QFETCH(int, backend);
-        std::shared_ptr<Volume> v = volume == QLatin1String("sample") ? m_sample : volume == QLatin1String("ch2") ? m_ch2 : nullptr;
-        if (!v) {
-            TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
-            v = load(test::philipsCtFolder());
-            QVERIFY(v);
-        }
+        const std::shared_ptr<Volume>& v = scan(volume);
         const ValueRange r = v->primary().range();
         TransferFunction1D ramp(r);
         ramp.setPoints({{r.min, {0, 0, 0, 1}}, {r.max, {1, 1, 1, 1}}});

@@ -26,7 +26,12 @@ using tfd::test::sampleTotal;
 class TestRendererView : public QObject {
     Q_OBJECT
     gl::OffscreenRenderer m_gl;
-    std::shared_ptr<Volume> m_sample, m_ch2;
+    std::shared_ptr<Volume> m_sample, m_ch2, m_ct;
+
+    // The volumes the data rows name: "sample", "ch2" or "ct" (the Philips head CT, read once).
+    const std::shared_ptr<Volume>& scan(const QString& name) const {
+        return name == QLatin1String("sample") ? m_sample : name == QLatin1String("ch2") ? m_ch2 : m_ct;
+    }
 
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
         return m_gl.render(volume, tf.classification({volume, nullptr}), view, s, size);
@@ -42,6 +47,9 @@ private slots:
         TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
         m_ch2 = load(test::ch2Path());
         QVERIFY(m_ch2);
+        TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
+        m_ct = load(test::philipsCtFolder());
+        QVERIFY(m_ct);
     }
 
     // The cropping box (issue 25 item 1), kept or scooped out, composited and projected, on both
@@ -69,12 +77,7 @@ private slots:
         QFETCH(int, backend);
         QFETCH(bool, keepInside);
         QFETCH(int, blend);
-        std::shared_ptr<Volume> v = volume == QLatin1String("sample") ? m_sample : volume == QLatin1String("ch2") ? m_ch2 : nullptr;
-        if (!v) {
-            TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
-            v = load(test::philipsCtFolder());
-            QVERIFY(v);
-        }
+        const std::shared_ptr<Volume>& v = scan(volume);
         const auto& d = v->dimensions();
         // A box from the front face and the top: a fifth to three quarters across, three fifths
         // deep, the upper two thirds (scooped out, a notch the camera sees from the front, left
@@ -161,12 +164,7 @@ private slots:
         QFETCH(bool, wedge);
         QFETCH(bool, scoop);
         QFETCH(int, blend);
-        std::shared_ptr<Volume> v = volume == QLatin1String("ch2") ? m_ch2 : nullptr;
-        if (!v) {
-            TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
-            v = load(test::philipsCtFolder());
-            QVERIFY(v);
-        }
+        const std::shared_ptr<Volume>& v = scan(volume);
         const VolumeFrame frame(*v);
         ViewState view;
         view.camera.zoom = 1.6f;
@@ -318,7 +316,6 @@ private slots:
         QVERIFY(cropped > 0);
         QVERIFY2(cropped < all * 3 / 10, "the box did not shorten the rays");
     }
-
 };
 
 QTEST_MAIN(TestRendererView)
