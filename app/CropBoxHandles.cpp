@@ -41,12 +41,21 @@ std::optional<QPointF> CropBoxHandles::handle(const Face& face) const { return p
 
 std::optional<CropBoxHandles::Face> CropBoxHandles::faceAt(QPointF point, double reach) const {
     std::optional<Face> best;
-    double bestDistance = reach;
+    double bestDistance = reach, bestDepth = 0.0;
     for (int i = 0; i < 6; ++i) {
-        const auto at = handle(faceOf(i));
+        const Face face = faceOf(i);
+        const auto at = handle(face);
         if (!at) continue;
         const double d = std::hypot(at->x() - point.x(), at->y() - point.y());
-        if (d <= bestDistance) bestDistance = d, best = faceOf(i);
+        // Handles on top of each other (the two faces of an axis that points at the viewer): the
+        // one nearer the eye, which is the one drawn in front.
+        const double depth = double((m_viewProj * QVector4D(faceCentre(face), 1.f)).w());
+        const bool tie = best && std::abs(d - bestDistance) < 2.0;
+        if ((d <= bestDistance && !tie) || (tie && depth < bestDepth)) {
+            bestDistance = std::min(d, bestDistance);
+            bestDepth = depth;
+            best = face;
+        }
     }
     return best;
 }

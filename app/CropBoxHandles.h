@@ -30,7 +30,8 @@ public:
     std::array<QLineF, 12> edges() const;
     // Where face i's handle is drawn (i = 2 * axis + upper); nullopt when it is behind the eye.
     std::optional<QPointF> handle(const Face& face) const;
-    // The handle within `reach` pixels of `point`, nearest first.
+    // The handle within `reach` pixels of `point`, the nearest (of two on top of each other, the
+    // one nearer the eye).
     std::optional<Face> faceAt(QPointF point, double reach = 9.0) const;
     // The box with `face` moved by a pointer drag from `from` to `to`: along the face's axis by the
     // drag's component along the axis's image on screen. The face stays at least one voxel of a

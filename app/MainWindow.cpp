@@ -269,8 +269,17 @@ void MainWindow::createControllers() {
     m_opener = new VolumeOpener(m_jobs, *this, this);
     m_recentMenu = new QMenu(tr("Open &Recent"), this);
     m_sessions = new SessionController(m_doc, m_plugins, *this, this, m_recentMenu);
-    m_sessions->setRenderSettingsAccess([this] { return gl::settingsToJson(m_view->settings()); },
-                                        [this](const QJsonObject& json) { m_view->setSettings(gl::settingsFromJson(json, m_view->settings())); });
+    // The 3D view's settings and the slice views' slab go with the session.
+    m_sessions->setRenderSettingsAccess(
+        [this] {
+            QJsonObject json = gl::settingsToJson(m_view->settings());
+            if (m_mpr) json.insert(QStringLiteral("slab"), m_mpr->slabToJson());
+            return json;
+        },
+        [this](const QJsonObject& json) {
+            m_view->setSettings(gl::settingsFromJson(json, m_view->settings()));
+            if (m_mpr && json.value(QStringLiteral("slab")).isObject()) m_mpr->slabFromJson(json.value(QStringLiteral("slab")).toObject());
+        });
     m_exporter = new Exporter(m_doc, *m_view, m_jobs, *this, this);
     connect(m_opener, &VolumeOpener::volumeReady, this, &MainWindow::finishOpening);
     connect(m_opener, &VolumeOpener::openAbandoned, m_sessions, &SessionController::volumeAbandoned);

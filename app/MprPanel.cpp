@@ -6,10 +6,12 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPen>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
@@ -120,8 +122,28 @@ void MprPanel::setWindow(double centre, double width) {
 
 void MprPanel::setSlab(const Mpr::Slab& slab) {
     m_slab = slab;
-    m_slabThickness->setEnabled(slab.mode != Mpr::SlabMode::Off);
+    m_slab.thicknessMm = std::clamp(slab.thicknessMm, 0.5, 200.0);
+    // The controls follow (a session's slab); their signals come back here with the same slab.
+    const QSignalBlocker blockMode(m_slabMode), blockThickness(m_slabThickness);
+    m_slabMode->setCurrentIndex(std::max(0, m_slabMode->findData(int(m_slab.mode))));
+    m_slabThickness->setValue(m_slab.thicknessMm);
+    m_slabThickness->setEnabled(m_slab.mode != Mpr::SlabMode::Off);
     emit windowChanged();  // the views redraw
+}
+
+QJsonObject MprPanel::slabToJson() const {
+    static const char* const modes[4] = {"off", "mip", "minip", "mean"};
+    return {{"mode", QLatin1String(modes[int(m_slab.mode)])}, {"thickness", m_slab.thicknessMm}};
+}
+
+void MprPanel::slabFromJson(const QJsonObject& json) {
+    static const char* const modes[4] = {"off", "mip", "minip", "mean"};
+    Mpr::Slab slab;
+    for (int i = 0; i < 4; ++i)
+        if (json.value("mode").toString() == QLatin1String(modes[i])) slab.mode = Mpr::SlabMode(i);
+    const double thickness = json.value("thickness").toDouble(slab.thicknessMm);
+    if (std::isfinite(thickness)) slab.thicknessMm = thickness;
+    setSlab(slab);
 }
 
 void MprPanel::volumeChanged() {

@@ -9,6 +9,7 @@
 #include "tfd/InteractionState.h"
 #include "tfd/Mpr.h"
 
+#include <QJsonObject>
 #include <QWidget>
 
 class QComboBox;
@@ -36,6 +37,9 @@ public:
     // The thick slab every view shows (Off: the slice itself).
     const Mpr::Slab& slab() const { return m_slab; }
     void setSlab(const Mpr::Slab& slab);
+    // What a session keeps of the slab: {"mode": off|mip|minip|mean, "thickness": mm}.
+    QJsonObject slabToJson() const;
+    void slabFromJson(const QJsonObject& json);
     SliceView* view(Mpr::Plane plane) const;
 
 signals:

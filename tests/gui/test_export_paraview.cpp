@@ -14,6 +14,9 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
+
+#include <map>
 
 using tfd::test::cli;
 using tfd::test::CliRun;
@@ -52,14 +55,15 @@ PvRun run(const QStringList& command) {
 
 // pvbatch opening its X connection under Xvfb on a loaded machine, and two ranks opening theirs at
 // once, sometimes lose it ("bad X server connection", ParaView's abort, not ours) or hang on it:
-// that start is tried again, twice at most; any other failure fails at once.
+// that start is tried again after a pause, four times at most; any other failure fails at once.
 PvRun runRetryingXLoss(const QStringList& args) {
     PvRun r{-1, {}};
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    for (int attempt = 0; attempt < 5; ++attempt) {
         r = run(args);
         const bool lostX = r.output.contains(QLatin1String("bad X server connection")) || r.output.startsWith(QLatin1String("timed out"));
         if (r.code == 0 || !lostX) break;
         qInfo("pvbatch lost an X connection (attempt %d); trying again", attempt + 1);
+        QThread::sleep(2);
     }
     return r;
 }
@@ -177,6 +181,39 @@ private slots:
                                  QStringList{QStringLiteral("--crop-outside"), QStringLiteral("-o"), dir.filePath(QStringLiteral("scoop"))});
         QCOMPARE(scoop.code, 0);
         QVERIFY2(scoop.err.contains("scooped out"), scoop.err.constData());
+    }
+
+    // The light kit goes light by light (ParaView's Light proxies: a Headlight, Camera lights):
+    // shaded with the head light and with the Studio kit, pvbatch against ours with the same kit
+    // and against ours with the other kit, which must fall clearly below.
+    void pvbatchLightsAsWeDo() {
+        const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
+        if (pvbatch.isEmpty()) QFAIL("Debian's paraview (pvbatch) is not installed (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("Debian's pvbatch renders through X: run under xvfb-run");
+        QTemporaryDir dir;
+        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"),      QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                                QStringLiteral("30"),        QStringLiteral("--elevation"), QStringLiteral("20"),      QStringLiteral("--shading")};
+        std::map<QString, QImage> theirs, ours;
+        for (const QString& kit : {QStringLiteral("default"), QStringLiteral("studio")}) {
+            const QStringList lights{QStringLiteral("--lights"), kit};
+            const QString out = dir.filePath(kit), png = dir.filePath(kit + QStringLiteral("-paraview.png")),
+                          mine = dir.filePath(kit + QStringLiteral("-ours.png"));
+            const CliRun exported = cli(QStringList{QStringLiteral("export-paraview")} + scene + lights + QStringList{QStringLiteral("-o"), out});
+            QVERIFY2(exported.code == 0, exported.err.constData());
+            QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + lights + QStringList{QStringLiteral("-o"), mine}).code, 0);
+            const PvRun r = runRetryingXLoss({pvbatch, out + QStringLiteral("/render.py"), QStringLiteral("--screenshot"), png});
+            QVERIFY2(r.code == 0, qPrintable(r.output.right(2000)));
+            theirs[kit] = QImage(png);
+            ours[kit] = QImage(mine);
+        }
+        const double head = tfd::test::psnr(theirs[QStringLiteral("default")], ours[QStringLiteral("default")]);
+        const double studio = tfd::test::psnr(theirs[QStringLiteral("studio")], ours[QStringLiteral("studio")]);
+        const double crossed = tfd::test::psnr(theirs[QStringLiteral("studio")], ours[QStringLiteral("default")]);
+        qInfo("PSNR, ParaView against ours, shaded: head light %.1f dB; Studio kit %.1f dB; ParaView's Studio against our head light %.1f dB", head,
+              studio, crossed);
+        QVERIFY(head >= kParaViewVsOursDb);
+        QVERIFY(studio >= kParaViewVsOursDb - 3.0);  // measured 35.7 dB: VTK's kit lights and mixes highlights its own way
+        QVERIFY(crossed < studio - 3.0);
     }
 };
 

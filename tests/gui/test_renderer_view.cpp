@@ -25,32 +25,16 @@ using tfd::test::sampleTotal;
 
 class TestRendererView : public QObject {
     Q_OBJECT
-    gl::OffscreenRenderer m_gl;
-    std::shared_ptr<Volume> m_sample, m_ch2, m_ct;
+    test::GlScans m_scans;
+    const std::shared_ptr<Volume>& m_sample = m_scans.sample;
 
-    // The volumes the data rows name: "sample", "ch2" or "ct" (the Philips head CT, read once).
-    const std::shared_ptr<Volume>& scan(const QString& name) const {
-        return name == QLatin1String("sample") ? m_sample : name == QLatin1String("ch2") ? m_ch2 : m_ct;
-    }
-
+    const std::shared_ptr<Volume>& scan(const QString& name) const { return m_scans.scan(name); }
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
-        return m_gl.render(volume, tf.classification({volume, nullptr}), view, s, size);
+        return m_scans.render(volume, tf, view, s, size);
     }
 
 private slots:
-    void initTestCase() {
-        QString error;
-        QVERIFY2(m_gl.initialize(&error), qPrintable(error));
-        qInfo("GL: %s", qPrintable(m_gl.description()));
-        m_sample = load(VolumeIO::sampleSource());
-        QVERIFY(m_sample);
-        TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
-        m_ch2 = load(test::ch2Path());
-        QVERIFY(m_ch2);
-        TFD_REQUIRE_FILE(test::philipsCtFolder(), "the clone's tests/data/real");
-        m_ct = load(test::philipsCtFolder());
-        QVERIFY(m_ct);
-    }
+    void initTestCase() { TFD_OPEN_GL_SCANS(m_scans); }
 
     // The cropping box (issue 25 item 1), kept or scooped out, composited and projected, on both
     // back-ends against the CPU reference, on ch2 and the Philips CT. Controls: the

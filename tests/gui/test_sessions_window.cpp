@@ -4,6 +4,7 @@
 #include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MovieDialog.h"
+#include "MprPanel.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
@@ -146,6 +147,7 @@ private slots:
             const int steps = w.document().undoStack()->count();
             w.view()->editSettings(settings, QStringLiteral("settings"));
             QCOMPARE(w.document().undoStack()->count(), steps + 1);
+            w.slices()->setSlab({Mpr::SlabMode::Minimum, 12.5});
             w.document().undoStack()->undo();
             QCOMPARE(w.view()->settings().blend, BlendMode::Composite);
             w.document().undoStack()->redo();
@@ -172,6 +174,9 @@ private slots:
         QCOMPARE(w.view()->settings().blend, BlendMode::Maximum);
         QCOMPARE(w.view()->settings().backend, gl::Backend::Slicer);
         QCOMPARE(w.view()->settings().lighting, Lighting::preset(LightPreset::Studio));
+        QCOMPARE(w.slices()->slab().mode, Mpr::SlabMode::Minimum);
+        QCOMPARE(w.slices()->slab().thicknessMm, 12.5);
+        QCOMPARE(w.slices()->findChild<QComboBox*>(QStringLiteral("mprSlabMode"))->currentData().toInt(), int(Mpr::SlabMode::Minimum));
     }
 
     void importAndExportTransferFunctions() {

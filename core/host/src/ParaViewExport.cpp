@@ -184,7 +184,8 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     if (!q.view.camera.perspective)
         s += QStringLiteral("view.CameraParallelScale = %1\n").arg(number(frame.radius / std::max(q.view.camera.zoom, 1e-3f)));
     if (q.render.shading) {
-        // The light kit, light by light: the head light at the eye, the others as camera lights
+        // The light kit, light by light (ParaView 5.11's Light proxy: Coords Headlight, Camera or
+        // Scene; Type Directional): the head light at the eye, the others as camera lights
         // (positions in the camera's frame, VTK's: x right, y up, z towards the viewer) or, fixed
         // to the volume, as scene lights around the data's centre.
         s += QStringLiteral("\n# TF Designer's light kit (%1).\nview.UseLight = 0\n")
@@ -198,14 +199,15 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
             const QVector3D c = light.colour() / std::max(light.intensity, 1e-6f);
             s += QStringLiteral("light = AddLight(view=view)\nlight.Intensity = %1\nlight.DiffuseColor = %2\n").arg(number(light.intensity), vec(c));
             if (LightRole(i) == LightRole::Head) {
-                s += QStringLiteral("light.Type = \"HeadLight\"\n");
+                s += QStringLiteral("light.Coords = \"Headlight\"\n");
             } else if (l.followsCamera) {
                 const float a = qDegreesToRadians(light.azimuth), e = qDegreesToRadians(light.elevation);
-                s += QStringLiteral("light.Type = \"CameraLight\"\nlight.Position = %1\nlight.FocalPoint = [0, 0, 0]\n")
+                s += QStringLiteral("light.Coords = \"Camera\"\nlight.Type = \"Directional\"\nlight.Position = %1\nlight.FocalPoint = [0, 0, 0]\n")
                          .arg(vec(QVector3D(std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a))));
             } else {
                 s += QStringLiteral(
-                         "light.Type = \"SceneLight\"\nlight.Position = [c + %2 * d for c, d in zip(centre, %1)]\nlight.FocalPoint = centre\n")
+                         "light.Coords = \"Scene\"\nlight.Type = \"Directional\"\nlight.Position = [c + %2 * d for c, d in zip(centre, %1)]\n"
+                         "light.FocalPoint = centre\n")
                          .arg(vec(r.toLight), number(10.f * frame.radius));
             }
         }
