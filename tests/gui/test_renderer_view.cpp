@@ -92,12 +92,7 @@ private slots:
         QVERIFY2(db >= std::min(35.0, baseline - 2.0), qPrintable(QString::number(db)));
         QVERIFY(tfd::test::pixelsShowingVolume(cpu) > size.width() * size.height() / 20);
         // The box changes the picture: pixels more than 8 levels off the uncropped one.
-        int changed = 0;
-        for (int y = 0; y < size.height(); ++y)
-            for (int x = 0; x < size.width(); ++x) {
-                const QColor a = cpu.pixelColor(x, y), b = cpuUncropped.pixelColor(x, y);
-                changed += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) > 8;
-            }
+        const int changed = tfd::test::pixelsDiffering(cpu, cpuUncropped, 8);
         qInfo("the box changes %d pixels of %d", changed, size.width() * size.height());
         // A scooped box changes a MIP only where the ray's brightest value lay in it.
         const bool scoopedProjection = !keepInside && blend != int(BlendMode::Composite);
@@ -195,12 +190,7 @@ private slots:
         QVERIFY(tfd::test::pixelsShowingVolume(cpu) > size.width() * size.height() / 20);
         // The planes cut: pixels more than 8 levels off the uncut picture (a wedge changes a MIP
         // only where the ray's brightest value lay in it).
-        int changed = 0;
-        for (int y = 0; y < size.height(); ++y)
-            for (int x = 0; x < size.width(); ++x) {
-                const QColor p = cpu.pixelColor(x, y), q = cpuPlain.pixelColor(x, y);
-                changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 8;
-            }
+        const int changed = tfd::test::pixelsDiffering(cpu, cpuPlain, 8);
         qInfo("the planes change %d pixels of %d", changed, size.width() * size.height());
         QVERIFY(changed > size.width() * size.height() / (wedge && blend != int(BlendMode::Composite) ? 500 : 30));
         // The other combination is another picture.

@@ -26,6 +26,17 @@ inline double psnr(const QImage& a, const QImage& b) {
 
 inline double rmsDifference(const QImage& a, const QImage& b) { return std::sqrt(meanSquaredError(a, b)); }
 
+// Pixels of two images of one size whose red, green and blue differences add up to more than `levels`.
+inline int pixelsDiffering(const QImage& a, const QImage& b, int levels = 8) {
+    int n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            n += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > levels;
+        }
+    return n;
+}
+
 inline int pixelsShowingVolume(const QImage& image, QColor background = QColor(24, 26, 32)) {
     int lit = 0;
     for (int y = 0; y < image.height(); ++y)
