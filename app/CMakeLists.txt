@@ -30,6 +30,7 @@ qt_add_library(tfdesigner_shell STATIC
   RenderSettingsPanel.cpp RenderSettingsPanel.h
   RawImportDialog.cpp RawImportDialog.h
   SessionController.cpp SessionController.h
+  ShadowsPanel.cpp ShadowsPanel.h
   Translations.cpp Translations.h
   UserGuideDialog.cpp UserGuideDialog.h
   UserMessages.h

@@ -119,9 +119,11 @@ void LightKitPanel::applyPreset() {
     gl::RenderSettings s = m_view->settings();
     const float shininess = s.lighting.shininess;
     const bool follows = s.lighting.followsCamera;
+    const IlluminationTerms terms = s.lighting.illumination;  // the Shadows group's, not the kit's
     s.lighting = Lighting::preset(LightPreset(choice));
     s.lighting.shininess = shininess;
     s.lighting.followsCamera = follows;
+    s.lighting.illumination = terms;
     m_view->editSettings(s, tr("Light preset: %1").arg(m_preset->currentText()));
 }
 

@@ -3,6 +3,7 @@
 #include "ClippingPlanesPanel.h"
 #include "CropBoxPanel.h"
 #include "LightKitPanel.h"
+#include "ShadowsPanel.h"
 #include "VolumeView.h"
 
 #include "tfd/CpuRenderer.h"
@@ -106,6 +107,7 @@ RenderSettingsPanel::RenderSettingsPanel(VolumeView* view, Document* document, Q
     lform->addRow(tr("Shininess:"), m_shininess);
     layout->addWidget(lighting);
     layout->addWidget(new LightKitPanel(m_view, this));
+    layout->addWidget(new ShadowsPanel(m_view, this));
 
     m_cropPanel = new CropBoxPanel(m_doc, this);
     layout->addWidget(m_cropPanel);

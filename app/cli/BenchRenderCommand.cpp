@@ -84,9 +84,13 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                                           QStringLiteral("default"));
     const QCommandLineOption planesRemoveOption(QStringLiteral("planes-remove"), text("any (default) or all: which voxels the planes remove."),
                                                 QStringLiteral("any|all"), QStringLiteral("any"));
-    parser.addOptions({volumeOption, tfOption, sizeOption, stepOption, shadingOption, backendOption, framesOption, azimuthOption, preOption,
-                       interactiveOption, noSkipOption, jsonOption, blendOption, cropOption, cropOutsideOption, planeOption, planesRemoveOption,
-                       lightsOption});
+    const QCommandLineOption occlusionOption(QStringLiteral("ao"), text("Ambient occlusion at strength S, 0 to 1 (with --shading)."),
+                                             QStringLiteral("S"));
+    const QCommandLineOption shadowsOption(QStringLiteral("shadows"), text("Shadows from the key light at strength S, 0 to 1 (with --shading)."),
+                                           QStringLiteral("S"));
+    parser.addOptions({volumeOption,      tfOption,    sizeOption,         stepOption,   shadingOption,   backendOption, framesOption,
+                       azimuthOption,     preOption,   interactiveOption,  noSkipOption, jsonOption,      blendOption,   cropOption,
+                       cropOutsideOption, planeOption, planesRemoveOption, lightsOption, occlusionOption, shadowsOption});
     auto usage = [&](const QString& message) -> std::optional<BenchOptions> {
         err() << message << Qt::endl;
         status = 2;
@@ -131,6 +135,12 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
     const auto lights = tfd::Lighting::presetFromName(parser.value(lightsOption));
     if (!lights) return usage(text("--lights is default, studio or flat, not \"%1\".").arg(parser.value(lightsOption)));
     s.lighting = tfd::Lighting::preset(*lights);
+    {
+        QString error;
+        const auto terms = parseIllumination(parser.value(occlusionOption), parser.value(shadowsOption), &error);
+        if (!terms) return usage(error);
+        s.lighting.illumination = *terms;
+    }
     if (parser.isSet(cropOption)) {
         QString error;
         o.crop = parseCrop(parser.value(cropOption), parser.isSet(cropOutsideOption), &error);

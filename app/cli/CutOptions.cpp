@@ -79,4 +79,24 @@ std::optional<tfd::ClippingPlanes> parsePlanes(const QStringList& values, const 
     return planes;
 }
 
+std::optional<tfd::IlluminationTerms> parseIllumination(const QString& occlusion, const QString& shadows, QString* error) {
+    tfd::IlluminationTerms terms;
+    auto strength = [&](const QString& value, const char* option, bool& on, float& level) {
+        if (value.isEmpty()) return true;
+        bool ok = false;
+        const double v = value.toDouble(&ok);
+        if (!ok || !(v >= 0.0 && v <= 1.0)) {
+            *error = text("%1 takes a strength from 0 to 1, not \"%2\".").arg(QLatin1String(option), value);
+            return false;
+        }
+        on = v > 0.0;
+        level = float(v);
+        return true;
+    };
+    if (!strength(occlusion, "--ao", terms.occlusion, terms.occlusionStrength) ||
+        !strength(shadows, "--shadows", terms.shadows, terms.shadowStrength))
+        return std::nullopt;
+    return terms;
+}
+
 }  // namespace cli

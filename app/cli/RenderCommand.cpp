@@ -100,6 +100,14 @@ std::optional<Scene> loadScene(const RenderArguments& a, int* code) {
         return std::nullopt;
     }
     scene.options.lighting = tfd::Lighting::preset(*lights);
+    const auto terms = parseIllumination(a.occlusion, a.shadows, &error);
+    if (!terms) {
+        err() << error << Qt::endl;
+        *code = 2;
+        return std::nullopt;
+    }
+    scene.options.lighting.illumination = *terms;
+    if (terms->any() && !a.shading) err() << text("note: --ao and --shadows apply to shaded frames (--shading)") << Qt::endl;
     return scene;
 }
 

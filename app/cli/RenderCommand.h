@@ -26,6 +26,7 @@ struct RenderArguments {
     QStringList planes;                            // --plane x,y,z,nx,ny,nz, each
     QString planesRemove = QStringLiteral("any");  // --planes-remove any|all
     QString lights = QStringLiteral("default");    // --lights default|studio|flat
+    QString occlusion, shadows;                    // --ao S, --shadows S (empty: off)
     // movie
     int frames = 120, framesPerSecond = 30;
     double degrees = 360.0;

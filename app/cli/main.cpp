@@ -90,7 +90,7 @@ QString builtinHelp() {
         "  render [PATH] [--tf TF] -o out.png [--size WxH] [--azimuth A] [--elevation E]\n"
         "         [--step S] [--shading] [--no-preintegration | --full-preintegration] [--blend mip|minip|average] [--legend]\n"
         "         [--crop x0,x1,y0,y1,z0,z1 [--crop-outside]] [--plane x,y,z,nx,ny,nz ...] [--planes-remove any|all]\n"
-        "         [--lights default|studio|flat]\n"
+        "         [--lights default|studio|flat] [--ao S] [--shadows S]\n"
         "                one image through the CPU reference renderer (any TF kind a loaded\n"
         "                plugin provides)\n"
         "  export-paraview [PATH] [--tf TF] -o FOLDER [--size WxH] [--azimuth A] [--elevation E]\n"
@@ -246,14 +246,20 @@ struct BuiltinOptions {
     QCommandLineOption lights{QStringLiteral("lights"),
                               text("The light kit: default (a head light), studio (key, fill, back, head) or flat (render, movie, export-paraview)."),
                               QStringLiteral("preset"), QStringLiteral("default")};
+    QCommandLineOption occlusion{
+        QStringLiteral("ao"), text("Ambient occlusion at strength S, 0 to 1 (with --shading; render, movie, export-paraview)."), QStringLiteral("S")};
+    QCommandLineOption shadows{QStringLiteral("shadows"),
+                               text("Shadows from the key light at strength S, 0 to 1 (with --shading and --lights studio; render, movie, "
+                                    "export-paraview)."),
+                               QStringLiteral("S")};
     QCommandLineOption planesRemove{QStringLiteral("planes-remove"),
                                     text("any: a voxel goes when any --plane removes it (default); all: only when every one does (a wedge)."),
                                     QStringLiteral("any|all"), QStringLiteral("any")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json,   memory,  range,     format, output,  series,      raw,     all,          volume, map,    tf,
-                           size,   azimuth, elevation, step,   shading, noPre,       fullPre, reference,    legend, frames, fps,
-                           motion, degrees, reduce,    blend,  crop,    cropOutside, plane,   planesRemove, lights});
+        parser.addOptions({json,   memory,  range,     format, output,  series,      raw,     all,          volume, map,       tf,
+                           size,   azimuth, elevation, step,   shading, noPre,       fullPre, reference,    legend, frames,    fps,
+                           motion, degrees, reduce,    blend,  crop,    cropOutside, plane,   planesRemove, lights, occlusion, shadows});
     }
 };
 
@@ -307,6 +313,8 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
     r.planes = parser.values(o.plane);
     r.planesRemove = parser.value(o.planesRemove);
     r.lights = parser.value(o.lights);
+    r.occlusion = parser.value(o.occlusion);
+    r.shadows = parser.value(o.shadows);
     r.legend = parser.isSet(o.legend);
     bool okF = false, okR = false, okD = false;
     r.frames = parser.value(o.frames).toInt(&okF);

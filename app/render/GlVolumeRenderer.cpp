@@ -69,6 +69,9 @@ RenderSettings thumbnailSettings(const RenderSettings& view, const Volume& volum
     s.stepVoxels = thumbnailStep(volume, size);
     s.shading = shading;
     s.resolutionScale = 1.f;
+    // No occlusion or shadows: each thumbnail is another TF, so each would rebuild the grid (a
+    // gallery of 12 on a head CT: 12 builds for a second's worth of pictures).
+    s.lighting.illumination = IlluminationTerms{};
     return s;
 }
 
@@ -123,7 +126,7 @@ QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
 GlVolumeRenderer::GlVolumeRenderer() = default;
 
 QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting,
-                                                int blend) {
+                                                int blend, bool illumination) {
     const int classification = std::max(m_classification, 0);
     if (classification != kTable1D || backend == Backend::Slicer) blend = 0;
     if (classification != kTable1D) preIntegration = 0;
@@ -131,9 +134,10 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = counting = false;
     normals = normals && shading && classification != kVoxelColours;
+    illumination = illumination && shading;
     const bool paired = classification == kTable2D && m_attrPaired;
-    const int key = blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 +
-                    preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    const int key = (illumination ? 10000000 : 0) + blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) +
+                    classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
@@ -142,7 +146,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
                                "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
                                QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
                                "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") +
-                               "\n#define BLEND " + QByteArray::number(blend) + "\n";
+                               "\n#define BLEND " + QByteArray::number(blend) + "\n#define ILLUMINATION " + QByteArray(illumination ? "1" : "0") +
+                               "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
@@ -188,7 +193,7 @@ bool GlVolumeRenderer::initialize(QString* error) {
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
     for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex,
-                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex}) {
+                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -196,6 +201,8 @@ void GlVolumeRenderer::release() {
     if (m_accumTex) glDeleteTextures(1, &m_accumTex);
     m_accumFbo = m_accumTex = 0;
     m_accumSize = QSize();
+    m_illuminationGrids = {};
+    m_illumGrid = nullptr;
     glDeleteVertexArrays(1, &m_emptyVao);
     glDeleteVertexArrays(1, &m_sliceVao);
     glDeleteBuffers(1, &m_sliceVbo);
@@ -236,6 +243,10 @@ GLuint GlVolumeRenderer::texture3D(GLuint& name, GLenum internal, const Volume::
 }
 
 void GlVolumeRenderer::clearVolume() {
+    m_litClassification.reset();
+    m_litVolume = nullptr;
+    m_illuminationGrids = {};
+    m_illumGrid = nullptr;
     m_attrBlocks.reset();
     m_hasVolume = false;
     m_valueSource = nullptr;
@@ -430,6 +441,9 @@ void GlVolumeRenderer::uploadChecked(const Volume& volume, const Classification&
         m_drawError = problem;
         return;
     }
+    m_litClassification = classification;
+    m_litVolume = &volume;
+    ++m_classificationUploads;
     if (const auto* t = classification.as<Table1D>()) return uploadTable1D(volume, *t);
     if (const auto* t = classification.as<Table2D>()) return uploadTable2D(volume, *t);
     if (const auto* l = classification.as<CoordinateLookup>()) {
@@ -611,6 +625,7 @@ std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::textureMemory() const
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "map-coordinate texture"), bytesOf(m_coordTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "empty-space distance map"), bytesOf(m_emptyDistanceTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "block value ranges"), bytesOf(m_blockRangeTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "occlusion and shadow grid"), m_illumGrid ? bytesOf(m_illumTex) : 0);
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "renderer's own words (downsampled or converted)"),
         m_ownedWords.capacity() * sizeof(std::uint16_t), false);
     return items;
@@ -652,7 +667,7 @@ float GlVolumeRenderer::projectionStart(BlendMode mode) const {
 }
 
 void GlVolumeRenderer::bindTextures(GLuint table) {
-    const std::array<std::pair<GLenum, GLuint>, 13> units{{{GL_TEXTURE_3D, m_volumeTex},
+    const std::array<std::pair<GLenum, GLuint>, 14> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
@@ -664,7 +679,8 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_3D, m_normalTex},
                                                            {GL_TEXTURE_3D, m_attrTex},
                                                            {GL_TEXTURE_2D, m_table2Tex},
-                                                           {GL_TEXTURE_3D, m_blockRangeTex}}};
+                                                           {GL_TEXTURE_3D, m_blockRangeTex},
+                                                           {GL_TEXTURE_3D, m_illumTex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -694,9 +710,9 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",       "mapCube", "rgbaTex", "fullTex",
-                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex"};
-    for (int i = 0; i < 13; ++i) program.setUniformValue(samplers[i], i);
+    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",        "mapCube", "rgbaTex", "fullTex",
+                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex"};
+    for (int i = 0; i < 14; ++i) program.setUniformValue(samplers[i], i);
     // Block ranges are normalised words, not texels: the table mapping without the texel encoding.
     program.setUniformValue("blockTableScale", m_mapping.scale / n);
     program.setUniformValue("blockTableOffset", (m_mapping.offset + 0.5f) / n);
@@ -769,6 +785,10 @@ void GlVolumeRenderer::setViewUniforms(QOpenGLShaderProgram& program, const View
     program.setUniformValueArray("lightDirs", directions.data(), 4);
     program.setUniformValueArray("lightColours", colours.data(), 4);
     program.setUniformValueArray("lightAtEye", atEye.data(), 4);
+    int keyLight = -1;
+    for (int i = 0; i < lightCount; ++i)
+        if (lights[std::size_t(i)].key) keyLight = i;
+    program.setUniformValue("shadowLight", keyLight);
     // The enabled planes only, so the shaders loop over what cuts.
     std::array<QVector4D, ClippingPlanes::kMaxPlanes> planes{};
     int count = 0;
@@ -782,6 +802,47 @@ void GlVolumeRenderer::setViewUniforms(QOpenGLShaderProgram& program, const View
     program.setUniformValue("cropKeepInside", crop.keepInside);
     program.setUniformValue("cropLower", crop.lowerMm(m_halfExtent));
     program.setUniformValue("cropUpper", crop.upperMm(m_halfExtent));
+}
+
+bool GlVolumeRenderer::ensureIllumination(const ViewState& view, const RenderSettings& s) {
+    const IlluminationTerms& terms = s.lighting.illumination;
+    if (!terms.any() || !m_litClassification || !m_litVolume || m_classification < 0) return false;
+    // While interacting (a reduced frame) the coarse grid: a TF drag rebuilds it every frame.
+    const bool interacting = s.resolutionScale < 1.f;
+    IlluminationCache& cache = m_illuminationGrids[interacting ? 1 : 0];
+    const std::size_t cells = interacting ? IlluminationGrid::kInteractiveCells : IlluminationGrid::kFullCells;
+    if (!cache.grid || cache.cells != cells || cache.classification != m_classificationUploads || !(cache.crop == view.crop) ||
+        !(cache.clipping == view.clipping)) {
+        cache.grid = std::make_shared<const IlluminationGrid>(IlluminationGrid::build(*m_litVolume, *m_litClassification, view, cells));
+        cache.cells = cells;
+        cache.classification = m_classificationUploads;
+        cache.crop = view.crop;
+        cache.clipping = view.clipping;
+        m_illumGrid = nullptr;
+    }
+    if (cache.grid->isEmpty()) return false;
+    std::optional<QVector3D> key;
+    if (terms.shadowAmount() > 0.f)
+        for (const Lighting::Resolved& light : s.lighting.resolve(view.camera.rotationMatrix()))
+            if (light.key) key = light.toLight;
+    // A turn of the key light under a degree re-uses the sweep.
+    const bool sameLight = key.has_value() == m_illumLight.has_value() && (!key || QVector3D::dotProduct(*key, *m_illumLight) > 0.99985f);
+    if (m_illumGrid == cache.grid.get() && sameLight && m_illumTex) return true;
+    const IlluminationVolume volume = IlluminationVolume::make(*cache.grid, key ? cache.grid->transmittance(*key) : std::vector<float>(),
+                                                               m_halfExtent);
+    texture3D(m_illumTex, GL_RG16, {volume.dims[0], volume.dims[1], volume.dims[2]}, GL_RG, GL_UNSIGNED_SHORT, volume.rg.data(), GL_LINEAR);
+    m_illumGrid = cache.grid.get();
+    m_illumLight = key;
+    m_illumOffsets = {volume.occlusionOffset, volume.shadowOffset};
+    return true;
+}
+
+void GlVolumeRenderer::setIlluminationUniforms(QOpenGLShaderProgram& program, const RenderSettings& s) const {
+    program.setUniformValue("occlusionK", s.lighting.illumination.occlusionAmount());
+    program.setUniformValue("shadowK", m_illumLight ? s.lighting.illumination.shadowAmount() : 0.f);
+    const QVector3D mmToTexture(0.5f / m_halfExtent.x(), 0.5f / m_halfExtent.y(), 0.5f / m_halfExtent.z());
+    program.setUniformValue("occlusionOffset", mmToTexture * m_illumOffsets.first);
+    program.setUniformValue("shadowOffset", m_illumLight ? *m_illumLight * m_illumOffsets.second * mmToTexture : QVector3D());
 }
 
 void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
@@ -799,7 +860,8 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     if (pre == 2) ensureFullTable(step);
     if (m_classification == kTable1D && !blend) ensureCorrectedTable(step);
     const bool normals = shading && m_classification != kVoxelColours && ensureNormals();
-    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples, blend);
+    const bool illumination = shading && ensureIllumination(view, s);
+    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples, blend, illumination);
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
@@ -809,6 +871,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);
     setViewUniforms(program, view, s);
+    if (illumination) setIlluminationUniforms(program, s);
     program.setUniformValue("jitter", s.jitter);
     if (blend == int(BlendMode::Maximum) || blend == int(BlendMode::Minimum)) program.setUniformValue("projectionStart", projectionStart(s.blend));
     if (m_blocks) {
@@ -888,7 +951,8 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     const int pre = m_classification == kTable1D ? int(s.preIntegration) : 0;
     if (pre == 2) ensureFullTable(step);
     const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
-    QOpenGLShaderProgram* variant = program(Backend::Slicer, pre, s.shading, false, normals);
+    const bool illumination = s.shading && ensureIllumination(view, s);
+    QOpenGLShaderProgram* variant = program(Backend::Slicer, pre, s.shading, false, normals, false, 0, illumination);
     if (!variant) return 0;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
@@ -901,6 +965,7 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     program.setUniformValue("sliceMm", sliceMm);
     program.setUniformValue("sliceVoxels", step);
     setViewUniforms(program, view, s);
+    if (illumination) setIlluminationUniforms(program, s);
     glBindVertexArray(m_sliceVao);
     glBindBuffer(GL_ARRAY_BUFFER, m_sliceVbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);

@@ -8,6 +8,7 @@
 
 #include "tfd/Classification.h"
 #include "tfd/CpuRenderer.h"
+#include "tfd/Illumination.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/RenderSupport.h"
 #include "tfd/ViewState.h"
@@ -158,13 +159,18 @@ private:
     // The clipping planes, the cropping box and the light kit for the view's camera, as the
     // shaders name them.
     void setViewUniforms(QOpenGLShaderProgram& program, const ViewState& view, const RenderSettings& settings) const;
+    // Ambient occlusion and shadows: the grid for this frame (the coarse one while interacting),
+    // rebuilt when the classification or the cut changed, swept again when the key light turned,
+    // and uploaded to illumTex. False when the frame draws without them.
+    bool ensureIllumination(const ViewState& view, const RenderSettings& settings);
+    void setIlluminationUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings) const;
     GLuint texture3D(GLuint& name, GLenum internal, const Volume::Dimensions& dims, GLenum format, GLenum type, const void* data, GLint filter);
 
     bool m_ready = false;
     // Shader variants by back-end, classification, pre-integration, shading and skipping,
     // compiled on first use (see volume_common.glsl).
     QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting = false,
-                                  int blend = 0);
+                                  int blend = 0, bool illumination = false);
     std::map<int, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
     QString m_shaderError;
     GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;
@@ -221,6 +227,25 @@ private:
     std::vector<std::uint8_t> m_occupied;  // the occupancy the distance map was built from (empty: none yet)
     float m_fullLength = -1.f, m_correctedLength = -1.f;
     std::shared_ptr<const DerivedField> m_coordSource;
+
+    // What ambient occlusion and shadows are built from: the classification as given (a lookup
+    // before it is evaluated per voxel) over the volume it was uploaded for.
+    std::optional<Classification> m_litClassification;
+    const Volume* m_litVolume = nullptr;
+    std::uint64_t m_classificationUploads = 0;
+    struct IlluminationCache {
+        std::size_t cells = 0;
+        std::uint64_t classification = 0;  // m_classificationUploads it was built for
+        CropBox crop;
+        ClippingPlanes clipping;
+        std::shared_ptr<const IlluminationGrid> grid;
+    };
+    std::array<IlluminationCache, 2> m_illuminationGrids;  // at rest, interacting
+    // What illumTex holds: the grid, and the key light's direction it was swept for (none: no shadows).
+    const IlluminationGrid* m_illumGrid = nullptr;
+    std::optional<QVector3D> m_illumLight;
+    std::pair<float, float> m_illumOffsets{0.f, 0.f};  // IlluminationVolume's occlusion and shadow offsets, mm
+    GLuint m_illumTex = 0;
 };
 
 }  // namespace tfd::gl

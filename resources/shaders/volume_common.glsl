@@ -3,7 +3,7 @@
 // texture; 2: coordinate lookup into a cube map; 3: per-voxel RGBA volume; 4: 2D table over the
 // value texture and the attribute texture), PREINTEGRATION (0: post-classification; 1: simplified; 2: full),
 // FRONT_KNOWN (ray caster, CLASSIFICATION 0 with PREINTEGRATION 2: every slab has a front),
-// PAIRED (CLASSIFICATION 4: value and attribute in one texture), SHADING (0/1), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
+// PAIRED (CLASSIFICATION 4: value and attribute in one texture), SHADING (0/1), ILLUMINATION (with SHADING: ambient occlusion and shadows from illumTex), GRADIENT_TEXTURE (normals from normalTex, else central differences) and CORRECTED_TABLE (tfTex already holds the opacity corrected for the step).
 // Each variant is compiled on first use, so the loops carry no branches on settings. The maths
 // is the CPU reference renderer's (core/src/CpuRenderer.cpp), which the tests hold these to.
 // Positions are texture coordinates tc in [0, 1]^3 over the volume box.
@@ -131,6 +131,17 @@ vec3 gradientAt(vec3 tc) {
 }
 #endif
 
+#if ILLUMINATION
+// Ambient occlusion and the key light's shadows (core/render Illumination.h): visibility in r,
+// transmittance in g, over the volume box.
+uniform sampler3D illumTex;
+uniform float occlusionK;        // strengths, 0 to 1
+uniform float shadowK;
+uniform int shadowLight;         // the key light's index in the kit's arrays, -1: none
+uniform vec3 occlusionOffset;    // IlluminationVolume's offsets in texture coordinates: along a unit normal,
+uniform vec3 shadowOffset;       // and towards the key light
+#endif
+
 // Blinn-Phong with a two-sided normal on premultiplied colour (opacity unchanged).
 vec4 shade(vec4 c, vec3 tc, vec3 toEye) {
     vec3 g = gradientAt(tc);
@@ -143,11 +154,24 @@ vec4 shade(vec4 c, vec3 tc, vec3 toEye) {
     vec3 n = g / len;
     if (dot(n, toEye) < 0.0) n = -n;
     vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+#if ILLUMINATION
+    float ao = 1.0 - occlusionK * (1.0 - textureLod(illumTex, tc + n * occlusionOffset, 0.0).r);
+    float lit = 1.0 - shadowK * (1.0 - textureLod(illumTex, tc + shadowOffset, 0.0).g);
+#endif
     for (int i = 0; i < lightCount; ++i) {
         vec3 toLight = lightAtEye[i] ? toEye : lightDirs[i];
-        diffuse += lightColours[i] * max(dot(n, toLight), 0.0);
-        specular += lightColours[i] * pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess);
+#if ILLUMINATION
+        float shadowed = i == shadowLight ? lit : 1.0;
+#else
+        float shadowed = 1.0;
+#endif
+        diffuse += lightColours[i] * (shadowed * max(dot(n, toLight), 0.0));
+        specular += lightColours[i] * (shadowed * pow(max(dot(n, normalize(toLight + toEye)), 0.0), shininess));
     }
+#if ILLUMINATION
+    return vec4(c.rgb * ao * (ambient + diffuseK * diffuse) + specularK * specular * c.a, c.a);
+#else
     return vec4(c.rgb * (ambient + diffuseK * diffuse) + specularK * specular * c.a, c.a);
+#endif
 }
 #endif

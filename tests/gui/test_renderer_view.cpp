@@ -1,8 +1,10 @@
 // The view around the GL back-ends (issue 25), under Xvfb with Mesa llvmpipe, against the CPU
 // reference renderer on real scans (mricron's ch2 MRI, the Philips head CT): the cropping box
 // kept or scooped out, several clipping planes (any or all removing, with a scooped box: two gaps
-// in a ray), the light kit, and the empty-space skipping honouring the box.
+// in a ray), the light kit, ambient occlusion and shadows, and the empty-space skipping honouring
+// the box.
 
+#include "IlluminationScenes.h"
 #include "ImageCompare.h"
 #include "RenderTestSupport.h"
 #include "TestData.h"
@@ -268,6 +270,98 @@ private slots:
             for (int x = size.width() / 2; x < size.width(); ++x)
                 if (qGray(warm.pixel(x, y)) > qGray(lit.rgb())) lit = warm.pixelColor(x, y);
         QVERIFY2(lit.red() > lit.blue() + 20, qPrintable(QStringLiteral("%1 %2 %3").arg(lit.red()).arg(lit.green()).arg(lit.blue())));
+    }
+
+    // Ambient occlusion and shadows (issue 25 item 5) on both back-ends against the CPU reference,
+    // on the real scans under the Studio kit (its key light casts the shadows), each term alone
+    // and both; a control: the terms change the picture.
+    void illuminationAgreesWithTheCpuReference_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<int>("backend");
+        QTest::addColumn<bool>("occlusion");
+        QTest::addColumn<bool>("shadows");
+        for (const char* volume : {"ch2", "ct"})
+            for (Backend backend : {Backend::RayCast, Backend::Slicer})
+                for (auto [occlusion, shadows] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+                    if (backend == Backend::Slicer && !(occlusion && shadows)) continue;  // the slicer shares the shading; both at once suffice
+                    QTest::newRow(qPrintable(
+                        QStringLiteral("%1 %2%3%4")
+                            .arg(QLatin1String(volume), gl::backendName(backend), occlusion ? " occlusion" : "", shadows ? " shadows" : "")))
+                        << QString::fromLatin1(volume) << int(backend) << occlusion << shadows;
+                }
+    }
+
+    void illuminationAgreesWithTheCpuReference() {
+        QFETCH(QString, volume);
+        QFETCH(int, backend);
+        QFETCH(bool, occlusion);
+        QFETCH(bool, shadows);
+        const std::shared_ptr<Volume>& v = scan(volume);
+        ViewState view;
+        view.camera.zoom = 1.4f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = true;
+        s.lighting = Lighting::preset(LightPreset::Studio);
+        const TransferFunction1D tf = TransferFunction1D::defaultFor(v->primary(), v->modality);
+        const QSize size(160, 128);
+        const QImage plainGl = renderGl(*v, tf, view, s, size);
+        const QImage plainCpu = renderVolume(*v, tf, view, gl::referenceOptions(s, size));
+        s.lighting.illumination = IlluminationTerms{occlusion, 1.f, shadows, 1.f};
+        const QImage gl = renderGl(*v, tf, view, s, size);
+        const QImage cpu = renderVolume(*v, tf, view, gl::referenceOptions(s, size));
+        const double db = psnr(gl, cpu), baseline = psnr(plainGl, plainCpu);
+        const int changed = tfd::test::pixelsDiffering(cpu, plainCpu, 8);
+        qInfo("GL vs CPU PSNR %.1f dB (%.1f dB without the terms); the terms change %d pixels of %d", db, baseline, changed,
+              size.width() * size.height());
+        if (volume == QLatin1String("ct") && backend == int(Backend::RayCast) && occlusion && shadows)
+            gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/illumination-ct.png"));
+        if (qEnvironmentVariableIsSet("TFD_SAVE_ILLUMINATION")) {
+            const QString tag = QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('-'));
+            gl.save(QStringLiteral("/tmp/illum-%1-gl.png").arg(tag));
+            plainGl.save(QStringLiteral("/tmp/illum-%1-plain.png").arg(tag));
+        }
+        QVERIFY2(db >= std::min(35.0, baseline - 2.0), qPrintable(QString::number(db)));
+        QVERIFY(changed > size.width() * size.height() / 40);
+        QVERIFY(psnr(gl, plainCpu) < db - 3.0);
+    }
+
+    // Issue 25's shadow pixel test on the GL back-ends: a ball's shadow on a slab under a side
+    // light is darker than the slab's lit pixels by at least the strength's fraction, and equal
+    // with shadows off (tests/core/test_illumination holds the CPU reference to the same).
+    void ballShadowDarkensTheSlabOnBothBackEnds() {
+        const test::IlluminationScene scene = test::ballBeforeSlab();
+        const TransferFunction1D tf = test::opaqueTissueTf();
+        gl::RenderSettings s;
+        s.shading = true;
+        s.background = Qt::black;
+        s.lighting.ambient = 0.f;
+        s.lighting.light(LightRole::Head).enabled = false;
+        s.lighting.light(LightRole::Key) = Light{true, -45.f, 0.f, 1.f, 0.5f};
+        const QSize size(128, 128);
+        const QVector3D toLight = s.lighting.resolve(scene.view.camera.rotationMatrix())[0].toLight;
+        auto pixels = [&](test::SlabPixel kind) {
+            return [&, kind](int x, int y) { return test::classifySlabPixel(scene, toLight, x, y, size) == kind; };
+        };
+        const float strength = 0.7f;
+        for (Backend backend : {Backend::RayCast, Backend::Slicer}) {
+            s.backend = backend;
+            s.lighting.illumination = IlluminationTerms{};
+            const QImage off = renderGl(*scene.volume, tf, scene.view, s, size);
+            s.lighting.illumination = IlluminationTerms{false, 0.7f, true, strength};
+            const QImage on = renderGl(*scene.volume, tf, scene.view, s, size);
+            const double litOff = test::meanGrey(off, pixels(test::SlabPixel::Lit)).first;
+            const double umbraOff = test::meanGrey(off, pixels(test::SlabPixel::Umbra)).first;
+            const auto [litOn, nLit] = test::meanGrey(on, pixels(test::SlabPixel::Lit));
+            const auto [umbraOn, nUmbra] = test::meanGrey(on, pixels(test::SlabPixel::Umbra));
+            qInfo("%s: %d lit, %d umbra pixels; off: lit %.1f umbra %.1f; on: lit %.1f umbra %.1f (%.2f of lit)",
+                  qPrintable(gl::backendName(backend)), nLit, nUmbra, litOff, umbraOff, litOn, umbraOn, umbraOn / litOn);
+            QVERIFY(nLit > 500 && nUmbra > 60 && litOff > 60.0);
+            QVERIFY(std::abs(umbraOff - litOff) < 1.5);
+            QVERIFY(std::abs(litOn - litOff) < 3.0);  // llvmpipe filters with 8-bit weights
+            QVERIFY2(umbraOn <= (1.0 - double(strength)) * litOn + 1.5, "the umbra is darker by at least the strength's fraction");
+            QVERIFY(psnr(on, renderVolume(*scene.volume, tf, scene.view, gl::referenceOptions(s, size))) >= 35.0);
+        }
     }
 
     // Empty-space skipping honours the box: rays cross only the kept box, so a box of an eighth of

@@ -86,23 +86,37 @@ struct Sampler {
     }
 };
 
-// Blinn-Phong with a two-sided normal, as the shaders do (volume_common.glsl: shade).
-void shade(const Lighting& l, const std::vector<Lighting::Resolved>& lights, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) {
-    const float len = n.length();
-    if (len <= 1e-6f) return;
-    n /= len;
-    if (QVector3D::dotProduct(n, toEye) < 0.f) n = -n;
-    QVector3D diffuse, specular;  // summed over the lights, per channel
-    for (const Lighting::Resolved& light : lights) {
-        const QVector3D toLight = light.atEye ? toEye : light.toLight;
-        const QVector3D half = (toLight + toEye).normalized();
-        diffuse += light.colour * std::max(QVector3D::dotProduct(n, toLight), 0.f);
-        specular += light.colour * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), l.shininess);
+// Blinn-Phong with a two-sided normal, as the shaders do (volume_common.glsl: shade), with the
+// occlusion and shadow factors of Illumination.h when `illumination` is given.
+struct Shading {
+    const Lighting& lighting;
+    const std::vector<Lighting::Resolved>& lights;
+    const IlluminationVolume* illumination = nullptr;
+    float occlusion = 0.f, shadow = 0.f;  // strengths
+
+    void operator()(const QVector3D& p, QVector3D n, const QVector3D& toEye, float& r, float& g, float& b) const {
+        const float len = n.length();
+        if (len <= 1e-6f) return;
+        n /= len;
+        if (QVector3D::dotProduct(n, toEye) < 0.f) n = -n;
+        float ao = 1.f;
+        if (illumination && occlusion > 0.f) ao = 1.f - occlusion * (1.f - illumination->visibility(p + n * illumination->occlusionOffset));
+        QVector3D diffuse, specular;  // summed over the lights, per channel
+        for (const Lighting::Resolved& light : lights) {
+            const QVector3D toLight = light.atEye ? toEye : light.toLight;
+            const QVector3D half = (toLight + toEye).normalized();
+            float shadowed = 1.f;
+            if (light.key && illumination && shadow > 0.f)
+                shadowed = 1.f - shadow * (1.f - illumination->transmittance(p + toLight * illumination->shadowOffset));
+            diffuse += light.colour * (shadowed * std::max(QVector3D::dotProduct(n, toLight), 0.f));
+            specular += light.colour * (shadowed * std::pow(std::max(QVector3D::dotProduct(n, half), 0.f), lighting.shininess));
+        }
+        const Lighting& l = lighting;
+        r = r * ao * (l.ambient + l.diffuse * diffuse.x()) + l.specular * specular.x();
+        g = g * ao * (l.ambient + l.diffuse * diffuse.y()) + l.specular * specular.y();
+        b = b * ao * (l.ambient + l.diffuse * diffuse.z()) + l.specular * specular.z();
     }
-    r = r * (l.ambient + l.diffuse * diffuse.x()) + l.specular * specular.x();
-    g = g * (l.ambient + l.diffuse * diffuse.y()) + l.specular * specular.y();
-    b = b * (l.ambient + l.diffuse * diffuse.z()) + l.specular * specular.z();
-}
+};
 
 // Slab test of a ray against the box [-h, h]; returns false when it misses.
 bool intersectBox(const QVector3D& o, const QVector3D& d, const QVector3D& h, float& t0, float& t1) {
@@ -186,6 +200,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
     cut.crop = view.crop.normalised();
     const Lighting& lighting = options.lighting;
     const std::vector<Lighting::Resolved> lights = lighting.resolve(view.camera.rotationMatrix());
+    const Shading shade{lighting, lights, options.illumination.get(), lighting.illumination.occlusionAmount(), lighting.illumination.shadowAmount()};
     return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
         float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
         float t0, t1;
@@ -201,7 +216,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                 const bool contributes = classify(p, reset, alpha, cr, cg, cb);
                 reset = false;
                 if (!contributes) continue;
-                if (options.shading) shade(lighting, lights, gradientAt(p), -dir, cr, cg, cb);
+                if (options.shading) shade(p, gradientAt(p), -dir, cr, cg, cb);
                 const float weight = (1.f - a) * alpha;
                 r += weight * cr;
                 g += weight * cg;
@@ -451,19 +466,34 @@ QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const 
 
 }  // namespace
 
+std::shared_ptr<const IlluminationVolume> illuminationFor(const Volume& volume, const Classification& classification, const ViewState& view,
+                                                          const Lighting& lighting, std::size_t maxCells, const JobControl* control) {
+    if (!lighting.illumination.any()) return nullptr;
+    const IlluminationGrid grid = IlluminationGrid::build(volume, classification, view, maxCells, control);
+    if (grid.isEmpty()) return nullptr;
+    std::vector<float> transmittance;
+    if (lighting.illumination.shadowAmount() > 0.f)
+        for (const Lighting::Resolved& light : lighting.resolve(view.camera.rotationMatrix()))
+            if (light.key) transmittance = grid.transmittance(light.toLight);
+    return std::make_shared<const IlluminationVolume>(IlluminationVolume::make(grid, transmittance, VolumeFrame(volume).halfExtent));
+}
+
 QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
                     const JobControl* control, QString* error) {
     if (const QString why = classification.validate(volume); !why.isEmpty()) {
         if (error) *error = why;
         return {};
     }
-    if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, options, control);
-    if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, options, control);
+    RenderOptions lit = options;
+    if (options.shading && options.blend == BlendMode::Composite && !options.illumination)
+        lit.illumination = illuminationFor(volume, classification, view, options.lighting, IlluminationGrid::kFullCells, control);
+    if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, lit, control);
+    if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, lit, control);
     if (const auto* l = classification.as<CoordinateLookup>()) {
-        if (options.preClassifyLookups) return renderVoxelColours(volume, evaluatePerVoxel(*l), view, options, control);
-        return renderLookup(volume, *l, view, options, control);
+        if (options.preClassifyLookups) return renderVoxelColours(volume, evaluatePerVoxel(*l), view, lit, control);
+        return renderLookup(volume, *l, view, lit, control);
     }
-    if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, options, control);
+    if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, lit, control);
     if (error) *error = classification.refusal();
     return {};
 }

@@ -68,6 +68,7 @@ std::optional<LightPreset> Lighting::matchingPreset() const {
         Lighting candidate = preset(p);
         candidate.shininess = shininess;  // the material's own; not part of a kit
         candidate.followsCamera = followsCamera;
+        candidate.illumination = illumination;
         if (candidate == *this) return p;
     }
     return std::nullopt;
@@ -80,7 +81,7 @@ std::vector<Lighting::Resolved> Lighting::resolve(const QMatrix4x4& volumeToView
         const Light& l = lights[i];
         if (!l.enabled || l.intensity <= 0.f) continue;
         if (LightRole(i) == LightRole::Head) {
-            out.push_back({QVector3D(), l.colour(), true});
+            out.push_back({QVector3D(), l.colour(), true, false});
             continue;
         }
         const float a = qDegreesToRadians(l.azimuth), e = qDegreesToRadians(l.elevation);
@@ -92,7 +93,7 @@ std::vector<Lighting::Resolved> Lighting::resolve(const QMatrix4x4& volumeToView
             // The volume frame (x left, y posterior, z superior in LPS): from the anterior side.
             toLight = QVector3D(std::cos(e) * std::sin(a), -std::cos(e) * std::cos(a), std::sin(e));
         }
-        out.push_back({toLight.normalized(), l.colour(), false});
+        out.push_back({toLight.normalized(), l.colour(), false, LightRole(i) == LightRole::Key});
     }
     return out;
 }
@@ -102,8 +103,14 @@ QJsonObject Lighting::toJson() const {
     for (const Light& l : lights)
         kit.append(QJsonObject{
             {"enabled", l.enabled}, {"azimuth", l.azimuth}, {"elevation", l.elevation}, {"intensity", l.intensity}, {"warmth", l.warmth}});
-    return {{"ambient", ambient},     {"diffuse", diffuse}, {"specular", specular},
-            {"shininess", shininess}, {"lights", kit},      {"followsCamera", followsCamera}};
+    return {{"ambient", ambient},
+            {"diffuse", diffuse},
+            {"specular", specular},
+            {"shininess", shininess},
+            {"lights", kit},
+            {"followsCamera", followsCamera},
+            {"ambientOcclusion", QJsonObject{{"enabled", illumination.occlusion}, {"strength", illumination.occlusionStrength}}},
+            {"shadows", QJsonObject{{"enabled", illumination.shadows}, {"strength", illumination.shadowStrength}}}};
 }
 
 Lighting Lighting::fromJson(const QJsonObject& j) {
@@ -117,6 +124,11 @@ Lighting Lighting::fromJson(const QJsonObject& j) {
     l.specular = coefficient(j, "specular", l.specular, 0.f, 1.f);
     l.shininess = coefficient(j, "shininess", l.shininess, 1.f, 512.f);
     l.followsCamera = j.value("followsCamera").toBool(true);
+    const QJsonObject occlusion = j.value("ambientOcclusion").toObject(), shadows = j.value("shadows").toObject();
+    l.illumination.occlusion = occlusion.value("enabled").toBool(false);
+    l.illumination.occlusionStrength = coefficient(occlusion, "strength", l.illumination.occlusionStrength, 0.f, 1.f);
+    l.illumination.shadows = shadows.value("enabled").toBool(false);
+    l.illumination.shadowStrength = coefficient(shadows, "strength", l.illumination.shadowStrength, 0.f, 1.f);
     const QJsonArray kit = j.value("lights").toArray();
     if (kit.size() == int(l.lights.size())) {
         for (int i = 0; i < kit.size(); ++i) {

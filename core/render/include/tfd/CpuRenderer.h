@@ -7,6 +7,7 @@
 /// thumbnail renderer when no GL context exists, and the CLI's renderer.
 
 #include "tfd/Classification.h"
+#include "tfd/Illumination.h"
 #include "tfd/JobRunner.h"
 #include "tfd/RenderSupport.h"
 #include "tfd/ViewState.h"
@@ -15,6 +16,7 @@
 #include <QColor>
 #include <QImage>
 
+#include <memory>
 #include <optional>
 
 namespace tfd {
@@ -49,7 +51,19 @@ struct RenderOptions {
     // instead of looking up at interpolated coordinates.
     bool preClassifyLookups = false;
     BlendMode blend = BlendMode::Composite;
+    // Ambient occlusion and shadows (lighting.illumination, with shading): the grid they read.
+    // renderVolume builds it (IlluminationGrid::kFullCells) when it is not given; a caller that
+    // draws many frames of one TF gives it once.
+    std::shared_ptr<const IlluminationVolume> illumination;
 };
+
+// The occlusion and shadow grid a frame of `view` reads: the cut from the view, the key light's
+// direction from its camera; null when the lighting asks for neither or the classification
+// cannot be drawn.
+TFRENDER_EXPORT std::shared_ptr<const IlluminationVolume> illuminationFor(const Volume& volume, const Classification& classification,
+                                                                          const ViewState& view, const Lighting& lighting,
+                                                                          std::size_t maxCells = IlluminationGrid::kFullCells,
+                                                                          const JobControl* control = nullptr);
 
 // The geometry every renderer shares: the volume box centred on the origin, in millimetres.
 struct TFRENDER_EXPORT VolumeFrame {

@@ -42,6 +42,19 @@ enum class LightRole { Key, Fill, Back, Head };
 // at a third). Flat: an even, matte light from the eye (no highlights, strong ambient).
 enum class LightPreset { Default, Studio, Flat };
 
+// Ambient occlusion and shadows from the key light (Illumination.h): each on or off, with a
+// strength from 0 (no effect) to 1 (the full term).
+struct TFRENDER_EXPORT IlluminationTerms {
+    bool occlusion = false;
+    float occlusionStrength = 0.7f;
+    bool shadows = false;
+    float shadowStrength = 0.7f;
+    float occlusionAmount() const { return occlusion ? occlusionStrength : 0.f; }
+    float shadowAmount() const { return shadows ? shadowStrength : 0.f; }
+    bool any() const { return occlusionAmount() > 0.f || shadowAmount() > 0.f; }
+    bool operator==(const IlluminationTerms&) const = default;
+};
+
 // Blinn-Phong with two-sided gradient normals, summed over the kit's lights: colour * (ambient +
 // diffuse * sum(light colour * N.L)) + specular * sum(light colour * (N.H)^shininess).
 struct TFRENDER_EXPORT Lighting {
@@ -51,12 +64,14 @@ struct TFRENDER_EXPORT Lighting {
     float shininess = 32.f;
     std::array<Light, 4> lights = defaultLights();  // by LightRole
     bool followsCamera = true;                      // key, fill and back turn with the camera; else fixed to the volume
+    IlluminationTerms illumination;                 // not part of a preset: kept when one is chosen
 
     // A light the renderers apply: unit vector towards it in the volume's frame (none for the eye).
     struct Resolved {
         QVector3D toLight;
         QVector3D colour;
         bool atEye = false;
+        bool key = false;  // the key light: the one shadows come from
     };
     // The enabled lights for a camera whose rotation from the volume's frame to the view's is
     // `volumeToView` (Camera::rotationMatrix()).
