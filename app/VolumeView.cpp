@@ -213,6 +213,7 @@ gl::RenderSettings VolumeView::frameSettings(bool interactive) const {
         const gl::LevelOfDetail::Reduction r = m_lod.reduction();
         s.stepVoxels *= r.stepFactor;
         s.resolutionScale = r.resolutionScale;
+        s.interactive = true;
     }
     return s;
 }

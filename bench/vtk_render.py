@@ -29,6 +29,12 @@ def main():
     p.add_argument("--save", help="PNG of the last frame")
     p.add_argument("--blend", choices=["composite", "mip", "minip", "average"], default="composite",
                    help="the mapper's blend mode (average: the GPU mapper only)")
+    p.add_argument("--gi-reach", type=float, default=0.0,
+                   help="the GPU mapper's GlobalIlluminationReach (VTK 9.2's volumetric shadows; 0: none)")
+    p.add_argument("--scattering", type=float, default=1.0,
+                   help="with --gi-reach: VolumetricScatteringBlending (0 gradient shading to 2 volumetric)")
+    p.add_argument("--key-light", action="store_true",
+                   help="a key light where the Studio preset has it (azimuth 10, elevation 50) instead of VTK's head light")
     a = p.parse_args()
 
     reader = vtk.vtkMetaImageReader()
@@ -78,6 +84,11 @@ def main():
         mapper.SetSampleDistance(a.step * min_spacing)
         mapper.SetImageSampleDistance(1.0)
         mapper.SetNumberOfThreads(vtk.vtkMultiThreader.GetGlobalDefaultNumberOfThreads())
+    if a.gi_reach > 0.0:
+        if a.mapper != "gpu":
+            sys.exit("--gi-reach needs the GPU mapper")
+        mapper.SetGlobalIlluminationReach(a.gi_reach)
+        mapper.SetVolumetricScatteringBlending(a.scattering)
     mapper.SetInputConnection(change.GetOutputPort())
     {"composite": mapper.SetBlendModeToComposite, "mip": mapper.SetBlendModeToMaximumIntensity,
      "minip": mapper.SetBlendModeToMinimumIntensity, "average": mapper.SetBlendModeToAverageIntensity}[a.blend]()
@@ -88,6 +99,14 @@ def main():
     renderer = vtk.vtkRenderer()
     renderer.AddVolume(volume)
     renderer.SetBackground(24 / 255, 26 / 255, 32 / 255)
+    if a.key_light:
+        key = vtk.vtkLight()
+        key.SetLightTypeToCameraLight()
+        key.SetPosition(0.1116, 0.766, 0.633)  # camera frame (right, up, towards the viewer): azimuth 10, elevation 50
+        key.SetFocalPoint(0, 0, 0)
+        key.SetPositional(False)
+        renderer.AddLight(key)
+        renderer.AutomaticLightCreationOff()
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
     window.SetSize(a.size, a.size)
@@ -131,7 +150,7 @@ def main():
     ms = statistics.median(times)
     print(json.dumps({"peer": "vtk " + vtk.vtkVersion.GetVTKVersion(), "mapper": a.mapper, "msPerFrame": ms,
                       "fps": 1000.0 / ms if ms > 0 else 0.0, "volume": list(dims), "size": a.size,
-                      "shading": a.shading, "step": a.step}))
+                      "shading": a.shading, "step": a.step, "globalIlluminationReach": a.gi_reach}))
 
 
 if __name__ == "__main__":

@@ -386,6 +386,14 @@
         <source>the clipping planes: ParaView&apos;s volume representation has none</source>
         <translation>os planos de corte: a representação de volume do ParaView não tem nenhum</translation>
     </message>
+    <message>
+        <source>ambient occlusion: ParaView 5.11&apos;s volume representation has none</source>
+        <translation>a oclusão ambiente: a representação de volume do ParaView 5.11 não a tem</translation>
+    </message>
+    <message>
+        <source>TF Designer&apos;s shadows exactly: VTK&apos;s volumetric scattering (GlobalIlluminationReach 0.5) stands in, and shadows every light, not only the key light</source>
+        <translation>as sombras do TF Designer exatamente: o espalhamento volumétrico do VTK (GlobalIlluminationReach 0.5) as substitui, e sombreia todas as luzes, não só a principal</translation>
+    </message>
 </context>
 <context>
     <name>tfd::PluginManager</name>
@@ -2254,6 +2262,37 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     </message>
 </context>
 <context>
+    <name>tfd::app::ShadowsPanel</name>
+    <message>
+        <source>Occlusion and shadows</source>
+        <translation>Oclusão e sombras</translation>
+    </message>
+    <message>
+        <source>Ambient occlusion</source>
+        <translation>Oclusão ambiente</translation>
+    </message>
+    <message>
+        <source>Darkens pockets, folds and crevices by how much of their neighbourhood the visible tissue fills</source>
+        <translation>Escurece cavidades, dobras e fendas conforme o quanto o tecido visível preenche a sua vizinhança</translation>
+    </message>
+    <message>
+        <source>Shadows from the key light</source>
+        <translation>Sombras da luz principal</translation>
+    </message>
+    <message>
+        <source>Soft shadows the visible tissue casts in the key light (Lights: Key)</source>
+        <translation>Sombras suaves que o tecido visível projeta sob a luz principal (Luzes: Principal)</translation>
+    </message>
+    <message>
+        <source>The key light is off: shadows come from it (turn it on in Lights, or choose the Studio preset).</source>
+        <translation>A luz principal está desligada: as sombras vêm dela (ligue-a em Luzes, ou escolha a predefinição Estúdio).</translation>
+    </message>
+    <message>
+        <source>Shadows</source>
+        <translation>Sombras</translation>
+    </message>
+</context>
+<context>
     <name>tfd::app::SliceView</name>
     <message>
         <source>%1  %2 / %3</source>
@@ -3428,6 +3467,10 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     <message>
         <source>block value ranges</source>
         <translation>faixas de valores dos blocos</translation>
+    </message>
+    <message>
+        <source>occlusion and shadow grid</source>
+        <translation>grade de oclusão e sombras</translation>
     </message>
 </context>
 <context>

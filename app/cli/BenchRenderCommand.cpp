@@ -203,6 +203,7 @@ void timeFrames(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, tfd::View
             const auto r = lod.reduction();
             settings.stepVoxels *= r.stepFactor;
             settings.resolutionScale = r.resolutionScale;
+            settings.interactive = true;
         }
         timer.restart();
         t.slices = gl.renderer().draw(o.size, view, settings);

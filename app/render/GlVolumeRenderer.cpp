@@ -807,8 +807,8 @@ void GlVolumeRenderer::setViewUniforms(QOpenGLShaderProgram& program, const View
 bool GlVolumeRenderer::ensureIllumination(const ViewState& view, const RenderSettings& s) {
     const IlluminationTerms& terms = s.lighting.illumination;
     if (!terms.any() || !m_litClassification || !m_litVolume || m_classification < 0) return false;
-    // While interacting (a reduced frame) the coarse grid: a TF drag rebuilds it every frame.
-    const bool interacting = s.resolutionScale < 1.f;
+    // While interacting the coarse grid: a TF drag rebuilds it every frame.
+    const bool interacting = s.interactive;
     IlluminationCache& cache = m_illuminationGrids[interacting ? 1 : 0];
     const std::size_t cells = interacting ? IlluminationGrid::kInteractiveCells : IlluminationGrid::kFullCells;
     if (!cache.grid || cache.cells != cells || cache.classification != m_classificationUploads || !(cache.crop == view.crop) ||

@@ -45,6 +45,9 @@ struct RenderSettings {
     bool emptySpaceSkipping = true;  // ray caster only
     bool jitter = false;             // ray caster only: a random start per pixel, hiding rings
     float resolutionScale = 1.f;     // < 1: drawn at that fraction of the size and scaled up (interaction)
+    // A frame drawn while the user drags (the level of detail): occlusion and shadows read the
+    // coarse grid, which a TF drag rebuilds every frame, instead of the full one.
+    bool interactive = false;
     QColor background{24, 26, 32};
     // Ray caster, for tests: instead of colours, each pixel holds the number of samples its ray
     // classified, as red * 256 + green (8-bit levels): proof that skipping and early termination

@@ -41,7 +41,6 @@ TransferFunction1D constantTissue(float alpha) {
     return tf;
 }
 
-
 }  // namespace
 
 class TestIllumination : public QObject {
@@ -155,9 +154,7 @@ private slots:
         o.lighting.light(LightRole::Head).enabled = false;
         o.lighting.light(LightRole::Key) = Light{true, -45.f, 0.f, 1.f, 0.5f};  // from the view's left, 45 degrees
         const QVector3D toLight = o.lighting.resolve(scene.view.camera.rotationMatrix())[0].toLight;
-        auto pixels = [&](SlabPixel kind) {
-            return [&, kind](int x, int y) { return classifySlabPixel(scene, toLight, x, y, o.size) == kind; };
-        };
+        auto pixels = [&](SlabPixel kind) { return [&, kind](int x, int y) { return classifySlabPixel(scene, toLight, x, y, o.size) == kind; }; };
         const QImage off = renderVolume(*scene.volume, tf, scene.view, o);
         o.lighting.illumination.shadows = true;
         o.lighting.illumination.shadowStrength = strength;
@@ -166,8 +163,8 @@ private slots:
         const auto [umbraOff, nUmbra] = meanGrey(off, pixels(SlabPixel::Umbra));
         const auto [litOn, nLitOn] = meanGrey(on, pixels(SlabPixel::Lit));
         const auto [umbraOn, nUmbraOn] = meanGrey(on, pixels(SlabPixel::Umbra));
-        qInfo("strength %.1f: %d lit pixels, %d in the umbra; off: lit %.1f, umbra %.1f; on: lit %.1f, umbra %.1f (%.2f of lit)", double(strength), nLit,
-              nUmbra, litOff, umbraOff, litOn, umbraOn, umbraOn / litOn);
+        qInfo("strength %.1f: %d lit pixels, %d in the umbra; off: lit %.1f, umbra %.1f; on: lit %.1f, umbra %.1f (%.2f of lit)", double(strength),
+              nLit, nUmbra, litOff, umbraOff, litOn, umbraOn, umbraOn / litOn);
         QVERIFY(nLit > 500);
         QVERIFY(nUmbra > 60);
         QVERIFY(litOff > 60.0);
@@ -189,7 +186,7 @@ private slots:
         RenderOptions o;
         o.size = QSize(256, 256);
         o.shading = true;
-        o.background = Qt::black;  // the head light, ambient 0.25
+        o.background = Qt::black;   // the head light, ambient 0.25
         o.lighting.specular = 0.f;  // no highlight saturating the face
         auto region = [&](bool pit) {
             return [&, pit](int x, int y) {
@@ -207,7 +204,8 @@ private slots:
         const auto [faceOff, nFace] = meanGrey(off, region(false));
         const auto [pitOn, n1] = meanGrey(on, region(true));
         const auto [faceOn, n2] = meanGrey(on, region(false));
-        qInfo("%d pit pixels, %d face pixels; occlusion off: pit %.1f, face %.1f; on: pit %.1f, face %.1f", nPit, nFace, pitOff, faceOff, pitOn, faceOn);
+        qInfo("%d pit pixels, %d face pixels; occlusion off: pit %.1f, face %.1f; on: pit %.1f, face %.1f", nPit, nFace, pitOff, faceOff, pitOn,
+              faceOn);
         QVERIFY(nPit > 20);
         QVERIFY(nFace > 500);
         QVERIFY2(faceOn > 0.8 * faceOff, "a flat face stays lit");

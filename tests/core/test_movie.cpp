@@ -160,6 +160,29 @@ private slots:
         QVERIFY2(error.contains(QLatin1String("out.avi")) && error.contains(QLatin1String(".mp4")), qPrintable(error));
     }
 
+    // A turntable with occlusion and shadows builds the grid once and sweeps it per frame: each
+    // PNG frame is the single render of its view (the kit turning with the camera).
+    void occlusionAndShadowsFollowEachFrame() {
+        QTemporaryDir dir;
+        MovieRequest q = sampleRequest(dir.filePath(QStringLiteral("frames")));
+        q.frames = 3;
+        q.render.shading = true;
+        q.render.lighting = Lighting::preset(LightPreset::Studio);
+        q.render.lighting.illumination = IlluminationTerms{true, 1.f, true, 1.f};
+        NullJobControl control;
+        QString error;
+        QVERIFY2(Movie::make(q, control, &error), qPrintable(error));
+        const std::vector<MovieFrame> frames = Movie::frames(q);
+        RenderOptions plain = q.render;
+        plain.lighting.illumination = IlluminationTerms{};
+        for (int i = 0; i < 3; ++i) {
+            const QImage frame(dir.filePath(QStringLiteral("frames/frame-%1.png").arg(i, 4, 10, QLatin1Char('0'))));
+            const QImage single = renderVolume(*q.volume, *frames[std::size_t(i)].tf, frames[std::size_t(i)].view, q.render);
+            QCOMPARE(frame.convertToFormat(QImage::Format_RGB32), single.convertToFormat(QImage::Format_RGB32));
+            QVERIFY(single != renderVolume(*q.volume, *frames[std::size_t(i)].tf, frames[std::size_t(i)].view, plain));
+        }
+    }
+
     void framesFollowTheMotion() {
         MovieRequest q = sampleRequest({});
         q.start.camera.azimuth = 10.f;

@@ -215,6 +215,48 @@ private slots:
         QVERIFY(studio >= kParaViewVsOursDb - 3.0);  // measured 35.7 dB: VTK's kit lights and mixes highlights its own way
         QVERIFY(crossed < studio - 3.0);
     }
+
+    // Shadows (issue 25 item 5) go to ParaView as VTK's volumetric scattering, which pvbatch draws:
+    // its picture changes as ours does. The two methods differ (VTK traces shadow rays per sample,
+    // we sweep a grid), so the PSNR between them is reported, not held to a bar. Ambient occlusion,
+    // which ParaView 5.11 lacks, is named in the notes.
+    void pvbatchCastsShadowsWhenWeDo() {
+        const QString pvbatch = QStandardPaths::findExecutable(QStringLiteral("pvbatch"));
+        if (pvbatch.isEmpty()) QFAIL("Debian's paraview (pvbatch) is not installed (scripts/deps --test installs it)");
+        if (qEnvironmentVariableIsEmpty("DISPLAY")) QFAIL("Debian's pvbatch renders through X: run under xvfb-run");
+        QTemporaryDir dir;
+        const QStringList scene{QStringLiteral("sample:64"), QStringLiteral("--size"),      QStringLiteral("256x256"), QStringLiteral("--azimuth"),
+                                QStringLiteral("30"),        QStringLiteral("--elevation"), QStringLiteral("20"),      QStringLiteral("--shading"),
+                                QStringLiteral("--lights"),  QStringLiteral("studio")};
+        std::map<QString, QImage> theirs, ours;
+        for (const QString& name : {QStringLiteral("plain"), QStringLiteral("shadows")}) {
+            const QStringList terms = name == QLatin1String("shadows") ? QStringList{QStringLiteral("--shadows"), QStringLiteral("0.8"),
+                                                                                     QStringLiteral("--ao"), QStringLiteral("0.5")}
+                                                                       : QStringList{};
+            const QString out = dir.filePath(name), png = dir.filePath(name + QStringLiteral("-paraview.png")),
+                          mine = dir.filePath(name + QStringLiteral("-ours.png"));
+            const CliRun exported = cli(QStringList{QStringLiteral("export-paraview")} + scene + terms + QStringList{QStringLiteral("-o"), out});
+            QVERIFY2(exported.code == 0, exported.err.constData());
+            QFile script(out + QStringLiteral("/render.py"));
+            QVERIFY(script.open(QIODevice::ReadOnly));
+            const QByteArray text = script.readAll();
+            QCOMPARE(text.contains("display.VolumetricScatteringBlending = 0.8"), !terms.isEmpty());
+            QCOMPARE(text.contains("display.GlobalIlluminationReach = 0.5"), !terms.isEmpty());
+            QCOMPARE(exported.err.contains("ambient occlusion"), !terms.isEmpty());
+            QCOMPARE(cli(QStringList{QStringLiteral("render")} + scene + terms + QStringList{QStringLiteral("-o"), mine}).code, 0);
+            const PvRun r = runRetryingXLoss({pvbatch, out + QStringLiteral("/render.py"), QStringLiteral("--screenshot"), png});
+            QVERIFY2(r.code == 0, qPrintable(r.output.right(2000)));
+            theirs[name] = QImage(png);
+            ours[name] = QImage(mine);
+        }
+        const double theirChange = tfd::test::psnr(theirs[QStringLiteral("plain")], theirs[QStringLiteral("shadows")]);
+        const double ourChange = tfd::test::psnr(ours[QStringLiteral("plain")], ours[QStringLiteral("shadows")]);
+        const double between = tfd::test::psnr(theirs[QStringLiteral("shadows")], ours[QStringLiteral("shadows")]);
+        qInfo("PSNR with shadows against without: ParaView %.1f dB, ours %.1f dB; ParaView's shadows against ours %.1f dB", theirChange, ourChange,
+              between);
+        QVERIFY2(theirChange < 45.0, "ParaView drew no shadows");
+        QVERIFY2(ourChange < 45.0, "we drew no shadows");
+    }
 };
 
 QTEST_GUILESS_MAIN(TestExportParaView)

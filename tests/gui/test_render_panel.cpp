@@ -22,10 +22,13 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QTest>
+#include <QUndoStack>
 
 using namespace tfd;
 using tfd::app::MainWindow;
@@ -392,6 +395,53 @@ private slots:
         auto* shading = dock->findChild<QCheckBox*>(QStringLiteral("shadingEnabled"));
         QTest::mouseClick(shading, Qt::LeftButton, {}, QPoint(8, shading->height() / 2));
         QVERIFY(!dock->findChild<QWidget*>(QStringLiteral("lightKitPanel"))->isEnabled());
+    }
+
+    // Occlusion and shadows from the dock: each box turns its term on (the picture changes), a
+    // slider sets the strength (one undo step for the drag), the hint says when the key light is
+    // off, a light preset keeps the terms, and undo takes them back.
+    void occlusionAndShadowsFromTheDock() {
+        MainWindow w;
+        QVERIFY(showSample(w, QSize(1200, 900)));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
+        dock->show();
+        dock->raise();
+        auto* view = w.view();
+        QUndoStack* undo = w.document().undoStack();
+        const int stepsBefore = undo->count();
+        auto* occlusion = dock->findChild<QCheckBox*>(QStringLiteral("occlusionEnabled"));
+        auto* shadows = dock->findChild<QCheckBox*>(QStringLiteral("shadowsEnabled"));
+        auto* shadowStrength = dock->findChild<QSlider*>(QStringLiteral("shadowStrength"));
+        auto* hint = dock->findChild<QLabel*>(QStringLiteral("shadowsHint"));
+        QVERIFY(occlusion && shadows && shadowStrength && hint);
+        QVERIFY(occlusion->isEnabled() && !occlusion->isChecked());
+        QVERIFY(!shadowStrength->isEnabled());  // off: nothing to set
+        const QImage plain = view->renderImage(QSize(160, 120));
+        QTest::mouseClick(occlusion, Qt::LeftButton, {}, QPoint(8, occlusion->height() / 2));
+        QVERIFY(view->settings().lighting.illumination.occlusion);
+        const QImage occluded = view->renderImage(QSize(160, 120));
+        qInfo("occlusion on the sample: PSNR %.1f dB against none", tfd::test::psnr(occluded, plain));
+        QVERIFY(tfd::test::psnr(occluded, plain) < 50.0);
+        QTest::mouseClick(shadows, Qt::LeftButton, {}, QPoint(8, shadows->height() / 2));
+        QVERIFY(view->settings().lighting.illumination.shadows);
+        QVERIFY(shadowStrength->isEnabled());
+        QVERIFY2(hint->isVisible(), "the default kit has no key light: the hint says so");
+        auto* preset = dock->findChild<QComboBox*>(QStringLiteral("lightPreset"));
+        preset->setCurrentIndex(preset->findData(int(LightPreset::Studio)));
+        QVERIFY(!hint->isVisible());
+        QVERIFY2(view->settings().lighting.illumination.shadows && view->settings().lighting.illumination.occlusion, "a preset keeps the terms");
+        const QImage studio = view->renderImage(QSize(160, 120));
+        shadowStrength->setFocus();
+        const int before = shadowStrength->value();
+        for (int i = 0; i < 3; ++i) QTest::keyClick(shadowStrength, Qt::Key_PageDown);
+        QCOMPARE(shadowStrength->value(), before - 30);
+        QVERIFY(std::abs(view->settings().lighting.illumination.shadowStrength - float(before - 30) / 100.f) < 1e-6f);
+        QVERIFY(tfd::test::psnr(view->renderImage(QSize(160, 120)), studio) < 60.0);
+        // Occlusion, shadows, the preset, one step for the three key presses (merged).
+        QCOMPARE(undo->count(), stepsBefore + 4);
+        while (undo->count() > stepsBefore && undo->canUndo()) undo->undo();
+        QVERIFY(view->settings().lighting.illumination == IlluminationTerms{});
+        QVERIFY(!occlusion->isChecked() && !shadows->isChecked());
     }
 
     void standardViewButtonsLookFromThePatientSide() {

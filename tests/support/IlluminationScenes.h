@@ -33,8 +33,9 @@ struct IlluminationScene {
     // renderer's rays: through the pixel centre).
     QVector3D slabPoint(int x, int y, QSize size) const {
         const VolumeFrame frame(*volume);
-        const QMatrix4x4 inv =
-            (view.camera.projectionMatrix(frame.radius, float(size.width()) / float(size.height())) * view.camera.viewMatrix(frame.radius)).inverted();
+        const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(size.width()) / float(size.height())) *
+                                view.camera.viewMatrix(frame.radius))
+                                   .inverted();
         const float ndcX = 2.f * (float(x) + 0.5f) / float(size.width()) - 1.f, ndcY = 1.f - 2.f * (float(y) + 0.5f) / float(size.height());
         const QVector3D nearP = inv.map(QVector3D(ndcX, ndcY, -1.f)), farP = inv.map(QVector3D(ndcX, ndcY, 1.f));
         const QVector3D d = farP - nearP;

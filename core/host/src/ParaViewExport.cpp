@@ -212,6 +212,21 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
             }
         }
     }
+    if (q.render.shading && l.illumination.shadowAmount() > 0.f) {
+        // VTK 9.2's volumetric shadows: the shadow rays cross half the volume (GlobalIlluminationReach
+        // 0.5, the comparison; 1 costs VTK several times more), and the strength blends
+        // gradient shading with the volumetric (0: gradient only, 1: an even blend).
+        s += QStringLiteral(
+                 "\n# TF Designer's shadows from the key light, strength %1: VTK's volumetric scattering.\n"
+                 "display.GlobalIlluminationReach = 0.5\n"
+                 "display.VolumetricScatteringBlending = %1\n")
+                 .arg(number(l.illumination.shadowAmount()));
+        result.notes << tr(
+            "TF Designer's shadows exactly: VTK's volumetric scattering (GlobalIlluminationReach 0.5) stands in, and "
+            "shadows every light, not only the key light");
+    }
+    if (q.render.shading && l.illumination.occlusionAmount() > 0.f)
+        result.notes << tr("ambient occlusion: ParaView 5.11's volume representation has none");
     const CropBox crop = q.view.crop.normalised();
     if (!crop.isTrivial() && crop.keepInside) {
         if (!identity) result.notes << tr("the crop box, set on the data's bounds in ParaView's frame (the grid is turned there)");

@@ -140,10 +140,27 @@ std::optional<MovieResult> Movie::make(const MovieRequest& q, JobControl& contro
     total.start();
     MovieResult result;
     QString renderError;
+    // Occlusion and shadows: the grid once per TF and cut (a turntable builds it once; only the
+    // key light's sweep follows the camera), not once per frame.
+    const bool lit = q.render.shading && q.render.blend == BlendMode::Composite && q.render.lighting.illumination.any();
+    std::optional<IlluminationGrid> grid;
+    const TransferFunction* gridTf = nullptr;
+    ViewState gridCut;
     for (std::size_t i = 0; i < frames.size(); ++i) {
         if (control.isCancelled()) break;
         frameClock.start();
-        QImage image = renderVolume(*q.volume, *frames[i].tf, frames[i].view, q.render, &control, &derived, &renderError);
+        RenderOptions options = q.render;
+        if (lit) {
+            const ViewState& v = frames[i].view;
+            if (!grid || gridTf != frames[i].tf.get() || !(gridCut.crop == v.crop) || !(gridCut.clipping == v.clipping)) {
+                grid = IlluminationGrid::build(*q.volume, frames[i].tf->classification({*q.volume, &derived}), v, IlluminationGrid::kFullCells,
+                                               &control);
+                gridTf = frames[i].tf.get();
+                gridCut = v;
+            }
+            options.illumination = illuminationFor(*grid, *q.volume, v, q.render.lighting);
+        }
+        QImage image = renderVolume(*q.volume, *frames[i].tf, frames[i].view, options, &control, &derived, &renderError);
         if (image.isNull()) break;
         if (q.legend) paintColourLegend(image, *frames[i].tf, *q.volume);
         result.renderSeconds += double(frameClock.nsecsElapsed()) * 1e-9;

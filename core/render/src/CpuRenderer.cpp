@@ -469,8 +469,12 @@ QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const 
 std::shared_ptr<const IlluminationVolume> illuminationFor(const Volume& volume, const Classification& classification, const ViewState& view,
                                                           const Lighting& lighting, std::size_t maxCells, const JobControl* control) {
     if (!lighting.illumination.any()) return nullptr;
-    const IlluminationGrid grid = IlluminationGrid::build(volume, classification, view, maxCells, control);
-    if (grid.isEmpty()) return nullptr;
+    return illuminationFor(IlluminationGrid::build(volume, classification, view, maxCells, control), volume, view, lighting);
+}
+
+std::shared_ptr<const IlluminationVolume> illuminationFor(const IlluminationGrid& grid, const Volume& volume, const ViewState& view,
+                                                          const Lighting& lighting) {
+    if (!lighting.illumination.any() || grid.isEmpty()) return nullptr;
     std::vector<float> transmittance;
     if (lighting.illumination.shadowAmount() > 0.f)
         for (const Lighting::Resolved& light : lighting.resolve(view.camera.rotationMatrix()))

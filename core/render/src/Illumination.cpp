@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <functional>
 
 namespace tfd {
 
@@ -17,50 +16,76 @@ namespace {
 // smallest voxel spacing).
 float extinctionOf(float alpha, float unitMm) { return alpha <= 0.f ? 0.f : -std::log(1.f - std::min(alpha, 0.9999f)) / unitMm; }
 
-// The opacity of voxel i under the classification, as the renderers classify it at a voxel's
-// centre (a 1D table through a cache of every 16-bit word's extinction).
-std::function<float(std::size_t)> voxelExtinction(const Volume& volume, const Classification& classification, float unitMm,
-                                                  std::vector<AxisTexture>& keep) {
+// Every 16-bit word's extinction under a 1D table over an axis whose words span `dataRange` (a
+// table entry per word, 256 KB, so a steep TF edge is classified as the renderers classify it).
+std::vector<float> wordExtinction(const Table1D& t, const ValueRange& dataRange, float unitMm) {
+    const TableMapping m = TableMapping::of(t.axis.range, int(t.table.size()), dataRange);
+    std::vector<float> cache(65536);
+    const int n = int(t.table.size());
+    for (int word = 0; word < 65536; ++word) {
+        const float u = std::clamp(float(word) / 65535.f * m.scale + m.offset, 0.f, float(n - 1));
+        const int i0 = std::min(int(u), n - 1), i1 = std::min(i0 + 1, n - 1);
+        const float f = u - float(i0);
+        cache[std::size_t(word)] = extinctionOf(t.table[std::size_t(i0)].a * (1.f - f) + t.table[std::size_t(i1)].a * f, unitMm);
+    }
+    return cache;
+}
+
+// Calls visit(extinction) with extinction(i) the classified extinction of voxel i, as the
+// renderers classify it at the voxel's centre; false when the classification draws nothing. The
+// functor's type is concrete (no std::function), so the grid's loop inlines it. A 1D table over a
+// field reads the field's own values (as the GL renderer uploads them): no normalised copy of a
+// clinical scan is made for the grid.
+template <class Visit>
+bool visitVoxelExtinction(const Volume& volume, const Classification& classification, float unitMm, Visit&& visit) {
     if (const auto* t = classification.as<Table1D>()) {
-        keep.push_back(AxisTexture::of(volume, t->axis));
-        const std::uint16_t* words = keep.back().data;
-        const TableMapping m = TableMapping::of(t->axis.range, int(t->table.size()), keep.back().range);
-        // Every 16-bit word's extinction (256 KB): a table entry per word, so a steep TF edge is
-        // classified as the renderers classify it.
-        auto cache = std::make_shared<std::vector<float>>(65536);
-        const int n = int(t->table.size());
-        for (int word = 0; word < 65536; ++word) {
-            const float u = std::clamp(float(word) / 65535.f * m.scale + m.offset, 0.f, float(n - 1));
-            const int i0 = std::min(int(u), n - 1), i1 = std::min(i0 + 1, n - 1);
-            const float f = u - float(i0);
-            (*cache)[std::size_t(word)] = extinctionOf(t->table[std::size_t(i0)].a * (1.f - f) + t->table[std::size_t(i1)].a * f, unitMm);
+        if (!t->axis.derived) {
+            const ScalarField& field = volume.field(t->axis.field);
+            const ValueRange range = field.range();
+            const std::vector<float> cache = wordExtinction(*t, range, unitMm);
+            const double scale = range.span() > 0.0 ? 65535.0 / range.span() : 0.0;
+            visitTyped(field, [&](const auto* data) {
+                visit([&, data](std::size_t i) {
+                    const double v = double(data[i]);
+                    if (!std::isfinite(v)) return 0.f;
+                    return cache[std::size_t(std::lround(std::clamp((v - range.min) * scale, 0.0, 65535.0)))];
+                });
+            });
+            return true;
         }
-        return [words, cache](std::size_t i) { return (*cache)[words[i]]; };
+        const AxisTexture axis = AxisTexture::of(volume, t->axis);
+        const std::vector<float> cache = wordExtinction(*t, axis.range, unitMm);
+        visit([&](std::size_t i) { return cache[axis.data[i]]; });
+        return true;
     }
     if (const auto* t = classification.as<Table2D>()) {
-        keep.push_back(AxisTexture::of(volume, t->x));
-        keep.push_back(AxisTexture::of(volume, t->y));
-        const std::uint16_t *xs = keep[keep.size() - 2].data, *ys = keep.back().data;
-        const TableMapping mx = TableMapping::of(t->x.range, t->width, keep[keep.size() - 2].range);
-        const TableMapping my = TableMapping::of(t->y.range, t->height, keep.back().range);
-        return [t = *t, xs, ys, mx, my, unitMm](std::size_t i) {
-            const int u = std::clamp(int(std::lround(float(xs[i]) / 65535.f * mx.scale + mx.offset)), 0, t.width - 1);
-            const int v = std::clamp(int(std::lround(float(ys[i]) / 65535.f * my.scale + my.offset)), 0, t.height - 1);
-            return extinctionOf(t.at(u, v).a, unitMm);
-        };
+        const AxisTexture x = AxisTexture::of(volume, t->x), y = AxisTexture::of(volume, t->y);
+        const TableMapping mx = TableMapping::of(t->x.range, t->width, x.range), my = TableMapping::of(t->y.range, t->height, y.range);
+        std::vector<float> table(t->table.size());
+        for (std::size_t i = 0; i < table.size(); ++i) table[i] = extinctionOf(t->table[i].a, unitMm);
+        visit([&](std::size_t i) {
+            const int u = std::clamp(int(std::lround(float(x.data[i]) / 65535.f * mx.scale + mx.offset)), 0, t->width - 1);
+            const int v = std::clamp(int(std::lround(float(y.data[i]) / 65535.f * my.scale + my.offset)), 0, t->height - 1);
+            return table[std::size_t(v) * std::size_t(t->width) + std::size_t(u)];
+        });
+        return true;
     }
     if (const auto* l = classification.as<CoordinateLookup>()) {
         const std::uint16_t* words = l->coordinates->words();
-        return [l = *l, words, unitMm](std::size_t i) {
+        visit([&](std::size_t i) {
             const float c[3] = {float(words[3 * i]) / 65535.f, float(words[3 * i + 1]) / 65535.f, float(words[3 * i + 2]) / 65535.f};
-            return extinctionOf(l.classify(c).a, unitMm);
-        };
+            return extinctionOf(l->classify(c).a, unitMm);
+        });
+        return true;
     }
     if (const auto* v = classification.as<VoxelColours>()) {
-        auto rgba = v->rgba;
-        return [rgba, unitMm](std::size_t i) { return extinctionOf(float((*rgba)[i][3]) / 255.f, unitMm); };
+        float byAlpha[256];
+        for (int a = 0; a < 256; ++a) byAlpha[a] = extinctionOf(float(a) / 255.f, unitMm);
+        const auto& rgba = *v->rgba;
+        visit([&](std::size_t i) { return byAlpha[rgba[i][3]]; });
+        return true;
     }
-    return {};
+    return false;
 }
 
 std::vector<float> gaussianKernel(float sigma, int radius) {
@@ -130,9 +155,6 @@ IlluminationGrid IlluminationGrid::build(const Volume& volume, const Classificat
     IlluminationGrid grid;
     const auto& s = volume.spacing();
     const float unitMm = float(std::min({s[0], s[1], s[2]}));
-    std::vector<AxisTexture> keep;
-    const auto extinction = voxelExtinction(volume, classification, unitMm, keep);
-    if (!extinction) return grid;
     const auto& vd = volume.dimensions();
     const auto e = volume.extent();
     grid.m_dims = shapeFor(volume, maxCells);
@@ -142,40 +164,46 @@ IlluminationGrid IlluminationGrid::build(const Volume& volume, const Classificat
     ViewState cuts = cut;
     cuts.crop = cut.crop.normalised();
     grid.m_extinction.assign(std::size_t(gd[0]) * std::size_t(gd[1]) * std::size_t(gd[2]), 0.f);
-    // Voxels [first, last) of cell c along an axis, and up to three of them sampled evenly.
+    // Voxels [first, last) of cell c along an axis, and up to kSamplesPerAxis of them sampled
+    // evenly (2: a 1 mm head CT's grid in 108 ms on 2 cores, against 174 ms with 3; the terms are
+    // soft, and the coarse grid reads as the same picture).
+    constexpr int kSamplesPerAxis = 2;
     auto voxelsOf = [&](int axis, int c, std::array<int, 3>& at) {
         const auto i = std::size_t(axis);
         const int first = std::min(int(double(c) * double(vd[i]) / double(gd[i])), vd[i] - 1);
         const int last = std::max(first + 1, std::min(int(double(c + 1) * double(vd[i]) / double(gd[i])), vd[i]));
         const int span = last - first;
-        const int count = std::min(span, 3);
+        const int count = std::min(span, kSamplesPerAxis);
         for (int k = 0; k < count; ++k) at[std::size_t(k)] = first + (2 * k + 1) * span / (2 * count);
         return count;
     };
     std::atomic<bool> cancelled{false};
-    detail::parallelFor(gd[2], detail::threadCount(), [&](int z0, int z1) {
-        std::array<int, 3> xs{}, ys{}, zs{};
-        for (int z = z0; z < z1 && !cancelled; ++z) {
-            const int nz = voxelsOf(2, z, zs);
-            for (int y = 0; y < gd[1]; ++y) {
-                const int ny = voxelsOf(1, y, ys);
-                for (int x = 0; x < gd[0]; ++x) {
-                    const QVector3D centre = QVector3D((float(x) + 0.5f) * grid.m_cell.x(), (float(y) + 0.5f) * grid.m_cell.y(),
-                                                       (float(z) + 0.5f) * grid.m_cell.z()) -
-                                             halfExtent;
-                    if (cuts.removes(centre, halfExtent)) continue;
-                    const int nx = voxelsOf(0, x, xs);
-                    float sum = 0.f;
-                    for (int k = 0; k < nz; ++k)
-                        for (int j = 0; j < ny; ++j)
-                            for (int i = 0; i < nx; ++i)
-                                sum += extinction(volume.index(xs[std::size_t(i)], ys[std::size_t(j)], zs[std::size_t(k)]));
-                    grid.m_extinction[grid.index(x, y, z)] = sum / float(nx * ny * nz);
+    const bool drawable = visitVoxelExtinction(volume, classification, unitMm, [&](auto&& extinction) {
+        detail::parallelFor(gd[2], detail::threadCount(), [&](int z0, int z1) {
+            std::array<int, 3> xs{}, ys{}, zs{};
+            for (int z = z0; z < z1 && !cancelled; ++z) {
+                const int nz = voxelsOf(2, z, zs);
+                for (int y = 0; y < gd[1]; ++y) {
+                    const int ny = voxelsOf(1, y, ys);
+                    for (int x = 0; x < gd[0]; ++x) {
+                        const QVector3D centre = QVector3D((float(x) + 0.5f) * grid.m_cell.x(), (float(y) + 0.5f) * grid.m_cell.y(),
+                                                           (float(z) + 0.5f) * grid.m_cell.z()) -
+                                                 halfExtent;
+                        if (cuts.removes(centre, halfExtent)) continue;
+                        const int nx = voxelsOf(0, x, xs);
+                        float sum = 0.f;
+                        for (int k = 0; k < nz; ++k)
+                            for (int j = 0; j < ny; ++j)
+                                for (int i = 0; i < nx; ++i)
+                                    sum += extinction(volume.index(xs[std::size_t(i)], ys[std::size_t(j)], zs[std::size_t(k)]));
+                        grid.m_extinction[grid.index(x, y, z)] = sum / float(nx * ny * nz);
+                    }
                 }
+                if (control && control->isCancelled()) cancelled = true;
             }
-            if (control && control->isCancelled()) cancelled = true;
-        }
+        });
     });
+    if (!drawable) return {};
     if (cancelled) return {};
     grid.computeVisibility();
     return grid;
@@ -284,7 +312,8 @@ float IlluminationVolume::sample(const QVector3D& p, int channel) const {
         f[i] = x - float(i0[i]);
     }
     auto at = [&](int x, int y, int z) {
-        return float(rg[2 * (std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))) + std::size_t(channel)]);
+        return float(
+            rg[2 * (std::size_t(x) + std::size_t(dims[0]) * (std::size_t(y) + std::size_t(dims[1]) * std::size_t(z))) + std::size_t(channel)]);
     };
     const float c00 = at(i0[0], i0[1], i0[2]) + (at(i1[0], i0[1], i0[2]) - at(i0[0], i0[1], i0[2])) * f[0];
     const float c10 = at(i0[0], i1[1], i0[2]) + (at(i1[0], i1[1], i0[2]) - at(i0[0], i1[1], i0[2])) * f[0];

@@ -64,6 +64,10 @@ TFRENDER_EXPORT std::shared_ptr<const IlluminationVolume> illuminationFor(const 
                                                                           const ViewState& view, const Lighting& lighting,
                                                                           std::size_t maxCells = IlluminationGrid::kFullCells,
                                                                           const JobControl* control = nullptr);
+// The same from a grid already built for the classification and the view's cut: only the key
+// light's sweep (a turntable's frames, whose kit turns with the camera).
+TFRENDER_EXPORT std::shared_ptr<const IlluminationVolume> illuminationFor(const IlluminationGrid& grid, const Volume& volume, const ViewState& view,
+                                                                          const Lighting& lighting);
 
 // The geometry every renderer shares: the volume box centred on the origin, in millimetres.
 struct TFRENDER_EXPORT VolumeFrame {

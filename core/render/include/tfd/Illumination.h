@@ -93,8 +93,8 @@ private:
 struct TFRENDER_EXPORT IlluminationVolume {
     std::array<int, 3> dims{0, 0, 0};
     QVector3D halfExtent;           // of the volume box, mm
-    float occlusionOffset = 0.f;  // mm, along the normal
-    float shadowOffset = 0.f;     // mm, towards the light
+    float occlusionOffset = 0.f;    // mm, along the normal
+    float shadowOffset = 0.f;       // mm, towards the light
     std::vector<std::uint16_t> rg;  // (visibility, transmittance) per cell, x fastest
 
     // `transmittance` empty: the key light casts no shadows (all 1).
