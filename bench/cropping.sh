@@ -11,15 +11,9 @@
 set -euo pipefail
 build=${1:?usage: cropping.sh BUILD_DIR [FRAMES]}
 frames=${2:-15}
-here=$(cd "$(dirname "$0")" && pwd)
-cli="$build/bin/tfdesigner-cli"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-run() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@" 2>/dev/null | tail -1; }
-field() { /usr/bin/python3 -c "import json,sys; print(round(json.loads(sys.argv[1])['$1'], 1))" "$2"; }
-mapfile -t ct < <(/usr/bin/python3 "$here/make_clinical_ct.py" "$build/bench-data")
-"$cli" convert "${ct[0]}" -o "$work/ct.mha" >/dev/null 2>&1
-"$cli" convert /usr/share/mricron/templates/ch2.nii.gz -o "$work/ch2.mha" >/dev/null 2>&1
+# shellcheck source=bench/lib.sh
+source "$(dirname "$0")/lib.sh"
+bench_scans
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
 echo
 echo "| Volume | Cut | ms per frame | vs uncropped |"
