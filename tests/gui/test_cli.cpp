@@ -226,6 +226,23 @@ private slots:
         QCOMPARE(badPlane.code, 2);
         QVERIFY2(badPlane.err.contains("not zero"), badPlane.err.constData());
         QCOMPARE(render({QStringLiteral("--planes-remove"), QStringLiteral("some")}).code, 2);
+        // --ao and --shadows (issue 25 item 5): shaded under the Studio kit, each changes the
+        // picture; a strength outside 0 to 1 is refused by name; without --shading a note says so.
+        const QStringList studio{QStringLiteral("--shading"), QStringLiteral("--lights"), QStringLiteral("studio")};
+        QCOMPARE(render(studio).code, 0);
+        const QImage plainShaded(cropped);
+        QCOMPARE(render(studio + QStringList{QStringLiteral("--ao"), QStringLiteral("1")}).code, 0);
+        const QImage occluded(cropped);
+        QCOMPARE(render(studio + QStringList{QStringLiteral("--shadows"), QStringLiteral("1")}).code, 0);
+        const QImage shadowed(cropped);
+        QVERIFY(occluded != plainShaded);
+        QVERIFY(shadowed != plainShaded && shadowed != occluded);
+        const Run badStrength = render(studio + QStringList{QStringLiteral("--shadows"), QStringLiteral("1.5")});
+        QCOMPARE(badStrength.code, 2);
+        QVERIFY2(badStrength.err.contains("--shadows") && badStrength.err.contains("1.5"), badStrength.err.constData());
+        const Run unshaded = render({QStringLiteral("--ao"), QStringLiteral("0.5")});
+        QCOMPARE(unshaded.code, 0);
+        QVERIFY2(unshaded.err.contains("--shading"), unshaded.err.constData());
     }
 
     void movieWritesATurntable() {
