@@ -270,10 +270,9 @@ std::vector<float> IlluminationGrid::transmittance(const QVector3D& toLight) con
             }
     }
     // The penumbra: the shadows' edges softened by a Gaussian of kPenumbraSigma cells across the
-    // slices (about across the light), only ever
-    // brightening (max of the sharp and the blurred), so no lit surface takes in the dark of the
-    // tissue behind it (a blur inside the sweep did: faces at 45 degrees to the light lost 2 to
-    // 10 % of their light).
+    // slices (about across the light), only ever brightening (the larger of the sharp and the
+    // blurred), so no lit surface takes in the dark of the tissue behind it (a blur inside the
+    // sweep did: faces at 45 degrees to the light lost 2 to 10 % of their light).
     std::vector<float> soft = out;
     const std::vector<float> kernel = gaussianKernel(kPenumbraSigma, kPenumbraRadius);
     for (int k : {a, b}) blurAxis(soft, m_dims, k, kernel, 1.f);  // across the light, not along it
