@@ -489,7 +489,9 @@ QImage renderVolume(const Volume& volume, const Classification& classification, 
         return {};
     }
     RenderOptions lit = options;
-    if (options.shading && options.blend == BlendMode::Composite && !options.illumination)
+    // Occlusion and shadows shade composited frames: every frame but a 1D table's projection.
+    const bool composites = options.blend == BlendMode::Composite || !classification.as<Table1D>();
+    if (options.shading && composites && !options.illumination)
         lit.illumination = illuminationFor(volume, classification, view, options.lighting, IlluminationGrid::kFullCells, control);
     if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, lit, control);
     if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, lit, control);
