@@ -2,6 +2,7 @@
 
 #include "tfd/Document.h"
 #include "tfd/JobRunner.h"
+#include "tfd/VolumeIO.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -83,11 +84,39 @@ CropBoxPanel::CropBoxPanel(Document* document, QWidget* parent) : QGroupBox(tr("
     showBox();
 }
 
-void CropBoxPanel::cropToBox(Document& document, JobRunner& jobs) {
+void CropBoxPanel::cropToBox(Document& document, JobRunner& jobs, const std::function<void(const QString&)>& failed) {
     const auto volume = document.volume();
     const CropBox box = document.viewState().crop.normalised();
     if (!volume || box.isTrivial() || !box.keepInside) return;
     const auto range = box.voxelRange(volume->dimensions());
+    // A reduced copy (a scan larger than the memory): its box is read again from the file, at
+    // full resolution (reduced again only if even the box does not fit), so the user designs on
+    // the whole scan and looks at a part of it in full detail (issue 24).
+    const QString source = document.volumeSource();
+    if (volume->reducedBy > 1 && !document.sourceCrop() && VolumeIO::canReadBox(source)) {
+        const int f = volume->reducedBy;
+        std::array<int, 6> full{};
+        for (std::size_t a = 0; a < 3; ++a) {
+            full[2 * a] = range[2 * a] * f;
+            full[2 * a + 1] = std::min(volume->fullDimensions[a] - 1, (range[2 * a + 1] + 1) * f - 1);
+        }
+        // The reduction the source asked for (reduce:N:) no longer applies: the box is its own.
+        const QString boxed = VolumeIO::boxSource(VolumeIO::unreducedSource(source), full);
+        auto error = std::make_shared<QString>();
+        auto result = std::make_shared<std::shared_ptr<const Volume>>();
+        jobs.submit(
+            tr("Reading the box at full resolution"),
+            [boxed, error, result](JobControl& control) { *result = VolumeIO::open(boxed, control, error.get()); },
+            [doc = QPointer<Document>(&document), volume, range, boxed, error, result, failed](const JobOutcome& outcome) {
+                if (!doc || doc->volume() != volume || outcome.status == JobOutcome::Status::Cancelled) return;
+                if (outcome.status == JobOutcome::Status::Failed || !*result) {
+                    if (failed) failed(outcome.status == JobOutcome::Status::Failed ? outcome.error : *error);
+                    return;
+                }
+                doc->cropVolumeFromSource(*result, boxed, range, tr("Crop to box (full resolution)"));
+            });
+        return;
+    }
     auto result = std::make_shared<std::shared_ptr<const Volume>>();
     jobs.submit(
         tr("Cropping the volume to the box"), [volume, range, result](JobControl&) { *result = cropVolume(*volume, range); },

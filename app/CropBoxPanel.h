@@ -7,6 +7,7 @@
 #include <QGroupBox>
 
 #include <array>
+#include <functional>
 
 class QCheckBox;
 class QComboBox;
@@ -30,7 +31,9 @@ public:
 
     // Crop to box: the box's voxels copied on `jobs` (a 1,500-slice CT is 750 MB), then swapped in
     // as one undoable step (Document::cropVolume). Nothing happens when the box is off or whole.
-    static void cropToBox(Document& document, JobRunner& jobs);
+    // A reduced copy's box is read again from its file at full resolution; `failed` gets the
+    // message when that read fails (the file moved, it does not fit).
+    static void cropToBox(Document& document, JobRunner& jobs, const std::function<void(const QString&)>& failed = {});
 
 signals:
     // "Crop to box": the window makes the sub-volume (a job, undoable).

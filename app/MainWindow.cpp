@@ -249,7 +249,8 @@ void MainWindow::createRenderDock() {
     m_renderDock = new QDockWidget(tr("Rendering"), this);
     m_renderDock->setObjectName(QStringLiteral("dock_rendering"));
     auto* renderPanel = new RenderSettingsPanel(m_view, &m_doc, m_renderDock);
-    connect(renderPanel->cropPanel(), &CropBoxPanel::cropToBoxRequested, this, [this] { CropBoxPanel::cropToBox(m_doc, m_jobs); });
+    connect(renderPanel->cropPanel(), &CropBoxPanel::cropToBoxRequested, this,
+            [this] { CropBoxPanel::cropToBox(m_doc, m_jobs, [this](const QString& why) { showError(tr("Crop to Box"), why); }); });
     m_renderDock->setWidget(scrollable(renderPanel));
     addDockWidget(Qt::RightDockWidgetArea, m_renderDock);
     // A tab beside the right-hand designers, so the 3D view keeps its width.

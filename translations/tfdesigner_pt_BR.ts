@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
+    <name>Volume</name>
+    <message>
+        <source>%1: the sub-volume %2..%3, %4..%5, %6..%7 does not lie inside its %8 x %9 x %10 voxels.</source>
+        <translation>%1: o subvolume %2..%3, %4..%5, %6..%7 não está dentro dos seus %8 x %9 x %10 voxels.</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Design transfer functions for direct volume rendering.</source>
@@ -1031,6 +1038,14 @@
         <source>%1: a reduced copy is read from raw, NRRD, MetaImage and .vti files; open this one whole.</source>
         <translation>%1: uma cópia reduzida é lida de arquivos raw, NRRD, MetaImage e .vti; abra este inteiro.</translation>
     </message>
+    <message>
+        <source>%1: a sub-volume is asked for as box:x0,x1,y0,y1,z0,z1:SOURCE, six whole numbers.</source>
+        <translation>%1: um subvolume é pedido como box:x0,x1,y0,y1,z0,z1:ORIGEM, seis números inteiros.</translation>
+    </message>
+    <message>
+        <source>%1: a sub-volume is read from raw, NRRD and MetaImage files; open this one whole and use Crop to Box.</source>
+        <translation>%1: um subvolume é lido de arquivos raw, NRRD e MetaImage; abra este inteiro e use Recortar à caixa.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::app::AboutPluginsDialog</name>
@@ -1311,6 +1326,14 @@
     <message>
         <source>Move the crop box</source>
         <translation>Mover a caixa de recorte</translation>
+    </message>
+    <message>
+        <source>Reading the box at full resolution</source>
+        <translation>Lendo a caixa em resolução total</translation>
+    </message>
+    <message>
+        <source>Crop to box (full resolution)</source>
+        <translation>Recortar à caixa (resolução total)</translation>
     </message>
 </context>
 <context>
@@ -1832,6 +1855,10 @@
     <message>
         <source>&amp;User Guide</source>
         <translation>&amp;Guia do Usuário</translation>
+    </message>
+    <message>
+        <source>Crop to Box</source>
+        <translation>Recortar à caixa</translation>
     </message>
 </context>
 <context>
@@ -3882,10 +3909,6 @@ Clique para restaurar</translation>
         <translation>%1: a compressão falhou.</translation>
     </message>
     <message>
-        <source>%1 is %2 x %3 x %4 voxels, more than this machine&apos;s free memory holds (or a reduced copy was asked for): opened as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; Export to ParaView points ParaView at the full-resolution file.</source>
-        <translation>%1 tem %2 x %3 x %4 voxels, mais do que a memória livre desta máquina comporta (ou uma cópia reduzida foi pedida): aberto como cópia reduzida, cada bloco de %5 x %5 x %5 em média (%6 x %7 x %8). Projete sobre ela; Exportar para o ParaView aponta o ParaView para o arquivo em resolução completa.</translation>
-    </message>
-    <message>
         <source>%1: a reduced copy streams one field of 8 to 32-bit integers or float; this volume has %2.</source>
         <translation>%1: uma cópia reduzida lê em fluxo um campo de inteiros de 8 a 32 bits ou float; este volume tem %2.</translation>
     </message>
@@ -3944,6 +3967,22 @@ Clique para restaurar</translation>
     <message>
         <source>%1: array &quot;%2&quot; says it holds %3 bytes; its size needs %4.</source>
         <translation>%1: o array &quot;%2&quot; diz conter %3 bytes; seu tamanho precisa de %4.</translation>
+    </message>
+    <message>
+        <source>%1: the sub-volume %2..%3, %4..%5, %6..%7 of its %8 x %9 x %10 voxels, read from the file%11.</source>
+        <translation>%1: o subvolume %2..%3, %4..%5, %6..%7 dos seus %8 x %9 x %10 voxels, lido do arquivo%11.</translation>
+    </message>
+    <message>
+        <source>, every %1 x %1 x %1 block averaged</source>
+        <translation>, cada bloco de %1 x %1 x %1 pela média</translation>
+    </message>
+    <message>
+        <source> at full resolution</source>
+        <translation> em resolução total</translation>
+    </message>
+    <message>
+        <source>%1 is %2 x %3 x %4 voxels, more than this machine&apos;s free memory holds (or a reduced copy was asked for): opened as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; to see a part at full resolution, draw the crop box around it and press Crop to Box: the box is read again from the file. Export to ParaView points ParaView at the full-resolution file.</source>
+        <translation>%1 tem %2 x %3 x %4 voxels, mais do que a memória livre desta máquina comporta (ou foi pedida uma cópia reduzida): aberto como cópia reduzida, cada bloco de %5 x %5 x %5 pela média (%6 x %7 x %8). Projete sobre ela; para ver uma parte em resolução total, desenhe a caixa de recorte em volta dela e clique em Recortar à caixa: a caixa é lida de novo do arquivo. Exportar para o ParaView aponta o ParaView para o arquivo em resolução total.</translation>
     </message>
 </context>
 <context>

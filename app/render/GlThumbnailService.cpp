@@ -20,9 +20,10 @@ bool GlThumbnailService::ensureRenderer() {
         m_failed = true;
         return false;
     }
-    // Tiles are at most a few hundred pixels: 256^3 texels resolve them, and a clinical scan's
-    // second full-resolution copy (its own textures, its own context) is not needed.
-    m_gl->renderer().setVoxelLimit(std::uint64_t(1) << 24);
+    // Tiles are at most a few hundred pixels: 2^22 texels (256 x 256 x 64 of a head CT) resolve
+    // them, and a clinical scan's second full-resolution copy (its own textures, its own context)
+    // is not needed. 2^24 held 68 MiB of the 1 mm head CT; this holds 17.
+    m_gl->renderer().setVoxelLimit(std::uint64_t(1) << 22);
     return true;
 }
 

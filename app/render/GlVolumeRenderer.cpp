@@ -89,12 +89,16 @@ namespace {
 // Precomputed normals (RGBA8, 4 bytes a voxel) save five fetches per shaded sample: shaded frames
 // of the 1 mm head CT under llvmpipe took 179 ms with them against 285 ms with central differences
 // in the shader (docs/BENCHMARKS.md, "Memory"). On a hardware GPU they live in device memory: up
-// to 2^27 voxels (512 MiB). Under a software rasteriser they are process memory, so they are also
-// kept to an eighth of the memory the system has free; larger volumes shade with central
-// differences. They are uploaded slab by slab (kNormalSlab slices), never staged whole.
+// to 2^27 voxels (512 MiB). Under a software rasteriser they are process memory, twice a 16-bit
+// field's size, and the host's budget is the tighter one (the app at 6x the data, issue 24): there
+// they are kept up to 2^24 voxels (64 MiB: ch2, a 256^3 phantom) and to an eighth of the memory the
+// system has free; a clinical scan shades with central differences (1.6x the shaded frame time on
+// the 1 mm head CT under llvmpipe, 136 MiB less). They are uploaded slab by slab (kNormalSlab
+// slices), never staged whole.
 // TFD_GL_NORMALS=texture|shader overrides the choice, for the benchmark that measures it.
 constexpr int kNormalSlab = 16;
 constexpr std::size_t kHardwareNormalsLimit = std::size_t(1) << 27;
+constexpr std::size_t kSoftwareNormalsLimit = std::size_t(1) << 24;
 
 std::size_t texelBytes(GLenum internal) {
     switch (internal) {
@@ -559,6 +563,7 @@ bool GlVolumeRenderer::useNormalTexture(std::size_t voxels, bool software) {
     if (forced == "shader") return false;
     if (voxels > kHardwareNormalsLimit) return false;
     if (forced == "texture" || !software) return true;
+    if (voxels > kSoftwareNormalsLimit) return false;
     const std::size_t free = availableMemory();
     return free == 0 || 4 * voxels <= free / 8;
 }

@@ -7,7 +7,7 @@ namespace tfd::gl {
 
 LevelOfDetail::Reduction LevelOfDetail::reduction() const {
     const double rootQ = std::sqrt(m_quality);
-    return {float(std::clamp(std::sqrt(rootQ), 0.1, 1.0)), float(std::clamp(1.0 / rootQ, 1.0, 8.0))};
+    return {float(std::clamp(std::sqrt(rootQ), 0.1, 1.0)), float(std::clamp(1.0 / rootQ, 1.0, 16.0))};
 }
 
 void LevelOfDetail::setTargetMs(double ms) { m_targetMs = std::max(1.0, ms); }

@@ -11,7 +11,9 @@ namespace tfd::gl {
 
 class LevelOfDetail {
 public:
-    explicit LevelOfDetail(double targetMs = 50.0) : m_targetMs(targetMs) {}
+    // 45 ms, to hold 20 frames a second: the controller settles within 5 % either side of its aim
+    // (aimed at 50 ms, the 512 x 512 x 1500 CT rotated at 19.2 fps).
+    explicit LevelOfDetail(double targetMs = 45.0) : m_targetMs(targetMs) {}
 
     struct Reduction {
         float resolutionScale = 1.f;  // of the view's pixels, per axis
@@ -29,7 +31,10 @@ public:
     // The estimated time of a full-quality frame, from the last measurements (0: none yet).
     double fullFrameMs() const { return m_fullMs; }
 
-    static constexpr double kMinQuality = 1.0 / 64.0;  // r >= 0.35, step x 8 at most
+    // r >= 0.25, step x 16 at most. 1/64 (r >= 0.35, step x 8) held the 512 x 512 x 1500 CT to
+    // 10 fps shaded under llvmpipe (the shader's central differences; issue 24): the floor is what
+    // a rotation of a clinical scan needs, and full quality follows at rest.
+    static constexpr double kMinQuality = 1.0 / 256.0;
 
 private:
     double m_targetMs;

@@ -155,7 +155,9 @@ int train(const SomOptions& o, CliContext& context) {
         QElapsedTimer timer;
         timer.start();
         const auto sigProgress = context.progress(text("signatures"));
-        const Signatures sig = Signatures::compute(volume, &context.document().derived(), model.signature, {}, sigProgress.get());
+        // No store: the command's g and h are dropped once the signatures hold them (4 bytes a voxel
+        // less for the rest of the run; 1.5 GB on a 512 x 512 x 1500 CT).
+        const Signatures sig = Signatures::compute(volume, nullptr, model.signature, {}, sigProgress.get());
         const double sigSeconds = double(timer.elapsed()) / 1000.0;
         model.ranges = sig.ranges();
         const std::vector<float> cases = sig.sampleCases(1'000'000, params.seed);
@@ -204,7 +206,7 @@ int reduce(const SomOptions& o, CliContext& context) {
     try {
         QElapsedTimer timer;
         timer.start();
-        const Signatures sig = Signatures::compute(volume, &context.document().derived(), model->signature, model->ranges);
+        const Signatures sig = Signatures::compute(volume, nullptr, model->signature, model->ranges);  // as in train
         const double sigSeconds = double(timer.restart()) / 1000.0;
         const RbfMap rbf(*model->map);
         const double fitSeconds = double(timer.restart()) / 1000.0;

@@ -5,6 +5,7 @@
 #include <QBoxLayout>
 #include <QColorDialog>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -14,6 +15,7 @@
 #include <QPushButton>
 #include <QResizeEvent>
 #include <QStandardItemModel>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -140,12 +142,12 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
         fillFieldChoices();
         m_view->setHistogram(nullptr);
         m_histogramVolume.reset();
-        refreshHistogram();
+        requestHistogram();
     });
     connect(&doc, &Document::transferFunctionChanged, this, &Tf2dPanel::onTfChanged);
     fillFieldChoices();
     onTfChanged();
-    refreshHistogram();
+    requestHistogram();
 }
 
 const TransferFunction2D* Tf2dPanel::current() const { return dynamic_cast<const TransferFunction2D*>(&m_context.document().transferFunction()); }
@@ -221,6 +223,11 @@ int Tf2dPanel::refreshHistogram() {
     Document& doc = m_context.document();
     const auto volume = doc.volume();
     if (!volume) return 0;
+    if (!onScreen()) {
+        m_histogramDeferred = true;
+        return 0;
+    }
+    m_histogramDeferred = false;
     const TransferFunction2D attributes = current() ? *current() : fromChoices();
     const QString key = pairKey(attributes);
     if (volume == m_histogramVolume && key == m_histogramKey && m_view->histogram()) return 0;
@@ -323,7 +330,34 @@ void Tf2dPanel::restoreState(const QJsonObject& state) {
     if (state.value("fieldB").toInt() < m_fieldB->count()) m_fieldB->setCurrentIndex(state.value("fieldB").toInt());
     m_shape->setCurrentIndex(std::clamp(state.value("shape").toInt(), 0, 2));
     onTfChanged();
-    refreshHistogram();
+    requestHistogram();
+}
+
+void Tf2dPanel::requestHistogram() {
+    // A tab behind another in a dock stays "visible" to Qt with nothing of it on screen: the dock
+    // says when its tab comes to the front.
+    if (!m_dockWatched)
+        for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+            if (auto* dock = qobject_cast<QDockWidget*>(w)) {
+                m_dockWatched = true;
+                connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+                    if (visible && m_histogramDeferred) requestHistogram();
+                });
+                break;
+            }
+    // Once the event loop turns: the window's start-up shows every tab of a dock (and a volume may
+    // open meanwhile) before the current tab is raised.
+    m_histogramDeferred = true;
+    QTimer::singleShot(0, this, [this] {
+        if (m_histogramDeferred && onScreen()) refreshHistogram();
+    });
+}
+
+bool Tf2dPanel::onScreen() const { return isVisible() && !visibleRegion().isEmpty(); }
+
+void Tf2dPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (m_histogramDeferred) requestHistogram();
 }
 
 void Tf2dPanel::resizeEvent(QResizeEvent* event) {

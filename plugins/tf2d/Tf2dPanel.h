@@ -32,6 +32,8 @@ public:
     void startNew();
     // Recomputes the histogram for the current attributes (a job; returns its id, 0 when idle).
     int refreshHistogram();
+    void requestHistogram();  // refreshHistogram() once the event loop turns, if the panel is on screen
+    bool onScreen() const;
     bool histogramReady() const { return m_view->histogram() != nullptr && m_job == 0; }
 
     QJsonObject saveState() const;
@@ -39,6 +41,7 @@ public:
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     const tf2d::TransferFunction2D* current() const;
@@ -73,6 +76,11 @@ private:
     bool m_showing = false;
     std::shared_ptr<const Volume> m_histogramVolume;
     QString m_histogramKey;
+    // The histogram is computed when the panel is shown: hidden (a dock tab behind another), it
+    // would cost the volume's gradient field (2 bytes a voxel, issue 24) and a pass over the volume
+    // for nothing the user sees.
+    bool m_histogramDeferred = false;
+    bool m_dockWatched = false;
 };
 
 }  // namespace tfd::tf2d

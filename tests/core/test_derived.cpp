@@ -13,8 +13,11 @@
 #include <QJsonDocument>
 #include <QTest>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <thread>
 
 using namespace tfd;
@@ -105,10 +108,95 @@ private slots:
         QVERIFY(std::abs(dz.gradient->value(vz->index(3, 3, 6)) - 2.0) < 1e-3);
     }
 
+    void streamedSlabsAndTheSampleAreTheWholeComputation() {
+        // Noise over an anisotropic grid (spacing 0.7, 1, 2.3 mm: three different kernels), against
+        // an independent reference: the Gaussian as one triple sum in double with clamped
+        // positions, then central differences (half the forward difference at faces).
+        const Volume::Dimensions dims{37, 29, 23};
+        auto v = std::make_shared<Volume>(dims);
+        v->setSpacing({0.7, 1.0, 2.3});
+        auto& f = v->addField(QStringLiteral("noise"), ScalarType::Int16);
+        std::uint32_t seed = 7;
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            f.as<std::int16_t>()[i] = std::int16_t(int(seed >> 20) - 2048);
+        }
+        const double kernel = 1.5;
+        const double unit = 0.7;
+        std::array<std::vector<double>, 3> k;
+        for (int a = 0; a < 3; ++a) {
+            const double sigma = kernel * unit / v->spacing()[std::size_t(a)];
+            const int r = sigma < 0.1 ? 0 : std::max(1, int(std::ceil(3 * sigma)));
+            double sum = 0;
+            for (int i = -r; i <= r; ++i) k[std::size_t(a)].push_back(r == 0 ? 1.0 : std::exp(-0.5 * i * i / (sigma * sigma)));
+            for (double w : k[std::size_t(a)]) sum += w;
+            for (double& w : k[std::size_t(a)]) w /= sum;
+        }
+        auto at = [&](int x, int y, int z) {
+            return double(
+                f.as<std::int16_t>()[v->index(std::clamp(x, 0, dims[0] - 1), std::clamp(y, 0, dims[1] - 1), std::clamp(z, 0, dims[2] - 1))]);
+        };
+        std::vector<double> smooth(v->voxelCount());
+        const int rx = int(k[0].size() / 2), ry = int(k[1].size() / 2), rz = int(k[2].size() / 2);
+        for (int z = 0; z < dims[2]; ++z)
+            for (int y = 0; y < dims[1]; ++y)
+                for (int x = 0; x < dims[0]; ++x) {
+                    double s = 0;
+                    for (int c = -rz; c <= rz; ++c)
+                        for (int b = -ry; b <= ry; ++b)
+                            for (int a = -rx; a <= rx; ++a)
+                                s += k[2][std::size_t(c + rz)] * k[1][std::size_t(b + ry)] * k[0][std::size_t(a + rx)] * at(x + a, y + b, z + c);
+                    smooth[v->index(x, y, z)] = s;
+                }
+        auto sm = [&](int x, int y, int z) {
+            return smooth[v->index(std::clamp(x, 0, dims[0] - 1), std::clamp(y, 0, dims[1] - 1), std::clamp(z, 0, dims[2] - 1))];
+        };
+        auto referenceG = [&](int x, int y, int z) {
+            const double gx = 0.5 * unit / 0.7 * (sm(x + 1, y, z) - sm(x - 1, y, z)), gy = 0.5 * unit / 1.0 * (sm(x, y + 1, z) - sm(x, y - 1, z)),
+                         gz = 0.5 * unit / 2.3 * (sm(x, y, z + 1) - sm(x, y, z - 1));
+            return std::sqrt(gx * gx + gy * gy + gz * gz);
+        };
+        std::vector<float> streamedG(v->voxelCount(), -1.f), streamedH(v->voxelCount());
+        std::vector<int> deliveries(std::size_t(dims[2]), 0);
+        std::mutex lock;
+        derived::streamDerivatives(*v, 0, kernel, true, [&](int worker, int z0, int z1, const float* g, const float* h) {
+            QVERIFY(worker >= 0 && worker < derived::derivativeWorkers());
+            const std::lock_guard<std::mutex> guard(lock);
+            const std::size_t nxy = std::size_t(dims[0]) * std::size_t(dims[1]);
+            std::copy_n(g, std::size_t(z1 - z0) * nxy, &streamedG[std::size_t(z0) * nxy]);
+            std::copy_n(h, std::size_t(z1 - z0) * nxy, &streamedH[std::size_t(z0) * nxy]);
+            for (int z = z0; z < z1; ++z) ++deliveries[std::size_t(z)];
+        });
+        for (int n : deliveries) QCOMPARE(n, 1);  // every plane once
+        double worst = 0, top = 0;
+        for (int z = 0; z < dims[2]; ++z)
+            for (int y = 0; y < dims[1]; ++y)
+                for (int x = 0; x < dims[0]; ++x) {
+                    const double r = referenceG(x, y, z);
+                    worst = std::max(worst, std::abs(double(streamedG[v->index(x, y, z)]) - r));
+                    top = std::max(top, r);
+                }
+        qInfo("streamed g against the triple-sum reference: worst %.2e of a largest %.1f", worst, top);
+        QVERIFY2(worst < 1e-4 * top, qPrintable(QString::number(worst)));
+        // The sample is computed locally, voxel by voxel, and gives the very same floats.
+        const derived::DerivativeSample sample = derived::sampleDerivatives(*v, 0, kernel, true);
+        const std::size_t step = std::max<std::size_t>(1, v->voxelCount() / 200000) | 1;
+        QCOMPARE(sample.g.size(), (v->voxelCount() + step - 1) / step);
+        for (std::size_t s = 0; s < sample.g.size(); ++s) {
+            QCOMPARE(sample.g[s], streamedG[s * step]);
+            QCOMPARE(sample.absH[s], std::abs(streamedH[s * step]));
+        }
+        // And the stored words are the streamed values, quantised.
+        const auto d = derived::computeDerivatives(*v, 0, kernel, true);
+        const double gStep = d.gradient->range(0).span() / 65535.0;
+        for (std::size_t i = 0; i < v->voxelCount(); i += 101) QVERIFY(std::abs(d.gradient->value(i) - streamedG[i]) <= gStep);
+    }
+
     void derivativesThatDoNotFitAreRefusedWithTheFigures() {
-        // 64^3 voxels need 2 MB for the float copy and both results; a 1 MB limit refuses them
-        // with a message that names the volume and both figures, and nothing is half-computed.
-        auto v = std::make_shared<Volume>(Volume::Dimensions{64, 64, 64});
+        // 96^3 voxels need 3 MB for both 16-bit results (the smoothing holds a few planes); a 1 MB
+        // limit refuses them with a message that names the volume and both figures, and nothing is
+        // half-computed.
+        auto v = std::make_shared<Volume>(Volume::Dimensions{96, 96, 96});
         v->addField(QStringLiteral("v"), ScalarType::Int16);
         qputenv("TFD_MEMORY_LIMIT_MB", "1");
         QString message;
@@ -118,7 +206,7 @@ private slots:
             message = QString::fromUtf8(e.what());
         }
         qunsetenv("TFD_MEMORY_LIMIT_MB");
-        QVERIFY2(message.contains(QLatin1String("64 x 64 x 64")) && message.contains(QLatin1String("need 2 MB")) &&
+        QVERIFY2(message.contains(QLatin1String("96 x 96 x 96")) && message.contains(QLatin1String("need 3 MB")) &&
                      message.contains(QLatin1String("only 1 MB")),
                  qPrintable(message));
         QVERIFY(derived::computeDerivatives(*v, 0, 0.5, true).second);  // with the memory, it runs

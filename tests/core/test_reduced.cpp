@@ -85,6 +85,77 @@ private slots:
         QVERIFY(reduced->warnings.join(' ').contains(QLatin1String("reduced copy")));
     }
 
+    void readsABoxOfTheFileAtFullResolution_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("factor");
+        QTest::newRow("nrrd raw") << QStringLiteral("v.nhdr") << 1;
+        QTest::newRow("nrrd gzip") << QStringLiteral("v.nrrd") << 1;
+        QTest::newRow("metaimage") << QStringLiteral("v.mha") << 1;
+        QTest::newRow("raw, by name") << QStringLiteral("v-37x37x37-int16.raw") << 1;
+        QTest::newRow("nrrd gzip, reduced by 2") << QStringLiteral("v.nrrd") << 2;
+    }
+    void readsABoxOfTheFileAtFullResolution() {
+        // Crop to Box on a reduced copy reads its box from the file: the voxels are the whole
+        // volume's (or their blocks' means, with a reduction), the geometry puts the box where it
+        // lies in the patient.
+        QFETCH(QString, file);
+        QFETCH(int, factor);
+        QTemporaryDir dir;
+        auto full = SamplePhantom::create(37);
+        full->setSpacing({0.5, 0.75, 1.25});
+        full->setOrigin({-10.0, 20.0, 5.0});
+        const QString path = dir.filePath(file);
+        QString error;
+        if (file.endsWith(QLatin1String(".raw"))) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(static_cast<const char*>(full->primary().data()), qint64(full->primary().byteSize()));
+        } else {
+            QVERIFY2(VolumeIO::write(*full, path, &error), qPrintable(error));
+        }
+        QVERIFY(VolumeIO::canReadBox(path));
+        const std::array<int, 6> box{3, 20, 0, 36, 11, 29};
+        const QString source = VolumeIO::boxSource(factor > 1 ? VolumeIO::reducedSource(path, factor) : path, box);
+        QCOMPARE(VolumeIO::pathOf(source), path);
+        auto boxed = open(source, &error);
+        QVERIFY2(boxed, qPrintable(error));
+        const Volume::Dimensions sub{18, 37, 19};
+        const Volume::Dimensions want{(sub[0] + factor - 1) / factor, (sub[1] + factor - 1) / factor, (sub[2] + factor - 1) / factor};
+        QCOMPARE(boxed->dimensions(), want);
+        QCOMPARE(boxed->reducedBy, factor);
+        auto inBox = cropVolume(*full, box);
+        for (int z = 0; z < want[2]; ++z)
+            for (int y = 0; y < want[1]; ++y)
+                for (int x = 0; x < want[0]; ++x) {
+                    const double expected = std::round(blockMean(*inBox, factor, x, y, z));
+                    const double got = boxed->primary().value(boxed->index(x, y, z));
+                    if (got != expected)
+                        QFAIL(qPrintable(QStringLiteral("voxel %1 %2 %3: %4, expected %5").arg(x).arg(y).arg(z).arg(got).arg(expected)));
+                }
+        if (!file.endsWith(QLatin1String(".raw"))) {  // a raw file has no geometry of its own
+            // The first voxel where the box's first voxel lies (the first block's centre, reduced).
+            QVERIFY(std::abs(boxed->origin()[0] - (-10.0 + 0.5 * (3 + (factor - 1) / 2.0))) < 1e-9);
+            QVERIFY(std::abs(boxed->origin()[2] - (5.0 + 1.25 * (11 + (factor - 1) / 2.0))) < 1e-9);
+            QCOMPARE(boxed->spacing()[1], 0.75 * factor);
+        }
+        QVERIFY(boxed->warnings.join(' ').contains(QLatin1String("sub-volume 3..20, 0..36, 11..29")));
+        // A box outside the grid, or of a file that cannot stream one, is refused by name.
+        QVERIFY(!open(VolumeIO::boxSource(path, {0, 40, 0, 36, 0, 36}), &error));
+        QVERIFY2(error.contains(path) && error.contains(QLatin1String("does not lie inside")), qPrintable(error));
+        QVERIFY(!open(QStringLiteral("box:1,2,3:") + path, &error));
+        QVERIFY2(error.contains(QLatin1String("six whole numbers")), qPrintable(error));
+    }
+
+    void aBoxOfAFileThatCannotStreamOneIsRefused() {
+        QTemporaryDir dir;
+        const QString nii = dir.filePath(QStringLiteral("v.nii"));
+        QString error;
+        QVERIFY(VolumeIO::write(*SamplePhantom::create(16), nii, &error));
+        QVERIFY(!VolumeIO::canReadBox(nii));
+        QVERIFY(!open(VolumeIO::boxSource(nii, {0, 7, 0, 7, 0, 7}), &error));
+        QVERIFY2(error.contains(nii) && error.contains(QLatin1String("Crop to Box")), qPrintable(error));
+    }
+
     void rawFilesByTheirParameters() {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("v.raw"));

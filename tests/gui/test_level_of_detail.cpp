@@ -56,8 +56,8 @@ private slots:
         LevelOfDetail lod(50.0);
         for (int i = 0; i < 40; ++i) lod.measured(simulatedMs(lod.reduction(), 1e6));  // hopeless
         QCOMPARE(lod.quality(), LevelOfDetail::kMinQuality);
-        QVERIFY(lod.reduction().resolutionScale >= 0.35f);
-        QVERIFY(lod.reduction().stepFactor <= 8.f);
+        QVERIFY(lod.reduction().resolutionScale >= 0.25f);
+        QVERIFY(lod.reduction().stepFactor <= 16.f);
         // Settled at 200 ms full frames, one 10x slower frame moves the quality by at most half (in the log).
         LevelOfDetail steady(50.0);
         for (int i = 0; i < 20; ++i) steady.measured(simulatedMs(steady.reduction(), 200.0));

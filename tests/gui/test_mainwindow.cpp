@@ -376,13 +376,20 @@ private slots:
         QWidget* histogram = w.findChild<QWidget*>(QStringLiteral("histogram2DView"));
         QVERIFY(histogram);
         QTRY_VERIFY_WITH_TIMEOUT(histogram->isVisible(), 5000);
-        QTest::qWait(1500);  // the histogram job and the frame
-        QVERIFY2(w.view()->drawError().isEmpty(), qPrintable(w.view()->drawError()));
-        const QImage view = w.view()->grabFramebuffer();
+        // The histogram job, the gradient field the 2D TF reads (the boundary analysis streams its
+        // own g and h, and keeps neither), and the frame.
+        QImage view;
         int lit = 0;
-        for (int y = 0; y < view.height(); y += 4)
-            for (int x = 0; x < view.width(); x += 4) lit += view.pixelColor(x, y) != QColor(24, 26, 32);
-        QVERIFY2(lit > view.width() * view.height() / 16 / 20, qPrintable(QString::number(lit)));
+        auto litPixels = [&] {
+            view = w.view()->grabFramebuffer();
+            lit = 0;
+            for (int y = 0; y < view.height(); y += 4)
+                for (int x = 0; x < view.width(); x += 4) lit += view.pixelColor(x, y) != QColor(24, 26, 32);
+            return lit;
+        };
+        QTRY_VERIFY2_WITH_TIMEOUT(w.view()->drawError().isEmpty(), qPrintable(w.view()->drawError()), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(litPixels() > view.width() * view.height() / 16 / 20, 10000);
+        QTest::qWait(500);  // the 2D designer's histogram, for the screenshot
         QVERIFY(w.grab().toImage().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/tf2d-ch2.png")));
         // Undo in the shell takes the 1D TF back.
         w.document().undoStack()->undo();

@@ -13,7 +13,9 @@
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
 #include "tfd/PluginInterface.h"
+#include "tfd/SamplePhantom.h"
 #include "tfd/TransferFunction1D.h"
+#include "tfd/VolumeIO.h"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -27,6 +29,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -292,6 +295,53 @@ private slots:
         QCOMPARE(doc.volume(), original);
         QVERIFY(doc.viewState().crop.enabled);
         QVERIFY(!doc.sourceCrop());
+    }
+
+    // A scan opened as a reduced copy: Crop to Box reads the box again from the file at full
+    // resolution (issue 24), as one undo step whose source sessions save; undo gives the copy back.
+    void cropToBoxOfAReducedCopyReadsTheFileAtFullResolution() {
+        QTemporaryDir dir;
+        auto full = SamplePhantom::create(64);
+        const QString path = dir.filePath(QStringLiteral("scan.nhdr"));
+        QString error;
+        QVERIFY2(VolumeIO::write(*full, path, &error), qPrintable(error));
+        MainWindow w;
+        w.resize(1200, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(tfd::test::openAndWait(w, VolumeIO::reducedSource(path, 4)));
+        Document& doc = w.document();
+        const auto reduced = doc.volume();
+        QCOMPARE(reduced->reducedBy, 4);
+        QCOMPARE(reduced->dimensions()[0], 16);
+        CropBox box;
+        box.enabled = true;
+        box.lower = QVector3D(0.25f, 0.0f, 0.5f);
+        box.upper = QVector3D(0.75f, 1.0f, 1.0f);
+        doc.editCropBox(box, QStringLiteral("box"));
+        const auto range = doc.viewState().crop.voxelRange(reduced->dimensions());
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_rendering"));
+        dock->show();
+        dock->raise();
+        auto* crop = dock->findChild<QPushButton*>(QStringLiteral("cropToBox"));
+        QVERIFY(crop && crop->isEnabled());
+        const int steps = doc.undoStack()->count();
+        QTest::mouseClick(crop, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(doc.volume() != reduced, 20000);
+        const auto& boxed = *doc.volume();
+        QCOMPARE(boxed.reducedBy, 1);
+        QCOMPARE(boxed.dimensions()[0], (range[1] - range[0] + 1) * 4);
+        QCOMPARE(boxed.dimensions()[1], 64);
+        QCOMPARE(boxed.dimensions()[2], (range[5] - range[4] + 1) * 4);
+        for (const auto& p : {std::array<int, 3>{0, 0, 0}, std::array<int, 3>{5, 40, 9}, std::array<int, 3>{31, 63, 31}})
+            QCOMPARE(boxed.primary().value(boxed.index(p[0], p[1], p[2])),
+                     full->primary().value(full->index(range[0] * 4 + p[0], p[1], range[4] * 4 + p[2])));
+        QVERIFY2(doc.volumeSource().startsWith(QLatin1String("box:")), qPrintable(doc.volumeSource()));
+        QVERIFY(!doc.sourceCrop());
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.volume(), reduced);
+        QCOMPARE(doc.volumeSource(), VolumeIO::reducedSource(path, 4));
     }
 
     // Several clipping planes: added from the dock (facing the viewer) and by Shift+double-click in

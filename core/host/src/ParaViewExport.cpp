@@ -76,8 +76,14 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     // The data: the original file when ParaView reads it and the user asks, otherwise .vti.
     QString dataInScript;
     // A reduced copy is a design aid: ParaView gets the full-resolution file whenever it reads it.
+    // Not for a box of the file (a reduced copy's Crop to Box, reduced again): the file is more.
     const bool reduced = q.volume->reducedBy > 1;
-    const bool reference = (q.referenceOriginal || reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) &&
+    bool wholeFile = true;
+    for (std::size_t a = 0; a < 3; ++a)
+        wholeFile = wholeFile &&
+                    std::size_t(q.volume->dimensions()[a]) * std::size_t(q.volume->reducedBy) >= std::size_t(q.volume->fullDimensions[a]) &&
+                    std::size_t(q.volume->dimensions()[a] - 1) * std::size_t(q.volume->reducedBy) < std::size_t(q.volume->fullDimensions[a]);
+    const bool reference = (q.referenceOriginal || reduced) && (wholeFile || !reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) &&
                            QFileInfo::exists(q.sourcePath);
     if (reference) {
         result.dataPath = QFileInfo(q.sourcePath).absoluteFilePath();

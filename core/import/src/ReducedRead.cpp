@@ -36,6 +36,20 @@ public:
     PayloadStream(const PayloadStream&) = delete;
     PayloadStream& operator=(const PayloadStream&) = delete;
 
+    // Past `bytes` of the stream: a seek for raw data, inflated into scratch for compressed data.
+    void skip(std::uint64_t bytes) {
+        if (!m_compressed) {
+            if (!m_file.seek(m_file.pos() + qint64(bytes)) || m_file.pos() > m_file.size()) fail(truncated(m_path));
+            return;
+        }
+        std::vector<char> scratch(std::size_t(1) << 20);
+        while (bytes > 0) {
+            const std::size_t n = std::size_t(std::min<std::uint64_t>(bytes, scratch.size()));
+            read(scratch.data(), n);
+            bytes -= n;
+        }
+    }
+
     void read(char* out, std::size_t bytes) {
         if (!m_compressed) {
             if (m_file.read(out, qint64(bytes)) != qint64(bytes)) fail(truncated(m_path));
@@ -123,9 +137,33 @@ int reductionFactor(Reduction request, const Volume::Dimensions& dims, ScalarTyp
     return 64;
 }
 
+Volume::Dimensions boxDimensions(const VoxelBox& box, const Volume::Dimensions& full, const QString& path) {
+    Volume::Dimensions d{};
+    for (int a = 0; a < 3; ++a) {
+        const int lo = box[std::size_t(2 * a)], hi = box[std::size_t(2 * a + 1)];
+        if (lo < 0 || hi < lo || hi >= full[std::size_t(a)])
+            fail(tr("%1: the sub-volume %2..%3, %4..%5, %6..%7 does not lie inside its %8 x %9 x %10 voxels.")
+                     .arg(path)
+                     .arg(box[0])
+                     .arg(box[1])
+                     .arg(box[2])
+                     .arg(box[3])
+                     .arg(box[4])
+                     .arg(box[5])
+                     .arg(full[0])
+                     .arg(full[1])
+                     .arg(full[2]));
+        d[std::size_t(a)] = hi - lo + 1;
+    }
+    return d;
+}
+
 std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const Volume::Dimensions& full, ScalarType type, bool bigEndian,
-                                    bool compressed, int factor, const QString& fieldName, JobControl& control) {
-    const Volume::Dimensions reduced{reducedSize(full[0], factor), reducedSize(full[1], factor), reducedSize(full[2], factor)};
+                                    bool compressed, int factor, const QString& fieldName, JobControl& control, const std::optional<VoxelBox>& box) {
+    const VoxelBox whole{0, full[0] - 1, 0, full[1] - 1, 0, full[2] - 1};
+    const VoxelBox b = box.value_or(whole);
+    const Volume::Dimensions sub = boxDimensions(b, full, dataPath);
+    const Volume::Dimensions reduced{reducedSize(sub[0], factor), reducedSize(sub[1], factor), reducedSize(sub[2], factor)};
     try {
         Volume::checkedVoxelCount(reduced);
     } catch (const VolumeError& e) {
@@ -137,27 +175,35 @@ std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const 
     ScalarField& field = volume->addField(fieldName, type);
     PayloadStream stream(file, dataPath, compressed);
     const std::size_t planeVoxels = std::size_t(reduced[0]) * std::size_t(reduced[1]);
-    std::vector<char> row(std::size_t{static_cast<std::size_t>(full[0]) * size});
+    const std::size_t rowBytes = std::size_t(full[0]) * size;
+    std::vector<char> row(rowBytes);
     std::vector<double> sums(planeVoxels);
     std::vector<int> counts(planeVoxels);
     const bool swap = bigEndian != (Q_BYTE_ORDER == Q_BIG_ENDIAN);
+    // The planes before the box are passed over; those after it are never read.
+    stream.skip(std::uint64_t(b[4]) * std::uint64_t(full[1]) * rowBytes);
     for (int rz = 0; rz < reduced[2]; ++rz) {
         control.throwIfCancelled();
         std::fill(sums.begin(), sums.end(), 0.0);
         std::fill(counts.begin(), counts.end(), 0);
-        const int slices = std::min(factor, full[2] - rz * factor);
-        for (int s = 0; s < slices; ++s)
-            for (int y = 0; y < full[1]; ++y) {
+        const int slices = std::min(factor, sub[2] - rz * factor);
+        for (int s = 0; s < slices; ++s) {
+            stream.skip(std::uint64_t(b[2]) * rowBytes);
+            for (int y = 0; y < sub[1]; ++y) {
                 stream.read(row.data(), row.size());
                 const int ry = y / factor;
-                byType(type,
-                       [&](auto zero) { accumulate<decltype(zero)>(row.data(), std::size_t(full[0]), swap, factor, full[0], reduced[0], ry, sums); });
+                byType(type, [&](auto zero) {
+                    accumulate<decltype(zero)>(row.data() + std::size_t(b[0]) * size, std::size_t(sub[0]), swap, factor, sub[0], reduced[0], ry,
+                                               sums);
+                });
             }
+            stream.skip(std::uint64_t(full[1] - 1 - b[3]) * rowBytes);
+        }
         // How many voxels each block got: blocks at the far faces are partial.
         for (int ry = 0; ry < reduced[1]; ++ry)
             for (int rx = 0; rx < reduced[0]; ++rx)
-                counts[std::size_t(ry) * std::size_t(reduced[0]) + std::size_t(rx)] = slices * std::min(factor, full[1] - ry * factor) *
-                                                                                      std::min(factor, full[0] - rx * factor);
+                counts[std::size_t(ry) * std::size_t(reduced[0]) + std::size_t(rx)] = slices * std::min(factor, sub[1] - ry * factor) *
+                                                                                      std::min(factor, sub[0] - rx * factor);
         char* plane = static_cast<char*>(field.data()) + std::size_t(rz) * planeVoxels * size;
         visitTyped(field, [&](auto* p) {
             using T = std::remove_const_t<std::remove_pointer_t<decltype(p)>>;
@@ -169,11 +215,33 @@ std::shared_ptr<Volume> readReduced(QFile& file, const QString& dataPath, const 
     return volume;
 }
 
-void describeReduction(Volume& volume, const Volume::Dimensions& full, int factor, const QString& path) {
-    if (factor <= 1) return;
+void describeReduction(Volume& volume, const Volume::Dimensions& full, int factor, const QString& path, const std::optional<VoxelBox>& box) {
+    if (factor <= 1 && !box) return;
     const auto s = volume.spacing();
     const auto& d = volume.direction();
     auto origin = volume.origin();
+    if (box) {
+        // The box's first voxel, in the file's own grid.
+        for (int axis = 0; axis < 3; ++axis)
+            for (int row = 0; row < 3; ++row)
+                origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (*box)[std::size_t(2 * axis)];
+        volume.warnings << tr("%1: the sub-volume %2..%3, %4..%5, %6..%7 of its %8 x %9 x %10 voxels, read from the file%11.")
+                               .arg(path)
+                               .arg((*box)[0])
+                               .arg((*box)[1])
+                               .arg((*box)[2])
+                               .arg((*box)[3])
+                               .arg((*box)[4])
+                               .arg((*box)[5])
+                               .arg(full[0])
+                               .arg(full[1])
+                               .arg(full[2])
+                               .arg(factor > 1 ? tr(", every %1 x %1 x %1 block averaged").arg(factor) : tr(" at full resolution"));
+        if (factor <= 1) {
+            volume.setOrigin(origin);
+            return;
+        }
+    }
     // The first block's centre lies (factor - 1) / 2 voxels into the grid along each axis.
     for (int axis = 0; axis < 3; ++axis)
         for (int row = 0; row < 3; ++row) origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
@@ -181,9 +249,11 @@ void describeReduction(Volume& volume, const Volume::Dimensions& full, int facto
     volume.setOrigin(origin);
     volume.reducedBy = factor;
     volume.fullDimensions = full;
+    if (box) return;
     volume.warnings << tr("%1 is %2 x %3 x %4 voxels, more than this machine's free memory holds (or a reduced copy was asked for): opened "
-                          "as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; Export to ParaView points "
-                          "ParaView at the full-resolution file.")
+                          "as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; to see a part at full "
+                          "resolution, draw the crop box around it and press Crop to Box: the box is read again from the file. Export "
+                          "to ParaView points ParaView at the full-resolution file.")
                            .arg(path)
                            .arg(full[0])
                            .arg(full[1])

@@ -176,7 +176,7 @@ std::optional<ScalarType> nrrdType(QString t) {
 
 }  // namespace
 
-std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, Reduction reduce) {
+std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, Reduction reduce, const std::optional<VoxelBox>& box) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -228,11 +228,12 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
         }
         const long long skip = fields.count("byte skip") ? fields["byte skip"].toLongLong() : 0;
         const Volume::Dimensions nrrdDims{int(sizes[0]), int(sizes[1]), int(sizes[2])};
-        const int factor = reductionFactor(reduce, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1));
-        if (reduce > 1 && factor == 1) refuseReduction(path, isDouble ? tr("double values") : tr("%1 fields").arg(fieldCount));
-        checkClaim(*data, dataPath, nrrdDims, *type, fieldCount * (isDouble ? 2 : 1), gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0),
-                   factor == 1);
-        auto volume = factor == 1 ? makeVolume(nrrdDims, *type, path) : nullptr;
+        const int valuesPerVoxel = fieldCount * (isDouble ? 2 : 1);
+        const int factor = reductionFactor(reduce, box ? boxDimensions(*box, nrrdDims, path) : nrrdDims, *type, valuesPerVoxel);
+        if ((reduce > 1 || box) && valuesPerVoxel != 1) refuseReduction(path, isDouble ? tr("double values") : tr("%1 fields").arg(fieldCount));
+        const bool streamed = factor > 1 || box;
+        checkClaim(*data, dataPath, nrrdDims, *type, valuesPerVoxel, gzip, (data == &file ? file.pos() : 0) + (skip > 0 ? skip : 0), !streamed);
+        auto volume = !streamed ? makeVolume(nrrdDims, *type, path) : nullptr;
         // Geometry: space directions hold spacing and direction together; LPS is the default frame.
         std::vector<double> spacing = numbers(fields["spacings"]), origin = numbers(fields["space origin"]), direction;
         auto dirs = numbers(fields["space directions"]);
@@ -254,16 +255,16 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
                 if (i % 3 != 2) direction[i] = -direction[i];
             if (origin.size() == 3) origin[0] = -origin[0], origin[1] = -origin[1];
         }
-        if (factor > 1) {
-            // Streamed and box-filtered: the whole volume never sits in memory.
+        if (streamed) {
+            // Streamed (and box-filtered, or only the box): the whole volume never sits in memory.
             if (skip == -1 && !gzip)
                 data->seek(data->size() - qint64(Volume::checkedVoxelCount(nrrdDims) * scalarSize(*type)));
             else if (skip > 0)
                 data->seek(data->pos() + skip);
             volume = readReduced(*data, dataPath, nrrdDims, *type, fields["endian"].toLower() == QLatin1String("big"), gzip, factor,
-                                 QFileInfo(path).completeBaseName(), control);
+                                 QFileInfo(path).completeBaseName(), control, box);
             setGeometry(*volume, spacing, origin, direction, path);
-            describeReduction(*volume, nrrdDims, factor, path);
+            describeReduction(*volume, nrrdDims, factor, path, box);
             volume->description = QFileInfo(path).fileName();
             return volume;
         }
@@ -306,7 +307,8 @@ std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QStri
     });
 }
 
-std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, Reduction reduce) {
+std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, Reduction reduce,
+                                      const std::optional<VoxelBox>& box) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -348,11 +350,12 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
             data = &detached;
         }
         const Volume::Dimensions mhaDims{int(dims[0]), int(dims[1]), int(dims[2])};
-        const int factor = reductionFactor(reduce, mhaDims, t->second, 1);
-        checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0, factor == 1);
-        auto volume = factor == 1
-                          ? makeVolume(mhaDims, t->second, path)
-                          : readReduced(*data, dataPath, mhaDims, t->second, msb, compressed, factor, QFileInfo(path).completeBaseName(), control);
+        const int factor = reductionFactor(reduce, box ? boxDimensions(*box, mhaDims, path) : mhaDims, t->second, 1);
+        const bool streamed = factor > 1 || box;
+        checkClaim(*data, dataPath, mhaDims, t->second, 1, compressed, data == &file ? file.pos() : 0, !streamed);
+        auto volume = !streamed ? makeVolume(mhaDims, t->second, path)
+                                : readReduced(*data, dataPath, mhaDims, t->second, msb, compressed, factor, QFileInfo(path).completeBaseName(),
+                                              control, box);
         std::vector<double> spacing = numbers(fields.count("elementspacing") ? fields["elementspacing"] : fields["elementsize"]);
         std::vector<double> origin = numbers(fields.count("offset")   ? fields["offset"]
                                              : fields.count("origin") ? fields["origin"]
@@ -361,8 +364,8 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
                                                 : fields.count("orientation")   ? fields["orientation"]
                                                                                 : fields["rotation"]);
         setGeometry(*volume, spacing, origin, direction, path);
-        if (factor > 1) {
-            describeReduction(*volume, mhaDims, factor, path);
+        if (streamed) {
+            describeReduction(*volume, mhaDims, factor, path, box);
         } else {
             ScalarField& f = volume->field(0);
             readPayload(*data, f.data(), f.byteSize(), compressed, control, dataPath);
@@ -375,7 +378,8 @@ std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, 
     });
 }
 
-std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error, Reduction reduce) {
+std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, JobControl& control, QString* error, Reduction reduce,
+                                const std::optional<VoxelBox>& box) {
     return guarded(path, error, [&]() -> std::shared_ptr<Volume> {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) fail(tr("%1: cannot be opened (%2).").arg(path, file.errorString()));
@@ -400,19 +404,20 @@ std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& p, Job
                      .arg(scalarTypeName(p.type))
                      .arg(std::max<qint64>(offset, 0))
                      .arg(std::max<qint64>(offset, 0) + qint64(bytes)));
-        const int factor = reductionFactor(reduce, p.dimensions, p.type, 1);
-        checkClaim(file, path, p.dimensions, p.type, 1, gz, offset, factor == 1);
+        const int factor = reductionFactor(reduce, box ? boxDimensions(*box, p.dimensions, path) : p.dimensions, p.type, 1);
+        const bool streamed = factor > 1 || box;
+        checkClaim(file, path, p.dimensions, p.type, 1, gz, offset, !streamed);
         if (!gz) file.seek(offset);
-        auto volume = factor == 1
+        auto volume = !streamed
                           ? makeVolume(p.dimensions, p.type, path)
-                          : readReduced(file, path, p.dimensions, p.type, p.bigEndian, gz, factor, QFileInfo(path).completeBaseName(), control);
+                          : readReduced(file, path, p.dimensions, p.type, p.bigEndian, gz, factor, QFileInfo(path).completeBaseName(), control, box);
         try {
             volume->setSpacing(p.spacing);
         } catch (const VolumeError& e) {
             fail(tr("%1: %2").arg(path, QString::fromUtf8(e.what())));
         }
-        if (factor > 1) {
-            describeReduction(*volume, p.dimensions, factor, path);
+        if (streamed) {
+            describeReduction(*volume, p.dimensions, factor, path, box);
         } else {
             ScalarField& f = volume->field(0);
             readPayload(file, f.data(), f.byteSize(), gz, control, path);

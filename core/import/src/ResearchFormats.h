@@ -12,16 +12,21 @@
 
 #include <QString>
 
+#include <array>
 #include <memory>
+#include <optional>
 
 namespace tfd::io {
 
 // `reduce` (ReducedRead.h): 0 opens a reduced copy only when the volume does not fit in memory,
-// 1 never, N by N.
-std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, int reduce = 0);
-std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, int reduce = 0);
+// 1 never, N by N. `box`: only that sub-volume of the file's grid (streamed; one field).
+std::shared_ptr<Volume> readNrrd(const QString& path, JobControl& control, QString* error, int reduce = 0,
+                                 const std::optional<std::array<int, 6>>& box = std::nullopt);
+std::shared_ptr<Volume> readMetaImage(const QString& path, JobControl& control, QString* error, int reduce = 0,
+                                      const std::optional<std::array<int, 6>>& box = std::nullopt);
 std::shared_ptr<Volume> readNifti(const QString& path, JobControl& control, QString* error);
-std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& parameters, JobControl& control, QString* error, int reduce = 0);
+std::shared_ptr<Volume> readRaw(const QString& path, const RawParameters& parameters, JobControl& control, QString* error, int reduce = 0,
+                                const std::optional<std::array<int, 6>>& box = std::nullopt);
 
 bool writeNrrd(const Volume& volume, const QString& path, QString* error);
 bool writeMetaImage(const Volume& volume, const QString& path, QString* error);

@@ -32,6 +32,24 @@ std::optional<std::pair<int, QString>> reducedForm(const QString& source) {
     return std::pair<int, QString>{factor, source.mid(colon + 1)};
 }
 
+const QString kBoxPrefix = QStringLiteral("box:");
+
+// "box:x0,x1,y0,y1,z0,z1:SOURCE": the box and the source; nullopt when it is not that form, an
+// empty source when the six numbers are not whole numbers.
+std::optional<std::pair<std::array<int, 6>, QString>> boxForm(const QString& source) {
+    if (!source.startsWith(kBoxPrefix)) return std::nullopt;
+    const qsizetype colon = source.indexOf(QLatin1Char(':'), kBoxPrefix.size());
+    const QStringList numbers = source.mid(kBoxPrefix.size(), colon - kBoxPrefix.size()).split(QLatin1Char(','));
+    std::array<int, 6> box{};
+    if (colon < 0 || numbers.size() != 6) return std::pair<std::array<int, 6>, QString>{box, QString()};
+    for (int i = 0; i < 6; ++i) {
+        bool ok = false;
+        box[std::size_t(i)] = numbers[i].trimmed().toInt(&ok);
+        if (!ok) return std::pair<std::array<int, 6>, QString>{box, QString()};
+    }
+    return std::pair<std::array<int, 6>, QString>{box, source.mid(colon + 1)};
+}
+
 bool hasSuffix(const QString& path, std::initializer_list<const char*> suffixes) {
     for (const char* s : suffixes)
         if (path.endsWith(QLatin1String(s), Qt::CaseInsensitive)) return true;
@@ -65,8 +83,32 @@ QString VolumeIO::fieldsSource(const QStringList& paths) { return kFieldsPrefix 
 
 QString VolumeIO::reducedSource(const QString& source, int factor) { return kReducePrefix + QString::number(factor) + QLatin1Char(':') + source; }
 
+QString VolumeIO::unreducedSource(const QString& source) {
+    const auto reduced = reducedForm(source);
+    return reduced && !reduced->second.isEmpty() ? reduced->second : source;
+}
+
+QString VolumeIO::boxSource(const QString& source, const std::array<int, 6>& box) {
+    QStringList numbers;
+    for (int v : box) numbers << QString::number(v);
+    // A reduction asked for applies to the box: reduce:N:box:...:FILE.
+    if (const auto reduced = reducedForm(source); reduced && !reduced->second.isEmpty())
+        return reducedSource(boxSource(reduced->second, box), reduced->first);
+    return kBoxPrefix + numbers.join(QLatin1Char(',')) + QLatin1Char(':') + source;
+}
+
+bool VolumeIO::canReadBox(const QString& source) {
+    if (const auto reduced = reducedForm(source)) return canReadBox(reduced->second);
+    if (source.startsWith(kBoxPrefix)) return false;  // a box of a box: the caller composes the indices
+    if (RawParameters::fromSource(source, nullptr)) return true;
+    if (isSample(source) || source.startsWith(kFieldsPrefix) || source.startsWith(kDicomSeriesPrefix)) return false;
+    const QFileInfo info(source);
+    return info.isFile() && hasSuffix(source, {".nrrd", ".nhdr", ".mha", ".mhd", ".raw", ".raw.gz", ".img", ".dat", ".vol"});
+}
+
 QString VolumeIO::pathOf(const QString& source) {
     if (const auto reduced = reducedForm(source)) return pathOf(reduced->second);
+    if (const auto boxed = boxForm(source)) return pathOf(boxed->second);
     if (isSample(source)) return {};
     if (source.startsWith(kDicomSeriesPrefix)) return source.mid(source.indexOf(QLatin1Char(':'), kDicomSeriesPrefix.size()) + 1);
     if (source.startsWith(kFieldsPrefix)) return source.mid(kFieldsPrefix.size()).split(QLatin1Char('|')).value(0);
@@ -169,16 +211,29 @@ std::shared_ptr<Volume> VolumeIO::open(const QString& source, JobControl& contro
             if (error) *error = tr("%1: a reduced copy is asked for as reduce:N:SOURCE, N a whole number from 1.").arg(source);
             return nullptr;
         }
-        return openReduced(reduced->second, reduced->first, control, error);
+        return openBoxed(reduced->second, reduced->first, control, error);
     }
-    return openReduced(source, 0, control, error);
+    return openBoxed(source, 0, control, error);
 }
 
-std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce, JobControl& control, QString* error) {
+std::shared_ptr<Volume> VolumeIO::openBoxed(const QString& source, int reduce, JobControl& control, QString* error) {
+    const auto boxed = boxForm(source);
+    if (!boxed) return openReduced(source, reduce, control, error);
+    if (boxed->second.isEmpty()) {
+        if (error) *error = tr("%1: a sub-volume is asked for as box:x0,x1,y0,y1,z0,z1:SOURCE, six whole numbers.").arg(source);
+        return nullptr;
+    }
+    return openReduced(boxed->second, reduce, control, error, boxed->first);
+}
+
+std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce, JobControl& control, QString* error,
+                                              const std::optional<std::array<int, 6>>& box) {
     auto fail = [&](const QString& why) -> std::shared_ptr<Volume> {
         if (error) *error = why;
         return nullptr;
     };
+    if (box && !canReadBox(source))
+        return fail(tr("%1: a sub-volume is read from raw, NRRD and MetaImage files; open this one whole and use Crop to Box.").arg(source));
     // Only the raw layouts stream: raw files, NRRD and MetaImage (raw or gzip).
     auto refuse = [&](const QString& path) {
         return fail(tr("%1: a reduced copy is read from raw, NRRD, MetaImage and .vti files; open this one whole.").arg(path));
@@ -220,7 +275,7 @@ std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce,
             return combined;
         }
         QString rawPath;
-        if (auto raw = RawParameters::fromSource(source, &rawPath)) return io::readRaw(rawPath, *raw, control, error, reduce);
+        if (auto raw = RawParameters::fromSource(source, &rawPath)) return io::readRaw(rawPath, *raw, control, error, reduce, box);
         if (reduce > 1 && (isSample(source) || source.startsWith(kFieldsPrefix))) return refuse(source);
         if (source.startsWith(kDicomSeriesPrefix)) {
             if (reduce > 1) return refuse(source);
@@ -243,8 +298,8 @@ std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce,
         if (!info.isReadable()) return fail(tr("%1: the file cannot be read (permission denied).").arg(source));
         if (info.isFile() && info.size() == 0) return fail(tr("%1: the file is empty (0 bytes).").arg(source));
         const QString suffix = info.suffix().toLower();
-        if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error, reduce);
-        if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error, reduce);
+        if (suffix == QLatin1String("nrrd") || suffix == QLatin1String("nhdr")) return io::readNrrd(source, control, error, reduce, box);
+        if (suffix == QLatin1String("mha") || suffix == QLatin1String("mhd")) return io::readMetaImage(source, control, error, reduce, box);
         if (reduce > 1 && !hasSuffix(source, {".raw", ".img", ".dat", ".vol", ".vti"})) return refuse(source);
         if (hasSuffix(source, {".nii", ".nii.gz", ".hdr"})) return io::readNifti(source, control, error);
         if (suffix == QLatin1String("vti")) return io::readVti(source, control, error, reduce);
@@ -281,7 +336,7 @@ std::shared_ptr<Volume> VolumeIO::openReduced(const QString& source, int reduce,
         const RawParameters guess = RawParameters::guessFromName(source, info.size(), &complete);
         if (suffix == QLatin1String("raw") || suffix == QLatin1String("img") || suffix == QLatin1String("dat") || suffix == QLatin1String("vol") ||
             complete) {
-            if (complete) return io::readRaw(source, guess, control, error, reduce);
+            if (complete) return io::readRaw(source, guess, control, error, reduce, box);
             return fail(tr("%1: a raw file whose name does not give its dimensions and type (e.g. name_256x256x128_uint8.raw); "
                            "open it with the raw dialog or give --raw WxHxD:TYPE.")
                             .arg(source));

@@ -1,7 +1,6 @@
 #include "BoundaryEmphasis.h"
 
 #include "tfd/Derivatives.h"
-#include "tfd/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +12,6 @@
 namespace tfd::boundary {
 
 namespace {
-
-using detail::parallelFor;
-using detail::threadCount;
 
 // Value bins over `range`: at most `requested`; for integer-valued data a whole number of units
 // wide, edges half-way between integers, so every bin holds the same count of possible values.
@@ -60,12 +56,6 @@ int BoundaryAnalysis::binOf(double value) const {
 }
 
 BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange range, const BoundaryParameters& params, const JobControl* control) {
-    const derived::Derivatives gh = derived::computeDerivatives(volume, params.field, params.kernelScale, true, control);
-    return compute(volume, gh, range, params, control);
-}
-
-BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range, const BoundaryParameters& params,
-                                           const JobControl* control) {
     BoundaryAnalysis a;
     a.field = std::clamp(params.field, 0, volume.fieldCount() - 1);
     const ScalarField& field = volume.field(a.field);
@@ -73,59 +63,50 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, const derived::
     a.range = range;
     a.binRange = {bins.first, bins.first + bins.width * bins.count};
     const int nv = bins.count, ng = std::max(2, params.gradientBins), nh = std::max(2, params.secondBins);
-    const int threads = threadCount(0);
     const auto& d = volume.dimensions();
     const auto& sp = volume.spacing();
     a.voxelSize = std::min({sp[0], sp[1], sp[2]});
     a.kernel = std::max(0.0, params.kernelScale);
-    const DerivedField& gField = *gh.gradient;
-    const DerivedField& hField = *gh.second;
     // Bin limits for g and h: robust maxima (the 99.9th percentile of a sample of voxels) keep a
     // few outliers from squeezing the histogram.
-    std::vector<float> gs, hs;
-    {
-        const std::size_t n = volume.voxelCount(), step = std::max<std::size_t>(1, n / 200000) | 1;
-        for (std::size_t i = 0; i < n; i += step) {
-            gs.push_back(gField.value(i));
-            hs.push_back(std::abs(hField.value(i)));
-        }
-    }
+    derived::DerivativeSample sample = derived::sampleDerivatives(volume, a.field, a.kernel, true);
     auto percentile = [](std::vector<float>& v) {
+        if (v.empty()) return 1e-6f;
         const std::size_t k = std::min(v.size() - 1, std::size_t(double(v.size()) * 0.999));
         std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
         return std::max(1e-6f, v[k]);
     };
-    const float gLim = percentile(gs), hLim = percentile(hs);
+    const float gLim = percentile(sample.g), hLim = percentile(sample.absH);
     const double vScale = 1.0 / bins.width;
-    // The histogram volume over (v, g, h), per thread, filled in the same pass as the derivatives.
-    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(threads));
+    // The histogram volume over (v, g, h), per worker, filled from the derivatives as they are
+    // computed slab by slab: neither the smoothed field nor g and h are ever held whole (issue 24:
+    // on the 1 mm head CT that was 4 + 2 + 2 bytes a voxel, 272 MiB, at the analysis's peak).
+    const int workers = derived::derivativeWorkers();
+    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(workers));
+    const std::size_t nxy = std::size_t(d[0]) * std::size_t(d[1]);
+    const float gScale = float(ng) / gLim, hScale = 0.5f / hLim;
     visitTyped(field, [&](const auto* src) {
-        parallelFor(threads, threads, [&](int t0, int t1) {
-            for (int t = t0; t < t1; ++t) {
-                auto& hist = partial[std::size_t(t)];
-                hist.assign(std::size_t(nv) * ng * nh, 0);
-                const int zBegin = d[2] * t / threads, zEnd = d[2] * (t + 1) / threads;
-                const float gScale = float(ng) / gLim, hScale = 0.5f / hLim;
-                for (int z = zBegin; z < zEnd; ++z) {
-                    if (control && control->isCancelled()) return;
-                    for (int y = 0; y < d[1]; ++y)
-                        for (int x = 0; x < d[0]; ++x) {
-                            const double v = double(src[volume.index(x, y, z)]);
-                            if (!(v >= a.binRange.min && v < a.binRange.max)) continue;
-                            const std::size_t i = volume.index(x, y, z);
-                            const float gv = gField.value(i), hv = hField.value(i);
-                            const int bv = std::min(nv - 1, int((v - a.binRange.min) * vScale));
-                            const int bg = std::min(ng - 1, int(gv * gScale));
-                            const int bh = std::clamp(int((hv * hScale + 0.5f) * float(nh)), 0, nh - 1);
-                            ++hist[(std::size_t(bv) * ng + std::size_t(bg)) * nh + std::size_t(bh)];
-                        }
+        derived::streamDerivatives(
+            volume, a.field, a.kernel, true,
+            [&](int worker, int z0, int z1, const float* gs, const float* hs) {
+                auto& hist = partial[std::size_t(worker)];
+                if (hist.empty()) hist.assign(std::size_t(nv) * ng * nh, 0);
+                const std::size_t first = std::size_t(z0) * nxy, count = std::size_t(z1 - z0) * nxy;
+                for (std::size_t i = 0; i < count; ++i) {
+                    const double v = double(src[first + i]);
+                    if (!(v >= a.binRange.min && v < a.binRange.max)) continue;
+                    const int bv = std::min(nv - 1, int((v - a.binRange.min) * vScale));
+                    const int bg = std::min(ng - 1, int(gs[i] * gScale));
+                    const int bh = std::clamp(int((hs[i] * hScale + 0.5f) * float(nh)), 0, nh - 1);
+                    ++hist[(std::size_t(bv) * ng + std::size_t(bg)) * nh + std::size_t(bh)];
                 }
-            }
-        });
+            },
+            control);
     });
-    if (control) control->throwIfCancelled();
+    for (auto& p : partial)
+        if (p.empty()) p.assign(std::size_t(nv) * ng * nh, 0);
     std::vector<std::uint32_t> hist = std::move(partial[0]);
-    for (int t = 1; t < threads; ++t)
+    for (int t = 1; t < workers; ++t)
         for (std::size_t i = 0; i < hist.size(); ++i) hist[i] += partial[std::size_t(t)][i];
     // Per value: the raw mean g and h (bin centres weighted by counts), and the v-g histogram.
     a.binCentres.resize(std::size_t(nv));
@@ -427,9 +408,7 @@ std::shared_ptr<const BoundaryAnalysis> BoundaryAnalysis::obtain(DerivedData* st
                                                                  const BoundaryParameters& params, const JobControl* control) {
     if (!store) return std::make_shared<BoundaryAnalysis>(compute(*volume, range, params, control));
     const auto item = store->obtain<AnalysisItem>(volume, derivedKey(range, params), std::function<std::shared_ptr<const AnalysisItem>()>([&] {
-                                                      const derived::Derivatives gh = derived::derivatives(store, volume, params.field,
-                                                                                                           params.kernelScale, true, control);
-                                                      return std::make_shared<const AnalysisItem>(compute(*volume, gh, range, params, control));
+                                                      return std::make_shared<const AnalysisItem>(compute(*volume, range, params, control));
                                                   }));
     // Thresholds are cheap: this request's are applied on a copy.
     auto copy = std::make_shared<BoundaryAnalysis>(item->analysis);

@@ -98,17 +98,16 @@ struct TFD_BOUNDARY_METHOD_EXPORT BoundaryAnalysis {
     bool isBackground(int material) const;
     int binOf(double value) const;  // clamped
 
-    // Computes everything for params.field over `range` (its g and h too).
+    // Computes everything for params.field over `range`: its g and h are streamed slab by slab into
+    // the histogram (derived::streamDerivatives), never held whole.
     static BoundaryAnalysis compute(const Volume& volume, ValueRange range, const BoundaryParameters& params = {},
-                                    const JobControl* control = nullptr);
-    // From g and h computed already (with params.kernelScale).
-    static BoundaryAnalysis compute(const Volume& volume, const derived::Derivatives& gh, ValueRange range, const BoundaryParameters& params = {},
                                     const JobControl* control = nullptr);
     // Recomputes sigma, p(v), the materials and the boundaries for new thresholds (cheap).
     void selectBoundaries(const BoundaryParameters& params);
 
     // compute() through the document's derived data: the boundary and gallery designers share one
-    // analysis per (volume, range, filter), and its g and h with every other designer (a 2D TF).
+    // analysis per (volume, range, filter). Its g and h are not kept: 4 bytes a voxel that a 2D TF
+    // computes (g alone) when it is asked for.
     // Thresholds are applied on a copy. `store` may be null (computed, not kept). Thread-safe.
     static std::shared_ptr<const BoundaryAnalysis> obtain(DerivedData* store, const std::shared_ptr<const Volume>& volume, ValueRange range,
                                                           const BoundaryParameters& params, const JobControl* control = nullptr);

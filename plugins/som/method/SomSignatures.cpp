@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace tfd::som {
@@ -67,17 +68,20 @@ void boxMean(std::vector<float>& data, const Volume::Dimensions& d, int r) {
     }
 }
 
+// One attribute's raw value at a voxel. Read on the fly where the volume or a derived field holds
+// it (scalar, derivatives, positions, fields), so a clinical scan's signatures cost their own
+// 16-bit words and no float copy per attribute (issue 24: 22 bytes a voxel for scalar, g and h).
+using AttributeReader = std::function<float(std::size_t)>;
+
 // Gradient magnitude or second derivative along the gradient of the normalised primary field:
 // the shared derived fields (central differences per finest voxel, no smoothing) over the data
 // range, so they measure the same slopes as the normalised scalar.
-std::vector<float> derivative(const std::shared_ptr<const Volume>& volume, DerivedData* store, bool second, const JobControl* control) {
+AttributeReader derivative(const std::shared_ptr<const Volume>& volume, DerivedData* store, bool second, const JobControl* control) {
     const derived::Derivatives d = derived::derivatives(store, volume, 0, 0.0, second, control);
-    const DerivedField& f = second ? *d.second : *d.gradient;
+    std::shared_ptr<const DerivedField> f = second ? d.second : d.gradient;
     const double span = volume->primary().range().span();
     const float scale = float(span > 0 ? 1.0 / span : 1.0);
-    std::vector<float> out(f.voxelCount());
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = f.value(i) * scale;
-    return out;
+    return [f = std::move(f), scale](std::size_t i) { return f->value(i) * scale; };
 }
 
 // Local mean, standard deviation or cube root of the third central moment over the box.
@@ -103,37 +107,32 @@ std::vector<float> localStatistic(const std::vector<float>& f, const Volume& vol
     return m3;
 }
 
-std::vector<float> positions(const Volume& volume, int axis) {
+AttributeReader positions(const Volume& volume, int axis) {
     const auto& d = volume.dimensions();
-    std::vector<float> out(volume.voxelCount());
     const float scale = d[axis] > 1 ? 1.f / float(d[axis] - 1) : 0.f;
-    for (int z = 0; z < d[2]; ++z)
-        for (int y = 0; y < d[1]; ++y)
-            for (int x = 0; x < d[0]; ++x) {
-                const int c[3] = {x, y, z};
-                out[volume.index(x, y, z)] = float(c[axis]) * scale;
-            }
-    return out;
+    const std::size_t nx = std::size_t(d[0]), nxy = nx * std::size_t(d[1]);
+    return [axis, scale, nx, nxy](std::size_t i) {
+        const std::size_t c = axis == 0 ? i % nx : axis == 1 ? (i / nx) % (nxy / nx) : i / nxy;
+        return float(c) * scale;
+    };
 }
 
-std::vector<float> fieldValues(const Volume& volume, int field) {
+AttributeReader fieldValues(const Volume& volume, int field) {
     if (field < 0 || field >= volume.fieldCount())
         throw VolumeError(
             QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
-    std::vector<float> out(volume.voxelCount());
-    visitTyped(volume.field(field), [&](const auto* p) {
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(p[i]);
-    });
-    return out;
+    AttributeReader at;
+    visitTyped(volume.field(field), [&](const auto* p) { at = [p](std::size_t i) { return float(p[i]); }; });
+    return at;
 }
 
 // The normalisation range: exact min/max of finite values, or percentiles of a strided sample.
-ValueRange measureRange(const std::vector<float>& v, double clipPercentile) {
+ValueRange measureRange(const AttributeReader& v, std::size_t count, double clipPercentile) {
     std::vector<float> sample;
-    const std::size_t stride = std::max<std::size_t>(1, v.size() / 400000);
-    sample.reserve(v.size() / stride + 1);
-    for (std::size_t i = 0; i < v.size(); i += stride)
-        if (std::isfinite(v[i])) sample.push_back(v[i]);
+    const std::size_t stride = std::max<std::size_t>(1, count / 400000);
+    sample.reserve(count / stride + 1);
+    for (std::size_t i = 0; i < count; i += stride)
+        if (const float x = v(i); std::isfinite(x)) sample.push_back(x);
     if (sample.empty()) return {0.0, 1.0};
     ValueRange r;
     if (clipPercentile <= 0.0) {
@@ -271,6 +270,7 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
     s.m_dims = volume.dimensions();
     s.m_params = params;
     s.m_values.resize(s.m_voxels * std::size_t(s.m_n));
+    // The float copy of the normalised primary field only for the local statistics' box means.
     std::vector<float> primary;
     auto primaryF = [&]() -> const std::vector<float>& {
         if (primary.empty()) primary = normalisedPrimary(volume);
@@ -280,15 +280,21 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
     for (int a = 0; a < s.m_n; ++a) {
         if (control) control->throwIfCancelled();
         const SomAttributeSpec& spec = params.attributes[std::size_t(a)];
-        std::vector<float> raw;
+        std::vector<float> statistic;
+        AttributeReader raw;
         switch (spec.attribute) {
-            case SomAttribute::Scalar: raw = primaryF(); break;
+            case SomAttribute::Scalar: {
+                const std::uint16_t* n16 = volume.primary().normalised16().data();
+                raw = [n16](std::size_t i) { return float(n16[i]) * (1.f / 65535.f); };
+                break;
+            }
             case SomAttribute::Gradient: raw = derivative(shared, store, false, control); break;
             case SomAttribute::SecondDerivative: raw = derivative(shared, store, true, control); break;
             case SomAttribute::LocalMean:
             case SomAttribute::LocalStdDev:
             case SomAttribute::LocalSkewness:
-                raw = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
+                statistic = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
+                raw = [v = statistic.data()](std::size_t i) { return v[i]; };
                 break;
             case SomAttribute::PositionX: raw = positions(volume, 0); break;
             case SomAttribute::PositionY: raw = positions(volume, 1); break;
@@ -299,17 +305,23 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
         if (!ranges.empty())
             r = ranges[std::size_t(a)];
         else if (spec.attribute == SomAttribute::Scalar || spec.attribute == SomAttribute::LocalMean || spec.attribute >= SomAttribute::PositionX)
-            r = spec.attribute == SomAttribute::Field ? measureRange(raw, 0.0) : ValueRange{0.0, 1.0};
+            r = spec.attribute == SomAttribute::Field ? measureRange(raw, s.m_voxels, 0.0) : ValueRange{0.0, 1.0};
         else
-            r = measureRange(raw, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
+            r = measureRange(raw, s.m_voxels, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
         if (!(r.span() > 0.0)) r.max = r.min + 1.0;
         s.m_ranges.push_back(r);
         const float lo = float(r.min), scale = float(65535.0 / r.span());
         const std::size_t n = std::size_t(s.m_n);
-        for (std::size_t i = 0; i < s.m_voxels; ++i) {
-            const float v = std::isfinite(raw[i]) ? (raw[i] - lo) * scale : 0.f;
-            s.m_values[i * n + std::size_t(a)] = std::uint16_t(std::lround(std::clamp(v, 0.f, 65535.f)));
-        }
+        std::uint16_t* out = s.m_values.data();
+        // In 64 parts over the cores: the readers are plain loads, so this pass is memory-bound.
+        detail::parallelFor(64, detail::threadCount(), [&](int c0, int c1) {
+            const std::size_t begin = s.m_voxels * std::size_t(c0) / 64, end = s.m_voxels * std::size_t(c1) / 64;
+            for (std::size_t i = begin; i < end; ++i) {
+                const float x = raw(i);
+                const float v = std::isfinite(x) ? (x - lo) * scale : 0.f;
+                out[i * n + std::size_t(a)] = std::uint16_t(std::lround(std::clamp(v, 0.f, 65535.f)));
+            }
+        });
         if (progress) progress->setProgress(double(a + 1) / double(s.m_n + (params.removeBackground ? 1 : 0)));
     }
     if (params.removeBackground) {

@@ -4,6 +4,7 @@
 #include "Tf2dPanel.h"
 
 #include "PanelFixture.h"
+#include "tfd/Derivatives.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
@@ -20,7 +21,9 @@ using tf2d::Widget;
 namespace {
 
 struct Setup : test::PanelFixture<Tf2dPanel> {
-    Setup() : PanelFixture(SamplePhantom::create(48), VolumeIO::sampleSource(48), QSize(900, 560)) { panel->show(); }
+    explicit Setup(bool show = true) : PanelFixture(SamplePhantom::create(48), VolumeIO::sampleSource(48), QSize(900, 560)) {
+        if (show) panel->show();
+    }
     const TransferFunction2D* tf() const { return dynamic_cast<const TransferFunction2D*>(&doc.transferFunction()); }
 };
 
@@ -31,6 +34,19 @@ class TestTf2dPanel : public QObject {
 
 private slots:
     void initTestCase() { tf2d::registerKind(); }
+
+    void theHistogramWaitsUntilThePanelIsShown() {
+        // Hidden (a dock tab behind another), the panel computes nothing: the gradient field its
+        // histogram needs costs 2 bytes a voxel (issue 24). Shown, it computes it.
+        Setup s(false);
+        QTest::qWait(300);
+        QVERIFY(!s.panel->histogramReady());
+        QVERIFY(!s.doc.derived().find(derived::gradientMagnitudeKey(0, 0.5)));
+        s.panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(s.panel->histogramReady(), 30000);
+        QVERIFY(s.doc.derived().find(derived::gradientMagnitudeKey(0, 0.5)));
+    }
 
     void drawWidgetsWithTheMouse() {
         Setup s;

@@ -18,6 +18,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -53,6 +54,14 @@ public:
     // MetaImage). Without it, such files too large for the free memory open reduced by the
     // smallest factor that fits, with a note (Volume::reducedBy).
     static QString reducedSource(const QString& source, int factor);
+    // The source without a reduce:N: prefix.
+    static QString unreducedSource(const QString& source);
+    // "box:x0,x1,y0,y1,z0,z1:SOURCE": only those voxels (indices in the file's grid, inclusive),
+    // streamed from a raw, NRRD or MetaImage file at full resolution (reduced only when even the
+    // box does not fit the free memory). Crop to Box on a reduced copy reads its box this way.
+    static QString boxSource(const QString& source, const std::array<int, 6>& box);
+    // Whether `source` (with or without reduce:) is a file a box can be read from.
+    static bool canReadBox(const QString& source);
     // The file or folder a source reads (for recent files and messages); empty for the sample.
     static QString pathOf(const QString& source);
 
@@ -60,8 +69,10 @@ public:
     static std::shared_ptr<Volume> open(const QString& source, JobControl& control, QString* error);
 
 private:
-    // `reduce`: 0 reduces only what does not fit, 1 never, N by N.
-    static std::shared_ptr<Volume> openReduced(const QString& source, int reduce, JobControl& control, QString* error);
+    // `reduce`: 0 reduces only what does not fit, 1 never, N by N. openBoxed reads a box: form.
+    static std::shared_ptr<Volume> openBoxed(const QString& source, int reduce, JobControl& control, QString* error);
+    static std::shared_ptr<Volume> openReduced(const QString& source, int reduce, JobControl& control, QString* error,
+                                               const std::optional<std::array<int, 6>>& box = std::nullopt);
 
 public:
     // Writes .nrrd (gzip), .nhdr (+ .raw.gz), .mha, .mhd (+ .raw) or .nii / .nii.gz, with the

@@ -120,13 +120,15 @@ private:
     Document* m_doc;
 };
 
-/// Crop to box: one volume for another, with the view and the source crop each goes with.
+/// Crop to box: one volume for another, with the view, the source and the source crop each goes
+/// with (a box read again from the file has a source of its own).
 class TFCORE_EXPORT CropVolumeCommand : public QUndoCommand {
 public:
     struct State {
         std::shared_ptr<const Volume> volume;
         ViewState view;
         std::optional<std::array<int, 6>> sourceCrop;
+        QString source;
     };
     CropVolumeCommand(Document* doc, State before, State after, const QString& text, QUndoCommand* parent = nullptr);
     void redo() override;

@@ -16,7 +16,9 @@
 #include "tfd/JobRunner.h"
 #include "tfd/Volume.h"
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 namespace tfd::derived {
 
@@ -28,6 +30,27 @@ struct Derivatives {
     std::shared_ptr<const DerivedField> gradient;  ///< g, one component
     std::shared_ptr<const DerivedField> second;    ///< h, one component (null when not asked for)
 };
+
+/// The derivatives' float values slab by slab, with no whole-volume copy (issue 24: the smoothed
+/// field used to be a float volume, 4 bytes a voxel, beside the results). The field is smoothed
+/// plane by plane through a ring of planes, so only a few planes per worker are held.
+/// `visit(worker, z0, z1, g, h)` receives g (and h when `second`, else null) of the planes [z0, z1),
+/// x fastest, from derivativeWorkers() worker threads at once, each over its own contiguous range of
+/// planes in order. The values are exactly those computeDerivatives() quantises. `visit` must not
+/// throw; cancellable through `control` (throws JobCancelled after the workers stop).
+using DerivativeSlabVisitor = std::function<void(int worker, int z0, int z1, const float* g, const float* h)>;
+TFCORE_EXPORT int derivativeWorkers();
+TFCORE_EXPORT void streamDerivatives(const Volume& volume, int field, double kernel, bool second, const DerivativeSlabVisitor& visit,
+                                     const JobControl* control = nullptr);
+
+/// g and |h| (h: when `second`) at a fixed sample of about 200 000 voxels (every k-th voxel, k odd),
+/// computed locally from each voxel's neighbourhood: exactly the values the whole computation gives
+/// there. Robust tops and percentiles come from it without a pass over the volume.
+struct DerivativeSample {
+    std::vector<float> g;
+    std::vector<float> absH;  ///< empty unless `second`
+};
+TFCORE_EXPORT DerivativeSample sampleDerivatives(const Volume& volume, int field, double kernel, bool second);
 
 /// Computes g (and h when `second`) of one field. All cores; cancellable through `control`.
 TFCORE_EXPORT Derivatives computeDerivatives(const Volume& volume, int field, double kernel, bool second, const JobControl* control = nullptr);

@@ -97,6 +97,9 @@ public:
     /// derived data starts over, the crop box goes off, and the clipping planes stay where they were
     /// in the patient.
     void cropVolume(std::shared_ptr<const Volume> cropped, const std::array<int, 6>& range, const QString& text);
+    /// The same for a box read again from the volume's file (a reduced copy's box at full
+    /// resolution): `boxed` comes from `source` (VolumeIO's box: form), which sessions then save.
+    void cropVolumeFromSource(std::shared_ptr<const Volume> boxed, const QString& source, const std::array<int, 6>& range, const QString& text);
     /// Where the volume lies in the grid of volumeSource() after Crop to box (nullopt: all of it);
     /// sessions save it, so that reopening crops the source again.
     const std::optional<std::array<int, 6>>& sourceCrop() const { return m_sourceCrop; }
@@ -118,7 +121,8 @@ public:
     void applyTransferFunction(CommandKey, std::shared_ptr<const TransferFunction> tf);
     void applyClippingPlanes(CommandKey, const ClippingPlanes& planes);
     void applyCropBox(CommandKey, const CropBox& crop);
-    void applyVolume(CommandKey, std::shared_ptr<const Volume> volume, const ViewState& view, const std::optional<std::array<int, 6>>& sourceCrop);
+    void applyVolume(CommandKey, std::shared_ptr<const Volume> volume, const ViewState& view, const std::optional<std::array<int, 6>>& sourceCrop,
+                     const QString& source);
     void applyActiveField(CommandKey, int field);
     HistoryTree& historyForEdit(CommandKey) { return m_history; }
 
@@ -132,6 +136,9 @@ signals:
     void derivedDataChanged(const QString& key);
 
 private:
+    // Crop to box, either form: one undoable step from the current volume to `volume`.
+    void replaceVolume(std::shared_ptr<const Volume> volume, const std::array<int, 6>& range, const std::optional<std::array<int, 6>>& sourceCrop,
+                       const QString& source, const QString& text);
     std::shared_ptr<const Volume> m_volume;
     QString m_source;
     std::shared_ptr<const TransferFunction> m_tf;

@@ -47,9 +47,9 @@ bool SetActiveFieldCommand::sameTarget(const ValueCommand& other) const { return
 CropVolumeCommand::CropVolumeCommand(Document* doc, State before, State after, const QString& text, QUndoCommand* parent)
     : QUndoCommand(text, parent), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
 
-void CropVolumeCommand::redo() { m_doc->applyVolume({}, m_after.volume, m_after.view, m_after.sourceCrop); }
+void CropVolumeCommand::redo() { m_doc->applyVolume({}, m_after.volume, m_after.view, m_after.sourceCrop, m_after.source); }
 
-void CropVolumeCommand::undo() { m_doc->applyVolume({}, m_before.volume, m_before.view, m_before.sourceCrop); }
+void CropVolumeCommand::undo() { m_doc->applyVolume({}, m_before.volume, m_before.view, m_before.sourceCrop, m_before.source); }
 
 AddHistoryNodeCommand::AddHistoryNodeCommand(Document* doc, int parent, std::shared_ptr<const TransferFunction> tf, QImage snapshot,
                                              const QString& label, QUndoCommand* parentCommand)

@@ -68,9 +68,23 @@ void Document::editCropBox(const CropBox& crop, const QString& text, EditPhase p
 }
 
 void Document::cropVolume(std::shared_ptr<const Volume> cropped, const std::array<int, 6>& range, const QString& text) {
-    if (!m_volume || !cropped) return;
-    CropVolumeCommand::State before{m_volume, m_view, m_sourceCrop};
-    CropVolumeCommand::State after{std::move(cropped), m_view, m_sourceCrop};
+    // In the source's grid: a crop of a crop adds up.
+    std::array<int, 6> inSource = range;
+    if (m_sourceCrop)
+        for (std::size_t i = 0; i < 6; ++i) inSource[i] += (*m_sourceCrop)[i & ~std::size_t(1)];
+    replaceVolume(std::move(cropped), range, inSource, m_source, text);
+}
+
+void Document::cropVolumeFromSource(std::shared_ptr<const Volume> boxed, const QString& source, const std::array<int, 6>& range,
+                                    const QString& text) {
+    replaceVolume(std::move(boxed), range, std::nullopt, source, text);
+}
+
+void Document::replaceVolume(std::shared_ptr<const Volume> volume, const std::array<int, 6>& range,
+                             const std::optional<std::array<int, 6>>& sourceCrop, const QString& source, const QString& text) {
+    if (!m_volume || !volume) return;
+    CropVolumeCommand::State before{m_volume, m_view, m_sourceCrop, m_source};
+    CropVolumeCommand::State after{std::move(volume), m_view, sourceCrop, source};
     after.view.crop = CropBox{};
     // The centred frame moves to the new volume's centre: the plane keeps its place in the patient.
     const auto& d = m_volume->dimensions();
@@ -80,11 +94,6 @@ void Document::cropVolume(std::shared_ptr<const Volume> cropped, const std::arra
         shift[a] = float((double(range[std::size_t(2 * a)] + range[std::size_t(2 * a + 1)] + 1) * 0.5 - double(d[std::size_t(a)]) * 0.5) *
                          s[std::size_t(a)]);
     for (ClippingPlane& plane : after.view.clipping.planes) plane.offset -= QVector3D::dotProduct(plane.normal, shift);
-    // In the source's grid: a crop of a crop adds up.
-    std::array<int, 6> inSource = range;
-    if (m_sourceCrop)
-        for (std::size_t i = 0; i < 6; ++i) inSource[i] += (*m_sourceCrop)[i & ~std::size_t(1)];
-    after.sourceCrop = inSource;
     emit edited(EditPhase::Single);
     m_undo.push(new CropVolumeCommand(this, std::move(before), std::move(after), text));
 }
@@ -193,8 +202,9 @@ void Document::applyClippingPlanes(CommandKey, const ClippingPlanes& planes) {
 }
 
 void Document::applyVolume(CommandKey, std::shared_ptr<const Volume> volume, const ViewState& view,
-                           const std::optional<std::array<int, 6>>& sourceCrop) {
+                           const std::optional<std::array<int, 6>>& sourceCrop, const QString& source) {
     m_volume = std::move(volume);
+    m_source = source;
     m_derived.reset(m_volume);
     m_view = view;
     m_sourceCrop = sourceCrop;
