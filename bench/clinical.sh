@@ -12,12 +12,10 @@
 set -euo pipefail
 build=${1:?usage: clinical.sh BUILD_DIR [--scaling]}
 mode=${2:-}
-here=$(cd "$(dirname "$0")" && pwd)
-cli="$build/bin/tfdesigner-cli"
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"  # here, cli, work
 app="$build/bin/tfdesigner"
 data="$build/bench-data"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 tf="$here/render_ct.pv.json"
 
 # step NAME COMMAND...: runs it once under Xvfb; sets $secs and $mib (peak RSS) and keeps stdout in $work/out.
