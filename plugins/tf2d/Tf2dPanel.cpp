@@ -224,6 +224,7 @@ int Tf2dPanel::refreshHistogram() {
     const auto volume = doc.volume();
     if (!volume) return 0;
     if (!onScreen()) {
+        watchDock();
         m_histogramDeferred = true;
         return 0;
     }
@@ -333,22 +334,27 @@ void Tf2dPanel::restoreState(const QJsonObject& state) {
     requestHistogram();
 }
 
+void Tf2dPanel::watchDock() {
+    // A tab behind another in a dock stays "visible" to Qt with nothing of it on screen, and
+    // coming to the front shows it no event: the dock says when its tab does.
+    if (m_dockWatched) return;
+    for (QWidget* w = parentWidget(); w; w = w->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(w)) {
+            m_dockWatched = true;
+            connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+                if (visible && m_histogramDeferred) requestHistogram();
+            });
+            return;
+        }
+}
+
 void Tf2dPanel::requestHistogram() {
-    // A tab behind another in a dock stays "visible" to Qt with nothing of it on screen: the dock
-    // says when its tab comes to the front.
-    if (!m_dockWatched)
-        for (QWidget* w = parentWidget(); w; w = w->parentWidget())
-            if (auto* dock = qobject_cast<QDockWidget*>(w)) {
-                m_dockWatched = true;
-                connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
-                    if (visible && m_histogramDeferred) requestHistogram();
-                });
-                break;
-            }
+    watchDock();
     // Once the event loop turns: the window's start-up shows every tab of a dock (and a volume may
     // open meanwhile) before the current tab is raised.
     m_histogramDeferred = true;
     QTimer::singleShot(0, this, [this] {
+        watchDock();  // the panel may have been put in its dock meanwhile
         if (m_histogramDeferred && onScreen()) refreshHistogram();
     });
 }

@@ -34,6 +34,7 @@ public:
     int refreshHistogram();
     void requestHistogram();  // refreshHistogram() once the event loop turns, if the panel is on screen
     bool onScreen() const;
+    void watchDock();  // the dock's visibilityChanged, once the panel is in one
     bool histogramReady() const { return m_view->histogram() != nullptr && m_job == 0; }
 
     QJsonObject saveState() const;

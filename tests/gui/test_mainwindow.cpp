@@ -8,6 +8,7 @@
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
+#include "tfd/Derivatives.h"
 #include "tfd/TransferFunction1D.h"
 
 #include <QAction>
@@ -342,6 +343,23 @@ private slots:
         const QImage exported = w.view()->renderImage(QSize(640, 360));
         QCOMPARE(exported.size(), QSize(640, 360));
         QVERIFY(exported.pixelColor(320, 180) != QColor(24, 26, 32));
+    }
+
+    void theTwoDimensionalHistogramWaitsForItsTab() {
+        // Behind the TF editor's tab at start-up, the 2D designer computes nothing (its gradient
+        // field is 2 bytes a voxel, issue 24); its tab brought to the front computes it.
+        MainWindow w;
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(tfd::test::openAndWait(w, QStringLiteral("sample:48")));
+        QTest::qWait(500);
+        const QString gradient = derived::gradientMagnitudeKey(0, 0.5);
+        QVERIFY(!w.document().derived().find(gradient));
+        auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.tf2d"));
+        QVERIFY(dock);
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(w.document().derived().find(gradient), 30000);
     }
 
     void twoDimensionalTfFromBoundariesOnARealScan() {
