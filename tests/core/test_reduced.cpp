@@ -218,6 +218,15 @@ private slots:
         QVERIFY2(result, qPrintable(error));
         QCOMPARE(result->dataPath, QFileInfo(path).absoluteFilePath());
         QVERIFY(!QFile::exists(out.filePath(QStringLiteral("volume.vti"))));
+        // A box of it, reduced again, is not the whole file: ParaView gets the box as .vti.
+        auto boxed = open(VolumeIO::boxSource(VolumeIO::reducedSource(path, 2), {0, 63, 0, 127, 0, 127}), &error);
+        QVERIFY2(boxed && boxed->reducedBy == 2, qPrintable(error));
+        QTemporaryDir boxOut;
+        request.volume = boxed.get();
+        request.directory = boxOut.path();
+        const auto boxResult = ParaViewExport::write(request, &error);
+        QVERIFY2(boxResult, qPrintable(error));
+        QCOMPARE(boxResult->dataPath, boxOut.filePath(QStringLiteral("volume.vti")));
         // reduce:1 insists on the whole volume: the memory check answers, naming the file.
         QVERIFY(!open(VolumeIO::reducedSource(path, 1), &error));
         QVERIFY2(error.contains(path) && error.contains(QLatin1String("MB")), qPrintable(error));

@@ -349,10 +349,7 @@ private slots:
         // Behind the TF editor's tab at start-up, the 2D designer computes nothing (its gradient
         // field is 2 bytes a voxel, issue 24); its tab brought to the front computes it.
         MainWindow w;
-        w.resize(1600, 1000);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(tfd::test::openAndWait(w, QStringLiteral("sample:48")));
+        QVERIFY(tfd::test::showAndOpen(w, QSize(1600, 1000), QStringLiteral("sample:48")));
         QTest::qWait(500);
         const QString gradient = derived::gradientMagnitudeKey(0, 0.5);
         QVERIFY(!w.document().derived().find(gradient));

@@ -37,14 +37,9 @@ using namespace tfd;
 using tfd::app::MainWindow;
 
 namespace {
-bool openSample(MainWindow& w) { return tfd::test::openAndWait(w, QStringLiteral("sample:64")); }
 
 // The window at a size where the docks leave the 3D view room, shown, on the sample.
-bool showSample(MainWindow& w, QSize size = QSize(1100, 800)) {
-    w.resize(size);
-    w.show();
-    return QTest::qWaitForWindowExposed(&w) && openSample(w);
-}
+bool showSample(MainWindow& w, QSize size = QSize(1100, 800)) { return tfd::test::showAndOpen(w, size, QStringLiteral("sample:64")); }
 }  // namespace
 
 class TestRenderPanel : public QObject {
@@ -306,10 +301,7 @@ private slots:
         QString error;
         QVERIFY2(VolumeIO::write(*full, path, &error), qPrintable(error));
         MainWindow w;
-        w.resize(1200, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(tfd::test::openAndWait(w, VolumeIO::reducedSource(path, 4)));
+        QVERIFY(tfd::test::showAndOpen(w, QSize(1200, 800), VolumeIO::reducedSource(path, 4)));
         Document& doc = w.document();
         const auto reduced = doc.volume();
         QCOMPARE(reduced->reducedBy, 4);

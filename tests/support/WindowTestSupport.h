@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSignalSpy>
+#include <QTest>
 
 namespace tfd::test {
 
@@ -13,6 +14,13 @@ inline bool openAndWait(app::MainWindow& window, const QString& source) {
     QSignalSpy opened(&window, &app::MainWindow::volumeOpened);
     window.openSource(source);
     return opened.wait(30000);
+}
+
+// The window resized, shown and exposed, with `source` open.
+inline bool showAndOpen(app::MainWindow& window, QSize size, const QString& source) {
+    window.resize(size);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window) && openAndWait(window, source);
 }
 
 // Hovers the pointer over `widget` at `pos` by sending it the move event itself. QTest::mouseMove

@@ -78,11 +78,9 @@ std::optional<ParaViewExportResult> ParaViewExport::write(const ParaViewExportRe
     // A reduced copy is a design aid: ParaView gets the full-resolution file whenever it reads it.
     // Not for a box of the file (a reduced copy's Crop to Box, reduced again): the file is more.
     const bool reduced = q.volume->reducedBy > 1;
-    bool wholeFile = true;
+    bool wholeFile = true;  // the copy's blocks tile the whole file
     for (std::size_t a = 0; a < 3; ++a)
-        wholeFile = wholeFile &&
-                    std::size_t(q.volume->dimensions()[a]) * std::size_t(q.volume->reducedBy) >= std::size_t(q.volume->fullDimensions[a]) &&
-                    std::size_t(q.volume->dimensions()[a] - 1) * std::size_t(q.volume->reducedBy) < std::size_t(q.volume->fullDimensions[a]);
+        wholeFile = wholeFile && q.volume->dimensions()[a] == (q.volume->fullDimensions[a] + q.volume->reducedBy - 1) / q.volume->reducedBy;
     const bool reference = (q.referenceOriginal || reduced) && (wholeFile || !reduced) && !q.sourcePath.isEmpty() && paraViewReads(q.sourcePath) &&
                            QFileInfo::exists(q.sourcePath);
     if (reference) {

@@ -220,11 +220,21 @@ void describeReduction(Volume& volume, const Volume::Dimensions& full, int facto
     const auto s = volume.spacing();
     const auto& d = volume.direction();
     auto origin = volume.origin();
-    if (box) {
-        // The box's first voxel, in the file's own grid.
+    // The box's first voxel, in the file's own grid.
+    if (box)
         for (int axis = 0; axis < 3; ++axis)
             for (int row = 0; row < 3; ++row)
                 origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (*box)[std::size_t(2 * axis)];
+    if (factor > 1) {
+        // The first block's centre lies (factor - 1) / 2 voxels into the grid along each axis.
+        for (int axis = 0; axis < 3; ++axis)
+            for (int row = 0; row < 3; ++row) origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
+        volume.setSpacing({s[0] * factor, s[1] * factor, s[2] * factor});
+        volume.reducedBy = factor;
+        volume.fullDimensions = full;
+    }
+    volume.setOrigin(origin);
+    if (box) {
         volume.warnings << tr("%1: the sub-volume %2..%3, %4..%5, %6..%7 of its %8 x %9 x %10 voxels, read from the file%11.")
                                .arg(path)
                                .arg((*box)[0])
@@ -237,19 +247,8 @@ void describeReduction(Volume& volume, const Volume::Dimensions& full, int facto
                                .arg(full[1])
                                .arg(full[2])
                                .arg(factor > 1 ? tr(", every %1 x %1 x %1 block averaged").arg(factor) : tr(" at full resolution"));
-        if (factor <= 1) {
-            volume.setOrigin(origin);
-            return;
-        }
+        return;
     }
-    // The first block's centre lies (factor - 1) / 2 voxels into the grid along each axis.
-    for (int axis = 0; axis < 3; ++axis)
-        for (int row = 0; row < 3; ++row) origin[std::size_t(row)] += d[std::size_t(row * 3 + axis)] * s[std::size_t(axis)] * (factor - 1) / 2.0;
-    volume.setSpacing({s[0] * factor, s[1] * factor, s[2] * factor});
-    volume.setOrigin(origin);
-    volume.reducedBy = factor;
-    volume.fullDimensions = full;
-    if (box) return;
     volume.warnings << tr("%1 is %2 x %3 x %4 voxels, more than this machine's free memory holds (or a reduced copy was asked for): opened "
                           "as a reduced copy, every %5 x %5 x %5 block averaged (%6 x %7 x %8). Design on it; to see a part at full "
                           "resolution, draw the crop box around it and press Crop to Box: the box is read again from the file. Export "

@@ -89,11 +89,11 @@ QString VolumeIO::unreducedSource(const QString& source) {
 }
 
 QString VolumeIO::boxSource(const QString& source, const std::array<int, 6>& box) {
-    QStringList numbers;
-    for (int v : box) numbers << QString::number(v);
     // A reduction asked for applies to the box: reduce:N:box:...:FILE.
     if (const auto reduced = reducedForm(source); reduced && !reduced->second.isEmpty())
         return reducedSource(boxSource(reduced->second, box), reduced->first);
+    QStringList numbers;
+    for (int v : box) numbers << QString::number(v);
     return kBoxPrefix + numbers.join(QLatin1Char(',')) + QLatin1Char(':') + source;
 }
 

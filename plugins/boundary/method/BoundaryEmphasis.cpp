@@ -82,7 +82,7 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
     // computed slab by slab: neither the smoothed field nor g and h are ever held whole (issue 24:
     // on the 1 mm head CT that was 4 + 2 + 2 bytes a voxel, 272 MiB, at the analysis's peak).
     const int workers = derived::derivativeWorkers();
-    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(workers));
+    std::vector<std::vector<std::uint32_t>> partial(static_cast<std::size_t>(workers), std::vector<std::uint32_t>(std::size_t(nv) * ng * nh, 0));
     const std::size_t nxy = std::size_t(d[0]) * std::size_t(d[1]);
     const float gScale = float(ng) / gLim, hScale = 0.5f / hLim;
     visitTyped(field, [&](const auto* src) {
@@ -90,7 +90,6 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
             volume, a.field, a.kernel, true,
             [&](int worker, int z0, int z1, const float* gs, const float* hs) {
                 auto& hist = partial[std::size_t(worker)];
-                if (hist.empty()) hist.assign(std::size_t(nv) * ng * nh, 0);
                 const std::size_t first = std::size_t(z0) * nxy, count = std::size_t(z1 - z0) * nxy;
                 for (std::size_t i = 0; i < count; ++i) {
                     const double v = double(src[first + i]);
@@ -103,8 +102,6 @@ BoundaryAnalysis BoundaryAnalysis::compute(const Volume& volume, ValueRange rang
             },
             control);
     });
-    for (auto& p : partial)
-        if (p.empty()) p.assign(std::size_t(nv) * ng * nh, 0);
     std::vector<std::uint32_t> hist = std::move(partial[0]);
     for (int t = 1; t < workers; ++t)
         for (std::size_t i = 0; i < hist.size(); ++i) hist[i] += partial[std::size_t(t)][i];

@@ -29,9 +29,11 @@ std::vector<float> gaussianKernel(double sigma) {
 
 // The smoothing's three kernels, in voxels of each axis: the same physical width on every axis,
 // `kernel` finest voxels.
+// With them, the differences' per-axis scale: finest spacing over the axis's spacing.
 struct Kernels {
     std::array<std::vector<float>, 3> k;
     std::array<int, 3> r{};
+    std::array<float, 3> inv{};
     Kernels(const Volume& volume, double kernel) {
         const auto& sp = volume.spacing();
         const double unit = std::min({sp[0], sp[1], sp[2]});
@@ -39,7 +41,17 @@ struct Kernels {
         for (int a = 0; a < 3; ++a) {
             k[std::size_t(a)] = gaussianKernel(kernel * unit / sp[std::size_t(a)]);
             r[std::size_t(a)] = int(k[std::size_t(a)].size() / 2);
+            inv[std::size_t(a)] = float(unit / sp[std::size_t(a)]);
         }
+    }
+    // Axis a's weighted sum of `at(j)`, j from -r to r, in the passes' order; one tap is `at(0)`.
+    template <class At>
+    float sum(int a, At&& at) const {
+        const auto& w = k[std::size_t(a)];
+        if (w.size() == 1) return at(0);
+        float acc = 0.f;
+        for (int j = -r[std::size_t(a)]; j <= r[std::size_t(a)]; ++j) acc += w[std::size_t(j + r[std::size_t(a)])] * at(j);
+        return acc;
     }
 };
 
@@ -69,13 +81,6 @@ struct Stencil {
         h = g2 > 1e-12f ? (gx * gx * fxx + gy * gy * fyy + gz * gz * fzz + 2 * (gx * gy * fxy + gx * gz * fxz + gy * gz * fyz)) / g2 : 0.f;
     }
 };
-
-// The per-axis scale of the differences: finest spacing over the axis's spacing.
-std::array<float, 3> inverseSpacings(const Volume& volume) {
-    const auto& sp = volume.spacing();
-    const double unit = std::min({sp[0], sp[1], sp[2]});
-    return {float(unit / sp[0]), float(unit / sp[1]), float(unit / sp[2])};
-}
 
 // One plane of the field as float (non-finite values as 0), smoothed along x then y in place, with
 // clamped edges. Each pass works on whole x-rows (y adds shifted rows), so memory is read in order
@@ -120,71 +125,36 @@ void smoothPlane(const T* src, int nx, int ny, const Kernels& ks, float* out, st
 // same sums and order as the plane-by-plane passes: the local values of one sample voxel.
 template <class T>
 std::array<float, 27> smoothedNeighbourhood(const T* src, const Volume::Dimensions& d, const Kernels& ks, int x, int y, int z) {
-    const int rx = ks.r[0], ry = ks.r[1], rz = ks.r[2];
+    const int ry = ks.r[1], rz = ks.r[2];
     const int wy = 3 + 2 * ry, wz = 3 + 2 * rz;
+    const int yFirst = y - 1 - ry, zFirst = z - 1 - rz;  // the gathered rows' and planes' first indices
+    auto clampTo = [](int v, int n) { return std::clamp(v, 0, n - 1); };
     auto raw = [&](int xi, int yi, int zi) {
-        const float v = float(src[std::size_t(std::clamp(xi, 0, d[0] - 1)) +
-                                  std::size_t(d[0]) * (std::size_t(std::clamp(yi, 0, d[1] - 1)) + std::size_t(d[1]) * std::size_t(zi))]);
+        const float v = float(
+            src[std::size_t(clampTo(xi, d[0])) + std::size_t(d[0]) * (std::size_t(clampTo(yi, d[1])) + std::size_t(d[1]) * std::size_t(zi))]);
         return std::isfinite(v) ? v : 0.f;
     };
     // x: 3 outputs per row of the (wy x wz) rows around the voxel; rows outside the volume in y or z
-    // repeat its face rows (clamped), as the passes do.
-    std::vector<float> xs(std::size_t(3 * wy * wz));
-    for (int zz = 0; zz < wz; ++zz) {
-        const int zi = std::clamp(z - 1 - rz + zz, 0, d[2] - 1);
-        for (int yy = 0; yy < wy; ++yy) {
-            const int yi = y - 1 - ry + yy;
-            for (int ox = 0; ox < 3; ++ox) {
-                const int xc = std::clamp(x - 1 + ox, 0, d[0] - 1);
-                float v;
-                if (ks.k[0].size() > 1) {
-                    float acc = 0.f;
-                    for (int j = -rx; j <= rx; ++j) acc += ks.k[0][std::size_t(j + rx)] * raw(xc + j, yi, zi);
-                    v = acc;
-                } else {
-                    v = raw(xc, yi, zi);
-                }
-                xs[std::size_t((zz * wy + yy) * 3 + ox)] = v;
-            }
-        }
-    }
-    // y: 3 x 3 outputs per plane; then z: 27.
-    std::vector<float> ys(std::size_t(9 * wz));
+    // repeat its face rows (clamped), as the passes do. Then y: 3 x 3 per plane; then z: 27.
+    std::vector<float> xs(std::size_t(3 * wy * wz)), ys(std::size_t(9 * wz));
     for (int zz = 0; zz < wz; ++zz)
-        for (int oy = 0; oy < 3; ++oy) {
-            const int yc = std::clamp(y - 1 + oy, 0, d[1] - 1);
+        for (int yy = 0; yy < wy; ++yy)
             for (int ox = 0; ox < 3; ++ox) {
-                float v;
-                if (ks.k[1].size() > 1) {
-                    float acc = 0.f;
-                    for (int j = -ry; j <= ry; ++j) {
-                        const int yi = std::clamp(yc + j, 0, d[1] - 1);
-                        acc += ks.k[1][std::size_t(j + ry)] * xs[std::size_t((zz * wy + (yi - (y - 1 - ry))) * 3 + ox)];
-                    }
-                    v = acc;
-                } else {
-                    v = xs[std::size_t((zz * wy + (yc - (y - 1 - ry))) * 3 + ox)];
-                }
-                ys[std::size_t((zz * 3 + oy) * 3 + ox)] = v;
+                const int xc = clampTo(x - 1 + ox, d[0]);
+                xs[std::size_t((zz * wy + yy) * 3 + ox)] = ks.sum(0, [&](int j) { return raw(xc + j, yFirst + yy, clampTo(zFirst + zz, d[2])); });
             }
-        }
+    for (int zz = 0; zz < wz; ++zz)
+        for (int oy = 0; oy < 3; ++oy)
+            for (int ox = 0; ox < 3; ++ox) {
+                const int yc = clampTo(y - 1 + oy, d[1]);
+                ys[std::size_t((zz * 3 + oy) * 3 + ox)] = ks.sum(
+                    1, [&](int j) { return xs[std::size_t((zz * wy + (clampTo(yc + j, d[1]) - yFirst)) * 3 + ox)]; });
+            }
     std::array<float, 27> out{};
     for (int oz = 0; oz < 3; ++oz) {
-        const int zc = std::clamp(z - 1 + oz, 0, d[2] - 1);
-        for (int o = 0; o < 9; ++o) {
-            float v;
-            if (ks.k[2].size() > 1) {
-                float acc = 0.f;
-                for (int j = -rz; j <= rz; ++j) {
-                    const int zi = std::clamp(zc + j, 0, d[2] - 1);
-                    acc += ks.k[2][std::size_t(j + rz)] * ys[std::size_t((zi - (z - 1 - rz)) * 9 + o)];
-                }
-                v = acc;
-            } else {
-                v = ys[std::size_t((zc - (z - 1 - rz)) * 9 + o)];
-            }
-            out[std::size_t(oz * 9 + o)] = v;
-        }
+        const int zc = clampTo(z - 1 + oz, d[2]);
+        for (int o = 0; o < 9; ++o)
+            out[std::size_t(oz * 9 + o)] = ks.sum(2, [&](int j) { return ys[std::size_t((clampTo(zc + j, d[2]) - zFirst) * 9 + o)]; });
     }
     return out;
 }
@@ -206,7 +176,7 @@ void streamDerivatives(const Volume& volume, int field, double kernel, bool seco
     const auto& d = volume.dimensions();
     if (volume.voxelCount() == 0) return;
     const Kernels ks(volume, kernel);
-    const auto inv = inverseSpacings(volume);
+    const auto& inv = ks.inv;
     const int nx = d[0], ny = d[1], nz = d[2];
     const std::size_t nxy = std::size_t(nx) * std::size_t(ny);
     const int rz = ks.r[2];
@@ -301,7 +271,7 @@ DerivativeSample sampleDerivatives(const Volume& volume, int field, double kerne
     if (n == 0) return out;
     const auto& d = volume.dimensions();
     const Kernels ks(volume, kernel);
-    const auto inv = inverseSpacings(volume);
+    const auto& inv = ks.inv;
     const std::size_t step = sampleStep(n), count = (n + step - 1) / step;
     out.g.resize(count);
     if (second) out.absH.resize(count);
