@@ -73,7 +73,7 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
     setToolTip(
         tr("Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · "
            "Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it · "
-           "drag a crop box handle: move that face"));
+           "drag a crop box handle: move that face · Alt+click: what is this? (the value ranges that make the pixel)"));
     connect(m_doc, &Document::volumeChanged, this, [this] {
         m_volumeDirty = true;
         m_tfDirty = true;
@@ -106,6 +106,9 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
         if (m_mapHighQuality) m_tfDirty = true;  // the drag used the fast path; classify again
         update();
     });
+    m_visibilityTimer.setSingleShot(true);
+    m_visibilityTimer.setInterval(150);
+    connect(&m_visibilityTimer, &QTimer::timeout, this, &VolumeView::measureViewVisibility);
     m_pauseTimer.setSingleShot(true);
     m_pauseTimer.setInterval(250);
     connect(&m_pauseTimer, &QTimer::timeout, this, [this] {
@@ -311,8 +314,10 @@ void VolumeView::paintGL() {
     const bool interactive = interactiveNow();
     if (!interactive) {
         drawVolume(size() * devicePixelRatioF(), false);
+        m_visibilityTimer.start();
         return;
     }
+    m_visibilityTimer.stop();
     // An interactive frame is timed to the end of its drawing (glFinish: GL otherwise returns
     // before the work is done), and the next one adapts to it.
     QElapsedTimer clock;
@@ -467,8 +472,57 @@ const PlaneSlice* VolumeView::inset(int plane) {
     return &*cache.slice;
 }
 
+void VolumeView::measureViewVisibility() {
+    const auto& volume = m_doc->volume();
+    const auto shown = m_interaction->displayedClassification();
+    if (!volume || !shown || !shown->drawable() || interactiveNow()) return;
+    const QSize frame = size() * devicePixelRatioF();
+    const QSize pixels(std::max(8, int(float(frame.width()) * kVisibilityScale)), std::max(8, int(float(frame.height()) * kVisibilityScale)));
+    const gl::RenderSettings settings = frameSettings(false);
+    if (m_glOk && context()) {
+        makeCurrent();
+        VisibilityHistogram histogram = m_renderer.measureVisibility(pixels, m_doc->viewState(), settings);
+        doneCurrent();
+        if (!histogram.isEmpty()) {
+            m_interaction->setViewVisibility(std::make_shared<const VisibilityHistogram>(std::move(histogram)));
+            return;
+        }
+    }
+    // No storage buffers here: the CPU reference, in the background.
+    if (!m_jobs) return;
+    if (m_visibilityJob) m_jobs->cancel(m_visibilityJob);
+    auto result = std::make_shared<VisibilityHistogram>();
+    const ViewState view = m_doc->viewState();
+    RenderOptions options = gl::referenceOptions(settings, pixels);
+    options.shading = false;  // colour only: visibility is opacity
+    m_visibilityJob = m_jobs->submit(
+        tr("Visibility histogram"),
+        [volume, shown, view, options, result](JobControl& control) {
+            *result = measureVisibility(*volume, shown->classification, view, options, &control);
+        },
+        [self = QPointer<VolumeView>(this), volume, result](const JobOutcome& outcome) {
+            if (!self || outcome.status != JobOutcome::Status::Finished || self->m_doc->volume() != volume || result->isEmpty()) return;
+            self->m_visibilityJob = 0;
+            self->m_interaction->setViewVisibility(std::make_shared<const VisibilityHistogram>(std::move(*result)));
+        });
+}
+
+void VolumeView::whatIsThis(QPointF pos) {
+    const auto& volume = m_doc->volume();
+    const auto shown = m_interaction->displayedClassification();
+    if (!volume || !shown || !shown->drawable()) return;
+    RenderOptions options = gl::referenceOptions(frameSettings(false), size());
+    options.shading = false;
+    VisibilityHistogram ray = measureVisibility(*volume, shown->classification, m_doc->viewState(), options, nullptr, nullptr, pos.toPoint());
+    m_interaction->setRayVisibility(ray.isEmpty() || ray.total() <= 0.0 ? nullptr : std::make_shared<const VisibilityHistogram>(std::move(ray)));
+}
+
 void VolumeView::mousePressEvent(QMouseEvent* event) {
     m_lastPos = m_pressPos = event->position().toPoint();
+    if (event->button() == Qt::LeftButton && (event->modifiers() & Qt::AltModifier)) {
+        whatIsThis(event->position());
+        return;
+    }
     const bool shift = event->modifiers() & Qt::ShiftModifier, ctrl = event->modifiers() & Qt::ControlModifier;
     const auto handles = cropHandles();
     const auto face = handles && !ctrl && !shift ? handles->faceAt(event->position()) : std::nullopt;

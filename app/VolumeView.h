@@ -74,6 +74,15 @@ public:
     std::optional<CropBoxHandles> cropHandles() const;
     // The face handle under the pointer or being dragged.
     std::optional<CropBoxHandles::Face> activeCropFace() const { return m_cropFace; }
+    // The view's visibility histogram (issue 26), measured once the view has been still for a
+    // moment after a full frame: by the GL ray caster at kVisibilityScale of the frame's resolution
+    // per axis (a quarter of the rays), or by the CPU reference on the job runner where GL has no
+    // storage buffers; published to the interaction state. Now, for tests and the CLI's twin.
+    void measureViewVisibility();
+    static constexpr float kVisibilityScale = 0.5f;
+    // "What is this?" (Alt+click): the visibility along the ray of the pixel at `pos` (widget
+    // coordinates), published as the interaction state's ray visibility.
+    void whatIsThis(QPointF pos);
 
 signals:
     void glReady(bool ok, const QString& description);
@@ -118,6 +127,9 @@ private:
     int m_lastSlices = 0;
     // While a drag pauses, the full-quality frame is drawn (and the drag goes on reduced).
     QTimer m_pauseTimer;
+    // Restarted by every full frame: the visibility histogram waits until the view is still.
+    QTimer m_visibilityTimer;
+    int m_visibilityJob = 0;
     bool m_paused = false;
     QWidget* m_noticeLabel = nullptr;
     QWidget* m_errorLabel = nullptr;

@@ -1,5 +1,6 @@
 #include "CliHost.h"
 #include "CliOutput.h"
+#include "tfd/TfFormats.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/VolumeIO.h"
@@ -128,6 +129,12 @@ std::vector<QImage> CliHost::renderThumbnails(const std::vector<std::shared_ptr<
         images.push_back(std::move(image));
     }
     return images;
+}
+
+std::unique_ptr<tfd::TransferFunction> CliHost::readTransferFunction(const QString& path, QString* error) {
+    tfd::TfReadOptions options;
+    if (const auto& volume = m_doc.volume()) options.range = volume->primary().range();
+    return tfd::TfFormats::read(path, options, error);
 }
 
 QColor CliHost::thumbnailBackground() const { return m_context.thumbnailBackground(); }

@@ -46,6 +46,8 @@ public:
                                          const tfd::ThumbnailOptions& options) override;
     QColor thumbnailBackground() const override;
     std::unique_ptr<tfd::JobControl> progress(const QString& label) override;
+    tfd::VisibilityEvaluator visibilityEvaluator(const tfd::VisibilityOptions& options) override { return m_context.visibilityEvaluator(options); }
+    std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, QString* error) override;
 
 private:
     QStringList foldersToLookIn();  // where the CLI looks by default and where it looked now

@@ -3,6 +3,8 @@
 #include "tfd/CpuRenderer.h"
 
 #include <QFile>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QOpenGLShaderProgram>
 
 #include <algorithm>
@@ -121,8 +123,10 @@ QByteArray shaderSource(const QString& name) {
 
 // A fragment shader: the version line, the variant's defines, the shared classification and
 // shading, then its own body.
-QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
-    return QByteArrayLiteral("#version 330 core\n") + defines + shaderSource(QStringLiteral("volume_common.glsl")) + shaderSource(name);
+// The visibility variant writes a shader storage buffer: GLSL 4.30.
+QByteArray fragmentSource(const QString& name, const QByteArray& defines, bool storage) {
+    return QByteArray(storage ? "#version 430 core\n" : "#version 330 core\n") + defines + shaderSource(QStringLiteral("volume_common.glsl")) +
+           shaderSource(name);
 }
 
 }  // namespace
@@ -130,8 +134,14 @@ QByteArray fragmentSource(const QString& name, const QByteArray& defines) {
 GlVolumeRenderer::GlVolumeRenderer() = default;
 
 QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting,
-                                                int blend, bool illumination) {
+                                                int blend, bool illumination, bool visibility) {
     const int classification = std::max(m_classification, 0);
+    if (visibility) {
+        // Opacity only: shading changes colours, and visibility is measured for compositing.
+        backend = Backend::RayCast;
+        shading = counting = illumination = false;
+        blend = 0;
+    }
     if (classification != kTable1D || backend == Backend::Slicer) blend = 0;
     if (classification != kTable1D) preIntegration = 0;
     if (classification != kTable1D && classification != kTable2D) skipping = false;
@@ -140,8 +150,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     normals = normals && shading && classification != kVoxelColours;
     illumination = illumination && shading;
     const bool paired = classification == kTable2D && m_attrPaired;
-    const int key = (illumination ? 10000000 : 0) + blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) +
-                    classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    const int key = (visibility ? 100000000 : 0) + (illumination ? 10000000 : 0) + blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) +
+                    (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
@@ -151,12 +161,12 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
                                QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
                                "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") +
                                "\n#define BLEND " + QByteArray::number(blend) + "\n#define ILLUMINATION " + QByteArray(illumination ? "1" : "0") +
-                               "\n";
+                               "\n#define VISIBILITY " + QByteArray(visibility ? "1" : "0") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
     if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(vertex)) ||
-        !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(fragment, defines)) || !p->link()) {
+        !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fragmentSource(fragment, defines, visibility)) || !p->link()) {
         m_shaderError = fragment + QStringLiteral(": ") + p->log();
         qWarning("%s", qPrintable(m_shaderError));
         m_programs.erase(key);
@@ -210,6 +220,9 @@ void GlVolumeRenderer::release() {
     glDeleteVertexArrays(1, &m_emptyVao);
     glDeleteVertexArrays(1, &m_sliceVao);
     glDeleteBuffers(1, &m_sliceVbo);
+    if (m_visibilityBuffer) glDeleteBuffers(1, &m_visibilityBuffer);
+    m_visibilityBuffer = 0;
+    m_visibilitySupported.reset();
     m_textureBytes.clear();
     m_programs.clear();
     m_ready = false;
@@ -761,6 +774,53 @@ int GlVolumeRenderer::draw(QSize pixels, const ViewState& view, const RenderSett
     return slices;
 }
 
+bool GlVolumeRenderer::supportsVisibility() {
+    if (!m_visibilitySupported) {
+        const QOpenGLContext* context = QOpenGLContext::currentContext();
+        const bool storage = context &&
+                             (context->format().version() >= qMakePair(4, 3) || (context->hasExtension("GL_ARB_shader_storage_buffer_object") &&
+                                                                                 context->hasExtension("GL_ARB_shader_atomic_counters")));
+        // The variant must also compile: a driver that reports 4.3 and fails is treated as without.
+        m_visibilitySupported = storage && program(Backend::RayCast, 0, false, false, false, false, 0, false, true) != nullptr;
+    }
+    return *m_visibilitySupported;
+}
+
+VisibilityHistogram GlVolumeRenderer::measureVisibility(QSize pixels, const ViewState& view, const RenderSettings& s) {
+    if (!canDraw() || !m_litClassification || !m_litVolume || !supportsVisibility()) return {};
+    VisibilityHistogram histogram = visibilityBinning(*m_litVolume, *m_litClassification);
+    if (histogram.isEmpty()) return {};
+    pixels = QSize(std::max(1, pixels.width()), std::max(1, pixels.height()));
+    const std::size_t bins = histogram.bins.size();
+    // Fixed point: all the pixels' opacity together fits 31 bits (and a sample of 1e-4 opacity
+    // still counts hundreds of units at 512 x 512).
+    const float units = float(std::min(double(1u << 31) / double(pixels.width()) / double(pixels.height()), double(1 << 24)));
+    const std::vector<GLuint> zero(bins + 1, 0u);
+    if (!m_visibilityBuffer) glGenBuffers(1, &m_visibilityBuffer);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, m_visibilityBuffer);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(zero.size() * sizeof(GLuint)), zero.data(), GL_DYNAMIC_READ);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, m_visibilityBuffer);
+    GLint target = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    bindScratch(pixels);
+    glViewport(0, 0, pixels.width(), pixels.height());
+    glClear(GL_COLOR_BUFFER_BIT);
+    const VisibilityPass pass{histogram.width, histogram.height, units};
+    drawRays(pixels, view, s, std::clamp(s.stepVoxels, 0.05f, 16.f), &pass);
+    QOpenGLContext::currentContext()->extraFunctions()->glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<GLuint> counts(bins + 1, 0u);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(counts.size() * sizeof(GLuint)), counts.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    for (std::size_t i = 0; i < bins; ++i) histogram.bins[i] = double(counts[i]) / double(units);
+    histogram.accumulatedAlpha = double(counts[bins]) / double(units);
+    histogram.pixels = pixels;
+    return histogram;
+}
+
 void GlVolumeRenderer::bindScratch(QSize pixels) {
     if (m_accumSize != pixels) {
         if (!m_accumFbo) glGenFramebuffers(1, &m_accumFbo);
@@ -850,23 +910,24 @@ void GlVolumeRenderer::setIlluminationUniforms(QOpenGLShaderProgram& program, co
     program.setUniformValue("shadowOffset", m_illumLight ? *m_illumLight * m_illumOffsets.second * mmToTexture : QVector3D());
 }
 
-void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step) {
+void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const RenderSettings& s, float step, const VisibilityPass* tally) {
     const float aspect = float(pixels.width()) / float(std::max(1, pixels.height()));
     const QMatrix4x4 inv = (view.camera.projectionMatrix(m_radius, aspect) * view.camera.viewMatrix(m_radius)).inverted();
     // A projection reads the plain table (one value, not a path: no step correction), without
-    // skipping, pre-integration or shading.
-    const int blend = m_classification == kTable1D ? int(s.blend) : 0;
+    // skipping, pre-integration or shading. Visibility is measured for compositing.
+    const int blend = m_classification == kTable1D && !tally ? int(s.blend) : 0;
     const bool skipping = !blend && s.emptySpaceSkipping && (m_classification == kTable1D || (m_classification == kTable2D && m_attrBlocks)) &&
                           m_blocks;
     const int pre = m_classification == kTable1D && !blend ? int(s.preIntegration) : 0;
-    const bool shading = s.shading && !blend;
+    const bool shading = s.shading && !blend && !tally;
     // Uploads first: they use the active texture unit, which binding then sets per unit.
     if (skipping) updateOccupancy();
     if (pre == 2) ensureFullTable(step);
     if (m_classification == kTable1D && !blend) ensureCorrectedTable(step);
     const bool normals = shading && m_classification != kVoxelColours && ensureNormals();
     const bool illumination = shading && ensureIllumination(view, s);
-    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples, blend, illumination);
+    QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples && !tally, blend, illumination,
+                                            tally != nullptr);
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
@@ -878,6 +939,12 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     setViewUniforms(program, view, s);
     if (illumination) setIlluminationUniforms(program, s);
     program.setUniformValue("jitter", s.jitter);
+    if (tally) {
+        glUniform2i(program.uniformLocation("visBinCount"), tally->width, tally->height);
+        program.setUniformValue("visUnits", tally->units);
+        program.setUniformValue("visValueScale", m_valueScale);
+        program.setUniformValue("visValueOffset", m_valueOffset);
+    }
     if (blend == int(BlendMode::Maximum) || blend == int(BlendMode::Minimum)) program.setUniformValue("projectionStart", projectionStart(s.blend));
     if (m_blocks) {
         const auto& b = m_blocks->blocks();

@@ -109,6 +109,16 @@ public:
     // 0 (ray caster).
     int draw(QSize pixels, const ViewState& view, const RenderSettings& settings);
 
+    // Visibility histograms (Visibility.h) need shader storage buffers and atomics (OpenGL 4.3 or
+    // the ARB extension); without them callers measure with the CPU reference (measureVisibility).
+    bool supportsVisibility();
+    // The visibility histogram of the uploaded classification for the view: the ray caster's rays
+    // at `pixels` (whichever back-end draws the view; unshaded, since shading changes colour and not
+    // opacity), cast into the scratch target, each sample's visibility added to its bin by atomics.
+    // Binned as the CPU reference bins (visibilityBinning). The bound framebuffer and viewport are
+    // kept. Empty when it cannot be measured.
+    VisibilityHistogram measureVisibility(QSize pixels, const ViewState& view, const RenderSettings& settings);
+
     // The memory the renderer holds for the uploaded volume and TF: each texture (device memory
     // on a GPU, process memory under a software rasteriser) and its own CPU copies, in bytes.
     struct MemoryUse {
@@ -158,7 +168,12 @@ private:
     // The half-float scratch target (created or resized to `pixels`), bound for drawing.
     void bindScratch(QSize pixels);
     int drawSlices(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
-    void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels);
+    // The histogram a ray-cast pass fills: its bins and its fixed-point units per unit of opacity.
+    struct VisibilityPass {
+        int width = 0, height = 0;
+        float units = 0.f;
+    };
+    void drawRays(QSize pixels, const ViewState& view, const RenderSettings& settings, float stepVoxels, const VisibilityPass* tally = nullptr);
     // The clipping planes, the cropping box and the light kit for the view's camera, as the
     // shaders name them.
     void setViewUniforms(QOpenGLShaderProgram& program, const ViewState& view, const RenderSettings& settings) const;
@@ -173,7 +188,7 @@ private:
     // Shader variants by back-end, classification, pre-integration, shading and skipping,
     // compiled on first use (see volume_common.glsl).
     QOpenGLShaderProgram* program(Backend backend, int preIntegration, bool shading, bool skipping, bool normals, bool counting = false,
-                                  int blend = 0, bool illumination = false);
+                                  int blend = 0, bool illumination = false, bool visibility = false);
     std::map<int, std::unique_ptr<QOpenGLShaderProgram>> m_programs;
     QString m_shaderError;
     GLuint m_emptyVao = 0, m_sliceVao = 0, m_sliceVbo = 0;
@@ -249,6 +264,8 @@ private:
     std::optional<QVector3D> m_illumLight;
     std::pair<float, float> m_illumOffsets{0.f, 0.f};  // IlluminationVolume's occlusion and shadow offsets, mm
     GLuint m_illumTex = 0;
+    GLuint m_visibilityBuffer = 0;  // the visibility pass's bins (a shader storage buffer)
+    std::optional<bool> m_visibilitySupported;
 };
 
 }  // namespace tfd::gl

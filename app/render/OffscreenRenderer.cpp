@@ -69,6 +69,13 @@ QImage OffscreenRenderer::render(const Volume& volume, const Classification& cla
     return result;
 }
 
+VisibilityHistogram OffscreenRenderer::measureVisibility(QSize size, const ViewState& view, const RenderSettings& settings) {
+    if (!begin(size)) return {};
+    VisibilityHistogram histogram = m_renderer.measureVisibility(size, view, settings);
+    end();
+    return histogram;
+}
+
 QImage OffscreenRenderer::render(QSize size, const ViewState& view, const RenderSettings& settings) {
     if (!begin(size)) return {};
     m_renderer.draw(size, view, settings);

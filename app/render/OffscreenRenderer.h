@@ -37,6 +37,9 @@ public:
     // benchmarks comparing against the CPU reference). A classification the renderer cannot
     // draw gives the background, and its reason is renderer().drawError().
     QImage render(const Volume& volume, const Classification& classification, const ViewState& view, const RenderSettings& settings, QSize size);
+    // The visibility histogram of the uploaded volume and classification (GlVolumeRenderer::
+    // measureVisibility) at `size`: the CLI's and the benchmarks'. Empty without GL 4.3.
+    VisibilityHistogram measureVisibility(QSize size, const ViewState& view, const RenderSettings& settings);
     QString description() const { return m_description; }
 
 private:

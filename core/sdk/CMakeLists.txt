@@ -14,6 +14,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HistoryTree.h
   include/tfd/InteractionState.h
   include/tfd/JobRunner.h
+  include/tfd/Occlusion.h
   include/tfd/PluginInterface.h
   include/tfd/Presets.h
   include/tfd/SDK.h
@@ -22,6 +23,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/TransferFunction.h
   include/tfd/TransferFunction1D.h
   include/tfd/ViewState.h
+  include/tfd/Visibility.h
   include/tfd/Volume.h)
 tfd_core_library(tfcore
   PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
@@ -48,14 +50,17 @@ tfd_core_library(tfcore
     src/formats/SlicerVolumeProperty.cpp
     # Derived data and the derivatives every designer reads.
     src/derived/DerivedData.cpp
-    src/derived/Derivatives.cpp)
+    src/derived/Derivatives.cpp
+    src/derived/Occlusion.cpp
+    # Visibility histograms (what the renderers measure and the designers read).
+    src/visibility/Visibility.cpp)
 # Helpers the bundled code shares but the SDK does not promise (not installed): the loop splitter
 # and its AVX dispatch macros (Parallel.h), and translation across lupdate contexts (Translate.h).
 target_sources(tfcore PRIVATE internal/tfd/Parallel.h internal/tfd/Translate.h)
 target_include_directories(tfcore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>")
 add_library(TFDesigner::core ALIAS tfcore)
 set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
-tfd_optimise_always(src/derived/Derivatives.cpp src/model/Classification.cpp)
+tfd_optimise_always(src/derived/Derivatives.cpp src/derived/Occlusion.cpp src/model/Classification.cpp)
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE Threads::Threads)
 # The colour-map presets (ColourMaps.h), taken from ParaView by scripts/make-colourmaps.py.
 qt_add_resources(tfcore tfd_colourmaps PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

@@ -61,6 +61,11 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     auto* log = new QCheckBox(tr("Log histogram"), this);
     log->setChecked(true);
     connect(log, &QCheckBox::toggled, m_plot, &TransferFunctionPlot::setLogHistogram);
+    auto* visibility = new QCheckBox(tr("Visibility"), this);
+    visibility->setObjectName(QStringLiteral("showVisibility"));
+    visibility->setChecked(true);
+    visibility->setToolTip(tr("Show what each value adds to the 3D view (its visibility histogram, orange)"));
+    connect(visibility, &QCheckBox::toggled, m_plot, &TransferFunctionPlot::setShowVisibility);
     auto* fitData = new QToolButton(this);
     fitData->setText(tr("Fit data"));
     fitData->setToolTip(tr("Zoom to the values that hold 99.8% of the voxels"));
@@ -97,12 +102,22 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     auto* scale = new QToolButton(this);
     scale->setText(tr("Scale"));
     connect(scale, &QToolButton::clicked, this, [this] { m_plot->scaleInterval(float(m_scale->value())); });
-    for (QWidget* w : {static_cast<QWidget*>(paint), static_cast<QWidget*>(scale), static_cast<QWidget*>(m_scale)}) w->setEnabled(false);
-    connect(m_plot, &TransferFunctionPlot::selectionChanged, this, [this, paint, scale] {
+    auto* makeVisible = new QToolButton(this);
+    makeVisible->setObjectName(QStringLiteral("makeIntervalVisible"));
+    makeVisible->setText(tr("Make visible"));
+    makeVisible->setToolTip(tr("Lower what hides the selected interval in the 3D view (the Visibility designer)"));
+    connect(makeVisible, &QToolButton::clicked, this, [this, interaction] {
+        if (const auto i = m_plot->interval(); i && interaction) interaction->requestMakeVisible({i->lo, i->hi});
+    });
+    for (QWidget* w :
+         {static_cast<QWidget*>(paint), static_cast<QWidget*>(scale), static_cast<QWidget*>(m_scale), static_cast<QWidget*>(makeVisible)})
+        w->setEnabled(false);
+    connect(m_plot, &TransferFunctionPlot::selectionChanged, this, [this, paint, scale, makeVisible, interaction] {
         const bool has = m_plot->interval().has_value();
         paint->setEnabled(has);
         scale->setEnabled(has);
         m_scale->setEnabled(has);
+        makeVisible->setEnabled(has && interaction);
     });
 
     m_presets->setObjectName(QStringLiteral("presetCombo"));
@@ -118,6 +133,7 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     tools->addWidget(draw);
     tools->addSpacing(8);
     tools->addWidget(log);
+    tools->addWidget(visibility);
     tools->addWidget(fitData);
     tools->addWidget(fitWindow);
     tools->addSpacing(8);
@@ -125,6 +141,7 @@ ManualEditorPanel::ManualEditorPanel(Document* document, InteractionState* inter
     tools->addWidget(paint);
     tools->addWidget(m_scale);
     tools->addWidget(scale);
+    tools->addWidget(makeVisible);
     tools->addStretch();
     tools->addWidget(m_presets);
     layout->addLayout(tools);

@@ -46,6 +46,8 @@ TransferFunctionPlot::TransferFunctionPlot(Document* document, InteractionState*
     });
     if (m_interaction) {
         connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
+        connect(m_interaction, &InteractionState::viewVisibilityChanged, this, qOverload<>(&QWidget::update));
+        connect(m_interaction, &InteractionState::rayVisibilityChanged, this, qOverload<>(&QWidget::update));
         // The dual-domain click: raise the opacity at the probed value.
         connect(m_interaction, &InteractionState::probeClicked, this, [this](const ProbeSample& s) {
             if (tf()) commit(manual::raiseOpacityAt(*tf(), s.value, 0.15f), tr("Raise opacity at probed value"));
@@ -106,8 +108,24 @@ void TransferFunctionPlot::fitToData() {
 void TransferFunctionPlot::setInterval(std::optional<Interval> interval) {
     if (interval && interval->hi < interval->lo) std::swap(interval->lo, interval->hi);
     m_interval = interval;
+    if (m_interaction)
+        m_interaction->setSelectedRange(interval && interval->hi > interval->lo ? std::optional<ValueRange>(ValueRange{interval->lo, interval->hi})
+                                                                                : std::nullopt);
     update();
     emit selectionChanged();
+}
+
+void TransferFunctionPlot::setShowVisibility(bool on) {
+    m_showVisibility = on;
+    update();
+}
+
+std::optional<double> TransferFunctionPlot::visibilityShareAt(double value) const {
+    const auto histogram = m_interaction ? m_interaction->viewVisibility() : nullptr;
+    if (!histogram || histogram->isEmpty() || histogram->isTwoDimensional()) return std::nullopt;
+    const double total = histogram->total();
+    if (total <= 0.0) return 0.0;
+    return histogram->bins[std::size_t(histogram->xBin(value))] / total;
 }
 
 void TransferFunctionPlot::commit(TransferFunction1D edited, const QString& text, EditPhase phase) {
@@ -204,6 +222,36 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
             p.fillRect(QRectF(r.left() + x, r.bottom() - h, 1.0, h), QColor(70, 74, 84));
         }
     }
+    // Visibility: the view's (orange area) and one pixel's ray (green bars), each scaled to its
+    // own largest bin, over the data histogram and under the TF.
+    auto drawVisibility = [&](const VisibilityHistogram& h, const QColor& fill, const QColor& line, bool bars) {
+        const std::vector<double> profile = h.profile();
+        const double top = *std::max_element(profile.begin(), profile.end());
+        if (top <= 0.0) return;
+        QPainterPath area;
+        area.moveTo(r.left(), r.bottom());
+        for (int x = 0; x < columns; ++x) {
+            const double v0 = valueAt(r.left() + x), v1 = valueAt(r.left() + x + 1);
+            double peak = 0.0;
+            if (v1 >= h.x.min && v0 <= h.x.max)
+                for (int b = h.xBin(v0); b <= h.xBin(v1); ++b) peak = std::max(peak, profile[std::size_t(b)]);
+            const double y = r.bottom() - 0.9 * peak / top * r.height();
+            if (bars && peak > 0.0) p.fillRect(QRectF(r.left() + x, y, 1.0, r.bottom() - y), fill);
+            area.lineTo(r.left() + x + 0.5, y);
+        }
+        area.lineTo(r.right(), r.bottom());
+        if (!bars) {
+            p.setPen(QPen(line, 1.2));
+            p.setBrush(fill);
+            p.drawPath(area);
+            p.setBrush(Qt::NoBrush);
+        }
+    };
+    const auto viewVisibility = m_interaction && m_showVisibility ? m_interaction->viewVisibility() : nullptr;
+    if (viewVisibility && !viewVisibility->isTwoDimensional() && !viewVisibility->isEmpty())
+        drawVisibility(*viewVisibility, QColor(255, 150, 40, 70), QColor(255, 160, 60, 200), false);
+    const auto ray = m_interaction ? m_interaction->rayVisibility() : nullptr;
+    if (ray && !ray->isTwoDimensional() && !ray->isEmpty()) drawVisibility(*ray, QColor(90, 230, 120, 170), QColor(90, 230, 120), true);
     // The interval of influence.
     if (m_interval) {
         const double x0 = toScreen(m_interval->lo, 0).x(), x1 = toScreen(m_interval->hi, 0).x();
@@ -267,6 +315,13 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(r.left() + 4, r.top() + 2, 200, 16), Qt::AlignLeft, QString::number(m_view.min, 'f', 1));
     p.drawText(QRectF(r.right() - 204, r.top() + 2, 200, 16), Qt::AlignRight, QString::number(m_view.max, 'f', 1));
     p.drawText(QRectF(r.left(), r.top() + 2, r.width(), 16), Qt::AlignHCenter, m_mode == Mode::Draw ? tr("Draw") : tr("Points"));
+    if (viewVisibility || ray) {
+        QStringList legend;
+        if (viewVisibility) legend << tr("orange: visibility in the view");
+        if (ray) legend << tr("green: this pixel's ray");
+        p.setPen(QColor(255, 190, 120));
+        p.drawText(QRectF(r.left() + 4, r.top() + 18, r.width() - 8, 16), Qt::AlignLeft, legend.join(QStringLiteral(" · ")));
+    }
 }
 
 int TransferFunctionPlot::pointNear(const QPointF& pos) const {
@@ -337,8 +392,10 @@ void TransferFunctionPlot::mouseMoveEvent(QMouseEvent* event) {
     const QString unit = m_doc->volume() && m_doc->volume()->modality == QLatin1String("CT") ? tr(" HU") : QString();
     m_hover = pos;
     update();
-    emit hoverChanged(
-        tr("value %1%2, opacity %3 (TF %4)").arg(value, 0, 'f', 1).arg(unit).arg(opacity, 0, 'f', 2).arg(double(tf()->evaluate(value).a), 0, 'f', 2));
+    QString hover =
+        tr("value %1%2, opacity %3 (TF %4)").arg(value, 0, 'f', 1).arg(unit).arg(opacity, 0, 'f', 2).arg(double(tf()->evaluate(value).a), 0, 'f', 2);
+    if (const auto share = visibilityShareAt(value)) hover += tr(", visibility %1 % of the view in this bin").arg(100.0 * *share, 0, 'f', 2);
+    emit hoverChanged(hover);
     switch (m_drag) {
         case Drag::None: return;
         case Drag::Pan: {

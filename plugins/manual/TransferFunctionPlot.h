@@ -6,7 +6,11 @@
 //   Draw:   left-drag draws the opacity curve through the dragged positions (thesis 4.3.5).
 // In both, right-drag on empty plot selects an interval of influence (painted, scaled by keys);
 // the wheel zooms about the cursor (the value under it stays put); middle or Alt+left drag pans.
-// The probed voxel's value (the renderer's clipping plane) is marked with a white square.
+// The probed voxel's value (the renderer's clipping plane) is marked with a white square. Over the
+// data histogram, in orange, the view's visibility histogram (what each value adds to the image,
+// measured after each full frame), with a toggle; in green, the visibility along one pixel's ray
+// after "What is this?" (Alt+click on the 3D view). The selected interval is the interaction
+// state's selected range, which "Make visible" acts on.
 // Every change is one undoable command; a drag is one command.
 
 #include "TfEdits.h"
@@ -36,6 +40,10 @@ public:
     void setMode(Mode mode);
     bool logHistogram() const { return m_logHistogram; }
     void setLogHistogram(bool on);
+    bool showsVisibility() const { return m_showVisibility; }
+    void setShowVisibility(bool on);
+    // The share of the view's visibility in the histogram bin of `value` (nullopt: none measured).
+    std::optional<double> visibilityShareAt(double value) const;
 
     // The visible value window.
     ValueRange viewRange() const { return m_view; }
@@ -90,6 +98,7 @@ private:
     int m_histogramField = 0;
     Mode m_mode = Mode::Points;
     bool m_logHistogram = true;
+    bool m_showVisibility = true;
     ValueRange m_view{0.0, 1.0};
     std::vector<std::uint64_t> m_counts;  // histogram over m_histogramRange
     ValueRange m_histogramRange;

@@ -40,9 +40,43 @@ uniform float blockTableScale, blockTableOffset;
 uniform float projectionStart;
 #endif
 
-// The classified sample c at tc shaded and composited behind acc, when `take` holds.
-void composite(vec4 c, vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float counted) {
+#if VISIBILITY
+// The visibility histogram (core/sdk Visibility.h; the CPU reference's measureVisibility): each
+// sample's visibility, (1 - A) * alpha, added to the bin of the quantity the classification reads,
+// in fixed point (visUnits per unit of opacity, at most 2^31 over all the pixels, so no bin and
+// not the total can overflow). The last entry sums the pixels' accumulated opacity.
+layout(std430, binding = 0) buffer VisibilityBins { uint visBins[]; };
+uniform ivec2 visBinCount;
+uniform float visUnits;
+uniform float visValueScale;   // texel -> fraction of the value axis (classifications without a table axis)
+uniform float visValueOffset;
+
+void tally(float weight, vec3 tc, float u) {
+#if CLASSIFICATION == 0
+    vec2 f = vec2(u, 0.0);  // the table coordinate: the entry's place in the table's range
+#elif CLASSIFICATION == 4
+#if PAIRED
+    vec2 q = textureLod(attrTex, tc, 0.0).rg;
+#else
+    vec2 q = vec2(textureLod(volumeTex, tc, 0.0).r, textureLod(attrTex, tc, 0.0).r);
+#endif
+    vec2 f = clamp(q * table2Scale + table2Offset, table2HalfTexel, 1.0 - table2HalfTexel);
+#else
+    vec2 f = vec2(textureLod(volumeTex, tc, 0.0).r * visValueScale + visValueOffset, 0.0);
+#endif
+    ivec2 b = clamp(ivec2(f * vec2(visBinCount)), ivec2(0), visBinCount - 1);
+    uint units = uint(weight * visUnits + 0.5);
+    if (units > 0u) atomicAdd(visBins[b.y * visBinCount.x + b.x], units);
+}
+#endif
+
+// The classified sample c at tc (table coordinate u) shaded and composited behind acc, when
+// `take` holds.
+void composite(vec4 c, vec3 tc, float u, bool take, vec3 dir, inout vec4 acc, inout float counted) {
     counted += take ? 1.0 : 0.0;
+#if VISIBILITY
+    if (take && c.a > 0.0) tally((1.0 - acc.a) * c.a, tc, u);
+#endif
 #if SHADING
     if (c.a > 0.0) c = shade(c, tc, -dir);
 #endif
@@ -57,7 +91,7 @@ void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inou
 #else
     float u = 0.0;
 #endif
-    composite(classifySegment(tc, u, front, alphaExponent), tc, take, dir, acc, counted);
+    composite(classifySegment(tc, u, front, alphaExponent), tc, u, take, dir, acc, counted);
     front = u;
 }
 
@@ -215,7 +249,7 @@ void main() {
     if (kBegin < kEnd) {
         vec3 tc = tcBase + kBegin * tcStep;
         front = tableCoordAt(tc);
-        composite(classifyValue(front, alphaExponent), tc, true, dir, acc, counted);
+        composite(classifyValue(front, alphaExponent), tc, front, true, dir, acc, counted);
         kBegin += 1.0;
     }
 #endif
@@ -261,6 +295,10 @@ void main() {
         k = min(k + 2.0, segEnd - 1.0);  // the next iteration starts at the run's end at the latest
         if (acc.a >= 0.995) break;
     }
+#if VISIBILITY
+    uint pixelUnits = uint(acc.a * visUnits + 0.5);
+    if (pixelUnits > 0u) atomicAdd(visBins[visBinCount.x * visBinCount.y], pixelUnits);
+#endif
 #if COUNT_SAMPLES
     fragColor = vec4(floor(counted / 256.0) / 255.0, mod(counted, 256.0) / 255.0, 0.0, 1.0);
 #else

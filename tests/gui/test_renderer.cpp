@@ -342,6 +342,87 @@ private slots:
         }
     }
 
+    // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on
+    // the sample and ch2, for a 1D table (full pre-integration, the view's default), a 2D table and
+    // per-voxel colours. Each sums to its own image's accumulated opacity, the GL total is the CPU's
+    // within 1 %, and the bins agree (L1 distance of the shares).
+    void visibilityAgreesWithTheCpuReference_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<QString>("kind");
+        for (const char* volume : {"sample", "ch2"})
+            for (const char* kind : {"1D", "2D", "voxel colours"})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(volume, kind))) << volume << kind;
+    }
+
+    void visibilityAgreesWithTheCpuReference() {
+        QFETCH(QString, volume);
+        QFETCH(QString, kind);
+        const auto& v = volume == QLatin1String("sample") ? m_sample : m_ch2;
+        if (!v) QSKIP("ch2 is not installed");
+        std::optional<Classification> c;
+        gl::RenderSettings s;
+        if (kind == QLatin1String("1D")) {
+            c = TransferFunction1D::defaultFor(v->primary(), v->modality).classification({*v, nullptr});
+        } else if (kind == QLatin1String("2D")) {
+            s.preIntegration = PreIntegrationMode::Post;
+            const auto g = derived::computeDerivatives(*v, 0, 0.5, false).gradient;
+            Table2D t;
+            t.width = 64;
+            t.height = 32;
+            t.x.range = v->primary().range();
+            t.y.derived = g;
+            t.y.range = {0.0, g->range().max * 0.6};
+            for (int j = 0; j < t.height; ++j)
+                for (int i = 0; i < t.width; ++i) t.table.push_back(Rgba{0.8f, 0.4f, 0.3f, i > 24 && j > 6 ? 0.05f + 0.3f * float(j) / 31.f : 0.f});
+            c = Classification(t);
+        } else {
+            s.preIntegration = PreIntegrationMode::Post;
+            VoxelColours colours;
+            auto rgba = std::make_shared<std::vector<std::array<std::uint8_t, 4>>>(v->voxelCount());
+            for (std::size_t i = 0; i < rgba->size(); ++i) {
+                const double value = (v->primary().value(i) - v->primary().range().min) / v->primary().range().span();
+                (*rgba)[i] = {200, 90, 60, std::uint8_t(value > 0.45 ? 40 : 0)};
+            }
+            colours.rgba = rgba;
+            c = Classification(colours);
+        }
+        ViewState view;
+        view.camera.zoom = 1.4f;
+        view.camera.azimuth = 30.f;
+        const QSize size(128, 128);
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(*v);
+        m_gl.renderer().uploadClassification(*v, *c);
+        m_gl.end();
+        const VisibilityHistogram gl = m_gl.measureVisibility(size, view, s);
+        if (gl.isEmpty()) QSKIP("this OpenGL has no shader storage buffers (4.3)");
+        const VisibilityHistogram cpu = measureVisibility(*v, *c, view, gl::referenceOptions(s, size));
+        QCOMPARE(gl.bins.size(), cpu.bins.size());
+        QCOMPARE(gl.pixels, size);
+        QVERIFY(cpu.accumulatedAlpha > 0.05 * size.width() * size.height());  // something to see
+        const double glTotal = gl.total(), cpuTotal = cpu.total();
+        // The bins: the L1 distance of the shares (reported), and the largest gap between the two
+        // cumulative shares along x (bounded): GL filters a field's own 8-bit texels (ch2) in 8-bit
+        // fixed point, which moves samples into neighbouring bins (measured on llvmpipe, ch2: L1
+        // 0.03 and gap 0.010 for the 1D table; 0.08 and 0.031 for per-voxel colours, whose sharp
+        // threshold gathers samples where the rounding moves them; the sample: below 0.001) but
+        // not along the axis: a mapping off by a tenth of the range gives gaps above 0.3.
+        const std::vector<double> pg = gl.profile(), pc = cpu.profile();
+        double l1 = 0.0, ks = 0.0, cg = 0.0, cc = 0.0;
+        for (std::size_t i = 0; i < gl.bins.size(); ++i) l1 += std::abs(gl.bins[i] / glTotal - cpu.bins[i] / cpuTotal);
+        for (std::size_t i = 0; i < pg.size(); ++i) {
+            cg += pg[i] / glTotal;
+            cc += pc[i] / cpuTotal;
+            ks = std::max(ks, std::abs(cg - cc));
+        }
+        qInfo("visibility: GL total %.2f (its pixels' opacity %.2f), CPU %.2f (%.2f); shares L1 %.4f, cumulative gap %.4f", glTotal,
+              gl.accumulatedAlpha, cpuTotal, cpu.accumulatedAlpha, l1, ks);
+        QVERIFY(std::abs(cpuTotal - cpu.accumulatedAlpha) <= 1e-6 * cpu.accumulatedAlpha);
+        QVERIFY(std::abs(glTotal - gl.accumulatedAlpha) <= 0.01 * gl.accumulatedAlpha);
+        QVERIFY2(std::abs(glTotal - cpuTotal) <= 0.01 * cpuTotal, qPrintable(QStringLiteral("GL %1 CPU %2").arg(glTotal).arg(cpuTotal)));
+        QVERIFY2(ks <= 0.04, qPrintable(QStringLiteral("L1 %1, cumulative gap %2").arg(l1).arg(ks)));
+    }
+
     void aClassificationThatDoesNotFitIsRefusedWithTheReason() {
         Table2D t;  // a 2D table whose table is missing
         t.width = t.height = 8;

@@ -128,6 +128,12 @@ int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>
         });
 }
 
+VisibilityEvaluator HostContext::visibilityEvaluator(const VisibilityOptions& options) {
+    ViewState view = m_doc.viewState();
+    if (options.camera) view.camera = *options.camera;
+    return makeVisibilityEvaluator(m_doc.volume(), &m_doc.derived(), view, options.size);
+}
+
 QImage HostContext::snapshot(QSize size) {
     if (m_snapshot) return m_snapshot(size);
     if (!m_doc.volume()) return {};

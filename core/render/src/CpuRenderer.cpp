@@ -151,47 +151,69 @@ std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
 
 namespace {
 
+// What a frame measures besides its image: the visibility histogram (Visibility.h), one partial
+// histogram per worker, and optionally only one pixel's ray (a probe of what makes that pixel).
+struct RayTally {
+    VisibilityHistogram* histogram = nullptr;
+    std::optional<QPoint> pixel;
+    std::vector<VisibilityHistogram> perWorker;
+};
+
 // One ray per pixel of the image (eye ray through the pixel centre, in the centred physical
-// frame), on all cores a row at a time: `pixel(pNear, dir)` gives its colour. Rows a cancelled
-// render never reaches show the background.
+// frame), on all cores a row at a time: `pixel(pNear, dir, worker)` gives its colour. Rows a
+// cancelled render never reaches show the background. With a tally for one pixel, only its ray.
 template <class Pixel>
-QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Pixel&& pixel) {
+QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Pixel&& pixel,
+                  RayTally* tally = nullptr) {
     const int w = std::max(1, options.size.width()), h = std::max(1, options.size.height());
     QImage image(w, h, QImage::Format_RGB32);
     image.fill(options.background);
     const VolumeFrame frame(volume);
     const QMatrix4x4 viewM = view.camera.viewMatrix(frame.radius);
     const QMatrix4x4 inv = (view.camera.projectionMatrix(frame.radius, float(w) / float(h)) * viewM).inverted();
-    std::atomic<int> nextRow{0};
-    auto worker = [&] {
-        for (int y; (y = nextRow.fetch_add(1)) < h;) {
-            if (control && control->isCancelled()) return;
-            auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
-            for (int x = 0; x < w; ++x) {
-                const float ndcX = (2.f * (float(x) + 0.5f) / float(w)) - 1.f;
-                const float ndcY = 1.f - (2.f * (float(y) + 0.5f) / float(h));
-                const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f));
-                const QVector3D pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
-                line[x] = pixel(pNear, (pFar - pNear).normalized());
-            }
-        }
+    auto cast = [&](int x, int y, int worker) {
+        const float ndcX = (2.f * (float(x) + 0.5f) / float(w)) - 1.f;
+        const float ndcY = 1.f - (2.f * (float(y) + 0.5f) / float(h));
+        const QVector3D pNear = inv.map(QVector3D(ndcX, ndcY, -1.f));
+        const QVector3D pFar = inv.map(QVector3D(ndcX, ndcY, 1.f));
+        return pixel(pNear, (pFar - pNear).normalized(), worker);
     };
     const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& th : pool) th.join();
+    if (tally && tally->histogram) tally->perWorker.assign(std::size_t(threads), *tally->histogram);
+    if (tally && tally->pixel) {
+        const QPoint at = *tally->pixel;
+        if (at.x() >= 0 && at.y() >= 0 && at.x() < w && at.y() < h) reinterpret_cast<QRgb*>(image.scanLine(at.y()))[at.x()] = cast(at.x(), at.y(), 0);
+    } else {
+        std::atomic<int> nextRow{0};
+        auto worker = [&](int index) {
+            for (int y; (y = nextRow.fetch_add(1)) < h;) {
+                if (control && control->isCancelled()) return;
+                auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+                for (int x = 0; x < w; ++x) line[x] = cast(x, y, index);
+            }
+        };
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+        worker(0);
+        for (auto& th : pool) th.join();
+    }
+    if (tally && tally->histogram) {
+        for (const VisibilityHistogram& part : tally->perWorker) tally->histogram->add(part);
+        tally->histogram->pixels = QSize(w, h);
+    }
     return image;
 }
 
 int to8(float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); }
 
 // Casts one ray per pixel through the box and composites front to back what `classify` gives:
-// classify(p, reset) -> false for nothing at p, otherwise sets alpha (already corrected for the
-// step) and colour. `reset` is true at the first sample after a gap (clipping).
+// classify(p, reset, alpha, r, g, b, binX, binY) -> false for nothing at p, otherwise sets alpha
+// (already corrected for the step) and colour, and, when `tally` measures visibility, where the
+// sample falls on the histogram's axes (fractions of each). `reset` is true at the first sample
+// after a gap (clipping).
 template <class Classify, class Normal>
 QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions& options, const JobControl* control, Classify&& classify,
-                Normal&& gradientAt) {
+                Normal&& gradientAt, RayTally* tally = nullptr) {
     const VolumeFrame frame(volume);
     const float step = options.stepVoxels * frame.minSpacing;
     const QColor bg = options.background;
@@ -201,31 +223,42 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
     const Lighting& lighting = options.lighting;
     const std::vector<Lighting::Resolved> lights = lighting.resolve(view.camera.rotationMatrix());
     const Shading shade{lighting, lights, options.illumination.get(), lighting.illumination.occlusionAmount(), lighting.illumination.shadowAmount()};
-    return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
-        float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
-        float t0, t1;
-        if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
-            bool reset = true;
-            for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
-                const QVector3D p = pNear + dir * t;
-                if (cut.removes(p, frame.halfExtent)) {
-                    reset = true;
-                    continue;
+    const bool tallying = tally && tally->histogram;
+    return forEachRay(
+        volume, view, options, control,
+        [&](const QVector3D& pNear, const QVector3D& dir, int worker) {
+            float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
+            VisibilityHistogram* seen = tallying ? &tally->perWorker[std::size_t(worker)] : nullptr;
+            float t0, t1;
+            if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
+                bool reset = true;
+                for (float t = t0 + 0.5f * step; t < t1 && a < 0.995f; t += step) {
+                    const QVector3D p = pNear + dir * t;
+                    if (cut.removes(p, frame.halfExtent)) {
+                        reset = true;
+                        continue;
+                    }
+                    float alpha, cr, cg, cb, binX = 0.f, binY = 0.f;
+                    const bool contributes = classify(p, reset, alpha, cr, cg, cb, binX, binY);
+                    reset = false;
+                    if (!contributes) continue;
+                    if (options.shading) shade(p, gradientAt(p), -dir, cr, cg, cb);
+                    const float weight = (1.f - a) * alpha;
+                    if (seen) {
+                        const int i = std::clamp(int(binX * float(seen->width)), 0, seen->width - 1);
+                        const int j = std::clamp(int(binY * float(seen->height)), 0, seen->height - 1);
+                        seen->bins[std::size_t(j) * std::size_t(seen->width) + std::size_t(i)] += double(weight);
+                    }
+                    r += weight * cr;
+                    g += weight * cg;
+                    b += weight * cb;
+                    a += weight;
                 }
-                float alpha, cr, cg, cb;
-                const bool contributes = classify(p, reset, alpha, cr, cg, cb);
-                reset = false;
-                if (!contributes) continue;
-                if (options.shading) shade(p, gradientAt(p), -dir, cr, cg, cb);
-                const float weight = (1.f - a) * alpha;
-                r += weight * cr;
-                g += weight * cg;
-                b += weight * cb;
-                a += weight;
             }
-        }
-        return qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
-    });
+            if (seen) seen->accumulatedAlpha += double(a);
+            return qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
+        },
+        tally);
 }
 
 // A projection (MIP, MinIP, average) of a 1D table's value along each ray: the highest, lowest or
@@ -241,7 +274,7 @@ QImage projectTable1D(const Volume& volume, const Sampler& sampler, const std::v
     ViewState cut = view;
     cut.crop = view.crop.normalised();
     const BlendMode mode = options.blend;
-    return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir) {
+    return forEachRay(volume, view, options, control, [&](const QVector3D& pNear, const QVector3D& dir, int) {
         float t0, t1;
         float best = mode == BlendMode::Maximum ? -1.f : mode == BlendMode::Minimum ? float(n) : 0.f;
         int taken = 0;
@@ -307,7 +340,8 @@ struct TrilinearCell {
 };
 
 // A 1D table over one field: post-classification, or simplified or full pre-integration.
-QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& view, const RenderOptions& options, const JobControl* control) {
+QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                     RayTally* tally) {
     const AxisTexture axis = AxisTexture::of(volume, t.axis);
     const Sampler sampler = samplerOf(volume, axis.data);
     const std::vector<Rgba>& table = t.table;
@@ -337,9 +371,10 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
     thread_local float previous = -1.f;
     return castRays(
         volume, view, options, control,
-        [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb) {
+        [&](const QVector3D& p, bool reset, float& alpha, float& cr, float& cg, float& cb, float& binX, float&) {
             if (reset) previous = -1.f;
             const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
+            binX = (tc + 0.5f) / float(n);  // the entry's place in the table's range
             if (full.size() > 0 && previous >= 0.f) {
                 // The slab from the previous sample to this one, attenuation inside it included.
                 const Rgba slab = full.lookup(previous, tc);
@@ -378,21 +413,24 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
             cb = c0.b + (c1.b - c0.b) * f;
             return true;
         },
-        [&](const QVector3D& p) { return sampler.gradient(p); });
+        [&](const QVector3D& p) { return sampler.gradient(p); }, tally);
 }
 
 // A 2D table over two per-voxel quantities, post-classified: both sampled trilinearly (as GL
 // samples their R16 textures), the table bilinearly, the opacity corrected for the step.
-QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& view, const RenderOptions& options, const JobControl* control) {
+QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                     RayTally* tally) {
     const AxisTexture xAxis = AxisTexture::of(volume, t.x), yAxis = AxisTexture::of(volume, t.y);
     const Sampler xs = samplerOf(volume, xAxis.data), ys = samplerOf(volume, yAxis.data);
     const TableMapping mx = TableMapping::of(t.x.range, t.width, xAxis.range), my = TableMapping::of(t.y.range, t.height, yAxis.range);
     const float alphaExponent = options.stepVoxels;
     return castRays(
         volume, view, options, control,
-        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb, float& binX, float& binY) {
             const float u = std::clamp(xs.sample(p) * mx.scale + mx.offset, 0.f, float(t.width - 1));
             const float v = std::clamp(ys.sample(p) * my.scale + my.offset, 0.f, float(t.height - 1));
+            binX = (u + 0.5f) / float(t.width);
+            binY = (v + 0.5f) / float(t.height);
             const int i0 = std::min(int(u), t.width - 2), j0 = std::min(int(v), t.height - 2);
             const float fu = u - float(i0), fv = v - float(j0);
             auto mix = [&](const Rgba& a, const Rgba& b, float f) {
@@ -406,13 +444,13 @@ QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& vi
             cb = c.b;
             return true;
         },
-        [&](const QVector3D& p) { return xs.gradient(p); });
+        [&](const QVector3D& p) { return xs.gradient(p); }, tally);
 }
 
 // Per-voxel colours, sampled trilinearly (as GL samples an RGBA8 3D texture); normals from the
 // negated opacity gradient.
 QImage renderVoxelColours(const Volume& volume, const VoxelColours& colours, const ViewState& view, const RenderOptions& options,
-                          const JobControl* control) {
+                          const JobControl* control, RayTally* tally) {
     const VolumeFrame frame(volume);
     const auto& s = volume.spacing();
     const auto& rgba = *colours.rgba;
@@ -421,11 +459,16 @@ QImage renderVoxelColours(const Volume& volume, const VoxelColours& colours, con
         return TrilinearCell(volume, frame, p).mix([&](std::size_t i) { return float(rgba[i][std::size_t(ch)]); }) * (1.f / 255.f);
     };
     const QVector3D sp{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])};
+    // Visibility of per-voxel colours is binned by the primary field's value.
+    const std::optional<Sampler> values = tally && tally->histogram
+                                              ? std::optional<Sampler>(samplerOf(volume, volume.primary().normalised16().data()))
+                                              : std::nullopt;
     return castRays(
         volume, view, options, control,
-        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb, float& binX, float&) {
             const float a0 = channelAt(p, 3);
             if (a0 <= 0.f) return false;
+            if (values) binX = values->sample(p);
             alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
             cr = channelAt(p, 0);
             cg = channelAt(p, 1);
@@ -436,32 +479,34 @@ QImage renderVoxelColours(const Volume& volume, const VoxelColours& colours, con
             return -QVector3D((channelAt(p + QVector3D(sp.x(), 0, 0), 3) - channelAt(p - QVector3D(sp.x(), 0, 0), 3)) / (2 * sp.x()),
                               (channelAt(p + QVector3D(0, sp.y(), 0), 3) - channelAt(p - QVector3D(0, sp.y(), 0), 3)) / (2 * sp.y()),
                               (channelAt(p + QVector3D(0, 0, sp.z()), 3) - channelAt(p - QVector3D(0, 0, sp.z()), 3)) / (2 * sp.z()));
-        });
+        },
+        tally);
 }
 
 // A lookup through per-voxel coordinates, post-classified: the coordinates interpolated
 // trilinearly (as GL samples their RGB16 texture), then looked up; shaded with the field's gradient.
 QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const ViewState& view, const RenderOptions& options,
-                    const JobControl* control) {
+                    const JobControl* control, RayTally* tally) {
     const Sampler sampler = samplerOf(volume, volume.primary().normalised16().data());
     const VolumeFrame frame(volume);
     const std::uint16_t* words = lookup.coordinates->words();
     const float alphaExponent = options.stepVoxels;
     return castRays(
         volume, view, options, control,
-        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb) {
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb, float& binX, float&) {
             const TrilinearCell cell(volume, frame, p);
             float c[3];
             for (int ch = 0; ch < 3; ++ch) c[ch] = cell.mix([&](std::size_t i) { return float(words[i * 3 + std::size_t(ch)]); }) * (1.f / 65535.f);
             const Rgba rgba = lookup.classify(c);
             if (rgba.a <= 0.f) return false;
+            if (tally) binX = sampler.sample(p);  // binned by the field's value
             alpha = 1.f - std::pow(1.f - std::min(rgba.a, 0.9999f), alphaExponent);
             cr = rgba.r;
             cg = rgba.g;
             cb = rgba.b;
             return true;
         },
-        [&](const QVector3D& p) { return sampler.gradient(p); });
+        [&](const QVector3D& p) { return sampler.gradient(p); }, tally);
 }
 
 }  // namespace
@@ -482,26 +527,62 @@ std::shared_ptr<const IlluminationVolume> illuminationFor(const IlluminationGrid
     return std::make_shared<const IlluminationVolume>(IlluminationVolume::make(grid, transmittance, VolumeFrame(volume).halfExtent));
 }
 
-QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
-                    const JobControl* control, QString* error) {
+namespace {
+
+// Every classification's frame, measured by `tally` when given (composited, whatever the blend).
+QImage renderMeasured(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
+                      const JobControl* control, QString* error, RayTally* tally) {
     if (const QString why = classification.validate(volume); !why.isEmpty()) {
         if (error) *error = why;
         return {};
     }
     RenderOptions lit = options;
+    if (tally) lit.blend = BlendMode::Composite;
     // Occlusion and shadows shade composited frames: every frame but a 1D table's projection.
-    const bool composites = options.blend == BlendMode::Composite || !classification.as<Table1D>();
+    const bool composites = lit.blend == BlendMode::Composite || !classification.as<Table1D>();
     if (options.shading && composites && !options.illumination)
         lit.illumination = illuminationFor(volume, classification, view, options.lighting, IlluminationGrid::kFullCells, control);
-    if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, lit, control);
-    if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, lit, control);
+    if (const auto* t = classification.as<Table1D>()) return renderTable1D(volume, *t, view, lit, control, tally);
+    if (const auto* t = classification.as<Table2D>()) return renderTable2D(volume, *t, view, lit, control, tally);
     if (const auto* l = classification.as<CoordinateLookup>()) {
-        if (options.preClassifyLookups) return renderVoxelColours(volume, evaluatePerVoxel(*l), view, lit, control);
-        return renderLookup(volume, *l, view, lit, control);
+        if (options.preClassifyLookups) return renderVoxelColours(volume, evaluatePerVoxel(*l), view, lit, control, tally);
+        return renderLookup(volume, *l, view, lit, control, tally);
     }
-    if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, lit, control);
+    if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, lit, control, tally);
     if (error) *error = classification.refusal();
     return {};
+}
+
+}  // namespace
+
+QImage renderVolume(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
+                    const JobControl* control, QString* error) {
+    return renderMeasured(volume, classification, view, options, control, error, nullptr);
+}
+
+VisibilityHistogram visibilityBinning(const Volume& volume, const Classification& classification) {
+    constexpr int kMaxBins1D = 256, kMaxBins2D = 128;
+    auto labelOf = [&](const TableAxis& axis) {
+        return !axis.label.isEmpty() ? axis.label : axis.derived ? axis.derived->description : volume.field(axis.field).name();
+    };
+    if (const auto* t = classification.as<Table1D>())
+        return VisibilityHistogram::binned(labelOf(t->axis), t->axis.range, std::min(kMaxBins1D, int(t->table.size())));
+    if (const auto* t = classification.as<Table2D>())
+        return VisibilityHistogram::binned(labelOf(t->x), t->x.range, std::min(kMaxBins2D, t->width), labelOf(t->y), t->y.range,
+                                           std::min(kMaxBins2D, t->height));
+    if (!classification.isDrawable()) return {};
+    return VisibilityHistogram::binned(volume.primary().name(), volume.primary().range(), kMaxBins1D);
+}
+
+VisibilityHistogram measureVisibility(const Volume& volume, const Classification& classification, const ViewState& view, const RenderOptions& options,
+                                      const JobControl* control, QImage* image, std::optional<QPoint> pixel) {
+    VisibilityHistogram histogram = visibilityBinning(volume, classification);
+    if (histogram.isEmpty()) return {};
+    RayTally tally{&histogram, pixel, {}};
+    QImage drawn = renderMeasured(volume, classification, view, options, control, nullptr, &tally);
+    if (drawn.isNull()) return {};
+    if (image) *image = std::move(drawn);
+    return histogram;
 }
 
 QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options, const JobControl* control,
@@ -512,6 +593,17 @@ QImage renderVolume(const Volume& volume, const TransferFunction& tf, const View
         return {};
     }
     return renderVolume(volume, classification, view, options, control, error);
+}
+
+VisibilityEvaluator makeVisibilityEvaluator(std::shared_ptr<const Volume> volume, DerivedData* derived, const ViewState& view, QSize size) {
+    return [volume = std::move(volume), derived, view, size](const TransferFunction& tf, const JobControl* control) -> VisibilityHistogram {
+        if (!volume) return {};
+        DerivedData* store = derived && derived->isFor(volume) ? derived : nullptr;
+        tf.prepare({volume, store, control});
+        const Classification classification = tf.classification({*volume, store});
+        if (!classification.isDrawable()) return {};
+        return measureVisibility(*volume, classification, view, thumbnailOptions(*volume, size, false), control);
+    };
 }
 
 }  // namespace tfd

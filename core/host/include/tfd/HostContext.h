@@ -46,6 +46,7 @@ public:
     QColor thumbnailBackground() const override { return m_thumbnailBackground; }
     void setThumbnailBackground(QColor colour) { m_thumbnailBackground = colour; }
     void setThumbnailRenderer(ThumbnailFn renderer) { m_thumbnailRenderer = std::move(renderer); }
+    VisibilityEvaluator visibilityEvaluator(const VisibilityOptions& options) override;
 
 private:
     void prepareDisplayed();

@@ -11,10 +11,12 @@
 #include "tfd/JobRunner.h"
 #include "tfd/RenderSupport.h"
 #include "tfd/ViewState.h"
+#include "tfd/Visibility.h"
 #include "tfd/Volume.h"
 
 #include <QColor>
 #include <QImage>
+#include <QPoint>
 
 #include <memory>
 #include <optional>
@@ -98,5 +100,24 @@ TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const Classification& 
 /// with `error` naming the kind and the reason when it cannot be drawn.
 TFRENDER_EXPORT QImage renderVolume(const Volume& volume, const TransferFunction& tf, const ViewState& view, const RenderOptions& options,
                                     const JobControl* control = nullptr, const DerivedData* derived = nullptr, QString* error = nullptr);
+
+/// The visibility histogram's bins for a classification (Visibility.h): a 1D table's axis over
+/// its range (at most 256 bins, no more than its entries), a 2D table's two axes (at most 128 bins
+/// each), and for other classifications the primary field's value over its range (256 bins). The
+/// GL renderer bins the same way. Empty when the classification cannot be drawn.
+TFRENDER_EXPORT VisibilityHistogram visibilityBinning(const Volume& volume, const Classification& classification);
+/// Casts the frame's rays (composited, whatever the options' blend) and bins each sample's
+/// visibility by the quantity the classification reads; the frame's image in `image` when given.
+/// `pixel`: only that pixel's ray (what makes that pixel: the 3D view's "What is this?"). Empty
+/// when the classification cannot be drawn.
+TFRENDER_EXPORT VisibilityHistogram measureVisibility(const Volume& volume, const Classification& classification, const ViewState& view,
+                                                      const RenderOptions& options, const JobControl* control = nullptr, QImage* image = nullptr,
+                                                      std::optional<QPoint> pixel = std::nullopt);
+
+/// A VisibilityEvaluator (Visibility.h) over `volume` seen by `view` at `size`: each call prepares
+/// the TF (with `derived` while it still belongs to the volume), classifies it and measures it
+/// with the thumbnail settings, unshaded (shading changes colour, not visibility). Thread-safe.
+TFRENDER_EXPORT VisibilityEvaluator makeVisibilityEvaluator(std::shared_ptr<const Volume> volume, DerivedData* derived, const ViewState& view,
+                                                            QSize size);
 
 }  // namespace tfd

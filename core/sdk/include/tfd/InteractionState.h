@@ -8,6 +8,7 @@
 
 #include "tfd/Classification.h"
 #include "tfd/TransferFunction.h"
+#include "tfd/Visibility.h"
 #include "tfd/tfcore_export.h"
 
 #include <QColor>
@@ -67,12 +68,31 @@ public:
     /// renderers draw their fast previews meanwhile.
     bool isInteracting() const { return m_interacting; }
 
+    /// The main view's visibility histogram (Visibility.h): measured by the view after each full
+    /// frame, in the background, for the TF it drew. Null before the first and after a new volume.
+    void setViewVisibility(std::shared_ptr<const VisibilityHistogram> histogram);
+    const std::shared_ptr<const VisibilityHistogram>& viewVisibility() const { return m_viewVisibility; }
+    /// "What is this?": the visibility along the ray of one pixel the user pointed at in the 3D
+    /// view (the value ranges that make that pixel); null when none.
+    void setRayVisibility(std::shared_ptr<const VisibilityHistogram> ray);
+    const std::shared_ptr<const VisibilityHistogram>& rayVisibility() const { return m_rayVisibility; }
+    /// The value range the user selected on a TF plot (the 1D editor's interval), for designers
+    /// that act on a range (visibility's "Make visible"); none when nothing is selected.
+    void setSelectedRange(std::optional<ValueRange> range);
+    const std::optional<ValueRange>& selectedRange() const { return m_selectedRange; }
+    /// A request, from any panel or menu, that the designer that can do it make `range` visible.
+    void requestMakeVisible(ValueRange range) { emit makeVisibleRequested(range); }
+
 signals:
     void probeChanged();
     void probeClicked(const tfd::ProbeSample& sample);
     void previewChanged();
     void sliceColouringChanged();
     void interactionChanged(bool interacting);
+    void viewVisibilityChanged();
+    void rayVisibilityChanged();
+    void selectedRangeChanged();
+    void makeVisibleRequested(tfd::ValueRange range);
 
 private:
     void onEdit(EditPhase phase);
@@ -88,6 +108,8 @@ private:
     SliceColouring m_sliceColouring;
     float m_sliceColouringOpacity = 0.6f;
     bool m_interacting = false;
+    std::shared_ptr<const VisibilityHistogram> m_viewVisibility, m_rayVisibility;
+    std::optional<ValueRange> m_selectedRange;
 };
 
 }  // namespace tfd

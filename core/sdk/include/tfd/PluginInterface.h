@@ -12,6 +12,7 @@
 /// host unregisters them when it unloads the plugin.
 
 #include "tfd/ViewState.h"
+#include "tfd/Visibility.h"
 #include "tfd/tfcore_export.h"
 
 #include <QColor>
@@ -67,6 +68,12 @@ public:
     virtual QImage snapshot(QSize size) = 0;
     // What thumbnails show where the rays hit nothing (a designer comparing looks subtracts it).
     virtual QColor thumbnailBackground() const = 0;
+    // Measures the visibility (Visibility.h) of any TF over the document's volume as the main view
+    // sees it now (its camera unless the options give one, its cut), with the CPU reference at the
+    // options' size. The evaluator is thread-safe and keeps what it needs: searches over TFs run it
+    // on the job runner. (The main view's own histogram, after each full frame, is the interaction
+    // state's viewVisibility().)
+    virtual VisibilityEvaluator visibilityEvaluator(const VisibilityOptions& options) = 0;
 };
 
 // The shell's layout, as a designer may ask it to change (level 2 of the gallery puts one TF in
@@ -115,6 +122,12 @@ public:
     virtual QColor thumbnailBackground() const = 0;
     /// A progress reporter for a long step, printed on err() with `label`.
     virtual std::unique_ptr<JobControl> progress(const QString& label) = 0;
+    /// Visibility of any TF over the document's volume and view, as RenderServices gives it.
+    virtual VisibilityEvaluator visibilityEvaluator(const VisibilityOptions& options) = 0;
+    /// Reads a TF file in any format the host and the loaded plugins know, as `render --tf` does
+    /// (the document's volume's range for formats without data units); null with the problem,
+    /// naming the file, in `error`.
+    virtual std::unique_ptr<TransferFunction> readTransferFunction(const QString& path, QString* error) = 0;
 };
 
 /// A command of tfdesigner-cli that a plugin provides: `tfdesigner-cli NAME ARGUMENTS...`.
@@ -152,9 +165,9 @@ public:
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
 inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
-inline constexpr int kPluginApiMinor = 0;
+inline constexpr int kPluginApiMinor = 1;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.0"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.1"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

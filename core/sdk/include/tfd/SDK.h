@@ -13,6 +13,7 @@
 #include "tfd/HistoryTree.h"
 #include "tfd/InteractionState.h"
 #include "tfd/JobRunner.h"
+#include "tfd/Occlusion.h"
 #include "tfd/PluginInterface.h"
 #include "tfd/Presets.h"
 #include "tfd/SlicerVolumeProperty.h"
@@ -21,4 +22,5 @@
 #include "tfd/TransferFunction1D.h"
 #include "tfd/Version.h"
 #include "tfd/ViewState.h"
+#include "tfd/Visibility.h"
 #include "tfd/Volume.h"

@@ -13,6 +13,9 @@ InteractionState::InteractionState(Document& document, QObject* parent) : QObjec
         forgetClassification();
         setProbe(std::nullopt);
         setPreviewTransferFunction(nullptr);
+        setViewVisibility(nullptr);
+        setRayVisibility(nullptr);
+        setSelectedRange(std::nullopt);
     });
     connect(&m_doc, &Document::transferFunctionChanged, this, &InteractionState::forgetClassification);
     connect(&m_doc, &Document::derivedDataChanged, this, &InteractionState::forgetClassification);
@@ -26,6 +29,24 @@ void InteractionState::setProbe(std::optional<ProbeSample> probe) {
     if (same) return;
     m_probe = probe;
     emit probeChanged();
+}
+
+void InteractionState::setViewVisibility(std::shared_ptr<const VisibilityHistogram> histogram) {
+    if (!histogram && !m_viewVisibility) return;
+    m_viewVisibility = std::move(histogram);
+    emit viewVisibilityChanged();
+}
+
+void InteractionState::setRayVisibility(std::shared_ptr<const VisibilityHistogram> ray) {
+    if (!ray && !m_rayVisibility) return;
+    m_rayVisibility = std::move(ray);
+    emit rayVisibilityChanged();
+}
+
+void InteractionState::setSelectedRange(std::optional<ValueRange> range) {
+    if (range == m_selectedRange) return;
+    m_selectedRange = range;
+    emit selectedRangeChanged();
 }
 
 void InteractionState::clickProbe(const ProbeSample& sample) { emit probeClicked(sample); }

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The occlusion spectrum's per-voxel ambient occlusion (Correa and Ma, "The occlusion spectrum for
+/// volume classification and visualization", IEEE TVCG 15(6), 2009): the mean occupancy of the
+/// voxels within a sphere of radius r around each voxel. A voxel deep inside a dense structure has
+/// occlusion near its occupancy; one on a thin shell or in a cavity, much less. Used as a second TF
+/// axis (value x occlusion) it separates structures of one value that value x gradient cannot.
+///
+/// The sphere is in voxel steps (index units, as the paper's r), offsets (dx, dy, dz) with
+/// dx^2 + dy^2 + dz^2 <= r^2; outside the grid counts as empty (a zero-padded mean). Occupancy is
+/// the field's value normalised over its range (the paper's linear ramp) unless a table over the
+/// normalised 16-bit words gives another (a TF's opacity: the opacity-weighted occupancy). Computed
+/// plane by plane with running sums along x over a ring of 2r + 1 planes: about (pi r^2) additions
+/// per voxel and a few megabytes, whatever the volume's size.
+
+#include "tfd/DerivedData.h"
+#include "tfd/Volume.h"
+#include "tfd/tfcore_export.h"
+
+#include <memory>
+#include <vector>
+
+namespace tfd {
+class JobControl;
+}
+
+namespace tfd::derived {
+
+/// The key of a field's occlusion in the document's derived data ("occlusion:f0"): one per field,
+/// whatever its radius and occupancy (its meta says which), so a 2D TF's axis names one thing.
+TFCORE_EXPORT QString occlusionKey(int field);
+
+struct OcclusionParameters {
+    int field = 0;
+    int radius = 4;  ///< voxels, 1 to 32
+    /// 65536 entries: occupancy of each normalised word; empty: word / 65535 (the linear ramp).
+    std::vector<float> occupancy;
+    QString occupancyName = QStringLiteral("value");  ///< for the description and meta ("value", "opacity")
+};
+
+/// Computes the field (UInt16 over [0, 1], persistent: saved with the session). All cores;
+/// cancellable through `control` (throws JobCancelled).
+TFCORE_EXPORT std::shared_ptr<DerivedField> computeOcclusion(const Volume& volume, const OcclusionParameters& parameters,
+                                                             JobControl* control = nullptr);
+
+/// The store's occlusion of the field when it was made with these parameters' radius and
+/// occupancy name; otherwise computed and stored in its place. `store` may be null.
+TFCORE_EXPORT std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::shared_ptr<const Volume>& volume,
+                                                            const OcclusionParameters& parameters, JobControl* control = nullptr);
+
+}  // namespace tfd::derived

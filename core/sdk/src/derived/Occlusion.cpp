@@ -1,0 +1,127 @@
+#include "tfd/Occlusion.h"
+
+#include "tfd/JobRunner.h"
+#include "tfd/Parallel.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace tfd::derived {
+
+QString occlusionKey(int field) { return QStringLiteral("occlusion:f%1").arg(field); }
+
+namespace {
+
+// A row offset of the sphere: the rows (y + dy, z + dz) it reads, and the half-width along x.
+struct RowOffset {
+    int dy, dz, halfWidth;
+};
+
+std::vector<RowOffset> sphereRows(int r) {
+    std::vector<RowOffset> rows;
+    for (int dz = -r; dz <= r; ++dz)
+        for (int dy = -r; dy <= r; ++dy) {
+            const int left = r * r - dy * dy - dz * dz;
+            if (left >= 0) rows.push_back({dy, dz, int(std::floor(std::sqrt(double(left))))});
+        }
+    return rows;
+}
+
+}  // namespace
+
+std::shared_ptr<DerivedField> computeOcclusion(const Volume& volume, const OcclusionParameters& p, JobControl* control) {
+    const int r = std::clamp(p.radius, 1, 32);
+    const ScalarField& field = volume.field(p.field);
+    const std::vector<std::uint16_t>& words = field.normalised16();
+    const auto& d = volume.dimensions();
+    const int nx = d[0], ny = d[1], nz = d[2];
+    const std::size_t plane = std::size_t(nx) * std::size_t(ny);
+    std::vector<float> occupancy = p.occupancy;
+    if (occupancy.size() != 65536) {
+        occupancy.resize(65536);
+        for (std::size_t i = 0; i < occupancy.size(); ++i) occupancy[i] = float(double(i) / 65535.0);
+    }
+    const std::vector<RowOffset> rows = sphereRows(r);
+    std::size_t cells = 0;
+    for (const RowOffset& row : rows) cells += std::size_t(2 * row.halfWidth + 1);
+    const double perCell = 1.0 / double(cells);
+
+    auto out = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
+    out->setRange(0, {0.0, 1.0});
+    std::uint16_t* result = out->words();
+    std::atomic<int> planesDone{0};
+    std::atomic<bool> cancelled{false};
+    const int workers = std::min(detail::threadCount(), std::max(1, nz));
+    // Each worker sweeps its own planes in order with a ring of 2r + 1 planes of running sums along
+    // x (entry x + 1 holds the sum of occupancy over [0, x]; double, so long rows lose nothing).
+    detail::parallelFor(nz, workers, [&](int z0, int z1) {
+        const int ringSize = 2 * r + 1;
+        const std::size_t rowLength = std::size_t(nx) + 1;
+        std::vector<double> ring(std::size_t(ringSize) * std::size_t(ny) * rowLength, 0.0);
+        std::vector<int> held(std::size_t(ringSize), -1);  // which plane each slot holds
+        auto planeSums = [&](int z) -> const double* {
+            const std::size_t slot = std::size_t(((z % ringSize) + ringSize) % ringSize);
+            double* sums = ring.data() + slot * std::size_t(ny) * rowLength;
+            if (held[slot] != z) {
+                held[slot] = z;
+                const std::uint16_t* src = words.data() + std::size_t(z) * plane;
+                for (int y = 0; y < ny; ++y) {
+                    double* row = sums + std::size_t(y) * rowLength;
+                    row[0] = 0.0;
+                    for (int x = 0; x < nx; ++x) row[x + 1] = row[x] + double(occupancy[src[std::size_t(y) * std::size_t(nx) + std::size_t(x)]]);
+                }
+            }
+            return sums;
+        };
+        std::vector<double> acc(plane);
+        for (int z = z0; z < z1; ++z) {
+            if (cancelled.load(std::memory_order_relaxed)) return;
+            if (control && control->isCancelled()) {
+                cancelled = true;
+                return;
+            }
+            std::fill(acc.begin(), acc.end(), 0.0);
+            for (int dz = -r; dz <= r; ++dz) {
+                const int zz = z + dz;
+                if (zz < 0 || zz >= nz) continue;  // outside the grid: empty
+                const double* sums = planeSums(zz);
+                for (const RowOffset& row : rows) {
+                    if (row.dz != dz) continue;
+                    for (int y = 0; y < ny; ++y) {
+                        const int yy = y + row.dy;
+                        if (yy < 0 || yy >= ny) continue;
+                        const double* s = sums + std::size_t(yy) * rowLength;
+                        double* a = acc.data() + std::size_t(y) * std::size_t(nx);
+                        const int w = row.halfWidth;
+                        for (int x = 0; x < nx; ++x) a[x] += s[std::min(x + w, nx - 1) + 1] - s[std::max(x - w, 0)];
+                    }
+                }
+            }
+            std::uint16_t* dst = result + std::size_t(z) * plane;
+            for (std::size_t i = 0; i < plane; ++i) dst[i] = std::uint16_t(std::lround(std::clamp(acc[i] * perCell, 0.0, 1.0) * 65535.0));
+            const int done = ++planesDone;
+            if (control && z0 == 0) control->setProgress(double(done) / double(nz));  // one worker reports
+        }
+    });
+    if (cancelled) throw JobCancelled();
+    out->description = QCoreApplication::translate("tfd::derived", "occlusion (radius %1 voxels, occupancy: %2)").arg(r).arg(p.occupancyName);
+    out->meta = QJsonObject{{"radius", r}, {"occupancy", p.occupancyName}, {"field", p.field}};
+    out->persistent = true;
+    return out;
+}
+
+std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::shared_ptr<const Volume>& volume, const OcclusionParameters& p,
+                                              JobControl* control) {
+    if (!store) return computeOcclusion(*volume, p, control);
+    const QString key = occlusionKey(p.field);
+    if (const auto have = store->find<DerivedField>(key))
+        if (have->meta.value("radius").toInt() == std::clamp(p.radius, 1, 32) && have->meta.value("occupancy").toString() == p.occupancyName) return have;
+    auto computed = computeOcclusion(*volume, p, control);
+    store->insert(volume, key, computed);
+    return computed;
+}
+
+}  // namespace tfd::derived

@@ -1,0 +1,7 @@
+tfd_add_test(test_visibility SOURCES test_visibility.cpp LIBRARIES tfd_visibility_method LABELS core)
+if(TFD_BUILD_APP)
+  tfd_add_test(test_visibility_panel SOURCES test_visibility_panel.cpp LIBRARIES tfd_visibility_widgets Qt6::Widgets LABELS gui GUI)
+  tfd_add_test(test_visibility_cli SOURCES test_visibility_cli.cpp LABELS app data)
+  target_compile_definitions(test_visibility_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
+  add_dependencies(test_visibility_cli tfdesigner-cli tfd_visibility)
+endif()
