@@ -411,4 +411,6 @@ void MainWindow::dropEvent(QDropEvent* event) {
     event->acceptProposedAction();
 }
 
+InteractionState& MainWindow::interaction() { return m_context->interaction(); }
+
 }  // namespace tfd::app

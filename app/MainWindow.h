@@ -25,7 +25,8 @@ class QMenu;
 
 namespace tfd {
 class HostContext;
-}
+class InteractionState;
+}  // namespace tfd
 
 namespace tfd::app {
 
@@ -47,6 +48,8 @@ public:
     JobRunner& jobs() { return m_jobs; }
     const PluginManager& plugins() const { return m_plugins; }
     VolumeView* view() const { return m_view; }
+    // What the views and designers share (the probe, the view's visibility, the selected range).
+    InteractionState& interaction();
     // Every copy of the open volume the window holds: its fields, derived data, the 3D view's and
     // the thumbnail service's textures (Help > Memory, --memory-report).
     MemoryAccount memoryAccount() const;

@@ -2559,16 +2559,20 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
         <translation>Colorindo cada voxel da FT de mapa</translation>
     </message>
     <message>
-        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it · drag a crop box handle: move that face</source>
-        <translation>Arrastar com o esquerdo: girar · Meio ou Shift+esquerdo: deslocar · Direito ou roda: zoom · Ctrl+esquerdo: varrer o plano de corte · Ctrl+Shift+esquerdo: girá-lo · arrastar uma alça da caixa de recorte: mover essa face</translation>
-    </message>
-    <message>
         <source>Move a face of the crop box</source>
         <translation>Mover uma face da caixa de recorte</translation>
     </message>
     <message>
         <source>Clipping plane %1&apos;s slice: hover to probe a voxel, click to raise its opacity</source>
         <translation>Fatia do plano de corte %1: passe o cursor para sondar um voxel, clique para aumentar sua opacidade</translation>
+    </message>
+    <message>
+        <source>Left drag: rotate · Middle or Shift+left drag: pan · Right drag or wheel: zoom · Ctrl+left drag: sweep the clipping plane · Ctrl+Shift+left drag: turn it · drag a crop box handle: move that face · Alt+click: what is this? (the value ranges that make the pixel)</source>
+        <translation>Arrastar com o botão esquerdo: girar · botão do meio ou Shift+esquerdo: deslocar · botão direito ou roda: zoom · Ctrl+esquerdo: varrer o plano de corte · Ctrl+Shift+esquerdo: girá-lo · arrastar uma alça da caixa de recorte: mover essa face · Alt+clique: o que é isto? (as faixas de valores que formam o pixel)</translation>
+    </message>
+    <message>
+        <source>Visibility histogram</source>
+        <translation>Histograma de visibilidade</translation>
     </message>
 </context>
 <context>
@@ -2771,6 +2775,10 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     <message>
         <source>The derivatives of a %1 x %2 x %3 volume need %4 MB, but only %5 MB of memory are free: open a reduced copy of the volume, or close other programs.</source>
         <translation>As derivadas de um volume de %1 x %2 x %3 precisam de %4 MB, mas só há %5 MB de memória livre: abra uma cópia reduzida do volume ou feche outros programas.</translation>
+    </message>
+    <message>
+        <source>occlusion (radius %1 voxels, occupancy: %2)</source>
+        <translation>oclusão (raio %1 voxels, ocupação: %2)</translation>
     </message>
 </context>
 <context>
@@ -3441,6 +3449,65 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     <message>
         <source>Save gallery picks to history</source>
         <translation>Salvar escolhidas da galeria no histórico</translation>
+    </message>
+    <message>
+        <source>air</source>
+        <translation>ar</translation>
+    </message>
+    <message>
+        <source>lung</source>
+        <translation>pulmão</translation>
+    </message>
+    <message>
+        <source>fat</source>
+        <translation>gordura</translation>
+    </message>
+    <message>
+        <source>soft tissue</source>
+        <translation>tecido mole</translation>
+    </message>
+    <message>
+        <source>dense tissue</source>
+        <translation>tecido denso</translation>
+    </message>
+    <message>
+        <source>bone</source>
+        <translation>osso</translation>
+    </message>
+    <message>
+        <source>%1 (%2 to %3 HU)</source>
+        <translation>%1 (%2 a %3 HU)</translation>
+    </message>
+    <message>
+        <source>values %1 to %2</source>
+        <translation>valores %1 a %2</translation>
+    </message>
+    <message>
+        <source>%1 · %2 %</source>
+        <translation>%1 · %2 %</translation>
+    </message>
+    <message>
+        <source>; most visible: %1 (%2 % of what it shows)</source>
+        <translation>; mais visível: %1 (%2 % do que mostra)</translation>
+    </message>
+    <message>
+        <source>; Reveal brings %1 forward (%2 % now)</source>
+        <translation>; Revelar traz %1 para a frente (%2 % agora)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Visibility of %n candidate(s)</source>
+        <translation>
+            <numerusform>Visibilidade de %n candidata</numerusform>
+            <numerusform>Visibilidade de %n candidatas</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reveal</source>
+        <translation>Revelar</translation>
+    </message>
+    <message>
+        <source>Open the tile and make %1 visible</source>
+        <translation>Abrir a miniatura e tornar %1 visível</translation>
     </message>
 </context>
 <context>
@@ -4115,6 +4182,22 @@ Clique para restaurar</translation>
         <source>Recolour the transfer function with %1 (%2), keeping its opacity</source>
         <translation>Recolorir a função de transferência com %1 (%2), mantendo sua opacidade</translation>
     </message>
+    <message>
+        <source>Visibility</source>
+        <translation>Visibilidade</translation>
+    </message>
+    <message>
+        <source>Show what each value adds to the 3D view (its visibility histogram, orange)</source>
+        <translation>Mostrar o que cada valor acrescenta à vista 3D (seu histograma de visibilidade, laranja)</translation>
+    </message>
+    <message>
+        <source>Make visible</source>
+        <translation>Tornar visível</translation>
+    </message>
+    <message>
+        <source>Lower what hides the selected interval in the 3D view (the Visibility designer)</source>
+        <translation>Baixar o que esconde o intervalo selecionado na vista 3D (o editor de Visibilidade)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::manual::ManualEditorPlugin</name>
@@ -4194,6 +4277,18 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>Control Point Colour</source>
         <translation>Cor do ponto de controle</translation>
+    </message>
+    <message>
+        <source>orange: visibility in the view</source>
+        <translation>laranja: visibilidade na vista</translation>
+    </message>
+    <message>
+        <source>green: this pixel&apos;s ray</source>
+        <translation>verde: o raio deste pixel</translation>
+    </message>
+    <message>
+        <source>, visibility %1 % of the view in this bin</source>
+        <translation>, visibilidade %1 % da vista neste intervalo</translation>
     </message>
 </context>
 <context>
@@ -4551,6 +4646,10 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <source>Map and voxel coordinates from the session: nothing recomputed.</source>
         <translation>Mapa e coordenadas dos voxels vindos da sessão: nada foi recalculado.</translation>
     </message>
+    <message>
+        <source>Occlusion (the occlusion spectrum)</source>
+        <translation>Oclusão (o espectro de oclusão)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::som::SomPlugin</name>
@@ -4818,6 +4917,14 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <source>Edit widget</source>
         <translation>Editar widget</translation>
     </message>
+    <message>
+        <source>Value × occlusion</source>
+        <translation>Valor × oclusão</translation>
+    </message>
+    <message>
+        <source>The occlusion spectrum: each voxel&apos;s mean occupancy around it (computed in the background; the Visibility designer sets its radius)</source>
+        <translation>O espectro de oclusão: a ocupação média em torno de cada voxel (calculada em segundo plano; o editor de Visibilidade define o raio)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::tf2d::Tf2dPlugin</name>
@@ -4879,6 +4986,151 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>The separable part&apos;s &quot;secondOpacity&quot; holds pairs [value, opacity].</source>
         <translation>O &quot;secondOpacity&quot; da parte separável contém pares [valor, opacidade].</translation>
+    </message>
+    <message>
+        <source>the occlusion of field %1 is not computed yet.</source>
+        <translation>a oclusão do campo %1 ainda não foi calculada.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::visibility</name>
+    <message>
+        <source>Nothing is visible with this TF from this view.</source>
+        <translation>Nada é visível com esta FT a partir desta vista.</translation>
+    </message>
+    <message>
+        <source>Balance needs at least two ranges with opacity; this TF has %1.</source>
+        <translation>Equilibrar precisa de pelo menos duas faixas com opacidade; esta FT tem %1.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::visibility::VisibilityPanel</name>
+    <message>
+        <source>Range with opacity</source>
+        <translation>Faixa com opacidade</translation>
+    </message>
+    <message>
+        <source>Share of what is seen</source>
+        <translation>Parte do que se vê</translation>
+    </message>
+    <message>
+        <source>Click a range to make it the target.</source>
+        <translation>Clique numa faixa para torná-la o alvo.</translation>
+    </message>
+    <message>
+        <source>Visibility-driven opacity</source>
+        <translation>Opacidade guiada pela visibilidade</translation>
+    </message>
+    <message>
+        <source>From the plot</source>
+        <translation>Do gráfico</translation>
+    </message>
+    <message>
+        <source>The interval selected on the 1D editor&apos;s plot</source>
+        <translation>O intervalo selecionado no gráfico do editor 1D</translation>
+    </message>
+    <message>
+        <source>Target range</source>
+        <translation>Faixa alvo</translation>
+    </message>
+    <message>
+        <source>Make visible</source>
+        <translation>Tornar visível</translation>
+    </message>
+    <message>
+        <source>Lower the opacity of what hides the target range (and raise the target&apos;s if needed), keeping the TF&apos;s shape</source>
+        <translation>Baixar a opacidade do que esconde a faixa alvo (e subir a do alvo se preciso), mantendo a forma da FT</translation>
+    </message>
+    <message>
+        <source>Balance</source>
+        <translation>Equilibrar</translation>
+    </message>
+    <message>
+        <source>Scale each range with opacity so each takes an equal share of what is seen</source>
+        <translation>Escalar cada faixa com opacidade para que cada uma ocupe uma parte igual do que se vê</translation>
+    </message>
+    <message>
+        <source>Occlusion spectrum</source>
+        <translation>Espectro de oclusão</translation>
+    </message>
+    <message>
+        <source> voxels</source>
+        <translation> voxels</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Raio</translation>
+    </message>
+    <message>
+        <source>Compute occlusion</source>
+        <translation>Calcular a oclusão</translation>
+    </message>
+    <message>
+        <source>Each voxel&apos;s mean occupancy within the radius: offered as the 2D designer&apos;s second axis (value x occlusion) and as a SOM signature element</source>
+        <translation>A ocupação média em torno de cada voxel dentro do raio: oferecida como segundo eixo do editor 2D (valor x oclusão) e como elemento da assinatura do SOM</translation>
+    </message>
+    <message>
+        <source>Open a volume to see what its rendering is made of.</source>
+        <translation>Abra um volume para ver do que sua renderização é feita.</translation>
+    </message>
+    <message>
+        <source>The view&apos;s visibility is measured after each full frame.</source>
+        <translation>A visibilidade da vista é medida após cada quadro completo.</translation>
+    </message>
+    <message>
+        <source>The view (%1 x %2 rays) is %3 opaque. What it shows, by %4:</source>
+        <translation>A vista (%1 x %2 raios) está %3 opaca. O que ela mostra, por %4:</translation>
+    </message>
+    <message>
+        <source>Visibility-driven opacity edits 1D TFs; a %1 TF has none over this volume.</source>
+        <translation>A opacidade guiada pela visibilidade edita FTs 1D; uma FT %1 não tem forma 1D sobre este volume.</translation>
+    </message>
+    <message>
+        <source>Balancing...</source>
+        <translation>Equilibrando...</translation>
+    </message>
+    <message>
+        <source>Searching for the opacity that shows %1...</source>
+        <translation>Procurando a opacidade que mostra %1...</translation>
+    </message>
+    <message>
+        <source>Balance visibility</source>
+        <translation>Equilibrar a visibilidade</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>Make %1 visible</source>
+        <translation>Tornar %1 visível</translation>
+    </message>
+    <message>
+        <source>Spread from even: %1 before, %2 after. Shares now %3.</source>
+        <translation>Desvio do equilíbrio: %1 antes, %2 depois. Partes agora %3.</translation>
+    </message>
+    <message>
+        <source>Share of %1: %2 before, %3 after.</source>
+        <translation>Parte de %1: %2 antes, %3 depois.</translation>
+    </message>
+    <message>
+        <source>Computing occlusion (radius %1)...</source>
+        <translation>Calculando a oclusão (raio %1)...</translation>
+    </message>
+    <message>
+        <source>Occlusion field</source>
+        <translation>Campo de oclusão</translation>
+    </message>
+    <message>
+        <source>Occlusion (radius %1) is ready: choose &quot;occlusion&quot; as the 2D designer&apos;s second attribute, or a SOM signature element. It is saved with the session.</source>
+        <translation>A oclusão (raio %1) está pronta: escolha &quot;oclusão&quot; como segundo atributo do editor 2D, ou como elemento da assinatura do SOM. Ela é salva com a sessão.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::visibility::VisibilityPlugin</name>
+    <message>
+        <source>Visibility</source>
+        <translation>Visibilidade</translation>
     </message>
 </context>
 </TS>

@@ -207,7 +207,7 @@ bool GlVolumeRenderer::initialize(QString* error) {
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
     for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex,
-                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex}) {
+                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex, &m_centroidTex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -477,6 +477,7 @@ void GlVolumeRenderer::uploadTable1D(const Volume& volume, const Table1D& t) {
     // The table and its integrals for simplified pre-integration (RGBA32F: the integrals exceed 1).
     uploadTable(m_tfTex, m_table, GLsizei(m_table.size()), 1);
     uploadTable(m_cumTex, preIntegrationTable(m_table), GLsizei(m_table.size()), 1);
+    uploadTable(m_centroidTex, centroidTable(m_table), GLsizei(m_table.size()), 1);  // for visibility's slab centres
     m_classification = kTable1D;
     m_occupancyDirty = true;
     m_fullDirty = true;
@@ -685,7 +686,7 @@ float GlVolumeRenderer::projectionStart(BlendMode mode) const {
 }
 
 void GlVolumeRenderer::bindTextures(GLuint table) {
-    const std::array<std::pair<GLenum, GLuint>, 14> units{{{GL_TEXTURE_3D, m_volumeTex},
+    const std::array<std::pair<GLenum, GLuint>, 15> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
@@ -698,7 +699,8 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_3D, m_attrTex},
                                                            {GL_TEXTURE_2D, m_table2Tex},
                                                            {GL_TEXTURE_3D, m_blockRangeTex},
-                                                           {GL_TEXTURE_3D, m_illumTex}}};
+                                                           {GL_TEXTURE_3D, m_illumTex},
+                                                           {GL_TEXTURE_2D, m_centroidTex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -728,9 +730,9 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",        "mapCube", "rgbaTex", "fullTex",
-                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex"};
-    for (int i = 0; i < 14; ++i) program.setUniformValue(samplers[i], i);
+    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",        "mapCube",  "rgbaTex",    "fullTex",
+                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex", "centroidTex"};
+    for (int i = 0; i < int(std::size(samplers)); ++i) program.setUniformValue(samplers[i], i);
     // Block ranges are normalised words, not texels: the table mapping without the texel encoding.
     program.setUniformValue("blockTableScale", m_mapping.scale / n);
     program.setUniformValue("blockTableOffset", (m_mapping.offset + 0.5f) / n);

@@ -32,6 +32,7 @@ struct GalleryArguments {
     std::optional<Camera> camera;
     QString output;
     bool json = false;
+    bool visibility = true;  // group by what each candidate makes visible (--no-visibility: by look only)
 };
 
 std::optional<GalleryArguments> parseArguments(const QStringList& arguments, const QString& usage, QTextStream& err) {
@@ -44,8 +45,9 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     const QCommandLineOption azimuth(QStringLiteral("azimuth"), text("Camera azimuth, degrees."), QStringLiteral("A"), QStringLiteral("30"));
     const QCommandLineOption elevation(QStringLiteral("elevation"), text("Camera elevation, degrees."), QStringLiteral("E"), QStringLiteral("20"));
     const QCommandLineOption json(QStringLiteral("json"), text("Print JSON."));
+    const QCommandLineOption noVisibility(QStringLiteral("no-visibility"), text("Group candidates by look only."));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The sheet (PNG)."), QStringLiteral("file"));
-    parser.addOptions({seed, count, palette, size, azimuth, elevation, json, output});
+    parser.addOptions({seed, count, palette, size, azimuth, elevation, json, noVisibility, output});
     auto fail = [&](const QString& why) -> std::optional<GalleryArguments> {
         err << why << Qt::endl;
         return std::nullopt;
@@ -61,6 +63,7 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     g.output = parser.value(output);
     if (g.output.isEmpty()) return fail(text("gallery needs -o sheet.png"));
     g.json = parser.isSet(json);
+    g.visibility = !parser.isSet(noVisibility);
     g.palette = parser.value(palette);
     if (TfGenerationParameters probe; !setPalette(g.palette, probe)) {
         QStringList names;
@@ -100,18 +103,38 @@ QImage drawSheet(const genetic::GalleryAssembly& gallery, int tile, QJsonArray& 
         painter.drawImage(x, y, gallery.thumbnails()[std::size_t(i)]);
         QString caption = design.label();
         if (t.members.size() > 1) caption += text("  x%1").arg(t.members.size());
+        const genetic::Revealed* seen = gallery.revealed(i);
+        const auto shows = seen ? seen->most() : std::nullopt;
+        const auto hidden = seen ? seen->least() : std::nullopt;
+        if (shows) caption += text("  %1-%2").arg(shows->range.min, 0, 'f', 0).arg(shows->range.max, 0, 'f', 0);
         painter.setPen(QColor(200, 200, 210));
         painter.drawText(QRect(x, y + tile, tile, kCaption), Qt::AlignCenter, caption);
         looks.push_back(genetic::LookSignature::of(gallery.thumbnails()[std::size_t(i)], background));
         QJsonArray bs, mats;
         for (const auto& e : design.emphasis) (e.kind == Emphasis::Kind::Boundary ? bs : mats).append(e.index);
+        auto rangeJson = [](const std::optional<VisibleRange>& r) {
+            return r ? QJsonValue(QJsonObject{{"min", r->range.min}, {"max", r->range.max}, {"share", r->share}}) : QJsonValue();
+        };
         tileList.append(QJsonObject{{"boundaries", bs},
                                     {"materials", mats},
                                     {"count", int(t.members.size())},
                                     {"visible", looks.back().visibleFraction},
-                                    {"speckle", looks.back().speckleFraction}});
+                                    {"speckle", looks.back().speckleFraction},
+                                    {"mostVisible", rangeJson(shows)},
+                                    {"leastVisible", rangeJson(hidden)}});
     }
     return sheet;
+}
+
+// How many different most visible ranges the tiles show (sameTarget groups them).
+int distinctTargets(const genetic::GalleryAssembly& gallery) {
+    std::vector<const genetic::Revealed*> targets;
+    for (int i = 0; i < int(gallery.tiles().size()); ++i) {
+        const genetic::Revealed* r = gallery.revealed(i);
+        if (!r || !r->most()) continue;
+        if (std::none_of(targets.begin(), targets.end(), [&](const genetic::Revealed* t) { return genetic::sameTarget(t, r); })) targets.push_back(r);
+    }
+    return int(targets.size());
 }
 
 }  // namespace
@@ -147,8 +170,12 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     timer.start();
     genetic::SelectionRules rules;
     rules.count = g->count;
+    // Each candidate's visibility from the same view at the previews' size (the CPU reference).
+    VisibilityOptions seen;
+    seen.size = QSize(genetic::kPreviewSize, genetic::kPreviewSize);
+    seen.camera = options.camera;
     const auto built = genetic::buildGallery(genetic::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
-                                             render);
+                                             render, g->visibility ? context.visibilityEvaluator(seen) : VisibilityEvaluator());
     const qint64 ms = timer.elapsed();
     QJsonArray tileList;
     std::vector<genetic::LookSignature> looks;
@@ -165,6 +192,7 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
                                                    {"tiles", tileList},
                                                    {"candidates", int(built.candidates().size())},
                                                    {"distinct_looks", distinct},
+                                                   {"distinct_targets", distinctTargets(built)},
                                                    {"boundaries", int(analysis->boundaries.size())},
                                                    {"sigma", analysis->sigma},
                                                    {"milliseconds", double(ms)},

@@ -14,7 +14,7 @@ public:
     QString synopsis() const override {
         return QStringLiteral(
             "gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]\n"
-            "        [--azimuth A --elevation E] [--json] -o sheet.png");
+            "        [--azimuth A --elevation E] [--no-visibility] [--json] -o sheet.png");
     }
     QString summary() const override { return QStringLiteral("the boundary-emphasis gallery as a contact sheet (one tile per look)"); }
     int run(const QStringList& arguments, CliContext& context) override;

@@ -4,10 +4,12 @@
 // with the editors). The panel draws it; undo commands change its level and add tiles.
 
 #include "BoundaryEmphasis.h"
+#include "tfd/Visibility.h"
 
 #include <QImage>
 #include <QObject>
 
+#include <optional>
 #include <vector>
 
 namespace tfd::genetic {
@@ -20,6 +22,9 @@ struct GalleryTile {
     QString label;                             // what it emphasises, e.g. "1+3" or "2+m1"
     int count = 1;                             // near-duplicates folded into it, itself included
     QImage thumbnail;
+    // What its preview made visible (issue 26): the most visible of its TF's opaque ranges (the
+    // caption names it) and the least (what "Reveal" brings forward); none without visibility.
+    std::optional<VisibleRange> shows, hidden;
 };
 
 class GalleryModel : public QObject {

@@ -1,5 +1,7 @@
 #include "GalleryPanel.h"
+
 #include "tfd/ColourMaps.h"
+#include "tfd/InteractionState.h"
 
 #include "GalleryCommands.h"
 
@@ -32,9 +34,37 @@ const QString kSelf = QStringLiteral("org.tfdesigner.genetic");
 // Level 2 brings the source system's editors forward: manual design and boundary emphasis.
 const QStringList kLevelTwoPanels{QStringLiteral("org.tfdesigner.manual"), QStringLiteral("org.tfdesigner.boundary")};
 
-QString describe(const GalleryTile& t) {
+// A value range for the user: the tissue its middle is for CT (Hounsfield units), the values else.
+QString rangeName(const ValueRange& r, const Volume* volume) {
+    const double mid = 0.5 * (r.min + r.max);
+    if (volume && volume->modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) == 0) {
+        const QString name = mid < -900   ? GalleryPanel::tr("air")
+                             : mid < -400 ? GalleryPanel::tr("lung")
+                             : mid < -30  ? GalleryPanel::tr("fat")
+                             : mid < 150  ? GalleryPanel::tr("soft tissue")
+                             : mid < 400  ? GalleryPanel::tr("dense tissue")
+                                          : GalleryPanel::tr("bone");
+        return GalleryPanel::tr("%1 (%2 to %3 HU)").arg(name).arg(r.min, 0, 'f', 0).arg(r.max, 0, 'f', 0);
+    }
+    return GalleryPanel::tr("values %1 to %2").arg(r.min, 0, 'g', 4).arg(r.max, 0, 'g', 4);
+}
+
+// The tile's caption: what it makes most visible, and how much of what it shows that is.
+QString caption(const GalleryTile& t, const Volume* volume) {
+    if (!t.shows) return {};
+    return GalleryPanel::tr("%1 · %2 %").arg(rangeName(t.shows->range, volume)).arg(100.0 * t.shows->share, 0, 'f', 0);
+}
+
+QString describe(const GalleryTile& t, const Volume* volume) {
     QString text = t.label.isEmpty() || t.label == QLatin1String("-") ? GalleryPanel::tr("a child of the genetic operators")
                                                                       : GalleryPanel::tr("emphasises %1").arg(t.label);
+    if (t.shows)
+        text += GalleryPanel::tr("; most visible: %1 (%2 % of what it shows)")
+                    .arg(rangeName(t.shows->range, volume))
+                    .arg(100.0 * t.shows->share, 0, 'f', 0);
+    if (t.hidden && t.shows && t.hidden->range != t.shows->range)
+        text +=
+            GalleryPanel::tr("; Reveal brings %1 forward (%2 % now)").arg(rangeName(t.hidden->range, volume)).arg(100.0 * t.hidden->share, 0, 'f', 1);
     if (t.count > 1) text += GalleryPanel::tr("; stands for %1 near-duplicates (More Like This shows variations)").arg(t.count);
     return text;
 }
@@ -349,12 +379,12 @@ void GalleryPanel::evolveWidgets(const std::vector<const GalleryTile*>& parents,
     std::vector<QJsonObject> json;
     for (const GalleryTile* t : parents) json.push_back(t->tf->toJson());
     std::vector<GalleryTile> tiles;
-    for (const GalleryTile* t : parents) tiles.push_back({-1, t->tf, {}, t->label, 1, t->thumbnail});
+    for (const GalleryTile* t : parents) tiles.push_back({-1, t->tf, {}, t->label, 1, t->thumbnail, t->shows, t->hidden});
     const std::vector<QJsonObject> children = genetic::evolveWidgets(json, std::max(count, int(parents.size())), m_rng);
     for (std::size_t i = parents.size(); i < children.size(); ++i) {
         QString error;
         if (auto tf = TransferFunction::fromJson(children[i], &error))
-            tiles.push_back({-1, std::shared_ptr<const TransferFunction>(std::move(tf)), {}, tr("2D child"), 1, {}});
+            tiles.push_back({-1, std::shared_ptr<const TransferFunction>(std::move(tf)), {}, tr("2D child"), 1, {}, std::nullopt, std::nullopt});
     }
     ++m_generation;
     m_model.setTiles(std::move(tiles));
@@ -365,7 +395,7 @@ void GalleryPanel::evolveWidgets(const std::vector<const GalleryTile*>& parents,
 void GalleryPanel::adoptCurrentTf() {
     if (m_model.level() != 1 || isBusy()) return;
     const auto tf = m_doc.transferFunctionShared();
-    const GalleryTile tile{-1, tf, {}, tr("current TF"), 1, {}};
+    const GalleryTile tile{-1, tf, {}, tr("current TF"), 1, {}, std::nullopt, std::nullopt};
     if (dynamic_cast<const TransferFunction1D*>(tf.get())) {
         std::vector<GalleryTile> tiles{tile};
         m_model.setTiles(std::move(tiles));
@@ -396,17 +426,44 @@ void GalleryPanel::advance(int generation) {
         m_status->setText(tr("Looking at %n candidate(s)...", nullptr, int(previews.size())));
         std::vector<std::shared_ptr<const TransferFunction>> tfs;
         for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
+        // Each candidate's visibility from the same view at the previews' size (issue 26), measured
+        // on the job runner while the previews are drawn; the previews wait for it.
+        VisibilityOptions seen;
+        seen.size = QSize(genetic::kPreviewSize, genetic::kPreviewSize);
+        seen.camera = thumbnailOptions(genetic::kPreviewSize).camera;
+        auto visibility = std::make_shared<std::vector<VisibilityHistogram>>();
+        auto pending = std::make_shared<int>(2);  // the images and the visibility
+        auto images = std::make_shared<std::vector<QImage>>();
+        auto both = [generation, pending, images, visibility](GalleryPanel& p) {
+            if (--*pending > 0) return;
+            p.m_assembly->setPreviews(*images, *visibility);
+            if (p.m_assembly->previewRequests().empty())
+                // Parents keep the thumbnails they had.
+                for (int t = 0; t < int(p.m_assembly->tiles().size()); ++t) {
+                    const int d = p.m_assembly->tiles()[std::size_t(t)].design;
+                    if (d < int(p.m_reservedImages.size()) && !p.m_reservedImages[std::size_t(d)].isNull())
+                        p.m_assembly->setThumbnail(t, p.m_reservedImages[std::size_t(d)]);
+                }
+            p.advance(generation);
+        };
+        m_context.jobs().submit(
+            tr("Visibility of %n candidate(s)", nullptr, int(tfs.size())),
+            [evaluate = m_context.renderer().visibilityEvaluator(seen), tfs, visibility](JobControl& control) {
+                for (std::size_t i = 0; i < tfs.size(); ++i) {
+                    control.throwIfCancelled();
+                    visibility->push_back(evaluate(*tfs[i], &control));
+                    control.setProgress(double(i + 1) / double(tfs.size()));
+                }
+            },
+            [self = QPointer<GalleryPanel>(this), generation, both, visibility](const JobOutcome& outcome) {
+                if (!self || generation != self->m_generation || !self->m_assembly) return;
+                if (outcome.status != JobOutcome::Status::Finished) visibility->clear();  // the look alone then
+                both(*self);
+            });
         m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(genetic::kPreviewSize),
-                                              done([generation](GalleryPanel& p, const std::vector<QImage>& images) {
-                                                  p.m_assembly->setPreviews(images);
-                                                  if (p.m_assembly->previewRequests().empty())
-                                                      // Parents keep the thumbnails they had.
-                                                      for (int t = 0; t < int(p.m_assembly->tiles().size()); ++t) {
-                                                          const int d = p.m_assembly->tiles()[std::size_t(t)].design;
-                                                          if (d < int(p.m_reservedImages.size()) && !p.m_reservedImages[std::size_t(d)].isNull())
-                                                              p.m_assembly->setThumbnail(t, p.m_reservedImages[std::size_t(d)]);
-                                                      }
-                                                  p.advance(generation);
+                                              done([both, images](GalleryPanel& p, std::vector<QImage> drawn) {
+                                                  *images = std::move(drawn);
+                                                  both(p);
                                               }));
         return;
     }
@@ -438,8 +495,19 @@ void GalleryPanel::finish() {
     std::vector<GalleryTile> tiles;
     for (int t = 0; t < int(assembly->tiles().size()); ++t) {
         const genetic::Design& d = assembly->design(t);
-        tiles.push_back({-1, std::make_shared<TransferFunction1D>(d.tf), d.emphasis, d.label(), int(assembly->tiles()[std::size_t(t)].members.size()),
-                         assembly->thumbnails()[std::size_t(t)]});
+        GalleryTile tile{-1,
+                         std::make_shared<TransferFunction1D>(d.tf),
+                         d.emphasis,
+                         d.label(),
+                         int(assembly->tiles()[std::size_t(t)].members.size()),
+                         assembly->thumbnails()[std::size_t(t)],
+                         std::nullopt,
+                         std::nullopt};
+        if (const genetic::Revealed* seen = assembly->revealed(t)) {
+            tile.shows = seen->most();
+            tile.hidden = seen->least();
+        }
+        tiles.push_back(std::move(tile));
     }
     m_model.setTiles(std::move(tiles));
     m_status->setText(m_doneMessage);
@@ -453,7 +521,7 @@ void GalleryPanel::showTiles() {
     for (int i = 0; i < int(tiles.size()); ++i) {
         const auto& t = tiles[std::size_t(i)];
         m_grid->setImage(i, t.thumbnail);
-        m_grid->setDetails(i, t.count, tr("Tile %1: %2").arg(i + 1).arg(describe(t)));
+        m_grid->setDetails(i, t.count, tr("Tile %1: %2").arg(i + 1).arg(describe(t, m_doc.volume().get())), caption(t, m_doc.volume().get()));
     }
     renderMissingThumbnails();
     refreshButtons();
@@ -495,7 +563,21 @@ void GalleryPanel::showTileMenu(int index, const QPoint& globalPos) {
         const GalleryTile& t = m_model.tiles()[std::size_t(index)];
         m_doc.saveToHistory(t.tf, t.thumbnail, tr("Gallery TF %1 (%2)").arg(index + 1).arg(t.label));
     });
+    const GalleryTile& tile = m_model.tiles()[std::size_t(index)];
+    QAction* reveal = menu.addAction(tr("Reveal"), this, [this, index] { revealTile(index); });
+    reveal->setEnabled(tile.hidden.has_value() && !isBusy());
+    reveal->setToolTip(tile.hidden ? tr("Open the tile and make %1 visible").arg(rangeName(tile.hidden->range, m_doc.volume().get())) : QString());
     menu.exec(globalPos);
+}
+
+void GalleryPanel::revealTile(int index) {
+    if (index < 0 || index >= int(m_model.tiles().size())) return;
+    const GalleryTile t = m_model.tiles()[std::size_t(index)];
+    if (!t.hidden) return;
+    // The tile's TF in the large view, then the Visibility designer's "Make visible" on the range it
+    // shows least: its own undo step and snapshot when the search lands.
+    openTile(index);
+    m_context.interaction().requestMakeVisible(t.hidden->range);
 }
 
 void GalleryPanel::openTile(int index) {
@@ -518,7 +600,7 @@ void GalleryPanel::backToGallery(bool keepAsNewTile) {
     if (opened && current && !current->equals(*opened->tf))
         m_doc.saveToHistory(m_context.renderer().snapshot(QSize(192, 144)), tr("Gallery TF %1, refined").arg(index + 1));
     if (keepAsNewTile && current && opened) {
-        GalleryTile tile{-1, current, opened->emphasis, opened->label + QStringLiteral("'"), 1, {}};
+        GalleryTile tile{-1, current, opened->emphasis, opened->label + QStringLiteral("'"), 1, {}, std::nullopt, std::nullopt};
         m_doc.undoStack()->push(new AddGalleryTileCommand(&m_model, index + 1, std::move(tile), tr("Add the edited TF to the gallery")));
     }
     m_doc.undoStack()->push(new GalleryLevelCommand(&m_model, -1, tr("Back to the gallery")));

@@ -47,6 +47,9 @@ public:
     // The active TF becomes the gallery's one parent (a 2D TF: its children fill the gallery).
     void adoptCurrentTf();
     void openTile(int index);
+    // Opens the tile and asks for its least visible range to be made visible (the Visibility
+    // designer's search; nothing happens without that plugin).
+    void revealTile(int index);
     void backToGallery(bool keepAsNewTile = false);
     void savePicksToHistory();
 

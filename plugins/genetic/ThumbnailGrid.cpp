@@ -27,6 +27,7 @@ void ThumbnailGrid::setCount(int count) {
     m_images.assign(std::size_t(std::max(0, count)), QImage());
     m_folded.assign(m_images.size(), 1);
     m_tooltips.assign(m_images.size(), QString());
+    m_captions.assign(m_images.size(), QString());
     m_selected.clear();
     updateGeometry();
     update();
@@ -44,10 +45,11 @@ void ThumbnailGrid::clearImages() {
     update();
 }
 
-void ThumbnailGrid::setDetails(int index, int folded, const QString& tooltip) {
+void ThumbnailGrid::setDetails(int index, int folded, const QString& tooltip, const QString& caption) {
     if (index < 0 || index >= count()) return;
     m_folded[std::size_t(index)] = folded;
     m_tooltips[std::size_t(index)] = tooltip;
+    m_captions[std::size_t(index)] = caption;
     update(tileRect(index));
 }
 
@@ -108,6 +110,19 @@ void ThumbnailGrid::paintEvent(QPaintEvent*) {
         }
         p.setPen(selected ? Qt::white : QColor(170, 170, 180));
         p.drawText(r.adjusted(4, 2, -4, -2), Qt::AlignLeft | Qt::AlignTop, QString::number(i + 1));
+        if (const QString& caption = m_captions[std::size_t(i)]; !caption.isEmpty()) {
+            QFont small = p.font();
+            small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+            p.save();
+            p.setFont(small);
+            const QString text = p.fontMetrics().elidedText(caption, Qt::ElideRight, r.width() - 40);
+            const QRect b = p.fontMetrics().boundingRect(text).adjusted(-3, -1, 3, 1);
+            const QRect at(r.left() + 3, r.bottom() - b.height() - 3, b.width(), b.height());
+            p.fillRect(at, QColor(0, 0, 0, 170));
+            p.setPen(QColor(255, 200, 140));
+            p.drawText(at, Qt::AlignCenter, text);
+            p.restore();
+        }
         if (const int folded = m_folded[std::size_t(i)]; folded > 1) {
             // Near-duplicates folded into this tile: "More like this" shows their kind.
             const QString badge = tr("x%1").arg(folded);

@@ -20,7 +20,9 @@ public:
     void setCount(int count);
     void setImage(int index, const QImage& image);
     // The badge ("x3") and tooltip of a tile.
-    void setDetails(int index, int folded, const QString& tooltip);
+    // `caption`: a short line drawn at the tile's bottom left (what it makes most visible).
+    void setDetails(int index, int folded, const QString& tooltip, const QString& caption = {});
+    QString caption(int index) const { return index >= 0 && index < int(m_captions.size()) ? m_captions[std::size_t(index)] : QString(); }
     void setPreferredTileSize(int side);
     int columns() const;
     void clearImages();
@@ -50,6 +52,7 @@ private:
     std::vector<QImage> m_images;
     std::vector<int> m_folded;
     std::vector<QString> m_tooltips;
+    std::vector<QString> m_captions;
     std::set<int> m_selected;
     std::set<int> m_beforeDoubleClick;
     QElapsedTimer m_lastPress;

@@ -58,7 +58,8 @@ bool signatureFrom(const SomOptions& o, SignatureParameters& signature, QTextStr
         for (const QString& name : o.attributes.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
             const auto spec = parseSomAttribute(name);
             if (!spec) {
-                err << text("Unknown attribute \"%1\" (scalar, gradient, d2, mean, stddev, skew, x, y, z, field:K).").arg(name) << Qt::endl;
+                err << text("Unknown attribute \"%1\" (scalar, gradient, d2, mean, stddev, skew, x, y, z, field:K, occlusion).").arg(name)
+                    << Qt::endl;
                 return false;
             }
             signature.attributes.push_back(*spec);

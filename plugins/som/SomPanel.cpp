@@ -56,6 +56,7 @@ QString attributeLabel(const SomAttributeSpec& spec, const Volume* volume) {
         case SomAttribute::PositionX: return SomPanel::tr("Position x");
         case SomAttribute::PositionY: return SomPanel::tr("Position y");
         case SomAttribute::PositionZ: return SomPanel::tr("Position z");
+        case SomAttribute::Occlusion: return SomPanel::tr("Occlusion (the occlusion spectrum)");
         case SomAttribute::Field:
             return SomPanel::tr("Field %1: %2")
                 .arg(spec.field)
@@ -319,6 +320,7 @@ void SomPanel::fillAttributes() {
     rows.push_back({{SomAttribute::PositionX, 0, 1.0}, false});
     rows.push_back({{SomAttribute::PositionY, 0, 1.0}, false});
     rows.push_back({{SomAttribute::PositionZ, 0, 1.0}, false});
+    rows.push_back({{SomAttribute::Occlusion, 0, 1.0}, false});
     if (multivariate)
         for (int f = 0; f < volume->fieldCount(); ++f) rows.push_back({{SomAttribute::Field, f, 1.0}, true});
     m_attributes->setRowCount(int(rows.size()));

@@ -30,7 +30,7 @@ using tf2d::TransferFunction2D;
 using tf2d::Widget;
 using Shape = Widget::Shape;
 
-enum Pair { ValueGradient = 0, ValueSecond = 1, TwoFields = 2 };
+enum Pair { ValueGradient = 0, ValueSecond = 1, TwoFields = 2, ValueOcclusion = 3 };
 
 QString pairKey(const TransferFunction2D& tf) { return QStringLiteral("%1|%2|%3").arg(tf.field()).arg(tf.x().name(), tf.y().name()); }
 
@@ -42,7 +42,11 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     auto* top = new QHBoxLayout;
     m_pair = new QComboBox(this);
     m_pair->setObjectName(QStringLiteral("tf2dAttributes"));
-    m_pair->addItems({tr("Value × gradient magnitude"), tr("Value × second derivative"), tr("Field × field")});
+    m_pair->addItems({tr("Value × gradient magnitude"), tr("Value × second derivative"), tr("Field × field"), tr("Value × occlusion")});
+    m_pair->setItemData(
+        ValueOcclusion,
+        tr("The occlusion spectrum: each voxel's mean occupancy around it (computed in the background; the Visibility designer sets its radius)"),
+        Qt::ToolTipRole);
     m_fieldA = new QComboBox(this);
     m_fieldA->setObjectName(QStringLiteral("tf2dFieldA"));
     m_fieldB = new QComboBox(this);
@@ -175,8 +179,10 @@ TransferFunction2D Tf2dPanel::fromChoices() const {
     if (m_pair->currentIndex() == TwoFields)
         tf.setAttributes({Attribute::Kind::Field, a}, {Attribute::Kind::Field, b});
     else
-        tf.setAttributes({Attribute::Kind::Value, 0},
-                         {m_pair->currentIndex() == ValueSecond ? Attribute::Kind::SecondDerivative : Attribute::Kind::GradientMagnitude, 0});
+        tf.setAttributes({Attribute::Kind::Value, 0}, {m_pair->currentIndex() == ValueSecond      ? Attribute::Kind::SecondDerivative
+                                                       : m_pair->currentIndex() == ValueOcclusion ? Attribute::Kind::Occlusion
+                                                                                                  : Attribute::Kind::GradientMagnitude,
+                                                       0});
     return tf;
 }
 
@@ -211,6 +217,7 @@ void Tf2dPanel::onTfChanged() {
         const QSignalBlocker b1(m_pair), b2(m_fieldA), b3(m_fieldB);
         m_pair->setCurrentIndex(tf->x().kind == Attribute::Kind::Field              ? TwoFields
                                 : tf->y().kind == Attribute::Kind::SecondDerivative ? ValueSecond
+                                : tf->y().kind == Attribute::Kind::Occlusion        ? ValueOcclusion
                                                                                     : ValueGradient);
         m_fieldA->setCurrentIndex(tf->x().kind == Attribute::Kind::Field ? tf->x().field : tf->field());
         if (tf->y().kind == Attribute::Kind::Field) m_fieldB->setCurrentIndex(tf->y().field);
@@ -326,7 +333,7 @@ QJsonObject Tf2dPanel::saveState() const {
 
 void Tf2dPanel::restoreState(const QJsonObject& state) {
     if (state.isEmpty()) return;
-    m_pair->setCurrentIndex(std::clamp(state.value("pair").toInt(), 0, 2));
+    m_pair->setCurrentIndex(std::clamp(state.value("pair").toInt(), 0, int(ValueOcclusion)));
     if (state.value("fieldA").toInt() < m_fieldA->count()) m_fieldA->setCurrentIndex(state.value("fieldA").toInt());
     if (state.value("fieldB").toInt() < m_fieldB->count()) m_fieldB->setCurrentIndex(state.value("fieldB").toInt());
     m_shape->setCurrentIndex(std::clamp(state.value("shape").toInt(), 0, 2));

@@ -32,7 +32,8 @@ struct Common {
 
 // The view of --azimuth, --elevation, --zoom over the document's; false (printed) on a bad number.
 bool cameraFrom(const QCommandLineParser& parser, const Common& o, Camera& camera, QTextStream& err) {
-    for (const auto& [option, value] : {std::pair{&o.azimuth, &camera.azimuth}, std::pair{&o.elevation, &camera.elevation}, std::pair{&o.zoom, &camera.zoom}}) {
+    for (const auto& [option, value] :
+         {std::pair{&o.azimuth, &camera.azimuth}, std::pair{&o.elevation, &camera.elevation}, std::pair{&o.zoom, &camera.zoom}}) {
         if (!parser.isSet(*option)) continue;
         bool ok = false;
         const float v = parser.value(*option).toFloat(&ok);
@@ -118,7 +119,8 @@ int VisibilityCliCommand::run(const QStringList& arguments, CliContext& context)
     }
     const ClassifyContext classify{*setup.volume, &context.document().derived()};
     const auto asTable = setup.tf->toOneDimensional(&classify);
-    const std::vector<VisibleRange> ranges = asTable && !histogram.isTwoDimensional() ? sharesOf(histogram, opaqueRanges(*asTable)) : std::vector<VisibleRange>();
+    const std::vector<VisibleRange> ranges = asTable && !histogram.isTwoDimensional() ? sharesOf(histogram, opaqueRanges(*asTable))
+                                                                                      : std::vector<VisibleRange>();
     if (parser.isSet(o.json)) {
         QJsonObject json = histogram.toJson();
         json.insert("ranges", rangesJson(ranges));
@@ -173,16 +175,17 @@ int VisibleCliCommand::run(const QStringList& arguments, CliContext& context) {
     const ClassifyContext classify{*setup.volume, &context.document().derived()};
     const auto tf = setup.tf->toOneDimensional(&classify);
     if (!tf) {
-        context.err() << text("%1: a %2 TF has no 1D form over this volume; visibility-driven opacity edits 1D TFs.")
-                             .arg(parser.value(o.tf), setup.tf->kind())
-                      << Qt::endl;
+        context.err()
+            << text("%1: a %2 TF has no 1D form over this volume; visibility-driven opacity edits 1D TFs.").arg(parser.value(o.tf), setup.tf->kind())
+            << Qt::endl;
         return 1;
     }
     QElapsedTimer timer;
     timer.start();
     const auto progress = context.progress(balancing ? text("balance") : text("make visible"));
     QString why;
-    const auto design = balancing ? balance(*tf, setup.evaluate, progress.get(), &why) : makeVisible(*tf, *target, setup.evaluate, progress.get(), &why);
+    const auto design = balancing ? balance(*tf, setup.evaluate, progress.get(), &why)
+                                  : makeVisible(*tf, *target, setup.evaluate, progress.get(), &why);
     const qint64 ms = timer.elapsed();
     if (!design) {
         context.err() << why << Qt::endl;

@@ -90,7 +90,8 @@ VisibilityPanel::VisibilityPanel(PluginContext& context, QWidget* parent) : QWid
     sform->addRow(tr("Radius"), m_radius);
     m_occlusion = new QPushButton(tr("Compute occlusion"), spectrum);
     m_occlusion->setObjectName(QStringLiteral("computeOcclusion"));
-    m_occlusion->setToolTip(tr("Each voxel's mean occupancy within the radius: offered as the 2D designer's second axis (value x occlusion) and as a SOM signature element"));
+    m_occlusion->setToolTip(tr(
+        "Each voxel's mean occupancy within the radius: offered as the 2D designer's second axis (value x occlusion) and as a SOM signature element"));
     sform->addRow(m_occlusion);
     m_occlusionStatus = new QLabel(spectrum);
     m_occlusionStatus->setWordWrap(true);
@@ -128,7 +129,8 @@ VisibilityPanel::VisibilityPanel(PluginContext& context, QWidget* parent) : QWid
         }
         showShares();
     });
-    if (const auto& v = m_context.document().volume()) setTarget({v->primary().range().min + 0.6 * v->primary().range().span(), v->primary().range().max});
+    if (const auto& v = m_context.document().volume())
+        setTarget({v->primary().range().min + 0.6 * v->primary().range().span(), v->primary().range().max});
     showShares();
 }
 
@@ -162,7 +164,9 @@ void VisibilityPanel::showShares() {
         m_summary->setText(tr("The view's visibility is measured after each full frame."));
         return;
     }
-    const double covered = histogram->pixels.isEmpty() ? 0.0 : histogram->accumulatedAlpha / (double(histogram->pixels.width()) * histogram->pixels.height());
+    const double covered = histogram->pixels.isEmpty()
+                               ? 0.0
+                               : histogram->accumulatedAlpha / (double(histogram->pixels.width()) * histogram->pixels.height());
     m_summary->setText(tr("The view (%1 x %2 rays) is %3 opaque. What it shows, by %4:")
                            .arg(histogram->pixels.width())
                            .arg(histogram->pixels.height())

@@ -51,6 +51,18 @@ uniform float visUnits;
 uniform float visValueScale;   // texel -> fraction of the value axis (classifications without a table axis)
 uniform float visValueOffset;
 
+#if CLASSIFICATION == 0 && PREINTEGRATION != 0
+// A pre-integrated slab's opacity comes from inside it: it is binned at the slab's extinction-
+// weighted centre (CpuRenderer.h, centroidTable), so a thin peak between two samples is credited.
+uniform sampler2D centroidTex;
+
+float slabCentre(float u, float front) {
+    float dt = tableAt(cumTex, u).a - tableAt(cumTex, front).a;
+    if (front < 0.0 || abs(u - front) * tableSize <= 1e-3 || abs(dt) < 1e-12) return u;
+    return clamp((tableAt(centroidTex, u).a - tableAt(centroidTex, front).a) / dt, min(u, front), max(u, front));
+}
+#endif
+
 void tally(float weight, vec3 tc, float u) {
 #if CLASSIFICATION == 0
     vec2 f = vec2(u, 0.0);  // the table coordinate: the entry's place in the table's range
@@ -91,7 +103,11 @@ void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inou
 #else
     float u = 0.0;
 #endif
+#if VISIBILITY && CLASSIFICATION == 0 && PREINTEGRATION != 0
+    composite(classifySegment(tc, u, front, alphaExponent), tc, slabCentre(u, front), take, dir, acc, counted);
+#else
     composite(classifySegment(tc, u, front, alphaExponent), tc, u, take, dir, acc, counted);
+#endif
     front = u;
 }
 

@@ -4,7 +4,7 @@
 tfd_add_test(test_mainwindow SOURCES test_mainwindow.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
 tfd_add_test(test_translations SOURCES test_translations.cpp LIBRARIES tfdesigner_shell LABELS gui GUI
              ENVIRONMENT "LANG=pt_BR.UTF-8" "LC_ALL=pt_BR.UTF-8" "LANGUAGE=pt_BR")
-add_dependencies(test_mainwindow tfd_manual tfd_history tfd_som tfd_boundary tfd_genetic tfd_tf2d tfd_test_good tfd_test_throwing tfd_test_wrongiid)
+add_dependencies(test_mainwindow tfd_manual tfd_history tfd_som tfd_boundary tfd_genetic tfd_tf2d tfd_visibility tfd_test_good tfd_test_throwing tfd_test_wrongiid)
 add_dependencies(test_translations tfd_manual tfd_history)
 tfd_add_test(test_sessions_window SOURCES test_sessions_window.cpp LIBRARIES tfdesigner_shell tfd_som_method tfd_boundary_method LABELS gui GUI)
 add_dependencies(test_sessions_window tfd_manual tfd_history tfd_som)

@@ -21,6 +21,7 @@
 #include <QGraphicsView>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -29,6 +30,7 @@
 #include <QTest>
 #include <QTextBrowser>
 #include <QTimer>
+#include <QToolButton>
 
 using namespace tfd;
 using tfd::app::MainWindow;
@@ -343,6 +345,45 @@ private slots:
         const QImage exported = w.view()->renderImage(QSize(640, 360));
         QCOMPARE(exported.size(), QSize(640, 360));
         QVERIFY(exported.pixelColor(320, 180) != QColor(24, 26, 32));
+    }
+
+    // Issue 26 in the window: the 3D view measures its visibility after a full frame and the 1D
+    // plot draws it (the hover names a bin's share); Alt+click on the view asks what a pixel is
+    // made of; an interval selected on the plot and the editor's "Make visible" run the Visibility
+    // designer's search, which lands as one undo step.
+    void visibilityFromTheViewToThePlotAndBack() {
+        MainWindow w;
+        QVERIFY(tfd::test::showAndOpen(w, QSize(1600, 1000), QStringLiteral("sample:48")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.interaction().viewVisibility(), 30000);
+        const auto seen = w.interaction().viewVisibility();
+        QVERIFY(seen->total() > 0.0);
+        QVERIFY(std::abs(seen->total() - seen->accumulatedAlpha) <= 0.01 * seen->accumulatedAlpha);
+        QCOMPARE(seen->pixels.width(), int(float(w.view()->width() * w.view()->devicePixelRatioF()) * app::VolumeView::kVisibilityScale));
+        // What is this? Alt+click on the middle of the volume.
+        QTest::mouseClick(w.view(), Qt::LeftButton, Qt::AltModifier, w.view()->rect().center());
+        QTRY_VERIFY(w.interaction().rayVisibility());
+        QVERIFY(w.interaction().rayVisibility()->accumulatedAlpha > 0.0);
+        // The plot's hover reads the bin's share.
+        w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.manual"))->raise();
+        auto* plot = w.findChild<QWidget*>(QStringLiteral("transferFunctionPlot"));
+        QVERIFY(plot);
+        QTRY_VERIFY(plot->isVisible());
+        QTest::mouseMove(plot, QPoint(plot->width() / 2, plot->height() / 2));
+        const auto labels = w.findChild<QWidget*>(QStringLiteral("manualEditorPanel"))->findChildren<QLabel*>();
+        QTRY_VERIFY(std::any_of(labels.begin(), labels.end(), [](const QLabel* l) { return l->text().contains(QLatin1String("visibility")); }));
+        // An interval on the plot (right-drag), then the editor's Make visible.
+        const int undoBefore = w.document().undoStack()->count();
+        const QPoint from(int(0.55 * plot->width()), plot->height() / 2), to(int(0.8 * plot->width()), from.y());
+        QTest::mousePress(plot, Qt::RightButton, {}, from);
+        for (int i = 1; i <= 8; ++i) QTest::mouseMove(plot, from + (to - from) * i / 8);
+        QTest::mouseRelease(plot, Qt::RightButton, {}, to);
+        QTRY_VERIFY(w.interaction().selectedRange());
+        auto* makeVisible = w.findChild<QToolButton*>(QStringLiteral("makeIntervalVisible"));
+        QVERIFY(makeVisible && makeVisible->isEnabled());
+        QTest::mouseClick(makeVisible, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(w.document().undoStack()->count() == undoBefore + 1, 60000);
+        auto* result = w.findChild<QLabel*>(QStringLiteral("visibilityResult"));
+        QVERIFY(result && result->text().contains(QLatin1String("after")));
     }
 
     void theTwoDimensionalHistogramWaitsForItsTab() {

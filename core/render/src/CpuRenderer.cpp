@@ -149,6 +149,17 @@ std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table) {
     return cum;
 }
 
+std::vector<Rgba> centroidTable(const std::vector<Rgba>& table) {
+    std::vector<Rgba> cum(table.size());
+    const float n = float(std::max<std::size_t>(table.size(), 1));
+    auto tau = [&](std::size_t i) { return -std::log(1.f - std::min(table[i].a, 0.9999f)); };
+    for (std::size_t i = 1; i < table.size(); ++i) {
+        const float u0 = (float(i - 1) + 0.5f) / n, u1 = (float(i) + 0.5f) / n;
+        cum[i].a = cum[i - 1].a + 0.5f * (u0 * tau(i - 1) + u1 * tau(i));
+    }
+    return cum;
+}
+
 namespace {
 
 // What a frame measures besides its image: the visibility histogram (Visibility.h), one partial
@@ -351,17 +362,29 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
         return projectTable1D(volume, sampler, table, m.scale, m.offset, view, options, control);
     }
     // For pre-integration: extinction per voxel length, tau = -ln(1 - alpha), and the running
-    // integrals of tau and tau * colour over the table (trapezoids between entries).
-    const std::vector<Rgba> cum = options.preIntegrated && !options.fullPreIntegration ? preIntegrationTable(table) : std::vector<Rgba>();
+    // integrals of tau and tau * colour over the table (trapezoids between entries); measuring
+    // visibility, also of u * tau, for where each slab's opacity comes from.
+    const bool centroids = tally && tally->histogram && options.preIntegrated;
+    const std::vector<Rgba> cum = options.preIntegrated && (!options.fullPreIntegration || centroids) ? preIntegrationTable(table)
+                                                                                                      : std::vector<Rgba>();
+    const std::vector<Rgba> cumU = centroids ? centroidTable(table) : std::vector<Rgba>();
     const FullPreIntegrationTable full = options.preIntegrated && options.fullPreIntegration
                                              ? FullPreIntegrationTable::build(table, options.stepVoxels)
                                              : FullPreIntegrationTable{};
-    auto cumAt = [&](float u) {
+    auto interpolate = [&](const std::vector<Rgba>& integrals, float u) {
         const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
         const int i1 = std::min(i0 + 1, n - 1);
         const float f = u - float(i0);
-        const Rgba &a0 = cum[std::size_t(i0)], &a1 = cum[std::size_t(i1)];
+        const Rgba &a0 = integrals[std::size_t(i0)], &a1 = integrals[std::size_t(i1)];
         return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
+    };
+    auto cumAt = [&](float u) { return interpolate(cum, u); };
+    // The slab [front, back]'s extinction-weighted centre, as a fraction of the table's range.
+    auto slabCentre = [&](float front, float back) {
+        const float dt = cumAt(back).a - cumAt(front).a;
+        if (std::abs(back - front) <= 1e-3f || std::abs(dt) < 1e-12f) return (back + 0.5f) / float(n);
+        const float lo = (std::min(front, back) + 0.5f) / float(n), hi = (std::max(front, back) + 0.5f) / float(n);
+        return std::clamp((interpolate(cumU, back).a - interpolate(cumU, front).a) / dt, lo, hi);
     };
     const TableMapping mapping = TableMapping::of(t.axis.range, n, axis.range);
     const float tableScale = mapping.scale, tableOffset = mapping.offset;
@@ -375,6 +398,7 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
             if (reset) previous = -1.f;
             const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
             binX = (tc + 0.5f) / float(n);  // the entry's place in the table's range
+            if (centroids && previous >= 0.f) binX = slabCentre(previous, tc);
             if (full.size() > 0 && previous >= 0.f) {
                 // The slab from the previous sample to this one, attenuation inside it included.
                 const Rgba slab = full.lookup(previous, tc);

@@ -270,9 +270,29 @@ TransferFunction1D structureOnly(const TransferFunction1D& tf) {
     return grey;
 }
 
-Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount,
-                      const SelectionRules& rules) {
+std::optional<VisibleRange> Revealed::least() const {
+    const auto it = std::min_element(ranges.begin(), ranges.end(), [](const VisibleRange& a, const VisibleRange& b) { return a.share < b.share; });
+    if (it == ranges.end()) return std::nullopt;
+    return *it;
+}
+
+Revealed revealedBy(const TransferFunction1D& tf, const VisibilityHistogram& visibility) {
+    if (visibility.isEmpty()) return {};
+    return {sharesOf(visibility, opaqueRanges(tf))};
+}
+
+bool sameTarget(const Revealed* a, const Revealed* b) {
+    const auto ma = a ? a->most() : std::nullopt, mb = b ? b->most() : std::nullopt;
+    if (!ma || !mb) return true;
+    const double overlap = std::min(ma->range.max, mb->range.max) - std::max(ma->range.min, mb->range.min);
+    const double narrower = std::min(ma->range.span(), mb->range.span());
+    return overlap >= 0.5 * narrower;
+}
+
+Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules,
+                      const std::vector<Revealed>& revealed) {
     Selection s;
+    auto revealedOf = [&](int i) { return std::size_t(i) < revealed.size() ? &revealed[std::size_t(i)] : nullptr; };
     const int n = int(std::min(candidates.size(), looks.size()));
     std::vector<bool> placed(std::size_t(n), false);
     auto open = [&](int i) {
@@ -302,7 +322,8 @@ Selection selectTiles(const std::vector<Design>& candidates, const std::vector<L
             continue;
         }
         auto same = std::find_if(s.tiles.begin(), s.tiles.end(), [&](const Tile& t) {
-            return lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold;
+            return lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold &&
+                   sameTarget(revealedOf(t.design), revealedOf(i));
         });
         if (same != s.tiles.end())
             same->members.push_back(i);
@@ -332,8 +353,14 @@ std::vector<TransferFunction1D> GalleryAssembly::previewRequests() const {
     return out;
 }
 
-void GalleryAssembly::setPreviews(const std::vector<QImage>& images) {
+void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::vector<VisibilityHistogram>& visibility) {
+    const std::size_t first = m_previews.size();
     for (const QImage& img : images) m_previews.push_back(LookSignature::of(img, m_background));
+    if (!visibility.empty()) {
+        m_revealed.resize(m_candidates.size());
+        for (std::size_t k = 0; k < visibility.size() && first + k < m_candidates.size(); ++k)
+            m_revealed[first + k] = revealedBy(m_candidates[first + k].tf, visibility[k]);
+    }
     if (m_previews.size() < m_candidates.size()) return;
     if (m_analysis) {
         // The singles are in: find the dominant looks among them and combine the rest.
@@ -380,11 +407,33 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images) {
         m_candidates.insert(m_candidates.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
         if (m_previews.size() < m_candidates.size()) return;  // their previews come next
     }
+    if (!m_revealRound && !m_revealed.empty()) {
+        // A last round that reveals (issue 26): a candidate whose ranges hide one another (its
+        // least visible range under a fifth of what it shows) again with its most visible range at
+        // kRevealFactor of its opacity, so what lay behind shows through. Their own visibility then
+        // groups them by what they reveal.
+        m_revealRound = true;
+        std::vector<Design> reveals;
+        const std::size_t limit = std::size_t(std::max(0, m_rules.count)) * 2;
+        for (std::size_t i = 0; i < m_candidates.size() && i < m_revealed.size() && reveals.size() < limit; ++i) {
+            const Revealed& r = m_revealed[i];
+            const auto most = r.most(), least = r.least();
+            if (r.ranges.size() < 2 || !most || !least || least->share >= 0.2) continue;
+            Design d = m_candidates[i];
+            std::vector<ControlPoint> points = d.tf.points();
+            for (ControlPoint& p : points)
+                if (p.value >= most->range.min && p.value <= most->range.max) p.colour.a *= kRevealFactor;
+            d.tf.setPoints(std::move(points));
+            reveals.push_back(std::move(d));
+        }
+        m_candidates.insert(m_candidates.end(), std::make_move_iterator(reveals.begin()), std::make_move_iterator(reveals.end()));
+        if (m_previews.size() < m_candidates.size()) return;
+    }
     select();
 }
 
 void GalleryAssembly::select() {
-    const Selection s = selectTiles(m_candidates, m_previews, m_boundaryCount, m_rules);
+    const Selection s = selectTiles(m_candidates, m_previews, m_boundaryCount, m_rules, m_revealed);
     const std::size_t shown = std::min(s.tiles.size(), std::size_t(std::max(0, m_rules.count)));
     m_shown.assign(s.tiles.begin(), s.tiles.begin() + std::ptrdiff_t(shown));
     m_spare.assign(s.tiles.begin() + std::ptrdiff_t(shown), s.tiles.end());
@@ -392,6 +441,12 @@ void GalleryAssembly::select() {
     m_protected.assign(m_shown.size(), false);
     for (std::size_t t = 0; t < m_shown.size(); ++t)
         m_protected[t] = m_shown[t].design < m_rules.reserved || m_candidates[std::size_t(m_shown[t].design)].singleBoundary() >= 0;
+}
+
+const Revealed* GalleryAssembly::revealed(int tile) const {
+    if (tile < 0 || tile >= int(m_shown.size())) return nullptr;
+    const std::size_t d = std::size_t(m_shown[std::size_t(tile)].design);
+    return d < m_revealed.size() && !m_revealed[d].ranges.empty() ? &m_revealed[d] : nullptr;
 }
 
 std::vector<int> GalleryAssembly::pendingTiles() const {
@@ -426,7 +481,8 @@ bool GalleryAssembly::settle() {
         std::size_t into = kept.size();
         if (!m_protected[t])
             for (std::size_t k = 0; k < kept.size(); ++k)
-                if (lookCorrelation(looks[keptIndex[k]], looks[t]) >= m_rules.threshold) {
+                if (lookCorrelation(looks[keptIndex[k]], looks[t]) >= m_rules.threshold &&
+                    sameTarget(revealed(int(keptIndex[k])), revealed(int(t)))) {
                     into = k;
                     break;
                 }
@@ -453,9 +509,13 @@ bool GalleryAssembly::settle() {
     return merged && !pendingTiles().empty();
 }
 
-GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRenderer& render) {
-    for (auto requests = g.previewRequests(); !requests.empty(); requests = g.previewRequests())
-        g.setPreviews(render(requests, QSize(kPreviewSize, kPreviewSize)));
+GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRenderer& render, const VisibilityEvaluator& visibility) {
+    for (auto requests = g.previewRequests(); !requests.empty(); requests = g.previewRequests()) {
+        std::vector<VisibilityHistogram> seen;
+        if (visibility)
+            for (const TransferFunction1D& tf : requests) seen.push_back(visibility(tf, nullptr));
+        g.setPreviews(render(requests, QSize(kPreviewSize, kPreviewSize)), seen);
+    }
     do {
         const std::vector<int> pending = g.pendingTiles();
         std::vector<TransferFunction1D> tfs;

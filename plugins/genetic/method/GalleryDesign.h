@@ -15,10 +15,12 @@
 // blind to hue and to overall brightness, and sees where structures are and how they are shaded.
 
 #include "BoundaryEmphasis.h"
+#include "tfd/Visibility.h"
 
 #include <QImage>
 
 #include <functional>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -105,6 +107,19 @@ struct Tile {
     std::vector<int> members;  // every candidate of its group, design first
 };
 
+// What a candidate makes visible (issue 26): its TF's opaque runs with their shares of the
+// visibility of its preview (same view, kPreviewSize rays), the most visible first named by the
+// caption, the least visible the one "Reveal" brings forward.
+struct Revealed {
+    std::vector<VisibleRange> ranges;
+    std::optional<VisibleRange> most() const { return mostVisible(ranges); }
+    std::optional<VisibleRange> least() const;  // of the ranges with opacity; with one range, it
+};
+Revealed revealedBy(const TransferFunction1D& tf, const VisibilityHistogram& visibility);
+// Two candidates show the same target when their most visible ranges overlap by half the narrower
+// one; without visibility for either, they do (the look alone decides).
+bool sameTarget(const Revealed* a, const Revealed* b);
+
 struct SelectionRules {
     int count = 36;
     double threshold = kSameLook;
@@ -120,7 +135,13 @@ struct Selection {
     std::vector<Tile> tiles;
     std::vector<int> rejected;
 };
-Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules);
+// With `revealed` (one per candidate, or empty), candidates that look the same but make different
+// targets most visible are different tiles: grouped by what they show, not only by how it looks.
+Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules,
+                      const std::vector<Revealed>& revealed = {});
+
+// The opacity a revealing candidate keeps of the range that hid the others (GalleryAssembly).
+inline constexpr float kRevealFactor = 0.12f;
 
 // Candidates per tile, and the size their structure-only previews are drawn at: six times the
 // tiles at a quarter of the pixels cost one and a half sets of full thumbnails.
@@ -149,7 +170,8 @@ public:
 
     // The candidates still to preview (none once every round is in).
     std::vector<TransferFunction1D> previewRequests() const;
-    void setPreviews(const std::vector<QImage>& images);
+    // The previews' images, and their visibility histograms (one per image, or none: look only).
+    void setPreviews(const std::vector<QImage>& images, const std::vector<VisibilityHistogram>& visibility = {});
     std::vector<int> pendingTiles() const;
     void setThumbnail(int tile, const QImage& image);
     bool settle();
@@ -159,6 +181,8 @@ public:
     const std::vector<Tile>& tiles() const { return m_shown; }
     const std::vector<QImage>& thumbnails() const { return m_thumbnails; }
     const Design& design(int tile) const { return m_candidates[std::size_t(m_shown[std::size_t(tile)].design)]; }
+    // What a shown tile makes visible (null without visibility).
+    const Revealed* revealed(int tile) const;
 
 private:
     void select();
@@ -171,14 +195,17 @@ private:
     SelectionRules m_rules;
     QRgb m_background;
     std::vector<LookSignature> m_previews;
+    std::vector<Revealed> m_revealed;  // per candidate, when the previews came with visibility
     std::vector<Tile> m_shown, m_spare;
     std::vector<QImage> m_thumbnails;
     std::vector<bool> m_protected;  // reserved tiles and boundaries' single views never merge away
     int m_rounds = 0;
+    bool m_revealRound = false;  // the candidates that reveal what others hide are in
 };
 
 using ThumbnailRenderer = std::function<std::vector<QImage>(const std::vector<TransferFunction1D>&, QSize)>;
-// Runs an assembly to the end with a synchronous renderer (the CLI, tests).
-GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render);
+// Runs an assembly to the end with a synchronous renderer (the CLI, tests); with `visibility`, the
+// previews' visibility is measured too and groups the candidates.
+GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render, const VisibilityEvaluator& visibility = {});
 
 }  // namespace tfd::genetic

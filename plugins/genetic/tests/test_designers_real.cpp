@@ -133,7 +133,8 @@ struct GalleryRun {
     ViewState view;
 };
 
-GalleryRun buildRun(const Volume& v, BoundaryColours colours) {
+GalleryRun buildRun(const std::shared_ptr<const Volume>& shared, BoundaryColours colours) {
+    const Volume& v = *shared;
     const auto base = TransferFunction1D::defaultFor(v.primary(), v.modality);
     auto analysis = std::make_shared<BoundaryAnalysis>(BoundaryAnalysis::compute(v, base.range()));
     ViewState view;
@@ -148,18 +149,95 @@ GalleryRun buildRun(const Volume& v, BoundaryColours colours) {
         for (const auto& tf : tfs) out.push_back(renderVolume(v, tf, view, o));
         return out;
     };
+    // Grouped by what each candidate makes visible too, as the app and the CLI do.
     auto assembly = genetic::buildGallery(
-        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
+        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render,
+        makeVisibilityEvaluator(shared, nullptr, view, QSize(genetic::kPreviewSize, genetic::kPreviewSize)));
     return {analysis, std::move(assembly), view};
 }
 
 // Each gallery is built once and shared by the tests that look at it.
-const GalleryRun& runGallery(const Volume& v, BoundaryColours colours = BoundaryColours::Random) {
+const GalleryRun& runGallery(const std::shared_ptr<const Volume>& v, BoundaryColours colours = BoundaryColours::Random) {
     static std::map<std::pair<const Volume*, int>, GalleryRun> runs;
-    const auto key = std::pair(&v, int(colours));
+    const auto key = std::pair(v.get(), int(colours));
     auto it = runs.find(key);
     if (it == runs.end()) it = runs.emplace(key, buildRun(v, colours)).first;
     return it->second;
+}
+
+// The interior of the head: voxels more than `depthMm` inside its outer surface (the head: every
+// voxel not reached from the grid's faces through voxels below `threshold`, so cavities count as
+// inside), as a 0/1 field. Eroded one voxel step at a time along each axis while the depth walked
+// along it stays within `depthMm`: on ch2 (1 mm) the scalp and the skull are about 10 mm, so what
+// lies deeper is the brain; on the CT phantom, what the skull encloses.
+std::shared_ptr<DerivedField> interiorMask(const Volume& v, double threshold, double depthMm) {
+    const auto& d = v.dimensions();
+    const std::size_t n = v.voxelCount();
+    std::vector<std::uint8_t> outside(n, 0);
+    std::vector<std::size_t> queue;
+    auto push = [&](int x, int y, int z) {
+        if (x < 0 || y < 0 || z < 0 || x >= d[0] || y >= d[1] || z >= d[2]) return;
+        const std::size_t i = v.index(x, y, z);
+        if (outside[i] || v.primary().value(i) >= threshold) return;
+        outside[i] = 1;
+        queue.push_back(i);
+    };
+    for (int z = 0; z < d[2]; ++z)
+        for (int y = 0; y < d[1]; ++y)
+            for (int x = 0; x < d[0]; ++x)
+                if (x == 0 || y == 0 || z == 0 || x == d[0] - 1 || y == d[1] - 1 || z == d[2] - 1) push(x, y, z);
+    while (!queue.empty()) {
+        const std::size_t i = queue.back();
+        queue.pop_back();
+        const int x = int(i % std::size_t(d[0])), y = int(i / std::size_t(d[0]) % std::size_t(d[1])),
+                  z = int(i / (std::size_t(d[0]) * std::size_t(d[1])));
+        push(x - 1, y, z), push(x + 1, y, z), push(x, y - 1, z), push(x, y + 1, z), push(x, y, z - 1), push(x, y, z + 1);
+    }
+    std::vector<std::uint8_t> inside(n);
+    for (std::size_t i = 0; i < n; ++i) inside[i] = !outside[i];
+    for (int axis = 0; axis < 3; ++axis) {
+        const int steps = int(depthMm / v.spacing()[std::size_t(axis)]);
+        for (int s = 0; s < steps; ++s) {
+            std::vector<std::uint8_t> next = inside;
+            for (int z = 0; z < d[2]; ++z)
+                for (int y = 0; y < d[1]; ++y)
+                    for (int x = 0; x < d[0]; ++x) {
+                        const std::size_t i = v.index(x, y, z);
+                        if (!inside[i]) continue;
+                        int c[3] = {x, y, z};
+                        for (int delta : {-1, 1}) {
+                            int e[3] = {c[0], c[1], c[2]};
+                            e[axis] += delta;
+                            if (e[axis] < 0 || e[axis] >= d[std::size_t(axis)] || !inside[v.index(e[0], e[1], e[2])]) next[i] = 0;
+                        }
+                    }
+            inside.swap(next);
+        }
+    }
+    auto field = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
+    field->setRange(0, {0.0, 1.0});
+    for (std::size_t i = 0; i < n; ++i) field->words()[i] = inside[i] ? 65535 : 0;
+    return field;
+}
+
+// The share of what a TF shows that comes from the interior: its visibility over a 2D table whose
+// second axis is the mask (both rows the TF), unshaded, at a fine step.
+double interiorShare(const Volume& v, const TransferFunction1D& tf, const std::shared_ptr<const DerivedField>& mask, const ViewState& view) {
+    const auto one = tf.classification({v, nullptr});
+    const Table1D& t1 = *one.as<Table1D>();
+    Table2D t;
+    t.width = int(t1.table.size());
+    t.height = 2;
+    t.x = t1.axis;
+    t.y.derived = mask;
+    t.y.range = {0.0, 1.0};
+    t.table = t1.table;
+    t.table.insert(t.table.end(), t1.table.begin(), t1.table.end());
+    RenderOptions o;
+    o.size = QSize(96, 96);
+    o.stepVoxels = 0.5f;
+    const VisibilityHistogram h = measureVisibility(v, Classification(t), view, o);
+    return h.shareOf(h.x, {0.5, 1.0});
 }
 
 }  // namespace
@@ -286,7 +364,7 @@ private slots:
         QFETCH(int, palette);
         QFETCH(int, minimum);
         const auto& v = volume == QLatin1String("ch2") ? m_ch2 : m_ct;
-        const GalleryRun& run = runGallery(*v, BoundaryColours(palette));
+        const GalleryRun& run = runGallery(v, BoundaryColours(palette));
         const auto& g = run.assembly;
         const QRgb bg = RenderOptions{}.background.rgb();
         std::vector<genetic::LookSignature> looks, structure;
@@ -316,9 +394,54 @@ private slots:
         }
     }
 
+    // Issue 26: the gallery shows what it reveals. Its tiles make at least 3 different ranges most
+    // visible, and at least one shows mostly the interior: on ch2 the brain under the scalp and
+    // the skull, on the CT what the skull encloses (measured with an interior mask, not guessed
+    // from values: scalp and brain share values on ch2).
+    void galleryTilesRevealDifferentTargetsAndTheInterior_data() {
+        QTest::addColumn<QString>("volume");
+        QTest::addColumn<double>("threshold");  // below it: air around the head
+        QTest::addColumn<double>("depth");      // mm under the head's surface that is interior
+        QTest::addColumn<double>("minimum");    // of the best tile's visibility from the interior
+        // ch2: the brain lies under about 10 mm of scalp and skull. A 1D TF cannot make the scalp
+        // transparent and keep the white matter: of ch2's voxels from 96 to 127 (white matter),
+        // 234 000 of 991 000 are outside the brain (ch2bet), so the best a 1D TF's view can be is
+        // part brain; measured: 41 % for the best tile of this gallery (without "Reveal").
+        QTest::newRow("ch2") << QStringLiteral("ch2") << 20.0 << 10.0 << 0.35;
+        // The CT phantom: a skull with air inside; its inner table lies about 4 mm in.
+        QTest::newRow("CT") << QStringLiteral("ct") << -500.0 << 4.0 << 0.0;
+    }
+
+    void galleryTilesRevealDifferentTargetsAndTheInterior() {
+        QFETCH(QString, volume);
+        QFETCH(double, threshold);
+        QFETCH(double, depth);
+        QFETCH(double, minimum);
+        const auto& v = volume == QLatin1String("ch2") ? m_ch2 : m_ct;
+        const GalleryRun& run = runGallery(v);
+        const auto& g = run.assembly;
+        const auto mask = interiorMask(*v, threshold, depth);
+        std::vector<const genetic::Revealed*> targets;
+        double bestInterior = 0.0;
+        int bestTile = -1;
+        for (int t = 0; t < int(g.tiles().size()); ++t) {
+            const genetic::Revealed* r = g.revealed(t);
+            QVERIFY2(r && r->most(), qPrintable(QStringLiteral("tile %1 has no visibility").arg(t + 1)));
+            if (std::none_of(targets.begin(), targets.end(), [&](const genetic::Revealed* o) { return genetic::sameTarget(o, r); }))
+                targets.push_back(r);
+            const double interior = interiorShare(*v, g.design(t).tf, mask, run.view);
+            if (interior > bestInterior) bestInterior = interior, bestTile = t;
+        }
+        qInfo("%s: %d tiles, %d distinct most visible targets; tile %d shows %.0f %% interior (most visible %.0f to %.0f)", qPrintable(volume),
+              int(g.tiles().size()), int(targets.size()), bestTile + 1, 100.0 * bestInterior, g.revealed(bestTile)->most()->range.min,
+              g.revealed(bestTile)->most()->range.max);
+        QVERIFY(targets.size() >= 3);
+        QVERIFY2(bestInterior >= minimum, qPrintable(QString::number(bestInterior)));
+    }
+
     // Shaded and pre-integrated: within 30 dB of the same TF at a quarter of the sample distance.
     void ctThumbnailsAreClean() {
-        const GalleryRun& run = runGallery(*m_ct);
+        const GalleryRun& run = runGallery(m_ct);
         double worst = 99;
         for (int t = 0; t < int(run.assembly.tiles().size()); ++t) {
             RenderOptions fine = thumbnailOptions(*m_ct, QSize(128, 128));

@@ -1,5 +1,7 @@
 #include "SomSignatures.h"
+
 #include "tfd/Derivatives.h"
+#include "tfd/Occlusion.h"
 
 #include "tfd/Parallel.h"
 
@@ -20,9 +22,10 @@ struct AttributeNames {
     const char* name;
 };
 constexpr AttributeNames kNames[] = {
-    {SomAttribute::Scalar, "scalar"},  {SomAttribute::Gradient, "gradient"},  {SomAttribute::SecondDerivative, "d2"},
-    {SomAttribute::LocalMean, "mean"}, {SomAttribute::LocalStdDev, "stddev"}, {SomAttribute::LocalSkewness, "skew"},
-    {SomAttribute::PositionX, "x"},    {SomAttribute::PositionY, "y"},        {SomAttribute::PositionZ, "z"},
+    {SomAttribute::Scalar, "scalar"},       {SomAttribute::Gradient, "gradient"},  {SomAttribute::SecondDerivative, "d2"},
+    {SomAttribute::LocalMean, "mean"},      {SomAttribute::LocalStdDev, "stddev"}, {SomAttribute::LocalSkewness, "skew"},
+    {SomAttribute::PositionX, "x"},         {SomAttribute::PositionY, "y"},        {SomAttribute::PositionZ, "z"},
+    {SomAttribute::Occlusion, "occlusion"},
 };
 
 // The primary field as floats in [0, 1].
@@ -300,6 +303,12 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
             case SomAttribute::PositionY: raw = positions(volume, 1); break;
             case SomAttribute::PositionZ: raw = positions(volume, 2); break;
             case SomAttribute::Field: raw = fieldValues(volume, spec.field); break;
+            case SomAttribute::Occlusion: {
+                // Read where it lives (no float copy); computed and kept in the store when absent.
+                std::shared_ptr<const DerivedField> f = derived::anyOcclusion(store, shared, 0, progress);
+                raw = [f = std::move(f)](std::size_t i) { return f->value(i); };
+                break;
+            }
         }
         ValueRange r;
         if (!ranges.empty())

@@ -24,7 +24,20 @@
 
 namespace tfd::som {
 
-enum class SomAttribute { Scalar, Gradient, SecondDerivative, LocalMean, LocalStdDev, LocalSkewness, PositionX, PositionY, PositionZ, Field };
+// Occlusion: the occlusion spectrum's field (core/sdk Occlusion.h), in [0, 1] as the position is.
+enum class SomAttribute {
+    Scalar,
+    Gradient,
+    SecondDerivative,
+    LocalMean,
+    LocalStdDev,
+    LocalSkewness,
+    PositionX,
+    PositionY,
+    PositionZ,
+    Field,
+    Occlusion
+};
 
 struct SomAttributeSpec {
     SomAttribute attribute = SomAttribute::Scalar;
@@ -33,7 +46,7 @@ struct SomAttributeSpec {
     bool operator==(const SomAttributeSpec&) const = default;
 };
 
-// "scalar", "gradient", "d2", "mean", "stddev", "skew", "x", "y", "z", "field:K" (K from 0).
+// "scalar", "gradient", "d2", "mean", "stddev", "skew", "x", "y", "z", "field:K" (K from 0), "occlusion".
 QString somAttributeName(const SomAttributeSpec& spec);
 std::optional<SomAttributeSpec> parseSomAttribute(const QString& name);
 

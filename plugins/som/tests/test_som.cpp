@@ -12,6 +12,8 @@
 #include <QJsonDocument>
 #include "tfd/ColourMaps.h"
 
+#include "tfd/Occlusion.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -368,6 +370,19 @@ private slots:
         QCOMPARE(somAttributeName({SomAttribute::Field, 2, 1}), QStringLiteral("field:2"));
         QCOMPARE(parseSomAttribute(QStringLiteral("d2"))->attribute, SomAttribute::SecondDerivative);
         QVERIFY(!parseSomAttribute(QStringLiteral("velocity")));
+        // Occlusion (the occlusion spectrum): the field the SDK computes, over [0, 1], read where it
+        // lives; the store keeps it.
+        QCOMPARE(parseSomAttribute(QStringLiteral("occlusion"))->attribute, SomAttribute::Occlusion);
+        QCOMPARE(somAttributeName({SomAttribute::Occlusion, 0, 1}), QStringLiteral("occlusion"));
+        DerivedData store;
+        store.reset(volume);
+        sp.attributes = {{SomAttribute::Occlusion, 0, 1}};
+        const Signatures o = Signatures::compute(volume, &store, sp, {}, nullptr);
+        const auto occlusion = store.find<DerivedField>(derived::occlusionKey(0));
+        QVERIFY(occlusion);
+        QCOMPARE(o.ranges()[0].min, 0.0);
+        QCOMPARE(o.ranges()[0].max, 1.0);
+        QVERIFY(std::abs(o.value(i, 0) - occlusion->value(i)) < 2e-5f);
     }
 
     void localStatisticsOfACheckerboard() {

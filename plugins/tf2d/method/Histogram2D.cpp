@@ -1,5 +1,7 @@
 #include "Histogram2D.h"
 
+#include "tfd/Occlusion.h"
+
 #include "tfd/Derivatives.h"
 #include "tfd/Parallel.h"
 
@@ -18,9 +20,12 @@ struct AttributeReader {
     double at(std::size_t i) const { return derived ? double(derived->value(i)) * scale : field->value(i); }
 };
 
-AttributeReader readerOf(const Attribute& a, const TransferFunction2D& tf, const Volume& volume, const derived::Derivatives& d) {
+AttributeReader readerOf(const Attribute& a, const TransferFunction2D& tf, const Volume& volume, const derived::Derivatives& d,
+                         const DerivedField* occlusion) {
     AttributeReader r;
-    if (a.kind == Attribute::Kind::Value)
+    if (a.kind == Attribute::Kind::Occlusion)
+        r.derived = occlusion;
+    else if (a.kind == Attribute::Kind::Value)
         r.field = &volume.field(tf.field());
     else if (a.kind == Attribute::Kind::Field)
         r.field = &volume.field(std::min(a.field, volume.fieldCount() - 1));
@@ -34,6 +39,7 @@ AttributeReader readerOf(const Attribute& a, const TransferFunction2D& tf, const
 // The axis range: a field's own; a derivative's robust one (99.8th percentile of |value| on a
 // sample), from 0 for the gradient, symmetric for the second derivative.
 ValueRange axisRange(const Attribute& a, const AttributeReader& r, std::size_t voxels) {
+    if (a.kind == Attribute::Kind::Occlusion) return {0.0, 1.0};
     if (r.field) {
         ValueRange range = r.field->range();
         if (!(range.span() > 0)) range.max = range.min + 1.0;
@@ -94,11 +100,16 @@ Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, De
     h.xAttribute = tf.x();
     h.yAttribute = tf.y();
     const bool second = tf.x().kind == Attribute::Kind::SecondDerivative || tf.y().kind == Attribute::Kind::SecondDerivative;
-    const bool anyDerived = tf.x().isDerived() || tf.y().isDerived();
-    const derived::Derivatives d = anyDerived ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control)
-                                              : derived::Derivatives{};
+    auto derivative = [](const Attribute& a) { return a.kind == Attribute::Kind::GradientMagnitude || a.kind == Attribute::Kind::SecondDerivative; };
+    const bool anyDerivative = derivative(tf.x()) || derivative(tf.y());
+    const derived::Derivatives d = anyDerivative ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control)
+                                                 : derived::Derivatives{};
+    const bool occluded = tf.x().kind == Attribute::Kind::Occlusion || tf.y().kind == Attribute::Kind::Occlusion;
+    const std::shared_ptr<const DerivedField> occlusion = occluded
+                                                              ? derived::anyOcclusion(store, volume, tf.field(), const_cast<JobControl*>(control))
+                                                              : nullptr;
     const std::size_t n = volume->voxelCount();
-    const AttributeReader rx = readerOf(tf.x(), tf, *volume, d), ry = readerOf(tf.y(), tf, *volume, d);
+    const AttributeReader rx = readerOf(tf.x(), tf, *volume, d, occlusion.get()), ry = readerOf(tf.y(), tf, *volume, d, occlusion.get());
     h.x = axisRange(tf.x(), rx, n);
     h.y = axisRange(tf.y(), ry, n);
     const AxisBinner binX(rx, h.x, h.width), binY(ry, h.y, h.height);

@@ -1,5 +1,7 @@
 #include "TransferFunction2D.h"
 
+#include "tfd/Occlusion.h"
+
 #include "tfd/Derivatives.h"
 
 #include <QJsonArray>
@@ -35,6 +37,7 @@ QString Attribute::name() const {
         case Kind::GradientMagnitude: return QStringLiteral("gradient-magnitude");
         case Kind::SecondDerivative: return QStringLiteral("second-derivative");
         case Kind::Field: return QStringLiteral("field:%1").arg(field);
+        case Kind::Occlusion: return QStringLiteral("occlusion");
     }
     return {};
 }
@@ -43,6 +46,7 @@ std::optional<Attribute> Attribute::parse(const QString& name) {
     if (name == QLatin1String("value")) return Attribute{Kind::Value, 0};
     if (name == QLatin1String("gradient-magnitude") || name == QLatin1String("gradient")) return Attribute{Kind::GradientMagnitude, 0};
     if (name == QLatin1String("second-derivative") || name == QLatin1String("d2")) return Attribute{Kind::SecondDerivative, 0};
+    if (name == QLatin1String("occlusion")) return Attribute{Kind::Occlusion, 0};
     if (name.startsWith(QLatin1String("field:"))) {
         bool ok = false;
         const int k = name.mid(6).toInt(&ok);
@@ -129,6 +133,7 @@ Rgba TransferFunction2D::evaluate(double x, double y) const {
 QString TransferFunction2D::derivedKey(const Attribute& a) const {
     if (a.kind == Attribute::Kind::GradientMagnitude) return derived::gradientMagnitudeKey(m_field, m_kernel);
     if (a.kind == Attribute::Kind::SecondDerivative) return derived::secondDerivativeKey(m_field, m_kernel);
+    if (a.kind == Attribute::Kind::Occlusion) return derived::occlusionKey(m_field);
     return {};
 }
 
@@ -150,6 +155,7 @@ std::optional<ValueRange> TransferFunction2D::rangeOf(const Attribute& a, const 
     if (!field) return std::nullopt;
     const double scale = unitScale(a, volume);
     const ValueRange raw = field->range(0);
+    if (a.kind == Attribute::Kind::Occlusion) return ValueRange{0.0, 1.0};
     if (a.kind == Attribute::Kind::GradientMagnitude) return ValueRange{0.0, std::max(1e-9, raw.max * scale)};
     const double m = std::max({std::abs(raw.min), std::abs(raw.max), 1e-9}) * scale;
     return ValueRange{-m, m};
@@ -170,6 +176,8 @@ Classification TransferFunction2D::classify(const ClassifyContext& context) cons
         if (!ranges[k]) {
             if (a.kind == Attribute::Kind::Field)
                 return Classification::refused(tr("it reads field %1, which the volume does not have.").arg(a.field));
+            if (a.kind == Attribute::Kind::Occlusion)
+                return Classification::refused(tr("the occlusion of field %1 is not computed yet.").arg(m_field));
             return Classification::refused(tr("the %1 of field %2 (kernel %3 voxels) is not computed yet.")
                                                .arg(a.kind == Attribute::Kind::GradientMagnitude ? tr("gradient magnitude") : tr("second derivative"))
                                                .arg(m_field)
@@ -203,6 +211,9 @@ void TransferFunction2D::prepare(const PrepareContext& context) const {
     const bool second = m_x.kind == Attribute::Kind::SecondDerivative || m_y.kind == Attribute::Kind::SecondDerivative;
     const bool gradient = m_x.kind == Attribute::Kind::GradientMagnitude || m_y.kind == Attribute::Kind::GradientMagnitude;
     if (gradient || second) derived::derivatives(context.derived, context.volume, m_field, m_kernel, second, context.control);
+    // Preparation hands a read-only control (cancel only): the field reports no progress then.
+    if (m_x.kind == Attribute::Kind::Occlusion || m_y.kind == Attribute::Kind::Occlusion)
+        derived::anyOcclusion(context.derived, context.volume, m_field, const_cast<JobControl*>(context.control));
 }
 
 bool TransferFunction2D::equals(const TransferFunction& other) const {

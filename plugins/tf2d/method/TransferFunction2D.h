@@ -25,15 +25,17 @@
 
 namespace tfd::tf2d {
 
-// One axis of the 2D TF: the value of a field, a derivative of the TF's field, or another field.
+// One axis of the 2D TF: the value of a field, a derivative of the TF's field, the TF's field's
+// occlusion (the occlusion spectrum, core/sdk Occlusion.h: [0, 1], radius 4 voxels unless the
+// Visibility designer computed another), or another field.
 struct Attribute {
-    enum class Kind { Value, GradientMagnitude, SecondDerivative, Field };
+    enum class Kind { Value, GradientMagnitude, SecondDerivative, Field, Occlusion };
     Kind kind = Kind::Value;
     int field = 0;  // Field: which one (Value and the derivatives use the TF's field)
 
-    QString name() const;  // "value", "gradient-magnitude", "second-derivative", "field:K"
+    QString name() const;  // "value", "gradient-magnitude", "second-derivative", "field:K", "occlusion"
     static std::optional<Attribute> parse(const QString& name);
-    bool isDerived() const { return kind == Kind::GradientMagnitude || kind == Kind::SecondDerivative; }
+    bool isDerived() const { return kind == Kind::GradientMagnitude || kind == Kind::SecondDerivative || kind == Kind::Occlusion; }
     bool operator==(const Attribute&) const = default;
 };
 

@@ -10,6 +10,7 @@
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
+#include "tfd/Occlusion.h"
 #include "tfd/SlicerVolumeProperty.h"
 #include "tfd/TfFileFormat.h"
 
@@ -347,6 +348,54 @@ private slots:
             QVERIFY(!format.write(more, {}, &error));
             QVERIFY2(error.contains(QStringLiteral("separable")), qPrintable(error));
         }
+    }
+
+    // Value x occlusion (the occlusion spectrum): a dense core and a thin shell of one value; a
+    // rectangle over the high-occlusion half of the axis shows the core and not the shell.
+    void valueByOcclusionClassifiesTheCoreAndNotTheShell() {
+        const int n = 44;
+        auto v = std::make_shared<Volume>(Volume::Dimensions{n, n, n});
+        auto* data = v->addField(QStringLiteral("value"), ScalarType::Int16).as<std::int16_t>();
+        std::vector<int> label(v->voxelCount(), 0);
+        for (int z = 0; z < n; ++z)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x) {
+                    const double core = std::hypot(x - 11.0, y - 22.0, z - 22.0), shell = std::hypot(x - 32.0, y - 22.0, z - 22.0);
+                    const std::size_t i = v->index(x, y, z);
+                    label[i] = core <= 8.5 ? 1 : shell >= 7.0 && shell <= 8.5 ? 2 : 0;
+                    data[i] = std::int16_t(label[i] ? 1000 : 0);
+                }
+        const auto parsed = Attribute::parse(QStringLiteral("occlusion"));
+        QVERIFY(parsed && parsed->kind == Attribute::Kind::Occlusion && parsed->isDerived());
+        QCOMPARE(parsed->name(), QStringLiteral("occlusion"));
+        TransferFunction2D tf;
+        tf.setAttributes({Attribute::Kind::Value, 0}, *parsed);
+        tf.setWidgets({rectangle(900, 1100, 0.38, 1.02, 1.f)});
+        DerivedData store;
+        store.reset(v);
+        QVERIFY(!tf.classification({*v, &store}).isDrawable());  // not computed yet: refused, with the reason
+        tf.prepare({v, &store, nullptr});
+        QVERIFY(store.find<DerivedField>(derived::occlusionKey(0)));
+        const Classification c = tf.classification({*v, &store});
+        const auto* table = c.as<Table2D>();
+        QVERIFY(table);
+        QCOMPARE(table->y.range.min, 0.0);
+        QCOMPARE(table->y.range.max, 1.0);
+        int core = 0, coreShown = 0, shell = 0, shellShown = 0;
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) {
+            const bool shown = tf.evaluate(v->primary().value(i), table->y.valueAt(*v, i)).a > 0.5f;
+            if (label[i] == 1) ++core, coreShown += shown;
+            if (label[i] == 2) ++shell, shellShown += shown;
+        }
+        int direct = 0;
+        const auto occ = store.find<DerivedField>(derived::occlusionKey(0));
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) direct += label[i] == 1 && occ->value(i) >= 0.4f;
+        qInfo("value x occlusion rectangle: core %d of %d (%d directly), shell %d of %d", coreShown, core, direct, shellShown, shell);
+        QVERIFY(coreShown >= 0.9 * core);
+        QVERIFY(shellShown <= 0.02 * shell);
+        // The joint histogram over value x occlusion.
+        const Histogram2D h = Histogram2D::compute(v, &store, tf, 32, 32);
+        QCOMPARE(h.y.max, 1.0);
     }
 };
 

@@ -56,36 +56,6 @@ VisibilityHistogram measure(const TransferFunction1D& tf, const VisibilityEvalua
 
 }  // namespace
 
-std::vector<ValueRange> opaqueRanges(const TransferFunction1D& tf) {
-    std::vector<ValueRange> runs;
-    const auto& table = tf.table();
-    const int n = int(table.size());
-    const double half = tf.range().span() / (2.0 * std::max(n, 1));
-    for (int i = 0; i < n;) {
-        if (table[std::size_t(i)].a <= kOpaque) {
-            ++i;
-            continue;
-        }
-        int j = i;
-        while (j + 1 < n && table[std::size_t(j + 1)].a > kOpaque) ++j;
-        runs.push_back({std::max(tf.range().min, tf.binCentre(i) - half), std::min(tf.range().max, tf.binCentre(j) + half)});
-        i = j + 1;
-    }
-    return runs;
-}
-
-std::vector<VisibleRange> sharesOf(const VisibilityHistogram& histogram, const std::vector<ValueRange>& ranges) {
-    std::vector<VisibleRange> out;
-    for (const ValueRange& r : ranges) out.push_back({r, histogram.shareOf(r)});
-    return out;
-}
-
-std::optional<VisibleRange> mostVisible(const std::vector<VisibleRange>& ranges) {
-    const auto best = std::max_element(ranges.begin(), ranges.end(), [](const VisibleRange& a, const VisibleRange& b) { return a.share < b.share; });
-    if (best == ranges.end() || best->share <= 0.0) return std::nullopt;
-    return *best;
-}
-
 TransferFunction1D scaledOpacity(const TransferFunction1D& tf, const std::vector<ValueRange>& ranges, const std::vector<double>& factors) {
     // Each range end gets a point just inside and one just outside (a 4096th of the TF's range
     // apart), so the scaling stops at the end and a ramp across it is cut there.
@@ -96,7 +66,9 @@ TransferFunction1D scaledOpacity(const TransferFunction1D& tf, const std::vector
         return 1.0;
     };
     std::vector<ControlPoint> points = tf.points();
-    auto has = [&](double v) { return std::any_of(points.begin(), points.end(), [&](const ControlPoint& p) { return std::abs(p.value - v) < 1e-9; }); };
+    auto has = [&](double v) {
+        return std::any_of(points.begin(), points.end(), [&](const ControlPoint& p) { return std::abs(p.value - v) < 1e-9; });
+    };
     std::vector<ControlPoint> added;
     for (const ValueRange& r : ranges)
         for (double v : {r.min - delta, r.min + delta, r.max - delta, r.max + delta})
@@ -181,7 +153,8 @@ std::optional<VisibilityDesign> makeVisible(const TransferFunction1D& original, 
     return design;
 }
 
-std::optional<VisibilityDesign> balance(const TransferFunction1D& tf, const VisibilityEvaluator& evaluate, const JobControl* control, QString* error) {
+std::optional<VisibilityDesign> balance(const TransferFunction1D& tf, const VisibilityEvaluator& evaluate, const JobControl* control,
+                                        QString* error) {
     const std::vector<ValueRange> runs = opaqueRanges(tf);
     if (runs.size() < 2) {
         if (error) *error = tr("Balance needs at least two ranges with opacity; this TF has %1.").arg(runs.size());

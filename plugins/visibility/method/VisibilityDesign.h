@@ -18,18 +18,11 @@
 
 namespace tfd::visibility {
 
-// A run of the value axis where the TF has opacity, with its share of the visibility.
-struct VisibleRange {
-    ValueRange range;
-    double share = 0.0;
-};
-
-// The TF's opaque runs (opacity above 1e-3 over its table), in data units, in order.
-std::vector<ValueRange> opaqueRanges(const TransferFunction1D& tf);
-// Each range's share of a histogram's visibility.
-std::vector<VisibleRange> sharesOf(const VisibilityHistogram& histogram, const std::vector<ValueRange>& ranges);
-// The range, among `ranges`, with the largest share; nullopt when nothing is visible.
-std::optional<VisibleRange> mostVisible(const std::vector<VisibleRange>& ranges);
+// The SDK's (Visibility.h): opaqueRanges, sharesOf, mostVisible, VisibleRange.
+using tfd::mostVisible;
+using tfd::opaqueRanges;
+using tfd::sharesOf;
+using tfd::VisibleRange;
 
 struct VisibilityDesign {
     TransferFunction1D tf;

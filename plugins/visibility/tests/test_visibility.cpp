@@ -49,10 +49,24 @@ private slots:
         const double outer = h.shareOf({68, 132}), inner = h.shareOf({168, 232});
         QVERIFY(std::abs(outer + inner - 1.0) < 1e-6);
         // One ray: the centre pixel's ray crosses the outer shell twice and the inner shell twice.
-        const VisibilityHistogram ray = measureVisibility(*v, tf.classification({*v, nullptr}), frontView(), options, nullptr, nullptr, QPoint(48, 48));
+        const VisibilityHistogram ray = measureVisibility(*v, tf.classification({*v, nullptr}), frontView(), options, nullptr, nullptr,
+                                                          QPoint(48, 48));
         QCOMPARE(ray.pixels, options.size);
         QVERIFY(ray.accumulatedAlpha > 0.9 && ray.accumulatedAlpha <= 1.0);
         QVERIFY(std::abs(ray.total() - ray.accumulatedAlpha) < 1e-5);  // the ray composites in float
+    }
+
+    // A thin peak the samples step over: pre-integration draws it, and visibility credits it (the
+    // slab's extinction-weighted centre), not the values at the samples on either side.
+    void aThinPeakBetweenSamplesIsCredited() {
+        const auto v = nestedShells();
+        TransferFunction1D spike(ValueRange{0, 250});
+        spike.setPoints({{48, {1, 1, 1, 0}}, {50, {1, 1, 1, 0.9f}}, {52, {1, 1, 1, 0}}});
+        const VisibilityHistogram h = makeVisibilityEvaluator(v, nullptr, frontView(), QSize(96, 96))(spike,
+                                                                                                      nullptr);  // pre-integrated, 1+ voxel steps
+        QVERIFY(h.total() > 10.0);
+        qInfo("thin peak's share: %.4f", h.shareOf({47, 53}));
+        QVERIFY(h.shareOf({47, 53}) > 0.95);
     }
 
     void makeVisibleShowsTheInnerShell() {

@@ -26,11 +26,16 @@ private slots:
     void theHistogramAsJson() {
         // The sample's values are CT-like (HU): soft tissue near 40, bone above 300.
         tfd::TransferFunction1D tf(tfd::ValueRange{-1000, 2000});
-        tf.setPoints({{-100, {0.9f, 0.6f, 0.5f, 0.f}}, {40, {0.9f, 0.6f, 0.5f, 0.2f}}, {150, {0.9f, 0.6f, 0.5f, 0.f}},
-                      {250, {1.f, 1.f, 0.9f, 0.f}}, {600, {1.f, 1.f, 0.9f, 0.8f}}, {2000, {1.f, 1.f, 0.9f, 0.8f}}});
+        tf.setPoints({{-100, {0.9f, 0.6f, 0.5f, 0.f}},
+                      {40, {0.9f, 0.6f, 0.5f, 0.2f}},
+                      {150, {0.9f, 0.6f, 0.5f, 0.f}},
+                      {250, {1.f, 1.f, 0.9f, 0.f}},
+                      {600, {1.f, 1.f, 0.9f, 0.8f}},
+                      {2000, {1.f, 1.f, 0.9f, 0.8f}}});
         QVERIFY(tfd::test::writeFile(path("default.json"), QJsonDocument(tf.toJson()).toJson()));
-        const auto run = cli({QStringLiteral("visibility"), QStringLiteral("sample:"), QStringLiteral("--tf"), path("default.json"), QStringLiteral("--size"),
-                              QStringLiteral("96x80"), QStringLiteral("--azimuth"), QStringLiteral("40"), QStringLiteral("--json")});
+        const auto run = cli({QStringLiteral("visibility"), QStringLiteral("sample:"), QStringLiteral("--tf"), path("default.json"),
+                              QStringLiteral("--size"), QStringLiteral("96x80"), QStringLiteral("--azimuth"), QStringLiteral("40"),
+                              QStringLiteral("--json")});
         QVERIFY2(run.code == 0, run.err.constData());
         const QJsonObject json = QJsonDocument::fromJson(run.out).object();
         QCOMPARE(json.value("pixels").toArray(), (QJsonArray{96, 80}));
@@ -68,8 +73,8 @@ private slots:
                       {160, {1.f, 0.9f, 0.7f, 0.9f}},
                       {255, {1.f, 0.9f, 0.7f, 0.9f}}});
         QVERIFY(tfd::test::writeFile(path("ch2.json"), QJsonDocument(tf.toJson()).toJson()));
-        const auto run = cli({QStringLiteral("visible"), ch2, QStringLiteral("--tf"), path("ch2.json"), QStringLiteral("--range"), QStringLiteral("55,115"),
-                              QStringLiteral("-o"), path("ch2-visible.json"), QStringLiteral("--json")});
+        const auto run = cli({QStringLiteral("visible"), ch2, QStringLiteral("--tf"), path("ch2.json"), QStringLiteral("--range"),
+                              QStringLiteral("55,115"), QStringLiteral("-o"), path("ch2-visible.json"), QStringLiteral("--json")});
         QVERIFY2(run.code == 0, run.err.constData());
         const QJsonObject summary = QJsonDocument::fromJson(run.out).object();
         qInfo("ch2, brain range: share %.3f -> %.3f (%d evaluations, %d ms)", summary.value("before").toDouble(), summary.value("after").toDouble(),
@@ -77,12 +82,13 @@ private slots:
         QVERIFY(summary.value("after").toDouble() > summary.value("before").toDouble() + 0.2);
         QVERIFY(summary.value("after").toDouble() > 0.5);
         // The file is a TF (with the summary beside it) that render reads.
-        const auto rendered = cli({QStringLiteral("render"), ch2, QStringLiteral("--tf"), path("ch2-visible.json"), QStringLiteral("-o"), path("ch2.png")});
+        const auto rendered = cli(
+            {QStringLiteral("render"), ch2, QStringLiteral("--tf"), path("ch2-visible.json"), QStringLiteral("-o"), path("ch2.png")});
         QVERIFY2(rendered.code == 0, rendered.err.constData());
         QVERIFY(QFile::exists(path("ch2.png")));
         // Balance on the same TF.
-        const auto balanced = cli({QStringLiteral("visible"), ch2, QStringLiteral("--tf"), path("ch2.json"), QStringLiteral("--balance"), QStringLiteral("-o"),
-                                   path("ch2-balanced.json"), QStringLiteral("--json")});
+        const auto balanced = cli({QStringLiteral("visible"), ch2, QStringLiteral("--tf"), path("ch2.json"), QStringLiteral("--balance"),
+                                   QStringLiteral("-o"), path("ch2-balanced.json"), QStringLiteral("--json")});
         QVERIFY2(balanced.code == 0, balanced.err.constData());
         const QJsonObject b = QJsonDocument::fromJson(balanced.out).object();
         QVERIFY(b.value("spreadAfter").toDouble() < b.value("spreadBefore").toDouble());

@@ -34,7 +34,8 @@ class TestVisibilityPanel : public QObject {
             panel->show();
         }
         double innerShare() {
-            return makeVisibilityEvaluator(doc.volume(), nullptr, doc.viewState(), QSize(96, 96))(doc.transferFunction(), nullptr).shareOf({170, 230});
+            return makeVisibilityEvaluator(doc.volume(), nullptr, doc.viewState(), QSize(96, 96))(doc.transferFunction(), nullptr)
+                .shareOf({170, 230});
         }
     };
 

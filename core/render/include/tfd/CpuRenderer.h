@@ -83,6 +83,11 @@ struct TFRENDER_EXPORT VolumeFrame {
 // (trapezoids between entries): what simplified pre-integration looks up, on the CPU and in GL.
 // Entry i holds {int r, int g, int b, int tau} from entry 0 to entry i.
 TFRENDER_EXPORT std::vector<Rgba> preIntegrationTable(const std::vector<Rgba>& table);
+// The running integral of u * tau over the same entries (u = (i + 0.5) / n, the entry's place in
+// the table's range), in .a: with preIntegrationTable's tau it gives the extinction-weighted centre
+// of a slab, where a pre-integrated slab's opacity comes from. Visibility bins a slab there, so a
+// thin peak between two samples is credited with what it adds (CPU and GL alike).
+TFRENDER_EXPORT std::vector<Rgba> centroidTable(const std::vector<Rgba>& table);
 
 // The options every thumbnail is drawn with (the gallery's, the CLI's contact sheet, the service
 // without GL): simplified pre-integration, shaded (unless `shading` is off), and a sample distance

@@ -48,4 +48,10 @@ TFCORE_EXPORT std::shared_ptr<DerivedField> computeOcclusion(const Volume& volum
 TFCORE_EXPORT std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::shared_ptr<const Volume>& volume,
                                                             const OcclusionParameters& parameters, JobControl* control = nullptr);
 
+/// The occlusion a designer's axis or signature reads: the store's, whatever its radius and
+/// occupancy (the Visibility designer's choice), else computed with the default parameters and
+/// stored. `store` may be null.
+TFCORE_EXPORT std::shared_ptr<const DerivedField> anyOcclusion(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field,
+                                                               JobControl* control = nullptr);
+
 }  // namespace tfd::derived

@@ -26,6 +26,7 @@ namespace tfd {
 
 class JobControl;
 class TransferFunction;
+class TransferFunction1D;
 
 struct TFCORE_EXPORT VisibilityHistogram {
     /// The binned quantities, in their units: x (the value a 1D table reads, or a 2D table's first
@@ -62,6 +63,19 @@ struct TFCORE_EXPORT VisibilityHistogram {
     ///  "accumulatedAlpha", "total", "visibility": [...]} in data units.
     QJsonObject toJson() const;
 };
+
+/// A run of a 1D TF's value axis where it has opacity (a material it shows), with its share of a
+/// visibility histogram: what "Make visible" weighs, "Balance" evens and the gallery names.
+struct VisibleRange {
+    ValueRange range;
+    double share = 0.0;
+};
+/// The TF's opaque runs (opacity above 1e-3 over its table), in data units, in order.
+TFCORE_EXPORT std::vector<ValueRange> opaqueRanges(const TransferFunction1D& tf);
+/// Each range's share of a histogram's visibility.
+TFCORE_EXPORT std::vector<VisibleRange> sharesOf(const VisibilityHistogram& histogram, const std::vector<ValueRange>& ranges);
+/// The range with the largest share; nullopt when nothing is visible.
+TFCORE_EXPORT std::optional<VisibleRange> mostVisible(const std::vector<VisibleRange>& ranges);
 
 /// How visibility is measured when a designer asks: the image size of the rays (a stated fraction
 /// of the view's), and the camera (the main view's when not given).

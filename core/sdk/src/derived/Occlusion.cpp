@@ -118,10 +118,19 @@ std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::sha
     if (!store) return computeOcclusion(*volume, p, control);
     const QString key = occlusionKey(p.field);
     if (const auto have = store->find<DerivedField>(key))
-        if (have->meta.value("radius").toInt() == std::clamp(p.radius, 1, 32) && have->meta.value("occupancy").toString() == p.occupancyName) return have;
+        if (have->meta.value("radius").toInt() == std::clamp(p.radius, 1, 32) && have->meta.value("occupancy").toString() == p.occupancyName)
+            return have;
     auto computed = computeOcclusion(*volume, p, control);
     store->insert(volume, key, computed);
     return computed;
+}
+
+std::shared_ptr<const DerivedField> anyOcclusion(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field, JobControl* control) {
+    if (store)
+        if (auto have = store->find<DerivedField>(occlusionKey(field))) return have;
+    OcclusionParameters p;
+    p.field = field;
+    return occlusion(store, volume, p, control);
 }
 
 }  // namespace tfd::derived

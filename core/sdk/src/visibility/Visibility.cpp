@@ -1,5 +1,7 @@
 #include "tfd/Visibility.h"
 
+#include "tfd/TransferFunction1D.h"
+
 #include <QJsonArray>
 
 #include <algorithm>
@@ -82,9 +84,7 @@ void VisibilityHistogram::add(const VisibilityHistogram& other) {
 }
 
 QJsonObject VisibilityHistogram::toJson() const {
-    auto axis = [](const QString& label, ValueRange r, int n) {
-        return QJsonObject{{"label", label}, {"min", r.min}, {"max", r.max}, {"bins", n}};
-    };
+    auto axis = [](const QString& label, ValueRange r, int n) { return QJsonObject{{"label", label}, {"min", r.min}, {"max", r.max}, {"bins", n}}; };
     QJsonArray values;
     for (double v : bins) values.append(v);
     QJsonObject json{{"x", axis(xLabel, x, width)},
@@ -94,6 +94,37 @@ QJsonObject VisibilityHistogram::toJson() const {
                      {"visibility", values}};
     if (isTwoDimensional()) json.insert("y", axis(yLabel, y, height));
     return json;
+}
+
+std::vector<ValueRange> opaqueRanges(const TransferFunction1D& tf) {
+    constexpr float kOpaque = 1e-3f;  // below this a frame resolves nothing
+    std::vector<ValueRange> runs;
+    const auto& table = tf.table();
+    const int n = int(table.size());
+    const double half = tf.range().span() / (2.0 * std::max(n, 1));
+    for (int i = 0; i < n;) {
+        if (table[std::size_t(i)].a <= kOpaque) {
+            ++i;
+            continue;
+        }
+        int j = i;
+        while (j + 1 < n && table[std::size_t(j + 1)].a > kOpaque) ++j;
+        runs.push_back({std::max(tf.range().min, tf.binCentre(i) - half), std::min(tf.range().max, tf.binCentre(j) + half)});
+        i = j + 1;
+    }
+    return runs;
+}
+
+std::vector<VisibleRange> sharesOf(const VisibilityHistogram& histogram, const std::vector<ValueRange>& ranges) {
+    std::vector<VisibleRange> out;
+    for (const ValueRange& r : ranges) out.push_back({r, histogram.shareOf(r)});
+    return out;
+}
+
+std::optional<VisibleRange> mostVisible(const std::vector<VisibleRange>& ranges) {
+    const auto best = std::max_element(ranges.begin(), ranges.end(), [](const VisibleRange& a, const VisibleRange& b) { return a.share < b.share; });
+    if (best == ranges.end() || best->share <= 0.0) return std::nullopt;
+    return *best;
 }
 
 }  // namespace tfd
