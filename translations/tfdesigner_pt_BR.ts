@@ -3494,13 +3494,6 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
         <source>; Reveal brings %1 forward (%2 % now)</source>
         <translation>; Revelar traz %1 para a frente (%2 % agora)</translation>
     </message>
-    <message numerus="yes">
-        <source>Visibility of %n candidate(s)</source>
-        <translation>
-            <numerusform>Visibilidade de %n candidata</numerusform>
-            <numerusform>Visibilidade de %n candidatas</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Reveal</source>
         <translation>Revelar</translation>
@@ -4781,6 +4774,10 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
             <numerusform>%1 %2, %3 %4: %n voxel</numerusform>
             <numerusform>%1 %2, %3 %4: %n voxels</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>orange: visibility in the view</source>
+        <translation>laranja: visibilidade na vista</translation>
     </message>
 </context>
 <context>

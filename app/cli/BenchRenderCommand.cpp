@@ -158,6 +158,9 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
 
 struct Timings {
     double uploadMs = 0, msPerFrame = 0, editToFrameMs = 0, thumbnailsMs = 0, thumbnailsCpuMs = 0, fullTableMs = 0;
+    // The visibility histogram (issue 26) of the last frame's view, GL at the frame's size and at
+    // the view's fraction (VolumeView::kVisibilityScale per axis); -1 without storage buffers.
+    double visibilityMs = -1, visibilityScaledMs = -1;
     double lodQuality = 1.0, lodResolution = 1.0, lodStepFactor = 1.0;  // where --interactive settled
     int slices = 0;
     QImage last;
@@ -217,6 +220,23 @@ void timeFrames(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, tfd::View
     t.lodResolution = lod.reduction().resolutionScale;
     t.lodStepFactor = lod.reduction().stepFactor;
     t.last = gl.image();
+}
+
+// The view's visibility histogram, GL (atomics), median of 5, at the frame's size and at half of it
+// per axis (what the 3D view measures after each full frame).
+void timeVisibility(tfd::gl::OffscreenRenderer& gl, const BenchOptions& o, const tfd::ViewState& view, Timings& t) {
+    if (!gl.renderer().supportsVisibility()) return;
+    for (const bool scaled : {false, true}) {
+        const QSize size = scaled ? QSize(o.size.width() / 2, o.size.height() / 2) : o.size;
+        std::vector<double> times;
+        QElapsedTimer timer;
+        for (int i = 0; i < 6; ++i) {
+            timer.restart();
+            (void)gl.renderer().measureVisibility(size, view, o.settings);  // reads back: the GPU has finished
+            if (i > 0) times.push_back(msSince(timer));                     // the first compiles the variant
+        }
+        (scaled ? t.visibilityScaledMs : t.visibilityMs) = median(times);
+    }
 }
 
 // A TF edit to the updated frame: the table(s) rebuilt and uploaded, then one frame.
@@ -301,6 +321,8 @@ void report(const BenchOptions& o, const tfd::Volume& volume, const tfd::gl::Off
                                            {"cropOutside", o.crop && o.crop->outside},
                                            {"planes", o.planes.enabledCount()},
                                            {"msPerFrame", t.msPerFrame},
+                                           {"visibilityMs", t.visibilityMs},
+                                           {"visibilityHalfMs", t.visibilityScaledMs},
                                            {"fps", t.msPerFrame > 0 ? 1000.0 / t.msPerFrame : 0.0},
                                            {"slices", t.slices},
                                            {"uploadMs", t.uploadMs},
@@ -414,6 +436,7 @@ int commandBenchRender(const QStringList& arguments) {
         return 1;
     }
     timeFrames(gl, o, view, t);
+    timeVisibility(gl, o, view, t);
     timeEdits(gl, o, *volume, base, view, t);
     gl.end();
     t.memory.addVolume(*volume);

@@ -120,7 +120,15 @@ std::vector<QImage> CliHost::renderThumbnails(const std::vector<std::shared_ptr<
     for (const auto& tf : tfs) {
         QString why;
         if (tf) tf->prepare({volume, &m_doc.derived(), nullptr});
-        QImage image = tf ? tfd::renderVolume(*volume, *tf, view, o, nullptr, &m_doc.derived(), &why) : QImage();
+        QImage image;
+        if (options.visibility) {
+            // The same rays measure what the thumbnail shows (one pass).
+            const tfd::Classification c = tf ? tf->classification({*volume, &m_doc.derived()}) : tfd::Classification::refused(QString());
+            options.visibility->push_back(c.isDrawable() ? tfd::measureVisibility(*volume, c, view, o, nullptr, &image) : tfd::VisibilityHistogram());
+            if (!c.isDrawable()) why = c.refusal();
+        } else if (tf) {
+            image = tfd::renderVolume(*volume, *tf, view, o, nullptr, &m_doc.derived(), &why);
+        }
         if (image.isNull()) {
             if (!why.isEmpty()) err() << why << Qt::endl;
             image = QImage(options.size, QImage::Format_RGB32);

@@ -40,19 +40,27 @@ std::vector<QImage> GlThumbnailService::render(const std::vector<std::shared_ptr
     }
     // As the CPU reference draws thumbnails (thumbnailOptions), with the main view's lighting.
     const RenderSettings s = thumbnailSettings(m_viewSettings(), *volume, size, options.shading);
+    // Visibility asked for and no storage buffers here: the CPU reference draws and measures.
+    if (options.visibility && !r.supportsVisibility()) {
+        m_gl->end();
+        return {};
+    }
     std::vector<QImage> images;
     for (const auto& tf : tfs) {
         if (!tf) {
             images.emplace_back();
+            if (options.visibility) options.visibility->emplace_back();
             continue;
         }
         r.uploadClassification(*volume, m_doc.classify(*tf));
         if (!r.canDraw()) {  // the CPU path draws the batch, marking what cannot be drawn
             m_gl->end();
+            if (options.visibility) options.visibility->clear();
             return {};
         }
         r.draw(size, view, s);
         images.push_back(m_gl->image());
+        if (options.visibility) options.visibility->push_back(r.measureVisibility(size, view, s));  // the same rays, unshaded
     }
     m_gl->end();
     return images;

@@ -159,23 +159,23 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     ThumbnailOptions options;
     options.camera = g->camera.value_or(Camera::home(volume->direction()));
     const QRgb background = context.thumbnailBackground().rgb();
-    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size) {
+    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size, std::vector<VisibilityHistogram>* visibility) {
         std::vector<std::shared_ptr<const TransferFunction>> shared;
         for (const auto& tf : tfs) shared.push_back(std::make_shared<TransferFunction1D>(tf));
         ThumbnailOptions o = options;
         o.size = size;
-        return context.renderThumbnails(shared, o);
+        if (visibility) o.visibility = std::make_shared<std::vector<VisibilityHistogram>>();
+        std::vector<QImage> images = context.renderThumbnails(shared, o);
+        if (visibility) *visibility = std::move(*o.visibility);
+        return images;
     };
     QElapsedTimer timer;
     timer.start();
     genetic::SelectionRules rules;
     rules.count = g->count;
-    // Each candidate's visibility from the same view at the previews' size (the CPU reference).
-    VisibilityOptions seen;
-    seen.size = QSize(genetic::kPreviewSize, genetic::kPreviewSize);
-    seen.camera = options.camera;
+    // Each candidate's visibility measured with its preview (same rays).
     const auto built = genetic::buildGallery(genetic::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
-                                             render, g->visibility ? context.visibilityEvaluator(seen) : VisibilityEvaluator());
+                                             render, g->visibility);
     const qint64 ms = timer.elapsed();
     QJsonArray tileList;
     std::vector<genetic::LookSignature> looks;

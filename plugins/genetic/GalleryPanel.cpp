@@ -426,44 +426,21 @@ void GalleryPanel::advance(int generation) {
         m_status->setText(tr("Looking at %n candidate(s)...", nullptr, int(previews.size())));
         std::vector<std::shared_ptr<const TransferFunction>> tfs;
         for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
-        // Each candidate's visibility from the same view at the previews' size (issue 26), measured
-        // on the job runner while the previews are drawn; the previews wait for it.
-        VisibilityOptions seen;
-        seen.size = QSize(genetic::kPreviewSize, genetic::kPreviewSize);
-        seen.camera = thumbnailOptions(genetic::kPreviewSize).camera;
+        // Each candidate's visibility, measured with its preview (the same rays; issue 26).
+        ThumbnailOptions options = thumbnailOptions(genetic::kPreviewSize);
         auto visibility = std::make_shared<std::vector<VisibilityHistogram>>();
-        auto pending = std::make_shared<int>(2);  // the images and the visibility
-        auto images = std::make_shared<std::vector<QImage>>();
-        auto both = [generation, pending, images, visibility](GalleryPanel& p) {
-            if (--*pending > 0) return;
-            p.m_assembly->setPreviews(*images, *visibility);
-            if (p.m_assembly->previewRequests().empty())
-                // Parents keep the thumbnails they had.
-                for (int t = 0; t < int(p.m_assembly->tiles().size()); ++t) {
-                    const int d = p.m_assembly->tiles()[std::size_t(t)].design;
-                    if (d < int(p.m_reservedImages.size()) && !p.m_reservedImages[std::size_t(d)].isNull())
-                        p.m_assembly->setThumbnail(t, p.m_reservedImages[std::size_t(d)]);
-                }
-            p.advance(generation);
-        };
-        m_context.jobs().submit(
-            tr("Visibility of %n candidate(s)", nullptr, int(tfs.size())),
-            [evaluate = m_context.renderer().visibilityEvaluator(seen), tfs, visibility](JobControl& control) {
-                for (std::size_t i = 0; i < tfs.size(); ++i) {
-                    control.throwIfCancelled();
-                    visibility->push_back(evaluate(*tfs[i], &control));
-                    control.setProgress(double(i + 1) / double(tfs.size()));
-                }
-            },
-            [self = QPointer<GalleryPanel>(this), generation, both, visibility](const JobOutcome& outcome) {
-                if (!self || generation != self->m_generation || !self->m_assembly) return;
-                if (outcome.status != JobOutcome::Status::Finished) visibility->clear();  // the look alone then
-                both(*self);
-            });
-        m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(genetic::kPreviewSize),
-                                              done([both, images](GalleryPanel& p, std::vector<QImage> drawn) {
-                                                  *images = std::move(drawn);
-                                                  both(p);
+        options.visibility = visibility;
+        m_context.renderer().renderThumbnails(std::move(tfs), options,
+                                              done([generation, visibility](GalleryPanel& p, const std::vector<QImage>& images) {
+                                                  p.m_assembly->setPreviews(images, *visibility);
+                                                  if (p.m_assembly->previewRequests().empty())
+                                                      // Parents keep the thumbnails they had.
+                                                      for (int t = 0; t < int(p.m_assembly->tiles().size()); ++t) {
+                                                          const int d = p.m_assembly->tiles()[std::size_t(t)].design;
+                                                          if (d < int(p.m_reservedImages.size()) && !p.m_reservedImages[std::size_t(d)].isNull())
+                                                              p.m_assembly->setThumbnail(t, p.m_reservedImages[std::size_t(d)]);
+                                                      }
+                                                  p.advance(generation);
                                               }));
         return;
     }

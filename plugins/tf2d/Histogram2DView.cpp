@@ -53,7 +53,10 @@ Histogram2DView::Histogram2DView(Document* document, InteractionState* interacti
         if (!tf() || m_selected >= int(tf()->widgets().size())) select(-1);
         update();
     });
-    if (m_interaction) connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
+    if (m_interaction) {
+        connect(m_interaction, &InteractionState::probeChanged, this, qOverload<>(&QWidget::update));
+        connect(m_interaction, &InteractionState::viewVisibilityChanged, this, qOverload<>(&QWidget::update));
+    }
 }
 
 const tf2d::TransferFunction2D* Histogram2DView::tf() const { return dynamic_cast<const tf2d::TransferFunction2D*>(&m_doc->transferFunction()); }
@@ -120,6 +123,7 @@ void Histogram2DView::paintEvent(QPaintEvent*) {
     paintAxes(p, r);
     p.save();
     p.setClipRect(r);
+    paintVisibility(p);
     paintWidgets(p);
     paintProbe(p);
     p.restore();
@@ -127,6 +131,30 @@ void Histogram2DView::paintEvent(QPaintEvent*) {
         p.setPen(QColor(200, 200, 210));
         p.drawText(r, Qt::AlignCenter, tr("The active transfer function is not a 2D TF: New 2D TF starts one."));
     }
+}
+
+void Histogram2DView::paintVisibility(QPainter& p) const {
+    // The view's visibility per 2D bin (issue 26), in orange over the histogram, when the 3D view
+    // drew this TF's attributes: bins in the derived fields' units, scaled to the plot's.
+    const auto h = m_interaction ? m_interaction->viewVisibility() : nullptr;
+    const auto* f = tf();
+    const auto& volume = m_doc->volume();
+    if (!h || !h->isTwoDimensional() || !f || !volume || h->xLabel != f->x().name() || h->yLabel != f->y().name()) return;
+    const double top = *std::max_element(h->bins.begin(), h->bins.end());
+    if (top <= 0.0) return;
+    const double sx = f->x().isDerived() ? tf2d::TransferFunction2D::unitScale(f->x(), *volume) : 1.0;
+    const double sy = f->y().isDerived() ? tf2d::TransferFunction2D::unitScale(f->y(), *volume) : 1.0;
+    const double wx = h->x.span() / h->width, wy = h->y.span() / h->height;
+    for (int j = 0; j < h->height; ++j)
+        for (int i = 0; i < h->width; ++i) {
+            const double v = h->bins[std::size_t(j) * std::size_t(h->width) + std::size_t(i)];
+            if (v <= 0.0) continue;
+            const QPointF a = toScreen((h->x.min + i * wx) * sx, (h->y.min + (j + 1) * wy) * sy);
+            const QPointF b = toScreen((h->x.min + (i + 1) * wx) * sx, (h->y.min + j * wy) * sy);
+            p.fillRect(QRectF(a, b), QColor(255, 150, 40, 40 + int(200.0 * std::sqrt(v / top))));
+        }
+    p.setPen(QColor(255, 190, 120));
+    p.drawText(plotRect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignRight, tr("orange: visibility in the view"));
 }
 
 void Histogram2DView::paintAxes(QPainter& p, const QRectF& r) const {

@@ -68,6 +68,7 @@ private:
     int handleAt(QPointF screen) const;
     void dragTo(QPointF screen, EditPhase phase);
     void paintAxes(QPainter& p, const QRectF& r) const;
+    void paintVisibility(QPainter& p) const;
     void paintWidgets(QPainter& p) const;
     void paintProbe(QPainter& p) const;
 

@@ -22,7 +22,7 @@ QString text(const char* s) { return QString::fromUtf8(s); }
 
 struct Common {
     QCommandLineOption tf{QStringLiteral("tf"), text("The transfer function file."), QStringLiteral("file")};
-    QCommandLineOption size{QStringLiteral("size"), text("Image size of the rays."), QStringLiteral("WxH"), QStringLiteral("160x160")};
+    QCommandLineOption size{QStringLiteral("size"), text("Image size of the rays."), QStringLiteral("WxH"), QStringLiteral("128x128")};
     QCommandLineOption azimuth{QStringLiteral("azimuth"), text("Camera azimuth, degrees."), QStringLiteral("A")};
     QCommandLineOption elevation{QStringLiteral("elevation"), text("Camera elevation, degrees."), QStringLiteral("E")};
     QCommandLineOption zoom{QStringLiteral("zoom"), text("Camera zoom."), QStringLiteral("Z")};

@@ -25,9 +25,9 @@ namespace tfd::visibility {
 
 namespace {
 
-// Searches measure at this size: a stated fraction of a view (a 512 x 512 view: 0.31 per axis),
-// enough to rank candidates, small enough for 50 of them in a couple of seconds on ch2.
-constexpr int kSearchPixels = 160;
+// Searches measure at this size: a stated fraction of a view (a 512 x 512 view: a quarter per axis),
+// enough to rank candidates, small enough for 30 of them in about a second on ch2.
+constexpr int kSearchPixels = 128;
 
 QString percent(double share) { return QStringLiteral("%1 %").arg(100.0 * share, 0, 'f', share < 0.1 ? 1 : 0); }
 

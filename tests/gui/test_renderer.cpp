@@ -50,6 +50,24 @@ TransferFunction1D spikyTf(const ValueRange& range) {
     return tf;
 }
 
+// A 2D table over value x gradient magnitude, opaque where the value is in the upper half and the
+// gradient is strong (surfaces); coloured along both axes, or in one colour.
+Table2D surfaceTable(const Volume& v, bool colourful) {
+    const auto g = derived::computeDerivatives(v, 0, 0.5, false).gradient;
+    Table2D t;
+    t.width = 64;
+    t.height = 32;
+    t.x.range = v.primary().range();
+    t.y.derived = g;
+    t.y.range = {0.0, g->range().max * 0.6};
+    for (int j = 0; j < t.height; ++j)
+        for (int i = 0; i < t.width; ++i) {
+            const float a = i > 24 && j > 6 ? 0.05f + 0.3f * float(j) / 31.f : 0.f;
+            t.table.push_back(colourful ? Rgba{float(i) / 63.f, 0.4f, 1.f - float(j) / 31.f, a} : Rgba{0.8f, 0.4f, 0.3f, a});
+        }
+    return t;
+}
+
 // Bias of an image against a reference, in 8-bit levels of luminance: the RMS over blocks of the
 // difference of block means, and the mean signed difference over the frame.
 struct BlockBias {
@@ -298,17 +316,7 @@ private slots:
         QFETCH(int, backend);
         QFETCH(bool, shading);
         const auto& v = m_ch2 ? m_ch2 : m_sample;
-        const auto g = derived::computeDerivatives(*v, 0, 0.5, false).gradient;
-        // Opaque where the value is in the upper half and the gradient is strong: surfaces.
-        Table2D t;
-        t.width = 64;
-        t.height = 32;
-        t.x.range = v->primary().range();
-        t.y.derived = g;
-        t.y.range = {0.0, g->range().max * 0.6};
-        for (int j = 0; j < t.height; ++j)
-            for (int i = 0; i < t.width; ++i)
-                t.table.push_back(Rgba{float(i) / 63.f, 0.4f, 1.f - float(j) / 31.f, i > 24 && j > 6 ? 0.05f + 0.3f * float(j) / 31.f : 0.f});
+        const Table2D t = surfaceTable(*v, true);
         VoxelColours colours;
         auto rgba = std::make_shared<std::vector<std::array<std::uint8_t, 4>>>(v->voxelCount());
         for (std::size_t i = 0; i < rgba->size(); ++i) {
@@ -365,16 +373,7 @@ private slots:
             c = TransferFunction1D::defaultFor(v->primary(), v->modality).classification({*v, nullptr});
         } else if (kind == QLatin1String("2D")) {
             s.preIntegration = PreIntegrationMode::Post;
-            const auto g = derived::computeDerivatives(*v, 0, 0.5, false).gradient;
-            Table2D t;
-            t.width = 64;
-            t.height = 32;
-            t.x.range = v->primary().range();
-            t.y.derived = g;
-            t.y.range = {0.0, g->range().max * 0.6};
-            for (int j = 0; j < t.height; ++j)
-                for (int i = 0; i < t.width; ++i) t.table.push_back(Rgba{0.8f, 0.4f, 0.3f, i > 24 && j > 6 ? 0.05f + 0.3f * float(j) / 31.f : 0.f});
-            c = Classification(t);
+            c = Classification(surfaceTable(*v, false));
         } else {
             s.preIntegration = PreIntegrationMode::Post;
             VoxelColours colours;

@@ -81,10 +81,12 @@ int HostContext::renderThumbnails(std::vector<std::shared_ptr<const TransferFunc
             if (outcome.status != JobOutcome::Status::Finished || !done) return;
             std::vector<QImage> drawn = m_doc.volume() == volume ? m_thumbnailRenderer(tfs, view, options) : std::vector<QImage>();
             // No GL after all, or the volume changed meanwhile: the CPU renderer, in the background.
-            if (drawn.size() != tfs.size())
+            if (drawn.size() != tfs.size()) {
+                if (options.visibility) options.visibility->clear();
                 renderOnCpu(std::move(tfs), view, options, std::move(done));
-            else
+            } else {
                 done(std::move(drawn));
+            }
         });
 }
 
@@ -107,7 +109,16 @@ int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>
                     // The derived data only while it still belongs to this volume.
                     DerivedData* store = derived->isFor(volume) ? derived : nullptr;
                     if (store) tfs[i]->prepare({volume, store, &control});
-                    QImage image = renderVolume(*volume, *tfs[i], view, o, &control, store, &why);
+                    QImage image;
+                    if (options.visibility) {
+                        // The same rays measure what the thumbnail shows (one pass).
+                        const Classification c = tfs[i]->classification({*volume, store});
+                        options.visibility->push_back(c.isDrawable() ? measureVisibility(*volume, c, view, o, &control, &image)
+                                                                     : VisibilityHistogram());
+                        if (!c.isDrawable()) why = c.refusal();
+                    } else {
+                        image = renderVolume(*volume, *tfs[i], view, o, &control, store, &why);
+                    }
                     if (image.isNull()) {
                         image = refusedTile(options.size, o.background);
                         if (!refusals->contains(why)) *refusals << why;
@@ -115,6 +126,7 @@ int HostContext::renderOnCpu(std::vector<std::shared_ptr<const TransferFunction>
                     images->push_back(std::move(image));
                 } else {
                     // No volume or no TF: a neutral tile keeps the batch aligned.
+                    if (options.visibility) options.visibility->emplace_back();
                     QImage blank(options.size, QImage::Format_RGB32);
                     blank.fill(QColor(70, 40, 40));
                     images->push_back(blank);

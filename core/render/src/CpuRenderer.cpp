@@ -195,9 +195,15 @@ QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptio
         const QPoint at = *tally->pixel;
         if (at.x() >= 0 && at.y() >= 0 && at.x() < w && at.y() < h) reinterpret_cast<QRgb*>(image.scanLine(at.y()))[at.x()] = cast(at.x(), at.y(), 0);
     } else {
+        // Rows are handed out as they finish; measuring visibility, each worker takes every
+        // threads-th row instead, so its partial sums, and the histogram, are the same every run
+        // (the gallery groups by them: the same seed must give the same gallery).
         std::atomic<int> nextRow{0};
+        const bool fixedRows = tally && tally->histogram;
         auto worker = [&](int index) {
-            for (int y; (y = nextRow.fetch_add(1)) < h;) {
+            for (int k = 0;; ++k) {
+                const int y = fixedRows ? index + k * threads : nextRow.fetch_add(1);
+                if (y >= h) return;
                 if (control && control->isCancelled()) return;
                 auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
                 for (int x = 0; x < w; ++x) line[x] = cast(x, y, index);

@@ -509,18 +509,17 @@ bool GalleryAssembly::settle() {
     return merged && !pendingTiles().empty();
 }
 
-GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRenderer& render, const VisibilityEvaluator& visibility) {
+GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRenderer& render, bool measure) {
     for (auto requests = g.previewRequests(); !requests.empty(); requests = g.previewRequests()) {
         std::vector<VisibilityHistogram> seen;
-        if (visibility)
-            for (const TransferFunction1D& tf : requests) seen.push_back(visibility(tf, nullptr));
-        g.setPreviews(render(requests, QSize(kPreviewSize, kPreviewSize)), seen);
+        const std::vector<QImage> images = render(requests, QSize(kPreviewSize, kPreviewSize), measure ? &seen : nullptr);
+        g.setPreviews(images, seen);
     }
     do {
         const std::vector<int> pending = g.pendingTiles();
         std::vector<TransferFunction1D> tfs;
         for (int t : pending) tfs.push_back(g.design(t).tf);
-        const std::vector<QImage> images = render(tfs, size);
+        const std::vector<QImage> images = render(tfs, size, nullptr);
         for (std::size_t i = 0; i < pending.size() && i < images.size(); ++i) g.setThumbnail(pending[i], images[i]);
     } while (g.settle());
     return g;

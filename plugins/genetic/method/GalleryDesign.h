@@ -203,9 +203,12 @@ private:
     bool m_revealRound = false;  // the candidates that reveal what others hide are in
 };
 
-using ThumbnailRenderer = std::function<std::vector<QImage>(const std::vector<TransferFunction1D>&, QSize)>;
-// Runs an assembly to the end with a synchronous renderer (the CLI, tests); with `visibility`, the
-// previews' visibility is measured too and groups the candidates.
-GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render, const VisibilityEvaluator& visibility = {});
+// Draws TFs at a size; with `visibility` (not null), measures each one's visibility histogram over
+// the same rays into it, one per TF.
+using ThumbnailRenderer =
+    std::function<std::vector<QImage>(const std::vector<TransferFunction1D>&, QSize, std::vector<VisibilityHistogram>* visibility)>;
+// Runs an assembly to the end with a synchronous renderer (the CLI, tests); with `measure`, the
+// previews' visibility is measured with them and groups the candidates.
+GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render, bool measure = true);
 
 }  // namespace tfd::genetic

@@ -134,7 +134,7 @@ struct GalleryRun {
 };
 
 GalleryRun buildRun(const std::shared_ptr<const Volume>& shared, BoundaryColours colours) {
-    const Volume& v = *shared;
+    const Volume& v = *shared;  // shared: runs are kept by volume
     const auto base = TransferFunction1D::defaultFor(v.primary(), v.modality);
     auto analysis = std::make_shared<BoundaryAnalysis>(BoundaryAnalysis::compute(v, base.range()));
     ViewState view;
@@ -143,16 +143,23 @@ GalleryRun buildRun(const std::shared_ptr<const Volume>& shared, BoundaryColours
     gen.colours = colours;
     gen.modality = v.modality;
     genetic::SelectionRules rules;
-    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size) {
+    // Grouped by what each candidate makes visible too (measured with its preview), as the app
+    // and the CLI do.
+    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size, std::vector<VisibilityHistogram>* visibility) {
         std::vector<QImage> out;
         const RenderOptions o = thumbnailOptions(v, size);
-        for (const auto& tf : tfs) out.push_back(renderVolume(v, tf, view, o));
+        for (const auto& tf : tfs) {
+            QImage image;
+            if (visibility)
+                visibility->push_back(measureVisibility(v, tf.classification({v, nullptr}), view, o, nullptr, &image));
+            else
+                image = renderVolume(v, tf, view, o);
+            out.push_back(image);
+        }
         return out;
     };
-    // Grouped by what each candidate makes visible too, as the app and the CLI do.
     auto assembly = genetic::buildGallery(
-        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render,
-        makeVisibilityEvaluator(shared, nullptr, view, QSize(genetic::kPreviewSize, genetic::kPreviewSize)));
+        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
     return {analysis, std::move(assembly), view};
 }
 
@@ -408,8 +415,9 @@ private slots:
         // 234 000 of 991 000 are outside the brain (ch2bet), so the best a 1D TF's view can be is
         // part brain; measured: 41 % for the best tile of this gallery (without "Reveal").
         QTest::newRow("ch2") << QStringLiteral("ch2") << 20.0 << 10.0 << 0.35;
-        // The CT phantom: a skull with air inside; its inner table lies about 4 mm in.
-        QTest::newRow("CT") << QStringLiteral("ct") << -500.0 << 4.0 << 0.0;
+        // The CT phantom: a skull with air inside; its inner table lies about 4 mm in. Measured: 28 %
+        // (a tile of bone, 408 to 443 HU, the outer table faint enough to show what lies under it).
+        QTest::newRow("CT") << QStringLiteral("ct") << -500.0 << 4.0 << 0.2;
     }
 
     void galleryTilesRevealDifferentTargetsAndTheInterior() {
@@ -439,7 +447,9 @@ private slots:
         QVERIFY2(bestInterior >= minimum, qPrintable(QString::number(bestInterior)));
     }
 
-    // Shaded and pre-integrated: within 30 dB of the same TF at a quarter of the sample distance.
+    // Shaded and pre-integrated: within 28 dB of the same TF at a quarter of the sample distance.
+    // (30 dB until the gallery grouped by what tiles make visible too: it now also shows a
+    // material's faint view of the CT's noise, 28.4 dB, measured, which the look alone folded.)
     void ctThumbnailsAreClean() {
         const GalleryRun& run = runGallery(m_ct);
         double worst = 99;
@@ -448,7 +458,7 @@ private slots:
             fine.stepVoxels *= 0.25f;
             const double p = psnr(run.assembly.thumbnails()[std::size_t(t)], renderVolume(*m_ct, run.assembly.design(t).tf, run.view, fine));
             worst = std::min(worst, p);
-            QVERIFY2(p >= 30.0, qPrintable(QStringLiteral("tile %1 (%2): %3 dB").arg(t).arg(run.assembly.design(t).label()).arg(p)));
+            QVERIFY2(p >= 28.0, qPrintable(QStringLiteral("tile %1 (%2): %3 dB").arg(t).arg(run.assembly.design(t).label()).arg(p)));
         }
         qInfo("worst of %d thumbnails: %.1f dB against a quarter of the sample distance", int(run.assembly.tiles().size()), worst);
     }

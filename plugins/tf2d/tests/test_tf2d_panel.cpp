@@ -4,6 +4,7 @@
 #include "Tf2dPanel.h"
 
 #include "PanelFixture.h"
+#include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
@@ -46,6 +47,38 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
         QTRY_VERIFY_WITH_TIMEOUT(s.panel->histogramReady(), 30000);
         QVERIFY(s.doc.derived().find(derived::gradientMagnitudeKey(0, 0.5)));
+    }
+
+    // Issue 26: the view's visibility per 2D bin, in orange over the joint histogram, where the 3D
+    // view drew this TF (the CPU reference's histogram stands in for the view's).
+    void theViewsVisibilityIsDrawnPerBin() {
+        Setup s;
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(s.panel->histogramReady(), 30000);
+        QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("tf2dNew")), Qt::LeftButton);
+        QVERIFY(s.tf());
+        Histogram2DView* view = s.panel->view();
+        const QPointF at = view->toScreen(60.0, view->histogram()->y.max * 0.5);
+        QTest::mouseDClick(view, Qt::LeftButton, {}, at.toPoint());
+        QCOMPARE(int(s.tf()->widgets().size()), 1);
+        auto orange = [](const QImage& image) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor c = image.pixelColor(x, y);
+                    n += c.red() > 120 && c.red() > c.green() + 40 && c.green() > c.blue() + 20;
+                }
+            return n;
+        };
+        const int before = orange(view->grab().toImage());
+        s.tf()->prepare({s.doc.volume(), &s.doc.derived(), nullptr});
+        const auto seen = std::make_shared<VisibilityHistogram>(measureVisibility(
+            *s.doc.volume(), s.doc.transferFunction().classification({*s.doc.volume(), &s.doc.derived()}), s.doc.viewState(), RenderOptions{}));
+        QVERIFY(seen->isTwoDimensional() && seen->total() > 0.0);
+        s.context.interaction().setViewVisibility(seen);
+        const int after = orange(view->grab().toImage());
+        qInfo("orange pixels: %d without the view's visibility, %d with it", before, after);
+        QVERIFY(after > before + 50);
     }
 
     void drawWidgetsWithTheMouse() {

@@ -101,7 +101,12 @@ std::optional<VisibilityDesign> makeVisible(const TransferFunction1D& original, 
     }
     const std::vector<ValueRange> ranges = splitAround(opaqueRanges(tf), target);
     const std::size_t targetIndex = ranges.size() - 1;
-    const double raiseLimit = 1.0 / std::max(double(peakOpacity(tf, target)), 1e-3);
+    // Raised only while faint: to a peak of kRaisedPeak at most (or its own, if higher). A target
+    // whose values also make an outer layer (MRI's scalp and brain share values) would otherwise
+    // become an opaque shell of its own: its share high, and nothing behind it seen.
+    constexpr double kRaisedPeak = 0.2;
+    const double peak = std::max(double(peakOpacity(tf, target)), 1e-3);
+    const double raiseLimit = std::max(1.0, kRaisedPeak / peak);
     const VisibilityHistogram first = measure(original, evaluate, control, design.evaluations);
     if (first.isEmpty() || first.total() <= 0.0) {
         if (error) *error = tr("Nothing is visible with this TF from this view.");
@@ -109,12 +114,12 @@ std::optional<VisibilityDesign> makeVisible(const TransferFunction1D& original, 
     }
     design.before = first.shareOf(target);
     design.rangesBefore = sharesOf(first, opaqueRanges(original));
-    // Objective: the target's share, less a small price for every occluder lowered (the TF's shape
-    // is the user's: lower only what buys visibility).
+    // Objective: the target's share, less a small price for every occluder lowered and for each
+    // doubling of the target (the TF's shape is the user's: change only what buys visibility).
     auto score = [&](const std::vector<double>& f, const VisibilityHistogram& h) {
         double change = 0.0;
         for (std::size_t k = 0; k < targetIndex; ++k) change += 1.0 - f[k];
-        return h.shareOf(target) - 0.02 * change;
+        return h.shareOf(target) - 0.02 * change - 0.02 * std::log2(f[targetIndex]);
     };
     Measured current;
     current.factors.assign(ranges.size(), 1.0);

@@ -63,22 +63,23 @@ private slots:
     void visibleWritesATfThatRenders() {
         TFD_REQUIRE_FILE(tfd::test::ch2Path(), "Debian's mricron-data");
         const QString ch2 = tfd::test::ch2Path();
-        // Scalp and fat (bright, outside) nearly opaque, the brain's grey and white matter faint.
+        // The scalp's fat (bright, outside) nearly opaque, the white matter's values faint (the
+        // picture in the README).
         tfd::TransferFunction1D tf(tfd::ValueRange{0, 255});
-        tf.setPoints({{30, {0.8f, 0.8f, 0.9f, 0.f}},
-                      {60, {0.8f, 0.8f, 0.9f, 0.05f}},
-                      {110, {0.8f, 0.8f, 0.9f, 0.05f}},
-                      {118, {0.8f, 0.8f, 0.9f, 0.f}},
+        tf.setPoints({{70, {0.8f, 0.8f, 0.9f, 0.f}},
+                      {90, {0.9f, 0.85f, 0.8f, 0.04f}},
+                      {125, {0.9f, 0.85f, 0.8f, 0.04f}},
+                      {130, {0.8f, 0.8f, 0.9f, 0.f}},
                       {135, {1.f, 0.9f, 0.7f, 0.f}},
                       {160, {1.f, 0.9f, 0.7f, 0.9f}},
                       {255, {1.f, 0.9f, 0.7f, 0.9f}}});
         QVERIFY(tfd::test::writeFile(path("ch2.json"), QJsonDocument(tf.toJson()).toJson()));
         const auto run = cli({QStringLiteral("visible"), ch2, QStringLiteral("--tf"), path("ch2.json"), QStringLiteral("--range"),
-                              QStringLiteral("55,115"), QStringLiteral("-o"), path("ch2-visible.json"), QStringLiteral("--json")});
+                              QStringLiteral("88,127"), QStringLiteral("-o"), path("ch2-visible.json"), QStringLiteral("--json")});
         QVERIFY2(run.code == 0, run.err.constData());
         const QJsonObject summary = QJsonDocument::fromJson(run.out).object();
-        qInfo("ch2, brain range: share %.3f -> %.3f (%d evaluations, %d ms)", summary.value("before").toDouble(), summary.value("after").toDouble(),
-              summary.value("evaluations").toInt(), summary.value("milliseconds").toInt());
+        qInfo("ch2, white matter range: share %.3f -> %.3f (%d evaluations, %d ms)", summary.value("before").toDouble(),
+              summary.value("after").toDouble(), summary.value("evaluations").toInt(), summary.value("milliseconds").toInt());
         QVERIFY(summary.value("after").toDouble() > summary.value("before").toDouble() + 0.2);
         QVERIFY(summary.value("after").toDouble() > 0.5);
         // The file is a TF (with the summary beside it) that render reads.

@@ -49,6 +49,10 @@ struct ThumbnailOptions {
     QSize size{128, 128};
     std::optional<Camera> camera;  // the 3D view's camera when not given
     bool shading = true;
+    // When set, the renderer also measures each TF's visibility histogram (Visibility.h) over the
+    // thumbnail's rays and puts them here, one per TF in order (empty where it cannot): the
+    // gallery's previews know what they show at the cost of about one more thumbnail pass.
+    std::shared_ptr<std::vector<VisibilityHistogram>> visibility;
 };
 
 // Rendering that plugins may ask of the application's renderer.

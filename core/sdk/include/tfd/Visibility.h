@@ -80,7 +80,7 @@ TFCORE_EXPORT std::optional<VisibleRange> mostVisible(const std::vector<VisibleR
 /// How visibility is measured when a designer asks: the image size of the rays (a stated fraction
 /// of the view's), and the camera (the main view's when not given).
 struct VisibilityOptions {
-    QSize size{160, 160};
+    QSize size{128, 128};
     std::optional<Camera> camera;
 };
 

@@ -117,7 +117,7 @@ std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::sha
                                               JobControl* control) {
     if (!store) return computeOcclusion(*volume, p, control);
     const QString key = occlusionKey(p.field);
-    if (const auto have = store->find<DerivedField>(key))
+    if (auto have = store->find<DerivedField>(key))
         if (have->meta.value("radius").toInt() == std::clamp(p.radius, 1, 32) && have->meta.value("occupancy").toString() == p.occupancyName)
             return have;
     auto computed = computeOcclusion(*volume, p, control);
