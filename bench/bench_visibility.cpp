@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
     const VisibilityHistogram h = evaluate(tf, nullptr);
     const double histogramS = double(timer.nsecsElapsed()) * 1e-9;
     const auto runs = opaqueRanges(tf);
-    std::printf("{\"volume\": [%d, %d, %d], \"radius\": %d, \"occlusion_s\": %.3f, \"gradient_s\": %.3f, \"cpu_histogram_160_s\": %.3f, \"runs\": %zu, "
-                "\"total\": %.1f}\n",
-                d[0], d[1], d[2], r, occlusionS, gradientS, histogramS, runs.size(), h.total());
+    std::printf(
+        "{\"volume\": [%d, %d, %d], \"radius\": %d, \"occlusion_s\": %.3f, \"gradient_s\": %.3f, \"cpu_histogram_160_s\": %.3f, \"runs\": %zu, "
+        "\"total\": %.1f}\n",
+        d[0], d[1], d[2], r, occlusionS, gradientS, histogramS, runs.size(), h.total());
     return occlusion && g ? 0 : 1;
 }
