@@ -107,7 +107,7 @@ VolumeView::VolumeView(Document* document, InteractionState* interaction, JobRun
         update();
     });
     m_visibilityTimer.setSingleShot(true);
-    m_visibilityTimer.setInterval(150);
+    m_visibilityTimer.setInterval(300);
     connect(&m_visibilityTimer, &QTimer::timeout, this, &VolumeView::measureViewVisibility);
     m_pauseTimer.setSingleShot(true);
     m_pauseTimer.setInterval(250);
@@ -318,6 +318,7 @@ void VolumeView::paintGL() {
         return;
     }
     m_visibilityTimer.stop();
+    if (m_visibilityJob && m_jobs) m_jobs->cancel(m_visibilityJob);  // the user moves: no CPU for a stale view
     // An interactive frame is timed to the end of its drawing (glFinish: GL otherwise returns
     // before the work is done), and the next one adapts to it.
     QElapsedTimer clock;
@@ -479,7 +480,10 @@ void VolumeView::measureViewVisibility() {
     const QSize frame = size() * devicePixelRatioF();
     const QSize pixels(std::max(8, int(float(frame.width()) * kVisibilityScale)), std::max(8, int(float(frame.height()) * kVisibilityScale)));
     const gl::RenderSettings settings = frameSettings(false);
-    if (m_glOk && context()) {
+    // On a GPU the GL pass takes a millisecond or two. Under a software rasteriser the "GPU" is
+    // these cores, and the pass would hold the GUI thread for half a frame: the CPU reference
+    // measures on the job runner instead, and never blocks the window.
+    if (m_glOk && context() && !m_renderer.isSoftwareRasteriser()) {
         makeCurrent();
         VisibilityHistogram histogram = m_renderer.measureVisibility(pixels, m_doc->viewState(), settings);
         doneCurrent();
@@ -488,21 +492,27 @@ void VolumeView::measureViewVisibility() {
             return;
         }
     }
-    // No storage buffers here: the CPU reference, in the background.
+    // No storage buffers, or a software rasteriser: the CPU reference, in the background, at the
+    // same rays (and a sample distance no finer than half a pixel's footprint: with pre-integration
+    // a finer one changes nothing a quarter of the rays resolve).
     if (!m_jobs) return;
     if (m_visibilityJob) m_jobs->cancel(m_visibilityJob);
     auto result = std::make_shared<VisibilityHistogram>();
     const ViewState view = m_doc->viewState();
     RenderOptions options = gl::referenceOptions(settings, pixels);
     options.shading = false;  // colour only: visibility is opacity
+    if (options.preIntegrated) options.stepVoxels = std::max(options.stepVoxels, thumbnailStep(*volume, pixels));
+    // One core: the window and its frames keep the others (two here, where llvmpipe draws on both).
+    options.threads = 1;
     m_visibilityJob = m_jobs->submit(
         tr("Visibility histogram"),
         [volume, shown, view, options, result](JobControl& control) {
             *result = measureVisibility(*volume, shown->classification, view, options, &control);
         },
         [self = QPointer<VolumeView>(this), volume, result](const JobOutcome& outcome) {
-            if (!self || outcome.status != JobOutcome::Status::Finished || self->m_doc->volume() != volume || result->isEmpty()) return;
+            if (!self) return;
             self->m_visibilityJob = 0;
+            if (outcome.status != JobOutcome::Status::Finished || self->m_doc->volume() != volume || result->isEmpty()) return;
             self->m_interaction->setViewVisibility(std::make_shared<const VisibilityHistogram>(std::move(*result)));
         });
 }

@@ -75,9 +75,10 @@ public:
     // The face handle under the pointer or being dragged.
     std::optional<CropBoxHandles::Face> activeCropFace() const { return m_cropFace; }
     // The view's visibility histogram (issue 26), measured once the view has been still for a
-    // moment after a full frame: by the GL ray caster at kVisibilityScale of the frame's resolution
-    // per axis (a quarter of the rays), or by the CPU reference on the job runner where GL has no
-    // storage buffers; published to the interaction state. Now, for tests and the CLI's twin.
+    // moment after a full frame, at kVisibilityScale of the frame's resolution per axis (a quarter
+    // of the rays): by the GL ray caster on a GPU, by the CPU reference on the job runner under a
+    // software rasteriser or without storage buffers (never on the GUI thread there); published to
+    // the interaction state. Now, for tests.
     void measureViewVisibility();
     static constexpr float kVisibilityScale = 0.5f;
     // "What is this?" (Alt+click): the visibility along the ray of the pixel at `pos` (widget

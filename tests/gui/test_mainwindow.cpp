@@ -368,9 +368,15 @@ private slots:
         auto* plot = w.findChild<QWidget*>(QStringLiteral("transferFunctionPlot"));
         QVERIFY(plot);
         QTRY_VERIFY(plot->isVisible());
-        QTest::mouseMove(plot, QPoint(plot->width() / 2, plot->height() / 2));
+        // Moved until the hover answers (a move delivered while the dock settles is not repeated).
         const auto labels = w.findChild<QWidget*>(QStringLiteral("manualEditorPanel"))->findChildren<QLabel*>();
-        QTRY_VERIFY(std::any_of(labels.begin(), labels.end(), [](const QLabel* l) { return l->text().contains(QLatin1String("visibility")); }));
+        int moves = 0;
+        QTRY_VERIFY_WITH_TIMEOUT(([&] {
+                                     QTest::mouseMove(plot, QPoint(plot->width() / 2 + moves++ % 9, plot->height() / 2));
+                                     return std::any_of(labels.begin(), labels.end(),
+                                                        [](const QLabel* l) { return l->text().contains(QLatin1String("visibility")); });
+                                 }()),
+                                 20000);
         // An interval on the plot (right-drag), then the editor's Make visible.
         const int undoBefore = w.document().undoStack()->count();
         const QPoint from(int(0.55 * plot->width()), plot->height() / 2), to(int(0.8 * plot->width()), from.y());

@@ -362,13 +362,15 @@ private slots:
         const auto loaded = Session::load(Session::recoveryPath(), &error);
         QVERIFY2(loaded, qPrintable(error));
         QVERIFY(loaded->tf->equals(w.document().transferFunction()));
-        // A second change within the interval waits for the interval, then lands too.
+        // A second change within the interval waits for the interval, then lands too: the second
+        // write comes a second after the first, not 200 ms after the change. (Measured between the
+        // writes, not by a wait: a busy machine stretches the test's own waits.)
         const QDateTime first = QFileInfo(Session::recoveryPath()).lastModified();
         QTest::qWait(20);
         w.document().editTransferFunction(edited(w.document(), 120.0), QStringLiteral("again"));
-        QTest::qWait(400);
-        QCOMPARE(QFileInfo(Session::recoveryPath()).lastModified(), first);
         QTRY_VERIFY_WITH_TIMEOUT(QFileInfo(Session::recoveryPath()).lastModified() > first, 10000);
+        const qint64 apart = first.msecsTo(QFileInfo(Session::recoveryPath()).lastModified());
+        QVERIFY2(apart >= 900, qPrintable(QStringLiteral("%1 ms between the writes").arg(apart)));
     }
 
     void autosaveAndRecoveryAfterACrash() {
