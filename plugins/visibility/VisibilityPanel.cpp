@@ -171,9 +171,17 @@ void VisibilityPanel::showShares() {
                            .arg(histogram->pixels.width())
                            .arg(histogram->pixels.height())
                            .arg(percent(covered), histogram->xLabel));
-    const ClassifyContext classify{*doc.volume(), &doc.derived()};
-    const auto tf = doc.transferFunction().toOneDimensional(&classify);
-    if (!tf || histogram->isTwoDimensional()) return;
+    if (histogram->isTwoDimensional()) return;
+    // The TF's own 1D form when it has one (this runs on every edit of a drag); another kind's
+    // 1D table only then.
+    std::unique_ptr<TransferFunction1D> converted;
+    const TransferFunction1D* tf = doc.transferFunction1D();
+    if (!tf) {
+        const ClassifyContext classify{*doc.volume(), &doc.derived()};
+        converted = doc.transferFunction().toOneDimensional(&classify);
+        tf = converted.get();
+    }
+    if (!tf) return;
     for (const VisibleRange& r : sharesOf(*histogram, opaqueRanges(*tf))) {
         auto* item = new QTreeWidgetItem(m_ranges, {rangeText(r.range), percent(r.share)});
         item->setData(0, Qt::UserRole, r.range.min);

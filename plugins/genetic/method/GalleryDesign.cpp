@@ -390,7 +390,7 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::
             const int size = sizes[std::size_t(group)];
             if (size > 1 && (size == largest || 4 * size >= clean)) hiding.push_back(m_candidates[i].emphasis.front());
         }
-        const auto sameTarget = [](const Emphasis& x, const Emphasis& y) {
+        const auto sameEmphasis = [](const Emphasis& x, const Emphasis& y) {
             return x.kind == y.kind && x.index == y.index && x.part == y.part && x.minOpacity == y.minOpacity;
         };
         const TfGenerationParameters params = m_params;
@@ -399,7 +399,7 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::
             Emphasis e = t;
             e.minOpacity = lo;
             e.maxOpacity = hi;
-            return std::none_of(hiding.begin(), hiding.end(), [&](const Emphasis& h) { return sameTarget(h, e); });
+            return std::none_of(hiding.begin(), hiding.end(), [&](const Emphasis& h) { return sameEmphasis(h, e); });
         };
         const int wanted = std::max(0, m_rules.count * kCandidatesPerTile - int(m_candidates.size()));
         auto more = combinationDesigns(*m_analysis, wanted, m_params, m_rng, allowed);
