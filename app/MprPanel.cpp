@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tfd::app {
@@ -179,6 +180,11 @@ SliceView::SliceView(Document* document, MprPanel* panel, Mpr::Plane plane, QWid
     connect(panel, &MprPanel::cursorChanged, this, &SliceView::refresh);
     connect(panel, &MprPanel::windowChanged, this, &SliceView::refresh);
     connect(document, &Document::viewStateChanged, this, qOverload<>(&QWidget::update));  // the crop outline
+    connect(panel->interaction(), &InteractionState::labelOverlayChanged, this, qOverload<>(&QWidget::update));
+    connect(panel->interaction(), &InteractionState::brushChanged, this, [this] {
+        setCursor(m_panel->interaction()->brush() ? Qt::CrossCursor : Qt::ArrowCursor);
+        update();
+    });
 }
 
 int SliceView::slice() const {
@@ -247,7 +253,9 @@ void SliceView::paintEvent(QPaintEvent*) {
         else
             painter.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
     }
+    paintLabels(painter);
     paintCropOutline(painter);
+    paintBrush(painter);
     // Orientation letters (radiological convention).
     painter.setPen(QColor(200, 200, 200));
     const QString left = m_plane == Mpr::Plane::Sagittal ? QStringLiteral("A") : QStringLiteral("R");
@@ -283,6 +291,69 @@ void SliceView::paintCropOutline(QPainter& painter) const {
     painter.restore();
 }
 
+// The interaction state's labels on this slice, each in its colour over the grey.
+void SliceView::paintLabels(QPainter& painter) const {
+    const auto& overlay = m_panel->interaction()->labelOverlay();
+    const auto& volume = m_doc->volume();
+    if (!overlay || !overlay->labels || !volume || overlay->labels->size() != volume->voxelCount()) return;
+    const std::vector<std::uint8_t>& labels = *overlay->labels;
+    QImage image(m_image.size(), QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::transparent);
+    bool any = false;
+    const int here = slice();
+    std::vector<std::optional<QRgb>> colours(256);
+    for (int l = 1; l < 256; ++l)
+        if (const auto c = overlay->colourOf(std::uint8_t(l))) colours[std::size_t(l)] = qPremultiply(c->rgba());
+    for (int y = 0; y < image.height(); ++y) {
+        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+        for (int x = 0; x < image.width(); ++x) {
+            const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, here, QPoint(x, y));
+            if (const auto& c = colours[labels[volume->index(v[0], v[1], v[2])]]) {
+                line[x] = *c;
+                any = true;
+            }
+        }
+    }
+    if (!any) return;
+    painter.save();
+    painter.setOpacity(overlay->opacity);
+    painter.drawImage(imageRect(), image);
+    painter.restore();
+}
+
+// The brush's disc under the pointer, in millimetres on this slice's two axes.
+void SliceView::paintBrush(QPainter& painter) const {
+    const auto& brush = m_panel->interaction()->brush();
+    const auto& volume = m_doc->volume();
+    if (!brush || !m_pointer || !volume || !imageRect().contains(*m_pointer)) return;
+    const Mpr::Mapping m = Mpr::mapping(*volume, m_plane);
+    const QRectF r = imageRect();
+    const double rx = brush->radiusMm / volume->spacing()[std::size_t(m.xAxis)] * r.width() / m_image.width();
+    const double ry = brush->radiusMm / volume->spacing()[std::size_t(m.yAxis)] * r.height() / m_image.height();
+    painter.save();
+    painter.setPen(QPen(brush->colour, 1.5, brush->erase ? Qt::DashLine : Qt::SolidLine));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(*m_pointer, rx, ry);
+    painter.restore();
+}
+
+bool SliceView::dabAt(QPointF at, int phase) {
+    const auto& volume = m_doc->volume();
+    const auto& brush = m_panel->interaction()->brush();
+    if (!volume || !brush || m_image.isNull()) return false;
+    const QRectF r = imageRect();
+    if (!r.contains(at) && phase == int(BrushDab::Phase::Begin)) return false;
+    const QPoint pixel(std::clamp(pixelAt(at).x(), 0, m_image.width() - 1), std::clamp(pixelAt(at).y(), 0, m_image.height() - 1));
+    const Mpr::Voxel v = Mpr::voxelAt(*volume, m_plane, slice(), pixel);
+    BrushDab dab;
+    dab.centre = QVector3D(float(v[0]), float(v[1]), float(v[2]));
+    dab.axis = Mpr::mapping(*volume, m_plane).sliceAxis;
+    dab.brush = *brush;
+    dab.phase = BrushDab::Phase(phase);
+    m_panel->interaction()->paint(dab);
+    return true;
+}
+
 void SliceView::probeAt(QPointF at) {
     const auto& volume = m_doc->volume();
     if (!volume || m_image.isNull() || !imageRect().contains(at)) return m_panel->interaction()->setProbe(std::nullopt);
@@ -297,6 +368,10 @@ void SliceView::mousePressEvent(QMouseEvent* event) {
     m_dragStart = event->position().toPoint();
     m_dragCentre = m_panel->windowCentre();
     m_dragWidth = m_panel->windowWidth();
+    if (event->button() == Qt::LeftButton && m_panel->interaction()->brush()) {
+        m_painting = dabAt(event->position(), int(BrushDab::Phase::Begin));
+        return;
+    }
     if (event->button() == Qt::LeftButton && imageRect().contains(event->position()))
         m_panel->setCursor(Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(event->position())));
 }
@@ -312,9 +387,29 @@ void SliceView::mouseMoveEvent(QMouseEvent* event) {
         m_panel->setWindow(m_dragCentre - d.y() * unit, std::max(1.0, m_dragWidth + d.x() * unit));
         return;
     }
-    if ((event->buttons() & Qt::LeftButton) && imageRect().contains(event->position()))
+    m_pointer = event->position();
+    if (m_painting && (event->buttons() & Qt::LeftButton)) {
+        dabAt(event->position(), int(BrushDab::Phase::Continue));
+        probeAt(event->position());
+        update();
+        return;
+    }
+    if ((event->buttons() & Qt::LeftButton) && imageRect().contains(event->position()) && !m_panel->interaction()->brush())
         m_panel->setCursor(Mpr::voxelAt(*volume, m_plane, slice(), pixelAt(event->position())));
     probeAt(event->position());
+    if (m_panel->interaction()->brush()) update();  // the brush outline follows the pointer
+}
+
+void SliceView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton || !m_painting) return;
+    m_painting = false;
+    // A stroke always ends, even when the brush was put down meanwhile, so it lands as one step.
+    if (!dabAt(event->position(), int(BrushDab::Phase::End))) {
+        BrushDab end;
+        end.phase = BrushDab::Phase::End;
+        end.axis = -1;
+        m_panel->interaction()->paint(end);
+    }
 }
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent* event) {
@@ -347,12 +442,23 @@ void SliceView::wheelEvent(QWheelEvent* event) {
     if (!volume) return;
     const int steps = event->angleDelta().y() / 120;
     if (steps == 0) return;
+    if (auto brush = m_panel->interaction()->brush(); brush && (event->modifiers() & Qt::ControlModifier)) {
+        // Ctrl+wheel: the brush 15 % larger or smaller a notch, from half a millimetre to 5 cm.
+        brush->radiusMm = std::clamp(brush->radiusMm * std::pow(1.15, steps), 0.5, 50.0);
+        m_panel->interaction()->setBrush(brush);
+        event->accept();
+        return;
+    }
     Mpr::Voxel v = m_panel->cursor();
     v[std::size_t(Mpr::mapping(*volume, m_plane).sliceAxis)] += steps;
     m_panel->setCursor(v);
     event->accept();
 }
 
-void SliceView::leaveEvent(QEvent*) { m_panel->interaction()->setProbe(std::nullopt); }
+void SliceView::leaveEvent(QEvent*) {
+    m_panel->interaction()->setProbe(std::nullopt);
+    m_pointer.reset();
+    update();
+}
 
 }  // namespace tfd::app

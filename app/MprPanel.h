@@ -3,7 +3,9 @@
 // one window/level for all three (right-drag, or the data's DICOM presets), the wheel steps
 // through slices, a click moves the crosshair that links the three views, hovering probes the
 // voxel for the TF editors (as the clipping plane does), and a double-click puts the clipping
-// plane on that slice. The 3D view's cropping box is outlined where it cuts each slice.
+// plane on that slice. The 3D view's cropping box is outlined where it cuts each slice. With a
+// designer's brush set (InteractionState::brush), a left drag paints instead of moving the
+// crosshair and Ctrl+wheel resizes the brush; labels (strokes, label maps) are drawn over the grey.
 
 #include "tfd/Document.h"
 #include "tfd/InteractionState.h"
@@ -11,6 +13,8 @@
 
 #include <QJsonObject>
 #include <QWidget>
+
+#include <optional>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -81,6 +85,7 @@ protected:
     void paintEvent(QPaintEvent*) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void leaveEvent(QEvent*) override;
@@ -89,12 +94,18 @@ private:
     void refresh();
     void probeAt(QPointF at);
     void paintCropOutline(QPainter& painter) const;
+    void paintLabels(QPainter& painter) const;
+    void paintBrush(QPainter& painter) const;
+    // Reports a dab of the interaction state's brush at a widget point (false: not on the image).
+    bool dabAt(QPointF at, int phase);
 
     Document* m_doc;
     MprPanel* m_panel;
     Mpr::Plane m_plane;
     QImage m_image;
     QPoint m_dragStart;
+    bool m_painting = false;
+    std::optional<QPointF> m_pointer;  // for the brush outline
     double m_dragCentre = 0, m_dragWidth = 1;
 };
 

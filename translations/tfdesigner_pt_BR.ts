@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
+    <name>StrokeMask</name>
+    <message>
+        <source>The strokes were painted on a %1 x %2 x %3 grid; this volume is %4 x %5 x %6.</source>
+        <translation>Os traços foram pintados numa grade de %1 x %2 x %3; este volume é %4 x %5 x %6.</translation>
+    </message>
+    <message>
+        <source>The strokes&apos; data is damaged (%1 bytes for %2 voxels).</source>
+        <translation>Os dados dos traços estão danificados (%1 bytes para %2 voxels).</translation>
+    </message>
+    <message>
+        <source>The mask is %1 x %2 x %3; the volume is %4 x %5 x %6. Masks must be on the volume&apos;s grid.</source>
+        <translation>A máscara é %1 x %2 x %3; o volume é %4 x %5 x %6. As máscaras devem estar na grade do volume.</translation>
+    </message>
+</context>
+<context>
     <name>Volume</name>
     <message>
         <source>%1: the sub-volume %2..%3, %4..%5, %6..%7 does not lie inside its %8 x %9 x %10 voxels.</source>
@@ -3194,6 +3209,25 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     </message>
 </context>
 <context>
+    <name>tfd::features</name>
+    <message>
+        <source>The volume has no field %1 (it has %2).</source>
+        <translation>O volume não tem o campo %1 (ele tem %2).</translation>
+    </message>
+    <message>
+        <source>Unknown signature attribute &quot;%1&quot;.</source>
+        <translation>Atributo de assinatura desconhecido &quot;%1&quot;.</translation>
+    </message>
+    <message>
+        <source>The signature has no attributes.</source>
+        <translation>A assinatura não tem atributos.</translation>
+    </message>
+    <message>
+        <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
+        <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
+    </message>
+</context>
+<context>
     <name>tfd::genetic::GalleryPanel</name>
     <message>
         <source>a child of the genetic operators</source>
@@ -4285,6 +4319,185 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     </message>
 </context>
 <context>
+    <name>tfd::paint</name>
+    <message>
+        <source>the 2D designer is not loaded</source>
+        <translation>o designer 2D não está carregado</translation>
+    </message>
+    <message>
+        <source>Paint both what to keep and what to hide before training (%1 kept, %2 hidden voxels).</source>
+        <translation>Pinte o que manter e o que ocultar antes de treinar (%1 voxels mantidos, %2 ocultos).</translation>
+    </message>
+    <message>
+        <source>The classifier reads %1 features; these voxels have %2.</source>
+        <translation>O classificador lê %1 atributos; estes voxels têm %2.</translation>
+    </message>
+    <message>
+        <source>keep probability (painted classification)</source>
+        <translation>probabilidade de manter (classificação pintada)</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::paint::ClassifierModel</name>
+    <message>
+        <source>The classifier is damaged: its weights, means or ranges do not fit its %1 features.</source>
+        <translation>O classificador está danificado: seus pesos, médias ou intervalos não correspondem aos seus %1 atributos.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::paint::ClassifierTransferFunction</name>
+    <message>
+        <source>the voxels are not classified yet</source>
+        <translation>os voxels ainda não foram classificados</translation>
+    </message>
+    <message>
+        <source>keep probability</source>
+        <translation>probabilidade de manter</translation>
+    </message>
+    <message>
+        <source>The classifier TF&apos;s colour &quot;%1&quot; is not a colour.</source>
+        <translation>A cor &quot;%1&quot; da FT do classificador não é uma cor.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::paint::PaintPanel</name>
+    <message>
+        <source>Paint what to keep and what to hide on the slices; a classifier learns the difference from the painted voxels&apos; features and shows every voxel like the kept ones.</source>
+        <translation>Pinte nos cortes o que manter e o que ocultar; um classificador aprende a diferença pelos atributos dos voxels pintados e mostra todo voxel parecido com os mantidos.</translation>
+    </message>
+    <message>
+        <source>Keep</source>
+        <translation>Manter</translation>
+    </message>
+    <message>
+        <source>Paint voxels to keep (left drag on a slice; Ctrl+wheel resizes)</source>
+        <translation>Pintar voxels a manter (arrastar com o botão esquerdo num corte; Ctrl+roda muda o tamanho)</translation>
+    </message>
+    <message>
+        <source>Hide</source>
+        <translation>Ocultar</translation>
+    </message>
+    <message>
+        <source>Paint voxels to hide</source>
+        <translation>Pintar voxels a ocultar</translation>
+    </message>
+    <message>
+        <source>Erase</source>
+        <translation>Apagar</translation>
+    </message>
+    <message>
+        <source>Erase strokes under the brush</source>
+        <translation>Apagar os traços sob o pincel</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Brush radius</source>
+        <translation>Raio do pincel</translation>
+    </message>
+    <message>
+        <source>Painted</source>
+        <translation>Pintado</translation>
+    </message>
+    <message>
+        <source>The colour the kept voxels render in</source>
+        <translation>A cor em que os voxels mantidos são desenhados</translation>
+    </message>
+    <message>
+        <source>Keep colour, opacity</source>
+        <translation>Cor e opacidade do que se mantém</translation>
+    </message>
+    <message>
+        <source>Train after each stroke</source>
+        <translation>Treinar após cada traço</translation>
+    </message>
+    <message>
+        <source>Use the occlusion field</source>
+        <translation>Usar o campo de oclusão</translation>
+    </message>
+    <message>
+        <source>Adds the occlusion spectrum&apos;s field (computed once, radius 4) to the features</source>
+        <translation>Acrescenta aos atributos o campo do espectro de oclusão (calculado uma vez, raio 4)</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Treinar</translation>
+    </message>
+    <message>
+        <source>Make TF</source>
+        <translation>Criar FT</translation>
+    </message>
+    <message>
+        <source>Clear strokes</source>
+        <translation>Limpar traços</translation>
+    </message>
+    <message>
+        <source>Paint keep stroke</source>
+        <translation>Pintar traço de manter</translation>
+    </message>
+    <message>
+        <source>Paint hide stroke</source>
+        <translation>Pintar traço de ocultar</translation>
+    </message>
+    <message>
+        <source>Erase strokes</source>
+        <translation>Apagar traços</translation>
+    </message>
+    <message>
+        <source>%1 keep, %2 hide voxels</source>
+        <translation>%1 voxels a manter, %2 a ocultar</translation>
+    </message>
+    <message>
+        <source>Keep colour</source>
+        <translation>Cor do que se mantém</translation>
+    </message>
+    <message>
+        <source>Training on %1 keep and %2 hide voxels...</source>
+        <translation>Treinando com %1 voxels a manter e %2 a ocultar...</translation>
+    </message>
+    <message>
+        <source>Train the paint classifier</source>
+        <translation>Treinar o classificador de pintura</translation>
+    </message>
+    <message>
+        <source>Training cancelled.</source>
+        <translation>Treinamento cancelado.</translation>
+    </message>
+    <message>
+        <source>Trained on %1 keep and %2 hide voxels in %3 s: %4 % of them right.</source>
+        <translation>Treinado com %1 voxels a manter e %2 a ocultar em %3 s: %4 % deles certos.</translation>
+    </message>
+    <message>
+        <source>Train again first: the classification is no longer in memory.</source>
+        <translation>Treine de novo primeiro: a classificação não está mais na memória.</translation>
+    </message>
+    <message>
+        <source>Make TF from the classification</source>
+        <translation>Criar FT a partir da classificação</translation>
+    </message>
+    <message>
+        <source>The nearest TF is a 2D TF (value x gradient): IoU %1 with the classification; a 1D TF reaches %2.</source>
+        <translation>A FT mais próxima é uma FT 2D (valor x gradiente): IoU %1 com a classificação; uma FT 1D chega a %2.</translation>
+    </message>
+    <message>
+        <source>The nearest TF is a 1D TF: IoU %1 with the classification (2D: %2).</source>
+        <translation>A FT mais próxima é uma FT 1D: IoU %1 com a classificação (2D: %2).</translation>
+    </message>
+    <message>
+        <source>Fit the nearest 1D or 2D TF to the classification, to edit and share</source>
+        <translation>Ajustar à classificação a FT 1D ou 2D mais próxima, para editar e compartilhar</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::paint::PaintPlugin</name>
+    <message>
+        <source>Paint</source>
+        <translation>Pintura</translation>
+    </message>
+</context>
+<context>
     <name>tfd::som</name>
     <message>
         <source>A map needs 1 to 64 attributes, not %1.</source>
@@ -4329,22 +4542,6 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>Cannot write %1: %2</source>
         <translation>Não foi possível gravar %1: %2</translation>
-    </message>
-    <message>
-        <source>The volume has no field %1 (it has %2).</source>
-        <translation>O volume não tem o campo %1 (ele tem %2).</translation>
-    </message>
-    <message>
-        <source>Unknown signature attribute &quot;%1&quot;.</source>
-        <translation>Atributo de assinatura desconhecido &quot;%1&quot;.</translation>
-    </message>
-    <message>
-        <source>The signature has no attributes.</source>
-        <translation>A assinatura não tem atributos.</translation>
-    </message>
-    <message>
-        <source>The saved map has %1 normalisation ranges for %2 attributes.</source>
-        <translation>O mapa salvo tem %1 intervalos de normalização para %2 atributos.</translation>
     </message>
 </context>
 <context>

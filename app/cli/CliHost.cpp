@@ -145,6 +145,13 @@ std::unique_ptr<tfd::TransferFunction> CliHost::readTransferFunction(const QStri
     return tfd::TfFormats::read(path, options, error);
 }
 
+std::shared_ptr<const tfd::Volume> CliHost::readVolume(const QString& source, QString* error) {
+    StderrProgress progress(text("opening"));
+    return tfd::VolumeIO::open(source, progress, error);
+}
+
+bool CliHost::writeVolume(const tfd::Volume& volume, const QString& path, QString* error) { return tfd::VolumeIO::write(volume, path, error); }
+
 QColor CliHost::thumbnailBackground() const { return m_context.thumbnailBackground(); }
 
 std::unique_ptr<tfd::JobControl> CliHost::progress(const QString& label) { return std::make_unique<StderrProgress>(label); }

@@ -48,6 +48,8 @@ public:
     std::unique_ptr<tfd::JobControl> progress(const QString& label) override;
     tfd::VisibilityEvaluator visibilityEvaluator(const tfd::VisibilityOptions& options) override { return m_context.visibilityEvaluator(options); }
     std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, QString* error) override;
+    std::shared_ptr<const tfd::Volume> readVolume(const QString& source, QString* error) override;
+    bool writeVolume(const tfd::Volume& volume, const QString& path, QString* error) override;
 
 private:
     QStringList foldersToLookIn();  // where the CLI looks by default and where it looked now

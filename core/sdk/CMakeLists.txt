@@ -24,6 +24,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/TransferFunction1D.h
   include/tfd/ViewState.h
   include/tfd/Visibility.h
+  include/tfd/VoxelFeatures.h
   include/tfd/Volume.h)
 tfd_core_library(tfcore
   PUBLIC_HEADERS ${TFCORE_PUBLIC_HEADERS}
@@ -52,6 +53,7 @@ tfd_core_library(tfcore
     src/derived/DerivedData.cpp
     src/derived/Derivatives.cpp
     src/derived/Occlusion.cpp
+    src/derived/VoxelFeatures.cpp
     # Visibility histograms (what the renderers measure and the designers read).
     src/visibility/Visibility.cpp)
 # Helpers the bundled code shares but the SDK does not promise (not installed): the loop splitter
@@ -60,7 +62,7 @@ target_sources(tfcore PRIVATE internal/tfd/Parallel.h internal/tfd/Translate.h)
 target_include_directories(tfcore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>")
 add_library(TFDesigner::core ALIAS tfcore)
 set_target_properties(tfcore PROPERTIES EXPORT_NAME core)
-tfd_optimise_always(src/derived/Derivatives.cpp src/derived/Occlusion.cpp src/model/Classification.cpp)
+tfd_optimise_always(src/derived/Derivatives.cpp src/derived/Occlusion.cpp src/derived/VoxelFeatures.cpp src/model/Classification.cpp)
 target_link_libraries(tfcore PUBLIC Qt6::Core Qt6::Gui PRIVATE Threads::Threads)
 # The colour-map presets (ColourMaps.h), taken from ParaView by scripts/make-colourmaps.py.
 qt_add_resources(tfcore tfd_colourmaps PREFIX /tfdesigner BASE ${PROJECT_SOURCE_DIR}/resources

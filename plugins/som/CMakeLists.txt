@@ -4,10 +4,10 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 tfd_add_method(tfd_som_method
   SOURCES method/SomMap.cpp method/SomMap.h method/SomReduction.cpp method/SomReduction.h
-          method/SomSignatures.cpp method/SomSignatures.h method/MapTransferFunction.cpp method/MapTransferFunction.h
+          method/SomSignatures.h method/MapTransferFunction.cpp method/MapTransferFunction.h
           method/SomKernels.h
   LIBRARIES Eigen3::Eigen)
-tfd_optimise_always(method/SomMap.cpp method/SomReduction.cpp method/SomSignatures.cpp)
+tfd_optimise_always(method/SomMap.cpp method/SomReduction.cpp)
 # The same seed trains the same map on every machine: without contraction, the AVX-512, AVX2 and
 # baseline clones of the training kernels do the same IEEE operations in the same order (fused
 # multiply-adds round differently and break near-ties between almost equal cells differently).

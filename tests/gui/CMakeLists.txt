@@ -32,3 +32,5 @@ tfd_add_test(test_render_panel SOURCES test_render_panel.cpp LIBRARIES tfdesigne
 add_dependencies(test_render_panel tfd_manual tfd_history)
 tfd_add_test(test_gallery_window SOURCES test_gallery_window.cpp LIBRARIES tfdesigner_shell LABELS gui data GUI)
 add_dependencies(test_gallery_window tfd_manual tfd_history tfd_genetic tfd_boundary tfd_som)
+tfd_add_test(test_paint_window SOURCES test_paint_window.cpp LIBRARIES tfdesigner_shell LABELS gui GUI)
+add_dependencies(test_paint_window tfd_manual tfd_history tfd_paint tfd_tf2d)

@@ -128,6 +128,60 @@ private slots:
         // Through the centres of slice 20 of 40 (spacing 1): 20.5 - 20 = 0.5 mm from the centre.
         QVERIFY(std::abs(clip.offset - 0.5f * float(volume.spacing()[2])) < 1e-4f);
     }
+
+    void aBrushPaintsDabsResizesAndLabelsShow() {
+        SliceView* axial = m_panel->view(Mpr::Plane::Axial);
+        std::vector<BrushDab> dabs;
+        connect(m_interaction.get(), &InteractionState::painted, this, [&dabs](const BrushDab& d) { dabs.push_back(d); });
+        // Without a brush a drag moves the crosshair and paints nothing.
+        QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, axial->widgetPointOf(QPoint(12, 14)).toPoint());
+        QVERIFY(dabs.empty());
+        PaintBrush brush;
+        brush.radiusMm = 2.0;
+        m_interaction->setBrush(brush);
+        const Mpr::Voxel cursor = m_panel->cursor();
+        const QPoint from = axial->widgetPointOf(QPoint(10, 10)).toPoint(), to = axial->widgetPointOf(QPoint(20, 10)).toPoint();
+        QTest::mousePress(axial, Qt::LeftButton, Qt::NoModifier, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(to), axial->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(axial, &move);
+        QTest::mouseRelease(axial, Qt::LeftButton, Qt::NoModifier, to);
+        QCOMPARE(m_panel->cursor(), cursor);  // painting does not move the crosshair
+        QCOMPARE(int(dabs.size()), 3);
+        QCOMPARE(dabs.front().phase, BrushDab::Phase::Begin);
+        QCOMPARE(dabs[1].phase, BrushDab::Phase::Continue);
+        QCOMPARE(dabs.back().phase, BrushDab::Phase::End);
+        // On the axial slice at the crosshair: grid x from the pixel column, z the slice.
+        const Mpr::Voxel a = Mpr::voxelAt(*m_doc->volume(), Mpr::Plane::Axial, axial->slice(), QPoint(10, 10));
+        QCOMPARE(dabs.front().centre, QVector3D(float(a[0]), float(a[1]), float(a[2])));
+        QCOMPARE(dabs.front().axis, 2);
+        QCOMPARE(dabs.front().brush.radiusMm, 2.0);
+        // Ctrl+wheel resizes the brush; the plain wheel still steps slices.
+        QWheelEvent wheel(QPointF(axial->rect().center()), axial->mapToGlobal(QPointF(axial->rect().center())), QPoint(), QPoint(0, 240),
+                          Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(axial, &wheel);
+        QVERIFY(std::abs(m_interaction->brush()->radiusMm - 2.0 * 1.15 * 1.15) < 1e-9);
+        QCOMPARE(m_panel->cursor(), cursor);
+        // Labels show over the grey in their colour, on the slice that holds them only.
+        auto labels = std::make_shared<std::vector<std::uint8_t>>(m_doc->volume()->voxelCount(), std::uint8_t(0));
+        const int z = axial->slice();
+        for (int y = 0; y < 40; ++y)
+            for (int x = 0; x < 40; ++x)
+                (*labels)[m_doc->volume()->index(x, y, Mpr::voxelAt(*m_doc->volume(), Mpr::Plane::Axial, z, QPoint(0, 0))[2])] = 1;
+        auto overlay = std::make_shared<LabelOverlay>();
+        overlay->labels = labels;
+        overlay->colours = {QColor(), QColor(0, 255, 0)};
+        overlay->opacity = 1.f;
+        m_interaction->setLabelOverlay(overlay);
+        const QImage shown = axial->grab().toImage();
+        const QColor c = shown.pixelColor(axial->widgetPointOf(QPoint(5, 5)).toPoint());
+        QVERIFY2(c.green() > 200 && c.red() < 60, qPrintable(c.name()));
+        SliceView* coronal = m_panel->view(Mpr::Plane::Coronal);
+        const QImage other = coronal->grab().toImage();
+        // The coronal view crosses that axial slice in one row; elsewhere it stays grey.
+        const QColor g = other.pixelColor(coronal->imageRect().topLeft().toPoint() + QPoint(3, 3));
+        QVERIFY2(!(g.green() > 200 && g.red() < 60), qPrintable(g.name()));
+        m_interaction->setBrush(std::nullopt);
+    }
 };
 
 QTEST_MAIN(TestMprPanel)

@@ -37,17 +37,39 @@ double cylinderZ(P p, double cx, double cy, double radius, double halfLength) {
 // Fraction of a Gaussian-blurred step covered at signed distance d.
 double coverage(double d, double sigma) { return 0.5 * std::erfc(d / (std::sqrt(2.0) * sigma)); }
 
+// The regions in the order they are painted (a later one covers an earlier one).
+struct Region {
+    double (*distance)(P);
+    double material;
+};
+const Region kRegions[] = {
+    {[](P p) {
+         return ellipsoid(p, {0, 0, 0}, {0.88, 0.72, 0.92});
+     },
+     SamplePhantom::kFat},
+    {[](P p) {
+         return ellipsoid(p, {0, 0, 0}, {0.80, 0.64, 0.86});
+     },
+     SamplePhantom::kSoftTissue},
+    {[](P p) {
+         return ellipsoid(p, {-0.36, -0.02, 0.18}, {0.22, 0.30, 0.36});
+     },
+     SamplePhantom::kLung},
+    {[](P p) { return cylinderZ(p, 0.0, 0.46, 0.09, 0.78); }, SamplePhantom::kSpine},
+    {[](P p) { return cylinderZ(p, 0.16, -0.26, 0.05, 0.80); }, SamplePhantom::kVessel},
+    {[](P p) {
+         return sphericalShell(p, {0.30, 0.12, -0.40}, 0.28, 0.05);
+     },
+     SamplePhantom::kShell},
+    {[](P p) {
+         return ellipsoid(p, {0.30, 0.12, -0.40}, {0.255, 0.255, 0.255});
+     },
+     SamplePhantom::kBrain},
+};
+
 double phantom(P p, double sigma) {
-    using S = SamplePhantom;
-    double v = S::kAir;
-    auto paint = [&](double d, double material) { v += (material - v) * coverage(d, sigma); };
-    paint(ellipsoid(p, {0, 0, 0}, {0.88, 0.72, 0.92}), S::kFat);
-    paint(ellipsoid(p, {0, 0, 0}, {0.80, 0.64, 0.86}), S::kSoftTissue);
-    paint(ellipsoid(p, {-0.36, -0.02, 0.18}, {0.22, 0.30, 0.36}), S::kLung);
-    paint(cylinderZ(p, 0.0, 0.46, 0.09, 0.78), S::kSpine);
-    paint(cylinderZ(p, 0.16, -0.26, 0.05, 0.80), S::kVessel);
-    paint(sphericalShell(p, {0.30, 0.12, -0.40}, 0.28, 0.05), S::kShell);
-    paint(ellipsoid(p, {0.30, 0.12, -0.40}, {0.255, 0.255, 0.255}), S::kBrain);
+    double v = SamplePhantom::kAir;
+    for (const Region& r : kRegions) v += (r.material - v) * coverage(r.distance(p), sigma);
     return v;
 }
 
@@ -62,6 +84,13 @@ double noise(std::uint32_t i) {
 }
 
 }  // namespace
+
+double SamplePhantom::materialAt(double x, double y, double z) {
+    double material = kAir;
+    for (const Region& r : kRegions)
+        if (r.distance({x, y, z}) < 0.0) material = r.material;
+    return material;
+}
 
 double SamplePhantom::valueAt(double x, double y, double z, int size) { return phantom({x, y, z}, kBlurVoxels * 2.0 / size); }
 

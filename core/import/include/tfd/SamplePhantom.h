@@ -22,6 +22,9 @@ struct SamplePhantom {
     TFIMPORT_EXPORT static std::shared_ptr<Volume> create(int size = kDefaultSize);
     // The noise-free value at normalised coordinates p in [-1, 1]^3, for tests.
     TFIMPORT_EXPORT static double valueAt(double x, double y, double z, int size = kDefaultSize);
+    // The material painted at p (normalised coordinates) before the blur: the truth classifiers
+    // are measured against.
+    TFIMPORT_EXPORT static double materialAt(double x, double y, double z);
 };
 
 }  // namespace tfd

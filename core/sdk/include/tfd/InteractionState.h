@@ -15,9 +15,11 @@
 #include <QObject>
 #include <QVector3D>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace tfd {
 
@@ -29,6 +31,40 @@ enum class EditPhase;
 struct ProbeSample {
     QVector3D voxel;  ///< grid coordinates
     double value = 0.0;
+};
+
+/// A brush for painting labels on the slice views (the paint designer's keep and hide strokes):
+/// while one is set, a left drag on a slice paints instead of moving the crosshair, and Ctrl+wheel
+/// resizes it.
+struct PaintBrush {
+    int label = 1;       ///< the label painted, 1 to 255
+    bool erase = false;  ///< removes every label under the brush instead
+    double radiusMm = 3.0;
+    QColor colour{255, 200, 0};  ///< the brush outline on the slices
+};
+
+/// One dab of a stroke: a disc of the brush's radius, on the slice through `centre` (grid
+/// coordinates) across `axis` (0: x, sagittal; 1: y, coronal; 2: z, axial). A stroke is a Begin
+/// dab, Continue dabs as the pointer moves, and an End dab where it is released.
+struct BrushDab {
+    enum class Phase { Begin, Continue, End };
+    QVector3D centre;
+    int axis = 2;
+    PaintBrush brush;
+    Phase phase = Phase::Begin;
+};
+
+/// Labels on the volume's grid (x fastest; 0 is none), drawn over the slices' grey in each label's
+/// colour: painted strokes, a label map.
+struct LabelOverlay {
+    std::shared_ptr<const std::vector<std::uint8_t>> labels;
+    std::vector<QColor> colours;  ///< indexed by label; an invalid colour is not drawn
+    float opacity = 0.5f;
+    /// The colour of a label, or none (label 0, beyond the list, or invalid).
+    std::optional<QColor> colourOf(std::uint8_t label) const {
+        if (label == 0 || label >= colours.size() || !colours[label].isValid()) return std::nullopt;
+        return colours[label];
+    }
 };
 
 class TFCORE_EXPORT InteractionState : public QObject {
@@ -83,6 +119,15 @@ public:
     /// A request, from any panel or menu, that the designer that can do it make `range` visible.
     void requestMakeVisible(ValueRange range) { emit makeVisibleRequested(range); }
 
+    /// The brush the slice views paint with; none: they do not paint. A new volume clears it.
+    void setBrush(std::optional<PaintBrush> brush);
+    const std::optional<PaintBrush>& brush() const { return m_brush; }
+    /// What a slice view reports while the user paints; the designer that set the brush listens.
+    void paint(const BrushDab& dab) { emit painted(dab); }
+    /// Labels the slice views draw over the grey (null: none). A new volume clears them.
+    void setLabelOverlay(std::shared_ptr<const LabelOverlay> overlay);
+    const std::shared_ptr<const LabelOverlay>& labelOverlay() const { return m_labelOverlay; }
+
 signals:
     void probeChanged();
     void probeClicked(const tfd::ProbeSample& sample);
@@ -93,6 +138,9 @@ signals:
     void rayVisibilityChanged();
     void selectedRangeChanged();
     void makeVisibleRequested(tfd::ValueRange range);
+    void brushChanged();
+    void painted(const tfd::BrushDab& dab);
+    void labelOverlayChanged();
 
 private:
     void onEdit(EditPhase phase);
@@ -108,6 +156,8 @@ private:
     SliceColouring m_sliceColouring;
     float m_sliceColouringOpacity = 0.6f;
     bool m_interacting = false;
+    std::optional<PaintBrush> m_brush;
+    std::shared_ptr<const LabelOverlay> m_labelOverlay;
     std::shared_ptr<const VisibilityHistogram> m_viewVisibility, m_rayVisibility;
     std::optional<ValueRange> m_selectedRange;
 };

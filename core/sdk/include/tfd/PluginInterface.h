@@ -132,6 +132,12 @@ public:
     /// (the document's volume's range for formats without data units); null with the problem,
     /// naming the file, in `error`.
     virtual std::unique_ptr<TransferFunction> readTransferFunction(const QString& path, QString* error) = 0;
+    /// Reads a volume (a mask, a label map, a second scan) in any format openVolume() takes, without
+    /// making it the document's; null with the problem, naming the file, in `error`.
+    virtual std::shared_ptr<const Volume> readVolume(const QString& source, QString* error) = 0;
+    /// Writes a volume as the host's exporters do, the format by the suffix (.nrrd, .nhdr, .mha,
+    /// .mhd, .nii, .nii.gz); false with the problem, naming the file, in `error`.
+    virtual bool writeVolume(const Volume& volume, const QString& path, QString* error) = 0;
 };
 
 /// A command of tfdesigner-cli that a plugin provides: `tfdesigner-cli NAME ARGUMENTS...`.
@@ -169,9 +175,11 @@ public:
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
 inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
-inline constexpr int kPluginApiMinor = 1;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
+inline constexpr int kPluginApiMinor = 2;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
+                                           // 4.2: painting on the slices and label overlays (InteractionState),
+                                           //      CliContext::readVolume and writeVolume
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.1"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.2"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

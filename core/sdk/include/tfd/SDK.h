@@ -24,3 +24,4 @@
 #include "tfd/ViewState.h"
 #include "tfd/Visibility.h"
 #include "tfd/Volume.h"
+#include "tfd/VoxelFeatures.h"

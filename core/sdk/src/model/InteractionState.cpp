@@ -16,6 +16,8 @@ InteractionState::InteractionState(Document& document, QObject* parent) : QObjec
         setViewVisibility(nullptr);
         setRayVisibility(nullptr);
         setSelectedRange(std::nullopt);
+        setBrush(std::nullopt);
+        setLabelOverlay(nullptr);
     });
     connect(&m_doc, &Document::transferFunctionChanged, this, &InteractionState::forgetClassification);
     connect(&m_doc, &Document::derivedDataChanged, this, &InteractionState::forgetClassification);
@@ -47,6 +49,18 @@ void InteractionState::setSelectedRange(std::optional<ValueRange> range) {
     if (range == m_selectedRange) return;
     m_selectedRange = range;
     emit selectedRangeChanged();
+}
+
+void InteractionState::setBrush(std::optional<PaintBrush> brush) {
+    if (!brush && !m_brush) return;
+    m_brush = brush;
+    emit brushChanged();
+}
+
+void InteractionState::setLabelOverlay(std::shared_ptr<const LabelOverlay> overlay) {
+    if (!overlay && !m_labelOverlay) return;
+    m_labelOverlay = std::move(overlay);
+    emit labelOverlayChanged();
 }
 
 void InteractionState::clickProbe(const ProbeSample& sample) { emit probeClicked(sample); }

@@ -1,4 +1,4 @@
-#include "SomSignatures.h"
+#include "tfd/VoxelFeatures.h"
 
 #include "tfd/Derivatives.h"
 #include "tfd/Occlusion.h"
@@ -10,22 +10,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
+#include <map>
+#include <optional>
 #include <random>
 
-namespace tfd::som {
+namespace tfd::features {
 
 namespace {
 
 struct AttributeNames {
-    SomAttribute attribute;
+    Attribute attribute;
     const char* name;
 };
 constexpr AttributeNames kNames[] = {
-    {SomAttribute::Scalar, "scalar"},       {SomAttribute::Gradient, "gradient"},  {SomAttribute::SecondDerivative, "d2"},
-    {SomAttribute::LocalMean, "mean"},      {SomAttribute::LocalStdDev, "stddev"}, {SomAttribute::LocalSkewness, "skew"},
-    {SomAttribute::PositionX, "x"},         {SomAttribute::PositionY, "y"},        {SomAttribute::PositionZ, "z"},
-    {SomAttribute::Occlusion, "occlusion"},
+    {Attribute::Scalar, "scalar"},      {Attribute::Gradient, "gradient"},   {Attribute::SecondDerivative, "d2"}, {Attribute::LocalMean, "mean"},
+    {Attribute::LocalStdDev, "stddev"}, {Attribute::LocalSkewness, "skew"},  {Attribute::PositionX, "x"},         {Attribute::PositionY, "y"},
+    {Attribute::PositionZ, "z"},        {Attribute::Occlusion, "occlusion"},
 };
 
 // The primary field as floats in [0, 1].
@@ -36,39 +38,73 @@ std::vector<float> normalisedPrimary(const Volume& volume) {
     return f;
 }
 
-// In-place box mean over (2r+1) voxels along each axis, borders replicated: three separable passes.
+// Box means along the rows of a block: `rows` rows of `width` contiguous floats, row i replaced by
+// the mean of rows i - r .. i + r (the first and last rows replicated beyond the ends). Running
+// sums in double over a copy of the block, a row at a time, so every access is contiguous.
+void boxRows(float* block, int rows, int width, int r, std::vector<float>& copy, std::vector<double>& sum) {
+    const std::size_t w = std::size_t(width);
+    copy.assign(block, block + std::size_t(rows) * w);
+    sum.assign(w, 0.0);
+    auto row = [&](int i) { return copy.data() + std::size_t(std::clamp(i, 0, rows - 1)) * w; };
+    for (int i = -r; i <= r; ++i) {
+        const float* src = row(i);
+        for (std::size_t x = 0; x < w; ++x) sum[x] += src[x];
+    }
+    const double inv = 1.0 / double(2 * r + 1);
+    for (int i = 0; i < rows; ++i) {
+        float* out = block + std::size_t(i) * w;
+        for (std::size_t x = 0; x < w; ++x) out[x] = float(sum[x] * inv);
+        const float *in = row(i + r + 1), *gone = row(i - r);
+        for (std::size_t x = 0; x < w; ++x) sum[x] += double(in[x]) - double(gone[x]);
+    }
+}
+
+// In-place box mean over (2r+1) voxels along each axis, borders replicated: three separable
+// passes. Along x, line by line; along y and z, whole rows at a time (a plane's rows; a column of
+// planes' rows gathered for one y), which keeps a 512^2 x 136 scan's passes memory-bound instead of
+// a cache miss per voxel.
 void boxMean(std::vector<float>& data, const Volume::Dimensions& d, int r) {
     const int nx = d[0], ny = d[1], nz = d[2];
-    const int strides[3] = {1, nx, nx * ny};
-    const int lengths[3] = {nx, ny, nz};
-    for (int axis = 0; axis < 3; ++axis) {
-        const int len = lengths[axis];
-        const std::size_t stride = std::size_t(strides[axis]);
-        // Lines along `axis`: enumerate their starts by the other two coordinates.
-        const int a = axis == 0 ? ny : nx, b = axis == 2 ? ny : nz;
-        detail::parallelFor(a * b, detail::threadCount(), [&](int begin, int end) {
-            std::vector<double> line(static_cast<std::size_t>(len));
-            for (int l = begin; l < end; ++l) {
-                const int u = l % a, v = l / a;
-                std::size_t start;
-                if (axis == 0)
-                    start = std::size_t(nx) * (std::size_t(u) + std::size_t(ny) * std::size_t(v));
-                else if (axis == 1)
-                    start = std::size_t(u) + std::size_t(nx) * std::size_t(ny) * std::size_t(v);
-                else
-                    start = std::size_t(u) + std::size_t(nx) * std::size_t(v);
-                for (int i = 0; i < len; ++i) line[std::size_t(i)] = data[start + std::size_t(i) * stride];
-                auto at = [&](int i) { return line[std::size_t(std::clamp(i, 0, len - 1))]; };
-                double sum = 0.0;
-                for (int i = -r; i <= r; ++i) sum += at(i);
-                const double inv = 1.0 / double(2 * r + 1);
-                for (int i = 0; i < len; ++i) {
-                    data[start + std::size_t(i) * stride] = float(sum * inv);
-                    sum += at(i + r + 1) - at(i - r);
-                }
+    const std::size_t sx = std::size_t(nx), sxy = sx * std::size_t(ny);
+    const int threads = detail::threadCount();
+    // x: each line is a block of nx rows one float wide would be wasteful; lines directly.
+    detail::parallelFor(ny * nz, threads, [&](int begin, int end) {
+        std::vector<double> line(sx);
+        for (int l = begin; l < end; ++l) {
+            float* p = data.data() + std::size_t(l) * sx;
+            for (int i = 0; i < nx; ++i) line[std::size_t(i)] = p[i];
+            auto at = [&](int i) { return line[std::size_t(std::clamp(i, 0, nx - 1))]; };
+            double sum = 0.0;
+            for (int i = -r; i <= r; ++i) sum += at(i);
+            const double inv = 1.0 / double(2 * r + 1);
+            for (int i = 0; i < nx; ++i) {
+                p[i] = float(sum * inv);
+                sum += at(i + r + 1) - at(i - r);
             }
-        });
-    }
+        }
+    });
+    // y: the rows of each plane.
+    detail::parallelFor(nz, threads, [&](int begin, int end) {
+        std::vector<float> copy;
+        std::vector<double> sum;
+        for (int z = begin; z < end; ++z) boxRows(data.data() + std::size_t(z) * sxy, ny, nx, r, copy, sum);
+    });
+    // z: for each y, its row in every plane, gathered into a block of nz rows and put back.
+    detail::parallelFor(ny, threads, [&](int begin, int end) {
+        std::vector<float> block(std::size_t(nz) * sx), copy;
+        std::vector<double> sum;
+        for (int y = begin; y < end; ++y) {
+            for (int z = 0; z < nz; ++z) {
+                const float* src = data.data() + std::size_t(z) * sxy + std::size_t(y) * sx;
+                std::copy(src, src + sx, block.data() + std::size_t(z) * sx);
+            }
+            boxRows(block.data(), nz, nx, r, copy, sum);
+            for (int z = 0; z < nz; ++z) {
+                const float* src = block.data() + std::size_t(z) * sx;
+                std::copy(src, src + sx, data.data() + std::size_t(z) * sxy + std::size_t(y) * sx);
+            }
+        }
+    });
 }
 
 // One attribute's raw value at a voxel. Read on the fly where the volume or a derived field holds
@@ -79,36 +115,56 @@ using AttributeReader = std::function<float(std::size_t)>;
 // Gradient magnitude or second derivative along the gradient of the normalised primary field:
 // the shared derived fields (central differences per finest voxel, no smoothing) over the data
 // range, so they measure the same slopes as the normalised scalar.
-AttributeReader derivative(const std::shared_ptr<const Volume>& volume, DerivedData* store, bool second, const JobControl* control) {
-    const derived::Derivatives d = derived::derivatives(store, volume, 0, 0.0, second, control);
+// `both`: the second derivative is wanted too, so the first request computes both in one pass.
+AttributeReader derivative(const std::shared_ptr<const Volume>& volume, DerivedData* store, bool second, bool both, const JobControl* control) {
+    const derived::Derivatives d = derived::derivatives(store, volume, 0, 0.0, second || both, control);
     std::shared_ptr<const DerivedField> f = second ? d.second : d.gradient;
     const double span = volume->primary().range().span();
     const float scale = float(span > 0 ? 1.0 / span : 1.0);
     return [f = std::move(f), scale](std::size_t i) { return f->value(i) * scale; };
 }
 
-// Local mean, standard deviation or cube root of the third central moment over the box.
-std::vector<float> localStatistic(const std::vector<float>& f, const Volume& volume, int radius, SomAttribute which) {
-    std::vector<float> m1 = f;
-    boxMean(m1, volume.dimensions(), radius);
-    if (which == SomAttribute::LocalMean) return m1;
-    std::vector<float> m2(f.size());
-    for (std::size_t i = 0; i < f.size(); ++i) m2[i] = f[i] * f[i];
-    boxMean(m2, volume.dimensions(), radius);
-    if (which == SomAttribute::LocalStdDev) {
-        for (std::size_t i = 0; i < f.size(); ++i) m2[i] = std::sqrt(std::max(0.f, m2[i] - m1[i] * m1[i]));
-        return m2;
+// Local mean, standard deviation or cube root of the third central moment over the box. The box
+// mean of one radius serves every statistic of that radius (a mean and a spread at the same
+// radius cost three box passes, not four).
+class LocalStatistics {
+public:
+    LocalStatistics(const std::vector<float>& f, const Volume& volume) : m_f(f), m_dims(volume.dimensions()) {}
+
+    std::vector<float> statistic(int radius, Attribute which) {
+        const std::vector<float>& m1 = mean(radius);
+        if (which == Attribute::LocalMean) return m1;
+        const std::size_t n = m_f.size();
+        std::vector<float> m2(n);
+        for (std::size_t i = 0; i < n; ++i) m2[i] = m_f[i] * m_f[i];
+        boxMean(m2, m_dims, radius);
+        if (which == Attribute::LocalStdDev) {
+            for (std::size_t i = 0; i < n; ++i) m2[i] = std::sqrt(std::max(0.f, m2[i] - m1[i] * m1[i]));
+            return m2;
+        }
+        std::vector<float> m3(n);
+        for (std::size_t i = 0; i < n; ++i) m3[i] = m_f[i] * m_f[i] * m_f[i];
+        boxMean(m3, m_dims, radius);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double m = m1[i];
+            const double mu3 = double(m3[i]) - 3.0 * m * double(m2[i]) + 2.0 * m * m * m;
+            m3[i] = float(std::cbrt(mu3));
+        }
+        return m3;
     }
-    std::vector<float> m3(f.size());
-    for (std::size_t i = 0; i < f.size(); ++i) m3[i] = f[i] * f[i] * f[i];
-    boxMean(m3, volume.dimensions(), radius);
-    for (std::size_t i = 0; i < f.size(); ++i) {
-        const double m = m1[i];
-        const double mu3 = double(m3[i]) - 3.0 * m * double(m2[i]) + 2.0 * m * m * m;
-        m3[i] = float(std::cbrt(mu3));
+
+private:
+    const std::vector<float>& mean(int radius) {
+        auto it = m_means.find(radius);
+        if (it != m_means.end()) return it->second;
+        std::vector<float> m1 = m_f;
+        boxMean(m1, m_dims, radius);
+        return m_means.emplace(radius, std::move(m1)).first->second;
     }
-    return m3;
-}
+    const std::vector<float>& m_f;
+    Volume::Dimensions m_dims;
+    std::map<int, std::vector<float>> m_means;
+};
 
 AttributeReader positions(const Volume& volume, int axis) {
     const auto& d = volume.dimensions();
@@ -122,8 +178,10 @@ AttributeReader positions(const Volume& volume, int axis) {
 
 AttributeReader fieldValues(const Volume& volume, int field) {
     if (field < 0 || field >= volume.fieldCount())
-        throw VolumeError(
-            QCoreApplication::translate("tfd::som", "The volume has no field %1 (it has %2).").arg(field).arg(volume.fieldCount()).toStdString());
+        throw VolumeError(QCoreApplication::translate("tfd::features", "The volume has no field %1 (it has %2).")
+                              .arg(field)
+                              .arg(volume.fieldCount())
+                              .toStdString());
     AttributeReader at;
     visitTyped(volume.field(field), [&](const auto* p) { at = [p](std::size_t i) { return float(p[i]); }; });
     return at;
@@ -152,35 +210,47 @@ ValueRange measureRange(const AttributeReader& v, std::size_t count, double clip
     return r;
 }
 
-bool isDerived(SomAttribute a) {
-    return a == SomAttribute::Gradient || a == SomAttribute::SecondDerivative || a == SomAttribute::LocalStdDev || a == SomAttribute::LocalSkewness;
+bool isLocalStatistic(Attribute a) { return a == Attribute::LocalMean || a == Attribute::LocalStdDev || a == Attribute::LocalSkewness; }
+
+bool isDerived(Attribute a) {
+    return a == Attribute::Gradient || a == Attribute::SecondDerivative || a == Attribute::LocalStdDev || a == Attribute::LocalSkewness;
 }
 
 }  // namespace
 
-QString somAttributeName(const SomAttributeSpec& spec) {
-    if (spec.attribute == SomAttribute::Field) return QStringLiteral("field:%1").arg(spec.field);
+QString attributeName(const AttributeSpec& spec) {
+    if (spec.attribute == Attribute::Field) return QStringLiteral("field:%1").arg(spec.field);
     for (const auto& n : kNames)
-        if (n.attribute == spec.attribute) return QString::fromLatin1(n.name);
+        if (n.attribute == spec.attribute) {
+            const QString name = QString::fromLatin1(n.name);
+            return isLocalStatistic(spec.attribute) && spec.radius > 0 ? name + QStringLiteral(":%1").arg(spec.radius) : name;
+        }
     return {};
 }
 
-std::optional<SomAttributeSpec> parseSomAttribute(const QString& name) {
+std::optional<AttributeSpec> parseAttribute(const QString& name) {
     const QString s = name.trimmed().toLower();
     if (s.startsWith(QLatin1String("field:"))) {
         bool ok = false;
         const int k = s.mid(6).toInt(&ok);
         if (!ok || k < 0) return std::nullopt;
-        return SomAttributeSpec{SomAttribute::Field, k, 1.0};
+        return AttributeSpec{Attribute::Field, k, 1.0};
     }
-    for (const auto& n : kNames)
-        if (s == QLatin1String(n.name)) return SomAttributeSpec{n.attribute, 0, 1.0};
+    for (const auto& n : kNames) {
+        if (s == QLatin1String(n.name)) return AttributeSpec{n.attribute, 0, 1.0};
+        if (isLocalStatistic(n.attribute) && s.startsWith(QLatin1String(n.name) + QLatin1Char(':'))) {
+            bool ok = false;
+            const int r = s.mid(int(std::strlen(n.name)) + 1).toInt(&ok);
+            if (!ok || r < 1 || r > 16) return std::nullopt;
+            return AttributeSpec{n.attribute, 0, 1.0, r};
+        }
+    }
     return std::nullopt;
 }
 
-QJsonObject SignatureParameters::toJson() const {
+QJsonObject FeatureParameters::toJson() const {
     QJsonArray attrs;
-    for (const auto& a : attributes) attrs.append(QJsonObject{{"name", somAttributeName(a)}, {"weight", a.weight}});
+    for (const auto& a : attributes) attrs.append(QJsonObject{{"name", attributeName(a)}, {"weight", a.weight}});
     return {{"attributes", attrs},
             {"neighbourhoodRadius", neighbourhoodRadius},
             {"removeBackground", removeBackground},
@@ -188,22 +258,23 @@ QJsonObject SignatureParameters::toJson() const {
             {"clipPercentile", clipPercentile}};
 }
 
-std::optional<SignatureParameters> SignatureParameters::fromJson(const QJsonObject& json, QString* error) {
-    SignatureParameters p;
+std::optional<FeatureParameters> FeatureParameters::fromJson(const QJsonObject& json, QString* error) {
+    FeatureParameters p;
     p.attributes.clear();
     for (const auto& v : json.value("attributes").toArray()) {
-        const auto spec = parseSomAttribute(v.toObject().value("name").toString());
+        const auto spec = parseAttribute(v.toObject().value("name").toString());
         if (!spec) {
             if (error)
-                *error = QCoreApplication::translate("tfd::som", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
+                *error =
+                    QCoreApplication::translate("tfd::features", "Unknown signature attribute \"%1\".").arg(v.toObject().value("name").toString());
             return std::nullopt;
         }
-        SomAttributeSpec s = *spec;
+        AttributeSpec s = *spec;
         s.weight = v.toObject().value("weight").toDouble(1.0);
         p.attributes.push_back(s);
     }
     if (p.attributes.empty()) {
-        if (error) *error = QCoreApplication::translate("tfd::som", "The signature has no attributes.");
+        if (error) *error = QCoreApplication::translate("tfd::features", "The signature has no attributes.");
         return std::nullopt;
     }
     p.neighbourhoodRadius = std::clamp(json.value("neighbourhoodRadius").toInt(1), 1, 8);
@@ -251,23 +322,23 @@ std::vector<std::uint8_t> growBackground(const Volume& volume, double threshold)
     return mask;
 }
 
-Signatures Signatures::compute(const Volume& volume, const SignatureParameters& params, const std::vector<ValueRange>& ranges,
+FeatureSet FeatureSet::compute(const Volume& volume, const FeatureParameters& params, const std::vector<ValueRange>& ranges,
                                const JobControl* control) {
     // Not owned: nothing outlives this call, and without a store nothing is kept.
     const std::shared_ptr<const Volume> unowned(&volume, [](const Volume*) {});
     return compute(unowned, nullptr, params, ranges, control);
 }
 
-Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, DerivedData* store, const SignatureParameters& params,
+FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, DerivedData* store, const FeatureParameters& params,
                                const std::vector<ValueRange>& ranges, const JobControl* control) {
     const Volume& volume = *shared;
-    if (params.attributes.empty()) throw VolumeError(QCoreApplication::translate("tfd::som", "The signature has no attributes.").toStdString());
+    if (params.attributes.empty()) throw VolumeError(QCoreApplication::translate("tfd::features", "The signature has no attributes.").toStdString());
     if (!ranges.empty() && ranges.size() != params.attributes.size())
-        throw VolumeError(QCoreApplication::translate("tfd::som", "The saved map has %1 normalisation ranges for %2 attributes.")
+        throw VolumeError(QCoreApplication::translate("tfd::features", "The saved map has %1 normalisation ranges for %2 attributes.")
                               .arg(ranges.size())
                               .arg(params.attributes.size())
                               .toStdString());
-    Signatures s;
+    FeatureSet s;
     s.m_n = int(params.attributes.size());
     s.m_voxels = volume.voxelCount();
     s.m_dims = volume.dimensions();
@@ -275,35 +346,41 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
     s.m_values.resize(s.m_voxels * std::size_t(s.m_n));
     // The float copy of the normalised primary field only for the local statistics' box means.
     std::vector<float> primary;
-    auto primaryF = [&]() -> const std::vector<float>& {
-        if (primary.empty()) primary = normalisedPrimary(volume);
-        return primary;
+    std::optional<LocalStatistics> statistics;
+    const bool wantsSecond = std::any_of(params.attributes.begin(), params.attributes.end(),
+                                         [](const AttributeSpec& a) { return a.attribute == Attribute::SecondDerivative; });
+    auto local = [&]() -> LocalStatistics& {
+        if (!statistics) {
+            primary = normalisedPrimary(volume);
+            statistics.emplace(primary, volume);
+        }
+        return *statistics;
     };
     auto* progress = const_cast<JobControl*>(control);
     for (int a = 0; a < s.m_n; ++a) {
         if (control) control->throwIfCancelled();
-        const SomAttributeSpec& spec = params.attributes[std::size_t(a)];
+        const AttributeSpec& spec = params.attributes[std::size_t(a)];
         std::vector<float> statistic;
         AttributeReader raw;
         switch (spec.attribute) {
-            case SomAttribute::Scalar: {
+            case Attribute::Scalar: {
                 const std::uint16_t* n16 = volume.primary().normalised16().data();
                 raw = [n16](std::size_t i) { return float(n16[i]) * (1.f / 65535.f); };
                 break;
             }
-            case SomAttribute::Gradient: raw = derivative(shared, store, false, control); break;
-            case SomAttribute::SecondDerivative: raw = derivative(shared, store, true, control); break;
-            case SomAttribute::LocalMean:
-            case SomAttribute::LocalStdDev:
-            case SomAttribute::LocalSkewness:
-                statistic = localStatistic(primaryF(), volume, std::max(1, params.neighbourhoodRadius), spec.attribute);
+            case Attribute::Gradient: raw = derivative(shared, store, false, wantsSecond, control); break;
+            case Attribute::SecondDerivative: raw = derivative(shared, store, true, wantsSecond, control); break;
+            case Attribute::LocalMean:
+            case Attribute::LocalStdDev:
+            case Attribute::LocalSkewness:
+                statistic = local().statistic(spec.radius > 0 ? spec.radius : std::max(1, params.neighbourhoodRadius), spec.attribute);
                 raw = [v = statistic.data()](std::size_t i) { return v[i]; };
                 break;
-            case SomAttribute::PositionX: raw = positions(volume, 0); break;
-            case SomAttribute::PositionY: raw = positions(volume, 1); break;
-            case SomAttribute::PositionZ: raw = positions(volume, 2); break;
-            case SomAttribute::Field: raw = fieldValues(volume, spec.field); break;
-            case SomAttribute::Occlusion: {
+            case Attribute::PositionX: raw = positions(volume, 0); break;
+            case Attribute::PositionY: raw = positions(volume, 1); break;
+            case Attribute::PositionZ: raw = positions(volume, 2); break;
+            case Attribute::Field: raw = fieldValues(volume, spec.field); break;
+            case Attribute::Occlusion: {
                 // Read where it lives (no float copy); computed and kept in the store when absent.
                 std::shared_ptr<const DerivedField> f = derived::anyOcclusion(store, shared, 0, progress);
                 raw = [f = std::move(f)](std::size_t i) { return f->value(i); };
@@ -313,8 +390,8 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
         ValueRange r;
         if (!ranges.empty())
             r = ranges[std::size_t(a)];
-        else if (spec.attribute == SomAttribute::Scalar || spec.attribute == SomAttribute::LocalMean || spec.attribute >= SomAttribute::PositionX)
-            r = spec.attribute == SomAttribute::Field ? measureRange(raw, s.m_voxels, 0.0) : ValueRange{0.0, 1.0};
+        else if (spec.attribute == Attribute::Scalar || spec.attribute == Attribute::LocalMean || spec.attribute >= Attribute::PositionX)
+            r = spec.attribute == Attribute::Field ? measureRange(raw, s.m_voxels, 0.0) : ValueRange{0.0, 1.0};
         else
             r = measureRange(raw, s.m_voxels, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
         if (!(r.span() > 0.0)) r.max = r.min + 1.0;
@@ -341,13 +418,13 @@ Signatures Signatures::compute(const std::shared_ptr<const Volume>& shared, Deri
     return s;
 }
 
-std::vector<float> Signatures::weights() const {
+std::vector<float> FeatureSet::weights() const {
     std::vector<float> w;
     for (const auto& a : m_params.attributes) w.push_back(float(std::max(0.0, a.weight)));
     return w;
 }
 
-std::vector<float> Signatures::sampleCases(std::size_t maxCases, std::uint64_t seed) const {
+std::vector<float> FeatureSet::sampleCases(std::size_t maxCases, std::uint64_t seed) const {
     const std::size_t n = std::size_t(m_n);
     const std::size_t foreground = m_voxels - m_backgroundCount;
     std::vector<float> cases;
@@ -377,4 +454,4 @@ std::vector<float> Signatures::sampleCases(std::size_t maxCases, std::uint64_t s
     return cases;
 }
 
-}  // namespace tfd::som
+}  // namespace tfd::features

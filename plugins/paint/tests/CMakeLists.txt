@@ -1,0 +1,6 @@
+tfd_add_test(test_paint SOURCES test_paint.cpp LIBRARIES tfd_paint_method LABELS core data)
+if(TFD_BUILD_APP)
+  tfd_add_test(test_paint_cli SOURCES test_paint_cli.cpp LIBRARIES tfd_paint_method LABELS app data)
+  target_compile_definitions(test_paint_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
+  add_dependencies(test_paint_cli tfdesigner-cli tfd_paint)
+endif()
