@@ -350,6 +350,58 @@ private slots:
         }
     }
 
+    // A 1D table over a derived field (the paint classifier's keep probability, issue 27): a soft
+    // ball of probability on the sample's grid, drawn in one colour with opacity from the
+    // probability, through both back-ends, shaded and not, with the view's default pre-integration.
+    void aTableOverADerivedFieldAgreesWithTheCpuReference_data() { twoDimensionalTablesAndVoxelColoursAgreeWithTheCpuReference_data(); }
+
+    void aTableOverADerivedFieldAgreesWithTheCpuReference() {
+        QFETCH(int, backend);
+        QFETCH(bool, shading);
+        const auto& v = m_sample;
+        const auto& d = v->dimensions();
+        auto probability = std::make_shared<DerivedField>(d, 1, DerivedField::Storage::UInt16);
+        probability->setRange(0, {0.0, 1.0});
+        const double radius = 0.3 * d[0];
+        for (int z = 0; z < d[2]; ++z)
+            for (int y = 0; y < d[1]; ++y)
+                for (int x = 0; x < d[0]; ++x) {
+                    const double r = std::sqrt(std::pow(x - d[0] / 2.0, 2) + std::pow(y - d[1] / 2.0, 2) + std::pow(z - d[2] / 2.0, 2));
+                    probability->words()[v->index(x, y, z)] = probability->quantise(float(1.0 / (1.0 + std::exp((r - radius) / 1.5))));
+                }
+        Table1D t;
+        t.axis.derived = probability;
+        t.axis.range = {0.0, 1.0};
+        t.table.resize(256);
+        for (int i = 0; i < 256; ++i) {
+            const float p = (float(i) + 0.5f) / 256.f, u = std::clamp((p - 0.4f) / 0.2f, 0.f, 1.f);
+            t.table[std::size_t(i)] = {0.9f, 0.47f, 0.24f, 0.8f * u * u * (3.f - 2.f * u)};
+        }
+        const Classification c(t);
+        QVERIFY(c.validate(*v).isEmpty());
+        ViewState view;
+        view.camera.zoom = 1.4f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = shading;
+        const QSize size(160, 160);
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(*v);
+        m_gl.renderer().uploadClassification(*v, c);
+        QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
+        m_gl.renderer().draw(size, view, s);
+        const QImage gl = m_gl.image();
+        m_gl.end();
+        const QImage cpu = renderVolume(*v, c, view, gl::referenceOptions(s, size));
+        int lit = 0;
+        for (int y = 0; y < gl.height(); ++y)
+            for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
+        QVERIFY(lit > gl.width() * gl.height() / 10);
+        const double db = psnr(gl, cpu);
+        qInfo("GL vs CPU PSNR %.1f dB, %d pixels lit", db, lit);
+        QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+    }
+
     // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on
     // the sample and ch2, for a 1D table (full pre-integration, the view's default), a 2D table and
     // per-voxel colours. Each sums to its own image's accumulated opacity, the GL total is the CPU's
