@@ -355,7 +355,10 @@ void PaintPanel::makeTransferFunction() {
     Document& doc = m_context.document();
     const auto volume = doc.volume();
     if (!volume || !m_model || m_busy) return;
-    const auto probability = doc.derived().find<DerivedField>(probabilityKey(*m_model));
+    // The classification shown (a training undone shows an earlier one), else the last trained.
+    const auto* shown = dynamic_cast<const ClassifierTransferFunction*>(&doc.transferFunction());
+    const ClassifierModel& model = shown ? shown->model() : *m_model;
+    const auto probability = doc.derived().find<DerivedField>(probabilityKey(model));
     if (!probability) {
         m_status->setText(tr("Train again first: the classification is no longer in memory."));
         return;
