@@ -369,14 +369,16 @@ private slots:
         QVERIFY(plot);
         QTRY_VERIFY(plot->isVisible());
         // Moved until the hover answers (a move delivered while the dock settles is not repeated).
+        // The move is sent to the plot itself: QTest::mouseMove warps the shared Xvfb pointer, and
+        // another suite's window on top (ctest -j2) takes it.
         const auto labels = w.findChild<QWidget*>(QStringLiteral("manualEditorPanel"))->findChildren<QLabel*>();
         int moves = 0;
         QTRY_VERIFY_WITH_TIMEOUT(([&] {
-                                     QTest::mouseMove(plot, QPoint(plot->width() / 2 + moves++ % 9, plot->height() / 2));
+                                     tfd::test::hover(plot, QPoint(plot->width() / 2 + moves++ % 9, plot->height() / 2));
                                      return std::any_of(labels.begin(), labels.end(),
                                                         [](const QLabel* l) { return l->text().contains(QLatin1String("visibility")); });
                                  }()),
-                                 20000);
+                                 60000);
         // An interval on the plot (right-drag), then the editor's Make visible.
         const int undoBefore = w.document().undoStack()->count();
         const QPoint from(int(0.55 * plot->width()), plot->height() / 2), to(int(0.8 * plot->width()), from.y());
