@@ -414,6 +414,8 @@ void SliceView::mouseReleaseEvent(QMouseEvent* event) {
 
 void SliceView::mouseDoubleClickEvent(QMouseEvent* event) {
     const auto& volume = m_doc->volume();
+    // With a brush, a quick second click is a second dab, not a clipping plane.
+    if (m_panel->interaction()->brush()) return mousePressEvent(event);
     if (!volume || event->button() != Qt::LeftButton) return;
     // The clipping plane through this slice (voxel centres), removing what lies beyond it.
     const Mpr::Mapping m = Mpr::mapping(*volume, m_plane);

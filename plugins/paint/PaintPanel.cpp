@@ -206,12 +206,14 @@ void PaintPanel::updateBrush() {
 
 void PaintPanel::onPainted(const BrushDab& dab) {
     const auto& volume = m_context.document().volume();
-    if (!volume || m_tool == Tool::None || m_strokes.labels()->empty()) return;
+    if (!volume || m_strokes.labels()->empty()) return;
+    // A stroke whose brush was put down before its end still lands, as one step.
+    if (m_tool == Tool::None && dab.phase != BrushDab::Phase::End) return;
     const std::uint8_t label = toolLabel();
     if (dab.phase == BrushDab::Phase::Begin) {
         m_pending.clear();
         m_strokes.dab(*volume, dab.centre, dab.axis, m_radius->value(), label, &m_pending);
-    } else if (dab.axis >= 0) {  // an End off the image has no place
+    } else if (dab.axis >= 0 && m_tool != Tool::None) {  // an End off the image has no place
         m_strokes.line(*volume, m_lastDab, dab.centre, dab.axis, m_radius->value(), label, &m_pending);
     }
     m_lastDab = dab.centre;
@@ -219,7 +221,8 @@ void PaintPanel::onPainted(const BrushDab& dab) {
     updateCounts();
     if (dab.phase != BrushDab::Phase::End) return;
     if (!m_pending.empty()) {
-        const QString text = m_tool == Tool::Keep ? tr("Paint keep stroke") : m_tool == Tool::Hide ? tr("Paint hide stroke") : tr("Erase strokes");
+        const std::uint8_t painted = m_pending.front().after;
+        const QString text = painted == kKeep ? tr("Paint keep stroke") : painted == kHide ? tr("Paint hide stroke") : tr("Erase strokes");
         m_context.undoStack().push(new StrokeCommand(this, volume->dimensions(), std::move(m_pending), text));
     }
     m_pending.clear();
