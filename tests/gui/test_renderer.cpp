@@ -112,6 +112,25 @@ class TestRenderer : public QObject {
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
         return m_scans.render(volume, tf, view, s, size);
     }
+    // A classification drawn by GL and by the CPU reference, compared: at least a tenth of the
+    // pixels lit and a PSNR of 30 dB or more. Fails the calling test otherwise.
+    void compareGlToCpu(const Volume& v, const Classification& c, const ViewState& view, const gl::RenderSettings& s, QSize size) {
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(v);
+        m_gl.renderer().uploadClassification(v, c);
+        QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
+        m_gl.renderer().draw(size, view, s);
+        const QImage gl = m_gl.image();
+        m_gl.end();
+        const QImage cpu = renderVolume(v, c, view, gl::referenceOptions(s, size));
+        int lit = 0;
+        for (int y = 0; y < gl.height(); ++y)
+            for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
+        QVERIFY(lit > gl.width() * gl.height() / 10);
+        const double db = psnr(gl, cpu);
+        qInfo("%s: GL vs CPU PSNR %.1f dB, %d pixels lit", qPrintable(Classification::kindName(c.kind())), db, lit);
+        QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+    }
 
 private slots:
     void initTestCase() { TFD_OPEN_GL_SCANS(m_scans); }
@@ -332,21 +351,8 @@ private slots:
         s.preIntegration = PreIntegrationMode::Post;
         const QSize size(160, 160);
         for (const Classification& c : {Classification(t), Classification(colours)}) {
-            QVERIFY(m_gl.begin(size));
-            m_gl.renderer().uploadVolume(*v);
-            m_gl.renderer().uploadClassification(*v, c);
-            QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
-            m_gl.renderer().draw(size, view, s);
-            const QImage gl = m_gl.image();
-            m_gl.end();
-            const QImage cpu = renderVolume(*v, c, view, gl::referenceOptions(s, size));
-            int lit = 0;
-            for (int y = 0; y < gl.height(); ++y)
-                for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
-            QVERIFY(lit > gl.width() * gl.height() / 10);
-            const double db = psnr(gl, cpu);
-            qInfo("%s: GL vs CPU PSNR %.1f dB, %d pixels lit", qPrintable(Classification::kindName(c.kind())), db, lit);
-            QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+            compareGlToCpu(*v, c, view, s, size);
+            if (QTest::currentTestFailed()) return;
         }
     }
 
@@ -384,22 +390,7 @@ private slots:
         gl::RenderSettings s;
         s.backend = Backend(backend);
         s.shading = shading;
-        const QSize size(160, 160);
-        QVERIFY(m_gl.begin(size));
-        m_gl.renderer().uploadVolume(*v);
-        m_gl.renderer().uploadClassification(*v, c);
-        QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
-        m_gl.renderer().draw(size, view, s);
-        const QImage gl = m_gl.image();
-        m_gl.end();
-        const QImage cpu = renderVolume(*v, c, view, gl::referenceOptions(s, size));
-        int lit = 0;
-        for (int y = 0; y < gl.height(); ++y)
-            for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
-        QVERIFY(lit > gl.width() * gl.height() / 10);
-        const double db = psnr(gl, cpu);
-        qInfo("GL vs CPU PSNR %.1f dB, %d pixels lit", db, lit);
-        QVERIFY2(db >= 30.0, qPrintable(QString::number(db)));
+        compareGlToCpu(*v, c, view, s, QSize(160, 160));
     }
 
     // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on
