@@ -64,7 +64,6 @@ private:
     void updateCounts();
     void updateButtons();
     std::uint8_t toolLabel() const;
-    QColor keepColour() const { return m_keepColour; }
     void chooseColour();
 
     PluginContext& m_context;

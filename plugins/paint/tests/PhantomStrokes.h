@@ -6,6 +6,7 @@
 #include "tfd/SamplePhantom.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -53,29 +54,26 @@ inline StrokeMask phantomSoftTissueStrokes(const Volume& volume, int size) {
     return mask;
 }
 
-inline double materialOf(const Volume& volume, std::size_t i, int size) {
+// A voxel's normalised coordinates, as SamplePhantom paints them.
+inline std::array<double, 3> normalisedAt(const Volume& volume, std::size_t i, int size) {
     const auto& d = volume.dimensions();
-    const int x = int(i % std::size_t(d[0])), y = int((i / std::size_t(d[0])) % std::size_t(d[1])),
-              z = int(i / (std::size_t(d[0]) * std::size_t(d[1])));
-    return SamplePhantom::materialAt(normalised(x, size), normalised(y, size), normalised(z, size));
+    const std::size_t nx = std::size_t(d[0]), nxy = nx * std::size_t(d[1]);
+    return {normalised(int(i % nx), size), normalised(int((i / nx) % std::size_t(d[1])), size), normalised(int(i / nxy), size)};
+}
+
+inline double materialOf(const Volume& volume, std::size_t i, int size) {
+    const auto [x, y, z] = normalisedAt(volume, i, size);
+    return SamplePhantom::materialAt(x, y, z);
 }
 
 // Whether a voxel of the phantom (of `size`^3) is brain by construction.
-inline bool isBrain(const Volume& volume, std::size_t i, int size) {
-    const auto& d = volume.dimensions();
-    const int x = int(i % std::size_t(d[0])), y = int((i / std::size_t(d[0])) % std::size_t(d[1])),
-              z = int(i / (std::size_t(d[0]) * std::size_t(d[1])));
-    return SamplePhantom::materialAt(normalised(x, size), normalised(y, size), normalised(z, size)) == SamplePhantom::kBrain;
-}
+inline bool isBrain(const Volume& volume, std::size_t i, int size) { return materialOf(volume, i, size) == SamplePhantom::kBrain; }
 
 // Brain not mixed with its neighbours by the blur: within 3 HU of the material before the noise.
 inline bool isPureBrain(const Volume& volume, std::size_t i, int size) {
-    const auto& d = volume.dimensions();
-    const int x = int(i % std::size_t(d[0])), y = int((i / std::size_t(d[0])) % std::size_t(d[1])),
-              z = int(i / (std::size_t(d[0]) * std::size_t(d[1])));
-    const double nx = normalised(x, size), ny = normalised(y, size), nz = normalised(z, size);
-    return SamplePhantom::materialAt(nx, ny, nz) == SamplePhantom::kBrain &&
-           std::abs(SamplePhantom::valueAt(nx, ny, nz, size) - SamplePhantom::kBrain) < 3.0;
+    const auto [x, y, z] = normalisedAt(volume, i, size);
+    return SamplePhantom::materialAt(x, y, z) == SamplePhantom::kBrain &&
+           std::abs(SamplePhantom::valueAt(x, y, z, size) - SamplePhantom::kBrain) < 3.0;
 }
 
 }  // namespace tfd::paint::test
