@@ -3,6 +3,7 @@
 #include "tfd/TfFormats.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/LabelMapIO.h"
 #include "tfd/VolumeIO.h"
 
 #include <QDir>
@@ -151,6 +152,14 @@ std::shared_ptr<const tfd::Volume> CliHost::readVolume(const QString& source, QS
 }
 
 bool CliHost::writeVolume(const tfd::Volume& volume, const QString& path, QString* error) { return tfd::VolumeIO::write(volume, path, error); }
+
+std::shared_ptr<tfd::DerivedField> CliHost::readLabelMap(const QString& path, const tfd::Volume& image, tfd::JobControl& control, QString* error) {
+    return tfd::labels::LabelMapIO::read(path, image, control, error);
+}
+
+bool CliHost::writeLabelMap(const tfd::DerivedField& labels, const tfd::Volume& image, const QString& path, QString* error) {
+    return tfd::labels::LabelMapIO::write(labels, image, path, error);
+}
 
 QColor CliHost::thumbnailBackground() const { return m_context.thumbnailBackground(); }
 

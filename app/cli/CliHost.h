@@ -50,6 +50,8 @@ public:
     std::unique_ptr<tfd::TransferFunction> readTransferFunction(const QString& path, QString* error) override;
     std::shared_ptr<const tfd::Volume> readVolume(const QString& source, QString* error) override;
     bool writeVolume(const tfd::Volume& volume, const QString& path, QString* error) override;
+    std::shared_ptr<tfd::DerivedField> readLabelMap(const QString& path, const tfd::Volume& image, tfd::JobControl& control, QString* error) override;
+    bool writeLabelMap(const tfd::DerivedField& labels, const tfd::Volume& image, const QString& path, QString* error) override;
 
 private:
     QStringList foldersToLookIn();  // where the CLI looks by default and where it looked now

@@ -5,6 +5,7 @@
 #include "tfd/ColourLegend.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/DerivedData.h"
+#include "tfd/LabelMapIO.h"
 #include "tfd/Movie.h"
 #include "tfd/MovieWriter.h"
 #include "tfd/ParaViewExport.h"
@@ -211,6 +212,16 @@ int commandRender(const RenderArguments& a) {
     // What the TF's classification reads (a 2D TF's gradient magnitude) is computed first.
     tfd::DerivedData derived;
     derived.reset(volume);
+    if (!a.labels.isEmpty()) {
+        // The label map goes where the app keeps it: the document's derived data.
+        tfd::NullJobControl control;
+        const auto labels = tfd::labels::LabelMapIO::read(a.labels, *volume, control, &error);
+        if (!labels) {
+            err() << error << Qt::endl;
+            return 1;
+        }
+        derived.insert(volume, tfd::labels::kLabelMapKey, labels);
+    }
     try {
         tf->prepare({volume, &derived, nullptr});
     } catch (const std::exception& e) {

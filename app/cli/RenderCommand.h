@@ -16,6 +16,7 @@ struct RenderArguments {
     QString tfPath;                                                  // any format TfFormats reads; empty: the modality's default
     QString tfMap;                                                   // which map of a ParaView preset file (empty: the first)
     std::function<QString(const QString& kind)> explainMissingKind;  // which plugin a TF kind needs
+    QString labels;                                                  // a label map file for the TF (render)
     QString output;                                                  // .png
     QString size = QStringLiteral("512x512");
     double azimuth = 30.0, elevation = 20.0, step = 0.5;

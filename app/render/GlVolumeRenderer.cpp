@@ -1,6 +1,7 @@
 #include "GlVolumeRenderer.h"
 
 #include "tfd/CpuRenderer.h"
+#include "tfd/LabelMap.h"
 
 #include <QFile>
 #include <QOpenGLContext>
@@ -109,6 +110,7 @@ std::size_t texelBytes(GLenum internal) {
         case GL_R16:
         case GL_R16_SNORM: return 2;
         case GL_RGB16: return 6;
+        case GL_RG8: return 2;
         case GL_RG16:
         case GL_R32F:
         case GL_RGBA8: return 4;
@@ -144,7 +146,7 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     }
     if (classification != kTable1D || backend == Backend::Slicer) blend = 0;
     if (classification != kTable1D) preIntegration = 0;
-    if (classification != kTable1D && classification != kTable2D) skipping = false;
+    if (classification != kTable1D && classification != kTable2D && classification != kLabelMap) skipping = false;
     const bool slicer = backend == Backend::Slicer;
     if (slicer) skipping = counting = false;
     normals = normals && shading && classification != kVoxelColours;
@@ -207,7 +209,8 @@ bool GlVolumeRenderer::initialize(QString* error) {
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
     for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex,
-                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex, &m_centroidTex}) {
+                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex, &m_centroidTex, &m_labelTex,
+                      &m_labelNormalTex, &m_labelRowsTex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -271,6 +274,7 @@ void GlVolumeRenderer::clearVolume() {
     m_attrSource = nullptr;
     m_attrKeep.reset();
     m_coordSource.reset();
+    m_labelSource.reset();
     m_normalsReady = false;
     m_words = nullptr;
     m_nativeSource = nullptr;
@@ -468,6 +472,7 @@ void GlVolumeRenderer::uploadChecked(const Volume& volume, const Classification&
         return uploadLookup(volume, *l);
     }
     if (const auto* v = classification.as<VoxelColours>()) return uploadVoxelColours(volume, *v);
+    if (const auto* l = classification.as<LabelMap>()) return uploadLabelMap(volume, *l);
 }
 
 void GlVolumeRenderer::uploadTable1D(const Volume& volume, const Table1D& t) {
@@ -539,6 +544,53 @@ void GlVolumeRenderer::uploadVoxelColours(const Volume& volume, const VoxelColou
     }
     texture3D(m_rgbaTex, GL_RGBA8, volume.dimensions(), GL_RGBA, GL_UNSIGNED_BYTE, v.rgba->data(), GL_LINEAR);
     m_classification = kVoxelColours;
+}
+
+void GlVolumeRenderer::uploadLabelMap(const Volume& volume, const LabelMap& l) {
+    uploadValues(volume, l.axis);
+    if (m_volumeDims != volume.dimensions()) {
+        m_drawError = QStringLiteral("the volume is too large for this GPU to hold its labels at full resolution");
+        return;
+    }
+    if (m_labelSource != l.surface || !m_labelTex) {
+        const labels::LabelSurface& surface = *l.surface;
+        texture3D(m_labelTex, GL_RG8, volume.dimensions(), GL_RG, GL_UNSIGNED_BYTE, surface.rowAndMembership().data(), GL_LINEAR);
+        texture3D(m_labelNormalTex, GL_RGBA8, volume.dimensions(), GL_RGBA, GL_UNSIGNED_BYTE, surface.normals().data(), GL_LINEAR);
+        m_labelSource = l.surface;
+    }
+    uploadTable(m_labelRowsTex, l.rows, l.entries, labels::kMaxRows);
+    // The value mapping and table size the shaders' tableCoordAt reads, for a row's length.
+    m_table.assign(std::size_t(l.entries), Rgba{});
+    m_mapping = TableMapping::of(l.axis.range, l.entries, m_dataRange);
+    m_labelRowDrawn.assign(labels::kMaxRows, false);
+    for (int r = 1; r < labels::kMaxRows; ++r)
+        for (int e = 0; e < l.entries && !m_labelRowDrawn[std::size_t(r)]; ++e) m_labelRowDrawn[std::size_t(r)] = l.at(r, e).a > 0.f;
+    m_classification = kLabelMap;
+    m_occupancyDirty = true;
+}
+
+std::vector<std::uint8_t> GlVolumeRenderer::labelOccupancy() const {
+    const auto& b = m_blocks->blocks();
+    const int bs = m_blocks->blockSize();
+    const auto& d = m_volumeDims;
+    const auto& rm = m_labelSource->rowAndMembership();
+    // A sample fades in above a membership of kFadeLow, so some corner of its cell is above it.
+    const auto threshold = std::uint8_t(std::floor(labels::LabelSurface::kFadeLow * 255.f));
+    std::vector<std::uint8_t> occupied(static_cast<std::size_t>(b[0]) * static_cast<std::size_t>(b[1]) * static_cast<std::size_t>(b[2]), 0);
+    for (int bz = 0; bz < b[2]; ++bz)
+        for (int by = 0; by < b[1]; ++by)
+            for (int bx = 0; bx < b[0]; ++bx) {
+                bool inside = false, drawn = false;
+                for (int z = bz * bs; z <= std::min(bz * bs + bs, d[2] - 1) && !(inside && drawn); ++z)
+                    for (int y = by * bs; y <= std::min(by * bs + bs, d[1] - 1) && !(inside && drawn); ++y)
+                        for (int x = bx * bs; x <= std::min(bx * bs + bs, d[0] - 1); ++x) {
+                            const auto& v = rm[std::size_t(x) + std::size_t(d[0]) * (std::size_t(y) + std::size_t(d[1]) * std::size_t(z))];
+                            inside = inside || v[1] >= threshold;
+                            drawn = drawn || m_labelRowDrawn[v[0]];
+                        }
+                occupied[std::size_t(bx) + std::size_t(b[0]) * (std::size_t(by) + std::size_t(b[1]) * std::size_t(bz))] = inside && drawn ? 255 : 0;
+            }
+    return occupied;
 }
 
 bool GlVolumeRenderer::canDraw() const { return m_ready && m_hasVolume && m_classification >= 0; }
@@ -642,6 +694,7 @@ std::vector<GlVolumeRenderer::MemoryUse> GlVolumeRenderer::textureMemory() const
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "attribute texture"), bytesOf(m_attrTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "per-voxel colour texture"), bytesOf(m_rgbaTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "map-coordinate texture"), bytesOf(m_coordTex));
+    add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "label texture"), bytesOf(m_labelTex) + bytesOf(m_labelNormalTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "empty-space distance map"), bytesOf(m_emptyDistanceTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "block value ranges"), bytesOf(m_blockRangeTex));
     add(QT_TRANSLATE_NOOP("tfd::gl::GlVolumeRenderer", "occlusion and shadow grid"), m_illumGrid ? bytesOf(m_illumTex) : 0);
@@ -658,6 +711,8 @@ void GlVolumeRenderer::updateOccupancy() {
     else if (m_classification == kTable2D && m_attrBlocks)
         occupied = m_blocks->occupancy2D(*m_attrBlocks, m_table2, m_table2Size.width(), m_table2Size.height(), m_table2Mapping[0],
                                          m_table2Mapping[1]);
+    else if (m_classification == kLabelMap && m_labelSource)
+        occupied = labelOccupancy();
     else
         return;
     m_occupancyDirty = false;
@@ -686,7 +741,7 @@ float GlVolumeRenderer::projectionStart(BlendMode mode) const {
 }
 
 void GlVolumeRenderer::bindTextures(GLuint table) {
-    const std::array<std::pair<GLenum, GLuint>, 15> units{{{GL_TEXTURE_3D, m_volumeTex},
+    const std::array<std::pair<GLenum, GLuint>, 18> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
                                                            {GL_TEXTURE_3D, m_coordTex},
@@ -700,7 +755,10 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_2D, m_table2Tex},
                                                            {GL_TEXTURE_3D, m_blockRangeTex},
                                                            {GL_TEXTURE_3D, m_illumTex},
-                                                           {GL_TEXTURE_2D, m_centroidTex}}};
+                                                           {GL_TEXTURE_2D, m_centroidTex},
+                                                           {GL_TEXTURE_3D, m_labelTex},
+                                                           {GL_TEXTURE_3D, m_labelNormalTex},
+                                                           {GL_TEXTURE_2D, m_labelRowsTex}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -731,7 +789,7 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
     const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",        "mapCube",  "rgbaTex",    "fullTex",
-                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex", "centroidTex"};
+                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex", "centroidTex", "labelTex", "labelNormalTex", "labelRowsTex"};
     for (int i = 0; i < int(std::size(samplers)); ++i) program.setUniformValue(samplers[i], i);
     // Block ranges are normalised words, not texels: the table mapping without the texel encoding.
     program.setUniformValue("blockTableScale", m_mapping.scale / n);

@@ -143,7 +143,7 @@ private:
     float projectionStart(BlendMode mode) const;
     void uploadChecked(const Volume& volume, const Classification& classification, const QString& problem, bool preClassifyLookups);
     // The shaders' CLASSIFICATION values (volume_common.glsl).
-    static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4;
+    static constexpr int kTable1D = 0, kPlaneLookup = 1, kSphereLookup = 2, kVoxelColours = 3, kTable2D = 4, kLabelMap = 5;
     std::uint64_t voxelBudget();
     // The value texture (the quantity a 1D table or a 2D table's x axis reads), re-made only when
     // its source changes; the attribute texture (a 2D table's y axis).
@@ -154,6 +154,10 @@ private:
     void uploadTable2D(const Volume& volume, const Table2D& table);
     void uploadLookup(const Volume& volume, const CoordinateLookup& lookup);
     void uploadVoxelColours(const Volume& volume, const VoxelColours& colours);
+    void uploadLabelMap(const Volume& volume, const LabelMap& labels);
+    // The blocks a label map can draw in: any voxel of the block (apron included) inside the
+    // surface's fade, and any of a row with opacity.
+    std::vector<std::uint8_t> labelOccupancy() const;
     void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings);
     void bindTextures(GLuint table);
     void ensureFullTable(float lengthVoxels);
@@ -198,6 +202,9 @@ private:
     QSize m_accumSize;
     GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_blockRangeTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
+    GLuint m_labelTex = 0, m_labelNormalTex = 0, m_labelRowsTex = 0;  // a label map's (row, membership), normals and tables
+    std::shared_ptr<const labels::LabelSurface> m_labelSource;         // what m_labelTex holds
+    std::vector<bool> m_labelRowDrawn;                                 // rows with some opacity
     GLuint m_centroidTex = 0;  // running integral of u * tau (centroidTable): visibility's slab centres
     // What the value texture was made from, for the normals (computed on the first shaded frame)
     // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when

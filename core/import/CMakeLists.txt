@@ -6,11 +6,12 @@ find_library(TFD_NIFTI2_LIBRARY nifti2 REQUIRED)
 find_library(TFD_ZNZ_LIBRARY znz REQUIRED)
 find_path(TFD_NIFTI_INCLUDE nifti/nifti2_io.h REQUIRED)
 tfd_core_library(tfimport
-  PUBLIC_HEADERS include/tfd/DicomImport.h include/tfd/SamplePhantom.h include/tfd/VolumeIO.h
+  PUBLIC_HEADERS include/tfd/DicomImport.h include/tfd/LabelMapIO.h include/tfd/SamplePhantom.h include/tfd/VolumeIO.h
   SOURCES
     src/DicomHeader.cpp src/DicomHeader.h
     src/DicomLoad.cpp
     src/DicomScan.cpp
+    src/LabelMapIO.cpp
     src/MemoryCheck.cpp src/MemoryCheck.h
     src/NiftiIO.cpp
     src/ReaderSupport.h

@@ -14,6 +14,7 @@ set(TFCORE_PUBLIC_HEADERS
   include/tfd/HistoryTree.h
   include/tfd/InteractionState.h
   include/tfd/JobRunner.h
+  include/tfd/LabelMap.h
   include/tfd/Occlusion.h
   include/tfd/PluginInterface.h
   include/tfd/Presets.h
@@ -52,6 +53,7 @@ tfd_core_library(tfcore
     # Derived data and the derivatives every designer reads.
     src/derived/DerivedData.cpp
     src/derived/Derivatives.cpp
+    src/derived/LabelMap.cpp
     src/derived/Occlusion.cpp
     src/derived/VoxelFeatures.cpp
     # Visibility histograms (what the renderers measure and the designers read).

@@ -1,5 +1,7 @@
 #include "PaintPanel.h"
 
+#include "tfd/LabelMap.h"
+
 #include "FitTransferFunction.h"
 
 #include "tfd/Document.h"
@@ -133,6 +135,12 @@ PaintPanel::PaintPanel(PluginContext& context, QWidget* parent) : QWidget(parent
     buttons->addWidget(m_makeTf);
     buttons->addWidget(m_clear);
     layout->addLayout(buttons);
+    m_saveLabel = new QPushButton(tr("Save as label"), this);
+    m_saveLabel->setObjectName(QStringLiteral("paintSaveLabel"));
+    m_saveLabel->setToolTip(tr("Add the classification (its voxels above 0.5) to the label map as a new label, named and coloured as the "
+                               "kept voxels (Labels panel)"));
+    layout->addWidget(m_saveLabel);
+    connect(m_saveLabel, &QPushButton::clicked, this, &PaintPanel::saveAsLabel);
     connect(m_train, &QPushButton::clicked, this, &PaintPanel::train);
     connect(m_makeTf, &QPushButton::clicked, this, &PaintPanel::makeTransferFunction);
     connect(m_clear, &QPushButton::clicked, this, &PaintPanel::clearStrokes);
@@ -280,6 +288,7 @@ void PaintPanel::updateButtons() {
     m_train->setEnabled(volume && !m_busy && m_strokes.keepCount() > 0 && m_strokes.hideCount() > 0);
     m_makeTf->setEnabled(volume && !m_busy && m_model.has_value());
     m_clear->setEnabled(!m_strokes.isEmpty());
+    m_saveLabel->setEnabled(volume && !m_busy && m_model.has_value());
 }
 
 void PaintPanel::chooseColour() {
@@ -403,6 +412,40 @@ void PaintPanel::makeTransferFunction() {
                                                                     : fit->why2d));
             emit self->fitted();
         });
+}
+
+std::optional<int> PaintPanel::saveAsLabel() {
+    Document& doc = m_context.document();
+    const auto volume = doc.volume();
+    if (!volume || !m_model) return std::nullopt;
+    const auto* shown = dynamic_cast<const ClassifierTransferFunction*>(&doc.transferFunction());
+    const auto probability = doc.derived().find<DerivedField>(probabilityKey(shown ? shown->model() : *m_model));
+    if (!probability) {
+        m_status->setText(tr("Train again first: the classification is no longer in memory."));
+        return std::nullopt;
+    }
+    // Into the document's label map (a new one when there is none): the next free value, so the
+    // labels already there stay; where they overlap, the painted label wins.
+    const auto existing = doc.derived().find<DerivedField>(labels::kLabelMapKey);
+    const bool fits = existing && existing->dimensions() == volume->dimensions();
+    std::vector<labels::Segment> segments = fits ? labels::segmentsOf(*existing) : std::vector<labels::Segment>{};
+    std::vector<std::uint16_t> values = fits ? std::vector<std::uint16_t>(existing->words(), existing->words() + existing->voxelCount())
+                                             : std::vector<std::uint16_t>(volume->voxelCount(), 0);
+    int value = 1;
+    for (const labels::Segment& s : segments) value = std::max(value, s.value + 1);
+    for (std::uint16_t v : values) value = std::max(value, int(v) + 1);
+    if (value > 65535) {
+        m_status->setText(tr("The label map has no free label value left."));
+        return std::nullopt;
+    }
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (probability->value(i) > 0.5f) values[i] = std::uint16_t(value), ++count;
+    segments.push_back({value, tr("Painted %1").arg(value), m_keepColour});
+    const QString source = fits ? labels::sourceOf(*existing) : tr("painted classification");
+    doc.derived().insert(volume, labels::kLabelMapKey, labels::makeLabelField(volume->dimensions(), values, segments, source));
+    m_status->setText(tr("Saved %1 voxels as label %2 of the label map (Labels panel).").arg(count).arg(value));
+    return value;
 }
 
 QJsonObject PaintPanel::saveState() const {

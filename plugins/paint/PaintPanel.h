@@ -43,6 +43,9 @@ public:
     // Fits the nearest 1D TF to the current probability and makes it the document's TF.
     void makeTransferFunction();
     void clearStrokes();
+    // Adds the classification shown (above 0.5) to the document's label map as a new label in the
+    // keep colour; returns its value.
+    std::optional<int> saveAsLabel();
     bool isBusy() const { return m_busy; }
     const std::optional<ClassifierModel>& model() const { return m_model; }
     std::optional<double> lastIou() const { return m_lastIou; }
@@ -89,6 +92,7 @@ private:
     QDoubleSpinBox* m_opacity;
     QPushButton* m_makeTf;
     QPushButton* m_clear;
+    QPushButton* m_saveLabel;
     QLabel* m_status;
 };
 

@@ -37,6 +37,9 @@ uniform sampler2D table2Tex;   // CLASSIFICATION 4: width x height RGBA table
 uniform vec2 table2Scale;      // normalised (value, attribute) -> table coordinates, texture units
 uniform vec2 table2Offset;
 uniform vec2 table2HalfTexel;
+uniform sampler3D labelTex;       // CLASSIFICATION 5: row (r, read unfiltered) and membership (g, trilinear) per voxel
+uniform sampler3D labelNormalTex; // CLASSIFICATION 5: the label surface's normals (rgb) and their trust (a)
+uniform sampler2D labelRowsTex;   // CLASSIFICATION 5: a table per row, entries x 256
 
 float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
 vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
@@ -63,6 +66,15 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #if CLASSIFICATION == 3
     vec4 c = textureLod(rgbaTex, tc, 0.0);
     return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+#elif CLASSIFICATION == 5
+    // Label map (core/sdk LabelMap.h): the nearest voxel's row, its entry at the value, the opacity
+    // faded across the smooth surface by the trilinear membership (LabelSurface::kFadeLow/High).
+    ivec3 size = textureSize(labelTex, 0);
+    float row = texelFetch(labelTex, clamp(ivec3(tc * vec3(size)), ivec3(0), size - 1), 0).r * 255.0;
+    float fade = smoothstep(0.4, 0.6, textureLod(labelTex, tc, 0.0).g);
+    vec4 c = textureLod(labelRowsTex, vec2(u, (row + 0.5) / 256.0), 0.0);
+    float a0 = row < 0.5 ? 0.0 : c.a * fade;
+    return a0 <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, a0, lengthVoxels);
 #elif CLASSIFICATION == 4
     // 2D table, post-classified: both quantities at the segment's end, the table bilinearly.
 #if PAIRED
@@ -142,9 +154,25 @@ uniform vec3 occlusionOffset;    // IlluminationVolume's offsets in texture coor
 uniform vec3 shadowOffset;       // and towards the key light
 #endif
 
+#if CLASSIFICATION == 5
+// A label map shades by its surface's normal where the membership changes (its trust, a) and by
+// the field's gradient elsewhere, the two made to agree in sign first (shading is two-sided).
+vec3 normalAt(vec3 tc) {
+    vec3 g = gradientAt(tc);
+    float len = length(g);
+    vec3 image = len > 1e-6 ? g / len : vec3(0.0);
+    vec4 s = textureLod(labelNormalTex, tc, 0.0);
+    vec3 surface = s.rgb * 2.0 - 1.0;
+    image = dot(image, surface) < 0.0 ? -image : image;
+    return mix(image, surface, s.a);
+}
+#else
+vec3 normalAt(vec3 tc) { return gradientAt(tc); }
+#endif
+
 // Blinn-Phong with a two-sided normal on premultiplied colour (opacity unchanged).
 vec4 shade(vec4 c, vec3 tc, vec3 toEye) {
-    vec3 g = gradientAt(tc);
+    vec3 g = normalAt(tc);
     float len = length(g);
 #if GRADIENT_TEXTURE
     if (len <= 1e-3) return c;

@@ -5,11 +5,14 @@
 // over the GPU limits are downsampled with a notice.
 
 #include "ImageCompare.h"
+#include "LabelScenes.h"
 #include "RenderTestSupport.h"
 #include "render/OffscreenRenderer.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
+#include "tfd/LabelMap.h"
+#include "tfd/SamplePhantom.h"
 #include "tfd/TransferFunction1D.h"
 #include "tfd/VolumeIO.h"
 
@@ -123,6 +126,10 @@ class TestRenderer : public QObject {
         const QImage gl = m_gl.image();
         m_gl.end();
         const QImage cpu = renderVolume(v, c, view, gl::referenceOptions(s, size));
+        if (qEnvironmentVariableIsSet("TFD_DUMP")) {
+            gl.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/dump-gl.png"));
+            cpu.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/dump-cpu.png"));
+        }
         int lit = 0;
         for (int y = 0; y < gl.height(); ++y)
             for (int x = 0; x < gl.width(); ++x) lit += gl.pixelColor(x, y) != s.background;
@@ -391,6 +398,85 @@ private slots:
         s.backend = Backend(backend);
         s.shading = shading;
         compareGlToCpu(*v, c, view, s, QSize(160, 160));
+    }
+
+    // A label map (issue 27): the sample's shell, spine and vessel as labels, as painted, the shell
+    // in a solid colour, the spine through a 1D ramp over the values inside it, the vessel opaque;
+    // through both back-ends, shaded and not.
+    void labelMapsAgreeWithTheCpuReference_data() { twoDimensionalTablesAndVoxelColoursAgreeWithTheCpuReference_data(); }
+
+    void labelMapsAgreeWithTheCpuReference() {
+        QFETCH(int, backend);
+        QFETCH(bool, shading);
+        const auto& v = m_sample;
+        const auto& d = v->dimensions();
+        std::vector<std::uint16_t> values(v->voxelCount(), 0);
+        for (int z = 0; z < d[2]; ++z)
+            for (int y = 0; y < d[1]; ++y)
+                for (int x = 0; x < d[0]; ++x) {
+                    const double m = SamplePhantom::materialAt((2.0 * x + 1) / d[0] - 1, (2.0 * y + 1) / d[1] - 1, (2.0 * z + 1) / d[2] - 1);
+                    values[v->index(x, y, z)] = m == SamplePhantom::kShell ? 7 : m == SamplePhantom::kSpine ? 8 : m == SamplePhantom::kVessel ? 9 : 0;
+                }
+        const auto field = labels::makeLabelField(d, values, {}, QStringLiteral("sample"));
+        std::vector<std::uint8_t> rowOfValue(65536, 0);
+        rowOfValue[7] = 1;
+        rowOfValue[8] = 2;
+        rowOfValue[9] = 3;
+        LabelMap map;
+        map.surface = labels::LabelSurface::build(*field, v->spacing(), rowOfValue);
+        map.axis.range = v->primary().range();
+        map.entries = 256;
+        map.rows.assign(std::size_t(labels::kMaxRows) * 256, Rgba{});
+        for (int e = 0; e < 256; ++e) {
+            map.rows[std::size_t(1 * 256 + e)] = {0.9f, 0.85f, 0.7f, 0.15f};
+            map.rows[std::size_t(2 * 256 + e)] = {0.3f, 0.5f, 1.f, float(e) / 255.f};
+            map.rows[std::size_t(3 * 256 + e)] = {1.f, 0.2f, 0.2f, 1.f};
+        }
+        const Classification c(map);
+        QVERIFY(c.validate(*v).isEmpty());
+        ViewState view;
+        view.camera.zoom = 3.f;  // the labels fill a tenth of the picture
+        view.camera.azimuth = 35.f;
+        gl::RenderSettings s;
+        s.backend = Backend(backend);
+        s.shading = shading;
+        compareGlToCpu(*v, c, view, s, QSize(160, 160));
+    }
+
+    // A label volume holding a voxelised sphere draws as that sphere, with no staircase: the GL ray
+    // caster's silhouette against the analytic circle (the CPU reference's: test_labels).
+    void aLabelledSphereHasACircularSilhouette() {
+        const labels::test::SphereScene scene = labels::test::sphereScene(64, 20.3);
+        std::vector<std::uint8_t> rowOfValue(65536, 0);
+        rowOfValue[1] = 1;
+        LabelMap map;
+        map.surface = labels::LabelSurface::build(*scene.labels, scene.volume->spacing(), rowOfValue);
+        map.axis.range = scene.volume->primary().range();
+        map.rows.assign(std::size_t(labels::kMaxRows) * 256, Rgba{});
+        for (int e = 0; e < 256; ++e) map.rows[std::size_t(256 + e)] = {1.f, 1.f, 1.f, 1.f};
+        const Classification c(map);
+        ViewState view;
+        view.camera.azimuth = 23.f;
+        view.camera.elevation = 31.f;
+        gl::RenderSettings s;
+        s.background = Qt::black;
+        s.shading = false;
+        s.stepVoxels = 0.25f;
+        const QSize size(400, 400);
+        QVERIFY(m_gl.begin(size));
+        m_gl.renderer().uploadVolume(*scene.volume);
+        m_gl.renderer().uploadClassification(*scene.volume, c);
+        QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
+        m_gl.renderer().draw(size, view, s);
+        const QImage image = m_gl.image();
+        m_gl.end();
+        image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/labels-sphere-gl.png"));
+        const auto sil = labels::test::measureSilhouette(image, *scene.volume, view, scene.radius, [](QRgb p) { return qGray(p) > 127; });
+        const double pixelsPerVoxel = sil.analyticRadius / scene.radius;
+        qInfo("GL silhouette: analytic radius %.2f px, mean %.2f px, max deviation %.2f px (%.2f voxel), rms %.2f px", sil.analyticRadius,
+              sil.meanRadius, sil.maxDeviation, sil.maxDeviation / pixelsPerVoxel, sil.rmsDeviation);
+        QVERIFY(sil.boundaryPixels > 100);
+        QVERIFY2(sil.maxDeviation / pixelsPerVoxel < 0.4, qPrintable(QString::number(sil.maxDeviation)));
     }
 
     // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on

@@ -1,4 +1,5 @@
 #include "tfd/HostContext.h"
+#include "tfd/LabelMapIO.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
@@ -153,6 +154,14 @@ QImage HostContext::snapshot(QSize size) {
     options.size = size;
     QImage image = renderVolume(*m_doc.volume(), m_doc.transferFunction(), m_doc.viewState(), options, nullptr, &m_doc.derived());
     return image.isNull() ? refusedTile(size, options.background) : image;
+}
+
+std::shared_ptr<DerivedField> HostContext::readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error) {
+    return labels::LabelMapIO::read(path, image, control, error);
+}
+
+bool HostContext::writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error) {
+    return labels::LabelMapIO::write(labels, image, path, error);
 }
 
 }  // namespace tfd

@@ -1,4 +1,5 @@
 #include "tfd/CpuRenderer.h"
+#include "tfd/LabelMap.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/TransferFunction.h"
 
@@ -513,6 +514,57 @@ QImage renderVoxelColours(const Volume& volume, const VoxelColours& colours, con
         tally);
 }
 
+// A label map (Classification.h, LabelMap): the row of the nearest voxel, its entry at the
+// field's value (trilinear, then linear in the table), the opacity faded by the trilinear
+// membership; shaded by the surface's normal where it is trusted and the field's gradient elsewhere.
+QImage renderLabelMap(const Volume& volume, const LabelMap& l, const ViewState& view, const RenderOptions& options, const JobControl* control,
+                      RayTally* tally) {
+    const AxisTexture axis = AxisTexture::of(volume, l.axis);
+    const Sampler sampler = samplerOf(volume, axis.data);
+    const TableMapping mapping = TableMapping::of(l.axis.range, l.entries, axis.range);
+    const VolumeFrame frame(volume);
+    const labels::LabelSurface& surface = *l.surface;
+    const auto& rm = surface.rowAndMembership();
+    const auto& normals = surface.normals();
+    const int n = l.entries;
+    const float alphaExponent = options.stepVoxels;
+    return castRays(
+        volume, view, options, control,
+        [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb, float& binX, float&) {
+            const TrilinearCell cell(volume, frame, p);
+            // The nearest of the eight voxels: the corner on each axis's nearer side.
+            const int nearest = (cell.tx >= 0.5f ? 1 : 0) + (cell.ty >= 0.5f ? 2 : 0) + (cell.tz >= 0.5f ? 4 : 0);
+            const int row = rm[cell.corner[nearest]][0];
+            if (!row) return false;
+            const float fade = labels::surfaceFade(cell.mix([&](std::size_t i) { return float(rm[i][1]); }) * (1.f / 255.f));
+            if (fade <= 0.f) return false;
+            const float tc = std::clamp(sampler.sample(p) * mapping.scale + mapping.offset, 0.f, float(n - 1));
+            binX = (tc + 0.5f) / float(n);
+            const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
+            const float f = tc - float(i0);
+            const Rgba &c0 = l.at(row, i0), &c1 = l.at(row, i1);
+            const float a0 = (c0.a + (c1.a - c0.a) * f) * fade;
+            if (a0 <= 0.f) return false;
+            alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
+            cr = c0.r + (c1.r - c0.r) * f;
+            cg = c0.g + (c1.g - c0.g) * f;
+            cb = c0.b + (c1.b - c0.b) * f;
+            return true;
+        },
+        [&](const QVector3D& p) {
+            const TrilinearCell cell(volume, frame, p);
+            float s[4];
+            for (std::size_t ch = 0; ch < 4; ++ch) s[ch] = cell.mix([&](std::size_t i) { return float(normals[i][ch]); }) * (1.f / 255.f);
+            const QVector3D onSurface(s[0] * 2.f - 1.f, s[1] * 2.f - 1.f, s[2] * 2.f - 1.f);
+            QVector3D image = sampler.gradient(p);
+            const float len = image.length();
+            image = len > 1e-6f ? image / len : QVector3D();
+            if (QVector3D::dotProduct(image, onSurface) < 0.f) image = -image;  // shading is two-sided: agree before mixing
+            return image + (onSurface - image) * s[3];
+        },
+        tally);
+}
+
 // A lookup through per-voxel coordinates, post-classified: the coordinates interpolated
 // trilinearly (as GL samples their RGB16 texture), then looked up; shaded with the field's gradient.
 QImage renderLookup(const Volume& volume, const CoordinateLookup& lookup, const ViewState& view, const RenderOptions& options,
@@ -579,6 +631,7 @@ QImage renderMeasured(const Volume& volume, const Classification& classification
         return renderLookup(volume, *l, view, lit, control, tally);
     }
     if (const auto* v = classification.as<VoxelColours>()) return renderVoxelColours(volume, *v, view, lit, control, tally);
+    if (const auto* l = classification.as<LabelMap>()) return renderLabelMap(volume, *l, view, lit, control, tally);
     if (error) *error = classification.refusal();
     return {};
 }
@@ -600,6 +653,8 @@ VisibilityHistogram visibilityBinning(const Volume& volume, const Classification
     if (const auto* t = classification.as<Table2D>())
         return VisibilityHistogram::binned(labelOf(t->x), t->x.range, std::min(kMaxBins2D, t->width), labelOf(t->y), t->y.range,
                                            std::min(kMaxBins2D, t->height));
+    if (const auto* l = classification.as<LabelMap>())
+        return VisibilityHistogram::binned(labelOf(l->axis), l->axis.range, std::min(kMaxBins1D, l->entries));
     if (!classification.isDrawable()) return {};
     return VisibilityHistogram::binned(volume.primary().name(), volume.primary().range(), kMaxBins1D);
 }

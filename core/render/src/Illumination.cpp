@@ -1,4 +1,5 @@
 #include "tfd/Illumination.h"
+#include "tfd/LabelMap.h"
 #include "tfd/Parallel.h"
 #include "tfd/RenderSupport.h"
 
@@ -83,6 +84,24 @@ bool visitVoxelExtinction(const Volume& volume, const Classification& classifica
         for (int a = 0; a < 256; ++a) byAlpha[a] = extinctionOf(float(a) / 255.f, unitMm);
         const auto& rgba = *v->rgba;
         visit([&](std::size_t i) { return byAlpha[rgba[i][3]]; });
+        return true;
+    }
+    if (const auto* l = classification.as<LabelMap>()) {
+        // Each voxel's row at its value, faded by its membership, as the renderers sample it at
+        // the voxel's centre.
+        const AxisTexture axis = AxisTexture::of(volume, l->axis);
+        const TableMapping m = TableMapping::of(l->axis.range, l->entries, axis.range);
+        const labels::LabelSurface& surface = *l->surface;
+        visit([&](std::size_t i) {
+            const int row = surface.row(i);
+            if (!row) return 0.f;
+            const float fade = labels::surfaceFade(float(surface.membership(i)) / 255.f);
+            if (fade <= 0.f) return 0.f;
+            const float u = std::clamp(float(axis.data[i]) / 65535.f * m.scale + m.offset, 0.f, float(l->entries - 1));
+            const int i0 = std::min(int(u), l->entries - 1), i1 = std::min(i0 + 1, l->entries - 1);
+            const float f = u - float(i0);
+            return extinctionOf((l->at(row, i0).a * (1.f - f) + l->at(row, i1).a * f) * fade, unitMm);
+        });
         return true;
     }
     return false;

@@ -36,6 +36,8 @@ public:
     void showStatusMessage(const QString& message, int timeoutMs) override;
     WorkspaceServices& workspace() override { return m_workspace ? *m_workspace : m_noWindow; }
     InteractionState& interaction() override { return m_interaction; }
+    std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error) override;
+    bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error) override;
     // The shell's layout service; without one, layout requests do nothing.
     void setWorkspace(WorkspaceServices* workspace) { m_workspace = workspace; }
 

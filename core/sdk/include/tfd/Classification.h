@@ -8,7 +8,9 @@
 ///   - Table2D: a table over two per-voxel quantities (a field and a derived attribute such as
 ///     gradient magnitude, or two fields), post-classified with the sample-distance correction;
 ///   - CoordinateLookup: per-voxel coordinates (a derived field) into a small 2D or cube texture;
-///   - VoxelColours: colour and opacity per voxel (classifiers, pre-classified lookups).
+///   - VoxelColours: colour and opacity per voxel (classifiers, pre-classified lookups);
+///   - LabelMap: a label per voxel (LabelMap.h), each label with its own 1D table over one field,
+///     drawn with nearest-label lookup and a smooth surface.
 /// A TF that cannot classify (its data is not computed yet, its plugin is missing) gives a
 /// refusal with the reason, which renderers show instead of drawing an empty box.
 
@@ -85,15 +87,34 @@ struct TFCORE_EXPORT VoxelColours {
     std::shared_ptr<const std::vector<std::array<std::uint8_t, 4>>> rgba;
 };
 
-/// What a TF gives the renderers: one of the four, or a refusal with its reason.
+namespace labels {
+class LabelSurface;
+}
+
+/// Labels per voxel, each with its own 1D table over one field (VTK 9.3's label maps, Slicer's
+/// segments): `rows` holds labels::kMaxRows tables of `entries` entries (row r: the voxels whose
+/// surface row is r; row 0 is drawn transparent). A sample takes the row of its nearest voxel and
+/// that row's entry at the field's value (linearly, as a Table1D), its opacity faded across the
+/// label surface by labels::surfaceFade of the trilinear membership; it is shaded by the
+/// surface's normal where the membership changes and by the field's gradient elsewhere.
+struct TFCORE_EXPORT LabelMap {
+    std::shared_ptr<const labels::LabelSurface> surface;
+    TableAxis axis;
+    int entries = 256;
+    std::vector<Rgba> rows;
+    const Rgba& at(int row, int entry) const { return rows[std::size_t(row) * std::size_t(entries) + std::size_t(entry)]; }
+};
+
+/// What a TF gives the renderers: one of the five, or a refusal with its reason.
 class TFCORE_EXPORT Classification {
 public:
-    enum class Kind { Table1D, Table2D, CoordinateLookup, VoxelColours, Refused };
+    enum class Kind { Table1D, Table2D, CoordinateLookup, VoxelColours, LabelMap, Refused };
 
     Classification(Table1D table) : m_value(std::move(table)) {}
     Classification(Table2D table) : m_value(std::move(table)) {}
     Classification(CoordinateLookup lookup) : m_value(std::move(lookup)) {}
     Classification(VoxelColours colours) : m_value(std::move(colours)) {}
+    Classification(LabelMap labels) : m_value(std::move(labels)) {}
     static Classification refused(const QString& reason);
 
     Kind kind() const;
@@ -111,7 +132,7 @@ public:
 
 private:
     Classification() = default;
-    std::optional<std::variant<Table1D, Table2D, CoordinateLookup, VoxelColours>> m_value;
+    std::optional<std::variant<Table1D, Table2D, CoordinateLookup, VoxelColours, LabelMap>> m_value;
     QString m_refusal;
 };
 

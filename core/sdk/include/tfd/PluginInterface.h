@@ -36,6 +36,7 @@ class QWidget;
 
 namespace tfd {
 
+class DerivedField;
 class Document;
 class InteractionState;
 class JobControl;
@@ -106,6 +107,12 @@ public:
     virtual WorkspaceServices& workspace() = 0;
     /// Probe, preview TF, slice colouring, dragging: what the user is doing now.
     virtual InteractionState& interaction() = 0;
+    /// Reads a label map (LabelMap.h: a .seg.nrrd, a NIfTI or NRRD of integer labels) onto
+    /// `image`'s grid, as `render --labels` does; null with the problem, naming the file, in
+    /// `error`. Slow for clinical sizes: call it on the job runner. Hosts without files say so.
+    virtual std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error);
+    /// Writes a label map on `image`'s grid (a .seg.nrrd with its segments' names and colours).
+    virtual bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
 };
 
 /// What a plugin's CLI command may use: output streams, the volume it opens, the document that
@@ -138,6 +145,9 @@ public:
     /// Writes a volume as the host's exporters do, the format by the suffix (.nrrd, .nhdr, .mha,
     /// .mhd, .nii, .nii.gz); false with the problem, naming the file, in `error`.
     virtual bool writeVolume(const Volume& volume, const QString& path, QString* error) = 0;
+    /// As PluginContext::readLabelMap and writeLabelMap.
+    virtual std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error);
+    virtual bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
 };
 
 /// A command of tfdesigner-cli that a plugin provides: `tfdesigner-cli NAME ARGUMENTS...`.
@@ -175,11 +185,13 @@ public:
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
 inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
-inline constexpr int kPluginApiMinor = 2;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
+inline constexpr int kPluginApiMinor = 3;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
                                            // 4.2: painting on the slices and label overlays (InteractionState),
                                            //      CliContext::readVolume and writeVolume
+                                           // 4.3: label maps (LabelMap.h, the LabelMap classification,
+                                           //      readLabelMap and writeLabelMap)
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.2"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.3"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

@@ -1,4 +1,5 @@
 #include "tfd/Classification.h"
+#include "tfd/LabelMap.h"
 
 #include "tfd/Parallel.h"
 #include "tfd/Translate.h"
@@ -98,6 +99,7 @@ QString Classification::kindName(Kind kind) {
         case Kind::Table2D: return tr("2D table");
         case Kind::CoordinateLookup: return tr("coordinate lookup");
         case Kind::VoxelColours: return tr("per-voxel colours");
+        case Kind::LabelMap: return tr("label map");
         case Kind::Refused: return tr("refused");
     }
     return {};
@@ -132,6 +134,12 @@ QString Classification::validate(const Volume& volume) const {
     }
     if (const auto* v = as<VoxelColours>()) {
         if (!v->rgba || v->rgba->size() != volume.voxelCount()) return tr("its per-voxel colours do not cover the volume");
+    }
+    if (const auto* l = as<LabelMap>()) {
+        if (!l->surface || l->surface->dimensions() != volume.dimensions()) return tr("its labels are not on the volume's grid");
+        if (l->entries < 2 || l->rows.size() != std::size_t(labels::kMaxRows) * std::size_t(l->entries))
+            return tr("its label tables hold %1 entries, not %2 rows of %3").arg(l->rows.size()).arg(labels::kMaxRows).arg(l->entries);
+        return checkAxis(l->axis, volume, "value");
     }
     return {};
 }

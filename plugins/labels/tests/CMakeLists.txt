@@ -1,0 +1,6 @@
+tfd_add_test(test_labels SOURCES test_labels.cpp LIBRARIES tfd_labels_method LABELS core data)
+if(TFD_BUILD_APP)
+  tfd_add_test(test_labels_cli SOURCES test_labels_cli.cpp LIBRARIES tfd_labels_method LABELS app data)
+  target_compile_definitions(test_labels_cli PRIVATE TFD_CLI="$<TARGET_FILE:tfdesigner-cli>")
+  add_dependencies(test_labels_cli tfdesigner-cli tfd_labels)
+endif()
