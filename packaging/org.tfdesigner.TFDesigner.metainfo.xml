@@ -15,6 +15,7 @@
       <li>A manual editor with control points, shapes, colour painting and a clipping-plane probe</li>
       <li>2D transfer functions over value and gradient magnitude, seeded from the boundaries found</li>
       <li>Self-organizing maps that reduce multi-attribute voxels to a map to design on</li>
+      <li>Keep and hide strokes on the slices that train a classifier, and label maps with a transfer function per label</li>
       <li>A history tree of saved transfer functions with snapshots, and undo of every edit</li>
     </ul>
   </description>

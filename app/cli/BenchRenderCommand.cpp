@@ -5,6 +5,7 @@
 #include "render/LevelOfDetail.h"
 #include "render/OffscreenRenderer.h"
 
+#include "tfd/LabelMapIO.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/MemoryAccount.h"
 #include "tfd/PreIntegration.h"
@@ -35,7 +36,7 @@ double median(std::vector<double> v) {
 double msSince(const QElapsedTimer& timer) { return double(timer.nsecsElapsed()) * 1e-6; }
 
 struct BenchOptions {
-    QString volume, tf;
+    QString volume, tf, labels;
     QSize size;
     int frames = 30;
     double azimuthStep = 2.0;
@@ -88,9 +89,10 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                                              QStringLiteral("S"));
     const QCommandLineOption shadowsOption(QStringLiteral("shadows"), text("Shadows from the key light at strength S, 0 to 1 (with --shading)."),
                                            QStringLiteral("S"));
+    const QCommandLineOption labelsOption(QStringLiteral("labels"), text("A label map beside the volume, for a label-map --tf."), QStringLiteral("file"));
     parser.addOptions({volumeOption,      tfOption,    sizeOption,         stepOption,   shadingOption,   backendOption, framesOption,
                        azimuthOption,     preOption,   interactiveOption,  noSkipOption, jsonOption,      blendOption,   cropOption,
-                       cropOutsideOption, planeOption, planesRemoveOption, lightsOption, occlusionOption, shadowsOption});
+                       cropOutsideOption, planeOption, planesRemoveOption, lightsOption, occlusionOption, shadowsOption, labelsOption});
     auto usage = [&](const QString& message) -> std::optional<BenchOptions> {
         err() << message << Qt::endl;
         status = 2;
@@ -122,6 +124,7 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
     if (!blend) return usage(text("--blend is composite, mip, minip or average, not \"%1\".").arg(parser.value(blendOption)));
     o.volume = parser.value(volumeOption);
     o.tf = parser.value(tfOption);
+    o.labels = parser.value(labelsOption);
     o.json = parser.isSet(jsonOption);
     tfd::gl::RenderSettings& s = o.settings;
     s.backend = *backend;
@@ -398,6 +401,14 @@ int commandBenchRender(const QStringList& arguments) {
     }
     tfd::DerivedData derived;
     derived.reset(volume);
+    if (!o.labels.isEmpty()) {
+        const auto labels = tfd::labels::LabelMapIO::read(o.labels, *volume, control, &error);
+        if (!labels) {
+            err() << error << Qt::endl;
+            return 1;
+        }
+        derived.insert(volume, tfd::labels::kLabelMapKey, labels);
+    }
     tf->prepare({volume, &derived, nullptr});
     const tfd::Classification base = tf->classification({*volume, &derived});
     if (!base.isDrawable()) {

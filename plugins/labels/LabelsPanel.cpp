@@ -40,6 +40,7 @@ const LabelMapTransferFunction* labelTf(const Document& doc) { return dynamic_ca
 }  // namespace
 
 LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(parent), m_context(context) {
+    setObjectName(QStringLiteral("labelsPanel"));
     auto* layout = new QVBoxLayout(this);
     auto* files = new QHBoxLayout;
     m_open = new QPushButton(tr("Open label map..."), this);
@@ -75,6 +76,7 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     m_opacity->setRange(0.0, 1.0);
     m_opacity->setSingleStep(0.05);
     m_opacity->setDecimals(2);
+    m_opacity->setKeyboardTracking(false);  // one undo step per value entered, not per key
     form->addRow(tr("Opacity:"), m_opacity);
     m_valueTf = new QComboBox(this);
     m_valueTf->setObjectName(QStringLiteral("labelsValueTf"));
@@ -108,7 +110,11 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     });
     connect(m_list, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
         if (m_updating || column != 0) return;
-        setVisible(item->data(0, Qt::UserRole).toInt(), item->checkState(0) == Qt::Checked);
+        // After the view's event: the edit rebuilds the list, and the item view still holds the
+        // item it is changing.
+        const int value = item->data(0, Qt::UserRole).toInt();
+        const bool visible = item->checkState(0) == Qt::Checked;
+        QMetaObject::invokeMethod(this, [this, value, visible] { setVisible(value, visible); }, Qt::QueuedConnection);
     });
     connect(m_list, &QTreeWidget::currentItemChanged, this, &LabelsPanel::updateEditor);
     connect(m_colour, &QPushButton::clicked, this, [this] {
@@ -166,7 +172,8 @@ void LabelsPanel::labelMapChanged() {
     }
     for (const auto& [value, count] : voxelCounts(*labels)) m_counts[value] = count;
     const std::vector<Segment> segments = segmentsOf(*labels);
-    m_status->setText(tr("%n label(s) from %1.", "", int(segments.size())).arg(QFileInfo(sourceOf(*labels)).fileName()));
+    const QString file = QFileInfo(sourceOf(*labels)).fileName();
+    m_status->setText(segments.size() == 1 ? tr("1 label from %1.").arg(file) : tr("%1 labels from %2.").arg(segments.size()).arg(file));
     // Segments the TF does not style yet (a label added from the Paint panel) join it, shown.
     const LabelMapTransferFunction* tf = labelTf(m_context.document());
     std::vector<LabelStyle> styles = tf ? tf->styles() : LabelMapTransferFunction::forSegments(segments).styles();
@@ -196,10 +203,15 @@ void LabelsPanel::transferFunctionChanged() {
 void LabelsPanel::rebuildList() {
     m_updating = true;
     const int selected = selectedValue();
-    m_list->clear();
+    // The same labels as listed: their rows are updated in place (an edit keeps the selection
+    // and the scroll position); other labels: the list is made again.
+    bool same = m_list->topLevelItemCount() == int(m_styles.size());
+    for (int i = 0; same && i < m_list->topLevelItemCount(); ++i) same = m_list->topLevelItem(i)->data(0, Qt::UserRole).toInt() == m_styles[std::size_t(i)].value;
+    if (!same) m_list->clear();
     QTreeWidgetItem* current = nullptr;
-    for (const LabelStyle& s : m_styles) {
-        auto* item = new QTreeWidgetItem(m_list);
+    for (std::size_t row = 0; row < m_styles.size(); ++row) {
+        const LabelStyle& s = m_styles[row];
+        auto* item = same ? m_list->topLevelItem(int(row)) : new QTreeWidgetItem(m_list);
         item->setText(0, QStringLiteral("%1  %2").arg(s.value).arg(s.name));
         item->setIcon(0, swatch(s.colour));
         item->setData(0, Qt::UserRole, s.value);
@@ -212,7 +224,7 @@ void LabelsPanel::rebuildList() {
         item->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
         if (s.value == selected || !current) current = item;
     }
-    if (current) m_list->setCurrentItem(current);
+    if (current && current != m_list->currentItem()) m_list->setCurrentItem(current);
     m_updating = false;
     const bool has = !m_styles.empty();
     m_save->setEnabled(bool(labelMap()));

@@ -31,7 +31,7 @@ public:
 
     // Reads `path` on the job runner; on success it becomes the document's label map and every
     // label shows in its own colour (loaded() is emitted), else the status says why (failed()).
-    void openLabelMap(const QString& path);
+    Q_INVOKABLE void openLabelMap(const QString& path);
     bool saveLabelMap(const QString& path, QString* error);
     bool isBusy() const { return m_busy; }
     // The styles shown (the document's label-map TF's, or the label map's segments).

@@ -438,7 +438,7 @@ private slots:
         QCOMPARE(run.code, 0);
         QVERIFY(run.out.contains("Commands from plugins:"));
         for (const char* command : {"boundary [PATH] [--json]", "gallery [PATH]", "som train VOLUME", "som reduce VOLUME", "tf2d histogram VOLUME",
-                                    "visibility VOLUME --tf TF", "visible VOLUME --tf TF", "classify VOLUME"})
+                                    "visibility VOLUME --tf TF", "visible VOLUME --tf TF", "classify VOLUME", "label-tf LABELS"})
             QVERIFY2(run.out.contains(command), command);
         QVERIFY(run.out.contains("[org.tfdesigner.som]"));
         QVERIFY(run.out.contains("--plugin-path"));
@@ -447,8 +447,8 @@ private slots:
         for (const auto& c : QJsonDocument::fromJson(plugins.out).object().value("commands").toArray())
             commands << c.toObject().value("name").toString();
         commands.sort();
-        QCOMPARE(commands, (QStringList{QStringLiteral("boundary"), QStringLiteral("classify"), QStringLiteral("gallery"), QStringLiteral("som"),
-                                        QStringLiteral("tf2d"), QStringLiteral("visibility"), QStringLiteral("visible")}));
+        QCOMPARE(commands, (QStringList{QStringLiteral("boundary"), QStringLiteral("classify"), QStringLiteral("gallery"), QStringLiteral("label-tf"),
+                                        QStringLiteral("som"), QStringLiteral("tf2d"), QStringLiteral("visibility"), QStringLiteral("visible")}));
     }
 
     void aMissingPluginsCommandNamesThePlugin() {

@@ -1,14 +1,15 @@
 // Painting in the main window as a user paints: the Paint panel's keep and hide brushes, strokes
 // dragged on the axial slice with the mouse, training in the background after the stroke, the
 // classifier's TF in the view, undo of the training and of a stroke, Ctrl+wheel resizing the
-// brush, Make TF with its IoU, and the session with strokes and model round-tripping byte for
-// byte. Screenshots go to the test output (the README's come from here).
+// brush, Make TF with its IoU, the classification saved as a label, and the session with strokes,
+// model and label map round-tripping byte for byte. Screenshots go to the test output (the README's come from here).
 #include "MprPanel.h"
 #include "VolumeView.h"
 #include "WindowTestSupport.h"
 
 #include "TestData.h"
 #include "tfd/HistoryTree.h"
+#include "tfd/LabelMap.h"
 
 #include <QCheckBox>
 #include <QDockWidget>
@@ -18,6 +19,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QTreeWidget>
 #include <QUndoStack>
 
 using namespace tfd;
@@ -128,6 +130,13 @@ private slots:
             QVERIFY(w.document().transferFunction().kind() != QStringLiteral("paint-classifier"));
             undo.undo();  // back to the classifier, which the session keeps
             QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("paint-classifier"));
+            // The classification saved as a label: the label map holds it, the Labels panel lists it.
+            QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("paintSaveLabel")), Qt::LeftButton);
+            QVERIFY2(status->text().contains(QLatin1String("as label 1")), qPrintable(status->text()));
+            const auto labelMap = w.document().derived().find<DerivedField>(labels::kLabelMapKey);
+            QVERIFY(labelMap);
+            QCOMPARE(labels::segmentsOf(*labelMap).size(), std::size_t(1));
+            QTRY_COMPARE(w.findChild<QTreeWidget*>(QStringLiteral("labelsList"))->topLevelItemCount(), 1);
             QTest::mouseClick(hide, Qt::LeftButton);  // the brush down
             QVERIFY(!w.interaction().brush());
             QVERIFY(w.saveSession(first));
@@ -145,6 +154,7 @@ private slots:
         // The classifier classifies the volume again on its own, and draws.
         QTRY_VERIFY_WITH_TIMEOUT(w.view()->drawError().isEmpty(), 60000);
         QVERIFY(w.findChild<QPushButton*>(QStringLiteral("paintMakeTf"))->isEnabled());
+        QVERIFY(w.document().derived().find<DerivedField>(labels::kLabelMapKey));  // the painted label came back too
         QVERIFY(w.saveSession(second));
         QFile a(first), b(second);
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));

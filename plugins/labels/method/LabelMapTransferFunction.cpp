@@ -44,11 +44,12 @@ bool LabelMapTransferFunction::equals(const TransferFunction& other) const {
 }
 
 std::vector<std::uint8_t> LabelMapTransferFunction::rowOfValue() const {
+    // A label's row is its place in the list, visible or not, so a surface made for other
+    // visible labels still colours every label right while this one's is computed.
     std::vector<std::uint8_t> rows(65536, 0);
-    int next = 1;
-    for (const LabelStyle& s : m_styles) {
-        if (!s.visible || s.value <= 0 || s.value > 65535 || rows[std::size_t(s.value)] || next >= kMaxRows) continue;
-        rows[std::size_t(s.value)] = std::uint8_t(next++);
+    for (std::size_t i = 0; i < m_styles.size() && i + 1 < std::size_t(kMaxRows); ++i) {
+        const LabelStyle& s = m_styles[i];
+        if (s.visible && s.value > 0 && s.value <= 65535 && !rows[std::size_t(s.value)]) rows[std::size_t(s.value)] = std::uint8_t(i + 1);
     }
     return rows;
 }
@@ -82,7 +83,14 @@ Classification LabelMapTransferFunction::classify(const ClassifyContext& context
     const auto labels = context.derived ? context.derived->find<DerivedField>(kLabelMapKey) : nullptr;
     if (!labels) return Classification::refused(tr("no label map is open (Labels panel: Open label map)"));
     if (m_field >= context.volume.fieldCount()) return Classification::refused(tr("the volume has no field %1").arg(m_field));
-    const auto surface = context.derived->find<LabelSurface>(surfaceKey(*labels));
+    auto surface = context.derived->find<LabelSurface>(surfaceKey(*labels));
+    if (!surface) {
+        // While this TF's surface is computed, the one of other visible labels over the same map:
+        // hidden labels go at once (their rows are transparent), shown ones come with the surface.
+        const QString prefix = QStringLiteral("label-surface:%1:").arg(labels->meta.value(QStringLiteral("id")).toString());
+        for (const QString& key : context.derived->keys())
+            if (!surface && key.startsWith(prefix)) surface = context.derived->find<LabelSurface>(key);
+    }
     if (!surface) return Classification::refused(tr("the label surface is not computed yet"));
     LabelMap map;
     map.surface = surface;
@@ -92,7 +100,7 @@ Classification LabelMapTransferFunction::classify(const ClassifyContext& context
     map.rows.assign(std::size_t(kMaxRows) * std::size_t(kEntries), Rgba{});
     const std::vector<std::uint8_t> rows = rowOfValue();
     for (const LabelStyle& s : m_styles) {
-        if (s.value <= 0 || s.value > 65535) continue;
+        if (!s.visible || s.value <= 0 || s.value > 65535) continue;
         const int r = rows[std::size_t(s.value)];
         if (!r) continue;
         const std::vector<Rgba> row = rowOf(s, map.axis.range);

@@ -54,7 +54,8 @@ public:
     const std::vector<LabelStyle>& styles() const { return m_styles; }
     std::vector<LabelStyle>& styles() { return m_styles; }
     int field() const { return m_field; }
-    // The row of each label value (0: hidden): visible labels in list order, at most 255.
+    // The row of each label value: its place in the list plus one for visible labels (0: hidden),
+    // the first 255 labels.
     std::vector<std::uint8_t> rowOfValue() const;
     // Where prepare() keeps the surface of this TF's visible labels over `labels`.
     QString surfaceKey(const DerivedField& labels) const;
