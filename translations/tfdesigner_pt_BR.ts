@@ -118,6 +118,18 @@
         <source>its per-voxel colours do not cover the volume</source>
         <translation>suas cores por voxel não cobrem o volume</translation>
     </message>
+    <message>
+        <source>label map</source>
+        <translation>mapa de rótulos</translation>
+    </message>
+    <message>
+        <source>its labels are not on the volume&apos;s grid</source>
+        <translation>seus rótulos não estão na grade do volume</translation>
+    </message>
+    <message>
+        <source>its label tables hold %1 entries, not %2 rows of %3</source>
+        <translation>suas tabelas de rótulos contêm %1 entradas, não %2 linhas de %3</translation>
+    </message>
 </context>
 <context>
     <name>tfd::Commands</name>
@@ -415,6 +427,13 @@
     <message>
         <source>TF Designer&apos;s shadows exactly: VTK&apos;s volumetric scattering (GlobalIlluminationReach 0.5) stands in, and shadows every light, not only the key light</source>
         <translation>as sombras do TF Designer exatamente: o espalhamento volumétrico do VTK (GlobalIlluminationReach 0.5) as substitui, e sombreia todas as luzes, não só a principal</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::PluginContext</name>
+    <message>
+        <source>%1: this host does not read or write label maps.</source>
+        <translation>%1: este hospedeiro não lê nem grava mapas de rótulos.</translation>
     </message>
 </context>
 <context>
@@ -3593,6 +3612,10 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
         <source>occlusion and shadow grid</source>
         <translation>grade de oclusão e sombras</translation>
     </message>
+    <message>
+        <source>label texture</source>
+        <translation>textura de rótulos</translation>
+    </message>
 </context>
 <context>
     <name>tfd::history::HistoryPlugin</name>
@@ -4080,6 +4103,246 @@ Clique para restaurar</translation>
     </message>
 </context>
 <context>
+    <name>tfd::labels::LabelMapIO</name>
+    <message>
+        <source>The label map %1 %2</source>
+        <translation>O mapa de rótulos %1 %2</translation>
+    </message>
+    <message>
+        <source>does not exist.</source>
+        <translation>não existe.</translation>
+    </message>
+    <message>
+        <source>is too large to read whole into the free memory.</source>
+        <translation>é grande demais para ser lido inteiro na memória livre.</translation>
+    </message>
+    <message>
+        <source>holds fractional values beyond [0, 1]: labels are integers.</source>
+        <translation>contém valores fracionários fora de [0, 1]: rótulos são inteiros.</translation>
+    </message>
+    <message>
+        <source>holds the label %1 at voxel %2: labels are 0 to 65535.</source>
+        <translation>contém o rótulo %1 no voxel %2: rótulos vão de 0 a 65535.</translation>
+    </message>
+    <message>
+        <source>was not read: cancelled.</source>
+        <translation>não foi lido: cancelado.</translation>
+    </message>
+    <message>
+        <source>does not overlap the image (labels: %1; image: %2).</source>
+        <translation>não se sobrepõe à imagem (rótulos: %1; imagem: %2).</translation>
+    </message>
+    <message>
+        <source>Label %1</source>
+        <translation>Rótulo %1</translation>
+    </message>
+    <message>
+        <source>The label map is not on the image&apos;s grid: %1 was not written.</source>
+        <translation>O mapa de rótulos não está na grade da imagem: %1 não foi gravado.</translation>
+    </message>
+    <message>
+        <source>%1 could not be read back to add its segments: %2</source>
+        <translation>%1 não pôde ser relido para acrescentar seus segmentos: %2</translation>
+    </message>
+    <message>
+        <source>%1 has no NRRD header end.</source>
+        <translation>%1 não tem fim de cabeçalho NRRD.</translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation>%1 não pôde ser gravado: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::labels::LabelMapTransferFunction</name>
+    <message>
+        <source>no label map is open (Labels panel: Open label map)</source>
+        <translation>nenhum mapa de rótulos está aberto (painel Rótulos: Abrir mapa de rótulos)</translation>
+    </message>
+    <message>
+        <source>the volume has no field %1</source>
+        <translation>o volume não tem o campo %1</translation>
+    </message>
+    <message>
+        <source>the label surface is not computed yet</source>
+        <translation>a superfície dos rótulos ainda não foi calculada</translation>
+    </message>
+    <message>
+        <source>A label-map TF&apos;s label has the value %1: labels are 1 to 65535.</source>
+        <translation>Um rótulo da FT de mapa de rótulos tem o valor %1: rótulos vão de 1 a 65535.</translation>
+    </message>
+    <message>
+        <source>Label %1</source>
+        <translation>Rótulo %1</translation>
+    </message>
+    <message>
+        <source>Label %1&apos;s colour &quot;%2&quot; is not a colour.</source>
+        <translation>A cor &quot;%2&quot; do rótulo %1 não é uma cor.</translation>
+    </message>
+    <message>
+        <source>Label %1&apos;s TF: %2</source>
+        <translation>FT do rótulo %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::labels::LabelsPanel</name>
+    <message>
+        <source>Open label map...</source>
+        <translation>Abrir mapa de rótulos...</translation>
+    </message>
+    <message>
+        <source>A 3D Slicer segmentation (.seg.nrrd), or a NIfTI, NRRD or MetaImage volume of integer labels on the image&apos;s grid (TotalSegmentator, nnU-Net), or a classification&apos;s probability (labelled above 0.5).</source>
+        <translation>Uma segmentação do 3D Slicer (.seg.nrrd), ou um volume NIfTI, NRRD ou MetaImage de rótulos inteiros na grade da imagem (TotalSegmentator, nnU-Net), ou a probabilidade de uma classificação (rotulada acima de 0,5).</translation>
+    </message>
+    <message>
+        <source>Save...</source>
+        <translation>Salvar...</translation>
+    </message>
+    <message>
+        <source>Save the label map as a .seg.nrrd, with each label&apos;s name and colour (3D Slicer opens it as a segmentation).</source>
+        <translation>Salvar o mapa de rótulos como .seg.nrrd, com o nome e a cor de cada rótulo (o 3D Slicer o abre como segmentação).</translation>
+    </message>
+    <message>
+        <source>No label map. Open one, or save a painted classification as a label in the Paint panel.</source>
+        <translation>Nenhum mapa de rótulos. Abra um, ou salve uma classificação pintada como rótulo no painel Pintar.</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Rótulo</translation>
+    </message>
+    <message>
+        <source>Voxels</source>
+        <translation>Voxels</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacidade</translation>
+    </message>
+    <message>
+        <source>Tick a label to show it; its colour, opacity and values below.</source>
+        <translation>Marque um rótulo para mostrá-lo; sua cor, opacidade e valores abaixo.</translation>
+    </message>
+    <message>
+        <source>Colour:</source>
+        <translation>Cor:</translation>
+    </message>
+    <message>
+        <source>Opacity:</source>
+        <translation>Opacidade:</translation>
+    </message>
+    <message>
+        <source>Inside the label, colour and opacity from a 1D TF over the image&apos;s values (times the label&apos;s opacity), or the label&apos;s solid colour.</source>
+        <translation>Dentro do rótulo, cor e opacidade de uma FT 1D sobre os valores da imagem (vezes a opacidade do rótulo), ou a cor sólida do rótulo.</translation>
+    </message>
+    <message>
+        <source>Values inside:</source>
+        <translation>Valores dentro:</translation>
+    </message>
+    <message>
+        <source>Show all</source>
+        <translation>Mostrar todos</translation>
+    </message>
+    <message>
+        <source>Hide all</source>
+        <translation>Ocultar todos</translation>
+    </message>
+    <message>
+        <source>Show the labels on the slices</source>
+        <translation>Mostrar os rótulos nos cortes</translation>
+    </message>
+    <message>
+        <source>Open Label Map</source>
+        <translation>Abrir mapa de rótulos</translation>
+    </message>
+    <message>
+        <source>Label maps (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd);;All files (*)</source>
+        <translation>Mapas de rótulos (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Save Label Map</source>
+        <translation>Salvar mapa de rótulos</translation>
+    </message>
+    <message>
+        <source>Segmentation (*.seg.nrrd)</source>
+        <translation>Segmentação (*.seg.nrrd)</translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation>%1 salvo.</translation>
+    </message>
+    <message>
+        <source>Label Colour</source>
+        <translation>Cor do rótulo</translation>
+    </message>
+    <message>
+        <source>Show all labels</source>
+        <translation>Mostrar todos os rótulos</translation>
+    </message>
+    <message>
+        <source>Hide all labels</source>
+        <translation>Ocultar todos os rótulos</translation>
+    </message>
+    <message>
+        <source>Solid colour</source>
+        <translation>Cor sólida</translation>
+    </message>
+    <message>
+        <source>1 label from %1.</source>
+        <translation>1 rótulo de %1.</translation>
+    </message>
+    <message>
+        <source>%1 labels from %2.</source>
+        <translation>%1 rótulos de %2.</translation>
+    </message>
+    <message>
+        <source>Add labels</source>
+        <translation>Acrescentar rótulos</translation>
+    </message>
+    <message>
+        <source>Show a label</source>
+        <translation>Mostrar um rótulo</translation>
+    </message>
+    <message>
+        <source>Hide a label</source>
+        <translation>Ocultar um rótulo</translation>
+    </message>
+    <message>
+        <source>Label colour</source>
+        <translation>Cor do rótulo</translation>
+    </message>
+    <message>
+        <source>Label opacity</source>
+        <translation>Opacidade do rótulo</translation>
+    </message>
+    <message>
+        <source>Label values</source>
+        <translation>Valores do rótulo</translation>
+    </message>
+    <message>
+        <source>Reading %1...</source>
+        <translation>Lendo %1...</translation>
+    </message>
+    <message>
+        <source>Open the label map %1</source>
+        <translation>Abrir o mapa de rótulos %1</translation>
+    </message>
+    <message>
+        <source>Open a label map</source>
+        <translation>Abrir um mapa de rótulos</translation>
+    </message>
+    <message>
+        <source>There is no label map to save.</source>
+        <translation>Não há mapa de rótulos para salvar.</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::labels::LabelsPlugin</name>
+    <message>
+        <source>Labels</source>
+        <translation>Rótulos</translation>
+    </message>
+</context>
+<context>
     <name>tfd::manual::ManualEditorPanel</name>
     <message>
         <source>Points</source>
@@ -4488,6 +4751,30 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>Fit the nearest 1D or 2D TF to the classification, to edit and share</source>
         <translation>Ajustar à classificação a FT 1D ou 2D mais próxima, para editar e compartilhar</translation>
+    </message>
+    <message>
+        <source>Save as label</source>
+        <translation>Salvar como rótulo</translation>
+    </message>
+    <message>
+        <source>Add the classification (its voxels above 0.5) to the label map as a new label, named and coloured as the kept voxels (Labels panel)</source>
+        <translation>Acrescentar a classificação (seus voxels acima de 0,5) ao mapa de rótulos como um novo rótulo, com o nome e a cor dos voxels mantidos (painel Rótulos)</translation>
+    </message>
+    <message>
+        <source>The label map has no free label value left.</source>
+        <translation>O mapa de rótulos não tem mais valor de rótulo livre.</translation>
+    </message>
+    <message>
+        <source>Painted %1</source>
+        <translation>Pintado %1</translation>
+    </message>
+    <message>
+        <source>painted classification</source>
+        <translation>classificação pintada</translation>
+    </message>
+    <message>
+        <source>Saved %1 voxels as label %2 of the label map (Labels panel).</source>
+        <translation>%1 voxels salvos como rótulo %2 do mapa de rótulos (painel Rótulos).</translation>
     </message>
 </context>
 <context>

@@ -5,8 +5,8 @@
 #include "render/LevelOfDetail.h"
 #include "render/OffscreenRenderer.h"
 
-#include "tfd/LabelMapIO.h"
 #include "tfd/CpuRenderer.h"
+#include "tfd/LabelMapIO.h"
 #include "tfd/MemoryAccount.h"
 #include "tfd/PreIntegration.h"
 #include "tfd/Presets.h"
@@ -89,7 +89,8 @@ std::optional<BenchOptions> parseOptions(const QStringList& arguments, int& stat
                                              QStringLiteral("S"));
     const QCommandLineOption shadowsOption(QStringLiteral("shadows"), text("Shadows from the key light at strength S, 0 to 1 (with --shading)."),
                                            QStringLiteral("S"));
-    const QCommandLineOption labelsOption(QStringLiteral("labels"), text("A label map beside the volume, for a label-map --tf."), QStringLiteral("file"));
+    const QCommandLineOption labelsOption(QStringLiteral("labels"), text("A label map beside the volume, for a label-map --tf."),
+                                          QStringLiteral("file"));
     parser.addOptions({volumeOption,      tfOption,    sizeOption,         stepOption,   shadingOption,   backendOption, framesOption,
                        azimuthOption,     preOption,   interactiveOption,  noSkipOption, jsonOption,      blendOption,   cropOption,
                        cropOutsideOption, planeOption, planesRemoveOption, lightsOption, occlusionOption, shadowsOption, labelsOption});

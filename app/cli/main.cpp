@@ -255,18 +255,18 @@ struct BuiltinOptions {
     QCommandLineOption labels{QStringLiteral("labels"),
                               text("A label map beside the volume (a .seg.nrrd, or a NIfTI / NRRD of integer labels) for a label-map TF (render)."),
                               QStringLiteral("file")};
-    QCommandLineOption labelTf{QStringLiteral("label-tf"),
-                               text("The label-map TF for --labels: each label's colour, opacity and optional 1D TF (render; `label-tf` writes one)."),
-                               QStringLiteral("file")};
+    QCommandLineOption labelTf{
+        QStringLiteral("label-tf"),
+        text("The label-map TF for --labels: each label's colour, opacity and optional 1D TF (render; `label-tf` writes one)."),
+        QStringLiteral("file")};
     QCommandLineOption planesRemove{QStringLiteral("planes-remove"),
                                     text("any: a voxel goes when any --plane removes it (default); all: only when every one does (a wedge)."),
                                     QStringLiteral("any|all"), QStringLiteral("any")};
 
     void addTo(QCommandLineParser& parser) const {
-        parser.addOptions({json,   memory,  range,     format, output,  series,      raw,     all,          volume, map,       tf,
-                           size,   azimuth, elevation, step,   shading, noPre,       fullPre, reference,    legend, frames,    fps,
-                           motion, degrees, reduce,    blend,  crop,    cropOutside, plane,   planesRemove, lights, occlusion, shadows,
-                           labels, labelTf});
+        parser.addOptions({json,    memory,    range, format,      output, series,       raw,       all,       volume,  map,    tf,     size,
+                           azimuth, elevation, step,  shading,     noPre,  fullPre,      reference, legend,    frames,  fps,    motion, degrees,
+                           reduce,  blend,     crop,  cropOutside, plane,  planesRemove, lights,    occlusion, shadows, labels, labelTf});
     }
 };
 
@@ -302,9 +302,9 @@ int runRender(const QCommandLineParser& parser, const BuiltinOptions& o, const Q
         r.tfPath = parser.value(o.labelTf);
     }
     if (!r.labels.isEmpty() && r.tfPath.isEmpty()) {
-        err() << text("--labels needs --label-tf labels.json (`tfdesigner-cli label-tf %1 -o labels.json` writes one from its segments).")
-                     .arg(r.labels)
-              << Qt::endl;
+        err()
+            << text("--labels needs --label-tf labels.json (`tfdesigner-cli label-tf %1 -o labels.json` writes one from its segments).").arg(r.labels)
+            << Qt::endl;
         return 2;
     }
     r.output = parser.value(o.output);

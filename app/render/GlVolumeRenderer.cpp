@@ -208,9 +208,9 @@ bool GlVolumeRenderer::initialize(QString* error) {
 
 void GlVolumeRenderer::release() {
     if (!m_ready) return;
-    for (GLuint* t : {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex,
-                      &m_mapCube, &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex, &m_centroidTex, &m_labelTex,
-                      &m_labelNormalTex, &m_labelRowsTex}) {
+    for (GLuint* t :
+         {&m_volumeTex, &m_emptyDistanceTex, &m_blockRangeTex, &m_tfTex, &m_cumTex, &m_fullTex, &m_correctedTex, &m_coordTex, &m_mapTex, &m_mapCube,
+          &m_rgbaTex, &m_normalTex, &m_attrTex, &m_table2Tex, &m_illumTex, &m_centroidTex, &m_labelTex, &m_labelNormalTex, &m_labelRowsTex}) {
         if (*t) glDeleteTextures(1, t);
         *t = 0;
     }
@@ -788,8 +788,9 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
-    const char* samplers[] = {"volumeTex",        "tfTex",     "cumTex",  "coordTex",  "mapTex",        "mapCube",  "rgbaTex",    "fullTex",
-                              "emptyDistanceTex", "normalTex", "attrTex", "table2Tex", "blockRangeTex", "illumTex", "centroidTex", "labelTex", "labelNormalTex", "labelRowsTex"};
+    const char* samplers[] = {"volumeTex",     "tfTex",    "cumTex",           "coordTex",  "mapTex",         "mapCube",
+                              "rgbaTex",       "fullTex",  "emptyDistanceTex", "normalTex", "attrTex",        "table2Tex",
+                              "blockRangeTex", "illumTex", "centroidTex",      "labelTex",  "labelNormalTex", "labelRowsTex"};
     for (int i = 0; i < int(std::size(samplers)); ++i) program.setUniformValue(samplers[i], i);
     // Block ranges are normalised words, not texels: the table mapping without the texel encoding.
     program.setUniformValue("blockTableScale", m_mapping.scale / n);

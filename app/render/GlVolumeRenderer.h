@@ -203,9 +203,9 @@ private:
     GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_blockRangeTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     GLuint m_labelTex = 0, m_labelNormalTex = 0, m_labelRowsTex = 0;  // a label map's (row, membership), normals and tables
-    std::shared_ptr<const labels::LabelSurface> m_labelSource;         // what m_labelTex holds
-    std::vector<bool> m_labelRowDrawn;                                 // rows with some opacity
-    GLuint m_centroidTex = 0;  // running integral of u * tau (centroidTable): visibility's slab centres
+    std::shared_ptr<const labels::LabelSurface> m_labelSource;        // what m_labelTex holds
+    std::vector<bool> m_labelRowDrawn;                                // rows with some opacity
+    GLuint m_centroidTex = 0;                                         // running integral of u * tau (centroidTable): visibility's slab centres
     // What the value texture was made from, for the normals (computed on the first shaded frame)
     // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when
     // downsampled or converted), or the field itself when it went up in its own format.

@@ -20,7 +20,8 @@ QString text(const char* s) { return QString::fromUtf8(s); }
 
 int LabelTfCliCommand::run(const QStringList& arguments, CliContext& context) {
     QCommandLineParser parser;
-    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The label-map TF to write (.json)."), QStringLiteral("file"));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The label-map TF to write (.json)."),
+                                    QStringLiteral("file"));
     const QCommandLineOption hide(QStringLiteral("hide"), text("Label values to leave hidden, comma-separated."), QStringLiteral("V,V,..."));
     const QCommandLineOption opacity(QStringLiteral("opacity"), text("Every label's opacity, 0 to 1 (default 1)."), QStringLiteral("A"),
                                      QStringLiteral("1"));

@@ -45,8 +45,9 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     auto* files = new QHBoxLayout;
     m_open = new QPushButton(tr("Open label map..."), this);
     m_open->setObjectName(QStringLiteral("labelsOpen"));
-    m_open->setToolTip(tr("A 3D Slicer segmentation (.seg.nrrd), or a NIfTI, NRRD or MetaImage volume of integer labels on the image's grid "
-                          "(TotalSegmentator, nnU-Net), or a classification's probability (labelled above 0.5)."));
+    m_open->setToolTip(
+        tr("A 3D Slicer segmentation (.seg.nrrd), or a NIfTI, NRRD or MetaImage volume of integer labels on the image's grid "
+           "(TotalSegmentator, nnU-Net), or a classification's probability (labelled above 0.5)."));
     m_save = new QPushButton(tr("Save..."), this);
     m_save->setObjectName(QStringLiteral("labelsSave"));
     m_save->setToolTip(tr("Save the label map as a .seg.nrrd, with each label's name and colour (3D Slicer opens it as a segmentation)."));
@@ -80,8 +81,9 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     form->addRow(tr("Opacity:"), m_opacity);
     m_valueTf = new QComboBox(this);
     m_valueTf->setObjectName(QStringLiteral("labelsValueTf"));
-    m_valueTf->setToolTip(tr("Inside the label, colour and opacity from a 1D TF over the image's values (times the label's opacity), "
-                             "or the label's solid colour."));
+    m_valueTf->setToolTip(
+        tr("Inside the label, colour and opacity from a 1D TF over the image's values (times the label's opacity), "
+           "or the label's solid colour."));
     form->addRow(tr("Values inside:"), m_valueTf);
     layout->addLayout(form);
     auto* all = new QHBoxLayout;
@@ -114,7 +116,8 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
         // item it is changing.
         const int value = item->data(0, Qt::UserRole).toInt();
         const bool visible = item->checkState(0) == Qt::Checked;
-        QMetaObject::invokeMethod(this, [this, value, visible] { setVisible(value, visible); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, value, visible] { setLabelVisible(value, visible); }, Qt::QueuedConnection);
     });
     connect(m_list, &QTreeWidget::currentItemChanged, this, &LabelsPanel::updateEditor);
     connect(m_colour, &QPushButton::clicked, this, [this] {
@@ -206,7 +209,8 @@ void LabelsPanel::rebuildList() {
     // The same labels as listed: their rows are updated in place (an edit keeps the selection
     // and the scroll position); other labels: the list is made again.
     bool same = m_list->topLevelItemCount() == int(m_styles.size());
-    for (int i = 0; same && i < m_list->topLevelItemCount(); ++i) same = m_list->topLevelItem(i)->data(0, Qt::UserRole).toInt() == m_styles[std::size_t(i)].value;
+    for (int i = 0; same && i < m_list->topLevelItemCount(); ++i)
+        same = m_list->topLevelItem(i)->data(0, Qt::UserRole).toInt() == m_styles[std::size_t(i)].value;
     if (!same) m_list->clear();
     QTreeWidgetItem* current = nullptr;
     for (std::size_t row = 0; row < m_styles.size(); ++row) {
@@ -257,7 +261,8 @@ void LabelsPanel::updateEditor() {
             index = -1;
             const auto volume = m_context.document().volume();
             for (int i = 1; i < m_valueTf->count() && volume; ++i)
-                if (const TfPreset* p = TfPreset::byId(m_valueTf->itemData(i).toString()); p && p->apply(volume->field(0)).equals(*style->tf)) index = i;
+                if (const TfPreset* p = TfPreset::byId(m_valueTf->itemData(i).toString()); p && p->apply(volume->field(0)).equals(*style->tf))
+                    index = i;
         }
         m_valueTf->setCurrentIndex(index);
     }
@@ -271,7 +276,7 @@ void LabelsPanel::apply(std::vector<LabelStyle> styles, const QString& text) {
     doc.editTransferFunction(std::make_unique<LabelMapTransferFunction>(std::move(styles), tf ? tf->field() : 0), text);
 }
 
-void LabelsPanel::setVisible(int value, bool visible) {
+void LabelsPanel::setLabelVisible(int value, bool visible) {
     auto styles = m_styles;
     for (auto& s : styles)
         if (s.value == value) s.visible = visible;

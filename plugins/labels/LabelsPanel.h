@@ -37,7 +37,7 @@ public:
     // The styles shown (the document's label-map TF's, or the label map's segments).
     const std::vector<LabelStyle>& styles() const { return m_styles; }
     // Edits through the panel's own path (one undo step each).
-    void setVisible(int value, bool visible);
+    void setLabelVisible(int value, bool visible);
     void setColour(int value, const QColor& colour);
     void setOpacity(int value, double opacity);
     // A preset id (TfPreset::all()) or empty for the solid colour.
@@ -63,7 +63,7 @@ private:
 
     PluginContext& m_context;
     std::vector<LabelStyle> m_styles;
-    std::map<int, std::size_t> m_counts;  // voxels per label value
+    std::map<int, std::size_t> m_counts;            // voxels per label value
     std::shared_ptr<const LabelOverlay> m_overlay;  // what the panel last drew on the slices
     bool m_busy = false;
     bool m_updating = false;

@@ -137,8 +137,9 @@ PaintPanel::PaintPanel(PluginContext& context, QWidget* parent) : QWidget(parent
     layout->addLayout(buttons);
     m_saveLabel = new QPushButton(tr("Save as label"), this);
     m_saveLabel->setObjectName(QStringLiteral("paintSaveLabel"));
-    m_saveLabel->setToolTip(tr("Add the classification (its voxels above 0.5) to the label map as a new label, named and coloured as the "
-                               "kept voxels (Labels panel)"));
+    m_saveLabel->setToolTip(
+        tr("Add the classification (its voxels above 0.5) to the label map as a new label, named and coloured as the "
+           "kept voxels (Labels panel)"));
     layout->addWidget(m_saveLabel);
     connect(m_saveLabel, &QPushButton::clicked, this, &PaintPanel::saveAsLabel);
     connect(m_train, &QPushButton::clicked, this, &PaintPanel::train);

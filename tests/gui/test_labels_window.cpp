@@ -38,7 +38,10 @@ bool writePhantomLabels(const QString& path) {
             for (int x = 0; x < kSize; ++x) {
                 auto n = [](int i) { return (2.0 * i + 1.0) / kSize - 1.0; };
                 const double m = SamplePhantom::materialAt(n(x), n(y), n(z));
-                values[volume->index(x, y, z)] = m == SamplePhantom::kShell ? 1 : m == SamplePhantom::kSpine ? 2 : m == SamplePhantom::kVessel ? 3 : 0;
+                values[volume->index(x, y, z)] = m == SamplePhantom::kShell    ? 1
+                                                 : m == SamplePhantom::kSpine  ? 2
+                                                 : m == SamplePhantom::kVessel ? 3
+                                                                               : 0;
             }
     const auto field = labels::makeLabelField(volume->dimensions(), values,
                                               {{1, QStringLiteral("shell"), QColor(230, 210, 170)},
@@ -72,10 +75,7 @@ private slots:
         {
             MainWindow w;
             QVERIFY(test::showAndOpen(w, QSize(1500, 950), QStringLiteral("sample:%1").arg(kSize)));
-            auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.labels"));
-            QVERIFY2(dock, "the Labels plugin's dock is missing");
-            dock->show();
-            dock->raise();
+            QVERIFY2(test::raisePluginDock(w, QStringLiteral("org.tfdesigner.labels")), "the Labels plugin's dock is missing");
             auto* panel = w.findChild<QWidget*>(QStringLiteral("labelsPanel"));
             auto* list = w.findChild<QTreeWidget*>(QStringLiteral("labelsList"));
             auto* status = w.findChild<QLabel*>(QStringLiteral("labelsStatus"));
@@ -122,12 +122,7 @@ private slots:
             // The labels on the slices, for the screenshot.
             QTest::mouseClick(onSlices, Qt::LeftButton);
             QVERIFY(w.interaction().labelOverlay());
-            for (QWidget* p = w.slices(); p; p = p->parentWidget())
-                if (auto* d = qobject_cast<QDockWidget*>(p)) {
-                    d->show();
-                    d->raise();
-                    break;
-                }
+            QVERIFY(test::raiseDock(w.slices()));
             QTRY_VERIFY_WITH_TIMEOUT(w.view()->drawError().isEmpty(), 30000);
             QTest::qWait(300);
             w.grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/labels-window.png"));
@@ -140,21 +135,14 @@ private slots:
             QVERIFY(w.saveSession(first));
         }
         MainWindow w;
-        w.resize(1500, 950);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QSignalSpy opened(&w, &MainWindow::volumeOpened);
-        w.openSession(first);
-        QVERIFY(opened.wait(30000));
+        QVERIFY(test::showAndOpenSession(w, QSize(1500, 950), first));
         QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("label-map"));
         auto* list = w.findChild<QTreeWidget*>(QStringLiteral("labelsList"));
         QTRY_COMPARE(list->topLevelItemCount(), 3);
         QCOMPARE(list->topLevelItem(0)->checkState(0), Qt::Unchecked);  // the shell, hidden before saving
         QTRY_VERIFY_WITH_TIMEOUT(w.view()->drawError().isEmpty(), 60000);
         QVERIFY(w.saveSession(second));
-        QFile a(first), b(second);
-        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
-        QVERIFY2(a.readAll() == b.readAll(), "the session with a label map changed on its way through the window");
+        QVERIFY2(test::sameBytes(first, second), "the session with a label map changed on its way through the window");
     }
 };
 

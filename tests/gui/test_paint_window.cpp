@@ -55,10 +55,7 @@ private slots:
         {
             MainWindow w;
             QVERIFY(test::showAndOpen(w, QSize(1500, 950), QStringLiteral("sample:%1").arg(kSize)));
-            auto* dock = w.findChild<QDockWidget*>(QStringLiteral("dock_org.tfdesigner.paint"));
-            QVERIFY2(dock, "the Paint plugin's dock is missing");
-            dock->show();
-            dock->raise();
+            QVERIFY2(test::raisePluginDock(w, QStringLiteral("org.tfdesigner.paint")), "the Paint plugin's dock is missing");
             auto* keep = w.findChild<QToolButton*>(QStringLiteral("paintKeep"));
             auto* hide = w.findChild<QToolButton*>(QStringLiteral("paintHide"));
             auto* counts = w.findChild<QLabel*>(QStringLiteral("paintCounts"));
@@ -103,12 +100,7 @@ private slots:
             qInfo("%s | %s", qPrintable(counts->text()), qPrintable(status->text()));
             QTRY_VERIFY_WITH_TIMEOUT(w.view()->drawError().isEmpty(), 30000);
             // The slices beside the render, for the screenshot: the strokes on the axial slice.
-            for (QWidget* p = w.slices(); p; p = p->parentWidget())
-                if (auto* d = qobject_cast<QDockWidget*>(p)) {
-                    d->show();
-                    d->raise();
-                    break;
-                }
+            QVERIFY(test::raiseDock(w.slices()));
             QTest::qWait(200);
             w.grab().save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/paint-window.png"));
 
@@ -142,12 +134,7 @@ private slots:
             QVERIFY(w.saveSession(first));
         }
         MainWindow w;
-        w.resize(1500, 950);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QSignalSpy opened(&w, &MainWindow::volumeOpened);
-        w.openSession(first);
-        QVERIFY(opened.wait(30000));
+        QVERIFY(test::showAndOpenSession(w, QSize(1500, 950), first));
         auto* counts = w.findChild<QLabel*>(QStringLiteral("paintCounts"));
         QTRY_VERIFY(!counts->text().startsWith(QStringLiteral("0 keep")));
         QCOMPARE(w.document().transferFunction().kind(), QStringLiteral("paint-classifier"));
@@ -156,9 +143,7 @@ private slots:
         QVERIFY(w.findChild<QPushButton*>(QStringLiteral("paintMakeTf"))->isEnabled());
         QVERIFY(w.document().derived().find<DerivedField>(labels::kLabelMapKey));  // the painted label came back too
         QVERIFY(w.saveSession(second));
-        QFile a(first), b(second);
-        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
-        QVERIFY2(a.readAll() == b.readAll(), "the session with strokes and a model changed on its way through the window");
+        QVERIFY2(test::sameBytes(first, second), "the session with strokes and a model changed on its way through the window");
     }
 
     void paintingTheBrainOnCh2() {

@@ -77,7 +77,8 @@ Silhouette measureSilhouette(const QImage& image, const Volume& volume, const Vi
     for (int y = 1; y + 1 < image.height(); ++y)
         for (int x = 1; x + 1 < image.width(); ++x) {
             if (!inside(image.pixel(x, y))) continue;
-            if (inside(image.pixel(x - 1, y)) && inside(image.pixel(x + 1, y)) && inside(image.pixel(x, y - 1)) && inside(image.pixel(x, y + 1))) continue;
+            if (inside(image.pixel(x - 1, y)) && inside(image.pixel(x + 1, y)) && inside(image.pixel(x, y - 1)) && inside(image.pixel(x, y + 1)))
+                continue;
             // The boundary between this pixel's centre and the outside one: half a pixel out.
             const double dist = std::hypot(x + 0.5 - c.x(), y + 0.5 - c.y()) + 0.5;
             const double dev = dist - out.analyticRadius;

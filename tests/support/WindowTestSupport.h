@@ -3,6 +3,8 @@
 #include "MainWindow.h"
 
 #include <QApplication>
+#include <QDockWidget>
+#include <QFile>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -21,6 +23,36 @@ inline bool showAndOpen(app::MainWindow& window, QSize size, const QString& sour
     window.resize(size);
     window.show();
     return QTest::qWaitForWindowExposed(&window) && openAndWait(window, source);
+}
+
+// The window shown and exposed, with the session at `path` open.
+inline bool showAndOpenSession(app::MainWindow& window, QSize size, const QString& path) {
+    window.resize(size);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return false;
+    QSignalSpy opened(&window, &app::MainWindow::volumeOpened);
+    window.openSession(path);
+    return opened.wait(30000);
+}
+
+// Shows and raises the dock a widget lives in (a plugin's panel: "dock_" + its id; the slices).
+inline bool raiseDock(QWidget* inside) {
+    for (QWidget* p = inside; p; p = p->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(p)) {
+            dock->show();
+            dock->raise();
+            return true;
+        }
+    return false;
+}
+inline bool raisePluginDock(app::MainWindow& window, const QString& pluginId) {
+    return raiseDock(window.findChild<QDockWidget*>(QStringLiteral("dock_") + pluginId));
+}
+
+// Whether two files hold the same bytes (a session saved twice).
+inline bool sameBytes(const QString& a, const QString& b) {
+    QFile fa(a), fb(b);
+    return fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly) && fa.readAll() == fb.readAll();
 }
 
 // Hovers the pointer over `widget` at `pos` by sending it the move event itself. QTest::mouseMove

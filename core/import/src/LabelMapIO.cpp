@@ -194,7 +194,8 @@ std::shared_ptr<DerivedField> LabelMapIO::read(const QString& path, const Volume
     if (fractional) {
         segments.push_back({1, QFileInfo(path).completeBaseName(), defaultColour(0)});
     } else if (!header.empty()) {
-        for (std::size_t i = 0; i < header.size(); ++i) segments.push_back({layered ? int(i) + 1 : header[i].fileValue, header[i].segment.name, header[i].segment.colour});
+        for (std::size_t i = 0; i < header.size(); ++i)
+            segments.push_back({layered ? int(i) + 1 : header[i].fileValue, header[i].segment.name, header[i].segment.colour});
     } else {
         std::vector<bool> present(65536, false);
         for (std::uint16_t v : values) present[v] = true;

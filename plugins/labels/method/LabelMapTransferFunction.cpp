@@ -8,9 +8,10 @@
 namespace tfd::labels {
 
 void registerLabelMapKind() {
-    TransferFunction::registerKind(LabelMapTransferFunction::kindName(), [](const QJsonObject& json, QString* error) -> std::unique_ptr<TransferFunction> {
-        return LabelMapTransferFunction::fromJsonLabels(json, error);
-    });
+    TransferFunction::registerKind(LabelMapTransferFunction::kindName(),
+                                   [](const QJsonObject& json, QString* error) -> std::unique_ptr<TransferFunction> {
+                                       return LabelMapTransferFunction::fromJsonLabels(json, error);
+                                   });
 }
 
 bool LabelStyle::operator==(const LabelStyle& o) const {
@@ -18,7 +19,8 @@ bool LabelStyle::operator==(const LabelStyle& o) const {
     return value == o.value && name == o.name && colour == o.colour && opacity == o.opacity && visible == o.visible && sameTf;
 }
 
-LabelMapTransferFunction::LabelMapTransferFunction(std::vector<LabelStyle> styles, int field) : m_styles(std::move(styles)), m_field(std::max(field, 0)) {}
+LabelMapTransferFunction::LabelMapTransferFunction(std::vector<LabelStyle> styles, int field)
+    : m_styles(std::move(styles)), m_field(std::max(field, 0)) {}
 
 LabelMapTransferFunction LabelMapTransferFunction::forSegments(const std::vector<Segment>& segments) {
     std::vector<LabelStyle> styles;

@@ -88,7 +88,8 @@ private slots:
             }
             blocky = std::max(blocky, std::abs(faces - scene.radius));
         }
-        qInfo("sphere of radius %.1f voxels: the smooth surface strays by at most %.3f voxel, the voxels' faces by %.3f", scene.radius, smooth, blocky);
+        qInfo("sphere of radius %.1f voxels: the smooth surface strays by at most %.3f voxel, the voxels' faces by %.3f", scene.radius, smooth,
+              blocky);
         QVERIFY2(smooth < 0.3, qPrintable(QString::number(smooth)));
         QVERIFY(smooth < blocky / 2);
         // Every voxel the blur reaches outside the sphere takes the sphere's row; far voxels none.
@@ -145,7 +146,8 @@ private slots:
         std::vector<std::uint16_t> values(scene.labels->words(), scene.labels->words() + scene.labels->voxelCount());
         for (std::size_t i = 0; i < values.size(); i += 7)
             if (!values[i]) values[i] = 5;
-        const std::vector<Segment> segments{{1, QStringLiteral("left kidney"), QColor(185, 102, 83)}, {5, QStringLiteral("speckle"), QColor(0, 145, 30)}};
+        const std::vector<Segment> segments{{1, QStringLiteral("left kidney"), QColor(185, 102, 83)},
+                                            {5, QStringLiteral("speckle"), QColor(0, 145, 30)}};
         const auto field = makeLabelField(scene.volume->dimensions(), values, segments, QStringLiteral("test"));
         QString error;
         const QString file = path("round.seg.nrrd");
@@ -258,7 +260,8 @@ private slots:
         for (int z = 0; z < 24; ++z)
             for (int y = 0; y < 24; ++y) values[scene.volume->index(1, y, z)] = 2;
         const auto field = makeLabelField(scene.volume->dimensions(), values,
-                                          {{1, QStringLiteral("ball"), QColor(255, 0, 0)}, {2, QStringLiteral("wall"), QColor(0, 0, 255)}}, QStringLiteral("t"));
+                                          {{1, QStringLiteral("ball"), QColor(255, 0, 0)}, {2, QStringLiteral("wall"), QColor(0, 0, 255)}},
+                                          QStringLiteral("t"));
         LabelMapTransferFunction tf = LabelMapTransferFunction::forSegments(segmentsOf(*field));
         TransferFunction1D ramp({0.0, 2300.0});
         ramp.setPoints({{0.0, Rgba{0.f, 1.f, 0.f, 0.f}}, {2300.0, Rgba{0.f, 1.f, 0.f, 1.f}}});
@@ -322,8 +325,10 @@ private slots:
         visitTyped(volume->primary(), [&](const auto* v) {
             for (std::size_t i = 0; i < values.size(); ++i) {
                 const double hu = double(v[i]);
-                if (hu > 300) values[i] = 1, ++bone;
-                else if (hu > 20 && hu < 200) values[i] = 2, ++soft;
+                if (hu > 300)
+                    values[i] = 1, ++bone;
+                else if (hu > 20 && hu < 200)
+                    values[i] = 2, ++soft;
             }
         });
         QVERIFY(bone > 10000 && soft > 10000);
@@ -354,8 +359,10 @@ private slots:
         for (int y = 0; y < image.height(); ++y)
             for (int x = 0; x < image.width(); ++x) {
                 const QColor p = image.pixelColor(x, y);
-                if (p.green() > 60 && p.green() > p.red() * 1.4 && p.green() > p.blue() * 1.4) ++green;
-                else if (p.red() > 40 && p.red() >= p.blue()) ++pale;
+                if (p.green() > 60 && p.green() > p.red() * 1.4 && p.green() > p.blue() * 1.4)
+                    ++green;
+                else if (p.red() > 40 && p.red() >= p.blue())
+                    ++pale;
             }
         qInfo("Philips CT with labels: %d insert pixels, %d bone pixels", green, pale);
         QVERIFY(green > 500);

@@ -35,9 +35,9 @@ private slots:
                     const double m = SamplePhantom::materialAt(n(x), n(y), n(z));
                     values[volume->index(x, y, z)] = m == SamplePhantom::kShell ? 1 : m == SamplePhantom::kSpine ? 2 : 0;
                 }
-        const auto field = labels::makeLabelField(volume->dimensions(), values,
-                                                  {{1, QStringLiteral("shell"), QColor(255, 40, 40)}, {2, QStringLiteral("spine"), QColor(40, 80, 255)}},
-                                                  QStringLiteral("phantom"));
+        const auto field = labels::makeLabelField(
+            volume->dimensions(), values, {{1, QStringLiteral("shell"), QColor(255, 40, 40)}, {2, QStringLiteral("spine"), QColor(40, 80, 255)}},
+            QStringLiteral("phantom"));
         QString error;
         QVERIFY2(labels::LabelMapIO::write(*field, *volume, path("phantom.seg.nrrd"), &error), qPrintable(error));
 
@@ -55,8 +55,9 @@ private slots:
         QCOMPARE(list[1].toObject().value("colour").toString(), QStringLiteral("#2850ff"));
 
         const QString sample = QStringLiteral("sample:%1").arg(size);
-        run = cli({QStringLiteral("render"), sample, QStringLiteral("--labels"), path("phantom.seg.nrrd"), QStringLiteral("--label-tf"), path("labels.json"),
-                   QStringLiteral("--shading"), QStringLiteral("--size"), QStringLiteral("200x200"), QStringLiteral("-o"), path("spine.png")});
+        run = cli({QStringLiteral("render"), sample, QStringLiteral("--labels"), path("phantom.seg.nrrd"), QStringLiteral("--label-tf"),
+                   path("labels.json"), QStringLiteral("--shading"), QStringLiteral("--size"), QStringLiteral("200x200"), QStringLiteral("-o"),
+                   path("spine.png")});
         QVERIFY2(run.code == 0, run.err.constData());
         const QImage image(path("spine.png"));
         QVERIFY(!image.isNull());
@@ -86,8 +87,8 @@ private slots:
         QVERIFY(tf.open(QIODevice::WriteOnly));
         tf.write(R"({"kind": "label-map", "labels": []})");
         tf.close();
-        run = cli({QStringLiteral("render"), QStringLiteral("sample:32"), QStringLiteral("--labels"), path("junk.seg.nrrd"), QStringLiteral("--label-tf"),
-                   path("empty.json"), QStringLiteral("-o"), path("x.png")});
+        run = cli({QStringLiteral("render"), QStringLiteral("sample:32"), QStringLiteral("--labels"), path("junk.seg.nrrd"),
+                   QStringLiteral("--label-tf"), path("empty.json"), QStringLiteral("-o"), path("x.png")});
         QCOMPARE(run.code, 1);
         QVERIFY2(run.err.contains("junk.seg.nrrd"), run.err.constData());
         run = cli({QStringLiteral("label-tf"), path("junk.seg.nrrd"), QStringLiteral("-o"), path("l.json")});

@@ -67,8 +67,8 @@ TFCORE_EXPORT std::vector<std::pair<int, std::size_t>> voxelCounts(const Derived
 class TFCORE_EXPORT LabelSurface final : public DerivedItem {
 public:
     /// `rowOfValue[v]`: the row of label value v (0: hidden), 65536 entries. Cancellable.
-    static std::shared_ptr<LabelSurface> build(const DerivedField& labels, const Volume::Vector3& spacing, const std::vector<std::uint8_t>& rowOfValue,
-                                               const JobControl* control = nullptr);
+    static std::shared_ptr<LabelSurface> build(const DerivedField& labels, const Volume::Vector3& spacing,
+                                               const std::vector<std::uint8_t>& rowOfValue, const JobControl* control = nullptr);
 
     const Volume::Dimensions& dimensions() const { return m_dims; }
     std::size_t voxelCount() const { return m_rowAndMembership.size(); }

@@ -26,7 +26,8 @@ std::shared_ptr<DerivedField> makeLabelField(const Volume::Dimensions& dims, con
                                                    QCryptographicHash::Sha1)
                               .toHex()
                               .left(16);
-    field->meta = QJsonObject{{QStringLiteral("segments"), list}, {QStringLiteral("source"), source}, {QStringLiteral("id"), QString::fromLatin1(id)}};
+    field->meta = QJsonObject{
+        {QStringLiteral("segments"), list}, {QStringLiteral("source"), source}, {QStringLiteral("id"), QString::fromLatin1(id)}};
     field->description = QStringLiteral("label map");
     field->persistent = true;
     return field;
@@ -95,8 +96,8 @@ void blurAxis(std::vector<std::uint16_t>& data, const Volume::Dimensions& d, int
 
 }  // namespace
 
-std::shared_ptr<LabelSurface> LabelSurface::build(const DerivedField& labels, const Volume::Vector3& spacing, const std::vector<std::uint8_t>& rowOfValue,
-                                                  const JobControl* control) {
+std::shared_ptr<LabelSurface> LabelSurface::build(const DerivedField& labels, const Volume::Vector3& spacing,
+                                                  const std::vector<std::uint8_t>& rowOfValue, const JobControl* control) {
     auto surface = std::make_shared<LabelSurface>();
     const Volume::Dimensions d = labels.dimensions();
     surface->m_dims = d;
