@@ -11,7 +11,7 @@ build=${1:-build/release}
 source "$(cd "$(dirname "$0")" && pwd)/lib.sh"
 bench_scans
 /usr/bin/python3 - "$work" <<'PY'
-import json, sys
+import json, sys, zlib
 import numpy as np
 work = sys.argv[1]
 types = {"MET_SHORT": np.int16, "MET_USHORT": np.uint16, "MET_UCHAR": np.uint8, "MET_FLOAT": np.float32, "MET_CHAR": np.int8}
@@ -27,13 +27,15 @@ def read_mha(path):
         if line.startswith("ElementDataFile"):
             break
     keys = {l.split("=")[0].strip(): l.split("=", 1)[1].strip() for l in head}
-    assert keys.get("CompressedData", "False") == "False", "compressed MetaImage"
-    data = np.frombuffer(raw[pos:], dtype=types[keys["ElementType"]])
+    body = raw[pos:]
+    if keys.get("CompressedData", "False") == "True":
+        body = zlib.decompress(body)
+    data = np.frombuffer(body, dtype=types[keys["ElementType"]])
     return head, keys, data
 
 def write_labels(path, head, labels):
     out = [l if not l.startswith("ElementType") else "ElementType = MET_UCHAR" for l in head]
-    out = [l for l in out if not l.startswith("ElementNumberOfChannels")]
+    out = [l for l in out if not l.startswith(("ElementNumberOfChannels", "CompressedData"))]
     open(path, "wb").write(("\n".join(out) + "\n").encode() + labels.astype(np.uint8).tobytes())
 
 def scene(name, cuts, colours):

@@ -159,7 +159,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
                                QByteArray::number(preIntegration) + "\n#define SHADING " + QByteArray(shading ? "1" : "0") + "\n#define SKIPPING " +
                                QByteArray(skipping ? "1" : "0") + "\n#define GRADIENT_TEXTURE " + QByteArray(normals ? "1" : "0") +
-                               "\n#define CORRECTED_TABLE " + QByteArray(slicer || classification != 0 ? "0" : "1") + "\n#define PAIRED " +
+                               "\n#define CORRECTED_TABLE " +
+                               QByteArray(slicer || (classification != kTable1D && classification != kLabelMap) ? "0" : "1") + "\n#define PAIRED " +
                                QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
                                "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") +
                                "\n#define BLEND " + QByteArray::number(blend) + "\n#define ILLUMINATION " + QByteArray(illumination ? "1" : "0") +
@@ -559,6 +560,9 @@ void GlVolumeRenderer::uploadLabelMap(const Volume& volume, const LabelMap& l) {
         m_labelSource = l.surface;
     }
     uploadTable(m_labelRowsTex, l.rows, l.entries, labels::kMaxRows);
+    m_labelRows = l.rows;
+    m_labelEntries = l.entries;
+    m_labelRowsLength = -1.f;
     // The value mapping and table size the shaders' tableCoordAt reads, for a row's length.
     m_table.assign(std::size_t(l.entries), Rgba{});
     m_mapping = TableMapping::of(l.axis.range, l.entries, m_dataRange);
@@ -620,6 +624,16 @@ void GlVolumeRenderer::ensureCorrectedTable(float lengthVoxels) {
     for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_LINEAR);
     for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T}) glTexParameteri(GL_TEXTURE_2D, p, GL_CLAMP_TO_EDGE);
     m_correctedLength = lengthVoxels;
+}
+
+void GlVolumeRenderer::ensureCorrectedLabelRows(float lengthVoxels) {
+    if (m_labelRowsCorrectedTex && std::abs(m_labelRowsLength - lengthVoxels) < 1e-6f) return;
+    // As the 1D table's: each row's opacity corrected for the sample distance once per entry (the
+    // surface's fade multiplies it afterwards, CpuRenderer.cpp: renderLabelMap).
+    std::vector<Rgba> corrected = m_labelRows;
+    for (auto& c : corrected) c.a = c.a > 0.f ? 1.f - std::pow(1.f - std::min(c.a, 0.9999f), lengthVoxels) : 0.f;
+    uploadTable(m_labelRowsCorrectedTex, corrected, m_labelEntries, labels::kMaxRows);
+    m_labelRowsLength = lengthVoxels;
 }
 
 bool GlVolumeRenderer::useFloatTexels(std::size_t voxels) { return qgetenv("TFD_GL_TEXELS") == "float" && voxels <= kHardwareNormalsLimit; }
@@ -740,7 +754,7 @@ float GlVolumeRenderer::projectionStart(BlendMode mode) const {
     return first >= n ? 2.f : (float(first) + 0.5f) / float(n);
 }
 
-void GlVolumeRenderer::bindTextures(GLuint table) {
+void GlVolumeRenderer::bindTextures(GLuint table, GLuint labelRows) {
     const std::array<std::pair<GLenum, GLuint>, 18> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},
                                                            {GL_TEXTURE_2D, m_cumTex},
@@ -758,7 +772,7 @@ void GlVolumeRenderer::bindTextures(GLuint table) {
                                                            {GL_TEXTURE_2D, m_centroidTex},
                                                            {GL_TEXTURE_3D, m_labelTex},
                                                            {GL_TEXTURE_3D, m_labelNormalTex},
-                                                           {GL_TEXTURE_2D, m_labelRowsTex}}};
+                                                           {GL_TEXTURE_2D, labelRows}}};
     for (std::size_t i = 0; i < units.size(); ++i) {
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
         glBindTexture(units[i].first, units[i].second);
@@ -788,6 +802,7 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Scale", m_table2Scale);
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
+    program.setUniformValue("labelDims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
     const char* samplers[] = {"volumeTex",     "tfTex",    "cumTex",           "coordTex",  "mapTex",         "mapCube",
                               "rgbaTex",       "fullTex",  "emptyDistanceTex", "normalTex", "attrTex",        "table2Tex",
                               "blockRangeTex", "illumTex", "centroidTex",      "labelTex",  "labelNormalTex", "labelRowsTex"};
@@ -977,7 +992,8 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     // A projection reads the plain table (one value, not a path: no step correction), without
     // skipping, pre-integration or shading. Visibility is measured for compositing.
     const int blend = m_classification == kTable1D && !tally ? int(s.blend) : 0;
-    const bool skipping = !blend && s.emptySpaceSkipping && (m_classification == kTable1D || (m_classification == kTable2D && m_attrBlocks)) &&
+    const bool skipping = !blend && s.emptySpaceSkipping &&
+                          (m_classification == kTable1D || m_classification == kLabelMap || (m_classification == kTable2D && m_attrBlocks)) &&
                           m_blocks;
     const int pre = m_classification == kTable1D && !blend ? int(s.preIntegration) : 0;
     const bool shading = s.shading && !blend && !tally;
@@ -985,6 +1001,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     if (skipping) updateOccupancy();
     if (pre == 2) ensureFullTable(step);
     if (m_classification == kTable1D && !blend) ensureCorrectedTable(step);
+    if (m_classification == kLabelMap) ensureCorrectedLabelRows(step);
     const bool normals = shading && m_classification != kVoxelColours && ensureNormals();
     const bool illumination = shading && ensureIllumination(view, s);
     QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples && !tally, blend, illumination,
@@ -993,7 +1010,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     QOpenGLShaderProgram& program = *variant;
     program.bind();
     setCommonUniforms(program, s);
-    bindTextures(m_classification == kTable1D && !blend ? m_correctedTex : m_tfTex);
+    bindTextures(m_classification == kTable1D && !blend ? m_correctedTex : m_tfTex, m_labelRowsCorrectedTex);
     program.setUniformValue("invViewProj", inv);
     program.setUniformValue("stepMm", step * m_minSpacing);
     program.setUniformValue("alphaExponent", step);
@@ -1090,7 +1107,7 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     QOpenGLShaderProgram& program = *variant;
     program.bind();
     setCommonUniforms(program, s);
-    bindTextures(m_tfTex);
+    bindTextures(m_tfTex, m_labelRowsTex);
     program.setUniformValue("viewProj", viewProj);
     program.setUniformValue("eye", eye);
     program.setUniformValue("forward", forward);

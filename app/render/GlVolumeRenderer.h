@@ -159,7 +159,9 @@ private:
     // surface's fade, and any of a row with opacity.
     std::vector<std::uint8_t> labelOccupancy() const;
     void setCommonUniforms(QOpenGLShaderProgram& program, const RenderSettings& settings);
-    void bindTextures(GLuint table);
+    // `table` at the 1D table's unit, `labelRows` at the label rows' (the ray caster's corrected ones).
+    void bindTextures(GLuint table, GLuint labelRows);
+    void ensureCorrectedLabelRows(float lengthVoxels);
     void ensureFullTable(float lengthVoxels);
     void ensureCorrectedTable(float lengthVoxels);
     bool normalsWanted() const;
@@ -203,9 +205,13 @@ private:
     GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_blockRangeTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     GLuint m_labelTex = 0, m_labelNormalTex = 0, m_labelRowsTex = 0;  // a label map's (row, membership), normals and tables
-    std::shared_ptr<const labels::LabelSurface> m_labelSource;        // what m_labelTex holds
-    std::vector<bool> m_labelRowDrawn;                                // rows with some opacity
-    GLuint m_centroidTex = 0;                                         // running integral of u * tau (centroidTable): visibility's slab centres
+    GLuint m_labelRowsCorrectedTex = 0;                               // the tables' opacity corrected for the ray caster's step
+    std::vector<Rgba> m_labelRows;
+    int m_labelEntries = 0;
+    float m_labelRowsLength = -1.f;
+    std::shared_ptr<const labels::LabelSurface> m_labelSource;  // what m_labelTex holds
+    std::vector<bool> m_labelRowDrawn;                          // rows with some opacity
+    GLuint m_centroidTex = 0;                                   // running integral of u * tau (centroidTable): visibility's slab centres
     // What the value texture was made from, for the normals (computed on the first shaded frame)
     // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when
     // downsampled or converted), or the field itself when it went up in its own format.

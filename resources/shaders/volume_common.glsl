@@ -40,6 +40,7 @@ uniform vec2 table2HalfTexel;
 uniform sampler3D labelTex;       // CLASSIFICATION 5: row (r, read unfiltered) and membership (g, trilinear) per voxel
 uniform sampler3D labelNormalTex; // CLASSIFICATION 5: the label surface's normals (rgb) and their trust (a)
 uniform sampler2D labelRowsTex;   // CLASSIFICATION 5: a table per row, entries x 256
+uniform vec3 labelDims;           // CLASSIFICATION 5: labelTex's size, voxels
 
 float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
 vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
@@ -68,13 +69,18 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
     return c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
 #elif CLASSIFICATION == 5
     // Label map (core/sdk LabelMap.h): the nearest voxel's row, its entry at the value, the opacity
-    // faded across the smooth surface by the trilinear membership (LabelSurface::kFadeLow/High).
-    ivec3 size = textureSize(labelTex, 0);
-    float row = texelFetch(labelTex, clamp(ivec3(tc * vec3(size)), ivec3(0), size - 1), 0).r * 255.0;
-    float fade = smoothstep(0.4, 0.6, textureLod(labelTex, tc, 0.0).g);
+    // corrected for the step and then faded across the smooth surface by the trilinear membership
+    // (LabelSurface::kFadeLow/High), so the ray caster reads the correction from its table.
+    float row = texelFetch(labelTex, ivec3(clamp(tc * labelDims, vec3(0.0), labelDims - 1.0)), 0).r * 255.0;
+    float fade = smoothstep(0.45, 0.55, textureLod(labelTex, tc, 0.0).g);
     vec4 c = textureLod(labelRowsTex, vec2(u, (row + 0.5) / 256.0), 0.0);
-    float a0 = row < 0.5 ? 0.0 : c.a * fade;
-    return a0 <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, a0, lengthVoxels);
+    fade = row < 0.5 ? 0.0 : fade;
+#if CORRECTED_TABLE
+    return vec4(c.rgb * c.a, c.a) * fade;  // the rows' opacity corrected for the step already
+#else
+    vec4 s = c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+    return s * fade;
+#endif
 #elif CLASSIFICATION == 4
     // 2D table, post-classified: both quantities at the segment's end, the table bilinearly.
 #if PAIRED

@@ -543,9 +543,10 @@ QImage renderLabelMap(const Volume& volume, const LabelMap& l, const ViewState& 
             const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
             const float f = tc - float(i0);
             const Rgba &c0 = l.at(row, i0), &c1 = l.at(row, i1);
-            const float a0 = (c0.a + (c1.a - c0.a) * f) * fade;
+            const float a0 = c0.a + (c1.a - c0.a) * f;
             if (a0 <= 0.f) return false;
-            alpha = 1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent);
+            // Corrected for the step, then faded (the surface's coverage), as the shaders do.
+            alpha = (1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent)) * fade;
             cr = c0.r + (c1.r - c0.r) * f;
             cg = c0.g + (c1.g - c0.g) * f;
             cb = c0.b + (c1.b - c0.b) * f;

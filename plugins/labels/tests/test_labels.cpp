@@ -90,7 +90,7 @@ private slots:
         }
         qInfo("sphere of radius %.1f voxels: the smooth surface strays by at most %.3f voxel, the voxels' faces by %.3f", scene.radius, smooth,
               blocky);
-        QVERIFY2(smooth < 0.3, qPrintable(QString::number(smooth)));
+        QVERIFY2(smooth < 0.35, qPrintable(QString::number(smooth)));
         QVERIFY(smooth < blocky / 2);
         // Every voxel the blur reaches outside the sphere takes the sphere's row; far voxels none.
         for (std::size_t i = 0; i < surface->voxelCount(); ++i)

@@ -82,7 +82,7 @@ public:
 
     /// How opacity fades across the surface: smoothstep(kFadeLow, kFadeHigh, membership / 255),
     /// as both renderers apply it.
-    static constexpr float kFadeLow = 0.4f, kFadeHigh = 0.6f;
+    static constexpr float kFadeLow = 0.45f, kFadeHigh = 0.55f;
 
 private:
     Volume::Dimensions m_dims{0, 0, 0};
