@@ -4191,16 +4191,8 @@ Clique para restaurar</translation>
         <translation>Abrir mapa de rótulos...</translation>
     </message>
     <message>
-        <source>A 3D Slicer segmentation (.seg.nrrd), or a NIfTI, NRRD or MetaImage volume of integer labels on the image&apos;s grid (TotalSegmentator, nnU-Net), or a classification&apos;s probability (labelled above 0.5).</source>
-        <translation>Uma segmentação do 3D Slicer (.seg.nrrd), ou um volume NIfTI, NRRD ou MetaImage de rótulos inteiros na grade da imagem (TotalSegmentator, nnU-Net), ou a probabilidade de uma classificação (rotulada acima de 0,5).</translation>
-    </message>
-    <message>
         <source>Save...</source>
         <translation>Salvar...</translation>
-    </message>
-    <message>
-        <source>Save the label map as a .seg.nrrd, with each label&apos;s name and colour (3D Slicer opens it as a segmentation).</source>
-        <translation>Salvar o mapa de rótulos como .seg.nrrd, com o nome e a cor de cada rótulo (o 3D Slicer o abre como segmentação).</translation>
     </message>
     <message>
         <source>No label map. Open one, or save a painted classification as a label in the Paint panel.</source>
@@ -4255,16 +4247,8 @@ Clique para restaurar</translation>
         <translation>Abrir mapa de rótulos</translation>
     </message>
     <message>
-        <source>Label maps (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd);;All files (*)</source>
-        <translation>Mapas de rótulos (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd);;Todos os arquivos (*)</translation>
-    </message>
-    <message>
         <source>Save Label Map</source>
         <translation>Salvar mapa de rótulos</translation>
-    </message>
-    <message>
-        <source>Segmentation (*.seg.nrrd)</source>
-        <translation>Segmentação (*.seg.nrrd)</translation>
     </message>
     <message>
         <source>Saved %1.</source>
@@ -4334,12 +4318,79 @@ Clique para restaurar</translation>
         <source>There is no label map to save.</source>
         <translation>Não há mapa de rótulos para salvar.</translation>
     </message>
+    <message>
+        <source>A 3D Slicer segmentation (.seg.nrrd), a DICOM Segmentation (binary or fractional), or a NIfTI, NRRD or MetaImage volume of integer labels (TotalSegmentator, nnU-Net), or a classification&apos;s probability (labelled above 0.5).</source>
+        <translation>Uma segmentação do 3D Slicer (.seg.nrrd), uma Segmentação DICOM (binária ou fracionária), ou um volume NIfTI, NRRD ou MetaImage de rótulos inteiros (TotalSegmentator, nnU-Net), ou a probabilidade de uma classificação (rotulada acima de 0,5).</translation>
+    </message>
+    <message>
+        <source>Save the label map as a .seg.nrrd (3D Slicer opens it as a segmentation) or a binary DICOM Segmentation (.dcm), with each label&apos;s name and colour.</source>
+        <translation>Salvar o mapa de rótulos como .seg.nrrd (o 3D Slicer o abre como segmentação) ou como Segmentação DICOM binária (.dcm), com o nome e a cor de cada rótulo.</translation>
+    </message>
+    <message>
+        <source>Label maps (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd *.dcm);;All files (*)</source>
+        <translation>Mapas de rótulos (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd *.dcm);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Segmentation (*.seg.nrrd);;DICOM Segmentation (*.dcm)</source>
+        <translation>Segmentação (*.seg.nrrd);;Segmentação DICOM (*.dcm)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::labels::LabelsPlugin</name>
     <message>
         <source>Labels</source>
         <translation>Rótulos</translation>
+    </message>
+</context>
+<context>
+    <name>tfd::labels::detail</name>
+    <message>
+        <source>The label map %1 %2</source>
+        <translation>O mapa de rótulos %1 %2</translation>
+    </message>
+    <message>
+        <source>is not a DICOM segmentation DCMTK reads (%1).</source>
+        <translation>não é uma segmentação DICOM que o DCMTK leia (%1).</translation>
+    </message>
+    <message>
+        <source>has no rows and columns.</source>
+        <translation>não tem linhas e colunas.</translation>
+    </message>
+    <message>
+        <source>has a frame (%1) without its plane position, orientation, pixel spacing or segment number.</source>
+        <translation>tem um quadro (%1) sem posição do plano, orientação, espaçamento dos pixels ou número de segmento.</translation>
+    </message>
+    <message>
+        <source>has no pixel data for frame %1.</source>
+        <translation>não tem dados de pixel para o quadro %1.</translation>
+    </message>
+    <message>
+        <source>has a frame (%1) shorter than its %2 x %3 pixels.</source>
+        <translation>tem um quadro (%1) menor que seus %2 x %3 pixels.</translation>
+    </message>
+    <message>
+        <source>does not overlap the image: none of its %1 segmented pixels lies in the image&apos;s grid.</source>
+        <translation>não se sobrepõe à imagem: nenhum dos seus %1 pixels segmentados está na grade da imagem.</translation>
+    </message>
+    <message>
+        <source>Segment %1</source>
+        <translation>Segmento %1</translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation>%1 não pôde ser gravado: %2</translation>
+    </message>
+    <message>
+        <source>the slices are larger than DICOM&apos;s 65535 pixels</source>
+        <translation>os cortes são maiores que os 65535 pixels do DICOM</translation>
+    </message>
+    <message>
+        <source>segment %1 could not be made</source>
+        <translation>o segmento %1 não pôde ser criado</translation>
+    </message>
+    <message>
+        <source>segment %1 could not be added</source>
+        <translation>o segmento %1 não pôde ser acrescentado</translation>
     </message>
 </context>
 <context>

@@ -252,9 +252,10 @@ struct BuiltinOptions {
                                text("Shadows from the key light at strength S, 0 to 1 (with --shading and --lights studio; render, movie, "
                                     "export-paraview)."),
                                QStringLiteral("S")};
-    QCommandLineOption labels{QStringLiteral("labels"),
-                              text("A label map beside the volume (a .seg.nrrd, or a NIfTI / NRRD of integer labels) for a label-map TF (render)."),
-                              QStringLiteral("file")};
+    QCommandLineOption labels{
+        QStringLiteral("labels"),
+        text("A label map beside the volume (a .seg.nrrd, a DICOM SEG, or a NIfTI / NRRD of integer labels) for a label-map TF (render)."),
+        QStringLiteral("file")};
     QCommandLineOption labelTf{
         QStringLiteral("label-tf"),
         text("The label-map TF for --labels: each label's colour, opacity and optional 1D TF (render; `label-tf` writes one)."),

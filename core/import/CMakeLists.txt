@@ -1,5 +1,5 @@
-# libtfimport: volumes from files and folders, and back. DCMTK (parser, functional groups, image
-# stage, JPEG, JPEG-LS and RLE decoders), Debian's nifti2 and zlib stay private to it.
+# libtfimport: volumes from files and folders, and back. DCMTK (parser, functional groups,
+# segmentations, image stage, JPEG, JPEG-LS and RLE decoders), Debian's nifti2 and zlib stay private to it.
 find_package(ZLIB REQUIRED)
 find_package(DCMTK REQUIRED CONFIG)
 find_library(TFD_NIFTI2_LIBRARY nifti2 REQUIRED)
@@ -11,6 +11,7 @@ tfd_core_library(tfimport
     src/DicomHeader.cpp src/DicomHeader.h
     src/DicomLoad.cpp
     src/DicomScan.cpp
+    src/DicomSegmentation.cpp src/DicomSegmentation.h
     src/LabelMapIO.cpp
     src/MemoryCheck.cpp src/MemoryCheck.h
     src/NiftiIO.cpp
@@ -22,6 +23,6 @@ tfd_core_library(tfimport
     src/VolumeWriters.cpp)
 target_include_directories(tfimport SYSTEM PRIVATE ${TFD_NIFTI_INCLUDE} ${TFD_NIFTI_INCLUDE}/nifti)
 target_link_libraries(tfimport PUBLIC tfcore PRIVATE Threads::Threads ZLIB::ZLIB
-  DCMTK::dcmdata DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd DCMTK::oflog
+  DCMTK::dcmdata DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmseg DCMTK::dcmimgle DCMTK::dcmimage DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::ofstd DCMTK::oflog
   ${TFD_NIFTI2_LIBRARY} ${TFD_ZNZ_LIBRARY})
 install(TARGETS tfimport LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_SKIP)

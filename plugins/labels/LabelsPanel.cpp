@@ -46,11 +46,13 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     m_open = new QPushButton(tr("Open label map..."), this);
     m_open->setObjectName(QStringLiteral("labelsOpen"));
     m_open->setToolTip(
-        tr("A 3D Slicer segmentation (.seg.nrrd), or a NIfTI, NRRD or MetaImage volume of integer labels on the image's grid "
-           "(TotalSegmentator, nnU-Net), or a classification's probability (labelled above 0.5)."));
+        tr("A 3D Slicer segmentation (.seg.nrrd), a DICOM Segmentation (binary or fractional), or a NIfTI, NRRD or MetaImage volume of "
+           "integer labels (TotalSegmentator, nnU-Net), or a classification's probability (labelled above 0.5)."));
     m_save = new QPushButton(tr("Save..."), this);
     m_save->setObjectName(QStringLiteral("labelsSave"));
-    m_save->setToolTip(tr("Save the label map as a .seg.nrrd, with each label's name and colour (3D Slicer opens it as a segmentation)."));
+    m_save->setToolTip(
+        tr("Save the label map as a .seg.nrrd (3D Slicer opens it as a segmentation) or a binary DICOM Segmentation (.dcm), "
+           "with each label's name and colour."));
     files->addWidget(m_open);
     files->addWidget(m_save);
     layout->addLayout(files);
@@ -99,14 +101,15 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     layout->addWidget(m_onSlices);
 
     connect(m_open, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Label Map"), {},
-                                                          tr("Label maps (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd);;All files (*)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open Label Map"), {}, tr("Label maps (*.seg.nrrd *.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd *.dcm);;All files (*)"));
         if (!path.isEmpty()) openLabelMap(path);
     });
     connect(m_save, &QPushButton::clicked, this, [this] {
-        QString path = QFileDialog::getSaveFileName(this, tr("Save Label Map"), QStringLiteral("labels.seg.nrrd"), tr("Segmentation (*.seg.nrrd)"));
+        QString path = QFileDialog::getSaveFileName(this, tr("Save Label Map"), QStringLiteral("labels.seg.nrrd"),
+                                                    tr("Segmentation (*.seg.nrrd);;DICOM Segmentation (*.dcm)"));
         if (path.isEmpty()) return;
-        if (!path.endsWith(QLatin1String(".nrrd"))) path += QStringLiteral(".seg.nrrd");
+        if (!path.endsWith(QLatin1String(".nrrd")) && !path.endsWith(QLatin1String(".dcm"))) path += QStringLiteral(".seg.nrrd");
         QString error;
         m_status->setText(saveLabelMap(path, &error) ? tr("Saved %1.").arg(QFileInfo(path).fileName()) : error);
     });

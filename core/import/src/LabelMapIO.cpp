@@ -1,5 +1,7 @@
 #include "tfd/LabelMapIO.h"
 
+#include "DicomSegmentation.h"
+
 #include "tfd/VolumeIO.h"
 
 #include <QFile>
@@ -112,6 +114,7 @@ std::shared_ptr<DerivedField> LabelMapIO::read(const QString& path, const Volume
         return nullptr;
     };
     if (!QFileInfo(path).isFile()) return fail(tr("does not exist."));
+    if (detail::isDicomFile(path)) return detail::readDicomSegmentation(path, image, error);
     QString why;
     const std::shared_ptr<Volume> file = VolumeIO::open(path, control, &why);
     if (!file) {
@@ -211,6 +214,7 @@ bool LabelMapIO::write(const DerivedField& labels, const Volume& image, const QS
         if (error) *error = tr("The label map is not on the image's grid: %1 was not written.").arg(QFileInfo(path).fileName());
         return false;
     }
+    if (path.endsWith(QLatin1String(".dcm"), Qt::CaseInsensitive)) return detail::writeDicomSegmentation(labels, image, path, error);
     Volume out(image.dimensions());
     out.setSpacing(image.spacing());
     out.setOrigin(image.origin());

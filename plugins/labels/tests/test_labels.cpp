@@ -12,7 +12,9 @@
 #include "tfd/Presets.h"
 #include "tfd/VolumeIO.h"
 
+#include <QDirIterator>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QTest>
@@ -173,6 +175,51 @@ private slots:
         QCOMPARE(back->meta.value("id").toString(), field->meta.value("id").toString());
         const auto counts = voxelCounts(*back);
         QCOMPARE(counts.size(), std::size_t(2));
+    }
+
+    void aDicomSegmentationRoundTripsThroughDcmseg() {
+        // A binary DICOM SEG written through dcmseg (a frame per label and slice, positioned by
+        // the image's geometry) and read back through dcmseg: the voxels, names and colours; on
+        // an image two slices further on, every label lands two slices earlier.
+        SphereScene scene = sphereScene(24, 6.0);
+        scene.volume->setOrigin({-20.0, -30.0, 50.0});
+        std::vector<std::uint16_t> values(scene.labels->words(), scene.labels->words() + scene.labels->voxelCount());
+        for (int y = 0; y < 24; ++y) values[scene.volume->index(2, y, 20)] = 2;
+        const auto field = makeLabelField(scene.volume->dimensions(), values,
+                                          {{1, QStringLiteral("ball"), QColor(200, 60, 40)}, {2, QStringLiteral("rod"), QColor(40, 90, 230)}},
+                                          QStringLiteral("t"));
+        QString error;
+        const QString file = path("labels.dcm");
+        QVERIFY2(LabelMapIO::write(*field, *scene.volume, file, &error), qPrintable(error));
+        NullJobControl control;
+        const auto back = LabelMapIO::read(file, *scene.volume, control, &error);
+        QVERIFY2(back, qPrintable(error));
+        QVERIFY(std::equal(values.begin(), values.end(), back->words()));
+        const auto segments = segmentsOf(*back);
+        QCOMPARE(segments.size(), std::size_t(2));
+        QCOMPARE(segments[0].name, QStringLiteral("ball"));
+        QCOMPARE(segments[1].name, QStringLiteral("rod"));
+        // CIELab and back: within a step or two of 8 bits.
+        QVERIFY(std::abs(segments[1].colour.red() - 40) <= 2 && std::abs(segments[1].colour.blue() - 230) <= 2);
+        Volume shifted(scene.volume->dimensions());
+        shifted.addField(QStringLiteral("v"), ScalarType::UInt8);
+        shifted.setOrigin({-20.0, -30.0, 52.0});
+        const auto moved = LabelMapIO::read(file, shifted, control, &error);
+        QVERIFY2(moved, qPrintable(error));
+        QCOMPARE(int(moved->words()[shifted.index(2, 5, 18)]), 2);
+        QCOMPARE(int(moved->words()[shifted.index(2, 5, 20)]), 0);
+        // A DICOM file that is not a segmentation: refused by name.
+        TFD_REQUIRE_FILE(tfd::test::philipsCtFolder(), "tests/data/real");
+        QDirIterator it(tfd::test::philipsCtFolder(), QDir::Files, QDirIterator::Subdirectories);
+        QString slice;
+        while (it.hasNext() && slice.isEmpty()) {
+            const QString candidate = it.next();
+            QFile f(candidate);
+            if (f.open(QIODevice::ReadOnly) && f.read(132).mid(128, 4) == "DICM") slice = candidate;
+        }
+        QVERIFY(!slice.isEmpty());
+        QVERIFY(!LabelMapIO::read(slice, *scene.volume, control, &error));
+        QVERIFY2(error.contains(QFileInfo(slice).fileName()) && error.contains(QLatin1String("not a DICOM segmentation")), qPrintable(error));
     }
 
     void labelsOnAnotherGridArePlacedByTheirGeometry() {
