@@ -346,7 +346,8 @@ private slots:
         QVERIFY(hidden.surfaceKey(*field) != shown);
         QVERIFY(prepared(hidden, volume, derived));
         QVERIFY(!derived.find<LabelSurface>(shown));  // one surface kept at a time
-        const auto* hiddenMap = hidden.classification({*volume, &derived}).as<LabelMap>();
+        const Classification hiddenClassification = hidden.classification({*volume, &derived});
+        const auto* hiddenMap = hiddenClassification.as<LabelMap>();
         QVERIFY(hiddenMap);
         QCOMPARE(int(hiddenMap->surface->row(scene.volume->index(1, 3, 3))), 0);
         // Broken content is named.
