@@ -73,3 +73,10 @@ for v in ct ch2; do
     echo "| $v | $label | $post | $full | $labels | $(ratio "$labels" "$post") | $(ratio "$labels" "$full") |"
   done
 done
+# Preparing the surface (the blur, the rows at the surface, where labels meet, the normals) for the
+# CT's two labels: render --labels at 64 x 64 against the same render with the 1D TF, time and peak
+# resident memory.
+peak() { /usr/bin/time -f "%e %M" "$@" 2>&1 >/dev/null | tail -1; }
+with=$(peak "$cli" render "$work/ct.mha" --labels "$work/ct-labels.mha" --label-tf "$work/ct-labels.json" --size 64x64 -o "$work/l.png")
+without=$(peak "$cli" render "$work/ct.mha" --tf "$work/ct-1d.json" --size 64x64 -o "$work/o.png")
+echo "render at 64 x 64, 1 mm CT: with labels ${with% *} s, ${with#* } KiB peak; with the 1D TF ${without% *} s, ${without#* } KiB peak"

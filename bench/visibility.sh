@@ -6,7 +6,8 @@
 #   2. "Make visible" on ch2 (the CLI's visible, CPU evaluations at 128 x 128);
 #   3. the occlusion field of the 1 mm head CT (512 x 512 x 136, r = 4 voxels) against its
 #      gradient magnitude (tfd_bench_visibility);
-#   4. the gallery on ch2 grouped by visibility against by look only (the gallery command).
+#   4. the gallery on ch2 grouped by visibility against by look only (the gallery command);
+#   5. "Make visible" on a 2D widget: ch2's brain under the scalp over value x occlusion (tf2d visible).
 # Usage: bench/visibility.sh BUILD_DIR
 set -euo pipefail
 build=${1:-build/release}
@@ -30,3 +31,12 @@ echo "Make visible on ch2 (white matter 88-127): share $(field before "$visible"
 with=$(run "$cli" gallery "$ch2" --json -o "$work/with.png")
 without=$(run "$cli" gallery "$ch2" --no-visibility --json -o "$work/without.png")
 echo "Gallery on ch2: $(field milliseconds "$with") ms grouped by visibility ($(field distinct_targets "$with") targets), $(field milliseconds "$without") ms by look ($(field distinct_targets "$without") targets): $(ratio "$(field milliseconds "$with")" "$(field milliseconds "$without")")"
+# The scalp's fat and the white matter share values; over value x occlusion they part (as test_tf2d_cli).
+cat > "$work/ch2.tf2d.json" <<'JSON'
+{"kind": "tf2d", "attributes": ["value", "occlusion"],
+ "widgets": [{"shape": "rectangle", "value": [60, 255], "gradient": [0, 0.42], "color": [1, 0.85, 0.7], "opacity": 0.8, "falloff": 0.2},
+             {"shape": "rectangle", "value": [95, 135], "gradient": [0.42, 1], "color": [0.6, 0.7, 1], "opacity": 0.8, "falloff": 0.2}]}
+JSON
+widget=$("$cli" tf2d visible "$ch2" --tf "$work/ch2.tf2d.json" --widget 2 -o "$work/ch2-visible.tf2d.json" --json 2>/dev/null | tail -1)
+shares=$(/usr/bin/python3 -c "import json,sys; j=json.loads(sys.argv[1]); print('%.1f %% -> %.1f %%' % (100*j['before'], 100*j['after']))" "$widget")
+echo "Make visible on a 2D widget, ch2's brain (value x occlusion): share $shares, $(field evaluations "$widget") evaluations, $(field milliseconds "$widget") ms"

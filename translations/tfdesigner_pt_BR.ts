@@ -5248,6 +5248,18 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
         <source>3D Slicer holds a 1D TF with a gradient opacity; only a separable 2D TF over value x gradient magnitude without widgets is that (save it as TF Designer .json).</source>
         <translation>O 3D Slicer guarda uma FT 1D com opacidade do gradiente; só uma FT 2D separável sobre valor x magnitude do gradiente, sem widgets, é isso (salve-a como .json do TF Designer).</translation>
     </message>
+    <message>
+        <source>Select a widget to make visible (this 2D TF has %1).</source>
+        <translation>Selecione um widget para tornar visível (esta FT 2D tem %1).</translation>
+    </message>
+    <message>
+        <source>The 2D TF&apos;s attributes have no range over this volume.</source>
+        <translation>Os atributos da FT 2D não têm intervalo neste volume.</translation>
+    </message>
+    <message>
+        <source>Nothing is visible with this TF from this view.</source>
+        <translation>Nada é visível com esta FT a partir desta vista.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::tf2d::Histogram2DView</name>
@@ -5456,6 +5468,38 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>The occlusion spectrum: each voxel&apos;s mean occupancy around it (computed in the background; the Visibility designer sets its radius)</source>
         <translation>O espectro de oclusão: a ocupação média em torno de cada voxel (calculada em segundo plano; o editor de Visibilidade define o raio)</translation>
+    </message>
+    <message>
+        <source>Make visible</source>
+        <translation>Tornar visível</translation>
+    </message>
+    <message>
+        <source>Lower the opacity of the widgets that hide the selected one (and raise its own if needed), keeping every widget&apos;s place and shape</source>
+        <translation>Reduz a opacidade dos widgets que escondem o selecionado (e aumenta a dele se preciso), mantendo o lugar e a forma de cada widget</translation>
+    </message>
+    <message>
+        <source>The attributes&apos; data is not computed yet; try again when the view has drawn this TF.</source>
+        <translation>Os dados dos atributos ainda não foram calculados; tente de novo quando a vista tiver desenhado esta FT.</translation>
+    </message>
+    <message>
+        <source>Searching for the opacities that show widget %1...</source>
+        <translation>Procurando as opacidades que mostram o widget %1...</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>Make widget %1 visible</source>
+        <translation>Tornar o widget %1 visível</translation>
+    </message>
+    <message>
+        <source>Share of widget %1: %2 % before, %3 % after (%4 views measured).</source>
+        <translation>Parcela do widget %1: %2 % antes, %3 % depois (%4 vistas medidas).</translation>
+    </message>
+    <message>
+        <source>The TF changed during the search; nothing was applied.</source>
+        <translation>A FT mudou durante a busca; nada foi aplicado.</translation>
     </message>
 </context>
 <context>

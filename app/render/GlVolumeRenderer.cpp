@@ -555,7 +555,26 @@ void GlVolumeRenderer::uploadLabelMap(const Volume& volume, const LabelMap& l) {
     }
     if (m_labelSource != l.surface || !m_labelTex) {
         const labels::LabelSurface& surface = *l.surface;
-        texture3D(m_labelTex, GL_RG8, volume.dimensions(), GL_RG, GL_UNSIGNED_BYTE, surface.rowAndMembership().data(), GL_LINEAR);
+        m_labelsMeet = surface.labelsMeet();
+        if (!m_labelsMeet) {
+            texture3D(m_labelTex, GL_RG8, volume.dimensions(), GL_RG, GL_UNSIGNED_BYTE, surface.rowAndMembership().data(), GL_LINEAR);
+        } else {
+            // Where labels meet in the same texels (one fetch gives the row and the other row, one
+            // filtered fetch the membership and the share), interleaved a slice at a time.
+            const auto& d = volume.dimensions();
+            texture3D(m_labelTex, GL_RGBA8, d, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR);
+            const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]);
+            std::vector<std::array<std::uint8_t, 4>> texels(slice);
+            for (int z = 0; z < d[2]; ++z) {
+                for (std::size_t i = 0; i < slice; ++i) {
+                    const std::size_t v = std::size_t(z) * slice + i;
+                    const auto& rm = surface.rowAndMembership()[v];
+                    const auto& meet = surface.meeting()[v];
+                    texels[i] = {rm[0], rm[1], meet[0], meet[1]};
+                }
+                glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, d[0], d[1], 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+            }
+        }
         texture3D(m_labelNormalTex, GL_RGBA8, volume.dimensions(), GL_RGBA, GL_UNSIGNED_BYTE, surface.normals().data(), GL_LINEAR);
         m_labelSource = l.surface;
     }
@@ -803,6 +822,7 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2Offset", m_table2Offset);
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
     program.setUniformValue("labelDims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
+    program.setUniformValue("labelsMeet", m_labelsMeet);
     const char* samplers[] = {"volumeTex",     "tfTex",    "cumTex",           "coordTex",  "mapTex",         "mapCube",
                               "rgbaTex",       "fullTex",  "emptyDistanceTex", "normalTex", "attrTex",        "table2Tex",
                               "blockRangeTex", "illumTex", "centroidTex",      "labelTex",  "labelNormalTex", "labelRowsTex"};

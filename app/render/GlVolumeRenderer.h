@@ -205,6 +205,7 @@ private:
     GLuint m_volumeTex = 0, m_emptyDistanceTex = 0, m_blockRangeTex = 0, m_tfTex = 0, m_cumTex = 0, m_fullTex = 0, m_correctedTex = 0;
     GLuint m_coordTex = 0, m_mapTex = 0, m_mapCube = 0, m_rgbaTex = 0, m_normalTex = 0, m_attrTex = 0, m_table2Tex = 0;
     GLuint m_labelTex = 0, m_labelNormalTex = 0, m_labelRowsTex = 0;  // a label map's (row, membership), normals and tables
+    bool m_labelsMeet = false;                                        // m_labelTex is RGBA8: (row, membership, other row, lower row's share)
     GLuint m_labelRowsCorrectedTex = 0;                               // the tables' opacity corrected for the ray caster's step
     std::vector<Rgba> m_labelRows;
     int m_labelEntries = 0;

@@ -2,7 +2,7 @@
 # attributes, classified into the render contract's 2D table) and the joint histogram.
 tfd_add_method(tfd_tf2d_method
   SOURCES method/TransferFunction2D.cpp method/TransferFunction2D.h method/Histogram2D.cpp method/Histogram2D.h
-          method/Tf2dFileFormats.cpp method/Tf2dFileFormats.h)
+          method/Tf2dFileFormats.cpp method/Tf2dFileFormats.h method/WidgetVisibility.cpp method/WidgetVisibility.h)
 tfd_optimise_always(method/Histogram2D.cpp method/TransferFunction2D.cpp)
 if(TFD_BUILD_APP)
   add_library(tfd_tf2d_widgets STATIC Histogram2DView.cpp Histogram2DView.h Tf2dPanel.cpp Tf2dPanel.h)

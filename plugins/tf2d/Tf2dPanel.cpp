@@ -1,5 +1,7 @@
 #include "Tf2dPanel.h"
 
+#include "WidgetVisibility.h"
+
 #include "tfd/JobRunner.h"
 
 #include <QBoxLayout>
@@ -17,6 +19,7 @@
 #include <QStandardItemModel>
 #include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -60,6 +63,11 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     m_new->setToolTip(tr("Make the active transfer function an empty 2D TF over these attributes"));
     m_delete = new QPushButton(tr("Delete"), this);
     auto* fit = new QPushButton(tr("Fit"), this);
+    m_makeVisible = new QPushButton(tr("Make visible"), this);
+    m_makeVisible->setObjectName(QStringLiteral("tf2dMakeVisible"));
+    m_makeVisible->setToolTip(
+        tr("Lower the opacity of the widgets that hide the selected one (and raise its own if needed), keeping every "
+           "widget's place and shape"));
     top->addWidget(new QLabel(tr("Attributes"), this));
     top->addWidget(m_pair);
     top->addWidget(m_fieldA);
@@ -68,7 +76,7 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     top->addWidget(new QLabel(tr("Add"), this));
     top->addWidget(m_shape);
     top->addStretch();
-    for (QPushButton* b : {m_new, m_delete, fit}) top->addWidget(b);
+    for (QPushButton* b : {m_new, m_delete, fit, m_makeVisible}) top->addWidget(b);
     layout->addLayout(top);
     m_view = new Histogram2DView(&context.document(), &context.interaction(), this);
     // The histogram and the numbers side by side in a wide dock (the bottom one), stacked in a
@@ -122,6 +130,7 @@ Tf2dPanel::Tf2dPanel(PluginContext& context, QWidget* parent) : QWidget(parent),
     connect(m_new, &QPushButton::clicked, this, &Tf2dPanel::startNew);
     connect(m_delete, &QPushButton::clicked, m_view, &Histogram2DView::removeSelected);
     connect(fit, &QPushButton::clicked, m_view, &Histogram2DView::fitToHistogram);
+    connect(m_makeVisible, &QPushButton::clicked, this, [this] { makeSelectedVisible(); });
     connect(m_shape, &QComboBox::currentIndexChanged, this, [this](int i) {
         m_view->setShape(i == 0 ? Shape::Triangle : i == 1 ? Shape::Rectangle : Shape::Gaussian);
     });
@@ -209,9 +218,74 @@ void Tf2dPanel::applyAttributes() {
     refreshHistogram();
 }
 
+void Tf2dPanel::updateButtons() {
+    const auto* tf = current();
+    const int s = m_view->selected();
+    m_delete->setEnabled(tf);
+    m_makeVisible->setEnabled(tf && s >= 0 && s < int(tf->widgets().size()) && m_searchJob == 0);
+}
+
+int Tf2dPanel::makeSelectedVisible() {
+    Document& doc = m_context.document();
+    const auto* tf = current();
+    const int target = m_view->selected();
+    const auto volume = doc.volume();
+    if (!tf || !volume || m_searchJob != 0 || target < 0 || target >= int(tf->widgets().size())) return 0;
+    const auto x = tf->rangeOf(tf->x(), *volume, &doc.derived()), y = tf->rangeOf(tf->y(), *volume, &doc.derived());
+    if (!x || !y) {
+        m_status->setText(tr("The attributes' data is not computed yet; try again when the view has drawn this TF."));
+        return 0;
+    }
+    VisibilityOptions options;
+    options.size = QSize(128, 128);  // as the 1D search measures (the Visibility designer)
+    const VisibilityEvaluator evaluate = m_context.renderer().visibilityEvaluator(options);
+    auto result = std::make_shared<std::optional<WidgetVisibilityDesign>>();
+    auto problem = std::make_shared<QString>();
+    const TransferFunction2D start = *tf;
+    m_status->setText(tr("Searching for the opacities that show widget %1...").arg(target + 1));
+    m_searchJob = m_context.jobs().submit(
+        tr("Make visible"),
+        [start, target, x = *x, y = *y, evaluate, result, problem](JobControl& control) {
+            *result = makeWidgetVisible(start, target, x, y, evaluate, &control, problem.get());
+        },
+        [self = QPointer<Tf2dPanel>(this), result, problem, target, volume, start](const JobOutcome& outcome) {
+            if (!self) return;
+            self->m_searchJob = 0;
+            self->updateButtons();
+            Document& d = self->m_context.document();
+            if (outcome.status != JobOutcome::Status::Finished || !*result || d.volume() != volume) {
+                self->m_status->setText(outcome.status == JobOutcome::Status::Cancelled ? tr("Cancelled.")
+                                        : !outcome.error.isEmpty()                      ? outcome.error
+                                                                                        : *problem);
+                return;
+            }
+            if (!d.transferFunction().equals(start)) {
+                // Edited meanwhile: the user's edit stands, the search's result is dropped.
+                self->m_status->setText(tr("The TF changed during the search; nothing was applied."));
+                return;
+            }
+            const WidgetVisibilityDesign& design = **result;
+            const QString label = tr("Make widget %1 visible").arg(target + 1);
+            // One undo step: the edit and its history snapshot.
+            QUndoStack& undo = self->m_context.undoStack();
+            undo.beginMacro(label);
+            d.editTransferFunction(std::make_unique<TransferFunction2D>(design.tf), label);
+            d.saveToHistory(self->m_context.renderer().snapshot(QSize(160, 160)), label);
+            undo.endMacro();
+            self->m_view->select(target);
+            self->m_status->setText(tr("Share of widget %1: %2 % before, %3 % after (%4 views measured).")
+                                        .arg(target + 1)
+                                        .arg(100.0 * design.before, 0, 'f', 1)
+                                        .arg(100.0 * design.after, 0, 'f', 1)
+                                        .arg(design.evaluations));
+        });
+    updateButtons();
+    return m_searchJob;
+}
+
 void Tf2dPanel::onTfChanged() {
     const auto* tf = current();
-    m_delete->setEnabled(tf);
+    updateButtons();
     if (tf) {
         // The choices follow the active 2D TF (undo, a session, an imported file).
         const QSignalBlocker b1(m_pair), b2(m_fieldA), b3(m_fieldB);
@@ -270,6 +344,7 @@ void Tf2dPanel::showSelected() {
     const int s = m_view->selected();
     const bool has = tf && s >= 0 && s < int(tf->widgets().size());
     m_editor->setEnabled(has);
+    updateButtons();
     if (!has) return;
     m_showing = true;
     const Widget& w = tf->widgets()[std::size_t(s)];

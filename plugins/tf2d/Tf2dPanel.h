@@ -36,6 +36,10 @@ public:
     bool onScreen() const;
     void watchDock();  // the dock's visibilityChanged, once the panel is in one
     bool histogramReady() const { return m_view->histogram() != nullptr && m_job == 0; }
+    // "Make visible" on the selected widget (a job: lowers the widgets that hide it, raises it if
+    // needed; one undo step and a history snapshot). Returns the job's id, 0 when it cannot start.
+    int makeSelectedVisible();
+    bool searching() const { return m_searchJob != 0; }
 
     QJsonObject saveState() const;
     void restoreState(const QJsonObject& state);
@@ -52,6 +56,7 @@ private:
     void showSelected();
     void editSelected();
     void applyAttributes();
+    void updateButtons();
 
     PluginContext& m_context;
     Histogram2DView* m_view = nullptr;
@@ -61,6 +66,7 @@ private:
     QComboBox* m_shape = nullptr;
     QPushButton* m_new = nullptr;
     QPushButton* m_delete = nullptr;
+    QPushButton* m_makeVisible = nullptr;
     QLabel* m_status = nullptr;
     QFormLayout* m_form = nullptr;
     QDoubleSpinBox* m_numbers[6] = {};
@@ -73,6 +79,7 @@ private:
     QBoxLayout* m_editorRow = nullptr;  // numbers and the opacity / falloff / colour form
     QGridLayout* m_numberGrid = nullptr;
     int m_job = 0;
+    int m_searchJob = 0;
     int m_generation = 0;
     bool m_showing = false;
     std::shared_ptr<const Volume> m_histogramVolume;

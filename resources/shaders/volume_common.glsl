@@ -37,10 +37,12 @@ uniform sampler2D table2Tex;   // CLASSIFICATION 4: width x height RGBA table
 uniform vec2 table2Scale;      // normalised (value, attribute) -> table coordinates, texture units
 uniform vec2 table2Offset;
 uniform vec2 table2HalfTexel;
-uniform sampler3D labelTex;       // CLASSIFICATION 5: row (r, read unfiltered) and membership (g, trilinear) per voxel
+uniform sampler3D labelTex;       // CLASSIFICATION 5: row (r, read unfiltered) and membership (g, trilinear) per voxel;
+                                  // where labels meet (labelsMeet), the other row (b, unfiltered) and the lower row's share (a, trilinear)
 uniform sampler3D labelNormalTex; // CLASSIFICATION 5: the label surface's normals (rgb) and their trust (a)
 uniform sampler2D labelRowsTex;   // CLASSIFICATION 5: a table per row, entries x 256
 uniform vec3 labelDims;           // CLASSIFICATION 5: labelTex's size, voxels
+uniform bool labelsMeet;          // CLASSIFICATION 5: labelTex is RGBA, with where labels meet
 
 float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
 vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
@@ -70,15 +72,27 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
 #elif CLASSIFICATION == 5
     // Label map (core/sdk LabelMap.h): the nearest voxel's row, its entry at the value, the opacity
     // corrected for the step and then faded across the smooth surface by the trilinear membership
-    // (LabelSurface::kFadeLow/High), so the ray caster reads the correction from its table.
-    float row = texelFetch(labelTex, ivec3(clamp(tc * labelDims, vec3(0.0), labelDims - 1.0)), 0).r * 255.0;
-    float fade = smoothstep(0.45, 0.55, textureLod(labelTex, tc, 0.0).g);
+    // (LabelSurface::kFadeLow/High), so the ray caster reads the correction from its table. Where
+    // labels meet (the nearest voxel names another row), the two rows' entries blended by the fade
+    // of this row's share (labels::shareOfRow), as the CPU reference does: the labels meet on a
+    // smooth line, not on the voxels' faces.
+    vec4 filtered = textureLod(labelTex, tc, 0.0);  // the membership (g); where labels meet, the lower row's share (a)
+    float fade = smoothstep(0.45, 0.55, filtered.g);
+    vec4 nearest = texelFetch(labelTex, ivec3(clamp(tc * labelDims, vec3(0.0), labelDims - 1.0)), 0);
+    float row = nearest.r * 255.0;
+    if (fade <= 0.0 || row < 0.5) return vec4(0.0);
     vec4 c = textureLod(labelRowsTex, vec2(u, (row + 0.5) / 256.0), 0.0);
-    fade = row < 0.5 ? 0.0 : fade;
+    vec4 p = vec4(c.rgb * c.a, c.a);  // premultiplied
+    float other = labelsMeet ? nearest.b * 255.0 : 0.0;  // named only next to the other row
+    if (other > 0.5) {
+        float keep = smoothstep(0.45, 0.55, row < other ? filtered.a : 1.0 - filtered.a);
+        vec4 e = textureLod(labelRowsTex, vec2(u, (other + 0.5) / 256.0), 0.0);
+        p = keep * p + (1.0 - keep) * vec4(e.rgb * e.a, e.a);
+    }
 #if CORRECTED_TABLE
-    return vec4(c.rgb * c.a, c.a) * fade;  // the rows' opacity corrected for the step already
+    return p * fade;  // the rows' opacity corrected for the step already
 #else
-    vec4 s = c.a <= 0.0 ? vec4(0.0) : correctedOpacity(c.rgb, c.a, lengthVoxels);
+    vec4 s = p.a <= 0.0 ? vec4(0.0) : correctedOpacity(p.rgb / p.a, p.a, lengthVoxels);
     return s * fade;
 #endif
 #elif CLASSIFICATION == 4

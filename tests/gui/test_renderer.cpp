@@ -115,6 +115,40 @@ class TestRenderer : public QObject {
     QImage renderGl(const Volume& volume, const TransferFunction& tf, const ViewState& view, const gl::RenderSettings& s, QSize size) {
         return m_scans.render(volume, tf, view, s, size);
     }
+    // A label scene's labels as a LabelMap, each value given its own row in one colour.
+    static Classification labelScene(const labels::test::SphereScene& scene, const std::vector<std::pair<int, Rgba>>& colourOfValue) {
+        std::vector<std::uint8_t> rowOfValue(65536, 0);
+        LabelMap map;
+        map.axis.range = scene.volume->primary().range();
+        map.rows.assign(std::size_t(labels::kMaxRows) * 256, Rgba{});
+        for (std::size_t k = 0; k < colourOfValue.size(); ++k) {
+            const int row = int(k) + 1;
+            rowOfValue[std::size_t(colourOfValue[k].first)] = std::uint8_t(row);
+            for (int e = 0; e < 256; ++e) map.rows[std::size_t(row * 256 + e)] = colourOfValue[k].second;
+        }
+        map.surface = labels::LabelSurface::build(*scene.labels, scene.volume->spacing(), rowOfValue);
+        return Classification(map);
+    }
+    // What the GL ray caster draws of a label map, unshaded, at 400 x 400 (null when it cannot).
+    QImage drawLabelsGl(const Volume& volume, const Classification& c, const ViewState& view) {
+        gl::RenderSettings s;
+        s.background = Qt::black;
+        s.shading = false;
+        s.stepVoxels = 0.25f;
+        const QSize size(400, 400);
+        if (!m_gl.begin(size)) return {};
+        m_gl.renderer().uploadVolume(volume);
+        m_gl.renderer().uploadClassification(volume, c);
+        QImage image;
+        if (m_gl.renderer().canDraw()) {
+            m_gl.renderer().draw(size, view, s);
+            image = m_gl.image();
+        } else {
+            qWarning("%s", qPrintable(m_gl.renderer().drawError()));
+        }
+        m_gl.end();
+        return image;
+    }
     // A classification drawn by GL and by the CPU reference, compared: at least a tenth of the
     // pixels lit and a PSNR of 30 dB or more. Fails the calling test otherwise.
     void compareGlToCpu(const Volume& v, const Classification& c, const ViewState& view, const gl::RenderSettings& s, QSize size) {
@@ -447,29 +481,11 @@ private slots:
     // caster's silhouette against the analytic circle (the CPU reference's: test_labels).
     void aLabelledSphereHasACircularSilhouette() {
         const labels::test::SphereScene scene = labels::test::sphereScene(64, 20.3);
-        std::vector<std::uint8_t> rowOfValue(65536, 0);
-        rowOfValue[1] = 1;
-        LabelMap map;
-        map.surface = labels::LabelSurface::build(*scene.labels, scene.volume->spacing(), rowOfValue);
-        map.axis.range = scene.volume->primary().range();
-        map.rows.assign(std::size_t(labels::kMaxRows) * 256, Rgba{});
-        for (int e = 0; e < 256; ++e) map.rows[std::size_t(256 + e)] = {1.f, 1.f, 1.f, 1.f};
-        const Classification c(map);
         ViewState view;
         view.camera.azimuth = 23.f;
         view.camera.elevation = 31.f;
-        gl::RenderSettings s;
-        s.background = Qt::black;
-        s.shading = false;
-        s.stepVoxels = 0.25f;
-        const QSize size(400, 400);
-        QVERIFY(m_gl.begin(size));
-        m_gl.renderer().uploadVolume(*scene.volume);
-        m_gl.renderer().uploadClassification(*scene.volume, c);
-        QVERIFY2(m_gl.renderer().canDraw(), qPrintable(m_gl.renderer().drawError()));
-        m_gl.renderer().draw(size, view, s);
-        const QImage image = m_gl.image();
-        m_gl.end();
+        const QImage image = drawLabelsGl(*scene.volume, labelScene(scene, {{1, {1.f, 1.f, 1.f, 1.f}}}), view);
+        QVERIFY(!image.isNull());
         image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/labels-sphere-gl.png"));
         const auto sil = labels::test::measureSilhouette(image, *scene.volume, view, scene.radius, [](QRgb p) { return qGray(p) > 127; });
         const double pixelsPerVoxel = sil.analyticRadius / scene.radius;
@@ -477,6 +493,38 @@ private slots:
               sil.meanRadius, sil.maxDeviation, sil.maxDeviation / pixelsPerVoxel, sil.rmsDeviation);
         QVERIFY(sil.boundaryPixels > 100);
         QVERIFY2(sil.maxDeviation / pixelsPerVoxel < 0.4, qPrintable(QString::number(sil.maxDeviation)));
+    }
+
+    // Two labels that meet on a circle (a cylinder of one inside a sphere of the other, seen along
+    // the cylinder): the GL ray caster blends them across the smooth line, as the CPU reference
+    // does (test_labels measures it there), and agrees with it.
+    void labelsMeetOnASmoothLine() {
+        ViewState view;
+        view.camera.azimuth = 23.f;
+        view.camera.elevation = 31.f;
+        view.camera.perspective = false;
+        const QVector3D axis = view.camera.viewMatrix(1.f).inverted().map(QVector3D(0, 0, 0)).normalized();
+        const double rho = 9.3;
+        const labels::test::SphereScene scene = labels::test::cylinderInSphereScene(48, 20.0, rho, axis);
+        const Classification c = labelScene(scene, {{1, {1.f, 0.f, 0.f, 1.f}}, {2, {0.f, 0.f, 1.f, 1.f}}});
+        QVERIFY(c.as<LabelMap>()->surface->labelsMeet());
+        const QImage image = drawLabelsGl(*scene.volume, c, view);
+        QVERIFY(!image.isNull());
+        image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/labels-two-meet-gl.png"));
+        const labels::test::MeetingLine line = labels::test::measureMeetingLine(image, *scene.volume, view, axis, rho);
+        QCOMPARE(line.rays, 360);
+        qInfo("GL: labels meeting on a circle of radius %.1f voxels: max deviation %.3f voxel, rms %.3f, roughness %.3f", rho, line.maxDeviation,
+              line.rmsDeviation, line.roughness);
+        QVERIFY2(line.maxDeviation < 0.5, qPrintable(QString::number(line.maxDeviation)));
+        QVERIFY2(line.roughness < 0.15, qPrintable(QString::number(line.roughness)));
+        RenderOptions o;
+        o.size = image.size();
+        o.background = Qt::black;
+        o.shading = false;
+        o.stepVoxels = 0.25f;
+        const double p = psnr(image, renderVolume(*scene.volume, c, view, o));
+        qInfo("GL vs CPU where labels meet: PSNR %.1f dB", p);
+        QVERIFY(p > 35.0);
     }
 
     // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on

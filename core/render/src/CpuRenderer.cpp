@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <thread>
 #include <vector>
 
@@ -165,10 +166,22 @@ namespace {
 
 // What a frame measures besides its image: the visibility histogram (Visibility.h), one partial
 // histogram per worker, and optionally only one pixel's ray (a probe of what makes that pixel).
+// A worker's partial sums, in fixed point: integer sums do not depend on their order, so rows can
+// go to whichever worker is free and the histogram is still the same every run (the gallery groups
+// by it: the same seed must give the same gallery). Handing rows out in a fixed order instead made
+// measured frames twice as slow as plain ones on this 2-core VM (a worker waiting on the other).
+struct alignas(64) PartialTally {
+    static constexpr double kOne = 1099511627776.0;  // 2^40: a weight to 1e-12; a 2048^2 frame's sum stays below 2^63
+    int width = 0, height = 1;
+    std::vector<std::int64_t> bins;
+    std::int64_t accumulatedAlpha = 0;
+    void add(int i, int j, float weight) { bins[std::size_t(j) * std::size_t(width) + std::size_t(i)] += std::llround(double(weight) * kOne); }
+};
+
 struct RayTally {
     VisibilityHistogram* histogram = nullptr;
     std::optional<QPoint> pixel;
-    std::vector<VisibilityHistogram> perWorker;
+    std::vector<PartialTally> perWorker;
 };
 
 // One ray per pixel of the image (eye ray through the pixel centre, in the centred physical
@@ -191,19 +204,22 @@ QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptio
         return pixel(pNear, (pFar - pNear).normalized(), worker);
     };
     const int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    if (tally && tally->histogram) tally->perWorker.assign(std::size_t(threads), *tally->histogram);
+    if (tally && tally->histogram) {
+        PartialTally empty;
+        empty.width = tally->histogram->width;
+        empty.height = tally->histogram->height;
+        empty.bins.assign(tally->histogram->bins.size(), 0);
+        tally->perWorker.assign(std::size_t(threads), empty);
+    }
     if (tally && tally->pixel) {
         const QPoint at = *tally->pixel;
         if (at.x() >= 0 && at.y() >= 0 && at.x() < w && at.y() < h) reinterpret_cast<QRgb*>(image.scanLine(at.y()))[at.x()] = cast(at.x(), at.y(), 0);
     } else {
-        // Rows are handed out as they finish; measuring visibility, each worker takes every
-        // threads-th row instead, so its partial sums, and the histogram, are the same every run
-        // (the gallery groups by them: the same seed must give the same gallery).
+        // Rows are handed out as they finish (measured frames too: PartialTally).
         std::atomic<int> nextRow{0};
-        const bool fixedRows = tally && tally->histogram;
         auto worker = [&](int index) {
-            for (int k = 0;; ++k) {
-                const int y = fixedRows ? index + k * threads : nextRow.fetch_add(1);
+            for (;;) {
+                const int y = nextRow.fetch_add(1);
                 if (y >= h) return;
                 if (control && control->isCancelled()) return;
                 auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
@@ -216,7 +232,14 @@ QImage forEachRay(const Volume& volume, const ViewState& view, const RenderOptio
         for (auto& th : pool) th.join();
     }
     if (tally && tally->histogram) {
-        for (const VisibilityHistogram& part : tally->perWorker) tally->histogram->add(part);
+        std::vector<std::int64_t> sums(tally->histogram->bins.size(), 0);
+        std::int64_t alpha = 0;
+        for (const PartialTally& part : tally->perWorker) {
+            for (std::size_t k = 0; k < sums.size(); ++k) sums[k] += part.bins[k];
+            alpha += part.accumulatedAlpha;
+        }
+        for (std::size_t k = 0; k < sums.size(); ++k) tally->histogram->bins[k] += double(sums[k]) / PartialTally::kOne;
+        tally->histogram->accumulatedAlpha += double(alpha) / PartialTally::kOne;
         tally->histogram->pixels = QSize(w, h);
     }
     return image;
@@ -246,7 +269,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
         volume, view, options, control,
         [&](const QVector3D& pNear, const QVector3D& dir, int worker) {
             float r = 0.f, g = 0.f, b = 0.f, a = 0.f;
-            VisibilityHistogram* seen = tallying ? &tally->perWorker[std::size_t(worker)] : nullptr;
+            PartialTally* seen = tallying ? &tally->perWorker[std::size_t(worker)] : nullptr;
             float t0, t1;
             if (intersectBox(pNear, dir, frame.halfExtent, t0, t1)) {
                 bool reset = true;
@@ -265,7 +288,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                     if (seen) {
                         const int i = std::clamp(int(binX * float(seen->width)), 0, seen->width - 1);
                         const int j = std::clamp(int(binY * float(seen->height)), 0, seen->height - 1);
-                        seen->bins[std::size_t(j) * std::size_t(seen->width) + std::size_t(i)] += double(weight);
+                        seen->add(i, j, weight);
                     }
                     r += weight * cr;
                     g += weight * cg;
@@ -273,7 +296,7 @@ QImage castRays(const Volume& volume, const ViewState& view, const RenderOptions
                     a += weight;
                 }
             }
-            if (seen) seen->accumulatedAlpha += double(a);
+            if (seen) seen->accumulatedAlpha += std::llround(double(a) * PartialTally::kOne);
             return qRgb(to8(r + (1.f - a) * bgR), to8(g + (1.f - a) * bgG), to8(b + (1.f - a) * bgB));
         },
         tally);
@@ -525,6 +548,7 @@ QImage renderLabelMap(const Volume& volume, const LabelMap& l, const ViewState& 
     const VolumeFrame frame(volume);
     const labels::LabelSurface& surface = *l.surface;
     const auto& rm = surface.rowAndMembership();
+    const auto& meeting = surface.meeting();
     const auto& normals = surface.normals();
     const int n = l.entries;
     const float alphaExponent = options.stepVoxels;
@@ -534,7 +558,7 @@ QImage renderLabelMap(const Volume& volume, const LabelMap& l, const ViewState& 
             const TrilinearCell cell(volume, frame, p);
             // The nearest of the eight voxels: the corner on each axis's nearer side.
             const int nearest = (cell.tx >= 0.5f ? 1 : 0) + (cell.ty >= 0.5f ? 2 : 0) + (cell.tz >= 0.5f ? 4 : 0);
-            const int row = rm[cell.corner[nearest]][0];
+            const std::uint8_t row = rm[cell.corner[nearest]][0];
             if (!row) return false;
             const float fade = labels::surfaceFade(cell.mix([&](std::size_t i) { return float(rm[i][1]); }) * (1.f / 255.f));
             if (fade <= 0.f) return false;
@@ -542,14 +566,29 @@ QImage renderLabelMap(const Volume& volume, const LabelMap& l, const ViewState& 
             binX = (tc + 0.5f) / float(n);
             const int i0 = std::min(int(tc), n - 1), i1 = std::min(i0 + 1, n - 1);
             const float f = tc - float(i0);
-            const Rgba &c0 = l.at(row, i0), &c1 = l.at(row, i1);
-            const float a0 = c0.a + (c1.a - c0.a) * f;
-            if (a0 <= 0.f) return false;
+            auto entry = [&](int r) {
+                const Rgba &c0 = l.at(r, i0), &c1 = l.at(r, i1);
+                return Rgba{c0.r + (c1.r - c0.r) * f, c0.g + (c1.g - c0.g) * f, c0.b + (c1.b - c0.b) * f, c0.a + (c1.a - c0.a) * f};
+            };
+            Rgba c = entry(row);
+            if (const std::uint8_t other = meeting.empty() ? 0 : meeting[cell.corner[nearest]][0]) {
+                // Where labels meet: the two rows' entries, premultiplied, blended by the fade of
+                // this row's share (LabelSurface), so they meet on a smooth line, not on the
+                // voxels' faces. As the shaders do.
+                const float lower = cell.mix([&](std::size_t i) { return float(meeting[i][1]); }) * (1.f / 255.f);
+                const float t = labels::surfaceFade(labels::shareOfRow(row, other, lower));
+                const Rgba o = entry(other);
+                const float a = t * c.a + (1.f - t) * o.a;
+                c = a > 0.f ? Rgba{(t * c.a * c.r + (1.f - t) * o.a * o.r) / a, (t * c.a * c.g + (1.f - t) * o.a * o.g) / a,
+                                   (t * c.a * c.b + (1.f - t) * o.a * o.b) / a, a}
+                            : Rgba{};
+            }
+            if (c.a <= 0.f) return false;
             // Corrected for the step, then faded (the surface's coverage), as the shaders do.
-            alpha = (1.f - std::pow(1.f - std::min(a0, 0.9999f), alphaExponent)) * fade;
-            cr = c0.r + (c1.r - c0.r) * f;
-            cg = c0.g + (c1.g - c0.g) * f;
-            cb = c0.b + (c1.b - c0.b) * f;
+            alpha = (1.f - std::pow(1.f - std::min(c.a, 0.9999f), alphaExponent)) * fade;
+            cr = c.r;
+            cg = c.g;
+            cb = c.b;
             return true;
         },
         [&](const QVector3D& p) {

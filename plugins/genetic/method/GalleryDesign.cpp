@@ -414,7 +414,9 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::
         // groups them by what they reveal.
         m_revealRound = true;
         std::vector<Design> reveals;
-        const std::size_t limit = std::size_t(std::max(0, m_rules.count)) * 2;
+        // One for every second tile at most: each costs a preview. Two per tile (before) found no
+        // other tiles on ch2 or the CT, measured, and cost a fifth of the gallery's time.
+        const std::size_t limit = std::size_t(std::max(1, m_rules.count / 2));
         for (std::size_t i = 0; i < m_candidates.size() && i < m_revealed.size() && reveals.size() < limit; ++i) {
             const Revealed& r = m_revealed[i];
             const auto most = r.most(), least = r.least();

@@ -16,6 +16,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QMatrix4x4>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -46,6 +47,16 @@ std::shared_ptr<const LabelSurface> prepared(const LabelMapTransferFunction& tf,
     tf.prepare({volume, &derived, nullptr});
     const auto labels = derived.find<DerivedField>(kLabelMapKey);
     return labels ? derived.find<LabelSurface>(tf.surfaceKey(*labels)) : nullptr;
+}
+
+// A scene's labels as the document holds them, every segment shown (the kind's default styles):
+// the classification both renderers draw, or a refusal.
+Classification classifiedScene(const SphereScene& scene, DerivedData& derived) {
+    derived.reset(scene.volume);
+    derived.insert(scene.volume, kLabelMapKey, scene.labels);
+    const LabelMapTransferFunction tf = LabelMapTransferFunction::forSegments(segmentsOf(*scene.labels));
+    if (!prepared(tf, scene.volume, derived)) return Classification::refused(QStringLiteral("no label surface was prepared"));
+    return tf.classification({*scene.volume, &derived});
 }
 
 QString writeVolume(const Volume& v, const QString& path) {
@@ -114,11 +125,7 @@ private slots:
         const SphereScene scene = sphereScene(64, 20.3);
         auto volume = scene.volume;
         DerivedData derived;
-        derived.reset(volume);
-        derived.insert(volume, kLabelMapKey, scene.labels);
-        const LabelMapTransferFunction tf = LabelMapTransferFunction::forSegments(segmentsOf(*scene.labels));
-        QVERIFY(prepared(tf, volume, derived));
-        const Classification classification = tf.classification({*volume, &derived});
+        const Classification classification = classifiedScene(scene, derived);
         QVERIFY2(classification.isDrawable(), qPrintable(classification.refusal()));
         QCOMPARE(classification.kind(), Classification::Kind::LabelMap);
         ViewState view;
@@ -141,6 +148,40 @@ private slots:
         // than half of that, pixel quantisation included.
         QVERIFY2(s.maxDeviation / pixelsPerVoxel < 0.4, qPrintable(QString::number(s.maxDeviation)));
         QVERIFY(std::abs(s.meanRadius - s.analyticRadius) < 0.2 * pixelsPerVoxel);
+    }
+
+    // Where two visible labels meet, their colours blend across the cell by its corners' weights
+    // (not the nearest voxel's: a staircase of voxel faces). A cylinder of label 1 inside a sphere
+    // of label 2, seen along the cylinder's axis: the red-to-blue line against the analytic circle.
+    void twoLabelsMeetWithoutAStaircase() {
+        ViewState view;
+        view.camera.azimuth = 23.f;
+        view.camera.elevation = 31.f;
+        view.camera.perspective = false;
+        const QMatrix4x4 viewM = view.camera.viewMatrix(1.f);
+        const QVector3D axis = viewM.inverted().map(QVector3D(0, 0, 0)).normalized();  // towards the eye
+        const double rho = 9.3;
+        const SphereScene scene = cylinderInSphereScene(48, 20.0, rho, axis);
+        auto volume = scene.volume;
+        DerivedData derived;
+        const Classification classification = classifiedScene(scene, derived);
+        QVERIFY2(classification.isDrawable(), qPrintable(classification.refusal()));
+        RenderOptions options;
+        options.size = QSize(400, 400);
+        options.background = Qt::black;
+        options.shading = false;
+        options.stepVoxels = 0.25f;
+        const QImage image = renderVolume(*volume, classification, view, options);
+        QVERIFY(!image.isNull());
+        image.save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/labels-two-meet-cpu.png"));
+        const MeetingLine line = measureMeetingLine(image, *volume, view, axis, rho);
+        QCOMPARE(line.rays, 360);
+        qInfo("labels meeting on a circle of radius %.1f voxels: max deviation %.3f voxel, rms %.3f voxel, roughness %.3f voxel", rho,
+              line.maxDeviation, line.rmsDeviation, line.roughness);
+        // Measured with the nearest voxel's row instead (before the labels blended): max 0.721,
+        // rms 0.324, roughness 0.652 voxel; blended: 0.442, 0.269, 0.081.
+        QVERIFY2(line.maxDeviation < 0.5, qPrintable(QString::number(line.maxDeviation)));
+        QVERIFY2(line.roughness < 0.15, qPrintable(QString::number(line.roughness)));
     }
 
     void segNrrdRoundTripsWithSlicersKeys() {

@@ -7,6 +7,7 @@
 #include "Histogram2D.h"
 #include "Tf2dFileFormats.h"
 #include "TransferFunction2D.h"
+#include "WidgetVisibility.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
@@ -19,6 +20,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include "Numeric.h"
+#include "Shells.h"
 
 #include <QTest>
 
@@ -73,6 +75,74 @@ class TestTf2d : public QObject {
     Q_OBJECT
 
 private slots:
+    // Issue 26, "Make visible" on a 2D widget. Each bin's visibility goes to the widgets by their
+    // opacity at its centre: four bins worked by hand.
+    void widgetSharesSplitEachBinByOpacity() {
+        VisibilityHistogram h = VisibilityHistogram::binned(QStringLiteral("value"), {0, 100}, 2, QStringLiteral("g"), {0, 1}, 2);
+        h.bins = {1.0, 2.0, 4.0, 8.0};  // row j = 0 (g 0.25): x 25, 75; row 1 (g 0.75): x 25, 75
+        TransferFunction2D tf;
+        tf.setWidgets({rectangle(0, 50, 0, 1, 0.5f), rectangle(0, 100, 0.5, 1, 0.5f)});
+        const std::vector<double> shares = widgetShares(tf, h, {0, 100}, {0, 1});
+        QCOMPARE(int(shares.size()), 2);
+        // A: bin (25, 0.25) alone, half of (25, 0.75); B: the other half and (75, 0.75). (75, 0.25)
+        // is no widget's.
+        QVERIFY(std::abs(shares[0] - 3.0 / 15.0) < 1e-12);
+        QVERIFY(std::abs(shares[1] - 10.0 / 15.0) < 1e-12);
+        const TransferFunction2D scaled = scaledWidgets(tf, {4.0, 0.5});
+        QCOMPARE(scaled.widgets()[0].colour.a, 1.f);  // clamped
+        QCOMPARE(scaled.widgets()[1].colour.a, 0.25f);
+        QCOMPARE(scaled.widgets()[1].x1, 100.0);  // the place and shape kept
+    }
+
+    // The two nested shells (tests/support/Shells.h) over value x gradient magnitude, a widget
+    // each: the outer one opaque hides the inner; "Make visible" on the inner widget shows it.
+    void makeVisibleOnAWidgetShowsTheInnerShell() {
+        using namespace tfd::test::shells;
+        const std::shared_ptr<const Volume> v = nestedShells();
+        DerivedData store;
+        store.reset(v);
+        TransferFunction2D tf;
+        Widget outer = rectangle(kOuter - 30, kOuter + 30, 0, 1e6, 0.9f), inner = rectangle(kInner - 30, kInner + 30, 0, 1e6, 0.9f);
+        outer.colour = {0.2f, 0.3f, 1.f, 0.9f};
+        inner.colour = {1.f, 0.1f, 0.1f, 0.9f};
+        tf.setWidgets({outer, inner});
+        tf.prepare({v, &store, nullptr});
+        const auto x = tf.rangeOf(tf.x(), *v, &store), y = tf.rangeOf(tf.y(), *v, &store);
+        QVERIFY(x && y);
+        ViewState view;
+        view.camera.azimuth = 0.f;
+        view.camera.elevation = 0.f;
+        const VisibilityEvaluator evaluate = makeVisibilityEvaluator(v, &store, view, QSize(96, 96));
+        QString error;
+        const auto design = makeWidgetVisible(tf, 1, *x, *y, evaluate, nullptr, &error);
+        QVERIFY2(design, qPrintable(error));
+        qInfo("inner widget's share %.4f -> %.4f in %d evaluations (outer %.4f -> %.4f)", design->before, design->after, design->evaluations,
+              design->sharesBefore[0], design->sharesAfter[0]);
+        QVERIFY(design->before < 0.01);
+        QVERIFY(design->after > 0.5);
+        // The shares are the measured ones: the TF made, measured again, gives the same.
+        QVERIFY(std::abs(widgetShares(design->tf, evaluate(design->tf, nullptr), *x, *y)[1] - design->after) < 1e-9);
+        // Only opacities change: the outer lowered (not removed), the inner kept or raised.
+        QVERIFY(design->tf.widgets()[0].colour.a > 0.f && design->tf.widgets()[0].colour.a < 0.9f);
+        QVERIFY(design->tf.widgets()[1].colour.a >= 0.9f - 1e-6f);
+        QCOMPARE(design->tf.widgets()[0].x0, outer.x0);
+        // The picture: red inside the inner shell's silhouette after, blue before.
+        RenderOptions options;
+        options.size = QSize(128, 128);
+        options.background = Qt::black;
+        const QImage was = renderVolume(*v, tf, view, options, nullptr, &store), now = renderVolume(*v, design->tf, view, options, nullptr, &store);
+        const double pixelsPerMm = 64.0 / VolumeFrame(*v).radius;
+        auto at = [&](const QImage& image, double radiusMm) { return image.pixelColor(64 + int(radiusMm * pixelsPerMm), 64); };
+        for (double r : {0.0, 5.0, 9.0}) {
+            QVERIFY2(at(was, r).blue() > at(was, r).red(), qPrintable(QString::number(r)));
+            QVERIFY2(at(now, r).red() > at(now, r).blue(), qPrintable(QStringLiteral("r %1: %2").arg(r).arg(at(now, r).name())));
+        }
+        QVERIFY(at(now, 19.0).blue() > at(now, 19.0).red());
+        // No widget selected, or nothing to measure: refused, saying why.
+        QVERIFY(!makeWidgetVisible(tf, 2, *x, *y, evaluate, nullptr, &error));
+        QVERIFY2(error.contains(QStringLiteral("widget")), qPrintable(error));
+    }
+
     void initTestCase() {
         registerKind();
         registerFileFormats();

@@ -3,6 +3,7 @@
 // paraview is installed, through ParaView itself), and tf2d histogram.
 #include "CliRun.h"
 #include "FileSupport.h"
+#include "TestData.h"
 
 #include <QFile>
 #include <QImage>
@@ -150,6 +151,54 @@ private slots:
                               QStringLiteral("value,colour"), QStringLiteral("-o"), out});
         QCOMPARE(bad.code, 2);
         QVERIFY2(bad.err.contains("colour"), bad.err.constData());
+    }
+    // Issue 26, "Make visible" on a 2D widget, on ch2 (mricron's T1 MRI): the scalp's fat and the
+    // white matter share values, so no 1D TF hides one and keeps the other; over value x occlusion
+    // they part (the scalp borders air, the brain is buried). With the scalp's widget opaque the
+    // brain's is hidden; made visible, it is most of what the view shows.
+    void makeVisibleOnTheBrainsWidgetOfCh2() {
+        TFD_REQUIRE_FILE(tfd::test::ch2Path(), "Debian's mricron-data");
+        const QString tf = m_dir.filePath(QStringLiteral("ch2.tf2d.json"));
+        QVERIFY(writeFile(tf,
+                          "{\"kind\": \"tf2d\", \"attributes\": [\"value\", \"occlusion\"],\n"
+                          " \"widgets\": [\n"
+                          "  {\"shape\": \"rectangle\", \"value\": [60, 255], \"gradient\": [0, 0.42], \"color\": [1, 0.85, 0.7], "
+                          "\"opacity\": 0.8, \"falloff\": 0.2},\n"
+                          "  {\"shape\": \"rectangle\", \"value\": [95, 135], \"gradient\": [0.42, 1], \"color\": [0.6, 0.7, 1], "
+                          "\"opacity\": 0.8, \"falloff\": 0.2}]}\n"));
+        const QString out = m_dir.filePath(QStringLiteral("ch2-visible.tf2d.json"));
+        const auto run = cli({QStringLiteral("tf2d"), QStringLiteral("visible"), tfd::test::ch2Path(), QStringLiteral("--tf"), tf,
+                              QStringLiteral("--widget"), QStringLiteral("2"), QStringLiteral("-o"), out, QStringLiteral("--json")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(run.out).object();
+        qInfo("brain's widget: share %.3f -> %.3f (scalp's %.3f -> %.3f), %d evaluations, %.0f ms", j.value("before").toDouble(),
+              j.value("after").toDouble(), j.value("sharesBefore").toArray().at(0).toDouble(), j.value("sharesAfter").toArray().at(0).toDouble(),
+              j.value("evaluations").toInt(), j.value("milliseconds").toDouble());
+        QVERIFY(j.value("before").toDouble() < 0.05);
+        QVERIFY(j.value("after").toDouble() > 0.6);
+        // The TF written is the same widgets, the scalp's lowered; it renders.
+        const QJsonObject made = QJsonDocument::fromJson(readFile(out)).object();
+        QCOMPARE(made.value("kind").toString(), QStringLiteral("tf2d"));
+        const QJsonArray widgets = made.value("widgets").toArray();
+        QCOMPARE(widgets.size(), 2);
+        QVERIFY(widgets.at(0).toObject().value("opacity").toDouble() < 0.4);
+        QCOMPARE(widgets.at(1).toObject().value("value").toArray(), (QJsonArray{95, 135}));
+        for (const auto& [file, name] : {std::pair{tf, QStringLiteral("ch2-2d-before.png")}, std::pair{out, QStringLiteral("ch2-2d-after.png")}}) {
+            const auto drawn = cli({QStringLiteral("render"), tfd::test::ch2Path(), QStringLiteral("--tf"), file, QStringLiteral("--size"),
+                                    QStringLiteral("256x256"), QStringLiteral("-o"), QStringLiteral(TFD_TEST_OUTPUT_DIR "/") + name});
+            QVERIFY2(drawn.code == 0, drawn.err.constData());
+        }
+        // Refusals name the problem: a widget the TF does not have, a TF that is not 2D.
+        const auto missing = cli({QStringLiteral("tf2d"), QStringLiteral("visible"), tfd::test::ch2Path(), QStringLiteral("--tf"), tf,
+                                  QStringLiteral("--widget"), QStringLiteral("3"), QStringLiteral("-o"), out});
+        QCOMPARE(missing.code, 2);
+        QVERIFY2(missing.err.contains("--widget") && missing.err.contains("2 widgets"), missing.err.constData());
+        const QString oneD = m_dir.filePath(QStringLiteral("one.json"));
+        QVERIFY(writeFile(oneD, "{\"kind\": \"tf1d\", \"range\": [0, 255], \"points\": [[0, 1, 1, 1, 0], [255, 1, 1, 1, 1]]}"));
+        const auto notTwoD = cli({QStringLiteral("tf2d"), QStringLiteral("visible"), tfd::test::ch2Path(), QStringLiteral("--tf"), oneD,
+                                  QStringLiteral("--widget"), QStringLiteral("1"), QStringLiteral("-o"), out});
+        QCOMPARE(notTwoD.code, 1);
+        QVERIFY2(notTwoD.err.contains("one.json") && notTwoD.err.contains("not a 2D TF"), notTwoD.err.constData());
     }
 };
 

@@ -4,6 +4,7 @@
 #include "Tf2dPanel.h"
 
 #include "PanelFixture.h"
+#include "Shells.h"
 #include "tfd/CpuRenderer.h"
 #include "tfd/Derivatives.h"
 #include "tfd/SamplePhantom.h"
@@ -11,6 +12,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QTest>
 
@@ -79,6 +81,67 @@ private slots:
         const int after = orange(view->grab().toImage());
         qInfo("orange pixels: %d without the view's visibility, %d with it", before, after);
         QVERIFY(after > before + 50);
+    }
+
+    // Issue 26: "Make visible" on a 2D widget, from the panel. The nested shells, a widget each
+    // over value x gradient: a click selects the inner one's widget, the button runs the search
+    // in the background, and its TF lands as one undo step with a history snapshot.
+    void makeTheSelectedWidgetVisible() {
+        using namespace tfd::test::shells;
+        test::PanelFixture<Tf2dPanel> s(nestedShells(), QStringLiteral("shells"), QSize(900, 560));
+        s.panel->show();
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(s.panel->histogramReady(), 30000);
+        auto* button = s.panel->findChild<QPushButton*>(QStringLiteral("tf2dMakeVisible"));
+        QVERIFY(button && !button->isEnabled());  // no 2D TF yet
+        QTest::mouseClick(s.panel->findChild<QPushButton*>(QStringLiteral("tf2dNew")), Qt::LeftButton);
+        const auto* made = dynamic_cast<const TransferFunction2D*>(&s.doc.transferFunction());
+        QVERIFY(made);
+        Histogram2DView* view = s.panel->view();
+        const double top = view->histogram()->y.max;
+        auto widget = [&](double value, Rgba colour) {
+            Widget w;
+            w.shape = Widget::Shape::Rectangle;
+            w.x0 = value - 30, w.x1 = value + 30, w.y0 = 0, w.y1 = top;
+            w.colour = colour;
+            return w;
+        };
+        auto tf = std::make_unique<TransferFunction2D>(*made);
+        tf->setWidgets({widget(kOuter, {0.2f, 0.3f, 1.f, 0.9f}), widget(kInner, {1.f, 0.1f, 0.1f, 0.9f})});
+        s.doc.editTransferFunction(std::move(tf), QStringLiteral("two widgets"));
+        QVERIFY(!button->isEnabled());  // nothing selected
+        QTest::mouseClick(view, Qt::LeftButton, {}, view->toScreen(kInner, top * 0.5).toPoint());
+        QCOMPARE(view->selected(), 1);
+        QVERIFY(button->isEnabled());
+        const int steps = s.doc.undoStack()->count(), nodes = int(s.doc.history()->size());
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(s.panel->searching() && !button->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(!s.panel->searching(), 60000);
+        const auto* after = dynamic_cast<const TransferFunction2D*>(&s.doc.transferFunction());
+        QVERIFY(after);
+        const QString status = s.panel->findChild<QLabel*>(QStringLiteral("tf2dStatus"))->text();
+        qInfo("%s", qPrintable(status));
+        QVERIFY2(status.contains(QStringLiteral("after")), qPrintable(status));
+        QVERIFY(after->widgets()[0].colour.a < 0.9f && after->widgets()[1].colour.a >= 0.9f - 1e-6f);
+        QCOMPARE(s.doc.undoStack()->count(), steps + 1);
+        QCOMPARE(int(s.doc.history()->size()), nodes + 1);
+        QCOMPARE(view->selected(), 1);
+        s.doc.undoStack()->undo();
+        QCOMPARE(dynamic_cast<const TransferFunction2D*>(&s.doc.transferFunction())->widgets()[0].colour.a, 0.9f);
+
+        // An edit while the search runs stands: the search's result is dropped, and said so.
+        view->select(1);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(s.panel->searching());
+        auto edited = std::make_unique<TransferFunction2D>(*dynamic_cast<const TransferFunction2D*>(&s.doc.transferFunction()));
+        std::vector<Widget> widgets = edited->widgets();
+        widgets[0].colour.a = 0.5f;
+        edited->setWidgets(widgets);
+        s.doc.editTransferFunction(std::move(edited), QStringLiteral("user's edit"));
+        QTRY_VERIFY_WITH_TIMEOUT(!s.panel->searching(), 60000);
+        QCOMPARE(dynamic_cast<const TransferFunction2D*>(&s.doc.transferFunction())->widgets()[0].colour.a, 0.5f);
+        const QString dropped = s.panel->findChild<QLabel*>(QStringLiteral("tf2dStatus"))->text();
+        QVERIFY2(dropped.contains(QStringLiteral("changed")), qPrintable(dropped));
     }
 
     void drawWidgetsWithTheMouse() {

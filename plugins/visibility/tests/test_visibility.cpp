@@ -15,7 +15,7 @@
 
 using namespace tfd;
 using namespace tfd::visibility;
-using namespace tfd::visibility::test;
+using namespace tfd::test::shells;
 
 namespace {
 

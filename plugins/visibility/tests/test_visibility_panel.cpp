@@ -20,7 +20,7 @@
 
 using namespace tfd;
 using namespace tfd::visibility;
-using namespace tfd::visibility::test;
+using namespace tfd::test::shells;
 
 class TestVisibilityPanel : public QObject {
     Q_OBJECT

@@ -63,7 +63,16 @@ TFCORE_EXPORT std::vector<std::pair<int, std::size_t>> voxelCounts(const Derived
 ///     faces are a staircase;
 ///   - normal: the unit gradient of the membership (rgb = n * 0.5 + 0.5) and how much to trust it
 ///     (a: 255 where the membership changes by a tenth or more per voxel, less where it is flat),
-///     so labels shade by their surface where the image has no edge there.
+///     so labels shade by their surface where the image has no edge there;
+///   - where two visible labels meet (a labelled voxel with another visible row within two voxels):
+///     that other row (the one weighing most there; named only where it is among the voxel's 26
+///     neighbours, so a cell whose nearest voxel names it may have corners of both rows) and the
+///     share of the lower-numbered of the two
+///     rows, each row's indicator weighed by the same binomial kernel (0 to 255). Stored for the
+///     lower row, the share interpolates trilinearly between voxels of either row (GL filters it
+///     with the membership); its level 127.5 is the smooth line the two labels meet on, and both
+///     renderers blend the two rows' entries by smoothstep(kFadeLow, kFadeHigh) of it. Empty when
+///     no two visible labels come that near (a single label costs nothing more).
 class TFCORE_EXPORT LabelSurface final : public DerivedItem {
 public:
     /// `rowOfValue[v]`: the row of label value v (0: hidden), 65536 entries. Cancellable.
@@ -78,17 +87,29 @@ public:
     const std::vector<std::array<std::uint8_t, 4>>& normals() const { return m_normals; }
     std::uint8_t row(std::size_t voxel) const { return m_rowAndMembership[voxel][0]; }
     std::uint8_t membership(std::size_t voxel) const { return m_rowAndMembership[voxel][1]; }
-    std::size_t byteSize() const override { return voxelCount() * 6; }
+    /// Interleaved (other row, the lower row's share) per voxel where labels meet ({0, 255}
+    /// elsewhere): GL interleaves it with rowAndMembership() into one RGBA8 texture. Empty when no
+    /// two visible labels come within two voxels of each other.
+    const std::vector<std::array<std::uint8_t, 2>>& meeting() const { return m_meeting; }
+    bool labelsMeet() const { return !m_meeting.empty(); }
+    std::size_t byteSize() const override { return voxelCount() * 6 + m_meeting.size() * 2; }
 
     /// How opacity fades across the surface: smoothstep(kFadeLow, kFadeHigh, membership / 255),
     /// as both renderers apply it.
     static constexpr float kFadeLow = 0.45f, kFadeHigh = 0.55f;
 
 private:
+    static void findWhereLabelsMeet(LabelSurface& surface, const JobControl* control);
+
     Volume::Dimensions m_dims{0, 0, 0};
     std::vector<std::array<std::uint8_t, 2>> m_rowAndMembership;
     std::vector<std::array<std::uint8_t, 4>> m_normals;
+    std::vector<std::array<std::uint8_t, 2>> m_meeting;
 };
+
+/// Where labels meet, how much of a sample is row `row` (which meets `other` there): from
+/// `lowerShare`, the trilinear mix of the corners' shares of the lower of the two rows.
+inline float shareOfRow(std::uint8_t row, std::uint8_t other, float lowerShare) { return row < other ? lowerShare : 1.f - lowerShare; }
 
 /// The rows' opacity fade at a membership in [0, 1] (LabelSurface::kFadeLow/High).
 inline float surfaceFade(float membership) {

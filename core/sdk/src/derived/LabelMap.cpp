@@ -7,6 +7,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 
@@ -96,6 +97,72 @@ void blurAxis(std::vector<std::uint16_t>& data, const Volume::Dimensions& d, int
 
 }  // namespace
 
+// Every voxel (x, y, z, index) on all cores, a range of slices per worker, each worker with its
+// own weights per row (kMaxRows, to be left zero after each use). Stops early when cancelled.
+template <class Visit>
+void forEachVoxelWithRowWeights(const Volume::Dimensions& d, const JobControl* control, Visit&& visit) {
+    const std::size_t sy = std::size_t(d[0]), sz = std::size_t(d[0]) * std::size_t(d[1]);
+    detail::parallelFor(d[2], detail::threadCount(), [&](int z0, int z1) {
+        std::vector<float> weightOfRow(kMaxRows, 0.f);
+        for (int z = z0; z < z1; ++z) {
+            if (control && control->isCancelled()) return;
+            for (int y = 0; y < d[1]; ++y)
+                for (int x = 0; x < d[0]; ++x) visit(x, y, z, std::size_t(x) + std::size_t(y) * sy + std::size_t(z) * sz, weightOfRow);
+        }
+    });
+}
+
+// Where two visible rows come within two voxels of each other: each labelled voxel's other row
+// there (the one weighing most; kept only next to it) and the share of the lower of the two rows, each row's indicator
+// weighed by the binomial kernel 1 4 6 4 1 along each axis (the membership's blur). A cell whose
+// nearest voxel has no other row within two voxels has all its corners in one row; one whose
+// nearest has one has every corner within reach of it, so every corner carries the pair's share.
+void LabelSurface::findWhereLabelsMeet(LabelSurface& surface, const JobControl* control) {
+    const auto& rm = surface.m_rowAndMembership;
+    const Volume::Dimensions d = surface.m_dims;
+    const int nx = d[0], ny = d[1], nz = d[2];
+    const std::size_t sy = std::size_t(nx), sz = std::size_t(nx) * std::size_t(ny);
+    std::vector<std::array<std::uint8_t, 2>> meeting(rm.size(), {0, 255});  // dropped below if no labels meet
+    std::atomic<bool> any{false};
+    constexpr float kBinomial[5] = {1.f, 4.f, 6.f, 4.f, 1.f};
+    forEachVoxelWithRowWeights(d, control, [&](int x, int y, int z, std::size_t i, std::vector<float>& weightOfRow) {
+        const std::uint8_t own = rm[i][0];
+        if (!own) return;
+        std::uint8_t other = 0;
+        float otherWeight = 0.f;
+        bool adjacent = false;  // a voxel of another visible row among the 26 neighbours
+        for (int dz = -2; dz <= 2; ++dz) {
+            const std::size_t zz = std::size_t(std::clamp(z + dz, 0, nz - 1)) * sz;
+            for (int dy = -2; dy <= 2; ++dy) {
+                const std::size_t yy = zz + std::size_t(std::clamp(y + dy, 0, ny - 1)) * sy;
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const std::uint8_t r = rm[yy + std::size_t(std::clamp(x + dx, 0, nx - 1))][0];
+                    const float total = weightOfRow[r] += kBinomial[dx + 2] * kBinomial[dy + 2] * kBinomial[dz + 2];
+                    if (r && r != own && total > otherWeight) otherWeight = total, other = r;
+                    adjacent = adjacent || (r && r != own && std::abs(dx) <= 1 && std::abs(dy) <= 1 && std::abs(dz) <= 1);
+                }
+            }
+        }
+        const float ownWeight = weightOfRow[own];
+        for (int dz = -2; dz <= 2; ++dz) {
+            const std::size_t zz = std::size_t(std::clamp(z + dz, 0, nz - 1)) * sz;
+            for (int dy = -2; dy <= 2; ++dy) {
+                const std::size_t yy = zz + std::size_t(std::clamp(y + dy, 0, ny - 1)) * sy;
+                for (int dx = -2; dx <= 2; ++dx) weightOfRow[rm[yy + std::size_t(std::clamp(x + dx, 0, nx - 1))][0]] = 0.f;
+            }
+        }
+        if (!other) return;
+        any = true;
+        const float own01 = ownWeight / (ownWeight + otherWeight);
+        // The other row is named only next to it (where a cell's corners can differ, so
+        // the renderers blend no further than they need); the share, as a corner's,
+        // wherever it is within reach.
+        meeting[i] = {adjacent ? other : std::uint8_t(0), std::uint8_t(std::lround(255.f * (own < other ? own01 : 1.f - own01)))};
+    });
+    if (control) control->throwIfCancelled();
+    if (any) surface.m_meeting = std::move(meeting);
+}
+
 std::shared_ptr<LabelSurface> LabelSurface::build(const DerivedField& labels, const Volume::Vector3& spacing,
                                                   const std::vector<std::uint8_t>& rowOfValue, const JobControl* control) {
     auto surface = std::make_shared<LabelSurface>();
@@ -112,57 +179,50 @@ std::shared_ptr<LabelSurface> LabelSurface::build(const DerivedField& labels, co
     rm.resize(n);
     const int nx = d[0], ny = d[1], nz = d[2];
     const std::size_t sy = std::size_t(nx), sz = std::size_t(nx) * std::size_t(ny);
-    detail::parallelFor(nz, detail::threadCount(), [&](int z0, int z1) {
-        std::vector<float> weightOfRow(kMaxRows, 0.f);
-        for (int z = z0; z < z1; ++z) {
-            if (control && control->isCancelled()) return;
-            for (int y = 0; y < ny; ++y)
-                for (int x = 0; x < nx; ++x) {
-                    const std::size_t i = std::size_t(x) + std::size_t(y) * sy + std::size_t(z) * sz;
-                    std::uint8_t m = std::uint8_t((std::uint32_t(blurred[i]) * 255u + 2048u) / 4096u);
-                    std::uint8_t row = rowOf(i);
-                    // A labelled voxel's centre stays inside the surface and any other's outside,
-                    // so the blur moves the surface between voxel centres but never takes a thin
-                    // label (a one-voxel vessel, whose blurred peak is 0.14) away.
-                    m = row ? std::max(m, kInsideAtLeast) : std::min(m, kOutsideAtMost);
-                    if (!row && m > 0) {
-                        // Outside every visible label but inside the blur's reach: the visible
-                        // label that weighs most within two voxels, nearer voxels weighing more.
-                        std::uint8_t best = 0;
-                        float bestWeight = 0.f;
-                        for (int dz = -2; dz <= 2; ++dz) {
-                            const int zz = z + dz;
-                            if (zz < 0 || zz >= nz) continue;
-                            for (int dy = -2; dy <= 2; ++dy) {
-                                const int yy = y + dy;
-                                if (yy < 0 || yy >= ny) continue;
-                                for (int dx = -2; dx <= 2; ++dx) {
-                                    const int xx = x + dx;
-                                    if (xx < 0 || xx >= nx) continue;
-                                    const std::uint8_t r = rowOf(std::size_t(xx) + std::size_t(yy) * sy + std::size_t(zz) * sz);
-                                    if (!r) continue;
-                                    const float w = float((3 - std::abs(dx)) * (3 - std::abs(dy)) * (3 - std::abs(dz)));
-                                    const float total = weightOfRow[r] += w;
-                                    if (total > bestWeight) bestWeight = total, best = r;
-                                }
-                            }
-                        }
-                        // Clear only what was touched.
-                        for (int dz = -2; dz <= 2; ++dz)
-                            for (int dy = -2; dy <= 2; ++dy)
-                                for (int dx = -2; dx <= 2; ++dx) {
-                                    const int xx = x + dx, yy = y + dy, zz = z + dz;
-                                    if (xx >= 0 && xx < nx && yy >= 0 && yy < ny && zz >= 0 && zz < nz)
-                                        weightOfRow[rowOf(std::size_t(xx) + std::size_t(yy) * sy + std::size_t(zz) * sz)] = 0.f;
-                                }
-                        row = best;
+    forEachVoxelWithRowWeights(d, control, [&](int x, int y, int z, std::size_t i, std::vector<float>& weightOfRow) {
+        std::uint8_t m = std::uint8_t((std::uint32_t(blurred[i]) * 255u + 2048u) / 4096u);
+        std::uint8_t row = rowOf(i);
+        // A labelled voxel's centre stays inside the surface and any other's outside,
+        // so the blur moves the surface between voxel centres but never takes a thin
+        // label (a one-voxel vessel, whose blurred peak is 0.14) away.
+        m = row ? std::max(m, kInsideAtLeast) : std::min(m, kOutsideAtMost);
+        if (!row && m > 0) {
+            // Outside every visible label but inside the blur's reach: the visible
+            // label that weighs most within two voxels, nearer voxels weighing more.
+            std::uint8_t best = 0;
+            float bestWeight = 0.f;
+            for (int dz = -2; dz <= 2; ++dz) {
+                const int zz = z + dz;
+                if (zz < 0 || zz >= nz) continue;
+                for (int dy = -2; dy <= 2; ++dy) {
+                    const int yy = y + dy;
+                    if (yy < 0 || yy >= ny) continue;
+                    for (int dx = -2; dx <= 2; ++dx) {
+                        const int xx = x + dx;
+                        if (xx < 0 || xx >= nx) continue;
+                        const std::uint8_t r = rowOf(std::size_t(xx) + std::size_t(yy) * sy + std::size_t(zz) * sz);
+                        if (!r) continue;
+                        const float w = float((3 - std::abs(dx)) * (3 - std::abs(dy)) * (3 - std::abs(dz)));
+                        const float total = weightOfRow[r] += w;
+                        if (total > bestWeight) bestWeight = total, best = r;
                     }
-                    rm[i] = {row, m};
                 }
+            }
+            // Clear only what was touched.
+            for (int dz = -2; dz <= 2; ++dz)
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx) {
+                        const int xx = x + dx, yy = y + dy, zz = z + dz;
+                        if (xx >= 0 && xx < nx && yy >= 0 && yy < ny && zz >= 0 && zz < nz)
+                            weightOfRow[rowOf(std::size_t(xx) + std::size_t(yy) * sy + std::size_t(zz) * sz)] = 0.f;
+                    }
+            row = best;
         }
+        rm[i] = {row, m};
     });
     if (control) control->throwIfCancelled();
     blurred = {};
+    findWhereLabelsMeet(*surface, control);
     // Normals of the membership, by central differences per millimetre (one-sided at the faces).
     auto& normals = surface->m_normals;
     normals.assign(n, {128, 128, 128, 0});

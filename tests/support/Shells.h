@@ -1,5 +1,5 @@
 #pragma once
-// The visibility tests' scene, known by construction: two nested spherical shells and a TF that
+// The visibility tests' scene (1D and 2D), known by construction: two nested spherical shells and a TF that
 // makes both opaque.
 #include "tfd/TransferFunction1D.h"
 #include "tfd/Volume.h"
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-namespace tfd::visibility::test {
+namespace tfd::test::shells {
 
 constexpr double kOuter = 100.0, kInner = 200.0;
 
@@ -38,4 +38,4 @@ inline TransferFunction1D shellsTf() {
     return tf;
 }
 
-}  // namespace tfd::visibility::test
+}  // namespace tfd::test::shells
