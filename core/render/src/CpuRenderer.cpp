@@ -164,12 +164,11 @@ std::vector<Rgba> centroidTable(const std::vector<Rgba>& table) {
 
 namespace {
 
-// What a frame measures besides its image: the visibility histogram (Visibility.h), one partial
-// histogram per worker, and optionally only one pixel's ray (a probe of what makes that pixel).
-// A worker's partial sums, in fixed point: integer sums do not depend on their order, so rows can
-// go to whichever worker is free and the histogram is still the same every run (the gallery groups
-// by it: the same seed must give the same gallery). Handing rows out in a fixed order instead made
-// measured frames twice as slow as plain ones on this 2-core VM (a worker waiting on the other).
+// A worker's partial sums of a visibility histogram, in fixed point: integer sums do not depend on
+// their order, so rows can go to whichever worker is free and the histogram is still the same every
+// run (the gallery groups by it: the same seed must give the same gallery). Handing rows out in a
+// fixed order instead made measured frames twice as slow as plain ones on this 2-core VM (a worker
+// waiting on the other).
 struct alignas(64) PartialTally {
     static constexpr double kOne = 1099511627776.0;  // 2^40: a weight to 1e-12; a 2048^2 frame's sum stays below 2^63
     int width = 0, height = 1;
@@ -178,6 +177,8 @@ struct alignas(64) PartialTally {
     void add(int i, int j, float weight) { bins[std::size_t(j) * std::size_t(width) + std::size_t(i)] += std::llround(double(weight) * kOne); }
 };
 
+// What a frame measures besides its image: the visibility histogram (Visibility.h), one partial
+// histogram per worker, and optionally only one pixel's ray (a probe of what makes that pixel).
 struct RayTally {
     VisibilityHistogram* histogram = nullptr;
     std::optional<QPoint> pixel;
