@@ -113,8 +113,9 @@ void forEachVoxelWithRowWeights(const Volume::Dimensions& d, const JobControl* c
 }
 
 // Where two visible rows come within two voxels of each other: each labelled voxel's other row
-// there (the one weighing most; kept only next to it) and the share of the lower of the two rows, each row's indicator
-// weighed by the binomial kernel 1 4 6 4 1 along each axis (the membership's blur). A cell whose
+// there (the one weighing most; kept only next to it) and the share of the lower of the two rows,
+// each row's indicator weighed by the binomial kernel 1 4 6 4 1 along each axis (the membership's
+// blur). A cell whose
 // nearest voxel has no other row within two voxels has all its corners in one row; one whose
 // nearest has one has every corner within reach of it, so every corner carries the pair's share.
 void LabelSurface::findWhereLabelsMeet(LabelSurface& surface, const JobControl* control) {
