@@ -115,9 +115,10 @@ std::optional<WidgetVisibilityDesign> makeWidgetVisible(const TransferFunction2D
         std::vector<double> bestFactors, bestShares;
         double best = -1e30;
         auto tryFactors = [&](std::vector<double> f) {
-            const VisibilityHistogram h = measure(scaledWidgets(tf, f), evaluate, control, design.evaluations);
+            const TransferFunction2D candidate = scaledWidgets(tf, f);
+            const VisibilityHistogram h = measure(candidate, evaluate, control, design.evaluations);
             if (h.isEmpty()) return;
-            std::vector<double> s = widgetShares(scaledWidgets(tf, f), h, x, y);
+            std::vector<double> s = widgetShares(candidate, h, x, y);
             const double value = score(f, s[std::size_t(target)]);
             if (value > best) best = value, bestFactors = std::move(f), bestShares = std::move(s);
         };
