@@ -2814,6 +2814,10 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
         <source>occlusion (radius %1 voxels, occupancy: %2)</source>
         <translation>oclusão (raio %1 voxels, ocupação: %2)</translation>
     </message>
+    <message>
+        <source>occlusion (radius %1 voxels, over a grid coarsened by 2)</source>
+        <translation>oclusão (raio de %1 voxels, sobre uma grade reduzida por 2)</translation>
+    </message>
 </context>
 <context>
     <name>tfd::dicom</name>
@@ -3554,6 +3558,18 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
     <message>
         <source>Open the tile and make %1 visible</source>
         <translation>Abrir a miniatura e tornar %1 visível</translation>
+    </message>
+    <message>
+        <source>inside: %1 · %2 %</source>
+        <translation>dentro: %1 · %2 %</translation>
+    </message>
+    <message>
+        <source>, only where it lies inside (away from air: value x occlusion)</source>
+        <translation>, só onde está dentro (longe do ar: valor x oclusão)</translation>
+    </message>
+    <message>
+        <source>Level 2: gallery TF %1 (2D) is in the main view. Refine it with the 2D designer; the other tiles are not affected.</source>
+        <translation>Nível 2: a FT %1 da galeria (2D) está na vista principal. Refine-a com o designer 2D; as outras miniaturas não são afetadas.</translation>
     </message>
 </context>
 <context>
@@ -5566,6 +5582,10 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>the occlusion of field %1 is not computed yet.</source>
         <translation>a oclusão do campo %1 ainda não foi calculada.</translation>
+    </message>
+    <message>
+        <source>the occlusion of field %1 at radius %2 is not computed yet.</source>
+        <translation>a oclusão do campo %1 no raio %2 ainda não foi calculada.</translation>
     </message>
 </context>
 <context>

@@ -115,8 +115,12 @@ QImage drawSheet(const genetic::GalleryAssembly& gallery, int tile, QJsonArray& 
         auto rangeJson = [](const std::optional<VisibleRange>& r) {
             return r ? QJsonValue(QJsonObject{{"min", r->range.min}, {"max", r->range.max}, {"share", r->share}}) : QJsonValue();
         };
-        tileList.append(QJsonObject{{"boundaries", bs},
+        const auto drawn = design.drawn();
+        tileList.append(QJsonObject{{"label", design.label()},
+                                    {"boundaries", bs},
                                     {"materials", mats},
+                                    {"buriedFrom", double(design.buriedFrom)},
+                                    {"tf", drawn ? drawn->toJson() : QJsonObject()},
                                     {"count", int(t.members.size())},
                                     {"visible", looks.back().visibleFraction},
                                     {"speckle", looks.back().speckleFraction},
@@ -159,9 +163,7 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     ThumbnailOptions options;
     options.camera = g->camera.value_or(Camera::home(volume->direction()));
     const QRgb background = context.thumbnailBackground().rgb();
-    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size, std::vector<VisibilityHistogram>* visibility) {
-        std::vector<std::shared_ptr<const TransferFunction>> shared;
-        for (const auto& tf : tfs) shared.push_back(std::make_shared<TransferFunction1D>(tf));
+    auto render = [&](const std::vector<std::shared_ptr<const TransferFunction>>& shared, QSize size, std::vector<VisibilityHistogram>* visibility) {
         ThumbnailOptions o = options;
         o.size = size;
         if (visibility) o.visibility = std::make_shared<std::vector<VisibilityHistogram>>();
@@ -174,8 +176,10 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     genetic::SelectionRules rules;
     rules.count = g->count;
     // Each candidate's visibility measured with its preview (same rays).
-    const auto built = genetic::buildGallery(genetic::GalleryAssembly::fresh(analysis, gen, rules, rng, background), QSize(g->tileSize, g->tileSize),
-                                             render, g->visibility);
+    auto assembly = genetic::GalleryAssembly::fresh(analysis, gen, rules, rng, background);
+    // Buried designs need what each candidate makes visible: with visibility only.
+    if (g->visibility) assembly.allowBuried(*volume, base.field());
+    const auto built = genetic::buildGallery(std::move(assembly), QSize(g->tileSize, g->tileSize), render, g->visibility);
     const qint64 ms = timer.elapsed();
     QJsonArray tileList;
     std::vector<genetic::LookSignature> looks;

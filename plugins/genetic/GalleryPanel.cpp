@@ -31,8 +31,10 @@ namespace tfd::genetic {
 namespace {
 constexpr int kDefaultCount = 36;
 const QString kSelf = QStringLiteral("org.tfdesigner.genetic");
-// Level 2 brings the source system's editors forward: manual design and boundary emphasis.
+// Level 2 brings the source system's editors forward: manual design and boundary emphasis; for a
+// 2D tile (a buried design, a 2D child), the 2D designer.
 const QStringList kLevelTwoPanels{QStringLiteral("org.tfdesigner.manual"), QStringLiteral("org.tfdesigner.boundary")};
+const QStringList kLevelTwoPanels2D{QStringLiteral("org.tfdesigner.tf2d")};
 
 // A value range for the user: the tissue its middle is for CT (Hounsfield units), the values else.
 QString rangeName(const ValueRange& r, const Volume* volume) {
@@ -49,15 +51,21 @@ QString rangeName(const ValueRange& r, const Volume* volume) {
     return GalleryPanel::tr("values %1 to %2").arg(r.min, 0, 'g', 4).arg(r.max, 0, 'g', 4);
 }
 
+// A buried design's tile (GalleryDesign.h): its label says so.
+bool buried(const GalleryTile& t) { return t.label.endsWith(QLatin1String(" inside")); }
+
 // The tile's caption: what it makes most visible, and how much of what it shows that is.
 QString caption(const GalleryTile& t, const Volume* volume) {
     if (!t.shows) return {};
-    return GalleryPanel::tr("%1 · %2 %").arg(rangeName(t.shows->range, volume)).arg(100.0 * t.shows->share, 0, 'f', 0);
+    return (buried(t) ? GalleryPanel::tr("inside: %1 · %2 %") : GalleryPanel::tr("%1 · %2 %"))
+        .arg(rangeName(t.shows->range, volume))
+        .arg(100.0 * t.shows->share, 0, 'f', 0);
 }
 
 QString describe(const GalleryTile& t, const Volume* volume) {
     QString text = t.label.isEmpty() || t.label == QLatin1String("-") ? GalleryPanel::tr("a child of the genetic operators")
                                                                       : GalleryPanel::tr("emphasises %1").arg(t.label);
+    if (buried(t)) text += GalleryPanel::tr(", only where it lies inside (away from air: value x occlusion)");
     if (t.shows)
         text += GalleryPanel::tr("; most visible: %1 (%2 % of what it shows)")
                     .arg(rangeName(t.shows->range, volume))
@@ -309,6 +317,8 @@ void GalleryPanel::generate() {
         // The assembly draws from a generator of its own, seeded from ours.
         auto assembly = std::make_shared<genetic::GalleryAssembly>(genetic::GalleryAssembly::fresh(
             analysis, generation(), rules, std::mt19937_64(m_rng()), m_context.renderer().thumbnailBackground().rgb()));
+        // What lies inside (the brain under ch2's scalp) as tiles of its own.
+        if (const auto& volume = m_doc.volume()) assembly->allowBuried(*volume, m_doc.activeField());
         run(std::move(assembly), {},
             tr("%n boundar(ies) found (sigma %1 mm); one tile per look. Pick parents and press Evolve, or open a tile.", nullptr,
                int(analysis->boundaries.size()))
@@ -424,8 +434,7 @@ void GalleryPanel::advance(int generation) {
     const auto previews = m_assembly->previewRequests();
     if (!previews.empty()) {
         m_status->setText(tr("Looking at %n candidate(s)...", nullptr, int(previews.size())));
-        std::vector<std::shared_ptr<const TransferFunction>> tfs;
-        for (const auto& tf : previews) tfs.push_back(std::make_shared<TransferFunction1D>(tf));
+        std::vector<std::shared_ptr<const TransferFunction>> tfs = previews;
         // Each candidate's visibility, measured with its preview (the same rays; issue 26).
         ThumbnailOptions options = thumbnailOptions(genetic::kPreviewSize);
         auto visibility = std::make_shared<std::vector<VisibilityHistogram>>();
@@ -454,7 +463,7 @@ void GalleryPanel::advance(int generation) {
     }
     m_status->setText(tr("Rendering %n thumbnail(s)...", nullptr, int(pending.size())));
     std::vector<std::shared_ptr<const TransferFunction>> tfs;
-    for (int t : pending) tfs.push_back(std::make_shared<TransferFunction1D>(m_assembly->design(t).tf));
+    for (int t : pending) tfs.push_back(m_assembly->design(t).drawn());
     m_context.renderer().renderThumbnails(std::move(tfs), thumbnailOptions(m_tileSize->currentData().toInt()),
                                           done([pending, generation](GalleryPanel& p, std::vector<QImage> images) {
                                               for (std::size_t i = 0; i < pending.size() && i < images.size(); ++i)
@@ -473,16 +482,18 @@ void GalleryPanel::finish() {
     for (int t = 0; t < int(assembly->tiles().size()); ++t) {
         const genetic::Design& d = assembly->design(t);
         GalleryTile tile{-1,
-                         std::make_shared<TransferFunction1D>(d.tf),
+                         d.drawn(),
                          d.emphasis,
                          d.label(),
                          int(assembly->tiles()[std::size_t(t)].members.size()),
                          assembly->thumbnails()[std::size_t(t)],
                          std::nullopt,
                          std::nullopt};
+        if (!tile.tf) continue;  // a buried design whose 2D kind went away meanwhile
         if (const genetic::Revealed* seen = assembly->revealed(t)) {
             tile.shows = seen->most();
-            tile.hidden = seen->least();
+            // "Reveal" is the 1D "Make visible"; a buried tile has already left out what hid it.
+            if (!d.buried()) tile.hidden = seen->least();
         }
         tiles.push_back(std::move(tile));
     }
@@ -589,11 +600,15 @@ void GalleryPanel::applyLevel() {
     WorkspaceServices& workspace = m_context.workspace();
     if (two) {
         const int index = m_model.indexOf(m_model.editing());
-        const QString text = tr("Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; "
-                                "the other tiles are not affected.")
+        const GalleryTile* opened = m_model.tile(m_model.editing());
+        const bool oneD = !opened || dynamic_cast<const TransferFunction1D*>(opened->tf.get());
+        const QString text = (oneD ? tr("Level 2: gallery TF %1 is in the main view. Refine it with the manual editor and boundary emphasis; "
+                                        "the other tiles are not affected.")
+                                   : tr("Level 2: gallery TF %1 (2D) is in the main view. Refine it with the 2D designer; "
+                                        "the other tiles are not affected."))
                                  .arg(index + 1);
         m_levelLabel->setText(text);
-        workspace.focusPanels(kLevelTwoPanels, {kSelf});
+        workspace.focusPanels(oneD ? kLevelTwoPanels : kLevelTwoPanels2D, {kSelf});
         workspace.showBanner(text, {m_backAction, m_keepAction});
     } else {
         workspace.showBanner({}, {});

@@ -410,12 +410,19 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
         return Rgba{a0.r + (a1.r - a0.r) * f, a0.g + (a1.g - a0.g) * f, a0.b + (a1.b - a0.b) * f, a0.a + (a1.a - a0.a) * f};
     };
     auto cumAt = [&](float u) { return interpolate(cum, u); };
+    auto alphaAt = [&](const std::vector<Rgba>& integrals, float u) {
+        const int i0 = std::min(int(u), n - 2 < 0 ? 0 : n - 2);
+        const int i1 = std::min(i0 + 1, n - 1);
+        const float a0 = integrals[std::size_t(i0)].a;
+        return a0 + (integrals[std::size_t(i1)].a - a0) * (u - float(i0));
+    };
     // The slab [front, back]'s extinction-weighted centre, as a fraction of the table's range.
+    // Only for samples that contribute: most lie where the TF is transparent.
     auto slabCentre = [&](float front, float back) {
-        const float dt = cumAt(back).a - cumAt(front).a;
+        const float dt = alphaAt(cum, back) - alphaAt(cum, front);
         if (std::abs(back - front) <= 1e-3f || std::abs(dt) < 1e-12f) return (back + 0.5f) / float(n);
         const float lo = (std::min(front, back) + 0.5f) / float(n), hi = (std::max(front, back) + 0.5f) / float(n);
-        return std::clamp((interpolate(cumU, back).a - interpolate(cumU, front).a) / dt, lo, hi);
+        return std::clamp((alphaAt(cumU, back) - alphaAt(cumU, front)) / dt, lo, hi);
     };
     const TableMapping mapping = TableMapping::of(t.axis.range, n, axis.range);
     const float tableScale = mapping.scale, tableOffset = mapping.offset;
@@ -429,12 +436,16 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
             if (reset) previous = -1.f;
             const float tc = std::clamp(sampler.sample(p) * tableScale + tableOffset, 0.f, float(n - 1));
             binX = (tc + 0.5f) / float(n);  // the entry's place in the table's range
-            if (centroids && previous >= 0.f) binX = slabCentre(previous, tc);
+            const float before = previous;
+            auto bin = [&] {
+                if (centroids && before >= 0.f) binX = slabCentre(before, tc);
+            };
             if (full.size() > 0 && previous >= 0.f) {
                 // The slab from the previous sample to this one, attenuation inside it included.
                 const Rgba slab = full.lookup(previous, tc);
                 previous = tc;
                 if (slab.a <= 0.f) return false;
+                bin();
                 alpha = slab.a;
                 cr = slab.r / slab.a;
                 cg = slab.g / slab.a;
@@ -449,6 +460,7 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
                 previous = tc;
                 const float meanTau = (back.a - front.a) / du;
                 if (meanTau <= 0.f) return false;
+                bin();
                 alpha = 1.f - std::exp(-meanTau * alphaExponent);
                 cr = (back.r - front.r) / du / meanTau;
                 cg = (back.g - front.g) / du / meanTau;
@@ -462,6 +474,7 @@ QImage renderTable1D(const Volume& volume, const Table1D& t, const ViewState& vi
             const Rgba& c1 = table[std::size_t(i1)];
             const float alpha0 = c0.a + (c1.a - c0.a) * f;
             if (alpha0 <= 0.f) return false;
+            bin();
             alpha = 1.f - std::pow(1.f - std::min(alpha0, 0.9999f), alphaExponent);
             cr = c0.r + (c1.r - c0.r) * f;
             cg = c0.g + (c1.g - c0.g) * f;
@@ -479,10 +492,17 @@ QImage renderTable2D(const Volume& volume, const Table2D& t, const ViewState& vi
     const Sampler xs = samplerOf(volume, xAxis.data), ys = samplerOf(volume, yAxis.data);
     const TableMapping mx = TableMapping::of(t.x.range, t.width, xAxis.range), my = TableMapping::of(t.y.range, t.height, yAxis.range);
     const float alphaExponent = options.stepVoxels;
+    // Columns transparent at every y: a sample between two of them is transparent whatever its y,
+    // so the second quantity is not sampled there (air, and what a TF leaves out by value).
+    std::vector<std::uint8_t> columnShows(std::size_t(std::max(1, t.width)), 0);
+    for (int j = 0; j < t.height; ++j)
+        for (int i = 0; i < t.width; ++i) columnShows[std::size_t(i)] |= t.at(i, j).a > 0.f;
     return castRays(
         volume, view, options, control,
         [&](const QVector3D& p, bool, float& alpha, float& cr, float& cg, float& cb, float& binX, float& binY) {
             const float u = std::clamp(xs.sample(p) * mx.scale + mx.offset, 0.f, float(t.width - 1));
+            const int column = std::min(int(u), t.width - 2);
+            if (column >= 0 && !columnShows[std::size_t(column)] && !columnShows[std::size_t(column + 1)]) return false;
             const float v = std::clamp(ys.sample(p) * my.scale + my.offset, 0.f, float(t.height - 1));
             binX = (u + 0.5f) / float(t.width);
             binY = (v + 0.5f) / float(t.height);

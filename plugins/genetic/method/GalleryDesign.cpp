@@ -2,6 +2,8 @@
 
 #include "Genetic.h"
 
+#include <QJsonArray>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -106,7 +108,43 @@ QString Design::label() const {
                                                      : e.part == Emphasis::Part::Upper ? QStringLiteral("b")
                                                                                        : QString());
     }
-    return parts.isEmpty() ? QStringLiteral("-") : parts.join(QLatin1Char('+'));
+    const QString name = parts.isEmpty() ? QStringLiteral("-") : parts.join(QLatin1Char('+'));
+    return buried() ? name + QStringLiteral(" inside") : name;
+}
+
+namespace {
+const QString kBuriedKind = QStringLiteral("tf2d");
+}
+
+std::unique_ptr<TransferFunction> buriedTf(const TransferFunction1D& tf, float from) {
+    if (!buriedDesignsAvailable()) return nullptr;
+    // The tf2d plugin's interchange form (docs/TF2D.md): no widgets, the 1D TF as the separable
+    // part, its opacity times the ramp over the occlusion axis.
+    const QJsonObject json{
+        {"kind", kBuriedKind},
+        {"attributes", QJsonArray{QStringLiteral("value"), QStringLiteral("occlusion:%1").arg(kBuriedRadius)}},
+        {"field", tf.field()},
+        {"widgets", QJsonArray{}},
+        {"separable",
+         QJsonObject{{"value", tf.toJson()},
+                     {"secondOpacity", QJsonArray{QJsonArray{double(from), 0.0}, QJsonArray{double(std::min(1.f, from * kBuriedRamp)), 1.0}}}}}};
+    QString error;
+    auto made = TransferFunction::fromJson(json, &error);
+    if (!made) qWarning("Buried gallery design: %s", qPrintable(error));
+    return made;
+}
+
+bool buriedDesignsAvailable() { return TransferFunction::isKindRegistered(kBuriedKind); }
+
+std::shared_ptr<const TransferFunction> Design::drawn() const {
+    if (!buried()) return std::make_shared<TransferFunction1D>(tf);
+    return buriedTf(tf, buriedFrom);
+}
+
+std::shared_ptr<const TransferFunction> Design::structure() const {
+    const TransferFunction1D grey = structureOnly(tf);
+    if (!buried()) return std::make_shared<TransferFunction1D>(grey);
+    return buriedTf(grey, buriedFrom);
 }
 
 std::pair<float, float> opacityLevel(const TfGenerationParameters& p, int level) {
@@ -258,6 +296,7 @@ std::vector<Design> variationsOf(const Design& design, const BoundaryAnalysis& a
             out.push_back({child.back(), design.emphasis});
         }
     }
+    for (Design& d : out) d.buriedFrom = design.buriedFrom;  // a buried design's variations stay buried
     return out;
 }
 
@@ -290,9 +329,10 @@ bool sameTarget(const Revealed* a, const Revealed* b) {
 }
 
 Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules,
-                      const std::vector<Revealed>& revealed) {
+                      const std::vector<Revealed>& revealed, const std::vector<int>& variantOf) {
     Selection s;
     auto revealedOf = [&](int i) { return std::size_t(i) < revealed.size() ? &revealed[std::size_t(i)] : nullptr; };
+    auto sourceOf = [&](int i) { return std::size_t(i) < variantOf.size() ? variantOf[std::size_t(i)] : -1; };
     const int n = int(std::min(candidates.size(), looks.size()));
     std::vector<bool> placed(std::size_t(n), false);
     auto open = [&](int i) {
@@ -314,6 +354,33 @@ Selection selectTiles(const std::vector<Design>& candidates, const std::vector<L
         }
         if (pick >= 0) open(pick);
     }
+    // The buried designs: copies of their sources wait for the source's group; the others are the
+    // inside's views, grouped among themselves.
+    std::vector<int> copies;
+    const std::size_t firstBuried = s.tiles.size();
+    for (int i = rules.reserved; i < n; ++i) {
+        const int source = sourceOf(i);
+        if (placed[std::size_t(i)] || source < 0 || source >= n) continue;
+        placed[std::size_t(i)] = true;
+        const LookSignature &mine = looks[std::size_t(i)], &its = looks[std::size_t(source)];
+        if (lookCorrelation(mine, its) >= kSameVariant || mine.visibleFraction >= kVariantKeeps * its.visibleFraction) {
+            copies.push_back(i);
+            continue;
+        }
+        if (!clean(i)) {
+            s.rejected.push_back(i);
+            continue;
+        }
+        auto same = std::find_if(s.tiles.begin() + std::ptrdiff_t(firstBuried), s.tiles.end(), [&](const Tile& t) {
+            return lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold &&
+                   sameTarget(revealedOf(t.design), revealedOf(i));
+        });
+        if (same != s.tiles.end())
+            same->members.push_back(i);
+        else
+            open(i);
+    }
+    const std::size_t lastBuried = s.tiles.size();
     for (int i = rules.reserved; i < n; ++i) {
         if (placed[std::size_t(i)]) continue;
         placed[std::size_t(i)] = true;
@@ -322,13 +389,23 @@ Selection selectTiles(const std::vector<Design>& candidates, const std::vector<L
             continue;
         }
         auto same = std::find_if(s.tiles.begin(), s.tiles.end(), [&](const Tile& t) {
-            return lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold &&
+            const auto k = std::size_t(&t - s.tiles.data());
+            return (k < firstBuried || k >= lastBuried) && lookCorrelation(looks[std::size_t(t.design)], looks[std::size_t(i)]) >= rules.threshold &&
                    sameTarget(revealedOf(t.design), revealedOf(i));
         });
         if (same != s.tiles.end())
             same->members.push_back(i);
         else
             open(i);
+    }
+    for (int i : copies) {
+        const int source = sourceOf(i);
+        auto home = std::find_if(s.tiles.begin(), s.tiles.end(),
+                                 [&](const Tile& t) { return std::find(t.members.begin(), t.members.end(), source) != t.members.end(); });
+        if (home != s.tiles.end())
+            home->members.push_back(i);
+        else
+            s.rejected.push_back(i);
     }
     return s;
 }
@@ -347,9 +424,17 @@ GalleryAssembly GalleryAssembly::fresh(std::shared_ptr<const BoundaryAnalysis> a
     return g;
 }
 
-std::vector<TransferFunction1D> GalleryAssembly::previewRequests() const {
-    std::vector<TransferFunction1D> out;
-    for (std::size_t i = m_previews.size(); i < m_candidates.size(); ++i) out.push_back(structureOnly(m_candidates[i].tf));
+void GalleryAssembly::allowBuried(const Volume& volume, int field) {
+    // The ball must fit the grid: where it reaches past the ends (a thin slab of thick slices),
+    // the empty outside makes every voxel look near air.
+    const auto& d = volume.dimensions();
+    if (field < 0 || field >= volume.fieldCount() || std::min({d[0], d[1], d[2]}) < 4 * kBuriedRadius) return;
+    m_buriedRange = volume.field(field).range();
+}
+
+std::vector<std::shared_ptr<const TransferFunction>> GalleryAssembly::previewRequests() const {
+    std::vector<std::shared_ptr<const TransferFunction>> out;
+    for (std::size_t i = m_previews.size(); i < m_candidates.size(); ++i) out.push_back(m_candidates[i].structure());
     return out;
 }
 
@@ -414,9 +499,10 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::
         // groups them by what they reveal.
         m_revealRound = true;
         std::vector<Design> reveals;
-        // One for every second tile at most: each costs a preview. Two per tile (before) found no
-        // other tiles on ch2 or the CT, measured, and cost a fifth of the gallery's time.
-        const std::size_t limit = std::size_t(std::max(1, m_rules.count / 2));
+        // One for every sixth tile at most: each costs a preview. Measured on ch2 and the CT, none
+        // of them became a tile at two per tile or at one for every second (the buried designs
+        // below did, on ch2); they stay for scans where lowering the occluder is what reveals.
+        const std::size_t limit = std::size_t(std::max(1, m_rules.count / 6));
         for (std::size_t i = 0; i < m_candidates.size() && i < m_revealed.size() && reveals.size() < limit; ++i) {
             const Revealed& r = m_revealed[i];
             const auto most = r.most(), least = r.least();
@@ -428,14 +514,47 @@ void GalleryAssembly::setPreviews(const std::vector<QImage>& images, const std::
             d.tf.setPoints(std::move(points));
             reveals.push_back(std::move(d));
         }
+        m_variantOf.assign(m_candidates.size() + reveals.size(), -1);
+        if (m_buriedRange && buriedDesignsAvailable()) addBuried(reveals);
         m_candidates.insert(m_candidates.end(), std::make_move_iterator(reveals.begin()), std::make_move_iterator(reveals.end()));
         if (m_previews.size() < m_candidates.size()) return;
     }
     select();
 }
 
+void GalleryAssembly::addBuried(std::vector<Design>& out) {
+    // One candidate for each thing the previews make most visible (the first clean one to show it:
+    // singles come first), buried from kBuriedLevel of its own normalised value: what of it lies
+    // near air (the scalp's fat at the white matter's values) goes, the inside stays. Measured on
+    // ch2 against a mask of what lies 10 mm under the head's surface (test_designers_real): its
+    // white matter's buried design draws 76 % of what it shows from there (the 1D one 28 %); at
+    // 0.6 of the value 54 %, at 0.85 79 % of a sparser picture. With the radius at 4 voxels, as the
+    // Visibility designer's default, the scalp's fat passes for buried: 36 % at 0.8.
+    const double span = m_buriedRange->span();
+    if (!(span > 0)) return;
+    std::vector<VisibleRange> targets;
+    const std::size_t limit = std::size_t(std::max(1, m_rules.count / 3));
+    for (std::size_t i = 0; i < m_candidates.size() && i < m_revealed.size() && targets.size() < limit; ++i) {
+        const LookSignature& look = m_previews[i];
+        const auto most = m_revealed[i].most();
+        if (m_candidates[i].buried() || look.nearlyEmpty() || look.speckled() || !most) continue;
+        if (std::any_of(targets.begin(), targets.end(), [&](const VisibleRange& t) {
+                const Revealed a{{t}}, b{{*most}};
+                return sameTarget(&a, &b);
+            }))
+            continue;
+        targets.push_back(*most);
+        const double own = std::clamp((0.5 * (most->range.min + most->range.max) - m_buriedRange->min) / span, 0.0, 1.0);
+        Design d = m_candidates[i];
+        d.buriedFrom = float(std::clamp(kBuriedLevel * own, 0.02, 0.9));
+        m_variantOf.resize(std::max(m_variantOf.size(), m_candidates.size() + out.size() + 1), -1);
+        m_variantOf[m_candidates.size() + out.size()] = int(i);
+        out.push_back(std::move(d));
+    }
+}
+
 void GalleryAssembly::select() {
-    const Selection s = selectTiles(m_candidates, m_previews, m_boundaryCount, m_rules, m_revealed);
+    const Selection s = selectTiles(m_candidates, m_previews, m_boundaryCount, m_rules, m_revealed, m_variantOf);
     const std::size_t shown = std::min(s.tiles.size(), std::size_t(std::max(0, m_rules.count)));
     m_shown.assign(s.tiles.begin(), s.tiles.begin() + std::ptrdiff_t(shown));
     m_spare.assign(s.tiles.begin() + std::ptrdiff_t(shown), s.tiles.end());
@@ -484,7 +603,7 @@ bool GalleryAssembly::settle() {
         if (!m_protected[t])
             for (std::size_t k = 0; k < kept.size(); ++k)
                 if (lookCorrelation(looks[keptIndex[k]], looks[t]) >= m_rules.threshold &&
-                    sameTarget(revealed(int(keptIndex[k])), revealed(int(t)))) {
+                    sameTarget(revealed(int(keptIndex[k])), revealed(int(t))) && design(int(keptIndex[k])).buried() == design(int(t)).buried()) {
                     into = k;
                     break;
                 }
@@ -519,8 +638,8 @@ GalleryAssembly buildGallery(GalleryAssembly g, QSize size, const ThumbnailRende
     }
     do {
         const std::vector<int> pending = g.pendingTiles();
-        std::vector<TransferFunction1D> tfs;
-        for (int t : pending) tfs.push_back(g.design(t).tf);
+        std::vector<std::shared_ptr<const TransferFunction>> tfs;
+        for (int t : pending) tfs.push_back(g.design(t).drawn());
         const std::vector<QImage> images = render(tfs, size, nullptr);
         for (std::size_t i = 0; i < pending.size() && i < images.size(); ++i) g.setThumbnail(pending[i], images[i]);
     } while (g.settle());

@@ -20,6 +20,7 @@
 #include <QImage>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
@@ -69,14 +70,45 @@ double lookCorrelation(const LookSignature& a, const LookSignature& b);
 int distinctLooks(const std::vector<LookSignature>& looks, double threshold = kSameLook);
 
 // A candidate TF and what it emphasises (empty for a child of the genetic operators).
+//
+// A buried design (issue 26, the occlusion spectrum) draws its TF only where a voxel is buried:
+// as the separable part of a 2D TF over value x occlusion, its opacity times a ramp over the
+// voxel's occlusion from 0 at `buriedFrom` to 1 at kBuriedRamp times it. The occlusion is the
+// mean normalised value within 4 voxels (core/sdk Occlusion.h), so a voxel deep in its own
+// material has about its own normalised value, one within reach of air about half of it: the
+// ramp at that value keeps the inside of a structure and drops where it faces air. On ch2 the
+// scalp's fat and the white matter share values; no 1D TF shows the brain without the scalp,
+// a buried one does. The 2D kind is the tf2d plugin's, built from its documented JSON through
+// the SDK's kind registry; without that plugin there are no buried designs.
+inline constexpr float kBuriedRamp = 1.1f;
+inline constexpr int kBuriedRadius = 12;  // voxels: wider than ch2's scalp (measured: see GalleryDesign.cpp)
+// Where a revealing round's buried design starts to show, times its target's own normalised value.
+inline constexpr double kBuriedLevel = 0.8;
+// A buried design whose preview looks this like its source's (correlation), or still shows this
+// much of the pixels its source shows, reveals nothing new.
+inline constexpr double kSameVariant = 0.9;
+inline constexpr double kVariantKeeps = 0.9;
 struct Design {
     TransferFunction1D tf;
     std::vector<Emphasis> emphasis;
+    float buriedFrom = 0.f;  // occlusion from which it shows; 0: everywhere (the 1D TF itself)
+
+    bool buried() const { return buriedFrom > 0.f; }
     // The boundary emphasised alone, or -1.
     int singleBoundary() const;
-    // "2+3", "1+m2" (boundaries from 1, materials as m1, m2, ...), "-" for none.
+    // "2+3", "1+m2" (boundaries from 1, materials as m1, m2, ...), "-" for none; " inside" after
+    // a buried design's.
     QString label() const;
+    // What is drawn, opened and saved: the 1D TF, or the buried 2D TF (null when the 2D kind is
+    // not registered).
+    std::shared_ptr<const TransferFunction> drawn() const;
+    // The same with one neutral colour (structureOnly): what candidates are grouped by.
+    std::shared_ptr<const TransferFunction> structure() const;
 };
+// `tf` shown only where the occlusion reaches `from` (see Design); null without the 2D kind.
+std::unique_ptr<TransferFunction> buriedTf(const TransferFunction1D& tf, float from);
+// Whether buried designs can be made (the 2D kind is registered).
+bool buriedDesignsAvailable();
 
 // The opacity band `level` (0 strong, 1 medium, 2 faint) of the parameters' range, on a log scale
 // from a tenth of the minimum to the maximum. A faint outer surface lets the inner ones show
@@ -137,8 +169,12 @@ struct Selection {
 };
 // With `revealed` (one per candidate, or empty), candidates that look the same but make different
 // targets most visible are different tiles: grouped by what they show, not only by how it looks.
+// With `variantOf` (one per candidate, or empty; -1 for none), candidate i is a buried design made
+// from candidate variantOf[i]: if it looks like its source (kSameVariant) it joins the source's
+// group; otherwise it shows the inside, a target of its own: it is grouped only with other buried
+// designs, and its groups come right after the boundaries' single views.
 Selection selectTiles(const std::vector<Design>& candidates, const std::vector<LookSignature>& looks, int boundaryCount, const SelectionRules& rules,
-                      const std::vector<Revealed>& revealed = {});
+                      const std::vector<Revealed>& revealed = {}, const std::vector<int>& variantOf = {});
 
 // The opacity a revealing candidate keeps of the range that hid the others (GalleryAssembly).
 inline constexpr float kRevealFactor = 0.12f;
@@ -168,8 +204,13 @@ public:
     static GalleryAssembly fresh(std::shared_ptr<const BoundaryAnalysis> analysis, const TfGenerationParameters& params, const SelectionRules& rules,
                                  std::mt19937_64 rng, QRgb background);
 
-    // The candidates still to preview (none once every round is in).
-    std::vector<TransferFunction1D> previewRequests() const;
+    // Buried designs in the revealing round (see Design) over the volume's field (the occlusion's
+    // occupancy is its value normalised over its range); off unless asked for, and where the
+    // grid is shorter than 4 radii along an axis (the 5 mm CT's 28 slices).
+    void allowBuried(const Volume& volume, int field);
+
+    // The candidates still to preview (none once every round is in), structure only.
+    std::vector<std::shared_ptr<const TransferFunction>> previewRequests() const;
     // The previews' images, and their visibility histograms (one per image, or none: look only).
     void setPreviews(const std::vector<QImage>& images, const std::vector<VisibilityHistogram>& visibility = {});
     std::vector<int> pendingTiles() const;
@@ -186,6 +227,7 @@ public:
 
 private:
     void select();
+    void addBuried(std::vector<Design>& out);
 
     std::shared_ptr<const BoundaryAnalysis> m_analysis;  // for a fresh gallery's second round
     TfGenerationParameters m_params;
@@ -201,12 +243,14 @@ private:
     std::vector<bool> m_protected;  // reserved tiles and boundaries' single views never merge away
     int m_rounds = 0;
     bool m_revealRound = false;  // the candidates that reveal what others hide are in
+    std::optional<ValueRange> m_buriedRange;
+    std::vector<int> m_variantOf;  // per candidate: the one a buried design was made from, or -1
 };
 
 // Draws TFs at a size; with `visibility` (not null), measures each one's visibility histogram over
 // the same rays into it, one per TF.
-using ThumbnailRenderer =
-    std::function<std::vector<QImage>(const std::vector<TransferFunction1D>&, QSize, std::vector<VisibilityHistogram>* visibility)>;
+using ThumbnailRenderer = std::function<std::vector<QImage>(const std::vector<std::shared_ptr<const TransferFunction>>&, QSize,
+                                                            std::vector<VisibilityHistogram>* visibility)>;
 // Runs an assembly to the end with a synchronous renderer (the CLI, tests); with `measure`, the
 // previews' visibility is measured with them and groups the candidates.
 GalleryAssembly buildGallery(GalleryAssembly assembly, QSize size, const ThumbnailRenderer& render, bool measure = true);

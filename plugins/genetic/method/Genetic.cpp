@@ -172,6 +172,36 @@ QJsonObject mutateWidget(QJsonObject w, const WidgetEvolutionParameters& p, std:
 
 }  // namespace
 
+namespace {
+
+// A separable part ({"value": a 1D TF, "secondOpacity": [[y, opacity], ...]}, a buried gallery
+// design's whole TF): the 1D TF mutated a little as "More like this" does, the curve over the
+// second attribute moved along it by up to 15 % (for a buried design: how deep it starts).
+QJsonObject mutateSeparable(QJsonObject separable, const WidgetEvolutionParameters& p, std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0), sym(-1.0, 1.0);
+    if (auto one = TransferFunction1D::fromJson1D(separable.value("value").toObject(), nullptr)) {
+        EvolutionParameters small;
+        small.crossoverProbability = 0.0;
+        small.maxMutations = 1;
+        small.maxRegion = 0.08;
+        small.minScale = 0.8f;
+        small.maxScale = 1.25f;
+        separable["value"] = evolve({*one}, 2, small, rng).back().toJson();
+    }
+    if (unit(rng) < p.moveProbability) {
+        const double factor = std::pow(1.15, sym(rng));
+        QJsonArray curve;
+        for (const auto& point : separable.value("secondOpacity").toArray()) {
+            const QJsonArray yo = point.toArray();
+            curve.append(QJsonArray{std::clamp(yo.at(0).toDouble() * factor, 0.0, 1.0e9), yo.at(1).toDouble()});
+        }
+        separable["secondOpacity"] = curve;
+    }
+    return separable;
+}
+
+}  // namespace
+
 std::vector<QJsonObject> evolveWidgets(const std::vector<QJsonObject>& parents, int size, std::mt19937_64& rng, const WidgetEvolutionParameters& p) {
     std::vector<QJsonObject> next(parents.begin(), parents.end());
     if (parents.empty()) return next;
@@ -196,6 +226,7 @@ std::vector<QJsonObject> evolveWidgets(const std::vector<QJsonObject>& parents, 
         QJsonArray mutated;
         for (const auto& w : widgets) mutated.append(mutateWidget(w.toObject(), p, rng));
         child["widgets"] = mutated;
+        if (child.value("separable").isObject()) child["separable"] = mutateSeparable(child.value("separable").toObject(), p, rng);
         next.push_back(child);
     }
     return next;

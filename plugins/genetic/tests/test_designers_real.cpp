@@ -6,13 +6,18 @@
 // the gallery must show different looks, clean, each boundary alone at least once.
 #include "BoundaryEmphasis.h"
 #include "GalleryDesign.h"
+#include "TransferFunction2D.h"
 #include "tfd/CpuRenderer.h"
+#include "tfd/DerivedData.h"
+#include "tfd/Occlusion.h"
 #include "tfd/VolumeIO.h"
 
 #include "ImageCompare.h"
 #include "TestData.h"
 
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QTest>
 
 #include <cmath>
@@ -131,6 +136,7 @@ struct GalleryRun {
     std::shared_ptr<const BoundaryAnalysis> analysis;
     genetic::GalleryAssembly assembly;
     ViewState view;
+    std::shared_ptr<DerivedData> derived;  // the buried designs' occlusion
 };
 
 GalleryRun buildRun(const std::shared_ptr<const Volume>& shared, BoundaryColours colours) {
@@ -145,22 +151,26 @@ GalleryRun buildRun(const std::shared_ptr<const Volume>& shared, BoundaryColours
     genetic::SelectionRules rules;
     // Grouped by what each candidate makes visible too (measured with its preview), as the app
     // and the CLI do.
-    auto render = [&](const std::vector<TransferFunction1D>& tfs, QSize size, std::vector<VisibilityHistogram>* visibility) {
+    auto derived = std::make_shared<DerivedData>();
+    derived->reset(shared);
+    auto render = [&](const std::vector<std::shared_ptr<const TransferFunction>>& tfs, QSize size, std::vector<VisibilityHistogram>* visibility) {
         std::vector<QImage> out;
         const RenderOptions o = thumbnailOptions(v, size);
         for (const auto& tf : tfs) {
             QImage image;
+            tf->prepare({shared, derived.get(), nullptr});
             if (visibility)
-                visibility->push_back(measureVisibility(v, tf.classification({v, nullptr}), view, o, nullptr, &image));
+                visibility->push_back(measureVisibility(v, tf->classification({v, derived.get()}), view, o, nullptr, &image));
             else
-                image = renderVolume(v, tf, view, o);
+                image = renderVolume(v, *tf, view, o, nullptr, derived.get());
             out.push_back(image);
         }
         return out;
     };
-    auto assembly = genetic::buildGallery(
-        genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb()), QSize(128, 128), render);
-    return {analysis, std::move(assembly), view};
+    auto assembly = genetic::GalleryAssembly::fresh(analysis, gen, rules, std::mt19937_64(2007), RenderOptions{}.background.rgb());
+    assembly.allowBuried(v, 0);
+    auto built = genetic::buildGallery(std::move(assembly), QSize(128, 128), render);
+    return {analysis, std::move(built), view, derived};
 }
 
 // Each gallery is built once and shared by the tests that look at it.
@@ -227,19 +237,44 @@ std::shared_ptr<DerivedField> interiorMask(const Volume& v, double threshold, do
     return field;
 }
 
-// The share of what a TF shows that comes from the interior: its visibility over a 2D table whose
-// second axis is the mask (both rows the TF), unshaded, at a fine step.
-double interiorShare(const Volume& v, const TransferFunction1D& tf, const std::shared_ptr<const DerivedField>& mask, const ViewState& view) {
-    const auto one = tf.classification({v, nullptr});
+// The share of what a design shows that comes from the interior: its visibility over a 2D table
+// whose second axis is the mask (both rows the TF), unshaded, at a fine step. A buried design's
+// ramp over occlusion (GalleryDesign.h) rides on the same axis: y = mask / 2 + 0.499 * ramp, the
+// table's rows in each half the TF times the ramp at their centre (where the mask's edge blends
+// two voxels, a sample mixes the halves: a thin shell 10 mm deep, not what is measured).
+double interiorShare(const Volume& v, const genetic::Design& design, const std::shared_ptr<const DerivedField>& mask, const DerivedData& derived,
+                     const ViewState& view) {
+    const auto one = design.tf.classification({v, nullptr});
     const Table1D& t1 = *one.as<Table1D>();
     Table2D t;
     t.width = int(t1.table.size());
-    t.height = 2;
     t.x = t1.axis;
-    t.y.derived = mask;
     t.y.range = {0.0, 1.0};
-    t.table = t1.table;
-    t.table.insert(t.table.end(), t1.table.begin(), t1.table.end());
+    if (!design.buried()) {
+        t.height = 2;
+        t.y.derived = mask;
+        t.table = t1.table;
+        t.table.insert(t.table.end(), t1.table.begin(), t1.table.end());
+    } else {
+        const auto occlusion = derived.find<DerivedField>(derived::occlusionKey(design.tf.field(), genetic::kBuriedRadius));
+        if (!occlusion) return 0.0;
+        const float from = design.buriedFrom, to = std::min(1.f, from * genetic::kBuriedRamp);
+        auto ramp = [&](double o) { return std::clamp((o - from) / std::max(1e-6f, to - from), 0.0, 1.0); };
+        auto y = std::make_shared<DerivedField>(v.dimensions(), 1, DerivedField::Storage::UInt16);
+        y->setRange(0, {0.0, 1.0});
+        for (std::size_t i = 0; i < v.voxelCount(); ++i)
+            y->words()[i] = std::uint16_t(std::lround(65535.0 * (0.5 * (mask->value(i) > 0.5f) + 0.499 * ramp(occlusion->value(i)))));
+        constexpr int kRows = 64;
+        t.height = 2 * kRows;
+        t.y.derived = y;
+        for (int j = 0; j < t.height; ++j) {
+            const double centre = (j + 0.5) / t.height, g = std::clamp((centre - 0.5 * (j >= kRows)) / 0.499, 0.0, 1.0);
+            for (Rgba e : t1.table) {
+                e.a = float(e.a * g);
+                t.table.push_back(e);
+            }
+        }
+    }
     RenderOptions o;
     o.size = QSize(96, 96);
     o.stepVoxels = 0.5f;
@@ -255,6 +290,7 @@ class TestDesignersReal : public QObject {
 
 private slots:
     void initTestCase() {
+        tf2d::registerKind();
         TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
         TFD_REQUIRE_FILE(test::philipsCtFolder(), "tests/data/real in the clone");
         m_ch2 = open(test::ch2Path());
@@ -379,7 +415,7 @@ private slots:
             looks.push_back(genetic::LookSignature::of(g.thumbnails()[std::size_t(t)], bg));
             // Structure alone: the same TF in one grey, so colour cannot make a look.
             structure.push_back(genetic::LookSignature::of(
-                renderVolume(*v, genetic::structureOnly(g.design(t).tf), run.view, thumbnailOptions(*v, QSize(128, 128))), bg));
+                renderVolume(*v, *g.design(t).structure(), run.view, thumbnailOptions(*v, QSize(128, 128)), nullptr, run.derived.get()), bg));
         }
         const int distinct = genetic::distinctLooks(looks), structural = genetic::distinctLooks(structure);
         qInfo("%s: %d tiles, %d distinct looks (%d in grey), %d boundaries", qPrintable(volume), int(g.tiles().size()), distinct, structural,
@@ -413,8 +449,9 @@ private slots:
         // ch2: the brain lies under about 10 mm of scalp and skull. A 1D TF cannot make the scalp
         // transparent and keep the white matter: of ch2's voxels from 96 to 127 (white matter),
         // 234 000 of 991 000 are outside the brain (ch2bet), so the best a 1D TF's view can be is
-        // part brain; measured: 41 % for the best tile of this gallery (without "Reveal").
-        QTest::newRow("ch2") << QStringLiteral("ch2") << 20.0 << 10.0 << 0.35;
+        // part brain; measured: 41 % for the best 1D tile of this gallery. A buried design (value
+        // x occlusion at radius 12) leaves the scalp out: measured 76 % (white matter, inside).
+        QTest::newRow("ch2") << QStringLiteral("ch2") << 20.0 << 10.0 << 0.6;
         // The CT phantom: a skull with air inside; its inner table lies about 4 mm in. Measured: 28 %
         // (a tile of bone, 408 to 443 HU, the outer table faint enough to show what lies under it).
         QTest::newRow("CT") << QStringLiteral("ct") << -500.0 << 4.0 << 0.2;
@@ -437,14 +474,54 @@ private slots:
             QVERIFY2(r && r->most(), qPrintable(QStringLiteral("tile %1 has no visibility").arg(t + 1)));
             if (std::none_of(targets.begin(), targets.end(), [&](const genetic::Revealed* o) { return genetic::sameTarget(o, r); }))
                 targets.push_back(r);
-            const double interior = interiorShare(*v, g.design(t).tf, mask, run.view);
+            const double interior = interiorShare(*v, g.design(t), mask, *run.derived, run.view);
+            qInfo("  tile %d (%s): %.0f %% interior", t + 1, qPrintable(g.design(t).label()), 100.0 * interior);
             if (interior > bestInterior) bestInterior = interior, bestTile = t;
         }
-        qInfo("%s: %d tiles, %d distinct most visible targets; tile %d shows %.0f %% interior (most visible %.0f to %.0f)", qPrintable(volume),
-              int(g.tiles().size()), int(targets.size()), bestTile + 1, 100.0 * bestInterior, g.revealed(bestTile)->most()->range.min,
-              g.revealed(bestTile)->most()->range.max);
+        qInfo("%s: %d tiles, %d distinct most visible targets; tile %d (%s) shows %.0f %% interior (most visible %.0f to %.0f)", qPrintable(volume),
+              int(g.tiles().size()), int(targets.size()), bestTile + 1, qPrintable(g.design(bestTile).label()), 100.0 * bestInterior,
+              g.revealed(bestTile)->most()->range.min, g.revealed(bestTile)->most()->range.max);
         QVERIFY(targets.size() >= 3);
         QVERIFY2(bestInterior >= minimum, qPrintable(QString::number(bestInterior)));
+        g.thumbnails()[std::size_t(bestTile)].save(QStringLiteral(TFD_TEST_OUTPUT_DIR "/gallery-%1-most-interior.png").arg(volume));
+        if (g.design(bestTile).buried()) {
+            // What the tile opens: the tf2d plugin's kind, over value x occlusion at the radius.
+            const QJsonObject json = g.design(bestTile).drawn()->toJson();
+            QCOMPARE(json.value("kind").toString(), QStringLiteral("tf2d"));
+            QCOMPARE(json.value("attributes").toArray().at(1).toString(), QStringLiteral("occlusion:%1").arg(genetic::kBuriedRadius));
+            QVERIFY(run.derived->find<DerivedField>(derived::occlusionKey(0, genetic::kBuriedRadius)));
+        }
+    }
+
+    // The occlusion at a wide radius over the coarsened grid (Occlusion.h, what buried designs
+    // read) against the full computation, on a block of ch2 with scalp, skull and brain in it.
+    void coarseOcclusionAgreesWithTheFullComputation() {
+        const std::shared_ptr<const Volume> block = cropVolume(*m_ch2, {45, 134, 55, 162, 90, 180});
+        derived::OcclusionParameters p;
+        p.radius = 12;
+        const auto full = derived::computeOcclusion(*block, p);
+        DerivedData store;
+        store.reset(block);
+        const auto coarse = derived::occlusionAtRadius(&store, block, 0, 12);
+        QCOMPARE(store.find<DerivedField>(derived::occlusionKey(0, 12)), coarse);
+        QVERIFY(coarse->meta.value("coarse").toBool() && coarse->persistent);
+        QVERIFY(!store.find<DerivedField>(derived::occlusionKey(0)));  // the Visibility designer's stays as it was
+        double worst = 0.0, sum = 0.0;
+        for (std::size_t i = 0; i < block->voxelCount(); ++i) {
+            const double e = std::abs(double(coarse->value(i)) - double(full->value(i)));
+            worst = std::max(worst, e);
+            sum += e;
+        }
+        const double mean = sum / double(block->voxelCount());
+        qInfo("radius 12 over the coarse grid against the full computation: worst %.4f, mean %.5f (occlusion in [0, 1])", worst, mean);
+        // Measured: worst 0.019, mean 0.0025 (a buried design's ramp is 0.03 wide on ch2).
+        QVERIFY(worst <= 0.025);
+        QVERIFY(mean <= 0.004);
+        // Below kCoarseOcclusionRadius: the full computation itself.
+        p.radius = 4;
+        const std::shared_ptr<const DerivedField> exact = derived::computeOcclusion(*block, p),
+                                                  four = derived::occlusionAtRadius(nullptr, block, 0, 4);
+        QVERIFY(std::equal(exact->words(), exact->words() + block->voxelCount(), four->words()));
     }
 
     // Shaded and pre-integrated: within 28 dB of the same TF at a quarter of the sample distance.
@@ -456,7 +533,8 @@ private slots:
         for (int t = 0; t < int(run.assembly.tiles().size()); ++t) {
             RenderOptions fine = thumbnailOptions(*m_ct, QSize(128, 128));
             fine.stepVoxels *= 0.25f;
-            const double p = psnr(run.assembly.thumbnails()[std::size_t(t)], renderVolume(*m_ct, run.assembly.design(t).tf, run.view, fine));
+            const double p = psnr(run.assembly.thumbnails()[std::size_t(t)],
+                                  renderVolume(*m_ct, *run.assembly.design(t).drawn(), run.view, fine, nullptr, run.derived.get()));
             worst = std::min(worst, p);
             QVERIFY2(p >= 28.0, qPrintable(QStringLiteral("tile %1 (%2): %3 dB").arg(t).arg(run.assembly.design(t).label()).arg(p)));
         }

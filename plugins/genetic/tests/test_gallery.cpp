@@ -6,6 +6,10 @@
 #include "GalleryPanel.h"
 
 #include "PanelFixture.h"
+#include "TestData.h"
+#include "TransferFunction2D.h"
+#include "tfd/HistoryTree.h"
+#include "tfd/Occlusion.h"
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
@@ -21,7 +25,8 @@ using tfd::genetic::GalleryPanel;
 namespace {
 
 struct Setup : test::PanelFixture<GalleryPanel> {
-    explicit Setup(std::shared_ptr<Volume> volume) : PanelFixture(std::move(volume), VolumeIO::sampleSource(48), QSize(700, 600)) {
+    explicit Setup(std::shared_ptr<Volume> volume, const QString& source = VolumeIO::sampleSource(48))
+        : PanelFixture(std::move(volume), source, QSize(700, 600)) {
         panel->setCount(12);
         panel->setThumbnailSize(96);
         panel->show();
@@ -165,6 +170,50 @@ private slots:
             same += s.panel->model().tiles()[std::size_t(i)].emphasis == emphasis;
         }
         QVERIFY(same >= 1);
+    }
+
+    // Issue 26 on ch2, with the 2D kind registered as the app has it: a tile shows what lies
+    // inside (a buried design, captioned "inside"); a double-click opens it as a 2D TF over value
+    // x occlusion at its radius, one undo step and a history node; Evolve on it varies it.
+    void buriedTilesOnCh2() {
+        TFD_REQUIRE_FILE(test::ch2Path(), "Debian's mricron-data");
+        tf2d::registerKind();
+        NullJobControl control;
+        QString error;
+        std::shared_ptr<Volume> ch2 = VolumeIO::open(test::ch2Path(), control, &error);
+        QVERIFY2(ch2, qPrintable(error));
+        Setup s(ch2, test::ch2Path());
+        QVERIFY(QTest::qWaitForWindowExposed(s.panel.get()));
+        QVERIFY(s.generate());
+        int inside = -1;
+        for (int i = 0; i < s.tiles() && inside < 0; ++i)
+            if (s.panel->grid()->caption(i).startsWith(QLatin1String("inside"))) inside = i;
+        QVERIFY2(inside >= 0, qPrintable(QStringLiteral("%1 tiles, none inside").arg(s.tiles())));
+        const GalleryTile& tile = s.panel->model().tiles()[std::size_t(inside)];
+        QVERIFY(tile.label.endsWith(QLatin1String(" inside")));
+        QVERIFY(!tile.hidden);  // no 1D "Reveal" on it
+        QCOMPARE(tile.tf->kind(), QStringLiteral("tf2d"));
+        QVERIFY(s.doc.derived().find<DerivedField>(derived::occlusionKey(0, genetic::kBuriedRadius)));
+        const int undoBefore = s.doc.undoStack()->count();
+        QTest::mouseDClick(s.panel->grid(), Qt::LeftButton, {}, s.panel->grid()->tileRect(inside).center());
+        QTRY_COMPARE(s.panel->model().level(), 2);
+        QCOMPARE(s.doc.transferFunction().kind(), QStringLiteral("tf2d"));
+        QVERIFY(s.doc.transferFunction().equals(*tile.tf));
+        QCOMPARE(s.doc.undoStack()->count(), undoBefore + 1);
+        QCOMPARE(s.doc.history()->size(), 1);
+        s.doc.undoStack()->undo();
+        QTRY_COMPARE(s.panel->model().level(), 1);
+        // Picked and evolved: children of the buried tile, each still over value x occlusion.
+        s.clickTile(inside);
+        QVERIFY(s.evolve());
+        QVERIFY(s.tiles() >= 2);
+        int differ = 0;
+        for (const auto& t : s.panel->model().tiles()) {
+            QCOMPARE(t.tf->kind(), QStringLiteral("tf2d"));
+            differ += !t.tf->equals(*tile.tf);
+        }
+        QVERIFY(differ >= 1);
+        tfd::TransferFunction::unregisterKind(tf2d::TransferFunction2D::kindName());
     }
 
     void sameSeedSameGallery() {

@@ -1,6 +1,10 @@
-// The genetic operators against their definitions: crossover, the four mutations, evolution.
+// The genetic operators against their definitions: crossover, the four mutations, evolution;
+// and the gallery's grouping rules on looks made by hand.
+#include "GalleryDesign.h"
 #include "Genetic.h"
 
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QTest>
 
 #include <cmath>
@@ -11,6 +15,20 @@ using namespace tfd::genetic;
 
 namespace {
 float opacityAt(const std::vector<Rgba>& t, int i) { return t[std::size_t(i)].a; }
+
+// A clean look whose block luminance is `pattern(bx, by)`, every block showing the volume, over
+// `visible` of the pixels.
+template <class F>
+LookSignature look(F pattern, double visible = 0.5) {
+    LookSignature l;
+    for (int by = 0; by < kLookGrid; ++by)
+        for (int bx = 0; bx < kLookGrid; ++bx) {
+            l.luminance.push_back(float(pattern(bx, by)));
+            l.visible.push_back(1);
+        }
+    l.visibleFraction = visible;
+    return l;
+}
 }  // namespace
 
 class TestGenetic : public QObject {
@@ -72,6 +90,81 @@ private slots:
         QCOMPARE(distinct, 34);
         const auto same = genetic::evolve({p1, p2}, 36, {}, rng2);
         for (int i = 0; i < 36; ++i) QVERIFY(same[std::size_t(i)].equals(next[std::size_t(i)]));  // reproducible
+    }
+
+    // A 2D TF that is only a separable part (a buried gallery design): its children differ from
+    // it in the 1D TF or in where the curve over the second attribute starts, and stay valid.
+    void separablePartsEvolve() {
+        TransferFunction1D one({0.0, 255.0}, 256);
+        one.setPoints({{0, {1, 1, 1, 0}}, {100, {1, 0.8f, 0.6f, 0.7f}}, {130, {1, 0.8f, 0.6f, 0.7f}}, {255, {1, 1, 1, 0}}});
+        const QJsonObject parent{
+            {"kind", "tf2d"},
+            {"attributes", QJsonArray{"value", "occlusion:12"}},
+            {"widgets", QJsonArray{}},
+            {"separable", QJsonObject{{"value", one.toJson()}, {"secondOpacity", QJsonArray{QJsonArray{0.3, 0}, QJsonArray{0.33, 1}}}}}};
+        std::mt19937_64 rng(5);
+        const auto next = evolveWidgets({parent}, 12, rng);
+        QCOMPARE(int(next.size()), 12);
+        QCOMPARE(next.front(), parent);
+        int moved = 0, retabled = 0;
+        for (std::size_t i = 1; i < next.size(); ++i) {
+            const QJsonObject sep = next[i].value("separable").toObject();
+            QVERIFY(next[i].value("widgets").toArray().isEmpty());
+            const QJsonArray curve = sep.value("secondOpacity").toArray();
+            QCOMPARE(curve.size(), 2);
+            const double from = curve.at(0).toArray().at(0).toDouble(), to = curve.at(1).toArray().at(0).toDouble();
+            QVERIFY(from > 0.3 / 1.16 && from < 0.3 * 1.16 && to > from);
+            moved += std::abs(from - 0.3) > 1e-9;
+            const auto child = TransferFunction1D::fromJson1D(sep.value("value").toObject(), nullptr);
+            QVERIFY(child);
+            retabled += !child->equals(one);
+        }
+        QVERIFY(moved >= 3);
+        QVERIFY(retabled >= 3);
+    }
+
+    // Buried designs (GalleryDesign.h) in the grouping: one that looks like its source joins the
+    // source's group; one that does not is the inside's view, a tile placed right after the
+    // boundaries' single views, grouped with other buried designs and never with a 1D design that
+    // looks the same.
+    void buriedDesignsAreTilesOfTheirOwn() {
+        const auto across = look([](int x, int) { return x / double(kLookGrid); });
+        const auto down = look([](int, int y) { return y / double(kLookGrid); }, 0.25);
+        const auto checks = look([](int x, int y) { return double((x / 3 + y / 3) % 2); });
+        auto nearly = [](LookSignature l) {
+            for (std::size_t i = 0; i < l.luminance.size(); ++i) l.luminance[i] += 0.02f * float(i % 3);
+            return l;
+        };
+        const TransferFunction1D tf({0.0, 100.0}, 64);
+        std::vector<Design> candidates(6, Design{tf, {}});
+        candidates[0].emphasis = {Emphasis{Emphasis::Kind::Boundary, 0}};
+        candidates[1].emphasis = {Emphasis{Emphasis::Kind::Material, 1}};
+        for (int i : {2, 3, 5}) candidates[std::size_t(i)].buriedFrom = 0.3f;
+        // 0: the boundary alone; 1: a material; 2: 1 buried, the same look; 3: 1 buried, another
+        // look over half the pixels; 4: a 1D design with 3's look; 5: 0 buried, nearly 3's look.
+        const std::vector<LookSignature> looks{checks, across, nearly(across), down, down, nearly(down)};
+        const std::vector<int> variantOf{-1, -1, 1, 1, -1, 0};
+        const Selection s = selectTiles(candidates, looks, 1, SelectionRules{}, {}, variantOf);
+        QCOMPARE(int(s.tiles.size()), 4);
+        QCOMPARE(s.tiles[0].members, (std::vector<int>{0}));
+        QCOMPARE(s.tiles[1].members, (std::vector<int>{3, 5}));
+        QCOMPARE(s.tiles[2].members, (std::vector<int>{1, 2}));
+        QCOMPARE(s.tiles[3].members, (std::vector<int>{4}));
+        QVERIFY(s.rejected.empty());
+        // A buried design that hides little of its source (keeps 90 % of its pixels) is a copy too.
+        std::vector<LookSignature> keeping = looks;
+        keeping[3].visibleFraction = 0.46;
+        const Selection k = selectTiles(candidates, keeping, 1, SelectionRules{}, {}, variantOf);
+        QCOMPARE(k.tiles[1].members, (std::vector<int>{5}));
+        QCOMPARE(k.tiles[2].members, (std::vector<int>{1, 2, 3}));
+        // Without the variants' sources, 3, 4 and 5 look the same and are one tile.
+        const Selection plain = selectTiles(candidates, looks, 1, SelectionRules{});
+        QCOMPARE(int(plain.tiles.size()), 3);
+        // A buried design is labelled so; without the 2D kind it cannot be drawn, and none are made.
+        QCOMPARE(candidates[3].label(), QStringLiteral("- inside"));
+        QVERIFY(!buriedDesignsAvailable());
+        QVERIFY(!candidates[3].drawn());
+        QVERIFY(candidates[1].drawn() && candidates[1].drawn()->kind() == QLatin1String("tf1d"));
     }
 };
 

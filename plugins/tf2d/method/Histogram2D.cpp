@@ -104,10 +104,8 @@ Histogram2D Histogram2D::compute(const std::shared_ptr<const Volume>& volume, De
     const bool anyDerivative = derivative(tf.x()) || derivative(tf.y());
     const derived::Derivatives d = anyDerivative ? derived::derivatives(store, volume, tf.field(), tf.kernel(), second, control)
                                                  : derived::Derivatives{};
-    const bool occluded = tf.x().kind == Attribute::Kind::Occlusion || tf.y().kind == Attribute::Kind::Occlusion;
-    const std::shared_ptr<const DerivedField> occlusion = occluded
-                                                              ? derived::anyOcclusion(store, volume, tf.field(), const_cast<JobControl*>(control))
-                                                              : nullptr;
+    const Attribute* occluded = tf.x().kind == Attribute::Kind::Occlusion ? &tf.x() : tf.y().kind == Attribute::Kind::Occlusion ? &tf.y() : nullptr;
+    const std::shared_ptr<const DerivedField> occlusion = occluded ? occlusionOf(*occluded, tf.field(), store, volume, control) : nullptr;
     const std::size_t n = volume->voxelCount();
     const AttributeReader rx = readerOf(tf.x(), tf, *volume, d, occlusion.get()), ry = readerOf(tf.y(), tf, *volume, d, occlusion.get());
     h.x = axisRange(tf.x(), rx, n);

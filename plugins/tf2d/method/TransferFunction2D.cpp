@@ -37,7 +37,7 @@ QString Attribute::name() const {
         case Kind::GradientMagnitude: return QStringLiteral("gradient-magnitude");
         case Kind::SecondDerivative: return QStringLiteral("second-derivative");
         case Kind::Field: return QStringLiteral("field:%1").arg(field);
-        case Kind::Occlusion: return QStringLiteral("occlusion");
+        case Kind::Occlusion: return radius > 0 ? QStringLiteral("occlusion:%1").arg(radius) : QStringLiteral("occlusion");
     }
     return {};
 }
@@ -47,6 +47,11 @@ std::optional<Attribute> Attribute::parse(const QString& name) {
     if (name == QLatin1String("gradient-magnitude") || name == QLatin1String("gradient")) return Attribute{Kind::GradientMagnitude, 0};
     if (name == QLatin1String("second-derivative") || name == QLatin1String("d2")) return Attribute{Kind::SecondDerivative, 0};
     if (name == QLatin1String("occlusion")) return Attribute{Kind::Occlusion, 0};
+    if (name.startsWith(QLatin1String("occlusion:"))) {
+        bool ok = false;
+        const int r = name.mid(10).toInt(&ok);
+        if (ok && r >= 1 && r <= 32) return Attribute{Kind::Occlusion, 0, r};
+    }
     if (name.startsWith(QLatin1String("field:"))) {
         bool ok = false;
         const int k = name.mid(6).toInt(&ok);
@@ -133,7 +138,7 @@ Rgba TransferFunction2D::evaluate(double x, double y) const {
 QString TransferFunction2D::derivedKey(const Attribute& a) const {
     if (a.kind == Attribute::Kind::GradientMagnitude) return derived::gradientMagnitudeKey(m_field, m_kernel);
     if (a.kind == Attribute::Kind::SecondDerivative) return derived::secondDerivativeKey(m_field, m_kernel);
-    if (a.kind == Attribute::Kind::Occlusion) return derived::occlusionKey(m_field);
+    if (a.kind == Attribute::Kind::Occlusion) return a.radius > 0 ? derived::occlusionKey(m_field, a.radius) : derived::occlusionKey(m_field);
     return {};
 }
 
@@ -177,7 +182,9 @@ Classification TransferFunction2D::classify(const ClassifyContext& context) cons
             if (a.kind == Attribute::Kind::Field)
                 return Classification::refused(tr("it reads field %1, which the volume does not have.").arg(a.field));
             if (a.kind == Attribute::Kind::Occlusion)
-                return Classification::refused(tr("the occlusion of field %1 is not computed yet.").arg(m_field));
+                return Classification::refused(a.radius > 0
+                                                   ? tr("the occlusion of field %1 at radius %2 is not computed yet.").arg(m_field).arg(a.radius)
+                                                   : tr("the occlusion of field %1 is not computed yet.").arg(m_field));
             return Classification::refused(tr("the %1 of field %2 (kernel %3 voxels) is not computed yet.")
                                                .arg(a.kind == Attribute::Kind::GradientMagnitude ? tr("gradient magnitude") : tr("second derivative"))
                                                .arg(m_field)
@@ -211,9 +218,15 @@ void TransferFunction2D::prepare(const PrepareContext& context) const {
     const bool second = m_x.kind == Attribute::Kind::SecondDerivative || m_y.kind == Attribute::Kind::SecondDerivative;
     const bool gradient = m_x.kind == Attribute::Kind::GradientMagnitude || m_y.kind == Attribute::Kind::GradientMagnitude;
     if (gradient || second) derived::derivatives(context.derived, context.volume, m_field, m_kernel, second, context.control);
+    for (const Attribute* a : {&m_x, &m_y})
+        if (a->kind == Attribute::Kind::Occlusion) occlusionOf(*a, m_field, context.derived, context.volume, context.control);
+}
+
+std::shared_ptr<const DerivedField> occlusionOf(const Attribute& a, int field, DerivedData* store, const std::shared_ptr<const Volume>& volume,
+                                                const JobControl* control) {
     // Preparation hands a read-only control (cancel only): the field reports no progress then.
-    if (m_x.kind == Attribute::Kind::Occlusion || m_y.kind == Attribute::Kind::Occlusion)
-        derived::anyOcclusion(context.derived, context.volume, m_field, const_cast<JobControl*>(context.control));
+    auto* c = const_cast<JobControl*>(control);
+    return a.radius > 0 ? derived::occlusionAtRadius(store, volume, field, a.radius, c) : derived::anyOcclusion(store, volume, field, c);
 }
 
 bool TransferFunction2D::equals(const TransferFunction& other) const {

@@ -27,13 +27,16 @@ namespace tfd::tf2d {
 
 // One axis of the 2D TF: the value of a field, a derivative of the TF's field, the TF's field's
 // occlusion (the occlusion spectrum, core/sdk Occlusion.h: [0, 1], radius 4 voxels unless the
-// Visibility designer computed another), or another field.
+// Visibility designer computed another; or at a radius the axis names, "occlusion:R"), or another
+// field.
 struct Attribute {
     enum class Kind { Value, GradientMagnitude, SecondDerivative, Field, Occlusion };
     Kind kind = Kind::Value;
-    int field = 0;  // Field: which one (Value and the derivatives use the TF's field)
+    int field = 0;   // Field: which one (Value and the derivatives use the TF's field)
+    int radius = 0;  // Occlusion: its radius in voxels, 1 to 32; 0: the document's one per field
 
-    QString name() const;  // "value", "gradient-magnitude", "second-derivative", "field:K", "occlusion"
+    // "value", "gradient-magnitude", "second-derivative", "field:K", "occlusion", "occlusion:R"
+    QString name() const;
     static std::optional<Attribute> parse(const QString& name);
     bool isDerived() const { return kind == Kind::GradientMagnitude || kind == Kind::SecondDerivative || kind == Kind::Occlusion; }
     bool operator==(const Attribute&) const = default;
@@ -129,6 +132,11 @@ private:
     std::vector<Widget> m_widgets;
     std::optional<Separable> m_separable;
 };
+
+// The occlusion an axis reads: the document's one per field, or the one at the axis's radius;
+// computed and stored when missing.
+std::shared_ptr<const DerivedField> occlusionOf(const Attribute& a, int field, DerivedData* store, const std::shared_ptr<const Volume>& volume,
+                                                const JobControl* control);
 
 // Registers the kind's factory (the plugin does in initialize(); tests do themselves).
 void registerKind();

@@ -466,6 +466,36 @@ private slots:
         // The joint histogram over value x occlusion.
         const Histogram2D h = Histogram2D::compute(v, &store, tf, 32, 32);
         QCOMPARE(h.y.max, 1.0);
+        // An axis that names its radius reads its own field, beside the document's one: the
+        // rectangle at radius 8 still shows the core (9 voxels across) and not the shell.
+        const auto wide = Attribute::parse(QStringLiteral("occlusion:8"));
+        QVERIFY(wide && wide->kind == Attribute::Kind::Occlusion && wide->radius == 8);
+        QCOMPARE(wide->name(), QStringLiteral("occlusion:8"));
+        QVERIFY(!Attribute::parse(QStringLiteral("occlusion:0")) && !Attribute::parse(QStringLiteral("occlusion:33")));
+        TransferFunction2D at8;
+        at8.setAttributes({Attribute::Kind::Value, 0}, *wide);
+        at8.setWidgets({rectangle(900, 1100, 0.3, 1.02, 1.f)});
+        QVERIFY(!at8.classification({*v, &store}).isDrawable());
+        QVERIFY(at8.classification({*v, &store}).refusal().contains(QLatin1String("radius 8")));
+        at8.prepare({v, &store, nullptr});
+        const auto own = store.find<DerivedField>(derived::occlusionKey(0, 8));
+        QVERIFY(own && own != store.find<DerivedField>(derived::occlusionKey(0)));
+        QCOMPARE(store.find<DerivedField>(derived::occlusionKey(0))->meta.value("radius").toInt(), 4);
+        const auto table8 = at8.classification({*v, &store});
+        QVERIFY(table8.isDrawable());
+        int core8 = 0, shell8 = 0;
+        for (std::size_t i = 0; i < v->voxelCount(); ++i) {
+            const bool shown = at8.evaluate(v->primary().value(i), table8.as<Table2D>()->y.valueAt(*v, i)).a > 0.5f;
+            core8 += label[i] == 1 && shown;
+            shell8 += label[i] == 2 && shown;
+        }
+        qInfo("at radius 8: core %d of %d, shell %d of %d", core8, core, shell8, shell);
+        QVERIFY(core8 >= 0.5 * core);
+        QVERIFY(shell8 <= 0.02 * shell);
+        // Written and read back with its radius.
+        QString error;
+        const auto back = TransferFunction2D::fromJson2D(at8.toJson(), &error);
+        QVERIFY2(back && back->equals(at8), qPrintable(error));
     }
 };
 

@@ -48,6 +48,22 @@ TFCORE_EXPORT std::shared_ptr<DerivedField> computeOcclusion(const Volume& volum
 TFCORE_EXPORT std::shared_ptr<const DerivedField> occlusion(DerivedData* store, const std::shared_ptr<const Volume>& volume,
                                                             const OcclusionParameters& parameters, JobControl* control = nullptr);
 
+/// The key of a field's occlusion at a fixed radius, with the linear ramp ("occlusion:f0:r12"):
+/// what a TF axis that names its radius reads, beside the Visibility designer's one per field.
+TFCORE_EXPORT QString occlusionKey(int field, int radius);
+
+/// From this radius up, occlusionAtRadius() works on the grid coarsened by 2.
+inline constexpr int kCoarseOcclusionRadius = 8;
+
+/// The field's occlusion at `radius` (1 to 32) with the linear ramp: the store's under
+/// occlusionKey(field, radius), or computed and stored. From kCoarseOcclusionRadius up it is
+/// computed over 2 x 2 x 2 means at half the radius and interpolated back (trilinear): a ball that
+/// wide averages away what the coarser grid loses, at about a sixteenth of the cost (a block of
+/// ch2, r = 12: within 0.019 of the full computation, 0.0025 on average; test_designers_real).
+/// `store` may be null.
+TFCORE_EXPORT std::shared_ptr<const DerivedField> occlusionAtRadius(DerivedData* store, const std::shared_ptr<const Volume>& volume, int field,
+                                                                    int radius, JobControl* control = nullptr);
+
 /// The occlusion a designer's axis or signature reads: the store's, whatever its radius and
 /// occupancy (the Visibility designer's choice), else computed with the default parameters and
 /// stored. `store` may be null.
