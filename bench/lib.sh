@@ -8,7 +8,8 @@ cli="$build/bin/tfdesigner-cli"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@" 2>/dev/null | tail -1; }
-field() { /usr/bin/python3 -c "import json,sys; print(round(json.loads(sys.argv[1])['$1'], 1))" "$2"; }
+# (the JSON on standard input: a gallery's is longer than one argument may be)
+field() { printf '%s' "$2" | /usr/bin/python3 -c "import json,sys; print(round(json.load(sys.stdin)['$1'], 1))"; }
 ratio() { /usr/bin/python3 -c "print(f'{$1/$2:.2f}x')"; }
 bench_scans() {
   local ct

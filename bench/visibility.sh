@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Visibility (issue 26), on the real scans, each figure against its own reference in the same run
 # (no peer measures visibility):
-#   1. the GL visibility histogram against the frame it belongs to (bench-render, ch2, 512 x 512):
-#      at the frame's size and at half of it per axis, what the 3D view measures;
+#   1. the GL visibility histogram against the frame it belongs to (bench-render, ch2 and the 1 mm
+#      CT, 512 x 512): at the frame's size and at half of it per axis, what the 3D view measures;
 #   2. "Make visible" on ch2 (the CLI's visible, CPU evaluations at 128 x 128);
 #   3. the occlusion field of the 1 mm head CT (512 x 512 x 136, r = 4 voxels) against its
 #      gradient magnitude (tfd_bench_visibility);
@@ -19,6 +19,9 @@ frame=$(field msPerFrame "$out")
 full=$(field visibilityMs "$out")
 half=$(field visibilityHalfMs "$out")
 echo "GL, ch2 at 512 x 512: frame $frame ms; visibility $full ms at 512 x 512 ($(ratio "$full" "$frame") of the frame), $half ms at 256 x 256 ($(ratio "$half" "$frame"))"
+# The same on the 1 mm head CT (36 M voxels), what the view measures at a clinical size.
+out=$(run "$cli" bench-render --volume "$work/ct.mha" --size 512 --frames 6 --json)
+echo "GL, 1 mm CT at 512 x 512: frame $(field msPerFrame "$out") ms; visibility $(field visibilityMs "$out") ms at 512 x 512, $(field visibilityHalfMs "$out") ms at 256 x 256 ($(ratio "$(field visibilityHalfMs "$out")" "$(field msPerFrame "$out")") of the frame)"
 # The white matter's range under the scalp's nearly opaque fat (as test_visibility_cli and the README).
 /usr/bin/python3 - "$work/ch2-tf.json" <<'PY'
 import json, sys

@@ -7,7 +7,9 @@
 #include "tfd/TransferFunction1D.h"
 
 #include <QCommandLineParser>
+#include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -31,6 +33,7 @@ struct GalleryArguments {
     QString palette = QStringLiteral("random");
     std::optional<Camera> camera;
     QString output;
+    QString tfDir;  // each tile's TF written there, when set
     bool json = false;
     bool visibility = true;  // group by what each candidate makes visible (--no-visibility: by look only)
 };
@@ -47,7 +50,8 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     const QCommandLineOption json(QStringLiteral("json"), text("Print JSON."));
     const QCommandLineOption noVisibility(QStringLiteral("no-visibility"), text("Group candidates by look only."));
     const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The sheet (PNG)."), QStringLiteral("file"));
-    parser.addOptions({seed, count, palette, size, azimuth, elevation, json, noVisibility, output});
+    const QCommandLineOption tfDir(QStringLiteral("tf-dir"), text("Write each tile's TF there as tile-NN.json."), QStringLiteral("DIR"));
+    parser.addOptions({seed, count, palette, size, azimuth, elevation, json, noVisibility, output, tfDir});
     auto fail = [&](const QString& why) -> std::optional<GalleryArguments> {
         err << why << Qt::endl;
         return std::nullopt;
@@ -63,6 +67,7 @@ std::optional<GalleryArguments> parseArguments(const QStringList& arguments, con
     g.output = parser.value(output);
     if (g.output.isEmpty()) return fail(text("gallery needs -o sheet.png"));
     g.json = parser.isSet(json);
+    g.tfDir = parser.value(tfDir);
     g.visibility = !parser.isSet(noVisibility);
     g.palette = parser.value(palette);
     if (TfGenerationParameters probe; !setPalette(g.palette, probe)) {
@@ -115,12 +120,10 @@ QImage drawSheet(const genetic::GalleryAssembly& gallery, int tile, QJsonArray& 
         auto rangeJson = [](const std::optional<VisibleRange>& r) {
             return r ? QJsonValue(QJsonObject{{"min", r->range.min}, {"max", r->range.max}, {"share", r->share}}) : QJsonValue();
         };
-        const auto drawn = design.drawn();
         tileList.append(QJsonObject{{"label", design.label()},
                                     {"boundaries", bs},
                                     {"materials", mats},
                                     {"buriedFrom", double(design.buriedFrom)},
-                                    {"tf", drawn ? drawn->toJson() : QJsonObject()},
                                     {"count", int(t.members.size())},
                                     {"visible", looks.back().visibleFraction},
                                     {"speckle", looks.back().speckleFraction},
@@ -187,6 +190,25 @@ int GalleryCliCommand::run(const QStringList& arguments, CliContext& context) {
     if (!sheet.save(g->output)) {
         context.err() << text("%1: cannot be written.").arg(g->output) << Qt::endl;
         return 1;
+    }
+    if (!g->tfDir.isEmpty()) {
+        // Each tile's TF as a native file: what the app opens from the tile, for `render --tf`.
+        if (!QDir().mkpath(g->tfDir)) {
+            context.err() << text("%1: the folder cannot be made.").arg(g->tfDir) << Qt::endl;
+            return 1;
+        }
+        for (int i = 0; i < int(built.tiles().size()); ++i) {
+            const QString path = QDir(g->tfDir).filePath(QStringLiteral("tile-%1.json").arg(i + 1, 2, 10, QLatin1Char('0')));
+            const auto drawn = built.design(i).drawn();
+            QFile file(path);
+            if (!drawn || !file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(drawn->toJson()).toJson()) < 0) {
+                context.err() << text("%1: cannot be written.").arg(path) << Qt::endl;
+                return 1;
+            }
+            QJsonObject entry = tileList[i].toObject();
+            entry["file"] = path;
+            tileList[i] = entry;
+        }
     }
     const int distinct = genetic::distinctLooks(looks);
     const int tiles = int(built.thumbnails().size());

@@ -1,8 +1,9 @@
 #pragma once
 // `tfdesigner-cli gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]
-// [--azimuth A --elevation E] [--json] -o sheet.png`: the level-1 gallery as a contact sheet,
-// drawn with the thumbnail settings the app uses (shaded, pre-integrated): coverage of the
-// boundaries, one tile per look, captions saying what each emphasises.
+// [--azimuth A --elevation E] [--tf-dir DIR] [--json] -o sheet.png`: the level-1 gallery as a
+// contact sheet, drawn with the thumbnail settings the app uses (shaded, pre-integrated): coverage
+// of the boundaries, one tile per look, captions saying what each emphasises; with --tf-dir, each
+// tile's TF as DIR/tile-NN.json (native, what `render --tf` reads).
 
 #include "tfd/PluginInterface.h"
 
@@ -14,7 +15,7 @@ public:
     QString synopsis() const override {
         return QStringLiteral(
             "gallery [PATH] [--seed S] [--count N] [--palette random|tissue] [--size N]\n"
-            "        [--azimuth A --elevation E] [--no-visibility] [--json] -o sheet.png");
+            "        [--azimuth A --elevation E] [--no-visibility] [--tf-dir DIR] [--json] -o sheet.png");
     }
     QString summary() const override { return QStringLiteral("the boundary-emphasis gallery as a contact sheet (one tile per look)"); }
     int run(const QStringList& arguments, CliContext& context) override;

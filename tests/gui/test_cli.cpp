@@ -1,5 +1,6 @@
 // tfdesigner-cli as scripts use it: info (text and JSON), plugins, tf convert, and clear errors.
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
@@ -366,11 +367,23 @@ private slots:
 
     void galleryWritesAContactSheet() {
         const QString sheet = m_dir.filePath(QStringLiteral("sheet.png"));
+        const QString tfDir = m_dir.filePath(QStringLiteral("tiles"));
         const Run run = cli({QStringLiteral("gallery"), QStringLiteral("sample:40"), QStringLiteral("--seed"), QStringLiteral("5"),
-                             QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), sheet, QStringLiteral("--json")});
+                             QStringLiteral("--count"), QStringLiteral("9"), QStringLiteral("-o"), sheet, QStringLiteral("--tf-dir"), tfDir,
+                             QStringLiteral("--json")});
         QCOMPARE(run.code, 0);
         const QJsonObject o = QJsonDocument::fromJson(run.out).object();
         const QJsonArray tiles = o.value("tiles").toArray();
+        // Each tile's TF as a file `render --tf` reads, named in the JSON.
+        for (int i = 0; i < tiles.size(); ++i) {
+            const QString file = tiles.at(i).toObject().value("file").toString();
+            QCOMPARE(file, QDir(tfDir).filePath(QStringLiteral("tile-%1.json").arg(i + 1, 2, 10, QLatin1Char('0'))));
+            QVERIFY(QFile::exists(file));
+        }
+        const Run drawn = cli({QStringLiteral("render"), QStringLiteral("sample:40"), QStringLiteral("--tf"),
+                               tiles.at(0).toObject().value("file").toString(), QStringLiteral("--size"), QStringLiteral("64x64"),
+                               QStringLiteral("-o"), m_dir.filePath(QStringLiteral("tile1.png"))});
+        QVERIFY2(drawn.code == 0, drawn.err.constData());
         // At most the tiles asked for; near-duplicates fold into one tile with their count.
         QVERIFY2(tiles.size() >= 2 && tiles.size() <= 9, run.out.constData());
         int folded = 0;
