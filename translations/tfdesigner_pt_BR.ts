@@ -4168,6 +4168,14 @@ Clique para restaurar</translation>
         <source>%1 could not be written: %2</source>
         <translation>%1 não pôde ser gravado: %2</translation>
     </message>
+    <message>
+        <source>%1: a probability is written as a fractional DICOM Segmentation, a .dcm file.</source>
+        <translation>%1: uma probabilidade é gravada como uma Segmentação DICOM fracionária, um arquivo .dcm.</translation>
+    </message>
+    <message>
+        <source>The probability is not on the image&apos;s grid: %1 was not written.</source>
+        <translation>A probabilidade não está na grade da imagem: %1 não foi gravado.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::labels::LabelMapTransferFunction</name>
@@ -4401,12 +4409,20 @@ Clique para restaurar</translation>
         <translation>os cortes são maiores que os 65535 pixels do DICOM</translation>
     </message>
     <message>
-        <source>segment %1 could not be made</source>
-        <translation>o segmento %1 não pôde ser criado</translation>
-    </message>
-    <message>
         <source>segment %1 could not be added</source>
         <translation>o segmento %1 não pôde ser acrescentado</translation>
+    </message>
+    <message>
+        <source>belongs to another frame of reference (%1) than the image (%2): it was made on another scan, or the image was registered since.</source>
+        <translation>pertence a outro referencial (%1) que a imagem (%2): foi feita em outro exame, ou a imagem foi registrada depois.</translation>
+    </message>
+    <message>
+        <source>the probability is not on the image&apos;s grid</source>
+        <translation>a probabilidade não está na grade da imagem</translation>
+    </message>
+    <message>
+        <source>the segment could not be added</source>
+        <translation>o segmento não pôde ser adicionado</translation>
     </message>
 </context>
 <context>

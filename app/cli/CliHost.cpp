@@ -161,6 +161,11 @@ bool CliHost::writeLabelMap(const tfd::DerivedField& labels, const tfd::Volume& 
     return tfd::labels::LabelMapIO::write(labels, image, path, error);
 }
 
+bool CliHost::writeProbabilitySegmentation(const tfd::DerivedField& probability, const tfd::Volume& image, const QString& name, const QColor& colour,
+                                           const QString& path, QString* error) {
+    return tfd::labels::LabelMapIO::writeProbability(probability, image, name, colour, path, error);
+}
+
 QColor CliHost::thumbnailBackground() const { return m_context.thumbnailBackground(); }
 
 std::unique_ptr<tfd::JobControl> CliHost::progress(const QString& label) { return std::make_unique<StderrProgress>(label); }

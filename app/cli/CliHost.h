@@ -52,6 +52,8 @@ public:
     bool writeVolume(const tfd::Volume& volume, const QString& path, QString* error) override;
     std::shared_ptr<tfd::DerivedField> readLabelMap(const QString& path, const tfd::Volume& image, tfd::JobControl& control, QString* error) override;
     bool writeLabelMap(const tfd::DerivedField& labels, const tfd::Volume& image, const QString& path, QString* error) override;
+    bool writeProbabilitySegmentation(const tfd::DerivedField& probability, const tfd::Volume& image, const QString& name, const QColor& colour,
+                                      const QString& path, QString* error) override;
 
 private:
     QStringList foldersToLookIn();  // where the CLI looks by default and where it looked now

@@ -66,8 +66,8 @@ int ClassifyCliCommand::run(const QStringList& arguments, CliContext& context) {
     const QCommandLineOption keepOption(QStringLiteral("keep"), text("Mask of the voxels to keep (non-zero is painted)."), QStringLiteral("file"));
     const QCommandLineOption hideOption(QStringLiteral("hide"), text("Mask of the voxels to hide."), QStringLiteral("file"));
     const QCommandLineOption applyOption(QStringLiteral("apply"), text("Apply a saved classifier instead of training."), QStringLiteral("file"));
-    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")}, text("The probability volume to write."),
-                                    QStringLiteral("file"));
+    const QCommandLineOption output({QStringLiteral("o"), QStringLiteral("output")},
+                                    text("The probability volume to write (.dcm: a fractional DICOM Segmentation)."), QStringLiteral("file"));
     const QCommandLineOption modelOut(QStringLiteral("model"), text("Write the trained classifier (.json)."), QStringLiteral("file"));
     const QCommandLineOption tfOut(QStringLiteral("tf-out"), text("Write the nearest 1D or 2D TF (.json)."), QStringLiteral("file"));
     const QCommandLineOption classifierTf(QStringLiteral("classifier-tf"), text("Write the classifier as a TF (.json)."), QStringLiteral("file"));
@@ -154,7 +154,11 @@ int ClassifyCliCommand::run(const QStringList& arguments, CliContext& context) {
     summary.insert("keptShare", double(kept) / double(probability->voxelCount()));
 
     QString why;
-    if (!context.writeVolume(*probabilityVolume(*volume, *probability), parser.value(output), &why)) {
+    // A .dcm: the probability as a fractional DICOM Segmentation (what a PACS keeps beside the
+    // scan); any other suffix: a float volume with the scan's geometry.
+    const bool segmentation = parser.value(output).endsWith(QLatin1String(".dcm"), Qt::CaseInsensitive);
+    if (segmentation ? !context.writeProbabilitySegmentation(*probability, *volume, text("keep"), colour, parser.value(output), &why)
+                     : !context.writeVolume(*probabilityVolume(*volume, *probability), parser.value(output), &why)) {
         context.err() << why << Qt::endl;
         return 1;
     }

@@ -164,4 +164,9 @@ bool HostContext::writeLabelMap(const DerivedField& labels, const Volume& image,
     return labels::LabelMapIO::write(labels, image, path, error);
 }
 
+bool HostContext::writeProbabilitySegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                               const QString& path, QString* error) {
+    return labels::LabelMapIO::writeProbability(probability, image, name, colour, path, error);
+}
+
 }  // namespace tfd

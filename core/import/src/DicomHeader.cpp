@@ -272,6 +272,7 @@ std::optional<FileHeader> readHeader(const QString& path, QString* reason) {
     h.studyDate = stringOf(ds, DCM_StudyDate);
     h.studyDescription = stringOf(ds, DCM_StudyDescription);
     h.seriesUid = stringOf(ds, DCM_SeriesInstanceUID);
+    h.frameOfReferenceUid = stringOf(ds, DCM_FrameOfReferenceUID);
     h.seriesDescription = stringOf(ds, DCM_SeriesDescription);
     h.seriesDate = stringOf(ds, DCM_SeriesDate);
     h.imageType = stringOf(ds, DCM_ImageType).toUpper();

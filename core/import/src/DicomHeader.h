@@ -38,7 +38,7 @@ struct FrameGeometry {
 struct FileHeader {
     QString path;
     QString patientName, patientId, studyUid, studyDate, studyDescription;
-    QString seriesUid, seriesDescription, modality, seriesDate, imageType, sopClassUid;
+    QString seriesUid, seriesDescription, modality, seriesDate, imageType, sopClassUid, frameOfReferenceUid;
     int seriesNumber = 0, instanceNumber = 0, echoNumber = 0, acquisitionNumber = 0, temporalPosition = 0;
     double triggerTime = 0.0;
     bool hasTriggerTime = false;

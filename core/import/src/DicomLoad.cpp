@@ -467,6 +467,7 @@ std::shared_ptr<Volume> Importer::load(const Series& s, JobControl& control, QSt
         volume->setOrigin(s.origin);
         volume->setDirection(s.direction);
         volume->modality = s.modality;
+        volume->frameOfReference = s.frameOfReferenceUid;
         volume->description = s.seriesDescription.isEmpty() ? tr("Series %1").arg(s.seriesNumber) : s.seriesDescription;
         if (wanted.size() == 1 && !wanted.front().name.isEmpty()) volume->description += QStringLiteral(", ") + wanted.front().name;
         volume->invertedDisplay = s.format.photometric == QLatin1String("MONOCHROME1");

@@ -383,6 +383,7 @@ Series seriesFrom(const FileHeader& h, const QString& splitReason) {
     s.seriesUid = h.seriesUid;
     s.seriesDescription = h.seriesDescription;
     s.modality = h.modality;
+    s.frameOfReferenceUid = h.frameOfReferenceUid;
     s.seriesDate = h.seriesDate;
     s.seriesNumber = h.seriesNumber;
     s.splitReason = splitReason;

@@ -51,6 +51,15 @@ std::shared_ptr<DerivedField> readDicomSegmentation(const QString& path, const V
     const OFCondition status = DcmSegmentation::loadFile(QFile::encodeName(path).constData(), loaded);
     std::unique_ptr<DcmSegmentation> seg(loaded);
     if (status.bad() || !seg) return fail(tr("is not a DICOM segmentation DCMTK reads (%1).").arg(QString::fromLatin1(status.text())));
+    // Placed by patient coordinates, which only mean the same in the same frame of reference: a
+    // segmentation made on another scan (or before a registration) would land on the wrong voxels.
+    OFString frameOfReference;
+    seg->getFrameOfReference().getFrameOfReferenceUID(frameOfReference);
+    const QString segFrame = QString::fromLatin1(frameOfReference.c_str()).trimmed();
+    if (!image.frameOfReference.isEmpty() && !segFrame.isEmpty() && segFrame != image.frameOfReference)
+        return fail(tr("belongs to another frame of reference (%1) than the image (%2): it was made on another scan, or the image was "
+                       "registered since.")
+                        .arg(segFrame, image.frameOfReference));
     const bool fractional = seg->getSegmentationType() == DcmSegTypes::ST_FRACTIONAL;
     // The frames' size and the value that means 100 % (fractional): dcmseg keeps them to itself,
     // the dataset has them.
@@ -135,6 +144,66 @@ std::shared_ptr<DerivedField> readDicomSegmentation(const QString& path, const V
     return makeLabelField(dims, values, segments, path);
 }
 
+namespace {
+
+// What a binary and a fractional segmentation share: the identifiers (the image's frame of
+// reference where it has one: readers place the frames by it; a new one for images from other
+// formats), the frames' dimension index (segment, then position along the slices) and the
+// geometry every frame has.
+void setUpFrames(DcmSegmentation& seg, const Volume& image) {
+    char uid[100];
+    seg.getStudy().setStudyInstanceUID(dcmGenerateUniqueIdentifier(uid, SITE_STUDY_UID_ROOT));
+    seg.getSeries().setSeriesInstanceUID(dcmGenerateUniqueIdentifier(uid, SITE_SERIES_UID_ROOT));
+    seg.getFrameOfReference().setFrameOfReferenceUID(image.frameOfReference.isEmpty() ? OFString(dcmGenerateUniqueIdentifier(uid, SITE_UID_ROOT))
+                                                                                      : OFString(image.frameOfReference.toLatin1().constData()));
+    seg.getSegmentationSeriesModule().setSeriesNumber("1");
+    const OFString organisation = dcmGenerateUniqueIdentifier(uid, SITE_UID_ROOT);
+    seg.getDimensions().addDimensionIndex(DCM_ReferencedSegmentNumber, organisation, DCM_SegmentIdentificationSequence, "Segment");
+    seg.getDimensions().addDimensionIndex(DCM_ImagePositionPatient, organisation, DCM_PlanePositionSequence, "Position");
+    seg.setCheckFGOnWrite(OFFalse);
+    seg.setCheckDimensionsOnWrite(OFFalse);
+    const auto& d = image.direction();
+    const auto& s = image.spacing();
+    FGPixelMeasures measures;
+    measures.setPixelSpacing(number(s[1]) + "\\" + number(s[0]));
+    measures.setSliceThickness(number(s[2]));
+    seg.addForAllFrames(measures);
+    std::unique_ptr<FGPlaneOrientationPatient> orientation(
+        FGPlaneOrientationPatient::createMinimal(number(d[0]), number(d[3]), number(d[6]), number(d[1]), number(d[4]), number(d[7])));
+    seg.addForAllFrames(*orientation);
+}
+
+// A segment with the name and colour; its number in *number.
+OFCondition addSegment(DcmSegmentation& seg, const QString& name, const QColor& colour, Uint16* number) {
+    DcmSegment* segment = nullptr;
+    OFCondition status = DcmSegment::create(segment, OFString(name.toUtf8().constData()), CodeSequenceMacro("85756007", "SCT", "Tissue"),
+                                            CodeSequenceMacro("85756007", "SCT", "Tissue"), DcmSegTypes::SAT_MANUAL);
+    if (status.bad()) return status;
+    double lab[3];
+    IODCIELabUtil::rgb2DicomLab(lab[0], lab[1], lab[2], colour.redF(), colour.greenF(), colour.blueF());
+    segment->setRecommendedDisplayCIELabValue(Uint16(lab[0]), Uint16(lab[1]), Uint16(lab[2]));
+    status = seg.addSegment(segment, *number);
+    if (status.bad()) delete segment;
+    return status;
+}
+
+// The frame of slice z of a segment, at the slice's patient position.
+OFCondition addFrame(DcmSegmentation& seg, const Volume& image, Uint8* pixels, Uint16 segment, int z) {
+    const auto& d = image.direction();
+    const auto& o = image.origin();
+    const double dz = image.spacing()[2];
+    std::array<double, 3> p{};
+    for (int k = 0; k < 3; ++k) p[std::size_t(k)] = o[std::size_t(k)] + d[std::size_t(k * 3 + 2)] * z * dz;
+    std::unique_ptr<FGPlanePosPatient> position(FGPlanePosPatient::createMinimal(number(p[0]), number(p[1]), number(p[2])));
+    FGFrameContent content;
+    content.setDimensionIndexValues(segment, 0);
+    content.setDimensionIndexValues(Uint32(z + 1), 1);
+    OFVector<FGBase*> perFrame{position.get(), &content};
+    return seg.addFrame(pixels, segment, perFrame);
+}
+
+}  // namespace
+
 bool writeDicomSegmentation(const DerivedField& labels, const Volume& image, const QString& path, QString* error) {
     auto fail = [&](const QString& why) {
         if (error) *error = tr("%1 could not be written: %2").arg(path, why);
@@ -148,60 +217,56 @@ bool writeDicomSegmentation(const DerivedField& labels, const Volume& image, con
                                                                    ContentIdentificationMacro("1", "LABELS", "TF Designer label map", "TF Designer"));
     std::unique_ptr<DcmSegmentation> seg(created);
     if (status.bad() || !seg) return fail(QString::fromLatin1(status.text()));
-    char uid[100];
-    seg->getStudy().setStudyInstanceUID(dcmGenerateUniqueIdentifier(uid, SITE_STUDY_UID_ROOT));
-    seg->getSeries().setSeriesInstanceUID(dcmGenerateUniqueIdentifier(uid, SITE_SERIES_UID_ROOT));
-    seg->getFrameOfReference().setFrameOfReferenceUID(dcmGenerateUniqueIdentifier(uid, SITE_UID_ROOT));
-    seg->getSegmentationSeriesModule().setSeriesNumber("1");
-    // Frames are indexed by segment, then by position along the slices.
-    const OFString organisation = dcmGenerateUniqueIdentifier(uid, SITE_UID_ROOT);
-    seg->getDimensions().addDimensionIndex(DCM_ReferencedSegmentNumber, organisation, DCM_SegmentIdentificationSequence, "Segment");
-    seg->getDimensions().addDimensionIndex(DCM_ImagePositionPatient, organisation, DCM_PlanePositionSequence, "Position");
-    seg->setCheckFGOnWrite(OFFalse);
-    seg->setCheckDimensionsOnWrite(OFFalse);
-    const auto& d = image.direction();
-    const auto& s = image.spacing();
-    const auto& o = image.origin();
-    FGPixelMeasures measures;
-    measures.setPixelSpacing(number(s[1]) + "\\" + number(s[0]));
-    measures.setSliceThickness(number(s[2]));
-    seg->addForAllFrames(measures);
-    std::unique_ptr<FGPlaneOrientationPatient> orientation(
-        FGPlaneOrientationPatient::createMinimal(number(d[0]), number(d[3]), number(d[6]), number(d[1]), number(d[4]), number(d[7])));
-    seg->addForAllFrames(*orientation);
+    setUpFrames(*seg, image);
     const std::uint16_t* words = labels.words();
     const std::size_t slice = std::size_t(dims[0]) * std::size_t(dims[1]);
     std::vector<Uint8> pixels(slice);
     for (const Segment& s0 : segmentsOf(labels)) {
-        DcmSegment* segment = nullptr;
-        if (DcmSegment::create(segment, OFString(s0.name.toUtf8().constData()), CodeSequenceMacro("85756007", "SCT", "Tissue"),
-                               CodeSequenceMacro("85756007", "SCT", "Tissue"), DcmSegTypes::SAT_MANUAL)
-                .bad())
-            return fail(tr("segment %1 could not be made").arg(s0.value));
-        double lab[3];
-        IODCIELabUtil::rgb2DicomLab(lab[0], lab[1], lab[2], s0.colour.redF(), s0.colour.greenF(), s0.colour.blueF());
-        segment->setRecommendedDisplayCIELabValue(Uint16(lab[0]), Uint16(lab[1]), Uint16(lab[2]));
         Uint16 number0 = 0;
-        if (seg->addSegment(segment, number0).bad()) {
-            delete segment;
-            return fail(tr("segment %1 could not be added").arg(s0.value));
-        }
+        if (addSegment(*seg, s0.name, s0.colour, &number0).bad()) return fail(tr("segment %1 could not be added").arg(s0.value));
         for (int z = 0; z < dims[2]; ++z) {
             bool any = false;
             for (std::size_t i = 0; i < slice; ++i) any |= (pixels[i] = words[std::size_t(z) * slice + i] == s0.value ? 1 : 0) != 0;
             if (!any) continue;
-            std::array<double, 3> p{};
-            for (int k = 0; k < 3; ++k) p[std::size_t(k)] = o[std::size_t(k)] + d[std::size_t(k * 3 + 2)] * z * s[2];
-            FGPlanePosPatient* position = FGPlanePosPatient::createMinimal(number(p[0]), number(p[1]), number(p[2]));
-            auto* content = new FGFrameContent();
-            content->setDimensionIndexValues(number0, 0);
-            content->setDimensionIndexValues(Uint32(z + 1), 1);
-            OFVector<FGBase*> perFrame{position, content};
-            status = seg->addFrame(pixels.data(), number0, perFrame);
-            delete position;
-            delete content;
+            status = addFrame(*seg, image, pixels.data(), number0, z);
             if (status.bad()) return fail(QString::fromLatin1(status.text()));
         }
+    }
+    status = seg->saveFile(QFile::encodeName(path).constData());
+    if (status.bad()) return fail(QString::fromLatin1(status.text()));
+    return true;
+}
+
+bool writeFractionalDicomSegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                      const QString& path, QString* error) {
+    auto fail = [&](const QString& why) {
+        if (error) *error = tr("%1 could not be written: %2").arg(path, why);
+        return false;
+    };
+    const auto& dims = image.dimensions();
+    if (dims[0] > 65535 || dims[1] > 65535) return fail(tr("the slices are larger than DICOM's 65535 pixels"));
+    if (probability.voxelCount() != image.voxelCount()) return fail(tr("the probability is not on the image's grid"));
+    DcmSegmentation* created = nullptr;
+    OFCondition status = DcmSegmentation::createFractionalSegmentation(
+        created, Uint16(dims[1]), Uint16(dims[0]), DcmSegTypes::SFT_PROBABILITY, Uint16(kMaximumFraction),
+        IODGeneralEquipmentModule::EquipmentInfo("TF Designer", "TF Designer", "1", "1"),
+        ContentIdentificationMacro("1", "PROBABILITY", "TF Designer classification", "TF Designer"));
+    std::unique_ptr<DcmSegmentation> seg(created);
+    if (status.bad() || !seg) return fail(QString::fromLatin1(status.text()));
+    setUpFrames(*seg, image);
+    Uint16 segment = 0;
+    if (addSegment(*seg, name, colour, &segment).bad()) return fail(tr("the segment could not be added"));
+    const std::size_t slice = std::size_t(dims[0]) * std::size_t(dims[1]);
+    std::vector<Uint8> pixels(slice);
+    for (int z = 0; z < dims[2]; ++z) {
+        bool any = false;
+        for (std::size_t i = 0; i < slice; ++i) {
+            const float p = std::clamp(probability.value(std::size_t(z) * slice + i), 0.f, 1.f);
+            any |= (pixels[i] = Uint8(std::lround(p * kMaximumFraction))) != 0;
+        }
+        if (!any) continue;  // a slice with nothing in it has no frame, as in a binary one
+        status = addFrame(*seg, image, pixels.data(), segment, z);
+        if (status.bad()) return fail(QString::fromLatin1(status.text()));
     }
     status = seg->saveFile(QFile::encodeName(path).constData());
     if (status.bad()) return fail(QString::fromLatin1(status.text()));

@@ -7,6 +7,7 @@
 #include "tfd/JobRunner.h"
 #include "tfd/Volume.h"
 
+#include <QColor>
 #include <QString>
 
 #include <memory>
@@ -23,5 +24,10 @@ std::shared_ptr<DerivedField> readDicomSegmentation(const QString& path, const V
 // A binary segmentation: a frame per label and slice that holds it, positioned by the image's
 // geometry.
 bool writeDicomSegmentation(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
+// A fractional segmentation of one segment (type PROBABILITY, 8 bits: kMaximumFraction is 100 %):
+// a frame per slice where the probability is above 0 anywhere.
+inline constexpr int kMaximumFraction = 255;
+bool writeFractionalDicomSegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                      const QString& path, QString* error);
 
 }  // namespace tfd::labels::detail

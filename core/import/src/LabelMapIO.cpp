@@ -209,6 +209,19 @@ std::shared_ptr<DerivedField> LabelMapIO::read(const QString& path, const Volume
     return makeLabelField(image.dimensions(), values, segments, path);
 }
 
+bool LabelMapIO::writeProbability(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                  const QString& path, QString* error) {
+    if (!path.endsWith(QLatin1String(".dcm"), Qt::CaseInsensitive)) {
+        if (error) *error = tr("%1: a probability is written as a fractional DICOM Segmentation, a .dcm file.").arg(QFileInfo(path).fileName());
+        return false;
+    }
+    if (probability.dimensions() != image.dimensions()) {
+        if (error) *error = tr("The probability is not on the image's grid: %1 was not written.").arg(QFileInfo(path).fileName());
+        return false;
+    }
+    return detail::writeFractionalDicomSegmentation(probability, image, name, colour, path, error);
+}
+
 bool LabelMapIO::write(const DerivedField& labels, const Volume& image, const QString& path, QString* error) {
     if (labels.dimensions() != image.dimensions()) {
         if (error) *error = tr("The label map is not on the image's grid: %1 was not written.").arg(QFileInfo(path).fileName());

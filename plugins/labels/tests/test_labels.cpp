@@ -17,6 +17,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QMatrix4x4>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -249,6 +250,20 @@ private slots:
         QVERIFY2(moved, qPrintable(error));
         QCOMPARE(int(moved->words()[shifted.index(2, 5, 18)]), 2);
         QCOMPARE(int(moved->words()[shifted.index(2, 5, 20)]), 0);
+        // The frame of reference: a SEG written for an image of a DICOM series names the series'
+        // one; read over an image in another, it is refused with both named (its coordinates mean
+        // another patient space); over an image without one (NRRD, NIfTI), nothing to check.
+        scene.volume->frameOfReference = QStringLiteral("1.2.826.0.1.3680043.2.1125.1.42");
+        const QString framed = path("framed.dcm");
+        QVERIFY2(LabelMapIO::write(*field, *scene.volume, framed, &error), qPrintable(error));
+        QVERIFY2(LabelMapIO::read(framed, *scene.volume, control, &error), qPrintable(error));
+        shifted.frameOfReference = QStringLiteral("1.2.826.0.1.3680043.2.1125.1.43");
+        QVERIFY(!LabelMapIO::read(framed, shifted, control, &error));
+        QVERIFY2(error.contains(QLatin1String("framed.dcm")) && error.contains(QLatin1String("another frame of reference")) &&
+                     error.contains(scene.volume->frameOfReference) && error.contains(shifted.frameOfReference),
+                 qPrintable(error));
+        shifted.frameOfReference.clear();
+        QVERIFY2(LabelMapIO::read(framed, shifted, control, &error), qPrintable(error));
         // A DICOM file that is not a segmentation: refused by name.
         TFD_REQUIRE_FILE(tfd::test::philipsCtFolder(), "tests/data/real");
         QDirIterator it(tfd::test::philipsCtFolder(), QDir::Files, QDirIterator::Subdirectories);
@@ -261,6 +276,75 @@ private slots:
         QVERIFY(!slice.isEmpty());
         QVERIFY(!LabelMapIO::read(slice, *scene.volume, control, &error));
         QVERIFY2(error.contains(QFileInfo(slice).fileName()) && error.contains(QLatin1String("not a DICOM segmentation")), qPrintable(error));
+        // The real series carries its frame of reference (pydicom reads the same UID from every
+        // slice), and a SEG written over it names it and reads back over it.
+        const auto ct = VolumeIO::open(tfd::test::philipsCtFolder(), control, &error);
+        QVERIFY2(ct, qPrintable(error));
+        QCOMPARE(ct->frameOfReference, QStringLiteral("1.3.46.670589.33.1.28113183791790987842.26931358731677349446"));
+        std::vector<std::uint16_t> ctValues(ct->voxelCount(), 0);
+        for (std::size_t i = 0; i < ct->voxelCount(); ++i) ctValues[i] = ct->primary().value(i) > 300 ? 1 : 0;
+        const auto bone = makeLabelField(ct->dimensions(), ctValues, {{1, QStringLiteral("bone"), QColor(230, 220, 200)}}, QStringLiteral("ct"));
+        const QString ctSeg = path("ct-bone.dcm");
+        QVERIFY2(LabelMapIO::write(*bone, *ct, ctSeg, &error), qPrintable(error));
+        const auto ctBack = LabelMapIO::read(ctSeg, *ct, control, &error);
+        QVERIFY2(ctBack, qPrintable(error));
+        QVERIFY(std::equal(ctValues.begin(), ctValues.end(), ctBack->words()));
+        Volume other(ct->dimensions());
+        other.addField(QStringLiteral("v"), ScalarType::UInt8);
+        other.setOrigin(ct->origin());
+        other.setSpacing(ct->spacing());
+        other.setDirection(ct->direction());
+        other.frameOfReference = QStringLiteral("1.2.3");
+        QVERIFY(!LabelMapIO::read(ctSeg, other, control, &error));
+        QVERIFY2(error.contains(ct->frameOfReference), qPrintable(error));
+    }
+
+    // A classification's probability as a fractional DICOM SEG (type PROBABILITY, 8 bits) through
+    // dcmseg, read back through dcmseg as the label where above half (the reader's fractional
+    // path), and checked by an independent reader, pydicom, where Debian's python3-pydicom is.
+    void aProbabilityIsAFractionalSegmentation() {
+        SphereScene scene = sphereScene(24, 6.0);
+        scene.volume->setOrigin({-20.0, -30.0, 50.0});
+        scene.volume->frameOfReference = QStringLiteral("1.2.826.0.1.3680043.2.1125.1.44");
+        DerivedField probability(scene.volume->dimensions(), 1, DerivedField::Storage::UInt16);
+        probability.setRange(0, {0.0, 1.0});
+        for (int z = 0; z < 24; ++z)
+            for (int y = 0; y < 24; ++y)
+                for (int x = 0; x < 24; ++x) probability.words()[scene.volume->index(x, y, z)] = std::uint16_t(std::lround(65535.0 * x / 23.0));
+        QString error;
+        const QString file = path("probability.dcm");
+        QVERIFY2(LabelMapIO::writeProbability(probability, *scene.volume, QStringLiteral("keep"), QColor(230, 120, 60), file, &error),
+                 qPrintable(error));
+        QVERIFY(!LabelMapIO::writeProbability(probability, *scene.volume, QStringLiteral("keep"), Qt::red, path("p.nrrd"), &error));
+        QVERIFY2(error.contains(QLatin1String("p.nrrd")) && error.contains(QLatin1String(".dcm")), qPrintable(error));
+        NullJobControl control;
+        const auto back = LabelMapIO::read(file, *scene.volume, control, &error);
+        QVERIFY2(back, qPrintable(error));
+        // Stored as round(255 x / 23): above 127.5 from x = 12 on.
+        for (int x = 0; x < 24; ++x) QCOMPARE(int(back->words()[scene.volume->index(x, 7, 9)]), x >= 12 ? 1 : 0);
+        const auto segments = segmentsOf(*back);
+        QCOMPARE(segments.size(), std::size_t(1));
+        QCOMPARE(segments[0].name, QStringLiteral("keep"));
+        QVERIFY(std::abs(segments[0].colour.red() - 230) <= 2 && std::abs(segments[0].colour.green() - 120) <= 2);
+        QProcess python;
+        python.start(QStringLiteral("/usr/bin/python3"),
+                     {QStringLiteral("-c"),
+                      QStringLiteral("import sys, pydicom\n"
+                                     "d = pydicom.dcmread(sys.argv[1])\n"
+                                     "a = d.pixel_array\n"
+                                     "print(d.SegmentationType, d.SegmentationFractionalType, d.MaximumFractionalValue, "
+                                     "d.NumberOfFrames, d.FrameOfReferenceUID, int(a.max()), int(a[9, 7, 12]))"),
+                      file});
+        if (!python.waitForFinished(60000) || python.exitCode() != 0) QSKIP("python3 with pydicom and numpy is needed for the independent check");
+        const QStringList facts = QString::fromUtf8(python.readAllStandardOutput()).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+        QCOMPARE(facts.size(), 7);
+        QCOMPARE(facts[0], QStringLiteral("FRACTIONAL"));
+        QCOMPARE(facts[1], QStringLiteral("PROBABILITY"));
+        QCOMPARE(facts[2], QStringLiteral("255"));
+        QCOMPARE(facts[3], QStringLiteral("24"));  // a frame per slice: every slice has some probability
+        QCOMPARE(facts[4], scene.volume->frameOfReference);
+        QCOMPARE(facts[5], QStringLiteral("255"));
+        QCOMPARE(facts[6].trimmed(), QString::number(std::lround(255.0 * 12 / 23.0)));
     }
 
     void labelsOnAnotherGridArePlacedByTheirGeometry() {

@@ -8,6 +8,7 @@
 #include "tfd/SamplePhantom.h"
 #include "tfd/VolumeIO.h"
 
+#include <QFile>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -116,6 +117,21 @@ private slots:
         const QJsonObject reused = QJsonDocument::fromJson(reuse.out).object();
         QVERIFY(reused.value("keptShare").toDouble() > 0.005);
         QVERIFY(reused.value("keptShare").toDouble() < 0.03);
+        // The same as a fractional DICOM Segmentation: read back as labels (above half), the same
+        // voxels the float volume keeps.
+        const auto seg = cli({QStringLiteral("classify"), QStringLiteral("sample:72"), QStringLiteral("--apply"), path("model.json"),
+                              QStringLiteral("-o"), path("other.dcm")});
+        QVERIFY2(seg.code == 0, seg.err.constData());
+        QFile dcm(path("other.dcm"));
+        QVERIFY(dcm.open(QIODevice::ReadOnly) && dcm.read(132).mid(128, 4) == "DICM");
+        const auto segments = cli(
+            {QStringLiteral("label-tf"), path("other.dcm"), QStringLiteral("-o"), path("other-labels.json"), QStringLiteral("--json")});
+        QVERIFY2(segments.code == 0, segments.err.constData());
+        QVERIFY2(segments.out.contains("keep"), segments.out.constData());  // its one segment, by name
+        const auto asLabels = cli({QStringLiteral("render"), QStringLiteral("sample:72"), QStringLiteral("--labels"), path("other.dcm"),
+                                   QStringLiteral("--label-tf"), path("other-labels.json"), QStringLiteral("--size"), QStringLiteral("32x32"),
+                                   QStringLiteral("-o"), path("other-labels.png")});
+        QVERIFY2(asLabels.code == 0, asLabels.err.constData());
     }
 
     void badMasksAreNamed() {

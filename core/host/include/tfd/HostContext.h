@@ -38,6 +38,8 @@ public:
     InteractionState& interaction() override { return m_interaction; }
     std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error) override;
     bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error) override;
+    bool writeProbabilitySegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                      const QString& path, QString* error) override;
     // The shell's layout service; without one, layout requests do nothing.
     void setWorkspace(WorkspaceServices* workspace) { m_workspace = workspace; }
 

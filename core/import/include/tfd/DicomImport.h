@@ -75,6 +75,7 @@ struct TFIMPORT_EXPORT Series {
     // Browser facts.
     QString patientName, patientId, studyUid, studyDate, studyDescription;
     QString seriesUid, seriesDescription, modality, seriesDate;
+    QString frameOfReferenceUid;  // of its first image
     int seriesNumber = 0;
     QString splitReason;    // why this stack was split from the others of its SeriesInstanceUID
     double splitOrder = 0;  // the value it was split by, for a numeric order (acquisition 2 before 10)

@@ -33,6 +33,12 @@ public:
     // colour, label value of each segment, one layer), which Slicer opens as a segmentation, or
     // (a .dcm path) as a binary DICOM Segmentation positioned by the image's geometry.
     static bool write(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
+
+    // Writes a probability on `image`'s grid (a classification's, [0, 1]) as a fractional DICOM
+    // Segmentation of one segment (type PROBABILITY, 8 bits) named `name` in `colour`, positioned
+    // and framed as write() does: what a PACS stores beside the scan. `path` ends in .dcm.
+    static bool writeProbability(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour, const QString& path,
+                                 QString* error);
 };
 
 }  // namespace tfd::labels

@@ -113,6 +113,10 @@ public:
     virtual std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error);
     /// Writes a label map on `image`'s grid (a .seg.nrrd with its segments' names and colours).
     virtual bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
+    /// Writes a probability on `image`'s grid ([0, 1]) as a fractional DICOM Segmentation (a .dcm
+    /// path) of one segment named `name` in `colour`.
+    virtual bool writeProbabilitySegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                              const QString& path, QString* error);
 };
 
 /// What a plugin's CLI command may use: output streams, the volume it opens, the document that
@@ -145,9 +149,11 @@ public:
     /// Writes a volume as the host's exporters do, the format by the suffix (.nrrd, .nhdr, .mha,
     /// .mhd, .nii, .nii.gz); false with the problem, naming the file, in `error`.
     virtual bool writeVolume(const Volume& volume, const QString& path, QString* error) = 0;
-    /// As PluginContext::readLabelMap and writeLabelMap.
+    /// As PluginContext::readLabelMap, writeLabelMap and writeProbabilitySegmentation.
     virtual std::shared_ptr<DerivedField> readLabelMap(const QString& path, const Volume& image, JobControl& control, QString* error);
     virtual bool writeLabelMap(const DerivedField& labels, const Volume& image, const QString& path, QString* error);
+    virtual bool writeProbabilitySegmentation(const DerivedField& probability, const Volume& image, const QString& name, const QColor& colour,
+                                              const QString& path, QString* error);
 };
 
 /// A command of tfdesigner-cli that a plugin provides: `tfdesigner-cli NAME ARGUMENTS...`.
@@ -185,13 +191,14 @@ public:
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
 inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
-inline constexpr int kPluginApiMinor = 3;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
+inline constexpr int kPluginApiMinor = 4;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
                                            // 4.2: painting on the slices and label overlays (InteractionState),
                                            //      CliContext::readVolume and writeVolume
                                            // 4.3: label maps (LabelMap.h, the LabelMap classification,
                                            //      readLabelMap and writeLabelMap)
+                                           // 4.4: writeProbabilitySegmentation (fractional DICOM SEG)
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.3"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.4"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

@@ -165,6 +165,10 @@ public:
     // Free-text facts for the user (source, modality, description).
     QString description;
     QString modality;
+    // DICOM's FrameOfReferenceUID: the patient coordinate system the geometry is in. A DICOM
+    // segmentation must name the same one to be placed over this image; empty when the file
+    // format has none (NRRD, NIfTI, ...), where no check is possible.
+    QString frameOfReference;
 
     // Display facts the data carries (DICOM): window presets, MONOCHROME1 (low values are white:
     // grey-level views invert, the data stays as stored), and what the reader had to do or could

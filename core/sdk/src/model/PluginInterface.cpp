@@ -42,4 +42,16 @@ bool CliContext::writeLabelMap(const DerivedField&, const Volume&, const QString
     return false;
 }
 
+bool PluginContext::writeProbabilitySegmentation(const DerivedField&, const Volume&, const QString&, const QColor&, const QString& path,
+                                                 QString* error) {
+    if (error) *error = noLabelFiles(path);
+    return false;
+}
+
+bool CliContext::writeProbabilitySegmentation(const DerivedField&, const Volume&, const QString&, const QColor&, const QString& path,
+                                              QString* error) {
+    if (error) *error = noLabelFiles(path);
+    return false;
+}
+
 }  // namespace tfd

@@ -323,6 +323,7 @@ std::unique_ptr<Volume> cropVolume(const Volume& volume, const std::array<int, 6
     }
     out->description = volume.description;
     out->modality = volume.modality;
+    out->frameOfReference = volume.frameOfReference;
     out->windows = volume.windows;
     out->invertedDisplay = volume.invertedDisplay;
     out->warnings = volume.warnings;
