@@ -78,9 +78,10 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
     // smooth line, not on the voxels' faces.
     vec4 filtered = textureLod(labelTex, tc, 0.0);  // the membership (g); where labels meet, the lower row's share (a)
     float fade = smoothstep(0.45, 0.55, filtered.g);
+    if (fade <= 0.0) return vec4(0.0);  // outside every visible label: the nearest texel is not read
     vec4 nearest = texelFetch(labelTex, ivec3(clamp(tc * labelDims, vec3(0.0), labelDims - 1.0)), 0);
     float row = nearest.r * 255.0;
-    if (fade <= 0.0 || row < 0.5) return vec4(0.0);
+    if (row < 0.5) return vec4(0.0);
     vec4 c = textureLod(labelRowsTex, vec2(u, (row + 0.5) / 256.0), 0.0);
     vec4 p = vec4(c.rgb * c.a, c.a);  // premultiplied
     float other = labelsMeet ? nearest.b * 255.0 : 0.0;  // named only next to the other row
