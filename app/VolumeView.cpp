@@ -282,6 +282,14 @@ void VolumeView::drawVolume(QSize pixels, bool interactive) {
         }
     }
     m_lastSlices = m_renderer.draw(pixels, m_doc->viewState(), frameSettings(interactive));
+    // A shader this driver refused draws nothing: say so rather than show an empty view (and take
+    // the message back once a frame draws, e.g. with other settings).
+    const QString failure = m_renderer.lastDrawFailure();
+    if (failure.isEmpty() != m_shaderFailureShown) return;
+    m_shaderFailureShown = !failure.isEmpty();
+    const QString message = failure.isEmpty() ? QString() : tr("This graphics driver could not compile the renderer's shader: %1").arg(failure);
+    QMetaObject::invokeMethod(
+        this, [this, message] { showDrawError(message); }, Qt::QueuedConnection);
 }
 
 void VolumeView::evaluateVoxelColours(const std::shared_ptr<const ValidatedClassification>& from) {

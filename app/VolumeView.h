@@ -134,6 +134,7 @@ private:
     bool m_paused = false;
     QWidget* m_noticeLabel = nullptr;
     QWidget* m_errorLabel = nullptr;
+    bool m_shaderFailureShown = false;  // the view's error is the renderer's shader failure
     QString m_drawError;
 
     enum class Drag { None, Rotate, Pan, Zoom, Sweep, TurnPlane, CropFace };

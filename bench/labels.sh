@@ -53,6 +53,12 @@ def scene(name, cuts, colours):
     styles = [{"value": v, "name": f"label {v}", "colour": "#%02x%02x%02x" % tuple(int(255 * x) for x in c), "opacity": 0.6, "visible": True}
               for v, c in enumerate(colours, start=1)]
     json.dump({"kind": "label-map", "field": 0, "labels": styles}, open(f"{work}/{name}-labels.json", "w"))
+    # The same picture with a TF inside each label (the 1D TF itself, opacity 1): rows that vary with
+    # the value, so the shaders read the value too.
+    tf = json.load(open(f"{work}/{name}-1d.json"))
+    for s in styles:
+        s.update(opacity=1.0, tf=tf)
+    json.dump({"kind": "label-map", "field": 0, "labels": styles}, open(f"{work}/{name}-labels-tf.json", "w"))
     print(name, "labelled voxels:", int((labels > 0).sum()), "of", labels.size, file=sys.stderr)
 
 scene("ct", [(300, 1e9), (20, 200)], [(0.95, 0.9, 0.8), (0.8, 0.3, 0.25)])
@@ -61,16 +67,17 @@ q = np.quantile(ch2[ch2 > 0], [0.45, 0.75])
 scene("ch2", [(float(q[1]), 1e9), (float(q[0]), float(q[1]))], [(0.95, 0.9, 0.8), (0.8, 0.3, 0.25)])
 PY
 ms() { field msPerFrame "$1"; }
-echo "| volume | shading | 1D post ms/frame | 1D full ms/frame | label map ms/frame | label / 1D post | label / 1D full |"
-echo "|---|---|---|---|---|---|---|"
+echo "| volume | shading | 1D post ms/frame | 1D full ms/frame | label map ms/frame | label / 1D post | label / 1D full | labels with a TF each ms/frame | with a TF / 1D full |"
+echo "|---|---|---|---|---|---|---|---|---|"
 for v in ct ch2; do
   for shading in "" "--shading"; do
     bench() { run "$cli" bench-render --volume "$work/$v.mha" --size 512 --frames 20 $shading --json "$@"; }
     post=$(ms "$(bench --tf "$work/$v-1d.json" --preintegration post)")
     full=$(ms "$(bench --tf "$work/$v-1d.json" --preintegration full)")
     labels=$(ms "$(bench --tf "$work/$v-labels.json" --labels "$work/$v-labels.mha")")
+    withtf=$(ms "$(bench --tf "$work/$v-labels-tf.json" --labels "$work/$v-labels.mha")")
     label=unshaded; [[ -n "$shading" ]] && label=shaded
-    echo "| $v | $label | $post | $full | $labels | $(ratio "$labels" "$post") | $(ratio "$labels" "$full") |"
+    echo "| $v | $label | $post | $full | $labels | $(ratio "$labels" "$post") | $(ratio "$labels" "$full") | $withtf | $(ratio "$withtf" "$full") |"
   done
 done
 # Preparing the surface (the blur, the rows at the surface, where labels meet, the normals) for the

@@ -2608,6 +2608,10 @@ Duplo clique: plano de corte aqui (Shift: outro).</translation>
         <source>Visibility histogram</source>
         <translation>Histograma de visibilidade</translation>
     </message>
+    <message>
+        <source>This graphics driver could not compile the renderer&apos;s shader: %1</source>
+        <translation>Este driver gráfico não conseguiu compilar o shader do renderizador: %1</translation>
+    </message>
 </context>
 <context>
     <name>tfd::boundary::BoundaryPanel</name>
@@ -4858,6 +4862,46 @@ Roda: zoom · Botão do meio ou Alt+arrastar: deslocar</translation>
     <message>
         <source>Saved %1 voxels as label %2 of the label map (Labels panel).</source>
         <translation>%1 voxels salvos como rótulo %2 do mapa de rótulos (painel Rótulos).</translation>
+    </message>
+    <message>
+        <source>Export DICOM SEG...</source>
+        <translation>Exportar DICOM SEG...</translation>
+    </message>
+    <message>
+        <source>Write the classification&apos;s probability as a fractional DICOM Segmentation, in the scan&apos;s frame of reference, for a PACS or another viewer</source>
+        <translation>Grava a probabilidade da classificação como uma segmentação DICOM fracionária, no referencial do exame, para um PACS ou outro visualizador</translation>
+    </message>
+    <message>
+        <source>Export the Classification as DICOM SEG</source>
+        <translation>Exportar a classificação como DICOM SEG</translation>
+    </message>
+    <message>
+        <source>DICOM Segmentation (*.dcm)</source>
+        <translation>Segmentação DICOM (*.dcm)</translation>
+    </message>
+    <message>
+        <source>Train first: there is no classification to export.</source>
+        <translation>Treine primeiro: não há classificação para exportar.</translation>
+    </message>
+    <message>
+        <source>Writing %1...</source>
+        <translation>Gravando %1...</translation>
+    </message>
+    <message>
+        <source>Export the classification as DICOM SEG</source>
+        <translation>Exportar a classificação como DICOM SEG</translation>
+    </message>
+    <message>
+        <source>keep</source>
+        <translation>manter</translation>
+    </message>
+    <message>
+        <source>%1 could not be written.</source>
+        <translation>Não foi possível gravar %1.</translation>
+    </message>
+    <message>
+        <source>Exported the classification to %1 (a fractional DICOM SEG).</source>
+        <translation>Classificação exportada para %1 (um DICOM SEG fracionário).</translation>
     </message>
 </context>
 <context>

@@ -448,6 +448,11 @@ int commandBenchRender(const QStringList& arguments) {
         return 1;
     }
     timeFrames(gl, o, view, t);
+    if (!gl.renderer().lastDrawFailure().isEmpty()) {
+        err() << gl.renderer().lastDrawFailure() << Qt::endl;
+        gl.end();
+        return 1;
+    }
     timeVisibility(gl, o, view, t);
     timeEdits(gl, o, *volume, base, view, t);
     gl.end();

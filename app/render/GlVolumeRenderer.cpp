@@ -110,6 +110,7 @@ std::size_t texelBytes(GLenum internal) {
         case GL_R16:
         case GL_R16_SNORM: return 2;
         case GL_RGB16: return 6;
+        case GL_RGBA16: return 8;
         case GL_RG8: return 2;
         case GL_RG16:
         case GL_R32F:
@@ -152,8 +153,12 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
     normals = normals && shading && classification != kVoxelColours;
     illumination = illumination && shading;
     const bool paired = classification == kTable2D && m_attrPaired;
-    const int key = (visibility ? 100000000 : 0) + (illumination ? 10000000 : 0) + blend * 1000000 + (counting ? 100000 : 0) + (paired ? 10000 : 0) +
-                    (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 + (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
+    // A label map reads its value from the label texture (LABEL_VALUE_PACKED) or not at all (rows
+    // that ignore it), so the ray needs no value per sample, unless the visibility histogram bins by it.
+    const bool packed = classification == kLabelMap && m_labelValuePacked;
+    const int key = (packed ? 1000000000 : 0) + (visibility ? 100000000 : 0) + (illumination ? 10000000 : 0) + blend * 1000000 +
+                    (counting ? 100000 : 0) + (paired ? 10000 : 0) + (slicer ? 1000 : 0) + classification * 100 + preIntegration * 10 +
+                    (normals ? 4 : 0) + (shading ? 2 : 0) + (skipping ? 1 : 0);
     auto& entry = m_programs[key];
     if (entry) return entry.get();
     const QByteArray defines = QByteArrayLiteral("#define CLASSIFICATION ") + QByteArray::number(classification) + "\n#define PREINTEGRATION " +
@@ -164,7 +169,8 @@ QOpenGLShaderProgram* GlVolumeRenderer::program(Backend backend, int preIntegrat
                                QByteArray(paired ? "1" : "0") + "\n#define COUNT_SAMPLES " + QByteArray(counting ? "1" : "0") +
                                "\n#define FRONT_KNOWN " + QByteArray(!slicer && classification == kTable1D && preIntegration == 2 ? "1" : "0") +
                                "\n#define BLEND " + QByteArray::number(blend) + "\n#define ILLUMINATION " + QByteArray(illumination ? "1" : "0") +
-                               "\n#define VISIBILITY " + QByteArray(visibility ? "1" : "0") + "\n";
+                               "\n#define VISIBILITY " + QByteArray(visibility ? "1" : "0") + "\n#define LABEL_VALUE_PACKED " +
+                               QByteArray(classification == kLabelMap && m_labelValuePacked ? "1" : "0") + "\n";
     auto p = std::make_unique<QOpenGLShaderProgram>();
     const QString vertex = slicer ? QStringLiteral("slicer.vert") : QStringLiteral("raycast.vert");
     const QString fragment = slicer ? QStringLiteral("slicer.frag") : QStringLiteral("raycast.frag");
@@ -553,29 +559,54 @@ void GlVolumeRenderer::uploadLabelMap(const Volume& volume, const LabelMap& l) {
         m_drawError = QStringLiteral("the volume is too large for this GPU to hold its labels at full resolution");
         return;
     }
-    if (m_labelSource != l.surface || !m_labelTex) {
+    // Rows that vary with the value (a TF inside a label) read it per sample: packed into the label
+    // texture beside the membership, so one filtered fetch gives both (a separate value fetch made
+    // such frames 1.5x to 1.7x of a 1D frame on ch2). Rows that do not read no value at all.
+    bool flat = true;
+    for (int r = 1; r < labels::kMaxRows && flat; ++r)
+        for (int e = 1; e < l.entries && flat; ++e) flat = l.at(r, e) == l.at(r, 0);
+    if (m_labelSource != l.surface || !m_labelTex || m_labelValuePacked == flat) {
         const labels::LabelSurface& surface = *l.surface;
         m_labelsMeet = surface.labelsMeet();
-        if (!m_labelsMeet) {
-            texture3D(m_labelTex, GL_RG8, volume.dimensions(), GL_RG, GL_UNSIGNED_BYTE, surface.rowAndMembership().data(), GL_LINEAR);
+        m_labelValuePacked = !flat;
+        const auto& d = volume.dimensions();
+        const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]);
+        const auto& rm = surface.rowAndMembership();
+        if (m_labelValuePacked) {
+            // RGBA16: the row and the other row (r, row * 256 + other, read unfiltered), the
+            // membership (g), the lower row's share (b), the value over the field's range (a).
+            const std::uint16_t* value = volume.field(l.axis.field).normalised16().data();
+            texture3D(m_labelTex, GL_RGBA16, d, GL_RGBA, GL_UNSIGNED_SHORT, nullptr, GL_LINEAR);
+            std::vector<std::array<std::uint16_t, 4>> texels(slice);
+            for (int z = 0; z < d[2]; ++z) {
+                for (std::size_t i = 0; i < slice; ++i) {
+                    const std::size_t v = std::size_t(z) * slice + i;
+                    const std::array<std::uint8_t, 2> meet = m_labelsMeet ? surface.meeting()[v] : std::array<std::uint8_t, 2>{0, 0};
+                    texels[i] = {std::uint16_t(rm[v][0] * 256 + meet[0]), std::uint16_t(rm[v][1] * 257), std::uint16_t(meet[1] * 257), value[v]};
+                }
+                glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, d[0], d[1], 1, GL_RGBA, GL_UNSIGNED_SHORT, texels.data());
+            }
+            const ValueRange fieldRange = volume.field(l.axis.field).range();
+            m_labelValueScale = float(fieldRange.span() / m_dataRange.span());
+            m_labelValueOffset = float((fieldRange.min - m_dataRange.min) / m_dataRange.span());
+        } else if (!m_labelsMeet) {
+            texture3D(m_labelTex, GL_RG8, d, GL_RG, GL_UNSIGNED_BYTE, rm.data(), GL_LINEAR);
         } else {
             // Where labels meet in the same texels (one fetch gives the row and the other row, one
             // filtered fetch the membership and the share), interleaved a slice at a time.
-            const auto& d = volume.dimensions();
             texture3D(m_labelTex, GL_RGBA8, d, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_LINEAR);
-            const std::size_t slice = std::size_t(d[0]) * std::size_t(d[1]);
             std::vector<std::array<std::uint8_t, 4>> texels(slice);
             for (int z = 0; z < d[2]; ++z) {
                 for (std::size_t i = 0; i < slice; ++i) {
                     const std::size_t v = std::size_t(z) * slice + i;
-                    const auto& rm = surface.rowAndMembership()[v];
                     const auto& meet = surface.meeting()[v];
-                    texels[i] = {rm[0], rm[1], meet[0], meet[1]};
+                    texels[i] = {rm[v][0], rm[v][1], meet[0], meet[1]};
                 }
                 glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, d[0], d[1], 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
             }
         }
-        texture3D(m_labelNormalTex, GL_RGBA8, volume.dimensions(), GL_RGBA, GL_UNSIGNED_BYTE, surface.normals().data(), GL_LINEAR);
+        if (m_labelSource != l.surface || !m_labelNormalTex)
+            texture3D(m_labelNormalTex, GL_RGBA8, d, GL_RGBA, GL_UNSIGNED_BYTE, surface.normals().data(), GL_LINEAR);
         m_labelSource = l.surface;
     }
     uploadTable(m_labelRowsTex, l.rows, l.entries, labels::kMaxRows);
@@ -823,6 +854,9 @@ void GlVolumeRenderer::setCommonUniforms(QOpenGLShaderProgram& program, const Re
     program.setUniformValue("table2HalfTexel", m_table2HalfTexel);
     program.setUniformValue("labelDims", QVector3D(float(m_volumeDims[0]), float(m_volumeDims[1]), float(m_volumeDims[2])));
     program.setUniformValue("labelsMeet", m_labelsMeet);
+    // The packed value (over its field's range) to table coordinates, as tableScale and tableOffset.
+    program.setUniformValue("labelValueScale", m_labelValueScale * m_mapping.scale / n);
+    program.setUniformValue("labelValueOffset", (m_labelValueOffset * m_mapping.scale + m_mapping.offset + 0.5f) / n);
     const char* samplers[] = {"volumeTex",     "tfTex",    "cumTex",           "coordTex",  "mapTex",         "mapCube",
                               "rgbaTex",       "fullTex",  "emptyDistanceTex", "normalTex", "attrTex",        "table2Tex",
                               "blockRangeTex", "illumTex", "centroidTex",      "labelTex",  "labelNormalTex", "labelRowsTex"};
@@ -1026,6 +1060,7 @@ void GlVolumeRenderer::drawRays(QSize pixels, const ViewState& view, const Rende
     const bool illumination = shading && ensureIllumination(view, s);
     QOpenGLShaderProgram* variant = program(Backend::RayCast, pre, shading, skipping, normals, s.countSamples && !tally, blend, illumination,
                                             tally != nullptr);
+    m_drawFailure = variant ? QString() : m_shaderError;
     if (!variant) return;
     QOpenGLShaderProgram& program = *variant;
     program.bind();
@@ -1123,6 +1158,7 @@ int GlVolumeRenderer::drawSlices(QSize pixels, const ViewState& view, const Rend
     const bool normals = s.shading && m_classification != kVoxelColours && ensureNormals();
     const bool illumination = s.shading && ensureIllumination(view, s);
     QOpenGLShaderProgram* variant = program(Backend::Slicer, pre, s.shading, false, normals, false, 0, illumination);
+    m_drawFailure = variant ? QString() : m_shaderError;
     if (!variant) return 0;
     QOpenGLShaderProgram& program = *variant;
     program.bind();

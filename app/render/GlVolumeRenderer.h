@@ -104,6 +104,9 @@ public:
     const QString& notice() const { return m_notice; }
     bool canDraw() const;
     const QString& drawError() const { return m_drawError; }
+    // Why the last draw drew nothing although canDraw() held: a shader variant this driver did not
+    // compile (its log); empty after a draw that drew.
+    const QString& lastDrawFailure() const { return m_drawFailure; }
 
     // Draws into the bound framebuffer (viewport `pixels`). Returns the slices drawn (slicer) or
     // 0 (ray caster).
@@ -212,7 +215,10 @@ private:
     float m_labelRowsLength = -1.f;
     std::shared_ptr<const labels::LabelSurface> m_labelSource;  // what m_labelTex holds
     std::vector<bool> m_labelRowDrawn;                          // rows with some opacity
-    GLuint m_centroidTex = 0;                                   // running integral of u * tau (centroidTable): visibility's slab centres
+    bool m_labelValuePacked = false;                            // m_labelTex is RGBA16 with the value (rows that vary with it)
+    float m_labelValueScale = 1.f;                              // the packed value over its field's range to the normalisation
+    float m_labelValueOffset = 0.f;
+    GLuint m_centroidTex = 0;  // running integral of u * tau (centroidTable): visibility's slab centres
     // What the value texture was made from, for the normals (computed on the first shaded frame)
     // and a 2D table's paired texture: normalised words (the source's, or m_ownedWords when
     // downsampled or converted), or the field itself when it went up in its own format.
@@ -253,6 +259,7 @@ private:
     // The classification as uploaded.
     int m_classification = -1;  // -1: nothing drawable
     QString m_drawError;
+    QString m_drawFailure;
     QVector2D m_table2Scale, m_table2Offset, m_table2HalfTexel;
     std::vector<Rgba> m_table;
     TableMapping m_mapping;

@@ -13,6 +13,8 @@
 #include <QColorDialog>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -140,8 +142,23 @@ PaintPanel::PaintPanel(PluginContext& context, QWidget* parent) : QWidget(parent
     m_saveLabel->setToolTip(
         tr("Add the classification (its voxels above 0.5) to the label map as a new label, named and coloured as the "
            "kept voxels (Labels panel)"));
-    layout->addWidget(m_saveLabel);
+    m_exportSeg = new QPushButton(tr("Export DICOM SEG..."), this);
+    m_exportSeg->setObjectName(QStringLiteral("paintExportSeg"));
+    m_exportSeg->setToolTip(
+        tr("Write the classification's probability as a fractional DICOM Segmentation, in the scan's frame of reference, for "
+           "a PACS or another viewer"));
+    auto* outputs = new QHBoxLayout;
+    outputs->addWidget(m_saveLabel);
+    outputs->addWidget(m_exportSeg);
+    layout->addLayout(outputs);
     connect(m_saveLabel, &QPushButton::clicked, this, &PaintPanel::saveAsLabel);
+    connect(m_exportSeg, &QPushButton::clicked, this, [this] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Export the Classification as DICOM SEG"), QStringLiteral("classification.dcm"),
+                                                    tr("DICOM Segmentation (*.dcm)"));
+        if (path.isEmpty()) return;
+        if (!path.endsWith(QLatin1String(".dcm"), Qt::CaseInsensitive)) path += QStringLiteral(".dcm");
+        exportSegmentation(path);
+    });
     connect(m_train, &QPushButton::clicked, this, &PaintPanel::train);
     connect(m_makeTf, &QPushButton::clicked, this, &PaintPanel::makeTransferFunction);
     connect(m_clear, &QPushButton::clicked, this, &PaintPanel::clearStrokes);
@@ -290,6 +307,7 @@ void PaintPanel::updateButtons() {
     m_makeTf->setEnabled(volume && !m_busy && m_model.has_value());
     m_clear->setEnabled(!m_strokes.isEmpty());
     m_saveLabel->setEnabled(volume && !m_busy && m_model.has_value());
+    m_exportSeg->setEnabled(volume && !m_busy && m_model.has_value());
 }
 
 void PaintPanel::chooseColour() {
@@ -415,12 +433,52 @@ void PaintPanel::makeTransferFunction() {
         });
 }
 
+// The probability of the classification shown (a training undone shows an earlier one), else of
+// the last trained; null when it is no longer in memory.
+std::shared_ptr<const DerivedField> PaintPanel::shownProbability() const {
+    const Document& doc = m_context.document();
+    if (!m_model) return nullptr;
+    const auto* shown = dynamic_cast<const ClassifierTransferFunction*>(&doc.transferFunction());
+    return doc.derived().find<DerivedField>(probabilityKey(shown ? shown->model() : *m_model));
+}
+
+void PaintPanel::exportSegmentation(const QString& path) {
+    const auto volume = m_context.document().volume();
+    const auto probability = shownProbability();
+    if (!volume || !probability || m_busy) {
+        m_status->setText(tr("Train first: there is no classification to export."));
+        emit exported(false);
+        return;
+    }
+    m_busy = true;
+    updateButtons();
+    m_status->setText(tr("Writing %1...").arg(QFileInfo(path).fileName()));
+    auto error = std::make_shared<QString>();
+    const QColor colour = m_keepColour;
+    PluginContext* context = &m_context;
+    m_context.jobs().submit(
+        tr("Export the classification as DICOM SEG"),
+        [context, volume, probability, colour, path, error](JobControl&) {
+            if (!context->writeProbabilitySegmentation(*probability, *volume, tr("keep"), colour, path, error.get()) && error->isEmpty())
+                *error = tr("%1 could not be written.").arg(path);
+        },
+        [self = QPointer<PaintPanel>(this), path, error](const JobOutcome& outcome) {
+            if (!self) return;
+            self->m_busy = false;
+            self->updateButtons();
+            const bool ok = outcome.status == JobOutcome::Status::Finished && error->isEmpty();
+            self->m_status->setText(ok ? tr("Exported the classification to %1 (a fractional DICOM SEG).").arg(QFileInfo(path).fileName())
+                                    : !error->isEmpty() ? *error
+                                                        : outcome.error);
+            emit self->exported(ok);
+        });
+}
+
 std::optional<int> PaintPanel::saveAsLabel() {
     Document& doc = m_context.document();
     const auto volume = doc.volume();
     if (!volume || !m_model) return std::nullopt;
-    const auto* shown = dynamic_cast<const ClassifierTransferFunction*>(&doc.transferFunction());
-    const auto probability = doc.derived().find<DerivedField>(probabilityKey(shown ? shown->model() : *m_model));
+    const auto probability = shownProbability();
     if (!probability) {
         m_status->setText(tr("Train again first: the classification is no longer in memory."));
         return std::nullopt;

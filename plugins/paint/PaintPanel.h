@@ -46,6 +46,10 @@ public:
     // Adds the classification shown (above 0.5) to the document's label map as a new label in the
     // keep colour; returns its value.
     std::optional<int> saveAsLabel();
+    // Writes the classification shown as a fractional DICOM Segmentation (one segment in the keep
+    // colour, in the scan's frame of reference) in the background; the button asks for the path.
+    // `finished` says how it went.
+    void exportSegmentation(const QString& path);
     bool isBusy() const { return m_busy; }
     const std::optional<ClassifierModel>& model() const { return m_model; }
     std::optional<double> lastIou() const { return m_lastIou; }
@@ -58,6 +62,7 @@ public:
 signals:
     void trained();
     void fitted();
+    void exported(bool ok);
 
 private:
     void volumeChanged();
@@ -68,6 +73,7 @@ private:
     void updateButtons();
     std::uint8_t toolLabel() const;
     void chooseColour();
+    std::shared_ptr<const DerivedField> shownProbability() const;
 
     PluginContext& m_context;
     StrokeMask m_strokes;
@@ -93,6 +99,7 @@ private:
     QPushButton* m_makeTf;
     QPushButton* m_clear;
     QPushButton* m_saveLabel;
+    QPushButton* m_exportSeg;
     QLabel* m_status;
 };
 

@@ -98,7 +98,7 @@ void composite(vec4 c, vec3 tc, float u, bool take, vec3 dir, inout vec4 acc, in
 // One sample of the ray at tc: its slab classified (front: the table coordinate of the sample
 // before) and composited when `take` holds; `front` moves on either way.
 void march(vec3 tc, bool take, vec3 dir, inout vec4 acc, inout float front, inout float counted) {
-#if CLASSIFICATION == 0 || CLASSIFICATION == 5
+#if CLASSIFICATION == 0 || (CLASSIFICATION == 5 && VISIBILITY)
     float u = tableCoordAt(tc);
 #else
     float u = 0.0;

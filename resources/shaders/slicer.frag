@@ -38,7 +38,7 @@ void main() {
     if (any(greaterThan(abs(back), halfExtent)) || clipped(back)) discard;
     vec3 toTex = 1.0 / (2.0 * halfExtent);
     vec3 tcBack = (back + halfExtent) * toTex;
-#if CLASSIFICATION == 0 || CLASSIFICATION == 5
+#if CLASSIFICATION == 0 || (CLASSIFICATION == 5 && VISIBILITY)
     float u = tableCoordAt((p + halfExtent) * toTex);
     float ub = tableCoordAt(tcBack);
 #else

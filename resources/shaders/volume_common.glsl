@@ -43,6 +43,10 @@ uniform sampler3D labelNormalTex; // CLASSIFICATION 5: the label surface's norma
 uniform sampler2D labelRowsTex;   // CLASSIFICATION 5: a table per row, entries x 256
 uniform vec3 labelDims;           // CLASSIFICATION 5: labelTex's size, voxels
 uniform bool labelsMeet;          // CLASSIFICATION 5: labelTex is RGBA, with where labels meet
+// CLASSIFICATION 5, LABEL_VALUE_PACKED: labelTex is RGBA16, (row * 256 + other row, membership,
+// lower row's share, value); the value to table coordinates as tableScale and tableOffset do.
+uniform float labelValueScale;
+uniform float labelValueOffset;
 
 float tableCoordAt(vec3 tc) { return clamp(textureLod(volumeTex, tc, 0.0).r * tableScale + tableOffset, halfTexel, 1.0 - halfTexel); }
 vec4 tableAt(sampler2D table, float u) { return textureLod(table, vec2(u, 0.5), 0.0); }
@@ -75,18 +79,28 @@ vec4 classifySegment(vec3 tc, float u, float front, float lengthVoxels) {
     // (LabelSurface::kFadeLow/High), so the ray caster reads the correction from its table. Where
     // labels meet (the nearest voxel names another row), the two rows' entries blended by the fade
     // of this row's share (labels::shareOfRow), as the CPU reference does: the labels meet on a
-    // smooth line, not on the voxels' faces.
-    vec4 filtered = textureLod(labelTex, tc, 0.0);  // the membership (g); where labels meet, the lower row's share (a)
+    // smooth line, not on the voxels' faces. The callers read no value (u is 0): rows that ignore
+    // it need none, and LABEL_VALUE_PACKED has it beside the membership, one fetch for both.
+    vec4 filtered = textureLod(labelTex, tc, 0.0);  // the membership (g); where labels meet, the lower row's share
     float fade = smoothstep(0.45, 0.55, filtered.g);
     if (fade <= 0.0) return vec4(0.0);  // outside every visible label: the nearest texel is not read
     vec4 nearest = texelFetch(labelTex, ivec3(clamp(tc * labelDims, vec3(0.0), labelDims - 1.0)), 0);
+#if LABEL_VALUE_PACKED
+    float rows = floor(nearest.r * 65535.0 + 0.5);  // row * 256 + other row
+    float row = floor(rows / 256.0);
+    float other = rows - row * 256.0;
+    float lowerShare = filtered.b;
+    u = clamp(filtered.a * labelValueScale + labelValueOffset, halfTexel, 1.0 - halfTexel);
+#else
     float row = nearest.r * 255.0;
+    float other = labelsMeet ? nearest.b * 255.0 : 0.0;  // named only next to the other row
+    float lowerShare = filtered.a;
+#endif
     if (row < 0.5) return vec4(0.0);
     vec4 c = textureLod(labelRowsTex, vec2(u, (row + 0.5) / 256.0), 0.0);
     vec4 p = vec4(c.rgb * c.a, c.a);  // premultiplied
-    float other = labelsMeet ? nearest.b * 255.0 : 0.0;  // named only next to the other row
     if (other > 0.5) {
-        float keep = smoothstep(0.45, 0.55, row < other ? filtered.a : 1.0 - filtered.a);
+        float keep = smoothstep(0.45, 0.55, row < other ? lowerShare : 1.0 - lowerShare);
         vec4 e = textureLod(labelRowsTex, vec2(u, (other + 0.5) / 256.0), 0.0);
         p = keep * p + (1.0 - keep) * vec4(e.rgb * e.a, e.a);
     }

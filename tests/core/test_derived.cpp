@@ -1,6 +1,7 @@
 // The render contract and the derived data against independent answers: derivatives of fields
 // with closed-form gradients, the store's sharing, dropping and persistence, classifications that
-// cannot be drawn (named, never an empty picture), a 2D table that does not depend on its second
+// cannot be drawn (named, never an empty picture), local statistics computed a slab at a time
+// against boxes summed directly, a 2D table that does not depend on its second
 // axis against the equivalent 1D table, and a kind no plugin provides kept byte for byte.
 #include "tfd/Classification.h"
 #include "tfd/CpuRenderer.h"
@@ -8,6 +9,7 @@
 #include "tfd/DerivedData.h"
 #include "tfd/Document.h"
 #include "tfd/TransferFunction1D.h"
+#include "tfd/VoxelFeatures.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -361,6 +363,57 @@ private slots:
         QVERIFY(doc.derived().find(QStringLiteral("k")));
         doc.setVolume(rampVolume(8), QStringLiteral("sample:8"));
         QVERIFY(!doc.derived().find(QStringLiteral("k")));
+    }
+
+    // The local statistics are computed a slab of planes at a time (16 M voxels), each slab with
+    // its boxes' reach of planes more: on a volume of two slabs and a part, the voxels on either
+    // side of each seam and at both ends hold the box mean and spread summed directly over the
+    // whole volume (borders replicated), read through the ranges measured on the strided sample.
+    void localStatisticsBySlabsMatchBoxesOverTheWholeVolume() {
+        const Volume::Dimensions d{256, 256, 300};
+        auto volume = std::make_shared<Volume>(d);
+        auto* f = volume->addField(QStringLiteral("f"), ScalarType::UInt8).as<std::uint8_t>();
+        for (int z = 0; z < d[2]; ++z)
+            for (int y = 0; y < d[1]; ++y)
+                for (int x = 0; x < d[0]; ++x) f[volume->index(x, y, z)] = std::uint8_t((x * 7 + y * 13 + z * 29 + (x * z) % 17) % 251);
+        volume->field(0).invalidateStatistics();
+        features::FeatureParameters p;
+        p.attributes = {{features::Attribute::LocalMean, 0, 1.0, 3},
+                        {features::Attribute::LocalStdDev, 0, 1.0, 3},
+                        {features::Attribute::LocalStdDev, 0, 1.0, 1}};
+        p.clipPercentile = 0.0;
+        const features::FeatureSet set = features::FeatureSet::compute(*volume, p);
+        const double lo = volume->primary().range().min, span = volume->primary().range().span();
+        auto box = [&](int x, int y, int z, int r) {
+            double s1 = 0, s2 = 0;
+            for (int k = -r; k <= r; ++k)
+                for (int j = -r; j <= r; ++j)
+                    for (int i = -r; i <= r; ++i) {
+                        const double v =
+                            (f[volume->index(std::clamp(x + i, 0, d[0] - 1), std::clamp(y + j, 0, d[1] - 1), std::clamp(z + k, 0, d[2] - 1))] - lo) /
+                            span;
+                        s1 += v;
+                        s2 += v * v;
+                    }
+            const double n = std::pow(2.0 * r + 1, 3.0), m = s1 / n;
+            return std::pair{m, std::sqrt(std::max(0.0, s2 / n - m * m))};
+        };
+        double worst = 0;
+        for (int z : {0, 1, 2, 3, 4, 60, 61, 62, 63, 64, 65, 66, 67, 250, 255, 256, 257, 295, 297, 299})
+            for (int y : {0, 3, 100, 255})
+                for (int x : {0, 1, 128, 254, 255}) {
+                    const std::size_t i = volume->index(x, y, z);
+                    const auto [mean3, sd3] = box(x, y, z, 3);
+                    const auto [mean1, sd1] = box(x, y, z, 1);
+                    // (A value beyond the range measured on the sample is held at its end.)
+                    const auto off = [&](int a, double expected) {
+                        const ValueRange& r = set.ranges()[std::size_t(a)];
+                        return std::abs(r.min + set.value(i, a) * r.span() - std::clamp(expected, r.min, r.max));
+                    };
+                    worst = std::max({worst, off(0, mean3), off(1, sd3), off(2, sd1)});
+                }
+        qInfo("worst deviation from the direct boxes: %.2g", worst);
+        QVERIFY2(worst < 2e-5, qPrintable(QString::number(worst)));
     }
 };
 

@@ -1,7 +1,7 @@
 // Painting in the main window as a user paints: the Paint panel's keep and hide brushes, strokes
 // dragged on the axial slice with the mouse, training in the background after the stroke, the
 // classifier's TF in the view, undo of the training and of a stroke, Ctrl+wheel resizing the
-// brush, Make TF with its IoU, the classification saved as a label, and the session with strokes,
+// brush, Make TF with its IoU, the classification saved as a label and exported as a DICOM SEG, and the session with strokes,
 // model and label map round-tripping byte for byte. Screenshots go to the test output (the README's come from here).
 #include "MprPanel.h"
 #include "VolumeView.h"
@@ -9,15 +9,20 @@
 
 #include "TestData.h"
 #include "tfd/HistoryTree.h"
+#include "tfd/JobRunner.h"
 #include "tfd/LabelMap.h"
+#include "tfd/LabelMapIO.h"
 
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -41,6 +46,20 @@ void drag(SliceView* view, const Volume& volume, const std::vector<std::pair<int
         QApplication::sendEvent(view, &move);
     }
     QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, at(voxels.back().first, voxels.back().second));
+}
+
+// Answers the next file dialog with `path`, as a user typing it and pressing Save.
+void acceptNextFileDialog(const QString& path) {
+    auto* timer = new QTimer;
+    timer->setInterval(50);
+    QObject::connect(timer, &QTimer::timeout, timer, [timer, path] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        dialog->selectFile(path);
+        QMetaObject::invokeMethod(dialog, "accept");
+        timer->deleteLater();
+    });
+    timer->start();
 }
 
 }  // namespace
@@ -129,6 +148,20 @@ private slots:
             QVERIFY(labelMap);
             QCOMPARE(labels::segmentsOf(*labelMap).size(), std::size_t(1));
             QTRY_COMPARE(w.findChild<QTreeWidget*>(QStringLiteral("labelsList"))->topLevelItemCount(), 1);
+            // Exported as a fractional DICOM SEG through the button's file dialog; it reads back
+            // as the label above 0.5, voxel for voxel.
+            const QString seg = m_dir.filePath(QStringLiteral("classification.dcm"));
+            acceptNextFileDialog(seg);
+            QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("paintExportSeg")), Qt::LeftButton);
+            QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QLatin1String("Exported")), 30000);
+            QVERIFY(QFileInfo(seg).size() > 0);
+            QString why;
+            NullJobControl control;
+            const auto read = labels::LabelMapIO::read(seg, volume, control, &why);
+            QVERIFY2(read, qPrintable(why));
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < volume.voxelCount(); ++i) differ += (read->words()[i] != 0) != (labelMap->words()[i] != 0);
+            QVERIFY2(differ == 0, qPrintable(QStringLiteral("%1 voxels differ").arg(differ)));
             QTest::mouseClick(hide, Qt::LeftButton);  // the brush down
             QVERIFY(!w.interaction().brush());
             QVERIFY(w.saveSession(first));

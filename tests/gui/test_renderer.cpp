@@ -475,6 +475,10 @@ private slots:
         s.backend = Backend(backend);
         s.shading = shading;
         compareGlToCpu(*v, c, view, s, QSize(160, 160));
+        if (QTest::currentTestFailed()) return;
+        // Every row one colour: the shaders' variant that reads no value (LABEL_VALUE_FREE).
+        for (int e = 0; e < 256; ++e) map.rows[std::size_t(2 * 256 + e)] = {0.3f, 0.5f, 1.f, 0.5f};
+        compareGlToCpu(*v, Classification(map), view, s, QSize(160, 160));
     }
 
     // A label volume holding a voxelised sphere draws as that sphere, with no staircase: the GL ray
@@ -525,6 +529,17 @@ private slots:
         const double p = psnr(image, renderVolume(*scene.volume, c, view, o));
         qInfo("GL vs CPU where labels meet: PSNR %.1f dB", p);
         QVERIFY(p > 35.0);
+        // The cylinder's colour through a TF over the value (which rises along x): the value packed
+        // beside the rows where they meet (LABEL_VALUE_PACKED), against the CPU reference.
+        LabelMap ramp = *c.as<LabelMap>();
+        for (int e = 0; e < 256; ++e) ramp.rows[std::size_t(1 * 256 + e)] = {1.f - float(e) / 255.f, float(e) / 255.f, 0.f, 1.f};
+        const Classification withTf(ramp);
+        const QImage tfImage = drawLabelsGl(*scene.volume, withTf, view);
+        QVERIFY(!tfImage.isNull());
+        const double q = psnr(tfImage, renderVolume(*scene.volume, withTf, view, o));
+        qInfo("GL vs CPU where labels meet, one through a TF: PSNR %.1f dB", q);
+        QVERIFY(q > 35.0);
+        QVERIFY(psnr(tfImage, image) < 30.0);  // the TF shows
     }
 
     // Visibility histograms (issue 26): the GL ray caster's atomics against the CPU reference, on

@@ -30,11 +30,13 @@ constexpr AttributeNames kNames[] = {
     {Attribute::PositionZ, "z"},        {Attribute::Occlusion, "occlusion"},
 };
 
-// The primary field as floats in [0, 1].
-std::vector<float> normalisedPrimary(const Volume& volume) {
+// Planes [z0, z1) of the primary field as floats in [0, 1].
+std::vector<float> normalisedPrimary(const Volume& volume, int z0, int z1) {
     const auto& n16 = volume.primary().normalised16();
-    std::vector<float> f(n16.size());
-    for (std::size_t i = 0; i < f.size(); ++i) f[i] = float(n16[i]) * (1.f / 65535.f);
+    const auto& d = volume.dimensions();
+    const std::size_t plane = std::size_t(d[0]) * std::size_t(d[1]), begin = std::size_t(z0) * plane;
+    std::vector<float> f(std::size_t(z1 - z0) * plane);
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] = float(n16[begin + i]) * (1.f / 65535.f);
     return f;
 }
 
@@ -129,7 +131,7 @@ AttributeReader derivative(const std::shared_ptr<const Volume>& volume, DerivedD
 // radius cost three box passes, not four).
 class LocalStatistics {
 public:
-    LocalStatistics(const std::vector<float>& f, const Volume& volume) : m_f(f), m_dims(volume.dimensions()) {}
+    LocalStatistics(const std::vector<float>& f, const Volume::Dimensions& dims) : m_f(f), m_dims(dims) {}
 
     std::vector<float> statistic(int radius, Attribute which) {
         const std::vector<float>& m1 = mean(radius);
@@ -187,13 +189,22 @@ AttributeReader fieldValues(const Volume& volume, int field) {
     return at;
 }
 
+// The normalisation range is measured on the voxels 0, stride, 2 stride, ...: about 400,000 of them.
+std::size_t sampleStride(std::size_t count) { return std::max<std::size_t>(1, count / 400000); }
+
+ValueRange rangeOfSample(std::vector<float> sample, double clipPercentile);
+
 // The normalisation range: exact min/max of finite values, or percentiles of a strided sample.
 ValueRange measureRange(const AttributeReader& v, std::size_t count, double clipPercentile) {
     std::vector<float> sample;
-    const std::size_t stride = std::max<std::size_t>(1, count / 400000);
+    const std::size_t stride = sampleStride(count);
     sample.reserve(count / stride + 1);
     for (std::size_t i = 0; i < count; i += stride)
         if (const float x = v(i); std::isfinite(x)) sample.push_back(x);
+    return rangeOfSample(std::move(sample), clipPercentile);
+}
+
+ValueRange rangeOfSample(std::vector<float> sample, double clipPercentile) {
     if (sample.empty()) return {0.0, 1.0};
     ValueRange r;
     if (clipPercentile <= 0.0) {
@@ -208,6 +219,45 @@ ValueRange measureRange(const AttributeReader& v, std::size_t count, double clip
     }
     if (!(r.span() > 0.0)) r.max = r.min + 1.0;
     return r;
+}
+
+// A local statistic's value at one voxel, summed over its box directly (borders replicated, as
+// boxMean's): how the normalisation range of a spread or a skewness is measured on the strided
+// sample without the statistic of the whole volume.
+float boxStatisticAt(const Volume& volume, std::size_t index, int r, Attribute which) {
+    const auto& d = volume.dimensions();
+    const std::uint16_t* n16 = volume.primary().normalised16().data();
+    const std::size_t sx = std::size_t(d[0]), sxy = sx * std::size_t(d[1]);
+    const int x = int(index % sx), y = int((index / sx) % std::size_t(d[1])), z = int(index / sxy);
+    double s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (int dz = -r; dz <= r; ++dz) {
+        const std::size_t pz = std::size_t(std::clamp(z + dz, 0, d[2] - 1)) * sxy;
+        for (int dy = -r; dy <= r; ++dy) {
+            const std::uint16_t* row = n16 + pz + std::size_t(std::clamp(y + dy, 0, d[1] - 1)) * sx;
+            for (int dx = -r; dx <= r; ++dx) {
+                const float f = float(row[std::clamp(x + dx, 0, d[0] - 1)]) * (1.f / 65535.f);
+                s1 += f;
+                s2 += double(f * f);
+                s3 += double(f * f * f);
+            }
+        }
+    }
+    const double n = double(2 * r + 1) * double(2 * r + 1) * double(2 * r + 1);
+    const double m1 = s1 / n, m2 = s2 / n, m3 = s3 / n;
+    if (which == Attribute::LocalStdDev) return float(std::sqrt(std::max(0.0, m2 - m1 * m1)));
+    if (which == Attribute::LocalSkewness) return float(std::cbrt(m3 - 3.0 * m1 * m2 + 2.0 * m1 * m1 * m1));
+    return float(m1);
+}
+
+ValueRange measureLocalRange(const Volume& volume, int r, Attribute which, double clipPercentile) {
+    const std::size_t count = volume.voxelCount(), stride = sampleStride(count);
+    std::vector<float> sample((count + stride - 1) / stride);
+    detail::parallelFor(64, detail::threadCount(), [&](int c0, int c1) {
+        const std::size_t begin = sample.size() * std::size_t(c0) / 64, end = sample.size() * std::size_t(c1) / 64;
+        for (std::size_t k = begin; k < end; ++k) sample[k] = boxStatisticAt(volume, k * stride, r, which);
+    });
+    sample.erase(std::remove_if(sample.begin(), sample.end(), [](float x) { return !std::isfinite(x); }), sample.end());
+    return rangeOfSample(std::move(sample), clipPercentile);
 }
 
 bool isLocalStatistic(Attribute a) { return a == Attribute::LocalMean || a == Attribute::LocalStdDev || a == Attribute::LocalSkewness; }
@@ -344,23 +394,38 @@ FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, Deri
     s.m_dims = volume.dimensions();
     s.m_params = params;
     s.m_values.resize(s.m_voxels * std::size_t(s.m_n));
-    // The float copy of the normalised primary field only for the local statistics' box means.
-    std::vector<float> primary;
-    std::optional<LocalStatistics> statistics;
+    s.m_ranges.resize(std::size_t(s.m_n));
     const bool wantsSecond = std::any_of(params.attributes.begin(), params.attributes.end(),
                                          [](const AttributeSpec& a) { return a.attribute == Attribute::SecondDerivative; });
-    auto local = [&]() -> LocalStatistics& {
-        if (!statistics) {
-            primary = normalisedPrimary(volume);
-            statistics.emplace(primary, volume);
-        }
-        return *statistics;
-    };
     auto* progress = const_cast<JobControl*>(control);
+    const double steps = double(s.m_n + (params.removeBackground ? 1 : 0));
+    int done = 0;
+    // One attribute's values into its 16-bit words, voxels [begin, end) of the volume read at
+    // [begin, end) - `offset` from `raw`.
+    auto quantise = [&](int a, const AttributeReader& raw, std::size_t begin, std::size_t end, std::size_t offset) {
+        const ValueRange& r = s.m_ranges[std::size_t(a)];
+        const float lo = float(r.min), scale = float(65535.0 / r.span());
+        const std::size_t n = std::size_t(s.m_n), count = end - begin;
+        std::uint16_t* out = s.m_values.data();
+        // In 64 parts over the cores: the readers are plain loads, so this pass is memory-bound.
+        detail::parallelFor(64, detail::threadCount(), [&](int c0, int c1) {
+            const std::size_t b = begin + count * std::size_t(c0) / 64, e = begin + count * std::size_t(c1) / 64;
+            for (std::size_t i = b; i < e; ++i) {
+                const float x = raw(i - offset);
+                const float v = std::isfinite(x) ? (x - lo) * scale : 0.f;
+                out[i * n + std::size_t(a)] = std::uint16_t(std::lround(std::clamp(v, 0.f, 65535.f)));
+            }
+        });
+    };
+    auto radiusOf = [&](const AttributeSpec& spec) { return spec.radius > 0 ? spec.radius : std::max(1, params.neighbourhoodRadius); };
+    std::vector<int> local;  // the local statistics' attributes, computed together below
     for (int a = 0; a < s.m_n; ++a) {
         if (control) control->throwIfCancelled();
         const AttributeSpec& spec = params.attributes[std::size_t(a)];
-        std::vector<float> statistic;
+        if (isLocalStatistic(spec.attribute)) {
+            local.push_back(a);
+            continue;
+        }
         AttributeReader raw;
         switch (spec.attribute) {
             case Attribute::Scalar: {
@@ -370,12 +435,6 @@ FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, Deri
             }
             case Attribute::Gradient: raw = derivative(shared, store, false, wantsSecond, control); break;
             case Attribute::SecondDerivative: raw = derivative(shared, store, true, wantsSecond, control); break;
-            case Attribute::LocalMean:
-            case Attribute::LocalStdDev:
-            case Attribute::LocalSkewness:
-                statistic = local().statistic(spec.radius > 0 ? spec.radius : std::max(1, params.neighbourhoodRadius), spec.attribute);
-                raw = [v = statistic.data()](std::size_t i) { return v[i]; };
-                break;
             case Attribute::PositionX: raw = positions(volume, 0); break;
             case Attribute::PositionY: raw = positions(volume, 1); break;
             case Attribute::PositionZ: raw = positions(volume, 2); break;
@@ -386,29 +445,57 @@ FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, Deri
                 raw = [f = std::move(f)](std::size_t i) { return f->value(i); };
                 break;
             }
+            default: break;
         }
         ValueRange r;
         if (!ranges.empty())
             r = ranges[std::size_t(a)];
-        else if (spec.attribute == Attribute::Scalar || spec.attribute == Attribute::LocalMean || spec.attribute >= Attribute::PositionX)
+        else if (spec.attribute == Attribute::Scalar || spec.attribute >= Attribute::PositionX)
             r = spec.attribute == Attribute::Field ? measureRange(raw, s.m_voxels, 0.0) : ValueRange{0.0, 1.0};
         else
             r = measureRange(raw, s.m_voxels, isDerived(spec.attribute) ? params.clipPercentile : 0.0);
         if (!(r.span() > 0.0)) r.max = r.min + 1.0;
-        s.m_ranges.push_back(r);
-        const float lo = float(r.min), scale = float(65535.0 / r.span());
-        const std::size_t n = std::size_t(s.m_n);
-        std::uint16_t* out = s.m_values.data();
-        // In 64 parts over the cores: the readers are plain loads, so this pass is memory-bound.
-        detail::parallelFor(64, detail::threadCount(), [&](int c0, int c1) {
-            const std::size_t begin = s.m_voxels * std::size_t(c0) / 64, end = s.m_voxels * std::size_t(c1) / 64;
-            for (std::size_t i = begin; i < end; ++i) {
-                const float x = raw(i);
-                const float v = std::isfinite(x) ? (x - lo) * scale : 0.f;
-                out[i * n + std::size_t(a)] = std::uint16_t(std::lround(std::clamp(v, 0.f, 65535.f)));
+        s.m_ranges[std::size_t(a)] = r;
+        quantise(a, raw, 0, s.m_voxels, 0);
+        if (progress) progress->setProgress(double(++done) / steps);
+    }
+    if (!local.empty()) {
+        // The local statistics a slab of planes at a time, each slab with `reach` planes more on
+        // either side, so its boxes see what they would over the whole volume: the float copy of
+        // the primary field and the box means are a slab's, not the volume's (on a 1,500-slice
+        // CT, 16 bytes a voxel less: 6 GB). Their normalisation ranges come first, from the strided
+        // sample's boxes summed directly.
+        int reach = 0;
+        for (int a : local) {
+            const AttributeSpec& spec = params.attributes[std::size_t(a)];
+            reach = std::max(reach, radiusOf(spec));
+            ValueRange r = !ranges.empty() ? ranges[std::size_t(a)]
+                           : spec.attribute == Attribute::LocalMean
+                               ? ValueRange{0.0, 1.0}
+                               : measureLocalRange(volume, radiusOf(spec), spec.attribute, params.clipPercentile);
+            if (!(r.span() > 0.0)) r.max = r.min + 1.0;
+            s.m_ranges[std::size_t(a)] = r;
+        }
+        const auto& d = volume.dimensions();
+        const std::size_t plane = std::size_t(d[0]) * std::size_t(d[1]);
+        // About 16 M voxels a slab (a 256^3 volume in one; 64 planes of 512 x 512), each of its few
+        // float buffers 64 MB.
+        const int planes = int(
+            std::clamp<std::size_t>((std::size_t(1) << 24) / std::max<std::size_t>(plane, 1), std::size_t(2 * reach + 1), std::size_t(d[2])));
+        for (int z0 = 0; z0 < d[2]; z0 += planes) {
+            if (control) control->throwIfCancelled();
+            const int z1 = std::min(d[2], z0 + planes), b0 = std::max(0, z0 - reach), b1 = std::min(d[2], z1 + reach);
+            const std::vector<float> primary = normalisedPrimary(volume, b0, b1);
+            LocalStatistics statistics(primary, Volume::Dimensions{d[0], d[1], b1 - b0});
+            for (int a : local) {
+                const AttributeSpec& spec = params.attributes[std::size_t(a)];
+                const std::vector<float> statistic = statistics.statistic(radiusOf(spec), spec.attribute);
+                quantise(
+                    a, [v = statistic.data()](std::size_t i) { return v[i]; }, std::size_t(z0) * plane, std::size_t(z1) * plane,
+                    std::size_t(b0) * plane);
             }
-        });
-        if (progress) progress->setProgress(double(a + 1) / double(s.m_n + (params.removeBackground ? 1 : 0)));
+            if (progress) progress->setProgress((double(done) + double(local.size()) * double(z1) / double(d[2])) / steps);
+        }
     }
     if (params.removeBackground) {
         s.m_background = growBackground(volume, params.backgroundThreshold);
