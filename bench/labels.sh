@@ -3,7 +3,7 @@
 # the same volume, in the same run (target: at most 1.2x). The 1 mm head CT (512 x 512 x 136) with
 # two labels cut at the 1D TF's own thresholds (bone above 300 HU, soft tissue 20 to 200 HU), and
 # ch2 with two labels by intensity; each label opaque at 0.6 in the 1D TF's colour for its range.
-# bench-render at 512 x 512, shaded and not; the 1D TF post-classified (as labels are) and with
+# bench-render at 512 x 512 (40 frames: the VM varies), shaded and not; the 1D TF post-classified (as labels are) and with
 # the view's default full pre-integration.
 # Usage: bench/labels.sh BUILD_DIR
 set -euo pipefail
@@ -71,7 +71,7 @@ echo "| volume | shading | 1D post ms/frame | 1D full ms/frame | label map ms/fr
 echo "|---|---|---|---|---|---|---|---|---|"
 for v in ct ch2; do
   for shading in "" "--shading"; do
-    bench() { run "$cli" bench-render --volume "$work/$v.mha" --size 512 --frames 20 $shading --json "$@"; }
+    bench() { run "$cli" bench-render --volume "$work/$v.mha" --size 512 --frames 40 $shading --json "$@"; }
     post=$(ms "$(bench --tf "$work/$v-1d.json" --preintegration post)")
     full=$(ms "$(bench --tf "$work/$v-1d.json" --preintegration full)")
     labels=$(ms "$(bench --tf "$work/$v-labels.json" --labels "$work/$v-labels.mha")")

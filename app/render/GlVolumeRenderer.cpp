@@ -804,6 +804,25 @@ float GlVolumeRenderer::projectionStart(BlendMode mode) const {
     return first >= n ? 2.f : (float(first) + 0.5f) / float(n);
 }
 
+std::pair<int, int> GlVolumeRenderer::mostSamplersInAVariant() {
+    int most = 0;
+    for (const auto& [key, program] : m_programs) {
+        const GLuint id = program->programId();
+        GLint uniforms = 0;
+        glGetProgramiv(id, GL_ACTIVE_UNIFORMS, &uniforms);
+        int samplers = 0;
+        for (GLint i = 0; i < uniforms; ++i) {
+            std::array<GLchar, 128> name{};
+            GLint size = 0;
+            GLenum type = 0;
+            glGetActiveUniform(id, GLuint(i), GLsizei(name.size()), nullptr, &size, &type, name.data());
+            samplers += type == GL_SAMPLER_2D || type == GL_SAMPLER_3D || type == GL_SAMPLER_CUBE ? size : 0;
+        }
+        most = std::max(most, samplers);
+    }
+    return {most, int(m_programs.size())};
+}
+
 void GlVolumeRenderer::bindTextures(GLuint table, GLuint labelRows) {
     const std::array<std::pair<GLenum, GLuint>, 18> units{{{GL_TEXTURE_3D, m_volumeTex},
                                                            {GL_TEXTURE_2D, table},

@@ -130,6 +130,10 @@ public:
         bool texture = true;  // false: the renderer's CPU copies
     };
     std::vector<MemoryUse> textureMemory() const;
+    // Of the shader variants compiled so far, the most samplers one of them reads, and how many
+    // variants there are: GL guarantees 16 texture units per shader stage (the renderer binds more,
+    // each variant reads a few). Needs the context current.
+    std::pair<int, int> mostSamplersInAVariant();
     bool isSoftwareRasteriser() const { return m_softwareRasteriser; }
     // At most `voxels` texels a volume texture (box-filtered beyond, with a notice): the thumbnail
     // service, whose small images need no full-resolution copy of a clinical scan.

@@ -161,6 +161,7 @@ int train(const SomOptions& o, CliContext& context) {
         const Signatures sig = Signatures::compute(volume, nullptr, model.signature, {}, sigProgress.get());
         const double sigSeconds = double(timer.elapsed()) / 1000.0;
         model.ranges = sig.ranges();
+        model.primaryRange = volume->primary().range();
         const std::vector<float> cases = sig.sampleCases(1'000'000, params.seed);
         const std::size_t caseCount = cases.size() / std::size_t(sig.dimension());
         model.map = std::make_shared<SomMap>(topology, sig.weights(), params.seed);
@@ -207,7 +208,8 @@ int reduce(const SomOptions& o, CliContext& context) {
     try {
         QElapsedTimer timer;
         timer.start();
-        const Signatures sig = Signatures::compute(volume, nullptr, model->signature, model->ranges);  // as in train
+        // Normalised as in training, in this volume's units.
+        const Signatures sig = Signatures::compute(volume, nullptr, model->signature, model->rangesOver(*volume));
         const double sigSeconds = double(timer.restart()) / 1000.0;
         const RbfMap rbf(*model->map);
         const double fitSeconds = double(timer.restart()) / 1000.0;

@@ -404,6 +404,7 @@ int SomPanel::train() {
             const Signatures signatures = Signatures::compute(volume, store, sig, {}, &sigProgress);
             r.model.signature = sig;
             r.model.ranges = signatures.ranges();
+            r.model.primaryRange = volume->primary().range();
             const std::vector<float> cases = signatures.sampleCases(1'000'000, params.seed);
             r.model.map = std::make_shared<SomMap>(topology, signatures.weights(), params.seed);
             SubProgress trainProgress(control, 0.1, 0.85);
@@ -610,7 +611,7 @@ void SomPanel::restoreState(const QJsonObject& state) {
             r.coordinatesFromSession = r.coords != nullptr;
             if (!r.coords) {
                 SubProgress sigProgress(control, 0.0, 0.4);
-                const Signatures signatures = Signatures::compute(volume, store, model.signature, model.ranges, &sigProgress);
+                const Signatures signatures = Signatures::compute(volume, store, model.signature, model.rangesOver(*volume), &sigProgress);
                 const RbfMap rbf(*model.map);
                 SubProgress reduceProgress(control, 0.5, 1.0);
                 r.coords = rbf.reduce(signatures, id, &reduceProgress);

@@ -176,6 +176,17 @@ class TestRenderer : public QObject {
 private slots:
     void initTestCase() { TFD_OPEN_GL_SCANS(m_scans); }
 
+    // Every shader variant the tests compiled reads at most the 16 texture units GL guarantees a
+    // shader stage (GL_MAX_TEXTURE_IMAGE_UNITS), however many the renderer binds.
+    void cleanupTestCase() {
+        QVERIFY(m_gl.begin(QSize(8, 8)));
+        const auto [most, variants] = m_gl.renderer().mostSamplersInAVariant();
+        m_gl.end();
+        qInfo("%d shader variants compiled; the most samplers one reads: %d", variants, most);
+        QVERIFY(variants > 10);
+        QVERIFY2(most <= 16, qPrintable(QString::number(most)));
+    }
+
     void backendsAgreeWithTheCpuReference_data() {
         QTest::addColumn<QString>("volume");
         QTest::addColumn<int>("backend");

@@ -126,29 +126,7 @@ std::optional<ClassifierModel> ClassifierModel::fromJson(const QJsonObject& json
 QString ClassifierModel::fingerprint() const { return hashOf(toJson()); }
 
 std::vector<ValueRange> ClassifierModel::rangesOver(const Volume& volume) const {
-    using features::Attribute;
-    const ValueRange now = volume.primary().range();
-    if (now == primaryRange || !(now.span() > 0.0) || !(primaryRange.span() > 0.0)) return ranges;
-    const double scale = primaryRange.span() / now.span();
-    std::vector<ValueRange> out = ranges;
-    for (std::size_t i = 0; i < out.size() && i < features.attributes.size(); ++i) {
-        ValueRange& r = out[i];
-        switch (features.attributes[i].attribute) {
-            case Attribute::Scalar:
-            case Attribute::LocalMean:  // positions on the value axis: through data units
-                r = {(primaryRange.min + r.min * primaryRange.span() - now.min) / now.span(),
-                     (primaryRange.min + r.max * primaryRange.span() - now.min) / now.span()};
-                break;
-            case Attribute::Gradient:
-            case Attribute::SecondDerivative:
-            case Attribute::LocalStdDev:
-            case Attribute::LocalSkewness:  // per unit of the value range: rescaled
-                r = {r.min * scale, r.max * scale};
-                break;
-            default: break;  // positions, other fields (data units) and occlusion (an occupancy) as they are
-        }
-    }
-    return out;
+    return features::restateRanges(features, ranges, primaryRange, volume);
 }
 
 features::FeatureParameters defaultFeatures(const Volume& volume, bool occlusion) {

@@ -724,18 +724,24 @@ QJsonObject SomModel::toJson() const {
     for (const auto& range : ranges) r.append(QJsonArray{range.min, range.max});
     QJsonArray curve;
     for (double q : report.qeCurve) curve.append(q);
-    return {{"format", QStringLiteral("tfdesigner-som")},
-            {"version", 1},
-            {"signature", signature.toJson()},
-            {"ranges", r},
-            {"map", map ? map->toJson() : QJsonObject()},
-            {"training", QJsonObject{{"qe1", report.afterStage1.quantizationError},
-                                     {"te1", report.afterStage1.topographicError},
-                                     {"qe2", report.afterStage2.quantizationError},
-                                     {"te2", report.afterStage2.topographicError},
-                                     {"seconds1", report.seconds1},
-                                     {"seconds2", report.seconds2},
-                                     {"qeCurve", curve}}}};
+    QJsonObject out{{"format", QStringLiteral("tfdesigner-som")},
+                    {"version", 1},
+                    {"signature", signature.toJson()},
+                    {"ranges", r},
+                    {"map", map ? map->toJson() : QJsonObject()},
+                    {"training", QJsonObject{{"qe1", report.afterStage1.quantizationError},
+                                             {"te1", report.afterStage1.topographicError},
+                                             {"qe2", report.afterStage2.quantizationError},
+                                             {"te2", report.afterStage2.topographicError},
+                                             {"seconds1", report.seconds1},
+                                             {"seconds2", report.seconds2},
+                                             {"qeCurve", curve}}}};
+    if (primaryRange) out.insert("primaryRange", QJsonArray{primaryRange->min, primaryRange->max});
+    return out;
+}
+
+std::vector<ValueRange> SomModel::rangesOver(const Volume& volume) const {
+    return primaryRange ? features::restateRanges(signature, ranges, *primaryRange, volume) : ranges;
 }
 
 std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* error) {
@@ -751,6 +757,8 @@ std::optional<SomModel> SomModel::fromJson(const QJsonObject& json, QString* err
         const QJsonArray a = v.toArray();
         m.ranges.push_back({a.at(0).toDouble(), a.at(1).toDouble()});
     }
+    if (const QJsonArray pr = json.value("primaryRange").toArray(); pr.size() == 2 && pr.at(1).toDouble() > pr.at(0).toDouble())
+        m.primaryRange = ValueRange{pr.at(0).toDouble(), pr.at(1).toDouble()};
     if (m.ranges.size() != m.signature.attributes.size()) {
         if (error)
             *error = QCoreApplication::translate("tfd::som", "The map has %1 normalisation ranges for %2 attributes.")

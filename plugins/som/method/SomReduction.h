@@ -119,11 +119,17 @@ private:
 struct SomModel {
     SignatureParameters signature;
     std::vector<ValueRange> ranges;
+    // The training volume's primary range, data units: rangesOver() restates the ranges for another
+    // volume with it. Maps saved before it was kept have none, and read every volume with their
+    // ranges as they are.
+    std::optional<ValueRange> primaryRange;
     std::shared_ptr<SomMap> map;
     SomTrainingReport report;
 
     QJsonObject toJson() const;
     static std::optional<SomModel> fromJson(const QJsonObject& json, QString* error);
+    // The normalisation ranges for `volume` (features::restateRanges).
+    std::vector<ValueRange> rangesOver(const Volume& volume) const;
     // "som:<sha1>" of the map's weights and the signature: names the coordinates it produces.
     QString id(const QString& volumeChecksum) const;
 };

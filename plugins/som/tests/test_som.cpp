@@ -503,6 +503,56 @@ private slots:
         QVERIFY(!SomModel::fromJson(QJsonObject{{"format", "other"}}, &error));
     }
 
+    // A saved map reduces another scan of the same modality in that scan's units: a CT whose range
+    // is wider (one voxel of metal) gives the same signatures on the voxels both share, where the
+    // saved ranges as they are would halve the scalar. A map saved without the training range reads
+    // every volume with its ranges as they are.
+    void aSavedMapReadsAnotherVolumeInItsOwnUnits() {
+        auto make = [](int metal) {
+            auto v = std::make_shared<Volume>(Volume::Dimensions{24, 20, 16});
+            auto* f = v->addField(QStringLiteral("ct"), ScalarType::Int16).as<std::int16_t>();
+            for (int z = 0; z < 16; ++z)
+                for (int y = 0; y < 20; ++y)
+                    for (int x = 0; x < 24; ++x) f[v->index(x, y, z)] = std::int16_t(-1000 + 80 * x + 3 * y * z);
+            f[v->index(23, 19, 15)] = std::int16_t(metal);
+            v->field(0).invalidateStatistics();
+            return v;
+        };
+        const auto a = make(1000), b = make(3000);
+        SignatureParameters sp;
+        sp.attributes = {
+            {SomAttribute::Scalar, 0, 1.3}, {SomAttribute::Gradient, 0, 1}, {SomAttribute::LocalMean, 0, 1, 1}, {SomAttribute::LocalStdDev, 0, 1, 1}};
+        const Signatures onA = Signatures::compute(*a, sp);
+        SomModel m;
+        m.signature = sp;
+        m.ranges = onA.ranges();
+        m.primaryRange = a->primary().range();
+        m.map = std::make_shared<SomMap>(SomTopology::grid(4, 3), onA.weights(), 8);
+        QString error;
+        const auto saved = SomModel::fromJson(m.toJson(), &error);
+        QVERIFY2(saved && saved->primaryRange == m.primaryRange, qPrintable(error));
+        const Signatures onB = Signatures::compute(*b, sp, saved->rangesOver(*b));
+        const Signatures asSaved = Signatures::compute(*b, sp, saved->ranges);
+        double worst = 0, unrestated = 0;
+        for (int z = 2; z < 12; ++z)
+            for (int y = 2; y < 16; ++y)
+                for (int x = 2; x < 20; ++x) {
+                    const std::size_t i = a->index(x, y, z);
+                    for (int k = 0; k < onA.dimension(); ++k) {
+                        worst = std::max(worst, double(std::abs(onB.value(i, k) - onA.value(i, k))));
+                        unrestated = std::max(unrestated, double(std::abs(asSaved.value(i, k) - onA.value(i, k))));
+                    }
+                }
+        qInfo("signatures on the wider scan against the training scan's: %.2g restated, %.2g as saved", worst, unrestated);
+        QVERIFY2(worst < 1e-3, qPrintable(QString::number(worst)));  // both scans in 16-bit words, the wider one coarser
+        QVERIFY(unrestated > 0.05);
+        QJsonObject old = m.toJson();
+        old.remove(QStringLiteral("primaryRange"));
+        const auto legacy = SomModel::fromJson(old, &error);
+        QVERIFY(legacy && !legacy->primaryRange);
+        QVERIFY(legacy->rangesOver(*b) == legacy->ranges);
+    }
+
     void mapTfRendersOnlyWhereTheMapSaysSo() {
         // Coordinates: the left half of the volume maps to (0.2, 0.5), the right half to (0.8, 0.5),
         // a border of background. A TF opaque around (0.8, 0.5) shows only the right half.

@@ -191,14 +191,15 @@ public:
 
 /// The SDK version plugins are built against; its major.minor is part of the interface id.
 inline constexpr int kPluginApiMajor = 4;  // 4: several clipping planes and the crop box in ViewState
-inline constexpr int kPluginApiMinor = 4;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
+inline constexpr int kPluginApiMinor = 5;  // 4.1: visibility histograms (evaluators, the view's in the interaction state)
                                            // 4.2: painting on the slices and label overlays (InteractionState),
                                            //      CliContext::readVolume and writeVolume
                                            // 4.3: label maps (LabelMap.h, the LabelMap classification,
                                            //      readLabelMap and writeLabelMap)
                                            // 4.4: writeProbabilitySegmentation (fractional DICOM SEG)
+                                           // 4.5: features::restateRanges (saved ranges for another volume)
 
 }  // namespace tfd
 
-#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.4"
+#define TFDesignerPlugin_iid "org.tfdesigner.TFDesignerPlugin/4.5"
 Q_DECLARE_INTERFACE(tfd::TFDesignerPlugin, TFDesignerPlugin_iid)

@@ -102,6 +102,14 @@ private:
     std::size_t m_backgroundCount = 0;
 };
 
+/// Normalisation ranges measured on a volume whose primary field spanned `measuredOn` (data
+/// units), restated for `volume`: the attributes on the value axis (scalar, local mean) through
+/// data units, those per unit of the value range (derivatives, spread, skewness) rescaled, the rest
+/// (positions, other fields, occlusion) as they are. So a saved map or classifier reads another scan
+/// of the same modality in its own units (a HU means the HU it meant). Since SDK 4.5.
+TFCORE_EXPORT std::vector<ValueRange> restateRanges(const FeatureParameters& params, const std::vector<ValueRange>& ranges,
+                                                    const ValueRange& measuredOn, const Volume& volume);
+
 // The background mask alone (1 = background), for previews on the slice views.
 TFCORE_EXPORT std::vector<std::uint8_t> growBackground(const Volume& volume, double threshold);
 

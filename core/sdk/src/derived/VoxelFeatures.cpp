@@ -505,6 +505,32 @@ FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, Deri
     return s;
 }
 
+std::vector<ValueRange> restateRanges(const FeatureParameters& params, const std::vector<ValueRange>& ranges, const ValueRange& measuredOn,
+                                      const Volume& volume) {
+    const ValueRange now = volume.primary().range();
+    if (now == measuredOn || !(now.span() > 0.0) || !(measuredOn.span() > 0.0)) return ranges;
+    const double scale = measuredOn.span() / now.span();
+    std::vector<ValueRange> out = ranges;
+    for (std::size_t i = 0; i < out.size() && i < params.attributes.size(); ++i) {
+        ValueRange& r = out[i];
+        switch (params.attributes[i].attribute) {
+            case Attribute::Scalar:
+            case Attribute::LocalMean:  // positions on the value axis: through data units
+                r = {(measuredOn.min + r.min * measuredOn.span() - now.min) / now.span(),
+                     (measuredOn.min + r.max * measuredOn.span() - now.min) / now.span()};
+                break;
+            case Attribute::Gradient:
+            case Attribute::SecondDerivative:
+            case Attribute::LocalStdDev:
+            case Attribute::LocalSkewness:  // per unit of the value range: rescaled
+                r = {r.min * scale, r.max * scale};
+                break;
+            default: break;  // positions, other fields (data units) and occlusion (an occupancy) as they are
+        }
+    }
+    return out;
+}
+
 std::vector<float> FeatureSet::weights() const {
     std::vector<float> w;
     for (const auto& a : m_params.attributes) w.push_back(float(std::max(0.0, a.weight)));
