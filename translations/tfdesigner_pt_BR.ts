@@ -4362,6 +4362,42 @@ Clique para restaurar</translation>
         <source>Segmentation (*.seg.nrrd);;DICOM Segmentation (*.dcm)</source>
         <translation>Segmentação (*.seg.nrrd);;Segmentação DICOM (*.dcm)</translation>
     </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>A TF for the Values inside the Label</source>
+        <translation>Uma TF para os valores dentro do rótulo</translation>
+    </message>
+    <message>
+        <source>its own TF</source>
+        <translation>sua própria TF</translation>
+    </message>
+    <message>
+        <source>From a TF file...</source>
+        <translation>De um arquivo de TF...</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>there is no label %1 to give it to.</source>
+        <translation>não há rótulo %1 para recebê-la.</translation>
+    </message>
+    <message>
+        <source>no TF format claims this file name.</source>
+        <translation>nenhum formato de TF reconhece este nome de arquivo.</translation>
+    </message>
+    <message>
+        <source>a %1 TF is not a 1D TF over the image&apos;s values.</source>
+        <translation>uma TF %1 não é uma TF 1D sobre os valores da imagem.</translation>
+    </message>
+    <message>
+        <source>Label %1 draws the values inside it through %2.</source>
+        <translation>O rótulo %1 desenha os valores dentro dele por meio de %2.</translation>
+    </message>
 </context>
 <context>
     <name>tfd::labels::LabelsPlugin</name>

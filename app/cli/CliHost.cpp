@@ -14,6 +14,7 @@
 namespace cli {
 
 CliHost::CliHost(const QStringList& pluginPaths) : m_context(m_doc, m_jobs) {
+    tfd::TfFormats::registerBuiltIns();  // plugins' commands read TF files through the SDK's registry
     if (!pluginPaths.isEmpty()) m_manager.setSearchPaths(pluginPaths);
 }
 

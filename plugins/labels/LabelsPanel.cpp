@@ -4,11 +4,14 @@
 #include "tfd/InteractionState.h"
 #include "tfd/JobRunner.h"
 #include "tfd/Presets.h"
+#include "tfd/TfFileFormat.h"
+#include "tfd/TransferFunction1D.h"
 
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -25,6 +28,9 @@
 namespace tfd::labels {
 
 namespace {
+
+// The value TF list's entry that asks for a file.
+constexpr char kFromFile[] = "file:";
 
 QIcon swatch(const QColor& colour) {
     QPixmap pixmap(14, 14);
@@ -133,7 +139,22 @@ LabelsPanel::LabelsPanel(PluginContext& context, QWidget* parent) : QWidget(pare
     connect(m_opacity, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         if (!m_updating) setOpacity(selectedValue(), v);
     });
-    connect(m_valueTf, &QComboBox::activated, this, [this](int index) { setValueTf(selectedValue(), m_valueTf->itemData(index).toString()); });
+    connect(m_valueTf, &QComboBox::activated, this, [this](int index) {
+        const QString id = m_valueTf->itemData(index).toString();
+        if (id != QLatin1String(kFromFile)) {
+            setValueTf(selectedValue(), id);
+            return;
+        }
+        QStringList filters;
+        for (const TfFileFormat& f : TfFileFormat::all())
+            if (f.read && !f.filter.isEmpty() && !filters.contains(f.filter)) filters.append(f.filter);
+        filters.append(tr("All files (*)"));
+        const QString path = QFileDialog::getOpenFileName(this, tr("A TF for the Values inside the Label"), {}, filters.join(QStringLiteral(";;")));
+        QString error;
+        if (path.isEmpty() || !setValueTfFromFile(selectedValue(), path, &error)) updateEditor();  // back to what the label has
+        if (!error.isEmpty()) m_status->setText(error);
+    });
+    m_valueTf->setPlaceholderText(tr("its own TF"));
     connect(m_showAll, &QPushButton::clicked, this, [this] {
         auto styles = m_styles;
         for (auto& s : styles) s.visible = true;
@@ -163,6 +184,7 @@ void LabelsPanel::volumeChanged() {
     const auto volume = m_context.document().volume();
     for (const TfPreset& preset : TfPreset::all())
         if (preset.modality.isEmpty() || !volume || preset.modality == volume->modality) m_valueTf->addItem(preset.name, preset.id);
+    m_valueTf->addItem(tr("From a TF file..."), QString::fromLatin1(kFromFile));
     labelMapChanged();
 }
 
@@ -308,6 +330,37 @@ void LabelsPanel::setValueTf(int value, const QString& presetId) {
     for (auto& s : styles)
         if (s.value == value) s.tf = preset ? std::optional<TransferFunction1D>(preset->apply(volume->field(0))) : std::nullopt;
     apply(std::move(styles), tr("Label values"));
+}
+
+bool LabelsPanel::setValueTfFromFile(int value, const QString& path, QString* error) {
+    const auto volume = m_context.document().volume();
+    const QString name = QFileInfo(path).fileName();
+    auto fail = [&](const QString& why) {
+        if (error) *error = tr("%1: %2").arg(name, why);
+        return false;
+    };
+    if (!volume || !styleOf(value)) return fail(tr("there is no label %1 to give it to.").arg(value));
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+    const QByteArray bytes = file.readAll();
+    const TfReadOptions options{volume->field(0).range(), {}};
+    std::unique_ptr<TransferFunction> tf;
+    QString why = tr("no TF format claims this file name.");
+    for (const TfFileFormat& format : TfFileFormat::forPath(path)) {
+        if (!format.read) continue;
+        if ((tf = format.read(bytes, options, &why))) break;
+    }
+    if (!tf) return fail(why);
+    // A kind that is not a 1D table over values (a 2D TF, a label map) has none to give inside a label.
+    const ClassifyContext context{*volume, &m_context.document().derived()};
+    std::unique_ptr<TransferFunction1D> oneD = tf->toOneDimensional(&context);
+    if (!oneD) return fail(tr("a %1 TF is not a 1D TF over the image's values.").arg(tf->kind()));
+    auto styles = m_styles;
+    for (auto& s : styles)
+        if (s.value == value) s.tf = *oneD;
+    apply(std::move(styles), tr("Label values"));
+    m_status->setText(tr("Label %1 draws the values inside it through %2.").arg(value).arg(name));
+    return true;
 }
 
 void LabelsPanel::setShownOnSlices(bool on) { m_onSlices->setChecked(on); }

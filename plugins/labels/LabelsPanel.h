@@ -42,6 +42,11 @@ public:
     void setOpacity(int value, double opacity);
     // A preset id (TfPreset::all()) or empty for the solid colour.
     void setValueTf(int value, const QString& presetId);
+    // The 1D TF in a TF file (any format the host or a plugin reads: our JSON, ParaView, Slicer,
+    // Inviwo, ImageVis3D...; a TF of another kind as its 1D table over the volume) inside label
+    // `value`; false with the problem, naming the file, in `error`. The panel's "From a TF file..."
+    // asks for the path.
+    bool setValueTfFromFile(int value, const QString& path, QString* error = nullptr);
     void setShownOnSlices(bool on);
 
 signals:

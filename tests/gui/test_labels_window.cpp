@@ -1,7 +1,7 @@
 // Label maps in the main window as a user works with them: a .seg.nrrd of the sample's materials
 // (known by construction) opened in the Labels panel lists its segments with names, colours and
 // voxel counts and draws in the GL view; a label hidden with the keyboard on the list, an opacity
-// typed, Hide all clicked, each one undo step; the labels drawn on the slices; the session keeps
+// typed, a TF from a file for the values inside one, Hide all clicked, each one undo step; the labels drawn on the slices; the session keeps
 // the label map and the TF and round-trips byte for byte. Screenshots go to the test output.
 #include "MprPanel.h"
 #include "VolumeView.h"
@@ -12,10 +12,12 @@
 #include "tfd/SamplePhantom.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -118,6 +120,45 @@ private slots:
             QTest::keyClicks(opacity, QStringLiteral("0.5"));
             QTest::keyClick(opacity, Qt::Key_Return);
             QTRY_VERIFY(list->topLevelItem(2)->text(2).startsWith(QLatin1String("50")));
+
+            // The spine's values through a TF from a file (the last entry of "Values inside",
+            // reached with End), one undo step; a file that holds no TF is refused by name.
+            const ValueRange range = w.document().volume()->primary().range();
+            const QString rampPath = m_dir.filePath(QStringLiteral("ramp.json"));
+            QJsonObject ramp{{"kind", "tf1d"},
+                             {"range", QJsonArray{range.min, range.max}},
+                             {"tableSize", 256},
+                             {"points", QJsonArray{QJsonArray{range.min, 0.0, 0.4, 1.0, 0.0}, QJsonArray{range.max, 1.0, 1.0, 0.2, 1.0}}}};
+            QFile rampFile(rampPath);
+            QVERIFY(rampFile.open(QIODevice::WriteOnly) && rampFile.write(QJsonDocument(ramp).toJson()) > 0);
+            rampFile.close();
+            auto* valueTf = w.findChild<QComboBox*>(QStringLiteral("labelsValueTf"));
+            QVERIFY(valueTf);
+            auto spineTf = [&] { return w.document().transferFunction().toJson().value("labels").toArray()[1].toObject().contains("tf"); };
+            list->setCurrentItem(list->topLevelItem(1));
+            QVERIFY(!spineTf());
+            const int beforeTf = undo.count();
+            test::answerNextFileDialog(rampPath);
+            valueTf->setFocus();
+            QTest::keyClick(valueTf, Qt::Key_End);
+            QTRY_VERIFY2(spineTf(), qPrintable(status->text() + QStringLiteral(" | index ") + QString::number(valueTf->currentIndex()) +
+                                               QStringLiteral(" of ") + QString::number(valueTf->count())));
+            QCOMPARE(undo.count(), beforeTf + 1);
+            QVERIFY2(status->text().contains(QLatin1String("ramp.json")), qPrintable(status->text()));
+            undo.undo();
+            QTRY_VERIFY(!spineTf());
+            undo.redo();
+            QTRY_VERIFY(spineTf());
+            const QString badPath = m_dir.filePath(QStringLiteral("bad.json"));
+            QFile bad(badPath);
+            QVERIFY(bad.open(QIODevice::WriteOnly) && bad.write("not a transfer function") > 0);
+            bad.close();
+            test::answerNextFileDialog(badPath);
+            valueTf->setCurrentIndex(0);
+            QTest::keyClick(valueTf, Qt::Key_End);
+            QTRY_VERIFY2(status->text().contains(QLatin1String("bad.json")), qPrintable(status->text()));
+            QCOMPARE(undo.count(), beforeTf + 1);
+            QVERIFY(spineTf());  // what the label had stays
 
             // The labels on the slices, for the screenshot.
             QTest::mouseClick(onSlices, Qt::LeftButton);

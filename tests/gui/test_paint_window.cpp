@@ -17,12 +17,10 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
-#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -46,20 +44,6 @@ void drag(SliceView* view, const Volume& volume, const std::vector<std::pair<int
         QApplication::sendEvent(view, &move);
     }
     QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, at(voxels.back().first, voxels.back().second));
-}
-
-// Answers the next file dialog with `path`, as a user typing it and pressing Save.
-void acceptNextFileDialog(const QString& path) {
-    auto* timer = new QTimer;
-    timer->setInterval(50);
-    QObject::connect(timer, &QTimer::timeout, timer, [timer, path] {
-        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-        if (!dialog) return;
-        dialog->selectFile(path);
-        QMetaObject::invokeMethod(dialog, "accept");
-        timer->deleteLater();
-    });
-    timer->start();
 }
 
 }  // namespace
@@ -151,7 +135,7 @@ private slots:
             // Exported as a fractional DICOM SEG through the button's file dialog; it reads back
             // as the label above 0.5, voxel for voxel.
             const QString seg = m_dir.filePath(QStringLiteral("classification.dcm"));
-            acceptNextFileDialog(seg);
+            test::answerNextFileDialog(seg);
             QTest::mouseClick(w.findChild<QPushButton*>(QStringLiteral("paintExportSeg")), Qt::LeftButton);
             QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QLatin1String("Exported")), 30000);
             QVERIFY(QFileInfo(seg).size() > 0);

@@ -5,9 +5,11 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileDialog>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 
 namespace tfd::test {
 
@@ -61,6 +63,21 @@ inline bool sameBytes(const QString& a, const QString& b) {
 inline void hover(QWidget* widget, const QPoint& pos) {
     QMouseEvent move(QEvent::MouseMove, QPointF(pos), widget->mapToGlobal(QPointF(pos)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(widget, &move);
+}
+
+// Answers the next file dialog with `path`, as a user typing it and pressing Open or Save (the
+// static QFileDialog functions are modal: this runs from the event loop they spin).
+inline void answerNextFileDialog(const QString& path) {
+    auto* timer = new QTimer;
+    timer->setInterval(50);
+    QObject::connect(timer, &QTimer::timeout, timer, [timer, path] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        dialog->selectFile(path);
+        QMetaObject::invokeMethod(dialog, "accept");
+        timer->deleteLater();
+    });
+    timer->start();
 }
 
 }  // namespace tfd::test

@@ -1,5 +1,6 @@
 #include "tfd/HostContext.h"
 #include "tfd/LabelMapIO.h"
+#include "tfd/TfFormats.h"
 
 #include "tfd/CpuRenderer.h"
 #include "tfd/Document.h"
@@ -12,6 +13,7 @@ namespace tfd {
 
 HostContext::HostContext(Document& document, JobRunner& jobs, SnapshotFn snapshot, StatusFn status)
     : m_doc(document), m_jobs(jobs), m_interaction(document), m_snapshot(std::move(snapshot)), m_status(std::move(status)) {
+    TfFormats::registerBuiltIns();  // plugins read TF files through the SDK's registry
     QObject::connect(&m_doc, &Document::transferFunctionChanged, &m_interaction, [this] { prepareDisplayed(); });
     QObject::connect(&m_interaction, &InteractionState::previewChanged, &m_interaction, [this] { prepareDisplayed(); });
 }

@@ -76,6 +76,8 @@ std::optional<QByteArray> serialiseWith(const TfFileFormat& format, const Transf
 
 }  // namespace
 
+void TfFormats::registerBuiltIns() { registerBuiltInFormats(); }
+
 std::optional<TfFileFormat> TfFormats::formatForPath(const QString& path, const TransferFunction* tf, const ClassifyContext* context) {
     registerBuiltInFormats();
     return choose(TfFileFormat::forPath(path), tf, context);

@@ -27,6 +27,11 @@ class TFHOST_EXPORT TfFormats {
 public:
     static constexpr qint64 kMaxFileBytes = 64 * 1024 * 1024;  // no TF file of any tool comes near
 
+    // Adds the host's formats (native JSON, ParaView, 3D Slicer, ImageVis3D, Voreen, Inviwo) to the
+    // SDK's TfFileFormat registry, once; every function here does it first. The hosts call it at
+    // start, so a plugin that reads TF files through TfFileFormat finds them.
+    static void registerBuiltIns();
+
     // The format that reads `path` (with `tf`: the one that writes it); nullopt when none claims it.
     static std::optional<TfFileFormat> formatForPath(const QString& path, const TransferFunction* tf = nullptr,
                                                      const ClassifyContext* context = nullptr);
