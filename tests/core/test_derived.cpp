@@ -414,6 +414,22 @@ private slots:
                 }
         qInfo("worst deviation from the direct boxes: %.2g", worst);
         QVERIFY2(worst < 2e-5, qPrintable(QString::number(worst)));
+        // A volume thinner than a box (two planes, radius 3) is one slab: the boxes replicate its faces.
+        const Volume::Dimensions t{12, 10, 2};
+        auto thin = std::make_shared<Volume>(t);
+        auto* g = thin->addField(QStringLiteral("g"), ScalarType::UInt8).as<std::uint8_t>();
+        for (std::size_t i = 0; i < thin->voxelCount(); ++i) g[i] = std::uint8_t((i * 37) % 200);
+        thin->field(0).invalidateStatistics();
+        features::FeatureParameters q;
+        q.attributes = {{features::Attribute::LocalMean, 0, 1.0, 3}};
+        const features::FeatureSet thinSet = features::FeatureSet::compute(*thin, q);
+        const double tlo = thin->primary().range().min, tspan = thin->primary().range().span();
+        double sum = 0;
+        for (int k = -3; k <= 3; ++k)
+            for (int j = -3; j <= 3; ++j)
+                for (int i = -3; i <= 3; ++i)
+                    sum += (g[thin->index(std::clamp(5 + i, 0, 11), std::clamp(4 + j, 0, 9), std::clamp(1 + k, 0, 1))] - tlo) / tspan;
+        QVERIFY(std::abs(thinSet.value(thin->index(5, 4, 1), 0) - sum / 343.0) < 2e-5);
     }
 };
 

@@ -480,8 +480,10 @@ FeatureSet FeatureSet::compute(const std::shared_ptr<const Volume>& shared, Deri
         const std::size_t plane = std::size_t(d[0]) * std::size_t(d[1]);
         // About 16 M voxels a slab (a 256^3 volume in one; 64 planes of 512 x 512), each of its few
         // float buffers 64 MB.
+        // (At least the boxes' own reach, at most the volume: a volume thinner than a box is one slab.)
         const int planes = int(
-            std::clamp<std::size_t>((std::size_t(1) << 24) / std::max<std::size_t>(plane, 1), std::size_t(2 * reach + 1), std::size_t(d[2])));
+            std::min<std::size_t>(std::size_t(std::max(d[2], 1)),
+                                  std::max<std::size_t>((std::size_t(1) << 24) / std::max<std::size_t>(plane, 1), std::size_t(2 * reach + 1))));
         for (int z0 = 0; z0 < d[2]; z0 += planes) {
             if (control) control->throwIfCancelled();
             const int z1 = std::min(d[2], z0 + planes), b0 = std::max(0, z0 - reach), b1 = std::min(d[2], z1 + reach);
