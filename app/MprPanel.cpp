@@ -291,11 +291,16 @@ void SliceView::paintCropOutline(QPainter& painter) const {
     painter.restore();
 }
 
-// The interaction state's labels on this slice, each in its colour over the grey.
+// The interaction state's label layers on this slice (a label map, painted strokes), bottom first,
+// each label in its colour over the grey.
 void SliceView::paintLabels(QPainter& painter) const {
-    const auto& overlay = m_panel->interaction()->labelOverlay();
+    for (const auto& overlay : m_panel->interaction()->labelOverlays()) paintLabelLayer(painter, *overlay);
+}
+
+void SliceView::paintLabelLayer(QPainter& painter, const LabelOverlay& layer) const {
+    const LabelOverlay* overlay = &layer;
     const auto& volume = m_doc->volume();
-    if (!overlay || !overlay->labels || !volume || overlay->labels->size() != volume->voxelCount()) return;
+    if (!overlay->labels || !volume || overlay->labels->size() != volume->voxelCount()) return;
     const std::vector<std::uint8_t>& labels = *overlay->labels;
     QImage image(m_image.size(), QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::transparent);

@@ -95,6 +95,7 @@ private:
     void probeAt(QPointF at);
     void paintCropOutline(QPainter& painter) const;
     void paintLabels(QPainter& painter) const;
+    void paintLabelLayer(QPainter& painter, const LabelOverlay& layer) const;
     void paintBrush(QPainter& painter) const;
     // Reports a dab of the interaction state's brush at a widget point (false: not on the image).
     bool dabAt(QPointF at, int phase);

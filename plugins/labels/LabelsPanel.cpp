@@ -31,6 +31,8 @@ namespace {
 
 // The value TF list's entry that asks for a file.
 constexpr char kFromFile[] = "file:";
+// The label map's layer on the slices (the Paint panel's strokes are another, drawn over it).
+const QString kOverlayLayer = QStringLiteral("labels");
 
 QIcon swatch(const QColor& colour) {
     QPixmap pixmap(14, 14);
@@ -371,8 +373,7 @@ void LabelsPanel::updateOverlay() {
     const auto volume = m_context.document().volume();
     if (!m_onSlices->isChecked() || !labels || !volume || labels->dimensions() != volume->dimensions()) {
         // Only its own overlay goes (the Paint panel's strokes stay).
-        if (m_overlay && interaction.labelOverlay() == m_overlay) interaction.setLabelOverlay(nullptr);
-        m_overlay.reset();
+        interaction.setLabelOverlay(kOverlayLayer, nullptr);
         return;
     }
     // The visible labels' rows, as the renderers colour them.
@@ -387,8 +388,7 @@ void LabelsPanel::updateOverlay() {
     const std::uint16_t* words = labels->words();
     for (std::size_t i = 0; i < voxels->size(); ++i) (*voxels)[i] = rows[words[i]];
     overlay->labels = std::move(voxels);
-    m_overlay = overlay;
-    interaction.setLabelOverlay(std::move(overlay));
+    interaction.setLabelOverlay(kOverlayLayer, std::move(overlay));
 }
 
 void LabelsPanel::openLabelMap(const QString& path) {

@@ -68,8 +68,7 @@ private:
 
     PluginContext& m_context;
     std::vector<LabelStyle> m_styles;
-    std::map<int, std::size_t> m_counts;            // voxels per label value
-    std::shared_ptr<const LabelOverlay> m_overlay;  // what the panel last drew on the slices
+    std::map<int, std::size_t> m_counts;  // voxels per label value
     bool m_busy = false;
     bool m_updating = false;
     QPushButton* m_open;

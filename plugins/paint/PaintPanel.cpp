@@ -31,6 +31,9 @@ namespace tfd::paint {
 
 namespace {
 
+// The strokes' layer on the slice views.
+const QString kStrokesLayer = QStringLiteral("paint");
+
 // One stroke on the undo stack: the voxels it changed, put back or forward. Strokes on another
 // grid (the volume changed since) are left alone.
 class StrokeCommand final : public QUndoCommand {
@@ -282,14 +285,15 @@ void PaintPanel::clearStrokes() {
 
 void PaintPanel::updateOverlay() {
     if (m_strokes.labels()->empty()) {
-        m_context.interaction().setLabelOverlay(nullptr);
+        m_context.interaction().setLabelOverlay(kStrokesLayer, nullptr);
         return;
     }
     auto overlay = std::make_shared<LabelOverlay>();
     overlay->labels = m_strokes.labels();
     overlay->colours = {QColor(), m_keepColour, QColor(70, 140, 255)};
     overlay->opacity = 0.55f;
-    m_context.interaction().setLabelOverlay(std::move(overlay));
+    overlay->layer = 1;  // over a label map's layer: the strokes being painted stay in sight
+    m_context.interaction().setLabelOverlay(kStrokesLayer, std::move(overlay));
 }
 
 void PaintPanel::updateCounts() {

@@ -162,7 +162,7 @@ private slots:
 
             // The labels on the slices, for the screenshot.
             QTest::mouseClick(onSlices, Qt::LeftButton);
-            QVERIFY(w.interaction().labelOverlay());
+            QVERIFY(w.interaction().labelOverlay(QStringLiteral("labels")));
             QVERIFY(test::raiseDock(w.slices()));
             QTRY_VERIFY_WITH_TIMEOUT(w.view()->drawError().isEmpty(), 30000);
             QTest::qWait(300);

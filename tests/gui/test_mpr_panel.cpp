@@ -171,7 +171,7 @@ private slots:
         overlay->labels = labels;
         overlay->colours = {QColor(), QColor(0, 255, 0)};
         overlay->opacity = 1.f;
-        m_interaction->setLabelOverlay(overlay);
+        m_interaction->setLabelOverlay(QStringLiteral("labels"), overlay);
         const QImage shown = axial->grab().toImage();
         const QColor c = shown.pixelColor(axial->widgetPointOf(QPoint(5, 5)).toPoint());
         QVERIFY2(c.green() > 200 && c.red() < 60, qPrintable(c.name()));
@@ -180,6 +180,25 @@ private slots:
         // The coronal view crosses that axial slice in one row; elsewhere it stays grey.
         const QColor g = other.pixelColor(coronal->imageRect().topLeft().toPoint() + QPoint(3, 3));
         QVERIFY2(!(g.green() > 200 && g.red() < 60), qPrintable(g.name()));
+        // A second owner's layer (strokes over a label map), set first but drawn over it by its
+        // layer; each owner removes only its own.
+        m_interaction->setLabelOverlay(QStringLiteral("labels"), nullptr);
+        auto strokes = std::make_shared<LabelOverlay>();
+        strokes->labels = labels;
+        strokes->colours = {QColor(), QColor(255, 0, 0)};
+        strokes->opacity = 1.f;
+        strokes->layer = 1;
+        m_interaction->setLabelOverlay(QStringLiteral("paint"), strokes);
+        m_interaction->setLabelOverlay(QStringLiteral("labels"), overlay);
+        QCOMPARE(m_interaction->labelOverlays().size(), std::size_t(2));
+        const QColor top = axial->grab().toImage().pixelColor(axial->widgetPointOf(QPoint(5, 5)).toPoint());
+        QVERIFY2(top.red() > 200 && top.green() < 60, qPrintable(top.name()));
+        m_interaction->setLabelOverlay(QStringLiteral("paint"), nullptr);
+        QVERIFY(m_interaction->labelOverlay(QStringLiteral("labels")) == overlay);
+        const QColor back = axial->grab().toImage().pixelColor(axial->widgetPointOf(QPoint(5, 5)).toPoint());
+        QVERIFY2(back.green() > 200 && back.red() < 60, qPrintable(back.name()));
+        m_interaction->setLabelOverlay(QStringLiteral("labels"), nullptr);
+        QVERIFY(m_interaction->labelOverlays().empty());
         m_interaction->setBrush(std::nullopt);
     }
 };

@@ -13,6 +13,7 @@
 
 #include <QColor>
 #include <QObject>
+#include <QString>
 #include <QVector3D>
 
 #include <cstdint>
@@ -60,6 +61,8 @@ struct LabelOverlay {
     std::shared_ptr<const std::vector<std::uint8_t>> labels;
     std::vector<QColor> colours;  ///< indexed by label; an invalid colour is not drawn
     float opacity = 0.5f;
+    /// Among the slice views' layers, a higher one draws over a lower one (ties: in the order set).
+    int layer = 0;
     /// The colour of a label, or none (label 0, beyond the list, or invalid).
     std::optional<QColor> colourOf(std::uint8_t label) const {
         if (label == 0 || label >= colours.size() || !colours[label].isValid()) return std::nullopt;
@@ -124,9 +127,13 @@ public:
     const std::optional<PaintBrush>& brush() const { return m_brush; }
     /// What a slice view reports while the user paints; the designer that set the brush listens.
     void paint(const BrushDab& dab) { emit painted(dab); }
-    /// Labels the slice views draw over the grey (null: none). A new volume clears them.
-    void setLabelOverlay(std::shared_ptr<const LabelOverlay> overlay);
-    const std::shared_ptr<const LabelOverlay>& labelOverlay() const { return m_labelOverlay; }
+    /// Labels the slice views draw over the grey, a layer per owner (a designer's own name: the
+    /// Labels panel's label map and the Paint panel's strokes show together), drawn by their
+    /// `layer`; null removes the owner's. A new volume clears them all. Since 4.5.
+    void setLabelOverlay(const QString& owner, std::shared_ptr<const LabelOverlay> overlay);
+    std::shared_ptr<const LabelOverlay> labelOverlay(const QString& owner) const;
+    /// Every layer, bottom first (by `layer`, then in the order the owners first set one).
+    std::vector<std::shared_ptr<const LabelOverlay>> labelOverlays() const;
 
 signals:
     void probeChanged();
@@ -157,7 +164,7 @@ private:
     float m_sliceColouringOpacity = 0.6f;
     bool m_interacting = false;
     std::optional<PaintBrush> m_brush;
-    std::shared_ptr<const LabelOverlay> m_labelOverlay;
+    std::vector<std::pair<QString, std::shared_ptr<const LabelOverlay>>> m_labelOverlays;  // bottom first
     std::shared_ptr<const VisibilityHistogram> m_viewVisibility, m_rayVisibility;
     std::optional<ValueRange> m_selectedRange;
 };

@@ -197,7 +197,8 @@ inline constexpr int kPluginApiMinor = 5;  // 4.1: visibility histograms (evalua
                                            // 4.3: label maps (LabelMap.h, the LabelMap classification,
                                            //      readLabelMap and writeLabelMap)
                                            // 4.4: writeProbabilitySegmentation (fractional DICOM SEG)
-                                           // 4.5: features::restateRanges (saved ranges for another volume)
+                                           // 4.5: features::restateRanges (saved ranges for another volume),
+                                           //      label overlays in layers (setLabelOverlay(owner, ...))
 
 }  // namespace tfd
 

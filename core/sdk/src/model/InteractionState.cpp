@@ -17,7 +17,10 @@ InteractionState::InteractionState(Document& document, QObject* parent) : QObjec
         setRayVisibility(nullptr);
         setSelectedRange(std::nullopt);
         setBrush(std::nullopt);
-        setLabelOverlay(nullptr);
+        if (!m_labelOverlays.empty()) {
+            m_labelOverlays.clear();
+            emit labelOverlayChanged();
+        }
     });
     connect(&m_doc, &Document::transferFunctionChanged, this, &InteractionState::forgetClassification);
     connect(&m_doc, &Document::derivedDataChanged, this, &InteractionState::forgetClassification);
@@ -57,10 +60,30 @@ void InteractionState::setBrush(std::optional<PaintBrush> brush) {
     emit brushChanged();
 }
 
-void InteractionState::setLabelOverlay(std::shared_ptr<const LabelOverlay> overlay) {
-    if (!overlay && !m_labelOverlay) return;
-    m_labelOverlay = std::move(overlay);
+void InteractionState::setLabelOverlay(const QString& owner, std::shared_ptr<const LabelOverlay> overlay) {
+    auto it = std::find_if(m_labelOverlays.begin(), m_labelOverlays.end(), [&](const auto& layer) { return layer.first == owner; });
+    if (it == m_labelOverlays.end()) {
+        if (!overlay) return;
+        m_labelOverlays.emplace_back(owner, std::move(overlay));
+    } else if (overlay) {
+        it->second = std::move(overlay);
+    } else {
+        m_labelOverlays.erase(it);
+    }
     emit labelOverlayChanged();
+}
+
+std::shared_ptr<const LabelOverlay> InteractionState::labelOverlay(const QString& owner) const {
+    for (const auto& [name, layer] : m_labelOverlays)
+        if (name == owner) return layer;
+    return nullptr;
+}
+
+std::vector<std::shared_ptr<const LabelOverlay>> InteractionState::labelOverlays() const {
+    std::vector<std::shared_ptr<const LabelOverlay>> out;
+    for (const auto& layer : m_labelOverlays) out.push_back(layer.second);
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a->layer < b->layer; });
+    return out;
 }
 
 void InteractionState::clickProbe(const ProbeSample& sample) { emit probeClicked(sample); }
